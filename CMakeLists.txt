@@ -1,0 +1,32 @@
+cmake_minimum_required(VERSION 3.25)
+project(tripodyn VERSION 0.1.0 LANGUAGES CXX)
+
+# Data flow of the project, one folder a stage:
+#   models/*.yaml --(generator/: tripodyn-gen, GiNaC)--> generated/*.{hpp,cpp}
+#   generated/ + runtime/ (Eigen, odeint) --> tripodyn CLI, tests, benchmarks
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(TRIPODYN_BUILD_TESTS "Build the Catch2 test suite" ON)
+option(TRIPODYN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
+include(TripodynDependencies)
+include(TripodynModel)
+
+add_subdirectory(generator)
+add_subdirectory(generated)
+add_subdirectory(runtime)
+add_subdirectory(examples)
+if(TRIPODYN_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(TRIPODYN_BUILD_BENCH)
+  add_subdirectory(bench)
+endif()

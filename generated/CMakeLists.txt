@@ -1,0 +1,14 @@
+# The bundled models. Their generated code lives in this (committed) folder:
+# the build regenerates it when a model file or the generator changes, and
+# CI checks that it is up to date (tripodyn-gen --check).
+set(TRIPODYN_MODELS leg3 pendulum2 tripod15 tripod12 semisimple)
+set(TRIPODYN_BUILT_MODELS "")
+foreach(model ${TRIPODYN_MODELS})
+  if(EXISTS ${PROJECT_SOURCE_DIR}/models/${model}.yaml)
+    tripodyn_add_model(tripodyn_model_${model}
+      MODEL ${PROJECT_SOURCE_DIR}/models/${model}.yaml
+      OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+    list(APPEND TRIPODYN_BUILT_MODELS ${model})
+  endif()
+endforeach()
+set(TRIPODYN_BUILT_MODELS ${TRIPODYN_BUILT_MODELS} PARENT_SCOPE)

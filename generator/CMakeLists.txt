@@ -1,0 +1,22 @@
+# The generator: model file -> kinematic tree -> symbolic dynamics (GiNaC)
+# -> expression graph (CSE) -> emitted C++. Only this folder uses GiNaC.
+add_library(tripodyn_gen_lib STATIC
+  src/model_parser.cpp
+  src/symbolic_tree.cpp
+  src/program.cpp
+  src/forward_motion.cpp
+  src/inverse_dynamics.cpp
+  src/mass_matrix.cpp
+  src/coriolis_matrix.cpp
+  src/energy.cpp
+  src/contact_terms.cpp
+  src/derive.cpp
+  src/expression_graph.cpp
+  src/emit_cpp.cpp
+  src/text_files.cpp)
+target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
+target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)
+
+add_executable(tripodyn-gen tools/tripodyn_gen.cpp)
+target_link_libraries(tripodyn-gen PRIVATE tripodyn_gen_lib CLI11::CLI11)

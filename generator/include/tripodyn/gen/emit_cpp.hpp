@@ -1,0 +1,27 @@
+#pragma once
+/// @file emit_cpp.hpp
+/// DerivedModel -> the text of `<model>.hpp` and `<model>.cpp`
+/// (docs/generated-code.md). Deterministic: the same model file gives the
+/// same bytes on every run.
+
+#include <map>
+#include <string>
+
+#include "tripodyn/gen/derive.hpp"
+#include "tripodyn/gen/expression_graph.hpp"
+
+namespace tripodyn::gen {
+
+inline constexpr const char* kGeneratorVersion = "tripodyn-gen 0.1.0";
+
+struct EmittedModel {
+  std::string header_name, source_name;  ///< file names, no directory
+  std::string header, source;
+  std::map<std::string, OperationCount> counts;  ///< per function
+};
+
+/// `model_file_label` is how the header names the model file (a path relative
+/// to the repository, never an absolute one, so that output is the same anywhere).
+EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label);
+
+}  // namespace tripodyn::gen

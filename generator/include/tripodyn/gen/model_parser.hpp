@@ -1,0 +1,26 @@
+#pragma once
+/// @file model_parser.hpp
+/// Model file (YAML, docs/model-format.md) -> ModelSpec. Every mistake is
+/// reported with its place in the file; nothing is thrown.
+
+#include <optional>
+#include <string>
+
+#include "tripodyn/gen/diagnostics.hpp"
+#include "tripodyn/gen/model_spec.hpp"
+
+namespace tripodyn::gen {
+
+struct ParseResult {
+  std::optional<ModelSpec> model;  ///< set if and only if diagnostics is empty
+  Diagnostics diagnostics;
+};
+
+/// Parses and validates a model file. `display_name` is the name used in
+/// diagnostics and in the generated header (defaults to `path`).
+ParseResult parse_model_file(const std::string& path, const std::string& display_name = "");
+
+/// The same from text already in memory (tests, tools).
+ParseResult parse_model_text(const std::string& text, const std::string& display_name);
+
+}  // namespace tripodyn::gen

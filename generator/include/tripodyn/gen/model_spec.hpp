@@ -1,0 +1,100 @@
+#pragma once
+/// @file model_spec.hpp
+/// A model file after parsing: every expression already a GiNaC expression,
+/// every item with the place in the file it came from. Produced by
+/// parse_model_file() (model_parser.hpp), consumed by build_tree().
+
+#include <ginac/ginac.h>
+
+#include <array>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace tripodyn::gen {
+
+/// A place in a model file (1-based line and column).
+struct SourceLocation {
+  int line = 0;
+  int column = 0;
+};
+
+struct Parameter {
+  std::string name;
+  GiNaC::ex value;  ///< exact constant (decimal literals become rationals; may hold pi)
+  std::string value_text;
+  bool runtime = true;   ///< field of the generated Params struct; else baked in
+  std::string doc;
+  GiNaC::symbol symbol;  ///< stands for the parameter in runtime expressions
+  SourceLocation where;
+};
+
+struct DerivedParameter {
+  std::string name;
+  std::string text;
+  GiNaC::ex value;  ///< in terms of parameter symbols (baked ones already substituted)
+  SourceLocation where;
+};
+
+struct Coordinate {
+  std::string name;
+  std::string doc;
+  SourceLocation where;
+};
+
+/// One elementary transform of a frame's placement: a rotation about, or a
+/// translation along, one axis of the current frame. A D-H row
+/// (Rz θ, Tz d, Tx a, Rx α) is four of them.
+struct Step {
+  enum class Kind { Rotation, Translation };
+  Kind kind = Kind::Rotation;
+  int axis = 2;  ///< 0 = x, 1 = y, 2 = z
+  GiNaC::ex amount;  ///< angle or distance; may hold at most one coordinate, as ±q + offset
+  std::string text;
+  SourceLocation where;
+};
+
+struct Frame {
+  std::string name;
+  std::string parent;  ///< "world" for the root
+  std::vector<Step> steps;
+  SourceLocation where;
+  SourceLocation parent_where;
+};
+
+struct Body {
+  std::string name;
+  std::string frame;
+  GiNaC::ex mass;
+  std::array<GiNaC::ex, 3> com;       ///< centre of mass in the frame
+  std::array<GiNaC::ex, 9> inertia;   ///< about the centre of mass, frame axes, row-major
+  SourceLocation where;
+  SourceLocation frame_where;
+};
+
+struct Contact {
+  std::string name;
+  std::string frame;
+  std::array<GiNaC::ex, 3> point;
+  SourceLocation where;
+  SourceLocation frame_where;
+};
+
+struct ModelSpec {
+  std::string file;  ///< as given on the command line
+  std::string name;
+  std::string description;
+  std::vector<Parameter> parameters;
+  std::vector<DerivedParameter> derived;
+  std::vector<Coordinate> coordinates;
+  std::vector<GiNaC::symbol> q;  ///< one symbol per coordinate, same order
+  std::array<GiNaC::ex, 3> gravity;
+  std::vector<Frame> frames;
+  std::vector<Body> bodies;
+  std::vector<Contact> contacts;
+
+  /// Values of every parameter symbol at its default (runtime ones too).
+  GiNaC::exmap default_values() const;
+};
+
+}  // namespace tripodyn::gen

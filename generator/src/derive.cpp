@@ -1,0 +1,104 @@
+// Runs the symbolic algorithms and lays out the emitted functions' outputs.
+
+#include "tripodyn/gen/derive.hpp"
+
+#include <chrono>
+#include <stdexcept>
+
+namespace tripodyn::gen {
+
+using GiNaC::ex;
+
+const FunctionSpec& DerivedModel::function(const std::string& name) const {
+  for (const auto& f : functions)
+    if (f.name == name) return f;
+  throw std::out_of_range("no generated function '" + name + "'");
+}
+
+namespace {
+const std::string kTrig = "const Trig& t", kQ = "const double* q", kQd = "const double* qd", kQdd = "const double* qdd",
+                  kP = "const Params& p";
+
+std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, const std::vector<ex>& v) {
+  std::vector<std::pair<std::string, ex>> out;
+  for (std::size_t i = 0; i < v.size(); ++i) out.push_back({name + "[" + std::to_string(i) + "]", v[i]});
+  return out;
+}
+// row-major n x m -> column-major targets
+std::vector<std::pair<std::string, ex>> matrix_outputs(const std::string& name, const std::vector<ex>& rowmajor,
+                                                       std::size_t rows, std::size_t cols) {
+  std::vector<std::pair<std::string, ex>> out;
+  for (std::size_t j = 0; j < cols; ++j)
+    for (std::size_t i = 0; i < rows; ++i)
+      out.push_back({name + "[" + std::to_string(i + rows * j) + "]", rowmajor[i * cols + j]});
+  return out;
+}
+}  // namespace
+
+DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
+  DerivedModel m;
+  m.spec = spec;
+  auto clock = std::chrono::steady_clock::now();
+  auto stage = [&](const std::string& name) {
+    const auto now = std::chrono::steady_clock::now();
+    const double s = std::chrono::duration<double>(now - clock).count();
+    clock = now;
+    m.stage_seconds.push_back({name, s});
+    if (progress) progress(name, s);
+  };
+  m.tree = build_tree(spec);
+  stage("kinematic tree");
+  Program& prog = m.program;
+  const auto nq = static_cast<std::size_t>(m.tree.nq());
+
+  const auto D = mass_matrix(m.tree, prog);
+  stage("mass matrix (composite rigid body)");
+  const auto tau = inverse_dynamics(m.tree, prog, Terms{true, true, true});
+  const auto cqd = inverse_dynamics(m.tree, prog, Terms{true, false, false});
+  const auto h = inverse_dynamics(m.tree, prog, Terms{true, false, true});
+  stage("inverse dynamics, C qd (recursive Newton-Euler)");
+  const auto g = inverse_dynamics(m.tree, prog, Terms{false, false, true});
+  stage("gravity");
+  const auto C = coriolis_matrix(m.tree, prog, D);
+  stage("Coriolis matrix (Christoffel symbols)");
+  const ex K = kinetic_energy(m.tree, prog);
+  const ex P = potential_energy(m.tree, prog);
+  stage("energies");
+
+  auto& f = m.functions;
+  f.push_back({"mass_matrix", "D(q), nq x nq, column-major (composite-rigid-body algorithm)", false,
+               {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
+  f.push_back({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
+               {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});
+  f.push_back({"coriolis_vector", "C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)", false,
+               {kTrig, kQ, kQd, kP, "double* Cqd"}, vector_outputs("Cqd", cqd)});
+  f.push_back({"gravity", "g(q) = dP/dq", false, {kTrig, kQ, kP, "double* g"}, vector_outputs("g", g)});
+  f.push_back({"nonlinear_effects", "h = C(q, qd) qd + g(q)", false, {kTrig, kQ, kQd, kP, "double* h"},
+               vector_outputs("h", h)});
+  f.push_back({"inverse_dynamics", "tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)", false,
+               {kTrig, kQ, kQd, kQdd, kP, "double* tau"}, vector_outputs("tau", tau)});
+  {
+    auto outs = matrix_outputs("D", D, nq, nq);
+    for (auto& o : vector_outputs("h", h)) outs.push_back(o);
+    f.push_back({"mass_matrix_and_nonlinear_effects", "D(q) and h = C qd + g together, sharing their kinematics", false,
+                 {kTrig, kQ, kQd, kP, "double* D", "double* h"}, outs});
+  }
+  f.push_back({"kinetic_energy", "K = 1/2 qd^T D(q) qd", true, {kTrig, kQ, kQd, kP}, {{"return", K}}});
+  f.push_back({"potential_energy", "P = sum of m g z over the bodies", true, {kTrig, kQ, kP}, {{"return", P}}});
+
+  for (std::size_t k = 0; k < m.tree.contacts.size(); ++k) {
+    const auto ct = contact_terms(m.tree, prog, static_cast<int>(k));
+    const std::string base = "contact_" + m.tree.contacts[k].name;
+    f.push_back({base + "_position", "world position of contact " + m.tree.contacts[k].name, false,
+                 {kTrig, kQ, kP, "double* pos"}, vector_outputs("pos", {ct.position[0], ct.position[1], ct.position[2]})});
+    f.push_back({base + "_jacobian", "dp/dq of contact " + m.tree.contacts[k].name + ", 3 x nq, column-major", false,
+                 {kTrig, kQ, kP, "double* J"}, matrix_outputs("J", ct.jacobian, 3, nq)});
+    f.push_back({base + "_jdot_qd", "Jdot qd of contact " + m.tree.contacts[k].name, false,
+                 {kTrig, kQ, kQd, kP, "double* out"},
+                 vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
+  }
+  stage("contacts");
+  return m;
+}
+
+}  // namespace tripodyn::gen

@@ -1,0 +1,369 @@
+// Expression DAG with hash-consing (CSE), constant folding and a canonical
+// order, and its emission as straight-line C++ (see expression_graph.hpp).
+
+#include "tripodyn/gen/expression_graph.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <bit>
+#include <cmath>
+#include <functional>
+#include <stdexcept>
+
+namespace tripodyn::gen {
+
+using GiNaC::ex;
+
+namespace {
+std::uint64_t mix(std::uint64_t h) {  // splitmix64 finaliser
+  h += 0x9e3779b97f4a7c15ULL;
+  h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
+  h = (h ^ (h >> 27)) * 0x94d049bb133111ebULL;
+  return h ^ (h >> 31);
+}
+std::uint64_t hash_text(const std::string& s) {
+  std::uint64_t h = 1469598103934665603ULL;  // FNV-1a
+  for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ULL;
+  return h;
+}
+}  // namespace
+
+OperationCount& OperationCount::operator+=(const OperationCount& o) {
+  adds += o.adds;
+  muls += o.muls;
+  divs += o.divs;
+  trig += o.trig;
+  sqrts += o.sqrts;
+  other += o.other;
+  return *this;
+}
+
+std::string OperationCount::summary() const {
+  std::string s = fmt::format("{} add, {} mul, {} div, {} sin/cos, {} sqrt", adds, muls, divs, trig, sqrts);
+  if (other) s += fmt::format(", {} other calls", other);
+  return s;
+}
+
+std::string format_double(double v) {
+  std::string s = fmt::format("{}", v);
+  if (s.find_first_of(".eEn") == std::string::npos) s += ".0";
+  return s;
+}
+
+ExpressionGraph::ExpressionGraph(const Program& program, std::map<ex, std::string, GiNaC::ex_is_less> inputs)
+    : program_(program), inputs_(std::move(inputs)) {}
+
+int ExpressionGraph::compare(int a, int b) const {
+  if (a == b) return 0;
+  const Node &x = node(a), &y = node(b);
+  if (x.hash != y.hash) return x.hash < y.hash ? -1 : 1;
+  if (x.op != y.op) return x.op < y.op ? -1 : 1;
+  if (x.value != y.value) return x.value < y.value ? -1 : 1;
+  if (x.text != y.text) return x.text < y.text ? -1 : 1;
+  if (x.args.size() != y.args.size()) return x.args.size() < y.args.size() ? -1 : 1;
+  for (std::size_t i = 0; i < x.args.size(); ++i)
+    if (int c = compare(x.args[i], y.args[i])) return c;
+  return 0;
+}
+
+bool ExpressionGraph::less(int a, int b) const { return compare(a, b) < 0; }
+
+int ExpressionGraph::intern(Node n) {
+  if (n.op == Op::Add || n.op == Op::Mul) std::sort(n.args.begin(), n.args.end(), [this](int a, int b) { return less(a, b); });
+  std::uint64_t h = mix(static_cast<std::uint64_t>(n.op) + 1);
+  if (n.op == Op::Constant || n.op == Op::Pow) h = mix(h ^ std::bit_cast<std::uint64_t>(n.value));
+  if (!n.text.empty()) h = mix(h ^ hash_text(n.text));
+  for (int a : n.args) h = mix(h ^ node(a).hash);
+  n.hash = h;
+  std::string key = fmt::format("{}|{}|{}|", static_cast<int>(n.op), std::bit_cast<std::uint64_t>(n.value), n.text);
+  for (int a : n.args) key += std::to_string(a) + ",";
+  auto it = interned_.find(key);
+  if (it != interned_.end()) return it->second;
+  nodes_.push_back(std::move(n));
+  const int id = static_cast<int>(nodes_.size()) - 1;
+  interned_.emplace(std::move(key), id);
+  return id;
+}
+
+int ExpressionGraph::constant(double v) {
+  if (v == 0) v = 0;  // no negative zero
+  Node n;
+  n.op = Op::Constant;
+  n.value = v;
+  return intern(std::move(n));
+}
+
+int ExpressionGraph::add(const ex& e) {
+  if (auto it = memo_.find(e); it != memo_.end()) return it->second;
+  int id = -1;
+  if (GiNaC::is_a<GiNaC::numeric>(e)) {
+    const auto& n = GiNaC::ex_to<GiNaC::numeric>(e);
+    if (!n.is_real()) throw std::runtime_error("complex constant in an expression");
+    id = constant(n.to_double());
+  } else if (GiNaC::is_a<GiNaC::constant>(e)) {
+    id = constant(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double());
+  } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
+    if (auto in = inputs_.find(e); in != inputs_.end()) {
+      Node n;
+      n.op = Op::Input;
+      n.text = in->second;
+      id = intern(std::move(n));
+    } else if (const ex* def = program_.definition_of(GiNaC::ex_to<GiNaC::symbol>(e))) {
+      id = add(*def);
+    } else {
+      throw std::runtime_error("symbol '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() + "' is neither an input nor a temporary");
+    }
+  } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
+    const bool is_add = GiNaC::is_a<GiNaC::add>(e);
+    double folded = is_add ? 0.0 : 1.0;
+    std::vector<int> args;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      const int a = add(e.op(i));
+      if (node(a).op == Op::Constant) {
+        folded = is_add ? folded + node(a).value : folded * node(a).value;
+      } else {
+        args.push_back(a);
+      }
+    }
+    if (!is_add && folded == 0) {
+      id = constant(0);
+    } else if (args.empty()) {
+      id = constant(folded);
+    } else {
+      if (folded != (is_add ? 0.0 : 1.0)) args.push_back(constant(folded));
+      if (args.size() == 1) {
+        id = args[0];
+      } else {
+        Node n;
+        n.op = is_add ? Op::Add : Op::Mul;
+        n.args = std::move(args);
+        id = intern(std::move(n));
+      }
+    }
+  } else if (GiNaC::is_a<GiNaC::power>(e)) {
+    const int base = add(e.op(0));
+    const ex expo = e.op(1);
+    if (!GiNaC::is_a<GiNaC::numeric>(expo)) throw std::runtime_error("symbolic exponent in an expression");
+    const double p = GiNaC::ex_to<GiNaC::numeric>(expo).to_double();
+    if (node(base).op == Op::Constant) {
+      id = constant(std::pow(node(base).value, p));
+    } else {
+      Node n;
+      n.op = Op::Pow;
+      n.value = p;
+      n.args = {base};
+      id = intern(std::move(n));
+    }
+  } else if (GiNaC::is_a<GiNaC::function>(e)) {
+    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+    std::vector<int> args;
+    bool all_constant = true;
+    for (std::size_t i = 0; i < e.nops(); ++i) {
+      args.push_back(add(e.op(i)));
+      all_constant = all_constant && node(args.back()).op == Op::Constant;
+    }
+    static const std::map<std::string, double (*)(double)> unary = {
+        {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
+        {"tan", [](double x) { return std::tan(x); }},   {"exp", [](double x) { return std::exp(x); }},
+        {"log", [](double x) { return std::log(x); }},   {"abs", [](double x) { return std::fabs(x); }},
+        {"asin", [](double x) { return std::asin(x); }}, {"acos", [](double x) { return std::acos(x); }},
+        {"atan", [](double x) { return std::atan(x); }}};
+    auto f = unary.find(name);
+    if (f == unary.end() || args.size() != 1) throw std::runtime_error("unsupported function '" + name + "'");
+    if (all_constant) {
+      id = constant(f->second(node(args[0]).value));
+    } else {
+      Node n;
+      n.op = Op::Call;
+      n.text = name == "abs" ? "fabs" : name;
+      n.args = std::move(args);
+      id = intern(std::move(n));
+    }
+  } else {
+    throw std::runtime_error("unsupported expression kind in code generation");
+  }
+  memo_.emplace(e, id);
+  return id;
+}
+
+namespace {
+bool is_integer(double v) { return std::floor(v) == v && std::fabs(v) < 64; }
+}  // namespace
+
+ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::string, int>>& outputs) const {
+  Emitted out;
+  // 1. uses of every node reachable from the outputs (a squared base counts twice)
+  std::unordered_map<int, int> uses;
+  {
+    std::vector<int> stack;
+    for (const auto& o : outputs) {
+      if (uses[o.second]++ == 0) stack.push_back(o.second);
+    }
+    while (!stack.empty()) {
+      const int id = stack.back();
+      stack.pop_back();
+      const Node& n = node(id);
+      const int weight = (n.op == Op::Pow && is_integer(n.value) && std::fabs(n.value) >= 2) ? 2 : 1;
+      for (int a : n.args)
+        if ((uses[a] += weight) == weight) stack.push_back(a);
+    }
+  }
+
+  // 2. post-order emission in canonical order
+  struct Rendered {
+    std::string text;
+    bool negative = false;  // text is the magnitude of a negative term
+    int precedence = 3;     // 3 atom, 2 product, 1 sum
+  };
+  std::unordered_map<int, Rendered> done;
+  int temp_count = 0;
+  OperationCount& cnt = out.count;
+
+  auto atom_of = [](const Rendered& r) {
+    if (!r.negative && r.precedence == 3) return r.text;
+    return "(" + std::string(r.negative ? "-" : "") + r.text + ")";
+  };
+  auto signed_text = [](const Rendered& r) { return (r.negative ? "-" : "") + r.text; };
+
+  std::function<void(int)> visit = [&](int id) {
+    if (done.count(id)) return;
+    const Node& n = node(id);
+    for (int a : n.args) visit(a);
+    Rendered r;
+    switch (n.op) {
+      case Op::Constant:
+        r.text = format_double(std::fabs(n.value));
+        r.negative = n.value < 0;
+        break;
+      case Op::Input:
+        r.text = n.text;
+        break;
+      case Op::Add: {
+        cnt.adds += static_cast<long>(n.args.size()) - 1;
+        // positive terms first keeps "a + b - c" readable; order stays canonical within each group
+        std::string s;
+        bool first = true;
+        for (int pass = 0; pass < 2; ++pass)
+          for (int a : n.args) {
+            const Rendered& c = done.at(a);
+            if (c.negative != (pass == 1)) continue;
+            const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
+            if (first) {
+              s = (c.negative ? "-" : "") + t;
+              first = false;
+            } else {
+              s += (c.negative ? " - " : " + ") + t;
+            }
+          }
+        r.text = s;
+        r.precedence = 1;
+        if (s.size() > 1 && s[0] == '-') {  // all terms negative: -(a + b) as magnitude
+          std::string mag;
+          first = true;
+          for (int a : n.args) {
+            const Rendered& c = done.at(a);
+            const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
+            mag += (first ? "" : " + ") + t;
+            first = false;
+          }
+          r.text = mag;
+          r.negative = true;
+        }
+        break;
+      }
+      case Op::Mul: {
+        double coef = 1;
+        std::vector<std::string> num, den;
+        for (int a : n.args) {
+          const Node& c = node(a);
+          const Rendered& cr = done.at(a);
+          if (c.op == Op::Constant) {
+            coef *= c.value;
+          } else if (c.op == Op::Pow && c.value < 0) {
+            const Rendered& base = done.at(c.args[0]);
+            const double p = -c.value;
+            if (is_integer(p)) {
+              for (int k = 0; k < static_cast<int>(p); ++k) den.push_back(atom_of(base));
+            } else if (p == 0.5) {
+              den.push_back("std::sqrt(" + signed_text(base) + ")");
+              cnt.sqrts += 1;
+            } else {
+              den.push_back("std::pow(" + signed_text(base) + ", " + format_double(p) + ")");
+              cnt.other += 1;
+            }
+          } else {
+            if (cr.negative) coef = -coef;
+            num.push_back(cr.precedence >= 2 ? cr.text : "(" + cr.text + ")");
+          }
+        }
+        if (std::fabs(coef) != 1) num.insert(num.begin(), format_double(std::fabs(coef)));
+        if (num.empty()) num.push_back("1.0");
+        std::string s;
+        for (std::size_t i = 0; i < num.size(); ++i) s += (i ? " * " : "") + num[i];
+        cnt.muls += static_cast<long>(num.size()) - 1;
+        if (!den.empty()) {
+          std::string d;
+          for (std::size_t i = 0; i < den.size(); ++i) d += (i ? " * " : "") + den[i];
+          cnt.divs += 1;
+          cnt.muls += static_cast<long>(den.size()) - 1;
+          s += " / " + (den.size() > 1 ? "(" + d + ")" : d);
+        }
+        r.text = s;
+        r.negative = coef < 0;
+        r.precedence = 2;
+        break;
+      }
+      case Op::Pow: {
+        const Rendered& base = done.at(n.args[0]);
+        const double p = n.value;
+        if (is_integer(p) && p > 0) {
+          std::string s = atom_of(base);
+          for (int k = 1; k < static_cast<int>(p); ++k) s += " * " + atom_of(base);
+          cnt.muls += static_cast<long>(p) - 1;
+          r.text = s;
+          r.precedence = p > 1 ? 2 : 3;
+        } else if (p == 0.5) {
+          r.text = "std::sqrt(" + signed_text(base) + ")";
+          cnt.sqrts += 1;
+        } else if (is_integer(p)) {
+          std::string d = atom_of(base);
+          for (int k = 1; k < static_cast<int>(-p); ++k) d += " * " + atom_of(base);
+          cnt.divs += 1;
+          cnt.muls += static_cast<long>(-p) - 1;
+          r.text = "1.0 / " + (-p > 1 ? "(" + d + ")" : d);
+          r.precedence = 2;
+        } else if (p == -0.5) {
+          r.text = "1.0 / std::sqrt(" + signed_text(base) + ")";
+          cnt.divs += 1;
+          cnt.sqrts += 1;
+          r.precedence = 2;
+        } else {
+          r.text = "std::pow(" + signed_text(base) + ", " + format_double(p) + ")";
+          cnt.other += 1;
+        }
+        break;
+      }
+      case Op::Call:
+        r.text = "std::" + n.text + "(" + signed_text(done.at(n.args[0])) + ")";
+        if (n.text == "sin" || n.text == "cos") {
+          cnt.trig += 1;
+        } else {
+          cnt.other += 1;
+        }
+        break;
+    }
+    const bool composite = n.op != Op::Constant && n.op != Op::Input;
+    if (composite && (uses[id] >= 2 || r.text.size() > 110)) {
+      const std::string name = "x" + std::to_string(temp_count++);
+      out.lines.push_back("const double " + name + " = " + signed_text(r) + ";");
+      r = Rendered{name, false, 3};
+    }
+    done.emplace(id, r);
+  };
+  for (const auto& o : outputs) visit(o.second);
+  for (const auto& o : outputs) out.lines.push_back(o.first + " = " + signed_text(done.at(o.second)) + ";");
+  return out;
+}
+
+}  // namespace tripodyn::gen

@@ -1,0 +1,103 @@
+// tripodyn-gen: model files -> generated C++ dynamics.
+//
+//   tripodyn-gen models/leg3.yaml -o generated/      derive and write leg3.hpp, leg3.cpp
+//   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
+//
+// Exit codes: 0 ok, 1 stale (--check), 2 bad input or usage, 3 internal error.
+
+#include <CLI/CLI.hpp>
+#include <fmt/format.h>
+
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+
+#include "tripodyn/gen/derive.hpp"
+#include "tripodyn/gen/emit_cpp.hpp"
+#include "tripodyn/gen/model_parser.hpp"
+#include "tripodyn/gen/text_files.hpp"
+
+namespace fs = std::filesystem;
+using namespace tripodyn::gen;
+
+int main(int argc, char** argv) {
+  CLI::App app{"tripodyn-gen: derive the Euler-Lagrange dynamics of a model file with GiNaC and emit flat C++"};
+  std::vector<std::string> models;
+  std::string out_dir, check_dir;
+  bool quiet = false;
+  app.add_option("models", models, "model files (YAML, docs/model-format.md)")->required()->check(CLI::ExistingFile);
+  auto* out_opt = app.add_option("-o,--output", out_dir, "folder to write <model>.hpp and <model>.cpp into");
+  auto* check_opt = app.add_option("--check", check_dir, "compare with the files in this folder instead of writing; "
+                                                         "exit 1 with a unified diff when they differ");
+  out_opt->excludes(check_opt);
+  app.add_flag("-q,--quiet", quiet, "no progress output");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    const int code = app.exit(e);
+    return code == 0 ? 0 : 2;
+  }
+  if (out_dir.empty() && check_dir.empty()) {
+    std::cerr << "tripodyn-gen: give -o DIR (write) or --check DIR (compare)\n";
+    return 2;
+  }
+
+  // Parse every model first: a mistake in any file means nothing is written.
+  std::vector<ModelSpec> specs;
+  bool bad = false;
+  for (const auto& path : models) {
+    ParseResult r = parse_model_file(path);
+    for (const auto& d : r.diagnostics) std::cerr << d.format() << "\n";
+    if (!r.model) {
+      bad = true;
+      continue;
+    }
+    specs.push_back(std::move(*r.model));
+  }
+  if (bad) return 2;
+
+  int status = 0;
+  try {
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+      const auto& spec = specs[i];
+      const auto t0 = std::chrono::steady_clock::now();
+      auto progress = [&](const std::string& stage, double s) {
+        if (!quiet) std::cerr << fmt::format("tripodyn-gen: {}: {:<48} {:7.3f} s\n", spec.name, stage, s);
+      };
+      const DerivedModel model = derive(spec, progress);
+      const auto t1 = std::chrono::steady_clock::now();
+      const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string());
+      const auto t2 = std::chrono::steady_clock::now();
+      progress("common subexpressions + emission", std::chrono::duration<double>(t2 - t1).count());
+      if (!quiet) {
+        std::cerr << fmt::format("tripodyn-gen: {}: total {:.3f} s; inverse_dynamics {} flops, mass_matrix {} flops\n",
+                                 spec.name, std::chrono::duration<double>(t2 - t0).count(),
+                                 emitted.counts.at("inverse_dynamics").flops(), emitted.counts.at("mass_matrix").flops());
+      }
+      const std::vector<std::pair<std::string, const std::string*>> files = {{emitted.header_name, &emitted.header},
+                                                                              {emitted.source_name, &emitted.source}};
+      for (const auto& [name, text] : files) {
+        if (!check_dir.empty()) {
+          const fs::path committed = fs::path(check_dir) / name;
+          const auto current = read_file(committed.string());
+          if (!current) {
+            std::cout << "tripodyn-gen: " << committed.string() << " is missing (regenerate with -o " << check_dir << ")\n";
+            status = 1;
+          } else if (*current != *text) {
+            std::cout << unified_diff(*current, *text, committed.string() + " (committed)",
+                                      committed.string() + " (regenerated from " + models[i] + ")");
+            status = 1;
+          }
+        } else {
+          fs::create_directories(out_dir);
+          write_file_atomically((fs::path(out_dir) / name).string(), *text);
+        }
+      }
+    }
+  } catch (const std::exception& e) {
+    std::cerr << "tripodyn-gen: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  if (status != 0) std::cerr << "tripodyn-gen: generated code is stale; regenerate with -o " << check_dir << "\n";
+  return status;
+}

@@ -1,0 +1,10 @@
+# Header-only runtime: algorithms on any generated model (runtime/include/tripodyn).
+add_library(tripodyn_runtime INTERFACE)
+add_library(tripodyn::runtime ALIAS tripodyn_runtime)
+target_include_directories(tripodyn_runtime INTERFACE
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>)
+target_link_libraries(tripodyn_runtime INTERFACE Eigen3::Eigen Boost::headers)
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/cli/CMakeLists.txt)
+  add_subdirectory(cli)
+endif()
