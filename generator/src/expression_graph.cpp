@@ -94,6 +94,105 @@ int ExpressionGraph::constant(double v) {
   return intern(std::move(n));
 }
 
+// A node as coefficient * magnitude (magnitude = -1 when the node is a constant).
+std::pair<double, int> ExpressionGraph::split(int id) const {
+  const Node& n = node(id);
+  if (n.op == Op::Constant) return {n.value, -1};
+  if (n.op == Op::Mul) {
+    for (int a : n.args)
+      if (node(a).op == Op::Constant) {
+        std::vector<int> rest;
+        for (int b : n.args)
+          if (b != a) rest.push_back(b);
+        // a product is interned with its factors, so its rest is known only if interned too
+        std::string key = fmt::format("{}|{}|{}|", static_cast<int>(Op::Mul), std::bit_cast<std::uint64_t>(0.0), "");
+        if (rest.size() == 1) return {node(a).value, rest[0]};
+        for (int b : rest) key += std::to_string(b) + ",";
+        auto it = interned_.find(key);
+        if (it != interned_.end()) return {node(a).value, it->second};
+      }
+  }
+  return {1.0, id};
+}
+
+int ExpressionGraph::make_product(std::vector<int> factors) {
+  // Pull every factor's numeric coefficient out, so -(a - b) and (b - a)
+  // meet as one node whatever form GiNaC gave them.
+  // Constants multiply in sorted order: GiNaC's operand order varies from
+  // run to run, and floating-point products depend on their order.
+  std::vector<double> coefs;
+  std::vector<int> args;
+  for (int f : factors) {
+    const auto [c, mag] = split(f);
+    coefs.push_back(c);
+    if (mag >= 0) args.push_back(mag);
+  }
+  std::sort(coefs.begin(), coefs.end());
+  double coef = 1.0;
+  for (double c : coefs) coef *= c;
+  if (coef == 0) return constant(0);
+  if (args.empty()) return constant(coef);
+  int body = args[0];
+  if (args.size() > 1) {
+    Node n;
+    n.op = Op::Mul;
+    n.args = std::move(args);
+    body = intern(std::move(n));
+  }
+  if (coef == 1.0) return body;
+  Node n;
+  n.op = Op::Mul;
+  n.args = {body, constant(coef)};
+  return intern(std::move(n));
+}
+
+int ExpressionGraph::make_sum(std::vector<int> terms) {
+  std::vector<double> constants;
+  std::vector<std::pair<double, int>> parts;  // coefficient, magnitude
+  for (int t : terms) {
+    const auto [c, mag] = split(t);
+    if (mag < 0) {
+      constants.push_back(c);
+    } else {
+      parts.push_back({c, mag});
+    }
+  }
+  std::sort(constants.begin(), constants.end());  // order-independent rounding, as above
+  double folded = 0;
+  for (double c : constants) folded += c;
+  if (parts.empty()) return constant(folded);
+  // Canonical sign: the first term in canonical order has a positive coefficient.
+  std::sort(parts.begin(), parts.end(), [this](const auto& a, const auto& b) {
+    if (int c = compare(a.second, b.second)) return c < 0;
+    return a.first < b.first;
+  });
+  // equal magnitudes combine (x + 2 x = 3 x); zero sums vanish
+  std::vector<std::pair<double, int>> merged;
+  for (const auto& p : parts) {
+    if (!merged.empty() && merged.back().second == p.second) {
+      merged.back().first += p.first;
+    } else {
+      merged.push_back(p);
+    }
+  }
+  parts.clear();
+  for (const auto& p : merged)
+    if (p.first != 0) parts.push_back(p);
+  if (parts.empty()) return constant(folded);
+  const double sign = parts[0].first < 0 ? -1.0 : 1.0;
+  std::vector<int> args;
+  for (const auto& [c, mag] : parts) args.push_back(make_product({mag, constant(sign * c)}));
+  if (folded != 0) args.push_back(constant(sign * folded));
+  int body = args[0];
+  if (args.size() > 1) {
+    Node n;
+    n.op = Op::Add;
+    n.args = std::move(args);
+    body = intern(std::move(n));
+  }
+  return sign > 0 ? body : make_product({body, constant(-1.0)});
+}
+
 int ExpressionGraph::add(const ex& e) {
   if (auto it = memo_.find(e); it != memo_.end()) return it->second;
   int id = -1;
@@ -115,39 +214,24 @@ int ExpressionGraph::add(const ex& e) {
       throw std::runtime_error("symbol '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() + "' is neither an input nor a temporary");
     }
   } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
-    const bool is_add = GiNaC::is_a<GiNaC::add>(e);
-    double folded = is_add ? 0.0 : 1.0;
     std::vector<int> args;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      const int a = add(e.op(i));
-      if (node(a).op == Op::Constant) {
-        folded = is_add ? folded + node(a).value : folded * node(a).value;
-      } else {
-        args.push_back(a);
-      }
-    }
-    if (!is_add && folded == 0) {
-      id = constant(0);
-    } else if (args.empty()) {
-      id = constant(folded);
-    } else {
-      if (folded != (is_add ? 0.0 : 1.0)) args.push_back(constant(folded));
-      if (args.size() == 1) {
-        id = args[0];
-      } else {
-        Node n;
-        n.op = is_add ? Op::Add : Op::Mul;
-        n.args = std::move(args);
-        id = intern(std::move(n));
-      }
-    }
+    for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(add(e.op(i)));
+    id = GiNaC::is_a<GiNaC::add>(e) ? make_sum(std::move(args)) : make_product(std::move(args));
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
     const int base = add(e.op(0));
     const ex expo = e.op(1);
     if (!GiNaC::is_a<GiNaC::numeric>(expo)) throw std::runtime_error("symbolic exponent in an expression");
     const double p = GiNaC::ex_to<GiNaC::numeric>(expo).to_double();
-    if (node(base).op == Op::Constant) {
-      id = constant(std::pow(node(base).value, p));
+    const auto [coef, mag] = split(base);
+    if (mag < 0) {
+      id = constant(std::pow(coef, p));
+    } else if (coef != 1.0 && (coef > 0 || std::floor(p) == p)) {
+      // (k m)^p = k^p m^p: (s - c)^2 and (c - s)^2 must meet as one node
+      Node n;
+      n.op = Op::Pow;
+      n.value = p;
+      n.args = {mag};
+      id = make_product({intern(std::move(n)), constant(std::pow(coef, p))});
     } else {
       Node n;
       n.op = Op::Pow;

@@ -53,7 +53,8 @@ ex Program::derivative(const ex& e, const std::string& wrt_key, const GiNaC::exm
     } else if (const ex* def = definition_of(s)) {
       auto c = cache.find(s);
       if (c == cache.end()) {
-        const ex d = derivative(*def, wrt_key, input_rates);
+        const ex value = *def;  // copy: define() below may reallocate the definitions
+        const ex d = derivative(value, wrt_key, input_rates);
         c = cache.emplace(s, define(d)).first;
       }
       rate = c->second;

@@ -75,10 +75,10 @@ std::string unified_diff(const std::string& before, const std::string& after, co
         script.push_back({' ', pre + i});
         ++i;
         ++j;
-      } else if (j < m && (i == n || L[i][j + 1] >= L[i + 1][j])) {
-        script.push_back({'+', pre + j++});
+      } else if (i < n && (j == m || L[i + 1][j] >= L[i][j + 1])) {
+        script.push_back({'-', pre + i++});  // removals before additions, as diff -u prints them
       } else {
-        script.push_back({'-', pre + i++});
+        script.push_back({'+', pre + j++});
       }
     }
   } else {

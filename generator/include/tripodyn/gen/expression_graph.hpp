@@ -64,6 +64,9 @@ class ExpressionGraph {
 
   int intern(Node n);
   int constant(double v);
+  std::pair<double, int> split(int id) const;
+  int make_product(std::vector<int> factors);
+  int make_sum(std::vector<int> terms);
   bool less(int a, int b) const;  ///< canonical order: structural hash, then structure
   int compare(int a, int b) const;
 };
