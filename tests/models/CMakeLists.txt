@@ -7,3 +7,9 @@ tripodyn_add_test(test_models
 tripodyn_add_test(test_models_vs_kdl
   SOURCES test_kdl_peer.cpp
   LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer)
+tripodyn_add_test(test_models_vs_ginac
+  SOURCES test_ginac_evaluation.cpp
+  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_gen_lib)
+tripodyn_add_test(test_thesis_errata
+  SOURCES test_thesis_errata.cpp
+  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_gen_lib Boost::headers)
