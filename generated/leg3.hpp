@@ -107,6 +107,26 @@ struct leg3 {
   /// Jdot qd of contact foot
   static void contact_foot_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
 
+  /// Operation counts per call (the table above), for benchmarks and reports.
+  struct OperationCount {
+    const char* function;
+    int adds, muls, divs, trig, sqrts;
+  };
+  static constexpr std::array<OperationCount, 12> operation_counts{{
+      {"mass_matrix", 28, 58, 0, 0, 0},
+      {"coriolis_matrix", 30, 88, 0, 0, 0},
+      {"coriolis_vector", 56, 143, 0, 0, 0},
+      {"gravity", 7, 19, 0, 0, 0},
+      {"nonlinear_effects", 58, 145, 0, 0, 0},
+      {"inverse_dynamics", 73, 173, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 86, 196, 0, 0, 0},
+      {"kinetic_energy", 26, 81, 0, 0, 0},
+      {"potential_energy", 5, 14, 0, 0, 0},
+      {"contact_foot_position", 9, 18, 0, 0, 0},
+      {"contact_foot_jacobian", 17, 26, 0, 0, 0},
+      {"contact_foot_jdot_qd", 27, 57, 0, 0, 0},
+  }};
+
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
   static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
   static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);

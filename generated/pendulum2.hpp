@@ -85,6 +85,26 @@ struct pendulum2 {
   /// Jdot qd of contact tip
   static void contact_tip_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
 
+  /// Operation counts per call (the table above), for benchmarks and reports.
+  struct OperationCount {
+    const char* function;
+    int adds, muls, divs, trig, sqrts;
+  };
+  static constexpr std::array<OperationCount, 12> operation_counts{{
+      {"mass_matrix", 0, 2, 0, 0, 0},
+      {"coriolis_matrix", 0, 3, 0, 0, 0},
+      {"coriolis_vector", 0, 7, 0, 0, 0},
+      {"gravity", 0, 5, 0, 0, 0},
+      {"nonlinear_effects", 2, 9, 0, 0, 0},
+      {"inverse_dynamics", 4, 10, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 2, 11, 0, 0, 0},
+      {"kinetic_energy", 1, 5, 0, 0, 0},
+      {"potential_energy", 0, 3, 0, 0, 0},
+      {"contact_tip_position", 0, 2, 0, 0, 0},
+      {"contact_tip_jacobian", 0, 2, 0, 0, 0},
+      {"contact_tip_jdot_qd", 2, 9, 0, 0, 0},
+  }};
+
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
   static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
   static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);

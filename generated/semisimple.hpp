@@ -129,6 +129,32 @@ struct semisimple {
   /// Jdot qd of contact foot_B
   static void contact_foot_B_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
 
+  /// Operation counts per call (the table above), for benchmarks and reports.
+  struct OperationCount {
+    const char* function;
+    int adds, muls, divs, trig, sqrts;
+  };
+  static constexpr std::array<OperationCount, 18> operation_counts{{
+      {"mass_matrix", 42, 64, 0, 4, 0},
+      {"coriolis_matrix", 36, 81, 0, 4, 0},
+      {"coriolis_vector", 58, 106, 0, 4, 0},
+      {"gravity", 34, 57, 0, 4, 0},
+      {"nonlinear_effects", 60, 111, 0, 4, 0},
+      {"inverse_dynamics", 74, 130, 0, 4, 0},
+      {"mass_matrix_and_nonlinear_effects", 97, 171, 0, 4, 0},
+      {"kinetic_energy", 29, 59, 0, 4, 0},
+      {"potential_energy", 16, 26, 0, 4, 0},
+      {"contact_foot_C_position", 24, 39, 0, 6, 0},
+      {"contact_foot_C_jacobian", 33, 51, 0, 6, 0},
+      {"contact_foot_C_jdot_qd", 51, 97, 0, 6, 0},
+      {"contact_foot_A_position", 25, 42, 0, 6, 0},
+      {"contact_foot_A_jacobian", 21, 34, 0, 6, 0},
+      {"contact_foot_A_jdot_qd", 39, 89, 0, 6, 0},
+      {"contact_foot_B_position", 25, 42, 0, 6, 0},
+      {"contact_foot_B_jacobian", 21, 34, 0, 6, 0},
+      {"contact_foot_B_jdot_qd", 39, 89, 0, 6, 0},
+  }};
+
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
   static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
   static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);

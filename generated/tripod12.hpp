@@ -131,6 +131,29 @@ struct tripod12 {
   /// Jdot qd of contact foot_C
   static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
 
+  /// Operation counts per call (the table above), for benchmarks and reports.
+  struct OperationCount {
+    const char* function;
+    int adds, muls, divs, trig, sqrts;
+  };
+  static constexpr std::array<OperationCount, 15> operation_counts{{
+      {"mass_matrix", 423, 755, 0, 0, 0},
+      {"coriolis_matrix", 3047, 4831, 0, 0, 0},
+      {"coriolis_vector", 419, 922, 0, 0, 0},
+      {"gravity", 138, 297, 0, 0, 0},
+      {"nonlinear_effects", 424, 933, 0, 0, 0},
+      {"inverse_dynamics", 438, 949, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 836, 1665, 0, 0, 0},
+      {"kinetic_energy", 157, 384, 0, 0, 0},
+      {"potential_energy", 51, 106, 0, 0, 0},
+      {"contact_foot_B_position", 56, 120, 0, 0, 0},
+      {"contact_foot_B_jacobian", 99, 178, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 146, 301, 0, 0, 0},
+      {"contact_foot_C_position", 56, 120, 0, 0, 0},
+      {"contact_foot_C_jacobian", 99, 178, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 146, 301, 0, 0, 0},
+  }};
+
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
   static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
   static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);

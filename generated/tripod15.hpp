@@ -143,6 +143,32 @@ struct tripod15 {
   /// Jdot qd of contact foot_C
   static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
 
+  /// Operation counts per call (the table above), for benchmarks and reports.
+  struct OperationCount {
+    const char* function;
+    int adds, muls, divs, trig, sqrts;
+  };
+  static constexpr std::array<OperationCount, 18> operation_counts{{
+      {"mass_matrix", 333, 558, 0, 0, 0},
+      {"coriolis_matrix", 1561, 2490, 0, 0, 0},
+      {"coriolis_vector", 421, 849, 0, 0, 0},
+      {"gravity", 138, 246, 0, 0, 0},
+      {"nonlinear_effects", 437, 862, 0, 0, 0},
+      {"inverse_dynamics", 458, 885, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 770, 1407, 0, 0, 0},
+      {"kinetic_energy", 167, 363, 0, 0, 0},
+      {"potential_energy", 46, 84, 0, 0, 0},
+      {"contact_foot_A_position", 34, 62, 0, 0, 0},
+      {"contact_foot_A_jacobian", 62, 96, 0, 0, 0},
+      {"contact_foot_A_jdot_qd", 89, 162, 0, 0, 0},
+      {"contact_foot_B_position", 34, 62, 0, 0, 0},
+      {"contact_foot_B_jacobian", 62, 96, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 89, 162, 0, 0, 0},
+      {"contact_foot_C_position", 28, 50, 0, 0, 0},
+      {"contact_foot_C_jacobian", 56, 84, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 79, 142, 0, 0, 0},
+  }};
+
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
   static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
   static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);

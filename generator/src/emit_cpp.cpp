@@ -165,6 +165,14 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   for (const auto& f : model.functions) {
     h << "  /// " << f.doc << "\n  static " << (f.returns_scalar ? "double " : "void ") << f.name << "(" << joined(f.params, ", ") << ");\n";
   }
+  h << "\n  /// Operation counts per call (the table above), for benchmarks and reports.\n";
+  h << "  struct OperationCount {\n    const char* function;\n    int adds, muls, divs, trig, sqrts;\n  };\n";
+  h << "  static constexpr std::array<OperationCount, " << model.functions.size() << "> operation_counts{{\n";
+  for (const auto& f : model.functions) {
+    const auto& c = out.counts.at(f.name);
+    h << fmt::format("      {{\"{}\", {}, {}, {}, {}, {}}},\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  }
+  h << "  }};\n";
   h << "\n  /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
   for (const auto& [what, params, args, size] : dispatch) {
     (void)args;

@@ -1,0 +1,35 @@
+// Ratio table printed after the Google Benchmark console output.
+
+#include "bench_report.hpp"
+
+#include <fmt/format.h>
+
+namespace tripodyn::bench {
+
+void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
+  ConsoleReporter::ReportRuns(runs);
+  for (const auto& r : runs) {
+    if (r.run_type != Run::RT_Iteration || r.error_occurred) continue;
+    const std::string name = r.benchmark_name();
+    const auto slash = name.rfind('/');
+    if (slash == std::string::npos) continue;
+    times_[name.substr(0, slash)][name.substr(slash + 1)] = r.GetAdjustedRealTime();  // ns (default unit)
+  }
+}
+
+void RatioReporter::print_ratios() const {
+  fmt::print("\n{:<34} {:>12} {:>12} {:>10} {:>14} {:>10}\n", "quantity", "emitted ns", "KDL ns", "KDL/emit", "GiNaC ns",
+             "GiNaC/emit");
+  for (const auto& [quantity, impl] : times_) {
+    auto get = [&](const char* k) {
+      auto it = impl.find(k);
+      return it == impl.end() ? -1.0 : it->second;
+    };
+    const double e = get("emitted"), k = get("kdl"), g = get("ginac");
+    auto cell = [](double v) { return v < 0 ? std::string("-") : fmt::format("{:.1f}", v); };
+    auto ratio = [&](double v) { return (v < 0 || e <= 0) ? std::string("-") : fmt::format("{:.1f}x", v / e); };
+    fmt::print("{:<34} {:>12} {:>12} {:>10} {:>14} {:>10}\n", quantity, cell(e), cell(k), ratio(k), cell(g), ratio(g));
+  }
+}
+
+}  // namespace tripodyn::bench
