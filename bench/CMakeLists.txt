@@ -4,3 +4,6 @@ add_executable(tripodyn_bench bench_main.cpp bench_report.cpp bench_models.cpp b
 target_link_libraries(tripodyn_bench PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_kdl_peer tripodyn_gen_lib
   tripodyn_model_leg3 tripodyn_model_tripod15 tripodyn_model_tripod12 fmt::fmt)
 target_compile_definitions(tripodyn_bench PRIVATE TRIPODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+add_executable(instruction_counts instruction_counts.cpp)
+target_link_libraries(instruction_counts PRIVATE tripodyn_runtime tripodyn_model_leg3 tripodyn_model_tripod15
+  tripodyn_model_tripod12)
