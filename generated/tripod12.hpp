@@ -17,16 +17,16 @@
 //   q[10] = q11 (leg C hip pitch)
 //   q[11] = q12 (leg C knee)
 // Parameters (runtime: a field of Params; baked: folded into the code as a constant):
-//   g          = 9.81                   runtime gravity
-//   r          = 0.12                   runtime platform radius: hip-yaw axis to platform centre
-//   d1         = 0.1                    runtime hip link length
-//   d2         = 0.4                    runtime thigh length
-//   d3         = 0.4                    runtime shank length
-//   M          = 1.0                    runtime platform mass
-//   m1         = 0.1                    runtime hip link mass
-//   m2         = 0.5                    runtime thigh mass
-//   m3         = 0.5                    runtime shank mass
-//   t          = 0.02                   runtime link and platform thickness
+//   g          = 9.81                   baked   gravity
+//   r          = 0.12                   baked   platform radius: hip-yaw axis to platform centre
+//   d1         = 0.1                    baked   hip link length
+//   d2         = 0.4                    baked   thigh length
+//   d3         = 0.4                    baked   shank length
+//   M          = 1.0                    baked   platform mass
+//   m1         = 0.1                    baked   hip link mass
+//   m2         = 0.5                    baked   thigh mass
+//   m3         = 0.5                    baked   shank mass
+//   t          = 0.02                   baked   link and platform thickness
 // Derived parameters:
 //   s = sqrt(3)*r
 //   IP_normal = M*r^2/2
@@ -42,21 +42,21 @@
 //   1 foot_C: a point of frame C4
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             423    755     0        0     0
-//   coriolis_matrix                        3047   4831     0        0     0
-//   coriolis_vector                         419    922     0        0     0
-//   gravity                                 138    297     0        0     0
-//   nonlinear_effects                       424    933     0        0     0
-//   inverse_dynamics                        438    949     0        0     0
-//   mass_matrix_and_nonlinear_effects       836   1665     0        0     0
-//   kinetic_energy                          157    384     0        0     0
-//   potential_energy                         51    106     0        0     0
-//   contact_foot_B_position                  56    120     0        0     0
-//   contact_foot_B_jacobian                  99    178     0        0     0
-//   contact_foot_B_jdot_qd                  146    301     0        0     0
-//   contact_foot_C_position                  56    120     0        0     0
-//   contact_foot_C_jacobian                  99    178     0        0     0
-//   contact_foot_C_jdot_qd                  146    301     0        0     0
+//   mass_matrix                             393    628     0        0     0
+//   coriolis_matrix                        2968   4548     0        0     0
+//   coriolis_vector                         375    606     0        0     0
+//   gravity                                 132    257     0        0     0
+//   nonlinear_effects                       380    610     0        0     0
+//   inverse_dynamics                        394    628     0        0     0
+//   mass_matrix_and_nonlinear_effects       765   1231     0        0     0
+//   kinetic_energy                          152    299     0        0     0
+//   potential_energy                         51     87     0        0     0
+//   contact_foot_B_position                  56    117     0        0     0
+//   contact_foot_B_jacobian                  99    187     0        0     0
+//   contact_foot_B_jdot_qd                  146    309     0        0     0
+//   contact_foot_C_position                  56    117     0        0     0
+//   contact_foot_C_jacobian                  99    187     0        0     0
+//   contact_foot_C_jdot_qd                  146    307     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
 
 #pragma once
@@ -70,7 +70,7 @@ struct tripod12 {
   static constexpr int nq = 12;
   static constexpr int n_trig = 12;
   static constexpr int n_contacts = 2;
-  static constexpr int n_params = 10;
+  static constexpr int n_params = 0;
 
   static constexpr std::array<const char*, nq> coordinate_names{"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9", "q10", "q11", "q12"};
   /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root
@@ -80,19 +80,9 @@ struct tripod12 {
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
-    double g = 9.81;  ///< gravity
-    double r = 0.12;  ///< platform radius: hip-yaw axis to platform centre
-    double d1 = 0.1;  ///< hip link length
-    double d2 = 0.4;  ///< thigh length
-    double d3 = 0.4;  ///< shank length
-    double M = 1.0;  ///< platform mass
-    double m1 = 0.1;  ///< hip link mass
-    double m2 = 0.5;  ///< thigh mass
-    double m3 = 0.5;  ///< shank mass
-    double t = 0.02;  ///< link and platform thickness
   };
-  static constexpr std::array<const char*, n_params> param_names{"g", "r", "d1", "d2", "d3", "M", "m1", "m2", "m3", "t"};
-  static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::r, &Params::d1, &Params::d2, &Params::d3, &Params::M, &Params::m1, &Params::m2, &Params::m3, &Params::t};
+  static constexpr std::array<const char*, n_params> param_names{};
+  static constexpr std::array<double Params::*, n_params> param_members{};
 
   /// sin and cos of the revolute coordinates, computed once per q and shared.
   struct Trig {
@@ -137,21 +127,21 @@ struct tripod12 {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 15> operation_counts{{
-      {"mass_matrix", 423, 755, 0, 0, 0},
-      {"coriolis_matrix", 3047, 4831, 0, 0, 0},
-      {"coriolis_vector", 419, 922, 0, 0, 0},
-      {"gravity", 138, 297, 0, 0, 0},
-      {"nonlinear_effects", 424, 933, 0, 0, 0},
-      {"inverse_dynamics", 438, 949, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 836, 1665, 0, 0, 0},
-      {"kinetic_energy", 157, 384, 0, 0, 0},
-      {"potential_energy", 51, 106, 0, 0, 0},
-      {"contact_foot_B_position", 56, 120, 0, 0, 0},
-      {"contact_foot_B_jacobian", 99, 178, 0, 0, 0},
-      {"contact_foot_B_jdot_qd", 146, 301, 0, 0, 0},
-      {"contact_foot_C_position", 56, 120, 0, 0, 0},
-      {"contact_foot_C_jacobian", 99, 178, 0, 0, 0},
-      {"contact_foot_C_jdot_qd", 146, 301, 0, 0, 0},
+      {"mass_matrix", 393, 628, 0, 0, 0},
+      {"coriolis_matrix", 2968, 4548, 0, 0, 0},
+      {"coriolis_vector", 375, 606, 0, 0, 0},
+      {"gravity", 132, 257, 0, 0, 0},
+      {"nonlinear_effects", 380, 610, 0, 0, 0},
+      {"inverse_dynamics", 394, 628, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 765, 1231, 0, 0, 0},
+      {"kinetic_energy", 152, 299, 0, 0, 0},
+      {"potential_energy", 51, 87, 0, 0, 0},
+      {"contact_foot_B_position", 56, 117, 0, 0, 0},
+      {"contact_foot_B_jacobian", 99, 187, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 146, 309, 0, 0, 0},
+      {"contact_foot_C_position", 56, 117, 0, 0, 0},
+      {"contact_foot_C_jacobian", 99, 187, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 146, 307, 0, 0, 0},
   }};
 
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -20,16 +20,16 @@
 //   q[13] = q14 (leg C hip pitch)
 //   q[14] = q15 (leg C knee)
 // Parameters (runtime: a field of Params; baked: folded into the code as a constant):
-//   g          = 9.81                   runtime gravity
-//   r          = 0.12                   runtime platform radius: hip-yaw axis to platform centre
-//   d1         = 0.1                    runtime hip link length
-//   d2         = 0.4                    runtime thigh length
-//   d3         = 0.4                    runtime shank length
-//   M          = 1.0                    runtime platform mass
-//   m1         = 0.1                    runtime hip link mass
-//   m2         = 0.5                    runtime thigh mass
-//   m3         = 0.5                    runtime shank mass
-//   t          = 0.02                   runtime link and platform thickness
+//   g          = 9.81                   baked   gravity
+//   r          = 0.12                   baked   platform radius: hip-yaw axis to platform centre
+//   d1         = 0.1                    baked   hip link length
+//   d2         = 0.4                    baked   thigh length
+//   d3         = 0.4                    baked   shank length
+//   M          = 1.0                    baked   platform mass
+//   m1         = 0.1                    baked   hip link mass
+//   m2         = 0.5                    baked   thigh mass
+//   m3         = 0.5                    baked   shank mass
+//   t          = 0.02                   baked   link and platform thickness
 // Derived parameters:
 //   IP_normal = M*r^2/2
 //   IP_plane = M*(3*r^2 + t^2)/12
@@ -45,24 +45,24 @@
 //   2 foot_C: a point of frame C_shank
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             333    558     0        0     0
-//   coriolis_matrix                        1561   2490     0        0     0
-//   coriolis_vector                         421    849     0        0     0
-//   gravity                                 138    246     0        0     0
-//   nonlinear_effects                       437    862     0        0     0
-//   inverse_dynamics                        458    885     0        0     0
-//   mass_matrix_and_nonlinear_effects       770   1407     0        0     0
-//   kinetic_energy                          167    363     0        0     0
-//   potential_energy                         46     84     0        0     0
+//   mass_matrix                             308    493     0        0     0
+//   coriolis_matrix                        1530   2430     0        0     0
+//   coriolis_vector                         377    538     0        0     0
+//   gravity                                 126    228     0        0     0
+//   nonlinear_effects                       393    551     0        0     0
+//   inverse_dynamics                        414    571     0        0     0
+//   mass_matrix_and_nonlinear_effects       701   1044     0        0     0
+//   kinetic_energy                          163    281     0        0     0
+//   potential_energy                         46     72     0        0     0
 //   contact_foot_A_position                  34     62     0        0     0
 //   contact_foot_A_jacobian                  62     96     0        0     0
-//   contact_foot_A_jdot_qd                   89    162     0        0     0
+//   contact_foot_A_jdot_qd                   89    169     0        0     0
 //   contact_foot_B_position                  34     62     0        0     0
 //   contact_foot_B_jacobian                  62     96     0        0     0
-//   contact_foot_B_jdot_qd                   89    162     0        0     0
+//   contact_foot_B_jdot_qd                   89    169     0        0     0
 //   contact_foot_C_position                  28     50     0        0     0
 //   contact_foot_C_jacobian                  56     84     0        0     0
-//   contact_foot_C_jdot_qd                   79    142     0        0     0
+//   contact_foot_C_jdot_qd                   79    150     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
 
 #pragma once
@@ -76,7 +76,7 @@ struct tripod15 {
   static constexpr int nq = 15;
   static constexpr int n_trig = 12;
   static constexpr int n_contacts = 3;
-  static constexpr int n_params = 10;
+  static constexpr int n_params = 0;
 
   static constexpr std::array<const char*, nq> coordinate_names{"q1", "q2", "q3", "q4", "q5", "q6", "q7", "q8", "q9", "q10", "q11", "q12", "q13", "q14", "q15"};
   /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root
@@ -86,19 +86,9 @@ struct tripod15 {
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
-    double g = 9.81;  ///< gravity
-    double r = 0.12;  ///< platform radius: hip-yaw axis to platform centre
-    double d1 = 0.1;  ///< hip link length
-    double d2 = 0.4;  ///< thigh length
-    double d3 = 0.4;  ///< shank length
-    double M = 1.0;  ///< platform mass
-    double m1 = 0.1;  ///< hip link mass
-    double m2 = 0.5;  ///< thigh mass
-    double m3 = 0.5;  ///< shank mass
-    double t = 0.02;  ///< link and platform thickness
   };
-  static constexpr std::array<const char*, n_params> param_names{"g", "r", "d1", "d2", "d3", "M", "m1", "m2", "m3", "t"};
-  static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::r, &Params::d1, &Params::d2, &Params::d3, &Params::M, &Params::m1, &Params::m2, &Params::m3, &Params::t};
+  static constexpr std::array<const char*, n_params> param_names{};
+  static constexpr std::array<double Params::*, n_params> param_members{};
 
   /// sin and cos of the revolute coordinates, computed once per q and shared.
   struct Trig {
@@ -149,24 +139,24 @@ struct tripod15 {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 18> operation_counts{{
-      {"mass_matrix", 333, 558, 0, 0, 0},
-      {"coriolis_matrix", 1561, 2490, 0, 0, 0},
-      {"coriolis_vector", 421, 849, 0, 0, 0},
-      {"gravity", 138, 246, 0, 0, 0},
-      {"nonlinear_effects", 437, 862, 0, 0, 0},
-      {"inverse_dynamics", 458, 885, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 770, 1407, 0, 0, 0},
-      {"kinetic_energy", 167, 363, 0, 0, 0},
-      {"potential_energy", 46, 84, 0, 0, 0},
+      {"mass_matrix", 308, 493, 0, 0, 0},
+      {"coriolis_matrix", 1530, 2430, 0, 0, 0},
+      {"coriolis_vector", 377, 538, 0, 0, 0},
+      {"gravity", 126, 228, 0, 0, 0},
+      {"nonlinear_effects", 393, 551, 0, 0, 0},
+      {"inverse_dynamics", 414, 571, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 701, 1044, 0, 0, 0},
+      {"kinetic_energy", 163, 281, 0, 0, 0},
+      {"potential_energy", 46, 72, 0, 0, 0},
       {"contact_foot_A_position", 34, 62, 0, 0, 0},
       {"contact_foot_A_jacobian", 62, 96, 0, 0, 0},
-      {"contact_foot_A_jdot_qd", 89, 162, 0, 0, 0},
+      {"contact_foot_A_jdot_qd", 89, 169, 0, 0, 0},
       {"contact_foot_B_position", 34, 62, 0, 0, 0},
       {"contact_foot_B_jacobian", 62, 96, 0, 0, 0},
-      {"contact_foot_B_jdot_qd", 89, 162, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 89, 169, 0, 0, 0},
       {"contact_foot_C_position", 28, 50, 0, 0, 0},
       {"contact_foot_C_jacobian", 56, 84, 0, 0, 0},
-      {"contact_foot_C_jdot_qd", 79, 142, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 79, 150, 0, 0, 0},
   }};
 
   /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -5,17 +5,19 @@
 model: tripod15
 description: floating-base tripod, three 3-DOF legs (thesis Table 3.1 plus a 6-DOF base)
 
+# Every parameter is baked (folded into the generated code as a constant): the
+# fastest code. Delete "baked: true" to make one a runtime field of Params.
 parameters:
-  g:  {value: 9.81, doc: gravity}
-  r:  {value: 0.12, doc: "platform radius: hip-yaw axis to platform centre"}
-  d1: {value: 0.1,  doc: hip link length}
-  d2: {value: 0.4,  doc: thigh length}
-  d3: {value: 0.4,  doc: shank length}
-  M:  {value: 1.0,  doc: platform mass}
-  m1: {value: 0.1,  doc: hip link mass}
-  m2: {value: 0.5,  doc: thigh mass}
-  m3: {value: 0.5,  doc: shank mass}
-  t:  {value: 0.02, doc: link and platform thickness}
+  g:  {value: 9.81, baked: true, doc: gravity}
+  r:  {value: 0.12, baked: true, doc: "platform radius: hip-yaw axis to platform centre"}
+  d1: {value: 0.1, baked: true,  doc: hip link length}
+  d2: {value: 0.4, baked: true,  doc: thigh length}
+  d3: {value: 0.4, baked: true,  doc: shank length}
+  M:  {value: 1.0, baked: true,  doc: platform mass}
+  m1: {value: 0.1, baked: true,  doc: hip link mass}
+  m2: {value: 0.5, baked: true,  doc: thigh mass}
+  m3: {value: 0.5, baked: true,  doc: shank mass}
+  t:  {value: 0.02, baked: true, doc: link and platform thickness}
 
 derived:
   IP_normal: M*r^2/2             # disc about its normal

@@ -87,7 +87,9 @@ TEST_CASE("semisimple stance feet stay on the world x axis for every tilt", "[cl
 
 TEST_CASE("tripod15 feet sit at the leg3 closed form around the platform", "[closed-form][tripod15]") {
   using M = models::tripod15;
-  const M::Params p;
+  struct {
+    double r = 0.12, d1 = 0.1, d2 = 0.4, d3 = 0.4;  // models.md defaults (baked into tripod15)
+  } p;
   States<M> s(11);
   const double placement[3] = {2 * M_PI / 3, -2 * M_PI / 3, 0};
   for (int trial = 0; trial < 50; ++trial) {
