@@ -1,0 +1,193 @@
+#pragma once
+/// @file sparse_ltdl.hpp
+/// Sparse L^T D L factorisation of a mass matrix over its coordinate tree
+/// (Featherstone, "Rigid Body Dynamics Algorithms", 2008, §6.5, Tables 6.3
+/// and 6.4), with solve and pivot checks.
+///
+/// Maths. For a kinematic tree whose coordinates are numbered so that every
+/// coordinate's parent has a smaller index (`parent[k] < k`, `-1` for a
+/// root), the joint-space inertia matrix H = D(q) is zero at (i, j) unless i
+/// is an ancestor of j or j an ancestor of i. The factorisation
+///
+///     H = L^T diag(d) L,   L unit lower triangular,
+///
+/// processed from the last coordinate to the first, creates no fill-in: L
+/// has exactly the sparsity of H's lower triangle, so for a branched tree
+/// (three legs coupling only through a floating base) it costs far less
+/// than a dense Cholesky, and so does each solve. With the chain
+/// `parent[k] = k - 1` (every coordinate the ancestor of the next) the same
+/// loops are the dense L^T D L, which is the fallback used for models whose
+/// coordinates are not topologically numbered (`M::has_tree_parents ==
+/// false`). The thesis needs D^-1 wherever it writes the forward dynamics
+/// q̈ = D^-1 (τ − C q̇ − g) of eq. 2.15.
+///
+/// Pivots. D is symmetric positive definite away from singular
+/// configurations. A pivot d_k <= tol * max_i H_ii (relative tolerance,
+/// NaN included) stops the factorisation and is reported with its
+/// coordinate index: the mass matrix is singular or numerically singular
+/// there (e.g. pendulum2 at rod length d = 0, tripod12 at q2 = 0). The
+/// ratio min_k d_k / max_i H_ii is reported as a conditioning measure; note
+/// that it mixes the units of prismatic (kg) and revolute (kg m^2)
+/// coordinates.
+
+#include <array>
+#include <cmath>
+
+#include <Eigen/Core>
+
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn {
+
+/// Options of the mass-matrix factorisation.
+struct PivotOptions {
+  /// A pivot d_k <= relative_tolerance * max_i H_ii is singular.
+  double relative_tolerance = 1e-12;
+};
+
+/// Result of a factorisation.
+struct FactorizationInfo {
+  Status status = Status::ok;
+  int pivot_index = -1;          ///< coordinate of the first (highest-index) failing pivot, -1 if ok
+  double pivot = 0.0;            ///< value of that pivot
+  double min_pivot_ratio = 0.0;  ///< min_k d_k / max_i H_ii over the pivots computed
+  constexpr bool ok() const noexcept { return status == Status::ok; }
+};
+
+/// parent[k] = k - 1: the dense L^T D L as a special case of the tree one.
+template <int N>
+constexpr std::array<int, N> chain_parents() noexcept {
+  std::array<int, N> p{};
+  for (int k = 0; k < N; ++k) p[static_cast<std::size_t>(k)] = k - 1;
+  return p;
+}
+
+/// True when parent[k] < k and parent[k] >= -1 for every k.
+template <std::size_t N>
+constexpr bool is_topological(const std::array<int, N>& parent) noexcept {
+  for (std::size_t k = 0; k < N; ++k)
+    if (parent[k] < -1 || parent[k] >= static_cast<int>(k)) return false;
+  return true;
+}
+
+/// L^T D L factorisation of an N x N symmetric matrix over a coordinate tree.
+/// Stores L (strict lower triangle) and d (diagonal) packed in one matrix;
+/// no allocation.
+template <int N>
+class Ltdl {
+ public:
+  using MatrixType = Eigen::Matrix<double, N, N>;
+  using VectorType = Eigen::Matrix<double, N, 1>;
+
+  /// Factorise H (only its lower triangle is read) over the tree `parent`
+  /// (parent[k] < k, -1 for roots; H must be zero off the tree's
+  /// ancestor pairs). On failure the factor is unusable.
+  FactorizationInfo factorize(const MatrixType& H, const std::array<int, N>& parent, const PivotOptions& opt = {}) {
+    lambda_ = parent;
+    LD_ = H;
+    double max_diag = 0.0;
+    for (int k = 0; k < N; ++k) max_diag = std::fmax(max_diag, std::abs(H(k, k)));
+    const double threshold = opt.relative_tolerance * max_diag;
+    info_ = FactorizationInfo{};
+    info_.min_pivot_ratio = max_diag > 0.0 ? 1.0 : 0.0;
+    for (int k = N - 1; k >= 0; --k) {
+      const double dk = LD_(k, k);
+      const double ratio = max_diag > 0.0 ? dk / max_diag : 0.0;
+      if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
+      if (!(dk > threshold) || !(max_diag > 0.0) || !std::isfinite(dk)) {
+        info_.status = Status::singular_mass_matrix;
+        info_.pivot_index = k;
+        info_.pivot = dk;
+        return info_;
+      }
+      for (int i = lambda_[k]; i != -1; i = lambda_[i]) {
+        const double a = LD_(k, i) / dk;
+        for (int j = i; j != -1; j = lambda_[j]) LD_(i, j) -= a * LD_(k, j);
+        LD_(k, i) = a;
+      }
+    }
+    return info_;
+  }
+
+  /// Solve H X = B in place, for B of N rows and any number of columns
+  /// (B may be a block expression, e.g. `Y.leftCols(n)`).
+  template <class Derived>
+  void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+    auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
+      // L^T z = b (L^T upper triangular, unit diagonal): last row first.
+      for (int i = N - 1; i >= 0; --i) {
+        const double xi = B(i, c);
+        for (int j = lambda_[i]; j != -1; j = lambda_[j]) B(j, c) -= LD_(i, j) * xi;
+      }
+      for (int i = 0; i < N; ++i) B(i, c) /= LD_(i, i);
+      // L x = y: first row first.
+      for (int i = 0; i < N; ++i) {
+        double xi = B(i, c);
+        for (int j = lambda_[i]; j != -1; j = lambda_[j]) xi -= LD_(i, j) * B(j, c);
+        B(i, c) = xi;
+      }
+    }
+  }
+
+  /// Solve H x = b and return x.
+  VectorType solve(const VectorType& b) const {
+    VectorType x = b;
+    solve_in_place(x);
+    return x;
+  }
+
+  /// The unit lower triangular factor L, dense (for tests and inspection).
+  MatrixType matrixL() const {
+    MatrixType L = MatrixType::Identity();
+    for (int k = 0; k < N; ++k)
+      for (int i = lambda_[k]; i != -1; i = lambda_[i]) L(k, i) = LD_(k, i);
+    return L;
+  }
+  /// The pivots d (diagonal of D in H = L^T D L).
+  VectorType vectorD() const { return LD_.diagonal(); }
+  const FactorizationInfo& info() const noexcept { return info_; }
+
+ private:
+  MatrixType LD_ = MatrixType::Zero();
+  std::array<int, N> lambda_ = chain_parents<N>();
+  FactorizationInfo info_{};
+};
+
+/// The factorisation of M's mass matrix: the sparse tree LTDL over M::parent
+/// when M::has_tree_parents, else the dense LTDL (chain parents).
+template <GeneratedModel M>
+class MassMatrixFactorization {
+ public:
+  static constexpr bool sparse = M::has_tree_parents;
+  static_assert(!M::has_tree_parents || is_topological(M::parent),
+                "M::has_tree_parents is true but M::parent is not topologically numbered (parent[k] < k)");
+
+  /// The parent array the factorisation uses.
+  static constexpr std::array<int, M::nq> tree() noexcept {
+    if constexpr (M::has_tree_parents) {
+      std::array<int, M::nq> p{};
+      for (std::size_t k = 0; k < p.size(); ++k) p[k] = M::parent[k];
+      return p;
+    } else {
+      return chain_parents<M::nq>();
+    }
+  }
+
+  FactorizationInfo factorize(const Matrix<M>& D, const PivotOptions& opt = {}) {
+    return ltdl_.factorize(D, tree(), opt);
+  }
+  template <class Derived>
+  void solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
+    ltdl_.solve_in_place(B);
+  }
+  Vector<M> solve(const Vector<M>& b) const { return ltdl_.solve(b); }
+  const Ltdl<M::nq>& ltdl() const noexcept { return ltdl_; }
+  const FactorizationInfo& info() const noexcept { return ltdl_.info(); }
+
+ private:
+  Ltdl<M::nq> ltdl_;
+};
+
+}  // namespace tripodyn

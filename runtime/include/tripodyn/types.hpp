@@ -1,0 +1,88 @@
+#pragma once
+/// @file types.hpp
+/// Eigen aliases sized by a generated model, and the status values every
+/// runtime algorithm returns.
+///
+/// Every alias is fixed-size, or dynamic with a compile-time maximum
+/// (`Eigen::Matrix<double, Dynamic, ..., MaxRows, MaxCols>`): such objects
+/// live on the stack or inside a Data struct, and resizing them within the
+/// maximum never allocates. Matrices are column-major, like the raw arrays
+/// of the generated code (`D[i + nq*j]` is row i, column j), so
+/// `M::mass_matrix(t, q, p, D.data())` fills a `Matrix<M>` directly.
+
+#include <Eigen/Core>
+
+#include "tripodyn/model_concept.hpp"
+
+namespace tripodyn {
+
+/// Rows of all contacts of M stacked (3 per contact); at least 1 so that the
+/// max-size types below stay valid for a model without contacts.
+template <GeneratedModel M>
+inline constexpr int max_contact_rows = 3 * M::n_contacts > 0 ? 3 * M::n_contacts : 1;
+
+/// Size of the largest KKT system of M: nq + 3 n_contacts.
+template <GeneratedModel M>
+inline constexpr int max_kkt_size = M::nq + max_contact_rows<M>;
+
+using Vector3 = Eigen::Vector3d;
+
+/// Generalized coordinates, velocities, accelerations or forces (nq).
+template <GeneratedModel M>
+using Vector = Eigen::Matrix<double, M::nq, 1>;
+
+/// nq x nq matrix (mass matrix D, Coriolis matrix C).
+template <GeneratedModel M>
+using Matrix = Eigen::Matrix<double, M::nq, M::nq>;
+
+/// Jacobian of one contact point, 3 x nq.
+template <GeneratedModel M>
+using ContactJacobian = Eigen::Matrix<double, 3, M::nq>;
+
+/// Jacobians of a contact set stacked, (3|S|) x nq, |S| <= n_contacts.
+template <GeneratedModel M>
+using StackedJacobian = Eigen::Matrix<double, Eigen::Dynamic, M::nq, Eigen::ColMajor, max_contact_rows<M>, M::nq>;
+
+/// A vector over the stacked contact rows (3|S|): J qd, Jdot qd, forces, impulses.
+template <GeneratedModel M>
+using StackedVector = Eigen::Matrix<double, Eigen::Dynamic, 1, Eigen::ColMajor, max_contact_rows<M>, 1>;
+
+/// (3|S|) x (3|S|): the operational-space inverse inertia J D^-1 J^T.
+template <GeneratedModel M>
+using StackedMatrix =
+    Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::ColMajor, max_contact_rows<M>, max_contact_rows<M>>;
+
+/// nq x (3|S|): D^-1 J^T.
+template <GeneratedModel M>
+using StackedJacobianT = Eigen::Matrix<double, M::nq, Eigen::Dynamic, Eigen::ColMajor, M::nq, max_contact_rows<M>>;
+
+/// Outcome of a runtime algorithm. Algorithms return a status instead of
+/// throwing or returning garbage; `ok` is the only value whose results may
+/// be used.
+enum class Status : int {
+  ok = 0,
+  singular_mass_matrix,          ///< a pivot of the LTDL/LDLT of D is <= tolerance (see pivot_index)
+  singular_contact_constraints,  ///< J D^-1 J^T is rank-deficient (redundant or degenerate contacts)
+  invalid_restitution,           ///< restitution e outside [0, 1]
+  no_consistent_contact_set,     ///< no subset of the candidate feet satisfies the impact conditions
+  non_finite_state,              ///< NaN or infinity in the state or its derivative
+  invalid_argument,              ///< e.g. a time interval or step that cannot be used
+  integration_failed,            ///< the adaptive integrator found no acceptable step size
+};
+
+/// A short English description of a status, for messages.
+constexpr const char* to_string(Status s) noexcept {
+  switch (s) {
+    case Status::ok: return "ok";
+    case Status::singular_mass_matrix: return "singular mass matrix";
+    case Status::singular_contact_constraints: return "singular contact constraints (rank-deficient J D^-1 J^T)";
+    case Status::invalid_restitution: return "restitution outside [0, 1]";
+    case Status::no_consistent_contact_set: return "no consistent contact set";
+    case Status::non_finite_state: return "non-finite state";
+    case Status::invalid_argument: return "invalid argument";
+    case Status::integration_failed: return "integration failed (no acceptable step size)";
+  }
+  return "unknown status";
+}
+
+}  // namespace tripodyn

@@ -1,0 +1,23 @@
+# Tests of the header-only runtime (runtime/include/tripodyn) against the
+# hand-written models in tests/support (closed-form pendulum2, point mass,
+# telescopic tripod).
+set(TRIPODYN_RUNTIME_TEST_SOURCES
+  test_support_models.cpp
+  test_contacts.cpp
+  test_sparse_ltdl.cpp
+  test_forward_dynamics.cpp
+  test_constrained_dynamics.cpp
+  test_impact.cpp
+  test_table_3_8.cpp
+  test_simulate.cpp
+)
+tripodyn_add_test(tripodyn_runtime_tests
+  SOURCES ${TRIPODYN_RUNTIME_TEST_SOURCES}
+  LIBS tripodyn_runtime)
+target_compile_options(tripodyn_runtime_tests PRIVATE -Wall -Wextra)
+
+# Replaces the global operator new to count allocations: its own executable.
+tripodyn_add_test(tripodyn_runtime_noalloc_tests
+  SOURCES test_no_allocation.cpp
+  LIBS tripodyn_runtime)
+target_compile_options(tripodyn_runtime_noalloc_tests PRIVATE -Wall -Wextra)

@@ -1,0 +1,88 @@
+#include <catch2/catch.hpp>
+
+#include "runtime_test_helpers.hpp"
+#include "tripodyn/constrained_dynamics.hpp"
+
+using namespace tripodyn;
+using namespace tripodyn::testing;
+using T12 = telescopic_tripod12;
+using PM = point_mass3;
+using P2 = closed_form_pendulum2;
+
+TEST_CASE("constrained dynamics satisfies the KKT equations of thesis eq. 2.5", "[constrained]") {
+  StateSampler<T12> s(31);
+  const T12::Params p{};
+  ConstrainedDynamicsData<T12> data;
+  const ContactSet<T12> sets[] = {ContactSet<T12>{}, ContactSet<T12>::of({0}), ContactSet<T12>::of({1, 2}),
+                                  ContactSet<T12>::all()};
+  for (int trial = 0; trial < 5; ++trial) {
+    const Vector<T12> q = s.q(), qd = s.qd(), tau = s.qd();
+    for (const auto S : sets) {
+      const auto res = constrained_dynamics<T12>(p, q, qd, tau, S, data);
+      REQUIRE(res.ok());
+      const Matrix<T12> D = mass_matrix_at<T12>(p, q);
+      const Vector<T12> h = nonlinear_effects_at<T12>(p, q, qd);
+      REQUIRE(data.lambda.size() == 3 * S.size());
+      // D qdd + h = tau + J^T lambda
+      const Vector<T12> r1 = D * data.qdd + h - tau - data.J.transpose() * data.lambda;
+      CHECK(r1.norm() <= 1e-9 * (1.0 + tau.norm() + h.norm()));
+      // J qdd + Jdot qd = 0, per foot from the model directly
+      for (int k : S) {
+        const Vector3 acc = contact_jacobian_at<T12>(p, q, k) * data.qdd + contact_jdot_qd_at<T12>(p, q, qd, k);
+        CHECK(acc.norm() <= 1e-9);
+        CHECK(data.force(k).norm() > 0.0);
+      }
+      // Reference: the full KKT matrix [D J^T; J 0][qdd; -lambda] = [tau - h; -Jdot qd] by full-pivot LU.
+      if (!S.empty()) {
+        const Eigen::VectorXd z =
+            dense_kkt_solve(D, data.J, tau - h, -data.Jdot_qd);
+        CHECK((z.head(T12::nq) - data.qdd).norm() <= 1e-8 * (1.0 + data.qdd.norm()));
+        CHECK((-z.tail(3 * S.size()) - data.lambda).norm() <= 1e-8 * (1.0 + data.lambda.norm()));
+      } else {
+        CHECK((data.qdd - D.ldlt().solve(tau - h)).norm() <= 1e-10 * (1.0 + data.qdd.norm()));
+      }
+    }
+  }
+}
+
+TEST_CASE("a resting point mass: the contact force carries its weight", "[constrained]") {
+  const PM::Params p{9.81, 2.0};
+  ConstrainedDynamicsData<PM> data;
+  const auto res = constrained_dynamics<PM>(p, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>::Zero(), Vector<PM>::Zero(),
+                                            ContactSet<PM>::from_names({"mass"}), data);
+  REQUIRE(res.ok());
+  CHECK(data.qdd.norm() <= 1e-14);
+  CHECK(data.force(0).isApprox(Vector3(0, 0, 2.0 * 9.81)));
+  CHECK(data.force(1).isZero());
+}
+
+TEST_CASE("singular KKT: two identical contacts are reported", "[constrained]") {
+  ConstrainedDynamicsData<PM> data;
+  const auto res = constrained_dynamics<PM>(PM::Params{}, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>(0.3, 0.0, -1.0),
+                                            Vector<PM>::Zero(), ContactSet<PM>::all(), data);
+  CHECK(res.status == Status::singular_contact_constraints);
+  CHECK(res.mass.ok());
+  CHECK(res.constraints.row >= 0);
+  CHECK(res.constraints.contact >= 0);
+  CHECK(res.constraints.min_pivot_ratio < 1e-12);
+  CHECK(data.qdd.array().isNaN().all());
+  CHECK(data.lambda.array().isNaN().all());
+}
+
+TEST_CASE("singular KKT: a contact whose Jacobian has a zero row (planar pendulum tip)", "[constrained]") {
+  // The tip of pendulum2 never moves along x: J_S has a zero row, J D^-1 J^T is rank 2 of 3.
+  ConstrainedDynamicsData<P2> data;
+  const auto res = constrained_dynamics<P2>(P2::Params{}, Vector<P2>(1.0, 0.2), Vector<P2>(0.0, 0.0),
+                                            Vector<P2>::Zero(), ContactSet<P2>::all(), data);
+  CHECK(res.status == Status::singular_contact_constraints);
+  CHECK(res.constraints.row == 0);  // the x row
+  CHECK(res.constraints.contact == 0);
+}
+
+TEST_CASE("constrained dynamics reports a singular mass matrix first", "[constrained]") {
+  ConstrainedDynamicsData<P2> data;
+  const auto res = constrained_dynamics<P2>(P2::Params{}, Vector<P2>(0.0, 0.2), Vector<P2>(0.0, 0.0),
+                                            Vector<P2>::Zero(), ContactSet<P2>{}, data);
+  CHECK(res.status == Status::singular_mass_matrix);
+  CHECK(res.mass.pivot_index == 1);
+}

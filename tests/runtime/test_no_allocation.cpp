@@ -1,0 +1,100 @@
+// The hot paths allocate nothing: the global operator new is replaced by a
+// counting one (this executable only), and every algorithm is run between
+// two reads of the counter.
+#include <catch2/catch.hpp>
+
+#include <atomic>
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+
+#include "runtime_test_helpers.hpp"
+#include "tripodyn/constrained_dynamics.hpp"
+#include "tripodyn/forward_dynamics.hpp"
+#include "tripodyn/impact.hpp"
+#include "tripodyn/simulate.hpp"
+
+namespace {
+std::atomic<long> g_allocations{0};
+
+// Out of line, so that the compiler does not pair new with free.
+[[gnu::noinline]] void* counted_alloc(std::size_t n, std::size_t align = 0) noexcept {
+  ++g_allocations;
+  if (align <= alignof(std::max_align_t)) return std::malloc(n ? n : 1);
+  return std::aligned_alloc(align, (n + align - 1) / align * align);
+}
+[[gnu::noinline]] void counted_free(void* p) noexcept { std::free(p); }
+void* checked(void* p) {
+  if (!p) throw std::bad_alloc();
+  return p;
+}
+}  // namespace
+
+void* operator new(std::size_t n) { return checked(counted_alloc(n)); }
+void* operator new[](std::size_t n) { return checked(counted_alloc(n)); }
+void* operator new(std::size_t n, std::align_val_t a) { return checked(counted_alloc(n, static_cast<std::size_t>(a))); }
+void* operator new[](std::size_t n, std::align_val_t a) {
+  return checked(counted_alloc(n, static_cast<std::size_t>(a)));
+}
+void* operator new(std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
+void* operator new[](std::size_t n, const std::nothrow_t&) noexcept { return counted_alloc(n); }
+void operator delete(void* p) noexcept { counted_free(p); }
+void operator delete[](void* p) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
+void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
+void operator delete(void* p, const std::nothrow_t&) noexcept { counted_free(p); }
+void operator delete[](void* p, const std::nothrow_t&) noexcept { counted_free(p); }
+
+using namespace tripodyn;
+using namespace tripodyn::testing;
+using T12 = telescopic_tripod12;
+using P2 = closed_form_pendulum2;
+
+TEST_CASE("the counter sees allocations", "[noalloc]") {
+  const long before = g_allocations;
+  auto* v = new std::vector<int>(100);
+  delete v;
+  CHECK(g_allocations - before >= 2);
+}
+
+TEST_CASE("forward, constrained dynamics and the impact map allocate nothing", "[noalloc]") {
+  StateSampler<T12> s(3);
+  const T12::Params p{};
+  const Vector<T12> q = s.q(), qd = s.qd(), tau = s.qd();
+  ForwardDynamicsData<T12> fd;
+  ConstrainedDynamicsData<T12> cd;
+  ImpactData<T12> id;
+  ImpactOptions opt;
+  opt.restitution = 0.3;
+  const long before = g_allocations;
+  bool ok = forward_dynamics<T12>(p, q, qd, tau, fd).ok();
+  ok &= constrained_dynamics<T12>(p, q, qd, tau, ContactSet<T12>::of({0, 2}), cd).ok();
+  ok &= constrained_dynamics<T12>(p, q, qd, tau, ContactSet<T12>::all(), cd).ok();
+  ok &= impact_map<T12>(p, q, qd, ContactSet<T12>::all(), 0.0, id).ok();
+  ok &= resolve_impact<T12>(p, q, qd, ContactSet<T12>::all(), id, opt).ok();
+  const long after = g_allocations;
+  CHECK(ok);
+  CHECK(after - before == 0);
+}
+
+TEST_CASE("simulate allocates nothing, including singularity detection", "[noalloc]") {
+  const P2::Params p{};
+  double sum = 0.0;
+  const auto obs = [&](double, const Vector<P2>&, const Vector<P2>&, double E) { sum += E; };
+  for (Integrator i : {Integrator::euler, Integrator::rk4, Integrator::dopri5}) {
+    SimulationOptions o;
+    o.integrator = i;
+    const long before = g_allocations;
+    const auto r1 = simulate<P2>(p, Vector<P2>(1.0, 0.5), Vector<P2>(0.0, 2.0), Vector<P2>::Zero(), 0.0, 1.0, obs, o);
+    const auto r2 = simulate<P2>(p, Vector<P2>(1.0, 0.0), Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 1.0, obs, o);
+    const long after = g_allocations;
+    CHECK(r1.ok());
+    CHECK(r2.status == Status::singular_mass_matrix);
+    CHECK(after - before == 0);
+  }
+  CHECK(sum != 0.0);
+}

@@ -1,0 +1,122 @@
+#include <catch2/catch.hpp>
+
+#include <random>
+
+#include "runtime_test_helpers.hpp"
+#include "tripodyn/sparse_ltdl.hpp"
+
+using namespace tripodyn;
+using namespace tripodyn::testing;
+using T12 = telescopic_tripod12;
+
+namespace {
+
+// A random SPD matrix with exactly the sparsity of a tree: H = L^T diag L with
+// L over the tree (so no fill-in), or a dense SPD matrix.
+template <int N>
+Eigen::Matrix<double, N, N> random_tree_spd(const std::array<int, N>& parent, std::mt19937& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Eigen::Matrix<double, N, N> L = Eigen::Matrix<double, N, N>::Identity();
+  for (int k = 0; k < N; ++k)
+    for (int i = parent[k]; i != -1; i = parent[i]) L(k, i) = u(rng);
+  Eigen::Matrix<double, N, 1> d;
+  for (int k = 0; k < N; ++k) d(k) = 0.5 + std::abs(u(rng));
+  return L.transpose() * d.asDiagonal() * L;
+}
+
+}  // namespace
+
+TEST_CASE("tree LTDL solve equals the dense LDLT solve on the tripod mass matrix", "[ltdl]") {
+  STATIC_REQUIRE(MassMatrixFactorization<T12>::sparse);
+  StateSampler<T12> s(5);
+  const T12::Params p{};
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vector<T12> q = s.q(), b = s.qd();
+    const Matrix<T12> D = mass_matrix_at<T12>(p, q);
+    // The tree sparsity the factorisation relies on: D_ij = 0 unless one is an ancestor of the other.
+    for (int i = 0; i < T12::nq; ++i)
+      for (int j = 0; j < i; ++j) {
+        bool related = false;
+        for (int a = T12::parent[i]; a != -1; a = T12::parent[a]) related |= a == j;
+        if (!related) CHECK(D(i, j) == 0.0);
+      }
+    MassMatrixFactorization<T12> f;
+    const FactorizationInfo info = f.factorize(D);
+    REQUIRE(info.ok());
+    CHECK(info.pivot_index == -1);
+    CHECK(info.min_pivot_ratio > 0.0);
+    const Vector<T12> x = f.solve(b);
+    const Vector<T12> x_ref = D.ldlt().solve(b);
+    CHECK((x - x_ref).norm() <= 1e-12 * x_ref.norm());
+    CHECK((D * x - b).norm() <= 1e-12 * b.norm());
+    // The factors reproduce D and L keeps the tree's sparsity (no fill-in).
+    const auto& ltdl = f.ltdl();
+    const Matrix<T12> L = ltdl.matrixL();
+    CHECK((L.transpose() * ltdl.vectorD().asDiagonal() * L - D).norm() <= 1e-12 * D.norm());
+    // Dense (chain) factorisation of the same matrix gives the same solution.
+    Ltdl<T12::nq> dense;
+    REQUIRE(dense.factorize(D, chain_parents<T12::nq>()).ok());
+    CHECK((dense.solve(b) - x_ref).norm() <= 1e-12 * x_ref.norm());
+  }
+}
+
+TEST_CASE("tree LTDL on random tree-sparse SPD matrices, many right-hand sides", "[ltdl]") {
+  std::mt19937 rng(7);
+  constexpr std::array<int, 8> parent{-1, 0, 1, 1, 3, 0, 5, -1};  // a forest
+  STATIC_REQUIRE(is_topological(parent));
+  STATIC_REQUIRE(!is_topological(std::array<int, 2>{1, -1}));
+  for (int trial = 0; trial < 20; ++trial) {
+    const auto H = random_tree_spd<8>(parent, rng);
+    Ltdl<8> f;
+    REQUIRE(f.factorize(H, parent).ok());
+    const Eigen::Matrix<double, 8, 3> B = Eigen::Matrix<double, 8, 3>::Random();
+    Eigen::Matrix<double, 8, 3> X = B;
+    f.solve_in_place(X);
+    CHECK((H * X - B).norm() <= 1e-10 * B.norm());
+    Eigen::Matrix<double, 8, 3> Y = B;
+    f.solve_in_place(Y.leftCols(2));  // block expressions
+    CHECK((Y.leftCols(2) - X.leftCols(2)).norm() <= 1e-14 * X.norm());
+    CHECK((Y.col(2) - B.col(2)).norm() == 0.0);
+  }
+}
+
+TEST_CASE("non-topological model uses the dense factorisation", "[ltdl]") {
+  using P2 = closed_form_pendulum2;
+  STATIC_REQUIRE(!MassMatrixFactorization<P2>::sparse);
+  STATIC_REQUIRE(MassMatrixFactorization<P2>::tree() == chain_parents<2>());
+  MassMatrixFactorization<P2> f;
+  const Matrix<P2> D = mass_matrix_at<P2>(P2::Params{}, Vector<P2>(0.7, 0.2));
+  REQUIRE(f.factorize(D).ok());
+  CHECK(f.solve(Vector<P2>(1.0, 1.0)).isApprox(Vector<P2>(1.0, 1.0 / 0.49)));
+}
+
+TEST_CASE("singular and indefinite mass matrices are reported with the pivot index", "[ltdl]") {
+  using P2 = closed_form_pendulum2;
+  MassMatrixFactorization<P2> f;
+  // Pendulum at d = 0: D = diag(m, 0), the phi1 pivot (index 1) vanishes.
+  FactorizationInfo info = f.factorize(mass_matrix_at<P2>(P2::Params{}, Vector<P2>(0.0, 0.3)));
+  CHECK(info.status == Status::singular_mass_matrix);
+  CHECK(info.pivot_index == 1);
+  CHECK(info.pivot == 0.0);
+  // Below the relative tolerance: d = 1e-7 gives d^2 = 1e-14 < 1e-12.
+  info = f.factorize(mass_matrix_at<P2>(P2::Params{}, Vector<P2>(1e-7, 0.3)));
+  CHECK(info.status == Status::singular_mass_matrix);
+  CHECK(info.pivot_index == 1);
+  // ... but fine with a looser tolerance.
+  CHECK(f.factorize(mass_matrix_at<P2>(P2::Params{}, Vector<P2>(1e-7, 0.3)), PivotOptions{1e-16}).ok());
+
+  // Tree: a rank-deficient 3x3 and an indefinite one.
+  constexpr std::array<int, 3> chain{-1, 0, 1};
+  Eigen::Matrix3d H;
+  H << 1, 1, 0, 1, 1, 0, 0, 0, 2;  // rows 0 and 1 equal
+  Ltdl<3> g;
+  info = g.factorize(H, chain);
+  CHECK(info.status == Status::singular_mass_matrix);
+  CHECK(info.pivot_index == 0);
+  H << 1, 2, 0, 2, 1, 0, 0, 0, 2;
+  info = g.factorize(H, chain);
+  CHECK(info.status == Status::singular_mass_matrix);
+  CHECK(info.pivot < 0.0);
+  H(2, 2) = std::numeric_limits<double>::quiet_NaN();
+  CHECK(!g.factorize(H, chain).ok());
+}
