@@ -155,8 +155,167 @@ class Ltdl {
   FactorizationInfo info_{};
 };
 
-/// The factorisation of M's mass matrix: the sparse tree LTDL over M::parent
-/// when M::has_tree_parents, else the dense LTDL (chain parents).
+namespace detail {
+
+/// One step of the tree LTDL, fixed at compile time by the parent array.
+struct LtdlStep {
+  enum Kind : int { pivot, start_row, update, store } kind;
+  int k, i, j;
+};
+
+template <std::size_t N>
+constexpr int ltdl_step_count(const std::array<int, N>& parent) {
+  int n = 0;
+  for (int k = static_cast<int>(N) - 1; k >= 0; --k) {
+    ++n;
+    for (int i = parent[static_cast<std::size_t>(k)]; i != -1; i = parent[static_cast<std::size_t>(i)]) {
+      n += 2;
+      for (int j = i; j != -1; j = parent[static_cast<std::size_t>(j)]) ++n;
+    }
+  }
+  return n;
+}
+
+/// Featherstone's LTDL (RBDA sec. 6.5) as a flat list of steps: for k from
+/// the leaves down, the pivot d_k, then for each ancestor i of k the row
+/// update over i's ancestors. No step touches an entry outside the tree's
+/// ancestor pairs: the legs of a tripod never meet except through the base.
+template <std::size_t N, std::size_t Count>
+constexpr std::array<LtdlStep, Count> ltdl_steps(const std::array<int, N>& parent) {
+  std::array<LtdlStep, Count> out{};
+  std::size_t n = 0;
+  for (int k = static_cast<int>(N) - 1; k >= 0; --k) {
+    out[n++] = {LtdlStep::pivot, k, k, k};
+    for (int i = parent[static_cast<std::size_t>(k)]; i != -1; i = parent[static_cast<std::size_t>(i)]) {
+      out[n++] = {LtdlStep::start_row, k, i, i};
+      for (int j = i; j != -1; j = parent[static_cast<std::size_t>(j)]) out[n++] = {LtdlStep::update, k, i, j};
+      out[n++] = {LtdlStep::store, k, i, i};
+    }
+  }
+  return out;
+}
+
+template <std::size_t N>
+constexpr int ancestor_pair_count(const std::array<int, N>& parent) {
+  int n = 0;
+  for (std::size_t k = 0; k < N; ++k)
+    for (int i = parent[k]; i != -1; i = parent[static_cast<std::size_t>(i)]) ++n;
+  return n;
+}
+
+/// (k, i) for every ancestor i of k, k ascending: the entries of L.
+template <std::size_t N, std::size_t Count>
+constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array<int, N>& parent) {
+  std::array<std::pair<int, int>, Count> out{};
+  std::size_t n = 0;
+  for (int k = 0; k < static_cast<int>(N); ++k)
+    for (int i = parent[static_cast<std::size_t>(k)]; i != -1; i = parent[static_cast<std::size_t>(i)]) out[n++] = {k, i};
+  return out;
+}
+
+}  // namespace detail
+
+/// The same L^T D L as Ltdl, for a parent array known at compile time: the
+/// step list is expanded into straight-line code (no loops, no index
+/// chasing), which is what makes tripod15's factorisation a few hundred
+/// multiply-adds. Same interface and results as Ltdl.
+template <int N, std::array<int, N> Parent>
+class UnrolledLtdl {
+ public:
+  using MatrixType = Eigen::Matrix<double, N, N>;
+  using VectorType = Eigen::Matrix<double, N, 1>;
+  static_assert(is_topological(Parent), "the parent array must be topologically numbered (parent[k] < k)");
+
+  FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) {
+    double max_diag = 0.0;
+    for (int k = 0; k < N; ++k) {
+      LD_(k, k) = H(k, k);
+      max_diag = std::fmax(max_diag, std::abs(H(k, k)));
+    }
+    copy_pairs(H, std::make_index_sequence<kPairs>{});
+    info_ = FactorizationInfo{};
+    info_.min_pivot_ratio = max_diag > 0.0 ? 1.0 : 0.0;
+    threshold_ = opt.relative_tolerance * max_diag;
+    max_diag_ = max_diag;
+    run_steps(std::make_index_sequence<kSteps>{});
+    return info_;
+  }
+
+  template <class Derived>
+  void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+    auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
+    for (Eigen::Index c = 0; c < B.cols(); ++c) solve_column(B.col(c), std::make_index_sequence<kPairs>{});
+  }
+  VectorType solve(const VectorType& b) const {
+    VectorType x = b;
+    solve_in_place(x);
+    return x;
+  }
+  MatrixType matrixL() const {
+    MatrixType L = MatrixType::Identity();
+    for (const auto& [k, i] : kPairList) L(k, i) = LD_(k, i);
+    return L;
+  }
+  VectorType vectorD() const { return LD_.diagonal(); }
+  const FactorizationInfo& info() const noexcept { return info_; }
+
+ private:
+  static constexpr int kSteps = detail::ltdl_step_count(Parent);
+  static constexpr std::array<detail::LtdlStep, kSteps> kStepList = detail::ltdl_steps<N, kSteps>(Parent);
+  static constexpr int kPairs = detail::ancestor_pair_count(Parent);
+  static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
+
+  template <std::size_t... P>
+  void copy_pairs(const MatrixType& H, std::index_sequence<P...>) {
+    ((LD_(kPairList[P].first, kPairList[P].second) = H(kPairList[P].first, kPairList[P].second)), ...);
+  }
+
+  template <std::size_t S>
+  bool step() {
+    constexpr detail::LtdlStep st = kStepList[S];
+    if constexpr (st.kind == detail::LtdlStep::pivot) {
+      const double dk = LD_(st.k, st.k);
+      const double ratio = max_diag_ > 0.0 ? dk / max_diag_ : 0.0;
+      if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
+      if (!(dk > threshold_) || !(max_diag_ > 0.0) || !std::isfinite(dk)) {
+        info_.status = Status::singular_mass_matrix;
+        info_.pivot_index = st.k;
+        info_.pivot = dk;
+        return false;
+      }
+      inv_d_[st.k] = 1.0 / dk;
+    } else if constexpr (st.kind == detail::LtdlStep::start_row) {
+      a_ = LD_(st.k, st.i) * inv_d_[st.k];
+    } else if constexpr (st.kind == detail::LtdlStep::update) {
+      LD_(st.i, st.j) -= a_ * LD_(st.k, st.j);
+    } else {
+      LD_(st.k, st.i) = a_;
+    }
+    return true;
+  }
+  template <std::size_t... S>
+  void run_steps(std::index_sequence<S...>) {
+    (step<S>() && ...);  // stops at the first singular pivot
+  }
+
+  // L^T z = b from the last row up, then D, then L x = y from the first row down.
+  template <class Col, std::size_t... P>
+  void solve_column(Col&& b, std::index_sequence<P...>) const {
+    constexpr std::size_t last = sizeof...(P) - 1;
+    ((b(kPairList[last - P].second) -= LD_(kPairList[last - P].first, kPairList[last - P].second) * b(kPairList[last - P].first)), ...);
+    for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
+    ((b(kPairList[P].first) -= LD_(kPairList[P].first, kPairList[P].second) * b(kPairList[P].second)), ...);
+  }
+
+  MatrixType LD_ = MatrixType::Zero();
+  std::array<double, N> inv_d_{};
+  double a_ = 0.0, threshold_ = 0.0, max_diag_ = 0.0;
+  FactorizationInfo info_{};
+};
+
+/// The factorisation of M's mass matrix: the tree LTDL over M::parent when
+/// M::has_tree_parents, else the dense LTDL (chain parents); in both cases
+/// unrolled at compile time (UnrolledLtdl).
 template <GeneratedModel M>
 class MassMatrixFactorization {
  public:
@@ -175,19 +334,17 @@ class MassMatrixFactorization {
     }
   }
 
-  FactorizationInfo factorize(const Matrix<M>& D, const PivotOptions& opt = {}) {
-    return ltdl_.factorize(D, tree(), opt);
-  }
+  FactorizationInfo factorize(const Matrix<M>& D, const PivotOptions& opt = {}) { return ltdl_.factorize(D, opt); }
   template <class Derived>
   void solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
     ltdl_.solve_in_place(B);
   }
   Vector<M> solve(const Vector<M>& b) const { return ltdl_.solve(b); }
-  const Ltdl<M::nq>& ltdl() const noexcept { return ltdl_; }
+  const UnrolledLtdl<M::nq, tree()>& ltdl() const noexcept { return ltdl_; }
   const FactorizationInfo& info() const noexcept { return ltdl_.info(); }
 
  private:
-  Ltdl<M::nq> ltdl_;
+  UnrolledLtdl<M::nq, tree()> ltdl_;
 };
 
 }  // namespace tripodyn
