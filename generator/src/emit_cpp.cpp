@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <chrono>
 #include <sstream>
 
 namespace tripodyn::gen {
@@ -44,11 +45,16 @@ std::string quoted_list(const std::vector<std::string>& v) {
   return joined(q, ", ");
 }
 
-std::string comment_line(const std::string& text) { return text.empty() ? "//" : "// " + text; }
+double seconds_since(std::chrono::steady_clock::time_point& t) {
+  const auto now = std::chrono::steady_clock::now();
+  const double s = std::chrono::duration<double>(now - t).count();
+  t = now;
+  return s;
+}
 
 }  // namespace
 
-EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label) {
+EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress) {
   const ModelSpec& spec = model.spec;
   const SymbolicTree& tree = model.tree;
   const std::string& name = spec.name;
@@ -58,13 +64,21 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   out.source_name = name + ".cpp";
 
   // ---- source: one function per quantity --------------------------------
+  // Common subexpressions: every output of every function into one hash-consed graph.
+  auto clock = std::chrono::steady_clock::now();
   ExpressionGraph graph(model.program, input_spellings(tree));
+  std::vector<std::vector<std::pair<std::string, int>>> function_outputs;
+  for (const auto& f : model.functions) {
+    auto& outputs = function_outputs.emplace_back();
+    for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, graph.add(e)});
+  }
+  if (progress) progress("common subexpressions (expression graph)", seconds_since(clock));
+
   std::ostringstream src;
   std::ostringstream bodies;
-  for (const auto& f : model.functions) {
-    std::vector<std::pair<std::string, int>> outputs;
-    for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, graph.add(e)});
-    const auto emitted = graph.emit(outputs);
+  for (std::size_t fi = 0; fi < model.functions.size(); ++fi) {
+    const auto& f = model.functions[fi];
+    const auto emitted = graph.emit(function_outputs[fi]);
     out.counts[f.name] = emitted.count;
     std::vector<std::string> params;
     for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
@@ -181,6 +195,7 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   }
   h << "};\n\n}  // namespace tripodyn::models\n";
   out.header = h.str();
+  if (progress) progress("emission", seconds_since(clock));
   return out;
 }
 

@@ -65,10 +65,8 @@ int main(int argc, char** argv) {
         if (!quiet) std::cerr << fmt::format("tripodyn-gen: {}: {:<48} {:7.3f} s\n", spec.name, stage, s);
       };
       const DerivedModel model = derive(spec, progress);
-      const auto t1 = std::chrono::steady_clock::now();
-      const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string());
+      const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string(), progress);
       const auto t2 = std::chrono::steady_clock::now();
-      progress("common subexpressions + emission", std::chrono::duration<double>(t2 - t1).count());
       if (!quiet) {
         std::cerr << fmt::format("tripodyn-gen: {}: total {:.3f} s; inverse_dynamics {} flops, mass_matrix {} flops\n",
                                  spec.name, std::chrono::duration<double>(t2 - t0).count(),

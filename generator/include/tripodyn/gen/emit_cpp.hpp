@@ -22,6 +22,7 @@ struct EmittedModel {
 
 /// `model_file_label` is how the header names the model file (a path relative
 /// to the repository, never an absolute one, so that output is the same anywhere).
-EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label);
+/// `progress` is told the time of the CSE and emission stages.
+EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress = {});
 
 }  // namespace tripodyn::gen
