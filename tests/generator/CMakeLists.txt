@@ -1,0 +1,21 @@
+# Tests of the generator's front end and command line:
+#   tripodyn_model_parser_tests  the parser against the corpus of broken model
+#                                files in bad_models/ (each with the exact
+#                                diagnostics in <name>.expected), through the
+#                                library and through the tripodyn-gen binary;
+#                                positive tests on models/*.yaml
+#   tripodyn_determinism_tests   byte-identical output across processes, and
+#                                tripodyn-gen --check on the committed generated/
+# Both run the binary, so they depend on it and get its path at compile time.
+tripodyn_add_test(tripodyn_model_parser_tests
+  SOURCES test_model_parser.cpp
+  LIBS tripodyn_gen_lib)
+target_compile_definitions(tripodyn_model_parser_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
+add_dependencies(tripodyn_model_parser_tests tripodyn-gen)
+target_compile_options(tripodyn_model_parser_tests PRIVATE -Wall -Wextra)
+
+tripodyn_add_test(tripodyn_determinism_tests
+  SOURCES test_determinism.cpp)
+target_compile_definitions(tripodyn_determinism_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
+add_dependencies(tripodyn_determinism_tests tripodyn-gen)
+target_compile_options(tripodyn_determinism_tests PRIVATE -Wall -Wextra)

@@ -1,0 +1,14 @@
+# bad model: abs() of a runtime parameter (the code generator used to stop with an internal error)
+model: bad
+parameters:
+  g: {value: 9.81, doc: gravity}
+  m: {value: 1.0, doc: bob mass}
+  l: {value: 0.5, doc: rod length}
+coordinates:
+  - q1: swing angle
+frames:
+  - {name: link, parent: world, theta: q1, a: l}
+bodies:
+  - {name: bob, frame: link, mass: m, com: [abs(l), 0, 0]}
+contacts:
+  - {name: tip, frame: link}

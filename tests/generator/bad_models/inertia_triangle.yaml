@@ -1,0 +1,14 @@
+# bad model: Izz larger than Ixx + Iyy: no rigid body has such moments
+model: bad
+parameters:
+  g: {value: 9.81, doc: gravity}
+  m: {value: 1.0, doc: bob mass}
+  l: {value: 0.5, doc: rod length}
+coordinates:
+  - q1: swing angle
+frames:
+  - {name: link, parent: world, theta: q1, a: l}
+bodies:
+  - {name: bob, frame: link, mass: m, inertia: {diag: [0.01, 0.01, 0.03]}}
+contacts:
+  - {name: tip, frame: link}

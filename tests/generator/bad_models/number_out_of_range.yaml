@@ -1,0 +1,14 @@
+# bad model: an exponent so large that the exact rational would not fit in memory
+model: bad
+parameters:
+  g: {value: 9.81, doc: gravity}
+  m: {value: 1.0, doc: bob mass}
+  l: {value: 5e-999999999, doc: rod length}
+coordinates:
+  - q1: swing angle
+frames:
+  - {name: link, parent: world, theta: q1, a: l}
+bodies:
+  - {name: bob, frame: link, mass: m}
+contacts:
+  - {name: tip, frame: link}

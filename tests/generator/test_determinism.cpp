@@ -1,0 +1,231 @@
+// tripodyn-gen is deterministic and its --check mode catches stale code.
+//
+//  * Three separate processes (so address-space randomisation, hence the
+//    order of pointers, differs) generate every models/*.yaml into three
+//    folders: the outputs must be byte-identical.
+//  * `tripodyn-gen --check generated/ models/*.yaml` passes on the committed tree.
+//  * A copy of models/leg3.yaml with d2 = 0.45 (kept under the name
+//    leg3.yaml, in a folder of its own, since the generated header names the
+//    model file by its base name) generates different code, and --check
+//    against the committed generated/ exits 1 with a unified diff.
+//
+// Run from the repository root (ctest does).
+
+#include <catch2/catch.hpp>
+
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <sstream>
+#include <string>
+#include <vector>
+
+extern char** environ;
+
+namespace fs = std::filesystem;
+
+namespace {
+
+std::string slurp(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  REQUIRE(in);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  REQUIRE(out);
+  out << text;
+}
+
+/// A fresh empty folder, removed with everything in it at the end of the scope.
+struct TempDir {
+  fs::path path;
+  TempDir() {
+    std::string pattern = (fs::temp_directory_path() / "tripodyn-determinism-XXXXXX").string();
+    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
+    path = pattern;
+  }
+  ~TempDir() {
+    std::error_code ec;
+    fs::remove_all(path, ec);
+  }
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+};
+
+struct Run {
+  int status = -1;  ///< exit status, or -1 if the process died of a signal
+  std::string out, err;
+};
+
+/// Runs a program (no shell) with stdout and stderr captured in files of `scratch`.
+Run run(const std::vector<std::string>& args, const fs::path& scratch) {
+  const std::string out_file = (scratch / "stdout").string(), err_file = (scratch / "stderr").string();
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  REQUIRE(rc == 0);
+  int wstatus = 0;
+  REQUIRE(::waitpid(pid, &wstatus, 0) == pid);
+  Run r;
+  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
+  r.out = slurp(out_file);
+  r.err = slurp(err_file);
+  return r;
+}
+
+std::vector<std::string> model_files() {
+  std::vector<std::string> files;
+  for (const auto& e : fs::directory_iterator("models"))
+    if (e.path().extension() == ".yaml") files.push_back((fs::path("models") / e.path().filename()).string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+/// file name -> contents, for every file of a folder
+std::map<std::string, std::string> folder(const fs::path& dir) {
+  std::map<std::string, std::string> files;
+  for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = slurp(e.path());
+  return files;
+}
+
+std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
+bool has_line(const std::vector<std::string>& lines, const std::string& line) {
+  return std::find(lines.begin(), lines.end(), line) != lines.end();
+}
+
+bool has_line_starting(const std::vector<std::string>& lines, const std::string& prefix) {
+  return std::any_of(lines.begin(), lines.end(), [&](const std::string& l) { return l.rfind(prefix, 0) == 0; });
+}
+
+/// models/leg3.yaml with one text replaced, as <dir>/leg3.yaml
+fs::path leg3_variant(const fs::path& dir, const std::string& from, const std::string& to) {
+  std::string text = slurp("models/leg3.yaml");
+  const auto at = text.find(from);
+  REQUIRE(at != std::string::npos);
+  text.replace(at, from.size(), to);
+  const fs::path copy = dir / "leg3.yaml";
+  spit(copy, text);
+  return copy;
+}
+
+}  // namespace
+
+TEST_CASE("three separate runs of tripodyn-gen write byte-identical files", "[cli][determinism]") {
+  const auto models = model_files();
+  REQUIRE(models.size() >= 5);
+  TempDir scratch;
+  std::vector<std::map<std::string, std::string>> outputs;
+  for (int i = 0; i < 3; ++i) {
+    const fs::path out = scratch.path / ("run" + std::to_string(i));
+    std::vector<std::string> args{TRIPODYN_GEN_EXE, "-q", "-o", out.string()};
+    args.insert(args.end(), models.begin(), models.end());
+    const Run r = run(args, scratch.path);
+    INFO(r.err);
+    REQUIRE(r.status == 0);
+    outputs.push_back(folder(out));
+  }
+  REQUIRE(outputs[0].size() == 2 * models.size());  // <model>.hpp and <model>.cpp each
+  for (const auto& m : models) {
+    const std::string stem = fs::path(m).stem().string();
+    CHECK(outputs[0].count(stem + ".hpp") == 1);
+    CHECK(outputs[0].count(stem + ".cpp") == 1);
+  }
+  for (int i = 1; i < 3; ++i) {
+    REQUIRE(outputs[static_cast<std::size_t>(i)].size() == outputs[0].size());
+    for (const auto& [name, text] : outputs[0]) {
+      INFO("run " << i << ": " << name);
+      REQUIRE(outputs[static_cast<std::size_t>(i)].count(name) == 1);
+      CHECK(outputs[static_cast<std::size_t>(i)].at(name) == text);  // byte for byte
+    }
+  }
+}
+
+TEST_CASE("tripodyn-gen --check passes on the committed generated/ folder", "[cli][check]") {
+  TempDir scratch;
+  std::vector<std::string> args{TRIPODYN_GEN_EXE, "-q", "--check", "generated/"};
+  const auto models = model_files();
+  args.insert(args.end(), models.begin(), models.end());
+  const Run r = run(args, scratch.path);
+  INFO(r.out << r.err);
+  CHECK(r.status == 0);
+  CHECK(r.out.empty());
+}
+
+TEST_CASE("a changed parameter default changes the generated code and --check catches it", "[cli][check]") {
+  TempDir scratch, copy_dir, out;
+  const fs::path copy = leg3_variant(copy_dir.path, "d2: {value: 0.4,", "d2: {value: 0.45,");
+
+  const Run gen = run({TRIPODYN_GEN_EXE, "-q", copy.string(), "-o", out.path.string()}, scratch.path);
+  INFO(gen.err);
+  REQUIRE(gen.status == 0);
+  const std::string header = slurp(out.path / "leg3.hpp"), source = slurp(out.path / "leg3.cpp");
+  const std::string committed_header = slurp("generated/leg3.hpp"), committed_source = slurp("generated/leg3.cpp");
+  // the header holds the defaults (the Params struct and the comment block) ...
+  CHECK(header != committed_header);
+  CHECK(has_line(lines_of(header), "    double d2 = 0.45;  ///< thigh length"));
+  CHECK(has_line(lines_of(committed_header), "    double d2 = 0.4;  ///< thigh length"));
+  // ... while d2 is a runtime parameter: the code reads p.d2, its default is not in the source
+  CHECK(source == committed_source);
+
+  // --check against the committed folder: exit 1 and a unified diff on stdout
+  const Run check = run({TRIPODYN_GEN_EXE, "-q", "--check", "generated", copy.string()}, scratch.path);
+  CHECK(check.status == 1);
+  const auto lines = lines_of(check.out);
+  INFO(check.out);
+  CHECK(has_line(lines, "--- generated/leg3.hpp (committed)"));
+  CHECK(has_line(lines, "+++ generated/leg3.hpp (regenerated from " + copy.string() + ")"));
+  CHECK(has_line_starting(lines, "@@ -"));
+  CHECK(has_line(lines, "-    double d2 = 0.4;  ///< thigh length"));
+  CHECK(has_line(lines, "+    double d2 = 0.45;  ///< thigh length"));
+  CHECK(has_line_starting(lines, "-//   d2         = 0.4 "));
+  CHECK(has_line_starting(lines, "+//   d2         = 0.45 "));
+  // the removal comes right before the addition, as diff -u prints them
+  const auto minus = std::find(lines.begin(), lines.end(), "-    double d2 = 0.4;  ///< thigh length");
+  REQUIRE(minus != lines.end());
+  REQUIRE(minus + 1 != lines.end());
+  CHECK(*(minus + 1) == "+    double d2 = 0.45;  ///< thigh length");
+  // the source is unchanged, so no diff of it
+  CHECK_FALSE(has_line_starting(lines, "--- generated/leg3.cpp"));
+  CHECK(check.err.find("stale") != std::string::npos);
+  // the committed files are untouched by --check
+  CHECK(slurp("generated/leg3.hpp") == committed_header);
+}
+
+TEST_CASE("a changed baked parameter changes the generated source too", "[cli][check]") {
+  TempDir scratch, copy_dir, out;
+  const fs::path copy = leg3_variant(copy_dir.path, "d2: {value: 0.4,", "d2: {value: 0.45, baked: true,");
+  const Run gen = run({TRIPODYN_GEN_EXE, "-q", copy.string(), "-o", out.path.string()}, scratch.path);
+  INFO(gen.err);
+  REQUIRE(gen.status == 0);
+  CHECK(slurp(out.path / "leg3.hpp") != slurp("generated/leg3.hpp"));
+  CHECK(slurp(out.path / "leg3.cpp") != slurp("generated/leg3.cpp"));
+  const Run check = run({TRIPODYN_GEN_EXE, "-q", "--check", "generated", copy.string()}, scratch.path);
+  CHECK(check.status == 1);
+  const auto lines = lines_of(check.out);
+  CHECK(has_line(lines, "--- generated/leg3.cpp (committed)"));
+  CHECK(has_line_starting(lines, "+//   d2         = 0.45                   baked"));
+}
