@@ -34,57 +34,44 @@ struct Inputs {
 };
 
 // ---- emitted ------------------------------------------------------------
-template <class M>
-void mass_matrix(benchmark::State& st) {
+// Every emitted function gets the same loop: precomputed Trig (shared by all
+// functions at one q, timed on its own as "trig"), output kept alive.
+template <class M, class Out, class Call>
+void emitted_loop(benchmark::State& st, Call call) {
   const Inputs<M> in(1);
   const typename M::Params p;
-  Matrix<M> D;
   typename M::Trig t;
-  M::trig(in.q.data(), t);  // shared by every function at this q: timed on its own (trig)
+  M::trig(in.q.data(), t);
+  Out out;
   for (auto _ : st) {
-    M::mass_matrix(t, in.q.data(), p, D.data());
-    benchmark::DoNotOptimize(D.data());
+    call(in, t, p, out.data());
+    benchmark::DoNotOptimize(out.data());
     benchmark::ClobberMemory();
   }
+}
+template <class M>
+void mass_matrix(benchmark::State& st) {
+  emitted_loop<M, Matrix<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* D) {
+    M::mass_matrix(t, in.q.data(), p, D);
+  });
 }
 template <class M>
 void coriolis_vector(benchmark::State& st) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  Vector<M> out;
-  typename M::Trig t;
-  M::trig(in.q.data(), t);  // shared by every function at this q: timed on its own (trig)
-  for (auto _ : st) {
-    M::coriolis_vector(t, in.q.data(), in.qd.data(), p, out.data());
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
+  emitted_loop<M, Vector<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* out) {
+    M::coriolis_vector(t, in.q.data(), in.qd.data(), p, out);
+  });
 }
 template <class M>
 void gravity(benchmark::State& st) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  Vector<M> out;
-  typename M::Trig t;
-  M::trig(in.q.data(), t);  // shared by every function at this q: timed on its own (trig)
-  for (auto _ : st) {
-    M::gravity(t, in.q.data(), p, out.data());
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
+  emitted_loop<M, Vector<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* out) {
+    M::gravity(t, in.q.data(), p, out);
+  });
 }
 template <class M>
 void inverse_dynamics(benchmark::State& st) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  Vector<M> out;
-  typename M::Trig t;
-  M::trig(in.q.data(), t);  // shared by every function at this q: timed on its own (trig)
-  for (auto _ : st) {
-    M::inverse_dynamics(t, in.q.data(), in.qd.data(), in.qdd.data(), p, out.data());
-    benchmark::DoNotOptimize(out.data());
-    benchmark::ClobberMemory();
-  }
+  emitted_loop<M, Vector<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* out) {
+    M::inverse_dynamics(t, in.q.data(), in.qd.data(), in.qdd.data(), p, out);
+  });
 }
 template <class M>
 void forward_dynamics(benchmark::State& st) {

@@ -13,10 +13,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -27,19 +23,14 @@
 #include <string>
 #include <vector>
 
-extern char** environ;
+#include "process_helpers.hpp"
 
 namespace fs = std::filesystem;
+using tripodyn::test::Run;
+using tripodyn::test::run;
+using tripodyn::test::slurp;
 
 namespace {
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  REQUIRE(in);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 void spit(const fs::path& p, const std::string& text) {
   std::ofstream out(p, std::ios::binary | std::ios::trunc);
@@ -47,49 +38,6 @@ void spit(const fs::path& p, const std::string& text) {
   out << text;
 }
 
-/// A fresh empty folder, removed with everything in it at the end of the scope.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "tripodyn-determinism-XXXXXX").string();
-    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
-struct Run {
-  int status = -1;  ///< exit status, or -1 if the process died of a signal
-  std::string out, err;
-};
-
-/// Runs a program (no shell) with stdout and stderr captured in files of `scratch`.
-Run run(const std::vector<std::string>& args, const fs::path& scratch) {
-  const std::string out_file = (scratch / "stdout").string(), err_file = (scratch / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  REQUIRE(rc == 0);
-  int wstatus = 0;
-  REQUIRE(::waitpid(pid, &wstatus, 0) == pid);
-  Run r;
-  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
-  r.out = slurp(out_file);
-  r.err = slurp(err_file);
-  return r;
-}
 
 std::vector<std::string> model_files() {
   std::vector<std::string> files;
@@ -137,7 +85,7 @@ fs::path leg3_variant(const fs::path& dir, const std::string& from, const std::s
 TEST_CASE("three separate runs of tripodyn-gen write byte-identical files", "[cli][determinism]") {
   const auto models = model_files();
   REQUIRE(models.size() >= 5);
-  TempDir scratch;
+  tripodyn::test::TempDir scratch;
   std::vector<std::map<std::string, std::string>> outputs;
   for (int i = 0; i < 3; ++i) {
     const fs::path out = scratch.path / ("run" + std::to_string(i));
@@ -165,7 +113,7 @@ TEST_CASE("three separate runs of tripodyn-gen write byte-identical files", "[cl
 }
 
 TEST_CASE("tripodyn-gen --check passes on the committed generated/ folder", "[cli][check]") {
-  TempDir scratch;
+  tripodyn::test::TempDir scratch;
   std::vector<std::string> args{TRIPODYN_GEN_EXE, "-q", "--check", "generated/"};
   const auto models = model_files();
   args.insert(args.end(), models.begin(), models.end());
@@ -176,7 +124,7 @@ TEST_CASE("tripodyn-gen --check passes on the committed generated/ folder", "[cl
 }
 
 TEST_CASE("a changed parameter default changes the generated code and --check catches it", "[cli][check]") {
-  TempDir scratch, copy_dir, out;
+  tripodyn::test::TempDir scratch, copy_dir, out;
   const fs::path copy = leg3_variant(copy_dir.path, "d2: {value: 0.4,", "d2: {value: 0.45,");
 
   const Run gen = run({TRIPODYN_GEN_EXE, "-q", copy.string(), "-o", out.path.string()}, scratch.path);
@@ -216,7 +164,7 @@ TEST_CASE("a changed parameter default changes the generated code and --check ca
 }
 
 TEST_CASE("a changed baked parameter changes the generated source too", "[cli][check]") {
-  TempDir scratch, copy_dir, out;
+  tripodyn::test::TempDir scratch, copy_dir, out;
   const fs::path copy = leg3_variant(copy_dir.path, "d2: {value: 0.4,", "d2: {value: 0.45, baked: true,");
   const Run gen = run({TRIPODYN_GEN_EXE, "-q", copy.string(), "-o", out.path.string()}, scratch.path);
   INFO(gen.err);

@@ -11,10 +11,6 @@
 
 #include <catch2/catch.hpp>
 
-#include <fcntl.h>
-#include <spawn.h>
-#include <sys/wait.h>
-#include <unistd.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -27,21 +23,17 @@
 
 #include "tripodyn/gen/model_parser.hpp"
 
-extern char** environ;
+#include "process_helpers.hpp"
 
 namespace fs = std::filesystem;
+using tripodyn::test::Run;
+using tripodyn::test::run;
+using tripodyn::test::slurp;
 using namespace tripodyn::gen;
 
 namespace {
 
 const fs::path kBadModels = "tests/generator/bad_models";
-
-std::string slurp(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 
 /// Every bad_models/*.yaml, sorted by name (relative paths, as a user types them).
 std::vector<fs::path> bad_model_files() {
@@ -66,49 +58,6 @@ std::string formatted(const Diagnostics& ds) {
   return s;
 }
 
-/// A fresh empty folder, removed with everything in it at the end of the scope.
-struct TempDir {
-  fs::path path;
-  TempDir() {
-    std::string pattern = (fs::temp_directory_path() / "tripodyn-parser-XXXXXX").string();
-    REQUIRE(::mkdtemp(pattern.data()) != nullptr);
-    path = pattern;
-  }
-  ~TempDir() {
-    std::error_code ec;
-    fs::remove_all(path, ec);
-  }
-  TempDir(const TempDir&) = delete;
-  TempDir& operator=(const TempDir&) = delete;
-};
-
-struct Run {
-  int status = -1;  ///< exit status, or -1 if the process died of a signal
-  std::string out, err;
-};
-
-/// Runs a program (no shell) with stdout and stderr captured in files of `scratch`.
-Run run(const std::vector<std::string>& args, const fs::path& scratch) {
-  const std::string out_file = (scratch / "stdout").string(), err_file = (scratch / "stderr").string();
-  posix_spawn_file_actions_t actions;
-  posix_spawn_file_actions_init(&actions);
-  posix_spawn_file_actions_addopen(&actions, 1, out_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  posix_spawn_file_actions_addopen(&actions, 2, err_file.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  pid_t pid = 0;
-  const int rc = posix_spawn(&pid, argv[0], &actions, nullptr, argv.data(), environ);
-  posix_spawn_file_actions_destroy(&actions);
-  REQUIRE(rc == 0);
-  int wstatus = 0;
-  REQUIRE(::waitpid(pid, &wstatus, 0) == pid);
-  Run r;
-  r.status = WIFEXITED(wstatus) ? WEXITSTATUS(wstatus) : -1;
-  r.out = slurp(out_file);
-  r.err = slurp(err_file);
-  return r;
-}
 
 const Parameter& parameter(const ModelSpec& m, const std::string& name) {
   const auto it = std::find_if(m.parameters.begin(), m.parameters.end(), [&](const Parameter& p) { return p.name == name; });
@@ -167,7 +116,7 @@ TEST_CASE("tripodyn-gen exits 2 on every broken model, prints the expected lines
     fs::path expected_file = f;
     expected_file.replace_extension(".expected");
     const std::string expected = slurp(expected_file);
-    TempDir scratch, out;
+    tripodyn::test::TempDir scratch, out;
     const Run r = run({TRIPODYN_GEN_EXE, f.string(), "-o", out.path.string()}, scratch.path);
     INFO(f.string());
     CHECK(r.status == 2);
@@ -178,7 +127,7 @@ TEST_CASE("tripodyn-gen exits 2 on every broken model, prints the expected lines
 }
 
 TEST_CASE("one bad file among good ones: tripodyn-gen writes nothing at all", "[cli][bad_models]") {
-  TempDir scratch, out;
+  tripodyn::test::TempDir scratch, out;
   const std::string bad = (kBadModels / "unknown_symbol.yaml").string();
   const Run r = run({TRIPODYN_GEN_EXE, "-q", "models/pendulum2.yaml", bad, "-o", out.path.string()}, scratch.path);
   CHECK(r.status == 2);
@@ -411,7 +360,7 @@ TEST_CASE("the annotated example of docs/model-format.md is models/leg3.yaml", "
   const std::string example = doc.substr(begin, end - begin);
   REQUIRE(example.find("\nmodel: leg3\n") != std::string::npos);
   // under the name leg3.yaml (the header names the model file), in a folder of its own
-  TempDir dir, out, scratch;
+  tripodyn::test::TempDir dir, out, scratch;
   {
     std::ofstream f(dir.path / "leg3.yaml", std::ios::binary);
     f << example;

@@ -11,15 +11,17 @@
 #include "semisimple.hpp"
 #include "tripod12.hpp"
 #include "tripod15.hpp"
+#include "tripodyn/types.hpp"
 
 namespace tripodyn::test {
 
+// the runtime's per-model Eigen types, under the short names the tests use
 template <class M>
-using Vec = Eigen::Matrix<double, M::nq, 1>;
+using Vec = tripodyn::Vector<M>;
 template <class M>
-using Mat = Eigen::Matrix<double, M::nq, M::nq>;
+using Mat = tripodyn::Matrix<M>;
 template <class M>
-using Jac = Eigen::Matrix<double, 3, M::nq>;
+using Jac = tripodyn::ContactJacobian<M>;
 
 template <class M>
 struct Eval {
