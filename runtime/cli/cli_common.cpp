@@ -1,0 +1,199 @@
+#include "cli_common.hpp"
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <cstring>
+
+namespace tripodyn::cli {
+
+namespace {
+
+std::string_view trim(std::string_view s) {
+  const auto blank = [](char c) { return c == ' ' || c == '\t' || c == '\n' || c == '\r'; };
+  while (!s.empty() && blank(s.front())) s.remove_prefix(1);
+  while (!s.empty() && blank(s.back())) s.remove_suffix(1);
+  return s;
+}
+
+std::vector<std::string_view> split(std::string_view text, char sep) {
+  std::vector<std::string_view> out;
+  std::size_t start = 0;
+  for (;;) {
+    const std::size_t pos = text.find(sep, start);
+    out.push_back(text.substr(start, pos == std::string_view::npos ? std::string_view::npos : pos - start));
+    if (pos == std::string_view::npos) break;
+    start = pos + 1;
+  }
+  return out;
+}
+
+}  // namespace
+
+double parse_number(std::string_view text, std::string_view what) {
+  const std::string_view t = trim(text);
+  if (t.empty()) throw UsageError(fmt::format("{}: empty value, expected a number", what));
+  const std::string s(t);
+  errno = 0;
+  char* end = nullptr;
+  const double v = std::strtod(s.c_str(), &end);
+  if (end == s.c_str() || *end != '\0') throw UsageError(fmt::format("{}: '{}' is not a number", what, s));
+  if (std::isnan(v)) throw UsageError(fmt::format("{}: '{}' is NaN, expected a finite number", what, s));
+  if (std::isinf(v) || (errno == ERANGE && std::fabs(v) > 1.0))
+    throw UsageError(fmt::format("{}: '{}' is not finite (overflow or infinity), expected a finite number", what, s));
+  return v;
+}
+
+std::vector<double> parse_numbers(std::string_view text, std::string_view what) {
+  if (trim(text).empty()) throw UsageError(fmt::format("{}: empty value, expected comma-separated numbers", what));
+  std::vector<double> out;
+  const auto items = split(text, ',');
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (trim(items[i]).empty()) throw UsageError(fmt::format("{}: element {} is empty in '{}'", what, i + 1, text));
+    out.push_back(
+        parse_number(items[i], items.size() > 1 ? fmt::format("{} element {}", what, i + 1) : std::string(what)));
+  }
+  return out;
+}
+
+std::vector<std::string> parse_names(std::string_view text, std::string_view what) {
+  if (trim(text).empty()) throw UsageError(fmt::format("{}: empty value, expected comma-separated names", what));
+  std::vector<std::string> out;
+  for (std::string_view item : split(text, ',')) {
+    item = trim(item);
+    if (item.empty()) throw UsageError(fmt::format("{}: empty name in '{}'", what, text));
+    out.emplace_back(item);
+  }
+  return out;
+}
+
+std::string join(const std::vector<std::string>& items, std::string_view sep) {
+  std::string s;
+  for (std::size_t i = 0; i < items.size(); ++i) {
+    if (i) s += sep;
+    s += items[i];
+  }
+  return s;
+}
+
+std::vector<std::string> attach_dash_values(const std::vector<std::string>& args,
+                                            const std::set<std::string, std::less<>>& value_options) {
+  std::vector<std::string> out;
+  out.reserve(args.size());
+  for (std::size_t i = 0; i < args.size(); ++i) {
+    const std::string& a = args[i];
+    if (a == "--") {  // end of options: copy the rest unchanged
+      out.insert(out.end(), args.begin() + static_cast<std::ptrdiff_t>(i), args.end());
+      break;
+    }
+    const bool is_value_option = a.size() > 2 && a.compare(0, 2, "--") == 0 && a.find('=') == std::string::npos &&
+                                 value_options.count(std::string_view(a).substr(2)) > 0;
+    if (is_value_option && i + 1 < args.size()) {
+      const std::string& next = args[i + 1];
+      if (next.size() > 1 && next[0] == '-' && next[1] != '-') {
+        out.push_back(a + "=" + next);
+        ++i;
+        continue;
+      }
+    }
+    out.push_back(a);
+  }
+  return out;
+}
+
+// ---------------------------------------------------------------------------
+// AtomicFile
+// ---------------------------------------------------------------------------
+
+AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
+  if (path_.empty()) throw UsageError("--out: empty file name");
+  const auto slash = path_.find_last_of('/');
+  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path_.substr(0, slash));
+  const std::string base = slash == std::string::npos ? path_ : path_.substr(slash + 1);
+  if (base.empty()) throw UsageError(fmt::format("--out: '{}' names a folder, expected a file name", path_));
+  struct stat st {};
+  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+    throw UsageError(fmt::format("--out: folder '{}' does not exist", dir));
+  if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
+    throw UsageError(fmt::format("--out: '{}' is a folder, expected a file name", path_));
+  tmp_ = (slash == std::string::npos ? std::string() : path_.substr(0, slash + 1)) + "." + base + ".tmp.XXXXXX";
+  std::vector<char> name(tmp_.begin(), tmp_.end());
+  name.push_back('\0');
+  const int fd = ::mkstemp(name.data());
+  if (fd < 0)
+    throw UsageError(fmt::format("--out: cannot create a file in folder '{}': {}", dir, std::strerror(errno)));
+  tmp_.assign(name.data());
+  ::fchmod(
+      fd, 0644 & ~[] {
+        const mode_t m = ::umask(0);
+        ::umask(m);
+        return m;
+      }());
+  f_ = ::fdopen(fd, "w");
+  if (!f_) {
+    ::close(fd);
+    ::unlink(tmp_.c_str());
+    throw std::runtime_error(fmt::format("cannot open {}: {}", tmp_, std::strerror(errno)));
+  }
+}
+
+AtomicFile::~AtomicFile() {
+  if (f_) std::fclose(f_);
+  if (!committed_) ::unlink(tmp_.c_str());
+}
+
+void AtomicFile::write(std::string_view s) {
+  if (std::fwrite(s.data(), 1, s.size(), f_) != s.size())
+    throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
+}
+
+long AtomicFile::tell() const { return std::ftell(f_); }
+
+void AtomicFile::flush() {
+  if (std::fflush(f_) != 0) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
+}
+
+void AtomicFile::truncate(long offset) {
+  if (std::fflush(f_) != 0 || ::ftruncate(::fileno(f_), offset) != 0 || std::fseek(f_, offset, SEEK_SET) != 0)
+    throw std::runtime_error(fmt::format("cannot truncate {}: {}", tmp_, std::strerror(errno)));
+}
+
+void AtomicFile::commit() {
+  if (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0)
+    throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
+  const int rc = std::fclose(f_);
+  f_ = nullptr;
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
+  if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
+    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, std::strerror(errno)));
+  committed_ = true;
+}
+
+// ---------------------------------------------------------------------------
+// JSON and text
+// ---------------------------------------------------------------------------
+
+nlohmann::ordered_json to_json(const Eigen::VectorXd& v) {
+  nlohmann::ordered_json a = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < v.size(); ++i) a.push_back(v(i));
+  return a;
+}
+
+nlohmann::ordered_json to_json_rows(const Eigen::MatrixXd& m) {
+  nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+  for (Eigen::Index i = 0; i < m.rows(); ++i) {
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
+    for (Eigen::Index j = 0; j < m.cols(); ++j) row.push_back(m(i, j));
+    rows.push_back(std::move(row));
+  }
+  return rows;
+}
+
+std::string fmt_num(double x) { return fmt::format("{:>14.7g}", x + 0.0); }  // + 0.0: no "-0"
+
+}  // namespace tripodyn::cli

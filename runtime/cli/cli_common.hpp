@@ -1,0 +1,110 @@
+#pragma once
+/// @file cli_common.hpp
+/// Shared pieces of the tripodyn command-line program: errors and exit
+/// codes, strict parsing of numbers and comma-separated vectors, the argv
+/// rewrite that lets vector options start with a minus sign, atomic output
+/// files and JSON helpers.
+
+#include <Eigen/Core>
+#include <cstdio>
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace CLI {
+class App;
+}
+
+namespace tripodyn::cli {
+
+/// Exit codes of the program.
+enum ExitCode : int {
+  exit_ok = 0,
+  exit_internal = 1,  ///< I/O failure or a bug
+  exit_usage = 2,     ///< bad input: the message says what and how to fix it
+  exit_runtime = 3,   ///< the runtime reported a singular or inconsistent state
+};
+
+/// Bad input: reported as one line on stderr, exit code 2.
+class UsageError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+/// One subcommand: registers its options on construction, runs after parsing.
+class Command {
+ public:
+  virtual ~Command() = default;
+  virtual CLI::App* app() const = 0;
+  /// Runs the command; throws UsageError for bad input.
+  virtual int run() = 0;
+};
+
+std::unique_ptr<Command> make_list_command(CLI::App& parent);
+std::unique_ptr<Command> make_eval_command(CLI::App& parent);
+std::unique_ptr<Command> make_simulate_command(CLI::App& parent);
+std::unique_ptr<Command> make_impact_command(CLI::App& parent);
+
+/// A finite double, the whole of `text` (surrounding blanks allowed);
+/// `what` names the value in the error message ("--dt", "--q element 2").
+double parse_number(std::string_view text, std::string_view what);
+
+/// Comma-separated finite doubles. An empty text is an error.
+std::vector<double> parse_numbers(std::string_view text, std::string_view what);
+
+/// Comma-separated names, blanks trimmed; empty items are an error.
+std::vector<std::string> parse_names(std::string_view text, std::string_view what);
+
+/// "a, b, c".
+std::string join(const std::vector<std::string>& items, std::string_view sep = ", ");
+
+/// Rewrites `--opt -0.5,1` into `--opt=-0.5,1` for the options in
+/// `value_options` (names without dashes): CLI11 would take a value that
+/// starts with '-' for an option name. Any next argument that does not
+/// start with "--" is attached (a value is always expected there).
+std::vector<std::string> attach_dash_values(const std::vector<std::string>& args,
+                                            const std::set<std::string, std::less<>>& value_options);
+
+/// A file written to a temporary in the same folder and renamed over the
+/// target on commit(), so the target is never half-written. Without
+/// commit() (error, exception) the temporary is removed.
+class AtomicFile {
+ public:
+  /// Creates the temporary; throws UsageError if the folder is not writable.
+  explicit AtomicFile(std::string path);
+  ~AtomicFile();
+  AtomicFile(const AtomicFile&) = delete;
+  AtomicFile& operator=(const AtomicFile&) = delete;
+
+  std::FILE* stream() const noexcept { return f_; }
+  void write(std::string_view s);
+  /// Bytes written so far.
+  long tell() const;
+  /// Flushes the stream to the temporary (see temp_path()).
+  void flush();
+  const std::string& temp_path() const noexcept { return tmp_; }
+  /// Drops everything after byte `offset`.
+  void truncate(long offset);
+  /// Flushes, syncs and renames onto the target; throws std::runtime_error on failure.
+  void commit();
+  const std::string& path() const noexcept { return path_; }
+
+ private:
+  std::string path_, tmp_;
+  std::FILE* f_ = nullptr;
+  bool committed_ = false;
+};
+
+/// JSON of a vector: [x0, x1, ...].
+nlohmann::ordered_json to_json(const Eigen::VectorXd& v);
+/// JSON of a matrix as an array of rows (row-major nesting): [[row 0], [row 1], ...].
+nlohmann::ordered_json to_json_rows(const Eigen::MatrixXd& m);
+
+/// Readable fixed-width number.
+std::string fmt_num(double x);
+
+}  // namespace tripodyn::cli

@@ -1,0 +1,222 @@
+#pragma once
+/// @file model_adapter.hpp
+/// ModelAdapter<M>: the registry's Model interface (model_registry.hpp)
+/// implemented over any tripodyn::GeneratedModel M, by calls into the
+/// generated functions and the header-only runtime.
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <memory>
+#include <stdexcept>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "header_comment.hpp"
+#include "model_registry.hpp"
+#include "tripodyn/contacts.hpp"
+#include "tripodyn/forward_dynamics.hpp"
+#include "tripodyn/impact.hpp"
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/simulate.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn::cli {
+
+template <GeneratedModel M>
+class ModelAdapter final : public Model {
+ public:
+  using Params = typename M::Params;
+  using Vec = Vector<M>;
+  using Mat = Matrix<M>;
+
+  /// `header_comment`: the comment block of M's generated header (parameters
+  /// runtime/baked, documentation); `permanent_contacts`: feet always on the
+  /// ground that are not contacts of M (tripod12's root foot A).
+  ModelAdapter(std::string_view header_comment, std::vector<std::string> permanent_contacts)
+      : permanent_(std::move(permanent_contacts)) {
+    const HeaderInfo h = parse_header_comment(header_comment);
+    description_ = h.description;
+    for (int k = 0; k < M::nq; ++k) {
+      NamedItem c{M::coordinate_names[static_cast<std::size_t>(k)], ""};
+      for (const auto& hc : h.coordinates)
+        if (hc.name == c.name) c.doc = hc.doc;
+      coordinates_.push_back(std::move(c));
+    }
+    for (int k = 0; k < M::n_contacts; ++k) {
+      NamedItem c{M::contact_names[static_cast<std::size_t>(k)], ""};
+      for (const auto& hc : h.contacts)
+        if (hc.name == c.name) c.doc = hc.doc;
+      contacts_.push_back(std::move(c));
+    }
+    const Params defaults{};
+    for (int i = 0; i < M::n_params; ++i) {
+      ParameterInfo p;
+      p.name = M::param_names[static_cast<std::size_t>(i)];
+      p.value = defaults.*M::param_members[static_cast<std::size_t>(i)];
+      p.value_text = fmt::format("{}", p.value);
+      for (const auto& hp : h.parameters)
+        if (hp.name == p.name) {
+          p.doc = hp.doc;
+          p.value_text = hp.value_text;
+        }
+      parameters_.push_back(std::move(p));
+    }
+    for (const auto& hp : h.parameters)
+      if (hp.baked) parameters_.push_back(hp);
+  }
+
+  std::string_view name() const override { return M::name; }
+  const std::string& description() const override { return description_; }
+  int nq() const override { return M::nq; }
+  const std::vector<NamedItem>& coordinates() const override { return coordinates_; }
+  const std::vector<NamedItem>& contacts() const override { return contacts_; }
+  const std::vector<std::string>& permanent_contacts() const override { return permanent_; }
+  const std::vector<ParameterInfo>& parameters() const override { return parameters_; }
+
+  ParameterValues default_parameters() const override {
+    const Params d{};
+    ParameterValues v;
+    for (int i = 0; i < M::n_params; ++i) v.push_back(d.*M::param_members[static_cast<std::size_t>(i)]);
+    return v;
+  }
+
+  EvalResult eval(const ParameterValues& pv, const Eigen::VectorXd& qx, const Eigen::VectorXd& qdx,
+                  const Eigen::VectorXd& qddx) const override {
+    const Params p = params(pv);
+    const Vec q = fixed(qx), qd = fixed(qdx), qdd = fixed(qddx);
+    typename M::Trig t{};
+    M::trig(q.data(), t);
+    Mat D, C;
+    Vec cqd, g, tau;
+    M::mass_matrix(t, q.data(), p, D.data());
+    M::coriolis_matrix(t, q.data(), qd.data(), p, C.data());
+    M::coriolis_vector(t, q.data(), qd.data(), p, cqd.data());
+    M::gravity(t, q.data(), p, g.data());
+    M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), p, tau.data());
+    EvalResult r;
+    r.D = D;
+    r.C = C;
+    r.Cqd = cqd;
+    r.g = g;
+    r.tau = tau;
+    r.kinetic = M::kinetic_energy(t, q.data(), qd.data(), p);
+    r.potential = M::potential_energy(t, q.data(), p);
+    for (int k = 0; k < M::n_contacts; ++k) {
+      ContactEval c;
+      c.name = M::contact_names[static_cast<std::size_t>(k)];
+      ContactJacobian<M> J;
+      M::contact_position(k, t, q.data(), p, c.p.data());
+      M::contact_jacobian(k, t, q.data(), p, J.data());
+      M::contact_jdot_qd(k, t, q.data(), qd.data(), p, c.jdot_qd.data());
+      c.J = J;
+      r.contacts.push_back(std::move(c));
+    }
+    return r;
+  }
+
+  SimulationOutcome simulate(const ParameterValues& pv, const SimulationRequest& req,
+                             const SimulationObserver& observe) const override {
+    const Params p = params(pv);
+    SimulationOptions opt;
+    switch (req.integrator) {
+      case IntegratorKind::euler:
+        opt.integrator = Integrator::euler;
+        break;
+      case IntegratorKind::rk4:
+        opt.integrator = Integrator::rk4;
+        break;
+      case IntegratorKind::dopri5:
+        opt.integrator = Integrator::dopri5;
+        break;
+    }
+    opt.dt = req.dt;
+    opt.abs_tol = req.abs_tol;
+    opt.rel_tol = req.rel_tol;
+    opt.max_step = req.max_step;
+    opt.relative_pivot_tolerance = req.pivot_tolerance;
+    const Vec q0 = fixed(req.q0), qd0 = fixed(req.qd0), tau = fixed(req.tau);
+    const auto obs = [&observe](double t, const Vec& q, const Vec& qd, double E) {
+      observe(t, q.data(), qd.data(), E);
+    };
+    const SimulationResult<M> r = tripodyn::simulate<M>(p, q0, qd0, tau, 0.0, req.t_end, obs, opt);
+    SimulationOutcome o;
+    o.ok = r.ok();
+    o.invalid_argument = r.status == Status::invalid_argument;
+    o.status = to_string(r.status);
+    o.reason = r.reason ? r.reason : "";
+    o.t_event = r.t_event;
+    o.t_last_good = r.t;
+    o.pivot_index = r.pivot_index;
+    o.min_pivot_ratio = r.min_pivot_ratio;
+    o.steps = r.steps;
+    o.rhs_evaluations = r.rhs_evaluations;
+    return o;
+  }
+
+  ImpactOutcome impact(const ParameterValues& pv, const ImpactRequest& req) const override {
+    const Params p = params(pv);
+    const Vec q = fixed(req.q), qd = fixed(req.qd);
+    ContactSet<M> candidates;
+    for (int k : req.contacts) candidates.insert(k);
+    ImpactOptions opt;
+    opt.restitution = req.e;
+    for (std::size_t i = 0; i < permanent_.size(); ++i) opt.permanent_stance.bits |= 1u << (M::n_contacts + i);
+    auto data = std::make_unique<ImpactData<M>>();
+    const ImpactResult<M> r = resolve_impact<M>(p, q, qd, candidates, *data, opt);
+    ImpactOutcome o;
+    o.ok = r.ok();
+    o.status = to_string(r.status);
+    if (r.status == Status::singular_mass_matrix && r.mass.pivot_index >= 0)
+      o.reason = fmt::format("singular mass matrix at q (pivot of coordinate {})",
+                             M::coordinate_names[static_cast<std::size_t>(r.mass.pivot_index)]);
+    else if (r.status == Status::no_consistent_contact_set)
+      o.reason =
+          "no subset of the contacts gives non-negative normal impulses with no foot left moving into the "
+          "ground (singular subsets skipped: " +
+          std::to_string(r.singular_sets) + ")";
+    else
+      o.reason = o.status;
+    o.qd_plus = r.qd_plus;
+    const auto list = [](ContactSet<M> s) {
+      std::vector<int> v;
+      for (int k : s) v.push_back(k);
+      return v;
+    };
+    for (int k : candidates) {
+      o.impulse.emplace_back(k, r.impulse[static_cast<std::size_t>(k)]);
+      o.velocity_before.emplace_back(k, r.velocity_before[static_cast<std::size_t>(k)]);
+      o.velocity_after.emplace_back(k, r.velocity_after[static_cast<std::size_t>(k)]);
+    }
+    o.impacting = list(r.impacting);
+    o.stance_before = list(r.stance_before);
+    o.active = list(r.active);
+    o.contacts_after = list(r.contacts_after);
+    o.kinetic_before = r.kinetic_energy_before;
+    o.kinetic_after = r.kinetic_energy_after;
+    o.consistent_sets = r.consistent_sets;
+    o.table_row = r.outcome.row;
+    o.table_description = r.outcome.description ? r.outcome.description : "";
+    return o;
+  }
+
+ private:
+  static Params params(const ParameterValues& v) {
+    Params p{};
+    for (int i = 0; i < M::n_params && static_cast<std::size_t>(i) < v.size(); ++i)
+      p.*M::param_members[static_cast<std::size_t>(i)] = v[static_cast<std::size_t>(i)];
+    return p;
+  }
+  static Vec fixed(const Eigen::VectorXd& x) {
+    if (x.size() != M::nq) throw std::logic_error("vector of the wrong size passed to model " + std::string(M::name));
+    return x;
+  }
+
+  std::string description_;
+  std::vector<NamedItem> coordinates_, contacts_;
+  std::vector<std::string> permanent_;
+  std::vector<ParameterInfo> parameters_;
+};
+
+}  // namespace tripodyn::cli

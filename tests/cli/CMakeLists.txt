@@ -1,0 +1,18 @@
+# Tests of the command-line program: test_cli.cpp runs the real `tripodyn`
+# binary and checks its output against independent closed forms;
+# test_cli_units.cpp tests the model-independent pieces (parsing, the
+# generated-header comment, baked parameters) on a hand-written model.
+if(TARGET tripodyn)
+  tripodyn_add_test(tripodyn_cli_tests
+    SOURCES test_cli.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(tripodyn_cli_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  add_dependencies(tripodyn_cli_tests tripodyn)
+  target_compile_options(tripodyn_cli_tests PRIVATE -Wall -Wextra)
+  set_tests_properties(tripodyn_cli_tests PROPERTIES TIMEOUT 60)
+
+  tripodyn_add_test(tripodyn_cli_unit_tests
+    SOURCES test_cli_units.cpp
+    LIBS tripodyn_cli_core)
+  target_compile_options(tripodyn_cli_unit_tests PRIVATE -Wall -Wextra)
+endif()
