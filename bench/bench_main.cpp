@@ -1,5 +1,6 @@
 // One run, every implementation: the emitted code, Orocos KDL and GiNaC
-// substitution. Ends with the ratio table (docs/performance.md).
+// substitution. Ends with the ratio table (docs/performance.md): with
+// --benchmark_repetitions=N it keeps the fastest repetition of each.
 
 #include "bench_report.hpp"
 

@@ -4,6 +4,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 namespace tripodyn::bench {
 
 void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
@@ -13,7 +15,10 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
     const std::string name = r.benchmark_name();
     const auto slash = name.rfind('/');
     if (slash == std::string::npos) continue;
-    times_[name.substr(0, slash)][name.substr(slash + 1)] = r.GetAdjustedRealTime();  // ns (default unit)
+    // the fastest repetition: on a shared machine other load only ever adds time
+    const double ns = r.GetAdjustedRealTime();  // default unit
+    auto [it, fresh] = times_[name.substr(0, slash)].try_emplace(name.substr(slash + 1), ns);
+    if (!fresh) it->second = std::min(it->second, ns);
   }
 }
 
