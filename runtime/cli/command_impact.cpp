@@ -141,8 +141,7 @@ class ImpactCommand final : public Command {
     std::cout << fmt::format("  taking impulse:  {{{}}}\n", join(names_of(r.active, false)));
     std::cout << fmt::format("  contacts after:  {{{}}}\n", join(names_of(r.contacts_after, true)));
     std::cout << fmt::format("  kinetic energy:  {:.17g} -> {:.17g}\n", r.kinetic_before, r.kinetic_after);
-    std::cout << fmt::format("  Table 3.8:       {}{}\n", r.table_row ? fmt::format("row {}: ", r.table_row) : "",
-                             r.table_description);
+    std::cout << fmt::format("  outcome:         {}\n", r.table_description);  // names the Table 3.8 row itself
     return exit_ok;
   }
 

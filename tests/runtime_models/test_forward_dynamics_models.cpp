@@ -1,0 +1,124 @@
+// Forward dynamics (runtime forward_dynamics.hpp, sparse_ltdl.hpp) on the
+// five generated models: it must invert the generated inverse dynamics
+// (recursive Newton-Euler, computed independently of D and h), and the tree
+// models must go through the sparse L^T D L of their coordinate tree.
+#include <catch2/catch.hpp>
+#include <cstdio>
+
+#include "runtime_models_support.hpp"
+#include "tripodyn/forward_dynamics.hpp"
+
+using namespace tripodyn;
+using namespace tripodyn::rtm;
+
+namespace {
+
+/// Is a an ancestor of b (or b itself) in the tree `parent`?
+template <std::size_t N>
+bool is_ancestor_or_self(const std::array<int, N>& parent, int a, int b) {
+  for (int k = b; k != -1; k = parent[static_cast<std::size_t>(k)])
+    if (k == a) return true;
+  return false;
+}
+
+}  // namespace
+
+TEST_CASE("which models take the sparse tree factorisation", "[forward_dynamics]") {
+  // From the model files: leg3, tripod15, tripod12 and semisimple are trees
+  // numbered from the root; pendulum2 has q = (d, phi1) in the thesis' order,
+  // d's joint hangs below phi1's (parent {1, -1}), so it takes the dense path.
+  STATIC_REQUIRE(MassMatrixFactorization<leg3>::sparse);
+  STATIC_REQUIRE(MassMatrixFactorization<tripod15>::sparse);
+  STATIC_REQUIRE(MassMatrixFactorization<tripod12>::sparse);
+  STATIC_REQUIRE(MassMatrixFactorization<semisimple>::sparse);
+  STATIC_REQUIRE_FALSE(MassMatrixFactorization<pendulum2>::sparse);
+  // tripod15: a 6-coordinate base chain, then three 3-joint legs on q6.
+  constexpr std::array<int, 15> t15{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10, 5, 12, 13};
+  CHECK(MassMatrixFactorization<tripod15>::tree() == t15);
+  // tripod12: leg A from the foot up to the hip yaw q6, legs B and C on q6.
+  constexpr std::array<int, 12> t12{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10};
+  CHECK(MassMatrixFactorization<tripod12>::tree() == t12);
+  CHECK(MassMatrixFactorization<pendulum2>::tree() == (std::array<int, 2>{-1, 0}));  // dense: a chain
+}
+
+TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[forward_dynamics]", leg3, pendulum2,
+                   tripod15, tripod12, semisimple) {
+  using M = TestType;
+  Rng r(1000 + M::nq);
+  ForwardDynamicsData<M> data;
+  double worst = 0.0, worst_ref = 0.0, worst_min_pivot = 1.0;
+  for (int trial = 0; trial < 60; ++trial) {
+    const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-2.0, 2.0), qdd = r.vec<M>(-5.0, 5.0);
+    const Eval<M> ev(q);
+    const Vector<M> tau = ev.tau(qd, qdd);  // RNEA, generated
+    const auto info = forward_dynamics<M>(ev.p, q, qd, tau, data);
+    REQUIRE(info.ok());
+    worst_min_pivot = std::min(worst_min_pivot, info.min_pivot_ratio);
+    const double err = (data.qdd - qdd).norm() / (1.0 + qdd.norm());
+    worst = std::max(worst, err);
+    CHECK(err <= 1e-9);
+
+    // The runtime's D and h are the model's, and D = L^T diag(d) L.
+    const Matrix<M> D = ev.D();
+    CHECK(data.D == D);
+    const auto& f = data.factor.ltdl();
+    const Matrix<M> L = f.matrixL();
+    CHECK((L.transpose() * f.vectorD().asDiagonal() * L - D).norm() <= 1e-12 * D.norm());
+
+    // Reference solve: Eigen's dense LDL^T of D.
+    const Vector<M> qdd_ref = D.ldlt().solve(tau - ev.h(qd));
+    worst_ref = std::max(worst_ref, (qdd_ref - qdd).norm() / (1.0 + qdd.norm()));
+
+    if constexpr (MassMatrixFactorization<M>::sparse) {
+      // The tree premise: D is exactly zero off the ancestor pairs, and L
+      // keeps that sparsity (no fill-in), which a dense factor would not.
+      int zeros = 0;
+      for (int i = 0; i < M::nq; ++i)
+        for (int j = 0; j < i; ++j)
+          if (!is_ancestor_or_self(M::parent, j, i)) {
+            ++zeros;
+            CHECK(D(i, j) == 0.0);
+            CHECK(L(i, j) == 0.0);
+          }
+      if constexpr (std::is_same_v<M, tripod15>) CHECK(zeros == 27);  // three pairs of legs, 3 x 3 entries each
+      if constexpr (std::is_same_v<M, tripod12>) CHECK(zeros == 9);   // legs B and C
+    }
+  }
+  std::printf(
+      "%-10s: forward(inverse(qdd)) relative error max %.2e (Eigen LDLT reference %.2e), min pivot ratio %.2e\n",
+      M::name, worst, worst_ref, worst_min_pivot);
+}
+
+TEST_CASE("forward dynamics reports the singular configurations of the generated models", "[forward_dynamics]") {
+  // pendulum2 at d = 0: D = diag(m, m d^2); the phi1 pivot (index 1) fails.
+  {
+    ForwardDynamicsData<pendulum2> data;
+    const auto info = forward_dynamics<pendulum2>({}, Vector<pendulum2>(0.0, 0.3), Vector<pendulum2>::Zero(),
+                                                  Vector<pendulum2>::Zero(), data);
+    CHECK(info.status == Status::singular_mass_matrix);
+    CHECK(info.pivot_index == 1);
+    CHECK(data.qdd.hasNaN());
+  }
+  // tripod12 at q2 = 0: foot yaw q1 and twist q3 turn about the same axis.
+  {
+    Rng r(5);
+    Vector<tripod12> q = random_q<tripod12>(r);
+    q(1) = 0.0;
+    ForwardDynamicsData<tripod12> data;
+    const auto info = forward_dynamics<tripod12>({}, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero(), data);
+    CHECK(info.status == Status::singular_mass_matrix);
+    CHECK((info.pivot_index == 0 || info.pivot_index == 2));
+    // Away from it, by 0.3 rad, D is regular.
+    q(1) = 0.3;
+    CHECK(forward_dynamics<tripod12>({}, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero(), data).ok());
+  }
+  // tripod15 at Euler pitch q5 = pi/2: yaw q4 and roll q6 share an axis.
+  {
+    Rng r(6);
+    Vector<tripod15> q = random_q<tripod15>(r);
+    q(4) = std::numbers::pi / 2;
+    ForwardDynamicsData<tripod15> data;
+    const auto info = forward_dynamics<tripod15>({}, q, Vector<tripod15>::Zero(), Vector<tripod15>::Zero(), data);
+    CHECK(info.status == Status::singular_mass_matrix);
+  }
+}
