@@ -54,8 +54,8 @@ TEST_CASE("tree LTDL solve equals the dense LDLT solve on the tripod mass matrix
     const Matrix<T12> L = ltdl.matrixL();
     CHECK((L.transpose() * ltdl.vectorD().asDiagonal() * L - D).norm() <= 1e-12 * D.norm());
     // Dense (chain) factorisation of the same matrix gives the same solution.
-    Ltdl<T12::nq> dense;
-    REQUIRE(dense.factorize(D, chain_parents<T12::nq>()).ok());
+    UnrolledLtdl<T12::nq, chain_parents<T12::nq>()> dense;
+    REQUIRE(dense.factorize(D).ok());
     CHECK((dense.solve(b) - x_ref).norm() <= 1e-12 * x_ref.norm());
   }
 }
@@ -67,8 +67,8 @@ TEST_CASE("tree LTDL on random tree-sparse SPD matrices, many right-hand sides",
   STATIC_REQUIRE(!is_topological(std::array<int, 2>{1, -1}));
   for (int trial = 0; trial < 20; ++trial) {
     const auto H = random_tree_spd<8>(parent, rng);
-    Ltdl<8> f;
-    REQUIRE(f.factorize(H, parent).ok());
+    UnrolledLtdl<8, parent> f;
+    REQUIRE(f.factorize(H).ok());
     const Eigen::Matrix<double, 8, 3> B = Eigen::Matrix<double, 8, 3>::Random();
     Eigen::Matrix<double, 8, 3> X = B;
     f.solve_in_place(X);
@@ -109,14 +109,14 @@ TEST_CASE("singular and indefinite mass matrices are reported with the pivot ind
   constexpr std::array<int, 3> chain{-1, 0, 1};
   Eigen::Matrix3d H;
   H << 1, 1, 0, 1, 1, 0, 0, 0, 2;  // rows 0 and 1 equal
-  Ltdl<3> g;
-  info = g.factorize(H, chain);
+  UnrolledLtdl<3, chain> g;
+  info = g.factorize(H);
   CHECK(info.status == Status::singular_mass_matrix);
   CHECK(info.pivot_index == 0);
   H << 1, 2, 0, 2, 1, 0, 0, 0, 2;
-  info = g.factorize(H, chain);
+  info = g.factorize(H);
   CHECK(info.status == Status::singular_mass_matrix);
   CHECK(info.pivot < 0.0);
   H(2, 2) = std::numeric_limits<double>::quiet_NaN();
-  CHECK(!g.factorize(H, chain).ok());
+  CHECK(!g.factorize(H).ok());
 }

@@ -71,90 +71,6 @@ constexpr bool is_topological(const std::array<int, N>& parent) noexcept {
   return true;
 }
 
-/// L^T D L factorisation of an N x N symmetric matrix over a coordinate tree.
-/// Stores L (strict lower triangle) and d (diagonal) packed in one matrix;
-/// no allocation.
-template <int N>
-class Ltdl {
- public:
-  using MatrixType = Eigen::Matrix<double, N, N>;
-  using VectorType = Eigen::Matrix<double, N, 1>;
-
-  /// Factorise H (only its lower triangle is read) over the tree `parent`
-  /// (parent[k] < k, -1 for roots; H must be zero off the tree's
-  /// ancestor pairs). On failure the factor is unusable.
-  FactorizationInfo factorize(const MatrixType& H, const std::array<int, N>& parent, const PivotOptions& opt = {}) {
-    lambda_ = parent;
-    LD_ = H;
-    double max_diag = 0.0;
-    for (int k = 0; k < N; ++k) max_diag = std::fmax(max_diag, std::abs(H(k, k)));
-    const double threshold = opt.relative_tolerance * max_diag;
-    info_ = FactorizationInfo{};
-    info_.min_pivot_ratio = max_diag > 0.0 ? 1.0 : 0.0;
-    for (int k = N - 1; k >= 0; --k) {
-      const double dk = LD_(k, k);
-      const double ratio = max_diag > 0.0 ? dk / max_diag : 0.0;
-      if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
-      if (!(dk > threshold) || !(max_diag > 0.0) || !std::isfinite(dk)) {
-        info_.status = Status::singular_mass_matrix;
-        info_.pivot_index = k;
-        info_.pivot = dk;
-        return info_;
-      }
-      for (int i = lambda_[k]; i != -1; i = lambda_[i]) {
-        const double a = LD_(k, i) / dk;
-        for (int j = i; j != -1; j = lambda_[j]) LD_(i, j) -= a * LD_(k, j);
-        LD_(k, i) = a;
-      }
-    }
-    return info_;
-  }
-
-  /// Solve H X = B in place, for B of N rows and any number of columns
-  /// (B may be a block expression, e.g. `Y.leftCols(n)`).
-  template <class Derived>
-  void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
-    auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
-    for (Eigen::Index c = 0; c < B.cols(); ++c) {
-      // L^T z = b (L^T upper triangular, unit diagonal): last row first.
-      for (int i = N - 1; i >= 0; --i) {
-        const double xi = B(i, c);
-        for (int j = lambda_[i]; j != -1; j = lambda_[j]) B(j, c) -= LD_(i, j) * xi;
-      }
-      for (int i = 0; i < N; ++i) B(i, c) /= LD_(i, i);
-      // L x = y: first row first.
-      for (int i = 0; i < N; ++i) {
-        double xi = B(i, c);
-        for (int j = lambda_[i]; j != -1; j = lambda_[j]) xi -= LD_(i, j) * B(j, c);
-        B(i, c) = xi;
-      }
-    }
-  }
-
-  /// Solve H x = b and return x.
-  VectorType solve(const VectorType& b) const {
-    VectorType x = b;
-    solve_in_place(x);
-    return x;
-  }
-
-  /// The unit lower triangular factor L, dense (for tests and inspection).
-  MatrixType matrixL() const {
-    MatrixType L = MatrixType::Identity();
-    for (int k = 0; k < N; ++k)
-      for (int i = lambda_[k]; i != -1; i = lambda_[i]) L(k, i) = LD_(k, i);
-    return L;
-  }
-  /// The pivots d (diagonal of D in H = L^T D L).
-  VectorType vectorD() const { return LD_.diagonal(); }
-  const FactorizationInfo& info() const noexcept { return info_; }
-
- private:
-  MatrixType LD_ = MatrixType::Zero();
-  std::array<int, N> lambda_ = chain_parents<N>();
-  FactorizationInfo info_{};
-};
-
 namespace detail {
 
 /// One step of the tree LTDL, fixed at compile time by the parent array.
@@ -215,10 +131,15 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
 
 }  // namespace detail
 
-/// The same L^T D L as Ltdl, for a parent array known at compile time: the
+/// L^T D L factorisation of an N x N symmetric matrix H over a coordinate
+/// tree (H = L^T diag(d) L, L unit lower triangular with the tree's sparsity:
+/// no fill-in), for a parent array known at compile time (parent[k] < k, -1
+/// for roots; H must be zero off the ancestor pairs; only its lower triangle
+/// is read). The
 /// step list is expanded into straight-line code (no loops, no index
 /// chasing), which is what makes tripod15's factorisation a few hundred
-/// multiply-adds. Same interface and results as Ltdl.
+/// multiply-adds. No allocation; a pivot at or below the relative tolerance
+/// stops the factorisation and is reported with its index.
 template <int N, std::array<int, N> Parent>
 class UnrolledLtdl {
  public:
