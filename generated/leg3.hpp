@@ -60,6 +60,10 @@ struct leg3 {
   static constexpr std::array<int, nq> parent{-1, 0, 1};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot"};
+  static constexpr const char* description = "one 3-DOF insect leg on a fixed platform (thesis 3.1.3, Table 3.1)";
+  static constexpr std::array<const char*, nq> coordinate_docs{"hip yaw", "hip pitch", "knee"};
+  /// Feet always on the ground that are not contacts of the model (a pinned root foot).
+  static constexpr std::array<const char*, 0> pinned_contacts{};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -75,6 +79,25 @@ struct leg3 {
   };
   static constexpr std::array<const char*, n_params> param_names{"g", "r", "d1", "d2", "d3", "m1", "m2", "m3", "t"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::r, &Params::d1, &Params::d2, &Params::d3, &Params::m1, &Params::m2, &Params::m3, &Params::t};
+  /// Every parameter of the model file, runtime or baked, with its default as written there.
+  struct ParameterInfo {
+    const char* name;
+    const char* value_text;
+    double value;
+    bool baked;
+    const char* doc;
+  };
+  static constexpr std::array<ParameterInfo, 9> parameters{{
+      {"g", "9.81", 9.81, false, "gravity"},
+      {"r", "0.12", 0.12, false, "platform radius: hip-yaw axis to platform centre"},
+      {"d1", "0.1", 0.1, false, "hip link length"},
+      {"d2", "0.4", 0.4, false, "thigh length"},
+      {"d3", "0.4", 0.4, false, "shank length"},
+      {"m1", "0.1", 0.1, false, "hip link mass"},
+      {"m2", "0.5", 0.5, false, "thigh mass"},
+      {"m3", "0.5", 0.5, false, "shank mass"},
+      {"t", "0.02", 0.02, false, "link thickness (square section t x t)"},
+  }};
 
   /// sin and cos of the revolute coordinates, computed once per q and shared.
   struct Trig {

@@ -45,6 +45,10 @@ struct pendulum2 {
   static constexpr std::array<int, nq> parent{1, -1};
   static constexpr bool has_tree_parents = false;
   static constexpr std::array<const char*, n_contacts> contact_names{"tip"};
+  static constexpr const char* description = "telescopic inverted pendulum of the two-leg stance (thesis eq. 3.15-3.18)";
+  static constexpr std::array<const char*, nq> coordinate_docs{"rod length (prismatic)", "tilt about the world x axis"};
+  /// Feet always on the ground that are not contacts of the model (a pinned root foot).
+  static constexpr std::array<const char*, 0> pinned_contacts{};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -53,6 +57,18 @@ struct pendulum2 {
   };
   static constexpr std::array<const char*, n_params> param_names{"g", "m"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::m};
+  /// Every parameter of the model file, runtime or baked, with its default as written there.
+  struct ParameterInfo {
+    const char* name;
+    const char* value_text;
+    double value;
+    bool baked;
+    const char* doc;
+  };
+  static constexpr std::array<ParameterInfo, 2> parameters{{
+      {"g", "9.81", 9.81, false, "gravity"},
+      {"m", "1.0", 1.0, false, "point mass"},
+  }};
 
   /// sin and cos of the revolute coordinates, computed once per q and shared.
   struct Trig {

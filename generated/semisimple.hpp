@@ -68,6 +68,10 @@ struct semisimple {
   static constexpr std::array<int, nq> parent{-1, 0, 1};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_C", "foot_A", "foot_B"};
+  static constexpr const char* description = "two-leg stance, knee point masses, passive tilt phi0 about the A-B foot line";
+  static constexpr std::array<const char*, nq> coordinate_docs{"passive tilt about the world x axis (the A-B foot line)", "leg C hip yaw", "leg C hip pitch"};
+  /// Feet always on the ground that are not contacts of the model (a pinned root foot).
+  static constexpr std::array<const char*, 0> pinned_contacts{};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -85,6 +89,27 @@ struct semisimple {
   };
   static constexpr std::array<const char*, n_params> param_names{"g", "r", "d1", "d2", "d3", "M", "mk", "t", "theta_s2", "theta_s3", "theta_c3"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::r, &Params::d1, &Params::d2, &Params::d3, &Params::M, &Params::mk, &Params::t, &Params::theta_s2, &Params::theta_s3, &Params::theta_c3};
+  /// Every parameter of the model file, runtime or baked, with its default as written there.
+  struct ParameterInfo {
+    const char* name;
+    const char* value_text;
+    double value;
+    bool baked;
+    const char* doc;
+  };
+  static constexpr std::array<ParameterInfo, 11> parameters{{
+      {"g", "9.81", 9.81, false, "gravity"},
+      {"r", "0.12", 0.12, false, "platform radius: hip-yaw axis to platform centre"},
+      {"d1", "0.1", 0.1, false, "hip link length"},
+      {"d2", "0.4", 0.4, false, "thigh length"},
+      {"d3", "0.4", 0.4, false, "shank length"},
+      {"M", "1.0", 1.0, false, "platform mass"},
+      {"mk", "0.5", 0.5, false, "knee point mass"},
+      {"t", "0.02", 0.02, false, "platform thickness"},
+      {"theta_s2", "pi/6", 0.5235987755982989, false, "stance legs' locked hip pitch"},
+      {"theta_s3", "pi/3", 1.0471975511965979, false, "stance legs' locked knee"},
+      {"theta_c3", "pi/3", 1.0471975511965979, false, "leg C's locked knee (default theta_s3)"},
+  }};
 
   /// sin and cos of the revolute coordinates, computed once per q and shared.
   struct Trig {

@@ -77,12 +77,36 @@ struct tripod12 {
   static constexpr std::array<int, nq> parent{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_B", "foot_C"};
+  static constexpr const char* description = "tripod rooted at stance foot A, 12 coordinates (thesis Table 3.2)";
+  static constexpr std::array<const char*, nq> coordinate_docs{"foot A yaw", "foot A tilt", "foot A twist (shank A about its own axis)", "leg A knee", "leg A hip pitch", "leg A hip yaw", "leg B hip yaw", "leg B hip pitch", "leg B knee", "leg C hip yaw", "leg C hip pitch", "leg C knee"};
+  /// Feet always on the ground that are not contacts of the model (a pinned root foot).
+  static constexpr std::array<const char*, 1> pinned_contacts{"foot_A"};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
   };
   static constexpr std::array<const char*, n_params> param_names{};
   static constexpr std::array<double Params::*, n_params> param_members{};
+  /// Every parameter of the model file, runtime or baked, with its default as written there.
+  struct ParameterInfo {
+    const char* name;
+    const char* value_text;
+    double value;
+    bool baked;
+    const char* doc;
+  };
+  static constexpr std::array<ParameterInfo, 10> parameters{{
+      {"g", "9.81", 9.81, true, "gravity"},
+      {"r", "0.12", 0.12, true, "platform radius: hip-yaw axis to platform centre"},
+      {"d1", "0.1", 0.1, true, "hip link length"},
+      {"d2", "0.4", 0.4, true, "thigh length"},
+      {"d3", "0.4", 0.4, true, "shank length"},
+      {"M", "1.0", 1.0, true, "platform mass"},
+      {"m1", "0.1", 0.1, true, "hip link mass"},
+      {"m2", "0.5", 0.5, true, "thigh mass"},
+      {"m3", "0.5", 0.5, true, "shank mass"},
+      {"t", "0.02", 0.02, true, "link and platform thickness"},
+  }};
 
   /// sin and cos of the revolute coordinates, computed once per q and shared.
   struct Trig {

@@ -78,3 +78,5 @@ bodies:   # links along z: diag(m (L^2+t^2)/12, m (L^2+t^2)/12, m t^2/6); platfo
 contacts:
   - {name: foot_B, frame: B4, point: [0, 0, d3]}
   - {name: foot_C, frame: C4, point: [0, 0, d3]}
+
+pinned_contacts: [foot_A]   # the root: foot A is the world origin, always on the ground

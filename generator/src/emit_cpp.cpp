@@ -39,9 +39,19 @@ std::string joined(const std::vector<std::string>& v, const std::string& sep) {
   return s;
 }
 
+/// A C++ string literal for `text` (the parser rejects newlines in docs).
+std::string literal(const std::string& text) {
+  std::string out = "\"";
+  for (char ch : text) {
+    if (ch == '\\' || ch == '"') out += '\\';
+    out += ch;
+  }
+  return out + "\"";
+}
+
 std::string quoted_list(const std::vector<std::string>& v) {
   std::vector<std::string> q;
-  for (const auto& s : v) q.push_back("\"" + s + "\"");
+  for (const auto& s : v) q.push_back(literal(s));
   return joined(q, ", ");
 }
 
@@ -166,13 +176,28 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   h << "  /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root\n";
   h << "  static constexpr std::array<int, nq> parent{" << joined(parents, ", ") << "};\n";
   h << "  static constexpr bool has_tree_parents = " << (tree.has_tree_parents ? "true" : "false") << ";\n";
-  h << "  static constexpr std::array<const char*, n_contacts> contact_names{" << quoted_list(contact_names) << "};\n\n";
+  h << "  static constexpr std::array<const char*, n_contacts> contact_names{" << quoted_list(contact_names) << "};\n";
+  std::vector<std::string> coord_docs;
+  for (const auto& c : spec.coordinates) coord_docs.push_back(c.doc);
+  h << "  static constexpr const char* description = " << literal(spec.description) << ";\n";
+  h << "  static constexpr std::array<const char*, nq> coordinate_docs{" << quoted_list(coord_docs) << "};\n";
+  h << "  /// Feet always on the ground that are not contacts of the model (a pinned root foot).\n";
+  h << "  static constexpr std::array<const char*, " << spec.pinned_contacts.size() << "> pinned_contacts{"
+    << quoted_list(spec.pinned_contacts) << "};\n\n";
   h << "  /// Runtime parameters, with the model file's defaults.\n  struct Params {\n";
   for (const auto& p : spec.parameters)
     if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + p.doc) << "\n";
   h << "  };\n";
   h << "  static constexpr std::array<const char*, n_params> param_names{" << quoted_list(param_names) << "};\n";
-  h << "  static constexpr std::array<double Params::*, n_params> param_members{" << joined(members, ", ") << "};\n\n";
+  h << "  static constexpr std::array<double Params::*, n_params> param_members{" << joined(members, ", ") << "};\n";
+  h << "  /// Every parameter of the model file, runtime or baked, with its default as written there.\n";
+  h << "  struct ParameterInfo {\n    const char* name;\n    const char* value_text;\n    double value;\n    bool baked;\n"
+       "    const char* doc;\n  };\n";
+  h << "  static constexpr std::array<ParameterInfo, " << spec.parameters.size() << "> parameters{{\n";
+  for (const auto& p : spec.parameters)
+    h << "      {" << literal(p.name) << ", " << literal(p.value_text) << ", " << param_default(p) << ", "
+      << (p.runtime ? "false" : "true") << ", " << literal(p.doc) << "},\n";
+  h << "  }};\n\n";
   h << "  /// sin and cos of the revolute coordinates, computed once per q and shared.\n";
   h << "  struct Trig {\n    std::array<double, n_trig> s, c;\n  };\n";
   h << "  static void trig(const double* q, Trig& t);\n\n";

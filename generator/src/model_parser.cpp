@@ -206,6 +206,7 @@ class Parser {
   void read_frame(const YAML::Node& n);
   void read_bodies(const YAML::Node& n);
   void read_contacts(const YAML::Node& n);
+  void read_pinned_contacts(const YAML::Node& n);
   std::optional<std::array<ex, 3>> vector3(const YAML::Node& n, const std::string& what);
 
   void check_step(Step& s, const YAML::Node& where, const std::string& what);
@@ -966,6 +967,30 @@ void Parser::read_contacts(const YAML::Node& n) {
   }
 }
 
+// Feet that are always on the ground but are not contacts of the model
+// (tripod12's root foot A): names only, for impact classification.
+void Parser::read_pinned_contacts(const YAML::Node& n) {
+  if (!n) return;
+  if (!expect_seq(n, "pinned_contacts")) return;
+  for (const auto& item : n) {
+    if (!item.IsScalar() || !is_identifier(item.Scalar())) {
+      error(item, "pinned_contacts: each entry is a contact name (letters, digits, _)");
+      continue;
+    }
+    const std::string name = item.Scalar();
+    const bool clash = std::any_of(spec_.contacts.begin(), spec_.contacts.end(), [&](const Contact& c) { return c.name == name; });
+    if (clash) {
+      error(item, "pinned_contacts: '" + name + "' is a contact of the model; a pinned contact is one the model has no coordinates for");
+      continue;
+    }
+    if (std::find(spec_.pinned_contacts.begin(), spec_.pinned_contacts.end(), name) != spec_.pinned_contacts.end()) {
+      error(item, "pinned_contacts: '" + name + "' is listed twice");
+      continue;
+    }
+    spec_.pinned_contacts.push_back(name);
+  }
+}
+
 // Parents must exist and form a tree rooted at the world; frames are then
 // put in an order where every parent comes before its children. Every
 // coordinate must drive a joint, and no coordinate may appear twice on one
@@ -1158,7 +1183,8 @@ ParseResult Parser::run(const std::string& text) {
   }
   try {
     note_null_values(root);
-    check_keys(root, {"model", "description", "parameters", "derived", "coordinates", "gravity", "frames", "bodies", "contacts"},
+    check_keys(root, {"model", "description", "parameters", "derived", "coordinates", "gravity", "frames", "bodies", "contacts",
+                      "pinned_contacts"},
                "the model file");
     spec_.file = file_;
     if (!root["model"]) {
@@ -1178,6 +1204,7 @@ ParseResult Parser::run(const std::string& text) {
     read_frames(root["frames"]);
     read_bodies(root["bodies"]);
     read_contacts(root["contacts"]);
+    read_pinned_contacts(root["pinned_contacts"]);
     if (diags_.empty()) check_tree();
     if (diags_.empty() && spec_.bodies.empty()) {
       const YAML::Node bodies = root["bodies"];

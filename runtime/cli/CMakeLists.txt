@@ -1,37 +1,31 @@
 # The command-line program `tripodyn`: list, eval, simulate and impact on
 # the bundled generated models (TRIPODYN_BUILT_MODELS, set by generated/).
 
-# Build-time helper: embeds the comment block of every generated header
-# (parameters runtime/baked, descriptions) into cli_models.hpp.
-add_executable(tripodyn_cli_embed embed_model_headers.cpp)
-target_compile_options(tripodyn_cli_embed PRIVATE -Wall -Wextra)
-
+# cli_models.hpp: the #include of every bundled model and the X-macro
+# TRIPODYN_CLI_MODELS(X) listing them, written at configure time.
 set(cli_models_hpp ${CMAKE_CURRENT_BINARY_DIR}/include/cli_models.hpp)
-set(embed_args "")
-set(embed_deps "")
 set(model_targets "")
+set(model_includes "")
+set(model_list "")
 foreach(model ${TRIPODYN_BUILT_MODELS})
   if(TARGET tripodyn_model_${model})
-    set(header ${PROJECT_SOURCE_DIR}/generated/${model}.hpp)
-    list(APPEND embed_args "${model}=${header}")
-    list(APPEND embed_deps ${header})
     list(APPEND model_targets tripodyn_model_${model})
+    string(APPEND model_includes "#include \"${model}.hpp\"\n")
+    string(APPEND model_list " X(${model})")
   endif()
 endforeach()
-add_custom_command(
-  OUTPUT ${cli_models_hpp}
-  COMMAND ${CMAKE_COMMAND} -E make_directory ${CMAKE_CURRENT_BINARY_DIR}/include
-  COMMAND tripodyn_cli_embed ${cli_models_hpp} ${embed_args}
-  DEPENDS tripodyn_cli_embed ${embed_deps}
-  COMMENT "tripodyn CLI: embedding the generated model headers' comment blocks"
-  VERBATIM)
+file(CONFIGURE OUTPUT ${cli_models_hpp} CONTENT
+"#pragma once
+// Written by runtime/cli/CMakeLists.txt: the models compiled into tripodyn.
+${model_includes}
+#define TRIPODYN_CLI_MODELS(X)${model_list}
+")
 
-# Model-independent pieces (parsing, atomic files, header comments, the
+# Model-independent pieces (parsing, atomic files, the
 # Model interface's helpers and the ModelAdapter template): also used by
 # the unit tests in tests/cli.
 add_library(tripodyn_cli_core STATIC
   cli_common.cpp
-  header_comment.cpp
   model_helpers.cpp)
 target_include_directories(tripodyn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tripodyn_cli_core PUBLIC
@@ -44,8 +38,7 @@ add_executable(tripodyn
   command_list.cpp
   command_eval.cpp
   command_simulate.cpp
-  command_impact.cpp
-  ${cli_models_hpp})
+  command_impact.cpp)
 target_include_directories(tripodyn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn PRIVATE tripodyn_cli_core ${model_targets} CLI11::CLI11)
 target_compile_options(tripodyn PRIVATE -Wall -Wextra)

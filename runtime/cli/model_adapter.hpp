@@ -13,7 +13,6 @@
 #include <string_view>
 #include <vector>
 
-#include "header_comment.hpp"
 #include "model_registry.hpp"
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/forward_dynamics.hpp"
@@ -31,40 +30,20 @@ class ModelAdapter final : public Model {
   using Vec = Vector<M>;
   using Mat = Matrix<M>;
 
-  /// `header_comment`: the comment block of M's generated header (parameters
-  /// runtime/baked, documentation); `permanent_contacts`: feet always on the
-  /// ground that are not contacts of M (tripod12's root foot A).
-  ModelAdapter(std::string_view header_comment, std::vector<std::string> permanent_contacts)
-      : permanent_(std::move(permanent_contacts)) {
-    const HeaderInfo h = parse_header_comment(header_comment);
-    description_ = h.description;
-    for (int k = 0; k < M::nq; ++k) {
-      NamedItem c{M::coordinate_names[static_cast<std::size_t>(k)], ""};
-      for (const auto& hc : h.coordinates)
-        if (hc.name == c.name) c.doc = hc.doc;
-      coordinates_.push_back(std::move(c));
-    }
-    for (int k = 0; k < M::n_contacts; ++k) {
-      NamedItem c{M::contact_names[static_cast<std::size_t>(k)], ""};
-      for (const auto& hc : h.contacts)
-        if (hc.name == c.name) c.doc = hc.doc;
-      contacts_.push_back(std::move(c));
-    }
-    const Params defaults{};
-    for (int i = 0; i < M::n_params; ++i) {
-      ParameterInfo p;
-      p.name = M::param_names[static_cast<std::size_t>(i)];
-      p.value = defaults.*M::param_members[static_cast<std::size_t>(i)];
-      p.value_text = fmt::format("{}", p.value);
-      for (const auto& hp : h.parameters)
-        if (hp.name == p.name) {
-          p.doc = hp.doc;
-          p.value_text = hp.value_text;
-        }
-      parameters_.push_back(std::move(p));
-    }
-    for (const auto& hp : h.parameters)
-      if (hp.baked) parameters_.push_back(hp);
+  /// Everything the CLI shows comes from M's constants: names, docs, every
+  /// parameter of the model file (runtime or baked) and the pinned feet.
+  ModelAdapter() : description_(M::description) {
+    for (const char* c : M::pinned_contacts) permanent_.emplace_back(c);
+    for (int k = 0; k < M::nq; ++k)
+      coordinates_.push_back({M::coordinate_names[static_cast<std::size_t>(k)], M::coordinate_docs[static_cast<std::size_t>(k)]});
+    for (int k = 0; k < M::n_contacts; ++k) contacts_.push_back({M::contact_names[static_cast<std::size_t>(k)], ""});
+    // runtime parameters first, in Params order (the order ParameterValues uses), then the baked ones
+    for (int i = 0; i < M::n_params; ++i)
+      for (const auto& mp : M::parameters)
+        if (std::string_view(mp.name) == M::param_names[static_cast<std::size_t>(i)])
+          parameters_.push_back({mp.name, false, mp.value, mp.value_text, mp.doc});
+    for (const auto& mp : M::parameters)
+      if (mp.baked) parameters_.push_back({mp.name, true, mp.value, mp.value_text, mp.doc});
   }
 
   std::string_view name() const override { return M::name; }

@@ -1,7 +1,6 @@
 // The registry of the compiled-in models: one ModelAdapter per model of
-// TRIPODYN_BUILT_MODELS (the X-macro TRIPODYN_CLI_MODELS and the header
-// comment blocks come from cli_models.hpp, written at build time by
-// tripodyn_cli_embed).
+// TRIPODYN_BUILT_MODELS (the X-macro TRIPODYN_CLI_MODELS and the model
+// headers come from cli_models.hpp, written by CMake at configure time).
 
 #include "model_registry.hpp"
 
@@ -13,21 +12,9 @@
 
 namespace tripodyn::cli {
 
-namespace {
-
-/// Feet that are always on the ground but are not contacts of the model:
-/// tripod12 is rooted at foot A, pinned at the world origin
-/// (models/tripod12.yaml; its contacts are foot_B and foot_C only).
-std::vector<std::string> permanent_contacts_of(std::string_view model) {
-  if (model == "tripod12") return {"foot_A"};
-  return {};
-}
-
-}  // namespace
-
 const std::vector<const Model*>& models() {
 #define TRIPODYN_CLI_ADAPTER(m) \
-  static const ModelAdapter<tripodyn::models::m> adapter_##m(embedded::m##_header_comment, permanent_contacts_of(#m));
+  static const ModelAdapter<tripodyn::models::m> adapter_##m;
   TRIPODYN_CLI_MODELS(TRIPODYN_CLI_ADAPTER)
 #undef TRIPODYN_CLI_ADAPTER
 #define TRIPODYN_CLI_POINTER(m) &adapter_##m,

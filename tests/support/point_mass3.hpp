@@ -32,6 +32,22 @@ struct point_mass3 {
   };
   static constexpr std::array<const char*, n_params> param_names{"g", "m"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::m};
+  // The metadata a generated header carries (docs/generated-code.md), as if
+  // the model file had made `k` and a long-valued `w` baked.
+  static constexpr const char* description = "a free point mass";
+  static constexpr std::array<const char*, nq> coordinate_docs{"world x", "", "world z, up"};
+  static constexpr std::array<const char*, 0> pinned_contacts{};
+  struct ParameterInfo {
+    const char* name;
+    const char* value_text;
+    double value;
+    bool baked;
+    const char* doc;
+  };
+  static constexpr std::array<ParameterInfo, 4> parameters{{{"g", "9.81", 9.81, false, "gravity"},
+                                                            {"k", "3.5", 3.5, true, "spring constant"},
+                                                            {"m", "2.0", 2.0, false, "point mass"},
+                                                            {"w", "sqrt(2)/2 + pi/12 + 1/1000", 0.9651, true, "a long value"}}};
 
   struct Trig {
     std::array<double, n_trig> s, c;

@@ -92,6 +92,9 @@ struct ModelSpec {
   std::vector<Frame> frames;
   std::vector<Body> bodies;
   std::vector<Contact> contacts;
+  /// Feet always on the ground that are not contacts of the model (a root
+  /// foot pinned at the world origin, as tripod12's foot A).
+  std::vector<std::string> pinned_contacts;
 
   /// Values of every parameter symbol at its default (runtime ones too).
   GiNaC::exmap default_values() const;
