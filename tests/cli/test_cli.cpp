@@ -3,7 +3,7 @@
 // expectations derived independently of the program:
 //   * pendulum2: thesis eq. 3.17/3.18, D = diag(m, m d^2),
 //     C qd = (-m d phi1dot^2, 2 m d ddot phi1dot), g = (m g cos phi1, -m g d sin phi1);
-//   * leg3: the closed-form foot position of /work/shared/models.md §1
+//   * leg3: the closed-form foot position (thesis eq. 3.4 shifted by r, as in docs/thesis-errata.md)
 //     (x = r + rho cos q1, y = rho sin q1, z = -(d2 sin q2 + d3 sin(q2+q3)),
 //     rho = d1 + d2 cos q2 + d3 cos(q2+q3)) and finite differences of it;
 //   * consistency laws: D symmetric, tau = D qdd + C qd + g, C qd = C * qd,
