@@ -135,55 +135,42 @@ Peer make_peer() {
     return kdl_peer::TreePeer::tripod12();
   }
 }
-template <class M, class Peer>
-void kdl_mass_matrix(benchmark::State& st) {
+// One loop for every KDL quantity, as for the emitted ones.
+template <class M, class Peer, class Out, class Call>
+void kdl_loop(benchmark::State& st, Call call) {
   const Inputs<M> in(1);
   Peer peer = make_peer<M, Peer>();
-  Matrix<M> D;
+  Out out;
   for (auto _ : st) {
-    peer.mass_matrix(in.q.data(), D.data());
-    benchmark::DoNotOptimize(D.data());
+    call(peer, in, out.data());
+    benchmark::DoNotOptimize(out.data());
   }
+}
+template <class M, class Peer>
+void kdl_mass_matrix(benchmark::State& st) {
+  kdl_loop<M, Peer, Matrix<M>>(st, [](Peer& k, const Inputs<M>& in, double* D) { k.mass_matrix(in.q.data(), D); });
 }
 template <class M, class Peer>
 void kdl_coriolis_vector(benchmark::State& st) {
-  const Inputs<M> in(1);
-  Peer peer = make_peer<M, Peer>();
-  Vector<M> out;
-  for (auto _ : st) {
-    peer.coriolis_vector(in.q.data(), in.qd.data(), out.data());
-    benchmark::DoNotOptimize(out.data());
-  }
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) {
+    k.coriolis_vector(in.q.data(), in.qd.data(), out);
+  });
 }
 template <class M, class Peer>
 void kdl_gravity(benchmark::State& st) {
-  const Inputs<M> in(1);
-  Peer peer = make_peer<M, Peer>();
-  Vector<M> out;
-  for (auto _ : st) {
-    peer.gravity(in.q.data(), out.data());
-    benchmark::DoNotOptimize(out.data());
-  }
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) { k.gravity(in.q.data(), out); });
 }
 template <class M, class Peer>
 void kdl_inverse_dynamics(benchmark::State& st) {
-  const Inputs<M> in(1);
-  Peer peer = make_peer<M, Peer>();
-  Vector<M> out;
-  for (auto _ : st) {
-    peer.inverse_dynamics(in.q.data(), in.qd.data(), in.qdd.data(), out.data());
-    benchmark::DoNotOptimize(out.data());
-  }
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) {
+    k.inverse_dynamics(in.q.data(), in.qd.data(), in.qdd.data(), out);
+  });
 }
 template <class M, class Peer>
 void kdl_forward_dynamics(benchmark::State& st) {
-  const Inputs<M> in(1);
-  Peer peer = make_peer<M, Peer>();
-  Vector<M> out;
-  for (auto _ : st) {
-    peer.forward_dynamics(in.q.data(), in.qd.data(), in.tau.data(), out.data());
-    benchmark::DoNotOptimize(out.data());
-  }
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) {
+    k.forward_dynamics(in.q.data(), in.qd.data(), in.tau.data(), out);
+  });
 }
 
 #define TRIPODYN_BENCH_MODEL(M, label, Peer)                                                          \

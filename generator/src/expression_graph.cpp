@@ -98,19 +98,10 @@ int ExpressionGraph::constant(double v) {
 std::pair<double, int> ExpressionGraph::split(int id) const {
   const Node& n = node(id);
   if (n.op == Op::Constant) return {n.value, -1};
-  if (n.op == Op::Mul) {
-    for (int a : n.args)
-      if (node(a).op == Op::Constant) {
-        std::vector<int> rest;
-        for (int b : n.args)
-          if (b != a) rest.push_back(b);
-        // a product is interned with its factors, so its rest is known only if interned too
-        std::string key = fmt::format("{}|{}|{}|", static_cast<int>(Op::Mul), std::bit_cast<std::uint64_t>(0.0), "");
-        if (rest.size() == 1) return {node(a).value, rest[0]};
-        for (int b : rest) key += std::to_string(b) + ",";
-        auto it = interned_.find(key);
-        if (it != interned_.end()) return {node(a).value, it->second};
-      }
+  // make_product() builds every product with a coefficient as {body, constant}
+  if (n.op == Op::Mul && n.args.size() == 2) {
+    if (node(n.args[0]).op == Op::Constant) return {node(n.args[0]).value, n.args[1]};
+    if (node(n.args[1]).op == Op::Constant) return {node(n.args[1]).value, n.args[0]};
   }
   return {1.0, id};
 }
