@@ -1,10 +1,11 @@
 // ns per call of the emitted functions and of the runtime algorithms built
-// on them, beside Orocos KDL on the same robots (names "<model>/<quantity>/<impl>").
+// on them, beside Orocos KDL on the same robots (names "<model>/<quantity>/<impl>";
+// "+trig": the sines and cosines of q are computed inside the timed call, as
+// KDL does, so those rows compare like with like).
 
 #include <benchmark/benchmark.h>
 
-#include <random>
-
+#include "bench_workspace.hpp"
 #include "kdl_peer.hpp"
 #include "leg3.hpp"
 #include "tripod12.hpp"
@@ -17,96 +18,57 @@ namespace {
 
 using namespace tripodyn;
 
-template <class M>
-struct Inputs {
-  Vector<M> q, qd, qdd, tau;
-  explicit Inputs(unsigned seed) {
-    std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> u(-0.8, 0.8);
-    for (int i = 0; i < M::nq; ++i) {
-      q[i] = u(rng);
-      qd[i] = u(rng);
-      qdd[i] = u(rng);
-      tau[i] = u(rng);
-    }
-    if constexpr (std::is_same_v<M, models::tripod12>) q[1] = 0.7;  // away from the foot-angle singularity
-  }
-};
+using bench::Emitted;
+using bench::Workspace;
+using bench::workspace;
 
 // ---- emitted ------------------------------------------------------------
-// Every emitted function gets the same loop: precomputed Trig (shared by all
-// functions at one q, timed on its own as "trig"), output kept alive.
-template <class M, class Out, class Call>
-void emitted_loop(benchmark::State& st, Call call) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  typename M::Trig t;
-  M::trig(in.q.data(), t);
-  Out out;
+// Every emitted function gets the same loop, twice: with the sines and
+// cosines precomputed (a caller that evaluates several functions at one q
+// computes them once) and with M::trig in the timed call ("+trig").
+// Inputs and outputs live in the static aligned workspace, not on this stack.
+template <class M, int F, bool with_trig>
+void emitted(benchmark::State& st) {
+  auto& w = workspace<M>();
   for (auto _ : st) {
-    call(in, t, p, out.data());
-    benchmark::DoNotOptimize(out.data());
+    if constexpr (with_trig) {
+      M::trig(w.q.data(), w.trig_out);
+      Emitted<M>::all[F].fn(w, w.trig_out);
+    } else {
+      Emitted<M>::all[F].fn(w, w.trig);
+    }
+    benchmark::DoNotOptimize(w.out);
     benchmark::ClobberMemory();
   }
 }
 template <class M>
-void mass_matrix(benchmark::State& st) {
-  emitted_loop<M, Matrix<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* D) {
-    M::mass_matrix(t, in.q.data(), p, D);
-  });
-}
-template <class M>
-void coriolis_vector(benchmark::State& st) {
-  emitted_loop<M, Vector<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* out) {
-    M::coriolis_vector(t, in.q.data(), in.qd.data(), p, out);
-  });
-}
-template <class M>
-void gravity(benchmark::State& st) {
-  emitted_loop<M, Vector<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* out) {
-    M::gravity(t, in.q.data(), p, out);
-  });
-}
-template <class M>
-void inverse_dynamics(benchmark::State& st) {
-  emitted_loop<M, Vector<M>>(st, [](const Inputs<M>& in, const auto& t, const auto& p, double* out) {
-    M::inverse_dynamics(t, in.q.data(), in.qd.data(), in.qdd.data(), p, out);
-  });
-}
-template <class M>
 void forward_dynamics(benchmark::State& st) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  ForwardDynamicsData<M> data;
+  auto& w = workspace<M>();
   for (auto _ : st) {
-    tripodyn::forward_dynamics<M>(p, in.q, in.qd, in.tau, data);
-    benchmark::DoNotOptimize(data.qdd.data());
+    bench::runtime_forward_dynamics<M>(w);
+    benchmark::DoNotOptimize(w.fd.qdd.data());
     benchmark::ClobberMemory();
   }
 }
 template <class M>
 void contact_jacobians(benchmark::State& st) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  Eigen::Matrix<double, 3, M::nq> J;
+  auto& w = workspace<M>();
   for (auto _ : st) {
-    typename M::Trig t;
-    M::trig(in.q.data(), t);
+    M::trig(w.q.data(), w.trig_out);
     for (int k = 0; k < M::n_contacts; ++k) {
-      M::contact_jacobian(k, t, in.q.data(), p, J.data());
-      benchmark::DoNotOptimize(J.data());
+      M::contact_jacobian(k, w.trig_out, w.q.data(), w.params, w.out);
+      benchmark::DoNotOptimize(w.out);
     }
     benchmark::ClobberMemory();
   }
 }
 template <class M>
 void impact_map(benchmark::State& st) {
-  const Inputs<M> in(1);
-  const typename M::Params p;
-  ImpactData<M> data;
+  auto& w = workspace<M>();
+  static ImpactData<M> data;
   const auto S = ContactSet<M>::all();
   for (auto _ : st) {
-    tripodyn::impact_map<M>(p, in.q, in.qd, S, 0.0, data);
+    tripodyn::impact_map<M>(w.params, w.q, w.qd, S, 0.0, data);
     benchmark::DoNotOptimize(data.qd_plus.data());
     benchmark::ClobberMemory();
   }
@@ -114,12 +76,10 @@ void impact_map(benchmark::State& st) {
 
 template <class M>
 void trig(benchmark::State& st) {
-  const Inputs<M> in(1);
-  typename M::Trig t;
+  auto& w = workspace<M>();
   for (auto _ : st) {
-    M::trig(in.q.data(), t);
-    benchmark::DoNotOptimize(t.s.data());
-    benchmark::DoNotOptimize(t.c.data());
+    M::trig(w.q.data(), w.trig_out);
+    benchmark::DoNotOptimize(&w.trig_out);
     benchmark::ClobberMemory();
   }
 }
@@ -138,7 +98,7 @@ Peer make_peer() {
 // One loop for every KDL quantity, as for the emitted ones.
 template <class M, class Peer, class Out, class Call>
 void kdl_loop(benchmark::State& st, Call call) {
-  const Inputs<M> in(1);
+  const auto& in = workspace<M>();
   Peer peer = make_peer<M, Peer>();
   Out out;
   for (auto _ : st) {
@@ -148,45 +108,53 @@ void kdl_loop(benchmark::State& st, Call call) {
 }
 template <class M, class Peer>
 void kdl_mass_matrix(benchmark::State& st) {
-  kdl_loop<M, Peer, Matrix<M>>(st, [](Peer& k, const Inputs<M>& in, double* D) { k.mass_matrix(in.q.data(), D); });
+  kdl_loop<M, Peer, Matrix<M>>(st, [](Peer& k, const Workspace<M>& in, double* D) { k.mass_matrix(in.q.data(), D); });
 }
 template <class M, class Peer>
 void kdl_coriolis_vector(benchmark::State& st) {
-  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) {
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Workspace<M>& in, double* out) {
     k.coriolis_vector(in.q.data(), in.qd.data(), out);
   });
 }
 template <class M, class Peer>
 void kdl_gravity(benchmark::State& st) {
-  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) { k.gravity(in.q.data(), out); });
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Workspace<M>& in, double* out) { k.gravity(in.q.data(), out); });
 }
 template <class M, class Peer>
 void kdl_inverse_dynamics(benchmark::State& st) {
-  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) {
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Workspace<M>& in, double* out) {
     k.inverse_dynamics(in.q.data(), in.qd.data(), in.qdd.data(), out);
   });
 }
 template <class M, class Peer>
 void kdl_forward_dynamics(benchmark::State& st) {
-  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Inputs<M>& in, double* out) {
+  kdl_loop<M, Peer, Vector<M>>(st, [](Peer& k, const Workspace<M>& in, double* out) {
     k.forward_dynamics(in.q.data(), in.qd.data(), in.tau.data(), out);
   });
 }
 
+// Emitted<M>::all order: mass_matrix, coriolis_vector, gravity, nonlinear_effects,
+// inverse_dynamics, mass_matrix_and_nonlinear_effects
+#define TRIPODYN_BENCH_EMITTED(M, label, F, quantity)                                 \
+  BENCHMARK(emitted<models::M, F, false>)->Name(label "/" quantity "/emitted");        \
+  BENCHMARK(emitted<models::M, F, true>)->Name(label "/" quantity "+trig/emitted");
+
 #define TRIPODYN_BENCH_MODEL(M, label, Peer)                                                          \
   BENCHMARK(trig<models::M>)->Name(label "/trig (sin, cos of q)/emitted");                             \
-  BENCHMARK(mass_matrix<models::M>)->Name(label "/mass_matrix/emitted");                               \
-  BENCHMARK(coriolis_vector<models::M>)->Name(label "/coriolis_vector/emitted");                       \
-  BENCHMARK(gravity<models::M>)->Name(label "/gravity/emitted");                                       \
-  BENCHMARK(inverse_dynamics<models::M>)->Name(label "/inverse_dynamics/emitted");                     \
-  BENCHMARK(forward_dynamics<models::M>)->Name(label "/forward_dynamics/emitted");                     \
-  BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians/emitted");                   \
-  BENCHMARK(impact_map<models::M>)->Name(label "/impact_map_all_feet/emitted");                         \
-  BENCHMARK(kdl_mass_matrix<models::M, Peer>)->Name(label "/mass_matrix/kdl");                         \
-  BENCHMARK(kdl_coriolis_vector<models::M, Peer>)->Name(label "/coriolis_vector/kdl");                 \
-  BENCHMARK(kdl_gravity<models::M, Peer>)->Name(label "/gravity/kdl");                                 \
-  BENCHMARK(kdl_inverse_dynamics<models::M, Peer>)->Name(label "/inverse_dynamics/kdl");               \
-  BENCHMARK(kdl_forward_dynamics<models::M, Peer>)->Name(label "/forward_dynamics/kdl");
+  TRIPODYN_BENCH_EMITTED(M, label, 0, "mass_matrix")                                                  \
+  TRIPODYN_BENCH_EMITTED(M, label, 1, "coriolis_vector")                                              \
+  TRIPODYN_BENCH_EMITTED(M, label, 2, "gravity")                                                      \
+  TRIPODYN_BENCH_EMITTED(M, label, 3, "nonlinear_effects")                                            \
+  TRIPODYN_BENCH_EMITTED(M, label, 4, "inverse_dynamics")                                             \
+  TRIPODYN_BENCH_EMITTED(M, label, 5, "mass_matrix_and_nonlinear_effects")                            \
+  BENCHMARK(forward_dynamics<models::M>)->Name(label "/forward_dynamics+trig/emitted");                \
+  BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians+trig/emitted");              \
+  BENCHMARK(impact_map<models::M>)->Name(label "/impact_map_all_feet+trig/emitted");                   \
+  BENCHMARK(kdl_mass_matrix<models::M, Peer>)->Name(label "/mass_matrix+trig/kdl");                    \
+  BENCHMARK(kdl_coriolis_vector<models::M, Peer>)->Name(label "/coriolis_vector+trig/kdl");            \
+  BENCHMARK(kdl_gravity<models::M, Peer>)->Name(label "/gravity+trig/kdl");                            \
+  BENCHMARK(kdl_inverse_dynamics<models::M, Peer>)->Name(label "/inverse_dynamics+trig/kdl");          \
+  BENCHMARK(kdl_forward_dynamics<models::M, Peer>)->Name(label "/forward_dynamics+trig/kdl");
 
 TRIPODYN_BENCH_MODEL(leg3, "leg3", kdl_peer::Leg3Peer)
 TRIPODYN_BENCH_MODEL(tripod15, "tripod15", kdl_peer::TreePeer)

@@ -1,81 +1,75 @@
 // Calls one emitted function (or runtime algorithm) `calls` times, for
-// valgrind --tool=callgrind: instruction counts, unlike times, do not depend
-// on what else the machine is doing. Driven by bench/instruction-counts.sh.
-//   instruction_counts <model> <function> <calls>
+// valgrind --tool=callgrind: instruction counts and simulated cache misses,
+// unlike times, do not depend on what else the machine is doing. Driven by
+// bench/instruction-counts.sh.
+//   instruction_counts <model> <function>[+trig] <calls>
+//   instruction_counts --list
+// "<function>+trig" computes the sines and cosines inside the measured call;
+// plain "<function>" gets them precomputed.
 
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
-#include <random>
+#include <string>
 
+#include "bench_workspace.hpp"
 #include "leg3.hpp"
 #include "tripod12.hpp"
 #include "tripod15.hpp"
-#include "tripodyn/forward_dynamics.hpp"
 
 namespace {
 
-enum class Fn { trig, mass_matrix, coriolis_vector, gravity, inverse_dynamics, forward_dynamics };
+using namespace tripodyn;
+using bench::Workspace;
 
-// noinline wrapper: the callgrind toggle names it; the switch costs a few instructions
+// noinline: the callgrind toggle names it
 template <class M>
-__attribute__((noinline)) void measured_call(Fn fn, const tripodyn::Vector<M>& q, const tripodyn::Vector<M>& qd,
-                                             const typename M::Trig& t, const typename M::Params& p,
-                                             tripodyn::ForwardDynamicsData<M>& fd, double* out) {
-  switch (fn) {
-    case Fn::trig: {
-      typename M::Trig t2;
-      M::trig(q.data(), t2);
-      out[0] = t2.s[0];
-      break;
-    }
-    case Fn::mass_matrix: M::mass_matrix(t, q.data(), p, out); break;
-    case Fn::coriolis_vector: M::coriolis_vector(t, q.data(), qd.data(), p, out); break;
-    case Fn::gravity: M::gravity(t, q.data(), p, out); break;
-    case Fn::inverse_dynamics: M::inverse_dynamics(t, q.data(), qd.data(), qd.data(), p, out); break;
-    case Fn::forward_dynamics: tripodyn::forward_dynamics<M>(p, q, qd, qd, fd); break;
+__attribute__((noinline)) void measured_call(int fn, bool with_trig, Workspace<M>& w) {
+  if (fn == -1) {  // trig alone
+    M::trig(w.q.data(), w.trig_out);
+  } else if (fn == -2) {
+    bench::runtime_forward_dynamics<M>(w);
+  } else if (with_trig) {
+    M::trig(w.q.data(), w.trig_out);
+    bench::Emitted<M>::all[fn].fn(w, w.trig_out);
+  } else {
+    bench::Emitted<M>::all[fn].fn(w, w.trig);
   }
 }
 
-Fn parse_function(const char* fn) {
-  const char* names[] = {"trig", "mass_matrix", "coriolis_vector", "gravity", "inverse_dynamics", "forward_dynamics"};
-  for (int i = 0; i < 6; ++i)
-    if (!std::strcmp(fn, names[i])) return static_cast<Fn>(i);
-  std::fprintf(stderr, "unknown function %s\n", fn);
-  std::exit(2);
-}
-
 template <class M>
-int run(const char* name, long calls) {
-  const Fn fn = parse_function(name);
-  std::mt19937_64 rng(1);
-  std::uniform_real_distribution<double> u(-0.8, 0.8);
-  tripodyn::Vector<M> q, qd;
-  for (int i = 0; i < M::nq; ++i) {
-    q[i] = u(rng);
-    qd[i] = u(rng);
+int run(std::string name, long calls) {
+  const bool with_trig = name.size() > 5 && name.substr(name.size() - 5) == "+trig";
+  if (with_trig) name.resize(name.size() - 5);
+  int fn = name == "trig" ? -1 : name == "forward_dynamics" ? -2 : -3;
+  for (int i = 0; fn == -3 && i < static_cast<int>(std::size(bench::Emitted<M>::all)); ++i)
+    if (name == bench::Emitted<M>::all[i].name) fn = i;
+  if (fn == -3) {
+    std::fprintf(stderr, "unknown function %s\n", name.c_str());
+    return 2;
   }
-  if constexpr (std::is_same_v<M, tripodyn::models::tripod12>) q[1] = 0.7;
-  typename M::Trig t;
-  M::trig(q.data(), t);
-  const typename M::Params p;
-  tripodyn::ForwardDynamicsData<M> fd;
-  static double out[M::nq * M::nq];
-  for (long i = 0; i < calls; ++i) measured_call<M>(fn, q, qd, t, p, fd, out);
-  return out[0] > 1e300 ? 1 : 0;
+  auto& w = bench::workspace<M>();
+  for (long i = 0; i < calls; ++i) measured_call<M>(fn, with_trig, w);
+  return w.out[0] > 1e300 ? 1 : 0;
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  if (argc == 2 && !std::strcmp(argv[1], "--list")) {
+    std::printf("trig\n");
+    for (const auto& e : bench::Emitted<models::leg3>::all) std::printf("%s\n%s+trig\n", e.name, e.name);
+    std::printf("forward_dynamics\n");
+    return 0;
+  }
   if (argc != 4) {
-    std::fprintf(stderr, "usage: instruction_counts <leg3|tripod15|tripod12> <function> <calls>\n");
+    std::fprintf(stderr, "usage: instruction_counts <leg3|tripod15|tripod12> <function>[+trig] <calls> | --list\n");
     return 2;
   }
   const long calls = std::atol(argv[3]);
-  if (!std::strcmp(argv[1], "leg3")) return run<tripodyn::models::leg3>(argv[2], calls);
-  if (!std::strcmp(argv[1], "tripod15")) return run<tripodyn::models::tripod15>(argv[2], calls);
-  if (!std::strcmp(argv[1], "tripod12")) return run<tripodyn::models::tripod12>(argv[2], calls);
+  if (!std::strcmp(argv[1], "leg3")) return run<models::leg3>(argv[2], calls);
+  if (!std::strcmp(argv[1], "tripod15")) return run<models::tripod15>(argv[2], calls);
+  if (!std::strcmp(argv[1], "tripod12")) return run<models::tripod12>(argv[2], calls);
   std::fprintf(stderr, "unknown model %s\n", argv[1]);
   return 2;
 }

@@ -1,0 +1,85 @@
+#pragma once
+// Inputs and outputs of the measured calls, in one static, cache-line-aligned
+// block per model: never on the benchmark loop's stack, where a different
+// frame layout alone moved tripod15's mass matrix from 141 to 382 ns.
+// Shared by the timing benchmarks and the callgrind driver so both measure
+// the same layout.
+
+#include <random>
+#include <type_traits>
+
+#include "tripod12.hpp"
+#include "tripodyn/forward_dynamics.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn::bench {
+
+template <class M>
+struct alignas(64) Workspace {
+  alignas(64) Vector<M> q, qd, qdd, tau;
+  alignas(64) typename M::Trig trig;           ///< sin/cos of q, for the "without trig" calls
+  alignas(64) typename M::Trig trig_out;       ///< written by the "with trig" calls
+  alignas(64) double out[M::nq * M::nq * 2];   ///< the output of any call (room for two nq x nq)
+  alignas(64) typename M::Params params;
+  alignas(64) ForwardDynamicsData<M> fd;
+};
+
+/// The block of model M, filled once from a fixed seed: q, qd, qdd, tau
+/// uniform in [-0.8, 0.8] (tripod12 away from its foot-angle singularity).
+template <class M>
+Workspace<M>& workspace() {
+  static Workspace<M>* w = [] {
+    static Workspace<M> block;
+    std::mt19937_64 rng(1);
+    std::uniform_real_distribution<double> u(-0.8, 0.8);
+    for (int i = 0; i < M::nq; ++i) {
+      block.q[i] = u(rng);
+      block.qd[i] = u(rng);
+      block.qdd[i] = u(rng);
+      block.tau[i] = u(rng);
+    }
+    if constexpr (std::is_same_v<M, models::tripod12>) block.q[1] = 0.7;
+    M::trig(block.q.data(), block.trig);
+    return &block;
+  }();
+  return *w;
+}
+
+/// The emitted functions measured, each called on the workspace with the
+/// sines and cosines `t` (precomputed, or computed in the same call).
+template <class M>
+struct Emitted {
+  using Trig = typename M::Trig;
+  using W = Workspace<M>;
+  static void mass_matrix(W& w, const Trig& t) { M::mass_matrix(t, w.q.data(), w.params, w.out); }
+  static void coriolis_vector(W& w, const Trig& t) { M::coriolis_vector(t, w.q.data(), w.qd.data(), w.params, w.out); }
+  static void gravity(W& w, const Trig& t) { M::gravity(t, w.q.data(), w.params, w.out); }
+  static void nonlinear_effects(W& w, const Trig& t) {
+    M::nonlinear_effects(t, w.q.data(), w.qd.data(), w.params, w.out);
+  }
+  static void inverse_dynamics(W& w, const Trig& t) {
+    M::inverse_dynamics(t, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out);
+  }
+  static void mass_matrix_and_nonlinear_effects(W& w, const Trig& t) {
+    M::mass_matrix_and_nonlinear_effects(t, w.q.data(), w.qd.data(), w.params, w.out, w.out + M::nq * M::nq);
+  }
+  using Fn = void (*)(W&, const Trig&);
+  struct Entry {
+    const char* name;
+    Fn fn;
+  };
+  static constexpr Entry all[] = {{"mass_matrix", mass_matrix},
+                                  {"coriolis_vector", coriolis_vector},
+                                  {"gravity", gravity},
+                                  {"nonlinear_effects", nonlinear_effects},
+                                  {"inverse_dynamics", inverse_dynamics},
+                                  {"mass_matrix_and_nonlinear_effects", mass_matrix_and_nonlinear_effects}};
+};
+
+/// The runtime's forward dynamics (trig, D and h, factorisation, solve).
+template <class M>
+void runtime_forward_dynamics(Workspace<M>& w) {
+  tripodyn::forward_dynamics<M>(w.params, w.q, w.qd, w.tau, w.fd);
+}
+
+}  // namespace tripodyn::bench
