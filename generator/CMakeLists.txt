@@ -1,5 +1,12 @@
 # The generator: model file -> kinematic tree -> symbolic dynamics (GiNaC)
 # -> expression graph (CSE) -> emitted C++. Only this folder uses GiNaC.
+
+# The sincos kernel is a real header (the tests include it) and a string of
+# the generator (the emitter copies it into each generated .cpp).
+set(TRIPODYN_SINCOS_KERNEL ${CMAKE_CURRENT_SOURCE_DIR}/data/tripodyn_sincos.inc)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIPODYN_SINCOS_KERNEL})
+file(READ ${TRIPODYN_SINCOS_KERNEL} TRIPODYN_SINCOS_KERNEL_TEXT)
+configure_file(src/sincos_kernel.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp @ONLY)
 add_library(tripodyn_gen_lib STATIC
   src/model_parser.cpp
   src/symbolic_tree.cpp
@@ -13,7 +20,8 @@ add_library(tripodyn_gen_lib STATIC
   src/derive.cpp
   src/expression_graph.cpp
   src/emit_cpp.cpp
-  src/text_files.cpp)
+  src/text_files.cpp
+  ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp)
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)

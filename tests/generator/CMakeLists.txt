@@ -7,6 +7,7 @@
 #   tripodyn_determinism_tests   byte-identical output across processes, and
 #                                tripodyn-gen --check on the committed generated/
 # Both run the binary, so they depend on it and get its path at compile time.
+#   tripodyn_sincos_tests        the vectorised sincos kernel vs std::sin, std::cos
 tripodyn_add_test(tripodyn_model_parser_tests
   SOURCES test_model_parser.cpp
   LIBS tripodyn_gen_lib)
@@ -19,3 +20,10 @@ tripodyn_add_test(tripodyn_determinism_tests
 target_compile_definitions(tripodyn_determinism_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
 add_dependencies(tripodyn_determinism_tests tripodyn-gen)
 target_compile_options(tripodyn_determinism_tests PRIVATE -Wall -Wextra)
+
+# The vectorised sincos kernel the emitter copies into every generated .cpp,
+# tested as that very file (generator/data/tripodyn_sincos.inc).
+tripodyn_add_test(tripodyn_sincos_tests
+  SOURCES test_sincos_kernel.cpp)
+target_include_directories(tripodyn_sincos_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
+target_compile_options(tripodyn_sincos_tests PRIVATE -Wall -Wextra)

@@ -1,0 +1,159 @@
+// The vectorised sincos that every generated M::trig uses
+// (generator/data/tripodyn_sincos.inc, included here as the very file the
+// emitter copies into each generated .cpp): within 1 ulp of std::sin and
+// std::cos everywhere, bit-exact signs of zero, NaN for NaN and infinities.
+
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <catch2/catch.hpp>
+
+namespace kernel {
+#include "tripodyn_sincos.inc"
+}
+
+namespace {
+
+/// Distance in units in the last place between two doubles of the same sign
+/// (the bit patterns, ordered as integers), 0 for two NaNs.
+std::uint64_t ulps_apart(double a, double b) {
+  if (std::isnan(a) && std::isnan(b)) return 0;
+  if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<std::uint64_t>::max();
+  auto ordered = [](double x) {
+    const auto bits = std::bit_cast<std::int64_t>(x);
+    return bits < 0 ? std::numeric_limits<std::int64_t>::min() - bits : bits;
+  };
+  const std::int64_t d = ordered(a) - ordered(b);
+  return static_cast<std::uint64_t>(d < 0 ? -d : d);
+}
+
+struct Comparison {
+  std::uint64_t worst = 0;
+  double worst_at = 0;
+  long differing = 0;  ///< results not bit-identical to the library's
+  long count = 0;
+};
+
+/// Runs the kernel on `angles` in blocks of N and compares with the library.
+template <int N>
+Comparison compare(const std::vector<double>& angles) {
+  Comparison c;
+  double x[N], s[N], co[N];
+  for (std::size_t i0 = 0; i0 < angles.size(); i0 += N) {
+    for (int i = 0; i < N; ++i) x[i] = angles[(i0 + static_cast<std::size_t>(i)) % angles.size()];
+    kernel::tripodyn_sincos<N>(x, s, co);
+    for (int i = 0; i < N; ++i) {
+      for (const auto& [got, want] : {std::pair{s[i], std::sin(x[i])}, std::pair{co[i], std::cos(x[i])}}) {
+        const std::uint64_t u = ulps_apart(got, want);
+        if (u > c.worst) {
+          c.worst = u;
+          c.worst_at = x[i];
+        }
+        c.differing += u != 0;
+        ++c.count;
+      }
+    }
+  }
+  return c;
+}
+
+}  // namespace
+
+TEST_CASE("sincos kernel: within 1 ulp of the library on a dense grid and at random", "[sincos]") {
+  std::vector<double> grid;
+  SECTION("dense grid over [-4 pi, 4 pi]") {
+    for (double x = -4 * M_PI; x <= 4 * M_PI; x += 1.0 / 65536) grid.push_back(x);
+  }
+  SECTION("uniform over the fast range [-2^16, 2^16]") {
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-65536.0, 65536.0);
+    for (int i = 0; i < 1'000'000; ++i) grid.push_back(u(rng));
+  }
+  SECTION("magnitudes from 1e-310 (subnormal) to 1e4, both signs") {
+    for (double e = -310; e <= 4; e += 0.001) {
+      grid.push_back(std::pow(10.0, e));
+      grid.push_back(-std::pow(10.0, e));
+    }
+  }
+  const Comparison c = compare<12>(grid);
+  INFO("worst " << c.worst << " ulp at x = " << c.worst_at);
+  CHECK(c.worst <= 1);
+  CHECK(c.count == 2 * static_cast<long>(grid.size() + (12 - grid.size() % 12) % 12));
+}
+
+TEST_CASE("sincos kernel: is its own code, not a call of the library", "[sincos]") {
+  // Were every lane taken by the library fallback, the tests above would
+  // prove nothing about the polynomials: some last bits must differ.
+  std::vector<double> grid;
+  for (double x = -3; x <= 3; x += 1e-4) grid.push_back(x);
+  const Comparison c = compare<4>(grid);
+  CHECK(c.worst <= 1);
+  CHECK(c.differing > 0);
+  CHECK(c.differing < c.count / 10);
+}
+
+TEST_CASE("sincos kernel: multiples of pi/2 and their neighbours", "[sincos]") {
+  // The range reduction's hardest inputs: x close to k pi/2, where x - k pi/2
+  // cancels. The doubles nearest to k pi/2 and up to 8 ulps either side.
+  std::vector<double> grid;
+  for (int k = -45000; k <= 45000; ++k) {
+    double x = k * (M_PI / 2);
+    for (int step = 0; step < 8; ++step) x = std::nextafter(x, -INFINITY);
+    for (int step = 0; step <= 16; ++step, x = std::nextafter(x, INFINITY)) grid.push_back(x);
+  }
+  const Comparison c = compare<8>(grid);
+  INFO("worst " << c.worst << " ulp at x = " << c.worst_at);
+  CHECK(c.worst <= 1);
+}
+
+TEST_CASE("sincos kernel: large |x| around and beyond the fast range equals the library", "[sincos]") {
+  std::vector<double> grid;
+  for (double x0 : {65536.0, 65536.5, 1e5, 1e6, 823550.0, 1e9, 1e15, 1e22, 0x1p1000, 1.7976931348623157e308}) {
+    double x = x0;
+    for (int step = 0; step < 20; ++step, x = std::nextafter(x, INFINITY)) {
+      grid.push_back(x);
+      grid.push_back(-x);
+    }
+  }
+  const Comparison c = compare<4>(grid);
+  INFO("worst " << c.worst << " ulp at x = " << c.worst_at);
+  CHECK(c.worst <= 1);
+}
+
+TEST_CASE("sincos kernel: signed zeros, NaN and infinities, mixed with ordinary lanes", "[sincos]") {
+  const double nan = std::numeric_limits<double>::quiet_NaN(), inf = std::numeric_limits<double>::infinity();
+  double x[8] = {-0.0, 0.0, nan, inf, -inf, 0.5, -2.0, 1e300};
+  double s[8], c[8];
+  kernel::tripodyn_sincos<8>(x, s, c);
+  CHECK(std::bit_cast<std::uint64_t>(s[0]) == std::bit_cast<std::uint64_t>(-0.0));  // sin(-0) = -0
+  CHECK(std::bit_cast<std::uint64_t>(s[1]) == std::bit_cast<std::uint64_t>(0.0));
+  CHECK(c[0] == 1.0);
+  CHECK(c[1] == 1.0);
+  for (int i : {2, 3, 4}) {
+    CHECK(std::isnan(s[i]));
+    CHECK(std::isnan(c[i]));
+  }
+  CHECK(ulps_apart(s[5], std::sin(0.5)) <= 1);
+  CHECK(ulps_apart(c[6], std::cos(-2.0)) <= 1);
+  CHECK(s[7] == std::sin(1e300));
+  CHECK(c[7] == std::cos(1e300));
+}
+
+TEST_CASE("sincos kernel: any block length, lanes independent", "[sincos]") {
+  // Lane i's result does not depend on its neighbours (a block of 3, the
+  // same angles in a block of 5 shifted by one).
+  double x3[3] = {0.3, -1.7, 2.9}, s3[3], c3[3];
+  double x5[5] = {1e10, 0.3, -1.7, 2.9, -0.0}, s5[5], c5[5];
+  kernel::tripodyn_sincos<3>(x3, s3, c3);
+  kernel::tripodyn_sincos<5>(x5, s5, c5);
+  for (int i = 0; i < 3; ++i) {
+    CHECK(std::bit_cast<std::uint64_t>(s3[i]) == std::bit_cast<std::uint64_t>(s5[i + 1]));
+    CHECK(std::bit_cast<std::uint64_t>(c3[i]) == std::bit_cast<std::uint64_t>(c5[i + 1]));
+    CHECK(ulps_apart(s3[i], std::sin(x3[i])) <= 1);
+    CHECK(ulps_apart(c3[i], std::cos(x3[i])) <= 1);
+  }
+}
