@@ -20,7 +20,7 @@ struct alignas(64) Workspace {
   alignas(64) typename M::Trig trig;           ///< sin/cos of q, for the "without trig" calls
   alignas(64) typename M::Trig trig_out;       ///< written by the "with trig" calls
   alignas(64) double out[M::nq * M::nq * 2];   ///< the output of any call (room for two nq x nq)
-  alignas(64) typename M::Params params;
+  alignas(64) typename M::Constants params = M::constants(typename M::Params{});  ///< once per parameter set
   alignas(64) ForwardDynamicsData<M> fd;
 };
 

@@ -16,75 +16,89 @@ void leg3::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {
   t.c[2] = std::cos(q[2]);
 }
 
+leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
+  Constants k;
+  k.g = p.g;
+  k.r = p.r;
+  k.d1 = p.d1;
+  k.d2 = p.d2;
+  k.d3 = p.d3;
+  k.m1 = p.m1;
+  k.m2 = p.m2;
+  k.m3 = p.m3;
+  k.t = p.t;
+  return k;
+}
+
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 28 add, 58 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D) {
-  const double x0 = p.m3 * p.d3;
-  const double x1 = x0 * t.s[2];
-  const double x2 = p.m2 + p.m3;
-  const double x3 = x0 * t.c[2];
-  const double x4 = 0.5 * p.m2 * p.d2 - 0.5 * x3;
-  const double x5 = p.d1 * p.d1;
-  const double x6 = p.t * p.t;
-  const double x7 = p.m3 * x6;
-  const double x8 = 0.08333333333333333 * x7 + 0.3333333333333333 * p.d3 * p.d3 * p.m3;
-  const double x9 = (0.16666666666666666 * t.s[2] * t.c[2] * x7 - t.s[2] * x8 * t.c[2]) - 0.5 * x1 * p.d2;
-  const double x10 = 2.0 * p.d2 * x4;
-  const double x11 = p.d2 * p.d2;
-  const double x12 = -x2 * x11;
-  const double x13 = 0.3333333333333333 * p.m2 * x11;
-  const double x14 = p.m2 * x6;
-  const double x15 = 0.08333333333333333 * x14;
-  const double x16 = t.s[2] * t.s[2];
-  const double x17 = t.c[2] * t.c[2];
-  const double x18 = t.c[1] * (t.s[1] * x9 - t.c[1] * (x10 + x12 - (x13 + x15 + (0.16666666666666666 * x16 * x7 + x8 * x17)))) + t.s[1] * (t.c[1] * x9 + t.s[1] * ((0.16666666666666666 * x17 * x7 + x16 * x8) + 0.16666666666666666 * x14));
-  const double x19 = 2.0 * p.d1 * ((t.c[1] * (x2 * p.d2 - x4) - 0.5 * t.s[1] * x1) - 0.5 * p.d1 * p.m1) + x5 * (x2 + p.m1) + (0.08333333333333333 * p.m1 * x6 + x18 + 0.3333333333333333 * x5 * p.m1);
-  const double x20 = 0.5 * p.d2 * x3 + x8;
-  D[0] = x19;
+void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
+  const double x0 = k.t * k.t;
+  const double x1 = k.m3 * x0;
+  const double x2 = 0.3333333333333333 * k.m3 * k.d3 * k.d3 + 0.08333333333333333 * x1;
+  const double x3 = k.m3 * k.d3;
+  const double x4 = t.s[2] * x3;
+  const double x5 = (x2 * t.s[2] * t.c[2] - 0.16666666666666666 * t.s[2] * t.c[2] * x1) + 0.5 * k.d2 * x4;
+  const double x6 = t.s[2] * t.s[2];
+  const double x7 = t.c[2] * t.c[2];
+  const double x8 = x0 * k.m2;
+  const double x9 = k.d2 * k.d2;
+  const double x10 = 0.3333333333333333 * k.m2 * x9;
+  const double x11 = 0.08333333333333333 * x8;
+  const double x12 = k.m3 + k.m2;
+  const double x13 = x12 * x9;
+  const double x14 = x3 * t.c[2];
+  const double x15 = 0.5 * x14 - 0.5 * k.d2 * k.m2;
+  const double x16 = 2.0 * k.d2 * x15;
+  const double x17 = (t.c[1] * x5 - t.s[1] * ((x2 * x6 + 0.16666666666666666 * x7 * x1) + 0.16666666666666666 * x8)) * t.s[1] + (t.s[1] * x5 - ((x10 + (x2 * x7 + 0.16666666666666666 * x6 * x1) + x11) + x13 + x16) * t.c[1]) * t.c[1];
+  const double x18 = k.d1 * k.d1;
+  const double x19 = 2.0 * k.d1 * (0.5 * k.d1 * k.m1 + (0.5 * t.s[1] * x4 - (x15 + k.d2 * x12) * t.c[1])) - (0.08333333333333333 * x0 * k.m1 + 0.3333333333333333 * k.m1 * x18 - x17) - (k.m1 + x12) * x18;
+  const double x20 = 0.5 * x14 * k.d2 + x2;
+  D[0] = -x19;
   D[1] = 0.0;
   D[2] = 0.0;
   D[3] = 0.0;
-  D[4] = -(x10 + x12 - (x13 + x8 + x15));
+  D[4] = (x2 + x10 + x11) + x13 + x16;
   D[5] = x20;
   D[6] = 0.0;
   D[7] = x20;
-  D[8] = x8;
+  D[8] = x2;
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 30 add, 88 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* C) {
-  const double x0 = p.t * p.t;
-  const double x1 = p.m3 * x0;
-  const double x2 = t.s[2] * t.c[2] * x1;
-  const double x3 = 0.08333333333333333 * x1 + 0.3333333333333333 * p.d3 * p.d3 * p.m3;
-  const double x4 = t.s[2] * x3 * t.c[2];
-  const double x5 = 0.3333333333333333 * x2 - 2.0 * x4;
-  const double x6 = p.m3 * p.d3;
-  const double x7 = x6 * t.c[2];
-  const double x8 = t.s[2] * (0.16666666666666666 * t.s[2] * x1 - t.s[2] * x3) + t.c[2] * (x3 * t.c[2] - 0.16666666666666666 * t.c[2] * x1);
-  const double x9 = x6 * t.s[2];
-  const double x10 = x9 * p.d2;
-  const double x11 = 0.5 * x9 * t.c[1];
-  const double x12 = (t.s[1] * t.s[1] * x5 + 2.0 * t.s[1] * (0.5 * p.d2 * x7 + x8) * t.c[1] + (x10 - x5) * t.c[1] * t.c[1]) + 2.0 * p.d1 * (x11 + 0.5 * t.s[1] * x7);
-  const double x13 = p.m2 + p.m3;
-  const double x14 = 0.5 * p.m2 * p.d2 - 0.5 * x7;
-  const double x15 = (0.16666666666666666 * x2 - x4) - 0.5 * x10;
-  const double x16 = p.d2 * p.d2;
-  const double x17 = p.m2 * x0;
-  const double x18 = t.s[2] * t.s[2];
-  const double x19 = t.c[2] * t.c[2];
-  const double x20 = 2.0 * p.d2 * x14 - x13 * x16 - (0.3333333333333333 * p.m2 * x16 + 0.08333333333333333 * x17 + (0.16666666666666666 * x18 * x1 + x3 * x19));
-  const double x21 = 2.0 * t.c[1] * (t.c[1] * x15 + t.s[1] * ((0.16666666666666666 * x19 * x1 + x18 * x3) + 0.16666666666666666 * x17));
-  const double x22 = (x21 - 2.0 * t.s[1] * (t.s[1] * x15 - t.c[1] * x20)) - 2.0 * (x11 + t.s[1] * (x13 * p.d2 - x14)) * p.d1;
-  const double x23 = x22 * qd[0];
-  const double x24 = x12 * qd[0];
-  const double x25 = x10 * qd[2];
-  const double x26 = 0.5 * qd[1] * x10;
-  C[0] = -(0.5 * x12 * qd[2] - 0.5 * qd[1] * x22);
-  C[1] = -0.5 * x23;
+void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
+  const double x0 = k.t * k.t;
+  const double x1 = k.m3 * x0;
+  const double x2 = 0.3333333333333333 * k.m3 * k.d3 * k.d3 + 0.08333333333333333 * x1;
+  const double x3 = x2 * t.s[2] * t.c[2];
+  const double x4 = t.s[2] * t.c[2] * x1;
+  const double x5 = k.m3 * k.d3;
+  const double x6 = t.s[2] * x5;
+  const double x7 = k.d2 * x6;
+  const double x8 = (x3 - 0.16666666666666666 * x4) + 0.5 * x7;
+  const double x9 = t.s[2] * t.s[2];
+  const double x10 = t.c[2] * t.c[2];
+  const double x11 = x0 * k.m2;
+  const double x12 = 2.0 * (t.c[1] * x8 - t.s[1] * ((x2 * x9 + 0.16666666666666666 * x10 * x1) + 0.16666666666666666 * x11)) * t.c[1];
+  const double x13 = k.d2 * k.d2;
+  const double x14 = k.m3 + k.m2;
+  const double x15 = x5 * t.c[2];
+  const double x16 = 0.5 * x15 - 0.5 * k.d2 * k.m2;
+  const double x17 = (0.3333333333333333 * k.m2 * x13 + (x2 * x10 + 0.16666666666666666 * x9 * x1) + 0.08333333333333333 * x11) + x14 * x13 + 2.0 * k.d2 * x16;
+  const double x18 = 0.5 * x6 * t.c[1];
+  const double x19 = (x12 - 2.0 * t.s[1] * (t.s[1] * x8 - x17 * t.c[1])) + 2.0 * k.d1 * (x18 + (x16 + k.d2 * x14) * t.s[1]);
+  const double x20 = 2.0 * x3 - 0.3333333333333333 * x4;
+  const double x21 = t.c[2] * (0.16666666666666666 * t.c[2] * x1 - x2 * t.c[2]) + t.s[2] * (x2 * t.s[2] - 0.16666666666666666 * t.s[2] * x1);
+  const double x22 = 2.0 * k.d1 * (x18 + 0.5 * x15 * t.s[1]) + (t.c[1] * t.c[1] * (x7 + x20) + 2.0 * (0.5 * x15 * k.d2 - x21) * t.s[1] * t.c[1] - t.s[1] * t.s[1] * x20);
+  const double x23 = x19 * qd[0];
+  const double x24 = x22 * qd[0];
+  const double x25 = x7 * qd[2];
+  const double x26 = 0.5 * qd[1] * x7;
+  C[0] = -(0.5 * x19 * qd[1] + 0.5 * x22 * qd[2]);
+  C[1] = 0.5 * x23;
   C[2] = 0.5 * x24;
-  C[3] = 0.5 * x23;
+  C[3] = -0.5 * x23;
   C[4] = -0.5 * x25;
   C[5] = x26;
   C[6] = -0.5 * x24;
@@ -94,61 +108,61 @@ void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 56 add, 143 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* Cqd) {
-  const double x0 = t.s[1] * qd[0];
-  const double x1 = t.c[1] * qd[0];
-  const double x2 = x0 * t.c[2] + x1 * t.s[2];
-  const double x3 = x0 * qd[1];
-  const double x4 = x1 * qd[1];
-  const double x5 = qd[2] * x2 + x3 * t.c[2] + t.s[2] * x4;
-  const double x6 = qd[1] * p.d2;
-  const double x7 = x3 * p.d2 + x0 * x6;
-  const double x8 = qd[1] + qd[2];
-  const double x9 = x8 * p.d3;
-  const double x10 = x7 + x9 * x2 + x5 * p.d3;
-  const double x11 = p.m3 * x8 * p.d3;
-  const double x12 = 0.5 * x5 * p.m3 * p.d3 + 0.5 * x11 * x2 - p.m3 * x10;
-  const double x13 = p.t * p.t;
-  const double x14 = 4.0 * p.d3 * p.d3 * p.m3 + p.m3 * x13;
-  const double x15 = x8 * x14;
-  const double x16 = p.m3 * x2 * x13;
-  const double x17 = 0.08333333333333333 * x15 * x2 + 0.08333333333333333 * x5 * x14 - 0.5 * p.m3 * x10 * p.d3 - 0.16666666666666666 * x8 * x16;
-  const double x18 = x12 * p.d3 - x17;
-  const double x19 = 4.0 * p.m2 * p.d2 * p.d2 + p.m2 * x13;
-  const double x20 = x19 * x1;
-  const double x21 = x19 * qd[1];
-  const double x22 = x0 * t.s[2] - x1 * t.c[2];
-  const double x23 = x14 * x22;
-  const double x24 = 0.16666666666666666 * p.m3 * (x3 * t.s[2] + x22 * qd[2] - t.c[2] * x4) * x13 + 0.08333333333333333 * x15 * x22 - 0.08333333333333333 * x8 * x23;
-  const double x25 = t.s[2] * x18 + (0.08333333333333333 * qd[1] * x20 - 0.16666666666666666 * p.m2 * x4 * x13 - 0.08333333333333333 * x21 * x1) + x24 * t.c[2];
-  const double x26 = x12 - (x7 * p.m2 - 0.5 * x0 * p.m2 * qd[1] * p.d2 - 0.5 * p.m2 * x3 * p.d2);
-  const double x27 = x0 * p.m2 * x13;
-  const double x28 = 0.08333333333333333 * x19 * x3 + 0.08333333333333333 * x21 * x0 - 0.16666666666666666 * qd[1] * x27 - 0.5 * x7 * p.m2 * p.d2;
-  const double x29 = x1 * p.d2;
-  const double x30 = p.d1 * qd[0] * qd[0];
-  const double x31 = x0 * x29 + t.s[1] * x30;
-  const double x32 = p.m3 * x22 * p.d3;
-  const double x33 = x22 * p.d3;
-  const double x34 = x30 * t.c[1] + qd[1] * x6 + x1 * x29;
-  const double x35 = (x34 * t.s[2] + t.c[2] * x31) - x33 * x2;
-  const double x36 = 0.5 * x2 * x32 + p.m3 * x35;
-  const double x37 = -((0.08333333333333333 * x23 * x2 + 0.5 * p.m3 * p.d3 * x35 - 0.16666666666666666 * x22 * x16) - p.d3 * x36);
-  const double x38 = t.c[2] * x36 + (((t.s[2] * x31 - x34 * t.c[2]) - x8 * x9 - x33 * x22) * p.m3 + 0.5 * x8 * x11 + 0.5 * x22 * x32) * t.s[2] - (0.5 * x0 * x1 * p.m2 * p.d2 - p.m2 * x31);
-  const double x39 = ((0.08333333333333333 * x0 * x20 - 0.16666666666666666 * x1 * x27 - 0.5 * p.m2 * p.d2 * x31) + x37) + x38 * p.d2;
-  Cqd[0] = (t.c[1] * (p.d2 * x26 - (x24 * t.s[2] + x28 - t.c[2] * x18)) - x25 * t.s[1]) + p.d1 * x26;
-  Cqd[1] = x39;
-  Cqd[2] = x37;
+void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
+  const double x0 = t.c[1] * qd[0];
+  const double x1 = k.t * k.t;
+  const double x2 = x1 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
+  const double x3 = x0 * x2;
+  const double x4 = qd[1] * x2;
+  const double x5 = x0 * qd[1];
+  const double x6 = t.s[1] * qd[0];
+  const double x7 = x6 * qd[1];
+  const double x8 = x6 * t.s[2] - x0 * t.c[2];
+  const double x9 = qd[1] + qd[2];
+  const double x10 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x1;
+  const double x11 = x9 * x10;
+  const double x12 = x8 * x10;
+  const double x13 = 0.16666666666666666 * k.m3 * x1 * (x7 * t.s[2] + x8 * qd[2] - t.c[2] * x5) + 0.08333333333333333 * x11 * x8 - 0.08333333333333333 * x9 * x12;
+  const double x14 = x6 * t.c[2] + x0 * t.s[2];
+  const double x15 = qd[2] * x14 + x7 * t.c[2] + t.s[2] * x5;
+  const double x16 = qd[1] * k.d2;
+  const double x17 = x6 * x16 + x7 * k.d2;
+  const double x18 = x9 * k.d3;
+  const double x19 = x17 + x15 * k.d3 + x18 * x14;
+  const double x20 = k.m3 * x9 * k.d3;
+  const double x21 = 0.5 * k.m3 * x15 * k.d3 + 0.5 * x20 * x14 - k.m3 * x19;
+  const double x22 = k.m3 * x1 * x14;
+  const double x23 = 0.08333333333333333 * x11 * x14 + 0.08333333333333333 * x15 * x10 - 0.5 * k.m3 * x19 * k.d3 - 0.16666666666666666 * x22 * x9;
+  const double x24 = x21 * k.d3 - x23;
+  const double x25 = (0.08333333333333333 * x0 * x4 + 0.16666666666666666 * x1 * k.m2 * x5 - 0.08333333333333333 * x3 * qd[1]) - x13 * t.c[2] - t.s[2] * x24;
+  const double x26 = x21 + (0.5 * x7 * k.d2 * k.m2 + 0.5 * x6 * qd[1] * k.d2 * k.m2 - x17 * k.m2);
+  const double x27 = x6 * x1 * k.m2;
+  const double x28 = 0.08333333333333333 * x7 * x2 + 0.08333333333333333 * x6 * x4 - 0.16666666666666666 * qd[1] * x27 - 0.5 * x17 * k.d2 * k.m2;
+  const double x29 = k.d1 * qd[0] * qd[0];
+  const double x30 = x0 * k.d2;
+  const double x31 = t.s[1] * x29 + x6 * x30;
+  const double x32 = x8 * k.d3;
+  const double x33 = x0 * x30 + x16 * qd[1] + t.c[1] * x29;
+  const double x34 = x14 * x32 - (t.s[2] * x33 + x31 * t.c[2]);
+  const double x35 = k.m3 * x8 * k.d3;
+  const double x36 = k.m3 * x34 - 0.5 * x35 * x14;
+  const double x37 = x36 * k.d3 + (0.08333333333333333 * x12 * x14 - 0.5 * k.m3 * k.d3 * x34 - 0.16666666666666666 * x22 * x8);
+  const double x38 = t.s[2] * (k.m3 * ((t.c[2] * x33 - x31 * t.s[2]) + x18 * x9 + x8 * x32) - 0.5 * x9 * x20 - 0.5 * x35 * x8) + x36 * t.c[2] - (k.m2 * x31 - 0.5 * x6 * x0 * k.d2 * k.m2);
+  const double x39 = ((0.16666666666666666 * x0 * x27 + 0.5 * k.d2 * k.m2 * x31 - 0.08333333333333333 * x6 * x3) + x37) + x38 * k.d2;
+  Cqd[0] = (x25 * t.s[1] + (x26 * k.d2 + (t.c[2] * x24 - x28 - x13 * t.s[2])) * t.c[1]) + x26 * k.d1;
+  Cqd[1] = -x39;
+  Cqd[2] = -x37;
 }
 
 // g(q) = dP/dq
 // 7 add, 19 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* g) {
-  const double x0 = t.s[1] * p.g;
-  const double x1 = t.c[1] * p.g;
-  const double x2 = x1 * t.c[2] - t.s[2] * x0;
-  const double x3 = p.m3 * x2;
-  const double x4 = x3 * p.d3 - 0.5 * p.m3 * x2 * p.d3;
-  const double x5 = -((x4 - 0.5 * x1 * p.m2 * p.d2) + p.d2 * (x1 * p.m2 + t.s[2] * p.m3 * (x1 * t.s[2] + t.c[2] * x0) + x3 * t.c[2]));
+void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
+  const double x0 = t.c[1] * k.g;
+  const double x1 = t.s[1] * k.g;
+  const double x2 = t.c[2] * x0 - t.s[2] * x1;
+  const double x3 = k.m3 * x2;
+  const double x4 = x3 * k.d3 - 0.5 * k.m3 * x2 * k.d3;
+  const double x5 = -((x4 - 0.5 * k.d2 * k.m2 * x0) + k.d2 * (k.m2 * x0 + k.m3 * (t.s[2] * x0 + t.c[2] * x1) * t.s[2] + x3 * t.c[2]));
   g[0] = 0.0;
   g[1] = x5;
   g[2] = -x4;
@@ -156,303 +170,303 @@ void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double
 
 // h = C(q, qd) qd + g(q)
 // 58 add, 145 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* h) {
-  const double x0 = t.s[1] * qd[0];
-  const double x1 = t.c[1] * qd[0];
-  const double x2 = x0 * t.c[2] + x1 * t.s[2];
-  const double x3 = x0 * qd[1];
-  const double x4 = x1 * qd[1];
-  const double x5 = qd[2] * x2 + x3 * t.c[2] + t.s[2] * x4;
-  const double x6 = qd[1] * p.d2;
-  const double x7 = x3 * p.d2 + x0 * x6;
-  const double x8 = qd[1] + qd[2];
-  const double x9 = x8 * p.d3;
-  const double x10 = x7 + x9 * x2 + x5 * p.d3;
-  const double x11 = p.m3 * x8 * p.d3;
-  const double x12 = 0.5 * x5 * p.m3 * p.d3 + 0.5 * x11 * x2 - p.m3 * x10;
-  const double x13 = p.t * p.t;
-  const double x14 = 4.0 * p.d3 * p.d3 * p.m3 + p.m3 * x13;
-  const double x15 = x8 * x14;
-  const double x16 = p.m3 * x2 * x13;
-  const double x17 = 0.08333333333333333 * x15 * x2 + 0.08333333333333333 * x5 * x14 - 0.5 * p.m3 * x10 * p.d3 - 0.16666666666666666 * x8 * x16;
-  const double x18 = x12 * p.d3 - x17;
-  const double x19 = 4.0 * p.m2 * p.d2 * p.d2 + p.m2 * x13;
-  const double x20 = x19 * x1;
-  const double x21 = x19 * qd[1];
-  const double x22 = x0 * t.s[2] - x1 * t.c[2];
-  const double x23 = x14 * x22;
-  const double x24 = 0.16666666666666666 * p.m3 * (x3 * t.s[2] + x22 * qd[2] - t.c[2] * x4) * x13 + 0.08333333333333333 * x15 * x22 - 0.08333333333333333 * x8 * x23;
-  const double x25 = t.s[2] * x18 + (0.08333333333333333 * qd[1] * x20 - 0.16666666666666666 * p.m2 * x4 * x13 - 0.08333333333333333 * x21 * x1) + x24 * t.c[2];
-  const double x26 = x12 - (x7 * p.m2 - 0.5 * x0 * p.m2 * qd[1] * p.d2 - 0.5 * p.m2 * x3 * p.d2);
-  const double x27 = x0 * p.m2 * x13;
-  const double x28 = 0.08333333333333333 * x19 * x3 + 0.08333333333333333 * x21 * x0 - 0.16666666666666666 * qd[1] * x27 - 0.5 * x7 * p.m2 * p.d2;
-  const double x29 = p.m3 * x22 * p.d3;
-  const double x30 = p.d1 * qd[0] * qd[0];
-  const double x31 = x1 * p.d2;
-  const double x32 = x0 * x31 - (t.c[1] * p.g - t.s[1] * x30);
-  const double x33 = qd[1] * x6 + (x30 * t.c[1] + t.s[1] * p.g) + x1 * x31;
-  const double x34 = x22 * p.d3;
-  const double x35 = (x32 * t.c[2] + t.s[2] * x33) - x34 * x2;
-  const double x36 = 0.5 * x2 * x29 + p.m3 * x35;
-  const double x37 = x36 * t.c[2] + (p.m3 * ((x32 * t.s[2] - t.c[2] * x33) - x8 * x9 - x34 * x22) + 0.5 * x8 * x11 + 0.5 * x22 * x29) * t.s[2] + (p.m2 * x32 - 0.5 * x0 * x1 * p.m2 * p.d2);
-  const double x38 = x36 * p.d3 + (0.16666666666666666 * x22 * x16 - 0.5 * p.m3 * x35 * p.d3 - 0.08333333333333333 * x23 * x2);
-  const double x39 = p.d2 * x37 - ((0.16666666666666666 * x1 * x27 + 0.5 * p.m2 * x32 * p.d2 - 0.08333333333333333 * x0 * x20) - x38);
-  h[0] = (t.c[1] * (p.d2 * x26 - (x24 * t.s[2] + x28 - t.c[2] * x18)) - x25 * t.s[1]) + p.d1 * x26;
-  h[1] = x39;
-  h[2] = x38;
+void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
+  const double x0 = t.c[1] * qd[0];
+  const double x1 = k.t * k.t;
+  const double x2 = x1 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
+  const double x3 = x0 * x2;
+  const double x4 = qd[1] * x2;
+  const double x5 = x0 * qd[1];
+  const double x6 = t.s[1] * qd[0];
+  const double x7 = x6 * qd[1];
+  const double x8 = x6 * t.s[2] - x0 * t.c[2];
+  const double x9 = qd[1] + qd[2];
+  const double x10 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x1;
+  const double x11 = x9 * x10;
+  const double x12 = x8 * x10;
+  const double x13 = 0.16666666666666666 * k.m3 * x1 * (x7 * t.s[2] + x8 * qd[2] - t.c[2] * x5) + 0.08333333333333333 * x11 * x8 - 0.08333333333333333 * x9 * x12;
+  const double x14 = x6 * t.c[2] + x0 * t.s[2];
+  const double x15 = qd[2] * x14 + x7 * t.c[2] + t.s[2] * x5;
+  const double x16 = qd[1] * k.d2;
+  const double x17 = x6 * x16 + x7 * k.d2;
+  const double x18 = x9 * k.d3;
+  const double x19 = x17 + x15 * k.d3 + x18 * x14;
+  const double x20 = k.m3 * x9 * k.d3;
+  const double x21 = 0.5 * k.m3 * x15 * k.d3 + 0.5 * x20 * x14 - k.m3 * x19;
+  const double x22 = k.m3 * x1 * x14;
+  const double x23 = 0.08333333333333333 * x11 * x14 + 0.08333333333333333 * x15 * x10 - 0.5 * k.m3 * x19 * k.d3 - 0.16666666666666666 * x22 * x9;
+  const double x24 = x21 * k.d3 - x23;
+  const double x25 = (0.08333333333333333 * x0 * x4 + 0.16666666666666666 * x1 * k.m2 * x5 - 0.08333333333333333 * x3 * qd[1]) - x13 * t.c[2] - t.s[2] * x24;
+  const double x26 = x21 + (0.5 * x7 * k.d2 * k.m2 + 0.5 * x6 * qd[1] * k.d2 * k.m2 - x17 * k.m2);
+  const double x27 = x6 * x1 * k.m2;
+  const double x28 = 0.08333333333333333 * x7 * x2 + 0.08333333333333333 * x6 * x4 - 0.16666666666666666 * qd[1] * x27 - 0.5 * x17 * k.d2 * k.m2;
+  const double x29 = k.d1 * qd[0] * qd[0];
+  const double x30 = x0 * k.d2;
+  const double x31 = (t.s[1] * x29 - t.c[1] * k.g) + x6 * x30;
+  const double x32 = x0 * x30 + x16 * qd[1] + (t.c[1] * x29 + t.s[1] * k.g);
+  const double x33 = x8 * k.d3;
+  const double x34 = x14 * x33 - (t.c[2] * x31 + t.s[2] * x32);
+  const double x35 = k.m3 * x8 * k.d3;
+  const double x36 = k.m3 * x34 - 0.5 * x35 * x14;
+  const double x37 = t.c[2] * x36 - (k.m2 * x31 - 0.5 * x6 * x0 * k.d2 * k.m2) - t.s[2] * (0.5 * x9 * x20 + k.m3 * ((t.s[2] * x31 - t.c[2] * x32) - x8 * x33 - x18 * x9) + 0.5 * x35 * x8);
+  const double x38 = k.d3 * x36 + (0.08333333333333333 * x12 * x14 - 0.5 * k.m3 * x34 * k.d3 - 0.16666666666666666 * x22 * x8);
+  const double x39 = k.d2 * x37 + ((0.16666666666666666 * x0 * x27 + 0.5 * k.d2 * k.m2 * x31 - 0.08333333333333333 * x6 * x3) + x38);
+  h[0] = (x25 * t.s[1] + (x26 * k.d2 + (t.c[2] * x24 - x28 - x13 * t.s[2])) * t.c[1]) + x26 * k.d1;
+  h[1] = -x39;
+  h[2] = -x38;
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 73 add, 173 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* tau) {
-  const double x0 = p.d1 * qdd[0];
+void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
+  const double x0 = k.d1 * qdd[0];
   const double x1 = t.s[1] * qd[0];
   const double x2 = t.c[1] * qd[0];
   const double x3 = x1 * t.c[2] + x2 * t.s[2];
   const double x4 = qdd[0] * t.c[1] - x1 * qd[1];
   const double x5 = t.s[1] * qdd[0] + x2 * qd[1];
   const double x6 = qd[2] * x3 + t.s[2] * x5 - t.c[2] * x4;
-  const double x7 = qd[1] * p.d2;
-  const double x8 = p.d2 * x4 + x0 - x1 * x7;
-  const double x9 = qd[1] + qd[2];
-  const double x10 = x9 * p.d3;
-  const double x11 = x8 - x6 * p.d3 - x10 * x3;
-  const double x12 = p.m3 * x9 * p.d3;
-  const double x13 = 0.5 * x6 * p.m3 * p.d3 + p.m3 * x11 + 0.5 * x12 * x3;
-  const double x14 = x13 + (x8 * p.m2 + 0.5 * x1 * p.m2 * qd[1] * p.d2 - 0.5 * p.m2 * p.d2 * x4);
-  const double x15 = p.t * p.t;
-  const double x16 = x1 * t.s[2] - x2 * t.c[2];
-  const double x17 = 4.0 * p.d3 * p.d3 * p.m3 + p.m3 * x15;
-  const double x18 = x17 * x16;
-  const double x19 = x9 * x17;
-  const double x20 = 0.08333333333333333 * x19 * x16 - 0.16666666666666666 * p.m3 * x15 * (t.s[2] * x4 + x5 * t.c[2] - x16 * qd[2]) - 0.08333333333333333 * x9 * x18;
-  const double x21 = x1 * p.m2 * x15;
-  const double x22 = 4.0 * p.m2 * p.d2 * p.d2 + p.m2 * x15;
-  const double x23 = x22 * qd[1];
-  const double x24 = 0.16666666666666666 * qd[1] * x21 + 0.08333333333333333 * x22 * x4 - 0.5 * x8 * p.m2 * p.d2 - 0.08333333333333333 * x23 * x1;
-  const double x25 = p.m3 * x3 * x15;
-  const double x26 = 0.16666666666666666 * x9 * x25 - 0.08333333333333333 * x19 * x3 - 0.5 * p.m3 * x11 * p.d3 - 0.08333333333333333 * x6 * x17;
-  const double x27 = x13 * p.d3 + x26;
-  const double x28 = x22 * x2;
-  const double x29 = t.c[2] * x20 + t.s[2] * x27 - (0.16666666666666666 * p.m2 * x5 * x15 + 0.08333333333333333 * x23 * x2 - 0.08333333333333333 * qd[1] * x28);
-  const double x30 = (0.08333333333333333 * (4.0 * p.d1 * p.d1 * p.m1 + p.m1 * x15) * qdd[0] - 0.5 * p.d1 * p.m1 * x0) - ((t.s[2] * x20 - x24 - t.c[2] * x27) - x14 * p.d2) * t.c[1] - t.s[1] * x29;
-  const double x31 = p.d1 * qd[0] * qd[0];
-  const double x32 = x2 * p.d2;
-  const double x33 = p.d2 * qdd[1] + x1 * x32 - (t.c[1] * p.g - t.s[1] * x31);
-  const double x34 = qd[1] * x7 + (x31 * t.c[1] + t.s[1] * p.g) + x2 * x32;
-  const double x35 = x16 * p.d3;
-  const double x36 = p.m3 * x16 * p.d3;
+  const double x7 = qd[1] + qd[2];
+  const double x8 = x7 * k.d3;
+  const double x9 = qd[1] * k.d2;
+  const double x10 = x0 + k.d2 * x4 - x1 * x9;
+  const double x11 = x6 * k.d3 + x8 * x3 - x10;
+  const double x12 = k.m3 * x7 * k.d3;
+  const double x13 = k.m3 * x11 - 0.5 * x12 * x3 - 0.5 * k.m3 * x6 * k.d3;
+  const double x14 = x13 - (k.m2 * x10 + 0.5 * x1 * qd[1] * k.d2 * k.m2 - 0.5 * k.d2 * k.m2 * x4);
+  const double x15 = k.t * k.t;
+  const double x16 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x15;
+  const double x17 = x7 * x16;
+  const double x18 = k.m3 * x15 * x3;
+  const double x19 = 0.08333333333333333 * x17 * x3 + 0.08333333333333333 * x6 * x16 - 0.5 * k.m3 * k.d3 * x11 - 0.16666666666666666 * x18 * x7;
+  const double x20 = x13 * k.d3 + x19;
+  const double x21 = x1 * t.s[2] - x2 * t.c[2];
+  const double x22 = x21 * x16;
+  const double x23 = 0.16666666666666666 * k.m3 * x15 * (t.s[2] * x4 + x5 * t.c[2] - x21 * qd[2]) + 0.08333333333333333 * x7 * x22 - 0.08333333333333333 * x17 * x21;
+  const double x24 = x1 * x15 * k.m2;
+  const double x25 = x15 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
+  const double x26 = qd[1] * x25;
+  const double x27 = 0.16666666666666666 * qd[1] * x24 + 0.08333333333333333 * x25 * x4 - 0.5 * k.d2 * k.m2 * x10 - 0.08333333333333333 * x1 * x26;
+  const double x28 = x2 * x25;
+  const double x29 = (0.16666666666666666 * x15 * k.m2 * x5 + 0.08333333333333333 * x2 * x26 - 0.08333333333333333 * x28 * qd[1]) + x23 * t.c[2] + x20 * t.s[2];
+  const double x30 = (k.d2 * x14 - (x23 * t.s[2] + x27 - x20 * t.c[2])) * t.c[1] - (0.08333333333333333 * (4.0 * k.m1 * k.d1 * k.d1 + x15 * k.m1) * qdd[0] - 0.5 * x0 * k.d1 * k.m1) - t.s[1] * x29;
+  const double x31 = x21 * k.d3;
+  const double x32 = k.d1 * qd[0] * qd[0];
+  const double x33 = x2 * k.d2;
+  const double x34 = k.d2 * qdd[1] + (t.s[1] * x32 - t.c[1] * k.g) + x1 * x33;
+  const double x35 = x2 * x33 + x9 * qd[1] + (t.c[1] * x32 + t.s[1] * k.g);
+  const double x36 = k.m3 * x21 * k.d3;
   const double x37 = qdd[2] + qdd[1];
-  const double x38 = x35 * x3 - (t.s[2] * x34 + t.c[2] * x33) - p.d3 * x37;
-  const double x39 = 0.5 * p.m3 * p.d3 * x37 + p.m3 * x38 - 0.5 * x3 * x36;
-  const double x40 = t.s[2] * (0.5 * x9 * x12 + 0.5 * x16 * x36 - p.m3 * ((t.c[2] * x34 - t.s[2] * x33) + x9 * x10 + x35 * x16)) - (0.5 * x1 * x2 * p.m2 * p.d2 + 0.5 * p.m2 * p.d2 * qdd[1] - p.m2 * x33) - x39 * t.c[2];
-  const double x41 = 0.5 * p.m3 * x38 * p.d3 + 0.16666666666666666 * x16 * x25 + 0.08333333333333333 * x17 * x37 - 0.08333333333333333 * x18 * x3;
-  const double x42 = x39 * p.d3 - x41;
-  const double x43 = 0.5 * p.m2 * p.d2 * x33 + 0.16666666666666666 * x2 * x21 - 0.08333333333333333 * x1 * x28 - 0.08333333333333333 * x22 * qdd[1];
-  tau[0] = x30 - p.d1 * ((0.5 * p.d1 * p.m1 * qdd[0] - p.m1 * x0) - x14);
-  tau[1] = -((x42 + x43) - x40 * p.d2);
-  tau[2] = -x42;
+  const double x38 = x3 * x31 - k.d3 * x37 - (x34 * t.c[2] + t.s[2] * x35);
+  const double x39 = 0.5 * k.m3 * k.d3 * x37 + x38 * k.m3 - 0.5 * x36 * x3;
+  const double x40 = (0.5 * x7 * x12 + k.m3 * ((t.s[2] * x34 - t.c[2] * x35) - x21 * x31 - x8 * x7) + 0.5 * x36 * x21) * t.s[2] - t.c[2] * x39 - (0.5 * k.d2 * k.m2 * qdd[1] + 0.5 * x1 * x2 * k.d2 * k.m2 - k.m2 * x34);
+  const double x41 = 0.16666666666666666 * x2 * x24 + 0.5 * k.d2 * k.m2 * x34 - 0.08333333333333333 * x25 * qdd[1] - 0.08333333333333333 * x1 * x28;
+  const double x42 = 0.08333333333333333 * x22 * x3 - 0.5 * x38 * k.m3 * k.d3 - 0.08333333333333333 * x16 * x37 - 0.16666666666666666 * x18 * x21;
+  const double x43 = k.d3 * x39 + x42;
+  tau[0] = -(((0.5 * k.d1 * qdd[0] * k.m1 - x0 * k.m1) + x14) * k.d1 + x30);
+  tau[1] = x40 * k.d2 - (x41 + x43);
+  tau[2] = -x43;
 }
 
 // D(q) and h = C qd + g together, sharing their kinematics
 // 86 add, 196 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  const double x0 = p.m3 * p.d3;
-  const double x1 = x0 * t.s[2];
-  const double x2 = p.m2 + p.m3;
-  const double x3 = x0 * t.c[2];
-  const double x4 = 0.5 * p.m2 * p.d2 - 0.5 * x3;
-  const double x5 = p.d1 * p.d1;
-  const double x6 = p.t * p.t;
-  const double x7 = p.m3 * x6;
-  const double x8 = p.d3 * p.d3 * p.m3;
-  const double x9 = 0.08333333333333333 * x7 + 0.3333333333333333 * x8;
-  const double x10 = (0.16666666666666666 * t.s[2] * t.c[2] * x7 - t.s[2] * x9 * t.c[2]) - 0.5 * x1 * p.d2;
-  const double x11 = 2.0 * p.d2 * x4;
-  const double x12 = p.d2 * p.d2;
-  const double x13 = -x2 * x12;
-  const double x14 = p.m2 * x12;
-  const double x15 = 0.3333333333333333 * x14;
-  const double x16 = p.m2 * x6;
-  const double x17 = 0.08333333333333333 * x16;
-  const double x18 = t.s[2] * t.s[2];
-  const double x19 = t.c[2] * t.c[2];
-  const double x20 = t.c[1] * (t.s[1] * x10 - t.c[1] * (x11 + x13 - (x15 + x17 + (0.16666666666666666 * x18 * x7 + x9 * x19)))) + t.s[1] * (t.c[1] * x10 + t.s[1] * ((0.16666666666666666 * x19 * x7 + x18 * x9) + 0.16666666666666666 * x16));
-  const double x21 = 2.0 * p.d1 * ((t.c[1] * (x2 * p.d2 - x4) - 0.5 * t.s[1] * x1) - 0.5 * p.d1 * p.m1) + x5 * (x2 + p.m1) + (0.08333333333333333 * p.m1 * x6 + x20 + 0.3333333333333333 * x5 * p.m1);
-  const double x22 = 0.5 * p.d2 * x3 + x9;
-  const double x23 = t.s[1] * qd[0];
-  const double x24 = t.c[1] * qd[0];
-  const double x25 = x23 * t.c[2] + x24 * t.s[2];
-  const double x26 = x23 * qd[1];
-  const double x27 = x24 * qd[1];
-  const double x28 = qd[2] * x25 + x26 * t.c[2] + t.s[2] * x27;
-  const double x29 = qd[1] * p.d2;
-  const double x30 = x26 * p.d2 + x23 * x29;
+void leg3::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
+  const double x0 = k.t * k.t;
+  const double x1 = k.m3 * k.d3 * k.d3;
+  const double x2 = k.m3 * x0;
+  const double x3 = 0.3333333333333333 * x1 + 0.08333333333333333 * x2;
+  const double x4 = k.m3 * k.d3;
+  const double x5 = t.s[2] * x4;
+  const double x6 = (x3 * t.s[2] * t.c[2] - 0.16666666666666666 * t.s[2] * t.c[2] * x2) + 0.5 * k.d2 * x5;
+  const double x7 = t.s[2] * t.s[2];
+  const double x8 = t.c[2] * t.c[2];
+  const double x9 = x0 * k.m2;
+  const double x10 = k.d2 * k.d2;
+  const double x11 = k.m2 * x10;
+  const double x12 = 0.3333333333333333 * x11;
+  const double x13 = 0.08333333333333333 * x9;
+  const double x14 = k.m3 + k.m2;
+  const double x15 = x14 * x10;
+  const double x16 = x4 * t.c[2];
+  const double x17 = 0.5 * x16 - 0.5 * k.d2 * k.m2;
+  const double x18 = 2.0 * k.d2 * x17;
+  const double x19 = (t.c[1] * x6 - t.s[1] * ((x3 * x7 + 0.16666666666666666 * x8 * x2) + 0.16666666666666666 * x9)) * t.s[1] + (t.s[1] * x6 - ((x12 + (x3 * x8 + 0.16666666666666666 * x7 * x2) + x13) + x15 + x18) * t.c[1]) * t.c[1];
+  const double x20 = k.d1 * k.d1;
+  const double x21 = 2.0 * k.d1 * (0.5 * k.d1 * k.m1 + (0.5 * t.s[1] * x5 - (x17 + k.d2 * x14) * t.c[1])) - (0.08333333333333333 * x0 * k.m1 + 0.3333333333333333 * k.m1 * x20 - x19) - (k.m1 + x14) * x20;
+  const double x22 = 0.5 * x16 * k.d2 + x3;
+  const double x23 = t.c[1] * qd[0];
+  const double x24 = x9 + 4.0 * x11;
+  const double x25 = x23 * x24;
+  const double x26 = qd[1] * x24;
+  const double x27 = x23 * qd[1];
+  const double x28 = t.s[1] * qd[0];
+  const double x29 = x28 * qd[1];
+  const double x30 = x28 * t.s[2] - x23 * t.c[2];
   const double x31 = qd[1] + qd[2];
-  const double x32 = x31 * p.d3;
-  const double x33 = x30 + x32 * x25 + x28 * p.d3;
-  const double x34 = p.m3 * x31 * p.d3;
-  const double x35 = 0.5 * x28 * p.m3 * p.d3 + 0.5 * x34 * x25 - p.m3 * x33;
-  const double x36 = 4.0 * x8 + x7;
-  const double x37 = x31 * x36;
-  const double x38 = p.m3 * x25 * x6;
-  const double x39 = 0.08333333333333333 * x37 * x25 + 0.08333333333333333 * x28 * x36 - 0.5 * p.m3 * x33 * p.d3 - 0.16666666666666666 * x31 * x38;
-  const double x40 = x35 * p.d3 - x39;
-  const double x41 = 4.0 * x14 + x16;
-  const double x42 = x41 * x24;
-  const double x43 = x41 * qd[1];
-  const double x44 = x23 * t.s[2] - x24 * t.c[2];
-  const double x45 = x36 * x44;
-  const double x46 = 0.16666666666666666 * p.m3 * (x26 * t.s[2] + x44 * qd[2] - t.c[2] * x27) * x6 + 0.08333333333333333 * x37 * x44 - 0.08333333333333333 * x31 * x45;
-  const double x47 = t.s[2] * x40 + (0.08333333333333333 * qd[1] * x42 - 0.16666666666666666 * p.m2 * x27 * x6 - 0.08333333333333333 * x43 * x24) + x46 * t.c[2];
-  const double x48 = x35 - (x30 * p.m2 - 0.5 * x23 * p.m2 * qd[1] * p.d2 - 0.5 * p.m2 * x26 * p.d2);
-  const double x49 = x23 * p.m2 * x6;
-  const double x50 = 0.08333333333333333 * x41 * x26 + 0.08333333333333333 * x43 * x23 - 0.16666666666666666 * qd[1] * x49 - 0.5 * x30 * p.m2 * p.d2;
-  const double x51 = p.m3 * x44 * p.d3;
-  const double x52 = p.d1 * qd[0] * qd[0];
-  const double x53 = x24 * p.d2;
-  const double x54 = x23 * x53 - (t.c[1] * p.g - t.s[1] * x52);
-  const double x55 = qd[1] * x29 + (x52 * t.c[1] + t.s[1] * p.g) + x24 * x53;
-  const double x56 = x44 * p.d3;
-  const double x57 = (x54 * t.c[2] + t.s[2] * x55) - x56 * x25;
-  const double x58 = 0.5 * x25 * x51 + p.m3 * x57;
-  const double x59 = x58 * t.c[2] + (p.m3 * ((x54 * t.s[2] - t.c[2] * x55) - x31 * x32 - x56 * x44) + 0.5 * x31 * x34 + 0.5 * x44 * x51) * t.s[2] + (p.m2 * x54 - 0.5 * x23 * x24 * p.m2 * p.d2);
-  const double x60 = x58 * p.d3 + (0.16666666666666666 * x44 * x38 - 0.5 * p.m3 * x57 * p.d3 - 0.08333333333333333 * x45 * x25);
-  const double x61 = p.d2 * x59 - ((0.16666666666666666 * x24 * x49 + 0.5 * p.m2 * x54 * p.d2 - 0.08333333333333333 * x23 * x42) - x60);
-  D[0] = x21;
+  const double x32 = 4.0 * x1 + x2;
+  const double x33 = x31 * x32;
+  const double x34 = x30 * x32;
+  const double x35 = 0.16666666666666666 * k.m3 * x0 * (x29 * t.s[2] + x30 * qd[2] - t.c[2] * x27) + 0.08333333333333333 * x33 * x30 - 0.08333333333333333 * x31 * x34;
+  const double x36 = x28 * t.c[2] + x23 * t.s[2];
+  const double x37 = qd[2] * x36 + x29 * t.c[2] + t.s[2] * x27;
+  const double x38 = qd[1] * k.d2;
+  const double x39 = x28 * x38 + x29 * k.d2;
+  const double x40 = x31 * k.d3;
+  const double x41 = x39 + x37 * k.d3 + x40 * x36;
+  const double x42 = k.m3 * x31 * k.d3;
+  const double x43 = 0.5 * k.m3 * x37 * k.d3 + 0.5 * x42 * x36 - k.m3 * x41;
+  const double x44 = k.m3 * x0 * x36;
+  const double x45 = 0.08333333333333333 * x33 * x36 + 0.08333333333333333 * x37 * x32 - 0.5 * k.m3 * x41 * k.d3 - 0.16666666666666666 * x44 * x31;
+  const double x46 = x43 * k.d3 - x45;
+  const double x47 = (0.08333333333333333 * x23 * x26 + 0.16666666666666666 * x0 * k.m2 * x27 - 0.08333333333333333 * x25 * qd[1]) - x35 * t.c[2] - t.s[2] * x46;
+  const double x48 = x43 + (0.5 * x29 * k.d2 * k.m2 + 0.5 * x28 * qd[1] * k.d2 * k.m2 - x39 * k.m2);
+  const double x49 = x28 * x0 * k.m2;
+  const double x50 = 0.08333333333333333 * x29 * x24 + 0.08333333333333333 * x28 * x26 - 0.16666666666666666 * qd[1] * x49 - 0.5 * x39 * k.d2 * k.m2;
+  const double x51 = k.d1 * qd[0] * qd[0];
+  const double x52 = x23 * k.d2;
+  const double x53 = (t.s[1] * x51 - t.c[1] * k.g) + x28 * x52;
+  const double x54 = x23 * x52 + x38 * qd[1] + (t.c[1] * x51 + t.s[1] * k.g);
+  const double x55 = x30 * k.d3;
+  const double x56 = x36 * x55 - (t.c[2] * x53 + t.s[2] * x54);
+  const double x57 = k.m3 * x30 * k.d3;
+  const double x58 = k.m3 * x56 - 0.5 * x57 * x36;
+  const double x59 = t.c[2] * x58 - (k.m2 * x53 - 0.5 * x28 * x23 * k.d2 * k.m2) - t.s[2] * (0.5 * x31 * x42 + k.m3 * ((t.s[2] * x53 - t.c[2] * x54) - x30 * x55 - x40 * x31) + 0.5 * x57 * x30);
+  const double x60 = k.d3 * x58 + (0.08333333333333333 * x34 * x36 - 0.5 * k.m3 * x56 * k.d3 - 0.16666666666666666 * x44 * x30);
+  const double x61 = k.d2 * x59 + ((0.16666666666666666 * x23 * x49 + 0.5 * k.d2 * k.m2 * x53 - 0.08333333333333333 * x28 * x25) + x60);
+  D[0] = -x21;
   D[1] = 0.0;
   D[2] = 0.0;
   D[3] = 0.0;
-  D[4] = -(x11 + x13 - (x15 + x9 + x17));
+  D[4] = (x3 + x12 + x13) + x15 + x18;
   D[5] = x22;
   D[6] = 0.0;
   D[7] = x22;
-  D[8] = x9;
-  h[0] = (t.c[1] * (p.d2 * x48 - (x46 * t.s[2] + x50 - t.c[2] * x40)) - x47 * t.s[1]) + p.d1 * x48;
-  h[1] = x61;
-  h[2] = x60;
+  D[8] = x3;
+  h[0] = (x47 * t.s[1] + (x48 * k.d2 + (t.c[2] * x46 - x50 - x35 * t.s[2])) * t.c[1]) + x48 * k.d1;
+  h[1] = -x61;
+  h[2] = -x60;
 }
 
 // K = 1/2 qd^T D(q) qd
 // 26 add, 81 mul, 0 div, 0 sin/cos, 0 sqrt
-double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p) {
-  const double x0 = p.t * p.t;
-  const double x1 = p.d1 * qd[0];
-  const double x2 = 0.041666666666666664 * (4.0 * p.d1 * p.d1 * p.m1 + p.m1 * x0) * qd[0] * qd[0] + 0.5 * p.m1 * x1 * x1 - 0.5 * p.d1 * p.m1 * x1 * qd[0];
-  const double x3 = t.c[1] * qd[0];
-  const double x4 = x3 * p.d2 + x1;
-  const double x5 = qd[1] * p.d2;
-  const double x6 = t.s[1] * qd[0];
-  const double x7 = 4.0 * p.m2 * p.d2 * p.d2 + p.m2 * x0;
-  const double x8 = 0.5 * p.m2 * (x4 * x4 + x5 * x5) + 0.08333333333333333 * x6 * x6 * p.m2 * x0 + 0.041666666666666664 * x3 * x7 * x3 + 0.041666666666666664 * x7 * qd[1] * qd[1] - 0.5 * p.m2 * qd[1] * p.d2 * x5 - 0.5 * x3 * p.m2 * x4 * p.d2;
-  const double x9 = qd[1] + qd[2];
-  const double x10 = t.c[2] * x5 + x9 * p.d3;
-  const double x11 = x6 * t.s[2] - x3 * t.c[2];
-  const double x12 = x4 - x11 * p.d3;
-  const double x13 = t.s[2] * x5;
-  const double x14 = x6 * t.c[2] + x3 * t.s[2];
-  const double x15 = 4.0 * p.d3 * p.d3 * p.m3 + p.m3 * x0;
-  const double x16 = 0.5 * p.m3 * (x10 * x10 + x12 * x12 + x13 * x13) + 0.08333333333333333 * x14 * p.m3 * x14 * x0 + 0.5 * p.m3 * x12 * x11 * p.d3 + 0.041666666666666664 * x9 * x15 * x9 + 0.041666666666666664 * x11 * x15 * x11 - 0.5 * p.m3 * x9 * x10 * p.d3;
-  const double result = x2 + x8 + x16;
+double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
+  const double x0 = qd[1] * k.d2;
+  const double x1 = x0 * t.s[2];
+  const double x2 = qd[1] + qd[2];
+  const double x3 = x2 * k.d3 + x0 * t.c[2];
+  const double x4 = k.d1 * qd[0];
+  const double x5 = t.c[1] * qd[0];
+  const double x6 = x4 + x5 * k.d2;
+  const double x7 = t.s[1] * qd[0];
+  const double x8 = x7 * t.s[2] - x5 * t.c[2];
+  const double x9 = x8 * k.d3 - x6;
+  const double x10 = k.t * k.t;
+  const double x11 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x10;
+  const double x12 = x7 * t.c[2] + x5 * t.s[2];
+  const double x13 = 0.5 * k.m3 * (x1 * x1 + x3 * x3 + x9 * x9) + 0.041666666666666664 * x2 * x2 * x11 + 0.041666666666666664 * x8 * x8 * x11 + 0.08333333333333333 * k.m3 * x10 * x12 * x12 - 0.5 * k.m3 * x3 * x2 * k.d3 - 0.5 * k.m3 * x9 * x8 * k.d3;
+  const double x14 = 0.5 * x4 * x4 * k.m1 + 0.041666666666666664 * (4.0 * k.m1 * k.d1 * k.d1 + x10 * k.m1) * qd[0] * qd[0] - 0.5 * k.d1 * x4 * k.m1 * qd[0];
+  const double x15 = x10 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
+  const double x16 = 0.041666666666666664 * qd[1] * qd[1] * x15 + 0.5 * k.m2 * (x0 * x0 + x6 * x6) + 0.041666666666666664 * x5 * x15 * x5 + 0.08333333333333333 * x7 * x7 * x10 * k.m2 - 0.5 * x0 * qd[1] * k.d2 * k.m2 - 0.5 * x5 * k.d2 * k.m2 * x6;
+  const double result = x13 + x14 + x16;
   return result;
 }
 
 // P = sum of m g z over the bodies
 // 5 add, 14 mul, 0 div, 0 sin/cos, 0 sqrt
-double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p) {
-  const double x0 = t.s[1] * p.g;
-  const double x1 = p.d2 * x0;
-  const double x2 = t.c[1] * p.g * t.s[2] + t.c[2] * x0;
-  const double result = (0.5 * p.m2 * p.d2 * x0 - x1 * p.m2) + (0.5 * p.m3 * x2 * p.d3 - p.m3 * (x1 + x2 * p.d3));
+double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
+  const double x0 = t.s[1] * k.g;
+  const double x1 = t.s[2] * t.c[1] * k.g + t.c[2] * x0;
+  const double x2 = k.d2 * x0;
+  const double result = (0.5 * k.m3 * x1 * k.d3 - k.m3 * (x2 + x1 * k.d3)) - (k.m2 * x2 - 0.5 * k.d2 * k.m2 * x0);
   return result;
 }
 
 // world position of contact foot
 // 9 add, 18 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::contact_foot_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
+void leg3::contact_foot_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.c[0] * t.c[1];
   const double x1 = t.s[0] * t.c[1];
-  pos[0] = (x0 * t.c[2] - t.s[2] * t.s[1] * t.c[0]) * p.d3 + (x0 * p.d2 + (p.d1 * t.c[0] + p.r));
-  pos[1] = (x1 * p.d2 + p.d1 * t.s[0]) - (t.s[0] * t.s[1] * t.s[2] - x1 * t.c[2]) * p.d3;
-  pos[2] = -(t.s[1] * p.d2 + (t.s[1] * t.c[2] + t.s[2] * t.c[1]) * p.d3);
+  pos[0] = (x0 * t.c[2] - t.s[2] * t.s[1] * t.c[0]) * k.d3 + ((k.r + k.d1 * t.c[0]) + x0 * k.d2);
+  pos[1] = (t.s[0] * k.d1 + x1 * k.d2) - (t.s[0] * t.s[1] * t.s[2] - x1 * t.c[2]) * k.d3;
+  pos[2] = -(k.d3 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) + t.s[1] * k.d2);
 }
 
 // dp/dq of contact foot, 3 x nq, column-major
 // 17 add, 26 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
-  const double x0 = t.s[0] * t.c[1];
-  const double x1 = p.d1 * t.s[0];
-  const double x2 = x0 * p.d2 + x1;
-  const double x3 = -(x2 - (t.s[0] * t.s[1] * t.s[2] - x0 * t.c[2]) * p.d3);
+void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
+  const double x0 = t.s[0] * k.d1;
+  const double x1 = t.s[0] * t.c[1];
+  const double x2 = x0 + x1 * k.d2;
+  const double x3 = -(x2 - (t.s[0] * t.s[1] * t.s[2] - x1 * t.c[2]) * k.d3);
   const double x4 = t.c[0] * t.c[1];
-  const double x5 = p.d1 * t.c[0] + p.r;
-  const double x6 = x4 * p.d2 + x5;
-  const double x7 = (x4 * t.c[2] - t.s[2] * t.s[1] * t.c[0]) * p.d3 + x6;
-  const double x8 = t.s[1] * p.d2;
-  const double x9 = x8 + (t.s[1] * t.c[2] + t.s[2] * t.c[1]) * p.d3;
+  const double x5 = k.r + k.d1 * t.c[0];
+  const double x6 = x5 + x4 * k.d2;
+  const double x7 = (x4 * t.c[2] - t.s[2] * t.s[1] * t.c[0]) * k.d3 + x6;
+  const double x8 = t.s[1] * k.d2;
+  const double x9 = k.d3 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) + x8;
   const double x10 = x9 - x8;
   J[0] = x3;
-  J[1] = x7 - p.r;
+  J[1] = x7 - k.r;
   J[2] = 0.0;
-  J[3] = -x9 * t.c[0];
+  J[3] = -t.c[0] * x9;
   J[4] = -t.s[0] * x9;
-  J[5] = t.s[0] * (x1 + x3) + t.c[0] * (x5 - x7);
+  J[5] = -(t.c[0] * (x7 - x5) - t.s[0] * (x0 + x3));
   J[6] = -t.c[0] * x10;
   J[7] = -t.s[0] * x10;
-  J[8] = t.s[0] * (x2 + x3) - t.c[0] * (x7 - x6);
+  J[8] = -(t.c[0] * (x7 - x6) - t.s[0] * (x2 + x3));
 }
 
 // Jdot qd of contact foot
 // 27 add, 57 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
-  const double x0 = t.c[0] * t.c[1];
-  const double x1 = t.s[1] * t.c[0];
-  const double x2 = p.d1 * qd[0] * qd[0];
-  const double x3 = qd[1] * p.d2;
-  const double x4 = t.c[1] * qd[0];
-  const double x5 = x4 * p.d2;
-  const double x6 = x2 * t.c[1] + qd[1] * x3 + x4 * x5;
-  const double x7 = t.s[1] * qd[0];
-  const double x8 = x7 * x5 + t.s[1] * x2;
-  const double x9 = qd[1] + qd[2];
-  const double x10 = x9 * p.d3;
-  const double x11 = x7 * t.s[2] - x4 * t.c[2];
-  const double x12 = x11 * p.d3;
-  const double x13 = (t.s[2] * x8 - x6 * t.c[2]) - x9 * x10 - x12 * x11;
-  const double x14 = x7 * t.c[2] + x4 * t.s[2];
-  const double x15 = (x6 * t.s[2] + t.c[2] * x8) - x12 * x14;
-  const double x16 = x7 * qd[1];
-  const double x17 = (x16 * p.d2 + x7 * x3) + x10 * x14 + (qd[2] * x14 + x16 * t.c[2] + t.s[2] * x4 * qd[1]) * p.d3;
+void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
+  const double x0 = t.s[1] * qd[0];
+  const double x1 = qd[1] * k.d2;
+  const double x2 = x0 * qd[1];
+  const double x3 = t.c[1] * qd[0];
+  const double x4 = x0 * t.c[2] + x3 * t.s[2];
+  const double x5 = qd[1] + qd[2];
+  const double x6 = x5 * k.d3;
+  const double x7 = (x0 * x1 + x2 * k.d2) + (qd[2] * x4 + x2 * t.c[2] + t.s[2] * x3 * qd[1]) * k.d3 + x6 * x4;
+  const double x8 = t.c[0] * t.c[1];
+  const double x9 = t.s[1] * t.c[0];
+  const double x10 = k.d1 * qd[0] * qd[0];
+  const double x11 = x3 * k.d2;
+  const double x12 = t.s[1] * x10 + x0 * x11;
+  const double x13 = x3 * x11 + x1 * qd[1] + t.c[1] * x10;
+  const double x14 = x0 * t.s[2] - x3 * t.c[2];
+  const double x15 = x14 * k.d3;
+  const double x16 = (t.c[2] * x13 - x12 * t.s[2]) + x6 * x5 + x14 * x15;
+  const double x17 = x4 * x15 - (t.s[2] * x13 + x12 * t.c[2]);
   const double x18 = t.s[0] * t.c[1];
   const double x19 = t.s[0] * t.s[1];
-  out[0] = -((x0 * t.s[2] + t.c[2] * x1) * x15 - (x0 * t.c[2] - t.s[2] * x1) * x13 - t.s[0] * x17);
-  out[1] = -((x19 * t.s[2] - x18 * t.c[2]) * x13 + t.c[0] * x17 + (x18 * t.s[2] + x19 * t.c[2]) * x15);
-  out[2] = -(x13 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) - (t.s[1] * t.s[2] - t.c[2] * t.c[1]) * x15);
+  out[0] = -((x8 * t.c[2] - t.s[2] * x9) * x16 - t.s[0] * x7 - (x8 * t.s[2] + t.c[2] * x9) * x17);
+  out[1] = -(x7 * t.c[0] - (x19 * t.s[2] - x18 * t.c[2]) * x16 - x17 * (x18 * t.s[2] + x19 * t.c[2]));
+  out[2] = x16 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) - x17 * (t.s[1] * t.s[2] - t.c[2] * t.c[1]);
 }
 
-void leg3::contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos) {
-  switch (k) {
-    case 0: contact_foot_position(t, q, p, pos); return;
+void leg3::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
+  switch (contact) {
+    case 0: contact_foot_position(t, q, k, pos); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 3; ++i) pos[i] = std::nan("");  // no such contact
   }
 }
 
-void leg3::contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J) {
-  switch (k) {
-    case 0: contact_foot_jacobian(t, q, p, J); return;
+void leg3::contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J) {
+  switch (contact) {
+    case 0: contact_foot_jacobian(t, q, k, J); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 9; ++i) J[i] = std::nan("");  // no such contact
   }
 }
 
-void leg3::contact_jdot_qd(int k, const Trig& t, const double* q, const double* qd, const Params& p, double* out) {
-  switch (k) {
-    case 0: contact_foot_jdot_qd(t, q, qd, p, out); return;
+void leg3::contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out) {
+  switch (contact) {
+    case 0: contact_foot_jdot_qd(t, q, qd, k, out); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       static_cast<void>(qd);
       for (int i = 0; i < 3; ++i) out[i] = std::nan("");  // no such contact
   }

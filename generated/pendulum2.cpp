@@ -8,24 +8,31 @@
 namespace tripodyn::models {
 
 void pendulum2::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {
-  t.s[0] = std::sin(q[1]);
-  t.c[0] = std::cos(q[1]);
+  t.s[1] = std::sin(q[1]);
+  t.c[1] = std::cos(q[1]);
+}
+
+pendulum2::Constants pendulum2::constants([[maybe_unused]] const Params& p) {
+  Constants k;
+  k.g = p.g;
+  k.m = p.m;
+  return k;
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D) {
-  D[0] = p.m;
+void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
+  D[0] = k.m;
   D[1] = 0.0;
   D[2] = 0.0;
-  D[3] = p.m * q[0] * q[0];
+  D[3] = q[0] * q[0] * k.m;
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* C) {
-  const double x0 = p.m * q[0];
-  const double x1 = qd[1] * x0;
+void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
+  const double x0 = q[0] * k.m;
+  const double x1 = x0 * qd[1];
   C[0] = 0.0;
   C[1] = x1;
   C[2] = -x1;
@@ -34,110 +41,110 @@ void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 0 add, 7 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* Cqd) {
-  Cqd[0] = -p.m * qd[1] * q[0] * qd[1];
-  Cqd[1] = 2.0 * q[0] * p.m * qd[1] * qd[0];
+void pendulum2::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
+  Cqd[0] = -qd[1] * q[0] * qd[1] * k.m;
+  Cqd[1] = 2.0 * qd[1] * qd[0] * k.m * q[0];
 }
 
 // g(q) = dP/dq
 // 0 add, 5 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* g) {
-  g[0] = p.m * t.c[0] * p.g;
-  g[1] = -p.m * t.s[0] * p.g * q[0];
+void pendulum2::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
+  g[0] = t.c[1] * k.g * k.m;
+  g[1] = -q[0] * t.s[1] * k.g * k.m;
 }
 
 // h = C(q, qd) qd + g(q)
 // 2 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* h) {
-  h[0] = -p.m * (qd[1] * q[0] * qd[1] - t.c[0] * p.g);
-  h[1] = -p.m * (t.s[0] * p.g - 2.0 * qd[1] * qd[0]) * q[0];
+void pendulum2::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
+  h[0] = -(qd[1] * q[0] * qd[1] - t.c[1] * k.g) * k.m;
+  h[1] = -q[0] * (t.s[1] * k.g - 2.0 * qd[1] * qd[0]) * k.m;
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 4 add, 10 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* tau) {
-  tau[0] = -p.m * (qd[1] * q[0] * qd[1] - t.c[0] * p.g - qdd[0]);
-  tau[1] = -q[0] * p.m * (t.s[0] * p.g - 2.0 * qd[1] * qd[0] - q[0] * qdd[1]);
+void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
+  tau[0] = -k.m * (qd[1] * q[0] * qd[1] - qdd[0] - t.c[1] * k.g);
+  tau[1] = -q[0] * (t.s[1] * k.g - 2.0 * qd[1] * qd[0] - q[0] * qdd[1]) * k.m;
 }
 
 // D(q) and h = C qd + g together, sharing their kinematics
 // 2 add, 11 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  D[0] = p.m;
+void pendulum2::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
+  D[0] = k.m;
   D[1] = 0.0;
   D[2] = 0.0;
-  D[3] = p.m * q[0] * q[0];
-  h[0] = -p.m * (qd[1] * q[0] * qd[1] - t.c[0] * p.g);
-  h[1] = -p.m * (t.s[0] * p.g - 2.0 * qd[1] * qd[0]) * q[0];
+  D[3] = q[0] * q[0] * k.m;
+  h[0] = -(qd[1] * q[0] * qd[1] - t.c[1] * k.g) * k.m;
+  h[1] = -q[0] * (t.s[1] * k.g - 2.0 * qd[1] * qd[0]) * k.m;
 }
 
 // K = 1/2 qd^T D(q) qd
 // 1 add, 5 mul, 0 div, 0 sin/cos, 0 sqrt
-double pendulum2::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p) {
+double pendulum2::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = q[0] * qd[1];
-  const double result = 0.5 * p.m * (qd[0] * qd[0] + x0 * x0);
+  const double result = 0.5 * k.m * (qd[0] * qd[0] + x0 * x0);
   return result;
 }
 
 // P = sum of m g z over the bodies
 // 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
-double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p) {
-  const double result = p.m * q[0] * t.c[0] * p.g;
+double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
+  const double result = q[0] * t.c[1] * k.g * k.m;
   return result;
 }
 
 // world position of contact tip
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::contact_tip_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
+void pendulum2::contact_tip_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   pos[0] = 0.0;
-  pos[1] = -t.s[0] * q[0];
-  pos[2] = q[0] * t.c[0];
+  pos[1] = -q[0] * t.s[1];
+  pos[2] = q[0] * t.c[1];
 }
 
 // dp/dq of contact tip, 3 x nq, column-major
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::contact_tip_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
+void pendulum2::contact_tip_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   J[0] = 0.0;
-  J[1] = -t.s[0];
-  J[2] = t.c[0];
+  J[1] = -t.s[1];
+  J[2] = t.c[1];
   J[3] = 0.0;
-  J[4] = -q[0] * t.c[0];
-  J[5] = -t.s[0] * q[0];
+  J[4] = -q[0] * t.c[1];
+  J[5] = -q[0] * t.s[1];
 }
 
 // Jdot qd of contact tip
 // 2 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::contact_tip_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
+void pendulum2::contact_tip_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = qd[1] * q[0] * qd[1];
   const double x1 = qd[1] * qd[0];
   out[0] = 0.0;
-  out[1] = t.s[0] * x0 - 2.0 * t.c[0] * x1;
-  out[2] = -(2.0 * t.s[0] * x1 + x0 * t.c[0]);
+  out[1] = x0 * t.s[1] - 2.0 * x1 * t.c[1];
+  out[2] = -(x0 * t.c[1] + 2.0 * t.s[1] * x1);
 }
 
-void pendulum2::contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos) {
-  switch (k) {
-    case 0: contact_tip_position(t, q, p, pos); return;
+void pendulum2::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
+  switch (contact) {
+    case 0: contact_tip_position(t, q, k, pos); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 3; ++i) pos[i] = std::nan("");  // no such contact
   }
 }
 
-void pendulum2::contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J) {
-  switch (k) {
-    case 0: contact_tip_jacobian(t, q, p, J); return;
+void pendulum2::contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J) {
+  switch (contact) {
+    case 0: contact_tip_jacobian(t, q, k, J); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 6; ++i) J[i] = std::nan("");  // no such contact
   }
 }
 
-void pendulum2::contact_jdot_qd(int k, const Trig& t, const double* q, const double* qd, const Params& p, double* out) {
-  switch (k) {
-    case 0: contact_tip_jdot_qd(t, q, qd, p, out); return;
+void pendulum2::contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out) {
+  switch (contact) {
+    case 0: contact_tip_jdot_qd(t, q, qd, k, out); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       static_cast<void>(qd);
       for (int i = 0; i < 3; ++i) out[i] = std::nan("");  // no such contact
   }

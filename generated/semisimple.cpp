@@ -16,521 +16,534 @@ void semisimple::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t
   t.c[2] = std::cos(q[2]);
 }
 
+semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
+  Constants k;
+  k.g = p.g;
+  k.r = p.r;
+  k.d1 = p.d1;
+  k.d2 = p.d2;
+  k.d3 = p.d3;
+  k.M = p.M;
+  k.mk = p.mk;
+  k.t = p.t;
+  k.theta_s2 = p.theta_s2;
+  k.theta_s3 = p.theta_s3;
+  k.theta_c3 = p.theta_c3;
+  return k;
+}
+
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 42 add, 64 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = p.mk * p.d2 * p.d2;
-  const double x2 = p.r * p.r;
-  const double x3 = p.mk * x2;
-  const double x4 = std::cos(p.theta_s2);
-  const double x5 = p.mk * p.d2;
-  const double x6 = x4 * x5;
-  const double x7 = p.d1 * p.mk;
-  const double x8 = x6 + x7;
-  const double x9 = p.d1 * p.d1 * p.mk;
-  const double x10 = 0.75 * x0 * x0 * x1 + 0.25 * (x3 + 2.0 * x8 * p.r + (x9 + x1 + 2.0 * p.d1 * x6));
-  const double x11 = t.c[2] * x5;
-  const double x12 = x11 + x7;
-  const double x13 = x12 * t.c[1];
-  const double x14 = p.d1 * x11;
-  const double x15 = 2.0 * x14;
-  const double x16 = (2.0 * x13 * p.r + (t.s[1] * t.s[1] * t.s[2] * t.s[2] * x1 + (x9 + x15 + x1) * t.c[1] * t.c[1]) + x3) + 0.25 * x2 * p.M + 0.08333333333333333 * p.M * p.t * p.t;
-  const double x17 = p.mk * p.r;
-  const double x18 = -0.5 * (x8 + x17);
-  const double x19 = p.theta_s3 + p.theta_s2;
-  const double x20 = p.d1 + p.r + std::cos(x19) * p.d3 + x4 * p.d2;
-  const double x21 = p.mk + (p.mk + (p.mk + p.M));
-  const double x22 = p.d3 * std::sin(x19) + p.d2 * x0;
-  const double x23 = x5 * x0;
-  const double x24 = t.s[2] * x5;
-  const double x25 = 2.0 * x22 * (x23 + (x24 + x23)) - ((x10 + (x10 + x16)) + (x18 + ((x13 + x17) + x18)) * x20 + 0.25 * x21 * x20 * x20) - x21 * x22 * x22;
-  const double x26 = (p.d1 * x24 + t.s[2] * t.c[2] * x1) * t.s[1] - x22 * x12 * t.s[1];
-  const double x27 = ((t.c[1] * (x14 + x1) + x11 * p.r) + 0.5 * x11 * x20) - x22 * x24 * t.c[1];
-  D[0] = -x25;
+void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
+  const double x0 = k.mk * k.d2;
+  const double x1 = std::cos(k.theta_s2);
+  const double x2 = x0 * x1;
+  const double x3 = k.mk * k.d1;
+  const double x4 = x2 + x3;
+  const double x5 = k.mk * k.r;
+  const double x6 = 0.5 * (x4 + x5);
+  const double x7 = x0 * t.c[2];
+  const double x8 = x7 + x3;
+  const double x9 = x8 * t.c[1];
+  const double x10 = k.theta_s3 + k.theta_s2;
+  const double x11 = k.d2 * x1 + std::cos(x10) * k.d3 + k.d1 + k.r;
+  const double x12 = k.r * k.r;
+  const double x13 = k.mk * x12;
+  const double x14 = k.mk * k.d1 * k.d1;
+  const double x15 = k.mk * k.d2 * k.d2;
+  const double x16 = std::sin(k.theta_s2);
+  const double x17 = 0.25 * (x13 + 2.0 * x4 * k.r + (x14 + 2.0 * x2 * k.d1 + x15)) + 0.75 * x16 * x16 * x15;
+  const double x18 = x7 * k.d1;
+  const double x19 = 2.0 * x18;
+  const double x20 = 0.08333333333333333 * k.M * k.t * k.t + 0.25 * k.M * x12 + (2.0 * k.r * x9 + x13 + (t.s[1] * t.s[1] * t.s[2] * t.s[2] * x15 + (x14 + x19 + x15) * t.c[1] * t.c[1]));
+  const double x21 = k.mk + (k.mk + (k.M + k.mk));
+  const double x22 = x16 * k.d2 + k.d3 * std::sin(x10);
+  const double x23 = x16 * x0;
+  const double x24 = x0 * t.s[2];
+  const double x25 = x21 * x22 * x22 - (((x6 - (x5 + x9)) + x6) * x11 - (x17 + (x17 + x20)) - 0.25 * x21 * x11 * x11) - 2.0 * x22 * ((x23 + x24) + x23);
+  const double x26 = t.s[1] * (t.s[2] * t.c[2] * x15 + k.d1 * x24) - x8 * t.s[1] * x22;
+  const double x27 = (0.5 * x7 * x11 + ((x18 + x15) * t.c[1] + x7 * k.r)) - t.c[1] * x24 * x22;
+  D[0] = x25;
   D[1] = x26;
   D[2] = x27;
   D[3] = x26;
-  D[4] = x9 + x15 + x1 * t.c[2] * t.c[2];
+  D[4] = t.c[2] * t.c[2] * x15 + x14 + x19;
   D[5] = 0.0;
   D[6] = x27;
   D[7] = 0.0;
-  D[8] = x1;
+  D[8] = x15;
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
-// 36 add, 81 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* C) {
-  const double x0 = p.mk * p.d2;
-  const double x1 = t.s[2] * x0;
-  const double x2 = x1 * t.c[1];
-  const double x3 = p.d1 * x1;
-  const double x4 = p.mk * p.d2 * p.d2;
-  const double x5 = t.s[2] * t.c[2] * x4;
-  const double x6 = p.theta_s3 + p.theta_s2;
-  const double x7 = p.d1 + p.r + std::cos(x6) * p.d3 + std::cos(p.theta_s2) * p.d2;
-  const double x8 = p.d3 * std::sin(x6) + p.d2 * std::sin(p.theta_s2);
-  const double x9 = t.c[2] * x0;
-  const double x10 = ((2.0 * x2 * p.r + (2.0 * x3 * t.c[1] * t.c[1] - 2.0 * t.s[1] * t.s[1] * x5)) + x7 * x2) + 2.0 * x8 * x9;
-  const double x11 = x9 + p.d1 * p.mk;
-  const double x12 = x11 * t.s[1];
-  const double x13 = p.d1 * x9;
-  const double x14 = t.s[2] * t.s[2] * x4;
-  const double x15 = (2.0 * t.s[1] * (p.d1 * p.d1 * p.mk + 2.0 * x13 + x4) * t.c[1] - 2.0 * t.s[1] * x14 * t.c[1]) + 2.0 * p.r * x12;
-  const double x16 = x7 * x12 + x15;
-  const double x17 = 0.5 * x16 * qd[0];
-  const double x18 = x1 * t.s[1] * x8;
-  const double x19 = t.s[1] * ((x4 * t.c[2] * t.c[2] - x14) + x13) + x18;
-  const double x20 = 0.5 * (t.s[1] * (x13 + x4) - x18);
-  const double x21 = 0.5 * x19 + x20;
-  const double x22 = x10 * qd[0];
-  const double x23 = x20 - 0.5 * x19;
-  const double x24 = 2.0 * x3 + 2.0 * x5;
-  const double x25 = x21 * qd[0] - 0.5 * qd[1] * x24;
-  C[0] = -(0.5 * x10 * qd[2] + 0.5 * x16 * qd[1]);
-  C[1] = x17 + x21 * qd[2];
-  C[2] = -(qd[1] * x21 - 0.5 * x22);
-  C[3] = -(x17 + qd[1] * (x8 * x11 * t.c[1] - (x3 + x5) * t.c[1]) + qd[2] * x23);
-  C[4] = -0.5 * x24 * qd[2];
-  C[5] = -x25;
-  C[6] = -(0.5 * x22 + (((x3 * t.c[1] + x1 * p.r) + 0.5 * x1 * x7) + x8 * x9 * t.c[1]) * qd[2] + qd[1] * x23);
-  C[7] = x25;
+// 36 add, 80 mul, 0 div, 4 sin/cos, 0 sqrt
+void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
+  const double x0 = k.mk * k.d2 * k.d2;
+  const double x1 = t.s[2] * t.s[2] * x0;
+  const double x2 = k.mk * k.d2;
+  const double x3 = x2 * t.c[2];
+  const double x4 = x3 * k.d1;
+  const double x5 = x3 + k.mk * k.d1;
+  const double x6 = x5 * t.s[1];
+  const double x7 = k.theta_s3 + k.theta_s2;
+  const double x8 = k.d2 * std::cos(k.theta_s2) + std::cos(x7) * k.d3 + k.d1 + k.r;
+  const double x9 = x6 * x8 - ((2.0 * x1 * t.s[1] * t.c[1] - 2.0 * (k.mk * k.d1 * k.d1 + 2.0 * x4 + x0) * t.s[1] * t.c[1]) - 2.0 * x6 * k.r);
+  const double x10 = std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x7);
+  const double x11 = x2 * t.s[2];
+  const double x12 = t.c[1] * x11;
+  const double x13 = k.d1 * x11;
+  const double x14 = t.s[2] * t.c[2] * x0;
+  const double x15 = 2.0 * x3 * x10 + (x12 * x8 + (2.0 * x12 * k.r - (2.0 * t.s[1] * t.s[1] * x14 - 2.0 * x13 * t.c[1] * t.c[1])));
+  const double x16 = x10 * t.s[1] * x11;
+  const double x17 = 0.5 * (x16 - (x4 + x0) * t.s[1]);
+  const double x18 = x16 + (x4 + (t.c[2] * t.c[2] * x0 - x1)) * t.s[1];
+  const double x19 = x17 - 0.5 * x18;
+  const double x20 = 0.5 * x9 * qd[0];
+  const double x21 = 0.5 * x15 * qd[0];
+  const double x22 = x17 + 0.5 * x18;
+  const double x23 = 2.0 * x13 + 2.0 * x14;
+  const double x24 = x19 * qd[0] + 0.5 * qd[1] * x23;
+  C[0] = -(0.5 * qd[1] * x9 + 0.5 * x15 * qd[2]);
+  C[1] = x20 - x19 * qd[2];
+  C[2] = x19 * qd[1] + x21;
+  C[3] = -(x20 - ((x14 + x13) * t.c[1] - x10 * x5 * t.c[1]) * qd[1] - qd[2] * x22);
+  C[4] = -0.5 * x23 * qd[2];
+  C[5] = x24;
+  C[6] = -((((x11 * k.r + x13 * t.c[1]) + 0.5 * x8 * x11) + x3 * t.c[1] * x10) * qd[2] + x21 - qd[1] * x22);
+  C[7] = -x24;
   C[8] = 0.0;
 }
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 58 add, 106 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* Cqd) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = x0 * qd[0];
-  const double x2 = x1 * p.d2;
-  const double x3 = p.theta_s3 + p.theta_s2;
-  const double x4 = p.d3 * std::sin(x3) + p.d2 * x0;
-  const double x5 = x4 * qd[0] * qd[0];
-  const double x6 = std::cos(p.theta_s2);
-  const double x7 = p.d1 * qd[0] * qd[0];
-  const double x8 = p.r * qd[0] * qd[0];
-  const double x9 = p.d1 + p.r + std::cos(x3) * p.d3 + x6 * p.d2;
-  const double x10 = x9 * qd[0] * qd[0];
-  const double x11 = 0.25 * x7 + (0.25 * x8 - 0.25 * x10);
-  const double x12 = p.d2 * qd[0];
-  const double x13 = p.mk * (0.7499999999999999 * x1 * x2 + (x6 * x11 - x5 * x0) + 0.25 * x12 * qd[0]);
-  const double x14 = x6 * qd[0];
-  const double x15 = (0.7499999999999999 * x2 * x14 - (x11 * x0 + x6 * x5)) * p.mk;
-  const double x16 = x13 * x0 + x6 * x15;
-  const double x17 = t.c[1] * qd[0];
-  const double x18 = x17 + qd[2];
-  const double x19 = x18 * p.d2;
-  const double x20 = p.d1 * x17;
-  const double x21 = p.d1 * qd[1];
-  const double x22 = x8 + 0.5 * x10;
-  const double x23 = x20 * x17 + x21 * qd[1] + x22 * t.c[1];
-  const double x24 = t.s[1] * qd[0];
-  const double x25 = x24 * qd[1];
-  const double x26 = x5 - p.d1 * x25 - x24 * x21;
-  const double x27 = x24 * t.s[2] + qd[1] * t.c[2];
-  const double x28 = p.d2 * x27;
-  const double x29 = p.mk * (x18 * x19 + (t.c[2] * x23 - t.s[2] * x26) + x28 * x27);
-  const double x30 = qd[1] * t.s[2] - x24 * t.c[2];
-  const double x31 = p.mk * ((t.s[2] * x23 + t.c[2] * x26) + x28 * x30 - x25 * p.d2);
-  const double x32 = x31 * t.c[2] - x29 * t.s[2];
-  const double x33 = 0.4330127018922193 * x12 * x14 + ((0.4330127018922193 * x8 - 0.4330127018922193 * x10) + 0.4330127018922193 * x7);
-  const double x34 = p.mk * x33;
-  const double x35 = -0.8660254037844386 * p.d2 * x34 * x0;
-  const double x36 = 0.5 * ((p.d2 * x15 + p.d1 * x16) + x16 * p.r);
-  const double x37 = p.mk * (x19 * x30 + (x30 * qd[2] - t.s[2] * x17 * qd[1]) * p.d2 - (x24 * x20 + x22 * t.s[1]));
-  const double x38 = x37 * p.d2;
-  const double x39 = x31 * p.d2;
-  const double x40 = 0.5 * ((x16 - (x32 + p.M * x5)) + x16) * x9 - (x35 + x36 + (x35 + x36 - ((x38 * t.s[2] * t.s[1] - (x32 * p.d1 + x39) * t.c[1]) - x32 * p.r)));
-  const double x41 = 0.5 * (x6 * x13 - x15 * x0);
-  const double x42 = 0.8660254037844386 * x34;
-  const double x43 = x4 * (x41 + x42 + (x41 + x42 - (0.5 * x10 * p.M + (t.c[1] * (x29 * t.c[2] + x31 * t.s[2]) - x37 * t.s[1])))) - x40;
-  Cqd[0] = x43;
-  Cqd[1] = -(p.d1 * x37 + x38 * t.c[2]);
-  Cqd[2] = x39;
+void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
+  const double x0 = std::sin(k.theta_s2);
+  const double x1 = std::cos(k.theta_s2);
+  const double x2 = x1 * qd[0];
+  const double x3 = k.d2 * qd[0];
+  const double x4 = k.d1 * qd[0] * qd[0];
+  const double x5 = k.r * qd[0] * qd[0];
+  const double x6 = k.theta_s3 + k.theta_s2;
+  const double x7 = k.d2 * x1 + std::cos(x6) * k.d3 + k.d1 + k.r;
+  const double x8 = x7 * qd[0] * qd[0];
+  const double x9 = k.mk * (0.4330127018922193 * x2 * x3 + (0.4330127018922193 * x4 + (0.4330127018922193 * x5 - 0.4330127018922193 * x8)));
+  const double x10 = -0.8660254037844386 * x0 * k.d2 * x9;
+  const double x11 = x0 * qd[0];
+  const double x12 = k.d2 * x11;
+  const double x13 = 0.25 * x4 + (0.25 * x5 - 0.25 * x8);
+  const double x14 = x0 * k.d2 + k.d3 * std::sin(x6);
+  const double x15 = x14 * qd[0] * qd[0];
+  const double x16 = k.mk * ((x0 * x13 + x15 * x1) - 0.7499999999999999 * x12 * x2);
+  const double x17 = k.mk * (0.25 * x3 * qd[0] + 0.7499999999999999 * x12 * x11 + (x13 * x1 - x0 * x15));
+  const double x18 = x0 * x17 - x1 * x16;
+  const double x19 = 0.5 * ((x18 * k.d1 - k.d2 * x16) + x18 * k.r);
+  const double x20 = t.s[1] * qd[0];
+  const double x21 = qd[1] * t.s[2] - x20 * t.c[2];
+  const double x22 = t.c[1] * qd[0];
+  const double x23 = x22 + qd[2];
+  const double x24 = x23 * k.d2;
+  const double x25 = x5 + 0.5 * x8;
+  const double x26 = x22 * k.d1;
+  const double x27 = k.mk * ((x25 * t.s[1] + x20 * x26) - x21 * x24 - (x21 * qd[2] - t.s[2] * x22 * qd[1]) * k.d2);
+  const double x28 = k.d2 * x27;
+  const double x29 = x20 * t.s[2] + qd[1] * t.c[2];
+  const double x30 = k.d2 * x29;
+  const double x31 = qd[1] * k.d1;
+  const double x32 = qd[1] * x31 + x25 * t.c[1] + x22 * x26;
+  const double x33 = x20 * qd[1];
+  const double x34 = x15 - x33 * k.d1 - x20 * x31;
+  const double x35 = k.mk * (x30 * x21 + (x32 * t.s[2] + x34 * t.c[2]) - x33 * k.d2);
+  const double x36 = k.d2 * x35;
+  const double x37 = k.mk * (x23 * x24 + x30 * x29 - (t.s[2] * x34 - x32 * t.c[2]));
+  const double x38 = t.s[2] * x37 - t.c[2] * x35;
+  const double x39 = 0.5 * x7 * (x18 + (x18 - (k.M * x15 - x38))) - (x10 + x19 + (x10 + x19 - (k.r * x38 - (x28 * t.s[2] * t.s[1] + (x36 - k.d1 * x38) * t.c[1]))));
+  const double x40 = 0.5 * (x0 * x16 + x17 * x1);
+  const double x41 = 0.8660254037844386 * x9;
+  const double x42 = (x40 + (x40 + x41 - (0.5 * k.M * x8 + (t.s[1] * x27 + (t.s[2] * x35 + t.c[2] * x37) * t.c[1]))) + x41) * x14 - x39;
+  Cqd[0] = x42;
+  Cqd[1] = k.d1 * x27 + x28 * t.c[2];
+  Cqd[2] = x36;
 }
 
 // g(q) = dP/dq
 // 34 add, 57 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* g) {
-  const double x0 = t.s[0] * p.g;
-  const double x1 = std::sin(p.theta_s2);
-  const double x2 = std::cos(p.theta_s2);
-  const double x3 = t.c[0] * p.g;
-  const double x4 = p.mk * (0.5 * x0 * x1 + x2 * x3);
-  const double x5 = p.mk * (x3 * x1 - 0.5 * x2 * x0);
-  const double x6 = 0.5 * (x4 * x1 - x2 * x5);
-  const double x7 = p.mk * x0;
-  const double x8 = 0.7499999999999999 * x7;
-  const double x9 = x0 * t.c[1];
-  const double x10 = p.mk * (t.c[2] * x3 - t.s[2] * x9);
-  const double x11 = p.mk * (t.c[2] * x9 + t.s[2] * x3);
-  const double x12 = t.s[1] * x0 * p.mk;
-  const double x13 = p.theta_s3 + p.theta_s2;
-  const double x14 = ((x6 + x8 + (x0 * p.M + (t.s[1] * x12 - (x10 * t.s[2] - x11 * t.c[2]) * t.c[1]))) + x6 + x8) * (p.d3 * std::sin(x13) + p.d2 * x1);
-  const double x15 = 0.7499999999999999 * x1 * p.d2 * x7;
-  const double x16 = x10 * p.d2;
-  const double x17 = x10 * t.c[2] + x11 * t.s[2];
-  const double x18 = p.d2 * x12;
-  const double x19 = x5 * x1 + x2 * x4;
-  const double x20 = 0.5 * (p.r * x19 + (p.d1 * x19 + p.d2 * x4));
-  const double x21 = (x15 + (x15 + x20 - ((t.c[1] * (x16 + p.d1 * x17) - x18 * t.s[2] * t.s[1]) + x17 * p.r)) + x20) - 0.5 * (p.d1 + p.r + std::cos(x13) * p.d3 + x2 * p.d2) * (((x17 + p.M * x3) + x19) + x19);
-  g[0] = x21 - x14;
-  g[1] = p.d1 * x12 + x18 * t.c[2];
-  g[2] = -x16;
+void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
+  const double x0 = std::cos(k.theta_s2);
+  const double x1 = k.theta_s3 + k.theta_s2;
+  const double x2 = std::sin(k.theta_s2);
+  const double x3 = t.s[0] * k.g;
+  const double x4 = t.c[0] * k.g;
+  const double x5 = (0.5 * x2 * x3 + x4 * x0) * k.mk;
+  const double x6 = k.mk * (0.5 * x0 * x3 - x2 * x4);
+  const double x7 = x2 * x6 - x0 * x5;
+  const double x8 = t.c[1] * x3;
+  const double x9 = (t.s[2] * x8 - t.c[2] * x4) * k.mk;
+  const double x10 = k.mk * (t.s[2] * x4 + t.c[2] * x8);
+  const double x11 = x9 * t.c[2] - x10 * t.s[2];
+  const double x12 = 0.5 * ((k.d2 * x5 - x7 * k.d1) - x7 * k.r);
+  const double x13 = k.mk * x3;
+  const double x14 = 0.7499999999999999 * x2 * k.d2 * x13;
+  const double x15 = x9 * k.d2;
+  const double x16 = k.mk * t.s[1] * x3;
+  const double x17 = k.d2 * x16;
+  const double x18 = 0.5 * (k.d2 * x0 + std::cos(x1) * k.d3 + k.d1 + k.r) * (x7 - ((k.M * x4 - x11) - x7)) + (x12 + x14 + (x12 + x14 + ((t.c[1] * (k.d1 * x11 + x15) + t.s[1] * t.s[2] * x17) + k.r * x11)));
+  const double x19 = 0.5 * (x6 * x0 + x2 * x5);
+  const double x20 = 0.7499999999999999 * x13;
+  const double x21 = ((x19 + x20 + (k.M * x3 + ((x9 * t.s[2] + x10 * t.c[2]) * t.c[1] + t.s[1] * x16))) + x19 + x20) * (x2 * k.d2 + k.d3 * std::sin(x1));
+  g[0] = x18 - x21;
+  g[1] = t.c[2] * x17 + k.d1 * x16;
+  g[2] = x15;
 }
 
 // h = C(q, qd) qd + g(q)
-// 60 add, 111 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* h) {
-  const double x0 = std::cos(p.theta_s2);
-  const double x1 = std::sin(p.theta_s2);
+// 60 add, 107 mul, 0 div, 4 sin/cos, 0 sqrt
+void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
+  const double x0 = std::cos(k.theta_s2);
+  const double x1 = std::sin(k.theta_s2);
   const double x2 = x1 * qd[0];
-  const double x3 = x2 * p.d2;
-  const double x4 = p.d2 * qd[0];
-  const double x5 = p.d1 * qd[0] * qd[0];
-  const double x6 = p.r * qd[0] * qd[0];
-  const double x7 = p.theta_s3 + p.theta_s2;
-  const double x8 = p.d1 + p.r + std::cos(x7) * p.d3 + x0 * p.d2;
-  const double x9 = t.s[0] * p.g + 0.5 * x8 * qd[0] * qd[0];
-  const double x10 = (0.5 * x9 - 0.25 * x6) - 0.25 * x5;
-  const double x11 = p.d3 * std::sin(x7) + p.d2 * x1;
-  const double x12 = x11 * qd[0] * qd[0] - t.c[0] * p.g;
-  const double x13 = p.mk * (0.7499999999999999 * x2 * x3 + 0.25 * x4 * qd[0] - (x0 * x10 + x12 * x1));
-  const double x14 = x0 * qd[0];
-  const double x15 = p.mk * ((x0 * x12 - x10 * x1) - 0.7499999999999999 * x3 * x14);
+  const double x3 = k.d2 * x2;
+  const double x4 = x0 * qd[0];
+  const double x5 = k.r * qd[0] * qd[0];
+  const double x6 = k.theta_s3 + k.theta_s2;
+  const double x7 = k.d2 * x0 + std::cos(x6) * k.d3 + k.d1 + k.r;
+  const double x8 = t.s[0] * k.g + 0.5 * x7 * qd[0] * qd[0];
+  const double x9 = k.d1 * qd[0] * qd[0];
+  const double x10 = (0.5 * x8 - 0.25 * x5) - 0.25 * x9;
+  const double x11 = x1 * k.d2 + k.d3 * std::sin(x6);
+  const double x12 = x11 * qd[0] * qd[0] - t.c[0] * k.g;
+  const double x13 = k.mk * (0.7499999999999999 * x3 * x4 + (x10 * x1 - x12 * x0));
+  const double x14 = k.d2 * qd[0];
+  const double x15 = k.mk * (0.25 * x14 * qd[0] + 0.7499999999999999 * x3 * x2 - (x10 * x0 + x1 * x12));
   const double x16 = x0 * x13 + x1 * x15;
-  const double x17 = 0.4330127018922193 * x4 * x14 + (0.4330127018922193 * x5 - (0.8660254037844386 * x9 - 0.4330127018922193 * x6));
-  const double x18 = p.mk * x17;
-  const double x19 = t.s[1] * qd[0];
-  const double x20 = qd[1] * t.s[2] - x19 * t.c[2];
-  const double x21 = t.c[1] * qd[0];
-  const double x22 = p.d1 * x21;
-  const double x23 = x9 + x6;
-  const double x24 = x21 + qd[2];
-  const double x25 = x24 * p.d2;
-  const double x26 = p.mk * ((x19 * x22 + t.s[1] * x23) - (x20 * qd[2] - t.s[2] * x21 * qd[1]) * p.d2 - x25 * x20);
-  const double x27 = x19 * t.s[2] + qd[1] * t.c[2];
-  const double x28 = p.d2 * x27;
-  const double x29 = p.d1 * qd[1];
-  const double x30 = x22 * x21 + x23 * t.c[1] + x29 * qd[1];
-  const double x31 = x19 * qd[1];
-  const double x32 = x12 - p.d1 * x31 - x19 * x29;
-  const double x33 = p.mk * (x24 * x25 + x28 * x27 + (t.c[2] * x30 - x32 * t.s[2]));
-  const double x34 = p.mk * (x28 * x20 + (t.s[2] * x30 + x32 * t.c[2]) - x31 * p.d2);
-  const double x35 = 0.5 * x16 + 0.8660254037844386 * x18 - (((t.s[1] * x26 + (t.c[2] * x33 + x34 * t.s[2]) * t.c[1]) + x9 * p.M) - 0.8660254037844386 * x18 - 0.5 * x16);
-  const double x36 = x0 * x15 - x13 * x1;
-  const double x37 = x34 * t.c[2] - t.s[2] * x33;
-  const double x38 = x34 * p.d2;
-  const double x39 = p.d2 * x26;
-  const double x40 = p.d2 * x18 * x1;
-  const double x41 = x36 * p.r + (x36 * p.d1 + p.d2 * x15);
-  const double x42 = 0.8660254037844386 * x40 + 0.5 * x41 - ((p.r * x37 + (t.c[1] * (p.d1 * x37 + x38) + t.s[1] * t.s[2] * x39)) - 0.8660254037844386 * x40 - 0.5 * x41);
-  h[0] = x35 * x11 + (0.5 * (x36 + (x36 + (x12 * p.M + x37))) * x8 - x42);
-  h[1] = t.c[2] * x39 + p.d1 * x26;
-  h[2] = x38;
+  const double x17 = t.s[1] * qd[0];
+  const double x18 = x17 * t.s[2] + qd[1] * t.c[2];
+  const double x19 = k.d2 * x18;
+  const double x20 = qd[1] * t.s[2] - x17 * t.c[2];
+  const double x21 = qd[1] * k.d1;
+  const double x22 = x8 + x5;
+  const double x23 = t.c[1] * qd[0];
+  const double x24 = x23 * k.d1;
+  const double x25 = qd[1] * x21 + t.c[1] * x22 + x23 * x24;
+  const double x26 = x17 * qd[1];
+  const double x27 = x12 - x26 * k.d1 - x17 * x21;
+  const double x28 = k.mk * (x19 * x20 + (t.s[2] * x25 + x27 * t.c[2]) - x26 * k.d2);
+  const double x29 = x23 + qd[2];
+  const double x30 = x29 * k.d2;
+  const double x31 = k.mk * (x29 * x30 + x19 * x18 + (t.c[2] * x25 - x27 * t.s[2]));
+  const double x32 = t.c[2] * x28 - x31 * t.s[2];
+  const double x33 = ((x17 * x24 + t.s[1] * x22) - x20 * x30 - (x20 * qd[2] - t.s[2] * x23 * qd[1]) * k.d2) * k.mk;
+  const double x34 = k.d2 * x33;
+  const double x35 = k.d2 * x28;
+  const double x36 = 0.4330127018922193 * x4 * x14 - ((0.8660254037844386 * x8 - 0.4330127018922193 * x5) - 0.4330127018922193 * x9);
+  const double x37 = k.mk * x36;
+  const double x38 = 0.8660254037844386 * x1 * k.d2 * x37;
+  const double x39 = -0.5 * (x16 * k.r + (x16 * k.d1 + k.d2 * x13));
+  const double x40 = 0.5 * (x16 + (x16 - (x32 + k.M * x12))) * x7 + ((x38 + x39 - ((t.s[1] * t.s[2] * x34 + (x32 * k.d1 + x35) * t.c[1]) + x32 * k.r)) + x38 + x39);
+  const double x41 = -0.8660254037844386 * x37;
+  const double x42 = 0.5 * (x1 * x13 - x15 * x0);
+  h[0] = -(x40 + (x41 + x42 + (x41 + x42 + (((t.s[2] * x28 + x31 * t.c[2]) * t.c[1] + t.s[1] * x33) + k.M * x8))) * x11);
+  h[1] = t.c[2] * x34 + k.d1 * x33;
+  h[2] = x35;
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 74 add, 130 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* tau) {
-  const double x0 = p.theta_s3 + p.theta_s2;
-  const double x1 = std::cos(p.theta_s2);
-  const double x2 = p.d1 + p.r + std::cos(x0) * p.d3 + x1 * p.d2;
-  const double x3 = std::sin(p.theta_s2);
-  const double x4 = x3 * qd[0];
-  const double x5 = x4 * p.d2;
-  const double x6 = p.d2 * qd[0];
-  const double x7 = p.r * qd[0] * qd[0];
-  const double x8 = p.d3 * std::sin(x0) + p.d2 * x3;
-  const double x9 = (x8 * qdd[0] - t.s[0] * p.g) - 0.5 * x2 * qd[0] * qd[0];
-  const double x10 = p.d1 * qd[0] * qd[0];
-  const double x11 = (0.25 * x7 + 0.5 * x9) + 0.25 * x10;
-  const double x12 = 0.5 * x2 * qdd[0] + (x8 * qd[0] * qd[0] - t.c[0] * p.g);
-  const double x13 = p.r * qdd[0];
-  const double x14 = (x12 - 0.5 * x13) - 0.5 * p.d1 * qdd[0];
-  const double x15 = (0.7499999999999999 * x4 * x5 + 0.25 * x6 * qd[0] + (x1 * x11 - x14 * x3)) * p.mk;
-  const double x16 = x1 * qd[0];
-  const double x17 = p.mk * ((x1 * x14 + x11 * x3) - 0.5 * p.d2 * qdd[0] - 0.7499999999999999 * x5 * x16);
-  const double x18 = x15 * x3 - x1 * x17;
-  const double x19 = t.c[1] * qd[0];
-  const double x20 = p.d1 * x19;
-  const double x21 = p.d1 * qd[1];
-  const double x22 = x7 - x9;
-  const double x23 = x20 * x19 + x21 * qd[1] + x22 * t.c[1];
-  const double x24 = t.s[1] * qd[0];
-  const double x25 = qdd[0] * t.c[1] - x24 * qd[1];
-  const double x26 = p.d1 * x25 + (x12 + x13) - x24 * x21;
-  const double x27 = x19 + qd[2];
-  const double x28 = x27 * p.d2;
-  const double x29 = x24 * t.s[2] + qd[1] * t.c[2];
-  const double x30 = p.d2 * x29;
-  const double x31 = p.mk * (x27 * x28 + x30 * x29 - (x26 * t.s[2] - x23 * t.c[2]));
-  const double x32 = qd[1] * t.s[2] - x24 * t.c[2];
-  const double x33 = p.mk * (p.d2 * (qdd[2] + x25) + x30 * x32 + (x23 * t.s[2] + x26 * t.c[2]));
-  const double x34 = t.c[2] * x33 - t.s[2] * x31;
-  const double x35 = ((0.4330127018922193 * x7 + 0.8660254037844386 * x9) + 0.4330127018922193 * x10) + 0.4330127018922193 * x6 * x16 - 0.8660254037844386 * p.d2 * qdd[0] * x3;
-  const double x36 = p.mk * x35;
-  const double x37 = -0.8660254037844386 * p.d2 * x36 * x3;
-  const double x38 = 0.5 * (x18 * p.r - (x17 * p.d2 - p.d1 * x18));
-  const double x39 = p.d2 * (x32 * qd[2] - t.c[2] * qdd[1] - t.s[2] * (t.s[1] * qdd[0] + x19 * qd[1])) + x28 * x32 - (x24 * x20 + t.s[1] * x22 + p.d1 * qdd[1]);
-  const double x40 = p.mk * x39;
-  const double x41 = p.d2 * x40;
-  const double x42 = p.d2 * x33;
-  const double x43 = x34 * p.r + ((x42 + p.d1 * x34) * t.c[1] - t.s[2] * x41 * t.s[1]) + 0.08333333333333333 * (3.0 * p.r * p.r * p.M + p.M * p.t * p.t) * qdd[0];
-  const double x44 = 0.8660254037844386 * x36;
-  const double x45 = 0.5 * (x1 * x15 + x17 * x3);
-  const double x46 = (0.5 * x2 * (x18 + (x18 - (x34 + x12 * p.M))) - (x37 + x38 + (x43 + x37 + x38))) - x8 * ((x44 + x45 + (x9 * p.M - (t.c[1] * (t.s[2] * x33 + t.c[2] * x31) - t.s[1] * x40))) + x44 + x45);
-  tau[0] = -x46;
-  tau[1] = -(p.d1 * x40 + t.c[2] * x41);
-  tau[2] = x42;
+void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
+  const double x0 = std::sin(k.theta_s2);
+  const double x1 = k.theta_s3 + k.theta_s2;
+  const double x2 = x0 * k.d2 + k.d3 * std::sin(x1);
+  const double x3 = k.d1 * qd[0] * qd[0];
+  const double x4 = k.r * qd[0] * qd[0];
+  const double x5 = std::cos(k.theta_s2);
+  const double x6 = k.d2 * x5 + std::cos(x1) * k.d3 + k.d1 + k.r;
+  const double x7 = 0.5 * x6 * qd[0] * qd[0] - (qdd[0] * x2 - t.s[0] * k.g);
+  const double x8 = x5 * qd[0];
+  const double x9 = k.d2 * qd[0];
+  const double x10 = ((0.8660254037844386 * x7 - 0.4330127018922193 * x4) - 0.4330127018922193 * x3) + 0.8660254037844386 * k.d2 * x0 * qdd[0] - 0.4330127018922193 * x8 * x9;
+  const double x11 = k.mk * x10;
+  const double x12 = 0.8660254037844386 * x11;
+  const double x13 = t.s[1] * qd[0];
+  const double x14 = t.c[1] * qd[0];
+  const double x15 = x14 * k.d1;
+  const double x16 = x7 + x4;
+  const double x17 = qd[1] * t.s[2] - x13 * t.c[2];
+  const double x18 = x14 + qd[2];
+  const double x19 = x18 * k.d2;
+  const double x20 = (x13 * x15 + x16 * t.s[1] + k.d1 * qdd[1]) - x17 * x19 - k.d2 * (x17 * qd[2] - t.c[2] * qdd[1] - t.s[2] * (t.s[1] * qdd[0] + x14 * qd[1]));
+  const double x21 = k.mk * x20;
+  const double x22 = x13 * t.s[2] + qd[1] * t.c[2];
+  const double x23 = k.d2 * x22;
+  const double x24 = qdd[0] * t.c[1] - x13 * qd[1];
+  const double x25 = qd[1] * k.d1;
+  const double x26 = qd[1] * x25 + x16 * t.c[1] + x14 * x15;
+  const double x27 = (x2 * qd[0] * qd[0] - t.c[0] * k.g) + 0.5 * x6 * qdd[0];
+  const double x28 = qdd[0] * k.r;
+  const double x29 = k.d1 * x24 + (x27 + x28) - x13 * x25;
+  const double x30 = k.mk * (x23 * x17 + k.d2 * (qdd[2] + x24) + (t.s[2] * x26 + x29 * t.c[2]));
+  const double x31 = k.mk * (x18 * x19 + x23 * x22 - (x29 * t.s[2] - x26 * t.c[2]));
+  const double x32 = 0.25 * x3 - (0.5 * x7 - 0.25 * x4);
+  const double x33 = 0.5 * k.d1 * qdd[0] - (x27 - 0.5 * x28);
+  const double x34 = x0 * qd[0];
+  const double x35 = k.d2 * x34;
+  const double x36 = k.mk * ((x33 * x5 - x0 * x32) + 0.7499999999999999 * x35 * x8 + 0.5 * k.d2 * qdd[0]);
+  const double x37 = k.mk * ((x32 * x5 + x0 * x33) + 0.25 * x9 * qd[0] + 0.7499999999999999 * x35 * x34);
+  const double x38 = 0.5 * (x0 * x36 - x5 * x37);
+  const double x39 = x30 * t.c[2] - x31 * t.s[2];
+  const double x40 = x0 * x37 + x5 * x36;
+  const double x41 = 0.8660254037844386 * x0 * x11 * k.d2;
+  const double x42 = k.d2 * x21;
+  const double x43 = x30 * k.d2;
+  const double x44 = x39 * k.r + (t.s[1] * t.s[2] * x42 + t.c[1] * (x39 * k.d1 + x43)) + 0.08333333333333333 * qdd[0] * (3.0 * k.M * k.r * k.r + k.M * k.t * k.t);
+  const double x45 = 0.5 * (x40 * k.r + (k.d1 * x40 + k.d2 * x36));
+  const double x46 = ((x41 + (x41 + x44 + x45) + x45) - 0.5 * ((x40 - (x39 + k.M * x27)) + x40) * x6) - x2 * (x12 + (x12 + (k.M * x7 + (t.s[1] * x21 + t.c[1] * (x30 * t.s[2] + x31 * t.c[2]))) + x38) + x38);
+  tau[0] = x46;
+  tau[1] = t.c[2] * x42 + k.d1 * x21;
+  tau[2] = x43;
 }
 
 // D(q) and h = C qd + g together, sharing their kinematics
-// 97 add, 171 mul, 0 div, 4 sin/cos, 0 sqrt
-void semisimple::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = p.mk * p.d2 * p.d2;
-  const double x2 = p.r * p.r;
-  const double x3 = p.mk * x2;
-  const double x4 = std::cos(p.theta_s2);
-  const double x5 = p.mk * p.d2;
-  const double x6 = x4 * x5;
-  const double x7 = p.d1 * p.mk;
-  const double x8 = x6 + x7;
-  const double x9 = p.d1 * p.d1 * p.mk;
-  const double x10 = 0.75 * x0 * x0 * x1 + 0.25 * (x3 + 2.0 * x8 * p.r + (x9 + x1 + 2.0 * p.d1 * x6));
-  const double x11 = t.c[2] * x5;
-  const double x12 = x11 + x7;
-  const double x13 = x12 * t.c[1];
-  const double x14 = p.d1 * x11;
-  const double x15 = 2.0 * x14;
-  const double x16 = (2.0 * x13 * p.r + (t.s[1] * t.s[1] * t.s[2] * t.s[2] * x1 + (x9 + x15 + x1) * t.c[1] * t.c[1]) + x3) + 0.25 * x2 * p.M + 0.08333333333333333 * p.M * p.t * p.t;
-  const double x17 = p.mk * p.r;
-  const double x18 = -0.5 * (x8 + x17);
-  const double x19 = p.theta_s3 + p.theta_s2;
-  const double x20 = p.d1 + p.r + std::cos(x19) * p.d3 + x4 * p.d2;
-  const double x21 = p.mk + (p.mk + (p.mk + p.M));
-  const double x22 = p.d3 * std::sin(x19) + p.d2 * x0;
-  const double x23 = x5 * x0;
-  const double x24 = t.s[2] * x5;
-  const double x25 = 2.0 * x22 * (x23 + (x24 + x23)) - ((x10 + (x10 + x16)) + (x18 + ((x13 + x17) + x18)) * x20 + 0.25 * x21 * x20 * x20) - x21 * x22 * x22;
-  const double x26 = (p.d1 * x24 + t.s[2] * t.c[2] * x1) * t.s[1] - x22 * x12 * t.s[1];
-  const double x27 = ((t.c[1] * (x14 + x1) + x11 * p.r) + 0.5 * x11 * x20) - x22 * x24 * t.c[1];
-  const double x28 = x0 * qd[0];
-  const double x29 = x28 * p.d2;
-  const double x30 = p.d2 * qd[0];
-  const double x31 = p.d1 * qd[0] * qd[0];
-  const double x32 = p.r * qd[0] * qd[0];
-  const double x33 = t.s[0] * p.g + 0.5 * x20 * qd[0] * qd[0];
-  const double x34 = (0.5 * x33 - 0.25 * x32) - 0.25 * x31;
-  const double x35 = x22 * qd[0] * qd[0] - t.c[0] * p.g;
-  const double x36 = p.mk * (0.7499999999999999 * x28 * x29 + 0.25 * x30 * qd[0] - (x4 * x34 + x35 * x0));
-  const double x37 = x4 * qd[0];
-  const double x38 = p.mk * ((x4 * x35 - x34 * x0) - 0.7499999999999999 * x29 * x37);
-  const double x39 = x4 * x36 + x0 * x38;
-  const double x40 = 0.4330127018922193 * x30 * x37 + (0.4330127018922193 * x31 - (0.8660254037844386 * x33 - 0.4330127018922193 * x32));
-  const double x41 = p.mk * x40;
-  const double x42 = t.s[1] * qd[0];
-  const double x43 = qd[1] * t.s[2] - x42 * t.c[2];
-  const double x44 = t.c[1] * qd[0];
-  const double x45 = p.d1 * x44;
-  const double x46 = x33 + x32;
-  const double x47 = x44 + qd[2];
-  const double x48 = x47 * p.d2;
-  const double x49 = p.mk * ((x42 * x45 + t.s[1] * x46) - (x43 * qd[2] - t.s[2] * x44 * qd[1]) * p.d2 - x48 * x43);
-  const double x50 = x42 * t.s[2] + qd[1] * t.c[2];
-  const double x51 = p.d2 * x50;
-  const double x52 = p.d1 * qd[1];
-  const double x53 = x45 * x44 + x46 * t.c[1] + x52 * qd[1];
-  const double x54 = x42 * qd[1];
-  const double x55 = x35 - p.d1 * x54 - x42 * x52;
-  const double x56 = p.mk * (x47 * x48 + x51 * x50 + (t.c[2] * x53 - x55 * t.s[2]));
-  const double x57 = p.mk * (x51 * x43 + (t.s[2] * x53 + x55 * t.c[2]) - x54 * p.d2);
-  const double x58 = 0.5 * x39 + 0.8660254037844386 * x41 - (((t.s[1] * x49 + (t.c[2] * x56 + x57 * t.s[2]) * t.c[1]) + x33 * p.M) - 0.8660254037844386 * x41 - 0.5 * x39);
-  const double x59 = x4 * x38 - x36 * x0;
-  const double x60 = x57 * t.c[2] - t.s[2] * x56;
-  const double x61 = x57 * p.d2;
-  const double x62 = p.d2 * x49;
-  const double x63 = p.d2 * x41 * x0;
-  const double x64 = x59 * p.r + (x59 * p.d1 + p.d2 * x38);
-  const double x65 = 0.8660254037844386 * x63 + 0.5 * x64 - ((p.r * x60 + (t.c[1] * (p.d1 * x60 + x61) + t.s[1] * t.s[2] * x62)) - 0.8660254037844386 * x63 - 0.5 * x64);
-  D[0] = -x25;
+// 97 add, 167 mul, 0 div, 4 sin/cos, 0 sqrt
+void semisimple::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
+  const double x0 = k.mk * k.d2;
+  const double x1 = std::cos(k.theta_s2);
+  const double x2 = x0 * x1;
+  const double x3 = k.mk * k.d1;
+  const double x4 = x2 + x3;
+  const double x5 = k.mk * k.r;
+  const double x6 = 0.5 * (x4 + x5);
+  const double x7 = x0 * t.c[2];
+  const double x8 = x7 + x3;
+  const double x9 = x8 * t.c[1];
+  const double x10 = k.theta_s3 + k.theta_s2;
+  const double x11 = k.d2 * x1 + std::cos(x10) * k.d3 + k.d1 + k.r;
+  const double x12 = k.r * k.r;
+  const double x13 = k.mk * x12;
+  const double x14 = k.mk * k.d1 * k.d1;
+  const double x15 = k.mk * k.d2 * k.d2;
+  const double x16 = std::sin(k.theta_s2);
+  const double x17 = 0.25 * (x13 + 2.0 * x4 * k.r + (x14 + 2.0 * x2 * k.d1 + x15)) + 0.75 * x16 * x16 * x15;
+  const double x18 = x7 * k.d1;
+  const double x19 = 2.0 * x18;
+  const double x20 = 0.08333333333333333 * k.M * k.t * k.t + 0.25 * k.M * x12 + (2.0 * k.r * x9 + x13 + (t.s[1] * t.s[1] * t.s[2] * t.s[2] * x15 + (x14 + x19 + x15) * t.c[1] * t.c[1]));
+  const double x21 = k.mk + (k.mk + (k.M + k.mk));
+  const double x22 = x16 * k.d2 + k.d3 * std::sin(x10);
+  const double x23 = x16 * x0;
+  const double x24 = x0 * t.s[2];
+  const double x25 = x21 * x22 * x22 - (((x6 - (x5 + x9)) + x6) * x11 - (x17 + (x17 + x20)) - 0.25 * x21 * x11 * x11) - 2.0 * x22 * ((x23 + x24) + x23);
+  const double x26 = t.s[1] * (t.s[2] * t.c[2] * x15 + k.d1 * x24) - x8 * t.s[1] * x22;
+  const double x27 = (0.5 * x7 * x11 + ((x18 + x15) * t.c[1] + x7 * k.r)) - t.c[1] * x24 * x22;
+  const double x28 = x16 * qd[0];
+  const double x29 = k.d2 * x28;
+  const double x30 = x1 * qd[0];
+  const double x31 = k.r * qd[0] * qd[0];
+  const double x32 = t.s[0] * k.g + 0.5 * x11 * qd[0] * qd[0];
+  const double x33 = k.d1 * qd[0] * qd[0];
+  const double x34 = (0.5 * x32 - 0.25 * x31) - 0.25 * x33;
+  const double x35 = x22 * qd[0] * qd[0] - t.c[0] * k.g;
+  const double x36 = k.mk * (0.7499999999999999 * x29 * x30 + (x34 * x16 - x35 * x1));
+  const double x37 = k.d2 * qd[0];
+  const double x38 = k.mk * (0.25 * x37 * qd[0] + 0.7499999999999999 * x29 * x28 - (x34 * x1 + x16 * x35));
+  const double x39 = x1 * x36 + x16 * x38;
+  const double x40 = t.s[1] * qd[0];
+  const double x41 = x40 * t.s[2] + qd[1] * t.c[2];
+  const double x42 = k.d2 * x41;
+  const double x43 = qd[1] * t.s[2] - x40 * t.c[2];
+  const double x44 = qd[1] * k.d1;
+  const double x45 = x32 + x31;
+  const double x46 = t.c[1] * qd[0];
+  const double x47 = x46 * k.d1;
+  const double x48 = qd[1] * x44 + t.c[1] * x45 + x46 * x47;
+  const double x49 = x40 * qd[1];
+  const double x50 = x35 - x49 * k.d1 - x40 * x44;
+  const double x51 = k.mk * (x42 * x43 + (t.s[2] * x48 + x50 * t.c[2]) - x49 * k.d2);
+  const double x52 = x46 + qd[2];
+  const double x53 = x52 * k.d2;
+  const double x54 = k.mk * (x52 * x53 + x42 * x41 + (t.c[2] * x48 - x50 * t.s[2]));
+  const double x55 = t.c[2] * x51 - x54 * t.s[2];
+  const double x56 = ((x40 * x47 + t.s[1] * x45) - x43 * x53 - (x43 * qd[2] - t.s[2] * x46 * qd[1]) * k.d2) * k.mk;
+  const double x57 = k.d2 * x56;
+  const double x58 = k.d2 * x51;
+  const double x59 = 0.4330127018922193 * x30 * x37 - ((0.8660254037844386 * x32 - 0.4330127018922193 * x31) - 0.4330127018922193 * x33);
+  const double x60 = k.mk * x59;
+  const double x61 = 0.8660254037844386 * x16 * k.d2 * x60;
+  const double x62 = -0.5 * (x39 * k.r + (x39 * k.d1 + k.d2 * x36));
+  const double x63 = 0.5 * (x39 + (x39 - (x55 + k.M * x35))) * x11 + ((x61 + x62 - ((t.s[1] * t.s[2] * x57 + (x55 * k.d1 + x58) * t.c[1]) + x55 * k.r)) + x61 + x62);
+  const double x64 = -0.8660254037844386 * x60;
+  const double x65 = 0.5 * (x16 * x36 - x38 * x1);
+  const double x66 = -(x63 + (x64 + x65 + (x64 + x65 + (((t.s[2] * x51 + x54 * t.c[2]) * t.c[1] + t.s[1] * x56) + k.M * x32))) * x22);
+  D[0] = x25;
   D[1] = x26;
   D[2] = x27;
   D[3] = x26;
-  D[4] = x9 + x15 + x1 * t.c[2] * t.c[2];
+  D[4] = t.c[2] * t.c[2] * x15 + x14 + x19;
   D[5] = 0.0;
   D[6] = x27;
   D[7] = 0.0;
-  D[8] = x1;
-  h[0] = x58 * x22 + (0.5 * (x59 + (x59 + (x35 * p.M + x60))) * x20 - x65);
-  h[1] = t.c[2] * x62 + p.d1 * x49;
-  h[2] = x61;
+  D[8] = x15;
+  h[0] = x66;
+  h[1] = t.c[2] * x57 + k.d1 * x56;
+  h[2] = x58;
 }
 
 // K = 1/2 qd^T D(q) qd
-// 29 add, 59 mul, 0 div, 4 sin/cos, 0 sqrt
-double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p) {
-  const double x0 = t.c[1] * qd[0];
-  const double x1 = p.theta_s3 + p.theta_s2;
-  const double x2 = std::cos(p.theta_s2);
-  const double x3 = (p.d1 + p.r + std::cos(x1) * p.d3 + x2 * p.d2) * qd[0];
-  const double x4 = 0.5 * x3;
-  const double x5 = p.r * qd[0];
-  const double x6 = p.d1 * x0 + (x4 + x5);
-  const double x7 = std::sin(p.theta_s2);
-  const double x8 = (p.d3 * std::sin(x1) + p.d2 * x7) * qd[0];
-  const double x9 = t.c[1] * x8;
-  const double x10 = (x6 * t.c[2] - t.s[2] * x9) + (x0 + qd[2]) * p.d2;
-  const double x11 = p.d2 * (t.s[1] * qd[0] * t.s[2] + qd[1] * t.c[2]) + (p.d1 * qd[1] - t.s[1] * x8);
-  const double x12 = t.c[2] * x9 + x6 * t.s[2];
-  const double x13 = 0.5 * p.d1 * qd[0] - (x4 - 0.5 * x5);
-  const double x14 = 0.5 * p.d2 * qd[0] + (x2 * x13 - 0.5 * x8 * x7);
-  const double x15 = x13 * x7 + 0.5 * x2 * x8;
-  const double x16 = 0.8660254037844386 * x7 * qd[0] * p.d2 - 0.8660254037844386 * x8;
-  const double x17 = 0.041666666666666664 * (3.0 * p.r * p.r * p.M + p.M * p.t * p.t) * qd[0] * qd[0] + 0.5 * (0.25 * x3 * x3 + x8 * x8) * p.M;
-  const double result = 0.5 * p.mk * (x10 * x10 + x11 * x11 + x12 * x12) + p.mk * (x14 * x14 + x15 * x15 + x16 * x16) + x17;
+// 29 add, 60 mul, 0 div, 4 sin/cos, 0 sqrt
+double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
+  const double x0 = std::sin(k.theta_s2);
+  const double x1 = k.theta_s3 + k.theta_s2;
+  const double x2 = (x0 * k.d2 + k.d3 * std::sin(x1)) * qd[0];
+  const double x3 = std::cos(k.theta_s2);
+  const double x4 = (k.d2 * x3 + std::cos(x1) * k.d3 + k.d1 + k.r) * qd[0];
+  const double x5 = 0.5 * k.M * (x2 * x2 + 0.25 * x4 * x4) + 0.041666666666666664 * (3.0 * k.M * k.r * k.r + k.M * k.t * k.t) * qd[0] * qd[0];
+  const double x6 = 0.8660254037844386 * k.d2 * x0 * qd[0] - 0.8660254037844386 * x2;
+  const double x7 = k.r * qd[0];
+  const double x8 = (0.5 * x7 - 0.5 * x4) + 0.5 * k.d1 * qd[0];
+  const double x9 = (x8 * x3 - 0.5 * x0 * x2) + 0.5 * k.d2 * qd[0];
+  const double x10 = 0.5 * x3 * x2 + x0 * x8;
+  const double x11 = k.d2 * (t.s[1] * qd[0] * t.s[2] + qd[1] * t.c[2]) - (t.s[1] * x2 - qd[1] * k.d1);
+  const double x12 = t.c[1] * qd[0];
+  const double x13 = t.c[1] * x2;
+  const double x14 = (x7 + 0.5 * x4) + x12 * k.d1;
+  const double x15 = (x13 * t.s[2] - x14 * t.c[2]) - (x12 + qd[2]) * k.d2;
+  const double x16 = x13 * t.c[2] + x14 * t.s[2];
+  const double result = x5 + k.mk * (x6 * x6 + x9 * x9 + x10 * x10) + 0.5 * k.mk * (x11 * x11 + x15 * x15 + x16 * x16);
   return result;
 }
 
 // P = sum of m g z over the bodies
 // 16 add, 26 mul, 0 div, 4 sin/cos, 0 sqrt
-double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p) {
-  const double x0 = t.c[0] * p.g;
-  const double x1 = std::sin(p.theta_s2);
-  const double x2 = std::cos(p.theta_s2);
-  const double x3 = t.s[0] * p.g;
-  const double x4 = x3 * p.r;
-  const double x5 = p.theta_s3 + p.theta_s2;
-  const double x6 = 0.5 * (p.d1 + p.r + std::cos(x5) * p.d3 + x2 * p.d2) * x3 - (p.d3 * std::sin(x5) + p.d2 * x1) * x0;
-  const double x7 = x3 * t.c[1];
-  const double x8 = 2.0 * ((x0 * x1 - 0.5 * x2 * x3) * p.d2 + ((x6 - 0.5 * x4) - 0.5 * p.d1 * x3)) * p.mk + p.mk * (((x6 + x4) + p.d1 * x7) + (t.c[2] * x7 + t.s[2] * x0) * p.d2) + p.M * x6;
+double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
+  const double x0 = std::cos(k.theta_s2);
+  const double x1 = k.theta_s3 + k.theta_s2;
+  const double x2 = t.s[0] * k.g;
+  const double x3 = t.c[0] * k.g;
+  const double x4 = std::sin(k.theta_s2);
+  const double x5 = 0.5 * (k.d2 * x0 + std::cos(x1) * k.d3 + k.d1 + k.r) * x2 - x3 * (x4 * k.d2 + k.d3 * std::sin(x1));
+  const double x6 = k.r * x2;
+  const double x7 = t.c[1] * x2;
+  const double x8 = k.M * x5 + 2.0 * k.mk * (((x5 - 0.5 * x6) - 0.5 * k.d1 * x2) - (0.5 * x0 * x2 - x4 * x3) * k.d2) + k.mk * (((x5 + x6) + k.d1 * x7) + (t.s[2] * x3 + t.c[2] * x7) * k.d2);
   const double result = -x8;
   return result;
 }
 
 // world position of contact foot_C
 // 24 add, 39 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
-  const double x0 = t.s[1] * t.c[2];
-  const double x1 = std::cos(p.theta_c3);
-  const double x2 = std::sin(p.theta_c3);
-  const double x3 = p.theta_s3 + p.theta_s2;
-  const double x4 = p.d3 * std::sin(x3) + p.d2 * std::sin(p.theta_s2);
-  const double x5 = p.d1 + p.r + std::cos(x3) * p.d3 + std::cos(p.theta_s2) * p.d2;
-  const double x6 = t.c[0] * t.c[1];
-  const double x7 = x6 * t.c[2] - t.s[0] * t.s[2];
-  const double x8 = ((((t.s[0] * x4 + 0.5 * x5 * t.c[0]) + t.c[0] * p.r) + x6 * p.d1) + p.d2 * x7) + (x1 * x7 - x2 * (x6 * t.s[2] + t.s[0] * t.c[2])) * p.d3;
+void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
+  const double x0 = std::sin(k.theta_c3);
+  const double x1 = t.s[1] * t.c[2];
+  const double x2 = std::cos(k.theta_c3);
+  const double x3 = t.c[0] * t.c[1];
+  const double x4 = x3 * t.c[2] - t.s[0] * t.s[2];
+  const double x5 = k.theta_s3 + k.theta_s2;
+  const double x6 = std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x5);
+  const double x7 = k.d2 * std::cos(k.theta_s2) + std::cos(x5) * k.d3 + k.d1 + k.r;
+  const double x8 = k.d3 * (x4 * x2 - x0 * (x3 * t.s[2] + t.s[0] * t.c[2])) + (k.d2 * x4 + ((t.c[0] * k.r + (t.s[0] * x6 + 0.5 * x7 * t.c[0])) + x3 * k.d1));
   const double x9 = t.s[0] * t.c[1];
   const double x10 = x9 * t.c[2] + t.c[0] * t.s[2];
-  const double x11 = (x2 * (x9 * t.s[2] - t.c[0] * t.c[2]) - x1 * x10) * p.d3 - (p.d2 * x10 + (p.d1 * x9 - ((x4 * t.c[0] - 0.5 * t.s[0] * x5) - t.s[0] * p.r)));
-  pos[0] = (p.d1 * t.s[1] + x0 * p.d2) - p.d3 * (x2 * t.s[1] * t.s[2] - x0 * x1);
+  const double x11 = (x10 * x2 - x0 * (x9 * t.s[2] - t.c[0] * t.c[2])) * k.d3 + (k.d2 * x10 + ((t.s[0] * k.r - (t.c[0] * x6 - 0.5 * t.s[0] * x7)) + x9 * k.d1));
+  pos[0] = (x1 * x2 - x0 * t.s[1] * t.s[2]) * k.d3 + (t.s[1] * k.d1 + x1 * k.d2);
   pos[1] = -x8;
-  pos[2] = x11;
+  pos[2] = -x11;
 }
 
 // dp/dq of contact foot_C, 3 x nq, column-major
 // 33 add, 51 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
-  const double x0 = std::cos(p.theta_c3);
+void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
+  const double x0 = std::sin(k.theta_c3);
   const double x1 = t.s[0] * t.c[1];
   const double x2 = x1 * t.c[2] + t.c[0] * t.s[2];
-  const double x3 = std::sin(p.theta_c3);
-  const double x4 = p.theta_s3 + p.theta_s2;
-  const double x5 = p.d3 * std::sin(x4) + p.d2 * std::sin(p.theta_s2);
-  const double x6 = p.d1 + p.r + std::cos(x4) * p.d3 + std::cos(p.theta_s2) * p.d2;
-  const double x7 = -((x5 * t.c[0] - 0.5 * t.s[0] * x6) - t.s[0] * p.r);
-  const double x8 = x7 + p.d1 * x1;
-  const double x9 = (x3 * (x1 * t.s[2] - t.c[0] * t.c[2]) - x0 * x2) * p.d3 - (p.d2 * x2 + x8);
-  const double x10 = (t.s[0] * x5 + 0.5 * x6 * t.c[0]) + t.c[0] * p.r;
-  const double x11 = t.c[0] * t.c[1];
-  const double x12 = x10 + x11 * p.d1;
-  const double x13 = x11 * t.c[2] - t.s[0] * t.s[2];
-  const double x14 = (x12 + p.d2 * x13) + (x0 * x13 - x3 * (x11 * t.s[2] + t.s[0] * t.c[2])) * p.d3;
-  const double x15 = -x14;
-  const double x16 = t.s[1] * t.c[2];
-  const double x17 = p.d1 * t.s[1];
-  const double x18 = (x17 + x16 * p.d2) - p.d3 * (x3 * t.s[1] * t.s[2] - x16 * x0);
-  const double x19 = t.s[0] * t.s[1];
-  const double x20 = x12 + x15;
-  const double x21 = x9 + x8;
-  const double x22 = t.s[1] * t.c[0];
-  const double x23 = x18 - x17;
+  const double x3 = std::cos(k.theta_c3);
+  const double x4 = k.theta_s3 + k.theta_s2;
+  const double x5 = std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x4);
+  const double x6 = k.d2 * std::cos(k.theta_s2) + std::cos(x4) * k.d3 + k.d1 + k.r;
+  const double x7 = t.s[0] * k.r - (t.c[0] * x5 - 0.5 * t.s[0] * x6);
+  const double x8 = x7 + x1 * k.d1;
+  const double x9 = (x2 * x3 - x0 * (x1 * t.s[2] - t.c[0] * t.c[2])) * k.d3 + (k.d2 * x2 + x8);
+  const double x10 = t.c[0] * t.c[1];
+  const double x11 = x10 * t.c[2] - t.s[0] * t.s[2];
+  const double x12 = t.c[0] * k.r + (t.s[0] * x5 + 0.5 * x6 * t.c[0]);
+  const double x13 = x12 + x10 * k.d1;
+  const double x14 = -(k.d3 * (x11 * x3 - x0 * (x10 * t.s[2] + t.s[0] * t.c[2])) + (k.d2 * x11 + x13));
+  const double x15 = t.s[1] * t.c[2];
+  const double x16 = t.s[1] * k.d1;
+  const double x17 = (x15 * x3 - x0 * t.s[1] * t.s[2]) * k.d3 + (x16 + x15 * k.d2);
+  const double x18 = x9 - x8;
+  const double x19 = t.s[1] * t.c[0];
+  const double x20 = t.s[0] * t.s[1];
+  const double x21 = x14 + x13;
+  const double x22 = x17 - x16;
   J[0] = 0.0;
-  J[1] = -x9;
-  J[2] = x15;
-  J[3] = -((x7 + x9) * t.s[0] - t.c[0] * (x14 - x10));
-  J[4] = t.c[0] * x18;
-  J[5] = t.s[0] * x18;
-  J[6] = -(x19 * x20 - x21 * x22);
-  J[7] = x23 * x19 - x21 * t.c[1];
-  J[8] = t.c[1] * x20 - x23 * x22;
+  J[1] = x9;
+  J[2] = x14;
+  J[3] = -(t.s[0] * (x7 - x9) + t.c[0] * (x14 + x12));
+  J[4] = x17 * t.c[0];
+  J[5] = x17 * t.s[0];
+  J[6] = -(x18 * x19 + x20 * x21);
+  J[7] = x18 * t.c[1] + x20 * x22;
+  J[8] = x21 * t.c[1] - x22 * x19;
 }
 
 // Jdot qd of contact foot_C
 // 51 add, 97 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
-  const double x0 = std::sin(p.theta_c3);
-  const double x1 = t.s[1] * t.c[2];
-  const double x2 = t.s[1] * t.s[2];
-  const double x3 = std::cos(p.theta_c3);
+void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
+  const double x0 = t.s[1] * t.s[2];
+  const double x1 = std::cos(k.theta_c3);
+  const double x2 = t.s[1] * t.c[2];
+  const double x3 = std::sin(k.theta_c3);
   const double x4 = t.s[1] * qd[0];
   const double x5 = x4 * qd[1];
-  const double x6 = t.c[1] * qd[0];
-  const double x7 = x6 + qd[2];
-  const double x8 = x7 * p.d2;
-  const double x9 = p.d1 * x6;
-  const double x10 = p.d1 * qd[1];
-  const double x11 = p.theta_s3 + p.theta_s2;
-  const double x12 = p.r * qd[0] * qd[0] + 0.5 * (p.d1 + p.r + std::cos(x11) * p.d3 + std::cos(p.theta_s2) * p.d2) * qd[0] * qd[0];
-  const double x13 = x9 * x6 + x10 * qd[1] + x12 * t.c[1];
-  const double x14 = (p.d3 * std::sin(x11) + p.d2 * std::sin(p.theta_s2)) * qd[0] * qd[0] - p.d1 * x5 - x4 * x10;
-  const double x15 = x4 * t.s[2] + qd[1] * t.c[2];
-  const double x16 = p.d2 * x15;
-  const double x17 = x7 * x8 + (t.c[2] * x13 - t.s[2] * x14) + x16 * x15;
-  const double x18 = qd[1] * t.s[2] - x4 * t.c[2];
-  const double x19 = (t.s[2] * x13 + t.c[2] * x14) + x16 * x18 - x5 * p.d2;
-  const double x20 = x0 * x15 + x18 * x3;
-  const double x21 = x0 * x18 - x3 * x15;
-  const double x22 = x21 * p.d3;
-  const double x23 = x5 * p.d3 + x20 * x22 - (x0 * x17 + x19 * x3);
-  const double x24 = x7 * p.d3;
-  const double x25 = (x17 * x3 - x0 * x19) + x22 * x21 + x7 * x24;
-  const double x26 = x6 * qd[1];
-  const double x27 = x18 * qd[2] - t.s[2] * x26;
-  const double x28 = (x8 * x18 + x27 * p.d2 - (x4 * x9 + x12 * t.s[1])) + x20 * x24 + (x0 * (qd[2] * x15 - t.c[2] * x26) + x27 * x3) * p.d3;
+  const double x6 = x4 * t.s[2] + qd[1] * t.c[2];
+  const double x7 = k.d2 * x6;
+  const double x8 = qd[1] * t.s[2] - x4 * t.c[2];
+  const double x9 = qd[1] * k.d1;
+  const double x10 = k.theta_s3 + k.theta_s2;
+  const double x11 = k.r * qd[0] * qd[0] + 0.5 * (k.d2 * std::cos(k.theta_s2) + std::cos(x10) * k.d3 + k.d1 + k.r) * qd[0] * qd[0];
+  const double x12 = t.c[1] * qd[0];
+  const double x13 = x12 * k.d1;
+  const double x14 = qd[1] * x9 + x11 * t.c[1] + x12 * x13;
+  const double x15 = (std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x10)) * qd[0] * qd[0] - x5 * k.d1 - x4 * x9;
+  const double x16 = x7 * x8 + (x14 * t.s[2] + x15 * t.c[2]) - x5 * k.d2;
+  const double x17 = x12 + qd[2];
+  const double x18 = x17 * k.d2;
+  const double x19 = x17 * x18 + x7 * x6 - (t.s[2] * x15 - x14 * t.c[2]);
+  const double x20 = x3 * x6 + x8 * x1;
+  const double x21 = x3 * x8 - x6 * x1;
+  const double x22 = x21 * k.d3;
+  const double x23 = x5 * k.d3 + x20 * x22 - (x16 * x1 + x19 * x3);
+  const double x24 = x17 * k.d3;
+  const double x25 = x12 * qd[1];
+  const double x26 = x8 * qd[2] - t.s[2] * x25;
+  const double x27 = x24 * x20 + k.d3 * (x3 * (qd[2] * x6 - t.c[2] * x25) + x26 * x1) - ((x11 * t.s[1] + x4 * x13) - x8 * x18 - x26 * k.d2);
+  const double x28 = x24 * x17 + (x19 * x1 - x3 * x16) + x21 * x22;
   const double x29 = t.c[0] * t.c[1];
   const double x30 = x29 * t.c[2] - t.s[0] * t.s[2];
   const double x31 = x29 * t.s[2] + t.s[0] * t.c[2];
   const double x32 = t.s[0] * t.c[1];
   const double x33 = x32 * t.c[2] + t.c[0] * t.s[2];
   const double x34 = x32 * t.s[2] - t.c[0] * t.c[2];
-  out[0] = (x0 * x1 + x2 * x3) * x23 + x25 * (x0 * x2 - x1 * x3) - x28 * t.c[1];
-  out[1] = -(x28 * t.s[1] * t.c[0] + x23 * (x0 * x30 + x31 * x3) - x25 * (x3 * x30 - x0 * x31));
-  out[2] = -((x0 * x34 - x3 * x33) * x25 + (x34 * x3 + x0 * x33) * x23 + x28 * t.s[0] * t.s[1]);
+  out[0] = -(t.c[1] * x27 + (x2 * x1 - x3 * x0) * x28 - (x0 * x1 + x2 * x3) * x23);
+  out[1] = x28 * (x30 * x1 - x3 * x31) - (x3 * x30 + x31 * x1) * x23 - x27 * t.s[1] * t.c[0];
+  out[2] = -(x23 * (x3 * x33 + x34 * x1) + t.s[0] * t.s[1] * x27 - (x33 * x1 - x3 * x34) * x28);
 }
 
 // world position of contact foot_A
 // 25 add, 42 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
-  const double x0 = std::cos(p.theta_s2);
-  const double x1 = std::cos(p.theta_s3);
-  const double x2 = std::sin(p.theta_s3);
-  const double x3 = std::sin(p.theta_s2);
-  const double x4 = x0 * p.d2;
-  const double x5 = (0.8660254037844386 * x0 * x1 - 0.8660254037844386 * x2 * x3) * p.d3 + ((0.8660254037844386 * p.r + 0.8660254037844386 * p.d1) + 0.8660254037844386 * x4);
-  const double x6 = p.theta_s3 + p.theta_s2;
-  const double x7 = p.d3 * std::sin(x6) + p.d2 * x3;
-  const double x8 = p.d1 + p.r + std::cos(x6) * p.d3 + x4;
-  const double x9 = t.s[0] * x3;
-  const double x10 = x0 * t.c[0];
-  const double x11 = x9 + 0.5 * x10;
-  const double x12 = t.c[0] * x3;
-  const double x13 = x0 * t.s[0];
-  const double x14 = ((0.5 * p.d1 * t.c[0] - ((t.s[0] * x7 + 0.5 * x8 * t.c[0]) - 0.5 * t.c[0] * p.r)) + p.d2 * x11) + p.d3 * (x2 * (x13 - 0.5 * x12) + x1 * x11);
+void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
+  const double x0 = std::sin(k.theta_s3);
+  const double x1 = std::sin(k.theta_s2);
+  const double x2 = std::cos(k.theta_s3);
+  const double x3 = std::cos(k.theta_s2);
+  const double x4 = k.d2 * x3;
+  const double x5 = (0.8660254037844386 * x2 * x3 - 0.8660254037844386 * x0 * x1) * k.d3 + ((0.8660254037844386 * k.r + 0.8660254037844386 * k.d1) + 0.8660254037844386 * x4);
+  const double x6 = x1 * t.s[0];
+  const double x7 = t.c[0] * x3;
+  const double x8 = x6 + 0.5 * x7;
+  const double x9 = k.theta_s3 + k.theta_s2;
+  const double x10 = x1 * k.d2 + k.d3 * std::sin(x9);
+  const double x11 = x4 + std::cos(x9) * k.d3 + k.d1 + k.r;
+  const double x12 = x1 * t.c[0];
+  const double x13 = t.s[0] * x3;
+  const double x14 = (x8 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x8 * x2 + x0 * (x13 - 0.5 * x12)) * k.d3;
   const double x15 = 0.5 * x13 - x12;
-  const double x16 = (x15 * p.d2 + (((x7 * t.c[0] - 0.5 * t.s[0] * x8) + 0.5 * t.s[0] * p.r) + 0.5 * p.d1 * t.s[0])) + (x1 * x15 - (0.5 * x9 + x10) * x2) * p.d3;
+  const double x16 = k.d3 * (x15 * x2 - x0 * (x7 + 0.5 * x6)) + (x15 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
   pos[0] = x5;
   pos[1] = x14;
   pos[2] = x16;
@@ -538,22 +551,22 @@ void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe
 
 // dp/dq of contact foot_A, 3 x nq, column-major
 // 21 add, 34 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = t.c[0] * x0;
-  const double x2 = std::cos(p.theta_s2);
-  const double x3 = x2 * t.s[0];
+void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
+  const double x0 = std::sin(k.theta_s2);
+  const double x1 = x0 * t.c[0];
+  const double x2 = std::cos(k.theta_s2);
+  const double x3 = t.s[0] * x2;
   const double x4 = 0.5 * x3 - x1;
-  const double x5 = p.theta_s3 + p.theta_s2;
-  const double x6 = p.d3 * std::sin(x5) + p.d2 * x0;
-  const double x7 = p.d1 + p.r + std::cos(x5) * p.d3 + x2 * p.d2;
-  const double x8 = t.s[0] * x0;
-  const double x9 = x2 * t.c[0];
-  const double x10 = std::sin(p.theta_s3);
-  const double x11 = std::cos(p.theta_s3);
-  const double x12 = (x4 * p.d2 + (((x6 * t.c[0] - 0.5 * t.s[0] * x7) + 0.5 * t.s[0] * p.r) + 0.5 * p.d1 * t.s[0])) + (x11 * x4 - (0.5 * x8 + x9) * x10) * p.d3;
-  const double x13 = x8 + 0.5 * x9;
-  const double x14 = ((0.5 * p.d1 * t.c[0] - ((t.s[0] * x6 + 0.5 * x7 * t.c[0]) - 0.5 * t.c[0] * p.r)) + p.d2 * x13) + p.d3 * (x10 * (x3 - 0.5 * x1) + x11 * x13);
+  const double x5 = std::cos(k.theta_s3);
+  const double x6 = std::sin(k.theta_s3);
+  const double x7 = t.c[0] * x2;
+  const double x8 = x0 * t.s[0];
+  const double x9 = k.theta_s3 + k.theta_s2;
+  const double x10 = x0 * k.d2 + k.d3 * std::sin(x9);
+  const double x11 = k.d2 * x2 + std::cos(x9) * k.d3 + k.d1 + k.r;
+  const double x12 = k.d3 * (x4 * x5 - x6 * (x7 + 0.5 * x8)) + (x4 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
+  const double x13 = x8 + 0.5 * x7;
+  const double x14 = (x13 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x13 * x5 + x6 * (x3 - 0.5 * x1)) * k.d3;
   J[0] = 0.0;
   J[1] = -x12;
   J[2] = x14;
@@ -567,65 +580,65 @@ void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe
 
 // Jdot qd of contact foot_A
 // 39 add, 89 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = x0 * qd[0];
-  const double x2 = std::sin(p.theta_s3);
-  const double x3 = std::cos(p.theta_s3);
-  const double x4 = std::cos(p.theta_s2);
+void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
+  const double x0 = k.d3 * qd[0];
+  const double x1 = std::sin(k.theta_s3);
+  const double x2 = std::sin(k.theta_s2);
+  const double x3 = x2 * qd[0];
+  const double x4 = std::cos(k.theta_s2);
   const double x5 = x4 * qd[0];
-  const double x6 = 0.8660254037844386 * x1 * x2 - 0.8660254037844386 * x3 * x5;
-  const double x7 = 0.8660254037844386 * x1 * x3 + 0.8660254037844386 * x2 * x5;
-  const double x8 = x7 * p.d3;
-  const double x9 = x1 * p.d2;
-  const double x10 = p.theta_s3 + p.theta_s2;
-  const double x11 = (p.d3 * std::sin(x10) + p.d2 * x0) * qd[0] * qd[0];
-  const double x12 = p.d1 * qd[0] * qd[0];
-  const double x13 = p.r * qd[0] * qd[0];
-  const double x14 = (p.d1 + p.r + std::cos(x10) * p.d3 + x4 * p.d2) * qd[0] * qd[0];
-  const double x15 = 0.25 * x12 + (0.25 * x13 - 0.25 * x14);
-  const double x16 = p.d2 * qd[0];
-  const double x17 = 0.7499999999999999 * x1 * x9 + (x4 * x15 - x11 * x0) + 0.25 * x16 * qd[0];
-  const double x18 = 0.7499999999999999 * x9 * x5 - (x15 * x0 + x4 * x11);
-  const double x19 = x6 * x8 + (x2 * x17 - x18 * x3);
-  const double x20 = p.d3 * qd[0];
-  const double x21 = x8 * x7 + 0.25 * x20 * qd[0] + (x3 * x17 + x18 * x2);
-  const double x22 = 0.4330127018922193 * x16 * x5 + ((0.4330127018922193 * x13 - 0.4330127018922193 * x14) + 0.4330127018922193 * x12);
-  const double x23 = x22 - 0.5 * x6 * x20;
-  const double x24 = x19 * (0.8660254037844386 * x4 * x2 + 0.8660254037844386 * x3 * x0) + (0.8660254037844386 * x4 * x3 - 0.8660254037844386 * x2 * x0) * x21 - 0.5 * x23;
-  const double x25 = t.c[0] * x0;
-  const double x26 = x4 * t.s[0];
-  const double x27 = x26 - 0.5 * x25;
-  const double x28 = t.s[0] * x0;
-  const double x29 = x4 * t.c[0];
-  const double x30 = x28 + 0.5 * x29;
-  const double x31 = 0.5 * x28 + x29;
-  const double x32 = 0.5 * x26 - x25;
+  const double x6 = std::cos(k.theta_s3);
+  const double x7 = 0.8660254037844386 * x1 * x3 - 0.8660254037844386 * x5 * x6;
+  const double x8 = k.d2 * qd[0];
+  const double x9 = k.d1 * qd[0] * qd[0];
+  const double x10 = k.r * qd[0] * qd[0];
+  const double x11 = k.theta_s3 + k.theta_s2;
+  const double x12 = (k.d2 * x4 + std::cos(x11) * k.d3 + k.d1 + k.r) * qd[0] * qd[0];
+  const double x13 = 0.4330127018922193 * x5 * x8 + (0.4330127018922193 * x9 + (0.4330127018922193 * x10 - 0.4330127018922193 * x12));
+  const double x14 = 0.5 * x0 * x7 - x13;
+  const double x15 = k.d2 * x3;
+  const double x16 = 0.25 * x9 + (0.25 * x10 - 0.25 * x12);
+  const double x17 = (x2 * k.d2 + k.d3 * std::sin(x11)) * qd[0] * qd[0];
+  const double x18 = (x2 * x16 + x17 * x4) - 0.7499999999999999 * x15 * x5;
+  const double x19 = 0.25 * x8 * qd[0] + 0.7499999999999999 * x15 * x3 + (x16 * x4 - x2 * x17);
+  const double x20 = 0.8660254037844386 * x6 * x3 + 0.8660254037844386 * x1 * x5;
+  const double x21 = x20 * k.d3;
+  const double x22 = (x6 * x18 + x1 * x19) + x21 * x7;
+  const double x23 = 0.25 * x0 * qd[0] + x20 * x21 - (x1 * x18 - x6 * x19);
+  const double x24 = 0.5 * x14 + x22 * (0.8660254037844386 * x1 * x4 + 0.8660254037844386 * x2 * x6) + (0.8660254037844386 * x6 * x4 - 0.8660254037844386 * x1 * x2) * x23;
+  const double x25 = x2 * t.s[0];
+  const double x26 = t.c[0] * x4;
+  const double x27 = x25 + 0.5 * x26;
+  const double x28 = x2 * t.c[0];
+  const double x29 = t.s[0] * x4;
+  const double x30 = x29 - 0.5 * x28;
+  const double x31 = 0.5 * x29 - x28;
+  const double x32 = x26 + 0.5 * x25;
   out[0] = -x24;
-  out[1] = -((x2 * x30 - x3 * x27) * x19 + 0.8660254037844386 * t.c[0] * x23 + x21 * (x2 * x27 + x3 * x30));
-  out[2] = -(0.8660254037844386 * t.s[0] * x23 + x21 * (x3 * x32 - x31 * x2) + (x2 * x32 + x31 * x3) * x19);
+  out[1] = 0.8660254037844386 * t.c[0] * x14 + x22 * (x30 * x6 - x1 * x27) - (x27 * x6 + x1 * x30) * x23;
+  out[2] = -(x23 * (x31 * x6 - x1 * x32) + x22 * (x1 * x31 + x6 * x32) - 0.8660254037844386 * t.s[0] * x14);
 }
 
 // world position of contact foot_B
 // 25 add, 42 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
-  const double x0 = std::cos(p.theta_s2);
-  const double x1 = std::cos(p.theta_s3);
-  const double x2 = std::sin(p.theta_s3);
-  const double x3 = std::sin(p.theta_s2);
-  const double x4 = x0 * p.d2;
-  const double x5 = (0.8660254037844386 * x0 * x1 - 0.8660254037844386 * x2 * x3) * p.d3 + ((0.8660254037844386 * p.r + 0.8660254037844386 * p.d1) + 0.8660254037844386 * x4);
-  const double x6 = p.theta_s3 + p.theta_s2;
-  const double x7 = p.d3 * std::sin(x6) + p.d2 * x3;
-  const double x8 = p.d1 + p.r + std::cos(x6) * p.d3 + x4;
-  const double x9 = t.s[0] * x3;
-  const double x10 = x0 * t.c[0];
-  const double x11 = x9 + 0.5 * x10;
-  const double x12 = t.c[0] * x3;
-  const double x13 = x0 * t.s[0];
-  const double x14 = ((0.5 * p.d1 * t.c[0] - ((t.s[0] * x7 + 0.5 * x8 * t.c[0]) - 0.5 * t.c[0] * p.r)) + p.d2 * x11) + p.d3 * (x2 * (x13 - 0.5 * x12) + x1 * x11);
+void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
+  const double x0 = std::sin(k.theta_s3);
+  const double x1 = std::sin(k.theta_s2);
+  const double x2 = std::cos(k.theta_s3);
+  const double x3 = std::cos(k.theta_s2);
+  const double x4 = k.d2 * x3;
+  const double x5 = (0.8660254037844386 * x2 * x3 - 0.8660254037844386 * x0 * x1) * k.d3 + ((0.8660254037844386 * k.r + 0.8660254037844386 * k.d1) + 0.8660254037844386 * x4);
+  const double x6 = x1 * t.s[0];
+  const double x7 = t.c[0] * x3;
+  const double x8 = x6 + 0.5 * x7;
+  const double x9 = k.theta_s3 + k.theta_s2;
+  const double x10 = x1 * k.d2 + k.d3 * std::sin(x9);
+  const double x11 = x4 + std::cos(x9) * k.d3 + k.d1 + k.r;
+  const double x12 = x1 * t.c[0];
+  const double x13 = t.s[0] * x3;
+  const double x14 = (x8 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x8 * x2 + x0 * (x13 - 0.5 * x12)) * k.d3;
   const double x15 = 0.5 * x13 - x12;
-  const double x16 = (x15 * p.d2 + (((x7 * t.c[0] - 0.5 * t.s[0] * x8) + 0.5 * t.s[0] * p.r) + 0.5 * p.d1 * t.s[0])) + (x1 * x15 - (0.5 * x9 + x10) * x2) * p.d3;
+  const double x16 = k.d3 * (x15 * x2 - x0 * (x7 + 0.5 * x6)) + (x15 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
   pos[0] = -x5;
   pos[1] = x14;
   pos[2] = x16;
@@ -633,22 +646,22 @@ void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe
 
 // dp/dq of contact foot_B, 3 x nq, column-major
 // 21 add, 34 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = t.c[0] * x0;
-  const double x2 = std::cos(p.theta_s2);
-  const double x3 = x2 * t.s[0];
+void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
+  const double x0 = std::sin(k.theta_s2);
+  const double x1 = x0 * t.c[0];
+  const double x2 = std::cos(k.theta_s2);
+  const double x3 = t.s[0] * x2;
   const double x4 = 0.5 * x3 - x1;
-  const double x5 = p.theta_s3 + p.theta_s2;
-  const double x6 = p.d3 * std::sin(x5) + p.d2 * x0;
-  const double x7 = p.d1 + p.r + std::cos(x5) * p.d3 + x2 * p.d2;
-  const double x8 = t.s[0] * x0;
-  const double x9 = x2 * t.c[0];
-  const double x10 = std::sin(p.theta_s3);
-  const double x11 = std::cos(p.theta_s3);
-  const double x12 = (x4 * p.d2 + (((x6 * t.c[0] - 0.5 * t.s[0] * x7) + 0.5 * t.s[0] * p.r) + 0.5 * p.d1 * t.s[0])) + (x11 * x4 - (0.5 * x8 + x9) * x10) * p.d3;
-  const double x13 = x8 + 0.5 * x9;
-  const double x14 = ((0.5 * p.d1 * t.c[0] - ((t.s[0] * x6 + 0.5 * x7 * t.c[0]) - 0.5 * t.c[0] * p.r)) + p.d2 * x13) + p.d3 * (x10 * (x3 - 0.5 * x1) + x11 * x13);
+  const double x5 = std::cos(k.theta_s3);
+  const double x6 = std::sin(k.theta_s3);
+  const double x7 = t.c[0] * x2;
+  const double x8 = x0 * t.s[0];
+  const double x9 = k.theta_s3 + k.theta_s2;
+  const double x10 = x0 * k.d2 + k.d3 * std::sin(x9);
+  const double x11 = k.d2 * x2 + std::cos(x9) * k.d3 + k.d1 + k.r;
+  const double x12 = k.d3 * (x4 * x5 - x6 * (x7 + 0.5 * x8)) + (x4 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
+  const double x13 = x8 + 0.5 * x7;
+  const double x14 = (x13 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x13 * x5 + x6 * (x3 - 0.5 * x1)) * k.d3;
   J[0] = 0.0;
   J[1] = -x12;
   J[2] = x14;
@@ -662,74 +675,74 @@ void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe
 
 // Jdot qd of contact foot_B
 // 39 add, 89 mul, 0 div, 6 sin/cos, 0 sqrt
-void semisimple::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
-  const double x0 = std::sin(p.theta_s2);
-  const double x1 = x0 * qd[0];
-  const double x2 = std::sin(p.theta_s3);
-  const double x3 = std::cos(p.theta_s3);
-  const double x4 = std::cos(p.theta_s2);
+void semisimple::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
+  const double x0 = k.d3 * qd[0];
+  const double x1 = std::sin(k.theta_s3);
+  const double x2 = std::sin(k.theta_s2);
+  const double x3 = x2 * qd[0];
+  const double x4 = std::cos(k.theta_s2);
   const double x5 = x4 * qd[0];
-  const double x6 = 0.8660254037844386 * x1 * x2 - 0.8660254037844386 * x3 * x5;
-  const double x7 = 0.8660254037844386 * x1 * x3 + 0.8660254037844386 * x2 * x5;
-  const double x8 = x7 * p.d3;
-  const double x9 = x1 * p.d2;
-  const double x10 = p.theta_s3 + p.theta_s2;
-  const double x11 = (p.d3 * std::sin(x10) + p.d2 * x0) * qd[0] * qd[0];
-  const double x12 = p.d1 * qd[0] * qd[0];
-  const double x13 = p.r * qd[0] * qd[0];
-  const double x14 = (p.d1 + p.r + std::cos(x10) * p.d3 + x4 * p.d2) * qd[0] * qd[0];
-  const double x15 = 0.25 * x12 + (0.25 * x13 - 0.25 * x14);
-  const double x16 = p.d2 * qd[0];
-  const double x17 = 0.7499999999999999 * x1 * x9 + (x4 * x15 - x11 * x0) + 0.25 * x16 * qd[0];
-  const double x18 = 0.7499999999999999 * x9 * x5 - (x15 * x0 + x4 * x11);
-  const double x19 = x6 * x8 + (x2 * x17 - x18 * x3);
-  const double x20 = p.d3 * qd[0];
-  const double x21 = x8 * x7 + 0.25 * x20 * qd[0] + (x3 * x17 + x18 * x2);
-  const double x22 = 0.4330127018922193 * x16 * x5 + ((0.4330127018922193 * x13 - 0.4330127018922193 * x14) + 0.4330127018922193 * x12);
-  const double x23 = x22 - 0.5 * x6 * x20;
-  const double x24 = x19 * (0.8660254037844386 * x4 * x2 + 0.8660254037844386 * x3 * x0) + (0.8660254037844386 * x4 * x3 - 0.8660254037844386 * x2 * x0) * x21 - 0.5 * x23;
-  const double x25 = t.c[0] * x0;
-  const double x26 = x4 * t.s[0];
-  const double x27 = x26 - 0.5 * x25;
-  const double x28 = t.s[0] * x0;
-  const double x29 = x4 * t.c[0];
-  const double x30 = x28 + 0.5 * x29;
-  const double x31 = 0.5 * x28 + x29;
-  const double x32 = 0.5 * x26 - x25;
+  const double x6 = std::cos(k.theta_s3);
+  const double x7 = 0.8660254037844386 * x1 * x3 - 0.8660254037844386 * x5 * x6;
+  const double x8 = k.d2 * qd[0];
+  const double x9 = k.d1 * qd[0] * qd[0];
+  const double x10 = k.r * qd[0] * qd[0];
+  const double x11 = k.theta_s3 + k.theta_s2;
+  const double x12 = (k.d2 * x4 + std::cos(x11) * k.d3 + k.d1 + k.r) * qd[0] * qd[0];
+  const double x13 = 0.4330127018922193 * x5 * x8 + (0.4330127018922193 * x9 + (0.4330127018922193 * x10 - 0.4330127018922193 * x12));
+  const double x14 = 0.5 * x0 * x7 - x13;
+  const double x15 = k.d2 * x3;
+  const double x16 = 0.25 * x9 + (0.25 * x10 - 0.25 * x12);
+  const double x17 = (x2 * k.d2 + k.d3 * std::sin(x11)) * qd[0] * qd[0];
+  const double x18 = (x2 * x16 + x17 * x4) - 0.7499999999999999 * x15 * x5;
+  const double x19 = 0.25 * x8 * qd[0] + 0.7499999999999999 * x15 * x3 + (x16 * x4 - x2 * x17);
+  const double x20 = 0.8660254037844386 * x6 * x3 + 0.8660254037844386 * x1 * x5;
+  const double x21 = x20 * k.d3;
+  const double x22 = (x6 * x18 + x1 * x19) + x21 * x7;
+  const double x23 = 0.25 * x0 * qd[0] + x20 * x21 - (x1 * x18 - x6 * x19);
+  const double x24 = 0.5 * x14 + x22 * (0.8660254037844386 * x1 * x4 + 0.8660254037844386 * x2 * x6) + (0.8660254037844386 * x6 * x4 - 0.8660254037844386 * x1 * x2) * x23;
+  const double x25 = x2 * t.s[0];
+  const double x26 = t.c[0] * x4;
+  const double x27 = x25 + 0.5 * x26;
+  const double x28 = x2 * t.c[0];
+  const double x29 = t.s[0] * x4;
+  const double x30 = x29 - 0.5 * x28;
+  const double x31 = 0.5 * x29 - x28;
+  const double x32 = x26 + 0.5 * x25;
   out[0] = x24;
-  out[1] = -((x2 * x30 - x3 * x27) * x19 + 0.8660254037844386 * t.c[0] * x23 + x21 * (x2 * x27 + x3 * x30));
-  out[2] = -(0.8660254037844386 * t.s[0] * x23 + x21 * (x3 * x32 - x31 * x2) + (x2 * x32 + x31 * x3) * x19);
+  out[1] = 0.8660254037844386 * t.c[0] * x14 + x22 * (x30 * x6 - x1 * x27) - (x27 * x6 + x1 * x30) * x23;
+  out[2] = -(x23 * (x31 * x6 - x1 * x32) + x22 * (x1 * x31 + x6 * x32) - 0.8660254037844386 * t.s[0] * x14);
 }
 
-void semisimple::contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos) {
-  switch (k) {
-    case 0: contact_foot_C_position(t, q, p, pos); return;
-    case 1: contact_foot_A_position(t, q, p, pos); return;
-    case 2: contact_foot_B_position(t, q, p, pos); return;
+void semisimple::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
+  switch (contact) {
+    case 0: contact_foot_C_position(t, q, k, pos); return;
+    case 1: contact_foot_A_position(t, q, k, pos); return;
+    case 2: contact_foot_B_position(t, q, k, pos); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 3; ++i) pos[i] = std::nan("");  // no such contact
   }
 }
 
-void semisimple::contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J) {
-  switch (k) {
-    case 0: contact_foot_C_jacobian(t, q, p, J); return;
-    case 1: contact_foot_A_jacobian(t, q, p, J); return;
-    case 2: contact_foot_B_jacobian(t, q, p, J); return;
+void semisimple::contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J) {
+  switch (contact) {
+    case 0: contact_foot_C_jacobian(t, q, k, J); return;
+    case 1: contact_foot_A_jacobian(t, q, k, J); return;
+    case 2: contact_foot_B_jacobian(t, q, k, J); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 9; ++i) J[i] = std::nan("");  // no such contact
   }
 }
 
-void semisimple::contact_jdot_qd(int k, const Trig& t, const double* q, const double* qd, const Params& p, double* out) {
-  switch (k) {
-    case 0: contact_foot_C_jdot_qd(t, q, qd, p, out); return;
-    case 1: contact_foot_A_jdot_qd(t, q, qd, p, out); return;
-    case 2: contact_foot_B_jdot_qd(t, q, qd, p, out); return;
+void semisimple::contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out) {
+  switch (contact) {
+    case 0: contact_foot_C_jdot_qd(t, q, qd, k, out); return;
+    case 1: contact_foot_A_jdot_qd(t, q, qd, k, out); return;
+    case 2: contact_foot_B_jdot_qd(t, q, qd, k, out); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       static_cast<void>(qd);
       for (int i = 0; i < 3; ++i) out[i] = std::nan("");  // no such contact
   }

@@ -31,13 +31,13 @@
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
 //   mass_matrix                              42     64     0        4     0
-//   coriolis_matrix                          36     81     0        4     0
+//   coriolis_matrix                          36     80     0        4     0
 //   coriolis_vector                          58    106     0        4     0
 //   gravity                                  34     57     0        4     0
-//   nonlinear_effects                        60    111     0        4     0
+//   nonlinear_effects                        60    107     0        4     0
 //   inverse_dynamics                         74    130     0        4     0
-//   mass_matrix_and_nonlinear_effects        97    171     0        4     0
-//   kinetic_energy                           29     59     0        4     0
+//   mass_matrix_and_nonlinear_effects        97    167     0        4     0
+//   kinetic_energy                           29     60     0        4     0
 //   potential_energy                         16     26     0        4     0
 //   contact_foot_C_position                  24     39     0        6     0
 //   contact_foot_C_jacobian                  33     51     0        6     0
@@ -111,48 +111,65 @@ struct semisimple {
       {"theta_c3", "pi/3", 1.0471975511965979, false, "leg C's locked knee (default theta_s3)"},
   }};
 
-  /// sin and cos of the revolute coordinates, computed once per q and shared.
+  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  struct Constants {
+    double g = 9.81;
+    double r = 0.12;
+    double d1 = 0.1;
+    double d2 = 0.4;
+    double d3 = 0.4;
+    double M = 1.0;
+    double mk = 0.5;
+    double t = 0.02;
+    double theta_s2 = 0.5235987755982989;
+    double theta_s3 = 1.0471975511965979;
+    double theta_c3 = 1.0471975511965979;
+  };
+  static Constants constants(const Params& p);
+
+  /// s[i], c[i]: sin and cos of q[i] for every revolute coordinate i (0 for the others),
+  /// computed once per q and shared by every function.
   struct Trig {
-    std::array<double, n_trig> s, c;
+    std::array<double, nq> s{}, c{};
   };
   static void trig(const double* q, Trig& t);
 
   /// D(q), nq x nq, column-major (composite-rigid-body algorithm)
-  static void mass_matrix(const Trig& t, const double* q, const Params& p, double* D);
+  static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
-  static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Params& p, double* C);
+  static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
-  static void coriolis_vector(const Trig& t, const double* q, const double* qd, const Params& p, double* Cqd);
+  static void coriolis_vector(const Trig& t, const double* q, const double* qd, const Constants& k, double* Cqd);
   /// g(q) = dP/dq
-  static void gravity(const Trig& t, const double* q, const Params& p, double* g);
+  static void gravity(const Trig& t, const double* q, const Constants& k, double* g);
   /// h = C(q, qd) qd + g(q)
-  static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Params& p, double* h);
+  static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
-  static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Params& p, double* tau);
+  static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Params& p, double* D, double* h);
+  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// K = 1/2 qd^T D(q) qd
-  static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Params& p);
+  static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
-  static double potential_energy(const Trig& t, const double* q, const Params& p);
+  static double potential_energy(const Trig& t, const double* q, const Constants& k);
   /// world position of contact foot_C
-  static void contact_foot_C_position(const Trig& t, const double* q, const Params& p, double* pos);
+  static void contact_foot_C_position(const Trig& t, const double* q, const Constants& k, double* pos);
   /// dp/dq of contact foot_C, 3 x nq, column-major
-  static void contact_foot_C_jacobian(const Trig& t, const double* q, const Params& p, double* J);
+  static void contact_foot_C_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_C
-  static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
   /// world position of contact foot_A
-  static void contact_foot_A_position(const Trig& t, const double* q, const Params& p, double* pos);
+  static void contact_foot_A_position(const Trig& t, const double* q, const Constants& k, double* pos);
   /// dp/dq of contact foot_A, 3 x nq, column-major
-  static void contact_foot_A_jacobian(const Trig& t, const double* q, const Params& p, double* J);
+  static void contact_foot_A_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_A
-  static void contact_foot_A_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  static void contact_foot_A_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
   /// world position of contact foot_B
-  static void contact_foot_B_position(const Trig& t, const double* q, const Params& p, double* pos);
+  static void contact_foot_B_position(const Trig& t, const double* q, const Constants& k, double* pos);
   /// dp/dq of contact foot_B, 3 x nq, column-major
-  static void contact_foot_B_jacobian(const Trig& t, const double* q, const Params& p, double* J);
+  static void contact_foot_B_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_B
-  static void contact_foot_B_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  static void contact_foot_B_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
@@ -161,13 +178,13 @@ struct semisimple {
   };
   static constexpr std::array<OperationCount, 18> operation_counts{{
       {"mass_matrix", 42, 64, 0, 4, 0},
-      {"coriolis_matrix", 36, 81, 0, 4, 0},
+      {"coriolis_matrix", 36, 80, 0, 4, 0},
       {"coriolis_vector", 58, 106, 0, 4, 0},
       {"gravity", 34, 57, 0, 4, 0},
-      {"nonlinear_effects", 60, 111, 0, 4, 0},
+      {"nonlinear_effects", 60, 107, 0, 4, 0},
       {"inverse_dynamics", 74, 130, 0, 4, 0},
-      {"mass_matrix_and_nonlinear_effects", 97, 171, 0, 4, 0},
-      {"kinetic_energy", 29, 59, 0, 4, 0},
+      {"mass_matrix_and_nonlinear_effects", 97, 167, 0, 4, 0},
+      {"kinetic_energy", 29, 60, 0, 4, 0},
       {"potential_energy", 16, 26, 0, 4, 0},
       {"contact_foot_C_position", 24, 39, 0, 6, 0},
       {"contact_foot_C_jacobian", 33, 51, 0, 6, 0},
@@ -180,10 +197,10 @@ struct semisimple {
       {"contact_foot_B_jdot_qd", 39, 89, 0, 6, 0},
   }};
 
-  /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
-  static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
-  static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);
-  static void contact_jdot_qd(int k, const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
+  static void contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos);
+  static void contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J);
+  static void contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
 };
 
 }  // namespace tripodyn::models

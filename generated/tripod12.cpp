@@ -34,9 +34,14 @@ void tripod12::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) 
   t.c[11] = std::cos(q[11]);
 }
 
+tripod12::Constants tripod12::constants([[maybe_unused]] const Params& p) {
+  Constants k;
+  return k;
+}
+
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 393 add, 628 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D) {
+void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
   const double x0 = 1.7320508075688772 * t.s[5];
   const double x1 = x0 - t.c[5];
   const double x2 = 0.08 * t.c[8];
@@ -511,7 +516,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 2968 add, 4548 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* C) {
+void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   const double x0 = 1.7320508075688772 * t.s[5];
   const double x1 = x0 - t.c[5];
   const double x2 = x1 * x1;
@@ -2844,7 +2849,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 375 add, 606 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* Cqd) {
+void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   const double x0 = t.s[1] * qd[0];
   const double x1 = x0 * qd[1];
   const double x2 = x0 * t.s[2] + qd[1] * t.c[2];
@@ -3090,7 +3095,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 
 // g(q) = dP/dq
 // 132 add, 257 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* g) {
+void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   const double x0 = t.s[1] * t.s[2];
   const double x1 = t.s[1] * t.c[2];
   const double x2 = 9.81 * x1 * t.s[3] - 9.81 * t.c[3] * t.c[1];
@@ -3195,7 +3200,7 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
 
 // h = C(q, qd) qd + g(q)
 // 380 add, 610 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* h) {
+void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   const double x0 = t.s[1] * qd[0];
   const double x1 = qd[1] * t.s[2] - x0 * t.c[2];
   const double x2 = t.c[1] * qd[0];
@@ -3443,7 +3448,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 394 add, 628 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* tau) {
+void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
   const double x0 = t.s[1] * qd[0];
   const double x1 = qd[1] * t.s[2] - x0 * t.c[2];
   const double x2 = t.c[1] * qd[0];
@@ -3692,7 +3697,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // D(q) and h = C qd + g together, sharing their kinematics
 // 765 add, 1231 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
+void tripod12::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
   const double x0 = 1.7320508075688772 * t.s[5];
   const double x1 = x0 - t.c[5];
   const double x2 = 0.08 * t.c[8];
@@ -4401,7 +4406,7 @@ void tripod12::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t,
 
 // K = 1/2 qd^T D(q) qd
 // 152 add, 299 mul, 0 div, 0 sin/cos, 0 sqrt
-double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p) {
+double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = 1.7320508075688772 * t.c[6] + t.s[6];
   const double x1 = 1.7320508075688772 * t.s[5];
   const double x2 = x1 - t.c[5];
@@ -4500,7 +4505,7 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // P = sum of m g z over the bodies
 // 51 add, 87 mul, 0 div, 0 sin/cos, 0 sqrt
-double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p) {
+double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double x0 = t.s[5] - 1.7320508075688772 * t.c[5];
   const double x1 = t.s[1] * t.c[2];
   const double x2 = 9.81 * x1 * t.s[3] - 9.81 * t.c[3] * t.c[1];
@@ -4531,7 +4536,7 @@ double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // world position of contact foot_B
 // 56 add, 117 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
+void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[0] * t.c[1];
   const double x1 = x0 * t.c[2] + t.c[0] * t.s[2];
   const double x2 = t.s[0] * t.s[1];
@@ -4577,7 +4582,7 @@ void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_B, 3 x nq, column-major
 // 99 add, 187 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
+void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = 1.7320508075688772 * t.c[5] + t.s[5];
   const double x1 = t.c[0] * t.c[1];
   const double x2 = x1 * t.s[2] + t.s[0] * t.c[2];
@@ -4697,7 +4702,7 @@ void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_B
 // 146 add, 309 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
+void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.s[1] * qd[0];
   const double x1 = qd[1] * t.s[2] - x0 * t.c[2];
   const double x2 = t.c[1] * qd[0];
@@ -4802,7 +4807,7 @@ void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
 
 // world position of contact foot_C
 // 56 add, 117 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* pos) {
+void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[0] * t.c[1];
   const double x1 = x0 * t.s[2] - t.c[0] * t.c[2];
   const double x2 = t.c[5] + 1.7320508075688772 * t.s[5];
@@ -4848,7 +4853,7 @@ void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_C, 3 x nq, column-major
 // 99 add, 187 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Params& p, [[maybe_unused]] double* J) {
+void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.s[5] - 1.7320508075688772 * t.c[5];
   const double x1 = t.c[0] * t.c[1];
   const double x2 = x1 * t.c[2] - t.s[0] * t.s[2];
@@ -4968,7 +4973,7 @@ void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_C
 // 146 add, 307 mul, 0 div, 0 sin/cos, 0 sqrt
-void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Params& p, [[maybe_unused]] double* out) {
+void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.s[1] * qd[0];
   const double x1 = qd[1] * t.s[2] - x0 * t.c[2];
   const double x2 = t.c[1] * qd[0];
@@ -5073,32 +5078,32 @@ void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   out[2] = -x98;
 }
 
-void tripod12::contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos) {
-  switch (k) {
-    case 0: contact_foot_B_position(t, q, p, pos); return;
-    case 1: contact_foot_C_position(t, q, p, pos); return;
+void tripod12::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
+  switch (contact) {
+    case 0: contact_foot_B_position(t, q, k, pos); return;
+    case 1: contact_foot_C_position(t, q, k, pos); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 3; ++i) pos[i] = std::nan("");  // no such contact
   }
 }
 
-void tripod12::contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J) {
-  switch (k) {
-    case 0: contact_foot_B_jacobian(t, q, p, J); return;
-    case 1: contact_foot_C_jacobian(t, q, p, J); return;
+void tripod12::contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J) {
+  switch (contact) {
+    case 0: contact_foot_B_jacobian(t, q, k, J); return;
+    case 1: contact_foot_C_jacobian(t, q, k, J); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       for (int i = 0; i < 36; ++i) J[i] = std::nan("");  // no such contact
   }
 }
 
-void tripod12::contact_jdot_qd(int k, const Trig& t, const double* q, const double* qd, const Params& p, double* out) {
-  switch (k) {
-    case 0: contact_foot_B_jdot_qd(t, q, qd, p, out); return;
-    case 1: contact_foot_C_jdot_qd(t, q, qd, p, out); return;
+void tripod12::contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out) {
+  switch (contact) {
+    case 0: contact_foot_B_jdot_qd(t, q, qd, k, out); return;
+    case 1: contact_foot_C_jdot_qd(t, q, qd, k, out); return;
     default:
-      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);
+      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);
       static_cast<void>(qd);
       for (int i = 0; i < 3; ++i) out[i] = std::nan("");  // no such contact
   }

@@ -11,15 +11,16 @@ int main() {
   using M = tripodyn::models::arm2;
   M::Params p;
   p.l1 = 0.55;  // a runtime parameter: no regeneration needed
+  const M::Constants k = M::constants(p);  // once per parameter change, not per call
   const tripodyn::Vector<M> q(0.3, -0.6), qd(0.5, 0.1), qdd(0.0, 0.0);
   M::Trig t;
   M::trig(q.data(), t);
   tripodyn::Vector<M> tau;
-  M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), p, tau.data());
+  M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), k, tau.data());
   std::printf("tau to hold qdd = 0: [%.6f, %.6f]\n", tau[0], tau[1]);
 
   tripodyn::ForwardDynamicsData<M> data;
-  const auto status = tripodyn::forward_dynamics<M>(p, q, qd, tau, data);
+  const auto status = tripodyn::forward_dynamics<M>(k, q, qd, tau, data);
   std::printf("forward dynamics of that tau: qdd = [%.3e, %.3e] (%s)\n", data.qdd[0], data.qdd[1],
               status.ok() ? "ok" : "singular");
   return status.ok() ? 0 : 1;

@@ -17,7 +17,7 @@ const FunctionSpec& DerivedModel::function(const std::string& name) const {
 
 namespace {
 const std::string kTrig = "const Trig& t", kQ = "const double* q", kQd = "const double* qd", kQdd = "const double* qdd",
-                  kP = "const Params& p";
+                  kP = "const Constants& k";
 
 std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, const std::vector<ex>& v) {
   std::vector<std::pair<std::string, ex>> out;

@@ -25,11 +25,13 @@ std::map<ex, std::string, GiNaC::ex_is_less> input_spellings(const SymbolicTree&
     in[tree.in.qd[k]] = fmt::format("qd[{}]", k);
     in[tree.in.qdd[k]] = fmt::format("qdd[{}]", k);
   }
-  for (std::size_t i = 0; i < tree.in.s.size(); ++i) {
-    in[tree.in.s[i]] = fmt::format("t.s[{}]", i);
-    in[tree.in.c[i]] = fmt::format("t.c[{}]", i);
+  for (std::size_t k = 0; k < tree.in.q.size(); ++k) {  // Trig is indexed by coordinate
+    const int ti = tree.in.trig_of_coordinate[k];
+    if (ti < 0) continue;
+    in[tree.in.s[static_cast<std::size_t>(ti)]] = fmt::format("t.s[{}]", k);
+    in[tree.in.c[static_cast<std::size_t>(ti)]] = fmt::format("t.c[{}]", k);
   }
-  for (const auto& p : tree.in.params) in[p] = "p." + GiNaC::ex_to<GiNaC::symbol>(p).get_name();
+  for (const auto& p : tree.in.params) in[p] = "k." + GiNaC::ex_to<GiNaC::symbol>(p).get_name();
   return in;
 }
 
@@ -100,15 +102,15 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   }
   // dispatch by contact index
   const std::vector<std::tuple<std::string, std::string, std::string, int>> dispatch = {
-      {"position", "const Trig& t, const double* q, const Params& p, double* pos", "t, q, p, pos", 3},
-      {"jacobian", "const Trig& t, const double* q, const Params& p, double* J", "t, q, p, J", 3 * nq},
-      {"jdot_qd", "const Trig& t, const double* q, const double* qd, const Params& p, double* out", "t, q, qd, p, out", 3}};
+      {"position", "const Trig& t, const double* q, const Constants& k, double* pos", "t, q, k, pos", 3},
+      {"jacobian", "const Trig& t, const double* q, const Constants& k, double* J", "t, q, k, J", 3 * nq},
+      {"jdot_qd", "const Trig& t, const double* q, const double* qd, const Constants& k, double* out", "t, q, qd, k, out", 3}};
   for (const auto& [what, params, args, size] : dispatch) {
     const std::string out_name = what == "position" ? "pos" : what == "jacobian" ? "J" : "out";
-    bodies << "\nvoid " << name << "::contact_" << what << "(int k, " << params << ") {\n  switch (k) {\n";
+    bodies << "\nvoid " << name << "::contact_" << what << "(int contact, " << params << ") {\n  switch (contact) {\n";
     for (std::size_t k = 0; k < tree.contacts.size(); ++k)
       bodies << "    case " << k << ": contact_" << tree.contacts[k].name << "_" << what << "(" << args << "); return;\n";
-    bodies << "    default:\n      static_cast<void>(t); static_cast<void>(q); static_cast<void>(p);\n";
+    bodies << "    default:\n      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);\n";
     if (what == "jdot_qd") bodies << "      static_cast<void>(qd);\n";
     bodies << "      for (int i = 0; i < " << size << "; ++i) " << out_name << "[i] = std::nan(\"\");  // no such contact\n  }\n}\n";
   }
@@ -122,9 +124,13 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   for (int k = 0; k < nq; ++k) {
     const int ti = tree.in.trig_of_coordinate[static_cast<std::size_t>(k)];
     if (ti < 0) continue;
-    src << fmt::format("  t.s[{0}] = std::sin(q[{1}]);\n  t.c[{0}] = std::cos(q[{1}]);\n", ti, k);
+    src << fmt::format("  t.s[{0}] = std::sin(q[{0}]);\n  t.c[{0}] = std::cos(q[{0}]);\n", k);
   }
-  src << "}\n" << bodies.str() << "\n}  // namespace tripodyn::models\n";
+  src << "}\n";
+  src << "\n" << name << "::Constants " << name << "::constants([[maybe_unused]] const Params& p) {\n  Constants k;\n";
+  for (const auto& p : spec.parameters)
+    if (p.runtime) src << "  k." << p.name << " = p." << p.name << ";\n";
+  src << "  return k;\n}\n" << bodies.str() << "\n}  // namespace tripodyn::models\n";
   out.source = src.str();
 
   // ---- header ------------------------------------------------------------
@@ -198,8 +204,13 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     h << "      {" << literal(p.name) << ", " << literal(p.value_text) << ", " << param_default(p) << ", "
       << (p.runtime ? "false" : "true") << ", " << literal(p.doc) << "},\n";
   h << "  }};\n\n";
-  h << "  /// sin and cos of the revolute coordinates, computed once per q and shared.\n";
-  h << "  struct Trig {\n    std::array<double, n_trig> s, c;\n  };\n";
+  h << "  /// Terms that depend on the parameters only, computed once per Params (not per call).\n  struct Constants {\n";
+  for (const auto& p : spec.parameters)
+    if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";\n";
+  h << "  };\n  static Constants constants(const Params& p);\n\n";
+  h << "  /// s[i], c[i]: sin and cos of q[i] for every revolute coordinate i (0 for the others),\n"
+       "  /// computed once per q and shared by every function.\n";
+  h << "  struct Trig {\n    std::array<double, nq> s{}, c{};\n  };\n";
   h << "  static void trig(const double* q, Trig& t);\n\n";
   for (const auto& f : model.functions) {
     h << "  /// " << f.doc << "\n  static " << (f.returns_scalar ? "double " : "void ") << f.name << "(" << joined(f.params, ", ") << ");\n";
@@ -212,11 +223,11 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     h << fmt::format("      {{\"{}\", {}, {}, {}, {}, {}}},\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
   h << "  }};\n";
-  h << "\n  /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
+  h << "\n  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
   for (const auto& [what, params, args, size] : dispatch) {
     (void)args;
     (void)size;
-    h << "  static void contact_" << what << "(int k, " << params << ");\n";
+    h << "  static void contact_" << what << "(int contact, " << params << ");\n";
   }
   h << "};\n\n}  // namespace tripodyn::models\n";
   out.header = h.str();

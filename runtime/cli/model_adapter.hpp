@@ -63,32 +63,32 @@ class ModelAdapter final : public Model {
 
   EvalResult eval(const ParameterValues& pv, const Eigen::VectorXd& qx, const Eigen::VectorXd& qdx,
                   const Eigen::VectorXd& qddx) const override {
-    const Params p = params(pv);
+    const typename M::Constants consts = M::constants(params(pv));
     const Vec q = fixed(qx), qd = fixed(qdx), qdd = fixed(qddx);
     typename M::Trig t{};
     M::trig(q.data(), t);
     Mat D, C;
     Vec cqd, g, tau;
-    M::mass_matrix(t, q.data(), p, D.data());
-    M::coriolis_matrix(t, q.data(), qd.data(), p, C.data());
-    M::coriolis_vector(t, q.data(), qd.data(), p, cqd.data());
-    M::gravity(t, q.data(), p, g.data());
-    M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), p, tau.data());
+    M::mass_matrix(t, q.data(), consts, D.data());
+    M::coriolis_matrix(t, q.data(), qd.data(), consts, C.data());
+    M::coriolis_vector(t, q.data(), qd.data(), consts, cqd.data());
+    M::gravity(t, q.data(), consts, g.data());
+    M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), consts, tau.data());
     EvalResult r;
     r.D = D;
     r.C = C;
     r.Cqd = cqd;
     r.g = g;
     r.tau = tau;
-    r.kinetic = M::kinetic_energy(t, q.data(), qd.data(), p);
-    r.potential = M::potential_energy(t, q.data(), p);
+    r.kinetic = M::kinetic_energy(t, q.data(), qd.data(), consts);
+    r.potential = M::potential_energy(t, q.data(), consts);
     for (int k = 0; k < M::n_contacts; ++k) {
       ContactEval c;
       c.name = M::contact_names[static_cast<std::size_t>(k)];
       ContactJacobian<M> J;
-      M::contact_position(k, t, q.data(), p, c.p.data());
-      M::contact_jacobian(k, t, q.data(), p, J.data());
-      M::contact_jdot_qd(k, t, q.data(), qd.data(), p, c.jdot_qd.data());
+      M::contact_position(k, t, q.data(), consts, c.p.data());
+      M::contact_jacobian(k, t, q.data(), consts, J.data());
+      M::contact_jdot_qd(k, t, q.data(), qd.data(), consts, c.jdot_qd.data());
       c.J = J;
       r.contacts.push_back(std::move(c));
     }
@@ -97,7 +97,7 @@ class ModelAdapter final : public Model {
 
   SimulationOutcome simulate(const ParameterValues& pv, const SimulationRequest& req,
                              const SimulationObserver& observe) const override {
-    const Params p = params(pv);
+    const typename M::Constants consts = M::constants(params(pv));
     SimulationOptions opt;
     switch (req.integrator) {
       case IntegratorKind::euler:
@@ -119,7 +119,7 @@ class ModelAdapter final : public Model {
     const auto obs = [&observe](double t, const Vec& q, const Vec& qd, double E) {
       observe(t, q.data(), qd.data(), E);
     };
-    const SimulationResult<M> r = tripodyn::simulate<M>(p, q0, qd0, tau, 0.0, req.t_end, obs, opt);
+    const SimulationResult<M> r = tripodyn::simulate<M>(consts, q0, qd0, tau, 0.0, req.t_end, obs, opt);
     SimulationOutcome o;
     o.ok = r.ok();
     o.invalid_argument = r.status == Status::invalid_argument;
@@ -135,7 +135,7 @@ class ModelAdapter final : public Model {
   }
 
   ImpactOutcome impact(const ParameterValues& pv, const ImpactRequest& req) const override {
-    const Params p = params(pv);
+    const typename M::Constants consts = M::constants(params(pv));
     const Vec q = fixed(req.q), qd = fixed(req.qd);
     ContactSet<M> candidates;
     for (int k : req.contacts) candidates.insert(k);
@@ -143,7 +143,7 @@ class ModelAdapter final : public Model {
     opt.restitution = req.e;
     for (std::size_t i = 0; i < permanent_.size(); ++i) opt.permanent_stance.bits |= 1u << (M::n_contacts + i);
     auto data = std::make_unique<ImpactData<M>>();
-    const ImpactResult<M> r = resolve_impact<M>(p, q, qd, candidates, *data, opt);
+    const ImpactResult<M> r = resolve_impact<M>(consts, q, qd, candidates, *data, opt);
     ImpactOutcome o;
     o.ok = r.ok();
     o.status = to_string(r.status);

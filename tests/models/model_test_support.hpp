@@ -26,54 +26,55 @@ using Jac = tripodyn::ContactJacobian<M>;
 template <class M>
 struct Eval {
   typename M::Params p{};
+  typename M::Constants consts{};
   typename M::Trig t{};
   const double* q = nullptr;
-  explicit Eval(const Vec<M>& qv, typename M::Params params = {}) : p(params), q(qv.data()) { M::trig(q, t); }
+  explicit Eval(const Vec<M>& qv, typename M::Params params = {}) : p(params), consts(M::constants(params)), q(qv.data()) { M::trig(q, t); }
   Mat<M> D() const {
     Mat<M> m;
-    M::mass_matrix(t, q, p, m.data());
+    M::mass_matrix(t, q, consts, m.data());
     return m;
   }
   Mat<M> C(const Vec<M>& qd) const {
     Mat<M> m;
-    M::coriolis_matrix(t, q, qd.data(), p, m.data());
+    M::coriolis_matrix(t, q, qd.data(), consts, m.data());
     return m;
   }
   Vec<M> Cqd(const Vec<M>& qd) const {
     Vec<M> v;
-    M::coriolis_vector(t, q, qd.data(), p, v.data());
+    M::coriolis_vector(t, q, qd.data(), consts, v.data());
     return v;
   }
   Vec<M> g() const {
     Vec<M> v;
-    M::gravity(t, q, p, v.data());
+    M::gravity(t, q, consts, v.data());
     return v;
   }
   Vec<M> h(const Vec<M>& qd) const {
     Vec<M> v;
-    M::nonlinear_effects(t, q, qd.data(), p, v.data());
+    M::nonlinear_effects(t, q, qd.data(), consts, v.data());
     return v;
   }
   Vec<M> tau(const Vec<M>& qd, const Vec<M>& qdd) const {
     Vec<M> v;
-    M::inverse_dynamics(t, q, qd.data(), qdd.data(), p, v.data());
+    M::inverse_dynamics(t, q, qd.data(), qdd.data(), consts, v.data());
     return v;
   }
-  double K(const Vec<M>& qd) const { return M::kinetic_energy(t, q, qd.data(), p); }
-  double P() const { return M::potential_energy(t, q, p); }
+  double K(const Vec<M>& qd) const { return M::kinetic_energy(t, q, qd.data(), consts); }
+  double P() const { return M::potential_energy(t, q, consts); }
   Eigen::Vector3d pos(int k) const {
     Eigen::Vector3d v;
-    M::contact_position(k, t, q, p, v.data());
+    M::contact_position(k, t, q, consts, v.data());
     return v;
   }
   Jac<M> J(int k) const {
     Jac<M> j;
-    M::contact_jacobian(k, t, q, p, j.data());
+    M::contact_jacobian(k, t, q, consts, j.data());
     return j;
   }
   Eigen::Vector3d Jdot_qd(int k, const Vec<M>& qd) const {
     Eigen::Vector3d v;
-    M::contact_jdot_qd(k, t, q, qd.data(), p, v.data());
+    M::contact_jdot_qd(k, t, q, qd.data(), consts, v.data());
     return v;
   }
 };

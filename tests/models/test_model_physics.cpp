@@ -92,7 +92,7 @@ TEMPLATE_TEST_CASE("inverse dynamics equals D qdd + C qd + g", "[physics]", ALL_
     // the fused function gives the same as the separate ones
     Mat<M> D2;
     Vec<M> h2;
-    M::mass_matrix_and_nonlinear_effects(e.t, q.data(), qd.data(), e.p, D2.data(), h2.data());
+    M::mass_matrix_and_nonlinear_effects(e.t, q.data(), qd.data(), e.consts, D2.data(), h2.data());
     REQUIRE(rel_err(D2, e.D()) < 1e-14);
     REQUIRE(rel_err(h2, e.h(qd)) < 1e-14);
   }

@@ -41,44 +41,45 @@ using Eigen::VectorXd;
 template <class M>
 struct Eval {
   typename M::Params p{};
+  typename M::Constants consts{};
   typename M::Trig t{};
   Vector<M> q;
-  explicit Eval(const Vector<M>& qv, typename M::Params params = {}) : p(params), q(qv) { M::trig(q.data(), t); }
+  explicit Eval(const Vector<M>& qv, typename M::Params params = {}) : p(params), consts(M::constants(params)), q(qv) { M::trig(q.data(), t); }
   Matrix<M> D() const {
     Matrix<M> m;
-    M::mass_matrix(t, q.data(), p, m.data());
+    M::mass_matrix(t, q.data(), consts, m.data());
     return m;
   }
   Vector<M> g() const {
     Vector<M> v;
-    M::gravity(t, q.data(), p, v.data());
+    M::gravity(t, q.data(), consts, v.data());
     return v;
   }
   Vector<M> h(const Vector<M>& qd) const {
     Vector<M> v;
-    M::nonlinear_effects(t, q.data(), qd.data(), p, v.data());
+    M::nonlinear_effects(t, q.data(), qd.data(), consts, v.data());
     return v;
   }
   Vector<M> tau(const Vector<M>& qd, const Vector<M>& qdd) const {
     Vector<M> v;
-    M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), p, v.data());
+    M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), consts, v.data());
     return v;
   }
-  double K(const Vector<M>& qd) const { return M::kinetic_energy(t, q.data(), qd.data(), p); }
-  double P() const { return M::potential_energy(t, q.data(), p); }
+  double K(const Vector<M>& qd) const { return M::kinetic_energy(t, q.data(), qd.data(), consts); }
+  double P() const { return M::potential_energy(t, q.data(), consts); }
   Eigen::Vector3d pos(int k) const {
     Eigen::Vector3d v;
-    M::contact_position(k, t, q.data(), p, v.data());
+    M::contact_position(k, t, q.data(), consts, v.data());
     return v;
   }
   ContactJacobian<M> J(int k) const {
     ContactJacobian<M> j;
-    M::contact_jacobian(k, t, q.data(), p, j.data());
+    M::contact_jacobian(k, t, q.data(), consts, j.data());
     return j;
   }
   Eigen::Vector3d Jdot_qd(int k, const Vector<M>& qd) const {
     Eigen::Vector3d v;
-    M::contact_jdot_qd(k, t, q.data(), qd.data(), p, v.data());
+    M::contact_jdot_qd(k, t, q.data(), qd.data(), consts, v.data());
     return v;
   }
   /// Jacobians of the contacts `feet` stacked (rows 3i..3i+2 = feet[i]), dense.

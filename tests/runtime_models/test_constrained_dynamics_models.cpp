@@ -192,12 +192,12 @@ TEST_CASE("degenerate pinned feet are reported, not solved", "[constrained]") {
     CHECK((ev.pos(1) - Vector3(rho * std::sqrt(3.0) / 2, 0, 0)).norm() <= 1e-12);
     CHECK((ev.pos(2) - Vector3(-rho * std::sqrt(3.0) / 2, 0, 0)).norm() <= 1e-12);
     CHECK(ev.J(1).norm() <= 1e-12);
-    const auto res = constrained_dynamics<M>(p, q, qd, Vector<M>::Zero(), ContactSet<M>::of({0, 1}), data);
+    const auto res = constrained_dynamics<M>(M::constants(p), q, qd, Vector<M>::Zero(), ContactSet<M>::of({0, 1}), data);
     CHECK(res.status == Status::singular_contact_constraints);
     CHECK(res.constraints.contact == 1);  // foot_A
     CHECK(data.qdd.hasNaN());
     // Foot C alone is a regular constraint.
-    CHECK(constrained_dynamics<M>(p, q, qd, Vector<M>::Zero(), ContactSet<M>::of({0}), data).ok());
+    CHECK(constrained_dynamics<M>(M::constants(p), q, qd, Vector<M>::Zero(), ContactSet<M>::of({0}), data).ok());
   }
   // tripod12 at q2 = 0 (foot yaw and twist on one axis): the mass matrix.
   Vector<tripod12> q12 = random_standing_tripod12(r);

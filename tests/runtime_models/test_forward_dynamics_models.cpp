@@ -51,7 +51,7 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
     const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-2.0, 2.0), qdd = r.vec<M>(-5.0, 5.0);
     const Eval<M> ev(q);
     const Vector<M> tau = ev.tau(qd, qdd);  // RNEA, generated
-    const auto info = forward_dynamics<M>(ev.p, q, qd, tau, data);
+    const auto info = forward_dynamics<M>(ev.consts, q, qd, tau, data);
     REQUIRE(info.ok());
     worst_min_pivot = std::min(worst_min_pivot, info.min_pivot_ratio);
     const double err = (data.qdd - qdd).norm() / (1.0 + qdd.norm());

@@ -44,7 +44,7 @@ SimulationOptions tight(double dt = 1e-3) {
 template <class M>
 SimulationResult<M> run(const Vector<M>& q0, const Vector<M>& qd0, double t1, Tracker<M>& tr,
                         const SimulationOptions& o, const typename M::Params& p = {}) {
-  return simulate<M>(p, q0, qd0, Vector<M>::Zero(), 0.0, t1, tr, o);
+  return simulate<M>(M::constants(p), q0, qd0, Vector<M>::Zero(), 0.0, t1, tr, o);
 }
 
 template <class M>

@@ -42,6 +42,9 @@ struct closed_form_pendulum2 {
     double g = 9.81;
     double m = 1.0;
   };
+  /// Hand-written model: its parameter-only terms are the parameters themselves.
+  using Constants = Params;
+  static Constants constants(const Params& p) { return p; }
   static constexpr std::array<const char*, n_params> param_names{"g", "m"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::m};
 

@@ -30,6 +30,9 @@ struct point_mass3 {
     double g = 9.81;
     double m = 2.0;
   };
+  /// Hand-written model: its parameter-only terms are the parameters themselves.
+  using Constants = Params;
+  static Constants constants(const Params& p) { return p; }
   static constexpr std::array<const char*, n_params> param_names{"g", "m"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::m};
   // The metadata a generated header carries (docs/generated-code.md), as if

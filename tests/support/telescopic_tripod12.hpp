@@ -58,6 +58,9 @@ struct telescopic_tripod12 {
     double mf = 0.2;  // foot mass
     double r = 0.15;  // hip radius
   };
+  /// Hand-written model: its parameter-only terms are the parameters themselves.
+  using Constants = Params;
+  static Constants constants(const Params& p) { return p; }
   static constexpr std::array<const char*, n_params> param_names{"g", "M", "mm", "mf", "r"};
   static constexpr std::array<double Params::*, n_params> param_members{&Params::g, &Params::M, &Params::mm,
                                                                         &Params::mf, &Params::r};

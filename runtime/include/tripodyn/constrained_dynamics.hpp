@@ -152,16 +152,16 @@ struct ConstrainedDynamicsResult {
 /// D q̈ + C q̇ + g = τ + J_Sᵀ λ,  J_S q̈ + J̇_S q̇ = 0. Results in data.qdd and
 /// data.lambda; on a non-ok status both are NaN.
 template <GeneratedModel M>
-ConstrainedDynamicsResult constrained_dynamics(const typename M::Params& p, const Vector<M>& q, const Vector<M>& qd,
+ConstrainedDynamicsResult constrained_dynamics(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd,
                                                const Vector<M>& tau, ContactSet<M> S,
                                                ConstrainedDynamicsData<M>& data, const ConstraintOptions& opt = {}) {
   ConstrainedDynamicsResult res;
   data.contacts = S;
   M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), p, data.D.data());
-  M::nonlinear_effects(data.trig, q.data(), qd.data(), p, data.h.data());
-  stacked_jacobian<M>(data.trig, q, p, S, data.J);
-  stacked_jdot_qd<M>(data.trig, q, qd, p, S, data.Jdot_qd);
+  M::mass_matrix(data.trig, q.data(), k, data.D.data());
+  M::nonlinear_effects(data.trig, q.data(), qd.data(), k, data.h.data());
+  stacked_jacobian<M>(data.trig, q, k, S, data.J);
+  stacked_jdot_qd<M>(data.trig, q, qd, k, S, data.Jdot_qd);
   data.lambda.resize(3 * S.size());
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   res.mass = data.factor.factorize(data.D, opt.mass);

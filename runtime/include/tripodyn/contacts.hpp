@@ -181,13 +181,13 @@ class ContactSet {
 /// J_S: the Jacobians of the contacts in S stacked (3|S| x nq), resized to
 /// 3|S| rows (no allocation: fixed maximum size).
 template <GeneratedModel M>
-void stacked_jacobian(const typename M::Trig& t, const Vector<M>& q, const typename M::Params& p, ContactSet<M> S,
+void stacked_jacobian(const typename M::Trig& t, const Vector<M>& q, const typename M::Constants& k, ContactSet<M> S,
                       StackedJacobian<M>& J) {
   J.resize(3 * S.size(), M::nq);
   ContactJacobian<M> Jk;
   int i = 0;
-  for (int k : S) {
-    M::contact_jacobian(k, t, q.data(), p, Jk.data());
+  for (int c : S) {
+    M::contact_jacobian(c, t, q.data(), k, Jk.data());
     J.template middleRows<3>(3 * i++) = Jk;
   }
 }
@@ -195,25 +195,25 @@ void stacked_jacobian(const typename M::Trig& t, const Vector<M>& q, const typen
 /// J̇_S q̇: the contact terms J̇_k q̇ of the contacts in S stacked (3|S|).
 template <GeneratedModel M>
 void stacked_jdot_qd(const typename M::Trig& t, const Vector<M>& q, const Vector<M>& qd,
-                     const typename M::Params& p, ContactSet<M> S, StackedVector<M>& out) {
+                     const typename M::Constants& k, ContactSet<M> S, StackedVector<M>& out) {
   out.resize(3 * S.size());
   Vector3 a;
   int i = 0;
-  for (int k : S) {
-    M::contact_jdot_qd(k, t, q.data(), qd.data(), p, a.data());
+  for (int c : S) {
+    M::contact_jdot_qd(c, t, q.data(), qd.data(), k, a.data());
     out.template segment<3>(3 * i++) = a;
   }
 }
 
 /// The stacked contact positions of S (3|S|), world axes.
 template <GeneratedModel M>
-void stacked_positions(const typename M::Trig& t, const Vector<M>& q, const typename M::Params& p, ContactSet<M> S,
+void stacked_positions(const typename M::Trig& t, const Vector<M>& q, const typename M::Constants& k, ContactSet<M> S,
                        StackedVector<M>& out) {
   out.resize(3 * S.size());
   Vector3 x;
   int i = 0;
-  for (int k : S) {
-    M::contact_position(k, t, q.data(), p, x.data());
+  for (int c : S) {
+    M::contact_position(c, t, q.data(), k, x.data());
     out.template segment<3>(3 * i++) = x;
   }
 }

@@ -39,12 +39,12 @@ using ForwardDynamicsResult = FactorizationInfo;
 
 /// q̈ = D^-1 (τ − C q̇ − g) into data.qdd (thesis eq. 2.15 solved for q̈).
 template <GeneratedModel M>
-ForwardDynamicsResult forward_dynamics(const typename M::Params& p, const Vector<M>& q, const Vector<M>& qd,
+ForwardDynamicsResult forward_dynamics(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd,
                                        const Vector<M>& tau, ForwardDynamicsData<M>& data,
                                        const PivotOptions& opt = {}) {
   M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), p, data.D.data());
-  M::nonlinear_effects(data.trig, q.data(), qd.data(), p, data.h.data());
+  M::mass_matrix(data.trig, q.data(), k, data.D.data());
+  M::nonlinear_effects(data.trig, q.data(), qd.data(), k, data.h.data());
   const FactorizationInfo info = data.factor.factorize(data.D, opt);
   if (!info.ok()) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
@@ -58,19 +58,19 @@ ForwardDynamicsResult forward_dynamics(const typename M::Params& p, const Vector
 /// Mass matrix and its factorisation only (no h, no solve): the check the
 /// integrators run on every accepted state.
 template <GeneratedModel M>
-FactorizationInfo factorize_mass_matrix(const typename M::Params& p, const Vector<M>& q, ForwardDynamicsData<M>& data,
+FactorizationInfo factorize_mass_matrix(const typename M::Constants& k, const Vector<M>& q, ForwardDynamicsData<M>& data,
                                         const PivotOptions& opt = {}) {
   M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), p, data.D.data());
+  M::mass_matrix(data.trig, q.data(), k, data.D.data());
   return data.factor.factorize(data.D, opt);
 }
 
 /// Total mechanical energy K + P at (q, q̇).
 template <GeneratedModel M>
-double mechanical_energy(const typename M::Params& p, const Vector<M>& q, const Vector<M>& qd) {
+double mechanical_energy(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd) {
   typename M::Trig t;
   M::trig(q.data(), t);
-  return M::kinetic_energy(t, q.data(), qd.data(), p) + M::potential_energy(t, q.data(), p);
+  return M::kinetic_energy(t, q.data(), qd.data(), k) + M::potential_energy(t, q.data(), k);
 }
 
 }  // namespace tripodyn

@@ -232,11 +232,11 @@ ConstraintInfo impact_map_factored(const Vector<M>& qd_minus, ContactSet<M> S, d
 }
 
 template <GeneratedModel M>
-FactorizationInfo prepare_impact(const typename M::Params& p, const Vector<M>& q, ImpactData<M>& data,
+FactorizationInfo prepare_impact(const typename M::Constants& k, const Vector<M>& q, ImpactData<M>& data,
                                  const PivotOptions& opt) {
   M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), p, data.D.data());
-  stacked_jacobian<M>(data.trig, q, p, ContactSet<M>::all(), data.J_all);
+  M::mass_matrix(data.trig, q.data(), k, data.D.data());
+  stacked_jacobian<M>(data.trig, q, k, ContactSet<M>::all(), data.J_all);
   return data.factor.factorize(data.D, opt);
 }
 
@@ -248,14 +248,14 @@ constexpr bool valid_restitution(double e) noexcept { return e >= 0.0 && e <= 1.
 /// taking part: results in data.qd_plus and data.Lambda (3 per foot of S,
 /// index order, world axes).
 template <GeneratedModel M>
-ImpactMapResult impact_map(const typename M::Params& p, const Vector<M>& q, const Vector<M>& qd_minus,
+ImpactMapResult impact_map(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd_minus,
                            ContactSet<M> S, double e, ImpactData<M>& data, const ConstraintOptions& opt = {}) {
   ImpactMapResult res;
   if (!detail::valid_restitution(e)) {
     res.status = Status::invalid_restitution;
     return res;
   }
-  res.mass = detail::prepare_impact<M>(p, q, data, opt.mass);
+  res.mass = detail::prepare_impact<M>(k, q, data, opt.mass);
   if (!res.mass.ok()) {
     res.status = res.mass.status;
     return res;
@@ -307,7 +307,7 @@ struct ImpactResult {
 /// finds the consistent set S (largest first), applies the impact map at
 /// S, and classifies the outcome (thesis Table 3.8).
 template <GeneratedModel M>
-ImpactResult<M> resolve_impact(const typename M::Params& p, const Vector<M>& q, const Vector<M>& qd_minus,
+ImpactResult<M> resolve_impact(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd_minus,
                                ContactSet<M> candidates, ImpactData<M>& data, const ImpactOptions& opt = {}) {
   ImpactResult<M> r;
   for (auto& v : r.impulse) v.setZero();
@@ -324,7 +324,7 @@ ImpactResult<M> resolve_impact(const typename M::Params& p, const Vector<M>& q, 
     r.status = Status::invalid_argument;
     return r;
   }
-  r.mass = detail::prepare_impact<M>(p, q, data, opt.constraints.mass);
+  r.mass = detail::prepare_impact<M>(k, q, data, opt.constraints.mass);
   if (!r.mass.ok()) {
     r.status = r.mass.status;
     return r;

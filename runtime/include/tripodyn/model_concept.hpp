@@ -6,12 +6,13 @@
 /// allocation in the hot path.
 
 #include <concepts>
+#include <utility>
 
 namespace tripodyn {
 
 template <class M>
 concept GeneratedModel = requires(const typename M::Trig& t, typename M::Trig& tw, const double* x,
-                                  const typename M::Params& p, double* out, int k) {
+                                  const typename M::Constants& k, double* out, int i) {
   { M::nq } -> std::convertible_to<int>;
   { M::n_trig } -> std::convertible_to<int>;
   { M::n_contacts } -> std::convertible_to<int>;
@@ -24,17 +25,18 @@ concept GeneratedModel = requires(const typename M::Trig& t, typename M::Trig& t
   M::parent;
   { M::has_tree_parents } -> std::convertible_to<bool>;
   M::trig(x, tw);
-  M::mass_matrix(t, x, p, out);
-  M::coriolis_matrix(t, x, x, p, out);
-  M::coriolis_vector(t, x, x, p, out);
-  M::gravity(t, x, p, out);
-  M::nonlinear_effects(t, x, x, p, out);
-  M::inverse_dynamics(t, x, x, x, p, out);
-  { M::kinetic_energy(t, x, x, p) } -> std::convertible_to<double>;
-  { M::potential_energy(t, x, p) } -> std::convertible_to<double>;
-  M::contact_position(k, t, x, p, out);
-  M::contact_jacobian(k, t, x, p, out);
-  M::contact_jdot_qd(k, t, x, x, p, out);
+  { M::constants(std::declval<const typename M::Params&>()) } -> std::same_as<typename M::Constants>;
+  M::mass_matrix(t, x, k, out);
+  M::coriolis_matrix(t, x, x, k, out);
+  M::coriolis_vector(t, x, x, k, out);
+  M::gravity(t, x, k, out);
+  M::nonlinear_effects(t, x, x, k, out);
+  M::inverse_dynamics(t, x, x, x, k, out);
+  { M::kinetic_energy(t, x, x, k) } -> std::convertible_to<double>;
+  { M::potential_energy(t, x, k) } -> std::convertible_to<double>;
+  M::contact_position(i, t, x, k, out);
+  M::contact_jacobian(i, t, x, k, out);
+  M::contact_jdot_qd(i, t, x, x, k, out);
 };
 
 }  // namespace tripodyn

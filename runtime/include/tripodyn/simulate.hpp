@@ -130,7 +130,7 @@ bool all_finite(const std::array<double, N>& x) noexcept {
 /// Shared by the right-hand side (odeint copies systems by value) and the loop.
 template <GeneratedModel M>
 struct OdeContext {
-  const typename M::Params* p = nullptr;
+  const typename M::Constants* k = nullptr;
   const Vector<M>* tau = nullptr;
   PivotOptions pivot{};
   ForwardDynamicsData<M> rhs_data;
@@ -150,7 +150,7 @@ struct OdeContext {
   }
   FactorizationInfo check(const OdeState<M>& x) {
     const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
-    return factorize_mass_matrix<M>(*p, q, check_data, pivot);
+    return factorize_mass_matrix<M>(*k, q, check_data, pivot);
   }
 };
 
@@ -161,7 +161,7 @@ struct OdeRhs {
     ++ctx->evaluations;
     const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
     const Vector<M> qd = Eigen::Map<const Vector<M>>(x.data() + M::nq);
-    const FactorizationInfo info = forward_dynamics<M>(*ctx->p, q, qd, *ctx->tau, ctx->rhs_data, ctx->pivot);
+    const FactorizationInfo info = forward_dynamics<M>(*ctx->k, q, qd, *ctx->tau, ctx->rhs_data, ctx->pivot);
     if (!info.ok() || !ctx->rhs_data.qdd.allFinite() || !qd.allFinite()) {
       ctx->fail(info.ok() ? Status::non_finite_state : info.status, t, info.pivot_index);
       dxdt.fill(0.0);
@@ -250,10 +250,10 @@ DipResult<M> resolve_dip(OdeContext<M>& ctx, Step&& step, double ta, OdeState<M>
 }
 
 template <class Obs, GeneratedModel M>
-bool call_observer(Obs& obs, double t, const OdeState<M>& x, const typename M::Params& p) {
+bool call_observer(Obs& obs, double t, const OdeState<M>& x, const typename M::Constants& k) {
   const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
   const Vector<M> qd = Eigen::Map<const Vector<M>>(x.data() + M::nq);
-  const double E = mechanical_energy<M>(p, q, qd);
+  const double E = mechanical_energy<M>(k, q, qd);
   using R = std::invoke_result_t<Obs&, double, const Vector<M>&, const Vector<M>&, double>;
   if constexpr (std::is_convertible_v<R, bool>) {
     return static_cast<bool>(obs(t, q, qd, E));
@@ -270,7 +270,7 @@ bool call_observer(Obs& obs, double t, const OdeState<M>& x, const typename M::P
 /// an observer returning bool stops the run by returning false. Stops with
 /// a non-ok status at a singular or non-finite state (see the file comment).
 template <GeneratedModel M, class Observer = NoObserver>
-SimulationResult<M> simulate(const typename M::Params& p, const Vector<M>& q0, const Vector<M>& qd0,
+SimulationResult<M> simulate(const typename M::Constants& k, const Vector<M>& q0, const Vector<M>& qd0,
                              const Vector<M>& tau, double t0, double t1, Observer&& observe = {},
                              const SimulationOptions& opt = {}) {
   namespace odeint = boost::numeric::odeint;
@@ -286,7 +286,7 @@ SimulationResult<M> simulate(const typename M::Params& p, const Vector<M>& q0, c
     return res;
   }
   detail::OdeContext<M> ctx;
-  ctx.p = &p;
+  ctx.k = &k;
   ctx.tau = &tau;
   ctx.pivot.relative_tolerance = opt.relative_pivot_tolerance;
   const detail::OdeRhs<M> rhs{&ctx};
@@ -321,7 +321,7 @@ SimulationResult<M> simulate(const typename M::Params& p, const Vector<M>& q0, c
   };
   const auto observe_at = [&](double t, const State& s) {
     ++res.observations;
-    return detail::call_observer<std::remove_reference_t<Observer>, M>(observe, t, s, p);
+    return detail::call_observer<std::remove_reference_t<Observer>, M>(observe, t, s, k);
   };
 
   // The initial state.

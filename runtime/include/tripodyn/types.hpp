@@ -8,7 +8,7 @@
 /// live on the stack or inside a Data struct, and resizing them within the
 /// maximum never allocates. Matrices are column-major, like the raw arrays
 /// of the generated code (`D[i + nq*j]` is row i, column j), so
-/// `M::mass_matrix(t, q, p, D.data())` fills a `Matrix<M>` directly.
+/// `M::mass_matrix(t, q, k, D.data())` fills a `Matrix<M>` directly.
 
 #include <Eigen/Core>
 
