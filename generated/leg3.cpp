@@ -16,6 +16,8 @@ void leg3::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {
   t.c[2] = std::cos(q[2]);
 }
 
+// The parameter-only terms of every function, once per Params
+// 20 add, 61 mul, 0 div, 0 sin/cos, 0 sqrt
 leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   Constants k;
   k.g = p.g;
@@ -27,421 +29,391 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   k.m2 = p.m2;
   k.m3 = p.m3;
   k.t = p.t;
+  const double x0 = p.d1 * p.m1;
+  const double x1 = p.m3 + p.m2;
+  const double x2 = p.d2 * p.m2;
+  const double x3 = p.d1 * p.d1;
+  const double x4 = p.t * p.t;
+  const double x5 = x4 * p.m1;
+  const double x6 = x3 * p.m1;
+  const double x7 = x4 * p.m3;
+  const double x8 = 0.16666666666666666 * x7;
+  const double x9 = p.m3 * p.d3 * p.d3;
+  const double x10 = 0.08333333333333333 * x7;
+  const double x11 = 0.3333333333333333 * x9 + x10;
+  const double x12 = p.d3 * p.d2 * p.m3;
+  const double x13 = p.d2 * p.d2;
+  const double x14 = x13 * p.m2;
+  const double x15 = 0.3333333333333333 * x14;
+  const double x16 = x4 * p.m2;
+  const double x17 = 0.08333333333333333 * x16;
+  const double x18 = x13 * x1;
+  const double x19 = 0.16666666666666666 * x16;
+  const double x20 = x7 + 4.0 * x9;
+  const double x21 = 0.08333333333333333 * x20;
+  const double x22 = p.d2 * p.d2 * p.m2;
+  const double x23 = x16 + 4.0 * x14;
+  const double x24 = 0.5 * p.d1 * p.d1 * p.m1;
+  const double x25 = x5 + 4.0 * x6;
+  const double x26 = 0.041666666666666664 * x23;
+  k.c0 = -0.5 * x0;
+  k.c1 = 0.5 * p.d3 * p.m3;
+  k.c2 = p.d2 * x1;
+  k.c3 = 0.5 * x2;
+  k.c4 = 2.0 * p.d1;
+  k.c5 = x3 * (p.m1 + x1);
+  k.c6 = 0.08333333333333333 * x5 + 0.3333333333333333 * x6;
+  k.c7 = x8 - x11;
+  k.c8 = 0.5 * x12;
+  k.c9 = x11;
+  k.I3_axial = x8;
+  k.c11 = x15 + x17;
+  k.c12 = x18;
+  k.c13 = 2.0 * p.d2;
+  k.I2_axial = x19;
+  k.c15 = x18 + (x15 + x11 + x17);
+  k.c16 = 0.3333333333333333 * x7 - 2.0 * x11;
+  k.c17 = x12;
+  k.c18 = x21;
+  k.c19 = x21 - 0.16666666666666666 * x7;
+  k.c20 = x19 + x22 - 0.16666666666666666 * x23;
+  k.c21 = x2;
+  k.c22 = x19 - 0.08333333333333333 * x23;
+  k.c23 = 0.5 * p.g * p.d2 * p.m2;
+  k.c24 = p.g * p.m2;
+  k.c25 = 0.08333333333333333 * x23;
+  k.c26 = x24 - 0.08333333333333333 * x25;
+  k.c27 = 0.5 * x0;
+  k.c28 = 0.5 * p.m1;
+  k.c29 = x24 - 0.041666666666666664 * x25;
+  k.c30 = 0.041666666666666664 * x20;
+  k.c31 = 0.5 * p.m3;
+  k.c32 = x10;
+  k.c33 = x17;
+  k.c34 = x26;
+  k.c35 = 0.5 * p.m2;
+  k.c36 = x26 - 0.5 * x22;
+  k.c37 = p.g * p.d2;
   return k;
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
-// 28 add, 58 mul, 0 div, 0 sin/cos, 0 sqrt
+// 19 add, 22 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
-  const double x0 = k.t * k.t;
-  const double x1 = k.m3 * x0;
-  const double x2 = 0.3333333333333333 * k.m3 * k.d3 * k.d3 + 0.08333333333333333 * x1;
-  const double x3 = k.m3 * k.d3;
-  const double x4 = t.s[2] * x3;
-  const double x5 = (x2 * t.s[2] * t.c[2] - 0.16666666666666666 * t.s[2] * t.c[2] * x1) + 0.5 * k.d2 * x4;
-  const double x6 = t.s[2] * t.s[2];
-  const double x7 = t.c[2] * t.c[2];
-  const double x8 = x0 * k.m2;
-  const double x9 = k.d2 * k.d2;
-  const double x10 = 0.3333333333333333 * k.m2 * x9;
-  const double x11 = 0.08333333333333333 * x8;
-  const double x12 = k.m3 + k.m2;
-  const double x13 = x12 * x9;
-  const double x14 = x3 * t.c[2];
-  const double x15 = 0.5 * x14 - 0.5 * k.d2 * k.m2;
-  const double x16 = 2.0 * k.d2 * x15;
-  const double x17 = (t.c[1] * x5 - t.s[1] * ((x2 * x6 + 0.16666666666666666 * x7 * x1) + 0.16666666666666666 * x8)) * t.s[1] + (t.s[1] * x5 - ((x10 + (x2 * x7 + 0.16666666666666666 * x6 * x1) + x11) + x13 + x16) * t.c[1]) * t.c[1];
-  const double x18 = k.d1 * k.d1;
-  const double x19 = 2.0 * k.d1 * (0.5 * k.d1 * k.m1 + (0.5 * t.s[1] * x4 - (x15 + k.d2 * x12) * t.c[1])) - (0.08333333333333333 * x0 * k.m1 + 0.3333333333333333 * k.m1 * x18 - x17) - (k.m1 + x12) * x18;
-  const double x20 = 0.5 * x14 * k.d2 + x2;
-  D[0] = -x19;
-  D[1] = 0.0;
-  D[2] = 0.0;
-  D[3] = 0.0;
-  D[4] = (x2 + x10 + x11) + x13 + x16;
-  D[5] = x20;
-  D[6] = 0.0;
-  D[7] = x20;
-  D[8] = x2;
+  const double x0 = k.c3 - k.c1 * t.c[2];
+  const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
+  const double x2 = t.c[2] * t.c[2];
+  const double x3 = t.s[2] * t.s[2];
+  const double x4 = x0 * k.c13;
+  const double x5 = (t.s[1] * x1 + (((x2 * k.c9 + x3 * k.I3_axial) + k.c11) + k.c12 - x4) * t.c[1]) * t.c[1] + t.s[1] * (t.s[1] * ((x3 * k.c9 + x2 * k.I3_axial) + k.I2_axial) + x1 * t.c[1]);
+  const double x6 = k.c8 * t.c[2] + k.c9;
+  D[0] = (k.c0 + ((k.c2 - x0) * t.c[1] - k.c1 * t.s[1] * t.s[2])) * k.c4 + k.c5 + (k.c6 + x5);  // D(0,0)
+  D[1] = 0.0;  // D(1,0)
+  D[2] = 0.0;  // D(2,0)
+  D[3] = 0.0;  // D(0,1)
+  D[4] = -(x4 - k.c15);  // D(1,1)
+  D[5] = x6;  // D(2,1)
+  D[6] = 0.0;  // D(0,2)
+  D[7] = x6;  // D(1,2)
+  D[8] = k.c9;  // D(2,2)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
-// 30 add, 88 mul, 0 div, 0 sin/cos, 0 sqrt
+// 23 add, 56 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
-  const double x0 = k.t * k.t;
-  const double x1 = k.m3 * x0;
-  const double x2 = 0.3333333333333333 * k.m3 * k.d3 * k.d3 + 0.08333333333333333 * x1;
-  const double x3 = x2 * t.s[2] * t.c[2];
-  const double x4 = t.s[2] * t.c[2] * x1;
-  const double x5 = k.m3 * k.d3;
-  const double x6 = t.s[2] * x5;
-  const double x7 = k.d2 * x6;
-  const double x8 = (x3 - 0.16666666666666666 * x4) + 0.5 * x7;
-  const double x9 = t.s[2] * t.s[2];
-  const double x10 = t.c[2] * t.c[2];
-  const double x11 = x0 * k.m2;
-  const double x12 = 2.0 * (t.c[1] * x8 - t.s[1] * ((x2 * x9 + 0.16666666666666666 * x10 * x1) + 0.16666666666666666 * x11)) * t.c[1];
-  const double x13 = k.d2 * k.d2;
-  const double x14 = k.m3 + k.m2;
-  const double x15 = x5 * t.c[2];
-  const double x16 = 0.5 * x15 - 0.5 * k.d2 * k.m2;
-  const double x17 = (0.3333333333333333 * k.m2 * x13 + (x2 * x10 + 0.16666666666666666 * x9 * x1) + 0.08333333333333333 * x11) + x14 * x13 + 2.0 * k.d2 * x16;
-  const double x18 = 0.5 * x6 * t.c[1];
-  const double x19 = (x12 - 2.0 * t.s[1] * (t.s[1] * x8 - x17 * t.c[1])) + 2.0 * k.d1 * (x18 + (x16 + k.d2 * x14) * t.s[1]);
-  const double x20 = 2.0 * x3 - 0.3333333333333333 * x4;
-  const double x21 = t.c[2] * (0.16666666666666666 * t.c[2] * x1 - x2 * t.c[2]) + t.s[2] * (x2 * t.s[2] - 0.16666666666666666 * t.s[2] * x1);
-  const double x22 = 2.0 * k.d1 * (x18 + 0.5 * x15 * t.s[1]) + (t.c[1] * t.c[1] * (x7 + x20) + 2.0 * (0.5 * x15 * k.d2 - x21) * t.s[1] * t.c[1] - t.s[1] * t.s[1] * x20);
-  const double x23 = x19 * qd[0];
-  const double x24 = x22 * qd[0];
-  const double x25 = x7 * qd[2];
-  const double x26 = 0.5 * qd[1] * x7;
-  C[0] = -(0.5 * x19 * qd[1] + 0.5 * x22 * qd[2]);
-  C[1] = 0.5 * x23;
-  C[2] = 0.5 * x24;
-  C[3] = -0.5 * x23;
-  C[4] = -0.5 * x25;
-  C[5] = x26;
-  C[6] = -0.5 * x24;
-  C[7] = -(x26 + 0.5 * x25);
-  C[8] = 0.0;
+  const double x0 = t.s[2] * t.c[2];
+  const double x1 = k.c7 * x0 - t.s[2] * k.c8;
+  const double x2 = t.c[2] * t.c[2];
+  const double x3 = t.s[2] * t.s[2];
+  const double x4 = k.c3 - k.c1 * t.c[2];
+  const double x5 = 2.0 * t.s[1] * (t.s[1] * x1 + (((x2 * k.c9 + x3 * k.I3_axial) + k.c11) + k.c12 - x4 * k.c13) * t.c[1]) - 2.0 * (t.s[1] * ((x3 * k.c9 + x2 * k.I3_axial) + k.I2_axial) + x1 * t.c[1]) * t.c[1];
+  const double x6 = t.s[2] * t.c[1] * k.c1;
+  const double x7 = x5 + (t.s[1] * (k.c2 - x4) + x6) * k.c4;
+  const double x8 = t.c[1] * t.c[1] * (k.c17 * t.s[2] - k.c16 * x0) + 2.0 * t.s[1] * ((t.s[2] * t.s[2] * k.c7 - t.c[2] * t.c[2] * k.c7) + k.c8 * t.c[2]) * t.c[1] + k.c16 * t.s[2] * t.s[1] * t.s[1] * t.c[2];
+  const double x9 = x8 + (x6 + k.c1 * t.s[1] * t.c[2]) * k.c4;
+  const double x10 = x7 * qd[0];
+  const double x11 = x9 * qd[0];
+  const double x12 = t.s[2] * qd[2] * k.c8;
+  const double x13 = k.c8 * t.s[2] * qd[1];
+  C[0] = -(0.5 * x7 * qd[1] + 0.5 * qd[2] * x9);  // C(0,0)
+  C[1] = 0.5 * x10;  // C(1,0)
+  C[2] = 0.5 * x11;  // C(2,0)
+  C[3] = -0.5 * x10;  // C(0,1)
+  C[4] = -x12;  // C(1,1)
+  C[5] = x13;  // C(2,1)
+  C[6] = -0.5 * x11;  // C(0,2)
+  C[7] = -(x12 + x13);  // C(1,2)
+  C[8] = 0.0;  // C(2,2)
 }
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
-// 56 add, 143 mul, 0 div, 0 sin/cos, 0 sqrt
+// 41 add, 91 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
-  const double x0 = t.c[1] * qd[0];
-  const double x1 = k.t * k.t;
-  const double x2 = x1 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
-  const double x3 = x0 * x2;
-  const double x4 = qd[1] * x2;
-  const double x5 = x0 * qd[1];
-  const double x6 = t.s[1] * qd[0];
-  const double x7 = x6 * qd[1];
-  const double x8 = x6 * t.s[2] - x0 * t.c[2];
-  const double x9 = qd[1] + qd[2];
-  const double x10 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x1;
-  const double x11 = x9 * x10;
-  const double x12 = x8 * x10;
-  const double x13 = 0.16666666666666666 * k.m3 * x1 * (x7 * t.s[2] + x8 * qd[2] - t.c[2] * x5) + 0.08333333333333333 * x11 * x8 - 0.08333333333333333 * x9 * x12;
-  const double x14 = x6 * t.c[2] + x0 * t.s[2];
-  const double x15 = qd[2] * x14 + x7 * t.c[2] + t.s[2] * x5;
-  const double x16 = qd[1] * k.d2;
-  const double x17 = x6 * x16 + x7 * k.d2;
-  const double x18 = x9 * k.d3;
-  const double x19 = x17 + x15 * k.d3 + x18 * x14;
-  const double x20 = k.m3 * x9 * k.d3;
-  const double x21 = 0.5 * k.m3 * x15 * k.d3 + 0.5 * x20 * x14 - k.m3 * x19;
-  const double x22 = k.m3 * x1 * x14;
-  const double x23 = 0.08333333333333333 * x11 * x14 + 0.08333333333333333 * x15 * x10 - 0.5 * k.m3 * x19 * k.d3 - 0.16666666666666666 * x22 * x9;
-  const double x24 = x21 * k.d3 - x23;
-  const double x25 = (0.08333333333333333 * x0 * x4 + 0.16666666666666666 * x1 * k.m2 * x5 - 0.08333333333333333 * x3 * qd[1]) - x13 * t.c[2] - t.s[2] * x24;
-  const double x26 = x21 + (0.5 * x7 * k.d2 * k.m2 + 0.5 * x6 * qd[1] * k.d2 * k.m2 - x17 * k.m2);
-  const double x27 = x6 * x1 * k.m2;
-  const double x28 = 0.08333333333333333 * x7 * x2 + 0.08333333333333333 * x6 * x4 - 0.16666666666666666 * qd[1] * x27 - 0.5 * x17 * k.d2 * k.m2;
-  const double x29 = k.d1 * qd[0] * qd[0];
-  const double x30 = x0 * k.d2;
-  const double x31 = t.s[1] * x29 + x6 * x30;
-  const double x32 = x8 * k.d3;
-  const double x33 = x0 * x30 + x16 * qd[1] + t.c[1] * x29;
-  const double x34 = x14 * x32 - (t.s[2] * x33 + x31 * t.c[2]);
-  const double x35 = k.m3 * x8 * k.d3;
-  const double x36 = k.m3 * x34 - 0.5 * x35 * x14;
-  const double x37 = x36 * k.d3 + (0.08333333333333333 * x12 * x14 - 0.5 * k.m3 * k.d3 * x34 - 0.16666666666666666 * x22 * x8);
-  const double x38 = t.s[2] * (k.m3 * ((t.c[2] * x33 - x31 * t.s[2]) + x18 * x9 + x8 * x32) - 0.5 * x9 * x20 - 0.5 * x35 * x8) + x36 * t.c[2] - (k.m2 * x31 - 0.5 * x6 * x0 * k.d2 * k.m2);
-  const double x39 = ((0.16666666666666666 * x0 * x27 + 0.5 * k.d2 * k.m2 * x31 - 0.08333333333333333 * x6 * x3) + x37) + x38 * k.d2;
-  Cqd[0] = (x25 * t.s[1] + (x26 * k.d2 + (t.c[2] * x24 - x28 - x13 * t.s[2])) * t.c[1]) + x26 * k.d1;
-  Cqd[1] = -x39;
-  Cqd[2] = -x37;
+  const double x0 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + x0 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0];
+  const double shank_rz_w_z = qd[2] + qd[1];
+  const double x1 = shank_rz_w_z * x0;
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
+  const double x2 = k.d3 * shank_rz_dw_y + k.d3 * x1 + thigh_rz_dw_y * k.c13;
+  // shank
+  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - x2 * k.m3;
+  const double x3 = k.d3 * shank_f_z + (x2 * k.c1 - k.c18 * shank_rz_dw_y - k.c19 * x1);
+  const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - x4 * qd[2] - t.c[2] * qd[1] * t.c[1] * qd[0];
+  const double x5 = thigh_rz_dw_y * k.c21 - shank_f_z;
+  // hip
+  const double hip_n_y = t.s[1] * (t.s[2] * x3 + shank_rz_dw_x * t.c[2] * k.I3_axial - qd[1] * t.c[1] * qd[0] * k.I2_axial) + (x5 * k.d2 - (thigh_rz_dw_y * k.c20 + t.c[2] * x3 - shank_rz_dw_x * t.s[2] * k.I3_axial)) * t.c[1];
+  const double x6 = t.s[1] * t.c[1] * qd[0] * qd[0];
+  // thigh
+  const double thigh_a_y = k.d2 * x6 + t.s[1] * qd[0] * qd[0] * k.d1;
+  const double x7 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x8 = x4 * x4;
+  const double x9 = shank_rz_w_z * shank_rz_w_z;
+  const double x10 = x0 * x4;
+  // shank
+  const double shank_a_y = k.d3 * x10 + (thigh_a_y * t.c[2] + t.s[2] * x7);
+  const double x11 = k.c1 * x10 - k.m3 * shank_a_y;
+  const double x12 = (k.c3 * x6 - thigh_a_y * k.m2) + t.c[2] * x11 - t.s[2] * (x8 * k.c1 + k.c1 * x9 - ((x7 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x8 + k.d3 * x9) * k.m3);
+  const double x13 = k.d3 * x11 - (x10 * k.c19 - k.c1 * shank_a_y);
+  Cqd[0] = -(hip_n_y + x5 * k.d1);
+  Cqd[1] = -(k.d2 * x12 + ((k.c22 * x6 + k.c3 * thigh_a_y) + x13));
+  Cqd[2] = -x13;
 }
 
 // g(q) = dP/dq
-// 7 add, 19 mul, 0 div, 0 sin/cos, 0 sqrt
+// 6 add, 16 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
-  const double x0 = t.c[1] * k.g;
-  const double x1 = t.s[1] * k.g;
-  const double x2 = t.c[2] * x0 - t.s[2] * x1;
-  const double x3 = k.m3 * x2;
-  const double x4 = x3 * k.d3 - 0.5 * k.m3 * x2 * k.d3;
-  const double x5 = -((x4 - 0.5 * k.d2 * k.m2 * x0) + k.d2 * (k.m2 * x0 + k.m3 * (t.s[2] * x0 + t.c[2] * x1) * t.s[2] + x3 * t.c[2]));
+  const double x0 = k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2];
+  // shank_rz (q3, knee)
+  const double shank_rz_n_z = -k.c1 * x0;
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_n_z = (shank_rz_n_z + k.c23 * t.c[1]) - k.d2 * ((k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) * t.s[2] * k.m3 + x0 * t.c[2] * k.m3 + k.c24 * t.c[1]);
   g[0] = 0.0;
-  g[1] = x5;
-  g[2] = -x4;
+  g[1] = thigh_rz_n_z;
+  g[2] = shank_rz_n_z;
 }
 
 // h = C(q, qd) qd + g(q)
-// 58 add, 145 mul, 0 div, 0 sin/cos, 0 sqrt
+// 43 add, 93 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
-  const double x0 = t.c[1] * qd[0];
-  const double x1 = k.t * k.t;
-  const double x2 = x1 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
-  const double x3 = x0 * x2;
-  const double x4 = qd[1] * x2;
-  const double x5 = x0 * qd[1];
-  const double x6 = t.s[1] * qd[0];
-  const double x7 = x6 * qd[1];
-  const double x8 = x6 * t.s[2] - x0 * t.c[2];
-  const double x9 = qd[1] + qd[2];
-  const double x10 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x1;
-  const double x11 = x9 * x10;
-  const double x12 = x8 * x10;
-  const double x13 = 0.16666666666666666 * k.m3 * x1 * (x7 * t.s[2] + x8 * qd[2] - t.c[2] * x5) + 0.08333333333333333 * x11 * x8 - 0.08333333333333333 * x9 * x12;
-  const double x14 = x6 * t.c[2] + x0 * t.s[2];
-  const double x15 = qd[2] * x14 + x7 * t.c[2] + t.s[2] * x5;
-  const double x16 = qd[1] * k.d2;
-  const double x17 = x6 * x16 + x7 * k.d2;
-  const double x18 = x9 * k.d3;
-  const double x19 = x17 + x15 * k.d3 + x18 * x14;
-  const double x20 = k.m3 * x9 * k.d3;
-  const double x21 = 0.5 * k.m3 * x15 * k.d3 + 0.5 * x20 * x14 - k.m3 * x19;
-  const double x22 = k.m3 * x1 * x14;
-  const double x23 = 0.08333333333333333 * x11 * x14 + 0.08333333333333333 * x15 * x10 - 0.5 * k.m3 * x19 * k.d3 - 0.16666666666666666 * x22 * x9;
-  const double x24 = x21 * k.d3 - x23;
-  const double x25 = (0.08333333333333333 * x0 * x4 + 0.16666666666666666 * x1 * k.m2 * x5 - 0.08333333333333333 * x3 * qd[1]) - x13 * t.c[2] - t.s[2] * x24;
-  const double x26 = x21 + (0.5 * x7 * k.d2 * k.m2 + 0.5 * x6 * qd[1] * k.d2 * k.m2 - x17 * k.m2);
-  const double x27 = x6 * x1 * k.m2;
-  const double x28 = 0.08333333333333333 * x7 * x2 + 0.08333333333333333 * x6 * x4 - 0.16666666666666666 * qd[1] * x27 - 0.5 * x17 * k.d2 * k.m2;
-  const double x29 = k.d1 * qd[0] * qd[0];
-  const double x30 = x0 * k.d2;
-  const double x31 = (t.s[1] * x29 - t.c[1] * k.g) + x6 * x30;
-  const double x32 = x0 * x30 + x16 * qd[1] + (t.c[1] * x29 + t.s[1] * k.g);
-  const double x33 = x8 * k.d3;
-  const double x34 = x14 * x33 - (t.c[2] * x31 + t.s[2] * x32);
-  const double x35 = k.m3 * x8 * k.d3;
-  const double x36 = k.m3 * x34 - 0.5 * x35 * x14;
-  const double x37 = t.c[2] * x36 - (k.m2 * x31 - 0.5 * x6 * x0 * k.d2 * k.m2) - t.s[2] * (0.5 * x9 * x20 + k.m3 * ((t.s[2] * x31 - t.c[2] * x32) - x8 * x33 - x18 * x9) + 0.5 * x35 * x8);
-  const double x38 = k.d3 * x36 + (0.08333333333333333 * x12 * x14 - 0.5 * k.m3 * x34 * k.d3 - 0.16666666666666666 * x22 * x8);
-  const double x39 = k.d2 * x37 + ((0.16666666666666666 * x0 * x27 + 0.5 * k.d2 * k.m2 * x31 - 0.08333333333333333 * x6 * x3) + x38);
-  h[0] = (x25 * t.s[1] + (x26 * k.d2 + (t.c[2] * x24 - x28 - x13 * t.s[2])) * t.c[1]) + x26 * k.d1;
-  h[1] = -x39;
-  h[2] = -x38;
+  const double x0 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + x0 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0];
+  const double shank_rz_w_z = qd[2] + qd[1];
+  const double x1 = shank_rz_w_z * x0;
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
+  const double x2 = k.d3 * shank_rz_dw_y + k.d3 * x1 + thigh_rz_dw_y * k.c13;
+  // shank
+  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - x2 * k.m3;
+  const double x3 = k.d3 * shank_f_z + (x2 * k.c1 - k.c18 * shank_rz_dw_y - k.c19 * x1);
+  const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - x4 * qd[2] - t.c[2] * qd[1] * t.c[1] * qd[0];
+  const double x5 = thigh_rz_dw_y * k.c21 - shank_f_z;
+  // hip
+  const double hip_n_y = t.s[1] * (t.s[2] * x3 + shank_rz_dw_x * t.c[2] * k.I3_axial - qd[1] * t.c[1] * qd[0] * k.I2_axial) + (x5 * k.d2 - (thigh_rz_dw_y * k.c20 + t.c[2] * x3 - shank_rz_dw_x * t.s[2] * k.I3_axial)) * t.c[1];
+  const double x6 = x0 * x4;
+  const double x7 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1) + qd[1] * qd[1] * k.d2;
+  const double x8 = t.s[1] * t.c[1] * qd[0] * qd[0];
+  // thigh
+  const double thigh_a_y = k.d2 * x8 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  // shank
+  const double shank_a_y = k.d3 * x6 + (x7 * t.s[2] + thigh_a_y * t.c[2]);
+  const double x9 = k.c1 * x6 - k.m3 * shank_a_y;
+  const double x10 = x4 * x4;
+  const double x11 = shank_rz_w_z * shank_rz_w_z;
+  const double x12 = x9 * t.c[2] + (k.c3 * x8 - thigh_a_y * k.m2) + t.s[2] * (k.m3 * (k.d3 * x10 + (x7 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x11) - x10 * k.c1 - k.c1 * x11);
+  const double x13 = (k.c1 * shank_a_y - x6 * k.c19) + k.d3 * x9;
+  h[0] = -(hip_n_y + x5 * k.d1);
+  h[1] = -(k.d2 * x12 + ((k.c3 * thigh_a_y + k.c22 * x8) + x13));
+  h[2] = -x13;
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
-// 73 add, 173 mul, 0 div, 0 sin/cos, 0 sqrt
+// 60 add, 101 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
-  const double x0 = k.d1 * qdd[0];
-  const double x1 = t.s[1] * qd[0];
-  const double x2 = t.c[1] * qd[0];
-  const double x3 = x1 * t.c[2] + x2 * t.s[2];
-  const double x4 = qdd[0] * t.c[1] - x1 * qd[1];
-  const double x5 = t.s[1] * qdd[0] + x2 * qd[1];
-  const double x6 = qd[2] * x3 + t.s[2] * x5 - t.c[2] * x4;
-  const double x7 = qd[1] + qd[2];
-  const double x8 = x7 * k.d3;
-  const double x9 = qd[1] * k.d2;
-  const double x10 = x0 + k.d2 * x4 - x1 * x9;
-  const double x11 = x6 * k.d3 + x8 * x3 - x10;
-  const double x12 = k.m3 * x7 * k.d3;
-  const double x13 = k.m3 * x11 - 0.5 * x12 * x3 - 0.5 * k.m3 * x6 * k.d3;
-  const double x14 = x13 - (k.m2 * x10 + 0.5 * x1 * qd[1] * k.d2 * k.m2 - 0.5 * k.d2 * k.m2 * x4);
-  const double x15 = k.t * k.t;
-  const double x16 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x15;
-  const double x17 = x7 * x16;
-  const double x18 = k.m3 * x15 * x3;
-  const double x19 = 0.08333333333333333 * x17 * x3 + 0.08333333333333333 * x6 * x16 - 0.5 * k.m3 * k.d3 * x11 - 0.16666666666666666 * x18 * x7;
-  const double x20 = x13 * k.d3 + x19;
-  const double x21 = x1 * t.s[2] - x2 * t.c[2];
-  const double x22 = x21 * x16;
-  const double x23 = 0.16666666666666666 * k.m3 * x15 * (t.s[2] * x4 + x5 * t.c[2] - x21 * qd[2]) + 0.08333333333333333 * x7 * x22 - 0.08333333333333333 * x17 * x21;
-  const double x24 = x1 * x15 * k.m2;
-  const double x25 = x15 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
-  const double x26 = qd[1] * x25;
-  const double x27 = 0.16666666666666666 * qd[1] * x24 + 0.08333333333333333 * x25 * x4 - 0.5 * k.d2 * k.m2 * x10 - 0.08333333333333333 * x1 * x26;
-  const double x28 = x2 * x25;
-  const double x29 = (0.16666666666666666 * x15 * k.m2 * x5 + 0.08333333333333333 * x2 * x26 - 0.08333333333333333 * x28 * qd[1]) + x23 * t.c[2] + x20 * t.s[2];
-  const double x30 = (k.d2 * x14 - (x23 * t.s[2] + x27 - x20 * t.c[2])) * t.c[1] - (0.08333333333333333 * (4.0 * k.m1 * k.d1 * k.d1 + x15 * k.m1) * qdd[0] - 0.5 * x0 * k.d1 * k.m1) - t.s[1] * x29;
-  const double x31 = x21 * k.d3;
-  const double x32 = k.d1 * qd[0] * qd[0];
-  const double x33 = x2 * k.d2;
-  const double x34 = k.d2 * qdd[1] + (t.s[1] * x32 - t.c[1] * k.g) + x1 * x33;
-  const double x35 = x2 * x33 + x9 * qd[1] + (t.c[1] * x32 + t.s[1] * k.g);
-  const double x36 = k.m3 * x21 * k.d3;
-  const double x37 = qdd[2] + qdd[1];
-  const double x38 = x3 * x31 - k.d3 * x37 - (x34 * t.c[2] + t.s[2] * x35);
-  const double x39 = 0.5 * k.m3 * k.d3 * x37 + x38 * k.m3 - 0.5 * x36 * x3;
-  const double x40 = (0.5 * x7 * x12 + k.m3 * ((t.s[2] * x34 - t.c[2] * x35) - x21 * x31 - x8 * x7) + 0.5 * x36 * x21) * t.s[2] - t.c[2] * x39 - (0.5 * k.d2 * k.m2 * qdd[1] + 0.5 * x1 * x2 * k.d2 * k.m2 - k.m2 * x34);
-  const double x41 = 0.16666666666666666 * x2 * x24 + 0.5 * k.d2 * k.m2 * x34 - 0.08333333333333333 * x25 * qdd[1] - 0.08333333333333333 * x1 * x28;
-  const double x42 = 0.08333333333333333 * x22 * x3 - 0.5 * x38 * k.m3 * k.d3 - 0.08333333333333333 * x16 * x37 - 0.16666666666666666 * x18 * x21;
-  const double x43 = k.d3 * x39 + x42;
-  tau[0] = -(((0.5 * k.d1 * qdd[0] * k.m1 - x0 * k.m1) + x14) * k.d1 + x30);
-  tau[1] = x40 * k.d2 - (x41 + x43);
-  tau[2] = -x43;
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
+  const double thigh_rz_dw_y_2 = thigh_rz_dw_y - qdd[0] * t.c[1];
+  // thigh
+  const double thigh_a_z = qdd[0] * k.d1 - thigh_rz_dw_y * k.d2 - thigh_rz_dw_y_2 * k.d2;
+  const double x0 = qd[1] * t.c[1] * qd[0] + qdd[0] * t.s[1];
+  const double x1 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_y = t.s[2] * x0 + x1 * qd[2] + thigh_rz_dw_y_2 * t.c[2];
+  const double shank_rz_w_z = qd[2] + qd[1];
+  const double x2 = shank_rz_w_z * x1;
+  const double x3 = k.d3 * x2 + k.d3 * shank_rz_dw_y - thigh_a_z;
+  // shank
+  const double shank_f_z = shank_rz_dw_y * k.c1 + k.c1 * x2 - k.m3 * x3;
+  // thigh
+  const double thigh_f_z = (thigh_rz_dw_y_2 * k.c3 + thigh_rz_dw_y * k.c3 + k.m2 * thigh_a_z) + shank_f_z;
+  // shank_rz (q3, knee)
+  const double shank_rz_n_y = (shank_rz_dw_y * k.c18 + k.c19 * x2 - k.c1 * x3) - k.d3 * shank_f_z;
+  const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  const double x5 = x4 * qd[2] + t.c[2] * x0 - t.s[2] * thigh_rz_dw_y_2;
+  // thigh
+  const double thigh_n_y = t.c[2] * shank_rz_n_y + (k.c3 * thigh_a_z + k.c25 * thigh_rz_dw_y_2 - thigh_rz_dw_y * k.c22) - t.s[2] * x5 * k.I3_axial;
+  const double x6 = (thigh_f_z * k.d2 - thigh_n_y) * t.c[1] + t.s[1] * (x5 * t.c[2] * k.I3_axial + k.I2_axial * x0 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c26;
+  const double x7 = x1 * x4;
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_z = qdd[1] + qdd[2];
+  const double x8 = t.s[1] * t.c[1] * qd[0] * qd[0];
+  // thigh
+  const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x8 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  const double x9 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1) + qd[1] * qd[1] * k.d2;
+  // shank
+  const double shank_a_y = k.d3 * shank_rz_dw_z + k.d3 * x7 + (thigh_a_y * t.c[2] + x9 * t.s[2]);
+  const double x10 = k.c1 * x7 + k.c1 * shank_rz_dw_z - shank_a_y * k.m3;
+  const double x11 = x4 * x4;
+  const double x12 = shank_rz_w_z * shank_rz_w_z;
+  const double x13 = t.c[2] * x10 + (k.c3 * x8 + qdd[1] * k.c3 - thigh_a_y * k.m2) - t.s[2] * (x11 * k.c1 + k.c1 * x12 - (k.d3 * x11 + k.d3 * x12 - (thigh_a_y * t.s[2] - x9 * t.c[2])) * k.m3);
+  // shank_rz (q3, knee)
+  const double shank_rz_n_z = (x7 * k.c19 + k.c18 * shank_rz_dw_z - k.c1 * shank_a_y) - k.d3 * x10;
+  tau[0] = x6 + k.d1 * (thigh_f_z + qdd[0] * k.c27);
+  tau[1] = -(x13 * k.d2 + ((thigh_a_y * k.c3 + k.c22 * x8 - qdd[1] * k.c25) - shank_rz_n_z));
+  tau[2] = shank_rz_n_z;
 }
 
 // D(q) and h = C qd + g together, sharing their kinematics
-// 86 add, 196 mul, 0 div, 0 sin/cos, 0 sqrt
+// 62 add, 115 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  const double x0 = k.t * k.t;
-  const double x1 = k.m3 * k.d3 * k.d3;
-  const double x2 = k.m3 * x0;
-  const double x3 = 0.3333333333333333 * x1 + 0.08333333333333333 * x2;
-  const double x4 = k.m3 * k.d3;
-  const double x5 = t.s[2] * x4;
-  const double x6 = (x3 * t.s[2] * t.c[2] - 0.16666666666666666 * t.s[2] * t.c[2] * x2) + 0.5 * k.d2 * x5;
-  const double x7 = t.s[2] * t.s[2];
-  const double x8 = t.c[2] * t.c[2];
-  const double x9 = x0 * k.m2;
-  const double x10 = k.d2 * k.d2;
-  const double x11 = k.m2 * x10;
-  const double x12 = 0.3333333333333333 * x11;
-  const double x13 = 0.08333333333333333 * x9;
-  const double x14 = k.m3 + k.m2;
-  const double x15 = x14 * x10;
-  const double x16 = x4 * t.c[2];
-  const double x17 = 0.5 * x16 - 0.5 * k.d2 * k.m2;
-  const double x18 = 2.0 * k.d2 * x17;
-  const double x19 = (t.c[1] * x6 - t.s[1] * ((x3 * x7 + 0.16666666666666666 * x8 * x2) + 0.16666666666666666 * x9)) * t.s[1] + (t.s[1] * x6 - ((x12 + (x3 * x8 + 0.16666666666666666 * x7 * x2) + x13) + x15 + x18) * t.c[1]) * t.c[1];
-  const double x20 = k.d1 * k.d1;
-  const double x21 = 2.0 * k.d1 * (0.5 * k.d1 * k.m1 + (0.5 * t.s[1] * x5 - (x17 + k.d2 * x14) * t.c[1])) - (0.08333333333333333 * x0 * k.m1 + 0.3333333333333333 * k.m1 * x20 - x19) - (k.m1 + x14) * x20;
-  const double x22 = 0.5 * x16 * k.d2 + x3;
-  const double x23 = t.c[1] * qd[0];
-  const double x24 = x9 + 4.0 * x11;
-  const double x25 = x23 * x24;
-  const double x26 = qd[1] * x24;
-  const double x27 = x23 * qd[1];
-  const double x28 = t.s[1] * qd[0];
-  const double x29 = x28 * qd[1];
-  const double x30 = x28 * t.s[2] - x23 * t.c[2];
-  const double x31 = qd[1] + qd[2];
-  const double x32 = 4.0 * x1 + x2;
-  const double x33 = x31 * x32;
-  const double x34 = x30 * x32;
-  const double x35 = 0.16666666666666666 * k.m3 * x0 * (x29 * t.s[2] + x30 * qd[2] - t.c[2] * x27) + 0.08333333333333333 * x33 * x30 - 0.08333333333333333 * x31 * x34;
-  const double x36 = x28 * t.c[2] + x23 * t.s[2];
-  const double x37 = qd[2] * x36 + x29 * t.c[2] + t.s[2] * x27;
-  const double x38 = qd[1] * k.d2;
-  const double x39 = x28 * x38 + x29 * k.d2;
-  const double x40 = x31 * k.d3;
-  const double x41 = x39 + x37 * k.d3 + x40 * x36;
-  const double x42 = k.m3 * x31 * k.d3;
-  const double x43 = 0.5 * k.m3 * x37 * k.d3 + 0.5 * x42 * x36 - k.m3 * x41;
-  const double x44 = k.m3 * x0 * x36;
-  const double x45 = 0.08333333333333333 * x33 * x36 + 0.08333333333333333 * x37 * x32 - 0.5 * k.m3 * x41 * k.d3 - 0.16666666666666666 * x44 * x31;
-  const double x46 = x43 * k.d3 - x45;
-  const double x47 = (0.08333333333333333 * x23 * x26 + 0.16666666666666666 * x0 * k.m2 * x27 - 0.08333333333333333 * x25 * qd[1]) - x35 * t.c[2] - t.s[2] * x46;
-  const double x48 = x43 + (0.5 * x29 * k.d2 * k.m2 + 0.5 * x28 * qd[1] * k.d2 * k.m2 - x39 * k.m2);
-  const double x49 = x28 * x0 * k.m2;
-  const double x50 = 0.08333333333333333 * x29 * x24 + 0.08333333333333333 * x28 * x26 - 0.16666666666666666 * qd[1] * x49 - 0.5 * x39 * k.d2 * k.m2;
-  const double x51 = k.d1 * qd[0] * qd[0];
-  const double x52 = x23 * k.d2;
-  const double x53 = (t.s[1] * x51 - t.c[1] * k.g) + x28 * x52;
-  const double x54 = x23 * x52 + x38 * qd[1] + (t.c[1] * x51 + t.s[1] * k.g);
-  const double x55 = x30 * k.d3;
-  const double x56 = x36 * x55 - (t.c[2] * x53 + t.s[2] * x54);
-  const double x57 = k.m3 * x30 * k.d3;
-  const double x58 = k.m3 * x56 - 0.5 * x57 * x36;
-  const double x59 = t.c[2] * x58 - (k.m2 * x53 - 0.5 * x28 * x23 * k.d2 * k.m2) - t.s[2] * (0.5 * x31 * x42 + k.m3 * ((t.s[2] * x53 - t.c[2] * x54) - x30 * x55 - x40 * x31) + 0.5 * x57 * x30);
-  const double x60 = k.d3 * x58 + (0.08333333333333333 * x34 * x36 - 0.5 * k.m3 * x56 * k.d3 - 0.16666666666666666 * x44 * x30);
-  const double x61 = k.d2 * x59 + ((0.16666666666666666 * x23 * x49 + 0.5 * k.d2 * k.m2 * x53 - 0.08333333333333333 * x28 * x25) + x60);
-  D[0] = -x21;
-  D[1] = 0.0;
-  D[2] = 0.0;
-  D[3] = 0.0;
-  D[4] = (x3 + x12 + x13) + x15 + x18;
-  D[5] = x22;
-  D[6] = 0.0;
-  D[7] = x22;
-  D[8] = x3;
-  h[0] = (x47 * t.s[1] + (x48 * k.d2 + (t.c[2] * x46 - x50 - x35 * t.s[2])) * t.c[1]) + x48 * k.d1;
-  h[1] = -x61;
-  h[2] = -x60;
+  const double x0 = k.c3 - k.c1 * t.c[2];
+  const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
+  const double x2 = t.c[2] * t.c[2];
+  const double x3 = t.s[2] * t.s[2];
+  const double x4 = x0 * k.c13;
+  const double x5 = (t.s[1] * x1 + (((x2 * k.c9 + x3 * k.I3_axial) + k.c11) + k.c12 - x4) * t.c[1]) * t.c[1] + t.s[1] * (t.s[1] * ((x3 * k.c9 + x2 * k.I3_axial) + k.I2_axial) + x1 * t.c[1]);
+  const double x6 = k.c8 * t.c[2] + k.c9;
+  const double x7 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + x7 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0];
+  const double shank_rz_w_z = qd[2] + qd[1];
+  const double x8 = shank_rz_w_z * x7;
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
+  const double x9 = k.d3 * shank_rz_dw_y + k.d3 * x8 + thigh_rz_dw_y * k.c13;
+  // shank
+  const double shank_f_z = k.c1 * x8 + k.c1 * shank_rz_dw_y - x9 * k.m3;
+  const double x10 = k.d3 * shank_f_z + (x9 * k.c1 - k.c18 * shank_rz_dw_y - k.c19 * x8);
+  const double x11 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - x11 * qd[2] - t.c[2] * qd[1] * t.c[1] * qd[0];
+  const double x12 = thigh_rz_dw_y * k.c21 - shank_f_z;
+  // hip
+  const double hip_n_y = t.s[1] * (t.s[2] * x10 + shank_rz_dw_x * t.c[2] * k.I3_axial - qd[1] * t.c[1] * qd[0] * k.I2_axial) + (x12 * k.d2 - (thigh_rz_dw_y * k.c20 + t.c[2] * x10 - shank_rz_dw_x * t.s[2] * k.I3_axial)) * t.c[1];
+  const double x13 = x7 * x11;
+  const double x14 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1) + qd[1] * qd[1] * k.d2;
+  const double x15 = t.s[1] * t.c[1] * qd[0] * qd[0];
+  // thigh
+  const double thigh_a_y = k.d2 * x15 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  // shank
+  const double shank_a_y = k.d3 * x13 + (x14 * t.s[2] + thigh_a_y * t.c[2]);
+  const double x16 = k.c1 * x13 - k.m3 * shank_a_y;
+  const double x17 = x11 * x11;
+  const double x18 = shank_rz_w_z * shank_rz_w_z;
+  const double x19 = x16 * t.c[2] + (k.c3 * x15 - thigh_a_y * k.m2) + t.s[2] * (k.m3 * (k.d3 * x17 + (x14 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x18) - x17 * k.c1 - k.c1 * x18);
+  const double x20 = (k.c1 * shank_a_y - x13 * k.c19) + k.d3 * x16;
+  D[0] = (k.c0 + ((k.c2 - x0) * t.c[1] - k.c1 * t.s[1] * t.s[2])) * k.c4 + k.c5 + (k.c6 + x5);  // D(0,0)
+  D[1] = 0.0;  // D(1,0)
+  D[2] = 0.0;  // D(2,0)
+  D[3] = 0.0;  // D(0,1)
+  D[4] = -(x4 - k.c15);  // D(1,1)
+  D[5] = x6;  // D(2,1)
+  D[6] = 0.0;  // D(0,2)
+  D[7] = x6;  // D(1,2)
+  D[8] = k.c9;  // D(2,2)
+  h[0] = -(hip_n_y + x12 * k.d1);
+  h[1] = -(k.d2 * x19 + ((k.c3 * thigh_a_y + k.c22 * x15) + x20));
+  h[2] = -x20;
 }
 
 // K = 1/2 qd^T D(q) qd
-// 26 add, 81 mul, 0 div, 0 sin/cos, 0 sqrt
+// 21 add, 52 mul, 0 div, 0 sin/cos, 0 sqrt
 double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
-  const double x0 = qd[1] * k.d2;
-  const double x1 = x0 * t.s[2];
-  const double x2 = qd[1] + qd[2];
-  const double x3 = x2 * k.d3 + x0 * t.c[2];
-  const double x4 = k.d1 * qd[0];
-  const double x5 = t.c[1] * qd[0];
-  const double x6 = x4 + x5 * k.d2;
-  const double x7 = t.s[1] * qd[0];
-  const double x8 = x7 * t.s[2] - x5 * t.c[2];
-  const double x9 = x8 * k.d3 - x6;
-  const double x10 = k.t * k.t;
-  const double x11 = 4.0 * k.m3 * k.d3 * k.d3 + k.m3 * x10;
-  const double x12 = x7 * t.c[2] + x5 * t.s[2];
-  const double x13 = 0.5 * k.m3 * (x1 * x1 + x3 * x3 + x9 * x9) + 0.041666666666666664 * x2 * x2 * x11 + 0.041666666666666664 * x8 * x8 * x11 + 0.08333333333333333 * k.m3 * x10 * x12 * x12 - 0.5 * k.m3 * x3 * x2 * k.d3 - 0.5 * k.m3 * x9 * x8 * k.d3;
-  const double x14 = 0.5 * x4 * x4 * k.m1 + 0.041666666666666664 * (4.0 * k.m1 * k.d1 * k.d1 + x10 * k.m1) * qd[0] * qd[0] - 0.5 * k.d1 * x4 * k.m1 * qd[0];
-  const double x15 = x10 * k.m2 + 4.0 * k.m2 * k.d2 * k.d2;
-  const double x16 = 0.041666666666666664 * qd[1] * qd[1] * x15 + 0.5 * k.m2 * (x0 * x0 + x6 * x6) + 0.041666666666666664 * x5 * x15 * x5 + 0.08333333333333333 * x7 * x7 * x10 * k.m2 - 0.5 * x0 * qd[1] * k.d2 * k.m2 - 0.5 * x5 * k.d2 * k.m2 * x6;
-  const double result = x13 + x14 + x16;
+  const double x0 = k.d1 * qd[0];
+  const double x1 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  // thigh
+  const double thigh_v_z = k.d2 * t.c[1] * qd[0] + x0;
+  // shank
+  const double shank_v_z = k.d3 * x1 + thigh_v_z;
+  // shank_rz (q3, knee)
+  const double shank_rz_w_z = qd[2] + qd[1];
+  // shank
+  const double shank_v_y = t.c[2] * qd[1] * k.d2 + k.d3 * shank_rz_w_z;
+  // shank_rz (q3, knee)
+  const double shank_rz_v_x = t.s[2] * qd[1] * k.d2;
+  const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  const double x3 = x1 * x1 * k.c30 + k.c31 * (shank_v_z * shank_v_z + shank_v_y * shank_v_y + shank_rz_v_x * shank_rz_v_x) + k.c30 * shank_rz_w_z * shank_rz_w_z + x2 * x2 * k.c32 - k.c1 * x1 * shank_v_z - k.c1 * shank_v_y * shank_rz_w_z;
+  const double x4 = k.d2 * qd[1];
+  const double x5 = t.s[1] * t.s[1] * qd[0] * qd[0] * k.c33 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.c34 + (x4 * x4 + thigh_v_z * thigh_v_z) * k.c35 + qd[1] * qd[1] * k.c36 - k.c3 * thigh_v_z * t.c[1] * qd[0];
+  const double result = (k.c28 * x0 * x0 - k.c29 * qd[0] * qd[0]) + x3 + x5;
   return result;
 }
 
 // P = sum of m g z over the bodies
-// 5 add, 14 mul, 0 div, 0 sin/cos, 0 sqrt
+// 4 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
 double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
-  const double x0 = t.s[1] * k.g;
-  const double x1 = t.s[2] * t.c[1] * k.g + t.c[2] * x0;
-  const double x2 = k.d2 * x0;
-  const double result = (0.5 * k.m3 * x1 * k.d3 - k.m3 * (x2 + x1 * k.d3)) - (k.m2 * x2 - 0.5 * k.d2 * k.m2 * x0);
+  const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
+  const double result = (k.c1 * x0 - k.m3 * (k.d3 * x0 + t.s[1] * k.c37)) - t.s[1] * k.c23;
   return result;
 }
 
 // world position of contact foot
-// 9 add, 18 mul, 0 div, 0 sin/cos, 0 sqrt
+// 9 add, 20 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::contact_foot_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  const double x0 = t.c[0] * t.c[1];
-  const double x1 = t.s[0] * t.c[1];
-  pos[0] = (x0 * t.c[2] - t.s[2] * t.s[1] * t.c[0]) * k.d3 + ((k.r + k.d1 * t.c[0]) + x0 * k.d2);
-  pos[1] = (t.s[0] * k.d1 + x1 * k.d2) - (t.s[0] * t.s[1] * t.s[2] - x1 * t.c[2]) * k.d3;
-  pos[2] = -(k.d3 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) + t.s[1] * k.d2);
+  const double x0 = ((k.d1 * t.c[0] + k.r) + k.d2 * t.c[0] * t.c[1]) + k.d3 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]);
+  pos[0] = x0;
+  pos[1] = k.d3 * (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) + (k.d2 * t.s[0] * t.c[1] + t.s[0] * k.d1);
+  pos[2] = -(t.s[1] * k.d2 + k.d3 * (t.s[2] * t.c[1] + t.s[1] * t.c[2]));
 }
 
 // dp/dq of contact foot, 3 x nq, column-major
-// 17 add, 26 mul, 0 div, 0 sin/cos, 0 sqrt
+// 17 add, 28 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.s[0] * k.d1;
-  const double x1 = t.s[0] * t.c[1];
-  const double x2 = x0 + x1 * k.d2;
-  const double x3 = -(x2 - (t.s[0] * t.s[1] * t.s[2] - x1 * t.c[2]) * k.d3);
-  const double x4 = t.c[0] * t.c[1];
-  const double x5 = k.r + k.d1 * t.c[0];
-  const double x6 = x5 + x4 * k.d2;
-  const double x7 = (x4 * t.c[2] - t.s[2] * t.s[1] * t.c[0]) * k.d3 + x6;
-  const double x8 = t.s[1] * k.d2;
-  const double x9 = k.d3 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) + x8;
-  const double x10 = x9 - x8;
-  J[0] = x3;
-  J[1] = x7 - k.r;
-  J[2] = 0.0;
-  J[3] = -t.c[0] * x9;
-  J[4] = -t.s[0] * x9;
-  J[5] = -(t.c[0] * (x7 - x5) - t.s[0] * (x0 + x3));
-  J[6] = -t.c[0] * x10;
-  J[7] = -t.s[0] * x10;
-  J[8] = -(t.c[0] * (x7 - x6) - t.s[0] * (x2 + x3));
+  const double x1 = k.d2 * t.s[0] * t.c[1] + x0;
+  const double x2 = -(k.d3 * (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) + x1);
+  const double x3 = k.d1 * t.c[0] + k.r;
+  const double x4 = x3 + k.d2 * t.c[0] * t.c[1];
+  const double x5 = -(x4 + k.d3 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]));
+  const double x6 = t.s[1] * k.d2;
+  const double x7 = x6 + k.d3 * (t.s[2] * t.c[1] + t.s[1] * t.c[2]);
+  const double x8 = x7 - x6;
+  J[0] = x2;  // J(0,0)
+  J[1] = -(x5 + k.r);  // J(1,0)
+  J[2] = 0.0;  // J(2,0)
+  J[3] = -x7 * t.c[0];  // J(0,1)
+  J[4] = -x7 * t.s[0];  // J(1,1)
+  J[5] = t.c[0] * (x5 + x3) + t.s[0] * (x0 + x2);  // J(2,1)
+  J[6] = -t.c[0] * x8;  // J(0,2)
+  J[7] = -t.s[0] * x8;  // J(1,2)
+  J[8] = t.c[0] * (x5 + x4) + t.s[0] * (x1 + x2);  // J(2,2)
 }
 
 // Jdot qd of contact foot
-// 27 add, 57 mul, 0 div, 0 sin/cos, 0 sqrt
+// 26 add, 75 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = t.s[1] * qd[0];
-  const double x1 = qd[1] * k.d2;
-  const double x2 = x0 * qd[1];
-  const double x3 = t.c[1] * qd[0];
-  const double x4 = x0 * t.c[2] + x3 * t.s[2];
-  const double x5 = qd[1] + qd[2];
-  const double x6 = x5 * k.d3;
-  const double x7 = (x0 * x1 + x2 * k.d2) + (qd[2] * x4 + x2 * t.c[2] + t.s[2] * x3 * qd[1]) * k.d3 + x6 * x4;
-  const double x8 = t.c[0] * t.c[1];
-  const double x9 = t.s[1] * t.c[0];
-  const double x10 = k.d1 * qd[0] * qd[0];
-  const double x11 = x3 * k.d2;
-  const double x12 = t.s[1] * x10 + x0 * x11;
-  const double x13 = x3 * x11 + x1 * qd[1] + t.c[1] * x10;
-  const double x14 = x0 * t.s[2] - x3 * t.c[2];
-  const double x15 = x14 * k.d3;
-  const double x16 = (t.c[2] * x13 - x12 * t.s[2]) + x6 * x5 + x14 * x15;
-  const double x17 = x4 * x15 - (t.s[2] * x13 + x12 * t.c[2]);
-  const double x18 = t.s[0] * t.c[1];
-  const double x19 = t.s[0] * t.s[1];
-  out[0] = -((x8 * t.c[2] - t.s[2] * x9) * x16 - t.s[0] * x7 - (x8 * t.s[2] + t.c[2] * x9) * x17);
-  out[1] = -(x7 * t.c[0] - (x19 * t.s[2] - x18 * t.c[2]) * x16 - x17 * (x18 * t.s[2] + x19 * t.c[2]));
-  out[2] = x16 * (t.s[1] * t.c[2] + t.s[2] * t.c[1]) - x17 * (t.s[1] * t.s[2] - t.c[2] * t.c[1]);
+  const double x0 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1;
+  // thigh
+  const double thigh_a_y = k.d2 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * qd[0] * qd[0] * k.d1;
+  const double x1 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  // shank_rz (q3, knee)
+  const double shank_rz_w_z = qd[2] + qd[1];
+  const double x2 = (x0 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x1 * x1 + k.d3 * shank_rz_w_z * shank_rz_w_z;
+  const double x3 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  const double x4 = k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + x3 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0]) + k.d3 * shank_rz_w_z * x3 + t.s[1] * qd[1] * qd[0] * k.c13;
+  // shank
+  const double shank_a_y = k.d3 * x3 * x1 + (thigh_a_y * t.c[2] + t.s[2] * x0);
+  const double x5 = x4 * t.s[0] - x2 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]) - (t.s[1] * t.c[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) * shank_a_y;
+  const double x6 = x4 * t.c[0] + shank_a_y * (t.s[1] * t.s[0] * t.c[2] + t.s[0] * t.s[2] * t.c[1]) + (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) * x2;
+  out[0] = x5;
+  out[1] = -x6;
+  out[2] = (t.s[1] * t.s[2] - t.c[2] * t.c[1]) * shank_a_y + x2 * (t.s[2] * t.c[1] + t.s[1] * t.c[2]);
 }
 
 void leg3::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {

@@ -7,7 +7,7 @@
 //   q[0] = q1 (hip yaw)
 //   q[1] = q2 (hip pitch)
 //   q[2] = q3 (knee)
-// Parameters (runtime: a field of Params; baked: folded into the code as a constant):
+// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):
 //   g          = 9.81                   runtime gravity
 //   r          = 0.12                   runtime platform radius: hip-yaw axis to platform centre
 //   d1         = 0.1                    runtime hip link length
@@ -28,19 +28,20 @@
 //   0 foot: a point of frame shank
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                              28     58     0        0     0
-//   coriolis_matrix                          30     88     0        0     0
-//   coriolis_vector                          56    143     0        0     0
-//   gravity                                   7     19     0        0     0
-//   nonlinear_effects                        58    145     0        0     0
-//   inverse_dynamics                         73    173     0        0     0
-//   mass_matrix_and_nonlinear_effects        86    196     0        0     0
-//   kinetic_energy                           26     81     0        0     0
-//   potential_energy                          5     14     0        0     0
-//   contact_foot_position                     9     18     0        0     0
-//   contact_foot_jacobian                    17     26     0        0     0
-//   contact_foot_jdot_qd                     27     57     0        0     0
+//   mass_matrix                              19     22     0        0     0
+//   coriolis_matrix                          23     56     0        0     0
+//   coriolis_vector                          41     91     0        0     0
+//   gravity                                   6     16     0        0     0
+//   nonlinear_effects                        43     93     0        0     0
+//   inverse_dynamics                         60    101     0        0     0
+//   mass_matrix_and_nonlinear_effects        62    115     0        0     0
+//   kinetic_energy                           21     52     0        0     0
+//   potential_energy                          4      9     0        0     0
+//   contact_foot_position                     9     20     0        0     0
+//   contact_foot_jacobian                    17     28     0        0     0
+//   contact_foot_jdot_qd                     26     75     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
+//   constants (once per Params)              20     61     0        0     0
 
 #pragma once
 
@@ -50,6 +51,8 @@ namespace tripodyn::models {
 
 struct leg3 {
   static constexpr const char* name = "leg3";
+  /// The model file this code was generated from, as given to tripodyn-gen.
+  static constexpr const char* model_file = "leg3.yaml";
   static constexpr int nq = 3;
   static constexpr int n_trig = 3;
   static constexpr int n_contacts = 1;
@@ -99,7 +102,8 @@ struct leg3 {
       {"t", "0.02", 0.02, false, "link thickness (square section t x t)"},
   }};
 
-  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  /// The runtime parameters and every term of the functions that depends on them
+  /// only: computed once per Params by constants(), not per call.
   struct Constants {
     double g = 9.81;
     double r = 0.12;
@@ -110,6 +114,44 @@ struct leg3 {
     double m2 = 0.5;
     double m3 = 0.5;
     double t = 0.02;
+    double c0 = -0.005000000000000001;
+    double c1 = 0.1;
+    double c2 = 0.4;
+    double c3 = 0.1;
+    double c4 = 0.2;
+    double c5 = 0.011000000000000003;
+    double c6 = 0.0003366666666666667;
+    double c7 = -0.026650000000000007;
+    double c8 = 0.04000000000000001;
+    double c9 = 0.02668333333333334;
+    double I3_axial = 3.3333333333333335e-05;
+    double c11 = 0.02668333333333334;
+    double c12 = 0.16000000000000003;
+    double c13 = 0.8;
+    double I2_axial = 3.3333333333333335e-05;
+    double c15 = 0.2133666666666667;
+    double c16 = -0.053300000000000014;
+    double c17 = 0.08000000000000002;
+    double c18 = 0.026683333333333337;
+    double c19 = 0.026650000000000004;
+    double c20 = 0.026666666666666672;
+    double c21 = 0.2;
+    double c22 = -0.026650000000000004;
+    double c23 = 0.9810000000000001;
+    double c24 = 4.905;
+    double c25 = 0.026683333333333337;
+    double c26 = 0.00016333333333333336;
+    double c27 = 0.005000000000000001;
+    double c28 = 0.05;
+    double c29 = 0.00033166666666666674;
+    double c30 = 0.013341666666666668;
+    double c31 = 0.25;
+    double c32 = 1.6666666666666667e-05;
+    double c33 = 1.6666666666666667e-05;
+    double c34 = 0.013341666666666668;
+    double c35 = 0.25;
+    double c36 = -0.02665833333333334;
+    double c37 = 3.9240000000000004;
   };
   static Constants constants(const Params& p);
 
@@ -151,18 +193,18 @@ struct leg3 {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 12> operation_counts{{
-      {"mass_matrix", 28, 58, 0, 0, 0},
-      {"coriolis_matrix", 30, 88, 0, 0, 0},
-      {"coriolis_vector", 56, 143, 0, 0, 0},
-      {"gravity", 7, 19, 0, 0, 0},
-      {"nonlinear_effects", 58, 145, 0, 0, 0},
-      {"inverse_dynamics", 73, 173, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 86, 196, 0, 0, 0},
-      {"kinetic_energy", 26, 81, 0, 0, 0},
-      {"potential_energy", 5, 14, 0, 0, 0},
-      {"contact_foot_position", 9, 18, 0, 0, 0},
-      {"contact_foot_jacobian", 17, 26, 0, 0, 0},
-      {"contact_foot_jdot_qd", 27, 57, 0, 0, 0},
+      {"mass_matrix", 19, 22, 0, 0, 0},
+      {"coriolis_matrix", 23, 56, 0, 0, 0},
+      {"coriolis_vector", 41, 91, 0, 0, 0},
+      {"gravity", 6, 16, 0, 0, 0},
+      {"nonlinear_effects", 43, 93, 0, 0, 0},
+      {"inverse_dynamics", 60, 101, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 62, 115, 0, 0, 0},
+      {"kinetic_energy", 21, 52, 0, 0, 0},
+      {"potential_energy", 4, 9, 0, 0, 0},
+      {"contact_foot_position", 9, 20, 0, 0, 0},
+      {"contact_foot_jacobian", 17, 28, 0, 0, 0},
+      {"contact_foot_jdot_qd", 26, 75, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

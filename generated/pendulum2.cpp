@@ -12,84 +12,88 @@ void pendulum2::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t)
   t.c[1] = std::cos(q[1]);
 }
 
+// The parameter-only terms of every function, once per Params
+// 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
 pendulum2::Constants pendulum2::constants([[maybe_unused]] const Params& p) {
   Constants k;
   k.g = p.g;
   k.m = p.m;
+  k.c0 = 2.0 * p.m;
+  k.c1 = p.g * p.m;
+  k.c2 = 0.5 * p.m;
   return k;
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
-  D[0] = k.m;
-  D[1] = 0.0;
-  D[2] = 0.0;
-  D[3] = q[0] * q[0] * k.m;
+  D[0] = k.m;  // D(0,0)
+  D[1] = 0.0;  // D(1,0)
+  D[2] = 0.0;  // D(0,1)
+  D[3] = q[0] * q[0] * k.m;  // D(1,1)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
-// 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
+// 0 add, 4 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
-  const double x0 = q[0] * k.m;
-  const double x1 = x0 * qd[1];
-  C[0] = 0.0;
-  C[1] = x1;
-  C[2] = -x1;
-  C[3] = x0 * qd[0];
+  const double x0 = k.m * qd[1] * q[0];
+  C[0] = 0.0;  // C(0,0)
+  C[1] = x0;  // C(1,0)
+  C[2] = -x0;  // C(0,1)
+  C[3] = k.m * q[0] * qd[0];  // C(1,1)
 }
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
-// 0 add, 7 mul, 0 div, 0 sin/cos, 0 sqrt
+// 0 add, 6 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
-  Cqd[0] = -qd[1] * q[0] * qd[1] * k.m;
-  Cqd[1] = 2.0 * qd[1] * qd[0] * k.m * q[0];
+  Cqd[0] = -k.m * qd[1] * qd[1] * q[0];
+  Cqd[1] = k.c0 * qd[1] * q[0] * qd[0];
 }
 
 // g(q) = dP/dq
-// 0 add, 5 mul, 0 div, 0 sin/cos, 0 sqrt
+// 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
-  g[0] = t.c[1] * k.g * k.m;
-  g[1] = -q[0] * t.s[1] * k.g * k.m;
+  g[0] = k.c1 * t.c[1];
+  g[1] = -k.c1 * t.s[1] * q[0];
 }
 
 // h = C(q, qd) qd + g(q)
 // 2 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
-  h[0] = -(qd[1] * q[0] * qd[1] - t.c[1] * k.g) * k.m;
-  h[1] = -q[0] * (t.s[1] * k.g - 2.0 * qd[1] * qd[0]) * k.m;
+  h[0] = k.m * (k.g * t.c[1] - qd[1] * qd[1] * q[0]);
+  h[1] = -(k.g * t.s[1] - 2.0 * qd[1] * qd[0]) * q[0] * k.m;
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 4 add, 10 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
-  tau[0] = -k.m * (qd[1] * q[0] * qd[1] - qdd[0] - t.c[1] * k.g);
-  tau[1] = -q[0] * (t.s[1] * k.g - 2.0 * qd[1] * qd[0] - q[0] * qdd[1]) * k.m;
+  tau[0] = (qdd[0] + k.g * t.c[1] - qd[1] * qd[1] * q[0]) * k.m;
+  tau[1] = k.m * (qdd[1] * q[0] + 2.0 * qd[1] * qd[0] - k.g * t.s[1]) * q[0];
 }
 
 // D(q) and h = C qd + g together, sharing their kinematics
 // 2 add, 11 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  D[0] = k.m;
-  D[1] = 0.0;
-  D[2] = 0.0;
-  D[3] = q[0] * q[0] * k.m;
-  h[0] = -(qd[1] * q[0] * qd[1] - t.c[1] * k.g) * k.m;
-  h[1] = -q[0] * (t.s[1] * k.g - 2.0 * qd[1] * qd[0]) * k.m;
+  D[0] = k.m;  // D(0,0)
+  D[1] = 0.0;  // D(1,0)
+  D[2] = 0.0;  // D(0,1)
+  D[3] = q[0] * q[0] * k.m;  // D(1,1)
+  h[0] = k.m * (k.g * t.c[1] - qd[1] * qd[1] * q[0]);
+  h[1] = -(k.g * t.s[1] - 2.0 * qd[1] * qd[0]) * q[0] * k.m;
 }
 
 // K = 1/2 qd^T D(q) qd
-// 1 add, 5 mul, 0 div, 0 sin/cos, 0 sqrt
+// 1 add, 4 mul, 0 div, 0 sin/cos, 0 sqrt
 double pendulum2::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
-  const double x0 = q[0] * qd[1];
-  const double result = 0.5 * k.m * (qd[0] * qd[0] + x0 * x0);
+  const double x0 = qd[1] * q[0];
+  const double result = (x0 * x0 + qd[0] * qd[0]) * k.c2;
   return result;
 }
 
 // P = sum of m g z over the bodies
-// 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
+// 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
-  const double result = q[0] * t.c[1] * k.g * k.m;
+  const double result = q[0] * t.c[1] * k.c1;
   return result;
 }
 
@@ -97,29 +101,27 @@ double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unuse
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::contact_tip_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   pos[0] = 0.0;
-  pos[1] = -q[0] * t.s[1];
+  pos[1] = -t.s[1] * q[0];
   pos[2] = q[0] * t.c[1];
 }
 
 // dp/dq of contact tip, 3 x nq, column-major
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::contact_tip_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
-  J[0] = 0.0;
-  J[1] = -t.s[1];
-  J[2] = t.c[1];
-  J[3] = 0.0;
-  J[4] = -q[0] * t.c[1];
-  J[5] = -q[0] * t.s[1];
+  J[0] = 0.0;  // J(0,0)
+  J[1] = -t.s[1];  // J(1,0)
+  J[2] = t.c[1];  // J(2,0)
+  J[3] = 0.0;  // J(0,1)
+  J[4] = -q[0] * t.c[1];  // J(1,1)
+  J[5] = -t.s[1] * q[0];  // J(2,1)
 }
 
 // Jdot qd of contact tip
-// 2 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
+// 2 add, 12 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::contact_tip_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = qd[1] * q[0] * qd[1];
-  const double x1 = qd[1] * qd[0];
   out[0] = 0.0;
-  out[1] = x0 * t.s[1] - 2.0 * x1 * t.c[1];
-  out[2] = -(x0 * t.c[1] + 2.0 * t.s[1] * x1);
+  out[1] = -(2.0 * qd[1] * t.c[1] * qd[0] - t.s[1] * qd[1] * qd[1] * q[0]);
+  out[2] = -(2.0 * t.s[1] * qd[1] * qd[0] + qd[1] * qd[1] * q[0] * t.c[1]);
 }
 
 void pendulum2::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {

@@ -6,7 +6,7 @@
 // Coordinates:
 //   q[0] = d (rod length (prismatic))
 //   q[1] = phi1 (tilt about the world x axis)
-// Parameters (runtime: a field of Params; baked: folded into the code as a constant):
+// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):
 //   g          = 9.81                   runtime gravity
 //   m          = 1.0                    runtime point mass
 // Contacts:
@@ -14,18 +14,19 @@
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
 //   mass_matrix                               0      2     0        0     0
-//   coriolis_matrix                           0      3     0        0     0
-//   coriolis_vector                           0      7     0        0     0
-//   gravity                                   0      5     0        0     0
+//   coriolis_matrix                           0      4     0        0     0
+//   coriolis_vector                           0      6     0        0     0
+//   gravity                                   0      3     0        0     0
 //   nonlinear_effects                         2      9     0        0     0
 //   inverse_dynamics                          4     10     0        0     0
 //   mass_matrix_and_nonlinear_effects         2     11     0        0     0
-//   kinetic_energy                            1      5     0        0     0
-//   potential_energy                          0      3     0        0     0
+//   kinetic_energy                            1      4     0        0     0
+//   potential_energy                          0      2     0        0     0
 //   contact_tip_position                      0      2     0        0     0
 //   contact_tip_jacobian                      0      2     0        0     0
-//   contact_tip_jdot_qd                       2      9     0        0     0
+//   contact_tip_jdot_qd                       2     12     0        0     0
 //   trig (once per q, shared)                 0      0     0        2     0
+//   constants (once per Params)               0      3     0        0     0
 
 #pragma once
 
@@ -35,6 +36,8 @@ namespace tripodyn::models {
 
 struct pendulum2 {
   static constexpr const char* name = "pendulum2";
+  /// The model file this code was generated from, as given to tripodyn-gen.
+  static constexpr const char* model_file = "pendulum2.yaml";
   static constexpr int nq = 2;
   static constexpr int n_trig = 1;
   static constexpr int n_contacts = 1;
@@ -70,10 +73,14 @@ struct pendulum2 {
       {"m", "1.0", 1.0, false, "point mass"},
   }};
 
-  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  /// The runtime parameters and every term of the functions that depends on them
+  /// only: computed once per Params by constants(), not per call.
   struct Constants {
     double g = 9.81;
     double m = 1.0;
+    double c0 = 2.0;
+    double c1 = 9.81;
+    double c2 = 0.5;
   };
   static Constants constants(const Params& p);
 
@@ -116,17 +123,17 @@ struct pendulum2 {
   };
   static constexpr std::array<OperationCount, 12> operation_counts{{
       {"mass_matrix", 0, 2, 0, 0, 0},
-      {"coriolis_matrix", 0, 3, 0, 0, 0},
-      {"coriolis_vector", 0, 7, 0, 0, 0},
-      {"gravity", 0, 5, 0, 0, 0},
+      {"coriolis_matrix", 0, 4, 0, 0, 0},
+      {"coriolis_vector", 0, 6, 0, 0, 0},
+      {"gravity", 0, 3, 0, 0, 0},
       {"nonlinear_effects", 2, 9, 0, 0, 0},
       {"inverse_dynamics", 4, 10, 0, 0, 0},
       {"mass_matrix_and_nonlinear_effects", 2, 11, 0, 0, 0},
-      {"kinetic_energy", 1, 5, 0, 0, 0},
-      {"potential_energy", 0, 3, 0, 0, 0},
+      {"kinetic_energy", 1, 4, 0, 0, 0},
+      {"potential_energy", 0, 2, 0, 0, 0},
       {"contact_tip_position", 0, 2, 0, 0, 0},
       {"contact_tip_jacobian", 0, 2, 0, 0, 0},
-      {"contact_tip_jdot_qd", 2, 9, 0, 0, 0},
+      {"contact_tip_jdot_qd", 2, 12, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -16,6 +16,8 @@ void semisimple::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t
   t.c[2] = std::cos(q[2]);
 }
 
+// The parameter-only terms of every function, once per Params
+// 55 add, 168 mul, 0 div, 8 sin/cos, 0 sqrt
 semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
   Constants k;
   k.g = p.g;
@@ -29,689 +31,604 @@ semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
   k.theta_s2 = p.theta_s2;
   k.theta_s3 = p.theta_s3;
   k.theta_c3 = p.theta_c3;
+  const double x0 = (p.mk + (p.M + p.mk)) + p.mk;
+  const double x1 = p.theta_s3 + p.theta_s2;
+  const double x2 = std::sin(p.theta_s2);
+  const double x3 = x2 * p.d2;
+  const double x4 = p.d3 * std::sin(x1) + x3;
+  const double x5 = x2 * p.d2 * p.mk;
+  const double x6 = p.r * p.mk;
+  const double x7 = p.d1 * p.mk;
+  const double x8 = std::cos(p.theta_s2);
+  const double x9 = x7 + p.d2 * p.mk * x8;
+  const double x10 = p.d2 * x8;
+  const double x11 = p.r + p.d1 + p.d3 * std::cos(x1) + x10;
+  const double x12 = p.r * p.r;
+  const double x13 = x12 * p.mk;
+  const double x14 = p.d2 * p.d2;
+  const double x15 = x14 * p.mk;
+  const double x16 = p.d1 * p.d2 * p.mk;
+  const double x17 = p.d1 * p.d1 * p.mk;
+  const double x18 = p.M * p.t * p.t;
+  const double x19 = p.M * x12;
+  const double x20 = p.r * p.d2 * p.mk;
+  const double x21 = p.d2 * p.mk * x11;
+  const double x22 = p.d2 * p.mk * x4;
+  const double x23 = 0.5 * x11;
+  const double x24 = 0.4330127018922193 * p.r;
+  const double x25 = 0.4330127018922193 * p.d1;
+  const double x26 = 0.4330127018922193 * x10;
+  const double x27 = ((x24 - 0.4330127018922193 * x11) + x25) + x26;
+  const double x28 = 0.25 * p.r;
+  const double x29 = 0.25 * p.d1;
+  const double x30 = (x28 - 0.25 * x11) + x29;
+  const double x31 = x2 * x4;
+  const double x32 = 0.7499999999999999 * x2 * x2 * p.d2;
+  const double x33 = 0.25 * p.d2;
+  const double x34 = (x30 * x8 - x31) + x32 + x33;
+  const double x35 = x2 * p.d2 * x8;
+  const double x36 = x4 * x8;
+  const double x37 = (x36 + x2 * x30) - 0.7499999999999999 * x35;
+  const double x38 = x34 * x2 * p.mk - x37 * p.mk * x8;
+  const double x39 = p.g * x8;
+  const double x40 = p.g * x2;
+  const double x41 = p.g * p.mk;
+  const double x42 = 0.5 * p.d1;
+  const double x43 = 0.5 * p.r;
+  const double x44 = 0.5 * p.d2;
+  const double x45 = 0.8660254037844386 * x3;
+  const double x46 = x18 + 3.0 * x19;
+  const double x47 = x42 + (x43 - 0.5 * x11);
+  const double x48 = p.g * p.r;
+  const double x49 = p.g * p.d1;
+  const double x50 = std::cos(p.theta_s3);
+  const double x51 = std::sin(p.theta_s3);
+  const double x52 = 0.8660254037844386 * x50 * x8 - 0.8660254037844386 * x2 * x51;
+  const double x53 = p.d3 * x52;
+  const double x54 = 0.8660254037844386 * x51 * x8 + 0.8660254037844386 * x2 * x50;
+  const double x55 = 0.25 * p.d3 + (x34 * x50 - x51 * x37) + p.d3 * x54 * x54;
+  const double x56 = x27 + 0.5 * x53;
+  const double x57 = p.d3 * x54 * x52 - (x34 * x51 + x37 * x50);
+  k.c0 = x0 * x4 * x4;
+  k.c1 = p.d2 * p.mk;
+  k.c2 = x5;
+  k.c3 = 2.0 * x4;
+  k.c4 = x6;
+  k.c5 = x7;
+  k.c6 = -0.5 * (x6 + x9);
+  k.rho = x11;
+  k.c8 = 0.25 * x11 * x11 * x0;
+  k.c9 = 2.0 * p.r;
+  k.c10 = x13;
+  k.c11 = x15;
+  k.c12 = 2.0 * x16;
+  k.c13 = x15 + x17;
+  k.c14 = 0.08333333333333333 * x18 + 0.25 * x19;
+  k.c15 = 0.75 * x2 * x2 * x14 * p.mk + 0.25 * ((x15 + x17 + 2.0 * p.d1 * p.d2 * p.mk * x8) + 2.0 * p.r * x9 + x13);
+  k.c16 = x16;
+  k.h = x4;
+  k.c18 = x20;
+  k.c19 = 0.5 * x21;
+  k.c20 = x22;
+  k.c21 = x17;
+  k.c22 = 2.0 * x22;
+  k.c23 = x21;
+  k.c24 = 2.0 * x15;
+  k.c25 = 2.0 * x20;
+  k.c26 = x23 + p.r;
+  k.c27 = 2.0 * p.d1;
+  k.c28 = 0.5 * (x38 * p.r + (x38 * p.d1 - x37 * p.d2 * p.mk)) - 0.8660254037844386 * x2 * x27 * p.d2 * p.mk;
+  k.c29 = x23;
+  k.c30 = x38;
+  k.c31 = p.M * x4;
+  k.c32 = 0.8660254037844386 * x27 * p.mk + 0.5 * (x2 * x37 * p.mk + x34 * p.mk * x8);
+  k.c33 = 0.5 * p.M * x11;
+  k.c34 = 0.7499999999999999 * p.g * x2 * p.d2 * p.mk;
+  k.c35 = x2 * p.mk;
+  k.c36 = 0.5 * x39;
+  k.c37 = x40;
+  k.c38 = p.mk * x8;
+  k.c39 = x39;
+  k.c40 = 0.5 * x40;
+  k.c41 = p.g * p.d2 * p.mk;
+  k.c42 = p.M * p.g;
+  k.c43 = x41;
+  k.c44 = 0.7499999999999999 * x41;
+  k.c45 = p.g * p.d1 * p.mk;
+  k.c46 = x26;
+  k.c47 = x25;
+  k.c48 = x24;
+  k.c49 = 0.8660254037844386 * p.mk;
+  k.c50 = x8;
+  k.c51 = x2;
+  k.c52 = x29;
+  k.c53 = x28;
+  k.c54 = 0.7499999999999999 * x35;
+  k.c55 = x32 + x33;
+  k.c56 = 0.8660254037844386 * x5;
+  k.c57 = x42;
+  k.c58 = x43;
+  k.c59 = x44;
+  k.c60 = x45;
+  k.c61 = 0.08333333333333333 * x46;
+  k.c62 = 0.5 * p.mk;
+  k.c63 = x45 - 0.8660254037844386 * x4;
+  k.c64 = x2 * x47 + 0.5 * x36;
+  k.c65 = x44 - (0.5 * x31 - x47 * x8);
+  k.c66 = 0.5 * p.M;
+  k.c67 = 0.041666666666666664 * x46;
+  k.c68 = 0.5 * x48;
+  k.c69 = p.g * x4;
+  k.c70 = 0.5 * p.g * x11;
+  k.c71 = 0.5 * x49;
+  k.c72 = 2.0 * p.mk;
+  k.c73 = x49;
+  k.c74 = x48;
+  k.c75 = std::sin(p.theta_c3);
+  k.c76 = std::cos(p.theta_c3);
+  k.c77 = (0.8660254037844386 * x10 + (0.8660254037844386 * p.r + 0.8660254037844386 * p.d1)) + x53;
+  k.c78 = 0.5 * x8;
+  k.c79 = x50;
+  k.c80 = x51;
+  k.c81 = 0.5 * x2;
+  k.c82 = x55 * x52 - 0.5 * x56 - x57 * x54;
+  k.c83 = x57;
+  k.c84 = 0.8660254037844386 * x56;
+  k.c85 = x55;
   return k;
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
-// 42 add, 64 mul, 0 div, 4 sin/cos, 0 sqrt
+// 25 add, 27 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
-  const double x0 = k.mk * k.d2;
-  const double x1 = std::cos(k.theta_s2);
-  const double x2 = x0 * x1;
-  const double x3 = k.mk * k.d1;
-  const double x4 = x2 + x3;
-  const double x5 = k.mk * k.r;
-  const double x6 = 0.5 * (x4 + x5);
-  const double x7 = x0 * t.c[2];
-  const double x8 = x7 + x3;
-  const double x9 = x8 * t.c[1];
-  const double x10 = k.theta_s3 + k.theta_s2;
-  const double x11 = k.d2 * x1 + std::cos(x10) * k.d3 + k.d1 + k.r;
-  const double x12 = k.r * k.r;
-  const double x13 = k.mk * x12;
-  const double x14 = k.mk * k.d1 * k.d1;
-  const double x15 = k.mk * k.d2 * k.d2;
-  const double x16 = std::sin(k.theta_s2);
-  const double x17 = 0.25 * (x13 + 2.0 * x4 * k.r + (x14 + 2.0 * x2 * k.d1 + x15)) + 0.75 * x16 * x16 * x15;
-  const double x18 = x7 * k.d1;
-  const double x19 = 2.0 * x18;
-  const double x20 = 0.08333333333333333 * k.M * k.t * k.t + 0.25 * k.M * x12 + (2.0 * k.r * x9 + x13 + (t.s[1] * t.s[1] * t.s[2] * t.s[2] * x15 + (x14 + x19 + x15) * t.c[1] * t.c[1]));
-  const double x21 = k.mk + (k.mk + (k.M + k.mk));
-  const double x22 = x16 * k.d2 + k.d3 * std::sin(x10);
-  const double x23 = x16 * x0;
-  const double x24 = x0 * t.s[2];
-  const double x25 = x21 * x22 * x22 - (((x6 - (x5 + x9)) + x6) * x11 - (x17 + (x17 + x20)) - 0.25 * x21 * x11 * x11) - 2.0 * x22 * ((x23 + x24) + x23);
-  const double x26 = t.s[1] * (t.s[2] * t.c[2] * x15 + k.d1 * x24) - x8 * t.s[1] * x22;
-  const double x27 = (0.5 * x7 * x11 + ((x18 + x15) * t.c[1] + x7 * k.r)) - t.c[1] * x24 * x22;
-  D[0] = x25;
-  D[1] = x26;
-  D[2] = x27;
-  D[3] = x26;
-  D[4] = t.c[2] * t.c[2] * x15 + x14 + x19;
-  D[5] = 0.0;
-  D[6] = x27;
-  D[7] = 0.0;
-  D[8] = x15;
+  const double x0 = k.c5 + k.c1 * t.c[2];
+  const double x1 = x0 * t.c[1];
+  const double x2 = k.c12 * t.c[2];
+  const double x3 = ((k.c9 * x1 + k.c10 + (k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1] + t.c[1] * t.c[1] * (x2 + k.c13))) + k.c14) + k.c15;
+  const double x4 = -(((t.s[2] * k.c1 + k.c2) + k.c2) * k.c3 - k.c0 - ((((k.c4 + x1) + k.c6) + k.c6) * k.rho + k.c8 + (x3 + k.c15)));
+  const double x5 = -(t.s[1] * x0 * k.h - t.s[1] * (k.c11 * t.s[2] * t.c[2] + t.s[2] * k.c16));
+  const double x6 = -(t.s[2] * t.c[1] * k.c20 - (((k.c11 + k.c16 * t.c[2]) * t.c[1] + t.c[2] * k.c18) + k.c19 * t.c[2]));
+  D[0] = x4;  // D(0,0)
+  D[1] = x5;  // D(1,0)
+  D[2] = x6;  // D(2,0)
+  D[3] = x5;  // D(0,1)
+  D[4] = k.c11 * t.c[2] * t.c[2] + x2 + k.c21;  // D(1,1)
+  D[5] = 0.0;  // D(2,1)
+  D[6] = x6;  // D(0,2)
+  D[7] = 0.0;  // D(1,2)
+  D[8] = k.c11;  // D(2,2)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
-// 36 add, 80 mul, 0 div, 4 sin/cos, 0 sqrt
+// 30 add, 67 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
-  const double x0 = k.mk * k.d2 * k.d2;
-  const double x1 = t.s[2] * t.s[2] * x0;
-  const double x2 = k.mk * k.d2;
-  const double x3 = x2 * t.c[2];
-  const double x4 = x3 * k.d1;
-  const double x5 = x3 + k.mk * k.d1;
-  const double x6 = x5 * t.s[1];
-  const double x7 = k.theta_s3 + k.theta_s2;
-  const double x8 = k.d2 * std::cos(k.theta_s2) + std::cos(x7) * k.d3 + k.d1 + k.r;
-  const double x9 = x6 * x8 - ((2.0 * x1 * t.s[1] * t.c[1] - 2.0 * (k.mk * k.d1 * k.d1 + 2.0 * x4 + x0) * t.s[1] * t.c[1]) - 2.0 * x6 * k.r);
-  const double x10 = std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x7);
-  const double x11 = x2 * t.s[2];
-  const double x12 = t.c[1] * x11;
-  const double x13 = k.d1 * x11;
-  const double x14 = t.s[2] * t.c[2] * x0;
-  const double x15 = 2.0 * x3 * x10 + (x12 * x8 + (2.0 * x12 * k.r - (2.0 * t.s[1] * t.s[1] * x14 - 2.0 * x13 * t.c[1] * t.c[1])));
-  const double x16 = x10 * t.s[1] * x11;
-  const double x17 = 0.5 * (x16 - (x4 + x0) * t.s[1]);
-  const double x18 = x16 + (x4 + (t.c[2] * t.c[2] * x0 - x1)) * t.s[1];
-  const double x19 = x17 - 0.5 * x18;
-  const double x20 = 0.5 * x9 * qd[0];
-  const double x21 = 0.5 * x15 * qd[0];
-  const double x22 = x17 + 0.5 * x18;
-  const double x23 = 2.0 * x13 + 2.0 * x14;
-  const double x24 = x19 * qd[0] + 0.5 * qd[1] * x23;
-  C[0] = -(0.5 * qd[1] * x9 + 0.5 * x15 * qd[2]);
-  C[1] = x20 - x19 * qd[2];
-  C[2] = x19 * qd[1] + x21;
-  C[3] = -(x20 - ((x14 + x13) * t.c[1] - x10 * x5 * t.c[1]) * qd[1] - qd[2] * x22);
-  C[4] = -0.5 * x23 * qd[2];
-  C[5] = x24;
-  C[6] = -((((x11 * k.r + x13 * t.c[1]) + 0.5 * x8 * x11) + x3 * t.c[1] * x10) * qd[2] + x21 - qd[1] * x22);
-  C[7] = -x24;
-  C[8] = 0.0;
+  const double x0 = t.s[2] * t.c[1];
+  const double x1 = k.c22 * t.c[2] + (x0 * k.c23 + ((t.c[1] * t.c[1] * t.s[2] * k.c12 - t.s[2] * t.s[1] * t.s[1] * t.c[2] * k.c24) + x0 * k.c25));
+  const double x2 = t.s[2] * t.s[2];
+  const double x3 = k.c5 + k.c1 * t.c[2];
+  const double x4 = t.s[1] * x3;
+  const double x5 = x4 * k.rho - ((k.c24 * t.s[1] * x2 * t.c[1] - 2.0 * t.s[1] * (k.c12 * t.c[2] + k.c13) * t.c[1]) - x4 * k.c9);
+  const double x6 = k.c16 * t.c[2];
+  const double x7 = k.c20 * t.s[1] * t.s[2];
+  const double x8 = (k.c11 + x6) * t.s[1] - x7;
+  const double x9 = 0.5 * (t.s[1] * (x6 - (x2 * k.c11 - k.c11 * t.c[2] * t.c[2])) + x7);
+  const double x10 = 0.5 * x8 + x9;
+  const double x11 = 0.5 * x5 * qd[0];
+  const double x12 = x1 * qd[0];
+  const double x13 = t.s[2] * t.c[2];
+  const double x14 = x9 - 0.5 * x8;
+  const double x15 = t.s[2] * k.c12 + k.c24 * x13;
+  const double x16 = 0.5 * x15 * qd[1] - x10 * qd[0];
+  C[0] = -(0.5 * qd[2] * x1 + 0.5 * qd[1] * x5);  // C(0,0)
+  C[1] = qd[2] * x10 + x11;  // C(1,0)
+  C[2] = 0.5 * x12 - qd[1] * x10;  // C(2,0)
+  C[3] = -(x11 - (t.c[1] * (k.c11 * x13 + t.s[2] * k.c16) - x3 * t.c[1] * k.h) * qd[1] - x14 * qd[2]);  // C(0,1)
+  C[4] = -0.5 * x15 * qd[2];  // C(1,1)
+  C[5] = x16;  // C(2,1)
+  C[6] = x14 * qd[1] - qd[2] * ((t.s[2] * k.c19 + (t.s[2] * k.c18 + x0 * k.c16)) + k.c20 * t.c[2] * t.c[1]) - 0.5 * x12;  // C(0,2)
+  C[7] = -x16;  // C(1,2)
+  C[8] = 0.0;  // C(2,2)
 }
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
-// 58 add, 106 mul, 0 div, 4 sin/cos, 0 sqrt
+// 33 add, 74 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
-  const double x0 = std::sin(k.theta_s2);
-  const double x1 = std::cos(k.theta_s2);
-  const double x2 = x1 * qd[0];
-  const double x3 = k.d2 * qd[0];
-  const double x4 = k.d1 * qd[0] * qd[0];
-  const double x5 = k.r * qd[0] * qd[0];
-  const double x6 = k.theta_s3 + k.theta_s2;
-  const double x7 = k.d2 * x1 + std::cos(x6) * k.d3 + k.d1 + k.r;
-  const double x8 = x7 * qd[0] * qd[0];
-  const double x9 = k.mk * (0.4330127018922193 * x2 * x3 + (0.4330127018922193 * x4 + (0.4330127018922193 * x5 - 0.4330127018922193 * x8)));
-  const double x10 = -0.8660254037844386 * x0 * k.d2 * x9;
-  const double x11 = x0 * qd[0];
-  const double x12 = k.d2 * x11;
-  const double x13 = 0.25 * x4 + (0.25 * x5 - 0.25 * x8);
-  const double x14 = x0 * k.d2 + k.d3 * std::sin(x6);
-  const double x15 = x14 * qd[0] * qd[0];
-  const double x16 = k.mk * ((x0 * x13 + x15 * x1) - 0.7499999999999999 * x12 * x2);
-  const double x17 = k.mk * (0.25 * x3 * qd[0] + 0.7499999999999999 * x12 * x11 + (x13 * x1 - x0 * x15));
-  const double x18 = x0 * x17 - x1 * x16;
-  const double x19 = 0.5 * ((x18 * k.d1 - k.d2 * x16) + x18 * k.r);
-  const double x20 = t.s[1] * qd[0];
-  const double x21 = qd[1] * t.s[2] - x20 * t.c[2];
-  const double x22 = t.c[1] * qd[0];
-  const double x23 = x22 + qd[2];
-  const double x24 = x23 * k.d2;
-  const double x25 = x5 + 0.5 * x8;
-  const double x26 = x22 * k.d1;
-  const double x27 = k.mk * ((x25 * t.s[1] + x20 * x26) - x21 * x24 - (x21 * qd[2] - t.s[2] * x22 * qd[1]) * k.d2);
-  const double x28 = k.d2 * x27;
-  const double x29 = x20 * t.s[2] + qd[1] * t.c[2];
-  const double x30 = k.d2 * x29;
-  const double x31 = qd[1] * k.d1;
-  const double x32 = qd[1] * x31 + x25 * t.c[1] + x22 * x26;
-  const double x33 = x20 * qd[1];
-  const double x34 = x15 - x33 * k.d1 - x20 * x31;
-  const double x35 = k.mk * (x30 * x21 + (x32 * t.s[2] + x34 * t.c[2]) - x33 * k.d2);
-  const double x36 = k.d2 * x35;
-  const double x37 = k.mk * (x23 * x24 + x30 * x29 - (t.s[2] * x34 - x32 * t.c[2]));
-  const double x38 = t.s[2] * x37 - t.c[2] * x35;
-  const double x39 = 0.5 * x7 * (x18 + (x18 - (k.M * x15 - x38))) - (x10 + x19 + (x10 + x19 - (k.r * x38 - (x28 * t.s[2] * t.s[1] + (x36 - k.d1 * x38) * t.c[1]))));
-  const double x40 = 0.5 * (x0 * x16 + x17 * x1);
-  const double x41 = 0.8660254037844386 * x9;
-  const double x42 = (x40 + (x40 + x41 - (0.5 * k.M * x8 + (t.s[1] * x27 + (t.s[2] * x35 + t.c[2] * x37) * t.c[1]))) + x41) * x14 - x39;
-  Cqd[0] = x42;
-  Cqd[1] = k.d1 * x27 + x28 * t.c[2];
-  Cqd[2] = x36;
+  const double x0 = t.s[1] * qd[1] * qd[0];
+  const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
+  const double x2 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
+  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c26;
+  const double x4 = qd[0] * qd[0];
+  const double x5 = k.h * x4 - x0 * k.c27;
+  // C_thigh
+  const double C_thigh_a_y = x1 * x2 * k.d2 + (t.s[2] * x3 + x5 * t.c[2]) - x0 * k.d2;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
+  // C_thigh
+  const double C_thigh_a_x = (x5 * t.s[2] - t.c[2] * x3) - C_thigh_rz_w_z * C_thigh_rz_w_z * k.d2 - k.d2 * x2 * x2;
+  // C_hip
+  const double C_hip_f_y = C_thigh_a_y * t.c[2] * k.mk + k.mk * t.s[2] * C_thigh_a_x;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_n_z = C_thigh_a_y * k.c1;
+  // C_thigh
+  const double C_thigh_a_z = (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + k.c26 * t.s[1] * qd[0] * qd[0]) + (t.s[2] * qd[1] * t.c[1] * qd[0] - x1 * qd[2]) * k.d2 - x1 * C_thigh_rz_w_z * k.d2;
+  const double x6 = x4 * k.c28;
+  // P
+  const double P_n_y = ((((C_hip_f_y * k.d1 + C_thigh_rz_n_z) * t.c[1] + t.s[1] * t.s[2] * C_thigh_a_z * k.c1) + C_hip_f_y * k.r) + x6) + x6;
+  // B_hip
+  const double B_hip_f_y = -k.c30 * x4;
+  const double x7 = k.c32 * x4;
+  const double x8 = k.c33 * x4 + (t.s[1] * C_thigh_a_z * k.mk + (t.s[2] * C_thigh_a_y * k.mk - C_thigh_a_x * t.c[2] * k.mk) * t.c[1]);
+  Cqd[0] = (P_n_y + k.c29 * (B_hip_f_y + (B_hip_f_y + (C_hip_f_y + k.c31 * x4)))) + (x7 + (x7 - x8)) * k.h;
+  Cqd[1] = t.c[2] * C_thigh_a_z * k.c1 + k.c5 * C_thigh_a_z;
+  Cqd[2] = C_thigh_rz_n_z;
 }
 
 // g(q) = dP/dq
-// 34 add, 57 mul, 0 div, 4 sin/cos, 0 sqrt
+// 29 add, 54 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
-  const double x0 = std::cos(k.theta_s2);
-  const double x1 = k.theta_s3 + k.theta_s2;
-  const double x2 = std::sin(k.theta_s2);
-  const double x3 = t.s[0] * k.g;
-  const double x4 = t.c[0] * k.g;
-  const double x5 = (0.5 * x2 * x3 + x4 * x0) * k.mk;
-  const double x6 = k.mk * (0.5 * x0 * x3 - x2 * x4);
-  const double x7 = x2 * x6 - x0 * x5;
-  const double x8 = t.c[1] * x3;
-  const double x9 = (t.s[2] * x8 - t.c[2] * x4) * k.mk;
-  const double x10 = k.mk * (t.s[2] * x4 + t.c[2] * x8);
-  const double x11 = x9 * t.c[2] - x10 * t.s[2];
-  const double x12 = 0.5 * ((k.d2 * x5 - x7 * k.d1) - x7 * k.r);
-  const double x13 = k.mk * x3;
-  const double x14 = 0.7499999999999999 * x2 * k.d2 * x13;
-  const double x15 = x9 * k.d2;
-  const double x16 = k.mk * t.s[1] * x3;
-  const double x17 = k.d2 * x16;
-  const double x18 = 0.5 * (k.d2 * x0 + std::cos(x1) * k.d3 + k.d1 + k.r) * (x7 - ((k.M * x4 - x11) - x7)) + (x12 + x14 + (x12 + x14 + ((t.c[1] * (k.d1 * x11 + x15) + t.s[1] * t.s[2] * x17) + k.r * x11)));
-  const double x19 = 0.5 * (x6 * x0 + x2 * x5);
-  const double x20 = 0.7499999999999999 * x13;
-  const double x21 = ((x19 + x20 + (k.M * x3 + ((x9 * t.s[2] + x10 * t.c[2]) * t.c[1] + t.s[1] * x16))) + x19 + x20) * (x2 * k.d2 + k.d3 * std::sin(x1));
-  g[0] = x18 - x21;
-  g[1] = t.c[2] * x17 + k.d1 * x16;
-  g[2] = x15;
+  const double x0 = k.c34 * t.s[0];
+  // A_thigh_rz
+  const double A_thigh_rz_a_x = t.s[0] * k.c36 - k.c37 * t.c[0];
+  const double x1 = k.c39 * t.c[0] + k.c40 * t.s[0];
+  // B_hip
+  const double B_hip_f_y = k.c35 * A_thigh_rz_a_x - k.c38 * x1;
+  const double x2 = 0.5 * ((k.c1 * x1 - B_hip_f_y * k.d1) - k.r * B_hip_f_y);
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_a_y = k.g * t.s[0] * t.s[2] * t.c[1] - k.g * t.c[0] * t.c[2];
+  const double x3 = k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1];
+  // C_hip
+  const double C_hip_f_y = C_thigh_rz_a_y * t.c[2] * k.mk - t.s[2] * x3 * k.mk;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_n_z = C_thigh_rz_a_y * k.c1;
+  // P
+  const double P_n_y = x0 + x2 + (C_hip_f_y * k.r + ((C_thigh_rz_n_z + C_hip_f_y * k.d1) * t.c[1] + t.s[1] * t.s[1] * t.s[0] * t.s[2] * k.c41));
+  const double x4 = t.s[0] * k.c42 + ((C_thigh_rz_a_y * t.s[2] * k.mk + t.c[2] * x3 * k.mk) * t.c[1] + t.s[1] * t.s[1] * t.s[0] * k.c43);
+  const double x5 = t.s[0] * k.c44;
+  const double x6 = 0.5 * (k.c35 * x1 + k.c38 * A_thigh_rz_a_x);
+  // P_rz
+  const double P_rz_n_y = ((x0 + x2 + P_n_y) + k.c29 * ((B_hip_f_y + (C_hip_f_y - t.c[0] * k.c42)) + B_hip_f_y)) - ((x4 + x5 + x6) + x5 + x6) * k.h;
+  g[0] = P_rz_n_y;
+  g[1] = k.c41 * t.s[1] * t.s[0] * t.c[2] + t.s[1] * t.s[0] * k.c45;
+  g[2] = C_thigh_rz_n_z;
 }
 
 // h = C(q, qd) qd + g(q)
-// 60 add, 107 mul, 0 div, 4 sin/cos, 0 sqrt
+// 53 add, 95 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
-  const double x0 = std::cos(k.theta_s2);
-  const double x1 = std::sin(k.theta_s2);
-  const double x2 = x1 * qd[0];
-  const double x3 = k.d2 * x2;
-  const double x4 = x0 * qd[0];
-  const double x5 = k.r * qd[0] * qd[0];
-  const double x6 = k.theta_s3 + k.theta_s2;
-  const double x7 = k.d2 * x0 + std::cos(x6) * k.d3 + k.d1 + k.r;
-  const double x8 = t.s[0] * k.g + 0.5 * x7 * qd[0] * qd[0];
-  const double x9 = k.d1 * qd[0] * qd[0];
-  const double x10 = (0.5 * x8 - 0.25 * x5) - 0.25 * x9;
-  const double x11 = x1 * k.d2 + k.d3 * std::sin(x6);
-  const double x12 = x11 * qd[0] * qd[0] - t.c[0] * k.g;
-  const double x13 = k.mk * (0.7499999999999999 * x3 * x4 + (x10 * x1 - x12 * x0));
-  const double x14 = k.d2 * qd[0];
-  const double x15 = k.mk * (0.25 * x14 * qd[0] + 0.7499999999999999 * x3 * x2 - (x10 * x0 + x1 * x12));
-  const double x16 = x0 * x13 + x1 * x15;
-  const double x17 = t.s[1] * qd[0];
-  const double x18 = x17 * t.s[2] + qd[1] * t.c[2];
-  const double x19 = k.d2 * x18;
-  const double x20 = qd[1] * t.s[2] - x17 * t.c[2];
-  const double x21 = qd[1] * k.d1;
-  const double x22 = x8 + x5;
-  const double x23 = t.c[1] * qd[0];
-  const double x24 = x23 * k.d1;
-  const double x25 = qd[1] * x21 + t.c[1] * x22 + x23 * x24;
-  const double x26 = x17 * qd[1];
-  const double x27 = x12 - x26 * k.d1 - x17 * x21;
-  const double x28 = k.mk * (x19 * x20 + (t.s[2] * x25 + x27 * t.c[2]) - x26 * k.d2);
-  const double x29 = x23 + qd[2];
-  const double x30 = x29 * k.d2;
-  const double x31 = k.mk * (x29 * x30 + x19 * x18 + (t.c[2] * x25 - x27 * t.s[2]));
-  const double x32 = t.c[2] * x28 - x31 * t.s[2];
-  const double x33 = ((x17 * x24 + t.s[1] * x22) - x20 * x30 - (x20 * qd[2] - t.s[2] * x23 * qd[1]) * k.d2) * k.mk;
-  const double x34 = k.d2 * x33;
-  const double x35 = k.d2 * x28;
-  const double x36 = 0.4330127018922193 * x4 * x14 - ((0.8660254037844386 * x8 - 0.4330127018922193 * x5) - 0.4330127018922193 * x9);
-  const double x37 = k.mk * x36;
-  const double x38 = 0.8660254037844386 * x1 * k.d2 * x37;
-  const double x39 = -0.5 * (x16 * k.r + (x16 * k.d1 + k.d2 * x13));
-  const double x40 = 0.5 * (x16 + (x16 - (x32 + k.M * x12))) * x7 + ((x38 + x39 - ((t.s[1] * t.s[2] * x34 + (x32 * k.d1 + x35) * t.c[1]) + x32 * k.r)) + x38 + x39);
-  const double x41 = -0.8660254037844386 * x37;
-  const double x42 = 0.5 * (x1 * x13 - x15 * x0);
-  h[0] = -(x40 + (x41 + x42 + (x41 + x42 + (((t.s[2] * x28 + x31 * t.c[2]) * t.c[1] + t.s[1] * x33) + k.M * x8))) * x11);
-  h[1] = t.c[2] * x34 + k.d1 * x33;
-  h[2] = x35;
+  const double x0 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
+  const double x1 = qd[0] * qd[0];
+  const double x2 = k.g * t.s[0] + k.c29 * x1;
+  const double x3 = k.r * x1 + x2;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
+  const double x4 = x0 * C_thigh_rz_w_z * k.d2 - (t.s[2] * qd[1] * t.c[1] * qd[0] - x0 * qd[2]) * k.d2 - (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x3);
+  const double x5 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
+  const double x6 = x3 * t.c[1] + qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x7 = t.s[1] * qd[1] * qd[0];
+  // P_tz
+  const double P_tz_a_z = k.g * t.c[0] - k.h * x1;
+  // C_hip_tx
+  const double C_hip_tx_a_z = x7 * k.c27 + P_tz_a_z;
+  const double x8 = k.d2 * x5 * x5 + C_thigh_rz_w_z * C_thigh_rz_w_z * k.d2 + (x6 * t.c[2] + t.s[2] * C_hip_tx_a_z);
+  // C_thigh
+  const double C_thigh_a_y = x0 * x5 * k.d2 - x7 * k.d2 - (t.c[2] * C_hip_tx_a_z - x6 * t.s[2]);
+  // B_thigh
+  const double B_thigh_a_z = k.c46 * x1 + (x1 * k.c47 + (x1 * k.c48 - 0.8660254037844386 * x2));
+  const double x9 = B_thigh_a_z * k.c49;
+  const double x10 = k.c52 * x1 + (k.c53 * x1 - 0.5 * x2);
+  const double x11 = (k.c50 * P_tz_a_z - k.c51 * x10) + x1 * k.c54;
+  const double x12 = (k.c51 * P_tz_a_z + x10 * k.c50) + x1 * k.c55;
+  const double x13 = -0.5 * (k.c35 * x11 - x12 * k.c38);
+  // P
+  const double P_f_x = (x9 + x13 - (((x8 * t.c[2] * k.mk + t.s[2] * C_thigh_a_y * k.mk) * t.c[1] - k.mk * t.s[1] * x4) + k.M * x2)) + x9 + x13;
+  const double x14 = k.c35 * x12 + x11 * k.c38;
+  const double x15 = 0.5 * ((k.c1 * x11 + x14 * k.d1) + x14 * k.r);
+  const double x16 = -B_thigh_a_z * k.c56;
+  // C_hip
+  const double C_hip_f_y = t.c[2] * C_thigh_a_y * k.mk - t.s[2] * x8 * k.mk;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
+  // P
+  const double P_n_y = x15 + x16 + (x15 + (((C_hip_f_y * k.d1 + C_thigh_rz_n_z) * t.c[1] - k.c1 * t.s[1] * t.s[2] * x4) + C_hip_f_y * k.r) + x16);
+  h[0] = k.h * P_f_x + (P_n_y - k.c29 * (x14 + (x14 + (k.M * P_tz_a_z - C_hip_f_y))));
+  h[1] = -(k.c5 * x4 + k.c1 * t.c[2] * x4);
+  h[2] = C_thigh_rz_n_z;
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
-// 74 add, 130 mul, 0 div, 4 sin/cos, 0 sqrt
+// 67 add, 108 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
-  const double x0 = std::sin(k.theta_s2);
-  const double x1 = k.theta_s3 + k.theta_s2;
-  const double x2 = x0 * k.d2 + k.d3 * std::sin(x1);
-  const double x3 = k.d1 * qd[0] * qd[0];
-  const double x4 = k.r * qd[0] * qd[0];
-  const double x5 = std::cos(k.theta_s2);
-  const double x6 = k.d2 * x5 + std::cos(x1) * k.d3 + k.d1 + k.r;
-  const double x7 = 0.5 * x6 * qd[0] * qd[0] - (qdd[0] * x2 - t.s[0] * k.g);
-  const double x8 = x5 * qd[0];
-  const double x9 = k.d2 * qd[0];
-  const double x10 = ((0.8660254037844386 * x7 - 0.4330127018922193 * x4) - 0.4330127018922193 * x3) + 0.8660254037844386 * k.d2 * x0 * qdd[0] - 0.4330127018922193 * x8 * x9;
-  const double x11 = k.mk * x10;
-  const double x12 = 0.8660254037844386 * x11;
-  const double x13 = t.s[1] * qd[0];
-  const double x14 = t.c[1] * qd[0];
-  const double x15 = x14 * k.d1;
-  const double x16 = x7 + x4;
-  const double x17 = qd[1] * t.s[2] - x13 * t.c[2];
-  const double x18 = x14 + qd[2];
-  const double x19 = x18 * k.d2;
-  const double x20 = (x13 * x15 + x16 * t.s[1] + k.d1 * qdd[1]) - x17 * x19 - k.d2 * (x17 * qd[2] - t.c[2] * qdd[1] - t.s[2] * (t.s[1] * qdd[0] + x14 * qd[1]));
-  const double x21 = k.mk * x20;
-  const double x22 = x13 * t.s[2] + qd[1] * t.c[2];
-  const double x23 = k.d2 * x22;
-  const double x24 = qdd[0] * t.c[1] - x13 * qd[1];
-  const double x25 = qd[1] * k.d1;
-  const double x26 = qd[1] * x25 + x16 * t.c[1] + x14 * x15;
-  const double x27 = (x2 * qd[0] * qd[0] - t.c[0] * k.g) + 0.5 * x6 * qdd[0];
-  const double x28 = qdd[0] * k.r;
-  const double x29 = k.d1 * x24 + (x27 + x28) - x13 * x25;
-  const double x30 = k.mk * (x23 * x17 + k.d2 * (qdd[2] + x24) + (t.s[2] * x26 + x29 * t.c[2]));
-  const double x31 = k.mk * (x18 * x19 + x23 * x22 - (x29 * t.s[2] - x26 * t.c[2]));
-  const double x32 = 0.25 * x3 - (0.5 * x7 - 0.25 * x4);
-  const double x33 = 0.5 * k.d1 * qdd[0] - (x27 - 0.5 * x28);
-  const double x34 = x0 * qd[0];
-  const double x35 = k.d2 * x34;
-  const double x36 = k.mk * ((x33 * x5 - x0 * x32) + 0.7499999999999999 * x35 * x8 + 0.5 * k.d2 * qdd[0]);
-  const double x37 = k.mk * ((x32 * x5 + x0 * x33) + 0.25 * x9 * qd[0] + 0.7499999999999999 * x35 * x34);
-  const double x38 = 0.5 * (x0 * x36 - x5 * x37);
-  const double x39 = x30 * t.c[2] - x31 * t.s[2];
-  const double x40 = x0 * x37 + x5 * x36;
-  const double x41 = 0.8660254037844386 * x0 * x11 * k.d2;
-  const double x42 = k.d2 * x21;
-  const double x43 = x30 * k.d2;
-  const double x44 = x39 * k.r + (t.s[1] * t.s[2] * x42 + t.c[1] * (x39 * k.d1 + x43)) + 0.08333333333333333 * qdd[0] * (3.0 * k.M * k.r * k.r + k.M * k.t * k.t);
-  const double x45 = 0.5 * (x40 * k.r + (k.d1 * x40 + k.d2 * x36));
-  const double x46 = ((x41 + (x41 + x44 + x45) + x45) - 0.5 * ((x40 - (x39 + k.M * x27)) + x40) * x6) - x2 * (x12 + (x12 + (k.M * x7 + (t.s[1] * x21 + t.c[1] * (x30 * t.s[2] + x31 * t.c[2]))) + x38) + x38);
-  tau[0] = x46;
-  tau[1] = t.c[2] * x42 + k.d1 * x21;
-  tau[2] = x43;
+  const double x0 = qd[0] * qd[0];
+  const double x1 = k.c29 * x0 + (k.g * t.s[0] - qdd[0] * k.h);
+  const double x2 = k.c52 * x0 - (0.5 * x1 - k.c53 * x0);
+  const double x3 = qdd[0] * k.c29 - (k.g * t.c[0] - k.h * x0);
+  // A_hip_tx
+  const double A_hip_tx_a_z = qdd[0] * k.c57 + (qdd[0] * k.c58 - x3);
+  const double x4 = x0 * k.c55 + (x2 * k.c50 + k.c51 * A_hip_tx_a_z);
+  const double x5 = x0 * k.c54 + (A_hip_tx_a_z * k.c50 - k.c51 * x2) + qdd[0] * k.c59;
+  const double x6 = 0.5 * (x4 * k.c38 - k.c35 * x5);
+  // A_thigh
+  const double A_thigh_a_z = qdd[0] * k.c60 - (x0 * k.c47 - (0.8660254037844386 * x1 - x0 * k.c48)) - k.c46 * x0;
+  const double x7 = -A_thigh_a_z * k.c49;
+  const double x8 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
+  const double x9 = x1 + k.r * x0;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
+  const double x10 = x8 * C_thigh_rz_w_z * k.d2 - (t.s[2] * (qd[1] * t.c[1] * qd[0] + qdd[0] * t.s[1]) + qdd[1] * t.c[2] - x8 * qd[2]) * k.d2 - (qdd[1] * k.d1 + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x9);
+  const double x11 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
+  const double x12 = t.s[1] * qd[1] * qd[0];
+  const double x13 = x12 - qdd[0] * t.c[1];
+  const double x14 = x9 * t.c[1] + qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  // C_hip_tx
+  const double C_hip_tx_a_z = x13 * k.d1 + x12 * k.d1 - (qdd[0] * k.r + x3);
+  // C_thigh
+  const double C_thigh_a_y = x8 * x11 * k.d2 + k.d2 * (qdd[2] - x13) - (t.c[2] * C_hip_tx_a_z - x14 * t.s[2]);
+  const double x15 = k.d2 * x11 * x11 + C_thigh_rz_w_z * C_thigh_rz_w_z * k.d2 + (x14 * t.c[2] + t.s[2] * C_hip_tx_a_z);
+  // P
+  const double P_f_x = x6 + x7 + (x6 + x7 - (k.M * x1 + ((C_thigh_a_y * t.s[2] * k.mk + k.mk * x15 * t.c[2]) * t.c[1] - x10 * t.s[1] * k.mk)));
+  const double x16 = k.c38 * x5 + k.c35 * x4;
+  const double x17 = t.s[2] * x15 * k.mk - k.mk * C_thigh_a_y * t.c[2];
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_n_z = C_thigh_a_y * k.c1;
+  const double x18 = 0.5 * (x16 * k.r + (x16 * k.d1 + k.c1 * x5));
+  const double x19 = A_thigh_a_z * k.c56;
+  // P
+  const double P_n_y = (qdd[0] * k.c61 - ((k.d1 * x17 - C_thigh_rz_n_z) * t.c[1] + k.c1 * x10 * t.s[1] * t.s[2]) - k.r * x17) + x18 + x19;
+  tau[0] = P_f_x * k.h + ((P_n_y + x18 + x19) - (x16 + (x16 + (x17 - k.M * x3))) * k.c29);
+  tau[1] = -(x10 * t.c[2] * k.c1 + x10 * k.c5);
+  tau[2] = C_thigh_rz_n_z;
 }
 
 // D(q) and h = C qd + g together, sharing their kinematics
-// 97 add, 167 mul, 0 div, 4 sin/cos, 0 sqrt
+// 78 add, 122 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  const double x0 = k.mk * k.d2;
-  const double x1 = std::cos(k.theta_s2);
-  const double x2 = x0 * x1;
-  const double x3 = k.mk * k.d1;
-  const double x4 = x2 + x3;
-  const double x5 = k.mk * k.r;
-  const double x6 = 0.5 * (x4 + x5);
-  const double x7 = x0 * t.c[2];
-  const double x8 = x7 + x3;
-  const double x9 = x8 * t.c[1];
-  const double x10 = k.theta_s3 + k.theta_s2;
-  const double x11 = k.d2 * x1 + std::cos(x10) * k.d3 + k.d1 + k.r;
-  const double x12 = k.r * k.r;
-  const double x13 = k.mk * x12;
-  const double x14 = k.mk * k.d1 * k.d1;
-  const double x15 = k.mk * k.d2 * k.d2;
-  const double x16 = std::sin(k.theta_s2);
-  const double x17 = 0.25 * (x13 + 2.0 * x4 * k.r + (x14 + 2.0 * x2 * k.d1 + x15)) + 0.75 * x16 * x16 * x15;
-  const double x18 = x7 * k.d1;
-  const double x19 = 2.0 * x18;
-  const double x20 = 0.08333333333333333 * k.M * k.t * k.t + 0.25 * k.M * x12 + (2.0 * k.r * x9 + x13 + (t.s[1] * t.s[1] * t.s[2] * t.s[2] * x15 + (x14 + x19 + x15) * t.c[1] * t.c[1]));
-  const double x21 = k.mk + (k.mk + (k.M + k.mk));
-  const double x22 = x16 * k.d2 + k.d3 * std::sin(x10);
-  const double x23 = x16 * x0;
-  const double x24 = x0 * t.s[2];
-  const double x25 = x21 * x22 * x22 - (((x6 - (x5 + x9)) + x6) * x11 - (x17 + (x17 + x20)) - 0.25 * x21 * x11 * x11) - 2.0 * x22 * ((x23 + x24) + x23);
-  const double x26 = t.s[1] * (t.s[2] * t.c[2] * x15 + k.d1 * x24) - x8 * t.s[1] * x22;
-  const double x27 = (0.5 * x7 * x11 + ((x18 + x15) * t.c[1] + x7 * k.r)) - t.c[1] * x24 * x22;
-  const double x28 = x16 * qd[0];
-  const double x29 = k.d2 * x28;
-  const double x30 = x1 * qd[0];
-  const double x31 = k.r * qd[0] * qd[0];
-  const double x32 = t.s[0] * k.g + 0.5 * x11 * qd[0] * qd[0];
-  const double x33 = k.d1 * qd[0] * qd[0];
-  const double x34 = (0.5 * x32 - 0.25 * x31) - 0.25 * x33;
-  const double x35 = x22 * qd[0] * qd[0] - t.c[0] * k.g;
-  const double x36 = k.mk * (0.7499999999999999 * x29 * x30 + (x34 * x16 - x35 * x1));
-  const double x37 = k.d2 * qd[0];
-  const double x38 = k.mk * (0.25 * x37 * qd[0] + 0.7499999999999999 * x29 * x28 - (x34 * x1 + x16 * x35));
-  const double x39 = x1 * x36 + x16 * x38;
-  const double x40 = t.s[1] * qd[0];
-  const double x41 = x40 * t.s[2] + qd[1] * t.c[2];
-  const double x42 = k.d2 * x41;
-  const double x43 = qd[1] * t.s[2] - x40 * t.c[2];
-  const double x44 = qd[1] * k.d1;
-  const double x45 = x32 + x31;
-  const double x46 = t.c[1] * qd[0];
-  const double x47 = x46 * k.d1;
-  const double x48 = qd[1] * x44 + t.c[1] * x45 + x46 * x47;
-  const double x49 = x40 * qd[1];
-  const double x50 = x35 - x49 * k.d1 - x40 * x44;
-  const double x51 = k.mk * (x42 * x43 + (t.s[2] * x48 + x50 * t.c[2]) - x49 * k.d2);
-  const double x52 = x46 + qd[2];
-  const double x53 = x52 * k.d2;
-  const double x54 = k.mk * (x52 * x53 + x42 * x41 + (t.c[2] * x48 - x50 * t.s[2]));
-  const double x55 = t.c[2] * x51 - x54 * t.s[2];
-  const double x56 = ((x40 * x47 + t.s[1] * x45) - x43 * x53 - (x43 * qd[2] - t.s[2] * x46 * qd[1]) * k.d2) * k.mk;
-  const double x57 = k.d2 * x56;
-  const double x58 = k.d2 * x51;
-  const double x59 = 0.4330127018922193 * x30 * x37 - ((0.8660254037844386 * x32 - 0.4330127018922193 * x31) - 0.4330127018922193 * x33);
-  const double x60 = k.mk * x59;
-  const double x61 = 0.8660254037844386 * x16 * k.d2 * x60;
-  const double x62 = -0.5 * (x39 * k.r + (x39 * k.d1 + k.d2 * x36));
-  const double x63 = 0.5 * (x39 + (x39 - (x55 + k.M * x35))) * x11 + ((x61 + x62 - ((t.s[1] * t.s[2] * x57 + (x55 * k.d1 + x58) * t.c[1]) + x55 * k.r)) + x61 + x62);
-  const double x64 = -0.8660254037844386 * x60;
-  const double x65 = 0.5 * (x16 * x36 - x38 * x1);
-  const double x66 = -(x63 + (x64 + x65 + (x64 + x65 + (((t.s[2] * x51 + x54 * t.c[2]) * t.c[1] + t.s[1] * x56) + k.M * x32))) * x22);
-  D[0] = x25;
-  D[1] = x26;
-  D[2] = x27;
-  D[3] = x26;
-  D[4] = t.c[2] * t.c[2] * x15 + x14 + x19;
-  D[5] = 0.0;
-  D[6] = x27;
-  D[7] = 0.0;
-  D[8] = x15;
-  h[0] = x66;
-  h[1] = t.c[2] * x57 + k.d1 * x56;
-  h[2] = x58;
+  const double x0 = k.c5 + k.c1 * t.c[2];
+  const double x1 = x0 * t.c[1];
+  const double x2 = k.c12 * t.c[2];
+  const double x3 = ((k.c9 * x1 + k.c10 + (k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1] + t.c[1] * t.c[1] * (x2 + k.c13))) + k.c14) + k.c15;
+  const double x4 = -(((t.s[2] * k.c1 + k.c2) + k.c2) * k.c3 - k.c0 - ((((k.c4 + x1) + k.c6) + k.c6) * k.rho + k.c8 + (x3 + k.c15)));
+  const double x5 = -(t.s[1] * x0 * k.h - t.s[1] * (k.c11 * t.s[2] * t.c[2] + t.s[2] * k.c16));
+  const double x6 = -(t.s[2] * t.c[1] * k.c20 - (((k.c11 + k.c16 * t.c[2]) * t.c[1] + t.c[2] * k.c18) + k.c19 * t.c[2]));
+  const double x7 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
+  const double x8 = qd[0] * qd[0];
+  const double x9 = k.g * t.s[0] + k.c29 * x8;
+  const double x10 = k.r * x8 + x9;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
+  const double x11 = x7 * C_thigh_rz_w_z * k.d2 - (t.s[2] * qd[1] * t.c[1] * qd[0] - x7 * qd[2]) * k.d2 - (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x10);
+  const double x12 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
+  const double x13 = x10 * t.c[1] + qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x14 = t.s[1] * qd[1] * qd[0];
+  // P_tz
+  const double P_tz_a_z = k.g * t.c[0] - k.h * x8;
+  // C_hip_tx
+  const double C_hip_tx_a_z = x14 * k.c27 + P_tz_a_z;
+  const double x15 = k.d2 * x12 * x12 + C_thigh_rz_w_z * C_thigh_rz_w_z * k.d2 + (x13 * t.c[2] + t.s[2] * C_hip_tx_a_z);
+  // C_thigh
+  const double C_thigh_a_y = x7 * x12 * k.d2 - x14 * k.d2 - (t.c[2] * C_hip_tx_a_z - x13 * t.s[2]);
+  // B_thigh
+  const double B_thigh_a_z = k.c46 * x8 + (x8 * k.c47 + (x8 * k.c48 - 0.8660254037844386 * x9));
+  const double x16 = B_thigh_a_z * k.c49;
+  const double x17 = k.c52 * x8 + (k.c53 * x8 - 0.5 * x9);
+  const double x18 = (k.c50 * P_tz_a_z - k.c51 * x17) + x8 * k.c54;
+  const double x19 = (k.c51 * P_tz_a_z + x17 * k.c50) + x8 * k.c55;
+  const double x20 = -0.5 * (k.c35 * x18 - x19 * k.c38);
+  // P
+  const double P_f_x = (x16 + x20 - (((x15 * t.c[2] * k.mk + t.s[2] * C_thigh_a_y * k.mk) * t.c[1] - k.mk * t.s[1] * x11) + k.M * x9)) + x16 + x20;
+  const double x21 = k.c35 * x19 + x18 * k.c38;
+  const double x22 = 0.5 * ((k.c1 * x18 + x21 * k.d1) + x21 * k.r);
+  const double x23 = -B_thigh_a_z * k.c56;
+  // C_hip
+  const double C_hip_f_y = t.c[2] * C_thigh_a_y * k.mk - t.s[2] * x15 * k.mk;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
+  // P
+  const double P_n_y = x22 + x23 + (x22 + (((C_hip_f_y * k.d1 + C_thigh_rz_n_z) * t.c[1] - k.c1 * t.s[1] * t.s[2] * x11) + C_hip_f_y * k.r) + x23);
+  D[0] = x4;  // D(0,0)
+  D[1] = x5;  // D(1,0)
+  D[2] = x6;  // D(2,0)
+  D[3] = x5;  // D(0,1)
+  D[4] = k.c11 * t.c[2] * t.c[2] + x2 + k.c21;  // D(1,1)
+  D[5] = 0.0;  // D(2,1)
+  D[6] = x6;  // D(0,2)
+  D[7] = 0.0;  // D(1,2)
+  D[8] = k.c11;  // D(2,2)
+  h[0] = k.h * P_f_x + (P_n_y - k.c29 * (x21 + (x21 + (k.M * P_tz_a_z - C_hip_f_y))));
+  h[1] = -(k.c5 * x11 + k.c1 * t.c[2] * x11);
+  h[2] = C_thigh_rz_n_z;
 }
 
 // K = 1/2 qd^T D(q) qd
-// 29 add, 60 mul, 0 div, 4 sin/cos, 0 sqrt
+// 16 add, 37 mul, 0 div, 0 sin/cos, 0 sqrt
 double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
-  const double x0 = std::sin(k.theta_s2);
-  const double x1 = k.theta_s3 + k.theta_s2;
-  const double x2 = (x0 * k.d2 + k.d3 * std::sin(x1)) * qd[0];
-  const double x3 = std::cos(k.theta_s2);
-  const double x4 = (k.d2 * x3 + std::cos(x1) * k.d3 + k.d1 + k.r) * qd[0];
-  const double x5 = 0.5 * k.M * (x2 * x2 + 0.25 * x4 * x4) + 0.041666666666666664 * (3.0 * k.M * k.r * k.r + k.M * k.t * k.t) * qd[0] * qd[0];
-  const double x6 = 0.8660254037844386 * k.d2 * x0 * qd[0] - 0.8660254037844386 * x2;
-  const double x7 = k.r * qd[0];
-  const double x8 = (0.5 * x7 - 0.5 * x4) + 0.5 * k.d1 * qd[0];
-  const double x9 = (x8 * x3 - 0.5 * x0 * x2) + 0.5 * k.d2 * qd[0];
-  const double x10 = 0.5 * x3 * x2 + x0 * x8;
-  const double x11 = k.d2 * (t.s[1] * qd[0] * t.s[2] + qd[1] * t.c[2]) - (t.s[1] * x2 - qd[1] * k.d1);
-  const double x12 = t.c[1] * qd[0];
-  const double x13 = t.c[1] * x2;
-  const double x14 = (x7 + 0.5 * x4) + x12 * k.d1;
-  const double x15 = (x13 * t.s[2] - x14 * t.c[2]) - (x12 + qd[2]) * k.d2;
-  const double x16 = x13 * t.c[2] + x14 * t.s[2];
-  const double result = x5 + k.mk * (x6 * x6 + x9 * x9 + x10 * x10) + 0.5 * k.mk * (x11 * x11 + x15 * x15 + x16 * x16);
+  const double x0 = t.c[1] * qd[0];
+  const double x1 = k.c26 * qd[0] + k.d1 * x0;
+  const double x2 = (t.s[2] * t.c[1] * qd[0] * k.h - x1 * t.c[2]) - k.d2 * (qd[2] + x0);
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_v_x = x1 * t.s[2] + t.c[2] * t.c[1] * qd[0] * k.h;
+  // C_thigh
+  const double C_thigh_v_z = (k.d1 * qd[1] - k.h * t.s[1] * qd[0]) + k.d2 * (t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0]);
+  // A_thigh
+  const double A_thigh_v_z = k.c63 * qd[0];
+  const double x3 = k.c64 * qd[0];
+  const double x4 = k.c65 * qd[0];
+  const double x5 = k.h * qd[0];
+  const double x6 = k.c29 * qd[0];
+  const double x7 = k.c62 * (x2 * x2 + C_thigh_rz_v_x * C_thigh_rz_v_x + C_thigh_v_z * C_thigh_v_z) + k.mk * (A_thigh_v_z * A_thigh_v_z + x3 * x3 + x4 * x4) + ((x5 * x5 + x6 * x6) * k.c66 + k.c67 * qd[0] * qd[0]);
+  const double result = x7;
   return result;
 }
 
 // P = sum of m g z over the bodies
-// 16 add, 26 mul, 0 div, 4 sin/cos, 0 sqrt
+// 11 add, 19 mul, 0 div, 0 sin/cos, 0 sqrt
 double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
-  const double x0 = std::cos(k.theta_s2);
-  const double x1 = k.theta_s3 + k.theta_s2;
-  const double x2 = t.s[0] * k.g;
-  const double x3 = t.c[0] * k.g;
-  const double x4 = std::sin(k.theta_s2);
-  const double x5 = 0.5 * (k.d2 * x0 + std::cos(x1) * k.d3 + k.d1 + k.r) * x2 - x3 * (x4 * k.d2 + k.d3 * std::sin(x1));
-  const double x6 = k.r * x2;
-  const double x7 = t.c[1] * x2;
-  const double x8 = k.M * x5 + 2.0 * k.mk * (((x5 - 0.5 * x6) - 0.5 * k.d1 * x2) - (0.5 * x0 * x2 - x4 * x3) * k.d2) + k.mk * (((x5 + x6) + k.d1 * x7) + (t.s[2] * x3 + t.c[2] * x7) * k.d2);
-  const double result = -x8;
+  const double x0 = t.s[0] * k.c70 - k.c69 * t.c[0];
+  const double x1 = (k.c73 * t.s[0] * t.c[1] + (t.s[0] * k.c74 + x0)) + k.d2 * (k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1]);
+  const double x2 = (((t.s[0] * k.c68 - x0) + t.s[0] * k.c71) + k.d2 * (t.s[0] * k.c36 - k.c37 * t.c[0])) * k.c72 - x1 * k.mk - k.M * x0;
+  const double result = x2;
   return result;
 }
 
 // world position of contact foot_C
-// 24 add, 39 mul, 0 div, 6 sin/cos, 0 sqrt
+// 19 add, 37 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  const double x0 = std::sin(k.theta_c3);
-  const double x1 = t.s[1] * t.c[2];
-  const double x2 = std::cos(k.theta_c3);
-  const double x3 = t.c[0] * t.c[1];
-  const double x4 = x3 * t.c[2] - t.s[0] * t.s[2];
-  const double x5 = k.theta_s3 + k.theta_s2;
-  const double x6 = std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x5);
-  const double x7 = k.d2 * std::cos(k.theta_s2) + std::cos(x5) * k.d3 + k.d1 + k.r;
-  const double x8 = k.d3 * (x4 * x2 - x0 * (x3 * t.s[2] + t.s[0] * t.c[2])) + (k.d2 * x4 + ((t.c[0] * k.r + (t.s[0] * x6 + 0.5 * x7 * t.c[0])) + x3 * k.d1));
-  const double x9 = t.s[0] * t.c[1];
-  const double x10 = x9 * t.c[2] + t.c[0] * t.s[2];
-  const double x11 = (x10 * x2 - x0 * (x9 * t.s[2] - t.c[0] * t.c[2])) * k.d3 + (k.d2 * x10 + ((t.s[0] * k.r - (t.c[0] * x6 - 0.5 * t.s[0] * x7)) + x9 * k.d1));
-  pos[0] = (x1 * x2 - x0 * t.s[1] * t.s[2]) * k.d3 + (t.s[1] * k.d1 + x1 * k.d2);
-  pos[1] = -x8;
-  pos[2] = -x11;
+  const double x0 = t.s[1] * t.c[2];
+  const double x1 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
+  const double x2 = k.d3 * (k.c75 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - x1 * k.c76) - (k.d2 * x1 + ((k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0])) + k.d1 * t.c[0] * t.c[1]));
+  const double x3 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
+  const double x4 = k.d3 * (k.c76 * x3 + k.c75 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1])) + ((k.d1 * t.s[0] * t.c[1] + ((k.c29 * t.s[0] - t.c[0] * k.h) + t.s[0] * k.r)) + k.d2 * x3);
+  pos[0] = (k.d2 * x0 + t.s[1] * k.d1) + k.d3 * (k.c76 * x0 - t.s[1] * t.s[2] * k.c75);
+  pos[1] = x2;
+  pos[2] = -x4;
 }
 
 // dp/dq of contact foot_C, 3 x nq, column-major
-// 33 add, 51 mul, 0 div, 6 sin/cos, 0 sqrt
+// 28 add, 51 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
-  const double x0 = std::sin(k.theta_c3);
-  const double x1 = t.s[0] * t.c[1];
-  const double x2 = x1 * t.c[2] + t.c[0] * t.s[2];
-  const double x3 = std::cos(k.theta_c3);
-  const double x4 = k.theta_s3 + k.theta_s2;
-  const double x5 = std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x4);
-  const double x6 = k.d2 * std::cos(k.theta_s2) + std::cos(x4) * k.d3 + k.d1 + k.r;
-  const double x7 = t.s[0] * k.r - (t.c[0] * x5 - 0.5 * t.s[0] * x6);
-  const double x8 = x7 + x1 * k.d1;
-  const double x9 = (x2 * x3 - x0 * (x1 * t.s[2] - t.c[0] * t.c[2])) * k.d3 + (k.d2 * x2 + x8);
-  const double x10 = t.c[0] * t.c[1];
-  const double x11 = x10 * t.c[2] - t.s[0] * t.s[2];
-  const double x12 = t.c[0] * k.r + (t.s[0] * x5 + 0.5 * x6 * t.c[0]);
-  const double x13 = x12 + x10 * k.d1;
-  const double x14 = -(k.d3 * (x11 * x3 - x0 * (x10 * t.s[2] + t.s[0] * t.c[2])) + (k.d2 * x11 + x13));
-  const double x15 = t.s[1] * t.c[2];
-  const double x16 = t.s[1] * k.d1;
-  const double x17 = (x15 * x3 - x0 * t.s[1] * t.s[2]) * k.d3 + (x16 + x15 * k.d2);
-  const double x18 = x9 - x8;
-  const double x19 = t.s[1] * t.c[0];
-  const double x20 = t.s[0] * t.s[1];
-  const double x21 = x14 + x13;
-  const double x22 = x17 - x16;
-  J[0] = 0.0;
-  J[1] = x9;
-  J[2] = x14;
-  J[3] = -(t.s[0] * (x7 - x9) + t.c[0] * (x14 + x12));
-  J[4] = x17 * t.c[0];
-  J[5] = x17 * t.s[0];
-  J[6] = -(x18 * x19 + x20 * x21);
-  J[7] = x18 * t.c[1] + x20 * x22;
-  J[8] = x21 * t.c[1] - x22 * x19;
+  const double x0 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
+  const double x1 = (k.c29 * t.s[0] - t.c[0] * k.h) + t.s[0] * k.r;
+  const double x2 = k.d1 * t.s[0] * t.c[1] + x1;
+  const double x3 = k.d3 * (k.c76 * x0 + k.c75 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1])) + (x2 + k.d2 * x0);
+  const double x4 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
+  const double x5 = k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0]);
+  const double x6 = x5 + k.d1 * t.c[0] * t.c[1];
+  const double x7 = k.d3 * (k.c75 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - x4 * k.c76) - (k.d2 * x4 + x6);
+  const double x8 = t.s[1] * t.c[2];
+  const double x9 = t.s[1] * k.d1;
+  const double x10 = (k.d2 * x8 + x9) + k.d3 * (k.c76 * x8 - t.s[1] * t.s[2] * k.c75);
+  const double x11 = x7 + x6;
+  const double x12 = x2 - x3;
+  const double x13 = x10 - x9;
+  J[0] = 0.0;  // J(0,0)
+  J[1] = x3;  // J(1,0)
+  J[2] = x7;  // J(2,0)
+  J[3] = (x3 - x1) * t.s[0] - (x5 + x7) * t.c[0];  // J(0,1)
+  J[4] = x10 * t.c[0];  // J(1,1)
+  J[5] = t.s[0] * x10;  // J(2,1)
+  J[6] = t.s[1] * x12 * t.c[0] - x11 * t.s[1] * t.s[0];  // J(0,2)
+  J[7] = -(x12 * t.c[1] - t.s[1] * t.s[0] * x13);  // J(1,2)
+  J[8] = -(t.s[1] * t.c[0] * x13 - x11 * t.c[1]);  // J(2,2)
 }
 
 // Jdot qd of contact foot_C
-// 51 add, 97 mul, 0 div, 6 sin/cos, 0 sqrt
+// 44 add, 106 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = t.s[1] * t.s[2];
-  const double x1 = std::cos(k.theta_c3);
-  const double x2 = t.s[1] * t.c[2];
-  const double x3 = std::sin(k.theta_c3);
-  const double x4 = t.s[1] * qd[0];
-  const double x5 = x4 * qd[1];
-  const double x6 = x4 * t.s[2] + qd[1] * t.c[2];
-  const double x7 = k.d2 * x6;
-  const double x8 = qd[1] * t.s[2] - x4 * t.c[2];
-  const double x9 = qd[1] * k.d1;
-  const double x10 = k.theta_s3 + k.theta_s2;
-  const double x11 = k.r * qd[0] * qd[0] + 0.5 * (k.d2 * std::cos(k.theta_s2) + std::cos(x10) * k.d3 + k.d1 + k.r) * qd[0] * qd[0];
-  const double x12 = t.c[1] * qd[0];
-  const double x13 = x12 * k.d1;
-  const double x14 = qd[1] * x9 + x11 * t.c[1] + x12 * x13;
-  const double x15 = (std::sin(k.theta_s2) * k.d2 + k.d3 * std::sin(x10)) * qd[0] * qd[0] - x5 * k.d1 - x4 * x9;
-  const double x16 = x7 * x8 + (x14 * t.s[2] + x15 * t.c[2]) - x5 * k.d2;
-  const double x17 = x12 + qd[2];
-  const double x18 = x17 * k.d2;
-  const double x19 = x17 * x18 + x7 * x6 - (t.s[2] * x15 - x14 * t.c[2]);
-  const double x20 = x3 * x6 + x8 * x1;
-  const double x21 = x3 * x8 - x6 * x1;
-  const double x22 = x21 * k.d3;
-  const double x23 = x5 * k.d3 + x20 * x22 - (x16 * x1 + x19 * x3);
-  const double x24 = x17 * k.d3;
-  const double x25 = x12 * qd[1];
-  const double x26 = x8 * qd[2] - t.s[2] * x25;
-  const double x27 = x24 * x20 + k.d3 * (x3 * (qd[2] * x6 - t.c[2] * x25) + x26 * x1) - ((x11 * t.s[1] + x4 * x13) - x8 * x18 - x26 * k.d2);
-  const double x28 = x24 * x17 + (x19 * x1 - x3 * x16) + x21 * x22;
-  const double x29 = t.c[0] * t.c[1];
-  const double x30 = x29 * t.c[2] - t.s[0] * t.s[2];
-  const double x31 = x29 * t.s[2] + t.s[0] * t.c[2];
-  const double x32 = t.s[0] * t.c[1];
-  const double x33 = x32 * t.c[2] + t.c[0] * t.s[2];
-  const double x34 = x32 * t.s[2] - t.c[0] * t.c[2];
-  out[0] = -(t.c[1] * x27 + (x2 * x1 - x3 * x0) * x28 - (x0 * x1 + x2 * x3) * x23);
-  out[1] = x28 * (x30 * x1 - x3 * x31) - (x3 * x30 + x31 * x1) * x23 - x27 * t.s[1] * t.c[0];
-  out[2] = -(x23 * (x3 * x33 + x34 * x1) + t.s[0] * t.s[1] * x27 - (x33 * x1 - x3 * x34) * x28);
+  const double x0 = t.s[1] * qd[1] * qd[0];
+  const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
+  const double x2 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
+  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c26;
+  const double x4 = k.h * qd[0] * qd[0] - x0 * k.c27;
+  // C_thigh
+  const double C_thigh_a_y = x1 * x2 * k.d2 + (t.s[2] * x3 + x4 * t.c[2]) - x0 * k.d2;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
+  const double x5 = C_thigh_rz_w_z * C_thigh_rz_w_z;
+  // C_thigh
+  const double C_thigh_a_x = (x4 * t.s[2] - t.c[2] * x3) - x5 * k.d2 - k.d2 * x2 * x2;
+  const double x6 = k.c76 * x2 - x1 * k.c75;
+  const double x7 = k.c75 * x2 + x1 * k.c76;
+  const double x8 = k.d3 * x0 + (k.c75 * C_thigh_a_x - C_thigh_a_y * k.c76) - k.d3 * x6 * x7;
+  const double x9 = t.s[1] * t.c[2];
+  const double x10 = t.s[1] * t.s[2];
+  const double x11 = k.d3 * x5 + k.d3 * x6 * x6 - (C_thigh_a_x * k.c76 + C_thigh_a_y * k.c75);
+  const double x12 = t.s[2] * qd[1] * t.c[1] * qd[0] - x1 * qd[2];
+  const double C_thigh_a_z = (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + k.c26 * t.s[1] * qd[0] * qd[0]) + x12 * k.d2 - x1 * C_thigh_rz_w_z * k.d2;
+  const double x13 = k.d3 * C_thigh_rz_w_z * x7 + k.d3 * (k.c75 * (qd[2] * x2 - t.c[2] * qd[1] * t.c[1] * qd[0]) - x12 * k.c76) - C_thigh_a_z;
+  const double x14 = t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1];
+  const double x15 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
+  const double x16 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
+  const double x17 = t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1];
+  out[0] = -((k.c76 * x9 - x10 * k.c75) * x11 + x13 * t.c[1] - x8 * (k.c75 * x9 + x10 * k.c76));
+  out[1] = -(x8 * (k.c76 * x14 + k.c75 * x15) + t.s[1] * t.c[0] * x13 + (k.c75 * x14 - x15 * k.c76) * x11);
+  out[2] = -(t.s[1] * t.s[0] * x13 - (k.c76 * x16 + k.c75 * x17) * x11 - x8 * (x17 * k.c76 - k.c75 * x16));
 }
 
 // world position of contact foot_A
-// 25 add, 42 mul, 0 div, 6 sin/cos, 0 sqrt
+// 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  const double x0 = std::sin(k.theta_s3);
-  const double x1 = std::sin(k.theta_s2);
-  const double x2 = std::cos(k.theta_s3);
-  const double x3 = std::cos(k.theta_s2);
-  const double x4 = k.d2 * x3;
-  const double x5 = (0.8660254037844386 * x2 * x3 - 0.8660254037844386 * x0 * x1) * k.d3 + ((0.8660254037844386 * k.r + 0.8660254037844386 * k.d1) + 0.8660254037844386 * x4);
-  const double x6 = x1 * t.s[0];
-  const double x7 = t.c[0] * x3;
-  const double x8 = x6 + 0.5 * x7;
-  const double x9 = k.theta_s3 + k.theta_s2;
-  const double x10 = x1 * k.d2 + k.d3 * std::sin(x9);
-  const double x11 = x4 + std::cos(x9) * k.d3 + k.d1 + k.r;
-  const double x12 = x1 * t.c[0];
-  const double x13 = t.s[0] * x3;
-  const double x14 = (x8 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x8 * x2 + x0 * (x13 - 0.5 * x12)) * k.d3;
-  const double x15 = 0.5 * x13 - x12;
-  const double x16 = k.d3 * (x15 * x2 - x0 * (x7 + 0.5 * x6)) + (x15 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
-  pos[0] = x5;
-  pos[1] = x14;
-  pos[2] = x16;
+  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
+  const double x1 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x0 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
+  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c78;
+  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x2 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
+  pos[0] = k.c77;
+  pos[1] = -x1;
+  pos[2] = -x3;
 }
 
 // dp/dq of contact foot_A, 3 x nq, column-major
-// 21 add, 34 mul, 0 div, 6 sin/cos, 0 sqrt
+// 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
-  const double x0 = std::sin(k.theta_s2);
-  const double x1 = x0 * t.c[0];
-  const double x2 = std::cos(k.theta_s2);
-  const double x3 = t.s[0] * x2;
-  const double x4 = 0.5 * x3 - x1;
-  const double x5 = std::cos(k.theta_s3);
-  const double x6 = std::sin(k.theta_s3);
-  const double x7 = t.c[0] * x2;
-  const double x8 = x0 * t.s[0];
-  const double x9 = k.theta_s3 + k.theta_s2;
-  const double x10 = x0 * k.d2 + k.d3 * std::sin(x9);
-  const double x11 = k.d2 * x2 + std::cos(x9) * k.d3 + k.d1 + k.r;
-  const double x12 = k.d3 * (x4 * x5 - x6 * (x7 + 0.5 * x8)) + (x4 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
-  const double x13 = x8 + 0.5 * x7;
-  const double x14 = (x13 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x13 * x5 + x6 * (x3 - 0.5 * x1)) * k.d3;
-  J[0] = 0.0;
-  J[1] = -x12;
-  J[2] = x14;
-  J[3] = 0.0;
-  J[4] = 0.0;
-  J[5] = 0.0;
-  J[6] = 0.0;
-  J[7] = 0.0;
-  J[8] = 0.0;
+  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c78;
+  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x0 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
+  const double x2 = t.c[0] * k.c78 + k.c51 * t.s[0];
+  const double x3 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x2 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x2 * k.d2);
+  J[0] = 0.0;  // J(0,0)
+  J[1] = x1;  // J(1,0)
+  J[2] = -x3;  // J(2,0)
+  J[3] = 0.0;  // J(0,1)
+  J[4] = 0.0;  // J(1,1)
+  J[5] = 0.0;  // J(2,1)
+  J[6] = 0.0;  // J(0,2)
+  J[7] = 0.0;  // J(1,2)
+  J[8] = 0.0;  // J(2,2)
 }
 
 // Jdot qd of contact foot_A
-// 39 add, 89 mul, 0 div, 6 sin/cos, 0 sqrt
+// 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = k.d3 * qd[0];
-  const double x1 = std::sin(k.theta_s3);
-  const double x2 = std::sin(k.theta_s2);
-  const double x3 = x2 * qd[0];
-  const double x4 = std::cos(k.theta_s2);
-  const double x5 = x4 * qd[0];
-  const double x6 = std::cos(k.theta_s3);
-  const double x7 = 0.8660254037844386 * x1 * x3 - 0.8660254037844386 * x5 * x6;
-  const double x8 = k.d2 * qd[0];
-  const double x9 = k.d1 * qd[0] * qd[0];
-  const double x10 = k.r * qd[0] * qd[0];
-  const double x11 = k.theta_s3 + k.theta_s2;
-  const double x12 = (k.d2 * x4 + std::cos(x11) * k.d3 + k.d1 + k.r) * qd[0] * qd[0];
-  const double x13 = 0.4330127018922193 * x5 * x8 + (0.4330127018922193 * x9 + (0.4330127018922193 * x10 - 0.4330127018922193 * x12));
-  const double x14 = 0.5 * x0 * x7 - x13;
-  const double x15 = k.d2 * x3;
-  const double x16 = 0.25 * x9 + (0.25 * x10 - 0.25 * x12);
-  const double x17 = (x2 * k.d2 + k.d3 * std::sin(x11)) * qd[0] * qd[0];
-  const double x18 = (x2 * x16 + x17 * x4) - 0.7499999999999999 * x15 * x5;
-  const double x19 = 0.25 * x8 * qd[0] + 0.7499999999999999 * x15 * x3 + (x16 * x4 - x2 * x17);
-  const double x20 = 0.8660254037844386 * x6 * x3 + 0.8660254037844386 * x1 * x5;
-  const double x21 = x20 * k.d3;
-  const double x22 = (x6 * x18 + x1 * x19) + x21 * x7;
-  const double x23 = 0.25 * x0 * qd[0] + x20 * x21 - (x1 * x18 - x6 * x19);
-  const double x24 = 0.5 * x14 + x22 * (0.8660254037844386 * x1 * x4 + 0.8660254037844386 * x2 * x6) + (0.8660254037844386 * x6 * x4 - 0.8660254037844386 * x1 * x2) * x23;
-  const double x25 = x2 * t.s[0];
-  const double x26 = t.c[0] * x4;
-  const double x27 = x25 + 0.5 * x26;
-  const double x28 = x2 * t.c[0];
-  const double x29 = t.s[0] * x4;
-  const double x30 = x29 - 0.5 * x28;
-  const double x31 = 0.5 * x29 - x28;
-  const double x32 = x26 + 0.5 * x25;
-  out[0] = -x24;
-  out[1] = 0.8660254037844386 * t.c[0] * x14 + x22 * (x30 * x6 - x1 * x27) - (x27 * x6 + x1 * x30) * x23;
-  out[2] = -(x23 * (x31 * x6 - x1 * x32) + x22 * (x1 * x31 + x6 * x32) - 0.8660254037844386 * t.s[0] * x14);
+  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
+  const double x1 = t.c[0] * k.c81 - t.s[0] * k.c50;
+  const double x2 = (x0 * k.c80 + x1 * k.c79) * qd[0] * qd[0] * k.c83 + k.c85 * (k.c80 * x1 - x0 * k.c79) * qd[0] * qd[0] - t.c[0] * qd[0] * qd[0] * k.c84;
+  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c78;
+  const double x4 = t.s[0] * k.c81 + t.c[0] * k.c50;
+  const double x5 = k.c85 * (k.c79 * x3 + k.c80 * x4) * qd[0] * qd[0] - t.s[0] * qd[0] * qd[0] * k.c84 - (k.c80 * x3 - x4 * k.c79) * qd[0] * qd[0] * k.c83;
+  out[0] = -k.c82 * qd[0] * qd[0];
+  out[1] = x2;
+  out[2] = x5;
 }
 
 // world position of contact foot_B
-// 25 add, 42 mul, 0 div, 6 sin/cos, 0 sqrt
+// 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  const double x0 = std::sin(k.theta_s3);
-  const double x1 = std::sin(k.theta_s2);
-  const double x2 = std::cos(k.theta_s3);
-  const double x3 = std::cos(k.theta_s2);
-  const double x4 = k.d2 * x3;
-  const double x5 = (0.8660254037844386 * x2 * x3 - 0.8660254037844386 * x0 * x1) * k.d3 + ((0.8660254037844386 * k.r + 0.8660254037844386 * k.d1) + 0.8660254037844386 * x4);
-  const double x6 = x1 * t.s[0];
-  const double x7 = t.c[0] * x3;
-  const double x8 = x6 + 0.5 * x7;
-  const double x9 = k.theta_s3 + k.theta_s2;
-  const double x10 = x1 * k.d2 + k.d3 * std::sin(x9);
-  const double x11 = x4 + std::cos(x9) * k.d3 + k.d1 + k.r;
-  const double x12 = x1 * t.c[0];
-  const double x13 = t.s[0] * x3;
-  const double x14 = (x8 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x8 * x2 + x0 * (x13 - 0.5 * x12)) * k.d3;
-  const double x15 = 0.5 * x13 - x12;
-  const double x16 = k.d3 * (x15 * x2 - x0 * (x7 + 0.5 * x6)) + (x15 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
-  pos[0] = -x5;
-  pos[1] = x14;
-  pos[2] = x16;
+  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
+  const double x1 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x0 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
+  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c78;
+  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x2 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
+  pos[0] = -k.c77;
+  pos[1] = -x1;
+  pos[2] = -x3;
 }
 
 // dp/dq of contact foot_B, 3 x nq, column-major
-// 21 add, 34 mul, 0 div, 6 sin/cos, 0 sqrt
+// 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
-  const double x0 = std::sin(k.theta_s2);
-  const double x1 = x0 * t.c[0];
-  const double x2 = std::cos(k.theta_s2);
-  const double x3 = t.s[0] * x2;
-  const double x4 = 0.5 * x3 - x1;
-  const double x5 = std::cos(k.theta_s3);
-  const double x6 = std::sin(k.theta_s3);
-  const double x7 = t.c[0] * x2;
-  const double x8 = x0 * t.s[0];
-  const double x9 = k.theta_s3 + k.theta_s2;
-  const double x10 = x0 * k.d2 + k.d3 * std::sin(x9);
-  const double x11 = k.d2 * x2 + std::cos(x9) * k.d3 + k.d1 + k.r;
-  const double x12 = k.d3 * (x4 * x5 - x6 * (x7 + 0.5 * x8)) + (x4 * k.d2 + (0.5 * t.s[0] * k.d1 + (0.5 * t.s[0] * k.r + (t.c[0] * x10 - 0.5 * t.s[0] * x11))));
-  const double x13 = x8 + 0.5 * x7;
-  const double x14 = (x13 * k.d2 + (0.5 * k.d1 * t.c[0] + (0.5 * t.c[0] * k.r - (t.s[0] * x10 + 0.5 * x11 * t.c[0])))) + (x13 * x5 + x6 * (x3 - 0.5 * x1)) * k.d3;
-  J[0] = 0.0;
-  J[1] = -x12;
-  J[2] = x14;
-  J[3] = 0.0;
-  J[4] = 0.0;
-  J[5] = 0.0;
-  J[6] = 0.0;
-  J[7] = 0.0;
-  J[8] = 0.0;
+  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c78;
+  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x0 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
+  const double x2 = t.c[0] * k.c78 + k.c51 * t.s[0];
+  const double x3 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x2 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x2 * k.d2);
+  J[0] = 0.0;  // J(0,0)
+  J[1] = x1;  // J(1,0)
+  J[2] = -x3;  // J(2,0)
+  J[3] = 0.0;  // J(0,1)
+  J[4] = 0.0;  // J(1,1)
+  J[5] = 0.0;  // J(2,1)
+  J[6] = 0.0;  // J(0,2)
+  J[7] = 0.0;  // J(1,2)
+  J[8] = 0.0;  // J(2,2)
 }
 
 // Jdot qd of contact foot_B
-// 39 add, 89 mul, 0 div, 6 sin/cos, 0 sqrt
+// 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = k.d3 * qd[0];
-  const double x1 = std::sin(k.theta_s3);
-  const double x2 = std::sin(k.theta_s2);
-  const double x3 = x2 * qd[0];
-  const double x4 = std::cos(k.theta_s2);
-  const double x5 = x4 * qd[0];
-  const double x6 = std::cos(k.theta_s3);
-  const double x7 = 0.8660254037844386 * x1 * x3 - 0.8660254037844386 * x5 * x6;
-  const double x8 = k.d2 * qd[0];
-  const double x9 = k.d1 * qd[0] * qd[0];
-  const double x10 = k.r * qd[0] * qd[0];
-  const double x11 = k.theta_s3 + k.theta_s2;
-  const double x12 = (k.d2 * x4 + std::cos(x11) * k.d3 + k.d1 + k.r) * qd[0] * qd[0];
-  const double x13 = 0.4330127018922193 * x5 * x8 + (0.4330127018922193 * x9 + (0.4330127018922193 * x10 - 0.4330127018922193 * x12));
-  const double x14 = 0.5 * x0 * x7 - x13;
-  const double x15 = k.d2 * x3;
-  const double x16 = 0.25 * x9 + (0.25 * x10 - 0.25 * x12);
-  const double x17 = (x2 * k.d2 + k.d3 * std::sin(x11)) * qd[0] * qd[0];
-  const double x18 = (x2 * x16 + x17 * x4) - 0.7499999999999999 * x15 * x5;
-  const double x19 = 0.25 * x8 * qd[0] + 0.7499999999999999 * x15 * x3 + (x16 * x4 - x2 * x17);
-  const double x20 = 0.8660254037844386 * x6 * x3 + 0.8660254037844386 * x1 * x5;
-  const double x21 = x20 * k.d3;
-  const double x22 = (x6 * x18 + x1 * x19) + x21 * x7;
-  const double x23 = 0.25 * x0 * qd[0] + x20 * x21 - (x1 * x18 - x6 * x19);
-  const double x24 = 0.5 * x14 + x22 * (0.8660254037844386 * x1 * x4 + 0.8660254037844386 * x2 * x6) + (0.8660254037844386 * x6 * x4 - 0.8660254037844386 * x1 * x2) * x23;
-  const double x25 = x2 * t.s[0];
-  const double x26 = t.c[0] * x4;
-  const double x27 = x25 + 0.5 * x26;
-  const double x28 = x2 * t.c[0];
-  const double x29 = t.s[0] * x4;
-  const double x30 = x29 - 0.5 * x28;
-  const double x31 = 0.5 * x29 - x28;
-  const double x32 = x26 + 0.5 * x25;
-  out[0] = x24;
-  out[1] = 0.8660254037844386 * t.c[0] * x14 + x22 * (x30 * x6 - x1 * x27) - (x27 * x6 + x1 * x30) * x23;
-  out[2] = -(x23 * (x31 * x6 - x1 * x32) + x22 * (x1 * x31 + x6 * x32) - 0.8660254037844386 * t.s[0] * x14);
+  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
+  const double x1 = t.c[0] * k.c81 - t.s[0] * k.c50;
+  const double x2 = (x0 * k.c80 + x1 * k.c79) * qd[0] * qd[0] * k.c83 + k.c85 * (k.c80 * x1 - x0 * k.c79) * qd[0] * qd[0] - t.c[0] * qd[0] * qd[0] * k.c84;
+  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c78;
+  const double x4 = t.s[0] * k.c81 + t.c[0] * k.c50;
+  const double x5 = k.c85 * (k.c79 * x3 + k.c80 * x4) * qd[0] * qd[0] - t.s[0] * qd[0] * qd[0] * k.c84 - (k.c80 * x3 - x4 * k.c79) * qd[0] * qd[0] * k.c83;
+  out[0] = k.c82 * qd[0] * qd[0];
+  out[1] = x2;
+  out[2] = x5;
 }
 
 void semisimple::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {

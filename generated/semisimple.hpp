@@ -7,7 +7,7 @@
 //   q[0] = phi0 (passive tilt about the world x axis (the A-B foot line))
 //   q[1] = theta1c (leg C hip yaw)
 //   q[2] = theta2c (leg C hip pitch)
-// Parameters (runtime: a field of Params; baked: folded into the code as a constant):
+// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):
 //   g          = 9.81                   runtime gravity
 //   r          = 0.12                   runtime platform radius: hip-yaw axis to platform centre
 //   d1         = 0.1                    runtime hip link length
@@ -30,25 +30,26 @@
 //   2 foot_B: a point of frame B_shank
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                              42     64     0        4     0
-//   coriolis_matrix                          36     80     0        4     0
-//   coriolis_vector                          58    106     0        4     0
-//   gravity                                  34     57     0        4     0
-//   nonlinear_effects                        60    107     0        4     0
-//   inverse_dynamics                         74    130     0        4     0
-//   mass_matrix_and_nonlinear_effects        97    167     0        4     0
-//   kinetic_energy                           29     60     0        4     0
-//   potential_energy                         16     26     0        4     0
-//   contact_foot_C_position                  24     39     0        6     0
-//   contact_foot_C_jacobian                  33     51     0        6     0
-//   contact_foot_C_jdot_qd                   51     97     0        6     0
-//   contact_foot_A_position                  25     42     0        6     0
-//   contact_foot_A_jacobian                  21     34     0        6     0
-//   contact_foot_A_jdot_qd                   39     89     0        6     0
-//   contact_foot_B_position                  25     42     0        6     0
-//   contact_foot_B_jacobian                  21     34     0        6     0
-//   contact_foot_B_jdot_qd                   39     89     0        6     0
+//   mass_matrix                              25     27     0        0     0
+//   coriolis_matrix                          30     67     0        0     0
+//   coriolis_vector                          33     74     0        0     0
+//   gravity                                  29     54     0        0     0
+//   nonlinear_effects                        53     95     0        0     0
+//   inverse_dynamics                         67    108     0        0     0
+//   mass_matrix_and_nonlinear_effects        78    122     0        0     0
+//   kinetic_energy                           16     37     0        0     0
+//   potential_energy                         11     19     0        0     0
+//   contact_foot_C_position                  19     37     0        0     0
+//   contact_foot_C_jacobian                  28     51     0        0     0
+//   contact_foot_C_jdot_qd                   44    106     0        0     0
+//   contact_foot_A_position                  16     24     0        0     0
+//   contact_foot_A_jacobian                  16     24     0        0     0
+//   contact_foot_A_jdot_qd                   12     36     0        0     0
+//   contact_foot_B_position                  16     24     0        0     0
+//   contact_foot_B_jacobian                  16     24     0        0     0
+//   contact_foot_B_jdot_qd                   12     36     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
+//   constants (once per Params)              55    168     0        8     0
 
 #pragma once
 
@@ -58,6 +59,8 @@ namespace tripodyn::models {
 
 struct semisimple {
   static constexpr const char* name = "semisimple";
+  /// The model file this code was generated from, as given to tripodyn-gen.
+  static constexpr const char* model_file = "semisimple.yaml";
   static constexpr int nq = 3;
   static constexpr int n_trig = 3;
   static constexpr int n_contacts = 3;
@@ -111,7 +114,8 @@ struct semisimple {
       {"theta_c3", "pi/3", 1.0471975511965979, false, "leg C's locked knee (default theta_s3)"},
   }};
 
-  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  /// The runtime parameters and every term of the functions that depends on them
+  /// only: computed once per Params by constants(), not per call.
   struct Constants {
     double g = 9.81;
     double r = 0.12;
@@ -124,6 +128,92 @@ struct semisimple {
     double theta_s2 = 0.5235987755982989;
     double theta_s3 = 1.0471975511965979;
     double theta_c3 = 1.0471975511965979;
+    double c0 = 0.9000000000000002;
+    double c1 = 0.2;
+    double c2 = 0.1;
+    double c3 = 1.2000000000000002;
+    double c4 = 0.06;
+    double c5 = 0.05;
+    double c6 = -0.14160254037844386;
+    double rho = 0.5664101615137754;
+    double c8 = 0.20051279441628822;
+    double c9 = 0.24;
+    double c10 = 0.0072;
+    double c11 = 0.08000000000000002;
+    double c12 = 0.04000000000000001;
+    double c13 = 0.08500000000000002;
+    double c14 = 0.003633333333333333;
+    double c15 = 0.06010255888325766;
+    double c16 = 0.020000000000000004;
+    double h = 0.6000000000000001;
+    double c18 = 0.024;
+    double c19 = 0.056641016151377545;
+    double c20 = 0.12000000000000002;
+    double c21 = 0.005000000000000001;
+    double c22 = 0.24000000000000005;
+    double c23 = 0.11328203230275509;
+    double c24 = 0.16000000000000003;
+    double c25 = 0.048;
+    double c26 = 0.4032050807568877;
+    double c27 = 0.2;
+    double c28 = -0.056641016151377566;
+    double c29 = 0.2832050807568877;
+    double c30 = -0.20000000000000007;
+    double c31 = 0.6000000000000001;
+    double c32 = 1.8957410693804502e-17;
+    double c33 = 0.2832050807568877;
+    double c34 = 0.73575;
+    double c35 = 0.25;
+    double c36 = 4.247854605562671;
+    double c37 = 4.905;
+    double c38 = 0.4330127018922193;
+    double c39 = 8.495709211125343;
+    double c40 = 2.4525;
+    double c41 = 1.9620000000000002;
+    double c42 = 9.81;
+    double c43 = 4.905;
+    double c44 = 3.6787499999999995;
+    double c45 = 0.49050000000000005;
+    double c46 = 0.15;
+    double c47 = 0.04330127018922193;
+    double c48 = 0.05196152422706631;
+    double c49 = 0.4330127018922193;
+    double c50 = 0.8660254037844386;
+    double c51 = 0.5;
+    double c52 = 0.025;
+    double c53 = 0.03;
+    double c54 = 0.12990381056766578;
+    double c55 = 0.175;
+    double c56 = 0.08660254037844387;
+    double c57 = 0.05;
+    double c58 = 0.06;
+    double c59 = 0.2;
+    double c60 = 0.17320508075688773;
+    double c61 = 0.003633333333333333;
+    double c62 = 0.25;
+    double c63 = -0.3464101615137755;
+    double c64 = 0.17320508075688776;
+    double c65 = -0.10000000000000003;
+    double c66 = 0.5;
+    double c67 = 0.0018166666666666665;
+    double c68 = 0.5886;
+    double c69 = 5.886000000000001;
+    double c70 = 2.7782418422250688;
+    double c71 = 0.49050000000000005;
+    double c72 = 1.0;
+    double c73 = 0.9810000000000001;
+    double c74 = 1.1772;
+    double c75 = 0.8660254037844387;
+    double c76 = 0.4999999999999999;
+    double c77 = 0.4905255888325764;
+    double c78 = 0.4330127018922193;
+    double c79 = 0.4999999999999999;
+    double c80 = 0.8660254037844387;
+    double c81 = 0.25;
+    double c82 = 2.8698560089900404e-17;
+    double c83 = -2.993330497587801e-17;
+    double c84 = -4.807406715958914e-18;
+    double c85 = -5.551115123125783e-17;
   };
   static Constants constants(const Params& p);
 
@@ -177,24 +267,24 @@ struct semisimple {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 18> operation_counts{{
-      {"mass_matrix", 42, 64, 0, 4, 0},
-      {"coriolis_matrix", 36, 80, 0, 4, 0},
-      {"coriolis_vector", 58, 106, 0, 4, 0},
-      {"gravity", 34, 57, 0, 4, 0},
-      {"nonlinear_effects", 60, 107, 0, 4, 0},
-      {"inverse_dynamics", 74, 130, 0, 4, 0},
-      {"mass_matrix_and_nonlinear_effects", 97, 167, 0, 4, 0},
-      {"kinetic_energy", 29, 60, 0, 4, 0},
-      {"potential_energy", 16, 26, 0, 4, 0},
-      {"contact_foot_C_position", 24, 39, 0, 6, 0},
-      {"contact_foot_C_jacobian", 33, 51, 0, 6, 0},
-      {"contact_foot_C_jdot_qd", 51, 97, 0, 6, 0},
-      {"contact_foot_A_position", 25, 42, 0, 6, 0},
-      {"contact_foot_A_jacobian", 21, 34, 0, 6, 0},
-      {"contact_foot_A_jdot_qd", 39, 89, 0, 6, 0},
-      {"contact_foot_B_position", 25, 42, 0, 6, 0},
-      {"contact_foot_B_jacobian", 21, 34, 0, 6, 0},
-      {"contact_foot_B_jdot_qd", 39, 89, 0, 6, 0},
+      {"mass_matrix", 25, 27, 0, 0, 0},
+      {"coriolis_matrix", 30, 67, 0, 0, 0},
+      {"coriolis_vector", 33, 74, 0, 0, 0},
+      {"gravity", 29, 54, 0, 0, 0},
+      {"nonlinear_effects", 53, 95, 0, 0, 0},
+      {"inverse_dynamics", 67, 108, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 78, 122, 0, 0, 0},
+      {"kinetic_energy", 16, 37, 0, 0, 0},
+      {"potential_energy", 11, 19, 0, 0, 0},
+      {"contact_foot_C_position", 19, 37, 0, 0, 0},
+      {"contact_foot_C_jacobian", 28, 51, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 44, 106, 0, 0, 0},
+      {"contact_foot_A_position", 16, 24, 0, 0, 0},
+      {"contact_foot_A_jacobian", 16, 24, 0, 0, 0},
+      {"contact_foot_A_jdot_qd", 12, 36, 0, 0, 0},
+      {"contact_foot_B_position", 16, 24, 0, 0, 0},
+      {"contact_foot_B_jacobian", 16, 24, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 12, 36, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

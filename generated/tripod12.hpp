@@ -16,7 +16,7 @@
 //   q[9] = q10 (leg C hip yaw)
 //   q[10] = q11 (leg C hip pitch)
 //   q[11] = q12 (leg C knee)
-// Parameters (runtime: a field of Params; baked: folded into the code as a constant):
+// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):
 //   g          = 9.81                   baked   gravity
 //   r          = 0.12                   baked   platform radius: hip-yaw axis to platform centre
 //   d1         = 0.1                    baked   hip link length
@@ -42,22 +42,23 @@
 //   1 foot_C: a point of frame C4
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             393    628     0        0     0
-//   coriolis_matrix                        2968   4548     0        0     0
-//   coriolis_vector                         375    606     0        0     0
-//   gravity                                 132    257     0        0     0
-//   nonlinear_effects                       380    610     0        0     0
-//   inverse_dynamics                        394    628     0        0     0
-//   mass_matrix_and_nonlinear_effects       765   1231     0        0     0
-//   kinetic_energy                          152    299     0        0     0
-//   potential_energy                         51     87     0        0     0
-//   contact_foot_B_position                  56    117     0        0     0
-//   contact_foot_B_jacobian                  99    187     0        0     0
-//   contact_foot_B_jdot_qd                  146    309     0        0     0
-//   contact_foot_C_position                  56    117     0        0     0
-//   contact_foot_C_jacobian                  99    187     0        0     0
-//   contact_foot_C_jdot_qd                  146    307     0        0     0
+//   mass_matrix                             393    666     0        0     0
+//   coriolis_matrix                        2968   4666     0        0     0
+//   coriolis_vector                         375    621     0        0     0
+//   gravity                                 132    271     0        0     0
+//   nonlinear_effects                       380    628     0        0     0
+//   inverse_dynamics                        394    632     0        0     0
+//   mass_matrix_and_nonlinear_effects       765   1287     0        0     0
+//   kinetic_energy                          152    287     0        0     0
+//   potential_energy                         51     93     0        0     0
+//   contact_foot_B_position                  56    125     0        0     0
+//   contact_foot_B_jacobian                  99    191     0        0     0
+//   contact_foot_B_jdot_qd                  146    322     0        0     0
+//   contact_foot_C_position                  56    125     0        0     0
+//   contact_foot_C_jacobian                  99    191     0        0     0
+//   contact_foot_C_jdot_qd                  146    322     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
+//   constants (once per Params)               0      0     0        0     0
 
 #pragma once
 
@@ -67,6 +68,8 @@ namespace tripodyn::models {
 
 struct tripod12 {
   static constexpr const char* name = "tripod12";
+  /// The model file this code was generated from, as given to tripodyn-gen.
+  static constexpr const char* model_file = "tripod12.yaml";
   static constexpr int nq = 12;
   static constexpr int n_trig = 12;
   static constexpr int n_contacts = 2;
@@ -84,6 +87,19 @@ struct tripod12 {
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
+  };
+  /// Baked parameters: fixed when the code was generated (change the model file to change them).
+  struct baked {
+    static constexpr double g = 9.81;  ///< gravity
+    static constexpr double r = 0.12;  ///< platform radius: hip-yaw axis to platform centre
+    static constexpr double d1 = 0.1;  ///< hip link length
+    static constexpr double d2 = 0.4;  ///< thigh length
+    static constexpr double d3 = 0.4;  ///< shank length
+    static constexpr double M = 1.0;  ///< platform mass
+    static constexpr double m1 = 0.1;  ///< hip link mass
+    static constexpr double m2 = 0.5;  ///< thigh mass
+    static constexpr double m3 = 0.5;  ///< shank mass
+    static constexpr double t = 0.02;  ///< link and platform thickness
   };
   static constexpr std::array<const char*, n_params> param_names{};
   static constexpr std::array<double Params::*, n_params> param_members{};
@@ -108,7 +124,8 @@ struct tripod12 {
       {"t", "0.02", 0.02, true, "link and platform thickness"},
   }};
 
-  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  /// The runtime parameters and every term of the functions that depends on them
+  /// only: computed once per Params by constants(), not per call.
   struct Constants {
   };
   static Constants constants(const Params& p);
@@ -157,21 +174,21 @@ struct tripod12 {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 15> operation_counts{{
-      {"mass_matrix", 393, 628, 0, 0, 0},
-      {"coriolis_matrix", 2968, 4548, 0, 0, 0},
-      {"coriolis_vector", 375, 606, 0, 0, 0},
-      {"gravity", 132, 257, 0, 0, 0},
-      {"nonlinear_effects", 380, 610, 0, 0, 0},
-      {"inverse_dynamics", 394, 628, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 765, 1231, 0, 0, 0},
-      {"kinetic_energy", 152, 299, 0, 0, 0},
-      {"potential_energy", 51, 87, 0, 0, 0},
-      {"contact_foot_B_position", 56, 117, 0, 0, 0},
-      {"contact_foot_B_jacobian", 99, 187, 0, 0, 0},
-      {"contact_foot_B_jdot_qd", 146, 309, 0, 0, 0},
-      {"contact_foot_C_position", 56, 117, 0, 0, 0},
-      {"contact_foot_C_jacobian", 99, 187, 0, 0, 0},
-      {"contact_foot_C_jdot_qd", 146, 307, 0, 0, 0},
+      {"mass_matrix", 393, 666, 0, 0, 0},
+      {"coriolis_matrix", 2968, 4666, 0, 0, 0},
+      {"coriolis_vector", 375, 621, 0, 0, 0},
+      {"gravity", 132, 271, 0, 0, 0},
+      {"nonlinear_effects", 380, 628, 0, 0, 0},
+      {"inverse_dynamics", 394, 632, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 765, 1287, 0, 0, 0},
+      {"kinetic_energy", 152, 287, 0, 0, 0},
+      {"potential_energy", 51, 93, 0, 0, 0},
+      {"contact_foot_B_position", 56, 125, 0, 0, 0},
+      {"contact_foot_B_jacobian", 99, 191, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 146, 322, 0, 0, 0},
+      {"contact_foot_C_position", 56, 125, 0, 0, 0},
+      {"contact_foot_C_jacobian", 99, 191, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 146, 322, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

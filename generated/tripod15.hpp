@@ -19,7 +19,7 @@
 //   q[12] = q13 (leg C hip yaw)
 //   q[13] = q14 (leg C hip pitch)
 //   q[14] = q15 (leg C knee)
-// Parameters (runtime: a field of Params; baked: folded into the code as a constant):
+// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):
 //   g          = 9.81                   baked   gravity
 //   r          = 0.12                   baked   platform radius: hip-yaw axis to platform centre
 //   d1         = 0.1                    baked   hip link length
@@ -45,25 +45,26 @@
 //   2 foot_C: a point of frame C_shank
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             308    493     0        0     0
-//   coriolis_matrix                        1530   2432     0        0     0
-//   coriolis_vector                         377    534     0        0     0
-//   gravity                                 126    228     0        0     0
-//   nonlinear_effects                       393    546     0        0     0
-//   inverse_dynamics                        414    570     0        0     0
-//   mass_matrix_and_nonlinear_effects       701   1039     0        0     0
-//   kinetic_energy                          163    281     0        0     0
-//   potential_energy                         46     72     0        0     0
-//   contact_foot_A_position                  34     62     0        0     0
-//   contact_foot_A_jacobian                  62     96     0        0     0
-//   contact_foot_A_jdot_qd                   89    169     0        0     0
-//   contact_foot_B_position                  34     62     0        0     0
-//   contact_foot_B_jacobian                  62     96     0        0     0
-//   contact_foot_B_jdot_qd                   89    169     0        0     0
-//   contact_foot_C_position                  28     50     0        0     0
-//   contact_foot_C_jacobian                  56     84     0        0     0
-//   contact_foot_C_jdot_qd                   79    149     0        0     0
+//   mass_matrix                             308    515     0        0     0
+//   coriolis_matrix                        1530   2638     0        0     0
+//   coriolis_vector                         377    550     0        0     0
+//   gravity                                 126    234     0        0     0
+//   nonlinear_effects                       393    562     0        0     0
+//   inverse_dynamics                        414    575     0        0     0
+//   mass_matrix_and_nonlinear_effects       701   1077     0        0     0
+//   kinetic_energy                          163    261     0        0     0
+//   potential_energy                         46     76     0        0     0
+//   contact_foot_A_position                  34     65     0        0     0
+//   contact_foot_A_jacobian                  62    105     0        0     0
+//   contact_foot_A_jdot_qd                   89    178     0        0     0
+//   contact_foot_B_position                  34     65     0        0     0
+//   contact_foot_B_jacobian                  62    105     0        0     0
+//   contact_foot_B_jdot_qd                   89    178     0        0     0
+//   contact_foot_C_position                  28     55     0        0     0
+//   contact_foot_C_jacobian                  56     98     0        0     0
+//   contact_foot_C_jdot_qd                   79    163     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
+//   constants (once per Params)               0      0     0        0     0
 
 #pragma once
 
@@ -73,6 +74,8 @@ namespace tripodyn::models {
 
 struct tripod15 {
   static constexpr const char* name = "tripod15";
+  /// The model file this code was generated from, as given to tripodyn-gen.
+  static constexpr const char* model_file = "tripod15.yaml";
   static constexpr int nq = 15;
   static constexpr int n_trig = 12;
   static constexpr int n_contacts = 3;
@@ -90,6 +93,19 @@ struct tripod15 {
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
+  };
+  /// Baked parameters: fixed when the code was generated (change the model file to change them).
+  struct baked {
+    static constexpr double g = 9.81;  ///< gravity
+    static constexpr double r = 0.12;  ///< platform radius: hip-yaw axis to platform centre
+    static constexpr double d1 = 0.1;  ///< hip link length
+    static constexpr double d2 = 0.4;  ///< thigh length
+    static constexpr double d3 = 0.4;  ///< shank length
+    static constexpr double M = 1.0;  ///< platform mass
+    static constexpr double m1 = 0.1;  ///< hip link mass
+    static constexpr double m2 = 0.5;  ///< thigh mass
+    static constexpr double m3 = 0.5;  ///< shank mass
+    static constexpr double t = 0.02;  ///< link and platform thickness
   };
   static constexpr std::array<const char*, n_params> param_names{};
   static constexpr std::array<double Params::*, n_params> param_members{};
@@ -114,7 +130,8 @@ struct tripod15 {
       {"t", "0.02", 0.02, true, "link and platform thickness"},
   }};
 
-  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  /// The runtime parameters and every term of the functions that depends on them
+  /// only: computed once per Params by constants(), not per call.
   struct Constants {
   };
   static Constants constants(const Params& p);
@@ -169,24 +186,24 @@ struct tripod15 {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 18> operation_counts{{
-      {"mass_matrix", 308, 493, 0, 0, 0},
-      {"coriolis_matrix", 1530, 2432, 0, 0, 0},
-      {"coriolis_vector", 377, 534, 0, 0, 0},
-      {"gravity", 126, 228, 0, 0, 0},
-      {"nonlinear_effects", 393, 546, 0, 0, 0},
-      {"inverse_dynamics", 414, 570, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 701, 1039, 0, 0, 0},
-      {"kinetic_energy", 163, 281, 0, 0, 0},
-      {"potential_energy", 46, 72, 0, 0, 0},
-      {"contact_foot_A_position", 34, 62, 0, 0, 0},
-      {"contact_foot_A_jacobian", 62, 96, 0, 0, 0},
-      {"contact_foot_A_jdot_qd", 89, 169, 0, 0, 0},
-      {"contact_foot_B_position", 34, 62, 0, 0, 0},
-      {"contact_foot_B_jacobian", 62, 96, 0, 0, 0},
-      {"contact_foot_B_jdot_qd", 89, 169, 0, 0, 0},
-      {"contact_foot_C_position", 28, 50, 0, 0, 0},
-      {"contact_foot_C_jacobian", 56, 84, 0, 0, 0},
-      {"contact_foot_C_jdot_qd", 79, 149, 0, 0, 0},
+      {"mass_matrix", 308, 515, 0, 0, 0},
+      {"coriolis_matrix", 1530, 2638, 0, 0, 0},
+      {"coriolis_vector", 377, 550, 0, 0, 0},
+      {"gravity", 126, 234, 0, 0, 0},
+      {"nonlinear_effects", 393, 562, 0, 0, 0},
+      {"inverse_dynamics", 414, 575, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 701, 1077, 0, 0, 0},
+      {"kinetic_energy", 163, 261, 0, 0, 0},
+      {"potential_energy", 46, 76, 0, 0, 0},
+      {"contact_foot_A_position", 34, 65, 0, 0, 0},
+      {"contact_foot_A_jacobian", 62, 105, 0, 0, 0},
+      {"contact_foot_A_jdot_qd", 89, 178, 0, 0, 0},
+      {"contact_foot_B_position", 34, 65, 0, 0, 0},
+      {"contact_foot_B_jacobian", 62, 105, 0, 0, 0},
+      {"contact_foot_B_jdot_qd", 89, 178, 0, 0, 0},
+      {"contact_foot_C_position", 28, 55, 0, 0, 0},
+      {"contact_foot_C_jacobian", 56, 98, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 79, 163, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -34,7 +34,8 @@ ContactTerms contact_terms(const SymbolicTree& tree, Program& prog, int contact)
     if (n.joint) joints.push_back({&n, R[static_cast<std::size_t>(n.axis)], o});
   }
   ContactTerms t;
-  t.position = named(prog, add(o, add(add(scale(c.point[0], R[0]), scale(c.point[1], R[1])), scale(c.point[2], R[2]))));
+  t.position = named(prog, add(o, add(add(scale(c.point[0], R[0]), scale(c.point[1], R[1])), scale(c.point[2], R[2]))),
+                     c.name, "p");
   t.jacobian.assign(3 * nq, 0);
   for (const auto& j : joints) {
     const V3 col = j.node->kind == Step::Kind::Rotation ? cross(j.axis, sub(t.position, j.origin)) : j.axis;

@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <sstream>
 
@@ -18,20 +19,21 @@ std::string param_default(const Parameter& p) {
   return format_double(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(p.value)).to_double());
 }
 
-std::map<ex, std::string, GiNaC::ex_is_less> input_spellings(const SymbolicTree& tree) {
-  std::map<ex, std::string, GiNaC::ex_is_less> in;
+std::map<ex, GraphInput, GiNaC::ex_is_less> graph_inputs(const ModelSpec& spec, const SymbolicTree& tree) {
+  std::map<ex, GraphInput, GiNaC::ex_is_less> in;
   for (std::size_t k = 0; k < tree.in.q.size(); ++k) {
-    in[tree.in.q[k]] = fmt::format("q[{}]", k);
-    in[tree.in.qd[k]] = fmt::format("qd[{}]", k);
-    in[tree.in.qdd[k]] = fmt::format("qdd[{}]", k);
+    in[tree.in.q[k]] = {fmt::format("q[{}]", k)};
+    in[tree.in.qd[k]] = {fmt::format("qd[{}]", k)};
+    in[tree.in.qdd[k]] = {fmt::format("qdd[{}]", k)};
   }
   for (std::size_t k = 0; k < tree.in.q.size(); ++k) {  // Trig is indexed by coordinate
     const int ti = tree.in.trig_of_coordinate[k];
     if (ti < 0) continue;
-    in[tree.in.s[static_cast<std::size_t>(ti)]] = fmt::format("t.s[{}]", k);
-    in[tree.in.c[static_cast<std::size_t>(ti)]] = fmt::format("t.c[{}]", k);
+    in[tree.in.s[static_cast<std::size_t>(ti)]] = {fmt::format("t.s[{}]", k)};
+    in[tree.in.c[static_cast<std::size_t>(ti)]] = {fmt::format("t.c[{}]", k)};
   }
-  for (const auto& p : tree.in.params) in[p] = "k." + GiNaC::ex_to<GiNaC::symbol>(p).get_name();
+  for (const auto& p : spec.parameters)
+    in[p.symbol] = {p.name, p.runtime ? InputKind::RuntimeParameter : InputKind::BakedParameter};
   return in;
 }
 
@@ -57,6 +59,18 @@ std::string quoted_list(const std::vector<std::string>& v) {
   return joined(q, ", ");
 }
 
+/// "D(2,7)" for the target "D[107]" of a column-major matrix output (D, C:
+/// nq x nq; J: 3 x nq); empty for a vector entry.
+std::string matrix_entry(const std::string& target, int nq) {
+  const auto open = target.find('[');
+  if (open == std::string::npos) return "";
+  const std::string name = target.substr(0, open);
+  const int rows = name == "D" || name == "C" ? nq : name == "J" ? 3 : 0;
+  if (rows == 0) return "";
+  const int index = std::stoi(target.substr(open + 1));
+  return fmt::format("{}({},{})", name, index % rows, index / rows);
+}
+
 double seconds_since(std::chrono::steady_clock::time_point& t) {
   const auto now = std::chrono::steady_clock::now();
   const double s = std::chrono::duration<double>(now - t).count();
@@ -78,10 +92,19 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   // ---- source: one function per quantity --------------------------------
   // Common subexpressions: every output of every function into one hash-consed graph.
   auto clock = std::chrono::steady_clock::now();
-  ExpressionGraph graph(model.program, input_spellings(tree));
+  ExpressionGraph graph(model.program, graph_inputs(spec, tree));
+  // Parameter-only terms are hoisted out of the per-call code into the pool;
+  // one that is a derived parameter of the model file keeps its name.
+  ConstantPool pool;
+  std::map<std::string, std::string> group_comments;  // tree node -> "A_thigh (q8, leg A hip pitch)"
+  for (const auto& n : tree.nodes) group_comments.emplace(n.code_name, n.comment);
+  for (const auto& d : spec.derived) pool.name_node(graph.add(d.value), d.name);
   std::vector<std::vector<std::pair<std::string, int>>> function_outputs;
+  std::vector<std::vector<std::string>> function_comments;  // "D(7,7)" for the entries of a matrix
   for (const auto& f : model.functions) {
     auto& outputs = function_outputs.emplace_back();
+    auto& comments = function_comments.emplace_back();
+    for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
     for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, graph.add(e)});
   }
   if (progress) progress("common subexpressions (expression graph)", seconds_since(clock));
@@ -90,7 +113,7 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   std::ostringstream bodies;
   for (std::size_t fi = 0; fi < model.functions.size(); ++fi) {
     const auto& f = model.functions[fi];
-    const auto emitted = graph.emit(function_outputs[fi]);
+    const auto emitted = graph.emit(function_outputs[fi], {&pool, "x", "const double ", &group_comments, &function_comments[fi]});
     out.counts[f.name] = emitted.count;
     std::vector<std::string> params;
     for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
@@ -115,11 +138,33 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     bodies << "      for (int i = 0; i < " << size << "; ++i) " << out_name << "[i] = std::nan(\"\");  // no such contact\n  }\n}\n";
   }
 
+  // The hoisted terms: runtime ones are computed by constants(), baked ones are
+  // constants of the source file.
+  std::vector<std::pair<std::string, int>> runtime_outputs, baked_outputs;
+  for (const auto& e : pool.runtime()) runtime_outputs.push_back({"k." + e.name, e.node});
+  const auto runtime_constants = graph.emit(runtime_outputs, {nullptr, "x", "const double "});
+  OperationCount constants_count = runtime_constants.count;
+  for (const auto& e : pool.baked()) baked_outputs.push_back({"constexpr double k_" + e.name, e.node});
+  auto baked_constants = graph.emit(baked_outputs, {nullptr, "k_x", "constexpr double "});
+  // std::sqrt and friends are not constexpr in standard C++: then the values are plain consts
+  bool calls = false;
+  for (const auto& line : baked_constants.lines) calls = calls || line.find("std::") != std::string::npos;
+  if (calls)
+    for (auto& line : baked_constants.lines) line.replace(0, 9, "const");  // "constexpr" -> "const"
+  out.counts["constants"] = constants_count;
+
   std::ostringstream banner;
   banner << "// Generated by " << kGeneratorVersion << " from " << model_file_label << ". Do not edit: change the\n"
          << "// model file and regenerate (the build does it; CI checks it with tripodyn-gen --check).\n";
 
-  src << banner.str() << "\n#include \"" << out.header_name << "\"\n\n#include <cmath>\n\nnamespace tripodyn::models {\n\n"
+  src << banner.str() << "\n#include \"" << out.header_name << "\"\n\n#include <cmath>\n\nnamespace tripodyn::models {\n\n";
+  if (!baked_constants.lines.empty()) {
+    src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
+           "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";
+    for (const auto& line : baked_constants.lines) src << line << "\n";
+    src << "}  // namespace\n\n";
+  }
+  src
       << "void " << name << "::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {\n";
   for (int k = 0; k < nq; ++k) {
     const int ti = tree.in.trig_of_coordinate[static_cast<std::size_t>(k)];
@@ -127,9 +172,11 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     src << fmt::format("  t.s[{0}] = std::sin(q[{0}]);\n  t.c[{0}] = std::cos(q[{0}]);\n", k);
   }
   src << "}\n";
-  src << "\n" << name << "::Constants " << name << "::constants([[maybe_unused]] const Params& p) {\n  Constants k;\n";
+  src << "\n// The parameter-only terms of every function, once per Params\n// " << constants_count.summary() << "\n"
+      << name << "::Constants " << name << "::constants([[maybe_unused]] const Params& p) {\n  Constants k;\n";
   for (const auto& p : spec.parameters)
     if (p.runtime) src << "  k." << p.name << " = p." << p.name << ";\n";
+  for (const auto& line : runtime_constants.lines) src << "  " << line << "\n";
   src << "  return k;\n}\n" << bodies.str() << "\n}  // namespace tripodyn::models\n";
   out.source = src.str();
 
@@ -141,7 +188,7 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     const auto& c = spec.coordinates[static_cast<std::size_t>(k)];
     h << fmt::format("//   q[{}] = {}{}\n", k, c.name, c.doc.empty() ? "" : " (" + c.doc + ")");
   }
-  h << "// Parameters (runtime: a field of Params; baked: folded into the code as a constant):\n";
+  h << "// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):\n";
   for (const auto& p : spec.parameters)
     h << fmt::format("//   {:<10} = {:<22} {:<8}{}\n", p.name, p.value_text, p.runtime ? "runtime" : "baked", p.doc);
   if (!spec.derived.empty()) {
@@ -162,9 +209,15 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
   h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "trig (once per q, shared)", 0, 0, 0, 2 * tree.in.s.size(), 0);
+  {
+    const auto& c = out.counts.at("constants");
+    h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "constants (once per Params)", c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  }
   h << "\n#pragma once\n\n#include <array>\n\nnamespace tripodyn::models {\n\n";
   h << "struct " << name << " {\n";
   h << "  static constexpr const char* name = \"" << name << "\";\n";
+  h << "  /// The model file this code was generated from, as given to tripodyn-gen.\n";
+  h << "  static constexpr const char* model_file = " << literal(model_file_label) << ";\n";
   h << "  static constexpr int nq = " << nq << ";\n";
   h << "  static constexpr int n_trig = " << tree.in.s.size() << ";\n";
   h << "  static constexpr int n_contacts = " << tree.contacts.size() << ";\n";
@@ -194,6 +247,14 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   for (const auto& p : spec.parameters)
     if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + p.doc) << "\n";
   h << "  };\n";
+  if (std::any_of(spec.parameters.begin(), spec.parameters.end(), [](const Parameter& p) { return !p.runtime; })) {
+    h << "  /// Baked parameters: fixed when the code was generated (change the model file to change them).\n  struct baked {\n";
+    for (const auto& p : spec.parameters)
+      if (!p.runtime)
+        h << "    static constexpr double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + p.doc)
+          << "\n";
+    h << "  };\n";
+  }
   h << "  static constexpr std::array<const char*, n_params> param_names{" << quoted_list(param_names) << "};\n";
   h << "  static constexpr std::array<double Params::*, n_params> param_members{" << joined(members, ", ") << "};\n";
   h << "  /// Every parameter of the model file, runtime or baked, with its default as written there.\n";
@@ -204,9 +265,15 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     h << "      {" << literal(p.name) << ", " << literal(p.value_text) << ", " << param_default(p) << ", "
       << (p.runtime ? "false" : "true") << ", " << literal(p.doc) << "},\n";
   h << "  }};\n\n";
-  h << "  /// Terms that depend on the parameters only, computed once per Params (not per call).\n  struct Constants {\n";
+  h << "  /// The runtime parameters and every term of the functions that depends on them\n"
+       "  /// only: computed once per Params by constants(), not per call.\n  struct Constants {\n";
   for (const auto& p : spec.parameters)
     if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";\n";
+  // hoisted terms default to their value at the default parameters: Constants{} == constants(Params{})
+  std::map<std::string, double> defaults;
+  for (const auto& p : spec.parameters) defaults[p.name] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(p.value)).to_double();
+  for (const auto& e : pool.runtime())
+    h << "    double " << e.name << " = " << format_double(graph.evaluate(e.node, defaults)) << ";\n";
   h << "  };\n  static Constants constants(const Params& p);\n\n";
   h << "  /// s[i], c[i]: sin and cos of q[i] for every revolute coordinate i (0 for the others),\n"
        "  /// computed once per q and shared by every function.\n";

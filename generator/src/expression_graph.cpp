@@ -51,7 +51,7 @@ std::string format_double(double v) {
   return s;
 }
 
-ExpressionGraph::ExpressionGraph(const Program& program, std::map<ex, std::string, GiNaC::ex_is_less> inputs)
+ExpressionGraph::ExpressionGraph(const Program& program, std::map<ex, GraphInput, GiNaC::ex_is_less> inputs)
     : program_(program), inputs_(std::move(inputs)) {}
 
 int ExpressionGraph::compare(int a, int b) const {
@@ -61,6 +61,7 @@ int ExpressionGraph::compare(int a, int b) const {
   if (x.op != y.op) return x.op < y.op ? -1 : 1;
   if (x.value != y.value) return x.value < y.value ? -1 : 1;
   if (x.text != y.text) return x.text < y.text ? -1 : 1;
+  if (x.input != y.input) return x.input < y.input ? -1 : 1;
   if (x.args.size() != y.args.size()) return x.args.size() < y.args.size() ? -1 : 1;
   for (std::size_t i = 0; i < x.args.size(); ++i)
     if (int c = compare(x.args[i], y.args[i])) return c;
@@ -74,9 +75,17 @@ int ExpressionGraph::intern(Node n) {
   std::uint64_t h = mix(static_cast<std::uint64_t>(n.op) + 1);
   if (n.op == Op::Constant || n.op == Op::Pow) h = mix(h ^ std::bit_cast<std::uint64_t>(n.value));
   if (!n.text.empty()) h = mix(h ^ hash_text(n.text));
-  for (int a : n.args) h = mix(h ^ node(a).hash);
+  if (n.op == Op::Input) h = mix(h ^ static_cast<std::uint64_t>(n.input));
+  n.deps = 0;
+  if (n.op == Op::Input)
+    n.deps = n.input == InputKind::State ? kState : n.input == InputKind::RuntimeParameter ? kRuntime : kBaked;
+  for (int a : n.args) {
+    h = mix(h ^ node(a).hash);
+    n.deps |= node(a).deps;
+  }
   n.hash = h;
-  std::string key = fmt::format("{}|{}|{}|", static_cast<int>(n.op), std::bit_cast<std::uint64_t>(n.value), n.text);
+  std::string key = fmt::format("{}|{}|{}|{}|", static_cast<int>(n.op), std::bit_cast<std::uint64_t>(n.value), n.text,
+                                static_cast<int>(n.input));
   for (int a : n.args) key += std::to_string(a) + ",";
   auto it = interned_.find(key);
   if (it != interned_.end()) return it->second;
@@ -106,30 +115,73 @@ std::pair<double, int> ExpressionGraph::split(int id) const {
   return {1.0, id};
 }
 
+// A node as number * P * S: P its parameter-only factor, S its factor that
+// depends on the state (-1 where there is none).
+ExpressionGraph::Term ExpressionGraph::split_term(int id) const {
+  const auto [number, mag] = split(id);
+  if (mag < 0) return {number, -1, -1};
+  if (parameter_only(mag)) return {number, mag, -1};
+  const Node& n = node(mag);
+  // make_product() builds a product of both kinds as {S, P}
+  if (n.op == Op::Mul && n.args.size() == 2) {
+    const bool p0 = parameter_only(n.args[0]), p1 = parameter_only(n.args[1]);
+    if (p0 != p1) return {number, p0 ? n.args[0] : n.args[1], p0 ? n.args[1] : n.args[0]};
+  }
+  return {number, -1, mag};
+}
+
 int ExpressionGraph::make_product(std::vector<int> factors) {
   // Pull every factor's numeric coefficient out, so -(a - b) and (b - a)
-  // meet as one node whatever form GiNaC gave them.
+  // meet as one node whatever form GiNaC gave them; keep the parameter-only
+  // factors apart from the state ones, so that the per-call code multiplies
+  // by one hoisted constant (k.c12 * s) whatever the order of the factors.
   // Constants multiply in sorted order: GiNaC's operand order varies from
   // run to run, and floating-point products depend on their order.
   std::vector<double> coefs;
-  std::vector<int> args;
+  std::vector<int> params, states;
   for (int f : factors) {
-    const auto [c, mag] = split(f);
-    coefs.push_back(c);
-    if (mag >= 0) args.push_back(mag);
+    Term t = split_term(f);
+    if (t.parameters >= 0) {  // a hoisted (number * P) factor: its number joins the others
+      const auto [number, mag] = split(t.parameters);
+      t.number *= number;
+      t.parameters = mag;
+    }
+    coefs.push_back(t.number);
+    for (int part : {t.parameters, t.state}) {
+      if (part < 0) continue;
+      const Node& n = node(part);
+      auto& list = part == t.parameters ? params : states;
+      if (n.op == Op::Mul && !(part == t.state && n.args.size() == 2 && parameter_only(n.args[0]) != parameter_only(n.args[1]))) {
+        list.insert(list.end(), n.args.begin(), n.args.end());  // flatten
+      } else {
+        list.push_back(part);
+      }
+    }
   }
   std::sort(coefs.begin(), coefs.end());
   double coef = 1.0;
   for (double c : coefs) coef *= c;
   if (coef == 0) return constant(0);
-  if (args.empty()) return constant(coef);
-  int body = args[0];
-  if (args.size() > 1) {
+  const auto product_of = [this](std::vector<int> args) {
+    if (args.empty()) return -1;
+    if (args.size() == 1) return args[0];
     Node n;
     n.op = Op::Mul;
     n.args = std::move(args);
-    body = intern(std::move(n));
+    return intern(std::move(n));
+  };
+  int P = product_of(std::move(params));
+  const int S = product_of(std::move(states));
+  if (P >= 0 && S >= 0 && std::fabs(coef) != 1.0) {
+    // the number joins the hoisted constant: 0.5 * m2 * s is (0.5 m2) * s, one multiplication per call
+    Node n;
+    n.op = Op::Mul;
+    n.args = {P, constant(std::fabs(coef))};
+    P = intern(std::move(n));
+    coef = coef < 0 ? -1.0 : 1.0;
   }
+  int body = P >= 0 && S >= 0 ? product_of({S, P}) : P >= 0 ? P : S;
+  if (body < 0) return constant(coef);
   if (coef == 1.0) return body;
   Node n;
   n.op = Op::Mul;
@@ -139,14 +191,33 @@ int ExpressionGraph::make_product(std::vector<int> factors) {
 
 int ExpressionGraph::make_sum(std::vector<int> terms) {
   std::vector<double> constants;
-  std::vector<std::pair<double, int>> parts;  // coefficient, magnitude
+  std::vector<std::pair<double, int>> parts;  // coefficient, magnitude (parameter-only terms, or all of them)
+  std::vector<std::pair<int, std::vector<int>>> by_state;  // state factor -> its parameter-only coefficients
   for (int t : terms) {
-    const auto [c, mag] = split(t);
-    if (mag < 0) {
-      constants.push_back(c);
-    } else {
-      parts.push_back({c, mag});
+    const Term tt = split_term(t);
+    if (tt.state < 0 || tt.parameters >= 0 || true) {
+      // group the terms of one state factor: a s + b s = (a + b) s, with a + b hoisted
+      if (tt.state >= 0) {
+        auto it = std::find_if(by_state.begin(), by_state.end(), [&](const auto& g) { return g.first == tt.state; });
+        if (it == by_state.end()) it = by_state.insert(by_state.end(), {tt.state, {}});
+        it->second.push_back(tt.parameters >= 0 ? make_product({tt.parameters, constant(tt.number)}) : constant(tt.number));
+        continue;
+      }
     }
+    if (tt.parameters < 0) {
+      constants.push_back(tt.number);
+    } else {
+      parts.push_back({tt.number, tt.parameters});
+    }
+  }
+  // the state-dependent terms: one per state factor, its coefficient a
+  // parameter-only sum (or a number)
+  for (auto& [state, coefs] : by_state) {
+    int coef = coefs.size() == 1 ? coefs[0] : make_sum(coefs);
+    const Term c = split_term(coef);
+    if (c.number == 0) continue;
+    // coefficient = number * P: the term is number * (S * P)
+    parts.push_back({c.number, c.parameters >= 0 ? make_product({state, c.parameters}) : state});
   }
   std::sort(constants.begin(), constants.end());  // order-independent rounding, as above
   double folded = 0;
@@ -170,6 +241,23 @@ int ExpressionGraph::make_sum(std::vector<int> terms) {
   for (const auto& p : merged)
     if (p.first != 0) parts.push_back(p);
   if (parts.empty()) return constant(folded);
+  // the parameter-only terms (and the number) of a sum with state terms are
+  // one hoisted constant: s + a + b = s + k.c3
+  std::vector<std::pair<double, int>> state_parts, param_parts;
+  for (const auto& p : parts) (parameter_only(p.second) ? param_parts : state_parts).push_back(p);
+  if (!state_parts.empty() && (param_parts.size() + (folded != 0 ? 1 : 0)) >= 2) {
+    std::vector<int> ps;
+    for (const auto& [c, mag] : param_parts) ps.push_back(make_product({mag, constant(c)}));
+    if (folded != 0) ps.push_back(constant(folded));
+    const Term c = split_term(make_sum(ps));
+    state_parts.push_back({c.number, c.parameters});
+    std::sort(state_parts.begin(), state_parts.end(), [this](const auto& a, const auto& b) {
+      if (int k = compare(a.second, b.second)) return k < 0;
+      return a.first < b.first;
+    });
+    parts = state_parts;
+    folded = 0;
+  }
   const double sign = parts[0].first < 0 ? -1.0 : 1.0;
   std::vector<int> args;
   for (const auto& [c, mag] : parts) args.push_back(make_product({mag, constant(sign * c)}));
@@ -197,10 +285,21 @@ int ExpressionGraph::add(const ex& e) {
     if (auto in = inputs_.find(e); in != inputs_.end()) {
       Node n;
       n.op = Op::Input;
-      n.text = in->second;
+      n.text = in->second.text;
+      n.input = in->second.kind;
       id = intern(std::move(n));
     } else if (const ex* def = program_.definition_of(GiNaC::ex_to<GiNaC::symbol>(e))) {
       id = add(*def);
+      // Of the temporaries that give one node, the earliest in the program
+      // names it: not the first one met, since GiNaC's operand order (hence
+      // the order of the walk) changes from run to run.
+      const auto& sym = GiNaC::ex_to<GiNaC::symbol>(e);
+      const auto& label = program_.label_of(sym);
+      if (!label.name.empty()) {
+        const long index = program_.index_of(sym);
+        auto [it, inserted] = labels_.emplace(id, std::make_pair(index, label));
+        if (!inserted && index < it->second.first) it->second = {index, label};
+      }
     } else {
       throw std::runtime_error("symbol '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() + "' is neither an input nor a temporary");
     }
@@ -266,8 +365,11 @@ namespace {
 bool is_integer(double v) { return std::floor(v) == v && std::fabs(v) < 64; }
 }  // namespace
 
-ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::string, int>>& outputs) const {
+ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::string, int>>& outputs,
+                                               const EmitContext& ctx) const {
   Emitted out;
+  // per-call code: a parameter-only term is an atom, a name from the pool
+  const auto hoisted = [&](int id) { return ctx.pool != nullptr && parameter_only(id); };
   // 1. uses of every node reachable from the outputs (a squared base counts twice)
   std::unordered_map<int, int> uses;
   {
@@ -278,6 +380,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     while (!stack.empty()) {
       const int id = stack.back();
       stack.pop_back();
+      if (hoisted(id)) continue;
       const Node& n = node(id);
       const int weight = (n.op == Op::Pow && is_integer(n.value) && std::fabs(n.value) >= 2) ? 2 : 1;
       for (int a : n.args)
@@ -293,6 +396,8 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
   };
   std::unordered_map<int, Rendered> done;
   int temp_count = 0;
+  std::set<std::string> temp_names;
+  std::string group;  // of the last labelled temporary
   OperationCount& cnt = out.count;
 
   auto atom_of = [](const Rendered& r) {
@@ -303,6 +408,16 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
 
   std::function<void(int)> visit = [&](int id) {
     if (done.count(id)) return;
+    if (hoisted(id)) {
+      // -c is the negation of c's constant, not a constant of its own
+      const auto [number, mag] = split(id);
+      if (number == -1.0 && mag >= 0 && parameter_only(mag)) {
+        done.emplace(id, Rendered{ctx.pool->reference(*this, mag), true, 3});
+      } else {
+        done.emplace(id, Rendered{ctx.pool->reference(*this, id), false, 3});
+      }
+      return;
+    }
     const Node& n = node(id);
     for (int a : n.args) visit(a);
     Rendered r;
@@ -312,7 +427,9 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         r.negative = n.value < 0;
         break;
       case Op::Input:
-        r.text = n.text;
+        r.text = n.input == InputKind::State            ? n.text
+                 : n.input == InputKind::RuntimeParameter ? "p." + n.text
+                                                          : "baked::" + n.text;
         break;
       case Op::Add: {
         cnt.adds += static_cast<long>(n.args.size()) - 1;
@@ -430,15 +547,89 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     }
     const bool composite = n.op != Op::Constant && n.op != Op::Input;
     if (composite && (uses[id] >= 2 || r.text.size() > 110)) {
-      const std::string name = "x" + std::to_string(temp_count++);
-      out.lines.push_back("const double " + name + " = " + signed_text(r) + ";");
+      std::string name;
+      if (const Program::Label* l = label(id); l != nullptr && ctx.pool != nullptr) {
+        name = l->name;
+        for (int k = 2; temp_names.count(name); ++k) name = l->name + "_" + std::to_string(k);
+        if (ctx.group_comments && l->group != group) {
+          group = l->group;
+          if (auto c = ctx.group_comments->find(group); c != ctx.group_comments->end()) out.lines.push_back("// " + c->second);
+        }
+      } else {
+        name = ctx.temp_prefix + std::to_string(temp_count++);
+      }
+      temp_names.insert(name);
+      out.lines.push_back(ctx.temp_decl + name + " = " + signed_text(r) + ";");
       r = Rendered{name, false, 3};
     }
     done.emplace(id, r);
   };
   for (const auto& o : outputs) visit(o.second);
-  for (const auto& o : outputs) out.lines.push_back(o.first + " = " + signed_text(done.at(o.second)) + ";");
+  for (std::size_t i = 0; i < outputs.size(); ++i) {
+    std::string line = outputs[i].first + " = " + signed_text(done.at(outputs[i].second)) + ";";
+    if (ctx.output_comments && i < ctx.output_comments->size() && !(*ctx.output_comments)[i].empty())
+      line += "  // " + (*ctx.output_comments)[i];
+    out.lines.push_back(line);
+  }
   return out;
+}
+
+double ExpressionGraph::evaluate(int id, const std::map<std::string, double>& parameters) const {
+  const Node& n = node(id);
+  switch (n.op) {
+    case Op::Constant: return n.value;
+    case Op::Input: {
+      auto it = parameters.find(n.text);
+      if (n.input == InputKind::State || it == parameters.end()) throw std::logic_error("evaluate: not a parameter: " + n.text);
+      return it->second;
+    }
+    case Op::Add: {
+      double s = 0;
+      for (int a : n.args) s += evaluate(a, parameters);
+      return s;
+    }
+    case Op::Mul: {
+      double p = 1;
+      for (int a : n.args) p *= evaluate(a, parameters);
+      return p;
+    }
+    case Op::Pow: return std::pow(evaluate(n.args[0], parameters), n.value);
+    case Op::Call: {
+      const double x = evaluate(n.args[0], parameters);
+      if (n.text == "sin") return std::sin(x);
+      if (n.text == "cos") return std::cos(x);
+      if (n.text == "tan") return std::tan(x);
+      if (n.text == "exp") return std::exp(x);
+      if (n.text == "log") return std::log(x);
+      if (n.text == "fabs") return std::fabs(x);
+      if (n.text == "asin") return std::asin(x);
+      if (n.text == "acos") return std::acos(x);
+      if (n.text == "atan") return std::atan(x);
+      throw std::logic_error("evaluate: unknown function " + n.text);
+    }
+  }
+  return 0;
+}
+
+std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
+  if (auto it = spelled_.find(id); it != spelled_.end()) return it->second;
+  const auto& n = g.node(id);
+  const bool runtime = n.deps & ExpressionGraph::kRuntime;
+  std::string spelling;
+  if (n.op == ExpressionGraph::Op::Input) {
+    spelling = runtime ? "k." + n.text : "baked::" + n.text;
+  } else {
+    std::string name;
+    if (auto p = preferred_.find(id); p != preferred_.end() && !used_names_.count(p->second)) name = p->second;
+    if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(l->name)) name = l->name;
+    auto& list = runtime ? runtime_ : baked_;
+    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n) name = "c" + std::to_string(n);
+    used_names_.insert(name);
+    list.push_back({id, name});
+    spelling = runtime ? "k." + name : "k_" + name;
+  }
+  spelled_.emplace(id, spelling);
+  return spelling;
 }
 
 }  // namespace tripodyn::gen

@@ -35,20 +35,21 @@ Motion forward_motion(const SymbolicTree& tree, Program& prog, Terms terms) {
     const V3 u = unit(node.axis);
     if (node.kind == Step::Kind::Rotation) {
       // w' = R^T w + u qd ; dw' = R^T dw + u qdd + (R^T w) x u qd ; v' = R^T v ; a' = R^T a
+      const std::string& g = node.code_name;
       const V3 wr = named(prog, rotate_back(node, w));
-      m.w[i] = named(prog, add(wr, scale(rate, u)));
-      m.dw[i] = named(prog, add(add(rotate_back(node, dw), scale(accel, u)), scale(rate, cross(wr, u))));
-      m.v[i] = named(prog, rotate_back(node, v));
-      m.a[i] = named(prog, rotate_back(node, a));
+      m.w[i] = named(prog, add(wr, scale(rate, u)), g, "w");
+      m.dw[i] = named(prog, add(add(rotate_back(node, dw), scale(accel, u)), scale(rate, cross(wr, u))), g, "dw");
+      m.v[i] = named(prog, rotate_back(node, v), g, "v");
+      m.a[i] = named(prog, rotate_back(node, a), g, "a");
     } else {
       // origin moves by r = u d: v' = v + w x r + u dd ; a' = a + dw x r + w x (w x r) + 2 w x u dd + u ddd
       const V3 r = scale(node.distance, u);
       const V3 wxr = named(prog, cross(w, r));
       m.w[i] = w;
       m.dw[i] = dw;
-      m.v[i] = named(prog, add(add(v, wxr), scale(rate, u)));
-      m.a[i] = named(prog, add(add(add(a, cross(dw, r)), cross(w, wxr)),
-                               add(scale(2 * rate, cross(w, u)), scale(accel, u))));
+      m.v[i] = named(prog, add(add(v, wxr), scale(rate, u)), node.code_name, "v");
+      m.a[i] = named(prog, add(add(add(a, cross(dw, r)), cross(w, wxr)), add(scale(2 * rate, cross(w, u)), scale(accel, u))),
+                     node.code_name, "a");
     }
   }
   return m;

@@ -21,8 +21,9 @@ std::vector<ex> inverse_dynamics(const SymbolicTree& tree, Program& prog, Terms 
     // f = m a + dw x h + w x (w x h) ; n = I dw + w x (I w) + h x a
     const V3 wxh = named(prog, cross(w, h));
     const V3 Iw = named(prog, mat_vec(b.inertia_origin, w));
-    f[i] = named(prog, add(f[i], add(add(scale(b.mass, a), cross(dw, h)), cross(w, wxh))));
-    tq[i] = named(prog, add(tq[i], add(add(mat_vec(b.inertia_origin, dw), cross(w, Iw)), cross(h, a))));
+    const std::string& g = tree.nodes[i].code_name;
+    f[i] = named(prog, add(f[i], add(add(scale(b.mass, a), cross(dw, h)), cross(w, wxh))), g, "f");
+    tq[i] = named(prog, add(tq[i], add(add(mat_vec(b.inertia_origin, dw), cross(w, Iw)), cross(h, a))), g, "n");
   }
   std::vector<ex> tau(static_cast<std::size_t>(tree.nq()), 0);
   for (std::size_t i = n; i-- > 0;) {
@@ -33,13 +34,14 @@ std::vector<ex> inverse_dynamics(const SymbolicTree& tree, Program& prog, Terms 
     }
     if (node.parent < 0) continue;
     const auto p = static_cast<std::size_t>(node.parent);
+    const std::string& g = tree.nodes[p].code_name;
     if (node.kind == Step::Kind::Rotation) {
-      f[p] = named(prog, add(f[p], rotate(node, f[i])));
-      tq[p] = named(prog, add(tq[p], rotate(node, tq[i])));
+      f[p] = named(prog, add(f[p], rotate(node, f[i])), g, "f");
+      tq[p] = named(prog, add(tq[p], rotate(node, tq[i])), g, "n");
     } else {
       const V3 r = scale(node.distance, unit(node.axis));
-      f[p] = named(prog, add(f[p], f[i]));
-      tq[p] = named(prog, add(tq[p], add(tq[i], cross(r, f[i]))));
+      f[p] = named(prog, add(f[p], f[i]), g, "f");
+      tq[p] = named(prog, add(tq[p], add(tq[i], cross(r, f[i]))), g, "n");
     }
   }
   for (auto& t : tau) t = prog.define(t);

@@ -79,8 +79,9 @@ std::vector<ex> mass_matrix(const SymbolicTree& tree, Program& prog) {
     if (node.parent < 0) continue;
     const Composite up = to_parent(node, comp[i], prog);
     auto& c = comp[static_cast<std::size_t>(node.parent)];
-    c.m = prog.define(c.m + up.m);
-    c.h = named(prog, add(c.h, up.h));
+    const std::string& g = tree.nodes[static_cast<std::size_t>(node.parent)].code_name;
+    c.m = prog.define(c.m + up.m, {g, g + "_Cm"});
+    c.h = named(prog, add(c.h, up.h), g, "Ch");
     M3 I;
     for (std::size_t k = 0; k < 9; ++k) I[k] = c.I[k] + up.I[k];
     c.I = named_symmetric(prog, I);

@@ -85,6 +85,21 @@ std::string unsupported(const ex& e) {
   return "";
 }
 
+// `e` with the baked parameters replaced by their values inside exponents
+// (x^n needs a number n; the rest of an expression keeps the names).
+struct NumericExponents : GiNaC::map_function {
+  const GiNaC::exmap& baked;
+  explicit NumericExponents(const GiNaC::exmap& b) : baked(b) {}
+  ex operator()(const ex& e) override {
+    if (GiNaC::is_a<GiNaC::power>(e)) return GiNaC::pow((*this)(e.op(0)), e.op(1).subs(baked));
+    return e.nops() == 0 ? e : e.map(*this);
+  }
+};
+ex numeric_exponents(const ex& e, const GiNaC::exmap& baked) {
+  NumericExponents f(baked);
+  return f(e);
+}
+
 class Parser {
  public:
   Parser(std::string file) : file_(std::move(file)) {}
@@ -102,6 +117,7 @@ class Parser {
   std::string defining_;                     // the parameter whose value is being read
   std::set<std::string> coordinate_names_;
   GiNaC::exmap baked_;
+  bool substitute_baked_ = false;            // reading a parameter's value: baked ones become numbers
   std::vector<std::string> lines_;           // the file's text, for places inside scalars
   // A null value (`key:` with nothing after it) has the mark of whatever
   // token follows it, often on a later line: such values are reported at their key.
@@ -473,8 +489,11 @@ std::optional<ex> Parser::expression(const YAML::Node& n, const std::string& wha
   if (want_operand) return fail(last_op_pos, "the expression ends after '" + std::string(1, text[last_op_pos]) + "'");
   try {
     GiNaC::parser reader(table_, true);
-    ex e = reader(rationalize_literals(text)).subs(baked_);
-    if (const std::string why = unsupported(e); !why.empty()) {
+    // Baked parameters stay symbols (the emitted code names them), except in a
+    // parameter's own value and in exponents, which must be numbers.
+    ex e = reader(rationalize_literals(text));
+    e = substitute_baked_ ? e.subs(baked_) : numeric_exponents(e, baked_);
+    if (const std::string why = unsupported(e.subs(baked_)); !why.empty()) {
       error(n, what + ": '" + clip(text) + "': " + why);
       return std::nullopt;
     }
@@ -599,13 +618,15 @@ void Parser::read_parameters(const YAML::Node& n) {
       p.doc = text_field(kv.second["doc"], "parameter '" + name + "' doc");
     }
     defining_ = name;
+    substitute_baked_ = true;
     auto v = constant_value(value, "parameter '" + name + "'");
+    substitute_baked_ = false;
     defining_.clear();
     if (!v) continue;
     p.value = *v;
     p.value_text = one_line(value.Scalar());
     p.symbol = GiNaC::symbol(name);
-    table_[name] = p.runtime ? ex(p.symbol) : *v;
+    table_[name] = p.symbol;  // baked ones too: the emitted code refers to them by name
     if (!p.runtime) baked_[p.symbol] = *v;
     broken_.erase(name);
     spec_.parameters.push_back(p);

@@ -26,12 +26,23 @@ void collect_symbols(const ex& e, std::vector<GiNaC::symbol>& out) {
 }
 }  // namespace
 
-ex Program::define(const ex& e) {
+ex Program::define(const ex& e, Label label) {
   if (trivial(e)) return e;
   GiNaC::symbol t("t" + std::to_string(defs_.size()));
   index_[t] = defs_.size();
-  defs_.push_back({t, e});
+  defs_.push_back({t, e, std::move(label)});
   return t;
+}
+
+long Program::index_of(const GiNaC::symbol& s) const {
+  auto it = index_.find(s);
+  return it == index_.end() ? -1 : static_cast<long>(it->second);
+}
+
+const Program::Label& Program::label_of(const GiNaC::symbol& s) const {
+  static const Label none;
+  auto it = index_.find(s);
+  return it == index_.end() ? none : defs_[it->second].label;
 }
 
 const ex* Program::definition_of(const GiNaC::symbol& s) const {

@@ -69,6 +69,13 @@ SymbolicTree build_tree(const ModelSpec& spec) {
       } else {
         n.distance = s.amount;
       }
+      const bool last = si + 1 == f.steps.size();
+      n.code_name = last ? f.name : f.name + "_" + std::string(1, s.kind == Step::Kind::Rotation ? 'r' : 't') + "xyz"[s.axis];
+      n.comment = n.code_name;
+      if (n.joint) {
+        const auto& c = spec.coordinates[static_cast<std::size_t>(n.joint->coordinate)];
+        n.comment += " (" + c.name + (c.doc.empty() ? "" : ", " + c.doc) + ")";
+      }
       tree.nodes.push_back(n);
       parent = static_cast<int>(tree.nodes.size()) - 1;
     }

@@ -27,3 +27,10 @@ tripodyn_add_test(tripodyn_sincos_tests
   SOURCES test_sincos_kernel.cpp)
 target_include_directories(tripodyn_sincos_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
 target_compile_options(tripodyn_sincos_tests PRIVATE -Wall -Wextra)
+
+# Issue 6's experiment: a changed baked value changes only the lines that state it.
+tripodyn_add_test(tripodyn_readable_diff_tests
+  SOURCES test_readable_diffs.cpp)
+target_compile_definitions(tripodyn_readable_diff_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
+add_dependencies(tripodyn_readable_diff_tests tripodyn-gen)
+target_compile_options(tripodyn_readable_diff_tests PRIVATE -Wall -Wextra)

@@ -182,28 +182,28 @@ TEST_CASE("decimal literals are exact rationals", "[parser]") {
   CHECK((parameter(p, "l").value - GiNaC::Pi / 6).is_zero());
 }
 
-TEST_CASE("a baked parameter is folded, a runtime one stays a symbol", "[parser]") {
+TEST_CASE("a baked parameter stays a named symbol, with a value, except in other parameters' values", "[parser]") {
   const ModelSpec m = parse_ok(pendulum("  l: {value: 0.5, baked: true}\n  m: {value: 2, baked: false}\n",
                                         "  k: l*m\n"));
   const Parameter& l = parameter(m, "l");
   const Parameter& mass = parameter(m, "m");
   CHECK_FALSE(l.runtime);
   CHECK(mass.runtime);
-  // the frame's translation a: l is the number 1/2, no symbol left
+  CHECK(l.value == GiNaC::ex(GiNaC::numeric(1, 2)));
+  // the frame's translation a: l is the baked symbol (the emitted code names
+  // it baked::l); its value is in default_values()
   const Frame& link = frame(m, "link");
   REQUIRE(link.steps.size() == 2);  // Rz(q1), Tx(l)
   const Step& a = link.steps[1];
   CHECK(a.kind == Step::Kind::Translation);
   CHECK(a.axis == 0);
-  CHECK(a.amount == GiNaC::ex(GiNaC::numeric(1, 2)));
-  CHECK_FALSE(a.amount.has(l.symbol));
+  CHECK(a.amount.is_equal(l.symbol));
   // the body mass is the runtime parameter's symbol
   REQUIRE(m.bodies.size() == 1);
   CHECK(m.bodies[0].mass.is_equal(mass.symbol));
-  // derived: l folded, m kept
+  // derived: both kept as symbols
   REQUIRE(m.derived.size() == 1);
-  CHECK((m.derived[0].value - GiNaC::ex(mass.symbol) / 2).expand().is_zero());
-  CHECK_FALSE(m.derived[0].value.has(l.symbol));
+  CHECK((m.derived[0].value - GiNaC::ex(mass.symbol) * l.symbol).expand().is_zero());
   // default_values() holds both
   const auto d = m.default_values();
   CHECK(d.at(mass.symbol) == GiNaC::ex(2));

@@ -37,7 +37,7 @@ struct Symbolic {
       }
     }
     for (const auto& p : model.spec.parameters)
-      if (p.runtime) m[p.symbol] = GiNaC::evalf(p.value);
+      m[p.symbol] = GiNaC::evalf(p.value);  // baked ones are symbols of the derivation too
     return m;
   }
   std::vector<double> evaluate(const std::string& function, const GiNaC::exmap& values) const {

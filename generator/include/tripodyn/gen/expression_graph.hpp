@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <map>
+#include <set>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -27,48 +28,124 @@ struct OperationCount {
   std::string summary() const;  ///< "123 add, 45 mul, 0 div, 0 sin/cos, 0 sqrt"
 };
 
+/// What an input symbol of the graph stands for.
+enum class InputKind : std::uint8_t {
+  State,             ///< q, qd, qdd, sin/cos of q: changes every call
+  RuntimeParameter,  ///< a field of Params: changes when the user sets it
+  BakedParameter,    ///< a constexpr of the model: fixed at generation time
+};
+
+struct GraphInput {
+  std::string text;  ///< State: its C++ spelling ("q[0]", "t.s[3]"); parameters: the name
+  InputKind kind = InputKind::State;
+};
+
+class ConstantPool;
+
 class ExpressionGraph {
  public:
   enum class Op : std::uint8_t { Constant, Input, Add, Mul, Pow, Call };
+  /// Dependency bits of a node: on the state, on runtime parameters, on baked ones.
+  static constexpr std::uint8_t kState = 1, kRuntime = 2, kBaked = 4;
   struct Node {
     Op op = Op::Constant;
     double value = 0;       ///< Constant; Pow: the exponent
-    std::string text;       ///< Input: its C++ spelling; Call: function name
+    std::string text;       ///< Input: its text; Call: function name
+    InputKind input = InputKind::State;
     std::vector<int> args;  ///< canonical order
     std::uint64_t hash = 0;
+    std::uint8_t deps = 0;
   };
 
-  /// `inputs` gives the C++ spelling of every input symbol ("q[0]", "p.d2").
-  ExpressionGraph(const Program& program, std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> inputs);
+  ExpressionGraph(const Program& program, std::map<GiNaC::ex, GraphInput, GiNaC::ex_is_less> inputs);
 
   /// The node of an expression (temporaries of the program are inlined).
   int add(const GiNaC::ex& e);
 
   const Node& node(int id) const { return nodes_[static_cast<std::size_t>(id)]; }
   std::size_t size() const { return nodes_.size(); }
+  /// Depends on parameters and numbers only (not a bare number): hoisted out of the per-call code.
+  bool parameter_only(int id) const {
+    const Node& n = node(id);
+    return n.op != Op::Constant && !(n.deps & kState);
+  }
 
+  /// Value of a parameter-only node, given the parameters' values by name
+  /// (the default of a Constants field).
+  double evaluate(int id, const std::map<std::string, double>& parameters) const;
+
+  /// How emit() spells what it writes.
+  struct EmitContext {
+    /// Per-call code: every parameter-only term becomes a reference into the
+    /// pool. Null: the code that computes the constants (parameters spelled
+    /// `p.name` and `baked::name`).
+    ConstantPool* pool = nullptr;
+    std::string temp_prefix = "x";           ///< names of the CSE temporaries
+    std::string temp_decl = "const double ";  ///< their declaration
+    /// Tree-node group -> one-line comment written before its first temporary.
+    const std::map<std::string, std::string>* group_comments = nullptr;
+    /// A comment for each output ("D(7,7)"), parallel to the outputs; empty: none.
+    const std::vector<std::string>* output_comments = nullptr;
+  };
+  /// The program label of a node (the first temporary that produced it), or nullptr.
+  const Program::Label* label(int id) const {
+    auto it = labels_.find(id);
+    return it == labels_.end() ? nullptr : &it->second.second;
+  }
   /// Straight-line C++ for `outputs` (target text -> node): `const double xN = ...;`
   /// for every shared or long subexpression, then the assignments.
   struct Emitted {
     std::vector<std::string> lines;
     OperationCount count;
   };
-  Emitted emit(const std::vector<std::pair<std::string, int>>& outputs) const;
+  Emitted emit(const std::vector<std::pair<std::string, int>>& outputs, const EmitContext& ctx) const;
 
  private:
   const Program& program_;
-  std::map<GiNaC::ex, std::string, GiNaC::ex_is_less> inputs_;
+  std::map<GiNaC::ex, GraphInput, GiNaC::ex_is_less> inputs_;
   std::vector<Node> nodes_;
   std::unordered_map<std::string, int> interned_;
   std::map<GiNaC::ex, int, GiNaC::ex_is_less> memo_;
+  std::unordered_map<int, std::pair<long, Program::Label>> labels_;  ///< node -> (definition index, label)
 
   int intern(Node n);
   int constant(double v);
   std::pair<double, int> split(int id) const;
+  struct Term {
+    double number;
+    int parameters, state;  ///< -1: none
+  };
+  Term split_term(int id) const;
   int make_product(std::vector<int> factors);
   int make_sum(std::vector<int> terms);
   bool less(int a, int b) const;  ///< canonical order: structural hash, then structure
   int compare(int a, int b) const;
+};
+
+/// The parameter-only terms the per-call code refers to, each with a name:
+/// runtime ones become fields of the model's Constants (`k.c12`), baked ones
+/// constexpr values of the source file (`k_c12`); a bare parameter is spelled
+/// `k.d2` or `baked::d2`. Names follow the order of first use, which depends
+/// on the structure of the model only, never on a parameter's value.
+class ConstantPool {
+ public:
+  /// Optional readable names for nodes (a derived parameter's name).
+  void name_node(int id, const std::string& name) { preferred_.emplace(id, name); }
+  /// The spelling of parameter-only node `id` in per-call code.
+  std::string reference(const ExpressionGraph& g, int id);
+
+  struct Entry {
+    int node;
+    std::string name;  ///< without prefix
+  };
+  const std::vector<Entry>& runtime() const { return runtime_; }  ///< fields of Constants
+  const std::vector<Entry>& baked() const { return baked_; }      ///< constexpr in the source
+
+ private:
+  std::map<int, std::string> preferred_;
+  std::unordered_map<int, std::string> spelled_;
+  std::vector<Entry> runtime_, baked_;
+  std::set<std::string> used_names_;
 };
 
 /// Shortest text that reads back as exactly `v`, always with a '.' or exponent.

@@ -17,16 +17,27 @@ namespace tripodyn::gen {
 
 class Program {
  public:
+  /// What a temporary is, for the names of the emitted code: the tree node
+  /// it belongs to ("A_thigh") and the quantity ("A_thigh_w_z").
+  struct Label {
+    std::string group, name;
+  };
+
   /// Returns `e` itself when it is trivial, else a fresh symbol standing for it.
-  GiNaC::ex define(const GiNaC::ex& e);
+  GiNaC::ex define(const GiNaC::ex& e, Label label = {});
 
   struct Definition {
     GiNaC::symbol name;
     GiNaC::ex value;
+    Label label;
   };
   const std::vector<Definition>& definitions() const { return defs_; }
   /// The definition of a temporary, or nullptr for an input symbol.
   const GiNaC::ex* definition_of(const GiNaC::symbol& s) const;
+  /// The label of a temporary (empty for an unlabelled one or an input).
+  const Label& label_of(const GiNaC::symbol& s) const;
+  /// Position of a temporary in the program (definition order), or -1 for an input.
+  long index_of(const GiNaC::symbol& s) const;
   bool is_temporary(const GiNaC::ex& e) const;
 
   /// Derivative of `e` with respect to an input symbol, by forward

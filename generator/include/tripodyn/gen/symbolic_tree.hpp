@@ -34,6 +34,10 @@ struct TreeNode {
   GiNaC::ex sin, cos;  ///< rotations: sine and cosine of the angle
   GiNaC::ex distance;  ///< translations: the distance
   std::string label;   ///< "frame.step" for comments and errors
+  /// Name in the emitted code: the frame's name for its last step (the
+  /// frame itself), frame_step ("A_hip_rx") for the steps before it.
+  std::string code_name;
+  std::string comment;  ///< "A_thigh (q8, leg A hip pitch)" for the emitted code
 };
 
 struct TreeBody {

@@ -8,7 +8,13 @@
 
 namespace tripodyn::gen {
 
-inline V3 named(Program& p, const V3& v) { return {p.define(v[0]), p.define(v[1]), p.define(v[2])}; }
+/// Each component a temporary; with a group ("A_thigh") and a quantity ("w"),
+/// labelled A_thigh_w_x, A_thigh_w_y, A_thigh_w_z for the emitted code.
+inline V3 named(Program& p, const V3& v, const std::string& group = {}, const std::string& quantity = {}) {
+  if (group.empty()) return {p.define(v[0]), p.define(v[1]), p.define(v[2])};
+  const std::string base = group + "_" + quantity + "_";
+  return {p.define(v[0], {group, base + "x"}), p.define(v[1], {group, base + "y"}), p.define(v[2], {group, base + "z"})};
+}
 inline V3 add(const V3& a, const V3& b) { return {a[0] + b[0], a[1] + b[1], a[2] + b[2]}; }
 inline V3 sub(const V3& a, const V3& b) { return {a[0] - b[0], a[1] - b[1], a[2] - b[2]}; }
 inline V3 scale(const GiNaC::ex& k, const V3& a) { return {k * a[0], k * a[1], k * a[2]}; }
