@@ -34,3 +34,7 @@ tripodyn_add_test(tripodyn_readable_diff_tests
 target_compile_definitions(tripodyn_readable_diff_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
 add_dependencies(tripodyn_readable_diff_tests tripodyn-gen)
 target_compile_options(tripodyn_readable_diff_tests PRIVATE -Wall -Wextra)
+
+# docs/generated-code.md quotes the committed generated/ files verbatim.
+tripodyn_add_test(tripodyn_docs_excerpt_tests
+  SOURCES test_docs_excerpts.cpp)
