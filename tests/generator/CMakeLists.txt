@@ -8,18 +8,21 @@
 #                                tripodyn-gen --check on the committed generated/
 # Both run the binary, so they depend on it and get its path at compile time.
 #   tripodyn_sincos_tests        the vectorised sincos kernel vs std::sin, std::cos
+# A test that runs the tripodyn-gen binary: its path at compile time, built first.
+function(runs_the_generator test)
+  target_compile_definitions(${test} PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
+  add_dependencies(${test} tripodyn-gen)
+  target_compile_options(${test} PRIVATE -Wall -Wextra)
+endfunction()
+
 tripodyn_add_test(tripodyn_model_parser_tests
   SOURCES test_model_parser.cpp
   LIBS tripodyn_gen_lib)
-target_compile_definitions(tripodyn_model_parser_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
-add_dependencies(tripodyn_model_parser_tests tripodyn-gen)
-target_compile_options(tripodyn_model_parser_tests PRIVATE -Wall -Wextra)
+runs_the_generator(tripodyn_model_parser_tests)
 
 tripodyn_add_test(tripodyn_determinism_tests
   SOURCES test_determinism.cpp)
-target_compile_definitions(tripodyn_determinism_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
-add_dependencies(tripodyn_determinism_tests tripodyn-gen)
-target_compile_options(tripodyn_determinism_tests PRIVATE -Wall -Wextra)
+runs_the_generator(tripodyn_determinism_tests)
 
 # The vectorised sincos kernel the emitter copies into every generated .cpp,
 # tested as that very file (generator/data/tripodyn_sincos.inc).
@@ -31,9 +34,7 @@ target_compile_options(tripodyn_sincos_tests PRIVATE -Wall -Wextra)
 # Issue 6's experiment: a changed baked value changes only the lines that state it.
 tripodyn_add_test(tripodyn_readable_diff_tests
   SOURCES test_readable_diffs.cpp)
-target_compile_definitions(tripodyn_readable_diff_tests PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
-add_dependencies(tripodyn_readable_diff_tests tripodyn-gen)
-target_compile_options(tripodyn_readable_diff_tests PRIVATE -Wall -Wextra)
+runs_the_generator(tripodyn_readable_diff_tests)
 
 # docs/generated-code.md quotes the committed generated/ files verbatim.
 tripodyn_add_test(tripodyn_docs_excerpt_tests

@@ -28,6 +28,7 @@
 namespace fs = std::filesystem;
 using tripodyn::test::Run;
 using tripodyn::test::run;
+using tripodyn::test::lines_of;
 using tripodyn::test::slurp;
 
 namespace {
@@ -52,13 +53,6 @@ std::map<std::string, std::string> folder(const fs::path& dir) {
   std::map<std::string, std::string> files;
   for (const auto& e : fs::directory_iterator(dir)) files[e.path().filename().string()] = slurp(e.path());
   return files;
-}
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
 }
 
 bool has_line(const std::vector<std::string>& lines, const std::string& line) {

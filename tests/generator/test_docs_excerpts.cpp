@@ -12,16 +12,10 @@
 
 #include "process_helpers.hpp"
 
+using tripodyn::test::lines_of;
 using tripodyn::test::slurp;
 
 namespace {
-
-std::vector<std::string> lines_of(const std::string& text) {
-  std::vector<std::string> lines;
-  std::istringstream in(text);
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
-}
 
 bool is_elision(const std::string& line) { return line.find_first_not_of(' ') != std::string::npos && line.substr(line.find_first_not_of(' ')) == "// ..."; }
 

@@ -54,10 +54,7 @@ std::vector<std::string> changed_lines(const fs::path& a, const fs::path& b, con
                       a.string(), b.string()},
                      scratch);
   REQUIRE(r.status <= 1);  // 0 same, 1 different, 2 trouble
-  std::vector<std::string> lines;
-  std::istringstream in(r.out);
-  for (std::string l; std::getline(in, l);) lines.push_back(l);
-  return lines;
+  return tripodyn::test::lines_of(r.out);
 }
 
 std::vector<std::string> changes_of(const std::string& from, const std::string& to) {

@@ -28,6 +28,14 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// The lines of a text, without their line breaks.
+inline std::vector<std::string> lines_of(const std::string& text) {
+  std::vector<std::string> lines;
+  std::istringstream in(text);
+  for (std::string l; std::getline(in, l);) lines.push_back(l);
+  return lines;
+}
+
 /// A fresh empty folder, removed with everything in it at the end of the scope.
 struct TempDir {
   std::filesystem::path path;
