@@ -67,6 +67,8 @@ struct leg3 {
   static constexpr std::array<const char*, nq> coordinate_docs{"hip yaw", "hip pitch", "knee"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
   static constexpr std::array<const char*, 0> pinned_contacts{};
+  /// Coordinates no actuator drives (the model file's passive), ascending.
+  static constexpr std::array<int, 0> passive_coordinates{};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

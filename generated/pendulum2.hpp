@@ -52,6 +52,8 @@ struct pendulum2 {
   static constexpr std::array<const char*, nq> coordinate_docs{"rod length (prismatic)", "tilt about the world x axis"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
   static constexpr std::array<const char*, 0> pinned_contacts{};
+  /// Coordinates no actuator drives (the model file's passive), ascending.
+  static constexpr std::array<int, 1> passive_coordinates{1};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

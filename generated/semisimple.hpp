@@ -75,6 +75,8 @@ struct semisimple {
   static constexpr std::array<const char*, nq> coordinate_docs{"passive tilt about the world x axis (the A-B foot line)", "leg C hip yaw", "leg C hip pitch"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
   static constexpr std::array<const char*, 0> pinned_contacts{};
+  /// Coordinates no actuator drives (the model file's passive), ascending.
+  static constexpr std::array<int, 1> passive_coordinates{0};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

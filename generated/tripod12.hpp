@@ -84,6 +84,8 @@ struct tripod12 {
   static constexpr std::array<const char*, nq> coordinate_docs{"foot A yaw", "foot A tilt", "foot A twist (shank A about its own axis)", "leg A knee", "leg A hip pitch", "leg A hip yaw", "leg B hip yaw", "leg B hip pitch", "leg B knee", "leg C hip yaw", "leg C hip pitch", "leg C knee"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
   static constexpr std::array<const char*, 1> pinned_contacts{"foot_A"};
+  /// Coordinates no actuator drives (the model file's passive), ascending.
+  static constexpr std::array<int, 3> passive_coordinates{0, 1, 2};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

@@ -90,6 +90,8 @@ struct tripod15 {
   static constexpr std::array<const char*, nq> coordinate_docs{"platform x", "platform y", "platform z", "platform yaw (about z)", "platform pitch (about y)", "platform roll (about x)", "leg A hip yaw", "leg A hip pitch", "leg A knee", "leg B hip yaw", "leg B hip pitch", "leg B knee", "leg C hip yaw", "leg C hip pitch", "leg C knee"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
   static constexpr std::array<const char*, 0> pinned_contacts{};
+  /// Coordinates no actuator drives (the model file's passive), ascending.
+  static constexpr std::array<int, 6> passive_coordinates{0, 1, 2, 3, 4, 5};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

@@ -15,6 +15,9 @@ coordinates:
   - d: rod length (prismatic)
   - phi1: tilt about the world x axis
 
+# No actuator turns the rod: phi1 is passive (the rod force f drives d).
+passive: [phi1]
+
 gravity: [0, 0, -g]
 
 frames:

@@ -32,6 +32,9 @@ coordinates:
   - theta1c: leg C hip yaw
   - theta2c: leg C hip pitch
 
+# The tilt about the A-B foot line has no actuator; leg C's hip joints do.
+passive: [phi0]
+
 gravity: [0, 0, -g]
 
 frames:

@@ -46,6 +46,9 @@ coordinates:
   - q11: leg C hip pitch
   - q12: leg C knee
 
+# Foot A on the ground: its yaw, tilt and twist have no actuator.
+passive: [q1, q2, q3]
+
 gravity: [0, 0, -g]
 
 frames:

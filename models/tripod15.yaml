@@ -46,6 +46,9 @@ coordinates:
   - q14: leg C hip pitch
   - q15: leg C knee
 
+# The floating base: no actuator moves the platform directly.
+passive: [q1, q2, q3, q4, q5, q6]
+
 gravity: [0, 0, -g]
 
 frames:

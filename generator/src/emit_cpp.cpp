@@ -242,7 +242,14 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   h << "  static constexpr std::array<const char*, nq> coordinate_docs{" << quoted_list(coord_docs) << "};\n";
   h << "  /// Feet always on the ground that are not contacts of the model (a pinned root foot).\n";
   h << "  static constexpr std::array<const char*, " << spec.pinned_contacts.size() << "> pinned_contacts{"
-    << quoted_list(spec.pinned_contacts) << "};\n\n";
+    << quoted_list(spec.pinned_contacts) << "};\n";
+  {
+    std::vector<std::string> passive;
+    for (int i : spec.passive) passive.push_back(std::to_string(i));
+    h << "  /// Coordinates no actuator drives (the model file's passive), ascending.\n";
+    h << "  static constexpr std::array<int, " << spec.passive.size() << "> passive_coordinates{" << joined(passive, ", ")
+      << "};\n\n";
+  }
   h << "  /// Runtime parameters, with the model file's defaults.\n  struct Params {\n";
   for (const auto& p : spec.parameters)
     if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + p.doc) << "\n";

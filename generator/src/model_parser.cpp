@@ -223,6 +223,7 @@ class Parser {
   void read_bodies(const YAML::Node& n);
   void read_contacts(const YAML::Node& n);
   void read_pinned_contacts(const YAML::Node& n);
+  void read_passive(const YAML::Node& n);
   std::optional<std::array<ex, 3>> vector3(const YAML::Node& n, const std::string& what);
 
   void check_step(Step& s, const YAML::Node& where, const std::string& what);
@@ -1012,6 +1013,33 @@ void Parser::read_pinned_contacts(const YAML::Node& n) {
   }
 }
 
+// Coordinates no actuator drives (a tilt about a stance foot line): names of
+// coordinates, for the analyses of underactuated motion (phase portraits).
+void Parser::read_passive(const YAML::Node& n) {
+  if (!n) return;
+  if (!expect_seq(n, "passive")) return;
+  for (const auto& item : n) {
+    if (!item.IsScalar() || !is_identifier(item.Scalar())) {
+      error(item, "passive: each entry is a coordinate name (letters, digits, _)");
+      continue;
+    }
+    const std::string name = item.Scalar();
+    const auto it = std::find_if(spec_.coordinates.begin(), spec_.coordinates.end(),
+                                 [&](const Coordinate& c) { return c.name == name; });
+    if (it == spec_.coordinates.end()) {
+      error(item, "passive: '" + name + "' is not a coordinate of the model");
+      continue;
+    }
+    const int index = static_cast<int>(it - spec_.coordinates.begin());
+    if (std::find(spec_.passive.begin(), spec_.passive.end(), index) != spec_.passive.end()) {
+      error(item, "passive: '" + name + "' is listed twice");
+      continue;
+    }
+    spec_.passive.push_back(index);
+  }
+  std::sort(spec_.passive.begin(), spec_.passive.end());
+}
+
 // Parents must exist and form a tree rooted at the world; frames are then
 // put in an order where every parent comes before its children. Every
 // coordinate must drive a joint, and no coordinate may appear twice on one
@@ -1205,7 +1233,7 @@ ParseResult Parser::run(const std::string& text) {
   try {
     note_null_values(root);
     check_keys(root, {"model", "description", "parameters", "derived", "coordinates", "gravity", "frames", "bodies", "contacts",
-                      "pinned_contacts"},
+                      "pinned_contacts", "passive"},
                "the model file");
     spec_.file = file_;
     if (!root["model"]) {
@@ -1226,6 +1254,7 @@ ParseResult Parser::run(const std::string& text) {
     read_bodies(root["bodies"]);
     read_contacts(root["contacts"]);
     read_pinned_contacts(root["pinned_contacts"]);
+    read_passive(root["passive"]);
     if (diags_.empty()) check_tree();
     if (diags_.empty() && spec_.bodies.empty()) {
       const YAML::Node bodies = root["bodies"];

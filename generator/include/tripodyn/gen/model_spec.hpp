@@ -95,6 +95,8 @@ struct ModelSpec {
   /// Feet always on the ground that are not contacts of the model (a root
   /// foot pinned at the world origin, as tripod12's foot A).
   std::vector<std::string> pinned_contacts;
+  /// Indices of the coordinates no actuator drives, ascending (the model file's `passive`).
+  std::vector<int> passive;
 
   /// Values of every parameter symbol at its default (runtime ones too).
   GiNaC::exmap default_values() const;
