@@ -54,6 +54,8 @@ struct pendulum2 {
   static constexpr std::array<const char*, 0> pinned_contacts{};
   /// Coordinates no actuator drives (the model file's passive), ascending.
   static constexpr std::array<int, 1> passive_coordinates{1};
+  /// A reference posture the analyses start from (the model file's posture, at the default parameters).
+  static constexpr std::array<double, nq> posture{0.0, 0.0};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

@@ -86,6 +86,8 @@ struct tripod12 {
   static constexpr std::array<const char*, 1> pinned_contacts{"foot_A"};
   /// Coordinates no actuator drives (the model file's passive), ascending.
   static constexpr std::array<int, 3> passive_coordinates{0, 1, 2};
+  /// A reference posture the analyses start from (the model file's posture, at the default parameters).
+  static constexpr std::array<double, nq> posture{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {

@@ -34,6 +34,8 @@ coordinates:
 
 # The tilt about the A-B foot line has no actuator; leg C's hip joints do.
 passive: [phi0]
+# Leg C in the stance legs' posture: where the analyses freeze it by default.
+posture: {theta1c: 0, theta2c: theta_s2}
 
 gravity: [0, 0, -g]
 

@@ -248,7 +248,12 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     for (int i : spec.passive) passive.push_back(std::to_string(i));
     h << "  /// Coordinates no actuator drives (the model file's passive), ascending.\n";
     h << "  static constexpr std::array<int, " << spec.passive.size() << "> passive_coordinates{" << joined(passive, ", ")
-      << "};\n\n";
+      << "};\n";
+    std::vector<std::string> posture;
+    for (std::size_t i = 0; i < spec.coordinates.size(); ++i)
+      posture.push_back(format_double(i < spec.posture.size() ? spec.posture[i] : 0.0));
+    h << "  /// A reference posture the analyses start from (the model file's posture, at the default parameters).\n";
+    h << "  static constexpr std::array<double, nq> posture{" << joined(posture, ", ") << "};\n\n";
   }
   h << "  /// Runtime parameters, with the model file's defaults.\n  struct Params {\n";
   for (const auto& p : spec.parameters)

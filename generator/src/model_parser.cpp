@@ -224,6 +224,7 @@ class Parser {
   void read_contacts(const YAML::Node& n);
   void read_pinned_contacts(const YAML::Node& n);
   void read_passive(const YAML::Node& n);
+  void read_posture(const YAML::Node& n);
   std::optional<std::array<ex, 3>> vector3(const YAML::Node& n, const std::string& what);
 
   void check_step(Step& s, const YAML::Node& where, const std::string& what);
@@ -1040,6 +1041,27 @@ void Parser::read_passive(const YAML::Node& n) {
   std::sort(spec_.passive.begin(), spec_.passive.end());
 }
 
+// A reference posture: coordinate values (expressions of the parameters, at
+// their defaults) that analyses start from, e.g. semisimple's leg C in the
+// stance legs' posture. Coordinates not listed are 0.
+void Parser::read_posture(const YAML::Node& n) {
+  spec_.posture.assign(spec_.coordinates.size(), 0.0);
+  if (!n) return;
+  if (!expect_map(n, "posture")) return;
+  for (const auto& kv : n) {
+    const std::string name = kv.first.Scalar();
+    const auto it = std::find_if(spec_.coordinates.begin(), spec_.coordinates.end(),
+                                 [&](const Coordinate& c) { return c.name == name; });
+    if (it == spec_.coordinates.end()) {
+      error(kv.first, "posture: '" + name + "' is not a coordinate of the model");
+      continue;
+    }
+    auto e = expression(kv.second, "posture '" + name + "'", false);
+    if (!e || !real_at_defaults(kv.second, *e, "posture '" + name + "'")) continue;
+    spec_.posture[static_cast<std::size_t>(it - spec_.coordinates.begin())] = at_defaults(*e);
+  }
+}
+
 // Parents must exist and form a tree rooted at the world; frames are then
 // put in an order where every parent comes before its children. Every
 // coordinate must drive a joint, and no coordinate may appear twice on one
@@ -1233,7 +1255,7 @@ ParseResult Parser::run(const std::string& text) {
   try {
     note_null_values(root);
     check_keys(root, {"model", "description", "parameters", "derived", "coordinates", "gravity", "frames", "bodies", "contacts",
-                      "pinned_contacts", "passive"},
+                      "pinned_contacts", "passive", "posture"},
                "the model file");
     spec_.file = file_;
     if (!root["model"]) {
@@ -1255,6 +1277,7 @@ ParseResult Parser::run(const std::string& text) {
     read_contacts(root["contacts"]);
     read_pinned_contacts(root["pinned_contacts"]);
     read_passive(root["passive"]);
+    read_posture(root["posture"]);
     if (diags_.empty()) check_tree();
     if (diags_.empty() && spec_.bodies.empty()) {
       const YAML::Node bodies = root["bodies"];

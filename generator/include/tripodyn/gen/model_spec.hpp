@@ -97,6 +97,8 @@ struct ModelSpec {
   std::vector<std::string> pinned_contacts;
   /// Indices of the coordinates no actuator drives, ascending (the model file's `passive`).
   std::vector<int> passive;
+  /// A reference posture (the model file's `posture`, at the default parameters; 0 where not given), one per coordinate.
+  std::vector<double> posture;
 
   /// Values of every parameter symbol at its default (runtime ones too).
   GiNaC::exmap default_values() const;
