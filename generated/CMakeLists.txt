@@ -1,7 +1,7 @@
 # The bundled models. Their generated code lives in this (committed) folder:
 # the build regenerates it when a model file or the generator changes, and
 # CI checks that it is up to date (tripodyn-gen --check).
-set(TRIPODYN_MODELS leg3 pendulum2 tripod15 tripod12 semisimple)
+set(TRIPODYN_MODELS leg3 pendulum2 tripod15 tripod12 semisimple tripod15_rt)
 set(TRIPODYN_BUILT_MODELS "")
 foreach(model ${TRIPODYN_MODELS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/models/${model}.yaml)
