@@ -45,13 +45,13 @@
 //   2 foot_C: a point of frame C_shank
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             317    523     0        0     0
-//   coriolis_matrix                        1536   2463     0        0     0
-//   coriolis_vector                         417    715     0        0     0
-//   gravity                                 132    228     0        0     0
+//   mass_matrix                             317    531     0        0     0
+//   coriolis_matrix                        1536   2476     0        0     0
+//   coriolis_vector                         417    712     0        0     0
+//   gravity                                 132    227     0        0     0
 //   nonlinear_effects                       433    732     0        0     0
-//   inverse_dynamics                        454    748     0        0     0
-//   mass_matrix_and_nonlinear_effects       750   1255     0        0     0
+//   inverse_dynamics                        454    747     0        0     0
+//   mass_matrix_and_nonlinear_effects       750   1263     0        0     0
 //   kinetic_energy                          163    319     0        0     0
 //   potential_energy                         46     83     0        0     0
 //   contact_foot_A_position                  34     62     0        0     0
@@ -62,7 +62,7 @@
 //   contact_foot_B_jdot_qd                   89    169     0        0     0
 //   contact_foot_C_position                  28     50     0        0     0
 //   contact_foot_C_jacobian                  56     84     0        0     0
-//   contact_foot_C_jdot_qd                   79    150     0        0     0
+//   contact_foot_C_jdot_qd                   79    149     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
 
 #pragma once
@@ -118,48 +118,58 @@ struct tripod15_rt {
       {"t", "0.02", 0.02, true, "link and platform thickness"},
   }};
 
-  /// sin and cos of the revolute coordinates, computed once per q and shared.
+  /// Terms that depend on the parameters only, computed once per Params (not per call).
+  struct Constants {
+    double M = 1.0;
+    double m1 = 0.1;
+    double m2 = 0.5;
+    double m3 = 0.5;
+  };
+  static Constants constants(const Params& p);
+
+  /// s[i], c[i]: sin and cos of q[i] for every revolute coordinate i (0 for the others),
+  /// computed once per q and shared by every function.
   struct Trig {
-    std::array<double, n_trig> s, c;
+    std::array<double, nq> s{}, c{};
   };
   static void trig(const double* q, Trig& t);
 
   /// D(q), nq x nq, column-major (composite-rigid-body algorithm)
-  static void mass_matrix(const Trig& t, const double* q, const Params& p, double* D);
+  static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
-  static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Params& p, double* C);
+  static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
-  static void coriolis_vector(const Trig& t, const double* q, const double* qd, const Params& p, double* Cqd);
+  static void coriolis_vector(const Trig& t, const double* q, const double* qd, const Constants& k, double* Cqd);
   /// g(q) = dP/dq
-  static void gravity(const Trig& t, const double* q, const Params& p, double* g);
+  static void gravity(const Trig& t, const double* q, const Constants& k, double* g);
   /// h = C(q, qd) qd + g(q)
-  static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Params& p, double* h);
+  static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
-  static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Params& p, double* tau);
+  static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Params& p, double* D, double* h);
+  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// K = 1/2 qd^T D(q) qd
-  static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Params& p);
+  static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
-  static double potential_energy(const Trig& t, const double* q, const Params& p);
+  static double potential_energy(const Trig& t, const double* q, const Constants& k);
   /// world position of contact foot_A
-  static void contact_foot_A_position(const Trig& t, const double* q, const Params& p, double* pos);
+  static void contact_foot_A_position(const Trig& t, const double* q, const Constants& k, double* pos);
   /// dp/dq of contact foot_A, 3 x nq, column-major
-  static void contact_foot_A_jacobian(const Trig& t, const double* q, const Params& p, double* J);
+  static void contact_foot_A_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_A
-  static void contact_foot_A_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  static void contact_foot_A_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
   /// world position of contact foot_B
-  static void contact_foot_B_position(const Trig& t, const double* q, const Params& p, double* pos);
+  static void contact_foot_B_position(const Trig& t, const double* q, const Constants& k, double* pos);
   /// dp/dq of contact foot_B, 3 x nq, column-major
-  static void contact_foot_B_jacobian(const Trig& t, const double* q, const Params& p, double* J);
+  static void contact_foot_B_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_B
-  static void contact_foot_B_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  static void contact_foot_B_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
   /// world position of contact foot_C
-  static void contact_foot_C_position(const Trig& t, const double* q, const Params& p, double* pos);
+  static void contact_foot_C_position(const Trig& t, const double* q, const Constants& k, double* pos);
   /// dp/dq of contact foot_C, 3 x nq, column-major
-  static void contact_foot_C_jacobian(const Trig& t, const double* q, const Params& p, double* J);
+  static void contact_foot_C_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_C
-  static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
@@ -167,13 +177,13 @@ struct tripod15_rt {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 18> operation_counts{{
-      {"mass_matrix", 317, 523, 0, 0, 0},
-      {"coriolis_matrix", 1536, 2463, 0, 0, 0},
-      {"coriolis_vector", 417, 715, 0, 0, 0},
-      {"gravity", 132, 228, 0, 0, 0},
+      {"mass_matrix", 317, 531, 0, 0, 0},
+      {"coriolis_matrix", 1536, 2476, 0, 0, 0},
+      {"coriolis_vector", 417, 712, 0, 0, 0},
+      {"gravity", 132, 227, 0, 0, 0},
       {"nonlinear_effects", 433, 732, 0, 0, 0},
-      {"inverse_dynamics", 454, 748, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 750, 1255, 0, 0, 0},
+      {"inverse_dynamics", 454, 747, 0, 0, 0},
+      {"mass_matrix_and_nonlinear_effects", 750, 1263, 0, 0, 0},
       {"kinetic_energy", 163, 319, 0, 0, 0},
       {"potential_energy", 46, 83, 0, 0, 0},
       {"contact_foot_A_position", 34, 62, 0, 0, 0},
@@ -184,13 +194,13 @@ struct tripod15_rt {
       {"contact_foot_B_jdot_qd", 89, 169, 0, 0, 0},
       {"contact_foot_C_position", 28, 50, 0, 0, 0},
       {"contact_foot_C_jacobian", 56, 84, 0, 0, 0},
-      {"contact_foot_C_jdot_qd", 79, 150, 0, 0, 0},
+      {"contact_foot_C_jdot_qd", 79, 149, 0, 0, 0},
   }};
 
-  /// Contact k (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
-  static void contact_position(int k, const Trig& t, const double* q, const Params& p, double* pos);
-  static void contact_jacobian(int k, const Trig& t, const double* q, const Params& p, double* J);
-  static void contact_jdot_qd(int k, const Trig& t, const double* q, const double* qd, const Params& p, double* out);
+  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
+  static void contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos);
+  static void contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J);
+  static void contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
 };
 
 }  // namespace tripodyn::models

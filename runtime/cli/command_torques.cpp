@@ -190,7 +190,8 @@ class TorquesCommand final : public Command {
     if (prefix_.empty() || prefix_.find('/') != std::string::npos)
       throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
 
-    const auto res = three_leg_stance<Model>(p, p, s);
+    const Model::Constants k = Model::constants(p);
+    const auto res = three_leg_stance<Model>(p, k, s);
     if (!res.ok()) throw UsageError(res.message);
 
     const bool massive_legs = p.m1 > 0 && p.m2 > 0 && p.m3 > 0;
@@ -206,7 +207,7 @@ class TorquesCommand final : public Command {
         Vector<Model> tau = Vector<Model>::Zero();
         tau(0) = -s.push;
         tau.tail<9>() = smp.full_dynamic.tau;
-        const auto r = constrained_dynamics<Model>(p, smp.q, smp.qd, tau, S, data);
+        const auto r = constrained_dynamics<Model>(k, smp.q, smp.qd, tau, S, data);
         if (!r.ok()) continue;
         cd_qdd = std::fmax(cd_qdd, (data.qdd - smp.qdd).cwiseAbs().maxCoeff() / std::fmax(1.0, smp.qdd.cwiseAbs().maxCoeff()));
         cd_lambda = std::fmax(cd_lambda, (data.lambda - smp.full_dynamic.lambda).cwiseAbs().maxCoeff() /

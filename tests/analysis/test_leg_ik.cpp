@@ -44,7 +44,7 @@ Eigen::Vector3d generated_foot(const typename M::Params& p, const tripodyn::Vect
   typename M::Trig t;
   M::trig(q.data(), t);
   Eigen::Vector3d x;
-  M::contact_position(contact, t, q.data(), p, x.data());
+  M::contact_position(contact, t, q.data(), M::constants(p), x.data());
   return x;
 }
 
@@ -161,7 +161,7 @@ TEST_CASE("damped Newton contact IK converges on leg3 and agrees with the closed
       const tripodyn::Vector<leg3> qt(q_true[0], q_true[1], q_true[2]);
       const Eigen::Vector3d target = generated_foot<leg3>(p, qt, 0);
       const tripodyn::Vector<leg3> q0 = qt + tripodyn::Vector<leg3>(jitter(rng), jitter(rng), jitter(rng));
-      const auto r = solve_contact_ik<leg3>(p, 0, target, q0);
+      const auto r = solve_contact_ik<leg3>(leg3::constants(p), 0, target, q0);
       REQUIRE(r.ok());
       CHECK(r.error <= 1e-12);
       CHECK((generated_foot<leg3>(p, r.q, 0) - target).norm() <= 1e-12);
@@ -188,7 +188,7 @@ TEST_CASE("damped Newton contact IK puts all three tripod15 feet with the platfo
   q0.tail<9>().array() += 0.15;
   Eigen::Matrix<int, 15, 1> free = Eigen::Matrix<int, 15, 1>::Ones();
   free.head<6>().setZero();
-  const auto r = solve_contact_ik<tripod15>(p, S, targets, q0, free);
+  const auto r = solve_contact_ik<tripod15>(tripod15::constants(p), S, targets, q0, free);
   REQUIRE(r.ok());
   CHECK((r.q.head<6>() - q_true.head<6>()).norm() == 0.0);  // the platform did not move
   for (int c = 0; c < 3; ++c) CHECK((generated_foot<tripod15>(p, r.q, c) - targets.segment<3>(3 * c)).norm() <= 1e-12);
@@ -201,7 +201,7 @@ TEST_CASE("damped Newton contact IK reports non-convergence instead of looping",
   const Eigen::Vector3d far(2.0, 0.3, -0.4);
   ContactIkOptions opt;
   opt.max_iterations = 200;
-  const auto r = solve_contact_ik<leg3>(p, 0, far, q0, opt);
+  const auto r = solve_contact_ik<leg3>(leg3::constants(p), 0, far, q0, opt);
   CHECK_FALSE(r.ok());
   CHECK((r.status == ContactIkStatus::stalled || r.status == ContactIkStatus::max_iterations));
   CHECK(r.iterations <= 200);
@@ -210,13 +210,13 @@ TEST_CASE("damped Newton contact IK reports non-convergence instead of looping",
   CHECK(r.error == Approx((far - hip_pitch).norm() - 0.8).epsilon(1e-6));
   // A reachable target with a cap too small to get there.
   opt.max_iterations = 1;
-  const auto capped = solve_contact_ik<leg3>(p, 0, Eigen::Vector3d(0.5, 0.2, -0.5), q0, opt);
+  const auto capped = solve_contact_ik<leg3>(leg3::constants(p), 0, Eigen::Vector3d(0.5, 0.2, -0.5), q0, opt);
   CHECK(capped.status == ContactIkStatus::max_iterations);
   CHECK(capped.iterations == 1);
   CHECK(capped.error > 1e-6);
   // Nothing free: invalid.
   tripodyn::StackedVector<leg3> x(3);
   x << 0.5, 0.2, -0.5;
-  const auto none = solve_contact_ik<leg3>(p, ContactSet<leg3>::all(), x, q0, Eigen::Matrix<int, 3, 1>::Zero());
+  const auto none = solve_contact_ik<leg3>(leg3::constants(p), ContactSet<leg3>::all(), x, q0, Eigen::Matrix<int, 3, 1>::Zero());
   CHECK(none.status == ContactIkStatus::invalid_argument);
 }

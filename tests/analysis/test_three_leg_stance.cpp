@@ -58,7 +58,7 @@ Eigen::Vector3d foot(const M::Params& p, const Vector<M>& q, int c) {
   M::Trig t;
   M::trig(q.data(), t);
   Eigen::Vector3d x;
-  M::contact_position(c, t, q.data(), p, x.data());
+  M::contact_position(c, t, q.data(), M::constants(p), x.data());
   return x;
 }
 
@@ -66,7 +66,7 @@ tripodyn::ContactJacobian<M> jacobian(const M::Params& p, const Vector<M>& q, in
   M::Trig t;
   M::trig(q.data(), t);
   tripodyn::ContactJacobian<M> J;
-  M::contact_jacobian(c, t, q.data(), p, J.data());
+  M::contact_jacobian(c, t, q.data(), M::constants(p), J.data());
   return J;
 }
 
@@ -102,7 +102,7 @@ TEST_CASE("back-leg motion (eq. 3.43-3.46): theta3 linear, foot depth constant, 
 TEST_CASE("the stance keeps all three generated feet on the ground, at rest", "[analysis][stance]") {
   const M::Params p;
   for (const auto& setup : {thesis_set_1(), thesis_set_2()}) {
-    const auto res = three_leg_stance<M>(p, p, setup);
+    const auto res = three_leg_stance<M>(p, M::constants(p), setup);
     REQUIRE(res.ok());
     REQUIRE(res.samples.size() == 41);
     CHECK(res.hc == Approx(setup.theta2_0 == pi / 6 ? 1.5 * (0.12 + 0.1 + 0.4 * std::cos(pi / 6)) : 0.65));
@@ -128,7 +128,7 @@ TEST_CASE("the stance keeps all three generated feet on the ground, at rest", "[
 
 TEST_CASE("three-leg-stance torques satisfy the static equilibrium of the platform", "[analysis][stance]") {
   const M::Params p = massless_legs();
-  const auto res = three_leg_stance<M>(p, p, thesis_set_1());
+  const auto res = three_leg_stance<M>(p, M::constants(p), thesis_set_1());
   REQUIRE(res.ok());
   const double W = 1.0 * g0;
   for (const auto& smp : res.samples) {
@@ -150,7 +150,7 @@ TEST_CASE("three-leg-stance torques satisfy the static equilibrium of the platfo
     M::Trig t;
     M::trig(smp.q.data(), t);
     Vector<M> gq;
-    M::gravity(t, smp.q.data(), p, gq.data());
+    M::gravity(t, smp.q.data(), M::constants(p), gq.data());
     Vector<M> Jtl = Vector<M>::Zero();
     for (int c = 0; c < 3; ++c) Jtl += jacobian(p, smp.q, c).transpose() * th.lambda.segment<3>(3 * c);
     CHECK((Jtl.head<6>() - gq.head<6>()).norm() < 1e-12);
@@ -170,8 +170,8 @@ TEST_CASE("thesis method: leg C torques are eq. 3.87 (sign: motor torque), scale
     s.push = push;
     M::Params p1, p05;
     p05.M = 0.5;
-    const auto r1 = three_leg_stance<M>(p1, p1, s);
-    const auto r05 = three_leg_stance<M>(p05, p05, s);
+    const auto r1 = three_leg_stance<M>(p1, M::constants(p1), s);
+    const auto r05 = three_leg_stance<M>(p05, M::constants(p05), s);
     REQUIRE(r1.ok());
     REQUIRE(r05.ok());
     for (std::size_t n = 0; n < r1.samples.size(); ++n) {
@@ -195,7 +195,7 @@ TEST_CASE("full model: constrained dynamics with the computed torques reproduces
     M::Params p;
     ThreeLegStanceSetup s = thesis_set_1(20);
     s.push = push;
-    const auto res = three_leg_stance<M>(p, p, s);
+    const auto res = three_leg_stance<M>(p, M::constants(p), s);
     REQUIRE(res.ok());
     tripodyn::ConstrainedDynamicsData<M> data;
     int checked = 0;
@@ -208,7 +208,7 @@ TEST_CASE("full model: constrained dynamics with the computed torques reproduces
         tau(0) = -push;  // the external force on the platform centre
         tau.tail<9>() = f->tau;
         const Vector<M> qd = dynamic ? smp.qd : Vector<M>::Zero();
-        const auto r = tripodyn::constrained_dynamics<M>(p, smp.q, qd, tau, ContactSet<M>::all(), data);
+        const auto r = tripodyn::constrained_dynamics<M>(M::constants(p), smp.q, qd, tau, ContactSet<M>::all(), data);
         REQUIRE(r.ok());
         const Vector<M> qdd = dynamic ? smp.qdd : Vector<M>::Zero();
         CHECK((data.qdd - qdd).cwiseAbs().maxCoeff() < 1e-8);
@@ -229,7 +229,7 @@ TEST_CASE("impossible stances are errors with numbers: CoP outside the triangle,
   // Fig. 4.1-4.3 as captioned: h_C = 0.5 m, but foot C is 0.566 m from the platform centre.
   ThreeLegStanceSetup s = thesis_set_1();
   s.hc = 0.5;
-  auto r = three_leg_stance<M>(p, p, s);
+  auto r = three_leg_stance<M>(p, M::constants(p), s);
   CHECK(r.error == StanceError::cop_outside);
   CHECK(r.samples.empty());
   CHECK(r.message.find("t = 0 s") != std::string::npos);
@@ -238,7 +238,7 @@ TEST_CASE("impossible stances are errors with numbers: CoP outside the triangle,
   // Fig. 4.4-4.8 as captioned: h_C = 1 m, beyond the reach of legs A and B.
   s = thesis_set_2();
   s.hc = 1.0;
-  r = three_leg_stance<M>(p, p, s);
+  r = three_leg_stance<M>(p, M::constants(p), s);
   CHECK(r.error == StanceError::foot_unreachable);
   CHECK(r.message.rfind("foot_A: target", 0) == 0);
   CHECK(r.message.find("from the hip-pitch joint, outside the leg's reach [0, 0.8] m at t = 0 s") != std::string::npos);
@@ -246,13 +246,13 @@ TEST_CASE("impossible stances are errors with numbers: CoP outside the triangle,
   s = thesis_set_2();
   s.hc = std::numeric_limits<double>::quiet_NaN();
   s.ab_width = std::numeric_limits<double>::quiet_NaN();
-  r = three_leg_stance<M>(p, p, s);
+  r = three_leg_stance<M>(p, M::constants(p), s);
   CHECK(r.error == StanceError::cop_outside);
   // A knee end angle the leg cannot keep the height with.
   s = thesis_set_1();
   s.theta3_1 = 2.5;
   s.back_leg_only = true;  // (legs A, B would be out of reach first)
-  r = three_leg_stance<M>(p, p, s);
+  r = three_leg_stance<M>(p, M::constants(p), s);
   CHECK(r.error == StanceError::height_unreachable);
   CHECK(r.message.rfind("foot_C:", 0) == 0);
 }
@@ -271,12 +271,12 @@ TEST_CASE("tripod15_rt with default masses is tripod15", "[analysis][stance]") {
   tripodyn::models::tripod15::Trig t15;
   tripodyn::models::tripod15::trig(q.data(), t15);
   Vector<M> a, b;
-  M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), p, a.data());
-  tripodyn::models::tripod15::inverse_dynamics(t15, q.data(), qd.data(), qdd.data(), p15, b.data());
+  M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), M::constants(p), a.data());
+  tripodyn::models::tripod15::inverse_dynamics(t15, q.data(), qd.data(), qdd.data(), tripodyn::models::tripod15::constants(p15), b.data());
   CHECK((a - b).norm() < 1e-12 * b.norm());
   for (int c = 0; c < 3; ++c) {
     Eigen::Vector3d x15;
-    tripodyn::models::tripod15::contact_position(c, t15, q.data(), p15, x15.data());
+    tripodyn::models::tripod15::contact_position(c, t15, q.data(), tripodyn::models::tripod15::constants(p15), x15.data());
     CHECK((foot(p, q, c) - x15).norm() < 1e-14);
   }
 }

@@ -69,10 +69,10 @@ struct ContactIkResult {
 };
 
 /// Puts the contacts of S at `targets` (3|S|, stacked in S's order, world
-/// axes) by moving the coordinates with free(i) != 0, from q0. `k` is what
-/// M's generated functions take for the parameters.
-template <GeneratedModel M, class K>
-ContactIkResult<M> solve_contact_ik(const K& k, ContactSet<M> S, const StackedVector<M>& targets,
+/// axes) by moving the coordinates with free(i) != 0, from q0. `k`: the
+/// model's constants (M::constants(params)).
+template <GeneratedModel M>
+ContactIkResult<M> solve_contact_ik(const typename M::Constants& k, ContactSet<M> S, const StackedVector<M>& targets,
                                     const Vector<M>& q0, const Eigen::Matrix<int, M::nq, 1>& free,
                                     const ContactIkOptions& opt = {}) {
   ContactIkResult<M> res;
@@ -140,8 +140,8 @@ ContactIkResult<M> solve_contact_ik(const K& k, ContactSet<M> S, const StackedVe
 }
 
 /// One contact `contact` to `target`, all coordinates free unless `free` is given.
-template <GeneratedModel M, class K>
-ContactIkResult<M> solve_contact_ik(const K& k, int contact, const Vector3& target, const Vector<M>& q0,
+template <GeneratedModel M>
+ContactIkResult<M> solve_contact_ik(const typename M::Constants& k, int contact, const Vector3& target, const Vector<M>& q0,
                                     const ContactIkOptions& opt = {}) {
   StackedVector<M> x(3);
   x = target;

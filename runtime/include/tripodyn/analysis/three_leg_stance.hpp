@@ -203,8 +203,8 @@ inline double friction_ratio(const Eigen::Matrix<double, 9, 1>& lambda) {
 
 /// Total mass of M (sum over bodies) from its generated gravity vector:
 /// g(q)_z of the platform height coordinate is (Σ m) g.
-template <TripodModel M, class K>
-double tripod_total_mass(const K& k, double gravity) {
+template <TripodModel M>
+double tripod_total_mass(const typename M::Constants& k, double gravity) {
   Vector<M> q = Vector<M>::Zero(), gv;
   typename M::Trig t;
   M::trig(q.data(), t);
@@ -213,10 +213,10 @@ double tripod_total_mass(const K& k, double gravity) {
 }
 
 /// The three-leg-stance analysis (see the file comment). `p` are M's
-/// parameters (masses, lengths are read from it); `k` is what M's generated
-/// functions take for them.
-template <TripodModel M, class K>
-ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const K& k, const ThreeLegStanceSetup& s) {
+/// parameters (masses and lengths are read from them), `k` = M::constants(p).
+template <TripodModel M>
+ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const typename M::Constants& k,
+                                         const ThreeLegStanceSetup& s) {
   using detail::fmt_double;
   ThreeLegStanceResult<M> res;
   const auto fail = [&](StanceError e, std::string msg) {
