@@ -1,7 +1,7 @@
 # The bundled models. Their generated code lives in this (committed) folder:
 # the build regenerates it when a model file or the generator changes, and
 # CI checks that it is up to date (tripodyn-gen --check).
-set(TRIPODYN_MODELS leg3 pendulum2 tripod15 tripod12 semisimple tripod15_rt)
+set(TRIPODYN_MODELS leg3 pendulum2 tripod15 tripod12 semisimple)
 set(TRIPODYN_BUILT_MODELS "")
 foreach(model ${TRIPODYN_MODELS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/models/${model}.yaml)
@@ -12,3 +12,8 @@ foreach(model ${TRIPODYN_MODELS})
   endif()
 endforeach()
 set(TRIPODYN_BUILT_MODELS ${TRIPODYN_BUILT_MODELS} PARENT_SCOPE)
+
+# Variants of the bundled models for parameter studies (models/variants/):
+# generated into the build tree, not committed, not in `tripodyn list`.
+# tripod15_rt = tripod15 with runtime masses (tripodyn torques three-leg).
+tripodyn_add_model(tripodyn_model_tripod15_rt MODEL ${PROJECT_SOURCE_DIR}/models/variants/tripod15_rt.yaml)

@@ -2,7 +2,8 @@
 # for parameter studies such as the three-leg-stance torques at M = 0.5 or with
 # massless legs (tripodyn torques three-leg, docs/three-leg-stance.md). Same
 # robot, same rows as models/tripod15.yaml (tests compare the two); tripod15
-# keeps every parameter baked for speed.
+# keeps every parameter baked for speed. A variant: generated into the build
+# tree (generated/CMakeLists.txt), not committed, not in `tripodyn list`.
 # q1..q3: platform centre position in the world; q4..q6: Z-Y-X Euler angles,
 # platform orientation R = Rz(q4) Ry(q5) Rx(q6); then three legs, each the
 # rows of leg3 with row 0's theta replaced by the leg's placement angle.
