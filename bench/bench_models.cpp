@@ -74,10 +74,11 @@ void contact_jacobians(benchmark::State& st) {
 template <class M>
 void impact_map(benchmark::State& st) {
   auto& w = workspace<M>();
-  static ImpactData<M> data;
+  static Data<M> data;
   const auto S = ContactSet<M>::all();
   for (auto _ : st) {
-    tripodyn::impact_map<M>(w.params, w.q, w.qd, S, 0.0, data);
+    data.invalidate();  // every call computes D, its factorisation and the Jacobians afresh
+    tripodyn::impact_map<M>(data, w.q, w.qd, S, 0.0);
     benchmark::DoNotOptimize(data.qd_plus.data());
     benchmark::ClobberMemory();
   }

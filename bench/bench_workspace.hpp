@@ -22,7 +22,7 @@ struct alignas(64) Workspace {
   alignas(64) typename M::Trig trig_out;       ///< written by the "with trig" calls
   alignas(64) double out[M::nq * M::nq * 2];   ///< the output of any call (room for two nq x nq)
   alignas(64) typename M::Constants params = M::constants(typename M::Params{});  ///< once per parameter set
-  alignas(64) ForwardDynamicsData<M> fd;
+  alignas(64) Data<M> fd;  ///< the runtime's workspace (default parameters)
   alignas(64) LinearizationData<M> linearization;
 };
 
@@ -87,13 +87,15 @@ struct Emitted {
 /// The runtime's forward dynamics (trig, D and h, factorisation, solve).
 template <class M>
 void runtime_forward_dynamics(Workspace<M>& w) {
-  tripodyn::forward_dynamics<M>(w.params, w.q, w.qd, w.tau, w.fd);
+  w.fd.invalidate();  // every call computes D and its factorisation afresh (no reuse at the same q)
+  tripodyn::forward_dynamics<M>(w.fd, w.q, w.qd, w.tau);
 }
 
 /// The runtime's linearised forward dynamics (A, B at a state).
 template <class M>
 void runtime_linearized_forward_dynamics(Workspace<M>& w) {
-  tripodyn::linearized_forward_dynamics<M>(w.params, w.q, w.qd, w.tau, w.linearization);
+  w.fd.invalidate();  // no reuse at the same q
+  tripodyn::linearized_forward_dynamics<M>(w.fd, w.q, w.qd, w.tau, w.linearization);
 }
 
 }  // namespace tripodyn::bench

@@ -200,14 +200,14 @@ class TorquesCommand final : public Command {
     double cd_qdd = 0.0, cd_lambda = 0.0;
     int cd_checked = 0;
     if (!s.back_leg_only && massive_legs) {
-      ConstrainedDynamicsData<Model> data;
+      Data<Model> data(p);
       const auto S = ContactSet<Model>::all();
       for (const auto& smp : res.samples) {
         if (!smp.full_dynamic.valid) continue;
         Vector<Model> tau = Vector<Model>::Zero();
         tau(0) = -s.push;
         tau.tail<9>() = smp.full_dynamic.tau;
-        const auto r = constrained_dynamics<Model>(k, smp.q, smp.qd, tau, S, data);
+        const auto r = constrained_dynamics<Model>(data, smp.q, smp.qd, tau, S);
         if (!r.ok()) continue;
         cd_qdd = std::fmax(cd_qdd, (data.qdd - smp.qdd).cwiseAbs().maxCoeff() / std::fmax(1.0, smp.qdd.cwiseAbs().maxCoeff()));
         cd_lambda = std::fmax(cd_lambda, (data.lambda - smp.full_dynamic.lambda).cwiseAbs().maxCoeff() /

@@ -15,6 +15,7 @@
 
 #include "model_registry.hpp"
 #include "tripodyn/contacts.hpp"
+#include "tripodyn/data.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/impact.hpp"
 #include "tripodyn/model_concept.hpp"
@@ -97,7 +98,7 @@ class ModelAdapter final : public Model {
 
   SimulationOutcome simulate(const ParameterValues& pv, const SimulationRequest& req,
                              const SimulationObserver& observe) const override {
-    const typename M::Constants consts = M::constants(params(pv));
+    auto data = std::make_unique<Data<M>>(params(pv));  // large for tripod15: on the heap, once per run
     SimulationOptions opt;
     switch (req.integrator) {
       case IntegratorKind::euler:
@@ -119,7 +120,7 @@ class ModelAdapter final : public Model {
     const auto obs = [&observe](double t, const Vec& q, const Vec& qd, double E) {
       observe(t, q.data(), qd.data(), E);
     };
-    const SimulationResult<M> r = tripodyn::simulate<M>(consts, q0, qd0, tau, 0.0, req.t_end, obs, opt);
+    const SimulationResult<M> r = tripodyn::simulate<M>(*data, q0, qd0, tau, 0.0, req.t_end, obs, opt);
     SimulationOutcome o;
     o.ok = r.ok();
     o.invalid_argument = r.status == Status::invalid_argument;
@@ -135,15 +136,14 @@ class ModelAdapter final : public Model {
   }
 
   ImpactOutcome impact(const ParameterValues& pv, const ImpactRequest& req) const override {
-    const typename M::Constants consts = M::constants(params(pv));
     const Vec q = fixed(req.q), qd = fixed(req.qd);
     ContactSet<M> candidates;
     for (int k : req.contacts) candidates.insert(k);
     ImpactOptions opt;
     opt.restitution = req.e;
-    for (std::size_t i = 0; i < permanent_.size(); ++i) opt.permanent_stance.bits |= 1u << (M::n_contacts + i);
-    auto data = std::make_unique<ImpactData<M>>();
-    const ImpactResult<M> r = resolve_impact<M>(consts, q, qd, candidates, *data, opt);
+    for (std::size_t i = 0; i < permanent_.size(); ++i) opt.pinned.bits |= 1u << (M::n_contacts + i);
+    auto data = std::make_unique<Data<M>>(params(pv));
+    const ImpactResult<M> r = resolve_impact<M>(*data, q, qd, candidates, opt);
     ImpactOutcome o;
     o.ok = r.ok();
     o.status = to_string(r.status);

@@ -197,7 +197,7 @@ TEST_CASE("full model: constrained dynamics with the computed torques reproduces
     s.push = push;
     const auto res = three_leg_stance<M>(p, M::constants(p), s);
     REQUIRE(res.ok());
-    tripodyn::ConstrainedDynamicsData<M> data;
+    tripodyn::Data<M> data(p);
     int checked = 0;
     for (const auto& smp : res.samples) {
       for (const auto* f : {&smp.full_static, &smp.full_dynamic}) {
@@ -208,7 +208,7 @@ TEST_CASE("full model: constrained dynamics with the computed torques reproduces
         tau(0) = -push;  // the external force on the platform centre
         tau.tail<9>() = f->tau;
         const Vector<M> qd = dynamic ? smp.qd : Vector<M>::Zero();
-        const auto r = tripodyn::constrained_dynamics<M>(M::constants(p), smp.q, qd, tau, ContactSet<M>::all(), data);
+        const auto r = tripodyn::constrained_dynamics<M>(data, smp.q, qd, tau, ContactSet<M>::all());
         REQUIRE(r.ok());
         const Vector<M> qdd = dynamic ? smp.qdd : Vector<M>::Zero();
         CHECK((data.qdd - qdd).cwiseAbs().maxCoeff() < 1e-8);

@@ -119,14 +119,15 @@ void check_linearization(unsigned seed) {
   States<M> s(seed);
   const ComplexStep<M, CS> cs;
   LinearizationData<M> data;
+  Data<M> fd;  // default parameters, as cs.p
   using CVec = typename ComplexStep<M, CS>::CVec;
   constexpr int n = M::nq;
   for (int trial = 0; trial < 10; ++trial) {
     const Vec<M> q = s.q(), qd = s.qd(), tau = s.qd();
-    REQUIRE(linearized_forward_dynamics<M>(cs.p, q, qd, tau, data).ok());
+    REQUIRE(linearized_forward_dynamics<M>(fd, q, qd, tau, data).ok());
     const CVec qc = cs.complex(q), qdc = cs.complex(qd), tauc = cs.complex(tau);
     INFO("trial " << trial);
-    CHECK(rel_err(data.fd.qdd, Vec<M>(cs.qdd(qc, qdc, tauc).real())) < 1e-12);
+    CHECK(rel_err(fd.qdd, Vec<M>(cs.qdd(qc, qdc, tauc).real())) < 1e-12);
     CHECK(data.A.template topLeftCorner<n, n>().isZero(0.0));
     CHECK(data.A.template topRightCorner<n, n>().isIdentity(0.0));
     CHECK(data.B.template topRows<n>().isZero(0.0));

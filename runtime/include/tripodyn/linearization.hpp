@@ -36,7 +36,6 @@ concept DifferentiableModel = GeneratedModel<M> && requires(const typename M::Tr
 template <DifferentiableModel M>
 struct LinearizationData {
   static constexpr int n = M::nq;
-  ForwardDynamicsData<M> fd;                       ///< q̈ and the factorisation of D at the state
   Matrix<M> dtau_dq = Matrix<M>::Zero();           ///< ∂τ/∂q of inverse dynamics at (q, q̇, q̈)
   Matrix<M> dtau_dqd = Matrix<M>::Zero();          ///< ∂τ/∂q̇
   Matrix<M> dqdd_dq = Matrix<M>::Zero();           ///< ∂q̈/∂q = −D⁻¹ ∂τ/∂q
@@ -46,28 +45,29 @@ struct LinearizationData {
   Eigen::Matrix<double, 2 * n, n> B = Eigen::Matrix<double, 2 * n, n>::Zero();          ///< ∂(q̇, q̈)/∂τ
 };
 
-/// Forward dynamics at (q, q̇, τ) and its linearisation into data.A, data.B
-/// (data.fd.qdd holds q̈). A singular mass matrix is returned as in
+/// Forward dynamics at (q, q̇, τ) on `fd` (fd.qdd holds q̈; D and its
+/// factorisation are reused if fd holds them for q) and its linearisation
+/// into data.A, data.B. A singular mass matrix is returned as in
 /// forward_dynamics, with A and B set to NaN.
 template <DifferentiableModel M>
-ForwardDynamicsResult linearized_forward_dynamics(const typename M::Constants& k, const Vector<M>& q,
-                                                  const Vector<M>& qd, const Vector<M>& tau,
-                                                  LinearizationData<M>& data, const PivotOptions& opt = {}) {
+ForwardDynamicsResult linearized_forward_dynamics(Data<M>& fd, const Vector<M>& q, const Vector<M>& qd,
+                                                  const Vector<M>& tau, LinearizationData<M>& data,
+                                                  const PivotOptions& opt = {}) {
   constexpr int n = M::nq;
-  const ForwardDynamicsResult info = forward_dynamics<M>(k, q, qd, tau, data.fd, opt);
+  const ForwardDynamicsResult info = forward_dynamics<M>(fd, q, qd, tau, opt);
   if (!info.ok()) {
     data.A.setConstant(std::numeric_limits<double>::quiet_NaN());
     data.B.setConstant(std::numeric_limits<double>::quiet_NaN());
     return info;
   }
-  M::inverse_dynamics_derivatives(data.fd.trig, q.data(), qd.data(), data.fd.qdd.data(), k, data.dtau_dq.data(),
+  M::inverse_dynamics_derivatives(fd.trig, q.data(), qd.data(), fd.qdd.data(), fd.constants(), data.dtau_dq.data(),
                                   data.dtau_dqd.data());
   data.dqdd_dq = -data.dtau_dq;
-  data.fd.factor.solve_in_place(data.dqdd_dq);
+  fd.factor.solve_in_place(data.dqdd_dq);
   data.dqdd_dqd = -data.dtau_dqd;
-  data.fd.factor.solve_in_place(data.dqdd_dqd);
+  fd.factor.solve_in_place(data.dqdd_dqd);
   data.dqdd_dtau.setIdentity();
-  data.fd.factor.solve_in_place(data.dqdd_dtau);
+  fd.factor.solve_in_place(data.dqdd_dtau);
   data.A.template topLeftCorner<n, n>().setZero();
   data.A.template topRightCorner<n, n>().setIdentity();
   data.A.template bottomLeftCorner<n, n>() = data.dqdd_dq;

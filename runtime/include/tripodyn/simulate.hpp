@@ -130,11 +130,9 @@ bool all_finite(const std::array<double, N>& x) noexcept {
 /// Shared by the right-hand side (odeint copies systems by value) and the loop.
 template <GeneratedModel M>
 struct OdeContext {
-  const typename M::Constants* k = nullptr;
+  Data<M>* data = nullptr;  ///< one workspace: a check at the state of the last evaluation reuses its factorisation
   const Vector<M>* tau = nullptr;
   PivotOptions pivot{};
-  ForwardDynamicsData<M> rhs_data;
-  ForwardDynamicsData<M> check_data;
   std::size_t evaluations = 0;
   bool failed = false;
   Status fail_status = Status::ok;
@@ -150,7 +148,7 @@ struct OdeContext {
   }
   FactorizationInfo check(const OdeState<M>& x) {
     const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
-    return factorize_mass_matrix<M>(*k, q, check_data, pivot);
+    return factorize_mass_matrix<M>(*data, q, pivot);
   }
 };
 
@@ -161,15 +159,15 @@ struct OdeRhs {
     ++ctx->evaluations;
     const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
     const Vector<M> qd = Eigen::Map<const Vector<M>>(x.data() + M::nq);
-    const FactorizationInfo info = forward_dynamics<M>(*ctx->k, q, qd, *ctx->tau, ctx->rhs_data, ctx->pivot);
-    if (!info.ok() || !ctx->rhs_data.qdd.allFinite() || !qd.allFinite()) {
+    const FactorizationInfo info = forward_dynamics<M>(*ctx->data, q, qd, *ctx->tau, ctx->pivot);
+    if (!info.ok() || !ctx->data->qdd.allFinite() || !qd.allFinite()) {
       ctx->fail(info.ok() ? Status::non_finite_state : info.status, t, info.pivot_index);
       dxdt.fill(0.0);
       return;
     }
     for (int k = 0; k < M::nq; ++k) {
       dxdt[static_cast<std::size_t>(k)] = x[static_cast<std::size_t>(M::nq + k)];
-      dxdt[static_cast<std::size_t>(M::nq + k)] = ctx->rhs_data.qdd(k);
+      dxdt[static_cast<std::size_t>(M::nq + k)] = ctx->data->qdd(k);
     }
   }
 };
@@ -250,10 +248,10 @@ DipResult<M> resolve_dip(OdeContext<M>& ctx, Step&& step, double ta, OdeState<M>
 }
 
 template <class Obs, GeneratedModel M>
-bool call_observer(Obs& obs, double t, const OdeState<M>& x, const typename M::Constants& k) {
+bool call_observer(Obs& obs, double t, const OdeState<M>& x, Data<M>& data) {
   const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
   const Vector<M> qd = Eigen::Map<const Vector<M>>(x.data() + M::nq);
-  const double E = mechanical_energy<M>(k, q, qd);
+  const double E = mechanical_energy<M>(data, q, qd);
   using R = std::invoke_result_t<Obs&, double, const Vector<M>&, const Vector<M>&, double>;
   if constexpr (std::is_convertible_v<R, bool>) {
     return static_cast<bool>(obs(t, q, qd, E));
@@ -270,9 +268,8 @@ bool call_observer(Obs& obs, double t, const OdeState<M>& x, const typename M::C
 /// an observer returning bool stops the run by returning false. Stops with
 /// a non-ok status at a singular or non-finite state (see the file comment).
 template <GeneratedModel M, class Observer = NoObserver>
-SimulationResult<M> simulate(const typename M::Constants& k, const Vector<M>& q0, const Vector<M>& qd0,
-                             const Vector<M>& tau, double t0, double t1, Observer&& observe = {},
-                             const SimulationOptions& opt = {}) {
+SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, const Vector<M>& tau,
+                             double t0, double t1, Observer&& observe = {}, const SimulationOptions& opt = {}) {
   namespace odeint = boost::numeric::odeint;
   using State = detail::OdeState<M>;
   SimulationResult<M> res;
@@ -286,7 +283,7 @@ SimulationResult<M> simulate(const typename M::Constants& k, const Vector<M>& q0
     return res;
   }
   detail::OdeContext<M> ctx;
-  ctx.k = &k;
+  ctx.data = &data;
   ctx.tau = &tau;
   ctx.pivot.relative_tolerance = opt.relative_pivot_tolerance;
   const detail::OdeRhs<M> rhs{&ctx};
@@ -321,7 +318,7 @@ SimulationResult<M> simulate(const typename M::Constants& k, const Vector<M>& q0
   };
   const auto observe_at = [&](double t, const State& s) {
     ++res.observations;
-    return detail::call_observer<std::remove_reference_t<Observer>, M>(observe, t, s, k);
+    return detail::call_observer<std::remove_reference_t<Observer>, M>(observe, t, s, data);
   };
 
   // The initial state.
