@@ -146,21 +146,31 @@ TEST_CASE("a different q, tolerance or parameter set recomputes the q-terms", "[
 }
 
 TEST_CASE("simulate: the check at an accepted state reuses the step's factorisation", "[data]") {
-  // dopri5 evaluates its last stage at the step's end state (FSAL), and the
-  // fixed-step methods check the state the next step starts from: with one
-  // Data, these checks need no factorisation of their own.
+  // Without zooming, the run asks for a factorisation at every evaluation
+  // of the right-hand side and at every checked state. Euler and RK4 check
+  // x_{n+1}, then evaluate their first stage there: with one Data that
+  // stage reuses the check's factorisation, so every state is factorised
+  // once. dopri5 evaluates its last stage at the step's end state (FSAL),
+  // which the check at the step end then reuses.
   for (Integrator i : {Integrator::euler, Integrator::rk4, Integrator::dopri5}) {
     Data<P2> data;
     SimulationOptions o;
     o.integrator = i;
-    o.dt = 1e-2;
+    o.dt = i == Integrator::dopri5 ? 0.25 : 1e-2;  // dopri5: several steps per output
+    o.resolve_pivot_dips = false;
     const auto r = simulate<P2>(data, Vector<P2>(1.0, 0.5), Vector<P2>(0.0, 2.0), Vector<P2>::Zero(), 0.0, 1.0,
                                 NoObserver{}, o);
     REQUIRE(r.ok());
-    const std::size_t checks_and_evaluations = r.rhs_evaluations + r.steps + 1;  // + the initial check
-    std::printf("simulate %s: %zu evaluations + %zu checks, %zu factorisations (%zu saved)\n", to_string(i),
-                r.rhs_evaluations, r.steps + 1, data.evaluations.factorizations,
-                checks_and_evaluations - data.evaluations.factorizations);
-    CHECK(data.evaluations.factorizations < checks_and_evaluations);
+    const std::size_t f = data.evaluations.factorizations;
+    std::printf("simulate %s: %zu steps, %zu evaluations, %zu outputs: %zu factorisations\n", to_string(i), r.steps,
+                r.rhs_evaluations, r.observations, f);
+    if (i == Integrator::dopri5) {
+      // Asked for: evaluations + outputs + up to one step-end check per step.
+      CHECK(r.steps > r.observations);
+      CHECK(f <= r.rhs_evaluations + r.observations);
+    } else {
+      // Asked for: evaluations + steps + 1 (checks); done: one per state and per later stage.
+      CHECK(f == r.rhs_evaluations + 1);
+    }
   }
 }

@@ -105,9 +105,22 @@ TEST_CASE("the passive rod falling through d = 0 stops at the singularity", "[si
   // in d and a stepper would go on to d < 0 unless stopped.
   const double t_star = std::sqrt(2.0 / kP.g);
   for (Integrator i : {Integrator::euler, Integrator::rk4, Integrator::dopri5}) {
-    EnergyTracker E;
+    double last_seen = -1.0, max_seen = -1.0;
+    bool in_order = true;
+    EnergyTracker tracker;
+    const auto E = [&](double t, const Vector<P2>& q, const Vector<P2>& qd, double energy) {
+      in_order = in_order && t > last_seen;
+      last_seen = t;
+      max_seen = std::fmax(max_seen, t);
+      tracker(t, q, qd, energy);
+    };
     const auto r = simulate<P2>(data, Vector<P2>(1.0, 0.0), Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 1.0, E, options(i, 1e-3));
     INFO(to_string(i) << ": " << r.reason << " at " << r.t_event);
+    // Confirmed samples only: the observer saw every output before the event, none at or after it.
+    CHECK(in_order);
+    CHECK(max_seen < r.t_event);
+    CHECK(max_seen >= r.t_event - 1e-3 - 1e-12);
+    CHECK(r.observations == static_cast<std::size_t>(std::floor(max_seen / 1e-3 + 0.5)) + 1);
     CHECK(r.status == Status::singular_mass_matrix);
     CHECK(r.pivot_index == 1);
     CHECK(r.t_event == Approx(t_star).margin(1.5e-3));
