@@ -165,9 +165,10 @@ TEST_CASE("simulate: the check at an accepted state reuses the step's factorisat
     std::printf("simulate %s: %zu steps, %zu evaluations, %zu outputs: %zu factorisations\n", to_string(i), r.steps,
                 r.rhs_evaluations, r.observations, f);
     if (i == Integrator::dopri5) {
-      // Asked for: evaluations + outputs + up to one step-end check per step.
-      CHECK(r.steps > r.observations);
-      CHECK(f <= r.rhs_evaluations + r.observations);
+      // Asked for: evaluations + outputs + one step-end check per step (all
+      // but the step clipped to t1 and the like are reused).
+      CHECK(r.steps > 10 * r.observations);
+      CHECK(f < r.rhs_evaluations + r.observations + r.steps / 10);
     } else {
       // Asked for: evaluations + steps + 1 (checks); done: one per state and per later stage.
       CHECK(f == r.rhs_evaluations + 1);
