@@ -14,6 +14,18 @@ endif()
 
 option(TRIPODYN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRIPODYN_BUILD_BENCH "Build the Google Benchmark programs" ON)
+option(TRIPODYN_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies TRIPODYN_SANITIZE)" OFF)
+option(TRIPODYN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" ${TRIPODYN_FUZZ})
+
+if(TRIPODYN_SANITIZE)
+  # Every UB report is an error. EIGEN_MALLOC_ALREADY_ALIGNED: the system
+  # KDL library frees Eigen matrices with plain free(); without it ASan sees
+  # Eigen's aligned free of a plain malloc as a heap-buffer-overflow.
+  # scripts/lsan.supp holds the one known leak (libcln's, at exit).
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_link_options(-fsanitize=address,undefined)
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TripodynDependencies)
@@ -29,4 +41,7 @@ if(TRIPODYN_BUILD_TESTS)
 endif()
 if(TRIPODYN_BUILD_BENCH)
   add_subdirectory(bench)
+endif()
+if(TRIPODYN_FUZZ)
+  add_subdirectory(fuzz)
 endif()

@@ -9,19 +9,25 @@ file(READ ${TRIPODYN_SINCOS_KERNEL} TRIPODYN_SINCOS_KERNEL_TEXT)
 configure_file(src/sincos_kernel.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp @ONLY)
 add_library(tripodyn_gen_lib STATIC
   src/model_parser.cpp
+  src/model_names.cpp
+  src/yaml_limits.cpp
+  src/yaml_positions.cpp
+  src/expression_reader.cpp
+  src/section_readers.cpp
+  src/model_checks.cpp
   src/symbolic_tree.cpp
   src/program.cpp
   src/forward_motion.cpp
   src/inverse_dynamics.cpp
   src/mass_matrix.cpp
   src/coriolis_matrix.cpp
-  src/dynamics_derivatives.cpp
   src/energy.cpp
   src/contact_terms.cpp
   src/derive.cpp
   src/expression_graph.cpp
   src/emit_cpp.cpp
   src/text_files.cpp
+  src/output_checks.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp)
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)

@@ -1,9 +1,13 @@
-// Atomic output files and unified diffs.
+// Atomic output files (one or all), checks of output paths, and unified diffs.
 
 #include "tripodyn/gen/text_files.hpp"
 
+#include <climits>
+#include <filesystem>
+#include <sys/stat.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
@@ -31,6 +35,121 @@ void write_file_atomically(const std::string& path, const std::string& text) {
     std::remove(tmp.c_str());
     throw std::runtime_error("cannot rename " + tmp + " to " + path + ": " + why);
   }
+}
+
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files) {
+  std::vector<std::string> temporaries;
+  auto remove_temporaries = [&] {
+    for (const auto& t : temporaries) std::remove(t.c_str());
+  };
+  std::vector<std::pair<std::string, std::string>> changed;  // a file already holding its text is left alone
+  for (const auto& f : files)
+    if (read_file(f.first) != f.second) changed.push_back(f);
+  for (const auto& [path, text] : changed) {
+    const std::string tmp = path + ".tmp." + std::to_string(::getpid());
+    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
+    if (!out) {
+      const std::string why = std::strerror(errno);
+      remove_temporaries();
+      throw std::runtime_error("cannot write " + tmp + ": " + why);
+    }
+    temporaries.push_back(tmp);
+    out << text;
+    out.flush();
+    out.close();
+    if (!out) {
+      const std::string why = std::strerror(errno);
+      remove_temporaries();
+      throw std::runtime_error("cannot write " + tmp + ": " + why);
+    }
+  }
+  for (std::size_t i = 0; i < changed.size(); ++i) {
+    if (std::rename(temporaries[i].c_str(), changed[i].first.c_str()) != 0) {
+      const std::string why = std::strerror(errno);
+      for (std::size_t j = i; j < temporaries.size(); ++j) std::remove(temporaries[j].c_str());
+      throw std::runtime_error("cannot rename " + temporaries[i] + " to " + changed[i].first + ": " + why);
+    }
+  }
+}
+
+namespace {
+// A name component longer than the file system takes, or a path longer than PATH_MAX.
+std::string name_length_problem(const std::filesystem::path& p) {
+  if (p.native().size() >= PATH_MAX) return "the path is too long (" + std::to_string(p.native().size()) + " characters)";
+  for (const auto& part : p)
+    if (part.native().size() > NAME_MAX)
+      return "the name '" + part.native().substr(0, 40) + "...' is too long for the file system (" +
+             std::to_string(part.native().size()) + " characters; at most " + std::to_string(NAME_MAX) + ")";
+  return "";
+}
+}  // namespace
+
+std::string output_folder_problem(const std::string& dir) {
+  namespace fs = std::filesystem;
+  if (dir.empty()) return "the folder name is empty";
+  const fs::path p(dir);
+  if (auto why = name_length_problem(p); !why.empty()) return why;
+  std::error_code ec;
+  // the folder itself, or the nearest part of it that exists, must be a writable folder
+  fs::path existing = p;
+  while (!existing.empty() && !fs::exists(existing, ec)) {
+    if (fs::is_symlink(fs::symlink_status(existing, ec))) return existing.string() + " is a dangling symbolic link";
+    existing = existing.has_parent_path() && existing.parent_path() != existing ? existing.parent_path() : fs::path();
+  }
+  if (existing.empty()) existing = ".";
+  if (!fs::is_directory(existing, ec)) return existing.string() + " exists and is not a folder";
+  if (::access(existing.c_str(), W_OK | X_OK) != 0) return "cannot write into " + existing.string() + ": " + std::strerror(errno);
+  return "";
+}
+
+std::string output_file_problem(const std::string& path) {
+  namespace fs = std::filesystem;
+  if (auto why = name_length_problem(path); !why.empty()) return why;
+  std::error_code ec;
+  const auto st = fs::status(path, ec);
+  if (fs::exists(st) && !fs::is_regular_file(st)) return path + " exists and is not a regular file";
+  return "";
+}
+
+std::optional<std::size_t> non_finite_number(const std::string& cpp) {
+  auto ident = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (std::size_t i = 0; i < cpp.size();) {
+    if (cpp.compare(i, 2, "//") == 0) {
+      i = cpp.find('\n', i);
+      if (i == std::string::npos) break;
+      continue;
+    }
+    if (cpp.compare(i, 2, "/*") == 0) {
+      i = cpp.find("*/", i + 2);
+      if (i == std::string::npos) break;
+      i += 2;
+      continue;
+    }
+    if (cpp[i] == '"' || cpp[i] == '\'') {
+      const char quote = cpp[i++];
+      while (i < cpp.size() && cpp[i] != quote) i += cpp[i] == '\\' ? 2 : 1;
+      ++i;
+      continue;
+    }
+    if (ident(cpp[i])) {
+      std::size_t end = i;
+      while (end < cpp.size() && ident(cpp[end])) ++end;
+      const std::string token = cpp.substr(i, end - i);
+      const bool member = (i >= 1 && cpp[i - 1] == '.') || (i >= 2 && cpp.compare(i - 2, 2, "::") == 0);  // std::nan
+      if (!member && (token == "inf" || token == "nan")) return i;
+      i = end;
+      continue;
+    }
+    ++i;
+  }
+  return std::nullopt;
+}
+
+std::string comment_safe(std::string text) {
+  for (auto& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  while (!text.empty() && (text.back() == '\\' || text.back() == ' ')) text.pop_back();
+  return text;
 }
 
 std::optional<std::string> read_file(const std::string& path) {

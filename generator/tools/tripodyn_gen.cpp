@@ -11,10 +11,12 @@
 #include <chrono>
 #include <filesystem>
 #include <iostream>
+#include <map>
 
 #include "tripodyn/gen/derive.hpp"
 #include "tripodyn/gen/emit_cpp.hpp"
 #include "tripodyn/gen/model_parser.hpp"
+#include "tripodyn/gen/output_checks.hpp"
 #include "tripodyn/gen/text_files.hpp"
 
 namespace fs = std::filesystem;
@@ -41,20 +43,58 @@ int main(int argc, char** argv) {
     std::cerr << "tripodyn-gen: give -o DIR (write) or --check DIR (compare)\n";
     return 2;
   }
+  // All or nothing: every output path is checked before anything is derived,
+  // every file is generated into memory, and the files are renamed into
+  // place only when all of them have been written.
+  if (!out_dir.empty()) {
+    if (const std::string why = output_folder_problem(out_dir); !why.empty()) {
+      std::cerr << "tripodyn-gen: -o " << comment_safe(out_dir) << ": " << why << "\n";
+      return 2;
+    }
+  }
+  for (const auto& path : models) {
+    // the file name goes into a comment of the generated code
+    const std::string shown = fs::path(path).filename().string();
+    if (comment_safe(shown) != shown) {
+      std::cerr << comment_safe(path) << ": error: the file name holds a control character or ends in a backslash\n";
+      return 2;
+    }
+  }
 
   // Parse every model first: a mistake in any file means nothing is written.
   std::vector<ModelSpec> specs;
   bool bad = false;
-  for (const auto& path : models) {
-    ParseResult r = parse_model_file(path);
+  std::map<std::string, std::size_t> first_with_name;  // model name -> index in models
+  for (std::size_t i = 0; i < models.size(); ++i) {
+    ParseResult r = parse_model_file(models[i]);
     for (const auto& d : r.diagnostics) std::cerr << d.format() << "\n";
     if (!r.model) {
       bad = true;
       continue;
     }
+    const auto [first, inserted] = first_with_name.emplace(r.model->name, i);
+    if (!inserted) {
+      std::cerr << Diagnostic{models[i], r.model->name_where.line, r.model->name_where.column,
+                              "model '" + r.model->name + "' is also the model of " + models[first->second] +
+                                  " (both would write " + r.model->name + ".hpp and " + r.model->name + ".cpp)"}
+                       .format()
+                << "\n";
+      bad = true;
+    }
     specs.push_back(std::move(*r.model));
   }
   if (bad) return 2;
+  std::vector<std::pair<std::string, std::string>> outputs;  // path -> text, in the order written
+  if (!out_dir.empty()) {
+    for (const auto& spec : specs)
+      for (const std::string ext : {".hpp", ".cpp"}) {
+        const std::string path = (fs::path(out_dir) / (spec.name + ext)).string();
+        if (const std::string why = output_file_problem(path); !why.empty()) {
+          std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
+          return 2;
+        }
+      }
+  }
 
   int status = 0;
   try {
@@ -65,6 +105,12 @@ int main(int argc, char** argv) {
         if (!quiet) std::cerr << fmt::format("tripodyn-gen: {}: {:<48} {:7.3f} s\n", spec.name, stage, s);
       };
       const DerivedModel model = derive(spec, progress);
+      if (const std::string why = non_finite_output(model); !why.empty()) {
+        std::cerr << models[i] << ": error: the dynamics of model '" << spec.name
+                  << "' are not finite in double precision at the default parameters (the values are too large or too small): "
+                  << why << "\n";
+        return 2;
+      }
       const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string(), progress);
       const auto t2 = std::chrono::steady_clock::now();
       if (!quiet) {
@@ -75,6 +121,14 @@ int main(int argc, char** argv) {
       const std::vector<std::pair<std::string, const std::string*>> files = {{emitted.header_name, &emitted.header},
                                                                               {emitted.source_name, &emitted.source}};
       for (const auto& [name, text] : files) {
+        if (const auto at = non_finite_number(*text)) {
+          const std::size_t line_start = text->rfind('\n', *at) + 1;  // npos + 1 == 0
+          const std::size_t line_end = text->find('\n', *at);
+          std::cerr << models[i] << ": error: the dynamics of model '" << spec.name
+                    << "' hold a number that is not finite in double precision (the values are too large or too small), in "
+                    << name << ": " << text->substr(line_start, std::min<std::size_t>(line_end - line_start, 160)) << "\n";
+          return 2;
+        }
         if (!check_dir.empty()) {
           const fs::path committed = fs::path(check_dir) / name;
           const auto current = read_file(committed.string());
@@ -87,10 +141,13 @@ int main(int argc, char** argv) {
             status = 1;
           }
         } else {
-          fs::create_directories(out_dir);
-          write_file_atomically((fs::path(out_dir) / name).string(), *text);
+          outputs.emplace_back((fs::path(out_dir) / name).string(), *text);
         }
       }
+    }
+    if (!out_dir.empty()) {
+      fs::create_directories(out_dir);
+      write_files_atomically(outputs);
     }
   } catch (const std::exception& e) {
     std::cerr << "tripodyn-gen: internal error: " << e.what() << "\n";

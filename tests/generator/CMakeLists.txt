@@ -4,6 +4,9 @@
 #                                diagnostics in <name>.expected), through the
 #                                library and through the tripodyn-gen binary;
 #                                positive tests on models/*.yaml
+#   tripodyn_hostile_input_tests extremes, name rules, all-or-nothing output of
+#                                tripodyn-gen (issue 10)
+#   tripodyn_limits_tests        each limit of the format: at it accepted, one beyond refused
 #   tripodyn_determinism_tests   byte-identical output across processes, and
 #                                tripodyn-gen --check on the committed generated/
 # Both run the binary, so they depend on it and get its path at compile time.
@@ -19,6 +22,16 @@ tripodyn_add_test(tripodyn_model_parser_tests
   SOURCES test_model_parser.cpp
   LIBS tripodyn_gen_lib)
 runs_the_generator(tripodyn_model_parser_tests)
+
+tripodyn_add_test(tripodyn_hostile_input_tests
+  SOURCES test_hostile_input.cpp
+  LIBS tripodyn_gen_lib)
+runs_the_generator(tripodyn_hostile_input_tests)
+
+tripodyn_add_test(tripodyn_limits_tests
+  SOURCES test_limits.cpp
+  LIBS tripodyn_gen_lib)
+runs_the_generator(tripodyn_limits_tests)
 
 tripodyn_add_test(tripodyn_determinism_tests
   SOURCES test_determinism.cpp)

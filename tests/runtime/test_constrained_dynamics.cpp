@@ -12,13 +12,13 @@ using P2 = closed_form_pendulum2;
 TEST_CASE("constrained dynamics satisfies the KKT equations of thesis eq. 2.5", "[constrained]") {
   StateSampler<T12> s(31);
   const T12::Params p{};
-  Data<T12> data(p);
+  ConstrainedDynamicsData<T12> data;
   const ContactSet<T12> sets[] = {ContactSet<T12>{}, ContactSet<T12>::of({0}), ContactSet<T12>::of({1, 2}),
                                   ContactSet<T12>::all()};
   for (int trial = 0; trial < 5; ++trial) {
     const Vector<T12> q = s.q(), qd = s.qd(), tau = s.qd();
     for (const auto S : sets) {
-      const auto res = constrained_dynamics<T12>(data, q, qd, tau, S);
+      const auto res = constrained_dynamics<T12>(p, q, qd, tau, S, data);
       REQUIRE(res.ok());
       const Matrix<T12> D = mass_matrix_at<T12>(p, q);
       const Vector<T12> h = nonlinear_effects_at<T12>(p, q, qd);
@@ -47,8 +47,9 @@ TEST_CASE("constrained dynamics satisfies the KKT equations of thesis eq. 2.5", 
 
 TEST_CASE("a resting point mass: the contact force carries its weight", "[constrained]") {
   const PM::Params p{9.81, 2.0};
-  Data<PM> data(p);
-  const auto res = constrained_dynamics<PM>(data, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>::Zero(), Vector<PM>::Zero(), ContactSet<PM>::from_names({"mass"}));
+  ConstrainedDynamicsData<PM> data;
+  const auto res = constrained_dynamics<PM>(p, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>::Zero(), Vector<PM>::Zero(),
+                                            ContactSet<PM>::from_names({"mass"}), data);
   REQUIRE(res.ok());
   CHECK(data.qdd.norm() <= 1e-14);
   CHECK(data.force(0).isApprox(Vector3(0, 0, 2.0 * 9.81)));
@@ -56,8 +57,9 @@ TEST_CASE("a resting point mass: the contact force carries its weight", "[constr
 }
 
 TEST_CASE("singular KKT: two identical contacts are reported", "[constrained]") {
-  Data<PM> data;
-  const auto res = constrained_dynamics<PM>(data, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>(0.3, 0.0, -1.0), Vector<PM>::Zero(), ContactSet<PM>::all());
+  ConstrainedDynamicsData<PM> data;
+  const auto res = constrained_dynamics<PM>(PM::Params{}, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>(0.3, 0.0, -1.0),
+                                            Vector<PM>::Zero(), ContactSet<PM>::all(), data);
   CHECK(res.status == Status::singular_contact_constraints);
   CHECK(res.mass.ok());
   CHECK(res.constraints.row >= 0);
@@ -69,16 +71,18 @@ TEST_CASE("singular KKT: two identical contacts are reported", "[constrained]") 
 
 TEST_CASE("singular KKT: a contact whose Jacobian has a zero row (planar pendulum tip)", "[constrained]") {
   // The tip of pendulum2 never moves along x: J_S has a zero row, J D^-1 J^T is rank 2 of 3.
-  Data<P2> data;
-  const auto res = constrained_dynamics<P2>(data, Vector<P2>(1.0, 0.2), Vector<P2>(0.0, 0.0), Vector<P2>::Zero(), ContactSet<P2>::all());
+  ConstrainedDynamicsData<P2> data;
+  const auto res = constrained_dynamics<P2>(P2::Params{}, Vector<P2>(1.0, 0.2), Vector<P2>(0.0, 0.0),
+                                            Vector<P2>::Zero(), ContactSet<P2>::all(), data);
   CHECK(res.status == Status::singular_contact_constraints);
   CHECK(res.constraints.row == 0);  // the x row
   CHECK(res.constraints.contact == 0);
 }
 
 TEST_CASE("constrained dynamics reports a singular mass matrix first", "[constrained]") {
-  Data<P2> data;
-  const auto res = constrained_dynamics<P2>(data, Vector<P2>(0.0, 0.2), Vector<P2>(0.0, 0.0), Vector<P2>::Zero(), ContactSet<P2>{});
+  ConstrainedDynamicsData<P2> data;
+  const auto res = constrained_dynamics<P2>(P2::Params{}, Vector<P2>(0.0, 0.2), Vector<P2>(0.0, 0.0),
+                                            Vector<P2>::Zero(), ContactSet<P2>{}, data);
   CHECK(res.status == Status::singular_mass_matrix);
   CHECK(res.mass.pivot_index == 1);
 }

@@ -83,6 +83,7 @@ struct Contact {
 struct ModelSpec {
   std::string file;  ///< as given on the command line
   std::string name;
+  SourceLocation name_where;  ///< of the value of `model:`
   std::string description;
   std::vector<Parameter> parameters;
   std::vector<DerivedParameter> derived;

@@ -5,12 +5,42 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace tripodyn::gen {
 
 /// Writes `text` to `path` through a temporary file and rename(); throws
 /// std::runtime_error with the reason on failure, leaving `path` untouched.
 void write_file_atomically(const std::string& path, const std::string& text);
+
+/// All or nothing: writes every (path, text) to a temporary file beside its
+/// path, and renames them into place only when all were written. Throws
+/// std::runtime_error with the reason on failure, after removing the
+/// temporaries; no path is touched unless every file could be written.
+/// A file that already holds its text is not rewritten (its time stamp
+/// stays, so a build does not recompile what did not change).
+void write_files_atomically(const std::vector<std::pair<std::string, std::string>>& files);
+
+/// Why `dir` cannot be an output folder, or "" if it can: it exists and is
+/// not a folder, a part of it is not a folder, it cannot be created or
+/// written, or its name is too long for the file system.
+std::string output_folder_problem(const std::string& dir);
+
+/// Why `path` cannot be written as an output file, or "": it exists and is
+/// not a regular file (a folder, a device), or its name is too long.
+std::string output_file_problem(const std::string& path);
+
+/// The offset of the first token `inf` or `nan` in C++ text, outside
+/// comments and string literals and not after `::` or `.` (std::nan is
+/// fine): a non-finite number printed into
+/// generated code (which would not compile). The model names inf and nan
+/// are reserved, so no other token is spelled so.
+std::optional<std::size_t> non_finite_number(const std::string& cpp);
+
+/// `text` safe inside a // comment and a "..." literal of generated code:
+/// control characters become spaces, a trailing backslash is dropped.
+std::string comment_safe(std::string text);
 
 std::optional<std::string> read_file(const std::string& path);
 

@@ -1,0 +1,14 @@
+# libFuzzer targets (clang only): configure a build of its own with
+#   CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DTRIPODYN_FUZZ=ON -DTRIPODYN_BUILD_TESTS=OFF -DTRIPODYN_BUILD_BENCH=OFF
+#   cmake --build build-fuzz --target tripodyn_fuzz_parser tripodyn_fuzz_generate
+# TRIPODYN_FUZZ turns on TRIPODYN_SANITIZE (ASan + UBSan) for everything,
+# and libFuzzer's coverage instrumentation for the generator library.
+# fuzz/smoke.sh runs each target for a short while (CI); fuzz/long-run.sh
+# for as long as you like, then compiles every accepted model's code.
+target_compile_options(tripodyn_gen_lib PRIVATE -fsanitize=fuzzer-no-link)
+foreach(target parser generate)
+  add_executable(tripodyn_fuzz_${target} fuzz_${target}.cpp)
+  target_link_libraries(tripodyn_fuzz_${target} PRIVATE tripodyn_gen_lib)
+  target_compile_options(tripodyn_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+  target_link_options(tripodyn_fuzz_${target} PRIVATE -fsanitize=fuzzer)
+endforeach()

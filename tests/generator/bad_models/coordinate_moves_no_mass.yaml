@@ -1,0 +1,14 @@
+# bad model: every body on the world frame: the coordinate moves nothing, its row of the mass matrix is zero
+model: bad
+parameters:
+  g: {value: 9.81, doc: gravity}
+  m: {value: 1.0, doc: bob mass}
+  l: {value: 0.5, doc: rod length}
+coordinates:
+  - q1: swing angle
+frames:
+  - {name: link, parent: world, theta: q1, a: l}
+bodies:
+  - {name: bob, frame: world, mass: m}
+contacts:
+  - {name: tip, frame: link}
