@@ -51,6 +51,15 @@ void forward_dynamics(benchmark::State& st) {
   }
 }
 template <class M>
+void linearized_forward_dynamics(benchmark::State& st) {
+  auto& w = workspace<M>();
+  for (auto _ : st) {
+    bench::runtime_linearized_forward_dynamics<M>(w);
+    benchmark::DoNotOptimize(w.linearization.A.data());
+    benchmark::ClobberMemory();
+  }
+}
+template <class M>
 void contact_jacobians(benchmark::State& st) {
   auto& w = workspace<M>();
   for (auto _ : st) {
@@ -65,10 +74,11 @@ void contact_jacobians(benchmark::State& st) {
 template <class M>
 void impact_map(benchmark::State& st) {
   auto& w = workspace<M>();
-  static ImpactData<M> data;
+  static Data<M> data;
   const auto S = ContactSet<M>::all();
   for (auto _ : st) {
-    tripodyn::impact_map<M>(w.params, w.q, w.qd, S, 0.0, data);
+    data.invalidate();  // every call computes D, its factorisation and the Jacobians afresh
+    tripodyn::impact_map<M>(data, w.q, w.qd, S, 0.0);
     benchmark::DoNotOptimize(data.qd_plus.data());
     benchmark::ClobberMemory();
   }
@@ -134,7 +144,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
 }
 
 // Emitted<M>::all order: mass_matrix, coriolis_vector, gravity, nonlinear_effects,
-// inverse_dynamics, mass_matrix_and_nonlinear_effects
+// inverse_dynamics, mass_matrix_and_nonlinear_effects, inverse_dynamics_derivatives, gravity_derivative
 #define TRIPODYN_BENCH_EMITTED(M, label, F, quantity)                                 \
   BENCHMARK(emitted<models::M, F, false>)->Name(label "/" quantity "/emitted");        \
   BENCHMARK(emitted<models::M, F, true>)->Name(label "/" quantity "+trig/emitted");
@@ -147,6 +157,9 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 3, "nonlinear_effects")                                            \
   TRIPODYN_BENCH_EMITTED(M, label, 4, "inverse_dynamics")                                             \
   TRIPODYN_BENCH_EMITTED(M, label, 5, "mass_matrix_and_nonlinear_effects")                            \
+  TRIPODYN_BENCH_EMITTED(M, label, 6, "inverse_dynamics_derivatives")                                 \
+  TRIPODYN_BENCH_EMITTED(M, label, 7, "gravity_derivative")                                           \
+  BENCHMARK(linearized_forward_dynamics<models::M>)->Name(label "/linearized_forward_dynamics+trig/emitted"); \
   BENCHMARK(forward_dynamics<models::M>)->Name(label "/forward_dynamics+trig/emitted");                \
   BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians+trig/emitted");              \
   BENCHMARK(impact_map<models::M>)->Name(label "/impact_map_all_feet+trig/emitted");                   \

@@ -10,6 +10,7 @@
 
 #include "tripod12.hpp"
 #include "tripodyn/forward_dynamics.hpp"
+#include "tripodyn/linearization.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn::bench {
@@ -21,7 +22,8 @@ struct alignas(64) Workspace {
   alignas(64) typename M::Trig trig_out;       ///< written by the "with trig" calls
   alignas(64) double out[M::nq * M::nq * 2];   ///< the output of any call (room for two nq x nq)
   alignas(64) typename M::Constants params = M::constants(typename M::Params{});  ///< once per parameter set
-  alignas(64) ForwardDynamicsData<M> fd;
+  alignas(64) Data<M> fd;  ///< the runtime's workspace (default parameters)
+  alignas(64) LinearizationData<M> linearization;
 };
 
 /// The block of model M, filled once from a fixed seed: q, qd, qdd, tau
@@ -63,6 +65,10 @@ struct Emitted {
   static void mass_matrix_and_nonlinear_effects(W& w, const Trig& t) {
     M::mass_matrix_and_nonlinear_effects(t, w.q.data(), w.qd.data(), w.params, w.out, w.out + M::nq * M::nq);
   }
+  static void inverse_dynamics_derivatives(W& w, const Trig& t) {
+    M::inverse_dynamics_derivatives(t, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out, w.out + M::nq * M::nq);
+  }
+  static void gravity_derivative(W& w, const Trig& t) { M::gravity_derivative(t, w.q.data(), w.params, w.out); }
   using Fn = void (*)(W&, const Trig&);
   struct Entry {
     const char* name;
@@ -73,13 +79,23 @@ struct Emitted {
                                   {"gravity", gravity},
                                   {"nonlinear_effects", nonlinear_effects},
                                   {"inverse_dynamics", inverse_dynamics},
-                                  {"mass_matrix_and_nonlinear_effects", mass_matrix_and_nonlinear_effects}};
+                                  {"mass_matrix_and_nonlinear_effects", mass_matrix_and_nonlinear_effects},
+                                  {"inverse_dynamics_derivatives", inverse_dynamics_derivatives},
+                                  {"gravity_derivative", gravity_derivative}};
 };
 
 /// The runtime's forward dynamics (trig, D and h, factorisation, solve).
 template <class M>
 void runtime_forward_dynamics(Workspace<M>& w) {
-  tripodyn::forward_dynamics<M>(w.params, w.q, w.qd, w.tau, w.fd);
+  w.fd.invalidate();  // every call computes D and its factorisation afresh (no reuse at the same q)
+  tripodyn::forward_dynamics<M>(w.fd, w.q, w.qd, w.tau);
+}
+
+/// The runtime's linearised forward dynamics (A, B at a state).
+template <class M>
+void runtime_linearized_forward_dynamics(Workspace<M>& w) {
+  w.fd.invalidate();  // no reuse at the same q
+  tripodyn::linearized_forward_dynamics<M>(w.fd, w.q, w.qd, w.tau, w.linearization);
 }
 
 }  // namespace tripodyn::bench

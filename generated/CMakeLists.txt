@@ -12,3 +12,8 @@ foreach(model ${TRIPODYN_MODELS})
   endif()
 endforeach()
 set(TRIPODYN_BUILT_MODELS ${TRIPODYN_BUILT_MODELS} PARENT_SCOPE)
+
+# Variants of the bundled models for parameter studies (models/variants/):
+# generated into the build tree, not committed, not in `tripodyn list`.
+# tripod15_rt = tripod15 with runtime masses (tripodyn torques three-leg).
+tripodyn_add_model(tripodyn_model_tripod15_rt MODEL ${PROJECT_SOURCE_DIR}/models/variants/tripod15_rt.yaml)

@@ -3,21 +3,119 @@
 
 #include "leg3.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace tripodyn::models {
 
+namespace {
+
+// sin and cos of N angles at once, each within 1 ulp of std::sin / std::cos.
+//
+// Written so that g++ -O3 vectorises the lane loop with plain SSE2 (no
+// branches, no calls, integer work done on the doubles' bit patterns), and
+// free of any library: the generated code includes it verbatim, and the
+// tests include this very file. Needs <bit>, <cmath> and <cstdint>.
+//
+// Per angle x (fdlibm's method, without its branches):
+//   1. n = nearest integer to x 2/pi (the 1.5 2^52 shifter: its low bits
+//      are n mod 4, the quadrant).
+//   2. r = x - n pi/2 as a double-double rh + rl, Cody-Waite with pi/2 in
+//      three parts: 33 bits (n p1 exact, x - n p1 exact by Sterbenz), 33
+//      bits (n p2 exact, the subtraction by TwoSum), 53 bits. For |n| <=
+//      2^16 the error of rh + rl is below 2^-104, i.e. below 2^-11 ulp of
+//      r whenever |r| >= 2^-40.
+//   3. sin(r), cos(r) by fdlibm's minimax polynomials on [-pi/4, pi/4]
+//      (k_sin.c, k_cos.c: below 1 ulp, with the tail rl folded in).
+//   4. the quadrant swaps sin and cos and flips signs, by bit masks.
+// Lanes outside the fast path, |x| > 2^16 (and NaN, inf) or a cancellation
+// |r| < 2^-40 next to a non-zero multiple of pi/2, are recomputed with
+// std::sin / std::cos afterwards: rare, and exact to the library.
+
+template <int N>
+inline void tripodyn_sincos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+  constexpr double kShifter = 0x1.8p52;         // x + kShifter - kShifter rounds x to an integer
+  constexpr double kPio2_1 = 0x1.921fb544p+0;  // pi/2: first 33 bits
+  constexpr double kPio2_2 = 0x1.0b4611a6p-34;  // next 33 bits
+  constexpr double kPio2_2t = 0x1.3198a2e037073p-69;  // pi/2 - kPio2_1 - kPio2_2
+  constexpr double kFastLimit = 0x1p16;         // |x| of the fast path
+  constexpr double kTinyRemainder = 0x1p-40;    // below it (and n != 0) the reduction may lose bits
+  constexpr std::uint64_t kMagnitude = ~(std::uint64_t{1} << 63);  // clears the sign bit
+  // fdlibm k_sin.c: sin(r) = r + r^3 (S1 + r^2 S2 + ... + r^10 S6)
+  constexpr double kS1 = -0x1.5555555555549p-3, kS2 = 0x1.111111110f8a6p-7, kS3 = -0x1.a01a019c161d5p-13,
+                   kS4 = 0x1.71de357b1fe7dp-19, kS5 = -0x1.ae5e68a2b9cebp-26, kS6 = 0x1.5d93a5acfd57cp-33;
+  // fdlibm k_cos.c: cos(r) = 1 - r^2/2 + r^4 (C1 + r^2 C2 + ... + r^10 C6)
+  constexpr double kC1 = 0x1.555555555554cp-5, kC2 = -0x1.6c16c16c15177p-10, kC3 = 0x1.a01a019cb159p-16,
+                   kC4 = -0x1.27e4f809c52adp-22, kC5 = 0x1.1ee9ebdb4b1c4p-29, kC6 = -0x1.8fae9be8838d4p-37;
+
+  std::uint64_t use_library[N];  // 1: recompute with the library
+  for (int i = 0; i < N; ++i) {
+    const double xi = x[i];
+    const double shifted = xi * kTwoOverPi + kShifter;
+    const double n = shifted - kShifter;
+    const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted);  // low two bits: n mod 4
+    // r = x - n pi/2 = rh + rl
+    const double a = xi - n * kPio2_1;
+    const double b = n * kPio2_2;
+    const double s1 = a - b;  // TwoSum(a, -b) = s1 + e1 exactly
+    const double bv = s1 - a;
+    const double e1 = (a - (s1 - bv)) + (-b - bv);
+    const double tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
+    const double rh = s1 + tail;
+    const double rl = tail - (rh - s1);
+    // fdlibm's kernels on [-pi/4, pi/4]
+    const double z = rh * rh, w = z * z, v = z * rh;
+    const double ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
+    const double sin_r = rh - ((z * (0.5 * rl - v * ps) - rl) - v * kS1);
+    const double pc = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
+    const double half_z = 0.5 * z, one_minus = 1.0 - half_z;
+    const double cos_r = one_minus + (((1.0 - one_minus) - half_z) + (z * pc - rh * rl));
+    // quadrant: odd swaps sin and cos; sin changes sign in quadrants 2, 3, cos in 1, 2
+    const std::uint64_t swap = std::uint64_t{0} - (quadrant & 1);
+    const std::uint64_t sin_bits = std::bit_cast<std::uint64_t>(sin_r), cos_bits = std::bit_cast<std::uint64_t>(cos_r);
+    const std::uint64_t sin_sign = (quadrant & 2) << 62, cos_sign = ((quadrant + 1) & 2) << 62;
+    s[i] = std::bit_cast<double>(((sin_bits & ~swap) | (cos_bits & swap)) ^ sin_sign);
+    c[i] = std::bit_cast<double>(((cos_bits & ~swap) | (sin_bits & swap)) ^ cos_sign);
+    // Comparisons of magnitudes as unsigned integers (the bit patterns of
+    // non-negative doubles order like the doubles, NaN above inf): the top bit
+    // of a - b is 1 exactly when a < b. A compare or a branch here would stop
+    // g++'s vectoriser.
+    const std::uint64_t x_bits = std::bit_cast<std::uint64_t>(xi) & kMagnitude;
+    const std::uint64_t r_bits = std::bit_cast<std::uint64_t>(rh) & kMagnitude;
+    const std::uint64_t n_bits = std::bit_cast<std::uint64_t>(n) & kMagnitude;
+    const std::uint64_t outside = (std::bit_cast<std::uint64_t>(kFastLimit) - x_bits) >> 63;
+    const std::uint64_t cancelled = ((r_bits - std::bit_cast<std::uint64_t>(kTinyRemainder)) >> 63) & ((0 - n_bits) >> 63);
+    use_library[i] = outside | cancelled;
+  }
+  std::uint64_t any = 0;  // one branch for the usual case of none
+  for (int i = 0; i < N; ++i) any |= use_library[i];
+  if (!any) return;
+  for (int i = 0; i < N; ++i) {
+    if (use_library[i]) {
+      s[i] = std::sin(x[i]);
+      c[i] = std::cos(x[i]);
+    }
+  }
+}
+
+}  // namespace
+
 void leg3::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {
-  t.s[0] = std::sin(q[0]);
-  t.c[0] = std::cos(q[0]);
-  t.s[1] = std::sin(q[1]);
-  t.c[1] = std::cos(q[1]);
-  t.s[2] = std::sin(q[2]);
-  t.c[2] = std::cos(q[2]);
+  const double angle[4] = {q[0], q[1], q[2], 0.0};
+  double s[4], c[4];
+  tripodyn_sincos<4>(angle, s, c);
+  t.s[0] = s[0];
+  t.c[0] = c[0];
+  t.s[1] = s[1];
+  t.c[1] = c[1];
+  t.s[2] = s[2];
+  t.c[2] = c[2];
 }
 
 // The parameter-only terms of every function, once per Params
-// 20 add, 61 mul, 0 div, 0 sin/cos, 0 sqrt
+// 34 add, 69 mul, 0 div, 0 sin/cos, 0 sqrt
 leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   Constants k;
   k.g = p.g;
@@ -30,70 +128,87 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   k.m3 = p.m3;
   k.t = p.t;
   const double x0 = p.d1 * p.m1;
-  const double x1 = p.m3 + p.m2;
-  const double x2 = p.d2 * p.m2;
-  const double x3 = p.d1 * p.d1;
-  const double x4 = p.t * p.t;
-  const double x5 = x4 * p.m1;
-  const double x6 = x3 * p.m1;
-  const double x7 = x4 * p.m3;
-  const double x8 = 0.16666666666666666 * x7;
-  const double x9 = p.m3 * p.d3 * p.d3;
-  const double x10 = 0.08333333333333333 * x7;
-  const double x11 = 0.3333333333333333 * x9 + x10;
-  const double x12 = p.d3 * p.d2 * p.m3;
-  const double x13 = p.d2 * p.d2;
-  const double x14 = x13 * p.m2;
-  const double x15 = 0.3333333333333333 * x14;
-  const double x16 = x4 * p.m2;
-  const double x17 = 0.08333333333333333 * x16;
-  const double x18 = x13 * x1;
-  const double x19 = 0.16666666666666666 * x16;
-  const double x20 = x7 + 4.0 * x9;
-  const double x21 = 0.08333333333333333 * x20;
-  const double x22 = p.d2 * p.d2 * p.m2;
-  const double x23 = x16 + 4.0 * x14;
-  const double x24 = 0.5 * p.d1 * p.d1 * p.m1;
-  const double x25 = x5 + 4.0 * x6;
-  const double x26 = 0.041666666666666664 * x23;
+  const double x1 = p.d3 * p.m3;
+  const double x2 = p.m3 + p.m2;
+  const double x3 = p.d2 * p.m2;
+  const double x4 = p.d1 * p.d1;
+  const double x5 = p.t * p.t;
+  const double x6 = x5 * p.m1;
+  const double x7 = x4 * p.m1;
+  const double x8 = x5 * p.m3;
+  const double x9 = 0.16666666666666666 * x8;
+  const double x10 = p.m3 * p.d3 * p.d3;
+  const double x11 = 0.08333333333333333 * x8;
+  const double x12 = 0.3333333333333333 * x10 + x11;
+  const double x13 = -x12;
+  const double x14 = p.d3 * p.d2 * p.m3;
+  const double x15 = p.d2 * p.d2;
+  const double x16 = x15 * p.m2;
+  const double x17 = 0.3333333333333333 * x16;
+  const double x18 = x5 * p.m2;
+  const double x19 = 0.08333333333333333 * x18;
+  const double x20 = x17 + x19;
+  const double x21 = x15 * x2;
+  const double x22 = 0.16666666666666666 * x18;
+  const double x23 = x8 + 4.0 * x10;
+  const double x24 = 0.08333333333333333 * x23;
+  const double x25 = -0.16666666666666666 * x8;
+  const double x26 = p.d2 * p.d2 * p.m2;
+  const double x27 = x18 + 4.0 * x16;
+  const double x28 = -0.16666666666666666 * x27;
+  const double x29 = -0.08333333333333333 * x27;
+  const double x30 = 0.5 * p.d1 * p.d1 * p.m1;
+  const double x31 = x6 + 4.0 * x7;
+  const double x32 = p.d3 * p.d3 * p.m3;
+  const double x33 = 0.041666666666666664 * x27;
   k.c0 = -0.5 * x0;
-  k.c1 = 0.5 * p.d3 * p.m3;
-  k.c2 = p.d2 * x1;
-  k.c3 = 0.5 * x2;
+  k.c1 = 0.5 * x1;
+  k.c2 = p.d2 * x2;
+  k.c3 = 0.5 * x3;
   k.c4 = 2.0 * p.d1;
-  k.c5 = x3 * (p.m1 + x1);
-  k.c6 = 0.08333333333333333 * x5 + 0.3333333333333333 * x6;
-  k.c7 = x8 - x11;
-  k.c8 = 0.5 * x12;
-  k.c9 = x11;
-  k.I3_axial = x8;
-  k.c11 = x15 + x17;
-  k.c12 = x18;
+  k.c5 = x4 * (p.m1 + x2);
+  k.c6 = 0.08333333333333333 * x6 + 0.3333333333333333 * x7;
+  k.c7 = x9 + x13;
+  k.c8 = 0.5 * x14;
+  k.c9 = x12;
+  k.I3_axial = x9;
+  k.c11 = x20;
+  k.c12 = x21;
   k.c13 = 2.0 * p.d2;
-  k.I2_axial = x19;
-  k.c15 = x18 + (x15 + x11 + x17);
-  k.c16 = 0.3333333333333333 * x7 - 2.0 * x11;
-  k.c17 = x12;
-  k.c18 = x21;
-  k.c19 = x21 - 0.16666666666666666 * x7;
-  k.c20 = x19 + x22 - 0.16666666666666666 * x23;
-  k.c21 = x2;
-  k.c22 = x19 - 0.08333333333333333 * x23;
+  k.I2_axial = x22;
+  k.c15 = x21 + (x17 + x12 + x19);
+  k.c16 = 0.3333333333333333 * x8 - 2.0 * x12;
+  k.c17 = x14;
+  k.c18 = x24;
+  k.c19 = x24 + x25;
+  k.c20 = x22 + x26 + x28;
+  k.c21 = x3;
+  k.c22 = x22 + x29;
   k.c23 = 0.5 * p.g * p.d2 * p.m2;
   k.c24 = p.g * p.m2;
-  k.c25 = 0.08333333333333333 * x23;
-  k.c26 = x24 - 0.08333333333333333 * x25;
+  k.c25 = 0.08333333333333333 * x27;
+  k.c26 = x30 - 0.08333333333333333 * x31;
   k.c27 = 0.5 * x0;
-  k.c28 = 0.5 * p.m1;
-  k.c29 = x24 - 0.041666666666666664 * x25;
-  k.c30 = 0.041666666666666664 * x20;
-  k.c31 = 0.5 * p.m3;
-  k.c32 = x10;
-  k.c33 = x17;
-  k.c34 = x26;
-  k.c35 = 0.5 * p.m2;
-  k.c36 = x26 - 0.5 * x22;
-  k.c37 = p.g * p.d2;
+  k.c28 = x1;
+  k.c29 = 2.0 * p.d3;
+  k.c30 = 0.3333333333333333 * x18 + x28;
+  k.c31 = x22 + x29 + x26 - x20;
+  k.c32 = x24 + x25 + x13;
+  k.c33 = x24 + x25 + x12;
+  k.c34 = x22 + x29 + x20;
+  k.c35 = 2.0 * p.d2 * p.m3;
+  k.c36 = p.d3 * p.d1 * p.m3;
+  k.c37 = x32 + (x24 + x25 + x12 - x32);
+  k.c38 = 0.5 * p.m1;
+  k.c39 = x30 - 0.041666666666666664 * x31;
+  k.c40 = 0.041666666666666664 * x23;
+  k.c41 = 0.5 * p.m3;
+  k.c42 = x11;
+  k.c43 = x19;
+  k.c44 = x33;
+  k.c45 = 0.5 * p.m2;
+  k.c46 = x33 - 0.5 * x26;
+  k.c47 = p.g * p.d2;
   return k;
 }
 
@@ -332,6 +447,160 @@ void leg3::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[m
   h[2] = -x20;
 }
 
+// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+// 178 add, 279 mul, 0 div, 0 sin/cos, 0 sqrt
+void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
+  const double x0 = qd[1] * t.c[1] * qd[0];
+  const double x1 = x0 + qdd[0] * t.s[1];
+  const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
+  const double thigh_rz_dw_y_2 = thigh_rz_dw_y - qdd[0] * t.c[1];
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_y = t.s[2] * x1 + x2 * qd[2] + thigh_rz_dw_y_2 * t.c[2];
+  const double x3 = -shank_rz_dw_y * t.c[2] * k.I3_axial;
+  const double shank_rz_w_z = qd[2] + qd[1];
+  const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
+  const double x5 = shank_rz_w_z * x4;
+  const double x6 = k.d3 * x5;
+  const double x7 = x4 * qd[2] + t.c[2] * x1 - t.s[2] * thigh_rz_dw_y_2;
+  const double x8 = k.d3 * x7;
+  const double x9 = x0 * k.d2 + k.d2 * x1;
+  const double x10 = x6 + x8 + x9;
+  const double x11 = k.c19 * x5;
+  const double x12 = k.c18 * x7;
+  const double x13 = k.c1 * x5;
+  const double x14 = k.c1 * x7;
+  const double x15 = x13 + x14 - x10 * k.m3;
+  const double x16 = (x11 + x12 - k.c1 * x10) - k.d3 * x15;
+  // thigh
+  const double thigh_a_z = qdd[0] * k.d1 - thigh_rz_dw_y * k.d2 - thigh_rz_dw_y_2 * k.d2;
+  const double x17 = shank_rz_w_z * x2;
+  const double x18 = k.d3 * x17 + k.d3 * shank_rz_dw_y - thigh_a_z;
+  // shank
+  const double shank_f_z = shank_rz_dw_y * k.c1 + k.c1 * x17 - k.m3 * x18;
+  // shank_rz (q3, knee)
+  const double shank_rz_n_y = (shank_rz_dw_y * k.c18 + k.c19 * x17 - k.c1 * x18) - k.d3 * shank_f_z;
+  const double x19 = t.c[2] * shank_rz_n_y;
+  const double x20 = -t.s[2] * x7 * k.I3_axial;
+  const double x21 = ((thigh_rz_dw_y_2 * k.c3 + thigh_rz_dw_y * k.c3 + k.m2 * thigh_a_z) + shank_f_z) * k.d2 - (x19 + (k.c3 * thigh_a_z + k.c25 * thigh_rz_dw_y_2 - thigh_rz_dw_y * k.c22) + x20);
+  const double x22 = x7 * t.c[2] * k.I3_axial;
+  const double x23 = t.s[2] * shank_rz_n_y;
+  const double x24 = (k.m2 * x9 - x0 * k.c3 - k.c3 * x1) - x15;
+  const double x25 = k.I3_axial * shank_rz_dw_y * t.s[2];
+  const double x26 = t.s[1] * x21 + (k.d2 * x24 + ((k.c25 * x1 - k.c3 * x9 - x0 * k.c22) + t.c[2] * x16 + x25)) * t.c[1] - t.s[1] * (x3 + t.s[2] * x16 - k.I2_axial * thigh_rz_dw_y_2) - (x22 + k.I2_axial * x1 + x23) * t.c[1];
+  const double x27 = x2 * x2;
+  const double x28 = x27 * k.c19;
+  const double x29 = x4 * x4;
+  const double x30 = x29 * k.c19;
+  const double x31 = k.d3 * x27;
+  const double x32 = k.d3 * x29;
+  const double x33 = -x32;
+  // thigh_rz (q2, hip pitch)
+  const double thigh_rz_a_y = -(k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  const double x34 = t.s[1] * t.c[1] * qd[0] * qd[0];
+  const double x35 = thigh_rz_a_y + k.c13 * x34;
+  const double x36 = t.c[1] * t.c[1] * qd[0] * qd[0];
+  const double x37 = x36 * k.d2;
+  const double x38 = k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x39 = t.s[1] * t.s[1] * qd[0] * qd[0];
+  const double x40 = x37 + x38 - k.d2 * x39;
+  const double x41 = x31 + x33 + (t.s[2] * x35 - t.c[2] * x40);
+  const double x42 = x29 * k.c1;
+  const double x43 = -x42;
+  const double x44 = k.c1 * x27;
+  const double x45 = x43 + x44 - k.m3 * x41;
+  const double x46 = (x30 + k.c1 * x41 - x28) + k.d3 * x45;
+  const double x47 = x2 * x4;
+  const double x48 = x47 * k.c28;
+  const double x49 = k.c29 * x47;
+  const double x50 = (k.m2 * x40 + k.c3 * x39 - x36 * k.c3) + t.c[2] * x45 - t.s[2] * (x48 - k.m3 * ((t.c[2] * x35 + t.s[2] * x40) + x49));
+  const double x51 = x6 + x8;
+  const double x52 = x51 * k.m3 - x14 - x13;
+  const double x53 = (x11 + x12 - k.c1 * x51) + k.d3 * x52;
+  const double x54 = x52 * k.d1 - (t.s[1] * (x19 + x3 + t.s[2] * x53 + x20) - ((t.c[2] * x53 + x25 - x23 - x22) + x52 * k.d2) * t.c[1]);
+  // shank_rz (q3, knee)
+  const double shank_rz_dw_z = qdd[1] + qdd[2];
+  // thigh
+  const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x34 + thigh_rz_a_y;
+  const double x55 = x37 + x38 + qd[1] * qd[1] * k.d2;
+  // shank_rz (q3, knee)
+  const double shank_rz_a_y = thigh_a_y * t.c[2] + x55 * t.s[2];
+  const double shank_rz_a_x = thigh_a_y * t.s[2] - x55 * t.c[2];
+  const double x56 = x31 + x33 + shank_rz_a_x;
+  const double x57 = x43 + x44 - x56 * k.m3;
+  const double x58 = shank_rz_w_z * shank_rz_w_z;
+  const double x59 = t.s[2] * (k.c1 * x47 + k.c1 * shank_rz_dw_z - (k.d3 * shank_rz_dw_z + k.d3 * x47 + shank_rz_a_y) * k.m3) + (k.m3 * (shank_rz_a_y + x49) - x48) * t.s[2] + x57 * t.c[2] + (x42 + k.c1 * x58 - (x32 + k.d3 * x58 - shank_rz_a_x) * k.m3) * t.c[2];
+  const double x60 = -((x28 - x30 - k.c1 * x56) - k.d3 * x57);
+  const double x61 = t.s[2] * t.c[1] + t.s[1] * t.c[2];
+  const double x62 = shank_rz_w_z * x61;
+  const double x63 = t.s[1] * t.c[2] * qd[1] + qd[2] * x61 + t.s[2] * qd[1] * t.c[1];
+  const double x64 = t.s[1] * qd[1];
+  const double x65 = k.d3 * x63 + k.d3 * x62 + k.c13 * x64;
+  const double x66 = k.c1 * x62 + k.c1 * x63 - x65 * k.m3;
+  const double x67 = k.d3 * x66 - (k.c19 * x62 + k.c18 * x63 - x65 * k.c1);
+  const double x68 = t.s[1] * t.s[2] - t.c[2] * t.c[1];
+  const double x69 = t.c[2] * qd[1] * t.c[1] - x68 * qd[2] - t.s[1] * t.s[2] * qd[1];
+  const double x70 = k.c21 * x64 - x66;
+  const double x71 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x69 - t.s[2] * x67) - (x70 * k.d2 - (k.c20 * x64 + t.s[2] * x69 * k.I3_axial + x67 * t.c[2])) * t.c[1];
+  const double x72 = x4 * x61;
+  const double x73 = x2 * x68;
+  const double x74 = t.c[1] * qd[0];
+  const double x75 = k.c13 * t.c[1] * t.c[1] * qd[0] + x74 * k.c4;
+  const double x76 = t.s[1] * t.c[1] * qd[0];
+  const double x77 = t.s[1] * qd[0];
+  const double x78 = k.c13 * x76 + x77 * k.c4;
+  const double x79 = k.d3 * x72 + (t.s[2] * x75 + x78 * t.c[2]) - k.d3 * x73;
+  const double x80 = x72 * k.c1 - k.m3 * x79 - k.c1 * x73;
+  const double x81 = (x72 * k.c19 - k.c1 * x79 - k.c19 * x73) - k.d3 * x80;
+  const double x82 = x4 * x68;
+  const double x83 = x80 * t.c[2] + (x82 * k.c28 - (k.c29 * x82 - (x75 * t.c[2] - t.s[2] * x78)) * k.m3) * t.s[2] + (k.c21 * x76 - x78 * k.m2);
+  const double x84 = k.c29 * x2 + k.c13 * x77;
+  const double x85 = x2 * k.c28 - k.m3 * x84;
+  const double x86 = k.c21 * x77 - x85;
+  const double x87 = x4 * t.s[2] * k.c32;
+  const double x88 = (k.c1 * x84 - x2 * k.c33) + k.d3 * x85;
+  const double x89 = k.c32 * x4 * t.c[2];
+  const double x90 = x86 * k.d1 + (((x87 - k.c31 * x77 - x88 * t.c[2]) + x86 * k.d2) * t.c[1] - t.s[1] * (k.c34 * x74 - x88 * t.s[2] - x89));
+  const double x91 = t.s[2] * ((t.c[2] * qd[1] * k.c13 + k.c29 * shank_rz_w_z) * k.m3 - shank_rz_w_z * k.c28) - t.s[2] * t.c[2] * qd[1] * k.c35;
+  const double x92 = k.c17 * t.s[2] * qd[1];
+  dtau_dq[0] = 0.0;
+  dtau_dq[1] = 0.0;
+  dtau_dq[2] = 0.0;
+  dtau_dq[3] = -(x26 + k.d1 * x24);
+  dtau_dq[4] = (x46 + (x39 * k.c22 - x36 * k.c22 - k.c3 * x40)) + k.d2 * x50;
+  dtau_dq[5] = x46;
+  dtau_dq[6] = -x54;
+  dtau_dq[7] = k.d2 * x59 + x60;
+  dtau_dq[8] = x60;
+  dtau_dqd[0] = -(x70 * k.d1 - x71);
+  dtau_dqd[1] = (x81 - (x78 * k.c3 + k.c30 * x76)) - x83 * k.d2;
+  dtau_dqd[2] = x81;
+  dtau_dqd[3] = -x90;
+  dtau_dqd[4] = -(k.d2 * x91 - x92);
+  dtau_dqd[5] = x92;
+  dtau_dqd[6] = -(x2 * k.c36 + (t.s[1] * (x89 - x2 * t.s[2] * k.c37) + ((x87 + x2 * t.c[2] * k.c37) + k.c17 * x2) * t.c[1]));
+  dtau_dqd[7] = -k.c17 * shank_rz_w_z * t.s[2];
+  dtau_dqd[8] = 0.0;
+}
+
+// dg/dq, nq x nq, column-major (symmetric)
+// 6 add, 16 mul, 0 div, 0 sin/cos, 0 sqrt
+void leg3::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
+  const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
+  const double x1 = k.c1 * x0;
+  const double x2 = (x1 - t.s[1] * k.c23) + (t.s[1] * k.c24 + k.m3 * x0 * t.c[2] - t.s[2] * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]) * k.m3) * k.d2;
+  dg_dq[0] = 0.0;
+  dg_dq[1] = 0.0;
+  dg_dq[2] = 0.0;
+  dg_dq[3] = 0.0;
+  dg_dq[4] = x2;
+  dg_dq[5] = x1;
+  dg_dq[6] = 0.0;
+  dg_dq[7] = x1;
+  dg_dq[8] = x1;
+}
+
 // K = 1/2 qd^T D(q) qd
 // 21 add, 52 mul, 0 div, 0 sin/cos, 0 sqrt
 double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
@@ -348,10 +617,10 @@ double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   // shank_rz (q3, knee)
   const double shank_rz_v_x = t.s[2] * qd[1] * k.d2;
   const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
-  const double x3 = x1 * x1 * k.c30 + k.c31 * (shank_v_z * shank_v_z + shank_v_y * shank_v_y + shank_rz_v_x * shank_rz_v_x) + k.c30 * shank_rz_w_z * shank_rz_w_z + x2 * x2 * k.c32 - k.c1 * x1 * shank_v_z - k.c1 * shank_v_y * shank_rz_w_z;
+  const double x3 = x1 * x1 * k.c40 + k.c41 * (shank_v_z * shank_v_z + shank_v_y * shank_v_y + shank_rz_v_x * shank_rz_v_x) + k.c40 * shank_rz_w_z * shank_rz_w_z + x2 * x2 * k.c42 - k.c1 * x1 * shank_v_z - k.c1 * shank_v_y * shank_rz_w_z;
   const double x4 = k.d2 * qd[1];
-  const double x5 = t.s[1] * t.s[1] * qd[0] * qd[0] * k.c33 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.c34 + (x4 * x4 + thigh_v_z * thigh_v_z) * k.c35 + qd[1] * qd[1] * k.c36 - k.c3 * thigh_v_z * t.c[1] * qd[0];
-  const double result = (k.c28 * x0 * x0 - k.c29 * qd[0] * qd[0]) + x3 + x5;
+  const double x5 = t.s[1] * t.s[1] * qd[0] * qd[0] * k.c43 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.c44 + (x4 * x4 + thigh_v_z * thigh_v_z) * k.c45 + qd[1] * qd[1] * k.c46 - k.c3 * thigh_v_z * t.c[1] * qd[0];
+  const double result = (k.c38 * x0 * x0 - k.c39 * qd[0] * qd[0]) + x3 + x5;
   return result;
 }
 
@@ -359,7 +628,7 @@ double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] con
 // 4 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
 double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
-  const double result = (k.c1 * x0 - k.m3 * (k.d3 * x0 + t.s[1] * k.c37)) - t.s[1] * k.c23;
+  const double result = (k.c1 * x0 - k.m3 * (k.d3 * x0 + t.s[1] * k.c47)) - t.s[1] * k.c23;
   return result;
 }
 

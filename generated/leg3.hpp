@@ -35,13 +35,15 @@
 //   nonlinear_effects                        43     93     0        0     0
 //   inverse_dynamics                         60    101     0        0     0
 //   mass_matrix_and_nonlinear_effects        62    115     0        0     0
+//   inverse_dynamics_derivatives            178    279     0        0     0
+//   gravity_derivative                        6     16     0        0     0
 //   kinetic_energy                           21     52     0        0     0
 //   potential_energy                          4      9     0        0     0
 //   contact_foot_position                     9     20     0        0     0
 //   contact_foot_jacobian                    17     28     0        0     0
 //   contact_foot_jdot_qd                     26     75     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
-//   constants (once per Params)              20     61     0        0     0
+//   constants (once per Params)              34     69     0        0     0
 
 #pragma once
 
@@ -146,16 +148,26 @@ struct leg3 {
     double c25 = 0.026683333333333337;
     double c26 = 0.00016333333333333336;
     double c27 = 0.005000000000000001;
-    double c28 = 0.05;
-    double c29 = 0.00033166666666666674;
-    double c30 = 0.013341666666666668;
-    double c31 = 0.25;
-    double c32 = 1.6666666666666667e-05;
-    double c33 = 1.6666666666666667e-05;
-    double c34 = 0.013341666666666668;
-    double c35 = 0.25;
-    double c36 = -0.02665833333333334;
-    double c37 = 3.9240000000000004;
+    double c28 = 0.2;
+    double c29 = 0.8;
+    double c30 = -0.05330000000000001;
+    double c31 = 0.026666666666666672;
+    double c32 = -3.33333333333366e-05;
+    double c33 = 0.053333333333333344;
+    double c34 = 3.33333333333366e-05;
+    double c35 = 0.4;
+    double c36 = 0.020000000000000004;
+    double c37 = 0.053333333333333344;
+    double c38 = 0.05;
+    double c39 = 0.00033166666666666674;
+    double c40 = 0.013341666666666668;
+    double c41 = 0.25;
+    double c42 = 1.6666666666666667e-05;
+    double c43 = 1.6666666666666667e-05;
+    double c44 = 0.013341666666666668;
+    double c45 = 0.25;
+    double c46 = -0.02665833333333334;
+    double c47 = 3.9240000000000004;
   };
   static Constants constants(const Params& p);
 
@@ -180,6 +192,10 @@ struct leg3 {
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
   static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
+  /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+  static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
+  /// dg/dq, nq x nq, column-major (symmetric)
+  static void gravity_derivative(const Trig& t, const double* q, const Constants& k, double* dg_dq);
   /// K = 1/2 qd^T D(q) qd
   static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
@@ -196,7 +212,7 @@ struct leg3 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 12> operation_counts{{
+  static constexpr std::array<OperationCount, 14> operation_counts{{
       {"mass_matrix", 19, 22, 0, 0, 0},
       {"coriolis_matrix", 23, 56, 0, 0, 0},
       {"coriolis_vector", 41, 91, 0, 0, 0},
@@ -204,6 +220,8 @@ struct leg3 {
       {"nonlinear_effects", 43, 93, 0, 0, 0},
       {"inverse_dynamics", 60, 101, 0, 0, 0},
       {"mass_matrix_and_nonlinear_effects", 62, 115, 0, 0, 0},
+      {"inverse_dynamics_derivatives", 178, 279, 0, 0, 0},
+      {"gravity_derivative", 6, 16, 0, 0, 0},
       {"kinetic_energy", 21, 52, 0, 0, 0},
       {"potential_energy", 4, 9, 0, 0, 0},
       {"contact_foot_position", 9, 20, 0, 0, 0},

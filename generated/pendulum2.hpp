@@ -20,6 +20,8 @@
 //   nonlinear_effects                         2      9     0        0     0
 //   inverse_dynamics                          4     10     0        0     0
 //   mass_matrix_and_nonlinear_effects         2     11     0        0     0
+//   inverse_dynamics_derivatives              3     15     0        0     0
+//   gravity_derivative                        0      3     0        0     0
 //   kinetic_energy                            1      4     0        0     0
 //   potential_energy                          0      2     0        0     0
 //   contact_tip_position                      0      2     0        0     0
@@ -109,6 +111,10 @@ struct pendulum2 {
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
   static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
+  /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+  static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
+  /// dg/dq, nq x nq, column-major (symmetric)
+  static void gravity_derivative(const Trig& t, const double* q, const Constants& k, double* dg_dq);
   /// K = 1/2 qd^T D(q) qd
   static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
@@ -125,7 +131,7 @@ struct pendulum2 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 12> operation_counts{{
+  static constexpr std::array<OperationCount, 14> operation_counts{{
       {"mass_matrix", 0, 2, 0, 0, 0},
       {"coriolis_matrix", 0, 4, 0, 0, 0},
       {"coriolis_vector", 0, 6, 0, 0, 0},
@@ -133,6 +139,8 @@ struct pendulum2 {
       {"nonlinear_effects", 2, 9, 0, 0, 0},
       {"inverse_dynamics", 4, 10, 0, 0, 0},
       {"mass_matrix_and_nonlinear_effects", 2, 11, 0, 0, 0},
+      {"inverse_dynamics_derivatives", 3, 15, 0, 0, 0},
+      {"gravity_derivative", 0, 3, 0, 0, 0},
       {"kinetic_energy", 1, 4, 0, 0, 0},
       {"potential_energy", 0, 2, 0, 0, 0},
       {"contact_tip_position", 0, 2, 0, 0, 0},

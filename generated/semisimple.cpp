@@ -3,21 +3,119 @@
 
 #include "semisimple.hpp"
 
+#include <bit>
 #include <cmath>
+#include <cstdint>
 
 namespace tripodyn::models {
 
+namespace {
+
+// sin and cos of N angles at once, each within 1 ulp of std::sin / std::cos.
+//
+// Written so that g++ -O3 vectorises the lane loop with plain SSE2 (no
+// branches, no calls, integer work done on the doubles' bit patterns), and
+// free of any library: the generated code includes it verbatim, and the
+// tests include this very file. Needs <bit>, <cmath> and <cstdint>.
+//
+// Per angle x (fdlibm's method, without its branches):
+//   1. n = nearest integer to x 2/pi (the 1.5 2^52 shifter: its low bits
+//      are n mod 4, the quadrant).
+//   2. r = x - n pi/2 as a double-double rh + rl, Cody-Waite with pi/2 in
+//      three parts: 33 bits (n p1 exact, x - n p1 exact by Sterbenz), 33
+//      bits (n p2 exact, the subtraction by TwoSum), 53 bits. For |n| <=
+//      2^16 the error of rh + rl is below 2^-104, i.e. below 2^-11 ulp of
+//      r whenever |r| >= 2^-40.
+//   3. sin(r), cos(r) by fdlibm's minimax polynomials on [-pi/4, pi/4]
+//      (k_sin.c, k_cos.c: below 1 ulp, with the tail rl folded in).
+//   4. the quadrant swaps sin and cos and flips signs, by bit masks.
+// Lanes outside the fast path, |x| > 2^16 (and NaN, inf) or a cancellation
+// |r| < 2^-40 next to a non-zero multiple of pi/2, are recomputed with
+// std::sin / std::cos afterwards: rare, and exact to the library.
+
+template <int N>
+inline void tripodyn_sincos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
+  constexpr double kShifter = 0x1.8p52;         // x + kShifter - kShifter rounds x to an integer
+  constexpr double kPio2_1 = 0x1.921fb544p+0;  // pi/2: first 33 bits
+  constexpr double kPio2_2 = 0x1.0b4611a6p-34;  // next 33 bits
+  constexpr double kPio2_2t = 0x1.3198a2e037073p-69;  // pi/2 - kPio2_1 - kPio2_2
+  constexpr double kFastLimit = 0x1p16;         // |x| of the fast path
+  constexpr double kTinyRemainder = 0x1p-40;    // below it (and n != 0) the reduction may lose bits
+  constexpr std::uint64_t kMagnitude = ~(std::uint64_t{1} << 63);  // clears the sign bit
+  // fdlibm k_sin.c: sin(r) = r + r^3 (S1 + r^2 S2 + ... + r^10 S6)
+  constexpr double kS1 = -0x1.5555555555549p-3, kS2 = 0x1.111111110f8a6p-7, kS3 = -0x1.a01a019c161d5p-13,
+                   kS4 = 0x1.71de357b1fe7dp-19, kS5 = -0x1.ae5e68a2b9cebp-26, kS6 = 0x1.5d93a5acfd57cp-33;
+  // fdlibm k_cos.c: cos(r) = 1 - r^2/2 + r^4 (C1 + r^2 C2 + ... + r^10 C6)
+  constexpr double kC1 = 0x1.555555555554cp-5, kC2 = -0x1.6c16c16c15177p-10, kC3 = 0x1.a01a019cb159p-16,
+                   kC4 = -0x1.27e4f809c52adp-22, kC5 = 0x1.1ee9ebdb4b1c4p-29, kC6 = -0x1.8fae9be8838d4p-37;
+
+  std::uint64_t use_library[N];  // 1: recompute with the library
+  for (int i = 0; i < N; ++i) {
+    const double xi = x[i];
+    const double shifted = xi * kTwoOverPi + kShifter;
+    const double n = shifted - kShifter;
+    const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted);  // low two bits: n mod 4
+    // r = x - n pi/2 = rh + rl
+    const double a = xi - n * kPio2_1;
+    const double b = n * kPio2_2;
+    const double s1 = a - b;  // TwoSum(a, -b) = s1 + e1 exactly
+    const double bv = s1 - a;
+    const double e1 = (a - (s1 - bv)) + (-b - bv);
+    const double tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
+    const double rh = s1 + tail;
+    const double rl = tail - (rh - s1);
+    // fdlibm's kernels on [-pi/4, pi/4]
+    const double z = rh * rh, w = z * z, v = z * rh;
+    const double ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
+    const double sin_r = rh - ((z * (0.5 * rl - v * ps) - rl) - v * kS1);
+    const double pc = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
+    const double half_z = 0.5 * z, one_minus = 1.0 - half_z;
+    const double cos_r = one_minus + (((1.0 - one_minus) - half_z) + (z * pc - rh * rl));
+    // quadrant: odd swaps sin and cos; sin changes sign in quadrants 2, 3, cos in 1, 2
+    const std::uint64_t swap = std::uint64_t{0} - (quadrant & 1);
+    const std::uint64_t sin_bits = std::bit_cast<std::uint64_t>(sin_r), cos_bits = std::bit_cast<std::uint64_t>(cos_r);
+    const std::uint64_t sin_sign = (quadrant & 2) << 62, cos_sign = ((quadrant + 1) & 2) << 62;
+    s[i] = std::bit_cast<double>(((sin_bits & ~swap) | (cos_bits & swap)) ^ sin_sign);
+    c[i] = std::bit_cast<double>(((cos_bits & ~swap) | (sin_bits & swap)) ^ cos_sign);
+    // Comparisons of magnitudes as unsigned integers (the bit patterns of
+    // non-negative doubles order like the doubles, NaN above inf): the top bit
+    // of a - b is 1 exactly when a < b. A compare or a branch here would stop
+    // g++'s vectoriser.
+    const std::uint64_t x_bits = std::bit_cast<std::uint64_t>(xi) & kMagnitude;
+    const std::uint64_t r_bits = std::bit_cast<std::uint64_t>(rh) & kMagnitude;
+    const std::uint64_t n_bits = std::bit_cast<std::uint64_t>(n) & kMagnitude;
+    const std::uint64_t outside = (std::bit_cast<std::uint64_t>(kFastLimit) - x_bits) >> 63;
+    const std::uint64_t cancelled = ((r_bits - std::bit_cast<std::uint64_t>(kTinyRemainder)) >> 63) & ((0 - n_bits) >> 63);
+    use_library[i] = outside | cancelled;
+  }
+  std::uint64_t any = 0;  // one branch for the usual case of none
+  for (int i = 0; i < N; ++i) any |= use_library[i];
+  if (!any) return;
+  for (int i = 0; i < N; ++i) {
+    if (use_library[i]) {
+      s[i] = std::sin(x[i]);
+      c[i] = std::cos(x[i]);
+    }
+  }
+}
+
+}  // namespace
+
 void semisimple::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {
-  t.s[0] = std::sin(q[0]);
-  t.c[0] = std::cos(q[0]);
-  t.s[1] = std::sin(q[1]);
-  t.c[1] = std::cos(q[1]);
-  t.s[2] = std::sin(q[2]);
-  t.c[2] = std::cos(q[2]);
+  const double angle[4] = {q[0], q[1], q[2], 0.0};
+  double s[4], c[4];
+  tripodyn_sincos<4>(angle, s, c);
+  t.s[0] = s[0];
+  t.c[0] = c[0];
+  t.s[1] = s[1];
+  t.c[1] = c[1];
+  t.s[2] = s[2];
+  t.c[2] = c[2];
 }
 
 // The parameter-only terms of every function, once per Params
-// 55 add, 168 mul, 0 div, 8 sin/cos, 0 sqrt
+// 76 add, 207 mul, 0 div, 8 sin/cos, 0 sqrt
 semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
   Constants k;
   k.g = p.g;
@@ -36,145 +134,169 @@ semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
   const double x2 = std::sin(p.theta_s2);
   const double x3 = x2 * p.d2;
   const double x4 = p.d3 * std::sin(x1) + x3;
-  const double x5 = x2 * p.d2 * p.mk;
-  const double x6 = p.r * p.mk;
-  const double x7 = p.d1 * p.mk;
-  const double x8 = std::cos(p.theta_s2);
-  const double x9 = x7 + p.d2 * p.mk * x8;
-  const double x10 = p.d2 * x8;
-  const double x11 = p.r + p.d1 + p.d3 * std::cos(x1) + x10;
-  const double x12 = p.r * p.r;
-  const double x13 = x12 * p.mk;
-  const double x14 = p.d2 * p.d2;
-  const double x15 = x14 * p.mk;
-  const double x16 = p.d1 * p.d2 * p.mk;
-  const double x17 = p.d1 * p.d1 * p.mk;
-  const double x18 = p.M * p.t * p.t;
-  const double x19 = p.M * x12;
-  const double x20 = p.r * p.d2 * p.mk;
-  const double x21 = p.d2 * p.mk * x11;
-  const double x22 = p.d2 * p.mk * x4;
-  const double x23 = 0.5 * x11;
-  const double x24 = 0.4330127018922193 * p.r;
-  const double x25 = 0.4330127018922193 * p.d1;
-  const double x26 = 0.4330127018922193 * x10;
-  const double x27 = ((x24 - 0.4330127018922193 * x11) + x25) + x26;
-  const double x28 = 0.25 * p.r;
-  const double x29 = 0.25 * p.d1;
-  const double x30 = (x28 - 0.25 * x11) + x29;
-  const double x31 = x2 * x4;
-  const double x32 = 0.7499999999999999 * x2 * x2 * p.d2;
-  const double x33 = 0.25 * p.d2;
-  const double x34 = (x30 * x8 - x31) + x32 + x33;
-  const double x35 = x2 * p.d2 * x8;
-  const double x36 = x4 * x8;
-  const double x37 = (x36 + x2 * x30) - 0.7499999999999999 * x35;
-  const double x38 = x34 * x2 * p.mk - x37 * p.mk * x8;
-  const double x39 = p.g * x8;
-  const double x40 = p.g * x2;
-  const double x41 = p.g * p.mk;
-  const double x42 = 0.5 * p.d1;
-  const double x43 = 0.5 * p.r;
-  const double x44 = 0.5 * p.d2;
-  const double x45 = 0.8660254037844386 * x3;
-  const double x46 = x18 + 3.0 * x19;
-  const double x47 = x42 + (x43 - 0.5 * x11);
-  const double x48 = p.g * p.r;
-  const double x49 = p.g * p.d1;
-  const double x50 = std::cos(p.theta_s3);
-  const double x51 = std::sin(p.theta_s3);
-  const double x52 = 0.8660254037844386 * x50 * x8 - 0.8660254037844386 * x2 * x51;
-  const double x53 = p.d3 * x52;
-  const double x54 = 0.8660254037844386 * x51 * x8 + 0.8660254037844386 * x2 * x50;
-  const double x55 = 0.25 * p.d3 + (x34 * x50 - x51 * x37) + p.d3 * x54 * x54;
-  const double x56 = x27 + 0.5 * x53;
-  const double x57 = p.d3 * x54 * x52 - (x34 * x51 + x37 * x50);
+  const double x5 = p.d2 * p.mk;
+  const double x6 = x2 * p.d2 * p.mk;
+  const double x7 = p.r * p.mk;
+  const double x8 = p.d1 * p.mk;
+  const double x9 = std::cos(p.theta_s2);
+  const double x10 = x8 + p.d2 * p.mk * x9;
+  const double x11 = p.d3 * std::cos(x1);
+  const double x12 = p.d2 * x9;
+  const double x13 = p.r + p.d1 + x11 + x12;
+  const double x14 = 2.0 * p.r;
+  const double x15 = p.r * p.r;
+  const double x16 = x15 * p.mk;
+  const double x17 = p.d2 * p.d2;
+  const double x18 = x17 * p.mk;
+  const double x19 = p.d1 * p.d2 * p.mk;
+  const double x20 = p.d1 * p.d1 * p.mk;
+  const double x21 = p.M * p.t * p.t;
+  const double x22 = p.M * x15;
+  const double x23 = p.r * p.d2 * p.mk;
+  const double x24 = p.d2 * p.mk * x13;
+  const double x25 = p.d2 * p.mk * x4;
+  const double x26 = 0.5 * x13;
+  const double x27 = 0.4330127018922193 * p.r;
+  const double x28 = 0.4330127018922193 * p.d1;
+  const double x29 = 0.4330127018922193 * x12;
+  const double x30 = ((x27 - 0.4330127018922193 * x13) + x28) + x29;
+  const double x31 = 0.25 * p.r;
+  const double x32 = 0.25 * p.d1;
+  const double x33 = (x31 - 0.25 * x13) + x32;
+  const double x34 = x2 * x4;
+  const double x35 = x2 * x2 * p.d2;
+  const double x36 = 0.7499999999999999 * x35;
+  const double x37 = 0.25 * p.d2;
+  const double x38 = (x33 * x9 - x34) + x36 + x37;
+  const double x39 = x2 * p.d2 * x9;
+  const double x40 = x4 * x9;
+  const double x41 = (x40 + x2 * x33) - 0.7499999999999999 * x39;
+  const double x42 = x38 * x2 * p.mk - x41 * p.mk * x9;
+  const double x43 = p.M * x4;
+  const double x44 = p.g * x9;
+  const double x45 = p.g * x2;
+  const double x46 = p.g * p.mk;
+  const double x47 = 0.5 * p.d1;
+  const double x48 = 0.5 * p.r;
+  const double x49 = 0.5 * p.d2;
+  const double x50 = 0.8660254037844386 * x3;
+  const double x51 = x21 + 3.0 * x22;
+  const double x52 = x26 + (0.5 * x11 + 0.5 * x12 + x47 + x48);
+  const double x53 = x47 + (x48 - 0.5 * x52);
+  const double x54 = (2.0 * x34 - x53 * x9) - 0.5 * p.d2 - 1.4999999999999998 * x35;
+  const double x55 = (2.0 * x40 + x2 * x53) - 1.4999999999999998 * x39;
+  const double x56 = 0.8660254037844386 * x12;
+  const double x57 = 0.8660254037844386 * p.r;
+  const double x58 = 0.8660254037844386 * p.d1;
+  const double x59 = x56 + ((x57 - 0.8660254037844386 * x52) + x58);
+  const double x60 = p.mk * x9 * x55 + x2 * p.mk * x54;
+  const double x61 = x47 + (x48 - 0.5 * x13);
+  const double x62 = p.g * p.r;
+  const double x63 = p.g * p.d1;
+  const double x64 = std::cos(p.theta_s3);
+  const double x65 = std::sin(p.theta_s3);
+  const double x66 = 0.8660254037844386 * x64 * x9 - 0.8660254037844386 * x2 * x65;
+  const double x67 = p.d3 * x66;
+  const double x68 = 0.8660254037844386 * x65 * x9 + 0.8660254037844386 * x2 * x64;
+  const double x69 = 0.25 * p.d3 + (x38 * x64 - x65 * x41) + p.d3 * x68 * x68;
+  const double x70 = x30 + 0.5 * x67;
+  const double x71 = p.d3 * x68 * x66 - (x38 * x65 + x41 * x64);
   k.c0 = x0 * x4 * x4;
-  k.c1 = p.d2 * p.mk;
-  k.c2 = x5;
+  k.c1 = x5;
+  k.c2 = x6;
   k.c3 = 2.0 * x4;
-  k.c4 = x6;
-  k.c5 = x7;
-  k.c6 = -0.5 * (x6 + x9);
-  k.rho = x11;
-  k.c8 = 0.25 * x11 * x11 * x0;
-  k.c9 = 2.0 * p.r;
-  k.c10 = x13;
-  k.c11 = x15;
-  k.c12 = 2.0 * x16;
-  k.c13 = x15 + x17;
-  k.c14 = 0.08333333333333333 * x18 + 0.25 * x19;
-  k.c15 = 0.75 * x2 * x2 * x14 * p.mk + 0.25 * ((x15 + x17 + 2.0 * p.d1 * p.d2 * p.mk * x8) + 2.0 * p.r * x9 + x13);
-  k.c16 = x16;
+  k.c4 = x7;
+  k.c5 = x8;
+  k.c6 = -0.5 * (x7 + x10);
+  k.rho = x13;
+  k.c8 = 0.25 * x13 * x13 * x0;
+  k.c9 = x14;
+  k.c10 = x16;
+  k.c11 = x18;
+  k.c12 = 2.0 * x19;
+  k.c13 = x18 + x20;
+  k.c14 = 0.08333333333333333 * x21 + 0.25 * x22;
+  k.c15 = 0.75 * x2 * x2 * x17 * p.mk + 0.25 * ((x18 + x20 + 2.0 * p.d1 * p.d2 * p.mk * x9) + 2.0 * p.r * x10 + x16);
+  k.c16 = x19;
   k.h = x4;
-  k.c18 = x20;
-  k.c19 = 0.5 * x21;
-  k.c20 = x22;
-  k.c21 = x17;
-  k.c22 = 2.0 * x22;
-  k.c23 = x21;
-  k.c24 = 2.0 * x15;
-  k.c25 = 2.0 * x20;
-  k.c26 = x23 + p.r;
+  k.c18 = x23;
+  k.c19 = 0.5 * x24;
+  k.c20 = x25;
+  k.c21 = x20;
+  k.c22 = 2.0 * x25;
+  k.c23 = x24;
+  k.c24 = 2.0 * x18;
+  k.c25 = 2.0 * x23;
+  k.c26 = x26 + p.r;
   k.c27 = 2.0 * p.d1;
-  k.c28 = 0.5 * (x38 * p.r + (x38 * p.d1 - x37 * p.d2 * p.mk)) - 0.8660254037844386 * x2 * x27 * p.d2 * p.mk;
-  k.c29 = x23;
-  k.c30 = x38;
-  k.c31 = p.M * x4;
-  k.c32 = 0.8660254037844386 * x27 * p.mk + 0.5 * (x2 * x37 * p.mk + x34 * p.mk * x8);
-  k.c33 = 0.5 * p.M * x11;
+  k.c28 = 0.5 * (x42 * p.r + (x42 * p.d1 - x41 * p.d2 * p.mk)) - 0.8660254037844386 * x2 * x30 * p.d2 * p.mk;
+  k.c29 = x26;
+  k.c30 = x42;
+  k.c31 = x43;
+  k.c32 = 0.8660254037844386 * x30 * p.mk + 0.5 * (x2 * x41 * p.mk + x38 * p.mk * x9);
+  k.c33 = 0.5 * p.M * x13;
   k.c34 = 0.7499999999999999 * p.g * x2 * p.d2 * p.mk;
   k.c35 = x2 * p.mk;
-  k.c36 = 0.5 * x39;
-  k.c37 = x40;
-  k.c38 = p.mk * x8;
-  k.c39 = x39;
-  k.c40 = 0.5 * x40;
+  k.c36 = 0.5 * x44;
+  k.c37 = x45;
+  k.c38 = p.mk * x9;
+  k.c39 = x44;
+  k.c40 = 0.5 * x45;
   k.c41 = p.g * p.d2 * p.mk;
   k.c42 = p.M * p.g;
-  k.c43 = x41;
-  k.c44 = 0.7499999999999999 * x41;
+  k.c43 = x46;
+  k.c44 = 0.7499999999999999 * x46;
   k.c45 = p.g * p.d1 * p.mk;
-  k.c46 = x26;
-  k.c47 = x25;
-  k.c48 = x24;
+  k.c46 = x29;
+  k.c47 = x28;
+  k.c48 = x27;
   k.c49 = 0.8660254037844386 * p.mk;
-  k.c50 = x8;
+  k.c50 = x9;
   k.c51 = x2;
-  k.c52 = x29;
-  k.c53 = x28;
-  k.c54 = 0.7499999999999999 * x35;
-  k.c55 = x32 + x33;
-  k.c56 = 0.8660254037844386 * x5;
-  k.c57 = x42;
-  k.c58 = x43;
-  k.c59 = x44;
-  k.c60 = x45;
-  k.c61 = 0.08333333333333333 * x46;
-  k.c62 = 0.5 * p.mk;
-  k.c63 = x45 - 0.8660254037844386 * x4;
-  k.c64 = x2 * x47 + 0.5 * x36;
-  k.c65 = x44 - (0.5 * x31 - x47 * x8);
-  k.c66 = 0.5 * p.M;
-  k.c67 = 0.041666666666666664 * x46;
-  k.c68 = 0.5 * x48;
-  k.c69 = p.g * x4;
-  k.c70 = 0.5 * p.g * x11;
-  k.c71 = 0.5 * x49;
-  k.c72 = 2.0 * p.mk;
-  k.c73 = x49;
-  k.c74 = x48;
-  k.c75 = std::sin(p.theta_c3);
-  k.c76 = std::cos(p.theta_c3);
-  k.c77 = (0.8660254037844386 * x10 + (0.8660254037844386 * p.r + 0.8660254037844386 * p.d1)) + x53;
-  k.c78 = 0.5 * x8;
-  k.c79 = x50;
-  k.c80 = x51;
-  k.c81 = 0.5 * x2;
-  k.c82 = x55 * x52 - 0.5 * x56 - x57 * x54;
-  k.c83 = x57;
-  k.c84 = 0.8660254037844386 * x56;
-  k.c85 = x55;
+  k.c52 = x32;
+  k.c53 = x31;
+  k.c54 = 0.7499999999999999 * x39;
+  k.c55 = x36 + x37;
+  k.c56 = 0.8660254037844386 * x6;
+  k.c57 = x47;
+  k.c58 = x48;
+  k.c59 = x49;
+  k.c60 = x50;
+  k.c61 = 0.08333333333333333 * x51;
+  k.c62 = 2.0 * p.d2;
+  k.c63 = 0.5 * (p.mk * x9 * x54 - x2 * p.mk * x55) - 0.8660254037844386 * p.mk * x59;
+  k.c64 = x14 + x52;
+  k.c65 = p.M * x52;
+  k.c66 = x60;
+  k.c67 = 2.0 * x43;
+  k.c68 = 0.8660254037844386 * x2 * p.d2 * p.mk * x59 + 0.5 * (p.r * x60 + (p.d2 * p.mk * x55 + p.d1 * x60));
+  k.c69 = 2.0 * p.d2 * p.d2 * p.mk;
+  k.c70 = 2.0 * x5;
+  k.c71 = 2.0 * x46;
+  k.c72 = 0.5 * p.mk;
+  k.c73 = x50 - 0.8660254037844386 * x4;
+  k.c74 = x2 * x61 + 0.5 * x40;
+  k.c75 = x49 - (0.5 * x34 - x61 * x9);
+  k.c76 = 0.5 * p.M;
+  k.c77 = 0.041666666666666664 * x51;
+  k.c78 = 0.5 * x62;
+  k.c79 = p.g * x4;
+  k.c80 = 0.5 * p.g * x13;
+  k.c81 = 0.5 * x63;
+  k.c82 = 2.0 * p.mk;
+  k.c83 = x63;
+  k.c84 = x62;
+  k.c85 = std::sin(p.theta_c3);
+  k.c86 = std::cos(p.theta_c3);
+  k.c87 = (x56 + (x57 + x58)) + x67;
+  k.c88 = 0.5 * x9;
+  k.c89 = x64;
+  k.c90 = x65;
+  k.c91 = 0.5 * x2;
+  k.c92 = x69 * x66 - 0.5 * x70 - x71 * x68;
+  k.c93 = x71;
+  k.c94 = 0.8660254037844386 * x70;
+  k.c95 = x69;
   return k;
 }
 
@@ -438,6 +560,151 @@ void semisimple::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& 
   h[2] = C_thigh_rz_n_z;
 }
 
+// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+// 163 add, 344 mul, 0 div, 0 sin/cos, 0 sqrt
+void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
+  const double x0 = t.c[0] * k.c44;
+  const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
+  const double x2 = k.c39 * t.s[0] - k.c40 * t.c[0];
+  const double x3 = 0.5 * (x1 * k.c38 - k.c35 * x2);
+  const double x4 = k.g * t.s[0] * t.c[2] + k.g * t.s[2] * t.c[0] * t.c[1];
+  const double x5 = k.g * t.s[0] * t.s[2] - k.g * t.c[0] * t.c[2] * t.c[1];
+  const double x6 = ((t.c[1] * (t.s[2] * x4 * k.mk - k.mk * x5 * t.c[2]) + k.c43 * t.s[1] * t.s[1] * t.c[0]) + t.c[0] * k.c42) + x0 + x3;
+  const double x7 = k.c38 * x2 + k.c35 * x1;
+  const double x8 = x5 * t.s[2] * k.mk + x4 * t.c[2] * k.mk;
+  const double x9 = x7 * k.r + (k.c1 * x2 + x7 * k.d1);
+  const double x10 = k.c34 * t.c[0];
+  const double x11 = k.c1 * x4;
+  const double x12 = 0.5 * x9 - (x10 + ((k.c41 * t.s[1] * t.s[1] * t.s[2] * t.c[0] + (x11 + k.d1 * x8) * t.c[1]) + k.r * x8) - 0.5 * x9) - x10;
+  const double x13 = t.c[2] * qd[1];
+  const double x14 = t.s[1] * t.s[2] * qd[0];
+  const double x15 = x13 + x14;
+  const double x16 = t.s[1] * t.c[1] * qd[0] * qd[0];
+  const double x17 = qd[0] * qd[0];
+  const double x18 = (k.c29 * x17 + (k.g * t.s[0] - qdd[0] * k.h)) + k.r * x17;
+  // C_hip_rz (theta1c, leg C hip yaw)
+  const double C_hip_rz_a_y = t.s[1] * x18;
+  const double x19 = x16 * k.c27 + C_hip_rz_a_y;
+  const double C_hip_rz_dw_x = qd[1] * t.c[1] * qd[0];
+  const double C_hip_rz_dw_x_2 = C_hip_rz_dw_x + qdd[0] * t.s[1];
+  const double x20 = k.d1 * C_hip_rz_dw_x_2 + C_hip_rz_dw_x * k.d1;
+  const double x21 = t.c[1] * qd[0];
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_w_z = qd[2] + x21;
+  const double x22 = t.s[2] * t.c[1] * x15 * qd[0] * k.c62 - (t.c[2] * x19 - t.s[2] * x20) - k.c62 * t.s[1] * C_thigh_rz_w_z * qd[0];
+  const double x23 = t.s[1] * t.c[2] * qd[0];
+  const double x24 = t.s[2] * qd[1];
+  const double x25 = x24 - x23;
+  const double x26 = (t.s[2] * x19 + t.c[2] * x20) + k.d2 * C_hip_rz_dw_x_2 + t.c[2] * t.c[1] * x15 * qd[0] * k.d2 - k.d2 * t.s[2] * x25 * t.c[1] * qd[0];
+  const double x27 = x25 * x15;
+  const double x28 = t.s[1] * qd[1] * qd[0];
+  const double x29 = x28 - qdd[0] * t.c[1];
+  const double x30 = x18 * t.c[1];
+  const double x31 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x32 = x30 + qd[1] * qd[1] * k.d1 + x31;
+  // C_hip_tx
+  const double C_hip_tx_a_z = x29 * k.d1 + x28 * k.d1 - (qdd[0] * k.r + (qdd[0] * k.c29 - (k.g * t.c[0] - k.h * x17)));
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_a_y = -(t.c[2] * C_hip_tx_a_z - x32 * t.s[2]);
+  // C_thigh
+  const double C_thigh_a_y = x27 * k.d2 + k.d2 * (qdd[2] - x29) + C_thigh_rz_a_y;
+  const double x33 = C_thigh_a_y * t.s[2] * k.mk;
+  const double x34 = k.d2 * x15 * x15;
+  const double x35 = x32 * t.c[2] + t.s[2] * C_hip_tx_a_z;
+  const double x36 = x34 + C_thigh_rz_w_z * C_thigh_rz_w_z * k.d2 + x35;
+  const double x37 = k.mk * x36 * t.c[2];
+  const double x38 = C_thigh_rz_w_z * t.c[2] * t.c[1] * qd[0] * k.d2 + (x30 + x31 - k.d1 * t.s[1] * t.s[1] * qd[0] * qd[0]) + k.d2 * t.s[1] * x25 * qd[0] + (qd[2] * t.c[2] * t.c[1] * qd[0] - t.s[2] * x29) * k.d2;
+  const double x39 = x25 * C_thigh_rz_w_z * k.d2 - (t.s[2] * C_hip_rz_dw_x_2 + qdd[1] * t.c[2] - x25 * qd[2]) * k.d2 - (qdd[1] * k.d1 + k.d1 * x16 + C_hip_rz_a_y);
+  const double x40 = t.c[1] * (t.s[2] * x26 * k.mk - x22 * t.c[2] * k.mk) + t.s[1] * (x33 + x37) + k.mk * x39 * t.c[1] - t.s[1] * x38 * k.mk;
+  const double x41 = t.s[2] * x22 * k.mk + t.c[2] * x26 * k.mk;
+  const double x42 = t.s[2] * x36 * k.mk;
+  const double x43 = -k.mk * C_thigh_a_y * t.c[2];
+  const double x44 = k.c1 * x26;
+  const double x45 = t.s[1] * t.s[2] * x38 * k.c1 + t.s[1] * (k.d1 * (x42 + x43) - C_thigh_a_y * k.c1) - (x44 + k.d1 * x41) * t.c[1] - x39 * t.s[2] * t.c[1] * k.c1;
+  const double x46 = (qdd[1] * t.s[2] + qd[2] * x15 - t.c[2] * C_hip_rz_dw_x_2) * k.d2 + C_thigh_rz_w_z * x15 * k.d2;
+  const double x47 = x34 + x35 - k.d2 * x25 * x25;
+  const double x48 = k.c62 * x27 + C_thigh_rz_a_y;
+  const double x49 = x33 + x37 - k.mk * t.s[2] * x48 - k.mk * x47 * t.c[2];
+  const double x50 = x47 * k.c1;
+  const double x51 = k.c29 * x49 + (x49 * k.r + ((x49 * k.d1 - x50) * t.c[1] + t.s[1] * (x39 * t.c[2] * k.c1 + t.s[2] * x46 * k.c1)));
+  const double x52 = qd[0] * k.c63;
+  const double x53 = t.s[1] * qd[0];
+  const double x54 = k.d2 * x25 * t.c[1] - (t.s[1] * t.c[1] * qd[0] * k.c27 + x53 * k.c64) - k.d2 * t.s[1] * C_thigh_rz_w_z * t.c[2] - k.d2 * (t.s[1] * qd[2] * t.c[2] + t.s[2] * qd[1] * t.c[1]);
+  const double x55 = t.s[1] * qd[1];
+  const double x56 = x55 * k.c27 - k.c3 * qd[0];
+  const double x57 = x21 * k.c64 + t.c[1] * t.c[1] * qd[0] * k.c27;
+  const double x58 = t.s[1] * t.s[2] * x15 * k.c62 + k.c62 * C_thigh_rz_w_z * t.c[1] + (x56 * t.s[2] + x57 * t.c[2]);
+  const double x59 = t.s[1] * t.s[2] * x25;
+  const double x60 = t.s[1] * t.c[2] * x15 * k.d2 + (x56 * t.c[2] - x57 * t.s[2]) + k.d2 * x55 - k.d2 * x59;
+  const double x61 = (x52 + (x52 - ((k.mk * t.s[1] * x54 + (t.s[2] * x60 * k.mk - t.c[2] * x58 * k.mk) * t.c[1]) - k.c65 * qd[0]))) * k.h;
+  const double x62 = k.c66 * qd[0];
+  const double x63 = t.s[2] * x58 * k.mk + x60 * t.c[2] * k.mk;
+  const double x64 = k.c68 * qd[0];
+  const double x65 = x60 * k.c1;
+  const double x66 = k.c29 * ((x62 + (k.c67 * qd[0] - x63)) + x62) - (x64 + ((k.r * x63 + ((k.d1 * x63 + x65) * t.c[1] + t.s[1] * t.s[2] * x54 * k.c1)) + x64));
+  const double x67 = t.s[2] * C_thigh_rz_w_z;
+  const double x68 = k.d2 * x67 + k.d2 * (t.s[2] * qd[2] - t.s[2] * t.c[1] * qd[0]);
+  const double x69 = (x14 * k.c27 + x13 * k.c27) + k.c62 * t.c[2] * x15;
+  const double x70 = x25 * t.c[2];
+  const double x71 = t.s[2] * x15 * k.d2 + x70 * k.d2 - (x23 * k.c27 - x24 * k.c27) - k.d2 * x53;
+  const double x72 = k.mk * x69 * t.s[2] - t.c[2] * x71 * k.mk;
+  const double x73 = k.c1 * x71;
+  const double x74 = ((((x73 - k.d1 * x72) * t.c[1] - t.s[1] * t.s[2] * x68 * k.c1) - k.r * x72) - k.c29 * x72) - ((x69 * t.c[2] * k.mk + k.mk * t.s[2] * x71) * t.c[1] - k.mk * t.s[1] * x68) * k.h;
+  const double x75 = ((k.c25 * x67 + (t.s[2] * C_thigh_rz_w_z * t.c[1] * k.c12 + k.c69 * x59)) + k.c23 * x67) + (k.c70 * C_thigh_rz_w_z * t.c[2] * t.c[1] - k.c70 * t.s[1] * x25) * k.h;
+  dtau_dq[0] = ((x7 + (x7 + (t.s[0] * k.c42 + x8))) * k.c29 - x12) - (x0 + x3 + x6) * k.h;
+  dtau_dq[1] = t.s[1] * t.c[0] * t.c[2] * k.c41 + t.s[1] * t.c[0] * k.c45;
+  dtau_dq[2] = x11;
+  dtau_dq[3] = -((k.c29 * x41 + (k.r * x41 - x45)) - x40 * k.h);
+  dtau_dq[4] = t.c[2] * x38 * k.c1 + k.c5 * x38;
+  dtau_dq[5] = -x44;
+  dtau_dq[6] = -(x51 - (t.s[1] * x46 * k.mk + t.c[1] * (x42 + x43 + t.c[2] * x48 * k.mk - k.mk * x47 * t.s[2])) * k.h);
+  dtau_dq[7] = -(x46 * k.c5 - (x39 * t.s[2] * k.c1 - x46 * t.c[2] * k.c1));
+  dtau_dq[8] = x50;
+  dtau_dqd[0] = -(x61 - x66);
+  dtau_dqd[1] = -(x54 * k.c5 + x54 * t.c[2] * k.c1);
+  dtau_dqd[2] = -x65;
+  dtau_dqd[3] = x74;
+  dtau_dqd[4] = -(x68 * k.c5 + k.c1 * x68 * t.c[2]);
+  dtau_dqd[5] = x73;
+  dtau_dqd[6] = -x75;
+  dtau_dqd[7] = -(x70 * k.c69 + x25 * k.c12);
+  dtau_dqd[8] = 0.0;
+}
+
+// dg/dq, nq x nq, column-major (symmetric)
+// 41 add, 107 mul, 0 div, 0 sin/cos, 0 sqrt
+void semisimple::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
+  const double x0 = t.c[0] * k.c44;
+  const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
+  const double x2 = k.c39 * t.s[0] - k.c40 * t.c[0];
+  const double x3 = 0.5 * (x1 * k.c38 - k.c35 * x2);
+  const double x4 = k.g * t.s[0] * t.c[2] + k.g * t.s[2] * t.c[0] * t.c[1];
+  const double x5 = k.g * t.s[0] * t.s[2] - k.g * t.c[0] * t.c[2] * t.c[1];
+  const double x6 = ((t.c[1] * (t.s[2] * x4 * k.mk - k.mk * x5 * t.c[2]) + k.c43 * t.s[1] * t.s[1] * t.c[0]) + t.c[0] * k.c42) + x0 + x3;
+  const double x7 = k.c38 * x2 + k.c35 * x1;
+  const double x8 = x5 * t.s[2] * k.mk + x4 * t.c[2] * k.mk;
+  const double x9 = x7 * k.r + (k.c1 * x2 + x7 * k.d1);
+  const double x10 = k.c34 * t.c[0];
+  const double x11 = k.c1 * x4;
+  const double x12 = 0.5 * x9 - (x10 + ((k.c41 * t.s[1] * t.s[1] * t.s[2] * t.c[0] + (x11 + k.d1 * x8) * t.c[1]) + k.r * x8) - 0.5 * x9) - x10;
+  // C_thigh_rz (theta2c, leg C hip pitch)
+  const double C_thigh_rz_a_y = k.g * t.s[0] * t.s[2] * t.c[1] - k.g * t.c[0] * t.c[2];
+  const double x13 = t.s[0] * t.c[2] * t.c[1];
+  const double x14 = k.g * t.s[2] * t.c[0] + k.g * x13;
+  const double x15 = t.s[1] * (C_thigh_rz_a_y * t.s[2] * k.mk + t.c[2] * x14 * k.mk) + t.c[1] * (k.c43 * t.s[1] * t.s[0] * t.s[2] * t.s[2] + t.s[1] * t.s[0] * t.c[2] * t.c[2] * k.c43) - k.c71 * t.s[1] * t.s[0] * t.c[1];
+  const double x16 = k.c41 * t.s[1] * t.s[0] * t.s[2] * t.c[1] - t.s[1] * (C_thigh_rz_a_y * k.c1 + (C_thigh_rz_a_y * t.c[2] * k.mk - t.s[2] * x14 * k.mk) * k.d1);
+  const double x17 = -k.c41 * t.s[1] * t.s[0] * t.s[2];
+  dg_dq[0] = ((x7 + (x7 + (t.s[0] * k.c42 + x8))) * k.c29 - x12) - (x0 + x3 + x6) * k.h;
+  dg_dq[1] = t.s[1] * t.c[0] * t.c[2] * k.c41 + t.s[1] * t.c[0] * k.c45;
+  dg_dq[2] = x11;
+  dg_dq[3] = x15 * k.h + x16;
+  dg_dq[4] = k.c45 * t.s[0] * t.c[1] + x13 * k.c41;
+  dg_dq[5] = x17;
+  dg_dq[6] = k.c1 * t.c[1] * x14 + k.c41 * t.s[1] * t.s[1] * t.s[0] * t.c[2];
+  dg_dq[7] = x17;
+  dg_dq[8] = k.c1 * x14;
+}
+
 // K = 1/2 qd^T D(q) qd
 // 16 add, 37 mul, 0 div, 0 sin/cos, 0 sqrt
 double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
@@ -449,12 +716,12 @@ double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused
   // C_thigh
   const double C_thigh_v_z = (k.d1 * qd[1] - k.h * t.s[1] * qd[0]) + k.d2 * (t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0]);
   // A_thigh
-  const double A_thigh_v_z = k.c63 * qd[0];
-  const double x3 = k.c64 * qd[0];
-  const double x4 = k.c65 * qd[0];
+  const double A_thigh_v_z = k.c73 * qd[0];
+  const double x3 = k.c74 * qd[0];
+  const double x4 = k.c75 * qd[0];
   const double x5 = k.h * qd[0];
   const double x6 = k.c29 * qd[0];
-  const double x7 = k.c62 * (x2 * x2 + C_thigh_rz_v_x * C_thigh_rz_v_x + C_thigh_v_z * C_thigh_v_z) + k.mk * (A_thigh_v_z * A_thigh_v_z + x3 * x3 + x4 * x4) + ((x5 * x5 + x6 * x6) * k.c66 + k.c67 * qd[0] * qd[0]);
+  const double x7 = k.c72 * (x2 * x2 + C_thigh_rz_v_x * C_thigh_rz_v_x + C_thigh_v_z * C_thigh_v_z) + k.mk * (A_thigh_v_z * A_thigh_v_z + x3 * x3 + x4 * x4) + ((x5 * x5 + x6 * x6) * k.c76 + k.c77 * qd[0] * qd[0]);
   const double result = x7;
   return result;
 }
@@ -462,9 +729,9 @@ double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused
 // P = sum of m g z over the bodies
 // 11 add, 19 mul, 0 div, 0 sin/cos, 0 sqrt
 double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
-  const double x0 = t.s[0] * k.c70 - k.c69 * t.c[0];
-  const double x1 = (k.c73 * t.s[0] * t.c[1] + (t.s[0] * k.c74 + x0)) + k.d2 * (k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1]);
-  const double x2 = (((t.s[0] * k.c68 - x0) + t.s[0] * k.c71) + k.d2 * (t.s[0] * k.c36 - k.c37 * t.c[0])) * k.c72 - x1 * k.mk - k.M * x0;
+  const double x0 = t.s[0] * k.c80 - k.c79 * t.c[0];
+  const double x1 = (k.c83 * t.s[0] * t.c[1] + (t.s[0] * k.c84 + x0)) + k.d2 * (k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1]);
+  const double x2 = (((t.s[0] * k.c78 - x0) + t.s[0] * k.c81) + k.d2 * (t.s[0] * k.c36 - k.c37 * t.c[0])) * k.c82 - x1 * k.mk - k.M * x0;
   const double result = x2;
   return result;
 }
@@ -474,10 +741,10 @@ double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unus
 void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[1] * t.c[2];
   const double x1 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
-  const double x2 = k.d3 * (k.c75 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - x1 * k.c76) - (k.d2 * x1 + ((k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0])) + k.d1 * t.c[0] * t.c[1]));
+  const double x2 = k.d3 * (k.c85 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - x1 * k.c86) - (k.d2 * x1 + ((k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0])) + k.d1 * t.c[0] * t.c[1]));
   const double x3 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
-  const double x4 = k.d3 * (k.c76 * x3 + k.c75 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1])) + ((k.d1 * t.s[0] * t.c[1] + ((k.c29 * t.s[0] - t.c[0] * k.h) + t.s[0] * k.r)) + k.d2 * x3);
-  pos[0] = (k.d2 * x0 + t.s[1] * k.d1) + k.d3 * (k.c76 * x0 - t.s[1] * t.s[2] * k.c75);
+  const double x4 = k.d3 * (k.c86 * x3 + k.c85 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1])) + ((k.d1 * t.s[0] * t.c[1] + ((k.c29 * t.s[0] - t.c[0] * k.h) + t.s[0] * k.r)) + k.d2 * x3);
+  pos[0] = (k.d2 * x0 + t.s[1] * k.d1) + k.d3 * (k.c86 * x0 - t.s[1] * t.s[2] * k.c85);
   pos[1] = x2;
   pos[2] = -x4;
 }
@@ -488,14 +755,14 @@ void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe
   const double x0 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
   const double x1 = (k.c29 * t.s[0] - t.c[0] * k.h) + t.s[0] * k.r;
   const double x2 = k.d1 * t.s[0] * t.c[1] + x1;
-  const double x3 = k.d3 * (k.c76 * x0 + k.c75 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1])) + (x2 + k.d2 * x0);
+  const double x3 = k.d3 * (k.c86 * x0 + k.c85 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1])) + (x2 + k.d2 * x0);
   const double x4 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
   const double x5 = k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0]);
   const double x6 = x5 + k.d1 * t.c[0] * t.c[1];
-  const double x7 = k.d3 * (k.c75 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - x4 * k.c76) - (k.d2 * x4 + x6);
+  const double x7 = k.d3 * (k.c85 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - x4 * k.c86) - (k.d2 * x4 + x6);
   const double x8 = t.s[1] * t.c[2];
   const double x9 = t.s[1] * k.d1;
-  const double x10 = (k.d2 * x8 + x9) + k.d3 * (k.c76 * x8 - t.s[1] * t.s[2] * k.c75);
+  const double x10 = (k.d2 * x8 + x9) + k.d3 * (k.c86 * x8 - t.s[1] * t.s[2] * k.c85);
   const double x11 = x7 + x6;
   const double x12 = x2 - x3;
   const double x13 = x10 - x9;
@@ -525,32 +792,32 @@ void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
   const double x5 = C_thigh_rz_w_z * C_thigh_rz_w_z;
   // C_thigh
   const double C_thigh_a_x = (x4 * t.s[2] - t.c[2] * x3) - x5 * k.d2 - k.d2 * x2 * x2;
-  const double x6 = k.c76 * x2 - x1 * k.c75;
-  const double x7 = k.c75 * x2 + x1 * k.c76;
-  const double x8 = k.d3 * x0 + (k.c75 * C_thigh_a_x - C_thigh_a_y * k.c76) - k.d3 * x6 * x7;
+  const double x6 = k.c86 * x2 - x1 * k.c85;
+  const double x7 = k.c85 * x2 + x1 * k.c86;
+  const double x8 = k.d3 * x0 + (k.c85 * C_thigh_a_x - C_thigh_a_y * k.c86) - k.d3 * x6 * x7;
   const double x9 = t.s[1] * t.c[2];
   const double x10 = t.s[1] * t.s[2];
-  const double x11 = k.d3 * x5 + k.d3 * x6 * x6 - (C_thigh_a_x * k.c76 + C_thigh_a_y * k.c75);
+  const double x11 = k.d3 * x5 + k.d3 * x6 * x6 - (C_thigh_a_x * k.c86 + C_thigh_a_y * k.c85);
   const double x12 = t.s[2] * qd[1] * t.c[1] * qd[0] - x1 * qd[2];
   const double C_thigh_a_z = (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + k.c26 * t.s[1] * qd[0] * qd[0]) + x12 * k.d2 - x1 * C_thigh_rz_w_z * k.d2;
-  const double x13 = k.d3 * C_thigh_rz_w_z * x7 + k.d3 * (k.c75 * (qd[2] * x2 - t.c[2] * qd[1] * t.c[1] * qd[0]) - x12 * k.c76) - C_thigh_a_z;
+  const double x13 = k.d3 * C_thigh_rz_w_z * x7 + k.d3 * (k.c85 * (qd[2] * x2 - t.c[2] * qd[1] * t.c[1] * qd[0]) - x12 * k.c86) - C_thigh_a_z;
   const double x14 = t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1];
   const double x15 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
   const double x16 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
   const double x17 = t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1];
-  out[0] = -((k.c76 * x9 - x10 * k.c75) * x11 + x13 * t.c[1] - x8 * (k.c75 * x9 + x10 * k.c76));
-  out[1] = -(x8 * (k.c76 * x14 + k.c75 * x15) + t.s[1] * t.c[0] * x13 + (k.c75 * x14 - x15 * k.c76) * x11);
-  out[2] = -(t.s[1] * t.s[0] * x13 - (k.c76 * x16 + k.c75 * x17) * x11 - x8 * (x17 * k.c76 - k.c75 * x16));
+  out[0] = -((k.c86 * x9 - x10 * k.c85) * x11 + x13 * t.c[1] - x8 * (k.c85 * x9 + x10 * k.c86));
+  out[1] = -(x8 * (k.c86 * x14 + k.c85 * x15) + t.s[1] * t.c[0] * x13 + (k.c85 * x14 - x15 * k.c86) * x11);
+  out[2] = -(t.s[1] * t.s[0] * x13 - (k.c86 * x16 + k.c85 * x17) * x11 - x8 * (x17 * k.c86 - k.c85 * x16));
 }
 
 // world position of contact foot_A
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
-  const double x1 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x0 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
-  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c78;
-  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x2 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
-  pos[0] = k.c77;
+  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
+  const double x1 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - x0 * k.c89) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
+  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c88;
+  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x2 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  pos[0] = k.c87;
   pos[1] = -x1;
   pos[2] = -x3;
 }
@@ -558,10 +825,10 @@ void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe
 // dp/dq of contact foot_A, 3 x nq, column-major
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
-  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c78;
-  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x0 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
-  const double x2 = t.c[0] * k.c78 + k.c51 * t.s[0];
-  const double x3 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x2 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x2 * k.d2);
+  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c88;
+  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x0 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  const double x2 = t.c[0] * k.c88 + k.c51 * t.s[0];
+  const double x3 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - x2 * k.c89) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x2 * k.d2);
   J[0] = 0.0;  // J(0,0)
   J[1] = x1;  // J(1,0)
   J[2] = -x3;  // J(2,0)
@@ -576,13 +843,13 @@ void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe
 // Jdot qd of contact foot_A
 // 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
-  const double x1 = t.c[0] * k.c81 - t.s[0] * k.c50;
-  const double x2 = (x0 * k.c80 + x1 * k.c79) * qd[0] * qd[0] * k.c83 + k.c85 * (k.c80 * x1 - x0 * k.c79) * qd[0] * qd[0] - t.c[0] * qd[0] * qd[0] * k.c84;
-  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c78;
-  const double x4 = t.s[0] * k.c81 + t.c[0] * k.c50;
-  const double x5 = k.c85 * (k.c79 * x3 + k.c80 * x4) * qd[0] * qd[0] - t.s[0] * qd[0] * qd[0] * k.c84 - (k.c80 * x3 - x4 * k.c79) * qd[0] * qd[0] * k.c83;
-  out[0] = -k.c82 * qd[0] * qd[0];
+  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
+  const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
+  const double x2 = (x0 * k.c90 + x1 * k.c89) * qd[0] * qd[0] * k.c93 + k.c95 * (k.c90 * x1 - x0 * k.c89) * qd[0] * qd[0] - t.c[0] * qd[0] * qd[0] * k.c94;
+  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c88;
+  const double x4 = t.s[0] * k.c91 + t.c[0] * k.c50;
+  const double x5 = k.c95 * (k.c89 * x3 + k.c90 * x4) * qd[0] * qd[0] - t.s[0] * qd[0] * qd[0] * k.c94 - (k.c90 * x3 - x4 * k.c89) * qd[0] * qd[0] * k.c93;
+  out[0] = -k.c92 * qd[0] * qd[0];
   out[1] = x2;
   out[2] = x5;
 }
@@ -590,11 +857,11 @@ void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
 // world position of contact foot_B
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
-  const double x1 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x0 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
-  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c78;
-  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x2 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
-  pos[0] = -k.c77;
+  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
+  const double x1 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - x0 * k.c89) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
+  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c88;
+  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x2 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  pos[0] = -k.c87;
   pos[1] = -x1;
   pos[2] = -x3;
 }
@@ -602,10 +869,10 @@ void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe
 // dp/dq of contact foot_B, 3 x nq, column-major
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
-  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c78;
-  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c79 * x0 + k.c80 * (t.s[0] * k.c81 + t.c[0] * k.c50));
-  const double x2 = t.c[0] * k.c78 + k.c51 * t.s[0];
-  const double x3 = k.d3 * (k.c80 * (t.c[0] * k.c81 - t.s[0] * k.c50) - x2 * k.c79) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x2 * k.d2);
+  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c88;
+  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x0 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  const double x2 = t.c[0] * k.c88 + k.c51 * t.s[0];
+  const double x3 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - x2 * k.c89) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x2 * k.d2);
   J[0] = 0.0;  // J(0,0)
   J[1] = x1;  // J(1,0)
   J[2] = -x3;  // J(2,0)
@@ -620,13 +887,13 @@ void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe
 // Jdot qd of contact foot_B
 // 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = t.c[0] * k.c78 + k.c51 * t.s[0];
-  const double x1 = t.c[0] * k.c81 - t.s[0] * k.c50;
-  const double x2 = (x0 * k.c80 + x1 * k.c79) * qd[0] * qd[0] * k.c83 + k.c85 * (k.c80 * x1 - x0 * k.c79) * qd[0] * qd[0] - t.c[0] * qd[0] * qd[0] * k.c84;
-  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c78;
-  const double x4 = t.s[0] * k.c81 + t.c[0] * k.c50;
-  const double x5 = k.c85 * (k.c79 * x3 + k.c80 * x4) * qd[0] * qd[0] - t.s[0] * qd[0] * qd[0] * k.c84 - (k.c80 * x3 - x4 * k.c79) * qd[0] * qd[0] * k.c83;
-  out[0] = k.c82 * qd[0] * qd[0];
+  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
+  const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
+  const double x2 = (x0 * k.c90 + x1 * k.c89) * qd[0] * qd[0] * k.c93 + k.c95 * (k.c90 * x1 - x0 * k.c89) * qd[0] * qd[0] - t.c[0] * qd[0] * qd[0] * k.c94;
+  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c88;
+  const double x4 = t.s[0] * k.c91 + t.c[0] * k.c50;
+  const double x5 = k.c95 * (k.c89 * x3 + k.c90 * x4) * qd[0] * qd[0] - t.s[0] * qd[0] * qd[0] * k.c94 - (k.c90 * x3 - x4 * k.c89) * qd[0] * qd[0] * k.c93;
+  out[0] = k.c92 * qd[0] * qd[0];
   out[1] = x2;
   out[2] = x5;
 }

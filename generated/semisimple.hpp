@@ -37,6 +37,8 @@
 //   nonlinear_effects                        53     95     0        0     0
 //   inverse_dynamics                         67    108     0        0     0
 //   mass_matrix_and_nonlinear_effects        78    122     0        0     0
+//   inverse_dynamics_derivatives            163    344     0        0     0
+//   gravity_derivative                       41    107     0        0     0
 //   kinetic_energy                           16     37     0        0     0
 //   potential_energy                         11     19     0        0     0
 //   contact_foot_C_position                  19     37     0        0     0
@@ -49,7 +51,7 @@
 //   contact_foot_B_jacobian                  16     24     0        0     0
 //   contact_foot_B_jdot_qd                   12     36     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
-//   constants (once per Params)              55    168     0        8     0
+//   constants (once per Params)              76    207     0        8     0
 
 #pragma once
 
@@ -194,30 +196,40 @@ struct semisimple {
     double c59 = 0.2;
     double c60 = 0.17320508075688773;
     double c61 = 0.003633333333333333;
-    double c62 = 0.25;
-    double c63 = -0.3464101615137755;
-    double c64 = 0.17320508075688776;
-    double c65 = -0.10000000000000003;
-    double c66 = 0.5;
-    double c67 = 0.0018166666666666665;
-    double c68 = 0.5886;
-    double c69 = 5.886000000000001;
-    double c70 = 2.7782418422250688;
-    double c71 = 0.49050000000000005;
-    double c72 = 1.0;
-    double c73 = 0.9810000000000001;
-    double c74 = 1.1772;
-    double c75 = 0.8660254037844387;
-    double c76 = 0.4999999999999999;
-    double c77 = 0.4905255888325764;
-    double c78 = 0.4330127018922193;
-    double c79 = 0.4999999999999999;
-    double c80 = 0.8660254037844387;
-    double c81 = 0.25;
-    double c82 = 2.8698560089900404e-17;
-    double c83 = -2.993330497587801e-17;
-    double c84 = -4.807406715958914e-18;
-    double c85 = -5.551115123125783e-17;
+    double c62 = 0.8;
+    double c63 = -5.179260919542346e-17;
+    double c64 = 0.8064101615137754;
+    double c65 = 0.5664101615137754;
+    double c66 = 0.40000000000000013;
+    double c67 = 1.2000000000000002;
+    double c68 = 0.11328203230275513;
+    double c69 = 0.16000000000000003;
+    double c70 = 0.4;
+    double c71 = 9.81;
+    double c72 = 0.25;
+    double c73 = -0.3464101615137755;
+    double c74 = 0.17320508075688776;
+    double c75 = -0.10000000000000003;
+    double c76 = 0.5;
+    double c77 = 0.0018166666666666665;
+    double c78 = 0.5886;
+    double c79 = 5.886000000000001;
+    double c80 = 2.7782418422250688;
+    double c81 = 0.49050000000000005;
+    double c82 = 1.0;
+    double c83 = 0.9810000000000001;
+    double c84 = 1.1772;
+    double c85 = 0.8660254037844387;
+    double c86 = 0.4999999999999999;
+    double c87 = 0.4905255888325764;
+    double c88 = 0.4330127018922193;
+    double c89 = 0.4999999999999999;
+    double c90 = 0.8660254037844387;
+    double c91 = 0.25;
+    double c92 = 2.8698560089900404e-17;
+    double c93 = -2.993330497587801e-17;
+    double c94 = -4.807406715958914e-18;
+    double c95 = -5.551115123125783e-17;
   };
   static Constants constants(const Params& p);
 
@@ -242,6 +254,10 @@ struct semisimple {
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
   static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
+  /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+  static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
+  /// dg/dq, nq x nq, column-major (symmetric)
+  static void gravity_derivative(const Trig& t, const double* q, const Constants& k, double* dg_dq);
   /// K = 1/2 qd^T D(q) qd
   static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
@@ -270,7 +286,7 @@ struct semisimple {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 18> operation_counts{{
+  static constexpr std::array<OperationCount, 20> operation_counts{{
       {"mass_matrix", 25, 27, 0, 0, 0},
       {"coriolis_matrix", 30, 67, 0, 0, 0},
       {"coriolis_vector", 33, 74, 0, 0, 0},
@@ -278,6 +294,8 @@ struct semisimple {
       {"nonlinear_effects", 53, 95, 0, 0, 0},
       {"inverse_dynamics", 67, 108, 0, 0, 0},
       {"mass_matrix_and_nonlinear_effects", 78, 122, 0, 0, 0},
+      {"inverse_dynamics_derivatives", 163, 344, 0, 0, 0},
+      {"gravity_derivative", 41, 107, 0, 0, 0},
       {"kinetic_energy", 16, 37, 0, 0, 0},
       {"potential_energy", 11, 19, 0, 0, 0},
       {"contact_foot_C_position", 19, 37, 0, 0, 0},

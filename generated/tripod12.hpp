@@ -49,6 +49,8 @@
 //   nonlinear_effects                       380    628     0        0     0
 //   inverse_dynamics                        394    632     0        0     0
 //   mass_matrix_and_nonlinear_effects       765   1287     0        0     0
+//   inverse_dynamics_derivatives           4965   7931     0        0     0
+//   gravity_derivative                      802   1686     0        0     0
 //   kinetic_energy                          152    287     0        0     0
 //   potential_energy                         51     93     0        0     0
 //   contact_foot_B_position                  56    125     0        0     0
@@ -155,6 +157,10 @@ struct tripod12 {
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
   static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
+  /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+  static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
+  /// dg/dq, nq x nq, column-major (symmetric)
+  static void gravity_derivative(const Trig& t, const double* q, const Constants& k, double* dg_dq);
   /// K = 1/2 qd^T D(q) qd
   static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
@@ -177,7 +183,7 @@ struct tripod12 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 15> operation_counts{{
+  static constexpr std::array<OperationCount, 17> operation_counts{{
       {"mass_matrix", 393, 666, 0, 0, 0},
       {"coriolis_matrix", 2968, 4666, 0, 0, 0},
       {"coriolis_vector", 375, 621, 0, 0, 0},
@@ -185,6 +191,8 @@ struct tripod12 {
       {"nonlinear_effects", 380, 628, 0, 0, 0},
       {"inverse_dynamics", 394, 632, 0, 0, 0},
       {"mass_matrix_and_nonlinear_effects", 765, 1287, 0, 0, 0},
+      {"inverse_dynamics_derivatives", 4965, 7931, 0, 0, 0},
+      {"gravity_derivative", 802, 1686, 0, 0, 0},
       {"kinetic_energy", 152, 287, 0, 0, 0},
       {"potential_energy", 51, 93, 0, 0, 0},
       {"contact_foot_B_position", 56, 125, 0, 0, 0},

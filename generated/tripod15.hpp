@@ -52,6 +52,8 @@
 //   nonlinear_effects                       393    562     0        0     0
 //   inverse_dynamics                        414    575     0        0     0
 //   mass_matrix_and_nonlinear_effects       701   1077     0        0     0
+//   inverse_dynamics_derivatives           3826   5707     0        0     0
+//   gravity_derivative                      566   1031     0        0     0
 //   kinetic_energy                          163    261     0        0     0
 //   potential_energy                         46     76     0        0     0
 //   contact_foot_A_position                  34     65     0        0     0
@@ -161,6 +163,10 @@ struct tripod15 {
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
   /// D(q) and h = C qd + g together, sharing their kinematics
   static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
+  /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
+  static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
+  /// dg/dq, nq x nq, column-major (symmetric)
+  static void gravity_derivative(const Trig& t, const double* q, const Constants& k, double* dg_dq);
   /// K = 1/2 qd^T D(q) qd
   static double kinetic_energy(const Trig& t, const double* q, const double* qd, const Constants& k);
   /// P = sum of m g z over the bodies
@@ -189,7 +195,7 @@ struct tripod15 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 18> operation_counts{{
+  static constexpr std::array<OperationCount, 20> operation_counts{{
       {"mass_matrix", 308, 515, 0, 0, 0},
       {"coriolis_matrix", 1530, 2638, 0, 0, 0},
       {"coriolis_vector", 377, 550, 0, 0, 0},
@@ -197,6 +203,8 @@ struct tripod15 {
       {"nonlinear_effects", 393, 562, 0, 0, 0},
       {"inverse_dynamics", 414, 575, 0, 0, 0},
       {"mass_matrix_and_nonlinear_effects", 701, 1077, 0, 0, 0},
+      {"inverse_dynamics_derivatives", 3826, 5707, 0, 0, 0},
+      {"gravity_derivative", 566, 1031, 0, 0, 0},
       {"kinetic_energy", 163, 261, 0, 0, 0},
       {"potential_energy", 46, 76, 0, 0, 0},
       {"contact_foot_A_position", 34, 65, 0, 0, 0},

@@ -21,6 +21,7 @@ add_library(tripodyn_gen_lib STATIC
   src/inverse_dynamics.cpp
   src/mass_matrix.cpp
   src/coriolis_matrix.cpp
+  src/dynamics_derivatives.cpp
   src/energy.cpp
   src/contact_terms.cpp
   src/derive.cpp

@@ -19,8 +19,8 @@ int main() {
   M::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), k, tau.data());
   std::printf("tau to hold qdd = 0: [%.6f, %.6f]\n", tau[0], tau[1]);
 
-  tripodyn::ForwardDynamicsData<M> data;
-  const auto status = tripodyn::forward_dynamics<M>(k, q, qd, tau, data);
+  tripodyn::Data<M> data(p);  // the runtime's workspace: parameters, constants, D, its factorisation, ...
+  const auto status = tripodyn::forward_dynamics<M>(data, q, qd, tau);
   std::printf("forward dynamics of that tau: qdd = [%.3e, %.3e] (%s)\n", data.qdd[0], data.qdd[1],
               status.ok() ? "ok" : "singular");
   return status.ok() ? 0 : 1;

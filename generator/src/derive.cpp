@@ -61,6 +61,9 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
   stage("gravity");
   const auto C = coriolis_matrix(m.tree, prog, D);
   stage("Coriolis matrix (Christoffel symbols)");
+  const auto dtau = inverse_dynamics_derivatives(m.tree, prog, tau);
+  const auto dg = gravity_derivative(m.tree, prog, g);
+  stage("derivatives of the dynamics (forward differentiation)");
   const ex K = kinetic_energy(m.tree, prog);
   const ex P = potential_energy(m.tree, prog);
   stage("energies");
@@ -83,6 +86,16 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
     f.push_back({"mass_matrix_and_nonlinear_effects", "D(q) and h = C qd + g together, sharing their kinematics", false,
                  {kTrig, kQ, kQd, kP, "double* D", "double* h"}, outs});
   }
+  {
+    auto outs = matrix_outputs("dtau_dq", dtau.dtau_dq, nq, nq);
+    for (auto& o : matrix_outputs("dtau_dqd", dtau.dtau_dqd, nq, nq)) outs.push_back(o);
+    f.push_back({"inverse_dynamics_derivatives",
+                 "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
+                 "recursive Newton-Euler)",
+                 false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
+  }
+  f.push_back({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
+               {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});
   f.push_back({"kinetic_energy", "K = 1/2 qd^T D(q) qd", true, {kTrig, kQ, kQd, kP}, {{"return", K}}});
   f.push_back({"potential_energy", "P = sum of m g z over the bodies", true, {kTrig, kQ, kP}, {{"return", P}}});
 

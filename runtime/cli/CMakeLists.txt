@@ -38,7 +38,8 @@ add_executable(tripodyn
   command_list.cpp
   command_eval.cpp
   command_simulate.cpp
-  command_impact.cpp)
+  command_impact.cpp
+  command_torques.cpp)
 target_include_directories(tripodyn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(tripodyn PRIVATE tripodyn_cli_core ${model_targets} CLI11::CLI11)
+target_link_libraries(tripodyn PRIVATE tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
 target_compile_options(tripodyn PRIVATE -Wall -Wextra)

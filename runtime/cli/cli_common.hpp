@@ -48,6 +48,7 @@ std::unique_ptr<Command> make_list_command(CLI::App& parent);
 std::unique_ptr<Command> make_eval_command(CLI::App& parent);
 std::unique_ptr<Command> make_simulate_command(CLI::App& parent);
 std::unique_ptr<Command> make_impact_command(CLI::App& parent);
+std::unique_ptr<Command> make_torques_command(CLI::App& parent);
 
 /// A finite double, the whole of `text` (surrounding blanks allowed);
 /// `what` names the value in the error message ("--dt", "--q element 2").

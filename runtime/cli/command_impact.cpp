@@ -7,9 +7,9 @@
 //   {"model", "e", "contacts", "qd_plus", "impulse": {NAME: [x, y, z]},
 //    "contacts_after", "kinetic_before", "kinetic_after",
 //    "table_3_8": {"row", "description"}, "impacting", "active"
-//    [, "permanent_contacts"]}
+//    [, "pinned_contacts"]}
 // A model rooted at a pinned foot (tripod12, foot A) lists that foot in
-// "permanent_contacts" and in "contacts_after"; it takes no impulse of the
+// "pinned_contacts" and in "contacts_after"; it takes no impulse of the
 // impact map (its reaction is internal to the reduced coordinates).
 
 #include <fmt/format.h>
@@ -59,19 +59,19 @@ class ImpactCommand final : public Command {
     req.e = parse_number(e_, "--e");
     if (!(req.e >= 0.0 && req.e <= 1.0))
       throw UsageError(fmt::format("--e: the restitution coefficient must be in [0, 1], got {}", e_));
-    const auto& permanent = m.permanent_contacts();
+    const auto& pinned = m.pinned_contacts();
     std::vector<std::string> given;
     for (const std::string& n : parse_names(contacts_, "--contacts")) {
       if (std::find(given.begin(), given.end(), n) != given.end())
         throw UsageError(fmt::format("--contacts: '{}' is listed twice", n));
       given.push_back(n);
-      if (std::find(permanent.begin(), permanent.end(), n) != permanent.end()) continue;  // implicit anyway
+      if (std::find(pinned.begin(), pinned.end(), n) != pinned.end()) continue;  // implicit anyway
       const int k = m.find_contact(n);
       if (k < 0) {
         std::string valid = join(m.contact_names());
-        if (!permanent.empty())
-          valid += fmt::format("; {} {} pinned and always in contact", join(permanent),
-                               permanent.size() == 1 ? "is" : "are");
+        if (!pinned.empty())
+          valid += fmt::format("; {} {} pinned and always in contact", join(pinned),
+                               pinned.size() == 1 ? "is" : "are");
         throw UsageError(
             fmt::format("--contacts: unknown contact '{}' for model {} (its contacts: {})", n, m.name(), valid));
       }
@@ -90,9 +90,9 @@ class ImpactCommand final : public Command {
           r.consistent_sets);
 
     const auto& cn = m.contacts();
-    const auto names_of = [&](const std::vector<int>& idx, bool with_permanent) {
+    const auto names_of = [&](const std::vector<int>& idx, bool with_pinned) {
       std::vector<std::string> v;
-      if (with_permanent) v = permanent;
+      if (with_pinned) v = pinned;
       for (int k : idx) v.push_back(cn[static_cast<std::size_t>(k)].name);
       return v;
     };
@@ -112,7 +112,7 @@ class ImpactCommand final : public Command {
       j["table_3_8"] = {{"row", r.table_row}, {"description", r.table_description}};
       j["impacting"] = names_of(r.impacting, false);
       j["active"] = names_of(r.active, false);
-      if (!permanent.empty()) j["permanent_contacts"] = permanent;
+      if (!pinned.empty()) j["pinned_contacts"] = pinned;
       std::cout << j.dump() << "\n";
       return exit_ok;
     }

@@ -44,7 +44,7 @@ class ListCommand final : public Command {
         for (const auto& c : m->coordinates()) j["coordinates"].push_back({{"name", c.name}, {"doc", c.doc}});
         j["contacts"] = nlohmann::ordered_json::array();
         for (const auto& c : m->contacts()) j["contacts"].push_back({{"name", c.name}, {"doc", c.doc}});
-        if (!m->permanent_contacts().empty()) j["permanent_contacts"] = m->permanent_contacts();
+        if (!m->pinned_contacts().empty()) j["pinned_contacts"] = m->pinned_contacts();
         j["parameters"] = nlohmann::ordered_json::array();
         for (const auto& p : m->parameters()) {
           nlohmann::ordered_json pj;
@@ -72,7 +72,7 @@ class ListCommand final : public Command {
       }
       std::cout << fmt::format("  contacts ({}):\n", m->contacts().size());
       for (const auto& c : m->contacts()) std::cout << fmt::format("    {:<14} {}\n", c.name, c.doc);
-      for (const auto& c : m->permanent_contacts())
+      for (const auto& c : m->pinned_contacts())
         std::cout << fmt::format(
             "    {:<14} pinned (the model's root): always in contact, not a contact of the model\n", c);
       std::cout << "  parameters (runtime ones settable with --param NAME=VALUE):\n";

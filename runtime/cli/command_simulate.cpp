@@ -8,7 +8,8 @@
 // written to a temporary in the same folder and renamed at the end. If the
 // runtime stops at a singular state, the rows before it are kept, stderr
 // says when and why, and the exit code is 3. `--out -` writes the CSV to
-// standard output at the end of the run.
+// standard output as the run goes (the runtime observes only confirmed
+// samples, so no row is ever taken back).
 
 #include <fmt/format.h>
 
@@ -31,40 +32,6 @@ namespace tripodyn::cli {
 namespace {
 
 constexpr double max_rows = 5e7;
-
-struct RowScan {
-  long cut = -1;  ///< byte offset of the first row at or past t_keep, -1 if none
-  std::size_t kept = 0;
-  double last_t = 0.0;
-};
-
-/// Reads a CSV (header, then rows starting with t) from `in`, copying the
-/// header and the rows with t < t_keep to `copy` if not null.
-RowScan scan_rows(std::FILE* in, double t_keep, std::FILE* copy) {
-  RowScan scan;
-  char* buf = nullptr;
-  std::size_t cap = 0;
-  long offset = 0;
-  bool header = true;
-  for (ssize_t n; (n = ::getline(&buf, &cap, in)) > 0; offset += static_cast<long>(n)) {
-    if (!header) {
-      const double t = std::strtod(buf, nullptr);
-      if (!(t < t_keep)) {
-        scan.cut = offset;
-        break;
-      }
-      ++scan.kept;
-      scan.last_t = t;
-    }
-    header = false;
-    if (copy && std::fwrite(buf, 1, static_cast<std::size_t>(n), copy) != static_cast<std::size_t>(n)) {
-      std::free(buf);
-      throw std::runtime_error("cannot write to standard output");
-    }
-  }
-  std::free(buf);
-  return scan;
-}
 
 class SimulateCommand final : public Command {
  public:
@@ -111,44 +78,35 @@ class SimulateCommand final : public Command {
     req.q0 = m.parse_coordinates(q0_, "--q0");
     req.qd0 = qd0_opt_->count() == 0 ? Eigen::VectorXd::Zero(m.nq()) : m.parse_coordinates(qd0_, "--qd0");
     req.tau = force_opt_->count() == 0 ? Eigen::VectorXd::Zero(m.nq()) : m.parse_coordinates(force_, "--force");
+    SimulationOptions& o = req.options;
     req.t_end = parse_number(t_, "--t");
-    req.dt = parse_number(dt_, "--dt");
-    req.rel_tol = parse_number(rtol_, "--rtol");
-    req.abs_tol = parse_number(atol_, "--atol");
-    req.max_step = parse_number(max_step_, "--max-step");
-    req.pivot_tolerance = parse_number(pivot_tol_, "--pivot-tol");
+    o.dt = parse_number(dt_, "--dt");
+    o.rel_tol = parse_number(rtol_, "--rtol");
+    o.abs_tol = parse_number(atol_, "--atol");
+    o.max_step = parse_number(max_step_, "--max-step");
+    o.relative_pivot_tolerance = parse_number(pivot_tol_, "--pivot-tol");
     if (!(req.t_end > 0.0)) throw UsageError(fmt::format("--t: the end time must be > 0, got {}", t_));
-    if (!(req.dt > 0.0)) throw UsageError(fmt::format("--dt: the step must be > 0, got {}", dt_));
-    if (req.t_end / req.dt > max_rows)
+    if (!(o.dt > 0.0)) throw UsageError(fmt::format("--dt: the step must be > 0, got {}", dt_));
+    if (req.t_end / o.dt > max_rows)
       throw UsageError(
           fmt::format("--t/--dt: {} / {} would write more than {:g} rows; use a larger --dt", t_, dt_, max_rows));
-    if (!(req.rel_tol > 0.0)) throw UsageError(fmt::format("--rtol: must be > 0, got {}", rtol_));
-    if (!(req.abs_tol > 0.0)) throw UsageError(fmt::format("--atol: must be > 0, got {}", atol_));
-    if (!(req.pivot_tolerance > 0.0 && req.pivot_tolerance < 1.0))
+    if (!(o.rel_tol > 0.0)) throw UsageError(fmt::format("--rtol: must be > 0, got {}", rtol_));
+    if (!(o.abs_tol > 0.0)) throw UsageError(fmt::format("--atol: must be > 0, got {}", atol_));
+    if (!(o.relative_pivot_tolerance > 0.0 && o.relative_pivot_tolerance < 1.0))
       throw UsageError(fmt::format("--pivot-tol: must be in (0, 1), got {}", pivot_tol_));
-    if (!(req.max_step >= 0.0)) throw UsageError(fmt::format("--max-step: must be >= 0, got {}", max_step_));
-    if (integrator_ == "euler")
-      req.integrator = IntegratorKind::euler;
-    else if (integrator_ == "rk4")
-      req.integrator = IntegratorKind::rk4;
-    else if (integrator_ == "dopri5")
-      req.integrator = IntegratorKind::dopri5;
-    else
+    if (!(o.max_step >= 0.0)) throw UsageError(fmt::format("--max-step: must be >= 0, got {}", max_step_));
+    const std::optional<Integrator> integrator = integrator_from_string(integrator_);
+    if (!integrator)
       throw UsageError(
           fmt::format("--integrator: unknown integrator '{}' (expected euler, rk4 or dopri5)", integrator_));
+    o.integrator = *integrator;
 
-    // Open the output before integrating: a bad path is a usage error.
-    // Standard output gets the rows through an anonymous temporary, so that
-    // rows at or past a stop event can be dropped there as well.
+    // Open the output before integrating: a bad path is a usage error. The
+    // runtime gives the observer only confirmed samples (strictly before a
+    // stop event), so every row written is final.
     std::optional<AtomicFile> file;
-    std::unique_ptr<std::FILE, int (*)(std::FILE*)> spool(nullptr, &std::fclose);
-    if (out_ != "-") {
-      file.emplace(out_);
-    } else {
-      spool.reset(std::tmpfile());
-      if (!spool) throw std::runtime_error("cannot create a temporary file for standard output");
-    }
-    std::FILE* sink = file ? file->stream() : spool.get();
+    if (out_ != "-") file.emplace(out_);
+    std::FILE* sink = file ? file->stream() : stdout;
     const auto put = [&](const std::string& s) {
       if (std::fwrite(s.data(), 1, s.size(), sink) != s.size())
         throw std::runtime_error(fmt::format("cannot write the trajectory: {}", std::strerror(errno)));
@@ -177,29 +135,10 @@ class SimulateCommand final : public Command {
     const SimulationOutcome r = m.simulate(p, req, observe);
     if (r.invalid_argument) throw UsageError(r.reason);
 
-    // Keep only the rows strictly before a stop event: the runtime may have
-    // observed outputs past an event that it found by zooming in. The rows
-    // are re-read from the temporary (no per-row bookkeeping).
-    const double t_keep = r.ok ? std::numeric_limits<double>::infinity() : r.t_event;
-    if (file) {
-      if (!r.ok) {
-        file->flush();
-        std::unique_ptr<std::FILE, int (*)(std::FILE*)> in(std::fopen(file->temp_path().c_str(), "rb"), &std::fclose);
-        if (!in) throw std::runtime_error(fmt::format("cannot read back {}", file->temp_path()));
-        const RowScan scan = scan_rows(in.get(), t_keep, nullptr);
-        if (scan.cut >= 0) file->truncate(scan.cut);
-        n_rows = scan.kept;
-        t_last_row = scan.last_t;
-      }
+    if (file)
       file->commit();
-    } else {
-      if (std::fflush(spool.get()) != 0 || std::fseek(spool.get(), 0, SEEK_SET) != 0)
-        throw std::runtime_error("cannot read back the temporary file");
-      const RowScan scan = scan_rows(spool.get(), t_keep, stdout);
-      if (std::fflush(stdout) != 0) throw std::runtime_error("cannot write to standard output");
-      n_rows = scan.kept;
-      t_last_row = scan.last_t;
-    }
+    else if (std::fflush(stdout) != 0)
+      throw std::runtime_error("cannot write to standard output");
     const std::string where = file ? out_ : std::string("standard output");
 
     if (!r.ok) {
@@ -224,8 +163,12 @@ class SimulateCommand final : public Command {
   CLI::Option* qd0_opt_ = nullptr;
   CLI::Option* force_opt_ = nullptr;
   std::string model_, q0_, qd0_, force_, out_;
-  std::string t_, dt_ = "1e-3", integrator_ = "dopri5", rtol_ = "1e-10", atol_ = "1e-10", max_step_ = "0",
-                  pivot_tol_ = "1e-8";
+  // Defaults: the runtime's own (SimulationOptions), shown in --help.
+  static inline const SimulationOptions defaults_{};
+  std::string t_, dt_ = fmt::format("{}", defaults_.dt), integrator_ = to_string(defaults_.integrator),
+                  rtol_ = fmt::format("{}", defaults_.rel_tol), atol_ = fmt::format("{}", defaults_.abs_tol),
+                  max_step_ = fmt::format("{}", defaults_.max_step),
+                  pivot_tol_ = fmt::format("{}", defaults_.relative_pivot_tolerance);
   std::vector<std::string> params_;
 };
 

@@ -5,6 +5,7 @@
 //   tripodyn simulate MODEL --q0 .. [--qd0 ..] --t T [--dt DT] [--integrator euler|rk4|dopri5]
 //                     [--force ..] [--rtol R] [--atol A] [--max-step H] [--pivot-tol P] [--param ..].. --out FILE
 //   tripodyn impact   MODEL --q .. --qd .. --contacts A,B [--e E] [--param ..].. [--json]
+//   tripodyn torques  three-leg [--theta2-0 A] [--theta3-0 A] [--hc H] [--mass M] [--push F] .. --out DIR [--json]
 //
 // Exit codes: 0 success, 1 I/O or internal error, 2 bad input (one line on
 // stderr saying what is wrong), 3 the runtime reported a singular or
@@ -37,7 +38,8 @@ int main(int argc, char** argv) {
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
   // Options whose value may start with '-' (negative numbers).
   static const std::set<std::string, std::less<>> value_options{
-      "q", "qd", "qdd", "q0", "qd0", "force", "t", "dt", "rtol", "atol", "max-step", "pivot-tol", "e", "param"};
+      "q", "qd", "qdd", "q0", "qd0", "force", "t", "dt", "rtol", "atol", "max-step", "pivot-tol", "e", "param",
+      "theta2-0", "theta3-0", "theta3-1", "push", "mass", "hc", "ab-width", "duration"};
   args = attach_dash_values(args, value_options);
 
   CLI::App app{
@@ -51,6 +53,7 @@ int main(int argc, char** argv) {
   commands.push_back(make_eval_command(app));
   commands.push_back(make_simulate_command(app));
   commands.push_back(make_impact_command(app));
+  commands.push_back(make_torques_command(app));
 
   // CLI11 reports an unknown subcommand as "a subcommand is required": say which.
   std::string where = "tripodyn";

@@ -15,6 +15,7 @@
 
 #include "model_registry.hpp"
 #include "tripodyn/contacts.hpp"
+#include "tripodyn/data.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/impact.hpp"
 #include "tripodyn/model_concept.hpp"
@@ -32,8 +33,8 @@ class ModelAdapter final : public Model {
 
   /// Everything the CLI shows comes from M's constants: names, docs, every
   /// parameter of the model file (runtime or baked) and the pinned feet.
-  ModelAdapter() : description_(M::description) {
-    for (const char* c : M::pinned_contacts) permanent_.emplace_back(c);
+  ModelAdapter() : description_(M::description), model_file_(M::model_file) {
+    for (const char* c : M::pinned_contacts) pinned_.emplace_back(c);
     for (int k = 0; k < M::nq; ++k)
       coordinates_.push_back({M::coordinate_names[static_cast<std::size_t>(k)], M::coordinate_docs[static_cast<std::size_t>(k)]});
     for (int k = 0; k < M::n_contacts; ++k) contacts_.push_back({M::contact_names[static_cast<std::size_t>(k)], ""});
@@ -48,10 +49,11 @@ class ModelAdapter final : public Model {
 
   std::string_view name() const override { return M::name; }
   const std::string& description() const override { return description_; }
+  const std::string& model_file() const override { return model_file_; }
   int nq() const override { return M::nq; }
   const std::vector<NamedItem>& coordinates() const override { return coordinates_; }
   const std::vector<NamedItem>& contacts() const override { return contacts_; }
-  const std::vector<std::string>& permanent_contacts() const override { return permanent_; }
+  const std::vector<std::string>& pinned_contacts() const override { return pinned_; }
   const std::vector<ParameterInfo>& parameters() const override { return parameters_; }
 
   ParameterValues default_parameters() const override {
@@ -97,29 +99,12 @@ class ModelAdapter final : public Model {
 
   SimulationOutcome simulate(const ParameterValues& pv, const SimulationRequest& req,
                              const SimulationObserver& observe) const override {
-    const typename M::Constants consts = M::constants(params(pv));
-    SimulationOptions opt;
-    switch (req.integrator) {
-      case IntegratorKind::euler:
-        opt.integrator = Integrator::euler;
-        break;
-      case IntegratorKind::rk4:
-        opt.integrator = Integrator::rk4;
-        break;
-      case IntegratorKind::dopri5:
-        opt.integrator = Integrator::dopri5;
-        break;
-    }
-    opt.dt = req.dt;
-    opt.abs_tol = req.abs_tol;
-    opt.rel_tol = req.rel_tol;
-    opt.max_step = req.max_step;
-    opt.relative_pivot_tolerance = req.pivot_tolerance;
+    auto data = std::make_unique<Data<M>>(params(pv));  // large for tripod15: on the heap, once per run
     const Vec q0 = fixed(req.q0), qd0 = fixed(req.qd0), tau = fixed(req.tau);
     const auto obs = [&observe](double t, const Vec& q, const Vec& qd, double E) {
       observe(t, q.data(), qd.data(), E);
     };
-    const SimulationResult<M> r = tripodyn::simulate<M>(consts, q0, qd0, tau, 0.0, req.t_end, obs, opt);
+    const SimulationResult<M> r = tripodyn::simulate<M>(*data, q0, qd0, tau, 0.0, req.t_end, obs, req.options);
     SimulationOutcome o;
     o.ok = r.ok();
     o.invalid_argument = r.status == Status::invalid_argument;
@@ -135,15 +120,14 @@ class ModelAdapter final : public Model {
   }
 
   ImpactOutcome impact(const ParameterValues& pv, const ImpactRequest& req) const override {
-    const typename M::Constants consts = M::constants(params(pv));
     const Vec q = fixed(req.q), qd = fixed(req.qd);
     ContactSet<M> candidates;
     for (int k : req.contacts) candidates.insert(k);
     ImpactOptions opt;
     opt.restitution = req.e;
-    for (std::size_t i = 0; i < permanent_.size(); ++i) opt.permanent_stance.bits |= 1u << (M::n_contacts + i);
-    auto data = std::make_unique<ImpactData<M>>();
-    const ImpactResult<M> r = resolve_impact<M>(consts, q, qd, candidates, *data, opt);
+    for (std::size_t i = 0; i < pinned_.size(); ++i) opt.pinned.bits |= 1u << (M::n_contacts + i);
+    auto data = std::make_unique<Data<M>>(params(pv));
+    const ImpactResult<M> r = resolve_impact<M>(*data, q, qd, candidates, opt);
     ImpactOutcome o;
     o.ok = r.ok();
     o.status = to_string(r.status);
@@ -192,9 +176,9 @@ class ModelAdapter final : public Model {
     return x;
   }
 
-  std::string description_;
+  std::string description_, model_file_;
   std::vector<NamedItem> coordinates_, contacts_;
-  std::vector<std::string> permanent_;
+  std::vector<std::string> pinned_;
   std::vector<ParameterInfo> parameters_;
 };
 

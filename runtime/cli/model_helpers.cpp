@@ -36,9 +36,9 @@ void Model::set_parameter(ParameterValues& values, std::string_view n, double va
       if (p.name == n)
         throw UsageError(fmt::format(
             "--param {}: parameter '{}' of model {} is baked into the generated code (value {}) and cannot be set at "
-            "run time; to make it a runtime parameter, remove `baked: true` from it in models/{}.yaml and regenerate "
+            "run time; to make it a runtime parameter, remove `baked: true` from it in its model file {} and regenerate "
             "(rebuild)",
-            n, n, name(), p.value_text, name()));
+            n, n, name(), p.value_text, model_file()));
       continue;
     }
     if (p.name == n) {

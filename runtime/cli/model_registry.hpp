@@ -13,6 +13,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tripodyn/simulation_options.hpp"
+
 namespace tripodyn::cli {
 
 /// A parameter of the model file.
@@ -48,15 +50,12 @@ struct EvalResult {
   std::vector<ContactEval> contacts;  ///< in the model's contact order
 };
 
-enum class IntegratorKind { euler, rk4, dopri5 };
-
+/// A run of `tripodyn simulate`: the initial state and force, and the
+/// runtime's own options (integrator, step, tolerances).
 struct SimulationRequest {
   Eigen::VectorXd q0, qd0, tau;
   double t_end = 1.0;
-  double dt = 1e-3;
-  IntegratorKind integrator = IntegratorKind::dopri5;
-  double abs_tol = 1e-10, rel_tol = 1e-10, max_step = 0.0;
-  double pivot_tolerance = 1e-8;  ///< relative pivot of D at or below which the state is singular
+  SimulationOptions options{};
 };
 
 struct SimulationOutcome {
@@ -71,7 +70,8 @@ struct SimulationOutcome {
   std::size_t steps = 0, rhs_evaluations = 0;
 };
 
-/// Called at every output time with q and qd (nq each) and K + P.
+/// Called at every confirmed output time (strictly before a stop event)
+/// with q and qd (nq each) and K + P.
 using SimulationObserver = std::function<void(double t, const double* q, const double* qd, double energy)>;
 
 struct ImpactRequest {
@@ -103,11 +103,13 @@ class Model {
   virtual std::string_view name() const = 0;
   /// The one-line description of the model file ("" if none).
   virtual const std::string& description() const = 0;
+  /// The model file the generated code came from, e.g. "tripod12.yaml" (M::model_file).
+  virtual const std::string& model_file() const = 0;
   virtual int nq() const = 0;
   virtual const std::vector<NamedItem>& coordinates() const = 0;
   virtual const std::vector<NamedItem>& contacts() const = 0;
   /// Feet always on the ground that are not contacts of the model (tripod12's root foot A).
-  virtual const std::vector<std::string>& permanent_contacts() const = 0;
+  virtual const std::vector<std::string>& pinned_contacts() const = 0;
   /// Runtime parameters (in Params order) followed by the baked ones.
   virtual const std::vector<ParameterInfo>& parameters() const = 0;
 

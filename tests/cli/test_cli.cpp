@@ -484,7 +484,7 @@ TEST_CASE("impact on tripod15: no energy gain, restitution of the normal velocit
   }
 }
 
-TEST_CASE("impact on tripod12: foot A is a permanent stance foot", "[cli]") {
+TEST_CASE("impact on tripod12: foot A is a pinned foot", "[cli]") {
   const json j =
       run_json({"impact", "tripod12", "--q", "0.3,0.8,0.1,0.9,0.4,0.2,0.1,0.5,1.0,-0.1,0.5,1.0", "--qd",
                 "0.1,0.2,0,0,0,0,0,0.3,0.5,0,-0.2,0.4", "--contacts", "foot_B,foot_C", "--e", "0.3", "--json"});
@@ -493,6 +493,7 @@ TEST_CASE("impact on tripod12: foot A is a permanent stance foot", "[cli]") {
   CHECK(j["kinetic_after"].get<double>() <= j["kinetic_before"].get<double>());
   CHECK(j["table_3_8"]["row"].get<int>() >= 1);  // one-leg stance (A) with B, C landing: a row of Table 3.8
   CHECK_FALSE(j["impulse"].contains("foot_A"));
+  CHECK(j["pinned_contacts"] == json::array({"foot_A"}));  // the model file's pinned_contacts
 
   // The readable form, and the help texts.
   const Run t = run({"impact", "tripod12", "--q", "0.3,0.8,0.1,0.9,0.4,0.2,0.1,0.5,1.0,-0.1,0.5,1.0", "--qd",

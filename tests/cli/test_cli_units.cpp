@@ -34,6 +34,7 @@ TEST_CASE("runtime parameters are settable by name, baked ones give a clear erro
   const ModelAdapter<point_mass3> m;
   CHECK(m.name() == "point_mass3");
   CHECK(m.description() == "a free point mass");
+  CHECK(m.model_file() == "point_mass3.yaml");
   REQUIRE(m.parameters().size() == 4);  // g, m (runtime, Params order), then k, w (baked)
   CHECK(m.parameters()[1].name == "m");
   CHECK(m.parameters()[1].value == 2.0);
@@ -57,6 +58,7 @@ TEST_CASE("runtime parameters are settable by name, baked ones give a clear erro
     INFO(msg);
     CHECK(msg.find("baked into the generated code") != std::string::npos);
     CHECK(msg.find("baked: true") != std::string::npos);
+    CHECK(msg.find("point_mass3.yaml") != std::string::npos);  // the header's model_file, not an assumed path
     CHECK(msg.find("regenerate") != std::string::npos);
     CHECK(msg.find("3.5") != std::string::npos);
   }

@@ -3,6 +3,7 @@
 # telescopic tripod).
 set(TRIPODYN_RUNTIME_TEST_SOURCES
   test_support_models.cpp
+  test_data.cpp
   test_contacts.cpp
   test_sparse_ltdl.cpp
   test_forward_dynamics.cpp

@@ -12,13 +12,13 @@ using P2 = closed_form_pendulum2;
 TEST_CASE("constrained dynamics satisfies the KKT equations of thesis eq. 2.5", "[constrained]") {
   StateSampler<T12> s(31);
   const T12::Params p{};
-  ConstrainedDynamicsData<T12> data;
+  Data<T12> data(p);
   const ContactSet<T12> sets[] = {ContactSet<T12>{}, ContactSet<T12>::of({0}), ContactSet<T12>::of({1, 2}),
                                   ContactSet<T12>::all()};
   for (int trial = 0; trial < 5; ++trial) {
     const Vector<T12> q = s.q(), qd = s.qd(), tau = s.qd();
     for (const auto S : sets) {
-      const auto res = constrained_dynamics<T12>(p, q, qd, tau, S, data);
+      const auto res = constrained_dynamics<T12>(data, q, qd, tau, S);
       REQUIRE(res.ok());
       const Matrix<T12> D = mass_matrix_at<T12>(p, q);
       const Vector<T12> h = nonlinear_effects_at<T12>(p, q, qd);
@@ -47,9 +47,8 @@ TEST_CASE("constrained dynamics satisfies the KKT equations of thesis eq. 2.5", 
 
 TEST_CASE("a resting point mass: the contact force carries its weight", "[constrained]") {
   const PM::Params p{9.81, 2.0};
-  ConstrainedDynamicsData<PM> data;
-  const auto res = constrained_dynamics<PM>(p, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>::Zero(), Vector<PM>::Zero(),
-                                            ContactSet<PM>::from_names({"mass"}), data);
+  Data<PM> data(p);
+  const auto res = constrained_dynamics<PM>(data, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>::Zero(), Vector<PM>::Zero(), ContactSet<PM>::from_names({"mass"}));
   REQUIRE(res.ok());
   CHECK(data.qdd.norm() <= 1e-14);
   CHECK(data.force(0).isApprox(Vector3(0, 0, 2.0 * 9.81)));
@@ -57,9 +56,8 @@ TEST_CASE("a resting point mass: the contact force carries its weight", "[constr
 }
 
 TEST_CASE("singular KKT: two identical contacts are reported", "[constrained]") {
-  ConstrainedDynamicsData<PM> data;
-  const auto res = constrained_dynamics<PM>(PM::Params{}, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>(0.3, 0.0, -1.0),
-                                            Vector<PM>::Zero(), ContactSet<PM>::all(), data);
+  Data<PM> data;
+  const auto res = constrained_dynamics<PM>(data, Vector<PM>(0.1, 0.2, 0.0), Vector<PM>(0.3, 0.0, -1.0), Vector<PM>::Zero(), ContactSet<PM>::all());
   CHECK(res.status == Status::singular_contact_constraints);
   CHECK(res.mass.ok());
   CHECK(res.constraints.row >= 0);
@@ -71,18 +69,16 @@ TEST_CASE("singular KKT: two identical contacts are reported", "[constrained]") 
 
 TEST_CASE("singular KKT: a contact whose Jacobian has a zero row (planar pendulum tip)", "[constrained]") {
   // The tip of pendulum2 never moves along x: J_S has a zero row, J D^-1 J^T is rank 2 of 3.
-  ConstrainedDynamicsData<P2> data;
-  const auto res = constrained_dynamics<P2>(P2::Params{}, Vector<P2>(1.0, 0.2), Vector<P2>(0.0, 0.0),
-                                            Vector<P2>::Zero(), ContactSet<P2>::all(), data);
+  Data<P2> data;
+  const auto res = constrained_dynamics<P2>(data, Vector<P2>(1.0, 0.2), Vector<P2>(0.0, 0.0), Vector<P2>::Zero(), ContactSet<P2>::all());
   CHECK(res.status == Status::singular_contact_constraints);
   CHECK(res.constraints.row == 0);  // the x row
   CHECK(res.constraints.contact == 0);
 }
 
 TEST_CASE("constrained dynamics reports a singular mass matrix first", "[constrained]") {
-  ConstrainedDynamicsData<P2> data;
-  const auto res = constrained_dynamics<P2>(P2::Params{}, Vector<P2>(0.0, 0.2), Vector<P2>(0.0, 0.0),
-                                            Vector<P2>::Zero(), ContactSet<P2>{}, data);
+  Data<P2> data;
+  const auto res = constrained_dynamics<P2>(data, Vector<P2>(0.0, 0.2), Vector<P2>(0.0, 0.0), Vector<P2>::Zero(), ContactSet<P2>{});
   CHECK(res.status == Status::singular_mass_matrix);
   CHECK(res.mass.pivot_index == 1);
 }

@@ -13,8 +13,8 @@ using T12 = telescopic_tripod12;
 TEST_CASE("pendulum2 forward dynamics is thesis eq. 3.17-3.18 solved for the accelerations", "[forward]") {
   const P2::Params p{9.81, 1.3};
   const double d = 0.9, phi = 0.25, dd = 0.3, w = -0.8, f = 2.0;
-  ForwardDynamicsData<P2> data;
-  const auto info = forward_dynamics<P2>(p, Vector<P2>(d, phi), Vector<P2>(dd, w), Vector<P2>(f, 0.0), data);
+  Data<P2> data(p);
+  const auto info = forward_dynamics<P2>(data, Vector<P2>(d, phi), Vector<P2>(dd, w), Vector<P2>(f, 0.0));
   REQUIRE(info.ok());
   // m ddd - m d w^2 + m g cos(phi) = f;  m d^2 wd + 2 m d dd w - m g d sin(phi) = 0
   CHECK(data.qdd(0) == Approx(d * w * w - p.g * std::cos(phi) + f / p.m));
@@ -24,21 +24,21 @@ TEST_CASE("pendulum2 forward dynamics is thesis eq. 3.17-3.18 solved for the acc
 TEST_CASE("forward dynamics inverts inverse dynamics on the tripod (tree LTDL)", "[forward]") {
   StateSampler<T12> s(21);
   const T12::Params p{};
-  ForwardDynamicsData<T12> data;
+  Data<T12> data(p);
   for (int trial = 0; trial < 10; ++trial) {
     const Vector<T12> q = s.q(), qd = s.qd(), qdd = s.qd();
     T12::Trig t;
     T12::trig(q.data(), t);
     Vector<T12> tau;
     T12::inverse_dynamics(t, q.data(), qd.data(), qdd.data(), p, tau.data());
-    REQUIRE(forward_dynamics<T12>(p, q, qd, tau, data).ok());
+    REQUIRE(forward_dynamics<T12>(data, q, qd, tau).ok());
     CHECK((data.qdd - qdd).norm() <= 1e-9 * (1.0 + qdd.norm()));
   }
 }
 
 TEST_CASE("forward dynamics reports a singular mass matrix instead of garbage", "[forward]") {
-  ForwardDynamicsData<P2> data;
-  const auto info = forward_dynamics<P2>(P2::Params{}, Vector<P2>(0.0, 0.1), Vector<P2>(-1.0, 0.0), Vector<P2>::Zero(), data);
+  Data<P2> data;
+  const auto info = forward_dynamics<P2>(data, Vector<P2>(0.0, 0.1), Vector<P2>(-1.0, 0.0), Vector<P2>::Zero());
   CHECK(info.status == Status::singular_mass_matrix);
   CHECK(info.pivot_index == 1);  // phi1: D_11 = m d^2 = 0
   CHECK(data.qdd.array().isNaN().all());
@@ -48,14 +48,14 @@ TEST_CASE("forward dynamics reports a singular mass matrix instead of garbage", 
   StateSampler<T12> s(2);
   Vector<T12> q = s.q();
   q(7) = 0.0;
-  ForwardDynamicsData<T12> d12;
-  const auto info12 = forward_dynamics<T12>(T12::Params{}, q, s.qd(), Vector<T12>::Zero(), d12);
+  Data<T12> d12;
+  const auto info12 = forward_dynamics<T12>(d12, q, s.qd(), Vector<T12>::Zero());
   CHECK(info12.status == Status::singular_mass_matrix);
   CHECK(info12.pivot_index == 6);  // psi_B
 }
 
 TEST_CASE("mechanical energy is K + P", "[forward]") {
-  const P2::Params p{};
-  CHECK(mechanical_energy<P2>(p, Vector<P2>(2.0, 0.0), Vector<P2>(1.0, 0.5)) ==
+  Data<P2> data;
+  CHECK(mechanical_energy<P2>(data, Vector<P2>(2.0, 0.0), Vector<P2>(1.0, 0.5)) ==
         Approx(0.5 * (1.0 + 4.0 * 0.25) + 9.81 * 2.0));
 }

@@ -32,16 +32,16 @@ Vector<T12> velocity_with_foot_velocities(const T12::Params& p, const Vector<T12
 TEST_CASE("point mass impact has the closed form", "[impact]") {
   const PM::Params p{9.81, 2.0};
   const Vector<PM> q(0.0, 0.0, 0.0), v(0.4, -0.3, -1.5);
-  ImpactData<PM> data;
+  Data<PM> data(p);
   for (double e : {0.0, 0.5, 1.0}) {
-    const auto res = impact_map<PM>(p, q, v, ContactSet<PM>::of({0}), e, data);
+    const auto res = impact_map<PM>(data, q, v, ContactSet<PM>::of({0}), e);
     REQUIRE(res.ok());
     CHECK(data.qd_plus.isApprox(Vector<PM>(0.0, 0.0, 1.5 * e), 1e-14));
     CHECK(Vector3(data.Lambda).isApprox(-p.m * Vector3(0.4, -0.3, (1 + e) * -1.5), 1e-14));
 
     ImpactOptions opt;
     opt.restitution = e;
-    const auto r = resolve_impact<PM>(p, q, v, ContactSet<PM>::of({0}), data, opt);
+    const auto r = resolve_impact<PM>(data, q, v, ContactSet<PM>::of({0}), opt);
     REQUIRE(r.ok());
     CHECK(r.impacting == ContactSet<PM>::of({0}));
     CHECK(r.stance_before.empty());
@@ -59,21 +59,21 @@ TEST_CASE("point mass impact has the closed form", "[impact]") {
 }
 
 TEST_CASE("restitution outside [0, 1] is rejected", "[impact]") {
-  ImpactData<PM> data;
+  Data<PM> data;
   const Vector<PM> q = Vector<PM>::Zero(), v(0, 0, -1);
   for (double e : {-0.1, 1.5, std::numeric_limits<double>::quiet_NaN()}) {
-    CHECK(impact_map<PM>(PM::Params{}, q, v, ContactSet<PM>::of({0}), e, data).status == Status::invalid_restitution);
+    CHECK(impact_map<PM>(data, q, v, ContactSet<PM>::of({0}), e).status == Status::invalid_restitution);
     ImpactOptions opt;
     opt.restitution = e;
-    CHECK(resolve_impact<PM>(PM::Params{}, q, v, ContactSet<PM>::all(), data, opt).status ==
+    CHECK(resolve_impact<PM>(data, q, v, ContactSet<PM>::all(), opt).status ==
           Status::invalid_restitution);
   }
 }
 
 TEST_CASE("a separating foot takes no impulse", "[impact]") {
-  ImpactData<PM> data;
+  Data<PM> data;
   const Vector<PM> v(0.2, 0.0, 0.7);
-  const auto r = resolve_impact<PM>(PM::Params{}, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), data);
+  const auto r = resolve_impact<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}));
   REQUIRE(r.ok());
   CHECK(r.impacting.empty());
   CHECK(r.active.empty());
@@ -82,12 +82,12 @@ TEST_CASE("a separating foot takes no impulse", "[impact]") {
 }
 
 TEST_CASE("redundant feet: the singular set is skipped and the ambiguity counted", "[impact]") {
-  ImpactData<PM> data;
+  Data<PM> data;
   const PM::Params p{};
   const Vector<PM> v(0.4, -0.3, -1.5);
-  CHECK(impact_map<PM>(p, Vector<PM>::Zero(), v, ContactSet<PM>::all(), 0.0, data).status ==
+  CHECK(impact_map<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::all(), 0.0).status ==
         Status::singular_contact_constraints);
-  const auto r = resolve_impact<PM>(p, Vector<PM>::Zero(), v, ContactSet<PM>::all(), data);
+  const auto r = resolve_impact<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::all());
   REQUIRE(r.ok());
   CHECK(r.singular_sets == 1);
   CHECK(r.consistent_sets == 2);                       // {mass} or {mass_again}
@@ -98,14 +98,14 @@ TEST_CASE("redundant feet: the singular set is skipped and the ambiguity counted
 TEST_CASE("impact map on the tripod: restitution, momentum, eq. 3.28, dense KKT", "[impact]") {
   StateSampler<T12> s(41);
   const T12::Params p{};
-  ImpactData<T12> data;
+  Data<T12> data(p);
   const ContactSet<T12> sets[] = {ContactSet<T12>::of({2}), ContactSet<T12>::of({0, 1}), ContactSet<T12>::all()};
   for (int trial = 0; trial < 5; ++trial) {
     const Vector<T12> q = s.q(), qdm = s.qd();
     const Matrix<T12> D = mass_matrix_at<T12>(p, q);
     for (const auto S : sets)
       for (double e : {0.0, 0.4, 1.0}) {
-        const auto res = impact_map<T12>(p, q, qdm, S, e, data);
+        const auto res = impact_map<T12>(data, q, qdm, S, e);
         REQUIRE(res.ok());
         // D (qd+ - qd-) = J_S^T Lambda
         CHECK((D * (data.qd_plus - qdm) - data.J.transpose() * data.Lambda).norm() <= 1e-10);
@@ -134,28 +134,28 @@ TEST_CASE("impact map on the tripod: restitution, momentum, eq. 3.28, dense KKT"
 TEST_CASE("kinetic energy does not rise at an impact", "[impact]") {
   StateSampler<T12> s(43);
   const T12::Params p{};
-  ImpactData<T12> data;
+  Data<T12> data(p);
   for (int trial = 0; trial < 20; ++trial) {
     const Vector<T12> q = s.q();
     const Matrix<T12> D = mass_matrix_at<T12>(p, q);
     for (const auto S : {ContactSet<T12>::of({1}), ContactSet<T12>::of({0, 2}), ContactSet<T12>::all()}) {
       // e = 0 (eq. 3.28): for any pre-impact velocity.
       const Vector<T12> qdm = s.qd();
-      REQUIRE(impact_map<T12>(p, q, qdm, S, 0.0, data).ok());
+      REQUIRE(impact_map<T12>(data, q, qdm, S, 0.0).ok());
       CHECK(data.qd_plus.dot(D * data.qd_plus) <= qdm.dot(D * qdm) * (1 + 1e-12));
       // e in (0, 1]: feet approaching along the normal (no tangential velocity before).
       Eigen::VectorXd target = Eigen::VectorXd::Zero(3 * S.size());
       for (int i = 0; i < S.size(); ++i) target(3 * i + 2) = -s.uniform(0.1, 1.0);
       const Vector<T12> qdn = velocity_with_foot_velocities(p, q, S, target, s);
       for (double e : {0.3, 0.7, 1.0}) {
-        REQUIRE(impact_map<T12>(p, q, qdn, S, e, data).ok());
+        REQUIRE(impact_map<T12>(data, q, qdn, S, e).ok());
         const double K0 = 0.5 * qdn.dot(D * qdn), K1 = 0.5 * data.qd_plus.dot(D * data.qd_plus);
         CHECK(K1 <= K0 * (1 + 1e-12));
         if (e == 1.0) CHECK(K1 == Approx(K0).epsilon(1e-9));  // elastic, normal only: conserved
       }
       // The energy balance K+ - K- = 1/2 ((E v)^T W (E v) - v^T W v), W = (J D^-1 J^T)^-1, any velocity.
       const double e = 0.6;
-      REQUIRE(impact_map<T12>(p, q, qdm, S, e, data).ok());
+      REQUIRE(impact_map<T12>(data, q, qdm, S, e).ok());
       const Eigen::MatrixXd W = (data.J * D.inverse() * data.J.transpose()).inverse();
       Eigen::VectorXd v = data.J * qdm, Ev = Eigen::VectorXd::Zero(v.size());
       for (int i = 0; i < S.size(); ++i) Ev(3 * i + 2) = e * v(3 * i + 2);
@@ -168,7 +168,7 @@ TEST_CASE("kinetic energy does not rise at an impact", "[impact]") {
 TEST_CASE("resolve_impact on the tripod: the chosen set is consistent and the largest", "[impact]") {
   StateSampler<T12> s(47);
   const T12::Params p{};
-  ImpactData<T12> data;
+  Data<T12> data(p);
   int rows_seen[13] = {};
   for (int trial = 0; trial < 40; ++trial) {
     const Vector<T12> q = s.q();
@@ -181,7 +181,7 @@ TEST_CASE("resolve_impact on the tripod: the chosen set is consistent and the la
       ImpactOptions opt;
       opt.restitution = e;
       opt.velocity_tolerance = 1e-7;
-      const auto r = resolve_impact<T12>(p, q, qdm, ContactSet<T12>::all(), data, opt);
+      const auto r = resolve_impact<T12>(data, q, qdm, ContactSet<T12>::all(), opt);
       REQUIRE(r.ok());
       CHECK(r.impacting == ContactSet<T12>::of({2}));
       CHECK(r.stance_before == ContactSet<T12>::of({0, 1}));
@@ -196,7 +196,7 @@ TEST_CASE("resolve_impact on the tripod: the chosen set is consistent and the la
       for (std::uint32_t m = 0; m < 8; ++m) {
         const auto S = ContactSet<T12>::from_mask(m);
         if (S.size() <= r.active.size()) continue;
-        REQUIRE(impact_map<T12>(p, q, qdm, S, e, data).ok());
+        REQUIRE(impact_map<T12>(data, q, qdm, S, e).ok());
         bool consistent = true;
         for (int i = 0; i < S.size(); ++i) consistent &= data.Lambda(3 * i + 2) >= -1e-9;
         for (int k : ContactSet<T12>::all() - S)
@@ -215,18 +215,18 @@ TEST_CASE("resolve_impact on the tripod: the chosen set is consistent and the la
               rows_seen[1], rows_seen[2], rows_seen[3], rows_seen[4], rows_seen[5], rows_seen[0]);
 }
 
-TEST_CASE("a permanent stance foot (tripod12 style) enters the classification", "[impact]") {
+TEST_CASE("a pinned foot (tripod12 style) enters the classification", "[impact]") {
   // Point mass landing while a virtual foot (bit 5, not a contact of the model) stays pinned.
-  ImpactData<PM> data;
+  Data<PM> data;
   ImpactOptions opt;
-  opt.permanent_stance = LegSet::of({5});
+  opt.pinned = LegSet::of({5});
   const Vector<PM> v(0.0, 0.0, -1.0);
-  auto r = resolve_impact<PM>(PM::Params{}, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), data, opt);
+  auto r = resolve_impact<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), opt);
   REQUIRE(r.ok());
   CHECK(r.outcome.row == 0);  // one-leg stance, one foot lands and stays: two-leg, not in the table
   CHECK(std::string(r.outcome.description).find("not in Table 3.8") != std::string::npos);
   opt.restitution = 0.6;      // it bounces: one-leg stance (A) again, row 11
-  r = resolve_impact<PM>(PM::Params{}, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), data, opt);
+  r = resolve_impact<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), opt);
   REQUIRE(r.ok());
   CHECK(r.contacts_after.empty());
   CHECK(r.outcome.row == 11);

@@ -55,10 +55,11 @@ const Vector<P2> kQ0(1.0, 0.5), kQd0(0.0, 2.0);  // regular on [0, 1]: d stays i
 }  // namespace
 
 TEST_CASE("dopri5 keeps energy to 1e-8 and follows the closed form", "[simulate]") {
+  Data<P2> data(kP);
   EnergyTracker E;
   SimulationOptions o = options(Integrator::dopri5, 1e-2);
   o.abs_tol = o.rel_tol = 1e-12;
-  const auto r = simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, E, o);
+  const auto r = simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, E, o);
   REQUIRE(r.ok());
   CHECK(r.t == 1.0);
   CHECK(E.calls == 101);
@@ -73,6 +74,7 @@ TEST_CASE("dopri5 keeps energy to 1e-8 and follows the closed form", "[simulate]
 }
 
 TEST_CASE("Euler (Algorithm 1) is first order, RK4 fourth order", "[simulate]") {
+  Data<P2> data(kP);
   const Vector<P2> q_exact = projectile(kQ0, kQd0, kP.g, 1.0);
   double err[2][2], drift[2][2];
   const Integrator methods[2] = {Integrator::euler, Integrator::rk4};
@@ -80,7 +82,7 @@ TEST_CASE("Euler (Algorithm 1) is first order, RK4 fourth order", "[simulate]") 
     for (int h = 0; h < 2; ++h) {
       const double dt = h == 0 ? 2e-3 : 1e-3;
       EnergyTracker E;
-      const auto r = simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, E, options(methods[m], dt));
+      const auto r = simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, E, options(methods[m], dt));
       REQUIRE(r.ok());
       CHECK(r.steps == static_cast<std::size_t>(std::lround(1.0 / dt)));
       CHECK(E.calls == static_cast<int>(r.steps) + 1);
@@ -96,16 +98,29 @@ TEST_CASE("Euler (Algorithm 1) is first order, RK4 fourth order", "[simulate]") 
 }
 
 TEST_CASE("the passive rod falling through d = 0 stops at the singularity", "[simulate]") {
+  Data<P2> data(kP);
   // q0 = (1, 0), at rest, f = 0: the mass falls straight down the rod,
   // d = 1 - g t^2 / 2, and reaches d = 0 (D = diag(m, m d^2) singular) at
   // t* = sqrt(2 / g) = 0.45152 s. phi1 stays 0, so the equations are regular
   // in d and a stepper would go on to d < 0 unless stopped.
   const double t_star = std::sqrt(2.0 / kP.g);
   for (Integrator i : {Integrator::euler, Integrator::rk4, Integrator::dopri5}) {
-    EnergyTracker E;
-    const auto r = simulate<P2>(kP, Vector<P2>(1.0, 0.0), Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 1.0, E,
-                                options(i, 1e-3));
+    double last_seen = -1.0, max_seen = -1.0;
+    bool in_order = true;
+    EnergyTracker tracker;
+    const auto E = [&](double t, const Vector<P2>& q, const Vector<P2>& qd, double energy) {
+      in_order = in_order && t > last_seen;
+      last_seen = t;
+      max_seen = std::fmax(max_seen, t);
+      tracker(t, q, qd, energy);
+    };
+    const auto r = simulate<P2>(data, Vector<P2>(1.0, 0.0), Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 1.0, E, options(i, 1e-3));
     INFO(to_string(i) << ": " << r.reason << " at " << r.t_event);
+    // Confirmed samples only: the observer saw every output before the event, none at or after it.
+    CHECK(in_order);
+    CHECK(max_seen < r.t_event);
+    CHECK(max_seen >= r.t_event - 1e-3 - 1e-12);
+    CHECK(r.observations == static_cast<std::size_t>(std::floor(max_seen / 1e-3 + 0.5)) + 1);
     CHECK(r.status == Status::singular_mass_matrix);
     CHECK(r.pivot_index == 1);
     CHECK(r.t_event == Approx(t_star).margin(1.5e-3));
@@ -118,6 +133,7 @@ TEST_CASE("the passive rod falling through d = 0 stops at the singularity", "[si
 }
 
 TEST_CASE("the passive rod from phi1 = 0.1 passes the pivot at d = sin(0.1), not d = 0", "[simulate]") {
+  Data<P2> data(kP);
   // q0 = (1.0, 0.1), at rest, f = 0: free fall from (y, z) = (-sin 0.1, cos 0.1)
   // straight down; the smallest rod length is d = sin(0.1) = 0.0998 at
   // t = sqrt(2 cos(0.1) / g) = 0.4504 s. D is regular there (pivot ratio d^2 = 0.00997):
@@ -125,7 +141,7 @@ TEST_CASE("the passive rod from phi1 = 0.1 passes the pivot at d = sin(0.1), not
   const Vector<P2> q0(1.0, 0.1);
   SimulationOptions o = options(Integrator::dopri5, 1e-3);
   o.abs_tol = o.rel_tol = 1e-12;
-  const auto r = simulate<P2>(kP, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{}, o);
+  const auto r = simulate<P2>(data, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{}, o);
   REQUIRE(r.ok());
   CHECK(r.min_pivot_ratio == Approx(std::pow(std::sin(0.1), 2)).epsilon(1e-3));
   CHECK((r.q - projectile(q0, Vector<P2>::Zero(), kP.g, 0.8)).norm() <= 1e-6);
@@ -138,36 +154,37 @@ TEST_CASE("the passive rod from phi1 = 0.1 passes the pivot at d = sin(0.1), not
   const double t_stop = std::sqrt(2.0 * (std::cos(0.1) - std::sqrt(0.02 - std::pow(std::sin(0.1), 2))) / kP.g);
   for (Integrator i : {Integrator::euler, Integrator::rk4, Integrator::dopri5}) {
     o.integrator = i;
-    const auto s = simulate<P2>(kP, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{}, o);
+    const auto s = simulate<P2>(data, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{}, o);
     CHECK(s.status == Status::singular_mass_matrix);
     CHECK(s.pivot_index == 1);
     CHECK(s.t_event == Approx(t_stop).margin(2e-3));
   }
   // Fixed steps with the default tolerance go through as well.
   for (Integrator i : {Integrator::euler, Integrator::rk4}) {
-    const auto s = simulate<P2>(kP, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{},
-                                options(i, 1e-4));
+    const auto s = simulate<P2>(data, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{}, options(i, 1e-4));
     CHECK(s.ok());
   }
 }
 
 TEST_CASE("non-finite states and bad arguments stop the run", "[simulate]") {
+  Data<P2> data(kP);
   const double nan = std::numeric_limits<double>::quiet_NaN();
   for (Integrator i : {Integrator::euler, Integrator::rk4, Integrator::dopri5}) {
-    const auto r = simulate<P2>(kP, kQ0, kQd0, Vector<P2>(nan, 0.0), 0.0, 1.0, NoObserver{}, options(i, 1e-3));
+    const auto r = simulate<P2>(data, kQ0, kQd0, Vector<P2>(nan, 0.0), 0.0, 1.0, NoObserver{}, options(i, 1e-3));
     CHECK(r.status == Status::non_finite_state);
     CHECK(r.t_event < 2e-3);
     CHECK(r.q == kQ0);
   }
-  CHECK(simulate<P2>(kP, Vector<P2>(nan, 0.0), kQd0, Vector<P2>::Zero(), 0.0, 1.0).status == Status::non_finite_state);
-  CHECK(simulate<P2>(kP, Vector<P2>(0.0, 0.0), kQd0, Vector<P2>::Zero(), 0.0, 1.0).status ==
+  CHECK(simulate<P2>(data, Vector<P2>(nan, 0.0), kQd0, Vector<P2>::Zero(), 0.0, 1.0).status == Status::non_finite_state);
+  CHECK(simulate<P2>(data, Vector<P2>(0.0, 0.0), kQd0, Vector<P2>::Zero(), 0.0, 1.0).status ==
         Status::singular_mass_matrix);
-  CHECK(simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 1.0, 0.0).status == Status::invalid_argument);
-  CHECK(simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, NoObserver{}, options(Integrator::rk4, 0.0))
+  CHECK(simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 1.0, 0.0).status == Status::invalid_argument);
+  CHECK(simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, NoObserver{}, options(Integrator::rk4, 0.0))
             .status == Status::invalid_argument);
 }
 
 TEST_CASE("an observer returning false stops the run; outputs on the dopri5 grid", "[simulate]") {
+  Data<P2> data(kP);
   int calls = 0;
   double last_t = -1.0;
   const auto stop_after_half = [&](double t, const Vector<P2>&, const Vector<P2>&, double) {
@@ -175,8 +192,7 @@ TEST_CASE("an observer returning false stops the run; outputs on the dopri5 grid
     last_t = t;
     return t < 0.5 - 1e-12;
   };
-  const auto r = simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, stop_after_half,
-                              options(Integrator::dopri5, 0.1));
+  const auto r = simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 1.0, stop_after_half, options(Integrator::dopri5, 0.1));
   CHECK(r.ok());
   CHECK(r.stopped_by_observer);
   CHECK(calls == 6);  // 0, 0.1, ..., 0.5
@@ -186,13 +202,13 @@ TEST_CASE("an observer returning false stops the run; outputs on the dopri5 grid
   // t1 off the output grid: the last output is at t1.
   std::vector<double> ts;
   const auto rec = [&](double t, const Vector<P2>&, const Vector<P2>&, double) { ts.push_back(t); };
-  const auto r2 = simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 0.25, rec, options(Integrator::dopri5, 0.1));
+  const auto r2 = simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 0.25, rec, options(Integrator::dopri5, 0.1));
   CHECK(r2.ok());
   REQUIRE(ts.size() == 4);
   CHECK(ts[2] == Approx(0.2));
   CHECK(ts[3] == Approx(0.25));
   ts.clear();
-  const auto r3 = simulate<P2>(kP, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 0.25, rec, options(Integrator::rk4, 0.1));
+  const auto r3 = simulate<P2>(data, kQ0, kQd0, Vector<P2>::Zero(), 0.0, 0.25, rec, options(Integrator::rk4, 0.1));
   CHECK(r3.ok());
   REQUIRE(ts.size() == 4);
   CHECK(ts[3] == 0.25);
@@ -200,6 +216,7 @@ TEST_CASE("an observer returning false stops the run; outputs on the dopri5 grid
 }
 
 TEST_CASE("a constant rod force does work: K + P - f d is conserved", "[simulate]") {
+  Data<P2> data(kP);
   const double f = 15.0;  // pushes the mass out along the rod
   double max_dev = 0.0, ref = std::numeric_limits<double>::quiet_NaN();
   const auto obs = [&](double, const Vector<P2>& q, const Vector<P2>&, double E) {
@@ -209,7 +226,7 @@ TEST_CASE("a constant rod force does work: K + P - f d is conserved", "[simulate
   };
   SimulationOptions o = options(Integrator::dopri5, 1e-2);
   o.abs_tol = o.rel_tol = 1e-12;
-  const auto r = simulate<P2>(kP, kQ0, kQd0, Vector<P2>(f, 0.0), 0.0, 1.0, obs, o);
+  const auto r = simulate<P2>(data, kQ0, kQd0, Vector<P2>(f, 0.0), 0.0, 1.0, obs, o);
   REQUIRE(r.ok());
   CHECK(max_dev <= 1e-8);
 }

@@ -30,10 +30,10 @@ VectorXd foot_acceleration_fd(const Vector<M>& q, const Vector<M>& qd, const Vec
 
 template <class M>
 void check_constrained(const Vector<M>& q, const Vector<M>& qd, const Vector<M>& tau, const std::vector<int>& feet,
-                       ConstrainedDynamicsData<M>& data, double& worst_eq, double& worst_fd, double& worst_kkt) {
+                       Data<M>& data, double& worst_eq, double& worst_fd, double& worst_kkt) {
   ContactSet<M> S;
   for (int k : feet) S.insert(k);
-  const auto res = constrained_dynamics<M>({}, q, qd, tau, S, data);
+  const auto res = constrained_dynamics<M>(data, q, qd, tau, S);
   REQUIRE(res.ok());
   const Eval<M> ev(q);
   const MatrixXd D = ev.D(), J = ev.J(feet);
@@ -79,7 +79,7 @@ void check_constrained(const Vector<M>& q, const Vector<M>& qd, const Vector<M>&
 TEST_CASE("tripod15 with three or two feet pinned: constraint, equations of motion, dense KKT", "[constrained]") {
   using M = tripod15;
   Rng r(77);
-  ConstrainedDynamicsData<M> data;
+  Data<M> data;
   const std::vector<std::vector<int>> sets{{0, 1, 2}, {0, 1}, {1, 2}, {0, 2}};
   double worst_eq = 0, worst_fd = 0, worst_kkt = 0;
   for (int trial = 0; trial < 25; ++trial) {
@@ -97,7 +97,7 @@ TEST_CASE("tripod15 with three or two feet pinned: constraint, equations of moti
 TEST_CASE("tripod12 with foot_B and foot_C pinned (three feet stand)", "[constrained]") {
   using M = tripod12;
   Rng r(78);
-  ConstrainedDynamicsData<M> data;
+  Data<M> data;
   double worst_eq = 0, worst_fd = 0, worst_kkt = 0;
   for (int trial = 0; trial < 25; ++trial) {
     const Vector<M> q = trial % 2 ? random_q<M>(r) : random_standing_tripod12(r);
@@ -112,7 +112,7 @@ TEST_CASE("statics: at rest with tau = g - J^T lambda0 the solver returns qdd = 
   Rng r(79);
   SECTION("tripod15, any lambda0, three and two feet") {
     using M = tripod15;
-    ConstrainedDynamicsData<M> data;
+    Data<M> data;
     for (int trial = 0; trial < 20; ++trial) {
       const Vector<M> q = trial % 2 ? random_q<M>(r) : random_standing_tripod15(r);
       for (const std::vector<int>& feet : {std::vector<int>{0, 1, 2}, std::vector<int>{0, 2}}) {
@@ -122,7 +122,7 @@ TEST_CASE("statics: at rest with tau = g - J^T lambda0 the solver returns qdd = 
         const Vector<M> tau = ev.g() - ev.J(feet).transpose() * lambda0;
         ContactSet<M> S;
         for (int k : feet) S.insert(k);
-        REQUIRE(constrained_dynamics<M>({}, q, Vector<M>::Zero(), tau, S, data).ok());
+        REQUIRE(constrained_dynamics<M>(data, q, Vector<M>::Zero(), tau, S).ok());
         CHECK(data.qdd.norm() <= 1e-9);
         CHECK((data.lambda - lambda0).norm() <= 1e-9 * (1.0 + lambda0.norm()));
       }
@@ -136,7 +136,7 @@ TEST_CASE("statics: at rest with tau = g - J^T lambda0 the solver returns qdd = 
     // equation is the vertical force balance: sum lambda_z = m g with
     // m = M + 3 (m1 + m2 + m3) = 4.3 kg from the model file.
     using M = tripod15;
-    ConstrainedDynamicsData<M> data;
+    Data<M> data;
     for (int trial = 0; trial < 20; ++trial) {
       const Vector<M> q = random_standing_tripod15(r);
       const Eval<M> ev(q);
@@ -149,7 +149,7 @@ TEST_CASE("statics: at rest with tau = g - J^T lambda0 the solver returns qdd = 
       Vector<M> tau = g - J.transpose() * lambda0;
       CHECK(tau.head(6).norm() <= 1e-10);
       tau.head(6).setZero();
-      REQUIRE(constrained_dynamics<M>({}, q, Vector<M>::Zero(), tau, ContactSet<M>::all(), data).ok());
+      REQUIRE(constrained_dynamics<M>(data, q, Vector<M>::Zero(), tau, ContactSet<M>::all()).ok());
       CHECK(data.qdd.norm() <= 1e-9);
       CHECK((data.lambda - lambda0).norm() <= 1e-9 * lambda0.norm());
       CHECK(data.lambda(2) + data.lambda(5) + data.lambda(8) == Approx(4.3 * 9.81).epsilon(1e-10));
@@ -159,7 +159,7 @@ TEST_CASE("statics: at rest with tau = g - J^T lambda0 the solver returns qdd = 
     // Foot A is a point contact: its three angles are not driven. lambda0 at
     // B and C balances g over q1..q3 (3 equations, 6 unknowns).
     using M = tripod12;
-    ConstrainedDynamicsData<M> data;
+    Data<M> data;
     for (int trial = 0; trial < 20; ++trial) {
       const Vector<M> q = random_standing_tripod12(r);
       const Eval<M> ev(q);
@@ -170,7 +170,7 @@ TEST_CASE("statics: at rest with tau = g - J^T lambda0 the solver returns qdd = 
       REQUIRE((JfT * lambda0 - g.head(3)).norm() <= 1e-10);
       Vector<M> tau = g - J.transpose() * lambda0;
       tau.head(3).setZero();
-      REQUIRE(constrained_dynamics<M>({}, q, Vector<M>::Zero(), tau, ContactSet<M>::all(), data).ok());
+      REQUIRE(constrained_dynamics<M>(data, q, Vector<M>::Zero(), tau, ContactSet<M>::all()).ok());
       CHECK(data.qdd.norm() <= 1e-9);
       CHECK((data.lambda - lambda0).norm() <= 1e-9 * (1.0 + lambda0.norm()));
     }
@@ -185,26 +185,25 @@ TEST_CASE("degenerate pinned feet are reported, not solved", "[constrained]") {
   const M::Params p{};
   const double rho = p.r + p.d1 + p.d2 * std::cos(p.theta_s2) + p.d3 * std::cos(p.theta_s2 + p.theta_s3);
   Rng r(80);
-  ConstrainedDynamicsData<M> data;
+  Data<M> data(p);
   for (int trial = 0; trial < 5; ++trial) {
     const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-1, 1);
     const Eval<M> ev(q);
     CHECK((ev.pos(1) - Vector3(rho * std::sqrt(3.0) / 2, 0, 0)).norm() <= 1e-12);
     CHECK((ev.pos(2) - Vector3(-rho * std::sqrt(3.0) / 2, 0, 0)).norm() <= 1e-12);
     CHECK(ev.J(1).norm() <= 1e-12);
-    const auto res = constrained_dynamics<M>(M::constants(p), q, qd, Vector<M>::Zero(), ContactSet<M>::of({0, 1}), data);
+    const auto res = constrained_dynamics<M>(data, q, qd, Vector<M>::Zero(), ContactSet<M>::of({0, 1}));
     CHECK(res.status == Status::singular_contact_constraints);
     CHECK(res.constraints.contact == 1);  // foot_A
     CHECK(data.qdd.hasNaN());
     // Foot C alone is a regular constraint.
-    CHECK(constrained_dynamics<M>(M::constants(p), q, qd, Vector<M>::Zero(), ContactSet<M>::of({0}), data).ok());
+    CHECK(constrained_dynamics<M>(data, q, qd, Vector<M>::Zero(), ContactSet<M>::of({0})).ok());
   }
   // tripod12 at q2 = 0 (foot yaw and twist on one axis): the mass matrix.
   Vector<tripod12> q12 = random_standing_tripod12(r);
   q12(1) = 0.0;
-  ConstrainedDynamicsData<tripod12> d12;
-  const auto res = constrained_dynamics<tripod12>({}, q12, Vector<tripod12>::Zero(), Vector<tripod12>::Zero(),
-                                                  ContactSet<tripod12>::all(), d12);
+  Data<tripod12> d12;
+  const auto res = constrained_dynamics<tripod12>(d12, q12, Vector<tripod12>::Zero(), Vector<tripod12>::Zero(), ContactSet<tripod12>::all());
   CHECK(res.status == Status::singular_mass_matrix);
   CHECK(d12.lambda.hasNaN());
 }

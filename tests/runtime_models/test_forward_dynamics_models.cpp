@@ -45,13 +45,13 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
                    tripod15, tripod12, semisimple) {
   using M = TestType;
   Rng r(1000 + M::nq);
-  ForwardDynamicsData<M> data;
+  Data<M> data;
   double worst = 0.0, worst_ref = 0.0, worst_min_pivot = 1.0;
   for (int trial = 0; trial < 60; ++trial) {
     const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-2.0, 2.0), qdd = r.vec<M>(-5.0, 5.0);
     const Eval<M> ev(q);
     const Vector<M> tau = ev.tau(qd, qdd);  // RNEA, generated
-    const auto info = forward_dynamics<M>(ev.consts, q, qd, tau, data);
+    const auto info = forward_dynamics<M>(data, q, qd, tau);
     REQUIRE(info.ok());
     worst_min_pivot = std::min(worst_min_pivot, info.min_pivot_ratio);
     const double err = (data.qdd - qdd).norm() / (1.0 + qdd.norm());
@@ -92,9 +92,8 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
 TEST_CASE("forward dynamics reports the singular configurations of the generated models", "[forward_dynamics]") {
   // pendulum2 at d = 0: D = diag(m, m d^2); the phi1 pivot (index 1) fails.
   {
-    ForwardDynamicsData<pendulum2> data;
-    const auto info = forward_dynamics<pendulum2>({}, Vector<pendulum2>(0.0, 0.3), Vector<pendulum2>::Zero(),
-                                                  Vector<pendulum2>::Zero(), data);
+    Data<pendulum2> data;
+    const auto info = forward_dynamics<pendulum2>(data, Vector<pendulum2>(0.0, 0.3), Vector<pendulum2>::Zero(), Vector<pendulum2>::Zero());
     CHECK(info.status == Status::singular_mass_matrix);
     CHECK(info.pivot_index == 1);
     CHECK(data.qdd.hasNaN());
@@ -104,21 +103,21 @@ TEST_CASE("forward dynamics reports the singular configurations of the generated
     Rng r(5);
     Vector<tripod12> q = random_q<tripod12>(r);
     q(1) = 0.0;
-    ForwardDynamicsData<tripod12> data;
-    const auto info = forward_dynamics<tripod12>({}, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero(), data);
+    Data<tripod12> data;
+    const auto info = forward_dynamics<tripod12>(data, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero());
     CHECK(info.status == Status::singular_mass_matrix);
     CHECK((info.pivot_index == 0 || info.pivot_index == 2));
     // Away from it, by 0.3 rad, D is regular.
     q(1) = 0.3;
-    CHECK(forward_dynamics<tripod12>({}, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero(), data).ok());
+    CHECK(forward_dynamics<tripod12>(data, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero()).ok());
   }
   // tripod15 at Euler pitch q5 = pi/2: yaw q4 and roll q6 share an axis.
   {
     Rng r(6);
     Vector<tripod15> q = random_q<tripod15>(r);
     q(4) = std::numbers::pi / 2;
-    ForwardDynamicsData<tripod15> data;
-    const auto info = forward_dynamics<tripod15>({}, q, Vector<tripod15>::Zero(), Vector<tripod15>::Zero(), data);
+    Data<tripod15> data;
+    const auto info = forward_dynamics<tripod15>(data, q, Vector<tripod15>::Zero(), Vector<tripod15>::Zero());
     CHECK(info.status == Status::singular_mass_matrix);
   }
 }

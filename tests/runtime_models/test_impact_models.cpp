@@ -55,13 +55,13 @@ struct ImpactStats {
 /// Runs resolve_impact at (q, qdm) with all contacts as candidates and
 /// checks everything against the dense references.
 template <class M>
-void check_impact(const Vector<M>& q, const Vector<M>& qdm, double e, ImpactData<M>& data, ImpactStats& st,
+void check_impact(const Vector<M>& q, const Vector<M>& qdm, double e, Data<M>& data, ImpactStats& st,
                   const ImpactOptions& base = {}) {
   ImpactOptions opt = base;
   opt.restitution = e;
   const ContactSet<M> C = ContactSet<M>::all();
   const std::uint32_t cmask = C.mask();
-  const auto r = resolve_impact<M>({}, q, qdm, C, data, opt);
+  const auto r = resolve_impact<M>(data, q, qdm, C, opt);
   const Eval<M> ev(q);
   const Matrix<M> D = ev.D();
   INFO(M::name << " e = " << e << " q = " << csv(q) << " qd = " << csv(qdm));
@@ -155,9 +155,9 @@ TEMPLATE_TEST_CASE("impacts at random standing states: law, momentum, eq. 3.28, 
                    tripod15, tripod12) {
   using M = TestType;
   Rng r(300 + M::nq);
-  ImpactData<M> data;
+  Data<M> data;
   ImpactOptions base;
-  if constexpr (std::is_same_v<M, tripod12>) base.permanent_stance = LegSet::of({M::n_contacts});  // foot A
+  if constexpr (std::is_same_v<M, tripod12>) base.pinned = LegSet::of({M::n_contacts});  // foot A
   ImpactStats st;
   for (int trial = 0; trial < 40; ++trial) {
     const Vector<M> q = standing<M>(r);
@@ -176,14 +176,14 @@ TEMPLATE_TEST_CASE("impacts at random standing states: law, momentum, eq. 3.28, 
 TEMPLATE_TEST_CASE("impact map at a fixed set: every subset of feet, random states", "[impact]", tripod15, tripod12) {
   using M = TestType;
   Rng r(400 + M::nq);
-  ImpactData<M> data;
+  Data<M> data;
   for (int trial = 0; trial < 10; ++trial) {
     const Vector<M> q = random_q<M>(r), qdm = r.vec<M>(-1.0, 1.0);
     const Eval<M> ev(q);
     for (std::uint32_t mask = 1; mask < (1u << M::n_contacts); ++mask) {
       const std::vector<int> S = members(mask);
       for (double e : {0.0, 0.3, 1.0}) {
-        const auto res = impact_map<M>({}, q, qdm, ContactSet<M>::from_mask(mask), e, data);
+        const auto res = impact_map<M>(data, q, qdm, ContactSet<M>::from_mask(mask), e);
         REQUIRE(res.ok());
         const ReferenceImpact ref = reference_impact<M>(q, qdm, S, e);
         CHECK((ref.qd_plus - data.qd_plus).norm() <= 1e-9 * (1 + qdm.norm()));
@@ -201,7 +201,7 @@ TEMPLATE_TEST_CASE("impact map at a fixed set: every subset of feet, random stat
 TEST_CASE("kinetic energy at impact: never rises for e = 0 or normal approach; may rise for e > 0", "[impact]") {
   using M = tripod15;
   Rng r(500);
-  ImpactData<M> data;
+  Data<M> data;
   // Normal approach (no tangential velocity at any foot of S): K+ <= K- for
   // every e in [0, 1], K+ = K- for e = 1.
   for (int trial = 0; trial < 20; ++trial) {
@@ -212,7 +212,7 @@ TEST_CASE("kinetic energy at impact: never rises for e = 0 or normal approach; m
     const Vector<M> qdm = velocity_with_foot_velocities<M>(q, S, target, r);
     const double Km = Eval<M>(q).K(qdm);
     for (double e : {0.0, 0.3, 0.7, 1.0}) {
-      REQUIRE(impact_map<M>({}, q, qdm, contact_set<M>(S), e, data).ok());
+      REQUIRE(impact_map<M>(data, q, qdm, contact_set<M>(S), e).ok());
       const double Kp = Eval<M>(q).K(data.qd_plus);
       CHECK(Kp <= Km * (1 + 1e-12));
       if (e == 1.0) CHECK(Kp == Approx(Km).epsilon(1e-10));
@@ -231,7 +231,7 @@ TEST_CASE("kinetic energy at impact: never rises for e = 0 or normal approach; m
     VectorXd target(3);
     target << r.u(-2, 2), r.u(-2, 2), -r.u(0.05, 1.0);
     const Vector<M> qdm = velocity_with_foot_velocities<M>(q, {k}, target, r);
-    REQUIRE(impact_map<M>({}, q, qdm, ContactSet<M>::of({k}), 1.0, data).ok());
+    REQUIRE(impact_map<M>(data, q, qdm, ContactSet<M>::of({k}), 1.0).ok());
     const Eval<M> ev(q);
     const double Km = ev.K(qdm), Kp = ev.K(data.qd_plus);
     if (Kp > Km * (1 + 1e-6)) {
@@ -251,7 +251,7 @@ TEST_CASE("kinetic energy at impact: never rises for e = 0 or normal approach; m
     }
   }
   if (found) {
-    REQUIRE(impact_map<M>({}, best_q, best_qd, ContactSet<M>::of({best_k}), 1.0, data).ok());
+    REQUIRE(impact_map<M>(data, best_q, best_qd, ContactSet<M>::of({best_k}), 1.0).ok());
     const Eval<M> ev(best_q);
     const MatrixXd J = ev.J({best_k});
     const MatrixXd W = (J * ev.D().ldlt().solve(J.transpose())).inverse();
@@ -318,10 +318,10 @@ TEST_CASE("tripod12 and tripod15 agree on an impact with foot A pinned", "[impac
     REQUIRE((J15 * qd15 - vfeet).norm() <= 1e-9);
     CHECK(e15.K(qd15) == Approx(e12.K(qd12)).epsilon(1e-10));
     // The impact at B and C (foot A at rest and pinned in both).
-    ImpactData<tripod12> d12;
-    ImpactData<tripod15> d15;
-    REQUIRE(impact_map<tripod12>({}, q12, qd12, ContactSet<tripod12>::all(), 0.0, d12).ok());
-    REQUIRE(impact_map<tripod15>({}, q15, qd15, ContactSet<tripod15>::all(), 0.0, d15).ok());
+    Data<tripod12> d12;
+    Data<tripod15> d15;
+    REQUIRE(impact_map<tripod12>(d12, q12, qd12, ContactSet<tripod12>::all(), 0.0).ok());
+    REQUIRE(impact_map<tripod15>(d15, q15, qd15, ContactSet<tripod15>::all(), 0.0).ok());
     CHECK((VectorXd(d15.Lambda).tail(6) - VectorXd(d12.Lambda)).norm() <= 1e-9 * (1 + d12.Lambda.norm()));
     CHECK(e15.K(d15.qd_plus) == Approx(e12.K(d12.qd_plus)).epsilon(1e-9));
     ++compared;

@@ -44,7 +44,8 @@ SimulationOptions tight(double dt = 1e-3) {
 template <class M>
 SimulationResult<M> run(const Vector<M>& q0, const Vector<M>& qd0, double t1, Tracker<M>& tr,
                         const SimulationOptions& o, const typename M::Params& p = {}) {
-  return simulate<M>(M::constants(p), q0, qd0, Vector<M>::Zero(), 0.0, t1, tr, o);
+  Data<M> data(p);
+  return simulate<M>(data, q0, qd0, Vector<M>::Zero(), 0.0, t1, tr, o);
 }
 
 template <class M>
@@ -182,7 +183,8 @@ TEST_CASE("pendulum2 from phi1 = 0.1 passes 0.0998 m from the pivot and matches 
     }
   };
   const double t1 = 0.8;
-  const auto r = simulate<M>({}, q0, Vector<M>::Zero(), Vector<M>::Zero(), 0.0, t1, obs, tight());
+  Data<M> data;
+  const auto r = simulate<M>(data, q0, Vector<M>::Zero(), Vector<M>::Zero(), 0.0, t1, obs, tight());
   REQUIRE(r.ok());
   CHECK(r.t == t1);
   // Sampled every ms at 4.4 m/s, the observed minimum is within 0.2 mm; the
@@ -216,7 +218,8 @@ TEST_CASE("Euler and RK4: the energy error shrinks at first and fourth order", "
       o.integrator = method;
       o.dt = dt0 / (1 << k);
       Tracker<M> tr;
-      const auto r = simulate<M>({}, q0, qd0, Vector<M>::Zero(), 0.0, t1, tr, o);
+      Data<M> data;
+      const auto r = simulate<M>(data, q0, qd0, Vector<M>::Zero(), 0.0, t1, tr, o);
       REQUIRE(r.ok());
       err[static_cast<std::size_t>(k)] = tr.last_rel;
     }

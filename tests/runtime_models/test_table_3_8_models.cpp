@@ -164,10 +164,10 @@ bool make_scenario(int kind, Rng& r, Scenario<M>& s, const std::array<int, 3>& l
 /// Searches `n` seeded scenarios of each kind with e in {0, 0.5}; checks
 /// every outcome independently; returns the first sample of each row.
 template <class M>
-std::array<Sample, 13> search(int n, std::uint64_t seed, std::uint32_t permanent_bit, const char* permanent_name,
+std::array<Sample, 13> search(int n, std::uint64_t seed, std::uint32_t pinned_bit, const char* pinned_name,
                               int& resolved, int& none) {
   Rng r(seed);
-  ImpactData<M> data;
+  Data<M> data;
   std::array<Sample, 13> first{};
   std::array<std::array<int, 3>, 6> perms{{{0, 1, 2}, {0, 2, 1}, {1, 0, 2}, {1, 2, 0}, {2, 0, 1}, {2, 1, 0}}};
   for (int trial = 0; trial < 3 * n; ++trial) {
@@ -184,8 +184,8 @@ std::array<Sample, 13> search(int n, std::uint64_t seed, std::uint32_t permanent
     for (double e : {0.0, 0.5}) {
       ImpactOptions opt;
       opt.restitution = e;
-      opt.permanent_stance.bits = permanent_bit;
-      const auto res = resolve_impact<M>({}, s.q, s.qd, ContactSet<M>::from_mask(cand), data, opt);
+      opt.pinned.bits = pinned_bit;
+      const auto res = resolve_impact<M>(data, s.q, s.qd, ContactSet<M>::from_mask(cand), opt);
       INFO(M::name << " kind " << kind << " e " << e << " q = " << csv(s.q) << " qd = " << csv(s.qd));
       if (res.status == Status::no_consistent_contact_set) {
         ++none;
@@ -216,7 +216,7 @@ std::array<Sample, 13> search(int n, std::uint64_t seed, std::uint32_t permanent
       } else {
         CHECK(after == (S & s.stance));
       }
-      const int row = table_row(s.stance | permanent_bit, cand | permanent_bit, after | permanent_bit);
+      const int row = table_row(s.stance | pinned_bit, cand | pinned_bit, after | pinned_bit);
       CHECK(row == res.outcome.row);
       if (row > 0) {
         if (e == 0.0) CHECK(kLanderStays.count(row) == 1);
@@ -226,8 +226,8 @@ std::array<Sample, 13> search(int n, std::uint64_t seed, std::uint32_t permanent
       if (f.trial < 0) {
         f = Sample{row, e, s.stance, cand, after, S, csv(s.q), csv(s.qd), trial};
         std::printf("  %s row %2d (e = %.1f, trial %4d): stance {%s} lands {%s} -> impulse at {%s}, after {%s}\n",
-                    M::name, row, e, trial, names<M>(s.stance, permanent_name).c_str(), names<M>(s.landing).c_str(),
-                    names<M>(S).c_str(), names<M>(after, permanent_name).c_str());
+                    M::name, row, e, trial, names<M>(s.stance, pinned_name).c_str(), names<M>(s.landing).c_str(),
+                    names<M>(S).c_str(), names<M>(after, pinned_name).c_str());
       }
     }
   }
@@ -263,12 +263,12 @@ TEST_CASE("Table 3.8: every row occurs on tripod15 (three free feet)", "[table38
 }
 
 TEST_CASE("Table 3.8 on tripod12: foot A pinned, the rows in which A stays", "[table38]") {
-  // Foot A is the root of tripod12: it is passed as a permanent stance leg
+  // Foot A is the root of tripod12: it is passed as a pinned leg
   // (a bit past the model's contacts) and is in all three sets. It never
   // leaves, so rows 4, 7, 10 and 12 (the one stance foot, or both, leave)
   // cannot occur; all others can.
   int resolved = 0, none = 0;
-  std::printf("Table 3.8 search on tripod12 (foot A permanent):\n");
+  std::printf("Table 3.8 search on tripod12 (foot A pinned):\n");
   const std::uint32_t A = 1u << tripod12::n_contacts;
   const auto first = search<tripod12>(400, 12, A, "foot_A", resolved, none);
   std::printf("tripod12: %d impacts resolved, %d without a consistent contact set\n", resolved, none);
@@ -285,12 +285,12 @@ TEST_CASE("stance feet at rest alone take no impulse: a lone landing foot cannot
   // at rest, -(I + E) J_S qd- = 0, so Lambda = 0 and qd+ = qd-, and the
   // landing feet would go on into the ground.
   Rng r(3838);
-  ImpactData<tripod15> data;
+  Data<tripod15> data;
   for (int trial = 0; trial < 10; ++trial) {
     Scenario<tripod15> s;
     REQUIRE(make_scenario<tripod15>(0, r, s, {0, 1, 2}));
     for (double e : {0.0, 0.5, 1.0}) {
-      REQUIRE(impact_map<tripod15>({}, s.q, s.qd, ContactSet<tripod15>::from_mask(s.stance), e, data).ok());
+      REQUIRE(impact_map<tripod15>(data, s.q, s.qd, ContactSet<tripod15>::from_mask(s.stance), e).ok());
       CHECK(VectorXd(data.Lambda).norm() <= 1e-9);
       CHECK((data.qd_plus - s.qd).norm() <= 1e-9);
       CHECK(Eval<tripod15>(s.q).J(2).row(2).dot(data.qd_plus) < 0.0);  // foot C still moving down

@@ -38,6 +38,7 @@ struct point_mass3 {
   // The metadata a generated header carries (docs/generated-code.md), as if
   // the model file had made `k` and a long-valued `w` baked.
   static constexpr const char* description = "a free point mass";
+  static constexpr const char* model_file = "point_mass3.yaml";  // as a generated header carries it
   static constexpr std::array<const char*, nq> coordinate_docs{"world x", "", "world z, up"};
   static constexpr std::array<const char*, 0> pinned_contacts{};
   struct ParameterInfo {

@@ -14,38 +14,27 @@
 /// coordinate index, and data.qdd is set to NaN.
 ///
 /// Pinocchio style: the model is a type, the scratch and results live in a
-/// ForwardDynamicsData; nothing is allocated.
+/// Data<M> (data.hpp); nothing is allocated.
 
 #include <limits>
 
+#include "tripodyn/data.hpp"
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/sparse_ltdl.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {
 
-/// Workspace and results of forward_dynamics.
-template <GeneratedModel M>
-struct ForwardDynamicsData {
-  typename M::Trig trig{};            ///< sin/cos of q
-  Matrix<M> D = Matrix<M>::Zero();    ///< mass matrix D(q)
-  Vector<M> h = Vector<M>::Zero();    ///< C(q, q̇) q̇ + g(q)
-  Vector<M> qdd = Vector<M>::Zero();  ///< result q̈
-  MassMatrixFactorization<M> factor;  ///< L^T D L of D
-};
-
 /// Status of forward_dynamics: ok, or singular_mass_matrix with the pivot.
 using ForwardDynamicsResult = FactorizationInfo;
 
 /// q̈ = D^-1 (τ − C q̇ − g) into data.qdd (thesis eq. 2.15 solved for q̈).
+/// D and its factorisation are reused if data holds them for q.
 template <GeneratedModel M>
-ForwardDynamicsResult forward_dynamics(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd,
-                                       const Vector<M>& tau, ForwardDynamicsData<M>& data,
+ForwardDynamicsResult forward_dynamics(Data<M>& data, const Vector<M>& q, const Vector<M>& qd, const Vector<M>& tau,
                                        const PivotOptions& opt = {}) {
-  M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), k, data.D.data());
-  M::nonlinear_effects(data.trig, q.data(), qd.data(), k, data.h.data());
-  const FactorizationInfo info = data.factor.factorize(data.D, opt);
+  const FactorizationInfo info = factorize_mass_matrix(data, q, opt);
+  M::nonlinear_effects(data.trig, q.data(), qd.data(), data.constants(), data.h.data());
   if (!info.ok()) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
     return info;
@@ -55,22 +44,13 @@ ForwardDynamicsResult forward_dynamics(const typename M::Constants& k, const Vec
   return info;
 }
 
-/// Mass matrix and its factorisation only (no h, no solve): the check the
-/// integrators run on every accepted state.
+/// Total mechanical energy K + P at (q, q̇) (the sines and cosines of data
+/// are reused or updated).
 template <GeneratedModel M>
-FactorizationInfo factorize_mass_matrix(const typename M::Constants& k, const Vector<M>& q, ForwardDynamicsData<M>& data,
-                                        const PivotOptions& opt = {}) {
-  M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), k, data.D.data());
-  return data.factor.factorize(data.D, opt);
-}
-
-/// Total mechanical energy K + P at (q, q̇).
-template <GeneratedModel M>
-double mechanical_energy(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd) {
-  typename M::Trig t;
-  M::trig(q.data(), t);
-  return M::kinetic_energy(t, q.data(), qd.data(), k) + M::potential_energy(t, q.data(), k);
+double mechanical_energy(Data<M>& data, const Vector<M>& q, const Vector<M>& qd) {
+  compute_trig(data, q);
+  const auto& k = data.constants();
+  return M::kinetic_energy(data.trig, q.data(), qd.data(), k) + M::potential_energy(data.trig, q.data(), k);
 }
 
 }  // namespace tripodyn

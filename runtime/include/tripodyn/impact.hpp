@@ -50,152 +50,31 @@
 /// (v⁺_z > velocity_tolerance, only possible for e > 0) and feet outside S
 /// leave the ground: contacts_after = {k ∈ S : v⁺_z <= velocity_tolerance}.
 ///
-/// ## Thesis Table 3.8 (classify_table_3_8)
+/// The outcome is classified as a row of thesis Table 3.8 (table_3_8.hpp).
 ///
-/// "Overview of the different outcomes of impact for the tripod. (+)
-/// indicates exclusive or. Note that the indexing of each leg is not fixed."
-///
-///     | No. | Initial stance  | Stance when colliding  | Resulting stance       |
-///     |-----|-----------------|------------------------|------------------------|
-///     |  1  | Two-leg         | Three-leg              | Three-leg              |
-///     |  2  | Two-leg, (A,B)  | Three-leg              | Two-leg, (A,B)         |
-///     |  3  | Two-leg, (A,B)  | Three-leg              | Two-leg, (A(+)B, C)    |
-///     |  4  | Two-leg, (A,B)  | Three-leg              | One-leg (C)            |
-///     |  5  | Two-leg, (A,B)  | Three-leg              | One-leg (A(+)B)        |
-///     |  6  | One-leg         | Three-leg              | Three-leg              |
-///     |  7  | One-leg, (A)    | Three-leg              | Two-leg, (B,C)         |
-///     |  8  | One-leg, (A)    | Three-leg              | Two-leg, (A, C(+)B)    |
-///     |  9  | One-leg, (A)    | Three-leg              | One-leg, (A)           |
-///     | 10  | One-leg, (A)    | Three-leg              | One-leg, (B(+)C)       |
-///     | 11  | One-leg, (A)    | Two-leg, (A, B(+)C)    | One-leg, (A)           |
-///     | 12  | One-leg, (A)    | Two-leg, (A, B(+)C)    | One-leg, (not A): the newly landed foot only |
-///
-/// The classification takes three sets of legs: B (stance before impact),
-/// C (stance when colliding, B plus the landing feet) and R (resulting
-/// stance), and is invariant under relabelling. A model with a permanently
-/// pinned foot (tripod12, rooted at foot A, contacts foot_B and foot_C only)
-/// passes that foot as a permanent stance leg
-/// (ImpactOptions::permanent_stance, a bit >= n_contacts) so that it is in
-/// all three sets. Outcomes the table does not list (e.g. one-leg stance,
-/// one foot lands and stays: two-leg) are row 0 with a description that
-/// says "not in Table 3.8".
+/// D, its factorisation and the contact Jacobians come from Data<M>
+/// (data.hpp) and are reused when data already holds them for q, e.g.
+/// after forward_dynamics or constrained_dynamics at the same q.
 
 #include <array>
 #include <cmath>
 #include <cstdint>
-#include <initializer_list>
 
 #include <Eigen/Core>
 
-#include "tripodyn/constrained_dynamics.hpp"
+#include "tripodyn/contact_schur.hpp"
 #include "tripodyn/contacts.hpp"
+#include "tripodyn/data.hpp"
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/table_3_8.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {
 
 // ---------------------------------------------------------------------------
-// Table 3.8 classification (pure, model-independent)
-// ---------------------------------------------------------------------------
-
-/// A set of legs (bit k = leg k); leg labels are arbitrary.
-struct LegSet {
-  std::uint32_t bits = 0;
-
-  static constexpr LegSet of(std::initializer_list<int> legs) noexcept {
-    LegSet s;
-    for (int k : legs) s.bits |= 1u << k;
-    return s;
-  }
-  constexpr int size() const noexcept { return __builtin_popcount(bits); }
-  constexpr bool empty() const noexcept { return bits == 0; }
-  constexpr bool contains(int k) const noexcept { return (bits >> k) & 1u; }
-  constexpr bool is_subset_of(LegSet o) const noexcept { return (bits & ~o.bits) == 0; }
-  constexpr LegSet operator|(LegSet o) const noexcept { return {bits | o.bits}; }
-  constexpr LegSet operator&(LegSet o) const noexcept { return {bits & o.bits}; }
-  constexpr LegSet operator-(LegSet o) const noexcept { return {bits & ~o.bits}; }
-  constexpr bool operator==(const LegSet&) const noexcept = default;
-};
-
-/// A row of thesis Table 3.8 (1..12), or 0 for an outcome it does not list.
-struct Table38Outcome {
-  int row = 0;
-  const char* description = "";
-  constexpr bool in_table() const noexcept { return row > 0; }
-};
-
-/// Classify an impact outcome as a row of thesis Table 3.8.
-/// @param before    stance before the impact (feet on the ground, not impacting)
-/// @param colliding stance when colliding: `before` plus the landing feet
-/// @param after     resulting stance
-constexpr Table38Outcome classify_table_3_8(LegSet before, LegSet colliding, LegSet after) noexcept {
-  if (!before.is_subset_of(colliding))
-    return {0, "not in Table 3.8: invalid sets (the stance before impact must be part of the stance when colliding)"};
-  if (!after.is_subset_of(colliding))
-    return {0, "not in Table 3.8: invalid sets (the resulting stance must be part of the stance when colliding)"};
-  if (colliding.size() > 3) return {0, "not in Table 3.8: more than three legs"};
-  if (colliding == before) return {0, "not in Table 3.8: no foot lands (stance when colliding equals stance before)"};
-  if (before.empty()) return {0, "not in Table 3.8: landing from flight (no stance foot before the impact)"};
-  if (after.empty()) return {0, "not in Table 3.8: no foot stays on the ground (flight after the impact)"};
-  const LegSet landed = colliding - before;
-  const int nb = before.size(), nc = colliding.size(), na = after.size();
-  const int kept = (after & before).size();    // old stance feet that stay
-  const int stayed = (after & landed).size();  // landed feet that stay
-  if (nb == 2 && nc == 3) {
-    if (na == 3) return {1, "Table 3.8 row 1: two-leg stance, three-leg when colliding, three-leg stance"};
-    if (na == 2 && kept == 2)
-      return {2, "Table 3.8 row 2: two-leg stance (A,B), three-leg when colliding, two-leg stance (A,B)"};
-    if (na == 2 && kept == 1 && stayed == 1)
-      return {3, "Table 3.8 row 3: two-leg stance (A,B), three-leg when colliding, two-leg stance (A xor B, C)"};
-    if (na == 1 && stayed == 1)
-      return {4, "Table 3.8 row 4: two-leg stance (A,B), three-leg when colliding, one-leg stance (C)"};
-    if (na == 1 && kept == 1)
-      return {5, "Table 3.8 row 5: two-leg stance (A,B), three-leg when colliding, one-leg stance (A xor B)"};
-  }
-  if (nb == 1 && nc == 3) {
-    if (na == 3) return {6, "Table 3.8 row 6: one-leg stance, three-leg when colliding, three-leg stance"};
-    if (na == 2 && stayed == 2)
-      return {7, "Table 3.8 row 7: one-leg stance (A), three-leg when colliding, two-leg stance (B,C)"};
-    if (na == 2 && kept == 1 && stayed == 1)
-      return {8, "Table 3.8 row 8: one-leg stance (A), three-leg when colliding, two-leg stance (A, C xor B)"};
-    if (na == 1 && kept == 1)
-      return {9, "Table 3.8 row 9: one-leg stance (A), three-leg when colliding, one-leg stance (A)"};
-    if (na == 1 && stayed == 1)
-      return {10, "Table 3.8 row 10: one-leg stance (A), three-leg when colliding, one-leg stance (B xor C)"};
-  }
-  if (nb == 1 && nc == 2) {
-    if (na == 1 && kept == 1)
-      return {11, "Table 3.8 row 11: one-leg stance (A), two-leg when colliding (A, B xor C), one-leg stance (A)"};
-    if (na == 1 && stayed == 1)
-      return {12,
-              "Table 3.8 row 12: one-leg stance (A), two-leg when colliding (A, B xor C), one-leg stance on the "
-              "newly landed foot only"};
-    if (na == 2)
-      return {0, "not in Table 3.8: one-leg stance, one foot lands and stays (two-leg stance after the impact)"};
-  }
-  if (nb == 2 && nc == 2) return {0, "not in Table 3.8: two-leg stance with no third leg"};
-  return {0, "not in Table 3.8"};
-}
-
-// ---------------------------------------------------------------------------
 // Impact map at a fixed contact set
 // ---------------------------------------------------------------------------
-
-/// Workspace of impact_map and resolve_impact.
-template <GeneratedModel M>
-struct ImpactData {
-  typename M::Trig trig{};
-  Matrix<M> D = Matrix<M>::Zero();
-  MassMatrixFactorization<M> factor;
-  StackedJacobian<M> J_all;   ///< Jacobians of all contacts of M (row block k = contact k)
-  StackedJacobian<M> J;       ///< J_S
-  StackedVector<M> v_minus;   ///< J_S q̇⁻
-  StackedVector<M> rhs;       ///< −(I + E) J_S q̇⁻
-  StackedVector<M> Lambda;    ///< impulses, 3 per foot of S
-  ContactSchur<M> schur;
-  Vector<M> qd_plus = Vector<M>::Zero();
-};
 
 /// Result of impact_map.
 struct ImpactMapResult {
@@ -207,18 +86,12 @@ struct ImpactMapResult {
 
 namespace detail {
 
-template <GeneratedModel M>
-void select_rows(const StackedJacobian<M>& J_all, ContactSet<M> S, StackedJacobian<M>& J) {
-  J.resize(3 * S.size(), M::nq);
-  int i = 0;
-  for (int k : S) J.template middleRows<3>(3 * i++) = J_all.template middleRows<3>(3 * k);
-}
-
 /// The impact map with D factorised and J_all filled: q̇⁺ and Λ for S.
 template <GeneratedModel M>
-ConstraintInfo impact_map_factored(const Vector<M>& qd_minus, ContactSet<M> S, double e, ImpactData<M>& data,
+ConstraintInfo impact_map_factored(Data<M>& data, const Vector<M>& qd_minus, ContactSet<M> S, double e,
                                    double relative_rank_tolerance) {
-  select_rows<M>(data.J_all, S, data.J);
+  data.contacts = S;
+  select_contact_rows<M>(data.J_all, S, data.J);
   const ConstraintInfo info = data.schur.compute(data.factor, data.J, S, relative_rank_tolerance);
   data.Lambda.resize(3 * S.size());
   if (!info.ok()) return info;
@@ -231,13 +104,13 @@ ConstraintInfo impact_map_factored(const Vector<M>& qd_minus, ContactSet<M> S, d
   return info;
 }
 
+/// D, its factorisation and the Jacobians of all contacts at q (reused if
+/// data holds them).
 template <GeneratedModel M>
-FactorizationInfo prepare_impact(const typename M::Constants& k, const Vector<M>& q, ImpactData<M>& data,
-                                 const PivotOptions& opt) {
-  M::trig(q.data(), data.trig);
-  M::mass_matrix(data.trig, q.data(), k, data.D.data());
-  stacked_jacobian<M>(data.trig, q, k, ContactSet<M>::all(), data.J_all);
-  return data.factor.factorize(data.D, opt);
+FactorizationInfo prepare_impact(Data<M>& data, const Vector<M>& q, const PivotOptions& opt) {
+  const FactorizationInfo info = factorize_mass_matrix(data, q, opt);
+  compute_contact_jacobians(data, q);
+  return info;
 }
 
 constexpr bool valid_restitution(double e) noexcept { return e >= 0.0 && e <= 1.0; }  // false for NaN
@@ -248,19 +121,19 @@ constexpr bool valid_restitution(double e) noexcept { return e >= 0.0 && e <= 1.
 /// taking part: results in data.qd_plus and data.Lambda (3 per foot of S,
 /// index order, world axes).
 template <GeneratedModel M>
-ImpactMapResult impact_map(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd_minus,
-                           ContactSet<M> S, double e, ImpactData<M>& data, const ConstraintOptions& opt = {}) {
+ImpactMapResult impact_map(Data<M>& data, const Vector<M>& q, const Vector<M>& qd_minus, ContactSet<M> S, double e,
+                           const ConstraintOptions& opt = {}) {
   ImpactMapResult res;
   if (!detail::valid_restitution(e)) {
     res.status = Status::invalid_restitution;
     return res;
   }
-  res.mass = detail::prepare_impact<M>(k, q, data, opt.mass);
+  res.mass = detail::prepare_impact<M>(data, q, opt.mass);
   if (!res.mass.ok()) {
     res.status = res.mass.status;
     return res;
   }
-  res.constraints = detail::impact_map_factored<M>(qd_minus, S, e, data, opt.relative_rank_tolerance);
+  res.constraints = detail::impact_map_factored<M>(data, qd_minus, S, e, opt.relative_rank_tolerance);
   res.status = res.constraints.status;
   return res;
 }
@@ -275,10 +148,10 @@ struct ImpactOptions {
   double velocity_tolerance = 1e-9;    ///< m/s: |v_z| below this is "at rest" on the ground
   double impulse_tolerance = 1e-9;     ///< N s: Λ_z >= −impulse_tolerance is "pushing"
   ConstraintOptions constraints{};
-  /// Legs in contact for the whole impact that are not contacts of the
-  /// model (e.g. tripod12's root foot A): bits >= n_contacts, added to the
-  /// three sets of the Table 3.8 classification.
-  LegSet permanent_stance{};
+  /// Pinned legs: in contact for the whole impact but not contacts of the
+  /// model (e.g. tripod12's root foot A, M::pinned_contacts): bits >=
+  /// n_contacts, added to the three sets of the Table 3.8 classification.
+  LegSet pinned{};
 };
 
 /// Result of resolve_impact.
@@ -307,8 +180,8 @@ struct ImpactResult {
 /// finds the consistent set S (largest first), applies the impact map at
 /// S, and classifies the outcome (thesis Table 3.8).
 template <GeneratedModel M>
-ImpactResult<M> resolve_impact(const typename M::Constants& k, const Vector<M>& q, const Vector<M>& qd_minus,
-                               ContactSet<M> candidates, ImpactData<M>& data, const ImpactOptions& opt = {}) {
+ImpactResult<M> resolve_impact(Data<M>& data, const Vector<M>& q, const Vector<M>& qd_minus, ContactSet<M> candidates,
+                               const ImpactOptions& opt = {}) {
   ImpactResult<M> r;
   for (auto& v : r.impulse) v.setZero();
   for (auto& v : r.velocity_before) v.setZero();
@@ -324,7 +197,7 @@ ImpactResult<M> resolve_impact(const typename M::Constants& k, const Vector<M>& 
     r.status = Status::invalid_argument;
     return r;
   }
-  r.mass = detail::prepare_impact<M>(k, q, data, opt.constraints.mass);
+  r.mass = detail::prepare_impact<M>(data, q, opt.constraints.mass);
   if (!r.mass.ok()) {
     r.status = r.mass.status;
     return r;
@@ -347,7 +220,7 @@ ImpactResult<M> resolve_impact(const typename M::Constants& k, const Vector<M>& 
       for (int i = 0; i < n; ++i)
         if ((local >> i) & 1u) S.insert(candidates.index(i));
       const ConstraintInfo info =
-          detail::impact_map_factored<M>(qd_minus, S, e, data, opt.constraints.relative_rank_tolerance);
+          detail::impact_map_factored<M>(data, qd_minus, S, e, opt.constraints.relative_rank_tolerance);
       if (!info.ok()) {
         ++r.singular_sets;
         continue;
@@ -378,7 +251,7 @@ ImpactResult<M> resolve_impact(const typename M::Constants& k, const Vector<M>& 
   r.contacts_after = r.active;
   for (int k : r.active)
     if (normal_velocity(k, r.qd_plus) > opt.velocity_tolerance) r.contacts_after.erase(k);
-  const LegSet perm = opt.permanent_stance;
+  const LegSet perm = opt.pinned;
   r.outcome = classify_table_3_8(LegSet{r.stance_before.mask()} | perm, LegSet{candidates.mask()} | perm,
                                  LegSet{r.contacts_after.mask()} | perm);
   return r;

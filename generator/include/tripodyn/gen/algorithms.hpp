@@ -36,6 +36,18 @@ std::vector<GiNaC::ex> mass_matrix(const SymbolicTree& tree, Program& prog);
 /// row-major, from the program's D (so that Ddot - 2C is skew-symmetric).
 std::vector<GiNaC::ex> coriolis_matrix(const SymbolicTree& tree, Program& prog, const std::vector<GiNaC::ex>& D);
 
+/// d tau / dq and d tau / dqd of the recursive Newton-Euler tau (both
+/// row-major nq x nq: entry (r, i) = d tau_r / d q_i), by forward
+/// differentiation through the program (dynamics_derivatives.cpp).
+struct InverseDynamicsDerivatives {
+  std::vector<GiNaC::ex> dtau_dq, dtau_dqd;
+};
+InverseDynamicsDerivatives inverse_dynamics_derivatives(const SymbolicTree& tree, Program& prog,
+                                                         const std::vector<GiNaC::ex>& tau);
+
+/// dg/dq of the gravity vector g(q), row-major nq x nq (symmetric: g = dP/dq).
+std::vector<GiNaC::ex> gravity_derivative(const SymbolicTree& tree, Program& prog, const std::vector<GiNaC::ex>& g);
+
 GiNaC::ex kinetic_energy(const SymbolicTree& tree, Program& prog);
 GiNaC::ex potential_energy(const SymbolicTree& tree, Program& prog);
 

@@ -1,0 +1,475 @@
+// tripodyn torques three-leg [--theta2-0 A] [--theta3-0 A] [--theta3-1 A] [--duration T] [--steps N]
+//                            [--mass M] [--leg-masses m1,m2,m3] [--push F] [--hc H] [--ab-width W]
+//                            [--knee up|down] [--back-leg-only] [--title TEXT] [--prefix NAME] --out DIR [--json]
+//
+// The three-leg-stance torques of thesis §3.2.2-3.2.3 (Fig. 4.1-4.8) on
+// tripod15_rt (runtime/include/tripodyn/analysis/three_leg_stance.hpp): the
+// back leg C moves by eq. 3.43-3.46 while all three feet stay on the ground.
+// Torques by the thesis' method (massless legs, CoP split of M g, tau = J^T f)
+// and by the whole robot's inverse dynamics with the feet pinned (static and
+// dynamic), checked against the runtime's constrained dynamics. Writes
+// DIR/<prefix>.csv and three PNG plots (gnuplot) of the CoP distance, the
+// angles and the torques, prints the peak |tau| per joint against the motor
+// torques of thesis Table 3.10, and with --json a last line of JSON.
+// Bad input (a CoP outside the support triangle, a foot out of reach, a
+// bad number) is exit 2 with nothing written.
+
+#include <fmt/format.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <array>
+#include <cerrno>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <numbers>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "cli_common.hpp"
+#include "tripod15_rt.hpp"
+#include "tripodyn/analysis/motor_table.hpp"
+#include "tripodyn/analysis/three_leg_stance.hpp"
+#include "tripodyn/constrained_dynamics.hpp"
+
+namespace tripodyn::cli {
+
+namespace {
+
+using Model = models::tripod15_rt;
+using namespace tripodyn::analysis;
+constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr std::array<const char*, 3> method_names{"thesis", "full_static", "full_dynamic"};
+constexpr std::array<const char*, 9> joint_names{"A1", "A2", "A3", "B1", "B2", "B3", "C1", "C2", "C3"};
+
+/// An angle: a number (radians) or [-][NUM*]pi[/NUM], e.g. pi/6, 2*pi/3, -pi/3.
+double parse_angle(std::string text, std::string_view what) {
+  text.erase(0, text.find_first_not_of(" \t"));
+  text.erase(text.find_last_not_of(" \t") + 1);
+  const auto p = text.find("pi");
+  if (p == std::string::npos) return parse_number(text, what);
+  std::string head = text.substr(0, p), tail = text.substr(p + 2);
+  double value = std::numbers::pi;
+  if (!head.empty()) {
+    if (head == "-")
+      value = -value;
+    else if (head.back() == '*')
+      value *= parse_number(head.substr(0, head.size() - 1), what);
+    else
+      throw UsageError(fmt::format("{}: cannot read '{}' (expected a number or [NUM*]pi[/NUM])", what, text));
+  }
+  if (!tail.empty()) {
+    if (tail[0] != '/')
+      throw UsageError(fmt::format("{}: cannot read '{}' (expected a number or [NUM*]pi[/NUM])", what, text));
+    const double den = parse_number(tail.substr(1), what);
+    if (den == 0.0) throw UsageError(fmt::format("{}: division by zero in '{}'", what, text));
+    value /= den;
+  }
+  return value;
+}
+
+/// Runs gnuplot on a script (stdin); throws on failure.
+void run_gnuplot(const std::string& script) {
+  std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(::popen("gnuplot 1>&2", "w"), &::pclose);
+  if (!pipe) throw std::runtime_error("cannot start gnuplot");
+  if (std::fwrite(script.data(), 1, script.size(), pipe.get()) != script.size())
+    throw std::runtime_error("cannot write to gnuplot");
+  const int status = ::pclose(pipe.release());
+  if (status != 0) throw std::runtime_error(fmt::format("gnuplot failed (status {}); is gnuplot installed?", status));
+}
+
+/// A gnuplot double-quoted string; a "\\n" in `s` stays a line break.
+std::string gp_quote(const std::string& s) {
+  std::string q = "\"";
+  for (char c : s) {
+    if (c == '"') q.push_back('\\');
+    q.push_back(c);
+  }
+  return q + "\"";
+}
+
+/// "{/Symbol p}/6" for pi/6 and the like (k pi/n, n <= 12), else the number.
+std::string angle_text(double x) {
+  for (int n = 1; n <= 12; ++n)
+    for (int k = -12; k <= 12; ++k) {
+      if (k == 0 || std::abs(x - k * std::numbers::pi / n) > 1e-12) continue;
+      const std::string num = k == 1 ? "" : k == -1 ? "-" : std::to_string(k);
+      return num + "{/Symbol p}" + (n == 1 ? "" : "/" + std::to_string(n));
+    }
+  return fmt::format("{:.4g}", x);
+}
+
+struct Peak {
+  double value = 0.0, time = nan;
+};
+
+class TorquesCommand final : public Command {
+ public:
+  explicit TorquesCommand(CLI::App& parent) {
+    app_ = parent.add_subcommand("torques", "Joint torques of a gait phase (thesis chapter 4)");
+    app_->require_subcommand(1);
+    three_ = app_->add_subcommand(
+        "three-leg",
+        "Three-leg stance while the back leg moves the platform (thesis eq. 3.43-3.46, Fig. 4.1-4.8): CSV, plots,\n"
+        "peak torques against the motors of thesis Table 3.10");
+    three_->footer(
+        "Angles are radians or [NUM*]pi[/NUM]. Model: tripod15_rt (tripod15 with runtime masses). World frame: origin on\n"
+        "the ground below the platform centre at t = 0, x towards leg C. Feet A, B stand on the line at h_C from foot C,\n"
+        "at y = +-W/2 (default: where legs A, B reach in the initial posture). Torques: motor torque in the model's\n"
+        "joint convention, N m. Bad input (CoP outside the support triangle, a foot out of reach) is exit 2 and\n"
+        "nothing is written.");
+    three_->add_option("--theta2-0", theta2_0_, "Leg C hip pitch at t = 0")->capture_default_str();
+    three_->add_option("--theta3-0", theta3_0_, "Leg C knee at t = 0")->capture_default_str();
+    three_->add_option("--theta3-1", theta3_1_, "Leg C knee at the end (the thesis' script: pi/6)")->capture_default_str();
+    three_->add_option("--duration", duration_, "Duration of the motion, s")->capture_default_str();
+    three_->add_option("--steps", steps_, "Sample intervals (the thesis: 10000)")->capture_default_str();
+    three_->add_option("--mass", mass_, "Platform mass M, kg")->capture_default_str();
+    three_->add_option("--leg-masses", leg_masses_, "m1,m2,m3 of every leg, kg")->capture_default_str();
+    three_->add_option("--push", push_,
+                       "Extra horizontal ground force f_p along x, N, a third on each foot (eq. 3.79-3.80; Fig. 4.7: "
+                       "-1); the full model applies -f_p to the platform centre")
+        ->capture_default_str();
+    three_->add_option("--hc", hc_, "Height h_C of the support triangle at foot C, m (default: initial stance)");
+    three_->add_option("--ab-width", ab_width_, "Distance between feet A and B, m (default: initial stance)");
+    three_->add_option("--knee", knee_, "Knee branch of legs A and B: up (q3 >= 0) | down")->capture_default_str();
+    three_->add_flag("--back-leg-only", back_leg_only_,
+                     "The thesis' own computation: leg C only, thesis method only (feet A, B need not be reachable)");
+    three_->add_option("--title", title_, "Plot title prefix, e.g. 'Fig. 4.4'");
+    three_->add_option("--prefix", prefix_, "Output file names: <prefix>.csv, <prefix>_{distance,angles,torques}.png")
+        ->capture_default_str();
+    three_->add_option("--out", out_, "Output folder (created if missing)")->required();
+    three_->add_flag("--json", json_, "Print a JSON summary as the last line");
+  }
+  CLI::App* app() const override { return app_; }
+
+  int run() override {
+    ThreeLegStanceSetup s;
+    s.theta2_0 = parse_angle(theta2_0_, "--theta2-0");
+    s.theta3_0 = parse_angle(theta3_0_, "--theta3-0");
+    s.theta3_1 = parse_angle(theta3_1_, "--theta3-1");
+    s.duration = parse_number(duration_, "--duration");
+    if (!(s.duration > 0.0)) throw UsageError(fmt::format("--duration: must be > 0, got {}", duration_));
+    const double steps = parse_number(steps_, "--steps");
+    if (!(steps >= 1 && steps <= 1e6 && steps == std::floor(steps)))
+      throw UsageError(fmt::format("--steps: an integer in [1, 1e6], got {}", steps_));
+    s.steps = static_cast<int>(steps);
+    s.push = parse_number(push_, "--push");
+    if (!hc_.empty()) {
+      s.hc = parse_number(hc_, "--hc");
+      if (!(s.hc > 0.0)) throw UsageError(fmt::format("--hc: must be > 0, got {}", hc_));
+    }
+    if (!ab_width_.empty()) {
+      s.ab_width = parse_number(ab_width_, "--ab-width");
+      if (!(s.ab_width > 0.0)) throw UsageError(fmt::format("--ab-width: must be > 0, got {}", ab_width_));
+    }
+    if (knee_ == "up")
+      s.knee_ab = KneeBranch::up;
+    else if (knee_ == "down")
+      s.knee_ab = KneeBranch::down;
+    else
+      throw UsageError(fmt::format("--knee: expected up or down, got '{}'", knee_));
+    s.back_leg_only = back_leg_only_;
+    Model::Params p;
+    p.M = parse_number(mass_, "--mass");
+    if (!(p.M > 0.0)) throw UsageError(fmt::format("--mass: must be > 0, got {}", mass_));
+    const auto lm = parse_numbers(leg_masses_, "--leg-masses");
+    if (lm.size() != 3) throw UsageError(fmt::format("--leg-masses: expected 3 values m1,m2,m3, got {}", lm.size()));
+    for (double m : lm)
+      if (!(m >= 0.0)) throw UsageError(fmt::format("--leg-masses: masses must be >= 0, got '{}'", leg_masses_));
+    p.m1 = lm[0];
+    p.m2 = lm[1];
+    p.m3 = lm[2];
+    if (prefix_.empty() || prefix_.find('/') != std::string::npos)
+      throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
+
+    const Model::Constants k = Model::constants(p);
+    const auto res = three_leg_stance<Model>(p, k, s);
+    if (!res.ok()) throw UsageError(res.message);
+
+    const bool massive_legs = p.m1 > 0 && p.m2 > 0 && p.m3 > 0;
+    // The runtime's constrained dynamics with the computed torques and the
+    // feet pinned must reproduce the prescribed motion and the same forces.
+    double cd_qdd = 0.0, cd_lambda = 0.0;
+    int cd_checked = 0;
+    if (!s.back_leg_only && massive_legs) {
+      Data<Model> data(p);
+      const auto S = ContactSet<Model>::all();
+      for (const auto& smp : res.samples) {
+        if (!smp.full_dynamic.valid) continue;
+        Vector<Model> tau = Vector<Model>::Zero();
+        tau(0) = -s.push;
+        tau.tail<9>() = smp.full_dynamic.tau;
+        const auto r = constrained_dynamics<Model>(data, smp.q, smp.qd, tau, S);
+        if (!r.ok()) continue;
+        cd_qdd = std::fmax(cd_qdd, (data.qdd - smp.qdd).cwiseAbs().maxCoeff() / std::fmax(1.0, smp.qdd.cwiseAbs().maxCoeff()));
+        cd_lambda = std::fmax(cd_lambda, (data.lambda - smp.full_dynamic.lambda).cwiseAbs().maxCoeff() /
+                                             std::fmax(1.0, smp.full_dynamic.lambda.cwiseAbs().maxCoeff()));
+        ++cd_checked;
+      }
+    }
+
+    // Peaks, per method and joint; the dynamic one only where its CoP is inside.
+    std::array<std::array<Peak, 9>, 3> peak{};
+    std::array<std::array<double, 2>, 3> d_range{{{nan, nan}, {nan, nan}, {nan, nan}}};
+    std::array<double, 3> friction{0, 0, 0}, residual{0, 0, 0};
+    int dynamic_outside = 0, singular = 0;
+    double last_outside = nan;
+    for (const auto& smp : res.samples) {
+      if (!smp.regular) ++singular;
+      const std::array<const StanceForces*, 3> f{&smp.thesis, &smp.full_static, &smp.full_dynamic};
+      for (int m = 0; m < 3; ++m) {
+        if (!f[m]->valid) continue;
+        if (m == 2 && f[m]->support.status != SupportStatus::ok) {
+          ++dynamic_outside;
+          last_outside = smp.leg.t;
+          continue;
+        }
+        const double d = f[m]->support.depth[leg_C];
+        d_range[m][0] = std::isnan(d_range[m][0]) ? d : std::fmin(d_range[m][0], d);
+        d_range[m][1] = std::isnan(d_range[m][1]) ? d : std::fmax(d_range[m][1], d);
+        friction[m] = std::fmax(friction[m], f[m]->friction);
+        residual[m] = std::fmax(residual[m], f[m]->residual);
+        for (int j = 0; j < 9; ++j) {
+          const double v = std::abs(f[m]->tau(j));
+          if (std::isfinite(v) && v > peak[m][j].value) peak[m][j] = {v, smp.leg.t};
+        }
+      }
+    }
+
+    // All numbers are known: write the files (temporaries, renamed at the end).
+    struct stat st {};
+    if (::stat(out_.c_str(), &st) == 0) {
+      if (!S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out_));
+    } else if (::mkdir(out_.c_str(), 0755) != 0) {
+      throw UsageError(fmt::format("--out: cannot create folder '{}': {}", out_, std::strerror(errno)));
+    }
+    const std::string base = out_ + "/" + prefix_;
+    AtomicFile csv(base + ".csv");
+    write_csv(csv, res);
+    csv.flush();
+    AtomicFile png_d(base + "_distance.png"), png_a(base + "_angles.png"), png_t(base + "_torques.png");
+    run_gnuplot(plot_script(csv.temp_path(), png_d.temp_path(), png_a.temp_path(), png_t.temp_path(), res, s, p));
+    csv.commit();
+    png_d.commit();
+    png_a.commit();
+    png_t.commit();
+
+    // The report.
+    const double motor = max_working_torque();
+    std::cout << fmt::format(
+        "three-leg stance, tripod15_rt: M = {} kg, legs {}/{}/{} kg (total {:.4g} kg), theta2_0 = {:.6g}, theta3: {:.6g} -> "
+        "{:.6g} in {} s, {} steps\n",
+        p.M, p.m1, p.m2, p.m3, res.total_mass, s.theta2_0, s.theta3_0, s.theta3_1, s.duration, s.steps);
+    std::cout << fmt::format("platform height z0 = {:.4f} m; support triangle h_C = {:.4f} m, A-B width {:.4f} m{}\n",
+                             res.depth, res.hc, res.ab_width, s.back_leg_only ? " (back leg only)" : "");
+    for (int m = 0; m < 3; ++m)
+      if (!std::isnan(d_range[m][0]))
+        std::cout << fmt::format("  d_C ({:12s}): {:.4f} .. {:.4f} m  (d_C/h_C up to {:.3f}; friction |f_t|/f_n up to {:.3f})\n",
+                                 method_names[m], d_range[m][0], d_range[m][1], d_range[m][1] / res.hc, friction[m]);
+    if (singular)
+      std::cout << fmt::format("  {} sample(s) at a singular leg configuration (rates unbounded): no dynamic torques there\n",
+                               singular);
+    if (dynamic_outside)
+      std::cout << fmt::format(
+          "  full_dynamic: the CoP leaves the triangle at {} sample(s), last at t = {:.4g} s: the motion as parametrized "
+          "would tip the robot there (excluded from the peaks)\n",
+          dynamic_outside, last_outside);
+    if (cd_checked)
+      std::cout << fmt::format(
+          "  constrained dynamics with these torques, feet pinned: max relative |qdd - prescribed| = {:.2e}, |lambda - "
+          "lambda| = {:.2e} ({} samples)\n",
+          cd_qdd, cd_lambda, cd_checked);
+    if (std::abs(s.push) > 0 && !s.back_leg_only)
+      std::cout << fmt::format(
+          "  thesis eq. 3.79 leaves the platform moment of the push unbalanced: up to {:.4g} N m (f_p z0 = {:.4g})\n",
+          residual[0], std::abs(s.push) * res.depth);
+    std::cout << fmt::format("peak |tau| per joint, N m (motor: working torque T1 <= {:.4f} N m at 12 V, stall T2 <= {:.4f} "
+                             "N m, thesis Table 3.10)\n",
+                             motor, max_stall_torque());
+    std::cout << fmt::format("  {:12s}", "joint");
+    for (const char* j : joint_names) std::cout << fmt::format(" {:>8s}", j);
+    std::cout << "   max/T1\n";
+    for (int m = 0; m < 3; ++m) {
+      if (std::isnan(d_range[m][0])) continue;
+      std::cout << fmt::format("  {:12s}", method_names[m]);
+      double worst = 0.0;
+      for (int j = 0; j < 9; ++j) {
+        const bool shown = !(s.back_leg_only && j < 6);
+        std::cout << (shown ? fmt::format(" {:8.4f}", peak[m][j].value) : fmt::format(" {:>8s}", "-"));
+        if (shown) worst = std::fmax(worst, peak[m][j].value);
+      }
+      std::cout << fmt::format("   {:.2f}{}\n", worst / motor, worst > motor ? "  too weak" : "");
+    }
+    std::cout << fmt::format("wrote {0}.csv, {0}_distance.png, {0}_angles.png, {0}_torques.png\n", base);
+
+    if (json_) {
+      nlohmann::ordered_json j;
+      j["model"] = Model::name;
+      j["mass"] = p.M;
+      j["leg_masses"] = {p.m1, p.m2, p.m3};
+      j["total_mass"] = res.total_mass;
+      j["theta2_0"] = s.theta2_0;
+      j["theta3_0"] = s.theta3_0;
+      j["theta3_1"] = s.theta3_1;
+      j["duration"] = s.duration;
+      j["steps"] = s.steps;
+      j["push"] = s.push;
+      j["depth"] = res.depth;
+      j["hc"] = res.hc;
+      j["ab_width"] = res.ab_width;
+      j["back_leg_only"] = s.back_leg_only;
+      j["motor_working_torque"] = motor;
+      j["motor_stall_torque"] = max_stall_torque();
+      nlohmann::ordered_json methods;
+      for (int m = 0; m < 3; ++m) {
+        if (std::isnan(d_range[m][0])) continue;
+        nlohmann::ordered_json mj, pk, tm;
+        for (int k = 0; k < 9; ++k) {
+          if (s.back_leg_only && k < 6) continue;
+          pk[joint_names[k]] = peak[m][k].value;
+          tm[joint_names[k]] = peak[m][k].time;
+        }
+        mj["d_C"] = {d_range[m][0], d_range[m][1]};
+        mj["peak_tau"] = pk;
+        mj["peak_time"] = tm;
+        mj["friction"] = friction[m];
+        mj["platform_residual"] = residual[m];
+        methods[method_names[m]] = mj;
+      }
+      j["methods"] = methods;
+      j["singular_samples"] = singular;
+      j["dynamic_cop_outside_samples"] = dynamic_outside;
+      j["constrained_dynamics_check"] = {{"samples", cd_checked}, {"qdd", cd_qdd}, {"lambda", cd_lambda}};
+      std::cout << j.dump() << "\n";
+    }
+    return exit_ok;
+  }
+
+ private:
+  static void write_csv(AtomicFile& f, const ThreeLegStanceResult<Model>& res) {
+    std::string line = "t,theta2_C,theta3_C,theta2d_C,theta3d_C,platform_x,platform_xd,platform_xdd,h_C";
+    for (const char* m : method_names) {
+      line += fmt::format(",d_C_{0},n_A_{0},n_B_{0},n_C_{0}", m);
+      for (const char* j : joint_names) line += fmt::format(",tau_{}_{}", j, m);
+      line += fmt::format(",friction_{0},cop_inside_{0}", m);
+    }
+    f.write(line + "\n");
+    for (const auto& smp : res.samples) {
+      line.clear();
+      auto out = std::back_inserter(line);
+      fmt::format_to(out, "{},{},{},{},{},{},{},{},{}", smp.leg.t, smp.leg.theta2, smp.leg.theta3, smp.leg.theta2_d,
+                     smp.leg.theta3_d, smp.q(0), smp.qd(0), smp.qdd(0), res.hc);
+      for (const StanceForces* fm : {&smp.thesis, &smp.full_static, &smp.full_dynamic}) {
+        if (!fm->valid) {  // 15 empty fields: not computed at this sample
+          line += std::string(4 + 9 + 2, ',');
+          continue;
+        }
+        fmt::format_to(out, ",{},{},{},{}", fm->support.depth[leg_C], fm->support.normal[0], fm->support.normal[1],
+                       fm->support.normal[2]);
+        for (int j = 0; j < 9; ++j) {
+          if (std::isfinite(fm->tau(j)))
+            fmt::format_to(out, ",{}", fm->tau(j));
+          else
+            line += ",";
+        }
+        fmt::format_to(out, ",{},{}", fm->friction, fm->support.ok() ? 1 : 0);
+      }
+      f.write(line + "\n");
+    }
+  }
+
+  std::string plot_script(const std::string& csv, const std::string& png_d, const std::string& png_a,
+                          const std::string& png_t, const ThreeLegStanceResult<Model>& res,
+                          const ThreeLegStanceSetup& s, const Model::Params& p) const {
+    const std::string caption = fmt::format(
+        "M = {:g} kg, d_2 = d_3 = 0.4 m, {{/Symbol q}}_{{2_0}} = {}, {{/Symbol q}}_{{3_0}} = {}, h_C = {:.3g} m{}{}",
+        p.M, angle_text(s.theta2_0), angle_text(s.theta3_0), res.hc, s.push != 0 ? fmt::format(", f_p = {:g} N", s.push) : "",
+        s.back_leg_only ? ", massless legs" : fmt::format(", legs {:g}/{:g}/{:g} kg", p.m1, p.m2, p.m3));
+    const std::string t0 = title_.empty() ? std::string() : title_ + ": ";
+    // Column numbers: 9 leading columns, then per method 4 + 9 + 2.
+    const auto col = [](int method, int offset) { return 10 + method * 15 + offset; };
+    std::string g;
+    auto out = std::back_inserter(g);
+    fmt::format_to(out, "set terminal pngcairo size 900,560 enhanced font 'Sans,11'\nset datafile separator ','\n");
+    fmt::format_to(out, "set datafile columnheaders\nset grid\nset key outside below horizontal maxrows 3\nset xlabel 'time [s]'\n");
+    // 1. distance between the back foot and the CoP.
+    double dmax = res.hc;
+    for (const auto& smp : res.samples)
+      for (const StanceForces* f : {&smp.thesis, &smp.full_static})
+        if (f->valid) dmax = std::fmax(dmax, f->support.depth[leg_C]);
+    fmt::format_to(out, "set output {}\nset title {}\nset ylabel 'd_C [m]'\nset yrange [0:{}]\n", gp_quote(png_d),
+                   gp_quote(t0 + "distance between the back foot and the centre of pressure\\n" + caption), 1.1 * dmax);
+    fmt::format_to(out, "plot {} using 1:{} with lines lw 2 title 'thesis: platform centre'", gp_quote(csv),
+                   col(0, 0));
+    if (!s.back_leg_only)
+      fmt::format_to(out,
+                     ", '' using 1:{} with lines lw 2 dt 2 title 'full model, static (ZMP)', '' using "
+                     "1:(${} > 0 ? ${} : 1/0) with lines lw 1 dt 3 title 'full model, dynamic'",
+                     col(1, 0), col(2, 14), col(2, 0));
+    fmt::format_to(out, ", {} with lines lc 'black' dt 4 title 'h_C: side A-B'\n", res.hc);
+    // 2. angles of the back leg.
+    fmt::format_to(out, "set output {}\nset title {}\nset ylabel 'angle [rad]'\n", gp_quote(png_a),
+                   gp_quote(t0 + "angles of the back leg C (eq. 3.43-3.46)\\n" + caption));
+    fmt::format_to(out, "set ytics ('0' 0, '{{/Symbol p}}/12' pi/12, '{{/Symbol p}}/6' pi/6, '{{/Symbol p}}/4' pi/4, "
+                        "'{{/Symbol p}}/3' pi/3, '5{{/Symbol p}}/12' 5*pi/12, '{{/Symbol p}}/2' pi/2)\nset yrange [0:pi/2]\n");
+    fmt::format_to(out, "plot {} using 1:2 with lines lw 2 title '{{/Symbol q}}_2', '' using 1:3 with "
+                        "lines lw 2 title '{{/Symbol q}}_3'\n",
+                   gp_quote(csv));
+    fmt::format_to(out, "unset ytics\nset ytics\n");
+    // 3. torques of the back leg, with the motors' working torque.
+    // y range: the plotted torques (dynamic ones where the CoP is inside) and the motor line(s).
+    double lo = 0.0, hi = 0.0;
+    for (const auto& smp : res.samples)
+      for (const StanceForces* f : {&smp.thesis, &smp.full_static, &smp.full_dynamic}) {
+        if (!f->valid || (f == &smp.full_dynamic && !f->support.ok())) continue;
+        for (int j : {7, 8})
+          if (std::isfinite(f->tau(j))) {
+            lo = std::fmin(lo, f->tau(j));
+            hi = std::fmax(hi, f->tau(j));
+          }
+      }
+    const double motor = max_working_torque();
+    if (hi > 0.0) hi = std::fmax(hi, motor);
+    if (lo < 0.0) lo = std::fmin(lo, -motor);
+    const double pad = 0.08 * (hi - lo);
+    hi += pad;
+    lo -= lo < 0.0 ? pad : 0.0;
+    fmt::format_to(out, "set output {}\nset title {}\nset ylabel 'torque [N m]'\nset yrange [{}:{}]\n", gp_quote(png_t),
+                   gp_quote(t0 + "torques of the back leg C\\n" + caption), lo, hi);
+    fmt::format_to(out, "plot {0} using 1:{1} with lines lw 2 lc 1 title 'thesis {{/Symbol t}}_2', '' "
+                        "using 1:{2} with lines lw 2 lc 2 title 'thesis {{/Symbol t}}_3'",
+                   gp_quote(csv), col(0, 4 + 7), col(0, 4 + 8));
+    if (!s.back_leg_only)
+      fmt::format_to(out,
+                     ", '' using 1:{} with lines lw 2 dt 2 lc 1 title 'full static {{/Symbol t}}_2', '' "
+                     "using 1:{} with lines lw 2 dt 2 lc 2 title 'full static {{/Symbol t}}_3', '' using "
+                     "1:(${} > 0 ? ${} : 1/0) with lines lw 1 dt 3 lc 1 title 'full dynamic {{/Symbol t}}_2', '' "
+                     "using 1:(${} > 0 ? ${} : 1/0) with lines lw 1 dt 3 lc 2 title 'full dynamic {{/Symbol t}}_3'",
+                     col(1, 4 + 7), col(1, 4 + 8), col(2, 14), col(2, 4 + 7), col(2, 14), col(2, 4 + 8));
+    fmt::format_to(out, ", {0} with lines lc 'black' dt 4 title 'motor T1 = {0:.3f} N m (12 V, Table 3.10)', -{0} with "
+                        "lines lc 'black' dt 4 notitle\n",
+                   motor);
+    return g;
+  }
+
+  CLI::App* app_ = nullptr;
+  CLI::App* three_ = nullptr;
+  std::string theta2_0_ = "pi/6", theta3_0_ = "pi/3", theta3_1_ = "pi/6", duration_ = "2", steps_ = "10000";
+  std::string mass_ = "1", leg_masses_ = "0.1,0.5,0.5", push_ = "0", hc_, ab_width_, knee_ = "up", title_;
+  std::string prefix_ = "three_leg", out_;
+  bool back_leg_only_ = false, json_ = false;
+};
+
+}  // namespace
+
+std::unique_ptr<Command> make_torques_command(CLI::App& parent) { return std::make_unique<TorquesCommand>(parent); }
+
+}  // namespace tripodyn::cli

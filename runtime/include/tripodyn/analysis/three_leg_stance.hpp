@@ -1,0 +1,402 @@
+#pragma once
+/// @file three_leg_stance.hpp
+/// Joint torques of a tripod in three-leg stance while the back leg moves
+/// the platform (thesis §3.1.2, §3.2.2–3.2.3, eq. 3.5, 3.9, 3.43–3.46,
+/// 3.74–3.87), two ways, on a tripod15-family model (tripod15,
+/// tripod15_rt: q[0..2] platform centre in the world, q[3..5] Z-Y-X Euler
+/// angles, legs A, B, C on q[6..8], q[9..11], q[12..14], placed at 2π/3,
+/// −2π/3 and 0; contacts foot_A, foot_B, foot_C).
+///
+/// Motion. Leg C follows eq. 3.43–3.46 (back_leg_motion.hpp); its foot,
+/// and the feet A and B, stay put on level ground, the platform stays level
+/// at the height z0 and slides along its x axis by −ρ(t). World frame:
+/// origin on the ground below the platform centre at t = 0, axes those of
+/// the platform. Feet A and B stand on the line at distance h_c from foot
+/// C (the height of the support triangle at C), at y = ±w/2 (A at +y); by
+/// default both are where legs A and B reach in the initial posture
+/// (0, θ2₀, θ3₀), an equilateral triangle. Their angles come from the
+/// closed-form leg IK (leg_ik.hpp). Velocities and accelerations of all
+/// legs follow from the pinned feet: with J_i = [J_i,b  J_i,l] (base, leg
+/// columns of foot i's generated Jacobian),
+///
+///     q̇_l,i = −J_i,l⁻¹ J_i,b q̇_b,    q̈_l,i = −J_i,l⁻¹ (J_i,b q̈_b + J̇_i q̇).
+///
+/// 1. The thesis' method (massless legs, quasi-static). The CoP is the
+///    platform centre's projection; the normal forces are the barycentric
+///    split of M g (eq. 3.9, 3.74–3.75, support_triangle.hpp); every foot
+///    also carries a third of an extra horizontal ground force f_p along
+///    the platform's x axis (eq. 3.79–3.80; the thesis' extra 1 N of its
+///    Fig. 4.7). With λ_i = (f_p/3, 0, n_i) the force of the ground on foot
+///    i, the motors hold
+///
+///        τ = −J_S,lᵀ λ    (eq. 3.5 per leg, J from the generated model),
+///
+///    the torque a motor applies, in the model's joint convention
+///    (D q̈ + h = τ + J_Sᵀ λ). The thesis' eq. 3.85–3.87 write
+///    τ = J_lᵀ n with the upward normal force: the same magnitude, the
+///    opposite sign.
+/// 2. The physically complete model: the generated inverse dynamics of the
+///    whole robot (masses of the legs, inertia) with all three feet pinned.
+///    With Q the generalized force of an external force −f_p x̂ on the
+///    platform centre (so that the ground must supply f_p, as in 1.),
+///
+///        J_S,bᵀ λ = τ_ID,b − Q_b   (6 equations: the platform's Newton–Euler),
+///        τ = τ_ID,l − J_S,lᵀ λ,
+///
+///    with τ_ID = D q̈ + C q̇ + g (dynamic) or g (static). On level ground the
+///    three normal forces are fixed by the 6 equations (vertical force, two
+///    tilting moments: the CoP is the zero-moment point of the whole
+///    robot); the tangential forces only up to three internal forces
+///    between the feet, which the motors choose: we take the smallest
+///    (minimum-norm λ, the least friction). The runtime's constrained
+///    dynamics (constrained_dynamics.hpp) with these torques and the feet
+///    pinned returns the prescribed q̈ and the same λ (checked in tests and
+///    by the CLI).
+///
+/// Errors are values: a foot out of reach (named, with its distance), a
+/// CoP outside the support triangle (method, time, d_C, h_C), a platform
+/// height the back leg cannot keep. A full-model dynamic CoP outside the
+/// triangle is not an error but a finding (the motion would tip the robot)
+/// and is flagged per sample.
+
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <numbers>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <Eigen/LU>
+
+#include "tripodyn/analysis/back_leg_motion.hpp"
+#include "tripodyn/analysis/support_triangle.hpp"
+#include "tripodyn/contacts.hpp"
+#include "tripodyn/leg_ik.hpp"
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn::analysis {
+
+/// One leg of a tripod15-family model.
+struct TripodLeg {
+  const char* foot;    ///< contact name
+  int first;           ///< index of its hip-yaw coordinate
+  double mount_angle;  ///< placement θ0 (models.md §2)
+};
+inline constexpr std::array<TripodLeg, 3> tripod_legs{{
+    {"foot_A", 6, 2.0 * std::numbers::pi / 3.0},
+    {"foot_B", 9, -2.0 * std::numbers::pi / 3.0},
+    {"foot_C", 12, 0.0},
+}};
+inline constexpr int leg_A = 0, leg_B = 1, leg_C = 2;
+
+/// A model with tripod15's coordinates and feet.
+template <class M>
+concept TripodModel = GeneratedModel<M> && M::nq == 15 && M::n_contacts == 3;
+
+/// Value of parameter `name`: the runtime field of p, or the baked value.
+/// Throws std::invalid_argument for a name the model does not have.
+template <GeneratedModel M>
+double parameter_value(const typename M::Params& p, std::string_view name) {
+  for (int i = 0; i < M::n_params; ++i)
+    if (name == M::param_names[static_cast<std::size_t>(i)]) return p.*(M::param_members[static_cast<std::size_t>(i)]);
+  for (const auto& info : M::parameters)
+    if (name == info.name) return info.value;
+  throw std::invalid_argument(std::string("model ") + M::name + " has no parameter '" + std::string(name) + "'");
+}
+
+/// Geometry of leg `leg` (leg_A, leg_B, leg_C) of M.
+template <TripodModel M>
+InsectLeg tripod_leg_geometry(const typename M::Params& p, int leg) {
+  return InsectLeg{parameter_value<M>(p, "r"), tripod_legs[static_cast<std::size_t>(leg)].mount_angle,
+                   parameter_value<M>(p, "d1"), parameter_value<M>(p, "d2"), parameter_value<M>(p, "d3")};
+}
+
+/// What to compute.
+struct ThreeLegStanceSetup {
+  double theta2_0 = std::numbers::pi / 6.0;  ///< leg C hip pitch at t = 0
+  double theta3_0 = std::numbers::pi / 3.0;  ///< leg C knee at t = 0
+  double theta3_1 = std::numbers::pi / 6.0;  ///< leg C knee at t = duration
+  double duration = 2.0;                     ///< s
+  int steps = 10000;                         ///< samples at t_k = k duration / steps, k = 0..steps
+  double hc = std::numeric_limits<double>::quiet_NaN();        ///< h_C, m; NaN: initial symmetric stance
+  double ab_width = std::numeric_limits<double>::quiet_NaN();  ///< |y_A − y_B|, m; NaN: initial symmetric stance
+  double push = 0.0;                      ///< f_p, N: extra horizontal ground force along platform x
+  KneeBranch knee_ab = KneeBranch::up;    ///< knee branch of legs A and B
+  bool back_leg_only = false;             ///< the thesis' own computation: leg C, thesis method only
+};
+
+enum class StanceError : int {
+  none = 0,
+  bad_setup,           ///< a non-finite or out-of-range setting
+  height_unreachable,  ///< leg C cannot reach the ground at the platform height
+  foot_unreachable,    ///< leg A or B cannot reach its foot
+  cop_outside,         ///< the CoP (thesis, or full model static) is outside the support triangle
+  degenerate_triangle,
+};
+
+/// Forces and torques of one method at one time.
+struct StanceForces {
+  bool valid = false;                 ///< false: not computed (singular rates, or back_leg_only)
+  Eigen::Matrix<double, 9, 1> lambda; ///< ground on feet A, B, C (x, y, z each), N
+  Eigen::Matrix<double, 9, 1> tau;    ///< motor torques, legs A, B, C (hip yaw, hip pitch, knee), N m
+  Eigen::Vector2d cop = Eigen::Vector2d::Zero();  ///< centre of pressure (world x, y)
+  SupportForces support;              ///< barycentric weights of the CoP; depth[leg_C] = d_C
+  double friction = 0.0;              ///< largest |λ_tangential| / λ_normal over the feet
+  /// Platform equilibrium error |J_S,bᵀ λ − (τ_ID,b − Q_b)| (for the thesis'
+  /// method τ_ID,b is the weight M g of the platform alone): 0 up to
+  /// round-off for the full model; for the thesis' method the moment its
+  /// eq. 3.79 leaves unbalanced when f_p != 0 (f_p z0 about the y axis).
+  double residual = 0.0;
+};
+
+/// One sample of the motion.
+template <TripodModel M>
+struct StanceSample {
+  BackLegState leg;                   ///< leg C by eq. 3.43–3.46
+  Vector<M> q, qd, qdd;               ///< the whole robot
+  bool regular = true;                ///< qd, qdd defined
+  StanceForces thesis, full_static, full_dynamic;
+};
+
+template <TripodModel M>
+struct ThreeLegStanceResult {
+  StanceError error = StanceError::none;
+  std::string message;  ///< what went wrong, with numbers
+  double depth = 0.0;   ///< z0, platform height
+  double hc = 0.0, ab_width = 0.0;
+  std::array<Eigen::Vector3d, 3> feet{};  ///< world positions of feet A, B, C
+  double platform_mass = 0.0, gravity = 0.0, total_mass = 0.0;
+  std::vector<StanceSample<M>> samples;
+  bool ok() const noexcept { return error == StanceError::none; }
+};
+
+namespace detail {
+
+inline std::string fmt_double(double x) {
+  char b[32];
+  std::snprintf(b, sizeof b, "%.6g", x);
+  return b;
+}
+
+/// λ of minimum norm with J_bᵀ λ = b (J_b: 9 x 6 base columns of J_S), and
+/// the residual of that solve.
+inline Eigen::Matrix<double, 9, 1> min_norm_forces(const Eigen::Matrix<double, 9, 6>& Jb,
+                                                   const Eigen::Matrix<double, 6, 1>& b, double& residual) {
+  const Eigen::Matrix<double, 6, 6> G = Jb.transpose() * Jb;
+  const Eigen::Matrix<double, 9, 1> lambda = Jb * G.ldlt().solve(b);
+  residual = (Jb.transpose() * lambda - b).norm();
+  return lambda;
+}
+
+inline double friction_ratio(const Eigen::Matrix<double, 9, 1>& lambda) {
+  double mu = 0.0;
+  for (int i = 0; i < 3; ++i) mu = std::fmax(mu, std::hypot(lambda(3 * i), lambda(3 * i + 1)) / lambda(3 * i + 2));
+  return mu;
+}
+
+}  // namespace detail
+
+/// Total mass of M (sum over bodies) from its generated gravity vector:
+/// g(q)_z of the platform height coordinate is (Σ m) g.
+template <TripodModel M>
+double tripod_total_mass(const typename M::Constants& k, double gravity) {
+  Vector<M> q = Vector<M>::Zero(), gv;
+  typename M::Trig t;
+  M::trig(q.data(), t);
+  M::gravity(t, q.data(), k, gv.data());
+  return gv(2) / gravity;
+}
+
+/// The three-leg-stance analysis (see the file comment). `p` are M's
+/// parameters (masses and lengths are read from them), `k` = M::constants(p).
+template <TripodModel M>
+ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const typename M::Constants& k,
+                                         const ThreeLegStanceSetup& s) {
+  using detail::fmt_double;
+  ThreeLegStanceResult<M> res;
+  const auto fail = [&](StanceError e, std::string msg) {
+    res.error = e;
+    res.message = std::move(msg);
+    res.samples.clear();
+    return res;
+  };
+  if (!(std::isfinite(s.theta2_0) && std::isfinite(s.theta3_0) && std::isfinite(s.theta3_1)))
+    return fail(StanceError::bad_setup, "the angles must be finite");
+  if (!(s.duration > 0.0 && std::isfinite(s.duration))) return fail(StanceError::bad_setup, "the duration must be > 0");
+  if (!(s.steps >= 1)) return fail(StanceError::bad_setup, "the number of steps must be >= 1");
+  if (!std::isfinite(s.push)) return fail(StanceError::bad_setup, "the push f_p must be finite");
+  if (!std::isnan(s.hc) && !(s.hc > 0.0 && std::isfinite(s.hc)))
+    return fail(StanceError::bad_setup, "h_C must be > 0 (got " + fmt_double(s.hc) + ")");
+  if (!std::isnan(s.ab_width) && !(s.ab_width > 0.0 && std::isfinite(s.ab_width)))
+    return fail(StanceError::bad_setup, "the A-B width must be > 0 (got " + fmt_double(s.ab_width) + ")");
+
+  std::array<InsectLeg, 3> legs;
+  for (int i = 0; i < 3; ++i) legs[static_cast<std::size_t>(i)] = tripod_leg_geometry<M>(p, i);
+  res.gravity = parameter_value<M>(p, "g");
+  res.platform_mass = parameter_value<M>(p, "M");
+  res.total_mass = tripod_total_mass<M>(k, res.gravity);
+  std::array<int, 3> contact{};
+  for (int i = 0; i < 3; ++i) {
+    const auto c = find_contact<M>(tripod_legs[static_cast<std::size_t>(i)].foot);
+    if (!c) return fail(StanceError::bad_setup, std::string("model ") + M::name + " has no contact " + tripod_legs[static_cast<std::size_t>(i)].foot);
+    contact[static_cast<std::size_t>(i)] = *c;
+  }
+
+  const BackLegMotion motion(legs[leg_C], s.theta2_0, s.theta3_0, s.theta3_1, s.duration);
+  const double z0 = motion.depth();
+  res.depth = z0;
+  if (!(z0 > 0.0))
+    return fail(StanceError::bad_setup, "leg C's initial posture puts the foot " + fmt_double(-z0) +
+                                            " m above the hip: the platform would stand below the ground");
+  const BackLegState s0 = motion.at(0.0);
+  const double r = legs[leg_C].mount_radius;
+  const Eigen::Vector3d foot_C(r + s0.rho, 0.0, 0.0);
+  // Feet A, B of the initial symmetric stance.
+  const Eigen::Vector3d stance_A = legs[leg_A].foot({0.0, s.theta2_0, s.theta3_0}) + Eigen::Vector3d(0, 0, z0);
+  res.hc = std::isnan(s.hc) ? foot_C.x() - stance_A.x() : s.hc;
+  res.ab_width = std::isnan(s.ab_width) ? 2.0 * std::abs(stance_A.y()) : s.ab_width;
+  res.feet = {Eigen::Vector3d(foot_C.x() - res.hc, res.ab_width / 2, 0.0),
+              Eigen::Vector3d(foot_C.x() - res.hc, -res.ab_width / 2, 0.0), foot_C};
+  std::array<Eigen::Vector2d, 3> feet_xy;
+  for (int i = 0; i < 3; ++i) feet_xy[static_cast<std::size_t>(i)] = res.feet[static_cast<std::size_t>(i)].template head<2>();
+
+  const double weight = res.platform_mass * res.gravity;
+  Vector<M> Q = Vector<M>::Zero();  // generalized force of −f_p x̂ on the platform centre
+  Q(0) = -s.push;
+  res.samples.reserve(static_cast<std::size_t>(s.steps) + 1);
+  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+  for (int n = 0; n <= s.steps; ++n) {
+    StanceSample<M> smp;
+    const double t = s.duration * n / s.steps;
+    smp.leg = motion.at(t);
+    if (!smp.leg.reachable)
+      return fail(StanceError::height_unreachable,
+                  "foot_C: at t = " + fmt_double(t) + " s (theta3 = " + fmt_double(smp.leg.theta3) +
+                      ") the leg cannot reach down " + fmt_double(z0) + " m to the ground");
+    const Eigen::Vector3d base(foot_C.x() - r - smp.leg.rho, 0.0, z0);
+    smp.q.setZero();
+    smp.q.template head<3>() = base;
+    smp.q.template segment<3>(tripod_legs[leg_C].first) << 0.0, smp.leg.theta2, smp.leg.theta3;
+    if (!s.back_leg_only) {
+      for (int i : {leg_A, leg_B}) {
+        const LegIkResult ik = insect_leg_ik(legs[static_cast<std::size_t>(i)], res.feet[static_cast<std::size_t>(i)] - base, s.knee_ab);
+        if (!ik.ok())
+          return fail(StanceError::foot_unreachable,
+                      ik.describe(tripod_legs[static_cast<std::size_t>(i)].foot) + " at t = " + fmt_double(t) + " s");
+        for (int j = 0; j < 3; ++j) smp.q(tripod_legs[static_cast<std::size_t>(i)].first + j) = ik.q[static_cast<std::size_t>(j)];
+      }
+    } else {
+      // Legs A and B play no part; put them in the initial posture.
+      for (int i : {leg_A, leg_B}) smp.q.template segment<3>(tripod_legs[static_cast<std::size_t>(i)].first) << 0.0, s.theta2_0, s.theta3_0;
+    }
+
+    typename M::Trig tr;
+    M::trig(smp.q.data(), tr);
+    std::array<ContactJacobian<M>, 3> J;
+    for (int i = 0; i < 3; ++i) M::contact_jacobian(contact[static_cast<std::size_t>(i)], tr, smp.q.data(), k, J[static_cast<std::size_t>(i)].data());
+    const int active_legs = s.back_leg_only ? 1 : 3;
+    const int first_leg = s.back_leg_only ? leg_C : leg_A;
+
+    // Rates from the pinned feet.
+    smp.qd.setZero();
+    smp.qdd.setZero();
+    smp.regular = smp.leg.regular;
+    std::array<Eigen::PartialPivLU<Eigen::Matrix3d>, 3> lu;
+    for (int i = first_leg; i < first_leg + active_legs; ++i) {
+      const Eigen::Matrix3d Jl = J[static_cast<std::size_t>(i)].template middleCols<3>(tripod_legs[static_cast<std::size_t>(i)].first);
+      const double scale = Jl.cwiseAbs().maxCoeff();
+      if (!(std::abs(Jl.determinant()) > 1e-10 * scale * scale * scale)) smp.regular = false;
+      lu[static_cast<std::size_t>(i)].compute(Jl);
+    }
+    if (smp.regular) {
+      smp.qd(0) = -smp.leg.rho_d;
+      smp.qdd(0) = -smp.leg.rho_dd;
+      for (int i = first_leg; i < first_leg + active_legs; ++i)
+        smp.qd.template segment<3>(tripod_legs[static_cast<std::size_t>(i)].first) =
+            -lu[static_cast<std::size_t>(i)].solve(J[static_cast<std::size_t>(i)].template leftCols<6>() * smp.qd.template head<6>());
+      for (int i = first_leg; i < first_leg + active_legs; ++i) {
+        Eigen::Vector3d jdqd;
+        M::contact_jdot_qd(contact[static_cast<std::size_t>(i)], tr, smp.q.data(), smp.qd.data(), k, jdqd.data());
+        smp.qdd.template segment<3>(tripod_legs[static_cast<std::size_t>(i)].first) =
+            -lu[static_cast<std::size_t>(i)].solve(J[static_cast<std::size_t>(i)].template leftCols<6>() * smp.qdd.template head<6>() + jdqd);
+      }
+    } else {
+      smp.qd.setConstant(nan);
+      smp.qdd.setConstant(nan);
+    }
+
+    // 1. The thesis' method.
+    StanceForces& th = smp.thesis;
+    th.cop = base.head<2>();
+    th.support = normal_forces_from_cop(feet_xy, th.cop, weight);
+    if (th.support.status == SupportStatus::degenerate)
+      return fail(StanceError::degenerate_triangle, "the feet are collinear: no support triangle");
+    if (th.support.status == SupportStatus::outside)
+      return fail(StanceError::cop_outside,
+                  "thesis method: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
+                  "triangle: d_C = " + fmt_double(th.support.depth[leg_C]) + " m from foot C, h_C = " +
+                  fmt_double(th.support.height[leg_C]) + " m (normal force on " +
+                  tripod_legs[static_cast<std::size_t>(th.support.worst)].foot + " would be " +
+                  fmt_double(th.support.normal[static_cast<std::size_t>(th.support.worst)]) + " N)");
+    th.lambda.setZero();
+    th.tau.setConstant(nan);
+    for (int i = 0; i < 3; ++i) th.lambda.template segment<3>(3 * i) << s.push / 3.0, 0.0, th.support.normal[static_cast<std::size_t>(i)];
+    for (int i = first_leg; i < first_leg + active_legs; ++i) {
+      const int c = tripod_legs[static_cast<std::size_t>(i)].first;
+      th.tau.template segment<3>(3 * i) =
+          -J[static_cast<std::size_t>(i)].template middleCols<3>(c).transpose() * th.lambda.template segment<3>(3 * i);
+    }
+    th.friction = detail::friction_ratio(th.lambda);
+    th.valid = true;
+    if (s.back_leg_only) {
+      res.samples.push_back(std::move(smp));
+      continue;
+    }
+    // The platform equilibrium the thesis' forces leave unbalanced (base rows).
+    Eigen::Matrix<double, 9, 6> Jb;
+    Eigen::Matrix<double, 9, 9> Jl = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int i = 0; i < 3; ++i) {
+      Jb.template middleRows<3>(3 * i) = J[static_cast<std::size_t>(i)].template leftCols<6>();
+      Jl.template block<3, 9>(3 * i, 0) = J[static_cast<std::size_t>(i)].template rightCols<9>();
+    }
+
+    // 2. The whole robot, static and dynamic.
+    const auto full = [&](const Vector<M>& tau_id, StanceForces& f) {
+      const Vector<M> need = tau_id - Q;
+      f.lambda = detail::min_norm_forces(Jb, need.template head<6>(), f.residual);
+      f.tau = need.template tail<9>() - Jl.transpose() * f.lambda;
+      const double load = f.lambda(2) + f.lambda(5) + f.lambda(8);
+      f.cop.setZero();
+      for (int i = 0; i < 3; ++i) f.cop += f.lambda(3 * i + 2) / load * feet_xy[static_cast<std::size_t>(i)];
+      f.support = normal_forces_from_cop(feet_xy, f.cop, load);
+      f.friction = detail::friction_ratio(f.lambda);
+      f.valid = true;
+    };
+    Vector<M> gq;
+    M::gravity(tr, smp.q.data(), k, gq.data());
+    full(gq, smp.full_static);
+    // The thesis' model: only the platform's weight M g at its centre.
+    Eigen::Matrix<double, 6, 1> platform_only = -Q.template head<6>();
+    platform_only(2) += weight;
+    th.residual = (Jb.transpose() * th.lambda - platform_only).norm();
+    if (smp.full_static.support.status == SupportStatus::outside)
+      return fail(StanceError::cop_outside,
+                  "full model, static: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
+                  "triangle: d_C = " + fmt_double(smp.full_static.support.depth[leg_C]) + " m from foot C, h_C = " +
+                  fmt_double(smp.full_static.support.height[leg_C]) + " m");
+    if (smp.regular) {
+      Vector<M> tau_id;
+      M::inverse_dynamics(tr, smp.q.data(), smp.qd.data(), smp.qdd.data(), k, tau_id.data());
+      full(tau_id, smp.full_dynamic);
+    }
+    res.samples.push_back(std::move(smp));
+  }
+  return res;
+}
+
+}  // namespace tripodyn::analysis

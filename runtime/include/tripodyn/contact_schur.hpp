@@ -1,0 +1,108 @@
+#pragma once
+/// @file contact_schur.hpp
+/// The Schur complement of the contact KKT system, shared by constrained
+/// dynamics (constrained_dynamics.hpp, for forces) and the impact map
+/// (impact.hpp, for impulses):
+///
+///     Y = D^-1 J_Sᵀ,   A = J_S Y = J_S D^-1 J_Sᵀ   (the operational-space inverse inertia)
+///
+/// A is factorised with Eigen's pivoted LDLᵀ (diagonal pivoting, which is
+/// rank revealing for the positive semi-definite A): a pivot
+/// <= relative_rank_tolerance * (largest pivot) means J_S is rank-deficient
+/// (two feet at the same point, a foot whose Jacobian has a zero row, a
+/// kinematic singularity) and is returned as
+/// Status::singular_contact_constraints with the stacked row and contact
+/// index of the failing pivot.
+
+#include <array>
+#include <cmath>
+#include <utility>
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+
+#include "tripodyn/contacts.hpp"
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn {
+
+/// Options of constrained_dynamics and the impact map.
+struct ConstraintOptions {
+  PivotOptions mass{};                   ///< pivot check of D
+  double relative_rank_tolerance = 1e-9;  ///< pivot check of A = J D^-1 Jᵀ, relative to its largest pivot
+};
+
+/// Result of the Schur-complement factorisation.
+struct ConstraintInfo {
+  Status status = Status::ok;
+  int row = -1;                  ///< stacked row (3 * position in S + axis) of the failing pivot, -1 if ok
+  int contact = -1;              ///< contact index of that row, -1 if ok
+  double min_pivot_ratio = 1.0;  ///< smallest pivot of A over its largest (1 for S empty)
+  constexpr bool ok() const noexcept { return status == Status::ok; }
+};
+
+/// A = J_S D^-1 J_Sᵀ and Y = D^-1 J_Sᵀ, with a rank check: the Schur
+/// complement of the KKT matrix of constrained dynamics and impact.
+template <GeneratedModel M>
+class ContactSchur {
+ public:
+  /// Y = D^-1 Jᵀ, A = J Y, LDLᵀ of A. `factor` must hold a successful
+  /// factorisation of D.
+  ConstraintInfo compute(const MassMatrixFactorization<M>& factor, const StackedJacobian<M>& J, ContactSet<M> S,
+                         double relative_rank_tolerance) {
+    const Eigen::Index n = J.rows();
+    Y_ = J.transpose();
+    factor.solve_in_place(Y_);
+    A_.noalias() = J * Y_;
+    info_ = ConstraintInfo{};
+    if (n == 0) return info_;
+    ldlt_.compute(A_);
+    const auto d = ldlt_.vectorD();
+    double dmax = 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) dmax = std::fmax(dmax, std::abs(d(i)));
+    int worst = -1;
+    info_.min_pivot_ratio = dmax > 0.0 ? 1.0 : 0.0;
+    for (Eigen::Index i = 0; i < n; ++i) {
+      const double r = dmax > 0.0 ? d(i) / dmax : 0.0;
+      if (!(r >= info_.min_pivot_ratio)) {
+        info_.min_pivot_ratio = r;
+        worst = static_cast<int>(i);
+      }
+    }
+    if (!(dmax > 0.0) || !(info_.min_pivot_ratio > relative_rank_tolerance)) {
+      if (worst < 0) worst = static_cast<int>(n - 1);
+      // Pivot i of P^T L D L^T P = A belongs to row perm[i] of A.
+      std::array<int, max_contact_rows<M>> perm{};
+      for (Eigen::Index i = 0; i < n; ++i) perm[static_cast<std::size_t>(i)] = static_cast<int>(i);
+      const auto& tr = ldlt_.transpositionsP();
+      for (Eigen::Index i = 0; i < n; ++i)
+        std::swap(perm[static_cast<std::size_t>(i)], perm[static_cast<std::size_t>(tr.coeff(i))]);
+      info_.status = Status::singular_contact_constraints;
+      info_.row = perm[static_cast<std::size_t>(worst)];
+      info_.contact = S.index(info_.row / 3);
+    }
+    return info_;
+  }
+
+  /// x = A^-1 b (only after a successful compute()).
+  template <class Rhs>
+  void solve(const Eigen::MatrixBase<Rhs>& b, StackedVector<M>& x) const {
+    x.resize(b.rows());
+    if (b.rows() == 0) return;
+    x = ldlt_.solve(b);
+  }
+
+  const StackedJacobianT<M>& DinvJt() const noexcept { return Y_; }  ///< Y = D^-1 Jᵀ
+  const StackedMatrix<M>& A() const noexcept { return A_; }          ///< J D^-1 Jᵀ
+  const ConstraintInfo& info() const noexcept { return info_; }
+
+ private:
+  StackedJacobianT<M> Y_;
+  StackedMatrix<M> A_;
+  Eigen::LDLT<StackedMatrix<M>> ldlt_;
+  ConstraintInfo info_{};
+};
+
+}  // namespace tripodyn

@@ -1,0 +1,168 @@
+#pragma once
+/// @file data.hpp
+/// One Data<M> per model, as Pinocchio has one Data for all algorithms:
+/// the parameters and their constants, and every workspace and result of
+/// the runtime algorithms (forward_dynamics.hpp, constrained_dynamics.hpp,
+/// impact.hpp, simulate.hpp). Algorithms take `(Data<M>&, q, ...)`.
+///
+/// Terms that depend on q alone — the sines and cosines, D(q), its
+/// factorisation, the contact Jacobians of every contact — are computed by
+/// the steps below and kept together with the q they belong to
+/// (Data::configuration()). A later algorithm at the same q (bitwise equal,
+/// same pivot tolerance) reuses them: forward dynamics, constrained
+/// dynamics and the impact map at one q factorise D once. A different q
+/// recomputes them; so does set_params() and invalidate(). Terms that also
+/// depend on q̇, τ or a contact set (h, J̇ q̇, the KKT system) are computed on
+/// every call. Data::evaluations counts the q-terms actually computed, so
+/// callers and tests can see the reuse.
+///
+/// Nothing here allocates: every member is fixed-size or has a fixed
+/// maximum size (types.hpp).
+
+#include <cstddef>
+
+#include <Eigen/Core>
+
+#include "tripodyn/contact_schur.hpp"
+#include "tripodyn/contacts.hpp"
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn {
+
+/// How many times each q-only term was computed (not reused).
+struct DataEvaluations {
+  std::size_t trig = 0;
+  std::size_t mass_matrix = 0;
+  std::size_t factorizations = 0;
+  std::size_t contact_jacobians = 0;  ///< evaluations of the Jacobians of all contacts
+};
+
+template <GeneratedModel M>
+class Data {
+ public:
+  using Params = typename M::Params;
+  using Constants = typename M::Constants;
+
+  explicit Data(const Params& p = Params{}) : params_(p), constants_(M::constants(p)) {}
+
+  /// New parameters: recomputes the constants and drops the q-terms.
+  void set_params(const Params& p) {
+    params_ = p;
+    constants_ = M::constants(p);
+    invalidate();
+  }
+  const Params& params() const noexcept { return params_; }
+  const Constants& constants() const noexcept { return constants_; }
+
+  /// Drops the q-terms: the next algorithm recomputes them.
+  void invalidate() noexcept { cache.trig = cache.mass = cache.factor = cache.jacobians = false; }
+  /// The q the cached q-terms belong to (meaningful if has_configuration()).
+  const Vector<M>& configuration() const noexcept { return cache.q; }
+  bool has_configuration() const noexcept { return cache.trig; }
+
+  // --- q-terms (valid for configuration()) ----------------------------------
+  typename M::Trig trig{};            ///< sin/cos of q
+  Matrix<M> D = Matrix<M>::Zero();    ///< mass matrix D(q)
+  MassMatrixFactorization<M> factor;  ///< L^T D L of D
+  FactorizationInfo factor_info{};    ///< outcome of that factorisation
+  StackedJacobian<M> J_all;           ///< Jacobians of all contacts (row block k = contact k)
+
+  // --- per call ----------------------------------------------------------------
+  Vector<M> h = Vector<M>::Zero();    ///< C(q, q̇) q̇ + g(q)
+  Vector<M> qdd = Vector<M>::Zero();  ///< result q̈ (forward or constrained dynamics)
+
+  // constrained dynamics: the KKT system and its Schur complement
+  ContactSet<M> contacts{};  ///< S of the last constrained_dynamics / impact_map
+  StackedJacobian<M> J;      ///< J_S (3|S| x nq)
+  StackedVector<M> Jdot_qd;  ///< J̇_S q̇
+  ContactSchur<M> schur;     ///< J_S D^-1 J_Sᵀ
+  StackedVector<M> rhs;      ///< right-hand side of the Schur system
+  StackedVector<M> lambda;   ///< result λ: forces on the feet, 3 per foot of S in index order, world axes
+
+  // impact map
+  StackedVector<M> v_minus;               ///< J_S q̇⁻
+  StackedVector<M> Lambda;                ///< result Λ: impulses, 3 per foot of S
+  Vector<M> qd_plus = Vector<M>::Zero();  ///< result q̇⁺
+
+  DataEvaluations evaluations{};
+
+  /// Force on contact k (world axes) from the last constrained_dynamics;
+  /// zero if k is not in S.
+  Vector3 force(int k) const {
+    const int r = contacts.rank(k);
+    return r < 0 ? Vector3::Zero() : Vector3(lambda.template segment<3>(3 * r));
+  }
+
+  /// Which q-terms hold for which q: maintained by the compute steps below
+  /// (compute_trig, compute_mass_matrix, factorize_mass_matrix,
+  /// compute_contact_jacobians), not by hand.
+  struct Cache {
+    Vector<M> q = Vector<M>::Zero();
+    bool trig = false, mass = false, factor = false, jacobians = false;
+    double pivot_tolerance = 0.0;
+  };
+  Cache cache{};
+
+ private:
+  Params params_;
+  Constants constants_;
+};
+
+/// sin/cos of q into data.trig (kept if data already holds q).
+template <GeneratedModel M>
+void compute_trig(Data<M>& data, const Vector<M>& q) {
+  auto& c = data.cache;
+  if (c.trig && (c.q.array() == q.array()).all()) return;  // NaN never equals: recomputed
+  c = typename Data<M>::Cache{};
+  c.q = q;
+  M::trig(q.data(), data.trig);
+  c.trig = true;
+  ++data.evaluations.trig;
+}
+
+/// D(q) into data.D (kept if data already holds it for q).
+template <GeneratedModel M>
+void compute_mass_matrix(Data<M>& data, const Vector<M>& q) {
+  compute_trig(data, q);
+  if (data.cache.mass) return;
+  M::mass_matrix(data.trig, q.data(), data.constants(), data.D.data());
+  data.cache.mass = true;
+  ++data.evaluations.mass_matrix;
+}
+
+/// D(q) and its L^T D L factorisation (kept if data already holds them for q
+/// and the same tolerance). The returned info is also in data.factor_info.
+template <GeneratedModel M>
+FactorizationInfo factorize_mass_matrix(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
+  compute_mass_matrix(data, q);
+  auto& c = data.cache;
+  if (c.factor && c.pivot_tolerance == opt.relative_tolerance) return data.factor_info;
+  data.factor_info = data.factor.factorize(data.D, opt);
+  c.factor = true;
+  c.pivot_tolerance = opt.relative_tolerance;
+  ++data.evaluations.factorizations;
+  return data.factor_info;
+}
+
+/// The Jacobians of all contacts at q into data.J_all (kept if data already
+/// holds them for q).
+template <GeneratedModel M>
+void compute_contact_jacobians(Data<M>& data, const Vector<M>& q) {
+  compute_trig(data, q);
+  if (data.cache.jacobians) return;
+  stacked_jacobian<M>(data.trig, q, data.constants(), ContactSet<M>::all(), data.J_all);
+  data.cache.jacobians = true;
+  ++data.evaluations.contact_jacobians;
+}
+
+/// J_S: the rows of data.J_all of the contacts in S, in index order.
+template <GeneratedModel M>
+void select_contact_rows(const StackedJacobian<M>& J_all, ContactSet<M> S, StackedJacobian<M>& J) {
+  J.resize(3 * S.size(), M::nq);
+  int i = 0;
+  for (int k : S) J.template middleRows<3>(3 * i++) = J_all.template middleRows<3>(3 * k);
+}
+
+}  // namespace tripodyn

@@ -1,0 +1,74 @@
+#pragma once
+/// @file simulation_options.hpp
+/// The options and the result of simulate (simulate.hpp), without the
+/// integrator: what a caller (e.g. the CLI) needs to set up a run and read
+/// its outcome.
+
+#include <cstddef>
+#include <optional>
+#include <string_view>
+
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn {
+
+/// The integration method.
+enum class Integrator { euler, rk4, dopri5 };
+
+inline constexpr Integrator all_integrators[] = {Integrator::euler, Integrator::rk4, Integrator::dopri5};
+
+constexpr const char* to_string(Integrator i) noexcept {
+  switch (i) {
+    case Integrator::euler: return "euler";
+    case Integrator::rk4: return "rk4";
+    case Integrator::dopri5: return "dopri5";
+  }
+  return "unknown";
+}
+
+/// The integrator called `name` ("euler", "rk4", "dopri5"), or nullopt.
+constexpr std::optional<Integrator> integrator_from_string(std::string_view name) noexcept {
+  for (Integrator i : all_integrators)
+    if (name == to_string(i)) return i;
+  return std::nullopt;
+}
+
+/// Options of simulate.
+struct SimulationOptions {
+  Integrator integrator = Integrator::dopri5;
+  double dt = 1e-3;       ///< step (euler, rk4) or output interval (dopri5), s
+  double abs_tol = 1e-10;  ///< dopri5 absolute error tolerance
+  double rel_tol = 1e-10;  ///< dopri5 relative error tolerance
+  double max_step = 0.0;   ///< dopri5 largest step, s (0: no limit)
+  /// A pivot of D at or below this times max_i D_ii is a singular configuration.
+  double relative_pivot_tolerance = 1e-8;
+  /// Zoom into unresolved minima of the pivot ratio (see the file comment).
+  bool resolve_pivot_dips = true;
+};
+
+/// Result of simulate.
+template <GeneratedModel M>
+struct SimulationResult {
+  Status status = Status::ok;
+  const char* reason = "reached the end time";
+  double t = 0.0;        ///< time of (q, qd): t1 if ok, else the last good state's
+  double t_event = 0.0;  ///< time at which the run stopped (singularity found), t1 if ok
+  int pivot_index = -1;  ///< coordinate of the failing pivot (singular_mass_matrix)
+  double min_pivot_ratio = 1.0;  ///< smallest pivot ratio seen at the states checked
+  Vector<M> q = Vector<M>::Zero();
+  Vector<M> qd = Vector<M>::Zero();
+  std::size_t steps = 0;            ///< accepted steps (zoom steps not included)
+  std::size_t rhs_evaluations = 0;  ///< forward-dynamics evaluations, zoom included
+  std::size_t observations = 0;     ///< observer calls
+  bool stopped_by_observer = false;
+  constexpr bool ok() const noexcept { return status == Status::ok; }
+};
+
+/// An observer that does nothing.
+struct NoObserver {
+  template <class V>
+  void operator()(double, const V&, const V&, double) const noexcept {}
+};
+
+}  // namespace tripodyn

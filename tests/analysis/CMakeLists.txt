@@ -1,0 +1,24 @@
+# Tests of the analysis layer (runtime/include/tripodyn/analysis, leg_ik.hpp,
+# contact_ik.hpp) on the generated models, and of `tripodyn torques`.
+set(TRIPODYN_ANALYSIS_LIBS tripodyn_runtime tripodyn_model_leg3 tripodyn_model_tripod15
+    tripodyn_model_tripod15_rt Eigen3::Eigen)
+
+tripodyn_add_test(test_analysis_leg_ik
+  SOURCES test_leg_ik.cpp
+  LIBS ${TRIPODYN_ANALYSIS_LIBS})
+tripodyn_add_test(test_analysis_three_leg_stance
+  SOURCES test_support_triangle.cpp test_three_leg_stance.cpp
+  LIBS ${TRIPODYN_ANALYSIS_LIBS})
+foreach(t test_analysis_leg_ik test_analysis_three_leg_stance)
+  target_compile_options(${t} PRIVATE -Wall -Wextra)
+  set_tests_properties(${t} PROPERTIES LABELS analysis TIMEOUT 120)
+endforeach()
+if(TARGET tripodyn)
+  tripodyn_add_test(test_analysis_torques_cli
+    SOURCES test_torques_cli.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(test_analysis_torques_cli PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  add_dependencies(test_analysis_torques_cli tripodyn)
+  target_compile_options(test_analysis_torques_cli PRIVATE -Wall -Wextra)
+  set_tests_properties(test_analysis_torques_cli PROPERTIES LABELS analysis TIMEOUT 120)
+endif()

@@ -1,0 +1,52 @@
+# cmake -DMODEL=<name> -DSOURCE=<generated .cpp> -DOUTPUT=<.hpp> -DFUNCTIONS=f,g -P complex_variant.cmake
+#
+# Test-only: copies the named emitted functions out of a generated .cpp into
+# templates over the number type (every `double` of the body becomes T), so
+# that the tests can run the very emitted arithmetic on std::complex<double>
+# and differentiate it by complex step. The generated code itself stays plain
+# double.
+file(READ "${SOURCE}" text)
+set(out "// Made by tests/models/complex_variant.cmake from ${SOURCE}: do not edit.\n#pragma once\n\n")
+string(APPEND out "#include <array>\n#include <cmath>\n#include <complex>\n#include <tuple>\n\n#include \"${MODEL}.hpp\"\n\n")
+string(APPEND out "namespace complex_step {\nnamespace ${MODEL}_detail {\n\n")
+# the parameter-only terms (constexpr doubles at namespace scope) that the functions use
+set(terms_opening "namespace {\n// The parameter-only terms of every function")
+string(FIND "${text}" "${terms_opening}" terms_begin)
+if(NOT terms_begin EQUAL -1)
+  string(SUBSTRING "${text}" ${terms_begin} -1 terms)
+  string(FIND "${terms}" "}  // namespace\n" terms_end)
+  string(SUBSTRING "${terms}" 0 ${terms_end} terms)
+  string(REPLACE "namespace {\n" "" terms "${terms}")
+  string(REPLACE "using baked = ${MODEL}::baked;" "using baked = tripodyn::models::${MODEL}::baked;" terms "${terms}")
+  string(APPEND out "${terms}\n")
+endif()
+string(APPEND out "struct ${MODEL} {\nusing Model = tripodyn::models::${MODEL};\n")
+string(APPEND out "using Params = Model::Params;\nusing Constants = Model::Constants;\n")
+string(APPEND out "template <class T>\nstruct TrigOf {\n  std::array<T, std::tuple_size_v<decltype(Model::Trig{}.s)>> s, c;\n};\n")
+string(REPLACE "," ";" FUNCTIONS "${FUNCTIONS}")
+foreach(fn ${FUNCTIONS})
+  set(opening "void ${MODEL}::${fn}(")
+  string(FIND "${text}" "${opening}" begin)
+  if(begin EQUAL -1)
+    message(FATAL_ERROR "complex_variant.cmake: no function ${fn} in ${SOURCE}")
+  endif()
+  string(SUBSTRING "${text}" ${begin} -1 rest)
+  string(FIND "${rest}" "\n}\n" end)
+  math(EXPR end "${end} + 3")
+  string(SUBSTRING "${rest}" 0 ${end} body)
+  string(REPLACE "${opening}" "template <class T>\nstatic void ${fn}(" body "${body}")
+  string(REPLACE "[[maybe_unused]] " "" body "${body}")
+  string(REPLACE "const Trig& t" "const TrigOf<T>& t" body "${body}")
+  string(REPLACE "Trig& t)" "TrigOf<T>& t)" body "${body}")
+  string(REPLACE "const double* " "const T* " body "${body}")
+  string(REPLACE "double* " "T* " body "${body}")
+  string(REPLACE "const double " "const T " body "${body}")
+  # trig: the emitted vectorised kernel is double-only; the same lanes by std::sin, std::cos of T
+  string(REPLACE "  double s[" "  T s[" body "${body}")
+  string(REGEX REPLACE "tripodyn_sincos<([0-9]+)>\\(angle, s, c\\);"
+         "for (int i = 0; i < \\1; ++i) {\n    s[i] = std::sin(angle[i]);\n    c[i] = std::cos(angle[i]);\n  }" body "${body}")
+  string(APPEND out "\n${body}")
+endforeach()
+string(APPEND out "};\n\n}  // namespace ${MODEL}_detail\nusing ${MODEL}_detail::${MODEL};\n}  // namespace complex_step\n")
+file(WRITE "${OUTPUT}.tmp" "${out}")
+file(RENAME "${OUTPUT}.tmp" "${OUTPUT}")
