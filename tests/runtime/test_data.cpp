@@ -175,3 +175,19 @@ TEST_CASE("simulate: the check at an accepted state reuses the step's factorisat
     }
   }
 }
+
+TEST_CASE("force(k) still reads the last constrained dynamics after an impact map on the same Data", "[data]") {
+  StateSampler<T12> s(12);
+  const T12::Params p{};
+  const Vector<T12> q = s.q(), qd = s.qd(), tau = s.qd();
+  const auto S = ContactSet<T12>::of({0, 2});
+  Data<T12> data(p);
+  REQUIRE(constrained_dynamics<T12>(data, q, qd, tau, S).ok());
+  const Vector3 f0 = data.force(0), f1 = data.force(1), f2 = data.force(2);
+  CHECK(f0.norm() > 0.0);
+  CHECK(f1.norm() == 0.0);  // foot 1 is not in S
+  REQUIRE(impact_map<T12>(data, q, qd, ContactSet<T12>::all(), 0.3).ok());
+  CHECK(same_bits(data.force(0), f0));
+  CHECK(same_bits(data.force(1), f1));
+  CHECK(same_bits(data.force(2), f2));
+}

@@ -74,7 +74,7 @@ class Data {
   Vector<M> qdd = Vector<M>::Zero();  ///< result q̈ (forward or constrained dynamics)
 
   // constrained dynamics: the KKT system and its Schur complement
-  ContactSet<M> contacts{};  ///< S of the last constrained_dynamics / impact_map
+  ContactSet<M> contacts{};  ///< S of the last constrained_dynamics (whose lambda force() reads; impact_map leaves it)
   StackedJacobian<M> J;      ///< J_S (3|S| x nq)
   StackedVector<M> Jdot_qd;  ///< J̇_S q̇
   ContactSchur<M> schur;     ///< J_S D^-1 J_Sᵀ

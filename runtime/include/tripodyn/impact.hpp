@@ -90,7 +90,6 @@ namespace detail {
 template <GeneratedModel M>
 ConstraintInfo impact_map_factored(Data<M>& data, const Vector<M>& qd_minus, ContactSet<M> S, double e,
                                    double relative_rank_tolerance) {
-  data.contacts = S;
   select_contact_rows<M>(data.J_all, S, data.J);
   const ConstraintInfo info = data.schur.compute(data.factor, data.J, S, relative_rank_tolerance);
   data.Lambda.resize(3 * S.size());
