@@ -27,6 +27,18 @@ std::uint64_t hash_text(const std::string& s) {
   for (unsigned char ch : s) h = (h ^ ch) * 1099511628211ULL;
   return h;
 }
+/// The functions an expression may call, by GiNaC name (and by the emitted
+/// name, fabs, for abs); nullptr for any other.
+double (*unary_function(const std::string& name))(double) {
+  static const std::map<std::string, double (*)(double)> table = {
+      {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
+      {"tan", [](double x) { return std::tan(x); }},   {"exp", [](double x) { return std::exp(x); }},
+      {"log", [](double x) { return std::log(x); }},   {"abs", [](double x) { return std::fabs(x); }},
+      {"fabs", [](double x) { return std::fabs(x); }}, {"asin", [](double x) { return std::asin(x); }},
+      {"acos", [](double x) { return std::acos(x); }}, {"atan", [](double x) { return std::atan(x); }}};
+  const auto it = table.find(name);
+  return it == table.end() ? nullptr : it->second;
+}
 }  // namespace
 
 OperationCount& OperationCount::operator+=(const OperationCount& o) {
@@ -151,7 +163,7 @@ int ExpressionGraph::make_product(std::vector<int> factors) {
       if (part < 0) continue;
       const Node& n = node(part);
       auto& list = part == t.parameters ? params : states;
-      if (n.op == Op::Mul && !(part == t.state && n.args.size() == 2 && parameter_only(n.args[0]) != parameter_only(n.args[1]))) {
+      if (n.op == Op::Mul) {  // split_term() has taken any {S, P} pair apart
         list.insert(list.end(), n.args.begin(), n.args.end());  // flatten
       } else {
         list.push_back(part);
@@ -195,14 +207,12 @@ int ExpressionGraph::make_sum(std::vector<int> terms) {
   std::vector<std::pair<int, std::vector<int>>> by_state;  // state factor -> its parameter-only coefficients
   for (int t : terms) {
     const Term tt = split_term(t);
-    if (tt.state < 0 || tt.parameters >= 0 || true) {
+    if (tt.state >= 0) {
       // group the terms of one state factor: a s + b s = (a + b) s, with a + b hoisted
-      if (tt.state >= 0) {
-        auto it = std::find_if(by_state.begin(), by_state.end(), [&](const auto& g) { return g.first == tt.state; });
-        if (it == by_state.end()) it = by_state.insert(by_state.end(), {tt.state, {}});
-        it->second.push_back(tt.parameters >= 0 ? make_product({tt.parameters, constant(tt.number)}) : constant(tt.number));
-        continue;
-      }
+      auto it = std::find_if(by_state.begin(), by_state.end(), [&](const auto& g) { return g.first == tt.state; });
+      if (it == by_state.end()) it = by_state.insert(by_state.end(), {tt.state, {}});
+      it->second.push_back(tt.parameters >= 0 ? make_product({tt.parameters, constant(tt.number)}) : constant(tt.number));
+      continue;
     }
     if (tt.parameters < 0) {
       constants.push_back(tt.number);
@@ -337,16 +347,10 @@ int ExpressionGraph::add(const ex& e) {
       args.push_back(add(e.op(i)));
       all_constant = all_constant && node(args.back()).op == Op::Constant;
     }
-    static const std::map<std::string, double (*)(double)> unary = {
-        {"sin", [](double x) { return std::sin(x); }},   {"cos", [](double x) { return std::cos(x); }},
-        {"tan", [](double x) { return std::tan(x); }},   {"exp", [](double x) { return std::exp(x); }},
-        {"log", [](double x) { return std::log(x); }},   {"abs", [](double x) { return std::fabs(x); }},
-        {"asin", [](double x) { return std::asin(x); }}, {"acos", [](double x) { return std::acos(x); }},
-        {"atan", [](double x) { return std::atan(x); }}};
-    auto f = unary.find(name);
-    if (f == unary.end() || args.size() != 1) throw std::runtime_error("unsupported function '" + name + "'");
+    const auto f = unary_function(name);
+    if (f == nullptr || args.size() != 1) throw std::runtime_error("unsupported function '" + name + "'");
     if (all_constant) {
-      id = constant(f->second(node(args[0]).value));
+      id = constant(f(node(args[0]).value));
     } else {
       Node n;
       n.op = Op::Call;
@@ -595,17 +599,9 @@ double ExpressionGraph::evaluate(int id, const std::map<std::string, double>& pa
     }
     case Op::Pow: return std::pow(evaluate(n.args[0], parameters), n.value);
     case Op::Call: {
-      const double x = evaluate(n.args[0], parameters);
-      if (n.text == "sin") return std::sin(x);
-      if (n.text == "cos") return std::cos(x);
-      if (n.text == "tan") return std::tan(x);
-      if (n.text == "exp") return std::exp(x);
-      if (n.text == "log") return std::log(x);
-      if (n.text == "fabs") return std::fabs(x);
-      if (n.text == "asin") return std::asin(x);
-      if (n.text == "acos") return std::acos(x);
-      if (n.text == "atan") return std::atan(x);
-      throw std::logic_error("evaluate: unknown function " + n.text);
+      const auto f = unary_function(n.text);
+      if (f == nullptr) throw std::logic_error("evaluate: unknown function " + n.text);
+      return f(evaluate(n.args[0], parameters));
     }
   }
   return 0;
