@@ -9,7 +9,12 @@ tripodyn_add_test(test_analysis_leg_ik
 tripodyn_add_test(test_analysis_three_leg_stance
   SOURCES test_support_triangle.cpp test_three_leg_stance.cpp
   LIBS ${TRIPODYN_ANALYSIS_LIBS})
-foreach(t test_analysis_leg_ik test_analysis_three_leg_stance)
+# The two-leg-stance analyses: reduced dynamics vs the full model, the
+# integral of motion, equilibria, the critical push.
+tripodyn_add_test(test_analysis_two_leg_stance
+  SOURCES test_reduced_dynamics.cpp test_integral_of_motion.cpp test_equilibria.cpp test_push.cpp
+  LIBS tripodyn_runtime tripodyn_model_pendulum2 tripodyn_model_semisimple Eigen3::Eigen Boost::headers)
+foreach(t test_analysis_leg_ik test_analysis_three_leg_stance test_analysis_two_leg_stance)
   target_compile_options(${t} PRIVATE -Wall -Wextra)
   set_tests_properties(${t} PROPERTIES LABELS analysis TIMEOUT 120)
 endforeach()
