@@ -1,4 +1,5 @@
-# The command-line program `tripodyn`: list, eval, simulate and impact on
+# The command-line program `tripodyn`: list, eval, simulate, impact, torques,
+# push, phase-portrait and reproduce on
 # the bundled generated models (TRIPODYN_BUILT_MODELS, set by generated/).
 
 # cli_models.hpp: the #include of every bundled model and the X-macro
@@ -26,11 +27,19 @@ ${model_includes}
 # the unit tests in tests/cli.
 add_library(tripodyn_cli_core STATIC
   cli_common.cpp
-  model_helpers.cpp)
+  model_helpers.cpp
+  plot_output.cpp)
 target_include_directories(tripodyn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tripodyn_cli_core PUBLIC
   tripodyn_runtime fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(tripodyn_cli_core PRIVATE -Wall -Wextra)
+
+# The figures of `tripodyn reproduce`: one file a figure under figures/,
+# each registering itself (figures/figure_registry.hpp). Listed by a glob so
+# that a new figure is a new file; compiled into the executable (not a
+# static library) so that no registrar is dropped by the linker.
+file(GLOB figure_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/figures/fig_*.cpp)
+list(SORT figure_sources)
 
 add_executable(tripodyn
   main.cpp
@@ -39,7 +48,12 @@ add_executable(tripodyn
   command_eval.cpp
   command_simulate.cpp
   command_impact.cpp
-  command_torques.cpp)
+  command_torques.cpp
+  command_push.cpp
+  command_phase_portrait.cpp
+  command_reproduce.cpp
+  figures/figure_registry.cpp
+  ${figure_sources})
 target_include_directories(tripodyn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn PRIVATE tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
 target_compile_options(tripodyn PRIVATE -Wall -Wextra)

@@ -49,6 +49,9 @@ std::unique_ptr<Command> make_eval_command(CLI::App& parent);
 std::unique_ptr<Command> make_simulate_command(CLI::App& parent);
 std::unique_ptr<Command> make_impact_command(CLI::App& parent);
 std::unique_ptr<Command> make_torques_command(CLI::App& parent);
+std::unique_ptr<Command> make_push_command(CLI::App& parent);
+std::unique_ptr<Command> make_phase_portrait_command(CLI::App& parent);
+std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 
 /// A finite double, the whole of `text` (surrounding blanks allowed);
 /// `what` names the value in the error message ("--dt", "--q element 2").

@@ -6,6 +6,9 @@
 //                     [--force ..] [--rtol R] [--atol A] [--max-step H] [--pivot-tol P] [--param ..].. --out FILE
 //   tripodyn impact   MODEL --q .. --qd .. --contacts A,B [--e E] [--param ..].. [--json]
 //   tripodyn torques  three-leg [--theta2-0 A] [--theta3-0 A] [--hc H] [--mass M] [--push F] .. --out DIR [--json]
+//   tripodyn push     MODEL --<coordinate> V.. --phi0 S0 [--duration T] [--critical] [--out-dir DIR] [--json]
+//   tripodyn phase-portrait MODEL [--frozen V,..|--constraint KIND ..] [--out-dir DIR] [--json]
+//   tripodyn reproduce --out DIR [--only ID,..] [--list] [--json]
 //
 // Exit codes: 0 success, 1 I/O or internal error, 2 bad input (one line on
 // stderr saying what is wrong), 3 the runtime reported a singular or
@@ -39,7 +42,9 @@ int main(int argc, char** argv) {
   // Options whose value may start with '-' (negative numbers).
   static const std::set<std::string, std::less<>> value_options{
       "q", "qd", "qdd", "q0", "qd0", "force", "t", "dt", "rtol", "atol", "max-step", "pivot-tol", "e", "param",
-      "theta2-0", "theta3-0", "theta3-1", "push", "mass", "hc", "ab-width", "duration"};
+      "theta2-0", "theta3-0", "theta3-1", "push", "mass", "hc", "ab-width", "duration",
+      "phi0", "phid0", "frozen", "range", "rate-range", "from", "to", "gain", "coefficients", "k3", "start", "s-star",
+      "s-ref"};
   args = attach_dash_values(args, value_options);
 
   CLI::App app{
@@ -54,6 +59,9 @@ int main(int argc, char** argv) {
   commands.push_back(make_simulate_command(app));
   commands.push_back(make_impact_command(app));
   commands.push_back(make_torques_command(app));
+  commands.push_back(make_push_command(app));
+  commands.push_back(make_phase_portrait_command(app));
+  commands.push_back(make_reproduce_command(app));
 
   // CLI11 reports an unknown subcommand as "a subcommand is required": say which.
   std::string where = "tripodyn";

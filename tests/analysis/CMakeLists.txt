@@ -26,4 +26,12 @@ if(TARGET tripodyn)
   add_dependencies(test_analysis_torques_cli tripodyn)
   target_compile_options(test_analysis_torques_cli PRIVATE -Wall -Wextra)
   set_tests_properties(test_analysis_torques_cli PROPERTIES LABELS analysis TIMEOUT 120)
+  # push, phase-portrait and reproduce: the JSON contracts and bad input
+  tripodyn_add_test(test_analysis_cli
+    SOURCES test_analysis_cli.cpp
+    LIBS nlohmann_json::nlohmann_json tripodyn_model_semisimple Eigen3::Eigen Boost::headers)
+  target_compile_definitions(test_analysis_cli PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  add_dependencies(test_analysis_cli tripodyn)
+  target_compile_options(test_analysis_cli PRIVATE -Wall -Wextra)
+  set_tests_properties(test_analysis_cli PROPERTIES LABELS analysis TIMEOUT 300)
 endif()

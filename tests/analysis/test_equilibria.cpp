@@ -11,6 +11,7 @@
 
 #include "pendulum2.hpp"
 #include "semisimple.hpp"
+#include "semisimple_by_hand.hpp"
 #include "tripodyn/analysis/constraint_design.hpp"
 
 using namespace tripodyn;
@@ -80,24 +81,9 @@ TEST_CASE("semisimple, leg C frozen: the equilibrium is where the centre of mass
   const Equilibrium& e = scan.equilibria[0];
   CHECK(e.type == EquilibriumType::saddle);
   check_type_against_eigenvalues(rd, e);
-  // by hand: bodies at phi0 = 0 in the world (y, z); platform centre (-rho/2, h); knees
-  const double h = p.d2 * std::sin(p.theta_s2) + p.d3 * std::sin(p.theta_s2 + p.theta_s3);
-  const double rho = p.r + p.d1 + p.d2 * std::cos(p.theta_s2) + p.d3 * std::cos(p.theta_s2 + p.theta_s3);
-  double m = p.M, my = -p.M * rho / 2, mz = p.M * h, I = p.M * (3 * p.r * p.r + p.t * p.t) / 12 + p.M * (rho * rho / 4 + h * h);
-  const auto knee = [&](double psi, double pitch_k) {
-    const double px = p.r * std::cos(psi) + (p.d1 + p.d2 * std::cos(pitch_k)) * std::cos(psi);
-    const double y = -rho / 2 - px, z = h - p.d2 * std::sin(pitch_k);
-    m += p.mk;
-    my += p.mk * y;
-    mz += p.mk * z;
-    I += p.mk * (y * y + z * z);
-  };
-  knee(2 * M_PI / 3, p.theta_s2);
-  knee(-2 * M_PI / 3, p.theta_s2);
-  knee(0, pitch);
-  CHECK(e.s == Approx(std::atan2(my, mz)).epsilon(1e-10));
-  const double l = std::hypot(my, mz) / m;
-  CHECK(e.eigenvalues[0].real() == Approx(std::sqrt(m * p.g * l / I)).epsilon(1e-8));
+  const auto by_hand = tripodyn::test::semisimple_frozen_by_hand(p, pitch);
+  CHECK(e.s == Approx(by_hand.phi0).epsilon(1e-10));
+  CHECK(e.eigenvalues[0].real() == Approx(by_hand.rate).epsilon(1e-8));
 }
 
 TEST_CASE("centre gains of the linear constraint through the frozen equilibrium", "[analysis][equilibria]") {

@@ -5,11 +5,10 @@
 
 #include <catch2/catch.hpp>
 
-#include <boost/math/quadrature/gauss_kronrod.hpp>
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 
 #include "pendulum2.hpp"
+#include "pendulum_push_closed_form.hpp"
 #include "tripodyn/analysis/push.hpp"
 
 using namespace tripodyn;
@@ -20,37 +19,7 @@ namespace {
 
 constexpr double d = 0.9, m = 1.0, g = 9.81, phi0 = M_PI / 4, T = 0.5;
 
-/// Closed form of the critical push. During the push phi'' = (g/d) sin phi - f/(m d) = -V'(phi),
-/// V = (g/d) cos phi + f phi/(m d), so phi'^2/2 = V(phi0) - V(phi). Resting exactly upright after the
-/// push means E(T) = m g d: with the energy of the push phase that gives phi(T) = phi1 =
-/// phi0 - m g (1 - cos phi0)/f (the push's work f d (phi0 - phi1) lifts the mass to the top). The time
-/// to get there, T(f) = int_{phi1}^{phi0} dpsi / sqrt(2 (V(phi0) - V(psi))), must be the push's 0.5 s.
-double time_to_phi1(double f) {
-  const double phi1 = phi0 - m * g * (1 - std::cos(phi0)) / f;
-  // psi = phi0 - w, w = u^2, removes the 1/sqrt singularity at phi0: with V(phi0) - V(phi0 - w) =
-  // w r(w), r(w) = f/(m d) - (2 g/(d w)) sin(phi0 - w/2) sin(w/2), the integrand is 2/sqrt(2 r(u^2))
-  const auto r = [&](double w) {
-    const double sinc_half = w == 0 ? 0.5 : std::sin(w / 2) / w;  // sin(w/2)/w
-    return f / (m * d) - 2 * g / d * std::sin(phi0 - w / 2) * sinc_half;
-  };
-  const auto integrand = [&](double u) { return 2.0 / std::sqrt(2 * r(u * u)); };
-  return boost::math::quadrature::gauss_kronrod<double, 31>::integrate(integrand, 0.0, std::sqrt(phi0 - phi1), 15, 1e-14);
-}
-
-/// The thesis' Algorithm 1 written out from eq. 3.94 (no generated code):
-/// does the iterate reach phi1 < 0 within its 10 000 steps?
-bool thesis_euler_crosses(double f) {
-  double phi = phi0, phid = 0;
-  for (int k = 0; k < 10000; ++k) {
-    if (phi < 0) return true;
-    const double fk = k * 5e-4 < T ? f : 0.0;
-    const double phidd = (g * m * d * std::sin(phi) - fk * d) / (m * d * d);
-    const double next = phi + phid * 5e-4;
-    phid += phidd * 5e-4;
-    phi = next;
-  }
-  return phi < 0;
-}
+const tripodyn::test::PendulumPush closed_form{};  // d = 0.9, m = 1, g = 9.81, phi0 = pi/4, T = 0.5
 
 PushedPendulum<P> make(const ReducedDynamics<P>& rd) {
   PushSetup su;
@@ -91,15 +60,11 @@ TEST_CASE("critical push: bracketed, converged, and equal to the closed form", "
   CHECK(ca.bracket_hi - ca.bracket_lo <= 1e-9);
   CHECK(std::fabs(ca.residual) < 1e-8);
 
-  // independent: closed form time_to_phi1(f*) = T, solved here with its own root finder
-  std::uintmax_t it = 100;
-  const auto r = boost::math::tools::toms748_solve([](double f) { return time_to_phi1(f) - T; }, 8.0, 9.8,
-                                                   boost::math::tools::eps_tolerance<double>(45), it);
-  const double f_closed = 0.5 * (r.first + r.second);
-  CHECK(ca.f_star == Approx(f_closed).margin(1e-6));
+  // independent: closed form time_to_phi1(f*) = T, solved with its own root finder
+  CHECK(ca.f_star == Approx(closed_form.critical_push()).margin(1e-6));
   // and the state at T lies where the closed form says
   const auto x = pp.state_after_push(ca.f_star);
-  CHECK(x[0] == Approx(phi0 - m * g * (1 - std::cos(phi0)) / ca.f_star).margin(1e-7));
+  CHECK(x[0] == Approx(closed_form.phi_at_end_of_critical_push(ca.f_star)).margin(1e-7));
 
   // the accurate trajectories on either side: back below f*, over above
   const auto crosses = [&](double f) {
@@ -118,11 +83,9 @@ TEST_CASE("critical push: bracketed, converged, and equal to the closed form", "
   CHECK(pp.euler(ce.f_star, false).crosses);
   CHECK_FALSE(pp.euler(ce.bracket_lo, false).crosses);
   // independent: bisection on the hand-written Algorithm 1 from the bracket [m g sin phi0, m g]
-  double lo = m * g * std::sin(phi0), hi = m * g;
-  REQUIRE_FALSE(thesis_euler_crosses(lo));
-  REQUIRE(thesis_euler_crosses(hi));
-  while (hi - lo > 1e-10) (thesis_euler_crosses(0.5 * (lo + hi)) ? hi : lo) = 0.5 * (lo + hi);
-  CHECK(ce.f_star == Approx(hi).margin(2e-9));
+  REQUIRE_FALSE(closed_form.euler_crosses(m * g * std::sin(phi0)));
+  REQUIRE(closed_form.euler_crosses(m * g));
+  CHECK(ce.f_star == Approx(closed_form.critical_push_euler(1e-10)).margin(2e-9));
   // Euler needs a different push than the exact dynamics (its error near the unstable top)
   CHECK(std::fabs(ce.f_star - ca.f_star) > 1e-4);
 }

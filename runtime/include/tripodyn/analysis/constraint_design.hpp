@@ -21,6 +21,7 @@
 /// (it gets there) and α keeps its sign (no singular point on the way). The
 /// roots of G(s_b; k3) are bracketed by a scan of k3 and refined by TOMS 748.
 
+#include <algorithm>
 #include <cmath>
 #include <optional>
 #include <string>
@@ -121,6 +122,13 @@ std::vector<K3Solution> solve_k3(const typename M::Params& p, int passive, const
     if (std::isfinite(prev_v) && std::isfinite(v) && (prev_v < 0) != (v < 0)) {
       K3Solution s;
       s.k3 = refine_root(end_value, prev_k, k, prev_v, v);
+      // a sign change through a pole of G (alpha = 0 on the way for some k3 between) is no root
+      const double at_root = std::isfinite(s.k3) ? end_value(s.k3) : NAN;
+      if (!(std::fabs(at_root) <= 1e-8 * std::max(std::fabs(prev_v), std::fabs(v)))) {
+        prev_k = k;
+        prev_v = v;
+        continue;
+      }
       const auto rd = rd_for(s.k3);
       const IntegralOfMotion<M> I(rd, s_a, 0.0, lo, hi, 16);
       s.residual = I.speed_squared(s_b);

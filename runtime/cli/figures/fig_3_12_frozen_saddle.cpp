@@ -1,0 +1,37 @@
+// Thesis Fig. 3.12: the semi-simple two-leg stance with leg C frozen
+// (θ1c = 0, θ2c = π/6, the stance legs' posture): an inverted pendulum about
+// the A-B foot line, a saddle. The thesis draws it at φ0 = 0; the corrected
+// model puts it where the centre of mass is above the foot line.
+
+#include <fmt/format.h>
+
+#include "figures/figure_registry.hpp"
+#include "phase_report.hpp"
+#include "semisimple.hpp"
+
+namespace tripodyn::cli::figures {
+
+namespace {
+
+FigureOutput make(const FigureContext& ctx) {
+  using M = tripodyn::models::semisimple;
+  PhaseRequest req;
+  req.frozen = std::vector<double>{0.0, M_PI / 6};
+  req.out_dir = ctx.out_dir;
+  req.prefix = "fig_3_12_frozen";
+  req.title = "Fig. 3.12, corrected model: semi-simple dynamics, leg C frozen at {/Symbol q}_{1c} = 0, {/Symbol q}_{2c} = {/Symbol p}/6 (a saddle)";
+  PhaseReport<M> rep(M::Params{}, M::passive_coordinates[0], req);
+  FigureOutput o;
+  o.numbers = rep.run();
+  o.files = o.numbers["files"].get<std::vector<std::string>>();
+  const auto& e = o.numbers["equilibria"].at(0);
+  o.summary = fmt::format("one {} at phi0 = {:.6f} rad, eigenvalues {}", e["type"].get<std::string>(), e["s"].get<double>(),
+                          e["eigenvalues"].dump());
+  return o;
+}
+
+}  // namespace
+
+TRIPODYN_FIGURE(fig_3_12, {"3.12", "semisimple, leg C frozen: the saddle", make});
+
+}  // namespace tripodyn::cli::figures

@@ -1,0 +1,123 @@
+// Thesis Fig. 4.1-4.8: the three-leg stance while the back leg moves the
+// platform (eq. 3.43-3.46), by `tripodyn torques three-leg` (section 1 of
+// issue 7, docs/three-leg-stance.md). Each entry runs this same program's
+// torques command (one process per figure set: the command owns its CSV,
+// plots and checks) and keeps its JSON numbers. The captions' settings:
+//   4.1-4.3  theta2_0 = pi/6, theta3_0 = pi/3; the caption's h_C = 0.5 puts the CoP outside the
+//            support triangle (the command refuses it), so the triangle the legs stand on
+//   4.4-4.6  theta2_0 = theta3_0 = pi/3, h_C = 1, the thesis' own computation (leg C only)
+//   4.7      as 4.4 with the extra 1 N in -x
+//   4.8      as 4.4 with M = 0.5
+//   4.4b     theta2_0 = pi/3 on a triangle legs A and B can keep (h_C = 0.65, A-B 0.6): whole robot
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <spawn.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "figures/figure_registry.hpp"
+
+extern char** environ;
+
+namespace tripodyn::cli::figures {
+
+namespace {
+
+/// Runs this executable with `args`; returns its stdout, throws with its stderr on failure.
+std::string run_self(const std::vector<std::string>& args) {
+  char out_name[] = "/tmp/tripodyn-figure-XXXXXX", err_name[] = "/tmp/tripodyn-figure-XXXXXX";
+  const int out_fd = ::mkstemp(out_name), err_fd = ::mkstemp(err_name);
+  if (out_fd < 0 || err_fd < 0) throw std::runtime_error("cannot create a temporary file for the torques command");
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, out_fd, 1);
+  posix_spawn_file_actions_adddup2(&actions, err_fd, 2);
+  std::vector<std::string> argv_s{"/proc/self/exe"};
+  argv_s.insert(argv_s.end(), args.begin(), args.end());
+  std::vector<char*> argv;
+  for (auto& a : argv_s) argv.push_back(a.data());
+  argv.push_back(nullptr);
+  pid_t pid = 0;
+  const int rc = ::posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
+  posix_spawn_file_actions_destroy(&actions);
+  int status = 0;
+  if (rc == 0) ::waitpid(pid, &status, 0);
+  ::close(out_fd);
+  ::close(err_fd);
+  const auto slurp = [](const char* p) {
+    std::ifstream in(p);
+    std::ostringstream s;
+    s << in.rdbuf();
+    return s.str();
+  };
+  const std::string out = slurp(out_name), err = slurp(err_name);
+  ::unlink(out_name);
+  ::unlink(err_name);
+  if (rc != 0) throw std::runtime_error(fmt::format("cannot run the torques command: {}", std::strerror(rc)));
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0)
+    throw std::runtime_error(fmt::format("torques command failed: {}", err));
+  return out;
+}
+
+/// One figure set: `tripodyn torques three-leg ARGS --out DIR --prefix PREFIX --title TITLE --json`.
+FigureOutput three_leg(const FigureContext& ctx, const std::string& prefix, const std::string& title,
+                       std::vector<std::string> args) {
+  args.insert(args.begin(), {"torques", "three-leg"});
+  for (const auto& a : {std::string("--out"), ctx.out_dir, std::string("--prefix"), prefix, std::string("--title"), title,
+                        std::string("--json")})
+    args.push_back(a);
+  const std::string out = run_self(args);
+  const auto end = out.find_last_not_of('\n');
+  const auto start = out.find_last_of('\n', end);
+  FigureOutput o;
+  o.numbers = nlohmann::ordered_json::parse(out.substr(start == std::string::npos ? 0 : start + 1, end - start));
+  const std::string base = ctx.path(prefix);
+  o.files = {base + ".csv", base + "_distance.png", base + "_angles.png", base + "_torques.png"};
+  const double motor = o.numbers["motor_working_torque"];
+  std::string peaks;
+  for (const auto& [method, m] : o.numbers["methods"].items()) {
+    double worst = 0.0;
+    for (const auto& [joint, v] : m["peak_tau"].items()) worst = std::max(worst, v.get<double>());
+    peaks += fmt::format("{}{} {:.3f} N m ({:.2f} T1)", peaks.empty() ? "" : ", ", method, worst, worst / motor);
+  }
+  o.summary = fmt::format("peak |tau|: {}", peaks);
+  return o;
+}
+
+FigureOutput fig_4_1(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_01_three_leg", "Fig. 4.1-4.3 (stance triangle)", {"--theta2-0", "pi/6"});
+}
+FigureOutput fig_4_4(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_04_three_leg", "Fig. 4.4-4.6", {"--theta2-0", "pi/3", "--hc", "1", "--back-leg-only"});
+}
+FigureOutput fig_4_4b(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_04b_three_leg", "Fig. 4.4-4.6, whole robot (h_C = 0.65, A-B 0.6)",
+                   {"--theta2-0", "pi/3", "--hc", "0.65", "--ab-width", "0.6"});
+}
+FigureOutput fig_4_7(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_07_three_leg", "Fig. 4.7 (extra 1 N in -x)",
+                   {"--theta2-0", "pi/3", "--hc", "1", "--back-leg-only", "--push", "-1"});
+}
+FigureOutput fig_4_8(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_08_three_leg", "Fig. 4.8 (M = 0.5 kg)",
+                   {"--theta2-0", "pi/3", "--hc", "1", "--back-leg-only", "--mass", "0.5"});
+}
+
+}  // namespace
+
+TRIPODYN_FIGURE(fig_4_01, {"4.1", "three-leg stance, pi/6, pi/3 on the stance triangle: CoP distance, angles, torques", fig_4_1});
+TRIPODYN_FIGURE(fig_4_04, {"4.4", "three-leg stance, pi/3, pi/3, h_C = 1, the thesis' method (leg C)", fig_4_4});
+TRIPODYN_FIGURE(fig_4_04b, {"4.4b", "three-leg stance, pi/3, pi/3 on a reachable triangle, whole robot", fig_4_4b});
+TRIPODYN_FIGURE(fig_4_07, {"4.7", "three-leg stance as 4.4 with an extra 1 N in -x", fig_4_7});
+TRIPODYN_FIGURE(fig_4_08, {"4.8", "three-leg stance as 4.4 with M = 0.5 kg", fig_4_8});
+
+}  // namespace tripodyn::cli::figures

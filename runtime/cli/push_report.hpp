@@ -1,0 +1,180 @@
+#pragma once
+/// @file push_report.hpp
+/// The two-leg-stance push (runtime analysis/push.hpp) as the CLI and
+/// `tripodyn reproduce` report it: trajectories for a list of forces with
+/// the thesis' Euler and with dopri5, the critical pushes, the eq. 2.24
+/// error bound, and the CSV/PNG of thesis Fig. 4.9 (φ1(t)) and Fig. 4.10
+/// (phase portrait).
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "plot_output.hpp"
+#include "tripodyn/analysis/push.hpp"
+
+namespace tripodyn::cli {
+
+struct PushRequest {
+  std::vector<double> frozen;  ///< values of the actuated coordinates (model order, passive skipped)
+  double s0 = 0.0, sd0 = 0.0, duration = 0.5, h = 5e-4;
+  int steps = 10000;
+  int contact = 0;
+  std::vector<double> forces{8.7, 8.8, 8.9, 8.95};
+  bool critical = false;
+  std::optional<std::string> out_dir;  ///< CSV + PNG there if set
+  std::string prefix = "push";         ///< file names: <prefix>_trajectories.csv, ...
+  bool plot_angle = true, plot_phase = true;  ///< Fig. 4.9 (φ1(t)) and Fig. 4.10 (phase portrait)
+};
+
+template <GeneratedModel M>
+nlohmann::ordered_json run_push(const typename M::Params& params, int passive, const PushRequest& req) {
+  using namespace tripodyn::analysis;
+  Vector<M> q = Vector<M>::Zero();
+  for (int i = 0, j = 0; i < M::nq; ++i)
+    if (i != passive) q[i] = req.frozen[static_cast<std::size_t>(j++)];
+  const ReducedDynamics<M> rd(params, VirtualConstraint<M>::frozen(passive, q));
+  std::string frozen_text;
+  for (int i = 0; i < M::nq; ++i)
+    if (i != passive) frozen_text += fmt::format("{}{} = {:g}", frozen_text.empty() ? "" : ", ", M::coordinate_names[static_cast<std::size_t>(i)], q[i]);
+  // the upright equilibrium: the root of γ nearest to s0 on its side... found on [s0 - pi, s0 + pi]
+  const EquilibriumScan scan = find_equilibria(rd, req.s0 - M_PI, req.s0 + M_PI, 4001);
+  if (scan.equilibria.empty()) throw std::runtime_error("push: no equilibrium of the passive coordinate within pi of s0");
+  double s_up = scan.equilibria.front().s;
+  for (const auto& e : scan.equilibria)
+    if (e.type == EquilibriumType::saddle && std::fabs(e.s - req.s0) < std::fabs(s_up - req.s0)) s_up = e.s;
+  PushSetup su;
+  su.s0 = req.s0;
+  su.sd0 = req.sd0;
+  su.duration = req.duration;
+  su.h = req.h;
+  su.steps = req.steps;
+  su.s_upright = s_up;
+  const PushedPendulum<M> pp(rd, req.contact, su);
+  const double t_end = req.h * req.steps;
+
+  nlohmann::ordered_json out;
+  out["model"] = M::name;
+  out["passive"] = M::coordinate_names[static_cast<std::size_t>(passive)];
+  out["s_upright"] = s_up;
+  if (req.critical) {
+    const CriticalPush ce = pp.critical_euler(1.0, 1e-9);
+    const CriticalPush ca = pp.critical_accurate(1.0, 1e-9);
+    out["f_star"] = {{"euler", ce.f_star}, {"dopri5", ca.f_star}};
+    out["bracket"] = {{"euler", {ce.bracket_lo, ce.bracket_hi}}, {"dopri5", {ca.bracket_lo, ca.bracket_hi}}};
+    out["initial_bracket"] = {{"euler", {ce.initial_lo, ce.initial_hi}}, {"dopri5", {ca.initial_lo, ca.initial_hi}}};
+    out["iterations"] = {{"euler", ce.iterations}, {"dopri5", ca.iterations}};
+    out["energy_residual_at_f_star"] = ca.residual;
+  }
+  nlohmann::ordered_json forces = nlohmann::ordered_json::array();
+  CsvTable traj{{"t"}, {}, {}};
+  std::vector<EulerRun> eulers;
+  std::vector<Trajectory> accurates;
+  for (double f : req.forces) {
+    eulers.push_back(pp.euler(f));
+    accurates.push_back(pp.accurate(f, t_end, req.h));
+    const EulerRun& e = eulers.back();
+    const Trajectory& a = accurates.back();
+    std::optional<double> t_cross;
+    for (const auto& x : a.samples)
+      if (pp.crossed(x.s)) {
+        t_cross = x.t;
+        break;
+      }
+    const EulerErrorBound b1 = pp.euler_error(f, req.duration), b2 = pp.euler_error(f, t_end);
+    nlohmann::ordered_json j;
+    j["f"] = f;
+    j["euler_crosses"] = e.crosses;
+    j["euler_t_cross"] = e.crosses ? nlohmann::ordered_json(e.first_cross * req.h) : nlohmann::ordered_json();
+    j["dopri5_crosses"] = t_cross.has_value();
+    j["dopri5_t_cross"] = t_cross ? nlohmann::ordered_json(*t_cross) : nlohmann::ordered_json();
+    j["dopri5_stop"] = to_string(a.stop);
+    j["euler_error"] = nlohmann::ordered_json::array();
+    for (const auto* b : {&b1, &b2})
+      j["euler_error"].push_back({{"t", b->t},
+                                  {"bound_eq_2_24", b->bound},
+                                  {"measured_state", b->measured},
+                                  {"measured_angle", b->measured_angle},
+                                  {"C", b->C},
+                                  {"D", b->D}});
+    forces.push_back(std::move(j));
+  }
+  out["forces"] = std::move(forces);
+
+  if (req.out_dir) {
+    const std::string name = M::coordinate_names[static_cast<std::size_t>(passive)];
+    // one row per Euler time; dopri5 sampled at the same times
+    for (double f : req.forces) {
+      traj.columns.push_back(fmt::format("{}_euler_f{}", name, f));
+      traj.columns.push_back(fmt::format("{}_rate_euler_f{}", name, f));
+      traj.columns.push_back(fmt::format("{}_dopri5_f{}", name, f));
+      traj.columns.push_back(fmt::format("{}_rate_dopri5_f{}", name, f));
+    }
+    for (int k = 0; k <= req.steps; ++k) {
+      std::vector<double> row{k * req.h};
+      for (std::size_t i = 0; i < req.forces.size(); ++i) {
+        const auto& e = eulers[i];
+        const auto& a = accurates[i].samples;
+        const auto ku = static_cast<std::size_t>(k);
+        row.push_back(ku < e.s.size() ? e.s[ku] : NAN);
+        row.push_back(ku < e.sd.size() ? e.sd[ku] : NAN);
+        row.push_back(ku < a.size() ? a[ku].s : NAN);
+        row.push_back(ku < a.size() ? a[ku].sd : NAN);
+      }
+      traj.rows.push_back(std::move(row));
+    }
+    const std::string dir = *req.out_dir;
+    const std::string csv = dir + "/" + req.prefix + "_trajectories.csv";
+    write_csv(csv, traj);
+    // the free (post-push) vector field, normalised arrows as in Fig. 4.10
+    CsvTable field{{name, name + "_rate", "d" + name, "d" + name + "_rate"}, {}, {}};
+    for (int i = 0; i <= 24; ++i)
+      for (int j = 0; j <= 20; ++j) {
+        const double s = -M_PI + 2 * M_PI * i / 24.0 + s_up, sd = -6 + 12.0 * j / 20.0;
+        const double a = rd.acceleration(s, sd);
+        const double n = std::hypot(sd, a);
+        field.rows.push_back({s, sd, n > 0 ? sd / n : 0, n > 0 ? a / n : 0});
+      }
+    const std::string field_csv = dir + "/" + req.prefix + "_field.csv";
+    if (req.plot_phase) write_csv(field_csv, field);
+
+    std::string curves_t, curves_p;
+    for (std::size_t i = 0; i < req.forces.size(); ++i) {
+      const int ce = 2 + 4 * static_cast<int>(i), ca = ce + 2;
+      curves_t += fmt::format("{}{} using 1:{} with lines lw 2 lc {} title 'f_p = {} N (Euler)', {} using 1:{} with lines dt 2 lw 1.5 lc {} title 'dopri5'",
+                              i ? ", " : "", gnuplot_quote(csv), ce, i + 1, req.forces[i], gnuplot_quote(csv), ca, i + 1);
+      curves_p += fmt::format(", {} using {}:{} with lines lw 2 lc {} title 'f_p = {} N (Euler)', {} using {}:{} with lines dt 2 lw 1.5 lc {} notitle",
+                              gnuplot_quote(csv), ce, ce + 1, i + 1, req.forces[i], gnuplot_quote(csv), ca, ca + 1, i + 1);
+    }
+    out["files"] = {csv};
+    const std::string png_t = dir + "/" + req.prefix + "_angle.png";
+    if (req.plot_angle) {
+    out["files"].push_back(png_t);
+    write_png(png_t, fmt::format(
+        "set title \"Angle {{/Symbol f}}_1 for a perpendicular push f_p of {} s ({}, h = {:g}, {} steps)\"\n"
+        "set xlabel 'time (seconds)'\nset ylabel 'Angle: {{/Symbol f}}_1 (rad)'\nset grid\nset key top left\n"
+        "set xrange [0:{}]\nset yrange [-pi:pi]\n"
+        "set ytics ('-{{/Symbol p}}' -pi, '-{{/Symbol p}}/2' -pi/2, '-{{/Symbol p}}/4' -pi/4, '0' 0, '{{/Symbol p}}/4' pi/4, '{{/Symbol p}}/2' pi/2, '{{/Symbol p}}' pi)\n"
+        "plot {}, 0 lc 'black' notitle\n",
+        req.duration, frozen_text, req.h, req.steps, t_end, curves_t));
+    }
+    const std::string png_p = dir + "/" + req.prefix + "_phase_portrait.png";
+    if (req.plot_phase) {
+    out["files"].push_back(field_csv);
+    out["files"].push_back(png_p);
+    write_png(png_p, fmt::format(
+        "set title \"Phase portrait of the simple dynamics, normalised arrows (after the push), push of {} s\"\n"
+        "set xlabel '{{/Symbol f}}_1 (rad)'\nset ylabel 'd{{/Symbol f}}_1/dt (rad/s)'\nset grid\nset key bottom left\n"
+        "set xrange [{}:{}]\nset yrange [-6:6]\n"
+        "plot {} using 1:2:($3*0.18):($4*0.18) with vectors head size 0.05,20 lc 'gray60' notitle{}\n",
+        req.duration, s_up - M_PI, s_up + M_PI, gnuplot_quote(field_csv), curves_p));
+    }
+  }
+  return out;
+}
+
+}  // namespace tripodyn::cli

@@ -1,0 +1,204 @@
+// The JSON contracts of `tripodyn push` and `tripodyn phase-portrait`
+// (issue 7 §4: the last line of stdout), and their bad input: a clear error,
+// exit code 2, nothing written. The expected numbers are computed here
+// without the analysis layer: the critical push from the energy condition
+// and a hand-written Algorithm 1 (pendulum_push_closed_form.hpp), the frozen
+// semisimple saddle from its centre of mass and inertia about the foot line
+// (semisimple_by_hand.hpp), and the centre-gain interval's ends -D_00/D_02
+// (alpha = 0) and -g'_phi/g'_theta (gamma' = 0) from the generated D and
+// central differences of the generated g.
+
+#include <catch2/catch.hpp>
+
+#include <Eigen/Core>
+#include <cmath>
+#include <filesystem>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "pendulum_push_closed_form.hpp"
+#include "process_helpers.hpp"
+#include "semisimple.hpp"
+#include "semisimple_by_hand.hpp"
+
+#ifndef TRIPODYN_EXE
+#error "TRIPODYN_EXE must name the tripodyn binary"
+#endif
+
+using nlohmann::json;
+using tripodyn::test::TempDir;
+
+namespace {
+
+struct Result {
+  int status;
+  std::string out, err;
+  json last;
+};
+
+Result run_tripodyn(std::vector<std::string> args) {
+  TempDir scratch("tripodyn-analysis-cli");
+  args.insert(args.begin(), TRIPODYN_EXE);
+  const auto r = tripodyn::test::run(args, scratch.path);
+  Result res{r.status, r.out, r.err, json()};
+  const auto end = r.out.find_last_not_of('\n');
+  if (end != std::string::npos) {
+    const auto start = r.out.find_last_of('\n', end);
+    const std::string line = r.out.substr(start == std::string::npos ? 0 : start + 1, end - (start == std::string::npos ? 0 : start + 1) + 1);
+    res.last = json::parse(line, nullptr, false);
+  }
+  return res;
+}
+
+bool empty_dir(const std::filesystem::path& p) { return std::filesystem::directory_iterator(p) == std::filesystem::directory_iterator(); }
+
+}  // namespace
+
+TEST_CASE("push contract: f_star of Euler and dopri5", "[analysis][cli]") {
+  const auto r = run_tripodyn({"push", "pendulum2", "--d", "0.9", "--phi0", "0.7853981633974483", "--duration", "0.5", "--critical", "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(r.last.is_object());
+  const double fe = r.last["f_star"]["euler"], fa = r.last["f_star"]["dopri5"];
+  const tripodyn::test::PendulumPush closed_form{};  // d = 0.9, m = 1, g = 9.81, phi0 = pi/4, T = 0.5
+  CHECK(fa == Approx(closed_form.critical_push()).margin(1e-6));
+  CHECK(fe == Approx(closed_form.critical_push_euler(1e-10)).margin(1e-6));
+  // the forces of Fig. 4.9: below f* the pendulum falls back, above it tips over
+  for (const auto& f : r.last["forces"]) {
+    const double F = f["f"];
+    CHECK(f["dopri5_crosses"].get<bool>() == (F > fa));
+    CHECK(f["euler_crosses"].get<bool>() == (F > fe));
+  }
+}
+
+TEST_CASE("phase-portrait contract: leg C frozen gives one saddle", "[analysis][cli]") {
+  const auto r = run_tripodyn({"phase-portrait", "semisimple", "--frozen", "0,0.5235987755982988", "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(r.last["equilibria"].size() == 1);
+  const auto& e = r.last["equilibria"][0];
+  CHECK(e["type"] == "saddle");
+  REQUIRE(e["eigenvalues"].size() == 2);
+  CHECK(e["eigenvalues"][0].is_number());
+  CHECK(e["eigenvalues"][0].get<double>() == Approx(-e["eigenvalues"][1].get<double>()));
+  const auto by_hand = tripodyn::test::semisimple_frozen_by_hand(tripodyn::models::semisimple::Params{}, M_PI / 6);
+  CHECK(e["s"].get<double>() == Approx(by_hand.phi0).epsilon(1e-9));
+  CHECK(std::fabs(e["eigenvalues"][0].get<double>()) == Approx(by_hand.rate).epsilon(1e-7));
+}
+
+TEST_CASE("phase-portrait contract: centre gains of the linear constraint", "[analysis][cli]") {
+  const auto r = run_tripodyn({"phase-portrait", "semisimple", "--constraint", "linear", "--coordinate", "theta2c",
+                           "--through-equilibrium", "--centre-gains", "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(r.last["centre_interval"].size() == 2);
+  const double lo = r.last["centre_interval"][0], hi = r.last["centre_interval"][1];
+  // the ends by hand, at the frozen equilibrium s* (theta1c = 0, theta2c = pi/6)
+  using M = tripodyn::models::semisimple;
+  const double s_star = tripodyn::test::semisimple_frozen_by_hand(M::Params{}, M_PI / 6).phi0;
+  const M::Constants k = M::constants(M::Params{});
+  const auto generated = [&](const Eigen::Vector3d& q, Eigen::Matrix3d& D, Eigen::Vector3d& g) {
+    M::Trig t;
+    M::trig(q.data(), t);
+    M::mass_matrix(t, q.data(), k, D.data());
+    M::gravity(t, q.data(), k, g.data());
+  };
+  const Eigen::Vector3d q(s_star, 0.0, M_PI / 6);
+  Eigen::Matrix3d D;
+  Eigen::Vector3d g;
+  generated(q, D, g);
+  const auto dg0 = [&](int j) {  // d g_phi0 / d q_j, central difference
+    const double h = 1e-6;
+    Eigen::Matrix3d Dp, Dm;
+    Eigen::Vector3d gp, gm;
+    generated(q + h * Eigen::Vector3d::Unit(j), Dp, gp);
+    generated(q - h * Eigen::Vector3d::Unit(j), Dm, gm);
+    return (gp[0] - gm[0]) / (2 * h);
+  };
+  const double k_alpha = -D(0, 0) / D(0, 2), k_gamma = -dg0(0) / dg0(2);
+  CHECK(lo == Approx(std::min(k_alpha, k_gamma)).epsilon(1e-6));
+  CHECK(hi == Approx(std::max(k_alpha, k_gamma)).epsilon(1e-6));
+  CHECK(r.last["ends"]["lo"]["gain"].get<double>() == lo);
+  CHECK(r.last["ends"]["hi"]["gain"].get<double>() == hi);
+  // which end is which: alpha = 0 at k_alpha, gamma' = 0 at k_gamma
+  const std::string what_alpha = r.last["ends"][k_alpha < k_gamma ? "lo" : "hi"]["what"];
+  const std::string what_gamma = r.last["ends"][k_alpha < k_gamma ? "hi" : "lo"]["what"];
+  CHECK(what_alpha.rfind("alpha(s*) = 0", 0) == 0);
+  CHECK(what_gamma.rfind("gamma'(s*) = 0", 0) == 0);
+  // the default gain 0 lies outside: a saddle; a gain inside gives a centre with [re, im] eigenvalue pairs
+  CHECK(r.last["equilibria"].at(0)["type"] == "saddle");
+  const double mid = 0.5 * (lo + hi);
+  const auto c = run_tripodyn({"phase-portrait", "semisimple", "--constraint", "linear", "--coordinate", "theta2c",
+                           "--through-equilibrium", "--gain", std::to_string(mid), "--range",
+                               std::to_string(s_star - 0.0005) + "," + std::to_string(s_star + 0.0005), "--json"});
+  REQUIRE(c.status == 0);
+  bool centre = false;
+  for (const auto& e : c.last["equilibria"])
+    if (e["type"] == "centre") {
+      centre = true;
+      CHECK(e["eigenvalues"][0].is_array());
+      CHECK(e["eigenvalues"][0][0].get<double>() == 0.0);
+    }
+  CHECK(centre);
+}
+
+TEST_CASE("analysis commands: bad input is exit 2 with nothing written", "[analysis][cli]") {
+  TempDir out("tripodyn-analysis-out");
+  const std::string dir = out.path.string();
+  struct Case {
+    std::vector<std::string> args;
+    std::string message;
+  };
+  const std::vector<Case> cases{
+      {{"phase-portrait", "semisimple", "--frozen", "0,0.5,0.1", "--out-dir", dir}, "--frozen: expected 2 values"},
+      {{"phase-portrait", "leg3", "--out-dir", dir}, "has no passive coordinate"},
+      {{"phase-portrait", "tripod15", "--out-dir", dir}, "6 passive coordinates"},
+      {{"phase-portrait", "semisimple", "--constraint", "lagrange", "--coordinate", "theta2c", "--from", "-0.5,0.3",
+        "--to", "-0.3,0.8", "--k3", "1", "--range", "-0.6,-0.3", "--out-dir", dir},
+       "leaves the constraint's domain"},
+      {{"phase-portrait", "semisimple", "--constraint", "lagrange", "--coordinate", "theta2c", "--from", "-0.5,0.3",
+        "--to", "-0.3,0.8", "--k3", "1", "--start", "-0.2,0", "--out-dir", dir},
+       "outside the constraint's domain"},
+      {{"phase-portrait", "semisimple", "--constraint", "linear", "--coordinate", "phi0", "--through-equilibrium", "--out-dir", dir},
+       "is the passive coordinate"},
+      {{"phase-portrait", "semisimple", "--constraint", "linear", "--coordinate", "knee", "--through-equilibrium", "--out-dir", dir},
+       "has no coordinate 'knee'"},
+      {{"phase-portrait", "semisimple", "--constraint", "spline", "--out-dir", dir}, "unknown kind 'spline'"},
+      {{"phase-portrait", "semisimple", "--centre-gains", "--out-dir", dir}, "belong to --constraint linear"},
+      {{"push", "pendulum2", "--phi0", "0.7", "--out-dir", dir}, "missing --d VALUE"},
+      {{"push", "pendulum2", "--d", "0.9", "--phi1", "0.2", "--phi0", "0.7", "--out-dir", dir}, "is the passive coordinate"},
+      {{"push", "leg3", "--phi0", "0.7", "--out-dir", dir}, "has no passive coordinate"},
+      {{"push", "pendulum2", "--d", "0.9", "--phi0", "0.7", "--steps", "1.5", "--out-dir", dir}, "--steps"},
+      {{"reproduce", "--out", dir, "--only", "9.99"}, "no figure '9.99'"},
+  };
+  for (const auto& c : cases) {
+    const auto r = run_tripodyn(c.args);
+    INFO(r.err);
+    CHECK(r.status == 2);
+    CHECK(r.err.find(c.message) != std::string::npos);
+    CHECK(r.err.find('\n') == r.err.size() - 1);  // one line
+    CHECK(empty_dir(out.path));
+  }
+}
+
+TEST_CASE("phase-portrait writes its CSV and PNG", "[analysis][cli]") {
+  TempDir out("tripodyn-analysis-out");
+  const auto r = run_tripodyn({"phase-portrait", "semisimple", "--out-dir", out.path.string(), "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  REQUIRE(r.last["files"].size() >= 2);
+  for (const auto& f : r.last["files"]) {
+    const std::string path = f.get<std::string>(), text = tripodyn::test::slurp(path);
+    INFO(path);
+    if (path.size() > 4 && path.substr(path.size() - 4) == ".png")
+      CHECK(text.rfind("\x89PNG", 0) == 0);
+    else
+      CHECK(tripodyn::test::lines_of(text).size() >= 2);  // a header and at least one row
+  }
+  CHECK(r.last["files"][0].get<std::string>().find(".png") != std::string::npos);
+  // nothing but the listed files (no temporaries left behind)
+  std::size_t n = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(out.path)) ++n;
+  CHECK(n == r.last["files"].size());
+}
