@@ -30,30 +30,22 @@ else
   echo "(stopped there, as it should: exit code 3; rows so far in $out/pendulum2.csv)"
 fi
 
-say "semisimple: the passive tilt phi0 about the A-B foot line, every coordinate passive"
-# With leg C frozen at (yaw 0, pitch 0.3) the upright equilibrium is phi0 = -0.529 rad, a
-# saddle with rate sqrt(m g l / I) = 3.56 1/s (tests/models/test_semisimple_pendulum.cpp; the
-# dashed line is its stable direction). Here leg C swings too, which bends the trajectories.
-rm -f "$out"/semisimple_*.csv
-i=0
-for start in "-0.629,0.356" "-0.629,0.1" "-0.629,0.6" "-0.429,-0.356" "-0.429,-0.1" "-0.429,-0.6" "-0.579,0.0" "-0.479,0.0"; do
-  # leg C swings freely too; where its knee mass crosses its yaw axis D is singular and the run stops
-  $T simulate semisimple --q0 "${start%,*},0,0.3" --qd0 "${start#*,},0,0" --t 0.3 --dt 2e-3 --out "$out/semisimple_$i.csv" \
-    >/dev/null 2>&1 || true
-  i=$((i + 1))
-done
-gnuplot <<GP
-set terminal pngcairo size 800,600
-set output "$out/semisimple_phase_portrait.png"
-set datafile separator ","
-set xlabel "phi0 (rad)"; set ylabel "phi0 rate (rad/s)"; set key off; set grid
-set xrange [-0.9:-0.15]; set yrange [-1.5:1.5]
-set title "semisimple from leg C at (0, 0.3), all passive: tilt phi0 about the A-B foot line"
-plot for [f in system("ls $out/semisimple_*.csv")] f every ::1 using 2:5 with lines lw 2, \\
-     -3.5615*(x + 0.5293) dt 2 lc "black" title "stable direction with leg C frozen"
-GP
-echo "plot: $out/semisimple_phase_portrait.png (equilibrium phi0 = -0.529 rad)"
+say "semisimple two-leg stance, leg C frozen (thesis Fig. 3.12): the tilt phi0 about the A-B foot line is a saddle"
+# Leg C frozen at theta1c = 0, theta2c = pi/6 (the stance legs' posture): the reduced equation
+# alpha phi0'' + beta phi0'^2 + gamma = 0 of the generated model; the saddle (red) sits where the
+# centre of mass is above the foot line, its four separatrices drawn by dopri5.
+$T phase-portrait semisimple --frozen 0,0.5235987755982988 --out-dir "$out" --prefix semisimple_phase_portrait
+echo "plot: $out/semisimple_phase_portrait.png"
+
+say "a linear virtual constraint theta2c = pi/6 + k1 (phi0 - phi0*): the gains that make the equilibrium a centre"
+$T phase-portrait semisimple --constraint linear --coordinate theta2c --through-equilibrium --centre-gains
+
+say "pendulum2 pushed toward upright for 0.5 s (thesis Fig. 4.9-4.10): the critical push, Euler vs dopri5"
+$T push pendulum2 --d 0.9 --phi0 0.7853981633974483 --duration 0.5 --critical --out-dir "$out"
 
 say "tripod15 landing on all three feet at 0.5 m/s, restitution e = 0.3 (impact map, thesis eq. 2.22)"
 $T impact tripod15 --q 0,0,0.35,0,0,0,0,0.6,0.9,0,0.6,0.9,0,0.6,0.9 \
   --qd 0,0,-0.5,0,0,0,0,0,0,0,0,0,0,0,0 --contacts foot_A,foot_B,foot_C --e 0.3
+
+say "every reproduced thesis figure (docs/results.md), CSV + PNG"
+$T reproduce --out "$out/figures"

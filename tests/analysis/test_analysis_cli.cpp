@@ -202,3 +202,27 @@ TEST_CASE("phase-portrait writes its CSV and PNG", "[analysis][cli]") {
   for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(out.path)) ++n;
   CHECK(n == r.last["files"].size());
 }
+
+TEST_CASE("reproduce: a progress line per figure, every listed file written, nothing else", "[analysis][cli]") {
+  TempDir out("tripodyn-reproduce-out");
+  const std::string dir = (out.path / "figures").string();  // created by reproduce
+  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,4.9", "--json"});
+  INFO(r.out << r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.out.find("[1/2] Fig. 3.12") != std::string::npos);
+  CHECK(r.out.find("[2/2] Fig. 4.9") != std::string::npos);
+  REQUIRE(r.last.contains("3.12"));
+  REQUIRE(r.last.contains("4.9"));
+  std::size_t listed = 1;  // results.json
+  for (const auto& [id, fig] : r.last.items())
+    for (const auto& f : fig["files"]) {
+      CHECK(std::filesystem::file_size(f.get<std::string>()) > 0);
+      ++listed;
+    }
+  std::size_t present = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(dir)) ++present;
+  CHECK(present == listed);
+  // the numbers it keeps are the commands' own: the push figure's f* is the contract's
+  const double f_star = r.last["4.9"]["numbers"]["f_star"]["dopri5"];
+  CHECK(f_star == Approx(tripodyn::test::PendulumPush{}.critical_push()).margin(1e-6));
+}

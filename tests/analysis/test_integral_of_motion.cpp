@@ -8,6 +8,7 @@
 
 #include "pendulum2.hpp"
 #include "semisimple.hpp"
+#include "tripodyn/analysis/constraint_design.hpp"
 #include "tripodyn/analysis/integral_of_motion.hpp"
 #include "tripodyn/analysis/phase_portrait.hpp"
 
@@ -70,4 +71,37 @@ TEST_CASE("integral of motion is conserved along reduced trajectories to 1e-8", 
     const ReducedDynamics<M> rd(M::Params{}, c);
     CHECK(max_drift(rd, -0.5, 0.3, 0.5, -0.7, -0.2) < 1e-8);
   }
+}
+
+TEST_CASE("Lagrange k3: the motion from rest at s_a turns back exactly at s_b (dopri5, no quadrature)",
+          "[analysis][integral][k3]") {
+  using M = models::semisimple;
+  const Eigen::Vector3d frozen(0.0, 0.0, 0.0);
+  constexpr double s_a = -0.50, q_a = 1.0, s_b = -0.33, q_b = 2.5;
+  const auto roots = solve_k3<M>(M::Params{}, 0, frozen, 2, s_a, q_a, s_b, q_b, -30.0, 30.0, 61);
+  const K3Solution* valid = nullptr;
+  for (const auto& r : roots)
+    if (r.valid) valid = &r;
+  REQUIRE(valid != nullptr);
+  // The turning point of the motion from rest at s_a, on the same polynomial extended past its ends.
+  const auto turning_point = [&](double k3) {
+    auto c = VirtualConstraint<M>::lagrange(0, frozen, 2, s_a, q_a, s_b, q_b, k3);
+    c.set_domain(s_a - 0.1, s_b + 0.1);
+    const ReducedDynamics<M> rd(M::Params{}, c);
+    TrajectoryOptions o;
+    o.t_end = 5.0;
+    o.dt = 1e-4;
+    const Trajectory tr = integrate_reduced(rd, s_a, 0.0, o, NoForce{}, [](double t, double, double sd) { return t > 0.01 && sd <= 0; });
+    REQUIRE(tr.stop == TrajectoryStop::predicate);
+    // the first sample with sd <= 0 and the one before bracket the turn; s there by linear interpolation
+    std::size_t k = 1;
+    while (k + 1 < tr.samples.size() && !(tr.samples[k].t > 0.01 && tr.samples[k].sd <= 0)) ++k;
+    const auto& a = tr.samples[k - 1];
+    const auto& b = tr.samples[k];
+    return a.s + (b.s - a.s) * a.sd / (a.sd - b.sd);
+  };
+  CHECK(turning_point(valid->k3) == Approx(s_b).margin(1e-6));
+  // and it is k3 that does it: a little off, the motion turns elsewhere
+  CHECK(std::fabs(turning_point(valid->k3 + 0.5) - s_b) > 1e-4);
+  CHECK(std::fabs(turning_point(valid->k3 - 0.5) - s_b) > 1e-4);
 }
