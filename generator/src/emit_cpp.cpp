@@ -204,6 +204,12 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   h << "// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):\n";
   for (const auto& p : spec.parameters)
     h << fmt::format("//   {:<10} = {:<22} {:<8}{}\n", p.name, p.value_text, p.runtime ? "runtime" : "baked", comment_safe(p.doc));
+  // values given at generation time (tripodyn-gen --set), not in the model file
+  if (!spec.overrides.empty()) {
+    h << "// Overridden at generation time (tripodyn-gen --set):";
+    for (const auto& o : spec.overrides) h << " " << o.name << "=" << comment_safe(o.value);
+    h << "\n";
+  }
   if (!spec.derived.empty()) {
     h << "// Derived parameters:\n";
     for (const auto& d : spec.derived) h << fmt::format("//   {} = {}\n", d.name, d.text);

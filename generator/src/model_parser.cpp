@@ -64,22 +64,25 @@ ParseResult ModelReader::run(const std::string& text) {
     }
     spec_.description = text_field(root["description"], "description");
     table_["pi"] = GiNaC::Pi;
-    read_parameters(root["parameters"]);
-    read_derived(root["derived"]);
-    read_coordinates(root["coordinates"]);
-    read_gravity(root);
-    read_frames(root["frames"]);
-    read_bodies(root["bodies"]);
-    read_contacts(root["contacts"]);
-    read_pinned_contacts(root["pinned_contacts"]);
-    read_passive(root["passive"]);
-    read_posture(root["posture"]);
-    if (diags_.empty()) check_tree();
-    if (diags_.empty() && spec_.bodies.empty()) {
-      const YAML::Node bodies = root["bodies"];
-      error(bodies ? at(bodies) : SourceLocation{1, 1}, "the model has no body");
+    // a wrong --set would make every use of its parameter an error: only it is reported
+    if (check_overrides(root["parameters"])) {
+      read_parameters(root["parameters"]);
+      read_derived(root["derived"]);
+      read_coordinates(root["coordinates"]);
+      read_gravity(root);
+      read_frames(root["frames"]);
+      read_bodies(root["bodies"]);
+      read_contacts(root["contacts"]);
+      read_pinned_contacts(root["pinned_contacts"]);
+      read_passive(root["passive"]);
+      read_posture(root["posture"]);
+      if (diags_.empty()) check_tree();
+      if (diags_.empty() && spec_.bodies.empty()) {
+        const YAML::Node bodies = root["bodies"];
+        error(bodies ? at(bodies) : SourceLocation{1, 1}, "the model has no body");
+      }
+      if (diags_.empty()) check_motion();
     }
-    if (diags_.empty()) check_motion();
   } catch (const std::exception& e) {  // a bug of this parser: still a diagnostic, never a crash
     error(SourceLocation{1, 1}, std::string("internal error while reading the model: ") + e.what());
   }
@@ -104,17 +107,19 @@ std::string Diagnostic::format() const {
   return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message;
 }
 
-ParseResult parse_model_text(const std::string& text, const std::string& display_name) {
-  return detail::ModelReader(display_name).run(text);
+ParseResult parse_model_text(const std::string& text, const std::string& display_name,
+                             const std::vector<ParameterOverride>& overrides) {
+  return detail::ModelReader(display_name, overrides).run(text);
 }
 
-ParseResult parse_model_file(const std::string& path, const std::string& display_name) {
+ParseResult parse_model_file(const std::string& path, const std::string& display_name,
+                             const std::vector<ParameterOverride>& overrides) {
   const std::string shown = display_name.empty() ? path : display_name;
   std::ifstream in(path, std::ios::binary);
   if (!in) return {std::nullopt, {{shown, 0, 0, "cannot open the file"}}};
   std::ostringstream text;
   text << in.rdbuf();
-  return parse_model_text(text.str(), shown);
+  return parse_model_text(text.str(), shown, overrides);
 }
 
 }  // namespace tripodyn::gen

@@ -66,7 +66,8 @@ double numeric_value(const GiNaC::ex& e, const std::map<GiNaC::ex, double, GiNaC
 
 class ModelReader {
  public:
-  explicit ModelReader(std::string file) : file_(std::move(file)) {}
+  ModelReader(std::string file, std::vector<ParameterOverride> overrides)
+      : file_(std::move(file)), overrides_(std::move(overrides)) {}
 
   ParseResult run(const std::string& text);
 
@@ -74,6 +75,7 @@ class ModelReader {
   using ex = GiNaC::ex;
 
   std::string file_;
+  std::vector<ParameterOverride> overrides_;  // --set name=value, read in place of the file's value
   Diagnostics diags_;
   ModelSpec spec_;
   GiNaC::symtab table_;                      // name -> its symbol, for GiNaC's parser
@@ -120,6 +122,7 @@ class ModelReader {
   std::string text_field(const YAML::Node& n, const std::string& what);
   bool declare(const YAML::Node& where, const std::string& name, const std::string& kind);
   void read_parameters(const YAML::Node& n);
+  bool check_overrides(const YAML::Node& parameters);
   void read_derived(const YAML::Node& n);
   void read_coordinates(const YAML::Node& n);
   void read_gravity(const YAML::Node& root);

@@ -166,11 +166,24 @@ void ModelReader::read_parameters(const YAML::Node& n) {
       }
       p.doc = text_field(kv.second["doc"], "parameter '" + name + "' doc");
     }
+    // --set name=value: its text is read in place of the file's, through the
+    // same checks; its mistakes are reported at the parameter, saying so
+    const auto over = std::find_if(overrides_.begin(), overrides_.end(), [&](const auto& o) { return o.name == name; });
+    const std::size_t diags_before = diags_.size();
+    if (over != overrides_.end()) value.reset(YAML::Node(over->value));
     defining_ = name;
     substitute_baked_ = true;
     auto v = constant_value(value, "parameter '" + name + "'");
     substitute_baked_ = false;
     defining_.clear();
+    if (over != overrides_.end()) {
+      for (std::size_t k = diags_before; k < diags_.size(); ++k) {
+        diags_[k].line = p.where.line;
+        diags_[k].column = p.where.column;
+        diags_[k].message = "--set " + over->name + "=" + clip(over->value) + ": " + diags_[k].message;
+      }
+      if (v) spec_.overrides.push_back(*over);
+    }
     if (!v) continue;
     p.value = *v;
     p.value_text = one_line(value.Scalar());
@@ -180,6 +193,32 @@ void ModelReader::read_parameters(const YAML::Node& n) {
     broken_.erase(name);
     spec_.parameters.push_back(p);
   }
+}
+
+// The overrides themselves, before the file's parameters are read: each
+// names a parameter of the file (a typo would silently sweep nothing), once,
+// with a value on one line. False if any is wrong (then nothing is read).
+bool ModelReader::check_overrides(const YAML::Node& parameters) {
+  std::vector<std::string> names;  // the file's parameters, in its order
+  if (parameters && parameters.IsMap())
+    for (const auto& kv : parameters)
+      if (kv.first.IsScalar()) names.push_back(kv.first.Scalar());
+  std::string list;
+  for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
+  const SourceLocation where = parameters ? at(parameters) : SourceLocation{1, 1};
+  const std::size_t before = diags_.size();
+  std::set<std::string> given;
+  for (const auto& o : overrides_) {
+    const std::string shown = "--set " + clip(o.name) + "=" + clip(o.value);
+    if (!given.insert(o.name).second)
+      error(where, shown + ": the parameter '" + clip(o.name) + "' is given twice");
+    else if (std::find(names.begin(), names.end(), o.name) == names.end())
+      error(where, shown + ": the model has no parameter '" + clip(o.name) + "' (its parameters: " +
+                       (list.empty() ? std::string("none") : clip(list)) + ")");
+    else if (std::any_of(o.value.begin(), o.value.end(), [](char c) { return static_cast<unsigned char>(c) < 0x20 || c == 0x7f; }))
+      error(where, shown + ": the value holds a control character");
+  }
+  return diags_.size() == before;
 }
 
 void ModelReader::read_derived(const YAML::Node& n) {

@@ -2,6 +2,8 @@
 //
 //   tripodyn-gen models/leg3.yaml -o generated/      derive and write leg3.hpp, leg3.cpp
 //   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
+//   tripodyn-gen --set d2=0.45 models/leg3.yaml -o out/   override a parameter's value (repeatable)
+//   tripodyn-gen --print-name models/leg3.yaml       print the model name (the generated files' stem)
 //
 // Exit codes: 0 ok, 1 stale (--check), 2 bad input or usage, 3 internal error.
 
@@ -26,20 +28,39 @@ int main(int argc, char** argv) {
   CLI::App app{"tripodyn-gen: derive the Euler-Lagrange dynamics of a model file with GiNaC and emit flat C++"};
   std::vector<std::string> models;
   std::string out_dir, check_dir;
-  bool quiet = false;
+  bool quiet = false, print_name = false;
+  std::vector<std::string> sets;
+  std::string expect_name;
   app.add_option("models", models, "model files (YAML, docs/model-format.md)")->required()->check(CLI::ExistingFile);
   auto* out_opt = app.add_option("-o,--output", out_dir, "folder to write <model>.hpp and <model>.cpp into");
   auto* check_opt = app.add_option("--check", check_dir, "compare with the files in this folder instead of writing; "
                                                          "exit 1 with a unified diff when they differ");
   out_opt->excludes(check_opt);
   app.add_flag("-q,--quiet", quiet, "no progress output");
+  app.add_option("--set", sets, "NAME=VALUE: use VALUE (an expression) for the parameter NAME instead of the file's value; "
+                                "repeatable; recorded in the generated header")
+      ->allow_extra_args(false);
+  auto* print_opt = app.add_flag("--print-name", print_name, "print each model's name, one a line, and write nothing");
+  print_opt->excludes(out_opt)->excludes(check_opt);
+  app.add_option("--expect-name", expect_name,
+                 "fail unless every model is called this (a build that names the files before generating them)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     const int code = app.exit(e);
     return code == 0 ? 0 : 2;
   }
-  if (out_dir.empty() && check_dir.empty()) {
+  // --set NAME=VALUE; the parser checks the name and the value (docs/model-format.md)
+  std::vector<ParameterOverride> overrides;
+  for (const auto& s : sets) {
+    const auto eq = s.find('=');
+    if (eq == std::string::npos || eq == 0 || eq + 1 == s.size()) {
+      std::cerr << "tripodyn-gen: --set '" << comment_safe(s) << "': expected NAME=VALUE\n";
+      return 2;
+    }
+    overrides.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  if (out_dir.empty() && check_dir.empty() && !print_name) {
     std::cerr << "tripodyn-gen: give -o DIR (write) or --check DIR (compare)\n";
     return 2;
   }
@@ -66,7 +87,7 @@ int main(int argc, char** argv) {
   bool bad = false;
   std::map<std::string, std::size_t> first_with_name;  // model name -> index in models
   for (std::size_t i = 0; i < models.size(); ++i) {
-    ParseResult r = parse_model_file(models[i]);
+    ParseResult r = parse_model_file(models[i], "", overrides);
     for (const auto& d : r.diagnostics) std::cerr << d.format() << "\n";
     if (!r.model) {
       bad = true;
@@ -81,9 +102,21 @@ int main(int argc, char** argv) {
                 << "\n";
       bad = true;
     }
+    if (!expect_name.empty() && r.model->name != expect_name) {
+      std::cerr << Diagnostic{models[i], r.model->name_where.line, r.model->name_where.column,
+                              "the model is called '" + r.model->name + "', not '" + comment_safe(expect_name) +
+                                  "' (the name the build expects; give tripodyn_add_model() NAME " + r.model->name + ")"}
+                       .format()
+                << "\n";
+      bad = true;
+    }
     specs.push_back(std::move(*r.model));
   }
   if (bad) return 2;
+  if (print_name) {
+    for (const auto& spec : specs) std::cout << spec.name << "\n";
+    return 0;
+  }
   std::vector<std::pair<std::string, std::string>> outputs;  // path -> text, in the order written
   if (!out_dir.empty()) {
     for (const auto& spec : specs)

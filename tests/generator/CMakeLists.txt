@@ -52,3 +52,9 @@ runs_the_generator(tripodyn_readable_diff_tests)
 # docs/generated-code.md quotes the committed generated/ files verbatim.
 tripodyn_add_test(tripodyn_docs_excerpt_tests
   SOURCES test_docs_excerpts.cpp)
+
+# tripodyn-gen --set / --print-name: overrides equal editing the file; bad ones are errors
+tripodyn_add_test(tripodyn_parameter_override_tests
+  SOURCES test_parameter_overrides.cpp
+  LIBS tripodyn_gen_lib)
+runs_the_generator(tripodyn_parameter_override_tests)

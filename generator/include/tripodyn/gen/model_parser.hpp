@@ -5,6 +5,7 @@
 
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "tripodyn/gen/diagnostics.hpp"
 #include "tripodyn/gen/model_spec.hpp"
@@ -18,9 +19,13 @@ struct ParseResult {
 
 /// Parses and validates a model file. `display_name` is the name used in
 /// diagnostics and in the generated header (defaults to `path`).
-ParseResult parse_model_file(const std::string& path, const std::string& display_name = "");
+/// `overrides` replace the values of parameters (runtime or baked) as if
+/// the file said them; an unknown name or a bad value is a diagnostic.
+ParseResult parse_model_file(const std::string& path, const std::string& display_name = "",
+                             const std::vector<ParameterOverride>& overrides = {});
 
 /// The same from text already in memory (tests, tools).
-ParseResult parse_model_text(const std::string& text, const std::string& display_name);
+ParseResult parse_model_text(const std::string& text, const std::string& display_name,
+                             const std::vector<ParameterOverride>& overrides = {});
 
 }  // namespace tripodyn::gen

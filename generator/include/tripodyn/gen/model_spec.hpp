@@ -80,6 +80,13 @@ struct Contact {
   SourceLocation frame_where;
 };
 
+/// A parameter's value replaced at generation time, without editing the
+/// model file (tripodyn-gen --set name=value, tripodyn_add_model(... SET)).
+struct ParameterOverride {
+  std::string name;
+  std::string value;  ///< an expression, read like the file's `value:`
+};
+
 struct ModelSpec {
   std::string file;  ///< as given on the command line
   std::string name;
@@ -100,6 +107,9 @@ struct ModelSpec {
   std::vector<int> passive;
   /// A reference posture (the model file's `posture`, at the default parameters; 0 where not given), one per coordinate.
   std::vector<double> posture;
+  /// The overrides applied to this model, in the order of the file's
+  /// parameters (the generated header records them).
+  std::vector<ParameterOverride> overrides;
 
   /// Values of every parameter symbol at its default (runtime ones too).
   GiNaC::exmap default_values() const;
