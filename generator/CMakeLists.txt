@@ -29,10 +29,14 @@ add_library(tripodyn_gen_lib STATIC
   src/emit_cpp.cpp
   src/text_files.cpp
   src/output_checks.cpp
+  src/urdf_import.cpp
+  src/urdf_export.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp)
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt)
+target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)
 
-add_executable(tripodyn-gen tools/tripodyn_gen.cpp)
+add_executable(tripodyn-gen tools/tripodyn_gen.cpp tools/urdf_commands.cpp)
 target_link_libraries(tripodyn-gen PRIVATE tripodyn_gen_lib CLI11::CLI11)
+# the same name as the installed package's imported target: tripodyn_add_model() uses it
+add_executable(tripodyn::tripodyn-gen ALIAS tripodyn-gen)

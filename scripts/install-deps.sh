@@ -10,6 +10,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   g++ cmake ninja-build pkg-config git \
   libginac-dev libcln-dev \
   libeigen3-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-dev \
+  liburdfdom-dev libtinyxml-dev \
   catch2 libbenchmark-dev liborocos-kdl-dev \
   gnuplot-nox valgrind >/dev/null
 echo "tripodyn: dependencies installed"

@@ -4,6 +4,8 @@
 //   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
 //   tripodyn-gen --set d2=0.45 models/leg3.yaml -o out/   override a parameter's value (repeatable)
 //   tripodyn-gen --print-name models/leg3.yaml       print the model name (the generated files' stem)
+//   tripodyn-gen --from-urdf robot.urdf -o robot.yaml [--floating-base]   URDF -> model file
+//   tripodyn-gen --to-urdf models/leg3.yaml -o leg3.urdf                  model file -> URDF
 //
 // Exit codes: 0 ok, 1 stale (--check), 2 bad input or usage, 3 internal error.
 
@@ -20,6 +22,7 @@
 #include "tripodyn/gen/model_parser.hpp"
 #include "tripodyn/gen/output_checks.hpp"
 #include "tripodyn/gen/text_files.hpp"
+#include "urdf_commands.hpp"
 
 namespace fs = std::filesystem;
 using namespace tripodyn::gen;
@@ -30,8 +33,9 @@ int main(int argc, char** argv) {
   std::string out_dir, check_dir;
   bool quiet = false, print_name = false;
   std::vector<std::string> sets;
-  std::string expect_name;
-  app.add_option("models", models, "model files (YAML, docs/model-format.md)")->required()->check(CLI::ExistingFile);
+  std::string expect_name, from_urdf;
+  bool to_urdf = false, floating_base = false;
+  app.add_option("models", models, "model files (YAML, docs/model-format.md)")->check(CLI::ExistingFile);
   auto* out_opt = app.add_option("-o,--output", out_dir, "folder to write <model>.hpp and <model>.cpp into");
   auto* check_opt = app.add_option("--check", check_dir, "compare with the files in this folder instead of writing; "
                                                          "exit 1 with a unified diff when they differ");
@@ -44,6 +48,9 @@ int main(int argc, char** argv) {
   print_opt->excludes(out_opt)->excludes(check_opt);
   app.add_option("--expect-name", expect_name,
                  "fail unless every model is called this (a build that names the files before generating them)");
+  app.add_option("--from-urdf", from_urdf, "convert this URDF file into a model file (-o FILE)")->check(CLI::ExistingFile);
+  app.add_flag("--to-urdf", to_urdf, "convert the model file into URDF (-o FILE), parameters at their defaults");
+  app.add_flag("--floating-base", floating_base, "--from-urdf: give the root link a 6-DOF floating placement");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -59,6 +66,20 @@ int main(int argc, char** argv) {
       return 2;
     }
     overrides.push_back({s.substr(0, eq), s.substr(eq + 1)});
+  }
+  if (!from_urdf.empty() || to_urdf || floating_base) {
+    const bool from = !from_urdf.empty();
+    const bool usage = from ? to_urdf || !models.empty() || !overrides.empty() : !to_urdf || floating_base || models.size() != 1;
+    if (usage || out_dir.empty() || !check_dir.empty() || print_name || !expect_name.empty()) {
+      std::cerr << "tripodyn-gen: give --from-urdf ROBOT.urdf [--floating-base] -o MODEL.yaml, "
+                   "or --to-urdf MODEL.yaml [--set NAME=VALUE...] -o ROBOT.urdf\n";
+      return 2;
+    }
+    return to_urdf ? to_urdf_command(models.front(), overrides, out_dir) : from_urdf_command(from_urdf, out_dir, floating_base);
+  }
+  if (models.empty()) {
+    std::cerr << "tripodyn-gen: give one or more model files (--help)\n";
+    return 2;
   }
   if (out_dir.empty() && check_dir.empty() && !print_name) {
     std::cerr << "tripodyn-gen: give -o DIR (write) or --check DIR (compare)\n";
@@ -112,6 +133,12 @@ int main(int argc, char** argv) {
     }
     specs.push_back(std::move(*r.model));
   }
+  for (std::size_t i = 0; !bad && i < specs.size(); ++i)  // specs[i] is models[i] when nothing failed
+    if (!expect_name.empty() && specs[i].name != expect_name) {
+      std::cerr << models[i] << ": error: the model is called '" << specs[i].name << "', not '" << expect_name
+                << "' (give tripodyn_add_model() NAME " << specs[i].name << ")\n";
+      bad = true;
+    }
   if (bad) return 2;
   if (print_name) {
     for (const auto& spec : specs) std::cout << spec.name << "\n";

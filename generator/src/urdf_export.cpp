@@ -1,0 +1,181 @@
+// Model -> URDF (see urdf_export.hpp): every step evaluated at the default
+// parameters, constant steps gathered into joint origins.
+
+#include "tripodyn/gen/urdf_export.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <sstream>
+
+namespace tripodyn::gen {
+namespace {
+
+/// A rigid transform: rotation R (row-major) and translation p.
+struct Transform {
+  std::array<std::array<double, 3>, 3> R{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  std::array<double, 3> p{0, 0, 0};
+
+  /// this * (elementary step about or along `axis` by `amount`)
+  void apply(Step::Kind kind, int axis, double amount) {
+    if (kind == Step::Kind::Translation) {
+      for (int i = 0; i < 3; ++i) p[i] += R[i][axis] * amount;
+      return;
+    }
+    const int j = (axis + 1) % 3, k = (axis + 2) % 3;
+    const double c = std::cos(amount), s = std::sin(amount);
+    for (int i = 0; i < 3; ++i) {
+      const double rj = R[i][j], rk = R[i][k];
+      R[i][j] = c * rj + s * rk;
+      R[i][k] = -s * rj + c * rk;
+    }
+  }
+  bool identity() const {
+    return p == std::array<double, 3>{0, 0, 0} &&
+           R == std::array<std::array<double, 3>, 3>{{{1, 0, 0}, {0, 1, 0}, {0, 0, 1}}};
+  }
+};
+
+std::string num(double v) { return v == 0 ? "0" : fmt::format("{}", v); }  // shortest round-trip text
+
+/// URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
+std::string origin(const Transform& T) {
+  const auto& R = T.R;
+  double roll, pitch, yaw;
+  if (std::abs(R[2][0]) < 1 - 1e-12) {
+    pitch = std::asin(-R[2][0]);
+    roll = std::atan2(R[2][1], R[2][2]);
+    yaw = std::atan2(R[1][0], R[0][0]);
+  } else {  // pitch +-pi/2: only roll - yaw (or roll + yaw) is defined; take yaw = 0
+    pitch = R[2][0] < 0 ? M_PI / 2 : -M_PI / 2;
+    yaw = 0;
+    roll = R[2][0] < 0 ? std::atan2(R[0][1], R[1][1]) : std::atan2(-R[0][1], R[1][1]);
+  }
+  return fmt::format("<origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>", num(T.p[0]), num(T.p[1]), num(T.p[2]), num(roll),
+                     num(pitch), num(yaw));
+}
+
+double value(const GiNaC::ex& e, const GiNaC::exmap& defaults) {
+  const GiNaC::ex v = GiNaC::evalf(e.subs(defaults));
+  if (!GiNaC::is_a<GiNaC::numeric>(v)) throw std::runtime_error("an expression of the model is not a number at the default parameters");
+  return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+}
+
+struct Joint {
+  int coordinate = -1;  ///< -1: fixed
+  std::string text;
+};
+
+}  // namespace
+
+UrdfExportResult export_urdf(const ModelSpec& spec) {
+  UrdfExportResult result;
+  const GiNaC::exmap defaults = spec.default_values();
+  std::vector<std::string> links = {"world"};
+  std::vector<Joint> joints;
+  std::vector<int> uses(spec.q.size(), 0);
+  std::map<std::string, std::vector<const Body*>> bodies_of;
+  for (const auto& b : spec.bodies) bodies_of[b.frame].push_back(&b);
+
+  auto fixed_joint = [&](const std::string& name, const std::string& parent, const std::string& child, const Transform& T) {
+    joints.push_back({-1, fmt::format("  <joint name=\"{}\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    {}\n  </joint>\n",
+                                      name, parent, child, origin(T))});
+  };
+
+  for (const auto& f : spec.frames) {
+    std::string parent = f.parent;
+    Transform T;
+    for (std::size_t s = 0; s < f.steps.size(); ++s) {
+      const Step& step = f.steps[s];
+      int k = -1;
+      for (std::size_t i = 0; i < spec.q.size(); ++i)
+        if (step.amount.has(spec.q[i])) k = static_cast<int>(i);
+      if (k < 0) {
+        T.apply(step.kind, step.axis, value(step.amount, defaults));
+        continue;
+      }
+      const auto& q = spec.q[static_cast<std::size_t>(k)];
+      const double sign = value(step.amount.coeff(q, 1), defaults);
+      T.apply(step.kind, step.axis, value(step.amount.coeff(q, 0), defaults));  // the offset: R(c + s q) = R(c) R(s q)
+      const std::string& name = spec.coordinates[static_cast<std::size_t>(k)].name;
+      if (++uses[static_cast<std::size_t>(k)] > 1) {
+        result.diagnostics.push_back({spec.file, step.where.line, step.where.column,
+                                      "coordinate '" + name + "' drives more than one step; URDF has one joint per coordinate "
+                                      "(a mimic joint), which --to-urdf does not write"});
+        continue;
+      }
+      const std::string child = s + 1 == f.steps.size() ? f.name : f.name + "__" + name;
+      if (child != f.name) links.push_back(child);
+      std::array<double, 3> axis{0, 0, 0};
+      axis[static_cast<std::size_t>(step.axis)] = sign;
+      const bool prismatic = step.kind == Step::Kind::Translation;
+      joints.push_back({k, fmt::format("  <joint name=\"{}\" type=\"{}\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    {}\n"
+                                       "    <axis xyz=\"{} {} {}\"/>{}\n  </joint>\n",
+                                       name, prismatic ? "prismatic" : "continuous", parent, child, origin(T), num(axis[0]),
+                                       num(axis[1]), num(axis[2]),
+                                       // URDF requires limits on a prismatic joint; the model has none
+                                       prismatic ? "\n    <limit lower=\"-1e9\" upper=\"1e9\" effort=\"1e9\" velocity=\"1e9\"/>" : "")});
+      parent = child;
+      T = Transform{};
+    }
+    if (parent != f.name) fixed_joint(f.name + "__fixed", parent, f.name, T);
+    links.push_back(f.name);
+  }
+  if (!result.diagnostics.empty()) return result;
+
+  auto inertial = [&](const Body& b) {
+    std::array<double, 9> I{};
+    for (std::size_t i = 0; i < 9; ++i) I[i] = value(b.inertia[i], defaults);
+    return fmt::format("\n    <inertial>\n      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>\n      <mass value=\"{}\"/>\n"
+                       "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>\n  ",
+                       num(value(b.com[0], defaults)), num(value(b.com[1], defaults)), num(value(b.com[2], defaults)),
+                       num(value(b.mass, defaults)), num(I[0]), num(I[1]), num(I[2]), num(I[4]), num(I[5]), num(I[8]));
+  };
+  std::map<std::string, std::string> inertial_of;
+  for (const auto& [frame, list] : bodies_of) {
+    if (frame == "world") continue;  // a body fixed to the world does not move: no dynamics
+    if (list.size() == 1) {
+      inertial_of[frame] = inertial(*list.front());
+      continue;
+    }
+    for (const Body* b : list) {
+      const std::string link = frame + "__" + b->name;
+      links.push_back(link);
+      inertial_of[link] = inertial(*b);
+      fixed_joint(link + "__fixed", frame, link, Transform{});
+    }
+  }
+  for (const auto& c : spec.contacts) {
+    const std::string link = c.frame + "__contact_" + c.name;
+    links.push_back(link);
+    Transform T;
+    for (int i = 0; i < 3; ++i) T.p[static_cast<std::size_t>(i)] = value(c.point[static_cast<std::size_t>(i)], defaults);
+    fixed_joint(link + "__fixed", c.frame, link, T);
+  }
+
+  // movable joints in the order of q (an import gives the same coordinates back), then the fixed ones
+  std::stable_sort(joints.begin(), joints.end(), [](const Joint& a, const Joint& b) {
+    return (a.coordinate < 0 ? 1 << 30 : a.coordinate) < (b.coordinate < 0 ? 1 << 30 : b.coordinate);
+  });
+  std::ostringstream out;
+  std::array<double, 3> g{};
+  for (int i = 0; i < 3; ++i) g[static_cast<std::size_t>(i)] = value(spec.gravity[static_cast<std::size_t>(i)], defaults);
+  out << "<?xml version=\"1.0\"?>\n"
+      << fmt::format("<!-- Written by tripodyn-gen (to URDF) from {} (model {}): every parameter at its default value.\n"
+                     "     Gravity in the model: [{}, {}, {}] (URDF does not hold it). -->\n",
+                     spec.file, spec.name, num(g[0]), num(g[1]), num(g[2]))
+      << "<robot name=\"" << spec.name << "\">\n";
+  for (const auto& l : links) {
+    const auto in = inertial_of.find(l);
+    out << "  <link name=\"" << l << "\"" << (in == inertial_of.end() ? "/>\n" : ">" + in->second + "</link>\n");
+  }
+  for (const auto& j : joints) out << j.text;
+  out << "</robot>\n";
+  result.urdf = out.str();
+  return result;
+}
+
+}  // namespace tripodyn::gen

@@ -1,0 +1,53 @@
+// tripodyn-gen's URDF modes: convert, check the result, write it atomically.
+// Exit status 0 ok, 2 bad input, 3 internal error (as the rest of tripodyn-gen).
+
+#include "urdf_commands.hpp"
+
+#include <iostream>
+
+#include "tripodyn/gen/model_parser.hpp"
+#include "tripodyn/gen/text_files.hpp"
+#include "tripodyn/gen/urdf_export.hpp"
+#include "tripodyn/gen/urdf_import.hpp"
+
+namespace tripodyn::gen {
+
+int from_urdf_command(const std::string& urdf, const std::string& out_file, bool floating_base) {
+  UrdfImportOptions options;
+  options.floating_base = floating_base;
+  const UrdfImportResult imported = import_urdf_file(urdf, options);
+  for (const auto& d : imported.diagnostics) std::cerr << d.format() << "\n";
+  if (!imported.yaml) return 2;
+  // The model file must be one tripodyn-gen reads; what the parser refuses
+  // here (an inertia no rigid body has, say) is the URDF's mistake.
+  const ParseResult check = parse_model_text(*imported.yaml, out_file);
+  for (const auto& d : check.diagnostics)
+    std::cerr << urdf << ": error: the robot is not a valid model: " << d.message << " (in the converted " << out_file
+              << ", line " << d.line << ")\n";
+  if (!check.model) return 2;
+  try {
+    write_file_atomically(out_file, *imported.yaml);
+  } catch (const std::exception& e) {
+    std::cerr << "tripodyn-gen: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+int to_urdf_command(const std::string& model, const std::vector<ParameterOverride>& overrides, const std::string& out_file) {
+  const ParseResult parsed = parse_model_file(model, "", overrides);
+  for (const auto& d : parsed.diagnostics) std::cerr << d.format() << "\n";
+  if (!parsed.model) return 2;
+  try {
+    const UrdfExportResult exported = export_urdf(*parsed.model);
+    for (const auto& d : exported.diagnostics) std::cerr << d.format() << "\n";
+    if (!exported.urdf) return 2;
+    write_file_atomically(out_file, *exported.urdf);
+  } catch (const std::exception& e) {
+    std::cerr << "tripodyn-gen: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
+}  // namespace tripodyn::gen

@@ -1,0 +1,80 @@
+#!/usr/bin/env bash
+# install_and_rebuild.sh SOURCE_DIR BUILD_DIR CMAKE_GENERATOR CXX
+#
+# tripodyn used the way another project uses it, with the README's snippets
+# run exactly as written (tests/package/readme_snippet.sh extracts them):
+#  1. "install": cmake --install into a temporary prefix ($HOME is a
+#     temporary folder, `build` a link to BUILD_DIR);
+#  2. "downstream-cmake" is the CMakeLists.txt of a new project holding
+#     examples/arm2's arm2.yaml and main.cpp; "downstream-build" configures,
+#     builds and runs it against the installed package (find_package);
+#  3. "regenerate" changes a parameter of arm2.yaml and rebuilds: the log
+#     must show arm2 regenerated and recompiled and the other model (leg3)
+#     not, and the program's output must change;
+#  4. examples/ builds as a project of its own against the package;
+#  5. "ci-diff" and "urdf" run in a folder that looks like the repository.
+set -euo pipefail
+src=$1 build_dir=$2 generator=$3 cxx=$4
+snippet() { "$src/tests/package/readme_snippet.sh" "$src/README.md" "$1"; }
+work=$(mktemp -d "${TMPDIR:-/tmp}/tripodyn-package-XXXXXX")
+trap 'rm -rf "$work"' EXIT
+fail() { echo "FAIL: $*" >&2; exit 1; }
+export HOME=$work CMAKE_GENERATOR=$generator CXX=$cxx
+prefix=$HOME/opt/tripodyn
+
+# 1. install
+mkdir "$work/repo" && cd "$work/repo"
+ln -s "$build_dir" build
+for d in generated models README.md; do ln -s "$src/$d" "$d"; done
+snippet install > install.sh
+bash -e install.sh > "$work/install.log"
+for f in bin/tripodyn-gen bin/tripodyn lib/cmake/tripodyn/tripodynConfig.cmake \
+         lib/cmake/tripodyn/tripodynConfigVersion.cmake include/tripodyn/forward_dynamics.hpp share/tripodyn/models/leg3.yaml; do
+  [ -e "$prefix/$f" ] || fail "not installed: $f"
+done
+
+# 2. a new project against the package
+mkdir "$work/my_robot" && cd "$work/my_robot"
+cp "$src/examples/arm2/arm2.yaml" "$src/examples/arm2/main.cpp" .
+snippet downstream-cmake > CMakeLists.txt
+snippet downstream-build > build.sh
+bash -e build.sh > "$work/build1.log" 2>&1 || { cat "$work/build1.log"; fail "downstream build"; }
+grep -q "tripodyn-gen: deriving arm2" "$work/build1.log" || fail "first build did not generate arm2"
+grep -q "tripodyn-gen: deriving leg3" "$work/build1.log" || fail "first build did not generate leg3"
+before=$(./build/my_controller)
+
+# a build with nothing changed does nothing
+cmake --build build > "$work/build2.log" 2>&1
+if grep -q "tripodyn-gen: deriving" "$work/build2.log"; then cat "$work/build2.log"; fail "a no-op build regenerated"; fi
+
+# 3. change a parameter, rebuild
+cp arm2.yaml arm2.yaml.before
+snippet regenerate > regenerate.sh
+bash -e regenerate.sh > "$work/build3.log" 2>&1 || { cat "$work/build3.log"; fail "rebuild"; }
+cat "$work/build3.log"
+! cmp -s arm2.yaml arm2.yaml.before || fail "the regenerate snippet did not change arm2.yaml"
+grep -q "tripodyn-gen: deriving arm2 " "$work/build3.log" || fail "arm2 was not regenerated"
+others=$(grep "tripodyn-gen: deriving" "$work/build3.log" | grep -v "deriving arm2 " || true)
+[ -z "$others" ] || fail "other models regenerated: $others"
+recompiled=$(grep -o "generated/[A-Za-z0-9_]*\.cpp\.o" "$work/build3.log" | sort -u | tr '\n' ' ')
+[ "$recompiled" = "generated/arm2.cpp.o " ] || fail "recompiled generated code: $recompiled"
+after=$(./build/my_controller)
+echo "before: $before"
+echo "after:  $after"
+[ "$before" != "$after" ] || fail "my_controller prints the same after the change"
+
+# 4. examples/ as a project of its own
+cp -r "$src/examples" "$work/examples"
+cmake -S "$work/examples" -B "$work/examples-build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
+  > "$work/examples-configure.log" || { cat "$work/examples-configure.log"; fail "configure examples/"; }
+cmake --build "$work/examples-build" > "$work/examples-build.log" 2>&1 || { cat "$work/examples-build.log"; fail "build examples/"; }
+"$work/examples-build/example_arm2" > /dev/null || fail "example_arm2"
+
+# 5. the repository snippets, with the installed programs on PATH
+cd "$work/repo"
+snippet ci-diff > ci-diff.sh
+bash -e ci-diff.sh || fail "ci-diff snippet"
+snippet urdf > urdf.sh
+PATH="$prefix/bin:$PATH" bash -e urdf.sh || fail "urdf snippet"
+[ -s prototype.yaml ] && [ -s generated-prototype/prototype.hpp ] && [ -s leg3.urdf ] || fail "urdf snippet outputs"
+echo "package test passed"

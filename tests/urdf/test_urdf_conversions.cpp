@@ -1,0 +1,143 @@
+// tripodyn-gen --to-urdf and --from-urdf, run as a user runs them.
+//
+//  * Round trip: models/*.yaml -> URDF -> model file gives the same D, C qd
+//    and g at random states (to 1e-12), GiNaC evaluating both derivations.
+//  * Import against an independent peer: a URDF with slanted joint axes,
+//    full origins, rotated inertials with full tensors and a slanted
+//    prismatic joint, imported, against an Orocos KDL tree built from
+//    urdfdom's reading of the same file (urdf_kdl_tree.hpp).
+//  * What URDF or tripodyn cannot say: mimic, planar and floating joints,
+//    kinematic loops (import), a coordinate driving two steps (export):
+//    file:line:column errors, exit 2, nothing written.
+//
+// Run from the repository root (ctest does).
+
+#include <catch2/catch.hpp>
+
+#include <filesystem>
+#include <fstream>
+#include <random>
+
+#include "kdl_peer.hpp"
+#include "process_helpers.hpp"
+#include "symbolic_dynamics.hpp"
+#include "urdf_kdl_tree.hpp"
+
+namespace fs = std::filesystem;
+using namespace tripodyn::test;
+
+namespace {
+
+struct RandomStates {
+  std::mt19937_64 rng{2024};
+  Eigen::VectorXd uniform(int n, double a, double b) {
+    Eigen::VectorXd v(n);
+    for (int i = 0; i < n; ++i) v[i] = std::uniform_real_distribution<double>(a, b)(rng);
+    return v;
+  }
+};
+
+Run gen(const std::vector<std::string>& args, const fs::path& scratch) {
+  std::vector<std::string> all = {TRIPODYN_GEN_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  return run(all, scratch);
+}
+
+void spit(const fs::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  REQUIRE(out);
+  out << text;
+}
+
+void round_trip(const std::string& model, int states) {
+  TempDir dir("tripodyn-urdf");
+  const fs::path urdf = dir.path / (model + ".urdf"), back = dir.path / (model + "_back.yaml");
+  const Run to = gen({"--to-urdf", "models/" + model + ".yaml", "-o", urdf.string()}, dir.path);
+  INFO(to.err);
+  REQUIRE(to.status == 0);
+  const Run from = gen({"--from-urdf", urdf.string(), "-o", back.string()}, dir.path);
+  INFO(from.err);
+  REQUIRE(from.status == 0);
+  INFO(slurp(back));
+
+  const SymbolicDynamics original("models/" + model + ".yaml"), imported(back.string());
+  REQUIRE(imported.nq() == original.nq());
+  RandomStates s;
+  for (int k = 0; k < states; ++k) {
+    const Eigen::VectorXd q = s.uniform(original.nq(), -1.2, 1.2), qd = s.uniform(original.nq(), -1, 1);
+    const auto a = original.inputs(q, qd), b = imported.inputs(q, qd);
+    CHECK(rel_err(imported.D(b), original.D(a)) < 1e-12);
+    CHECK(rel_err(imported.Cqd(b), original.Cqd(a)) < 1e-12);
+    CHECK(rel_err(imported.g(b), original.g(a)) < 1e-12);
+  }
+}
+
+}  // namespace
+
+TEST_CASE("round trip YAML -> URDF -> YAML: leg3 (revolute, D-H rows)", "[urdf]") { round_trip("leg3", 20); }
+TEST_CASE("round trip YAML -> URDF -> YAML: pendulum2 (prismatic)", "[urdf]") { round_trip("pendulum2", 20); }
+TEST_CASE("round trip YAML -> URDF -> YAML: semisimple (locked joints)", "[urdf]") { round_trip("semisimple", 5); }
+TEST_CASE("round trip YAML -> URDF -> YAML: tripod15 (floating base)", "[urdf]") { round_trip("tripod15", 2); }
+
+TEST_CASE("a URDF with slanted axes, full origins and rotated inertias: import equals KDL", "[urdf][kdl]") {
+  TempDir dir("tripodyn-urdf");
+  const fs::path yaml = dir.path / "odd_arm.yaml";
+  const Run from = gen({"--from-urdf", "tests/urdf/odd_arm.urdf", "-o", yaml.string()}, dir.path);
+  INFO(from.err);
+  REQUIRE(from.status == 0);
+  const SymbolicDynamics imported(yaml.string());
+  REQUIRE(imported.nq() == 4);
+  UrdfKdlTree kdl("tests/urdf/odd_arm.urdf", {"shoulder", "extend", "elbow", "wrist"}, false);
+  REQUIRE(kdl.movable == 4);
+  tripodyn::kdl_peer::TreePeer peer(tripodyn::kdl_peer::TreeModel{kdl.tree, {}, {}}, tripodyn::kdl_peer::Params{});
+  RandomStates s;
+  for (int k = 0; k < 20; ++k) {
+    const Eigen::VectorXd q = s.uniform(4, -1.2, 1.2), qd = s.uniform(4, -1, 1);
+    const auto v = imported.inputs(q, qd);
+    CHECK(rel_err(imported.D(v), peer.mass_matrix(q)) < 1e-12);
+    CHECK(rel_err(imported.Cqd(v), peer.coriolis_vector(q, qd)) < 1e-12);
+    CHECK(rel_err(imported.g(v), peer.gravity(q)) < 1e-12);
+  }
+}
+
+TEST_CASE("URDF import: what tripodyn cannot express is an error at its line", "[urdf][errors]") {
+  TempDir dir("tripodyn-urdf");
+  const std::string head = "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\"/>\n"
+                           "  <link name=\"b\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n"
+                           "  <link name=\"c\"><inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial></link>\n";
+  const std::string j1 = "  <joint name=\"j1\" type=\"continuous\"><parent link=\"a\"/><child link=\"b\"/></joint>\n";
+  struct Case {
+    std::string name, body, expected;
+  };
+  const std::vector<Case> cases = {
+      {"mimic", j1 + "  <joint name=\"j2\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/>\n    <mimic joint=\"j1\"/></joint>\n",
+       "mimic.urdf:8:5: error: joint 'j2': mimic joints are not supported (a model coordinate drives one joint here; write "
+       "the coupled joints as steps of one frame in the model file)\n"},
+      {"planar", j1 + "  <joint name=\"j2\" type=\"planar\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/></joint>\n",
+       "planar.urdf:7:3: error: joint 'j2': planar joints are not supported (use two prismatic joints and a revolute one)\n"},
+      {"floating", j1 + "  <joint name=\"j2\" type=\"floating\"><parent link=\"b\"/><child link=\"c\"/></joint>\n",
+       "floating.urdf:7:3: error: joint 'j2': floating joints are not supported (for a floating root link, use --floating-base)\n"},
+      {"loop", j1 + "  <joint name=\"j2\" type=\"continuous\"><parent link=\"a\"/><child link=\"c\"/></joint>\n" +
+                   "  <joint name=\"j3\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/></joint>\n",
+       "loop.urdf:8:3: error: joint 'j3': link 'c' is already the child of joint 'j2' (line 7): kinematic loops are not supported\n"},
+  };
+  for (const auto& c : cases) {
+    INFO(c.name);
+    const fs::path urdf = dir.path / (c.name + ".urdf"), out = dir.path / (c.name + ".yaml");
+    spit(urdf, head + c.body + "</robot>\n");
+    const Run r = gen({"--from-urdf", urdf.string(), "-o", out.string()}, dir.path);
+    CHECK(r.status == 2);
+    CHECK(r.err == dir.path.string() + "/" + c.expected);
+    CHECK_FALSE(fs::exists(out));
+  }
+}
+
+TEST_CASE("URDF export: a coordinate driving two steps (tripod12) is an error", "[urdf][errors]") {
+  TempDir dir("tripodyn-urdf");
+  const fs::path out = dir.path / "tripod12.urdf";
+  const Run r = gen({"--to-urdf", "models/tripod12.yaml", "-o", out.string()}, dir.path);
+  CHECK(r.status == 2);
+  CHECK(r.err.find("models/tripod12.yaml:") == 0);
+  CHECK(r.err.find("drives more than one step; URDF has one joint per coordinate") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+}
