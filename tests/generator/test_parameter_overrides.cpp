@@ -64,8 +64,10 @@ TEST_CASE("--set on baked parameters equals editing the model file", "[overrides
 
   const std::string set_source = slurp(dir.path / "set" / "tripod15.cpp");
   CHECK(set_source == slurp(dir.path / "edit" / "tripod15.cpp"));
-  CHECK(set_source != slurp("generated/tripod15.cpp"));  // the overrides did change the physics
   const std::string set_header = slurp(dir.path / "set" / "tripod15.hpp");
+  // the overrides did change the physics: baked values are constexpr members of the header
+  CHECK(set_header.find("static constexpr double d2 = 0.2;") != std::string::npos);
+  CHECK(set_header.find("static constexpr double M = 3.0;") != std::string::npos);
   CHECK(without_line(set_header, "// Overridden at generation time (tripodyn-gen --set): d2=0.2 M=3") ==
         slurp(dir.path / "edit" / "tripod15.hpp"));
 }

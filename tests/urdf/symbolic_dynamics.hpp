@@ -41,8 +41,8 @@ struct SymbolicDynamics {
         m[in.c[static_cast<std::size_t>(t)]] = std::cos(q[k]);
       }
     }
-    for (const auto& p : model.spec.parameters)
-      if (p.runtime) m[p.symbol] = GiNaC::evalf(p.value);
+    for (const auto& p : model.spec.parameters)  // baked ones too: they stay named symbols in the derivation
+      m[p.symbol] = GiNaC::evalf(p.value);
     return m;
   }
   Eigen::VectorXd evaluate(const std::string& function, const GiNaC::exmap& values) const {
