@@ -12,7 +12,18 @@
 
 namespace tripodyn::gen {
 
+namespace {
+/// False (with the reason on stderr) if `path` cannot be written as the output file.
+bool writable(const std::string& path) {
+  const std::string why = output_file_problem(path);
+  if (why.empty()) return true;
+  std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
+  return false;
+}
+}  // namespace
+
 int from_urdf_command(const std::string& urdf, const std::string& out_file, bool floating_base) {
+  if (!writable(out_file)) return 2;
   UrdfImportOptions options;
   options.floating_base = floating_base;
   const UrdfImportResult imported = import_urdf_file(urdf, options);
@@ -35,6 +46,7 @@ int from_urdf_command(const std::string& urdf, const std::string& out_file, bool
 }
 
 int to_urdf_command(const std::string& model, const std::vector<ParameterOverride>& overrides, const std::string& out_file) {
+  if (!writable(out_file)) return 2;
   const ParseResult parsed = parse_model_file(model, "", overrides);
   for (const auto& d : parsed.diagnostics) std::cerr << d.format() << "\n";
   if (!parsed.model) return 2;

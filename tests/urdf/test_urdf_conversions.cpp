@@ -141,3 +141,24 @@ TEST_CASE("URDF export: a coordinate driving two steps (tripod12) is an error", 
   CHECK(r.err.find("drives more than one step; URDF has one joint per coordinate") != std::string::npos);
   CHECK_FALSE(fs::exists(out));
 }
+
+TEST_CASE("URDF import: broken XML and an unusable output are errors, nothing written", "[urdf][errors]") {
+  TempDir dir("tripodyn-urdf");
+  const fs::path urdf = dir.path / "broken.urdf", out = dir.path / "broken.yaml";
+  spit(urdf, "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"a\">\n</robot>\n");
+  const Run r = gen({"--from-urdf", urdf.string(), "-o", out.string()}, dir.path);
+  CHECK(r.status == 2);
+  CHECK(r.err.find(urdf.string() + ":") == 0);
+  CHECK(r.err.find(": error: XML: ") != std::string::npos);
+  CHECK_FALSE(fs::exists(out));
+
+  // -o names a folder: refused before anything is converted
+  fs::create_directories(dir.path / "a_folder");
+  const Run folder = gen({"--from-urdf", "tests/urdf/odd_arm.urdf", "-o", (dir.path / "a_folder").string()}, dir.path);
+  CHECK(folder.status == 2);
+  CHECK(folder.err.find("is not a regular file") != std::string::npos);
+  const Run to = gen({"--to-urdf", "models/leg3.yaml", "-o", (dir.path / "a_folder").string()}, dir.path);
+  CHECK(to.status == 2);
+  CHECK(to.err.find("is not a regular file") != std::string::npos);
+  CHECK(fs::is_empty(dir.path / "a_folder"));
+}
