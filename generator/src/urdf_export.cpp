@@ -9,6 +9,7 @@
 #include <array>
 #include <cmath>
 #include <map>
+#include <set>
 #include <sstream>
 
 namespace tripodyn::gen {
@@ -64,6 +65,14 @@ double value(const GiNaC::ex& e, const GiNaC::exmap& defaults) {
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 
+/// Text inside <!-- -->: no "--", no control character.
+std::string xml_comment_safe(std::string text) {
+  for (auto& c : text)
+    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+  for (std::size_t at; (at = text.find("--")) != std::string::npos;) text.replace(at, 2, "-_");
+  return text;
+}
+
 struct Joint {
   int coordinate = -1;  ///< -1: fixed
   std::string text;
@@ -80,6 +89,17 @@ UrdfExportResult export_urdf(const ModelSpec& spec) {
   std::map<std::string, std::vector<const Body*>> bodies_of;
   for (const auto& b : spec.bodies) bodies_of[b.frame].push_back(&b);
 
+  // Links and joints this file adds get names of their own: "<frame>_<what>",
+  // with _2, _3, ... after it if the model uses that name already (a double
+  // _ would not read back: the format reserves it).
+  std::set<std::string> taken = {"world"};
+  for (const auto& f : spec.frames) taken.insert(f.name);
+  for (const auto& c : spec.coordinates) taken.insert(c.name);
+  auto fresh = [&](const std::string& base) {
+    std::string name = base;
+    for (int k = 2; !taken.insert(name).second; ++k) name = base + "_" + std::to_string(k);
+    return name;
+  };
   auto fixed_joint = [&](const std::string& name, const std::string& parent, const std::string& child, const Transform& T) {
     joints.push_back({-1, fmt::format("  <joint name=\"{}\" type=\"fixed\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    {}\n  </joint>\n",
                                       name, parent, child, origin(T))});
@@ -107,7 +127,7 @@ UrdfExportResult export_urdf(const ModelSpec& spec) {
                                       "(a mimic joint), which --to-urdf does not write"});
         continue;
       }
-      const std::string child = s + 1 == f.steps.size() ? f.name : f.name + "__" + name;
+      const std::string child = s + 1 == f.steps.size() ? f.name : fresh(f.name + "_" + name);
       if (child != f.name) links.push_back(child);
       std::array<double, 3> axis{0, 0, 0};
       axis[static_cast<std::size_t>(step.axis)] = sign;
@@ -121,7 +141,7 @@ UrdfExportResult export_urdf(const ModelSpec& spec) {
       parent = child;
       T = Transform{};
     }
-    if (parent != f.name) fixed_joint(f.name + "__fixed", parent, f.name, T);
+    if (parent != f.name) fixed_joint(fresh(f.name + "_fixed"), parent, f.name, T);
     links.push_back(f.name);
   }
   if (!result.diagnostics.empty()) return result;
@@ -142,18 +162,18 @@ UrdfExportResult export_urdf(const ModelSpec& spec) {
       continue;
     }
     for (const Body* b : list) {
-      const std::string link = frame + "__" + b->name;
+      const std::string link = fresh(frame + "_" + b->name);
       links.push_back(link);
       inertial_of[link] = inertial(*b);
-      fixed_joint(link + "__fixed", frame, link, Transform{});
+      fixed_joint(fresh(link + "_fixed"), frame, link, Transform{});
     }
   }
   for (const auto& c : spec.contacts) {
-    const std::string link = c.frame + "__contact_" + c.name;
+    const std::string link = fresh(c.frame + "_contact_" + c.name);
     links.push_back(link);
     Transform T;
     for (int i = 0; i < 3; ++i) T.p[static_cast<std::size_t>(i)] = value(c.point[static_cast<std::size_t>(i)], defaults);
-    fixed_joint(link + "__fixed", c.frame, link, T);
+    fixed_joint(fresh(link + "_fixed"), c.frame, link, T);
   }
 
   // movable joints in the order of q (an import gives the same coordinates back), then the fixed ones
@@ -166,7 +186,7 @@ UrdfExportResult export_urdf(const ModelSpec& spec) {
   out << "<?xml version=\"1.0\"?>\n"
       << fmt::format("<!-- Written by tripodyn-gen (to URDF) from {} (model {}): every parameter at its default value.\n"
                      "     Gravity in the model: [{}, {}, {}] (URDF does not hold it). -->\n",
-                     spec.file, spec.name, num(g[0]), num(g[1]), num(g[2]))
+                     xml_comment_safe(spec.file), spec.name, num(g[0]), num(g[1]), num(g[2]))
       << "<robot name=\"" << spec.name << "\">\n";
   for (const auto& l : links) {
     const auto in = inertial_of.find(l);

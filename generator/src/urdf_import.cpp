@@ -4,6 +4,8 @@
 
 #include "tripodyn/gen/urdf_import.hpp"
 
+#include "model_reader.hpp"  // the format's name rules
+
 #include <fmt/format.h>
 #include <tinyxml.h>
 #include <urdf_parser/urdf_parser.h>
@@ -26,12 +28,23 @@ std::string num(double v) {
   return fmt::format("{}", v);
 }
 
-/// A URDF name as a model-file name: letters, digits and _, not starting with a digit.
+/// A URDF name as a model-file name (docs/model-format.md, "Names"): other
+/// characters than letters, digits and _ become _, runs of _ one _, no _ in
+/// front, "n" before a digit, at most the longest name; a name the format
+/// reserves (a C++ keyword, a function of expressions, ...) gets a _ after it.
 std::string identifier(const std::string& name) {
   std::string id;
-  for (char c : name) id += (std::isalnum(static_cast<unsigned char>(c)) || c == '_') ? c : '_';
-  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) id = "_" + id;
-  return id;
+  for (char c : name) {
+    const char d = std::isalnum(static_cast<unsigned char>(c)) ? c : '_';
+    if (d == '_' && (id.empty() || id.back() == '_')) continue;
+    id += d;
+  }
+  if (id.empty() || std::isdigit(static_cast<unsigned char>(id[0]))) id = "n" + id;
+  if (id.size() > detail::kMaxNameLength - 1) id.resize(detail::kMaxNameLength - 1);
+  while (id.size() > 1 && id.back() == '_') id.pop_back();
+  const bool reserved = !detail::name_problem(id).empty() || detail::ginac_constants().count(id) ||
+                        detail::expression_functions().count(id) || id == "pi";
+  return reserved ? id + "_" : id;
 }
 
 Mat3 rotation(const urdf::Rotation& r) {

@@ -162,3 +162,24 @@ TEST_CASE("URDF import: broken XML and an unusable output are errors, nothing wr
   CHECK(to.err.find("is not a regular file") != std::string::npos);
   CHECK(fs::is_empty(dir.path / "a_folder"));
 }
+
+TEST_CASE("URDF import: any URDF name becomes a valid model name", "[urdf]") {
+  TempDir dir("tripodyn-urdf");
+  const std::string inertial = "<inertial><mass value=\"1\"/><inertia ixx=\"1\" ixy=\"0\" ixz=\"0\" iyy=\"1\" iyz=\"0\" izz=\"1\"/></inertial>";
+  const fs::path urdf = dir.path / "names.urdf", out = dir.path / "names.yaml";
+  spit(urdf, "<?xml version=\"1.0\"?>\n<robot name=\"my robot\">\n  <link name=\"base\"/>\n"
+             "  <link name=\"int\">" + inertial + "</link>\n  <link name=\"__upper--arm\">" + inertial + "</link>\n"
+             "  <link name=\"2nd\">" + inertial + "</link>\n"
+             "  <joint name=\"sin\" type=\"continuous\"><parent link=\"base\"/><child link=\"int\"/></joint>\n"
+             "  <joint name=\"for\" type=\"continuous\"><parent link=\"int\"/><child link=\"__upper--arm\"/><axis xyz=\"0 1 0\"/></joint>\n"
+             "  <joint name=\"j 3\" type=\"continuous\"><parent link=\"__upper--arm\"/><child link=\"2nd\"/><axis xyz=\"1 0 0\"/></joint>\n"
+             "</robot>\n");
+  const Run r = gen({"--from-urdf", urdf.string(), "-o", out.string()}, dir.path);
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const std::string yaml = slurp(out);
+  INFO(yaml);
+  CHECK(yaml.find("model: my_robot\n") != std::string::npos);
+  for (const char* name : {"{name: int_,", "{name: upper_arm,", "{name: n2nd,", "- sin_:", "- for_:", "- j_3:"})
+    CHECK(yaml.find(name) != std::string::npos);
+}

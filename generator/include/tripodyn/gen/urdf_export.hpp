@@ -8,11 +8,11 @@
 /// joint named after the coordinate (continuous for a rotation, prismatic for
 /// a translation), whose origin holds the constant steps before it; a frame
 /// with several coordinate steps (a floating base) gets massless links in
-/// between ("<frame>__<coordinate>"). Movable joints are written in the
+/// between ("<frame>_<coordinate>"). Movable joints are written in the
 /// order of q, so that importing the file again gives the same coordinates.
-/// A body becomes its frame's <inertial> (or a link "<frame>__<body>" of its
+/// A body becomes its frame's <inertial> (or a link "<frame>_<body>" of its
 /// own when a frame has several); a contact a massless link
-/// "<frame>__contact_<name>". A coordinate driving more than one step (a
+/// "<frame>_contact_<name>". A coordinate driving more than one step (a
 /// mimic joint in URDF terms) is an error.
 
 #include <optional>
