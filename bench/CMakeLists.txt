@@ -1,8 +1,8 @@
 # Benchmarks (Google Benchmark): emitted code vs Orocos KDL vs GiNaC
 # substitution, in one run. Not tests: run bench/run-benchmarks.sh.
-add_executable(tripodyn_bench bench_main.cpp bench_report.cpp bench_models.cpp bench_ginac.cpp)
+add_executable(tripodyn_bench bench_main.cpp bench_report.cpp bench_models.cpp bench_ginac.cpp bench_controller.cpp)
 target_link_libraries(tripodyn_bench PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_kdl_peer tripodyn_gen_lib
-  tripodyn_model_leg3 tripodyn_model_tripod15 tripodyn_model_tripod12 fmt::fmt)
+  tripodyn_model_leg3 tripodyn_model_tripod15 tripodyn_model_tripod12 fmt::fmt example_controllers)
 target_compile_definitions(tripodyn_bench PRIVATE TRIPODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 add_executable(instruction_counts instruction_counts.cpp)
 target_link_libraries(instruction_counts PRIVATE tripodyn_runtime tripodyn_model_leg3 tripodyn_model_tripod15

@@ -18,3 +18,26 @@ tripodyn_add_model(arm2_dynamics MODEL ${CMAKE_CURRENT_SOURCE_DIR}/arm2/arm2.yam
 add_executable(example_arm2 arm2/main.cpp)
 target_link_libraries(example_arm2 PRIVATE arm2_dynamics tripodyn::runtime)
 
+
+# controller: computed-torque swing control of leg3, gravity compensation of
+# tripod15 on three feet. Inside tripodyn's build the bundled models'
+# libraries exist already; against the installed package they are
+# generated from its model files.
+if(TARGET tripodyn_model_leg3 AND TARGET tripodyn_model_tripod15)
+  set(leg3_dynamics tripodyn_model_leg3)
+  set(tripod15_dynamics tripodyn_model_tripod15)
+else()
+  tripodyn_add_model(leg3_dynamics MODEL ${TRIPODYN_MODEL_DIR}/leg3.yaml)
+  tripodyn_add_model(tripod15_dynamics MODEL ${TRIPODYN_MODEL_DIR}/tripod15.yaml)
+  set(leg3_dynamics leg3_dynamics)
+  set(tripod15_dynamics tripod15_dynamics)
+endif()
+add_library(example_swing_leg_controller INTERFACE)
+target_include_directories(example_swing_leg_controller INTERFACE ${CMAKE_CURRENT_SOURCE_DIR}/controller)
+target_link_libraries(example_swing_leg_controller INTERFACE ${leg3_dynamics} tripodyn::runtime)
+add_library(example_controllers INTERFACE)
+target_link_libraries(example_controllers INTERFACE example_swing_leg_controller ${tripod15_dynamics})
+add_executable(example_swing_leg controller/swing_leg_main.cpp)
+target_link_libraries(example_swing_leg PRIVATE example_swing_leg_controller)
+add_executable(example_tripod_gravity controller/tripod_gravity_main.cpp)
+target_link_libraries(example_tripod_gravity PRIVATE example_controllers)

@@ -11,8 +11,10 @@
 #  3. "regenerate" changes a parameter of arm2.yaml and rebuilds: the log
 #     must show arm2 regenerated and recompiled and the other model (leg3)
 #     not, and the program's output must change;
-#  4. examples/ builds as a project of its own against the package;
-#  5. "ci-diff" and "urdf" run in a folder that looks like the repository.
+#  4. examples/ configures as a project of its own against the package;
+#     arm2 and the swing-leg controller build and run;
+#  5. "ci-diff", "controller" and "urdf" run in a folder that looks like the
+#     repository.
 set -euo pipefail
 src=$1 build_dir=$2 generator=$3 cxx=$4
 snippet() { "$src/tests/package/readme_snippet.sh" "$src/README.md" "$1"; }
@@ -67,13 +69,21 @@ echo "after:  $after"
 cp -r "$src/examples" "$work/examples"
 cmake -S "$work/examples" -B "$work/examples-build" -DCMAKE_BUILD_TYPE=Release -DCMAKE_PREFIX_PATH="$prefix" \
   > "$work/examples-configure.log" || { cat "$work/examples-configure.log"; fail "configure examples/"; }
-cmake --build "$work/examples-build" > "$work/examples-build.log" 2>&1 || { cat "$work/examples-build.log"; fail "build examples/"; }
-"$work/examples-build/example_arm2" > /dev/null || fail "example_arm2"
+# (tripod15's gravity compensation is built and tested in tripodyn's own
+# build; here it would add a minute of compiling for CI's 2 cores)
+cmake --build "$work/examples-build" --target example_arm2 example_swing_leg > "$work/examples-build.log" 2>&1 ||
+  { cat "$work/examples-build.log"; fail "build examples/"; }
+for program in example_arm2 example_swing_leg; do
+  "$work/examples-build/$program" > /dev/null || fail "$program (examples/ against the package)"
+done
 
 # 5. the repository snippets, with the installed programs on PATH
 cd "$work/repo"
 snippet ci-diff > ci-diff.sh
 bash -e ci-diff.sh || fail "ci-diff snippet"
+snippet controller > controller.sh
+bash -e controller.sh > "$work/controller.log" || fail "controller snippet"
+grep -q "max foot error" "$work/controller.log" || fail "the swing-leg example prints no tracking error"
 snippet urdf > urdf.sh
 PATH="$prefix/bin:$PATH" bash -e urdf.sh || fail "urdf snippet"
 [ -s prototype.yaml ] && [ -s generated-prototype/prototype.hpp ] && [ -s leg3.urdf ] || fail "urdf snippet outputs"
