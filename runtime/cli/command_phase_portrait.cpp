@@ -128,7 +128,13 @@ class PhasePortraitCommand final : public Command {
       typename M::Params p{};
       for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
       PhaseReport<M> report(p, passive, req);  // checks everything before anything is written
-      const nlohmann::ordered_json r = report.run();
+      nlohmann::ordered_json r;
+      try {
+        r = report.run();
+      } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
+        std::cerr << "tripodyn phase-portrait: error: " << e.what() << "\n";
+        return exit_runtime;
+      }
       print_text(r);
       if (json_) std::cout << r.dump() << "\n";
       return exit_ok;

@@ -130,7 +130,13 @@ class PushCommand final : public Command {
       }
       typename M::Params p{};
       for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
-      const nlohmann::ordered_json r = run_push<M>(p, passive, req);
+      nlohmann::ordered_json r;
+      try {
+        r = run_push<M>(p, passive, req);
+      } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
+        std::cerr << "tripodyn push: error: " << e.what() << "\n";
+        return exit_runtime;
+      }
       print_text(r);
       if (json_) std::cout << r.dump() << "\n";
       return exit_ok;

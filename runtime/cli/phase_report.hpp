@@ -158,6 +158,11 @@ class PhaseReport {
       if (!constraint_->contains(st[0]))
         throw UsageError(fmt::format("--start: s = {} is outside the constraint's domain [{}, {}] of {}", st[0],
                                      constraint_->lower(), constraint_->upper(), passive_name()));
+    if (alpha_vanishes(ReducedDynamics<M>(p_, *constraint_), lo_, hi_))
+      throw UsageError(fmt::format(
+          "the reduced inertia alpha({0}) = (D Phi')_{0} is zero on the whole range [{1:.6g}, {2:.6g}]: at these "
+          "values of the actuated coordinates ({3}) the mass matrix is singular in {0}; give other --frozen values",
+          passive_name(), lo_, hi_, actuated_values()));
     if (req_.out_dir && req_.prefix.empty()) req_.prefix = std::string(M::name) + "_phase";
   }
 
@@ -226,6 +231,13 @@ class PhaseReport {
  private:
   static nlohmann::ordered_json json_number(double x) {
     return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json();
+  }
+  std::string actuated_values() const {
+    std::string s;
+    for (int i = 0; i < M::nq; ++i)
+      if (i != passive_)
+        s += fmt::format("{}{} = {:g}", s.empty() ? "" : ", ", M::coordinate_names[static_cast<std::size_t>(i)], q_[i]);
+    return s;
   }
   std::string actuated_names() const {
     std::string s;

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "cli_common.hpp"
 #include "plot_output.hpp"
 #include "tripodyn/analysis/push.hpp"
 
@@ -38,6 +39,10 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
   for (int i = 0, j = 0; i < M::nq; ++i)
     if (i != passive) q[i] = req.frozen[static_cast<std::size_t>(j++)];
   const ReducedDynamics<M> rd(params, VirtualConstraint<M>::frozen(passive, q));
+  if (alpha_vanishes(rd, req.s0, req.s0))
+    throw UsageError(fmt::format("push: at the frozen values the mass matrix is singular in {} (alpha = 0); give "
+                                 "other values of the actuated coordinates",
+                                 M::coordinate_names[static_cast<std::size_t>(passive)]));
   std::string frozen_text;
   for (int i = 0; i < M::nq; ++i)
     if (i != passive) frozen_text += fmt::format("{}{} = {:g}", frozen_text.empty() ? "" : ", ", M::coordinate_names[static_cast<std::size_t>(i)], q[i]);

@@ -171,6 +171,9 @@ TEST_CASE("analysis commands: bad input is exit 2 with nothing written", "[analy
       {{"push", "leg3", "--phi0", "0.7", "--out-dir", dir}, "has no passive coordinate"},
       {{"push", "pendulum2", "--d", "0.9", "--phi0", "0.7", "--steps", "1.5", "--out-dir", dir}, "--steps"},
       {{"reproduce", "--out", dir, "--only", "9.99"}, "no figure '9.99'"},
+      // pendulum2's posture has the rod length 0: no inertia in phi1
+      {{"phase-portrait", "pendulum2", "--out-dir", dir}, "mass matrix is singular in phi1"},
+      {{"push", "pendulum2", "--d", "0", "--phi0", "0.7", "--critical", "--out-dir", dir}, "mass matrix is singular in phi1"},
   };
   for (const auto& c : cases) {
     const auto r = run_tripodyn(c.args);

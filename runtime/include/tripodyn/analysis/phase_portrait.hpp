@@ -36,11 +36,20 @@
 #include <complex>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
 #include <vector>
 
 #include "tripodyn/analysis/reduced_dynamics.hpp"
 
 namespace tripodyn::analysis {
+
+/// An analysis that could not produce its result (a search without a
+/// bracket, an integration that stopped early): a runtime failure of the
+/// inputs' physics, not a bug.
+class AnalysisFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
 
 /// α, β, γ at n uniformly spaced s in [lower, upper].
 struct CoefficientTable {
@@ -64,6 +73,20 @@ CoefficientTable tabulate(const ReducedDynamics<M>& rd, double lower, double upp
     t.gamma[i] = c.gamma;
   }
   return t;
+}
+
+/// Whether α(s) vanishes at every one of n points of [lower, upper] (|α| at
+/// most 1e-12 of the largest |D_ij| there): the reduced equation has no
+/// inertia, e.g. a frozen posture at which D is singular in s (pendulum2
+/// with the rod length frozen at 0).
+template <GeneratedModel M>
+bool alpha_vanishes(const ReducedDynamics<M>& rd, double lower, double upper, int n = 21) {
+  for (int i = 0; i < n; ++i) {
+    const double s = n == 1 ? lower : lower + (upper - lower) * i / (n - 1);
+    const double alpha = rd.coefficients(s).alpha;  // leaves D(Φ(s)) in rd.data()
+    if (!(std::fabs(alpha) <= 1e-12 * std::max(1.0, rd.data().D.cwiseAbs().maxCoeff()))) return false;
+  }
+  return true;
 }
 
 /// s̈ on the grid table.s × sd: sdd[i * sd.size() + j] at (s_i, ṡ_j).

@@ -158,7 +158,7 @@ class PushedPendulum {
   /// State (s, ṡ) at the end of the push, dopri5.
   std::array<double, 2> state_after_push(double f) const {
     const Trajectory a = accurate(f, setup_.duration, setup_.duration);
-    if (a.stop != TrajectoryStop::end_time) throw std::runtime_error(std::string("push: ") + to_string(a.stop));
+    if (a.stop != TrajectoryStop::end_time) throw AnalysisFailure(std::string("push: ") + to_string(a.stop));
     return {a.samples.back().s, a.samples.back().sd};
   }
 
@@ -173,14 +173,14 @@ class PushedPendulum {
     CriticalPush c;
     double lo = 0.0, hi = f_guess;
     double m_lo = margin(lo), m_hi = margin(hi);
-    if (!(m_lo < 0)) throw std::runtime_error("push: the pendulum does not fall back without a push (margin(0) >= 0)");
+    if (!(m_lo < 0)) throw AnalysisFailure("push: the pendulum does not fall back without a push (margin(0) >= 0)");
     for (int i = 0; i < 60 && !(m_hi > 0); ++i) {
       lo = hi;
       m_lo = m_hi;
       hi *= 2.0;
       m_hi = margin(hi);
     }
-    if (!(m_hi > 0)) throw std::runtime_error("push: no force up to 2^60 N tips the pendulum over");
+    if (!(m_hi > 0)) throw AnalysisFailure("push: no force up to 2^60 N tips the pendulum over");
     c.initial_lo = lo;
     c.initial_hi = hi;
     std::uintmax_t it = 100;
@@ -199,12 +199,12 @@ class PushedPendulum {
   CriticalPush critical_euler(double f_guess = 1.0, double tolerance = 1e-9) const {
     CriticalPush c;
     double lo = 0.0, hi = f_guess;
-    if (euler(lo, false).crosses) throw std::runtime_error("push: the Euler iterate crosses without a push");
+    if (euler(lo, false).crosses) throw AnalysisFailure("push: the Euler iterate crosses without a push");
     for (int i = 0; i < 60 && !euler(hi, false).crosses; ++i) {
       lo = hi;
       hi *= 2.0;
     }
-    if (!euler(hi, false).crosses) throw std::runtime_error("push: no force up to 2^60 N makes the Euler iterate cross");
+    if (!euler(hi, false).crosses) throw AnalysisFailure("push: no force up to 2^60 N makes the Euler iterate cross");
     c.initial_lo = lo;
     c.initial_hi = hi;
     while (hi - lo > tolerance) {
