@@ -144,7 +144,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
 }
 
 // Emitted<M>::all order: mass_matrix, coriolis_vector, gravity, nonlinear_effects,
-// inverse_dynamics, mass_matrix_and_nonlinear_effects, inverse_dynamics_derivatives, gravity_derivative
+// inverse_dynamics, inverse_dynamics_derivatives, gravity_derivative
 #define TRIPODYN_BENCH_EMITTED(M, label, F, quantity)                                 \
   BENCHMARK(emitted<models::M, F, false>)->Name(label "/" quantity "/emitted");        \
   BENCHMARK(emitted<models::M, F, true>)->Name(label "/" quantity "+trig/emitted");
@@ -156,9 +156,8 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 2, "gravity")                                                      \
   TRIPODYN_BENCH_EMITTED(M, label, 3, "nonlinear_effects")                                            \
   TRIPODYN_BENCH_EMITTED(M, label, 4, "inverse_dynamics")                                             \
-  TRIPODYN_BENCH_EMITTED(M, label, 5, "mass_matrix_and_nonlinear_effects")                            \
-  TRIPODYN_BENCH_EMITTED(M, label, 6, "inverse_dynamics_derivatives")                                 \
-  TRIPODYN_BENCH_EMITTED(M, label, 7, "gravity_derivative")                                           \
+  TRIPODYN_BENCH_EMITTED(M, label, 5, "inverse_dynamics_derivatives")                                 \
+  TRIPODYN_BENCH_EMITTED(M, label, 6, "gravity_derivative")                                           \
   BENCHMARK(linearized_forward_dynamics<models::M>)->Name(label "/linearized_forward_dynamics+trig/emitted"); \
   BENCHMARK(forward_dynamics<models::M>)->Name(label "/forward_dynamics+trig/emitted");                \
   BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians+trig/emitted");              \

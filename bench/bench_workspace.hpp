@@ -62,9 +62,6 @@ struct Emitted {
   static void inverse_dynamics(W& w, const Trig& t) {
     M::inverse_dynamics(t, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out);
   }
-  static void mass_matrix_and_nonlinear_effects(W& w, const Trig& t) {
-    M::mass_matrix_and_nonlinear_effects(t, w.q.data(), w.qd.data(), w.params, w.out, w.out + M::nq * M::nq);
-  }
   static void inverse_dynamics_derivatives(W& w, const Trig& t) {
     M::inverse_dynamics_derivatives(t, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out, w.out + M::nq * M::nq);
   }
@@ -79,7 +76,6 @@ struct Emitted {
                                   {"gravity", gravity},
                                   {"nonlinear_effects", nonlinear_effects},
                                   {"inverse_dynamics", inverse_dynamics},
-                                  {"mass_matrix_and_nonlinear_effects", mass_matrix_and_nonlinear_effects},
                                   {"inverse_dynamics_derivatives", inverse_dynamics_derivatives},
                                   {"gravity_derivative", gravity_derivative}};
 };

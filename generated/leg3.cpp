@@ -394,59 +394,6 @@ void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   tau[2] = shank_rz_n_z;
 }
 
-// D(q) and h = C qd + g together, sharing their kinematics
-// 62 add, 115 mul, 0 div, 0 sin/cos, 0 sqrt
-void leg3::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  const double x0 = k.c3 - k.c1 * t.c[2];
-  const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
-  const double x2 = t.c[2] * t.c[2];
-  const double x3 = t.s[2] * t.s[2];
-  const double x4 = x0 * k.c13;
-  const double x5 = (t.s[1] * x1 + (((x2 * k.c9 + x3 * k.I3_axial) + k.c11) + k.c12 - x4) * t.c[1]) * t.c[1] + t.s[1] * (t.s[1] * ((x3 * k.c9 + x2 * k.I3_axial) + k.I2_axial) + x1 * t.c[1]);
-  const double x6 = k.c8 * t.c[2] + k.c9;
-  const double x7 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
-  // shank_rz (q3, knee)
-  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + x7 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0];
-  const double shank_rz_w_z = qd[2] + qd[1];
-  const double x8 = shank_rz_w_z * x7;
-  // thigh_rz (q2, hip pitch)
-  const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
-  const double x9 = k.d3 * shank_rz_dw_y + k.d3 * x8 + thigh_rz_dw_y * k.c13;
-  // shank
-  const double shank_f_z = k.c1 * x8 + k.c1 * shank_rz_dw_y - x9 * k.m3;
-  const double x10 = k.d3 * shank_f_z + (x9 * k.c1 - k.c18 * shank_rz_dw_y - k.c19 * x8);
-  const double x11 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
-  // shank_rz (q3, knee)
-  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - x11 * qd[2] - t.c[2] * qd[1] * t.c[1] * qd[0];
-  const double x12 = thigh_rz_dw_y * k.c21 - shank_f_z;
-  // hip
-  const double hip_n_y = t.s[1] * (t.s[2] * x10 + shank_rz_dw_x * t.c[2] * k.I3_axial - qd[1] * t.c[1] * qd[0] * k.I2_axial) + (x12 * k.d2 - (thigh_rz_dw_y * k.c20 + t.c[2] * x10 - shank_rz_dw_x * t.s[2] * k.I3_axial)) * t.c[1];
-  const double x13 = x7 * x11;
-  const double x14 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1) + qd[1] * qd[1] * k.d2;
-  const double x15 = t.s[1] * t.c[1] * qd[0] * qd[0];
-  // thigh
-  const double thigh_a_y = k.d2 * x15 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
-  // shank
-  const double shank_a_y = k.d3 * x13 + (x14 * t.s[2] + thigh_a_y * t.c[2]);
-  const double x16 = k.c1 * x13 - k.m3 * shank_a_y;
-  const double x17 = x11 * x11;
-  const double x18 = shank_rz_w_z * shank_rz_w_z;
-  const double x19 = x16 * t.c[2] + (k.c3 * x15 - thigh_a_y * k.m2) + t.s[2] * (k.m3 * (k.d3 * x17 + (x14 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x18) - x17 * k.c1 - k.c1 * x18);
-  const double x20 = (k.c1 * shank_a_y - x13 * k.c19) + k.d3 * x16;
-  D[0] = (k.c0 + ((k.c2 - x0) * t.c[1] - k.c1 * t.s[1] * t.s[2])) * k.c4 + k.c5 + (k.c6 + x5);  // D(0,0)
-  D[1] = 0.0;  // D(1,0)
-  D[2] = 0.0;  // D(2,0)
-  D[3] = 0.0;  // D(0,1)
-  D[4] = -(x4 - k.c15);  // D(1,1)
-  D[5] = x6;  // D(2,1)
-  D[6] = 0.0;  // D(0,2)
-  D[7] = x6;  // D(1,2)
-  D[8] = k.c9;  // D(2,2)
-  h[0] = -(hip_n_y + x12 * k.d1);
-  h[1] = -(k.d2 * x19 + ((k.c3 * thigh_a_y + k.c22 * x15) + x20));
-  h[2] = -x20;
-}
-
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 178 add, 279 mul, 0 div, 0 sin/cos, 0 sqrt
 void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {

@@ -34,7 +34,6 @@
 //   gravity                                   6     16     0        0     0
 //   nonlinear_effects                        43     93     0        0     0
 //   inverse_dynamics                         60    101     0        0     0
-//   mass_matrix_and_nonlinear_effects        62    115     0        0     0
 //   inverse_dynamics_derivatives            178    279     0        0     0
 //   gravity_derivative                        6     16     0        0     0
 //   kinetic_energy                           21     52     0        0     0
@@ -190,8 +189,6 @@ struct leg3 {
   static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
-  /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
   static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
   /// dg/dq, nq x nq, column-major (symmetric)
@@ -212,14 +209,13 @@ struct leg3 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 14> operation_counts{{
+  static constexpr std::array<OperationCount, 13> operation_counts{{
       {"mass_matrix", 19, 22, 0, 0, 0},
       {"coriolis_matrix", 23, 56, 0, 0, 0},
       {"coriolis_vector", 41, 91, 0, 0, 0},
       {"gravity", 6, 16, 0, 0, 0},
       {"nonlinear_effects", 43, 93, 0, 0, 0},
       {"inverse_dynamics", 60, 101, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 62, 115, 0, 0, 0},
       {"inverse_dynamics_derivatives", 178, 279, 0, 0, 0},
       {"gravity_derivative", 6, 16, 0, 0, 0},
       {"kinetic_energy", 21, 52, 0, 0, 0},

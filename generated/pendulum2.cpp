@@ -169,17 +169,6 @@ void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]
   tau[1] = k.m * (qdd[1] * q[0] + 2.0 * qd[1] * qd[0] - k.g * t.s[1]) * q[0];
 }
 
-// D(q) and h = C qd + g together, sharing their kinematics
-// 2 add, 11 mul, 0 div, 0 sin/cos, 0 sqrt
-void pendulum2::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  D[0] = k.m;  // D(0,0)
-  D[1] = 0.0;  // D(1,0)
-  D[2] = 0.0;  // D(0,1)
-  D[3] = q[0] * q[0] * k.m;  // D(1,1)
-  h[0] = k.m * (k.g * t.c[1] - qd[1] * qd[1] * q[0]);
-  h[1] = -(k.g * t.s[1] - 2.0 * qd[1] * qd[0]) * q[0] * k.m;
-}
-
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 3 add, 15 mul, 0 div, 0 sin/cos, 0 sqrt
 void pendulum2::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {

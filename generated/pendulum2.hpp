@@ -19,7 +19,6 @@
 //   gravity                                   0      3     0        0     0
 //   nonlinear_effects                         2      9     0        0     0
 //   inverse_dynamics                          4     10     0        0     0
-//   mass_matrix_and_nonlinear_effects         2     11     0        0     0
 //   inverse_dynamics_derivatives              3     15     0        0     0
 //   gravity_derivative                        0      3     0        0     0
 //   kinetic_energy                            1      4     0        0     0
@@ -109,8 +108,6 @@ struct pendulum2 {
   static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
-  /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
   static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
   /// dg/dq, nq x nq, column-major (symmetric)
@@ -131,14 +128,13 @@ struct pendulum2 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 14> operation_counts{{
+  static constexpr std::array<OperationCount, 13> operation_counts{{
       {"mass_matrix", 0, 2, 0, 0, 0},
       {"coriolis_matrix", 0, 4, 0, 0, 0},
       {"coriolis_vector", 0, 6, 0, 0, 0},
       {"gravity", 0, 3, 0, 0, 0},
       {"nonlinear_effects", 2, 9, 0, 0, 0},
       {"inverse_dynamics", 4, 10, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 2, 11, 0, 0, 0},
       {"inverse_dynamics_derivatives", 3, 15, 0, 0, 0},
       {"gravity_derivative", 0, 3, 0, 0, 0},
       {"kinetic_energy", 1, 4, 0, 0, 0},

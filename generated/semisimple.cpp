@@ -501,65 +501,6 @@ void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused
   tau[2] = C_thigh_rz_n_z;
 }
 
-// D(q) and h = C qd + g together, sharing their kinematics
-// 78 add, 122 mul, 0 div, 0 sin/cos, 0 sqrt
-void semisimple::mass_matrix_and_nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* h) {
-  const double x0 = k.c5 + k.c1 * t.c[2];
-  const double x1 = x0 * t.c[1];
-  const double x2 = k.c12 * t.c[2];
-  const double x3 = ((k.c9 * x1 + k.c10 + (k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1] + t.c[1] * t.c[1] * (x2 + k.c13))) + k.c14) + k.c15;
-  const double x4 = -(((t.s[2] * k.c1 + k.c2) + k.c2) * k.c3 - k.c0 - ((((k.c4 + x1) + k.c6) + k.c6) * k.rho + k.c8 + (x3 + k.c15)));
-  const double x5 = -(t.s[1] * x0 * k.h - t.s[1] * (k.c11 * t.s[2] * t.c[2] + t.s[2] * k.c16));
-  const double x6 = -(t.s[2] * t.c[1] * k.c20 - (((k.c11 + k.c16 * t.c[2]) * t.c[1] + t.c[2] * k.c18) + k.c19 * t.c[2]));
-  const double x7 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
-  const double x8 = qd[0] * qd[0];
-  const double x9 = k.g * t.s[0] + k.c29 * x8;
-  const double x10 = k.r * x8 + x9;
-  // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
-  const double x11 = x7 * C_thigh_rz_w_z * k.d2 - (t.s[2] * qd[1] * t.c[1] * qd[0] - x7 * qd[2]) * k.d2 - (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x10);
-  const double x12 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
-  const double x13 = x10 * t.c[1] + qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
-  const double x14 = t.s[1] * qd[1] * qd[0];
-  // P_tz
-  const double P_tz_a_z = k.g * t.c[0] - k.h * x8;
-  // C_hip_tx
-  const double C_hip_tx_a_z = x14 * k.c27 + P_tz_a_z;
-  const double x15 = k.d2 * x12 * x12 + C_thigh_rz_w_z * C_thigh_rz_w_z * k.d2 + (x13 * t.c[2] + t.s[2] * C_hip_tx_a_z);
-  // C_thigh
-  const double C_thigh_a_y = x7 * x12 * k.d2 - x14 * k.d2 - (t.c[2] * C_hip_tx_a_z - x13 * t.s[2]);
-  // B_thigh
-  const double B_thigh_a_z = k.c46 * x8 + (x8 * k.c47 + (x8 * k.c48 - 0.8660254037844386 * x9));
-  const double x16 = B_thigh_a_z * k.c49;
-  const double x17 = k.c52 * x8 + (k.c53 * x8 - 0.5 * x9);
-  const double x18 = (k.c50 * P_tz_a_z - k.c51 * x17) + x8 * k.c54;
-  const double x19 = (k.c51 * P_tz_a_z + x17 * k.c50) + x8 * k.c55;
-  const double x20 = -0.5 * (k.c35 * x18 - x19 * k.c38);
-  // P
-  const double P_f_x = (x16 + x20 - (((x15 * t.c[2] * k.mk + t.s[2] * C_thigh_a_y * k.mk) * t.c[1] - k.mk * t.s[1] * x11) + k.M * x9)) + x16 + x20;
-  const double x21 = k.c35 * x19 + x18 * k.c38;
-  const double x22 = 0.5 * ((k.c1 * x18 + x21 * k.d1) + x21 * k.r);
-  const double x23 = -B_thigh_a_z * k.c56;
-  // C_hip
-  const double C_hip_f_y = t.c[2] * C_thigh_a_y * k.mk - t.s[2] * x15 * k.mk;
-  // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
-  // P
-  const double P_n_y = x22 + x23 + (x22 + (((C_hip_f_y * k.d1 + C_thigh_rz_n_z) * t.c[1] - k.c1 * t.s[1] * t.s[2] * x11) + C_hip_f_y * k.r) + x23);
-  D[0] = x4;  // D(0,0)
-  D[1] = x5;  // D(1,0)
-  D[2] = x6;  // D(2,0)
-  D[3] = x5;  // D(0,1)
-  D[4] = k.c11 * t.c[2] * t.c[2] + x2 + k.c21;  // D(1,1)
-  D[5] = 0.0;  // D(2,1)
-  D[6] = x6;  // D(0,2)
-  D[7] = 0.0;  // D(1,2)
-  D[8] = k.c11;  // D(2,2)
-  h[0] = k.h * P_f_x + (P_n_y - k.c29 * (x21 + (x21 + (k.M * P_tz_a_z - C_hip_f_y))));
-  h[1] = -(k.c5 * x11 + k.c1 * t.c[2] * x11);
-  h[2] = C_thigh_rz_n_z;
-}
-
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 163 add, 344 mul, 0 div, 0 sin/cos, 0 sqrt
 void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {

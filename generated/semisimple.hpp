@@ -36,7 +36,6 @@
 //   gravity                                  29     54     0        0     0
 //   nonlinear_effects                        53     95     0        0     0
 //   inverse_dynamics                         67    108     0        0     0
-//   mass_matrix_and_nonlinear_effects        78    122     0        0     0
 //   inverse_dynamics_derivatives            163    344     0        0     0
 //   gravity_derivative                       41    107     0        0     0
 //   kinetic_energy                           16     37     0        0     0
@@ -252,8 +251,6 @@ struct semisimple {
   static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
-  /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
   static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
   /// dg/dq, nq x nq, column-major (symmetric)
@@ -286,14 +283,13 @@ struct semisimple {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 20> operation_counts{{
+  static constexpr std::array<OperationCount, 19> operation_counts{{
       {"mass_matrix", 25, 27, 0, 0, 0},
       {"coriolis_matrix", 30, 67, 0, 0, 0},
       {"coriolis_vector", 33, 74, 0, 0, 0},
       {"gravity", 29, 54, 0, 0, 0},
       {"nonlinear_effects", 53, 95, 0, 0, 0},
       {"inverse_dynamics", 67, 108, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 78, 122, 0, 0, 0},
       {"inverse_dynamics_derivatives", 163, 344, 0, 0, 0},
       {"gravity_derivative", 41, 107, 0, 0, 0},
       {"kinetic_energy", 16, 37, 0, 0, 0},

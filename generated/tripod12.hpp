@@ -48,7 +48,6 @@
 //   gravity                                 132    271     0        0     0
 //   nonlinear_effects                       380    628     0        0     0
 //   inverse_dynamics                        394    632     0        0     0
-//   mass_matrix_and_nonlinear_effects       765   1287     0        0     0
 //   inverse_dynamics_derivatives           4965   7931     0        0     0
 //   gravity_derivative                      802   1686     0        0     0
 //   kinetic_energy                          152    287     0        0     0
@@ -155,8 +154,6 @@ struct tripod12 {
   static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
-  /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
   static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
   /// dg/dq, nq x nq, column-major (symmetric)
@@ -183,14 +180,13 @@ struct tripod12 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 17> operation_counts{{
+  static constexpr std::array<OperationCount, 16> operation_counts{{
       {"mass_matrix", 393, 666, 0, 0, 0},
       {"coriolis_matrix", 2968, 4666, 0, 0, 0},
       {"coriolis_vector", 375, 621, 0, 0, 0},
       {"gravity", 132, 271, 0, 0, 0},
       {"nonlinear_effects", 380, 628, 0, 0, 0},
       {"inverse_dynamics", 394, 632, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 765, 1287, 0, 0, 0},
       {"inverse_dynamics_derivatives", 4965, 7931, 0, 0, 0},
       {"gravity_derivative", 802, 1686, 0, 0, 0},
       {"kinetic_energy", 152, 287, 0, 0, 0},

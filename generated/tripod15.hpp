@@ -51,7 +51,6 @@
 //   gravity                                 126    234     0        0     0
 //   nonlinear_effects                       393    562     0        0     0
 //   inverse_dynamics                        414    575     0        0     0
-//   mass_matrix_and_nonlinear_effects       701   1077     0        0     0
 //   inverse_dynamics_derivatives           3826   5707     0        0     0
 //   gravity_derivative                      566   1031     0        0     0
 //   kinetic_energy                          163    261     0        0     0
@@ -161,8 +160,6 @@ struct tripod15 {
   static void nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* h);
   /// tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
   static void inverse_dynamics(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* tau);
-  /// D(q) and h = C qd + g together, sharing their kinematics
-  static void mass_matrix_and_nonlinear_effects(const Trig& t, const double* q, const double* qd, const Constants& k, double* D, double* h);
   /// d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
   static void inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd);
   /// dg/dq, nq x nq, column-major (symmetric)
@@ -195,14 +192,13 @@ struct tripod15 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 20> operation_counts{{
+  static constexpr std::array<OperationCount, 19> operation_counts{{
       {"mass_matrix", 308, 515, 0, 0, 0},
       {"coriolis_matrix", 1530, 2638, 0, 0, 0},
       {"coriolis_vector", 377, 550, 0, 0, 0},
       {"gravity", 126, 234, 0, 0, 0},
       {"nonlinear_effects", 393, 562, 0, 0, 0},
       {"inverse_dynamics", 414, 575, 0, 0, 0},
-      {"mass_matrix_and_nonlinear_effects", 701, 1077, 0, 0, 0},
       {"inverse_dynamics_derivatives", 3826, 5707, 0, 0, 0},
       {"gravity_derivative", 566, 1031, 0, 0, 0},
       {"kinetic_energy", 163, 261, 0, 0, 0},

@@ -24,10 +24,11 @@ std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, 
   for (std::size_t i = 0; i < v.size(); ++i) out.push_back({name + "[" + std::to_string(i) + "]", v[i]});
   return out;
 }
-// row-major n x m -> column-major targets
+// row-major n x m -> column-major targets (none for a matrix not derived)
 std::vector<std::pair<std::string, ex>> matrix_outputs(const std::string& name, const std::vector<ex>& rowmajor,
                                                        std::size_t rows, std::size_t cols) {
   std::vector<std::pair<std::string, ex>> out;
+  if (rowmajor.empty()) return out;
   for (std::size_t j = 0; j < cols; ++j)
     for (std::size_t i = 0; i < rows; ++i)
       out.push_back({name + "[" + std::to_string(i + rows * j) + "]", rowmajor[i * cols + j]});
@@ -51,42 +52,52 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
   Program& prog = m.program;
   const auto nq = static_cast<std::size_t>(m.tree.nq());
 
-  const auto D = mass_matrix(m.tree, prog);
-  stage("mass matrix (composite rigid body)");
-  const auto tau = inverse_dynamics(m.tree, prog, Terms{true, true, true});
-  const auto cqd = inverse_dynamics(m.tree, prog, Terms{true, false, false});
-  const auto h = inverse_dynamics(m.tree, prog, Terms{true, false, true});
-  stage("inverse dynamics, C qd (recursive Newton-Euler)");
-  const auto g = inverse_dynamics(m.tree, prog, Terms{false, false, true});
-  stage("gravity");
-  const auto C = coriolis_matrix(m.tree, prog, D);
-  stage("Coriolis matrix (Christoffel symbols)");
-  const auto dtau = inverse_dynamics_derivatives(m.tree, prog, tau);
-  const auto dg = gravity_derivative(m.tree, prog, g);
-  stage("derivatives of the dynamics (forward differentiation)");
-  const ex K = kinetic_energy(m.tree, prog);
-  const ex P = potential_energy(m.tree, prog);
-  stage("energies");
+  // Derive only what the model file's `functions` asks for (and what that needs:
+  // C comes from D, the derivatives from tau and g).
+  const bool want_D = spec.wants("mass_matrix") || spec.wants("coriolis_matrix");
+  const bool want_tau = spec.wants("inverse_dynamics") || spec.wants("inverse_dynamics_derivatives");
+  const bool want_g = spec.wants("gravity") || spec.wants("gravity_derivative");
+  std::vector<ex> D, tau, cqd, h, g, C;
+  if (want_D) {
+    D = mass_matrix(m.tree, prog);
+    stage("mass matrix (composite rigid body)");
+  }
+  if (want_tau) tau = inverse_dynamics(m.tree, prog, Terms{true, true, true});
+  if (spec.wants("coriolis_vector")) cqd = inverse_dynamics(m.tree, prog, Terms{true, false, false});
+  if (spec.wants("nonlinear_effects")) h = inverse_dynamics(m.tree, prog, Terms{true, false, true});
+  if (want_tau || !cqd.empty() || !h.empty()) stage("inverse dynamics, C qd (recursive Newton-Euler)");
+  if (want_g) {
+    g = inverse_dynamics(m.tree, prog, Terms{false, false, true});
+    stage("gravity");
+  }
+  if (spec.wants("coriolis_matrix")) {
+    C = coriolis_matrix(m.tree, prog, D);
+    stage("Coriolis matrix (Christoffel symbols)");
+  }
+  InverseDynamicsDerivatives dtau;
+  std::vector<ex> dg;
+  if (spec.wants("inverse_dynamics_derivatives")) dtau = inverse_dynamics_derivatives(m.tree, prog, tau);
+  if (spec.wants("gravity_derivative")) dg = gravity_derivative(m.tree, prog, g);
+  if (!dtau.dtau_dq.empty() || !dg.empty()) stage("derivatives of the dynamics (forward differentiation)");
+  const ex K = spec.wants("kinetic_energy") ? kinetic_energy(m.tree, prog) : ex(0);
+  const ex P = spec.wants("potential_energy") ? potential_energy(m.tree, prog) : ex(0);
+  if (spec.wants("kinetic_energy") || spec.wants("potential_energy")) stage("energies");
 
   auto& f = m.functions;
-  f.push_back({"mass_matrix", "D(q), nq x nq, column-major (composite-rigid-body algorithm)", false,
-               {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
-  f.push_back({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
-               {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});
-  f.push_back({"coriolis_vector", "C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)", false,
-               {kTrig, kQ, kQd, kP, "double* Cqd"}, vector_outputs("Cqd", cqd)});
-  f.push_back({"gravity", "g(q) = dP/dq", false, {kTrig, kQ, kP, "double* g"}, vector_outputs("g", g)});
-  f.push_back({"nonlinear_effects", "h = C(q, qd) qd + g(q)", false, {kTrig, kQ, kQd, kP, "double* h"},
-               vector_outputs("h", h)});
-  f.push_back({"inverse_dynamics", "tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)", false,
-               {kTrig, kQ, kQd, kQdd, kP, "double* tau"}, vector_outputs("tau", tau)});
-  {
-    auto outs = matrix_outputs("D", D, nq, nq);
-    for (auto& o : vector_outputs("h", h)) outs.push_back(o);
-    f.push_back({"mass_matrix_and_nonlinear_effects", "D(q) and h = C qd + g together, sharing their kinematics", false,
-                 {kTrig, kQ, kQd, kP, "double* D", "double* h"}, outs});
-  }
-  {
+  auto add = [&](FunctionSpec fs) {
+    if (spec.wants(fs.name)) f.push_back(std::move(fs));
+  };
+  add({"mass_matrix", "D(q), nq x nq, column-major (composite-rigid-body algorithm)", false,
+       {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
+  add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
+       {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});
+  add({"coriolis_vector", "C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)", false,
+       {kTrig, kQ, kQd, kP, "double* Cqd"}, vector_outputs("Cqd", cqd)});
+  add({"gravity", "g(q) = dP/dq", false, {kTrig, kQ, kP, "double* g"}, vector_outputs("g", g)});
+  add({"nonlinear_effects", "h = C(q, qd) qd + g(q)", false, {kTrig, kQ, kQd, kP, "double* h"}, vector_outputs("h", h)});
+  add({"inverse_dynamics", "tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)", false,
+       {kTrig, kQ, kQd, kQdd, kP, "double* tau"}, vector_outputs("tau", tau)});
+  if (spec.wants("inverse_dynamics_derivatives")) {
     auto outs = matrix_outputs("dtau_dq", dtau.dtau_dq, nq, nq);
     for (auto& o : matrix_outputs("dtau_dqd", dtau.dtau_dqd, nq, nq)) outs.push_back(o);
     f.push_back({"inverse_dynamics_derivatives",
@@ -94,23 +105,28 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
                  "recursive Newton-Euler)",
                  false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
   }
-  f.push_back({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
-               {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});
-  f.push_back({"kinetic_energy", "K = 1/2 qd^T D(q) qd", true, {kTrig, kQ, kQd, kP}, {{"return", K}}});
-  f.push_back({"potential_energy", "P = sum of m g z over the bodies", true, {kTrig, kQ, kP}, {{"return", P}}});
+  add({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
+       {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});
+  add({"kinetic_energy", "K = 1/2 qd^T D(q) qd", true, {kTrig, kQ, kQd, kP}, {{"return", K}}});
+  add({"potential_energy", "P = sum of m g z over the bodies", true, {kTrig, kQ, kP}, {{"return", P}}});
 
-  for (std::size_t k = 0; k < m.tree.contacts.size(); ++k) {
+  const bool want_contacts =
+      spec.wants("contact_position") || spec.wants("contact_jacobian") || spec.wants("contact_jdot_qd");
+  for (std::size_t k = 0; want_contacts && k < m.tree.contacts.size(); ++k) {
     const auto ct = contact_terms(m.tree, prog, static_cast<int>(k));
     const std::string base = "contact_" + m.tree.contacts[k].name;
-    f.push_back({base + "_position", "world position of contact " + m.tree.contacts[k].name, false,
-                 {kTrig, kQ, kP, "double* pos"}, vector_outputs("pos", {ct.position[0], ct.position[1], ct.position[2]})});
-    f.push_back({base + "_jacobian", "dp/dq of contact " + m.tree.contacts[k].name + ", 3 x nq, column-major", false,
-                 {kTrig, kQ, kP, "double* J"}, matrix_outputs("J", ct.jacobian, 3, nq)});
-    f.push_back({base + "_jdot_qd", "Jdot qd of contact " + m.tree.contacts[k].name, false,
-                 {kTrig, kQ, kQd, kP, "double* out"},
-                 vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
+    if (spec.wants("contact_position"))
+      f.push_back({base + "_position", "world position of contact " + m.tree.contacts[k].name, false,
+                   {kTrig, kQ, kP, "double* pos"}, vector_outputs("pos", {ct.position[0], ct.position[1], ct.position[2]})});
+    if (spec.wants("contact_jacobian"))
+      f.push_back({base + "_jacobian", "dp/dq of contact " + m.tree.contacts[k].name + ", 3 x nq, column-major", false,
+                   {kTrig, kQ, kP, "double* J"}, matrix_outputs("J", ct.jacobian, 3, nq)});
+    if (spec.wants("contact_jdot_qd"))
+      f.push_back({base + "_jdot_qd", "Jdot qd of contact " + m.tree.contacts[k].name, false,
+                   {kTrig, kQ, kQd, kP, "double* out"},
+                   vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
   }
-  stage("contacts");
+  if (want_contacts)   stage("contacts");
   return m;
 }
 

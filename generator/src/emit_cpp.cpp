@@ -127,10 +127,11 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     bodies << "}\n";
   }
   // dispatch by contact index
-  const std::vector<std::tuple<std::string, std::string, std::string, int>> dispatch = {
+  std::vector<std::tuple<std::string, std::string, std::string, int>> dispatch = {
       {"position", "const Trig& t, const double* q, const Constants& k, double* pos", "t, q, k, pos", 3},
       {"jacobian", "const Trig& t, const double* q, const Constants& k, double* J", "t, q, k, J", 3 * nq},
       {"jdot_qd", "const Trig& t, const double* q, const double* qd, const Constants& k, double* out", "t, q, qd, k, out", 3}};
+  std::erase_if(dispatch, [&](const auto& d) { return !spec.wants("contact_" + std::get<0>(d)); });
   for (const auto& [what, params, args, size] : dispatch) {
     const std::string out_name = what == "position" ? "pos" : what == "jacobian" ? "J" : "out";
     bodies << "\nvoid " << name << "::contact_" << what << "(int contact, " << params << ") {\n  switch (contact) {\n";
@@ -321,7 +322,8 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
     h << fmt::format("      {{\"{}\", {}, {}, {}, {}, {}}},\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
   h << "  }};\n";
-  h << "\n  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
+  if (!dispatch.empty())
+    h << "\n  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
   for (const auto& [what, params, args, size] : dispatch) {
     (void)args;
     (void)size;

@@ -44,7 +44,7 @@ const std::set<std::string>& generated_names() {
       "has_tree_parents", "contact_names", "description", "coordinate_docs", "pinned_contacts", "Params",
       "param_names", "param_members", "ParameterInfo", "parameters", "Constants", "constants", "Trig", "trig",
       "Data", "mass_matrix", "coriolis_matrix", "coriolis_vector", "gravity", "nonlinear_effects",
-      "inverse_dynamics", "mass_matrix_and_nonlinear_effects", "kinetic_energy", "potential_energy",
+      "inverse_dynamics", "inverse_dynamics_derivatives", "gravity_derivative", "kinetic_energy", "potential_energy",
       "OperationCount", "operation_counts", "contact_position", "contact_jacobian", "contact_jdot_qd", "std",
       "tripodyn", "models", "inf", "nan", "baked", "model_file",
       "passive_coordinates", "posture"};

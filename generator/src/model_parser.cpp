@@ -53,7 +53,7 @@ ParseResult ModelReader::run(const std::string& text) {
   try {
     note_null_values(root);
     check_keys(root, {"model", "description", "parameters", "derived", "coordinates", "gravity", "frames", "bodies", "contacts",
-                      "pinned_contacts", "passive", "posture"},
+                      "pinned_contacts", "passive", "posture", "functions"},
                "the model file");
     spec_.file = file_;
     if (!root["model"]) {
@@ -76,6 +76,7 @@ ParseResult ModelReader::run(const std::string& text) {
       read_pinned_contacts(root["pinned_contacts"]);
       read_passive(root["passive"]);
       read_posture(root["posture"]);
+      read_functions(root["functions"]);
       if (diags_.empty()) check_tree();
       if (diags_.empty() && spec_.bodies.empty()) {
         const YAML::Node bodies = root["bodies"];
@@ -96,6 +97,10 @@ ParseResult ModelReader::run(const std::string& text) {
 }
 
 }  // namespace detail
+
+bool ModelSpec::wants(std::string_view function) const {
+  return functions.empty() || std::find(functions.begin(), functions.end(), function) != functions.end();
+}
 
 GiNaC::exmap ModelSpec::default_values() const {
   GiNaC::exmap m;

@@ -133,6 +133,7 @@ class ModelReader {
   void read_pinned_contacts(const YAML::Node& n);
   void read_passive(const YAML::Node& n);
   void read_posture(const YAML::Node& n);
+  void read_functions(const YAML::Node& n);
   std::optional<std::array<ex, 3>> vector3(const YAML::Node& n, const std::string& what);
 
   // expression_reader.cpp

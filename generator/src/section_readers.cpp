@@ -599,4 +599,33 @@ void ModelReader::read_posture(const YAML::Node& n) {
   }
 }
 
+// The functions to emit (default all): a controller that needs only tau and g
+// carries only those. Names of kGeneratedFunctions, each once.
+void ModelReader::read_functions(const YAML::Node& n) {
+  if (!n) return;
+  if (!expect_seq(n, "functions")) return;
+  std::string known;
+  for (const auto f : kGeneratedFunctions) known += (known.empty() ? "" : " ") + std::string(f);
+  if (n.size() == 0) {
+    error(n, "functions: the list is empty; leave the key out to emit every function");
+    return;
+  }
+  for (const auto& item : n) {
+    if (!item.IsScalar() || !is_identifier(item.Scalar())) {
+      error(item, "functions: each entry is a function name (" + known + ")");
+      continue;
+    }
+    const std::string name = item.Scalar();
+    if (std::find(kGeneratedFunctions.begin(), kGeneratedFunctions.end(), name) == kGeneratedFunctions.end()) {
+      error(item, "functions: '" + clip(name) + "' is not a generated function (they are: " + known + ")");
+      continue;
+    }
+    if (std::find(spec_.functions.begin(), spec_.functions.end(), name) != spec_.functions.end()) {
+      error(item, "functions: '" + name + "' is listed twice");
+      continue;
+    }
+    spec_.functions.push_back(name);
+  }
+}
+
 }  // namespace tripodyn::gen::detail

@@ -174,9 +174,11 @@ int main(int argc, char** argv) {
       const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string(), progress);
       const auto t2 = std::chrono::steady_clock::now();
       if (!quiet) {
-        std::cerr << fmt::format("tripodyn-gen: {}: total {:.3f} s; inverse_dynamics {} flops, mass_matrix {} flops\n",
-                                 spec.name, std::chrono::duration<double>(t2 - t0).count(),
-                                 emitted.counts.at("inverse_dynamics").flops(), emitted.counts.at("mass_matrix").flops());
+        std::string flops;  // of the two functions a user looks at first, if the model has them
+        for (const char* f : {"inverse_dynamics", "mass_matrix"})
+          if (const auto c = emitted.counts.find(f); c != emitted.counts.end()) flops += fmt::format("; {} {} flops", f, c->second.flops());
+        std::cerr << fmt::format("tripodyn-gen: {}: total {:.3f} s{}\n", spec.name,
+                                 std::chrono::duration<double>(t2 - t0).count(), flops);
       }
       const std::vector<std::pair<std::string, const std::string*>> files = {{emitted.header_name, &emitted.header},
                                                                               {emitted.source_name, &emitted.source}};

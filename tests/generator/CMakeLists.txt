@@ -58,3 +58,13 @@ tripodyn_add_test(tripodyn_parameter_override_tests
   SOURCES test_parameter_overrides.cpp
   LIBS tripodyn_gen_lib)
 runs_the_generator(tripodyn_parameter_override_tests)
+# `functions:` (issue 6): leg3 asking for inverse dynamics and gravity only,
+# made from models/leg3.yaml at configure time so that it cannot drift from it.
+file(READ ${PROJECT_SOURCE_DIR}/models/leg3.yaml leg3_text)
+string(REPLACE "\nmodel: leg3\n" "\nmodel: leg3_tau_g\n" leg3_tau_g_text "${leg3_text}")
+string(APPEND leg3_tau_g_text "\nfunctions: [inverse_dynamics, gravity]\n")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/leg3_tau_g.yaml CONTENT "${leg3_tau_g_text}" @ONLY)
+tripodyn_add_model(tripodyn_model_leg3_tau_g MODEL ${CMAKE_CURRENT_BINARY_DIR}/leg3_tau_g.yaml)
+tripodyn_add_test(tripodyn_function_selection_tests
+  SOURCES test_function_selection.cpp
+  LIBS tripodyn_model_leg3_tau_g tripodyn_model_leg3 Eigen3::Eigen)

@@ -89,12 +89,6 @@ TEMPLATE_TEST_CASE("inverse dynamics equals D qdd + C qd + g", "[physics]", ALL_
     const Vec<M> lagrange = e.D() * qdd + e.C(qd) * qd + e.g();
     REQUIRE(rel_err(e.tau(qd, qdd), lagrange) < 1e-12);
     REQUIRE(rel_err(e.h(qd), Vec<M>(e.Cqd(qd) + e.g())) < 1e-12);
-    // the fused function gives the same as the separate ones
-    Mat<M> D2;
-    Vec<M> h2;
-    M::mass_matrix_and_nonlinear_effects(e.t, q.data(), qd.data(), e.consts, D2.data(), h2.data());
-    REQUIRE(rel_err(D2, e.D()) < 1e-14);
-    REQUIRE(rel_err(h2, e.h(qd)) < 1e-14);
   }
 }
 

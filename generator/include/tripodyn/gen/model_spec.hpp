@@ -7,6 +7,7 @@
 #include <ginac/ginac.h>
 
 #include <array>
+#include <string_view>
 #include <map>
 #include <string>
 #include <vector>
@@ -86,6 +87,13 @@ struct ParameterOverride {
   std::string name;
   std::string value;  ///< an expression, read like the file's `value:`
 };
+/// The functions a model file may ask for in `functions:` (default: all), in
+/// the order they are emitted. The contact ones are emitted for every contact
+/// (contact_<name>_jacobian, ...) with a dispatcher by index (contact_jacobian).
+inline constexpr std::array<std::string_view, 13> kGeneratedFunctions{
+    "mass_matrix",      "coriolis_matrix",  "coriolis_vector", "gravity",
+    "nonlinear_effects", "inverse_dynamics", "inverse_dynamics_derivatives", "gravity_derivative",
+    "kinetic_energy",   "potential_energy", "contact_position", "contact_jacobian", "contact_jdot_qd"};
 
 struct ModelSpec {
   std::string file;  ///< as given on the command line
@@ -111,6 +119,12 @@ struct ModelSpec {
   /// parameters (the generated header records them).
   std::vector<ParameterOverride> overrides;
 
+  /// The functions to emit (the model file's `functions`, names of
+  /// kGeneratedFunctions); empty: all of them.
+  std::vector<std::string> functions;
+
+  /// True if `function` (a name of kGeneratedFunctions) is to be emitted.
+  bool wants(std::string_view function) const;
   /// Values of every parameter symbol at its default (runtime ones too).
   GiNaC::exmap default_values() const;
 };
