@@ -27,6 +27,8 @@ add_library(tripodyn_gen_lib STATIC
   src/derive.cpp
   src/expression_graph.cpp
   src/emit_cpp.cpp
+  src/emit_header.cpp
+  src/emit_source.cpp
   src/text_files.cpp
   src/output_checks.cpp
   src/urdf_import.cpp

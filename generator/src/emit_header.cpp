@@ -1,0 +1,154 @@
+// The generated header: what made it (model file, parameters, operation
+// counts), then the model's struct: sizes and names, Params, baked,
+// Constants, Trig, and one declaration per function.
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <sstream>
+
+#include "emit_plan.hpp"
+#include "tripodyn/gen/text_files.hpp"
+
+namespace tripodyn::gen::detail {
+
+std::string emit_header(const EmitPlan& plan) {
+  const ModelSpec& spec = plan.spec;
+  const SymbolicTree& tree = plan.tree;
+  const std::string& name = plan.name;
+  const int nq = plan.nq;
+  std::ostringstream h;
+  h << plan.banner << "//\n// Model: " << name << (spec.description.empty() ? "" : " - " + comment_safe(spec.description)) << "\n//\n";
+  h << "// Coordinates:\n";
+  for (int k = 0; k < nq; ++k) {
+    const auto& c = spec.coordinates[static_cast<std::size_t>(k)];
+    h << fmt::format("//   q[{}] = {}{}\n", k, c.name, c.doc.empty() ? "" : " (" + comment_safe(c.doc) + ")");
+  }
+  h << "// Parameters (runtime: a field of Params; baked: a constexpr of struct baked):\n";
+  for (const auto& p : spec.parameters)
+    h << fmt::format("//   {:<10} = {:<22} {:<8}{}\n", p.name, p.value_text, p.runtime ? "runtime" : "baked", comment_safe(p.doc));
+  // values given at generation time (tripodyn-gen --set), not in the model file
+  if (!spec.overrides.empty()) {
+    h << "// Overridden at generation time (tripodyn-gen --set):";
+    for (const auto& o : spec.overrides) h << " " << o.name << "=" << comment_safe(o.value);
+    h << "\n";
+  }
+  if (!spec.derived.empty()) {
+    h << "// Derived parameters:\n";
+    for (const auto& d : spec.derived) h << fmt::format("//   {} = {}\n", d.name, d.text);
+  }
+  if (!spec.contacts.empty()) {
+    h << "// Contacts:\n";
+    for (std::size_t k = 0; k < spec.contacts.size(); ++k) {
+      const auto& c = spec.contacts[k];
+      h << fmt::format("//   {} {}: a point of frame {}\n", k, c.name, c.frame);
+    }
+  }
+  h << "// Operation counts per call, after common-subexpression elimination:\n";
+  h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "function", "add", "mul", "div", "sin/cos", "sqrt");
+  for (const auto& f : plan.model.functions) {
+    const auto& c = plan.counts.at(f.name);
+    h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  }
+  h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "trig (once per q, shared)", 0, 0, 0, 2 * tree.in.s.size(), 0);
+  {
+    const auto& c = plan.counts.at("constants");
+    h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "constants (once per Params)", c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  }
+  h << "\n#pragma once\n\n#include <array>\n\nnamespace tripodyn::models {\n\n";
+  h << "struct " << name << " {\n";
+  h << "  static constexpr const char* name = \"" << name << "\";\n";
+  h << "  /// The model file this code was generated from, as given to tripodyn-gen.\n";
+  h << "  static constexpr const char* model_file = " << literal(plan.model_file_label) << ";\n";
+  h << "  static constexpr int nq = " << nq << ";\n";
+  h << "  static constexpr int n_trig = " << tree.in.s.size() << ";\n";
+  h << "  static constexpr int n_contacts = " << tree.contacts.size() << ";\n";
+  h << "  static constexpr int n_params = " << tree.in.params.size() << ";\n\n";
+  std::vector<std::string> coord_names, contact_names, param_names, members, parents;
+  for (const auto& c : spec.coordinates) coord_names.push_back(c.name);
+  for (const auto& c : tree.contacts) contact_names.push_back(c.name);
+  for (int p : tree.coordinate_parent) parents.push_back(std::to_string(p));
+  for (const auto& p : spec.parameters)
+    if (p.runtime) {
+      param_names.push_back(p.name);
+      members.push_back("&Params::" + p.name);
+    }
+  h << "  static constexpr std::array<const char*, nq> coordinate_names{" << quoted_list(coord_names) << "};\n";
+  h << "  /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root\n";
+  h << "  static constexpr std::array<int, nq> parent{" << joined(parents, ", ") << "};\n";
+  h << "  static constexpr bool has_tree_parents = " << (tree.has_tree_parents ? "true" : "false") << ";\n";
+  h << "  static constexpr std::array<const char*, n_contacts> contact_names{" << quoted_list(contact_names) << "};\n";
+  std::vector<std::string> coord_docs;
+  for (const auto& c : spec.coordinates) coord_docs.push_back(c.doc);
+  h << "  static constexpr const char* description = " << literal(spec.description) << ";\n";
+  h << "  static constexpr std::array<const char*, nq> coordinate_docs{" << quoted_list(coord_docs) << "};\n";
+  h << "  /// Feet always on the ground that are not contacts of the model (a pinned root foot).\n";
+  h << "  static constexpr std::array<const char*, " << spec.pinned_contacts.size() << "> pinned_contacts{"
+    << quoted_list(spec.pinned_contacts) << "};\n";
+  {
+    std::vector<std::string> passive;
+    for (int i : spec.passive) passive.push_back(std::to_string(i));
+    h << "  /// Coordinates no actuator drives (the model file's passive), ascending.\n";
+    h << "  static constexpr std::array<int, " << spec.passive.size() << "> passive_coordinates{" << joined(passive, ", ")
+      << "};\n";
+    std::vector<std::string> posture;
+    for (std::size_t i = 0; i < spec.coordinates.size(); ++i)
+      posture.push_back(format_double(i < spec.posture.size() ? spec.posture[i] : 0.0));
+    h << "  /// A reference posture the analyses start from (the model file's posture, at the default parameters).\n";
+    h << "  static constexpr std::array<double, nq> posture{" << joined(posture, ", ") << "};\n\n";
+  }
+  h << "  /// Runtime parameters, with the model file's defaults.\n  struct Params {\n";
+  for (const auto& p : spec.parameters)
+    if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + comment_safe(p.doc)) << "\n";
+  h << "  };\n";
+  if (std::any_of(spec.parameters.begin(), spec.parameters.end(), [](const Parameter& p) { return !p.runtime; })) {
+    h << "  /// Baked parameters: fixed when the code was generated (change the model file to change them).\n  struct baked {\n";
+    for (const auto& p : spec.parameters)
+      if (!p.runtime)
+        h << "    static constexpr double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + comment_safe(p.doc))
+          << "\n";
+    h << "  };\n";
+  }
+  h << "  static constexpr std::array<const char*, n_params> param_names{" << quoted_list(param_names) << "};\n";
+  h << "  static constexpr std::array<double Params::*, n_params> param_members{" << joined(members, ", ") << "};\n";
+  h << "  /// Every parameter of the model file, runtime or baked, with its default as written there.\n";
+  h << "  struct ParameterInfo {\n    const char* name;\n    const char* value_text;\n    double value;\n    bool baked;\n"
+       "    const char* doc;\n  };\n";
+  h << "  static constexpr std::array<ParameterInfo, " << spec.parameters.size() << "> parameters{{\n";
+  for (const auto& p : spec.parameters)
+    h << "      {" << literal(p.name) << ", " << literal(p.value_text) << ", " << param_default(p) << ", "
+      << (p.runtime ? "false" : "true") << ", " << literal(p.doc) << "},\n";
+  h << "  }};\n\n";
+  h << "  /// The runtime parameters and every term of the functions that depends on them\n"
+       "  /// only: computed once per Params by constants(), not per call.\n  struct Constants {\n";
+  for (const auto& p : spec.parameters)
+    if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";\n";
+  // hoisted terms default to their value at the default parameters: Constants{} == constants(Params{})
+  std::map<std::string, double> defaults;
+  for (const auto& p : spec.parameters) defaults[p.name] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(p.value)).to_double();
+  for (const auto& e : plan.pool.runtime())
+    h << "    double " << e.name << " = " << format_double(plan.graph.evaluate(e.node, defaults)) << ";\n";
+  h << "  };\n  static Constants constants(const Params& p);\n\n";
+  h << "  /// s[i], c[i]: sin and cos of q[i] for every revolute coordinate i (0 for the others),\n"
+       "  /// computed once per q and shared by every function.\n";
+  h << "  struct Trig {\n    std::array<double, nq> s{}, c{};\n  };\n";
+  h << "  static void trig(const double* q, Trig& t);\n\n";
+  for (const auto& f : plan.model.functions) {
+    h << "  /// " << f.doc << "\n  static " << (f.returns_scalar ? "double " : "void ") << f.name << "(" << joined(f.params, ", ") << ");\n";
+  }
+  h << "\n  /// Operation counts per call (the table above), for benchmarks and reports.\n";
+  h << "  struct OperationCount {\n    const char* function;\n    int adds, muls, divs, trig, sqrts;\n  };\n";
+  h << "  static constexpr std::array<OperationCount, " << plan.model.functions.size() << "> operation_counts{{\n";
+  for (const auto& f : plan.model.functions) {
+    const auto& c = plan.counts.at(f.name);
+    h << fmt::format("      {{\"{}\", {}, {}, {}, {}, {}}},\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  }
+  h << "  }};\n";
+  if (!plan.dispatchers.empty())
+    h << "\n  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
+  for (const auto& d : plan.dispatchers) h << "  static void contact_" << d.what << "(int contact, " << d.params << ");\n";
+  h << "};\n\n}  // namespace tripodyn::models\n";
+  return h.str();
+}
+
+}  // namespace tripodyn::gen::detail

@@ -1,0 +1,63 @@
+#pragma once
+// What the generated header and source are written from: the expression
+// graph of every output (common subexpressions found once), the hoisted
+// constants, and each function's straight-line code. emit_cpp() builds one
+// plan; emit_header.cpp and emit_source.cpp each write one file from it.
+// Internal to the generator (not installed).
+
+#include <map>
+#include <string>
+#include <vector>
+
+#include "tripodyn/gen/derive.hpp"
+#include "tripodyn/gen/expression_graph.hpp"
+
+namespace tripodyn::gen::detail {
+
+/// contact_<what>(int contact, ...): a switch over the model's contacts.
+struct ContactDispatcher {
+  std::string what;    ///< "position", "jacobian", "jdot_qd"
+  std::string params;  ///< after `int contact, `
+  std::string args;    ///< passed on to contact_<name>_<what>
+  int size;            ///< entries written (NaN for an unknown contact)
+};
+
+struct EmitPlan {
+  /// Builds the graph (progress: the CSE stage) and emits every function
+  /// and the constants, in the order that names the pool's entries.
+  EmitPlan(const DerivedModel& model, std::string model_file_label, const Progress& progress);
+
+  const DerivedModel& model;
+  const ModelSpec& spec;
+  const SymbolicTree& tree;
+  const std::string& name;
+  const int nq;
+  const std::string model_file_label;
+  std::string header_name, source_name;
+  std::string banner;  ///< the two lines that open both files
+
+  ExpressionGraph graph;
+  ConstantPool pool;
+  struct Function {
+    const FunctionSpec* spec;
+    ExpressionGraph::Emitted code;
+  };
+  std::vector<Function> functions;  ///< model.functions, in order
+  std::vector<ContactDispatcher> dispatchers;
+  ExpressionGraph::Emitted runtime_constants;  ///< body of constants(): `k.c3 = ...`
+  ExpressionGraph::Emitted baked_constants;    ///< `constexpr double k_c3 = ...` (or const)
+  std::map<std::string, OperationCount> counts;  ///< per function, and "constants"
+};
+
+std::string emit_source(const EmitPlan& plan);
+std::string emit_header(const EmitPlan& plan);
+
+// Text helpers shared by both files.
+std::string joined(const std::vector<std::string>& v, const std::string& sep);
+/// A C++ string literal for `text` (the parser rejects newlines in docs).
+std::string literal(const std::string& raw);
+std::string quoted_list(const std::vector<std::string>& v);
+/// The default value of a parameter, as the shortest round-tripping double.
+std::string param_default(const Parameter& p);
+
+}  // namespace tripodyn::gen::detail

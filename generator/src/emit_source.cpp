@@ -1,0 +1,83 @@
+// The generated source: the sincos kernel, the baked constants, trig(),
+// constants(), then one function per quantity (grouped, commented by tree
+// node) and the contact dispatchers.
+
+#include <fmt/format.h>
+
+#include <sstream>
+
+#include "emit_plan.hpp"
+#include "tripodyn/gen/sincos_kernel.hpp"
+
+namespace tripodyn::gen::detail {
+
+namespace {
+
+void write_function(std::ostringstream& out, const std::string& model, const FunctionSpec& f,
+                    const ExpressionGraph::Emitted& code) {
+  std::vector<std::string> params;
+  for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
+  out << "\n// " << f.doc << "\n// " << code.count.summary() << "\n"
+      << (f.returns_scalar ? "double " : "void ") << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n";
+  for (const auto& line : code.lines) out << "  " << line << "\n";
+  if (f.returns_scalar) out << "  return result;\n";
+  out << "}\n";
+}
+
+void write_dispatcher(std::ostringstream& out, const std::string& model, const SymbolicTree& tree,
+                      const ContactDispatcher& d) {
+  const std::string out_name = d.what == "position" ? "pos" : d.what == "jacobian" ? "J" : "out";
+  out << "\nvoid " << model << "::contact_" << d.what << "(int contact, " << d.params << ") {\n  switch (contact) {\n";
+  for (std::size_t k = 0; k < tree.contacts.size(); ++k)
+    out << "    case " << k << ": contact_" << tree.contacts[k].name << "_" << d.what << "(" << d.args << "); return;\n";
+  out << "    default:\n      static_cast<void>(t); static_cast<void>(q); static_cast<void>(k);\n";
+  if (d.what == "jdot_qd") out << "      static_cast<void>(qd);\n";
+  out << "      for (int i = 0; i < " << d.size << "; ++i) " << out_name << "[i] = std::nan(\"\");  // no such contact\n  }\n}\n";
+}
+
+// trig(): the sincos kernel (generator/data/tripodyn_sincos.inc, verbatim) over the revolute coordinates
+void write_trig(std::ostringstream& out, const std::string& model, const SymbolicTree& tree, int nq) {
+  std::vector<int> revolute;
+  for (int k = 0; k < nq; ++k)
+    if (tree.in.trig_of_coordinate[static_cast<std::size_t>(k)] >= 0) revolute.push_back(k);
+  const std::size_t lanes = (revolute.size() + 3) / 4 * 4;  // whole vectors of 4 angles, padded with zeros
+  out << "void " << model << "::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {\n";
+  if (!revolute.empty()) {
+    std::vector<std::string> angles;
+    for (std::size_t i = 0; i < lanes; ++i)
+      angles.push_back(i < revolute.size() ? fmt::format("q[{}]", revolute[i]) : std::string("0.0"));
+    out << fmt::format("  const double angle[{}] = {{{}}};\n  double s[{}], c[{}];\n  tripodyn_sincos<{}>(angle, s, c);\n",
+                       lanes, joined(angles, ", "), lanes, lanes, lanes);
+    for (std::size_t i = 0; i < revolute.size(); ++i)
+      out << fmt::format("  t.s[{0}] = s[{1}];\n  t.c[{0}] = c[{1}];\n", revolute[i], i);
+  }
+  out << "}\n";
+}
+
+}  // namespace
+
+std::string emit_source(const EmitPlan& plan) {
+  const std::string& name = plan.name;
+  std::ostringstream src;
+  src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <bit>\n#include <cmath>\n#include <cstdint>\n\n"
+      << "namespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n}  // namespace\n\n";
+  if (!plan.baked_constants.lines.empty()) {
+    src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
+           "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";
+    for (const auto& line : plan.baked_constants.lines) src << line << "\n";
+    src << "}  // namespace\n\n";
+  }
+  write_trig(src, name, plan.tree, plan.nq);
+  src << "\n// The parameter-only terms of every function, once per Params\n// " << plan.runtime_constants.count.summary()
+      << "\n" << name << "::Constants " << name << "::constants([[maybe_unused]] const Params& p) {\n  Constants k;\n";
+  for (const auto& p : plan.spec.parameters)
+    if (p.runtime) src << "  k." << p.name << " = p." << p.name << ";\n";
+  for (const auto& line : plan.runtime_constants.lines) src << "  " << line << "\n";
+  src << "  return k;\n}\n";
+  for (const auto& f : plan.functions) write_function(src, name, *f.spec, f.code);
+  for (const auto& d : plan.dispatchers) write_dispatcher(src, name, plan.tree, d);
+  src << "\n}  // namespace tripodyn::models\n";
+  return src.str();
+}
+
+}  // namespace tripodyn::gen::detail
