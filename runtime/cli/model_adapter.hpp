@@ -125,7 +125,6 @@ class ModelAdapter final : public Model {
     for (int k : req.contacts) candidates.insert(k);
     ImpactOptions opt;
     opt.restitution = req.e;
-    for (std::size_t i = 0; i < pinned_.size(); ++i) opt.pinned.bits |= 1u << (M::n_contacts + i);
     auto data = std::make_unique<Data<M>>(params(pv));
     const ImpactResult<M> r = resolve_impact<M>(*data, q, qd, candidates, opt);
     ImpactOutcome o;

@@ -204,7 +204,7 @@ TEST_CASE("resolve_impact on the tripod: the chosen set is consistent and the la
         CHECK(!consistent);
       }
       // The classification is that of the sets.
-      const auto expect = classify_table_3_8(LegSet{0b011}, LegSet{0b111}, LegSet{r.contacts_after.mask()});
+      const auto expect = classify_table_3_8(0b011, 0b111, r.contacts_after.mask());
       CHECK(r.outcome.row == expect.row);
       if (r.outcome.row == 0) CHECK(r.contacts_after.empty());  // only flight is outside the table here
       ++rows_seen[r.outcome.row];
@@ -215,18 +215,31 @@ TEST_CASE("resolve_impact on the tripod: the chosen set is consistent and the la
               rows_seen[1], rows_seen[2], rows_seen[3], rows_seen[4], rows_seen[5], rows_seen[0]);
 }
 
-TEST_CASE("a pinned foot (tripod12 style) enters the classification", "[impact]") {
-  // Point mass landing while a virtual foot (bit 5, not a contact of the model) stays pinned.
-  Data<PM> data;
-  ImpactOptions opt;
-  opt.pinned = LegSet::of({5});
+namespace {
+/// The point mass with a pinned foot of its model, as tripod12 has foot A:
+/// always on the ground, not a contact the model has coordinates for.
+struct point_mass3_pinned : point_mass3 {
+  static constexpr std::array<const char*, 1> pinned_contacts{"foot_P"};
+};
+}  // namespace
+
+TEST_CASE("a pinned foot of the model (tripod12 style) enters the classification", "[impact]") {
+  using PP = point_mass3_pinned;
+  // Without it the landing from flight is not in the table ...
+  Data<PM> free_data;
   const Vector<PM> v(0.0, 0.0, -1.0);
-  auto r = resolve_impact<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), opt);
+  const auto from_flight = resolve_impact<PM>(free_data, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), ImpactOptions{});
+  REQUIRE(from_flight.ok());
+  CHECK(std::string(from_flight.outcome.description).find("landing from flight") != std::string::npos);
+  // ... with it, the mass lands beside a foot that stays on the ground.
+  Data<PP> data;
+  ImpactOptions opt;
+  auto r = resolve_impact<PP>(data, Vector<PP>::Zero(), v, ContactSet<PP>::of({0}), opt);
   REQUIRE(r.ok());
   CHECK(r.outcome.row == 0);  // one-leg stance, one foot lands and stays: two-leg, not in the table
   CHECK(std::string(r.outcome.description).find("not in Table 3.8") != std::string::npos);
   opt.restitution = 0.6;      // it bounces: one-leg stance (A) again, row 11
-  r = resolve_impact<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::of({0}), opt);
+  r = resolve_impact<PP>(data, Vector<PP>::Zero(), v, ContactSet<PP>::of({0}), opt);
   REQUIRE(r.ok());
   CHECK(r.contacts_after.empty());
   CHECK(r.outcome.row == 11);

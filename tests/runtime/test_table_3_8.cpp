@@ -18,12 +18,12 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <string>
 
 #include "tripodyn/impact.hpp"
 
 using tripodyn::classify_table_3_8;
-using tripodyn::LegSet;
 
 namespace {
 
@@ -36,10 +36,11 @@ struct Case {
   int row;
 };
 
-LegSet make(const std::array<int, 3>& legs, const std::array<int, 3>& perm) {
-  LegSet s;
+/// The legs as a bit mask (bit k = leg k), relabelled by perm.
+std::uint32_t make(const std::array<int, 3>& legs, const std::array<int, 3>& perm) {
+  std::uint32_t s = 0;
   for (int k : legs)
-    if (k >= 0) s.bits |= 1u << perm[static_cast<std::size_t>(k)];
+    if (k >= 0) s |= 1u << perm[static_cast<std::size_t>(k)];
   return s;
 }
 
@@ -97,7 +98,7 @@ TEST_CASE("Table 3.8: every row, under every relabelling of the legs", "[table38
 TEST_CASE("Table 3.8: a permanently pinned foot (tripod12 rooted at foot A)", "[table38]") {
   // tripod12's contacts are foot_B (bit 0) and foot_C (bit 1); foot A is the
   // root, always on the ground: pass it as a third leg, bit 2, in all three sets.
-  const LegSet fA = LegSet::of({2}), fB = LegSet::of({0}), fC = LegSet::of({1});
+  const std::uint32_t fA = 1u << 2, fB = 1u << 0, fC = 1u << 1;
   CHECK(classify_table_3_8(fA, fA | fB, fA).row == 11);          // B lands and bounces off
   CHECK(classify_table_3_8(fA, fA | fC | fB, fA | fB | fC).row == 6);
   CHECK(classify_table_3_8(fA | fB, fA | fB | fC, fA | fB).row == 2);
@@ -109,7 +110,7 @@ TEST_CASE("Table 3.8: a permanently pinned foot (tripod12 rooted at foot A)", "[
 }
 
 TEST_CASE("Table 3.8 classification is constexpr", "[table38]") {
-  STATIC_REQUIRE(classify_table_3_8(LegSet::of({0, 1}), LegSet::of({0, 1, 2}), LegSet::of({2})).row == 4);
-  STATIC_REQUIRE(classify_table_3_8(LegSet::of({1}), LegSet::of({0, 1, 2}), LegSet::of({0, 2})).row == 7);
-  STATIC_REQUIRE(classify_table_3_8(LegSet::of({0, 1, 2, 3}), LegSet::of({0, 1, 2, 3}), LegSet{}).row == 0);
+  STATIC_REQUIRE(classify_table_3_8(0b011, 0b111, 0b100).row == 4);
+  STATIC_REQUIRE(classify_table_3_8(0b010, 0b111, 0b101).row == 7);
+  STATIC_REQUIRE(classify_table_3_8(0b1111, 0b1111, 0).row == 0);
 }

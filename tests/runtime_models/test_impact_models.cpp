@@ -157,7 +157,7 @@ TEMPLATE_TEST_CASE("impacts at random standing states: law, momentum, eq. 3.28, 
   Rng r(300 + M::nq);
   Data<M> data;
   ImpactOptions base;
-  if constexpr (std::is_same_v<M, tripod12>) base.pinned = LegSet::of({M::n_contacts});  // foot A
+  // tripod12's root foot A is in every classified stance: resolve_impact reads M::pinned_contacts
   ImpactStats st;
   for (int trial = 0; trial < 40; ++trial) {
     const Vector<M> q = standing<M>(r);

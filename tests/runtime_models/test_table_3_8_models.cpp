@@ -184,7 +184,6 @@ std::array<Sample, 13> search(int n, std::uint64_t seed, std::uint32_t pinned_bi
     for (double e : {0.0, 0.5}) {
       ImpactOptions opt;
       opt.restitution = e;
-      opt.pinned.bits = pinned_bit;
       const auto res = resolve_impact<M>(data, s.q, s.qd, ContactSet<M>::from_mask(cand), opt);
       INFO(M::name << " kind " << kind << " e " << e << " q = " << csv(s.q) << " qd = " << csv(s.qd));
       if (res.status == Status::no_consistent_contact_set) {

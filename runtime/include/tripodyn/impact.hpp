@@ -147,10 +147,6 @@ struct ImpactOptions {
   double velocity_tolerance = 1e-9;    ///< m/s: |v_z| below this is "at rest" on the ground
   double impulse_tolerance = 1e-9;     ///< N s: Λ_z >= −impulse_tolerance is "pushing"
   ConstraintOptions constraints{};
-  /// Pinned legs: in contact for the whole impact but not contacts of the
-  /// model (e.g. tripod12's root foot A, M::pinned_contacts): bits >=
-  /// n_contacts, added to the three sets of the Table 3.8 classification.
-  LegSet pinned{};
 };
 
 /// Result of resolve_impact.
@@ -250,9 +246,11 @@ ImpactResult<M> resolve_impact(Data<M>& data, const Vector<M>& q, const Vector<M
   r.contacts_after = r.active;
   for (int k : r.active)
     if (normal_velocity(k, r.qd_plus) > opt.velocity_tolerance) r.contacts_after.erase(k);
-  const LegSet perm = opt.pinned;
-  r.outcome = classify_table_3_8(LegSet{r.stance_before.mask()} | perm, LegSet{candidates.mask()} | perm,
-                                 LegSet{r.contacts_after.mask()} | perm);
+  // The model's pinned feet (tripod12's root foot A) are on the ground in all
+  // three stances of the classification: bits n_contacts, n_contacts + 1, ...
+  constexpr std::uint32_t pinned = ((1u << M::pinned_contacts.size()) - 1u) << M::n_contacts;
+  r.outcome = classify_table_3_8(r.stance_before.mask() | pinned, candidates.mask() | pinned,
+                                 r.contacts_after.mask() | pinned);
   return r;
 }
 

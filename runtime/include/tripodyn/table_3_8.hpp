@@ -25,35 +25,21 @@
 /// C (stance when colliding, B plus the landing feet) and R (resulting
 /// stance), and is invariant under relabelling. A model with a permanently
 /// pinned foot (tripod12, rooted at foot A, contacts foot_B and foot_C only)
-/// passes that foot as a pinned leg
-/// (ImpactOptions::pinned, a bit >= n_contacts) so that it is in all three
-/// sets. Outcomes the table does not list (e.g. one-leg stance,
+/// has that foot in all three sets: resolve_impact adds M::pinned_contacts
+/// as bits n_contacts, n_contacts + 1, ... Outcomes the table does not list (e.g. one-leg stance,
 /// one foot lands and stays: two-leg) are row 0 with a description that
 /// says "not in Table 3.8".
 
 #include <cstdint>
-#include <initializer_list>
 
 namespace tripodyn {
 
-/// A set of legs (bit k = leg k); leg labels are arbitrary.
-struct LegSet {
-  std::uint32_t bits = 0;
-
-  static constexpr LegSet of(std::initializer_list<int> legs) noexcept {
-    LegSet s;
-    for (int k : legs) s.bits |= 1u << k;
-    return s;
-  }
-  constexpr int size() const noexcept { return __builtin_popcount(bits); }
-  constexpr bool empty() const noexcept { return bits == 0; }
-  constexpr bool contains(int k) const noexcept { return (bits >> k) & 1u; }
-  constexpr bool is_subset_of(LegSet o) const noexcept { return (bits & ~o.bits) == 0; }
-  constexpr LegSet operator|(LegSet o) const noexcept { return {bits | o.bits}; }
-  constexpr LegSet operator&(LegSet o) const noexcept { return {bits & o.bits}; }
-  constexpr LegSet operator-(LegSet o) const noexcept { return {bits & ~o.bits}; }
-  constexpr bool operator==(const LegSet&) const noexcept = default;
-};
+/// A set of legs is a bit mask, bit k = leg k (labels are arbitrary): the
+/// mask() of a ContactSet<M>, with any pinned feet as bits >= n_contacts.
+namespace table_3_8_detail {
+constexpr int size(std::uint32_t s) noexcept { return __builtin_popcount(s); }
+constexpr bool subset(std::uint32_t a, std::uint32_t b) noexcept { return (a & ~b) == 0; }
+}  // namespace table_3_8_detail
 
 /// A row of thesis Table 3.8 (1..12), or 0 for an outcome it does not list.
 struct Table38Outcome {
@@ -66,19 +52,20 @@ struct Table38Outcome {
 /// @param before    stance before the impact (feet on the ground, not impacting)
 /// @param colliding stance when colliding: `before` plus the landing feet
 /// @param after     resulting stance
-constexpr Table38Outcome classify_table_3_8(LegSet before, LegSet colliding, LegSet after) noexcept {
-  if (!before.is_subset_of(colliding))
+constexpr Table38Outcome classify_table_3_8(std::uint32_t before, std::uint32_t colliding, std::uint32_t after) noexcept {
+  using table_3_8_detail::size, table_3_8_detail::subset;
+  if (!subset(before, colliding))
     return {0, "not in Table 3.8: invalid sets (the stance before impact must be part of the stance when colliding)"};
-  if (!after.is_subset_of(colliding))
+  if (!subset(after, colliding))
     return {0, "not in Table 3.8: invalid sets (the resulting stance must be part of the stance when colliding)"};
-  if (colliding.size() > 3) return {0, "not in Table 3.8: more than three legs"};
+  if (size(colliding) > 3) return {0, "not in Table 3.8: more than three legs"};
   if (colliding == before) return {0, "not in Table 3.8: no foot lands (stance when colliding equals stance before)"};
-  if (before.empty()) return {0, "not in Table 3.8: landing from flight (no stance foot before the impact)"};
-  if (after.empty()) return {0, "not in Table 3.8: no foot stays on the ground (flight after the impact)"};
-  const LegSet landed = colliding - before;
-  const int nb = before.size(), nc = colliding.size(), na = after.size();
-  const int kept = (after & before).size();    // old stance feet that stay
-  const int stayed = (after & landed).size();  // landed feet that stay
+  if (before == 0) return {0, "not in Table 3.8: landing from flight (no stance foot before the impact)"};
+  if (after == 0) return {0, "not in Table 3.8: no foot stays on the ground (flight after the impact)"};
+  const std::uint32_t landed = colliding & ~before;
+  const int nb = size(before), nc = size(colliding), na = size(after);
+  const int kept = size(after & before);    // old stance feet that stay
+  const int stayed = size(after & landed);  // landed feet that stay
   if (nb == 2 && nc == 3) {
     if (na == 3) return {1, "Table 3.8 row 1: two-leg stance, three-leg when colliding, three-leg stance"};
     if (na == 2 && kept == 2)
