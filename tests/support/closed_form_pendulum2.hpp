@@ -37,6 +37,7 @@ struct closed_form_pendulum2 {
   static constexpr std::array<int, nq> parent{1, -1};
   static constexpr bool has_tree_parents = false;
   static constexpr std::array<const char*, n_contacts> contact_names{"tip"};
+  static constexpr std::array<const char*, 0> pinned_contacts{};  // no foot outside the contacts
 
   struct Params {
     double g = 9.81;

@@ -50,6 +50,7 @@ struct telescopic_tripod12 {
   static constexpr std::array<int, nq> parent{-1, 0, 1, 2, 3, 4, 2, 6, 7, 2, 9, 10};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_A", "foot_B", "foot_C"};
+  static constexpr std::array<const char*, 0> pinned_contacts{};  // no foot outside the contacts
 
   struct Params {
     double g = 9.81;

@@ -20,6 +20,7 @@ concept GeneratedModel = requires(const typename M::Trig& t, typename M::Trig& t
   { M::name } -> std::convertible_to<const char*>;
   M::coordinate_names;
   M::contact_names;
+  M::pinned_contacts;  ///< feet always on the ground that are not contacts (tripod12's root foot)
   M::param_names;
   M::param_members;
   M::parent;
