@@ -1,4 +1,4 @@
-// tripodyn phase-portrait MODEL [--frozen V,..] [--constraint frozen|linear|polynomial|lagrange]
+// tripodyn phase-portrait MODEL [--frozen V,..] [--constraint frozen|linear|polynomial|lagrange|balance]
 //     [--coordinate NAME] [--gain K] [--through-equilibrium | --s-star S] [--centre-gains]
 //     [--coefficients c0,c1,.. [--s-ref S]] [--from S_A,Q_A --to S_B,Q_B (--k3 K | --solve-k3)]
 //     [--range LO,HI] [--rate-range LO,HI] [--grid NS,NSD] [--start S,SD].. [--t T]
@@ -8,7 +8,9 @@
 // virtual constraint (runtime analysis/phase_portrait.hpp): the actuated
 // coordinates frozen (at --frozen, in model order, default the model's
 // posture) or one of them following a linear, polynomial or Lagrange
-// (eq. 3.112) function of s. Prints the equilibria with type and
+// (eq. 3.112) function of s, or keeping the model statically balanced
+// (balance: gamma = 0, the thesis' App. B.2 generator; its domain is printed,
+// a --range or --start outside it is bad input). Prints the equilibria with type and
 // eigenvalues; --centre-gains the gains of the linear constraint through the
 // frozen equilibrium for which it is a centre; --solve-k3 the Lagrange
 // curvature for a rest-to-rest motion. --out-dir writes CSV (vector field,
@@ -50,11 +52,12 @@ class PhasePortraitCommand final : public Command {
         "  tripodyn phase-portrait semisimple --constraint linear --coordinate theta2c --through-equilibrium "
         "--centre-gains --json\n"
         "  tripodyn phase-portrait semisimple --constraint lagrange --coordinate theta2c --from -0.5,0.3 --to -0.3,0.8 "
-        "--solve-k3 --out-dir out");
+        "--solve-k3 --out-dir out\n"
+        "  tripodyn phase-portrait semisimple --constraint balance --coordinate theta2c --json");
     app_->add_option("model", model_, "Model name (one passive coordinate)")->type_name("MODEL")->required();
     frozen_opt_ = app_->add_option("--frozen", frozen_, "Values of the actuated coordinates, model order (default: the model's posture)")
                       ->type_name("V1,V2,..");
-    app_->add_option("--constraint", kind_, "frozen | linear | polynomial | lagrange")->type_name("KIND")->capture_default_str();
+    app_->add_option("--constraint", kind_, "frozen | linear | polynomial | lagrange | balance (static balance, gamma = 0: thesis App. B.2)")->type_name("KIND")->capture_default_str();
     app_->add_option("--coordinate", coordinate_, "The actuated coordinate the constraint moves")->type_name("NAME");
     app_->add_option("--gain", gain_, "linear: q_c = q_c0 + K (s - s*)")->type_name("K")->capture_default_str();
     app_->add_flag("--through-equilibrium", through_, "linear: s* = the frozen posture's equilibrium");
@@ -88,7 +91,8 @@ class PhasePortraitCommand final : public Command {
     else if (kind_ == "linear") req.kind = ConstraintKind::linear;
     else if (kind_ == "polynomial") req.kind = ConstraintKind::polynomial;
     else if (kind_ == "lagrange") req.kind = ConstraintKind::lagrange;
-    else throw UsageError(fmt::format("--constraint: unknown kind '{}' (frozen, linear, polynomial, lagrange)", kind_));
+    else if (kind_ == "balance") req.kind = ConstraintKind::balance;
+    else throw UsageError(fmt::format("--constraint: unknown kind '{}' (frozen, linear, polynomial, lagrange, balance)", kind_));
     req.coordinate = coordinate_;
     req.gain = parse_number(gain_, "--gain");
     req.through_equilibrium = through_;
@@ -154,6 +158,9 @@ class PhasePortraitCommand final : public Command {
     if (r.contains("centre_interval"))
       std::cout << fmt::format("centre for gains in {}\n  low end: {}\n  high end: {}\n", r["centre_interval"].dump(),
                                r["ends"]["lo"]["what"].get<std::string>(), r["ends"]["hi"]["what"].get<std::string>());
+    if (r.contains("balance_ends"))
+      std::cout << fmt::format("balance curve: domain {}, every state at rest is an equilibrium (max |gamma| {:.3g})\n",
+                               r["constraint"]["domain"].dump(), r["max_abs_gamma"].get<double>());
     if (r.contains("k3")) std::cout << fmt::format("k3 = {}\n", r["k3"].dump());
     if (r.contains("files"))
       for (const auto& f : r["files"]) std::cout << "wrote " << f.get<std::string>() << "\n";

@@ -16,11 +16,12 @@
 
 #include "cli_common.hpp"
 #include "plot_output.hpp"
+#include "tripodyn/analysis/balance_constraint.hpp"
 #include "tripodyn/analysis/constraint_design.hpp"
 
 namespace tripodyn::cli {
 
-enum class ConstraintKind { frozen, linear, polynomial, lagrange };
+enum class ConstraintKind { frozen, linear, polynomial, lagrange, balance };
 
 struct PhaseRequest {
   std::optional<std::vector<double>> frozen;  ///< actuated values in model order (default: M::posture)
@@ -45,6 +46,19 @@ struct PhaseRequest {
 };
 
 nlohmann::ordered_json eigenvalues_json(const analysis::Equilibrium& e);
+
+/// The balance curve of a model with an emitted gravity derivative (an empty stand-in otherwise).
+template <class M>
+struct BalanceCurveType {
+  struct None {};
+  using type = None;
+};
+template <DifferentiableModel M>
+struct BalanceCurveType<M> {
+  using type = analysis::BalanceCurve<M>;
+};
+template <class M>
+using BalanceCurveOf = typename BalanceCurveType<M>::type;
 
 template <GeneratedModel M>
 class PhaseReport {
@@ -133,6 +147,24 @@ class PhaseReport {
                                                      (*req_.to)[0], (*req_.to)[1], k3);
         break;
       }
+      case ConstraintKind::balance: {
+        // static balance (thesis App. B.2): the coordinate keeps gamma = 0, the branch through the frozen equilibrium
+        if constexpr (DifferentiableModel<M>) {
+          if (frozen_scan_.equilibria.empty())
+            throw UsageError("--constraint balance: the frozen posture has no equilibrium in [-pi/2, pi/2] to start the "
+                             "balance curve from");
+          const double s0 = frozen_scan_.equilibria.front().s;
+          try {
+            balance_.emplace(p_, passive_, q_, coordinate_, s0, std::max(-M_PI, s0 - 1.5), std::min(M_PI, s0 + 1.5));
+          } catch (const BalanceDomainError& e) {
+            throw UsageError(e.what());
+          }
+          constraint_ = balance_->constraint();
+        } else {
+          throw UsageError(fmt::format("--constraint balance: model {} has no emitted gravity derivative", M::name));
+        }
+        break;
+      }
     }
     // range: given, else the Lagrange domain, else +-0.4 around the frozen equilibrium (or [-pi/2, pi/2])
     if (req_.range) {
@@ -144,6 +176,10 @@ class PhaseReport {
     } else if (req_.kind == ConstraintKind::lagrange) {
       lo_ = constraint_->lower();
       hi_ = constraint_->upper();
+    } else if (req_.kind == ConstraintKind::balance) {  // inside the folds, where the constraint's speed is infinite
+      const double inset = 0.005 * (constraint_->upper() - constraint_->lower());
+      lo_ = constraint_->lower() + inset;
+      hi_ = constraint_->upper() - inset;
     } else if (!frozen_scan_.equilibria.empty()) {
       const double c = s_star_.value_or(frozen_scan_.equilibria.front().s);
       lo_ = c - 0.4;
@@ -196,7 +232,29 @@ class PhaseReport {
     out["constraint"] = c;
     out["range"] = {lo_, hi_};
 
-    const EquilibriumScan scan = find_equilibria(rd, lo_, hi_);
+    EquilibriumScan scan;
+    if (req_.kind == ConstraintKind::balance) {
+      // gamma = 0 identically: every state at rest is an equilibrium (no isolated ones to list); alpha = 0 points only
+      const CoefficientTable t = tabulate(rd, lo_, hi_, 401);
+      double gmax = 0;
+      for (std::size_t i = 0; i < t.size(); ++i) gmax = std::max(gmax, std::fabs(t.gamma[i]));
+      for (std::size_t i = 0; i + 1 < t.size(); ++i)
+        if ((t.alpha[i] < 0) != (t.alpha[i + 1] < 0))
+          scan.singular.push_back(refine_root([&](double s) { return rd.coefficients(s).alpha; }, t.s[i], t.s[i + 1],
+                                              t.alpha[i], t.alpha[i + 1]));
+      out["every_rest_state_is_equilibrium"] = true;
+      out["max_abs_gamma"] = gmax;
+      nlohmann::ordered_json ends;
+      for (double s : {constraint_->lower(), constraint_->upper()}) {
+        Vec q, dq, ddq;
+        const double s_in = s + (s == constraint_->lower() ? 1e-6 : -1e-6);
+        constraint_->evaluate(s_in, q, dq, ddq);
+        ends.push_back({{"s", s}, {"coordinate_value", q[coordinate_]}, {"slope_1e-6_inside", dq[coordinate_]}});
+      }
+      out["balance_ends"] = ends;
+    } else {
+      scan = find_equilibria(rd, lo_, hi_);
+    }
     out["equilibria"] = nlohmann::ordered_json::array();
     for (const auto& e : scan.equilibria)
       out["equilibria"].push_back({{"s", e.s},
@@ -251,6 +309,7 @@ class PhaseReport {
       case ConstraintKind::linear: return "linear";
       case ConstraintKind::polynomial: return "polynomial";
       case ConstraintKind::lagrange: return "lagrange";
+      case ConstraintKind::balance: return "balance";
     }
     return "?";
   }
@@ -374,7 +433,8 @@ class PhaseReport {
       for (std::size_t j = 0; j < field.sd.size(); ++j) {
         const double a = field.sdd[i * field.sd.size() + j], v = field.sd[j];
         const double u = v / sx, w = a / sy, n = std::hypot(u, w);
-        f.rows.push_back({field.s[i], v, a, n > 0 ? len * u / n * sx : 0, n > 0 ? len * w / n * sy : 0});
+        const bool moves = n > 1e-9;  // at rest with gamma = 0 (round-off only) there is no direction to draw
+        f.rows.push_back({field.s[i], v, a, moves ? len * u / n * sx : 0, moves ? len * w / n * sy : 0});
       }
     const std::string field_csv = base + "_field.csv";
     CsvTable coeffs{{s_name, "alpha", "beta", "gamma"}, {}, {}};
@@ -490,6 +550,9 @@ class PhaseReport {
       case ConstraintKind::lagrange:
         return fmt::format("{}: Lagrange motion generator (eq. 3.112), {} from {:.4g} to {:.4g}, k_3 = {:.6g}", M::name,
                            gnuplot_symbol(req_.coordinate), (*req_.from)[1], (*req_.to)[1], k3_.value_or(NAN));
+      case ConstraintKind::balance:
+        return fmt::format("{}: static-balance motion generator (App. B.2), {} = {}({}) keeps {} = 0, {}", M::name,
+                           gnuplot_symbol(req_.coordinate), "{/Symbol Y}", s_sym, "{/Symbol g}", frozen);
     }
     return M::name;
   }
@@ -508,6 +571,7 @@ class PhaseReport {
   std::vector<analysis::K3Solution> k3_solutions_;
   analysis::EquilibriumScan frozen_scan_;
   std::optional<analysis::VirtualConstraint<M>> constraint_;
+  std::optional<BalanceCurveOf<M>> balance_;
   double lo_ = 0, hi_ = 0, sd_lo_ = -3, sd_hi_ = 3;
   double peak_torque_ = 0;
   nlohmann::ordered_json trajectories_ = nlohmann::ordered_json::array();

@@ -11,6 +11,7 @@
 #include <catch2/catch.hpp>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
@@ -171,6 +172,12 @@ TEST_CASE("analysis commands: bad input is exit 2 with nothing written", "[analy
       {{"push", "leg3", "--phi0", "0.7", "--out-dir", dir}, "has no passive coordinate"},
       {{"push", "pendulum2", "--d", "0.9", "--phi0", "0.7", "--steps", "1.5", "--out-dir", dir}, "--steps"},
       {{"reproduce", "--out", dir, "--only", "9.99"}, "no figure '9.99'"},
+      // the balance curve exists only for phi0 in [-0.533, -0.248]
+      {{"phase-portrait", "semisimple", "--constraint", "balance", "--coordinate", "theta2c", "--start", "-0.1,0", "--out-dir", dir},
+       "outside the constraint's domain"},
+      {{"phase-portrait", "semisimple", "--constraint", "balance", "--coordinate", "theta2c", "--range", "-0.6,-0.3", "--out-dir", dir},
+       "leaves the constraint's domain"},
+      {{"phase-portrait", "semisimple", "--constraint", "balance", "--out-dir", dir}, "--coordinate: the constrained coordinate is required"},
       // pendulum2's posture has the rod length 0: no inertia in phi1
       {{"phase-portrait", "pendulum2", "--out-dir", dir}, "mass matrix is singular in phi1"},
       {{"push", "pendulum2", "--d", "0", "--phi0", "0.7", "--critical", "--out-dir", dir}, "mass matrix is singular in phi1"},
@@ -228,4 +235,29 @@ TEST_CASE("reproduce: a progress line per figure, every listed file written, not
   // the numbers it keeps are the commands' own: the push figure's f* is the contract's
   const double f_star = r.last["4.9"]["numbers"]["f_star"]["dopri5"];
   CHECK(f_star == Approx(tripodyn::test::PendulumPush{}.critical_push()).margin(1e-6));
+}
+
+TEST_CASE("phase-portrait --constraint balance: gamma = 0 on the static-balance curve, its domain the extreme balancing tilts",
+          "[analysis][cli]") {
+  const auto r = run_tripodyn({"phase-portrait", "semisimple", "--constraint", "balance", "--coordinate", "theta2c", "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  CHECK(r.last["constraint"]["kind"] == "balance");
+  CHECK(r.last["every_rest_state_is_equilibrium"] == true);
+  CHECK(r.last["max_abs_gamma"].get<double>() < 1e-9);
+  CHECK(r.last["equilibria"].empty());
+  // the domain's ends by hand: the smallest and largest tilt at which some leg C pitch puts the centre of mass
+  // over the foot line (a fine scan of the pitch, no generated code)
+  const tripodyn::models::semisimple::Params p{};
+  double lo = INFINITY, hi = -INFINITY;
+  for (int j = 0; j < 200000; ++j) {
+    const double phi = tripodyn::test::semisimple_frozen_by_hand(p, -M_PI + 2 * M_PI * j / 200000).phi0;
+    lo = std::min(lo, phi);
+    hi = std::max(hi, phi);
+  }
+  const auto& d = r.last["constraint"]["domain"];
+  CHECK(d[0].get<double>() == Approx(lo).margin(1e-6));
+  CHECK(d[1].get<double>() == Approx(hi).margin(1e-6));
+  // the frozen equilibrium (theta2c = pi/6) is on the curve, at the lower end
+  CHECK(d[0].get<double>() == Approx(tripodyn::test::semisimple_frozen_by_hand(p, M_PI / 6).phi0).margin(1e-4));
 }
