@@ -1,3 +1,5 @@
+#include <csignal>
+#include <iostream>
 #include "cli_common.hpp"
 
 #include <fcntl.h>
@@ -119,8 +121,14 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   struct stat st {};
   if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
     throw UsageError(fmt::format("--out: folder '{}' does not exist", dir));
-  if (::stat(path_.c_str(), &st) == 0 && S_ISDIR(st.st_mode))
-    throw UsageError(fmt::format("--out: '{}' is a folder, expected a file name", path_));
+  if (::lstat(path_.c_str(), &st) == 0) {
+    if (S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' is a folder, expected a file name", path_));
+    // the result is renamed into place: that would replace a link, a device or a pipe instead of writing to it
+    if (S_ISLNK(st.st_mode))
+      throw UsageError(fmt::format("--out: '{}' is a symbolic link; give the path of the file itself", path_));
+    if (!S_ISREG(st.st_mode))
+      throw UsageError(fmt::format("--out: '{}' exists and is not a regular file (a device, pipe or socket)", path_));
+  }
   tmp_ = (slash == std::string::npos ? std::string() : path_.substr(0, slash + 1)) + "." + base + ".tmp.XXXXXX";
   std::vector<char> name(tmp_.begin(), tmp_.end());
   name.push_back('\0');
@@ -128,6 +136,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (fd < 0)
     throw UsageError(fmt::format("--out: cannot create a file in folder '{}': {}", dir, std::strerror(errno)));
   tmp_.assign(name.data());
+  register_temporary(tmp_.c_str());
   ::fchmod(
       fd, 0644 & ~[] {
         const mode_t m = ::umask(0);
@@ -145,6 +154,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
 AtomicFile::~AtomicFile() {
   if (f_) std::fclose(f_);
   if (!committed_) ::unlink(tmp_.c_str());
+  forget_temporary(tmp_.c_str());
 }
 
 void AtomicFile::write(std::string_view s) {
@@ -172,11 +182,84 @@ void AtomicFile::commit() {
   if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
     throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, std::strerror(errno)));
   committed_ = true;
+  forget_temporary(tmp_.c_str());
+}
+
+// ---------------------------------------------------------------------------
+// Temporaries removed on SIGINT / SIGTERM (destructors do not run then)
+// ---------------------------------------------------------------------------
+
+namespace {
+constexpr int kMaxTemporaries = 16;
+constexpr std::size_t kMaxPath = 4096;
+// Plain arrays: the handler may only use async-signal-safe calls (unlink, raise).
+char g_temporaries[kMaxTemporaries][kMaxPath];
+volatile std::sig_atomic_t g_in_use[kMaxTemporaries];
+
+extern "C" void remove_temporaries_and_die(int sig) {
+  for (int i = 0; i < kMaxTemporaries; ++i)
+    if (g_in_use[i]) ::unlink(g_temporaries[i]);
+  std::signal(sig, SIG_DFL);
+  std::raise(sig);
+}
+}  // namespace
+
+void register_temporary(const char* path) {
+  if (std::strlen(path) >= kMaxPath) return;  // mkstemp names in a folder that exists: never this long in practice
+  for (int i = 0; i < kMaxTemporaries; ++i)
+    if (!g_in_use[i]) {
+      std::strcpy(g_temporaries[i], path);
+      g_in_use[i] = 1;
+      return;
+    }
+}
+
+void forget_temporary(const char* path) {
+  for (int i = 0; i < kMaxTemporaries; ++i)
+    if (g_in_use[i] && std::strcmp(g_temporaries[i], path) == 0) g_in_use[i] = 0;
+}
+
+void remove_temporaries_on_signals() {
+  for (int sig : {SIGINT, SIGTERM, SIGHUP, SIGPIPE}) std::signal(sig, remove_temporaries_and_die);
 }
 
 // ---------------------------------------------------------------------------
 // JSON and text
 // ---------------------------------------------------------------------------
+
+namespace {
+/// Path ("D[1][2]", "contacts.foot.p[0]") and value of the first non-finite number, if any.
+bool find_non_finite(const nlohmann::ordered_json& j, const std::string& path, std::string& where, double& value) {
+  if (j.is_number_float()) {
+    value = j.get<double>();
+    if (std::isfinite(value)) return false;
+    where = path.empty() ? "the result" : path;
+    return true;
+  }
+  if (j.is_array()) {
+    for (std::size_t i = 0; i < j.size(); ++i)
+      if (find_non_finite(j[i], path + "[" + std::to_string(i) + "]", where, value)) return true;
+  } else if (j.is_object()) {
+    for (const auto& [key, item] : j.items())
+      if (find_non_finite(item, path.empty() ? key : path + "." + key, where, value)) return true;
+  }
+  return false;
+}
+}  // namespace
+
+void require_finite(const nlohmann::ordered_json& result, std::string_view context) {
+  std::string where;
+  double value = 0;
+  if (find_non_finite(result, "", where, value))
+    throw RuntimeFailure(fmt::format("{}: {} = {} is not a finite number (the inputs are beyond what double "
+                                     "precision can evaluate; no result is written)",
+                                     context, where, value));
+}
+
+void print_json(const nlohmann::ordered_json& result, std::string_view context) {
+  require_finite(result, context);
+  std::cout << result.dump() << "\n";
+}
 
 nlohmann::ordered_json to_json(const Eigen::VectorXd& v) {
   nlohmann::ordered_json a = nlohmann::ordered_json::array();

@@ -35,6 +35,13 @@ class UsageError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The runtime could not give a meaningful result (a singular matrix, a
+/// number beyond double precision): reported as one line, exit code 3.
+class RuntimeFailure : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
 /// One subcommand: registers its options on construction, runs after parsing.
 class Command {
  public:
@@ -103,10 +110,27 @@ class AtomicFile {
   bool committed_ = false;
 };
 
+/// AtomicFile's temporaries are also removed when the program is stopped by
+/// SIGINT, SIGTERM, SIGHUP or SIGPIPE (main installs the handler; at most 16
+/// at a time are tracked).
+void remove_temporaries_on_signals();
+void register_temporary(const char* path);
+void forget_temporary(const char* path);
+
 /// JSON of a vector: [x0, x1, ...].
 nlohmann::ordered_json to_json(const Eigen::VectorXd& v);
 /// JSON of a matrix as an array of rows (row-major nesting): [[row 0], [row 1], ...].
 nlohmann::ordered_json to_json_rows(const Eigen::MatrixXd& m);
+
+/// Throws RuntimeFailure naming the first number of `result` that is not
+/// finite ("D[1][2] = nan"), with `context` (what was computed, from what):
+/// JSON has no NaN or infinity (nlohmann writes null), and a table of -nan
+/// is no result either.
+void require_finite(const nlohmann::ordered_json& result, std::string_view context);
+
+/// require_finite, then the JSON on one line of stdout (the contract: the
+/// last line of stdout is the JSON).
+void print_json(const nlohmann::ordered_json& result, std::string_view context);
 
 /// Readable fixed-width number.
 std::string fmt_num(double x);

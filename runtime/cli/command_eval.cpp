@@ -59,7 +59,7 @@ class EvalCommand final : public Command {
         qdd_opt_->count() == 0 ? Eigen::VectorXd::Zero(m.nq()) : m.parse_coordinates(qdd_, "--qdd");
     const EvalResult r = m.eval(p, q, qd, qdd);
 
-    if (json_) {
+    {
       nlohmann::ordered_json j;
       j["model"] = std::string(m.name());
       j["q"] = to_json(q);
@@ -80,8 +80,13 @@ class EvalCommand final : public Command {
         cj["Jdot_qd"] = to_json(c.jdot_qd);
         j["contacts"][c.name] = std::move(cj);
       }
-      std::cout << j.dump() << "\n";
-      return exit_ok;
+      // the table and the JSON show the same numbers: neither is written when one is not finite
+      const std::string context = fmt::format("eval {}", m.name());
+      require_finite(j, context);
+      if (json_) {
+        print_json(j, context);
+        return exit_ok;
+      }
     }
 
     const auto names = m.coordinate_names();

@@ -98,7 +98,7 @@ class ImpactCommand final : public Command {
     };
     std::vector<int> candidates = req.contacts;
 
-    if (json_) {
+    {
       nlohmann::ordered_json j;
       j["model"] = std::string(m.name());
       j["e"] = req.e;
@@ -113,8 +113,12 @@ class ImpactCommand final : public Command {
       j["impacting"] = names_of(r.impacting, false);
       j["active"] = names_of(r.active, false);
       if (!pinned.empty()) j["pinned_contacts"] = pinned;
-      std::cout << j.dump() << "\n";
-      return exit_ok;
+      const std::string context = fmt::format("impact {}", m.name());
+      require_finite(j, context);  // the table shows the same numbers
+      if (json_) {
+        print_json(j, context);
+        return exit_ok;
+      }
     }
 
     const auto coord = m.coordinate_names();

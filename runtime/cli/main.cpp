@@ -36,6 +36,7 @@ std::string one_line(std::string s) {
 
 int main(int argc, char** argv) {
   using namespace tripodyn::cli;
+  remove_temporaries_on_signals();  // an interrupted run leaves no half-written temporary behind
   std::vector<std::string> args;
   args.emplace_back(argc > 0 ? argv[0] : "tripodyn");
   for (int i = 1; i < argc; ++i) args.emplace_back(argv[i]);
@@ -102,6 +103,9 @@ int main(int argc, char** argv) {
     } catch (const UsageError& e) {
       std::cerr << prefix << ": error: " << one_line(e.what()) << "\n";
       return exit_usage;
+    } catch (const RuntimeFailure& e) {
+      std::cerr << prefix << ": error: " << one_line(e.what()) << "\n";
+      return exit_runtime;
     } catch (const std::exception& e) {
       std::cerr << prefix << ": error: " << one_line(e.what()) << "\n";
       return exit_internal;

@@ -506,3 +506,62 @@ TEST_CASE("impact on tripod12: foot A is a pinned foot", "[cli]") {
     CHECK(h.out.find("Usage") != std::string::npos);
   }
 }
+
+TEST_CASE("a result that is not finite is exit 3, never null in the JSON nor -nan in the table", "[cli][hostile]") {
+  const std::string big = "1e154,1e154,1e154";
+  for (bool json_out : {true, false}) {
+    std::vector<std::string> a{"eval", "leg3", "--q", "0.1,0.2,0.3", "--qd", big};
+    if (json_out) a.push_back("--json");
+    const Run r = run(a);
+    INFO(r.err);
+    CHECK(r.code == 3);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("not a finite number") != std::string::npos);
+    CHECK(r.err.find('\n') == r.err.size() - 1);
+  }
+  // a parameter whose dynamics overflow double precision
+  const Run p = run({"eval", "leg3", "--q", "0.1,0.2,0.3", "--param", "d2=1e300", "--json"});
+  CHECK(p.code == 3);
+  CHECK(p.out.find("null") == std::string::npos);
+  // impact at velocities whose kinetic energy overflows
+  const std::string z15 = "0,0,0.6,0,0,0,0,0.5,1,0,0.5,1,0,0.5,1";
+  const std::string v15 = "0,0,-1e200,0,0,0,0,0,0,0,0,0,0,0,0";
+  const Run i = run({"impact", "tripod15", "--q", z15, "--qd", v15, "--contacts", "foot_A,foot_B,foot_C", "--json"});
+  INFO(i.err);
+  CHECK(i.code == 3);
+  CHECK(i.out.find("null") == std::string::npos);
+  // and a finite result is still exit 0 (the check looks at values, not at size)
+  CHECK(run({"eval", "leg3", "--q", "0.1,0.2,0.3", "--qd", "1e3,1e3,1e3", "--json"}).code == 0);
+}
+
+TEST_CASE("--out refuses what renaming would replace, and an interrupted run leaves no temporary", "[cli][hostile]") {
+  const std::string dir = scratch() + "/outs";
+  REQUIRE(std::system(("mkdir -p " + quote(dir) + " && ln -sf target.csv " + quote(dir + "/link.csv")).c_str()) == 0);
+  const std::vector<std::string> sim{"simulate", "leg3", "--q0", "0,0,0", "--t", "0.01", "--out"};
+  auto with_out = [&](const std::string& o) {
+    auto a = sim;
+    a.push_back(o);
+    return a;
+  };
+  const Run dev = run(with_out("/dev/null"));
+  CHECK(dev.code == 2);
+  CHECK(dev.err.find("not a regular file") != std::string::npos);
+  const Run link = run(with_out(dir + "/link.csv"));
+  CHECK(link.code == 2);
+  CHECK(link.err.find("symbolic link") != std::string::npos);
+  // standard output that cannot be written (a full disk) is an error, not success
+  const std::string cmd = quote(TRIPODYN_EXE) + " simulate leg3 --q0 0,0,0 --t 1 --out - > /dev/full 2> " +
+                          quote(dir + "/full.err");
+  const int full = std::system(cmd.c_str());
+  CHECK((WIFEXITED(full) && WEXITSTATUS(full) != 0));
+  CHECK(read_file(dir + "/full.err").find("cannot write") != std::string::npos);
+  // SIGTERM in the middle of a long run: the temporary beside the target is removed
+  const std::string run_dir = scratch() + "/interrupted";
+  REQUIRE(std::system(("mkdir -p " + quote(run_dir)).c_str()) == 0);
+  const std::string long_run = "timeout -s TERM 1 " + quote(TRIPODYN_EXE) +
+                               " simulate tripod15 --q0 0,0,0.6,0,0,0,0,0.5,1,0,0.5,1,0,0.5,1 --t 100000 --dt 0.1"
+                               " --rtol 1e-12 --atol 1e-12 --out " + quote(run_dir + "/traj.csv") + " 2> /dev/null";
+  const int status = std::system(long_run.c_str());
+  CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 124));  // timeout's code: it had to stop the run
+  CHECK(files_in(run_dir) == 0);
+}
