@@ -97,13 +97,13 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
   add({"nonlinear_effects", "h = C(q, qd) qd + g(q)", false, {kTrig, kQ, kQd, kP, "double* h"}, vector_outputs("h", h)});
   add({"inverse_dynamics", "tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)", false,
        {kTrig, kQ, kQd, kQdd, kP, "double* tau"}, vector_outputs("tau", tau)});
-  if (spec.wants("inverse_dynamics_derivatives")) {
+  {
     auto outs = matrix_outputs("dtau_dq", dtau.dtau_dq, nq, nq);
     for (auto& o : matrix_outputs("dtau_dqd", dtau.dtau_dqd, nq, nq)) outs.push_back(o);
-    f.push_back({"inverse_dynamics_derivatives",
-                 "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
-                 "recursive Newton-Euler)",
-                 false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
+    add({"inverse_dynamics_derivatives",
+         "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
+         "recursive Newton-Euler)",
+         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
   }
   add({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
        {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});

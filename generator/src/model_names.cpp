@@ -39,15 +39,16 @@ const std::set<std::string>& standard_macros() {
 // inf and nan are how a non-finite number would be printed: tripodyn-gen
 // looks for them in the code it emits (non_finite_number(), text_files.hpp).
 const std::set<std::string>& generated_names() {
-  static const std::set<std::string> g = {
-      "name", "nq", "n_trig", "n_contacts", "n_params", "n_constants", "coordinate_names", "parent",
-      "has_tree_parents", "contact_names", "description", "coordinate_docs", "pinned_contacts", "Params",
-      "param_names", "param_members", "ParameterInfo", "parameters", "Constants", "constants", "Trig", "trig",
-      "Data", "mass_matrix", "coriolis_matrix", "coriolis_vector", "gravity", "nonlinear_effects",
-      "inverse_dynamics", "inverse_dynamics_derivatives", "gravity_derivative", "kinetic_energy", "potential_energy",
-      "OperationCount", "operation_counts", "contact_position", "contact_jacobian", "contact_jdot_qd", "std",
-      "tripodyn", "models", "inf", "nan", "baked", "model_file",
-      "passive_coordinates", "posture"};
+  static const std::set<std::string> g = [] {
+    std::set<std::string> names = {
+        "name", "nq", "n_trig", "n_contacts", "n_params", "n_constants", "coordinate_names", "parent",
+        "has_tree_parents", "contact_names", "description", "coordinate_docs", "pinned_contacts", "Params",
+        "param_names", "param_members", "ParameterInfo", "parameters", "Constants", "constants", "Trig", "trig",
+        "Data", "OperationCount", "operation_counts", "std", "tripodyn", "models", "inf", "nan", "baked",
+        "model_file", "passive_coordinates", "posture"};
+    names.insert(kGeneratedFunctions.begin(), kGeneratedFunctions.end());  // every emitted function's name
+    return names;
+  }();
   return g;
 }
 

@@ -1,5 +1,3 @@
-#include <csignal>
-#include <iostream>
 #include "cli_common.hpp"
 
 #include <fcntl.h>
@@ -9,6 +7,7 @@
 
 #include <cerrno>
 #include <cmath>
+#include <csignal>
 #include <cstdlib>
 #include <cstring>
 
@@ -254,11 +253,6 @@ void require_finite(const nlohmann::ordered_json& result, std::string_view conte
     throw RuntimeFailure(fmt::format("{}: {} = {} is not a finite number (the inputs are beyond what double "
                                      "precision can evaluate; no result is written)",
                                      context, where, value));
-}
-
-void print_json(const nlohmann::ordered_json& result, std::string_view context) {
-  require_finite(result, context);
-  std::cout << result.dump() << "\n";
 }
 
 nlohmann::ordered_json to_json(const Eigen::VectorXd& v) {

@@ -128,10 +128,6 @@ nlohmann::ordered_json to_json_rows(const Eigen::MatrixXd& m);
 /// is no result either.
 void require_finite(const nlohmann::ordered_json& result, std::string_view context);
 
-/// require_finite, then the JSON on one line of stdout (the contract: the
-/// last line of stdout is the JSON).
-void print_json(const nlohmann::ordered_json& result, std::string_view context);
-
 /// Readable fixed-width number.
 std::string fmt_num(double x);
 

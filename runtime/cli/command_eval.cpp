@@ -84,7 +84,7 @@ class EvalCommand final : public Command {
       const std::string context = fmt::format("eval {}", m.name());
       require_finite(j, context);
       if (json_) {
-        print_json(j, context);
+        std::cout << j.dump() << "\n";
         return exit_ok;
       }
     }

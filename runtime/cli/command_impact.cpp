@@ -116,7 +116,7 @@ class ImpactCommand final : public Command {
       const std::string context = fmt::format("impact {}", m.name());
       require_finite(j, context);  // the table shows the same numbers
       if (json_) {
-        print_json(j, context);
+        std::cout << j.dump() << "\n";
         return exit_ok;
       }
     }
