@@ -31,7 +31,11 @@ namespace tripodyn::cli {
 
 namespace {
 
+// Bounds on what one run may write: a typo in --t or --dt must not fill the disk.
 constexpr double max_rows = 5e7;
+constexpr double max_output_bytes = 1024.0 * 1024.0 * 1024.0;  // 1 GiB
+/// A CSV row's longest length: 2 nq + 2 numbers of at most 24 characters and their separators.
+constexpr double max_row_bytes(int nq) { return (2.0 * nq + 2.0) * 25.0; }
 
 class SimulateCommand final : public Command {
  public:
@@ -60,8 +64,12 @@ class SimulateCommand final : public Command {
     app_->add_option("--max-step", max_step_, "dopri5 largest step, s (0: no limit)")
         ->type_name("NUM")
         ->capture_default_str();
+    app_->add_option("--max-steps", max_steps_, "Most integrator steps the run may take (exit 3 beyond)")
+        ->type_name("N")
+        ->capture_default_str();
     app_->add_option("--pivot-tol", pivot_tol_,
-                     "A pivot of D at or below this times max D_ii is a singular configuration")
+                     "A pivot d_k of D at or below this times D_kk (or a D_kk below this times its initial value) "
+                     "is a singular configuration")
         ->type_name("NUM")
         ->capture_default_str();
     app_->add_option("--param", params_, "Runtime parameter NAME=VALUE (repeatable)")
@@ -90,16 +98,35 @@ class SimulateCommand final : public Command {
     if (req.t_end / o.dt > max_rows)
       throw UsageError(
           fmt::format("--t/--dt: {} / {} would write more than {:g} rows; use a larger --dt", t_, dt_, max_rows));
-    if (!(o.rel_tol > 0.0)) throw UsageError(fmt::format("--rtol: must be > 0, got {}", rtol_));
+    if (const double bytes = (req.t_end / o.dt + 1.0) * max_row_bytes(m.nq()); bytes > max_output_bytes)
+      throw UsageError(fmt::format("--t/--dt: {} / {} rows of {} would write up to {:.3g} GB (the limit is {:.3g} GB); "
+                                   "use a larger --dt or a shorter --t",
+                                   t_, dt_, m.name(), bytes / 1e9, max_output_bytes / 1e9));
+    {
+      const double n = parse_number(max_steps_, "--max-steps");
+      if (!(n >= 1.0 && n <= 1e12 && n == std::floor(n)))
+        throw UsageError(fmt::format("--max-steps: must be a whole number in [1, 1e12], got {}", max_steps_));
+      o.max_steps = static_cast<std::size_t>(n);
+    }
+    if (!(o.rel_tol >= min_relative_tolerance))
+      throw UsageError(fmt::format("--rtol: must be >= {:g} (double precision cannot honour less), got {}",
+                                   min_relative_tolerance, rtol_));
     if (!(o.abs_tol > 0.0)) throw UsageError(fmt::format("--atol: must be > 0, got {}", atol_));
     if (!(o.relative_pivot_tolerance > 0.0 && o.relative_pivot_tolerance < 1.0))
       throw UsageError(fmt::format("--pivot-tol: must be in (0, 1), got {}", pivot_tol_));
     if (!(o.max_step >= 0.0)) throw UsageError(fmt::format("--max-step: must be >= 0, got {}", max_step_));
+    if (o.max_step > 0.0 && req.t_end / o.max_step > static_cast<double>(o.max_steps))
+      throw UsageError(fmt::format("--max-step: {} s over --t {} s needs at least {:.3g} steps, more than --max-steps {}",
+                                   max_step_, t_, req.t_end / o.max_step, o.max_steps));
+
     const std::optional<Integrator> integrator = integrator_from_string(integrator_);
     if (!integrator)
       throw UsageError(
           fmt::format("--integrator: unknown integrator '{}' (expected euler, rk4 or dopri5)", integrator_));
     o.integrator = *integrator;
+    if (o.integrator != Integrator::dopri5 && req.t_end / o.dt > static_cast<double>(o.max_steps))
+      throw UsageError(fmt::format("--dt: {:.3g} fixed steps over --t {} s are more than --max-steps {}",
+                                   req.t_end / o.dt, t_, o.max_steps));
 
     // Open the output before integrating: a bad path is a usage error. The
     // runtime gives the observer only confirmed samples (strictly before a
@@ -168,7 +195,8 @@ class SimulateCommand final : public Command {
   std::string t_, dt_ = fmt::format("{}", defaults_.dt), integrator_ = to_string(defaults_.integrator),
                   rtol_ = fmt::format("{}", defaults_.rel_tol), atol_ = fmt::format("{}", defaults_.abs_tol),
                   max_step_ = fmt::format("{}", defaults_.max_step),
-                  pivot_tol_ = fmt::format("{}", defaults_.relative_pivot_tolerance);
+                  pivot_tol_ = fmt::format("{}", defaults_.relative_pivot_tolerance),
+                  max_steps_ = fmt::format("{}", defaults_.max_steps);
   std::vector<std::string> params_;
 };
 

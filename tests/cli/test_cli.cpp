@@ -565,3 +565,54 @@ TEST_CASE("--out refuses what renaming would replace, and an interrupted run lea
   CHECK((WIFEXITED(status) && WEXITSTATUS(status) == 124));  // timeout's code: it had to stop the run
   CHECK(files_in(run_dir) == 0);
 }
+
+TEST_CASE("simulate refuses runs beyond its budget and tolerances double precision cannot honour", "[cli][hostile]") {
+  const std::string out = scratch() + "/budget.csv";
+  struct Case {
+    std::vector<std::string> args;
+    std::string message_has;
+  };
+  const std::vector<Case> cases{
+      {{"simulate", "leg3", "--q0", "0,0,0", "--t", "1", "--max-step", "1e-12", "--out", out}, "--max-steps"},
+      {{"simulate", "leg3", "--q0", "0,0,0", "--t", "1", "--rtol", "1e-300", "--atol", "1e-300", "--out", out},
+       "--rtol"},
+      {{"simulate", "tripod15", "--q0", "0,0,0.6,0,0,0,0,0.5,1,0,0.5,1,0,0.5,1", "--t", "50000", "--dt", "1e-3",
+        "--out", out},
+       "GB"},
+      {{"simulate", "leg3", "--q0", "0,0,0", "--t", "1", "--dt", "1e-4", "--integrator", "rk4", "--max-steps", "1000",
+        "--out", out},
+       "--max-steps"},
+      {{"simulate", "leg3", "--q0", "0,0,0", "--t", "1", "--max-steps", "0", "--out", out}, "--max-steps"},
+  };
+  for (const auto& c : cases) {
+    std::string cmd;
+    for (const auto& a : c.args) cmd += " " + a;
+    INFO("tripodyn" << cmd);
+    const Run r = run(c.args);
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(r.err.find(c.message_has) != std::string::npos);
+  }
+  CHECK_FALSE(std::ifstream(out).good());
+  // A budget met during the run stops it with exit 3, keeping the rows before.
+  const Run r = run({"simulate", "leg3", "--q0", "0.3,0.5,-1", "--t", "10", "--dt", "1e-2", "--rtol", "1e-12",
+                     "--atol", "1e-12", "--max-steps", "50", "--out", out});
+  INFO(r.err);
+  CHECK(r.code == 3);
+  CHECK(r.err.find("step budget") != std::string::npos);
+  const auto rows = read_csv(out, nullptr);
+  CHECK(!rows.empty());
+  CHECK(rows.back()[0] < 10.0);
+}
+
+TEST_CASE("the singularity test is unit-invariant: a long rod is not singular", "[cli][hostile]") {
+  // pendulum2 at d = 20000 m: D = diag(1, 4e8) kg, kg m^2, regular.
+  const std::string out = scratch() + "/long_rod.csv";
+  const Run r = run({"simulate", "pendulum2", "--q0", "20000,0.1", "--t", "0.01", "--dt", "1e-3", "--out", out});
+  INFO(r.err);
+  CHECK(r.code == 0);
+  const auto rows = read_csv(out, nullptr);
+  REQUIRE(rows.size() == 11);
+  // free fall of the bob, whatever the coordinates: the rod shortens by g t^2 cos(phi) / 2 ... to first order
+  CHECK(rows.back()[1] == Approx(20000.0 - 0.5 * 9.81 * 1e-4 * std::cos(0.1)).epsilon(1e-9));
+}

@@ -98,12 +98,18 @@ TEST_CASE("singular and indefinite mass matrices are reported with the pivot ind
   CHECK(info.status == Status::singular_mass_matrix);
   CHECK(info.pivot_index == 1);
   CHECK(info.pivot == 0.0);
-  // Below the relative tolerance: d = 1e-7 gives d^2 = 1e-14 < 1e-12.
-  info = f.factorize(mass_matrix_at<P2>(P2::Params{}, Vector<P2>(1e-7, 0.3)));
+  // A short rod, d = 1e-5: D = diag(1, 1e-10) is regular on its own (kg beside
+  // kg m^2: a small H_11 may be a unit), but against a reference diagonal
+  // (simulate passes D's at the initial state, here d = 1: diag(1, 1)) the
+  // angle's inertia has fallen to 1e-10 of its value.
+  const Matrix<P2> short_rod = mass_matrix_at<P2>(P2::Params{}, Vector<P2>(1e-5, 0.3));
+  CHECK(f.factorize(short_rod, PivotOptions{1e-9}).ok());
+  const std::array<double, 2> at_d_one{1.0, 1.0};
+  CHECK(f.factorize(short_rod, PivotOptions{1e-12, at_d_one.data()}).ok());
+  info = f.factorize(short_rod, PivotOptions{1e-9, at_d_one.data()});
   CHECK(info.status == Status::singular_mass_matrix);
   CHECK(info.pivot_index == 1);
-  // ... but fine with a looser tolerance.
-  CHECK(f.factorize(mass_matrix_at<P2>(P2::Params{}, Vector<P2>(1e-7, 0.3)), PivotOptions{1e-16}).ok());
+  CHECK(info.min_pivot_ratio == Approx(1e-10));
 
   // Tree: a rank-deficient 3x3 and an indefinite one.
   constexpr std::array<int, 3> chain{-1, 0, 1};
@@ -119,4 +125,43 @@ TEST_CASE("singular and indefinite mass matrices are reported with the pivot ind
   CHECK(info.pivot < 0.0);
   H(2, 2) = std::numeric_limits<double>::quiet_NaN();
   CHECK(!g.factorize(H).ok());
+}
+
+TEST_CASE("the pivot test does not depend on the units of the coordinates", "[ltdl]") {
+  // pendulum2 at rod length d = 20000 m: D = diag(m, m d^2) = diag(1, 4e8) is
+  // perfectly regular, although its entries differ by 8 orders (kg beside kg m^2).
+  UnrolledLtdl<2, chain_parents<2>()> f;
+  Eigen::Matrix2d D = Eigen::Vector2d(1.0, 4e8).asDiagonal();
+  const PivotOptions tight{1e-8};
+  FactorizationInfo info = f.factorize(D, tight);
+  CHECK(info.ok());
+  CHECK(info.min_pivot_ratio == 1.0);
+  // Rescaling coordinate 1 (S D S, S = diag(1, s)) changes nothing, for any s ...
+  std::mt19937 rng(12);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 20; ++trial) {
+    Eigen::Matrix3d A = Eigen::Matrix3d::NullaryExpr([&] { return u(rng); });
+    const Eigen::Matrix3d H = A * A.transpose() + 0.1 * Eigen::Matrix3d::Identity();
+    UnrolledLtdl<3, chain_parents<3>()> g;
+    const double r0 = g.factorize(H).min_pivot_ratio;
+    const Eigen::Vector3d s(std::pow(10.0, 6 * u(rng)), std::pow(10.0, 6 * u(rng)), std::pow(10.0, 6 * u(rng)));
+    const double r1 = g.factorize(s.asDiagonal() * H * s.asDiagonal()).min_pivot_ratio;
+    CHECK(r1 == Approx(r0).epsilon(1e-9));
+  }
+  // ... and a truly singular matrix is found at any scale: rank one in coordinates (0, 1).
+  for (double s : {1e-6, 1.0, 1e6}) {
+    Eigen::Matrix2d R;
+    R << 1.0, s, s, s * s * (1.0 + 1e-12);
+    CHECK_FALSE(f.factorize(R, tight).ok());
+  }
+  // A diagonal entry that vanishes against its value at a reference configuration
+  // (simulate passes D_kk at the initial state): pendulum2 with the rod at 1e-5 m after 1 m.
+  const double reference[2] = {1.0, 1.0};
+  D = Eigen::Vector2d(1.0, 1e-10).asDiagonal();
+  CHECK(f.factorize(D, tight).ok());  // regular in itself
+  PivotOptions against_start = tight;
+  against_start.reference_diagonal = reference;
+  info = f.factorize(D, against_start);
+  CHECK_FALSE(info.ok());
+  CHECK(info.pivot_index == 1);
 }

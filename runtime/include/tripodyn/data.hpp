@@ -102,6 +102,7 @@ class Data {
     Vector<M> q = Vector<M>::Zero();
     bool trig = false, mass = false, factor = false, jacobians = false;
     double pivot_tolerance = 0.0;
+    const double* pivot_reference = nullptr;
   };
   Cache cache{};
 
@@ -138,10 +139,12 @@ template <GeneratedModel M>
 FactorizationInfo factorize_mass_matrix(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
   compute_mass_matrix(data, q);
   auto& c = data.cache;
-  if (c.factor && c.pivot_tolerance == opt.relative_tolerance) return data.factor_info;
+  if (c.factor && c.pivot_tolerance == opt.relative_tolerance && c.pivot_reference == opt.reference_diagonal)
+    return data.factor_info;
   data.factor_info = data.factor.factorize(data.D, opt);
   c.factor = true;
   c.pivot_tolerance = opt.relative_tolerance;
+  c.pivot_reference = opt.reference_diagonal;
   ++data.evaluations.factorizations;
   return data.factor_info;
 }

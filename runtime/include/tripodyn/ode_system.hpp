@@ -35,6 +35,7 @@ struct OdeContext {
   Data<M>* data = nullptr;  ///< one workspace: a check at the state of the last evaluation reuses its factorisation
   const Vector<M>* tau = nullptr;
   PivotOptions pivot{};
+  std::array<double, M::nq> reference_diagonal{};  ///< D_kk at the initial state (pivot.reference_diagonal)
   std::size_t evaluations = 0;
   bool failed = false;
   Status fail_status = Status::ok;

@@ -24,15 +24,19 @@
 /// Singularities. The run stops with a status, the time and a reason
 /// instead of integrating through a singular state:
 ///   * the mass-matrix factorisation fails at any evaluation of ẋ or at an
-///     accepted state: a pivot <= relative_pivot_tolerance * max_i D_ii
-///     (sparse_ltdl.hpp) → Status::singular_mass_matrix;
+///     accepted state: a pivot d_k <= relative_pivot_tolerance * D_kk, or a
+///     D_kk <= relative_pivot_tolerance * its value at the initial state
+///     (unit-invariant, sparse_ltdl.hpp) → Status::singular_mass_matrix;
+///   * more than max_steps steps → Status::step_budget_exhausted (refused up
+///     front, as invalid_argument, when the fixed steps or max_step already
+///     need more; so is a relative tolerance below min_relative_tolerance);
 ///   * NaN or infinity in the state or in q̈ → Status::non_finite_state;
 ///   * the adaptive step size cannot be adjusted → Status::integration_failed;
 ///   * a singular configuration passed *between* samples. D is positive
 ///     semi-definite, so its smallest pivot touches zero at a singular
 ///     configuration and rises again; a smooth trajectory can step over it
 ///     (pendulum2 falling straight through d = 0 is regular in d). When the
-///     pivot ratio r = min_k d_k / max_i D_ii has a local minimum at an
+///     pivot ratio r (min of d_k / D_kk and D_kk / D_kk(t0)) has a local minimum at an
 ///     accepted state that the parabola through the last three states does
 ///     not resolve (vertex below half the sampled minimum), the interval is
 ///     re-integrated from the older state with steps 16 times smaller,
@@ -138,10 +142,32 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
     res.reason = "invalid time interval or step (need t1 >= t0 and dt > 0)";
     return res;
   }
+  const bool adaptive = opt.integrator == Integrator::dopri5;
+  if (adaptive && !(opt.rel_tol >= min_relative_tolerance && opt.abs_tol > 0.0 && std::isfinite(opt.abs_tol))) {
+    res.status = Status::invalid_argument;
+    res.reason = "dopri5 tolerances out of range (need rel_tol >= 1e-14, the limit of double precision, and abs_tol > 0)";
+    return res;
+  }
+  {
+    // the steps the run needs at least: fixed steps, or the span over max_step
+    const double h = adaptive ? opt.max_step : opt.dt;
+    if (h > 0.0 && (t1 - t0) / h > static_cast<double>(opt.max_steps)) {
+      res.status = Status::invalid_argument;
+      res.reason = adaptive ? "max_step too small: the run would need more steps than max_steps"
+                            : "dt too small: the run would need more steps than max_steps";
+      return res;
+    }
+  }
   detail::OdeContext<M> ctx;
   ctx.data = &data;
   ctx.tau = &tau;
   ctx.pivot.relative_tolerance = opt.relative_pivot_tolerance;
+  {
+    // D_kk at the initial state: the reference a vanishing inertia is measured against
+    compute_mass_matrix(data, q0);
+    for (int k = 0; k < M::nq; ++k) ctx.reference_diagonal[static_cast<std::size_t>(k)] = data.D(k, k);
+    ctx.pivot.reference_diagonal = ctx.reference_diagonal.data();
+  }
   const detail::OdeRhs<M> rhs{&ctx};
 
   State x{};
@@ -298,6 +324,11 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
   try {
     while (dense.current_time() < t1) {
       const State x_old = dense.current_state();
+      if (res.steps >= opt.max_steps) {
+        stop(Status::step_budget_exhausted, "step budget exhausted: dopri5 took max_steps steps before the end time",
+             dense.current_time(), -1, sm.t, sm.x);
+        return res;
+      }
       const auto [ta, tb_raw] = dense.do_step(rhs);
       ++res.steps;
       // Samples: every output time in (ta, tb] (interpolated), then tb.

@@ -34,6 +34,11 @@ constexpr std::optional<Integrator> integrator_from_string(std::string_view name
   return std::nullopt;
 }
 
+/// The smallest relative tolerance dopri5 is given: below a few hundred
+/// rounding errors of a step, the error estimate is rounding noise and the
+/// step size control cannot meet it.
+inline constexpr double min_relative_tolerance = 1e-14;
+
 /// Options of simulate.
 struct SimulationOptions {
   Integrator integrator = Integrator::dopri5;
@@ -41,8 +46,13 @@ struct SimulationOptions {
   double abs_tol = 1e-10;  ///< dopri5 absolute error tolerance
   double rel_tol = 1e-10;  ///< dopri5 relative error tolerance
   double max_step = 0.0;   ///< dopri5 largest step, s (0: no limit)
-  /// A pivot of D at or below this times max_i D_ii is a singular configuration.
+  /// A pivot d_k of D at or below this times D_kk, or a D_kk at or below this
+  /// times its value at the initial state, is a singular configuration
+  /// (unit-invariant, sparse_ltdl.hpp).
   double relative_pivot_tolerance = 1e-8;
+  /// The most integrator steps a run may take (a bound on its time: a tiny
+  /// max_step or tolerance cannot make it run forever); Status::step_budget_exhausted.
+  std::size_t max_steps = 20'000'000;
   /// Zoom into unresolved minima of the pivot ratio (see the file comment).
   bool resolve_pivot_dips = true;
 };

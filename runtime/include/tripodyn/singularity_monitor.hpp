@@ -1,8 +1,9 @@
 #pragma once
 /// @file singularity_monitor.hpp
 /// Finding a singular configuration passed between two accepted states of
-/// simulate (simulate.hpp): the pivot ratio r = min_k d_k / max_i D_ii of
-/// the positive semi-definite D touches zero at a singular configuration
+/// simulate (simulate.hpp): the pivot ratio r (the smallest of d_k / D_kk
+/// and D_kk / D_kk(t0), sparse_ltdl.hpp) of the positive semi-definite D
+/// touches zero at a singular configuration
 /// and rises again; a local minimum of r that the parabola through the last
 /// three states does not resolve is zoomed into by re-integrating the
 /// interval with 16 times smaller steps (up to 10 levels).

@@ -22,13 +22,26 @@
 /// q̈ = D^-1 (τ − C q̇ − g) of eq. 2.15.
 ///
 /// Pivots. D is symmetric positive definite away from singular
-/// configurations. A pivot d_k <= tol * max_i H_ii (relative tolerance,
-/// NaN included) stops the factorisation and is reported with its
-/// coordinate index: the mass matrix is singular or numerically singular
-/// there (e.g. pendulum2 at rod length d = 0, tripod12 at q2 = 0). The
-/// ratio min_k d_k / max_i H_ii is reported as a conditioning measure; note
-/// that it mixes the units of prismatic (kg) and revolute (kg m^2)
-/// coordinates.
+/// configurations. The test is unit-invariant: scaling coordinate k (metres
+/// to millimetres, a prismatic kg beside a revolute kg m^2) scales d_k and
+/// H_kk alike, so each pivot is compared with its own diagonal entry, the
+/// pivot of the Jacobi-scaled matrix diag(H)^-1/2 H diag(H)^-1/2:
+///
+///   * d_k <= tol * H_kk (NaN included): the coordinates are dependent
+///     there (a coupling singularity, e.g. tripod12 at q2 = 0);
+///   * H_kk <= 0: no inertia at all along coordinate k. A tiny positive
+///     H_kk is not singular by itself (it may be a unit: kg m^2 of a short
+///     link beside the kg of the base), so nothing compares it with the
+///     other coordinates' entries;
+///   * with a reference diagonal (simulate passes D's at the initial
+///     state), H_kk <= tol * H_kk(ref): the inertia of coordinate k has
+///     vanished against its own earlier value (pendulum2's rod angle at rod
+///     length d = 0, where H_11 = m d^2).
+///
+/// The first failing pivot stops the factorisation and is reported with its
+/// coordinate index. The smallest of the ratios d_k / H_kk and
+/// H_kk / H_kk(ref) is reported as min_pivot_ratio, a conditioning measure
+/// in the same unit-free sense (D = diag(1, 4e8) has ratio 1).
 
 #include <array>
 #include <cmath>
@@ -42,8 +55,11 @@ namespace tripodyn {
 
 /// Options of the mass-matrix factorisation.
 struct PivotOptions {
-  /// A pivot d_k <= relative_tolerance * max_i H_ii is singular.
+  /// A pivot d_k <= relative_tolerance * H_kk is singular (see the file comment).
   double relative_tolerance = 1e-12;
+  /// Optional: H_kk of a reference configuration (nq values, kept alive by the
+  /// caller); H_kk <= relative_tolerance * reference_diagonal[k] is singular.
+  const double* reference_diagonal = nullptr;
 };
 
 /// Result of a factorisation.
@@ -51,7 +67,7 @@ struct FactorizationInfo {
   Status status = Status::ok;
   int pivot_index = -1;          ///< coordinate of the first (highest-index) failing pivot, -1 if ok
   double pivot = 0.0;            ///< value of that pivot
-  double min_pivot_ratio = 0.0;  ///< min_k d_k / max_i H_ii over the pivots computed
+  double min_pivot_ratio = 0.0;  ///< min_k of d_k / H_kk and H_kk / H_kk(ref) over the pivots computed
   constexpr bool ok() const noexcept { return status == Status::ok; }
 };
 
@@ -148,17 +164,18 @@ class UnrolledLtdl {
   static_assert(is_topological(Parent), "the parent array must be topologically numbered (parent[k] < k)");
 
   FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) {
-    double max_diag = 0.0;
     for (int k = 0; k < N; ++k) {
       LD_(k, k) = H(k, k);
-      max_diag = std::fmax(max_diag, std::abs(H(k, k)));
+      diag_[k] = H(k, k);
     }
     copy_pairs(H, std::make_index_sequence<kPairs>{});
     info_ = FactorizationInfo{};
-    info_.min_pivot_ratio = max_diag > 0.0 ? 1.0 : 0.0;
-    threshold_ = opt.relative_tolerance * max_diag;
-    max_diag_ = max_diag;
+    info_.min_pivot_ratio = 1.0;
+    tolerance_ = opt.relative_tolerance;
+    reference_ = opt.reference_diagonal;
+    max_inverse_ratio_ = 1.0;
     run_steps(std::make_index_sequence<kSteps>{});
+    info_.min_pivot_ratio = std::fmin(info_.min_pivot_ratio, 1.0 / max_inverse_ratio_);
     return info_;
   }
 
@@ -195,16 +212,24 @@ class UnrolledLtdl {
   bool step() {
     constexpr detail::LtdlStep st = kStepList[S];
     if constexpr (st.kind == detail::LtdlStep::pivot) {
-      const double dk = LD_(st.k, st.k);
-      const double ratio = max_diag_ > 0.0 ? dk / max_diag_ : 0.0;
-      if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
-      if (!(dk > threshold_) || !(max_diag_ > 0.0) || !std::isfinite(dk)) {
+      const double dk = LD_(st.k, st.k), hkk = diag_[st.k];
+      bool singular = !(dk > tolerance_ * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
+      if (reference_) {
+        const double ref = reference_[st.k];
+        if (ref > 0.0 && !(hkk / ref >= info_.min_pivot_ratio)) info_.min_pivot_ratio = hkk / ref;
+        singular = singular || !(hkk > tolerance_ * ref);
+      }
+      if (singular) {
+        const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
+        if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
         info_.status = Status::singular_mass_matrix;
         info_.pivot_index = st.k;
         info_.pivot = dk;
         return false;
       }
       inv_d_[st.k] = 1.0 / dk;
+      // max of H_kk / d_k, so that the ratio d_k / H_kk costs no division per pivot
+      max_inverse_ratio_ = std::fmax(max_inverse_ratio_, hkk * inv_d_[st.k]);
     } else if constexpr (st.kind == detail::LtdlStep::start_row) {
       a_ = LD_(st.k, st.i) * inv_d_[st.k];
     } else if constexpr (st.kind == detail::LtdlStep::update) {
@@ -230,7 +255,9 @@ class UnrolledLtdl {
 
   MatrixType LD_ = MatrixType::Zero();
   std::array<double, N> inv_d_{};
-  double a_ = 0.0, threshold_ = 0.0, max_diag_ = 0.0;
+  std::array<double, N> diag_{};  ///< H_kk, for the unit-invariant pivot test
+  double a_ = 0.0, tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
+  const double* reference_ = nullptr;
   FactorizationInfo info_{};
 };
 

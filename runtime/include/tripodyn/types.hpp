@@ -68,6 +68,7 @@ enum class Status : int {
   non_finite_state,              ///< NaN or infinity in the state or its derivative
   invalid_argument,              ///< e.g. a time interval or step that cannot be used
   integration_failed,            ///< the adaptive integrator found no acceptable step size
+  step_budget_exhausted,         ///< a run took more steps than SimulationOptions::max_steps
 };
 
 /// A short English description of a status, for messages.
@@ -81,6 +82,7 @@ constexpr const char* to_string(Status s) noexcept {
     case Status::non_finite_state: return "non-finite state";
     case Status::invalid_argument: return "invalid argument";
     case Status::integration_failed: return "integration failed (no acceptable step size)";
+    case Status::step_budget_exhausted: return "step budget exhausted (more steps than max_steps)";
   }
   return "unknown status";
 }
