@@ -22,7 +22,7 @@ if(TRIPODYN_SANITIZE)
   # KDL library frees Eigen matrices with plain free(); without it ASan sees
   # Eigen's aligned free of a plain malloc as a heap-buffer-overflow.
   # scripts/lsan.supp holds the one known leak (libcln's, at exit).
-  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
   add_link_options(-fsanitize=address,undefined)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()

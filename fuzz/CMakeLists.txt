@@ -1,6 +1,6 @@
-# libFuzzer targets (clang only): configure a build of its own with
-#   CXX=clang++-14 cmake -S . -B build-fuzz -G Ninja -DTRIPODYN_FUZZ=ON -DTRIPODYN_BUILD_TESTS=OFF -DTRIPODYN_BUILD_BENCH=OFF
-#   cmake --build build-fuzz --target tripodyn_fuzz_parser tripodyn_fuzz_generate
+# libFuzzer targets (clang only), built in build-sanitize/ with the sanitized
+# tests: scripts/configure-sanitized.sh configures it (clang 14,
+# -DTRIPODYN_FUZZ=ON), fuzz/smoke.sh and fuzz/long-run.sh build and run them.
 # TRIPODYN_FUZZ turns on TRIPODYN_SANITIZE (ASan + UBSan) for everything,
 # and libFuzzer's coverage instrumentation for the generator library.
 # fuzz/smoke.sh runs each target for a short while (CI); fuzz/long-run.sh

@@ -1,18 +1,18 @@
 #!/usr/bin/env bash
 # The generator, runtime and CLI tests built with AddressSanitizer +
-# UndefinedBehaviorSanitizer (TRIPODYN_SANITIZE) in build-asan/. Only what
-# those tests need is built, so that CI stays within its time. Any report
-# fails the run (halt_on_error; LeakSanitizer on, libcln's known leak
-# suppressed in scripts/lsan.supp).
+# UndefinedBehaviorSanitizer (clang 14, build-sanitize/), then the fuzz
+# smoke run (fuzz/smoke.sh) on the same build. Only what those tests need
+# is built, so that CI stays within its time. Any report fails the run
+# (halt_on_error; LeakSanitizer on, libcln's known leak suppressed in
+# scripts/lsan.supp).
+#   scripts/sanitize.sh                  # tests, then 30 s per fuzz target
+#   SECONDS_EACH=0 scripts/sanitize.sh   # tests only
 set -euo pipefail
 cd "$(dirname "$0")/.."
-if [ ! -f build-asan/build.ninja ]; then
-  cmake -S . -B build-asan -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g" -DTRIPODYN_SANITIZE=ON -DTRIPODYN_BUILD_BENCH=OFF >/dev/null
-fi
+source scripts/configure-sanitized.sh
 tests="tripodyn_model_parser_tests tripodyn_hostile_input_tests tripodyn_determinism_tests tripodyn_runtime_tests tripodyn_cli_tests tripodyn_cli_unit_tests"
 # shellcheck disable=SC2086
-cmake --build build-asan --target $tests -j "$(nproc)"
-export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1
-export LSAN_OPTIONS=suppressions=$PWD/scripts/lsan.supp
-export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
-ctest --test-dir build-asan --output-on-failure -j "$(nproc)" -R "^($(echo $tests | tr ' ' '|'))\$"
+cmake --build build-sanitize --target tripodyn-gen $tests -j "$(nproc)"
+ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -R "^($(echo $tests | tr ' ' '|'))\$"
+echo "sanitize: the tests are clean under ASan + UBSan"
+[ "${SECONDS_EACH:-30}" = 0 ] || fuzz/smoke.sh

@@ -83,7 +83,6 @@ TEST_CASE("a separating foot takes no impulse", "[impact]") {
 
 TEST_CASE("redundant feet: the singular set is skipped and the ambiguity counted", "[impact]") {
   Data<PM> data;
-  const PM::Params p{};
   const Vector<PM> v(0.4, -0.3, -1.5);
   CHECK(impact_map<PM>(data, Vector<PM>::Zero(), v, ContactSet<PM>::all(), 0.0).status ==
         Status::singular_contact_constraints);

@@ -43,8 +43,11 @@
 /// H_kk / H_kk(ref) is reported as min_pivot_ratio, a conditioning measure
 /// in the same unit-free sense (D = diag(1, 4e8) has ratio 1).
 
+#include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstddef>
+#include <utility>
 
 #include <Eigen/Core>
 
@@ -145,6 +148,27 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
   return out;
 }
 
+/// Fold expressions of at most this many terms: clang limits how deeply an
+/// expression nests (-fbracket-depth, 256 by default) and a fold of n terms
+/// nests n deep, while tripod15's factorisation alone has 461 steps.
+inline constexpr std::size_t kUnrollChunk = 128;
+
+template <std::size_t Begin, class F, std::size_t... I>
+[[gnu::always_inline]] inline bool unrolled_chunk(F& f, std::index_sequence<I...>) {
+  return (f.template operator()<Begin + I>() && ...);
+}
+template <std::size_t Count, class F, std::size_t... C>
+[[gnu::always_inline]] inline bool unrolled_chunks(F& f, std::index_sequence<C...>) {
+  return (unrolled_chunk<C * kUnrollChunk>(f, std::make_index_sequence<std::min(kUnrollChunk, Count - C * kUnrollChunk)>{}) &&
+          ...);
+}
+/// Straight-line code: f.template operator()<I>() for I = 0, 1, ..., Count - 1
+/// in order, while it returns true; false if one returned false.
+template <std::size_t Count, class F>
+[[gnu::always_inline]] inline bool unrolled_while(F&& f) {
+  return unrolled_chunks<Count>(f, std::make_index_sequence<(Count + kUnrollChunk - 1) / kUnrollChunk>{});
+}
+
 }  // namespace detail
 
 /// L^T D L factorisation of an N x N symmetric matrix H over a coordinate
@@ -168,13 +192,17 @@ class UnrolledLtdl {
       LD_(k, k) = H(k, k);
       diag_[k] = H(k, k);
     }
-    copy_pairs(H, std::make_index_sequence<kPairs>{});
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[P];
+      LD_(ki.first, ki.second) = H(ki.first, ki.second);
+      return true;
+    });
     info_ = FactorizationInfo{};
     info_.min_pivot_ratio = 1.0;
     tolerance_ = opt.relative_tolerance;
     reference_ = opt.reference_diagonal;
     max_inverse_ratio_ = 1.0;
-    run_steps(std::make_index_sequence<kSteps>{});
+    detail::unrolled_while<kSteps>([&]<std::size_t S>() { return step<S>(); });  // stops at the first singular pivot
     info_.min_pivot_ratio = std::fmin(info_.min_pivot_ratio, 1.0 / max_inverse_ratio_);
     return info_;
   }
@@ -182,7 +210,7 @@ class UnrolledLtdl {
   template <class Derived>
   void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
     auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
-    for (Eigen::Index c = 0; c < B.cols(); ++c) solve_column(B.col(c), std::make_index_sequence<kPairs>{});
+    for (Eigen::Index c = 0; c < B.cols(); ++c) solve_column(B.col(c));
   }
   VectorType solve(const VectorType& b) const {
     VectorType x = b;
@@ -202,11 +230,6 @@ class UnrolledLtdl {
   static constexpr std::array<detail::LtdlStep, kSteps> kStepList = detail::ltdl_steps<N, kSteps>(Parent);
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
-
-  template <std::size_t... P>
-  void copy_pairs(const MatrixType& H, std::index_sequence<P...>) {
-    ((LD_(kPairList[P].first, kPairList[P].second) = H(kPairList[P].first, kPairList[P].second)), ...);
-  }
 
   template <std::size_t S>
   bool step() {
@@ -239,18 +262,20 @@ class UnrolledLtdl {
     }
     return true;
   }
-  template <std::size_t... S>
-  void run_steps(std::index_sequence<S...>) {
-    (step<S>() && ...);  // stops at the first singular pivot
-  }
-
   // L^T z = b from the last row up, then D, then L x = y from the first row down.
-  template <class Col, std::size_t... P>
-  void solve_column(Col&& b, std::index_sequence<P...>) const {
-    constexpr std::size_t last = sizeof...(P) - 1;
-    ((b(kPairList[last - P].second) -= LD_(kPairList[last - P].first, kPairList[last - P].second) * b(kPairList[last - P].first)), ...);
+  template <class Col>
+  void solve_column(Col&& b) const {
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[kPairs - 1 - P];
+      b(ki.second) -= LD_(ki.first, ki.second) * b(ki.first);
+      return true;
+    });
     for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
-    ((b(kPairList[P].first) -= LD_(kPairList[P].first, kPairList[P].second) * b(kPairList[P].second)), ...);
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[P];
+      b(ki.first) -= LD_(ki.first, ki.second) * b(ki.second);
+      return true;
+    });
   }
 
   MatrixType LD_ = MatrixType::Zero();
