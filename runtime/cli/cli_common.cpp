@@ -1,5 +1,6 @@
 #include "cli_common.hpp"
 
+#include <CLI/CLI.hpp>
 #include <fcntl.h>
 #include <fmt/format.h>
 #include <sys/stat.h>
@@ -272,5 +273,11 @@ nlohmann::ordered_json to_json_rows(const Eigen::MatrixXd& m) {
 }
 
 std::string fmt_num(double x) { return fmt::format("{:>14.7g}", x + 0.0); }  // + 0.0: no "-0"
+
+void add_parameter_option(CLI::App& app, std::vector<std::string>& params) {
+  app.add_option("--param", params, "Runtime parameter NAME=VALUE (repeatable)")
+      ->type_name("NAME=VALUE")
+      ->allow_extra_args(false);
+}
 
 }  // namespace tripodyn::cli

@@ -51,6 +51,10 @@ class Command {
   virtual int run() = 0;
 };
 
+/// `--param NAME=VALUE` (repeatable, or comma-separated), registered the same
+/// way on every subcommand that takes a model; read by parse_parameters().
+void add_parameter_option(CLI::App& app, std::vector<std::string>& params);
+
 std::unique_ptr<Command> make_list_command(CLI::App& parent);
 std::unique_ptr<Command> make_eval_command(CLI::App& parent);
 std::unique_ptr<Command> make_simulate_command(CLI::App& parent);

@@ -43,9 +43,7 @@ class EvalCommand final : public Command {
     app_->add_option("--q", q_, "Coordinates, comma-separated (nq values)")->type_name("V1,V2,..")->required();
     qd_opt_ = app_->add_option("--qd", qd_, "Velocities (default zeros)")->type_name("V1,V2,..");
     qdd_opt_ = app_->add_option("--qdd", qdd_, "Accelerations (default zeros)")->type_name("V1,V2,..");
-    app_->add_option("--param", params_, "Runtime parameter NAME=VALUE (repeatable)")
-        ->type_name("NAME=VALUE")
-        ->allow_extra_args(false);
+    add_parameter_option(*app_, params_);
     app_->add_flag("--json", json_, "Print JSON (the documented contract) instead of a table");
   }
   CLI::App* app() const override { return app_; }

@@ -43,9 +43,7 @@ class ImpactCommand final : public Command {
     app_->add_option("--e", e_, "Normal restitution coefficient in [0, 1] (0: eq. 3.28)")
         ->type_name("NUM")
         ->capture_default_str();
-    app_->add_option("--param", params_, "Runtime parameter NAME=VALUE (repeatable)")
-        ->type_name("NAME=VALUE")
-        ->allow_extra_args(false);
+    add_parameter_option(*app_, params_);
     app_->add_flag("--json", json_, "Print JSON instead of text");
   }
   CLI::App* app() const override { return app_; }

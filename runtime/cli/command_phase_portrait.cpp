@@ -77,7 +77,7 @@ class PhasePortraitCommand final : public Command {
     app_->add_option("--out-dir", out_dir_, "Write CSV and PNG into this folder")->type_name("DIR");
     app_->add_option("--prefix", prefix_, "File name prefix (default MODEL_phase)")->type_name("NAME");
     app_->add_option("--title", title_, "Plot title (gnuplot enhanced text: _{..} subscript, {/Symbol f} phi)")->type_name("TEXT");
-    app_->add_option("--param", params_, "Runtime parameter NAME=VALUE (repeatable)")->type_name("NAME=VALUE");
+    add_parameter_option(*app_, params_);
     app_->add_flag("--json", json_, "Print the results as JSON (last line of stdout)");
   }
   CLI::App* app() const override { return app_; }

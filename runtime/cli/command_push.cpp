@@ -50,7 +50,7 @@ class PushCommand final : public Command {
     app_->add_option("--steps", steps_, "Euler steps (also sets the time span N H)")->type_name("N")->capture_default_str();
     app_->add_option("--contact", contact_, "Contact the push acts at (default: the model's first)")->type_name("NAME");
     app_->add_option("--out-dir", out_dir_, "Write CSV and PNG (Fig. 4.9, 4.10) into this folder")->type_name("DIR");
-    app_->add_option("--param", params_, "Runtime parameter NAME=VALUE (repeatable)")->type_name("NAME=VALUE");
+    add_parameter_option(*app_, params_);
     app_->add_flag("--json", json_, "Print the results as JSON (last line of stdout)");
   }
   CLI::App* app() const override { return app_; }

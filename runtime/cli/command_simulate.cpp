@@ -72,9 +72,7 @@ class SimulateCommand final : public Command {
                      "is a singular configuration")
         ->type_name("NUM")
         ->capture_default_str();
-    app_->add_option("--param", params_, "Runtime parameter NAME=VALUE (repeatable)")
-        ->type_name("NAME=VALUE")
-        ->allow_extra_args(false);
+    add_parameter_option(*app_, params_);
     app_->add_option("--out", out_, "Output CSV file ('-': standard output)")->type_name("FILE")->required();
   }
   CLI::App* app() const override { return app_; }

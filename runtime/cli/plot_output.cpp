@@ -92,8 +92,9 @@ std::string gnuplot_angle(double x) {
   for (int n = 1; n <= 12; ++n)
     for (int k = -12; k <= 12; ++k) {
       if (k == 0 || std::abs(x - k * M_PI / n) > 1e-12) continue;
+      // fmt, not std::string +: g++ 12 warns falsely (-Wrestrict) on the concatenation
       const std::string num = k == 1 ? "" : k == -1 ? "-" : std::to_string(k);
-      return num + "{/Symbol p}" + (n == 1 ? "" : "/" + std::to_string(n));
+      return n == 1 ? fmt::format("{}{{/Symbol p}}", num) : fmt::format("{}{{/Symbol p}}/{}", num, n);
     }
   return fmt::format("{:.4g}", x);
 }
