@@ -203,7 +203,7 @@ class UnrolledLtdl {
     reference_ = opt.reference_diagonal;
     max_inverse_ratio_ = 1.0;
     detail::unrolled_while<kSteps>([&]<std::size_t S>() { return step<S>(); });  // stops at the first singular pivot
-    info_.min_pivot_ratio = std::fmin(info_.min_pivot_ratio, 1.0 / max_inverse_ratio_);
+    if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
     return info_;
   }
 
@@ -251,8 +251,11 @@ class UnrolledLtdl {
         return false;
       }
       inv_d_[st.k] = 1.0 / dk;
-      // max of H_kk / d_k, so that the ratio d_k / H_kk costs no division per pivot
-      max_inverse_ratio_ = std::fmax(max_inverse_ratio_, hkk * inv_d_[st.k]);
+      // max of H_kk / d_k, so that the ratio d_k / H_kk costs no division per
+      // pivot; a comparison, not std::fmax, which g++ calls in libm (spilling
+      // every register) and which is not needed: both are finite here.
+      const double inverse_ratio = hkk * inv_d_[st.k];
+      if (inverse_ratio > max_inverse_ratio_) max_inverse_ratio_ = inverse_ratio;
     } else if constexpr (st.kind == detail::LtdlStep::start_row) {
       a_ = LD_(st.k, st.i) * inv_d_[st.k];
     } else if constexpr (st.kind == detail::LtdlStep::update) {
