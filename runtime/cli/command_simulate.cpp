@@ -97,9 +97,9 @@ class SimulateCommand final : public Command {
       throw UsageError(
           fmt::format("--t/--dt: {} / {} would write more than {:g} rows; use a larger --dt", t_, dt_, max_rows));
     if (const double bytes = (req.t_end / o.dt + 1.0) * max_row_bytes(m.nq()); bytes > max_output_bytes)
-      throw UsageError(fmt::format("--t/--dt: {} / {} rows of {} would write up to {:.3g} GB (the limit is {:.3g} GB); "
-                                   "use a larger --dt or a shorter --t",
-                                   t_, dt_, m.name(), bytes / 1e9, max_output_bytes / 1e9));
+      throw UsageError(fmt::format("--t/--dt: {} / {} = {:.3g} rows of {} would write up to {:.3g} GB (the limit is "
+                                   "{:.3g} GB); use a larger --dt or a shorter --t",
+                                   t_, dt_, req.t_end / o.dt + 1.0, m.name(), bytes / 1e9, max_output_bytes / 1e9));
     {
       const double n = parse_number(max_steps_, "--max-steps");
       if (!(n >= 1.0 && n <= 1e12 && n == std::floor(n)))
