@@ -79,8 +79,7 @@ class EvalCommand final : public Command {
         j["contacts"][c.name] = std::move(cj);
       }
       // the table and the JSON show the same numbers: neither is written when one is not finite
-      const std::string context = fmt::format("eval {}", m.name());
-      require_finite(j, context);
+      require_finite(j, fmt::format("eval {}", m.name()));
       if (json_) {
         std::cout << j.dump() << "\n";
         return exit_ok;

@@ -111,8 +111,7 @@ class ImpactCommand final : public Command {
       j["impacting"] = names_of(r.impacting, false);
       j["active"] = names_of(r.active, false);
       if (!pinned.empty()) j["pinned_contacts"] = pinned;
-      const std::string context = fmt::format("impact {}", m.name());
-      require_finite(j, context);  // the table shows the same numbers
+      require_finite(j, fmt::format("impact {}", m.name()));  // the table shows the same numbers
       if (json_) {
         std::cout << j.dump() << "\n";
         return exit_ok;

@@ -104,9 +104,7 @@ class BalanceCurve {
   /// Φ(s), Φ′(s), Φ″(s) as full coordinate vectors (the frozen coordinates at q_ref).
   void evaluate(double s, Vec& q, Vec& dq, Vec& ddq) const {
     const double c = value(s);
-    q = q_;
-    q[passive_] = s;
-    q[coordinate_] = c;
+    q = configuration(s, c);
     dq.setZero();
     ddq.setZero();
     dq[coordinate_] = slope_at(s, c);
@@ -141,9 +139,8 @@ class BalanceCurve {
 
   /// g_s with q[passive] = s, q[coordinate] = c.
   double g_s(double s, double c) const {
-    Vec q = q_, g;
-    q[passive_] = s;
-    q[coordinate_] = c;
+    const Vec q = configuration(s, c);
+    Vec g;
     compute_trig(*data_, q);
     M::gravity(data_->trig, q.data(), data_->constants(), g.data());
     return g[passive_];
@@ -152,10 +149,16 @@ class BalanceCurve {
  private:
   static double wrap(double x) { return std::remainder(x, 2 * M_PI); }
 
-  Mat gravity_jacobian(double s, double c) const {
+  /// The reference posture with q[passive] = s and q[coordinate] = c.
+  Vec configuration(double s, double c) const {
     Vec q = q_;
     q[passive_] = s;
     q[coordinate_] = c;
+    return q;
+  }
+
+  Mat gravity_jacobian(double s, double c) const {
+    const Vec q = configuration(s, c);
     Mat dg;
     compute_trig(*data_, q);
     M::gravity_derivative(data_->trig, q.data(), data_->constants(), dg.data());
@@ -211,18 +214,17 @@ class BalanceCurve {
   /// (sign_ > 0) or falls (sign_ < 0), so it is bracketed even next to a fold. Unwrapped next to the last value.
   double bracketed(double s) const {
     const Extrema e = extrema(s);
-    if (!(e.f_min < 0 && e.f_max > 0))
+    if (!takes_both_signs(e))
       throw BalanceDomainError("balance constraint: no balancing value at s = " + std::to_string(s));
     double a = sign_ > 0 ? e.c_min : e.c_max, b = sign_ > 0 ? e.c_max : e.c_min;
     while (b <= a) b += 2 * M_PI;
     const double c = refine(s, a, b);
     return last_c_ + wrap(c - last_c_);
   }
-  /// The branch exists at s: g_s(s, ·) takes both signs (a sinusoid-like row: two roots, one per branch).
-  bool exists(double s) const {
-    const Extrema e = extrema(s);
-    return e.f_min < 0 && e.f_max > 0;
-  }
+  /// g_s(s, ·) takes both signs: a sinusoid-like row with two roots, one per branch.
+  static bool takes_both_signs(const Extrema& e) { return e.f_min < 0 && e.f_max > 0; }
+  /// The branch exists at s.
+  bool exists(double s) const { return takes_both_signs(extrema(s)); }
   /// From s_ref (on the curve) toward `limit`: the last s at which the branch exists (to 1e-12), or limit.
   double domain_end(double s_ref, double limit) const {
     const int n = 200;
