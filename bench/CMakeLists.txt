@@ -1,6 +1,7 @@
 # Benchmarks (Google Benchmark): emitted code vs Orocos KDL vs GiNaC
 # substitution, in one run. Not tests: run bench/run-benchmarks.sh.
-add_executable(tripodyn_bench bench_main.cpp bench_report.cpp bench_models.cpp bench_ginac.cpp bench_controller.cpp)
+add_executable(tripodyn_bench bench_main.cpp bench_report.cpp bench_models.cpp bench_ginac.cpp bench_controller.cpp
+  bench_sincos.cpp)
 target_link_libraries(tripodyn_bench PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_kdl_peer tripodyn_gen_lib
   tripodyn_model_leg3 tripodyn_model_tripod15 tripodyn_model_tripod12 fmt::fmt example_controllers)
 target_compile_definitions(tripodyn_bench PRIVATE TRIPODYN_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -11,3 +12,5 @@ target_link_libraries(instruction_counts PRIVATE tripodyn_runtime tripodyn_model
 # The phase-portrait engine (issue 7): the 200 x 200 vector field of semisimple.
 add_executable(tripodyn_bench_analysis bench_phase_portrait.cpp)
 target_link_libraries(tripodyn_bench_analysis PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_semisimple)
+# bench_sincos.cpp includes the sincos kernel as the file the emitter copies.
+target_include_directories(tripodyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)

@@ -31,6 +31,7 @@ void RatioReporter::print_ratios() const {
       return it == impl.end() ? -1.0 : it->second;
     };
     const double e = get("emitted"), k = get("kdl"), g = get("ginac");
+    if (e < 0 && k < 0 && g < 0) continue;  // rows of no implementation compared here (the sincos paths)
     auto cell = [](double v) { return v < 0 ? std::string("-") : fmt::format("{:.1f}", v); };
     auto ratio = [&](double v) { return (v < 0 || e <= 0) ? std::string("-") : fmt::format("{:.1f}x", v / e); };
     fmt::print("{:<34} {:>12} {:>12} {:>10} {:>14} {:>10}\n", quantity, cell(e), cell(k), ratio(k), cell(g), ratio(g));

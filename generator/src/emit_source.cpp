@@ -35,21 +35,25 @@ void write_dispatcher(std::ostringstream& out, const std::string& model, const S
   out << "      for (int i = 0; i < " << d.size << "; ++i) " << out_name << "[i] = std::nan(\"\");  // no such contact\n  }\n}\n";
 }
 
-// trig(): the sincos kernel (generator/data/tripodyn_sincos.inc, verbatim) over the revolute coordinates
+// trig(): the sincos kernel (generator/data/tripodyn_sincos.inc, verbatim) over the revolute coordinates.
+// When they are consecutive (all bundled models) the kernel reads q and writes t in place: gathering them
+// into a local array first costs more than the kernel's arithmetic, since the kernel's vector loads must
+// then wait for the scalar stores to retire (tripod15: 41 ns instead of 25).
 void write_trig(std::ostringstream& out, const std::string& model, const SymbolicTree& tree, int nq) {
   std::vector<int> revolute;
   for (int k = 0; k < nq; ++k)
     if (tree.in.trig_of_coordinate[static_cast<std::size_t>(k)] >= 0) revolute.push_back(k);
-  const std::size_t lanes = (revolute.size() + 3) / 4 * 4;  // whole vectors of 4 angles, padded with zeros
   out << "void " << model << "::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {\n";
-  if (!revolute.empty()) {
+  const std::size_t n = revolute.size();
+  if (n > 0 && revolute.back() - revolute.front() + 1 == static_cast<int>(n)) {
+    out << fmt::format("  tripodyn_sincos_widest<{0}>(q + {1}, t.s.data() + {1}, t.c.data() + {1});  // q[{1}..{2}]\n", n,
+                       revolute.front(), revolute.back());
+  } else if (n > 0) {
     std::vector<std::string> angles;
-    for (std::size_t i = 0; i < lanes; ++i)
-      angles.push_back(i < revolute.size() ? fmt::format("q[{}]", revolute[i]) : std::string("0.0"));
-    out << fmt::format("  const double angle[{}] = {{{}}};\n  double s[{}], c[{}];\n  tripodyn_sincos<{}>(angle, s, c);\n",
-                       lanes, joined(angles, ", "), lanes, lanes, lanes);
-    for (std::size_t i = 0; i < revolute.size(); ++i)
-      out << fmt::format("  t.s[{0}] = s[{1}];\n  t.c[{0}] = c[{1}];\n", revolute[i], i);
+    for (int k : revolute) angles.push_back(fmt::format("q[{}]", k));
+    out << fmt::format("  const double angle[{0}] = {{{1}}};\n  double s[{0}], c[{0}];\n  tripodyn_sincos_widest<{0}>(angle, s, c);\n",
+                       n, joined(angles, ", "));
+    for (std::size_t i = 0; i < n; ++i) out << fmt::format("  t.s[{0}] = s[{1}];\n  t.c[{0}] = c[{1}];\n", revolute[i], i);
   }
   out << "}\n";
 }

@@ -157,3 +157,60 @@ TEST_CASE("sincos kernel: any block length, lanes independent", "[sincos]") {
     CHECK(ulps_apart(c3[i], std::cos(x3[i])) <= 1);
   }
 }
+
+#if defined(__GNUC__) && defined(__x86_64__)
+namespace {
+
+/// Angles that exercise every branch of the kernel: a grid, random angles
+/// in the fast range, neighbours of k pi/2, and the library-fallback lanes.
+std::vector<double> angles_for_paths() {
+  std::vector<double> a;
+  for (double x = -4 * M_PI; x <= 4 * M_PI; x += 1.0 / 4096) a.push_back(x);
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-65536.0, 65536.0);
+  for (int i = 0; i < 100'000; ++i) a.push_back(u(rng));
+  for (int k = -2000; k <= 2000; ++k) {
+    const double x = k * (M_PI / 2);
+    a.insert(a.end(), {std::nextafter(x, -INFINITY), x, std::nextafter(x, INFINITY)});
+  }
+  a.insert(a.end(), {-0.0, 0.0, std::numeric_limits<double>::quiet_NaN(), INFINITY, -INFINITY, 1e300, -1e22, 65536.5});
+  return a;
+}
+
+/// Whether `kernel` gives the baseline's bits on every angle, in blocks of N.
+template <int N, class Kernel>
+bool same_bits_as_baseline(const std::vector<double>& angles, Kernel kernel) {
+  double x[N], s[N], c[N], s0[N], c0[N];
+  for (std::size_t i0 = 0; i0 < angles.size(); i0 += N) {
+    for (int i = 0; i < N; ++i) x[i] = angles[(i0 + static_cast<std::size_t>(i)) % angles.size()];
+    kernel(x, s, c);
+    kernel::tripodyn_sincos<N>(x, s0, c0);
+    for (int i = 0; i < N; ++i)
+      if (std::bit_cast<std::uint64_t>(s[i]) != std::bit_cast<std::uint64_t>(s0[i]) ||
+          std::bit_cast<std::uint64_t>(c[i]) != std::bit_cast<std::uint64_t>(c0[i]))
+        return false;
+  }
+  return true;
+}
+
+template <int N>
+void check_paths(const std::vector<double>& angles) {
+  CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_widest<N>));
+  if (__builtin_cpu_supports("avx2")) CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_avx2<N>));
+  if (__builtin_cpu_supports("avx512f")) CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_avx512<N>));
+}
+
+}  // namespace
+
+TEST_CASE("sincos kernel: the AVX2 and AVX-512 paths give the baseline's bits", "[sincos]") {
+  // M::trig calls tripodyn_sincos_widest; the accuracy tests above check the
+  // baseline, so every wider path must reproduce it bit for bit.
+  const int expected_width = __builtin_cpu_supports("avx512f") ? 2 : __builtin_cpu_supports("avx2") ? 1 : 0;
+  CHECK(kernel::tripodyn_sincos_width() == expected_width);
+  if (expected_width == 0) WARN("this CPU has neither AVX2 nor AVX-512: only the baseline path was run");
+  const std::vector<double> angles = angles_for_paths();
+  check_paths<4>(angles);   // leg3, semisimple, pendulum2
+  check_paths<12>(angles);  // tripod15, tripod12
+  check_paths<5>(angles);   // a block that fills no vector exactly
+}
+#endif
