@@ -11,7 +11,8 @@ namespace tripodyn::models {
 
 namespace {
 
-// sin and cos of N angles at once, each within 1 ulp of std::sin / std::cos.
+// sin and cos of N angles at once, each within 1 ulp of std::sin / std::cos:
+// s[i], c[i] = sin(x[i]), cos(x[i]) for i < N (the three arrays do not overlap).
 //
 // Written so that g++ -O3 vectorises the lane loop with plain SSE2 (no
 // branches, no calls, integer work done on the doubles' bit patterns), and
@@ -33,8 +34,21 @@ namespace {
 // |r| < 2^-40 next to a non-zero multiple of pi/2, are recomputed with
 // std::sin / std::cos afterwards: rare, and exact to the library.
 
+// Contracting a * b + c into one fused multiply-add would round differently
+// from the polynomials tested (and differently on every ISA that has FMA):
+// the kernel is compiled without contraction wherever it is compiled.
+#if defined(__GNUC__) && !defined(__clang__)
+#define TRIPODYN_SINCOS_EXACT __attribute__((optimize("fp-contract=off")))
+#else
+#define TRIPODYN_SINCOS_EXACT
+#endif
+
 template <int N>
-inline void tripodyn_sincos(const double (&x)[N], double (&s)[N], double (&c)[N]) {
+TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos(const double* __restrict x, double* __restrict s,
+                                                  double* __restrict c) {
+#if defined(__clang__)
+#pragma clang fp contract(off)
+#endif
   constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1;
   constexpr double kShifter = 0x1.8p52;         // x + kShifter - kShifter rounds x to an integer
   constexpr double kPio2_1 = 0x1.921fb544p+0;  // pi/2: first 33 bits
@@ -100,18 +114,64 @@ inline void tripodyn_sincos(const double (&x)[N], double (&s)[N], double (&c)[N]
   }
 }
 
+// The same kernel compiled for wider vectors, chosen once per process by
+// what the CPU supports: AVX2 (4 lanes a register) and AVX-512 (8), beside
+// the baseline SSE2 (2). The results are bit-identical on every path: each
+// lane does the same IEEE operations in the same order (nothing is
+// contracted into FMA, see TRIPODYN_SINCOS_EXACT), only more at a time.
+// The project builds without -march, so without this the kernel would stay
+// at SSE2's width.
+// Define TRIPODYN_SINCOS_NO_AVX512 to leave the AVX-512 path out (some Intel
+// parts lower their clock after 512-bit instructions).
+#if defined(__GNUC__) && defined(__x86_64__)
+template <int N>
+TRIPODYN_SINCOS_EXACT __attribute__((target("avx2"))) void tripodyn_sincos_avx2(const double* __restrict x,
+                                                                                double* __restrict s,
+                                                                                double* __restrict c) {
+  tripodyn_sincos<N>(x, s, c);
+}
+
+#if !defined(TRIPODYN_SINCOS_NO_AVX512)
+template <int N>
+TRIPODYN_SINCOS_EXACT __attribute__((target("avx512f"))) void tripodyn_sincos_avx512(const double* __restrict x,
+                                                                                    double* __restrict s,
+                                                                                    double* __restrict c) {
+  tripodyn_sincos<N>(x, s, c);
+}
+#endif
+
+/// 2: AVX-512, 1: AVX2, 0: SSE2 only (the CPU's and the OS's support, asked once).
+inline int tripodyn_sincos_width() {
+  static const int width = [] {
+    __builtin_cpu_init();
+#if !defined(TRIPODYN_SINCOS_NO_AVX512)
+    if (__builtin_cpu_supports("avx512f")) return 2;
+#endif
+    return __builtin_cpu_supports("avx2") ? 1 : 0;
+  }();
+  return width;
+}
+#endif
+
+/// tripodyn_sincos on the widest vectors this CPU has.
+template <int N>
+inline void tripodyn_sincos_widest(const double* __restrict x, double* __restrict s, double* __restrict c) {
+#if defined(__GNUC__) && defined(__x86_64__)
+  switch (tripodyn_sincos_width()) {
+#if !defined(TRIPODYN_SINCOS_NO_AVX512)
+    case 2: tripodyn_sincos_avx512<N>(x, s, c); return;
+#endif
+    case 1: tripodyn_sincos_avx2<N>(x, s, c); return;
+    default: break;
+  }
+#endif
+  tripodyn_sincos<N>(x, s, c);
+}
+
 }  // namespace
 
 void semisimple::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {
-  const double angle[4] = {q[0], q[1], q[2], 0.0};
-  double s[4], c[4];
-  tripodyn_sincos<4>(angle, s, c);
-  t.s[0] = s[0];
-  t.c[0] = c[0];
-  t.s[1] = s[1];
-  t.c[1] = c[1];
-  t.s[2] = s[2];
-  t.c[2] = c[2];
+  tripodyn_sincos_widest<3>(q + 0, t.s.data() + 0, t.c.data() + 0);  // q[0..2]
 }
 
 // The parameter-only terms of every function, once per Params

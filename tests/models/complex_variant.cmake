@@ -43,8 +43,11 @@ foreach(fn ${FUNCTIONS})
   string(REPLACE "const double " "const T " body "${body}")
   # trig: the emitted vectorised kernel is double-only; the same lanes by std::sin, std::cos of T
   string(REPLACE "  double s[" "  T s[" body "${body}")
-  string(REGEX REPLACE "tripodyn_sincos<([0-9]+)>\\(angle, s, c\\);"
+  string(REGEX REPLACE "tripodyn_sincos_widest<([0-9]+)>\\(angle, s, c\\);"
          "for (int i = 0; i < \\1; ++i) {\n    s[i] = std::sin(angle[i]);\n    c[i] = std::cos(angle[i]);\n  }" body "${body}")
+  # ... or, when the revolute coordinates are consecutive, in place on q[K..K+N-1]
+  string(REGEX REPLACE "tripodyn_sincos_widest<([0-9]+)>\\(q \\+ ([0-9]+), t\\.s\\.data\\(\\) \\+ [0-9]+, t\\.c\\.data\\(\\) \\+ [0-9]+\\);"
+         "for (int i = \\2; i < \\2 + \\1; ++i) {\n    t.s[i] = std::sin(q[i]);\n    t.c[i] = std::cos(q[i]);\n  }" body "${body}")
   string(APPEND out "\n${body}")
 endforeach()
 string(APPEND out "};\n\n}  // namespace ${MODEL}_detail\nusing ${MODEL}_detail::${MODEL};\n}  // namespace complex_step\n")
