@@ -165,3 +165,120 @@ TEST_CASE("the pivot test does not depend on the units of the coordinates", "[lt
   CHECK_FALSE(info.ok());
   CHECK(info.pivot_index == 1);
 }
+
+namespace {
+
+// Featherstone's LTDL (RBDA Table 6.3) and its solves (Table 6.4) as plain
+// loops over the parent array, with the same operations in the same order as
+// UnrolledLtdl (a = H_ki * (1 / H_kk)), so that the unrolled code, with or
+// without its loop over repeated branches, must reproduce it bit for bit.
+template <int N>
+struct ReferenceLtdl {
+  Eigen::Matrix<double, N, N> LD;
+  Eigen::Matrix<double, N, 1> inv_d;
+  std::array<int, N> parent;
+  int failed = -1;  ///< the first coordinate whose pivot is not positive
+
+  ReferenceLtdl(const Eigen::Matrix<double, N, N>& H, const std::array<int, N>& p) : LD(H), parent(p) {
+    for (int k = N - 1; k >= 0; --k) {
+      if (!(LD(k, k) > 0.0)) {
+        failed = k;
+        return;
+      }
+      inv_d(k) = 1.0 / LD(k, k);
+      for (int i = parent[k]; i != -1; i = parent[i]) {
+        const double a = LD(k, i) * inv_d(k);
+        for (int j = i; j != -1; j = parent[j]) LD(i, j) -= a * LD(k, j);
+        LD(k, i) = a;
+      }
+    }
+  }
+  Eigen::Matrix<double, N, 1> solve(Eigen::Matrix<double, N, 1> b) const {
+    for (int k = N - 1; k >= 0; --k)
+      for (int i = parent[k]; i != -1; i = parent[i]) b(i) -= LD(k, i) * b(k);
+    for (int k = 0; k < N; ++k) b(k) *= inv_d(k);
+    for (int k = 0; k < N; ++k)
+      for (int i = parent[k]; i != -1; i = parent[i]) b(k) -= LD(k, i) * b(i);
+    return b;
+  }
+};
+
+template <int N, std::array<int, N> Parent>
+void check_bit_identical_to_reference(std::mt19937& rng) {
+  for (int trial = 0; trial < 10; ++trial) {
+    const Eigen::Matrix<double, N, N> H = random_tree_spd<N>(Parent, rng);
+    const ReferenceLtdl<N> ref(H, Parent);
+    REQUIRE(ref.failed == -1);
+    UnrolledLtdl<N, Parent> f;
+    REQUIRE(f.factorize(H).ok());
+    const Eigen::Matrix<double, N, N> L = f.matrixL();
+    for (int k = 0; k < N; ++k) {
+      CHECK(f.vectorD()(k) == ref.LD(k, k));
+      for (int i = Parent[k]; i != -1; i = Parent[i]) CHECK(L(k, i) == ref.LD(k, i));
+    }
+    const Eigen::Matrix<double, N, 1> b = Eigen::Matrix<double, N, 1>::Random();
+    CHECK((f.solve(b).array() == ref.solve(b).array()).all());
+    CHECK((H * f.solve(b) - b).norm() <= 1e-10 * b.norm());
+  }
+}
+
+constexpr std::array<int, 15> kTripod15{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10, 5, 12, 13};
+constexpr std::array<int, 12> kTripod12{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10};
+constexpr std::array<int, 7> kForkedBranches{-1, 0, 1, 1, 0, 4, 4};  // two copies of a fork hanging from 0
+constexpr std::array<int, 6> kForestOfChains{-1, 0, -1, 2, -1, 4};   // three chains of two, no trunk
+constexpr std::array<int, 5> kUnequalAttachments{-1, 0, 1, 0, 1};    // 3 hangs from 0, 4 from 1
+constexpr std::array<int, 4> kChain = chain_parents<4>();
+
+}  // namespace
+
+TEST_CASE("repeated branches are found where the tree has them, and only there", "[ltdl]") {
+  using detail::repeated_branches;
+  STATIC_REQUIRE(repeated_branches(kTripod15).trunk == 6);  // floating base, three legs of 3 from coordinate 5
+  STATIC_REQUIRE(repeated_branches(kTripod15).length == 3);
+  STATIC_REQUIRE(repeated_branches(kTripod15).count == 3);
+  STATIC_REQUIRE(repeated_branches(kTripod12).count == 2);
+  STATIC_REQUIRE(repeated_branches(kForkedBranches).trunk == 1);
+  STATIC_REQUIRE(repeated_branches(kForkedBranches).length == 3);
+  STATIC_REQUIRE(repeated_branches(kForestOfChains).trunk == 0);
+  STATIC_REQUIRE(repeated_branches(kForestOfChains).length == 2);
+  STATIC_REQUIRE(repeated_branches(kForestOfChains).count == 3);
+  // none: the whole tree is the trunk
+  STATIC_REQUIRE(repeated_branches(kChain).count == 0);
+  STATIC_REQUIRE(repeated_branches(kChain).trunk == 4);
+  STATIC_REQUIRE(repeated_branches(kUnequalAttachments).count == 0);
+  STATIC_REQUIRE(repeated_branches(std::array<int, 2>{-1, -1}).count == 2);  // two roots of one coordinate each
+}
+
+TEST_CASE("the factorisation and solve equal Featherstone's loops bit for bit, with or without repeated branches",
+          "[ltdl]") {
+  std::mt19937 rng(21);
+  check_bit_identical_to_reference<15, kTripod15>(rng);
+  check_bit_identical_to_reference<12, kTripod12>(rng);
+  check_bit_identical_to_reference<7, kForkedBranches>(rng);
+  check_bit_identical_to_reference<6, kForestOfChains>(rng);
+  check_bit_identical_to_reference<5, kUnequalAttachments>(rng);
+  check_bit_identical_to_reference<4, kChain>(rng);
+}
+
+TEST_CASE("a singular pivot in any repeated branch is reported with its own coordinate", "[ltdl]") {
+  // tripod15's tree with one leg made rank-deficient: its second coordinate
+  // duplicates its first (equal rows and columns). Once the second is
+  // eliminated the first's pivot vanishes, and the legs after it in the step
+  // order (factorised earlier) are regular, so the report names the first.
+  std::mt19937 rng(5);
+  for (int leg = 0; leg < 3; ++leg) {
+    Eigen::Matrix<double, 15, 15> H = random_tree_spd<15>(kTripod15, rng);
+    const int hip = 6 + 3 * leg;
+    H.row(hip + 1).head(hip + 1) = H.row(hip).head(hip + 1);  // rows hip and hip + 1 equal on the ancestors ...
+    H.col(hip + 1).head(hip + 1) = H.col(hip).head(hip + 1);
+    H(hip + 1, hip + 1) = H(hip, hip);
+    H(hip, hip + 1) = H(hip + 1, hip) = H(hip, hip);
+    H(hip + 2, hip + 1) = H(hip + 1, hip + 2) = H(hip + 2, hip);  // ... and on the descendant
+    UnrolledLtdl<15, kTripod15> f;
+    const FactorizationInfo info = f.factorize(H, PivotOptions{1e-10});
+    INFO("leg " << leg);
+    CHECK(info.status == Status::singular_mass_matrix);
+    CHECK(info.pivot_index == hip);
+    CHECK(std::abs(info.pivot) <= 1e-10 * H(hip, hip));
+  }
+}

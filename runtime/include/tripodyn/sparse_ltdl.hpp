@@ -148,6 +148,51 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
   return out;
 }
 
+/// The coordinates [trunk, N) as `count` consecutive blocks of `length`
+/// coordinates, each a copy of the first shifted by a multiple of `length`
+/// (tripod15: a 6-coordinate floating base and three legs of 3, all hanging
+/// from coordinate 5). The factorisation and the solve then run one unrolled
+/// copy of a branch's steps in a loop over the branches instead of `count`
+/// unrolled copies: the same operations in the same order (bit-identical
+/// results), in about a third of the code, which is what lets forward
+/// dynamics fit the instruction cache. count == 0: no such structure.
+struct RepeatedBranches {
+  int trunk = 0, length = 0, count = 0;
+};
+
+/// Whether [trunk, N) is made of copies of its first block of `length`.
+template <std::size_t N>
+constexpr bool branches_repeat(const std::array<int, N>& parent, int trunk, int length) {
+  const int n = static_cast<int>(N);
+  if (length < 1 || trunk < 0 || (n - trunk) % length != 0 || (n - trunk) / length < 2) return false;
+  for (int k = trunk + length; k < n; ++k) {
+    const int shift = (k - trunk) / length * length;
+    const int first = parent[static_cast<std::size_t>(k - shift)];  // the same coordinate in the first block
+    // a parent inside the first block moves with the block; one in the trunk is shared
+    if (parent[static_cast<std::size_t>(k)] != (first >= trunk ? first + shift : first)) return false;
+  }
+  return true;
+}
+
+/// The repeated branches with the smallest trunk (the most steps shared),
+/// then the shortest branch; {N, 0, 0} if there are none.
+template <std::size_t N>
+constexpr RepeatedBranches repeated_branches(const std::array<int, N>& parent) {
+  const int n = static_cast<int>(N);
+  for (int trunk = 0; trunk < n; ++trunk)
+    for (int length = 1; length <= (n - trunk) / 2; ++length)
+      if (branches_repeat(parent, trunk, length)) return {trunk, length, (n - trunk) / length};
+  return {n, 0, 0};
+}
+
+/// parent[0 .. M): the trunk and the first branch (a tree of its own).
+template <std::size_t M, std::size_t N>
+constexpr std::array<int, M> leading_parents(const std::array<int, N>& parent) {
+  std::array<int, M> out{};
+  for (std::size_t k = 0; k < M; ++k) out[k] = parent[k];
+  return out;
+}
+
 /// Fold expressions of at most this many terms: clang limits how deeply an
 /// expression nests (-fbracket-depth, 256 by default) and a fold of n terms
 /// nests n deep, while tripod15's factorisation alone has 461 steps.
@@ -175,11 +220,12 @@ template <std::size_t Count, class F>
 /// tree (H = L^T diag(d) L, L unit lower triangular with the tree's sparsity:
 /// no fill-in), for a parent array known at compile time (parent[k] < k, -1
 /// for roots; H must be zero off the ancestor pairs; only its lower triangle
-/// is read). The
-/// step list is expanded into straight-line code (no loops, no index
+/// is read). The step list is expanded into straight-line code (no index
 /// chasing), which is what makes tripod15's factorisation a few hundred
-/// multiply-adds. No allocation; a pivot at or below the relative tolerance
-/// stops the factorisation and is reported with its index.
+/// multiply-adds. Repeated branches (detail::RepeatedBranches: the legs of a
+/// tripod) share one expansion, run in a loop over the branches. No
+/// allocation; a pivot at or below the relative tolerance stops the
+/// factorisation and is reported with its index.
 template <int N, std::array<int, N> Parent>
 class UnrolledLtdl {
  public:
@@ -187,22 +233,31 @@ class UnrolledLtdl {
   using VectorType = Eigen::Matrix<double, N, 1>;
   static_assert(is_topological(Parent), "the parent array must be topologically numbered (parent[k] < k)");
 
+  /// How the coordinates split into a trunk and repeated branches.
+  static constexpr detail::RepeatedBranches branches = detail::repeated_branches(Parent);
+
   FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) {
     for (int k = 0; k < N; ++k) {
       LD_(k, k) = H(k, k);
       diag_[k] = H(k, k);
     }
-    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[P];
-      LD_(ki.first, ki.second) = H(ki.first, ki.second);
-      return true;
-    });
+    copy_pairs<0, kTrunkPairs>(H, 0);
+#pragma GCC unroll 1
+    for (int r = 0; r < branches.count; ++r) copy_pairs<kTrunkPairs, kBranchPairs>(H, r * branches.length);
     info_ = FactorizationInfo{};
     info_.min_pivot_ratio = 1.0;
     tolerance_ = opt.relative_tolerance;
     reference_ = opt.reference_diagonal;
     max_inverse_ratio_ = 1.0;
-    detail::unrolled_while<kSteps>([&]<std::size_t S>() { return step<S>(); });  // stops at the first singular pivot
+    // The step list's order: the branches from the last one, then the trunk;
+    // each stops at the first singular pivot.
+    bool regular = true;
+#pragma GCC unroll 1
+    for (int r = branches.count - 1; r >= 0 && regular; --r) {
+      const int shift = r * branches.length;
+      regular = detail::unrolled_while<kBranchSteps>([&]<std::size_t S>() { return step<S>(shift); });
+    }
+    if (regular) detail::unrolled_while<kTrunkSteps>([&]<std::size_t S>() { return step<kBranchSteps + S>(0); });
     if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
     return info_;
   }
@@ -226,19 +281,56 @@ class UnrolledLtdl {
   const FactorizationInfo& info() const noexcept { return info_; }
 
  private:
-  static constexpr int kSteps = detail::ltdl_step_count(Parent);
-  static constexpr std::array<detail::LtdlStep, kSteps> kStepList = detail::ltdl_steps<N, kSteps>(Parent);
+  // The expanded steps and pairs are those of the trunk and the first branch
+  // (kTree, a tree of kSize coordinates); the other branches reuse them with
+  // their coordinates shifted (at()). Without repeated branches the trunk is
+  // the whole tree.
+  static constexpr int kTrunk = branches.trunk;
+  static constexpr int kSize = kTrunk + branches.length;
+  static constexpr std::array<int, kSize> kTree = detail::leading_parents<kSize>(Parent);
+  static constexpr std::array<int, kTrunk> kTrunkTree = detail::leading_parents<kTrunk>(Parent);
+  static constexpr int kSteps = detail::ltdl_step_count(kTree);
+  static constexpr std::array<detail::LtdlStep, kSteps> kStepList = detail::ltdl_steps<kSize, kSteps>(kTree);
+  static constexpr int kTrunkSteps = detail::ltdl_step_count(kTrunkTree);
+  static constexpr int kBranchSteps = kSteps - kTrunkSteps;  // listed first: k from the leaves down
+  static constexpr int kSubPairs = detail::ancestor_pair_count(kTree);
+  static constexpr std::array<std::pair<int, int>, kSubPairs> kSubPairList = detail::ancestor_pairs<kSize, kSubPairs>(kTree);
+  static constexpr int kTrunkPairs = detail::ancestor_pair_count(kTrunkTree);
+  static constexpr int kBranchPairs = kSubPairs - kTrunkPairs;  // listed last: k ascending
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
+  static_assert(kTrunkSteps + (branches.count > 0 ? branches.count * kBranchSteps : 0) == detail::ltdl_step_count(Parent),
+                "the branches' steps and the trunk's must be the whole tree's");
+
+  /// Coordinate X of kTree in the branch shifted by `shift` (trunk coordinates stay).
+  template <int X>
+  static int at([[maybe_unused]] int shift) noexcept {
+    if constexpr (X >= kTrunk) {
+      return X + shift;
+    } else {
+      return X;
+    }
+  }
+
+  template <std::size_t First, std::size_t Count>
+  void copy_pairs(const MatrixType& H, int shift) {
+    detail::unrolled_while<Count>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kSubPairList[First + P];
+      const int k = at<ki.first>(shift), i = at<ki.second>(shift);
+      LD_(k, i) = H(k, i);
+      return true;
+    });
+  }
 
   template <std::size_t S>
-  bool step() {
+  bool step(int shift) {
     constexpr detail::LtdlStep st = kStepList[S];
+    const int k = at<st.k>(shift);
     if constexpr (st.kind == detail::LtdlStep::pivot) {
-      const double dk = LD_(st.k, st.k), hkk = diag_[st.k];
+      const double dk = LD_(k, k), hkk = diag_[k];
       bool singular = !(dk > tolerance_ * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
       if (reference_) {
-        const double ref = reference_[st.k];
+        const double ref = reference_[k];
         if (ref > 0.0 && !(hkk / ref >= info_.min_pivot_ratio)) info_.min_pivot_ratio = hkk / ref;
         singular = singular || !(hkk > tolerance_ * ref);
       }
@@ -246,37 +338,53 @@ class UnrolledLtdl {
         const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
         if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
         info_.status = Status::singular_mass_matrix;
-        info_.pivot_index = st.k;
+        info_.pivot_index = k;
         info_.pivot = dk;
         return false;
       }
-      inv_d_[st.k] = 1.0 / dk;
+      inv_d_[k] = 1.0 / dk;
       // max of H_kk / d_k, so that the ratio d_k / H_kk costs no division per
       // pivot; a comparison, not std::fmax, which g++ calls in libm (spilling
       // every register) and which is not needed: both are finite here.
-      const double inverse_ratio = hkk * inv_d_[st.k];
+      const double inverse_ratio = hkk * inv_d_[k];
       if (inverse_ratio > max_inverse_ratio_) max_inverse_ratio_ = inverse_ratio;
     } else if constexpr (st.kind == detail::LtdlStep::start_row) {
-      a_ = LD_(st.k, st.i) * inv_d_[st.k];
+      a_ = LD_(k, at<st.i>(shift)) * inv_d_[k];
     } else if constexpr (st.kind == detail::LtdlStep::update) {
-      LD_(st.i, st.j) -= a_ * LD_(st.k, st.j);
+      LD_(at<st.i>(shift), at<st.j>(shift)) -= a_ * LD_(k, at<st.j>(shift));
     } else {
-      LD_(st.k, st.i) = a_;
+      LD_(k, at<st.i>(shift)) = a_;
     }
     return true;
   }
-  // L^T z = b from the last row up, then D, then L x = y from the first row down.
+
+  // L^T z = b from the last row up, then D, then L x = y from the first row
+  // down, in the pair list's order (the branches after the trunk).
   template <class Col>
   void solve_column(Col&& b) const {
-    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[kPairs - 1 - P];
-      b(ki.second) -= LD_(ki.first, ki.second) * b(ki.first);
+#pragma GCC unroll 1
+    for (int r = branches.count - 1; r >= 0; --r) transposed_sweep<kTrunkPairs, kBranchPairs>(b, r * branches.length);
+    transposed_sweep<0, kTrunkPairs>(b, 0);
+    for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
+    forward_sweep<0, kTrunkPairs>(b, 0);
+#pragma GCC unroll 1
+    for (int r = 0; r < branches.count; ++r) forward_sweep<kTrunkPairs, kBranchPairs>(b, r * branches.length);
+  }
+  template <std::size_t First, std::size_t Count, class Col>
+  void transposed_sweep(Col& b, int shift) const {
+    detail::unrolled_while<Count>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kSubPairList[First + Count - 1 - P];
+      const int k = at<ki.first>(shift), i = at<ki.second>(shift);
+      b(i) -= LD_(k, i) * b(k);
       return true;
     });
-    for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
-    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[P];
-      b(ki.first) -= LD_(ki.first, ki.second) * b(ki.second);
+  }
+  template <std::size_t First, std::size_t Count, class Col>
+  void forward_sweep(Col& b, int shift) const {
+    detail::unrolled_while<Count>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kSubPairList[First + P];
+      const int k = at<ki.first>(shift), i = at<ki.second>(shift);
+      b(k) -= LD_(k, i) * b(i);
       return true;
     });
   }
