@@ -218,6 +218,14 @@ void check_bit_identical_to_reference(std::mt19937& rng) {
     }
     const Eigen::Matrix<double, N, 1> b = Eigen::Matrix<double, N, 1>::Random();
     CHECK((f.solve(b).array() == ref.solve(b).array()).all());
+    // several right-hand sides take the fully expanded sweeps: the same bits
+    Eigen::Matrix<double, N, 2> B;
+    B.col(0) = b;
+    B.col(1) = Eigen::Matrix<double, N, 1>::Random();
+    const Eigen::Matrix<double, N, 1> b1 = B.col(1);
+    f.solve_in_place(B);
+    CHECK((B.col(0).array() == ref.solve(b).array()).all());
+    CHECK((B.col(1).array() == ref.solve(b1).array()).all());
     CHECK((H * f.solve(b) - b).norm() <= 1e-10 * b.norm());
   }
 }

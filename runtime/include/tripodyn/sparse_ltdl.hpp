@@ -242,8 +242,7 @@ class UnrolledLtdl {
       diag_[k] = H(k, k);
     }
     copy_pairs<0, kTrunkPairs>(H, 0);
-#pragma GCC unroll 1
-    for (int r = 0; r < branches.count; ++r) copy_pairs<kTrunkPairs, kBranchPairs>(H, r * branches.length);
+    for (int r = 0; r < branches.count; ++r) copy_branch_pairs(H, r * branches.length);
     info_ = FactorizationInfo{};
     info_.min_pivot_ratio = 1.0;
     tolerance_ = opt.relative_tolerance;
@@ -252,20 +251,25 @@ class UnrolledLtdl {
     // The step list's order: the branches from the last one, then the trunk;
     // each stops at the first singular pivot.
     bool regular = true;
-#pragma GCC unroll 1
-    for (int r = branches.count - 1; r >= 0 && regular; --r) {
-      const int shift = r * branches.length;
-      regular = detail::unrolled_while<kBranchSteps>([&]<std::size_t S>() { return step<S>(shift); });
-    }
+    for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(r * branches.length);
     if (regular) detail::unrolled_while<kTrunkSteps>([&]<std::size_t S>() { return step<kBranchSteps + S>(0); });
     if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
     return info_;
   }
 
+  /// B := H^-1 B. One right-hand side (forward dynamics) runs the branch
+  /// loop, whose small code keeps that hot path in L1i; several (A and B,
+  /// the contact Schur complement) run the full expansion per column, with
+  /// no loop or call overhead, its code amortised over the columns. Both
+  /// give the same bits.
   template <class Derived>
   void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
     auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
-    for (Eigen::Index c = 0; c < B.cols(); ++c) solve_column(B.col(c));
+    if constexpr (Derived::ColsAtCompileTime == 1) {
+      solve_column(B.col(0));
+    } else {
+      for (Eigen::Index c = 0; c < B.cols(); ++c) solve_column_expanded(B.col(c));
+    }
   }
   VectorType solve(const VectorType& b) const {
     VectorType x = b;
@@ -310,6 +314,22 @@ class UnrolledLtdl {
     } else {
       return X;
     }
+  }
+
+  // The per-branch functions below are not inlined: the point is that their
+  // steps exist once in the code, and g++ peels a loop of two branches
+  // (tripod12) into two inlined copies, #pragma GCC unroll 1 or not.
+  [[gnu::noinline]] bool factorize_branch(int shift) {
+    return detail::unrolled_while<kBranchSteps>([&]<std::size_t S>() { return step<S>(shift); });
+  }
+  [[gnu::noinline]] void copy_branch_pairs(const MatrixType& H, int shift) { copy_pairs<kTrunkPairs, kBranchPairs>(H, shift); }
+  template <class Col>
+  [[gnu::noinline]] void transposed_sweep_branch(Col& b, int shift) const {
+    transposed_sweep<kTrunkPairs, kBranchPairs>(b, shift);
+  }
+  template <class Col>
+  [[gnu::noinline]] void forward_sweep_branch(Col& b, int shift) const {
+    forward_sweep<kTrunkPairs, kBranchPairs>(b, shift);
   }
 
   template <std::size_t First, std::size_t Count>
@@ -362,13 +382,26 @@ class UnrolledLtdl {
   // down, in the pair list's order (the branches after the trunk).
   template <class Col>
   void solve_column(Col&& b) const {
-#pragma GCC unroll 1
-    for (int r = branches.count - 1; r >= 0; --r) transposed_sweep<kTrunkPairs, kBranchPairs>(b, r * branches.length);
+    for (int r = branches.count - 1; r >= 0; --r) transposed_sweep_branch(b, r * branches.length);
     transposed_sweep<0, kTrunkPairs>(b, 0);
     for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
     forward_sweep<0, kTrunkPairs>(b, 0);
-#pragma GCC unroll 1
-    for (int r = 0; r < branches.count; ++r) forward_sweep<kTrunkPairs, kBranchPairs>(b, r * branches.length);
+    for (int r = 0; r < branches.count; ++r) forward_sweep_branch(b, r * branches.length);
+  }
+  // The same sweeps over the whole tree's pair list, fully expanded.
+  template <class Col>
+  void solve_column_expanded(Col&& b) const {
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[kPairs - 1 - P];
+      b(ki.second) -= LD_(ki.first, ki.second) * b(ki.first);
+      return true;
+    });
+    for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[P];
+      b(ki.first) -= LD_(ki.first, ki.second) * b(ki.second);
+      return true;
+    });
   }
   template <std::size_t First, std::size_t Count, class Col>
   void transposed_sweep(Col& b, int shift) const {
