@@ -4,6 +4,8 @@
 
 #include "tripodyn/gen/algorithms.hpp"
 
+#include <fmt/format.h>
+
 namespace tripodyn::gen {
 
 using GiNaC::ex;
@@ -14,7 +16,7 @@ std::vector<ex> coriolis_matrix(const SymbolicTree& tree, Program& prog, const s
   std::vector<std::vector<ex>> dD(nq, std::vector<ex>(nq * nq, 0));
   for (std::size_t i = 0; i < nq; ++i) {
     const GiNaC::exmap rates = coordinate_rates(tree, static_cast<int>(i));
-    const std::string key = "q" + std::to_string(i);
+    const std::string key = fmt::format("q{}", i);
     for (std::size_t a = 0; a < nq; ++a)
       for (std::size_t b = a; b < nq; ++b)
         dD[i][a * nq + b] = dD[i][b * nq + a] = prog.define(prog.derivative(D[a * nq + b], key, rates));

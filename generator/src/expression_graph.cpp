@@ -406,7 +406,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
 
   auto atom_of = [](const Rendered& r) {
     if (!r.negative && r.precedence == 3) return r.text;
-    return "(" + std::string(r.negative ? "-" : "") + r.text + ")";
+    return fmt::format("({}{})", r.negative ? "-" : "", r.text);
   };
   auto signed_text = [](const Rendered& r) { return (r.negative ? "-" : "") + r.text; };
 
@@ -619,7 +619,7 @@ std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
     if (auto p = preferred_.find(id); p != preferred_.end() && !used_names_.count(p->second)) name = p->second;
     if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(l->name)) name = l->name;
     auto& list = runtime ? runtime_ : baked_;
-    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n) name = "c" + std::to_string(n);
+    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n) name = fmt::format("c{}", n);
     used_names_.insert(name);
     list.push_back({id, name});
     spelling = runtime ? "k." + name : "k_" + name;

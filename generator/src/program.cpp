@@ -2,6 +2,8 @@
 
 #include "tripodyn/gen/program.hpp"
 
+#include <fmt/format.h>
+
 #include <set>
 #include <stdexcept>
 
@@ -28,7 +30,7 @@ void collect_symbols(const ex& e, std::vector<GiNaC::symbol>& out) {
 
 ex Program::define(const ex& e, Label label) {
   if (trivial(e)) return e;
-  GiNaC::symbol t("t" + std::to_string(defs_.size()));
+  GiNaC::symbol t(fmt::format("t{}", defs_.size()));
   index_[t] = defs_.size();
   defs_.push_back({t, e, std::move(label)});
   return t;

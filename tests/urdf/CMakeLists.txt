@@ -4,6 +4,9 @@
 #   test_urdf_prototype    models/prototype.urdf imported and compiled, against
 #                          tripod15 generated with SET of the prototype's
 #                          numbers and against KDL built from urdfdom
+#   test_urdf_odd_arm      tests/urdf/odd_arm.urdf imported and compiled: the
+#                          gathered form of M::trig (revolute coordinates
+#                          not consecutive) and its dynamics against KDL
 tripodyn_add_test(test_urdf_conversions
   SOURCES test_urdf_conversions.cpp
   LIBS tripodyn_gen_lib tripodyn_kdl_peer urdfdom::urdfdom_model)
@@ -26,3 +29,17 @@ tripodyn_add_model(tripod15_prototype_numbers MODEL ${PROJECT_SOURCE_DIR}/models
 tripodyn_add_test(test_urdf_prototype
   SOURCES test_urdf_prototype.cpp
   LIBS urdf_prototype_dynamics tripod15_prototype_numbers tripodyn_kdl_peer urdfdom::urdfdom_model)
+
+# A model whose revolute coordinates are not consecutive (M::trig gathers them).
+set(odd_arm_yaml ${CMAKE_CURRENT_BINARY_DIR}/odd_arm.yaml)
+add_custom_command(
+  OUTPUT ${odd_arm_yaml}
+  COMMAND tripodyn::tripodyn-gen --from-urdf ${CMAKE_CURRENT_SOURCE_DIR}/odd_arm.urdf -o ${odd_arm_yaml}
+  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/odd_arm.urdf tripodyn-gen
+  COMMENT "tripodyn-gen: importing tests/urdf/odd_arm.urdf"
+  VERBATIM)
+tripodyn_add_model(urdf_odd_arm_dynamics MODEL ${odd_arm_yaml} NAME odd_arm
+  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/odd_arm)
+tripodyn_add_test(test_urdf_odd_arm
+  SOURCES test_urdf_odd_arm.cpp
+  LIBS urdf_odd_arm_dynamics tripodyn_kdl_peer urdfdom::urdfdom_model)

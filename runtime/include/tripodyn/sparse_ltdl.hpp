@@ -154,8 +154,9 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
 /// from coordinate 5). The factorisation and the solve then run one unrolled
 /// copy of a branch's steps in a loop over the branches instead of `count`
 /// unrolled copies: the same operations in the same order (bit-identical
-/// results), in about a third of the code, which is what lets forward
-/// dynamics fit the instruction cache. count == 0: no such structure.
+/// results), in less than half the code, which forward dynamics needs to
+/// come near fitting the instruction cache. count == 0: no such structure
+/// (then trunk == N: the whole tree is the trunk).
 struct RepeatedBranches {
   int trunk = 0, length = 0, count = 0;
 };
