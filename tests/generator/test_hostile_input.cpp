@@ -68,7 +68,7 @@ TEST_CASE("a tiny but valid inertia passes: positive definiteness is tested with
 TEST_CASE("a chain of 256 frames listed child before parent is read without deep recursion", "[parser][hostile]") {
   std::string frames;
   for (int i = 254; i >= 0; --i) {
-    const std::string parent = i == 0 ? std::string("world") : "f" + std::to_string(i - 1);
+    const std::string parent = i == 0 ? std::string("world") : std::string("f").append(std::to_string(i - 1));
     frames += "  - {name: f" + std::to_string(i) + ", parent: " + parent + ", d: 0.01}\n";
   }
   const std::string text = "model: chain\nparameters:\n  g: {value: 9.81}\ncoordinates: [q1]\nframes:\n  - {name: link, parent: f254, theta: q1, a: 1}\n" +

@@ -40,13 +40,13 @@ std::string chain(std::size_t nq, std::size_t extra_frames = 0, std::size_t bodi
   t += "frames:\n";
   std::string parent = "world";
   for (std::size_t i = 0; i < nq; ++i) {
-    const std::string name = "L" + std::to_string(i);
+    const std::string name = std::string("L").append(std::to_string(i));
     t += "  - {name: " + name + ", parent: " + parent + ", theta: q" + std::to_string(i) + ", a: 0.1, alpha: " +
          (i % 2 ? "pi/2" : "-pi/2") + "}\n";
     parent = name;
   }
   for (std::size_t i = 0; i < extra_frames; ++i) {
-    const std::string name = "F" + std::to_string(i);
+    const std::string name = std::string("F").append(std::to_string(i));
     t += "  - {name: " + name + ", parent: " + parent + ", d: 0.01}\n";
     parent = name;
   }
@@ -66,7 +66,7 @@ std::string largest() {
   t = t.substr(0, t.find("bodies:\n"));
   t += "bodies:\n";
   for (int i = 0; i < 256; ++i)
-    t += "  - {name: b" + std::to_string(i) + ", frame: " + (i < 32 ? "L" + std::to_string(i) : "F" + std::to_string(i - 32)) +
+    t += "  - {name: b" + std::to_string(i) + ", frame: " + (i < 32 ? std::string("L").append(std::to_string(i)) : std::string("F").append(std::to_string(i - 32))) +
          ", mass: 1, com: [-0.05, 0, 0], inertia: {diag: [0.001, 0.002, 0.002]}}\n";
   t += "contacts:\n";
   for (int i = 0; i < 64; ++i) t += "  - {name: c" + std::to_string(i) + ", frame: F" + std::to_string(223 - i) + "}\n";

@@ -206,7 +206,7 @@ class Builder {
     if (open_) close();
     if (has_pending_) emit_fixed();
     open_ = true;
-    joint_ = KDL::Joint("q" + std::to_string(k), joint_type(ax));
+    joint_ = KDL::Joint(std::string("q").append(std::to_string(k)), joint_type(ax));  // not "q" + ...: g++ 12 -Wrestrict
     seg_name_ = prefix_ + "_q" + std::to_string(k);
     f_acc_ = Frame::Identity();
     fixed(ax, offset);

@@ -48,7 +48,7 @@ struct UrdfKdlTree {
                                               KDL::Joint::RotZ,   KDL::Joint::RotY,   KDL::Joint::RotX};
       for (int k = 0; k < 6; ++k) {
         const std::string name = "base" + std::to_string(k);
-        REQUIRE(tree.addSegment(KDL::Segment(name, KDL::Joint("q" + std::to_string(k + 1), types[k])), parent));
+        REQUIRE(tree.addSegment(KDL::Segment(name, KDL::Joint(std::string("q").append(std::to_string(k + 1)), types[k])), parent));
         parent = name;
       }
       movable = 6;
@@ -72,7 +72,7 @@ struct UrdfKdlTree {
       KDL::Joint joint(KDL::Joint::Fixed);
       if (j->type != urdf::Joint::FIXED) {
         REQUIRE(number_.count(j->name));
-        const std::string name = "q" + std::to_string(number_.at(j->name));
+        const std::string name = std::string("q").append(std::to_string(number_.at(j->name)));
         const auto type = j->type == urdf::Joint::PRISMATIC ? KDL::Joint::TransAxis : KDL::Joint::RotAxis;
         joint = KDL::Joint(name, origin.p, origin.M * axis, type);
         ++movable;
