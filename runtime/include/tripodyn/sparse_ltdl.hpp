@@ -304,7 +304,7 @@ class UnrolledLtdl {
   static constexpr int kBranchPairs = kSubPairs - kTrunkPairs;  // listed last: k ascending
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
-  static_assert(kTrunkSteps + (branches.count > 0 ? branches.count * kBranchSteps : 0) == detail::ltdl_step_count(Parent),
+  static_assert(kTrunkSteps + branches.count * kBranchSteps == detail::ltdl_step_count(Parent),
                 "the branches' steps and the trunk's must be the whole tree's");
 
   /// Coordinate X of kTree in the branch shifted by `shift` (trunk coordinates stay).
@@ -389,7 +389,10 @@ class UnrolledLtdl {
     forward_sweep<0, kTrunkPairs>(b, 0);
     for (int r = 0; r < branches.count; ++r) forward_sweep_branch(b, r * branches.length);
   }
-  // The same sweeps over the whole tree's pair list, fully expanded.
+  // The same sweeps over the whole tree's pair list, fully expanded. Not
+  // transposed_sweep over kPairList with shift 0: g++ does not inline sweeps
+  // this long, and the shift left as an argument costs A and B 10 % more
+  // instructions (measured).
   template <class Col>
   void solve_column_expanded(Col&& b) const {
     detail::unrolled_while<kPairs>([&]<std::size_t P>() {
