@@ -92,41 +92,95 @@ constexpr bool is_topological(const std::array<int, N>& parent) noexcept {
 
 namespace detail {
 
-/// One step of the tree LTDL, fixed at compile time by the parent array.
-struct LtdlStep {
-  enum Kind : int { pivot, start_row, update, store } kind;
-  int k, i, j;
-};
-
+/// Whether i is a proper ancestor of k.
 template <std::size_t N>
-constexpr int ltdl_step_count(const std::array<int, N>& parent) {
-  int n = 0;
-  for (int k = static_cast<int>(N) - 1; k >= 0; --k) {
-    ++n;
-    for (int i = parent[static_cast<std::size_t>(k)]; i != -1; i = parent[static_cast<std::size_t>(i)]) {
-      n += 2;
-      for (int j = i; j != -1; j = parent[static_cast<std::size_t>(j)]) ++n;
-    }
-  }
-  return n;
+constexpr bool is_ancestor(const std::array<int, N>& parent, int i, int k) {
+  for (int a = parent[static_cast<std::size_t>(k)]; a != -1; a = parent[static_cast<std::size_t>(a)])
+    if (a == i) return true;
+  return false;
 }
 
-/// Featherstone's LTDL (RBDA sec. 6.5) as a flat list of steps: for k from
-/// the leaves down, the pivot d_k, then for each ancestor i of k the row
-/// update over i's ancestors. No step touches an entry outside the tree's
-/// ancestor pairs: the legs of a tripod never meet except through the base.
-template <std::size_t N, std::size_t Count>
-constexpr std::array<LtdlStep, Count> ltdl_steps(const std::array<int, N>& parent) {
-  std::array<LtdlStep, Count> out{};
-  std::size_t n = 0;
-  for (int k = static_cast<int>(N) - 1; k >= 0; --k) {
-    out[n++] = {LtdlStep::pivot, k, k, k};
-    for (int i = parent[static_cast<std::size_t>(k)]; i != -1; i = parent[static_cast<std::size_t>(i)]) {
-      out[n++] = {LtdlStep::start_row, k, i, i};
-      for (int j = i; j != -1; j = parent[static_cast<std::size_t>(j)]) out[n++] = {LtdlStep::update, k, i, j};
-      out[n++] = {LtdlStep::store, k, i, i};
+/// One operation of the left-looking tree LTDL, fixed at compile time by the
+/// parent array. Entry (i, j), j = i or an ancestor of i, is
+///
+///     u_ij = H_ij − Σ_k a_ki u_kj   (k the descendants of i, descending),
+///     d_i = u_ii,   a_ij = u_ij / d_i,
+///
+/// which is Featherstone's LTDL (RBDA Table 6.3) with the loops turned
+/// around: his loop subtracts a_ki u_kj from every entry (i, j) when it
+/// reaches k, in descending k, so each entry receives the same subtractions
+/// in the same order, and the results are the same bits. Computed this way,
+/// each entry is a sum kept in one register, read from H once and written
+/// once, instead of an entry of memory updated again for every descendant.
+struct LtdlOp {
+  enum Kind : int {
+    from_h,      ///< sum := H_ij
+    from_trunk,  ///< sum := the trunk's entry (i, j), into which branches were folded
+    subtract,    ///< sum −= a_ki u_kj
+    to_work,     ///< u_ij := sum
+    to_trunk,    ///< the trunk's entry (i, j) := sum (a branch folded into it)
+    pivot,       ///< check d_i = u_ii, 1 / d_i
+    scale,       ///< a_ij := u_ij / d_i
+  } kind;
+  int i, j, k;
+};
+
+/// Rows hi - 1 down to lo of the tree (descendants counted among [lo, hi)
+/// only), their sums started from `source`.
+template <std::size_t N, class Emit>
+constexpr void left_looking_rows(const std::array<int, N>& parent, int lo, int hi, LtdlOp::Kind source, Emit&& emit) {
+  for (int i = hi - 1; i >= lo; --i) {
+    for (int j = i; j != -1; j = parent[static_cast<std::size_t>(j)]) {
+      emit(LtdlOp{source, i, j, -1});
+      for (int k = hi - 1; k > i; --k)
+        if (is_ancestor(parent, i, k)) emit(LtdlOp{LtdlOp::subtract, i, j, k});
+      emit(LtdlOp{LtdlOp::to_work, i, j, -1});
     }
+    emit(LtdlOp{LtdlOp::pivot, i, i, -1});
+    for (int j = parent[static_cast<std::size_t>(i)]; j != -1; j = parent[static_cast<std::size_t>(j)])
+      emit(LtdlOp{LtdlOp::scale, i, j, -1});
   }
+}
+
+/// The branch [lo, hi) folded into the trunk [0, lo): every trunk entry
+/// (i, j) loses a_ki u_kj for the branch's descendants k of i, descending.
+template <std::size_t N, class Emit>
+constexpr void fold_into_trunk(const std::array<int, N>& parent, int lo, int hi, Emit&& emit) {
+  for (int i = lo - 1; i >= 0; --i)
+    for (int j = i; j != -1; j = parent[static_cast<std::size_t>(j)]) {
+      bool started = false;
+      for (int k = hi - 1; k >= lo; --k)
+        if (is_ancestor(parent, i, k)) {
+          if (!started) emit(LtdlOp{LtdlOp::from_trunk, i, j, -1});
+          started = true;
+          emit(LtdlOp{LtdlOp::subtract, i, j, k});
+        }
+      if (started) emit(LtdlOp{LtdlOp::to_trunk, i, j, -1});
+    }
+}
+
+/// The operations of one piece: a branch, the coordinates [trunk, N), with
+/// its fold into the trunk (branch == true), or the trunk [0, trunk).
+template <std::size_t N, class Emit>
+constexpr void ltdl_piece(const std::array<int, N>& parent, int trunk, bool branch, Emit&& emit) {
+  if (branch) {
+    left_looking_rows(parent, trunk, static_cast<int>(N), LtdlOp::from_h, emit);
+    fold_into_trunk(parent, trunk, static_cast<int>(N), emit);
+  } else {
+    left_looking_rows(parent, 0, trunk, LtdlOp::from_trunk, emit);
+  }
+}
+template <std::size_t N>
+constexpr int ltdl_op_count(const std::array<int, N>& parent, int trunk, bool branch) {
+  int n = 0;
+  ltdl_piece(parent, trunk, branch, [&n](const LtdlOp&) { ++n; });
+  return n;
+}
+template <std::size_t N, std::size_t Count>
+constexpr std::array<LtdlOp, Count> ltdl_ops(const std::array<int, N>& parent, int trunk, bool branch) {
+  std::array<LtdlOp, Count> out{};
+  std::size_t n = 0;
+  ltdl_piece(parent, trunk, branch, [&](const LtdlOp& op) { out[n++] = op; });
   return out;
 }
 
@@ -152,7 +206,7 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
 /// coordinates, each a copy of the first shifted by a multiple of `length`
 /// (tripod15: a 6-coordinate floating base and three legs of 3, all hanging
 /// from coordinate 5). The factorisation and the solve then run one unrolled
-/// copy of a branch's steps in a loop over the branches instead of `count`
+/// copy of a branch's operations in a loop over the branches instead of `count`
 /// unrolled copies: the same operations in the same order (bit-identical
 /// results), in less than half the code, which forward dynamics needs to
 /// come near fitting the instruction cache. count == 0: no such structure
@@ -175,7 +229,7 @@ constexpr bool branches_repeat(const std::array<int, N>& parent, int trunk, int 
   return true;
 }
 
-/// The repeated branches with the smallest trunk (the most steps shared),
+/// The repeated branches with the smallest trunk (the most operations shared),
 /// then the shortest branch; {N, 0, 0} if there are none.
 template <std::size_t N>
 constexpr RepeatedBranches repeated_branches(const std::array<int, N>& parent) {
@@ -196,7 +250,7 @@ constexpr std::array<int, M> leading_parents(const std::array<int, N>& parent) {
 
 /// Fold expressions of at most this many terms: clang limits how deeply an
 /// expression nests (-fbracket-depth, 256 by default) and a fold of n terms
-/// nests n deep, while tripod15's factorisation alone has 461 steps.
+/// nests n deep, while tripod15's factorisation has hundreds of operations.
 inline constexpr std::size_t kUnrollChunk = 128;
 
 template <std::size_t Begin, class F, std::size_t... I>
@@ -221,12 +275,23 @@ template <std::size_t Count, class F>
 /// tree (H = L^T diag(d) L, L unit lower triangular with the tree's sparsity:
 /// no fill-in), for a parent array known at compile time (parent[k] < k, -1
 /// for roots; H must be zero off the ancestor pairs; only its lower triangle
-/// is read). The step list is expanded into straight-line code (no index
-/// chasing), which is what makes tripod15's factorisation a few hundred
-/// multiply-adds. Repeated branches (detail::RepeatedBranches: the legs of a
+/// is read). The operations (detail::LtdlOp, left-looking) are expanded into
+/// straight-line code (no index chasing), which is what makes tripod15's
+/// factorisation a few hundred multiply-adds. Repeated branches (detail::RepeatedBranches: the legs of a
 /// tripod) share one expansion, run in a loop over the branches. No
 /// allocation; a pivot at or below the relative tolerance stops the
 /// factorisation and is reported with its index.
+///
+/// Storage: L's entries packed in the order of the ancestor pairs (the
+/// trunk's, then each branch's in turn), d by coordinate. Every expanded
+/// piece (the trunk's rows, one branch's rows and their fold into the trunk,
+/// a sweep) works on a local array that nothing else can see, with constant
+/// indices, and writes its results once: the compiler then keeps the entries
+/// in registers instead of storing and reloading each one (it cannot know
+/// that a member it writes is not one it reads next), which had made the
+/// factorisation (Featherstone's right-looking loops over members) eleven
+/// instructions per multiply-add and the solve a chain of store-to-load
+/// forwards.
 template <int N, std::array<int, N> Parent>
 class UnrolledLtdl {
  public:
@@ -238,22 +303,22 @@ class UnrolledLtdl {
   static constexpr detail::RepeatedBranches branches = detail::repeated_branches(Parent);
 
   FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) {
-    for (int k = 0; k < N; ++k) {
-      LD_(k, k) = H(k, k);
-      diag_[k] = H(k, k);
-    }
-    copy_pairs<0, kTrunkPairs>(H, 0);
-    for (int r = 0; r < branches.count; ++r) copy_branch_pairs(H, r * branches.length);
     info_ = FactorizationInfo{};
     info_.min_pivot_ratio = 1.0;
     tolerance_ = opt.relative_tolerance;
     reference_ = opt.reference_diagonal;
     max_inverse_ratio_ = 1.0;
-    // The step list's order: the branches from the last one, then the trunk;
-    // each stops at the first singular pivot.
+    // The trunk's part of H, into which the branches fold one by one.
+    detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
+      L_[P] = H(kPairList[P].first, kPairList[P].second);
+      return true;
+    });
+    for (int k = 0; k < kTrunk; ++k) d_[k] = H(k, k);
+    // Coordinates from the last down (Featherstone's order): the branches
+    // from the last one, then the trunk; the first singular pivot stops it.
     bool regular = true;
-    for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(r * branches.length);
-    if (regular) detail::unrolled_while<kTrunkSteps>([&]<std::size_t S>() { return step<kBranchSteps + S>(0); });
+    for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(H, r);
+    if (regular) factorize_trunk(H);
     if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
     return info_;
   }
@@ -266,10 +331,15 @@ class UnrolledLtdl {
   template <class Derived>
   void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
     auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
-    if constexpr (Derived::ColsAtCompileTime == 1) {
-      solve_column(B.col(0));
-    } else {
-      for (Eigen::Index c = 0; c < B.cols(); ++c) solve_column_expanded(B.col(c));
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
+      std::array<double, N> x;
+      for (int i = 0; i < N; ++i) x[i] = B(i, c);
+      if constexpr (Derived::ColsAtCompileTime == 1) {
+        solve_looped(x);
+      } else {
+        solve_expanded(x);
+      }
+      for (int i = 0; i < N; ++i) B(i, c) = x[i];
     }
   }
   VectorType solve(const VectorType& b) const {
@@ -279,14 +349,14 @@ class UnrolledLtdl {
   }
   MatrixType matrixL() const {
     MatrixType L = MatrixType::Identity();
-    for (const auto& [k, i] : kPairList) L(k, i) = LD_(k, i);
+    for (std::size_t p = 0; p < kPairs; ++p) L(kPairList[p].first, kPairList[p].second) = L_[p];
     return L;
   }
-  VectorType vectorD() const { return LD_.diagonal(); }
+  VectorType vectorD() const { return Eigen::Map<const VectorType>(d_.data()); }
   const FactorizationInfo& info() const noexcept { return info_; }
 
  private:
-  // The expanded steps and pairs are those of the trunk and the first branch
+  // The expanded operations and pairs are those of the trunk and the first branch
   // (kTree, a tree of kSize coordinates); the other branches reuse them with
   // their coordinates shifted (at()). Without repeated branches the trunk is
   // the whole tree.
@@ -294,19 +364,16 @@ class UnrolledLtdl {
   static constexpr int kSize = kTrunk + branches.length;
   static constexpr std::array<int, kSize> kTree = detail::leading_parents<kSize>(Parent);
   static constexpr std::array<int, kTrunk> kTrunkTree = detail::leading_parents<kTrunk>(Parent);
-  static constexpr int kSteps = detail::ltdl_step_count(kTree);
-  static constexpr std::array<detail::LtdlStep, kSteps> kStepList = detail::ltdl_steps<kSize, kSteps>(kTree);
-  static constexpr int kTrunkSteps = detail::ltdl_step_count(kTrunkTree);
-  static constexpr int kBranchSteps = kSteps - kTrunkSteps;  // listed first: k from the leaves down
+  static constexpr int kBranchOps = detail::ltdl_op_count(kTree, kTrunk, true);
+  static constexpr std::array<detail::LtdlOp, kBranchOps> kBranchOpList = detail::ltdl_ops<kSize, kBranchOps>(kTree, kTrunk, true);
+  static constexpr int kTrunkOps = detail::ltdl_op_count(kTree, kTrunk, false);
+  static constexpr std::array<detail::LtdlOp, kTrunkOps> kTrunkOpList = detail::ltdl_ops<kSize, kTrunkOps>(kTree, kTrunk, false);
   static constexpr int kSubPairs = detail::ancestor_pair_count(kTree);
   static constexpr std::array<std::pair<int, int>, kSubPairs> kSubPairList = detail::ancestor_pairs<kSize, kSubPairs>(kTree);
   static constexpr int kTrunkPairs = detail::ancestor_pair_count(kTrunkTree);
   static constexpr int kBranchPairs = kSubPairs - kTrunkPairs;  // listed last: k ascending
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
-  static_assert(kTrunkSteps + branches.count * kBranchSteps == detail::ltdl_step_count(Parent),
-                "the branches' steps and the trunk's must be the whole tree's");
-
   /// Coordinate X of kTree in the branch shifted by `shift` (trunk coordinates stay).
   template <int X>
   static int at([[maybe_unused]] int shift) noexcept {
@@ -317,119 +384,212 @@ class UnrolledLtdl {
     }
   }
 
-  // The per-branch functions below are not inlined: the point is that their
-  // steps exist once in the code, and g++ peels a loop of two branches
-  // (tripod12) into two inlined copies, #pragma GCC unroll 1 or not.
-  [[gnu::noinline]] bool factorize_branch(int shift) {
-    return detail::unrolled_while<kBranchSteps>([&]<std::size_t S>() { return step<S>(shift); });
-  }
-  [[gnu::noinline]] void copy_branch_pairs(const MatrixType& H, int shift) { copy_pairs<kTrunkPairs, kBranchPairs>(H, shift); }
-  template <class Col>
-  [[gnu::noinline]] void transposed_sweep_branch(Col& b, int shift) const {
-    transposed_sweep<kTrunkPairs, kBranchPairs>(b, shift);
-  }
-  template <class Col>
-  [[gnu::noinline]] void forward_sweep_branch(Col& b, int shift) const {
-    forward_sweep<kTrunkPairs, kBranchPairs>(b, shift);
-  }
-
-  template <std::size_t First, std::size_t Count>
-  void copy_pairs(const MatrixType& H, int shift) {
-    detail::unrolled_while<Count>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kSubPairList[First + P];
-      const int k = at<ki.first>(shift), i = at<ki.second>(shift);
-      LD_(k, i) = H(k, i);
-      return true;
-    });
-  }
-
-  template <std::size_t S>
-  bool step(int shift) {
-    constexpr detail::LtdlStep st = kStepList[S];
-    const int k = at<st.k>(shift);
-    if constexpr (st.kind == detail::LtdlStep::pivot) {
-      const double dk = LD_(k, k), hkk = diag_[k];
-      bool singular = !(dk > tolerance_ * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
-      if (reference_) {
-        const double ref = reference_[k];
-        if (ref > 0.0 && !(hkk / ref >= info_.min_pivot_ratio)) info_.min_pivot_ratio = hkk / ref;
-        singular = singular || !(hkk > tolerance_ * ref);
-      }
-      if (singular) {
-        const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
-        if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
-        info_.status = Status::singular_mass_matrix;
-        info_.pivot_index = k;
-        info_.pivot = dk;
-        return false;
-      }
-      inv_d_[k] = 1.0 / dk;
-      // max of H_kk / d_k, so that the ratio d_k / H_kk costs no division per
-      // pivot; a comparison, not std::fmax, which g++ calls in libm (spilling
-      // every register) and which is not needed: both are finite here.
-      const double inverse_ratio = hkk * inv_d_[k];
-      if (inverse_ratio > max_inverse_ratio_) max_inverse_ratio_ = inverse_ratio;
-    } else if constexpr (st.kind == detail::LtdlStep::start_row) {
-      a_ = LD_(k, at<st.i>(shift)) * inv_d_[k];
-    } else if constexpr (st.kind == detail::LtdlStep::update) {
-      LD_(at<st.i>(shift), at<st.j>(shift)) -= a_ * LD_(k, at<st.j>(shift));
+  /// Where pair q of kSubPairList lives in L_ for branch r: the trunk's
+  /// pairs once, branch r's after the r branches before it.
+  template <std::size_t Q>
+  static std::size_t stored([[maybe_unused]] int r) noexcept {
+    if constexpr (Q >= static_cast<std::size_t>(kTrunkPairs)) {
+      return Q + static_cast<std::size_t>(r * kBranchPairs);
     } else {
-      LD_(k, at<st.i>(shift)) = a_;
+      return Q;
+    }
+  }
+  /// That packing is kPairList's order (so the expanded solve indexes L_ by
+  /// pair): branch r's pairs are the first branch's, shifted.
+  static constexpr bool packing_is_pair_order() {
+    for (int r = 0; r < branches.count; ++r)
+      for (int q = kTrunkPairs; q < kSubPairs; ++q) {
+        const auto [k, i] = kSubPairList[static_cast<std::size_t>(q)];
+        const int s = r * branches.length;
+        const auto expect = std::pair<int, int>{k >= kTrunk ? k + s : k, i >= kTrunk ? i + s : i};
+        if (kPairList[static_cast<std::size_t>(q + r * kBranchPairs)] != expect) return false;
+      }
+    return kTrunkPairs + branches.count * kBranchPairs == kPairs;
+  }
+  static_assert(packing_is_pair_order(), "L_ must hold the pairs in kPairList's order");
+
+  /// Index of pair (k, i) (i an ancestor of k) in kSubPairList.
+  static constexpr std::size_t sub_pair(int k, int i) {
+    for (std::size_t q = 0; q < kSubPairs; ++q)
+      if (kSubPairList[q] == std::pair<int, int>{k, i}) return q;
+    throw "not an ancestor pair";  // only ever evaluated at compile time: a compile error
+  }
+
+  /// The entries one expanded piece of the factorisation works on, in
+  /// kTree's numbering (u: the sums before the division by the pivot; a: L);
+  /// a local, so that they live in registers.
+  struct Work {
+    std::array<double, kSubPairs> u, a;
+    std::array<double, kSize> d, inv_d;
+  };
+
+  /// Operation Op of a piece on branch r (r only shifts branch coordinates).
+  template <const auto& Ops, std::size_t Op>
+  [[gnu::always_inline]] bool run(const MatrixType& H, int r, Work& w, double& sum) {
+    constexpr detail::LtdlOp op = Ops[Op];
+    constexpr bool diagonal = op.i == op.j;
+    constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);  // (i, j) among the pairs
+    const int shift = r * branches.length;
+    if constexpr (op.kind == detail::LtdlOp::from_h) {
+      sum = H(at<op.i>(shift), at<op.j>(shift));
+    } else if constexpr (op.kind == detail::LtdlOp::from_trunk) {
+      sum = diagonal ? d_[op.i] : L_[ij];
+    } else if constexpr (op.kind == detail::LtdlOp::subtract) {
+      constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
+      sum -= w.a[ki] * w.u[kj];
+    } else if constexpr (op.kind == detail::LtdlOp::to_work) {
+      (diagonal ? w.d[op.i] : w.u[ij]) = sum;
+    } else if constexpr (op.kind == detail::LtdlOp::to_trunk) {
+      (diagonal ? d_[op.i] : L_[ij]) = sum;
+    } else if constexpr (op.kind == detail::LtdlOp::pivot) {
+      const int k = at<op.i>(shift);
+      return pivot(k, w.d[op.i], H(k, k), w.inv_d[op.i]);
+    } else {
+      w.a[ij] = w.u[ij] * w.inv_d[op.i];
     }
     return true;
   }
 
-  // L^T z = b from the last row up, then D, then L x = y from the first row
-  // down, in the pair list's order (the branches after the trunk).
-  template <class Col>
-  void solve_column(Col&& b) const {
-    for (int r = branches.count - 1; r >= 0; --r) transposed_sweep_branch(b, r * branches.length);
-    transposed_sweep<0, kTrunkPairs>(b, 0);
-    for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
-    forward_sweep<0, kTrunkPairs>(b, 0);
-    for (int r = 0; r < branches.count; ++r) forward_sweep_branch(b, r * branches.length);
+  /// The pivot test of the file comment on d_k, H_kk; 1 / d_k if it passes.
+  [[gnu::always_inline]] bool pivot(int k, double dk, double hkk, double& inv_dk) {
+    bool singular = !(dk > tolerance_ * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
+    if (reference_) {
+      const double ref = reference_[k];
+      if (ref > 0.0 && !(hkk / ref >= info_.min_pivot_ratio)) info_.min_pivot_ratio = hkk / ref;
+      singular = singular || !(hkk > tolerance_ * ref);
+    }
+    if (singular) return report_singular(k, dk, hkk);
+    inv_dk = 1.0 / dk;
+    // max of H_kk / d_k, so that the ratio d_k / H_kk costs no division per
+    // pivot; a comparison, not std::fmax, which g++ calls in libm (spilling
+    // every register) and which is not needed: both are finite here.
+    const double inverse_ratio = hkk * inv_dk;
+    if (inverse_ratio > max_inverse_ratio_) max_inverse_ratio_ = inverse_ratio;
+    return true;
   }
-  // The same sweeps over the whole tree's pair list, fully expanded. Not
-  // transposed_sweep over kPairList with shift 0: g++ does not inline sweeps
-  // this long, and the shift left as an argument costs A and B 10 % more
-  // instructions (measured).
-  template <class Col>
-  void solve_column_expanded(Col&& b) const {
-    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[kPairs - 1 - P];
-      b(ki.second) -= LD_(ki.first, ki.second) * b(ki.first);
+
+  /// The first singular pivot, reported (out of line: rare, and kept out of
+  /// the registers of the expanded code around it).
+  [[gnu::cold, gnu::noinline]] bool report_singular(int k, double dk, double hkk) {
+    const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
+    if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
+    info_.status = Status::singular_mass_matrix;
+    info_.pivot_index = k;
+    info_.pivot = dk;
+    return false;
+  }
+
+  // Not inlined: the point is that a branch's operations exist once in the
+  // code, and g++ peels a loop of two branches (tripod12) into two inlined
+  // copies, #pragma GCC unroll 1 or not.
+  /// Branch r's rows, then their fold into the trunk's entries.
+  [[gnu::noinline]] bool factorize_branch(const MatrixType& H, int r) {
+    const int shift = r * branches.length;
+    Work w{};  // zeros: never read before written, but g++ cannot see that through the early exits
+    double sum = 0.0;
+    if (!detail::unrolled_while<kBranchOps>(
+            [&]<std::size_t Op>() __attribute__((always_inline)) { return run<kBranchOpList, Op>(H, r, w, sum); }))
+      return false;
+    detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
+      L_[stored<kTrunkPairs + P>(r)] = w.a[kTrunkPairs + P];
       return true;
     });
-    for (int i = 0; i < N; ++i) b(i) *= inv_d_[i];
-    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[P];
-      b(ki.first) -= LD_(ki.first, ki.second) * b(ki.second);
+    detail::unrolled_while<branches.length>([&]<std::size_t X>() {
+      d_[kTrunk + shift + X] = w.d[kTrunk + X];
+      inv_d_[kTrunk + shift + X] = w.inv_d[kTrunk + X];
       return true;
     });
+    return true;
   }
-  template <std::size_t First, std::size_t Count, class Col>
-  void transposed_sweep(Col& b, int shift) const {
-    detail::unrolled_while<Count>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kSubPairList[First + Count - 1 - P];
-      const int k = at<ki.first>(shift), i = at<ki.second>(shift);
-      b(i) -= LD_(k, i) * b(k);
+  /// The trunk's rows, from its entries with every branch folded in.
+  void factorize_trunk(const MatrixType& H) {
+    Work w{};  // zeros: never read before written, but g++ cannot see that through the early exits
+    double sum = 0.0;
+    if (!detail::unrolled_while<kTrunkOps>(
+            [&]<std::size_t Op>() __attribute__((always_inline)) { return run<kTrunkOpList, Op>(H, 0, w, sum); }))
+      return;
+    detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
+      L_[P] = w.a[P];
       return true;
     });
-  }
-  template <std::size_t First, std::size_t Count, class Col>
-  void forward_sweep(Col& b, int shift) const {
-    detail::unrolled_while<Count>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kSubPairList[First + P];
-      const int k = at<ki.first>(shift), i = at<ki.second>(shift);
-      b(k) -= LD_(k, i) * b(i);
+    detail::unrolled_while<kTrunk>([&]<std::size_t X>() {
+      d_[X] = w.d[X];
+      inv_d_[X] = w.inv_d[X];
       return true;
     });
   }
 
-  MatrixType LD_ = MatrixType::Zero();
-  std::array<double, N> inv_d_{};
-  std::array<double, N> diag_{};  ///< H_kk, for the unit-invariant pivot test
-  double a_ = 0.0, tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
+  // L^T z = b from the last row up, then D, then L x = y from the first row
+  // down, in the pair list's order (the branches after the trunk).
+  void solve_looped(std::array<double, N>& x) const {
+    for (int r = branches.count - 1; r >= 0; --r) sweep_branch<true>(x, r);
+    sweep_trunk(x);
+    for (int r = 0; r < branches.count; ++r) sweep_branch<false>(x, r);
+  }
+  /// One sweep over branch r's pairs (transposed: L^T, from its last pair),
+  /// on a local copy of the coordinates it touches (the trunk's and its own).
+  template <bool Transposed>
+  [[gnu::noinline]] void sweep_branch(std::array<double, N>& x, int r) const {
+    const int shift = r * branches.length;
+    std::array<double, kSize> w;
+    detail::unrolled_while<kSize>([&]<std::size_t X>() {
+      w[X] = x[at<X>(shift)];
+      return true;
+    });
+    detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
+      constexpr std::size_t q = Transposed ? kSubPairs - 1 - P : kTrunkPairs + P;
+      constexpr std::pair<int, int> ki = kSubPairList[q];
+      const double l = L_[stored<q>(r)];
+      if constexpr (Transposed) {
+        w[ki.second] -= l * w[ki.first];
+      } else {
+        w[ki.first] -= l * w[ki.second];
+      }
+      return true;
+    });
+    detail::unrolled_while<kSize>([&]<std::size_t X>() {
+      x[at<X>(shift)] = w[X];
+      return true;
+    });
+  }
+  /// The trunk's L^T sweep, D and L sweep, between the branches' sweeps.
+  void sweep_trunk(std::array<double, N>& x) const {
+    std::array<double, kTrunk> w;
+    for (int i = 0; i < kTrunk; ++i) w[i] = x[i];
+    detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[kTrunkPairs - 1 - P];
+      w[ki.second] -= L_[kTrunkPairs - 1 - P] * w[ki.first];
+      return true;
+    });
+    for (int i = 0; i < kTrunk; ++i) w[i] *= inv_d_[i];
+    for (int i = kTrunk; i < N; ++i) x[i] *= inv_d_[i];
+    detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[P];
+      w[ki.first] -= L_[P] * w[ki.second];
+      return true;
+    });
+    for (int i = 0; i < kTrunk; ++i) x[i] = w[i];
+  }
+  // The same sweeps over the whole tree's pair list, fully expanded (x is a
+  // local of solve_in_place's, so it stays in registers).
+  void solve_expanded(std::array<double, N>& x) const {
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[kPairs - 1 - P];
+      x[ki.second] -= L_[kPairs - 1 - P] * x[ki.first];
+      return true;
+    });
+    for (int i = 0; i < N; ++i) x[i] *= inv_d_[i];
+    detail::unrolled_while<kPairs>([&]<std::size_t P>() {
+      constexpr std::pair<int, int> ki = kPairList[P];
+      x[ki.first] -= L_[P] * x[ki.second];
+      return true;
+    });
+  }
+
+  std::array<double, kPairs> L_{};  ///< L's entries below the diagonal, in kPairList's order
+  std::array<double, N> d_{};       ///< the pivots d_k
+  std::array<double, N> inv_d_{};   ///< 1 / d_k
+  double tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
   const double* reference_ = nullptr;
   FactorizationInfo info_{};
 };
