@@ -51,6 +51,24 @@ void forward_dynamics(benchmark::State& st) {
   }
 }
 template <class M>
+void factorization(benchmark::State& st) {
+  auto& w = workspace<M>();
+  for (auto _ : st) {
+    bench::runtime_factorization<M>(w);
+    benchmark::DoNotOptimize(&w.factor_info);
+    benchmark::ClobberMemory();
+  }
+}
+template <class M>
+void solve(benchmark::State& st) {
+  auto& w = workspace<M>();
+  for (auto _ : st) {
+    bench::runtime_solve<M>(w);
+    benchmark::DoNotOptimize(w.qdd.data());
+    benchmark::ClobberMemory();
+  }
+}
+template <class M>
 void linearized_forward_dynamics(benchmark::State& st) {
   auto& w = workspace<M>();
   for (auto _ : st) {
@@ -160,6 +178,8 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 6, "gravity_derivative")                                           \
   BENCHMARK(linearized_forward_dynamics<models::M>)->Name(label "/linearized_forward_dynamics+trig/emitted"); \
   BENCHMARK(forward_dynamics<models::M>)->Name(label "/forward_dynamics+trig/emitted");                \
+  BENCHMARK(factorization<models::M>)->Name(label "/ltdl_factorization/emitted");                     \
+  BENCHMARK(solve<models::M>)->Name(label "/ltdl_solve/emitted");                                     \
   BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians+trig/emitted");              \
   BENCHMARK(impact_map<models::M>)->Name(label "/impact_map_all_feet+trig/emitted");                   \
   BENCHMARK(kdl_mass_matrix<models::M, Peer>)->Name(label "/mass_matrix+trig/kdl");                    \

@@ -24,6 +24,9 @@ struct alignas(64) Workspace {
   alignas(64) typename M::Constants params = M::constants(typename M::Params{});  ///< once per parameter set
   alignas(64) Data<M> fd;  ///< the runtime's workspace (default parameters)
   alignas(64) LinearizationData<M> linearization;
+  alignas(64) Matrix<M> D;                          ///< D(q), for the factorisation alone
+  alignas(64) MassMatrixFactorization<M> factor;    ///< its factorisation, for the solve alone
+  FactorizationInfo factor_info;
 };
 
 /// The block of model M, filled once from a fixed seed: q, qd, qdd, tau
@@ -42,6 +45,8 @@ Workspace<M>& workspace() {
     }
     if constexpr (std::is_same_v<M, models::tripod12>) block.q[1] = 0.7;
     M::trig(block.q.data(), block.trig);
+    M::mass_matrix(block.trig, block.q.data(), block.params, block.D.data());
+    block.factor_info = block.factor.factorize(block.D);
     return &block;
   }();
   return *w;
@@ -85,6 +90,18 @@ template <class M>
 void runtime_forward_dynamics(Workspace<M>& w) {
   w.fd.invalidate();  // every call computes D and its factorisation afresh (no reuse at the same q)
   tripodyn::forward_dynamics<M>(w.fd, w.q, w.qd, w.tau);
+}
+
+/// Forward dynamics' last two steps alone: the L^T D L factorisation of D
+/// (sparse_ltdl.hpp) and the solve of one right-hand side with it.
+template <class M>
+void runtime_factorization(Workspace<M>& w) {
+  w.factor_info = w.factor.factorize(w.D);
+}
+template <class M>
+void runtime_solve(Workspace<M>& w) {
+  w.qdd = w.tau;
+  w.factor.solve_in_place(w.qdd);
 }
 
 /// The runtime's linearised forward dynamics (A, B at a state).

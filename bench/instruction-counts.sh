@@ -18,13 +18,16 @@ calls=1000
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 # callgrind's cache model: the host's L1i is 32 KiB, 8-way, 64-byte lines
+# The toggle pattern ends in '&)', the end of the measured function's own
+# name: g++ may move part of it into a '[clone .cold]', whose entry would
+# otherwise toggle the collection off again (leg3's factorisation counted 13).
 cache="--I1=32768,8,64 --D1=49152,12,64 --LL=1048576,16,64"
 echo "| model | function | instructions per call | L1i misses per call |"
 echo "|---|---|---:|---:|"
 for model in leg3 tripod15 tripod12; do
   for fn in "${functions[@]}"; do
     valgrind --tool=callgrind --cache-sim=yes $cache --callgrind-out-file="$tmp/out" --collect-atstart=no \
-      --toggle-collect='*measured_call*' "$exe" "$model" "$fn" "$calls" >/dev/null 2>&1
+      --toggle-collect='*measured_call*&)' "$exe" "$model" "$fn" "$calls" >/dev/null 2>&1
     # events: Ir Dr Dw I1mr D1mr D1mw ILmr DLmr DLmw
     read -r ir i1 < <(awk '/^events:/ {for (i = 2; i <= NF; ++i) col[$i] = i - 1}
                            /^(summary|totals):/ {print $(col["Ir"] + 1), $(col["I1mr"] + 1); exit}' "$tmp/out")

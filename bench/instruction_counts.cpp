@@ -31,6 +31,10 @@ __attribute__((noinline)) void measured_call(int fn, bool with_trig, Workspace<M
     bench::runtime_forward_dynamics<M>(w);
   } else if (fn == -4) {
     bench::runtime_linearized_forward_dynamics<M>(w);
+  } else if (fn == -5) {
+    bench::runtime_factorization<M>(w);
+  } else if (fn == -6) {
+    bench::runtime_solve<M>(w);
   } else if (with_trig) {
     M::trig(w.q.data(), w.trig_out);
     bench::Emitted<M>::all[fn].fn(w, w.trig_out);
@@ -43,7 +47,12 @@ template <class M>
 int run(std::string name, long calls) {
   const bool with_trig = name.size() > 5 && name.substr(name.size() - 5) == "+trig";
   if (with_trig) name.resize(name.size() - 5);
-  int fn = name == "trig" ? -1 : name == "forward_dynamics" ? -2 : name == "linearized_forward_dynamics" ? -4 : -3;
+  int fn = name == "trig"                          ? -1
+           : name == "forward_dynamics"            ? -2
+           : name == "linearized_forward_dynamics" ? -4
+           : name == "ltdl_factorization"          ? -5
+           : name == "ltdl_solve"                  ? -6
+                                                   : -3;
   for (int i = 0; fn == -3 && i < static_cast<int>(std::size(bench::Emitted<M>::all)); ++i)
     if (name == bench::Emitted<M>::all[i].name) fn = i;
   if (fn == -3) {
@@ -61,7 +70,7 @@ int main(int argc, char** argv) {
   if (argc == 2 && !std::strcmp(argv[1], "--list")) {
     std::printf("trig\n");
     for (const auto& e : bench::Emitted<models::leg3>::all) std::printf("%s\n%s+trig\n", e.name, e.name);
-    std::printf("forward_dynamics\nlinearized_forward_dynamics\n");
+    std::printf("forward_dynamics\nlinearized_forward_dynamics\nltdl_factorization\nltdl_solve\n");
     return 0;
   }
   if (argc != 4) {

@@ -7,6 +7,17 @@
 #include <cmath>
 #include <cstdint>
 
+// Each function below exists for the baseline ISA and for AVX2, chosen when
+// the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
+// contracted). g++ on x86-64 ELF only; define TRIPODYN_NO_TARGET_CLONES to
+// keep the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(TRIPODYN_NO_TARGET_CLONES)
+#define TRIPODYN_EMITTED __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIPODYN_EMITTED
+#endif
+
 namespace tripodyn::models {
 
 namespace {
@@ -274,6 +285,7 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 19 add, 22 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
   const double x0 = k.c3 - k.c1 * t.c[2];
   const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
@@ -295,6 +307,7 @@ void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 23 add, 56 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   const double x0 = t.s[2] * t.c[2];
   const double x1 = k.c7 * x0 - t.s[2] * k.c8;
@@ -323,6 +336,7 @@ void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 41 add, 91 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   const double x0 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank_rz (q3, knee)
@@ -360,6 +374,7 @@ void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
 
 // g(q) = dP/dq
 // 6 add, 16 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   const double x0 = k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2];
   // shank_rz (q3, knee)
@@ -373,6 +388,7 @@ void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double
 
 // h = C(q, qd) qd + g(q)
 // 43 add, 93 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   const double x0 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank_rz (q3, knee)
@@ -410,6 +426,7 @@ void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] co
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 60 add, 101 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
@@ -456,6 +473,7 @@ void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] con
 
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 178 add, 279 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
   const double x0 = qd[1] * t.c[1] * qd[0];
   const double x1 = x0 + qdd[0] * t.s[1];
@@ -593,6 +611,7 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
 
 // dg/dq, nq x nq, column-major (symmetric)
 // 6 add, 16 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
   const double x1 = k.c1 * x0;
@@ -610,6 +629,7 @@ void leg3::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] c
 
 // K = 1/2 qd^T D(q) qd
 // 21 add, 52 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = k.d1 * qd[0];
   const double x1 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
@@ -633,6 +653,7 @@ double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] con
 
 // P = sum of m g z over the bodies
 // 4 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
   const double result = (k.c1 * x0 - k.m3 * (k.d3 * x0 + t.s[1] * k.c47)) - t.s[1] * k.c23;
@@ -641,6 +662,7 @@ double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] c
 
 // world position of contact foot
 // 9 add, 20 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::contact_foot_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = ((k.d1 * t.c[0] + k.r) + k.d2 * t.c[0] * t.c[1]) + k.d3 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]);
   pos[0] = x0;
@@ -650,6 +672,7 @@ void leg3::contact_foot_position([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // dp/dq of contact foot, 3 x nq, column-major
 // 17 add, 28 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.s[0] * k.d1;
   const double x1 = k.d2 * t.s[0] * t.c[1] + x0;
@@ -673,6 +696,7 @@ void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // Jdot qd of contact foot
 // 26 add, 75 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1;
   // thigh

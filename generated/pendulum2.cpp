@@ -7,6 +7,17 @@
 #include <cmath>
 #include <cstdint>
 
+// Each function below exists for the baseline ISA and for AVX2, chosen when
+// the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
+// contracted). g++ on x86-64 ELF only; define TRIPODYN_NO_TARGET_CLONES to
+// keep the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(TRIPODYN_NO_TARGET_CLONES)
+#define TRIPODYN_EMITTED __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIPODYN_EMITTED
+#endif
+
 namespace tripodyn::models {
 
 namespace {
@@ -188,6 +199,7 @@ pendulum2::Constants pendulum2::constants([[maybe_unused]] const Params& p) {
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
   D[0] = k.m;  // D(0,0)
   D[1] = 0.0;  // D(1,0)
@@ -197,6 +209,7 @@ void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] con
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 0 add, 4 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   const double x0 = k.m * qd[1] * q[0];
   C[0] = 0.0;  // C(0,0)
@@ -207,6 +220,7 @@ void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 0 add, 6 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   Cqd[0] = -k.m * qd[1] * qd[1] * q[0];
   Cqd[1] = k.c0 * qd[1] * q[0] * qd[0];
@@ -214,6 +228,7 @@ void pendulum2::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // g(q) = dP/dq
 // 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   g[0] = k.c1 * t.c[1];
   g[1] = -k.c1 * t.s[1] * q[0];
@@ -221,6 +236,7 @@ void pendulum2::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const d
 
 // h = C(q, qd) qd + g(q)
 // 2 add, 9 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   h[0] = k.m * (k.g * t.c[1] - qd[1] * qd[1] * q[0]);
   h[1] = -(k.g * t.s[1] - 2.0 * qd[1] * qd[0]) * q[0] * k.m;
@@ -228,6 +244,7 @@ void pendulum2::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 4 add, 10 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
   tau[0] = (qdd[0] + k.g * t.c[1] - qd[1] * qd[1] * q[0]) * k.m;
   tau[1] = k.m * (qdd[1] * q[0] + 2.0 * qd[1] * qd[0] - k.g * t.s[1]) * q[0];
@@ -235,6 +252,7 @@ void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 3 add, 15 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
   const double x0 = qdd[1] * q[0];
   const double x1 = k.c0 * qd[1] * q[0];
@@ -250,6 +268,7 @@ void pendulum2::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[m
 
 // dg/dq, nq x nq, column-major (symmetric)
 // 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
   const double x0 = -t.s[1] * k.c1;
   dg_dq[0] = 0.0;
@@ -260,6 +279,7 @@ void pendulum2::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unuse
 
 // K = 1/2 qd^T D(q) qd
 // 1 add, 4 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double pendulum2::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = qd[1] * q[0];
   const double result = (x0 * x0 + qd[0] * qd[0]) * k.c2;
@@ -268,6 +288,7 @@ double pendulum2::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // P = sum of m g z over the bodies
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double result = q[0] * t.c[1] * k.c1;
   return result;
@@ -275,6 +296,7 @@ double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unuse
 
 // world position of contact tip
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::contact_tip_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   pos[0] = 0.0;
   pos[1] = -t.s[1] * q[0];
@@ -283,6 +305,7 @@ void pendulum2::contact_tip_position([[maybe_unused]] const Trig& t, [[maybe_unu
 
 // dp/dq of contact tip, 3 x nq, column-major
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::contact_tip_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   J[0] = 0.0;  // J(0,0)
   J[1] = -t.s[1];  // J(1,0)
@@ -294,6 +317,7 @@ void pendulum2::contact_tip_jacobian([[maybe_unused]] const Trig& t, [[maybe_unu
 
 // Jdot qd of contact tip
 // 2 add, 12 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void pendulum2::contact_tip_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   out[0] = 0.0;
   out[1] = -(2.0 * qd[1] * t.c[1] * qd[0] - t.s[1] * qd[1] * qd[1] * q[0]);

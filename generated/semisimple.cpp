@@ -7,6 +7,17 @@
 #include <cmath>
 #include <cstdint>
 
+// Each function below exists for the baseline ISA and for AVX2, chosen when
+// the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
+// contracted). g++ on x86-64 ELF only; define TRIPODYN_NO_TARGET_CLONES to
+// keep the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(TRIPODYN_NO_TARGET_CLONES)
+#define TRIPODYN_EMITTED __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIPODYN_EMITTED
+#endif
+
 namespace tripodyn::models {
 
 namespace {
@@ -362,6 +373,7 @@ semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 25 add, 27 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
   const double x0 = k.c5 + k.c1 * t.c[2];
   const double x1 = x0 * t.c[1];
@@ -383,6 +395,7 @@ void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] co
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 30 add, 67 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   const double x0 = t.s[2] * t.c[1];
   const double x1 = k.c22 * t.c[2] + (x0 * k.c23 + ((t.c[1] * t.c[1] * t.s[2] * k.c12 - t.s[2] * t.s[1] * t.s[1] * t.c[2] * k.c24) + x0 * k.c25));
@@ -414,6 +427,7 @@ void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 33 add, 74 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   const double x0 = t.s[1] * qd[1] * qd[0];
   const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
@@ -447,6 +461,7 @@ void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // g(q) = dP/dq
 // 29 add, 54 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   const double x0 = k.c34 * t.s[0];
   // A_thigh_rz
@@ -476,6 +491,7 @@ void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const 
 
 // h = C(q, qd) qd + g(q)
 // 53 add, 95 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   const double x0 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   const double x1 = qd[0] * qd[0];
@@ -519,6 +535,7 @@ void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unuse
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 67 add, 108 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
   const double x0 = qd[0] * qd[0];
   const double x1 = k.c29 * x0 + (k.g * t.s[0] - qdd[0] * k.h);
@@ -563,6 +580,7 @@ void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 163 add, 344 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
   const double x0 = t.c[0] * k.c44;
   const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
@@ -674,6 +692,7 @@ void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[
 
 // dg/dq, nq x nq, column-major (symmetric)
 // 41 add, 107 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
   const double x0 = t.c[0] * k.c44;
   const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
@@ -708,6 +727,7 @@ void semisimple::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unus
 
 // K = 1/2 qd^T D(q) qd
 // 16 add, 37 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = t.c[1] * qd[0];
   const double x1 = k.c26 * qd[0] + k.d1 * x0;
@@ -729,6 +749,7 @@ double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // P = sum of m g z over the bodies
 // 11 add, 19 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double x0 = t.s[0] * k.c80 - k.c79 * t.c[0];
   const double x1 = (k.c83 * t.s[0] * t.c[1] + (t.s[0] * k.c84 + x0)) + k.d2 * (k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1]);
@@ -739,6 +760,7 @@ double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unus
 
 // world position of contact foot_C
 // 19 add, 37 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[1] * t.c[2];
   const double x1 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
@@ -752,6 +774,7 @@ void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe
 
 // dp/dq of contact foot_C, 3 x nq, column-major
 // 28 add, 51 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
   const double x1 = (k.c29 * t.s[0] - t.c[0] * k.h) + t.s[0] * k.r;
@@ -780,6 +803,7 @@ void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe
 
 // Jdot qd of contact foot_C
 // 44 add, 106 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.s[1] * qd[1] * qd[0];
   const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
@@ -813,6 +837,7 @@ void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
 
 // world position of contact foot_A
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
   const double x1 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - x0 * k.c89) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
@@ -825,6 +850,7 @@ void semisimple::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe
 
 // dp/dq of contact foot_A, 3 x nq, column-major
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = k.c51 * t.c[0] - t.s[0] * k.c88;
   const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x0 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
@@ -843,6 +869,7 @@ void semisimple::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe
 
 // Jdot qd of contact foot_A
 // 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
   const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
@@ -857,6 +884,7 @@ void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
 
 // world position of contact foot_B
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
   const double x1 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - x0 * k.c89) - ((k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))) + x0 * k.d2);
@@ -869,6 +897,7 @@ void semisimple::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe
 
 // dp/dq of contact foot_B, 3 x nq, column-major
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = k.c51 * t.c[0] - t.s[0] * k.c88;
   const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x0 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
@@ -887,6 +916,7 @@ void semisimple::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe
 
 // Jdot qd of contact foot_B
 // 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void semisimple::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
   const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;

@@ -7,6 +7,17 @@
 #include <cmath>
 #include <cstdint>
 
+// Each function below exists for the baseline ISA and for AVX2, chosen when
+// the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
+// contracted). g++ on x86-64 ELF only; define TRIPODYN_NO_TARGET_CLONES to
+// keep the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(TRIPODYN_NO_TARGET_CLONES)
+#define TRIPODYN_EMITTED __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIPODYN_EMITTED
+#endif
+
 namespace tripodyn::models {
 
 namespace {
@@ -354,6 +365,7 @@ tripod12::Constants tripod12::constants([[maybe_unused]] const Params& p) {
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 393 add, 666 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
   const double x0 = 1.7320508075688772 * t.s[5];
   const double x1 = x0 + t.c[5];
@@ -808,6 +820,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 2968 add, 4666 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   const double x0 = t.c[1] * t.c[1];
   const double x1 = k_c8 * t.c[5];
@@ -3116,6 +3129,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 375 add, 621 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   const double x0 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
   const double x1 = qd[2] * x0 - t.c[2] * qd[1] * t.c[1] * qd[0];
@@ -3414,6 +3428,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 
 // g(q) = dP/dq
 // 132 add, 271 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   // R2 (q4, leg A knee)
   const double R2_a_y = t.s[3] * t.c[1] * baked::g + t.s[1] * t.c[2] * t.c[3] * baked::g;
@@ -3553,6 +3568,7 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
 
 // h = C(q, qd) qd + g(q)
 // 380 add, 628 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   const double x0 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
   // R2 (q4, leg A knee)
@@ -3852,6 +3868,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 394 add, 632 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
   // R1 (q2, foot A tilt)
   const double R1_dw_y = qd[1] * t.c[1] * qd[0] + qdd[0] * t.s[1];
@@ -4170,6 +4187,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 4965 add, 7931 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
   // R1 (q2, foot A tilt)
   const double R1_dw_y = qd[1] * t.c[1] * qd[0] + qdd[0] * t.s[1];
@@ -7690,6 +7708,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
 
 // dg/dq, nq x nq, column-major (symmetric)
 // 802 add, 1686 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
   const double x0 = t.s[1] * t.s[2];
   const double x1 = 1.7320508075688772 * t.c[6] + t.s[6];
@@ -8428,6 +8447,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // K = 1/2 qd^T D(q) qd
 // 152 add, 287 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   // R1t (q3, foot A twist (shank A about its own axis))
@@ -8547,6 +8567,7 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // P = sum of m g z over the bodies
 // 51 add, 93 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   // R2 (q4, leg A knee)
   const double R2_a_y = t.s[3] * t.c[1] * baked::g + t.s[1] * t.c[2] * t.c[3] * baked::g;
@@ -8580,6 +8601,7 @@ double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // world position of contact foot_B
 // 56 add, 125 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
   const double x1 = x0 * t.c[3] - t.s[1] * t.s[0] * t.s[3];
@@ -8620,6 +8642,7 @@ void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_B, 3 x nq, column-major
 // 99 add, 191 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
   const double x1 = x0 * t.c[3] - t.s[1] * t.c[0] * t.s[3];
@@ -8737,6 +8760,7 @@ void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_B
 // 146 add, 322 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
   const double x1 = x0 * t.c[3] - t.s[1] * t.s[0] * t.s[3];
@@ -8847,6 +8871,7 @@ void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
 
 // world position of contact foot_C
 // 56 add, 125 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[0] * t.c[2] * t.c[1] + t.s[2] * t.c[0];
   const double x1 = t.s[1] * t.s[0] * t.c[3] + x0 * t.s[3];
@@ -8887,6 +8912,7 @@ void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_C, 3 x nq, column-major
 // 99 add, 191 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = 1.7320508075688772 * t.s[5] + t.c[5];
   const double x1 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
@@ -9004,6 +9030,7 @@ void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_C
 // 146 add, 322 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = 1.7320508075688772 * t.c[9] - t.s[9];
   const double x1 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];

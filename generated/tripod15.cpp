@@ -7,6 +7,17 @@
 #include <cmath>
 #include <cstdint>
 
+// Each function below exists for the baseline ISA and for AVX2, chosen when
+// the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
+// contracted). g++ on x86-64 ELF only; define TRIPODYN_NO_TARGET_CLONES to
+// keep the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(TRIPODYN_NO_TARGET_CLONES)
+#define TRIPODYN_EMITTED __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIPODYN_EMITTED
+#endif
+
 namespace tripodyn::models {
 
 namespace {
@@ -316,6 +327,7 @@ tripod15::Constants tripod15::constants([[maybe_unused]] const Params& p) {
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
 // 308 add, 515 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
   const double x0 = t.s[13] * t.s[14] * k_c2;
   // C_thigh
@@ -826,6 +838,7 @@ void tripod15::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
 // 1530 add, 2638 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   const double x0 = t.s[13] * t.s[14] * k_c2;
   // C_thigh
@@ -2087,6 +2100,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
 // 377 add, 550 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   // platform (q6, platform roll (about x))
   const double platform_w_x = qd[5] - qd[3] * t.s[4];
@@ -2374,6 +2388,7 @@ void tripod15::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 
 // g(q) = dP/dq
 // 126 add, 234 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   const double x0 = t.c[4] * t.c[5];
   const double x1 = x0 * k_c38;
@@ -2502,6 +2517,7 @@ void tripod15::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
 
 // h = C(q, qd) qd + g(q)
 // 393 add, 562 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   // platform (q6, platform roll (about x))
   const double platform_w_x = qd[5] - qd[3] * t.s[4];
@@ -2798,6 +2814,7 @@ void tripod15::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
 // 414 add, 575 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* tau) {
   // platform (q6, platform roll (about x))
   const double platform_w_x = qd[5] - qd[3] * t.s[4];
@@ -3121,6 +3138,7 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the recursive Newton-Euler)
 // 3826 add, 5707 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
   // platform (q6, platform roll (about x))
   const double platform_w_x = qd[5] - qd[3] * t.s[4];
@@ -5831,6 +5849,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
 
 // dg/dq, nq x nq, column-major (symmetric)
 // 566 add, 1031 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
   const double x0 = t.c[4] * t.c[5];
   const double x1 = x0 * k_c38;
@@ -6467,6 +6486,7 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // K = 1/2 qd^T D(q) qd
 // 163 add, 261 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double tripod15::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   // platform_rz (q4, platform yaw (about z))
   const double platform_rz_v_x = qd[1] * t.s[3] + t.c[3] * qd[0];
@@ -6586,6 +6606,7 @@ double tripod15::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
 
 // P = sum of m g z over the bodies
 // 46 add, 76 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 double tripod15::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double x0 = k_c39 * t.s[4];
   const double x1 = t.s[5] * t.c[4];
@@ -6622,6 +6643,7 @@ double tripod15::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused
 
 // world position of contact foot_A
 // 34 add, 65 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[3] * t.c[5] - t.s[5] * t.c[3] * t.s[4];
   const double x1 = t.c[4] * t.c[3];
@@ -6649,6 +6671,7 @@ void tripod15::contact_foot_A_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_A, 3 x nq, column-major
 // 62 add, 105 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.c[4] * t.s[3];
   const double x1 = t.c[3] * t.c[5] + t.s[5] * t.s[3] * t.s[4];
@@ -6746,6 +6769,7 @@ void tripod15::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_A
 // 89 add, 178 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   // platform (q6, platform roll (about x))
   const double platform_w_x = qd[5] - qd[3] * t.s[4];
@@ -6818,6 +6842,7 @@ void tripod15::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
 
 // world position of contact foot_B
 // 34 add, 65 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[5] * t.s[3] + t.c[3] * t.c[5] * t.s[4];
   const double x1 = t.s[3] * t.c[5] - t.s[5] * t.c[3] * t.s[4];
@@ -6845,6 +6870,7 @@ void tripod15::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_B, 3 x nq, column-major
 // 62 add, 105 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.c[3] * t.c[5] + t.s[5] * t.s[3] * t.s[4];
   const double x1 = t.c[4] * t.s[3];
@@ -6944,6 +6970,7 @@ void tripod15::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_B
 // 89 add, 178 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = t.s[5] * t.s[3] + t.c[3] * t.c[5] * t.s[4];
   const double x1 = t.s[3] * t.c[5] - t.s[5] * t.c[3] * t.s[4];
@@ -7022,6 +7049,7 @@ void tripod15::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
 
 // world position of contact foot_C
 // 28 add, 55 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[5] * t.s[3] + t.c[3] * t.c[5] * t.s[4];
   const double x1 = t.s[12] * (t.s[3] * t.c[5] - t.s[5] * t.c[3] * t.s[4]) - t.c[12] * t.c[4] * t.c[3];
@@ -7041,6 +7069,7 @@ void tripod15::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_u
 
 // dp/dq of contact foot_C, 3 x nq, column-major
 // 56 add, 98 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   const double x0 = t.s[5] * t.c[3] - t.s[3] * t.c[5] * t.s[4];
   const double x1 = t.c[3] * t.c[5] + t.s[5] * t.s[3] * t.s[4];
@@ -7129,6 +7158,7 @@ void tripod15::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
 
 // Jdot qd of contact foot_C
 // 79 add, 163 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
 void tripod15::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
   const double x0 = qd[3] * t.s[5] * t.c[4] + qd[4] * t.c[5];
   // platform (q6, platform roll (about x))

@@ -13,11 +13,29 @@ namespace tripodyn::gen::detail {
 
 namespace {
 
+// Every emitted function (not trig, which dispatches its kernel itself) is
+// compiled twice, for the build's baseline and for AVX2, and the loader picks
+// one by the CPU. AVX2 without FMA does the same IEEE operations in the same
+// order, so both give the same bits; its three-operand instructions save the
+// register copies of SSE2's two-operand ones (tripod15: inverse dynamics
+// 1 927 -> 1 397 instructions, mass matrix 1 906 -> 1 530).
+constexpr const char* kTargetClones = R"(// Each function below exists for the baseline ISA and for AVX2, chosen when
+// the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
+// contracted). g++ on x86-64 ELF only; define TRIPODYN_NO_TARGET_CLONES to
+// keep the baseline alone.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__) && \
+    !defined(TRIPODYN_NO_TARGET_CLONES)
+#define TRIPODYN_EMITTED __attribute__((target_clones("avx2", "default")))
+#else
+#define TRIPODYN_EMITTED
+#endif
+)";
+
 void write_function(std::ostringstream& out, const std::string& model, const FunctionSpec& f,
                     const ExpressionGraph::Emitted& code) {
   std::vector<std::string> params;
   for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
-  out << "\n// " << f.doc << "\n// " << code.count.summary() << "\n"
+  out << "\n// " << f.doc << "\n// " << code.count.summary() << "\nTRIPODYN_EMITTED\n"
       << (f.returns_scalar ? "double " : "void ") << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n";
   for (const auto& line : code.lines) out << "  " << line << "\n";
   if (f.returns_scalar) out << "  return result;\n";
@@ -64,7 +82,7 @@ std::string emit_source(const EmitPlan& plan) {
   const std::string& name = plan.name;
   std::ostringstream src;
   src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <bit>\n#include <cmath>\n#include <cstdint>\n\n"
-      << "namespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n}  // namespace\n\n";
+      << kTargetClones << "\nnamespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n}  // namespace\n\n";
   if (!plan.baked_constants.lines.empty()) {
     src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
            "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";

@@ -34,3 +34,17 @@ tripodyn_add_test(test_dynamics_derivatives
   SOURCES test_dynamics_derivatives.cpp ${complex_variants}
   LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer)
 target_include_directories(test_dynamics_derivatives PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/complex_variants)
+
+# The dispatched build of the emitted functions (AVX2 clones where the CPU has
+# AVX2) against the same generated sources built without clones.
+set(baseline_models "")
+foreach(model leg3 tripod15 tripod12)
+  add_library(tripodyn_baseline_${model} OBJECT baseline_model.cpp)
+  target_compile_definitions(tripodyn_baseline_${model} PRIVATE TRIPODYN_BASELINE_MODEL=${model})
+  target_include_directories(tripodyn_baseline_${model} PRIVATE ${PROJECT_SOURCE_DIR}/generated ${CMAKE_CURRENT_SOURCE_DIR})
+  add_dependencies(tripodyn_baseline_${model} tripodyn_model_${model})  # generated/ is regenerated first
+  list(APPEND baseline_models $<TARGET_OBJECTS:tripodyn_baseline_${model}>)
+endforeach()
+tripodyn_add_test(test_target_clones
+  SOURCES test_target_clones.cpp ${baseline_models}
+  LIBS ${TRIPODYN_MODEL_LIBS})
