@@ -41,39 +41,14 @@ void emitted(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
 }
-template <class M>
-void forward_dynamics(benchmark::State& st) {
+// The runtime's algorithms (bench_workspace.hpp), one loop for all: each
+// leaves its results in the workspace, which ClobberMemory makes observable.
+template <class M, void (*Step)(Workspace<M>&)>
+void runtime(benchmark::State& st) {
   auto& w = workspace<M>();
   for (auto _ : st) {
-    bench::runtime_forward_dynamics<M>(w);
-    benchmark::DoNotOptimize(w.fd.qdd.data());
-    benchmark::ClobberMemory();
-  }
-}
-template <class M>
-void factorization(benchmark::State& st) {
-  auto& w = workspace<M>();
-  for (auto _ : st) {
-    bench::runtime_factorization<M>(w);
-    benchmark::DoNotOptimize(&w.factor_info);
-    benchmark::ClobberMemory();
-  }
-}
-template <class M>
-void solve(benchmark::State& st) {
-  auto& w = workspace<M>();
-  for (auto _ : st) {
-    bench::runtime_solve<M>(w);
-    benchmark::DoNotOptimize(w.qdd.data());
-    benchmark::ClobberMemory();
-  }
-}
-template <class M>
-void linearized_forward_dynamics(benchmark::State& st) {
-  auto& w = workspace<M>();
-  for (auto _ : st) {
-    bench::runtime_linearized_forward_dynamics<M>(w);
-    benchmark::DoNotOptimize(w.linearization.A.data());
+    Step(w);
+    benchmark::DoNotOptimize(&w);
     benchmark::ClobberMemory();
   }
 }
@@ -176,10 +151,12 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 4, "inverse_dynamics")                                             \
   TRIPODYN_BENCH_EMITTED(M, label, 5, "inverse_dynamics_derivatives")                                 \
   TRIPODYN_BENCH_EMITTED(M, label, 6, "gravity_derivative")                                           \
-  BENCHMARK(linearized_forward_dynamics<models::M>)->Name(label "/linearized_forward_dynamics+trig/emitted"); \
-  BENCHMARK(forward_dynamics<models::M>)->Name(label "/forward_dynamics+trig/emitted");                \
-  BENCHMARK(factorization<models::M>)->Name(label "/ltdl_factorization/emitted");                     \
-  BENCHMARK(solve<models::M>)->Name(label "/ltdl_solve/emitted");                                     \
+  BENCHMARK(runtime<models::M, bench::runtime_linearized_forward_dynamics<models::M>>)                \
+      ->Name(label "/linearized_forward_dynamics+trig/emitted");                                      \
+  BENCHMARK(runtime<models::M, bench::runtime_forward_dynamics<models::M>>)                           \
+      ->Name(label "/forward_dynamics+trig/emitted");                                                 \
+  BENCHMARK(runtime<models::M, bench::runtime_factorization<models::M>>)->Name(label "/ltdl_factorization/emitted"); \
+  BENCHMARK(runtime<models::M, bench::runtime_solve<models::M>>)->Name(label "/ltdl_solve/emitted");   \
   BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians+trig/emitted");              \
   BENCHMARK(impact_map<models::M>)->Name(label "/impact_map_all_feet+trig/emitted");                   \
   BENCHMARK(kdl_mass_matrix<models::M, Peer>)->Name(label "/mass_matrix+trig/kdl");                    \

@@ -12,24 +12,15 @@
 
 #include <catch2/catch.hpp>
 
+#include "ulps.hpp"
+
 namespace kernel {
 #include "tripodyn_sincos.inc"
 }
 
 namespace {
 
-/// Distance in units in the last place between two doubles of the same sign
-/// (the bit patterns, ordered as integers), 0 for two NaNs.
-std::uint64_t ulps_apart(double a, double b) {
-  if (std::isnan(a) && std::isnan(b)) return 0;
-  if (std::isnan(a) || std::isnan(b)) return std::numeric_limits<std::uint64_t>::max();
-  auto ordered = [](double x) {
-    const auto bits = std::bit_cast<std::int64_t>(x);
-    return bits < 0 ? std::numeric_limits<std::int64_t>::min() - bits : bits;
-  };
-  const std::int64_t d = ordered(a) - ordered(b);
-  return static_cast<std::uint64_t>(d < 0 ? -d : d);
-}
+using tripodyn::test::ulps_apart;
 
 struct Comparison {
   std::uint64_t worst = 0;

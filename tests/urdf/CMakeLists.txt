@@ -13,16 +13,27 @@ tripodyn_add_test(test_urdf_conversions
 target_compile_definitions(test_urdf_conversions PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
 add_dependencies(test_urdf_conversions tripodyn-gen)
 
-# The URDF imported at build time, then generated like any model file.
-set(prototype_yaml ${CMAKE_CURRENT_BINARY_DIR}/prototype.yaml)
-add_custom_command(
-  OUTPUT ${prototype_yaml}
-  COMMAND tripodyn::tripodyn-gen --from-urdf ${PROJECT_SOURCE_DIR}/models/prototype.urdf --floating-base -o ${prototype_yaml}
-  DEPENDS ${PROJECT_SOURCE_DIR}/models/prototype.urdf tripodyn-gen
-  COMMENT "tripodyn-gen: importing models/prototype.urdf"
-  VERBATIM)
-tripodyn_add_model(urdf_prototype_dynamics MODEL ${prototype_yaml} NAME prototype
-  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/prototype)
+# tripodyn_import_urdf(<target> URDF <file> NAME <model> [FLOATING_BASE]):
+# the URDF imported at build time (tripodyn-gen --from-urdf), then generated
+# like any model file into a library <target>.
+function(tripodyn_import_urdf target)
+  cmake_parse_arguments(U "FLOATING_BASE" "URDF;NAME" "" ${ARGN})
+  set(yaml ${CMAKE_CURRENT_BINARY_DIR}/${U_NAME}.yaml)
+  set(floating "")
+  if(U_FLOATING_BASE)
+    set(floating --floating-base)
+  endif()
+  file(RELATIVE_PATH shown ${PROJECT_SOURCE_DIR} ${U_URDF})
+  add_custom_command(
+    OUTPUT ${yaml}
+    COMMAND tripodyn::tripodyn-gen --from-urdf ${U_URDF} ${floating} -o ${yaml}
+    DEPENDS ${U_URDF} tripodyn-gen
+    COMMENT "tripodyn-gen: importing ${shown}"
+    VERBATIM)
+  tripodyn_add_model(${target} MODEL ${yaml} NAME ${U_NAME} OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/${U_NAME})
+endfunction()
+
+tripodyn_import_urdf(urdf_prototype_dynamics URDF ${PROJECT_SOURCE_DIR}/models/prototype.urdf NAME prototype FLOATING_BASE)
 tripodyn_add_model(tripod15_prototype_numbers MODEL ${PROJECT_SOURCE_DIR}/models/tripod15.yaml
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/tripod15_prototype_numbers
   SET M=3 d1=0.04 d2=0.2 d3=0.2)
@@ -31,15 +42,7 @@ tripodyn_add_test(test_urdf_prototype
   LIBS urdf_prototype_dynamics tripod15_prototype_numbers tripodyn_kdl_peer urdfdom::urdfdom_model)
 
 # A model whose revolute coordinates are not consecutive (M::trig gathers them).
-set(odd_arm_yaml ${CMAKE_CURRENT_BINARY_DIR}/odd_arm.yaml)
-add_custom_command(
-  OUTPUT ${odd_arm_yaml}
-  COMMAND tripodyn::tripodyn-gen --from-urdf ${CMAKE_CURRENT_SOURCE_DIR}/odd_arm.urdf -o ${odd_arm_yaml}
-  DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/odd_arm.urdf tripodyn-gen
-  COMMENT "tripodyn-gen: importing tests/urdf/odd_arm.urdf"
-  VERBATIM)
-tripodyn_add_model(urdf_odd_arm_dynamics MODEL ${odd_arm_yaml} NAME odd_arm
-  OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/odd_arm)
+tripodyn_import_urdf(urdf_odd_arm_dynamics URDF ${CMAKE_CURRENT_SOURCE_DIR}/odd_arm.urdf NAME odd_arm)
 tripodyn_add_test(test_urdf_odd_arm
   SOURCES test_urdf_odd_arm.cpp
   LIBS urdf_odd_arm_dynamics tripodyn_kdl_peer urdfdom::urdfdom_model)

@@ -18,6 +18,7 @@
 
 #include "kdl_peer.hpp"
 #include "odd_arm.hpp"
+#include "ulps.hpp"
 #include "urdf_kdl_tree.hpp"
 
 using namespace tripodyn;
@@ -25,9 +26,7 @@ using Arm = models::odd_arm;
 
 namespace {
 
-double ulps_apart(double a, double b) {
-  return std::abs(static_cast<double>(std::bit_cast<std::int64_t>(a) - std::bit_cast<std::int64_t>(b)));
-}
+using test::ulps_apart;
 double rel_err(const Eigen::MatrixXd& a, const Eigen::MatrixXd& b) {
   return (a - b).cwiseAbs().maxCoeff() / std::max(1.0, b.cwiseAbs().maxCoeff());
 }
