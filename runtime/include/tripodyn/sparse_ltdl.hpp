@@ -501,7 +501,9 @@ class UnrolledLtdl {
     });
     return true;
   }
-  /// The trunk's rows, from its entries with every branch folded in.
+  /// The trunk's rows, from its entries with every branch folded in. (One
+  /// template for this and factorize_branch, the two differing only in
+  /// their ranges, cost tripod15's factorisation 24 instructions more.)
   void factorize_trunk(const MatrixType& H) {
     Work w{};  // zeros: never read before written, but g++ cannot see that through the early exits
     double sum = 0.0;
@@ -552,7 +554,9 @@ class UnrolledLtdl {
       return true;
     });
   }
-  /// The trunk's L^T sweep, D and L sweep, between the branches' sweeps.
+  /// The trunk's L^T sweep, D (the branches' part too: x is at hand here,
+  /// and a loop of its own in solve_looped cost 13 instructions more) and
+  /// the trunk's L sweep, between the branches' sweeps.
   void sweep_trunk(std::array<double, N>& x) const {
     std::array<double, kTrunk> w;
     for (int i = 0; i < kTrunk; ++i) w[i] = x[i];
