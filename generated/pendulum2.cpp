@@ -211,11 +211,11 @@ void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] con
 // 0 add, 4 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void pendulum2::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
-  const double x0 = k.m * qd[1] * q[0];
   C[0] = 0.0;  // C(0,0)
+  C[3] = k.m * q[0] * qd[0];  // C(1,1)
+  const double x0 = k.m * qd[1] * q[0];
   C[1] = x0;  // C(1,0)
   C[2] = -x0;  // C(0,1)
-  C[3] = k.m * q[0] * qd[0];  // C(1,1)
 }
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -254,27 +254,27 @@ void pendulum2::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]
 // 3 add, 15 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void pendulum2::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
-  const double x0 = qdd[1] * q[0];
-  const double x1 = k.c0 * qd[1] * q[0];
   dtau_dq[0] = -k.m * qd[1] * qd[1];
-  dtau_dq[1] = x0 * k.m + (x0 + 2.0 * qd[1] * qd[0] - k.g * t.s[1]) * k.m;
   dtau_dq[2] = -t.s[1] * k.c1;
   dtau_dq[3] = -q[0] * t.c[1] * k.c1;
   dtau_dqd[0] = 0.0;
+  dtau_dqd[3] = q[0] * qd[0] * k.c0;
+  const double x0 = qdd[1] * q[0];
+  dtau_dq[1] = x0 * k.m + (x0 + 2.0 * qd[1] * qd[0] - k.g * t.s[1]) * k.m;
+  const double x1 = k.c0 * qd[1] * q[0];
   dtau_dqd[1] = x1;
   dtau_dqd[2] = -x1;
-  dtau_dqd[3] = q[0] * qd[0] * k.c0;
 }
 
 // dg/dq, nq x nq, column-major (symmetric)
 // 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void pendulum2::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
-  const double x0 = -t.s[1] * k.c1;
   dg_dq[0] = 0.0;
+  dg_dq[3] = -q[0] * t.c[1] * k.c1;
+  const double x0 = -t.s[1] * k.c1;
   dg_dq[1] = x0;
   dg_dq[2] = x0;
-  dg_dq[3] = -q[0] * t.c[1] * k.c1;
 }
 
 // K = 1/2 qd^T D(q) qd

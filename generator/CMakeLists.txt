@@ -26,6 +26,7 @@ add_library(tripodyn_gen_lib STATIC
   src/contact_terms.cpp
   src/derive.cpp
   src/expression_graph.cpp
+  src/register_schedule.cpp
   src/emit_cpp.cpp
   src/emit_header.cpp
   src/emit_source.cpp

@@ -3,6 +3,8 @@
 
 #include "tripodyn/gen/expression_graph.hpp"
 
+#include "tripodyn/gen/register_schedule.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -397,7 +399,19 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     std::string text;
     bool negative = false;  // text is the magnitude of a negative term
     int precedence = 3;     // 3 atom, 2 product, 1 sum
+    std::vector<int> reads;  // the statements whose temporaries the text names
   };
+  // The statements in the order of the walk; written out at the end in
+  // register_pressure_order (register_schedule.hpp). A numbered temporary is
+  // named in the text by a placeholder, '\x01' and its number in the walk,
+  // renamed in the written order so that x0, x1, ... read top to bottom.
+  struct Statement {
+    std::string text;
+    std::string group;  // labelled temporaries: their tree-node group
+    int number = -1;    // numbered temporaries: their number in the walk
+  };
+  std::vector<Statement> statements;
+  std::vector<ScheduledStatement> dependencies;
   std::unordered_map<int, Rendered> done;
   int temp_count = 0;
   std::set<std::string> temp_names;
@@ -416,15 +430,19 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       // -c is the negation of c's constant, not a constant of its own
       const auto [number, mag] = split(id);
       if (number == -1.0 && mag >= 0 && parameter_only(mag)) {
-        done.emplace(id, Rendered{ctx.pool->reference(*this, mag), true, 3});
+        done.emplace(id, Rendered{ctx.pool->reference(*this, mag), true, 3, {}});
       } else {
-        done.emplace(id, Rendered{ctx.pool->reference(*this, id), false, 3});
+        done.emplace(id, Rendered{ctx.pool->reference(*this, id), false, 3, {}});
       }
       return;
     }
     const Node& n = node(id);
     for (int a : n.args) visit(a);
     Rendered r;
+    for (int a : n.args) {
+      const auto& reads = done.at(a).reads;
+      r.reads.insert(r.reads.end(), reads.begin(), reads.end());
+    }
     switch (n.op) {
       case Op::Constant:
         r.text = format_double(std::fabs(n.value));
@@ -551,29 +569,60 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     }
     const bool composite = n.op != Op::Constant && n.op != Op::Input;
     if (composite && (uses[id] >= 2 || r.text.size() > 110)) {
+      Statement st;
       std::string name;
       if (const Program::Label* l = label(id); l != nullptr && ctx.pool != nullptr) {
         name = l->name;
         for (int k = 2; temp_names.count(name); ++k) name = l->name + "_" + std::to_string(k);
-        if (ctx.group_comments && l->group != group) {
-          group = l->group;
-          if (auto c = ctx.group_comments->find(group); c != ctx.group_comments->end()) out.lines.push_back("// " + c->second);
-        }
+        temp_names.insert(name);
+        st.group = l->group;
       } else {
-        name = ctx.temp_prefix + std::to_string(temp_count++);
+        st.number = temp_count++;
+        name = '\x01' + std::to_string(st.number);
       }
-      temp_names.insert(name);
-      out.lines.push_back(ctx.temp_decl + name + " = " + signed_text(r) + ";");
-      r = Rendered{name, false, 3};
+      st.text = name + " = " + signed_text(r) + ";";
+      statements.push_back(std::move(st));
+      dependencies.push_back({std::move(r.reads), true});
+      r = Rendered{name, false, 3, {static_cast<int>(statements.size()) - 1}};
     }
     done.emplace(id, r);
   };
   for (const auto& o : outputs) visit(o.second);
   for (std::size_t i = 0; i < outputs.size(); ++i) {
-    std::string line = outputs[i].first + " = " + signed_text(done.at(outputs[i].second)) + ";";
+    const Rendered& value = done.at(outputs[i].second);
+    std::string line = outputs[i].first + " = " + signed_text(value) + ";";
     if (ctx.output_comments && i < ctx.output_comments->size() && !(*ctx.output_comments)[i].empty())
       line += "  // " + (*ctx.output_comments)[i];
-    out.lines.push_back(line);
+    statements.push_back({std::move(line), "", -1});
+    dependencies.push_back({value.reads, false});
+  }
+
+  // 3. written in an order that keeps few values alive, the temporaries renamed
+  std::vector<std::string> final_names(static_cast<std::size_t>(temp_count));
+  int renamed = 0;
+  const auto rename = [&](const std::string& text) {
+    std::string result;
+    for (std::size_t i = 0; i < text.size(); ++i) {
+      if (text[i] != '\x01') {
+        result += text[i];
+        continue;
+      }
+      std::size_t end = i + 1;
+      while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
+      result += final_names.at(std::stoul(text.substr(i + 1, end - i - 1)));
+      i = end - 1;
+    }
+    return result;
+  };
+  for (int k : register_pressure_order(dependencies)) {
+    const Statement& st = statements[static_cast<std::size_t>(k)];
+    if (st.number >= 0) final_names[static_cast<std::size_t>(st.number)] = ctx.temp_prefix + std::to_string(renamed++);
+    if (ctx.group_comments && !st.group.empty() && st.group != group) {
+      group = st.group;
+      if (auto c = ctx.group_comments->find(group); c != ctx.group_comments->end()) out.lines.push_back("// " + c->second);
+    }
+    const bool is_output = dependencies[static_cast<std::size_t>(k)].defines_value == false;
+    out.lines.push_back((is_output ? "" : ctx.temp_decl) + rename(st.text));
   }
   return out;
 }

@@ -68,3 +68,9 @@ tripodyn_add_model(tripodyn_model_leg3_tau_g MODEL ${CMAKE_CURRENT_BINARY_DIR}/l
 tripodyn_add_test(tripodyn_function_selection_tests
   SOURCES test_function_selection.cpp
   LIBS tripodyn_model_leg3_tau_g tripodyn_model_leg3 Eigen3::Eigen)
+
+# The order the emitter writes its statements in (few live values, same operations)
+tripodyn_add_test(tripodyn_register_schedule_tests
+  SOURCES test_register_schedule.cpp
+  LIBS tripodyn_gen_lib)
+target_compile_options(tripodyn_register_schedule_tests PRIVATE -Wall -Wextra)

@@ -1,0 +1,116 @@
+// register_pressure_order (generator/include/tripodyn/gen/register_schedule.hpp):
+// a valid order of the statements, deterministic, and fewer live values than
+// the depth-first walk where the walk keeps many alive.
+
+#include <catch2/catch.hpp>
+
+#include <algorithm>
+#include <random>
+#include <stdexcept>
+#include <vector>
+
+#include "tripodyn/gen/register_schedule.hpp"
+
+using tripodyn::gen::register_pressure_order;
+using tripodyn::gen::ScheduledStatement;
+
+namespace {
+/// The most values alive at once when the statements are written in `order`
+/// (a value is alive from its statement to its last reader).
+int most_live(const std::vector<ScheduledStatement>& st, const std::vector<int>& order) {
+  std::vector<int> readers(st.size(), 0);
+  for (const auto& s : st)
+    for (int j : s.operands) ++readers[static_cast<std::size_t>(j)];
+  int live = 0, most = 0;
+  for (int k : order) {
+    const auto& s = st[static_cast<std::size_t>(k)];
+    for (int j : s.operands)
+      if (--readers[static_cast<std::size_t>(j)] == 0) --live;
+    if (s.defines_value && readers[static_cast<std::size_t>(k)] > 0) ++live;
+    most = std::max(most, live);
+  }
+  return most;
+}
+
+/// Every statement once, each after its operands.
+bool valid(const std::vector<ScheduledStatement>& st, const std::vector<int>& order) {
+  if (order.size() != st.size()) return false;
+  std::vector<int> position(st.size(), -1);
+  for (std::size_t p = 0; p < order.size(); ++p) {
+    const int k = order[p];
+    if (k < 0 || k >= static_cast<int>(st.size()) || position[static_cast<std::size_t>(k)] != -1) return false;
+    position[static_cast<std::size_t>(k)] = static_cast<int>(p);
+  }
+  for (std::size_t k = 0; k < st.size(); ++k)
+    for (int j : st[k].operands)
+      if (position[static_cast<std::size_t>(j)] > position[k]) return false;
+  return true;
+}
+
+std::vector<int> walk_order(std::size_t n) {
+  std::vector<int> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = static_cast<int>(k);
+  return order;
+}
+}  // namespace
+
+TEST_CASE("outputs written at the end keep every value alive; the schedule keeps one", "[generator][schedule]") {
+  // x_i = f(inputs) for i < n, then out_i = x_i: what the emitter's walk gave
+  // when every output is stored after all the temporaries.
+  const int n = 40;
+  std::vector<ScheduledStatement> st;
+  for (int i = 0; i < n; ++i) st.push_back({{}, true});
+  for (int i = 0; i < n; ++i) st.push_back({{i}, false});
+  const auto order = register_pressure_order(st);
+  REQUIRE(valid(st, order));
+  CHECK(most_live(st, walk_order(st.size())) == n);
+  CHECK(most_live(st, order) == 1);
+}
+
+TEST_CASE("chains computed breadth-first are written one chain at a time", "[generator][schedule]") {
+  // x_i = f(inputs), then y_i = g(x_i), then out_i = y_i, for i < n: each
+  // level of the walk before the next. Written chain by chain, one value
+  // lives at a time; the ties (the x_i) go in the walk's order.
+  const int n = 12;
+  std::vector<ScheduledStatement> st;
+  for (int i = 0; i < n; ++i) st.push_back({{}, true});
+  for (int i = 0; i < n; ++i) st.push_back({{i}, true});
+  for (int i = 0; i < n; ++i) st.push_back({{n + i}, false});
+  const auto order = register_pressure_order(st);
+  REQUIRE(valid(st, order));
+  std::vector<int> expected;
+  for (int i = 0; i < n; ++i) expected.insert(expected.end(), {i, n + i, 2 * n + i});
+  CHECK(order == expected);
+  CHECK(most_live(st, walk_order(st.size())) == n);
+  CHECK(most_live(st, order) == 1);
+}
+
+TEST_CASE("random straight-line programs: a valid, deterministic order, no worse than the walk", "[generator][schedule]") {
+  std::mt19937 rng(20261220);
+  int better = 0;
+  for (int trial = 0; trial < 200; ++trial) {
+    const int n = 20 + static_cast<int>(rng() % 300);
+    std::vector<ScheduledStatement> st(static_cast<std::size_t>(n));
+    for (int k = 0; k < n; ++k) {
+      const int reads = k == 0 ? 0 : static_cast<int>(rng() % 4);
+      for (int r = 0; r < reads; ++r) {
+        // mostly recent values, sometimes an old one, as in CSE'd dynamics
+        const int back = rng() % 4 == 0 ? static_cast<int>(rng() % static_cast<unsigned>(k)) : static_cast<int>(rng() % std::min(k, 8));
+        st[static_cast<std::size_t>(k)].operands.push_back(k - 1 - back);
+      }
+      st[static_cast<std::size_t>(k)].defines_value = rng() % 5 != 0;
+    }
+    const auto order = register_pressure_order(st);
+    REQUIRE(valid(st, order));
+    REQUIRE(order == register_pressure_order(st));
+    const int walk = most_live(st, walk_order(st.size())), scheduled = most_live(st, order);
+    CHECK(scheduled <= walk + 2);  // greedy, so not always the optimum, but never far off
+    if (scheduled < walk) ++better;
+  }
+  CHECK(better > 100);
+}
+
+TEST_CASE("an operand after its user is a logic error", "[generator][schedule]") {
+  std::vector<ScheduledStatement> st = {{{1}, true}, {{}, true}};
+  CHECK_THROWS_AS(register_pressure_order(st), std::logic_error);
+}
