@@ -93,7 +93,8 @@ class ExpressionGraph {
     return it == labels_.end() ? nullptr : &it->second.second;
   }
   /// Straight-line C++ for `outputs` (target text -> node): `const double xN = ...;`
-  /// for every shared or long subexpression, then the assignments.
+  /// for every shared or long subexpression and the assignments, in an order
+  /// that keeps few values alive (register_schedule.hpp).
   struct Emitted {
     std::vector<std::string> lines;
     OperationCount count;
