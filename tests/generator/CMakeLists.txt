@@ -69,7 +69,8 @@ tripodyn_add_test(tripodyn_function_selection_tests
   SOURCES test_function_selection.cpp
   LIBS tripodyn_model_leg3_tau_g tripodyn_model_leg3 Eigen3::Eigen)
 
-# The order the emitter writes its statements in (few live values, same operations)
+# The order the emitter writes its statements in (few live values, same operations),
+# and the committed generated/ written in it (run from the repository root, as ctest does)
 tripodyn_add_test(tripodyn_register_schedule_tests
   SOURCES test_register_schedule.cpp
   LIBS tripodyn_gen_lib)

@@ -5,10 +5,15 @@
 #include <catch2/catch.hpp>
 
 #include <algorithm>
+#include <map>
 #include <random>
+#include <regex>
+#include <set>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
+#include "process_helpers.hpp"
 #include "tripodyn/gen/register_schedule.hpp"
 
 using tripodyn::gen::register_pressure_order;
@@ -113,4 +118,69 @@ TEST_CASE("random straight-line programs: a valid, deterministic order, no worse
 TEST_CASE("an operand after its user is a logic error", "[generator][schedule]") {
   std::vector<ScheduledStatement> st = {{{1}, true}, {{}, true}};
   CHECK_THROWS_AS(register_pressure_order(st), std::logic_error);
+}
+
+namespace {
+/// The function bodies of a generated .cpp, by function name.
+std::map<std::string, std::vector<std::string>> function_bodies(const std::string& file) {
+  const std::regex opening(R"(^void \w+::(\w+)\(.*\) \{$)");
+  std::map<std::string, std::vector<std::string>> bodies;
+  std::vector<std::string>* body = nullptr;
+  std::smatch m;
+  for (const auto& line : tripodyn::test::lines_of(tripodyn::test::slurp(file))) {
+    if (body == nullptr && std::regex_match(line, m, opening)) {
+      body = &bodies[m[1].str()];
+    } else if (body != nullptr && line == "}") {
+      body = nullptr;
+    } else if (body != nullptr) {
+      body->push_back(line);
+    }
+  }
+  return bodies;
+}
+
+/// The most temporaries alive at once in a body, in its written order.
+int most_live_temporaries(const std::vector<std::string>& body) {
+  const std::regex definition(R"(^\s*const double (\w+) = )"), name(R"(\b[A-Za-z_]\w*\b)");
+  std::map<std::string, std::size_t> last_read;
+  std::set<std::string> defined;
+  std::smatch m;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    if (std::regex_search(body[i], m, definition)) defined.insert(m[1].str());
+    const std::string rhs = body[i].substr(body[i].find('=') + 1);
+    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), name); it != std::sregex_iterator(); ++it)
+      if (defined.count(it->str())) last_read[it->str()] = i;
+  }
+  int live = 0, most = 0;
+  for (std::size_t i = 0; i < body.size(); ++i) {
+    for (const auto& [n, at] : last_read)
+      if (at == i) --live;
+    if (std::regex_search(body[i], m, definition) && last_read.count(m[1].str())) ++live;
+    most = std::max(most, live);
+  }
+  return most;
+}
+}  // namespace
+
+TEST_CASE("the committed generated code numbers its temporaries top to bottom and keeps few alive",
+          "[generator][schedule]") {
+  const std::regex numbered(R"(^\s*const double x(\d+) = )");
+  for (const char* model : {"leg3", "tripod15", "tripod12", "semisimple", "pendulum2"}) {
+    const auto bodies = function_bodies(std::string("generated/") + model + ".cpp");
+    REQUIRE(bodies.count("mass_matrix") == 1);
+    for (const auto& [function, body] : bodies) {
+      INFO(model << "::" << function);
+      int expected = 0;
+      std::smatch m;
+      for (const auto& line : body)
+        if (std::regex_search(line, m, numbered)) CHECK(std::stoi(m[1].str()) == expected++);
+    }
+  }
+  // Written in the walk's order with the outputs at the end, tripod15's
+  // mass matrix kept 94 temporaries alive at once (and 424 of its 1 531
+  // AVX2 instructions addressed the stack); the schedule keeps 42.
+  const auto tripod15 = function_bodies("generated/tripod15.cpp");
+  CHECK(most_live_temporaries(tripod15.at("mass_matrix")) <= 48);
+  CHECK(most_live_temporaries(tripod15.at("nonlinear_effects")) <= 60);
+  CHECK(most_live_temporaries(tripod15.at("inverse_dynamics")) <= 70);
 }
