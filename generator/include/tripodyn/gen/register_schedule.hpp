@@ -5,14 +5,14 @@
 /// The emitted code is one long straight-line block, and g++ allocates its
 /// registers in the order the statements are written (its pre-allocation
 /// scheduler is off on x86, and turning it on spills more). Written in the
-/// order the expression graph is walked (depth-first, output by output),
-/// tripod15's mass matrix kept about 200 values alive at once and spent 424
-/// of its 1 531 instructions on the stack. This ordering is a greedy list
-/// schedule that keeps few values alive: among the statements whose operands
-/// are all computed, it writes next the one that adds the fewest live values
-/// (its own value, minus the operands it uses for the last time); ties go to
-/// the earlier statement of the depth-first order, so the result is
-/// deterministic. Only the order of independent statements changes, never an
+/// order the expression graph is walked (depth-first, output by output) with
+/// the outputs stored at the end, tripod15's mass matrix kept up to 94
+/// temporaries alive at once and spent 424 of its 1 531 instructions on the
+/// stack. This ordering is a greedy list schedule that keeps few values
+/// alive: among the statements whose operands are all computed, it writes
+/// next the one that adds the fewest live values (its own value, minus the
+/// operands it uses for the last time); ties go to the earlier statement of
+/// the depth-first order, so the result is deterministic. Only the order of independent statements changes, never an
 /// operation, so every output keeps its bits.
 
 #include <vector>
