@@ -8,7 +8,6 @@
 #include <map>
 #include <random>
 #include <regex>
-#include <set>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -139,26 +138,33 @@ std::map<std::string, std::vector<std::string>> function_bodies(const std::strin
   return bodies;
 }
 
+/// A body's statements as register_pressure_order sees them, in their
+/// written order: the definitions and the output assignments (comment lines
+/// left out), each reading the temporaries its right-hand side names.
+std::vector<ScheduledStatement> statements_of(const std::vector<std::string>& body) {
+  const std::regex definition(R"(^\s*const double (\w+) = )"), name(R"(\b[A-Za-z_]\w*\b)");
+  std::map<std::string, int> defined_by;
+  std::vector<ScheduledStatement> statements;
+  std::smatch m;
+  for (const auto& line : body) {
+    if (line.find('=') == std::string::npos) continue;
+    ScheduledStatement st;
+    const std::string rhs = line.substr(line.find('=') + 1);
+    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), name); it != std::sregex_iterator(); ++it)
+      if (auto d = defined_by.find(it->str()); d != defined_by.end()) st.operands.push_back(d->second);
+    std::sort(st.operands.begin(), st.operands.end());
+    st.operands.erase(std::unique(st.operands.begin(), st.operands.end()), st.operands.end());
+    st.defines_value = std::regex_search(line, m, definition);
+    if (st.defines_value) defined_by[m[1].str()] = static_cast<int>(statements.size());
+    statements.push_back(std::move(st));
+  }
+  return statements;
+}
+
 /// The most temporaries alive at once in a body, in its written order.
 int most_live_temporaries(const std::vector<std::string>& body) {
-  const std::regex definition(R"(^\s*const double (\w+) = )"), name(R"(\b[A-Za-z_]\w*\b)");
-  std::map<std::string, std::size_t> last_read;
-  std::set<std::string> defined;
-  std::smatch m;
-  for (std::size_t i = 0; i < body.size(); ++i) {
-    if (std::regex_search(body[i], m, definition)) defined.insert(m[1].str());
-    const std::string rhs = body[i].substr(body[i].find('=') + 1);
-    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), name); it != std::sregex_iterator(); ++it)
-      if (defined.count(it->str())) last_read[it->str()] = i;
-  }
-  int live = 0, most = 0;
-  for (std::size_t i = 0; i < body.size(); ++i) {
-    for (const auto& [n, at] : last_read)
-      if (at == i) --live;
-    if (std::regex_search(body[i], m, definition) && last_read.count(m[1].str())) ++live;
-    most = std::max(most, live);
-  }
-  return most;
+  const auto statements = statements_of(body);
+  return most_live(statements, walk_order(statements.size()));
 }
 }  // namespace
 

@@ -12,8 +12,9 @@
 /// alive: among the statements whose operands are all computed, it writes
 /// next the one that adds the fewest live values (its own value, minus the
 /// operands it uses for the last time); ties go to the earlier statement of
-/// the depth-first order, so the result is deterministic. Only the order of independent statements changes, never an
-/// operation, so every output keeps its bits.
+/// the depth-first order, so the result is deterministic. Only the order of
+/// independent statements changes, never an operation, so every output
+/// keeps its bits.
 
 #include <vector>
 
