@@ -54,9 +54,11 @@ namespace {
 #define TRIPODYN_SINCOS_EXACT
 #endif
 
-template <int N>
-TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos(const double* __restrict x, double* __restrict s,
-                                                  double* __restrict c) {
+/// One angle per lane: V is double (one lane) or a GCC vector of doubles, U
+/// the unsigned 64-bit integers of the same lanes. use_library is all ones
+/// in the lanes that the library must recompute, zero elsewhere.
+template <class V, class U>
+[[gnu::always_inline]] TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos_lanes(const V& xi, V& s, V& c, U& use_library) {
 #if defined(__clang__)
 #pragma clang fp contract(off)
 #endif
@@ -68,6 +70,7 @@ TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos(const double* __restrict x, do
   constexpr double kFastLimit = 0x1p16;         // |x| of the fast path
   constexpr double kTinyRemainder = 0x1p-40;    // below it (and n != 0) the reduction may lose bits
   constexpr std::uint64_t kMagnitude = ~(std::uint64_t{1} << 63);  // clears the sign bit
+  constexpr std::uint64_t kZero = 0, kOne = 1, kTwo = 2;
   // fdlibm k_sin.c: sin(r) = r + r^3 (S1 + r^2 S2 + ... + r^10 S6)
   constexpr double kS1 = -0x1.5555555555549p-3, kS2 = 0x1.111111110f8a6p-7, kS3 = -0x1.a01a019c161d5p-13,
                    kS4 = 0x1.71de357b1fe7dp-19, kS5 = -0x1.ae5e68a2b9cebp-26, kS6 = 0x1.5d93a5acfd57cp-33;
@@ -75,45 +78,51 @@ TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos(const double* __restrict x, do
   constexpr double kC1 = 0x1.555555555554cp-5, kC2 = -0x1.6c16c16c15177p-10, kC3 = 0x1.a01a019cb159p-16,
                    kC4 = -0x1.27e4f809c52adp-22, kC5 = 0x1.1ee9ebdb4b1c4p-29, kC6 = -0x1.8fae9be8838d4p-37;
 
-  std::uint64_t use_library[N];  // 1: recompute with the library
-  for (int i = 0; i < N; ++i) {
-    const double xi = x[i];
-    const double shifted = xi * kTwoOverPi + kShifter;
-    const double n = shifted - kShifter;
-    const std::uint64_t quadrant = std::bit_cast<std::uint64_t>(shifted);  // low two bits: n mod 4
-    // r = x - n pi/2 = rh + rl
-    const double a = xi - n * kPio2_1;
-    const double b = n * kPio2_2;
-    const double s1 = a - b;  // TwoSum(a, -b) = s1 + e1 exactly
-    const double bv = s1 - a;
-    const double e1 = (a - (s1 - bv)) + (-b - bv);
-    const double tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
-    const double rh = s1 + tail;
-    const double rl = tail - (rh - s1);
-    // fdlibm's kernels on [-pi/4, pi/4]
-    const double z = rh * rh, w = z * z, v = z * rh;
-    const double ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
-    const double sin_r = rh - ((z * (0.5 * rl - v * ps) - rl) - v * kS1);
-    const double pc = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
-    const double half_z = 0.5 * z, one_minus = 1.0 - half_z;
-    const double cos_r = one_minus + (((1.0 - one_minus) - half_z) + (z * pc - rh * rl));
-    // quadrant: odd swaps sin and cos; sin changes sign in quadrants 2, 3, cos in 1, 2
-    const std::uint64_t swap = std::uint64_t{0} - (quadrant & 1);
-    const std::uint64_t sin_bits = std::bit_cast<std::uint64_t>(sin_r), cos_bits = std::bit_cast<std::uint64_t>(cos_r);
-    const std::uint64_t sin_sign = (quadrant & 2) << 62, cos_sign = ((quadrant + 1) & 2) << 62;
-    s[i] = std::bit_cast<double>(((sin_bits & ~swap) | (cos_bits & swap)) ^ sin_sign);
-    c[i] = std::bit_cast<double>(((cos_bits & ~swap) | (sin_bits & swap)) ^ cos_sign);
-    // Comparisons of magnitudes as unsigned integers (the bit patterns of
-    // non-negative doubles order like the doubles, NaN above inf): the top bit
-    // of a - b is 1 exactly when a < b. A compare or a branch here would stop
-    // g++'s vectoriser.
-    const std::uint64_t x_bits = std::bit_cast<std::uint64_t>(xi) & kMagnitude;
-    const std::uint64_t r_bits = std::bit_cast<std::uint64_t>(rh) & kMagnitude;
-    const std::uint64_t n_bits = std::bit_cast<std::uint64_t>(n) & kMagnitude;
-    const std::uint64_t outside = (std::bit_cast<std::uint64_t>(kFastLimit) - x_bits) >> 63;
-    const std::uint64_t cancelled = ((r_bits - std::bit_cast<std::uint64_t>(kTinyRemainder)) >> 63) & ((0 - n_bits) >> 63);
-    use_library[i] = outside | cancelled;
-  }
+  const V shifted = xi * kTwoOverPi + kShifter;
+  const V n = shifted - kShifter;
+  const U quadrant = __builtin_bit_cast(U, shifted);  // low two bits: n mod 4
+  // r = x - n pi/2 = rh + rl
+  const V a = xi - n * kPio2_1;
+  const V b = n * kPio2_2;
+  const V s1 = a - b;  // TwoSum(a, -b) = s1 + e1 exactly
+  const V bv = s1 - a;
+  const V e1 = (a - (s1 - bv)) + (-b - bv);
+  const V tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
+  const V rh = s1 + tail;
+  const V rl = tail - (rh - s1);
+  // fdlibm's kernels on [-pi/4, pi/4]
+  const V z = rh * rh, w = z * z, v = z * rh;
+  const V ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
+  const V sin_r = rh - ((z * (0.5 * rl - v * ps) - rl) - v * kS1);
+  const V pc = z * (kC1 + z * (kC2 + z * kC3)) + w * w * (kC4 + z * (kC5 + z * kC6));
+  const V half_z = 0.5 * z, one_minus = 1.0 - half_z;
+  const V cos_r = one_minus + (((1.0 - one_minus) - half_z) + (z * pc - rh * rl));
+  // quadrant: odd swaps sin and cos; sin changes sign in quadrants 2, 3, cos in 1, 2
+  const U swap = kZero - (quadrant & kOne);
+  const U sin_bits = __builtin_bit_cast(U, sin_r), cos_bits = __builtin_bit_cast(U, cos_r);
+  const U sin_sign = (quadrant & kTwo) << 62, cos_sign = ((quadrant + kOne) & kTwo) << 62;
+  s = __builtin_bit_cast(V, ((sin_bits & ~swap) | (cos_bits & swap)) ^ sin_sign);
+  c = __builtin_bit_cast(V, ((cos_bits & ~swap) | (sin_bits & swap)) ^ cos_sign);
+  // Comparisons of magnitudes as unsigned integers (the bit patterns of
+  // non-negative doubles order like the doubles, NaN above inf): the top bit
+  // of a - b is 1 exactly when a < b. A compare or a branch here would stop
+  // g++'s vectoriser in the lane loop below.
+  const U x_bits = __builtin_bit_cast(U, xi) & kMagnitude;
+  const U r_bits = __builtin_bit_cast(U, rh) & kMagnitude;
+  const U n_bits = __builtin_bit_cast(U, n) & kMagnitude;
+  const U outside = (std::bit_cast<std::uint64_t>(kFastLimit) - x_bits) >> 63;
+  const U cancelled = ((r_bits - std::bit_cast<std::uint64_t>(kTinyRemainder)) >> 63) & ((kZero - n_bits) >> 63);
+  use_library = kZero - (outside | cancelled);
+}
+
+/// The baseline: the lanes one by one, in a loop that g++ -O3 vectorises
+/// with plain SSE2; the lanes outside the fast path recomputed by the
+/// library. The reference every wider path reproduces bit for bit.
+template <int N>
+TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos(const double* __restrict x, double* __restrict s,
+                                                  double* __restrict c) {
+  std::uint64_t use_library[N];  // all ones: recompute with the library
+  for (int i = 0; i < N; ++i) tripodyn_sincos_lanes(x[i], s[i], c[i], use_library[i]);
   std::uint64_t any = 0;  // one branch for the usual case of none
   for (int i = 0; i < N; ++i) any |= use_library[i];
   if (!any) return;
@@ -125,21 +134,122 @@ TRIPODYN_SINCOS_EXACT inline void tripodyn_sincos(const double* __restrict x, do
   }
 }
 
-// The same kernel compiled for wider vectors, chosen once per process by
-// what the CPU supports: AVX2 (4 lanes a register) and AVX-512 (8), beside
-// the baseline SSE2 (2). The results are bit-identical on every path: each
-// lane does the same IEEE operations in the same order (nothing is
-// contracted into FMA, see TRIPODYN_SINCOS_EXACT), only more at a time.
-// The project builds without -march, so without this the kernel would stay
-// at SSE2's width.
+// The same lanes on wider vectors, chosen once per process by what the CPU
+// supports: AVX2 (4 lanes a register) and AVX-512 (8), beside the baseline
+// SSE2 (2). The results are bit-identical on every path: each lane does the
+// same IEEE operations in the same order (nothing is contracted into FMA,
+// see TRIPODYN_SINCOS_EXACT), only more at a time. The project builds
+// without -march, so without this the kernel would stay at SSE2's width.
 // Define TRIPODYN_SINCOS_NO_AVX512 to leave the AVX-512 path out (some Intel
 // parts lower their clock after 512-bit instructions).
 #if defined(__GNUC__) && defined(__x86_64__)
+typedef double tripodyn_sincos_d2 __attribute__((vector_size(16)));
+typedef double tripodyn_sincos_d4 __attribute__((vector_size(32)));
+typedef double tripodyn_sincos_d8 __attribute__((vector_size(64)));
+typedef std::uint64_t tripodyn_sincos_u2 __attribute__((vector_size(16)));
+typedef std::uint64_t tripodyn_sincos_u4 __attribute__((vector_size(32)));
+typedef std::uint64_t tripodyn_sincos_u8 __attribute__((vector_size(64)));
+template <int W>
+struct tripodyn_sincos_vector;
+template <>
+struct tripodyn_sincos_vector<2> {
+  using V = tripodyn_sincos_d2;
+  using U = tripodyn_sincos_u2;
+};
+template <>
+struct tripodyn_sincos_vector<4> {
+  using V = tripodyn_sincos_d4;
+  using U = tripodyn_sincos_u4;
+};
+template <>
+struct tripodyn_sincos_vector<8> {
+  using V = tripodyn_sincos_d8;
+  using U = tripodyn_sincos_u8;
+};
+
+/// Lanes [I0, I0 + W) of the N angles (zeros pad the lanes at N and above)
+/// in one vector; nonzero if one of them needs the library. A partial block
+/// is read lane by lane into the register, not copied into a padded array
+/// on the stack: its vector load would wait for the copy's scalar stores
+/// (leg3's 3 angles: 28 ns that way, against 20 on an SSE2 pair plus a
+/// scalar lane and 12 on one vector of 4).
+template <int N, int I0, int W>
+[[gnu::always_inline]] TRIPODYN_SINCOS_EXACT inline std::uint64_t tripodyn_sincos_block(const double* __restrict x,
+                                                                                      double* __restrict s,
+                                                                                      double* __restrict c) {
+  using V = typename tripodyn_sincos_vector<W>::V;
+  using U = typename tripodyn_sincos_vector<W>::U;
+  constexpr int lanes = N - I0 < W ? N - I0 : W;
+  V xv{}, sv, cv;
+  U use_library;
+  if constexpr (lanes == W) {
+    __builtin_memcpy(&xv, x + I0, sizeof xv);
+  } else {
+    for (int j = 0; j < lanes; ++j) xv[j] = x[I0 + j];
+  }
+  tripodyn_sincos_lanes(xv, sv, cv, use_library);
+  if constexpr (lanes == W) {
+    __builtin_memcpy(s + I0, &sv, sizeof sv);
+    __builtin_memcpy(c + I0, &cv, sizeof cv);
+  } else {
+    for (int j = 0; j < lanes; ++j) {
+      s[I0 + j] = sv[j];
+      c[I0 + j] = cv[j];
+    }
+  }
+  // The padding lanes (x = 0) never need the library, so all lanes are or-ed.
+  std::uint64_t flags[W];
+  __builtin_memcpy(flags, &use_library, sizeof flags);
+  std::uint64_t any = 0;
+  for (int j = 0; j < W; ++j) any |= flags[j];
+  return any;
+}
+
+/// The rare case of a lane outside the fast path: the baseline recomputes
+/// every lane, with the same bits, and calls the library for that one (out
+/// of line, so that the vector paths stay small).
+template <int N>
+[[gnu::cold, gnu::noinline]] void tripodyn_sincos_with_library(const double* __restrict x, double* __restrict s,
+                                                              double* __restrict c) {
+  tripodyn_sincos<N>(x, s, c);
+}
+
+/// The N angles in vectors of W lanes (W: a power of two), from lane I0 on.
+/// N >= W: full vectors, the last one ending at lane N (it repeats some
+/// lanes of the one before, with the same results); fewer: the widest
+/// power of two they fill, the same way; 3: one vector of 4, padded; 1: a
+/// scalar. Measured on tripod15's 12 angles with AVX-512, 8 + 8 overlapping
+/// lanes take 20.1 ns, 8 lanes and then 4 26.8; 5 angles, 4 + 4 lanes
+/// 21.9 ns, one padded vector of 8 29.7 (its lanes are put together in
+/// memory, and its load waits for those stores).
+template <int N, int W, int I0 = 0>
+[[gnu::always_inline]] TRIPODYN_SINCOS_EXACT inline std::uint64_t tripodyn_sincos_blocks(const double* __restrict x,
+                                                                                      double* __restrict s,
+                                                                                      double* __restrict c) {
+  if constexpr (N == 1) {
+    std::uint64_t use_library;
+    tripodyn_sincos_lanes(x[0], s[0], c[0], use_library);
+    return use_library;
+  } else if constexpr (N == 3) {
+    return tripodyn_sincos_block<N, 0, 4>(x, s, c);
+  } else if constexpr (N < W) {
+    return tripodyn_sincos_blocks<N, W / 2>(x, s, c);
+  } else {
+    constexpr int start = I0 + W <= N ? I0 : N - W;
+    const std::uint64_t any = tripodyn_sincos_block<N, start, W>(x, s, c);
+    if constexpr (start + W == N) {
+      return any;
+    } else {
+      return any | tripodyn_sincos_blocks<N, W, I0 + W>(x, s, c);
+    }
+  }
+}
+
 template <int N>
 TRIPODYN_SINCOS_EXACT __attribute__((target("avx2"))) void tripodyn_sincos_avx2(const double* __restrict x,
                                                                                 double* __restrict s,
                                                                                 double* __restrict c) {
-  tripodyn_sincos<N>(x, s, c);
+  if (tripodyn_sincos_blocks<N, 4>(x, s, c)) tripodyn_sincos_with_library<N>(x, s, c);
 }
 
 #if !defined(TRIPODYN_SINCOS_NO_AVX512)
@@ -147,7 +257,7 @@ template <int N>
 TRIPODYN_SINCOS_EXACT __attribute__((target("avx512f"))) void tripodyn_sincos_avx512(const double* __restrict x,
                                                                                     double* __restrict s,
                                                                                     double* __restrict c) {
-  tripodyn_sincos<N>(x, s, c);
+  if (tripodyn_sincos_blocks<N, 8>(x, s, c)) tripodyn_sincos_with_library<N>(x, s, c);
 }
 #endif
 

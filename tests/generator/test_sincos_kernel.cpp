@@ -200,8 +200,38 @@ TEST_CASE("sincos kernel: the AVX2 and AVX-512 paths give the baseline's bits", 
   CHECK(kernel::tripodyn_sincos_width() == expected_width);
   if (expected_width == 0) WARN("this CPU has neither AVX2 nor AVX-512: only the baseline path was run");
   const std::vector<double> angles = angles_for_paths();
-  check_paths<4>(angles);   // leg3, semisimple, pendulum2
-  check_paths<12>(angles);  // tripod15, tripod12
-  check_paths<5>(angles);   // a block that fills no vector exactly
+  // Every way the wide paths split N angles into vectors: a scalar (1), one
+  // full vector (2, 4, 8), one padded vector (3: leg3, semisimple), full
+  // vectors with the last one overlapping the one before (5, 6, 12:
+  // tripod15 and tripod12; 15), several full ones (16).
+  check_paths<1>(angles);  // pendulum2
+  check_paths<2>(angles);
+  check_paths<3>(angles);
+  check_paths<4>(angles);
+  check_paths<5>(angles);
+  check_paths<6>(angles);
+  check_paths<8>(angles);
+  check_paths<12>(angles);
+  check_paths<15>(angles);
+  check_paths<16>(angles);
+}
+
+TEST_CASE("sincos kernel: a lane that needs the library, in every position of a split block", "[sincos]") {
+  // The wide paths hand the whole block to the baseline when one lane is
+  // outside the fast path; in an overlapping split (12 angles: lanes 0-7
+  // and 4-11) that lane may sit in either vector or in both.
+  for (int bad = 0; bad < 12; ++bad) {
+    double x[12], s[12], c[12];
+    for (int i = 0; i < 12; ++i) x[i] = 0.3 * i - 1.7;
+    x[bad] = 1e300;
+    kernel::tripodyn_sincos_widest<12>(x, s, c);
+    INFO("library lane " << bad);
+    CHECK(s[bad] == std::sin(1e300));
+    CHECK(c[bad] == std::cos(1e300));
+    for (int i = 0; i < 12; ++i) {
+      CHECK(ulps_apart(s[i], std::sin(x[i])) <= 1);
+      CHECK(ulps_apart(c[i], std::cos(x[i])) <= 1);
+    }
+  }
 }
 #endif
