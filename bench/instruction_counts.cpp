@@ -22,45 +22,72 @@ namespace {
 using namespace tripodyn;
 using bench::Workspace;
 
+/// The runtime's steps measured by name, beside the emitted functions of
+/// bench::Emitted<M>::all ("trig" alone is one of them).
+template <class M>
+struct RuntimeSteps {
+  using Step = void (*)(Workspace<M>&);
+  struct Entry {
+    const char* name;
+    Step step;
+  };
+  static void trig(Workspace<M>& w) { M::trig(w.q.data(), w.trig_out); }
+  static constexpr Entry all[] = {{"trig", trig},
+                                  {"forward_dynamics", bench::runtime_forward_dynamics<M>},
+                                  {"linearized_forward_dynamics", bench::runtime_linearized_forward_dynamics<M>},
+                                  {"ltdl_factorization", bench::runtime_factorization<M>},
+                                  {"ltdl_solve", bench::runtime_solve<M>}};
+};
+
+/// One measured call: a runtime step, or an emitted function with the sines
+/// and cosines computed in the call (with_trig) or precomputed.
+template <class M>
+struct Call {
+  typename RuntimeSteps<M>::Step step = nullptr;
+  typename bench::Emitted<M>::Fn emitted = nullptr;
+  bool with_trig = false;
+};
+
 // noinline: the callgrind toggle names it
 template <class M>
-__attribute__((noinline)) void measured_call(int fn, bool with_trig, Workspace<M>& w) {
-  if (fn == -1) {  // trig alone
+__attribute__((noinline)) void measured_call(const Call<M>& call, Workspace<M>& w) {
+  if (call.step) {
+    call.step(w);
+  } else if (call.with_trig) {
     M::trig(w.q.data(), w.trig_out);
-  } else if (fn == -2) {
-    bench::runtime_forward_dynamics<M>(w);
-  } else if (fn == -4) {
-    bench::runtime_linearized_forward_dynamics<M>(w);
-  } else if (fn == -5) {
-    bench::runtime_factorization<M>(w);
-  } else if (fn == -6) {
-    bench::runtime_solve<M>(w);
-  } else if (with_trig) {
-    M::trig(w.q.data(), w.trig_out);
-    bench::Emitted<M>::all[fn].fn(w, w.trig_out);
+    call.emitted(w, w.trig_out);
   } else {
-    bench::Emitted<M>::all[fn].fn(w, w.trig);
+    call.emitted(w, w.trig);
   }
 }
 
+/// The call named `name` ("<function>" or "<function>+trig"); false if none.
 template <class M>
-int run(std::string name, long calls) {
-  const bool with_trig = name.size() > 5 && name.substr(name.size() - 5) == "+trig";
-  if (with_trig) name.resize(name.size() - 5);
-  int fn = name == "trig"                          ? -1
-           : name == "forward_dynamics"            ? -2
-           : name == "linearized_forward_dynamics" ? -4
-           : name == "ltdl_factorization"          ? -5
-           : name == "ltdl_solve"                  ? -6
-                                                   : -3;
-  for (int i = 0; fn == -3 && i < static_cast<int>(std::size(bench::Emitted<M>::all)); ++i)
-    if (name == bench::Emitted<M>::all[i].name) fn = i;
-  if (fn == -3) {
+bool find_call(std::string name, Call<M>& call) {
+  for (const auto& e : RuntimeSteps<M>::all)
+    if (name == e.name) {
+      call.step = e.step;
+      return true;
+    }
+  call.with_trig = name.size() > 5 && name.substr(name.size() - 5) == "+trig";
+  if (call.with_trig) name.resize(name.size() - 5);
+  for (const auto& e : bench::Emitted<M>::all)
+    if (name == e.name) {
+      call.emitted = e.fn;
+      return true;
+    }
+  return false;
+}
+
+template <class M>
+int run(const std::string& name, long calls) {
+  Call<M> call;
+  if (!find_call(name, call)) {
     std::fprintf(stderr, "unknown function %s\n", name.c_str());
     return 2;
   }
   auto& w = bench::workspace<M>();
-  for (long i = 0; i < calls; ++i) measured_call<M>(fn, with_trig, w);
+  for (long i = 0; i < calls; ++i) measured_call<M>(call, w);
   return w.out[0] > 1e300 ? 1 : 0;
 }
 
@@ -68,9 +95,8 @@ int run(std::string name, long calls) {
 
 int main(int argc, char** argv) {
   if (argc == 2 && !std::strcmp(argv[1], "--list")) {
-    std::printf("trig\n");
+    for (const auto& e : RuntimeSteps<models::leg3>::all) std::printf("%s\n", e.name);
     for (const auto& e : bench::Emitted<models::leg3>::all) std::printf("%s\n%s+trig\n", e.name, e.name);
-    std::printf("forward_dynamics\nlinearized_forward_dynamics\nltdl_factorization\nltdl_solve\n");
     return 0;
   }
   if (argc != 4) {
