@@ -171,8 +171,8 @@ struct tripodyn_sincos_vector<8> {
 /// in one vector; nonzero if one of them needs the library. A partial block
 /// is read lane by lane into the register, not copied into a padded array
 /// on the stack: its vector load would wait for the copy's scalar stores
-/// (leg3's 3 angles: 28 ns that way, against 20 on an SSE2 pair plus a
-/// scalar lane and 12 on one vector of 4).
+/// (leg3's 3 angles on AVX-512: 28 ns that way, against 20 on an SSE2 pair
+/// plus a scalar lane and 14 on one vector of 4 read lane by lane).
 template <int N, int I0, int W>
 [[gnu::always_inline]] TRIPODYN_SINCOS_EXACT inline std::uint64_t tripodyn_sincos_block(const double* __restrict x,
                                                                                       double* __restrict s,
