@@ -14,3 +14,15 @@ add_executable(tripodyn_bench_analysis bench_phase_portrait.cpp)
 target_link_libraries(tripodyn_bench_analysis PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_semisimple)
 # bench_sincos.cpp includes the sincos kernel as the file the emitter copies.
 target_include_directories(tripodyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
+
+# Several states in the lanes of one call against one a call (bench_lanes.cpp):
+# the evidence for emitting a tripod's legs as lanes (docs/performance.md).
+set(lane_variants "")
+foreach(model leg3 tripod15 tripod12)
+  tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes
+    NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix inverse_dynamics inverse_dynamics_derivatives)
+endforeach()
+add_executable(tripodyn_bench_lanes bench_lanes.cpp ${lane_variants})
+target_include_directories(tripodyn_bench_lanes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/lane_variants)
+target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3 tripodyn_model_tripod15
+  tripodyn_model_tripod12 fmt::fmt)

@@ -18,17 +18,8 @@ tripodyn_add_test(test_thesis_errata
 # number type), for the derivative tests.
 set(complex_variants "")
 foreach(model leg3 pendulum2 semisimple tripod15 tripod12)
-  set(variant ${CMAKE_CURRENT_BINARY_DIR}/complex_variants/complex_${model}.hpp)
-  add_custom_command(
-    OUTPUT ${variant}
-    COMMAND ${CMAKE_COMMAND} -DMODEL=${model} -DSOURCE=${PROJECT_SOURCE_DIR}/generated/${model}.cpp -DOUTPUT=${variant}
-            -DFUNCTIONS=trig,mass_matrix,nonlinear_effects,gravity,inverse_dynamics
-            -P ${CMAKE_CURRENT_SOURCE_DIR}/complex_variant.cmake
-    DEPENDS ${PROJECT_SOURCE_DIR}/generated/${model}.cpp ${CMAKE_CURRENT_SOURCE_DIR}/complex_variant.cmake
-            tripodyn_model_${model}
-    COMMENT "complex-step variant of ${model}"
-    VERBATIM)
-  list(APPEND complex_variants ${variant})
+  tripodyn_number_type_variant(complex_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/complex_variants PREFIX complex
+    FUNCTIONS trig mass_matrix nonlinear_effects gravity inverse_dynamics)
 endforeach()
 tripodyn_add_test(test_dynamics_derivatives
   SOURCES test_dynamics_derivatives.cpp ${complex_variants}

@@ -3,7 +3,7 @@
 // the runtime's linearised forward dynamics (A, B), against
 //  - complex-step differentiation of the emitted functions themselves (their
 //    bodies copied into templates over the number type by
-//    complex_variant.cmake): f(x + ih e_i) = f(x) + ih f'(x) e_i + O(h²), so
+//    cmake/number_type_variant.cmake): f(x + ih e_i) = f(x) + ih f'(x) e_i + O(h²), so
 //    Im f / h is the derivative to rounding, with no cancellation;
 //  - central finite differences of Orocos KDL's inverse dynamics (an
 //    independent implementation);

@@ -1,14 +1,24 @@
-# cmake -DMODEL=<name> -DSOURCE=<generated .cpp> -DOUTPUT=<.hpp> -DFUNCTIONS=f,g -P complex_variant.cmake
+# cmake -DMODEL=<name> -DSOURCE=<generated .cpp> -DOUTPUT=<.hpp> -DFUNCTIONS=f,g
+#       [-DNAMESPACE=<ns>] [-DLANE_STORES=ON] -P number_type_variant.cmake
 #
-# Test-only: copies the named emitted functions out of a generated .cpp into
-# templates over the number type (every `double` of the body becomes T), so
-# that the tests can run the very emitted arithmetic on std::complex<double>
-# and differentiate it by complex step. The generated code itself stays plain
-# double.
+# Copies the named emitted functions out of a generated .cpp into templates
+# over the number type (every `double` of the body becomes T), so that the
+# very emitted arithmetic can run on another type: std::complex<double> for
+# the tests' complex-step derivatives (namespace complex_step, the default),
+# a GCC vector of doubles for bench/bench_lanes.cpp (several states in the
+# lanes of one call). The generated code itself stays plain double; the
+# copies live in the build tree only (tripodyn_number_type_variant in
+# cmake/TripodynModel.cmake).
+#
+# LANE_STORES: an output given a double constant (`D[1] = 0.0;`) is written
+# `T{} + (0.0)`, since a GCC vector is not assigned from a double.
+if(NOT DEFINED NAMESPACE)
+  set(NAMESPACE complex_step)
+endif()
 file(READ "${SOURCE}" text)
-set(out "// Made by tests/models/complex_variant.cmake from ${SOURCE}: do not edit.\n#pragma once\n\n")
+set(out "// Made by cmake/number_type_variant.cmake from ${SOURCE}: do not edit.\n#pragma once\n\n")
 string(APPEND out "#include <array>\n#include <cmath>\n#include <complex>\n#include <tuple>\n\n#include \"${MODEL}.hpp\"\n\n")
-string(APPEND out "namespace complex_step {\nnamespace ${MODEL}_detail {\n\n")
+string(APPEND out "namespace ${NAMESPACE} {\nnamespace ${MODEL}_detail {\n\n")
 # the parameter-only terms (constexpr doubles at namespace scope) that the functions use
 set(terms_opening "namespace {\n// The parameter-only terms of every function")
 string(FIND "${text}" "${terms_opening}" terms_begin)
@@ -28,7 +38,7 @@ foreach(fn ${FUNCTIONS})
   set(opening "void ${MODEL}::${fn}(")
   string(FIND "${text}" "${opening}" begin)
   if(begin EQUAL -1)
-    message(FATAL_ERROR "complex_variant.cmake: no function ${fn} in ${SOURCE}")
+    message(FATAL_ERROR "number_type_variant.cmake: no function ${fn} in ${SOURCE}")
   endif()
   string(SUBSTRING "${text}" ${begin} -1 rest)
   string(FIND "${rest}" "\n}\n" end)
@@ -48,8 +58,12 @@ foreach(fn ${FUNCTIONS})
   # ... or, when the revolute coordinates are consecutive, in place on q[K..K+N-1]
   string(REGEX REPLACE "tripodyn_sincos_widest<([0-9]+)>\\(q \\+ ([0-9]+), t\\.s\\.data\\(\\) \\+ [0-9]+, t\\.c\\.data\\(\\) \\+ [0-9]+\\);"
          "for (int i = \\2; i < \\2 + \\1; ++i) {\n    t.s[i] = std::sin(q[i]);\n    t.c[i] = std::cos(q[i]);\n  }" body "${body}")
+  if(LANE_STORES)
+    string(REGEX REPLACE "\n  ([A-Za-z_]+\\[[0-9]+\\]) = (-?[0-9.e+-]+|-?k\\.[A-Za-z0-9_]+|-?k_[A-Za-z0-9_]+|-?baked::[A-Za-z0-9_]+);"
+           "\n  \\1 = T{} + (\\2);" body "${body}")
+  endif()
   string(APPEND out "\n${body}")
 endforeach()
-string(APPEND out "};\n\n}  // namespace ${MODEL}_detail\nusing ${MODEL}_detail::${MODEL};\n}  // namespace complex_step\n")
+string(APPEND out "};\n\n}  // namespace ${MODEL}_detail\nusing ${MODEL}_detail::${MODEL};\n}  // namespace ${NAMESPACE}\n")
 file(WRITE "${OUTPUT}.tmp" "${out}")
 file(RENAME "${OUTPUT}.tmp" "${OUTPUT}")

@@ -1,0 +1,114 @@
+// What several states in the lanes of one call cost against one state a call:
+// the emitted bodies of inverse dynamics, the mass matrix and ∂τ/∂q, ∂τ/∂q̇,
+// copied into templates over the number type (cmake/number_type_variant.cmake),
+// run on double and on a GCC vector of four doubles, both compiled for AVX2.
+//
+// Why: the evidence for emitting a tripod's legs as the lanes of one vector
+// (docs/performance.md, "Legs as lanes"). If four lanes cost about what one
+// double costs, code that computes the three legs once, in lanes, does the
+// legs' work for the price of one leg. Not an API: the generated code has no
+// batched functions.
+
+#include <benchmark/benchmark.h>
+
+#include <array>
+#include <cmath>
+#include <cstddef>
+
+#include "lanes_leg3.hpp"
+#include "lanes_tripod12.hpp"
+#include "lanes_tripod15.hpp"
+
+namespace {
+
+using Lanes = double __attribute__((vector_size(32)));  // four doubles, one AVX2 register
+constexpr int kLanes = 4;
+
+/// Inputs and outputs of one call on the number type T, static and aligned
+/// like bench_workspace.hpp's (nothing on the loop's stack).
+template <class C, class T>
+struct alignas(64) LaneWorkspace {
+  static constexpr int nq = C::Model::nq;
+  alignas(64) std::array<T, nq> q, qd, qdd, tau;
+  alignas(64) std::array<T, nq * nq> a, b;
+  typename C::template TrigOf<T> t;
+  typename C::Constants k = C::Model::constants(typename C::Params{});
+};
+
+/// The states of the lanes: lane l of coordinate i at 0.1 i + 0.05 l (qd, qdd alike).
+template <class C, class T>
+LaneWorkspace<C, T>& lane_workspace() {
+  static LaneWorkspace<C, T>* w = [] {
+    static LaneWorkspace<C, T> block;
+    auto set = [](T& x, auto value_of_lane) {
+      if constexpr (std::is_same_v<T, double>) {
+        x = value_of_lane(0);
+      } else {
+        for (int l = 0; l < kLanes; ++l) x[l] = value_of_lane(l);
+      }
+    };
+    for (int i = 0; i < block.nq; ++i) {
+      set(block.q[i], [i](int l) { return 0.1 * i + 0.05 * l; });
+      set(block.qd[i], [i](int l) { return 0.3 - 0.02 * i + 0.01 * l; });
+      set(block.qdd[i], [i](int l) { return -0.2 + 0.03 * i - 0.01 * l; });
+    }
+    for (std::size_t j = 0; j < block.t.s.size(); ++j) {  // any angles do for timing
+      set(block.t.s[j], [j](int l) { return std::sin(0.2 * static_cast<double>(j) + 0.05 * l); });
+      set(block.t.c[j], [j](int l) { return std::cos(0.2 * static_cast<double>(j) + 0.05 * l); });
+    }
+    return &block;
+  }();
+  return *w;
+}
+
+// One function per body and type, compiled for AVX2 with the template body
+// inlined into it (flatten), so that the vector type is one register.
+template <class C, class T>
+[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] void inverse_dynamics(LaneWorkspace<C, T>& w) {
+  C::template inverse_dynamics<T>(w.t, w.q.data(), w.qd.data(), w.qdd.data(), w.k, w.tau.data());
+}
+template <class C, class T>
+[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] void mass_matrix(LaneWorkspace<C, T>& w) {
+  C::template mass_matrix<T>(w.t, w.q.data(), w.k, w.a.data());
+}
+template <class C, class T>
+[[gnu::target("avx2"), gnu::flatten, gnu::noinline]] void derivatives(LaneWorkspace<C, T>& w) {
+  C::template inverse_dynamics_derivatives<T>(w.t, w.q.data(), w.qd.data(), w.qdd.data(), w.k, w.a.data(),
+                                              w.b.data());
+}
+
+/// States a second in the counter "states", so that the two rows compare directly.
+template <class C, class T, void (*Call)(LaneWorkspace<C, T>&)>
+void states_per_call(benchmark::State& st) {
+  if (!__builtin_cpu_supports("avx2")) {
+    st.SkipWithError("needs AVX2");
+    return;
+  }
+  auto& w = lane_workspace<C, T>();
+  constexpr int states = std::is_same_v<T, double> ? 1 : kLanes;
+  for (auto _ : st) {
+    Call(w);
+    benchmark::DoNotOptimize(&w);
+    benchmark::ClobberMemory();
+  }
+  st.counters["ns_per_state"] =
+      benchmark::Counter(static_cast<double>(st.iterations()) * states, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
+}
+
+}  // namespace
+
+#define TRIPODYN_LANE_BENCHMARKS(M, F)                                                                  \
+  BENCHMARK(states_per_call<lanes_variant::M, double, F<lanes_variant::M, double>>)                    \
+      ->Name(#M "/" #F "/1 state (double, AVX2)");                                                    \
+  BENCHMARK(states_per_call<lanes_variant::M, Lanes, F<lanes_variant::M, Lanes>>)                      \
+      ->Name(#M "/" #F "/4 states (4 lanes, AVX2)");
+
+TRIPODYN_LANE_BENCHMARKS(leg3, inverse_dynamics)
+TRIPODYN_LANE_BENCHMARKS(leg3, mass_matrix)
+TRIPODYN_LANE_BENCHMARKS(leg3, derivatives)
+TRIPODYN_LANE_BENCHMARKS(tripod15, inverse_dynamics)
+TRIPODYN_LANE_BENCHMARKS(tripod15, mass_matrix)
+TRIPODYN_LANE_BENCHMARKS(tripod15, derivatives)
+TRIPODYN_LANE_BENCHMARKS(tripod12, inverse_dynamics)
+TRIPODYN_LANE_BENCHMARKS(tripod12, mass_matrix)
+TRIPODYN_LANE_BENCHMARKS(tripod12, derivatives)
