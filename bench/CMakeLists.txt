@@ -22,7 +22,9 @@ foreach(model leg3 tripod15 tripod12)
   tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes
     NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix inverse_dynamics inverse_dynamics_derivatives)
 endforeach()
+# tripod15 with legs B and C taken out, generated into the build tree only
+tripodyn_add_model(tripodyn_bench_model_monopod9 MODEL ${CMAKE_CURRENT_SOURCE_DIR}/monopod9.yaml NAME monopod9)
 add_executable(tripodyn_bench_lanes bench_lanes.cpp ${lane_variants})
 target_include_directories(tripodyn_bench_lanes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/lane_variants)
 target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3 tripodyn_model_tripod15
-  tripodyn_model_tripod12 fmt::fmt)
+  tripodyn_model_tripod12 tripodyn_bench_model_monopod9)

@@ -1,0 +1,63 @@
+# monopod9: tripod15 with legs B and C taken out (bench only, not a model of
+# the project): the platform and leg A. Its emitted code is about what tripod15's
+# would be with the legs computed once (docs/legs-as-lanes.md); the
+# benchmark tripodyn_bench_lanes times both side by side.
+model: monopod9
+description: tripod15 with one leg (bench only)
+
+# Every parameter is baked (folded into the generated code as a constant): the
+# fastest code. Delete "baked: true" to make one a runtime field of Params.
+parameters:
+  g:  {value: 9.81, baked: true, doc: gravity}
+  r:  {value: 0.12, baked: true, doc: "platform radius: hip-yaw axis to platform centre"}
+  d1: {value: 0.1, baked: true,  doc: hip link length}
+  d2: {value: 0.4, baked: true,  doc: thigh length}
+  d3: {value: 0.4, baked: true,  doc: shank length}
+  M:  {value: 1.0, baked: true,  doc: platform mass}
+  m1: {value: 0.1, baked: true,  doc: hip link mass}
+  m2: {value: 0.5, baked: true,  doc: thigh mass}
+  m3: {value: 0.5, baked: true,  doc: shank mass}
+  t:  {value: 0.02, baked: true, doc: link and platform thickness}
+
+derived:
+  IP_normal: M*r^2/2             # disc about its normal
+  IP_plane: M*(3*r^2 + t^2)/12   # disc about an in-plane axis
+  I1_axial: m1*t^2/6
+  I1_cross: m1*(d1^2 + t^2)/12
+  I2_axial: m2*t^2/6
+  I2_cross: m2*(d2^2 + t^2)/12
+  I3_axial: m3*t^2/6
+  I3_cross: m3*(d3^2 + t^2)/12
+
+coordinates:
+  - q1: platform x
+  - q2: platform y
+  - q3: platform z
+  - q4: platform yaw (about z)
+  - q5: platform pitch (about y)
+  - q6: platform roll (about x)
+  - q7: leg A hip yaw
+  - q8: leg A hip pitch
+  - q9: leg A knee
+
+# The floating base: no actuator moves the platform directly.
+passive: [q1, q2, q3, q4, q5, q6]
+
+gravity: [0, 0, -g]
+
+frames:
+  - {name: platform, parent: world, floating: [q1, q2, q3, q4, q5, q6]}
+  # leg A, placed at 2 pi / 3
+  - {name: A_mount, parent: platform, theta: 2*pi/3, a: r}
+  - {name: A_hip,   parent: A_mount,  theta: q7, a: d1, alpha: -pi/2}
+  - {name: A_thigh, parent: A_hip,    theta: q8, a: d2}
+  - {name: A_shank, parent: A_thigh,  theta: q9, a: d3}
+
+bodies:
+  - {name: platform, frame: platform, mass: M, inertia: {diag: [IP_plane, IP_plane, IP_normal]}}
+  - {name: A_hip_link, frame: A_hip,   mass: m1, com: [-d1/2, 0, 0], inertia: {diag: [I1_axial, I1_cross, I1_cross]}}
+  - {name: A_thigh,    frame: A_thigh, mass: m2, com: [-d2/2, 0, 0], inertia: {diag: [I2_axial, I2_cross, I2_cross]}}
+  - {name: A_shank,    frame: A_shank, mass: m3, com: [-d3/2, 0, 0], inertia: {diag: [I3_axial, I3_cross, I3_cross]}}
+
+contacts:
+  - {name: foot_A, frame: A_shank}
