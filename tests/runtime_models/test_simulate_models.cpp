@@ -225,31 +225,26 @@ TEST_CASE("Euler and RK4: the energy error shrinks at first and fourth order", "
     }
     return std::array<double, 2>{std::log2(err[0] / err[1]), std::log2(err[1] / err[2])};
   };
-  SECTION("leg3") {
-    // Over 0.2 s (at 0.5 s and these steps the error is not yet asymptotic).
-    const Vector<leg3> q0(0.3, 0.4, -0.8), qd0(1.5, -2.0, 3.0);
+  // Euler from dt = 1e-3, RK4 from 1e-2, over t1: orders near 1 and 4.
+  const auto check_orders = [&](const char* name, auto model_tag, const auto& q0, const auto& qd0, double t1) {
     std::array<double, 3> ee{}, er{};
-    const auto pe = orders(leg3{}, q0, qd0, 0.2, Integrator::euler, 1e-3, ee);
-    const auto pr = orders(leg3{}, q0, qd0, 0.2, Integrator::rk4, 1e-2, er);
-    std::printf("leg3 Euler dt = 1e-3/1,2,4: energy error %.3e %.3e %.3e, order %.3f %.3f\n", ee[0], ee[1], ee[2],
+    const auto pe = orders(model_tag, q0, qd0, t1, Integrator::euler, 1e-3, ee);
+    const auto pr = orders(model_tag, q0, qd0, t1, Integrator::rk4, 1e-2, er);
+    std::printf("%s Euler dt = 1e-3/1,2,4: energy error %.3e %.3e %.3e, order %.3f %.3f\n", name, ee[0], ee[1], ee[2],
                 pe[0], pe[1]);
-    std::printf("leg3 RK4   dt = 1e-2/1,2,4: energy error %.3e %.3e %.3e, order %.3f %.3f\n", er[0], er[1], er[2],
+    std::printf("%s RK4   dt = 1e-2/1,2,4: energy error %.3e %.3e %.3e, order %.3f %.3f\n", name, er[0], er[1], er[2],
                 pr[0], pr[1]);
     for (double p : pe) CHECK(p == Approx(1.0).margin(0.1));
     for (double p : pr) CHECK(p == Approx(4.0).margin(0.3));
+  };
+  SECTION("leg3") {
+    // Over 0.2 s (at 0.5 s and these steps the error is not yet asymptotic).
+    check_orders("leg3", leg3{}, Vector<leg3>(0.3, 0.4, -0.8), Vector<leg3>(1.5, -2.0, 3.0), 0.2);
   }
   SECTION("tripod15") {
     Rng rng(16);
-    Vector<tripod15> q0 = random_standing_tripod15(rng);
-    Vector<tripod15> qd0 = rng.vec<tripod15>(-1.0, 1.0);
-    std::array<double, 3> ee{}, er{};
-    const auto pe = orders(tripod15{}, q0, qd0, 0.3, Integrator::euler, 1e-3, ee);
-    const auto pr = orders(tripod15{}, q0, qd0, 0.3, Integrator::rk4, 1e-2, er);
-    std::printf("tripod15 Euler dt = 1e-3/1,2,4: energy error %.3e %.3e %.3e, order %.3f %.3f\n", ee[0], ee[1], ee[2],
-                pe[0], pe[1]);
-    std::printf("tripod15 RK4   dt = 1e-2/1,2,4: energy error %.3e %.3e %.3e, order %.3f %.3f\n", er[0], er[1], er[2],
-                pr[0], pr[1]);
-    for (double p : pe) CHECK(p == Approx(1.0).margin(0.1));
-    for (double p : pr) CHECK(p == Approx(4.0).margin(0.3));
+    const Vector<tripod15> q0 = random_standing_tripod15(rng);
+    const Vector<tripod15> qd0 = rng.vec<tripod15>(-1.0, 1.0);
+    check_orders("tripod15", tripod15{}, q0, qd0, 0.3);
   }
 }

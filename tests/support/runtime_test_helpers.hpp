@@ -18,12 +18,24 @@ namespace tripodyn::testing {
 template <class M>
 struct StateSampler;
 
-template <>
-struct StateSampler<telescopic_tripod12> {
-  using M = telescopic_tripod12;
+/// What every sampler shares: the generator, uniform numbers, and rates
+/// uniform in [-1, 1]. A sampler adds q() (where M's singularities are).
+template <class M>
+struct UniformSampler {
   std::mt19937 rng;
-  explicit StateSampler(unsigned seed = 1) : rng(seed) {}
+  explicit UniformSampler(unsigned seed) : rng(seed) {}
   double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
+  Vector<M> qd() {
+    Vector<M> v;
+    for (int i = 0; i < M::nq; ++i) v(i) = uniform(-1.0, 1.0);
+    return v;
+  }
+};
+
+template <>
+struct StateSampler<telescopic_tripod12> : UniformSampler<telescopic_tripod12> {
+  using M = telescopic_tripod12;
+  explicit StateSampler(unsigned seed = 1) : UniformSampler(seed) {}
   Vector<M> q() {
     Vector<M> x;
     x(0) = uniform(-0.2, 0.2);
@@ -36,31 +48,25 @@ struct StateSampler<telescopic_tripod12> {
     }
     return x;
   }
-  Vector<M> qd() {
-    Vector<M> v;
-    for (int i = 0; i < M::nq; ++i) v(i) = uniform(-1.0, 1.0);
-    return v;
+};
+
+template <>
+struct StateSampler<closed_form_pendulum2> : UniformSampler<closed_form_pendulum2> {
+  using M = closed_form_pendulum2;
+  explicit StateSampler(unsigned seed = 1) : UniformSampler(seed) {}
+  Vector<M> q() {  // the rod length d away from 0, where D is singular
+    Vector<M> x;
+    x(0) = uniform(0.5, 1.5);
+    x(1) = uniform(-1.0, 1.0);
+    return x;
   }
 };
 
 template <>
-struct StateSampler<closed_form_pendulum2> {
-  using M = closed_form_pendulum2;
-  std::mt19937 rng;
-  explicit StateSampler(unsigned seed = 1) : rng(seed) {}
-  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-  Vector<M> q() { return Vector<M>(uniform(0.5, 1.5), uniform(-1.0, 1.0)); }
-  Vector<M> qd() { return Vector<M>(uniform(-1.0, 1.0), uniform(-1.0, 1.0)); }
-};
-
-template <>
-struct StateSampler<point_mass3> {
+struct StateSampler<point_mass3> : UniformSampler<point_mass3> {
   using M = point_mass3;
-  std::mt19937 rng;
-  explicit StateSampler(unsigned seed = 1) : rng(seed) {}
-  double uniform(double a, double b) { return std::uniform_real_distribution<double>(a, b)(rng); }
-  Vector<M> q() { return Vector<M>(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)); }
-  Vector<M> qd() { return Vector<M>(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)); }
+  explicit StateSampler(unsigned seed = 1) : UniformSampler(seed) {}
+  Vector<M> q() { return qd(); }  // no singularity: any q in [-1, 1]^3
 };
 
 template <class M>

@@ -4,27 +4,18 @@
 
 #include <fmt/format.h>
 
-#include "figures/figure_registry.hpp"
-#include "pendulum2.hpp"
-#include "push_report.hpp"
+#include "figures/thesis_push.hpp"
 
 namespace tripodyn::cli::figures {
 
 namespace {
 
 FigureOutput make(const FigureContext& ctx) {
-  using M = tripodyn::models::pendulum2;
-  PushRequest req;
-  req.frozen = {0.9};
-  req.s0 = M_PI / 4;
+  PushRequest req = thesis_push_request(ctx, "fig_4_09_push");
   req.critical = true;
-  req.out_dir = ctx.out_dir;
-  req.prefix = "fig_4_09_push";
   req.plot_phase = false;
-  const auto r = run_push<M>(M::Params{}, M::passive_coordinates[0], req);
-  FigureOutput o;
-  o.files = r["files"].get<std::vector<std::string>>();
-  o.numbers = r;
+  FigureOutput o = run_thesis_push(req);
+  const auto& r = o.numbers;
   std::string crosses;
   for (const auto& f : r["forces"])
     crosses += fmt::format(" {:g} N: {}/{};", f["f"].get<double>(), f["euler_crosses"].get<bool>() ? "over" : "back",

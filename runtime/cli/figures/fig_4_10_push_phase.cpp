@@ -4,27 +4,17 @@
 
 #include <fmt/format.h>
 
-#include "figures/figure_registry.hpp"
-#include "pendulum2.hpp"
-#include "push_report.hpp"
+#include "figures/thesis_push.hpp"
 
 namespace tripodyn::cli::figures {
 
 namespace {
 
 FigureOutput make(const FigureContext& ctx) {
-  using M = tripodyn::models::pendulum2;
-  PushRequest req;
-  req.frozen = {0.9};
-  req.s0 = M_PI / 4;
-  req.out_dir = ctx.out_dir;
-  req.prefix = "fig_4_10_push";
+  PushRequest req = thesis_push_request(ctx, "fig_4_10_push");
   req.plot_angle = false;
-  const auto r = run_push<M>(M::Params{}, M::passive_coordinates[0], req);
-  FigureOutput o;
-  o.files = r["files"].get<std::vector<std::string>>();
-  o.numbers = r;
-  const auto& e = r["forces"][2]["euler_error"];  // f = 8.9 N
+  FigureOutput o = run_thesis_push(req);
+  const auto& e = o.numbers["forces"][2]["euler_error"];  // f = 8.9 N
   o.summary = fmt::format("f = 8.9 N: Euler error at 0.5 s {:.3g} (eq. 2.24 bound {:.3g}), at 5 s {:.3g} (bound {:.3g})",
                           e[0]["measured_state"].get<double>(), e[0]["bound_eq_2_24"].get<double>(),
                           e[1]["measured_state"].get<double>(), e[1]["bound_eq_2_24"].get<double>());
