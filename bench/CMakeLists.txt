@@ -27,4 +27,4 @@ tripodyn_add_model(tripodyn_bench_model_monopod9 MODEL ${CMAKE_CURRENT_SOURCE_DI
 add_executable(tripodyn_bench_lanes bench_lanes.cpp ${lane_variants})
 target_include_directories(tripodyn_bench_lanes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/lane_variants)
 target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3 tripodyn_model_tripod15
-  tripodyn_model_tripod12 tripodyn_bench_model_monopod9)
+  tripodyn_model_tripod12 tripodyn_bench_model_monopod9 tripodyn_runtime)

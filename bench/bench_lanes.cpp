@@ -21,6 +21,7 @@
 
 #include "lanes_leg3.hpp"
 #include "lanes_tripod12.hpp"
+#include "bench_loop.hpp"
 #include "lanes_tripod15.hpp"
 #include "monopod9.hpp"
 #include "tripod15.hpp"
@@ -101,59 +102,32 @@ void states_per_call(benchmark::State& st) {
       benchmark::Counter(static_cast<double>(st.iterations()) * states, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-/// The emitted (dispatched) functions of a model, one state a call.
+/// The emitted (dispatched) functions of a model, one state a call, on
+/// bench_workspace.hpp's workspace.
 template <class M>
-struct alignas(64) EmittedWorkspace {
-  alignas(64) double q[M::nq], qd[M::nq], qdd[M::nq];
-  alignas(64) double a[M::nq * M::nq], b[M::nq * M::nq];
-  alignas(64) typename M::Trig t;
-  typename M::Constants k = M::constants(typename M::Params{});
-};
-template <class M>
-EmittedWorkspace<M>& emitted_workspace() {
-  static EmittedWorkspace<M>* w = [] {
-    static EmittedWorkspace<M> block;
-    for (int i = 0; i < M::nq; ++i) {
-      block.q[i] = 0.1 * i - 0.4;
-      block.qd[i] = 0.3 - 0.05 * i;
-      block.qdd[i] = 0.2;
-    }
-    M::trig(block.q, block.t);
-    return &block;
-  }();
-  return *w;
+void emitted_derivatives(tripodyn::bench::Workspace<M>& w) {
+  M::inverse_dynamics_derivatives(w.trig, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out, w.out + M::nq * M::nq);
 }
 template <class M>
-void emitted_derivatives(EmittedWorkspace<M>& w) {
-  M::inverse_dynamics_derivatives(w.t, w.q, w.qd, w.qdd, w.k, w.a, w.b);
+void emitted_inverse_dynamics(tripodyn::bench::Workspace<M>& w) {
+  M::inverse_dynamics(w.trig, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out);
 }
 template <class M>
-void emitted_inverse_dynamics(EmittedWorkspace<M>& w) {
-  M::inverse_dynamics(w.t, w.q, w.qd, w.qdd, w.k, w.a);
+void emitted_mass_matrix(tripodyn::bench::Workspace<M>& w) {
+  M::mass_matrix(w.trig, w.q.data(), w.params, w.out);
 }
 template <class M>
-void emitted_mass_matrix(EmittedWorkspace<M>& w) {
-  M::mass_matrix(w.t, w.q, w.k, w.a);
-}
-template <class M>
-void emitted_nonlinear_effects(EmittedWorkspace<M>& w) {
-  M::nonlinear_effects(w.t, w.q, w.qd, w.k, w.a);
-}
-template <class M, void (*Call)(EmittedWorkspace<M>&)>
-void emitted(benchmark::State& st) {
-  auto& w = emitted_workspace<M>();
-  for (auto _ : st) {
-    Call(w);
-    benchmark::DoNotOptimize(&w);
-    benchmark::ClobberMemory();
-  }
+void emitted_nonlinear_effects(tripodyn::bench::Workspace<M>& w) {
+  M::nonlinear_effects(w.trig, w.q.data(), w.qd.data(), w.params, w.out);
 }
 
 }  // namespace
 
 #define TRIPODYN_ONE_LEG_BENCHMARKS(F)                                                                             \
-  BENCHMARK(emitted<tripodyn::models::tripod15, emitted_##F<tripodyn::models::tripod15>>)->Name("tripod15/" #F); \
-  BENCHMARK(emitted<tripodyn::models::monopod9, emitted_##F<tripodyn::models::monopod9>>)->Name("monopod9/" #F);
+  BENCHMARK(tripodyn::bench::timed_steps<tripodyn::models::tripod15, emitted_##F<tripodyn::models::tripod15>>)      \
+      ->Name("tripod15/" #F);                                                                                    \
+  BENCHMARK(tripodyn::bench::timed_steps<tripodyn::models::monopod9, emitted_##F<tripodyn::models::monopod9>>)      \
+      ->Name("monopod9/" #F);
 TRIPODYN_ONE_LEG_BENCHMARKS(derivatives)
 TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics)
 TRIPODYN_ONE_LEG_BENCHMARKS(mass_matrix)

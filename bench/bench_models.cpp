@@ -5,6 +5,7 @@
 
 #include <benchmark/benchmark.h>
 
+#include "bench_loop.hpp"
 #include "bench_workspace.hpp"
 #include "kdl_peer.hpp"
 #include "leg3.hpp"
@@ -41,17 +42,8 @@ void emitted(benchmark::State& st) {
     benchmark::ClobberMemory();
   }
 }
-// The runtime's algorithms (bench_workspace.hpp), one loop for all: each
-// leaves its results in the workspace, which ClobberMemory makes observable.
-template <class M, void (*Step)(Workspace<M>&)>
-void runtime(benchmark::State& st) {
-  auto& w = workspace<M>();
-  for (auto _ : st) {
-    Step(w);
-    benchmark::DoNotOptimize(&w);
-    benchmark::ClobberMemory();
-  }
-}
+// The runtime's algorithms (bench_workspace.hpp), one loop for all (bench_loop.hpp).
+using bench::timed_steps;
 template <class M>
 void contact_jacobians(benchmark::State& st) {
   auto& w = workspace<M>();
@@ -151,12 +143,12 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 4, "inverse_dynamics")                                             \
   TRIPODYN_BENCH_EMITTED(M, label, 5, "inverse_dynamics_derivatives")                                 \
   TRIPODYN_BENCH_EMITTED(M, label, 6, "gravity_derivative")                                           \
-  BENCHMARK(runtime<models::M, bench::runtime_linearized_forward_dynamics<models::M>>)                \
+  BENCHMARK(timed_steps<models::M, bench::runtime_linearized_forward_dynamics<models::M>>)                \
       ->Name(label "/linearized_forward_dynamics+trig/emitted");                                      \
-  BENCHMARK(runtime<models::M, bench::runtime_forward_dynamics<models::M>>)                           \
+  BENCHMARK(timed_steps<models::M, bench::runtime_forward_dynamics<models::M>>)                           \
       ->Name(label "/forward_dynamics+trig/emitted");                                                 \
-  BENCHMARK(runtime<models::M, bench::runtime_factorization<models::M>>)->Name(label "/ltdl_factorization/emitted"); \
-  BENCHMARK(runtime<models::M, bench::runtime_solve<models::M>>)->Name(label "/ltdl_solve/emitted");   \
+  BENCHMARK(timed_steps<models::M, bench::runtime_factorization<models::M>>)->Name(label "/ltdl_factorization/emitted"); \
+  BENCHMARK(timed_steps<models::M, bench::runtime_solve<models::M>>)->Name(label "/ltdl_solve/emitted");   \
   BENCHMARK(contact_jacobians<models::M>)->Name(label "/contact_jacobians+trig/emitted");              \
   BENCHMARK(impact_map<models::M>)->Name(label "/impact_map_all_feet+trig/emitted");                   \
   BENCHMARK(kdl_mass_matrix<models::M, Peer>)->Name(label "/mass_matrix+trig/kdl");                    \
