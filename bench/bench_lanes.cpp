@@ -4,7 +4,7 @@
 // run on double and on a GCC vector of four doubles, both compiled for AVX2.
 //
 // Why: the evidence for emitting a tripod's legs as the lanes of one vector
-// (docs/performance.md, "Legs as lanes"). If four lanes cost about what one
+// (docs/legs-as-lanes.md). If four lanes cost about what one
 // double costs, code that computes the three legs once, in lanes, does the
 // legs' work for the price of one leg. Not an API: the generated code has no
 // batched functions.
@@ -18,10 +18,11 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 
+#include "bench_loop.hpp"
 #include "lanes_leg3.hpp"
 #include "lanes_tripod12.hpp"
-#include "bench_loop.hpp"
 #include "lanes_tripod15.hpp"
 #include "monopod9.hpp"
 #include "tripod15.hpp"
@@ -69,7 +70,9 @@ LaneWorkspace<C, T>& lane_workspace() {
 }
 
 // One function per body and type, compiled for AVX2 with the template body
-// inlined into it (flatten), so that the vector type is one register.
+// inlined into it (flatten): without it the body is a function of its own,
+// compiled for the baseline, where the vector type is two SSE2 registers
+// (tripod15's inverse dynamics on four lanes then took 443 ns, not 140).
 template <class C, class T>
 [[gnu::target("avx2"), gnu::flatten, gnu::noinline]] void inverse_dynamics(LaneWorkspace<C, T>& w) {
   C::template inverse_dynamics<T>(w.t, w.q.data(), w.qd.data(), w.qdd.data(), w.k, w.tau.data());
@@ -84,7 +87,8 @@ template <class C, class T>
                                               w.b.data());
 }
 
-/// States a second in the counter "states", so that the two rows compare directly.
+/// The call's time, and per state in the counter ns_per_state, so that the
+/// one-state and four-lane rows compare directly.
 template <class C, class T, void (*Call)(LaneWorkspace<C, T>&)>
 void states_per_call(benchmark::State& st) {
   if (!__builtin_cpu_supports("avx2")) {

@@ -8,10 +8,11 @@
 # a GCC vector of doubles for bench/bench_lanes.cpp (several states in the
 # lanes of one call). The generated code itself stays plain double; the
 # copies live in the build tree only (tripodyn_number_type_variant in
-# cmake/TripodynModel.cmake).
+# cmake/TripodynNumberTypeVariant.cmake).
 #
-# LANE_STORES: an output given a double constant (`D[1] = 0.0;`) is written
-# `T{} + (0.0)`, since a GCC vector is not assigned from a double.
+# LANE_STORES: an output given a double (a number or a parameter-only term:
+# `D[1] = 0.0;`, `D[8] = k.c9;`) is written `T{} + (0.0)`, since a GCC vector
+# is not assigned from a double.
 if(NOT DEFINED NAMESPACE)
   set(NAMESPACE complex_step)
 endif()

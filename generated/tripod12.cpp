@@ -48,8 +48,13 @@ namespace {
 // Contracting a * b + c into one fused multiply-add would round differently
 // from the polynomials tested (and differently on every ISA that has FMA):
 // the kernel is compiled without contraction wherever it is compiled.
+// g++ also schedules it before register allocation (off by default on
+// x86-64), which interleaves the independent vectors' chains of dependent
+// operations instead of running them one after the other: on AVX2 (Zen 3),
+// 12 angles 50 -> 35 - 40 ns, 15 angles 63 -> 44 - 50; the same operations,
+// so the same bits.
 #if defined(__GNUC__) && !defined(__clang__)
-#define TRIPODYN_SINCOS_EXACT __attribute__((optimize("fp-contract=off")))
+#define TRIPODYN_SINCOS_EXACT __attribute__((optimize("fp-contract=off", "schedule-insns", "sched-pressure")))
 #else
 #define TRIPODYN_SINCOS_EXACT
 #endif
