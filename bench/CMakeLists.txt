@@ -16,7 +16,7 @@ target_link_libraries(tripodyn_bench_analysis PRIVATE benchmark::benchmark tripo
 target_include_directories(tripodyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
 
 # Several states in the lanes of one call against one a call (bench_lanes.cpp):
-# the evidence for emitting a tripod's legs as lanes (docs/performance.md).
+# the evidence for emitting a tripod's legs as lanes (docs/legs-as-lanes.md).
 set(lane_variants "")
 foreach(model leg3 tripod15 tripod12)
   tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes

@@ -95,44 +95,22 @@ void states_per_call(benchmark::State& st) {
     st.SkipWithError("needs AVX2");
     return;
   }
-  auto& w = lane_workspace<C, T>();
   constexpr int states = std::is_same_v<T, double> ? 1 : kLanes;
-  for (auto _ : st) {
-    Call(w);
-    benchmark::DoNotOptimize(&w);
-    benchmark::ClobberMemory();
-  }
+  tripodyn::bench::time_calls<Call>(st, lane_workspace<C, T>());
   st.counters["ns_per_state"] =
       benchmark::Counter(static_cast<double>(st.iterations()) * states, benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-/// The emitted (dispatched) functions of a model, one state a call, on
-/// bench_workspace.hpp's workspace.
-template <class M>
-void emitted_derivatives(tripodyn::bench::Workspace<M>& w) {
-  M::inverse_dynamics_derivatives(w.trig, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out, w.out + M::nq * M::nq);
-}
-template <class M>
-void emitted_inverse_dynamics(tripodyn::bench::Workspace<M>& w) {
-  M::inverse_dynamics(w.trig, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out);
-}
-template <class M>
-void emitted_mass_matrix(tripodyn::bench::Workspace<M>& w) {
-  M::mass_matrix(w.trig, w.q.data(), w.params, w.out);
-}
-template <class M>
-void emitted_nonlinear_effects(tripodyn::bench::Workspace<M>& w) {
-  M::nonlinear_effects(w.trig, w.q.data(), w.qd.data(), w.params, w.out);
-}
-
 }  // namespace
 
-#define TRIPODYN_ONE_LEG_BENCHMARKS(F)                                                                             \
-  BENCHMARK(tripodyn::bench::timed_steps<tripodyn::models::tripod15, emitted_##F<tripodyn::models::tripod15>>)      \
-      ->Name("tripod15/" #F);                                                                                    \
-  BENCHMARK(tripodyn::bench::timed_steps<tripodyn::models::monopod9, emitted_##F<tripodyn::models::monopod9>>)      \
-      ->Name("monopod9/" #F);
-TRIPODYN_ONE_LEG_BENCHMARKS(derivatives)
+// The emitted (dispatched) functions, one state a call, with trig precomputed.
+#define TRIPODYN_ONE_LEG_BENCHMARK(M, F)                                                                  \
+  BENCHMARK(tripodyn::bench::timed_steps<                                                               \
+                tripodyn::models::M, tripodyn::bench::with_precomputed_trig<                            \
+                                         tripodyn::models::M, tripodyn::bench::Emitted<tripodyn::models::M>::F>>) \
+      ->Name(#M "/" #F);
+#define TRIPODYN_ONE_LEG_BENCHMARKS(F) TRIPODYN_ONE_LEG_BENCHMARK(tripod15, F) TRIPODYN_ONE_LEG_BENCHMARK(monopod9, F)
+TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics_derivatives)
 TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics)
 TRIPODYN_ONE_LEG_BENCHMARKS(mass_matrix)
 TRIPODYN_ONE_LEG_BENCHMARKS(nonlinear_effects)
