@@ -18,13 +18,23 @@ target_include_directories(tripodyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/generato
 # Several states in the lanes of one call against one a call (bench_lanes.cpp):
 # the evidence for emitting a tripod's legs as lanes (docs/legs-as-lanes.md).
 set(lane_variants "")
+# (tripod15's derivatives are emitted with its legs in lanes already: no copy of them)
 foreach(model leg3 tripod15 tripod12)
+  set(functions mass_matrix inverse_dynamics inverse_dynamics_derivatives)
+  if(model STREQUAL "tripod15")
+    list(REMOVE_ITEM functions inverse_dynamics_derivatives)
+  endif()
   tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes
-    NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix inverse_dynamics inverse_dynamics_derivatives)
+    NAMESPACE lanes_variant LANE_STORES FUNCTIONS ${functions})
 endforeach()
 # tripod15 with legs B and C taken out, generated into the build tree only
 tripodyn_add_model(tripodyn_bench_model_monopod9 MODEL ${CMAKE_CURRENT_SOURCE_DIR}/monopod9.yaml NAME monopod9)
+# tripod15 with its legs leg by leg in plain double (tripodyn-gen --no-lanes), to time beside the lanes
+file(READ ${PROJECT_SOURCE_DIR}/models/tripod15.yaml tripod15_text)
+string(REPLACE "\nmodel: tripod15\n" "\nmodel: tripod15_plain\n" tripod15_plain_text "${tripod15_text}")
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/tripod15_plain.yaml CONTENT "${tripod15_plain_text}" @ONLY)
+tripodyn_add_model(tripodyn_bench_model_tripod15_plain MODEL ${CMAKE_CURRENT_BINARY_DIR}/tripod15_plain.yaml NO_LANES)
 add_executable(tripodyn_bench_lanes bench_lanes.cpp ${lane_variants})
 target_include_directories(tripodyn_bench_lanes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/lane_variants)
 target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3 tripodyn_model_tripod15
-  tripodyn_model_tripod12 tripodyn_bench_model_monopod9 tripodyn_runtime)
+  tripodyn_model_tripod12 tripodyn_bench_model_monopod9 tripodyn_bench_model_tripod15_plain tripodyn_runtime)

@@ -9,9 +9,10 @@
 // legs' work for the price of one leg. Not an API: the generated code has no
 // batched functions.
 //
-// Beside it, tripod15's emitted functions against those of monopod9
-// (bench/monopod9.yaml: tripod15 with legs B and C taken out), which is about
-// what tripod15 would cost with its legs computed once.
+// Beside it, tripod15's emitted functions three ways: as generated (∂τ/∂q,
+// ∂τ/∂q̇ with the legs in lanes), tripod15_plain (tripodyn-gen --no-lanes:
+// every leg in plain double) and monopod9 (bench/monopod9.yaml: tripod15 with
+// legs B and C taken out), the cost of the base and one leg.
 
 #include <benchmark/benchmark.h>
 
@@ -26,6 +27,7 @@
 #include "lanes_tripod15.hpp"
 #include "monopod9.hpp"
 #include "tripod15.hpp"
+#include "tripod15_plain.hpp"
 
 namespace {
 
@@ -109,7 +111,8 @@ void states_per_call(benchmark::State& st) {
                 tripodyn::models::M, tripodyn::bench::with_precomputed_trig<                            \
                                          tripodyn::models::M, tripodyn::bench::Emitted<tripodyn::models::M>::F>>) \
       ->Name(#M "/" #F);
-#define TRIPODYN_ONE_LEG_BENCHMARKS(F) TRIPODYN_ONE_LEG_BENCHMARK(tripod15, F) TRIPODYN_ONE_LEG_BENCHMARK(monopod9, F)
+#define TRIPODYN_ONE_LEG_BENCHMARKS(F) \
+  TRIPODYN_ONE_LEG_BENCHMARK(tripod15, F) TRIPODYN_ONE_LEG_BENCHMARK(tripod15_plain, F) TRIPODYN_ONE_LEG_BENCHMARK(monopod9, F)
 TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics_derivatives)
 TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics)
 TRIPODYN_ONE_LEG_BENCHMARKS(mass_matrix)
@@ -126,7 +129,6 @@ TRIPODYN_LANE_BENCHMARKS(leg3, mass_matrix)
 TRIPODYN_LANE_BENCHMARKS(leg3, derivatives)
 TRIPODYN_LANE_BENCHMARKS(tripod15, inverse_dynamics)
 TRIPODYN_LANE_BENCHMARKS(tripod15, mass_matrix)
-TRIPODYN_LANE_BENCHMARKS(tripod15, derivatives)
 TRIPODYN_LANE_BENCHMARKS(tripod12, inverse_dynamics)
 TRIPODYN_LANE_BENCHMARKS(tripod12, mass_matrix)
 TRIPODYN_LANE_BENCHMARKS(tripod12, derivatives)

@@ -1,5 +1,5 @@
 # tripodyn_add_model(<target> MODEL <file.yaml> [NAME <model>] [OUTPUT_DIR <dir>]
-#                    [SET <param>=<value>...])
+#                    [SET <param>=<value>...] [NO_LANES])
 #
 # Generates the dynamics of a model file with tripodyn-gen (the imported
 # target tripodyn::tripodyn-gen of find_package(tripodyn), or the one this
@@ -17,8 +17,10 @@
 #               that a change of physics shows up in `git diff`.
 #   SET         parameter values used instead of the file's (tripodyn-gen --set);
 #               the generated header records them.
+#   NO_LANES    repeated legs emitted leg by leg in plain double, not in the
+#               lanes of one vector (tripodyn-gen --no-lanes; docs/legs-as-lanes.md).
 function(tripodyn_add_model target)
-  cmake_parse_arguments(ARG "" "MODEL;NAME;OUTPUT_DIR" "SET" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LANES" "MODEL;NAME;OUTPUT_DIR" "SET" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "tripodyn_add_model(${target}): unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -41,6 +43,9 @@ function(tripodyn_add_model target)
     endif()
     list(APPEND set_args --set "${assignment}")
   endforeach()
+  if(ARG_NO_LANES)
+    list(APPEND set_args --no-lanes)
+  endif()
 
   # The generator: a file on disk (installed), or a target of this build.
   get_target_property(generator_imported tripodyn::tripodyn-gen IMPORTED)

@@ -51,7 +51,7 @@
 //   gravity                                 126    234     0        0     0
 //   nonlinear_effects                       393    562     0        0     0
 //   inverse_dynamics                        414    575     0        0     0
-//   inverse_dynamics_derivatives           3826   5707     0        0     0
+//   inverse_dynamics_derivatives           1517   2155     0        0     0
 //   gravity_derivative                      566   1031     0        0     0
 //   kinetic_energy                          163    261     0        0     0
 //   potential_energy                         46     76     0        0     0
@@ -199,7 +199,7 @@ struct tripod15 {
       {"gravity", 126, 234, 0, 0, 0},
       {"nonlinear_effects", 393, 562, 0, 0, 0},
       {"inverse_dynamics", 414, 575, 0, 0, 0},
-      {"inverse_dynamics_derivatives", 3826, 5707, 0, 0, 0},
+      {"inverse_dynamics_derivatives", 1517, 2155, 0, 0, 0},
       {"gravity_derivative", 566, 1031, 0, 0, 0},
       {"kinetic_energy", 163, 261, 0, 0, 0},
       {"potential_energy", 46, 76, 0, 0, 0},

@@ -16,6 +16,7 @@ add_library(tripodyn_gen_lib STATIC
   src/section_readers.cpp
   src/model_checks.cpp
   src/symbolic_tree.cpp
+  src/leg_lanes.cpp
   src/program.cpp
   src/forward_motion.cpp
   src/inverse_dynamics.cpp
@@ -26,6 +27,7 @@ add_library(tripodyn_gen_lib STATIC
   src/contact_terms.cpp
   src/derive.cpp
   src/expression_graph.cpp
+  src/lane_plan.cpp
   src/register_schedule.cpp
   src/emit_cpp.cpp
   src/emit_header.cpp

@@ -36,7 +36,7 @@ std::vector<std::pair<std::string, ex>> matrix_outputs(const std::string& name, 
 }
 }  // namespace
 
-DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
+DerivedModel derive(const ModelSpec& spec, const Progress& progress, const DeriveOptions& options) {
   DerivedModel m;
   m.spec = spec;
   auto clock = std::chrono::steady_clock::now();
@@ -76,7 +76,19 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
   }
   InverseDynamicsDerivatives dtau;
   std::vector<ex> dg;
-  if (spec.wants("inverse_dynamics_derivatives")) dtau = inverse_dynamics_derivatives(m.tree, prog, tau);
+  if (spec.wants("inverse_dynamics_derivatives")) {
+    // Repeated legs: derived again with symbolic mounts, so that the emitter
+    // computes the legs in the lanes of one vector (most of this function's work).
+    if (LegLanes legs = options.legs_in_lanes ? find_leg_lanes(m.tree) : LegLanes{}; !legs.empty()) {
+      auto& lanes = m.lanes.emplace();
+      lanes.tree = with_symbolic_mounts(m.tree, legs);
+      lanes.legs = std::move(legs);
+      const auto lane_tau = inverse_dynamics(lanes.tree, lanes.program, Terms{true, true, true});
+      dtau = inverse_dynamics_derivatives(lanes.tree, lanes.program, lane_tau);
+    } else {
+      dtau = inverse_dynamics_derivatives(m.tree, prog, tau);
+    }
+  }
   if (spec.wants("gravity_derivative")) dg = gravity_derivative(m.tree, prog, g);
   if (!dtau.dtau_dq.empty() || !dg.empty()) stage("derivatives of the dynamics (forward differentiation)");
   const ex K = spec.wants("kinetic_energy") ? kinetic_energy(m.tree, prog) : ex(0);
@@ -103,7 +115,7 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress) {
     add({"inverse_dynamics_derivatives",
          "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
          "recursive Newton-Euler)",
-         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
+         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs, m.lanes.has_value()});
   }
   add({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
        {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});

@@ -6,11 +6,13 @@
 // Internal to the generator (not installed).
 
 #include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "tripodyn/gen/derive.hpp"
 #include "tripodyn/gen/expression_graph.hpp"
+#include "tripodyn/gen/lane_plan.hpp"
 
 namespace tripodyn::gen::detail {
 
@@ -38,6 +40,11 @@ struct EmitPlan {
 
   ExpressionGraph graph;
   ConstantPool pool;
+  /// The functions with legs in lanes (DerivedModel::lanes): their own graph,
+  /// whose hoisted terms are named legs_*, and its packs.
+  std::optional<ExpressionGraph> lane_graph;
+  ConstantPool lane_pool{"legs_"};
+  LanePlan lane_plan;
   struct Function {
     const FunctionSpec* spec;
     ExpressionGraph::Emitted code;

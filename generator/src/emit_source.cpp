@@ -35,7 +35,11 @@ void write_function(std::ostringstream& out, const std::string& model, const Fun
                     const ExpressionGraph::Emitted& code) {
   std::vector<std::string> params;
   for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
-  out << "\n// " << f.doc << "\n// " << code.count.summary() << "\nTRIPODYN_EMITTED\n"
+  out << "\n// " << f.doc << "\n// " << code.count.summary();
+  if (code.vector_statements > 0)
+    out << "\n// The repeated legs are computed once, leg l in lane l of " << code.vector_statements
+        << " vector temporaries;\n// an operation on a vector counts once above.";
+  out << "\nTRIPODYN_EMITTED\n"
       << (f.returns_scalar ? "double " : "void ") << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n";
   for (const auto& line : code.lines) out << "  " << line << "\n";
   if (f.returns_scalar) out << "  return result;\n";
@@ -82,7 +86,11 @@ std::string emit_source(const EmitPlan& plan) {
   const std::string& name = plan.name;
   std::ostringstream src;
   src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <bit>\n#include <cmath>\n#include <cstdint>\n\n"
-      << kTargetClones << "\nnamespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n}  // namespace\n\n";
+      << kTargetClones << "\nnamespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n";
+  bool lanes = false;
+  for (const auto& f : plan.functions) lanes = lanes || f.code.vector_statements > 0;
+  if (lanes) src << lane_type_definition(plan.lane_plan) << "\n";
+  src << "}  // namespace\n\n";
   if (!plan.baked_constants.lines.empty()) {
     src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
            "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";

@@ -3,6 +3,7 @@
 
 #include "tripodyn/gen/expression_graph.hpp"
 
+#include "tripodyn/gen/lane_plan.hpp"
 #include "tripodyn/gen/register_schedule.hpp"
 
 #include <fmt/format.h>
@@ -76,6 +77,7 @@ int ExpressionGraph::compare(int a, int b) const {
   if (x.value != y.value) return x.value < y.value ? -1 : 1;
   if (x.text != y.text) return x.text < y.text ? -1 : 1;
   if (x.input != y.input) return x.input < y.input ? -1 : 1;
+  if (x.lane != y.lane) return x.lane < y.lane ? -1 : 1;
   if (x.args.size() != y.args.size()) return x.args.size() < y.args.size() ? -1 : 1;
   for (std::size_t i = 0; i < x.args.size(); ++i)
     if (int c = compare(x.args[i], y.args[i])) return c;
@@ -88,7 +90,7 @@ int ExpressionGraph::intern(Node n) {
   if (n.op == Op::Add || n.op == Op::Mul) std::sort(n.args.begin(), n.args.end(), [this](int a, int b) { return less(a, b); });
   std::uint64_t h = mix(static_cast<std::uint64_t>(n.op) + 1);
   if (n.op == Op::Constant || n.op == Op::Pow) h = mix(h ^ std::bit_cast<std::uint64_t>(n.value));
-  if (!n.text.empty()) h = mix(h ^ hash_text(n.text));
+  if (!n.text.empty()) h = mix(h ^ hash_text(n.role.empty() ? n.text : n.role));
   if (n.op == Op::Input) h = mix(h ^ static_cast<std::uint64_t>(n.input));
   n.deps = 0;
   if (n.op == Op::Input)
@@ -98,15 +100,26 @@ int ExpressionGraph::intern(Node n) {
     n.deps |= node(a).deps;
   }
   n.hash = h;
-  std::string key = fmt::format("{}|{}|{}|{}|", static_cast<int>(n.op), std::bit_cast<std::uint64_t>(n.value), n.text,
-                                static_cast<int>(n.input));
-  for (int a : n.args) key += std::to_string(a) + ",";
+  std::string key = key_of(n);
   auto it = interned_.find(key);
   if (it != interned_.end()) return it->second;
   nodes_.push_back(std::move(n));
   const int id = static_cast<int>(nodes_.size()) - 1;
   interned_.emplace(std::move(key), id);
   return id;
+}
+
+std::string ExpressionGraph::key_of(const Node& n) {
+  std::string key = fmt::format("{}|{}|{}|{}|{}|", static_cast<int>(n.op), std::bit_cast<std::uint64_t>(n.value), n.text,
+                                static_cast<int>(n.input), n.lane);
+  for (int a : n.args) key += std::to_string(a) + ",";
+  return key;
+}
+
+int ExpressionGraph::find(Node n) const {
+  if (n.op == Op::Add || n.op == Op::Mul) std::sort(n.args.begin(), n.args.end(), [this](int a, int b) { return less(a, b); });
+  const auto it = interned_.find(key_of(n));
+  return it == interned_.end() ? -1 : it->second;
 }
 
 int ExpressionGraph::constant(double v) {
@@ -299,6 +312,8 @@ int ExpressionGraph::add(const ex& e) {
       n.op = Op::Input;
       n.text = in->second.text;
       n.input = in->second.kind;
+      n.role = in->second.role;
+      n.lane = in->second.lane;
       id = intern(std::move(n));
     } else if (const ex* def = program_.definition_of(GiNaC::ex_to<GiNaC::symbol>(e))) {
       id = add(*def);
@@ -376,12 +391,29 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
   Emitted out;
   // per-call code: a parameter-only term is an atom, a name from the pool
   const auto hoisted = [&](int id) { return ctx.pool != nullptr && parameter_only(id); };
+  // Legs in lanes (lane_plan.hpp): a packed node that computes is a vector
+  // value; a packed input or constant is gathered into a vector where a
+  // vector reads it, and read as itself by a double.
+  const LanePlan* lp = ctx.lanes != nullptr && ctx.lanes->lanes > 0 && ctx.pool != nullptr ? ctx.lanes : nullptr;
+  const auto gathered = [&](int id) {
+    return lp != nullptr && lp->is_vector(id) && (parameter_only(id) || node(id).op == Op::Input);
+  };
+  const auto vector_value = [&](int id) { return lp != nullptr && lp->is_vector(id) && !gathered(id); };
+  // the node a reader walks to: a packed value's leg-0 node holds every lane
+  const auto canonical = [&](int id) {
+    if (lp == nullptr || parameter_only(id) || node(id).op == Op::Input) return id;
+    const int r = lp->pack_of(id);
+    return r >= 0 ? r : id;
+  };
   // 1. uses of every node reachable from the outputs (a squared base counts twice)
   std::unordered_map<int, int> uses;
+  std::set<int> extracted;  // vector values that a double or an output reads a lane of
   {
     std::vector<int> stack;
     for (const auto& o : outputs) {
-      if (uses[o.second]++ == 0) stack.push_back(o.second);
+      const int c = canonical(o.second);
+      if (vector_value(c)) extracted.insert(c);
+      if (uses[c]++ == 0) stack.push_back(c);
     }
     while (!stack.empty()) {
       const int id = stack.back();
@@ -389,8 +421,11 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       if (hoisted(id)) continue;
       const Node& n = node(id);
       const int weight = (n.op == Op::Pow && is_integer(n.value) && std::fabs(n.value) >= 2) ? 2 : 1;
-      for (int a : n.args)
-        if ((uses[a] += weight) == weight) stack.push_back(a);
+      for (int a : n.args) {
+        const int c = canonical(a);
+        if (!vector_value(id) && vector_value(c)) extracted.insert(c);
+        if ((uses[c] += weight) == weight) stack.push_back(c);
+      }
     }
   }
 
@@ -409,11 +444,14 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     std::string text;
     std::string group;  // labelled temporaries: their tree-node group
     int number = -1;    // numbered temporaries: their number in the walk
+    std::string decl;   // "const double "; empty for an output
   };
   std::vector<Statement> statements;
   std::vector<ScheduledStatement> dependencies;
   std::unordered_map<int, Rendered> done;
-  int temp_count = 0;
+  int temp_count = 0, vector_count = 0;
+  std::unordered_map<int, Rendered> gathers, lanes_read;  // vectors of packed inputs; one lane of a vector value
+  const std::string vector_decl = lp != nullptr ? "const " + lp->type + " " : "";
   std::set<std::string> temp_names;
   std::string group;  // of the last labelled temporary
   OperationCount& cnt = out.count;
@@ -423,6 +461,45 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     return fmt::format("({}{})", r.negative ? "-" : "", r.text);
   };
   auto signed_text = [](const Rendered& r) { return (r.negative ? "-" : "") + r.text; };
+
+  // A named vector statement: '\x02' and its number stand for the name until the renaming.
+  const auto vector_statement = [&](const std::string& text, std::vector<int> reads) {
+    Statement st;
+    st.number = vector_count++;
+    st.decl = vector_decl;
+    const std::string name = '\x02' + std::to_string(st.number);
+    st.text = name + " = " + text + ";";
+    statements.push_back(std::move(st));
+    dependencies.push_back({std::move(reads), true});
+    return Rendered{name, false, 3, {static_cast<int>(statements.size()) - 1}};
+  };
+  const auto gather = [&](int id) {
+    if (gathers.count(id)) return;
+    std::vector<std::string> lanes;
+    const auto& members = lp->members[static_cast<std::size_t>(id)];
+    for (int l = 0; l < lp->width; ++l) {
+      const int m = members[static_cast<std::size_t>(l < lp->lanes ? l : 0)];  // an unused lane repeats lane 0
+      lanes.push_back(parameter_only(m) ? ctx.pool->reference(*this, m) : node(m).text);
+    }
+    gathers.emplace(id, vector_statement("{" + fmt::format("{}", fmt::join(lanes, ", ")) + "}", {}));
+  };
+  // How the node being rendered (a vector value or a double) reads operand a.
+  const auto operand = [&](int a, bool as_vector) -> const Rendered& {
+    if (as_vector && gathered(a)) return gathers.at(a);
+    const int c = canonical(a);
+    if (!as_vector && vector_value(c)) {
+      auto it = lanes_read.find(a);
+      if (it == lanes_read.end()) {
+        const Rendered& v = done.at(c);
+        if (v.precedence != 3 || v.negative) throw std::logic_error("emit: a lane of an unnamed vector");
+        it = lanes_read.emplace(a, Rendered{fmt::format("{}[{}]", v.text, lp->lane[static_cast<std::size_t>(a)]), false, 3, v.reads}).first;
+      }
+      return it->second;
+    }
+    return done.at(c);
+  };
+  // a double reads one lane of a vector value: never through the Pow inside a product
+  const auto lane_of_vector = [&](int a, bool as_vector) { return !as_vector && vector_value(canonical(a)); };
 
   std::function<void(int)> visit = [&](int id) {
     if (done.count(id)) return;
@@ -437,10 +514,14 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       return;
     }
     const Node& n = node(id);
-    for (int a : n.args) visit(a);
+    const bool as_vector = vector_value(id);
+    for (int a : n.args) {
+      visit(canonical(a));
+      if (as_vector && gathered(a)) gather(a);
+    }
     Rendered r;
     for (int a : n.args) {
-      const auto& reads = done.at(a).reads;
+      const auto& reads = operand(a, as_vector).reads;
       r.reads.insert(r.reads.end(), reads.begin(), reads.end());
     }
     switch (n.op) {
@@ -449,9 +530,14 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         r.negative = n.value < 0;
         break;
       case Op::Input:
-        r.text = n.input == InputKind::State            ? n.text
-                 : n.input == InputKind::RuntimeParameter ? "p." + n.text
-                                                          : "baked::" + n.text;
+        if (n.input == InputKind::BakedLiteral) {
+          r.text = n.text[0] == '-' ? n.text.substr(1) : n.text;
+          r.negative = n.text[0] == '-';
+        } else {
+          r.text = n.input == InputKind::State            ? n.text
+                   : n.input == InputKind::RuntimeParameter ? "p." + n.text
+                                                            : "baked::" + n.text;
+        }
         break;
       case Op::Add: {
         cnt.adds += static_cast<long>(n.args.size()) - 1;
@@ -460,7 +546,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         bool first = true;
         for (int pass = 0; pass < 2; ++pass)
           for (int a : n.args) {
-            const Rendered& c = done.at(a);
+            const Rendered& c = operand(a, as_vector);
             if (c.negative != (pass == 1)) continue;
             const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
             if (first) {
@@ -476,7 +562,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           std::string mag;
           first = true;
           for (int a : n.args) {
-            const Rendered& c = done.at(a);
+            const Rendered& c = operand(a, as_vector);
             const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
             mag += (first ? "" : " + ") + t;
             first = false;
@@ -491,11 +577,11 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         std::vector<std::string> num, den;
         for (int a : n.args) {
           const Node& c = node(a);
-          const Rendered& cr = done.at(a);
+          const Rendered& cr = operand(a, as_vector);
           if (c.op == Op::Constant) {
             coef *= c.value;
-          } else if (c.op == Op::Pow && c.value < 0) {
-            const Rendered& base = done.at(c.args[0]);
+          } else if (c.op == Op::Pow && c.value < 0 && !lane_of_vector(a, as_vector)) {
+            const Rendered& base = operand(c.args[0], as_vector);
             const double p = -c.value;
             if (is_integer(p)) {
               for (int k = 0; k < static_cast<int>(p); ++k) den.push_back(atom_of(base));
@@ -529,7 +615,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
       }
       case Op::Pow: {
-        const Rendered& base = done.at(n.args[0]);
+        const Rendered& base = operand(n.args[0], as_vector);
         const double p = n.value;
         if (is_integer(p) && p > 0) {
           std::string s = atom_of(base);
@@ -559,7 +645,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
       }
       case Op::Call:
-        r.text = "std::" + n.text + "(" + signed_text(done.at(n.args[0])) + ")";
+        r.text = "std::" + n.text + "(" + signed_text(operand(n.args[0], as_vector)) + ")";
         if (n.text == "sin" || n.text == "cos") {
           cnt.trig += 1;
         } else {
@@ -568,8 +654,11 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
     }
     const bool composite = n.op != Op::Constant && n.op != Op::Input;
-    if (composite && (uses[id] >= 2 || r.text.size() > 110)) {
+    if (as_vector && composite && (uses[id] >= 2 || r.text.size() > 110 || extracted.count(id))) {
+      r = vector_statement(signed_text(r), std::move(r.reads));
+    } else if (composite && (uses[id] >= 2 || r.text.size() > 110)) {
       Statement st;
+      st.decl = ctx.temp_decl;
       std::string name;
       if (const Program::Label* l = label(id); l != nullptr && ctx.pool != nullptr) {
         name = l->name;
@@ -587,42 +676,46 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     }
     done.emplace(id, r);
   };
-  for (const auto& o : outputs) visit(o.second);
+  for (const auto& o : outputs) visit(canonical(o.second));
   for (std::size_t i = 0; i < outputs.size(); ++i) {
-    const Rendered& value = done.at(outputs[i].second);
+    const Rendered& value = operand(outputs[i].second, false);
     std::string line = outputs[i].first + " = " + signed_text(value) + ";";
     if (ctx.output_comments && i < ctx.output_comments->size() && !(*ctx.output_comments)[i].empty())
       line += "  // " + (*ctx.output_comments)[i];
-    statements.push_back({std::move(line), "", -1});
+    statements.push_back({std::move(line), "", -1, ""});
     dependencies.push_back({value.reads, false});
   }
 
   // 3. written in an order that keeps few values alive, the temporaries renamed
-  std::vector<std::string> final_names(static_cast<std::size_t>(temp_count));
-  int renamed = 0;
+  std::vector<std::string> final_names(static_cast<std::size_t>(temp_count)), vector_names(static_cast<std::size_t>(vector_count));
+  int renamed = 0, vectors_renamed = 0;
   const auto rename = [&](const std::string& text) {
     std::string result;
     for (std::size_t i = 0; i < text.size(); ++i) {
-      if (text[i] != '\x01') {
+      if (text[i] != '\x01' && text[i] != '\x02') {
         result += text[i];
         continue;
       }
       std::size_t end = i + 1;
       while (end < text.size() && text[end] >= '0' && text[end] <= '9') ++end;
-      result += final_names.at(std::stoul(text.substr(i + 1, end - i - 1)));
+      result += (text[i] == '\x01' ? final_names : vector_names).at(std::stoul(text.substr(i + 1, end - i - 1)));
       i = end - 1;
     }
     return result;
   };
+  out.vector_statements = vector_count;
   for (int k : register_pressure_order(dependencies)) {
     const Statement& st = statements[static_cast<std::size_t>(k)];
-    if (st.number >= 0) final_names[static_cast<std::size_t>(st.number)] = ctx.temp_prefix + std::to_string(renamed++);
+    if (st.number >= 0 && st.decl == vector_decl && lp != nullptr) {
+      vector_names[static_cast<std::size_t>(st.number)] = "v" + std::to_string(vectors_renamed++);
+    } else if (st.number >= 0) {
+      final_names[static_cast<std::size_t>(st.number)] = ctx.temp_prefix + std::to_string(renamed++);
+    }
     if (ctx.group_comments && !st.group.empty() && st.group != group) {
       group = st.group;
       if (auto c = ctx.group_comments->find(group); c != ctx.group_comments->end()) out.lines.push_back("// " + c->second);
     }
-    const bool is_output = dependencies[static_cast<std::size_t>(k)].defines_value == false;
-    out.lines.push_back((is_output ? "" : ctx.temp_decl) + rename(st.text));
+    out.lines.push_back(st.decl + rename(st.text));
   }
   return out;
 }
@@ -632,6 +725,7 @@ double ExpressionGraph::evaluate(int id, const std::map<std::string, double>& pa
   switch (n.op) {
     case Op::Constant: return n.value;
     case Op::Input: {
+      if (n.input == InputKind::BakedLiteral) return std::stod(n.text);
       auto it = parameters.find(n.text);
       if (n.input == InputKind::State || it == parameters.end()) throw std::logic_error("evaluate: not a parameter: " + n.text);
       return it->second;
@@ -661,14 +755,18 @@ std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
   const auto& n = g.node(id);
   const bool runtime = n.deps & ExpressionGraph::kRuntime;
   std::string spelling;
-  if (n.op == ExpressionGraph::Op::Input) {
+  if (n.op == ExpressionGraph::Op::Input && n.input == InputKind::BakedLiteral) {
+    spelling = n.text[0] == '-' ? "(" + n.text + ")" : n.text;
+  } else if (n.op == ExpressionGraph::Op::Input) {
     spelling = runtime ? "k." + n.text : "baked::" + n.text;
   } else {
     std::string name;
-    if (auto p = preferred_.find(id); p != preferred_.end() && !used_names_.count(p->second)) name = p->second;
-    if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(l->name)) name = l->name;
+    if (auto p = preferred_.find(id); p != preferred_.end() && !used_names_.count(prefix_ + p->second)) name = prefix_ + p->second;
+    if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(prefix_ + l->name))
+      name = prefix_ + l->name;
     auto& list = runtime ? runtime_ : baked_;
-    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n) name = fmt::format("c{}", n);
+    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n)
+      name = fmt::format("{}c{}", prefix_, n);
     used_names_.insert(name);
     list.push_back({id, name});
     spelling = runtime ? "k." + name : "k_" + name;

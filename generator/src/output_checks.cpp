@@ -27,6 +27,14 @@ std::string non_finite_output(const DerivedModel& model) {
       }
     }
     for (const auto& d : model.program.definitions()) values[d.name] = detail::numeric_value(d.value, values);
+    if (model.lanes) {  // the lanes' derivation: the same inputs, and the mounts' sines and cosines
+      const auto& legs = model.lanes->legs;
+      for (std::size_t l = 0; l < legs.mount_sin.size(); ++l) {
+        values[legs.mount_sin[l]] = legs.mount_sin_value[l];
+        values[legs.mount_cos[l]] = legs.mount_cos_value[l];
+      }
+      for (const auto& d : model.lanes->program.definitions()) values[d.name] = detail::numeric_value(d.value, values);
+    }
     std::string why;
     for (const auto& f : model.functions)
       for (const auto& [name, e] : f.outputs)

@@ -41,6 +41,9 @@ int main(int argc, char** argv) {
                                                          "exit 1 with a unified diff when they differ");
   out_opt->excludes(check_opt);
   app.add_flag("-q,--quiet", quiet, "no progress output");
+  bool no_lanes = false;
+  app.add_flag("--no-lanes", no_lanes,
+               "emit repeated legs leg by leg in plain double, not in the lanes of one vector (docs/legs-as-lanes.md)");
   app.add_option("--set", sets, "NAME=VALUE: use VALUE (an expression) for the parameter NAME instead of the file's value; "
                                 "repeatable; recorded in the generated header")
       ->allow_extra_args(false);
@@ -164,7 +167,7 @@ int main(int argc, char** argv) {
       auto progress = [&](const std::string& stage, double s) {
         if (!quiet) std::cerr << fmt::format("tripodyn-gen: {}: {:<48} {:7.3f} s\n", spec.name, stage, s);
       };
-      const DerivedModel model = derive(spec, progress);
+      const DerivedModel model = derive(spec, progress, DeriveOptions{.legs_in_lanes = !no_lanes});
       if (const std::string why = non_finite_output(model); !why.empty()) {
         std::cerr << models[i] << ": error: the dynamics of model '" << spec.name
                   << "' are not finite in double precision at the default parameters (the values are too large or too small): "

@@ -75,3 +75,8 @@ tripodyn_add_test(tripodyn_register_schedule_tests
   SOURCES test_register_schedule.cpp
   LIBS tripodyn_gen_lib)
 target_compile_options(tripodyn_register_schedule_tests PRIVATE -Wall -Wextra)
+
+# Repeated legs found in the tree, and tripod15's derivatives in lanes (leg_lanes.hpp)
+tripodyn_add_test(tripodyn_leg_lanes_tests
+  SOURCES test_leg_lanes.cpp
+  LIBS tripodyn_gen_lib)

@@ -18,10 +18,10 @@ namespace {
 template <class M>
 struct Symbolic {
   gen::DerivedModel model;
-  explicit Symbolic(const std::string& file) {
+  explicit Symbolic(const std::string& file, const gen::DeriveOptions& options = {}) {
     auto parsed = gen::parse_model_file(file);
     REQUIRE(parsed.model);
-    model = gen::derive(*parsed.model);
+    model = gen::derive(*parsed.model, {}, options);
   }
   GiNaC::exmap inputs(const Vec<M>& q, const Vec<M>& qd, const Vec<M>& qdd) const {
     GiNaC::exmap m;
@@ -38,11 +38,19 @@ struct Symbolic {
     }
     for (const auto& p : model.spec.parameters)
       m[p.symbol] = GiNaC::evalf(p.value);  // baked ones are symbols of the derivation too
+    if (model.lanes) {  // the lanes' derivation turns the legs' mounts by symbols
+      const auto& legs = model.lanes->legs;
+      for (std::size_t l = 0; l < legs.mount_sin.size(); ++l) {
+        m[legs.mount_sin[l]] = legs.mount_sin_value[l];
+        m[legs.mount_cos[l]] = legs.mount_cos_value[l];
+      }
+    }
     return m;
   }
   std::vector<double> evaluate(const std::string& function, const GiNaC::exmap& values) const {
     std::vector<double> out;
-    for (const auto& [target, e] : model.function(function).outputs) out.push_back(model.program.evaluate(e, values));
+    const auto& f = model.function(function);
+    for (const auto& [target, e] : f.outputs) out.push_back(model.program_of(f).evaluate(e, values));
     return out;
   }
 };
@@ -106,5 +114,29 @@ TEST_CASE("leg3: the fully expanded expression (the thesis' way) gives the same 
       tau[i] = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
     }
     REQUIRE(rel_err(Eval<M>(q).tau(qd, qdd), tau) < 1e-12);
+  }
+}
+
+TEST_CASE("tripod15: the derivatives, emitted with the legs in lanes, equal GiNaC evaluating both derivations",
+          "[ginac][tripod15][lanes]") {
+  // with lanes: the legs' mounts turned by symbols (generator/include/tripodyn/gen/leg_lanes.hpp);
+  // without: the derivation every other function comes from
+  using M = models::tripod15;
+  const Symbolic<M> lanes("models/tripod15.yaml"), plain("models/tripod15.yaml", gen::DeriveOptions{.legs_in_lanes = false});
+  REQUIRE(lanes.model.lanes);
+  REQUIRE(!plain.model.lanes);
+  States<M> s(31);
+  for (int trial = 0; trial < 2; ++trial) {
+    const Vec<M> q = s.q(), qd = s.qd(), qdd = s.qd();
+    const auto from_lanes = lanes.evaluate("inverse_dynamics_derivatives", lanes.inputs(q, qd, qdd));
+    const auto from_plain = plain.evaluate("inverse_dynamics_derivatives", plain.inputs(q, qd, qdd));
+    const Eval<M> e(q);
+    Mat<M> dq, dqd;
+    M::inverse_dynamics_derivatives(e.t, q.data(), qd.data(), qdd.data(), e.consts, dq.data(), dqd.data());
+    const auto n = static_cast<std::ptrdiff_t>(M::nq * M::nq);
+    const Eigen::Map<const Eigen::VectorXd> lanes_all(from_lanes.data(), 2 * n), plain_all(from_plain.data(), 2 * n);
+    REQUIRE(rel_err(lanes_all, plain_all) < 1e-12);
+    REQUIRE(rel_err(dq, Eigen::Map<const Mat<M>>(from_plain.data())) < 1e-12);
+    REQUIRE(rel_err(dqd, Eigen::Map<const Mat<M>>(from_plain.data() + n)) < 1e-12);
   }
 }

@@ -33,11 +33,20 @@ enum class InputKind : std::uint8_t {
   State,             ///< q, qd, qdd, sin/cos of q: changes every call
   RuntimeParameter,  ///< a field of Params: changes when the user sets it
   BakedParameter,    ///< a constexpr of the model: fixed at generation time
+  BakedLiteral,      ///< a number written as its text, never folded (a leg's mount sine, leg_lanes.hpp)
 };
 
 struct GraphInput {
+  GraphInput(std::string text_ = {}, InputKind kind_ = InputKind::State, std::string role_ = {}, int lane_ = -1)
+      : text(std::move(text_)), kind(kind_), role(std::move(role_)), lane(lane_) {}
   std::string text;  ///< State: its C++ spelling ("q[0]", "t.s[3]"); parameters: the name
   InputKind kind = InputKind::State;
+  /// Legs in lanes (leg_lanes.hpp): the input's lane (its leg) and its role in
+  /// the leg, the same for every lane ("q[0]" of the leg). The role, not the
+  /// text, enters the structural hash, so that the legs' expressions sort
+  /// their operands alike. lane -1: not a leg's input.
+  std::string role;
+  int lane = -1;
 };
 
 class ConstantPool;
@@ -55,6 +64,8 @@ class ExpressionGraph {
     std::vector<int> args;  ///< canonical order
     std::uint64_t hash = 0;
     std::uint8_t deps = 0;
+    std::string role;  ///< Input: see GraphInput
+    int lane = -1;     ///< Input: see GraphInput
   };
 
   ExpressionGraph(const Program& program, std::map<GiNaC::ex, GraphInput, GiNaC::ex_is_less> inputs);
@@ -69,6 +80,9 @@ class ExpressionGraph {
     const Node& n = node(id);
     return n.op != Op::Constant && !(n.deps & kState);
   }
+
+  /// The node with this operation and these operands (in any order), or -1.
+  int find(Node n) const;
 
   /// Value of a parameter-only node, given the parameters' values by name
   /// (the default of a Constants field).
@@ -86,6 +100,9 @@ class ExpressionGraph {
     const std::map<std::string, std::string>* group_comments = nullptr;
     /// A comment for each output ("D(7,7)"), parallel to the outputs; empty: none.
     const std::vector<std::string>* output_comments = nullptr;
+    /// Legs in lanes (lane_plan.hpp): the packed nodes are computed as vectors
+    /// of the lanes; null: every node is a double.
+    const struct LanePlan* lanes = nullptr;
   };
   /// The program label of a node (the first temporary that produced it), or nullptr.
   const Program::Label* label(int id) const {
@@ -97,7 +114,8 @@ class ExpressionGraph {
   /// that keeps few values alive (register_schedule.hpp).
   struct Emitted {
     std::vector<std::string> lines;
-    OperationCount count;
+    OperationCount count;  ///< an operation on a vector of lanes counts once
+    int vector_statements = 0;  ///< temporaries that hold lanes
   };
   Emitted emit(const std::vector<std::pair<std::string, int>>& outputs, const EmitContext& ctx) const;
 
@@ -110,6 +128,7 @@ class ExpressionGraph {
   std::unordered_map<int, std::pair<long, Program::Label>> labels_;  ///< node -> (definition index, label)
 
   int intern(Node n);
+  static std::string key_of(const Node& n);  ///< the hash-consing key (operands in canonical order)
   int constant(double v);
   std::pair<double, int> split(int id) const;
   struct Term {
@@ -130,6 +149,8 @@ class ExpressionGraph {
 /// on the structure of the model only, never on a parameter's value.
 class ConstantPool {
  public:
+  /// `prefix` starts every name it makes, so that two pools can share a file.
+  explicit ConstantPool(std::string prefix = "") : prefix_(std::move(prefix)) {}
   /// Optional readable names for nodes (a derived parameter's name).
   void name_node(int id, const std::string& name) { preferred_.emplace(id, name); }
   /// The spelling of parameter-only node `id` in per-call code.
@@ -143,6 +164,7 @@ class ConstantPool {
   const std::vector<Entry>& baked() const { return baked_; }      ///< constexpr in the source
 
  private:
+  std::string prefix_;
   std::map<int, std::string> preferred_;
   std::unordered_map<int, std::string> spelled_;
   std::vector<Entry> runtime_, baked_;
