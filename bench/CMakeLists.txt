@@ -18,14 +18,10 @@ target_include_directories(tripodyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/generato
 # Several states in the lanes of one call against one a call (bench_lanes.cpp):
 # the evidence for emitting a tripod's legs as lanes (docs/legs-as-lanes.md).
 set(lane_variants "")
-# (tripod15's derivatives are emitted with its legs in lanes already: no copy of them)
-foreach(model leg3 tripod15 tripod12)
-  set(functions mass_matrix inverse_dynamics inverse_dynamics_derivatives)
-  if(model STREQUAL "tripod15")
-    list(REMOVE_ITEM functions inverse_dynamics_derivatives)
-  endif()
+# (not tripod15: its dynamics are emitted with its legs in lanes already)
+foreach(model leg3 tripod12)
   tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes
-    NAMESPACE lanes_variant LANE_STORES FUNCTIONS ${functions})
+    NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix inverse_dynamics inverse_dynamics_derivatives)
 endforeach()
 # tripod15 with legs B and C taken out, generated into the build tree only
 tripodyn_add_model(tripodyn_bench_model_monopod9 MODEL ${CMAKE_CURRENT_SOURCE_DIR}/monopod9.yaml NAME monopod9)

@@ -9,8 +9,8 @@
 // legs' work for the price of one leg. Not an API: the generated code has no
 // batched functions.
 //
-// Beside it, tripod15's emitted functions three ways: as generated (∂τ/∂q,
-// ∂τ/∂q̇ with the legs in lanes), tripod15_plain (tripodyn-gen --no-lanes:
+// Beside it, tripod15's emitted functions three ways: as generated (the
+// dynamics with the legs in lanes), tripod15_plain (tripodyn-gen --no-lanes:
 // every leg in plain double) and monopod9 (bench/monopod9.yaml: tripod15 with
 // legs B and C taken out), the cost of the base and one leg.
 
@@ -24,7 +24,6 @@
 #include "bench_loop.hpp"
 #include "lanes_leg3.hpp"
 #include "lanes_tripod12.hpp"
-#include "lanes_tripod15.hpp"
 #include "monopod9.hpp"
 #include "tripod15.hpp"
 #include "tripod15_plain.hpp"
@@ -117,6 +116,13 @@ TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics_derivatives)
 TRIPODYN_ONE_LEG_BENCHMARKS(inverse_dynamics)
 TRIPODYN_ONE_LEG_BENCHMARKS(mass_matrix)
 TRIPODYN_ONE_LEG_BENCHMARKS(nonlinear_effects)
+// the runtime's forward dynamics over each (trig, D, h, factorisation, solve)
+#define TRIPODYN_FORWARD_DYNAMICS_BENCHMARK(M)                                                           \
+  BENCHMARK(tripodyn::bench::timed_steps<tripodyn::models::M, tripodyn::bench::runtime_forward_dynamics<tripodyn::models::M>>) \
+      ->Name(#M "/forward_dynamics+trig");
+TRIPODYN_FORWARD_DYNAMICS_BENCHMARK(tripod15)
+TRIPODYN_FORWARD_DYNAMICS_BENCHMARK(tripod15_plain)
+TRIPODYN_FORWARD_DYNAMICS_BENCHMARK(monopod9)
 
 #define TRIPODYN_LANE_BENCHMARKS(M, F)                                                                  \
   BENCHMARK(states_per_call<lanes_variant::M, double, F<lanes_variant::M, double>>)                    \
@@ -127,8 +133,6 @@ TRIPODYN_ONE_LEG_BENCHMARKS(nonlinear_effects)
 TRIPODYN_LANE_BENCHMARKS(leg3, inverse_dynamics)
 TRIPODYN_LANE_BENCHMARKS(leg3, mass_matrix)
 TRIPODYN_LANE_BENCHMARKS(leg3, derivatives)
-TRIPODYN_LANE_BENCHMARKS(tripod15, inverse_dynamics)
-TRIPODYN_LANE_BENCHMARKS(tripod15, mass_matrix)
 TRIPODYN_LANE_BENCHMARKS(tripod12, inverse_dynamics)
 TRIPODYN_LANE_BENCHMARKS(tripod12, mass_matrix)
 TRIPODYN_LANE_BENCHMARKS(tripod12, derivatives)

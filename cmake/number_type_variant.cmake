@@ -10,6 +10,10 @@
 # copies live in the build tree only (tripodyn_number_type_variant in
 # cmake/TripodynNumberTypeVariant.cmake).
 #
+# A body that computes repeated legs in lanes (tripodyn_lanes4, a vector of
+# doubles: docs/legs-as-lanes.md) gets LanesOf<T, 4>, a struct of four T with
+# the same operators, defined below.
+#
 # LANE_STORES: an output given a double (a number or a parameter-only term:
 # `D[1] = 0.0;`, `D[8] = k.c9;`) is written `T{} + (0.0)`, since a GCC vector
 # is not assigned from a double.
@@ -18,8 +22,47 @@ if(NOT DEFINED NAMESPACE)
 endif()
 file(READ "${SOURCE}" text)
 set(out "// Made by cmake/number_type_variant.cmake from ${SOURCE}: do not edit.\n#pragma once\n\n")
-string(APPEND out "#include <array>\n#include <cmath>\n#include <complex>\n#include <tuple>\n\n#include \"${MODEL}.hpp\"\n\n")
+string(APPEND out "#include <array>\n#include <cmath>\n#include <complex>\n#include <tuple>\n#include <type_traits>\n\n#include \"${MODEL}.hpp\"\n\n")
 string(APPEND out "namespace ${NAMESPACE} {\nnamespace ${MODEL}_detail {\n\n")
+if(text MATCHES "tripodyn_lanes[0-9]")
+  string(APPEND out [=[
+// The legs' lanes on the number type T (the generated code's tripodyn_lanes<W>)
+template <class T, int W>
+struct LanesOf {
+  T v[W];
+  T operator[](int i) const { return v[i]; }
+};
+template <class S> inline constexpr bool is_lanes = false;
+template <class T, int W> inline constexpr bool is_lanes<LanesOf<T, W>> = true;
+#define TRIPODYN_VARIANT_LANES_OP(op)                                                        \
+  template <class T, int W>                                                                 \
+  LanesOf<T, W> operator op(LanesOf<T, W> a, const LanesOf<T, W>& b) {                      \
+    for (int i = 0; i < W; ++i) a.v[i] = a.v[i] op b.v[i];                                  \
+    return a;                                                                               \
+  }                                                                                         \
+  template <class T, int W, class S, class = std::enable_if_t<!is_lanes<S>>>               \
+  LanesOf<T, W> operator op(LanesOf<T, W> a, const S& b) {                                  \
+    for (int i = 0; i < W; ++i) a.v[i] = a.v[i] op b;                                       \
+    return a;                                                                               \
+  }                                                                                         \
+  template <class T, int W, class S, class = std::enable_if_t<!is_lanes<S>>>               \
+  LanesOf<T, W> operator op(const S& a, LanesOf<T, W> b) {                                  \
+    for (int i = 0; i < W; ++i) b.v[i] = a op b.v[i];                                       \
+    return b;                                                                               \
+  }
+TRIPODYN_VARIANT_LANES_OP(+)
+TRIPODYN_VARIANT_LANES_OP(-)
+TRIPODYN_VARIANT_LANES_OP(*)
+TRIPODYN_VARIANT_LANES_OP(/)
+#undef TRIPODYN_VARIANT_LANES_OP
+template <class T, int W>
+LanesOf<T, W> operator-(LanesOf<T, W> a) {
+  for (int i = 0; i < W; ++i) a.v[i] = -a.v[i];
+  return a;
+}
+
+]=])
+endif()
 # the parameter-only terms (constexpr doubles at namespace scope) that the functions use
 set(terms_opening "namespace {\n// The parameter-only terms of every function")
 string(FIND "${text}" "${terms_opening}" terms_begin)
@@ -52,6 +95,7 @@ foreach(fn ${FUNCTIONS})
   string(REPLACE "const double* " "const T* " body "${body}")
   string(REPLACE "double* " "T* " body "${body}")
   string(REPLACE "const double " "const T " body "${body}")
+  string(REGEX REPLACE "tripodyn_lanes([0-9]+)" "LanesOf<T, \\1>" body "${body}")
   # trig: the emitted vectorised kernel is double-only; the same lanes by std::sin, std::cos of T
   string(REPLACE "  double s[" "  T s[" body "${body}")
   string(REGEX REPLACE "tripodyn_sincos_widest<([0-9]+)>\\(angle, s, c\\);"

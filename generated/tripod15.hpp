@@ -45,16 +45,16 @@
 //   2 foot_C: a point of frame C_shank
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             308    515     0        0     0
-//   coriolis_matrix                        1530   2638     0        0     0
-//   coriolis_vector                         377    550     0        0     0
-//   gravity                                 126    234     0        0     0
-//   nonlinear_effects                       393    562     0        0     0
-//   inverse_dynamics                        414    575     0        0     0
+//   mass_matrix                             137    213     0        0     0
+//   coriolis_matrix                         685    982     0        0     0
+//   coriolis_vector                         157    221     0        0     0
+//   gravity                                  68     98     0        0     0
+//   nonlinear_effects                       165    231     0        0     0
+//   inverse_dynamics                        180    242     0        0     0
 //   inverse_dynamics_derivatives           1517   2155     0        0     0
-//   gravity_derivative                      566   1031     0        0     0
-//   kinetic_energy                          163    261     0        0     0
-//   potential_energy                         46     76     0        0     0
+//   gravity_derivative                      276    401     0        0     0
+//   kinetic_energy                           71    111     0        0     0
+//   potential_energy                         22     29     0        0     0
 //   contact_foot_A_position                  34     65     0        0     0
 //   contact_foot_A_jacobian                  62    105     0        0     0
 //   contact_foot_A_jdot_qd                   89    178     0        0     0
@@ -193,16 +193,16 @@ struct tripod15 {
     int adds, muls, divs, trig, sqrts;
   };
   static constexpr std::array<OperationCount, 19> operation_counts{{
-      {"mass_matrix", 308, 515, 0, 0, 0},
-      {"coriolis_matrix", 1530, 2638, 0, 0, 0},
-      {"coriolis_vector", 377, 550, 0, 0, 0},
-      {"gravity", 126, 234, 0, 0, 0},
-      {"nonlinear_effects", 393, 562, 0, 0, 0},
-      {"inverse_dynamics", 414, 575, 0, 0, 0},
+      {"mass_matrix", 137, 213, 0, 0, 0},
+      {"coriolis_matrix", 685, 982, 0, 0, 0},
+      {"coriolis_vector", 157, 221, 0, 0, 0},
+      {"gravity", 68, 98, 0, 0, 0},
+      {"nonlinear_effects", 165, 231, 0, 0, 0},
+      {"inverse_dynamics", 180, 242, 0, 0, 0},
       {"inverse_dynamics_derivatives", 1517, 2155, 0, 0, 0},
-      {"gravity_derivative", 566, 1031, 0, 0, 0},
-      {"kinetic_energy", 163, 261, 0, 0, 0},
-      {"potential_energy", 46, 76, 0, 0, 0},
+      {"gravity_derivative", 276, 401, 0, 0, 0},
+      {"kinetic_energy", 71, 111, 0, 0, 0},
+      {"potential_energy", 22, 29, 0, 0, 0},
       {"contact_foot_A_position", 34, 65, 0, 0, 0},
       {"contact_foot_A_jacobian", 62, 105, 0, 0, 0},
       {"contact_foot_A_jdot_qd", 89, 178, 0, 0, 0},

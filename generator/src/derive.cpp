@@ -3,11 +3,21 @@
 #include "tripodyn/gen/derive.hpp"
 
 #include <chrono>
+#include <set>
 #include <stdexcept>
 
 namespace tripodyn::gen {
 
 using GiNaC::ex;
+
+std::map<ex, double, GiNaC::ex_is_less> DerivedModel::mount_values() const {
+  std::map<ex, double, GiNaC::ex_is_less> v;
+  for (std::size_t l = 0; l < legs.mount_sin.size(); ++l) {
+    v[legs.mount_sin[l]] = legs.mount_sin_value[l];
+    v[legs.mount_cos[l]] = legs.mount_cos_value[l];
+  }
+  return v;
+}
 
 const FunctionSpec& DerivedModel::function(const std::string& name) const {
   for (const auto& f : functions)
@@ -18,6 +28,12 @@ const FunctionSpec& DerivedModel::function(const std::string& name) const {
 namespace {
 const std::string kTrig = "const Trig& t", kQ = "const double* q", kQd = "const double* qd", kQdd = "const double* qdd",
                   kP = "const Constants& k";
+
+/// The functions emitted with the legs in lanes, when the model has repeated legs.
+const std::set<std::string> kLaneFunctions = {"mass_matrix",      "coriolis_matrix",   "coriolis_vector",
+                                              "gravity",          "nonlinear_effects", "inverse_dynamics",
+                                              "inverse_dynamics_derivatives", "gravity_derivative",
+                                              "kinetic_energy",   "potential_energy"};
 
 std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, const std::vector<ex>& v) {
   std::vector<std::pair<std::string, ex>> out;
@@ -48,6 +64,13 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
     if (progress) progress(name, s);
   };
   m.tree = build_tree(spec);
+  // Repeated legs: the dynamics are derived with their mounts turned by
+  // symbols, so that the legs' expressions are the same up to the names of
+  // their inputs and the emitter can compute them once, in the lanes of one
+  // vector (leg_lanes.hpp). A contact's terms concern one leg: plain.
+  if (options.legs_in_lanes) m.legs = find_leg_lanes(m.tree);
+  if (!m.legs.empty()) m.lane_tree = with_symbolic_mounts(m.tree, m.legs);
+  const SymbolicTree& dynamics_tree = m.legs.empty() ? m.tree : m.lane_tree;
   stage("kinematic tree");
   Program& prog = m.program;
   const auto nq = static_cast<std::size_t>(m.tree.nq());
@@ -59,40 +82,28 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
   const bool want_g = spec.wants("gravity") || spec.wants("gravity_derivative");
   std::vector<ex> D, tau, cqd, h, g, C;
   if (want_D) {
-    D = mass_matrix(m.tree, prog);
+    D = mass_matrix(dynamics_tree, prog);
     stage("mass matrix (composite rigid body)");
   }
-  if (want_tau) tau = inverse_dynamics(m.tree, prog, Terms{true, true, true});
-  if (spec.wants("coriolis_vector")) cqd = inverse_dynamics(m.tree, prog, Terms{true, false, false});
-  if (spec.wants("nonlinear_effects")) h = inverse_dynamics(m.tree, prog, Terms{true, false, true});
+  if (want_tau) tau = inverse_dynamics(dynamics_tree, prog, Terms{true, true, true});
+  if (spec.wants("coriolis_vector")) cqd = inverse_dynamics(dynamics_tree, prog, Terms{true, false, false});
+  if (spec.wants("nonlinear_effects")) h = inverse_dynamics(dynamics_tree, prog, Terms{true, false, true});
   if (want_tau || !cqd.empty() || !h.empty()) stage("inverse dynamics, C qd (recursive Newton-Euler)");
   if (want_g) {
-    g = inverse_dynamics(m.tree, prog, Terms{false, false, true});
+    g = inverse_dynamics(dynamics_tree, prog, Terms{false, false, true});
     stage("gravity");
   }
   if (spec.wants("coriolis_matrix")) {
-    C = coriolis_matrix(m.tree, prog, D);
+    C = coriolis_matrix(dynamics_tree, prog, D);
     stage("Coriolis matrix (Christoffel symbols)");
   }
   InverseDynamicsDerivatives dtau;
   std::vector<ex> dg;
-  if (spec.wants("inverse_dynamics_derivatives")) {
-    // Repeated legs: derived again with symbolic mounts, so that the emitter
-    // computes the legs in the lanes of one vector (most of this function's work).
-    if (LegLanes legs = options.legs_in_lanes ? find_leg_lanes(m.tree) : LegLanes{}; !legs.empty()) {
-      auto& lanes = m.lanes.emplace();
-      lanes.tree = with_symbolic_mounts(m.tree, legs);
-      lanes.legs = std::move(legs);
-      const auto lane_tau = inverse_dynamics(lanes.tree, lanes.program, Terms{true, true, true});
-      dtau = inverse_dynamics_derivatives(lanes.tree, lanes.program, lane_tau);
-    } else {
-      dtau = inverse_dynamics_derivatives(m.tree, prog, tau);
-    }
-  }
-  if (spec.wants("gravity_derivative")) dg = gravity_derivative(m.tree, prog, g);
+  if (spec.wants("inverse_dynamics_derivatives")) dtau = inverse_dynamics_derivatives(dynamics_tree, prog, tau);
+  if (spec.wants("gravity_derivative")) dg = gravity_derivative(dynamics_tree, prog, g);
   if (!dtau.dtau_dq.empty() || !dg.empty()) stage("derivatives of the dynamics (forward differentiation)");
-  const ex K = spec.wants("kinetic_energy") ? kinetic_energy(m.tree, prog) : ex(0);
-  const ex P = spec.wants("potential_energy") ? potential_energy(m.tree, prog) : ex(0);
+  const ex K = spec.wants("kinetic_energy") ? kinetic_energy(dynamics_tree, prog) : ex(0);
+  const ex P = spec.wants("potential_energy") ? potential_energy(dynamics_tree, prog) : ex(0);
   if (spec.wants("kinetic_energy") || spec.wants("potential_energy")) stage("energies");
 
   auto& f = m.functions;
@@ -115,7 +126,7 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
     add({"inverse_dynamics_derivatives",
          "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
          "recursive Newton-Euler)",
-         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs, m.lanes.has_value()});
+         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
   }
   add({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
        {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});
@@ -139,6 +150,8 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
                    vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
   }
   if (want_contacts)   stage("contacts");
+  // Lanes pay where the legs are most of the work: the dynamics, not a contact's terms (one leg)
+  for (auto& fn : f) fn.legs_in_lanes = !m.legs.empty() && kLaneFunctions.count(fn.name) > 0;
   return m;
 }
 

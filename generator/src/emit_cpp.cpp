@@ -66,11 +66,9 @@ std::map<ex, GraphInput, GiNaC::ex_is_less> graph_inputs(const ModelSpec& spec, 
   return in;
 }
 
-/// The inputs of the lanes' graph: leg l's coordinates and mount carry lane l
-/// and a role that names the same joint in every leg (lane_plan.hpp).
-std::map<ex, GraphInput, GiNaC::ex_is_less> lane_graph_inputs(const ModelSpec& spec, const LaneDerivation& lanes) {
-  auto in = graph_inputs(spec, lanes.tree);
-  const auto& legs = lanes.legs;
+/// Repeated legs: leg l's coordinates and mount carry lane l and a role that
+/// names the same joint in every leg (lane_plan.hpp).
+void mark_leg_inputs(std::map<ex, GraphInput, GiNaC::ex_is_less>& in, const SymbolicTree& tree, const LegLanes& legs) {
   for (int l = 0; l < legs.lanes(); ++l) {
     const auto& coordinates = legs.coordinates[static_cast<std::size_t>(l)];
     for (std::size_t j = 0; j < coordinates.size(); ++j) {
@@ -80,19 +78,18 @@ std::map<ex, GraphInput, GiNaC::ex_is_less> lane_graph_inputs(const ModelSpec& s
         input.role = fmt::format("leg.{}[{}]", what, j);
         input.lane = l;
       };
-      mark(lanes.tree.in.q[k], "q");
-      mark(lanes.tree.in.qd[k], "qd");
-      mark(lanes.tree.in.qdd[k], "qdd");
-      if (const int t = lanes.tree.in.trig_of_coordinate[k]; t >= 0) {
-        mark(lanes.tree.in.s[static_cast<std::size_t>(t)], "s");
-        mark(lanes.tree.in.c[static_cast<std::size_t>(t)], "c");
+      mark(tree.in.q[k], "q");
+      mark(tree.in.qd[k], "qd");
+      mark(tree.in.qdd[k], "qdd");
+      if (const int t = tree.in.trig_of_coordinate[k]; t >= 0) {
+        mark(tree.in.s[static_cast<std::size_t>(t)], "s");
+        mark(tree.in.c[static_cast<std::size_t>(t)], "c");
       }
     }
     const auto lu = static_cast<std::size_t>(l);
     in[legs.mount_sin[lu]] = {format_double(legs.mount_sin_value[lu]), InputKind::BakedLiteral, "leg.mount_s", l};
     in[legs.mount_cos[lu]] = {format_double(legs.mount_cos_value[lu]), InputKind::BakedLiteral, "leg.mount_c", l};
   }
-  return in;
 }
 
 /// "D(2,7)" for the target "D[107]" of a column-major matrix output (D, C:
@@ -130,32 +127,32 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   // one that is a derived parameter of the model file keeps its name.
   std::map<std::string, std::string> group_comments;  // tree node -> "A_thigh (q8, leg A hip pitch)"
   for (const auto& n : tree.nodes) group_comments.emplace(n.code_name, n.comment);
-  for (const auto& d : spec.derived) pool.name_node(graph.add(d.value), d.name);
-  if (model.lanes) {
-    lane_graph.emplace(model.lanes->program, lane_graph_inputs(spec, *model.lanes));
-    for (const auto& d : spec.derived) lane_pool.name_node(lane_graph->add(d.value), d.name);
+  for (const auto& d : spec.derived) pool.name_node(graph, graph.add(d.value), d.name);
+  if (!m.legs.empty()) {  // the functions with the legs in lanes: a graph of their own
+    auto in = graph_inputs(m.spec, m.lane_tree);
+    mark_leg_inputs(in, m.lane_tree, m.legs);
+    lane_graph.emplace(m.program, std::move(in));
+    for (const auto& n : m.lane_tree.nodes) group_comments.emplace(n.code_name, n.comment);
+    for (const auto& d : spec.derived) pool.name_node(*lane_graph, lane_graph->add(d.value), d.name);
   }
   std::vector<std::vector<std::pair<std::string, int>>> function_outputs;
   std::vector<std::vector<std::string>> function_comments;  // "D(7,7)" for the entries of a matrix
   for (const auto& f : model.functions) {
     auto& outputs = function_outputs.emplace_back();
     auto& comments = function_comments.emplace_back();
-    ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
+    ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, g.add(e)});
   }
-  if (lane_graph) lane_plan = plan_lanes(*lane_graph, model.lanes->legs.lanes());
+  if (lane_graph) lane_plan = plan_lanes(*lane_graph, model.legs.lanes());
   if (progress) progress("common subexpressions (expression graph)", seconds_since(clock));
 
   // The functions first: the pool names its entries in the order of first use.
   for (std::size_t fi = 0; fi < model.functions.size(); ++fi) {
     const auto& f = model.functions[fi];
-    if (f.legs_in_lanes) {
-      functions.push_back({&f, lane_graph->emit(function_outputs[fi], {&lane_pool, "x", "const double ", &group_comments,
-                                                                       &function_comments[fi], &lane_plan})});
-    } else {
-      functions.push_back({&f, graph.emit(function_outputs[fi], {&pool, "x", "const double ", &group_comments, &function_comments[fi]})});
-    }
+    const ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
+    functions.push_back({&f, g.emit(function_outputs[fi], {&pool, "x", "const double ", &group_comments, &function_comments[fi],
+                                                            f.legs_in_lanes ? &lane_plan : nullptr})});
     counts[f.name] = functions.back().code.count;
   }
   // dispatch by contact index, for the contact functions the model file asks for
@@ -167,22 +164,23 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
 
   // The hoisted terms: runtime ones are computed by constants(), baked ones are
   // constants of the source file.
-  std::vector<std::pair<std::string, int>> runtime_outputs, baked_outputs;
-  for (const auto& e : pool.runtime()) runtime_outputs.push_back({"k." + e.name, e.node});
-  runtime_constants = graph.emit(runtime_outputs, {nullptr, "x", "const double "});
-  for (const auto& e : pool.baked()) baked_outputs.push_back({"constexpr double k_" + e.name, e.node});
-  baked_constants = graph.emit(baked_outputs, {nullptr, "k_x", "constexpr double "});
-  if (lane_graph) {  // the lanes' hoisted terms, with temporaries of their own names
-    runtime_outputs.clear();
-    baked_outputs.clear();
-    for (const auto& e : lane_pool.runtime()) runtime_outputs.push_back({"k." + e.name, e.node});
-    for (const auto& e : lane_pool.baked()) baked_outputs.push_back({"constexpr double k_" + e.name, e.node});
-    const auto runtime = lane_graph->emit(runtime_outputs, {nullptr, "y", "const double "});
-    const auto baked = lane_graph->emit(baked_outputs, {nullptr, "k_y", "constexpr double "});
+  // Each graph's entries are written by that graph, with temporaries of their own names.
+  for (const ExpressionGraph* g : {&graph, lane_graph ? &*lane_graph : nullptr}) {
+    if (g == nullptr) continue;
+    std::vector<std::pair<std::string, int>> runtime_outputs, baked_outputs;
+    for (const auto& e : pool.runtime())
+      if (e.graph == g) runtime_outputs.push_back({"k." + e.name, e.node});
+    for (const auto& e : pool.baked())
+      if (e.graph == g) baked_outputs.push_back({"constexpr double k_" + e.name, e.node});
+    const std::string temps = g == &graph ? "x" : "y";
+    const auto runtime = g->emit(runtime_outputs, {nullptr, temps, "const double "});
+    const auto baked = g->emit(baked_outputs, {nullptr, "k_" + temps, "constexpr double "});
     runtime_constants.lines.insert(runtime_constants.lines.end(), runtime.lines.begin(), runtime.lines.end());
     runtime_constants.count += runtime.count;
     baked_constants.lines.insert(baked_constants.lines.end(), baked.lines.begin(), baked.lines.end());
+    baked_constants.count += baked.count;
   }
+
   // std::sqrt and friends are not constexpr in standard C++: then the values are plain consts
   bool calls = false;
   for (const auto& line : baked_constants.lines) calls = calls || line.find("std::") != std::string::npos;

@@ -127,10 +127,7 @@ std::string emit_header(const EmitPlan& plan) {
   std::map<std::string, double> defaults;
   for (const auto& p : spec.parameters) defaults[p.name] = GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(p.value)).to_double();
   for (const auto& e : plan.pool.runtime())
-    h << "    double " << e.name << " = " << format_double(plan.graph.evaluate(e.node, defaults)) << ";\n";
-  if (plan.lane_graph)
-    for (const auto& e : plan.lane_pool.runtime())
-      h << "    double " << e.name << " = " << format_double(plan.lane_graph->evaluate(e.node, defaults)) << ";\n";
+    h << "    double " << e.name << " = " << format_double(e.graph->evaluate(e.node, defaults)) << ";\n";
   h << "  };\n  static Constants constants(const Params& p);\n\n";
   h << "  /// s[i], c[i]: sin and cos of q[i] for every revolute coordinate i (0 for the others),\n"
        "  /// computed once per q and shared by every function.\n";

@@ -40,10 +40,9 @@ struct EmitPlan {
 
   ExpressionGraph graph;
   ConstantPool pool;
-  /// The functions with legs in lanes (DerivedModel::lanes): their own graph,
-  /// whose hoisted terms are named legs_*, and its packs.
+  /// The functions with the repeated legs in lanes (DerivedModel::legs): a
+  /// graph of their own over the same program (their inputs carry lanes), and its packs.
   std::optional<ExpressionGraph> lane_graph;
-  ConstantPool lane_pool{"legs_"};
   LanePlan lane_plan;
   struct Function {
     const FunctionSpec* spec;

@@ -574,7 +574,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       }
       case Op::Mul: {
         double coef = 1;
-        std::vector<std::string> num, den;
+        std::vector<std::string> num, den, vector_factors;
         for (int a : n.args) {
           const Node& c = node(a);
           const Rendered& cr = operand(a, as_vector);
@@ -594,10 +594,13 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
             }
           } else {
             if (cr.negative) coef = -coef;
-            num.push_back(cr.precedence >= 2 ? cr.text : "(" + cr.text + ")");
+            // a vector's factors: the doubles first, multiplied as doubles, then the vectors
+            const bool vector_factor = as_vector && (gathered(a) || vector_value(canonical(a)));
+            (vector_factor ? vector_factors : num).push_back(cr.precedence >= 2 ? cr.text : "(" + cr.text + ")");
           }
         }
         if (std::fabs(coef) != 1) num.insert(num.begin(), format_double(std::fabs(coef)));
+        num.insert(num.end(), vector_factors.begin(), vector_factors.end());
         if (num.empty()) num.push_back("1.0");
         std::string s;
         for (std::size_t i = 0; i < num.size(); ++i) s += (i ? " * " : "") + num[i];
@@ -751,7 +754,8 @@ double ExpressionGraph::evaluate(int id, const std::map<std::string, double>& pa
 }
 
 std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
-  if (auto it = spelled_.find(id); it != spelled_.end()) return it->second;
+  const std::pair key{&g, id};
+  if (auto it = spelled_.find(key); it != spelled_.end()) return it->second;
   const auto& n = g.node(id);
   const bool runtime = n.deps & ExpressionGraph::kRuntime;
   std::string spelling;
@@ -761,17 +765,15 @@ std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
     spelling = runtime ? "k." + n.text : "baked::" + n.text;
   } else {
     std::string name;
-    if (auto p = preferred_.find(id); p != preferred_.end() && !used_names_.count(prefix_ + p->second)) name = prefix_ + p->second;
-    if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(prefix_ + l->name))
-      name = prefix_ + l->name;
+    if (auto p = preferred_.find(key); p != preferred_.end() && !used_names_.count(p->second)) name = p->second;
+    if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(l->name)) name = l->name;
     auto& list = runtime ? runtime_ : baked_;
-    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n)
-      name = fmt::format("{}c{}", prefix_, n);
+    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n) name = fmt::format("c{}", n);
     used_names_.insert(name);
-    list.push_back({id, name});
+    list.push_back({&g, id, name});
     spelling = runtime ? "k." + name : "k_" + name;
   }
-  spelled_.emplace(id, spelling);
+  spelled_.emplace(key, spelling);
   return spelling;
 }
 

@@ -95,18 +95,18 @@ struct {1} {{
   double v[{0}];
   double operator[](int i) const {{ return v[i]; }}
 }};
-#define TRIPODYN_LANES_OP(op)                                                        \
-  inline {1} operator op({1} a, {1} b) {{                                            \
-    for (int i = 0; i < {0}; ++i) a.v[i] = a.v[i] op b.v[i];                          \
-    return a;                                                                        \
-  }}                                                                                 \
-  inline {1} operator op({1} a, double b) {{                                         \
-    for (int i = 0; i < {0}; ++i) a.v[i] = a.v[i] op b;                               \
-    return a;                                                                        \
-  }}                                                                                 \
-  inline {1} operator op(double a, {1} b) {{                                         \
-    for (int i = 0; i < {0}; ++i) b.v[i] = a op b.v[i];                               \
-    return b;                                                                        \
+#define TRIPODYN_LANES_OP(op) \
+  inline {1} operator op({1} a, {1} b) {{ \
+    for (int i = 0; i < {0}; ++i) a.v[i] = a.v[i] op b.v[i]; \
+    return a; \
+  }} \
+  inline {1} operator op({1} a, double b) {{ \
+    for (int i = 0; i < {0}; ++i) a.v[i] = a.v[i] op b; \
+    return a; \
+  }} \
+  inline {1} operator op(double a, {1} b) {{ \
+    for (int i = 0; i < {0}; ++i) b.v[i] = a op b.v[i]; \
+    return b; \
   }}
 TRIPODYN_LANES_OP(+)
 TRIPODYN_LANES_OP(-)

@@ -14,6 +14,7 @@ std::string non_finite_output(const DerivedModel& model) {
   for (int sample = 0; sample < 2; ++sample) {
     std::map<GiNaC::ex, double, GiNaC::ex_is_less> values;
     for (const auto& p : model.spec.parameters) values[p.symbol] = detail::numeric_value(p.value, {});
+    for (const auto& [symbol, v] : model.mount_values()) values[symbol] = v;  // repeated legs' mounts
     const auto& in = model.tree.in;
     for (std::size_t k = 0; k < in.q.size(); ++k) {
       const double q = 0.3 + 0.1 * static_cast<double>(k) + 0.9 * sample;
@@ -27,14 +28,7 @@ std::string non_finite_output(const DerivedModel& model) {
       }
     }
     for (const auto& d : model.program.definitions()) values[d.name] = detail::numeric_value(d.value, values);
-    if (model.lanes) {  // the lanes' derivation: the same inputs, and the mounts' sines and cosines
-      const auto& legs = model.lanes->legs;
-      for (std::size_t l = 0; l < legs.mount_sin.size(); ++l) {
-        values[legs.mount_sin[l]] = legs.mount_sin_value[l];
-        values[legs.mount_cos[l]] = legs.mount_cos_value[l];
-      }
-      for (const auto& d : model.lanes->program.definitions()) values[d.name] = detail::numeric_value(d.value, values);
-    }
+
     std::string why;
     for (const auto& f : model.functions)
       for (const auto& [name, e] : f.outputs)

@@ -89,19 +89,22 @@ TEST_CASE("a leg that differs in one body, or models without repeated legs, get 
   }
 }
 
-TEST_CASE("tripod15's derivatives are emitted with the legs in lanes, and without them on request", "[generator][lanes]") {
+TEST_CASE("tripod15's dynamics are emitted with the legs in lanes, and without them on request", "[generator][lanes]") {
   const auto parsed = parse_model_file("models/tripod15.yaml");
   REQUIRE(parsed.model);
   const EmittedModel lanes = emit_cpp(derive(*parsed.model), "tripod15.yaml");
   const EmittedModel plain = emit_cpp(derive(*parsed.model, {}, DeriveOptions{.legs_in_lanes = false}), "tripod15.yaml");
   CHECK(lanes.source.find("typedef double tripodyn_lanes4 __attribute__((vector_size(32)));") != std::string::npos);
   CHECK(plain.source.find("tripodyn_lanes4") == std::string::npos);
-  // the other functions are the same text either way
-  for (const std::string f : {"mass_matrix", "inverse_dynamics", "nonlinear_effects", "gravity"})
-    CHECK(lanes.counts.at(f).flops() == plain.counts.at(f).flops());
-  // the legs once instead of three times: the base's rows and one leg's
-  const long with_lanes = lanes.counts.at("inverse_dynamics_derivatives").flops();
-  const long without = plain.counts.at("inverse_dynamics_derivatives").flops();
-  INFO("flops with lanes " << with_lanes << ", without " << without);
-  CHECK(with_lanes < without / 2);
+  // the legs once instead of three times: the base's rows and about one leg's
+  for (const std::string f : {"mass_matrix", "coriolis_matrix", "coriolis_vector", "gravity", "nonlinear_effects",
+                              "inverse_dynamics", "inverse_dynamics_derivatives", "gravity_derivative"}) {
+    const long with_lanes = lanes.counts.at(f).flops(), without = plain.counts.at(f).flops();
+    INFO(f << ": flops with lanes " << with_lanes << ", without " << without);
+    CHECK(with_lanes < 0.6 * static_cast<double>(without));
+  }
+  // a contact's terms concern one leg: plain double either way
+  const auto at = lanes.source.find("void tripod15::contact_foot_A_jacobian(");
+  REQUIRE(at != std::string::npos);
+  CHECK(lanes.source.substr(at, lanes.source.find("\n}\n", at) - at).find("tripodyn_lanes4") == std::string::npos);
 }

@@ -38,19 +38,12 @@ struct Symbolic {
     }
     for (const auto& p : model.spec.parameters)
       m[p.symbol] = GiNaC::evalf(p.value);  // baked ones are symbols of the derivation too
-    if (model.lanes) {  // the lanes' derivation turns the legs' mounts by symbols
-      const auto& legs = model.lanes->legs;
-      for (std::size_t l = 0; l < legs.mount_sin.size(); ++l) {
-        m[legs.mount_sin[l]] = legs.mount_sin_value[l];
-        m[legs.mount_cos[l]] = legs.mount_cos_value[l];
-      }
-    }
+    for (const auto& [symbol, v] : model.mount_values()) m[symbol] = v;  // repeated legs turn their mounts by symbols
     return m;
   }
   std::vector<double> evaluate(const std::string& function, const GiNaC::exmap& values) const {
     std::vector<double> out;
-    const auto& f = model.function(function);
-    for (const auto& [target, e] : f.outputs) out.push_back(model.program_of(f).evaluate(e, values));
+    for (const auto& [target, e] : model.function(function).outputs) out.push_back(model.program.evaluate(e, values));
     return out;
   }
 };
@@ -120,11 +113,11 @@ TEST_CASE("leg3: the fully expanded expression (the thesis' way) gives the same 
 TEST_CASE("tripod15: the derivatives, emitted with the legs in lanes, equal GiNaC evaluating both derivations",
           "[ginac][tripod15][lanes]") {
   // with lanes: the legs' mounts turned by symbols (generator/include/tripodyn/gen/leg_lanes.hpp);
-  // without: the derivation every other function comes from
+  // without: the mounts' numbers folded in, leg C's identity mount gone
   using M = models::tripod15;
   const Symbolic<M> lanes("models/tripod15.yaml"), plain("models/tripod15.yaml", gen::DeriveOptions{.legs_in_lanes = false});
-  REQUIRE(lanes.model.lanes);
-  REQUIRE(!plain.model.lanes);
+  REQUIRE(lanes.model.legs.lanes() == 3);
+  REQUIRE(plain.model.legs.empty());
   States<M> s(31);
   for (int trial = 0; trial < 2; ++trial) {
     const Vec<M> q = s.q(), qd = s.qd(), qdd = s.qd();

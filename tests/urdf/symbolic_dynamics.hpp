@@ -43,6 +43,7 @@ struct SymbolicDynamics {
     }
     for (const auto& p : model.spec.parameters)  // baked ones too: they stay named symbols in the derivation
       m[p.symbol] = GiNaC::evalf(p.value);
+    for (const auto& [symbol, v] : model.mount_values()) m[symbol] = v;  // repeated legs turn their mounts by symbols
     return m;
   }
   Eigen::VectorXd evaluate(const std::string& function, const GiNaC::exmap& values) const {

@@ -6,7 +6,7 @@
 /// the kinematics they share are formed once.
 
 #include <functional>
-#include <optional>
+#include <map>
 #include <string>
 #include <utility>
 #include <vector>
@@ -25,16 +25,8 @@ struct FunctionSpec {
   bool returns_scalar = false;      ///< double f(...) instead of void f(..., out)
   std::vector<std::string> params;  ///< C++ parameter list, in order
   std::vector<std::pair<std::string, GiNaC::ex>> outputs;  ///< "D[3]" -> expression
-  /// Derived on DerivedModel::lanes (repeated legs computed in lanes), not on the model's program.
+  /// Emitted with the repeated legs (DerivedModel::legs) in the lanes of one vector.
   bool legs_in_lanes = false;
-};
-
-/// The functions emitted with the legs in lanes, derived again on the tree
-/// whose mounts turn by symbols (leg_lanes.hpp).
-struct LaneDerivation {
-  LegLanes legs;
-  SymbolicTree tree;
-  Program program;
 };
 
 struct DerivedModel {
@@ -42,20 +34,26 @@ struct DerivedModel {
   SymbolicTree tree;
   Program program;
   std::vector<FunctionSpec> functions;
-  std::optional<LaneDerivation> lanes;  ///< when the model has repeated legs
+  /// Repeated legs, computed in lanes (leg_lanes.hpp). The functions emitted
+  /// with lanes are derived on lane_tree, `tree` with the legs' mounts turned
+  /// by the symbols legs.mount_sin/cos (the same inputs besides); the others,
+  /// a contact's terms, on `tree`. One program holds both.
+  LegLanes legs;
+  SymbolicTree lane_tree;
   std::vector<std::pair<std::string, double>> stage_seconds;
 
   const FunctionSpec& function(const std::string& name) const;
-  /// The program whose temporaries f's outputs name.
-  const Program& program_of(const FunctionSpec& f) const { return f.legs_in_lanes ? lanes->program : program; }
+  /// The mounts' sines and cosines by symbol (none without repeated legs):
+  /// inputs, beside the state and the parameters, of the program's expressions.
+  std::map<GiNaC::ex, double, GiNaC::ex_is_less> mount_values() const;
 };
 
 /// `progress(stage, seconds)` is called as each stage finishes.
 using Progress = std::function<void(const std::string&, double)>;
 
 struct DeriveOptions {
-  /// Repeated legs (leg_lanes.hpp) computed once, in the lanes of a vector, where
-  /// that pays: today inverse_dynamics_derivatives. false: every function plain double.
+  /// Repeated legs (leg_lanes.hpp) computed once, in the lanes of a vector, in
+  /// the functions where that pays (derive.cpp). false: every function plain double.
   bool legs_in_lanes = true;
 };
 

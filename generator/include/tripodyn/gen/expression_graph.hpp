@@ -147,16 +147,18 @@ class ExpressionGraph {
 /// constexpr values of the source file (`k_c12`); a bare parameter is spelled
 /// `k.d2` or `baked::d2`. Names follow the order of first use, which depends
 /// on the structure of the model only, never on a parameter's value.
+///
+/// One pool may serve several graphs of one program (the plain functions' and
+/// the legs-in-lanes functions', emit_plan.hpp): an entry is a node of one graph.
 class ConstantPool {
  public:
-  /// `prefix` starts every name it makes, so that two pools can share a file.
-  explicit ConstantPool(std::string prefix = "") : prefix_(std::move(prefix)) {}
   /// Optional readable names for nodes (a derived parameter's name).
-  void name_node(int id, const std::string& name) { preferred_.emplace(id, name); }
-  /// The spelling of parameter-only node `id` in per-call code.
+  void name_node(const ExpressionGraph& g, int id, const std::string& name) { preferred_.emplace(std::pair{&g, id}, name); }
+  /// The spelling of parameter-only node `id` of `g` in per-call code.
   std::string reference(const ExpressionGraph& g, int id);
 
   struct Entry {
+    const ExpressionGraph* graph;
     int node;
     std::string name;  ///< without prefix
   };
@@ -164,9 +166,8 @@ class ConstantPool {
   const std::vector<Entry>& baked() const { return baked_; }      ///< constexpr in the source
 
  private:
-  std::string prefix_;
-  std::map<int, std::string> preferred_;
-  std::unordered_map<int, std::string> spelled_;
+  std::map<std::pair<const ExpressionGraph*, int>, std::string> preferred_;
+  std::map<std::pair<const ExpressionGraph*, int>, std::string> spelled_;
   std::vector<Entry> runtime_, baked_;
   std::set<std::string> used_names_;
 };
