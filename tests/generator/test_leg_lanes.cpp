@@ -6,9 +6,7 @@
 
 #include <catch2/catch.hpp>
 
-#include <fstream>
-#include <sstream>
-
+#include "process_helpers.hpp"
 #include "tripodyn/gen/derive.hpp"
 #include "tripodyn/gen/emit_cpp.hpp"
 #include "tripodyn/gen/leg_lanes.hpp"
@@ -17,15 +15,9 @@
 using namespace tripodyn::gen;
 
 namespace {
-std::string read(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
 /// models/<name>.yaml (the tests run in the project's folder), with `edit` replaced by `with`.
 SymbolicTree tree_of(const std::string& name, const std::string& edit = "", const std::string& with = "") {
-  std::string text = read("models/" + name + ".yaml");
+  std::string text = tripodyn::test::slurp("models/" + name + ".yaml");
   REQUIRE(!text.empty());
   if (!edit.empty()) {
     const auto at = text.find(edit);
