@@ -43,18 +43,21 @@
 //   0 foot_A: a point of frame A_shank
 //   1 foot_B: a point of frame B_shank
 //   2 foot_C: a point of frame C_shank
+// Repeated legs (docs/legs-as-lanes.md): A_mount, B_mount, C_mount are the same leg, computed
+// once, in the lanes of one vector, by the functions marked *; there an operation
+// on a vector counts once below. (tripodyn-gen --no-lanes: leg by leg.)
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
-//   mass_matrix                             137    213     0        0     0
-//   coriolis_matrix                         685    982     0        0     0
-//   coriolis_vector                         157    221     0        0     0
-//   gravity                                  68     98     0        0     0
-//   nonlinear_effects                       165    231     0        0     0
-//   inverse_dynamics                        180    242     0        0     0
-//   inverse_dynamics_derivatives           1517   2155     0        0     0
-//   gravity_derivative                      276    401     0        0     0
-//   kinetic_energy                           71    111     0        0     0
-//   potential_energy                         22     29     0        0     0
+//   mass_matrix *                           137    213     0        0     0
+//   coriolis_matrix *                       685    982     0        0     0
+//   coriolis_vector *                       157    221     0        0     0
+//   gravity *                                68     98     0        0     0
+//   nonlinear_effects *                     165    231     0        0     0
+//   inverse_dynamics *                      180    242     0        0     0
+//   inverse_dynamics_derivatives *         1517   2155     0        0     0
+//   gravity_derivative *                    276    401     0        0     0
+//   kinetic_energy *                         71    111     0        0     0
+//   potential_energy *                       22     29     0        0     0
 //   contact_foot_A_position                  34     65     0        0     0
 //   contact_foot_A_jacobian                  62    105     0        0     0
 //   contact_foot_A_jdot_qd                   89    178     0        0     0

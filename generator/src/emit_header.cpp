@@ -44,11 +44,24 @@ std::string emit_header(const EmitPlan& plan) {
       h << fmt::format("//   {} {}: a point of frame {}\n", k, c.name, c.frame);
     }
   }
+  bool lanes = false;
+  for (const auto& f : plan.functions) lanes = lanes || f.code.vector_statements > 0;
+  if (lanes) {
+    std::vector<std::string> legs;
+    for (int mount : plan.model.legs.mounts) {
+      const std::string& label = tree.nodes[static_cast<std::size_t>(mount)].label;
+      legs.push_back(label.substr(0, label.find('.')));
+    }
+    h << "// Repeated legs (docs/legs-as-lanes.md): " << joined(legs, ", ") << " are the same leg, computed\n"
+      << "// once, in the lanes of one vector, by the functions marked *; there an operation\n"
+      << "// on a vector counts once below. (tripodyn-gen --no-lanes: leg by leg.)\n";
+  }
   h << "// Operation counts per call, after common-subexpression elimination:\n";
   h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "function", "add", "mul", "div", "sin/cos", "sqrt");
-  for (const auto& f : plan.model.functions) {
-    const auto& c = plan.counts.at(f.name);
-    h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  for (const auto& f : plan.functions) {
+    const auto& c = plan.counts.at(f.spec->name);
+    const std::string label = f.spec->name + (f.code.vector_statements > 0 ? " *" : "");
+    h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", label, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
   h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "trig (once per q, shared)", 0, 0, 0, 2 * tree.in.s.size(), 0);
   {
