@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <functional>
 #include <map>
+#include <set>
 
 namespace tripodyn::gen {
 
@@ -42,9 +43,10 @@ class LegMatcher {
     if (ka.size() != kb.size()) return {};
     for (std::size_t i = 0; i < ka.size(); ++i)
       if (!same_subtree(ka[i], kb[i], coordinates, order)) return {};
-    // the legs' coordinates drive no joint outside their leg
+    // one coordinate of b for each of a's, and the legs' coordinates drive no joint outside their leg
+    std::set<int> targets;
     for (const auto& [ca, cb] : coordinates)
-      if (!owned(ca, a) || !owned(cb, b)) return {};
+      if (!targets.insert(cb).second || !owned(ca, a) || !owned(cb, b)) return {};
     std::vector<int> mapped;
     for (int c : order) mapped.push_back(coordinates.at(c));
     return mapped;
