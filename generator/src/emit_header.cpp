@@ -44,15 +44,8 @@ std::string emit_header(const EmitPlan& plan) {
       h << fmt::format("//   {} {}: a point of frame {}\n", k, c.name, c.frame);
     }
   }
-  bool lanes = false;
-  for (const auto& f : plan.functions) lanes = lanes || f.code.vector_statements > 0;
-  if (lanes) {
-    std::vector<std::string> legs;
-    for (int mount : plan.model.legs.mounts) {
-      const std::string& label = tree.nodes[static_cast<std::size_t>(mount)].label;
-      legs.push_back(label.substr(0, label.find('.')));
-    }
-    h << "// Repeated legs (docs/legs-as-lanes.md): " << joined(legs, ", ") << " are the same leg, computed\n"
+  if (plan.uses_lanes()) {
+    h << "// Repeated legs (docs/legs-as-lanes.md): " << joined(plan.model.legs.frames, ", ") << " are the same leg, computed\n"
       << "// once, in the lanes of one vector, by the functions marked *; there an operation\n"
       << "// on a vector counts once below. (tripodyn-gen --no-lanes: leg by leg.)\n";
   }

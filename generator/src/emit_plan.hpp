@@ -44,6 +44,12 @@ struct EmitPlan {
   /// graph of their own over the same program (their inputs carry lanes), and its packs.
   std::optional<ExpressionGraph> lane_graph;
   LanePlan lane_plan;
+  /// Some function computes the legs in lanes: the source defines the lane type, the header says which legs.
+  bool uses_lanes() const {
+    for (const auto& f : functions)
+      if (f.code.vector_statements > 0) return true;
+    return false;
+  }
   struct Function {
     const FunctionSpec* spec;
     ExpressionGraph::Emitted code;

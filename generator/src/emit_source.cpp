@@ -87,9 +87,7 @@ std::string emit_source(const EmitPlan& plan) {
   std::ostringstream src;
   src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <bit>\n#include <cmath>\n#include <cstdint>\n\n"
       << kTargetClones << "\nnamespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n";
-  bool lanes = false;
-  for (const auto& f : plan.functions) lanes = lanes || f.code.vector_statements > 0;
-  if (lanes) src << lane_type_definition(plan.lane_plan) << "\n";
+  if (plan.uses_lanes()) src << lane_type_definition(plan.lane_plan) << "\n";
   src << "}  // namespace\n\n";
   if (!plan.baked_constants.lines.empty()) {
     src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"

@@ -3,7 +3,6 @@
 #include "tripodyn/gen/leg_lanes.hpp"
 
 #include <algorithm>
-#include <functional>
 #include <map>
 #include <set>
 
@@ -173,7 +172,8 @@ LegLanes find_leg_lanes(const SymbolicTree& tree) {
   for (std::size_t l : order) {
     const int first = best.mounts[l];
     const TreeNode& node = tree.nodes[static_cast<std::size_t>(first)];
-    const std::string frame = node.label.substr(0, node.label.find('.'));
+    const std::string frame = node.label.substr(0, node.label.find('.'));  // "A_mount.rz" -> "A_mount"
+    sorted.frames.push_back(frame);
     sorted.mounts.push_back(first);
     sorted.implied.push_back(best.implied[l]);
     sorted.coordinates.push_back(best.coordinates[l]);
@@ -201,7 +201,7 @@ SymbolicTree with_symbolic_mounts(const SymbolicTree& tree, const LegLanes& legs
         mount.parent = n.parent;
         mount.kind = Step::Kind::Rotation;
         mount.axis = legs.axis;
-        const std::string frame = n.label.substr(0, n.label.find('.'));
+        const std::string& frame = legs.frames[lu];
         mount.label = frame + ".r" + "xyz"[legs.axis];
         mount.code_name = frame + "_r" + "xyz"[legs.axis];
         mount.comment = mount.code_name + " (identity: its leg's mount angle is 0)";
@@ -217,8 +217,8 @@ SymbolicTree with_symbolic_mounts(const SymbolicTree& tree, const LegLanes& legs
     out.nodes.push_back(n);
     moved[i] = static_cast<int>(out.nodes.size()) - 1;
   }
-  for (auto& b : out.bodies) b.node = moved[static_cast<std::size_t>(b.node)];
-  for (auto& c : out.contacts) c.node = moved[static_cast<std::size_t>(c.node)];
+  for (auto& b : out.bodies) b.node = parent_of(b.node);  // -1: a body or contact of the world
+  for (auto& c : out.contacts) c.node = parent_of(c.node);
   return out;
 }
 

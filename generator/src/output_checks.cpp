@@ -28,7 +28,6 @@ std::string non_finite_output(const DerivedModel& model) {
       }
     }
     for (const auto& d : model.program.definitions()) values[d.name] = detail::numeric_value(d.value, values);
-
     std::string why;
     for (const auto& f : model.functions)
       for (const auto& [name, e] : f.outputs)

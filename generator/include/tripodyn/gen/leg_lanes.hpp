@@ -26,6 +26,7 @@ struct LegLanes {
   std::vector<int> mounts;
   std::vector<bool> implied;  ///< the leg's mount rotation is the identity, not a node
   int axis = 2;               ///< of the mount rotations
+  std::vector<std::string> frames;  ///< the frame of each leg's first node ("A_mount")
   /// coordinates[l][j]: the j-th coordinate of leg l (the same joint in every leg).
   std::vector<std::vector<int>> coordinates;
   /// The mount rotations' sine and cosine as symbols, per lane, and their values.
