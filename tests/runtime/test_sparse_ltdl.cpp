@@ -203,13 +203,13 @@ struct ReferenceLtdl {
   }
 };
 
-template <int N, std::array<int, N> Parent>
+template <int N, std::array<int, N> Parent, bool Lanes>
 void check_bit_identical_to_reference(std::mt19937& rng) {
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::Matrix<double, N, N> H = random_tree_spd<N>(Parent, rng);
     const ReferenceLtdl<N> ref(H, Parent);
     REQUIRE(ref.failed == -1);
-    UnrolledLtdl<N, Parent> f;
+    UnrolledLtdl<N, Parent, Lanes> f;
     REQUIRE(f.factorize(H).ok());
     const Eigen::Matrix<double, N, N> L = f.matrixL();
     for (int k = 0; k < N; ++k) {
@@ -259,13 +259,25 @@ TEST_CASE("repeated branches are found where the tree has them, and only there",
 
 TEST_CASE("the factorisation and solve equal Featherstone's loops bit for bit, with or without repeated branches",
           "[ltdl]") {
+  // Lanes = true: side by side where this machine can (g++, AVX2); false:
+  // the loop over the branches, on the same storage.
   std::mt19937 rng(21);
-  check_bit_identical_to_reference<15, kTripod15>(rng);
-  check_bit_identical_to_reference<12, kTripod12>(rng);
-  check_bit_identical_to_reference<7, kForkedBranches>(rng);
-  check_bit_identical_to_reference<6, kForestOfChains>(rng);
-  check_bit_identical_to_reference<5, kUnequalAttachments>(rng);
-  check_bit_identical_to_reference<4, kChain>(rng);
+  for (const bool lanes : {true, false}) {
+    INFO("lanes where supported: " << lanes);
+    const auto check = [&]<int N, std::array<int, N> Parent>() {
+      if (lanes) {
+        check_bit_identical_to_reference<N, Parent, true>(rng);
+      } else {
+        check_bit_identical_to_reference<N, Parent, false>(rng);
+      }
+    };
+    check.template operator()<15, kTripod15>();
+    check.template operator()<12, kTripod12>();
+    check.template operator()<7, kForkedBranches>();
+    check.template operator()<6, kForestOfChains>();
+    check.template operator()<5, kUnequalAttachments>();
+    check.template operator()<4, kChain>();
+  }
 }
 
 TEST_CASE("a singular pivot in any repeated branch is reported with its own coordinate", "[ltdl]") {
@@ -288,5 +300,64 @@ TEST_CASE("a singular pivot in any repeated branch is reported with its own coor
     CHECK(info.status == Status::singular_mass_matrix);
     CHECK(info.pivot_index == hip);
     CHECK(std::abs(info.pivot) <= 1e-10 * H(hip, hip));
+  }
+}
+
+TEST_CASE("a singular pivot in any of the repeated branches is reported as the loop over them reports it", "[ltdl]") {
+  // tripod15's tree, factorised with its legs side by side (lanes, g++) or one
+  // by one: a pivot that fails in any leg must give the index, the pivot and
+  // the ratio of the first failing pivot in Featherstone's order (the last
+  // coordinate first), and the ratio must count the pivots computed before it.
+  std::mt19937 rng(7);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  // (a leg's last coordinate cannot be singular this way: its H_kk is d_k)
+  for (int singular : {13, 12, 10, 9, 7, 3}) {  // legs C, C, B, B, A, then the base
+    Eigen::Matrix<double, 15, 15> L = Eigen::Matrix<double, 15, 15>::Identity();
+    for (int k = 0; k < 15; ++k)
+      for (int i = kTripod15[k]; i != -1; i = kTripod15[i]) L(k, i) = u(rng);
+    Eigen::Matrix<double, 15, 1> d;
+    for (int k = 0; k < 15; ++k) d(k) = 0.5 + std::abs(u(rng));
+    d(singular) = 1e-15;  // d_k / H_kk far below the tolerance 1e-12
+    const Eigen::Matrix<double, 15, 15> H = L.transpose() * d.asDiagonal() * L;
+    UnrolledLtdl<15, kTripod15> f;
+    const FactorizationInfo info = f.factorize(H);
+    CHECK(info.status == Status::singular_mass_matrix);
+    CHECK(info.pivot_index == singular);
+    // the pivots, computed independently: Featherstone's loops stop at a
+    // non-positive pivot only, so they run through this one
+    const ReferenceLtdl<15> ref(H, kTripod15);
+    CHECK(info.pivot == ref.LD(singular, singular));
+    double expected_ratio = 1.0;
+    for (int k = 14; k >= singular; --k) expected_ratio = std::min(expected_ratio, ref.LD(k, k) / H(k, k));
+    CHECK(info.min_pivot_ratio == Approx(expected_ratio).epsilon(1e-9));
+  }
+  // A NaN in one leg's entries.
+  Eigen::Matrix<double, 15, 15> H = random_tree_spd<15>(kTripod15, rng);
+  H(10, 9) = H(9, 10) = std::numeric_limits<double>::quiet_NaN();
+  UnrolledLtdl<15, kTripod15> f;
+  CHECK_FALSE(f.factorize(H).ok());
+}
+
+TEST_CASE("the pivot ratios of the repeated branches count every leg, with and without a reference", "[ltdl]") {
+  std::mt19937 rng(8);
+  for (int trial = 0; trial < 5; ++trial) {
+    const Eigen::Matrix<double, 15, 15> H = random_tree_spd<15>(kTripod15, rng);
+    const ReferenceLtdl<15> ref(H, kTripod15);
+    double pivot_ratio = 1.0;
+    for (int k = 0; k < 15; ++k) pivot_ratio = std::min(pivot_ratio, ref.LD(k, k) / H(k, k));
+    UnrolledLtdl<15, kTripod15> f;
+    CHECK(f.factorize(H).min_pivot_ratio == Approx(pivot_ratio).epsilon(1e-12));
+    // against a reference diagonal: H_kk / H_kk(ref), smallest in leg B's knee
+    std::array<double, 15> reference{};
+    for (int k = 0; k < 15; ++k) reference[k] = H(k, k);
+    reference[10] = H(10, 10) / 1e-3;
+    const FactorizationInfo info = f.factorize(H, PivotOptions{1e-12, reference.data()});
+    CHECK(info.ok());
+    CHECK(info.min_pivot_ratio == Approx(std::min(pivot_ratio, 1e-3)).epsilon(1e-12));
+    // ... and below the tolerance there: singular, at that coordinate
+    reference[10] = H(10, 10) / 1e-13;
+    const FactorizationInfo below = f.factorize(H, PivotOptions{1e-12, reference.data()});
+    CHECK(below.status == Status::singular_mass_matrix);
+    CHECK(below.pivot_index == 10);
   }
 }

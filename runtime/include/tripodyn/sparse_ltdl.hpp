@@ -184,6 +184,14 @@ constexpr std::array<LtdlOp, Count> ltdl_ops(const std::array<int, N>& parent, i
   return out;
 }
 
+/// The index of the first operation of a kind (ops.size() if none).
+template <std::size_t Count>
+constexpr int first_of_kind(const std::array<LtdlOp, Count>& ops, LtdlOp::Kind kind) {
+  for (std::size_t o = 0; o < Count; ++o)
+    if (ops[o].kind == kind) return static_cast<int>(o);
+  return static_cast<int>(Count);
+}
+
 template <std::size_t N>
 constexpr int ancestor_pair_count(const std::array<int, N>& parent) {
   int n = 0;
@@ -269,6 +277,53 @@ template <std::size_t Count, class F>
   return unrolled_chunks<Count>(f, std::make_index_sequence<(Count + kUnrollChunk - 1) / kUnrollChunk>{});
 }
 
+/// The lanes in which the repeated branches are factorised and solved side
+/// by side: W doubles in one vector of GCC's vector extension (W = 1: a
+/// plain double, no lanes). g++ on x86-64 only, and there only on a
+/// processor with AVX2 (asked once, when first needed): in SSE2's 128-bit
+/// registers four lanes are two instructions each, and the lanes were
+/// slower than the loop over the branches (287 against 187 ns for
+/// tripod15's factorisation). Everywhere else the branches go one by one,
+/// to the same bits.
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__)
+#define TRIPODYN_LTDL_LANES 1
+#else
+#define TRIPODYN_LTDL_LANES 0
+#endif
+template <int W>
+struct LaneVector {
+  using type = double;
+};
+#if TRIPODYN_LTDL_LANES
+template <>
+struct LaneVector<2> {
+  typedef double type __attribute__((vector_size(16)));
+};
+template <>
+struct LaneVector<4> {
+  typedef double type __attribute__((vector_size(32)));
+};
+#endif
+
+/// Whether the lanes can run here: AVX2, without FMA (g++'s "avx2" does not
+/// enable it, so nothing is contracted and the bits are those of the loop).
+inline bool lanes_supported() noexcept {
+#if TRIPODYN_LTDL_LANES && defined(__AVX2__)
+  return true;
+#elif TRIPODYN_LTDL_LANES
+  // __builtin_cpu_init: a static constructor of the program's may get here first
+  static const bool avx2 = (__builtin_cpu_init(), __builtin_cpu_supports("avx2"));
+  return avx2;
+#else
+  return false;
+#endif
+}
+#if TRIPODYN_LTDL_LANES
+#define TRIPODYN_LANES_TARGET __attribute__((target("avx2")))
+#else
+#define TRIPODYN_LANES_TARGET
+#endif
+
 }  // namespace detail
 
 /// L^T D L factorisation of an N x N symmetric matrix H over a coordinate
@@ -278,12 +333,18 @@ template <std::size_t Count, class F>
 /// is read). The operations (detail::LtdlOp, left-looking) are expanded into
 /// straight-line code (no index chasing), which is what makes tripod15's
 /// factorisation a few hundred multiply-adds. Repeated branches (detail::RepeatedBranches: the legs of a
-/// tripod) share one expansion, run in a loop over the branches. No
+/// tripod) share one expansion: with g++ and two to four branches, the
+/// branches run side by side, branch r in lane r of a vector (their rows,
+/// their pivots and their sweeps are the same operations on other entries),
+/// and each branch's fold into the trunk is then subtracted lane by lane in
+/// Featherstone's order, so the results are the same bits as one branch at
+/// a time; otherwise one expansion runs in a loop over the branches. No
 /// allocation; a pivot at or below the relative tolerance stops the
 /// factorisation and is reported with its index.
 ///
 /// Storage: L's entries packed in the order of the ancestor pairs (the
-/// trunk's, then each branch's in turn), d by coordinate. Every expanded
+/// trunk's, then each branch's in turn; with lanes, the branches' entry q
+/// as one vector, lane r for branch r), d by coordinate. Every expanded
 /// piece (the trunk's rows, one branch's rows and their fold into the trunk,
 /// a sweep) works on a local array that nothing else can see, with constant
 /// indices, and writes its results once: the compiler then keeps the entries
@@ -292,7 +353,9 @@ template <std::size_t Count, class F>
 /// factorisation (Featherstone's right-looking loops over members) eleven
 /// instructions per multiply-add and the solve a chain of store-to-load
 /// forwards.
-template <int N, std::array<int, N> Parent>
+/// LanesWhenSupported = false keeps the loop over the branches even where
+/// the lanes could run (the tests compare the two).
+template <int N, std::array<int, N> Parent, bool LanesWhenSupported = true>
 class UnrolledLtdl {
  public:
   using MatrixType = Eigen::Matrix<double, N, N>;
@@ -316,8 +379,19 @@ class UnrolledLtdl {
     for (int k = 0; k < kTrunk; ++k) d_[k] = H(k, k);
     // Coordinates from the last down (Featherstone's order): the branches
     // from the last one, then the trunk; the first singular pivot stops it.
-    bool regular = true;
-    for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(H, r);
+    // In lanes, a singular pivot in any branch sends all of them through
+    // the loop, which finds which one is first and reports what was
+    // computed before it, exactly as without lanes.
+    bool regular = false;
+    if constexpr (kLanes)
+      if (run_lanes()) regular = factorize_branches_in_lanes(H);
+    if (!regular) {
+      regular = true;
+      for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(H, r);
+      if constexpr (kLanes)
+        for (int x = 0; x < kLength; ++x)
+          for (int r = 0; r < kWidth; ++r) inv_d_lanes_[x][r] = inv_d_[kTrunk + lane_branch(r) * kLength + x];
+    }
     if (regular) factorize_trunk(H);
     if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
     return info_;
@@ -335,7 +409,15 @@ class UnrolledLtdl {
       std::array<double, N> x;
       for (int i = 0; i < N; ++i) x[i] = B(i, c);
       if constexpr (Derived::ColsAtCompileTime == 1) {
-        solve_looped(x);
+        if constexpr (kLanes) {
+          if (run_lanes()) {
+            solve_in_lanes(x);
+          } else {
+            solve_looped(x);
+          }
+        } else {
+          solve_looped(x);
+        }
       } else {
         solve_expanded(x);
       }
@@ -349,7 +431,7 @@ class UnrolledLtdl {
   }
   MatrixType matrixL() const {
     MatrixType L = MatrixType::Identity();
-    for (std::size_t p = 0; p < kPairs; ++p) L(kPairList[p].first, kPairList[p].second) = L_[p];
+    for (std::size_t p = 0; p < kPairs; ++p) L(kPairList[p].first, kPairList[p].second) = L_[slot(p)];
     return L;
   }
   VectorType vectorD() const { return Eigen::Map<const VectorType>(d_.data()); }
@@ -374,6 +456,31 @@ class UnrolledLtdl {
   static constexpr int kBranchPairs = kSubPairs - kTrunkPairs;  // listed last: k ascending
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
+  static constexpr int kLength = branches.length;
+
+  /// Lanes: two to four repeated branches, side by side (g++ only).
+  static constexpr bool kLanes = TRIPODYN_LTDL_LANES && branches.count >= 2 && branches.count <= 4;
+  static constexpr int kWidth = !kLanes ? 1 : branches.count == 2 ? 2 : 4;
+  using Lanes = typename detail::LaneVector<kWidth>::type;
+  /// The branch in lane r: a lane beyond the branches repeats branch 0
+  /// (tripod15: lanes A, B, C, A), so that it computes nothing new, fails
+  /// no pivot and changes no maximum.
+  static constexpr int lane_branch(int r) noexcept { return r < branches.count ? r : 0; }
+  static bool run_lanes() noexcept { return LanesWhenSupported && detail::lanes_supported(); }
+  /// Where pair p of kPairList is kept in L_: at p, except that with lanes
+  /// branch r's pair q (q-th of its own) is lane r of the q-th vector after
+  /// the trunk's pairs (rounded up to whole vectors).
+  static constexpr std::size_t kLaneBase = (kTrunkPairs + kWidth - 1) / kWidth * kWidth;
+  static constexpr std::size_t kSlots = kLanes ? kLaneBase + std::size_t{kBranchPairs} * kWidth : kPairs;
+  static constexpr std::size_t slot(std::size_t p) noexcept {
+    if (!kLanes || p < static_cast<std::size_t>(kTrunkPairs)) return p;
+    const std::size_t b = p - static_cast<std::size_t>(kTrunkPairs);
+    return kLaneBase + b % kBranchPairs * kWidth + b / kBranchPairs;
+  }
+  /// The vector of the branches' pair q (q >= kTrunkPairs in kSubPairList).
+  static constexpr std::size_t lane_slot(std::size_t q) noexcept {
+    return kLaneBase + (q - static_cast<std::size_t>(kTrunkPairs)) * kWidth;
+  }
   /// Coordinate X of kTree in the branch shifted by `shift` (trunk coordinates stay).
   template <int X>
   static int at([[maybe_unused]] int shift) noexcept {
@@ -491,7 +598,7 @@ class UnrolledLtdl {
             [&]<std::size_t Op>() __attribute__((always_inline)) { return run<kBranchOpList, Op>(H, r, w, sum); }))
       return false;
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
-      L_[stored<kTrunkPairs + P>(r)] = w.a[kTrunkPairs + P];
+      L_[slot(stored<kTrunkPairs + P>(r))] = w.a[kTrunkPairs + P];
       return true;
     });
     detail::unrolled_while<branches.length>([&]<std::size_t X>() {
@@ -521,6 +628,204 @@ class UnrolledLtdl {
     });
   }
 
+  // ---- The repeated branches side by side (kLanes) ----
+
+  /// v's lane r := f(the branch in lane r).
+  template <class F, std::size_t... R>
+  [[gnu::always_inline]] static void gather(Lanes& v, F&& f, std::index_sequence<R...>) {
+    v = Lanes{f(lane_branch(static_cast<int>(R)))...};
+  }
+  template <class F>
+  [[gnu::always_inline]] static void gather(Lanes& v, F&& f) {
+    gather(v, f, std::make_index_sequence<kWidth>{});
+  }
+  [[gnu::always_inline]] static void load(Lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
+  [[gnu::always_inline]] static void store(double* p, const Lanes& v) { __builtin_memcpy(p, &v, sizeof v); }
+
+  /// The branches' entries of Work, one lane per branch.
+  struct LaneWork {
+    std::array<Lanes, kSubPairs> u, a;
+    std::array<Lanes, kSize> d, inv_d;
+  };
+  using LaneMask = decltype(Lanes{} > Lanes{});
+  /// What the pivots of the lanes found: a lane singular anywhere, the
+  /// largest H_kk / d_k and the smallest H_kk / H_kk(ref).
+  struct LanePivots {
+    LaneMask singular{};
+    Lanes max_inverse_ratio = Lanes{} + 1.0, min_reference_ratio = Lanes{} + 1.0;
+  };
+
+  /// Operation Op of a branch's rows, on every branch at once.
+  template <std::size_t Op>
+  [[gnu::always_inline]] void run_in_lanes(const MatrixType& H, LaneWork& w, Lanes& sum, LanePivots& pivots) {
+    constexpr detail::LtdlOp op = kBranchOpList[Op];
+    constexpr bool diagonal = op.i == op.j;
+    constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);
+    if constexpr (op.kind == detail::LtdlOp::from_h) {
+      gather(sum, [&](int r) { return H(at<op.i>(r * kLength), at<op.j>(r * kLength)); });
+    } else if constexpr (op.kind == detail::LtdlOp::subtract) {
+      constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
+      sum -= w.a[ki] * w.u[kj];
+    } else if constexpr (op.kind == detail::LtdlOp::to_work) {
+      (diagonal ? w.d[op.i] : w.u[ij]) = sum;
+    } else if constexpr (op.kind == detail::LtdlOp::pivot) {
+      pivot_in_lanes<op.i>(H, w, pivots);
+    } else if constexpr (op.kind == detail::LtdlOp::scale) {
+      w.a[ij] = w.u[ij] * w.inv_d[op.i];
+    } else {
+      static_assert(op.kind != op.kind, "a branch's rows read H, not the trunk");
+    }
+  }
+
+  /// pivot() on every lane: the same tests, remembered instead of stopping.
+  template <int X>
+  [[gnu::always_inline]] void pivot_in_lanes(const MatrixType& H, LaneWork& w, LanePivots& p) {
+    Lanes hkk;
+    gather(hkk, [&](int r) { return H(at<X>(r * kLength), at<X>(r * kLength)); });
+    const Lanes dk = w.d[X];
+    // dk - dk == 0: finite (NaN for an infinity or a NaN)
+    p.singular |= ~(dk > tolerance_ * hkk) | ~(hkk > 0.0) | ~(dk - dk == 0.0);
+    if (reference_) {
+      Lanes ref;
+      gather(ref, [&](int r) { return reference_[at<X>(r * kLength)]; });
+      p.singular |= ~(hkk > tolerance_ * ref);
+      const Lanes ratio = hkk / ref;
+      p.min_reference_ratio = ((ref > 0.0) & (ratio < p.min_reference_ratio)) ? ratio : p.min_reference_ratio;
+    }
+    w.inv_d[X] = 1.0 / dk;
+    const Lanes inverse_ratio = hkk * w.inv_d[X];
+    p.max_inverse_ratio = inverse_ratio > p.max_inverse_ratio ? inverse_ratio : p.max_inverse_ratio;
+  }
+
+  /// A branch's operations: its rows, then its fold into the trunk.
+  static constexpr int kBranchRowOps = detail::first_of_kind(kBranchOpList, detail::LtdlOp::from_trunk);
+  static constexpr int kFoldOps = kBranchOps - kBranchRowOps;
+  /// Fold operation f: the number of subtractions just before it in its
+  /// entry (a subtraction's place among them; at to_trunk, their number).
+  static constexpr int fold_terms(int f) {
+    int n = 0;
+    while (f > 0 && kBranchOpList[static_cast<std::size_t>(kBranchRowOps + f - 1)].kind == detail::LtdlOp::subtract) {
+      --f;
+      ++n;
+    }
+    return n;
+  }
+
+  /// Every branch's rows in lanes, then their folds into the trunk's
+  /// entries: each entry's products a_ki u_kj in lanes, subtracted from the
+  /// last branch to the first and from the last k to the first, as the
+  /// loop over the branches does. False, with nothing written, if a pivot
+  /// of any branch is singular.
+  [[gnu::noinline]] TRIPODYN_LANES_TARGET bool factorize_branches_in_lanes(const MatrixType& H) {
+    LaneWork w;
+    Lanes sum{};
+    LanePivots pivots{};
+    detail::unrolled_while<kBranchRowOps>([&]<std::size_t Op>() __attribute__((always_inline)) {
+      run_in_lanes<Op>(H, w, sum, pivots);
+      return true;
+    });
+    bool singular = false;
+    for (int r = 0; r < kWidth; ++r) singular |= pivots.singular[r] != 0;
+    if (singular) return false;
+    for (int r = 0; r < kWidth; ++r) {
+      if (pivots.max_inverse_ratio[r] > max_inverse_ratio_) max_inverse_ratio_ = pivots.max_inverse_ratio[r];
+      if (pivots.min_reference_ratio[r] < info_.min_pivot_ratio) info_.min_pivot_ratio = pivots.min_reference_ratio[r];
+    }
+    double entry = 0.0;
+    std::array<Lanes, kLength> products;
+    detail::unrolled_while<kFoldOps>([&]<std::size_t F>() __attribute__((always_inline)) {
+      constexpr detail::LtdlOp op = kBranchOpList[kBranchRowOps + F];
+      constexpr bool diagonal = op.i == op.j;
+      constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);
+      if constexpr (op.kind == detail::LtdlOp::from_trunk) {
+        entry = diagonal ? d_[op.i] : L_[ij];
+      } else if constexpr (op.kind == detail::LtdlOp::subtract) {
+        constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
+        products[fold_terms(F)] = w.a[ki] * w.u[kj];
+      } else {
+        static_assert(op.kind == detail::LtdlOp::to_trunk);
+        detail::unrolled_while<branches.count>([&]<std::size_t R>() {
+          detail::unrolled_while<fold_terms(F)>([&]<std::size_t T>() {
+            entry -= products[T][branches.count - 1 - R];
+            return true;
+          });
+          return true;
+        });
+        (diagonal ? d_[op.i] : L_[ij]) = entry;
+      }
+      return true;
+    });
+    detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
+      store(&L_[lane_slot(kTrunkPairs + P)], w.a[kTrunkPairs + P]);
+      return true;
+    });
+    detail::unrolled_while<kLength>([&]<std::size_t X>() {
+      inv_d_lanes_[X] = w.inv_d[kTrunk + X];
+      for (int r = 0; r < branches.count; ++r) {
+        d_[kTrunk + r * kLength + X] = w.d[kTrunk + X][r];
+        inv_d_[kTrunk + r * kLength + X] = w.inv_d[kTrunk + X][r];
+      }
+      return true;
+    });
+    return true;
+  }
+
+  /// solve_looped with the branches side by side: the branches' L^T sweeps
+  /// in lanes, their products into the trunk subtracted lane by lane (the
+  /// last branch first), the trunk's sweeps, then the branches' D and L
+  /// sweeps in lanes. The same operations in the same order for every
+  /// entry: the same bits.
+  [[gnu::noinline]] TRIPODYN_LANES_TARGET void solve_in_lanes(std::array<double, N>& x) const {
+    std::array<Lanes, kLength> xb;  // coordinate X of branch r in lane r
+    detail::unrolled_while<kLength>([&]<std::size_t X>() {
+      gather(xb[X], [&](int r) { return x[kTrunk + r * kLength + X]; });
+      return true;
+    });
+    std::array<double, kTrunk> xt;
+    for (int i = 0; i < kTrunk; ++i) xt[i] = x[i];
+    std::array<Lanes, kBranchPairs> products;  // L_ki x_k of the pairs whose i is in the trunk
+    detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
+      constexpr std::size_t q = kSubPairs - 1 - P;
+      constexpr std::pair<int, int> ki = kSubPairList[q];
+      Lanes l;
+      load(l, &L_[lane_slot(q)]);
+      if constexpr (ki.second >= kTrunk) {
+        xb[ki.second - kTrunk] -= l * xb[ki.first - kTrunk];
+      } else {
+        products[q - kTrunkPairs] = l * xb[ki.first - kTrunk];
+      }
+      return true;
+    });
+    detail::unrolled_while<branches.count>([&]<std::size_t R>() {
+      detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
+        constexpr std::size_t q = kSubPairs - 1 - P;
+        constexpr std::pair<int, int> ki = kSubPairList[q];
+        if constexpr (ki.second < kTrunk) xt[ki.second] -= products[q - kTrunkPairs][branches.count - 1 - R];
+        return true;
+      });
+      return true;
+    });
+    sweep_trunk_entries(xt);
+    for (int X = 0; X < kLength; ++X) xb[X] *= inv_d_lanes_[X];
+    detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
+      constexpr std::size_t q = kTrunkPairs + P;
+      constexpr std::pair<int, int> ki = kSubPairList[q];
+      Lanes l;
+      load(l, &L_[lane_slot(q)]);
+      if constexpr (ki.second >= kTrunk) {
+        xb[ki.first - kTrunk] -= l * xb[ki.second - kTrunk];
+      } else {
+        xb[ki.first - kTrunk] -= l * xt[ki.second];
+      }
+      return true;
+    });
+    for (int i = 0; i < kTrunk; ++i) x[i] = xt[i];
+    detail::unrolled_while<kLength>([&]<std::size_t X>() {
+      for (int r = 0; r < branches.count; ++r) x[kTrunk + r * kLength + X] = xb[X][r];
+      return true;
+    });
+  }
+
   // L^T z = b from the last row up, then D, then L x = y from the first row
   // down, in the pair list's order (the branches after the trunk).
   void solve_looped(std::array<double, N>& x) const {
@@ -541,7 +846,7 @@ class UnrolledLtdl {
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
       constexpr std::size_t q = Transposed ? kSubPairs - 1 - P : kTrunkPairs + P;
       constexpr std::pair<int, int> ki = kSubPairList[q];
-      const double l = L_[stored<q>(r)];
+      const double l = L_[slot(stored<q>(r))];
       if constexpr (Transposed) {
         w[ki.second] -= l * w[ki.first];
       } else {
@@ -560,37 +865,42 @@ class UnrolledLtdl {
   void sweep_trunk(std::array<double, N>& x) const {
     std::array<double, kTrunk> w;
     for (int i = 0; i < kTrunk; ++i) w[i] = x[i];
+    for (int i = kTrunk; i < N; ++i) x[i] *= inv_d_[i];
+    sweep_trunk_entries(w);
+    for (int i = 0; i < kTrunk; ++i) x[i] = w[i];
+  }
+  /// The trunk's L^T sweep, its D and its L sweep, on its entries alone.
+  [[gnu::always_inline]] void sweep_trunk_entries(std::array<double, kTrunk>& w) const {
     detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
       constexpr std::pair<int, int> ki = kPairList[kTrunkPairs - 1 - P];
       w[ki.second] -= L_[kTrunkPairs - 1 - P] * w[ki.first];
       return true;
     });
     for (int i = 0; i < kTrunk; ++i) w[i] *= inv_d_[i];
-    for (int i = kTrunk; i < N; ++i) x[i] *= inv_d_[i];
     detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
       constexpr std::pair<int, int> ki = kPairList[P];
       w[ki.first] -= L_[P] * w[ki.second];
       return true;
     });
-    for (int i = 0; i < kTrunk; ++i) x[i] = w[i];
   }
   // The same sweeps over the whole tree's pair list, fully expanded (x is a
   // local of solve_in_place's, so it stays in registers).
   void solve_expanded(std::array<double, N>& x) const {
     detail::unrolled_while<kPairs>([&]<std::size_t P>() {
       constexpr std::pair<int, int> ki = kPairList[kPairs - 1 - P];
-      x[ki.second] -= L_[kPairs - 1 - P] * x[ki.first];
+      x[ki.second] -= L_[slot(kPairs - 1 - P)] * x[ki.first];
       return true;
     });
     for (int i = 0; i < N; ++i) x[i] *= inv_d_[i];
     detail::unrolled_while<kPairs>([&]<std::size_t P>() {
       constexpr std::pair<int, int> ki = kPairList[P];
-      x[ki.first] -= L_[P] * x[ki.second];
+      x[ki.first] -= L_[slot(P)] * x[ki.second];
       return true;
     });
   }
 
-  std::array<double, kPairs> L_{};  ///< L's entries below the diagonal, in kPairList's order
+  alignas(32) std::array<double, kSlots> L_{};  ///< L's entries below the diagonal, where slot() puts them
+  std::array<Lanes, kLength> inv_d_lanes_{};     ///< with lanes: 1 / d_k of the branches' coordinate x, lane r for branch r
   std::array<double, N> d_{};       ///< the pivots d_k
   std::array<double, N> inv_d_{};   ///< 1 / d_k
   double tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
