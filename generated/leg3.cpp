@@ -337,13 +337,13 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   k.c21 = x3;
   const double x4 = p.d1 * p.d1;
   k.c5 = x4 * (p.m1 + x2);
-  const double x5 = x4 * p.m1;
+  const double x5 = p.m1 * x4;
   const double x6 = p.t * p.t;
-  const double x7 = x6 * p.m1;
+  const double x7 = p.m1 * x6;
   k.c6 = 0.08333333333333333 * x7 + 0.3333333333333333 * x5;
   const double x8 = x7 + 4.0 * x5;
-  const double x9 = x6 * p.m3;
-  const double x10 = x6 * p.m2;
+  const double x9 = p.m3 * x6;
+  const double x10 = p.m2 * x6;
   const double x11 = 0.16666666666666666 * x9;
   k.I3_axial = x11;
   const double x12 = p.m3 * p.d3 * p.d3;
@@ -357,23 +357,23 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   k.c40 = 0.041666666666666664 * x15;
   const double x17 = 0.08333333333333333 * x15;
   k.c18 = x17;
-  k.c19 = x17 + x16;
-  k.c33 = x17 + x16 + x14;
+  k.c19 = x16 + x17;
+  k.c33 = x16 + x14 + x17;
   const double x18 = -x14;
   k.c7 = x11 + x18;
-  k.c32 = x17 + x16 + x18;
+  k.c32 = x16 + x18 + x17;
   const double x19 = p.d3 * p.d2 * p.m3;
   k.c8 = 0.5 * x19;
   k.c17 = x19;
   const double x20 = p.d2 * p.d2;
   const double x21 = x20 * x2;
-  const double x22 = x20 * p.m2;
+  const double x22 = p.m2 * x20;
   k.c12 = x21;
   const double x23 = 0.3333333333333333 * x22;
   const double x24 = x10 + 4.0 * x22;
   k.c25 = 0.08333333333333333 * x24;
   const double x25 = 0.08333333333333333 * x10;
-  k.c15 = x21 + (x23 + x14 + x25);
+  k.c15 = x21 + (x23 + x25 + x14);
   const double x26 = x23 + x25;
   k.c43 = x25;
   k.c11 = x26;
@@ -382,19 +382,19 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   const double x28 = p.d2 * p.d2 * p.m2;
   const double x29 = -0.16666666666666666 * x24;
   k.c30 = 0.3333333333333333 * x10 + x29;
-  k.c20 = x27 + x28 + x29;
+  k.c20 = x28 + x27 + x29;
   const double x30 = -0.08333333333333333 * x24;
   const double x31 = 0.041666666666666664 * x24;
   k.c22 = x27 + x30;
-  k.c31 = x27 + x30 + x28 - x26;
-  k.c34 = x27 + x30 + x26;
+  k.c31 = x28 + x27 - x26 + x30;
+  k.c34 = x27 + x26 + x30;
   k.c46 = x31 - 0.5 * x28;
   k.c44 = x31;
   const double x32 = 0.5 * p.d1 * p.d1 * p.m1;
   k.c26 = x32 - 0.08333333333333333 * x8;
   k.c39 = x32 - 0.041666666666666664 * x8;
   const double x33 = p.d3 * p.d3 * p.m3;
-  k.c37 = x33 + (x17 + x16 + x14 - x33);
+  k.c37 = x33 + (x16 - x33 + x14 + x17);
   return k;
 }
 
@@ -411,11 +411,11 @@ void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
   const double x2 = t.c[2] * t.c[2];
   const double x3 = t.s[2] * t.s[2];
-  const double x4 = x0 * k.c13;
-  const double x5 = (t.s[1] * x1 + (((x2 * k.c9 + x3 * k.I3_axial) + k.c11) + k.c12 - x4) * t.c[1]) * t.c[1] + t.s[1] * (t.s[1] * ((x3 * k.c9 + x2 * k.I3_axial) + k.I2_axial) + x1 * t.c[1]);
-  D[0] = (k.c0 + ((k.c2 - x0) * t.c[1] - k.c1 * t.s[1] * t.s[2])) * k.c4 + k.c5 + (k.c6 + x5);  // D(0,0)
+  const double x4 = k.c13 * x0;
+  const double x5 = t.s[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x3 + k.I3_axial * x2))) + t.c[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - x4 + (k.c11 + (k.c9 * x2 + k.I3_axial * x3))));
+  D[0] = k.c5 + k.c4 * (k.c0 + (t.c[1] * (k.c2 - x0) - k.c1 * t.s[1] * t.s[2])) + (k.c6 + x5);  // D(0,0)
   D[4] = -(x4 - k.c15);  // D(1,1)
-  const double x6 = k.c8 * t.c[2] + k.c9;
+  const double x6 = k.c9 + k.c8 * t.c[2];
   D[5] = x6;  // D(2,1)
   D[7] = x6;  // D(1,2)
 }
@@ -427,22 +427,22 @@ void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   C[8] = 0.0;  // C(2,2)
   const double x0 = t.s[2] * t.c[2];
   const double x1 = k.c7 * x0 - t.s[2] * k.c8;
-  const double x2 = t.c[1] * t.c[1] * (k.c17 * t.s[2] - k.c16 * x0) + 2.0 * t.s[1] * ((t.s[2] * t.s[2] * k.c7 - t.c[2] * t.c[2] * k.c7) + k.c8 * t.c[2]) * t.c[1] + k.c16 * t.s[2] * t.s[1] * t.s[1] * t.c[2];
+  const double x2 = k.c16 * t.s[2] * t.c[2] * t.s[1] * t.s[1] + t.c[1] * t.c[1] * (k.c17 * t.s[2] - k.c16 * x0) + 2.0 * t.s[1] * t.c[1] * (k.c8 * t.c[2] + (k.c7 * t.s[2] * t.s[2] - k.c7 * t.c[2] * t.c[2]));
   const double x3 = t.c[2] * t.c[2];
   const double x4 = t.s[2] * t.s[2];
   const double x5 = k.c3 - k.c1 * t.c[2];
-  const double x6 = 2.0 * t.s[1] * (t.s[1] * x1 + (((x3 * k.c9 + x4 * k.I3_axial) + k.c11) + k.c12 - x5 * k.c13) * t.c[1]) - 2.0 * (t.s[1] * ((x4 * k.c9 + x3 * k.I3_axial) + k.I2_axial) + x1 * t.c[1]) * t.c[1];
-  const double x7 = t.s[2] * t.c[1] * k.c1;
-  const double x8 = x6 + (t.s[1] * (k.c2 - x5) + x7) * k.c4;
-  const double x9 = x2 + (x7 + k.c1 * t.s[1] * t.c[2]) * k.c4;
-  C[0] = -(0.5 * x8 * qd[1] + 0.5 * qd[2] * x9);  // C(0,0)
-  const double x10 = x8 * qd[0];
-  const double x11 = x9 * qd[0];
+  const double x6 = 2.0 * t.s[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - k.c13 * x5 + (k.c11 + (k.c9 * x3 + k.I3_axial * x4)))) - 2.0 * t.c[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x4 + k.I3_axial * x3)));
+  const double x7 = k.c1 * t.s[2] * t.c[1];
+  const double x8 = k.c4 * (x7 + t.s[1] * (k.c2 - x5)) + x6;
+  const double x9 = k.c4 * (x7 + k.c1 * t.s[1] * t.c[2]) + x2;
+  C[0] = -(0.5 * qd[2] * x9 + 0.5 * qd[1] * x8);  // C(0,0)
+  const double x10 = qd[0] * x8;
+  const double x11 = qd[0] * x9;
   C[1] = 0.5 * x10;  // C(1,0)
   C[3] = -0.5 * x10;  // C(0,1)
   C[2] = 0.5 * x11;  // C(2,0)
   C[6] = -0.5 * x11;  // C(0,2)
-  const double x12 = t.s[2] * qd[2] * k.c8;
+  const double x12 = k.c8 * t.s[2] * qd[2];
   C[4] = -x12;  // C(1,1)
   const double x13 = k.c8 * t.s[2] * qd[1];
   C[7] = -(x12 + x13);  // C(1,2)
@@ -455,35 +455,35 @@ TRIPODYN_EMITTED
 void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* Cqd) {
   const double x0 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank_rz (q3, knee)
-  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + x0 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0];
+  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x0;
   const double shank_rz_w_z = qd[2] + qd[1];
   const double x1 = shank_rz_w_z * x0;
   const double x2 = shank_rz_w_z * shank_rz_w_z;
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
-  const double x3 = k.d3 * shank_rz_dw_y + k.d3 * x1 + thigh_rz_dw_y * k.c13;
+  const double x3 = k.c13 * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - x3 * k.m3;
-  const double x4 = k.d3 * shank_f_z + (x3 * k.c1 - k.c18 * shank_rz_dw_y - k.c19 * x1);
-  const double x5 = thigh_rz_dw_y * k.c21 - shank_f_z;
+  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - k.m3 * x3;
+  const double x4 = k.d3 * shank_f_z + (k.c1 * x3 - k.c19 * x1 - k.c18 * shank_rz_dw_y);
+  const double x5 = k.c21 * thigh_rz_dw_y - shank_f_z;
   const double x6 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x7 = x0 * x6;
   // shank_rz (q3, knee)
-  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - x6 * qd[2] - t.c[2] * qd[1] * t.c[1] * qd[0];
+  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - t.c[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x6;
   // hip
-  const double hip_n_y = t.s[1] * (t.s[2] * x4 + shank_rz_dw_x * t.c[2] * k.I3_axial - qd[1] * t.c[1] * qd[0] * k.I2_axial) + (x5 * k.d2 - (thigh_rz_dw_y * k.c20 + t.c[2] * x4 - shank_rz_dw_x * t.s[2] * k.I3_axial)) * t.c[1];
-  Cqd[0] = -(hip_n_y + x5 * k.d1);
+  const double hip_n_y = t.s[1] * (k.I3_axial * t.c[2] * shank_rz_dw_x - k.I2_axial * qd[1] * t.c[1] * qd[0] + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - k.I3_axial * t.s[2] * shank_rz_dw_x + t.c[2] * x4));
+  Cqd[0] = -(k.d1 * x5 + hip_n_y);
   const double x8 = x6 * x6;
   const double x9 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = k.d2 * x9 + t.s[1] * qd[0] * qd[0] * k.d1;
-  const double x10 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1;
+  const double thigh_a_y = k.d1 * t.s[1] * qd[0] * qd[0] + k.d2 * x9;
+  const double x10 = k.d2 * qd[1] * qd[1] + k.d1 * t.c[1] * qd[0] * qd[0] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0];
   // shank
-  const double shank_a_y = k.d3 * x7 + (thigh_a_y * t.c[2] + t.s[2] * x10);
+  const double shank_a_y = k.d3 * x7 + (t.c[2] * thigh_a_y + t.s[2] * x10);
   const double x11 = k.c1 * x7 - k.m3 * shank_a_y;
-  const double x12 = (k.c3 * x9 - thigh_a_y * k.m2) + t.c[2] * x11 - t.s[2] * (x8 * k.c1 + k.c1 * x2 - ((x10 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x8 + k.d3 * x2) * k.m3);
-  const double x13 = k.d3 * x11 - (x7 * k.c19 - k.c1 * shank_a_y);
-  Cqd[1] = -(k.d2 * x12 + ((k.c22 * x9 + k.c3 * thigh_a_y) + x13));
+  const double x12 = (k.c3 * x9 - k.m2 * thigh_a_y) + t.c[2] * x11 - t.s[2] * (k.c1 * x2 + k.c1 * x8 - k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x10 - t.s[2] * thigh_a_y)));
+  const double x13 = k.d3 * x11 - (k.c19 * x7 - k.c1 * shank_a_y);
+  Cqd[1] = -(((k.c22 * x9 + k.c3 * thigh_a_y) + x13) + k.d2 * x12);
   Cqd[2] = -x13;
 }
 
@@ -496,7 +496,7 @@ void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double
   // shank_rz (q3, knee)
   const double shank_rz_n_z = -k.c1 * x0;
   // thigh_rz (q2, hip pitch)
-  const double thigh_rz_n_z = (shank_rz_n_z + k.c23 * t.c[1]) - k.d2 * ((k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) * t.s[2] * k.m3 + x0 * t.c[2] * k.m3 + k.c24 * t.c[1]);
+  const double thigh_rz_n_z = (k.c23 * t.c[1] + shank_rz_n_z) - k.d2 * (k.c24 * t.c[1] + k.m3 * t.s[2] * (k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) + k.m3 * t.c[2] * x0);
   g[1] = thigh_rz_n_z;
   g[2] = shank_rz_n_z;
 }
@@ -507,35 +507,35 @@ TRIPODYN_EMITTED
 void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   const double x0 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank_rz (q3, knee)
-  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + x0 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0];
+  const double shank_rz_dw_y = t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x0;
   const double shank_rz_w_z = qd[2] + qd[1];
   const double x1 = shank_rz_w_z * x0;
   const double x2 = shank_rz_w_z * shank_rz_w_z;
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
-  const double x3 = k.d3 * shank_rz_dw_y + k.d3 * x1 + thigh_rz_dw_y * k.c13;
+  const double x3 = k.c13 * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - x3 * k.m3;
-  const double x4 = k.d3 * shank_f_z + (x3 * k.c1 - k.c18 * shank_rz_dw_y - k.c19 * x1);
-  const double x5 = thigh_rz_dw_y * k.c21 - shank_f_z;
+  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - k.m3 * x3;
+  const double x4 = k.d3 * shank_f_z + (k.c1 * x3 - k.c19 * x1 - k.c18 * shank_rz_dw_y);
+  const double x5 = k.c21 * thigh_rz_dw_y - shank_f_z;
   const double x6 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x7 = x0 * x6;
   // shank_rz (q3, knee)
-  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - x6 * qd[2] - t.c[2] * qd[1] * t.c[1] * qd[0];
+  const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - t.c[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x6;
   // hip
-  const double hip_n_y = t.s[1] * (t.s[2] * x4 + shank_rz_dw_x * t.c[2] * k.I3_axial - qd[1] * t.c[1] * qd[0] * k.I2_axial) + (x5 * k.d2 - (thigh_rz_dw_y * k.c20 + t.c[2] * x4 - shank_rz_dw_x * t.s[2] * k.I3_axial)) * t.c[1];
-  h[0] = -(hip_n_y + x5 * k.d1);
+  const double hip_n_y = t.s[1] * (k.I3_axial * t.c[2] * shank_rz_dw_x - k.I2_axial * qd[1] * t.c[1] * qd[0] + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - k.I3_axial * t.s[2] * shank_rz_dw_x + t.c[2] * x4));
+  h[0] = -(k.d1 * x5 + hip_n_y);
   const double x8 = x6 * x6;
-  const double x9 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1) + qd[1] * qd[1] * k.d2;
+  const double x9 = k.d2 * qd[1] * qd[1] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0] + (k.g * t.s[1] + k.d1 * t.c[1] * qd[0] * qd[0]);
   const double x10 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = k.d2 * x10 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  const double thigh_a_y = k.d2 * x10 - (k.g * t.c[1] - k.d1 * t.s[1] * qd[0] * qd[0]);
   // shank
-  const double shank_a_y = k.d3 * x7 + (x9 * t.s[2] + thigh_a_y * t.c[2]);
+  const double shank_a_y = k.d3 * x7 + (t.c[2] * thigh_a_y + t.s[2] * x9);
   const double x11 = k.c1 * x7 - k.m3 * shank_a_y;
-  const double x12 = x11 * t.c[2] + (k.c3 * x10 - thigh_a_y * k.m2) + t.s[2] * (k.m3 * (k.d3 * x8 + (x9 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x2) - x8 * k.c1 - k.c1 * x2);
-  const double x13 = (k.c1 * shank_a_y - x7 * k.c19) + k.d3 * x11;
-  h[1] = -(k.d2 * x12 + ((k.c3 * thigh_a_y + k.c22 * x10) + x13));
+  const double x12 = (k.c3 * x10 - k.m2 * thigh_a_y) + t.c[2] * x11 + t.s[2] * (k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x9 - t.s[2] * thigh_a_y)) - k.c1 * x2 - k.c1 * x8);
+  const double x13 = (k.c1 * shank_a_y - k.c19 * x7) + k.d3 * x11;
+  h[1] = -(((k.c22 * x10 + k.c3 * thigh_a_y) + x13) + k.d2 * x12);
   h[2] = -x13;
 }
 
@@ -547,41 +547,41 @@ void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
   const double thigh_rz_dw_y_2 = thigh_rz_dw_y - qdd[0] * t.c[1];
   // thigh
-  const double thigh_a_z = qdd[0] * k.d1 - thigh_rz_dw_y * k.d2 - thigh_rz_dw_y_2 * k.d2;
-  const double x0 = qd[1] * t.c[1] * qd[0] + qdd[0] * t.s[1];
+  const double thigh_a_z = qdd[0] * k.d1 - k.d2 * thigh_rz_dw_y - k.d2 * thigh_rz_dw_y_2;
+  const double x0 = qdd[0] * t.s[1] + qd[1] * t.c[1] * qd[0];
   const double x1 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank_rz (q3, knee)
-  const double shank_rz_dw_y = t.s[2] * x0 + x1 * qd[2] + thigh_rz_dw_y_2 * t.c[2];
+  const double shank_rz_dw_y = t.s[2] * x0 + qd[2] * x1 + t.c[2] * thigh_rz_dw_y_2;
   const double shank_rz_w_z = qd[2] + qd[1];
   const double x2 = shank_rz_w_z * x1;
   const double x3 = shank_rz_w_z * shank_rz_w_z;
-  const double x4 = k.d3 * x2 + k.d3 * shank_rz_dw_y - thigh_a_z;
+  const double x4 = k.d3 * x2 - thigh_a_z + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = shank_rz_dw_y * k.c1 + k.c1 * x2 - k.m3 * x4;
+  const double shank_f_z = k.c1 * x2 + k.c1 * shank_rz_dw_y - k.m3 * x4;
   // shank_rz (q3, knee)
-  const double shank_rz_n_y = (shank_rz_dw_y * k.c18 + k.c19 * x2 - k.c1 * x4) - k.d3 * shank_f_z;
+  const double shank_rz_n_y = (k.c19 * x2 + k.c18 * shank_rz_dw_y - k.c1 * x4) - k.d3 * shank_f_z;
   // thigh
-  const double thigh_f_z = (thigh_rz_dw_y_2 * k.c3 + thigh_rz_dw_y * k.c3 + k.m2 * thigh_a_z) + shank_f_z;
+  const double thigh_f_z = (k.c3 * thigh_rz_dw_y + k.c3 * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z;
   const double x5 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x6 = x1 * x5;
-  const double x7 = x5 * qd[2] + t.c[2] * x0 - t.s[2] * thigh_rz_dw_y_2;
-  const double thigh_n_y = t.c[2] * shank_rz_n_y + (k.c3 * thigh_a_z + k.c25 * thigh_rz_dw_y_2 - thigh_rz_dw_y * k.c22) - t.s[2] * x7 * k.I3_axial;
-  const double x8 = (thigh_f_z * k.d2 - thigh_n_y) * t.c[1] + t.s[1] * (x7 * t.c[2] * k.I3_axial + k.I2_axial * x0 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c26;
-  tau[0] = x8 + k.d1 * (thigh_f_z + qdd[0] * k.c27);
+  const double x7 = qd[2] * x5 + t.c[2] * x0 - t.s[2] * thigh_rz_dw_y_2;
+  const double thigh_n_y = (k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) - k.I3_axial * t.s[2] * x7 + t.c[2] * shank_rz_n_y;
+  const double x8 = t.s[1] * (k.I2_axial * x0 + k.I3_axial * t.c[2] * x7 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c26 + t.c[1] * (k.d2 * thigh_f_z - thigh_n_y);
+  tau[0] = k.d1 * (qdd[0] * k.c27 + thigh_f_z) + x8;
   const double x9 = x5 * x5;
   // shank_rz (q3, knee)
   const double shank_rz_dw_z = qdd[1] + qdd[2];
   const double x10 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x10 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
-  const double x11 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1) + qd[1] * qd[1] * k.d2;
+  const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x10 - (k.g * t.c[1] - k.d1 * t.s[1] * qd[0] * qd[0]);
+  const double x11 = k.d2 * qd[1] * qd[1] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0] + (k.g * t.s[1] + k.d1 * t.c[1] * qd[0] * qd[0]);
   // shank
-  const double shank_a_y = k.d3 * shank_rz_dw_z + k.d3 * x6 + (thigh_a_y * t.c[2] + x11 * t.s[2]);
-  const double x12 = k.c1 * x6 + k.c1 * shank_rz_dw_z - shank_a_y * k.m3;
-  const double x13 = t.c[2] * x12 + (k.c3 * x10 + qdd[1] * k.c3 - thigh_a_y * k.m2) - t.s[2] * (x9 * k.c1 + k.c1 * x3 - (k.d3 * x9 + k.d3 * x3 - (thigh_a_y * t.s[2] - x11 * t.c[2])) * k.m3);
+  const double shank_a_y = k.d3 * shank_rz_dw_z + k.d3 * x6 + (t.c[2] * thigh_a_y + t.s[2] * x11);
+  const double x12 = k.c1 * shank_rz_dw_z + k.c1 * x6 - k.m3 * shank_a_y;
+  const double x13 = (qdd[1] * k.c3 + k.c3 * x10 - k.m2 * thigh_a_y) + t.c[2] * x12 - t.s[2] * (k.c1 * x3 + k.c1 * x9 - k.m3 * (k.d3 * x3 + k.d3 * x9 - (t.s[2] * thigh_a_y - t.c[2] * x11)));
   // shank_rz (q3, knee)
-  const double shank_rz_n_z = (x6 * k.c19 + k.c18 * shank_rz_dw_z - k.c1 * shank_a_y) - k.d3 * x12;
-  tau[1] = -(x13 * k.d2 + ((thigh_a_y * k.c3 + k.c22 * x10 - qdd[1] * k.c25) - shank_rz_n_z));
+  const double shank_rz_n_z = (k.c18 * shank_rz_dw_z + k.c19 * x6 - k.c1 * shank_a_y) - k.d3 * x12;
+  tau[1] = -(((k.c22 * x10 - qdd[1] * k.c25 + k.c3 * thigh_a_y) - shank_rz_n_z) + k.d2 * x13);
   tau[2] = shank_rz_n_z;
 }
 
@@ -594,128 +594,128 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   dtau_dq[2] = 0.0;
   dtau_dqd[8] = 0.0;
   const double x0 = qd[1] * t.c[1] * qd[0];
-  const double x1 = x0 + qdd[0] * t.s[1];
+  const double x1 = qdd[0] * t.s[1] + x0;
   const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
   const double thigh_rz_dw_y_2 = thigh_rz_dw_y - qdd[0] * t.c[1];
   // shank_rz (q3, knee)
-  const double shank_rz_dw_y = t.s[2] * x1 + x2 * qd[2] + thigh_rz_dw_y_2 * t.c[2];
-  const double x3 = -shank_rz_dw_y * t.c[2] * k.I3_axial;
+  const double shank_rz_dw_y = t.s[2] * x1 + qd[2] * x2 + t.c[2] * thigh_rz_dw_y_2;
+  const double x3 = -k.I3_axial * t.c[2] * shank_rz_dw_y;
   const double shank_rz_w_z = qd[2] + qd[1];
-  dtau_dqd[7] = -k.c17 * shank_rz_w_z * t.s[2];
+  dtau_dqd[7] = -k.c17 * t.s[2] * shank_rz_w_z;
   const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x5 = shank_rz_w_z * x4;
   const double x6 = k.d3 * x5;
-  const double x7 = x4 * qd[2] + t.c[2] * x1 - t.s[2] * thigh_rz_dw_y_2;
+  const double x7 = qd[2] * x4 + t.c[2] * x1 - t.s[2] * thigh_rz_dw_y_2;
   const double x8 = k.d3 * x7;
-  const double x9 = x0 * k.d2 + k.d2 * x1;
-  const double x10 = x6 + x8 + x9;
+  const double x9 = k.d2 * x0 + k.d2 * x1;
+  const double x10 = x6 + x9 + x8;
   const double x11 = x6 + x8;
   const double x12 = k.c19 * x5;
   const double x13 = k.c1 * x5;
   const double x14 = k.c18 * x7;
   const double x15 = k.c1 * x7;
-  const double x16 = x13 + x15 - x10 * k.m3;
-  const double x17 = x11 * k.m3 - x15 - x13;
+  const double x16 = x13 + x15 - k.m3 * x10;
+  const double x17 = k.m3 * x11 - x13 - x15;
   const double x18 = (x12 + x14 - k.c1 * x10) - k.d3 * x16;
   const double x19 = (x12 + x14 - k.c1 * x11) + k.d3 * x17;
-  const double x20 = (k.m2 * x9 - x0 * k.c3 - k.c3 * x1) - x16;
+  const double x20 = (k.m2 * x9 - k.c3 * x0 - k.c3 * x1) - x16;
   // thigh
-  const double thigh_a_z = qdd[0] * k.d1 - thigh_rz_dw_y * k.d2 - thigh_rz_dw_y_2 * k.d2;
+  const double thigh_a_z = qdd[0] * k.d1 - k.d2 * thigh_rz_dw_y - k.d2 * thigh_rz_dw_y_2;
   const double x21 = shank_rz_w_z * x2;
-  const double x22 = k.d3 * x21 + k.d3 * shank_rz_dw_y - thigh_a_z;
+  const double x22 = k.d3 * x21 - thigh_a_z + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = shank_rz_dw_y * k.c1 + k.c1 * x21 - k.m3 * x22;
+  const double shank_f_z = k.c1 * x21 + k.c1 * shank_rz_dw_y - k.m3 * x22;
   // shank_rz (q3, knee)
-  const double shank_rz_n_y = (shank_rz_dw_y * k.c18 + k.c19 * x21 - k.c1 * x22) - k.d3 * shank_f_z;
-  const double x23 = k.I3_axial * shank_rz_dw_y * t.s[2];
+  const double shank_rz_n_y = (k.c19 * x21 + k.c18 * shank_rz_dw_y - k.c1 * x22) - k.d3 * shank_f_z;
+  const double x23 = k.I3_axial * t.s[2] * shank_rz_dw_y;
   const double x24 = t.c[2] * shank_rz_n_y;
   const double x25 = t.s[2] * shank_rz_n_y;
-  const double x26 = -t.s[2] * x7 * k.I3_axial;
-  const double x27 = ((thigh_rz_dw_y_2 * k.c3 + thigh_rz_dw_y * k.c3 + k.m2 * thigh_a_z) + shank_f_z) * k.d2 - (x24 + (k.c3 * thigh_a_z + k.c25 * thigh_rz_dw_y_2 - thigh_rz_dw_y * k.c22) + x26);
-  const double x28 = x7 * t.c[2] * k.I3_axial;
-  const double x29 = t.s[1] * x27 + (k.d2 * x20 + ((k.c25 * x1 - k.c3 * x9 - x0 * k.c22) + t.c[2] * x18 + x23)) * t.c[1] - t.s[1] * (x3 + t.s[2] * x18 - k.I2_axial * thigh_rz_dw_y_2) - (x28 + k.I2_axial * x1 + x25) * t.c[1];
-  const double x30 = x17 * k.d1 - (t.s[1] * (x24 + x3 + t.s[2] * x19 + x26) - ((t.c[2] * x19 + x23 - x25 - x28) + x17 * k.d2) * t.c[1]);
-  dtau_dq[3] = -(x29 + k.d1 * x20);
+  const double x26 = -k.I3_axial * t.s[2] * x7;
+  const double x27 = k.d2 * ((k.c3 * thigh_rz_dw_y + k.c3 * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z) - ((k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) + x26 + x24);
+  const double x28 = k.I3_axial * t.c[2] * x7;
+  const double x29 = t.s[1] * x27 - t.s[1] * (x3 - k.I2_axial * thigh_rz_dw_y_2 + t.s[2] * x18) - t.c[1] * (k.I2_axial * x1 + x28 + x25) + t.c[1] * (k.d2 * x20 + ((k.c25 * x1 - k.c22 * x0 - k.c3 * x9) + x23 + t.c[2] * x18));
+  const double x30 = k.d1 * x17 - (t.s[1] * (x3 + x26 + x24 + t.s[2] * x19) - t.c[1] * (k.d2 * x17 + (x23 - x28 - x25 + t.c[2] * x19)));
+  dtau_dq[3] = -(k.d1 * x20 + x29);
   dtau_dq[6] = -x30;
   const double x31 = x2 * x2;
-  const double x32 = x31 * k.c19;
+  const double x32 = k.c19 * x31;
   const double x33 = x4 * x4;
-  const double x34 = x33 * k.c19;
+  const double x34 = k.c19 * x33;
   const double x35 = k.d3 * x31;
   const double x36 = k.c1 * x31;
   const double x37 = k.d3 * x33;
-  const double x38 = x33 * k.c1;
+  const double x38 = k.c1 * x33;
   const double x39 = -x37;
   // thigh_rz (q2, hip pitch)
-  const double thigh_rz_a_y = -(k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  const double thigh_rz_a_y = -(k.g * t.c[1] - k.d1 * t.s[1] * qd[0] * qd[0]);
   const double x40 = t.s[1] * t.c[1] * qd[0] * qd[0];
   const double x41 = thigh_rz_a_y + k.c13 * x40;
   // thigh
   const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x40 + thigh_rz_a_y;
   const double x42 = t.c[1] * t.c[1] * qd[0] * qd[0];
-  const double x43 = x42 * k.d2;
-  const double x44 = k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x43 = k.d2 * x42;
+  const double x44 = k.g * t.s[1] + k.d1 * t.c[1] * qd[0] * qd[0];
   const double x45 = t.s[1] * t.s[1] * qd[0] * qd[0];
   const double x46 = x43 + x44 - k.d2 * x45;
-  const double x47 = x43 + x44 + qd[1] * qd[1] * k.d2;
+  const double x47 = k.d2 * qd[1] * qd[1] + x43 + x44;
   const double x48 = x35 + x39 + (t.s[2] * x41 - t.c[2] * x46);
   const double x49 = -x38;
   const double x50 = x49 + x36 - k.m3 * x48;
-  const double x51 = (x34 + k.c1 * x48 - x32) + k.d3 * x50;
+  const double x51 = (x34 - x32 + k.c1 * x48) + k.d3 * x50;
   dtau_dq[5] = x51;
   const double x52 = x2 * x4;
-  const double x53 = x52 * k.c28;
+  const double x53 = k.c28 * x52;
   const double x54 = k.c29 * x52;
-  const double x55 = (k.m2 * x46 + k.c3 * x45 - x42 * k.c3) + t.c[2] * x50 - t.s[2] * (x53 - k.m3 * ((t.c[2] * x41 + t.s[2] * x46) + x54));
-  dtau_dq[4] = (x51 + (x45 * k.c22 - x42 * k.c22 - k.c3 * x46)) + k.d2 * x55;
+  const double x55 = (k.c3 * x45 - k.c3 * x42 + k.m2 * x46) + t.c[2] * x50 - t.s[2] * (x53 - k.m3 * (x54 + (t.c[2] * x41 + t.s[2] * x46)));
+  dtau_dq[4] = ((k.c22 * x45 - k.c22 * x42 - k.c3 * x46) + x51) + k.d2 * x55;
   // shank_rz (q3, knee)
   const double shank_rz_dw_z = qdd[1] + qdd[2];
-  const double shank_rz_a_y = thigh_a_y * t.c[2] + x47 * t.s[2];
-  const double shank_rz_a_x = thigh_a_y * t.s[2] - x47 * t.c[2];
+  const double shank_rz_a_y = t.c[2] * thigh_a_y + t.s[2] * x47;
+  const double shank_rz_a_x = t.s[2] * thigh_a_y - t.c[2] * x47;
   const double x56 = x35 + x39 + shank_rz_a_x;
-  const double x57 = x49 + x36 - x56 * k.m3;
+  const double x57 = x49 + x36 - k.m3 * x56;
   const double x58 = -((x32 - x34 - k.c1 * x56) - k.d3 * x57);
   dtau_dq[8] = x58;
   const double x59 = shank_rz_w_z * shank_rz_w_z;
-  const double x60 = t.s[2] * (k.c1 * x52 + k.c1 * shank_rz_dw_z - (k.d3 * shank_rz_dw_z + k.d3 * x52 + shank_rz_a_y) * k.m3) + (k.m3 * (shank_rz_a_y + x54) - x53) * t.s[2] + x57 * t.c[2] + (x38 + k.c1 * x59 - (x37 + k.d3 * x59 - shank_rz_a_x) * k.m3) * t.c[2];
-  dtau_dq[7] = k.d2 * x60 + x58;
+  const double x60 = t.s[2] * (k.c1 * shank_rz_dw_z + k.c1 * x52 - k.m3 * (k.d3 * shank_rz_dw_z + k.d3 * x52 + shank_rz_a_y)) + t.s[2] * (k.m3 * (x54 + shank_rz_a_y) - x53) + t.c[2] * x57 + t.c[2] * (k.c1 * x59 + x38 - k.m3 * (k.d3 * x59 + x37 - shank_rz_a_x));
+  dtau_dq[7] = x58 + k.d2 * x60;
   const double x61 = t.s[2] * t.c[1] + t.s[1] * t.c[2];
   const double x62 = shank_rz_w_z * x61;
-  const double x63 = t.s[2] * ((t.c[2] * qd[1] * k.c13 + k.c29 * shank_rz_w_z) * k.m3 - shank_rz_w_z * k.c28) - t.s[2] * t.c[2] * qd[1] * k.c35;
-  const double x64 = t.s[1] * t.c[2] * qd[1] + qd[2] * x61 + t.s[2] * qd[1] * t.c[1];
-  const double x65 = x4 * x61;
+  const double x63 = t.s[2] * (k.m3 * (k.c13 * t.c[2] * qd[1] + k.c29 * shank_rz_w_z) - k.c28 * shank_rz_w_z) - k.c35 * t.s[2] * t.c[2] * qd[1];
+  const double x64 = t.s[1] * t.c[2] * qd[1] + t.s[2] * qd[1] * t.c[1] + qd[2] * x61;
+  const double x65 = x61 * x4;
   const double x66 = t.s[1] * qd[1];
-  const double x67 = k.d3 * x64 + k.d3 * x62 + k.c13 * x66;
-  const double x68 = k.c1 * x62 + k.c1 * x64 - x67 * k.m3;
-  const double x69 = k.d3 * x68 - (k.c19 * x62 + k.c18 * x64 - x67 * k.c1);
+  const double x67 = k.c13 * x66 + k.d3 * x62 + k.d3 * x64;
+  const double x68 = k.c1 * x62 + k.c1 * x64 - k.m3 * x67;
+  const double x69 = k.d3 * x68 - (k.c19 * x62 + k.c18 * x64 - k.c1 * x67);
   const double x70 = k.c21 * x66 - x68;
   const double x71 = t.s[1] * t.s[2] - t.c[2] * t.c[1];
-  const double x72 = t.c[2] * qd[1] * t.c[1] - x71 * qd[2] - t.s[1] * t.s[2] * qd[1];
-  const double x73 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x72 - t.s[2] * x69) - (x70 * k.d2 - (k.c20 * x66 + t.s[2] * x72 * k.I3_axial + x69 * t.c[2])) * t.c[1];
-  dtau_dqd[0] = -(x70 * k.d1 - x73);
-  const double x74 = x2 * x71;
-  const double x75 = x4 * x71;
+  const double x72 = t.c[2] * qd[1] * t.c[1] - t.s[1] * t.s[2] * qd[1] - qd[2] * x71;
+  const double x73 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x72 - t.s[2] * x69) - t.c[1] * (k.d2 * x70 - (k.c20 * x66 + k.I3_axial * t.s[2] * x72 + t.c[2] * x69));
+  dtau_dqd[0] = -(k.d1 * x70 - x73);
+  const double x74 = x71 * x2;
+  const double x75 = x71 * x4;
   const double x76 = t.c[1] * qd[0];
-  const double x77 = k.c13 * t.c[1] * t.c[1] * qd[0] + x76 * k.c4;
+  const double x77 = k.c4 * x76 + k.c13 * t.c[1] * t.c[1] * qd[0];
   const double x78 = t.s[1] * t.c[1] * qd[0];
   const double x79 = t.s[1] * qd[0];
-  const double x80 = k.c13 * x78 + x79 * k.c4;
-  const double x81 = k.d3 * x65 + (t.s[2] * x77 + x80 * t.c[2]) - k.d3 * x74;
-  const double x82 = x65 * k.c1 - k.m3 * x81 - k.c1 * x74;
-  const double x83 = (x65 * k.c19 - k.c1 * x81 - k.c19 * x74) - k.d3 * x82;
-  const double x84 = x82 * t.c[2] + (x75 * k.c28 - (k.c29 * x75 - (x77 * t.c[2] - t.s[2] * x80)) * k.m3) * t.s[2] + (k.c21 * x78 - x80 * k.m2);
-  dtau_dqd[1] = (x83 - (x80 * k.c3 + k.c30 * x78)) - x84 * k.d2;
+  const double x80 = k.c4 * x79 + k.c13 * x78;
+  const double x81 = k.d3 * x65 - k.d3 * x74 + (t.s[2] * x77 + t.c[2] * x80);
+  const double x82 = k.c1 * x65 - k.c1 * x74 - k.m3 * x81;
+  const double x83 = (k.c19 * x65 - k.c19 * x74 - k.c1 * x81) - k.d3 * x82;
+  const double x84 = (k.c21 * x78 - k.m2 * x80) + t.c[2] * x82 + t.s[2] * (k.c28 * x75 - k.m3 * (k.c29 * x75 - (t.c[2] * x77 - t.s[2] * x80)));
+  dtau_dqd[1] = (x83 - (k.c30 * x78 + k.c3 * x80)) - k.d2 * x84;
   dtau_dqd[2] = x83;
-  const double x85 = k.c29 * x2 + k.c13 * x79;
-  const double x86 = x2 * k.c28 - k.m3 * x85;
-  const double x87 = (k.c1 * x85 - x2 * k.c33) + k.d3 * x86;
+  const double x85 = k.c13 * x79 + k.c29 * x2;
+  const double x86 = k.c28 * x2 - k.m3 * x85;
+  const double x87 = (k.c1 * x85 - k.c33 * x2) + k.d3 * x86;
   const double x88 = k.c21 * x79 - x86;
-  const double x89 = x4 * t.s[2] * k.c32;
-  const double x90 = k.c32 * x4 * t.c[2];
-  const double x91 = x88 * k.d1 + (((x89 - k.c31 * x79 - x87 * t.c[2]) + x88 * k.d2) * t.c[1] - t.s[1] * (k.c34 * x76 - x87 * t.s[2] - x90));
-  dtau_dqd[6] = -(x2 * k.c36 + (t.s[1] * (x90 - x2 * t.s[2] * k.c37) + ((x89 + x2 * t.c[2] * k.c37) + k.c17 * x2) * t.c[1]));
+  const double x89 = k.c32 * t.s[2] * x4;
+  const double x90 = k.c32 * t.c[2] * x4;
+  const double x91 = k.d1 * x88 + (t.c[1] * (k.d2 * x88 + (x89 - k.c31 * x79 - t.c[2] * x87)) - t.s[1] * (k.c34 * x76 - x90 - t.s[2] * x87));
+  dtau_dqd[6] = -(k.c36 * x2 + (t.s[1] * (x90 - k.c37 * t.s[2] * x2) + t.c[1] * (k.c17 * x2 + (x89 + k.c37 * t.c[2] * x2))));
   dtau_dqd[3] = -x91;
   const double x92 = k.c17 * t.s[2] * qd[1];
   dtau_dqd[4] = -(k.d2 * x63 - x92);
@@ -733,7 +733,7 @@ void leg3::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] c
   dg_dq[6] = 0.0;
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
   const double x1 = k.c1 * x0;
-  const double x2 = (x1 - t.s[1] * k.c23) + (t.s[1] * k.c24 + k.m3 * x0 * t.c[2] - t.s[2] * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]) * k.m3) * k.d2;
+  const double x2 = (x1 - t.s[1] * k.c23) + k.d2 * (t.s[1] * k.c24 + k.m3 * t.c[2] * x0 - k.m3 * t.s[2] * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]));
   dg_dq[4] = x2;
   dg_dq[5] = x1;
   dg_dq[7] = x1;
@@ -747,20 +747,20 @@ double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   const double x0 = k.d1 * qd[0];
   const double x1 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   // thigh
-  const double thigh_v_z = k.d2 * t.c[1] * qd[0] + x0;
+  const double thigh_v_z = x0 + k.d2 * t.c[1] * qd[0];
   // shank
-  const double shank_v_z = k.d3 * x1 + thigh_v_z;
+  const double shank_v_z = thigh_v_z + k.d3 * x1;
   // shank_rz (q3, knee)
   const double shank_rz_w_z = qd[2] + qd[1];
   // shank
-  const double shank_v_y = t.c[2] * qd[1] * k.d2 + k.d3 * shank_rz_w_z;
+  const double shank_v_y = k.d2 * t.c[2] * qd[1] + k.d3 * shank_rz_w_z;
   // shank_rz (q3, knee)
-  const double shank_rz_v_x = t.s[2] * qd[1] * k.d2;
+  const double shank_rz_v_x = k.d2 * t.s[2] * qd[1];
   const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
-  const double x3 = x1 * x1 * k.c40 + k.c41 * (shank_v_z * shank_v_z + shank_v_y * shank_v_y + shank_rz_v_x * shank_rz_v_x) + k.c40 * shank_rz_w_z * shank_rz_w_z + x2 * x2 * k.c42 - k.c1 * x1 * shank_v_z - k.c1 * shank_v_y * shank_rz_w_z;
+  const double x3 = k.c40 * shank_rz_w_z * shank_rz_w_z + k.c40 * x1 * x1 + k.c42 * x2 * x2 - k.c1 * shank_rz_w_z * shank_v_y - k.c1 * x1 * shank_v_z + k.c41 * (shank_rz_v_x * shank_rz_v_x + shank_v_y * shank_v_y + shank_v_z * shank_v_z);
   const double x4 = k.d2 * qd[1];
-  const double x5 = t.s[1] * t.s[1] * qd[0] * qd[0] * k.c43 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.c44 + (x4 * x4 + thigh_v_z * thigh_v_z) * k.c45 + qd[1] * qd[1] * k.c46 - k.c3 * thigh_v_z * t.c[1] * qd[0];
-  const double result = (k.c38 * x0 * x0 - k.c39 * qd[0] * qd[0]) + x3 + x5;
+  const double x5 = k.c46 * qd[1] * qd[1] + k.c43 * t.s[1] * t.s[1] * qd[0] * qd[0] + k.c44 * t.c[1] * t.c[1] * qd[0] * qd[0] - k.c3 * t.c[1] * qd[0] * thigh_v_z + k.c45 * (x4 * x4 + thigh_v_z * thigh_v_z);
+  const double result = (k.c38 * x0 * x0 - k.c39 * qd[0] * qd[0]) + x5 + x3;
   return result;
 }
 
@@ -769,7 +769,7 @@ double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] con
 TRIPODYN_EMITTED
 double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
-  const double result = (k.c1 * x0 - k.m3 * (k.d3 * x0 + t.s[1] * k.c47)) - t.s[1] * k.c23;
+  const double result = (k.c1 * x0 - k.m3 * (t.s[1] * k.c47 + k.d3 * x0)) - t.s[1] * k.c23;
   return result;
 }
 
@@ -777,9 +777,9 @@ double leg3::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] c
 // 9 add, 20 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void leg3::contact_foot_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
-  pos[1] = k.d3 * (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) + (k.d2 * t.s[0] * t.c[1] + t.s[0] * k.d1);
+  pos[1] = (t.s[0] * k.d1 + k.d2 * t.s[0] * t.c[1]) + k.d3 * (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]);
   pos[2] = -(t.s[1] * k.d2 + k.d3 * (t.s[2] * t.c[1] + t.s[1] * t.c[2]));
-  const double x0 = ((k.d1 * t.c[0] + k.r) + k.d2 * t.c[0] * t.c[1]) + k.d3 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]);
+  const double x0 = ((k.r + k.d1 * t.c[0]) + k.d2 * t.c[0] * t.c[1]) + k.d3 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]);
   pos[0] = x0;
 }
 
@@ -789,20 +789,20 @@ TRIPODYN_EMITTED
 void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* J) {
   J[2] = 0.0;  // J(2,0)
   const double x0 = t.s[0] * k.d1;
-  const double x1 = k.d2 * t.s[0] * t.c[1] + x0;
-  const double x2 = -(k.d3 * (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) + x1);
+  const double x1 = x0 + k.d2 * t.s[0] * t.c[1];
+  const double x2 = -(x1 + k.d3 * (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]));
   J[0] = x2;  // J(0,0)
-  const double x3 = k.d1 * t.c[0] + k.r;
+  const double x3 = k.r + k.d1 * t.c[0];
   const double x4 = x3 + k.d2 * t.c[0] * t.c[1];
   const double x5 = -(x4 + k.d3 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]));
-  J[5] = t.c[0] * (x5 + x3) + t.s[0] * (x0 + x2);  // J(2,1)
-  J[8] = t.c[0] * (x5 + x4) + t.s[0] * (x1 + x2);  // J(2,2)
-  J[1] = -(x5 + k.r);  // J(1,0)
+  J[5] = t.c[0] * (x3 + x5) + t.s[0] * (x0 + x2);  // J(2,1)
+  J[8] = t.c[0] * (x4 + x5) + t.s[0] * (x1 + x2);  // J(2,2)
+  J[1] = -(k.r + x5);  // J(1,0)
   const double x6 = t.s[1] * k.d2;
   const double x7 = x6 + k.d3 * (t.s[2] * t.c[1] + t.s[1] * t.c[2]);
   const double x8 = x7 - x6;
-  J[3] = -x7 * t.c[0];  // J(0,1)
-  J[4] = -x7 * t.s[0];  // J(1,1)
+  J[3] = -t.c[0] * x7;  // J(0,1)
+  J[4] = -t.s[0] * x7;  // J(1,1)
   J[6] = -t.c[0] * x8;  // J(0,2)
   J[7] = -t.s[0] * x8;  // J(1,2)
 }
@@ -811,20 +811,20 @@ void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]
 // 26 add, 75 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x0 = k.d2 * qd[1] * qd[1] + k.d1 * t.c[1] * qd[0] * qd[0] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = k.d2 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * qd[0] * qd[0] * k.d1;
+  const double thigh_a_y = k.d1 * t.s[1] * qd[0] * qd[0] + k.d2 * t.s[1] * t.c[1] * qd[0] * qd[0];
   const double x1 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   // shank_rz (q3, knee)
   const double shank_rz_w_z = qd[2] + qd[1];
-  const double x2 = (x0 * t.c[2] - t.s[2] * thigh_a_y) + k.d3 * x1 * x1 + k.d3 * shank_rz_w_z * shank_rz_w_z;
+  const double x2 = k.d3 * shank_rz_w_z * shank_rz_w_z + k.d3 * x1 * x1 + (t.c[2] * x0 - t.s[2] * thigh_a_y);
   const double x3 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank
-  const double shank_a_y = k.d3 * x3 * x1 + (thigh_a_y * t.c[2] + t.s[2] * x0);
-  const double x4 = k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + x3 * qd[2] + t.s[1] * t.c[2] * qd[1] * qd[0]) + k.d3 * shank_rz_w_z * x3 + t.s[1] * qd[1] * qd[0] * k.c13;
-  out[2] = (t.s[1] * t.s[2] - t.c[2] * t.c[1]) * shank_a_y + x2 * (t.s[2] * t.c[1] + t.s[1] * t.c[2]);
-  const double x5 = x4 * t.s[0] - x2 * (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]) - (t.s[1] * t.c[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) * shank_a_y;
-  const double x6 = x4 * t.c[0] + shank_a_y * (t.s[1] * t.s[0] * t.c[2] + t.s[0] * t.s[2] * t.c[1]) + (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) * x2;
+  const double shank_a_y = k.d3 * x3 * x1 + (t.c[2] * thigh_a_y + t.s[2] * x0);
+  const double x4 = k.c13 * t.s[1] * qd[1] * qd[0] + k.d3 * shank_rz_w_z * x3 + k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x3);
+  out[2] = (t.s[1] * t.s[2] - t.c[2] * t.c[1]) * shank_a_y + (t.s[2] * t.c[1] + t.s[1] * t.c[2]) * x2;
+  const double x5 = t.s[0] * x4 - (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]) * x2 - (t.s[1] * t.c[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) * shank_a_y;
+  const double x6 = t.c[0] * x4 + (t.s[1] * t.s[0] * t.c[2] + t.s[0] * t.s[2] * t.c[1]) * shank_a_y + (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) * x2;
   out[0] = x5;
   out[1] = -x6;
 }

@@ -19,6 +19,11 @@ namespace tripodyn::gen {
 using GiNaC::ex;
 
 namespace {
+// When an operation's result is ready, in steps of one addition or
+// multiplication (about 3 cycles each on current x86-64 cores): what the
+// emitter orders a sum's terms and a product's factors by.
+constexpr int kDivideSteps = 4, kSqrtSteps = 6, kCallSteps = 10;
+
 std::uint64_t mix(std::uint64_t h) {  // splitmix64 finaliser
   h += 0x9e3779b97f4a7c15ULL;
   h = (h ^ (h >> 30)) * 0xbf58476d1ce4e5b9ULL;
@@ -435,6 +440,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     bool negative = false;  // text is the magnitude of a negative term
     int precedence = 3;     // 3 atom, 2 product, 1 sum
     std::vector<int> reads;  // the statements whose temporaries the text names
+    int ready = 0;  // when the value is ready, in operations after the inputs (see the Add case)
   };
   // The statements in the order of the walk; written out at the end in
   // register_pressure_order (register_schedule.hpp). A numbered temporary is
@@ -481,7 +487,9 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       const int m = members[static_cast<std::size_t>(l < lp->lanes ? l : 0)];  // an unused lane repeats lane 0
       lanes.push_back(parameter_only(m) ? ctx.pool->reference(*this, m) : node(m).text);
     }
-    gathers.emplace(id, vector_statement("{" + fmt::format("{}", fmt::join(lanes, ", ")) + "}", {}));
+    Rendered v = vector_statement("{" + fmt::format("{}", fmt::join(lanes, ", ")) + "}", {});
+    v.ready = 1;  // the lanes' insertions
+    gathers.emplace(id, std::move(v));
   };
   // How the node being rendered (a vector value or a double) reads operand a.
   const auto operand = [&](int a, bool as_vector) -> const Rendered& {
@@ -492,7 +500,9 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       if (it == lanes_read.end()) {
         const Rendered& v = done.at(c);
         if (v.precedence != 3 || v.negative) throw std::logic_error("emit: a lane of an unnamed vector");
-        it = lanes_read.emplace(a, Rendered{fmt::format("{}[{}]", v.text, lp->lane[static_cast<std::size_t>(a)]), false, 3, v.reads}).first;
+        it = lanes_read.emplace(a, Rendered{fmt::format("{}[{}]", v.text, lp->lane[static_cast<std::size_t>(a)]), false, 3, v.reads,
+                                            v.ready + 1})
+                 .first;
       }
       return it->second;
     }
@@ -541,28 +551,45 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
       case Op::Add: {
         cnt.adds += static_cast<long>(n.args.size()) - 1;
-        // positive terms first keeps "a + b - c" readable; order stays canonical within each group
+        // g++ adds the terms in the written order (no reassociation of
+        // doubles), so the order is the sum's critical path: the earliest
+        // ready first, the latest last, each addition one step after the
+        // later of its two operands (leg3's inverse dynamics: 63 -> 54 cycles
+        // of dependent operations). A positive term starts the sum when there
+        // is one (a leading minus would be an operation of its own); ties keep
+        // the canonical order, so the text is deterministic.
+        std::vector<std::size_t> order(n.args.size());
+        for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
+        const auto term = [&](std::size_t i) -> const Rendered& { return operand(n.args[i], as_vector); };
+        std::stable_sort(order.begin(), order.end(), [&](std::size_t x, std::size_t y) {
+          if (term(x).ready != term(y).ready) return term(x).ready < term(y).ready;
+          return !term(x).negative && term(y).negative;
+        });
+        if (term(order[0]).negative) {
+          const auto positive = std::find_if(order.begin(), order.end(), [&](std::size_t i) { return !term(i).negative; });
+          if (positive != order.end()) std::rotate(order.begin(), positive, positive + 1);
+        }
         std::string s;
         bool first = true;
-        for (int pass = 0; pass < 2; ++pass)
-          for (int a : n.args) {
-            const Rendered& c = operand(a, as_vector);
-            if (c.negative != (pass == 1)) continue;
-            const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
-            if (first) {
-              s = (c.negative ? "-" : "") + t;
-              first = false;
-            } else {
-              s += (c.negative ? " - " : " + ") + t;
-            }
+        for (std::size_t i : order) {
+          const Rendered& c = term(i);
+          const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
+          if (first) {
+            s = (c.negative ? "-" : "") + t;
+            r.ready = c.ready;
+            first = false;
+          } else {
+            s += (c.negative ? " - " : " + ") + t;
+            r.ready = std::max(r.ready, c.ready) + 1;
           }
+        }
         r.text = s;
         r.precedence = 1;
         if (s.size() > 1 && s[0] == '-') {  // all terms negative: -(a + b) as magnitude
           std::string mag;
           first = true;
-          for (int a : n.args) {
-            const Rendered& c = operand(a, as_vector);
+          for (std::size_t i : order) {
+            const Rendered& c = term(i);
             const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
             mag += (first ? "" : " + ") + t;
             first = false;
@@ -573,8 +600,18 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
       }
       case Op::Mul: {
+        // Factors, like a sum's terms (see Add), the earliest ready first;
+        // a vector's factors: the doubles first, multiplied as doubles, then
+        // the vectors.
+        struct Factor {
+          int ready;
+          std::string text;
+        };
+        const auto by_ready = [](std::vector<Factor>& f) {
+          std::stable_sort(f.begin(), f.end(), [](const Factor& x, const Factor& y) { return x.ready < y.ready; });
+        };
         double coef = 1;
-        std::vector<std::string> num, den, vector_factors;
+        std::vector<Factor> num, den, vector_factors;
         for (int a : n.args) {
           const Node& c = node(a);
           const Rendered& cr = operand(a, as_vector);
@@ -584,35 +621,46 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
             const Rendered& base = operand(c.args[0], as_vector);
             const double p = -c.value;
             if (is_integer(p)) {
-              for (int k = 0; k < static_cast<int>(p); ++k) den.push_back(atom_of(base));
+              for (int k = 0; k < static_cast<int>(p); ++k) den.push_back({base.ready, atom_of(base)});
             } else if (p == 0.5) {
-              den.push_back("std::sqrt(" + signed_text(base) + ")");
+              den.push_back({base.ready + kSqrtSteps, "std::sqrt(" + signed_text(base) + ")"});
               cnt.sqrts += 1;
             } else {
-              den.push_back("std::pow(" + signed_text(base) + ", " + format_double(p) + ")");
+              den.push_back({base.ready + kCallSteps, "std::pow(" + signed_text(base) + ", " + format_double(p) + ")"});
               cnt.other += 1;
             }
           } else {
             if (cr.negative) coef = -coef;
-            // a vector's factors: the doubles first, multiplied as doubles, then the vectors
             const bool vector_factor = as_vector && (gathered(a) || vector_value(canonical(a)));
-            (vector_factor ? vector_factors : num).push_back(cr.precedence >= 2 ? cr.text : "(" + cr.text + ")");
+            (vector_factor ? vector_factors : num).push_back({cr.ready, cr.precedence >= 2 ? cr.text : "(" + cr.text + ")"});
           }
         }
-        if (std::fabs(coef) != 1) num.insert(num.begin(), format_double(std::fabs(coef)));
+        by_ready(num);
+        by_ready(vector_factors);
+        by_ready(den);
+        if (std::fabs(coef) != 1) num.insert(num.begin(), Factor{0, format_double(std::fabs(coef))});
         num.insert(num.end(), vector_factors.begin(), vector_factors.end());
-        if (num.empty()) num.push_back("1.0");
-        std::string s;
-        for (std::size_t i = 0; i < num.size(); ++i) s += (i ? " * " : "") + num[i];
+        if (num.empty()) num.push_back({0, "1.0"});
+        const auto chain = [](const std::vector<Factor>& f) {
+          std::string text;
+          int ready = 0;
+          for (std::size_t i = 0; i < f.size(); ++i) {
+            text += (i ? " * " : "") + f[i].text;
+            ready = i ? std::max(ready, f[i].ready) + 1 : f[i].ready;
+          }
+          return Factor{ready, text};
+        };
+        Factor product = chain(num);
         cnt.muls += static_cast<long>(num.size()) - 1;
         if (!den.empty()) {
-          std::string d;
-          for (std::size_t i = 0; i < den.size(); ++i) d += (i ? " * " : "") + den[i];
+          const Factor d = chain(den);
           cnt.divs += 1;
           cnt.muls += static_cast<long>(den.size()) - 1;
-          s += " / " + (den.size() > 1 ? "(" + d + ")" : d);
+          product.text += " / " + (den.size() > 1 ? "(" + d.text + ")" : d.text);
+          product.ready = std::max(product.ready, d.ready) + kDivideSteps;
         }
-        r.text = s;
+        r.text = product.text;
+        r.ready = product.ready;
         r.negative = coef < 0;
         r.precedence = 2;
         break;
@@ -626,9 +674,11 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           cnt.muls += static_cast<long>(p) - 1;
           r.text = s;
           r.precedence = p > 1 ? 2 : 3;
+          r.ready = base.ready + static_cast<int>(p) - 1;
         } else if (p == 0.5) {
           r.text = "std::sqrt(" + signed_text(base) + ")";
           cnt.sqrts += 1;
+          r.ready = base.ready + kSqrtSteps;
         } else if (is_integer(p)) {
           std::string d = atom_of(base);
           for (int k = 1; k < static_cast<int>(-p); ++k) d += " * " + atom_of(base);
@@ -636,19 +686,23 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           cnt.muls += static_cast<long>(-p) - 1;
           r.text = "1.0 / " + (-p > 1 ? "(" + d + ")" : d);
           r.precedence = 2;
+          r.ready = base.ready + static_cast<int>(-p) - 1 + kDivideSteps;
         } else if (p == -0.5) {
           r.text = "1.0 / std::sqrt(" + signed_text(base) + ")";
           cnt.divs += 1;
           cnt.sqrts += 1;
           r.precedence = 2;
+          r.ready = base.ready + kSqrtSteps + kDivideSteps;
         } else {
           r.text = "std::pow(" + signed_text(base) + ", " + format_double(p) + ")";
           cnt.other += 1;
+          r.ready = base.ready + kCallSteps;
         }
         break;
       }
       case Op::Call:
         r.text = "std::" + n.text + "(" + signed_text(operand(n.args[0], as_vector)) + ")";
+        r.ready = operand(n.args[0], as_vector).ready + kCallSteps;
         if (n.text == "sin" || n.text == "cos") {
           cnt.trig += 1;
         } else {
@@ -657,8 +711,10 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
     }
     const bool composite = n.op != Op::Constant && n.op != Op::Input;
+    const int ready = r.ready;  // a named temporary is ready when its expression is
     if (as_vector && composite && (uses[id] >= 2 || r.text.size() > 110 || extracted.count(id))) {
       r = vector_statement(signed_text(r), std::move(r.reads));
+      r.ready = ready;
     } else if (composite && (uses[id] >= 2 || r.text.size() > 110)) {
       Statement st;
       st.decl = ctx.temp_decl;
@@ -675,7 +731,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       st.text = name + " = " + signed_text(r) + ";";
       statements.push_back(std::move(st));
       dependencies.push_back({std::move(r.reads), true});
-      r = Rendered{name, false, 3, {static_cast<int>(statements.size()) - 1}};
+      r = Rendered{name, false, 3, {static_cast<int>(statements.size()) - 1}, ready};
     }
     done.emplace(id, r);
   };
