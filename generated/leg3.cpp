@@ -361,7 +361,7 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
   k.c33 = x16 + x14 + x17;
   const double x18 = -x14;
   k.c7 = x11 + x18;
-  k.c32 = x16 + x18 + x17;
+  k.c32 = x16 + x17 + x18;
   const double x19 = p.d3 * p.d2 * p.m3;
   k.c8 = 0.5 * x19;
   k.c17 = x19;
@@ -427,12 +427,12 @@ void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   C[8] = 0.0;  // C(2,2)
   const double x0 = t.s[2] * t.c[2];
   const double x1 = k.c7 * x0 - t.s[2] * k.c8;
-  const double x2 = k.c16 * t.s[2] * t.c[2] * t.s[1] * t.s[1] + t.c[1] * t.c[1] * (k.c17 * t.s[2] - k.c16 * x0) + 2.0 * t.s[1] * t.c[1] * (k.c8 * t.c[2] + (k.c7 * t.s[2] * t.s[2] - k.c7 * t.c[2] * t.c[2]));
+  const double x2 = t.c[1] * t.c[1] * (k.c17 * t.s[2] - k.c16 * x0) + k.c16 * t.s[2] * t.s[1] * t.s[1] * t.c[2] + 2.0 * t.s[1] * t.c[1] * (k.c8 * t.c[2] + (t.s[2] * t.s[2] * k.c7 - t.c[2] * t.c[2] * k.c7));
   const double x3 = t.c[2] * t.c[2];
   const double x4 = t.s[2] * t.s[2];
   const double x5 = k.c3 - k.c1 * t.c[2];
   const double x6 = 2.0 * t.s[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - k.c13 * x5 + (k.c11 + (k.c9 * x3 + k.I3_axial * x4)))) - 2.0 * t.c[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x4 + k.I3_axial * x3)));
-  const double x7 = k.c1 * t.s[2] * t.c[1];
+  const double x7 = t.s[2] * t.c[1] * k.c1;
   const double x8 = k.c4 * (x7 + t.s[1] * (k.c2 - x5)) + x6;
   const double x9 = k.c4 * (x7 + k.c1 * t.s[1] * t.c[2]) + x2;
   C[0] = -(0.5 * qd[2] * x9 + 0.5 * qd[1] * x8);  // C(0,0)
@@ -442,7 +442,7 @@ void leg3::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   C[3] = -0.5 * x10;  // C(0,1)
   C[2] = 0.5 * x11;  // C(2,0)
   C[6] = -0.5 * x11;  // C(0,2)
-  const double x12 = k.c8 * t.s[2] * qd[2];
+  const double x12 = t.s[2] * qd[2] * k.c8;
   C[4] = -x12;  // C(1,1)
   const double x13 = k.c8 * t.s[2] * qd[1];
   C[7] = -(x12 + x13);  // C(1,2)
@@ -464,20 +464,20 @@ void leg3::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double x3 = k.c13 * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
   // shank
   const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - k.m3 * x3;
-  const double x4 = k.d3 * shank_f_z + (k.c1 * x3 - k.c19 * x1 - k.c18 * shank_rz_dw_y);
+  const double x4 = (-k.c19 * x1 - k.c18 * shank_rz_dw_y + k.c1 * x3) + k.d3 * shank_f_z;
   const double x5 = k.c21 * thigh_rz_dw_y - shank_f_z;
   const double x6 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x7 = x0 * x6;
   // shank_rz (q3, knee)
   const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - t.c[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x6;
   // hip
-  const double hip_n_y = t.s[1] * (k.I3_axial * t.c[2] * shank_rz_dw_x - k.I2_axial * qd[1] * t.c[1] * qd[0] + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - k.I3_axial * t.s[2] * shank_rz_dw_x + t.c[2] * x4));
+  const double hip_n_y = t.s[1] * (t.c[2] * k.I3_axial * shank_rz_dw_x - qd[1] * t.c[1] * qd[0] * k.I2_axial + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - t.s[2] * k.I3_axial * shank_rz_dw_x + t.c[2] * x4));
   Cqd[0] = -(k.d1 * x5 + hip_n_y);
   const double x8 = x6 * x6;
   const double x9 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = k.d1 * t.s[1] * qd[0] * qd[0] + k.d2 * x9;
-  const double x10 = k.d2 * qd[1] * qd[1] + k.d1 * t.c[1] * qd[0] * qd[0] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0];
+  const double thigh_a_y = t.s[1] * qd[0] * qd[0] * k.d1 + k.d2 * x9;
+  const double x10 = qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2;
   // shank
   const double shank_a_y = k.d3 * x7 + (t.c[2] * thigh_a_y + t.s[2] * x10);
   const double x11 = k.c1 * x7 - k.m3 * shank_a_y;
@@ -496,7 +496,7 @@ void leg3::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double
   // shank_rz (q3, knee)
   const double shank_rz_n_z = -k.c1 * x0;
   // thigh_rz (q2, hip pitch)
-  const double thigh_rz_n_z = (k.c23 * t.c[1] + shank_rz_n_z) - k.d2 * (k.c24 * t.c[1] + k.m3 * t.s[2] * (k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) + k.m3 * t.c[2] * x0);
+  const double thigh_rz_n_z = (k.c23 * t.c[1] + shank_rz_n_z) - k.d2 * (k.c24 * t.c[1] + t.s[2] * k.m3 * (k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) + t.c[2] * k.m3 * x0);
   g[1] = thigh_rz_n_z;
   g[2] = shank_rz_n_z;
 }
@@ -516,24 +516,24 @@ void leg3::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] co
   const double x3 = k.c13 * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
   // shank
   const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - k.m3 * x3;
-  const double x4 = k.d3 * shank_f_z + (k.c1 * x3 - k.c19 * x1 - k.c18 * shank_rz_dw_y);
+  const double x4 = (-k.c19 * x1 - k.c18 * shank_rz_dw_y + k.c1 * x3) + k.d3 * shank_f_z;
   const double x5 = k.c21 * thigh_rz_dw_y - shank_f_z;
   const double x6 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x7 = x0 * x6;
   // shank_rz (q3, knee)
   const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - t.c[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x6;
   // hip
-  const double hip_n_y = t.s[1] * (k.I3_axial * t.c[2] * shank_rz_dw_x - k.I2_axial * qd[1] * t.c[1] * qd[0] + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - k.I3_axial * t.s[2] * shank_rz_dw_x + t.c[2] * x4));
+  const double hip_n_y = t.s[1] * (t.c[2] * k.I3_axial * shank_rz_dw_x - qd[1] * t.c[1] * qd[0] * k.I2_axial + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - t.s[2] * k.I3_axial * shank_rz_dw_x + t.c[2] * x4));
   h[0] = -(k.d1 * x5 + hip_n_y);
   const double x8 = x6 * x6;
-  const double x9 = k.d2 * qd[1] * qd[1] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0] + (k.g * t.s[1] + k.d1 * t.c[1] * qd[0] * qd[0]);
+  const double x9 = qd[1] * qd[1] * k.d2 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1);
   const double x10 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = k.d2 * x10 - (k.g * t.c[1] - k.d1 * t.s[1] * qd[0] * qd[0]);
+  const double thigh_a_y = k.d2 * x10 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
   // shank
   const double shank_a_y = k.d3 * x7 + (t.c[2] * thigh_a_y + t.s[2] * x9);
   const double x11 = k.c1 * x7 - k.m3 * shank_a_y;
-  const double x12 = (k.c3 * x10 - k.m2 * thigh_a_y) + t.c[2] * x11 + t.s[2] * (k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x9 - t.s[2] * thigh_a_y)) - k.c1 * x2 - k.c1 * x8);
+  const double x12 = (k.c3 * x10 - k.m2 * thigh_a_y) + t.c[2] * x11 + t.s[2] * (-k.c1 * x2 - k.c1 * x8 + k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x9 - t.s[2] * thigh_a_y)));
   const double x13 = (k.c1 * shank_a_y - k.c19 * x7) + k.d3 * x11;
   h[1] = -(((k.c22 * x10 + k.c3 * thigh_a_y) + x13) + k.d2 * x12);
   h[2] = -x13;
@@ -565,16 +565,16 @@ void leg3::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   const double x5 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x6 = x1 * x5;
   const double x7 = qd[2] * x5 + t.c[2] * x0 - t.s[2] * thigh_rz_dw_y_2;
-  const double thigh_n_y = (k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) - k.I3_axial * t.s[2] * x7 + t.c[2] * shank_rz_n_y;
-  const double x8 = t.s[1] * (k.I2_axial * x0 + k.I3_axial * t.c[2] * x7 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c26 + t.c[1] * (k.d2 * thigh_f_z - thigh_n_y);
+  const double thigh_n_y = (k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) - t.s[2] * k.I3_axial * x7 + t.c[2] * shank_rz_n_y;
+  const double x8 = t.s[1] * (k.I2_axial * x0 + t.c[2] * k.I3_axial * x7 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c26 + t.c[1] * (k.d2 * thigh_f_z - thigh_n_y);
   tau[0] = k.d1 * (qdd[0] * k.c27 + thigh_f_z) + x8;
   const double x9 = x5 * x5;
   // shank_rz (q3, knee)
   const double shank_rz_dw_z = qdd[1] + qdd[2];
   const double x10 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
-  const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x10 - (k.g * t.c[1] - k.d1 * t.s[1] * qd[0] * qd[0]);
-  const double x11 = k.d2 * qd[1] * qd[1] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0] + (k.g * t.s[1] + k.d1 * t.c[1] * qd[0] * qd[0]);
+  const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x10 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  const double x11 = qd[1] * qd[1] * k.d2 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1);
   // shank
   const double shank_a_y = k.d3 * shank_rz_dw_z + k.d3 * x6 + (t.c[2] * thigh_a_y + t.s[2] * x11);
   const double x12 = k.c1 * shank_rz_dw_z + k.c1 * x6 - k.m3 * shank_a_y;
@@ -601,7 +601,7 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double thigh_rz_dw_y_2 = thigh_rz_dw_y - qdd[0] * t.c[1];
   // shank_rz (q3, knee)
   const double shank_rz_dw_y = t.s[2] * x1 + qd[2] * x2 + t.c[2] * thigh_rz_dw_y_2;
-  const double x3 = -k.I3_axial * t.c[2] * shank_rz_dw_y;
+  const double x3 = -t.c[2] * k.I3_axial * shank_rz_dw_y;
   const double shank_rz_w_z = qd[2] + qd[1];
   dtau_dqd[7] = -k.c17 * t.s[2] * shank_rz_w_z;
   const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
@@ -617,10 +617,10 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double x14 = k.c18 * x7;
   const double x15 = k.c1 * x7;
   const double x16 = x13 + x15 - k.m3 * x10;
-  const double x17 = k.m3 * x11 - x13 - x15;
+  const double x17 = -x13 - x15 + k.m3 * x11;
   const double x18 = (x12 + x14 - k.c1 * x10) - k.d3 * x16;
   const double x19 = (x12 + x14 - k.c1 * x11) + k.d3 * x17;
-  const double x20 = (k.m2 * x9 - k.c3 * x0 - k.c3 * x1) - x16;
+  const double x20 = (-k.c3 * x0 - k.c3 * x1 + k.m2 * x9) - x16;
   // thigh
   const double thigh_a_z = qdd[0] * k.d1 - k.d2 * thigh_rz_dw_y - k.d2 * thigh_rz_dw_y_2;
   const double x21 = shank_rz_w_z * x2;
@@ -632,11 +632,11 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double x23 = k.I3_axial * t.s[2] * shank_rz_dw_y;
   const double x24 = t.c[2] * shank_rz_n_y;
   const double x25 = t.s[2] * shank_rz_n_y;
-  const double x26 = -k.I3_axial * t.s[2] * x7;
+  const double x26 = -t.s[2] * k.I3_axial * x7;
   const double x27 = k.d2 * ((k.c3 * thigh_rz_dw_y + k.c3 * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z) - ((k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) + x26 + x24);
-  const double x28 = k.I3_axial * t.c[2] * x7;
+  const double x28 = t.c[2] * k.I3_axial * x7;
   const double x29 = t.s[1] * x27 - t.s[1] * (x3 - k.I2_axial * thigh_rz_dw_y_2 + t.s[2] * x18) - t.c[1] * (k.I2_axial * x1 + x28 + x25) + t.c[1] * (k.d2 * x20 + ((k.c25 * x1 - k.c22 * x0 - k.c3 * x9) + x23 + t.c[2] * x18));
-  const double x30 = k.d1 * x17 - (t.s[1] * (x3 + x26 + x24 + t.s[2] * x19) - t.c[1] * (k.d2 * x17 + (x23 - x28 - x25 + t.c[2] * x19)));
+  const double x30 = k.d1 * x17 - (t.s[1] * (x3 + x26 + x24 + t.s[2] * x19) - t.c[1] * (k.d2 * x17 + (x23 - x28 + t.c[2] * x19 - x25)));
   dtau_dq[3] = -(k.d1 * x20 + x29);
   dtau_dq[6] = -x30;
   const double x31 = x2 * x2;
@@ -649,20 +649,20 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double x38 = k.c1 * x33;
   const double x39 = -x37;
   // thigh_rz (q2, hip pitch)
-  const double thigh_rz_a_y = -(k.g * t.c[1] - k.d1 * t.s[1] * qd[0] * qd[0]);
+  const double thigh_rz_a_y = -(k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
   const double x40 = t.s[1] * t.c[1] * qd[0] * qd[0];
-  const double x41 = thigh_rz_a_y + k.c13 * x40;
+  const double x41 = k.c13 * x40 + thigh_rz_a_y;
   // thigh
   const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x40 + thigh_rz_a_y;
   const double x42 = t.c[1] * t.c[1] * qd[0] * qd[0];
   const double x43 = k.d2 * x42;
-  const double x44 = k.g * t.s[1] + k.d1 * t.c[1] * qd[0] * qd[0];
+  const double x44 = k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1;
   const double x45 = t.s[1] * t.s[1] * qd[0] * qd[0];
   const double x46 = x43 + x44 - k.d2 * x45;
-  const double x47 = k.d2 * qd[1] * qd[1] + x43 + x44;
+  const double x47 = qd[1] * qd[1] * k.d2 + x43 + x44;
   const double x48 = x35 + x39 + (t.s[2] * x41 - t.c[2] * x46);
   const double x49 = -x38;
-  const double x50 = x49 + x36 - k.m3 * x48;
+  const double x50 = x36 + x49 - k.m3 * x48;
   const double x51 = (x34 - x32 + k.c1 * x48) + k.d3 * x50;
   dtau_dq[5] = x51;
   const double x52 = x2 * x4;
@@ -675,7 +675,7 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double shank_rz_a_y = t.c[2] * thigh_a_y + t.s[2] * x47;
   const double shank_rz_a_x = t.s[2] * thigh_a_y - t.c[2] * x47;
   const double x56 = x35 + x39 + shank_rz_a_x;
-  const double x57 = x49 + x36 - k.m3 * x56;
+  const double x57 = x36 + x49 - k.m3 * x56;
   const double x58 = -((x32 - x34 - k.c1 * x56) - k.d3 * x57);
   dtau_dq[8] = x58;
   const double x59 = shank_rz_w_z * shank_rz_w_z;
@@ -683,7 +683,7 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   dtau_dq[7] = x58 + k.d2 * x60;
   const double x61 = t.s[2] * t.c[1] + t.s[1] * t.c[2];
   const double x62 = shank_rz_w_z * x61;
-  const double x63 = t.s[2] * (k.m3 * (k.c13 * t.c[2] * qd[1] + k.c29 * shank_rz_w_z) - k.c28 * shank_rz_w_z) - k.c35 * t.s[2] * t.c[2] * qd[1];
+  const double x63 = t.s[2] * (k.m3 * (t.c[2] * qd[1] * k.c13 + k.c29 * shank_rz_w_z) - k.c28 * shank_rz_w_z) - t.s[2] * t.c[2] * qd[1] * k.c35;
   const double x64 = t.s[1] * t.c[2] * qd[1] + t.s[2] * qd[1] * t.c[1] + qd[2] * x61;
   const double x65 = x61 * x4;
   const double x66 = t.s[1] * qd[1];
@@ -693,7 +693,7 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double x70 = k.c21 * x66 - x68;
   const double x71 = t.s[1] * t.s[2] - t.c[2] * t.c[1];
   const double x72 = t.c[2] * qd[1] * t.c[1] - t.s[1] * t.s[2] * qd[1] - qd[2] * x71;
-  const double x73 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x72 - t.s[2] * x69) - t.c[1] * (k.d2 * x70 - (k.c20 * x66 + k.I3_axial * t.s[2] * x72 + t.c[2] * x69));
+  const double x73 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x72 - t.s[2] * x69) - t.c[1] * (k.d2 * x70 - (k.c20 * x66 + t.s[2] * k.I3_axial * x72 + t.c[2] * x69));
   dtau_dqd[0] = -(k.d1 * x70 - x73);
   const double x74 = x71 * x2;
   const double x75 = x71 * x4;
@@ -712,10 +712,10 @@ void leg3::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_
   const double x86 = k.c28 * x2 - k.m3 * x85;
   const double x87 = (k.c1 * x85 - k.c33 * x2) + k.d3 * x86;
   const double x88 = k.c21 * x79 - x86;
-  const double x89 = k.c32 * t.s[2] * x4;
+  const double x89 = t.s[2] * k.c32 * x4;
   const double x90 = k.c32 * t.c[2] * x4;
   const double x91 = k.d1 * x88 + (t.c[1] * (k.d2 * x88 + (x89 - k.c31 * x79 - t.c[2] * x87)) - t.s[1] * (k.c34 * x76 - x90 - t.s[2] * x87));
-  dtau_dqd[6] = -(k.c36 * x2 + (t.s[1] * (x90 - k.c37 * t.s[2] * x2) + t.c[1] * (k.c17 * x2 + (x89 + k.c37 * t.c[2] * x2))));
+  dtau_dqd[6] = -(k.c36 * x2 + (t.s[1] * (x90 - t.s[2] * k.c37 * x2) + t.c[1] * (k.c17 * x2 + (x89 + t.c[2] * k.c37 * x2))));
   dtau_dqd[3] = -x91;
   const double x92 = k.c17 * t.s[2] * qd[1];
   dtau_dqd[4] = -(k.d2 * x63 - x92);
@@ -733,7 +733,7 @@ void leg3::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] c
   dg_dq[6] = 0.0;
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
   const double x1 = k.c1 * x0;
-  const double x2 = (x1 - t.s[1] * k.c23) + k.d2 * (t.s[1] * k.c24 + k.m3 * t.c[2] * x0 - k.m3 * t.s[2] * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]));
+  const double x2 = (x1 - t.s[1] * k.c23) + k.d2 * (t.s[1] * k.c24 + k.m3 * t.c[2] * x0 - t.s[2] * k.m3 * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]));
   dg_dq[4] = x2;
   dg_dq[5] = x1;
   dg_dq[7] = x1;
@@ -753,13 +753,13 @@ double leg3::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   // shank_rz (q3, knee)
   const double shank_rz_w_z = qd[2] + qd[1];
   // shank
-  const double shank_v_y = k.d2 * t.c[2] * qd[1] + k.d3 * shank_rz_w_z;
+  const double shank_v_y = t.c[2] * qd[1] * k.d2 + k.d3 * shank_rz_w_z;
   // shank_rz (q3, knee)
-  const double shank_rz_v_x = k.d2 * t.s[2] * qd[1];
+  const double shank_rz_v_x = t.s[2] * qd[1] * k.d2;
   const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
-  const double x3 = k.c40 * shank_rz_w_z * shank_rz_w_z + k.c40 * x1 * x1 + k.c42 * x2 * x2 - k.c1 * shank_rz_w_z * shank_v_y - k.c1 * x1 * shank_v_z + k.c41 * (shank_rz_v_x * shank_rz_v_x + shank_v_y * shank_v_y + shank_v_z * shank_v_z);
+  const double x3 = k.c40 * shank_rz_w_z * shank_rz_w_z - k.c1 * shank_rz_w_z * shank_v_y + k.c40 * x1 * x1 + k.c42 * x2 * x2 - k.c1 * x1 * shank_v_z + k.c41 * (shank_rz_v_x * shank_rz_v_x + shank_v_y * shank_v_y + shank_v_z * shank_v_z);
   const double x4 = k.d2 * qd[1];
-  const double x5 = k.c46 * qd[1] * qd[1] + k.c43 * t.s[1] * t.s[1] * qd[0] * qd[0] + k.c44 * t.c[1] * t.c[1] * qd[0] * qd[0] - k.c3 * t.c[1] * qd[0] * thigh_v_z + k.c45 * (x4 * x4 + thigh_v_z * thigh_v_z);
+  const double x5 = qd[1] * qd[1] * k.c46 + t.s[1] * t.s[1] * qd[0] * qd[0] * k.c43 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.c44 - k.c3 * t.c[1] * qd[0] * thigh_v_z + k.c45 * (x4 * x4 + thigh_v_z * thigh_v_z);
   const double result = (k.c38 * x0 * x0 - k.c39 * qd[0] * qd[0]) + x5 + x3;
   return result;
 }
@@ -811,9 +811,9 @@ void leg3::contact_foot_jacobian([[maybe_unused]] const Trig& t, [[maybe_unused]
 // 26 add, 75 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* out) {
-  const double x0 = k.d2 * qd[1] * qd[1] + k.d1 * t.c[1] * qd[0] * qd[0] + k.d2 * t.c[1] * t.c[1] * qd[0] * qd[0];
+  const double x0 = qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2;
   // thigh
-  const double thigh_a_y = k.d1 * t.s[1] * qd[0] * qd[0] + k.d2 * t.s[1] * t.c[1] * qd[0] * qd[0];
+  const double thigh_a_y = t.s[1] * qd[0] * qd[0] * k.d1 + k.d2 * t.s[1] * t.c[1] * qd[0] * qd[0];
   const double x1 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   // shank_rz (q3, knee)
   const double shank_rz_w_z = qd[2] + qd[1];
@@ -821,7 +821,7 @@ void leg3::contact_foot_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x3 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank
   const double shank_a_y = k.d3 * x3 * x1 + (t.c[2] * thigh_a_y + t.s[2] * x0);
-  const double x4 = k.c13 * t.s[1] * qd[1] * qd[0] + k.d3 * shank_rz_w_z * x3 + k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x3);
+  const double x4 = t.s[1] * qd[1] * qd[0] * k.c13 + k.d3 * shank_rz_w_z * x3 + k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x3);
   out[2] = (t.s[1] * t.s[2] - t.c[2] * t.c[1]) * shank_a_y + (t.s[2] * t.c[1] + t.s[1] * t.c[2]) * x2;
   const double x5 = t.s[0] * x4 - (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]) * x2 - (t.s[1] * t.c[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) * shank_a_y;
   const double x6 = t.c[0] * x4 + (t.s[1] * t.s[0] * t.c[2] + t.s[0] * t.s[2] * t.c[1]) * shank_a_y + (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) * x2;

@@ -319,7 +319,7 @@ void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   D[0] = k.m;  // D(0,0)
   D[1] = 0.0;  // D(1,0)
   D[2] = 0.0;  // D(0,1)
-  D[3] = k.m * q[0] * q[0];  // D(1,1)
+  D[3] = q[0] * q[0] * k.m;  // D(1,1)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
@@ -354,7 +354,7 @@ void pendulum2::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const d
 TRIPODYN_EMITTED
 void pendulum2::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* h) {
   h[0] = k.m * (k.g * t.c[1] - qd[1] * qd[1] * q[0]);
-  h[1] = -k.m * q[0] * (k.g * t.s[1] - 2.0 * qd[1] * qd[0]);
+  h[1] = -q[0] * k.m * (k.g * t.s[1] - 2.0 * qd[1] * qd[0]);
 }
 
 // tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)
@@ -371,9 +371,9 @@ TRIPODYN_EMITTED
 void pendulum2::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
   dtau_dq[0] = -k.m * qd[1] * qd[1];
   dtau_dq[2] = -t.s[1] * k.c1;
-  dtau_dq[3] = -k.c1 * q[0] * t.c[1];
+  dtau_dq[3] = -q[0] * t.c[1] * k.c1;
   dtau_dqd[0] = 0.0;
-  dtau_dqd[3] = k.c0 * q[0] * qd[0];
+  dtau_dqd[3] = q[0] * qd[0] * k.c0;
   const double x0 = qdd[1] * q[0];
   dtau_dq[1] = k.m * x0 + k.m * (x0 - k.g * t.s[1] + 2.0 * qd[1] * qd[0]);
   const double x1 = k.c0 * qd[1] * q[0];
@@ -386,7 +386,7 @@ void pendulum2::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[m
 TRIPODYN_EMITTED
 void pendulum2::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
   dg_dq[0] = 0.0;
-  dg_dq[3] = -k.c1 * q[0] * t.c[1];
+  dg_dq[3] = -q[0] * t.c[1] * k.c1;
   const double x0 = -t.s[1] * k.c1;
   dg_dq[1] = x0;
   dg_dq[2] = x0;
@@ -405,7 +405,7 @@ double pendulum2::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 double pendulum2::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
-  const double result = k.c1 * q[0] * t.c[1];
+  const double result = q[0] * t.c[1] * k.c1;
   return result;
 }
 

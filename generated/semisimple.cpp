@@ -379,7 +379,7 @@ semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
   const double x21 = p.d1 * p.d2 * p.mk;
   k.c12 = 2.0 * x21;
   k.c16 = x21;
-  const double x22 = p.mk * p.d1 * p.d1;
+  const double x22 = p.d1 * p.d1 * p.mk;
   k.c15 = 0.75 * p.mk * x19 * x2 * x2 + 0.25 * (x17 + (x20 + x22 + 2.0 * p.d1 * p.d2 * p.mk * x11) + 2.0 * p.r * x12);
   k.c13 = x20 + x22;
   k.c21 = x22;
@@ -448,7 +448,7 @@ semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
   const double x53 = x49 + (x50 - 0.5 * x14);
   const double x54 = x49 + (x50 - 0.5 * x51);
   k.c58 = x50;
-  const double x55 = (2.0 * x36 - x11 * x54) - 0.5 * p.d2 - 1.4999999999999998 * x37;
+  const double x55 = -0.5 * p.d2 - 1.4999999999999998 * x37 + (2.0 * x36 - x11 * x54);
   const double x56 = (2.0 * x42 + x2 * x54) - 1.4999999999999998 * x41;
   k.c74 = 0.5 * x42 + x2 * x53;
   k.c65 = p.M * x51;
@@ -495,15 +495,15 @@ void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] co
   D[8] = k.c11;  // D(2,2)
   const double x0 = k.c5 + k.c1 * t.c[2];
   const double x1 = t.c[1] * x0;
-  const double x2 = -(k.h * t.s[1] * x0 - t.s[1] * (t.s[2] * k.c16 + k.c11 * t.s[2] * t.c[2]));
+  const double x2 = -(t.s[1] * k.h * x0 - t.s[1] * (t.s[2] * k.c16 + k.c11 * t.s[2] * t.c[2]));
   D[1] = x2;  // D(1,0)
   D[3] = x2;  // D(0,1)
   const double x3 = k.c12 * t.c[2];
   D[4] = k.c21 + x3 + k.c11 * t.c[2] * t.c[2];  // D(1,1)
-  const double x4 = k.c15 + (k.c14 + (k.c10 + k.c9 * x1 + (k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1] + t.c[1] * t.c[1] * (k.c13 + x3))));
+  const double x4 = k.c15 + (k.c14 + (k.c10 + k.c9 * x1 + (t.c[1] * t.c[1] * (k.c13 + x3) + k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1])));
   const double x5 = -(k.c3 * (k.c2 + (k.c2 + t.s[2] * k.c1)) - k.c0 - (k.c8 + k.rho * (k.c6 + (k.c6 + (k.c4 + x1))) + (k.c15 + x4)));
   D[0] = x5;  // D(0,0)
-  const double x6 = -(k.c20 * t.s[2] * t.c[1] - (k.c19 * t.c[2] + (t.c[2] * k.c18 + t.c[1] * (k.c11 + k.c16 * t.c[2]))));
+  const double x6 = -(t.s[2] * t.c[1] * k.c20 - (k.c19 * t.c[2] + (t.c[2] * k.c18 + t.c[1] * (k.c11 + k.c16 * t.c[2]))));
   D[2] = x6;  // D(2,0)
   D[6] = x6;  // D(0,2)
 }
@@ -514,12 +514,12 @@ TRIPODYN_EMITTED
 void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* C) {
   C[8] = 0.0;  // C(2,2)
   const double x0 = t.s[2] * t.c[1];
-  const double x1 = k.c22 * t.c[2] + (k.c23 * x0 + (k.c25 * x0 + (k.c12 * t.s[2] * t.c[1] * t.c[1] - k.c24 * t.s[2] * t.c[2] * t.s[1] * t.s[1])));
+  const double x1 = k.c22 * t.c[2] + (k.c23 * x0 + (k.c25 * x0 + (t.c[1] * t.c[1] * t.s[2] * k.c12 - t.s[2] * t.s[1] * t.s[1] * t.c[2] * k.c24)));
   const double x2 = t.s[2] * t.s[2];
   const double x3 = k.c5 + k.c1 * t.c[2];
   const double x4 = t.s[1] * x3;
   const double x5 = k.rho * x4 - ((k.c24 * t.s[1] * t.c[1] * x2 - 2.0 * t.s[1] * t.c[1] * (k.c13 + k.c12 * t.c[2])) - k.c9 * x4);
-  C[0] = -(0.5 * qd[2] * x1 + 0.5 * qd[1] * x5);  // C(0,0)
+  C[0] = -(0.5 * qd[1] * x5 + 0.5 * qd[2] * x1);  // C(0,0)
   const double x6 = 0.5 * qd[0] * x5;
   const double x7 = qd[0] * x1;
   const double x8 = k.c16 * t.c[2];
@@ -530,9 +530,9 @@ void semisimple::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x13 = x10 - 0.5 * x11;
   C[6] = qd[1] * x13 - qd[2] * (k.c20 * t.c[2] * t.c[1] + (t.s[2] * k.c19 + (t.s[2] * k.c18 + k.c16 * x0))) - 0.5 * x7;  // C(0,2)
   C[2] = 0.5 * x7 - qd[1] * x12;  // C(2,0)
-  C[1] = qd[2] * x12 + x6;  // C(1,0)
+  C[1] = x6 + qd[2] * x12;  // C(1,0)
   const double x14 = t.s[2] * t.c[2];
-  C[3] = -(x6 - qd[1] * (t.c[1] * (t.s[2] * k.c16 + k.c11 * x14) - k.h * t.c[1] * x3) - qd[2] * x13);  // C(0,1)
+  C[3] = -(x6 - qd[1] * (t.c[1] * (t.s[2] * k.c16 + k.c11 * x14) - t.c[1] * k.h * x3) - qd[2] * x13);  // C(0,1)
   const double x15 = t.s[2] * k.c12 + k.c24 * x14;
   const double x16 = 0.5 * qd[1] * x15 - qd[0] * x12;
   C[4] = -0.5 * qd[2] * x15;  // C(1,1)
@@ -547,7 +547,7 @@ void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x0 = t.s[1] * qd[1] * qd[0];
   const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   const double x2 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
-  const double x3 = k.d1 * qd[1] * qd[1] + k.c26 * t.c[1] * qd[0] * qd[0] + k.d1 * t.c[1] * t.c[1] * qd[0] * qd[0];
+  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c26 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
   const double x4 = qd[0] * qd[0];
   const double x5 = k.h * x4 - k.c27 * x0;
   // C_thigh
@@ -555,18 +555,18 @@ void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   // C_thigh
-  const double C_thigh_a_x = (t.s[2] * x5 - t.c[2] * x3) - k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z - k.d2 * x2 * x2;
+  const double C_thigh_a_x = -k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z - k.d2 * x2 * x2 + (t.s[2] * x5 - t.c[2] * x3);
   const double C_thigh_a_z = (k.c26 * t.s[1] * qd[0] * qd[0] + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0]) - k.d2 * C_thigh_rz_w_z * x1 + k.d2 * (t.s[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x1);
-  Cqd[1] = k.c5 * C_thigh_a_z + k.c1 * t.c[2] * C_thigh_a_z;
+  Cqd[1] = t.c[2] * k.c1 * C_thigh_a_z + k.c5 * C_thigh_a_z;
   // C_hip
-  const double C_hip_f_y = k.mk * t.c[2] * C_thigh_a_y + k.mk * t.s[2] * C_thigh_a_x;
-  const double x6 = k.c33 * x4 + (k.mk * t.s[1] * C_thigh_a_z + t.c[1] * (k.mk * t.s[2] * C_thigh_a_y - k.mk * t.c[2] * C_thigh_a_x));
+  const double C_hip_f_y = t.c[2] * k.mk * C_thigh_a_y + k.mk * t.s[2] * C_thigh_a_x;
+  const double x6 = k.c33 * x4 + (t.s[1] * k.mk * C_thigh_a_z + t.c[1] * (t.s[2] * k.mk * C_thigh_a_y - t.c[2] * k.mk * C_thigh_a_x));
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
   Cqd[2] = C_thigh_rz_n_z;
   const double x7 = k.c28 * x4;
   // P
-  const double P_n_y = x7 + (x7 + (k.r * C_hip_f_y + (k.c1 * t.s[1] * t.s[2] * C_thigh_a_z + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y))));
+  const double P_n_y = x7 + (x7 + (k.r * C_hip_f_y + (t.s[1] * t.s[2] * k.c1 * C_thigh_a_z + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y))));
   // B_hip
   const double B_hip_f_y = -k.c30 * x4;
   const double x8 = k.c32 * x4;
@@ -577,7 +577,7 @@ void semisimple::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]
 // 29 add, 54 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
-  g[1] = k.c45 * t.s[1] * t.s[0] + k.c41 * t.s[1] * t.s[0] * t.c[2];
+  g[1] = t.s[1] * t.s[0] * k.c45 + k.c41 * t.s[1] * t.s[0] * t.c[2];
   const double x0 = k.c34 * t.s[0];
   // A_thigh_rz
   const double A_thigh_rz_a_x = t.s[0] * k.c36 - k.c37 * t.c[0];
@@ -590,13 +590,13 @@ void semisimple::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const 
   const double C_thigh_rz_a_y = k.g * t.s[0] * t.s[2] * t.c[1] - k.g * t.c[0] * t.c[2];
   const double x4 = k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1];
   // C_hip
-  const double C_hip_f_y = k.mk * t.c[2] * C_thigh_rz_a_y - k.mk * t.s[2] * x4;
-  const double x5 = t.s[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.s[0] + t.c[1] * (k.mk * t.s[2] * C_thigh_rz_a_y + k.mk * t.c[2] * x4));
+  const double C_hip_f_y = t.c[2] * k.mk * C_thigh_rz_a_y - t.s[2] * k.mk * x4;
+  const double x5 = t.s[0] * k.c42 + (t.s[1] * t.s[1] * t.s[0] * k.c43 + t.c[1] * (t.s[2] * k.mk * C_thigh_rz_a_y + t.c[2] * k.mk * x4));
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_n_z = k.c1 * C_thigh_rz_a_y;
   g[2] = C_thigh_rz_n_z;
   // P
-  const double P_n_y = x0 + x3 + (k.r * C_hip_f_y + (k.c41 * t.s[1] * t.s[1] * t.s[0] * t.s[2] + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y)));
+  const double P_n_y = x0 + x3 + (k.r * C_hip_f_y + (t.s[1] * t.s[1] * t.s[0] * t.s[2] * k.c41 + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y)));
   const double x6 = t.s[0] * k.c44;
   // P_rz
   const double P_rz_n_y = (k.c29 * (B_hip_f_y + (B_hip_f_y + (C_hip_f_y - t.c[0] * k.c42))) + (x0 + x3 + P_n_y)) - k.h * (x6 + x2 + (x6 + x2 + x5));
@@ -614,7 +614,7 @@ void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unuse
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   const double x4 = k.d2 * C_thigh_rz_w_z * x0 - k.d2 * (t.s[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x0) - (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x3);
-  const double x5 = k.d1 * qd[1] * qd[1] + k.d1 * t.c[1] * t.c[1] * qd[0] * qd[0] + t.c[1] * x3;
+  const double x5 = qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * x3;
   h[1] = -(k.c5 * x4 + k.c1 * t.c[2] * x4);
   const double x6 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
   const double x7 = t.s[1] * qd[1] * qd[0];
@@ -634,11 +634,11 @@ void semisimple::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unuse
   const double x13 = k.c55 * x1 + (k.c51 * P_tz_a_z + k.c50 * x11);
   const double x14 = -0.5 * (k.c35 * x12 - k.c38 * x13);
   // P
-  const double P_f_x = x9 + x14 + (x9 + x14 - (k.M * x2 + (t.c[1] * (k.mk * t.c[2] * x8 + k.mk * t.s[2] * C_thigh_a_y) - k.mk * t.s[1] * x4)));
+  const double P_f_x = x9 + x14 + (x9 + x14 - (k.M * x2 + (t.c[1] * (t.c[2] * k.mk * x8 + t.s[2] * k.mk * C_thigh_a_y) - k.mk * t.s[1] * x4)));
   const double x15 = k.c35 * x13 + k.c38 * x12;
   const double x16 = 0.5 * (k.r * x15 + (k.c1 * x12 + k.d1 * x15));
   // C_hip
-  const double C_hip_f_y = k.mk * t.c[2] * C_thigh_a_y - k.mk * t.s[2] * x8;
+  const double C_hip_f_y = t.c[2] * k.mk * C_thigh_a_y - t.s[2] * k.mk * x8;
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
   // P
@@ -671,8 +671,8 @@ void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   const double x13 = k.d2 * C_thigh_rz_w_z * x12 - (qdd[1] * k.d1 + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x9) - k.d2 * (qdd[1] * t.c[2] + t.s[2] * (qdd[0] * t.s[1] + qd[1] * t.c[1] * qd[0]) - qd[2] * x12);
-  const double x14 = k.d1 * qd[1] * qd[1] + k.d1 * t.c[1] * t.c[1] * qd[0] * qd[0] + t.c[1] * x9;
-  tau[1] = -(k.c5 * x13 + k.c1 * t.c[2] * x13);
+  const double x14 = qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * x9;
+  tau[1] = -(t.c[2] * k.c1 * x13 + k.c5 * x13);
   const double x15 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
   const double x16 = t.s[1] * qd[1] * qd[0];
   const double x17 = x16 - qdd[0] * t.c[1];
@@ -682,8 +682,8 @@ void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused
   const double C_thigh_a_y = k.d2 * x12 * x15 + k.d2 * (qdd[2] - x17) - (t.c[2] * C_hip_tx_a_z - t.s[2] * x14);
   const double x18 = k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z + k.d2 * x15 * x15 + (t.c[2] * x14 + t.s[2] * C_hip_tx_a_z);
   // P
-  const double P_f_x = x10 + x6 + (x10 + x6 - (k.M * x1 + (t.c[1] * (k.mk * t.s[2] * C_thigh_a_y + k.mk * t.c[2] * x18) - k.mk * t.s[1] * x13)));
-  const double x19 = k.mk * t.s[2] * x18 - k.mk * t.c[2] * C_thigh_a_y;
+  const double P_f_x = x10 + x6 + (x10 + x6 - (k.M * x1 + (t.c[1] * (t.s[2] * k.mk * C_thigh_a_y + k.mk * t.c[2] * x18) - t.s[1] * k.mk * x13)));
+  const double x19 = t.s[2] * k.mk * x18 - k.mk * t.c[2] * C_thigh_a_y;
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
   // P
@@ -696,7 +696,7 @@ void semisimple::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused
 // 163 add, 344 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const double* qdd, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dtau_dq, [[maybe_unused]] double* dtau_dqd) {
-  dtau_dq[1] = k.c45 * t.s[1] * t.c[0] + k.c41 * t.s[1] * t.c[0] * t.c[2];
+  dtau_dq[1] = t.s[1] * t.c[0] * k.c45 + t.s[1] * t.c[0] * t.c[2] * k.c41;
   dtau_dqd[8] = 0.0;
   const double x0 = t.c[0] * k.c44;
   const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
@@ -706,8 +706,8 @@ void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[
   const double x5 = k.r * x4 + (k.c1 * x2 + k.d1 * x4);
   const double x6 = k.g * t.s[0] * t.c[2] + k.g * t.s[2] * t.c[0] * t.c[1];
   const double x7 = k.g * t.s[0] * t.s[2] - k.g * t.c[0] * t.c[2] * t.c[1];
-  const double x8 = x0 + x3 + (t.c[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (k.mk * t.s[2] * x6 - k.mk * t.c[2] * x7)));
-  const double x9 = k.mk * t.s[2] * x7 + k.mk * t.c[2] * x6;
+  const double x8 = x0 + x3 + (t.c[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (t.s[2] * k.mk * x6 - k.mk * t.c[2] * x7)));
+  const double x9 = t.s[2] * k.mk * x7 + t.c[2] * k.mk * x6;
   const double x10 = k.c1 * x6;
   dtau_dq[2] = x10;
   const double x11 = k.c34 * t.c[0];
@@ -730,76 +730,76 @@ void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[
   const double x23 = t.c[1] * qd[0];
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + x23;
-  const double x24 = k.c64 * x23 + k.c27 * t.c[1] * t.c[1] * qd[0];
-  const double x25 = k.c62 * t.s[2] * t.c[1] * qd[0] * x15 - k.c62 * t.s[1] * qd[0] * C_thigh_rz_w_z - (t.c[2] * x21 - t.s[2] * x22);
+  const double x24 = k.c64 * x23 + t.c[1] * t.c[1] * qd[0] * k.c27;
+  const double x25 = t.s[2] * t.c[1] * qd[0] * k.c62 * x15 - k.c62 * t.s[1] * qd[0] * C_thigh_rz_w_z - (t.c[2] * x21 - t.s[2] * x22);
   const double x26 = t.s[1] * t.c[2] * qd[0];
   const double x27 = t.s[2] * qd[1];
   const double x28 = x27 - x26;
-  const double x29 = k.d2 * C_hip_rz_dw_x_2 + k.d2 * t.c[2] * t.c[1] * qd[0] * x15 - k.d2 * t.s[2] * t.c[1] * qd[0] * x28 + (t.c[2] * x22 + t.s[2] * x21);
+  const double x29 = k.d2 * C_hip_rz_dw_x_2 + t.c[2] * t.c[1] * qd[0] * k.d2 * x15 - k.d2 * t.s[2] * t.c[1] * qd[0] * x28 + (t.c[2] * x22 + t.s[2] * x21);
   const double x30 = k.d2 * C_thigh_rz_w_z * x28 - (qdd[1] * k.d1 + k.d1 * x17 + C_hip_rz_a_y) - k.d2 * (qdd[1] * t.c[2] + t.s[2] * C_hip_rz_dw_x_2 - qd[2] * x28);
   const double x31 = k.d2 * C_thigh_rz_w_z * x15 + k.d2 * (qdd[1] * t.s[2] + qd[2] * x15 - t.c[2] * C_hip_rz_dw_x_2);
-  dtau_dq[7] = -(k.c5 * x31 - (k.c1 * t.s[2] * x30 - k.c1 * t.c[2] * x31));
+  dtau_dq[7] = -(k.c5 * x31 - (t.s[2] * k.c1 * x30 - t.c[2] * k.c1 * x31));
   const double x32 = x28 * x15;
   const double x33 = t.s[1] * qd[1] * qd[0];
   const double x34 = x33 - qdd[0] * t.c[1];
   // C_hip_tx
   const double C_hip_tx_a_z = k.d1 * x33 + k.d1 * x34 - (qdd[0] * k.r + (qdd[0] * k.c29 - (k.g * t.c[0] - k.h * x18)));
-  const double x35 = k.d1 * t.c[1] * t.c[1] * qd[0] * qd[0];
-  const double x36 = k.d1 * qd[1] * qd[1] + x35 + x20;
-  const double x37 = k.d2 * t.c[2] * t.c[1] * qd[0] * C_thigh_rz_w_z + k.d2 * t.s[1] * qd[0] * x28 + (x35 - k.d1 * t.s[1] * t.s[1] * qd[0] * qd[0] + x20) + k.d2 * (qd[2] * t.c[2] * t.c[1] * qd[0] - t.s[2] * x34);
-  dtau_dq[4] = k.c5 * x37 + k.c1 * t.c[2] * x37;
+  const double x35 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x36 = qd[1] * qd[1] * k.d1 + x35 + x20;
+  const double x37 = t.c[2] * t.c[1] * qd[0] * k.d2 * C_thigh_rz_w_z + k.d2 * t.s[1] * qd[0] * x28 + (x35 - k.d1 * t.s[1] * t.s[1] * qd[0] * qd[0] + x20) + k.d2 * (qd[2] * t.c[2] * t.c[1] * qd[0] - t.s[2] * x34);
+  dtau_dq[4] = t.c[2] * k.c1 * x37 + k.c5 * x37;
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_a_y = -(t.c[2] * C_hip_tx_a_z - t.s[2] * x36);
   const double x38 = t.c[2] * x36 + t.s[2] * C_hip_tx_a_z;
   // C_thigh
   const double C_thigh_a_y = k.d2 * x32 + k.d2 * (qdd[2] - x34) + C_thigh_rz_a_y;
   const double x39 = k.c62 * x32 + C_thigh_rz_a_y;
-  const double x40 = k.mk * t.s[2] * C_thigh_a_y;
+  const double x40 = t.s[2] * k.mk * C_thigh_a_y;
   const double x41 = k.d2 * x15 * x15;
   const double x42 = k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z + x41 + x38;
   const double x43 = x41 - k.d2 * x28 * x28 + x38;
   const double x44 = k.mk * t.c[2] * x42;
-  const double x45 = k.mk * t.s[2] * x42;
-  const double x46 = k.mk * t.c[1] * x30 - k.mk * t.s[1] * x37 + t.c[1] * (k.mk * t.s[2] * x29 - k.mk * t.c[2] * x25) + t.s[1] * (x40 + x44);
-  const double x47 = x40 + x44 - k.mk * t.s[2] * x39 - k.mk * t.c[2] * x43;
-  const double x48 = k.mk * t.s[2] * x25 + k.mk * t.c[2] * x29;
+  const double x45 = t.s[2] * k.mk * x42;
+  const double x46 = k.mk * t.c[1] * x30 - t.s[1] * k.mk * x37 + t.c[1] * (t.s[2] * k.mk * x29 - t.c[2] * k.mk * x25) + t.s[1] * (x44 + x40);
+  const double x47 = x44 - k.mk * t.c[2] * x43 + x40 - k.mk * t.s[2] * x39;
+  const double x48 = t.s[2] * k.mk * x25 + t.c[2] * k.mk * x29;
   const double x49 = k.c1 * x29;
   dtau_dq[5] = -x49;
   const double x50 = -k.mk * t.c[2] * C_thigh_a_y;
-  const double x51 = k.c1 * t.s[1] * t.s[2] * x37 - k.c1 * t.s[2] * t.c[1] * x30 + t.s[1] * (k.d1 * (x45 + x50) - k.c1 * C_thigh_a_y) - t.c[1] * (x49 + k.d1 * x48);
+  const double x51 = t.s[1] * t.s[2] * k.c1 * x37 - t.s[2] * t.c[1] * k.c1 * x30 - t.c[1] * (x49 + k.d1 * x48) + t.s[1] * (k.d1 * (x45 + x50) - k.c1 * C_thigh_a_y);
   dtau_dq[3] = -((k.c29 * x48 + (k.r * x48 - x51)) - k.h * x46);
   const double x52 = k.c1 * x43;
-  const double x53 = k.c29 * x47 + (k.r * x47 + (t.s[1] * (k.c1 * t.c[2] * x30 + k.c1 * t.s[2] * x31) + t.c[1] * (k.d1 * x47 - x52)));
-  dtau_dq[6] = -(x53 - k.h * (k.mk * t.s[1] * x31 + t.c[1] * (x45 + x50 + k.mk * t.c[2] * x39 - k.mk * t.s[2] * x43)));
+  const double x53 = k.c29 * x47 + (k.r * x47 + (t.s[1] * (t.c[2] * k.c1 * x30 + t.s[2] * k.c1 * x31) + t.c[1] * (k.d1 * x47 - x52)));
+  dtau_dq[6] = -(x53 - k.h * (t.s[1] * k.mk * x31 + t.c[1] * (x45 - k.mk * t.s[2] * x43 + t.c[2] * k.mk * x39 + x50)));
   dtau_dq[8] = x52;
   const double x54 = qd[0] * k.c63;
   const double x55 = t.s[1] * qd[0];
-  const double x56 = k.d2 * t.c[1] * x28 - (k.c64 * x55 + k.c27 * t.s[1] * t.c[1] * qd[0]) - k.d2 * t.s[1] * t.c[2] * C_thigh_rz_w_z - k.d2 * (t.s[1] * qd[2] * t.c[2] + t.s[2] * qd[1] * t.c[1]);
-  dtau_dqd[1] = -(k.c5 * x56 + k.c1 * t.c[2] * x56);
+  const double x56 = k.d2 * t.c[1] * x28 - k.d2 * t.s[1] * t.c[2] * C_thigh_rz_w_z - (k.c64 * x55 + t.s[1] * t.c[1] * qd[0] * k.c27) - k.d2 * (t.s[1] * qd[2] * t.c[2] + t.s[2] * qd[1] * t.c[1]);
+  dtau_dqd[1] = -(k.c5 * x56 + t.c[2] * k.c1 * x56);
   const double x57 = t.s[1] * qd[1];
   const double x58 = k.c27 * x57 - k.c3 * qd[0];
-  const double x59 = k.c62 * t.c[1] * C_thigh_rz_w_z + k.c62 * t.s[1] * t.s[2] * x15 + (t.s[2] * x58 + t.c[2] * x24);
+  const double x59 = k.c62 * t.c[1] * C_thigh_rz_w_z + t.s[1] * t.s[2] * k.c62 * x15 + (t.s[2] * x58 + t.c[2] * x24);
   const double x60 = t.s[1] * t.s[2] * x28;
-  const double x61 = k.d2 * x57 + k.d2 * t.s[1] * t.c[2] * x15 - k.d2 * x60 + (t.c[2] * x58 - t.s[2] * x24);
-  const double x62 = k.h * (x54 + (x54 - ((k.mk * t.s[1] * x56 + t.c[1] * (k.mk * t.s[2] * x61 - k.mk * t.c[2] * x59)) - k.c65 * qd[0])));
-  const double x63 = k.mk * t.s[2] * x59 + k.mk * t.c[2] * x61;
+  const double x61 = k.d2 * x57 + t.s[1] * t.c[2] * k.d2 * x15 - k.d2 * x60 + (t.c[2] * x58 - t.s[2] * x24);
+  const double x62 = k.h * (x54 + (x54 - ((k.mk * t.s[1] * x56 + t.c[1] * (t.s[2] * k.mk * x61 - t.c[2] * k.mk * x59)) - k.c65 * qd[0])));
+  const double x63 = t.s[2] * k.mk * x59 + t.c[2] * k.mk * x61;
   const double x64 = k.c1 * x61;
   dtau_dqd[2] = -x64;
   const double x65 = k.c66 * qd[0];
   const double x66 = k.c68 * qd[0];
-  const double x67 = k.c29 * (x65 + (x65 + (k.c67 * qd[0] - x63))) - (x66 + (x66 + (k.r * x63 + (k.c1 * t.s[1] * t.s[2] * x56 + t.c[1] * (x64 + k.d1 * x63)))));
+  const double x67 = k.c29 * (x65 + (x65 + (k.c67 * qd[0] - x63))) - (x66 + (x66 + (k.r * x63 + (t.s[1] * t.s[2] * k.c1 * x56 + t.c[1] * (x64 + k.d1 * x63)))));
   dtau_dqd[0] = -(x62 - x67);
   const double x68 = t.s[2] * C_thigh_rz_w_z;
-  const double x69 = k.h * (k.c70 * t.c[2] * t.c[1] * C_thigh_rz_w_z - k.c70 * t.s[1] * x28) + (k.c23 * x68 + (k.c25 * x68 + (k.c12 * t.s[2] * t.c[1] * C_thigh_rz_w_z + k.c69 * x60)));
+  const double x69 = k.h * (k.c70 * t.c[2] * t.c[1] * C_thigh_rz_w_z - k.c70 * t.s[1] * x28) + (k.c23 * x68 + (k.c25 * x68 + (t.s[2] * t.c[1] * k.c12 * C_thigh_rz_w_z + k.c69 * x60)));
   dtau_dqd[6] = -x69;
   const double x70 = k.d2 * x68 + k.d2 * (t.s[2] * qd[2] - t.s[2] * t.c[1] * qd[0]);
   dtau_dqd[4] = -(k.c5 * x70 + k.c1 * t.c[2] * x70);
   const double x71 = t.c[2] * x28;
-  const double x72 = k.d2 * t.s[2] * x15 - k.d2 * x55 - (k.c27 * x26 - k.c27 * x27) + k.d2 * x71;
+  const double x72 = t.s[2] * k.d2 * x15 - k.d2 * x55 - (k.c27 * x26 - k.c27 * x27) + k.d2 * x71;
   dtau_dqd[7] = -(k.c12 * x28 + k.c69 * x71);
-  const double x73 = k.mk * t.s[2] * x16 - k.mk * t.c[2] * x72;
+  const double x73 = k.mk * t.s[2] * x16 - t.c[2] * k.mk * x72;
   const double x74 = k.c1 * x72;
-  const double x75 = (((t.c[1] * (x74 - k.d1 * x73) - k.c1 * t.s[1] * t.s[2] * x70) - k.r * x73) - k.c29 * x73) - k.h * (t.c[1] * (k.mk * t.c[2] * x16 + k.mk * t.s[2] * x72) - k.mk * t.s[1] * x70);
+  const double x75 = (((t.c[1] * (x74 - k.d1 * x73) - t.s[1] * t.s[2] * k.c1 * x70) - k.r * x73) - k.c29 * x73) - k.h * (t.c[1] * (t.c[2] * k.mk * x16 + k.mk * t.s[2] * x72) - k.mk * t.s[1] * x70);
   dtau_dqd[3] = x75;
   dtau_dqd[5] = x74;
 }
@@ -808,7 +808,7 @@ void semisimple::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[
 // 41 add, 107 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* dg_dq) {
-  dg_dq[1] = k.c45 * t.s[1] * t.c[0] + k.c41 * t.s[1] * t.c[0] * t.c[2];
+  dg_dq[1] = t.s[1] * t.c[0] * k.c45 + t.s[1] * t.c[0] * t.c[2] * k.c41;
   const double x0 = t.c[0] * k.c44;
   const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
   const double x2 = k.c39 * t.s[0] - k.c40 * t.c[0];
@@ -817,8 +817,8 @@ void semisimple::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unus
   const double x5 = k.r * x4 + (k.c1 * x2 + k.d1 * x4);
   const double x6 = k.g * t.s[0] * t.c[2] + k.g * t.s[2] * t.c[0] * t.c[1];
   const double x7 = k.g * t.s[0] * t.s[2] - k.g * t.c[0] * t.c[2] * t.c[1];
-  const double x8 = x0 + x3 + (t.c[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (k.mk * t.s[2] * x6 - k.mk * t.c[2] * x7)));
-  const double x9 = k.mk * t.s[2] * x7 + k.mk * t.c[2] * x6;
+  const double x8 = x0 + x3 + (t.c[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (t.s[2] * k.mk * x6 - k.mk * t.c[2] * x7)));
+  const double x9 = t.s[2] * k.mk * x7 + t.c[2] * k.mk * x6;
   const double x10 = k.c1 * x6;
   dg_dq[2] = x10;
   const double x11 = k.c34 * t.c[0];
@@ -831,8 +831,8 @@ void semisimple::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unus
   const double x14 = k.g * t.s[2] * t.c[0] + k.g * x13;
   dg_dq[6] = k.c41 * t.s[1] * t.s[1] * t.s[0] * t.c[2] + k.c1 * t.c[1] * x14;
   dg_dq[8] = k.c1 * x14;
-  const double x15 = t.c[1] * (k.c43 * t.s[1] * t.s[0] * t.s[2] * t.s[2] + k.c43 * t.s[1] * t.s[0] * t.c[2] * t.c[2]) - k.c71 * t.s[1] * t.s[0] * t.c[1] + t.s[1] * (k.mk * t.s[2] * C_thigh_rz_a_y + k.mk * t.c[2] * x14);
-  const double x16 = k.c41 * t.s[1] * t.s[0] * t.s[2] * t.c[1] - t.s[1] * (k.c1 * C_thigh_rz_a_y + k.d1 * (k.mk * t.c[2] * C_thigh_rz_a_y - k.mk * t.s[2] * x14));
+  const double x15 = t.c[1] * (k.c43 * t.s[1] * t.s[0] * t.s[2] * t.s[2] + t.s[1] * t.s[0] * t.c[2] * t.c[2] * k.c43) - k.c71 * t.s[1] * t.s[0] * t.c[1] + t.s[1] * (t.s[2] * k.mk * C_thigh_rz_a_y + t.c[2] * k.mk * x14);
+  const double x16 = k.c41 * t.s[1] * t.s[0] * t.s[2] * t.c[1] - t.s[1] * (k.c1 * C_thigh_rz_a_y + k.d1 * (t.c[2] * k.mk * C_thigh_rz_a_y - t.s[2] * k.mk * x14));
   dg_dq[3] = k.h * x15 + x16;
   const double x17 = -k.c41 * t.s[1] * t.s[0] * t.s[2];
   dg_dq[5] = x17;
@@ -845,9 +845,9 @@ TRIPODYN_EMITTED
 double semisimple::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const double* qd, [[maybe_unused]] const Constants& k) {
   const double x0 = t.c[1] * qd[0];
   const double x1 = k.c26 * qd[0] + k.d1 * x0;
-  const double x2 = (k.h * t.s[2] * t.c[1] * qd[0] - t.c[2] * x1) - k.d2 * (qd[2] + x0);
+  const double x2 = (t.s[2] * t.c[1] * qd[0] * k.h - t.c[2] * x1) - k.d2 * (qd[2] + x0);
   // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_v_x = k.h * t.c[2] * t.c[1] * qd[0] + t.s[2] * x1;
+  const double C_thigh_rz_v_x = t.c[2] * t.c[1] * qd[0] * k.h + t.s[2] * x1;
   // C_thigh
   const double C_thigh_v_z = (k.d1 * qd[1] - k.h * t.s[1] * qd[0]) + k.d2 * (t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0]);
   // A_thigh
@@ -877,7 +877,7 @@ double semisimple::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unus
 TRIPODYN_EMITTED
 void semisimple::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* pos) {
   const double x0 = t.s[1] * t.c[2];
-  pos[0] = (t.s[1] * k.d1 + k.d2 * x0) + k.d3 * (k.c86 * x0 - k.c85 * t.s[1] * t.s[2]);
+  pos[0] = (t.s[1] * k.d1 + k.d2 * x0) + k.d3 * (k.c86 * x0 - t.s[1] * t.s[2] * k.c85);
   const double x1 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
   const double x2 = k.d3 * (k.c85 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - k.c86 * x1) - (k.d2 * x1 + (k.d1 * t.c[0] * t.c[1] + (k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0]))));
   pos[1] = x2;
@@ -907,7 +907,7 @@ void semisimple::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe
   J[6] = t.s[1] * t.c[0] * x4 - t.s[1] * t.s[0] * x9;  // J(0,2)
   const double x10 = t.s[1] * t.c[2];
   const double x11 = t.s[1] * k.d1;
-  const double x12 = (x11 + k.d2 * x10) + k.d3 * (k.c86 * x10 - k.c85 * t.s[1] * t.s[2]);
+  const double x12 = (x11 + k.d2 * x10) + k.d3 * (k.c86 * x10 - t.s[1] * t.s[2] * k.c85);
   const double x13 = x12 - x11;
   J[7] = -(t.c[1] * x4 - t.s[1] * t.s[0] * x13);  // J(1,2)
   J[8] = -(t.s[1] * t.c[0] * x13 - t.c[1] * x9);  // J(2,2)
@@ -922,7 +922,7 @@ void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
   const double x0 = t.s[1] * qd[1] * qd[0];
   const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   const double x2 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
-  const double x3 = k.d1 * qd[1] * qd[1] + k.c26 * t.c[1] * qd[0] * qd[0] + k.d1 * t.c[1] * t.c[1] * qd[0] * qd[0];
+  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c26 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
   const double x4 = k.h * qd[0] * qd[0] - k.c27 * x0;
   // C_thigh
   const double C_thigh_a_y = k.d2 * x1 * x2 - k.d2 * x0 + (t.c[2] * x4 + t.s[2] * x3);
@@ -930,9 +930,9 @@ void semisimple::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   const double x5 = C_thigh_rz_w_z * C_thigh_rz_w_z;
   // C_thigh
-  const double C_thigh_a_x = (t.s[2] * x4 - t.c[2] * x3) - k.d2 * x5 - k.d2 * x2 * x2;
+  const double C_thigh_a_x = -k.d2 * x5 - k.d2 * x2 * x2 + (t.s[2] * x4 - t.c[2] * x3);
   const double x6 = k.c86 * x2 - k.c85 * x1;
-  const double x7 = k.d3 * x5 + k.d3 * x6 * x6 - (k.c85 * C_thigh_a_y + k.c86 * C_thigh_a_x);
+  const double x7 = k.d3 * x5 + k.d3 * x6 * x6 - (k.c86 * C_thigh_a_x + k.c85 * C_thigh_a_y);
   const double x8 = k.c85 * x2 + k.c86 * x1;
   const double x9 = k.d3 * x0 - k.d3 * x6 * x8 + (k.c85 * C_thigh_a_x - k.c86 * C_thigh_a_y);
   const double x10 = t.s[1] * t.c[2];
@@ -988,11 +988,11 @@ void semisimple::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
   out[0] = -k.c92 * qd[0] * qd[0];
   const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
   const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
-  const double x2 = k.c93 * qd[0] * qd[0] * (k.c90 * x0 + k.c89 * x1) - k.c94 * t.c[0] * qd[0] * qd[0] + k.c95 * qd[0] * qd[0] * (k.c90 * x1 - k.c89 * x0);
+  const double x2 = qd[0] * qd[0] * k.c93 * (k.c90 * x0 + k.c89 * x1) - t.c[0] * qd[0] * qd[0] * k.c94 + k.c95 * qd[0] * qd[0] * (k.c90 * x1 - k.c89 * x0);
   out[1] = x2;
   const double x3 = k.c51 * t.c[0] - t.s[0] * k.c88;
   const double x4 = t.s[0] * k.c91 + t.c[0] * k.c50;
-  const double x5 = k.c95 * qd[0] * qd[0] * (k.c89 * x3 + k.c90 * x4) - k.c94 * t.s[0] * qd[0] * qd[0] - k.c93 * qd[0] * qd[0] * (k.c90 * x3 - k.c89 * x4);
+  const double x5 = k.c95 * qd[0] * qd[0] * (k.c89 * x3 + k.c90 * x4) - t.s[0] * qd[0] * qd[0] * k.c94 - qd[0] * qd[0] * k.c93 * (k.c90 * x3 - k.c89 * x4);
   out[2] = x5;
 }
 
@@ -1035,11 +1035,11 @@ void semisimple::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_
   out[0] = k.c92 * qd[0] * qd[0];
   const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
   const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
-  const double x2 = k.c93 * qd[0] * qd[0] * (k.c90 * x0 + k.c89 * x1) - k.c94 * t.c[0] * qd[0] * qd[0] + k.c95 * qd[0] * qd[0] * (k.c90 * x1 - k.c89 * x0);
+  const double x2 = qd[0] * qd[0] * k.c93 * (k.c90 * x0 + k.c89 * x1) - t.c[0] * qd[0] * qd[0] * k.c94 + k.c95 * qd[0] * qd[0] * (k.c90 * x1 - k.c89 * x0);
   out[1] = x2;
   const double x3 = k.c51 * t.c[0] - t.s[0] * k.c88;
   const double x4 = t.s[0] * k.c91 + t.c[0] * k.c50;
-  const double x5 = k.c95 * qd[0] * qd[0] * (k.c89 * x3 + k.c90 * x4) - k.c94 * t.s[0] * qd[0] * qd[0] - k.c93 * qd[0] * qd[0] * (k.c90 * x3 - k.c89 * x4);
+  const double x5 = k.c95 * qd[0] * qd[0] * (k.c89 * x3 + k.c90 * x4) - t.s[0] * qd[0] * qd[0] * k.c94 - qd[0] * qd[0] * k.c93 * (k.c90 * x3 - k.c89 * x4);
   out[2] = x5;
 }
 

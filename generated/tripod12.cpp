@@ -393,7 +393,7 @@ constexpr double k_x26 = -0.16666666666666666 * k_x20;
 constexpr double k_I2_axial = k_x25;
 constexpr double k_c77 = k_x25 + k_x22 - 0.08333333333333333 * k_x23;
 constexpr double k_x27 = 0.08333333333333333 * k_x23;
-constexpr double k_c76 = k_x26 + k_x22 + k_x27;
+constexpr double k_c76 = k_x22 + k_x26 + k_x27;
 constexpr double k_c54 = k_x26 + k_x27;
 constexpr double k_c53 = k_x27;
 constexpr double k_x28 = baked::d1 * baked::r * baked::M;
@@ -416,7 +416,7 @@ constexpr double k_c101 = 0.041666666666666664 * k_x34;
 constexpr double k_x36 = -0.08333333333333333 * k_x34;
 constexpr double k_c104 = 0.041666666666666664 * k_x35;
 constexpr double k_x37 = 0.08333333333333333 * k_x35;
-constexpr double k_c19 = k_x36 + k_x37;
+constexpr double k_c19 = k_x37 + k_x36;
 constexpr double k_c33 = k_x37;
 constexpr double k_x38 = 0.16666666666666666 * k_x30;
 constexpr double k_I1_axial = k_x38;
@@ -453,8 +453,8 @@ constexpr double k_c35 = k_x47 + k_x49;
 constexpr double k_x50 = -1.5 * k_x32;
 constexpr double k_c42 = k_x49;
 constexpr double k_c57 = k_x49 + k_x36;
-constexpr double k_c83 = k_x49 + k_x36 + k_x37;
-constexpr double k_c84 = k_x50 + k_x36 + k_x37;
+constexpr double k_c83 = k_x49 + k_x37 + k_x36;
+constexpr double k_c84 = k_x50 + k_x37 + k_x36;
 constexpr double k_c58 = k_x50 + k_x37;
 constexpr double k_x51 = baked::d2 * baked::r * baked::M;
 constexpr double k_c43 = k_x51;
@@ -516,9 +516,9 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double x3 = 1.7320508075688772 * t.c[9] - t.s[9];
   // C3 (q11, leg C hip pitch)
   const double C3_Ch_z = k_c4 + (k_c2 + t.c[11] * k_c3);
-  const double x4 = k_c3 * t.s[11] * t.s[10];
+  const double x4 = t.s[11] * t.s[10] * k_c3;
   const double x5 = x4 - t.c[10] * C3_Ch_z;
-  const double x6 = x4 - k_c3 * t.c[10] * t.c[11];
+  const double x6 = x4 - t.c[10] * t.c[11] * k_c3;
   const double x7 = k_c0 + (x5 - k_c1);
   const double x8 = x3 * x7;
   const double x9 = k_c5 + 0.5 * x8;
@@ -533,7 +533,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double B3_Ch_z = k_c4 + (k_c2 + t.c[8] * k_c3);
   const double x17 = -k_c3 * t.s[7] * t.s[8];
   const double x18 = x17 + t.c[7] * B3_Ch_z;
-  const double x19 = k_c3 * t.c[8] * t.c[7] + x17;
+  const double x19 = t.c[8] * t.c[7] * k_c3 + x17;
   // B2 (q7, leg B hip yaw)
   const double B2_Ch_z = k_c6 + (k_c1 + x18);
   const double x20 = 0.25 * x15 * x16 * B2_Ch_z;
@@ -545,9 +545,9 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double x26 = (x13 + x24) - t.s[5] * k_c8;
   const double x27 = k_c3 * t.c[10] * t.s[11];
   const double x28 = x27 + t.s[10] * C3_Ch_z;
-  const double x29 = x27 + k_c3 * t.c[11] * t.s[10];
+  const double x29 = x27 + t.c[11] * t.s[10] * k_c3;
   const double x30 = baked::d1 * x28;
-  const double x31 = k_c9 * t.s[11] * t.c[11] - t.s[11] * k_c10;
+  const double x31 = t.s[11] * t.c[11] * k_c9 - t.s[11] * k_c10;
   const double x32 = t.c[10] * x31;
   const double x33 = t.s[10] * x31;
   const double x34 = t.c[11] * t.c[11];
@@ -567,11 +567,11 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double x47 = 0.25 * x1 * x3 * x42 - 0.25 * x44;
   D[57] = x47;  // D(9,4)
   D[112] = x47;  // D(4,9)
-  const double x48 = x47 - baked::d2 * t.s[4] * x14;
+  const double x48 = x47 - t.s[4] * baked::d2 * x14;
   const double x49 = baked::d3 * (t.c[3] * t.s[4] * x14 + t.c[4] * t.s[3] * x14) - x48;
   D[45] = x48;  // D(9,3)
   D[111] = x48;  // D(3,9)
-  const double x50 = k_c3 * t.c[7] * t.s[8];
+  const double x50 = t.c[7] * t.s[8] * k_c3;
   const double x51 = x50 + t.s[7] * B3_Ch_z;
   const double x52 = k_c3 * t.s[7] * t.c[8] + x50;
   const double x53 = t.s[8] * k_c10 - k_c9 * t.c[8] * t.s[8];
@@ -601,7 +601,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   D[75] = x71;  // D(3,6)
   const double x73 = x46 - x69;
   const double x74 = baked::d2 * t.s[4] * x13 - x46;
-  const double x75 = baked::d2 * t.s[4] * x24 + x69;
+  const double x75 = t.s[4] * baked::d2 * x24 + x69;
   const double x76 = x3 * x3;
   const double x77 = x10 * x10;
   const double x78 = -k_c21 * x5;
@@ -640,9 +640,9 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   D[77] = x104;  // D(5,6)
   const double x105 = x99 + x2 * x102;
   const double x106 = ((0.25 * x16 * x105 - 0.25 * x2 * x100) - baked::d1 * x24) - (baked::d1 * x13 - (0.25 * x1 * x85 + 0.25 * x11 * x90));
-  const double x107 = (k_c19 * t.s[5] * t.c[5] - t.s[5] * k_c18) - x106;
+  const double x107 = (t.s[5] * t.c[5] * k_c19 - t.s[5] * k_c18) - x106;
   const double x108 = baked::d3 * (t.c[4] * t.s[3] * x13 + t.c[3] * t.s[4] * x13) + x74;
-  const double x109 = baked::d3 * (t.c[4] * t.s[3] * x24 + t.c[3] * t.s[4] * x24) + x75;
+  const double x109 = x75 + baked::d3 * (t.c[4] * t.s[3] * x24 + t.c[3] * t.s[4] * x24);
   const double x110 = t.s[4] * x73 - t.c[4] * x107;
   const double x111 = t.c[4] * x73 + t.s[4] * x107;
   const double x112 = -x73;
@@ -689,7 +689,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double x147 = k_c36 * t.c[5];
   const double x148 = k_c21 * x124;
   const double x149 = k_c21 * x128;
-  const double x150 = ((0.25 * x16 * (x98 - x16 * x102) + 0.25 * x2 * (x99 - x2 * x96)) - k_c37 - x148) - (k_c24 - ((0.25 * x1 * (x84 - x1 * x81) + 0.25 * x11 * (x11 * x87 + x83)) - k_c37 - x149));
+  const double x150 = (-k_c37 - x148 + (0.25 * x16 * (x98 - x16 * x102) + 0.25 * x2 * (x99 - x2 * x96))) - (k_c24 - (-k_c37 - x149 + (0.25 * x1 * (x84 - x1 * x81) + 0.25 * x11 * (x11 * x87 + x83))));
   const double x151 = x150 - (k_c41 + x147 + (k_c33 * x145 + k_c34 * x144));
   const double x152 = (k_c35 + x147) + ((k_c37 + x103 + x148) + (k_c24 + (k_c37 + x88 + x149)));
   const double x153 = x88 + baked::d1 * x128;
@@ -759,9 +759,9 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const double x192 = k_c43 * t.c[5] + t.c[4] * x191;
   const double x193 = t.c[3] * t.s[4] * x191 + t.s[3] * x192;
   const double x194 = k_c44 * t.c[5] + (t.c[3] * x192 - t.s[3] * t.s[4] * x191);
-  const double x195 = k_c43 * t.s[5] * t.s[4];
+  const double x195 = t.s[5] * t.s[4] * k_c43;
   const double x196 = x75 - x195 + x74;
-  const double x197 = x195 + baked::d3 * (k_c8 * t.s[5] * t.c[4] * t.s[3] + k_c8 * t.s[5] * t.c[3] * t.s[4]);
+  const double x197 = x195 + baked::d3 * (t.s[5] * t.c[4] * t.s[3] * k_c8 + k_c8 * t.s[5] * t.c[3] * t.s[4]);
   D[41] = x196;  // D(5,3)
   D[63] = x196;  // D(3,5)
   const double x198 = (t.s[4] * x136 - t.c[4] * x154) - baked::d2 * x124;
@@ -853,7 +853,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   D[97] = x248;  // D(1,8)
   D[44] = x245;  // D(8,3)
   D[99] = x245;  // D(3,8)
-  const double x249 = baked::d2 * x129 + (t.c[4] * x130 + t.s[4] * x141);
+  const double x249 = baked::d2 * x129 + (t.s[4] * x141 + t.c[4] * x130);
   const double x250 = t.s[4] * x130 - t.c[4] * x141;
   const double x251 = (t.s[3] * x250 - t.c[3] * x249) - baked::d3 * x129;
   const double x252 = t.c[3] * x250 + t.s[3] * x249;
@@ -922,7 +922,7 @@ void tripod12::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   D[134] = x289;  // D(2,11)
   const double x290 = t.s[4] * x283 - t.c[4] * x6;
   const double x291 = baked::d2 * x290 + x279;
-  const double x292 = baked::d3 * (t.c[3] * x290 + t.s[3] * (t.s[4] * x6 + t.c[4] * x283)) + x291;
+  const double x292 = x291 + baked::d3 * (t.c[3] * x290 + t.s[3] * (t.s[4] * x6 + t.c[4] * x283));
   const double x293 = t.c[1] * x289 - t.s[1] * (t.c[2] * x288 - t.s[2] * x292);
   const double x294 = t.c[2] * x292 + t.s[2] * x288;
   D[11] = x293;  // D(11,0)
@@ -967,7 +967,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double B3_Ch_z = k_c4 + (k_c2 + t.c[8] * k_c3);
   const double x6 = -k_c3 * t.s[7] * t.s[8];
   const double x7 = x6 + t.c[7] * B3_Ch_z;
-  const double x8 = k_c3 * t.c[8] * t.c[7] + x6;
+  const double x8 = t.c[8] * t.c[7] * k_c3 + x6;
   // B2 (q7, leg B hip yaw)
   const double B2_Ch_z = k_c6 + (k_c1 + x7);
   const double x9 = 0.25 * x2 * x4 * B2_Ch_z;
@@ -981,9 +981,9 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x17 = 1.7320508075688772 * t.c[9] - t.s[9];
   // C3 (q11, leg C hip pitch)
   const double C3_Ch_z = k_c4 + (k_c2 + t.c[11] * k_c3);
-  const double x18 = k_c3 * t.s[11] * t.s[10];
+  const double x18 = t.s[11] * t.s[10] * k_c3;
   const double x19 = x18 - t.c[10] * C3_Ch_z;
-  const double x20 = x18 - k_c3 * t.c[10] * t.c[11];
+  const double x20 = x18 - t.c[10] * t.c[11] * k_c3;
   const double x21 = k_c0 + (x19 - k_c1);
   const double x22 = x17 * x21;
   const double x23 = 0.5 * x22;
@@ -997,8 +997,8 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double R3_Ch_z = (k_c30 + x1) + ((k_c31 + x15) + (k_c6 + (k_c31 + x28)));
   const double x30 = k_c3 * t.c[10] * t.s[11];
   const double x31 = x30 + t.s[10] * C3_Ch_z;
-  const double x32 = x30 + k_c3 * t.c[11] * t.s[10];
-  const double x33 = k_c3 * t.c[7] * t.s[8];
+  const double x32 = x30 + t.c[11] * t.s[10] * k_c3;
+  const double x33 = t.c[7] * t.s[8] * k_c3;
   const double x34 = x33 + t.s[7] * B3_Ch_z;
   const double x35 = k_c3 * t.s[7] * t.c[8] + x33;
   const double x36 = x31 + x34;
@@ -1056,7 +1056,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x88 = x75 + x86;
   const double x89 = k_I1_axial + (t.s[10] * x84 - t.c[10] * x88);
   const double x90 = t.s[10] * x88;
-  const double x91 = x70 + (x90 + x85);
+  const double x91 = x70 + (x85 + x90);
   const double x92 = 2.0 * x90 + 2.0 * x85;
   const double x93 = 0.25 * x5 * x26 * x91;
   const double x94 = k_s * x31;
@@ -1176,13 +1176,13 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x206 = -1.7320508075688772 * x119;
   const double x207 = x26 * x25 * x91;
   const double x208 = 0.25 * x207 - 0.5 * x5 * x97;
-  const double x209 = baked::d3 * (t.c[3] * t.s[4] * x197 + t.c[4] * t.s[3] * x197) - ((0.25 * x5 * x17 * x91 - 0.25 * x207) - baked::d2 * t.s[4] * x197);
+  const double x209 = baked::d3 * (t.c[3] * t.s[4] * x197 + t.c[4] * t.s[3] * x197) - ((0.25 * x5 * x17 * x91 - 0.25 * x207) - t.s[4] * baked::d2 * x197);
   const double x210 = -0.25 * x2 * x14 * x61;
   const double x211 = x210 + 0.5 * x4 * x67;
   const double x212 = baked::d3 * (t.c[4] * t.s[3] * x200 + t.c[3] * t.s[4] * x200) + (baked::d2 * t.s[4] * x200 + (0.25 * x10 * x4 * x61 + x210));
   const double x213 = x208 - x211;
   const double x214 = baked::d3 * (t.c[4] * t.s[3] * x196 + t.c[3] * t.s[4] * x196) + (baked::d2 * t.s[4] * x196 - x208);
-  const double x215 = baked::d3 * (t.c[4] * t.s[3] * x199 + t.c[3] * t.s[4] * x199) + (baked::d2 * t.s[4] * x199 + x211);
+  const double x215 = baked::d3 * (t.c[4] * t.s[3] * x199 + t.c[3] * t.s[4] * x199) + (t.s[4] * baked::d2 * x199 + x211);
   const double x216 = t.c[4] * x213 + t.s[4] * x202;
   const double x217 = t.s[4] * x213 - t.c[4] * x202;
   const double x218 = t.s[3] * x216;
@@ -1202,7 +1202,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x232 = baked::d2 * x37;
   const double x233 = x232 + (t.c[4] * (2.0 * x102 - x160 + x138) + t.s[4] * (x161 + 2.0 * x101 + x137));
   const double x234 = baked::d3 * x230;
-  const double x235 = x234 + (t.c[3] * (x165 - x178 + 2.0 * x175) + t.s[3] * (x179 + x164 + 2.0 * x174));
+  const double x235 = x234 + (t.c[3] * (2.0 * x175 - x178 + x165) + t.s[3] * (x179 + 2.0 * x174 + x164));
   const double x236 = k_c40 * x230;
   const double x237 = k_c28 + (k_c29 + x236 + (t.s[3] * x186 + t.c[3] * x187));
   const double x238 = t.s[2] * x224;
@@ -1220,7 +1220,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x250 = x25 * x125;
   const double x251 = x5 * x132;
   const double x252 = x129 - x251;
-  const double x253 = 0.25 * t.s[5] * (x126 + x130 - x25 * x247 + x5 * x249 + x204) - 0.25 * t.c[5] * (1.7320508075688772 * x131 - x133 - x134 - x5 * x245 - x25 * x248);
+  const double x253 = 0.25 * t.s[5] * (x126 + x130 - x25 * x247 + x5 * x249 + x204) - 0.25 * t.c[5] * (-x133 - x134 - x5 * x245 - x25 * x248 + 1.7320508075688772 * x131);
   const double x254 = x5 * x248;
   const double x255 = -x25 * x245;
   const double x256 = x25 * x249;
@@ -1233,7 +1233,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x263 = -x14 * x113;
   const double x264 = -x4 * x116;
   const double x265 = 0.25 * t.s[5] * (x109 + x114 + x14 * x262 + x4 * x261 + x206) + 0.25 * t.c[5] * (x117 + x118 + x14 * x259 + x4 * x260 + x205);
-  const double x266 = x203 + (x265 + x253);
+  const double x266 = x203 + (x253 + x265);
   const double x267 = -x4 * x259;
   const double x268 = x14 * x260;
   const double x269 = x4 * x262;
@@ -1244,7 +1244,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x274 = x272 + x66;
   const double x275 = x272 + x67;
   const double x276 = x273 + 1.7320508075688772 * x67;
-  const double x277 = x273 + 0.8660254037844386 * x65;
+  const double x277 = 0.8660254037844386 * x65 + x273;
   const double x278 = 0.5 * t.c[5] * x275 - 0.5 * t.s[5] * x276;
   const double x279 = 0.5 * t.s[5] * x275 + 0.5 * t.c[5] * x276;
   const double x280 = x26 * x91;
@@ -1265,7 +1265,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x295 = x12 + x293;
   const double x296 = 0.5 * t.c[5] * x294 + 0.5 * t.s[5] * x292;
   const double x297 = 0.5 * t.c[5] * x292 - 0.5 * t.s[5] * x294;
-  const double x298 = baked::d1 * x297 + (0.25 * t.s[5] * (x117 + x118 + x269 + x270 + x205) - 0.25 * t.c[5] * (x109 + x114 + x267 + x268 + x206));
+  const double x298 = baked::d1 * x297 + (0.25 * t.s[5] * (x117 + x118 + x269 + x205 + x270) - 0.25 * t.c[5] * (x109 + x114 + x268 + x267 + x206));
   const double x299 = k_c21 * x296;
   const double x300 = 0.5 * x127 - 1.7320508075688772 * x24;
   const double x301 = 0.8660254037844386 * x127;
@@ -1291,13 +1291,13 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x321 = k_c40 * x320;
   const double x322 = x321 - (x243 * x314 + x318 * x313 - 2.0 * x317);
   const double x323 = baked::d3 * x320;
-  const double x324 = x263 + x118;
-  const double x325 = x264 + x109;
-  const double x326 = 0.25 * t.c[5] * (x263 + x118 + x269 + 1.7320508075688772 * x325 + x270) + 0.25 * t.s[5] * (x264 + x109 + x267 + x268 - 1.7320508075688772 * x324);
+  const double x324 = x118 + x263;
+  const double x325 = x109 + x264;
+  const double x326 = 0.25 * t.s[5] * (x109 + x264 + x268 + x267 - 1.7320508075688772 * x324) + 0.25 * t.c[5] * (x118 + x269 + x263 + 1.7320508075688772 * x325 + x270);
   const double x327 = x250 + x134;
-  const double x328 = 0.25 * t.c[5] * (x250 + x134 + x257 + x256 + 1.7320508075688772 * x252) + 0.25 * t.s[5] * (x251 + x130 + x254 + x255 + 1.7320508075688772 * x327);
+  const double x328 = 0.25 * t.c[5] * (x250 + x134 + x257 + x256 + 1.7320508075688772 * x252) + 0.25 * t.s[5] * (x251 + x130 + x254 + 1.7320508075688772 * x327 + x255);
   const double x329 = (x291 + x203) + ((x326 - x299) + (x328 - x308));
-  const double x330 = ((0.25 * x14 * x324 + 0.25 * x4 * x325) - k_c37 - x148) - (k_c24 - ((0.25 * x5 * x252 + 0.25 * x25 * x327) - k_c37 - x156));
+  const double x330 = (-k_c37 - x148 + (0.25 * x4 * x325 + 0.25 * x14 * x324)) - (k_c24 - (-k_c37 - x156 + (0.25 * x5 * x252 + 0.25 * x25 * x327)));
   const double x331 = x330 - (k_c41 + x140 + (k_c33 * x104 + k_c34 * x103));
   const double x332 = x329 - x312;
   const double x333 = x321 + x332;
@@ -1322,7 +1322,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x352 = x349 + t.s[3] * x351;
   const double x353 = x350 + t.c[3] * x351;
   const double x354 = baked::d3 * x307 + x353;
-  const double x355 = x350 + t.c[3] * x348;
+  const double x355 = t.c[3] * x348 + x350;
   const double x356 = t.s[3] * x348 + x349;
   const double x357 = 2.0 * t.s[2] * t.c[2] * x352;
   const double x358 = x243 - x318;
@@ -1333,7 +1333,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x363 = t.c[1] * x319 - t.s[1] * x360;
   const double x364 = x185 * x333 + x357 + x193 * x322;
   const double x365 = x2 * x4 * x34;
-  const double x366 = 0.25 * x365 + 0.25 * x10 * x14 * x34;
+  const double x366 = 0.25 * x10 * x14 * x34 + 0.25 * x365;
   const double x367 = t.c[4] * x7 - t.s[4] * x366;
   const double x368 = baked::d2 * x367;
   const double x369 = baked::d1 * x7;
@@ -1361,7 +1361,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x391 = x14 * x14;
   const double x392 = 0.25 * x391 * x389 + 0.25 * x383 * x388 - 0.5 * x382;
   const double x393 = k_c21 * x366;
-  const double x394 = x393 + (0.25 * x383 * x389 + 0.5 * x382 + 0.25 * x391 * x388);
+  const double x394 = x393 + (0.25 * x383 * x389 + 0.25 * x391 * x388 + 0.5 * x382);
   const double x395 = x393 + x390;
   const double x396 = x368 + (x315 * x378 - t.c[4] * t.s[4] * x395 + t.c[4] * t.s[4] * x392);
   const double x397 = t.c[4] * t.s[4] * x378;
@@ -1377,7 +1377,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x407 = x406 - (x368 + (x369 + (0.25 * x2 * x4 * x371 + 0.5 * x14 * x375)));
   const double x408 = x406 + (x358 * x396 - t.s[3] * t.c[3] * x402 + t.s[3] * t.c[3] * x401);
   const double x409 = k_c40 * x405;
-  const double x410 = x409 + (x243 * x402 + x318 * x401 + x398);
+  const double x410 = x409 + (x243 * x402 + x398 + x318 * x401);
   const double x411 = x409 + x403;
   const double x412 = x2 * x14 * x34;
   const double x413 = 0.5 * x4 * x385 - k_c51 * x412;
@@ -1422,15 +1422,15 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x452 = t.c[2] * x447;
   const double x453 = t.s[2] * x442;
   const double x454 = -x450;
-  const double x455 = 0.5 * (x454 + t.s[1] * (t.c[2] * (2.0 * x238 + x446 + x440) - t.s[2] * (x445 - 2.0 * x443 - x441)));
+  const double x455 = 0.5 * (x454 + t.s[1] * (t.c[2] * (x446 + 2.0 * x238 + x440) - t.s[2] * (x445 - 2.0 * x443 - x441)));
   const double x456 = t.s[1] * x181 + x454;
   const double x457 = 2.0 * t.s[2] * (x238 + x446) - 2.0 * t.c[2] * (x443 + x441);
   const double x458 = x443 - t.s[2] * x337;
-  const double x459 = t.s[1] * (x238 + t.c[2] * x337);
+  const double x459 = t.s[1] * (t.c[2] * x337 + x238);
   const double x460 = 2.0 * t.s[3] * t.c[3] * x233;
   const double x461 = k_c32 * x38;
   const double x462 = x461 + (2.0 * t.s[4] * x162 + 2.0 * t.c[4] * x139);
-  const double x463 = x231 + (t.s[3] * t.c[3] * x462 - x358 * x233 - t.s[3] * t.c[3] * x173);
+  const double x463 = x231 + (t.s[3] * t.c[3] * x462 - t.s[3] * t.c[3] * x173 - x358 * x233);
   const double x464 = x318 * x173 + x460 + x243 * x462;
   const double x465 = t.s[2] * x226;
   const double x466 = t.c[2] * x463 - x465;
@@ -1439,7 +1439,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x469 = (x460 - x243 * x173 - x318 * x462) - x468;
   const double x470 = x461 + x468;
   const double x471 = 2.0 * t.s[2] * t.c[2] * x227;
-  const double x472 = x0 * x464 - x184 * (x471 - x193 * x470 + x185 * x469) + 2.0 * t.s[1] * t.c[1] * x466;
+  const double x472 = x0 * x464 + 2.0 * t.s[1] * t.c[1] * x466 - x184 * (x471 - x193 * x470 + x185 * x469);
   const double x473 = 0.5 * (t.c[1] * x464 + t.s[1] * x466);
   const double x474 = x185 * x470 + x471 - x193 * x469;
   const double x475 = x5 * x26 * x32;
@@ -1452,14 +1452,14 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x482 = k_c21 * x32;
   const double x483 = t.s[10] * t.s[10];
   const double x484 = t.c[11] * k_c10;
-  const double x485 = x484 + (k_c49 * t.s[11] * t.s[11] - k_c49 * t.c[11] * t.c[11]);
+  const double x485 = x484 + (t.s[11] * t.s[11] * k_c49 - t.c[11] * t.c[11] * k_c49);
   const double x486 = t.c[10] * t.s[10] * x485;
   const double x487 = t.c[10] * t.c[10];
   const double x488 = t.s[11] * k_c14;
   const double x489 = x488 - k_c48 * x71;
-  const double x490 = x482 + (k_c48 * t.s[11] * t.c[11] * x483 + x487 * x489 + 2.0 * x486);
+  const double x490 = x482 + (t.s[11] * t.c[11] * k_c48 * x483 + x487 * x489 + 2.0 * x486);
   const double x491 = x488 + x482;
-  const double x492 = k_c48 * t.s[11] * t.c[11] * x487 + x483 * x489 - 2.0 * x486;
+  const double x492 = t.s[11] * t.c[11] * k_c48 * x487 + x483 * x489 - 2.0 * x486;
   C[117] = 0.5 * qd[10] * x152 - 0.5 * qd[11] * x490;  // C(9,9)
   const double x493 = x17 * x32;
   const double x494 = k_s * x493;
@@ -1479,7 +1479,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x508 = baked::d1 * x20;
   const double x509 = x508 - (k_c28 + x484);
   const double x510 = -x508;
-  const double x511 = x510 + (k_c48 * t.c[10] * t.s[11] * t.c[11] * t.s[10] - t.c[10] * t.s[10] * x489 + (x487 - x483) * x485);
+  const double x511 = x510 + (t.c[10] * t.s[11] * t.c[11] * t.s[10] * k_c48 - t.c[10] * t.s[10] * x489 + (x487 - x483) * x485);
   const double x512 = 0.25 * x5 * x26 * x511;
   const double x513 = k_s * x20;
   const double x514 = 0.5 * x17 * x511 - x513;
@@ -1489,7 +1489,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x518 = x512 + 0.25 * x17 * x25 * x511;
   const double x519 = baked::d2 * x477;
   const double x520 = baked::d3 * (t.c[3] * x477 + t.s[3] * x478);
-  const double x521 = x520 + (x519 + (x510 + (0.25 * x5 * x26 * x509 + 0.5 * x25 * x515)));
+  const double x521 = (x519 + (x510 + (0.25 * x5 * x26 * x509 + 0.5 * x25 * x515))) + x520;
   const double x522 = (x315 * x517 - t.c[4] * t.s[4] * x498 + t.c[4] * t.s[4] * x507) - x519;
   const double x523 = t.c[4] * t.s[4] * x517;
   const double x524 = t.s[3] * t.c[3] * x522;
@@ -1525,12 +1525,12 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x554 = x553 - x549;
   const double x555 = t.c[2] * x528 + t.s[2] * x554;
   const double x556 = t.s[2] * x528 - t.c[2] * x554;
-  const double x557 = x0 * x531 + x184 * (x193 * x532 - 2.0 * x552 + x185 * x530) + 2.0 * t.s[1] * t.c[1] * x555;
+  const double x557 = x0 * x531 + 2.0 * t.s[1] * t.c[1] * x555 + x184 * (x193 * x532 - 2.0 * x552 + x185 * x530);
   const double x558 = t.c[1] * x531 + t.s[1] * x555;
   const double x559 = x185 * x532 + 2.0 * x552 + x193 * x530;
   const double x560 = baked::d1 * x19;
   const double x561 = -x560;
-  const double x562 = x561 + (t.c[10] * (2.0 * x75 + x86 + x83) + t.s[10] * (2.0 * x74 + x87 - x82));
+  const double x562 = x561 + (t.s[10] * (2.0 * x74 + x87 - x82) + t.c[10] * (2.0 * x75 + x83 + x86));
   const double x563 = x81 + x561;
   const double x564 = k_s * x19;
   const double x565 = x564 - 0.5 * x17 * x562;
@@ -1538,7 +1538,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x567 = x5 * x26 * x562;
   const double x568 = 0.5 * x25 * x565 - 0.25 * x567;
   const double x569 = x561 + x568;
-  const double x570 = 0.25 * x567 + 0.25 * x17 * x25 * x562;
+  const double x570 = 0.25 * x17 * x25 * x562 + 0.25 * x567;
   const double x571 = t.c[4] * t.s[4] * x569;
   const double x572 = x17 * x31;
   const double x573 = x94 + k_c47 * x572;
@@ -1555,18 +1555,18 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x584 = k_c25 * x583;
   const double x585 = x584 + (k_c47 * x26 * x17 * x31 + 0.25 * x26 * x17 * x92);
   const double x586 = -0.5 * x5 * x25 * x585;
-  const double x587 = x581 + (0.25 * x505 * x577 + x586 - 0.25 * x499 * x576);
-  const double x588 = x586 - 0.25 * x499 * x577 + 0.25 * x505 * x576;
-  const double x589 = x244 * x582 + 2.0 * x571 - x310 * x588;
+  const double x587 = x581 + (0.25 * x505 * x577 - 0.25 * x499 * x576 + x586);
+  const double x588 = 0.25 * x505 * x576 - 0.25 * x499 * x577 + x586;
+  const double x589 = x244 * x582 - x310 * x588 + 2.0 * x571;
   const double x590 = t.s[4] * x580 - t.c[4] * x19;
   const double x591 = baked::d2 * x590;
-  const double x592 = x591 + (t.c[4] * t.s[4] * x582 + x315 * x569 + t.c[4] * t.s[4] * x588);
+  const double x592 = x591 + (t.c[4] * t.s[4] * x582 + t.c[4] * t.s[4] * x588 + x315 * x569);
   const double x593 = t.s[3] * t.c[3] * x592;
   const double x594 = t.s[4] * x19 + t.c[4] * x580;
   const double x595 = k_c32 * x594;
   const double x596 = x595 + (x310 * x582 - x244 * x588 - 2.0 * x571);
   const double x597 = x595 + x587;
-  const double x598 = x318 * x589 + 2.0 * x593 + x243 * x596;
+  const double x598 = x318 * x589 + x243 * x596 + 2.0 * x593;
   const double x599 = x26 * x25 * x31;
   const double x600 = k_c51 * x599 - 0.5 * x5 * x573;
   const double x601 = 0.25 * x5 * x17 * x31 - 0.25 * x599;
@@ -1590,7 +1590,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x619 = x602 + x615;
   const double x620 = baked::d3 * (t.s[3] * x594 + t.c[3] * x590);
   const double x621 = x620 + (x591 - (x560 + (0.25 * x5 * x26 * x563 - 0.5 * x25 * x566)));
-  const double x622 = x620 + (t.s[3] * t.c[3] * x596 - x358 * x592 - t.s[3] * t.c[3] * x589);
+  const double x622 = x620 + (t.s[3] * t.c[3] * x596 - t.s[3] * t.c[3] * x589 - x358 * x592);
   const double x623 = t.s[3] * x590 - t.c[3] * x594;
   const double x624 = t.s[2] * x619 + t.c[2] * x622;
   const double x625 = t.s[2] * x622 - t.c[2] * x619;
@@ -1599,7 +1599,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x628 = -x597;
   const double x629 = x626 + x628;
   const double x630 = 2.0 * t.s[2] * t.c[2] * x616;
-  const double x631 = x0 * x598 + x184 * (x630 - x193 * x629 + x185 * x627) + 2.0 * t.s[1] * t.c[1] * x624;
+  const double x631 = x0 * x598 + 2.0 * t.s[1] * t.c[1] * x624 + x184 * (x630 - x193 * x629 + x185 * x627);
   const double x632 = t.c[1] * x598 + t.s[1] * x624;
   const double x633 = x185 * x629 + x630 - x193 * x627;
   const double x634 = t.c[9] * x21;
@@ -1615,13 +1615,13 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x644 = -x642;
   const double x645 = 1.7320508075688772 * x642;
   const double x646 = -1.7320508075688772 * x643;
-  const double x647 = -(0.25 * t.s[9] * (x640 + x641 + x644 + x646) + 0.25 * t.c[9] * (x639 - 1.7320508075688772 * x640 - x643 + x645));
+  const double x647 = -(0.25 * t.s[9] * (x640 + x641 + x644 + x646) + 0.25 * t.c[9] * (x639 - x643 - 1.7320508075688772 * x640 + x645));
   const double x648 = 0.5 * t.c[9] * (x641 + x644) - 0.5 * t.s[9] * (x639 + x645);
   const double x649 = k_s * x636 + x647;
   const double x650 = 0.5 * x25 * x637 + 0.5 * x5 * x636;
   const double x651 = k_c50 * x637;
   const double x652 = x651 - (0.5 * t.s[9] * (1.7320508075688772 * x640 + x643) + 0.5 * t.c[9] * (x640 + x646));
-  const double x653 = (0.25 * x5 * x25 * x648 - 0.25 * x536 * x649 - 0.25 * x5 * x25 * x652) - baked::d1 * x638;
+  const double x653 = (0.25 * x5 * x25 * x648 - 0.25 * x5 * x25 * x652 - 0.25 * x536 * x649) - baked::d1 * x638;
   const double x654 = 0.5 * x5 * x25 * x649;
   const double x655 = -x651;
   const double x656 = t.s[9] * x91;
@@ -1635,12 +1635,12 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x664 = x662 - baked::d2 * x638;
   const double x665 = -t.s[3] * x663;
   const double x666 = t.c[3] * x663;
-  const double x667 = x665 + t.c[3] * x664;
+  const double x667 = t.c[3] * x664 + x665;
   const double x668 = x666 + t.s[3] * x664;
   const double x669 = x666 + t.s[3] * x662;
   const double x670 = t.c[3] * x662 + x665;
   const double x671 = baked::d3 * x638 - x667;
-  const double x672 = x654 - 0.25 * x499 * x648 - 0.25 * x505 * x652;
+  const double x672 = -0.25 * x499 * x648 - 0.25 * x505 * x652 + x654;
   const double x673 = k_c21 * x650;
   const double x674 = x673 - (0.25 * x505 * x648 + 0.25 * x499 * x652 + x654);
   const double x675 = x655 + x673;
@@ -1656,10 +1656,10 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x685 = 2.0 * t.s[3] * t.c[3] * x676;
   const double x686 = t.s[2] * x671 - t.c[2] * x684;
   const double x687 = t.c[2] * x671 + t.s[2] * x684;
-  const double x688 = x243 * x681 - x318 * x682 + x685;
+  const double x688 = x685 - x318 * x682 + x243 * x681;
   const double x689 = t.c[4] * t.c[3] * x650 - t.s[3] * t.s[4] * x650;
   const double x690 = k_c40 * x689;
-  const double x691 = (x243 * x682 - x318 * x681 + x685) - x690;
+  const double x691 = (x243 * x682 + x685 - x318 * x681) - x690;
   const double x692 = x690 + x683;
   const double x693 = baked::d3 * x689;
   const double x694 = 2.0 * t.s[2] * t.c[2] * x668;
@@ -1672,10 +1672,10 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x701 = x698 + x700;
   const double x702 = t.c[7] * t.c[7];
   const double x703 = t.c[8] * k_c10;
-  const double x704 = x703 - (k_c49 * t.c[8] * t.c[8] - k_c49 * t.s[8] * t.s[8]);
+  const double x704 = x703 - (t.c[8] * t.c[8] * k_c49 - k_c49 * t.s[8] * t.s[8]);
   const double x705 = t.s[7] * t.c[7] * x704;
   const double x706 = t.s[7] * t.s[7];
-  const double x707 = x700 + (k_c48 * t.c[8] * t.s[8] * x706 + x702 * x699 + 2.0 * x705);
+  const double x707 = x700 + (t.c[8] * t.s[8] * k_c48 * x706 + x702 * x699 + 2.0 * x705);
   const double x708 = k_c48 * t.c[8] * t.s[8] * x702 + x706 * x699 - 2.0 * x705;
   C[78] = -(0.5 * qd[8] * x707 + 0.5 * qd[7] * x144);  // C(6,6)
   const double x709 = x2 * x35;
@@ -1689,7 +1689,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x717 = x715 + x707;
   const double x718 = 0.25 * x391 * x713 + 0.25 * x383 * x716 - 0.5 * x712;
   const double x719 = baked::d1 * x8;
-  const double x720 = x719 + (k_c48 * t.s[7] * t.c[8] * t.c[7] * t.s[8] - t.s[7] * t.c[7] * x699 + (x702 - x706) * x704);
+  const double x720 = x719 + (t.s[7] * t.c[8] * t.c[7] * t.s[8] * k_c48 - t.s[7] * t.c[7] * x699 + (x702 - x706) * x704);
   const double x721 = (k_c28 + x703) + x719;
   const double x722 = 0.25 * x2 * x4 * x720;
   const double x723 = k_s * x8;
@@ -1702,7 +1702,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x730 = x2 * x4 * x35;
   const double x731 = 0.25 * x10 * x14 * x35 + 0.25 * x730;
   const double x732 = k_c21 * x731;
-  const double x733 = x732 + (0.25 * x383 * x713 + 0.5 * x712 + 0.25 * x391 * x716);
+  const double x733 = x732 + (0.25 * x383 * x713 + 0.25 * x391 * x716 + 0.5 * x712);
   const double x734 = x732 + x717;
   const double x735 = x244 * x734 + x310 * x718 - 2.0 * x729;
   const double x736 = t.s[4] * x8 + t.c[4] * x731;
@@ -1744,7 +1744,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x772 = x771 + x760;
   const double x773 = t.c[2] * x767 + t.s[2] * x772;
   const double x774 = t.c[2] * x772 - t.s[2] * x767;
-  const double x775 = x0 * x744 + x184 * (x193 * x770 - 2.0 * x763 + x185 * x769) + 2.0 * t.s[1] * t.c[1] * x773;
+  const double x775 = x0 * x744 + 2.0 * t.s[1] * t.c[1] * x773 + x184 * (x193 * x770 - 2.0 * x763 + x185 * x769);
   const double x776 = 0.5 * (t.c[1] * x744 + t.s[1] * x773);
   const double x777 = x185 * x770 + 2.0 * x763 + x193 * x769;
   const double x778 = 2.0 * t.s[1] * t.c[1] * x449 + x184 * (2.0 * x452 + 2.0 * x453);
@@ -1782,7 +1782,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x810 = x807 + t.c[3] * x809;
   const double x811 = x808 + t.s[3] * x809;
   const double x812 = t.s[3] * x806 + x808;
-  const double x813 = x807 + t.c[3] * x806;
+  const double x813 = t.c[3] * x806 + x807;
   const double x814 = x810 - baked::d3 * x783;
   const double x815 = t.c[4] * x797;
   const double x816 = k_c32 * x815;
@@ -1799,7 +1799,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x827 = t.s[3] * t.c[3] * x822;
   const double x828 = x816 + x820;
   const double x829 = t.s[2] * x814 - t.c[2] * x826;
-  const double x830 = t.s[2] * x826 + t.c[2] * x814;
+  const double x830 = t.c[2] * x814 + t.s[2] * x826;
   const double x831 = x318 * x825 + x243 * x824 + 2.0 * x827;
   const double x832 = t.s[3] * t.s[4] * x797 - t.c[4] * t.c[3] * x797;
   const double x833 = k_c40 * x832;
@@ -1809,22 +1809,22 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x837 = 2.0 * t.s[2] * t.c[2] * x811;
   const double x838 = x0 * x831 + x184 * (x193 * x835 + x837 - x185 * x834) - 2.0 * t.s[1] * t.c[1] * x829;
   const double x839 = t.s[1] * x829 - t.c[1] * x831;
-  const double x840 = x193 * x834 - x185 * x835 + x837;
+  const double x840 = x837 - x185 * x835 + x193 * x834;
   const double x841 = x193 - x185;
-  const double x842 = 0.5 * (t.c[1] * x774 - t.s[1] * (t.s[2] * t.c[2] * x769 - t.s[2] * t.c[2] * x770 - x841 * x759));
+  const double x842 = 0.5 * (t.c[1] * x774 - t.s[1] * (-t.s[2] * t.c[2] * x770 - x841 * x759 + t.s[2] * t.c[2] * x769));
   const double x843 = 0.5 * (t.s[1] * (t.s[2] * t.c[2] * x629 + x841 * x616 + t.s[2] * t.c[2] * x627) + t.c[1] * x625);
   const double x844 = 0.5 * (t.s[1] * (t.s[2] * t.c[2] * x333 + x841 * x352 - t.s[2] * t.c[2] * x322) + t.c[1] * x361);
-  const double x845 = t.c[1] * x436 + t.s[1] * (t.s[2] * t.c[2] * x410 - t.s[2] * t.c[2] * x411 - x841 * x428);
+  const double x845 = t.s[1] * (-t.s[2] * t.c[2] * x411 - x841 * x428 + t.s[2] * t.c[2] * x410) + t.c[1] * x436;
   const double x846 = 0.5 * (t.s[1] * (t.s[2] * t.c[2] * x692 + x841 * x668 + t.s[2] * t.c[2] * x691) - t.c[1] * x687);
-  const double x847 = t.c[1] * x556 + t.s[1] * (t.s[2] * t.c[2] * x530 - t.s[2] * t.c[2] * x532 - x841 * x548);
+  const double x847 = t.c[1] * x556 + t.s[1] * (-t.s[2] * t.c[2] * x532 - x841 * x548 + t.s[2] * t.c[2] * x530);
   const double x848 = 0.5 * (t.c[1] * x830 + t.s[1] * (x841 * x811 - t.s[2] * t.c[2] * x835 - t.s[2] * t.c[2] * x834));
-  const double x849 = t.c[1] * x444 - t.s[1] * (x841 * x223 - k_c40 * t.s[2] * t.c[2] * x189 - t.s[2] * t.c[2] * x192);
+  const double x849 = t.c[1] * x444 - t.s[1] * (x841 * x223 - t.s[2] * t.c[2] * k_c40 * x189 - t.s[2] * t.c[2] * x192);
   const double x850 = 0.5 * x830;
   const double x851 = 0.5 * x687;
   const double x852 = 0.5 * x625;
   const double x853 = 0.5 * x361;
   const double x854 = 0.5 * x444;
-  const double x855 = 0.5 * qd[11] * x557 - 0.5 * qd[8] * x775 + 0.5 * qd[7] * x437 + 0.5 * qd[10] * x631 + 0.5 * qd[9] * x695 - 0.5 * qd[6] * x838 - 0.5 * qd[4] * x472 + 0.5 * qd[5] * x362 - 0.5 * qd[3] * x240 + 0.5 * qd[2] * x778 + 0.5 * qd[1] * x451;
+  const double x855 = 0.5 * qd[11] * x557 - 0.5 * qd[8] * x775 + 0.5 * qd[7] * x437 + 0.5 * qd[10] * x631 + 0.5 * qd[9] * x695 - 0.5 * qd[6] * x838 + 0.5 * qd[5] * x362 - 0.5 * qd[4] * x472 - 0.5 * qd[3] * x240 + 0.5 * qd[2] * x778 + 0.5 * qd[1] * x451;
   C[0] = x855;  // C(0,0)
   const double x856 = 0.5 * qd[0] * x451;
   const double x857 = qd[0] * x778;
@@ -1879,7 +1879,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x906 = x904 - t.c[4] * t.c[3] * x345;
   const double x907 = k_c44 * t.c[5] + x905;
   const double x908 = t.s[5] * t.c[3] * t.s[4];
-  const double x909 = k_c43 * t.s[5] * t.s[4] + baked::d3 * (k_c8 * t.s[5] * t.c[4] * t.s[3] + k_c8 * x908);
+  const double x909 = t.s[5] * t.s[4] * k_c43 + baked::d3 * (t.s[5] * t.c[4] * t.s[3] * k_c8 + k_c8 * x908);
   const double x910 = t.s[2] * x909 - t.c[2] * x907;
   const double x911 = t.c[3] * t.s[4] * x345;
   const double x912 = x911 + t.s[3] * x903;
@@ -1890,7 +1890,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x917 = t.c[3] * x915;
   const double x918 = -t.s[3] * x915;
   const double x919 = x917 + t.s[3] * x916;
-  const double x920 = x918 + t.c[3] * x916;
+  const double x920 = t.c[3] * x916 + x918;
   const double x921 = baked::d3 * x28 + x920;
   const double x922 = x917 + t.s[3] * x914;
   const double x923 = t.c[3] * x914 + x918;
@@ -1929,7 +1929,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x956 = 0.5 * x953;
   const double x957 = x955 + 0.5 * x845;
   const double x958 = x955 - 0.5 * x845;
-  const double x959 = t.c[4] * x154 + t.s[4] * x99;
+  const double x959 = t.s[4] * x99 + t.c[4] * x154;
   const double x960 = t.s[4] * x154 - t.c[4] * x99;
   const double x961 = baked::d2 * x29 + x959;
   const double x962 = t.s[3] * x960;
@@ -1986,9 +1986,9 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1013 = t.s[1] * x1008 - t.c[1] * x1011;
   const double x1014 = 0.5 * x1013 + x848;
   const double x1015 = x848 - 0.5 * x1013;
-  const double x1016 = qd[6] * x1015 - qd[11] * x1000 - qd[8] * x883 - qd[10] * x899 - qd[7] * x958 - qd[9] * x973 + qd[4] * x981 - qd[5] * x941 + qd[1] * (t.c[1] * (x452 + x453) - t.s[1] * x449) - qd[3] * x902 + qd[2] * x983 + x856;
+  const double x1016 = qd[6] * x1015 - qd[11] * x1000 - qd[8] * x883 - qd[7] * x958 - qd[10] * x899 - qd[9] * x973 - qd[5] * x941 + qd[4] * x981 - qd[3] * x902 + qd[1] * (t.c[1] * (x452 + x453) - t.s[1] * x449) + x856 + qd[2] * x983;
   C[12] = x1016;  // C(0,1)
-  const double x1017 = qd[8] * x882 - qd[11] * x999 + qd[10] * x898 - qd[7] * x957 + qd[9] * x972 - qd[6] * x1014 + qd[4] * x980 + qd[5] * x940 - qd[3] * x901 - qd[2] * x982 + x856;
+  const double x1017 = qd[8] * x882 - qd[11] * x999 + qd[10] * x898 - qd[7] * x957 + qd[9] * x972 - qd[6] * x1014 + qd[5] * x940 + qd[4] * x980 - qd[3] * x901 + x856 - qd[2] * x982;
   C[1] = -x1017;  // C(1,0)
   const double x1018 = 0.5 * x954 + x438;
   const double x1019 = x438 - 0.5 * x954;
@@ -2008,9 +2008,9 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1033 = 0.5 * x467 + x473;
   const double x1034 = x896 + 0.5 * x632;
   const double x1035 = x896 - 0.5 * x632;
-  const double x1036 = qd[8] * x1021 - qd[11] * x1023 + qd[10] * x1035 - qd[7] * x1019 + qd[9] * x1029 + qd[6] * x1031 - t.s[1] * qd[2] * x449 + qd[4] * x1033 + qd[5] * x1027 + qd[3] * x1025 - qd[1] * x983 - 0.5 * x857;
+  const double x1036 = qd[8] * x1021 - qd[11] * x1023 + qd[10] * x1035 - qd[7] * x1019 + qd[9] * x1029 + qd[6] * x1031 + qd[5] * x1027 - t.s[1] * qd[2] * x449 + qd[4] * x1033 + qd[3] * x1025 - qd[1] * x983 - 0.5 * x857;
   C[24] = -x1036;  // C(0,2)
-  const double x1037 = qd[8] * x1020 + qd[11] * x1022 - qd[7] * x1018 - qd[10] * x1034 + qd[9] * x1028 - qd[6] * x1030 + qd[4] * x1032 - qd[5] * x1026 + qd[3] * x1024 + 0.5 * x857 + qd[1] * x982;
+  const double x1037 = qd[8] * x1020 + qd[11] * x1022 - qd[7] * x1018 - qd[10] * x1034 + qd[9] * x1028 - qd[6] * x1030 - qd[5] * x1026 + qd[4] * x1032 + qd[3] * x1024 + 0.5 * x857 + qd[1] * x982;
   C[2] = -x1037;  // C(2,0)
   const double x1038 = qd[0] * x982;
   const double x1039 = t.s[3] * t.s[4] * x200 - t.c[4] * t.c[3] * x200;
@@ -2046,11 +2046,11 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1069 = t.c[4] * t.c[3] * x199 - t.s[3] * t.s[4] * x199;
   const double x1070 = baked::d2 * t.c[4] * x199;
   const double x1071 = t.s[5] * t.s[3] * t.s[4];
-  const double x1072 = k_c8 * t.s[5] * t.c[4] * t.c[3] - k_c8 * x1071;
+  const double x1072 = t.s[5] * t.c[4] * t.c[3] * k_c8 - k_c8 * x1071;
   const double x1073 = t.c[4] * t.c[3] * x196 - t.s[3] * t.s[4] * x196;
   const double x1074 = baked::d2 * t.c[4] * x196;
-  const double x1075 = (t.s[1] * (baked::d3 * t.s[2] * x1072 + t.c[2] * x912) - t.c[1] * x905) + (t.c[1] * x931 - t.s[1] * (baked::d3 * t.s[2] * x1069 + t.c[2] * x930)) - (t.c[1] * x920 + t.s[1] * (baked::d3 * t.s[2] * x1073 - t.c[2] * x919));
-  const double x1076 = (t.s[2] * x912 - baked::d3 * t.c[2] * x1072) + (baked::d3 * t.c[2] * x1073 + t.s[2] * x919) - (t.s[2] * x930 - baked::d3 * t.c[2] * x1069);
+  const double x1075 = (t.s[1] * (baked::d3 * t.s[2] * x1072 + t.c[2] * x912) - t.c[1] * x905) + (t.c[1] * x931 - t.s[1] * (baked::d3 * t.s[2] * x1069 + t.c[2] * x930)) - (t.c[1] * x920 + t.s[1] * (t.s[2] * baked::d3 * x1073 - t.c[2] * x919));
+  const double x1076 = (t.s[2] * x912 - baked::d3 * t.c[2] * x1072) + (baked::d3 * t.c[2] * x1073 + t.s[2] * x919) - (t.s[2] * x930 - t.c[2] * baked::d3 * x1069);
   const double x1077 = x905 + x920 - x931;
   const double x1078 = 0.5 * x1075;
   const double x1079 = x1070 + baked::d3 * x1069;
@@ -2061,12 +2061,12 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1084 = t.s[2] * x227;
   const double x1085 = -x1083;
   const double x1086 = t.c[1] * x226;
-  const double x1087 = x1086 - t.s[1] * (baked::d3 * t.s[2] * x191 + x1085);
+  const double x1087 = x1086 - t.s[1] * (t.s[2] * baked::d3 * x191 + x1085);
   const double x1088 = baked::d3 * x191;
   const double x1089 = x461 + x1088;
   const double x1090 = x171 + x1088;
   const double x1091 = 0.5 * (x1086 - t.s[1] * (t.s[2] * x1089 + x1085));
-  const double x1092 = 0.5 * (baked::d3 * t.c[2] * x191 + x1084);
+  const double x1092 = 0.5 * (t.c[2] * baked::d3 * x191 + x1084);
   const double x1093 = t.c[2] * x1089 + x1084;
   const double x1094 = x1091 - 0.5 * x1087;
   const double x1095 = 0.5 * x1087 + x1091;
@@ -2099,7 +2099,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1122 = 0.5 * (t.c[2] * x1120 + t.s[2] * x428);
   const double x1123 = 0.5 * x429;
   const double x1124 = t.c[1] * x948 + t.s[1] * (baked::d3 * t.s[2] * x405 - t.c[2] * x950);
-  const double x1125 = baked::d3 * t.c[2] * x405 + t.s[2] * x950;
+  const double x1125 = t.c[2] * baked::d3 * x405 + t.s[2] * x950;
   const double x1126 = x1121 - 0.5 * x1124;
   const double x1127 = 0.5 * x1124 + x1121;
   const double x1128 = t.c[1] * x874 + t.s[1] * (baked::d3 * t.s[2] * x764 + t.c[2] * x873);
@@ -2111,9 +2111,9 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1134 = 0.5 * x760;
   const double x1135 = x1132 - 0.5 * x1128;
   const double x1136 = 0.5 * x1128 + x1132;
-  const double x1137 = qd[11] * x1118 + qd[8] * x1136 + qd[7] * x1127 - qd[10] * x1062 + qd[3] * (t.c[1] * x224 + t.s[1] * (baked::d3 * t.s[2] * x189 + t.c[2] * x223)) - qd[4] * x1095 + qd[6] * x1052 - qd[9] * x1108 + qd[5] * x1082 + qd[2] * x1025 + x858 + qd[1] * x902;
+  const double x1137 = qd[11] * x1118 + qd[8] * x1136 + qd[7] * x1127 - qd[10] * x1062 + qd[3] * (t.c[1] * x224 + t.s[1] * (t.s[2] * baked::d3 * x189 + t.c[2] * x223)) + qd[6] * x1052 - qd[9] * x1108 - qd[4] * x1095 + qd[5] * x1082 + x858 + qd[2] * x1025 + qd[1] * x902;
   C[36] = -x1137;  // C(0,3)
-  const double x1138 = qd[11] * x1117 - qd[8] * x1135 + qd[10] * x1061 - qd[7] * x1126 + qd[4] * x1094 - qd[6] * x1051 - qd[9] * x1107 + qd[5] * x1081 + qd[2] * x1024 + x858 - qd[1] * x901;
+  const double x1138 = qd[11] * x1117 - qd[8] * x1135 + qd[10] * x1061 - qd[7] * x1126 - qd[6] * x1051 + qd[4] * x1094 - qd[9] * x1107 + qd[5] * x1081 + x858 + qd[2] * x1024 - qd[1] * x901;
   C[3] = x1138;  // C(3,0)
   const double x1139 = qd[0] * x901;
   const double x1140 = qd[0] * x1024;
@@ -2153,7 +2153,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1174 = k_c18 * x908 + t.s[3] * x1172;
   const double x1175 = (t.c[1] * x906 + t.s[1] * (t.c[2] * x913 + t.s[2] * x1171)) + (t.c[1] * x936 + t.s[1] * (t.c[2] * x937 - t.s[2] * x1079)) + (t.s[1] * (t.c[2] * x922 - t.s[2] * x1080) - t.c[1] * x923);
   const double x1176 = 0.5 * ((t.s[2] * x913 - t.c[2] * x1171) + (t.c[2] * x1080 + t.s[2] * x922) + (t.c[2] * x1079 + t.s[2] * x937));
-  const double x1177 = 0.5 * (x923 - x906 - x936);
+  const double x1177 = 0.5 * (-x906 - x936 + x923);
   const double x1178 = 0.5 * x1175;
   const double x1179 = x1178 - 0.5 * x1166;
   const double x1180 = x1178 + 0.5 * x1166;
@@ -2196,7 +2196,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1217 = t.c[2] * x1210 + t.s[2] * x952;
   const double x1218 = x1213 - 0.5 * x1216;
   const double x1219 = 0.5 * x1216 + x1213;
-  const double x1220 = qd[10] * x1152 - qd[11] * x1192 - qd[8] * x1165 - qd[7] * x1219 + qd[4] * (x1086 + t.s[1] * (x1083 - t.s[2] * x1090)) + qd[3] * x1095 - qd[6] * x1199 - qd[9] * x1206 - qd[5] * x1180 + qd[1] * x981 - 0.5 * x859 - qd[2] * x1033;
+  const double x1220 = qd[10] * x1152 - qd[11] * x1192 - qd[8] * x1165 - qd[7] * x1219 + qd[4] * (x1086 + t.s[1] * (x1083 - t.s[2] * x1090)) - qd[6] * x1199 - qd[9] * x1206 + qd[3] * x1095 - qd[5] * x1180 + qd[1] * x981 - 0.5 * x859 - qd[2] * x1033;
   C[48] = x1220;  // C(0,4)
   const double x1221 = qd[8] * x1164 + qd[11] * x1191 + qd[10] * x1151 - qd[7] * x1218 + qd[6] * x1198 + qd[9] * x1205 - qd[3] * x1094 + qd[5] * x1179 + 0.5 * x859 + qd[2] * x1032 + qd[1] * x980;
   C[4] = x1221;  // C(4,0)
@@ -2209,11 +2209,11 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1228 = 0.5 * t.s[5] * x1226 - 0.5 * t.c[5] * x1225;
   const double x1229 = x26 * x509;
   const double x1230 = 1.7320508075688772 * x515 - 0.5 * x1229;
-  const double x1231 = 0.8660254037844386 * x1229 + x515;
+  const double x1231 = x515 + 0.8660254037844386 * x1229;
   const double x1232 = 0.5 * t.c[5] * x1230 - 0.5 * t.s[5] * x1231;
   const double x1233 = 0.5 * t.c[5] * x1231 + 0.5 * t.s[5] * x1230;
   const double x1234 = baked::d2 * x1227 - (t.s[4] * x1232 - baked::d1 * t.c[4] * x1227);
-  const double x1235 = baked::d1 * t.s[4] * x1227 + t.c[4] * x1232;
+  const double x1235 = t.s[4] * baked::d1 * x1227 + t.c[4] * x1232;
   const double x1236 = baked::d3 * x1227 + (t.c[3] * x1234 - t.s[3] * x1235);
   const double x1237 = t.c[3] * x1235 + t.s[3] * x1234;
   const double x1238 = x1233 - baked::d2 * t.s[4] * x1228;
@@ -2255,7 +2255,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1274 = baked::d1 * t.s[4] * x1266 + t.c[4] * x1271;
   const double x1275 = baked::d3 * x1266 + (t.c[3] * x1273 - t.s[3] * x1274);
   const double x1276 = t.c[3] * x1274 + t.s[3] * x1273;
-  const double x1277 = baked::d2 * t.s[4] * x1267 + x1272;
+  const double x1277 = t.s[4] * baked::d2 * x1267 + x1272;
   const double x1278 = baked::d3 * (t.c[3] * t.s[4] * x1267 + t.c[4] * t.s[3] * x1267) + x1277;
   const double x1279 = 0.5 * x1272;
   const double x1280 = t.c[1] * x1276 + t.s[1] * (t.s[2] * x1278 + t.c[2] * x1275);
@@ -2269,7 +2269,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1288 = 0.5 * x1265;
   const double x1289 = x1285 + (t.c[4] * x1286 - t.s[4] * x568);
   const double x1290 = t.s[4] * x1286 + t.c[4] * x568;
-  const double x1291 = x1285 + (t.s[4] * x570 + t.c[4] * x1287);
+  const double x1291 = x1285 + (t.c[4] * x1287 + t.s[4] * x570);
   const double x1292 = t.c[4] * x570 - t.s[4] * x1287;
   const double x1293 = (t.s[3] * x1290 - t.c[3] * x1289) - x1283;
   const double x1294 = t.c[3] * x1290 + t.s[3] * x1289;
@@ -2321,12 +2321,12 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1340 = t.c[2] * x1338;
   const double x1341 = 0.5 * (t.s[1] * (x1339 - t.c[2] * x1334) - t.c[1] * x1333);
   const double x1342 = x1340 + t.s[2] * x1334;
-  const double x1343 = 0.5 * x1319 + x1341;
+  const double x1343 = x1341 + 0.5 * x1319;
   const double x1344 = x1341 - 0.5 * x1319;
   const double x1345 = 0.5 * t.s[5] * x303 - 0.5 * t.c[5] * x155;
   const double x1346 = 0.5 * t.s[5] * x155 + 0.5 * t.c[5] * x303;
   const double x1347 = 0.5 * t.c[5] * x283 - 0.5 * t.s[5] * x286;
-  const double x1348 = 0.5 * t.s[5] * x283 + 0.5 * t.c[5] * x286;
+  const double x1348 = 0.5 * t.c[5] * x286 + 0.5 * t.s[5] * x283;
   const double x1349 = baked::d2 * t.s[4] * x1345 - x1347;
   const double x1350 = baked::d3 * (t.c[4] * t.s[3] * x1345 + t.c[3] * t.s[4] * x1345) + x1349;
   const double x1351 = 0.5 * x1349;
@@ -2358,11 +2358,11 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1377 = 0.5 * (t.c[1] * x1374 + t.s[1] * (x1360 + t.c[2] * x1373));
   const double x1378 = 0.5 * (x1361 + t.s[2] * x1373);
   const double x1379 = 0.5 * x1374;
-  const double x1380 = 0.5 * x1356 + x1377;
+  const double x1380 = x1377 + 0.5 * x1356;
   const double x1381 = x1377 - 0.5 * x1356;
   const double x1382 = x2 * x721;
   const double x1383 = 1.7320508075688772 * x725 - 0.5 * x1382;
-  const double x1384 = 0.8660254037844386 * x1382 + x725;
+  const double x1384 = x725 + 0.8660254037844386 * x1382;
   const double x1385 = 0.5 * t.s[5] * x1383 - 0.5 * t.c[5] * x1384;
   const double x1386 = 0.5 * t.s[5] * x1384 + 0.5 * t.c[5] * x1383;
   const double x1387 = 0.8660254037844386 * x709 + 0.5 * x714;
@@ -2397,7 +2397,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1416 = t.c[2] * x1412 - t.s[2] * x1407;
   const double x1417 = 0.5 * x1406;
   const double x1418 = x1415 - 0.5 * x1398;
-  const double x1419 = 0.5 * x1398 + x1415;
+  const double x1419 = x1415 + 0.5 * x1398;
   const double x1420 = baked::d1 * x366;
   const double x1421 = x1420 + x390;
   const double x1422 = t.c[4] * x376 - t.s[4] * x1421;
@@ -2434,7 +2434,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1453 = 0.8660254037844386 * x1451 + x375;
   const double x1454 = 0.5 * t.s[5] * x1453 + 0.5 * t.c[5] * x1452;
   const double x1455 = 0.5 * t.c[5] * x1453 - 0.5 * t.s[5] * x1452;
-  const double x1456 = baked::d2 * x1449 + (baked::d1 * t.c[4] * x1449 - t.s[4] * x1454);
+  const double x1456 = baked::d2 * x1449 + (t.c[4] * baked::d1 * x1449 - t.s[4] * x1454);
   const double x1457 = baked::d1 * t.s[4] * x1449 + t.c[4] * x1454;
   const double x1458 = baked::d3 * x1449 + (t.c[3] * x1456 - t.s[3] * x1457);
   const double x1459 = t.c[3] * x1457 + t.s[3] * x1456;
@@ -2444,7 +2444,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1463 = 0.5 * (t.c[2] * x1461 + t.s[2] * x1458);
   const double x1464 = x1437 - 0.5 * x1462;
   const double x1465 = 0.5 * x1462 + x1437;
-  const double x1466 = qd[11] * x1261 - qd[8] * x1418 + qd[10] * x1306 + qd[6] * x1343 - qd[9] * x1380 - qd[7] * x1464 - qd[4] * x1179 - qd[3] * x1081 + qd[1] * x940 - 0.5 * x860 - qd[2] * x1026;
+  const double x1466 = qd[11] * x1261 - qd[8] * x1418 + qd[10] * x1306 - qd[7] * x1464 + qd[6] * x1343 - qd[9] * x1380 - qd[4] * x1179 - qd[3] * x1081 + qd[1] * x940 - 0.5 * x860 - qd[2] * x1026;
   C[5] = x1466;  // C(5,0)
   const double x1467 = qd[0] * x940;
   const double x1468 = qd[0] * x1026;
@@ -2472,7 +2472,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1490 = 0.5 * x14 * x1488 + 0.5 * x4 * x1489;
   const double x1491 = 0.5 * x14 * x1489 - 0.5 * x4 * x1488;
   const double x1492 = baked::d2 * t.s[4] * x1484 - x1490;
-  const double x1493 = x1492 + baked::d3 * (t.c[4] * t.s[3] * x1484 + t.c[3] * t.s[4] * x1484);
+  const double x1493 = baked::d3 * (t.c[4] * t.s[3] * x1484 + t.c[3] * t.s[4] * x1484) + x1492;
   const double x1494 = 0.5 * x1492;
   const double x1495 = 0.5 * x1490;
   const double x1496 = k_s * x1483 + baked::d1 * x1485;
@@ -2504,7 +2504,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1522 = t.s[4] * x1519 + t.c[4] * x1511;
   const double x1523 = baked::d3 * x1517 - (t.s[3] * x1522 - t.c[3] * x1521);
   const double x1524 = t.c[3] * x1522 + t.s[3] * x1521;
-  const double x1525 = x1512 - baked::d2 * t.s[4] * x1518;
+  const double x1525 = x1512 - t.s[4] * baked::d2 * x1518;
   const double x1526 = x1525 - baked::d3 * (t.c[3] * t.s[4] * x1518 + t.c[4] * t.s[3] * x1518);
   const double x1527 = 0.5 * x1512;
   const double x1528 = t.c[1] * x1524 + t.s[1] * (t.s[2] * x1526 + t.c[2] * x1523);
@@ -2514,9 +2514,9 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1532 = 0.5 * (t.s[2] * x1446 - t.c[2] * x1434);
   const double x1533 = x1531 - 0.5 * x1528;
   const double x1534 = 0.5 * x1528 + x1531;
-  const double x1535 = qd[8] * x1506 + qd[7] * x1534 - qd[6] * (t.s[1] * (x1339 - t.c[2] * x1335) - t.c[1] * x1336) - qd[5] * x1344 + qd[4] * x1199 + qd[3] * x1052 + qd[2] * x1031 - qd[1] * x1015 + x861;
+  const double x1535 = qd[8] * x1506 + qd[7] * x1534 - qd[6] * (t.s[1] * (x1339 - t.c[2] * x1335) - t.c[1] * x1336) - qd[5] * x1344 + qd[4] * x1199 + qd[3] * x1052 + x861 + qd[2] * x1031 - qd[1] * x1015;
   C[72] = -x1535;  // C(0,6)
-  const double x1536 = qd[3] * x1051 - qd[8] * x1505 - qd[7] * x1533 - qd[5] * x1343 - qd[4] * x1198 - qd[1] * x1014 - qd[2] * x1030 + x861;
+  const double x1536 = -qd[8] * x1505 - qd[7] * x1533 - qd[5] * x1343 - qd[4] * x1198 + qd[3] * x1051 + x861 - qd[1] * x1014 - qd[2] * x1030;
   C[6] = x1536;  // C(6,0)
   const double x1537 = qd[0] * x1014;
   const double x1538 = -qd[0] * x1030;
@@ -2545,8 +2545,8 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1561 = baked::d3 * x1555;
   const double x1562 = x1560 + (x1557 - t.s[4] * x1554);
   const double x1563 = x1558 + t.c[4] * x1554;
-  const double x1564 = (x1559 + t.s[4] * x1551) - x1560;
-  const double x1565 = x1560 - (x1559 + t.s[4] * x1547);
+  const double x1564 = (t.s[4] * x1551 + x1559) - x1560;
+  const double x1565 = x1560 - (t.s[4] * x1547 + x1559);
   const double x1566 = x1558 + t.c[4] * x1551;
   const double x1567 = x1558 + t.c[4] * x1547;
   const double x1568 = t.s[3] * x1564 - t.c[3] * x1566;
@@ -2556,7 +2556,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1572 = baked::d3 * (t.c[3] * x1571 - t.s[3] * (t.s[4] * x35 - t.c[4] * x1570));
   const double x1573 = baked::d2 * x1571;
   const double x1574 = x1573 + x1552;
-  const double x1575 = x1572 + x1574;
+  const double x1575 = x1574 + x1572;
   const double x1576 = t.c[1] * x1568 + t.s[1] * (t.s[2] * x1575 + t.c[2] * x1569);
   const double x1577 = t.c[2] * x1575 - t.s[2] * x1569;
   const double x1578 = t.c[3] * x1567 + t.s[3] * x1565;
@@ -2568,22 +2568,22 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1584 = x1573 + x1553;
   const double x1585 = x1582 + x1572;
   const double x1586 = 0.5 * x1582;
-  const double x1587 = x1572 + x1584;
+  const double x1587 = x1584 + x1572;
   const double x1588 = 0.5 * (t.c[1] * x1578 - t.s[1] * (t.s[2] * x1585 - t.c[2] * x1579));
   const double x1589 = 0.5 * (t.c[2] * x1585 + t.s[2] * x1579);
   const double x1590 = 0.5 * x1578;
-  const double x1591 = x1588 + 0.5 * x1576;
+  const double x1591 = 0.5 * x1576 + x1588;
   const double x1592 = x1588 - 0.5 * x1576;
-  const double x1593 = qd[8] * (t.s[1] * (t.s[2] * x1587 - t.c[2] * x1580) - t.c[1] * x1581) + qd[6] * x1506 - qd[7] * x1592 + qd[5] * x1419 + qd[4] * x1165 + qd[3] * x1136 + qd[2] * x1021 + x863 + qd[1] * x883;
+  const double x1593 = qd[8] * (t.s[1] * (t.s[2] * x1587 - t.c[2] * x1580) - t.c[1] * x1581) - qd[7] * x1592 + qd[6] * x1506 + qd[5] * x1419 + qd[4] * x1165 + x863 + qd[3] * x1136 + qd[2] * x1021 + qd[1] * x883;
   C[96] = -x1593;  // C(0,8)
-  const double x1594 = qd[7] * x1591 + qd[6] * x1505 + qd[5] * x1418 - qd[4] * x1164 + qd[3] * x1135 + qd[2] * x1020 + x863 + qd[1] * x882;
+  const double x1594 = qd[7] * x1591 + qd[6] * x1505 + qd[5] * x1418 - qd[4] * x1164 + x863 + qd[3] * x1135 + qd[2] * x1020 + qd[1] * x882;
   C[8] = x1594;  // C(8,0)
   const double x1595 = qd[0] * x882;
   const double x1596 = qd[0] * x1020;
   const double x1597 = qd[0] * x1135;
   const double x1598 = qd[0] * x1164;
   const double x1599 = qd[0] * x1418;
-  const double x1600 = qd[6] * x1533 - qd[8] * x1591 + qd[4] * x1218 + qd[5] * x1464 + qd[3] * x1126 + x862 - qd[2] * x1018 - qd[1] * x957;
+  const double x1600 = qd[6] * x1533 - qd[8] * x1591 + qd[4] * x1218 + qd[5] * x1464 + qd[3] * x1126 + x862 - qd[1] * x957 - qd[2] * x1018;
   C[7] = x1600;  // C(7,0)
   const double x1601 = -qd[0] * x957;
   const double x1602 = qd[0] * x1018;
@@ -2618,7 +2618,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1631 = baked::d2 * x1620 - (t.c[4] * x1622 + t.s[4] * x1628);
   const double x1632 = baked::d3 * x1620 + (t.s[3] * x1630 + t.c[3] * x1631);
   const double x1633 = t.s[3] * x1631 - t.c[3] * x1630;
-  const double x1634 = x1629 + baked::d2 * t.s[4] * x1621;
+  const double x1634 = baked::d2 * t.s[4] * x1621 + x1629;
   const double x1635 = x1634 + baked::d3 * (t.c[3] * t.s[4] * x1621 + t.c[4] * t.s[3] * x1621);
   const double x1636 = 0.5 * x1634;
   const double x1637 = 0.5 * x1629;
@@ -2644,8 +2644,8 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1657 = t.s[4] * x1648 + t.c[4] * x1654;
   const double x1658 = baked::d3 * x1646 + (t.s[3] * x1657 + t.c[3] * x1656);
   const double x1659 = t.s[3] * x1656 - t.c[3] * x1657;
-  const double x1660 = baked::d2 * t.s[4] * x1647 - x1655;
-  const double x1661 = x1660 + baked::d3 * (t.c[4] * t.s[3] * x1647 + t.c[3] * t.s[4] * x1647);
+  const double x1660 = t.s[4] * baked::d2 * x1647 - x1655;
+  const double x1661 = baked::d3 * (t.c[4] * t.s[3] * x1647 + t.c[3] * t.s[4] * x1647) + x1660;
   const double x1662 = 0.5 * x1660;
   const double x1663 = 0.5 * x1655;
   const double x1664 = t.c[1] * x1659 - t.s[1] * (t.s[2] * x1661 - t.c[2] * x1658);
@@ -2654,10 +2654,10 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1667 = t.c[2] * x1302 - t.s[2] * x1295;
   const double x1668 = 0.5 * x1296;
   const double x1669 = x1666 - 0.5 * x1664;
-  const double x1670 = x1666 + 0.5 * x1664;
-  const double x1671 = qd[9] * (t.c[1] * x1376 + t.s[1] * (x1360 + t.c[2] * x1375)) - qd[11] * x1641 - qd[10] * x1670 + qd[5] * x1381 + qd[4] * x1206 - qd[3] * x1108 + qd[1] * x973 + qd[2] * x1029 + x864;
+  const double x1670 = 0.5 * x1664 + x1666;
+  const double x1671 = qd[9] * (t.c[1] * x1376 + t.s[1] * (x1360 + t.c[2] * x1375)) - qd[11] * x1641 - qd[10] * x1670 + qd[5] * x1381 + qd[4] * x1206 - qd[3] * x1108 + x864 + qd[1] * x973 + qd[2] * x1029;
   C[108] = -x1671;  // C(0,9)
-  const double x1672 = qd[11] * x1640 + qd[10] * x1669 + qd[5] * x1380 - qd[4] * x1205 + qd[3] * x1107 + qd[2] * x1028 + qd[1] * x972 + x864;
+  const double x1672 = qd[11] * x1640 + qd[10] * x1669 + qd[5] * x1380 - qd[4] * x1205 + qd[3] * x1107 + qd[2] * x1028 + x864 + qd[1] * x972;
   C[9] = x1672;  // C(9,0)
   const double x1673 = qd[0] * x972;
   const double x1674 = qd[0] * x1028;
@@ -2692,18 +2692,18 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1703 = baked::d3 * (t.c[3] * x1702 + t.s[3] * (t.c[4] * x1701 - t.s[4] * x32));
   const double x1704 = baked::d2 * x1702;
   const double x1705 = x1704 + x1692;
-  const double x1706 = x1703 + x1705;
+  const double x1706 = x1705 + x1703;
   const double x1707 = 0.5 * x1705;
   const double x1708 = t.c[1] * x1699 + t.s[1] * (t.s[2] * x1706 + t.c[2] * x1700);
   const double x1709 = t.c[2] * x1706 - t.s[2] * x1700;
-  const double x1710 = x1704 + x1687;
+  const double x1710 = x1687 + x1704;
   const double x1711 = 0.5 * x1687;
   const double x1712 = x1704 - x1693;
-  const double x1713 = x1703 + x1710;
+  const double x1713 = x1710 + x1703;
   const double x1714 = x1703 + x1712;
   const double x1715 = x1695 + (x1680 - t.s[4] * x1688);
   const double x1716 = x1695 + (x1680 + t.s[4] * x1694);
-  const double x1717 = x1681 + t.c[4] * x1688;
+  const double x1717 = t.c[4] * x1688 + x1681;
   const double x1718 = t.c[4] * x1694 - x1681;
   const double x1719 = (t.s[3] * x1717 - t.c[3] * x1715) - x1696;
   const double x1720 = t.c[3] * x1717 + t.s[3] * x1715;
@@ -2714,9 +2714,9 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1725 = 0.5 * x1720;
   const double x1726 = x1723 - 0.5 * x1708;
   const double x1727 = x1723 + 0.5 * x1708;
-  const double x1728 = qd[11] * (t.s[1] * (t.s[2] * x1714 + t.c[2] * x1721) - t.c[1] * x1722) + qd[10] * x1727 - qd[9] * x1641 - qd[5] * x1262 + qd[4] * x1192 + qd[3] * x1118 - qd[2] * x1023 - 0.5 * x866 + qd[1] * x1000;
+  const double x1728 = qd[11] * (t.s[1] * (t.s[2] * x1714 + t.c[2] * x1721) - t.c[1] * x1722) + qd[10] * x1727 - qd[9] * x1641 - qd[5] * x1262 + qd[4] * x1192 + qd[3] * x1118 - 0.5 * x866 - qd[2] * x1023 + qd[1] * x1000;
   C[132] = -x1728;  // C(0,11)
-  const double x1729 = qd[10] * x1726 + qd[9] * x1640 + qd[5] * x1261 + qd[4] * x1191 + qd[3] * x1117 - qd[2] * x1022 + 0.5 * x866 + qd[1] * x999;
+  const double x1729 = qd[10] * x1726 + qd[9] * x1640 + qd[5] * x1261 + qd[4] * x1191 + qd[3] * x1117 + 0.5 * x866 - qd[2] * x1022 + qd[1] * x999;
   C[11] = -x1729;  // C(11,0)
   const double x1730 = qd[0] * x999;
   const double x1731 = qd[0] * x1022;
@@ -2731,7 +2731,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1739 = qd[0] * x1151;
   const double x1740 = qd[0] * x1306;
   const double x1741 = -qd[0] * x1726;
-  const double x1742 = 0.5 * qd[11] * x559 - 0.5 * qd[8] * x777 - 0.5 * qd[10] * x633 - 0.5 * qd[7] * x439 + 0.5 * qd[6] * x840 - 0.5 * qd[9] * x697 - 0.5 * qd[4] * x474 - 0.5 * qd[5] * x364 - 0.5 * qd[3] * x242 - 0.5 * qd[2] * x457;
+  const double x1742 = 0.5 * qd[11] * x559 - 0.5 * qd[8] * x777 - 0.5 * qd[10] * x633 - 0.5 * qd[7] * x439 + 0.5 * qd[6] * x840 - 0.5 * qd[9] * x697 - 0.5 * qd[5] * x364 - 0.5 * qd[4] * x474 - 0.5 * qd[3] * x242 - 0.5 * qd[2] * x457;
   C[13] = x1742;  // C(1,1)
   const double x1743 = qd[1] * x457;
   const double x1744 = qd[1] * x242;
@@ -2761,8 +2761,8 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1768 = x956 + 0.5 * x436;
   const double x1769 = 0.5 * x458 + x854;
   const double x1770 = x854 - 0.5 * x458;
-  const double x1771 = qd[8] * x1764 - qd[11] * x1754 + qd[10] * x1760 - qd[7] * x1768 - qd[9] * x1758 - qd[6] * x1756 + qd[2] * x448 + qd[4] * x1766 + qd[5] * x1762 + qd[3] * x1770 + 0.5 * x1743 - x1038;
-  const double x1772 = qd[11] * x1753 - qd[8] * x1763 + qd[10] * x1759 + qd[7] * x1767 - qd[6] * x1755 - qd[9] * x1757 - qd[4] * x1765 + qd[5] * x1761 + qd[3] * x1769 - 0.5 * x1743 + x1038;
+  const double x1771 = qd[8] * x1764 - qd[11] * x1754 + qd[10] * x1760 - qd[7] * x1768 - qd[9] * x1758 - qd[6] * x1756 + qd[5] * x1762 + qd[4] * x1766 + qd[2] * x448 + qd[3] * x1770 + 0.5 * x1743 - x1038;
+  const double x1772 = qd[11] * x1753 - qd[8] * x1763 + qd[10] * x1759 + qd[7] * x1767 - qd[6] * x1755 - qd[9] * x1757 + qd[5] * x1761 - qd[4] * x1765 + qd[3] * x1769 - 0.5 * x1743 + x1038;
   C[14] = -x1772;  // C(2,1)
   C[25] = -x1771;  // C(1,2)
   const double x1773 = 0.5 * x1129 + x1133;
@@ -2781,8 +2781,8 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1786 = x1103 - 0.5 * x1099;
   const double x1787 = x1113 - 0.5 * x1116;
   const double x1788 = 0.5 * x1116 + x1113;
-  const double x1789 = qd[8] * x1774 - qd[11] * x1788 + qd[7] * x1780 + qd[10] * x1784 - qd[3] * (t.s[2] * x223 - baked::d3 * t.c[2] * x189) + qd[4] * x1776 - qd[9] * x1786 - qd[6] * x1778 + qd[5] * x1782 + 0.5 * x1744 + qd[2] * x1770 - x1139;
-  const double x1790 = qd[8] * x1773 - qd[11] * x1787 + qd[7] * x1779 + qd[10] * x1783 - qd[4] * x1775 + qd[6] * x1777 + qd[9] * x1785 + qd[5] * x1781 - 0.5 * x1744 - qd[2] * x1769 + x1139;
+  const double x1789 = qd[8] * x1774 - qd[11] * x1788 + qd[7] * x1780 + qd[10] * x1784 - qd[3] * (t.s[2] * x223 - baked::d3 * t.c[2] * x189) + qd[4] * x1776 - qd[6] * x1778 - qd[9] * x1786 + qd[5] * x1782 + 0.5 * x1744 + qd[2] * x1770 - x1139;
+  const double x1790 = qd[8] * x1773 - qd[11] * x1787 + qd[7] * x1779 + qd[10] * x1783 + qd[6] * x1777 - qd[4] * x1775 + qd[9] * x1785 + qd[5] * x1781 - 0.5 * x1744 - qd[2] * x1769 + x1139;
   C[15] = -x1790;  // C(3,1)
   C[37] = -x1789;  // C(1,3)
   const double x1791 = qd[1] * x1769;
@@ -2801,7 +2801,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1804 = x1176 + 0.5 * x1167;
   const double x1805 = x1176 - 0.5 * x1167;
   const double x1806 = qd[11] * x1799 + qd[8] * x1801 + qd[10] * x1793 - qd[7] * x1795 - qd[4] * (t.c[2] * x1090 + x1084) + qd[6] * x1803 + qd[9] * x1797 - qd[3] * x1776 + qd[5] * x1805 + x1745 - qd[2] * x1766 + x1222;
-  const double x1807 = qd[11] * x1798 + qd[8] * x1800 + qd[10] * x1792 + qd[7] * x1794 + qd[9] * x1796 + qd[3] * x1775 + qd[6] * x1802 + qd[5] * x1804 + x1745 + qd[2] * x1765 + x1222;
+  const double x1807 = qd[11] * x1798 + qd[8] * x1800 + qd[10] * x1792 + qd[7] * x1794 + qd[6] * x1802 + qd[9] * x1796 + qd[3] * x1775 + qd[5] * x1804 + x1745 + qd[2] * x1765 + x1222;
   C[16] = -x1807;  // C(4,1)
   C[49] = x1806;  // C(1,4)
   const double x1808 = qd[1] * x1765;
@@ -2810,15 +2810,15 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1811 = x1242 - 0.5 * x1260;
   const double x1812 = x1463 - 0.5 * x1438;
   const double x1813 = x1463 + 0.5 * x1438;
-  const double x1814 = x1320 + 0.5 * x1342;
+  const double x1814 = 0.5 * x1342 + x1320;
   const double x1815 = x1320 - 0.5 * x1342;
   const double x1816 = 0.5 * x1416 + x1399;
   const double x1817 = x1399 - 0.5 * x1416;
-  const double x1818 = 0.5 * x1357 + x1378;
+  const double x1818 = x1378 + 0.5 * x1357;
   const double x1819 = x1378 - 0.5 * x1357;
   const double x1820 = x1281 + 0.5 * x1305;
   const double x1821 = x1281 - 0.5 * x1305;
-  const double x1822 = qd[11] * x1810 - qd[8] * x1816 + qd[6] * x1814 + qd[9] * x1818 + qd[10] * x1820 - qd[7] * x1812 + qd[4] * x1804 + qd[3] * x1781 + x1746 + qd[2] * x1761 + x1467;
+  const double x1822 = qd[11] * x1810 - qd[8] * x1816 + qd[10] * x1820 - qd[7] * x1812 + qd[6] * x1814 + qd[9] * x1818 + x1746 + qd[4] * x1804 + qd[3] * x1781 + qd[2] * x1761 + x1467;
   C[17] = x1822;  // C(5,1)
   const double x1823 = qd[1] * x1761;
   const double x1824 = qd[1] * x1781;
@@ -2837,8 +2837,8 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1835 = qd[1] * x1814;
   const double x1836 = x1589 - 0.5 * x1577;
   const double x1837 = x1589 + 0.5 * x1577;
-  const double x1838 = qd[8] * (t.c[2] * x1587 + t.s[2] * x1580) + qd[6] * x1829 + qd[7] * x1837 - qd[5] * x1817 - qd[4] * x1801 + qd[3] * x1774 + qd[2] * x1764 + x1749 + x1595;
-  C[20] = qd[6] * x1828 - qd[7] * x1836 + qd[5] * x1816 + qd[4] * x1800 + qd[3] * x1773 + x1749 - qd[2] * x1763 + x1595;  // C(8,1)
+  const double x1838 = qd[8] * (t.c[2] * x1587 + t.s[2] * x1580) + qd[7] * x1837 + qd[6] * x1829 - qd[5] * x1817 - qd[4] * x1801 + qd[3] * x1774 + x1749 + qd[2] * x1764 + x1595;
+  C[20] = qd[6] * x1828 - qd[7] * x1836 + qd[4] * x1800 + qd[5] * x1816 + qd[3] * x1773 + x1749 - qd[2] * x1763 + x1595;  // C(8,1)
   C[97] = -x1838;  // C(1,8)
   const double x1839 = -qd[1] * x1763;
   const double x1840 = qd[1] * x1773;
@@ -2850,12 +2850,12 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1845 = qd[1] * x1794;
   const double x1846 = qd[1] * x1812;
   const double x1847 = qd[1] * x1836;
-  const double x1848 = 0.5 * x1667 + x1665;
+  const double x1848 = x1665 + 0.5 * x1667;
   const double x1849 = x1665 - 0.5 * x1667;
   const double x1850 = x1614 - 0.5 * x1639;
-  const double x1851 = x1614 + 0.5 * x1639;
-  const double x1852 = qd[11] * x1851 + qd[10] * x1849 - qd[9] * (x1361 + t.s[2] * x1375) - qd[5] * x1819 - qd[4] * x1797 - qd[3] * x1786 + x1750 - qd[2] * x1758 + x1673;
-  const double x1853 = qd[10] * x1848 - qd[11] * x1850 - qd[5] * x1818 + qd[4] * x1796 + qd[3] * x1785 + x1750 - qd[2] * x1757 + x1673;
+  const double x1851 = 0.5 * x1639 + x1614;
+  const double x1852 = qd[11] * x1851 - qd[9] * (x1361 + t.s[2] * x1375) + qd[10] * x1849 - qd[5] * x1819 + x1750 - qd[4] * x1797 - qd[3] * x1786 - qd[2] * x1758 + x1673;
+  const double x1853 = qd[10] * x1848 - qd[11] * x1850 - qd[5] * x1818 + qd[4] * x1796 + x1750 + qd[3] * x1785 - qd[2] * x1757 + x1673;
   C[21] = x1853;  // C(9,1)
   C[109] = -x1852;  // C(1,9)
   const double x1854 = -qd[1] * x1757;
@@ -2872,13 +2872,13 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1863 = qd[1] * x1787;
   const double x1864 = -qd[1] * x1798;
   const double x1865 = -qd[1] * x1810;
-  C[22] = qd[11] * x1858 - qd[9] * x1848 - qd[5] * x1820 + qd[4] * x1792 + qd[3] * x1783 + x1751 + qd[2] * x1759 + x1736;  // C(10,1)
+  C[22] = qd[11] * x1858 - qd[9] * x1848 + qd[4] * x1792 - qd[5] * x1820 + qd[3] * x1783 + x1751 + qd[2] * x1759 + x1736;  // C(10,1)
   const double x1866 = qd[1] * x1759;
   const double x1867 = qd[1] * x1783;
   const double x1868 = qd[1] * x1792;
   const double x1869 = qd[1] * x1820;
   const double x1870 = -qd[1] * x1858;
-  const double x1871 = 0.5 * qd[11] * x531 - 0.5 * qd[8] * x744 + 0.5 * qd[10] * x598 + 0.5 * qd[7] * x404 - 0.5 * qd[6] * x831 - 0.5 * qd[9] * x688 - 0.5 * qd[4] * x464 + 0.5 * qd[5] * x319 - 0.5 * qd[3] * x183;
+  const double x1871 = 0.5 * qd[11] * x531 - 0.5 * qd[8] * x744 + 0.5 * qd[7] * x404 + 0.5 * qd[10] * x598 - 0.5 * qd[6] * x831 - 0.5 * qd[9] * x688 + 0.5 * qd[5] * x319 - 0.5 * qd[4] * x464 - 0.5 * qd[3] * x183;
   C[26] = x1871;  // C(2,2)
   const double x1872 = qd[2] * x183;
   const double x1873 = qd[2] * x464;
@@ -2903,7 +2903,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1892 = 0.5 * x874 + x1134;
   const double x1893 = x1123 - 0.5 * x948;
   const double x1894 = 0.5 * x948 + x1123;
-  const double x1895 = qd[11] * x1885 + qd[8] * x1891 + qd[10] * x1883 + qd[7] * x1893 - qd[9] * x1887 - qd[6] * x1889 + qd[5] * x1881 - 0.5 * x1872 - x1791 - x1140;
+  const double x1895 = qd[11] * x1885 + qd[8] * x1891 + qd[10] * x1883 + qd[7] * x1893 - qd[6] * x1889 - qd[9] * x1887 + qd[5] * x1881 - 0.5 * x1872 - x1791 - x1140;
   C[27] = -x1895;  // C(3,2)
   const double x1896 = x1161 - 0.5 * x762;
   const double x1897 = x1161 + 0.5 * x762;
@@ -2919,7 +2919,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1907 = 0.5 * x967 + x1204;
   const double x1908 = x1188 - 0.5 * x994;
   const double x1909 = 0.5 * x994 + x1188;
-  const double x1910 = qd[11] * x1908 - qd[8] * x1896 + qd[7] * x1902 - qd[10] * x1904 + qd[9] * x1906 - qd[6] * x1898 + qd[5] * x1900 - 0.5 * x1873 + x1808 - x1223;
+  const double x1910 = qd[11] * x1908 - qd[8] * x1896 + qd[7] * x1902 - qd[10] * x1904 - qd[6] * x1898 + qd[9] * x1906 + qd[5] * x1900 - 0.5 * x1873 + x1808 - x1223;
   C[28] = -x1910;  // C(4,2)
   const double x1911 = x1417 - 0.5 * x1397;
   const double x1912 = x1417 + 0.5 * x1397;
@@ -2930,10 +2930,10 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1917 = x1282 - 0.5 * x1294;
   const double x1918 = x1282 + 0.5 * x1294;
   const double x1919 = x1321 - 0.5 * x1333;
-  const double x1920 = x1321 + 0.5 * x1333;
+  const double x1920 = 0.5 * x1333 + x1321;
   const double x1921 = x1379 + 0.5 * x1355;
   const double x1922 = x1379 - 0.5 * x1355;
-  const double x1923 = qd[8] * x1911 + qd[11] * x1913 + qd[10] * x1917 + qd[9] * x1921 - qd[6] * x1919 + qd[7] * x1915 - qd[4] * x1900 + 0.5 * x1874 - qd[3] * x1881 - x1823 + x1468;
+  const double x1923 = qd[11] * x1913 + qd[8] * x1911 + qd[7] * x1915 + qd[10] * x1917 + qd[9] * x1921 - qd[6] * x1919 + 0.5 * x1874 - qd[4] * x1900 - qd[3] * x1881 - x1823 + x1468;
   C[29] = -x1923;  // C(5,2)
   const double x1924 = qd[2] * x1881;
   const double x1925 = -qd[2] * x1900;
@@ -2941,7 +2941,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1927 = x1530 + 0.5 * x1447;
   const double x1928 = x1504 - 0.5 * x1476;
   const double x1929 = 0.5 * x1476 + x1504;
-  const double x1930 = qd[8] * x1929 + qd[6] * x1336 + qd[7] * x1927 + qd[5] * x1920 + qd[4] * x1899 + x1875 - qd[3] * x1890 + x1832 + x1538;
+  const double x1930 = qd[8] * x1929 + qd[6] * x1336 + qd[7] * x1927 + qd[5] * x1920 + x1875 + qd[4] * x1899 - qd[3] * x1890 + x1832 + x1538;
   C[30] = qd[8] * x1928 + qd[7] * x1926 - qd[5] * x1919 + x1875 - qd[4] * x1898 - qd[3] * x1889 + x1832 + x1538;  // C(6,2)
   C[74] = -x1930;  // C(2,6)
   const double x1931 = -qd[2] * x1889;
@@ -2950,22 +2950,22 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1934 = x1590 + 0.5 * x1568;
   const double x1935 = x1590 - 0.5 * x1568;
   const double x1936 = qd[6] * x1929 - qd[8] * x1581 - qd[7] * x1935 + qd[5] * x1912 + qd[4] * x1897 + x1877 + qd[3] * x1892 + x1839 + x1596;
-  C[32] = qd[7] * x1934 - qd[6] * x1928 + qd[5] * x1911 - qd[4] * x1896 + qd[3] * x1891 + x1877 + x1839 + x1596;  // C(8,2)
+  C[32] = qd[7] * x1934 - qd[6] * x1928 + qd[5] * x1911 + x1877 - qd[4] * x1896 + qd[3] * x1891 + x1839 + x1596;  // C(8,2)
   C[98] = -x1936;  // C(2,8)
   const double x1937 = qd[2] * x1891;
   const double x1938 = qd[2] * x1896;
   const double x1939 = qd[2] * x1911;
-  C[31] = -(qd[8] * x1934 + qd[6] * x1926 - qd[5] * x1915 - qd[4] * x1902 - qd[3] * x1893 + x1876 + x1843 + x1602);  // C(7,2)
+  C[31] = -(qd[8] * x1934 + qd[6] * x1926 - qd[5] * x1915 + x1876 - qd[4] * x1902 - qd[3] * x1893 + x1843 + x1602);  // C(7,2)
   const double x1940 = qd[2] * x1893;
   const double x1941 = qd[2] * x1902;
   const double x1942 = qd[2] * x1915;
   const double x1943 = qd[2] * x1934;
-  const double x1944 = x1615 + 0.5 * x1633;
+  const double x1944 = 0.5 * x1633 + x1615;
   const double x1945 = x1615 - 0.5 * x1633;
   const double x1946 = 0.5 * x1659 + x1668;
   const double x1947 = x1668 - 0.5 * x1659;
-  const double x1948 = qd[10] * x1947 - qd[11] * x1945 + qd[9] * x1376 + qd[5] * x1922 + qd[4] * x1907 + x1878 + qd[3] * x1888 + x1854 + x1674;
-  C[33] = qd[11] * x1944 - qd[10] * x1946 + qd[5] * x1921 + qd[4] * x1906 + x1878 - qd[3] * x1887 + x1854 + x1674;  // C(9,2)
+  const double x1948 = qd[9] * x1376 - qd[11] * x1945 + qd[10] * x1947 + qd[5] * x1922 + x1878 + qd[4] * x1907 + qd[3] * x1888 + x1854 + x1674;
+  C[33] = qd[11] * x1944 - qd[10] * x1946 + qd[5] * x1921 + x1878 + qd[4] * x1906 - qd[3] * x1887 + x1854 + x1674;  // C(9,2)
   C[110] = -x1948;  // C(2,9)
   const double x1949 = -qd[2] * x1887;
   const double x1950 = -qd[2] * x1906;
@@ -2984,13 +2984,13 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1960 = -qd[2] * x1917;
   const double x1961 = -qd[2] * x1952;
   const double x1962 = -qd[4] * x226;
-  const double x1963 = qd[8] * x1892 + qd[11] * x1886 + x1962 + qd[7] * x1894 - qd[10] * x1884 + qd[3] * x224 + qd[9] * x1888 - qd[6] * x1890 + qd[5] * x1882 + 0.5 * x1872 + x1791 + x1140;
-  const double x1964 = qd[11] * x1909 + qd[8] * x1897 + qd[7] * x1903 + qd[10] * x1905 + x1962 - qd[3] * x226 + qd[9] * x1907 + qd[6] * x1899 + 0.5 * x1873 - qd[5] * x1901 - x1808 + x1223;
+  const double x1963 = qd[8] * x1892 + qd[11] * x1886 + qd[7] * x1894 - qd[10] * x1884 + qd[3] * x224 + x1962 - qd[6] * x1890 + qd[9] * x1888 + qd[5] * x1882 + 0.5 * x1872 + x1791 + x1140;
+  const double x1964 = qd[11] * x1909 + qd[8] * x1897 + qd[7] * x1903 + qd[10] * x1905 - qd[3] * x226 + x1962 + qd[6] * x1899 + qd[9] * x1907 + 0.5 * x1873 - qd[5] * x1901 - x1808 + x1223;
   C[38] = -x1963;  // C(2,3)
   C[50] = -x1964;  // C(2,4)
   const double x1965 = baked::d2 * qd[4] * x38;
   const double x1966 = -baked::d2 * qd[3] * x38;
-  const double x1967 = 0.5 * qd[8] * x739 - 0.5 * qd[11] * x529 + x1965 + 0.5 * qd[7] * x403 - 0.5 * qd[10] * x597 + 0.5 * qd[6] * x828 + 0.5 * qd[9] * x683 + 0.5 * qd[5] * x332;
+  const double x1967 = 0.5 * qd[8] * x739 - 0.5 * qd[11] * x529 + 0.5 * qd[7] * x403 + x1965 - 0.5 * qd[10] * x597 + 0.5 * qd[6] * x828 + 0.5 * qd[9] * x683 + 0.5 * qd[5] * x332;
   C[39] = -x1967;  // C(3,3)
   const double x1968 = 0.5 * qd[3] * x332;
   const double x1969 = 0.5 * qd[3] * x828;
@@ -3013,7 +3013,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1986 = x1047 - x1044;
   const double x1987 = x1185 - 0.5 * x1183;
   const double x1988 = x1185 + 0.5 * x1183;
-  const double x1989 = qd[11] * x1988 - qd[8] * x1980 + x1966 - x1965 + qd[10] * x1982 - qd[7] * x1976 - qd[9] * x1978 - qd[6] * x1986 - qd[5] * x1984 + x1809 + x1224;
+  const double x1989 = qd[11] * x1988 - qd[8] * x1980 - x1965 + x1966 + qd[10] * x1982 - qd[7] * x1976 - qd[9] * x1978 - qd[6] * x1986 - qd[5] * x1984 + x1809 + x1224;
   const double x1990 = qd[8] * x1979 + qd[11] * x1987 + x1966 + qd[7] * x1975 + qd[10] * x1981 + qd[6] * x1985 - qd[9] * x1977 + qd[5] * x1983 + x1809 + x1224;
   C[40] = -x1990;  // C(4,3)
   C[51] = x1989;  // C(3,4)
@@ -3025,11 +3025,11 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x1996 = x1435 - 0.5 * x1460;
   const double x1997 = x1414 - 0.5 * x1391;
   const double x1998 = x1414 + 0.5 * x1391;
-  const double x1999 = x1314 + 0.5 * x1337;
+  const double x1999 = 0.5 * x1337 + x1314;
   const double x2000 = x1314 - 0.5 * x1337;
   const double x2001 = x1303 - 0.5 * x1277;
   const double x2002 = 0.5 * x1277 + x1303;
-  const double x2003 = qd[9] * x1991 - qd[11] * x1993 - qd[8] * x1997 + qd[6] * x1999 + qd[10] * x2001 - qd[7] * x1995 + x1968 + qd[4] * x1983 + x1924 + x1824 + x1469;
+  const double x2003 = qd[10] * x2001 - qd[11] * x1993 - qd[8] * x1997 - qd[7] * x1995 + qd[9] * x1991 + qd[6] * x1999 + x1968 + qd[4] * x1983 + x1924 + x1824 + x1469;
   C[41] = x2003;  // C(5,3)
   const double x2004 = -qd[3] * x1983;
   const double x2005 = x1436 - 0.5 * x1525;
@@ -3043,7 +3043,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2011 = qd[3] * x1999;
   const double x2012 = x1586 - 0.5 * x1574;
   const double x2013 = x1586 + 0.5 * x1574;
-  const double x2014 = -(qd[8] * x1584 - qd[6] * x2008 + qd[7] * x2013 + qd[5] * x1998 + x1971 + qd[4] * x1980 + x1937 + x1840 + x1597);
+  const double x2014 = -(qd[8] * x1584 + qd[7] * x2013 - qd[6] * x2008 + qd[5] * x1998 + x1971 + qd[4] * x1980 + x1937 + x1840 + x1597);
   C[44] = qd[6] * x2007 - qd[7] * x2012 + qd[5] * x1997 + x1971 + qd[4] * x1979 + x1937 + x1840 + x1597;  // C(8,3)
   C[99] = x2014;  // C(3,8)
   const double x2015 = qd[3] * x1979;
@@ -3085,18 +3085,18 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2044 = x1279 - 0.5 * x604;
   const double x2045 = 0.5 * x660;
   const double x2046 = x2045 - 0.5 * x1347;
-  const double x2047 = 0.5 * x1347 + x2045;
+  const double x2047 = x2045 + 0.5 * x1347;
   const double x2048 = 0.5 * x534 + x1240;
   const double x2049 = x1240 - 0.5 * x534;
   const double x2050 = x1393 - 0.5 * x746;
-  const double x2051 = x1393 + 0.5 * x746;
+  const double x2051 = 0.5 * x746 + x1393;
   const double x2052 = 0.5 * x1455 + x1432;
   const double x2053 = x1432 - 0.5 * x1455;
   const double x2054 = 0.5 * x803;
   const double x2055 = x2054 - 0.5 * x1310;
   const double x2056 = x2054 + 0.5 * x1310;
-  const double x2057 = qd[11] * x2049 - qd[8] * x2051 + qd[6] * x2056 + qd[9] * x2047 + qd[10] * x2044 + qd[5] * x339 - qd[7] * x2053 + x2036 + x2004 + x1925 + x1825 + x1470;
-  const double x2058 = qd[11] * x2048 - qd[8] * x2050 + qd[10] * x2043 - qd[9] * x2046 - qd[6] * x2055 + qd[7] * x2052 + x2036 + x2004 + x1925 + x1825 + x1470;
+  const double x2057 = qd[11] * x2049 - qd[8] * x2051 + qd[10] * x2044 - qd[7] * x2053 + qd[6] * x2056 + qd[5] * x339 + qd[9] * x2047 + x2036 + x2004 + x1925 + x1825 + x1470;
+  const double x2058 = qd[11] * x2048 - qd[8] * x2050 + qd[10] * x2043 + qd[7] * x2052 - qd[9] * x2046 - qd[6] * x2055 + x2036 + x2004 + x1925 + x1825 + x1470;
   C[53] = -x2058;  // C(5,4)
   C[64] = x2057;  // C(4,5)
   const double x2059 = x1527 - 0.5 * x421;
@@ -3108,10 +3108,10 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2063 = qd[4] * x2055;
   const double x2064 = x1583 - 0.5 * x1552;
   const double x2065 = x1583 + 0.5 * x1552;
-  C[100] = -(qd[8] * x1553 + qd[6] * x2062 + qd[7] * x2065 + qd[5] * x2051 + 0.5 * x2039 + x2015 - x1938 + x1841 - x1598);  // C(4,8)
-  C[56] = -(qd[6] * x2061 + qd[7] * x2064 + qd[5] * x2050 - 0.5 * x2039 - x2015 + x1938 - x1841 + x1598);  // C(8,4)
-  C[88] = -(qd[7] * x386 + qd[8] * x2065 + qd[6] * x2060 + qd[5] * x2053 + x2038 + x2017 + x1941 + x1845 + x1604);  // C(4,7)
-  C[55] = qd[8] * x2064 - qd[6] * x2059 + qd[5] * x2052 + x2038 + x2017 + x1941 + x1845 + x1604;  // C(7,4)
+  C[100] = -(qd[8] * x1553 + qd[7] * x2065 + qd[6] * x2062 + qd[5] * x2051 + 0.5 * x2039 + x2015 - x1938 + x1841 - x1598);  // C(4,8)
+  C[56] = -(qd[7] * x2064 + qd[6] * x2061 + qd[5] * x2050 - 0.5 * x2039 - x2015 + x1938 - x1841 + x1598);  // C(8,4)
+  C[88] = -(qd[7] * x386 + qd[8] * x2065 + qd[6] * x2060 + x2038 + qd[5] * x2053 + x2017 + x1941 + x1845 + x1604);  // C(4,7)
+  C[55] = qd[8] * x2064 - qd[6] * x2059 + x2038 + qd[5] * x2052 + x2017 + x1941 + x1845 + x1604;  // C(7,4)
   const double x2066 = qd[4] * x2052;
   const double x2067 = -qd[4] * x2050;
   const double x2068 = qd[4] * x2064;
@@ -3119,7 +3119,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2070 = x1663 - 0.5 * x605;
   const double x2071 = x1637 - 0.5 * x535;
   const double x2072 = 0.5 * x535 + x1637;
-  C[112] = qd[10] * x2070 - qd[11] * x2072 + qd[9] * x660 + qd[5] * x2047 + x2040 + x2025 + x1950 + x1856 + x1676;  // C(4,9)
+  C[112] = qd[9] * x660 - qd[11] * x2072 + qd[10] * x2070 + qd[5] * x2047 + x2040 + x2025 + x1950 + x1856 + x1676;  // C(4,9)
   C[57] = -(qd[10] * x2069 - qd[11] * x2071 + qd[5] * x2046 + x2040 + x2025 + x1950 + x1856 + x1676);  // C(9,4)
   const double x2073 = -qd[4] * x2046;
   const double x2074 = x1711 - 0.5 * x1692;
@@ -3132,22 +3132,22 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2077 = qd[4] * x2048;
   const double x2078 = -qd[4] * x2074;
   const double x2079 = k_c43 * t.c[5] * t.s[4];
-  const double x2080 = qd[8] * x1998 + qd[11] * x1994 + qd[9] * x1992 + qd[6] * x2000 - qd[10] * x2002 + qd[7] * x1996 + qd[5] * (x2079 + x340 - x341) + x1968 + qd[4] * x1984 + x1924 + x1824 + x1469;
+  const double x2080 = qd[11] * x1994 + qd[8] * x1998 + qd[7] * x1996 - qd[10] * x2002 + qd[9] * x1992 + qd[6] * x2000 + qd[5] * (x2079 + x340 - x341) + x1968 + qd[4] * x1984 + x1924 + x1824 + x1469;
   C[63] = -x2080;  // C(3,5)
-  const double x2081 = x2079 + baked::d3 * (k_c8 * t.c[4] * t.s[3] * t.c[5] + k_c8 * t.c[3] * t.c[5] * t.s[4]);
+  const double x2081 = x2079 + baked::d3 * (t.c[4] * t.s[3] * t.c[5] * k_c8 + t.c[3] * t.c[5] * t.s[4] * k_c8);
   const double x2082 = baked::d2 * x304 + (baked::d1 * t.c[4] * x304 + t.s[4] * x287);
   const double x2083 = baked::d1 * t.s[4] * x304 - t.c[4] * x287;
   const double x2084 = baked::d3 * x304 - (t.s[3] * x2083 - t.c[3] * x2082);
   const double x2085 = t.c[3] * x2083 + t.s[3] * x2082;
   const double x2086 = (t.s[4] * x278 - baked::d1 * t.c[4] * x296) - baked::d2 * x296;
-  const double x2087 = baked::d1 * t.s[4] * x296 + t.c[4] * x278;
+  const double x2087 = t.s[4] * baked::d1 * x296 + t.c[4] * x278;
   const double x2088 = baked::d3 * x296 - (t.s[3] * x2087 + t.c[3] * x2086);
   const double x2089 = t.c[3] * x2087 - t.s[3] * x2086;
-  const double x2090 = qd[8] * x1912 - qd[11] * x1914 + qd[6] * x1920 + qd[9] * x1922 - qd[10] * x1918 + qd[7] * x1916 + qd[5] * (x1174 - x2085 - x2089) - qd[4] * x1901 + qd[3] * x1882 - 0.5 * x1874 + x1823 - x1468;
+  const double x2090 = qd[8] * x1912 - qd[11] * x1914 + qd[7] * x1916 - qd[10] * x1918 + qd[6] * x1920 + qd[9] * x1922 + qd[5] * (x1174 - x2085 - x2089) - 0.5 * x1874 + qd[3] * x1882 - qd[4] * x1901 + x1823 - x1468;
   const double x2091 = (t.c[1] * x1174 + t.s[1] * (t.s[2] * x2081 + t.c[2] * x1173)) - (t.c[1] * x2085 - t.s[1] * (t.s[2] * x346 - t.c[2] * x2084)) - (t.c[1] * x2089 + t.s[1] * (t.s[2] * x342 + t.c[2] * x2088));
-  const double x2092 = qd[11] * x1262 - qd[8] * x1419 + qd[10] * x1307 + qd[6] * x1344 - qd[9] * x1381 - qd[7] * x1465 - qd[5] * x2091 - qd[4] * x1180 - qd[3] * x1082 + 0.5 * x860 - qd[2] * x1027 - qd[1] * x941;
+  const double x2092 = qd[11] * x1262 - qd[8] * x1419 + qd[10] * x1307 - qd[7] * x1465 + qd[6] * x1344 - qd[9] * x1381 - qd[5] * x2091 - qd[4] * x1180 - qd[3] * x1082 + 0.5 * x860 - qd[2] * x1027 - qd[1] * x941;
   const double x2093 = qd[5] * ((t.c[2] * x2081 - t.s[2] * x1173) + (t.c[2] * x346 + t.s[2] * x2084) + (t.s[2] * x2088 - t.c[2] * x342));
-  const double x2094 = qd[11] * x1811 - qd[8] * x1817 + qd[10] * x1821 + qd[6] * x1815 - qd[9] * x1819 - qd[7] * x1813 + x2093 - qd[4] * x1805 + qd[3] * x1782 + x1746 + qd[2] * x1762 + x1467;
+  const double x2094 = qd[11] * x1811 - qd[8] * x1817 + qd[10] * x1821 - qd[7] * x1813 + qd[6] * x1815 - qd[9] * x1819 + x2093 + x1746 - qd[4] * x1805 + qd[3] * x1782 + qd[2] * x1762 + x1467;
   C[60] = x2092;  // C(0,5)
   C[61] = -x2094;  // C(1,5)
   C[62] = -x2090;  // C(2,5)
@@ -3155,7 +3155,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2096 = -k_s * qd[5] * x781;
   const double x2097 = k_s * qd[9] * x637;
   const double x2098 = -k_s * qd[5] * x637;
-  C[65] = x2095 - 0.5 * qd[11] * x495 - 0.5 * qd[8] * x717 + x2097 + 0.5 * qd[10] * x575 - 0.5 * qd[7] * x390;  // C(5,5)
+  C[65] = x2097 - 0.5 * qd[11] * x495 - 0.5 * qd[8] * x717 + x2095 + 0.5 * qd[10] * x575 - 0.5 * qd[7] * x390;  // C(5,5)
   const double x2099 = 0.5 * qd[5] * x390;
   const double x2100 = 0.5 * qd[5] * x717;
   const double x2101 = 0.5 * qd[5] * x575;
@@ -3163,7 +3163,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2103 = x1477 - x1497;
   const double x2104 = 0.5 * qd[6] * x707 + qd[5] * x2103 - qd[4] * x2061 + qd[3] * x2007 - qd[2] * x1928 + qd[1] * x1828 + qd[0] * x1505;
   const double x2105 = x1497 + x1477;
-  C[68] = x2100 + qd[6] * x2103 + x2067 + x2016 + x1939 + x1842 + x1599;  // C(8,5)
+  C[68] = x2100 + qd[6] * x2103 + x2016 + x2067 + x1939 + x1842 + x1599;  // C(8,5)
   C[80] = x2104;  // C(8,6)
   C[102] = -x2104;  // C(6,8)
   const double x2106 = x1448 - x1520;
@@ -3177,7 +3177,7 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2109 = x1649 + x1288;
   const double x2110 = 0.5 * qd[9] * x152 + qd[5] * x2109 - qd[4] * x2069 + qd[3] * x2022 - qd[2] * x1946 + qd[1] * x1848 + qd[0] * x1669;
   const double x2111 = x1288 - x1649;
-  C[70] = -(x2101 + qd[9] * x2109 + x2076 + x2033 + x1960 + x1869 + x1740);  // C(10,5)
+  C[70] = -(x2101 + qd[9] * x2109 + x2033 + x2076 + x1960 + x1869 + x1740);  // C(10,5)
   C[118] = -x2110;  // C(10,9)
   C[129] = x2110;  // C(9,10)
   const double x2112 = x1623 + 0.5 * x1607;
@@ -3199,19 +3199,19 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2122 = baked::d2 * x2116 + (t.c[4] * x2121 + t.s[4] * x413);
   const double x2123 = t.s[4] * x2121 - t.c[4] * x413;
   const double x2124 = baked::d3 * x2116 + (t.c[3] * x2122 - t.s[3] * x2123);
-  const double x2125 = qd[7] * (t.c[2] * x2120 - t.s[2] * x2124) + qd[8] * x1837 - qd[6] * x1827 + qd[4] * x1795 - qd[5] * x1813 + qd[3] * x1780 + x1748 - qd[2] * x1768 + x1601;
+  const double x2125 = qd[7] * (t.c[2] * x2120 - t.s[2] * x2124) + qd[8] * x1837 - qd[6] * x1827 + qd[4] * x1795 - qd[5] * x1813 + x1748 + qd[3] * x1780 - qd[2] * x1768 + x1601;
   const double x2126 = t.c[3] * x2123 + t.s[3] * x2122;
-  const double x2127 = qd[7] * (t.c[1] * x2126 + t.s[1] * (t.s[2] * x2120 + t.c[2] * x2124)) - qd[8] * x1592 + qd[6] * x1534 + qd[4] * x1219 + qd[5] * x1465 + qd[3] * x1127 + x862 - qd[2] * x1019 + qd[1] * x958;
-  const double x2128 = qd[8] * x1935 - qd[7] * x2126 - qd[6] * x1927 - qd[5] * x1916 - qd[4] * x1903 - qd[3] * x1894 + x1876 + x1843 + x1602;
+  const double x2127 = qd[7] * (t.c[1] * x2126 + t.s[1] * (t.s[2] * x2120 + t.c[2] * x2124)) - qd[8] * x1592 + qd[6] * x1534 + qd[4] * x1219 + qd[5] * x1465 + qd[3] * x1127 + qd[1] * x958 + x862 - qd[2] * x1019;
+  const double x2128 = qd[8] * x1935 - qd[7] * x2126 - qd[6] * x1927 - qd[5] * x1916 + x1876 - qd[4] * x1903 - qd[3] * x1894 + x1843 + x1602;
   C[84] = -x2127;  // C(0,7)
   C[85] = -x2125;  // C(1,7)
   C[86] = x2128;  // C(2,7)
-  const double x2129 = -k_c25 * qd[8] * x2 * x8;
+  const double x2129 = -qd[8] * k_c25 * x2 * x8;
   C[89] = -(x2129 - k_c25 * qd[7] * x2 * x7 + x2099 + qd[6] * x2108 + x2066 + x2018 + x1942 + x1846 + x1605);  // C(5,7)
-  C[101] = -(x2129 - k_c25 * qd[7] * x2 * x8 + x2100 + qd[6] * x2105 + x2067 + x2016 + x1939 + x1842 + x1599);  // C(5,8)
-  const double x2130 = k_c10 * qd[8] * t.s[8];
+  C[101] = -(x2129 - qd[7] * k_c25 * x2 * x8 + x2100 + qd[6] * x2105 + x2016 + x2067 + x1939 + x1842 + x1599);  // C(5,8)
+  const double x2130 = qd[8] * t.s[8] * k_c10;
   C[91] = -x2130;  // C(7,7)
-  const double x2131 = k_c10 * qd[7] * t.s[8];
+  const double x2131 = qd[7] * t.s[8] * k_c10;
   C[103] = -(x2131 + x2130 - x2068 - x2019 + x1943 - x1847 + x1606);  // C(7,8)
   C[92] = -(x2068 - x2131 + x2019 - x1943 + x1847 - x1606);  // C(8,7)
   const double x2132 = 0.25 * x5 * x17 * x19 - 0.25 * x26 * x25 * x19;
@@ -3227,15 +3227,15 @@ void tripod12::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x2141 = baked::d2 * x2140 - x579;
   const double x2142 = qd[5] * x2002 - qd[10] * x2141 - qd[11] * x2028 - qd[9] * x2023 + 0.5 * x1973 + qd[4] * x1982 - x1958 - x1867 + x1738;
   const double x2143 = x2141 + baked::d3 * (t.c[3] * x2140 - t.s[3] * (t.s[4] * x31 - t.c[4] * x2133));
-  const double x2144 = qd[11] * x1727 - qd[10] * (t.c[1] * x2138 + t.s[1] * (t.c[2] * x2137 - t.s[2] * x2143)) - qd[9] * x1670 - qd[5] * x1307 - qd[4] * x1152 - qd[3] * x1062 + qd[2] * x1035 + qd[1] * x899 - 0.5 * x865;
+  const double x2144 = qd[11] * x1727 - qd[10] * (t.c[1] * x2138 + t.s[1] * (t.c[2] * x2137 - t.s[2] * x2143)) - qd[9] * x1670 - qd[4] * x1152 - qd[5] * x1307 - qd[3] * x1062 + qd[2] * x1035 + qd[1] * x899 - 0.5 * x865;
   const double x2145 = qd[10] * (t.c[2] * x2143 + t.s[2] * x2137) + qd[11] * x1859 + qd[9] * x1849 + qd[5] * x1821 - qd[4] * x1793 + qd[3] * x1784 + x1751 + qd[2] * x1760 + x1736;
   C[120] = -x2144;  // C(0,10)
   C[121] = -x2145;  // C(1,10)
   C[123] = x2142;  // C(3,10)
   const double x2146 = k_c25 * qd[11] * x26 * x20;
-  C[125] = x2146 + k_c25 * qd[10] * x26 * x19 + x2101 + qd[9] * x2111 + x2076 + x2033 + x1960 + x1869 + x1740;  // C(5,10)
+  C[125] = x2146 + k_c25 * qd[10] * x26 * x19 + x2101 + qd[9] * x2111 + x2033 + x2076 + x1960 + x1869 + x1740;  // C(5,10)
   C[137] = -(x2102 - k_c25 * qd[10] * x26 * x20 - x2146 - qd[9] * x2114 + x2077 + x2031 + x1957 + x1865 + x1734);  // C(5,11)
-  const double x2147 = k_c10 * t.s[11] * qd[11];
+  const double x2147 = t.s[11] * qd[11] * k_c10;
   C[130] = -x2147;  // C(10,10)
   const double x2148 = k_c10 * qd[10] * t.s[11];
   C[142] = -(x2147 + x2148 + x2078 + x2034 + x1961 + x1870 + x1741);  // C(10,11)
@@ -3293,7 +3293,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double R3_tz_a_x = baked::d2 * x8 - x3 - baked::d2 * x6;
   const double x35 = R3_w_x * x15;
   // R4_tz
-  const double R4_tz_a_y = x34 - baked::d1 * x35 - R3_tz_a_x;
+  const double R4_tz_a_y = -baked::d1 * x35 - R3_tz_a_x + x34;
   // R4 (q6, leg A hip yaw)
   const double R4_w_x = qd[5] + x23;
   const double x36 = R4_w_x * R4_w_x;
@@ -3302,7 +3302,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x39 = t.c[6] - 1.7320508075688772 * t.s[6];
   const double x40 = -k_s * x33;
   const double x41 = 0.5 * x10 * R3_w_x + 0.5 * x17 * x15;
-  const double x42 = x40 + k_s * x41 * x18 - (0.5 * x17 * R4_tz_a_y - 0.5 * x10 * x32);
+  const double x42 = k_s * x41 * x18 + x40 - (0.5 * x17 * R4_tz_a_y - 0.5 * x10 * x32);
   const double x43 = 0.5 * x12 * x38 + 0.5 * x39 * x42;
   // B2 (q7, leg B hip yaw)
   const double B2_a_y = 0.5 * x39 * x38 - 0.5 * x12 * x42;
@@ -3316,12 +3316,12 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x48 = 0.5 * x39 * x18 - 0.5 * x12 * x41;
   const double x49 = B2_w_x * x48;
   const double x50 = qd[4] * x23 + t.c[4] * x26 - t.s[4] * x6;
-  const double x51 = 0.5 * x17 * x50 - 0.5 * x10 * R1t_dw_x - qd[5] * x18;
+  const double x51 = -0.5 * x10 * R1t_dw_x - qd[5] * x18 + 0.5 * x17 * x50;
   const double x52 = x15 * x23;
   // B1 (q6, leg A hip yaw)
   const double B1_dw_y = qd[5] * x41 - 0.5 * x17 * R1t_dw_x - 0.5 * x10 * x50;
   // B2 (q7, leg B hip yaw)
-  const double B2_dw_y = 0.5 * x12 * B1_dw_y - qd[6] * x48 + 0.5 * x39 * x51;
+  const double B2_dw_y = 0.5 * x39 * x51 - qd[6] * x48 + 0.5 * x12 * B1_dw_y;
   const double B2_dw_z = qd[6] * x44 + 0.5 * x39 * B1_dw_y - 0.5 * x12 * x51;
   const double x53 = x44 * x48;
   // R4_tz
@@ -3347,11 +3347,11 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x66 = t.s[8] * x62 - t.c[8] * B4_tz_a_y;
   const double x67 = t.c[8] * x59 - t.s[8] * x58;
   // B3 (q8, leg B hip pitch)
-  const double B3_dw_y = t.s[7] * B2_dw_z - t.c[7] * x33 - qd[7] * x59;
+  const double B3_dw_y = -t.c[7] * x33 - qd[7] * x59 + t.s[7] * B2_dw_z;
   const double B3_dw_z = t.s[7] * x33 + qd[7] * x58 + t.c[7] * B2_dw_z;
   const double x68 = B4_w_x * x67;
   const double x69 = x67 * x64;
-  const double x70 = qd[8] * x67 - t.s[8] * B3_dw_z - t.c[8] * B3_dw_y;
+  const double x70 = qd[8] * x67 - t.c[8] * B3_dw_y - t.s[8] * B3_dw_z;
   const double x71 = t.s[8] * B3_dw_y - qd[8] * x64 - t.c[8] * B3_dw_z;
   // B4 (q9, leg B knee)
   const double B4_f_y = k_c3 * x69 + k_c3 * B2_dw_y - baked::m3 * x66;
@@ -3361,9 +3361,9 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   // B4 (q9, leg B knee)
   const double B4_n_x = k_c9 * x69 - k_c12 * B2_dw_y + k_c3 * x66;
   Cqd[8] = B4_n_x;
-  const double x73 = baked::d2 * B4_tz_f_y - (k_c4 * x57 - k_c54 * x63 - k_c53 * B2_dw_y) - B4_n_x;
+  const double x73 = -(-k_c54 * x63 - k_c53 * B2_dw_y + k_c4 * x57) - B4_n_x + baked::d2 * B4_tz_f_y;
   // B3 (q8, leg B hip pitch)
-  const double B3_f_y = B4_tz_f_y - (baked::m2 * x57 - k_c4 * x63 - k_c4 * B2_dw_y);
+  const double B3_f_y = B4_tz_f_y - (-k_c4 * x63 - k_c4 * B2_dw_y + baked::m2 * x57);
   const double x74 = (k_c6 * x46 + k_c6 * x45 + baked::m1 * x43) + (t.c[7] * x72 - t.s[7] * B3_f_y);
   // B3_tz
   const double B3_tz_f_y = t.c[7] * B3_f_y + t.s[7] * x72;
@@ -3377,7 +3377,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double B4_tz_a_x = baked::d2 * B3_dw_y - baked::d2 * x61 - x76;
   const double x77 = k_c3 * x68 + k_c3 * x70 - baked::m3 * B4_tz_a_x;
   // B4 (q9, leg B knee)
-  const double B4_n_y = k_c9 * x68 - k_c12 * x70 + k_c3 * B4_tz_a_x;
+  const double B4_n_y = k_c9 * x68 + k_c3 * B4_tz_a_x - k_c12 * x70;
   const double x78 = (k_I3_axial * t.c[8] * x71 - t.s[8] * B4_n_y) - k_I2_axial * B3_dw_z;
   const double x79 = (k_c54 * x61 - k_c53 * B3_dw_y + k_c4 * x76) + baked::d2 * x77 - (k_I3_axial * t.s[8] * x71 + t.c[8] * B4_n_y);
   const double x80 = (k_c4 * x61 - k_c4 * B3_dw_y + baked::m2 * x76) + x77;
@@ -3399,7 +3399,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x88 = t.s[5] - 1.7320508075688772 * t.c[5];
   const double x89 = 0.5 * x88 * R3_w_x + 0.5 * x11 * x15;
   // C2_tz
-  const double C2_tz_a_z = (0.5 * x88 * x32 - 0.5 * x11 * R4_tz_a_y) - x37 - k_s * x89 * x89;
+  const double C2_tz_a_z = -x37 - k_s * x89 * x89 + (0.5 * x88 * x32 - 0.5 * x11 * R4_tz_a_y);
   const double x90 = 0.5 * x88 * x15 - 0.5 * x11 * R3_w_x;
   const double x91 = k_s * x90 * x89 + x40 + (0.5 * x11 * x32 + 0.5 * x88 * R4_tz_a_y);
   const double x92 = t.c[9] + 1.7320508075688772 * t.s[9];
@@ -3410,7 +3410,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x95 = x93 * x94;
   const double x96 = 0.5 * x87 * x91 - 0.5 * x92 * C2_tz_a_z;
   // C2 (q10, leg C hip yaw)
-  const double C2_a_z = 0.5 * x92 * x91 + 0.5 * x87 * C2_tz_a_z;
+  const double C2_a_z = 0.5 * x87 * C2_tz_a_z + 0.5 * x92 * x91;
   const double x97 = x34 - baked::d1 * x95 - x96;
   // C3 (q11, leg C hip pitch)
   const double C3_w_x = qd[10] - x93;
@@ -3427,7 +3427,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double C2_dw_y = 0.5 * x87 * C1_dw_y - qd[9] * x94 + 0.5 * x92 * C1_dw_z;
   const double x101 = x93 * x93;
   const double x102 = t.c[10] * x33 + qd[10] * x98 + t.s[10] * x100;
-  const double x103 = baked::d2 * x99 + baked::d2 * x102 + x97;
+  const double x103 = baked::d2 * x99 + x97 + baked::d2 * x102;
   const double x104 = t.c[10] * C2_w_x - t.s[10] * x94;
   const double x105 = C2_w_x * x94;
   const double x106 = C2_w_x * C2_w_x;
@@ -3439,7 +3439,7 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   // C3 (q11, leg C hip pitch)
   const double C3_dw_z = t.s[10] * x33 - qd[10] * x104 - t.c[10] * x100;
   const double x110 = qd[11] * x107 + t.c[11] * x102 - t.s[11] * C3_dw_z;
-  const double x111 = k_c3 * x109 + k_c3 * x110 + baked::m3 * x103;
+  const double x111 = k_c3 * x109 + baked::m3 * x103 + k_c3 * x110;
   const double x112 = k_c12 * x110 - k_c9 * x109 + k_c3 * x103;
   const double x113 = t.s[11] * x98 - t.c[11] * x104;
   const double x114 = x104 * x98;
@@ -3457,19 +3457,19 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x120 = (x81 + k_c6 * x95 + baked::m1 * x96) - x118;
   Cqd[9] = C2_n_x;
   // C3_tz
-  const double C3_tz_a_z = C2_a_z - baked::d1 * x106 - baked::d1 * x101;
+  const double C3_tz_a_z = -baked::d1 * x106 - baked::d1 * x101 + C2_a_z;
   const double C3_tz_a_y = C2_tz_a_x - baked::d1 * x105 + baked::d1 * C2_dw_y;
   // C3 (q11, leg C hip pitch)
   const double C3_a_z = t.c[10] * C3_tz_a_z - t.s[10] * C3_tz_a_y;
   const double C3_a_y = t.c[10] * C3_tz_a_y + t.s[10] * C3_tz_a_z;
   // C4_tz
-  const double C4_tz_a_z = C3_a_z - baked::d2 * x108 - baked::d2 * x115;
+  const double C4_tz_a_z = -baked::d2 * x108 - baked::d2 * x115 + C3_a_z;
   const double C4_tz_a_y = baked::d2 * C2_dw_y - baked::d2 * x114 + C3_a_y;
   const double x121 = k_c3 * C4_w_x * C4_w_x + k_c3 * x113 * x113 + baked::m3 * (t.s[11] * C4_tz_a_y - t.c[11] * C4_tz_a_z);
   // C4 (q12, leg C knee)
-  const double C4_a_y = t.c[11] * C4_tz_a_y + t.s[11] * C4_tz_a_z;
+  const double C4_a_y = t.s[11] * C4_tz_a_z + t.c[11] * C4_tz_a_y;
   const double C4_f_y = k_c3 * x116 + k_c3 * C2_dw_y + baked::m3 * C4_a_y;
-  const double x122 = (t.c[11] * x121 - t.s[11] * C4_f_y) - (baked::m2 * C3_a_z - k_c4 * x108 - k_c4 * x115);
+  const double x122 = (t.c[11] * x121 - t.s[11] * C4_f_y) - (-k_c4 * x108 - k_c4 * x115 + baked::m2 * C3_a_z);
   // C4_tz
   const double C4_tz_f_y = t.c[11] * C4_f_y + t.s[11] * x121;
   const double x123 = k_c12 * C2_dw_y - k_c9 * x116 + k_c3 * C4_a_y;
@@ -3526,13 +3526,13 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x145 = k_I2_axial * x26 + (t.s[4] * x138 + t.c[4] * x142);
   const double x146 = (k_c4 * x3 - k_c54 * x8 + k_c53 * x6) + baked::d2 * x139 + (t.c[4] * x138 - t.s[4] * x142);
   // R1t (q3, foot A twist (shank A about its own axis))
-  const double R1t_n_y = (t.s[3] * x145 - t.c[3] * x146) - (k_c9 * x2 + k_c12 * x1) - baked::d3 * ((baked::m2 * x3 - k_c4 * x8 + k_c4 * x6) + x139);
-  const double x147 = k_I3_axial * t.s[1] * qd[1] * qd[0] + (t.c[3] * x145 + t.s[3] * x146);
+  const double R1t_n_y = -(k_c9 * x2 + k_c12 * x1) - baked::d3 * ((baked::m2 * x3 - k_c4 * x8 + k_c4 * x6) + x139) + (t.s[3] * x145 - t.c[3] * x146);
+  const double x147 = t.s[1] * qd[1] * qd[0] * k_I3_axial + (t.c[3] * x145 + t.s[3] * x146);
   Cqd[2] = -x147;
   Cqd[4] = -x144;
   const double x148 = t.s[4] * R3_f_z - t.c[4] * R3_f_y;
   const double x149 = t.c[3] * ((k_c4 * R1t_dw_x + k_c4 * x22 + baked::m2 * x20) + x148) + t.s[3] * ((t.s[4] * R3_f_y + t.c[4] * R3_f_z) - (k_c4 * x16 + k_c4 * x25 + baked::m2 * x21));
-  const double x150 = x144 - (k_c53 * R1t_dw_x + k_c54 * x22 + k_c4 * x20) - baked::d2 * x148;
+  const double x150 = -(k_c53 * R1t_dw_x + k_c54 * x22 + k_c4 * x20) - baked::d2 * x148 + x144;
   const double x151 = x150 - (k_c12 * R1t_dw_x - k_c9 * x14) - baked::d3 * x149;
   Cqd[0] = -(t.c[1] * x147 - t.s[1] * (t.c[2] * R1t_n_y - t.s[2] * x151));
   Cqd[1] = -(t.c[2] * x151 + t.s[2] * R1t_n_y);
@@ -3544,24 +3544,24 @@ void tripod12::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
 TRIPODYN_EMITTED
 void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* g) {
   // R2 (q4, leg A knee)
-  const double R2_a_y = baked::g * t.s[3] * t.c[1] + baked::g * t.s[1] * t.c[2] * t.c[3];
-  const double R2_a_z = baked::g * t.c[3] * t.c[1] - baked::g * t.s[1] * t.c[2] * t.s[3];
+  const double R2_a_y = t.s[3] * t.c[1] * baked::g + t.s[1] * t.c[2] * t.c[3] * baked::g;
+  const double R2_a_z = t.c[3] * t.c[1] * baked::g - t.s[1] * t.c[2] * t.s[3] * baked::g;
   // R3 (q5, leg A hip pitch)
   const double R3_a_z = t.c[4] * R2_a_z - t.s[4] * R2_a_y;
   // R4 (q6, leg A hip yaw)
-  const double R4_a_z = baked::g * t.s[1] * t.s[2] * t.s[5] + t.c[5] * R3_a_z;
-  const double x0 = baked::g * t.s[1] * t.s[2] * t.c[5] - t.s[5] * R3_a_z;
-  const double x1 = baked::M * t.s[5] * R4_a_z + baked::M * t.c[5] * x0;
+  const double R4_a_z = t.s[1] * t.s[2] * t.s[5] * baked::g + t.c[5] * R3_a_z;
+  const double x0 = t.s[1] * t.s[2] * t.c[5] * baked::g - t.s[5] * R3_a_z;
+  const double x1 = baked::M * t.s[5] * R4_a_z + t.c[5] * baked::M * x0;
   const double R4_n_x = k_c8 * x0;
   const double x2 = t.s[6] + 1.7320508075688772 * t.c[6];
   const double x3 = 1.7320508075688772 * t.s[5];
   const double x4 = x3 - t.c[5];
   const double x5 = t.c[5] + x3;
   const double x6 = t.s[5] + 1.7320508075688772 * t.c[5];
-  const double x7 = k_c60 * t.s[1] * t.s[2] * x6 - 0.5 * x4 * R3_a_z;
+  const double x7 = t.s[1] * t.s[2] * k_c60 * x6 - 0.5 * x4 * R3_a_z;
   const double x8 = t.c[6] - 1.7320508075688772 * t.s[6];
   // B1 (q6, leg A hip yaw)
-  const double B1_a_z = k_c60 * t.s[1] * t.s[2] * x4 + 0.5 * x6 * R3_a_z;
+  const double B1_a_z = t.s[1] * t.s[2] * k_c60 * x4 + 0.5 * x6 * R3_a_z;
   const double x9 = 0.5 * x2 * x7 + 0.5 * x8 * B1_a_z;
   const double x10 = 0.5 * x8 * x7 - 0.5 * x2 * B1_a_z;
   // R3 (q5, leg A hip pitch)
@@ -3570,13 +3570,13 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double x12 = t.s[7] * x10 - t.c[7] * R3_a_y;
   const double x13 = t.s[8] * x11 + t.c[8] * x12;
   const double x14 = t.c[8] * x11 - t.s[8] * x12;
-  const double x15 = baked::m2 * x11 + (baked::m3 * t.s[8] * x13 + baked::m3 * t.c[8] * x14);
+  const double x15 = baked::m2 * x11 + (baked::m3 * t.s[8] * x13 + t.c[8] * baked::m3 * x14);
   // B4_tz
-  const double B4_tz_f_y = baked::m3 * t.s[8] * x14 - baked::m3 * t.c[8] * x13;
+  const double B4_tz_f_y = baked::m3 * t.s[8] * x14 - t.c[8] * baked::m3 * x13;
   // B4 (q9, leg B knee)
   const double B4_n_x = k_c3 * x13;
   g[8] = B4_n_x;
-  const double x16 = baked::d2 * B4_tz_f_y - k_c4 * x12 - B4_n_x;
+  const double x16 = -k_c4 * x12 - B4_n_x + baked::d2 * B4_tz_f_y;
   const double x17 = baked::m2 * x12 - B4_tz_f_y;
   const double x18 = baked::m1 * x10 + (t.s[7] * x17 + t.c[7] * x15);
   // B3_tz
@@ -3587,17 +3587,17 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double x19 = k_c59 * x2 * x9 + 0.5 * x8 * x18;
   const double x20 = 0.5 * x4 * B2_tz_f_z + 0.5 * x6 * x19;
   // B3 (q8, leg B hip pitch)
-  const double B3_n_y = k_c61 * x9 + k_c3 * t.c[8] * x9;
+  const double B3_n_y = t.c[8] * k_c3 * x9 + k_c61 * x9;
   // B2 (q7, leg B hip yaw)
-  const double B2_n_x = k_c6 * x9 - ((k_c3 * t.s[7] * t.s[8] * x9 - t.c[7] * B3_n_y) - k_c1 * x9);
+  const double B2_n_x = k_c6 * x9 - ((t.s[7] * t.s[8] * k_c3 * x9 - t.c[7] * B3_n_y) - k_c1 * x9);
   // B3_tz
-  const double B3_tz_n_z = k_c3 * t.c[7] * t.s[8] * x9 + t.s[7] * B3_n_y;
+  const double B3_tz_n_z = t.c[7] * t.s[8] * k_c3 * x9 + t.s[7] * B3_n_y;
   g[6] = B2_n_x;
   // B1 (q6, leg A hip yaw)
   const double B1_n_x = B2_n_x + k_s * x19;
   const double x21 = t.s[1] * t.s[2];
   const double x22 = t.s[5] - 1.7320508075688772 * t.c[5];
-  const double x23 = 0.5 * x22 * R3_a_z - k_c60 * t.s[1] * t.s[2] * x5;
+  const double x23 = 0.5 * x22 * R3_a_z - t.s[1] * t.s[2] * k_c60 * x5;
   const double x24 = t.c[9] + 1.7320508075688772 * t.s[9];
   const double x25 = 1.7320508075688772 * t.c[9] - t.s[9];
   // C1 (q6, leg A hip yaw)
@@ -3605,9 +3605,9 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   // C2 (q10, leg C hip yaw)
   const double C2_a_y = 0.5 * x25 * C1_a_y - 0.5 * x24 * x23;
   const double x26 = 0.5 * x24 * C1_a_y + 0.5 * x25 * x23;
-  const double x27 = k_c61 * C2_a_y + k_c3 * t.c[11] * C2_a_y;
+  const double x27 = t.c[11] * k_c3 * C2_a_y + k_c61 * C2_a_y;
   const double C2_n_x = ((k_c3 * t.s[11] * t.s[10] * C2_a_y - t.c[10] * x27) - k_c1 * C2_a_y) - k_c6 * C2_a_y;
-  const double x28 = k_c3 * t.c[10] * t.s[11] * C2_a_y + t.s[10] * x27;
+  const double x28 = t.c[10] * t.s[11] * k_c3 * C2_a_y + t.s[10] * x27;
   g[9] = C2_n_x;
   const double x29 = t.s[10] * x26 - t.c[10] * R3_a_y;
   const double x30 = t.s[10] * R3_a_y + t.c[10] * x26;
@@ -3616,7 +3616,7 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double C4_a_z = t.s[11] * x29 - t.c[11] * x30;
   // C3 (q11, leg C hip pitch)
   const double C3_f_z = (baked::m3 * t.c[11] * C4_a_z - baked::m3 * t.s[11] * x31) - baked::m2 * x30;
-  const double x32 = baked::m3 * t.c[11] * x31 + baked::m3 * t.s[11] * C4_a_z;
+  const double x32 = t.c[11] * baked::m3 * x31 + baked::m3 * t.s[11] * C4_a_z;
   // C4 (q12, leg C knee)
   const double C4_n_x = k_c3 * x31;
   g[11] = C4_n_x;
@@ -3629,7 +3629,7 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   // C2_tz
   const double C2_tz_f_y = k_c59 * x25 * C2_a_y + 0.5 * x24 * x34;
   const double x36 = 0.5 * x25 * x34 - k_c59 * x24 * C2_a_y;
-  const double x37 = ((0.5 * x4 * x19 - 0.5 * x6 * B2_tz_f_z) - (baked::m1 * R3_a_z + (0.5 * x5 * C2_tz_f_y + 0.5 * x22 * x36))) - (baked::M * t.c[5] * R4_a_z - baked::M * t.s[5] * x0);
+  const double x37 = ((0.5 * x4 * x19 - 0.5 * x6 * B2_tz_f_z) - (baked::m1 * R3_a_z + (0.5 * x5 * C2_tz_f_y + 0.5 * x22 * x36))) - (baked::M * t.c[5] * R4_a_z - t.s[5] * baked::M * x0);
   // C1 (q6, leg A hip yaw)
   const double C1_n_x = C2_n_x - k_s * C2_tz_f_y;
   const double x38 = 0.5 * x22 * C2_tz_f_y - 0.5 * x5 * x36;
@@ -3657,10 +3657,10 @@ void tripod12::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double C1_n_y = k_s * C2_f_x + (0.5 * x24 * x28 + 0.5 * x25 * C2_n_y);
   const double x39 = (baked::d1 * B2_f_x - (0.5 * x4 * B2_tz_n_z - 0.5 * x6 * B1_n_y)) + (B2_n_y - ((0.5 * x5 * C2_tz_n_z + 0.5 * x22 * C1_n_y) - baked::d1 * C2_f_x));
   // R3 (q5, leg A hip pitch)
-  const double R3_n_z = k_c8 * t.s[5] * R3_a_y + ((0.5 * x6 * B2_tz_n_z + 0.5 * x4 * B1_n_y) + (0.5 * x5 * C1_n_y - 0.5 * x22 * C2_tz_n_z));
-  const double x40 = (k_c30 * R3_a_y + k_c8 * t.c[5] * R3_a_y) + x39;
+  const double R3_n_z = t.s[5] * k_c8 * R3_a_y + ((0.5 * x6 * B2_tz_n_z + 0.5 * x4 * B1_n_y) + (0.5 * x5 * C1_n_y - 0.5 * x22 * C2_tz_n_z));
+  const double x40 = (t.c[5] * k_c8 * R3_a_y + k_c30 * R3_a_y) + x39;
   g[4] = -x40;
-  const double x41 = (t.s[4] * R3_n_z - t.c[4] * R3_n_y) - k_c63 * x21 - baked::d2 * R3_f_x;
+  const double x41 = -k_c63 * x21 - baked::d2 * R3_f_x + (t.s[4] * R3_n_z - t.c[4] * R3_n_y);
   // R3_tz
   const double R3_tz_n_z = t.s[4] * R3_n_y + t.c[4] * R3_n_z;
   // R1t (q3, foot A twist (shank A about its own axis))
@@ -3731,7 +3731,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x29 = baked::d1 * x11;
   const double x30 = R3_w_x * x4;
   // R4_tz
-  const double R4_tz_a_y = x29 - baked::d1 * x30 - R3_tz_a_x;
+  const double R4_tz_a_y = -baked::d1 * x30 - R3_tz_a_x + x29;
   const double x31 = t.s[5] * x27 - t.c[5] * R4_tz_a_y;
   const double x32 = k_c42 * x11 - k_c19 * x7 - k_c8 * x31;
   // R4 (q6, leg A hip yaw)
@@ -3756,23 +3756,23 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x47 = x45 * x46;
   const double x48 = x35 + k_s * x44 * x44 + (0.5 * x38 * x27 + 0.5 * x40 * R4_tz_a_y);
   const double x49 = -k_s * x11;
-  const double x50 = x49 + k_s * x42 * x44 + (0.5 * x40 * x27 - 0.5 * x38 * R4_tz_a_y);
+  const double x50 = k_s * x42 * x44 + x49 + (0.5 * x40 * x27 - 0.5 * x38 * R4_tz_a_y);
   // B2 (q7, leg B hip yaw)
   const double B2_a_y = 0.5 * x37 * x48 - 0.5 * x43 * x50;
   const double x51 = 0.5 * x37 * x50 + 0.5 * x43 * x48;
   const double x52 = qd[4] * x12 + t.c[4] * x9 - t.s[4] * x10;
-  const double x53 = 0.5 * x38 * x52 - 0.5 * x40 * R1t_dw_x - qd[5] * x44;
+  const double x53 = -0.5 * x40 * R1t_dw_x - qd[5] * x44 + 0.5 * x38 * x52;
   const double x54 = x4 * x12;
   const double x55 = k_c57 * R4_w_x * x6 - k_c33 * (t.s[5] * R1t_dw_x - qd[5] * x6 - t.c[5] * x52);
   // B1 (q6, leg A hip yaw)
   const double B1_dw_y = qd[5] * x42 - 0.5 * x38 * R1t_dw_x - 0.5 * x40 * x52;
   // B2 (q7, leg B hip yaw)
   const double B2_dw_z = qd[6] * x45 + 0.5 * x37 * B1_dw_y - 0.5 * x43 * x53;
-  const double B2_dw_y = 0.5 * x43 * B1_dw_y - qd[6] * x46 + 0.5 * x37 * x53;
+  const double B2_dw_y = 0.5 * x37 * x53 - qd[6] * x46 + 0.5 * x43 * B1_dw_y;
   const double B2_w_x = qd[6] + R4_w_x;
   const double x56 = t.s[7] * B2_w_x + t.c[7] * x46;
   // B3 (q8, leg B hip pitch)
-  const double B3_dw_y = t.s[7] * B2_dw_z - t.c[7] * x11 - qd[7] * x56;
+  const double B3_dw_y = -t.c[7] * x11 - qd[7] * x56 + t.s[7] * B2_dw_z;
   const double x57 = x29 + baked::d1 * x47 + B2_a_y;
   const double B3_w_x = qd[7] + x45;
   const double x58 = x45 * x45;
@@ -3785,13 +3785,13 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x63 = t.c[8] * x56 - t.s[8] * x60;
   // B3 (q8, leg B hip pitch)
   const double B3_dw_z = t.s[7] * x11 + qd[7] * x60 + t.c[7] * B2_dw_z;
-  const double x64 = qd[8] * x63 - t.s[8] * B3_dw_z - t.c[8] * B3_dw_y;
+  const double x64 = qd[8] * x63 - t.c[8] * B3_dw_y - t.s[8] * B3_dw_z;
   // B4 (q9, leg B knee)
   const double B4_w_x = qd[8] + B3_w_x;
   const double x65 = B3_w_x * B3_w_x;
   const double x66 = B4_w_x * x63;
   const double B4_f_x = baked::m3 * B4_tz_a_x - k_c3 * x66 - k_c3 * x64;
-  const double B4_n_y = k_c9 * x66 - k_c12 * x64 + k_c3 * B4_tz_a_x;
+  const double B4_n_y = k_c9 * x66 + k_c3 * B4_tz_a_x - k_c12 * x64;
   // B3 (q8, leg B hip pitch)
   const double B3_f_x = B4_f_x - (k_c4 * x59 - k_c4 * B3_dw_y + baked::m2 * x57);
   const double x67 = t.s[8] * x56 + t.c[8] * x60;
@@ -3814,7 +3814,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x78 = baked::d1 * x62 + baked::d1 * x58 + x51;
   const double x79 = t.c[7] * x77 + t.s[7] * x78;
   const double x80 = t.c[7] * x78 - t.s[7] * x77;
-  const double x81 = x79 - baked::d2 * x68 - baked::d2 * B2_dw_y;
+  const double x81 = -baked::d2 * x68 - baked::d2 * B2_dw_y + x79;
   const double x82 = baked::d2 * x65 + baked::d2 * x69 + x80;
   const double x83 = k_c3 * B4_w_x * B4_w_x + k_c3 * x67 * x67 - baked::m3 * (t.s[8] * x81 - t.c[8] * x82);
   const double x84 = t.s[8] * x82 + t.c[8] * x81;
@@ -3827,7 +3827,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double B4_n_x = k_c9 * x70 - k_c12 * B2_dw_y + k_c3 * x84;
   h[8] = B4_n_x;
   // B3 (q8, leg B hip pitch)
-  const double B3_n_x = (k_c4 * x79 - k_c54 * x68 - k_c53 * B2_dw_y) + B4_n_x - baked::d2 * B4_tz_f_y;
+  const double B3_n_x = (-k_c54 * x68 - k_c53 * B2_dw_y + k_c4 * x79) + B4_n_x - baked::d2 * B4_tz_f_y;
   const double B3_f_y = (k_c4 * x68 + k_c4 * B2_dw_y - baked::m2 * x79) + B4_tz_f_y;
   const double x86 = (k_c6 * x62 + k_c6 * x58 + baked::m1 * x51) + (t.c[7] * x85 - t.s[7] * B3_f_y);
   // B3_tz
@@ -3835,7 +3835,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   h[7] = B3_n_x;
   const double x87 = (k_c6 * x76 - k_c56 * x61 - k_c55 * B2_dw_y) + (B3_n_x - baked::d1 * B3_tz_f_y);
   // B2 (q7, leg B hip yaw)
-  const double B2_f_x = (k_c6 * B2_dw_y - k_c6 * x61 - baked::m1 * x76) + B3_tz_f_y;
+  const double B2_f_x = (-k_c6 * x61 - baked::m1 * x76 + k_c6 * B2_dw_y) + B3_tz_f_y;
   const double x88 = 0.5 * x43 * x73 + 0.5 * x37 * x86;
   const double x89 = 0.5 * x43 * x86 - 0.5 * x37 * x73;
   // B1 (q6, leg A hip yaw)
@@ -3889,7 +3889,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   // C2 (q10, leg C hip yaw)
   const double C2_a_z = 0.5 * x96 * x94 - 0.5 * x95 * x93;
   const double x120 = x29 - baked::d1 * x115 - x119;
-  const double x121 = baked::d2 * x111 + baked::d2 * x105 + x120;
+  const double x121 = baked::d2 * x111 + x120 + baked::d2 * x105;
   // C4 (q12, leg C knee)
   const double C4_n_y = k_c9 * x109 - k_c12 * x108 - k_c3 * x121;
   const double x122 = k_c3 * x109 + baked::m3 * x121 + k_c3 * x108;
@@ -3898,12 +3898,12 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x123 = (k_c54 * x111 + k_c53 * x105 + k_c4 * x120) + baked::d2 * x122 + (k_I3_axial * t.s[11] * C4_dw_z - t.c[11] * C4_n_y);
   const double x124 = (k_c4 * x111 + k_c4 * x105 + baked::m2 * x120) + x122;
   const double x125 = k_I1_axial * x100 + (t.s[10] * x123 - t.c[10] * C3_n_z);
-  const double x126 = (baked::d1 * x124 + (t.s[10] * C3_n_z + t.c[10] * x123)) - (k_c6 * x119 - x36 - k_c56 * x115);
+  const double x126 = (baked::d1 * x124 + (t.s[10] * C3_n_z + t.c[10] * x123)) - (-x36 - k_c56 * x115 + k_c6 * x119);
   // C2 (q10, leg C hip yaw)
   const double C2_f_y = x124 - (x74 + k_c6 * x115 + baked::m1 * x119);
   h[9] = -x126;
   // C3_tz
-  const double C3_tz_a_y = baked::d1 * C2_dw_y - baked::d1 * x117 - x99;
+  const double C3_tz_a_y = -baked::d1 * x117 - x99 + baked::d1 * C2_dw_y;
   const double x127 = baked::d1 * x118 + baked::d1 * x116 - C2_a_z;
   // C3 (q11, leg C hip pitch)
   const double C3_a_y = t.c[10] * C3_tz_a_y - t.s[10] * x127;
@@ -3924,7 +3924,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   // C3 (q11, leg C hip pitch)
   const double C3_f_y = C4_tz_f_y - (k_c4 * x112 - k_c4 * C2_dw_y - baked::m2 * C3_a_y);
   // C2 (q10, leg C hip yaw)
-  const double C2_f_z = (baked::m1 * C2_a_z - k_c6 * x118 - k_c6 * x116) - (t.c[10] * x132 - t.s[10] * C3_f_y);
+  const double C2_f_z = (-k_c6 * x118 - k_c6 * x116 + baked::m1 * C2_a_z) - (t.c[10] * x132 - t.s[10] * C3_f_y);
   // C3_tz
   const double C3_tz_f_y = t.s[10] * x132 + t.c[10] * C3_f_y;
   h[10] = -x134;
@@ -3934,7 +3934,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const double x135 = 0.5 * x96 * C2_f_z - 0.5 * x95 * C2_f_y;
   // C2_tz
   const double C2_tz_f_z = 0.5 * x96 * C2_f_y + 0.5 * x95 * C2_f_z;
-  const double x136 = ((k_c6 * x26 + k_c6 * x13 + baked::m1 * x24) + (0.5 * x41 * x135 + 0.5 * x90 * C2_tz_f_z)) + (0.5 * x38 * x89 + 0.5 * x40 * x88);
+  const double x136 = (0.5 * x38 * x89 + 0.5 * x40 * x88) + ((k_c6 * x26 + k_c6 * x13 + baked::m1 * x24) + (0.5 * x41 * x135 + 0.5 * x90 * C2_tz_f_z));
   const double x137 = (t.c[5] * x34 - t.s[5] * R4_f_y) + x136;
   const double x138 = x126 - k_s * x135;
   const double x139 = 0.5 * x41 * C2_tz_f_z - 0.5 * x90 * x135;
@@ -3953,14 +3953,14 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   // R4 (q6, leg A hip yaw)
   const double R4_f_x = k_c8 * x101 - k_c8 * x102 - baked::M * x75;
   // R3 (q5, leg A hip pitch)
-  const double R3_n_z = (((0.5 * x90 * x141 + 0.5 * x41 * C1_n_y) - k_I1_axial * x52) + (0.5 * x38 * B2_tz_n_z + 0.5 * x40 * B1_n_y)) - (t.c[5] * x55 + t.s[5] * x142);
+  const double R3_n_z = ((0.5 * x38 * B2_tz_n_z + 0.5 * x40 * B1_n_y) + ((0.5 * x90 * x141 + 0.5 * x41 * C1_n_y) - k_I1_axial * x52)) - (t.c[5] * x55 + t.s[5] * x142);
   const double R3_n_x = -((baked::d1 * C2_f_x - (0.5 * x90 * C1_n_y - 0.5 * x41 * x141)) - (k_c55 * R1t_dw_x + k_c56 * x54 + k_c6 * x25));
-  const double R3_n_x_2 = (R3_n_x + ((0.5 * x40 * B2_tz_n_z - 0.5 * x38 * B1_n_y) - baked::d1 * B2_f_x)) - (baked::d1 * R4_f_x + (t.s[5] * x55 - t.c[5] * x142));
+  const double R3_n_x_2 = (((0.5 * x40 * B2_tz_n_z - 0.5 * x38 * B1_n_y) - baked::d1 * B2_f_x) + R3_n_x) - (baked::d1 * R4_f_x + (t.s[5] * x55 - t.c[5] * x142));
   const double R3_f_y = R4_f_x - (((k_c6 * R1t_dw_x - k_c6 * x54 + baked::m1 * x25) - C2_f_x) - B2_f_x);
   const double x143 = k_I2_axial * x9 + (t.s[4] * x140 - t.c[4] * R3_n_z);
-  const double x144 = (k_c53 * x10 - k_c54 * x16 - k_c4 * R2_tz_a_x) - baked::d2 * R3_f_x + (t.c[4] * x140 + t.s[4] * R3_n_z);
+  const double x144 = (-k_c54 * x16 - k_c4 * R2_tz_a_x + k_c53 * x10) - baked::d2 * R3_f_x + (t.c[4] * x140 + t.s[4] * R3_n_z);
   const double x145 = (k_c9 * x19 - k_c66 * x28 + k_c12 * x8) - baked::d3 * ((k_c4 * x16 + baked::m2 * R2_tz_a_x - k_c4 * x10) + R3_f_x) + (t.c[3] * x144 - t.s[3] * x143);
-  const double x146 = k_I3_axial * t.s[1] * qd[1] * qd[0] + (t.c[3] * x143 + t.s[3] * x144);
+  const double x146 = t.s[1] * qd[1] * qd[0] * k_I3_axial + (t.c[3] * x143 + t.s[3] * x144);
   h[2] = -x146;
   h[4] = R3_n_x_2;
   // R3_tz
@@ -3970,7 +3970,7 @@ void tripod12::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   // R2 (q4, leg A knee)
   const double R2_n_x = (k_c53 * R1t_dw_x + k_c54 * x15 - k_c4 * R2_a_y) - baked::d2 * R3_tz_f_y + R3_n_x_2;
   // R1t (q3, foot A twist (shank A about its own axis))
-  const double R1t_n_x = (k_c12 * R1t_dw_x - k_c66 * x20 - k_c9 * x18) + R2_n_x - baked::d3 * R2_tz_f_y;
+  const double R1t_n_x = (-k_c66 * x20 - k_c9 * x18 + k_c12 * R1t_dw_x) + R2_n_x - baked::d3 * R2_tz_f_y;
   h[0] = -(t.c[1] * x146 - t.s[1] * (t.s[2] * R1t_n_x - t.c[2] * x145));
   h[1] = t.c[2] * R1t_n_x + t.s[2] * x145;
   h[3] = R2_n_x;
@@ -4008,10 +4008,10 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x10 = t.s[4] * x3 - t.c[4] * x4;
   const double x11 = x9 * x10;
   // R3_tz
-  const double R3_tz_a_y = R2_a_y - baked::d2 * x5 - baked::d2 * R2_dw_x;
+  const double R3_tz_a_y = -baked::d2 * x5 - baked::d2 * R2_dw_x + R2_a_y;
   const double x12 = x4 * x4;
   const double x13 = R2_w_x * R2_w_x;
-  const double R3_tz_a_z = R2_a_z - baked::d2 * x13 - baked::d2 * x12;
+  const double R3_tz_a_z = -baked::d2 * x13 - baked::d2 * x12 + R2_a_z;
   // R3 (q5, leg A hip pitch)
   const double R3_a_y = t.c[4] * R3_tz_a_y + t.s[4] * R3_tz_a_z;
   const double x14 = t.s[4] * R3_tz_a_y - t.c[4] * R3_tz_a_z;
@@ -4028,7 +4028,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double R1t_dw_z = qdd[2] - (t.s[1] * qd[1] * qd[0] - qdd[0] * t.c[1]);
   // R2 (q4, leg A knee)
   const double R2_dw_z = t.c[3] * R1t_dw_z + qd[3] * x4 + t.s[3] * x7;
-  const double x22 = t.c[3] * x7 - t.s[3] * R1t_dw_z - qd[3] * x3;
+  const double x22 = -t.s[3] * R1t_dw_z - qd[3] * x3 + t.c[3] * x7;
   // R3 (q5, leg A hip pitch)
   const double R3_dw_z = t.c[4] * R2_dw_z - qd[4] * x10 + t.s[4] * x22;
   // C1 (q6, leg A hip yaw)
@@ -4055,7 +4055,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x32 = baked::d1 * x31 + baked::d1 * x27 + x14;
   const double x33 = R3_w_x * x9;
   const double x34 = t.s[1] * t.s[2];
-  const double x35 = baked::d3 * x7 - baked::g * x34 - baked::d3 * x8;
+  const double x35 = -baked::g * x34 - baked::d3 * x8 + baked::d3 * x7;
   const double x36 = x35 - baked::d2 * x19 + baked::d2 * x22;
   const double x37 = t.c[4] * x22 - qd[4] * x9 - t.s[4] * R2_dw_z;
   // R4_tz
@@ -4073,7 +4073,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x44 = C2_w_x * C2_w_x;
   const double x45 = x41 * x41;
   // C3_tz
-  const double C3_tz_a_z = C2_a_z - baked::d1 * x44 - baked::d1 * x45;
+  const double C3_tz_a_z = -baked::d1 * x44 - baked::d1 * x45 + C2_a_z;
   const double C3_tz_a_y = C2_tz_a_x - baked::d1 * x28 + baked::d1 * C2_dw_y;
   // C3 (q11, leg C hip pitch)
   const double C3_a_y = t.c[10] * C3_tz_a_y + t.s[10] * C3_tz_a_z;
@@ -4112,8 +4112,8 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x67 = t.c[10] * x65 - t.s[10] * x61;
   tau[10] = C3_n_x;
   // C2 (q10, leg C hip yaw)
-  const double C2_n_y = (k_c56 * x28 + k_c6 * C2_tz_a_x + k_c55 * C2_dw_y) - (C3_n_x + baked::d1 * x67);
-  const double x68 = (k_c6 * x28 - baked::m1 * C2_tz_a_x - k_c6 * C2_dw_y) + x67;
+  const double C2_n_y = (k_c56 * x28 + k_c55 * C2_dw_y + k_c6 * C2_tz_a_x) - (C3_n_x + baked::d1 * x67);
+  const double x68 = (k_c6 * x28 - k_c6 * C2_dw_y - baked::m1 * C2_tz_a_x) + x67;
   const double x69 = t.s[5] + 1.7320508075688772 * t.c[5];
   const double x70 = 0.5 * x18 * R3_w_x + 0.5 * x69 * x9;
   // B1 (q6, leg A hip yaw)
@@ -4197,10 +4197,10 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   // R3 (q5, leg A hip pitch)
   const double R3_f_y = R4_f_x + (B2_f_x - ((k_c6 * R3_dw_x - k_c6 * x11 - baked::m1 * R3_a_y) + x68));
   const double x109 = k_c8 * R4_dw_x - k_c8 * x107 - baked::M * R4_a_y;
-  const double x110 = k_c8 * R4_a_y - k_c19 * x107 - k_c42 * R4_dw_x;
+  const double x110 = -k_c19 * x107 - k_c42 * R4_dw_x + k_c8 * R4_a_y;
   // C2 (q10, leg C hip yaw)
   const double C2_dw_x = qdd[9] + R4_dw_x;
-  const double x111 = t.s[10] * C2_dw_x + qd[10] * x48 + t.c[10] * x42;
+  const double x111 = qd[10] * x48 + t.s[10] * C2_dw_x + t.c[10] * x42;
   // C3 (q11, leg C hip pitch)
   const double C3_dw_y = t.c[10] * C2_dw_x - qd[10] * x49 - t.s[10] * x42;
   const double x112 = qd[11] * x52 + t.s[11] * x111 - t.c[11] * C3_dw_y;
@@ -4219,13 +4219,13 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double C4_tz_a_x = baked::d2 * C3_dw_y - baked::d2 * x63 + C3_tz_a_x;
   const double x115 = k_c3 * x64 + k_c3 * x112 - baked::m3 * C4_tz_a_x;
   const double x116 = k_c12 * x112 - k_c9 * x64 - k_c3 * C4_tz_a_x;
-  const double x117 = k_I2_axial * x111 + (k_I3_axial * t.c[11] * x114 + t.s[11] * x116);
-  const double x118 = baked::d2 * x115 - (k_c53 * C3_dw_y - k_c54 * x63 + k_c4 * C3_tz_a_x) - (k_I3_axial * t.s[11] * x114 - t.c[11] * x116);
+  const double x117 = k_I2_axial * x111 + (t.c[11] * k_I3_axial * x114 + t.s[11] * x116);
+  const double x118 = baked::d2 * x115 - (k_c53 * C3_dw_y - k_c54 * x63 + k_c4 * C3_tz_a_x) - (t.s[11] * k_I3_axial * x114 - t.c[11] * x116);
   const double x119 = (k_c4 * x63 - k_c4 * C3_dw_y - baked::m2 * C3_tz_a_x) + x115;
   const double x120 = k_I1_axial * x42 + (t.c[10] * x117 + t.s[10] * x118);
   const double x121 = (baked::d1 * x119 - (t.s[10] * x117 - t.c[10] * x118)) - (k_c55 * C2_dw_x - k_c56 * x50 + k_c6 * x43);
   // C2 (q10, leg C hip yaw)
-  const double C2_f_y = x119 - (k_c6 * C2_dw_x + k_c6 * x50 + baked::m1 * x43);
+  const double C2_f_y = x119 - (k_c6 * x50 + k_c6 * C2_dw_x + baked::m1 * x43);
   tau[9] = -x121;
   // C2_tz
   const double C2_tz_f_y = 0.5 * x15 * C2_f_y + 0.5 * x23 * x66;
@@ -4242,7 +4242,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double B3_f_x = (k_c4 * B3_dw_y - k_c4 * x100 + baked::m2 * B3_tz_a_x) - x125;
   // B2 (q7, leg B hip yaw)
   const double B2_n_z = k_I1_axial * B2_dw_z + (t.c[7] * B3_n_z - t.s[7] * x127);
-  const double B2_n_x = (k_c55 * B2_dw_x + k_c56 * x83 + k_c6 * x87) + (baked::d1 * B3_f_x - (t.s[7] * B3_n_z + t.c[7] * x127));
+  const double B2_n_x = (k_c56 * x83 + k_c55 * B2_dw_x + k_c6 * x87) + (baked::d1 * B3_f_x - (t.s[7] * B3_n_z + t.c[7] * x127));
   const double x128 = (k_c6 * B2_dw_x - k_c6 * x83 + baked::m1 * x87) + B3_f_x;
   tau[6] = B2_n_x;
   // B2_tz
@@ -4257,7 +4257,7 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x132 = 0.5 * x18 * B2_tz_f_z + 0.5 * x69 * x129;
   // B1 (q6, leg A hip yaw)
   const double B1_n_x = B2_n_x + k_s * x129;
-  tau[5] = -(x110 - B1_n_x + x123);
+  tau[5] = -(x110 + x123 - B1_n_x);
   // R3 (q5, leg A hip pitch)
   const double R3_n_y = ((B1_n_x + baked::d1 * x132) - ((k_c56 * x33 + k_c6 * x36 + k_c55 * x37) + (x123 - baked::d1 * x130))) - (x110 + baked::d1 * R4_tz_f_y);
   const double R3_f_x = (x132 + ((k_c6 * x33 - baked::m1 * x36 - k_c6 * x37) + x130)) - R4_tz_f_y;
@@ -4269,10 +4269,10 @@ void tripod12::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x136 = 0.5 * x72 * B2_n_y - 0.5 * x71 * B2_n_z;
   // B1 (q6, leg A hip yaw)
   const double B1_n_y = k_s * B2_f_x + (0.5 * x72 * B2_n_z + 0.5 * x71 * B2_n_y);
-  const double x137 = (baked::d1 * B2_f_x + (0.5 * x18 * x136 + 0.5 * x69 * B1_n_y)) + ((k_c6 * R3_a_y - k_c56 * x11 - k_c55 * R3_dw_x) + ((0.5 * x17 * x134 + 0.5 * x20 * x135) - baked::d1 * x68));
+  const double x137 = (baked::d1 * B2_f_x + (0.5 * x18 * x136 + 0.5 * x69 * B1_n_y)) + ((-k_c56 * x11 - k_c55 * R3_dw_x + k_c6 * R3_a_y) + ((0.5 * x17 * x134 + 0.5 * x20 * x135) - baked::d1 * x68));
   const double x138 = (t.c[5] * x106 + t.s[5] * x108) - ((k_I1_axial * R3_dw_z + (0.5 * x20 * x134 - 0.5 * x17 * x135)) - (0.5 * x69 * x136 - 0.5 * x18 * B1_n_y));
   const double x139 = x137 - ((t.c[5] * x108 - t.s[5] * x106) - baked::d1 * R4_f_x);
-  const double x140 = (k_c4 * R2_a_y - k_c54 * x5 - k_c53 * R2_dw_x) + baked::d2 * R3_tz_f_y + x139;
+  const double x140 = (-k_c54 * x5 - k_c53 * R2_dw_x + k_c4 * R2_a_y) + baked::d2 * R3_tz_f_y + x139;
   const double x141 = (k_c66 * x1 + k_c9 * x2 - k_c12 * R1t_dw_x) + x140 - baked::d3 * x133;
   tau[3] = -x140;
   tau[4] = -x139;
@@ -4366,7 +4366,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x10 = t.s[4] * x4 - t.c[4] * x5;
   const double x11 = x9 * x10;
   // R3_tz
-  const double R3_tz_a_y = R2_a_y - baked::d2 * x6 - baked::d2 * R2_dw_x;
+  const double R3_tz_a_y = -baked::d2 * x6 - baked::d2 * R2_dw_x + R2_a_y;
   const double x12 = x5 * x5;
   const double x13 = -baked::d2 * x12;
   // R2 (q4, leg A knee)
@@ -4375,7 +4375,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   // R3_tz
   const double R3_tz_a_z = x13 - baked::d2 * x14 + R2_a_z;
   // R3 (q5, leg A hip pitch)
-  const double R3_a_y = t.s[4] * R3_tz_a_z + t.c[4] * R3_tz_a_y;
+  const double R3_a_y = t.c[4] * R3_tz_a_y + t.s[4] * R3_tz_a_z;
   const double x15 = t.s[4] * R3_tz_a_y - t.c[4] * R3_tz_a_z;
   const double x16 = baked::m1 * R3_a_y;
   const double R3_dw_x = qdd[4] + R2_dw_x;
@@ -4394,7 +4394,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double R1t_dw_z = qdd[2] - x26;
   // R2 (q4, leg A knee)
   const double R2_dw_z = t.c[3] * R1t_dw_z + qd[3] * x5 + t.s[3] * x25;
-  const double x27 = t.c[3] * x25 - t.s[3] * R1t_dw_z - qd[3] * x4;
+  const double x27 = -t.s[3] * R1t_dw_z - qd[3] * x4 + t.c[3] * x25;
   // R3 (q5, leg A hip pitch)
   const double R3_dw_z = t.c[4] * R2_dw_z - qd[4] * x10 + t.s[4] * x27;
   // C1 (q6, leg A hip yaw)
@@ -4426,7 +4426,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x42 = R3_w_x * x9;
   const double x43 = t.s[1] * t.s[2];
   const double x44 = R1t_w_z * x7;
-  const double x45 = baked::d3 * x25 - baked::g * x43 - baked::d3 * x44;
+  const double x45 = -baked::g * x43 - baked::d3 * x44 + baked::d3 * x25;
   const double x46 = -(k_c66 * x43 - k_c9 * x44 - k_c12 * x25);
   const double x47 = R2_w_x * x4;
   const double x48 = x45 - baked::d2 * x47 + baked::d2 * x27;
@@ -4444,7 +4444,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x54 = 0.5 * x17 * x31 - 0.5 * x28 * x24;
   const double x55 = x54 * x54;
   // C3_tz
-  const double C3_tz_a_z = C2_a_z - baked::d1 * x53 - baked::d1 * x55;
+  const double C3_tz_a_z = -baked::d1 * x53 - baked::d1 * x55 + C2_a_z;
   const double C3_tz_a_y = C2_tz_a_x - baked::d1 * x34 + baked::d1 * C2_dw_y;
   // C3 (q11, leg C hip pitch)
   const double C3_a_y = t.c[10] * C3_tz_a_y + t.s[10] * C3_tz_a_z;
@@ -4497,13 +4497,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x94 = (k_c4 * x73 + x93 + x92) + (x80 + x87);
   const double x95 = t.s[10] * x94;
   const double x96 = t.c[10] * x94;
-  const double x97 = (k_c6 * x53 + k_c6 * x55 - baked::m1 * C2_a_z) + (x91 + x96);
+  const double x97 = (k_c6 * x53 + k_c6 * x55 - baked::m1 * C2_a_z) + (x96 + x91);
   const double x98 = x90 - x95;
   // C3_rz
   const double C3_rz_n_x = ((k_c9 * x70 + k_c12 * C4_dw_x + k_c3 * x75) - (k_c53 * x58 - k_c54 * x67 + k_c4 * C3_a_y) + baked::d2 * x88) + baked::d1 * x98;
-  const double x99 = (k_c6 * x34 - baked::m1 * C2_tz_a_x - k_c6 * C2_dw_y) + x98;
+  const double x99 = (k_c6 * x34 - k_c6 * C2_dw_y - baked::m1 * C2_tz_a_x) + x98;
   // C2 (q10, leg C hip yaw)
-  const double C2_n_y = (k_c56 * x34 + k_c6 * C2_tz_a_x + k_c55 * C2_dw_y) - C3_rz_n_x;
+  const double C2_n_y = (k_c56 * x34 + k_c55 * C2_dw_y + k_c6 * C2_tz_a_x) - C3_rz_n_x;
   const double x100 = C3_a_y - k_c32 * x67;
   const double x101 = -k_c67 * x70;
   const double x102 = x101 + x77;
@@ -4577,7 +4577,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x150 = t.s[8] * x149;
   const double x151 = t.c[8] * x149;
   // B4_tz
-  const double B4_tz_f_y = x143 + x150;
+  const double B4_tz_f_y = x150 + x143;
   // B3 (q8, leg B hip pitch)
   const double B3_n_x = (k_c53 * B3_dw_x - k_c54 * x134 - k_c4 * B3_a_y) + (k_c9 * x141 + k_c12 * B4_dw_x + k_c3 * x136) - baked::d2 * B4_tz_f_y;
   const double x152 = k_c67 * x141;
@@ -4595,7 +4595,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   // B2 (q7, leg B hip yaw)
   const double B2_f_z = (x162 + x157) - (k_c6 * x126 + k_c6 * x124 + baked::m1 * x125);
   // B3_tz
-  const double B3_tz_f_y = x156 + x161;
+  const double B3_tz_f_y = x161 + x156;
   // B2 (q7, leg B hip yaw)
   const double B2_n_y = (k_c56 * x115 + k_c6 * B2_tz_a_x + k_c55 * B2_dw_y) + (baked::d1 * B3_tz_f_y - B3_n_x);
   const double B2_f_x = (baked::m1 * B2_tz_a_x - k_c6 * x115 + k_c6 * B2_dw_y) + B3_tz_f_y;
@@ -4694,11 +4694,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x220 = t.s[11] * x196;
   const double x221 = -t.c[11] * x196;
   const double x222 = t.s[11] * C3_dw_y - qd[11] * x69 + t.c[11] * x189;
-  const double x223 = k_I3_axial * t.c[11] * x222;
+  const double x223 = t.c[11] * k_I3_axial * x222;
   const double x224 = k_I2_axial * x189 + (x223 + x220);
   const double x225 = t.c[10] * x224;
   const double x226 = t.s[10] * x224;
-  const double x227 = k_I3_axial * t.s[11] * x222;
+  const double x227 = t.s[11] * k_I3_axial * x222;
   const double x228 = baked::d2 * x195 - (k_c53 * C3_dw_y - k_c54 * x193 + k_c4 * C3_tz_a_x) - (x227 + x221);
   const double x229 = t.s[10] * x228;
   const double x230 = k_I1_axial * x188 + (x225 + x229);
@@ -4723,7 +4723,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x243 = 0.5 * x108 * B2_n_y - 0.5 * x107 * B2_n_z;
   // B1 (q6, leg A hip yaw)
   const double B1_n_y = k_s * B2_f_x + (0.5 * x108 * B2_n_z + 0.5 * x107 * B2_n_y);
-  const double x244 = (baked::d1 * B2_f_x + (0.5 * x20 * x243 + 0.5 * x103 * B1_n_y)) + ((k_c6 * R3_a_y - k_c56 * x11 - k_c55 * R3_dw_x) + ((0.5 * x19 * x232 + 0.5 * x22 * x233) - baked::d1 * x99));
+  const double x244 = (baked::d1 * B2_f_x + (0.5 * x20 * x243 + 0.5 * x103 * B1_n_y)) + ((-k_c56 * x11 - k_c55 * R3_dw_x + k_c6 * R3_a_y) + ((0.5 * x19 * x232 + 0.5 * x22 * x233) - baked::d1 * x99));
   const double x245 = t.c[5] * x168;
   const double x246 = t.s[5] * x168;
   const double x247 = R4_w_x * x174;
@@ -4731,7 +4731,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double R4_dw_z = t.s[5] * R3_dw_x - qd[5] * x174 + t.c[5] * R3_dw_z;
   const double x248 = k_c57 * x247 - k_c33 * R4_dw_z;
   const double x249 = -t.s[5] * x248;
-  const double x250 = (k_c4 * R2_a_y - k_c54 * x6 - k_c53 * R2_dw_x) + baked::d2 * R3_tz_f_y + (x244 - ((x249 + x245) - baked::d1 * R4_f_x));
+  const double x250 = (-k_c54 * x6 - k_c53 * R2_dw_x + k_c4 * R2_a_y) + baked::d2 * R3_tz_f_y + (x244 - ((x245 + x249) - baked::d1 * R4_f_x));
   const double x251 = x3 + x250 - baked::d3 * (t.c[3] * x216 - t.s[3] * x219);
   const double x252 = t.c[5] * x248;
   const double x253 = R2_a_y - k_c32 * x6;
@@ -4740,11 +4740,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x256 = (((baked::d1 * x197 - (x226 + x231)) - (k_c55 * C2_dw_x - k_c56 * x192 + k_c6 * x191)) + k_s * C2_tz_f_y) - baked::d1 * x255;
   const double x257 = 0.5 * x20 * B2_tz_f_z + 0.5 * x103 * x211;
   // B1_rz
-  const double B1_rz_n_x = (((k_c55 * B2_dw_x + k_c56 * x202 + k_c6 * x203) + (baked::d1 * B3_f_x - (x238 + x242))) + k_s * x211) + baked::d1 * x257;
+  const double B1_rz_n_x = (((k_c55 * B2_dw_x + k_c56 * x202 + k_c6 * x203) + (baked::d1 * B3_f_x - (x242 + x238))) + k_s * x211) + baked::d1 * x257;
   // R4_tz
   const double R4_tz_f_y = x181 - x187;
   // R3 (q5, leg A hip pitch)
-  const double R3_n_y = (B1_rz_n_x - ((k_c56 * x42 + k_c6 * x48 + k_c55 * x49) + x256)) - ((k_c8 * R4_a_y - k_c19 * x183 - k_c42 * R4_dw_x) + baked::d1 * R4_tz_f_y);
+  const double R3_n_y = (B1_rz_n_x - ((k_c56 * x42 + k_c6 * x48 + k_c55 * x49) + x256)) - ((-k_c19 * x183 - k_c42 * R4_dw_x + k_c8 * R4_a_y) + baked::d1 * R4_tz_f_y);
   const double R3_f_x = (x257 + ((k_c6 * x42 - baked::m1 * x48 - k_c6 * x49) + x255)) - R4_tz_f_y;
   const double x258 = t.c[4] * R3_n_y;
   const double x259 = t.s[4] * R3_n_y;
@@ -4790,7 +4790,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x296 = t.c[4] * x281 + t.s[4] * x270;
   const double x297 = x270 * x5;
   const double x298 = x296 * x10;
-  const double x299 = t.s[1] * baked::g + k_c40 * t.s[2] * t.c[1] * qd[0] * x7 - k_c40 * t.c[2] * t.c[1] * qd[0] * x0;
+  const double x299 = t.s[1] * baked::g + t.s[2] * t.c[1] * qd[0] * k_c40 * x7 - t.c[2] * t.c[1] * qd[0] * k_c40 * x0;
   const double x300 = t.c[2] * t.c[1] * qd[0] * R1t_w_z;
   const double x301 = t.c[2] * t.c[1];
   const double x302 = t.s[1] * qd[0] * x0;
@@ -4809,7 +4809,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x315 = k_c50 * x314;
   const double x316 = x315 - k_c50 * x283 * x111 - (0.5 * x20 * x294 - 0.5 * x103 * x313);
   const double x317 = k_s * x291;
-  const double x318 = x317 + k_s * x284 * x111 - k_s * x283 * x106 + (0.5 * x103 * x294 + 0.5 * x20 * x313);
+  const double x318 = k_s * x284 * x111 + x317 - k_s * x283 * x106 + (0.5 * x103 * x294 + 0.5 * x20 * x313);
   const double x319 = 0.5 * x107 * x318 - 0.5 * x108 * x316;
   const double x320 = 0.5 * x107 * x316 + 0.5 * x108 * x318;
   const double x321 = 0.5 * x108 * x283 + 0.5 * x107 * x284;
@@ -4841,8 +4841,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x347 = x296 * x9;
   const double x348 = x282 * x10;
   const double x349 = baked::d1 * x273 + baked::d1 * x347 + baked::d1 * x348 + x312;
-  const double x350 = k_s * R4_w_x * x284 + k_s * x296 * x106 + x349 + k_s * x328;
-  const double x351 = baked::d1 * x335 + x350 - baked::d1 * x346 + baked::d1 * x330;
+  const double x350 = k_s * x284 * R4_w_x + k_s * x296 * x106 + x349 + k_s * x328;
+  const double x351 = baked::d1 * x335 - baked::d1 * x346 + x350 + baked::d1 * x330;
   const double x352 = x296 * B2_w_x;
   const double x353 = x285 * x122;
   const double x354 = k_c21 * x352 - k_c21 * x353 + x320;
@@ -4854,7 +4854,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x360 = x334 * x118;
   const double x361 = baked::d2 * x330 - baked::d2 * x359 - baked::d2 * x357 + x355;
   const double x362 = x285 * B3_w_x;
-  const double x363 = x356 - k_c32 * x362 - k_c32 * x360;
+  const double x363 = -k_c32 * x362 - k_c32 * x360 + x356;
   const double x364 = k_c67 * x285 * B4_w_x + k_c67 * x358 * x140 - baked::m3 * (t.s[8] * x361 + t.c[8] * x363);
   const double x365 = t.s[8] * x363 - t.c[8] * x361;
   const double x366 = x358 * x139;
@@ -4872,7 +4872,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x377 = (k_c69 * x352 - k_c69 * x353 + baked::m1 * x320) + (t.s[7] * x376 - t.c[7] * x372);
   const double x378 = t.c[7] * x376 + t.s[7] * x372;
   dtau_dq[19] = -x375;
-  const double x379 = (k_c56 * x346 - k_c56 * x335 + k_c6 * x350 + k_c55 * x330) - (x375 + baked::d1 * x378);
+  const double x379 = (k_c56 * x346 - k_c56 * x335 + k_c55 * x330 + k_c6 * x350) - (x375 + baked::d1 * x378);
   const double x380 = (k_c6 * x335 - k_c6 * x346 + baked::m1 * x350 + k_c6 * x330) - x378;
   const double x381 = 0.5 * x108 * x345 - 0.5 * x107 * x377;
   const double x382 = 0.5 * x107 * x345 + 0.5 * x108 * x377;
@@ -4893,7 +4893,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x397 = 0.5 * x28 * x386 - 0.5 * x17 * x387;
   const double x398 = baked::d1 * x394 - x292 - baked::d1 * x395 - x396;
   const double x399 = 0.5 * x22 * x273 + qd[5] * x384 + 0.5 * x19 * x326;
-  const double x400 = k_s * R4_w_x * x384 + k_s * x296 * x24 - x349 + k_s * x399;
+  const double x400 = k_s * x384 * R4_w_x + k_s * x296 * x24 + k_s * x399 - x349;
   const double x401 = qd[9] * x391 + 0.5 * x28 * x399 - 0.5 * x17 * x392;
   const double x402 = qd[9] * x388 + 0.5 * x17 * x399 + 0.5 * x28 * x392;
   const double x403 = t.c[10] * x291 - qd[10] * x389 + t.s[10] * x401;
@@ -4907,7 +4907,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x411 = qd[11] * x406 + t.s[11] * x410 - t.c[11] * x403;
   const double x412 = x406 * x69;
   const double x413 = k_c3 * x407 + k_c3 * x409 + baked::m3 * x408 + k_c3 * x411;
-  const double x414 = k_c12 * x411 - k_c9 * x407 - k_c9 * x409 + k_c3 * x408;
+  const double x414 = -k_c9 * x407 - k_c9 * x409 + k_c12 * x411 + k_c3 * x408;
   const double x415 = (k_c4 * x390 + k_c4 * x393 - k_c4 * x403 + baked::m2 * x398) + x413;
   const double x416 = x415 - (x344 + k_c6 * x395 - k_c6 * x394 + baked::m1 * x396);
   const double x417 = x296 * C2_w_x;
@@ -4928,7 +4928,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x432 = t.c[11] * x428 + t.s[11] * x430;
   const double x433 = x420 * x68;
   const double x434 = t.c[11] * x410 - qd[11] * x420 + t.s[11] * x403;
-  const double x435 = (k_c54 * x390 + k_c54 * x393 - k_c53 * x403 + k_c4 * x398) + baked::d2 * x413 - (k_I3_axial * t.s[11] * x434 - t.c[11] * x414);
+  const double x435 = (k_c54 * x390 + k_c54 * x393 - k_c53 * x403 + k_c4 * x398) + baked::d2 * x413 - (t.s[11] * k_I3_axial * x434 - t.c[11] * x414);
   const double x436 = k_I2_axial * x410 + (k_I3_axial * t.c[11] * x434 + t.s[11] * x414);
   const double x437 = (t.s[10] * x435 + t.c[10] * x436) - k_I1_axial * x401;
   const double x438 = k_c3 * x412 - k_c3 * x402 + k_c3 * x433 - baked::m3 * x432;
@@ -4936,12 +4936,12 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x440 = k_c12 * x402 + k_c9 * x412 + k_c9 * x433 + k_c3 * x432;
   const double x441 = t.c[11] * x438 + t.s[11] * x431;
   dtau_dq[23] = -x440;
-  const double x442 = -((k_c54 * x421 + k_c54 * x419 + k_c53 * x402 + k_c4 * x426) + x440 - baked::d2 * x441);
-  const double x443 = x441 - (k_c4 * x419 + k_c4 * x421 + k_c4 * x402 + baked::m2 * x426);
+  const double x442 = -((k_c54 * x421 + k_c53 * x402 + k_c54 * x419 + k_c4 * x426) + x440 - baked::d2 * x441);
+  const double x443 = x441 - (k_c4 * x402 + k_c4 * x419 + k_c4 * x421 + baked::m2 * x426);
   const double x444 = (t.c[10] * x439 - t.s[10] * x443) - (k_c69 * x418 - k_c69 * x417 + baked::m1 * x397);
   const double x445 = t.s[10] * x439 + t.c[10] * x443;
   dtau_dq[22] = x442;
-  const double x446 = (k_c6 * x400 - k_c56 * x405 - k_c56 * x423 + k_c55 * x402) - (x442 + baked::d1 * x445);
+  const double x446 = (-k_c56 * x405 - k_c56 * x423 + k_c55 * x402 + k_c6 * x400) - (x442 + baked::d1 * x445);
   const double x447 = x445 - (k_c6 * x405 + k_c6 * x423 + baked::m1 * x400 + k_c6 * x402);
   const double x448 = 0.5 * x17 * x444 - 0.5 * x28 * x416;
   const double x449 = 0.5 * x17 * x416 + 0.5 * x28 * x444;
@@ -4949,7 +4949,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x451 = 0.5 * x19 * x448 - 0.5 * x22 * x449;
   const double x452 = t.c[5] * x282 - t.s[2] * t.s[5] * t.c[1] * qd[0];
   const double x453 = t.s[2] * t.c[5] * t.c[1] * qd[0] + t.s[5] * x282;
-  const double x454 = baked::M * (t.s[5] * x294 - t.c[5] * x313) - k_c70 * x314 - k_c70 * x453 * x174;
+  const double x454 = -k_c70 * x314 - k_c70 * x453 * x174 + baked::M * (t.s[5] * x294 - t.c[5] * x313);
   const double x455 = t.c[5] * x294 + t.s[5] * x313;
   const double x456 = x452 * x174;
   const double x457 = x453 * x165;
@@ -4964,7 +4964,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[18] = -x463;
   const double x466 = x464 + k_s * x449;
   dtau_dq[21] = x464;
-  const double x467 = (t.s[5] * x460 + t.c[5] * x454) + x450;
+  const double x467 = (t.c[5] * x454 + t.s[5] * x460) + x450;
   const double x468 = t.c[5] * x460 - t.s[5] * x454;
   const double x469 = x468 - (x383 - (x451 - (k_c6 * x293 - k_c6 * x288 + baked::m1 * x289 + x344)));
   const double x470 = (x461 + baked::d1 * x468) - ((x465 + baked::d1 * x383) + ((k_c56 * x288 - k_c56 * x293 + x462 + k_c6 * x289) - (x466 + baked::d1 * x451)));
@@ -4980,7 +4980,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x479 = (t.c[5] * x458 + t.s[5] * x473) + ((k_I1_axial * x326 - (0.5 * x22 * x476 + 0.5 * x19 * x475)) - (0.5 * x20 * x477 - 0.5 * x103 * x478));
   const double x480 = (k_c55 * x273 - k_c56 * x348 - k_c56 * x347 + k_c6 * x312) - ((0.5 * x22 * x475 - 0.5 * x19 * x476) - baked::d1 * x447);
   const double x481 = (baked::d1 * x474 - (t.c[5] * x473 - t.s[5] * x458)) + ((baked::d1 * x380 + (0.5 * x20 * x478 + 0.5 * x103 * x477)) + x480);
-  const double x482 = x474 + (((k_c6 * x273 + k_c6 * x348 + k_c6 * x347 + baked::m1 * x312) + x447) + x380);
+  const double x482 = x474 + (x380 + ((k_c6 * x273 + k_c6 * x348 + k_c6 * x347 + baked::m1 * x312) + x447));
   const double x483 = (t.s[4] * x470 + t.c[4] * x479) - k_I2_axial * x290;
   const double x484 = baked::d2 * x469 - (k_c54 * x271 - k_c54 * x279 + k_c53 * x274 - k_c4 * x278) + (t.c[4] * x470 - t.s[4] * x479);
   const double x485 = baked::d3 * ((k_c4 * x271 - k_c4 * x279 + k_c4 * x274 - baked::m2 * x278) - x469) - (k_c66 * x275 - k_c9 * x276 + k_c9 * x277 - k_c12 * x272) + (t.s[3] * x483 - t.c[3] * x484);
@@ -4991,7 +4991,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x488 = t.c[3] * ((k_c4 * x297 - k_c4 * x273 - k_c4 * x306 - baked::m2 * x304) + x487) + t.s[3] * ((k_c68 * x309 + k_c68 * x307 + baked::m2 * x305) + (t.s[4] * x482 + t.c[4] * x467));
   const double x489 = (k_c53 * x273 + k_c54 * x306 - k_c54 * x297 + k_c4 * x304) - baked::d2 * x487 + x481;
   const double x490 = x489 - (k_c66 * x301 - k_c9 * x300 - k_c9 * x302 - k_c12 * x273) - baked::d3 * x488;
-  const double x491 = t.c[1] * x486 - t.s[1] * (t.s[2] * x490 - t.c[2] * x485) + t.s[1] * (k_I3_axial * R1t_dw_z + (x264 + x267)) + t.c[1] * (x254 + x268);
+  const double x491 = t.c[1] * x486 + t.s[1] * (k_I3_axial * R1t_dw_z + (x264 + x267)) - t.s[1] * (t.s[2] * x490 - t.c[2] * x485) + t.c[1] * (x254 + x268);
   dtau_dq[13] = t.c[2] * x490 + t.s[2] * x485;
   dtau_dq[12] = -x491;
   dtau_dq[15] = x489;
@@ -5030,7 +5030,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x524 = t.s[4] * x522 + t.c[4] * x519;
   const double x525 = x502 * x10;
   const double x526 = k_c21 * x525 - k_c21 * x518 + x523;
-  const double x527 = k_s * x500 * x111 + x510 - k_s * x498 * x106 + (0.5 * x103 * x517 + 0.5 * x20 * x526);
+  const double x527 = k_s * x500 * x111 - k_s * x498 * x106 + x510 + (0.5 * x103 * x517 + 0.5 * x20 * x526);
   const double x528 = x502 * R4_w_x;
   const double x529 = k_c50 * x528;
   const double x530 = x529 - k_c50 * x498 * x111 + (0.5 * x103 * x526 - 0.5 * x20 * x517);
@@ -5041,14 +5041,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x535 = k_c21 * x533 - k_c21 * x534 + x531;
   const double x536 = x496 * x10;
   const double x537 = x502 * x9;
-  const double x538 = x524 - baked::d1 * x25 - baked::d1 * x536 - baked::d1 * x537;
+  const double x538 = -baked::d1 * x25 - baked::d1 * x536 - baked::d1 * x537 + x524;
   const double x539 = t.c[4] * x507 - qd[4] * x502 - t.s[4] * x508;
   const double x540 = 0.5 * x20 * x25 + qd[5] * x498 - 0.5 * x103 * x539;
   const double x541 = 0.5 * x103 * x25 + qd[5] * x500 + 0.5 * x20 * x539;
-  const double x542 = x538 - k_s * R4_w_x * x500 - k_s * x502 * x106 - k_s * x541;
+  const double x542 = -k_s * x500 * R4_w_x - k_s * x502 * x106 + x538 - k_s * x541;
   const double x543 = qd[6] * x503 + 0.5 * x107 * x541 + 0.5 * x108 * x540;
   const double x544 = 0.5 * x108 * x541 - qd[6] * x501 - 0.5 * x107 * x540;
-  const double x545 = B2_w_x * x503;
+  const double x545 = x503 * B2_w_x;
   const double x546 = x503 * x122;
   const double x547 = x502 * x114;
   const double x548 = baked::d1 * x547 - baked::d1 * x545 + x542 - baked::d1 * x543;
@@ -5056,19 +5056,19 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x550 = t.c[7] * x548 + t.s[7] * x535;
   const double x551 = x501 * B3_w_x;
   const double x552 = x505 * x118;
-  const double x553 = x549 - k_c32 * x551 - k_c32 * x552;
+  const double x553 = -k_c32 * x551 - k_c32 * x552 + x549;
   const double x554 = x505 * x132;
   const double x555 = x504 * x118;
   const double x556 = baked::d2 * x554 - baked::d2 * x555 - baked::d2 * x543 + x550;
   const double x557 = k_c67 * x501 * B4_w_x - k_c67 * x506 * x140 + baked::m3 * (t.s[8] * x556 - t.c[8] * x553);
-  const double x558 = t.c[8] * x556 + t.s[8] * x553;
+  const double x558 = t.s[8] * x553 + t.c[8] * x556;
   const double x559 = t.s[8] * x505 + t.c[8] * x504;
-  const double x560 = t.s[7] * x509 + qd[7] * x505 - t.c[7] * x544;
+  const double x560 = qd[7] * x505 + t.s[7] * x509 - t.c[7] * x544;
   const double x561 = x559 * x140;
   const double x562 = x506 * x139;
   const double x563 = k_c3 * x543 + k_c3 * x561 + k_c3 * x562 - baked::m3 * x558;
-  const double x564 = (t.c[8] * x557 + t.s[8] * x563) - (baked::m2 * x549 - k_c68 * x551 - k_c68 * x552);
-  const double x565 = k_c9 * x562 + k_c9 * x561 - k_c12 * x543 + k_c3 * x558;
+  const double x564 = (t.c[8] * x557 + t.s[8] * x563) - (-k_c68 * x551 - k_c68 * x552 + baked::m2 * x549);
+  const double x565 = k_c9 * x562 - k_c12 * x543 + k_c9 * x561 + k_c3 * x558;
   const double x566 = t.c[8] * x563 - t.s[8] * x557;
   dtau_dq[32] = x565;
   const double x567 = (k_c54 * x554 - k_c54 * x555 - k_c53 * x543 + k_c4 * x550) + x565 - baked::d2 * x566;
@@ -5076,12 +5076,12 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x569 = (k_c69 * x533 - k_c69 * x534 + baked::m1 * x531) + (t.s[7] * x568 - t.c[7] * x564);
   const double x570 = t.s[7] * x564 + t.c[7] * x568;
   dtau_dq[31] = x567;
-  const double x571 = (k_c56 * x545 - k_c56 * x547 - k_c55 * x543 + k_c6 * x542) + (x567 + baked::d1 * x570);
-  const double x572 = x570 - (k_c6 * x545 - k_c6 * x547 + k_c6 * x543 - baked::m1 * x542);
+  const double x571 = (k_c56 * x545 - k_c56 * x547 + k_c6 * x542 - k_c55 * x543) + (x567 + baked::d1 * x570);
+  const double x572 = x570 - (k_c6 * x545 - k_c6 * x547 - baked::m1 * x542 + k_c6 * x543);
   const double x573 = t.c[7] * x509 - qd[7] * x504 + t.s[7] * x544;
   const double x574 = t.s[8] * x573 - qd[8] * x506 + t.c[8] * x560;
   const double x575 = x504 * B3_w_x;
-  const double x576 = B4_w_x * x559;
+  const double x576 = x559 * B4_w_x;
   const double x577 = qd[8] * x559 + t.s[8] * x560 - t.c[8] * x573;
   const double x578 = x501 * x139;
   const double x579 = x501 * x132;
@@ -5091,7 +5091,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x583 = k_c9 * x576 - k_c9 * x578 + k_c3 * x582 - k_c12 * x577;
   const double x584 = k_c3 * x578 - k_c3 * x576 + baked::m3 * x582 - k_c3 * x577;
   const double x585 = k_I2_axial * x560 + (k_I3_axial * t.c[8] * x574 - t.s[8] * x583);
-  const double x586 = (k_c54 * x579 - k_c54 * x575 + k_c53 * x573 + k_c4 * x581) + baked::d2 * x584 + (k_I3_axial * t.s[8] * x574 + t.c[8] * x583);
+  const double x586 = (k_c54 * x579 - k_c54 * x575 + k_c53 * x573 + k_c4 * x581) + baked::d2 * x584 + (t.s[8] * k_I3_axial * x574 + t.c[8] * x583);
   const double x587 = (k_c4 * x579 - k_c4 * x575 + k_c4 * x573 + baked::m2 * x581) + x584;
   const double x588 = k_I1_axial * x544 - (t.c[7] * x585 - t.s[7] * x586);
   const double x589 = 0.5 * x107 * x588 + 0.5 * x108 * x571;
@@ -5101,12 +5101,12 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x593 = k_c50 * x592 * x31 - x529 + (0.5 * x19 * x517 + 0.5 * x22 * x526);
   const double x594 = x19 * x0;
   const double x595 = 0.5 * x594 + 0.5 * x22 * x496;
-  const double x596 = x510 + k_s * x595 * x31 - k_s * x592 * x24 - (0.5 * x22 * x517 - 0.5 * x19 * x526);
+  const double x596 = k_s * x595 * x31 - k_s * x592 * x24 + x510 - (0.5 * x22 * x517 - 0.5 * x19 * x526);
   const double x597 = 0.5 * x17 * x595 - 0.5 * x28 * x592;
   const double x598 = C2_w_x * x597;
   const double x599 = x502 * x33;
   const double x600 = 0.5 * x22 * x25 + qd[5] * x595 - 0.5 * x19 * x539;
-  const double x601 = k_s * x595 * R4_w_x + k_s * x502 * x24 + k_s * x600 + x538;
+  const double x601 = k_s * x595 * R4_w_x + k_s * x502 * x24 + x538 + k_s * x600;
   const double x602 = 0.5 * x17 * x592 + 0.5 * x28 * x595;
   const double x603 = 0.5 * x19 * x25 - qd[5] * x592 + 0.5 * x22 * x539;
   const double x604 = qd[9] * x597 + 0.5 * x17 * x600 + 0.5 * x28 * x603;
@@ -5135,9 +5135,9 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x627 = k_c67 * x602 * C4_w_x + k_c67 * x626 * x69 - baked::m3 * (t.s[11] * x624 - t.c[11] * x621);
   const double x628 = t.s[10] * x509 + qd[10] * x606 + t.c[10] * x605;
   const double x629 = x626 * x68;
-  const double x630 = k_c3 * x620 + k_c3 * x629 - k_c3 * x604 - baked::m3 * x625;
+  const double x630 = k_c3 * x620 - k_c3 * x604 + k_c3 * x629 - baked::m3 * x625;
   const double x631 = (t.s[11] * x630 - t.c[11] * x627) - (k_c68 * x608 + k_c68 * x607 - baked::m2 * x615);
-  const double x632 = k_c9 * x629 + k_c12 * x604 + k_c9 * x620 + k_c3 * x625;
+  const double x632 = k_c12 * x604 + k_c9 * x629 + k_c9 * x620 + k_c3 * x625;
   const double x633 = t.c[11] * x630 + t.s[11] * x627;
   dtau_dq[35] = x632;
   const double x634 = (k_c54 * x622 + k_c54 * x623 + k_c53 * x604 + k_c4 * x616) + x632 - baked::d2 * x633;
@@ -5160,7 +5160,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x650 = k_c9 * x641 + k_c9 * x640 - k_c12 * x643 - k_c3 * x649;
   const double x651 = k_c3 * x641 + k_c3 * x640 + k_c3 * x643 + baked::m3 * x649;
   const double x652 = (k_I3_axial * t.c[11] * x645 + t.s[11] * x650) - k_I2_axial * x628;
-  const double x653 = baked::d2 * x651 - (k_c4 * x647 - k_c54 * x644 - k_c54 * x648 - k_c53 * x642) + (k_I3_axial * t.s[11] * x645 - t.c[11] * x650);
+  const double x653 = baked::d2 * x651 - (-k_c54 * x644 - k_c54 * x648 - k_c53 * x642 + k_c4 * x647) + (k_I3_axial * t.s[11] * x645 - t.c[11] * x650);
   const double x654 = (k_c4 * x644 + k_c4 * x648 + k_c4 * x642 - baked::m2 * x647) + x651;
   const double x655 = k_I1_axial * x605 + (t.s[10] * x653 - t.c[10] * x652);
   const double x656 = k_s * x639 + (0.5 * x17 * x638 - 0.5 * x28 * x655);
@@ -5173,14 +5173,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x663 = t.c[5] * x25 + qd[5] * x660 + t.s[5] * x539;
   const double x664 = x660 * x174;
   const double x665 = k_c8 * x661 + k_c8 * x662 + k_c8 * x663 - baked::M * x538;
-  const double x666 = k_c34 * x663 - k_c58 * x661 - k_c58 * x662 - k_c8 * x538;
-  const double x667 = ((x639 - (k_c6 * x25 + k_c6 * x536 + k_c6 * x537 - baked::m1 * x524)) + x572) - x665;
+  const double x666 = -k_c58 * x661 - k_c58 * x662 + k_c34 * x663 - k_c8 * x538;
+  const double x667 = (x572 + (x639 - (k_c6 * x25 + k_c6 * x536 + k_c6 * x537 - baked::m1 * x524))) - x665;
   const double x668 = t.c[5] * x0;
   const double x669 = x668 + t.s[5] * x496;
-  const double x670 = k_c33 * (t.c[5] * x539 - t.s[5] * x25 - qd[5] * x669) - k_c57 * x669 * R4_w_x - k_c57 * x502 * x174;
+  const double x670 = -k_c57 * x669 * R4_w_x - k_c57 * x502 * x174 + k_c33 * (-t.s[5] * x25 - qd[5] * x669 + t.c[5] * x539);
   const double x671 = (baked::d1 * x665 + (t.c[5] * x666 - t.s[5] * x670)) + (x658 - (baked::d1 * x572 + (0.5 * x20 * x589 + 0.5 * x103 * x590)));
   const double x672 = (t.c[5] * x670 + t.s[5] * x666) + ((k_I1_axial * x539 + (0.5 * x22 * x657 - 0.5 * x19 * x656)) - (0.5 * x20 * x590 - 0.5 * x103 * x589));
-  const double x673 = k_c70 * x528 + k_c70 * x669 * x174 + baked::M * (t.c[5] * x526 - t.s[5] * x517);
+  const double x673 = k_c70 * x669 * x174 + k_c70 * x528 + baked::M * (t.c[5] * x526 - t.s[5] * x517);
   const double x674 = t.c[5] * x517 + t.s[5] * x526;
   const double x675 = x669 * x165;
   dtau_dq[28] = -x671;
@@ -5208,7 +5208,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[33] = -x691;
   const double x696 = (x687 - baked::d1 * x689) - (((k_c56 * x512 - k_c56 * x513 - k_c6 * x516 + x692) + (x695 - baked::d1 * x685)) - (x694 + baked::d1 * x684));
   const double x697 = (x684 + ((k_c6 * x512 - k_c6 * x513 + baked::m1 * x516 + x676) + x685)) - x689;
-  dtau_dq[29] = x687 - x695 + x694;
+  dtau_dq[29] = x687 + x694 - x695;
   const double x698 = k_I2_axial * x507 + (t.s[4] * x696 + t.c[4] * x672);
   const double x699 = (k_c54 * x514 - k_c54 * x515 + k_c4 * R2_tz_a_y + k_c53 * x508) + baked::d2 * x697 + (t.c[4] * x696 - t.s[4] * x672);
   const double x700 = x3 + baked::d3 * ((k_c4 * x514 - k_c4 * x515 + baked::m2 * R2_tz_a_y + k_c4 * x508) + x697) - (t.s[3] * x698 - t.c[3] * x699);
@@ -5222,7 +5222,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[25] = -(t.c[2] * x705 + t.s[2] * x700 - x254 - x268);
   dtau_dq[27] = -x704;
   const double x706 = x4 * x4;
-  const double x707 = x13 + baked::d2 * x706 + R2_a_z;
+  const double x707 = baked::d2 * x706 + x13 + R2_a_z;
   const double x708 = t.c[4] * x707 - t.s[4] * x253;
   const double x709 = t.c[4] * x253 + t.s[4] * x707;
   const double x710 = x9 * x9;
@@ -5240,7 +5240,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x722 = x9 * x33;
   const double x723 = baked::d1 * x722;
   const double x724 = 0.25 * x19 * x28 * x10 + 0.25 * x17 * x22 * x10;
-  const double x725 = C2_w_x * x724;
+  const double x725 = x724 * C2_w_x;
   const double x726 = baked::d1 * x725;
   const double x727 = 0.5 * x22 * x49 - 0.5 * qd[5] * x19 * x10;
   const double x728 = 0.5 * x28 * x727 - qd[9] * x724 - 0.5 * x17 * x712;
@@ -5268,8 +5268,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x750 = -k_c25 * x22 * x10 * x31;
   const double x751 = -k_c25 * x19 * x10 * x24;
   const double x752 = k_s * R3_dw_z;
-  const double x753 = x750 + x751 + x752 + (0.5 * x22 * x742 + 0.5 * x19 * x735);
-  const double x754 = x750 + x751 + x752 + (0.5 * x22 * x743 + 0.5 * x19 * x734);
+  const double x753 = x750 + x751 + x752 + (0.5 * x19 * x735 + 0.5 * x22 * x742);
+  const double x754 = x750 + x751 + x752 + (0.5 * x19 * x734 + 0.5 * x22 * x743);
   const double x755 = 0.5 * x28 * x753 - 0.5 * x17 * x748;
   const double x756 = 0.5 * x17 * x753 + 0.5 * x28 * x748;
   const double x757 = 0.25 * x19 * x17 * x10 - 0.25 * x28 * x22 * x10;
@@ -5306,24 +5306,24 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x788 = baked::d2 * x728;
   const double x789 = -baked::d2 * x770;
   const double x790 = k_c54 * x770;
-  const double x791 = x786 + x789 + x788 - x766;
+  const double x791 = x786 + x788 + x789 - x766;
   const double x792 = t.s[11] * x785 + t.c[11] * x791;
   const double x793 = t.s[11] * x773 - t.c[11] * x769;
   const double x794 = x793 * x69;
   const double x795 = -k_c3 * x794;
   const double x796 = k_c9 * x794;
   const double x797 = t.c[11] * x773 + t.s[11] * x769;
-  const double x798 = t.s[10] * R3_dw_z + qd[10] * x773 + t.c[10] * x758;
+  const double x798 = qd[10] * x773 + t.s[10] * R3_dw_z + t.c[10] * x758;
   const double x799 = x797 * x68;
   const double x800 = k_c3 * x799;
   const double x801 = -k_c9 * x799;
-  const double x802 = x795 + x800 + x778 + baked::m3 * x792;
+  const double x802 = x778 + x800 + x795 + baked::m3 * x792;
   const double x803 = k_c67 * x757 * C4_w_x;
   const double x804 = -k_c67 * x797 * x69;
   const double x805 = x803 + x804 - baked::m3 * (t.s[11] * x791 - t.c[11] * x785);
   const double x806 = (x781 + x784 + baked::m2 * x767) + (t.s[11] * x802 + t.c[11] * x805);
   const double x807 = t.s[11] * x805 - t.c[11] * x802;
-  const double x808 = (x771 + x776 + x777 - baked::m2 * x766) - x807;
+  const double x808 = (x776 + x771 + x777 - baked::m2 * x766) - x807;
   const double x809 = (x764 + x761 + baked::m1 * x755) - (t.c[10] * x806 + t.s[10] * x808);
   const double x810 = t.c[10] * x808 - t.s[10] * x806;
   const double x811 = k_c6 * x728;
@@ -5345,7 +5345,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x827 = -k_c25 * x103 * x10 * R4_w_x;
   const double x828 = k_s * x9 * x106;
   const double x829 = x827 + x828 + x717 + x826;
-  const double x830 = x827 + x828 + x718 + x826;
+  const double x830 = x827 + x828 + x826 + x718;
   const double x831 = x825 + x818 - x829 + x823;
   const double x832 = x825 + x818 - x830 + x823;
   const double x833 = x9 * B2_w_x;
@@ -5353,8 +5353,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x835 = -k_c69 * x833;
   const double x836 = -k_c25 * x103 * x10 * x111;
   const double x837 = k_c25 * x20 * x10 * x106;
-  const double x838 = x836 + x752 + x837 - (0.5 * x103 * x742 - 0.5 * x20 * x735);
-  const double x839 = x836 + x752 + x837 + (0.5 * x20 * x734 - 0.5 * x103 * x743);
+  const double x838 = x837 + x836 + x752 - (0.5 * x103 * x742 - 0.5 * x20 * x735);
+  const double x839 = x837 + x836 + x752 + (0.5 * x20 * x734 - 0.5 * x103 * x743);
   const double x840 = k_s * x20 * x10 * x111;
   const double x841 = x745 + x840 + (0.5 * x20 * x742 + 0.5 * x103 * x735);
   const double x842 = x745 + x840 + (0.5 * x20 * x743 + 0.5 * x103 * x734);
@@ -5396,11 +5396,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x878 = -k_c3 * x877;
   const double x879 = k_c9 * x877;
   const double x880 = t.s[8] * x857 + t.c[8] * x863;
-  const double x881 = t.s[7] * R3_dw_z + qd[7] * x857 - t.c[7] * x846;
+  const double x881 = qd[7] * x857 + t.s[7] * R3_dw_z - t.c[7] * x846;
   const double x882 = x880 * x140;
   const double x883 = -k_c3 * x882;
   const double x884 = k_c9 * x882;
-  const double x885 = x878 + x883 + x876 - baked::m3 * x875;
+  const double x885 = x876 + x878 + x883 - baked::m3 * x875;
   const double x886 = (x854 + x859 + baked::m2 * x851) + (t.c[8] * x874 - t.s[8] * x885);
   const double x887 = t.s[8] * x874 + t.c[8] * x885;
   const double x888 = -k_c4 * x869;
@@ -5408,7 +5408,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x890 = k_c4 * x822;
   const double x891 = k_c4 * x871;
   const double x892 = -k_c54 * x871;
-  const double x893 = (x888 + x891 + x890 + baked::m2 * x852) + x887;
+  const double x893 = (x891 + x888 + x890 + baked::m2 * x852) + x887;
   const double x894 = (t.s[7] * x893 - t.c[7] * x886) - (x835 + x849 - baked::m1 * x843);
   const double x895 = t.s[7] * x886 + t.c[7] * x893;
   const double x896 = k_c6 * x824;
@@ -5416,7 +5416,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x898 = k_c6 * x822;
   const double x899 = k_c6 * x817;
   const double x900 = -k_c56 * x817;
-  const double x901 = (x896 + x899 - baked::m1 * x829 + x898) + x895;
+  const double x901 = (x896 + x899 + x898 - baked::m1 * x829) + x895;
   const double x902 = t.c[5] * x10 * R4_w_x;
   const double x903 = -k_c8 * x902;
   const double x904 = k_c58 * x902;
@@ -5426,11 +5426,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x908 = t.s[5] * x49 - qd[5] * t.c[5] * x10;
   const double x909 = k_c8 * x908;
   const double x910 = k_c34 * x908;
-  const double x911 = x903 + x906 + baked::M * x717 + x909;
+  const double x911 = x903 + x906 + x909 + baked::M * x717;
   const double x912 = x903 + x906 + x909 + baked::M * x718;
   const double x913 = x904 + x907 + x910 + k_c8 * x717;
   const double x914 = x904 + x907 + x910 + k_c8 * x718;
-  const double x915 = x911 + (((x213 + x711 + baked::m1 * x708) - x816) - x901);
+  const double x915 = x911 + (((x711 + x213 + baked::m1 * x708) - x816) - x901);
   const double x916 = x845 * x114;
   const double x917 = k_c6 * x916;
   const double x918 = k_c6 * R3_dw_z;
@@ -5465,7 +5465,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x947 = -k_c54 * x931;
   const double x948 = -baked::d2 * x922;
   const double x949 = k_c54 * x922;
-  const double x950 = x948 + x946 + x944 - x930;
+  const double x950 = x946 + x948 + x944 - x930;
   const double x951 = x938 + x940 + x942 + baked::m3 * x950;
   const double x952 = x939 + x941 + x943 + k_c3 * x950;
   const double x953 = (x934 + x933 + x925 + baked::m2 * x930) - x951;
@@ -5478,7 +5478,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x960 = x757 * x65;
   const double x961 = x757 * x68;
   const double x962 = k_c4 * x960;
-  const double x963 = t.s[10] * x758 - t.c[10] * R3_dw_z - qd[10] * x769;
+  const double x963 = -t.c[10] * R3_dw_z - qd[10] * x769 + t.s[10] * x758;
   const double x964 = x769 * C3_w_x;
   const double x965 = k_I1_axial * x758;
   const double x966 = qd[11] * x797 + t.c[11] * x798 - t.s[11] * x963;
@@ -5489,7 +5489,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x971 = baked::d1 * x774;
   const double x972 = k_c56 * x774;
   const double x973 = x739 + x969 + x971 - x756;
-  const double x974 = qd[11] * x793 + t.s[11] * x798 + t.c[11] * x963;
+  const double x974 = qd[11] * x793 + t.c[11] * x963 + t.s[11] * x798;
   const double x975 = x793 * C4_w_x;
   const double x976 = k_I2_axial * x798;
   const double x977 = k_c3 * x974;
@@ -5502,12 +5502,12 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x984 = k_c53 * x963;
   const double x985 = baked::d2 * x964;
   const double x986 = -k_c54 * x964;
-  const double x987 = x985 - x981 - x973 - x983;
+  const double x987 = x985 - x981 - x983 - x973;
   const double x988 = k_c3 * x961;
   const double x989 = k_c9 * x961;
   const double x990 = x979 + x988 + x977 - baked::m3 * x987;
   const double x991 = x980 + x989 + k_c3 * x987 + x978;
-  const double x992 = (x968 + x962 + x967 + baked::m2 * x973) + x990;
+  const double x992 = (x962 + x968 + x967 + baked::m2 * x973) + x990;
   const double x993 = (x918 + x957 + x959 + baked::m1 * x756) - x992;
   const double x994 = 0.5 * x17 * x809 - 0.5 * x28 * x993;
   const double x995 = 0.5 * x17 * x993 + 0.5 * x28 * x809;
@@ -5520,8 +5520,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1002 = -k_c19 * x1000;
   const double x1003 = k_c8 * R3_dw_z;
   const double x1004 = x997 + x1001 + x1003 - baked::M * x999;
-  const double x1005 = -k_c70 * t.s[5] * x10 * x174;
-  const double x1006 = x746 + x1005 + baked::M * (t.s[5] * x742 + t.c[5] * x735);
+  const double x1005 = -t.s[5] * k_c70 * x10 * x174;
+  const double x1006 = x746 + x1005 + baked::M * (t.c[5] * x735 + t.s[5] * x742);
   const double x1007 = x746 + x1005 + baked::M * (t.s[5] * x743 + t.c[5] * x734);
   const double x1008 = t.c[5] * x743 - t.s[5] * x734;
   const double x1009 = x997 + x1001 + x1003 - baked::M * x1008;
@@ -5531,14 +5531,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1013 = 0.5 * x22 * x995 - 0.5 * x19 * x994;
   const double x1014 = t.c[4] * x915 + t.s[4] * x1010;
   const double x1015 = t.c[3] * x219 - t.c[3] * ((x218 - k_c4 * x706 + x217) - x1014) - t.s[3] * ((k_c68 * x6 + x8) + (t.s[4] * x915 - t.c[4] * x1010)) + t.s[3] * x216;
-  const double x1016 = k_I3_axial * t.s[11] * x966;
+  const double x1016 = t.s[11] * k_I3_axial * x966;
   const double x1017 = (x986 + x982 + x984 + k_c4 * x973) + baked::d2 * x990 - (x1016 + t.c[11] * x991);
   const double x1018 = k_I3_axial * t.c[11] * x966;
   const double x1019 = x976 + (x1018 - t.s[11] * x991);
   const double x1020 = x965 + (t.s[10] * x1017 + t.c[10] * x1019);
   const double x1021 = k_c53 * x728;
   const double x1022 = k_c12 * x728;
-  const double x1023 = x801 + x796 + x1022 + k_c3 * x792;
+  const double x1023 = x1022 + x796 + x801 + k_c3 * x792;
   const double x1024 = -((x790 - x787 - x1021 + k_c4 * x766) - x1023 + baked::d2 * x807);
   dtau_dq[47] = x1023;
   const double x1025 = k_c55 * x728;
@@ -5546,23 +5546,23 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[46] = x1024;
   const double x1027 = k_s * x816 + (0.5 * x17 * x1026 - 0.5 * x28 * x1020);
   const double x1028 = 0.5 * x17 * x1020 + 0.5 * x28 * x1026;
-  const double x1029 = k_I3_axial * t.c[8] * x924;
+  const double x1029 = t.c[8] * k_I3_axial * x924;
   const double x1030 = k_I3_axial * t.s[8] * x924;
   const double x1031 = (x949 + x947 + x945 + k_c4 * x930) - baked::d2 * x951 + (x1030 - t.c[8] * x952);
   const double x1032 = x937 - (x1029 + t.s[8] * x952);
   const double x1033 = x923 - (t.c[7] * x1032 + t.s[7] * x1031);
   const double x1034 = -k_c53 * x822;
   const double x1035 = k_c12 * x822;
-  const double x1036 = x884 + x879 + x1035 - k_c3 * x875;
+  const double x1036 = x1035 + x884 + x879 - k_c3 * x875;
   const double x1037 = (x889 + x892 + x1034 - k_c4 * x852) - x1036 - baked::d2 * x887;
   dtau_dq[44] = x1036;
   const double x1038 = k_c55 * x822;
-  const double x1039 = (x1037 - baked::d1 * x895) - (x897 + x900 - k_c6 * x829 + x1038);
+  const double x1039 = (x1037 - baked::d1 * x895) - (x897 + x900 + x1038 - k_c6 * x829);
   dtau_dq[43] = -x1037;
   const double x1040 = 0.5 * x108 * x1039 - 0.5 * x107 * x1033;
   const double x1041 = (0.5 * x108 * x1033 + 0.5 * x107 * x1039) - k_s * x901;
   const double x1042 = ((baked::d1 * x816 - (0.5 * x19 * x1028 + 0.5 * x22 * x1027)) - (x200 + x716 + k_c6 * x708)) - ((0.5 * x20 * x1040 + 0.5 * x103 * x1041) - baked::d1 * x901);
-  const double x1043 = k_c57 * t.s[5] * x10 * R4_w_x - k_c57 * x9 * x174 + k_c33 * (qd[5] * t.s[5] * x10 + t.c[5] * x49);
+  const double x1043 = t.s[5] * k_c57 * x10 * R4_w_x - k_c57 * x9 * x174 + k_c33 * (qd[5] * t.s[5] * x10 + t.c[5] * x49);
   const double x1044 = k_I1_axial * x49;
   const double x1045 = t.s[5] * x1043;
   const double x1046 = x1042 - (baked::d1 * x911 - (x1045 - t.c[5] * x913));
@@ -5597,7 +5597,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1067 = t.s[5] * x1007 - t.c[5] * x1009;
   const double x1068 = 0.5 * x107 * x839 - 0.5 * x108 * x842;
   const double x1069 = x738 + x926 - x928 + x1068;
-  const double x1070 = x948 + x946 + x944 + x1069;
+  const double x1070 = x946 + x948 + x944 + x1069;
   const double x1071 = x938 + x940 + baked::m3 * x1070 + x942;
   const double x1072 = x939 + x941 + x943 + k_c3 * x1070;
   const double x1073 = (x949 + x947 + x945 - k_c4 * x1069) - baked::d2 * x1071 + (x1030 - t.c[8] * x1072);
@@ -5615,16 +5615,16 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1084 = x870 + x872 + x868 - x1083;
   const double x1085 = x861 + x866 - baked::m3 * (t.s[8] * x1084 - t.c[8] * x1082);
   const double x1086 = t.c[8] * x1084 + t.s[8] * x1082;
-  const double x1087 = x878 + x883 + x876 - baked::m3 * x1086;
-  const double x1088 = k_c3 * x1086 - x884 - x879 - x1035;
-  const double x1089 = (baked::m2 * x1081 - x854 - x859) - (t.c[8] * x1085 - t.s[8] * x1087);
+  const double x1087 = x876 + x878 + x883 - baked::m3 * x1086;
+  const double x1088 = -x1035 - x884 - x879 + k_c3 * x1086;
+  const double x1089 = (-x854 - x859 + baked::m2 * x1081) - (t.c[8] * x1085 - t.s[8] * x1087);
   const double x1090 = t.c[8] * x1087 + t.s[8] * x1085;
-  const double x1091 = (x888 + x891 + x890 + baked::m2 * x1083) + x1090;
+  const double x1091 = (x891 + x888 + x890 + baked::m2 * x1083) + x1090;
   const double x1092 = (x889 + x892 + x1034 - k_c4 * x1083) + x1088 - baked::d2 * x1090;
   const double x1093 = (x835 + x849 - baked::m1 * x1079) - (t.c[7] * x1089 + t.s[7] * x1091);
   const double x1094 = t.s[7] * x1089 - t.c[7] * x1091;
-  const double x1095 = (x1092 + baked::d1 * x1094) - (x897 + x900 - k_c6 * x830 + x1038);
-  const double x1096 = x1094 - (x896 + x899 - baked::m1 * x830 + x898);
+  const double x1095 = (x1092 + baked::d1 * x1094) - (x897 + x900 + x1038 - k_c6 * x830);
+  const double x1096 = x1094 - (x896 + x899 + x898 - baked::m1 * x830);
   dtau_dq[55] = -x1092;
   dtau_dq[56] = -x1088;
   const double x1097 = 0.5 * x107 * x1077 - 0.5 * x108 * x1093;
@@ -5633,11 +5633,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1100 = 0.5 * x103 * x1097 + 0.5 * x20 * x1098;
   const double x1101 = 0.5 * x17 * x754 + 0.5 * x28 * x749;
   const double x1102 = x739 + x969 + x971 - x1101;
-  const double x1103 = x981 - x985 + x1102 + x983;
+  const double x1103 = x981 - x985 + x983 + x1102;
   const double x1104 = x979 + x988 + x977 + baked::m3 * x1103;
-  const double x1105 = x980 + x989 + x978 - k_c3 * x1103;
-  const double x1106 = (x1016 + t.c[11] * x1105) - (x986 + x982 + x984 + k_c4 * x1102) - baked::d2 * x1104;
-  const double x1107 = (x968 + x962 + x967 + baked::m2 * x1102) + x1104;
+  const double x1105 = x980 + x989 - k_c3 * x1103 + x978;
+  const double x1106 = -(x986 + x982 + x984 + k_c4 * x1102) - baked::d2 * x1104 + (x1016 + t.c[11] * x1105);
+  const double x1107 = (x962 + x968 + x967 + baked::m2 * x1102) + x1104;
   const double x1108 = x1107 - (x918 + x957 + x959 + baked::m1 * x1101);
   const double x1109 = x976 + (x1018 - t.s[11] * x1105);
   const double x1110 = (x1054 + x970 + x972 + k_c6 * x1101) + ((t.s[10] * x1109 + t.c[10] * x1106) - baked::d1 * x1107);
@@ -5646,22 +5646,22 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1113 = x763 + x760 - x1112;
   dtau_dq[57] = x1110;
   const double x1114 = t.s[10] * x1113 - t.c[10] * x731;
-  const double x1115 = x786 + x789 + x788 - x1114;
+  const double x1115 = x786 + x788 + x789 - x1114;
   const double x1116 = t.s[10] * x731 + t.c[10] * x1113;
   const double x1117 = x780 + x783 - x1116;
   const double x1118 = x803 + x804 + baked::m3 * (t.c[11] * x1117 - t.s[11] * x1115);
   const double x1119 = t.c[11] * x1115 + t.s[11] * x1117;
-  const double x1120 = x795 + x800 + x778 + baked::m3 * x1119;
-  const double x1121 = x801 + x796 + x1022 + k_c3 * x1119;
+  const double x1120 = x778 + x800 + x795 + baked::m3 * x1119;
+  const double x1121 = x1022 + x796 + x801 + k_c3 * x1119;
   const double x1122 = (x781 + x784 - baked::m2 * x1116) + (t.s[11] * x1120 + t.c[11] * x1118);
   const double x1123 = t.s[11] * x1118 - t.c[11] * x1120;
-  const double x1124 = (x771 + x776 + x777 - baked::m2 * x1114) - x1123;
+  const double x1124 = (x776 + x771 + x777 - baked::m2 * x1114) - x1123;
   const double x1125 = (x787 - x790 + x1021 - k_c4 * x1114) + x1121 - baked::d2 * x1123;
   const double x1126 = (x764 + x761 - baked::m1 * x1112) - (t.s[10] * x1124 + t.c[10] * x1122);
   const double x1127 = t.c[10] * x1124 - t.s[10] * x1122;
   const double x1128 = (x813 + x815 + k_c6 * x721 + x1025) + (x1125 + baked::d1 * x1127);
-  const double x1129 = (x812 + x814 + baked::m1 * x721 + x811) + x1127;
-  const double x1130 = x912 + (x1096 - (x1129 - (x213 + x711 - x201)));
+  const double x1129 = (x812 + x814 + x811 + baked::m1 * x721) + x1127;
+  const double x1130 = x912 + (x1096 - (x1129 - (x711 + x213 - x201)));
   dtau_dq[58] = x1125;
   dtau_dq[59] = x1121;
   const double x1131 = 0.5 * x28 * x1126 - 0.5 * x17 * x1108;
@@ -5702,7 +5702,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1160 = 0.5 * x107 * x1158 + 0.5 * x108 * x1159;
   const double x1161 = t.s[7] * t.c[8] * x1160 + t.c[7] * t.s[8] * x1160;
   const double x1162 = 0.5 * x107 * x1159 - 0.5 * x108 * x1158;
-  const double x1163 = B3_w_x * x1162;
+  const double x1163 = x1162 * B3_w_x;
   const double x1164 = t.s[7] * x1160 * x118;
   const double x1165 = x122 * x1162;
   const double x1166 = x40 + 1.7320508075688772 * R4_tz_a_y;
@@ -5722,7 +5722,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1180 = R3_dw_x - 1.7320508075688772 * R3_dw_z;
   const double x1181 = R3_dw_x + 1.7320508075688772 * R3_dw_z;
   const double x1182 = 0.5 * t.c[5] * x1178 - qd[5] * x1159 + 0.5 * t.s[5] * x1180;
-  const double x1183 = 0.5 * t.c[5] * x1180 - qd[5] * x1158 - 0.5 * t.s[5] * x1178;
+  const double x1183 = -qd[5] * x1158 - 0.5 * t.s[5] * x1178 + 0.5 * t.c[5] * x1180;
   const double x1184 = k_s * R4_w_x * x1158 - k_s * x1183;
   const double x1185 = qd[6] * x1160 - 0.5 * x108 * x1182 - 0.5 * x107 * x1183;
   const double x1186 = 0.5 * x107 * x1182 - qd[6] * x1162 - 0.5 * x108 * x1183;
@@ -5733,13 +5733,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1191 = t.c[7] * x1160 * x118;
   const double x1192 = t.s[7] * x1160 * x132;
   const double x1193 = baked::d2 * x1185 - baked::d2 * x1191 - baked::d2 * x1192 + x1189;
-  const double x1194 = k_c67 * B4_w_x * x1162 + k_c67 * x1161 * x140 + baked::m3 * (t.c[8] * x1190 - t.s[8] * x1193);
+  const double x1194 = k_c67 * x1162 * B4_w_x + k_c67 * x1161 * x140 + baked::m3 * (t.c[8] * x1190 - t.s[8] * x1193);
   const double x1195 = t.c[8] * x1193 + t.s[8] * x1190;
   const double x1196 = t.s[7] * t.s[8] * x1160 - t.c[8] * t.c[7] * x1160;
-  const double x1197 = x140 * x1196;
+  const double x1197 = x1196 * x140;
   const double x1198 = x1161 * x139;
   const double x1199 = k_c3 * x1197 - k_c3 * x1198 + k_c3 * x1185 + baked::m3 * x1195;
-  const double x1200 = (t.s[8] * x1199 + t.c[8] * x1194) - (baked::m2 * x1188 - k_c68 * x1163 - k_c68 * x1164);
+  const double x1200 = (t.s[8] * x1199 + t.c[8] * x1194) - (-k_c68 * x1163 - k_c68 * x1164 + baked::m2 * x1188);
   const double x1201 = k_c9 * x1197 - k_c9 * x1198 - k_c12 * x1185 - k_c3 * x1195;
   const double x1202 = t.s[8] * x1194 - t.c[8] * x1199;
   dtau_dq[68] = x1201;
@@ -5753,7 +5753,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1209 = x114 * x1162;
   const double x1210 = x122 * x1160;
   const double x1211 = baked::d1 * x1209 + baked::d1 * x1210 + x1174;
-  const double x1212 = t.c[7] * B3_w_x * x1160;
+  const double x1212 = t.c[7] * x1160 * B3_w_x;
   const double x1213 = x1162 * x132;
   const double x1214 = x1162 * x139;
   const double x1215 = qd[7] * t.c[7] * x1160 + t.s[7] * x1186;
@@ -5762,10 +5762,10 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1218 = baked::d2 * x1212 + baked::d2 * x1213 + baked::d2 * x1215 + x1211;
   const double x1219 = qd[8] * x1196 + t.s[8] * x1216 - t.c[8] * x1215;
   const double x1220 = B4_w_x * x1196;
-  const double x1221 = k_c3 * x1214 - k_c3 * x1220 - k_c3 * x1219 + baked::m3 * x1218;
+  const double x1221 = k_c3 * x1214 - k_c3 * x1220 + baked::m3 * x1218 - k_c3 * x1219;
   const double x1222 = k_c9 * x1214 - k_c9 * x1220 + k_c12 * x1219 - k_c3 * x1218;
   const double x1223 = k_I2_axial * x1216 + (k_I3_axial * t.c[8] * x1217 + t.s[8] * x1222);
-  const double x1224 = (k_c54 * x1212 + k_c54 * x1213 + k_c53 * x1215 + k_c4 * x1211) + baked::d2 * x1221 + (k_I3_axial * t.s[8] * x1217 - t.c[8] * x1222);
+  const double x1224 = (k_c54 * x1212 + k_c54 * x1213 + k_c53 * x1215 + k_c4 * x1211) + baked::d2 * x1221 + (t.s[8] * k_I3_axial * x1217 - t.c[8] * x1222);
   const double x1225 = (k_c4 * x1212 + k_c4 * x1213 + k_c4 * x1215 + baked::m2 * x1211) + x1221;
   const double x1226 = k_I1_axial * x1186 - (t.c[7] * x1223 - t.s[7] * x1224);
   const double x1227 = (baked::d1 * x1225 + (t.s[7] * x1223 + t.c[7] * x1224)) - (k_c56 * x1210 + k_c56 * x1209 - k_c6 * x1174);
@@ -5796,14 +5796,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1251 = t.c[10] * x1242 + t.s[10] * x1250;
   const double x1252 = t.s[10] * x1242 - t.c[10] * x1250;
   const double x1253 = t.s[10] * x1239 * x65;
-  const double x1254 = t.c[10] * x61 * x1239;
-  const double x1255 = t.s[10] * x61 * x1239;
-  const double x1256 = C3_w_x * x1245;
+  const double x1254 = t.c[10] * x1239 * x61;
+  const double x1255 = t.s[10] * x1239 * x61;
+  const double x1256 = x1245 * C3_w_x;
   const double x1257 = k_c32 * x1256 + k_c32 * x1255 + x1252;
   const double x1258 = baked::d2 * x1254 - baked::d2 * x1253 + baked::d2 * x1240 + x1251;
   const double x1259 = t.c[11] * x1258 - t.s[11] * x1257;
   const double x1260 = t.c[10] * t.c[11] * x1239 - t.s[11] * t.s[10] * x1239;
-  const double x1261 = x69 * x1260;
+  const double x1261 = x1260 * x69;
   const double x1262 = t.c[11] * t.s[10] * x1239 + t.c[10] * t.s[11] * x1239;
   const double x1263 = k_c67 * x1262 * x69 - k_c67 * x1245 * C4_w_x - baked::m3 * (t.c[11] * x1257 + t.s[11] * x1258);
   const double x1264 = x1262 * x68;
@@ -5831,22 +5831,22 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1284 = C4_w_x * x1260;
   const double x1285 = qd[11] * x1260 + t.c[11] * x1279 - t.s[11] * x1280;
   const double x1286 = baked::d2 * x1278 - baked::d2 * x1282 + baked::d2 * x1279 - x1277;
-  const double x1287 = k_c9 * x1283 - k_c9 * x1284 + k_c12 * x1285 + k_c3 * x1286;
-  const double x1288 = k_c3 * x1283 - k_c3 * x1284 - k_c3 * x1285 - baked::m3 * x1286;
+  const double x1287 = k_c9 * x1283 - k_c9 * x1284 + k_c3 * x1286 + k_c12 * x1285;
+  const double x1288 = k_c3 * x1283 - k_c3 * x1284 - baked::m3 * x1286 - k_c3 * x1285;
   const double x1289 = (t.s[11] * x1287 - k_I3_axial * t.c[11] * x1281) - k_I2_axial * x1280;
   const double x1290 = baked::d2 * x1288 - (k_c54 * x1278 - k_c54 * x1282 + k_c53 * x1279 - k_c4 * x1277) - (k_I3_axial * t.s[11] * x1281 + t.c[11] * x1287);
   const double x1291 = x1288 - (k_c4 * x1278 - k_c4 * x1282 + k_c4 * x1279 - baked::m2 * x1277);
   const double x1292 = (t.s[10] * x1290 - t.c[10] * x1289) - k_I1_axial * x1246;
-  const double x1293 = (k_c6 * x1248 - k_c56 * x1276 - k_c56 * x1275) + (baked::d1 * x1291 + (t.c[10] * x1290 + t.s[10] * x1289));
+  const double x1293 = (-k_c56 * x1276 - k_c56 * x1275 + k_c6 * x1248) + (baked::d1 * x1291 + (t.c[10] * x1290 + t.s[10] * x1289));
   const double x1294 = (k_c6 * x1275 + k_c6 * x1276 + baked::m1 * x1248) + x1291;
   dtau_dq[69] = -x1293;
   const double x1295 = 0.5 * x17 * x1292 + 0.5 * x28 * x1273;
   const double x1296 = k_s * x1274 + (0.5 * x17 * x1273 - 0.5 * x28 * x1292);
   const double x1297 = 1.7320508075688772 * x232 + x233;
   const double x1298 = x232 - 1.7320508075688772 * x233;
-  const double x1299 = (0.5 * t.c[5] * x1232 - 0.5 * x103 * x1230 - 0.5 * t.s[5] * x1231 - 0.5 * x20 * x1229) - (0.5 * x22 * x1295 + 0.5 * t.s[5] * x1297 - 0.5 * x19 * x1296 + 0.5 * t.c[5] * x1298);
-  const double x1300 = (baked::d1 * x1208 + (0.5 * t.c[5] * x1231 - 0.5 * x20 * x1230 + 0.5 * x103 * x1229 + 0.5 * t.s[5] * x1232)) - (baked::d1 * x1274 - (0.5 * x19 * x1295 + 0.5 * t.c[5] * x1297 + 0.5 * x22 * x1296 - 0.5 * t.s[5] * x1298));
-  const double x1301 = (x249 + t.c[5] * x169 - t.s[5] * x1152 + x245) + x1299;
+  const double x1299 = (-0.5 * x103 * x1230 - 0.5 * x20 * x1229 - 0.5 * t.s[5] * x1231 + 0.5 * t.c[5] * x1232) - (0.5 * x22 * x1295 + 0.5 * t.s[5] * x1297 - 0.5 * x19 * x1296 + 0.5 * t.c[5] * x1298);
+  const double x1300 = (baked::d1 * x1208 + (0.5 * x103 * x1229 - 0.5 * x20 * x1230 + 0.5 * t.c[5] * x1231 + 0.5 * t.s[5] * x1232)) - (baked::d1 * x1274 - (0.5 * x19 * x1295 + 0.5 * t.c[5] * x1297 + 0.5 * x22 * x1296 - 0.5 * t.s[5] * x1298));
+  const double x1301 = (t.c[5] * x169 - t.s[5] * x1152 + x245 + x249) + x1299;
   const double x1302 = ((t.s[5] * x169 + t.c[5] * x1152 + x252 + x246) - baked::d1 * x1153) + x1300;
   const double x1303 = x1153 + (x1274 - x1208);
   dtau_dq[64] = -x1302;
@@ -5866,9 +5866,9 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[65] = -(x1310 - x1305 - x1316);
   const double x1317 = 1.7320508075688772 * x211 - B2_tz_f_z;
   const double x1318 = x211 + 1.7320508075688772 * B2_tz_f_z;
-  const double x1319 = (0.5 * x20 * x1314 + 0.5 * t.s[5] * x1318 + 0.5 * t.c[5] * x1317 - 0.5 * x103 * x1315) - (0.5 * x19 * x1308 - 0.5 * x22 * x1309 + 0.5 * t.c[5] * x1311 - 0.5 * t.s[5] * x1312);
+  const double x1319 = (0.5 * x20 * x1314 - 0.5 * x103 * x1315 + 0.5 * t.s[5] * x1318 + 0.5 * t.c[5] * x1317) - (0.5 * x19 * x1308 - 0.5 * x22 * x1309 + 0.5 * t.c[5] * x1311 - 0.5 * t.s[5] * x1312);
   const double x1320 = (t.c[5] * x185 + t.s[5] * x1306 + x187 - x181) + x1319;
-  const double x1321 = 0.5 * x20 * x1315 + 0.5 * t.c[5] * x1318 + 0.5 * x103 * x1314 - 0.5 * t.s[5] * x1317;
+  const double x1321 = 0.5 * x20 * x1315 + 0.5 * x103 * x1314 + 0.5 * t.c[5] * x1318 - 0.5 * t.s[5] * x1317;
   const double x1322 = (x1305 + baked::d1 * x1307) + ((x1316 + baked::d1 * x1321) - (x1310 - baked::d1 * x1313));
   const double x1323 = x1307 + (x1321 + x1313);
   const double x1324 = baked::d2 * x1323 + (t.c[4] * x1322 + t.s[4] * x1301);
@@ -5909,7 +5909,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1355 = B4_w_x * x1343;
   const double x1356 = x140 * x1343;
   const double x1357 = x1335 * x139;
-  const double x1358 = k_c12 * x1344 - k_c9 * x1355 - k_c9 * x1357 + k_c3 * x1354;
+  const double x1358 = -k_c9 * x1355 - k_c9 * x1357 + k_c12 * x1344 + k_c3 * x1354;
   const double x1359 = k_c3 * x1355 + k_c3 * x1357 + k_c3 * x1344 + baked::m3 * x1354;
   const double x1360 = k_I2_axial * x1339 + (k_I3_axial * t.c[8] * x1342 + t.s[8] * x1358);
   const double x1361 = (k_c54 * x1346 - k_c54 * x1345 - k_c53 * x1340 + k_c4 * x1353) + baked::d2 * x1359 + (t.c[8] * x1358 - k_I3_axial * t.s[8] * x1342);
@@ -5947,20 +5947,20 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[79] = -x1387;
   const double x1391 = (k_c56 * x1372 - k_c55 * x1338) + (x1387 - baked::d1 * x1390);
   const double x1392 = (k_c6 * x1372 + k_c6 * x1338) + x1390;
-  const double x1393 = k_s * x1392 + (0.5 * x108 * x1363 - 0.5 * t.c[6] * x1366 + 0.5 * t.s[6] * x1367 - 0.5 * x107 * x1391);
-  const double x1394 = 0.5 * x107 * x1363 - 0.5 * t.s[6] * x1366 + 0.5 * x108 * x1391 - 0.5 * t.c[6] * x1367;
+  const double x1393 = k_s * x1392 + (0.5 * x108 * x1363 - 0.5 * t.c[6] * x1366 - 0.5 * x107 * x1391 + 0.5 * t.s[6] * x1367);
+  const double x1394 = 0.5 * x107 * x1363 + 0.5 * x108 * x1391 - 0.5 * t.s[6] * x1366 - 0.5 * t.c[6] * x1367;
   const double x1395 = 0.5 * x103 * x1394 + 0.5 * x20 * x1393;
   const double x1396 = baked::d1 * x1392 - (0.5 * x20 * x1394 - 0.5 * x103 * x1393);
   dtau_dq[76] = x1396;
   const double x1397 = x210 + 1.7320508075688772 * B2_f_z;
   const double x1398 = B2_f_z - 1.7320508075688772 * x210;
-  const double x1399 = 0.5 * x108 * x1365 + 0.5 * t.c[6] * x1398 + 0.5 * x107 * x1389 - 0.5 * t.s[6] * x1397;
-  const double x1400 = 0.5 * x107 * x1365 + 0.5 * t.s[6] * x1398 + 0.5 * t.c[6] * x1397 - 0.5 * x108 * x1389;
+  const double x1399 = 0.5 * x108 * x1365 + 0.5 * x107 * x1389 + 0.5 * t.c[6] * x1398 - 0.5 * t.s[6] * x1397;
+  const double x1400 = 0.5 * x107 * x1365 + 0.5 * t.s[6] * x1398 - 0.5 * x108 * x1389 + 0.5 * t.c[6] * x1397;
   const double x1401 = -(x1364 - k_s * x1400);
   dtau_dq[77] = x1401;
   const double x1402 = 0.5 * x20 * x1399 + 0.5 * x103 * x1400;
   const double x1403 = 0.5 * x103 * x1399 - 0.5 * x20 * x1400;
-  const double x1404 = x1401 + baked::d1 * x1402;
+  const double x1404 = baked::d1 * x1402 + x1401;
   const double x1405 = baked::d2 * x1402 + (t.c[4] * x1404 + t.s[4] * x1395);
   const double x1406 = t.s[4] * x1404 - t.c[4] * x1395;
   const double x1407 = (t.s[3] * x1406 - t.c[3] * x1405) - baked::d3 * x1402;
@@ -5981,16 +5981,16 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1418 = k_c9 * x1416;
   const double x1419 = x1418 - x148 + k_c3 * x137;
   const double x1420 = x148 - x1418 + k_c3 * x1415;
-  const double x1421 = x1417 + x147 - baked::m3 * x1415;
-  const double x1422 = x1417 + x147 + x145;
+  const double x1421 = x147 + x1417 - baked::m3 * x1415;
+  const double x1422 = x147 + x1417 + x145;
   const double x1423 = (k_c68 * x134 + x154) + (t.s[8] * x1421 + t.c[8] * x1414);
   const double x1424 = t.s[8] * x1414 - t.c[8] * x1421;
   const double x1425 = -(x1420 - (k_c54 * x120 - k_c54 * x1412 + k_c4 * x128) + baked::d2 * x1424);
   const double x1426 = (x159 - k_c4 * x1412 + x158) - x1424;
-  const double x1427 = x162 + x157 + t.c[7] * x1426 - t.s[7] * x1423;
+  const double x1427 = t.c[7] * x1426 - t.s[7] * x1423 + x162 + x157;
   const double x1428 = t.c[7] * x1423 + t.s[7] * x1426 - x161 - x156;
   const double x1429 = t.c[8] * x1422 - x151 - x144 - t.s[8] * x153;
-  const double x1430 = x143 + x150 - t.s[8] * x1422 - t.c[8] * x153;
+  const double x1430 = x150 - t.s[8] * x1422 - t.c[8] * x153 + x143;
   dtau_dq[92] = -x1420;
   dtau_dq[91] = x1425;
   dtau_dq[104] = x1419;
@@ -6011,13 +6011,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1444 = x1440 + x1437;
   const double x1445 = k_I3_axial * t.s[8] * x204;
   const double x1446 = (x234 + x1445 - t.c[8] * x1444 + x235) - baked::d2 * x1442;
-  const double x1447 = (x1445 - t.c[8] * x1443) - (k_c54 * x1434 + k_c53 * B3_dw_z) - baked::d2 * x1441;
+  const double x1447 = -(k_c54 * x1434 + k_c53 * B3_dw_z) - baked::d2 * x1441 + (x1445 - t.c[8] * x1443);
   const double x1448 = (k_c4 * x1434 + k_c4 * B3_dw_z) + x1441;
   const double x1449 = k_I3_axial * t.c[8] * x204;
   const double x1450 = x239 - x1449 - t.s[8] * x1444 + x236;
   const double x1451 = (x1449 + t.s[8] * x1443) - k_I2_axial * B3_dw_y;
-  const double x1452 = x238 - t.c[7] * x1451 + t.s[7] * x1447 + x242;
-  const double x1453 = baked::d1 * x1448 - (t.s[7] * x1451 + x237 + t.c[7] * x1447 + x241);
+  const double x1452 = t.s[7] * x1447 - t.c[7] * x1451 + x242 + x238;
+  const double x1453 = baked::d1 * x1448 - (t.c[7] * x1447 + t.s[7] * x1451 + x237 + x241);
   dtau_dq[90] = x1453;
   const double x1454 = k_s * x1427 + (0.5 * x108 * x1452 + 0.5 * x107 * x1433);
   const double x1455 = 0.5 * x107 * x1452 - 0.5 * x108 * x1433;
@@ -6097,15 +6097,15 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1516 = x1496 * x65;
   const double x1517 = t.c[10] * C3_w_x * x1497;
   const double x1518 = baked::d2 * x1517 - baked::d2 * x1516 + baked::d2 * x1506 - x1515;
-  const double x1519 = k_c9 * x1502 + k_c9 * x1504 - k_c12 * x1507 + k_c3 * x1518;
-  const double x1520 = baked::m3 * x1518 - k_c3 * x1502 - k_c3 * x1504 - k_c3 * x1507;
+  const double x1519 = k_c9 * x1502 + k_c9 * x1504 + k_c3 * x1518 - k_c12 * x1507;
+  const double x1520 = -k_c3 * x1502 - k_c3 * x1504 + baked::m3 * x1518 - k_c3 * x1507;
   const double x1521 = t.c[10] * t.s[11] * x1497 + t.c[11] * t.s[10] * x1497;
   const double x1522 = qd[11] * x1521 + t.s[11] * x1506 - t.c[11] * x1505;
-  const double x1523 = k_I2_axial * x1505 + (t.s[11] * x1519 - k_I3_axial * t.c[11] * x1522);
-  const double x1524 = (k_I3_axial * t.s[11] * x1522 + t.c[11] * x1519) - (k_c54 * x1516 - k_c54 * x1517 - k_c53 * x1506 + k_c4 * x1515) + baked::d2 * x1520;
+  const double x1523 = k_I2_axial * x1505 + (t.s[11] * x1519 - t.c[11] * k_I3_axial * x1522);
+  const double x1524 = baked::d2 * x1520 - (k_c54 * x1516 - k_c54 * x1517 - k_c53 * x1506 + k_c4 * x1515) + (k_I3_axial * t.s[11] * x1522 + t.c[11] * x1519);
   const double x1525 = x1520 - (k_c4 * x1516 - k_c4 * x1517 - k_c4 * x1506 + baked::m2 * x1515);
   const double x1526 = k_I1_axial * x1500 + (t.c[10] * x1523 + t.s[10] * x1524);
-  const double x1527 = (k_c6 * x1513 - k_c56 * x1510 - k_c56 * x1509) - (baked::d1 * x1525 + (t.c[10] * x1524 - t.s[10] * x1523));
+  const double x1527 = (-k_c56 * x1510 - k_c56 * x1509 + k_c6 * x1513) - (baked::d1 * x1525 + (t.c[10] * x1524 - t.s[10] * x1523));
   const double x1528 = x1525 - (k_c6 * x1509 + k_c6 * x1510 + baked::m1 * x1513);
   dtau_dq[117] = -x1527;
   const double x1529 = C2_w_x * x1497;
@@ -6188,7 +6188,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1598 = x1597 - (k_c4 * x1587 - x93 - x92);
   const double x1599 = t.c[10] * x1596 + x95 - t.s[10] * x1598 - x90;
   const double x1600 = t.c[10] * x1598 + t.s[10] * x1596 - x96 - x91;
-  const double x1601 = x79 + x86 + t.s[11] * x1594 - t.c[11] * x102;
+  const double x1601 = x79 + t.s[11] * x1594 - t.c[11] * x102 + x86;
   const double x1602 = x80 + x87 - t.s[11] * x102 - t.c[11] * x1594;
   const double x1603 = x1593 + x84 + k_c3 * x1590;
   const double x1604 = (k_c54 * x71 - k_c54 * x1587 + k_c4 * x56) + x1603 + baked::d2 * x1597;
@@ -6202,13 +6202,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1608 = 0.5 * x28 * x1586 + 0.5 * x17 * x1599;
   const double x1609 = 0.5 * x22 * x1607 - 0.5 * x19 * x1608;
   const double x1610 = 0.5 * x22 * x1608 + 0.5 * x19 * x1607;
-  const double x1611 = k_I3_axial * t.c[11] * x190;
+  const double x1611 = t.c[11] * k_I3_axial * x190;
   const double x1612 = x227 + x1611 - t.s[11] * x1585 + x221;
   const double x1613 = (x1611 - t.s[11] * x1584) - k_I2_axial * C3_dw_y;
   const double x1614 = k_I3_axial * t.s[11] * x190;
   const double x1615 = (k_c54 * x1575 + k_c53 * x189) + baked::d2 * x1582 + (x1614 + t.c[11] * x1584);
   const double x1616 = baked::d2 * x1583 + (x1614 - x223 + t.c[11] * x1585 - x220);
-  const double x1617 = -(baked::d1 * x1586 + (t.s[10] * x1613 + t.c[10] * x1615 - x229 - x225));
+  const double x1617 = -(baked::d1 * x1586 + (t.s[10] * x1613 + t.c[10] * x1615 - x225 - x229));
   const double x1618 = t.c[10] * x1613 - t.s[10] * x1615 + x226 + x231;
   const double x1619 = x1617 + k_s * x1607;
   dtau_dq[129] = x1617;
@@ -6228,7 +6228,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[122] = -x1630;
   const double x1631 = t.c[4] * x1600 - t.s[4] * x1610;
   const double x1632 = baked::d2 * x1631 + x1625;
-  const double x1633 = x1632 + baked::d3 * (t.c[3] * x1631 - t.s[3] * (t.s[4] * x1600 + t.c[4] * x1610));
+  const double x1633 = baked::d3 * (t.c[3] * x1631 - t.s[3] * (t.s[4] * x1600 + t.c[4] * x1610)) + x1632;
   dtau_dq[120] = t.s[1] * (t.s[2] * x1633 + t.c[2] * x1629) - t.c[1] * x1630;
   dtau_dq[121] = -(t.s[2] * x1629 - t.c[2] * x1633);
   dtau_dq[123] = x1632;
@@ -6270,7 +6270,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1662 = t.c[4] * x1658 + t.s[4] * x1659;
   const double x1663 = x1662 * x9;
   const double x1664 = t.s[1] * t.s[2] * R2_w_x;
-  const double x1665 = k_c40 * t.s[1] * t.s[2] * x7 - k_c40 * t.s[1] * t.c[2] * x0;
+  const double x1665 = t.s[1] * t.s[2] * k_c40 * x7 - t.s[1] * t.c[2] * k_c40 * x0;
   const double x1666 = t.s[1] * t.c[2] * R1t_w_z;
   const double x1667 = t.c[1] * x0;
   const double x1668 = baked::d3 * x1657 - baked::d3 * x1666 + baked::d3 * x1667;
@@ -6325,7 +6325,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1717 = qd[9] * x1680 + 0.5 * x28 * x1715 + 0.5 * x17 * x1716;
   const double x1718 = qd[9] * x1683 + 0.5 * x28 * x1716 - 0.5 * x17 * x1715;
   const double x1719 = baked::d1 * x1663 - baked::d1 * x1657 - baked::d1 * x1661 + x1676;
-  const double x1720 = k_s * x1678 * R4_w_x - k_s * x1662 * x24 + x1719 + k_s * x1716;
+  const double x1720 = k_s * x1678 * R4_w_x - k_s * x1662 * x24 + k_s * x1716 + x1719;
   const double x1721 = baked::d1 * x1713 + x1720 - baked::d1 * x1712 + baked::d1 * x1717;
   const double x1722 = t.s[10] * x1721 + t.c[10] * x1711;
   const double x1723 = t.s[10] * x1711 - t.c[10] * x1721;
@@ -6334,7 +6334,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1726 = x1680 * x54;
   const double x1727 = x1725 * x61;
   const double x1728 = x1681 * x65;
-  const double x1729 = baked::d2 * x1727 + baked::d2 * x1717 - baked::d2 * x1728 - x1723;
+  const double x1729 = baked::d2 * x1717 + baked::d2 * x1727 - baked::d2 * x1728 - x1723;
   const double x1730 = t.c[11] * x1681 + t.s[11] * x1725;
   const double x1731 = k_c67 * x1683 * C4_w_x + k_c67 * x1730 * x69 + baked::m3 * (t.c[11] * x1724 - t.s[11] * x1729);
   const double x1732 = t.c[11] * x1729 + t.s[11] * x1724;
@@ -6353,18 +6353,18 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1744 = t.c[10] * x1742 - t.s[10] * x1738;
   dtau_dqd[10] = x1741;
   const double x1745 = (k_c56 * x1712 - k_c56 * x1713 + k_c6 * x1720 + k_c55 * x1717) - (x1741 + baked::d1 * x1744);
-  const double x1746 = x1744 - (k_c6 * x1713 - k_c6 * x1712 + baked::m1 * x1720 + k_c6 * x1717);
+  const double x1746 = x1744 - (k_c6 * x1713 - k_c6 * x1712 + k_c6 * x1717 + baked::m1 * x1720);
   const double x1747 = x1662 * x114;
   const double x1748 = 0.5 * x103 * x1660 - 0.5 * t.s[1] * t.s[2] * x20;
   const double x1749 = 0.5 * t.s[1] * t.s[2] * x103 + 0.5 * x20 * x1660;
   const double x1750 = x1703 + k_c50 * x1749 * x111 - (0.5 * x20 * x1701 - 0.5 * x103 * x1687);
   const double x1751 = x1705 + k_s * x1748 * x111 - k_s * x1749 * x106 - (0.5 * x103 * x1701 + 0.5 * x20 * x1687);
   const double x1752 = 0.5 * x107 * x1748 + 0.5 * x108 * x1749;
-  const double x1753 = B2_w_x * x1752;
+  const double x1753 = x1752 * B2_w_x;
   const double x1754 = 0.5 * x20 * x1657 + qd[5] * x1749 + 0.5 * x103 * x1714;
   const double x1755 = 0.5 * x107 * x1749 - 0.5 * x108 * x1748;
   const double x1756 = 0.5 * x103 * x1657 + qd[5] * x1748 - 0.5 * x20 * x1714;
-  const double x1757 = k_s * x1662 * x106 - k_s * R4_w_x * x1748 + x1719 - k_s * x1756;
+  const double x1757 = k_s * x1662 * x106 - k_s * x1748 * R4_w_x - k_s * x1756 + x1719;
   const double x1758 = qd[6] * x1752 + 0.5 * x108 * x1754 + 0.5 * x107 * x1756;
   const double x1759 = 0.5 * x108 * x1756 - qd[6] * x1755 - 0.5 * x107 * x1754;
   const double x1760 = t.s[7] * x1752 - t.c[7] * x1662;
@@ -6380,7 +6380,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1770 = k_c21 * x1769 + k_c21 * x1766 + x1767;
   const double x1771 = t.s[7] * x1770 - t.c[7] * x1765;
   const double x1772 = t.s[7] * x1765 + t.c[7] * x1770;
-  const double x1773 = baked::d2 * x1761 + baked::d2 * x1764 - baked::d2 * x1758 - x1771;
+  const double x1773 = baked::d2 * x1761 - baked::d2 * x1758 + baked::d2 * x1764 - x1771;
   const double x1774 = x1760 * x118;
   const double x1775 = x1755 * B3_w_x;
   const double x1776 = k_c32 * x1775 + k_c32 * x1774 + x1772;
@@ -6396,13 +6396,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1786 = k_c12 * x1758 + k_c9 * x1782 + k_c9 * x1783 - k_c3 * x1779;
   const double x1787 = t.c[8] * x1784 + t.s[8] * x1778;
   dtau_dqd[8] = x1786;
-  const double x1788 = -(baked::d2 * x1787 - (k_c53 * x1758 - k_c54 * x1761 - k_c54 * x1764 + k_c4 * x1771) - x1786);
+  const double x1788 = -(-(k_c53 * x1758 - k_c54 * x1761 - k_c54 * x1764 + k_c4 * x1771) - x1786 + baked::d2 * x1787);
   const double x1789 = (k_c4 * x1758 - k_c4 * x1761 - k_c4 * x1764 + baked::m2 * x1771) - x1787;
   const double x1790 = (k_c69 * x1769 + k_c69 * x1766 + baked::m1 * x1767) - (t.c[7] * x1785 - t.s[7] * x1789);
   const double x1791 = t.s[7] * x1785 + t.c[7] * x1789;
   dtau_dqd[7] = x1788;
   const double x1792 = (k_c56 * x1753 + k_c56 * x1747 + k_c6 * x1757 - k_c55 * x1758) - (x1788 + baked::d1 * x1791);
-  const double x1793 = (k_c6 * x1753 + k_c6 * x1747 - baked::m1 * x1757 + k_c6 * x1758) + x1791;
+  const double x1793 = (k_c6 * x1753 + k_c6 * x1747 + k_c6 * x1758 - baked::m1 * x1757) + x1791;
   const double x1794 = x1662 * x165;
   const double x1795 = t.s[1] * t.s[2] * t.s[5] - t.c[5] * x1660;
   const double x1796 = t.s[1] * t.s[2] * t.c[5] + t.s[5] * x1660;
@@ -6425,13 +6425,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1813 = x1755 * x114;
   const double x1814 = x1755 * x139;
   const double x1815 = x1700 + baked::d1 * x1813 + baked::d1 * x1763 + x1768;
-  const double x1816 = B4_w_x * x1780;
+  const double x1816 = x1780 * B4_w_x;
   const double x1817 = qd[8] * x1780 + t.c[8] * x1810 - t.s[8] * x1781;
   const double x1818 = baked::d2 * x1809 + baked::d2 * x1812 + baked::d2 * x1810 + x1815;
   const double x1819 = k_c3 * x1816 + k_c3 * x1814 + k_c3 * x1817 + baked::m3 * x1818;
   const double x1820 = k_c9 * x1816 + k_c9 * x1814 - k_c12 * x1817 - k_c3 * x1818;
-  const double x1821 = k_I2_axial * x1781 + (k_I3_axial * t.c[8] * x1811 + t.s[8] * x1820);
-  const double x1822 = (k_c54 * x1809 + k_c54 * x1812 + k_c53 * x1810 + k_c4 * x1815) + baked::d2 * x1819 - (t.c[8] * x1820 - k_I3_axial * t.s[8] * x1811);
+  const double x1821 = k_I2_axial * x1781 + (t.c[8] * k_I3_axial * x1811 + t.s[8] * x1820);
+  const double x1822 = (k_c54 * x1809 + k_c54 * x1812 + k_c53 * x1810 + k_c4 * x1815) + baked::d2 * x1819 - (t.c[8] * x1820 - t.s[8] * k_I3_axial * x1811);
   const double x1823 = (k_c4 * x1809 + k_c4 * x1812 + k_c4 * x1810 + baked::m2 * x1815) + x1819;
   const double x1824 = k_I1_axial * x1759 + (t.s[7] * x1822 - t.c[7] * x1821);
   const double x1825 = k_c6 * x1699;
@@ -6445,7 +6445,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1833 = t.s[11] * x1831 - qd[11] * x1730 + t.c[11] * x1734;
   const double x1834 = k_c55 * x1699;
   const double x1835 = t.s[11] * x1734 - qd[11] * x1733 - t.c[11] * x1831;
-  const double x1836 = C4_w_x * x1733;
+  const double x1836 = x1733 * C4_w_x;
   const double x1837 = x1683 * x68;
   const double x1838 = x1683 * x65;
   const double x1839 = baked::d2 * x1831 - baked::d2 * x1832 - baked::d2 * x1838 + x1830;
@@ -6458,7 +6458,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1846 = x1844 - (x1825 + k_c6 * x1726 - k_c6 * x1829 + baked::m1 * x1708);
   const double x1847 = 0.5 * x28 * x1743 - 0.5 * x17 * x1846;
   const double x1848 = 0.5 * x28 * x1846 + 0.5 * x17 * x1743;
-  const double x1849 = (0.5 * x103 * x1827 + 0.5 * x20 * x1828) - ((baked::m1 * x1677 - k_c69 * x1686 - k_c69 * x1685) + (0.5 * x19 * x1847 + 0.5 * x22 * x1848));
+  const double x1849 = (0.5 * x103 * x1827 + 0.5 * x20 * x1828) - ((-k_c69 * x1686 - k_c69 * x1685 + baked::m1 * x1677) + (0.5 * x19 * x1847 + 0.5 * x22 * x1848));
   const double x1850 = (t.c[5] * x1797 - t.s[5] * x1807) - x1849;
   const double x1851 = t.c[5] * x1807 + t.s[5] * x1797;
   const double x1852 = 0.5 * x22 * x1847 - 0.5 * x19 * x1848;
@@ -6483,8 +6483,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1869 = -(x1867 - k_s * x1828);
   dtau_dqd[6] = -x1867;
   const double x1870 = k_s * x1847 - x1868;
-  const double x1871 = ((k_c56 * x1698 - k_c56 * x1688 + x1834 + k_c6 * x1697) + (x1870 - baked::d1 * x1852)) - (x1869 + baked::d1 * x1853);
-  dtau_dqd[5] = x1808 + x1869 - x1870;
+  const double x1871 = ((k_c56 * x1698 - k_c56 * x1688 + x1834 + k_c6 * x1697) + (x1870 - baked::d1 * x1852)) - (baked::d1 * x1853 + x1869);
+  dtau_dqd[5] = x1808 - x1870 + x1869;
   const double x1872 = x1871 - (x1808 + baked::d1 * x1851);
   dtau_dqd[9] = x1868;
   const double x1873 = k_I2_axial * x1692 + (t.s[4] * x1872 + t.c[4] * x1863);
@@ -6514,10 +6514,10 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1894 = t.c[11] * x1892 + t.s[11] * x1893;
   const double x1895 = t.c[4] * x1879 - qd[4] * x1882 + t.s[4] * x1878;
   const double x1896 = t.c[10] * x1895 + qd[10] * x1893 + t.s[10] * x1889;
-  const double x1897 = t.c[10] * x1889 - t.s[10] * x1895 - qd[10] * x1892;
+  const double x1897 = -t.s[10] * x1895 - qd[10] * x1892 + t.c[10] * x1889;
   const double x1898 = qd[11] * x1894 + t.s[11] * x1896 - t.c[11] * x1897;
   const double x1899 = t.s[11] * x1892 - t.c[11] * x1893;
-  const double x1900 = t.c[11] * x1896 - qd[11] * x1899 + t.s[11] * x1897;
+  const double x1900 = t.s[11] * x1897 - qd[11] * x1899 + t.c[11] * x1896;
   const double x1901 = x1887 * x65;
   const double x1902 = x1887 * x33;
   const double x1903 = baked::d1 * x1895;
@@ -6529,14 +6529,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1909 = t.s[2] * R1t_w_z;
   const double x1910 = t.c[2] * R1t_w_z;
   const double x1911 = baked::d3 * x1884 - baked::d3 * x1909;
-  const double x1912 = k_c40 * t.s[2] * x0 + k_c40 * t.c[2] * x7;
+  const double x1912 = t.s[2] * k_c40 * x0 + t.c[2] * k_c40 * x7;
   const double x1913 = t.c[3] * x1911 - t.s[3] * x1912;
-  const double x1914 = t.s[3] * x1911 + t.c[3] * x1912;
+  const double x1914 = t.c[3] * x1912 + t.s[3] * x1911;
   const double x1915 = t.s[2] * t.s[3] * x5;
   const double x1916 = baked::d2 * x1908 - baked::d2 * x1884 + baked::d2 * x1915 - x1913;
   const double x1917 = t.s[2] * t.c[3] * x5;
   const double x1918 = t.c[2] * R2_w_x;
-  const double x1919 = k_c32 * x1918 + k_c32 * x1917 + x1914;
+  const double x1919 = k_c32 * x1918 + x1914 + k_c32 * x1917;
   const double x1920 = t.c[4] * x1919 - t.s[4] * x1916;
   const double x1921 = t.s[4] * x1919 + t.c[4] * x1916;
   const double x1922 = k_c21 * x1906 + k_c21 * x1907 + x1920;
@@ -6553,7 +6553,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1933 = 0.5 * x28 * x1930 + 0.5 * x17 * x1932;
   const double x1934 = 0.5 * x28 * x1932 - 0.5 * x17 * x1930;
   const double x1935 = x1890 * x54;
-  const double x1936 = C2_w_x * x1890;
+  const double x1936 = x1890 * C2_w_x;
   const double x1937 = x1903 - baked::d1 * x1902 - baked::d1 * x1935 - x1933;
   const double x1938 = x1893 * C3_w_x;
   const double x1939 = x1893 * x61;
@@ -6561,11 +6561,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1941 = x1899 * C4_w_x;
   const double x1942 = x1899 * x69;
   const double x1943 = x1887 * x68;
-  const double x1944 = k_c3 * x1940 - k_c9 * x1941 - k_c9 * x1943 - k_c12 * x1900;
+  const double x1944 = -k_c9 * x1941 - k_c9 * x1943 - k_c12 * x1900 + k_c3 * x1940;
   const double x1945 = k_c3 * x1900 - k_c3 * x1941 - k_c3 * x1943 - baked::m3 * x1940;
   const double x1946 = k_I2_axial * x1897 - (k_I3_axial * t.c[11] * x1898 + t.s[11] * x1944);
-  const double x1947 = (t.c[11] * x1944 - k_I3_axial * t.s[11] * x1898) - (k_c54 * x1938 - k_c54 * x1901 + k_c53 * x1896 + k_c4 * x1937) - baked::d2 * x1945;
-  const double x1948 = (k_c4 * x1938 - k_c4 * x1901 + k_c4 * x1896 + baked::m2 * x1937) + x1945;
+  const double x1947 = -(k_c54 * x1938 + k_c53 * x1896 - k_c54 * x1901 + k_c4 * x1937) - baked::d2 * x1945 + (t.c[11] * x1944 - k_I3_axial * t.s[11] * x1898);
+  const double x1948 = (k_c4 * x1938 + k_c4 * x1896 - k_c4 * x1901 + baked::m2 * x1937) + x1945;
   const double x1949 = k_I1_axial * x1889 - (t.s[10] * x1947 - t.c[10] * x1946);
   const double x1950 = x1880 * x33;
   const double x1951 = x1880 * x9;
@@ -6576,8 +6576,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1956 = x1892 * x61;
   const double x1957 = x1887 * x54;
   const double x1958 = x1880 * C2_w_x;
-  const double x1959 = x1934 - k_c21 * x1958 - k_c21 * x1957;
-  const double x1960 = baked::d1 * x1936 + baked::d1 * x1950 + x1954 + baked::d1 * x1891;
+  const double x1959 = -k_c21 * x1958 - k_c21 * x1957 + x1934;
+  const double x1960 = baked::d1 * x1936 + baked::d1 * x1950 + baked::d1 * x1891 + x1954;
   const double x1961 = t.s[10] * x1959 - t.c[10] * x1960;
   const double x1962 = t.s[10] * x1960 + t.c[10] * x1959;
   const double x1963 = x1887 * C3_w_x;
@@ -6597,7 +6597,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1976 = t.c[10] * x1974 - t.s[10] * x1970;
   dtau_dqd[22] = -x1973;
   const double x1977 = (k_c56 * x1936 + k_c56 * x1950 - k_c55 * x1891 - k_c6 * x1954) + (x1973 + baked::d1 * x1976);
-  const double x1978 = x1976 - (k_c6 * x1936 + k_c6 * x1950 + baked::m1 * x1954 + k_c6 * x1891);
+  const double x1978 = x1976 - (k_c6 * x1936 + k_c6 * x1950 + k_c6 * x1891 + baked::m1 * x1954);
   const double x1979 = 0.5 * x17 * x1949 - 0.5 * x28 * x1977;
   const double x1980 = k_s * x1978 + (0.5 * x28 * x1949 + 0.5 * x17 * x1977);
   const double x1981 = 0.5 * t.c[2] * x20 + 0.5 * x103 * x1882;
@@ -6605,20 +6605,20 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x1983 = k_c50 * x1982 * x111 - x1905 + (0.5 * x20 * x1929 - 0.5 * x103 * x1922);
   const double x1984 = x1931 + k_s * x1981 * x111 - k_s * x1982 * x106 + (0.5 * x103 * x1929 + 0.5 * x20 * x1922);
   const double x1985 = 0.5 * x107 * x1981 + 0.5 * x108 * x1982;
-  const double x1986 = 0.5 * x20 * x1881 - 0.5 * x103 * x1884 - qd[5] * x1981;
+  const double x1986 = -0.5 * x103 * x1884 - qd[5] * x1981 + 0.5 * x20 * x1881;
   const double x1987 = 0.5 * x20 * x1884 + qd[5] * x1982 + 0.5 * x103 * x1881;
   const double x1988 = 0.5 * x108 * x1981 - 0.5 * x107 * x1982;
-  const double x1989 = k_s * x1981 * R4_w_x + k_s * x1880 * x106 + x1953 - k_s * x1986;
+  const double x1989 = k_s * x1981 * R4_w_x + k_s * x1880 * x106 - k_s * x1986 + x1953;
   const double x1990 = qd[6] * x1985 + 0.5 * x108 * x1987 - 0.5 * x107 * x1986;
-  const double x1991 = 0.5 * x107 * x1987 - qd[6] * x1988 + 0.5 * x108 * x1986;
+  const double x1991 = 0.5 * x108 * x1986 - qd[6] * x1988 + 0.5 * x107 * x1987;
   const double x1992 = t.c[7] * x1880 + t.s[7] * x1985;
   const double x1993 = x1992 * x132;
   const double x1994 = t.s[7] * x1880 - t.c[7] * x1985;
   const double x1995 = x1994 * x118;
   const double x1996 = x1880 * x114;
-  const double x1997 = B2_w_x * x1985;
+  const double x1997 = x1985 * B2_w_x;
   const double x1998 = x1985 * x122;
-  const double x1999 = baked::d1 * x1997 + x1989 - baked::d1 * x1996 + baked::d1 * x1990;
+  const double x1999 = baked::d1 * x1997 + x1989 + baked::d1 * x1990 - baked::d1 * x1996;
   const double x2000 = x1988 * x122;
   const double x2001 = 0.5 * x108 * x1984 - 0.5 * x107 * x1983;
   const double x2002 = 0.5 * x107 * x1984 + 0.5 * x108 * x1983;
@@ -6647,8 +6647,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2024 = (k_c69 * x2003 + k_c69 * x2000 + baked::m1 * x2001) + (t.s[7] * x2023 - t.c[7] * x2019);
   const double x2025 = t.c[7] * x2023 + t.s[7] * x2019;
   dtau_dqd[19] = -x2022;
-  const double x2026 = (k_c56 * x1996 - k_c56 * x1997 + k_c6 * x1989 + k_c55 * x1990) + (x2022 - baked::d1 * x2025);
-  const double x2027 = x2025 - (k_c6 * x1997 - k_c6 * x1996 + baked::m1 * x1989 + k_c6 * x1990);
+  const double x2026 = (k_c56 * x1996 - k_c56 * x1997 + k_c55 * x1990 + k_c6 * x1989) + (x2022 - baked::d1 * x2025);
+  const double x2027 = x2025 - (k_c6 * x1997 + k_c6 * x1990 - k_c6 * x1996 + baked::m1 * x1989);
   const double x2028 = x1994 * B3_w_x;
   const double x2029 = t.c[7] * x1895 + qd[7] * x1994 + t.s[7] * x1991;
   const double x2030 = t.s[8] * x2029 - qd[8] * x2012 - t.c[8] * x2016;
@@ -6658,24 +6658,24 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2034 = x1988 * x139;
   const double x2035 = x2015 * B4_w_x;
   const double x2036 = qd[8] * x2015 + t.s[8] * x2016 + t.c[8] * x2029;
-  const double x2037 = baked::d2 * x2028 + baked::d2 * x2033 + baked::d2 * x2029 + x2032;
+  const double x2037 = baked::d2 * x2028 + baked::d2 * x2029 + baked::d2 * x2033 + x2032;
   const double x2038 = k_c3 * x2035 + k_c3 * x2034 + k_c3 * x2036 + baked::m3 * x2037;
   const double x2039 = k_c12 * x2036 - k_c9 * x2035 - k_c9 * x2034 + k_c3 * x2037;
   const double x2040 = k_I2_axial * x2016 - (k_I3_axial * t.c[8] * x2030 - t.s[8] * x2039);
-  const double x2041 = (k_c54 * x2028 + k_c54 * x2033 + k_c53 * x2029 + k_c4 * x2032) + baked::d2 * x2038 + (k_I3_axial * t.s[8] * x2030 + t.c[8] * x2039);
-  const double x2042 = (k_c4 * x2028 + k_c4 * x2033 + k_c4 * x2029 + baked::m2 * x2032) + x2038;
+  const double x2041 = (k_c54 * x2028 + k_c53 * x2029 + k_c54 * x2033 + k_c4 * x2032) + baked::d2 * x2038 + (k_I3_axial * t.s[8] * x2030 + t.c[8] * x2039);
+  const double x2042 = (k_c4 * x2028 + k_c4 * x2029 + k_c4 * x2033 + baked::m2 * x2032) + x2038;
   const double x2043 = k_I1_axial * x1991 + (t.s[7] * x2041 + t.c[7] * x2040);
   const double x2044 = k_s * x2027 - (0.5 * x107 * x2026 - 0.5 * x108 * x2043);
   const double x2045 = 0.5 * x107 * x2043 + 0.5 * x108 * x2026;
   const double x2046 = t.s[5] * t.c[2] + t.c[5] * x1882;
   const double x2047 = t.s[5] * x1882 - t.c[2] * t.c[5];
-  const double x2048 = k_c70 * x1904 + k_c70 * x2047 * x174 + baked::M * (t.c[5] * x1922 - t.s[5] * x1929);
+  const double x2048 = k_c70 * x2047 * x174 + k_c70 * x1904 + baked::M * (t.c[5] * x1922 - t.s[5] * x1929);
   const double x2049 = t.c[5] * x1929 + t.s[5] * x1922;
   const double x2050 = x2046 * R4_w_x;
   const double x2051 = x1880 * x165;
-  const double x2052 = k_c57 * x2047 * R4_w_x + k_c33 * (t.s[5] * x1884 + qd[5] * x2047 + t.c[5] * x1881) + k_c57 * x1880 * x174;
+  const double x2052 = k_c57 * x2047 * R4_w_x + k_c57 * x1880 * x174 + k_c33 * (t.s[5] * x1884 + qd[5] * x2047 + t.c[5] * x1881);
   const double x2053 = x2047 * x165;
-  const double x2054 = t.s[5] * x1881 - t.c[5] * x1884 - qd[5] * x2046;
+  const double x2054 = -t.c[5] * x1884 - qd[5] * x2046 + t.s[5] * x1881;
   const double x2055 = x2046 * x174;
   const double x2056 = k_c58 * x2050 + k_c58 * x2051 + k_c34 * x2054 - k_c8 * x1953;
   const double x2057 = k_c8 * x2054 - k_c8 * x2050 - k_c8 * x2051 - baked::M * x1953;
@@ -6704,9 +6704,9 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2077 = x2070 + k_s * x2073;
   const double x2078 = ((k_c56 * x1928 + k_c56 * x1927 + x2062 - k_c6 * x1926) - (x2072 - baked::d1 * x2067)) - (x2077 + baked::d1 * x2076);
   const double x2079 = k_c19 * x2055 - k_c42 * x1895 + k_c19 * x2053 + k_c8 * x2049;
-  const double x2080 = baked::M * x2049 - k_c8 * x1895 - k_c8 * x2055 - k_c8 * x2053;
+  const double x2080 = -k_c8 * x1895 - k_c8 * x2055 - k_c8 * x2053 + baked::M * x2049;
   dtau_dqd[17] = x2079 + x2077 + x2072;
-  const double x2081 = (t.c[5] * x2048 + t.s[5] * x2080) + x2075;
+  const double x2081 = (t.s[5] * x2080 + t.c[5] * x2048) + x2075;
   const double x2082 = t.c[5] * x2080 - t.s[5] * x2048;
   const double x2083 = ((x2067 - (k_c6 * x1928 + k_c6 * x1927 + x2063 + baked::m1 * x1926)) - x2076) - x2082;
   const double x2084 = x2078 - (x2079 + baked::d1 * x2082);
@@ -6737,14 +6737,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2105 = t.s[3] * x4;
   const double x2106 = t.c[3] * x5;
   const double x2107 = baked::d2 * x0 + baked::d2 * x2105 - baked::d2 * x2106;
-  const double x2108 = k_c32 * t.c[4] * t.s[3] * x5 - t.s[4] * x2107;
-  const double x2109 = k_c32 * t.s[3] * t.s[4] * x5 + t.c[4] * x2107;
+  const double x2108 = t.c[4] * t.s[3] * k_c32 * x5 - t.s[4] * x2107;
+  const double x2109 = t.s[3] * t.s[4] * k_c32 * x5 + t.c[4] * x2107;
   const double x2110 = t.c[4] * t.s[3] + t.c[3] * t.s[4];
   const double x2111 = x2110 * x10;
   const double x2112 = x2108 - k_c21 * x2111;
   const double x2113 = x2110 * R4_w_x;
   const double x2114 = -k_c50 * x2113;
-  const double x2115 = k_c70 * x2113 + k_c70 * t.s[5] * x2095 * x174 - baked::M * (t.s[5] * x2104 + t.c[5] * x2112);
+  const double x2115 = k_c70 * t.s[5] * x2095 * x174 + k_c70 * x2113 - baked::M * (t.s[5] * x2104 + t.c[5] * x2112);
   const double x2116 = x2114 - k_s * x19 * x2095 * x31 + (0.5 * x19 * x2104 - 0.5 * x22 * x2112);
   const double x2117 = x2114 + k_s * x2095 * x20 * x111 + (0.5 * x20 * x2104 + 0.5 * x103 * x2112);
   const double x2118 = k_s * x2096;
@@ -6759,13 +6759,13 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2127 = t.s[10] * x2110 + t.c[10] * x2098;
   const double x2128 = x2127 * C3_w_x;
   const double x2129 = qd[4] * x2110 + t.c[4] * x2093 - t.s[4] * x2094;
-  const double x2130 = 0.5 * x22 * x2129 - 0.5 * qd[5] * x19 * x2095 - 0.5 * x594;
+  const double x2130 = -0.5 * qd[5] * x19 * x2095 - 0.5 * x594 + 0.5 * x22 * x2129;
   const double x2131 = 0.5 * qd[5] * x2095 * x22 + x591 + 0.5 * x19 * x2129;
   const double x2132 = 0.5 * qd[5] * x2095 * x103 + x497 - 0.5 * x20 * x2129;
   const double x2133 = 0.5 * qd[5] * x2095 * x20 + 0.5 * x499 + 0.5 * x103 * x2129;
-  const double x2134 = k_c57 * t.s[5] * x2095 * R4_w_x + k_c33 * (qd[5] * t.s[5] * x2095 + x659 + t.c[5] * x2129) + k_c57 * x2110 * x174;
-  const double x2135 = t.s[5] * x2129 - qd[5] * t.c[5] * x2095 - x668;
-  const double x2136 = 0.5 * x28 * x2131 - qd[9] * x2124 + 0.5 * x17 * x2130;
+  const double x2134 = t.s[5] * k_c57 * x2095 * R4_w_x + k_c57 * x2110 * x174 + k_c33 * (qd[5] * t.s[5] * x2095 + x659 + t.c[5] * x2129);
+  const double x2135 = -qd[5] * t.c[5] * x2095 - x668 + t.s[5] * x2129;
+  const double x2136 = 0.5 * x17 * x2130 - qd[9] * x2124 + 0.5 * x28 * x2131;
   const double x2137 = 0.5 * x28 * x2130 - qd[9] * x2098 - 0.5 * x17 * x2131;
   const double x2138 = t.c[10] * x2096 + qd[10] * x2127 - t.s[10] * x2136;
   const double x2139 = x2100 + baked::d1 * x2099 + baked::d1 * x2125 - x2122;
@@ -6780,7 +6780,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2148 = x2143 * x69;
   const double x2149 = k_c3 * x2144 + k_c3 * x2145 + k_c3 * x2147 + baked::m3 * x2140;
   const double x2150 = k_c9 * x2144 + k_c9 * x2145 - k_c12 * x2147 - k_c3 * x2140;
-  const double x2151 = x2149 - (k_c4 * x2128 - k_c4 * x2126 + k_c4 * x2138 - baked::m2 * x2139);
+  const double x2151 = x2149 - (k_c4 * x2128 + k_c4 * x2138 - k_c4 * x2126 - baked::m2 * x2139);
   const double x2152 = (x2097 + k_c6 * x2099 + k_c6 * x2125 - baked::m1 * x2122) + x2151;
   const double x2153 = x2110 * C2_w_x;
   const double x2154 = x2124 * x54;
@@ -6804,7 +6804,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2172 = k_c67 * x2166 * x69 - k_c67 * x2124 * C4_w_x - baked::m3 * (t.c[11] * x2171 + t.s[11] * x2170);
   const double x2173 = t.s[11] * x2171 - t.c[11] * x2170;
   const double x2174 = qd[11] * x2166 + t.c[11] * x2146 + t.s[11] * x2138;
-  const double x2175 = (k_c54 * x2128 - k_c54 * x2126 + k_c53 * x2138 - k_c4 * x2139) - baked::d2 * x2149 + (k_I3_axial * t.s[11] * x2174 + t.c[11] * x2150);
+  const double x2175 = (k_c54 * x2128 + k_c53 * x2138 - k_c54 * x2126 - k_c4 * x2139) - baked::d2 * x2149 + (k_I3_axial * t.s[11] * x2174 + t.c[11] * x2150);
   const double x2176 = (t.s[11] * x2150 - k_I3_axial * t.c[11] * x2174) - k_I2_axial * x2146;
   const double x2177 = k_I1_axial * x2136 - (t.c[10] * x2176 + t.s[10] * x2175);
   const double x2178 = k_c3 * x2137 + k_c3 * x2169 - k_c3 * x2148 + baked::m3 * x2173;
@@ -6817,8 +6817,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2184 = (t.c[10] * x2179 - t.s[10] * x2183) - (k_c69 * x2153 + k_c69 * x2154 - baked::m1 * x2123);
   const double x2185 = t.s[10] * x2179 + t.c[10] * x2183;
   dtau_dqd[34] = x2182;
-  const double x2186 = (x2182 + baked::d1 * x2185) - (k_c56 * x2142 + k_c56 * x2157 - k_c6 * x2161 + k_c55 * x2137);
-  const double x2187 = (k_c6 * x2142 + k_c6 * x2157 + baked::m1 * x2161 - k_c6 * x2137) + x2185;
+  const double x2186 = (x2182 + baked::d1 * x2185) - (k_c56 * x2142 + k_c55 * x2137 + k_c56 * x2157 - k_c6 * x2161);
+  const double x2187 = (k_c6 * x2142 + k_c6 * x2157 - k_c6 * x2137 + baked::m1 * x2161) + x2185;
   const double x2188 = 0.5 * x17 * x2152 + 0.5 * x28 * x2184;
   const double x2189 = 0.5 * x17 * x2184 - 0.5 * x28 * x2152;
   const double x2190 = k_c55 * x2096;
@@ -6832,8 +6832,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2197 = x2110 * x114;
   const double x2198 = qd[6] * x2194 + 0.5 * x107 * x2132 + 0.5 * x108 * x2133;
   const double x2199 = x2194 * B2_w_x;
-  const double x2200 = k_c25 * x2095 * x103 * R4_w_x + k_s * x2110 * x106 + x2160 + k_s * x2132;
-  const double x2201 = baked::d1 * x2199 + x2200 - baked::d1 * x2197 + baked::d1 * x2198;
+  const double x2200 = k_c25 * x2095 * x103 * R4_w_x + k_s * x2110 * x106 + k_s * x2132 + x2160;
+  const double x2201 = baked::d1 * x2199 + baked::d1 * x2198 + x2200 - baked::d1 * x2197;
   const double x2202 = 0.25 * x2095 * x107 * x20 - 0.25 * x2095 * x108 * x103;
   const double x2203 = qd[6] * x2202 + 0.5 * x107 * x2133 - 0.5 * x108 * x2132;
   const double x2204 = x2202 * x122;
@@ -6859,7 +6859,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2224 = t.s[7] * x2096 - qd[7] * x2211 - t.c[7] * x2203;
   const double x2225 = x2223 * x140;
   const double x2226 = k_c3 * x2198 - k_c3 * x2222 - k_c3 * x2225 + baked::m3 * x2219;
-  const double x2227 = (t.s[8] * x2226 + t.c[8] * x2221) - (baked::m2 * x2210 - k_c68 * x2217 - k_c68 * x2216);
+  const double x2227 = (t.s[8] * x2226 + t.c[8] * x2221) - (-k_c68 * x2217 - k_c68 * x2216 + baked::m2 * x2210);
   const double x2228 = k_c12 * x2198 + k_c9 * x2225 + k_c9 * x2222 + k_c3 * x2219;
   const double x2229 = t.c[8] * x2226 - t.s[8] * x2221;
   dtau_dqd[32] = -x2228;
@@ -6868,7 +6868,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2232 = (k_c69 * x2207 - k_c69 * x2204 + baked::m1 * x2205) - (t.c[7] * x2227 + t.s[7] * x2231);
   const double x2233 = t.s[7] * x2227 - t.c[7] * x2231;
   dtau_dqd[31] = x2230;
-  const double x2234 = (k_c56 * x2199 - k_c56 * x2197 - k_c6 * x2200 - k_c55 * x2198) + (x2230 + baked::d1 * x2233);
+  const double x2234 = (k_c56 * x2199 - k_c55 * x2198 - k_c56 * x2197 - k_c6 * x2200) + (x2230 + baked::d1 * x2233);
   const double x2235 = (k_c6 * x2197 - k_c6 * x2199 - k_c6 * x2198 - baked::m1 * x2200) + x2233;
   const double x2236 = x2202 * x132;
   const double x2237 = x2202 * x114;
@@ -6881,9 +6881,9 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2244 = qd[8] * x2223 + t.s[8] * x2224 - t.c[8] * x2240;
   const double x2245 = x2223 * B4_w_x;
   const double x2246 = k_c3 * x2245 + k_c3 * x2239 + k_c3 * x2244 + baked::m3 * x2243;
-  const double x2247 = k_c12 * x2244 - k_c9 * x2245 - k_c9 * x2239 + k_c3 * x2243;
+  const double x2247 = -k_c9 * x2245 - k_c9 * x2239 + k_c12 * x2244 + k_c3 * x2243;
   const double x2248 = k_I2_axial * x2224 + (k_I3_axial * t.c[8] * x2242 + t.s[8] * x2247);
-  const double x2249 = (k_I3_axial * t.s[8] * x2242 - t.c[8] * x2247) - (k_c54 * x2241 + k_c54 * x2236 - k_c53 * x2240 + k_c4 * x2238) - baked::d2 * x2246;
+  const double x2249 = -(k_c54 * x2241 + k_c54 * x2236 - k_c53 * x2240 + k_c4 * x2238) - baked::d2 * x2246 + (k_I3_axial * t.s[8] * x2242 - t.c[8] * x2247);
   const double x2250 = (k_c4 * x2241 + k_c4 * x2236 - k_c4 * x2240 + baked::m2 * x2238) + x2246;
   const double x2251 = (t.c[7] * x2248 - t.s[7] * x2249) - k_I1_axial * x2203;
   const double x2252 = (x2190 + k_c56 * x2237 + k_c56 * x2212 - k_c6 * x2206) + ((t.s[7] * x2248 + t.c[7] * x2249) - baked::d1 * x2250);
@@ -6916,7 +6916,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2277 = ((t.c[5] * x2273 - t.s[5] * x2134) - baked::d1 * x2274) + ((baked::d1 * x2235 + (0.5 * x20 * x2270 + 0.5 * x103 * x2269)) - x2276);
   const double x2278 = (x2235 + (x2187 - (k_c6 * x0 + k_c6 * x2158 + k_c6 * x2159 + baked::m1 * x2109))) - x2274;
   const double x2279 = k_I2_axial * x2093 - (t.s[4] * x2267 - t.c[4] * x2275);
-  const double x2280 = (t.c[4] * x2267 + t.s[4] * x2275) - (k_c53 * x2094 - k_c54 * x2102) - baked::d2 * x2268;
+  const double x2280 = -(k_c53 * x2094 - k_c54 * x2102) - baked::d2 * x2268 + (t.c[4] * x2267 + t.s[4] * x2275);
   const double x2281 = k_I3_axial * x7 + baked::d3 * ((k_c4 * x2094 - k_c4 * x2102) + x2268) - (t.s[3] * x2279 + t.c[3] * x2280);
   const double x2282 = t.c[3] * x2279 - t.s[3] * x2280;
   dtau_dqd[26] = -x2282;
@@ -6992,10 +6992,10 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2348 = k_c54 * x2324;
   const double x2349 = baked::d2 * x2316;
   const double x2350 = -k_c54 * x2316;
-  const double x2351 = x2349 + x2346 + x2347 - x2323;
+  const double x2351 = x2346 + x2349 + x2347 - x2323;
   const double x2352 = x2340 + x2336 + x2344 - baked::m3 * x2351;
-  const double x2353 = x2341 + x2337 + x2345 - k_c3 * x2351;
-  const double x2354 = x2352 - (x2317 + x2325 + x2334 - baked::m2 * x2323);
+  const double x2353 = x2341 + x2345 + x2337 - k_c3 * x2351;
+  const double x2354 = x2352 - (x2317 + x2334 + x2325 - baked::m2 * x2323);
   const double x2355 = (x2315 + x2296 + x2314 - baked::m1 * x2309) + x2354;
   const double x2356 = baked::d2 * x2331;
   const double x2357 = t.s[10] * x2311 * x65;
@@ -7017,7 +7017,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2373 = t.s[10] * x2370 - t.c[10] * x2362;
   const double x2374 = t.c[10] * x2311 * x61;
   const double x2375 = baked::d2 * x2374;
-  const double x2376 = x2356 + x2358 + x2375 + x2372;
+  const double x2376 = x2356 + x2375 + x2358 + x2372;
   const double x2377 = x2294 * C3_w_x;
   const double x2378 = k_c67 * x2294 * C4_w_x;
   const double x2379 = k_c32 * x2377;
@@ -7034,7 +7034,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2390 = k_c3 * x2331;
   const double x2391 = k_c3 * x2343;
   const double x2392 = -k_c9 * x2343;
-  const double x2393 = x2390 + x2388 + x2391 + baked::m3 * x2386;
+  const double x2393 = x2390 + x2391 + x2388 + baked::m3 * x2386;
   const double x2394 = -k_c67 * x2382 * x69;
   const double x2395 = x2378 + x2394 + baked::m3 * (t.s[11] * x2376 + t.c[11] * x2385);
   const double x2396 = (x2380 + x2384 + baked::m2 * x2373) - (t.s[11] * x2393 - t.c[11] * x2395);
@@ -7096,7 +7096,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2452 = baked::d2 * x2442;
   const double x2453 = baked::d2 * x2431;
   const double x2454 = k_c54 * x2431;
-  const double x2455 = x2453 + x2450 + x2452 + x2438;
+  const double x2455 = x2452 + x2453 + x2450 + x2438;
   const double x2456 = t.s[7] * t.s[8] * x2422 - t.c[8] * t.c[7] * x2422;
   const double x2457 = x2456 * B4_w_x;
   const double x2458 = k_c3 * x2457;
@@ -7108,9 +7108,9 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2464 = x2456 * x140;
   const double x2465 = k_c3 * x2463;
   const double x2466 = -k_c12 * x2463;
-  const double x2467 = x2458 - x2461 + x2465 - baked::m3 * x2455;
-  const double x2468 = x2459 + x2462 + x2466 + k_c3 * x2455;
-  const double x2469 = (x2432 + x2430 + x2449 + baked::m2 * x2438) - x2467;
+  const double x2467 = x2458 + x2465 - x2461 - baked::m3 * x2455;
+  const double x2468 = x2459 + x2466 + k_c3 * x2455 + x2462;
+  const double x2469 = (x2432 + x2449 + x2430 + baked::m2 * x2438) - x2467;
   const double x2470 = (x2412 + x2424 + x2428 - baked::m1 * x2420) + x2469;
   const double x2471 = x2425 * B3_w_x;
   const double x2472 = k_c68 * x2471;
@@ -7137,7 +7137,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2493 = baked::d2 * x2491;
   const double x2494 = baked::d2 * x2444;
   const double x2495 = baked::d2 * x2492;
-  const double x2496 = x2485 - x2494 - x2493 - x2495;
+  const double x2496 = -x2494 - x2493 - x2495 + x2485;
   const double x2497 = x2473 + x2488 - x2484;
   const double x2498 = x2475 + x2490 - baked::m3 * (t.s[8] * x2496 - t.c[8] * x2497);
   const double x2499 = t.s[8] * x2497 + t.c[8] * x2496;
@@ -7151,14 +7151,14 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2507 = -k_c9 * x2502;
   const double x2508 = -k_c3 * x2444;
   const double x2509 = x2508 + x2500 + x2506 + baked::m3 * x2499;
-  const double x2510 = (t.c[8] * x2498 + t.s[8] * x2509) - (baked::m2 * x2484 - x2472 - x2487);
+  const double x2510 = (t.c[8] * x2498 + t.s[8] * x2509) - (-x2472 - x2487 + baked::m2 * x2484);
   const double x2511 = t.s[8] * x2498 - t.c[8] * x2509;
   const double x2512 = k_c4 * x2444;
   const double x2513 = k_c4 * x2492;
   const double x2514 = k_c54 * x2492;
   const double x2515 = k_c4 * x2491;
   const double x2516 = k_c54 * x2491;
-  const double x2517 = x2511 - (baked::m2 * x2485 - x2512 - x2513 - x2515);
+  const double x2517 = x2511 - (-x2512 - x2513 - x2515 + baked::m2 * x2485);
   const double x2518 = (x2477 + baked::m1 * x2421) + (t.c[7] * x2510 - t.s[7] * x2517);
   const double x2519 = t.s[7] * x2510 + t.c[7] * x2517;
   const double x2520 = 0.5 * x108 * x2470 + 0.5 * x107 * x2518;
@@ -7174,18 +7174,18 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2530 = -k_c8 * x2524;
   const double x2531 = t.c[5] * x165;
   const double x2532 = k_c8 * x2531;
-  const double x2533 = x2529 + x2530 + x2532 + baked::M * x2528;
-  const double x2534 = (t.s[5] * x2533 - t.c[5] * x2527) + (((x2304 + k_c71 * x2301) - (0.5 * x22 * x2410 + 0.5 * x19 * x2409)) + (0.5 * x103 * x2520 + 0.5 * x20 * x2521));
-  const double x2535 = x2529 + baked::M * x166 + x2530 + x2532;
+  const double x2533 = x2529 + x2532 + x2530 + baked::M * x2528;
+  const double x2534 = (t.s[5] * x2533 - t.c[5] * x2527) + ((0.5 * x103 * x2520 + 0.5 * x20 * x2521) + ((x2304 + k_c71 * x2301) - (0.5 * x22 * x2410 + 0.5 * x19 * x2409)));
+  const double x2535 = x2529 + baked::M * x166 + x2532 + x2530;
   const double x2536 = t.s[5] * x2527 + t.c[5] * x2533;
   const double x2537 = (x2522 - ((k_c71 * x4 + x2287) + x2411)) - x2536;
   const double x2538 = -k_c42 * x9;
   const double x2539 = -k_c19 * x2524;
   const double x2540 = k_c19 * x2531;
-  const double x2541 = x2538 + x2539 + x2540 - k_c8 * x2528;
-  const double x2542 = x2538 + x2539 + x2540 - k_c8 * x166;
-  const double x2543 = k_I3_axial * t.s[8] * x2503;
-  const double x2544 = (x2454 + x2504 + x2451 + k_c4 * x2438) - baked::d2 * x2467 + (x2543 + t.c[8] * x2468);
+  const double x2541 = x2538 + x2540 + x2539 - k_c8 * x2528;
+  const double x2542 = x2538 + x2540 - k_c8 * x166 + x2539;
+  const double x2543 = t.s[8] * k_I3_axial * x2503;
+  const double x2544 = (x2504 + x2454 + x2451 + k_c4 * x2438) - baked::d2 * x2467 + (x2543 + t.c[8] * x2468);
   const double x2545 = k_I3_axial * t.c[8] * x2503;
   const double x2546 = x2505 + (x2545 - t.s[8] * x2468);
   const double x2547 = k_c55 * x9;
@@ -7196,7 +7196,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2551 = k_c72 * x9;
   const double x2552 = k_I3_axial * t.c[11] * x2398;
   const double x2553 = k_I3_axial * t.s[11] * x2398;
-  const double x2554 = (x2350 + x2348 + x2400 + k_c4 * x2323) + baked::d2 * x2352 + (x2553 + t.c[11] * x2353);
+  const double x2554 = (x2348 + x2350 + x2400 + k_c4 * x2323) + baked::d2 * x2352 + (x2553 + t.c[11] * x2353);
   const double x2555 = x2399 + (x2552 - t.s[11] * x2353);
   const double x2556 = (x2547 + x2321 + x2319 - k_c6 * x2309) + (baked::d1 * x2354 + (t.s[10] * x2555 + t.c[10] * x2554));
   const double x2557 = x2333 + (t.s[10] * x2554 - t.c[10] * x2555);
@@ -7205,7 +7205,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[41] = -(x2541 + x2558 - x2550);
   dtau_dqd[45] = x2556;
   const double x2560 = k_c12 * x2331;
-  const double x2561 = x2560 + x2392 + x2389 + k_c3 * x2386;
+  const double x2561 = x2560 + x2389 + x2392 + k_c3 * x2386;
   dtau_dqd[47] = x2561;
   const double x2562 = k_c53 * x2331;
   const double x2563 = x2561 - (x2405 - x2562 - x2403 - k_c4 * x2372) + baked::d2 * x2397;
@@ -7221,7 +7221,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2572 = k_c74 * x10;
   const double x2573 = k_c53 * x2444;
   const double x2574 = k_c12 * x2444;
-  const double x2575 = x2574 + x2507 + x2501 - k_c3 * x2499;
+  const double x2575 = x2574 + x2501 + x2507 - k_c3 * x2499;
   const double x2576 = (x2573 + x2516 + x2514 - k_c4 * x2485) + x2575 + baked::d2 * x2511;
   dtau_dqd[44] = -x2575;
   dtau_dqd[43] = -x2576;
@@ -7244,8 +7244,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2593 = -k_c58 * x2592;
   const double x2594 = x2590 - k_c75 * x2366 + x2593;
   const double x2595 = x2590 + x2593;
-  const double x2596 = ((x2572 + (0.5 * x22 * x2570 + 0.5 * x19 * x2571)) + (0.5 * x103 * x2583 + 0.5 * x20 * x2584)) - (x2588 + t.s[5] * x2594);
-  const double x2597 = (k_c73 * x2366 + (baked::d1 * x2569 - (0.5 * x22 * x2571 - 0.5 * x19 * x2570))) + ((0.5 * x103 * x2584 - 0.5 * x20 * x2583) - baked::d1 * x2582);
+  const double x2596 = ((0.5 * x103 * x2583 + 0.5 * x20 * x2584) + (x2572 + (0.5 * x22 * x2570 + 0.5 * x19 * x2571))) - (x2588 + t.s[5] * x2594);
+  const double x2597 = ((0.5 * x103 * x2584 - 0.5 * x20 * x2583) - baked::d1 * x2582) + (k_c73 * x2366 + (baked::d1 * x2569 - (0.5 * x22 * x2571 - 0.5 * x19 * x2570)));
   const double x2598 = (t.c[4] * x2596 - t.s[4] * x2559) - k_c77 * x5;
   const double x2599 = baked::d2 * x2537 - k_c76 * x4 - (t.c[4] * x2559 + t.s[4] * x2596);
   const double x2600 = baked::d3 * (k_c68 * x4 - x2537) + (t.s[3] * x2598 - t.c[3] * x2599);
@@ -7267,11 +7267,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2611 = 0.5 * x107 * x2414 + 0.5 * x108 * x2418;
   const double x2612 = 0.5 * x107 * x2418 - 0.5 * x108 * x2414;
   const double x2613 = x2435 + x2433 + x2436 - x2612;
-  const double x2614 = x2453 + x2450 + x2452 + x2613;
+  const double x2614 = x2452 + x2453 + x2450 + x2613;
   const double x2615 = x2461 - x2458 - x2465 + baked::m3 * x2614;
-  const double x2616 = x2459 + x2462 + x2466 + k_c3 * x2614;
-  const double x2617 = (x2454 + x2504 + x2451 + k_c4 * x2613) + baked::d2 * x2615 + (x2543 + t.c[8] * x2616);
-  const double x2618 = (x2432 + x2430 + x2449 + baked::m2 * x2613) + x2615;
+  const double x2616 = x2459 + x2466 + k_c3 * x2614 + x2462;
+  const double x2617 = (x2504 + x2454 + x2451 + k_c4 * x2613) + baked::d2 * x2615 + (x2543 + t.c[8] * x2616);
+  const double x2618 = (x2432 + x2449 + x2430 + baked::m2 * x2613) + x2615;
   const double x2619 = (x2412 + x2424 + x2428 - baked::m1 * x2612) + x2618;
   const double x2620 = (t.s[8] * x2616 - x2545) - x2505;
   const double x2621 = (baked::d1 * x2618 + (t.c[7] * x2617 - t.s[7] * x2620)) - (x2547 + x2434 + x2437 + k_c6 * x2612);
@@ -7285,7 +7285,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2628 = x2475 + x2490 + baked::m3 * (t.c[8] * x2625 + t.s[8] * x2627);
   const double x2629 = t.c[8] * x2627 - t.s[8] * x2625;
   const double x2630 = x2508 + x2500 + x2506 - baked::m3 * x2629;
-  const double x2631 = x2574 + x2507 + x2501 + k_c3 * x2629;
+  const double x2631 = x2574 + x2501 + x2507 + k_c3 * x2629;
   const double x2632 = (x2472 + x2487 + baked::m2 * x2624) + (t.c[8] * x2628 + t.s[8] * x2630);
   const double x2633 = t.s[8] * x2628 - t.c[8] * x2630;
   const double x2634 = (x2512 + x2515 + x2513 + baked::m2 * x2626) + x2633;
@@ -7303,11 +7303,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2644 = 0.5 * x28 * x2307 - 0.5 * x17 * x2298;
   const double x2645 = 0.5 * x28 * x2298 + 0.5 * x17 * x2307;
   const double x2646 = x2322 + x2318 + x2320 + x2645;
-  const double x2647 = x2349 + x2346 + x2347 - x2646;
-  const double x2648 = baked::m3 * x2647 - x2340 - x2336 - x2344;
-  const double x2649 = x2341 + x2337 + x2345 - k_c3 * x2647;
-  const double x2650 = (x2350 + x2348 + x2400 + k_c4 * x2646) + (x2553 + t.c[11] * x2649) - baked::d2 * x2648;
-  const double x2651 = (x2317 + x2325 + x2334 - baked::m2 * x2646) + x2648;
+  const double x2647 = x2346 + x2349 + x2347 - x2646;
+  const double x2648 = -x2340 - x2336 - x2344 + baked::m3 * x2647;
+  const double x2649 = x2341 + x2345 + x2337 - k_c3 * x2647;
+  const double x2650 = (x2348 + x2350 + x2400 + k_c4 * x2646) - baked::d2 * x2648 + (x2553 + t.c[11] * x2649);
+  const double x2651 = (x2317 + x2334 + x2325 - baked::m2 * x2646) + x2648;
   const double x2652 = (x2315 + x2296 + x2314 + baked::m1 * x2645) - x2651;
   const double x2653 = x2399 + (x2552 - t.s[11] * x2649);
   const double x2654 = (x2547 + x2321 + x2319 + k_c6 * x2645) + ((t.s[10] * x2653 + t.c[10] * x2650) - baked::d1 * x2651);
@@ -7317,11 +7317,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2657 = t.s[10] * x2371 - t.c[10] * x2656;
   const double x2658 = x2379 + x2383 + x2657;
   const double x2659 = t.c[10] * x2371 + t.s[10] * x2656;
-  const double x2660 = x2356 + x2358 + x2375 + x2659;
+  const double x2660 = x2356 + x2375 + x2358 + x2659;
   const double x2661 = x2378 + x2394 + baked::m3 * (t.c[11] * x2658 + t.s[11] * x2660);
   const double x2662 = t.c[11] * x2660 - t.s[11] * x2658;
-  const double x2663 = x2390 + x2388 + x2391 + baked::m3 * x2662;
-  const double x2664 = x2560 + x2392 + x2389 + k_c3 * x2662;
+  const double x2663 = x2390 + x2391 + x2388 + baked::m3 * x2662;
+  const double x2664 = x2560 + x2389 + x2392 + k_c3 * x2662;
   const double x2665 = (x2380 + x2384 + baked::m2 * x2657) + (t.c[11] * x2661 - t.s[11] * x2663);
   const double x2666 = t.s[11] * x2661 + t.c[11] * x2663;
   const double x2667 = (x2401 + x2402 + x2404 + baked::m2 * x2659) + x2666;
@@ -7356,7 +7356,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[50] = -x2691;
   const double x2692 = t.c[4] * x2687 + t.s[4] * x2675;
   const double x2693 = -(baked::d2 * x2692 - x2686);
-  const double x2694 = x2693 + baked::d3 * (t.s[3] * (t.s[4] * x2687 - t.c[4] * x2675) - t.c[3] * x2692);
+  const double x2694 = baked::d3 * (t.s[3] * (t.s[4] * x2687 - t.c[4] * x2675) - t.c[3] * x2692) + x2693;
   dtau_dqd[48] = -(t.c[1] * x2691 - t.s[1] * (t.s[2] * x2694 + t.c[2] * x2690));
   dtau_dqd[49] = -(t.s[2] * x2690 - t.c[2] * x2694);
   dtau_dqd[51] = x2693;
@@ -7404,7 +7404,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2736 = -k_c4 * x2711;
   const double x2737 = k_c54 * x2711;
   const double x2738 = (x2735 + x2733 + x2736 - baked::m2 * x2702) - x2730;
-  const double x2739 = x2732 - (x2735 + x2733 + x2736 - baked::m2 * x133);
+  const double x2739 = x2732 - (x2735 + x2733 - baked::m2 * x133 + x2736);
   const double x2740 = (x2700 + k_c79 * x2698) - (t.s[7] * x2738 + t.c[7] * x2729);
   const double x2741 = t.s[7] * x2729 - t.c[7] * x2738;
   const double x2742 = x2700 + (t.c[7] * x2731 + t.s[7] * x2739);
@@ -7432,8 +7432,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2764 = -k_c12 * x2758;
   const double x2765 = x2750 + baked::m3 * x2755 + x2763;
   const double x2766 = x2750 + baked::m3 * x2756 + x2763;
-  const double x2767 = x2751 + x2764 + k_c3 * x2755;
-  const double x2768 = x2751 + k_c3 * x2756 + x2764;
+  const double x2767 = x2751 + k_c3 * x2755 + x2764;
+  const double x2768 = k_c3 * x2756 + x2751 + x2764;
   const double x2769 = (k_c80 * x2744 + x2746 + x2748) + x2765;
   const double x2770 = (x2746 + x2748) + x2766;
   const double x2771 = k_c79 * x2744 + x2769;
@@ -7513,7 +7513,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2845 = x2843 + x2841 - baked::m3 * x2832;
   const double x2846 = x2843 + baked::m3 * x2833 + x2841;
   const double x2847 = x2844 + x2842 - k_c3 * x2832;
-  const double x2848 = x2844 + k_c3 * x2833 + x2842;
+  const double x2848 = k_c3 * x2833 + x2844 + x2842;
   const double x2849 = (x2826 - k_c80 * x2779 + x2828) + x2845;
   const double x2850 = (x2826 + x2828) + x2846;
   const double x2851 = k_c79 * x2779 - x2849;
@@ -7522,7 +7522,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2854 = k_c70 * x2585 + ((0.5 * x20 * x2773 + 0.5 * x103 * x2772) - (0.5 * x22 * x2852 + 0.5 * x19 * x2853));
   const double x2855 = 0.5 * x19 * x2852 - 0.5 * x22 * x2853;
   const double x2856 = (x2774 - x2855) - k_c70 * x2592;
-  const double x2857 = k_I3_axial * t.c[8] * x2759;
+  const double x2857 = t.c[8] * k_I3_axial * x2759;
   const double x2858 = k_I3_axial * t.s[8] * x2759;
   const double x2859 = (k_c81 * x2744 + x2761 + x2753) + baked::d2 * x2765 + (x2858 + t.c[8] * x2767);
   const double x2860 = (x2761 + x2753) + baked::d2 * x2766 + (x2858 + t.c[8] * x2768);
@@ -7555,7 +7555,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2882 = k_c12 * x33;
   const double x2883 = x2882 + x2807 + x2803 + k_c3 * x2797;
   const double x2884 = x2882 + x2807 + x2803 + k_c3 * x2799;
-  const double x2885 = baked::d2 * x2811 - (x2881 + x2815 + x2818 + k_c4 * x2783) - x2883;
+  const double x2885 = -(x2881 + x2815 + x2818 + k_c4 * x2783) - x2883 + baked::d2 * x2811;
   const double x2886 = (x2881 + k_c4 * x66 + x2815 + x2818) + x2884 + baked::d2 * x2813;
   dtau_dqd[71] = x2883;
   dtau_dqd[119] = x2884;
@@ -7586,7 +7586,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2905 = x2903 - x2743;
   const double x2906 = k_s * x2904 + (0.5 * x108 * x2864 + 0.5 * x107 * x2901);
   const double x2907 = 0.5 * x107 * x2864 - 0.5 * x108 * x2901;
-  const double x2908 = (k_c83 * x2523 + k_c84 * t.s[5] * x165) + ((0.5 * x22 * x2892 + 0.5 * x19 * x2893) + (0.5 * x103 * x2907 + 0.5 * x20 * x2906));
+  const double x2908 = (t.s[5] * k_c84 * x165 + k_c83 * x2523) + ((0.5 * x22 * x2892 + 0.5 * x19 * x2893) + (0.5 * x103 * x2907 + 0.5 * x20 * x2906));
   const double x2909 = (baked::d1 * x2889 + (0.5 * x19 * x2892 - 0.5 * x22 * x2893)) + (baked::d1 * x2904 - (0.5 * x20 * x2907 - 0.5 * x103 * x2906));
   const double x2910 = x2909 - (k_c36 * x165 - (k_c84 * x2531 - k_c83 * x2524));
   const double x2911 = k_c70 * x165 - (x2889 + x2904);
@@ -7627,10 +7627,10 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[74] = x2935;
   const double x2936 = k_c87 * x132 + k_c67 * x139;
   const double x2937 = k_c68 * x132 + x2936;
-  const double x2938 = k_c67 * B4_w_x + k_c87 * t.c[8] * B3_w_x;
+  const double x2938 = t.c[8] * k_c87 * B3_w_x + k_c67 * B4_w_x;
   const double x2939 = k_c68 * B3_w_x + (k_c87 * t.s[8] * t.s[8] * B3_w_x + t.c[8] * x2938);
   const double x2940 = k_c87 * t.c[8] * t.s[8] * B3_w_x - t.s[8] * x2938;
-  const double x2941 = k_c14 * t.s[8] * B3_w_x;
+  const double x2941 = t.s[8] * k_c14 * B3_w_x;
   dtau_dqd[92] = x2941;
   const double x2942 = x2941 + baked::d2 * x2940;
   dtau_dqd[91] = x2942;
@@ -7643,11 +7643,11 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2949 = k_c14 * x132 + k_c88 * x139;
   const double x2950 = -k_c89 * t.c[8] * x140;
   const double x2951 = k_c77 * x118 - (x2950 + t.s[8] * x2949);
-  const double x2952 = k_c89 * t.s[8] * x140;
+  const double x2952 = t.s[8] * k_c89 * x140;
   const double x2953 = k_c76 * x132 + baked::d2 * x2936 + (x2952 + t.c[8] * x2949);
   const double x2954 = baked::d1 * x2937 + (t.s[7] * x2951 + t.c[7] * x2953);
   const double x2955 = t.c[7] * x2951 - t.s[7] * x2953;
-  const double x2956 = x2954 + k_s * x2945;
+  const double x2956 = k_s * x2945 + x2954;
   dtau_dqd[90] = -x2954;
   const double x2957 = k_c88 * t.s[8] * x139 + x2950;
   const double x2958 = k_c14 * x139 + (x2952 + k_c88 * t.c[8] * x139);
@@ -7682,7 +7682,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x2979 = 0.5 * x20 * x2975 - 0.5 * x103 * x2974;
   const double x2980 = 0.5 * x103 * x2975 + 0.5 * x20 * x2974;
   const double x2981 = x2978 - baked::d1 * x2979;
-  const double x2982 = k_c67 * t.c[7] * t.s[8] * B4_w_x + k_c67 * t.s[7] * t.c[8] * B4_w_x;
+  const double x2982 = t.c[7] * t.s[8] * k_c67 * B4_w_x + k_c67 * t.s[7] * t.c[8] * B4_w_x;
   const double x2983 = k_c14 * t.s[8] * B4_w_x;
   dtau_dqd[103] = -x2983;
   const double x2984 = baked::d1 * x2982;
@@ -7728,7 +7728,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[110] = -x3013;
   const double x3014 = k_c87 * x65 + k_c67 * x68;
   const double x3015 = k_c68 * x65 + x3014;
-  const double x3016 = k_c67 * C4_w_x + k_c87 * t.c[11] * C3_w_x;
+  const double x3016 = t.c[11] * k_c87 * C3_w_x + k_c67 * C4_w_x;
   const double x3017 = t.s[11] * x3016 - k_c87 * t.s[11] * t.c[11] * C3_w_x;
   const double x3018 = k_c68 * C3_w_x + (k_c87 * t.s[11] * t.s[11] * C3_w_x + t.c[11] * x3016);
   const double x3019 = k_c14 * t.s[11] * C3_w_x;
@@ -7743,8 +7743,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x3026 = 0.5 * x19 * x3023 + 0.5 * x22 * x3024;
   const double x3027 = baked::d1 * x3022;
   const double x3028 = x3020 - x3027;
-  const double x3029 = k_c89 * t.s[11] * x69;
-  const double x3030 = k_c89 * t.c[11] * x69;
+  const double x3029 = t.s[11] * k_c89 * x69;
+  const double x3030 = t.c[11] * k_c89 * x69;
   const double x3031 = k_c14 * x65 + k_c88 * x68;
   const double x3032 = k_c76 * x65 + baked::d2 * x3014 + (x3029 + t.c[11] * x3031);
   const double x3033 = k_c77 * x61 - (x3030 - t.s[11] * x3031);
@@ -7753,7 +7753,7 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x3036 = -(x3034 - k_s * x3023);
   dtau_dqd[129] = -x3034;
   const double x3037 = k_c14 * x68 + (x3029 + k_c88 * t.c[11] * x68);
-  const double x3038 = x3030 - k_c88 * t.s[11] * x68;
+  const double x3038 = x3030 - t.s[11] * k_c88 * x68;
   dtau_dqd[125] = x3036;
   const double x3039 = x3036 + baked::d1 * x3025;
   const double x3040 = k_s * x3022 + (0.5 * x28 * x3035 - 0.5 * x17 * x3028);
@@ -7772,9 +7772,9 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[120] = t.c[1] * x3047 + t.s[1] * (t.c[2] * x3046 - t.s[2] * x3050);
   dtau_dqd[121] = -(t.c[2] * x3050 + t.s[2] * x3046);
   dtau_dqd[123] = -x3049;
-  const double x3051 = k_c67 * t.s[11] * t.s[10] * C4_w_x - k_c67 * t.c[10] * t.c[11] * C4_w_x;
+  const double x3051 = k_c67 * t.s[11] * t.s[10] * C4_w_x - t.c[10] * t.c[11] * k_c67 * C4_w_x;
   const double x3052 = 0.5 * x28 * x3051 - k_c3 * x17 * x68;
-  const double x3053 = k_c3 * x28 * x68 + 0.5 * x17 * x3051;
+  const double x3053 = 0.5 * x17 * x3051 + k_c3 * x28 * x68;
   const double x3054 = -(k_c90 * x68 + (t.s[10] * x3038 + t.c[10] * x3037));
   const double x3055 = t.s[10] * x3037 - t.c[10] * x3038;
   dtau_dqd[141] = x3054;
@@ -7783,8 +7783,8 @@ void tripod12::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x3057 = 0.5 * x22 * x3052 - 0.5 * x19 * x3053;
   const double x3058 = 0.5 * x22 * x3053 + 0.5 * x19 * x3052;
   const double x3059 = baked::d1 * x3057 - x3056;
-  const double x3060 = k_c14 * t.s[11] * C4_w_x;
-  const double x3061 = k_c67 * t.c[10] * t.s[11] * C4_w_x + k_c67 * t.c[11] * t.s[10] * C4_w_x;
+  const double x3060 = t.s[11] * k_c14 * C4_w_x;
+  const double x3061 = t.c[10] * t.s[11] * k_c67 * C4_w_x + t.c[11] * t.s[10] * k_c67 * C4_w_x;
   dtau_dqd[142] = -x3060;
   const double x3062 = baked::d1 * x3061;
   const double x3063 = x3060 + x3062;
@@ -7843,18 +7843,18 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x0 = t.s[1] * t.s[2];
   const double x1 = t.s[6] + 1.7320508075688772 * t.c[6];
   // R2 (q4, leg A knee)
-  const double R2_a_y = baked::g * t.s[3] * t.c[1] + baked::g * t.s[1] * t.c[2] * t.c[3];
-  const double R2_a_z = baked::g * t.c[3] * t.c[1] - baked::g * t.s[1] * t.c[2] * t.s[3];
+  const double R2_a_y = t.s[3] * t.c[1] * baked::g + t.s[1] * t.c[2] * t.c[3] * baked::g;
+  const double R2_a_z = t.c[3] * t.c[1] * baked::g - t.s[1] * t.c[2] * t.s[3] * baked::g;
   // R3 (q5, leg A hip pitch)
   const double R3_a_z = t.c[4] * R2_a_z - t.s[4] * R2_a_y;
   const double x2 = 1.7320508075688772 * t.s[5];
   const double x3 = x2 - t.c[5];
   const double x4 = t.c[5] + x2;
   const double x5 = t.s[5] + 1.7320508075688772 * t.c[5];
-  const double x6 = k_c60 * t.s[1] * t.s[2] * x5 - 0.5 * x3 * R3_a_z;
+  const double x6 = t.s[1] * t.s[2] * k_c60 * x5 - 0.5 * x3 * R3_a_z;
   const double x7 = t.c[6] - 1.7320508075688772 * t.s[6];
   // B1 (q6, leg A hip yaw)
-  const double B1_a_z = k_c60 * t.s[1] * t.s[2] * x3 + 0.5 * x5 * R3_a_z;
+  const double B1_a_z = t.s[1] * t.s[2] * k_c60 * x3 + 0.5 * x5 * R3_a_z;
   const double x8 = 0.5 * x1 * x6 + 0.5 * x7 * B1_a_z;
   const double x9 = 0.5 * x7 * x6 - 0.5 * x1 * B1_a_z;
   // R3 (q5, leg A hip pitch)
@@ -7864,9 +7864,9 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x12 = t.s[8] * x10 + t.c[8] * x11;
   const double x13 = t.c[8] * x10 - t.s[8] * x11;
   // B4_tz
-  const double B4_tz_f_y = baked::m3 * t.s[8] * x13 - baked::m3 * t.c[8] * x12;
+  const double B4_tz_f_y = baked::m3 * t.s[8] * x13 - t.c[8] * baked::m3 * x12;
   const double x14 = baked::m2 * x11 - B4_tz_f_y;
-  const double x15 = baked::m3 * t.s[8] * x12 + baked::m3 * t.c[8] * x13;
+  const double x15 = baked::m3 * t.s[8] * x12 + t.c[8] * baked::m3 * x13;
   const double x16 = baked::m2 * x10 + x15;
   const double x17 = baked::m1 * x9 + (t.s[7] * x14 + t.c[7] * x16);
   // B3_tz
@@ -7879,7 +7879,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x21 = t.c[9] + 1.7320508075688772 * t.s[9];
   // C1 (q6, leg A hip yaw)
   const double C1_a_y = k_c60 * t.s[1] * t.s[2] * x20 + 0.5 * x4 * R3_a_z;
-  const double x22 = 0.5 * x20 * R3_a_z - k_c60 * t.s[1] * t.s[2] * x4;
+  const double x22 = 0.5 * x20 * R3_a_z - t.s[1] * t.s[2] * k_c60 * x4;
   const double x23 = 1.7320508075688772 * t.c[9] - t.s[9];
   const double x24 = 0.5 * x21 * C1_a_y + 0.5 * x23 * x22;
   const double x25 = t.s[10] * x24 - t.c[10] * R3_a_y;
@@ -7887,7 +7887,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x27 = t.c[11] * x25 + t.s[11] * x26;
   // C4 (q12, leg C knee)
   const double C4_a_z = t.s[11] * x25 - t.c[11] * x26;
-  const double x28 = baked::m3 * t.c[11] * x27 + baked::m3 * t.s[11] * C4_a_z;
+  const double x28 = t.c[11] * baked::m3 * x27 + baked::m3 * t.s[11] * C4_a_z;
   const double x29 = baked::m2 * x25 + x28;
   // C4_tz
   const double C4_tz_f_z = baked::m3 * t.c[11] * C4_a_z - baked::m3 * t.s[11] * x27;
@@ -7903,41 +7903,41 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x33 = 0.5 * x20 * C2_tz_f_y - 0.5 * x4 * x32;
   const double x34 = t.c[5] * R3_a_z;
   // R4 (q6, leg A hip yaw)
-  const double R4_a_z = baked::g * t.s[1] * t.s[2] * t.s[5] + x34;
+  const double R4_a_z = t.s[1] * t.s[2] * t.s[5] * baked::g + x34;
   const double x35 = t.s[5] * R3_a_z;
-  const double x36 = baked::g * t.s[1] * t.s[2] * t.c[5] - x35;
-  const double x37 = baked::M * t.s[5] * R4_a_z + baked::M * t.c[5] * x36;
+  const double x36 = t.s[1] * t.s[2] * t.c[5] * baked::g - x35;
+  const double x37 = baked::M * t.s[5] * R4_a_z + t.c[5] * baked::M * x36;
   // R3 (q5, leg A hip pitch)
   const double R3_f_x = x37 + (x19 + (k_c64 * x0 + x33));
   // R1t (q3, foot A twist (shank A about its own axis))
   const double R1t_n_y = k_c66 * x0;
   // B3 (q8, leg B hip pitch)
-  const double B3_n_y = k_c61 * x8 + k_c3 * t.c[8] * x8;
-  const double x38 = k_c3 * t.s[7] * t.s[8] * x8;
+  const double B3_n_y = t.c[8] * k_c3 * x8 + k_c61 * x8;
+  const double x38 = t.s[7] * t.s[8] * k_c3 * x8;
   const double x39 = x38 - t.c[7] * B3_n_y;
-  const double x40 = x38 - k_c3 * t.c[8] * t.c[7] * x8;
+  const double x40 = x38 - t.c[8] * t.c[7] * k_c3 * x8;
   const double x41 = k_c3 * t.s[11] * t.s[10] * C2_a_y;
-  const double x42 = k_c61 * C2_a_y + k_c3 * t.c[11] * C2_a_y;
+  const double x42 = t.c[11] * k_c3 * C2_a_y + k_c61 * C2_a_y;
   // C3_tz
   const double C3_tz_n_y = x41 - t.c[10] * x42;
   // R3 (q5, leg A hip pitch)
   const double R3_n_y = (((k_c6 * x8 - (x39 - k_c1 * x8)) + k_s * x18) + baked::d1 * x19) + (k_c62 * x0 + ((((C3_tz_n_y - k_c1 * C2_a_y) - k_c6 * C2_a_y) - k_s * C2_tz_f_y) + baked::d1 * x33));
   const double R3_n_y_2 = (k_c8 * x36 + baked::d1 * x37) + R3_n_y;
-  const double x43 = x41 - k_c3 * t.c[10] * t.c[11] * C2_a_y;
+  const double x43 = x41 - t.c[10] * t.c[11] * k_c3 * C2_a_y;
   const double x44 = t.s[4] * R3_n_y_2;
   const double x45 = t.c[4] * R3_n_y_2;
   // R4_tz
-  const double R4_tz_n_z = k_c8 * t.s[5] * R3_a_y;
+  const double R4_tz_n_z = t.s[5] * k_c8 * R3_a_y;
   // R3 (q5, leg A hip pitch)
   const double R3_f_y = baked::m1 * R3_a_y;
   // B2 (q7, leg B hip yaw)
   const double B2_f_x = R3_f_y + B3_tz_f_y;
   const double B2_n_y = k_c6 * R3_a_y;
-  const double B2_n_y_2 = B2_n_y + ((baked::d2 * B4_tz_f_y - k_c4 * x11 - k_c3 * x12) + baked::d1 * B3_tz_f_y);
+  const double B2_n_y_2 = B2_n_y + ((-k_c4 * x11 - k_c3 * x12 + baked::d2 * B4_tz_f_y) + baked::d1 * B3_tz_f_y);
   // C2 (q10, leg C hip yaw)
   const double C2_n_y = B2_n_y - ((k_c4 * x25 + k_c3 * x27 + baked::d2 * x28) + baked::d1 * x31);
   const double C2_f_x = R3_f_y - x31;
-  const double x46 = k_c3 * t.c[7] * t.s[8] * x8;
+  const double x46 = t.c[7] * t.s[8] * k_c3 * x8;
   // B3_tz
   const double B3_tz_n_z = x46 + t.s[7] * B3_n_y;
   const double x47 = x46 + k_c3 * t.s[7] * t.c[8] * x8;
@@ -7945,9 +7945,9 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double B1_n_y = k_s * B2_f_x + (0.5 * x7 * B3_tz_n_z + 0.5 * x1 * B2_n_y_2);
   // B2_tz
   const double B2_tz_n_z = 0.5 * x1 * B3_tz_n_z - 0.5 * x7 * B2_n_y_2;
-  const double x48 = k_c3 * t.c[10] * t.s[11] * C2_a_y;
+  const double x48 = t.c[10] * t.s[11] * k_c3 * C2_a_y;
   const double x49 = x48 + t.s[10] * x42;
-  const double x50 = k_c3 * t.c[11] * t.s[10] * C2_a_y + x48;
+  const double x50 = t.c[11] * t.s[10] * k_c3 * C2_a_y + x48;
   dg_dq[125] = x49;
   dg_dq[129] = x49;
   dg_dq[137] = x50;
@@ -7966,7 +7966,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double R3_tz_n_z = x44 + x52;
   const double x54 = t.s[3] * R3_tz_n_z;
   const double x55 = -t.c[3] * R3_tz_n_z;
-  const double x56 = (x53 - x45) - k_c63 * x0 - baked::d2 * R3_f_x;
+  const double x56 = -k_c63 * x0 - baked::d2 * R3_f_x + (x53 - x45);
   const double x57 = t.c[3] * x56;
   // R1t (q3, foot A twist (shank A about its own axis))
   const double R1t_n_y_2 = R1t_n_y + baked::d3 * (k_c65 * x0 + R3_f_x) - (x54 + x57);
@@ -7974,7 +7974,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x59 = t.c[2] * R1t_n_y_2;
   // R3 (q5, leg A hip pitch)
   const double R3_f_z = baked::m1 * R3_a_z;
-  const double x60 = ((0.5 * x3 * x18 - 0.5 * x5 * B2_tz_f_z) - (R3_f_z + (0.5 * x4 * C2_tz_f_y + 0.5 * x20 * x32))) - (baked::M * t.c[5] * R4_a_z - baked::M * t.s[5] * x36);
+  const double x60 = ((0.5 * x3 * x18 - 0.5 * x5 * B2_tz_f_z) - (R3_f_z + (0.5 * x4 * C2_tz_f_y + 0.5 * x20 * x32))) - (baked::M * t.c[5] * R4_a_z - t.s[5] * baked::M * x36);
   const double x61 = k_c8 * R4_a_z;
   const double x62 = t.s[4] * x60;
   const double x63 = t.c[4] * x60;
@@ -7983,7 +7983,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   // R3_tz
   const double R3_tz_f_y = x64 + x62;
   // R4_tz
-  const double R4_tz_n_y = k_c8 * t.c[5] * R3_a_y;
+  const double R4_tz_n_y = t.c[5] * k_c8 * R3_a_y;
   // R2 (q4, leg A knee)
   const double R2_f_z = baked::m2 * R2_a_z;
   const double x66 = (x65 + x63) - R2_f_z;
@@ -7991,14 +7991,14 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double R2_f_y_2 = R2_f_y + R3_tz_f_y;
   const double x67 = t.s[1] * t.c[2];
   const double x68 = k_c66 * x67;
-  const double x69 = x68 + (k_c4 * R2_a_y + baked::d2 * R3_tz_f_y + ((k_c30 * R3_a_y + R4_tz_n_y) + x51)) + baked::d3 * (t.s[3] * x66 + t.c[3] * R2_f_y_2);
+  const double x69 = x68 + (k_c4 * R2_a_y + baked::d2 * R3_tz_f_y + ((R4_tz_n_y + k_c30 * R3_a_y) + x51)) + baked::d3 * (t.s[3] * x66 + t.c[3] * R2_f_y_2);
   const double x70 = -t.s[2] * x69;
   const double x71 = t.s[2] * t.c[1];
-  const double x72 = baked::g * t.s[1] * t.s[3] - baked::g * t.c[2] * t.c[3] * t.c[1];
-  const double x73 = baked::g * t.s[1] * t.c[3] + baked::g * t.c[2] * t.s[3] * t.c[1];
+  const double x72 = baked::g * t.s[1] * t.s[3] - t.c[2] * t.c[3] * t.c[1] * baked::g;
+  const double x73 = t.s[1] * t.c[3] * baked::g + t.c[2] * t.s[3] * t.c[1] * baked::g;
   const double x74 = t.s[4] * x72 - t.c[4] * x73;
   const double x75 = k_c60 * t.s[2] * t.c[1] * x5 - 0.5 * x3 * x74;
-  const double x76 = k_c60 * t.s[2] * t.c[1] * x3 + 0.5 * x5 * x74;
+  const double x76 = t.s[2] * t.c[1] * k_c60 * x3 + 0.5 * x5 * x74;
   const double x77 = 0.5 * x1 * x75 + 0.5 * x7 * x76;
   const double x78 = 0.5 * x7 * x75 - 0.5 * x1 * x76;
   const double x79 = t.s[4] * x73 + t.c[4] * x72;
@@ -8006,8 +8006,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x81 = t.c[7] * x79 + t.s[7] * x78;
   const double x82 = t.s[8] * x81 + t.c[8] * x80;
   const double x83 = t.s[8] * x80 - t.c[8] * x81;
-  const double x84 = baked::m2 * x80 + (baked::m3 * t.c[8] * x82 + baked::m3 * t.s[8] * x83);
-  const double x85 = baked::m3 * t.c[8] * x83 - baked::m3 * t.s[8] * x82;
+  const double x84 = baked::m2 * x80 + (baked::m3 * t.c[8] * x82 + t.s[8] * baked::m3 * x83);
+  const double x85 = t.c[8] * baked::m3 * x83 - t.s[8] * baked::m3 * x82;
   const double x86 = k_c3 * x83;
   dg_dq[20] = -x86;
   const double x87 = -(x86 - k_c4 * x81 + baked::d2 * x85);
@@ -8026,8 +8026,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x99 = t.s[10] * x79 + t.c[10] * x96;
   const double x100 = t.s[11] * x98 + t.c[11] * x99;
   const double x101 = t.c[11] * x98 - t.s[11] * x99;
-  const double x102 = (baked::m3 * t.s[11] * x101 - baked::m3 * t.c[11] * x100) - baked::m2 * x99;
-  const double x103 = baked::m3 * t.c[11] * x101 + baked::m3 * t.s[11] * x100;
+  const double x102 = (t.s[11] * baked::m3 * x101 - baked::m3 * t.c[11] * x100) - baked::m2 * x99;
+  const double x103 = t.c[11] * baked::m3 * x101 + t.s[11] * baked::m3 * x100;
   const double x104 = k_c3 * x101;
   dg_dq[23] = x104;
   const double x105 = k_c4 * x98 + x104 + baked::d2 * x103;
@@ -8038,15 +8038,15 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x109 = k_c59 * x21 * x97 + 0.5 * x23 * x107;
   const double x110 = k_c59 * x23 * x97 - 0.5 * x21 * x107;
   const double x111 = 0.5 * x4 * x109 + 0.5 * x20 * x110;
-  const double x112 = t.s[5] * x74 - baked::g * t.s[2] * t.c[5] * t.c[1];
-  const double x113 = baked::g * t.s[2] * t.s[5] * t.c[1] + t.c[5] * x74;
-  const double x114 = (baked::M * t.s[5] * x112 + baked::M * t.c[5] * x113) + ((0.5 * x5 * x91 - 0.5 * x3 * x92) + (baked::m1 * x74 + (0.5 * x4 * x110 - 0.5 * x20 * x109)));
+  const double x112 = t.s[5] * x74 - t.s[2] * t.c[5] * t.c[1] * baked::g;
+  const double x113 = t.s[2] * t.s[5] * t.c[1] * baked::g + t.c[5] * x74;
+  const double x114 = (t.s[5] * baked::M * x112 + t.c[5] * baked::M * x113) + ((0.5 * x5 * x91 - 0.5 * x3 * x92) + (baked::m1 * x74 + (0.5 * x4 * x110 - 0.5 * x20 * x109)));
   const double x115 = baked::M * t.c[5] * x112 - baked::M * t.s[5] * x113;
   const double x116 = k_c8 * x112;
   const double x117 = (x93 + (k_c64 * x71 + x111)) - x115;
-  const double x118 = k_c61 * x77 + k_c3 * t.c[8] * x77;
+  const double x118 = k_c3 * t.c[8] * x77 + k_c61 * x77;
   const double x119 = k_c3 * t.c[7] * t.s[8] * x77 + t.s[7] * x118;
-  const double x120 = k_c6 * x77 + (k_c1 * x77 + (t.c[7] * x118 - k_c3 * t.s[7] * t.s[8] * x77));
+  const double x120 = k_c6 * x77 + (k_c1 * x77 + (t.c[7] * x118 - t.s[7] * t.s[8] * k_c3 * x77));
   const double x121 = x120 + k_s * x92;
   dg_dq[18] = x120;
   const double x122 = k_c6 * x79;
@@ -8058,17 +8058,17 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x128 = baked::M * x79 + (x126 + (x125 + x127));
   const double x129 = k_s * x126 - (0.5 * x7 * x119 - 0.5 * x1 * x123);
   const double x130 = 0.5 * x1 * x119 + 0.5 * x7 * x123;
-  const double x131 = k_c61 * x97 + k_c3 * t.c[11] * x97;
+  const double x131 = k_c3 * t.c[11] * x97 + k_c61 * x97;
   const double x132 = k_c3 * t.c[10] * t.s[11] * x97 + t.s[10] * x131;
   const double x133 = k_c6 * x97 + (k_c1 * x97 + (t.c[10] * x131 - k_c3 * t.s[11] * t.s[10] * x97));
   const double x134 = -(x133 + k_s * x110);
-  const double x135 = (x116 + baked::d1 * x115) - ((x121 + baked::d1 * x93) + (k_c62 * x71 + (x134 + baked::d1 * x111)));
+  const double x135 = (x116 + baked::d1 * x115) - ((x121 + baked::d1 * x93) + (k_c62 * x71 + (baked::d1 * x111 + x134)));
   dg_dq[17] = x121 - x116 + x134;
   dg_dq[21] = -x133;
   const double x136 = 0.5 * x23 * x132 + 0.5 * x21 * x124;
   const double x137 = k_s * x127 + (0.5 * x23 * x124 - 0.5 * x21 * x132);
   const double x138 = (baked::d1 * x126 + (0.5 * x3 * x130 + 0.5 * x5 * x129)) + (x122 - ((0.5 * x4 * x136 + 0.5 * x20 * x137) - baked::d1 * x127));
-  const double x139 = ((0.5 * x5 * x130 - 0.5 * x3 * x129) + (0.5 * x20 * x136 - 0.5 * x4 * x137)) - k_c8 * t.s[5] * x79;
+  const double x139 = ((0.5 * x5 * x130 - 0.5 * x3 * x129) + (0.5 * x20 * x136 - 0.5 * x4 * x137)) - t.s[5] * k_c8 * x79;
   const double x140 = (k_c30 * x79 + k_c8 * t.c[5] * x79) + x138;
   dg_dq[16] = x140;
   const double x141 = t.s[4] * x135 - t.c[4] * x139;
@@ -8079,18 +8079,18 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x145 = t.c[4] * x128 + t.s[4] * x114;
   const double x146 = k_c4 * x72 + baked::d2 * x145 + x140;
   const double x147 = x146 - k_c66 * t.c[2] * t.c[1] + baked::d3 * (t.c[3] * (baked::m2 * x72 + x145) - t.s[3] * (baked::m2 * x73 + (t.s[4] * x128 - t.c[4] * x114)));
-  dg_dq[12] = t.c[1] * x144 + t.s[1] * (x55 + x58) + t.s[1] * (t.s[2] * x147 + t.c[2] * x143) + t.c[1] * (x70 + x59);
+  dg_dq[12] = t.c[1] * x144 + t.s[1] * (x58 + x55) + t.c[1] * (x59 + x70) + t.s[1] * (t.s[2] * x147 + t.c[2] * x143);
   dg_dq[13] = t.c[2] * x147 - t.s[2] * x143;
   dg_dq[15] = x146;
-  const double x148 = baked::g * t.s[1] * t.s[2] * t.s[3] * t.s[4] - baked::g * t.s[1] * t.s[2] * t.c[4] * t.c[3];
-  const double x149 = baked::g * t.s[1] * t.s[2] * t.c[3] * t.s[4] + baked::g * t.s[1] * t.s[2] * t.c[4] * t.s[3];
+  const double x148 = t.s[1] * t.s[2] * t.s[3] * t.s[4] * baked::g - baked::g * t.s[1] * t.s[2] * t.c[4] * t.c[3];
+  const double x149 = t.s[1] * t.s[2] * t.c[3] * t.s[4] * baked::g + baked::g * t.s[1] * t.s[2] * t.c[4] * t.s[3];
   const double x150 = k_c60 * t.s[1] * t.c[2] * x3 + 0.5 * x5 * x149;
   const double x151 = 0.5 * x3 * x149 - k_c60 * t.s[1] * t.c[2] * x5;
   const double x152 = 0.5 * x7 * x150 - 0.5 * x1 * x151;
   const double x153 = 0.5 * x1 * x150 + 0.5 * x7 * x151;
-  const double x154 = k_c61 * x152 + k_c3 * t.c[8] * x152;
+  const double x154 = k_c61 * x152 + t.c[8] * k_c3 * x152;
   const double x155 = k_c3 * t.c[7] * t.s[8] * x152 + t.s[7] * x154;
-  const double x156 = k_c6 * x152 + (k_c1 * x152 + (t.c[7] * x154 - k_c3 * t.s[7] * t.s[8] * x152));
+  const double x156 = k_c6 * x152 + (k_c1 * x152 + (t.c[7] * x154 - t.s[7] * t.s[8] * k_c3 * x152));
   dg_dq[30] = x156;
   const double x157 = k_c6 * x148;
   const double x158 = t.c[7] * x148 + t.s[7] * x153;
@@ -8099,8 +8099,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x161 = k_c3 * x160;
   dg_dq[32] = x161;
   const double x162 = t.c[8] * x159 + t.s[8] * x158;
-  const double x163 = baked::m2 * x159 + (baked::m3 * t.c[8] * x162 + baked::m3 * t.s[8] * x160);
-  const double x164 = baked::m3 * t.c[8] * x160 - baked::m3 * t.s[8] * x162;
+  const double x163 = baked::m2 * x159 + (t.c[8] * baked::m3 * x162 + baked::m3 * t.s[8] * x160);
+  const double x164 = t.c[8] * baked::m3 * x160 - t.s[8] * baked::m3 * x162;
   const double x165 = k_c4 * x158 - x161 - baked::d2 * x164;
   const double x166 = x164 - baked::m2 * x158;
   const double x167 = baked::m1 * x153 - (t.s[7] * x166 + t.c[7] * x163);
@@ -8121,8 +8121,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x181 = k_c3 * x180;
   dg_dq[35] = x181;
   const double x182 = t.c[11] * x178 - t.s[11] * x179;
-  const double x183 = baked::m2 * x178 + (baked::m3 * t.c[11] * x182 + baked::m3 * t.s[11] * x180);
-  const double x184 = baked::m3 * t.c[11] * x180 - baked::m3 * t.s[11] * x182;
+  const double x183 = baked::m2 * x178 + (t.c[11] * baked::m3 * x182 + baked::m3 * t.s[11] * x180);
+  const double x184 = t.c[11] * baked::m3 * x180 - baked::m3 * t.s[11] * x182;
   const double x185 = k_c4 * x179 + x181 + baked::d2 * x184;
   const double x186 = baked::m2 * x179 + x184;
   const double x187 = baked::m1 * x176 + (t.c[10] * x183 + t.s[10] * x186);
@@ -8132,14 +8132,14 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x190 = x171 + x188;
   const double x191 = baked::M * x148 + (x172 + (x171 + x190));
   const double x192 = k_c61 * x177 + k_c3 * t.c[11] * x177;
-  const double x193 = k_c3 * t.c[10] * t.s[11] * x177 + t.s[10] * x192;
-  const double x194 = k_c6 * x177 + (k_c1 * x177 + (t.c[10] * x192 - k_c3 * t.s[11] * t.s[10] * x177));
+  const double x193 = t.c[10] * t.s[11] * k_c3 * x177 + t.s[10] * x192;
+  const double x194 = k_c6 * x177 + (k_c1 * x177 + (t.c[10] * x192 - t.s[11] * t.s[10] * k_c3 * x177));
   dg_dq[33] = -x194;
   const double x195 = k_s * x190 + (0.5 * x21 * x193 + 0.5 * x23 * x189);
   const double x196 = 0.5 * x23 * x193 - 0.5 * x21 * x189;
   const double x197 = (baked::d1 * x172 + (0.5 * x3 * x170 + 0.5 * x5 * x173)) + (x157 - ((0.5 * x20 * x195 - 0.5 * x4 * x196) - baked::d1 * x190));
-  const double x198 = k_c8 * t.s[5] * x148 - ((0.5 * x5 * x170 - 0.5 * x3 * x173) - (0.5 * x20 * x196 + 0.5 * x4 * x195));
-  const double x199 = (k_c30 * x148 + k_c8 * t.c[5] * x148) + x197;
+  const double x198 = t.s[5] * k_c8 * x148 - ((0.5 * x5 * x170 - 0.5 * x3 * x173) - (0.5 * x20 * x196 + 0.5 * x4 * x195));
+  const double x199 = (t.c[5] * k_c8 * x148 + k_c30 * x148) + x197;
   dg_dq[28] = -x199;
   const double x200 = k_c59 * x23 * x177 + 0.5 * x21 * x187;
   const double x201 = k_c59 * x21 * x177 - 0.5 * x23 * x187;
@@ -8149,10 +8149,10 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x205 = 0.5 * x7 * x167 - k_c59 * x1 * x152;
   const double x206 = x156 - k_s * x205;
   const double x207 = 0.5 * x3 * x204 - 0.5 * x5 * x205;
-  const double x208 = baked::g * t.s[1] * t.c[2] * t.c[5] - t.s[5] * x149;
-  const double x209 = baked::g * t.s[1] * t.s[5] * t.c[2] + t.c[5] * x149;
-  const double x210 = ((0.5 * x5 * x204 + 0.5 * x3 * x205) + (baked::m1 * x149 - (0.5 * x20 * x201 - 0.5 * x4 * x200))) - (baked::M * t.s[5] * x208 - baked::M * t.c[5] * x209);
-  const double x211 = baked::M * t.c[5] * x208 + baked::M * t.s[5] * x209;
+  const double x208 = t.s[1] * t.c[2] * t.c[5] * baked::g - t.s[5] * x149;
+  const double x209 = t.s[1] * t.s[5] * t.c[2] * baked::g + t.c[5] * x149;
+  const double x210 = ((0.5 * x5 * x204 + 0.5 * x3 * x205) + (baked::m1 * x149 - (0.5 * x20 * x201 - 0.5 * x4 * x200))) - (t.s[5] * baked::M * x208 - baked::M * t.c[5] * x209);
+  const double x211 = baked::M * t.c[5] * x208 + t.s[5] * baked::M * x209;
   const double x212 = k_c8 * x208;
   dg_dq[29] = -(x202 - x212 - x206);
   const double x213 = (((x202 - baked::d1 * x203) - k_c62 * x67) - (x206 + baked::d1 * x207)) - (x212 + baked::d1 * x211);
@@ -8168,10 +8168,10 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x222 = baked::d2 * x219 - k_c63 * x220 + x199;
   const double x223 = x222 - R1t_n_y + x221;
   dg_dq[24] = t.c[1] * x218 + t.s[1] * (t.c[2] * x217 - t.s[2] * x223 - t.c[2] * x69 - t.s[2] * R1t_n_y_2);
-  dg_dq[25] = -(t.c[2] * x223 + t.s[2] * x217 + x70 + x59);
+  dg_dq[25] = -(t.c[2] * x223 + t.s[2] * x217 + x59 + x70);
   dg_dq[27] = -x222;
   const double x224 = 0.25 * x1 * x3 * R3_a_y - 0.25 * x7 * x5 * R3_a_y;
-  const double x225 = k_c61 * x224 + k_c3 * t.c[8] * x224;
+  const double x225 = k_c61 * x224 + t.c[8] * k_c3 * x224;
   const double x226 = k_c3 * t.c[7] * t.s[8] * x224 + t.s[7] * x225;
   const double x227 = k_c6 * x224 + (k_c1 * x224 - (k_c3 * t.s[7] * t.s[8] * x224 - t.c[7] * x225));
   dg_dq[42] = x227;
@@ -8182,8 +8182,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x231 = t.c[8] * x229 - t.s[8] * x230;
   const double x232 = k_c3 * x231;
   const double x233 = t.c[8] * x230 + t.s[8] * x229;
-  const double x234 = baked::m2 * x230 + (baked::m3 * t.c[8] * x233 - baked::m3 * t.s[8] * x231);
-  const double x235 = baked::m3 * t.s[8] * x233 + baked::m3 * t.c[8] * x231;
+  const double x234 = baked::m2 * x230 + (baked::m3 * t.c[8] * x233 - t.s[8] * baked::m3 * x231);
+  const double x235 = t.s[8] * baked::m3 * x233 + t.c[8] * baked::m3 * x231;
   const double x236 = k_c4 * x229 + x232 + baked::d2 * x235;
   const double x237 = baked::m2 * x229 + x235;
   const double x238 = baked::m1 * x228 - (t.s[7] * x237 - t.c[7] * x234);
@@ -8204,8 +8204,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x249 = t.c[10] * x247 - t.s[10] * R3_a_z;
   const double x250 = t.s[11] * x248 - t.c[11] * x249;
   const double x251 = t.s[11] * x249 + t.c[11] * x248;
-  const double x252 = (baked::m3 * t.c[11] * x250 - baked::m3 * t.s[11] * x251) - baked::m2 * x249;
-  const double x253 = baked::m3 * t.s[11] * x250 + baked::m3 * t.c[11] * x251;
+  const double x252 = (t.c[11] * baked::m3 * x250 - t.s[11] * baked::m3 * x251) - baked::m2 * x249;
+  const double x253 = t.s[11] * baked::m3 * x250 + t.c[11] * baked::m3 * x251;
   const double x254 = k_c3 * x251;
   const double x255 = baked::m2 * x248 + x253;
   const double x256 = k_c4 * x248 + x254 + baked::d2 * x253;
@@ -8221,9 +8221,9 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   dg_dq[46] = x263;
   dg_dq[58] = x263;
   const double x264 = 0.25 * x4 * x23 * R3_a_y - 0.25 * x21 * x20 * R3_a_y;
-  const double x265 = k_c61 * x264 + k_c3 * t.c[11] * x264;
+  const double x265 = t.c[11] * k_c3 * x264 + k_c61 * x264;
   const double x266 = k_c3 * t.c[10] * t.s[11] * x264 + t.s[10] * x265;
-  const double x267 = k_c6 * x264 + (k_c1 * x264 + (t.c[10] * x265 - k_c3 * t.s[11] * t.s[10] * x264));
+  const double x267 = k_c6 * x264 + (k_c1 * x264 + (t.c[10] * x265 - t.s[11] * t.s[10] * k_c3 * x264));
   dg_dq[45] = x267;
   dg_dq[57] = x267;
   const double x268 = 0.5 * x23 * x266 + 0.5 * x21 * x260;
@@ -8239,7 +8239,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x278 = 0.5 * x20 * x275 + 0.5 * x4 * x276;
   const double x279 = k_c59 * x1 * x224 + 0.5 * x7 * x238;
   const double x280 = 0.5 * x1 * x238 - k_c59 * x7 * x224;
-  const double x281 = (baked::M * t.s[5] * t.s[5] * R3_a_y + baked::M * t.c[5] * t.c[5] * R3_a_y) + ((0.5 * x5 * x280 + 0.5 * x3 * x279) + (R3_f_y + (0.5 * x4 * x275 - 0.5 * x20 * x276)));
+  const double x281 = (t.s[5] * t.s[5] * baked::M * R3_a_y + t.c[5] * t.c[5] * baked::M * R3_a_y) + ((0.5 * x5 * x280 + 0.5 * x3 * x279) + (R3_f_y + (0.5 * x4 * x275 - 0.5 * x20 * x276)));
   const double x282 = x227 + k_s * x279;
   const double x283 = 0.5 * x3 * x280 - 0.5 * x5 * x279;
   const double x284 = R4_tz_n_z - ((baked::d1 * x278 - x277) - (x282 - baked::d1 * x283));
@@ -8252,11 +8252,11 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x289 = x287 + x273;
   const double x290 = -t.c[4] * x284;
   const double x291 = baked::d2 * x285;
-  const double x292 = x291 + (x290 + x274 + x44 + x52);
-  const double x293 = x291 + (x290 + x274);
+  const double x292 = x291 + (x274 + x290 + x44 + x52);
+  const double x293 = x291 + (x274 + x290);
   const double x294 = t.c[3] * x289 - t.s[3] * x293 - x54 - x57;
   const double x295 = baked::d3 * x285;
-  const double x296 = (x55 - t.s[3] * x289 - t.c[3] * x293 + x58) - x295;
+  const double x296 = (-t.s[3] * x289 - t.c[3] * x293 + x58 + x55) - x295;
   const double x297 = x295 + (t.s[3] * x288 + t.c[3] * x292);
   const double x298 = t.s[3] * x292 - t.c[3] * x288;
   dg_dq[38] = x294;
@@ -8291,14 +8291,14 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x316 = 0.5 * t.s[5] * x311 - 0.5 * t.c[5] * x313;
   const double x317 = 0.5 * x21 * x316 - 0.5 * x23 * x315;
   const double x318 = 0.5 * x21 * x315 + 0.5 * x23 * x316;
-  const double x319 = k_c61 * x317 + k_c3 * t.c[11] * x317;
-  const double x320 = k_c6 * x317 + (k_c1 * x317 - (k_c3 * t.s[11] * t.s[10] * x317 - t.c[10] * x319));
+  const double x319 = t.c[11] * k_c3 * x317 + k_c61 * x317;
+  const double x320 = k_c6 * x317 + (k_c1 * x317 - (t.s[11] * t.s[10] * k_c3 * x317 - t.c[10] * x319));
   const double x321 = k_c3 * t.c[10] * t.s[11] * x317 + t.s[10] * x319;
   dg_dq[69] = x320;
   const double x322 = t.c[10] * t.c[11] * x318 - t.s[11] * t.s[10] * x318;
   const double x323 = t.c[11] * t.s[10] * x318 + t.c[10] * t.s[11] * x318;
-  const double x324 = baked::m3 * t.c[11] * x323 - baked::m3 * t.s[11] * x322;
-  const double x325 = baked::m2 * t.c[10] * x318 + (baked::m3 * t.c[11] * x322 + baked::m3 * t.s[11] * x323);
+  const double x324 = t.c[11] * baked::m3 * x323 - t.s[11] * baked::m3 * x322;
+  const double x325 = t.c[10] * baked::m2 * x318 + (t.c[11] * baked::m3 * x322 + baked::m3 * t.s[11] * x323);
   const double x326 = k_c3 * x323;
   dg_dq[71] = x326;
   const double x327 = t.s[10] * x318;
@@ -8317,15 +8317,15 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x339 = 0.5 * t.c[5] * x312 - 0.5 * t.s[5] * x314;
   const double x340 = 0.5 * x7 * x338 + 0.5 * x1 * x339;
   const double x341 = 0.5 * x1 * x338 - 0.5 * x7 * x339;
-  const double x342 = k_c61 * x340 + k_c3 * t.c[8] * x340;
-  const double x343 = ((k_c3 * t.s[7] * t.s[8] * x340 - t.c[7] * x342) - k_c1 * x340) - k_c6 * x340;
-  const double x344 = k_c3 * t.c[7] * t.s[8] * x340 + t.s[7] * x342;
+  const double x342 = t.c[8] * k_c3 * x340 + k_c61 * x340;
+  const double x343 = ((t.s[7] * t.s[8] * k_c3 * x340 - t.c[7] * x342) - k_c1 * x340) - k_c6 * x340;
+  const double x344 = t.c[7] * t.s[8] * k_c3 * x340 + t.s[7] * x342;
   dg_dq[66] = -x343;
   const double x345 = t.s[7] * x341;
   const double x346 = t.c[8] * t.c[7] * x341 - t.s[7] * t.s[8] * x341;
   const double x347 = t.c[7] * t.s[8] * x341 + t.s[7] * t.c[8] * x341;
-  const double x348 = baked::m3 * t.c[8] * x347 - baked::m3 * t.s[8] * x346;
-  const double x349 = baked::m2 * t.c[7] * x341 + (baked::m3 * t.s[8] * x347 + baked::m3 * t.c[8] * x346);
+  const double x348 = t.c[8] * baked::m3 * x347 - baked::m3 * t.s[8] * x346;
+  const double x349 = t.c[7] * baked::m2 * x341 + (t.s[8] * baked::m3 * x347 + t.c[8] * baked::m3 * x346);
   const double x350 = k_c3 * x347;
   dg_dq[68] = -x350;
   const double x351 = k_c4 * x345 + x350 + baked::d2 * x348;
@@ -8339,7 +8339,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   dg_dq[65] = -(x61 + x357 + x334);
   const double x358 = 1.7320508075688772 * x18 - B2_tz_f_z;
   const double x359 = x18 + 1.7320508075688772 * B2_tz_f_z;
-  const double x360 = (0.5 * t.s[5] * x335 - 0.5 * x20 * x333 - 0.5 * x4 * x332 - 0.5 * t.c[5] * x336) + (0.5 * t.s[5] * x359 - 0.5 * x5 * x356 - 0.5 * x3 * x355 + 0.5 * t.c[5] * x358);
+  const double x360 = (-0.5 * x20 * x333 - 0.5 * x4 * x332 + 0.5 * t.s[5] * x335 - 0.5 * t.c[5] * x336) + (-0.5 * x5 * x356 - 0.5 * x3 * x355 + 0.5 * t.s[5] * x359 + 0.5 * t.c[5] * x358);
   const double x361 = 0.5 * x5 * x355 - 0.5 * x3 * x356 + 0.5 * t.s[5] * x358 - 0.5 * t.c[5] * x359;
   const double x362 = x61 + ((x334 - baked::d1 * x337) + (x357 + baked::d1 * x361));
   const double x363 = x361 - x337;
@@ -8356,7 +8356,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x374 = x351 + x373;
   const double x375 = k_s * x354 + (0.5 * x7 * x344 + 0.5 * x1 * x374);
   const double x376 = 0.5 * x1 * x344 - 0.5 * x7 * x374;
-  const double x377 = (x373 - (0.5 * x3 * x376 - 0.5 * x5 * x375 - 0.5 * t.c[5] * x372 + 0.5 * t.s[5] * x371)) + (x364 - (0.5 * t.c[5] * x369 - 0.5 * x4 * x367 - 0.5 * x20 * x366 - 0.5 * t.s[5] * x370));
+  const double x377 = (x373 - (0.5 * x3 * x376 - 0.5 * x5 * x375 - 0.5 * t.c[5] * x372 + 0.5 * t.s[5] * x371)) + (x364 - (-0.5 * x4 * x367 - 0.5 * x20 * x366 + 0.5 * t.c[5] * x369 - 0.5 * t.s[5] * x370));
   const double x378 = (0.5 * x4 * x366 - 0.5 * x20 * x367 + 0.5 * t.s[5] * x369 + 0.5 * t.c[5] * x370) - (0.5 * x5 * x376 + 0.5 * x3 * x375 + 0.5 * t.s[5] * x372 + 0.5 * t.c[5] * x371);
   const double x379 = x378 - R4_tz_n_y;
   const double x380 = x377 - R4_tz_n_z;
@@ -8380,8 +8380,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x393 = 0.5 * t.s[6] * x391 - 0.5 * t.c[6] * x390;
   const double x394 = t.s[7] * t.s[8] * x393 - t.c[8] * t.c[7] * x393;
   const double x395 = t.c[7] * t.s[8] * x393 + t.s[7] * t.c[8] * x393;
-  const double x396 = baked::m2 * t.c[7] * x393 + (baked::m3 * t.s[8] * x395 - baked::m3 * t.c[8] * x394);
-  const double x397 = baked::m3 * t.s[8] * x394 + baked::m3 * t.c[8] * x395;
+  const double x396 = t.c[7] * baked::m2 * x393 + (t.s[8] * baked::m3 * x395 - t.c[8] * baked::m3 * x394);
+  const double x397 = t.s[8] * baked::m3 * x394 + baked::m3 * t.c[8] * x395;
   const double x398 = k_c3 * x395;
   dg_dq[80] = x398;
   const double x399 = t.s[7] * x393;
@@ -8394,9 +8394,9 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x405 = 0.5 * x7 * x402 - k_c59 * x1 * x392 - 0.5 * t.s[6] * x389 + 0.5 * t.c[6] * x388;
   const double x406 = 0.5 * x5 * x405 - 0.5 * x3 * x404;
   const double x407 = 0.5 * x5 * x404 + 0.5 * x3 * x405;
-  const double x408 = k_c61 * x392 + k_c3 * t.c[8] * x392;
+  const double x408 = k_c3 * t.c[8] * x392 + k_c61 * x392;
   const double x409 = k_c6 * x392 + (k_c1 * x392 + (t.c[7] * x408 - k_c3 * t.s[7] * t.s[8] * x392));
-  const double x410 = k_c3 * t.c[7] * t.s[8] * x392 + t.s[7] * x408;
+  const double x410 = t.c[7] * t.s[8] * k_c3 * x392 + t.s[7] * x408;
   const double x411 = x409 - k_s * x405;
   dg_dq[78] = -x409;
   dg_dq[77] = -x411;
@@ -8465,8 +8465,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x451 = 0.5 * t.s[9] * x449 - 0.5 * t.c[9] * x448;
   const double x452 = t.c[11] * t.s[10] * x450 + t.c[10] * t.s[11] * x450;
   const double x453 = t.s[11] * t.s[10] * x450 - t.c[10] * t.c[11] * x450;
-  const double x454 = baked::m3 * t.c[11] * x452 + baked::m3 * t.s[11] * x453;
-  const double x455 = baked::m2 * t.c[10] * x450 + (baked::m3 * t.s[11] * x452 - baked::m3 * t.c[11] * x453);
+  const double x454 = t.c[11] * baked::m3 * x452 + t.s[11] * baked::m3 * x453;
+  const double x455 = t.c[10] * baked::m2 * x450 + (baked::m3 * t.s[11] * x452 - t.c[11] * baked::m3 * x453);
   const double x456 = k_c3 * x452;
   dg_dq[119] = -x456;
   const double x457 = t.s[10] * x450;
@@ -8477,7 +8477,7 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   dg_dq[118] = -x458;
   const double x462 = k_c93 * C2_a_y + x30;
   const double x463 = k_C2_Cm * C2_a_y - 1.7320508075688772 * x30;
-  const double x464 = 0.5 * t.s[9] * x463 - k_c59 * x21 * x451 - 0.5 * x23 * x460 - 0.5 * t.c[9] * x462;
+  const double x464 = -k_c59 * x21 * x451 - 0.5 * x23 * x460 - 0.5 * t.c[9] * x462 + 0.5 * t.s[9] * x463;
   const double x465 = 0.5 * x21 * x460 - k_c59 * x23 * x451 + 0.5 * t.s[9] * x462 + 0.5 * t.c[9] * x463;
   const double x466 = 0.5 * x20 * x464 - 0.5 * x4 * x465;
   const double x467 = 0.5 * x20 * x465 + 0.5 * x4 * x464;
@@ -8487,8 +8487,8 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x471 = x49 + 1.7320508075688772 * C2_n_y;
   const double x472 = C2_n_y - 1.7320508075688772 * x49;
   const double x473 = k_c61 * x451 + k_c3 * t.c[11] * x451;
-  const double x474 = k_c3 * t.c[10] * t.s[11] * x451 + t.s[10] * x473;
-  const double x475 = -(k_c6 * x451 + (k_c1 * x451 - (k_c3 * t.s[11] * t.s[10] * x451 - t.c[10] * x473)));
+  const double x474 = t.c[10] * t.s[11] * k_c3 * x451 + t.s[10] * x473;
+  const double x475 = -(k_c6 * x451 + (k_c1 * x451 - (t.s[11] * t.s[10] * k_c3 * x451 - t.c[10] * x473)));
   const double x476 = x475 + k_s * x465;
   dg_dq[117] = x475;
   dg_dq[113] = x476;
@@ -8498,10 +8498,10 @@ void tripod12::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x480 = x469 + (0.5 * x4 * x478 - 0.5 * x20 * x479);
   const double x481 = 0.5 * x20 * x478 + 0.5 * x4 * x479;
   dg_dq[112] = -x480;
-  const double x482 = x480 + baked::d2 * x468;
+  const double x482 = baked::d2 * x468 + x480;
   const double x483 = x482 - baked::d3 * (t.s[3] * (t.s[4] * x461 + t.c[4] * x466) - t.c[3] * x468);
   dg_dq[111] = -x482;
-  const double x484 = baked::d2 * x467 + (t.s[4] * x481 + t.c[4] * x477);
+  const double x484 = baked::d2 * x467 + (t.c[4] * x477 + t.s[4] * x481);
   const double x485 = t.s[4] * x477 - t.c[4] * x481;
   const double x486 = baked::d3 * x467 - (t.s[3] * x485 - t.c[3] * x484);
   const double x487 = t.c[3] * x485 + t.s[3] * x484;
@@ -8580,11 +8580,11 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x19 = baked::d3 * x0;
   const double x20 = x19 + baked::d2 * x2;
   const double x21 = baked::d1 * x3 - x20;
-  const double x22 = baked::d3 * t.c[3] * x7;
-  const double x23 = baked::d2 * R2_w_x + x22;
+  const double x22 = t.c[3] * baked::d3 * x7;
+  const double x23 = x22 + baked::d2 * R2_w_x;
   const double R3_v_z = baked::d3 * t.c[4] * t.s[3] * x7 + t.s[4] * x23;
-  const double R3_v_y = baked::d3 * t.s[3] * t.s[4] * x7 - t.c[4] * x23;
-  const double x24 = k_c6 * x20 * x3 - k_c98 * R3_w_x * R3_w_x - k_c99 * x8 * x8 - k_c98 * x3 * x3 + k_c6 * R3_w_x * R3_v_y - k_c100 * (x20 * x20 + R3_v_z * R3_v_z + R3_v_y * R3_v_y);
+  const double R3_v_y = t.s[3] * t.s[4] * baked::d3 * x7 - t.c[4] * x23;
+  const double x24 = k_c6 * R3_w_x * R3_v_y - k_c98 * R3_w_x * R3_w_x + k_c6 * x20 * x3 - k_c99 * x8 * x8 - k_c98 * x3 * x3 - k_c100 * (x20 * x20 + R3_v_z * R3_v_z + R3_v_y * R3_v_y);
   const double x25 = baked::d1 * R3_w_x - R3_v_y;
   const double x26 = x25 - k_s * x13;
   // C1 (q6, leg A hip yaw)
@@ -8595,7 +8595,7 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
   // C2 (q10, leg C hip yaw)
   const double C2_v_y = 0.5 * x12 * C1_v_z + 0.5 * x11 * C2_tz_v_y;
   const double C2_v_z = 0.5 * x11 * C1_v_z - 0.5 * x12 * C2_tz_v_y;
-  const double x28 = k_c6 * x26 * x15 - k_c98 * C2_w_x * C2_w_x - k_c99 * x14 * x14 - k_c98 * x15 * x15 + k_c6 * C2_w_x * C2_v_y - k_c100 * (x26 * x26 + C2_v_z * C2_v_z + C2_v_y * C2_v_y);
+  const double x28 = k_c6 * x15 * x26 - k_c98 * C2_w_x * C2_w_x - k_c99 * x14 * x14 - k_c98 * x15 * x15 + k_c6 * C2_w_x * C2_v_y - k_c100 * (x26 * x26 + C2_v_z * C2_v_z + C2_v_y * C2_v_y);
   const double x29 = C2_v_y - baked::d1 * C2_w_x;
   const double x30 = x26 - baked::d1 * x15;
   // C3 (q11, leg C hip pitch)
@@ -8610,7 +8610,7 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double C4_w_x = qd[11] + C3_w_x;
   const double C4_v_y = t.s[11] * C3_v_z - t.c[11] * x35;
   const double C4_v_z = t.c[11] * C3_v_z + t.s[11] * x35;
-  const double x36 = k_c96 * C4_w_x * C4_w_x + k_c96 * x18 * x18 + k_c97 * x34 * x34 + k_c3 * x18 * x31 - k_c3 * C4_w_x * C4_v_y + k_c95 * (x31 * x31 + C4_v_y * C4_v_y + C4_v_z * C4_v_z);
+  const double x36 = k_c96 * C4_w_x * C4_w_x + k_c3 * x18 * x31 + k_c96 * x18 * x18 + k_c97 * x34 * x34 - k_c3 * C4_w_x * C4_v_y + k_c95 * (x31 * x31 + C4_v_y * C4_v_y + C4_v_z * C4_v_z);
   const double x37 = t.c[6] - 1.7320508075688772 * t.s[6];
   const double x38 = t.s[5] + 1.7320508075688772 * t.c[5];
   // B2_tz
@@ -8627,7 +8627,7 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
   // B2 (q7, leg B hip yaw)
   const double B2_v_z = 0.5 * x40 * B1_v_z + 0.5 * x37 * B2_tz_v_y;
   const double B2_w_x = qd[6] + R4_w_x;
-  const double x46 = k_c98 * B2_w_x * B2_w_x + k_c6 * x44 * x42 + k_c98 * x42 * x42 + k_c99 * x43 * x43 + k_c6 * B2_w_x * x45 + k_c100 * (x44 * x44 + x45 * x45 + B2_v_z * B2_v_z);
+  const double x46 = k_c98 * B2_w_x * B2_w_x + k_c6 * x42 * x44 + k_c98 * x42 * x42 + k_c99 * x43 * x43 + k_c6 * B2_w_x * x45 + k_c100 * (x44 * x44 + x45 * x45 + B2_v_z * B2_v_z);
   const double x47 = x44 + baked::d1 * x42;
   // B3 (q8, leg B hip pitch)
   const double B3_w_x = qd[7] + x42;
@@ -8654,10 +8654,10 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const double x60 = t.c[8] * x56 - t.s[8] * B3_v_z;
   // B4 (q9, leg B knee)
   const double B4_v_z = t.c[8] * B3_v_z + t.s[8] * x56;
-  const double x61 = k_c96 * B4_w_x * B4_w_x + k_c96 * x54 * x54 + k_c97 * x59 * x59 + k_c3 * x54 * x58 + k_c3 * B4_w_x * x60 + k_c95 * (x58 * x58 + B4_v_z * B4_v_z + x60 * x60);
+  const double x61 = k_c96 * B4_w_x * B4_w_x + k_c96 * x54 * x54 + k_c3 * x54 * x58 + k_c97 * x59 * x59 + k_c3 * B4_w_x * x60 + k_c95 * (x58 * x58 + B4_v_z * B4_v_z + x60 * x60);
   // R2 (q4, leg A knee)
   const double R2_v_z = baked::d3 * t.s[3] * x7;
-  const double x62 = k_c108 * t.c[3] * x7 * R2_w_x + k_c106 * R2_w_x * R2_w_x + k_c106 * x2 * x2 + k_c108 * x0 * x2 + k_c107 * x1 * x1 + k_c105 * (x19 * x19 + R2_v_z * R2_v_z + x22 * x22);
+  const double x62 = t.c[3] * k_c108 * x7 * R2_w_x + k_c108 * x0 * x2 + k_c106 * R2_w_x * R2_w_x + k_c106 * x2 * x2 + k_c107 * x1 * x1 + k_c105 * (R2_v_z * R2_v_z + x19 * x19 + x22 * x22);
   const double x63 = x24 - (k_c97 * R1t_w_z * R1t_w_z + k_c96 * x0 * x0 + k_c96 * x7 * x7) - x62 - x51 + x28 - x46 - x33 - x57 - x36 - x61;
   const double result = -x63;
   return result;
@@ -8668,8 +8668,8 @@ double tripod12::kinetic_energy([[maybe_unused]] const Trig& t, [[maybe_unused]]
 TRIPODYN_EMITTED
 double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k) {
   // R2 (q4, leg A knee)
-  const double R2_a_y = baked::g * t.s[3] * t.c[1] + baked::g * t.s[1] * t.c[2] * t.c[3];
-  const double R2_a_z = baked::g * t.c[3] * t.c[1] - baked::g * t.s[1] * t.c[2] * t.s[3];
+  const double R2_a_y = t.s[3] * t.c[1] * baked::g + t.s[1] * t.c[2] * t.c[3] * baked::g;
+  const double R2_a_z = t.c[3] * t.c[1] * baked::g - t.s[1] * t.c[2] * t.s[3] * baked::g;
   // R3 (q5, leg A hip pitch)
   const double R3_a_z = t.c[4] * R2_a_z - t.s[4] * R2_a_y;
   const double R3_a_y = t.c[4] * R2_a_y + t.s[4] * R2_a_z;
@@ -8678,20 +8678,20 @@ double tripod12::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x2 = t.c[5] + x0;
   const double x3 = t.s[5] + 1.7320508075688772 * t.c[5];
   // B1 (q6, leg A hip yaw)
-  const double B1_a_z = k_c60 * t.s[1] * t.s[2] * x1 + 0.5 * x3 * R3_a_z;
-  const double x4 = 0.5 * (t.c[6] - 1.7320508075688772 * t.s[6]) * (k_c60 * t.s[1] * t.s[2] * x3 - 0.5 * x1 * R3_a_z) - 0.5 * (t.s[6] + 1.7320508075688772 * t.c[6]) * B1_a_z;
+  const double B1_a_z = t.s[1] * t.s[2] * k_c60 * x1 + 0.5 * x3 * R3_a_z;
+  const double x4 = 0.5 * (t.c[6] - 1.7320508075688772 * t.s[6]) * (t.s[1] * t.s[2] * k_c60 * x3 - 0.5 * x1 * R3_a_z) - 0.5 * (t.s[6] + 1.7320508075688772 * t.c[6]) * B1_a_z;
   const double x5 = t.s[7] * R3_a_y + t.c[7] * x4;
   const double x6 = k_c109 * t.c[1] + baked::d2 * R2_a_z;
   const double x7 = x6 + baked::d1 * R3_a_z;
   const double x8 = x7 + k_s * B1_a_z;
   const double x9 = baked::d1 * x4 - x8;
   const double x10 = t.s[5] - 1.7320508075688772 * t.c[5];
-  const double x11 = 0.5 * x10 * R3_a_z - k_c60 * t.s[1] * t.s[2] * x2;
+  const double x11 = 0.5 * x10 * R3_a_z - t.s[1] * t.s[2] * k_c60 * x2;
   const double x12 = 0.5 * (t.c[9] + 1.7320508075688772 * t.s[9]) * (k_c60 * t.s[1] * t.s[2] * x10 + 0.5 * x2 * R3_a_z) + 0.5 * (1.7320508075688772 * t.c[9] - t.s[9]) * x11;
   const double x13 = k_s * x11 - x7;
   const double x14 = t.s[10] * R3_a_y + t.c[10] * x12;
   const double x15 = x13 + baked::d1 * x12;
-  const double x16 = (baked::m1 * x13 + k_c6 * x12) - k_c66 * t.c[1] - (k_c110 * t.c[1] + k_c4 * R2_a_z) - (k_c6 * R3_a_z + baked::m1 * x6) - (baked::M * x7 + k_c8 * (baked::g * t.s[1] * t.s[2] * t.s[5] + t.c[5] * R3_a_z)) - (baked::m1 * x8 - k_c6 * x4) + (k_c4 * x5 + baked::m2 * x9) + (baked::m2 * x15 + k_c4 * x14) + (baked::m3 * (x9 + baked::d2 * x5) + k_c3 * (t.c[8] * x5 - t.s[8] * (t.s[7] * x4 - t.c[7] * R3_a_y))) - (k_c3 * (t.s[11] * (t.s[10] * x12 - t.c[10] * R3_a_y) - t.c[11] * x14) - baked::m3 * (x15 + baked::d2 * x14));
+  const double x16 = -k_c66 * t.c[1] - (k_c110 * t.c[1] + k_c4 * R2_a_z) - (k_c6 * R3_a_z + baked::m1 * x6) - (baked::M * x7 + k_c8 * (t.s[1] * t.s[2] * t.s[5] * baked::g + t.c[5] * R3_a_z)) + (baked::m1 * x13 + k_c6 * x12) - (baked::m1 * x8 - k_c6 * x4) + (k_c4 * x5 + baked::m2 * x9) + (baked::m2 * x15 + k_c4 * x14) + (baked::m3 * (x9 + baked::d2 * x5) + k_c3 * (t.c[8] * x5 - t.s[8] * (t.s[7] * x4 - t.c[7] * R3_a_y))) - (k_c3 * (t.s[11] * (t.s[10] * x12 - t.c[10] * R3_a_y) - t.c[11] * x14) - baked::m3 * (x15 + baked::d2 * x14));
   const double result = -x16;
   return result;
 }
@@ -8713,7 +8713,7 @@ void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_u
   const double x10 = t.s[6] + 1.7320508075688772 * t.c[6];
   const double x11 = 0.5 * x10 * x9 - 0.5 * x8 * (0.5 * x7 * x6 - 0.5 * x5 * x3);
   const double x12 = t.s[7] * x4 - t.c[7] * x11;
-  const double x13 = ((((baked::d3 * t.s[1] * t.s[0] + baked::d2 * x2) + baked::d1 * x3) + k_s * x9) + baked::d1 * x11) - baked::d2 * x12;
+  const double x13 = ((((t.s[1] * t.s[0] * baked::d3 + baked::d2 * x2) + baked::d1 * x3) + k_s * x9) + baked::d1 * x11) - baked::d2 * x12;
   pos[0] = x13 - baked::d3 * (t.c[8] * x12 + t.s[8] * (t.c[7] * x4 + t.s[7] * x11));
   const double x14 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
   const double x15 = t.c[3] * x14 - t.s[1] * t.c[0] * t.s[3];
@@ -8724,7 +8724,7 @@ void tripod12::contact_foot_B_position([[maybe_unused]] const Trig& t, [[maybe_u
   const double x20 = 0.5 * x7 * x18 - 0.5 * x5 * x19;
   const double x21 = 0.5 * x8 * (0.5 * x7 * x19 + 0.5 * x5 * x18) + 0.5 * x10 * x20;
   const double x22 = t.s[7] * x17 - t.c[7] * x21;
-  const double x23 = ((((baked::d3 * t.s[1] * t.c[0] + baked::d2 * x16) + baked::d1 * x18) + k_s * x20) + baked::d1 * x21) - baked::d2 * x22;
+  const double x23 = ((((t.s[1] * t.c[0] * baked::d3 + baked::d2 * x16) + baked::d1 * x18) + k_s * x20) + baked::d1 * x21) - baked::d2 * x22;
   pos[1] = baked::d3 * (t.c[8] * x22 + t.s[8] * (t.c[7] * x17 + t.s[7] * x21)) - x23;
   const double x24 = t.s[3] * t.c[1] + t.s[1] * t.c[2] * t.c[3];
   const double x25 = t.c[3] * t.c[1] - t.s[1] * t.c[2] * t.s[3];
@@ -8766,7 +8766,7 @@ void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x12 = 0.5 * x5 * x9 + 0.5 * x10 * x11;
   const double x13 = 0.5 * x10 * x9 - 0.5 * x5 * x11;
   const double x14 = t.s[7] * x3 - t.c[7] * x12;
-  const double x15 = baked::d3 * t.s[1] * t.c[0];
+  const double x15 = t.s[1] * t.c[0] * baked::d3;
   const double x16 = x15 + baked::d2 * x2;
   const double x17 = x16 + baked::d1 * x4;
   const double x18 = x17 + k_s * x11;
@@ -8791,7 +8791,7 @@ void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x35 = 0.5 * x10 * x34 - 0.5 * x5 * x33;
   const double x36 = 0.5 * x5 * x34 + 0.5 * x10 * x33;
   const double x37 = t.s[7] * x31 - t.c[7] * x35;
-  const double x38 = baked::d3 * t.s[1] * t.s[0];
+  const double x38 = t.s[1] * t.s[0] * baked::d3;
   const double x39 = x38 + baked::d2 * x29;
   const double x40 = x39 + baked::d1 * x30;
   const double x41 = x40 + k_s * x34;
@@ -8845,14 +8845,14 @@ void tripod12::contact_foot_B_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x71 = x41 + x67;
   const double x72 = x42 + x67;
   J[9] = -(x7 * x63 + t.s[1] * t.s[2] * x21);  // J(0,3)
-  J[11] = x7 * x68 + x32 * x21;  // J(2,3)
+  J[11] = x32 * x21 + x7 * x68;  // J(2,3)
   J[10] = x32 * x63 - t.s[1] * t.s[2] * x68;  // J(1,3)
   J[18] = x3 * x65 - x50 * x24;  // J(0,6)
   J[19] = -(x50 * x71 - x31 * x65);  // J(1,6)
   J[20] = -(x3 * x71 - x31 * x24);  // J(2,6)
   J[21] = -(x54 * x25 - x13 * x70);  // J(0,7)
   J[22] = -(x36 * x70 + x54 * x72);  // J(1,7)
-  J[23] = x13 * x72 + x36 * x25;  // J(2,7)
+  J[23] = x36 * x25 + x13 * x72;  // J(2,7)
 }
 
 // Jdot qd of contact foot_B
@@ -8890,7 +8890,7 @@ void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   // R3 (q5, leg A hip pitch)
   const double R3_w_x = qd[4] + R2_w_x;
   const double x23 = 0.5 * x5 * R3_w_x - 0.5 * x7 * x21;
-  const double x24 = 0.5 * x5 * x20 - 0.5 * x7 * R1t_dw_x - qd[5] * x23;
+  const double x24 = -0.5 * x7 * R1t_dw_x - qd[5] * x23 + 0.5 * x5 * x20;
   const double x25 = 0.5 * x7 * R3_w_x + 0.5 * x5 * x21;
   // B1 (q6, leg A hip yaw)
   const double B1_dw_y = qd[5] * x25 - 0.5 * x5 * R1t_dw_x - 0.5 * x7 * x20;
@@ -8902,14 +8902,14 @@ void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   // B2 (q7, leg B hip yaw)
   const double B2_w_x = qd[6] + R4_w_x;
   const double x27 = 0.5 * x10 * x23 - 0.5 * x11 * x25;
-  const double B2_dw_y = 0.5 * x11 * B1_dw_y - qd[6] * x27 + 0.5 * x10 * x24;
+  const double B2_dw_y = 0.5 * x10 * x24 - qd[6] * x27 + 0.5 * x11 * B1_dw_y;
   const double x28 = t.s[7] * B2_w_x + t.c[7] * x27;
   // B3 (q8, leg B hip pitch)
-  const double B3_dw_y = t.s[7] * B2_dw_z - t.c[7] * x22 - qd[7] * x28;
+  const double B3_dw_y = -t.c[7] * x22 - qd[7] * x28 + t.s[7] * B2_dw_z;
   const double B3_w_x = qd[7] + x26;
   const double x29 = baked::d1 * x22;
   // R4_tz
-  const double R4_tz_a_y = x29 - baked::d1 * R3_w_x * x21 - (baked::d2 * R2_w_x * x13 - (baked::d3 * x17 - baked::d3 * R1t_w_z * x16) - baked::d2 * x18);
+  const double R4_tz_a_y = -baked::d1 * R3_w_x * x21 - (baked::d2 * R2_w_x * x13 - (baked::d3 * x17 - baked::d3 * R1t_w_z * x16) - baked::d2 * x18) + x29;
   const double x30 = baked::d3 * R1t_w_z * x12 + baked::d3 * R1t_dw_x;
   const double x31 = baked::d3 * x12 * x12 + baked::d3 * x16 * x16;
   const double x32 = baked::d2 * R1t_dw_x + baked::d2 * x13 * x14 + (t.s[3] * x31 + t.c[3] * x30);
@@ -8927,7 +8927,7 @@ void tripod12::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double x40 = t.c[8] * x28 - t.s[8] * x39;
   // B4 (q9, leg B knee)
   const double B4_w_x = qd[8] + B3_w_x;
-  const double x41 = B4_tz_a_x - baked::d3 * B4_w_x * x40 - baked::d3 * (qd[8] * x40 - t.s[8] * (t.s[7] * x22 + qd[7] * x39 + t.c[7] * B2_dw_z) - t.c[8] * B3_dw_y);
+  const double x41 = B4_tz_a_x - baked::d3 * B4_w_x * x40 - baked::d3 * (qd[8] * x40 - t.c[8] * B3_dw_y - t.s[8] * (t.s[7] * x22 + qd[7] * x39 + t.c[7] * B2_dw_z));
   const double x42 = baked::d2 * B3_w_x * B3_w_x + baked::d2 * x39 * x39 + (t.c[7] * x37 - t.s[7] * x38);
   // B4_tz
   const double B4_tz_a_y = baked::d2 * x39 * x28 + baked::d2 * B2_dw_y - (t.c[7] * x38 + t.s[7] * x37);
@@ -8982,7 +8982,7 @@ void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_u
   const double x10 = 0.5 * x5 * x6 - 0.5 * x7 * x4;
   const double x11 = 0.5 * x9 * x10 - 0.5 * x8 * (0.5 * x7 * x6 + 0.5 * x5 * x4);
   const double x12 = t.c[10] * x11 - t.s[10] * x3;
-  const double x13 = ((((baked::d3 * t.s[1] * t.s[0] + baked::d2 * x1) + baked::d1 * x4) + k_s * x10) + baked::d1 * x11) + baked::d2 * x12;
+  const double x13 = ((((t.s[1] * t.s[0] * baked::d3 + baked::d2 * x1) + baked::d1 * x4) + k_s * x10) + baked::d1 * x11) + baked::d2 * x12;
   pos[0] = x13 + baked::d3 * (t.c[11] * x12 - t.s[11] * (t.c[10] * x3 + t.s[10] * x11));
   const double x14 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
   const double x15 = t.c[3] * x14 - t.s[1] * t.c[0] * t.s[3];
@@ -8993,7 +8993,7 @@ void tripod12::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_u
   const double x20 = 0.5 * x5 * x19 + 0.5 * x7 * x17;
   const double x21 = 0.5 * x8 * (0.5 * x7 * x19 - 0.5 * x5 * x17) - 0.5 * x9 * x20;
   const double x22 = t.c[10] * x21 - t.s[10] * x18;
-  const double x23 = baked::d2 * x22 - ((k_s * x20 - ((baked::d3 * t.s[1] * t.c[0] + baked::d2 * x16) + baked::d1 * x17)) - baked::d1 * x21);
+  const double x23 = baked::d2 * x22 - ((k_s * x20 - ((t.s[1] * t.c[0] * baked::d3 + baked::d2 * x16) + baked::d1 * x17)) - baked::d1 * x21);
   pos[1] = -(x23 - baked::d3 * (t.s[11] * (t.c[10] * x18 + t.s[10] * x21) - t.c[11] * x22));
   const double x24 = t.s[3] * t.c[1] + t.s[1] * t.c[2] * t.c[3];
   const double x25 = t.c[3] * t.c[1] - t.s[1] * t.c[2] * t.s[3];
@@ -9035,7 +9035,7 @@ void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x12 = 0.5 * x9 * x8 - 0.5 * x11 * x10;
   const double x13 = 0.5 * x11 * x8 + 0.5 * x9 * x10;
   const double x14 = t.c[10] * x12 - t.s[10] * x5;
-  const double x15 = baked::d3 * t.s[1] * t.c[0];
+  const double x15 = t.s[1] * t.c[0] * baked::d3;
   const double x16 = x15 + baked::d2 * x3;
   const double x17 = x16 + baked::d1 * x4;
   const double x18 = k_s * x10 - x17;
@@ -9058,7 +9058,7 @@ void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x34 = 0.5 * x11 * x33 - 0.5 * x9 * x32;
   const double x35 = 0.5 * x11 * x32 + 0.5 * x9 * x33;
   const double x36 = t.c[10] * x34 - t.s[10] * x29;
-  const double x37 = baked::d3 * t.s[1] * t.s[0];
+  const double x37 = t.s[1] * t.s[0] * baked::d3;
   const double x38 = x37 + baked::d2 * x27;
   const double x39 = x38 + baked::d1 * x30;
   const double x40 = x39 + k_s * x33;
@@ -9086,7 +9086,7 @@ void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x55 = t.c[10] * x53 - t.s[10] * x50;
   const double x56 = baked::d3 * t.c[1];
   const double x57 = -(x56 + baked::d2 * x48);
-  const double x58 = x57 + baked::d1 * x49;
+  const double x58 = baked::d1 * x49 + x57;
   const double x59 = k_s * x51 - x58;
   const double x60 = x59 + baked::d1 * x53;
   const double x61 = x60 + baked::d2 * x55;
@@ -9118,7 +9118,7 @@ void tripod12::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   J[10] = -(x31 * x62 + t.s[1] * t.s[2] * x69);  // J(1,3)
   J[15] = -(x5 * x64 + x50 * x71);  // J(0,5)
   J[16] = -(x29 * x64 - x50 * x44);  // J(1,5)
-  J[17] = x29 * x71 + x5 * x44;  // J(2,5)
+  J[17] = x5 * x44 + x29 * x71;  // J(2,5)
   J[33] = x54 * x72 - x13 * x67;  // J(0,11)
   J[34] = x35 * x67 + x54 * x70;  // J(1,11)
   J[35] = -(x35 * x72 + x13 * x70);  // J(2,11)
@@ -9169,9 +9169,9 @@ void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double x24 = qd[4] * x13 + t.c[4] * x21 - t.s[4] * x22;
   const double x25 = baked::d1 * x23;
   // R4_tz
-  const double R4_tz_a_y = x25 - baked::d1 * R3_w_x * x7 - (baked::d2 * R2_w_x * x5 - (baked::d3 * x20 - baked::d3 * R1t_w_z * x1) - baked::d2 * x22);
+  const double R4_tz_a_y = -baked::d1 * R3_w_x * x7 - (baked::d2 * R2_w_x * x5 - (baked::d3 * x20 - baked::d3 * R1t_w_z * x1) - baked::d2 * x22) + x25;
   // C2_tz
-  const double C2_tz_a_z = (0.5 * x2 * x19 - 0.5 * x3 * R4_tz_a_y) - k_s * R4_w_x * R4_w_x - k_s * x8 * x8;
+  const double C2_tz_a_z = -k_s * R4_w_x * R4_w_x - k_s * x8 * x8 + (0.5 * x2 * x19 - 0.5 * x3 * R4_tz_a_y);
   const double x26 = k_s * x9 * x8 - k_s * x23 + (0.5 * x3 * x19 + 0.5 * x2 * R4_tz_a_y);
   // C1 (q6, leg A hip yaw)
   const double C1_dw_z = 0.5 * x3 * R1t_dw_x - qd[5] * x8 + 0.5 * x2 * x24;
@@ -9179,7 +9179,7 @@ void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   // C2_tz
   const double C2_tz_a_x = (baked::d1 * x7 * x13 - baked::d1 * R1t_dw_x - (t.c[4] * x17 + t.s[4] * x18)) - k_s * R4_w_x * x9 + k_s * C1_dw_y;
   // C3_tz
-  const double C3_tz_a_z = (0.5 * x10 * x26 + 0.5 * x0 * C2_tz_a_z) - baked::d1 * C2_w_x * C2_w_x - baked::d1 * x11 * x11;
+  const double C3_tz_a_z = -baked::d1 * C2_w_x * C2_w_x - baked::d1 * x11 * x11 + (0.5 * x0 * C2_tz_a_z + 0.5 * x10 * x26);
   // C2 (q10, leg C hip yaw)
   const double C2_dw_y = 0.5 * x0 * C1_dw_y - qd[9] * x12 + 0.5 * x10 * C1_dw_z;
   const double x27 = qd[9] * x11 + 0.5 * x10 * C1_dw_y - 0.5 * x0 * C1_dw_z;
@@ -9187,7 +9187,7 @@ void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double C3_tz_a_y = C2_tz_a_x - baked::d1 * C2_w_x * x12 + baked::d1 * C2_dw_y;
   const double x28 = t.s[10] * C2_w_x + t.c[10] * x12;
   // C4_tz
-  const double C4_tz_a_z = (t.c[10] * C3_tz_a_z - t.s[10] * C3_tz_a_y) - baked::d2 * C3_w_x * C3_w_x - baked::d2 * x14 * x14;
+  const double C4_tz_a_z = -baked::d2 * C3_w_x * C3_w_x - baked::d2 * x14 * x14 + (t.c[10] * C3_tz_a_z - t.s[10] * C3_tz_a_y);
   const double C4_tz_a_y = baked::d2 * C2_dw_y - baked::d2 * x14 * x28 + (t.c[10] * C3_tz_a_y + t.s[10] * C3_tz_a_z);
   // C4 (q12, leg C knee)
   const double C4_w_x = qd[11] + C3_w_x;
@@ -9205,10 +9205,10 @@ void tripod12::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double x40 = t.c[10] * x39 - t.s[10] * x34;
   const double x41 = t.c[10] * x34 + t.s[10] * x39;
   const double x42 = t.c[11] * x28 + t.s[11] * x14;
-  const double x43 = baked::d3 * C2_dw_y + baked::d3 * x42 * x29 + (t.c[11] * C4_tz_a_y + t.s[11] * C4_tz_a_z);
+  const double x43 = baked::d3 * C2_dw_y + baked::d3 * x42 * x29 + (t.s[11] * C4_tz_a_z + t.c[11] * C4_tz_a_y);
   const double x44 = t.c[10] * x23 + qd[10] * x28 + t.s[10] * x27;
-  const double x45 = baked::d2 * C3_w_x * x28 + baked::d2 * x44 + (x25 - baked::d1 * x11 * x12 - (0.5 * x0 * x26 - 0.5 * x10 * C2_tz_a_z));
-  const double x46 = baked::d3 * C4_w_x * x42 + baked::d3 * (qd[11] * x42 + t.c[11] * x44 - t.s[11] * (t.s[10] * x23 - qd[10] * x14 - t.c[10] * x27)) + x45;
+  const double x45 = baked::d2 * C3_w_x * x28 + (x25 - baked::d1 * x11 * x12 - (0.5 * x0 * x26 - 0.5 * x10 * C2_tz_a_z)) + baked::d2 * x44;
+  const double x46 = baked::d3 * C4_w_x * x42 + x45 + baked::d3 * (qd[11] * x42 + t.c[11] * x44 - t.s[11] * (t.s[10] * x23 - qd[10] * x14 - t.c[10] * x27));
   const double x47 = (0.5 * x0 * x37 + 0.5 * x10 * x38) * x46 + (t.c[11] * x41 + t.s[11] * x40) * x43 - (t.c[11] * x40 - t.s[11] * x41) * x30;
   out[0] = x47;
   const double x48 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];

@@ -412,7 +412,7 @@ constexpr double k_c102 = k_y21;
 constexpr double k_y23 = -0.16666666666666666 * k_y14;
 constexpr double k_y24 = 0.08333333333333333 * k_y20;
 constexpr double k_c12 = k_y22;
-constexpr double k_c90 = k_y23 - baked::d2 * baked::d2 * baked::m2 + k_y22 + k_y24;
+constexpr double k_c90 = k_y22 - baked::d2 * baked::d2 * baked::m2 + k_y23 + k_y24;
 constexpr double k_c53 = k_y23 + k_y24;
 constexpr double k_c54 = k_y24;
 constexpr double k_y25 = baked::m1 * k_y6;
@@ -447,7 +447,7 @@ constexpr double k_c98 = 0.041666666666666664 * k_y38;
 constexpr double k_y40 = 0.08333333333333333 * k_y38;
 constexpr double k_c55 = k_y40;
 constexpr double k_c56 = k_y39 + k_y40;
-constexpr double k_c83 = k_y39 + k_y37 + k_y40;
+constexpr double k_c83 = k_y37 + k_y39 + k_y40;
 constexpr double k_c84 = k_y39 - k_y37 + k_y40;
 constexpr double k_y41 = 0.8660254037844386 * 0.8660254037844386;
 constexpr double k_c24 = k_y41;
@@ -632,7 +632,7 @@ void tripod15::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const tripodyn_lanes4 v26 = -v0 * v18;
   const tripodyn_lanes4 v27 = v26 + v19 * v16;
   const double platform_Ch_x = v27[0] + (v27[1] + v27[2]);
-  const tripodyn_lanes4 v28 = v26 + v19 * v15;
+  const tripodyn_lanes4 v28 = v19 * v15 + v26;
   const double x3 = t.s[4] * x2 - t.c[4] * platform_Ch_x;
   const double x4 = t.s[4] * platform_Ch_x + t.c[4] * x2;
   D[34] = x3;  // D(4,2)
@@ -778,7 +778,7 @@ void tripod15::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   const tripodyn_lanes4 v80 = baked::r * v24 + v76;
   const tripodyn_lanes4 v81 = v78 + v0 * v80;
   const double x12 = v81[0] + (v81[2] + v81[1]);
-  const tripodyn_lanes4 v82 = v79 + v19 * v80;
+  const tripodyn_lanes4 v82 = v19 * v80 + v79;
   const double x13 = v82[0] + (v82[2] + v82[1]);
   const tripodyn_lanes4 v83 = v78 + v0 * v76;
   const tripodyn_lanes4 v84 = v19 * v76 + v79;
@@ -840,7 +840,7 @@ void tripod15::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] cons
   D[79] = x23;  // D(4,5)
   const tripodyn_lanes4 v101 = v19 * v73 - v0 * v74;
   const tripodyn_lanes4 v102 = v19 * v74 + v0 * v73;
-  const tripodyn_lanes4 v103 = t.s[4] * v102 + t.c[4] * (t.s[5] * v101 - baked::r * t.c[5] * v17 * v24);
+  const tripodyn_lanes4 v103 = t.s[4] * v102 + t.c[4] * (t.s[5] * v101 - t.c[5] * baked::r * v17 * v24);
   const tripodyn_lanes4 v104 = baked::r * t.s[5] * v17 * v24 + t.c[5] * v101;
   const tripodyn_lanes4 v105 = -v102;
   D[52] = v103[0];  // D(7,3)
@@ -1029,7 +1029,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v26 = -v0 * v18;
   const tripodyn_lanes4 v27 = v26 + v19 * v16;
   const double platform_Ch_x = v27[0] + (v27[1] + v27[2]);
-  const tripodyn_lanes4 v28 = v26 + v19 * v15;
+  const tripodyn_lanes4 v28 = v19 * v15 + v26;
   const double x4 = t.s[4] * x2 - t.c[4] * platform_Ch_x;
   const double x5 = t.s[4] * platform_Ch_x + t.c[4] * x2;
   const double x6 = t.s[3] * x1;
@@ -1067,7 +1067,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x9 = t.c[3] * t.s[4] * x1 - t.s[3] * x2;
   const tripodyn_lanes4 v57 = t.s[3] * v33 + t.c[3] * v36;
   const tripodyn_lanes4 v58 = v29 * v57;
-  const double x10 = v56[1] + v56[2] + v56[0] + v54[2] + v54[0] + v54[1] + v58[1] + v58[2] + v58[0] + qd[4] * t.c[3] * x5 - qd[5] * x9 + qd[3] * (x8 - t.s[3] * x4);
+  const double x10 = v56[1] + v56[2] + v56[0] + v58[1] + v58[2] + v58[0] + v54[2] + v54[0] + v54[1] + qd[4] * t.c[3] * x5 - qd[5] * x9 + qd[3] * (x8 - t.s[3] * x4);
   C[46] = -x10;  // C(1,3)
   const tripodyn_lanes4 v59 = k_c7 * v7;
   const tripodyn_lanes4 v60 = v7 * v2;
@@ -1126,7 +1126,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v110 = v108 + baked::d1 * v30;
   const tripodyn_lanes4 v111 = -v0 * v107;
   const tripodyn_lanes4 v112 = v19 * v107;
-  const tripodyn_lanes4 v113 = v111 + v19 * v109;
+  const tripodyn_lanes4 v113 = v19 * v109 + v111;
   const double x14 = v113[0] + (v113[2] + v113[1]);
   const tripodyn_lanes4 v114 = v112 + v0 * v109;
   const double x15 = v114[0] + (v114[2] + v114[1]);
@@ -1166,7 +1166,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v128 = v118 * v119 + v122 + v123 * v125;
   const tripodyn_lanes4 v129 = v123 * v119 + v118 * v125 - v122;
   const tripodyn_lanes4 v130 = baked::d1 * v10;
-  const tripodyn_lanes4 v131 = v130 + (v6 * (v73 - 2.0 * v62 - v69) - v8 * (v70 + 2.0 * v63 + v72));
+  const tripodyn_lanes4 v131 = v130 + (v6 * (v73 - 2.0 * v62 - v69) - v8 * (2.0 * v63 + v72 + v70));
   const tripodyn_lanes4 v132 = v68 + v130;
   const tripodyn_lanes4 v133 = v17 * v131;
   const tripodyn_lanes4 v134 = v1 * v131;
@@ -1184,9 +1184,9 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v144 = {k_c33, k_c34, k_c35, k_c33};
   const tripodyn_lanes4 v145 = {k_c36, k_c37, k_c38, k_c36};
   const tripodyn_lanes4 v146 = v144 * v119 + v145 * v120 - v144 * v125;
-  const tripodyn_lanes4 v147 = t.c[5] * v140 + t.s[5] * v146;
+  const tripodyn_lanes4 v147 = t.s[5] * v146 + t.c[5] * v140;
   const tripodyn_lanes4 v148 = t.c[5] * v146 - t.s[5] * v140;
-  const tripodyn_lanes4 v149 = x34 * (v143 - x36 * v126 - x35 * v128) - x37 * v129 + 2.0 * t.c[4] * t.s[4] * v147;
+  const tripodyn_lanes4 v149 = 2.0 * t.c[4] * t.s[4] * v147 - x37 * v129 + x34 * (v143 - x36 * v126 - x35 * v128);
   const tripodyn_lanes4 v150 = 0.5 * (t.s[4] * v129 - t.c[4] * v147);
   const tripodyn_lanes4 v151 = x35 * v126 + v143 + x36 * v128;
   const tripodyn_lanes4 v152 = 0.5 * v29 * v149;
@@ -1245,8 +1245,8 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v204 = t.s[4] * v202 + t.c[4] * v198;
   const tripodyn_lanes4 v205 = k_c18 * x35 * v17 * v13 + v200 - x36 * v201;
   const double x39 = x35 - x36;
-  const tripodyn_lanes4 v206 = t.c[4] * (x39 * v139 - t.s[5] * t.c[5] * v126 + t.s[5] * t.c[5] * v128) - t.s[4] * v148;
-  const tripodyn_lanes4 v207 = 0.5 * (t.s[4] * v188 + t.c[4] * (t.s[5] * t.c[5] * v190 - t.s[5] * t.c[5] * v182 - x39 * v171));
+  const tripodyn_lanes4 v206 = t.c[4] * (t.s[5] * t.c[5] * v128 - t.s[5] * t.c[5] * v126 + x39 * v139) - t.s[4] * v148;
+  const tripodyn_lanes4 v207 = 0.5 * (t.s[4] * v188 + t.c[4] * (-t.s[5] * t.c[5] * v182 - x39 * v171 + t.s[5] * t.c[5] * v190));
   const tripodyn_lanes4 v208 = 0.5 * v49 * v203;
   const double x40 = v195[1] + v195[2] + v195[0] + v152[1] + v152[2] + v152[0] + v208[2] + v208[0] + v208[1] - 0.5 * qd[5] * x38 - 0.5 * qd[4] * x30;
   C[48] = x40;  // C(3,3)
@@ -1258,10 +1258,10 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v212 = v17 * v132;
   const tripodyn_lanes4 v213 = -v0 * v212;
   const tripodyn_lanes4 v214 = v19 * v212;
-  const tripodyn_lanes4 v215 = v213 + v19 * v211;
-  const tripodyn_lanes4 v216 = v213 + v19 * v210;
+  const tripodyn_lanes4 v215 = v19 * v211 + v213;
+  const tripodyn_lanes4 v216 = v19 * v210 + v213;
   const tripodyn_lanes4 v217 = v214 + v0 * v210;
-  const tripodyn_lanes4 v218 = t.s[5] * v215 - baked::r * t.c[5] * v17 * v24;
+  const tripodyn_lanes4 v218 = t.s[5] * v215 - t.c[5] * baked::r * v17 * v24;
   const tripodyn_lanes4 v219 = 0.5 * (t.s[4] * v218 - t.c[4] * (v214 + v0 * v211));
   const tripodyn_lanes4 v220 = t.c[4] * (baked::r * t.s[5] * v17 * v24 + t.c[5] * v215);
   const tripodyn_lanes4 v221 = 0.5 * v218;
@@ -1271,7 +1271,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v225 = t.s[5] * v115;
   const tripodyn_lanes4 v226 = t.c[5] * v103 + v225;
   const tripodyn_lanes4 v227 = v225 + t.c[5] * v184;
-  const tripodyn_lanes4 v228 = t.s[4] * v227 + t.c[4] * (x39 * v116 - k_c18 * t.s[5] * t.c[5] * v17 * v13 - t.s[5] * t.c[5] * v201);
+  const tripodyn_lanes4 v228 = t.s[4] * v227 + t.c[4] * (x39 * v116 - t.s[5] * t.c[5] * k_c18 * v17 * v13 - t.s[5] * t.c[5] * v201);
   const tripodyn_lanes4 v229 = 0.5 * (t.c[4] * v116 + t.s[4] * v226);
   const tripodyn_lanes4 v230 = 0.5 * v226;
   const tripodyn_lanes4 v231 = v229 - 0.5 * v228;
@@ -1284,7 +1284,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v236 = v17 * v161;
   const tripodyn_lanes4 v237 = v19 * v236;
   const tripodyn_lanes4 v238 = -v0 * v236;
-  const tripodyn_lanes4 v239 = v238 + v19 * v235;
+  const tripodyn_lanes4 v239 = v19 * v235 + v238;
   const tripodyn_lanes4 v240 = v19 * v234 + v238;
   const tripodyn_lanes4 v241 = v0 * v234 + v237;
   const tripodyn_lanes4 v242 = baked::r * t.c[5] * v17 * v25 + t.s[5] * v239;
@@ -1310,12 +1310,12 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v258 = baked::r * v40 + v177;
   const tripodyn_lanes4 v259 = 0.5 * (t.s[4] * v173 + t.c[4] * (t.c[5] * v258 + t.s[5] * v172));
   const tripodyn_lanes4 v260 = 0.5 * (t.c[5] * v172 - t.s[5] * v258);
-  const tripodyn_lanes4 v261 = t.s[4] * v240 + t.c[4] * (baked::r * t.c[5] * v1 * v25 - t.s[5] * v241);
+  const tripodyn_lanes4 v261 = t.s[4] * v240 + t.c[4] * (t.c[5] * baked::r * v1 * v25 - t.s[5] * v241);
   const tripodyn_lanes4 v262 = baked::r * t.s[5] * v1 * v25 + t.c[5] * v241;
   const tripodyn_lanes4 v263 = 0.5 * v240;
   const tripodyn_lanes4 v264 = v259 - 0.5 * v261;
   const tripodyn_lanes4 v265 = 0.5 * v261 + v259;
-  const tripodyn_lanes4 v266 = 0.5 * (t.s[4] * v216 - t.c[4] * (baked::r * t.c[5] * v1 * v24 + t.s[5] * v217));
+  const tripodyn_lanes4 v266 = 0.5 * (t.s[4] * v216 - t.c[4] * (t.c[5] * baked::r * v1 * v24 + t.s[5] * v217));
   const tripodyn_lanes4 v267 = 0.5 * (t.c[5] * v217 - baked::r * t.s[5] * v1 * v24);
   const tripodyn_lanes4 v268 = 0.5 * v216;
   const tripodyn_lanes4 v269 = t.c[4] * (t.c[5] * v127 - t.s[5] * v141) - t.s[4] * v142;
@@ -1325,7 +1325,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v273 = -(v39 * v264 + v29 * v271 + qd[5] * v252 + 0.5 * v209 + qd[4] * v231);
   const tripodyn_lanes4 v274 = qd[3] * v231;
   const tripodyn_lanes4 v275 = -qd[3] * v252;
-  const tripodyn_lanes4 v276 = v39 * v265 + v49 * (t.c[4] * (baked::r * t.c[5] * v17 * v13 - t.s[5] * v116) - t.s[4] * v115) - v29 * v272 + qd[5] * v253 + qd[4] * v232 - 0.5 * v209;
+  const tripodyn_lanes4 v276 = v39 * v265 + v49 * (t.c[4] * (t.c[5] * baked::r * v17 * v13 - t.s[5] * v116) - t.s[4] * v115) - v29 * v272 + qd[5] * v253 + qd[4] * v232 - 0.5 * v209;
   const tripodyn_lanes4 v277 = v49 * v232;
   const tripodyn_lanes4 v278 = v49 * v253;
   const tripodyn_lanes4 v279 = -v276;
@@ -1358,8 +1358,8 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v300 = 0.5 * (t.s[4] * v295 - t.c[4] * (v291 - t.s[5] * v298));
   const tripodyn_lanes4 v301 = v300 + 0.5 * v292;
   const tripodyn_lanes4 v302 = v300 - 0.5 * v292;
-  const tripodyn_lanes4 v303 = v49 * v272 - v29 * (t.s[4] * v296 - t.c[4] * (t.s[5] * v299 - baked::r * t.c[5] * v17 * v10)) - v39 * v302 + qd[5] * v256 - qd[4] * v223 + v153;
-  const tripodyn_lanes4 v304 = -(qd[4] * v222 - v39 * v301 - v49 * v271 + qd[5] * v255 + v153);
+  const tripodyn_lanes4 v303 = -v29 * (t.s[4] * v296 - t.c[4] * (t.s[5] * v299 - baked::r * t.c[5] * v17 * v10)) - v39 * v302 + v49 * v272 + v153 + qd[5] * v256 - qd[4] * v223;
+  const tripodyn_lanes4 v304 = -(v153 - v39 * v301 - v49 * v271 + qd[5] * v255 + qd[4] * v222);
   const tripodyn_lanes4 v305 = v29 * v223;
   const tripodyn_lanes4 v306 = -qd[3] * v222;
   const tripodyn_lanes4 v307 = -v29 * v256;
@@ -1370,7 +1370,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   C[108] = v303[0];  // C(3,7)
   C[153] = v303[1];  // C(3,10)
   C[198] = v303[2];  // C(3,13)
-  const tripodyn_lanes4 v309 = -(v29 * v301 - v49 * v264 - 0.5 * v196 - qd[5] * v249 - qd[4] * v246);
+  const tripodyn_lanes4 v309 = -(v29 * v301 - v49 * v264 - qd[4] * v246 - 0.5 * v196 - qd[5] * v249);
   const tripodyn_lanes4 v310 = qd[3] * v246;
   const tripodyn_lanes4 v311 = qd[3] * v249;
   const tripodyn_lanes4 v312 = qd[3] * v301;
@@ -1388,7 +1388,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v319 = t.s[3] * v39 * v317;
   const tripodyn_lanes4 v320 = t.s[3] * v49 * v315;
   const tripodyn_lanes4 v321 = t.s[3] * v29 * v313;
-  const double x48 = v319[1] + v319[2] + v319[0] + v320[2] + v320[0] + v320[1] + v321[1] + v321[2] + v321[0] + qd[5] * t.c[4] * t.s[3] * x1 + qd[4] * t.s[3] * x4 - qd[3] * t.c[3] * x5;
+  const double x48 = v319[1] + v319[2] + v319[0] + v321[1] + v321[2] + v321[0] + v320[2] + v320[0] + v320[1] + qd[5] * t.c[4] * t.s[3] * x1 + qd[4] * t.s[3] * x4 - qd[3] * t.c[3] * x5;
   C[61] = x48;  // C(1,4)
   const tripodyn_lanes4 v322 = v39 * v46;
   const tripodyn_lanes4 v323 = v29 * v36;
@@ -1396,7 +1396,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const double x49 = v322[1] + v322[2] + v322[0] + v323[1] + v323[2] + v323[0] + v324[2] + v324[0] + v324[1] - qd[5] * t.s[4] * x1 + qd[4] * x5;
   C[62] = x49;  // C(2,4)
   const tripodyn_lanes4 v325 = v39 * v247;
-  const double x50 = v325[1] + v325[2] + v325[0] + v305[1] + v305[2] + v305[0] + v277[2] + v277[0] + v277[1] + qd[4] * (t.c[4] * x17 + t.s[4] * (x32 - x33)) + qd[5] * x44 + x41;
+  const double x50 = v325[1] + v325[2] + v325[0] + v305[1] + v305[2] + v305[0] + v277[2] + v277[0] + v277[1] + qd[4] * (t.c[4] * x17 + t.s[4] * (x32 - x33)) + x41 + qd[5] * x44;
   C[63] = -x50;  // C(3,4)
   const tripodyn_lanes4 v326 = -0.5 * v29 * v151;
   const tripodyn_lanes4 v327 = 0.5 * qd[4] * v151;
@@ -1420,7 +1420,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v342 = v260 - 0.5 * v262;
   const tripodyn_lanes4 v343 = v267 + 0.5 * v270;
   const tripodyn_lanes4 v344 = v267 - 0.5 * v270;
-  const tripodyn_lanes4 v345 = v49 * (baked::r * t.s[5] * v17 * v13 + t.c[5] * v116) - v39 * v342 - v29 * v344 + v329 - qd[5] * v339 + v274;
+  const tripodyn_lanes4 v345 = v49 * (t.s[5] * baked::r * v17 * v13 + t.c[5] * v116) - v39 * v342 - v29 * v344 + v329 - qd[5] * v339 + v274;
   const tripodyn_lanes4 v346 = -(v39 * v341 - v29 * v343 + v329 + qd[5] * v338 + v274);
   const tripodyn_lanes4 v347 = -v49 * v339;
   const tripodyn_lanes4 v348 = -qd[4] * v338;
@@ -1430,7 +1430,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   C[94] = v345[0];  // C(4,6)
   C[139] = v345[1];  // C(4,9)
   C[184] = v345[2];  // C(4,12)
-  const tripodyn_lanes4 v349 = baked::r * t.s[5] * v17 * v11;
+  const tripodyn_lanes4 v349 = t.s[5] * baked::r * v17 * v11;
   const tripodyn_lanes4 v350 = 0.5 * (v349 + t.c[5] * v290);
   const tripodyn_lanes4 v351 = v349 + t.c[5] * v298;
   const tripodyn_lanes4 v352 = v350 - 0.5 * v351;
@@ -1470,13 +1470,13 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v373 = -t.c[4] * v39 * v43;
   const tripodyn_lanes4 v374 = t.c[4] * t.c[5] * v49 * v28;
   const tripodyn_lanes4 v375 = t.c[4] * v29 * v33;
-  const double x54 = v373[1] + v373[2] + v373[0] + v374[2] + v374[0] + v374[1] + v375[1] + v375[2] + v375[0] + qd[5] * t.c[4] * x2 - qd[4] * t.s[4] * x1;
+  const double x54 = v373[1] + v373[2] + v373[0] + v375[1] + v375[2] + v375[0] + v374[2] + v374[0] + v374[1] + qd[5] * t.c[4] * x2 - qd[4] * t.s[4] * x1;
   C[77] = x54;  // C(2,5)
   const tripodyn_lanes4 v376 = v39 * v250;
   const double x55 = v376[1] + v376[2] + v376[0] - qd[5] * t.c[4] * x17 + v307[1] + v307[2] + v307[0] + v278[2] + v278[0] + v278[1] + qd[4] * x44 + 0.5 * x42;
   C[78] = -x55;  // C(3,5)
   const tripodyn_lanes4 v377 = v39 * v336;
-  const double x56 = v377[1] + v377[2] + v377[0] + v356[1] + v356[2] + v356[0] + v347[2] + v347[0] + v347[1] - qd[5] * x16 + x51 + x46;
+  const double x56 = v377[1] + v377[2] + v377[0] + v356[1] + v356[2] + v356[0] - qd[5] * x16 + v347[2] + v347[0] + v347[1] + x51 + x46;
   C[79] = x56;  // C(4,5)
   const tripodyn_lanes4 v378 = 0.5 * v29 * v129;
   const tripodyn_lanes4 v379 = qd[5] * v129;
@@ -1519,8 +1519,8 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   C[193] = v394[2];  // C(13,12)
   const tripodyn_lanes4 v395 = v293 - 0.5 * v295;
   const tripodyn_lanes4 v396 = 0.5 * v295 + v293;
-  const tripodyn_lanes4 v397 = v29 * v296 + v39 * v396 - v49 * v391 - 0.5 * v379 + v357 + v308;
-  const tripodyn_lanes4 v398 = v39 * v395 - v49 * v389 + 0.5 * v379 - v357 - v308;
+  const tripodyn_lanes4 v397 = v29 * v296 + v39 * v396 - 0.5 * v379 - v49 * v391 + v357 + v308;
+  const tripodyn_lanes4 v398 = v39 * v395 + 0.5 * v379 - v49 * v389 - v357 - v308;
   const tripodyn_lanes4 v399 = v49 * v384 - v29 * v395 + 0.5 * v381 + v359 + v311;
   const tripodyn_lanes4 v400 = qd[5] * v395;
   C[82] = v398[0];  // C(7,5)
@@ -1539,7 +1539,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v405 = t.s[5] * t.s[4] * v44 - t.c[4] * v42;
   const tripodyn_lanes4 v406 = t.s[4] * v42 + t.s[5] * t.c[4] * v44;
   const tripodyn_lanes4 v407 = qd[5] * t.c[4] * t.c[5] * v28 - v39 * v406 - v29 * v402 + v49 * (t.s[4] * v28 - t.s[5] * t.c[4] * v22) - qd[4] * v50;
-  const tripodyn_lanes4 v408 = t.c[4] * v28 + t.s[5] * t.s[4] * v22;
+  const tripodyn_lanes4 v408 = t.s[5] * t.s[4] * v22 + t.c[4] * v28;
   C[92] = v407[0];  // C(2,6)
   C[137] = v407[1];  // C(2,9)
   C[182] = v407[2];  // C(2,12)
@@ -1591,7 +1591,7 @@ void tripod15::coriolis_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   C[211] = v436[2];  // C(1,14)
   const tripodyn_lanes4 v437 = v39 * v423;
   const tripodyn_lanes4 v438 = -(v49 * v402 - v437 - qd[5] * t.c[4] * v33 - qd[4] * v36 - v29 * (t.c[4] * v431 - t.s[4] * v429));
-  const tripodyn_lanes4 v439 = v29 * v423 - qd[5] * t.c[4] * v43 - v49 * v406 + qd[4] * v46 + v437;
+  const tripodyn_lanes4 v439 = -qd[5] * t.c[4] * v43 - v49 * v406 + v29 * v423 + qd[4] * v46 + v437;
   C[107] = v438[0];  // C(2,7)
   C[122] = v439[0];  // C(2,8)
   C[152] = v438[1];  // C(2,10)
@@ -1702,13 +1702,13 @@ void tripod15::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v58 = baked::d2 * v49 + baked::d2 * v30 - (v18 * v35 + v17 * v33);
   const tripodyn_lanes4 v59 = k_c5 * v26 + k_c5 * v56 - baked::m3 * (baked::d3 * v26 + baked::d3 * v56 + (v16 * v57 + v22 * v58));
   const tripodyn_lanes4 v60 = baked::d3 * v30 + baked::d3 * v48 - (v22 * v57 - v16 * v58);
-  const tripodyn_lanes4 v61 = baked::m3 * v60 - k_c5 * v30 - k_c5 * v48;
+  const tripodyn_lanes4 v61 = -k_c5 * v30 - k_c5 * v48 + baked::m3 * v60;
   const tripodyn_lanes4 v62 = (k_c48 * v40 + k_c48 * v50 - baked::m2 * v57) + v16 * v59 + v22 * v61;
-  const tripodyn_lanes4 v63 = (baked::m2 * v58 - k_c48 * v30 - k_c48 * v49) - v22 * v59 + v16 * v61;
-  const tripodyn_lanes4 v64 = v18 * v63 - (baked::m1 * v35 - k_c47 * v34 - k_c47 * v31) + v17 * v62;
+  const tripodyn_lanes4 v63 = (-k_c48 * v30 - k_c48 * v49 + baked::m2 * v58) + v16 * v61 - v22 * v59;
+  const tripodyn_lanes4 v64 = v18 * v63 - (-k_c47 * v34 - k_c47 * v31 + baked::m1 * v35) + v17 * v62;
   const tripodyn_lanes4 v65 = (k_c47 * v32 + k_c47 * v30 + baked::m1 * v33) + v18 * v62 - v17 * v63;
   const tripodyn_lanes4 v66 = (k_c51 * v48 - k_c52 * v30 + k_c5 * v60) - baked::d3 * v61;
-  const tripodyn_lanes4 v67 = baked::d2 * v63 - ((k_c48 * v58 - k_c53 * v49 - k_c54 * v30) + v66);
+  const tripodyn_lanes4 v67 = baked::d2 * v63 - ((-k_c53 * v49 - k_c54 * v30 + k_c48 * v58) + v66);
   const tripodyn_lanes4 v68 = ((k_c50 * v30 - k_c49 * v32 + k_c47 * v33) + v67) - baked::d1 * v65;
   const tripodyn_lanes4 v69 = -v67;
   Cqd[7] = v69[0];
@@ -1721,7 +1721,7 @@ void tripod15::coriolis_vector([[maybe_unused]] const Trig& t, [[maybe_unused]] 
   const tripodyn_lanes4 v71 = v0 * v46 + v5 * v64;
   const tripodyn_lanes4 v72 = -v1 * v70;
   const tripodyn_lanes4 v73 = v2 * v71;
-  const double platform_f_y = v72[0] + v73[0] + (v72[1] + v73[1] + (v72[2] + v73[2]));
+  const double platform_f_y = v73[0] + v72[0] + (v73[1] + v72[1] + (v73[2] + v72[2]));
   const tripodyn_lanes4 v74 = v1 * v71;
   const double x5 = v65[0] + (v65[1] + v65[2]);
   const tripodyn_lanes4 v75 = baked::r * v65 - (v0 * v55 + v5 * v68);
@@ -1774,7 +1774,7 @@ void tripod15::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const tripodyn_lanes4 v9 = {t.s[7], t.s[10], t.s[13], t.s[7]};
   const tripodyn_lanes4 v10 = baked::g * t.c[4] * t.c[5] * v9 + v8 * v7;
   const tripodyn_lanes4 v11 = {t.s[8], t.s[11], t.s[14], t.s[8]};
-  const tripodyn_lanes4 v12 = v9 * v7 - baked::g * t.c[4] * t.c[5] * v8;
+  const tripodyn_lanes4 v12 = v9 * v7 - t.c[4] * t.c[5] * baked::g * v8;
   const tripodyn_lanes4 v13 = {t.c[8], t.c[11], t.c[14], t.c[8]};
   const tripodyn_lanes4 v14 = v13 * v10 - v11 * v12;
   const tripodyn_lanes4 v15 = v13 * v12 + v11 * v10;
@@ -1800,7 +1800,7 @@ void tripod15::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double x1 = v25[0] + v28[0] + (v25[1] + v28[1] + (k_c64 * t.s[4] + v25[2] + v28[2]));
   const tripodyn_lanes4 v29 = v24 * v23;
   // platform (q6, platform roll (about x))
-  const double platform_f_y = v27[0] + v29[0] + (v27[1] + v29[1] + (k_c64 * x0 + v27[2] + v29[2]));
+  const double platform_f_y = v29[0] + v27[0] + (v29[1] + v27[1] + (k_c64 * x0 + v29[2] + v27[2]));
   const double x2 = t.c[4] * t.c[5];
   const tripodyn_lanes4 v30 = k_c65 * x2 + v9 * v16 + v8 * v17;
   const tripodyn_lanes4 v31 = (k_c66 * x2 + v20) - baked::d1 * v30;
@@ -1813,7 +1813,7 @@ void tripod15::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   g[0] = -(t.c[3] * x4 - t.s[3] * x3);
   g[1] = -(t.c[3] * x3 + t.s[3] * x4);
   const tripodyn_lanes4 v32 = k_c5 * v11 * v8 * v6 + v9 * v21;
-  const tripodyn_lanes4 v33 = (k_c47 * v6 + k_c5 * v11 * v9 * v6 - v8 * v21) - k_c2 * v6;
+  const tripodyn_lanes4 v33 = (k_c5 * v11 * v9 * v6 + k_c47 * v6 - v8 * v21) - k_c2 * v6;
   const tripodyn_lanes4 v34 = (v0 * v32 + v5 * v31) - baked::r * v30;
   const tripodyn_lanes4 v35 = v0 * v31 - v5 * v32;
   const tripodyn_lanes4 v36 = v33 - baked::r * v23;
@@ -1826,7 +1826,7 @@ void tripod15::gravity([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const tripodyn_lanes4 v39 = v24 * v35;
   const tripodyn_lanes4 v40 = -v26 * v35;
   // platform (q6, platform roll (about x))
-  const double platform_n_y = v40[0] + v38[0] + (v40[1] + v38[1] + (v40[2] + v38[2]));
+  const double platform_n_y = v38[0] + v40[0] + (v38[1] + v40[1] + (v38[2] + v40[2]));
   const tripodyn_lanes4 v41 = v26 * v34;
   const double x6 = v39[0] + v41[0] + (v39[1] + v41[1] + (v39[2] + v41[2]));
   g[3] = t.s[4] * x6 + t.c[4] * (t.s[5] * platform_n_y - t.c[5] * x5);
@@ -1862,7 +1862,7 @@ void tripod15::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const tripodyn_lanes4 v13 = (x2 * v11 + t.s[4] * v12) - baked::r * x3 + baked::r * v8 * v6;
   const tripodyn_lanes4 v14 = (t.s[4] * v11 - x2 * v12) + baked::r * x0 * x0 + baked::r * v6 * v6;
   const tripodyn_lanes4 v15 = v0 * v8 + v7 * v6;
-  const tripodyn_lanes4 v16 = (v7 * v13 - v0 * v14) - baked::d1 * v3 - baked::d1 * v10;
+  const tripodyn_lanes4 v16 = -baked::d1 * v3 - baked::d1 * v10 + (v7 * v13 - v0 * v14);
   const tripodyn_lanes4 v17 = {qd[7], qd[10], qd[13], qd[7]};
   const tripodyn_lanes4 v18 = v17 + v9;
   const tripodyn_lanes4 v19 = v18 * v18;
@@ -1901,13 +1901,13 @@ void tripod15::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   const tripodyn_lanes4 v49 = v36 * v45;
   const tripodyn_lanes4 v50 = v35 * v47 - v38 * v45 + v34 * v46;
   const tripodyn_lanes4 v51 = v38 * v36 + v34 * v47 - v35 * v46;
-  const tripodyn_lanes4 v52 = (v35 * v33 - v34 * v43) - baked::d3 * v24 - baked::d3 * v49;
+  const tripodyn_lanes4 v52 = -baked::d3 * v24 - baked::d3 * v49 + (v35 * v33 - v34 * v43);
   const tripodyn_lanes4 v53 = k_c5 * v24 + k_c5 * v49 + baked::m3 * v52;
-  const tripodyn_lanes4 v54 = (baked::m2 * v33 - k_c48 * v19 - k_c48 * v32) - v34 * v44 + v35 * v53;
+  const tripodyn_lanes4 v54 = (-k_c48 * v19 - k_c48 * v32 + baked::m2 * v33) + v35 * v53 - v34 * v44;
   const tripodyn_lanes4 v55 = baked::d3 * v53 - (k_c52 * v24 - k_c51 * v49 + k_c5 * v52);
-  const tripodyn_lanes4 v56 = (k_c48 * v24 + k_c48 * v42 - baked::m2 * v43) + v35 * v44 + v34 * v53;
+  const tripodyn_lanes4 v56 = (k_c48 * v24 + k_c48 * v42 - baked::m2 * v43) + v34 * v53 + v35 * v44;
   const tripodyn_lanes4 v57 = (k_c47 * v3 + k_c47 * v10 + baked::m1 * v16) - v29 * v54 - v20 * v56;
-  const tripodyn_lanes4 v58 = ((k_c48 * v43 - k_c53 * v42 - k_c54 * v24) + v55) + baked::d2 * v56;
+  const tripodyn_lanes4 v58 = ((-k_c53 * v42 - k_c54 * v24 + k_c48 * v43) + v55) + baked::d2 * v56;
   const tripodyn_lanes4 v59 = (k_c47 * v22 + k_c47 * v24 - baked::m1 * v26) + v29 * v56 - v20 * v54;
   const tripodyn_lanes4 v60 = ((k_c50 * v24 - k_c49 * v22 - k_c47 * v26) - v58) - baked::d1 * v59;
   const double x7 = v59[0] + (v59[1] + (v59[2] - k_c64 * x4));
@@ -1958,7 +1958,7 @@ void tripod15::nonlinear_effects([[maybe_unused]] const Trig& t, [[maybe_unused]
   // platform (q6, platform roll (about x))
   const double platform_n_x = v83[0] + v81[0] + (v83[1] + v81[1] + ((k_c56 * x1 * x0 - k_c55 * x6) + v83[2] + v81[2]));
   const tripodyn_lanes4 v84 = -v5 * v72;
-  const double x10 = v84[0] + v82[0] + (v84[1] + v82[1] + ((k_c56 * platform_w_x * x0 + k_c55 * x5) + v84[2] + v82[2]));
+  const double x10 = v82[0] + v84[0] + (v82[1] + v84[1] + ((k_c56 * platform_w_x * x0 + k_c55 * x5) + v82[2] + v84[2]));
   h[3] = -(t.s[4] * platform_n_x + t.c[4] * (t.c[5] * x9 + t.s[5] * x10));
   h[4] = -(t.c[5] * x10 - t.s[5] * x9);
   h[5] = platform_n_x;
@@ -2002,12 +2002,12 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const tripodyn_lanes4 v10 = v0 * v7 + v1 * v8 - v5 * v9;
   const tripodyn_lanes4 v11 = v0 - x2;
   const tripodyn_lanes4 v12 = v11 * v7;
-  const tripodyn_lanes4 v13 = (x0 + baked::r * x2 * v4 - baked::r * v8) - baked::d1 * v12 - baked::d1 * v10;
+  const tripodyn_lanes4 v13 = (baked::r * x2 * v4 + x0 - baked::r * v8) - baked::d1 * v12 - baked::d1 * v10;
   const tripodyn_lanes4 v14 = {qd[7], qd[10], qd[13], qd[7]};
   const tripodyn_lanes4 v15 = v1 * v6 - v5 * v4;
   const tripodyn_lanes4 v16 = v0 * v15 - v1 * v9 - v5 * v8;
   const tripodyn_lanes4 v17 = baked::r * x5 - baked::r * v4 * v6 + (platform_ry_a_x * v2 - platform_a_y * v3);
-  const tripodyn_lanes4 v18 = (platform_ry_a_x * v3 + platform_a_y * v2) - baked::r * x2 * x2 - baked::r * v6 * v6;
+  const tripodyn_lanes4 v18 = -baked::r * x2 * x2 - baked::r * v6 * v6 + (platform_ry_a_x * v3 + platform_a_y * v2);
   const tripodyn_lanes4 v19 = v14 + v15;
   const tripodyn_lanes4 v20 = v19 * v19;
   const tripodyn_lanes4 v21 = {t.c[7], t.c[10], t.c[13], t.c[7]};
@@ -2018,8 +2018,8 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const tripodyn_lanes4 v26 = v21 * v7 - v22 * v11;
   const tripodyn_lanes4 v27 = v15 * v7;
   const tripodyn_lanes4 v28 = v15 * v15;
-  const tripodyn_lanes4 v29 = (v1 * v18 - v5 * v17) - baked::d1 * v25 - baked::d1 * v28;
-  const tripodyn_lanes4 v30 = baked::d2 * v20 + baked::d2 * v24 - (v22 * v13 + v21 * v29);
+  const tripodyn_lanes4 v29 = -baked::d1 * v25 - baked::d1 * v28 + (v1 * v18 - v5 * v17);
+  const tripodyn_lanes4 v30 = baked::d2 * v20 + baked::d2 * v24 - (v21 * v29 + v22 * v13);
   const tripodyn_lanes4 v31 = {t.c[8], t.c[11], t.c[14], t.c[8]};
   const tripodyn_lanes4 v32 = {t.s[8], t.s[11], t.s[14], t.s[8]};
   const tripodyn_lanes4 v33 = v23 * v26;
@@ -2032,7 +2032,7 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const tripodyn_lanes4 v40 = v38 * v38;
   const tripodyn_lanes4 v41 = v31 * v23 + v32 * v26;
   const tripodyn_lanes4 v42 = v41 * v41;
-  const tripodyn_lanes4 v43 = baked::m3 * (baked::d3 * v40 + baked::d3 * v42 + (v31 * v30 + v32 * v36)) - k_c5 * v40 - k_c5 * v42;
+  const tripodyn_lanes4 v43 = -k_c5 * v40 - k_c5 * v42 + baked::m3 * (baked::d3 * v40 + baked::d3 * v42 + (v31 * v30 + v32 * v36));
   const tripodyn_lanes4 v44 = v31 * v26 - v32 * v23;
   const tripodyn_lanes4 v45 = v38 * v44;
   const tripodyn_lanes4 v46 = v41 * v44;
@@ -2040,7 +2040,7 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const tripodyn_lanes4 v48 = v35 - v47;
   const tripodyn_lanes4 v49 = baked::d3 * v46 + baked::d3 * v48 + (v31 * v36 - v32 * v30);
   const tripodyn_lanes4 v50 = k_c5 * v46 + k_c5 * v48 - baked::m3 * v49;
-  const tripodyn_lanes4 v51 = (k_c48 * v20 + k_c48 * v24 - baked::m2 * v30) - v32 * v50 - v31 * v43;
+  const tripodyn_lanes4 v51 = (k_c48 * v20 + k_c48 * v24 - baked::m2 * v30) - v31 * v43 - v32 * v50;
   const tripodyn_lanes4 v52 = (k_c51 * v46 - k_c52 * v48 + k_c5 * v49) + baked::d3 * v50;
   const tripodyn_lanes4 v53 = (k_c48 * v33 + k_c48 * v35 - baked::m2 * v36) + v31 * v50 - v32 * v43;
   const tripodyn_lanes4 v54 = (k_c47 * v25 + k_c47 * v28 + baked::m1 * v29) + v21 * v51 - v22 * v53;
@@ -2058,12 +2058,12 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const tripodyn_lanes4 v59 = v58 - x5;
   const tripodyn_lanes4 v60 = baked::d1 * v59 + baked::d1 * v27 - (v1 * v17 + v5 * v18);
   const tripodyn_lanes4 v61 = v21 * v59 + v14 * v26 + v22 * v16;
-  const tripodyn_lanes4 v62 = v21 * v16 - v22 * v59 - v14 * v23;
+  const tripodyn_lanes4 v62 = -v22 * v59 - v14 * v23 + v21 * v16;
   const tripodyn_lanes4 v63 = v37 * v44 + v31 * v61 + v32 * v62;
   const tripodyn_lanes4 v64 = v31 * v62 - v37 * v41 - v32 * v61;
   const tripodyn_lanes4 v65 = baked::d2 * v39 + v60 + baked::d2 * v61;
   const tripodyn_lanes4 v66 = baked::d3 * v45 + v65 + baked::d3 * v63;
-  const tripodyn_lanes4 v67 = baked::m3 * v66 - k_c5 * v45 - k_c5 * v63;
+  const tripodyn_lanes4 v67 = -k_c5 * v45 - k_c5 * v63 + baked::m3 * v66;
   const tripodyn_lanes4 v68 = (k_c51 * v45 - k_c52 * v63 + k_c5 * v66) - baked::d3 * v67;
   const tripodyn_lanes4 v69 = (k_c48 * v39 + k_c48 * v61 - baked::m2 * v65) - v67;
   const tripodyn_lanes4 v70 = baked::d2 * v69 + (k_I3_axial * v32 * v64 - (k_c53 * v39 + k_c54 * v61 - k_c48 * v65) + v31 * v68);
@@ -2097,7 +2097,7 @@ void tripod15::inverse_dynamics([[maybe_unused]] const Trig& t, [[maybe_unused]]
   const tripodyn_lanes4 v85 = v2 * v75;
   const tripodyn_lanes4 v86 = v2 * v76;
   const tripodyn_lanes4 v87 = -v3 * v76;
-  const double x11 = v87[0] + v85[0] + (v87[1] + v85[1] + (v87[2] - (k_c56 * x1 * x2 + k_c55 * platform_dw_x) + v85[2]));
+  const double x11 = v85[0] + v87[0] + (v85[1] + v87[1] + (v85[2] - (k_c56 * x1 * x2 + k_c55 * platform_dw_x) + v87[2]));
   const tripodyn_lanes4 v88 = v3 * v75;
   // platform (q6, platform roll (about x))
   const double platform_n_y = v86[0] + v88[0] + (v86[1] + v88[1] + (v86[2] - (k_c56 * platform_w_x * x2 + k_c55 * x4) + v88[2]));
@@ -2357,7 +2357,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v28 = -v19;
   const double x4 = v28[0] + (v28[1] + (baked::M * x2 + v28[2]));
   const tripodyn_lanes4 v29 = v2 * v23;
-  const double x5 = v27[0] + v29[0] + (v27[1] + v29[1] + (baked::M * x1 + v27[2] + v29[2]));
+  const double x5 = v29[0] + v27[0] + (v29[1] + v27[1] + (baked::M * x1 + v29[2] + v27[2]));
   const double x6 = t.s[5] * x5 - t.c[5] * x4;
   const double x7 = t.s[5] * x4 + t.c[5] * x5;
   dtau_dq[47] = -(t.s[4] * x3 + t.c[4] * x6);
@@ -2403,7 +2403,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v52 = k_c48 * v51;
   const tripodyn_lanes4 v53 = v39 * v39;
   const double x16 = x12 * x12;
-  const tripodyn_lanes4 v54 = (platform_ry_a_x * v2 + platform_a_y * v0) - baked::r * x16 - baked::r * v32 * v32;
+  const tripodyn_lanes4 v54 = -baked::r * x16 - baked::r * v32 * v32 + (platform_ry_a_x * v2 + platform_a_y * v0);
   const double x17 = t.s[5] * qdd[4] + qd[5] * x11 + t.c[5] * x13;
   const tripodyn_lanes4 v55 = baked::r * x17 - baked::r * v31 * v32 + (platform_ry_a_x * v0 - platform_a_y * v2);
   const tripodyn_lanes4 v56 = v1 * v54 - v4 * v55;
@@ -2451,7 +2451,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v98 = (((k_c51 * v86 - k_c52 * v88 + k_c5 * v90) + baked::d3 * v91) - (k_c53 * v67 + k_c54 * v69 - k_c48 * v71)) + baked::d2 * v97;
   const tripodyn_lanes4 v99 = v11 * v97;
   const tripodyn_lanes4 v100 = -v10 * v97;
-  const tripodyn_lanes4 v101 = (k_c47 * v40 + k_c47 * v37 + baked::m1 * v41) + v94 + v99;
+  const tripodyn_lanes4 v101 = (k_c47 * v40 + k_c47 * v37 + baked::m1 * v41) + v99 + v94;
   const tripodyn_lanes4 v102 = ((k_c49 * v40 - k_c50 * v37 - k_c47 * v41) + v98) + baked::d1 * v101;
   const double x18 = v101[0] + (v101[1] + (x10 + v101[2]));
   const double x19 = t.c[5] * x18;
@@ -2468,11 +2468,11 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v112 = baked::d1 * v109 + baked::d1 * v111 + v57;
   const tripodyn_lanes4 v113 = k_c16 * v111 + v57;
   const tripodyn_lanes4 v114 = baked::d2 * v107 + v112 + baked::d2 * v110;
-  const tripodyn_lanes4 v115 = v11 * v45 - v10 * v109 - v42 * v50;
+  const tripodyn_lanes4 v115 = -v10 * v109 - v42 * v50 + v11 * v45;
   const tripodyn_lanes4 v116 = v74 * v85 + v9 * v110 + v8 * v115;
   const tripodyn_lanes4 v117 = v75 * v85;
   const tripodyn_lanes4 v118 = baked::d3 * v117 + v114 + baked::d3 * v116;
-  const tripodyn_lanes4 v119 = baked::m3 * v118 - k_c5 * v117 - k_c5 * v116;
+  const tripodyn_lanes4 v119 = -k_c5 * v117 - k_c5 * v116 + baked::m3 * v118;
   const tripodyn_lanes4 v120 = (k_c51 * v117 - k_c52 * v116 + k_c5 * v118) - baked::d3 * v119;
   const tripodyn_lanes4 v121 = (k_c48 * v107 + k_c48 * v110 - baked::m2 * v114) - v119;
   const tripodyn_lanes4 v122 = (k_c47 * v109 + k_c47 * v111 - baked::m1 * v112) + v121;
@@ -2499,7 +2499,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dq[46] = -(t.c[3] * x7 + t.s[3] * x8 + t.s[3] * platform_ry_f_y + t.c[3] * x27);
   const tripodyn_lanes4 v131 = k_c4 * v6 + (k_c5 * v9 * v6 - k_c48 * v6);
   const tripodyn_lanes4 v132 = k_c5 * v8 * v11 * v6 + v10 * v131;
-  const tripodyn_lanes4 v133 = k_c2 * v6 + (v11 * v131 - k_c47 * v6 - k_c5 * v8 * v10 * v6);
+  const tripodyn_lanes4 v133 = k_c2 * v6 + (-k_c47 * v6 - k_c5 * v8 * v10 * v6 + v11 * v131);
   const tripodyn_lanes4 v134 = baked::r * v19 + (v1 * v22 - v4 * v132);
   const tripodyn_lanes4 v135 = v1 * v132 + v4 * v22;
   const tripodyn_lanes4 v136 = v133 + baked::r * v23;
@@ -2513,7 +2513,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v140 = v2 * v135;
   const double x29 = v140[0] + v138[0] + (v140[1] + v138[1] + (v140[2] + v138[2]));
   const tripodyn_lanes4 v141 = -v0 * v135;
-  const double x30 = v141[0] + v139[0] + (v141[1] + v139[1] + (v141[2] + v139[2]));
+  const double x30 = v139[0] + v141[0] + (v139[1] + v141[1] + (v139[2] + v141[2]));
   dtau_dq[48] = t.s[4] * x29 + t.c[4] * (t.s[5] * x30 - t.c[5] * x28);
   dtau_dq[49] = t.s[5] * x28 + t.c[5] * x30;
   dtau_dq[50] = -x29;
@@ -2531,7 +2531,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x36 = t.s[5] * platform_ry_a_x;
   const double x37 = t.c[5] * platform_ry_a_x;
   const tripodyn_lanes4 v148 = baked::r * v143 * v32 - baked::r * x31 - baked::r * v145 * v31 - (platform_ry_a_z * v0 + x36 * v2);
-  const tripodyn_lanes4 v149 = k_c18 * qd[3] * t.c[5] * t.s[4] * x12 + (platform_ry_a_z * v2 - x36 * v0) + k_c18 * v145 * v32;
+  const tripodyn_lanes4 v149 = qd[3] * t.c[5] * t.s[4] * k_c18 * x12 + k_c18 * v145 * v32 + (platform_ry_a_z * v2 - x36 * v0);
   const tripodyn_lanes4 v150 = qd[3] * t.c[5] * t.s[4] * v39;
   const tripodyn_lanes4 v151 = v4 * v143 + v1 * v145;
   const tripodyn_lanes4 v152 = v4 * v145 - v1 * v143;
@@ -2543,11 +2543,11 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v158 = v30 * v152 + v4 * v157 + v1 * v155;
   const tripodyn_lanes4 v159 = v30 * v151 + v1 * v157 - v4 * v155;
   const tripodyn_lanes4 v160 = v39 * v152;
-  const tripodyn_lanes4 v161 = baked::d1 * v156 - baked::d1 * v160 + (baked::r * qd[3] * t.c[5] * t.s[4] * v31 - x37 - baked::r * x12 * v143 - baked::r * v155) - baked::d1 * v158;
+  const tripodyn_lanes4 v161 = (qd[3] * t.c[5] * t.s[4] * baked::r * v31 - baked::r * x12 * v143 - x37 - baked::r * v155) - baked::d1 * v160 + baked::d1 * v156 - baked::d1 * v158;
   const tripodyn_lanes4 v162 = v10 * v152 - qd[3] * t.c[5] * t.s[4] * v11;
   const tripodyn_lanes4 v163 = v162 * v50;
   const tripodyn_lanes4 v164 = v151 * v46;
-  const tripodyn_lanes4 v165 = k_c14 * v164 + k_c14 * v163 - (v10 * v161 + v11 * v154);
+  const tripodyn_lanes4 v165 = k_c14 * v164 + k_c14 * v163 - (v11 * v154 + v10 * v161);
   const tripodyn_lanes4 v166 = v162 * v66;
   const tripodyn_lanes4 v167 = qd[3] * t.c[5] * t.s[4] * v10 + v11 * v152;
   const tripodyn_lanes4 v168 = v152 * v44;
@@ -2556,7 +2556,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v171 = v8 * v167 + v9 * v162;
   const tripodyn_lanes4 v172 = v171 * v77;
   const tripodyn_lanes4 v173 = v151 * v75;
-  const tripodyn_lanes4 v174 = baked::m3 * (k_c67 * v173 + k_c67 * v172 + (v9 * v165 + v8 * v170)) - k_c68 * v173 - k_c68 * v172;
+  const tripodyn_lanes4 v174 = -k_c68 * v173 - k_c68 * v172 + baked::m3 * (k_c67 * v173 + k_c67 * v172 + (v9 * v165 + v8 * v170));
   const tripodyn_lanes4 v175 = v8 * v162 - v9 * v167;
   const tripodyn_lanes4 v176 = x31 * v10 + v42 * v162 - v11 * v159;
   const tripodyn_lanes4 v177 = v175 * v77;
@@ -2565,7 +2565,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v180 = k_c5 * v177 - k_c5 * v158 - k_c5 * v178 - baked::m3 * v179;
   const tripodyn_lanes4 v181 = (k_c69 * v164 + k_c69 * v163 - baked::m2 * v165) + v8 * v180 - v9 * v174;
   const tripodyn_lanes4 v182 = (k_c51 * v178 - k_c52 * v158 - k_c51 * v177 - k_c5 * v179) - baked::d3 * v180;
-  const tripodyn_lanes4 v183 = (baked::m2 * v170 - k_c48 * v158 - k_c48 * v166 - k_c48 * v169) + v9 * v180 + v8 * v174;
+  const tripodyn_lanes4 v183 = (-k_c48 * v158 - k_c48 * v166 - k_c48 * v169 + baked::m2 * v170) + v9 * v180 + v8 * v174;
   const tripodyn_lanes4 v184 = (k_c70 * v150 - k_c70 * v153 - baked::m1 * v154) - v11 * v181 - v10 * v183;
   const tripodyn_lanes4 v185 = ((k_c53 * v169 + k_c53 * v166 + k_c54 * v158 - k_c48 * v170) - v182) + baked::d2 * v183;
   const tripodyn_lanes4 v186 = (k_c47 * v156 - k_c47 * v160 - k_c47 * v158 - baked::m1 * v161) + v11 * v183 - v10 * v181;
@@ -2587,12 +2587,12 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v195 = v151 * v66;
   const tripodyn_lanes4 v196 = v151 * v34;
   const tripodyn_lanes4 v197 = baked::d1 * x31 + baked::d1 * v196 + baked::d1 * v168 + (v4 * v149 - v1 * v148);
-  const tripodyn_lanes4 v198 = baked::d2 * v193 + baked::d2 * v195 + baked::d2 * v191 + v197;
+  const tripodyn_lanes4 v198 = baked::d2 * v193 + baked::d2 * v195 + v197 + baked::d2 * v191;
   const tripodyn_lanes4 v199 = baked::d3 * v189 - baked::d3 * v190 + v198 + baked::d3 * v192;
   const tripodyn_lanes4 v200 = k_c5 * v189 - k_c5 * v190 + k_c5 * v192 - baked::m3 * v199;
   const tripodyn_lanes4 v201 = (k_c51 * v189 - k_c51 * v190 - k_c52 * v192 + k_c5 * v199) + baked::d3 * v200;
   const tripodyn_lanes4 v202 = (k_c48 * v193 + k_c48 * v195 + k_c48 * v191 - baked::m2 * v198) + v200;
-  const tripodyn_lanes4 v203 = baked::d2 * v202 + (v9 * v201 - (k_c53 * v193 + k_c53 * v195 + k_c54 * v191 - k_c48 * v198) - k_I3_axial * v8 * v194);
+  const tripodyn_lanes4 v203 = baked::d2 * v202 + (-(k_c53 * v193 + k_c53 * v195 + k_c54 * v191 - k_c48 * v198) - k_I3_axial * v8 * v194 + v9 * v201);
   const tripodyn_lanes4 v204 = k_I2_axial * v176 + k_I3_axial * v9 * v194 + v8 * v201;
   const tripodyn_lanes4 v205 = (k_c47 * x31 + k_c47 * v168 + k_c47 * v196 - baked::m1 * v197) + v202;
   const tripodyn_lanes4 v206 = ((k_c50 * x31 - k_c49 * v168 - k_c49 * v196 - k_c47 * v197) + v10 * v204 - v11 * v203) - baked::d1 * v205;
@@ -2613,8 +2613,8 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v216 = -v0 * v211;
   const double x41 = v214[0] + v216[0] + (v214[1] + v216[1] + (baked::M * platform_ry_a_z + v214[2] + v216[2]));
   const double x42 = t.c[5] * x38 + t.s[5] * x40;
-  dtau_dq[62] = t.s[4] * x41 + x26 + t.c[4] * x42 + x24;
-  const double x43 = t.c[4] * x41 - t.s[4] * x25 + t.c[4] * x23 - t.s[4] * x42;
+  dtau_dq[62] = t.s[4] * x41 + t.c[4] * x42 + x26 + x24;
+  const double x43 = t.c[4] * x41 - t.s[4] * x25 - t.s[4] * x42 + t.c[4] * x23;
   const double x44 = t.c[5] * x40 - t.s[5] * x38;
   dtau_dq[60] = -(t.s[3] * x44 + t.c[3] * x43);
   dtau_dq[61] = t.c[3] * x44 - t.s[3] * x43;
@@ -2624,7 +2624,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x45 = (k_c56 * qd[3] * t.c[5] * t.s[4] * platform_w_x - k_c56 * qd[3] * t.c[4] * x12 + k_c55 * x32) + v217[2] + v219[2];
   const double x46 = v217[0] + v219[0] + (v217[1] + v219[1] + x45);
   const tripodyn_lanes4 v220 = -v0 * v208;
-  const double x47 = v218[2] - (k_c55 * x13 + k_c56 * qd[3] * t.c[5] * t.s[4] * x11 - k_c56 * qd[3] * t.s[5] * t.s[4] * x12) + v220[2];
+  const double x47 = v218[2] - (qd[3] * t.c[5] * t.s[4] * k_c56 * x11 + k_c55 * x13 - k_c56 * qd[3] * t.s[5] * t.s[4] * x12) + v220[2];
   const double x48 = v218[0] + v220[0] + (v218[1] + v220[1] + x47);
   dtau_dq[64] = -(t.s[5] * x39 + t.c[5] * x46);
   dtau_dq[65] = -x48;
@@ -2638,7 +2638,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v228 = k_I3_axial * v9 * v223;
   const tripodyn_lanes4 v229 = k_I2_axial * v115 + v228 + v222;
   const tripodyn_lanes4 v230 = v10 * v229;
-  const tripodyn_lanes4 v231 = (baked::d1 * v122 + (v230 - (k_c50 * v109 - k_c49 * v111 - k_c47 * v112) + v226)) - baked::r * v128;
+  const tripodyn_lanes4 v231 = (baked::d1 * v122 + (v226 - (k_c50 * v109 - k_c49 * v111 - k_c47 * v112) + v230)) - baked::r * v128;
   const double x49 = v231[0] + (v231[1] + (k_IP_normal * x17 + v231[2]));
   const tripodyn_lanes4 v232 = v11 * v229;
   const double x50 = t.c[5] * x49;
@@ -2657,7 +2657,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v243 = v0 * v238;
   const double x51 = t.s[5] * platform_n_y;
   const double x52 = x11 * x12;
-  const double x53 = t.c[4] * (v241[0] + v243[0] + (v241[1] + v243[1] + (v241[2] - (k_c56 * x52 + k_c55 * platform_dw_x) + v243[2])));
+  const double x53 = t.c[4] * (v243[0] + v241[0] + (v243[1] + v241[1] + (v243[2] - (k_c56 * x52 + k_c55 * platform_dw_x) + v241[2])));
   dtau_dq[63] = -(t.c[4] * (t.s[5] * x46 - t.c[5] * x39) - t.s[4] * x48 - x53 - t.s[4] * (x50 - x51));
   const tripodyn_lanes4 v244 = x11 * v11;
   const tripodyn_lanes4 v245 = x12 * v1;
@@ -2681,7 +2681,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v263 = v254 * v50;
   const tripodyn_lanes4 v264 = x11 * v39;
   const tripodyn_lanes4 v265 = v247 + v250;
-  const tripodyn_lanes4 v266 = v30 * v265 + v2 * v259 + v0 * v260;
+  const tripodyn_lanes4 v266 = v2 * v259 + v0 * v260 + v30 * v265;
   const tripodyn_lanes4 v267 = v265 * v44;
   const tripodyn_lanes4 v268 = {k_c71, k_c72, k_c73, k_c71};
   const tripodyn_lanes4 v269 = {k_c74, k_c75, k_c76, k_c74};
@@ -2693,7 +2693,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v275 = v39 * v251;
   const tripodyn_lanes4 v276 = v251 * v44;
   const tripodyn_lanes4 v277 = x11 * v34;
-  const tripodyn_lanes4 v278 = (x16 * v269 - platform_a_y + x17 * v268 - baked::r * x11 * v31) - baked::d1 * v275 - baked::d1 * v277 - baked::d1 * v261;
+  const tripodyn_lanes4 v278 = (x16 * v269 - baked::r * x11 * v31 - platform_a_y + x17 * v268) - baked::d1 * v275 - baked::d1 * v277 - baked::d1 * v261;
   const tripodyn_lanes4 v279 = baked::d2 * v262 + baked::d2 * v261 + baked::d2 * v263 - (v11 * v278 + v10 * v274);
   const tripodyn_lanes4 v280 = v265 * v46;
   const tripodyn_lanes4 v281 = v252 * v50;
@@ -2733,7 +2733,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v308 = k_c5 * v305 - k_c5 * v300 - k_c5 * v306 + baked::m3 * v307;
   const tripodyn_lanes4 v309 = (k_c51 * v305 - k_c51 * v300 + k_c52 * v306 - k_c5 * v307) + baked::d3 * v308;
   const tripodyn_lanes4 v310 = (k_c48 * v301 + k_c48 * v297 + k_c48 * v302 - baked::m2 * v304) - v308;
-  const tripodyn_lanes4 v311 = ((k_c53 * v301 + k_c53 * v297 + k_c54 * v302 - k_c48 * v304) + k_I3_axial * v8 * v303 + v9 * v309) - baked::d2 * v310;
+  const tripodyn_lanes4 v311 = (k_I3_axial * v8 * v303 + (k_c53 * v301 + k_c53 * v297 + k_c54 * v302 - k_c48 * v304) + v9 * v309) - baked::d2 * v310;
   const tripodyn_lanes4 v312 = k_I2_axial * v282 + k_I3_axial * v9 * v303 - v8 * v309;
   const tripodyn_lanes4 v313 = (k_c47 * v298 - k_c47 * x14 + k_c47 * v276 + baked::m1 * v299) + v310;
   const tripodyn_lanes4 v314 = baked::d1 * v313 + ((k_c50 * x14 + k_c49 * v276 + k_c49 * v298 - k_c47 * v299) - v10 * v312 - v11 * v311);
@@ -2753,7 +2753,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x56 = v321[0] + v323[0] + (v321[1] + v323[1] + (v321[2] + v323[2]));
   const tripodyn_lanes4 v324 = v2 * v319;
   const double x57 = v324[0] + v322[0] + (v324[1] + v322[1] + (x10 + v324[2] + v322[2]));
-  const double x58 = x20 + t.c[5] * x54 + x22 - t.s[5] * x57;
+  const double x58 = x20 + t.c[5] * x54 - t.s[5] * x57 + x22;
   const double x59 = t.s[5] * x54 - x19 + t.c[5] * x57 + x21;
   dtau_dq[77] = t.s[4] * x56 + t.c[4] * x58;
   const double x60 = t.c[4] * x56 - t.s[4] * x58;
@@ -2762,11 +2762,11 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v325 = v2 * v316;
   const tripodyn_lanes4 v326 = v0 * v316;
   const tripodyn_lanes4 v327 = -v0 * v317;
-  const double x61 = v327[0] + v325[0] + (v327[1] + v325[1] + ((k_c56 * platform_w_x * x11 + k_c55 * x17) + v327[2] + v325[2]));
+  const double x61 = v325[0] + v327[0] + (v325[1] + v327[1] + ((k_c56 * platform_w_x * x11 + k_c55 * x17) + v325[2] + v327[2]));
   dtau_dq[79] = -(t.s[5] * x55 - x50 + t.c[5] * x61 + x51);
   const tripodyn_lanes4 v328 = v2 * v317;
   const double x62 = v328[0] + v326[0] + (v328[1] + v326[1] + ((k_c56 * x11 * x11 - k_c56 * x16) + v328[2] + v326[2]));
-  dtau_dq[78] = -(t.s[4] * x62 + t.c[4] * (t.s[5] * x61 - t.c[5] * x55 - t.s[5] * x49 - t.c[5] * platform_n_y));
+  dtau_dq[78] = -(t.s[4] * x62 + t.c[4] * (-t.c[5] * x55 - t.s[5] * x49 + t.s[5] * x61 - t.c[5] * platform_n_y));
   dtau_dq[80] = x62;
   const tripodyn_lanes4 v329 = v34 * v75;
   const tripodyn_lanes4 v330 = v8 * v11 * v44 + v9 * v10 * v44;
@@ -2790,7 +2790,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v348 = (k_c48 * v333 + k_c48 * v332 + k_c48 * v45 - baked::m2 * v336) - v8 * v340 - v9 * v345;
   const tripodyn_lanes4 v349 = -(((k_c53 * v333 + k_c53 * v332 + k_c54 * v45 - k_c48 * v336) + v347) - baked::d2 * v348);
   const tripodyn_lanes4 v350 = v10 * v348 - (baked::m1 * v113 - k_c70 * v111) - v11 * v346;
-  const tripodyn_lanes4 v351 = v11 * v348 - (baked::m1 * v335 - k_c47 * v334 - k_c47 * v45) + v10 * v346;
+  const tripodyn_lanes4 v351 = v11 * v348 - (-k_c47 * v334 - k_c47 * v45 + baked::m1 * v335) + v10 * v346;
   const tripodyn_lanes4 v352 = ((k_c49 * v334 - k_c50 * v45 + k_c47 * v335) + v349) + baked::d1 * v351;
   const tripodyn_lanes4 v353 = -v347;
   dtau_dq[97] = v349[0];
@@ -2814,15 +2814,15 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v366 = k_c5 * v361 + k_c5 * v356 + k_c5 * v360 - baked::m3 * v365;
   const tripodyn_lanes4 v367 = (k_c52 * v360 - k_c51 * v361 - k_c51 * v356 - k_c5 * v365) - baked::d3 * v366;
   const tripodyn_lanes4 v368 = (k_c48 * v362 - k_c48 * v363 + k_c48 * v357 - baked::m2 * v364) + v366;
-  const tripodyn_lanes4 v369 = baked::d2 * v368 - (v9 * v367 - (k_c53 * v363 - k_c53 * v362 - k_c54 * v357 + k_c48 * v364) - k_I3_axial * v8 * v359);
+  const tripodyn_lanes4 v369 = baked::d2 * v368 - (-k_I3_axial * v8 * v359 - (k_c53 * v363 - k_c53 * v362 - k_c54 * v357 + k_c48 * v364) + v9 * v367);
   const tripodyn_lanes4 v370 = k_I2_axial * v358 + k_I3_axial * v9 * v359 + v8 * v367;
   const tripodyn_lanes4 v371 = (k_c47 * v354 - v103 - baked::m1 * v355) + v368;
   const tripodyn_lanes4 v372 = baked::d1 * v371 + ((k_c49 * v354 - k_c49 * v58 + k_c47 * v355) + v10 * v370 + v11 * v369);
-  const tripodyn_lanes4 v373 = v10 * v369 - k_I1_axial * v37 - v11 * v370;
+  const tripodyn_lanes4 v373 = -k_I1_axial * v37 - v11 * v370 + v10 * v369;
   const tripodyn_lanes4 v374 = v4 * v371 + v127 + v1 * v350 + v106;
-  const tripodyn_lanes4 v375 = v1 * v371 + v123 + v105 - v4 * v350;
+  const tripodyn_lanes4 v375 = v1 * v371 + v123 - v4 * v350 + v105;
   const tripodyn_lanes4 v376 = v1 * v373 - v235 - v237 - v4 * v352;
-  const tripodyn_lanes4 v377 = baked::r * v351 + (v234 + v4 * v373 + v1 * v352 + v236);
+  const tripodyn_lanes4 v377 = baked::r * v351 + (v4 * v373 + v234 + v1 * v352 + v236);
   dtau_dq[96] = v372[0];
   dtau_dq[144] = v372[1];
   dtau_dq[192] = v372[2];
@@ -2872,14 +2872,14 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v403 = v398 + v80 - baked::m3 * v402;
   const tripodyn_lanes4 v404 = (k_c69 * v67 - baked::m2 * v72) + v9 * v396 - v8 * v403;
   const tripodyn_lanes4 v405 = v8 * v396 - (v52 - k_c48 * v394 + baked::m2 * v395) + v9 * v403;
-  const tripodyn_lanes4 v406 = v100 + v11 * v405 + v95 + v10 * v404;
+  const tripodyn_lanes4 v406 = v11 * v405 + v10 * v404 + v100 + v95;
   const tripodyn_lanes4 v407 = v11 * v404 - v10 * v405 - v99 - v94;
   const tripodyn_lanes4 v408 = (v400 + v82 + k_c5 * v402) + baked::d3 * v403;
   const tripodyn_lanes4 v409 = ((k_c53 * v51 - k_c53 * v394 + k_c48 * v395) + v408) + baked::d2 * v405;
   const tripodyn_lanes4 v410 = v398 + v80 + baked::m3 * v401;
   const tripodyn_lanes4 v411 = (v400 + v82 - k_c5 * v401) + baked::d3 * v410;
-  const tripodyn_lanes4 v412 = v8 * v410 + v96 + v84 - v9 * v393;
-  const tripodyn_lanes4 v413 = v8 * v393 + v83 + v92 + v9 * v410;
+  const tripodyn_lanes4 v412 = v8 * v410 + v96 - v9 * v393 + v84;
+  const tripodyn_lanes4 v413 = v8 * v393 + v9 * v410 + v83 + v92;
   dtau_dq[112] = v409[0];
   dtau_dq[113] = v408[0];
   dtau_dq[128] = v411[0];
@@ -2936,7 +2936,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v446 = v445 + v224 + v221 - v8 * v430;
   const tripodyn_lanes4 v447 = k_I2_axial * v110 + v445 - v8 * v429;
   const tripodyn_lanes4 v448 = (v232 - v10 * v447 + v227 - v11 * v443) - baked::d1 * v431;
-  const tripodyn_lanes4 v449 = v230 + v11 * v447 + v226 - v10 * v443;
+  const tripodyn_lanes4 v449 = v226 + v230 + v11 * v447 - v10 * v443;
   const tripodyn_lanes4 v450 = v448 - baked::r * v433;
   const tripodyn_lanes4 v451 = baked::r * v406 + (v1 * v414 - v4 * v449);
   const tripodyn_lanes4 v452 = v1 * v449 + v4 * v414;
@@ -3013,7 +3013,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v487 = x64 * v0 - x65 * v2;
   const tripodyn_lanes4 v488 = x65 * v0 + x64 * v2;
   const tripodyn_lanes4 v489 = v30 * v485 + v1 * v488 - v4 * v487;
-  const tripodyn_lanes4 v490 = baked::d1 * v486 - (baked::r * x12 * v483 - baked::r * v488 + baked::r * t.c[4] * t.c[5] * v31) + baked::d1 * v489 - baked::d1 * v482;
+  const tripodyn_lanes4 v490 = baked::d1 * v486 - (baked::r * x12 * v483 + t.c[4] * t.c[5] * baked::r * v31 - baked::r * v488) + baked::d1 * v489 - baked::d1 * v482;
   const tripodyn_lanes4 v491 = t.c[4] * t.c[5] * v10 + v11 * v485;
   const tripodyn_lanes4 v492 = t.c[4] * t.c[5] * v11 - v10 * v485;
   const tripodyn_lanes4 v493 = v485 * v44;
@@ -3025,7 +3025,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v499 = v4 * v488 + v30 * v498 + v1 * v487;
   const tripodyn_lanes4 v500 = v498 * v44;
   const tripodyn_lanes4 v501 = t.c[4] * t.c[5] * v39;
-  const tripodyn_lanes4 v502 = k_c18 * t.c[4] * t.c[5] * x12 - k_c18 * v484 * v32;
+  const tripodyn_lanes4 v502 = t.c[4] * t.c[5] * k_c18 * x12 - k_c18 * v484 * v32;
   const double x66 = qd[4] * t.c[5] * t.s[4] + qd[5] * t.s[5] * t.c[4];
   const tripodyn_lanes4 v503 = baked::r * x66 + baked::r * v483 * v32 - baked::r * v484 * v31;
   const tripodyn_lanes4 v504 = k_c16 * v501 + k_c16 * v500 - (v1 * v502 - v4 * v503);
@@ -3041,8 +3041,8 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v514 = baked::d3 * v513 - (k_c52 * v489 + k_c51 * v495 - k_c51 * v511 + k_c5 * v512);
   const tripodyn_lanes4 v515 = v498 * v75;
   const tripodyn_lanes4 v516 = v494 * v77;
-  const tripodyn_lanes4 v517 = baked::m3 * (k_c67 * v515 + k_c67 * v516 + (v9 * v508 - v8 * v505)) - k_c68 * v515 - k_c68 * v516;
-  const tripodyn_lanes4 v518 = (baked::m2 * v508 - k_c69 * v507 - k_c69 * v506) - v8 * v513 + v9 * v517;
+  const tripodyn_lanes4 v517 = -k_c68 * v515 - k_c68 * v516 + baked::m3 * (k_c67 * v515 + k_c67 * v516 + (v9 * v508 - v8 * v505));
+  const tripodyn_lanes4 v518 = (-k_c69 * v507 - k_c69 * v506 + baked::m2 * v508) + v9 * v517 - v8 * v513;
   const tripodyn_lanes4 v519 = (k_c48 * v489 + k_c48 * v496 - k_c48 * v497 - baked::m2 * v505) + v9 * v513 + v8 * v517;
   const tripodyn_lanes4 v520 = v11 * v518 - (k_c70 * v501 + k_c70 * v500 - baked::m1 * v504) - v10 * v519;
   const tripodyn_lanes4 v521 = (v514 - (k_c54 * v489 + k_c53 * v496 - k_c53 * v497 - k_c48 * v505)) + baked::d2 * v519;
@@ -3074,7 +3074,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v540 = baked::d2 * v539 - (k_I3_axial * v8 * v532 + (k_c53 * v530 + k_c54 * v531 - k_c53 * v528 + k_c48 * v533) + v9 * v538);
   const tripodyn_lanes4 v541 = k_I2_axial * v510 + k_I3_axial * v9 * v532 - v8 * v538;
   const tripodyn_lanes4 v542 = v539 - (k_c47 * v526 - k_c47 * x66 - k_c47 * v493 - baked::m1 * v527);
-  const tripodyn_lanes4 v543 = baked::d1 * v542 + (v11 * v540 - (k_c50 * x66 + k_c49 * v526 - k_c49 * v493 + k_c47 * v527) - v10 * v541);
+  const tripodyn_lanes4 v543 = baked::d1 * v542 + (-(k_c50 * x66 + k_c49 * v526 - k_c49 * v493 + k_c47 * v527) - v10 * v541 + v11 * v540);
   const tripodyn_lanes4 v544 = k_I1_axial * v499 + v11 * v541 + v10 * v540;
   const tripodyn_lanes4 v545 = baked::r * v522 + (v1 * v523 - v4 * v544);
   const tripodyn_lanes4 v546 = v1 * v544 + v4 * v523;
@@ -3090,7 +3090,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v552 = v0 * v548;
   const double x69 = v550[0] + v552[0] + (v550[1] + v552[1] + (v550[2] + v552[2]));
   const tripodyn_lanes4 v553 = v2 * v548;
-  const double x70 = v551[0] + v553[0] + (v551[1] + v553[1] + (v551[2] + v553[2]));
+  const double x70 = v553[0] + v551[0] + (v553[1] + v551[1] + (v553[2] + v551[2]));
   const double x71 = t.s[5] * x67 + t.c[5] * x69;
   const double x72 = t.s[5] * x69 - t.c[5] * x67;
   dtau_dqd[47] = t.s[4] * x70 - t.c[4] * x72;
@@ -3100,10 +3100,10 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v554 = v0 * v546;
   const tripodyn_lanes4 v555 = v2 * v546;
   const tripodyn_lanes4 v556 = -v2 * v545;
-  const double x74 = v554[1] + v556[1] + ((k_c55 * x64 + k_c56 * t.c[4] * t.c[5] * platform_w_x + k_c56 * t.s[4] * x12) + v554[2] + v556[2]);
+  const double x74 = v554[1] + v556[1] + ((t.c[4] * t.c[5] * k_c56 * platform_w_x + k_c55 * x64 + t.s[4] * k_c56 * x12) + v554[2] + v556[2]);
   const double x75 = v554[0] + v556[0] + x74;
   const tripodyn_lanes4 v557 = v0 * v545;
-  const double x76 = v555[1] + v557[1] + ((k_c56 * t.s[5] * t.c[4] * x12 - k_c55 * x65 - k_c56 * t.c[4] * t.c[5] * x11) + v555[2] + v557[2]);
+  const double x76 = v555[1] + v557[1] + ((k_c56 * t.s[5] * t.c[4] * x12 - k_c55 * x65 - t.c[4] * t.c[5] * k_c56 * x11) + v555[2] + v557[2]);
   const double x77 = v555[0] + v557[0] + x76;
   dtau_dqd[48] = -(t.s[4] * x77 + t.c[4] * (t.c[5] * x68 - t.s[5] * x75));
   dtau_dqd[49] = t.s[5] * x68 + t.c[5] * x75;
@@ -3115,10 +3115,10 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v562 = v2 * v559 + v0 * v560;
   const tripodyn_lanes4 v563 = v561 * v44;
   const tripodyn_lanes4 v564 = t.c[5] * v32;
-  const tripodyn_lanes4 v565 = k_c18 * t.s[5] * x12 + v272 * v564;
+  const tripodyn_lanes4 v565 = t.s[5] * k_c18 * x12 + v272 * v564;
   const tripodyn_lanes4 v566 = baked::r * x11 + v269 * v31 - v268 * v32;
   const double x78 = qd[5] * t.c[5] + qd[3] * t.c[5] * t.s[4];
-  const tripodyn_lanes4 v567 = v269 * v564 - baked::r * x78 + v268 * t.c[5] * v31;
+  const tripodyn_lanes4 v567 = t.c[5] * v268 * v31 - baked::r * x78 + v269 * v564;
   const tripodyn_lanes4 v568 = k_c16 * v558 - k_c16 * v563 + (v4 * v567 - v1 * v565);
   const tripodyn_lanes4 v569 = v561 * v75;
   const tripodyn_lanes4 v570 = t.s[5] * v10 + v11 * v562;
@@ -3131,14 +3131,14 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const double x79 = t.c[5] * x12;
   const tripodyn_lanes4 v577 = t.s[5] * v34;
   const tripodyn_lanes4 v578 = v4 * v147 - v30 * v562 + v1 * v146;
-  const tripodyn_lanes4 v579 = baked::d1 * v576 - (x79 * v269 + baked::r * v146 + baked::r * t.s[5] * v31) - baked::d1 * v577 - baked::d1 * v578;
+  const tripodyn_lanes4 v579 = baked::d1 * v576 - (x79 * v269 + t.s[5] * baked::r * v31 + baked::r * v146) - baked::d1 * v577 - baked::d1 * v578;
   const tripodyn_lanes4 v580 = v30 * v561 + v4 * v146 - v1 * v147;
   const tripodyn_lanes4 v581 = v562 * v44;
   const tripodyn_lanes4 v582 = baked::d2 * v578 + baked::d2 * v575 - baked::d2 * v574 - (v11 * v579 + v10 * v568);
   const tripodyn_lanes4 v583 = v571 * v50;
   const tripodyn_lanes4 v584 = v561 * v46;
   const tripodyn_lanes4 v585 = k_c14 * v584 - k_c14 * v583 + (v10 * v579 - v11 * v568);
-  const tripodyn_lanes4 v586 = k_c68 * v569 + k_c68 * v573 + baked::m3 * ((v8 * v582 - v9 * v585) - k_c67 * v569 - k_c67 * v573);
+  const tripodyn_lanes4 v586 = k_c68 * v569 + k_c68 * v573 + baked::m3 * (-k_c67 * v569 - k_c67 * v573 + (v8 * v582 - v9 * v585));
   const tripodyn_lanes4 v587 = v8 * v571 + v9 * v570;
   const tripodyn_lanes4 v588 = x78 * v10 + v42 * v571 + v11 * v580;
   const tripodyn_lanes4 v589 = v587 * v77;
@@ -3147,7 +3147,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v592 = k_c5 * v589 - k_c5 * v578 + k_c5 * v590 + baked::m3 * v591;
   const tripodyn_lanes4 v593 = (k_c69 * v583 - k_c69 * v584 + baked::m2 * v585) + v8 * v592 - v9 * v586;
   const tripodyn_lanes4 v594 = (k_c52 * v578 + k_c51 * v590 + k_c51 * v589 - k_c5 * v591) + baked::d3 * v592;
-  const tripodyn_lanes4 v595 = (k_c48 * v578 + k_c48 * v575 - k_c48 * v574 - baked::m2 * v582) - v9 * v592 - v8 * v586;
+  const tripodyn_lanes4 v595 = (k_c48 * v578 + k_c48 * v575 - k_c48 * v574 - baked::m2 * v582) - v8 * v586 - v9 * v592;
   const tripodyn_lanes4 v596 = v10 * v595 - (k_c70 * v558 - k_c70 * v563 - baked::m1 * v568) - v11 * v593;
   const tripodyn_lanes4 v597 = (v594 - (k_c53 * v574 - k_c54 * v578 - k_c53 * v575 + k_c48 * v582)) - baked::d2 * v595;
   const tripodyn_lanes4 v598 = v10 * v593 - (k_c47 * v576 - k_c47 * v577 - k_c47 * v578 - baked::m1 * v579) + v11 * v595;
@@ -3159,7 +3159,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[71] = v594[1];
   dtau_dqd[74] = v594[2];
   const tripodyn_lanes4 v600 = v561 * v34;
-  const tripodyn_lanes4 v601 = baked::d1 * x78 - baked::d1 * v600 - baked::d1 * v581 - (v4 * v565 + v1 * v567);
+  const tripodyn_lanes4 v601 = baked::d1 * x78 - baked::d1 * v600 - baked::d1 * v581 - (v1 * v567 + v4 * v565);
   const tripodyn_lanes4 v602 = v570 * v46;
   const tripodyn_lanes4 v603 = v42 * v570 - x78 * v11 + v10 * v580;
   const tripodyn_lanes4 v604 = v9 * v588 - v74 * v572 - v8 * v603;
@@ -3175,7 +3175,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v614 = ((k_c53 * v602 + k_c53 * v605 + k_c54 * v603 - k_c48 * v607) - k_I3_axial * v8 * v604 - v9 * v612) - baked::d2 * v613;
   const tripodyn_lanes4 v615 = k_I2_axial * v588 + k_I3_axial * v9 * v604 - v8 * v612;
   const tripodyn_lanes4 v616 = v613 - (k_c47 * x78 - k_c47 * v600 - k_c47 * v581 - baked::m1 * v601);
-  const tripodyn_lanes4 v617 = baked::d1 * v616 - (v11 * v614 - (k_c50 * x78 + k_c49 * v600 + k_c49 * v581 - k_c47 * v601) - v10 * v615);
+  const tripodyn_lanes4 v617 = baked::d1 * v616 - (-(k_c50 * x78 + k_c49 * v600 + k_c49 * v581 - k_c47 * v601) - v10 * v615 + v11 * v614);
   const tripodyn_lanes4 v618 = k_I1_axial * v580 + v11 * v615 + v10 * v614;
   const tripodyn_lanes4 v619 = v4 * v596 - v1 * v616;
   const tripodyn_lanes4 v620 = v4 * v616 + v1 * v596;
@@ -3203,9 +3203,9 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v629 = v2 * v624;
   const tripodyn_lanes4 v630 = v0 * v624;
   const tripodyn_lanes4 v631 = -v0 * v625;
-  const double x87 = v631[0] + v629[0] + (v631[1] + v629[1] + ((k_c55 * x35 + k_c56 * t.s[5] * platform_w_x) + v631[2] + v629[2]));
+  const double x87 = v629[0] + v631[0] + (v629[1] + v631[1] + ((k_c56 * t.s[5] * platform_w_x + k_c55 * x35) + v629[2] + v631[2]));
   const tripodyn_lanes4 v632 = v2 * v625;
-  const double x88 = v632[0] + v630[0] + (v632[1] + v630[1] + ((k_c56 * x79 - k_c55 * x34 + k_c56 * t.s[5] * x11) + v632[2] + v630[2]));
+  const double x88 = v632[0] + v630[0] + (v632[1] + v630[1] + ((t.s[5] * k_c56 * x11 - k_c55 * x34 + k_c56 * x79) + v632[2] + v630[2]));
   dtau_dqd[63] = -(t.s[4] * x88 + t.c[4] * (t.c[5] * x85 + t.s[5] * x87));
   dtau_dqd[64] = -(t.c[5] * x87 - t.s[5] * x85);
   dtau_dqd[65] = x88;
@@ -3240,7 +3240,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v658 = v637 * v77;
   const tripodyn_lanes4 v659 = k_c68 * v658 - k_c68 * v657 + baked::m3 * (k_c67 * v657 - k_c67 * v658 + (v9 * v648 - v8 * v651));
   const tripodyn_lanes4 v660 = v8 * v655 - (k_c69 * v647 - k_c69 * v643 + baked::m2 * v648) - v9 * v659;
-  const tripodyn_lanes4 v661 = (baked::m2 * v651 - k_c48 * v634 - k_c48 * v650 - k_c48 * v649) - v9 * v655 - v8 * v659;
+  const tripodyn_lanes4 v661 = (-k_c48 * v634 - k_c48 * v650 - k_c48 * v649 + baked::m2 * v651) - v9 * v655 - v8 * v659;
   const tripodyn_lanes4 v662 = (v656 - (k_c54 * v634 + k_c53 * v650 + k_c53 * v649 - k_c48 * v651)) - baked::d2 * v661;
   const tripodyn_lanes4 v663 = (k_c70 * v644 - baked::m1 * v646) + v11 * v660 - v10 * v661;
   const tripodyn_lanes4 v664 = v11 * v661 - (k_c47 * v635 + k_c47 * v634 - baked::m1 * v636) + v10 * v660;
@@ -3280,7 +3280,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v690 = -v2 * v687;
   const tripodyn_lanes4 v691 = v0 * v687;
   const tripodyn_lanes4 v692 = v0 * v688;
-  const double x91 = v690[0] + v692[0] + (v690[1] + v692[1] + (v690[2] + v692[2]));
+  const double x91 = v692[0] + v690[0] + (v692[1] + v690[1] + (v692[2] + v690[2]));
   const tripodyn_lanes4 v693 = v2 * v688;
   const double x92 = v693[0] + v691[0] + (v693[1] + v691[1] + (v693[2] + v691[2]));
   const double x93 = t.s[5] * x89 + t.c[5] * x91;
@@ -3333,7 +3333,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   const tripodyn_lanes4 v724 = v10 * v46;
   const tripodyn_lanes4 v725 = baked::d2 * v719 - baked::d2 * v724;
   const tripodyn_lanes4 v726 = baked::d3 * v723 - v725 + baked::d3 * v722;
-  const tripodyn_lanes4 v727 = baked::m3 * v726 - k_c5 * v723 - k_c5 * v722;
+  const tripodyn_lanes4 v727 = -k_c5 * v723 - k_c5 * v722 + baked::m3 * v726;
   const tripodyn_lanes4 v728 = baked::d3 * v727 - (k_c51 * v723 - k_c52 * v722 + k_c5 * v726);
   const tripodyn_lanes4 v729 = v727 - (k_c48 * v724 - k_c48 * v719 + baked::m2 * v725);
   const tripodyn_lanes4 v730 = baked::d2 * v729 + ((k_c53 * v724 - k_c54 * v719 + k_c48 * v725) - k_I3_axial * v8 * v721 + v9 * v728);
@@ -3381,7 +3381,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[184] = v751[2];
   const tripodyn_lanes4 v752 = baked::m3 * (k_c14 * v9 * v46 + k_c67 * v75) - k_c68 * v75;
   const tripodyn_lanes4 v753 = v8 * v752 - k_c87 * v8 * v9 * v46;
-  const tripodyn_lanes4 v754 = k_c69 * v46 + k_c87 * v8 * v8 * v46 + v9 * v752;
+  const tripodyn_lanes4 v754 = k_c87 * v8 * v8 * v46 + k_c69 * v46 + v9 * v752;
   const tripodyn_lanes4 v755 = k_c40 * v8 * v46;
   dtau_dqd[113] = v755[0];
   dtau_dqd[161] = v755[1];
@@ -3418,7 +3418,7 @@ void tripod15::inverse_dynamics_derivatives([[maybe_unused]] const Trig& t, [[ma
   dtau_dqd[160] = v774[1];
   dtau_dqd[208] = v774[2];
   const tripodyn_lanes4 v775 = k_c89 * v8 * v77;
-  const tripodyn_lanes4 v776 = (v9 * v761 - k_c90 * v66 - v775) - baked::d2 * v762;
+  const tripodyn_lanes4 v776 = (-k_c90 * v66 - v775 + v9 * v761) - baked::d2 * v762;
   const tripodyn_lanes4 v777 = k_c89 * v9 * v77;
   const tripodyn_lanes4 v778 = k_c91 * v50 + v777 + v8 * v761;
   const tripodyn_lanes4 v779 = baked::d1 * v762 - (v11 * v776 - v10 * v778);
@@ -3644,7 +3644,7 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v10 = {t.s[7], t.s[10], t.s[13], t.s[7]};
   const tripodyn_lanes4 v11 = baked::g * t.c[4] * t.c[5] * v10 + v9 * v7;
   const tripodyn_lanes4 v12 = {t.s[8], t.s[11], t.s[14], t.s[8]};
-  const tripodyn_lanes4 v13 = v10 * v7 - baked::g * t.c[4] * t.c[5] * v9;
+  const tripodyn_lanes4 v13 = v10 * v7 - t.c[4] * t.c[5] * baked::g * v9;
   const tripodyn_lanes4 v14 = {t.c[8], t.c[11], t.c[14], t.c[8]};
   const tripodyn_lanes4 v15 = v14 * v11 - v12 * v13;
   const tripodyn_lanes4 v16 = v14 * v13 + v12 * v11;
@@ -3688,8 +3688,8 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v34 = x11 * v2 + t.c[4] * v1;
   const tripodyn_lanes4 v35 = v0 * v33 + v5 * v34;
   const tripodyn_lanes4 v36 = v5 * v33 - v0 * v34;
-  const tripodyn_lanes4 v37 = baked::g * t.c[5] * t.s[4] * v9 + v10 * v35;
-  const tripodyn_lanes4 v38 = v9 * v35 - baked::g * t.c[5] * t.s[4] * v10;
+  const tripodyn_lanes4 v37 = t.c[5] * t.s[4] * baked::g * v9 + v10 * v35;
+  const tripodyn_lanes4 v38 = v9 * v35 - t.c[5] * t.s[4] * baked::g * v10;
   const tripodyn_lanes4 v39 = v14 * v37 + v12 * v38;
   const tripodyn_lanes4 v40 = v14 * v38 - v12 * v37;
   const tripodyn_lanes4 v41 = baked::m2 * v38 + baked::m3 * v12 * v39 + baked::m3 * v14 * v40;
@@ -3717,12 +3717,12 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const double x16 = t.c[5] * x13 + t.s[5] * x14;
   const tripodyn_lanes4 v53 = -v25 * v48;
   const double x17 = v52[0] + v53[0] + (v52[1] + v53[1] + (k_c64 * t.c[4] + v52[2] + v53[2]));
-  dg_dq[62] = x2 + t.s[4] * x17 + x8 - t.c[4] * x16;
+  dg_dq[62] = x2 + t.s[4] * x17 - t.c[4] * x16 + x8;
   const double x18 = t.c[4] * x17 - t.s[4] * x1 + t.s[4] * x16 - t.c[4] * platform_ry_f_z;
   dg_dq[60] = t.s[3] * x15 - t.c[3] * x18;
   dg_dq[61] = -(t.c[3] * x15 + t.s[3] * x18);
   const tripodyn_lanes4 v54 = (k_c48 * v36 - k_c5 * v14 * v36) - k_c4 * v36;
-  const tripodyn_lanes4 v55 = k_c2 * v36 - (k_c47 * v36 + k_c5 * v12 * v10 * v36 + v9 * v54);
+  const tripodyn_lanes4 v55 = k_c2 * v36 - (k_c5 * v12 * v10 * v36 + k_c47 * v36 + v9 * v54);
   const tripodyn_lanes4 v56 = v10 * v54 - k_c5 * v12 * v9 * v36;
   const tripodyn_lanes4 v57 = v55 + baked::r * v48;
   const double x19 = v57[0] + (v57[2] + v57[1]);
@@ -3735,7 +3735,7 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v61 = v23 * v58;
   const tripodyn_lanes4 v62 = v25 * v58;
   const tripodyn_lanes4 v63 = -v25 * v59;
-  const double x20 = v63[0] + v61[0] + (v63[1] + v61[1] + (v63[2] + v61[2]));
+  const double x20 = v61[0] + v63[0] + (v61[1] + v63[1] + (v61[2] + v63[2]));
   const tripodyn_lanes4 v64 = v23 * v59;
   const double x21 = v64[0] + v62[0] + (v64[1] + v62[1] + (v64[2] + v62[2]));
   dg_dq[64] = t.s[5] * x19 + t.c[5] * x20;
@@ -3756,7 +3756,7 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v78 = v25 * v77;
   const tripodyn_lanes4 v79 = v23 * v77;
   // platform (q6, platform roll (about x))
-  const double platform_n_y = v75[0] + v79[0] + (v75[1] + v79[1] + (v75[2] + v79[2]));
+  const double platform_n_y = v79[0] + v75[0] + (v79[1] + v75[1] + (v79[2] + v75[2]));
   const double x22 = t.s[5] * platform_n_y;
   const tripodyn_lanes4 v80 = v12 * v10 * v6;
   const tripodyn_lanes4 v81 = k_c5 * v80;
@@ -3770,8 +3770,8 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v85 = t.c[4] * t.c[5] * v5;
   const tripodyn_lanes4 v86 = v2 * v84 - v1 * v85;
   const tripodyn_lanes4 v87 = v1 * v84 + v2 * v85;
-  const tripodyn_lanes4 v88 = baked::g * t.s[5] * t.c[4] * v10 + v9 * v87;
-  const tripodyn_lanes4 v89 = v10 * v87 - baked::g * t.s[5] * t.c[4] * v9;
+  const tripodyn_lanes4 v88 = t.s[5] * t.c[4] * baked::g * v10 + v9 * v87;
+  const tripodyn_lanes4 v89 = v10 * v87 - t.s[5] * t.c[4] * baked::g * v9;
   const tripodyn_lanes4 v90 = v12 * v88 + v14 * v89;
   const tripodyn_lanes4 v91 = v14 * v88 - v12 * v89;
   const tripodyn_lanes4 v92 = baked::m2 * v88 + baked::m3 * v12 * v90 + baked::m3 * v14 * v91;
@@ -3804,7 +3804,7 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   dg_dq[75] = t.s[3] * x30 + t.c[3] * x31;
   dg_dq[76] = t.s[3] * x31 - t.c[3] * x30;
   const tripodyn_lanes4 v106 = k_c4 * v86 + (k_c5 * v14 * v86 - k_c48 * v86);
-  const tripodyn_lanes4 v107 = k_c2 * v86 + (v9 * v106 - k_c47 * v86 - k_c5 * v12 * v10 * v86);
+  const tripodyn_lanes4 v107 = k_c2 * v86 + (-k_c5 * v12 * v10 * v86 - k_c47 * v86 + v9 * v106);
   const tripodyn_lanes4 v108 = k_c5 * v12 * v9 * v86 + v10 * v106;
   const tripodyn_lanes4 v109 = v107 + baked::r * v99;
   const double x32 = v109[0] + (v109[1] + v109[2]);
@@ -3818,9 +3818,9 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v114 = -v23 * v111;
   const tripodyn_lanes4 v115 = v23 * v110;
   const double x33 = v113[0] + v115[0] + (v113[1] + v115[1] + (v113[2] + v115[2]));
-  dg_dq[79] = -(x24 - t.s[5] * x32 + t.c[5] * x33 + x22);
+  dg_dq[79] = -(t.c[5] * x33 - t.s[5] * x32 + x24 + x22);
   const tripodyn_lanes4 v116 = v25 * v110;
-  const double x34 = v114[0] + v116[0] + (v114[1] + v116[1] + (v114[2] + v116[2]));
+  const double x34 = v116[0] + v114[0] + (v116[1] + v114[1] + (v116[2] + v114[2]));
   dg_dq[78] = t.c[4] * (t.s[5] * x23 - t.c[5] * x32 - t.s[5] * x33 + t.c[5] * platform_n_y) - t.s[4] * x34;
   dg_dq[80] = x34;
   const tripodyn_lanes4 v117 = v14 * v10 * v6;
@@ -3865,7 +3865,7 @@ void tripod15::gravity_derivative([[maybe_unused]] const Trig& t, [[maybe_unused
   dg_dq[136] = v142[1];
   dg_dq[181] = v142[2];
   const tripodyn_lanes4 v143 = k_c5 * v12 * v9 * v7 - v10 * v130;
-  const tripodyn_lanes4 v144 = (k_c47 * v7 + k_c5 * v12 * v10 * v7 + v9 * v130) - k_c2 * v7;
+  const tripodyn_lanes4 v144 = (k_c5 * v12 * v10 * v7 + k_c47 * v7 + v9 * v130) - k_c2 * v7;
   const tripodyn_lanes4 v145 = baked::r * v129 - (v72 - v0 * v143 - v5 * v134 + v65);
   const tripodyn_lanes4 v146 = v5 * v143 - v76 - v0 * v134 - v66;
   const tripodyn_lanes4 v147 = v144 + baked::r * v127;
@@ -4025,7 +4025,7 @@ double tripod15::potential_energy([[maybe_unused]] const Trig& t, [[maybe_unused
   const tripodyn_lanes4 v11 = -(baked::m1 * v7 - k_c47 * v6);
   const tripodyn_lanes4 v12 = {t.s[8], t.s[11], t.s[14], t.s[8]};
   const tripodyn_lanes4 v13 = {t.c[8], t.c[11], t.c[14], t.c[8]};
-  const tripodyn_lanes4 v14 = v13 * v9 - v12 * (v0 * v6 - baked::g * t.c[4] * t.c[5] * v8);
+  const tripodyn_lanes4 v14 = v13 * v9 - v12 * (v0 * v6 - t.c[4] * t.c[5] * baked::g * v8);
   const tripodyn_lanes4 v15 = k_c5 * v14 - baked::m3 * (v10 + baked::d3 * v14);
   const tripodyn_lanes4 v16 = -(baked::m2 * v10 - k_c48 * v9);
   const double result = q[2] * k_c64 + v11[0] + v11[1] + v11[2] + v16[1] + v16[2] + v16[0] + v15[1] + v15[2] + v15[0];
@@ -4130,7 +4130,7 @@ void tripod15::contact_foot_A_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   J[10] = -x29;  // J(1,3)
   J[14] = t.c[3] * x29 + t.s[3] * x15;  // J(2,4)
   J[17] = t.c[4] * t.s[3] * x29 - t.c[4] * t.c[3] * x15;  // J(2,5)
-  J[23] = -(x6 * x31 + x22 * x13);  // J(2,7)
+  J[23] = -(x22 * x13 + x6 * x31);  // J(2,7)
   J[26] = -(x22 * x14 + x6 * x32);  // J(2,8)
   const double x33 = t.s[5] * t.c[4];
   const double x34 = 0.5 * x33 - 0.8660254037844386 * t.s[4];
@@ -4188,7 +4188,7 @@ void tripod15::contact_foot_A_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double x17 = 0.8660254037844386 * x15 - 0.5 * x16;
   const double x18 = qd[6] * x4 - t.c[6] * A_mount_rz_dw_y - t.s[6] * x17;
   // A_hip_tx
-  const double A_hip_tx_a_z = baked::d1 * x18 - (baked::r * x5 * x2 + baked::r * A_mount_rz_dw_y) - baked::d1 * x6 * x4;
+  const double A_hip_tx_a_z = -baked::d1 * x6 * x4 - (baked::r * x5 * x2 + baked::r * A_mount_rz_dw_y) + baked::d1 * x18;
   const double x19 = qd[6] * x11 + t.c[6] * x17 - t.s[6] * A_mount_rz_dw_y;
   const double x20 = baked::d2 * A_thigh_rz_w_z * A_thigh_rz_w_z + baked::d2 * x7 * x7 + (t.c[7] * x14 + t.s[7] * A_hip_tx_a_z);
   const double x21 = baked::d2 * x7 * x8 + baked::d2 * x18 + (t.c[7] * A_hip_tx_a_z - t.s[7] * x14);
@@ -4391,7 +4391,7 @@ void tripod15::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double B_mount_a_y = baked::r * x10 * x9 - baked::r * x11;
   const double x20 = baked::r * x13 * x13 + baked::r * x10 * x10;
   // B_hip_tx
-  const double B_hip_tx_a_x = (t.s[9] * B_mount_a_y - t.c[9] * x20) - baked::d1 * x14 * x14 - baked::d1 * x19 * x19;
+  const double B_hip_tx_a_x = -baked::d1 * x14 * x14 - baked::d1 * x19 * x19 + (t.s[9] * B_mount_a_y - t.c[9] * x20);
   const double x21 = qd[3] * qd[4] * t.c[4];
   const double x22 = qd[3] * qd[4] * t.s[5] * t.s[4] + qd[5] * x13;
   // B_mount_rz
@@ -4405,7 +4405,7 @@ void tripod15::contact_foot_B_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double B_hip_rz_dw_x = t.s[9] * B_mount_rz_dw_y + qd[9] * x19 + t.c[9] * B_mount_rz_dw_x;
   const double x23 = baked::d2 * B_thigh_rz_w_z * B_thigh_rz_w_z + baked::d2 * x15 * x15 - (t.c[10] * B_hip_tx_a_x - t.s[10] * B_hip_tx_a_z);
   // B_thigh
-  const double B_thigh_a_y = baked::d2 * x15 * x16 + baked::d2 * B_hip_rz_dw_y - (t.c[10] * B_hip_tx_a_z + t.s[10] * B_hip_tx_a_x);
+  const double B_thigh_a_y = baked::d2 * x15 * x16 + baked::d2 * B_hip_rz_dw_y - (t.s[10] * B_hip_tx_a_x + t.c[10] * B_hip_tx_a_z);
   // B_shank
   const double B_shank_a_y = baked::d3 * B_hip_rz_dw_y + baked::d3 * x17 * x18 + (t.s[11] * x23 + t.c[11] * B_thigh_a_y);
   // B_shank_rz (q12, leg B knee)
@@ -4445,12 +4445,12 @@ void tripod15::contact_foot_C_position([[maybe_unused]] const Trig& t, [[maybe_u
   const double x0 = t.s[5] * t.s[3] + t.c[3] * t.c[5] * t.s[4];
   const double x1 = t.s[12] * (t.s[3] * t.c[5] - t.s[5] * t.c[3] * t.s[4]) - t.c[12] * t.c[4] * t.c[3];
   const double x2 = t.s[13] * x0 + t.c[13] * x1;
-  const double x3 = ((baked::d1 * x1 - (q[0] + baked::r * t.c[4] * t.c[3])) + baked::d2 * x2) - baked::d3 * (t.s[14] * (t.s[13] * x1 - t.c[13] * x0) - t.c[14] * x2);
+  const double x3 = ((baked::d1 * x1 - (q[0] + t.c[4] * t.c[3] * baked::r)) + baked::d2 * x2) - baked::d3 * (t.s[14] * (t.s[13] * x1 - t.c[13] * x0) - t.c[14] * x2);
   pos[0] = -x3;
   const double x4 = t.s[5] * t.c[3] - t.s[3] * t.c[5] * t.s[4];
   const double x5 = t.c[12] * t.c[4] * t.s[3] + t.s[12] * (t.c[3] * t.c[5] + t.s[5] * t.s[3] * t.s[4]);
   const double x6 = t.s[13] * x4 + t.c[13] * x5;
-  const double x7 = (((q[1] + baked::r * t.c[4] * t.s[3]) + baked::d1 * x5) + baked::d2 * x6) + baked::d3 * (t.c[14] * x6 + t.s[14] * (t.c[13] * x4 - t.s[13] * x5));
+  const double x7 = (((q[1] + t.c[4] * t.s[3] * baked::r) + baked::d1 * x5) + baked::d2 * x6) + baked::d3 * (t.c[14] * x6 + t.s[14] * (t.c[13] * x4 - t.s[13] * x5));
   pos[1] = x7;
   const double x8 = t.c[12] * t.s[4] - t.s[5] * t.s[12] * t.c[4];
   const double x9 = t.s[13] * t.c[4] * t.c[5] + t.c[13] * x8;
@@ -4495,7 +4495,7 @@ void tripod15::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x2 = t.c[12] * t.c[4] * t.s[3] + t.s[12] * x1;
   const double x3 = t.c[12] * x1 - t.s[12] * t.c[4] * t.s[3];
   const double x4 = t.s[13] * x0 + t.c[13] * x2;
-  const double x5 = q[1] + baked::r * t.c[4] * t.s[3];
+  const double x5 = q[1] + t.c[4] * t.s[3] * baked::r;
   const double x6 = x5 + baked::d1 * x2;
   const double x7 = x6 + baked::d2 * x4;
   const double x8 = x7 + baked::d3 * (t.c[14] * x4 + t.s[14] * (t.c[13] * x0 - t.s[13] * x2));
@@ -4509,7 +4509,7 @@ void tripod15::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   const double x15 = t.s[12] * x14 - t.c[12] * t.c[4] * t.c[3];
   const double x16 = t.s[12] * t.c[4] * t.c[3] + t.c[12] * x14;
   const double x17 = t.s[13] * x13 + t.c[13] * x15;
-  const double x18 = q[0] + baked::r * t.c[4] * t.c[3];
+  const double x18 = q[0] + t.c[4] * t.c[3] * baked::r;
   const double x19 = baked::d1 * x15 - x18;
   const double x20 = x19 + baked::d2 * x17;
   const double x21 = x20 - baked::d3 * (t.s[14] * (t.s[13] * x15 - t.c[13] * x13) - t.c[14] * x17);
@@ -4522,7 +4522,7 @@ void tripod15::contact_foot_C_jacobian([[maybe_unused]] const Trig& t, [[maybe_u
   J[10] = -x23;  // J(1,3)
   J[14] = t.c[3] * x23 - t.s[3] * x12;  // J(2,4)
   J[17] = t.c[4] * t.c[3] * x12 + t.c[4] * t.s[3] * x23;  // J(2,5)
-  J[41] = -(x3 * x25 + x16 * x10);  // J(2,13)
+  J[41] = -(x16 * x10 + x3 * x25);  // J(2,13)
   J[44] = -(x16 * x11 + x3 * x26);  // J(2,14)
   const double x27 = t.c[12] * t.s[4] - t.s[5] * t.s[12] * t.c[4];
   const double x28 = t.s[13] * t.c[4] * t.c[5] + t.c[13] * x27;
@@ -4567,7 +4567,7 @@ void tripod15::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double x8 = t.s[12] * platform_w_x - t.c[12] * x0;
   // C_thigh_rz (q14, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[13] - x8;
-  const double x9 = baked::d1 * C_hip_rz_dw_y - (baked::r * x3 - baked::r * platform_w_x * x2) - baked::d1 * C_hip_rz_w_z * x1;
+  const double x9 = -baked::d1 * C_hip_rz_w_z * x1 - (baked::r * x3 - baked::r * platform_w_x * x2) + baked::d1 * C_hip_rz_dw_y;
   const double x10 = baked::r * x2 * x2 + baked::r * x0 * x0;
   const double x11 = qd[3] * qd[4] * t.c[12] * t.c[4] + qd[12] * x8 + t.s[12] * x3;
   const double x12 = qd[3] * qd[4] * t.c[5] * t.s[4] + qd[5] * x0;
@@ -4586,7 +4586,7 @@ void tripod15::contact_foot_C_jdot_qd([[maybe_unused]] const Trig& t, [[maybe_un
   const double x19 = t.s[13] * x17 - t.c[13] * x15;
   const double x20 = qd[13] * x5 - t.c[13] * x12 - t.s[13] * x11;
   // C_thigh
-  const double C_thigh_a_z = baked::d2 * C_thigh_rz_w_z * x5 + baked::d2 * x20 + ((t.s[12] * x10 + t.c[12] * C_mount_a_y) - baked::d1 * x12 - baked::d1 * x1 * x8);
+  const double C_thigh_a_z = baked::d2 * C_thigh_rz_w_z * x5 + (-baked::d1 * x12 - baked::d1 * x1 * x8 + (t.s[12] * x10 + t.c[12] * C_mount_a_y)) + baked::d2 * x20;
   // C_shank_rz (q15, leg C knee)
   const double C_shank_rz_w_z = qd[14] + C_thigh_rz_w_z;
   // C_shank

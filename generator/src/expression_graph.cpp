@@ -435,12 +435,32 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
   }
 
   // 2. post-order emission in canonical order
+  /// A factor of a product as written: when it is ready (see Rendered), its
+  /// text, and whether it is a vector.
+  struct Factor {
+    int ready = 0;
+    std::string text;
+    bool vector = false;
+  };
   struct Rendered {
     std::string text;
     bool negative = false;  // text is the magnitude of a negative term
     int precedence = 3;     // 3 atom, 2 product, 1 sum
     std::vector<int> reads;  // the statements whose temporaries the text names
     int ready = 0;  // when the value is ready, in operations after the inputs (see the Add case)
+    // A product written as f1 * f2 * ... (no division): its factors. Inside
+    // another product its text is not parenthesised, so C++ multiplies its
+    // factors in the outer product's chain: they are sorted there with it.
+    std::vector<Factor> factors;
+  };
+  // A name or a constant: an atom.
+  const auto atom = [](std::string text, bool negative, std::vector<int> reads = {}, int ready = 0) {
+    Rendered r;
+    r.text = std::move(text);
+    r.negative = negative;
+    r.reads = std::move(reads);
+    r.ready = ready;
+    return r;
   };
   // The statements in the order of the walk; written out at the end in
   // register_pressure_order (register_schedule.hpp). A numbered temporary is
@@ -477,7 +497,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     st.text = name + " = " + text + ";";
     statements.push_back(std::move(st));
     dependencies.push_back({std::move(reads), true});
-    return Rendered{name, false, 3, {static_cast<int>(statements.size()) - 1}};
+    return atom(name, false, {static_cast<int>(statements.size()) - 1});
   };
   const auto gather = [&](int id) {
     if (gathers.count(id)) return;
@@ -500,8 +520,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       if (it == lanes_read.end()) {
         const Rendered& v = done.at(c);
         if (v.precedence != 3 || v.negative) throw std::logic_error("emit: a lane of an unnamed vector");
-        it = lanes_read.emplace(a, Rendered{fmt::format("{}[{}]", v.text, lp->lane[static_cast<std::size_t>(a)]), false, 3, v.reads,
-                                            v.ready + 1})
+        it = lanes_read.emplace(a, atom(fmt::format("{}[{}]", v.text, lp->lane[static_cast<std::size_t>(a)]), false, v.reads, v.ready + 1))
                  .first;
       }
       return it->second;
@@ -517,9 +536,9 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       // -c is the negation of c's constant, not a constant of its own
       const auto [number, mag] = split(id);
       if (number == -1.0 && mag >= 0 && parameter_only(mag)) {
-        done.emplace(id, Rendered{ctx.pool->reference(*this, mag), true, 3, {}});
+        done.emplace(id, atom(ctx.pool->reference(*this, mag), true));
       } else {
-        done.emplace(id, Rendered{ctx.pool->reference(*this, id), false, 3, {}});
+        done.emplace(id, atom(ctx.pool->reference(*this, id), false));
       }
       return;
     }
@@ -552,12 +571,11 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       case Op::Add: {
         cnt.adds += static_cast<long>(n.args.size()) - 1;
         // g++ adds the terms in the written order (no reassociation of
-        // doubles), so the order is the sum's critical path: the earliest
-        // ready first, the latest last, each addition one step after the
-        // later of its two operands (leg3's inverse dynamics: 63 -> 54 cycles
-        // of dependent operations). A positive term starts the sum when there
-        // is one (a leading minus would be an operation of its own); ties keep
-        // the canonical order, so the text is deterministic.
+        // doubles), so the order is the sum's chain of dependent operations:
+        // the earliest ready first, the latest last, each addition one step
+        // after the later of its two operands (leg3's inverse dynamics: 63 ->
+        // 54 cycles). Ties keep the canonical order, so the text is
+        // deterministic.
         std::vector<std::size_t> order(n.args.size());
         for (std::size_t i = 0; i < order.size(); ++i) order[i] = i;
         const auto term = [&](std::size_t i) -> const Rendered& { return operand(n.args[i], as_vector); };
@@ -565,48 +583,45 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           if (term(x).ready != term(y).ready) return term(x).ready < term(y).ready;
           return !term(x).negative && term(y).negative;
         });
-        if (term(order[0]).negative) {
-          const auto positive = std::find_if(order.begin(), order.end(), [&](std::size_t i) { return !term(i).negative; });
-          if (positive != order.end()) std::rotate(order.begin(), positive, positive + 1);
+        // A leading minus is an operation of its own (one step): start with
+        // the earliest positive term instead, unless that makes the chain
+        // longer.
+        const auto chain_ready = [&](const std::vector<std::size_t>& o) {
+          int t = term(o[0]).ready + (term(o[0]).negative ? 1 : 0);
+          for (std::size_t i = 1; i < o.size(); ++i) t = std::max(t, term(o[i]).ready) + 1;
+          return t;
+        };
+        const auto positive = std::find_if(order.begin(), order.end(), [&](std::size_t i) { return !term(i).negative; });
+        if (positive != order.end() && positive != order.begin()) {
+          std::vector<std::size_t> rotated = order;
+          const auto p = rotated.begin() + (positive - order.begin());
+          std::rotate(rotated.begin(), p, p + 1);
+          if (chain_ready(rotated) <= chain_ready(order)) order = std::move(rotated);
         }
+        // all terms negative: the magnitude a + b, which the sum's user subtracts
+        const bool all_negative = positive == order.end();
         std::string s;
-        bool first = true;
-        for (std::size_t i : order) {
-          const Rendered& c = term(i);
+        for (std::size_t k = 0; k < order.size(); ++k) {
+          const Rendered& c = term(order[k]);
           const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
-          if (first) {
+          if (all_negative) {
+            s += (k ? " + " : "") + t;
+          } else if (k == 0) {
             s = (c.negative ? "-" : "") + t;
-            r.ready = c.ready;
-            first = false;
           } else {
             s += (c.negative ? " - " : " + ") + t;
-            r.ready = std::max(r.ready, c.ready) + 1;
           }
         }
         r.text = s;
         r.precedence = 1;
-        if (s.size() > 1 && s[0] == '-') {  // all terms negative: -(a + b) as magnitude
-          std::string mag;
-          first = true;
-          for (std::size_t i : order) {
-            const Rendered& c = term(i);
-            const std::string t = c.precedence >= 2 ? c.text : "(" + c.text + ")";
-            mag += (first ? "" : " + ") + t;
-            first = false;
-          }
-          r.text = mag;
-          r.negative = true;
-        }
+        r.negative = all_negative;
+        r.ready = chain_ready(order) - (all_negative ? 1 : 0);
         break;
       }
       case Op::Mul: {
         // Factors, like a sum's terms (see Add), the earliest ready first;
         // a vector's factors: the doubles first, multiplied as doubles, then
         // the vectors.
-        struct Factor {
-          int ready;
-          std::string text;
-        };
         const auto by_ready = [](std::vector<Factor>& f) {
           std::stable_sort(f.begin(), f.end(), [](const Factor& x, const Factor& y) { return x.ready < y.ready; });
         };
@@ -632,7 +647,13 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           } else {
             if (cr.negative) coef = -coef;
             const bool vector_factor = as_vector && (gathered(a) || vector_value(canonical(a)));
-            (vector_factor ? vector_factors : num).push_back({cr.ready, cr.precedence >= 2 ? cr.text : "(" + cr.text + ")"});
+            if (!cr.factors.empty()) {  // an unnamed product: its factors join this one's
+              for (const Factor& f : cr.factors) (f.vector ? vector_factors : num).push_back(f);
+              cnt.muls -= static_cast<long>(cr.factors.size()) - 1;  // counted again below
+            } else {
+              (vector_factor ? vector_factors : num)
+                  .push_back({cr.ready, cr.precedence >= 2 ? cr.text : "(" + cr.text + ")", vector_factor});
+            }
           }
         }
         by_ready(num);
@@ -641,6 +662,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         if (std::fabs(coef) != 1) num.insert(num.begin(), Factor{0, format_double(std::fabs(coef))});
         num.insert(num.end(), vector_factors.begin(), vector_factors.end());
         if (num.empty()) num.push_back({0, "1.0"});
+        if (den.empty() && num.size() > 1) r.factors = num;
         const auto chain = [](const std::vector<Factor>& f) {
           std::string text;
           int ready = 0;
@@ -675,6 +697,8 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           r.text = s;
           r.precedence = p > 1 ? 2 : 3;
           r.ready = base.ready + static_cast<int>(p) - 1;
+          const bool vector_base = as_vector && (gathered(n.args[0]) || vector_value(canonical(n.args[0])));
+          if (p > 1) r.factors.assign(static_cast<std::size_t>(p), Factor{base.ready, atom_of(base), vector_base});
         } else if (p == 0.5) {
           r.text = "std::sqrt(" + signed_text(base) + ")";
           cnt.sqrts += 1;
@@ -711,7 +735,9 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         break;
     }
     const bool composite = n.op != Op::Constant && n.op != Op::Input;
-    const int ready = r.ready;  // a named temporary is ready when its expression is
+    // a named temporary is ready when its expression is, and one step later
+    // if it negates it (signed_text's leading minus)
+    const int ready = r.ready + (r.negative ? 1 : 0);
     if (as_vector && composite && (uses[id] >= 2 || r.text.size() > 110 || extracted.count(id))) {
       r = vector_statement(signed_text(r), std::move(r.reads));
       r.ready = ready;
@@ -731,7 +757,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       st.text = name + " = " + signed_text(r) + ";";
       statements.push_back(std::move(st));
       dependencies.push_back({std::move(r.reads), true});
-      r = Rendered{name, false, 3, {static_cast<int>(statements.size()) - 1}, ready};
+      r = atom(name, false, {static_cast<int>(statements.size()) - 1}, ready);
     }
     done.emplace(id, r);
   };

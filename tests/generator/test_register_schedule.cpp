@@ -190,3 +190,112 @@ TEST_CASE("the committed generated code numbers its temporaries top to bottom an
   CHECK(most_live_temporaries(tripod15.at("nonlinear_effects")) <= 60);
   CHECK(most_live_temporaries(tripod15.at("inverse_dynamics")) <= 70);
 }
+
+namespace {
+/// When each value of a body is ready, in steps of one addition or
+/// multiplication after the inputs (the emitter's model, expression_graph.cpp),
+/// evaluating every sum and product left to right as written (g++ does not
+/// reassociate doubles) or, with `best`, with each one's operands sorted by
+/// readiness: the shortest chain for that sum or product.
+class ReadyTimes {
+ public:
+  explicit ReadyTimes(bool best) : best_(best) {}
+  /// The readiness of a statement's right-hand side; a definition records it.
+  int statement(const std::string& line) {
+    static const std::regex assignment(R"(^\s*(?:const double )?([\w.\[\]]+) = (.*);(\s*//.*)?$)");
+    std::smatch m;
+    if (!std::regex_match(line, m, assignment)) return -1;
+    static const std::regex token(R"(\d+\.\d*(?:e[-+]?\d+)?|\d+(?:e[-+]?\d+)?|[A-Za-z_][\w.:]*(?:\[\d+\])?|[-+*/()])");
+    const std::string rhs = m[2].str();
+    tokens_.clear();
+    for (auto it = std::sregex_iterator(rhs.begin(), rhs.end(), token); it != std::sregex_iterator(); ++it)
+      tokens_.push_back(it->str());
+    at_ = 0;
+    const int ready = sum();
+    ready_[m[1].str()] = ready;
+    return ready;
+  }
+
+ private:
+  struct Operand {
+    int ready;
+    bool negative;
+  };
+  /// A chain of operations, each one step after the later of its operands; a
+  /// leading minus is a step of its own. The best order: the earliest ready
+  /// first, or the earliest positive term first if that is no longer.
+  int chain(std::vector<Operand> operands) const {
+    const auto ready = [](const std::vector<Operand>& o) {
+      int t = o.front().ready + (o.front().negative ? 1 : 0);
+      for (std::size_t i = 1; i < o.size(); ++i) t = std::max(t, o[i].ready) + 1;
+      return t;
+    };
+    if (!best_) return ready(operands);
+    std::stable_sort(operands.begin(), operands.end(), [](const Operand& a, const Operand& b) { return a.ready < b.ready; });
+    int shortest = ready(operands);
+    const auto positive = std::find_if(operands.begin(), operands.end(), [](const Operand& o) { return !o.negative; });
+    if (positive != operands.end()) {
+      std::rotate(operands.begin(), positive, positive + 1);
+      shortest = std::min(shortest, ready(operands));
+    }
+    return shortest;
+  }
+  std::string peek() const { return at_ < tokens_.size() ? tokens_[at_] : ""; }
+  int sum() {
+    const bool leading_minus = peek() == "-";
+    if (leading_minus) ++at_;
+    std::vector<Operand> terms{{product(), leading_minus}};
+    while (peek() == "+" || peek() == "-") {
+      const bool minus = tokens_.at(at_++) == "-";
+      terms.push_back({product(), minus});
+    }
+    return chain(terms);
+  }
+  int product() {
+    std::vector<Operand> factors{{unary(), false}};
+    while (peek() == "*") {
+      ++at_;
+      factors.push_back({unary(), false});
+    }
+    return chain(factors);
+  }
+  int unary() {
+    const std::string t = tokens_.at(at_++);
+    if (t == "-") return unary() + 1;
+    if (t == "(") {
+      const int r = sum();
+      REQUIRE(tokens_.at(at_++) == ")");
+      return r;
+    }
+    const auto it = ready_.find(t);
+    return it == ready_.end() ? 0 : it->second;  // an input or a constant
+  }
+  bool best_;
+  std::vector<std::string> tokens_;
+  std::size_t at_ = 0;
+  std::map<std::string, int> ready_;
+};
+}  // namespace
+
+TEST_CASE("sums and products are written in the order their operands become ready", "[generator][schedule]") {
+  // Models without lanes, divisions or calls in their functions' bodies: the
+  // readiness of every statement as written equals the best order's.
+  for (const char* model : {"leg3", "tripod12", "pendulum2"}) {
+    for (const auto& [function, body] : function_bodies(std::string("generated/") + model + ".cpp")) {
+      if (function == "trig" || function == "constants") continue;
+      INFO(model << "::" << function);
+      ReadyTimes written(false), best(true);
+      int statements = 0, longest = 0;
+      for (const auto& line : body) {
+        if (line.find('/') != std::string::npos && line.find("//") == std::string::npos) continue;
+        const int w = written.statement(line), b = best.statement(line);
+        if (w < 0) continue;
+        ++statements;
+        longest = std::max(longest, w);
+        CHECK(w == b);
+      }
+      if (function.find("contact") == std::string::npos) CHECK(statements > 0);  // contacts: dispatchers too
+      if (std::string(model) == "leg3" && function == "inverse_dynamics") CHECK(longest <= 18);  // 21 before the order
+    }
+  }
+}

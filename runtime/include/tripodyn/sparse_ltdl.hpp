@@ -47,6 +47,7 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
+#include <type_traits>
 #include <utility>
 
 #include <Eigen/Core>
@@ -530,16 +531,22 @@ class UnrolledLtdl {
     std::array<double, kSize> d, inv_d;
   };
 
-  /// Operation Op of a piece on branch r (r only shifts branch coordinates).
-  template <const auto& Ops, std::size_t Op>
-  [[gnu::always_inline]] bool run(const MatrixType& H, int r, Work& w, double& sum) {
+  /// Operation Op of a piece on branch r (r only shifts branch coordinates),
+  /// or, with a LaneWork (Sum: Lanes), of the branches' rows on every
+  /// branch at once, the pivots' findings kept in `lanes` (a LanePivots).
+  template <const auto& Ops, std::size_t Op, class WorkType, class Sum, class Pivots = std::nullptr_t>
+  [[gnu::always_inline]] bool run(const MatrixType& H, int r, WorkType& w, Sum& sum, Pivots* lanes = nullptr) {
+    constexpr bool in_lanes = !std::is_same_v<WorkType, Work>;
     constexpr detail::LtdlOp op = Ops[Op];
     constexpr bool diagonal = op.i == op.j;
     constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);  // (i, j) among the pairs
     const int shift = r * branches.length;
-    if constexpr (op.kind == detail::LtdlOp::from_h) {
+    if constexpr (op.kind == detail::LtdlOp::from_h && in_lanes) {
+      gather(sum, [&](int b) { return H(at<op.i>(b * kLength), at<op.j>(b * kLength)); });
+    } else if constexpr (op.kind == detail::LtdlOp::from_h) {
       sum = H(at<op.i>(shift), at<op.j>(shift));
     } else if constexpr (op.kind == detail::LtdlOp::from_trunk) {
+      static_assert(!in_lanes, "the branches' rows read H, not the trunk");
       sum = diagonal ? d_[op.i] : L_[ij];
     } else if constexpr (op.kind == detail::LtdlOp::subtract) {
       constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
@@ -547,7 +554,10 @@ class UnrolledLtdl {
     } else if constexpr (op.kind == detail::LtdlOp::to_work) {
       (diagonal ? w.d[op.i] : w.u[ij]) = sum;
     } else if constexpr (op.kind == detail::LtdlOp::to_trunk) {
+      static_assert(!in_lanes, "the folds are subtracted lane by lane (factorize_branches_in_lanes)");
       (diagonal ? d_[op.i] : L_[ij]) = sum;
+    } else if constexpr (op.kind == detail::LtdlOp::pivot && in_lanes) {
+      pivot_in_lanes<op.i>(H, w, *lanes);
     } else if constexpr (op.kind == detail::LtdlOp::pivot) {
       const int k = at<op.i>(shift);
       return pivot(k, w.d[op.i], H(k, k), w.inv_d[op.i]);
@@ -655,28 +665,6 @@ class UnrolledLtdl {
     Lanes max_inverse_ratio = Lanes{} + 1.0, min_reference_ratio = Lanes{} + 1.0;
   };
 
-  /// Operation Op of a branch's rows, on every branch at once.
-  template <std::size_t Op>
-  [[gnu::always_inline]] void run_in_lanes(const MatrixType& H, LaneWork& w, Lanes& sum, LanePivots& pivots) {
-    constexpr detail::LtdlOp op = kBranchOpList[Op];
-    constexpr bool diagonal = op.i == op.j;
-    constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);
-    if constexpr (op.kind == detail::LtdlOp::from_h) {
-      gather(sum, [&](int r) { return H(at<op.i>(r * kLength), at<op.j>(r * kLength)); });
-    } else if constexpr (op.kind == detail::LtdlOp::subtract) {
-      constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
-      sum -= w.a[ki] * w.u[kj];
-    } else if constexpr (op.kind == detail::LtdlOp::to_work) {
-      (diagonal ? w.d[op.i] : w.u[ij]) = sum;
-    } else if constexpr (op.kind == detail::LtdlOp::pivot) {
-      pivot_in_lanes<op.i>(H, w, pivots);
-    } else if constexpr (op.kind == detail::LtdlOp::scale) {
-      w.a[ij] = w.u[ij] * w.inv_d[op.i];
-    } else {
-      static_assert(op.kind != op.kind, "a branch's rows read H, not the trunk");
-    }
-  }
-
   /// pivot() on every lane: the same tests, remembered instead of stopping.
   template <int X>
   [[gnu::always_inline]] void pivot_in_lanes(const MatrixType& H, LaneWork& w, LanePivots& p) {
@@ -721,8 +709,7 @@ class UnrolledLtdl {
     Lanes sum{};
     LanePivots pivots{};
     detail::unrolled_while<kBranchRowOps>([&]<std::size_t Op>() __attribute__((always_inline)) {
-      run_in_lanes<Op>(H, w, sum, pivots);
-      return true;
+      return run<kBranchOpList, Op>(H, 0, w, sum, &pivots);
     });
     bool singular = false;
     for (int r = 0; r < kWidth; ++r) singular |= pivots.singular[r] != 0;
