@@ -592,14 +592,14 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           return t;
         };
         const auto positive = std::find_if(order.begin(), order.end(), [&](std::size_t i) { return !term(i).negative; });
-        if (positive != order.end() && positive != order.begin()) {
+        // all terms negative: the magnitude a + b, which the sum's user subtracts
+        const bool all_negative = positive == order.end();
+        if (!all_negative && positive != order.begin()) {
           std::vector<std::size_t> rotated = order;
           const auto p = rotated.begin() + (positive - order.begin());
           std::rotate(rotated.begin(), p, p + 1);
           if (chain_ready(rotated) <= chain_ready(order)) order = std::move(rotated);
         }
-        // all terms negative: the magnitude a + b, which the sum's user subtracts
-        const bool all_negative = positive == order.end();
         std::string s;
         for (std::size_t k = 0; k < order.size(); ++k) {
           const Rendered& c = term(order[k]);
