@@ -527,6 +527,8 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     }
     return done.at(c);
   };
+  // whether the node being rendered (a vector value when as_vector) reads operand a as a vector
+  const auto reads_vector = [&](int a, bool as_vector) { return as_vector && (gathered(a) || vector_value(canonical(a))); };
   // a double reads one lane of a vector value: never through the Pow inside a product
   const auto lane_of_vector = [&](int a, bool as_vector) { return !as_vector && vector_value(canonical(a)); };
 
@@ -646,7 +648,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
             }
           } else {
             if (cr.negative) coef = -coef;
-            const bool vector_factor = as_vector && (gathered(a) || vector_value(canonical(a)));
+            const bool vector_factor = reads_vector(a, as_vector);
             if (!cr.factors.empty()) {  // an unnamed product: its factors join this one's
               for (const Factor& f : cr.factors) (f.vector ? vector_factors : num).push_back(f);
               cnt.muls -= static_cast<long>(cr.factors.size()) - 1;  // counted again below
@@ -697,8 +699,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
           r.text = s;
           r.precedence = p > 1 ? 2 : 3;
           r.ready = base.ready + static_cast<int>(p) - 1;
-          const bool vector_base = as_vector && (gathered(n.args[0]) || vector_value(canonical(n.args[0])));
-          if (p > 1) r.factors.assign(static_cast<std::size_t>(p), Factor{base.ready, atom_of(base), vector_base});
+          if (p > 1) r.factors.assign(static_cast<std::size_t>(p), Factor{base.ready, atom_of(base), reads_vector(n.args[0], as_vector)});
         } else if (p == 0.5) {
           r.text = "std::sqrt(" + signed_text(base) + ")";
           cnt.sqrts += 1;

@@ -389,9 +389,12 @@ class UnrolledLtdl {
     if (!regular) {
       regular = true;
       for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(H, r);
-      if constexpr (kLanes)
-        for (int x = 0; x < kLength; ++x)
-          for (int r = 0; r < kWidth; ++r) inv_d_lanes_[x][r] = inv_d_[kTrunk + lane_branch(r) * kLength + x];
+      if constexpr (kLanes) {  // for the solve in lanes (a singular pivot sent the lanes here)
+        if (run_lanes()) {
+          for (int x = 0; x < branches.length; ++x)
+            for (int r = 0; r < kWidth; ++r) inv_d_lanes_[x][r] = inv_d_[kTrunk + lane_branch(r) * branches.length + x];
+        }
+      }
     }
     if (regular) factorize_trunk(H);
     if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
@@ -457,7 +460,6 @@ class UnrolledLtdl {
   static constexpr int kBranchPairs = kSubPairs - kTrunkPairs;  // listed last: k ascending
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
-  static constexpr int kLength = branches.length;
 
   /// Lanes: two to four repeated branches, side by side (g++ only).
   static constexpr bool kLanes = TRIPODYN_LTDL_LANES && branches.count >= 2 && branches.count <= 4;
@@ -470,17 +472,14 @@ class UnrolledLtdl {
   static bool run_lanes() noexcept { return LanesWhenSupported && detail::lanes_supported(); }
   /// Where pair p of kPairList is kept in L_: at p, except that with lanes
   /// branch r's pair q (q-th of its own) is lane r of the q-th vector after
-  /// the trunk's pairs (rounded up to whole vectors).
+  /// the trunk's pairs (rounded up to whole vectors); so branch 0's pair is
+  /// where its vector starts.
   static constexpr std::size_t kLaneBase = (kTrunkPairs + kWidth - 1) / kWidth * kWidth;
   static constexpr std::size_t kSlots = kLanes ? kLaneBase + std::size_t{kBranchPairs} * kWidth : kPairs;
   static constexpr std::size_t slot(std::size_t p) noexcept {
     if (!kLanes || p < static_cast<std::size_t>(kTrunkPairs)) return p;
     const std::size_t b = p - static_cast<std::size_t>(kTrunkPairs);
     return kLaneBase + b % kBranchPairs * kWidth + b / kBranchPairs;
-  }
-  /// The vector of the branches' pair q (q >= kTrunkPairs in kSubPairList).
-  static constexpr std::size_t lane_slot(std::size_t q) noexcept {
-    return kLaneBase + (q - static_cast<std::size_t>(kTrunkPairs)) * kWidth;
   }
   /// Coordinate X of kTree in the branch shifted by `shift` (trunk coordinates stay).
   template <int X>
@@ -542,7 +541,7 @@ class UnrolledLtdl {
     constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);  // (i, j) among the pairs
     const int shift = r * branches.length;
     if constexpr (op.kind == detail::LtdlOp::from_h && in_lanes) {
-      gather(sum, [&](int b) { return H(at<op.i>(b * kLength), at<op.j>(b * kLength)); });
+      gather(sum, [&](int b) { return H(at<op.i>(b * branches.length), at<op.j>(b * branches.length)); });
     } else if constexpr (op.kind == detail::LtdlOp::from_h) {
       sum = H(at<op.i>(shift), at<op.j>(shift));
     } else if constexpr (op.kind == detail::LtdlOp::from_trunk) {
@@ -669,13 +668,13 @@ class UnrolledLtdl {
   template <int X>
   [[gnu::always_inline]] void pivot_in_lanes(const MatrixType& H, LaneWork& w, LanePivots& p) {
     Lanes hkk;
-    gather(hkk, [&](int r) { return H(at<X>(r * kLength), at<X>(r * kLength)); });
+    gather(hkk, [&](int r) { return H(at<X>(r * branches.length), at<X>(r * branches.length)); });
     const Lanes dk = w.d[X];
     // dk - dk == 0: finite (NaN for an infinity or a NaN)
     p.singular |= ~(dk > tolerance_ * hkk) | ~(hkk > 0.0) | ~(dk - dk == 0.0);
     if (reference_) {
       Lanes ref;
-      gather(ref, [&](int r) { return reference_[at<X>(r * kLength)]; });
+      gather(ref, [&](int r) { return reference_[at<X>(r * branches.length)]; });
       p.singular |= ~(hkk > tolerance_ * ref);
       const Lanes ratio = hkk / ref;
       p.min_reference_ratio = ((ref > 0.0) & (ratio < p.min_reference_ratio)) ? ratio : p.min_reference_ratio;
@@ -719,7 +718,7 @@ class UnrolledLtdl {
       if (pivots.min_reference_ratio[r] < info_.min_pivot_ratio) info_.min_pivot_ratio = pivots.min_reference_ratio[r];
     }
     double entry = 0.0;
-    std::array<Lanes, kLength> products;
+    std::array<Lanes, branches.length> products;
     detail::unrolled_while<kFoldOps>([&]<std::size_t F>() __attribute__((always_inline)) {
       constexpr detail::LtdlOp op = kBranchOpList[kBranchRowOps + F];
       constexpr bool diagonal = op.i == op.j;
@@ -743,14 +742,14 @@ class UnrolledLtdl {
       return true;
     });
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
-      store(&L_[lane_slot(kTrunkPairs + P)], w.a[kTrunkPairs + P]);
+      store(&L_[slot(kTrunkPairs + P)], w.a[kTrunkPairs + P]);
       return true;
     });
-    detail::unrolled_while<kLength>([&]<std::size_t X>() {
+    detail::unrolled_while<branches.length>([&]<std::size_t X>() {
       inv_d_lanes_[X] = w.inv_d[kTrunk + X];
       for (int r = 0; r < branches.count; ++r) {
-        d_[kTrunk + r * kLength + X] = w.d[kTrunk + X][r];
-        inv_d_[kTrunk + r * kLength + X] = w.inv_d[kTrunk + X][r];
+        d_[kTrunk + r * branches.length + X] = w.d[kTrunk + X][r];
+        inv_d_[kTrunk + r * branches.length + X] = w.inv_d[kTrunk + X][r];
       }
       return true;
     });
@@ -763,9 +762,9 @@ class UnrolledLtdl {
   /// sweeps in lanes. The same operations in the same order for every
   /// entry: the same bits.
   [[gnu::noinline]] TRIPODYN_LANES_TARGET void solve_in_lanes(std::array<double, N>& x) const {
-    std::array<Lanes, kLength> xb;  // coordinate X of branch r in lane r
-    detail::unrolled_while<kLength>([&]<std::size_t X>() {
-      gather(xb[X], [&](int r) { return x[kTrunk + r * kLength + X]; });
+    std::array<Lanes, branches.length> xb;  // coordinate X of branch r in lane r
+    detail::unrolled_while<branches.length>([&]<std::size_t X>() {
+      gather(xb[X], [&](int r) { return x[kTrunk + r * branches.length + X]; });
       return true;
     });
     std::array<double, kTrunk> xt;
@@ -775,7 +774,7 @@ class UnrolledLtdl {
       constexpr std::size_t q = kSubPairs - 1 - P;
       constexpr std::pair<int, int> ki = kSubPairList[q];
       Lanes l;
-      load(l, &L_[lane_slot(q)]);
+      load(l, &L_[slot(q)]);
       if constexpr (ki.second >= kTrunk) {
         xb[ki.second - kTrunk] -= l * xb[ki.first - kTrunk];
       } else {
@@ -793,12 +792,12 @@ class UnrolledLtdl {
       return true;
     });
     sweep_trunk_entries(xt);
-    for (int X = 0; X < kLength; ++X) xb[X] *= inv_d_lanes_[X];
+    for (int X = 0; X < branches.length; ++X) xb[X] *= inv_d_lanes_[X];
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
       constexpr std::size_t q = kTrunkPairs + P;
       constexpr std::pair<int, int> ki = kSubPairList[q];
       Lanes l;
-      load(l, &L_[lane_slot(q)]);
+      load(l, &L_[slot(q)]);
       if constexpr (ki.second >= kTrunk) {
         xb[ki.first - kTrunk] -= l * xb[ki.second - kTrunk];
       } else {
@@ -807,8 +806,8 @@ class UnrolledLtdl {
       return true;
     });
     for (int i = 0; i < kTrunk; ++i) x[i] = xt[i];
-    detail::unrolled_while<kLength>([&]<std::size_t X>() {
-      for (int r = 0; r < branches.count; ++r) x[kTrunk + r * kLength + X] = xb[X][r];
+    detail::unrolled_while<branches.length>([&]<std::size_t X>() {
+      for (int r = 0; r < branches.count; ++r) x[kTrunk + r * branches.length + X] = xb[X][r];
       return true;
     });
   }
@@ -887,7 +886,7 @@ class UnrolledLtdl {
   }
 
   alignas(32) std::array<double, kSlots> L_{};  ///< L's entries below the diagonal, where slot() puts them
-  std::array<Lanes, kLength> inv_d_lanes_{};     ///< with lanes: 1 / d_k of the branches' coordinate x, lane r for branch r
+  std::array<Lanes, branches.length> inv_d_lanes_{};     ///< with lanes: 1 / d_k of the branches' coordinate x, lane r for branch r
   std::array<double, N> d_{};       ///< the pivots d_k
   std::array<double, N> inv_d_{};   ///< 1 / d_k
   double tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
