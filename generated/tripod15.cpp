@@ -89,9 +89,15 @@ template <class V, class U>
   // r = x - n pi/2 = rh + rl
   const V a = xi - n * kPio2_1;
   const V b = n * kPio2_2;
-  const V s1 = a - b;  // TwoSum(a, -b) = s1 + e1 exactly
+  // s1 + e1 = a - b exactly, by Fast2Sum: exact when |a| >= |b|, and
+  // otherwise (|a| < |b| <= 2^-17, so n != 0 and |x| > pi/4) a - b is
+  // itself exact (a is a multiple of 2^-53, b of 2^-66, their difference
+  // below 2^-16: 51 bits at most), so e1 = 0. Either way
+  // e1 is the exact error, what TwoSum's six operations gave: the same
+  // bits, two dependent operations shorter.
+  const V s1 = a - b;
   const V bv = s1 - a;
-  const V e1 = (a - (s1 - bv)) + (-b - bv);
+  const V e1 = -b - bv;
   const V tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
   const V rh = s1 + tail;
   const V rl = tail - (rh - s1);
@@ -174,10 +180,12 @@ struct tripodyn_sincos_vector<8> {
 
 /// Lanes [I0, I0 + W) of the N angles (zeros pad the lanes at N and above)
 /// in one vector; nonzero if one of them needs the library. A partial block
-/// is read lane by lane into the register, not copied into a padded array
-/// on the stack: its vector load would wait for the copy's scalar stores
-/// (leg3's 3 angles on AVX-512: 28 ns that way, against 20 on an SSE2 pair
-/// plus a scalar lane and 14 on one vector of 4 read lane by lane).
+/// is put together in the register, not copied into a padded array on the
+/// stack: its vector load would wait for the copy's scalar stores (leg3's 3
+/// angles on AVX-512: 28 ns that way, against 20 on an SSE2 pair plus a
+/// scalar lane and 14 on one vector of 4 read lane by lane). The one
+/// partial block there is, 3 angles in 4 lanes, is read and written as a
+/// pair and a lane (llvm-mca, Zen 3: leg3's trig 99 -> 92 cycles).
 template <int N, int I0, int W>
 [[gnu::always_inline]] TRIPODYN_SINCOS_EXACT inline std::uint64_t tripodyn_sincos_block(const double* __restrict x,
                                                                                       double* __restrict s,
@@ -189,6 +197,12 @@ template <int N, int I0, int W>
   U use_library;
   if constexpr (lanes == W) {
     __builtin_memcpy(&xv, x + I0, sizeof xv);
+  } else if constexpr (W == 4 && lanes == 3) {
+    // a pair and a lane, loaded side by side (lane by lane, g++ chained
+    // the second load on the first)
+    tripodyn_sincos_d2 pair, last = {x[I0 + 2], 0.0};
+    __builtin_memcpy(&pair, x + I0, sizeof pair);
+    xv = __builtin_shufflevector(pair, last, 0, 1, 2, 3);
   } else {
     for (int j = 0; j < lanes; ++j) xv[j] = x[I0 + j];
   }
@@ -196,6 +210,14 @@ template <int N, int I0, int W>
   if constexpr (lanes == W) {
     __builtin_memcpy(s + I0, &sv, sizeof sv);
     __builtin_memcpy(c + I0, &cv, sizeof cv);
+  } else if constexpr (W == 4 && lanes == 3) {
+    // a pair and a lane, stored from the registers (lane by lane, g++
+    // went through the stack and the integer registers)
+    const tripodyn_sincos_d2 s_pair = __builtin_shufflevector(sv, sv, 0, 1), c_pair = __builtin_shufflevector(cv, cv, 0, 1);
+    __builtin_memcpy(s + I0, &s_pair, sizeof s_pair);
+    __builtin_memcpy(c + I0, &c_pair, sizeof c_pair);
+    s[I0 + 2] = sv[2];
+    c[I0 + 2] = cv[2];
   } else {
     for (int j = 0; j < lanes; ++j) {
       s[I0 + j] = sv[j];

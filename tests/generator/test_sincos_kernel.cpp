@@ -101,6 +101,38 @@ TEST_CASE("sincos kernel: multiples of pi/2 and their neighbours", "[sincos]") {
   CHECK(c.worst <= 1);
 }
 
+TEST_CASE("sincos kernel: the reduction's Fast2Sum gives TwoSum's exact error everywhere in the fast path", "[sincos]") {
+  // The kernel forms a - b (a = x - n p1, b = n p2, pi/2's first two parts)
+  // and its rounding error with Fast2Sum: three operations instead of
+  // TwoSum's six, two fewer on its chain. The file's comment argues that it
+  // is exact even where |a| < |b|. Checked here, with the kernel's
+  // constants, on the inputs where a is smallest (the doubles nearest to
+  // every k pi/2 of the fast path and their neighbours) and at random.
+  constexpr double kTwoOverPi = 0x1.45f306dc9c883p-1, kShifter = 0x1.8p52;
+  constexpr double kPio2_1 = 0x1.921fb544p+0, kPio2_2 = 0x1.0b4611a6p-34;
+  long compared = 0, smaller_a = 0, differing = 0;
+  const auto compare_at = [&](double x) {
+    const double n = (x * kTwoOverPi + kShifter) - kShifter;
+    const double a = x - n * kPio2_1, b = n * kPio2_2;
+    const double s1 = a - b, bv = s1 - a;
+    const double two_sum = (a - (s1 - bv)) + (-b - bv), fast_two_sum = -b - bv;
+    differing += two_sum != fast_two_sum;
+    smaller_a += std::fabs(a) < std::fabs(b);
+    ++compared;
+  };
+  for (int k = -41721; k <= 41721; ++k) {  // |k pi/2| <= 2^16
+    double x = k * (M_PI / 2);
+    for (int step = 0; step < 4; ++step) x = std::nextafter(x, -INFINITY);
+    for (int step = 0; step <= 8; ++step, x = std::nextafter(x, INFINITY)) compare_at(x);
+  }
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-65536.0, 65536.0);
+  for (int i = 0; i < 1'000'000; ++i) compare_at(u(rng));
+  INFO(compared << " inputs, " << smaller_a << " with |a| < |b|");
+  CHECK(smaller_a > 1000);  // the case the argument is about was reached
+  CHECK(differing == 0);
+}
+
 TEST_CASE("sincos kernel: large |x| around and beyond the fast range equals the library", "[sincos]") {
   std::vector<double> grid;
   for (double x0 : {65536.0, 65536.5, 1e5, 1e6, 823550.0, 1e9, 1e15, 1e22, 0x1p1000, 1.7976931348623157e308}) {
