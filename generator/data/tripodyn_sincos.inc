@@ -68,9 +68,9 @@ template <class V, class U>
   // s1 + e1 = a - b exactly, by Fast2Sum: exact when |a| >= |b|, and
   // otherwise (|a| < |b| <= 2^-17, so n != 0 and |x| > pi/4) a - b is
   // itself exact (a is a multiple of 2^-53, b of 2^-66, their difference
-  // below 2^-16: 51 bits at most), so e1 = 0. Either way
-  // e1 is the exact error, what TwoSum's six operations gave: the same
-  // bits, two dependent operations shorter.
+  // below 2^-16: 51 bits at most), so e1 = 0. Either way e1 is the exact
+  // error, what TwoSum's six operations gave: the same bits, two dependent
+  // operations shorter.
   const V s1 = a - b;
   const V bv = s1 - a;
   const V e1 = -b - bv;
