@@ -1,6 +1,7 @@
 #include <catch2/catch.hpp>
 
 #include <random>
+#include <vector>
 
 #include "runtime_test_helpers.hpp"
 #include "tripodyn/sparse_ltdl.hpp"
@@ -170,8 +171,10 @@ namespace {
 
 // Featherstone's LTDL (RBDA Table 6.3) and its solves (Table 6.4) as plain
 // loops over the parent array, with the same operations in the same order as
-// UnrolledLtdl (a = H_ki * (1 / H_kk)), so that the unrolled code, with or
-// without its loop over repeated branches, must reproduce it bit for bit.
+// UnrolledLtdl (a = H_ki * (1 / H_kk); the L sweep takes each row's
+// ancestors from the root down, where Table 6.4 starts at the parent), so
+// that the unrolled code, with or without its loop over repeated branches,
+// must reproduce it bit for bit.
 template <int N>
 struct ReferenceLtdl {
   Eigen::Matrix<double, N, N> LD;
@@ -197,8 +200,15 @@ struct ReferenceLtdl {
     for (int k = N - 1; k >= 0; --k)
       for (int i = parent[k]; i != -1; i = parent[i]) b(i) -= LD(k, i) * b(k);
     for (int k = 0; k < N; ++k) b(k) *= inv_d(k);
-    for (int k = 0; k < N; ++k)
-      for (int i = parent[k]; i != -1; i = parent[i]) b(k) -= LD(k, i) * b(i);
+    for (int k = 0; k < N; ++k) {
+      std::array<int, N> ancestors;
+      int n = 0;
+      for (int i = parent[k]; i != -1; i = parent[i]) ancestors[n++] = i;
+      while (n > 0) {
+        const int i = ancestors[--n];  // the root's side first
+        b(k) -= LD(k, i) * b(i);
+      }
+    }
     return b;
   }
 };
@@ -255,6 +265,28 @@ TEST_CASE("repeated branches are found where the tree has them, and only there",
   STATIC_REQUIRE(repeated_branches(kChain).trunk == 4);
   STATIC_REQUIRE(repeated_branches(kUnequalAttachments).count == 0);
   STATIC_REQUIRE(repeated_branches(std::array<int, 2>{-1, -1}).count == 2);  // two roots of one coordinate each
+}
+
+TEST_CASE("the L sweep visits each row's ancestors from the root down, every pair once", "[ltdl]") {
+  constexpr auto pairs = detail::ancestor_pairs<15, detail::ancestor_pair_count(kTripod15)>(kTripod15);
+  constexpr auto order = detail::root_first(pairs);
+  std::array<int, pairs.size()> visits{};
+  int previous_row = -1, previous_ancestor = -1;
+  for (std::size_t p : order) {
+    ++visits[p];
+    const auto [k, i] = pairs[p];
+    CHECK(k >= previous_row);  // rows in order
+    if (k == previous_row) CHECK(i > previous_ancestor);  // farther (smaller index) ancestors first
+    if (k != previous_row) CHECK(i == 0);  // a row starts at the root (tripod15 has one)
+    previous_row = k;
+    previous_ancestor = i;
+  }
+  for (int v : visits) CHECK(v == 1);
+  // leg B's knee (coordinate 11): the base from the root, then its hip pitch last
+  std::vector<int> row11;
+  for (std::size_t p : order)
+    if (pairs[p].first == 11) row11.push_back(pairs[p].second);
+  CHECK(row11 == std::vector<int>{0, 1, 2, 3, 4, 5, 9, 10});
 }
 
 TEST_CASE("the factorisation and solve equal Featherstone's loops bit for bit, with or without repeated branches",

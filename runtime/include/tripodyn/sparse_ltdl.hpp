@@ -42,6 +42,14 @@
 /// coordinate index. The smallest of the ratios d_k / H_kk and
 /// H_kk / H_kk(ref) is reported as min_pivot_ratio, a conditioning measure
 /// in the same unit-free sense (D = diag(1, 4e8) has ratio 1).
+///
+/// Order. The factorisation and the L^T sweep of a solve are Table 6.3's
+/// and 6.4's operations in their order. The L sweep (x_k -= L_ki x_i over
+/// the ancestors i of k) takes each row's ancestors from the root down,
+/// not nearest first as Table 6.4 does: the nearest ancestor's x is ready
+/// last, and subtracted last the row waits for it by one multiply and one
+/// subtraction only (detail::root_first). The same operations, associated
+/// differently, so the last bits of a solve are not Table 6.4's.
 
 #include <algorithm>
 #include <array>
@@ -209,6 +217,24 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
   for (int k = 0; k < static_cast<int>(N); ++k)
     for (int i = parent[static_cast<std::size_t>(k)]; i != -1; i = parent[static_cast<std::size_t>(i)]) out[n++] = {k, i};
   return out;
+}
+
+/// The order in which the L sweep of a solve (x_k -= L_ki x_i for the
+/// ancestors i of k, k ascending) visits `pairs`, a list like
+/// ancestor_pairs': each k's ancestors from the root down, the nearest
+/// last. The nearest ancestor's x is the last one ready, so its product is
+/// the only one left to subtract when it arrives: one multiply and one
+/// subtraction per level of the tree on the chain of dependent operations,
+/// where Featherstone's order (RBDA Table 6.4, nearest first) put all of a
+/// row's subtractions after its nearest ancestor.
+template <std::size_t Count>
+constexpr std::array<std::size_t, Count> root_first(const std::array<std::pair<int, int>, Count>& pairs) {
+  std::array<std::size_t, Count> order{};
+  for (std::size_t start = 0, end = 0; start < Count; start = end) {
+    while (end < Count && pairs[end].first == pairs[start].first) ++end;
+    for (std::size_t p = start; p < end; ++p) order[p] = start + end - 1 - p;
+  }
+  return order;
 }
 
 /// The coordinates [trunk, N) as `count` consecutive blocks of `length`
@@ -460,6 +486,9 @@ class UnrolledLtdl {
   static constexpr int kBranchPairs = kSubPairs - kTrunkPairs;  // listed last: k ascending
   static constexpr int kPairs = detail::ancestor_pair_count(Parent);
   static constexpr std::array<std::pair<int, int>, kPairs> kPairList = detail::ancestor_pairs<N, kPairs>(Parent);
+  /// The L sweeps' order of the pairs (detail::root_first).
+  static constexpr std::array<std::size_t, kPairs> kPairsRootFirst = detail::root_first(kPairList);
+  static constexpr std::array<std::size_t, kSubPairs> kSubPairsRootFirst = detail::root_first(kSubPairList);
 
   /// Lanes: two to four repeated branches, side by side (g++ only).
   static constexpr bool kLanes = TRIPODYN_LTDL_LANES && branches.count >= 2 && branches.count <= 4;
@@ -794,7 +823,7 @@ class UnrolledLtdl {
     sweep_trunk_entries(xt);
     for (int X = 0; X < branches.length; ++X) xb[X] *= inv_d_lanes_[X];
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
-      constexpr std::size_t q = kTrunkPairs + P;
+      constexpr std::size_t q = kSubPairsRootFirst[kTrunkPairs + P];
       constexpr std::pair<int, int> ki = kSubPairList[q];
       Lanes l;
       load(l, &L_[slot(q)]);
@@ -813,7 +842,8 @@ class UnrolledLtdl {
   }
 
   // L^T z = b from the last row up, then D, then L x = y from the first row
-  // down, in the pair list's order (the branches after the trunk).
+  // down, each row's ancestors from the root (kPairsRootFirst; the
+  // branches after the trunk).
   void solve_looped(std::array<double, N>& x) const {
     for (int r = branches.count - 1; r >= 0; --r) sweep_branch<true>(x, r);
     sweep_trunk(x);
@@ -830,7 +860,7 @@ class UnrolledLtdl {
       return true;
     });
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
-      constexpr std::size_t q = Transposed ? kSubPairs - 1 - P : kTrunkPairs + P;
+      constexpr std::size_t q = Transposed ? kSubPairs - 1 - P : kSubPairsRootFirst[kTrunkPairs + P];
       constexpr std::pair<int, int> ki = kSubPairList[q];
       const double l = L_[slot(stored<q>(r))];
       if constexpr (Transposed) {
@@ -864,8 +894,9 @@ class UnrolledLtdl {
     });
     for (int i = 0; i < kTrunk; ++i) w[i] *= inv_d_[i];
     detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[P];
-      w[ki.first] -= L_[P] * w[ki.second];
+      constexpr std::size_t p = kPairsRootFirst[P];
+      constexpr std::pair<int, int> ki = kPairList[p];
+      w[ki.first] -= L_[p] * w[ki.second];
       return true;
     });
   }
@@ -879,8 +910,9 @@ class UnrolledLtdl {
     });
     for (int i = 0; i < N; ++i) x[i] *= inv_d_[i];
     detail::unrolled_while<kPairs>([&]<std::size_t P>() {
-      constexpr std::pair<int, int> ki = kPairList[P];
-      x[ki.first] -= L_[slot(P)] * x[ki.second];
+      constexpr std::size_t p = kPairsRootFirst[P];
+      constexpr std::pair<int, int> ki = kPairList[p];
+      x[ki.first] -= L_[slot(p)] * x[ki.second];
       return true;
     });
   }
