@@ -154,6 +154,17 @@ struct tripodyn_sincos_vector<8> {
   using U = tripodyn_sincos_u8;
 };
 
+// Whether a partial block can be put together with __builtin_shufflevector
+// (define it 0 to leave that out).
+#if !defined(TRIPODYN_SINCOS_SHUFFLE) && defined(__has_builtin)
+#if __has_builtin(__builtin_shufflevector)  // g++ 12 and later, clang
+#define TRIPODYN_SINCOS_SHUFFLE 1
+#endif
+#endif
+#if !defined(TRIPODYN_SINCOS_SHUFFLE)
+#define TRIPODYN_SINCOS_SHUFFLE 0
+#endif
+
 /// Lanes [I0, I0 + W) of the N angles (zeros pad the lanes at N and above)
 /// in one vector; nonzero if one of them needs the library. A partial block
 /// is put together in the register, not copied into a padded array on the
@@ -161,7 +172,8 @@ struct tripodyn_sincos_vector<8> {
 /// angles on AVX-512: 28 ns that way, against 20 on an SSE2 pair plus a
 /// scalar lane and 14 on one vector of 4 read lane by lane). The one
 /// partial block there is, 3 angles in 4 lanes, is read and written as a
-/// pair and a lane (llvm-mca, Zen 3: leg3's trig 99 -> 92 cycles).
+/// pair and a lane (llvm-mca, Zen 3: leg3's trig 99 -> 92 cycles; lane by
+/// lane, with the same bits, where the compiler has no __builtin_shufflevector).
 template <int N, int I0, int W>
 [[gnu::always_inline]] TRIPODYN_SINCOS_EXACT inline std::uint64_t tripodyn_sincos_block(const double* __restrict x,
                                                                                       double* __restrict s,
@@ -173,12 +185,14 @@ template <int N, int I0, int W>
   U use_library;
   if constexpr (lanes == W) {
     __builtin_memcpy(&xv, x + I0, sizeof xv);
+#if TRIPODYN_SINCOS_SHUFFLE
   } else if constexpr (W == 4 && lanes == 3) {
     // a pair and a lane, loaded side by side (lane by lane, g++ chained
     // the second load on the first)
     tripodyn_sincos_d2 pair, last = {x[I0 + 2], 0.0};
     __builtin_memcpy(&pair, x + I0, sizeof pair);
     xv = __builtin_shufflevector(pair, last, 0, 1, 2, 3);
+#endif
   } else {
     for (int j = 0; j < lanes; ++j) xv[j] = x[I0 + j];
   }
@@ -186,6 +200,7 @@ template <int N, int I0, int W>
   if constexpr (lanes == W) {
     __builtin_memcpy(s + I0, &sv, sizeof sv);
     __builtin_memcpy(c + I0, &cv, sizeof cv);
+#if TRIPODYN_SINCOS_SHUFFLE
   } else if constexpr (W == 4 && lanes == 3) {
     // a pair and a lane, stored from the registers (lane by lane, g++
     // went through the stack and the integer registers)
@@ -194,6 +209,7 @@ template <int N, int I0, int W>
     __builtin_memcpy(c + I0, &c_pair, sizeof c_pair);
     s[I0 + 2] = sv[2];
     c[I0 + 2] = cv[2];
+#endif
   } else {
     for (int j = 0; j < lanes; ++j) {
       s[I0 + j] = sv[j];

@@ -17,6 +17,13 @@
 namespace kernel {
 #include "tripodyn_sincos.inc"
 }
+// The same file with leg3's 3-angle block put together lane by lane, as
+// compilers without __builtin_shufflevector build it.
+#undef TRIPODYN_SINCOS_SHUFFLE
+#define TRIPODYN_SINCOS_SHUFFLE 0
+namespace kernel_lane_by_lane {
+#include "tripodyn_sincos.inc"
+}
 
 namespace {
 
@@ -219,8 +226,14 @@ bool same_bits_as_baseline(const std::vector<double>& angles, Kernel kernel) {
 template <int N>
 void check_paths(const std::vector<double>& angles) {
   CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_widest<N>));
-  if (__builtin_cpu_supports("avx2")) CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_avx2<N>));
-  if (__builtin_cpu_supports("avx512f")) CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_avx512<N>));
+  if (__builtin_cpu_supports("avx2")) {
+    CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_avx2<N>));
+    CHECK(same_bits_as_baseline<N>(angles, kernel_lane_by_lane::tripodyn_sincos_avx2<N>));
+  }
+  if (__builtin_cpu_supports("avx512f")) {
+    CHECK(same_bits_as_baseline<N>(angles, kernel::tripodyn_sincos_avx512<N>));
+    CHECK(same_bits_as_baseline<N>(angles, kernel_lane_by_lane::tripodyn_sincos_avx512<N>));
+  }
 }
 
 }  // namespace
