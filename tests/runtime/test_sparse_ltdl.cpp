@@ -282,7 +282,7 @@ TEST_CASE("the L sweep visits each row's ancestors from the root down, every pai
     previous_ancestor = i;
   }
   for (int v : visits) CHECK(v == 1);
-  // leg B's knee (coordinate 11): the base from the root, then its hip pitch last
+  // leg B's knee (coordinate 11): the base from the root, then leg B's hip yaw, and its hip pitch (the nearest) last
   std::vector<int> row11;
   for (std::size_t p : order)
     if (pairs[p].first == 11) row11.push_back(pairs[p].second);
