@@ -47,9 +47,10 @@
 /// and 6.4's operations in their order. The L sweep (x_k -= L_ki x_i over
 /// the ancestors i of k) takes each row's ancestors from the root down,
 /// not nearest first as Table 6.4 does: the nearest ancestor's x is ready
-/// last, and subtracted last the row waits for it by one multiply and one
-/// subtraction only (detail::root_first). The same operations, associated
-/// differently, so the last bits of a solve are not Table 6.4's.
+/// last, so subtracting it last leaves the row waiting for it by one
+/// multiply and one subtraction only (detail::root_first). The same
+/// operations, associated differently: the last bits of a solve are not
+/// Table 6.4's.
 
 #include <algorithm>
 #include <array>
@@ -219,14 +220,10 @@ constexpr std::array<std::pair<int, int>, Count> ancestor_pairs(const std::array
   return out;
 }
 
-/// The order in which the L sweep of a solve (x_k -= L_ki x_i for the
-/// ancestors i of k, k ascending) visits `pairs`, a list like
-/// ancestor_pairs': each k's ancestors from the root down, the nearest
-/// last. The nearest ancestor's x is the last one ready, so its product is
-/// the only one left to subtract when it arrives: one multiply and one
-/// subtraction per level of the tree on the chain of dependent operations,
-/// where Featherstone's order (RBDA Table 6.4, nearest first) put all of a
-/// row's subtractions after its nearest ancestor.
+/// The order in which the L sweep of a solve visits `pairs`, a list like
+/// ancestor_pairs' (grouped by k, each k's ancestors nearest first): each
+/// group reversed, so k's ancestors come from the root down and the
+/// nearest last (why: the file comment's "Order").
 template <std::size_t Count>
 constexpr std::array<std::size_t, Count> root_first(const std::array<std::pair<int, int>, Count>& pairs) {
   std::array<std::size_t, Count> order{};
