@@ -171,10 +171,16 @@ namespace {
 
 // Featherstone's LTDL (RBDA Table 6.3) and its solves (Table 6.4) as plain
 // loops over the parent array, with the same operations in the same order as
-// UnrolledLtdl (a = H_ki * (1 / H_kk); the L sweep takes each row's
-// ancestors from the root down, where Table 6.4 starts at the parent), so
-// that the unrolled code, with or without its loop over repeated branches,
-// must reproduce it bit for bit.
+// UnrolledLtdl, so that the unrolled code, with or without its loop over
+// repeated branches, must reproduce it bit for bit. Where UnrolledLtdl
+// associates differently from the tables, so does this:
+//   * a = H_ki * (1 / H_kk);
+//   * the coordinates from `trunk` on, in branches of `length`, fold into the
+//     trunk's entries as Schur complements: a branch's products for a trunk
+//     entry are summed (k descending) and subtracted once, when the loop
+//     leaves the branch at its first coordinate (trunk = N: no branches);
+//   * the L sweep takes each row's ancestors from the root down, where
+//     Table 6.4 starts at the parent.
 template <int N>
 struct ReferenceLtdl {
   Eigen::Matrix<double, N, N> LD;
@@ -182,7 +188,10 @@ struct ReferenceLtdl {
   std::array<int, N> parent;
   int failed = -1;  ///< the first coordinate whose pivot is not positive
 
-  ReferenceLtdl(const Eigen::Matrix<double, N, N>& H, const std::array<int, N>& p) : LD(H), parent(p) {
+  ReferenceLtdl(const Eigen::Matrix<double, N, N>& H, const std::array<int, N>& p, int trunk = N, int length = 1)
+      : LD(H), parent(p) {
+    Eigen::Matrix<double, N, N> branch_sum = Eigen::Matrix<double, N, N>::Zero();
+    Eigen::Matrix<bool, N, N> summing = Eigen::Matrix<bool, N, N>::Constant(false);
     for (int k = N - 1; k >= 0; --k) {
       if (!(LD(k, k) > 0.0)) {
         failed = k;
@@ -191,8 +200,22 @@ struct ReferenceLtdl {
       inv_d(k) = 1.0 / LD(k, k);
       for (int i = parent[k]; i != -1; i = parent[i]) {
         const double a = LD(k, i) * inv_d(k);
-        for (int j = i; j != -1; j = parent[j]) LD(i, j) -= a * LD(k, j);
+        for (int j = i; j != -1; j = parent[j]) {
+          const double product = a * LD(k, j);
+          if (k >= trunk && i < trunk) {  // a branch's product for a trunk entry: into its sum
+            branch_sum(i, j) = summing(i, j) ? branch_sum(i, j) + product : product;
+            summing(i, j) = true;
+          } else {
+            LD(i, j) -= product;
+          }
+        }
         LD(k, i) = a;
+      }
+      if (k >= trunk && (k - trunk) % length == 0) {  // leaving the branch: its sums subtracted
+        for (int i = 0; i < std::min(trunk, N); ++i)
+          for (int j = 0; j <= i; ++j)
+            if (summing(i, j)) LD(i, j) -= branch_sum(i, j);
+        summing.setConstant(false);
       }
     }
   }
@@ -213,11 +236,13 @@ struct ReferenceLtdl {
   }
 };
 
+/// trunk, length: the repeated branches (trunk = N: none), given here
+/// rather than taken from detail::repeated_branches.
 template <int N, std::array<int, N> Parent, bool Lanes>
-void check_bit_identical_to_reference(std::mt19937& rng) {
+void check_bit_identical_to_reference(std::mt19937& rng, int trunk, int length) {
   for (int trial = 0; trial < 10; ++trial) {
     const Eigen::Matrix<double, N, N> H = random_tree_spd<N>(Parent, rng);
-    const ReferenceLtdl<N> ref(H, Parent);
+    const ReferenceLtdl<N> ref(H, Parent, trunk, length);
     REQUIRE(ref.failed == -1);
     UnrolledLtdl<N, Parent, Lanes> f;
     REQUIRE(f.factorize(H).ok());
@@ -296,19 +321,20 @@ TEST_CASE("the factorisation and solve equal Featherstone's loops bit for bit, w
   std::mt19937 rng(21);
   for (const bool lanes : {true, false}) {
     INFO("lanes where supported: " << lanes);
-    const auto check = [&]<int N, std::array<int, N> Parent>() {
+    const auto check = [&]<int N, std::array<int, N> Parent>(int trunk, int length) {
       if (lanes) {
-        check_bit_identical_to_reference<N, Parent, true>(rng);
+        check_bit_identical_to_reference<N, Parent, true>(rng, trunk, length);
       } else {
-        check_bit_identical_to_reference<N, Parent, false>(rng);
+        check_bit_identical_to_reference<N, Parent, false>(rng, trunk, length);
       }
     };
-    check.template operator()<15, kTripod15>();
-    check.template operator()<12, kTripod12>();
-    check.template operator()<7, kForkedBranches>();
-    check.template operator()<6, kForestOfChains>();
-    check.template operator()<5, kUnequalAttachments>();
-    check.template operator()<4, kChain>();
+    // the trunk and the branches' length, as the first test case finds them
+    check.template operator()<15, kTripod15>(6, 3);
+    check.template operator()<12, kTripod12>(6, 3);
+    check.template operator()<7, kForkedBranches>(1, 3);
+    check.template operator()<6, kForestOfChains>(0, 2);
+    check.template operator()<5, kUnequalAttachments>(5, 1);
+    check.template operator()<4, kChain>(4, 1);
   }
 }
 
@@ -357,7 +383,7 @@ TEST_CASE("a singular pivot in any of the repeated branches is reported as the l
     CHECK(info.pivot_index == singular);
     // the pivots, computed independently: Featherstone's loops stop at a
     // non-positive pivot only, so they run through this one
-    const ReferenceLtdl<15> ref(H, kTripod15);
+    const ReferenceLtdl<15> ref(H, kTripod15, 6, 3);
     CHECK(info.pivot == ref.LD(singular, singular));
     double expected_ratio = 1.0;
     for (int k = 14; k >= singular; --k) expected_ratio = std::min(expected_ratio, ref.LD(k, k) / H(k, k));
@@ -374,7 +400,7 @@ TEST_CASE("the pivot ratios of the repeated branches count every leg, with and w
   std::mt19937 rng(8);
   for (int trial = 0; trial < 5; ++trial) {
     const Eigen::Matrix<double, 15, 15> H = random_tree_spd<15>(kTripod15, rng);
-    const ReferenceLtdl<15> ref(H, kTripod15);
+    const ReferenceLtdl<15> ref(H, kTripod15, 6, 3);
     double pivot_ratio = 1.0;
     for (int k = 0; k < 15; ++k) pivot_ratio = std::min(pivot_ratio, ref.LD(k, k) / H(k, k));
     UnrolledLtdl<15, kTripod15> f;

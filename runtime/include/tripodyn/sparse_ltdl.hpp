@@ -44,13 +44,21 @@
 /// in the same unit-free sense (D = diag(1, 4e8) has ratio 1).
 ///
 /// Order. The factorisation and the L^T sweep of a solve are Table 6.3's
-/// and 6.4's operations in their order. The L sweep (x_k -= L_ki x_i over
-/// the ancestors i of k) takes each row's ancestors from the root down,
-/// not nearest first as Table 6.4 does: the nearest ancestor's x is ready
-/// last, so subtracting it last leaves the row waiting for it by one
-/// multiply and one subtraction only (detail::root_first). The same
-/// operations, associated differently: the last bits of a solve are not
-/// Table 6.4's.
+/// and 6.4's operations in their order, with two differences of
+/// association (the same operations, so the last bits only differ):
+///
+///   * A repeated branch (a leg) folds into the trunk's entries as its Schur
+///     complement: each trunk entry (i, j) loses p_ij = Σ_k a_ki u_kj, the
+///     branch's products summed first (k descending) and subtracted once,
+///     where Table 6.3 subtracts them one by one. A trunk entry then waits
+///     for one subtraction a branch instead of one a product (tripod15:
+///     three instead of nine), and in lanes each branch's sum is one vector
+///     operation (detail::fold_into_trunk).
+///   * The L sweep (x_k -= L_ki x_i over the ancestors i of k) takes each
+///     row's ancestors from the root down, not nearest first as Table 6.4
+///     does: the nearest ancestor's x is ready last, so subtracting it last
+///     leaves the row waiting for it by one multiply and one subtraction
+///     only (detail::root_first).
 
 #include <algorithm>
 #include <array>
@@ -127,8 +135,9 @@ struct LtdlOp {
     from_h,      ///< sum := H_ij
     from_trunk,  ///< sum := the trunk's entry (i, j), into which branches were folded
     subtract,    ///< sum −= a_ki u_kj
+    product,     ///< p := a_ki u_kj for the entry's first k, else p += a_ki u_kj (a fold)
     to_work,     ///< u_ij := sum
-    to_trunk,    ///< the trunk's entry (i, j) := sum (a branch folded into it)
+    to_trunk,    ///< the trunk's entry (i, j) := sum − p (a branch folded into it)
     pivot,       ///< check d_i = u_ii, 1 / d_i
     scale,       ///< a_ij := u_ij / d_i
   } kind;
@@ -153,7 +162,9 @@ constexpr void left_looking_rows(const std::array<int, N>& parent, int lo, int h
 }
 
 /// The branch [lo, hi) folded into the trunk [0, lo): every trunk entry
-/// (i, j) loses a_ki u_kj for the branch's descendants k of i, descending.
+/// (i, j) loses p_ij = Σ_k a_ki u_kj over the branch's descendants k of i,
+/// summed in descending k and then subtracted once (the branch's Schur
+/// complement; the file comment's "Order").
 template <std::size_t N, class Emit>
 constexpr void fold_into_trunk(const std::array<int, N>& parent, int lo, int hi, Emit&& emit) {
   for (int i = lo - 1; i >= 0; --i)
@@ -163,7 +174,7 @@ constexpr void fold_into_trunk(const std::array<int, N>& parent, int lo, int hi,
         if (is_ancestor(parent, i, k)) {
           if (!started) emit(LtdlOp{LtdlOp::from_trunk, i, j, -1});
           started = true;
-          emit(LtdlOp{LtdlOp::subtract, i, j, k});
+          emit(LtdlOp{LtdlOp::product, i, j, k});
         }
       if (started) emit(LtdlOp{LtdlOp::to_trunk, i, j, -1});
     }
@@ -554,6 +565,7 @@ class UnrolledLtdl {
   struct Work {
     std::array<double, kSubPairs> u, a;
     std::array<double, kSize> d, inv_d;
+    double product;  ///< a fold's sum of products for the entry at hand
   };
 
   /// Operation Op of a piece on branch r (r only shifts branch coordinates),
@@ -576,11 +588,19 @@ class UnrolledLtdl {
     } else if constexpr (op.kind == detail::LtdlOp::subtract) {
       constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
       sum -= w.a[ki] * w.u[kj];
+    } else if constexpr (op.kind == detail::LtdlOp::product) {
+      static_assert(!in_lanes, "the folds are subtracted lane by lane (factorize_branches_in_lanes)");
+      constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
+      if constexpr (Ops[Op - 1].kind == detail::LtdlOp::from_trunk) {
+        w.product = w.a[ki] * w.u[kj];
+      } else {
+        w.product += w.a[ki] * w.u[kj];
+      }
     } else if constexpr (op.kind == detail::LtdlOp::to_work) {
       (diagonal ? w.d[op.i] : w.u[ij]) = sum;
     } else if constexpr (op.kind == detail::LtdlOp::to_trunk) {
       static_assert(!in_lanes, "the folds are subtracted lane by lane (factorize_branches_in_lanes)");
-      (diagonal ? d_[op.i] : L_[ij]) = sum;
+      (diagonal ? d_[op.i] : L_[ij]) = sum - w.product;
     } else if constexpr (op.kind == detail::LtdlOp::pivot && in_lanes) {
       pivot_in_lanes<op.i>(H, w, *lanes);
     } else if constexpr (op.kind == detail::LtdlOp::pivot) {
@@ -713,22 +733,12 @@ class UnrolledLtdl {
   /// A branch's operations: its rows, then its fold into the trunk.
   static constexpr int kBranchRowOps = detail::first_of_kind(kBranchOpList, detail::LtdlOp::from_trunk);
   static constexpr int kFoldOps = kBranchOps - kBranchRowOps;
-  /// Fold operation f: the number of subtractions just before it in its
-  /// entry (a subtraction's place among them; at to_trunk, their number).
-  static constexpr int fold_terms(int f) {
-    int n = 0;
-    while (f > 0 && kBranchOpList[static_cast<std::size_t>(kBranchRowOps + f - 1)].kind == detail::LtdlOp::subtract) {
-      --f;
-      ++n;
-    }
-    return n;
-  }
 
   /// Every branch's rows in lanes, then their folds into the trunk's
-  /// entries: each entry's products a_ki u_kj in lanes, subtracted from the
-  /// last branch to the first and from the last k to the first, as the
-  /// loop over the branches does. False, with nothing written, if a pivot
-  /// of any branch is singular.
+  /// entries: each entry's sum of products p = Σ_k a_ki u_kj in lanes (lane
+  /// r: branch r's sum, the same operations as the loop's), subtracted from
+  /// the last branch to the first, as the loop over the branches does.
+  /// False, with nothing written, if a pivot of any branch is singular.
   [[gnu::noinline]] TRIPODYN_LANES_TARGET bool factorize_branches_in_lanes(const MatrixType& H) {
     LaneWork w;
     Lanes sum{};
@@ -743,24 +753,22 @@ class UnrolledLtdl {
       if (pivots.max_inverse_ratio[r] > max_inverse_ratio_) max_inverse_ratio_ = pivots.max_inverse_ratio[r];
       if (pivots.min_reference_ratio[r] < info_.min_pivot_ratio) info_.min_pivot_ratio = pivots.min_reference_ratio[r];
     }
-    double entry = 0.0;
-    std::array<Lanes, branches.length> products;
+    Lanes product{};
     detail::unrolled_while<kFoldOps>([&]<std::size_t F>() __attribute__((always_inline)) {
       constexpr detail::LtdlOp op = kBranchOpList[kBranchRowOps + F];
       constexpr bool diagonal = op.i == op.j;
       constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);
-      if constexpr (op.kind == detail::LtdlOp::from_trunk) {
-        entry = diagonal ? d_[op.i] : L_[ij];
-      } else if constexpr (op.kind == detail::LtdlOp::subtract) {
+      if constexpr (op.kind == detail::LtdlOp::product) {
         constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
-        products[fold_terms(F)] = w.a[ki] * w.u[kj];
-      } else {
-        static_assert(op.kind == detail::LtdlOp::to_trunk);
+        if constexpr (kBranchOpList[kBranchRowOps + F - 1].kind == detail::LtdlOp::from_trunk) {
+          product = w.a[ki] * w.u[kj];
+        } else {
+          product += w.a[ki] * w.u[kj];
+        }
+      } else if constexpr (op.kind == detail::LtdlOp::to_trunk) {
+        double entry = diagonal ? d_[op.i] : L_[ij];
         detail::unrolled_while<branches.count>([&]<std::size_t R>() {
-          detail::unrolled_while<fold_terms(F)>([&]<std::size_t T>() {
-            entry -= products[T][branches.count - 1 - R];
-            return true;
-          });
+          entry -= product[branches.count - 1 - R];
           return true;
         });
         (diagonal ? d_[op.i] : L_[ij]) = entry;
