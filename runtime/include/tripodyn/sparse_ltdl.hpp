@@ -406,12 +406,6 @@ class UnrolledLtdl {
     tolerance_ = opt.relative_tolerance;
     reference_ = opt.reference_diagonal;
     max_inverse_ratio_ = 1.0;
-    // The trunk's part of H, into which the branches fold one by one.
-    detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
-      L_[P] = H(kPairList[P].first, kPairList[P].second);
-      return true;
-    });
-    for (int k = 0; k < kTrunk; ++k) d_[k] = H(k, k);
     // Coordinates from the last down (Featherstone's order): the branches
     // from the last one, then the trunk; the first singular pivot stops it.
     // In lanes, a singular pivot in any branch sends all of them through
@@ -419,8 +413,10 @@ class UnrolledLtdl {
     // computed before it, exactly as without lanes.
     bool regular = false;
     if constexpr (kLanes)
-      if (run_lanes()) regular = factorize_branches_in_lanes(H);
+      if (run_lanes()) regular = factorize_branches_in_lanes(H);  // reads the trunk's entries from H itself
     if (!regular) {
+      // The trunk's part of H, into which the branches fold one by one.
+      copy_trunk_entries<false>(H);
       regular = true;
       for (int r = branches.count - 1; r >= 0 && regular; --r) regular = factorize_branch(H, r);
       if constexpr (kLanes) {  // for the solve in lanes (a singular pivot sent the lanes here)
@@ -663,6 +659,27 @@ class UnrolledLtdl {
     });
     return true;
   }
+  /// Whether trunk entry (i, j) receives a fold (some branch coordinate
+  /// has i as an ancestor).
+  static constexpr bool folded(int i, int j) {
+    for (const detail::LtdlOp& op : kBranchOpList)
+      if (op.kind == detail::LtdlOp::from_trunk && op.i == i && op.j == j) return true;
+    return false;
+  }
+  /// The trunk's entries of H into L_ and d_ (UnfoldedOnly: those that no
+  /// fold writes).
+  template <bool UnfoldedOnly>
+  [[gnu::always_inline]] void copy_trunk_entries(const MatrixType& H) {
+    detail::unrolled_while<kTrunkPairs>([&]<std::size_t P>() {
+      constexpr auto ki = kPairList[P];
+      if constexpr (!UnfoldedOnly || !folded(ki.first, ki.second)) L_[P] = H(ki.first, ki.second);
+      return true;
+    });
+    detail::unrolled_while<kTrunk>([&]<std::size_t K>() {
+      if constexpr (!UnfoldedOnly || !folded(K, K)) d_[K] = H(K, K);
+      return true;
+    });
+  }
   /// The trunk's rows, from its entries with every branch folded in. (One
   /// template for this and factorize_branch, the two differing only in
   /// their ranges, cost tripod15's factorisation 24 instructions more.)
@@ -737,8 +754,10 @@ class UnrolledLtdl {
   /// Every branch's rows in lanes, then their folds into the trunk's
   /// entries: each entry's sum of products p = Σ_k a_ki u_kj in lanes (lane
   /// r: branch r's sum, the same operations as the loop's), subtracted from
-  /// the last branch to the first, as the loop over the branches does.
-  /// False, with nothing written, if a pivot of any branch is singular.
+  /// the last branch to the first, as the loop over the branches does. The
+  /// trunk's entries come from H: all folds are subtracted here at once, so
+  /// no copy of them is needed first (the loop's). False, with nothing
+  /// written, if a pivot of any branch is singular.
   [[gnu::noinline]] TRIPODYN_LANES_TARGET bool factorize_branches_in_lanes(const MatrixType& H) {
     LaneWork w;
     Lanes sum{};
@@ -766,7 +785,7 @@ class UnrolledLtdl {
           product += w.a[ki] * w.u[kj];
         }
       } else if constexpr (op.kind == detail::LtdlOp::to_trunk) {
-        double entry = diagonal ? d_[op.i] : L_[ij];
+        double entry = H(op.i, op.j);  // every branch's fold at once: from H, not from a copy of it
         detail::unrolled_while<branches.count>([&]<std::size_t R>() {
           entry -= product[branches.count - 1 - R];
           return true;
@@ -775,6 +794,7 @@ class UnrolledLtdl {
       }
       return true;
     });
+    copy_trunk_entries<true>(H);
     detail::unrolled_while<kBranchPairs>([&]<std::size_t P>() {
       store(&L_[slot(kTrunkPairs + P)], w.a[kTrunkPairs + P]);
       return true;
