@@ -675,10 +675,14 @@ class UnrolledLtdl {
       if constexpr (!UnfoldedOnly || !folded(ki.first, ki.second)) L_[P] = H(ki.first, ki.second);
       return true;
     });
-    detail::unrolled_while<kTrunk>([&]<std::size_t K>() {
-      if constexpr (!UnfoldedOnly || !folded(K, K)) d_[K] = H(K, K);
-      return true;
-    });
+    if constexpr (UnfoldedOnly) {
+      detail::unrolled_while<kTrunk>([&]<std::size_t K>() {
+        if constexpr (!folded(K, K)) d_[K] = H(K, K);
+        return true;
+      });
+    } else {
+      for (int k = 0; k < kTrunk; ++k) d_[k] = H(k, k);  // a loop: unrolled, g++ no longer inlined leg3's factorize
+    }
   }
   /// The trunk's rows, from its entries with every branch folded in. (One
   /// template for this and factorize_branch, the two differing only in
