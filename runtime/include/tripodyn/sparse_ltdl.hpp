@@ -127,7 +127,8 @@ constexpr bool is_ancestor(const std::array<int, N>& parent, int i, int k) {
 /// which is Featherstone's LTDL (RBDA Table 6.3) with the loops turned
 /// around: his loop subtracts a_ki u_kj from every entry (i, j) when it
 /// reaches k, in descending k, so each entry receives the same subtractions
-/// in the same order, and the results are the same bits. Computed this way,
+/// in the same order (except a repeated branch's fold into the trunk,
+/// summed first: the file comment's "Order"). Computed this way,
 /// each entry is a sum kept in one register, read from H once and written
 /// once, instead of an entry of memory updated again for every descendant.
 struct LtdlOp {
@@ -371,9 +372,10 @@ inline bool lanes_supported() noexcept {
 /// tripod) share one expansion: with g++ and two to four branches, the
 /// branches run side by side, branch r in lane r of a vector (their rows,
 /// their pivots and their sweeps are the same operations on other entries),
-/// and each branch's fold into the trunk is then subtracted lane by lane in
-/// Featherstone's order, so the results are the same bits as one branch at
-/// a time; otherwise one expansion runs in a loop over the branches. No
+/// and each branch's fold into the trunk (its sums of products, in lanes) is
+/// then subtracted lane by lane, the last branch first, so the results are
+/// the same bits as one branch at a time; otherwise one expansion runs in a
+/// loop over the branches. No
 /// allocation; a pivot at or below the relative tolerance stops the
 /// factorisation and is reported with its index.
 ///
