@@ -280,6 +280,8 @@ TEST_CASE("repeated branches are found where the tree has them, and only there",
   STATIC_REQUIRE(repeated_branches(kTripod15).length == 3);
   STATIC_REQUIRE(repeated_branches(kTripod15).count == 3);
   STATIC_REQUIRE(repeated_branches(kTripod12).count == 2);
+  STATIC_REQUIRE(repeated_branches(kTripod12).trunk == 6);
+  STATIC_REQUIRE(repeated_branches(kTripod12).length == 3);
   STATIC_REQUIRE(repeated_branches(kForkedBranches).trunk == 1);
   STATIC_REQUIRE(repeated_branches(kForkedBranches).length == 3);
   STATIC_REQUIRE(repeated_branches(kForestOfChains).trunk == 0);
@@ -289,6 +291,7 @@ TEST_CASE("repeated branches are found where the tree has them, and only there",
   STATIC_REQUIRE(repeated_branches(kChain).count == 0);
   STATIC_REQUIRE(repeated_branches(kChain).trunk == 4);
   STATIC_REQUIRE(repeated_branches(kUnequalAttachments).count == 0);
+  STATIC_REQUIRE(repeated_branches(kUnequalAttachments).trunk == 5);
   STATIC_REQUIRE(repeated_branches(std::array<int, 2>{-1, -1}).count == 2);  // two roots of one coordinate each
 }
 
@@ -328,7 +331,7 @@ TEST_CASE("the factorisation and solve equal Featherstone's loops bit for bit, w
         check_bit_identical_to_reference<N, Parent, false>(rng, trunk, length);
       }
     };
-    // the trunk and the branches' length, as the first test case finds them
+    // the trunk and the branches' length, as the first test case pins them
     check.template operator()<15, kTripod15>(6, 3);
     check.template operator()<12, kTripod12>(6, 3);
     check.template operator()<7, kForkedBranches>(1, 3);
