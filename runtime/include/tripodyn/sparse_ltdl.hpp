@@ -206,6 +206,13 @@ constexpr std::array<LtdlOp, Count> ltdl_ops(const std::array<int, N>& parent, i
   return out;
 }
 
+/// Whether operation o (a product) is the first of its entry's fold, which
+/// starts the sum p rather than adding to it.
+template <std::size_t Count>
+constexpr bool starts_fold_sum(const std::array<LtdlOp, Count>& ops, std::size_t o) {
+  return ops[o - 1].kind == LtdlOp::from_trunk;
+}
+
 /// The index of the first operation of a kind (ops.size() if none).
 template <std::size_t Count>
 constexpr int first_of_kind(const std::array<LtdlOp, Count>& ops, LtdlOp::Kind kind) {
@@ -589,7 +596,7 @@ class UnrolledLtdl {
     } else if constexpr (op.kind == detail::LtdlOp::product) {
       static_assert(!in_lanes, "the folds are subtracted lane by lane (factorize_branches_in_lanes)");
       constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
-      if constexpr (Ops[Op - 1].kind == detail::LtdlOp::from_trunk) {
+      if constexpr (detail::starts_fold_sum(Ops, Op)) {
         w.product = w.a[ki] * w.u[kj];
       } else {
         w.product += w.a[ki] * w.u[kj];
@@ -785,7 +792,7 @@ class UnrolledLtdl {
       constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);
       if constexpr (op.kind == detail::LtdlOp::product) {
         constexpr std::size_t ki = sub_pair(op.k, op.i), kj = sub_pair(op.k, op.j);
-        if constexpr (kBranchOpList[kBranchRowOps + F - 1].kind == detail::LtdlOp::from_trunk) {
+        if constexpr (detail::starts_fold_sum(kBranchOpList, kBranchRowOps + F)) {
           product = w.a[ki] * w.u[kj];
         } else {
           product += w.a[ki] * w.u[kj];
