@@ -129,7 +129,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
 }
 
 // Emitted<M>::all order: mass_matrix, coriolis_vector, gravity, nonlinear_effects,
-// inverse_dynamics, inverse_dynamics_derivatives, gravity_derivative
+// inverse_dynamics, inverse_dynamics_derivatives, gravity_derivative, mass_matrix_lower
 #define TRIPODYN_BENCH_EMITTED(M, label, F, quantity)                                 \
   BENCHMARK(emitted<models::M, F, false>)->Name(label "/" quantity "/emitted");        \
   BENCHMARK(emitted<models::M, F, true>)->Name(label "/" quantity "+trig/emitted");
@@ -143,6 +143,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 4, "inverse_dynamics")                                             \
   TRIPODYN_BENCH_EMITTED(M, label, 5, "inverse_dynamics_derivatives")                                 \
   TRIPODYN_BENCH_EMITTED(M, label, 6, "gravity_derivative")                                           \
+  TRIPODYN_BENCH_EMITTED(M, label, 7, "mass_matrix_lower")                                            \
   BENCHMARK(timed_steps<models::M, bench::runtime_linearized_forward_dynamics<models::M>>)                \
       ->Name(label "/linearized_forward_dynamics+trig/emitted");                                      \
   BENCHMARK(timed_steps<models::M, bench::runtime_forward_dynamics<models::M>>)                           \

@@ -59,6 +59,7 @@ struct Emitted {
   using Trig = typename M::Trig;
   using W = Workspace<M>;
   static void mass_matrix(W& w, const Trig& t) { M::mass_matrix(t, w.q.data(), w.params, w.out); }
+  static void mass_matrix_lower(W& w, const Trig& t) { M::mass_matrix_lower(t, w.q.data(), w.params, w.out); }
   static void coriolis_vector(W& w, const Trig& t) { M::coriolis_vector(t, w.q.data(), w.qd.data(), w.params, w.out); }
   static void gravity(W& w, const Trig& t) { M::gravity(t, w.q.data(), w.params, w.out); }
   static void nonlinear_effects(W& w, const Trig& t) {
@@ -82,7 +83,8 @@ struct Emitted {
                                   {"nonlinear_effects", nonlinear_effects},
                                   {"inverse_dynamics", inverse_dynamics},
                                   {"inverse_dynamics_derivatives", inverse_dynamics_derivatives},
-                                  {"gravity_derivative", gravity_derivative}};
+                                  {"gravity_derivative", gravity_derivative},
+                                  {"mass_matrix_lower", mass_matrix_lower}};
 };
 
 /// The runtime's forward dynamics (trig, D and h, factorisation, solve).

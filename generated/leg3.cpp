@@ -98,9 +98,16 @@ template <class V, class U>
   const V s1 = a - b;
   const V bv = s1 - a;
   const V e1 = -b - bv;
-  const V tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
-  const V rh = s1 + tail;
-  const V rl = tail - (rh - s1);
+  // rh = s1 - c, c = n pi/2's third part (x = -0: -0 - 0 = -0), its error
+  // by Fast2Sum again (|s1| >= |c| unless |r| < 2^-52, which the library
+  // recomputes, see `cancelled`), and e1 added to the tail, not first to s1:
+  // rh waits for s1 alone, three dependent operations sooner than
+  // s1 + (e1 - c) (llvm-mca, Zen 3: leg3's trig 92 -> 80 cycles). rh + rl is
+  // r to the same 2^-104; rh may differ from that sum's rounding by an ulp,
+  // which the tail carries, so the results can differ in the last bit.
+  const V c3 = n * kPio2_2t;
+  const V rh = s1 - c3;
+  const V rl = ((s1 - rh) - c3) + e1;
   // fdlibm's kernels on [-pi/4, pi/4]
   const V z = rh * rh, w = z * z, v = z * rh;
   const V ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
@@ -456,6 +463,24 @@ void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const do
   const double x6 = k.c9 + k.c8 * t.c[2];
   D[5] = x6;  // D(2,1)
   D[7] = x6;  // D(1,2)
+}
+
+// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
+// 19 add, 22 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void leg3::mass_matrix_lower([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
+  D[1] = 0.0;  // D(1,0)
+  D[2] = 0.0;  // D(2,0)
+  D[5] = k.c9 + k.c8 * t.c[2];  // D(2,1)
+  D[8] = k.c9;  // D(2,2)
+  const double x0 = k.c3 - k.c1 * t.c[2];
+  const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
+  const double x2 = t.c[2] * t.c[2];
+  const double x3 = t.s[2] * t.s[2];
+  const double x4 = k.c13 * x0;
+  const double x5 = t.s[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x3 + k.I3_axial * x2))) + t.c[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - x4 + (k.c11 + (k.c9 * x2 + k.I3_axial * x3))));
+  D[0] = k.c5 + k.c4 * (k.c0 + (t.c[1] * (k.c2 - x0) - k.c1 * t.s[1] * t.s[2])) + (k.c6 + x5);  // D(0,0)
+  D[4] = -(x4 - k.c15);  // D(1,1)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew

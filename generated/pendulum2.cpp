@@ -98,9 +98,16 @@ template <class V, class U>
   const V s1 = a - b;
   const V bv = s1 - a;
   const V e1 = -b - bv;
-  const V tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
-  const V rh = s1 + tail;
-  const V rl = tail - (rh - s1);
+  // rh = s1 - c, c = n pi/2's third part (x = -0: -0 - 0 = -0), its error
+  // by Fast2Sum again (|s1| >= |c| unless |r| < 2^-52, which the library
+  // recomputes, see `cancelled`), and e1 added to the tail, not first to s1:
+  // rh waits for s1 alone, three dependent operations sooner than
+  // s1 + (e1 - c) (llvm-mca, Zen 3: leg3's trig 92 -> 80 cycles). rh + rl is
+  // r to the same 2^-104; rh may differ from that sum's rounding by an ulp,
+  // which the tail carries, so the results can differ in the last bit.
+  const V c3 = n * kPio2_2t;
+  const V rh = s1 - c3;
+  const V rl = ((s1 - rh) - c3) + e1;
   // fdlibm's kernels on [-pi/4, pi/4]
   const V z = rh * rh, w = z * z, v = z * rh;
   const V ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);
@@ -357,6 +364,15 @@ void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] con
   D[0] = k.m;  // D(0,0)
   D[1] = 0.0;  // D(1,0)
   D[2] = 0.0;  // D(0,1)
+  D[3] = q[0] * q[0] * k.m;  // D(1,1)
+}
+
+// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
+// 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void pendulum2::mass_matrix_lower([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
+  D[0] = k.m;  // D(0,0)
+  D[1] = 0.0;  // D(1,0)
   D[3] = q[0] * q[0] * k.m;  // D(1,1)
 }
 

@@ -31,6 +31,7 @@
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
 //   mass_matrix                              25     27     0        0     0
+//   mass_matrix_lower                        25     27     0        0     0
 //   coriolis_matrix                          30     67     0        0     0
 //   coriolis_vector                          33     74     0        0     0
 //   gravity                                  29     54     0        0     0
@@ -241,6 +242,8 @@ struct semisimple {
 
   /// D(q), nq x nq, column-major (composite-rigid-body algorithm)
   static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
+  /// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
+  static void mass_matrix_lower(const Trig& t, const double* q, const Constants& k, double* D);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
   static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -283,8 +286,9 @@ struct semisimple {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 19> operation_counts{{
+  static constexpr std::array<OperationCount, 20> operation_counts{{
       {"mass_matrix", 25, 27, 0, 0, 0},
+      {"mass_matrix_lower", 25, 27, 0, 0, 0},
       {"coriolis_matrix", 30, 67, 0, 0, 0},
       {"coriolis_vector", 33, 74, 0, 0, 0},
       {"gravity", 29, 54, 0, 0, 0},

@@ -43,6 +43,7 @@
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
 //   mass_matrix                             393    666     0        0     0
+//   mass_matrix_lower                       393    666     0        0     0
 //   coriolis_matrix                        2968   4666     0        0     0
 //   coriolis_vector                         375    621     0        0     0
 //   gravity                                 132    271     0        0     0
@@ -144,6 +145,8 @@ struct tripod12 {
 
   /// D(q), nq x nq, column-major (composite-rigid-body algorithm)
   static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
+  /// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
+  static void mass_matrix_lower(const Trig& t, const double* q, const Constants& k, double* D);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
   static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -180,8 +183,9 @@ struct tripod12 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 16> operation_counts{{
+  static constexpr std::array<OperationCount, 17> operation_counts{{
       {"mass_matrix", 393, 666, 0, 0, 0},
+      {"mass_matrix_lower", 393, 666, 0, 0, 0},
       {"coriolis_matrix", 2968, 4666, 0, 0, 0},
       {"coriolis_vector", 375, 621, 0, 0, 0},
       {"gravity", 132, 271, 0, 0, 0},

@@ -49,6 +49,7 @@
 // Operation counts per call, after common-subexpression elimination:
 //   function                                add    mul   div  sin/cos  sqrt
 //   mass_matrix *                           137    213     0        0     0
+//   mass_matrix_lower *                     137    213     0        0     0
 //   coriolis_matrix *                       685    982     0        0     0
 //   coriolis_vector *                       157    221     0        0     0
 //   gravity *                                68     98     0        0     0
@@ -153,6 +154,8 @@ struct tripod15 {
 
   /// D(q), nq x nq, column-major (composite-rigid-body algorithm)
   static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
+  /// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
+  static void mass_matrix_lower(const Trig& t, const double* q, const Constants& k, double* D);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
   static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -195,8 +198,9 @@ struct tripod15 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 19> operation_counts{{
+  static constexpr std::array<OperationCount, 20> operation_counts{{
       {"mass_matrix", 137, 213, 0, 0, 0},
+      {"mass_matrix_lower", 137, 213, 0, 0, 0},
       {"coriolis_matrix", 685, 982, 0, 0, 0},
       {"coriolis_vector", 157, 221, 0, 0, 0},
       {"gravity", 68, 98, 0, 0, 0},

@@ -74,9 +74,16 @@ template <class V, class U>
   const V s1 = a - b;
   const V bv = s1 - a;
   const V e1 = -b - bv;
-  const V tail = -(n * kPio2_2t - e1);  // written so that x = -0 gives rh = -0
-  const V rh = s1 + tail;
-  const V rl = tail - (rh - s1);
+  // rh = s1 - c, c = n pi/2's third part (x = -0: -0 - 0 = -0), its error
+  // by Fast2Sum again (|s1| >= |c| unless |r| < 2^-52, which the library
+  // recomputes, see `cancelled`), and e1 added to the tail, not first to s1:
+  // rh waits for s1 alone, three dependent operations sooner than
+  // s1 + (e1 - c) (llvm-mca, Zen 3: leg3's trig 92 -> 80 cycles). rh + rl is
+  // r to the same 2^-104; rh may differ from that sum's rounding by an ulp,
+  // which the tail carries, so the results can differ in the last bit.
+  const V c3 = n * kPio2_2t;
+  const V rh = s1 - c3;
+  const V rl = ((s1 - rh) - c3) + e1;
   // fdlibm's kernels on [-pi/4, pi/4]
   const V z = rh * rh, w = z * z, v = z * rh;
   const V ps = kS2 + z * (kS3 + z * kS4) + z * w * (kS5 + z * kS6);

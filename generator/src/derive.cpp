@@ -30,10 +30,10 @@ const std::string kTrig = "const Trig& t", kQ = "const double* q", kQd = "const 
                   kP = "const Constants& k";
 
 /// The functions emitted with the legs in lanes, when the model has repeated legs.
-const std::set<std::string> kLaneFunctions = {"mass_matrix",      "coriolis_matrix",   "coriolis_vector",
-                                              "gravity",          "nonlinear_effects", "inverse_dynamics",
-                                              "inverse_dynamics_derivatives", "gravity_derivative",
-                                              "kinetic_energy",   "potential_energy"};
+const std::set<std::string> kLaneFunctions = {"mass_matrix",       "mass_matrix_lower", "coriolis_matrix",
+                                              "coriolis_vector",   "gravity",           "nonlinear_effects",
+                                              "inverse_dynamics",  "inverse_dynamics_derivatives",
+                                              "gravity_derivative", "kinetic_energy",   "potential_energy"};
 
 std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, const std::vector<ex>& v) {
   std::vector<std::pair<std::string, ex>> out;
@@ -112,6 +112,18 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
   };
   add({"mass_matrix", "D(q), nq x nq, column-major (composite-rigid-body algorithm)", false,
        {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
+  // What a factorisation reads (forward dynamics): D's lower triangle only,
+  // about half the stores of the full matrix (Pinocchio's CRBA likewise
+  // fills one triangle). Emitted with mass_matrix, not asked for by name.
+  if (spec.wants("mass_matrix")) {
+    std::vector<std::pair<std::string, ex>> lower;
+    for (std::size_t j = 0; j < nq; ++j)
+      for (std::size_t i = j; i < nq; ++i) lower.push_back({"D[" + std::to_string(i + nq * j) + "]", D[i * nq + j]});
+    f.push_back({"mass_matrix_lower",
+                 "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
+                 "diagonal are not written",
+                 false, {kTrig, kQ, kP, "double* D"}, lower});
+  }
   add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
        {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});
   add({"coriolis_vector", "C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)", false,

@@ -4,6 +4,11 @@
 // (tau, C qd) equal to the CRBA + Christoffel route, and contact Jacobians
 // equal to derivatives of contact positions.
 
+#include <bit>
+#include <cmath>
+#include <cstdint>
+#include <limits>
+
 #include <catch2/catch.hpp>
 
 #include "model_test_support.hpp"
@@ -22,6 +27,30 @@ TEMPLATE_TEST_CASE("mass matrix is symmetric positive definite", "[physics]", AL
     REQUIRE((D - D.transpose()).cwiseAbs().maxCoeff() <= 1e-14 * D.cwiseAbs().maxCoeff());
     Eigen::SelfAdjointEigenSolver<Mat<M>> eig(D);
     REQUIRE(eig.eigenvalues().minCoeff() > 0);
+  }
+}
+
+TEMPLATE_TEST_CASE("mass_matrix_lower writes D's lower triangle, bit for bit, and nothing above it", "[physics]",
+                   ALL_MODELS) {
+  // Forward dynamics factorises D from this (half the stores of the full D):
+  // its entries must be mass_matrix's, and the upper triangle is not its to write.
+  using M = TestType;
+  States<M> s;
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vec<M> q = s.q();
+    const Eval<M> e(q);
+    const Mat<M> D = e.D();
+    Mat<M> lower = Mat<M>::Constant(std::numeric_limits<double>::quiet_NaN());
+    M::mass_matrix_lower(e.t, q.data(), e.consts, lower.data());
+    for (int j = 0; j < M::nq; ++j)
+      for (int i = 0; i < M::nq; ++i) {
+        INFO("D(" << i << ", " << j << ")");
+        if (i >= j) {
+          CHECK(std::bit_cast<std::uint64_t>(lower(i, j)) == std::bit_cast<std::uint64_t>(D(i, j)));
+        } else {
+          CHECK(std::isnan(lower(i, j)));
+        }
+      }
   }
 }
 

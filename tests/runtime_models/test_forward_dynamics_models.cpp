@@ -58,9 +58,17 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
     worst = std::max(worst, err);
     CHECK(err <= 1e-9);
 
-    // The runtime's D and h are the model's, and D = L^T diag(d) L.
+    // The runtime factorised D's lower triangle (mass_matrix_lower), which is
+    // the model's D below the diagonal and zero above it; the factorisation
+    // reads no other entry, so it is bit for bit that of the full D; and
+    // D = L^T diag(d) L.
     const Matrix<M> D = ev.D();
-    CHECK(data.D == D);
+    CHECK(data.D_lower == Matrix<M>(D.template triangularView<Eigen::Lower>()));
+    CHECK(data.evaluations.mass_matrix == 0);
+    MassMatrixFactorization<M> from_full;
+    REQUIRE(from_full.factorize(D).ok());
+    CHECK(from_full.ltdl().matrixL() == data.factor.ltdl().matrixL());
+    CHECK(from_full.ltdl().vectorD() == data.factor.ltdl().vectorD());
     const auto& f = data.factor.ltdl();
     const Matrix<M> L = f.matrixL();
     CHECK((L.transpose() * f.vectorD().asDiagonal() * L - D).norm() <= 1e-12 * D.norm());
@@ -119,5 +127,48 @@ TEST_CASE("forward dynamics reports the singular configurations of the generated
     Data<tripod15> data;
     const auto info = forward_dynamics<tripod15>(data, q, Vector<tripod15>::Zero(), Vector<tripod15>::Zero());
     CHECK(info.status == Status::singular_mass_matrix);
+  }
+}
+
+TEST_CASE("forward dynamics keeps D's lower triangle for q, and D is computed when asked for", "[forward_dynamics]") {
+  // The generated models emit mass_matrix_lower: forward dynamics factorises
+  // D's lower triangle (data.D_lower) and leaves D itself to whoever needs it.
+  using M = tripod15;
+  Rng r(77);
+  const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-2.0, 2.0), tau = r.vec<M>(-1.0, 1.0);
+  Data<M> data;
+  REQUIRE(forward_dynamics<M>(data, q, qd, tau).ok());
+  CHECK(data.evaluations.mass_matrix_lower == 1);
+  CHECK(data.evaluations.mass_matrix == 0);
+  CHECK(data.evaluations.factorizations == 1);
+  const Vector<M> qdd = data.qdd;
+
+  SECTION("another pivot tolerance refactorises the kept lower triangle") {
+    REQUIRE(forward_dynamics<M>(data, q, qd, tau, PivotOptions{1e-6}).ok());
+    CHECK(data.evaluations.mass_matrix_lower == 1);
+    CHECK(data.evaluations.factorizations == 2);
+    CHECK(data.qdd == qdd);
+  }
+  SECTION("D asked for at the same q is computed then, the factorisation reused") {
+    const FactorizationInfo info = factorize_mass_matrix(data, q);
+    REQUIRE(info.ok());
+    CHECK(data.evaluations.mass_matrix == 1);
+    CHECK(data.evaluations.factorizations == 1);
+    CHECK(data.D == Eval<M>(q).D());
+  }
+  SECTION("with D already computed for q, forward dynamics factorises D: the same bits") {
+    Data<M> with_d;
+    compute_mass_matrix(with_d, q);
+    REQUIRE(forward_dynamics<M>(with_d, q, qd, tau).ok());
+    CHECK(with_d.evaluations.mass_matrix == 1);
+    CHECK(with_d.evaluations.mass_matrix_lower == 0);
+    CHECK(with_d.qdd == qdd);
+  }
+  SECTION("a new q drops the kept lower triangle") {
+    Vector<M> q2 = q;
+    q2(7) += 0.1;
+    REQUIRE(forward_dynamics<M>(data, q2, qd, tau).ok());
+    CHECK(data.evaluations.mass_matrix_lower == 2);
+    CHECK(data.D_lower == Matrix<M>(Eval<M>(q2).D().triangularView<Eigen::Lower>()));
   }
 }

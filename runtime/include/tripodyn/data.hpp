@@ -35,6 +35,7 @@ namespace tripodyn {
 struct DataEvaluations {
   std::size_t trig = 0;
   std::size_t mass_matrix = 0;
+  std::size_t mass_matrix_lower = 0;  ///< D's lower triangle alone (factorize_mass_matrix_for_solve)
   std::size_t factorizations = 0;
   std::size_t contact_jacobians = 0;  ///< evaluations of the Jacobians of all contacts
 };
@@ -57,7 +58,7 @@ class Data {
   const Constants& constants() const noexcept { return constants_; }
 
   /// Drops the q-terms: the next algorithm recomputes them.
-  void invalidate() noexcept { cache.trig = cache.mass = cache.factor = cache.jacobians = false; }
+  void invalidate() noexcept { cache.trig = cache.mass = cache.mass_lower = cache.factor = cache.jacobians = false; }
   /// The q the cached q-terms belong to (meaningful if has_configuration()).
   const Vector<M>& configuration() const noexcept { return cache.q; }
   bool has_configuration() const noexcept { return cache.trig; }
@@ -65,6 +66,10 @@ class Data {
   // --- q-terms (valid for configuration()) ----------------------------------
   typename M::Trig trig{};            ///< sin/cos of q
   Matrix<M> D = Matrix<M>::Zero();    ///< mass matrix D(q)
+  /// D(q)'s lower triangle alone, zero above it: what forward dynamics
+  /// factorises where the model emits mass_matrix_lower (D itself is then
+  /// not computed; compute_mass_matrix does that).
+  Matrix<M> D_lower = Matrix<M>::Zero();
   MassMatrixFactorization<M> factor;  ///< L^T D L of D
   FactorizationInfo factor_info{};    ///< outcome of that factorisation
   StackedJacobian<M> J_all;           ///< Jacobians of all contacts (row block k = contact k)
@@ -100,7 +105,7 @@ class Data {
   /// compute_contact_jacobians), not by hand.
   struct Cache {
     Vector<M> q = Vector<M>::Zero();
-    bool trig = false, mass = false, factor = false, jacobians = false;
+    bool trig = false, mass = false, mass_lower = false, factor = false, jacobians = false;
     double pivot_tolerance = 0.0;
     const double* pivot_reference = nullptr;
   };
@@ -133,20 +138,62 @@ void compute_mass_matrix(Data<M>& data, const Vector<M>& q) {
   ++data.evaluations.mass_matrix;
 }
 
-/// D(q) and its L^T D L factorisation (kept if data already holds them for q
-/// and the same tolerance). The returned info is also in data.factor_info.
+namespace detail {
+/// Whether data holds the factorisation of D at its q for these pivot options.
 template <GeneratedModel M>
-FactorizationInfo factorize_mass_matrix(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
-  compute_mass_matrix(data, q);
+bool holds_factorization(const Data<M>& data, const PivotOptions& opt) {
+  const auto& c = data.cache;
+  return c.factor && c.pivot_tolerance == opt.relative_tolerance && c.pivot_reference == opt.reference_diagonal;
+}
+/// data.factor := the factorisation of H (D at data's q, or its lower
+/// triangle: the factorisation reads no other entry).
+template <GeneratedModel M>
+FactorizationInfo factorize_into(Data<M>& data, const Matrix<M>& H, const PivotOptions& opt) {
   auto& c = data.cache;
-  if (c.factor && c.pivot_tolerance == opt.relative_tolerance && c.pivot_reference == opt.reference_diagonal)
-    return data.factor_info;
-  data.factor_info = data.factor.factorize(data.D, opt);
+  data.factor_info = data.factor.factorize(H, opt);
   c.factor = true;
   c.pivot_tolerance = opt.relative_tolerance;
   c.pivot_reference = opt.reference_diagonal;
   ++data.evaluations.factorizations;
   return data.factor_info;
+}
+/// Models generated with mass_matrix_lower (tripodyn-gen emits it beside mass_matrix).
+template <class M>
+concept EmitsLowerMassMatrix = requires(const typename M::Trig& t, const double* x, const typename M::Constants& k,
+                                        double* out) { M::mass_matrix_lower(t, x, k, out); };
+}  // namespace detail
+
+/// D(q) and its L^T D L factorisation (kept if data already holds them for q
+/// and the same tolerance). The returned info is also in data.factor_info.
+template <GeneratedModel M>
+FactorizationInfo factorize_mass_matrix(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
+  compute_mass_matrix(data, q);
+  if (detail::holds_factorization(data, opt)) return data.factor_info;
+  return detail::factorize_into(data, data.D, opt);
+}
+
+/// The factorisation alone, for a solve (forward dynamics): as
+/// factorize_mass_matrix, but where the model emits mass_matrix_lower, D
+/// itself is not computed: its lower triangle, all the factorisation reads,
+/// goes into data.D_lower (kept for q like D) with about half the stores.
+/// The same entries, so the same bits. If data already holds D for q, it is
+/// factorised from D.
+template <GeneratedModel M>
+FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
+  if constexpr (detail::EmitsLowerMassMatrix<M>) {
+    compute_trig(data, q);
+    auto& c = data.cache;
+    if (c.mass) return factorize_mass_matrix(data, q, opt);
+    if (detail::holds_factorization(data, opt)) return data.factor_info;
+    if (!c.mass_lower) {
+      M::mass_matrix_lower(data.trig, q.data(), data.constants(), data.D_lower.data());
+      c.mass_lower = true;
+      ++data.evaluations.mass_matrix_lower;
+    }
+    return detail::factorize_into(data, data.D_lower, opt);
+  } else {
+    return factorize_mass_matrix(data, q, opt);
+  }
 }
 
 /// The Jacobians of all contacts at q into data.J_all (kept if data already

@@ -6,10 +6,11 @@
 ///
 ///     q̈ = D(q)^-1 (τ − h(q, q̇)),   h = C q̇ + g = M::nonlinear_effects.
 ///
-/// Steps: the sines and cosines of q once (M::trig), D (M::mass_matrix),
-/// h (M::nonlinear_effects), the L^T D L factorisation of D over the
-/// coordinate tree (sparse_ltdl.hpp; dense when the model has no
-/// topological tree) and one solve. A pivot of D at or below the relative
+/// Steps: the sines and cosines of q once (M::trig), D's lower triangle
+/// (M::mass_matrix_lower, all the factorisation reads: data.D itself is not
+/// computed, see factorize_mass_matrix_for_solve), h (M::nonlinear_effects),
+/// the L^T D L factorisation of D over the coordinate tree (sparse_ltdl.hpp;
+/// dense when the model has no topological tree) and one solve. A pivot of D at or below the relative
 /// tolerance is returned as Status::singular_mass_matrix with the pivot's
 /// coordinate index, and data.qdd is set to NaN.
 ///
@@ -33,7 +34,7 @@ using ForwardDynamicsResult = FactorizationInfo;
 template <GeneratedModel M>
 ForwardDynamicsResult forward_dynamics(Data<M>& data, const Vector<M>& q, const Vector<M>& qd, const Vector<M>& tau,
                                        const PivotOptions& opt = {}) {
-  const FactorizationInfo info = factorize_mass_matrix(data, q, opt);
+  const FactorizationInfo info = factorize_mass_matrix_for_solve(data, q, opt);
   M::nonlinear_effects(data.trig, q.data(), qd.data(), data.constants(), data.h.data());
   if (!info.ok()) {
     data.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());

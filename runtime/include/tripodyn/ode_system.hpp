@@ -51,7 +51,7 @@ struct OdeContext {
   }
   FactorizationInfo check(const OdeState<M>& x) {
     const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
-    return factorize_mass_matrix<M>(*data, q, pivot);
+    return factorize_mass_matrix_for_solve<M>(*data, q, pivot);  // the pivots alone: D itself is not needed
   }
 };
 
