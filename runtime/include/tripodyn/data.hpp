@@ -183,14 +183,14 @@ FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>
   if constexpr (detail::EmitsLowerMassMatrix<M>) {
     compute_trig(data, q);
     auto& c = data.cache;
-    if (c.mass) return factorize_mass_matrix(data, q, opt);
     if (detail::holds_factorization(data, opt)) return data.factor_info;
-    if (!c.mass_lower) {
+    if (!c.mass && !c.mass_lower) {
       M::mass_matrix_lower(data.trig, q.data(), data.constants(), data.D_lower.data());
       c.mass_lower = true;
       ++data.evaluations.mass_matrix_lower;
     }
-    return detail::factorize_into(data, data.D_lower, opt);
+    // one call of the factorisation, so that g++ still inlines leg3's
+    return detail::factorize_into(data, c.mass ? data.D : data.D_lower, opt);
   } else {
     return factorize_mass_matrix(data, q, opt);
   }
