@@ -21,7 +21,7 @@ set(lane_variants "")
 # (not tripod15: its dynamics are emitted with its legs in lanes already)
 foreach(model leg3 tripod12)
   tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes
-    NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix inverse_dynamics inverse_dynamics_derivatives)
+    NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix mass_matrix_lower inverse_dynamics inverse_dynamics_derivatives)
 endforeach()
 # tripod15 with legs B and C taken out, generated into the build tree only
 tripodyn_add_model(tripodyn_bench_model_monopod9 MODEL ${CMAKE_CURRENT_SOURCE_DIR}/monopod9.yaml NAME monopod9)

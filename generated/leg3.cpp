@@ -444,25 +444,12 @@ leg3::Constants leg3::constants([[maybe_unused]] const Params& p) {
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
-// 19 add, 22 mul, 0 div, 0 sin/cos, 0 sqrt
-TRIPODYN_EMITTED
+// 19 add, 22 mul, 0 div, 0 sin/cos, 0 sqrt (in mass_matrix_lower)
 void leg3::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
-  D[1] = 0.0;  // D(1,0)
-  D[2] = 0.0;  // D(2,0)
+  mass_matrix_lower(t, q, k, D);  // on and below the diagonal; above it by symmetry:
   D[3] = 0.0;  // D(0,1)
   D[6] = 0.0;  // D(0,2)
-  D[8] = k.c9;  // D(2,2)
-  const double x0 = k.c3 - k.c1 * t.c[2];
-  const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
-  const double x2 = t.c[2] * t.c[2];
-  const double x3 = t.s[2] * t.s[2];
-  const double x4 = k.c13 * x0;
-  const double x5 = t.s[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x3 + k.I3_axial * x2))) + t.c[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - x4 + (k.c11 + (k.c9 * x2 + k.I3_axial * x3))));
-  D[0] = k.c5 + k.c4 * (k.c0 + (t.c[1] * (k.c2 - x0) - k.c1 * t.s[1] * t.s[2])) + (k.c6 + x5);  // D(0,0)
-  D[4] = -(x4 - k.c15);  // D(1,1)
-  const double x6 = k.c9 + k.c8 * t.c[2];
-  D[5] = x6;  // D(2,1)
-  D[7] = x6;  // D(1,2)
+  D[7] = D[5];  // D(1,2)
 }
 
 // D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written

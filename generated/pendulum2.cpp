@@ -358,13 +358,10 @@ pendulum2::Constants pendulum2::constants([[maybe_unused]] const Params& p) {
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
-// 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
-TRIPODYN_EMITTED
+// 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt (in mass_matrix_lower)
 void pendulum2::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
-  D[0] = k.m;  // D(0,0)
-  D[1] = 0.0;  // D(1,0)
+  mass_matrix_lower(t, q, k, D);  // on and below the diagonal; above it by symmetry:
   D[2] = 0.0;  // D(0,1)
-  D[3] = q[0] * q[0] * k.m;  // D(1,1)
 }
 
 // D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written

@@ -532,25 +532,12 @@ semisimple::Constants semisimple::constants([[maybe_unused]] const Params& p) {
 }
 
 // D(q), nq x nq, column-major (composite-rigid-body algorithm)
-// 25 add, 27 mul, 0 div, 0 sin/cos, 0 sqrt
-TRIPODYN_EMITTED
+// 25 add, 27 mul, 0 div, 0 sin/cos, 0 sqrt (in mass_matrix_lower)
 void semisimple::mass_matrix([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D) {
-  D[5] = 0.0;  // D(2,1)
+  mass_matrix_lower(t, q, k, D);  // on and below the diagonal; above it by symmetry:
+  D[3] = D[1];  // D(0,1)
+  D[6] = D[2];  // D(0,2)
   D[7] = 0.0;  // D(1,2)
-  D[8] = k.c11;  // D(2,2)
-  const double x0 = k.c5 + k.c1 * t.c[2];
-  const double x1 = t.c[1] * x0;
-  const double x2 = -(t.s[1] * k.h * x0 - t.s[1] * (t.s[2] * k.c16 + k.c11 * t.s[2] * t.c[2]));
-  D[1] = x2;  // D(1,0)
-  D[3] = x2;  // D(0,1)
-  const double x3 = k.c12 * t.c[2];
-  D[4] = k.c21 + x3 + k.c11 * t.c[2] * t.c[2];  // D(1,1)
-  const double x4 = k.c15 + (k.c14 + (k.c10 + k.c9 * x1 + (t.c[1] * t.c[1] * (k.c13 + x3) + k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1])));
-  const double x5 = -(k.c3 * (k.c2 + (k.c2 + t.s[2] * k.c1)) - k.c0 - (k.c8 + k.rho * (k.c6 + (k.c6 + (k.c4 + x1))) + (k.c15 + x4)));
-  D[0] = x5;  // D(0,0)
-  const double x6 = -(t.s[2] * t.c[1] * k.c20 - (k.c19 * t.c[2] + (t.c[2] * k.c18 + t.c[1] * (k.c11 + k.c16 * t.c[2]))));
-  D[2] = x6;  // D(2,0)
-  D[6] = x6;  // D(0,2)
 }
 
 // D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written

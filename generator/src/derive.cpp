@@ -114,11 +114,13 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
        {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
   // What a factorisation reads (forward dynamics): D's lower triangle only,
   // about half the stores of the full matrix (Pinocchio's CRBA likewise
-  // fills one triangle). Emitted with mass_matrix, not asked for by name.
+  // fills one triangle). Emitted with mass_matrix, not asked for by name;
+  // mass_matrix is then that call and a copy above the diagonal.
   if (spec.wants("mass_matrix")) {
     std::vector<std::pair<std::string, ex>> lower;
     for (std::size_t j = 0; j < nq; ++j)
       for (std::size_t i = j; i < nq; ++i) lower.push_back({"D[" + std::to_string(i + nq * j) + "]", D[i * nq + j]});
+    f.back().mirrors = "mass_matrix_lower";
     f.push_back({"mass_matrix_lower",
                  "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
                  "diagonal are not written",

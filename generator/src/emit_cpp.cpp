@@ -141,6 +141,7 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
     auto& outputs = function_outputs.emplace_back();
     auto& comments = function_comments.emplace_back();
     for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
+    if (!f.mirrors.empty()) continue;  // its expressions are the mirrored function's
     ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, g.add(e)});
   }
@@ -150,11 +151,23 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   // The functions first: the pool names its entries in the order of first use.
   for (std::size_t fi = 0; fi < model.functions.size(); ++fi) {
     const auto& f = model.functions[fi];
+    if (!f.mirrors.empty()) {
+      functions.push_back({&f, {}});
+      continue;
+    }
     const ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     functions.push_back({&f, g.emit(function_outputs[fi], {&pool, "x", "const double ", &group_comments, &function_comments[fi],
                                                             f.legs_in_lanes ? &lane_plan : nullptr})});
     counts[f.name] = functions.back().code.count;
   }
+  for (auto& fn : functions)  // a mirror does the mirrored function's arithmetic (and copies)
+    if (!fn.spec->mirrors.empty())
+      for (const auto& other : functions)
+        if (other.spec->name == fn.spec->mirrors) {
+          fn.code.count = other.code.count;
+          fn.code.vector_statements = other.code.vector_statements;
+          counts[fn.spec->name] = other.code.count;
+        }
   // dispatch by contact index, for the contact functions the model file asks for
   dispatchers = {
       {"position", "const Trig& t, const double* q, const Constants& k, double* pos", "t, q, k, pos", 3},

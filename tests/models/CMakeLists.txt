@@ -19,7 +19,7 @@ tripodyn_add_test(test_thesis_errata
 set(complex_variants "")
 foreach(model leg3 pendulum2 semisimple tripod15 tripod12)
   tripodyn_number_type_variant(complex_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/complex_variants PREFIX complex
-    FUNCTIONS trig mass_matrix nonlinear_effects gravity inverse_dynamics)
+    FUNCTIONS trig mass_matrix mass_matrix_lower nonlinear_effects gravity inverse_dynamics)
 endforeach()
 tripodyn_add_test(test_dynamics_derivatives
   SOURCES test_dynamics_derivatives.cpp ${complex_variants}

@@ -27,6 +27,11 @@ struct FunctionSpec {
   std::vector<std::pair<std::string, GiNaC::ex>> outputs;  ///< "D[3]" -> expression
   /// Emitted with the repeated legs (DerivedModel::legs) in the lanes of one vector.
   bool legs_in_lanes = false;
+  /// Non-empty: the body is a call of this function, which writes the lower
+  /// triangle of the same symmetric matrix, and a copy of it above the
+  /// diagonal (mass_matrix from mass_matrix_lower), so that its expressions
+  /// are emitted once. `outputs` still lists every entry, for the tests.
+  std::string mirrors = "";
 };
 
 struct DerivedModel {
