@@ -9,6 +9,7 @@
 
 #include "runtime_models_support.hpp"
 #include "tripodyn/constrained_dynamics.hpp"
+#include "tripodyn/impact.hpp"
 
 using namespace tripodyn;
 using namespace tripodyn::rtm;
@@ -92,6 +93,28 @@ TEST_CASE("tripod15 with three or two feet pinned: constraint, equations of moti
       "tripod15 pinned feet: max residual of constraint/EOM %.2e, finite-difference foot acceleration %.2e, "
       "dense KKT difference %.2e\n",
       worst_eq, worst_fd, worst_kkt);
+}
+
+TEST_CASE("constrained dynamics factorises D's lower triangle; the impact map then computes D and reuses it",
+          "[constrained]") {
+  using M = tripod15;
+  Rng r(78);
+  const Vector<M> q = random_standing_tripod15(r), qd = r.vec<M>(-1.5, 1.5), tau = r.vec<M>(-5.0, 5.0);
+  Data<M> data;
+  REQUIRE(constrained_dynamics<M>(data, q, qd, tau, ContactSet<M>::all()).ok());
+  CHECK(data.evaluations.mass_matrix_lower == 1);
+  CHECK(data.evaluations.mass_matrix == 0);
+  CHECK(data.evaluations.factorizations == 1);
+  const Vector<M> qdd = data.qdd;
+  REQUIRE(impact_map<M>(data, q, qd, ContactSet<M>::all(), 0.0).ok());  // needs D itself (kinetic energy)
+  CHECK(data.evaluations.mass_matrix == 1);
+  CHECK(data.evaluations.factorizations == 1);
+  CHECK(data.D == Eval<M>(q).D());
+  // the same q̈ as on a Data that computed D first
+  Data<M> with_d;
+  compute_mass_matrix(with_d, q);
+  REQUIRE(constrained_dynamics<M>(with_d, q, qd, tau, ContactSet<M>::all()).ok());
+  CHECK(with_d.qdd == qdd);
 }
 
 TEST_CASE("tripod12 with foot_B and foot_C pinned (three feet stand)", "[constrained]") {

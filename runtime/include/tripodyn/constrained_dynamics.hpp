@@ -26,10 +26,10 @@
 /// index of the failing pivot, rather than a q̈ and λ that are garbage.
 ///
 /// The Schur complement (contact_schur.hpp) is shared with the impact map
-/// (impact.hpp), which solves the same matrix for impulses. D, its
-/// factorisation and the contact Jacobians come from Data<M> (data.hpp)
-/// and are reused when data already holds them for q (e.g. after
-/// forward_dynamics at the same q).
+/// (impact.hpp), which solves the same matrix for impulses. D's
+/// factorisation (from its lower triangle, as in forward dynamics) and the
+/// contact Jacobians come from Data<M> (data.hpp) and are reused when data
+/// already holds them for q (e.g. after forward_dynamics at the same q).
 
 #include <cmath>
 #include <limits>
@@ -62,7 +62,7 @@ ConstrainedDynamicsResult constrained_dynamics(Data<M>& data, const Vector<M>& q
                                                const ConstraintOptions& opt = {}) {
   ConstrainedDynamicsResult res;
   data.contacts = S;
-  res.mass = factorize_mass_matrix(data, q, opt.mass);
+  res.mass = factorize_mass_matrix_for_solve(data, q, opt.mass);  // solves with D: D itself is not needed
   compute_contact_jacobians(data, q);
   const auto& k = data.constants();
   M::nonlinear_effects(data.trig, q.data(), qd.data(), k, data.h.data());

@@ -172,7 +172,8 @@ FactorizationInfo factorize_mass_matrix(Data<M>& data, const Vector<M>& q, const
   return detail::factorize_into(data, data.D, opt);
 }
 
-/// The factorisation alone, for a solve (forward dynamics): as
+/// The factorisation alone, for solves (forward and constrained dynamics,
+/// the integrator's check of a state): as
 /// factorize_mass_matrix, but where the model emits mass_matrix_lower, D
 /// itself is not computed: its lower triangle, all the factorisation reads,
 /// goes into data.D_lower (kept for q like D) with about half the stores.

@@ -10,9 +10,10 @@
 /// (M::mass_matrix_lower, all the factorisation reads: data.D itself is not
 /// computed, see factorize_mass_matrix_for_solve), h (M::nonlinear_effects),
 /// the L^T D L factorisation of D over the coordinate tree (sparse_ltdl.hpp;
-/// dense when the model has no topological tree) and one solve. A pivot of D at or below the relative
-/// tolerance is returned as Status::singular_mass_matrix with the pivot's
-/// coordinate index, and data.qdd is set to NaN.
+/// dense when the model has no topological tree) and one solve. A pivot of
+/// D at or below the relative tolerance is returned as
+/// Status::singular_mass_matrix with the pivot's coordinate index, and
+/// data.qdd is set to NaN.
 ///
 /// Pinocchio style: the model is a type, the scratch and results live in a
 /// Data<M> (data.hpp); nothing is allocated.
