@@ -40,13 +40,14 @@ std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, 
   for (std::size_t i = 0; i < v.size(); ++i) out.push_back({name + "[" + std::to_string(i) + "]", v[i]});
   return out;
 }
-// row-major n x m -> column-major targets (none for a matrix not derived)
+// row-major n x m -> column-major targets (none for a matrix not derived);
+// lower_triangle: only those with row >= column
 std::vector<std::pair<std::string, ex>> matrix_outputs(const std::string& name, const std::vector<ex>& rowmajor,
-                                                       std::size_t rows, std::size_t cols) {
+                                                       std::size_t rows, std::size_t cols, bool lower_triangle = false) {
   std::vector<std::pair<std::string, ex>> out;
   if (rowmajor.empty()) return out;
   for (std::size_t j = 0; j < cols; ++j)
-    for (std::size_t i = 0; i < rows; ++i)
+    for (std::size_t i = lower_triangle ? j : 0; i < rows; ++i)
       out.push_back({name + "[" + std::to_string(i + rows * j) + "]", rowmajor[i * cols + j]});
   return out;
 }
@@ -117,14 +118,11 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
   // fills one triangle). Emitted with mass_matrix, not asked for by name;
   // mass_matrix is then that call and a copy above the diagonal.
   if (spec.wants("mass_matrix")) {
-    std::vector<std::pair<std::string, ex>> lower;
-    for (std::size_t j = 0; j < nq; ++j)
-      for (std::size_t i = j; i < nq; ++i) lower.push_back({"D[" + std::to_string(i + nq * j) + "]", D[i * nq + j]});
     f.back().mirrors = "mass_matrix_lower";
     f.push_back({"mass_matrix_lower",
                  "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
                  "diagonal are not written",
-                 false, {kTrig, kQ, kP, "double* D"}, lower});
+                 false, {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq, true)});
   }
   add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
        {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});

@@ -46,6 +46,16 @@ std::string quoted_list(const std::vector<std::string>& v) {
   return joined(q, ", ");
 }
 
+std::string matrix_entry(const std::string& target, int nq) {
+  const auto open = target.find('[');
+  if (open == std::string::npos) return "";
+  const std::string name = target.substr(0, open);
+  const int rows = name == "D" || name == "C" ? nq : name == "J" ? 3 : 0;
+  if (rows == 0) return "";
+  const int index = std::stoi(target.substr(open + 1));
+  return fmt::format("{}({},{})", name, index % rows, index / rows);
+}
+
 namespace {
 
 std::map<ex, GraphInput, GiNaC::ex_is_less> graph_inputs(const ModelSpec& spec, const SymbolicTree& tree) {
@@ -92,17 +102,6 @@ void mark_leg_inputs(std::map<ex, GraphInput, GiNaC::ex_is_less>& in, const Symb
   }
 }
 
-/// "D(2,7)" for the target "D[107]" of a column-major matrix output (D, C:
-/// nq x nq; J: 3 x nq); empty for a vector entry.
-std::string matrix_entry(const std::string& target, int nq) {
-  const auto open = target.find('[');
-  if (open == std::string::npos) return "";
-  const std::string name = target.substr(0, open);
-  const int rows = name == "D" || name == "C" ? nq : name == "J" ? 3 : 0;
-  if (rows == 0) return "";
-  const int index = std::stoi(target.substr(open + 1));
-  return fmt::format("{}({},{})", name, index % rows, index / rows);
-}
 
 double seconds_since(std::chrono::steady_clock::time_point& t) {
   const auto now = std::chrono::steady_clock::now();
@@ -140,8 +139,8 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   for (const auto& f : model.functions) {
     auto& outputs = function_outputs.emplace_back();
     auto& comments = function_comments.emplace_back();
-    for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
     if (!f.mirrors.empty()) continue;  // its expressions are the mirrored function's
+    for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
     ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, g.add(e)});
   }
@@ -160,14 +159,15 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
                                                             f.legs_in_lanes ? &lane_plan : nullptr})});
     counts[f.name] = functions.back().code.count;
   }
-  for (auto& fn : functions)  // a mirror does the mirrored function's arithmetic (and copies)
-    if (!fn.spec->mirrors.empty())
-      for (const auto& other : functions)
-        if (other.spec->name == fn.spec->mirrors) {
-          fn.code.count = other.code.count;
-          fn.code.vector_statements = other.code.vector_statements;
-          counts[fn.spec->name] = other.code.count;
-        }
+  // A mirror does the mirrored function's arithmetic (and copies): its counts and lanes.
+  for (auto& fn : functions) {
+    if (fn.spec->mirrors.empty()) continue;
+    const auto mirrored = std::find_if(functions.begin(), functions.end(),
+                                       [&](const Function& g) { return g.spec->name == fn.spec->mirrors; });
+    fn.code.count = mirrored->code.count;
+    fn.code.vector_statements = mirrored->code.vector_statements;
+    counts[fn.spec->name] = fn.code.count;
+  }
   // dispatch by contact index, for the contact functions the model file asks for
   dispatchers = {
       {"position", "const Trig& t, const double* q, const Constants& k, double* pos", "t, q, k, pos", 3},

@@ -66,6 +66,9 @@ std::string emit_header(const EmitPlan& plan);
 
 // Text helpers shared by both files.
 std::string joined(const std::vector<std::string>& v, const std::string& sep);
+/// "D(2,7)" for the target "D[107]" of a column-major matrix output (D, C:
+/// nq x nq; J: 3 x nq); empty for a vector entry.
+std::string matrix_entry(const std::string& target, int nq);
 /// A C++ string literal for `text` (the parser rejects newlines in docs).
 std::string literal(const std::string& raw);
 std::string quoted_list(const std::vector<std::string>& v);

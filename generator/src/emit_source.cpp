@@ -35,21 +35,26 @@ constexpr const char* kTargetClones = R"(// Each function below exists for the b
 // copy of the expressions in the generated code (FunctionSpec::mirrors).
 // Each entry above the diagonal is written by its own statement, a zero as
 // such: tripod15's mass matrix takes as long as when it was emitted in full
-// (a loop over the triangle took 15 % longer).
+// (a loop over the triangle took 15 % longer). The arguments are the
+// parameters' names, the last one the matrix.
 void write_mirror(std::ostringstream& out, const std::string& model, const FunctionSpec& f, int nq,
                   const ExpressionGraph::Emitted& code) {
-  std::vector<std::string> params;
-  for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
+  std::vector<std::string> params, args;
+  for (const auto& p : f.params) {
+    params.push_back("[[maybe_unused]] " + p);
+    args.push_back(p.substr(p.find_last_of(' ') + 1));
+  }
+  const std::string& matrix = args.back();
   out << "\n// " << f.doc << "\n// " << code.count.summary() << " (in " << f.mirrors << ")\n"
       << "void " << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n"
-      << "  " << f.mirrors << "(t, q, k, D);  // on and below the diagonal; above it by symmetry:\n";
+      << "  " << f.mirrors << "(" << joined(args, ", ") << ");  // on and below the diagonal; above it by symmetry:\n";
   for (int j = 0; j < nq; ++j)
-    for (int i = 0; i < j; ++i) {  // (i, j) above the diagonal, from (j, i)
-      const std::string below = "D[" + std::to_string(j + nq * i) + "]";
-      bool zero = false;
-      for (const auto& [target, e] : f.outputs)
-        if (target == below) zero = e.is_zero();
-      out << "  D[" << i + nq * j << "] = " << (zero ? "0.0" : below) << ";  // D(" << i << "," << j << ")\n";
+    for (int i = 0; i < j; ++i) {  // (i, j) above the diagonal, from (j, i); outputs are column-major, in order
+      const int above = i + nq * j, below = j + nq * i;
+      const std::string target = matrix + "[" + std::to_string(above) + "]";
+      const bool zero = f.outputs[static_cast<std::size_t>(below)].second.is_zero();
+      out << "  " << target << " = " << (zero ? "0.0" : matrix + "[" + std::to_string(below) + "]") << ";  // "
+          << matrix_entry(target, nq) << "\n";
     }
   out << "}\n";
 }
