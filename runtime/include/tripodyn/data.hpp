@@ -121,7 +121,7 @@ template <GeneratedModel M>
 void compute_trig(Data<M>& data, const Vector<M>& q) {
   auto& c = data.cache;
   if (c.trig && (c.q.array() == q.array()).all()) return;  // NaN never equals: recomputed
-  c = typename Data<M>::Cache{};
+  data.invalidate();  // every q-term is stale (the pivot options count only with c.factor)
   c.q = q;
   M::trig(q.data(), data.trig);
   c.trig = true;
