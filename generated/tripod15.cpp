@@ -344,6 +344,8 @@ inline void tripodyn_sincos_widest(const double* __restrict x, double* __restric
 // arithmetic lane by lane, in the same order.
 #if defined(__GNUC__)
 typedef double tripodyn_lanes4 __attribute__((vector_size(32)));
+/// The lanes into p[0 .. 4), one store.
+inline void tripodyn_store_lanes(double* p, const tripodyn_lanes4& v) { __builtin_memcpy(p, &v, sizeof v); }
 #else
 struct tripodyn_lanes4 {
   double v[4];
@@ -370,6 +372,9 @@ TRIPODYN_LANES_OP(/)
 inline tripodyn_lanes4 operator-(tripodyn_lanes4 a) {
   for (int i = 0; i < 4; ++i) a.v[i] = -a.v[i];
   return a;
+}
+inline void tripodyn_store_lanes(double* p, const tripodyn_lanes4& v) {
+  for (int i = 0; i < 4; ++i) p[i] = v.v[i];
 }
 #endif
 
@@ -925,6 +930,199 @@ void tripod15::mass_matrix_lower([[maybe_unused]] const Trig& t, [[maybe_unused]
   D[68] = v109[0];  // D(8,4)
   D[71] = v109[1];  // D(11,4)
   D[74] = v109[2];  // D(14,4)
+}
+
+// D(q)'s lower triangle for the factorisation in lanes: the trunk's rows into D (column-major), the legs' rows into `lanes`, one vector of the legs per entry (mass_matrix_lanes_layout)
+// 137 add, 213 mul, 0 div, 0 sin/cos, 0 sqrt
+// The repeated legs are computed once, leg l in lane l of 110 vector temporaries;
+// an operation on a vector counts once above.
+TRIPODYN_EMITTED
+void tripod15::mass_matrix_lanes([[maybe_unused]] const Trig& t, [[maybe_unused]] const double* q, [[maybe_unused]] const Constants& k, [[maybe_unused]] double* D, [[maybe_unused]] double* lanes) {
+  D[0] = k_platform_Cm;  // D(0,0)
+  D[1] = 0.0;  // D(1,0)
+  D[2] = 0.0;  // D(2,0)
+  D[16] = k_platform_Cm;  // D(1,1)
+  D[17] = 0.0;  // D(2,1)
+  D[32] = k_platform_Cm;  // D(2,2)
+  D[33] = 0.0;  // D(3,2)
+  lanes[60] = 0.0;  // D(7,6)
+  lanes[61] = 0.0;  // D(10,9)
+  lanes[62] = 0.0;  // D(13,12)
+  lanes[63] = 0.0;  // D(7,6)
+  lanes[96] = 0.0;  // D(8,6)
+  lanes[97] = 0.0;  // D(11,9)
+  lanes[98] = 0.0;  // D(14,12)
+  lanes[99] = 0.0;  // D(8,6)
+  lanes[104] = k_c11;  // D(8,8)
+  lanes[105] = k_c11;  // D(11,11)
+  lanes[106] = k_c11;  // D(14,14)
+  lanes[107] = k_c11;  // D(8,8)
+  const tripodyn_lanes4 v0 = {0.8660254037844386, (-0.8660254037844386), 0.0, 0.8660254037844386};
+  const tripodyn_lanes4 v1 = {t.c[6], t.c[9], t.c[12], t.c[6]};
+  const tripodyn_lanes4 v2 = {t.c[8], t.c[11], t.c[14], t.c[8]};
+  const tripodyn_lanes4 v3 = k_c6 + k_c5 * v2;
+  const tripodyn_lanes4 v4 = k_c4 + v3;
+  const tripodyn_lanes4 v5 = k_c14 * v3;
+  const tripodyn_lanes4 v6 = {t.c[7], t.c[10], t.c[13], t.c[7]};
+  const tripodyn_lanes4 v7 = {t.s[8], t.s[11], t.s[14], t.s[8]};
+  const tripodyn_lanes4 v8 = {t.s[7], t.s[10], t.s[13], t.s[7]};
+  const tripodyn_lanes4 v9 = k_c5 * v7 * v8;
+  const tripodyn_lanes4 v10 = v6 * v4 - v9;
+  const tripodyn_lanes4 v11 = v9 - k_c5 * v2 * v6;
+  const tripodyn_lanes4 v12 = k_c3 + v10;
+  const tripodyn_lanes4 v13 = k_c2 + v12;
+  const tripodyn_lanes4 v14 = k_c16 * v12;
+  const tripodyn_lanes4 v15 = v1 * v13;
+  const tripodyn_lanes4 v16 = k_c1 + v15;
+  const tripodyn_lanes4 v17 = {t.s[6], t.s[9], t.s[12], t.s[6]};
+  const tripodyn_lanes4 v18 = v17 * v13;
+  const tripodyn_lanes4 v19 = {(-0.5), (-0.5), 1.0, (-0.5)};
+  const tripodyn_lanes4 v20 = v19 * v18;
+  const tripodyn_lanes4 v21 = v20 + v0 * v16;
+  // platform (q6, platform roll (about x))
+  const double platform_Ch_y = v21[0] + (v21[1] + v21[2]);
+  const tripodyn_lanes4 v22 = v0 * v15 + v20;
+  const tripodyn_lanes4 v23 = k_c5 * v7 * v6;
+  const tripodyn_lanes4 v24 = v23 + v8 * v4;
+  const tripodyn_lanes4 v25 = k_c5 * v2 * v8 + v23;
+  const double x0 = v24[0] + (v24[1] + v24[2]);
+  const double x1 = t.s[5] * x0 + t.c[5] * platform_Ch_y;
+  const double x2 = t.c[5] * x0 - t.s[5] * platform_Ch_y;
+  D[5] = t.c[3] * t.s[4] * x1 - t.s[3] * x2;  // D(5,0)
+  D[20] = t.s[3] * t.s[4] * x1 + t.c[3] * x2;  // D(5,1)
+  D[35] = t.c[4] * x1;  // D(5,2)
+  const tripodyn_lanes4 v26 = -v0 * v18;
+  const tripodyn_lanes4 v27 = v26 + v19 * v16;
+  const double platform_Ch_x = v27[0] + (v27[1] + v27[2]);
+  const tripodyn_lanes4 v28 = v19 * v15 + v26;
+  const double x3 = t.s[4] * x2 - t.c[4] * platform_Ch_x;
+  const double x4 = t.s[4] * platform_Ch_x + t.c[4] * x2;
+  D[3] = -(t.c[3] * x1 - t.s[3] * x3);  // D(3,0)
+  D[18] = -(t.s[3] * x1 + t.c[3] * x3);  // D(3,1)
+  D[34] = x3;  // D(4,2)
+  D[4] = -t.c[3] * x4;  // D(4,0)
+  D[19] = -t.s[3] * x4;  // D(4,1)
+  const tripodyn_lanes4 v29 = k_c7 * v7 + k_c8 * v7 * v2;
+  const tripodyn_lanes4 v30 = v7 * v7;
+  const tripodyn_lanes4 v31 = v6 * v29;
+  const tripodyn_lanes4 v32 = v8 * v29;
+  const tripodyn_lanes4 v33 = v2 * v2;
+  const tripodyn_lanes4 v34 = k_c11 + k_c7 * v2;
+  tripodyn_store_lanes(lanes + 100, v34);  // D(8,7), D(11,10), D(14,13)
+  const tripodyn_lanes4 v35 = baked::d1 * v11 - v34;
+  const tripodyn_lanes4 v36 = k_I2_axial + (k_I3_axial * v33 + k_c11 * v30);
+  const tripodyn_lanes4 v37 = k_c13 + v5 + (k_c12 + (k_I3_axial * v30 + k_c11 * v33));
+  const tripodyn_lanes4 v38 = k_c23 + v5;
+  tripodyn_store_lanes(lanes + 64, v38);  // D(7,7), D(10,10), D(13,13)
+  const tripodyn_lanes4 v39 = v31 - v8 * v36;
+  const tripodyn_lanes4 v40 = k_I1_axial + (v6 * (v32 + v6 * v36) + v8 * (v31 + v8 * v37));
+  const tripodyn_lanes4 v41 = v6 * v37 - v32;
+  const tripodyn_lanes4 v42 = baked::d1 * v24 + (v6 * v39 + v8 * v41);
+  const tripodyn_lanes4 v43 = k_c17 + v14 + (k_c15 - (v8 * v39 - v6 * v41));
+  const tripodyn_lanes4 v44 = k_c17 + (k_c15 + v38) + v14;
+  const tripodyn_lanes4 v45 = baked::r * v18 + (v17 * v1 * v44 - v17 * v1 * v40);
+  const tripodyn_lanes4 v46 = v38 + baked::d1 * v10;
+  tripodyn_store_lanes(lanes + 24, v43);  // D(6,6), D(9,9), D(12,12)
+  const tripodyn_lanes4 v47 = v17 * v42;
+  const tripodyn_lanes4 v48 = v1 * v42;
+  const tripodyn_lanes4 v49 = v19 * v47;
+  const tripodyn_lanes4 v50 = -v0 * v47;
+  const tripodyn_lanes4 v51 = baked::r * v24 + v48;
+  const tripodyn_lanes4 v52 = v49 + v0 * v51;
+  const double x5 = v52[0] + (v52[2] + v52[1]);
+  const tripodyn_lanes4 v53 = v19 * v51 + v50;
+  const double x6 = v53[0] + (v53[2] + v53[1]);
+  const tripodyn_lanes4 v54 = v49 + v0 * v48;
+  const tripodyn_lanes4 v55 = v19 * v48 + v50;
+  tripodyn_store_lanes(lanes + 20, v55);  // D(6,5), D(9,5), D(12,5)
+  const double x7 = t.s[5] * x5;
+  const double x8 = t.c[5] * x5;
+  const tripodyn_lanes4 v56 = k_c18 * v15;
+  const tripodyn_lanes4 v57 = baked::r * v15 + v43;
+  const tripodyn_lanes4 v58 = k_c19 + v56 + v43;
+  const double x9 = v58[0] + (v58[1] + (k_IP_normal + v58[2]));
+  const tripodyn_lanes4 v59 = -(t.s[4] * v55 - t.c[4] * (t.c[5] * v57 + t.s[5] * v54));
+  const tripodyn_lanes4 v60 = -(t.s[5] * v57 - t.c[5] * v54);
+  tripodyn_store_lanes(lanes + 12, v59);  // D(6,3), D(9,3), D(12,3)
+  tripodyn_store_lanes(lanes + 16, v60);  // D(6,4), D(9,4), D(12,4)
+  const double x10 = t.c[5] * x9 + x7;
+  const tripodyn_lanes4 v61 = v17 * v17;
+  const tripodyn_lanes4 v62 = v1 * v1;
+  const tripodyn_lanes4 v63 = k_c19 + v56 + (v62 * v44 + v61 * v40);
+  const tripodyn_lanes4 v64 = v61 * v44 + v62 * v40;
+  const tripodyn_lanes4 v65 = v0 * v45;
+  const tripodyn_lanes4 v66 = v19 * v45;
+  const tripodyn_lanes4 v67 = v65 - v19 * v63;
+  const tripodyn_lanes4 v68 = v0 * (v66 + v0 * v63) + v19 * (v19 * v64 + v65);
+  const tripodyn_lanes4 v69 = v0 * v64 - v66;
+  const double x11 = v68[0] + (v68[1] + (k_c21 + v68[2]));
+  D[80] = x11;  // D(5,5)
+  const tripodyn_lanes4 v70 = v19 * v67 - v0 * v69;
+  const tripodyn_lanes4 v71 = v0 * v67 + v19 * v69;
+  const double x12 = v71[0] + (v71[2] + v71[1]);
+  const tripodyn_lanes4 v72 = -v70;
+  const double x13 = v70[0] - (v72[1] + (k_c21 + v72[2]));
+  D[64] = t.s[5] * (t.s[5] * x9 - x8) - t.c[5] * (x7 + t.c[5] * x13);  // D(4,4)
+  const double x14 = x8 - t.s[5] * x13;
+  const double x15 = t.c[5] * x6 + t.s[5] * x12;
+  const double x16 = t.c[5] * x12 - t.s[5] * x6;
+  const double x17 = t.s[4] * x11 - t.c[4] * x15;
+  D[48] = t.s[4] * x17 + t.c[4] * (t.c[4] * (t.c[5] * x10 + t.s[5] * x14) - t.s[4] * x15);  // D(3,3)
+  D[49] = t.c[4] * (t.c[5] * x14 - t.s[5] * x10) - t.s[4] * x16;  // D(4,3)
+  D[50] = -x17;  // D(5,3)
+  D[65] = x16;  // D(5,4)
+  const tripodyn_lanes4 v73 = t.s[5] * t.s[4] * v28 - t.c[4] * v22;
+  const tripodyn_lanes4 v74 = t.s[4] * v22 + t.s[5] * t.c[4] * v28;
+  tripodyn_store_lanes(lanes + 8, v74);  // D(6,2), D(9,2), D(12,2)
+  const tripodyn_lanes4 v75 = t.c[3] * v73 - t.s[3] * t.c[5] * v28;
+  const tripodyn_lanes4 v76 = t.c[3] * t.c[5] * v28 + t.s[3] * v73;
+  tripodyn_store_lanes(lanes + 0, v75);  // D(6,0), D(9,0), D(12,0)
+  tripodyn_store_lanes(lanes + 4, v76);  // D(6,1), D(9,1), D(12,1)
+  const tripodyn_lanes4 v77 = v1 * v24;
+  const tripodyn_lanes4 v78 = v17 * v24;
+  const tripodyn_lanes4 v79 = v0 * v77 + v19 * v78;
+  const tripodyn_lanes4 v80 = v19 * v77 - v0 * v78;
+  const tripodyn_lanes4 v81 = t.s[5] * v10 - t.c[5] * v79;
+  const tripodyn_lanes4 v82 = t.c[5] * v10 + t.s[5] * v79;
+  const tripodyn_lanes4 v83 = baked::r * v10 + v1 * v46;
+  const tripodyn_lanes4 v84 = v17 * v46;
+  const tripodyn_lanes4 v85 = t.c[4] * v80 + t.s[4] * v82;
+  const tripodyn_lanes4 v86 = t.s[4] * v80 - t.c[4] * v82;
+  tripodyn_store_lanes(lanes + 44, v86);  // D(7,2), D(10,2), D(13,2)
+  const tripodyn_lanes4 v87 = -(t.s[3] * v81 + t.c[3] * v85);
+  const tripodyn_lanes4 v88 = -(t.s[3] * v85 - t.c[3] * v81);
+  tripodyn_store_lanes(lanes + 36, v87);  // D(7,0), D(10,0), D(13,0)
+  tripodyn_store_lanes(lanes + 40, v88);  // D(7,1), D(10,1), D(13,1)
+  const tripodyn_lanes4 v89 = v19 * v83 - v0 * v84;
+  const tripodyn_lanes4 v90 = v19 * v84 + v0 * v83;
+  const tripodyn_lanes4 v91 = t.s[4] * v90 + t.c[4] * (t.s[5] * v89 - t.c[5] * baked::r * v17 * v24);
+  const tripodyn_lanes4 v92 = baked::r * t.s[5] * v17 * v24 + t.c[5] * v89;
+  tripodyn_store_lanes(lanes + 48, v91);  // D(7,3), D(10,3), D(13,3)
+  tripodyn_store_lanes(lanes + 52, v92);  // D(7,4), D(10,4), D(13,4)
+  const tripodyn_lanes4 v93 = -v90;
+  tripodyn_store_lanes(lanes + 56, v93);  // D(7,5), D(10,5), D(13,5)
+  const tripodyn_lanes4 v94 = v1 * v25;
+  const tripodyn_lanes4 v95 = baked::r * v11 + v1 * v35;
+  const tripodyn_lanes4 v96 = v17 * v35;
+  const tripodyn_lanes4 v97 = v17 * v25;
+  const tripodyn_lanes4 v98 = v0 * v94 + v19 * v97;
+  const tripodyn_lanes4 v99 = v19 * v94 - v0 * v97;
+  const tripodyn_lanes4 v100 = t.s[5] * v11 + t.c[5] * v98;
+  const tripodyn_lanes4 v101 = t.c[5] * v11 - t.s[5] * v98;
+  const tripodyn_lanes4 v102 = t.c[4] * v99 - t.s[4] * v101;
+  const tripodyn_lanes4 v103 = t.s[4] * v99 + t.c[4] * v101;
+  tripodyn_store_lanes(lanes + 80, v103);  // D(8,2), D(11,2), D(14,2)
+  const tripodyn_lanes4 v104 = t.s[3] * v100 - t.c[3] * v102;
+  const tripodyn_lanes4 v105 = -(t.c[3] * v100 + t.s[3] * v102);
+  tripodyn_store_lanes(lanes + 72, v104);  // D(8,0), D(11,0), D(14,0)
+  tripodyn_store_lanes(lanes + 76, v105);  // D(8,1), D(11,1), D(14,1)
+  const tripodyn_lanes4 v106 = v19 * v95 - v0 * v96;
+  const tripodyn_lanes4 v107 = v19 * v96 + v0 * v95;
+  tripodyn_store_lanes(lanes + 92, v107);  // D(8,5), D(11,5), D(14,5)
+  const tripodyn_lanes4 v108 = -(t.s[4] * v107 + t.c[4] * (baked::r * t.c[5] * v17 * v25 + t.s[5] * v106));
+  const tripodyn_lanes4 v109 = -(t.c[5] * v106 - baked::r * t.s[5] * v17 * v25);
+  tripodyn_store_lanes(lanes + 84, v108);  // D(8,3), D(11,3), D(14,3)
+  tripodyn_store_lanes(lanes + 88, v109);  // D(8,4), D(11,4), D(14,4)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew

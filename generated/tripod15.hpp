@@ -50,6 +50,7 @@
 //   function                                add    mul   div  sin/cos  sqrt
 //   mass_matrix *                           137    213     0        0     0
 //   mass_matrix_lower *                     137    213     0        0     0
+//   mass_matrix_lanes *                     137    213     0        0     0
 //   coriolis_matrix *                       685    982     0        0     0
 //   coriolis_vector *                       157    221     0        0     0
 //   gravity *                                68     98     0        0     0
@@ -90,6 +91,13 @@ struct tripod15 {
   /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root
   static constexpr std::array<int, nq> parent{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10, 5, 12, 13};
   static constexpr bool has_tree_parents = true;
+  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates trunk + l length + x);
+  /// leg 0's entry (trunk + x, j), j <= trunk + x, and every other leg's fill slot x (trunk + length) + j of
+  /// `lanes`, `width` doubles, leg l in lane l (an unused lane repeats leg 0); `size` doubles in all
+  struct BranchLanes {
+    int trunk, length, branches, width, size;
+  };
+  static constexpr BranchLanes mass_matrix_lanes_layout{6, 3, 3, 4, 108};
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_A", "foot_B", "foot_C"};
   static constexpr const char* description = "floating-base tripod, three 3-DOF legs (thesis Table 3.1 plus a 6-DOF base)";
   static constexpr std::array<const char*, nq> coordinate_docs{"platform x", "platform y", "platform z", "platform yaw (about z)", "platform pitch (about y)", "platform roll (about x)", "leg A hip yaw", "leg A hip pitch", "leg A knee", "leg B hip yaw", "leg B hip pitch", "leg B knee", "leg C hip yaw", "leg C hip pitch", "leg C knee"};
@@ -156,6 +164,8 @@ struct tripod15 {
   static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
   /// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
   static void mass_matrix_lower(const Trig& t, const double* q, const Constants& k, double* D);
+  /// D(q)'s lower triangle for the factorisation in lanes: the trunk's rows into D (column-major), the legs' rows into `lanes`, one vector of the legs per entry (mass_matrix_lanes_layout)
+  static void mass_matrix_lanes(const Trig& t, const double* q, const Constants& k, double* D, double* lanes);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
   static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -198,9 +208,10 @@ struct tripod15 {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 20> operation_counts{{
+  static constexpr std::array<OperationCount, 21> operation_counts{{
       {"mass_matrix", 137, 213, 0, 0, 0},
       {"mass_matrix_lower", 137, 213, 0, 0, 0},
+      {"mass_matrix_lanes", 137, 213, 0, 0, 0},
       {"coriolis_matrix", 685, 982, 0, 0, 0},
       {"coriolis_vector", 157, 221, 0, 0, 0},
       {"gravity", 68, 98, 0, 0, 0},

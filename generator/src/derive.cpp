@@ -30,7 +30,7 @@ const std::string kTrig = "const Trig& t", kQ = "const double* q", kQd = "const 
                   kP = "const Constants& k";
 
 /// The functions emitted with the legs in lanes, when the model has repeated legs.
-const std::set<std::string> kLaneFunctions = {"mass_matrix",       "mass_matrix_lower", "coriolis_matrix",
+const std::set<std::string> kLaneFunctions = {"mass_matrix",       "mass_matrix_lower", "mass_matrix_lanes", "coriolis_matrix",
                                               "coriolis_vector",   "gravity",           "nonlinear_effects",
                                               "inverse_dynamics",  "inverse_dynamics_derivatives",
                                               "gravity_derivative", "kinetic_energy",   "potential_energy"};
@@ -50,6 +50,49 @@ std::vector<std::pair<std::string, ex>> matrix_outputs(const std::string& name, 
     for (std::size_t i = lower_triangle ? j : 0; i < rows; ++i)
       out.push_back({name + "[" + std::to_string(i + rows * j) + "]", rowmajor[i * cols + j]});
   return out;
+}
+/// The legs' lanes as the runtime's repeated branches, if they are numbered
+/// as those: the trunk first, then each leg's coordinates in turn.
+BranchLaneLayout branch_lane_layout(const LegLanes& legs, int nq) {
+  if (legs.empty() || legs.coordinates.empty() || legs.coordinates[0].empty()) return {};
+  const int count = legs.lanes(), length = static_cast<int>(legs.coordinates[0].size());
+  const int trunk = legs.coordinates[0][0];
+  if (trunk + count * length != nq) return {};
+  for (int l = 0; l < count; ++l) {
+    if (static_cast<int>(legs.coordinates[static_cast<std::size_t>(l)].size()) != length) return {};
+    for (int x = 0; x < length; ++x)
+      if (legs.coordinates[static_cast<std::size_t>(l)][static_cast<std::size_t>(x)] != trunk + l * length + x) return {};
+  }
+  return {trunk, length, count, count == 2 ? 2 : 4};
+}
+
+/// mass_matrix_lanes' outputs: the trunk's rows of D's lower triangle into
+/// D, column-major, then the legs' rows, slot by slot, lane by lane (layout).
+FunctionSpec lane_mass_matrix(const std::vector<ex>& D, std::size_t nq, const BranchLaneLayout& layout) {
+  FunctionSpec f{"mass_matrix_lanes",
+                 "D(q)'s lower triangle for the factorisation in lanes: the trunk's rows into D (column-major), the "
+                 "legs' rows into `lanes`, one vector of the legs per entry (mass_matrix_lanes_layout)",
+                 false,
+                 {kTrig, kQ, kP, "double* D", "double* lanes"},
+                 {}};
+  const auto n = static_cast<int>(nq);
+  const auto entry = [&](int i, int j) { return D[static_cast<std::size_t>(i * n + j)]; };
+  const auto comment = [](int i, int j) { return "D(" + std::to_string(i) + "," + std::to_string(j) + ")"; };
+  for (int j = 0; j < layout.trunk; ++j)
+    for (int i = j; i < layout.trunk; ++i) {
+      f.outputs.push_back({"D[" + std::to_string(i + n * j) + "]", entry(i, j)});
+      f.output_comments.push_back(comment(i, j));
+    }
+  f.lane_groups_from = static_cast<int>(f.outputs.size());
+  for (int x = 0; x < layout.length; ++x)
+    for (int j = 0; j <= layout.trunk + x; ++j)
+      for (int r = 0; r < layout.width; ++r) {
+        const int leg = r < layout.branches ? r : 0, shift = leg * layout.length;
+        const int i = layout.trunk + shift + x, col = j < layout.trunk ? j : j + shift;
+        f.outputs.push_back({"lanes[" + std::to_string(layout.width * layout.slot(x, j) + r) + "]", entry(i, col)});
+        f.output_comments.push_back(comment(i, col));
+      }
+  return f;
 }
 }  // namespace
 
@@ -123,6 +166,12 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
                  "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
                  "diagonal are not written",
                  false, {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq, true)});
+    // The same entries for the runtime's factorisation in lanes, where the
+    // legs are its repeated branches: read as vectors, not gathered entry
+    // by entry, and written so, one store a vector (docs/performance.md,
+    // session 18).
+    m.branch_lanes = branch_lane_layout(m.legs, static_cast<int>(nq));
+    if (!m.branch_lanes.empty()) f.push_back(lane_mass_matrix(D, nq, m.branch_lanes));
   }
   add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
        {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});

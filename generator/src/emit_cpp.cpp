@@ -140,7 +140,11 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
     auto& outputs = function_outputs.emplace_back();
     auto& comments = function_comments.emplace_back();
     if (!f.mirrors.empty()) continue;  // its expressions are the mirrored function's
-    for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
+    if (!f.output_comments.empty()) {
+      comments = f.output_comments;
+    } else {
+      for (const auto& o : f.outputs) comments.push_back(matrix_entry(o.first, nq));
+    }
     ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     for (const auto& [target, e] : f.outputs) outputs.push_back({f.returns_scalar ? "const double result" : target, g.add(e)});
   }
@@ -156,7 +160,7 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
     }
     const ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
     functions.push_back({&f, g.emit(function_outputs[fi], {&pool, "x", "const double ", &group_comments, &function_comments[fi],
-                                                            f.legs_in_lanes ? &lane_plan : nullptr})});
+                                                            f.legs_in_lanes ? &lane_plan : nullptr, f.lane_groups_from})});
     counts[f.name] = functions.back().code.count;
   }
   // A mirror does the mirrored function's arithmetic (and copies): its counts and lanes.

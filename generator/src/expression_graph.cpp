@@ -763,7 +763,38 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     done.emplace(id, r);
   };
   for (const auto& o : outputs) visit(canonical(o.second));
+  // A group of outputs (EmitContext::lane_groups_from) that is one vector value, lane r
+  // in output r (an unused lane repeating lane 0): written by one store.
+  const auto vector_group = [&](std::size_t i) {
+    if (lp == nullptr || ctx.lane_groups_from < 0 || i < static_cast<std::size_t>(ctx.lane_groups_from) ||
+        (i - static_cast<std::size_t>(ctx.lane_groups_from)) % static_cast<std::size_t>(lp->width) != 0 ||
+        i + static_cast<std::size_t>(lp->width) > outputs.size())
+      return false;
+    const int c = canonical(outputs[i].second);
+    if (!vector_value(c)) return false;
+    for (int r = 0; r < lp->width; ++r) {
+      const int a = outputs[i + static_cast<std::size_t>(r)].second;
+      if (canonical(a) != c || lp->lane[static_cast<std::size_t>(a)] != (r < lp->lanes ? r : 0)) return false;
+    }
+    return true;
+  };
   for (std::size_t i = 0; i < outputs.size(); ++i) {
+    if (vector_group(i)) {
+      const Rendered& v = done.at(canonical(outputs[i].second));
+      const std::string& target = outputs[i].first;  // "lanes[8]": the group's first double
+      const auto open = target.find('[');
+      std::string line = "tripodyn_store_lanes(" + target.substr(0, open) + " + " +
+                         target.substr(open + 1, target.size() - open - 2) + ", " + v.text + ");";
+      if (ctx.output_comments && i + static_cast<std::size_t>(lp->lanes) <= ctx.output_comments->size()) {
+        std::vector<std::string> entries(ctx.output_comments->begin() + static_cast<std::ptrdiff_t>(i),
+                                         ctx.output_comments->begin() + static_cast<std::ptrdiff_t>(i) + lp->lanes);
+        line += "  // " + fmt::format("{}", fmt::join(entries, ", "));
+      }
+      statements.push_back({std::move(line), "", -1, ""});
+      dependencies.push_back({v.reads, false});
+      i += static_cast<std::size_t>(lp->width) - 1;
+      continue;
+    }
     const Rendered& value = operand(outputs[i].second, false);
     std::string line = outputs[i].first + " = " + signed_text(value) + ";";
     if (ctx.output_comments && i < ctx.output_comments->size() && !(*ctx.output_comments)[i].empty())

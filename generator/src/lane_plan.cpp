@@ -90,6 +90,8 @@ std::string lane_type_definition(const LanePlan& plan) {
 // arithmetic lane by lane, in the same order.
 #if defined(__GNUC__)
 typedef double {1} __attribute__((vector_size({2})));
+/// The lanes into p[0 .. {0}), one store.
+inline void tripodyn_store_lanes(double* p, const {1}& v) {{ __builtin_memcpy(p, &v, sizeof v); }}
 #else
 struct {1} {{
   double v[{0}];
@@ -116,6 +118,9 @@ TRIPODYN_LANES_OP(/)
 inline {1} operator-({1} a) {{
   for (int i = 0; i < {0}; ++i) a.v[i] = -a.v[i];
   return a;
+}}
+inline void tripodyn_store_lanes(double* p, const {1}& v) {{
+  for (int i = 0; i < {0}; ++i) p[i] = v.v[i];
 }}
 #endif
 )",

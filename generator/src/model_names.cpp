@@ -45,7 +45,8 @@ const std::set<std::string>& generated_names() {
         "has_tree_parents", "contact_names", "description", "coordinate_docs", "pinned_contacts", "Params",
         "param_names", "param_members", "ParameterInfo", "parameters", "Constants", "constants", "Trig", "trig",
         "Data", "OperationCount", "operation_counts", "std", "tripodyn", "models", "inf", "nan", "baked",
-        "model_file", "passive_coordinates", "posture", "mass_matrix_lower"};
+        "model_file", "passive_coordinates", "posture", "mass_matrix_lower", "mass_matrix_lanes",
+        "mass_matrix_lanes_layout", "BranchLanes", "tripodyn_lanes4", "tripodyn_store_lanes"};
     names.insert(kGeneratedFunctions.begin(), kGeneratedFunctions.end());  // every emitted function's name
     return names;
   }();

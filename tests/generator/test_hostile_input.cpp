@@ -94,6 +94,10 @@ TEST_CASE("one rule for names, for every kind of name", "[parser][hostile]") {
   // a function emitted without being a name of `functions:` is reserved too
   CHECK(errors(pendulum("mass_matrix_lower")) ==
         "in.yaml:1:8: error: model name 'mass_matrix_lower' is reserved (a name the generated code uses)\n");
+  CHECK(errors(pendulum("mass_matrix_lanes")) ==
+        "in.yaml:1:8: error: model name 'mass_matrix_lanes' is reserved (a name the generated code uses)\n");
+  CHECK(errors(pendulum("tripodyn_store_lanes")) ==
+        "in.yaml:1:8: error: model name 'tripodyn_store_lanes' is reserved (a name the generated code uses)\n");
   CHECK(errors(pendulum("p", "  m: {value: 1}\n  l: {value: 0.5}\n  errno: {value: 1}\n")) ==
         "in.yaml:6:3: error: parameter name 'errno' is reserved (a macro of the C/C++ standard library)\n");
   // a leading underscore was accepted as a parameter but could not be used in an expression

@@ -422,3 +422,100 @@ TEST_CASE("the pivot ratios of the repeated branches count every leg, with and w
     CHECK(below.pivot_index == 10);
   }
 }
+
+namespace {
+// The layout of a generated model's mass_matrix_lanes (tripod15's: trunk 6,
+// three legs of 3, four lanes), for the tests of factorize_from_lanes.
+struct TestBranchLanes {
+  int trunk, length, branches, width, size;
+};
+constexpr TestBranchLanes kTripod15Lanes{6, 3, 3, 4, 4 * 27};
+
+// H's legs' rows packed as mass_matrix_lanes writes them: leg 0's entry
+// (6 + x, j) and the other legs' in slot 9 x + j, lane r for leg r, lane 3
+// repeating leg 0; every other double NaN (never read).
+std::vector<double> pack_legs(const Eigen::Matrix<double, 15, 15>& H) {
+  std::vector<double> lanes(kTripod15Lanes.size, std::numeric_limits<double>::quiet_NaN());
+  for (int x = 0; x < 3; ++x)
+    for (int j = 0; j <= 6 + x; ++j)
+      for (int r = 0; r < 4; ++r) {
+        const int leg = r < 3 ? r : 0, shift = 3 * leg;
+        lanes[static_cast<std::size_t>(4 * (9 * x + j) + r)] = H(6 + shift + x, j < 6 ? j : j + shift);
+      }
+  return lanes;
+}
+bool ancestor_or_self(const std::array<int, 15>& parent, int a, int b) {
+  for (int k = b; k != -1; k = parent[static_cast<std::size_t>(k)])
+    if (k == a) return true;
+  return false;
+}
+// H with the legs' rows (the lower triangle's, and all above the diagonal) NaN:
+// what factorize_from_lanes gets beside the lanes.
+Eigen::Matrix<double, 15, 15> trunk_rows_only(const Eigen::Matrix<double, 15, 15>& H) {
+  Eigen::Matrix<double, 15, 15> T = Eigen::Matrix<double, 15, 15>::Constant(std::numeric_limits<double>::quiet_NaN());
+  for (int j = 0; j < 6; ++j)
+    for (int i = j; i < 6; ++i) T(i, j) = H(i, j);
+  return T;
+}
+}  // namespace
+
+TEST_CASE("the factorisation from the legs' lanes equals that of the whole matrix, bit for bit", "[ltdl]") {
+  // tripod15's forward dynamics factorises D from mass_matrix_lanes: the
+  // trunk's rows in D, the legs' rows as the lanes load them. The same
+  // operations as from D itself, so the same L, d and solutions; where the
+  // loop over the legs runs (no AVX2, or a singular pivot: below), the legs'
+  // rows are first copied from the lanes into H.
+  using F = UnrolledLtdl<15, kTripod15>;
+  STATIC_REQUIRE(F::reads_branch_lanes(kTripod15Lanes));
+  STATIC_REQUIRE_FALSE(F::reads_branch_lanes(TestBranchLanes{6, 3, 3, 2, 2 * 27}));   // another width
+  STATIC_REQUIRE_FALSE(F::reads_branch_lanes(TestBranchLanes{5, 3, 3, 4, 4 * 24}));   // another trunk
+  STATIC_REQUIRE_FALSE(UnrolledLtdl<4, kChain>::reads_branch_lanes(kTripod15Lanes));  // no branches
+  std::mt19937 rng(31);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Eigen::Matrix<double, 15, 15> H = random_tree_spd<15>(kTripod15, rng);
+    const std::vector<double> lanes = pack_legs(H);
+    F whole, from_lanes;
+    Eigen::Matrix<double, 15, 15> T = trunk_rows_only(H);
+    const FactorizationInfo a = whole.factorize(H), b = from_lanes.factorize_from_lanes(T, lanes.data());
+    REQUIRE(a.ok());
+    REQUIRE(b.ok());
+    CHECK(b.min_pivot_ratio == a.min_pivot_ratio);
+    CHECK(from_lanes.matrixL() == whole.matrixL());
+    CHECK(from_lanes.vectorD() == whole.vectorD());
+    Eigen::Matrix<double, 15, 1> x = Eigen::Matrix<double, 15, 1>::Random(), y = x;
+    whole.solve_in_place(x);
+    from_lanes.solve_in_place(y);
+    CHECK(x == y);
+    // unpack_branch_lanes restores the legs' rows below the diagonal
+    Eigen::Matrix<double, 15, 15> U = trunk_rows_only(H);
+    F::unpack_branch_lanes(lanes.data(), U);
+    for (int j = 0; j < 15; ++j)
+      for (int i = j; i < 15; ++i)
+        if (ancestor_or_self(kTripod15, j, i)) CHECK(U(i, j) == H(i, j));
+  }
+}
+
+TEST_CASE("a singular pivot found from the legs' lanes is reported as from the whole matrix", "[ltdl]") {
+  // The lanes find it; the loop over the legs, on the rows copied from the
+  // lanes, then names the first in Featherstone's order, as from H.
+  std::mt19937 rng(8);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int singular : {13, 10, 7, 3}) {  // legs C, B, A, then the base
+    Eigen::Matrix<double, 15, 15> L = Eigen::Matrix<double, 15, 15>::Identity();
+    for (int k = 0; k < 15; ++k)
+      for (int i = kTripod15[k]; i != -1; i = kTripod15[i]) L(k, i) = u(rng);
+    Eigen::Matrix<double, 15, 1> d;
+    for (int k = 0; k < 15; ++k) d(k) = 0.5 + std::abs(u(rng));
+    d(singular) = 1e-15;
+    const Eigen::Matrix<double, 15, 15> H = L.transpose() * d.asDiagonal() * L;
+    const std::vector<double> lanes = pack_legs(H);
+    Eigen::Matrix<double, 15, 15> T = trunk_rows_only(H);
+    UnrolledLtdl<15, kTripod15> whole, from_lanes;
+    const FactorizationInfo a = whole.factorize(H), b = from_lanes.factorize_from_lanes(T, lanes.data());
+    INFO("singular coordinate " << singular);
+    CHECK(b.status == Status::singular_mass_matrix);
+    CHECK(b.pivot_index == a.pivot_index);
+    CHECK(b.pivot == a.pivot);
+    CHECK(b.min_pivot_ratio == a.min_pivot_ratio);
+  }
+}

@@ -58,12 +58,13 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
     worst = std::max(worst, err);
     CHECK(err <= 1e-9);
 
-    // The runtime factorised D's lower triangle (mass_matrix_lower), which is
-    // the model's D below the diagonal and zero above it; the factorisation
-    // reads no other entry, so it is bit for bit that of the full D; and
-    // D = L^T diag(d) L.
+    // The runtime factorised D's lower triangle (mass_matrix_lower, or
+    // tripod15's mass_matrix_lanes), which is the model's D below the
+    // diagonal and zero above it; the factorisation reads no other entry, so
+    // it is bit for bit that of the full D; and D = L^T diag(d) L.
     const Matrix<M> D = ev.D();
-    CHECK(data.D_lower == Matrix<M>(D.template triangularView<Eigen::Lower>()));
+    CHECK(kept_lower_triangle(data) == Matrix<M>(D.template triangularView<Eigen::Lower>()));
+    CHECK(detail::EmitsLaneMassMatrix<M> == std::is_same_v<M, tripod15>);
     CHECK(data.evaluations.mass_matrix == 0);
     MassMatrixFactorization<M> from_full;
     REQUIRE(from_full.factorize(D).ok());
@@ -132,7 +133,8 @@ TEST_CASE("forward dynamics reports the singular configurations of the generated
 
 TEST_CASE("forward dynamics keeps D's lower triangle for q, and D is computed when asked for", "[forward_dynamics]") {
   // The generated models emit mass_matrix_lower: forward dynamics factorises
-  // D's lower triangle (data.D_lower) and leaves D itself to whoever needs it.
+  // D's lower triangle (data.D_lower; tripod15's legs' rows in data.D_lanes)
+  // and leaves D itself to whoever needs it.
   using M = tripod15;
   Rng r(77);
   const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-2.0, 2.0), tau = r.vec<M>(-1.0, 1.0);
@@ -169,6 +171,6 @@ TEST_CASE("forward dynamics keeps D's lower triangle for q, and D is computed wh
     q2(7) += 0.1;
     REQUIRE(forward_dynamics<M>(data, q2, qd, tau).ok());
     CHECK(data.evaluations.mass_matrix_lower == 2);
-    CHECK(data.D_lower == Matrix<M>(Eval<M>(q2).D().triangularView<Eigen::Lower>()));
+    CHECK(kept_lower_triangle(data) == Matrix<M>(Eval<M>(q2).D().triangularView<Eigen::Lower>()));
   }
 }

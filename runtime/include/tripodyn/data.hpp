@@ -19,6 +19,7 @@
 /// Nothing here allocates: every member is fixed-size or has a fixed
 /// maximum size (types.hpp).
 
+#include <array>
 #include <cstddef>
 
 #include <Eigen/Core>
@@ -31,11 +32,35 @@
 
 namespace tripodyn {
 
+namespace detail {
+/// Models generated with mass_matrix_lower (tripodyn-gen emits it beside mass_matrix).
+template <class M>
+concept EmitsLowerMassMatrix = requires(const typename M::Trig& t, const double* x, const typename M::Constants& k,
+                                        double* out) { M::mass_matrix_lower(t, x, k, out); };
+/// Models generated with mass_matrix_lanes, whose layout the factorisation
+/// reads in lanes here (the legs are its repeated branches; g++ on x86-64).
+template <class M>
+concept EmitsLaneMassMatrix =
+    requires(const typename M::Trig& t, const double* x, const typename M::Constants& k, double* out) {
+      M::mass_matrix_lanes(t, x, k, out, out);
+      M::mass_matrix_lanes_layout.size;
+    } && MassMatrixFactorization<M>::Ltdl::reads_branch_lanes(M::mass_matrix_lanes_layout);
+/// Doubles of Data::D_lanes: the legs' rows of D as mass_matrix_lanes writes them.
+template <class M>
+constexpr std::size_t lane_mass_matrix_size() {
+  if constexpr (EmitsLaneMassMatrix<M>) {
+    return static_cast<std::size_t>(M::mass_matrix_lanes_layout.size);
+  } else {
+    return 0;
+  }
+}
+}  // namespace detail
+
 /// How many times each q-only term was computed (not reused).
 struct DataEvaluations {
   std::size_t trig = 0;
   std::size_t mass_matrix = 0;
-  std::size_t mass_matrix_lower = 0;  ///< D's lower triangle alone (factorize_mass_matrix_for_solve)
+  std::size_t mass_matrix_lower = 0;  ///< D's lower triangle alone, or as lanes (factorize_mass_matrix_for_solve)
   std::size_t factorizations = 0;
   std::size_t contact_jacobians = 0;  ///< evaluations of the Jacobians of all contacts
 };
@@ -68,8 +93,12 @@ class Data {
   Matrix<M> D = Matrix<M>::Zero();    ///< mass matrix D(q)
   /// D(q)'s lower triangle alone, zero above it: what forward dynamics
   /// factorises where the model emits mass_matrix_lower (D itself is then
-  /// not computed; compute_mass_matrix does that).
+  /// not computed; compute_mass_matrix does that). Where the model emits
+  /// mass_matrix_lanes (tripod15), only the trunk's rows: the legs' rows are
+  /// in D_lanes, as the factorisation's lanes read them
+  /// (kept_lower_triangle puts the two together).
   Matrix<M> D_lower = Matrix<M>::Zero();
+  alignas(32) std::array<double, detail::lane_mass_matrix_size<M>()> D_lanes{};
   MassMatrixFactorization<M> factor;  ///< L^T D L of D
   FactorizationInfo factor_info{};    ///< outcome of that factorisation
   StackedJacobian<M> J_all;           ///< Jacobians of all contacts (row block k = contact k)
@@ -148,19 +177,19 @@ bool holds_factorization(const Data<M>& data, const PivotOptions& opt) {
 /// data.factor := the factorisation of H (D at data's q, or its lower
 /// triangle: the factorisation reads no other entry).
 template <GeneratedModel M>
-FactorizationInfo factorize_into(Data<M>& data, const Matrix<M>& H, const PivotOptions& opt) {
+FactorizationInfo record_factorization(Data<M>& data, const PivotOptions& opt, const FactorizationInfo& info) {
   auto& c = data.cache;
-  data.factor_info = data.factor.factorize(H, opt);
+  data.factor_info = info;
   c.factor = true;
   c.pivot_tolerance = opt.relative_tolerance;
   c.pivot_reference = opt.reference_diagonal;
   ++data.evaluations.factorizations;
   return data.factor_info;
 }
-/// Models generated with mass_matrix_lower (tripodyn-gen emits it beside mass_matrix).
-template <class M>
-concept EmitsLowerMassMatrix = requires(const typename M::Trig& t, const double* x, const typename M::Constants& k,
-                                        double* out) { M::mass_matrix_lower(t, x, k, out); };
+template <GeneratedModel M>
+FactorizationInfo factorize_into(Data<M>& data, const Matrix<M>& H, const PivotOptions& opt) {
+  return record_factorization(data, opt, data.factor.factorize(H, opt));
+}
 }  // namespace detail
 
 /// D(q) and its L^T D L factorisation (kept if data already holds them for q
@@ -185,7 +214,17 @@ FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>
     compute_trig(data, q);
     auto& c = data.cache;
     if (detail::holds_factorization(data, opt)) return data.factor_info;
-    if (!c.mass && !c.mass_lower) {
+    if constexpr (detail::EmitsLaneMassMatrix<M>) {
+      // the legs' rows as vectors, stored and loaded as such (session 18)
+      if (!c.mass) {
+        if (!c.mass_lower) {
+          M::mass_matrix_lanes(data.trig, q.data(), data.constants(), data.D_lower.data(), data.D_lanes.data());
+          c.mass_lower = true;
+          ++data.evaluations.mass_matrix_lower;
+        }
+        return detail::record_factorization(data, opt, data.factor.factorize_from_lanes(data.D_lower, data.D_lanes.data(), opt));
+      }
+    } else if (!c.mass && !c.mass_lower) {
       M::mass_matrix_lower(data.trig, q.data(), data.constants(), data.D_lower.data());
       c.mass_lower = true;
       ++data.evaluations.mass_matrix_lower;
@@ -195,6 +234,16 @@ FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>
   } else {
     return factorize_mass_matrix(data, q, opt);
   }
+}
+
+/// D's lower triangle as data keeps it for its q (after
+/// factorize_mass_matrix_for_solve): D_lower, with the legs' rows from
+/// D_lanes where the model emits mass_matrix_lanes.
+template <GeneratedModel M>
+Matrix<M> kept_lower_triangle(const Data<M>& data) {
+  Matrix<M> L = data.D_lower;
+  if constexpr (detail::EmitsLaneMassMatrix<M>) MassMatrixFactorization<M>::Ltdl::unpack_branch_lanes(data.D_lanes.data(), L);
+  return L;
 }
 
 /// The Jacobians of all contacts at q into data.J_all (kept if data already

@@ -409,7 +409,32 @@ class UnrolledLtdl {
   /// How the coordinates split into a trunk and repeated branches.
   static constexpr detail::RepeatedBranches branches = detail::repeated_branches(Parent);
 
-  FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) {
+  FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) { return factorize_impl<false>(H, opt); }
+
+  /// Whether factorize_from_lanes reads a model's branch lanes of this
+  /// layout (the generated M::mass_matrix_lanes_layout): the same trunk,
+  /// branches and lanes as this factorisation's.
+  template <class Layout>
+  static constexpr bool reads_branch_lanes(const Layout& layout) {
+    return kLanes && layout.trunk == kTrunk && layout.length == branches.length && layout.branches == branches.count &&
+           layout.width == kWidth;
+  }
+  /// factorize(H) where H holds the trunk's rows only and `lanes` the
+  /// branches' rows as the lanes read them (M::mass_matrix_lanes: leg 0's
+  /// entry (kTrunk + x, j) and the other branches' in slot
+  /// x (kTrunk + length) + j): vectors loaded, not gathered entry by entry.
+  /// The same operations, so the same bits as factorize of the whole H.
+  /// Where the loop over the branches runs instead (no AVX2, or a singular
+  /// pivot), it first copies the branches' rows from `lanes` into H.
+  FactorizationInfo factorize_from_lanes(MatrixType& H, const double* lanes, const PivotOptions& opt = {}) {
+    static_assert(kLanes, "factorize_from_lanes: no repeated branches in lanes here");
+    lanes_in_ = lanes;
+    return factorize_impl<true>(H, opt);
+  }
+
+ private:
+  template <bool FromLanes>
+  FactorizationInfo factorize_impl(std::conditional_t<FromLanes, MatrixType&, const MatrixType&> H, const PivotOptions& opt) {
     info_ = FactorizationInfo{};
     info_.min_pivot_ratio = 1.0;
     tolerance_ = opt.relative_tolerance;
@@ -422,8 +447,9 @@ class UnrolledLtdl {
     // computed before it, exactly as without lanes.
     bool regular = false;
     if constexpr (kLanes)
-      if (run_lanes()) regular = factorize_branches_in_lanes(H);  // reads the trunk's entries from H itself
+      if (run_lanes()) regular = factorize_branches_in_lanes<FromLanes>(H);  // reads the trunk's entries from H itself
     if (!regular) {
+      if constexpr (FromLanes) unpack_branch_lanes(lanes_in_, H);
       // The trunk's part of H, into which the branches fold one by one.
       copy_trunk_entries<false>(H);
       regular = true;
@@ -438,6 +464,23 @@ class UnrolledLtdl {
     if (regular) factorize_trunk(H);
     if (const double ratio = 1.0 / max_inverse_ratio_; ratio < info_.min_pivot_ratio) info_.min_pivot_ratio = ratio;
     return info_;
+  }
+  /// Slot of entry (i, j) of branch 0 in the lanes of factorize_from_lanes.
+  static constexpr std::size_t lane_slot(int i, int j) {
+    return static_cast<std::size_t>(kWidth) * static_cast<std::size_t>((i - kTrunk) * (kTrunk + branches.length) + j);
+  }
+
+ public:
+  /// The branches' rows of H (below the diagonal) from lanes as
+  /// factorize_from_lanes reads them: for the loop over the branches, and
+  /// for whoever wants the lower triangle itself.
+  static void unpack_branch_lanes(const double* lanes, MatrixType& H) {
+    for (int x = 0; x < branches.length; ++x)
+      for (int j = 0; j <= kTrunk + x; ++j)
+        for (int r = 0; r < branches.count; ++r) {
+          const int shift = r * branches.length, i = kTrunk + x + shift, col = j < kTrunk ? j : j + shift;
+          H(i, col) = lanes[lane_slot(kTrunk + x, j) + static_cast<std::size_t>(r)];
+        }
   }
 
   /// B := H^-1 B. One right-hand side (forward dynamics) runs the branch
@@ -576,14 +619,16 @@ class UnrolledLtdl {
   /// Operation Op of a piece on branch r (r only shifts branch coordinates),
   /// or, with a LaneWork (Sum: Lanes), of the branches' rows on every
   /// branch at once, the pivots' findings kept in `lanes` (a LanePivots).
-  template <const auto& Ops, std::size_t Op, class WorkType, class Sum, class Pivots = std::nullptr_t>
+  template <const auto& Ops, std::size_t Op, bool FromLanes = false, class WorkType, class Sum, class Pivots = std::nullptr_t>
   [[gnu::always_inline]] bool run(const MatrixType& H, int r, WorkType& w, Sum& sum, Pivots* lanes = nullptr) {
     constexpr bool in_lanes = !std::is_same_v<WorkType, Work>;
     constexpr detail::LtdlOp op = Ops[Op];
     constexpr bool diagonal = op.i == op.j;
     constexpr std::size_t ij = diagonal ? 0 : sub_pair(op.i, op.j);  // (i, j) among the pairs
     const int shift = r * branches.length;
-    if constexpr (op.kind == detail::LtdlOp::from_h && in_lanes) {
+    if constexpr (op.kind == detail::LtdlOp::from_h && in_lanes && FromLanes) {
+      load(sum, lanes_in_ + lane_slot(at<op.i>(0), at<op.j>(0)));
+    } else if constexpr (op.kind == detail::LtdlOp::from_h && in_lanes) {
       gather(sum, [&](int b) { return H(at<op.i>(b * branches.length), at<op.j>(b * branches.length)); });
     } else if constexpr (op.kind == detail::LtdlOp::from_h) {
       sum = H(at<op.i>(shift), at<op.j>(shift));
@@ -607,7 +652,7 @@ class UnrolledLtdl {
       static_assert(!in_lanes, "the folds are subtracted lane by lane (factorize_branches_in_lanes)");
       (diagonal ? d_[op.i] : L_[ij]) = sum - w.product;
     } else if constexpr (op.kind == detail::LtdlOp::pivot && in_lanes) {
-      pivot_in_lanes<op.i>(H, w, *lanes);
+      pivot_in_lanes<op.i, FromLanes>(H, w, *lanes);
     } else if constexpr (op.kind == detail::LtdlOp::pivot) {
       const int k = at<op.i>(shift);
       return pivot(k, w.d[op.i], H(k, k), w.inv_d[op.i]);
@@ -741,10 +786,14 @@ class UnrolledLtdl {
   };
 
   /// pivot() on every lane: the same tests, remembered instead of stopping.
-  template <int X>
+  template <int X, bool FromLanes>
   [[gnu::always_inline]] void pivot_in_lanes(const MatrixType& H, LaneWork& w, LanePivots& p) {
     Lanes hkk;
-    gather(hkk, [&](int r) { return H(at<X>(r * branches.length), at<X>(r * branches.length)); });
+    if constexpr (FromLanes) {
+      load(hkk, lanes_in_ + lane_slot(at<X>(0), at<X>(0)));
+    } else {
+      gather(hkk, [&](int r) { return H(at<X>(r * branches.length), at<X>(r * branches.length)); });
+    }
     const Lanes dk = w.d[X];
     // dk - dk == 0: finite (NaN for an infinity or a NaN)
     p.singular |= ~(dk > tolerance_ * hkk) | ~(hkk > 0.0) | ~(dk - dk == 0.0);
@@ -771,12 +820,13 @@ class UnrolledLtdl {
   /// trunk's entries come from H: all folds are subtracted here at once, so
   /// no copy of them is needed first (the loop's). False, with nothing
   /// written, if a pivot of any branch is singular.
+  template <bool FromLanes>
   [[gnu::noinline]] TRIPODYN_LANES_TARGET bool factorize_branches_in_lanes(const MatrixType& H) {
     LaneWork w;
     Lanes sum{};
     LanePivots pivots{};
     detail::unrolled_while<kBranchRowOps>([&]<std::size_t Op>() __attribute__((always_inline)) {
-      return run<kBranchOpList, Op>(H, 0, w, sum, &pivots);
+      return run<kBranchOpList, Op, FromLanes>(H, 0, w, sum, &pivots);
     });
     bool singular = false;
     for (int r = 0; r < kWidth; ++r) singular |= pivots.singular[r] != 0;
@@ -961,6 +1011,7 @@ class UnrolledLtdl {
   std::array<double, N> inv_d_{};   ///< 1 / d_k
   double tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
   const double* reference_ = nullptr;
+  const double* lanes_in_ = nullptr;  ///< factorize_from_lanes: the branches' rows
   FactorizationInfo info_{};
 };
 
@@ -986,12 +1037,17 @@ class MassMatrixFactorization {
   }
 
   FactorizationInfo factorize(const Matrix<M>& D, const PivotOptions& opt = {}) { return ltdl_.factorize(D, opt); }
+  /// UnrolledLtdl::factorize_from_lanes (the model's mass_matrix_lanes).
+  FactorizationInfo factorize_from_lanes(Matrix<M>& D_trunk, const double* lanes, const PivotOptions& opt = {}) {
+    return ltdl_.factorize_from_lanes(D_trunk, lanes, opt);
+  }
   template <class Derived>
   void solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
     ltdl_.solve_in_place(B);
   }
   Vector<M> solve(const Vector<M>& b) const { return ltdl_.solve(b); }
   const UnrolledLtdl<M::nq, tree()>& ltdl() const noexcept { return ltdl_; }
+  using Ltdl = UnrolledLtdl<M::nq, tree()>;
   const FactorizationInfo& info() const noexcept { return ltdl_.info(); }
 
  private:

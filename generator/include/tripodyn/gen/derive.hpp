@@ -32,6 +32,26 @@ struct FunctionSpec {
   /// diagonal (mass_matrix from mass_matrix_lower), so that its expressions
   /// are emitted once. `outputs` still lists every entry, for the tests.
   std::string mirrors = "";
+  /// >= 0: the outputs from this index on come in groups of a lane vector's
+  /// width, lane r of a group the same entry of leg r (an unused lane repeats
+  /// leg 0), each group written as one vector where its lanes are one
+  /// (mass_matrix_lanes).
+  int lane_groups_from = -1;
+  /// A comment per output ("D(7,7)"); empty: from the targets' names.
+  std::vector<std::string> output_comments = {};
+};
+
+/// How mass_matrix_lanes lays out the legs' rows of D: the coordinates are
+/// the trunk's 0 .. trunk - 1, then each leg's, leg l's x-th at
+/// trunk + l length + x (the runtime factorisation's repeated branches,
+/// sparse_ltdl.hpp). Entry (trunk + x, j), j <= trunk + x, of leg 0 and the
+/// same entry of every other leg fill slot x (trunk + length) + j: `width`
+/// doubles, leg l in lane l, an unused lane repeating leg 0.
+struct BranchLaneLayout {
+  int trunk = 0, length = 0, branches = 0, width = 0;
+  bool empty() const { return branches == 0; }
+  int slots() const { return length * (trunk + length); }
+  int slot(int x, int j) const { return x * (trunk + length) + j; }
 };
 
 struct DerivedModel {
@@ -45,6 +65,8 @@ struct DerivedModel {
   /// a contact's terms, on `tree`. One program holds both.
   LegLanes legs;
   SymbolicTree lane_tree;
+  /// The layout of mass_matrix_lanes (empty: the function is not emitted).
+  BranchLaneLayout branch_lanes;
   std::vector<std::pair<std::string, double>> stage_seconds;
 
   const FunctionSpec& function(const std::string& name) const;

@@ -103,6 +103,11 @@ class ExpressionGraph {
     /// Legs in lanes (lane_plan.hpp): the packed nodes are computed as vectors
     /// of the lanes; null: every node is a double.
     const struct LanePlan* lanes = nullptr;
+    /// >= 0 (with lanes): the outputs from this index on come in groups of
+    /// the lanes' width, lane r of a group the same entry of leg r; a group
+    /// whose values are one vector's lanes is written as that vector, by
+    /// tripodyn_store_lanes(target, vector) (FunctionSpec::lane_groups_from).
+    int lane_groups_from = -1;
   };
   /// The program label of a node (the first temporary that produced it), or nullptr.
   const Program::Label* label(int id) const {
