@@ -129,7 +129,8 @@ void kdl_forward_dynamics(benchmark::State& st) {
 }
 
 // Emitted<M>::all order: mass_matrix, coriolis_vector, gravity, nonlinear_effects,
-// inverse_dynamics, inverse_dynamics_derivatives, gravity_derivative, mass_matrix_lower
+// inverse_dynamics, inverse_dynamics_derivatives, gravity_derivative, mass_matrix_lower,
+// mass_matrix_lanes (tripod15 only: registered beside its model)
 #define TRIPODYN_BENCH_EMITTED(M, label, F, quantity)                                 \
   BENCHMARK(emitted<models::M, F, false>)->Name(label "/" quantity "/emitted");        \
   BENCHMARK(emitted<models::M, F, true>)->Name(label "/" quantity "+trig/emitted");
@@ -160,6 +161,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
 
 TRIPODYN_BENCH_MODEL(leg3, "leg3", kdl_peer::Leg3Peer)
 TRIPODYN_BENCH_MODEL(tripod15, "tripod15", kdl_peer::TreePeer)
+TRIPODYN_BENCH_EMITTED(tripod15, "tripod15", 8, "mass_matrix_lanes")
 TRIPODYN_BENCH_MODEL(tripod12, "tripod12", kdl_peer::TreePeer)
 
 }  // namespace

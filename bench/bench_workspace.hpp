@@ -25,6 +25,10 @@ struct alignas(64) Workspace {
   alignas(64) Data<M> fd;  ///< the runtime's workspace (default parameters)
   alignas(64) LinearizationData<M> linearization;
   alignas(64) Matrix<M> D;                          ///< D(q), for the factorisation alone
+  /// D(q) as tripod15's forward dynamics factorises it: the trunk's rows
+  /// and the legs' as lanes (mass_matrix_lanes; unused for other models)
+  alignas(64) Matrix<M> D_trunk = Matrix<M>::Zero();
+  alignas(64) std::array<double, detail::lane_mass_matrix_size<M>()> D_lanes{};
   alignas(64) MassMatrixFactorization<M> factor;    ///< its factorisation, for the solve alone
   FactorizationInfo factor_info;
 };
@@ -46,6 +50,8 @@ Workspace<M>& workspace() {
     if constexpr (std::is_same_v<M, models::tripod12>) block.q[1] = 0.7;
     M::trig(block.q.data(), block.trig);
     M::mass_matrix(block.trig, block.q.data(), block.params, block.D.data());
+    if constexpr (detail::EmitsLaneMassMatrix<M>)
+      M::mass_matrix_lanes(block.trig, block.q.data(), block.params, block.D_trunk.data(), block.D_lanes.data());
     block.factor_info = block.factor.factorize(block.D);
     return &block;
   }();
@@ -72,6 +78,15 @@ struct Emitted {
     M::inverse_dynamics_derivatives(t, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out, w.out + M::nq * M::nq);
   }
   static void gravity_derivative(W& w, const Trig& t) { M::gravity_derivative(t, w.q.data(), w.params, w.out); }
+  /// tripod15's mass_matrix_lanes (D into out, the legs' lanes after it);
+  /// a model without it: mass_matrix_lower, which its forward dynamics calls instead.
+  static void mass_matrix_lanes(W& w, const Trig& t) {
+    if constexpr (detail::EmitsLaneMassMatrix<M>) {
+      M::mass_matrix_lanes(t, w.q.data(), w.params, w.out, w.out + M::nq * M::nq);
+    } else {
+      M::mass_matrix_lower(t, w.q.data(), w.params, w.out);
+    }
+  }
   using Fn = void (*)(W&, const Trig&);
   struct Entry {
     const char* name;
@@ -84,7 +99,8 @@ struct Emitted {
                                   {"inverse_dynamics", inverse_dynamics},
                                   {"inverse_dynamics_derivatives", inverse_dynamics_derivatives},
                                   {"gravity_derivative", gravity_derivative},
-                                  {"mass_matrix_lower", mass_matrix_lower}};
+                                  {"mass_matrix_lower", mass_matrix_lower},
+                                  {"mass_matrix_lanes", mass_matrix_lanes}};
 };
 
 /// The runtime's forward dynamics (trig, D and h, factorisation, solve).
@@ -95,10 +111,15 @@ void runtime_forward_dynamics(Workspace<M>& w) {
 }
 
 /// Forward dynamics' last two steps alone: the L^T D L factorisation of D
-/// (sparse_ltdl.hpp) and the solve of one right-hand side with it.
+/// (sparse_ltdl.hpp; from the legs' lanes where forward dynamics does that,
+/// tripod15) and the solve of one right-hand side with it.
 template <class M>
 void runtime_factorization(Workspace<M>& w) {
-  w.factor_info = w.factor.factorize(w.D);
+  if constexpr (detail::EmitsLaneMassMatrix<M>) {
+    w.factor_info = w.factor.factorize_from_lanes(w.D_trunk, w.D_lanes.data());
+  } else {
+    w.factor_info = w.factor.factorize(w.D);
+  }
 }
 template <class M>
 void runtime_solve(Workspace<M>& w) {
