@@ -8,7 +8,9 @@
 ///
 /// Steps: the sines and cosines of q once (M::trig), D's lower triangle
 /// (M::mass_matrix_lower, all the factorisation reads: data.D itself is not
-/// computed, see factorize_mass_matrix_for_solve), h (M::nonlinear_effects),
+/// computed, see factorize_mass_matrix_for_solve; tripod15's
+/// M::mass_matrix_lanes, the legs' rows as vectors of the legs, as the
+/// factorisation's lanes load them), h (M::nonlinear_effects),
 /// the L^T D L factorisation of D over the coordinate tree (sparse_ltdl.hpp;
 /// dense when the model has no topological tree) and one solve. A pivot of
 /// D at or below the relative tolerance is returned as
