@@ -60,6 +60,11 @@ LanesOf<T, W> operator-(LanesOf<T, W> a) {
   for (int i = 0; i < W; ++i) a.v[i] = -a.v[i];
   return a;
 }
+// mass_matrix_lanes' stores: the lanes into p[0 .. W)
+template <class T, int W>
+void tripodyn_store_lanes(T* p, const LanesOf<T, W>& v) {
+  for (int i = 0; i < W; ++i) p[i] = v.v[i];
+}
 
 ]=])
 endif()
@@ -95,6 +100,7 @@ foreach(fn ${FUNCTIONS})
   string(REPLACE "const double* " "const T* " body "${body}")
   string(REPLACE "double* " "T* " body "${body}")
   string(REPLACE "const double " "const T " body "${body}")
+  string(REPLACE "alignas(32) double " "alignas(32) T " body "${body}")  # mass_matrix_lower's lanes, from mass_matrix_lanes
   string(REGEX REPLACE "tripodyn_lanes([0-9]+)" "LanesOf<T, \\1>" body "${body}")
   # trig: the emitted vectorised kernel is double-only; the same lanes by std::sin, std::cos of T
   string(REPLACE "  double s[" "  T s[" body "${body}")

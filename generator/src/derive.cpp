@@ -170,8 +170,13 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
     // legs are its repeated branches: read as vectors, not gathered entry
     // by entry, and written so, one store a vector (docs/performance.md,
     // session 18).
+    // mass_matrix_lower is then a call of it and copies out of the lanes,
+    // so that the expressions are emitted once.
     m.branch_lanes = branch_lane_layout(m.legs, static_cast<int>(nq));
-    if (!m.branch_lanes.empty()) f.push_back(lane_mass_matrix(D, nq, m.branch_lanes));
+    if (!m.branch_lanes.empty()) {
+      f.back().mirrors = "mass_matrix_lanes";
+      f.push_back(lane_mass_matrix(D, nq, m.branch_lanes));
+    }
   }
   add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
        {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});

@@ -163,11 +163,14 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
                                                             f.legs_in_lanes ? &lane_plan : nullptr, f.lane_groups_from})});
     counts[f.name] = functions.back().code.count;
   }
-  // A mirror does the mirrored function's arithmetic (and copies): its counts and lanes.
+  // A mirror does the mirrored function's arithmetic (and copies): its counts
+  // and lanes, through a chain of mirrors (mass_matrix -> mass_matrix_lower
+  // -> mass_matrix_lanes).
   for (auto& fn : functions) {
     if (fn.spec->mirrors.empty()) continue;
-    const auto mirrored = std::find_if(functions.begin(), functions.end(),
-                                       [&](const Function& g) { return g.spec->name == fn.spec->mirrors; });
+    auto mirrored = functions.begin();
+    for (std::string name = fn.spec->mirrors; !name.empty(); name = mirrored->spec->mirrors)
+      mirrored = std::find_if(functions.begin(), functions.end(), [&](const Function& g) { return g.spec->name == name; });
     fn.code.count = mirrored->code.count;
     fn.code.vector_statements = mirrored->code.vector_statements;
     counts[fn.spec->name] = fn.code.count;

@@ -4,7 +4,9 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <sstream>
+#include <stdexcept>
 
 #include "emit_plan.hpp"
 #include "tripodyn/gen/sincos_kernel.hpp"
@@ -55,6 +57,41 @@ void write_mirror(std::ostringstream& out, const std::string& model, const Funct
       const bool zero = f.outputs[static_cast<std::size_t>(below)].second.is_zero();
       out << "  " << target << " = " << (zero ? "0.0" : matrix + "[" + std::to_string(below) + "]") << ";  // "
           << matrix_entry(target, nq) << "\n";
+    }
+  out << "}\n";
+}
+
+// The lower triangle from the function that writes it with the legs' rows
+// as lanes (FunctionSpec::mirrors, mass_matrix_lower from
+// mass_matrix_lanes): the trunk's rows as they are, each leg's entry out of
+// its lane, an entry between two legs (zero) as such; column by column.
+void write_unpack(std::ostringstream& out, const std::string& model, const FunctionSpec& f, int nq,
+                  const BranchLaneLayout& b, const ExpressionGraph::Emitted& code) {
+  std::vector<std::string> params, args;
+  for (const auto& p : f.params) {
+    params.push_back("[[maybe_unused]] " + p);
+    args.push_back(p.substr(p.find_last_of(' ') + 1));
+  }
+  const std::string& matrix = args.back();
+  out << "\n// " << f.doc << "\n// " << code.count.summary() << " (in " << f.mirrors << ")\n"
+      << "void " << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n"
+      << "  alignas(32) double lanes[" << b.width * b.slots() << "];  // the legs' rows, a vector of the legs per entry\n"
+      << "  " << f.mirrors << "(" << joined(args, ", ") << ", lanes);  // the trunk's rows into " << matrix
+      << "; the legs' rows out of their lanes:\n";
+  for (int j = 0; j < nq; ++j)
+    for (int i = std::max(j, b.trunk); i < nq; ++i) {
+      const int leg = (i - b.trunk) / b.length, x = (i - b.trunk) % b.length, shift = leg * b.length;
+      const bool same_leg = j < b.trunk || (j >= b.trunk + shift && j < b.trunk + shift + b.length);
+      const std::string target = matrix + "[" + std::to_string(i + nq * j) + "]";
+      std::string value;
+      if (same_leg) {
+        value = "lanes[" + std::to_string(b.width * b.slot(x, j < b.trunk ? j : j - shift) + leg) + "]";
+      } else if (f.outputs[static_cast<std::size_t>(i - j + j * nq - j * (j - 1) / 2)].second.is_zero()) {
+        value = "0.0";  // between two legs
+      } else {
+        throw std::logic_error("emit: " + matrix_entry(target, nq) + " joins two legs and is not zero");
+      }
+      out << "  " << target << " = " << value << ";  // " << matrix_entry(target, nq) << "\n";
     }
   out << "}\n";
 }
@@ -133,6 +170,8 @@ std::string emit_source(const EmitPlan& plan) {
   for (const auto& f : plan.functions) {
     if (f.spec->mirrors.empty()) {
       write_function(src, name, *f.spec, f.code);
+    } else if (f.spec->mirrors == "mass_matrix_lanes") {
+      write_unpack(src, name, *f.spec, plan.nq, plan.model.branch_lanes, f.code);
     } else {
       write_mirror(src, name, *f.spec, plan.nq, f.code);
     }

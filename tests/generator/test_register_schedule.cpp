@@ -185,9 +185,10 @@ TEST_CASE("the committed generated code numbers its temporaries top to bottom an
   // Written in the walk's order with the outputs at the end, tripod15's
   // mass matrix kept 94 temporaries alive at once (and 424 of its 1 531
   // AVX2 instructions addressed the stack); the schedule keeps 42. (Its
-  // expressions are in mass_matrix_lower; mass_matrix calls it and copies.)
+  // expressions are in mass_matrix_lanes; mass_matrix_lower calls it and
+  // copies out of the lanes, mass_matrix calls that and copies.)
   const auto tripod15 = function_bodies("generated/tripod15.cpp");
-  CHECK(most_live_temporaries(tripod15.at("mass_matrix_lower")) <= 48);
+  CHECK(most_live_temporaries(tripod15.at("mass_matrix_lanes")) <= 48);
   CHECK(most_live_temporaries(tripod15.at("nonlinear_effects")) <= 60);
   CHECK(most_live_temporaries(tripod15.at("inverse_dynamics")) <= 70);
 }
@@ -296,6 +297,7 @@ TEST_CASE("sums and products are written in the order their operands become read
         CHECK(w == b);
       }
       // contacts: dispatchers too; mass_matrix: a call of mass_matrix_lower and a copy
+      // (and tripod15's mass_matrix_lower one of mass_matrix_lanes)
       if (function.find("contact") == std::string::npos && function != "mass_matrix") CHECK(statements > 0);
       if (std::string(model) == "leg3" && function == "inverse_dynamics") CHECK(longest <= 18);  // 21 before the order
     }

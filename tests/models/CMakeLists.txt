@@ -18,8 +18,12 @@ tripodyn_add_test(test_thesis_errata
 # number type), for the derivative tests.
 set(complex_variants "")
 foreach(model leg3 pendulum2 semisimple tripod15 tripod12)
+  set(lanes_function "")  # tripod15's mass_matrix_lower is a call of mass_matrix_lanes
+  if(model STREQUAL "tripod15")
+    set(lanes_function mass_matrix_lanes)
+  endif()
   tripodyn_number_type_variant(complex_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/complex_variants PREFIX complex
-    FUNCTIONS trig mass_matrix mass_matrix_lower nonlinear_effects gravity inverse_dynamics)
+    FUNCTIONS trig mass_matrix mass_matrix_lower ${lanes_function} nonlinear_effects gravity inverse_dynamics)
 endforeach()
 tripodyn_add_test(test_dynamics_derivatives
   SOURCES test_dynamics_derivatives.cpp ${complex_variants}

@@ -27,10 +27,12 @@ struct FunctionSpec {
   std::vector<std::pair<std::string, GiNaC::ex>> outputs;  ///< "D[3]" -> expression
   /// Emitted with the repeated legs (DerivedModel::legs) in the lanes of one vector.
   bool legs_in_lanes = false;
-  /// Non-empty: the body is a call of this function, which writes the lower
-  /// triangle of the same symmetric matrix, and a copy of it above the
-  /// diagonal (mass_matrix from mass_matrix_lower), so that its expressions
-  /// are emitted once. `outputs` still lists every entry, for the tests.
+  /// Non-empty: the body is a call of this function and copies of its
+  /// results, so that the expressions are emitted once: a copy of the lower
+  /// triangle above the diagonal (mass_matrix from mass_matrix_lower), or,
+  /// from a function with lane groups, of the lanes into the matrix
+  /// (mass_matrix_lower from mass_matrix_lanes). `outputs` still lists every
+  /// entry, for the tests.
   std::string mirrors = "";
   /// >= 0: the outputs from this index on come in groups of a lane vector's
   /// width, lane r of a group the same entry of leg r (an unused lane repeats
