@@ -33,6 +33,20 @@ constexpr const char* kTargetClones = R"(// Each function below exists for the b
 #endif
 )";
 
+// A mirror's comment and signature (FunctionSpec::mirrors); returns its
+// arguments by name, the last one the matrix.
+std::vector<std::string> write_mirror_opening(std::ostringstream& out, const std::string& model, const FunctionSpec& f,
+                                              const ExpressionGraph::Emitted& code) {
+  std::vector<std::string> params, args;
+  for (const auto& p : f.params) {
+    params.push_back("[[maybe_unused]] " + p);
+    args.push_back(p.substr(p.find_last_of(' ') + 1));
+  }
+  out << "\n// " << f.doc << "\n// " << code.count.summary() << " (in " << f.mirrors << ")\n"
+      << "void " << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n";
+  return args;
+}
+
 // A symmetric matrix from the function that writes its lower triangle: one
 // copy of the expressions in the generated code (FunctionSpec::mirrors).
 // Each entry above the diagonal is written by its own statement, a zero as
@@ -41,15 +55,9 @@ constexpr const char* kTargetClones = R"(// Each function below exists for the b
 // parameters' names, the last one the matrix.
 void write_mirror(std::ostringstream& out, const std::string& model, const FunctionSpec& f, int nq,
                   const ExpressionGraph::Emitted& code) {
-  std::vector<std::string> params, args;
-  for (const auto& p : f.params) {
-    params.push_back("[[maybe_unused]] " + p);
-    args.push_back(p.substr(p.find_last_of(' ') + 1));
-  }
+  const std::vector<std::string> args = write_mirror_opening(out, model, f, code);
   const std::string& matrix = args.back();
-  out << "\n// " << f.doc << "\n// " << code.count.summary() << " (in " << f.mirrors << ")\n"
-      << "void " << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n"
-      << "  " << f.mirrors << "(" << joined(args, ", ") << ");  // on and below the diagonal; above it by symmetry:\n";
+  out << "  " << f.mirrors << "(" << joined(args, ", ") << ");  // on and below the diagonal; above it by symmetry:\n";
   for (int j = 0; j < nq; ++j)
     for (int i = 0; i < j; ++i) {  // (i, j) above the diagonal, from (j, i); outputs are column-major, in order
       const int above = i + nq * j, below = j + nq * i;
@@ -67,15 +75,9 @@ void write_mirror(std::ostringstream& out, const std::string& model, const Funct
 // its lane, an entry between two legs (zero) as such; column by column.
 void write_unpack(std::ostringstream& out, const std::string& model, const FunctionSpec& f, int nq,
                   const BranchLaneLayout& b, const ExpressionGraph::Emitted& code) {
-  std::vector<std::string> params, args;
-  for (const auto& p : f.params) {
-    params.push_back("[[maybe_unused]] " + p);
-    args.push_back(p.substr(p.find_last_of(' ') + 1));
-  }
+  const std::vector<std::string> args = write_mirror_opening(out, model, f, code);
   const std::string& matrix = args.back();
-  out << "\n// " << f.doc << "\n// " << code.count.summary() << " (in " << f.mirrors << ")\n"
-      << "void " << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n"
-      << "  alignas(32) double lanes[" << b.width * b.slots() << "];  // the legs' rows, a vector of the legs per entry\n"
+  out << "  alignas(32) double lanes[" << b.width * b.slots() << "];  // the legs' rows, a vector of the legs per entry\n"
       << "  " << f.mirrors << "(" << joined(args, ", ") << ", lanes);  // the trunk's rows into " << matrix
       << "; the legs' rows out of their lanes:\n";
   for (int j = 0; j < nq; ++j)
