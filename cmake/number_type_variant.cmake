@@ -100,7 +100,8 @@ foreach(fn ${FUNCTIONS})
   string(REPLACE "const double* " "const T* " body "${body}")
   string(REPLACE "double* " "T* " body "${body}")
   string(REPLACE "const double " "const T " body "${body}")
-  string(REPLACE "alignas(32) double " "alignas(32) T " body "${body}")  # mass_matrix_lower's lanes, from mass_matrix_lanes
+  # mass_matrix_lower's local lanes, from mass_matrix_lanes
+  string(REPLACE "alignas(32) double " "alignas(32) T " body "${body}")
   string(REGEX REPLACE "tripodyn_lanes([0-9]+)" "LanesOf<T, \\1>" body "${body}")
   # trig: the emitted vectorised kernel is double-only; the same lanes by std::sin, std::cos of T
   string(REPLACE "  double s[" "  T s[" body "${body}")

@@ -91,9 +91,10 @@ struct tripod15 {
   /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root
   static constexpr std::array<int, nq> parent{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10, 5, 12, 13};
   static constexpr bool has_tree_parents = true;
-  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates trunk + l length + x);
-  /// leg 0's entry (trunk + x, j), j <= trunk + x, and every other leg's fill slot x (trunk + length) + j of
-  /// `lanes`, `width` doubles, leg l in lane l (an unused lane repeats leg 0); `size` doubles in all
+  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates
+  /// trunk + l length + x); leg 0's entry (trunk + x, j), j <= trunk + x, and every other
+  /// leg's fill slot x (trunk + length) + j of `lanes`, `width` doubles, leg l in lane l (an
+  /// unused lane repeats leg 0); `size` doubles in all
   struct BranchLanes {
     int trunk, length, branches, width, size;
   };

@@ -30,10 +30,10 @@ const std::string kTrig = "const Trig& t", kQ = "const double* q", kQd = "const 
                   kP = "const Constants& k";
 
 /// The functions emitted with the legs in lanes, when the model has repeated legs.
-const std::set<std::string> kLaneFunctions = {"mass_matrix",       "mass_matrix_lower", "mass_matrix_lanes", "coriolis_matrix",
-                                              "coriolis_vector",   "gravity",           "nonlinear_effects",
-                                              "inverse_dynamics",  "inverse_dynamics_derivatives",
-                                              "gravity_derivative", "kinetic_energy",   "potential_energy"};
+const std::set<std::string> kLaneFunctions = {"mass_matrix",        "mass_matrix_lower", "mass_matrix_lanes",
+                                              "coriolis_matrix",    "coriolis_vector",   "gravity",
+                                              "nonlinear_effects",  "inverse_dynamics",  "inverse_dynamics_derivatives",
+                                              "gravity_derivative", "kinetic_energy",    "potential_energy"};
 
 std::vector<std::pair<std::string, ex>> vector_outputs(const std::string& name, const std::vector<ex>& v) {
   std::vector<std::pair<std::string, ex>> out;
@@ -59,9 +59,10 @@ BranchLaneLayout branch_lane_layout(const LegLanes& legs, int nq) {
   const int trunk = legs.coordinates[0][0];
   if (trunk + count * length != nq) return {};
   for (int l = 0; l < count; ++l) {
-    if (static_cast<int>(legs.coordinates[static_cast<std::size_t>(l)].size()) != length) return {};
+    const auto& leg = legs.coordinates[static_cast<std::size_t>(l)];
+    if (static_cast<int>(leg.size()) != length) return {};
     for (int x = 0; x < length; ++x)
-      if (legs.coordinates[static_cast<std::size_t>(l)][static_cast<std::size_t>(x)] != trunk + l * length + x) return {};
+      if (leg[static_cast<std::size_t>(x)] != trunk + l * length + x) return {};
   }
   return {trunk, length, count, count == 2 ? 2 : 4};
 }
@@ -169,9 +170,8 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
     // The same entries for the runtime's factorisation in lanes, where the
     // legs are its repeated branches: read as vectors, not gathered entry
     // by entry, and written so, one store a vector (docs/performance.md,
-    // session 18).
-    // mass_matrix_lower is then a call of it and copies out of the lanes,
-    // so that the expressions are emitted once.
+    // session 18). mass_matrix_lower is then a call of it and copies out of
+    // the lanes, so that the expressions are emitted once.
     m.branch_lanes = branch_lane_layout(m.legs, static_cast<int>(nq));
     if (!m.branch_lanes.empty()) {
       f.back().mirrors = "mass_matrix_lanes";

@@ -170,7 +170,8 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
     if (fn.spec->mirrors.empty()) continue;
     auto mirrored = functions.begin();
     for (std::string name = fn.spec->mirrors; !name.empty(); name = mirrored->spec->mirrors)
-      mirrored = std::find_if(functions.begin(), functions.end(), [&](const Function& g) { return g.spec->name == name; });
+      mirrored = std::find_if(functions.begin(), functions.end(),
+                              [&](const Function& g) { return g.spec->name == name; });
     fn.code.count = mirrored->code.count;
     fn.code.vector_statements = mirrored->code.vector_statements;
     counts[fn.spec->name] = fn.code.count;

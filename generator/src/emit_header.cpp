@@ -84,9 +84,10 @@ std::string emit_header(const EmitPlan& plan) {
   h << "  static constexpr std::array<int, nq> parent{" << joined(parents, ", ") << "};\n";
   h << "  static constexpr bool has_tree_parents = " << (tree.has_tree_parents ? "true" : "false") << ";\n";
   if (const auto& b = plan.model.branch_lanes; !b.empty()) {
-    h << "  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates trunk + l length + x);\n"
-      << "  /// leg 0's entry (trunk + x, j), j <= trunk + x, and every other leg's fill slot x (trunk + length) + j of\n"
-      << "  /// `lanes`, `width` doubles, leg l in lane l (an unused lane repeats leg 0); `size` doubles in all\n";
+    h << "  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates\n"
+      << "  /// trunk + l length + x); leg 0's entry (trunk + x, j), j <= trunk + x, and every other\n"
+      << "  /// leg's fill slot x (trunk + length) + j of `lanes`, `width` doubles, leg l in lane l (an\n"
+      << "  /// unused lane repeats leg 0); `size` doubles in all\n";
     h << fmt::format("  struct BranchLanes {{\n    int trunk, length, branches, width, size;\n  }};\n"
                      "  static constexpr BranchLanes mass_matrix_lanes_layout{{{}, {}, {}, {}, {}}};\n",
                      b.trunk, b.length, b.branches, b.width, b.width * b.slots());

@@ -172,7 +172,7 @@ std::string emit_source(const EmitPlan& plan) {
   for (const auto& f : plan.functions) {
     if (f.spec->mirrors.empty()) {
       write_function(src, name, *f.spec, f.code);
-    } else if (f.spec->mirrors == "mass_matrix_lanes") {
+    } else if (plan.model.function(f.spec->mirrors).lane_groups_from >= 0) {  // out of the lanes
       write_unpack(src, name, *f.spec, plan.nq, plan.model.branch_lanes, f.code);
     } else {
       write_mirror(src, name, *f.spec, plan.nq, f.code);

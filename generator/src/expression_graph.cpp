@@ -763,8 +763,9 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     done.emplace(id, r);
   };
   for (const auto& o : outputs) visit(canonical(o.second));
-  // A group of outputs (EmitContext::lane_groups_from) that is one vector value, lane r
-  // in output r (an unused lane repeating lane 0): written by one store.
+  // A group of outputs (EmitContext::lane_groups_from) that is one vector
+  // value, lane r in output r (an unused lane repeating lane 0): written by
+  // one store; any other group, output by output.
   const auto vector_group = [&](std::size_t i) {
     if (lp == nullptr || ctx.lane_groups_from < 0 || i < static_cast<std::size_t>(ctx.lane_groups_from) ||
         (i - static_cast<std::size_t>(ctx.lane_groups_from)) % static_cast<std::size_t>(lp->width) != 0 ||
@@ -784,7 +785,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       const std::string& target = outputs[i].first;  // "lanes[8]": the group's first double
       const auto open = target.find('[');
       std::string line = "tripodyn_store_lanes(" + target.substr(0, open) + " + " +
-                         target.substr(open + 1, target.size() - open - 2) + ", " + v.text + ");";
+                         target.substr(open + 1, target.size() - open - 2) + ", " + signed_text(v) + ");";
       if (ctx.output_comments && i + static_cast<std::size_t>(lp->lanes) <= ctx.output_comments->size()) {
         std::vector<std::string> entries(ctx.output_comments->begin() + static_cast<std::ptrdiff_t>(i),
                                          ctx.output_comments->begin() + static_cast<std::ptrdiff_t>(i) + lp->lanes);

@@ -174,8 +174,8 @@ bool holds_factorization(const Data<M>& data, const PivotOptions& opt) {
   const auto& c = data.cache;
   return c.factor && c.pivot_tolerance == opt.relative_tolerance && c.pivot_reference == opt.reference_diagonal;
 }
-/// data.factor := the factorisation of H (D at data's q, or its lower
-/// triangle: the factorisation reads no other entry).
+/// Records the factorisation data.factor has just made at data's q with
+/// these options: its outcome, the options, the count.
 template <GeneratedModel M>
 FactorizationInfo record_factorization(Data<M>& data, const PivotOptions& opt, const FactorizationInfo& info) {
   auto& c = data.cache;
@@ -186,6 +186,8 @@ FactorizationInfo record_factorization(Data<M>& data, const PivotOptions& opt, c
   ++data.evaluations.factorizations;
   return data.factor_info;
 }
+/// data.factor := the factorisation of H (D at data's q, or its lower
+/// triangle: the factorisation reads no other entry).
 template <GeneratedModel M>
 FactorizationInfo factorize_into(Data<M>& data, const Matrix<M>& H, const PivotOptions& opt) {
   return record_factorization(data, opt, data.factor.factorize(H, opt));
@@ -222,7 +224,8 @@ FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>
           c.mass_lower = true;
           ++data.evaluations.mass_matrix_lower;
         }
-        return detail::record_factorization(data, opt, data.factor.factorize_from_lanes(data.D_lower, data.D_lanes.data(), opt));
+        const FactorizationInfo info = data.factor.factorize_from_lanes(data.D_lower, data.D_lanes.data(), opt);
+        return detail::record_factorization(data, opt, info);
       }
     } else if (!c.mass && !c.mass_lower) {
       M::mass_matrix_lower(data.trig, q.data(), data.constants(), data.D_lower.data());
@@ -237,12 +240,15 @@ FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>
 }
 
 /// D's lower triangle as data keeps it for its q (after
-/// factorize_mass_matrix_for_solve): D_lower, with the legs' rows from
-/// D_lanes where the model emits mass_matrix_lanes.
+/// factorize_mass_matrix_for_solve), zero above the diagonal: D_lower, with
+/// the legs' rows from D_lanes where the model emits mass_matrix_lanes; or
+/// from D, where data holds D for q.
 template <GeneratedModel M>
 Matrix<M> kept_lower_triangle(const Data<M>& data) {
+  if (data.cache.mass) return data.D.template triangularView<Eigen::Lower>();
   Matrix<M> L = data.D_lower;
-  if constexpr (detail::EmitsLaneMassMatrix<M>) MassMatrixFactorization<M>::Ltdl::unpack_branch_lanes(data.D_lanes.data(), L);
+  if constexpr (detail::EmitsLaneMassMatrix<M>)
+    MassMatrixFactorization<M>::Ltdl::unpack_branch_lanes(data.D_lanes.data(), L);
   return L;
 }
 

@@ -409,7 +409,9 @@ class UnrolledLtdl {
   /// How the coordinates split into a trunk and repeated branches.
   static constexpr detail::RepeatedBranches branches = detail::repeated_branches(Parent);
 
-  FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) { return factorize_impl<false>(H, opt); }
+  FactorizationInfo factorize(const MatrixType& H, const PivotOptions& opt = {}) {
+    return factorize_impl<false>(H, opt);
+  }
 
   /// Whether factorize_from_lanes reads a model's branch lanes of this
   /// layout (the generated M::mass_matrix_lanes_layout): the same trunk,
@@ -434,7 +436,8 @@ class UnrolledLtdl {
 
  private:
   template <bool FromLanes>
-  FactorizationInfo factorize_impl(std::conditional_t<FromLanes, MatrixType&, const MatrixType&> H, const PivotOptions& opt) {
+  FactorizationInfo factorize_impl(std::conditional_t<FromLanes, MatrixType&, const MatrixType&> H,
+                                   const PivotOptions& opt) {
     info_ = FactorizationInfo{};
     info_.min_pivot_ratio = 1.0;
     tolerance_ = opt.relative_tolerance;
@@ -619,7 +622,8 @@ class UnrolledLtdl {
   /// Operation Op of a piece on branch r (r only shifts branch coordinates),
   /// or, with a LaneWork (Sum: Lanes), of the branches' rows on every
   /// branch at once, the pivots' findings kept in `lanes` (a LanePivots).
-  template <const auto& Ops, std::size_t Op, bool FromLanes = false, class WorkType, class Sum, class Pivots = std::nullptr_t>
+  template <const auto& Ops, std::size_t Op, bool FromLanes = false, class WorkType, class Sum,
+            class Pivots = std::nullptr_t>
   [[gnu::always_inline]] bool run(const MatrixType& H, int r, WorkType& w, Sum& sum, Pivots* lanes = nullptr) {
     constexpr bool in_lanes = !std::is_same_v<WorkType, Work>;
     constexpr detail::LtdlOp op = Ops[Op];
@@ -1011,7 +1015,7 @@ class UnrolledLtdl {
   std::array<double, N> inv_d_{};   ///< 1 / d_k
   double tolerance_ = 0.0, max_inverse_ratio_ = 1.0;
   const double* reference_ = nullptr;
-  const double* lanes_in_ = nullptr;  ///< factorize_from_lanes: the branches' rows
+  const double* lanes_in_ = nullptr;  ///< the branches' rows, read during factorize_from_lanes only
   FactorizationInfo info_{};
 };
 
@@ -1046,8 +1050,8 @@ class MassMatrixFactorization {
     ltdl_.solve_in_place(B);
   }
   Vector<M> solve(const Vector<M>& b) const { return ltdl_.solve(b); }
-  const UnrolledLtdl<M::nq, tree()>& ltdl() const noexcept { return ltdl_; }
   using Ltdl = UnrolledLtdl<M::nq, tree()>;
+  const Ltdl& ltdl() const noexcept { return ltdl_; }
   const FactorizationInfo& info() const noexcept { return ltdl_.info(); }
 
  private:
