@@ -463,8 +463,9 @@ TEST_CASE("the factorisation from the legs' lanes equals that of the whole matri
   // tripod15's forward dynamics factorises D from mass_matrix_lanes: the
   // trunk's rows in D, the legs' rows as the lanes load them. The same
   // operations as from D itself, so the same L, d and solutions; where the
-  // loop over the legs runs (no AVX2, or a singular pivot: below), the legs'
-  // rows are first copied from the lanes into H.
+  // loop over the legs runs (no lanes compiled in, as with clang; no AVX2;
+  // or a singular pivot: below), the legs' rows are first copied from the
+  // lanes into H. The layout is the same on every compiler.
   using F = UnrolledLtdl<15, kTripod15>;
   STATIC_REQUIRE(F::reads_branch_lanes(kTripod15Lanes));
   STATIC_REQUIRE_FALSE(F::reads_branch_lanes(TestBranchLanes{6, 3, 3, 2, 2 * 27}));   // another width

@@ -38,7 +38,8 @@ template <class M>
 concept EmitsLowerMassMatrix = requires(const typename M::Trig& t, const double* x, const typename M::Constants& k,
                                         double* out) { M::mass_matrix_lower(t, x, k, out); };
 /// Models generated with mass_matrix_lanes, whose layout the factorisation
-/// reads in lanes here (the legs are its repeated branches; g++ on x86-64).
+/// reads (the legs are its repeated branches: in vectors with g++ on x86-64
+/// and AVX2, unpacked into the loop over them elsewhere).
 template <class M>
 concept EmitsLaneMassMatrix =
     requires(const typename M::Trig& t, const double* x, const typename M::Constants& k, double* out) {

@@ -415,21 +415,24 @@ class UnrolledLtdl {
 
   /// Whether factorize_from_lanes reads a model's branch lanes of this
   /// layout (the generated M::mass_matrix_lanes_layout): the same trunk,
-  /// branches and lanes as this factorisation's.
+  /// branches and vector width as this factorisation's. On every compiler:
+  /// where the lanes are not compiled in (not g++ on x86-64), the branches'
+  /// rows are unpacked and factorised by the loop.
   template <class Layout>
   static constexpr bool reads_branch_lanes(const Layout& layout) {
-    return kLanes && layout.trunk == kTrunk && layout.length == branches.length && layout.branches == branches.count &&
-           layout.width == kWidth;
+    return kBranchLanes && layout.trunk == kTrunk && layout.length == branches.length &&
+           layout.branches == branches.count && layout.width == kLayoutWidth;
   }
   /// factorize(H) where H holds the trunk's rows only and `lanes` the
   /// branches' rows as the lanes read them (M::mass_matrix_lanes: leg 0's
   /// entry (kTrunk + x, j) and the other branches' in slot
   /// x (kTrunk + length) + j): vectors loaded, not gathered entry by entry.
   /// The same operations, so the same bits as factorize of the whole H.
-  /// Where the loop over the branches runs instead (no AVX2, or a singular
-  /// pivot), it first copies the branches' rows from `lanes` into H.
+  /// Where the loop over the branches runs instead (no lanes compiled in,
+  /// no AVX2, or a singular pivot), it first copies the branches' rows from
+  /// `lanes` into H.
   FactorizationInfo factorize_from_lanes(MatrixType& H, const double* lanes, const PivotOptions& opt = {}) {
-    static_assert(kLanes, "factorize_from_lanes: no repeated branches in lanes here");
+    static_assert(kBranchLanes, "factorize_from_lanes: no two to four repeated branches here");
     lanes_in_ = lanes;
     return factorize_impl<true>(H, opt);
   }
@@ -470,7 +473,7 @@ class UnrolledLtdl {
   }
   /// Slot of entry (i, j) of branch 0 in the lanes of factorize_from_lanes.
   static constexpr std::size_t lane_slot(int i, int j) {
-    return static_cast<std::size_t>(kWidth) * static_cast<std::size_t>((i - kTrunk) * (kTrunk + branches.length) + j);
+    return static_cast<std::size_t>(kLayoutWidth) * static_cast<std::size_t>((i - kTrunk) * (kTrunk + branches.length) + j);
   }
 
  public:
@@ -550,8 +553,13 @@ class UnrolledLtdl {
   static constexpr std::array<std::size_t, kSubPairs> kSubPairsRootFirst = detail::root_first(kSubPairList);
 
   /// Lanes: two to four repeated branches, side by side (g++ only).
-  static constexpr bool kLanes = TRIPODYN_LTDL_LANES && branches.count >= 2 && branches.count <= 4;
-  static constexpr int kWidth = !kLanes ? 1 : branches.count == 2 ? 2 : 4;
+  /// Two to four repeated branches: a model's mass_matrix_lanes writes
+  /// their rows in vectors of kLayoutWidth (generator: branch_lane_layout),
+  /// on every compiler; factorize_from_lanes reads that layout.
+  static constexpr bool kBranchLanes = branches.count >= 2 && branches.count <= 4;
+  static constexpr int kLayoutWidth = !kBranchLanes ? 1 : branches.count == 2 ? 2 : 4;
+  static constexpr bool kLanes = TRIPODYN_LTDL_LANES && kBranchLanes;
+  static constexpr int kWidth = kLanes ? kLayoutWidth : 1;
   using Lanes = typename detail::LaneVector<kWidth>::type;
   /// The branch in lane r: a lane beyond the branches repeats branch 0
   /// (tripod15: lanes A, B, C, A), so that it computes nothing new, fails
@@ -565,9 +573,13 @@ class UnrolledLtdl {
   static constexpr std::size_t kLaneBase = (kTrunkPairs + kWidth - 1) / kWidth * kWidth;
   static constexpr std::size_t kSlots = kLanes ? kLaneBase + std::size_t{kBranchPairs} * kWidth : kPairs;
   static constexpr std::size_t slot(std::size_t p) noexcept {
-    if (!kLanes || p < static_cast<std::size_t>(kTrunkPairs)) return p;
-    const std::size_t b = p - static_cast<std::size_t>(kTrunkPairs);
-    return kLaneBase + b % kBranchPairs * kWidth + b / kBranchPairs;
+    if constexpr (kLanes) {  // (without lanes kBranchPairs may be 0)
+      if (p >= static_cast<std::size_t>(kTrunkPairs)) {
+        const std::size_t b = p - static_cast<std::size_t>(kTrunkPairs);
+        return kLaneBase + b % kBranchPairs * kWidth + b / kBranchPairs;
+      }
+    }
+    return p;
   }
   /// Coordinate X of kTree in the branch shifted by `shift` (trunk coordinates stay).
   template <int X>
