@@ -25,7 +25,8 @@ void RatioReporter::ReportRuns(const std::vector<Run>& runs) {
 void RatioReporter::print_ratios() const {
   fmt::print("\n{:<34} {:>12} {:>12} {:>10} {:>14} {:>10}\n", "quantity", "emitted ns", "KDL ns", "KDL/emit", "GiNaC ns",
              "GiNaC/emit");
-  for (const auto& [quantity, impl] : times_) {
+  for (const auto& [quantity, implementations] : times_) {
+    const auto& impl = implementations;  // (clang 14 cannot capture a structured binding)
     auto get = [&](const char* k) {
       auto it = impl.find(k);
       return it == impl.end() ? -1.0 : it->second;
