@@ -82,13 +82,12 @@ void write_unpack(std::ostringstream& out, const std::string& model, const Funct
       << "; the legs' rows out of their lanes:\n";
   for (int j = 0; j < nq; ++j)
     for (int i = std::max(j, b.trunk); i < nq; ++i) {
-      const int leg = (i - b.trunk) / b.length, x = (i - b.trunk) % b.length, shift = leg * b.length;
-      const bool same_leg = j < b.trunk || (j >= b.trunk + shift && j < b.trunk + shift + b.length);
       const std::string target = matrix + "[" + std::to_string(i + nq * j) + "]";
+      const int packed = i - j + j * nq - j * (j - 1) / 2;  // (i, j) in f.outputs: the lower triangle, column by column
       std::string value;
-      if (same_leg) {
-        value = "lanes[" + std::to_string(b.width * b.slot(x, j < b.trunk ? j : j - shift) + leg) + "]";
-      } else if (f.outputs[static_cast<std::size_t>(i - j + j * nq - j * (j - 1) / 2)].second.is_zero()) {
+      if (const int index = b.lane_index(i, j); index >= 0) {
+        value = "lanes[" + std::to_string(index) + "]";
+      } else if (f.outputs[static_cast<std::size_t>(packed)].second.is_zero()) {
         value = "0.0";  // between two legs
       } else {
         throw std::logic_error("emit: " + matrix_entry(target, nq) + " joins two legs and is not zero");

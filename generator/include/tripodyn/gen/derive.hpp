@@ -54,6 +54,13 @@ struct BranchLaneLayout {
   bool empty() const { return branches == 0; }
   int slots() const { return length * (trunk + length); }
   int slot(int x, int j) const { return x * (trunk + length) + j; }
+  /// The index in mass_matrix_lanes' `lanes` of D's entry (i, j), i in a
+  /// leg's rows, j <= i; -1 where (i, j) joins two legs (not held there).
+  int lane_index(int i, int j) const {
+    const int leg = (i - trunk) / length, x = (i - trunk) % length, first = trunk + leg * length;
+    if (j >= trunk && (j < first || j >= first + length)) return -1;
+    return width * slot(x, j < trunk ? j : j - leg * length) + leg;
+  }
 };
 
 struct DerivedModel {
