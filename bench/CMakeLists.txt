@@ -9,7 +9,7 @@ add_executable(instruction_counts instruction_counts.cpp)
 target_link_libraries(instruction_counts PRIVATE tripodyn_runtime tripodyn_model_leg3 tripodyn_model_tripod15
   tripodyn_model_tripod12)
 
-# The phase-portrait engine (issue 7): the 200 x 200 vector field of semisimple.
+# The phase-portrait engine: the 200 x 200 vector field of semisimple.
 add_executable(tripodyn_bench_analysis bench_phase_portrait.cpp)
 target_link_libraries(tripodyn_bench_analysis PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_semisimple)
 # bench_sincos.cpp includes the sincos kernel as the file the emitter copies.

@@ -1,6 +1,6 @@
 // The phase-portrait engine's vector field (runtime analysis/phase_portrait.hpp):
 // a 200 x 200 grid of (phi0, phi0') for semisimple under the linear virtual
-// constraint theta2c = pi/6 + k (phi0 - phi0*) (issue 7: < 20 ms, aim 5 ms).
+// constraint theta2c = pi/6 + k (phi0 - phi0*) (goal < 20 ms, aim 5 ms).
 // tabulate() evaluates alpha, beta, gamma once per phi0 (200 model
 // evaluations); vector_field() is then a multiply-add per grid point.
 

@@ -1,4 +1,4 @@
-// Christoffel-form Coriolis matrix (models.md, thesis eq. 2.15 and [37]):
+// Christoffel-form Coriolis matrix (docs/model-definitions.md, thesis eq. 2.15 and [37]):
 // C_kj = sum_i 1/2 (dD_kj/dq_i + dD_ki/dq_j - dD_ij/dq_k) qd_i.
 // dD/dq by forward differentiation through the program that built D.
 

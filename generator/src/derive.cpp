@@ -169,8 +169,7 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
                  false, {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq, true)});
     // The same entries for the runtime's factorisation in lanes, where the
     // legs are its repeated branches: read as vectors, not gathered entry
-    // by entry, and written so, one store a vector (docs/performance.md,
-    // session 18). mass_matrix_lower is then a call of it and copies out of
+    // by entry, and written so, one store a vector (docs/legs-as-lanes.md). mass_matrix_lower is then a call of it and copies out of
     // the lanes, so that the expressions are emitted once.
     m.branch_lanes = branch_lane_layout(m.legs, static_cast<int>(nq));
     if (!m.branch_lanes.empty()) {

@@ -1,5 +1,5 @@
 // The JSON contracts of `tripodyn push` and `tripodyn phase-portrait`
-// (issue 7 §4: the last line of stdout), and their bad input: a clear error,
+// (the last line of stdout), and their bad input: a clear error,
 // exit code 2, nothing written. The expected numbers are computed here
 // without the analysis layer: the critical push from the energy condition
 // and a hand-written Algorithm 1 (pendulum_push_closed_form.hpp), the frozen

@@ -30,7 +30,8 @@ namespace {
 
 constexpr double pi = std::numbers::pi;
 
-// models.md defaults (the leg3 and tripod15 model files): r, d1, d2, d3,
+// The default parameters (docs/model-definitions.md, models/leg3.yaml and
+// models/tripod15.yaml): r, d1, d2, d3,
 // and tripod15's legs A, B, C: placement angle and first coordinate.
 const InsectLeg leg3_geometry{0.12, 0.0, 0.1, 0.4, 0.4};
 struct Placement {

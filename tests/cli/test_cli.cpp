@@ -137,7 +137,7 @@ int files_in(const std::string& dir) {
   return n;
 }
 
-/// leg3's foot, closed form (models.md §1).
+/// leg3's foot, closed form (docs/model-definitions.md, leg3).
 std::vector<double> leg3_foot(const std::vector<double>& q, double d2 = 0.4) {
   const double r = 0.12, d1 = 0.1, d3 = 0.4;
   const double rho = d1 + d2 * std::cos(q[1]) + d3 * std::cos(q[1] + q[2]);

@@ -5,7 +5,7 @@
 #                                library and through the tripodyn-gen binary;
 #                                positive tests on models/*.yaml
 #   tripodyn_hostile_input_tests extremes, name rules, all-or-nothing output of
-#                                tripodyn-gen (issue 10)
+#                                tripodyn-gen
 #   tripodyn_limits_tests        each limit of the format: at it accepted, one beyond refused
 #   tripodyn_determinism_tests   byte-identical output across processes, and
 #                                tripodyn-gen --check on the committed generated/
@@ -44,7 +44,7 @@ tripodyn_add_test(tripodyn_sincos_tests
 target_include_directories(tripodyn_sincos_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
 target_compile_options(tripodyn_sincos_tests PRIVATE -Wall -Wextra)
 
-# Issue 6's experiment: a changed baked value changes only the lines that state it.
+# Readable diffs: a changed baked value changes only the lines that state it.
 tripodyn_add_test(tripodyn_readable_diff_tests
   SOURCES test_readable_diffs.cpp)
 runs_the_generator(tripodyn_readable_diff_tests)
@@ -58,7 +58,7 @@ tripodyn_add_test(tripodyn_parameter_override_tests
   SOURCES test_parameter_overrides.cpp
   LIBS tripodyn_gen_lib)
 runs_the_generator(tripodyn_parameter_override_tests)
-# `functions:` (issue 6): leg3 asking for inverse dynamics and gravity only,
+# `functions:` (docs/model-format.md): leg3 asking for inverse dynamics and gravity only,
 # made from models/leg3.yaml at configure time so that it cannot drift from it.
 file(READ ${PROJECT_SOURCE_DIR}/models/leg3.yaml leg3_text)
 string(REPLACE "\nmodel: leg3\n" "\nmodel: leg3_tau_g\n" leg3_tau_g_text "${leg3_text}")

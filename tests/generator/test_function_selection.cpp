@@ -1,4 +1,4 @@
-// `functions:` in a model file (issue 6): a controller that needs only tau
+// `functions:` in a model file (docs/model-format.md): a controller that needs only tau
 // and g carries only those. leg3_tau_g is models/leg3.yaml with
 // `functions: [inverse_dynamics, gravity]` (made by tests/generator/CMakeLists.txt);
 // it must declare exactly those two (plus trig and constants, which every

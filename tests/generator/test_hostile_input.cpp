@@ -1,4 +1,4 @@
-// Hostile and careless input to the generator (issue 10): what the corpus
+// Hostile and careless input to the generator: what the corpus
 // in bad_models/ cannot show, because it needs several files, a particular
 // output folder, a large generated input, or the whole generator run.
 //

@@ -1,4 +1,4 @@
-// Generated code diffs like a datasheet (issue 6): changing the value of one
+// Generated code diffs like a datasheet: changing the value of one
 // baked parameter of tripod15 changes only the lines that state that value
 // (its constexpr, its metadata, its line in the header comment), never a
 // line of a dynamics function; changing the structure (a body more) changes
@@ -86,7 +86,7 @@ TEST_CASE("a baked length or mass changes only the lines that state its value", 
     INFO("parameter " << name << ": " << changes.size() << " changed lines");
     for (const auto& l : changes) INFO(l);
     CHECK(changes.size() == 6);  // 3 lines, each removed and added
-    CHECK(changes.size() <= 40);  // the goal of issue 6
+    CHECK(changes.size() <= 40);  // a structural change stays local
     for (const auto& l : changes) {
       INFO(l);
       CHECK(states_value_of(l, name));

@@ -1,4 +1,4 @@
-// Closed forms from the thesis and models.md: pendulum2 must come out
+// Closed forms from the thesis and docs/model-definitions.md: pendulum2 must come out
 // exactly as thesis eq. 3.15-3.18, leg3's foot as eq. 3.4 shifted by the
 // platform radius, leg3's gravity as the derivative of the hand-written P.
 
@@ -88,7 +88,7 @@ TEST_CASE("semisimple stance feet stay on the world x axis for every tilt", "[cl
 TEST_CASE("tripod15 feet sit at the leg3 closed form around the platform", "[closed-form][tripod15]") {
   using M = models::tripod15;
   struct {
-    double r = 0.12, d1 = 0.1, d2 = 0.4, d3 = 0.4;  // models.md defaults (baked into tripod15)
+    double r = 0.12, d1 = 0.1, d2 = 0.4, d3 = 0.4;  // default parameters (baked into tripod15)
   } p;
   States<M> s(11);
   const double placement[3] = {2 * M_PI / 3, -2 * M_PI / 3, 0};

@@ -1,6 +1,6 @@
 # Independent numeric peer on Orocos KDL (tests and benchmarks compare the
 # generated dynamics against it). Self-contained: the model facts are copied
-# into kdl_peer.cpp, nothing here reads ../shared.
+# into kdl_peer.cpp from docs/model-definitions.md; nothing is read at build time.
 add_library(tripodyn_kdl_peer STATIC kdl_peer.cpp)
 target_include_directories(tripodyn_kdl_peer PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tripodyn_kdl_peer PUBLIC tripodyn_kdl Eigen3::Eigen)

@@ -2,8 +2,8 @@
 // trees, and preallocated solvers around them. See kdl_peer.hpp.
 //
 // ---------------------------------------------------------------------------
-// The model facts (copied from the model contract, shared/models.md, which is
-// not read at build or test time):
+// The model facts (copied from docs/model-definitions.md, which is not read at
+// build or test time):
 //
 // * Standard D-H rows: A = Rz(theta) Tz(d) Tx(a) Rx(alpha). Any entry may be a
 //   constant or q_k + offset; a row with two variable entries is two joints

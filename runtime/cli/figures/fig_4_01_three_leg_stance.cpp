@@ -1,6 +1,6 @@
 // Thesis Fig. 4.1-4.8: the three-leg stance while the back leg moves the
-// platform (eq. 3.43-3.46), by `tripodyn torques three-leg` (section 1 of
-// issue 7, docs/three-leg-stance.md). Each entry runs this same program's
+// platform (eq. 3.43-3.46), by `tripodyn torques three-leg`
+// (docs/three-leg-stance.md). Each entry runs this same program's
 // torques command (one process per figure set: the command owns its CSV,
 // plots and checks) and keeps its JSON numbers. The captions' settings:
 //   4.1-4.3  theta2_0 = pi/6, theta3_0 = pi/3; the caption's h_C = 0.5 puts the CoP outside the

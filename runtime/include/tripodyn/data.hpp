@@ -218,7 +218,7 @@ FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>
     auto& c = data.cache;
     if (detail::holds_factorization(data, opt)) return data.factor_info;
     if constexpr (detail::EmitsLaneMassMatrix<M>) {
-      // the legs' rows as vectors, stored and loaded as such (session 18)
+      // the legs' rows as vectors, stored and loaded as such (docs/legs-as-lanes.md)
       if (!c.mass) {
         if (!c.mass_lower) {
           M::mass_matrix_lanes(data.trig, q.data(), data.constants(), data.D_lower.data(), data.D_lanes.data());

@@ -1,12 +1,12 @@
 #pragma once
 /// @file leg_ik.hpp
 /// Closed-form inverse kinematics of the 3-DOF insect leg (thesis §3.1.2,
-/// eq. 3.4; the legs of leg3, tripod15 and semisimple in models.md).
+/// eq. 3.4; the legs of leg3, tripod15 and semisimple in docs/model-definitions.md).
 ///
 /// Maths. A leg is mounted on the platform by the row Rz(θ0) Tx(r): its
 /// hip-yaw axis is the vertical line through r (cos θ0, sin θ0, 0) of the
 /// platform frame. In that mount frame (x along the mount direction, z up)
-/// the foot is at (thesis eq. 3.4, models.md §1)
+/// the foot is at (thesis eq. 3.4; docs/model-definitions.md, leg3)
 ///
 ///     x = ρ cos q1,  y = ρ sin q1,  z = −(d2 sin q2 + d3 sin(q2 + q3)),
 ///     ρ = d1 + d2 cos q2 + d3 cos(q2 + q3).

@@ -85,7 +85,7 @@ namespace tripodyn::analysis {
 struct TripodLeg {
   const char* foot;    ///< contact name
   int first;           ///< index of its hip-yaw coordinate
-  double mount_angle;  ///< placement θ0 (models.md §2)
+  double mount_angle;  ///< placement θ0 (docs/model-definitions.md, tripod15)
 };
 inline constexpr std::array<TripodLeg, 3> tripod_legs{{
     {"foot_A", 6, 2.0 * std::numbers::pi / 3.0},
