@@ -18,3 +18,16 @@ foreach(t test_runtime_models_dynamics test_runtime_models_simulate test_runtime
   target_compile_options(${t} PRIVATE -Wall -Wextra)
   set_tests_properties(${t} PROPERTIES LABELS runtime_models TIMEOUT 120)
 endforeach()
+
+# The smallest shapes of a model: no contacts, one coordinate, no runtime
+# parameters, a floating base without contacts (models/ beside this file).
+foreach(m arm2_free pendulum1_baked slider1_contact free_body)
+  tripodyn_add_model(tripodyn_small_model_${m} MODEL ${CMAKE_CURRENT_SOURCE_DIR}/models/${m}.yaml
+    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/small_models/${m})
+endforeach()
+tripodyn_add_test(test_runtime_small_models
+  SOURCES test_small_models.cpp
+  LIBS tripodyn_runtime tripodyn_small_model_arm2_free tripodyn_small_model_pendulum1_baked
+       tripodyn_small_model_slider1_contact tripodyn_small_model_free_body Eigen3::Eigen)
+target_compile_options(test_runtime_small_models PRIVATE -Wall -Wextra)
+set_tests_properties(test_runtime_small_models PROPERTIES LABELS runtime_models TIMEOUT 120)

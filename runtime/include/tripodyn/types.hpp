@@ -16,10 +16,21 @@
 
 namespace tripodyn {
 
-/// Rows of all contacts of M stacked (3 per contact); at least 1 so that the
-/// max-size types below stay valid for a model without contacts.
+/// Rows of all contacts of M stacked (3 per contact); for a model without
+/// contacts 3, the rows of one contact, so that the max-size types below keep
+/// the shapes Eigen accepts (a column-major matrix with at most one row and
+/// several columns is not one of them). Such a model's contact sets are
+/// empty: the objects are resized to 0 rows and never allocate.
 template <GeneratedModel M>
-inline constexpr int max_contact_rows = 3 * M::n_contacts > 0 ? 3 * M::n_contacts : 1;
+inline constexpr int max_contact_rows = M::n_contacts > 0 ? 3 * M::n_contacts : 3;
+
+/// Eigen's storage option for a rows x cols matrix: column-major (as the
+/// generated arrays), except a single row of several columns, which Eigen
+/// accepts only row-major (a model with one coordinate has 1 x (3|S|)
+/// StackedJacobianT). The memory layout of a single row is the same.
+constexpr int storage_order(int rows, int cols) noexcept {
+  return rows == 1 && cols != 1 ? Eigen::RowMajor : Eigen::ColMajor;
+}
 
 /// Size of the largest KKT system of M: nq + 3 n_contacts.
 template <GeneratedModel M>
@@ -54,7 +65,8 @@ using StackedMatrix =
 
 /// nq x (3|S|): D^-1 J^T.
 template <GeneratedModel M>
-using StackedJacobianT = Eigen::Matrix<double, M::nq, Eigen::Dynamic, Eigen::ColMajor, M::nq, max_contact_rows<M>>;
+using StackedJacobianT =
+    Eigen::Matrix<double, M::nq, Eigen::Dynamic, storage_order(M::nq, Eigen::Dynamic), M::nq, max_contact_rows<M>>;
 
 /// Outcome of a runtime algorithm. Algorithms return a status instead of
 /// throwing or returning garbage; `ok` is the only value whose results may
