@@ -1,5 +1,5 @@
 # Benchmarks (Google Benchmark): emitted code vs Orocos KDL vs GiNaC
-# substitution, in one run. Not tests: run bench/run-benchmarks.sh.
+# substitution, in one run. Not tests: docs/performance.md says how to run them.
 add_executable(tripodyn_bench bench_main.cpp bench_report.cpp bench_models.cpp bench_ginac.cpp bench_controller.cpp
   bench_sincos.cpp)
 target_link_libraries(tripodyn_bench PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_kdl_peer tripodyn_gen_lib

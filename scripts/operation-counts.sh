@@ -24,9 +24,11 @@ for m in "${models[@]}"; do
     table && /^\/\/   function / { next }
     table && /^\/\/   / {
       sub("^//   ", ""); n = split($0, f, " +")
+      mark = ""
+      if (f[2] == "*") { mark = " *"; for (i = 2; i < n; i++) f[i] = f[i + 1]; n-- }
       if (f[1] == "trig") printf "| trig (shared, once per q) | %s | %s | %s | %s | %s | |\n", f[n-4], f[n-3], f[n-2], f[n-1], f[n]
       else if (f[1] == "constants") printf "| constants (once per Params) | %s | %s | %s | %s | %s | |\n", f[n-4], f[n-3], f[n-2], f[n-1], f[n]
-      else printf "| %s | %s | %s | %s | %s | %s | %s |\n", f[1], f[2], f[3], f[4], f[5], f[6], lines[f[1]]
+      else printf "| %s%s | %s | %s | %s | %s | %s | %s |\n", f[1], mark, f[2], f[3], f[4], f[5], f[6], lines[f[1]]
       next
     }
     table { exit }
