@@ -30,7 +30,6 @@ endif()
 list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 include(TripodynDependencies)
 include(TripodynModel)
-include(TripodynNumberTypeVariant)
 
 add_subdirectory(generator)
 add_subdirectory(generated)

@@ -12,17 +12,10 @@ target_link_libraries(instruction_counts PRIVATE tripodyn_runtime tripodyn_model
 # The phase-portrait engine: the 200 x 200 vector field of semisimple.
 add_executable(tripodyn_bench_analysis bench_phase_portrait.cpp)
 target_link_libraries(tripodyn_bench_analysis PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_semisimple)
-# bench_sincos.cpp includes the sincos kernel as the file the emitter copies.
-target_include_directories(tripodyn_bench PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
+# bench_sincos.cpp includes the sincos kernel as the models do (generated/tripodyn_sincos.hpp).
 
 # Several states in the lanes of one call against one a call (bench_lanes.cpp):
 # the evidence for emitting a tripod's legs as lanes (docs/legs-as-lanes.md).
-set(lane_variants "")
-# (not tripod15: its dynamics are emitted with its legs in lanes already)
-foreach(model leg3 tripod12)
-  tripodyn_number_type_variant(lane_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/lane_variants PREFIX lanes
-    NAMESPACE lanes_variant LANE_STORES FUNCTIONS mass_matrix mass_matrix_lower inverse_dynamics inverse_dynamics_derivatives)
-endforeach()
 # tripod15 with legs B and C taken out, generated into the build tree only
 tripodyn_add_model(tripodyn_bench_model_monopod9 MODEL ${CMAKE_CURRENT_SOURCE_DIR}/monopod9.yaml NAME monopod9)
 # tripod15 with its legs leg by leg in plain double (tripodyn-gen --no-lanes), to time beside the lanes
@@ -30,7 +23,11 @@ file(READ ${PROJECT_SOURCE_DIR}/models/tripod15.yaml tripod15_text)
 string(REPLACE "\nmodel: tripod15\n" "\nmodel: tripod15_plain\n" tripod15_plain_text "${tripod15_text}")
 file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/tripod15_plain.yaml CONTENT "${tripod15_plain_text}" @ONLY)
 tripodyn_add_model(tripodyn_bench_model_tripod15_plain MODEL ${CMAKE_CURRENT_BINARY_DIR}/tripod15_plain.yaml NO_LANES)
-add_executable(tripodyn_bench_lanes bench_lanes.cpp ${lane_variants})
-target_include_directories(tripodyn_bench_lanes PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/lane_variants)
-target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3 tripodyn_model_tripod15
+# (leg3's and tripod12's functions as templates, <model>_templated.hpp; not tripod15's:
+# its dynamics are emitted with its legs in lanes already)
+add_executable(tripodyn_bench_lanes bench_lanes.cpp)
+# as_number<a vector of 4 doubles> is always inlined into the AVX2 functions: no call passes the vector
+target_compile_options(tripodyn_bench_lanes PRIVATE -Wno-psabi)
+target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3_templated
+  tripodyn_model_tripod12_templated tripodyn_model_leg3 tripodyn_model_tripod15
   tripodyn_model_tripod12 tripodyn_bench_model_monopod9 tripodyn_bench_model_tripod15_plain tripodyn_runtime)

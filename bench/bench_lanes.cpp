@@ -1,7 +1,8 @@
 // What several states in the lanes of one call cost against one state a call:
 // the emitted bodies of inverse dynamics, the mass matrix and ∂τ/∂q, ∂τ/∂q̇,
-// copied into templates over the number type (cmake/number_type_variant.cmake),
-// run on double and on a GCC vector of four doubles, both compiled for AVX2.
+// as the generator's templates over the number type (<model>_templated.hpp,
+// tripodyn-gen --templated), run on double and on a GCC vector of four
+// doubles, both compiled for AVX2.
 //
 // Why: the evidence for emitting a tripod's legs as the lanes of one vector
 // (docs/legs-as-lanes.md). If four lanes cost about what one
@@ -22,11 +23,13 @@
 #include <type_traits>
 
 #include "bench_loop.hpp"
-#include "lanes_leg3.hpp"
-#include "lanes_tripod12.hpp"
+#include "leg3_templated.hpp"
+#include "tripod12_templated.hpp"
 #include "monopod9.hpp"
 #include "tripod15.hpp"
 #include "tripod15_plain.hpp"
+
+namespace templated = tripodyn::models::templated;
 
 namespace {
 
@@ -125,9 +128,9 @@ TRIPODYN_FORWARD_DYNAMICS_BENCHMARK(tripod15_plain)
 TRIPODYN_FORWARD_DYNAMICS_BENCHMARK(monopod9)
 
 #define TRIPODYN_LANE_BENCHMARKS(M, F)                                                                  \
-  BENCHMARK(states_per_call<lanes_variant::M, double, F<lanes_variant::M, double>>)                    \
+  BENCHMARK(states_per_call<templated::M, double, F<templated::M, double>>)                            \
       ->Name(#M "/" #F "/1 state (double, AVX2)");                                                    \
-  BENCHMARK(states_per_call<lanes_variant::M, Lanes, F<lanes_variant::M, Lanes>>)                      \
+  BENCHMARK(states_per_call<templated::M, Lanes, F<templated::M, Lanes>>)                              \
       ->Name(#M "/" #F "/4 states (4 lanes, AVX2)");
 
 TRIPODYN_LANE_BENCHMARKS(leg3, inverse_dynamics)

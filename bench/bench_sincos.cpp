@@ -1,20 +1,18 @@
 // The sines and cosines of tripod15's twelve revolute angles, every way the
 // project could compute them, in one run: the library (12 std::sin + 12
 // std::cos, and 12 glibc sincos), and the vectorised kernel that M::trig
-// uses (generator/data/tripodyn_sincos.inc, the very file the emitter copies)
+// uses (generated/tripodyn_sincos.hpp, the very file the models include)
 // on each of its paths: SSE2 (the baseline of a build without -march), AVX2,
 // AVX-512, and `widest` (the run-time choice M::trig makes, dispatch
 // included). Rows of a path the CPU lacks are skipped.
 
 #include <benchmark/benchmark.h>
 
-#include <bit>
 #include <cmath>
-#include <cstdint>
 
-namespace kernel {
-#include "tripodyn_sincos.inc"
-}
+#include "tripodyn_sincos.hpp"
+
+namespace kernel = tripodyn::models;
 
 namespace {
 

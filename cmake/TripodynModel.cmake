@@ -1,5 +1,5 @@
 # tripodyn_add_model(<target> MODEL <file.yaml> [NAME <model>] [OUTPUT_DIR <dir>]
-#                    [SET <param>=<value>...] [NO_LANES])
+#                    [SET <param>=<value>...] [NO_LANES] [TEMPLATED <dir>])
 #
 # Generates the dynamics of a model file with tripodyn-gen (the imported
 # target tripodyn::tripodyn-gen of find_package(tripodyn), or the one this
@@ -14,13 +14,19 @@
 #               Either way the generator checks it (--expect-name).
 #   OUTPUT_DIR  where <model>.hpp/.cpp go; default ${CMAKE_CURRENT_BINARY_DIR}/generated.
 #               tripodyn's own build passes its committed generated/ folder so
-#               that a change of physics shows up in `git diff`.
+#               that a change of physics shows up in `git diff`. The folder also
+#               gets tripodyn_sincos.hpp, the sincos kernel its models' sources
+#               include: one rule per folder writes it, however many models share it.
 #   SET         parameter values used instead of the file's (tripodyn-gen --set);
 #               the generated header records them.
 #   NO_LANES    repeated legs emitted leg by leg in plain double, not in the
 #               lanes of one vector (tripodyn-gen --no-lanes; docs/legs-as-lanes.md).
+#   TEMPLATED   also <dir>/<model>_templated.hpp (tripodyn-gen --templated): every
+#               function as a template over its number type, for complex-step
+#               derivatives and several states a call in tests and benchmarks;
+#               the target <target>_templated brings it (and links <target>).
 function(tripodyn_add_model target)
-  cmake_parse_arguments(ARG "NO_LANES" "MODEL;NAME;OUTPUT_DIR" "SET" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LANES" "MODEL;NAME;OUTPUT_DIR;TEMPLATED" "SET" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "tripodyn_add_model(${target}): unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -78,15 +84,42 @@ function(tripodyn_add_model target)
   if(NOT out_dir)
     set(out_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
   endif()
+  # The folder's sincos kernel: the first model generated there makes its rule
+  # (a target, so that models of other CMake directories can wait for it).
+  get_filename_component(out_dir "${out_dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+  string(MD5 out_dir_key "${out_dir}")
+  set(kernel_target tripodyn_sincos_kernel_${out_dir_key})
+  if(NOT TARGET ${kernel_target})
+    add_custom_command(
+      OUTPUT "${out_dir}/tripodyn_sincos.hpp"
+      COMMAND "$<TARGET_FILE:tripodyn::tripodyn-gen>" --quiet --kernel-only -o "${out_dir}"
+      DEPENDS ${generator_dep}
+      COMMENT "tripodyn-gen: the sincos kernel of ${out_dir}"
+      VERBATIM)
+    add_custom_target(${kernel_target} DEPENDS "${out_dir}/tripodyn_sincos.hpp")
+  endif()
+  set(templated_outputs "")
+  set(templated_args "")
+  if(ARG_TEMPLATED)
+    get_filename_component(templated_dir "${ARG_TEMPLATED}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
+    set(templated_outputs "${templated_dir}/${model_name}_templated.hpp")
+    set(templated_args --templated "${templated_dir}")
+  endif()
   add_custom_command(
-    OUTPUT "${out_dir}/${model_name}.hpp" "${out_dir}/${model_name}.cpp"
-    COMMAND "$<TARGET_FILE:tripodyn::tripodyn-gen>" --quiet --expect-name "${model_name}" ${set_args}
-            "${model_file}" -o "${out_dir}"
+    OUTPUT "${out_dir}/${model_name}.hpp" "${out_dir}/${model_name}.cpp" ${templated_outputs}
+    COMMAND "$<TARGET_FILE:tripodyn::tripodyn-gen>" --quiet --no-kernel --expect-name "${model_name}" ${set_args}
+            "${model_file}" -o "${out_dir}" ${templated_args}
     DEPENDS "${model_file}" ${generator_dep}
     COMMENT "tripodyn-gen: deriving ${model_name} from ${ARG_MODEL}"
     VERBATIM)
-  add_library(${target} STATIC "${out_dir}/${model_name}.cpp" "${out_dir}/${model_name}.hpp")
+  add_library(${target} STATIC "${out_dir}/${model_name}.cpp" "${out_dir}/${model_name}.hpp" ${templated_outputs})
+  add_dependencies(${target} ${kernel_target})
   target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${out_dir}>")
   target_compile_features(${target} PUBLIC cxx_std_20)
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  if(ARG_TEMPLATED)
+    add_library(${target}_templated INTERFACE)
+    target_include_directories(${target}_templated INTERFACE "$<BUILD_INTERFACE:${templated_dir}>")
+    target_link_libraries(${target}_templated INTERFACE ${target})
+  endif()
 endfunction()

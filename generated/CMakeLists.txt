@@ -7,7 +7,8 @@ foreach(model ${TRIPODYN_MODELS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/models/${model}.yaml)
     tripodyn_add_model(tripodyn_model_${model}
       MODEL ${PROJECT_SOURCE_DIR}/models/${model}.yaml
-      OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR})
+      OUTPUT_DIR ${CMAKE_CURRENT_SOURCE_DIR}
+      TEMPLATED ${CMAKE_CURRENT_BINARY_DIR}/templated)  # for the tests and benchmarks, not committed
     list(APPEND TRIPODYN_BUILT_MODELS ${model})
   endif()
 endforeach()

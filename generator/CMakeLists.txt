@@ -2,7 +2,7 @@
 # -> expression graph (CSE) -> emitted C++. Only this folder uses GiNaC.
 
 # The sincos kernel is a real header (the tests include it) and a string of
-# the generator (the emitter copies it into each generated .cpp).
+# the generator (which writes it once per output folder, tripodyn_sincos.hpp).
 set(TRIPODYN_SINCOS_KERNEL ${CMAKE_CURRENT_SOURCE_DIR}/data/tripodyn_sincos.inc)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIPODYN_SINCOS_KERNEL})
 file(READ ${TRIPODYN_SINCOS_KERNEL} TRIPODYN_SINCOS_KERNEL_TEXT)
@@ -32,6 +32,8 @@ add_library(tripodyn_gen_lib STATIC
   src/emit_cpp.cpp
   src/emit_header.cpp
   src/emit_source.cpp
+  src/emit_templated.cpp
+  src/sincos_kernel_header.cpp
   src/text_files.cpp
   src/output_checks.cpp
   src/urdf_import.cpp

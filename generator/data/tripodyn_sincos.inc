@@ -3,8 +3,10 @@
 //
 // Written so that g++ -O3 vectorises the lane loop with plain SSE2 (no
 // branches, no calls, integer work done on the doubles' bit patterns), and
-// free of any library: the generated code includes it verbatim, and the
-// tests include this very file. Needs <bit>, <cmath> and <cstdint>.
+// free of any library: the generator writes it verbatim into the header
+// tripodyn_sincos.hpp of each folder it generates models into, which the
+// models' sources include, and the tests include that very file. Needs
+// <bit>, <cmath> and <cstdint>.
 //
 // Per angle x (fdlibm's method, without its branches):
 //   1. n = nearest integer to x 2/pi (the 1.5 2^52 shifter: its low bits

@@ -8,6 +8,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <sstream>
 
@@ -38,6 +39,28 @@ std::string literal(const std::string& raw) {
     out += ch;
   }
   return out + "\"";
+}
+
+namespace {
+// Whether a line of code (up to its comment) names `name` as a whole word.
+bool names(const std::string& line, const std::string& name) {
+  const std::string code = line.substr(0, line.find("//"));
+  const auto word = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
+  for (auto at = code.find(name); at != std::string::npos; at = code.find(name, at + 1))
+    if ((at == 0 || !word(code[at - 1])) && (at + name.size() == code.size() || !word(code[at + name.size()]))) return true;
+  return false;
+}
+}  // namespace
+
+std::vector<std::string> parameters_used_by(const std::vector<std::string>& params, const std::vector<std::string>& body) {
+  std::vector<std::string> out;
+  for (const auto& p : params) {
+    const auto space = p.find_last_of(' ');
+    const std::string name = p.substr(space + 1);
+    const bool used = std::any_of(body.begin(), body.end(), [&](const std::string& l) { return names(l, name); });
+    out.push_back(used ? p : p.substr(0, space + 1) + "/*" + name + "*/");
+  }
+  return out;
 }
 
 std::string quoted_list(const std::vector<std::string>& v) {
@@ -124,7 +147,6 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   auto clock = std::chrono::steady_clock::now();
   // Parameter-only terms are hoisted out of the per-call code into the pool;
   // one that is a derived parameter of the model file keeps its name.
-  std::map<std::string, std::string> group_comments;  // tree node -> "A_thigh (q8, leg A hip pitch)"
   for (const auto& n : tree.nodes) group_comments.emplace(n.code_name, n.comment);
   for (const auto& d : spec.derived) pool.name_node(graph, graph.add(d.value), d.name);
   if (!m.legs.empty()) {  // the functions with the legs in lanes: a graph of their own
@@ -134,8 +156,6 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
     for (const auto& n : m.lane_tree.nodes) group_comments.emplace(n.code_name, n.comment);
     for (const auto& d : spec.derived) pool.name_node(*lane_graph, lane_graph->add(d.value), d.name);
   }
-  std::vector<std::vector<std::pair<std::string, int>>> function_outputs;
-  std::vector<std::vector<std::string>> function_comments;  // "D(7,7)" for the entries of a matrix
   for (const auto& f : model.functions) {
     auto& outputs = function_outputs.emplace_back();
     auto& comments = function_comments.emplace_back();
@@ -158,9 +178,7 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
       functions.push_back({&f, {}});
       continue;
     }
-    const ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
-    functions.push_back({&f, g.emit(function_outputs[fi], {&pool, "x", "const double ", &group_comments, &function_comments[fi],
-                                                            f.legs_in_lanes ? &lane_plan : nullptr, f.lane_groups_from})});
+    functions.push_back({&f, emit_function(fi, pool, {})});
     counts[f.name] = functions.back().code.count;
   }
   // A mirror does the mirrored function's arithmetic (and copies): its counts
@@ -211,9 +229,25 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   if (progress) progress("emission of the functions", seconds_since(clock));
 }
 
+ExpressionGraph::Emitted EmitPlan::emit_function(std::size_t fi, ConstantPool& names, const NumberType& type) const {
+  const FunctionSpec& f = model.functions[fi];
+  const ExpressionGraph& g = f.legs_in_lanes ? *lane_graph : graph;
+  ExpressionGraph::EmitContext ctx{&names, "x", "const double ", &group_comments, &function_comments[fi],
+                                   f.legs_in_lanes ? &lane_plan : nullptr, f.lane_groups_from};
+  if (!type.name.empty()) {
+    ctx.temp_decl = "const " + type.name + " ";
+    ctx.vector_type = type.lanes;
+    ctx.from_double = type.from_double;
+  }
+  std::vector<std::pair<std::string, int>> outputs = function_outputs[fi];
+  if (f.returns_scalar && !type.name.empty()) outputs.front().first = "const " + type.name + " result";
+  return g.emit(outputs, ctx);
+}
+
 }  // namespace detail
 
-EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress) {
+EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress,
+                      bool templated) {
   const detail::EmitPlan plan(model, model_file_label, progress);  // reports CSE and emission
   auto clock = std::chrono::steady_clock::now();
   EmittedModel out;
@@ -221,6 +255,10 @@ EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_l
   out.source_name = plan.source_name;
   out.source = detail::emit_source(plan);
   out.header = detail::emit_header(plan);
+  if (templated) {
+    out.templated_name = plan.name + "_templated.hpp";
+    out.templated = detail::emit_templated(plan);
+  }
   out.counts = plan.counts;
   if (progress) progress("emission of the files", detail::seconds_since(clock));
   return out;

@@ -7,6 +7,7 @@
 
 #include <map>
 #include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -55,6 +56,20 @@ struct EmitPlan {
     ExpressionGraph::Emitted code;
   };
   std::vector<Function> functions;  ///< model.functions, in order
+  /// Per function of model.functions: its outputs (target -> node of its
+  /// graph; none for a mirror) and their comments ("D(7,7)").
+  std::vector<std::vector<std::pair<std::string, int>>> function_outputs;
+  std::vector<std::vector<std::string>> function_comments;
+  std::map<std::string, std::string> group_comments;  ///< tree node -> "A_thigh (q8, leg A hip pitch)"
+  /// The number type code is emitted on: double (name empty), or a template
+  /// parameter (emit_templated.cpp).
+  struct NumberType {
+    std::string name;         ///< "T"
+    std::string lanes;        ///< the legs' lanes of T: "LanesOf<T, 4>"
+    std::string from_double;  ///< wraps an output that is a double: "as_number<T>"
+  };
+  /// Function fi's code on `type`, its hoisted terms named by `names`.
+  ExpressionGraph::Emitted emit_function(std::size_t fi, ConstantPool& names, const NumberType& type) const;
   std::vector<ContactDispatcher> dispatchers;
   ExpressionGraph::Emitted runtime_constants;  ///< body of constants(): `k.c3 = ...`
   ExpressionGraph::Emitted baked_constants;    ///< `constexpr double k_c3 = ...` (or const)
@@ -63,6 +78,16 @@ struct EmitPlan {
 
 std::string emit_source(const EmitPlan& plan);
 std::string emit_header(const EmitPlan& plan);
+std::string emit_templated(const EmitPlan& plan);
+/// One function's definition from its code: `scope` qualifies its name
+/// ("leg3::"; empty inside the templated header's struct).
+void write_definition(std::ostringstream& out, const EmitPlan& plan, const FunctionSpec& f, const ExpressionGraph::Emitted& code,
+                      const std::string& scope, const EmitPlan::NumberType& type);
+
+/// The parameters `params` ("const double* q") as a definition whose body is
+/// `body` writes them: a parameter the body never names keeps its type and
+/// loses its name ("const double* /*q*/"), so that nothing unused is named.
+std::vector<std::string> parameters_used_by(const std::vector<std::string>& params, const std::vector<std::string>& body);
 
 // Text helpers shared by both files.
 std::string joined(const std::vector<std::string>& v, const std::string& sep);

@@ -1,6 +1,6 @@
-// The generated source: the sincos kernel, the baked constants, trig(),
-// constants(), then one function per quantity (grouped, commented by tree
-// node) and the contact dispatchers.
+// The generated source: the baked constants, trig() (by the sincos kernel
+// of its folder, tripodyn_sincos.hpp), constants(), then one function per
+// quantity (grouped, commented by tree node) and the contact dispatchers.
 
 #include <fmt/format.h>
 
@@ -33,17 +33,41 @@ constexpr const char* kTargetClones = R"(// Each function below exists for the b
 #endif
 )";
 
-// A mirror's comment and signature (FunctionSpec::mirrors); returns its
-// arguments by name, the last one the matrix.
-std::vector<std::string> write_mirror_opening(std::ostringstream& out, const std::string& model, const FunctionSpec& f,
-                                              const ExpressionGraph::Emitted& code) {
-  std::vector<std::string> params, args;
-  for (const auto& p : f.params) {
-    params.push_back("[[maybe_unused]] " + p);
-    args.push_back(p.substr(p.find_last_of(' ') + 1));
+// The parameters of a function on the number type: `double` becomes T and
+// Trig its TrigOf<T> (their spelling in FunctionSpec::params).
+std::vector<std::string> typed_params(const std::vector<std::string>& params, const EmitPlan::NumberType& type) {
+  if (type.name.empty()) return params;
+  std::vector<std::string> out;
+  for (std::string p : params) {
+    if (const auto at = p.find("Trig&"); at != std::string::npos) p.replace(at, 5, "TrigOf<" + type.name + ">&");
+    if (const auto at = p.find("double*"); at != std::string::npos) p.replace(at, 7, type.name + "*");
+    out.push_back(p);
   }
+  return out;
+}
+
+// `void leg3::mass_matrix(...) {` in the source; a static member template of
+// the templated header's struct on a number type.
+std::string opening(const std::string& scope, const FunctionSpec& f, const std::vector<std::string>& params,
+                    const EmitPlan::NumberType& type) {
+  const std::string result = f.returns_scalar ? (type.name.empty() ? "double " : type.name + " ") : "void ";
+  const std::string head = type.name.empty() ? result + scope : "template <class " + type.name + ">\nstatic " + result;
+  return head + f.name + "(" + joined(params, ", ") + ") {\n";
+}
+
+// A number the code writes into an output, on the number type.
+std::string number(const std::string& text, const EmitPlan::NumberType& type) {
+  return type.from_double.empty() ? text : type.from_double + "(" + text + ")";
+}
+
+// A mirror's comment and signature (FunctionSpec::mirrors); returns its
+// arguments by name, the last one the matrix (it passes all of them on).
+std::vector<std::string> write_mirror_opening(std::ostringstream& out, const std::string& scope, const FunctionSpec& f,
+                                              const ExpressionGraph::Emitted& code, const EmitPlan::NumberType& type) {
+  std::vector<std::string> args;
+  for (const auto& p : f.params) args.push_back(p.substr(p.find_last_of(' ') + 1));
   out << "\n// " << f.doc << "\n// " << code.count.summary() << " (in " << f.mirrors << ")\n"
-      << "void " << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n";
+      << opening(scope, f, typed_params(f.params, type), type);
   return args;
 }
 
@@ -53,9 +77,9 @@ std::vector<std::string> write_mirror_opening(std::ostringstream& out, const std
 // such: tripod15's mass matrix takes as long as when it was emitted in full
 // (a loop over the triangle took 15 % longer). The arguments are the
 // parameters' names, the last one the matrix.
-void write_mirror(std::ostringstream& out, const std::string& model, const FunctionSpec& f, int nq,
-                  const ExpressionGraph::Emitted& code) {
-  const std::vector<std::string> args = write_mirror_opening(out, model, f, code);
+void write_mirror(std::ostringstream& out, const std::string& scope, const FunctionSpec& f, int nq,
+                  const ExpressionGraph::Emitted& code, const EmitPlan::NumberType& type) {
+  const std::vector<std::string> args = write_mirror_opening(out, scope, f, code, type);
   const std::string& matrix = args.back();
   out << "  " << f.mirrors << "(" << joined(args, ", ") << ");  // on and below the diagonal; above it by symmetry:\n";
   for (int j = 0; j < nq; ++j)
@@ -63,7 +87,7 @@ void write_mirror(std::ostringstream& out, const std::string& model, const Funct
       const int above = i + nq * j, below = j + nq * i;
       const std::string target = matrix + "[" + std::to_string(above) + "]";
       const bool zero = f.outputs[static_cast<std::size_t>(below)].second.is_zero();
-      out << "  " << target << " = " << (zero ? "0.0" : matrix + "[" + std::to_string(below) + "]") << ";  // "
+      out << "  " << target << " = " << (zero ? number("0.0", type) : matrix + "[" + std::to_string(below) + "]") << ";  // "
           << matrix_entry(target, nq) << "\n";
     }
   out << "}\n";
@@ -73,11 +97,12 @@ void write_mirror(std::ostringstream& out, const std::string& model, const Funct
 // as lanes (FunctionSpec::mirrors, mass_matrix_lower from
 // mass_matrix_lanes): the trunk's rows as they are, each leg's entry out of
 // its lane, an entry between two legs (zero) as such; column by column.
-void write_unpack(std::ostringstream& out, const std::string& model, const FunctionSpec& f, int nq,
-                  const BranchLaneLayout& b, const ExpressionGraph::Emitted& code) {
-  const std::vector<std::string> args = write_mirror_opening(out, model, f, code);
+void write_unpack(std::ostringstream& out, const std::string& scope, const FunctionSpec& f, int nq,
+                  const BranchLaneLayout& b, const ExpressionGraph::Emitted& code, const EmitPlan::NumberType& type) {
+  const std::vector<std::string> args = write_mirror_opening(out, scope, f, code, type);
   const std::string& matrix = args.back();
-  out << "  alignas(32) double lanes[" << b.width * b.slots() << "];  // the legs' rows, a vector of the legs per entry\n"
+  out << "  alignas(32) " << (type.name.empty() ? "double" : type.name) << " lanes[" << b.width * b.slots()
+      << "];  // the legs' rows, a vector of the legs per entry\n"
       << "  " << f.mirrors << "(" << joined(args, ", ") << ", lanes);  // the trunk's rows into " << matrix
       << "; the legs' rows out of their lanes:\n";
   for (int j = 0; j < nq; ++j)
@@ -88,7 +113,7 @@ void write_unpack(std::ostringstream& out, const std::string& model, const Funct
       if (const int index = b.lane_index(i, j); index >= 0) {
         value = "lanes[" + std::to_string(index) + "]";
       } else if (f.outputs[static_cast<std::size_t>(packed)].second.is_zero()) {
-        value = "0.0";  // between two legs
+        value = number("0.0", type);  // between two legs
       } else {
         throw std::logic_error("emit: " + matrix_entry(target, nq) + " joins two legs and is not zero");
       }
@@ -97,16 +122,14 @@ void write_unpack(std::ostringstream& out, const std::string& model, const Funct
   out << "}\n";
 }
 
-void write_function(std::ostringstream& out, const std::string& model, const FunctionSpec& f,
-                    const ExpressionGraph::Emitted& code) {
-  std::vector<std::string> params;
-  for (const auto& p : f.params) params.push_back("[[maybe_unused]] " + p);
+void write_function(std::ostringstream& out, const std::string& scope, const FunctionSpec& f,
+                    const ExpressionGraph::Emitted& code, const EmitPlan::NumberType& type) {
+  const std::vector<std::string> params = parameters_used_by(typed_params(f.params, type), code.lines);
   out << "\n// " << f.doc << "\n// " << code.count.summary();
   if (code.vector_statements > 0)
     out << "\n// The repeated legs are computed once, leg l in lane l of " << code.vector_statements
         << " vector temporaries;\n// an operation on a vector counts once above.";
-  out << "\nTRIPODYN_EMITTED\n"
-      << (f.returns_scalar ? "double " : "void ") << model << "::" << f.name << "(" << joined(params, ", ") << ") {\n";
+  out << "\n" << (type.name.empty() ? "TRIPODYN_EMITTED\n" : "") << opening(scope, f, params, type);
   for (const auto& line : code.lines) out << "  " << line << "\n";
   if (f.returns_scalar) out << "  return result;\n";
   out << "}\n";
@@ -123,7 +146,7 @@ void write_dispatcher(std::ostringstream& out, const std::string& model, const S
   out << "      for (int i = 0; i < " << d.size << "; ++i) " << out_name << "[i] = std::nan(\"\");  // no such contact\n  }\n}\n";
 }
 
-// trig(): the sincos kernel (generator/data/tripodyn_sincos.inc, verbatim) over the revolute coordinates.
+// trig(): the sincos kernel (tripodyn_sincos.hpp beside the source) over the revolute coordinates.
 // When they are consecutive (all bundled models) the kernel reads q and writes t in place: gathering them
 // into a local array first costs more than the kernel's arithmetic, since the kernel's vector loads must
 // then wait for the scalar stores to retire (tripod15: 41 ns instead of 25).
@@ -131,30 +154,46 @@ void write_trig(std::ostringstream& out, const std::string& model, const Symboli
   std::vector<int> revolute;
   for (int k = 0; k < nq; ++k)
     if (tree.in.trig_of_coordinate[static_cast<std::size_t>(k)] >= 0) revolute.push_back(k);
-  out << "void " << model << "::trig([[maybe_unused]] const double* q, [[maybe_unused]] Trig& t) {\n";
+  std::vector<std::string> body;
   const std::size_t n = revolute.size();
   if (n > 0 && revolute.back() - revolute.front() + 1 == static_cast<int>(n)) {
-    out << fmt::format("  tripodyn_sincos_widest<{0}>(q + {1}, t.s.data() + {1}, t.c.data() + {1});  // q[{1}..{2}]\n", n,
-                       revolute.front(), revolute.back());
+    body.push_back(fmt::format("tripodyn_sincos_widest<{0}>(q + {1}, t.s.data() + {1}, t.c.data() + {1});  // q[{1}..{2}]", n,
+                               revolute.front(), revolute.back()));
   } else if (n > 0) {
     std::vector<std::string> angles;
     for (int k : revolute) angles.push_back(fmt::format("q[{}]", k));
-    out << fmt::format("  const double angle[{0}] = {{{1}}};\n  double s[{0}], c[{0}];\n  tripodyn_sincos_widest<{0}>(angle, s, c);\n",
-                       n, joined(angles, ", "));
-    for (std::size_t i = 0; i < n; ++i) out << fmt::format("  t.s[{0}] = s[{1}];\n  t.c[{0}] = c[{1}];\n", revolute[i], i);
+    body.push_back(fmt::format("const double angle[{}] = {{{}}};", n, joined(angles, ", ")));
+    body.push_back(fmt::format("double s[{0}], c[{0}];", n));
+    body.push_back(fmt::format("tripodyn_sincos_widest<{}>(angle, s, c);", n));
+    for (std::size_t i = 0; i < n; ++i) {
+      body.push_back(fmt::format("t.s[{}] = s[{}];", revolute[i], i));
+      body.push_back(fmt::format("t.c[{}] = c[{}];", revolute[i], i));
+    }
   }
+  out << "void " << model << "::trig(" << joined(parameters_used_by({"const double* q", "Trig& t"}, body), ", ") << ") {\n";
+  for (const auto& line : body) out << "  " << line << "\n";
   out << "}\n";
 }
 
 }  // namespace
 
+void write_definition(std::ostringstream& out, const EmitPlan& plan, const FunctionSpec& f, const ExpressionGraph::Emitted& code,
+                      const std::string& scope, const EmitPlan::NumberType& type) {
+  if (f.mirrors.empty()) {
+    write_function(out, scope, f, code, type);
+  } else if (plan.model.function(f.mirrors).lane_groups_from >= 0) {  // out of the lanes
+    write_unpack(out, scope, f, plan.nq, plan.model.branch_lanes, code, type);
+  } else {
+    write_mirror(out, scope, f, plan.nq, code, type);
+  }
+}
+
 std::string emit_source(const EmitPlan& plan) {
   const std::string& name = plan.name;
   std::ostringstream src;
-  src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <bit>\n#include <cmath>\n#include <cstdint>\n\n"
-      << kTargetClones << "\nnamespace tripodyn::models {\n\nnamespace {\n\n" << kSincosKernelSource << "\n";
-  if (plan.uses_lanes()) src << lane_type_definition(plan.lane_plan) << "\n";
-  src << "}  // namespace\n\n";
+  src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <cmath>\n\n#include \""
+      << kSincosKernelHeader << "\"  // beside this file\n\n" << kTargetClones << "\nnamespace tripodyn::models {\n\n";
+  if (plan.uses_lanes()) src << "namespace {\n\n" << lane_type_definition(plan.lane_plan) << "\n}  // namespace\n\n";
   if (!plan.baked_constants.lines.empty()) {
     src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
            "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";
@@ -162,21 +201,17 @@ std::string emit_source(const EmitPlan& plan) {
     src << "}  // namespace\n\n";
   }
   write_trig(src, name, plan.tree, plan.nq);
-  src << "\n// The parameter-only terms of every function, once per Params\n// " << plan.runtime_constants.count.summary()
-      << "\n" << name << "::Constants " << name << "::constants([[maybe_unused]] const Params& p) {\n  Constants k;\n";
+  std::vector<std::string> constants{"Constants k;"};
   for (const auto& p : plan.spec.parameters)
-    if (p.runtime) src << "  k." << p.name << " = p." << p.name << ";\n";
-  for (const auto& line : plan.runtime_constants.lines) src << "  " << line << "\n";
-  src << "  return k;\n}\n";
-  for (const auto& f : plan.functions) {
-    if (f.spec->mirrors.empty()) {
-      write_function(src, name, *f.spec, f.code);
-    } else if (plan.model.function(f.spec->mirrors).lane_groups_from >= 0) {  // out of the lanes
-      write_unpack(src, name, *f.spec, plan.nq, plan.model.branch_lanes, f.code);
-    } else {
-      write_mirror(src, name, *f.spec, plan.nq, f.code);
-    }
-  }
+    if (p.runtime) constants.push_back("k." + p.name + " = p." + p.name + ";");
+  constants.insert(constants.end(), plan.runtime_constants.lines.begin(), plan.runtime_constants.lines.end());
+  constants.push_back("return k;");
+  src << "\n// The parameter-only terms of every function, once per Params\n// " << plan.runtime_constants.count.summary()
+      << "\n" << name << "::Constants " << name << "::constants(" << parameters_used_by({"const Params& p"}, constants)[0]
+      << ") {\n";
+  for (const auto& line : constants) src << "  " << line << "\n";
+  src << "}\n";
+  for (const auto& f : plan.functions) write_definition(src, plan, *f.spec, f.code, name + "::", {});
   for (const auto& d : plan.dispatchers) write_dispatcher(src, name, plan.tree, d);
   src << "\n}  // namespace tripodyn::models\n";
   return src.str();

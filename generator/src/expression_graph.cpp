@@ -477,7 +477,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
   std::unordered_map<int, Rendered> done;
   int temp_count = 0, vector_count = 0;
   std::unordered_map<int, Rendered> gathers, lanes_read;  // vectors of packed inputs; one lane of a vector value
-  const std::string vector_decl = lp != nullptr ? "const " + lp->type + " " : "";
+  const std::string vector_decl = lp == nullptr ? "" : "const " + (ctx.vector_type.empty() ? lp->type : ctx.vector_type) + " ";
   std::set<std::string> temp_names;
   std::string group;  // of the last labelled temporary
   OperationCount& cnt = out.count;
@@ -797,7 +797,10 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
       continue;
     }
     const Rendered& value = operand(outputs[i].second, false);
-    std::string line = outputs[i].first + " = " + signed_text(value) + ";";
+    const int c = canonical(outputs[i].second);
+    const bool is_double = node(c).op == Op::Constant || hoisted(c);
+    std::string line = outputs[i].first + " = " +
+                       (is_double && !ctx.from_double.empty() ? ctx.from_double + "(" + signed_text(value) + ")" : signed_text(value)) + ";";
     if (ctx.output_comments && i < ctx.output_comments->size() && !(*ctx.output_comments)[i].empty())
       line += "  // " + (*ctx.output_comments)[i];
     statements.push_back({std::move(line), "", -1, ""});

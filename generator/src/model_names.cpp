@@ -34,8 +34,9 @@ const std::set<std::string>& standard_macros() {
 }
 
 // The members of the generated struct (docs/generated-code.md), now and as
-// planned, and the namespaces the generated code names: a model called
-// Params or mass_matrix would not compile, nor a parameter called Params.
+// planned, the namespaces the generated code names and the stem of the
+// sincos kernel's file (tripodyn_sincos.hpp, beside every model): a model
+// called Params or mass_matrix would not compile, nor a parameter called Params.
 // inf and nan are how a non-finite number would be printed: tripodyn-gen
 // looks for them in the code it emits (non_finite_number(), text_files.hpp).
 const std::set<std::string>& generated_names() {
@@ -46,7 +47,8 @@ const std::set<std::string>& generated_names() {
         "param_names", "param_members", "ParameterInfo", "parameters", "Constants", "constants", "Trig", "trig",
         "Data", "OperationCount", "operation_counts", "std", "tripodyn", "models", "inf", "nan", "baked",
         "model_file", "passive_coordinates", "posture", "mass_matrix_lower", "mass_matrix_lanes",
-        "mass_matrix_lanes_layout", "BranchLanes", "tripodyn_lanes4", "tripodyn_store_lanes"};
+        "mass_matrix_lanes_layout", "BranchLanes", "tripodyn_lanes4", "tripodyn_store_lanes",
+        "tripodyn_sincos"};
     names.insert(kGeneratedFunctions.begin(), kGeneratedFunctions.end());  // every emitted function's name
     return names;
   }();

@@ -1,6 +1,7 @@
 // tripodyn-gen: model files -> generated C++ dynamics.
 //
-//   tripodyn-gen models/leg3.yaml -o generated/      derive and write leg3.hpp, leg3.cpp
+//   tripodyn-gen models/leg3.yaml -o generated/      derive and write leg3.hpp, leg3.cpp (and
+//                                                    tripodyn_sincos.hpp, the folder's sincos kernel)
 //   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
 //   tripodyn-gen --set d2=0.45 models/leg3.yaml -o out/   override a parameter's value (repeatable)
 //   tripodyn-gen --print-name models/leg3.yaml       print the model name (the generated files' stem)
@@ -21,11 +22,31 @@
 #include "tripodyn/gen/emit_cpp.hpp"
 #include "tripodyn/gen/model_parser.hpp"
 #include "tripodyn/gen/output_checks.hpp"
+#include "tripodyn/gen/sincos_kernel.hpp"
 #include "tripodyn/gen/text_files.hpp"
 #include "urdf_commands.hpp"
 
 namespace fs = std::filesystem;
 using namespace tripodyn::gen;
+
+namespace {
+
+/// --check: whether `dir`/`name` holds `text`; prints the unified diff (or
+/// that it is missing) when not.
+bool matches_committed(const std::string& dir, const std::string& name, const std::string& text, const std::string& from) {
+  const fs::path committed = fs::path(dir) / name;
+  const auto current = read_file(committed.string());
+  if (!current) {
+    std::cout << "tripodyn-gen: " << committed.string() << " is missing (regenerate with -o " << dir << ")\n";
+    return false;
+  }
+  if (*current == text) return true;
+  std::cout << unified_diff(*current, text, committed.string() + " (committed)",
+                            committed.string() + " (regenerated from " + from + ")");
+  return false;
+}
+
+}  // namespace
 
 int main(int argc, char** argv) {
   CLI::App app{"tripodyn-gen: derive the Euler-Lagrange dynamics of a model file with GiNaC and emit flat C++"};
@@ -41,7 +62,16 @@ int main(int argc, char** argv) {
                                                          "exit 1 with a unified diff when they differ");
   out_opt->excludes(check_opt);
   app.add_flag("-q,--quiet", quiet, "no progress output");
-  bool no_lanes = false;
+  bool no_lanes = false, no_kernel = false, kernel_only = false;
+  app.add_flag("--no-kernel", no_kernel,
+               "leave out tripodyn_sincos.hpp, the sincos kernel that the models of a folder include "
+               "(for a build that writes it by a rule of its own, with --kernel-only)");
+  app.add_flag("--kernel-only", kernel_only, "write (or --check) tripodyn_sincos.hpp alone, from no model file");
+  std::string templated_dir;
+  app.add_option("--templated", templated_dir,
+                 "also write <model>_templated.hpp into this folder: every function as a template over its number type "
+                 "(complex-step derivatives, several states a call; for tests and benchmarks)")
+      ->excludes(check_opt);
   app.add_flag("--no-lanes", no_lanes,
                "emit repeated legs leg by leg in plain double, not in the lanes of one vector (docs/legs-as-lanes.md)");
   app.add_option("--set", sets, "NAME=VALUE: use VALUE (an expression) for the parameter NAME instead of the file's value; "
@@ -79,6 +109,30 @@ int main(int argc, char** argv) {
       return 2;
     }
     return to_urdf ? to_urdf_command(models.front(), overrides, out_dir) : from_urdf_command(from_urdf, out_dir, floating_base);
+  }
+  if (kernel_only) {  // the folder's sincos kernel, from no model
+    if (!models.empty() || no_kernel || print_name || !overrides.empty() || (out_dir.empty() == check_dir.empty())) {
+      std::cerr << "tripodyn-gen: give --kernel-only -o DIR or --kernel-only --check DIR, without model files\n";
+      return 2;
+    }
+    if (!check_dir.empty()) return matches_committed(check_dir, kSincosKernelHeader, sincos_kernel_header(), "the generator") ? 0 : 1;
+    if (const std::string why = output_folder_problem(out_dir); !why.empty()) {
+      std::cerr << "tripodyn-gen: -o " << comment_safe(out_dir) << ": " << why << "\n";
+      return 2;
+    }
+    const std::string path = (fs::path(out_dir) / kSincosKernelHeader).string();
+    try {
+      if (const std::string why = output_file_problem(path); !why.empty()) {
+        std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
+        return 2;
+      }
+      fs::create_directories(out_dir);
+      write_files_atomically({{path, sincos_kernel_header()}});
+    } catch (const std::exception& e) {
+      std::cerr << "tripodyn-gen: " << e.what() << "\n";
+      return 3;
+    }
+    return 0;
   }
   if (models.empty()) {
     std::cerr << "tripodyn-gen: give one or more model files (--help)\n";
@@ -149,14 +203,25 @@ int main(int argc, char** argv) {
   }
   std::vector<std::pair<std::string, std::string>> outputs;  // path -> text, in the order written
   if (!out_dir.empty()) {
+    std::vector<std::string> names;
     for (const auto& spec : specs)
-      for (const std::string ext : {".hpp", ".cpp"}) {
-        const std::string path = (fs::path(out_dir) / (spec.name + ext)).string();
-        if (const std::string why = output_file_problem(path); !why.empty()) {
-          std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
-          return 2;
-        }
+      for (const std::string ext : {".hpp", ".cpp"}) names.push_back(spec.name + ext);
+    if (!no_kernel) names.push_back(kSincosKernelHeader);
+    std::vector<std::string> paths;
+    for (const auto& name : names) paths.push_back((fs::path(out_dir) / name).string());
+    if (!templated_dir.empty()) {
+      if (const std::string why = output_folder_problem(templated_dir); !why.empty()) {
+        std::cerr << "tripodyn-gen: --templated " << comment_safe(templated_dir) << ": " << why << "\n";
+        return 2;
       }
+      for (const auto& spec : specs) paths.push_back((fs::path(templated_dir) / (spec.name + "_templated.hpp")).string());
+    }
+    for (const auto& path : paths) {
+      if (const std::string why = output_file_problem(path); !why.empty()) {
+        std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
+        return 2;
+      }
+    }
   }
 
   int status = 0;
@@ -174,7 +239,7 @@ int main(int argc, char** argv) {
                   << why << "\n";
         return 2;
       }
-      const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string(), progress);
+      const EmittedModel emitted = emit_cpp(model, fs::path(models[i]).filename().string(), progress, !templated_dir.empty());
       const auto t2 = std::chrono::steady_clock::now();
       if (!quiet) {
         std::string flops;  // of the two functions a user looks at first, if the model has them
@@ -185,6 +250,7 @@ int main(int argc, char** argv) {
       }
       const std::vector<std::pair<std::string, const std::string*>> files = {{emitted.header_name, &emitted.header},
                                                                               {emitted.source_name, &emitted.source}};
+      if (!templated_dir.empty()) outputs.emplace_back((fs::path(templated_dir) / emitted.templated_name).string(), emitted.templated);
       for (const auto& [name, text] : files) {
         if (const auto at = non_finite_number(*text)) {
           const std::size_t line_start = text->rfind('\n', *at) + 1;  // npos + 1 == 0
@@ -195,23 +261,19 @@ int main(int argc, char** argv) {
           return 2;
         }
         if (!check_dir.empty()) {
-          const fs::path committed = fs::path(check_dir) / name;
-          const auto current = read_file(committed.string());
-          if (!current) {
-            std::cout << "tripodyn-gen: " << committed.string() << " is missing (regenerate with -o " << check_dir << ")\n";
-            status = 1;
-          } else if (*current != *text) {
-            std::cout << unified_diff(*current, *text, committed.string() + " (committed)",
-                                      committed.string() + " (regenerated from " + models[i] + ")");
-            status = 1;
-          }
+          if (!matches_committed(check_dir, name, *text, models[i])) status = 1;
         } else {
           outputs.emplace_back((fs::path(out_dir) / name).string(), *text);
         }
       }
     }
+    // the sincos kernel that the folder's models include, once
+    if (!no_kernel && !check_dir.empty() && !matches_committed(check_dir, kSincosKernelHeader, sincos_kernel_header(), "the generator"))
+      status = 1;
+    if (!no_kernel && !out_dir.empty()) outputs.emplace_back((fs::path(out_dir) / kSincosKernelHeader).string(), sincos_kernel_header());
     if (!out_dir.empty()) {
       fs::create_directories(out_dir);
+      if (!templated_dir.empty()) fs::create_directories(templated_dir);
       write_files_atomically(outputs);
     }
   } catch (const std::exception& e) {

@@ -37,10 +37,12 @@ tripodyn_add_test(tripodyn_determinism_tests
   SOURCES test_determinism.cpp)
 runs_the_generator(tripodyn_determinism_tests)
 
-# The vectorised sincos kernel the emitter copies into every generated .cpp,
-# tested as that very file (generator/data/tripodyn_sincos.inc).
+# The vectorised sincos kernel that every generated .cpp includes, tested as
+# that very file (generated/tripodyn_sincos.hpp, from generator/data/tripodyn_sincos.inc);
+# leg3's library brings generated/ as an include folder, and the kernel's rule before it.
 tripodyn_add_test(tripodyn_sincos_tests
-  SOURCES test_sincos_kernel.cpp)
+  SOURCES test_sincos_kernel.cpp
+  LIBS tripodyn_model_leg3)
 target_include_directories(tripodyn_sincos_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
 target_compile_options(tripodyn_sincos_tests PRIVATE -Wall -Wextra)
 

@@ -1,24 +1,27 @@
-// The vectorised sincos that every generated M::trig uses
-// (generator/data/tripodyn_sincos.inc, included here as the very file the
-// emitter copies into each generated .cpp): within 1 ulp of std::sin and
-// std::cos everywhere, bit-exact signs of zero, NaN for NaN and infinities.
+// The vectorised sincos that every generated M::trig uses, included here as
+// the very file the models include (generated/tripodyn_sincos.hpp, which the
+// generator writes from generator/data/tripodyn_sincos.inc): within 1 ulp of
+// std::sin and std::cos everywhere, bit-exact signs of zero, NaN for NaN and
+// infinities.
 
 #include <bit>
 #include <cmath>
 #include <cstdint>
 #include <limits>
+#include <string>
 #include <random>
 #include <vector>
 
 #include <catch2/catch.hpp>
 
+#include "process_helpers.hpp"
 #include "ulps.hpp"
 
-namespace kernel {
-#include "tripodyn_sincos.inc"
-}
-// The same file with leg3's 3-angle block put together lane by lane, as
-// compilers without __builtin_shufflevector build it.
+#include "tripodyn_sincos.hpp"
+namespace kernel = tripodyn::models;
+// The same kernel with leg3's 3-angle block put together lane by lane, as
+// compilers without __builtin_shufflevector build it (the text the generator
+// writes into the header; the last test case checks that it does).
 #undef TRIPODYN_SINCOS_SHUFFLE
 #define TRIPODYN_SINCOS_SHUFFLE 0
 namespace kernel_lane_by_lane {
@@ -280,3 +283,11 @@ TEST_CASE("sincos kernel: a lane that needs the library, in every position of a 
   }
 }
 #endif
+
+// Run from the repository root (ctest does).
+TEST_CASE("sincos kernel: the models' header holds the kernel's text verbatim", "[sincos]") {
+  const std::string header = tripodyn::test::slurp("generated/tripodyn_sincos.hpp");
+  const std::string kernel_text = tripodyn::test::slurp("generator/data/tripodyn_sincos.inc");
+  REQUIRE(kernel_text.size() > 1000);
+  CHECK(header.find(kernel_text) != std::string::npos);
+}

@@ -14,21 +14,12 @@ tripodyn_add_test(test_thesis_errata
   SOURCES test_thesis_errata.cpp
   LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_gen_lib Boost::headers)
 
-# Complex-step copies of emitted functions (test-only templates over the
-# number type), for the derivative tests.
-set(complex_variants "")
-foreach(model leg3 pendulum2 semisimple tripod15 tripod12)
-  set(lanes_function "")  # tripod15's mass_matrix_lower is a call of mass_matrix_lanes
-  if(model STREQUAL "tripod15")
-    set(lanes_function mass_matrix_lanes)
-  endif()
-  tripodyn_number_type_variant(complex_variants MODEL ${model} DIR ${CMAKE_CURRENT_BINARY_DIR}/complex_variants PREFIX complex
-    FUNCTIONS trig mass_matrix mass_matrix_lower ${lanes_function} nonlinear_effects gravity inverse_dynamics)
-endforeach()
+# The emitted functions as templates over the number type (<model>_templated.hpp,
+# tripodyn-gen --templated), for the complex-step derivatives.
 tripodyn_add_test(test_dynamics_derivatives
-  SOURCES test_dynamics_derivatives.cpp ${complex_variants}
-  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer)
-target_include_directories(test_dynamics_derivatives PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/complex_variants)
+  SOURCES test_dynamics_derivatives.cpp
+  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer tripodyn_model_leg3_templated tripodyn_model_pendulum2_templated
+       tripodyn_model_semisimple_templated tripodyn_model_tripod15_templated tripodyn_model_tripod12_templated)
 
 # The dispatched build of the emitted functions (AVX2 clones where the CPU has
 # AVX2) against the same generated sources built without clones.

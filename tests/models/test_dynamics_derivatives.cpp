@@ -1,9 +1,9 @@
 // The emitted derivatives of the dynamics (∂τ/∂q, ∂τ/∂q̇ from
 // M::inverse_dynamics_derivatives, ∂g/∂q from M::gravity_derivative) and
 // the runtime's linearised forward dynamics (A, B), against
-//  - complex-step differentiation of the emitted functions themselves (their
-//    bodies copied into templates over the number type by
-//    cmake/number_type_variant.cmake): f(x + ih e_i) = f(x) + ih f'(x) e_i + O(h²), so
+//  - complex-step differentiation of the emitted functions themselves (the
+//    generator's templates of them over the number type, <model>_templated.hpp
+//    from tripodyn-gen --templated): f(x + ih e_i) = f(x) + ih f'(x) e_i + O(h²), so
 //    Im f / h is the derivative to rounding, with no cancellation;
 //  - central finite differences of Orocos KDL's inverse dynamics (an
 //    independent implementation);
@@ -14,11 +14,13 @@
 
 #include <Eigen/LU>
 
-#include "complex_leg3.hpp"
-#include "complex_pendulum2.hpp"
-#include "complex_semisimple.hpp"
-#include "complex_tripod12.hpp"
-#include "complex_tripod15.hpp"
+#include <complex>
+
+#include "leg3_templated.hpp"
+#include "pendulum2_templated.hpp"
+#include "semisimple_templated.hpp"
+#include "tripod12_templated.hpp"
+#include "tripod15_templated.hpp"
 #include "kdl_peer.hpp"
 #include "model_test_support.hpp"
 #include "tripodyn/linearization.hpp"
@@ -44,7 +46,7 @@ struct Derivatives {
 };
 
 /// The complex-step Jacobians of the templated emitted functions of model
-/// namespace CS (complex_step::<model>).
+/// CS (tripodyn::models::templated::<model>) on std::complex<double>.
 template <class M, class CS>
 struct ComplexStep {
   typename M::Constants p = M::constants(typename M::Params{});
@@ -176,19 +178,19 @@ void check_against_kdl(Peer& peer, unsigned seed) {
 }  // namespace
 
 TEST_CASE("derivatives of the dynamics equal complex-step derivatives of the emitted code", "[derivatives]") {
-  check_against_complex_step<models::leg3, complex_step::leg3>(1);
-  check_against_complex_step<models::pendulum2, complex_step::pendulum2>(2);
-  check_against_complex_step<models::semisimple, complex_step::semisimple>(3);
-  check_against_complex_step<models::tripod15, complex_step::tripod15>(4);
-  check_against_complex_step<models::tripod12, complex_step::tripod12>(5);
+  check_against_complex_step<models::leg3, models::templated::leg3>(1);
+  check_against_complex_step<models::pendulum2, models::templated::pendulum2>(2);
+  check_against_complex_step<models::semisimple, models::templated::semisimple>(3);
+  check_against_complex_step<models::tripod15, models::templated::tripod15>(4);
+  check_against_complex_step<models::tripod12, models::templated::tripod12>(5);
 }
 
 TEST_CASE("linearised forward dynamics equals complex-step derivatives of D^-1 (tau - h)", "[derivatives]") {
-  check_linearization<models::leg3, complex_step::leg3>(6);
-  check_linearization<models::pendulum2, complex_step::pendulum2>(7);
-  check_linearization<models::semisimple, complex_step::semisimple>(8);
-  check_linearization<models::tripod15, complex_step::tripod15>(9);
-  check_linearization<models::tripod12, complex_step::tripod12>(10);
+  check_linearization<models::leg3, models::templated::leg3>(6);
+  check_linearization<models::pendulum2, models::templated::pendulum2>(7);
+  check_linearization<models::semisimple, models::templated::semisimple>(8);
+  check_linearization<models::tripod15, models::templated::tripod15>(9);
+  check_linearization<models::tripod12, models::templated::tripod12>(10);
 }
 
 TEST_CASE("derivatives of inverse dynamics equal finite differences of KDL", "[derivatives][kdl]") {

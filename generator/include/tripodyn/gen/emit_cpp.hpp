@@ -17,12 +17,16 @@ inline constexpr const char* kGeneratorVersion = "tripodyn-gen 0.1.0";
 struct EmittedModel {
   std::string header_name, source_name;  ///< file names, no directory
   std::string header, source;
+  /// With `templated`: `<model>_templated.hpp`, every function as a template
+  /// over its number type (for tests and benchmarks; it includes the header).
+  std::string templated_name, templated;
   std::map<std::string, OperationCount> counts;  ///< per function
 };
 
 /// `model_file_label` is how the header names the model file (a path relative
 /// to the repository, never an absolute one, so that output is the same anywhere).
 /// `progress` is told the time of the CSE and emission stages.
-EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress = {});
+EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress = {},
+                      bool templated = false);
 
 }  // namespace tripodyn::gen

@@ -108,6 +108,12 @@ class ExpressionGraph {
     /// whose values are one vector's lanes is written as that vector, by
     /// tripodyn_store_lanes(target, vector) (FunctionSpec::lane_groups_from).
     int lane_groups_from = -1;
+    /// The type of a vector of the lanes; empty: LanePlan::type.
+    std::string vector_type = {};
+    /// Non-empty: an output whose value is a double (a number or a
+    /// parameter-only term) is written through it ("as_number<T>(0.0)"),
+    /// for code on another number type.
+    std::string from_double = {};
   };
   /// The program label of a node (the first temporary that produced it), or nullptr.
   const Program::Label* label(int id) const {
