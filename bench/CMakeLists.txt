@@ -31,3 +31,23 @@ target_compile_options(tripodyn_bench_lanes PRIVATE -Wno-psabi)
 target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tripodyn_model_leg3_templated
   tripodyn_model_tripod12_templated tripodyn_model_leg3 tripodyn_model_tripod15
   tripodyn_model_tripod12 tripodyn_bench_model_monopod9 tripodyn_bench_model_tripod15_plain tripodyn_runtime)
+
+# A quadruped with 53 links on fixed joints against the same tree without
+# them (bench/fixed_links/), imported from URDF at build time: the importer
+# merges fixed links into their parents, so the two should time alike.
+set(fixed_link_models "")
+foreach(robot quadruped_plain quadruped_fixed_links)
+  set(yaml ${CMAKE_CURRENT_BINARY_DIR}/fixed_links/${robot}.yaml)
+  add_custom_command(
+    OUTPUT ${yaml}
+    COMMAND tripodyn::tripodyn-gen --from-urdf ${CMAKE_CURRENT_SOURCE_DIR}/fixed_links/${robot}.urdf --floating-base
+            --functions inverse_dynamics,mass_matrix -o ${yaml}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/fixed_links/${robot}.urdf tripodyn-gen
+    COMMENT "tripodyn-gen: importing bench/fixed_links/${robot}.urdf"
+    VERBATIM)
+  tripodyn_add_model(tripodyn_bench_model_${robot} MODEL ${yaml} NAME ${robot}
+    OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/fixed_links/${robot})
+  list(APPEND fixed_link_models tripodyn_bench_model_${robot})
+endforeach()
+add_executable(tripodyn_bench_fixed_links bench_fixed_links.cpp)
+target_link_libraries(tripodyn_bench_fixed_links PRIVATE benchmark::benchmark_main ${fixed_link_models})

@@ -4,8 +4,8 @@ pkg_check_modules(GINAC REQUIRED IMPORTED_TARGET ginac>=1.8 cln)   # generator o
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)                         # runtime linear algebra
 find_package(fmt REQUIRED)                                          # formatting in generator/CLI
 find_package(yaml-cpp REQUIRED)                                     # model files
-find_package(urdfdom REQUIRED)                                      # tripodyn-gen --from-urdf / --to-urdf
-pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)         # URDF element lines (urdfdom reads with it)
+find_package(urdfdom REQUIRED)                                      # the tests: KDL trees from urdfdom's reading of URDF files
+pkg_check_modules(TINYXML REQUIRED IMPORTED_TARGET tinyxml)         # tripodyn-gen --from-urdf reads URDF with it
 find_package(CLI11 REQUIRED)                                        # command lines
 find_package(nlohmann_json 3 REQUIRED)                              # JSON output
 find_package(Boost 1.74 REQUIRED)                                   # header-only Boost.Odeint

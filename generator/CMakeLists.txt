@@ -37,10 +37,13 @@ add_library(tripodyn_gen_lib STATIC
   src/text_files.cpp
   src/output_checks.cpp
   src/urdf_import.cpp
+  src/urdf_inertia.cpp
+  src/urdf_read.cpp
+  src/urdf_xml_scan.cpp
   src/urdf_export.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp)
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE urdfdom::urdfdom_model PkgConfig::TINYXML)
+target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE PkgConfig::TINYXML)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)
 
 add_executable(tripodyn-gen tools/tripodyn_gen.cpp tools/urdf_commands.cpp)

@@ -32,7 +32,39 @@ void ModelReader::check_step(Step& s, const YAML::Node& where, const std::string
   }
 }
 
-void ModelReader::check_inertia(const Body& b, const YAML::Node& where) {
+std::string inertia_problem(const std::array<double, 9>& v) {
+  auto det3 = [](const double* a) {
+    return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
+  };
+  const std::string not_pd = "inertia is not positive definite at the default parameters";
+  // Sylvester: a symmetric matrix is positive definite iff its leading
+  // minors are positive; on the matrix scaled to a unit diagonal
+  // (w_ij = I_ij / sqrt(I_ii I_jj), positive definite iff I is), so that
+  // a tensor of 1e-200 does not underflow to a zero determinant.
+  if (!(v[0] > 0 && v[4] > 0 && v[8] > 0)) return not_pd;
+  const double root[3] = {std::sqrt(v[0]), std::sqrt(v[4]), std::sqrt(v[8])};
+  double w[9];
+  for (int i = 0; i < 9; ++i) w[i] = v[static_cast<std::size_t>(i)] / root[i / 3] / root[i % 3];
+  if (!(w[0] * w[4] - w[1] * w[3] > 0 && det3(w) > 0)) return not_pd;
+  // A rigid body's principal moments obey the triangle inequality (Ixx + Iyy
+  // >= Izz and its permutations, in principal axes). In any axes that is:
+  // S = tr(I)/2 * 1 - I, the body's second moment of mass, is positive
+  // semidefinite, i.e. all its principal minors are >= 0. For a diagonal
+  // tensor that is exactly Ixx + Iyy >= Izz and its permutations. Tested on
+  // I / tr(I), of size 1 whatever the units.
+  const double tr = v[0] + v[4] + v[8];
+  double s[9];
+  for (int i = 0; i < 9; ++i) s[i] = (i % 4 == 0 ? 0.5 : 0.0) - v[static_cast<std::size_t>(i)] / tr;
+  const double tol = 1e-12;
+  bool ok = s[0] >= -tol && s[4] >= -tol && s[8] >= -tol;
+  ok = ok && s[0] * s[4] - s[1] * s[3] >= -tol && s[4] * s[8] - s[5] * s[7] >= -tol && s[0] * s[8] - s[2] * s[6] >= -tol;
+  ok = ok && det3(s) >= -tol;
+  if (!ok)
+    return "inertia violates the triangle inequality (no principal moment may exceed the sum of the other two; no rigid body has it)";
+  return "";
+}
+
+void ModelReader::check_inertia(const Body& b, const YAML::Node& where, bool unchecked) {
   const auto& I = b.inertia;
   for (int i = 0; i < 3; ++i)
     for (int j = i + 1; j < 3; ++j)
@@ -44,47 +76,14 @@ void ModelReader::check_inertia(const Body& b, const YAML::Node& where) {
                   std::to_string(j + 1) + ")");
         return;
       }
-  double v[9];
-  for (int i = 0; i < 9; ++i) v[i] = at_defaults(I[static_cast<std::size_t>(i)]);
-  if (std::any_of(std::begin(v), std::end(v), [](double x) { return !std::isfinite(x); })) {
+  std::array<double, 9> v;
+  for (std::size_t i = 0; i < 9; ++i) v[i] = at_defaults(I[i]);
+  if (std::any_of(v.begin(), v.end(), [](double x) { return !std::isfinite(x); })) {
     error(where, "body '" + b.name + "': inertia is not a real number at the default parameters");
     return;
   }
-  auto det3 = [](const double* a) {
-    return a[0] * (a[4] * a[8] - a[5] * a[7]) - a[1] * (a[3] * a[8] - a[5] * a[6]) + a[2] * (a[3] * a[7] - a[4] * a[6]);
-  };
-  // Sylvester: a symmetric matrix is positive definite iff its leading
-  // minors are positive; on the matrix scaled to a unit diagonal
-  // (w_ij = I_ij / sqrt(I_ii I_jj), positive definite iff I is), so that
-  // a tensor of 1e-200 does not underflow to a zero determinant.
-  if (!(v[0] > 0 && v[4] > 0 && v[8] > 0)) {
-    error(where, "body '" + b.name + "': inertia is not positive definite at the default parameters");
-    return;
-  }
-  const double root[3] = {std::sqrt(v[0]), std::sqrt(v[4]), std::sqrt(v[8])};
-  double w[9];
-  for (int i = 0; i < 9; ++i) w[i] = v[i] / root[i / 3] / root[i % 3];
-  if (!(w[0] * w[4] - w[1] * w[3] > 0 && det3(w) > 0)) {
-    error(where, "body '" + b.name + "': inertia is not positive definite at the default parameters");
-    return;
-  }
-  // A rigid body's principal moments obey the triangle inequality (Ixx + Iyy
-  // >= Izz and its permutations, in principal axes). In any axes that is:
-  // S = tr(I)/2 * 1 - I, the body's second moment of mass, is positive
-  // semidefinite, i.e. all its principal minors are >= 0. For a diagonal
-  // tensor that is exactly Ixx + Iyy >= Izz and its permutations. Tested on
-  // I / tr(I), of size 1 whatever the units.
-  const double tr = v[0] + v[4] + v[8];
-  double s[9];
-  for (int i = 0; i < 9; ++i) s[i] = (i % 4 == 0 ? 0.5 : 0.0) - v[i] / tr;
-  const double tol = 1e-12;
-  bool ok = s[0] >= -tol && s[4] >= -tol && s[8] >= -tol;
-  ok = ok && s[0] * s[4] - s[1] * s[3] >= -tol && s[4] * s[8] - s[5] * s[7] >= -tol && s[0] * s[8] - s[2] * s[6] >= -tol;
-  ok = ok && det3(s) >= -tol;
-  if (!ok) {
-    error(where, "body '" + b.name +
-                     "': inertia violates the triangle inequality (no principal moment may exceed the sum of the other two; no rigid body has it)");
-  }
+  if (unchecked) return;  // taken as given (placeholder values of imported robots)
+  if (const std::string why = inertia_problem(v); !why.empty()) error(where, "body '" + b.name + "': " + why);
 }
 
 // Parents must exist and form a tree rooted at the world; frames are then

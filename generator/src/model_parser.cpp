@@ -5,6 +5,7 @@
 // stages in order and holds the public entry points.
 
 #include "tripodyn/gen/model_parser.hpp"
+#include "tripodyn/gen/text_files.hpp"
 
 #include <algorithm>
 #include <fstream>
@@ -109,7 +110,7 @@ GiNaC::exmap ModelSpec::default_values() const {
 }
 
 std::string Diagnostic::format() const {
-  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + ": error: " + message;
+  return file + ":" + std::to_string(line) + ":" + std::to_string(column) + (warning ? ": warning: " : ": error: ") + message;
 }
 
 ParseResult parse_model_text(const std::string& text, const std::string& display_name,
@@ -120,11 +121,12 @@ ParseResult parse_model_text(const std::string& text, const std::string& display
 ParseResult parse_model_file(const std::string& path, const std::string& display_name,
                              const std::vector<ParameterOverride>& overrides) {
   const std::string shown = display_name.empty() ? path : display_name;
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return {std::nullopt, {{shown, 0, 0, "cannot open the file"}}};
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_model_text(text.str(), shown, overrides);
+  const BoundedRead read = read_bounded_file(path, detail::kMaxFileBytes, "a model file");
+  if (!read.text) {
+    const int at = read.problem == "cannot open the file" ? 0 : 1;  // a file too large: its first line
+    return {std::nullopt, {{shown, at, at, read.problem}}};
+  }
+  return parse_model_text(*read.text, shown, overrides);
 }
 
 }  // namespace tripodyn::gen

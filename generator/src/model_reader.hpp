@@ -42,7 +42,7 @@ inline constexpr std::size_t kMaxSignsInARow = 8;   ///< unary + and - before on
 inline constexpr long kMaxExponent = 1024;          ///< |p| and q of a numeric exponent p/q
 inline constexpr std::size_t kMaxNumberBits = 100000;  ///< size of an exact number while reading
 inline constexpr std::size_t kMaxFrames = 256;
-inline constexpr std::size_t kMaxCoordinates = 32;
+inline constexpr std::size_t kMaxCoordinates = 64;
 inline constexpr std::size_t kMaxBodies = 256;
 inline constexpr std::size_t kMaxContacts = 64;
 inline constexpr std::size_t kMaxParameters = 1000;
@@ -63,6 +63,12 @@ bool is_constant(const GiNaC::ex& e);
 /// any other symbol, for a complex value or a function it does not know).
 /// Never throws and never computes exactly: a division by zero is inf.
 double numeric_value(const GiNaC::ex& e, const std::map<GiNaC::ex, double, GiNaC::ex_is_less>& at);
+
+/// "" for an inertia tensor (row-major, symmetric, finite) a rigid body can
+/// have; else what is wrong with it ("inertia is not positive definite ...",
+/// "inertia violates the triangle inequality ..."). The model reader and the
+/// URDF importer decide with this one test.
+std::string inertia_problem(const std::array<double, 9>& v);
 
 class ModelReader {
  public:
@@ -146,7 +152,8 @@ class ModelReader {
   // model_checks.cpp
   void check_step(Step& s, const YAML::Node& where, const std::string& what);
   void check_tree();
-  void check_inertia(const Body& b, const YAML::Node& where);
+  /// unchecked (the body's `unchecked: true`): only symmetric and finite.
+  void check_inertia(const Body& b, const YAML::Node& where, bool unchecked);
   void check_motion();
 };
 

@@ -419,7 +419,7 @@ void ModelReader::read_bodies(const YAML::Node& n) {
   std::map<std::string, SourceLocation> names;  // name -> where it was first given
   for (const auto& item : n) {
     if (!expect_map(item, "a body")) continue;
-    check_keys(item, {"name", "frame", "mass", "com", "inertia", "doc"}, "body");
+    check_keys(item, {"name", "frame", "mass", "com", "inertia", "unchecked", "doc"}, "body");
     auto name = name_field(item, "name", "body");
     if (!name) continue;
     if (const auto first = names.find(*name); first != names.end()) {
@@ -442,10 +442,19 @@ void ModelReader::read_bodies(const YAML::Node& n) {
     auto mass = expression(item["mass"], "body '" + b.name + "' mass", false);
     if (!mass) continue;
     b.mass = *mass;
+    bool unchecked = false;  // a mass of 0 and any finite symmetric tensor allowed
+    if (const YAML::Node u = item["unchecked"]) {
+      if (!u.IsScalar() || (u.Scalar() != "true" && u.Scalar() != "false")) {
+        error(u, "body '" + b.name + "': unchecked must be true or false");
+        continue;
+      }
+      unchecked = u.Scalar() == "true";
+    }
     const double mass_value = at_defaults(b.mass);
-    if (!(mass_value > 0) || !std::isfinite(mass_value)) {
+    if (!(mass_value > 0 || (unchecked && mass_value == 0)) || !std::isfinite(mass_value)) {
       error(item["mass"], "body '" + b.name + (!std::isfinite(mass_value) ? "': mass is not a real number at the default parameters"
-                                                                      : "': mass must be positive at the default parameters"));
+                                               : unchecked                 ? "': mass may not be negative"
+                                                                           : "': mass must be positive at the default parameters"));
       continue;
     }
     b.com = {0, 0, 0};
@@ -476,7 +485,7 @@ void ModelReader::read_bodies(const YAML::Node& n) {
       }
       if (!ok) continue;
       const std::size_t before = diags_.size();
-      check_inertia(b, in);
+      check_inertia(b, in, unchecked);
       if (diags_.size() != before) continue;
     }
     spec_.bodies.push_back(b);

@@ -160,6 +160,37 @@ std::optional<std::string> read_file(const std::string& path) {
   return s.str();
 }
 
+BoundedRead read_bounded_file(const std::string& path, std::size_t limit, const std::string& what) {
+  BoundedRead r;
+  std::FILE* f = std::fopen(path.c_str(), "rb");
+  if (!f) {
+    r.problem = "cannot open the file";
+    return r;
+  }
+  std::string text;
+  char block[1 << 16];
+  for (;;) {
+    const std::size_t n = std::fread(block, 1, sizeof block, f);
+    text.append(block, n);
+    if (text.size() > limit) {
+      std::fclose(f);
+      r.problem = "the file is too large (more than " + std::to_string(limit) + " bytes; " + what + " has at most " +
+                  std::to_string(limit) + ")";
+      return r;
+    }
+    if (n < sizeof block) break;
+  }
+  const bool failed = std::ferror(f) != 0;
+  const std::string why = std::strerror(errno);
+  std::fclose(f);
+  if (failed) {
+    r.problem = "cannot read the file: " + why;
+    return r;
+  }
+  r.text = std::move(text);
+  return r;
+}
+
 namespace {
 std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;

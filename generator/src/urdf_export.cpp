@@ -65,10 +65,11 @@ double value(const GiNaC::ex& e, const GiNaC::exmap& defaults) {
   return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
 }
 
-/// Text inside <!-- -->: no "--", no control character.
+/// Text inside <!-- -->: no "--", printable ASCII only (a file name in
+/// another encoding than UTF-8 would make the document invalid XML).
 std::string xml_comment_safe(std::string text) {
   for (auto& c : text)
-    if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = ' ';
+    if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
   for (std::size_t at; (at = text.find("--")) != std::string::npos;) text.replace(at, 2, "-_");
   return text;
 }
@@ -185,9 +186,11 @@ UrdfExportResult export_urdf(const ModelSpec& spec) {
   for (int i = 0; i < 3; ++i) g[static_cast<std::size_t>(i)] = value(spec.gravity[static_cast<std::size_t>(i)], defaults);
   out << "<?xml version=\"1.0\"?>\n"
       << fmt::format("<!-- Written by tripodyn-gen (to URDF) from {} (model {}): every parameter at its default value.\n"
-                     "     Gravity in the model: [{}, {}, {}] (URDF does not hold it). -->\n",
-                     xml_comment_safe(spec.file), spec.name, num(g[0]), num(g[1]), num(g[2]))
-      << "<robot name=\"" << spec.name << "\">\n";
+                     "     URDF has no gravity: the <tripodyn gravity> element holds the model's, which\n"
+                     "     tripodyn-gen reads back when it imports the file (other URDF readers ignore it). -->\n",
+                     xml_comment_safe(spec.file), spec.name)
+      << "<robot name=\"" << spec.name << "\">\n"
+      << fmt::format("  <tripodyn gravity=\"{} {} {}\"/>\n", num(g[0]), num(g[1]), num(g[2]));
   for (const auto& l : links) {
     const auto in = inertial_of.find(l);
     out << "  <link name=\"" << l << "\"" << (in == inertial_of.end() ? "/>\n" : ">" + in->second + "</link>\n");

@@ -71,8 +71,11 @@ std::optional<Diagnostic> ModelReader::yaml_limits(const std::string& text) cons
   std::istringstream in(text);
   YAML::Parser parser(in);
   Limits limits;
+  bool first_read = false;
+  const std::string second_document = "a second YAML document ('---' or '...' ends the first): a model file is one document";
   try {
     parser.HandleNextDocument(limits);
+    first_read = true;
     if (limits.problem) return diagnostic(place(limits.problem->first), limits.problem->second);
     // a second document: its start is where the parser stands after the first
     struct Start : Limits {
@@ -80,10 +83,11 @@ std::optional<Diagnostic> ModelReader::yaml_limits(const std::string& text) cons
       void OnDocumentStart(const YAML::Mark& m) override { at = m; }
     } second;
     if (parser.HandleNextDocument(second))
-      return diagnostic(second.at ? place(*second.at) : SourceLocation{1, 1},
-                        "a second YAML document ('---' or '...' ends the first): a model file is one document");
-  } catch (const YAML::Exception&) {
-    // a syntax error: YAML::Load reports it, with its hints
+      return diagnostic(second.at ? place(*second.at) : SourceLocation{1, 1}, second_document);
+  } catch (const YAML::Exception& e) {
+    // in the first document a syntax error, which YAML::Load reports with its
+    // hints; after it, a second document, broken or not, is refused as such
+    if (first_read) return diagnostic(place(e.mark), second_document);
   }
   return std::nullopt;
 }

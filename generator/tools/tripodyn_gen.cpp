@@ -5,10 +5,12 @@
 //   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
 //   tripodyn-gen --set d2=0.45 models/leg3.yaml -o out/   override a parameter's value (repeatable)
 //   tripodyn-gen --print-name models/leg3.yaml       print the model name (the generated files' stem)
-//   tripodyn-gen --from-urdf robot.urdf -o robot.yaml [--floating-base]   URDF -> model file
+//   tripodyn-gen --from-urdf robot.urdf -o robot.yaml [--floating-base] [--strict] [--functions f,g]   URDF -> model file
 //   tripodyn-gen --to-urdf models/leg3.yaml -o leg3.urdf                  model file -> URDF
 //
-// Exit codes: 0 ok, 1 stale (--check), 2 bad input or usage, 3 internal error.
+// Exit codes, in every mode: 0 ok, 1 stale (--check), 2 bad input or usage
+// (an output path refused before anything is done too), 3 an output that
+// could not be written (I/O) or an internal error.
 
 #include <CLI/CLI.hpp>
 #include <fmt/format.h>
@@ -84,6 +86,11 @@ int main(int argc, char** argv) {
   app.add_option("--from-urdf", from_urdf, "convert this URDF file into a model file (-o FILE)")->check(CLI::ExistingFile);
   app.add_flag("--to-urdf", to_urdf, "convert the model file into URDF (-o FILE), parameters at their defaults");
   app.add_flag("--floating-base", floating_base, "--from-urdf: give the root link a 6-DOF floating placement");
+  bool strict = false;
+  std::vector<std::string> functions;
+  app.add_option("--functions", functions, "--from-urdf: the functions: list of the model file (comma-separated; default: all)")
+      ->delimiter(',');
+  app.add_flag("--strict", strict, "--from-urdf: refuse a link whose inertia no rigid body has (default: one warning per link)");
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
@@ -100,15 +107,20 @@ int main(int argc, char** argv) {
     }
     overrides.push_back({s.substr(0, eq), s.substr(eq + 1)});
   }
-  if (!from_urdf.empty() || to_urdf || floating_base) {
+  if (!from_urdf.empty() || to_urdf || floating_base || strict || !functions.empty()) {
     const bool from = !from_urdf.empty();
-    const bool usage = from ? to_urdf || !models.empty() || !overrides.empty() : !to_urdf || floating_base || models.size() != 1;
+    const bool usage =
+        from ? to_urdf || !models.empty() || !overrides.empty() : !to_urdf || floating_base || strict || !functions.empty() || models.size() != 1;
     if (usage || out_dir.empty() || !check_dir.empty() || print_name || !expect_name.empty()) {
-      std::cerr << "tripodyn-gen: give --from-urdf ROBOT.urdf [--floating-base] -o MODEL.yaml, "
+      std::cerr << "tripodyn-gen: give --from-urdf ROBOT.urdf [--floating-base] [--strict] [--functions F,G] -o MODEL.yaml, "
                    "or --to-urdf MODEL.yaml [--set NAME=VALUE...] -o ROBOT.urdf\n";
       return 2;
     }
-    return to_urdf ? to_urdf_command(models.front(), overrides, out_dir) : from_urdf_command(from_urdf, out_dir, floating_base);
+    UrdfImportOptions options;
+    options.floating_base = floating_base;
+    options.strict = strict;
+    options.functions = functions;
+    return to_urdf ? to_urdf_command(models.front(), overrides, out_dir) : from_urdf_command(from_urdf, out_dir, options);
   }
   if (kernel_only) {  // the folder's sincos kernel, from no model
     if (!models.empty() || no_kernel || print_name || !overrides.empty() || (out_dir.empty() == check_dir.empty())) {
@@ -272,9 +284,14 @@ int main(int argc, char** argv) {
       status = 1;
     if (!no_kernel && !out_dir.empty()) outputs.emplace_back((fs::path(out_dir) / kSincosKernelHeader).string(), sincos_kernel_header());
     if (!out_dir.empty()) {
-      fs::create_directories(out_dir);
-      if (!templated_dir.empty()) fs::create_directories(templated_dir);
-      write_files_atomically(outputs);
+      try {
+        fs::create_directories(out_dir);
+        if (!templated_dir.empty()) fs::create_directories(templated_dir);
+        write_files_atomically(outputs);
+      } catch (const std::exception& e) {  // an I/O failure (a full disk), as in the URDF modes
+        std::cerr << "tripodyn-gen: " << e.what() << "\n";
+        return 3;
+      }
     }
   } catch (const std::exception& e) {
     std::cerr << "tripodyn-gen: internal error: " << e.what() << "\n";

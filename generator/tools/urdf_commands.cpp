@@ -22,20 +22,14 @@ bool writable(const std::string& path) {
 }
 }  // namespace
 
-int from_urdf_command(const std::string& urdf, const std::string& out_file, bool floating_base) {
+int from_urdf_command(const std::string& urdf, const std::string& out_file, const UrdfImportOptions& options) {
   if (!writable(out_file)) return 2;
-  UrdfImportOptions options;
-  options.floating_base = floating_base;
+  // The importer reads the model file it writes back with the model reader
+  // and gives that reader's messages at their places in the URDF.
   const UrdfImportResult imported = import_urdf_file(urdf, options);
+  for (const auto& d : imported.warnings) std::cerr << d.format() << "\n";
   for (const auto& d : imported.diagnostics) std::cerr << d.format() << "\n";
   if (!imported.yaml) return 2;
-  // The model file must be one tripodyn-gen reads; what the parser refuses
-  // here (an inertia no rigid body has, say) is the URDF's mistake.
-  const ParseResult check = parse_model_text(*imported.yaml, out_file);
-  for (const auto& d : check.diagnostics)
-    std::cerr << urdf << ": error: the robot is not a valid model: " << d.message << " (in the converted " << out_file
-              << ", line " << d.line << ")\n";
-  if (!check.model) return 2;
   try {
     write_file_atomically(out_file, *imported.yaml);
   } catch (const std::exception& e) {

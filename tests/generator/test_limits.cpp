@@ -59,7 +59,7 @@ std::string chain(std::size_t nq, std::size_t extra_frames = 0, std::size_t bodi
   return t;
 }
 
-// The largest model the limits allow: 32 coordinates in a chain, then fixed
+// A large model within the limits: 32 coordinates in a chain, then fixed
 // frames up to 256, 256 bodies (one on each frame), 64 contacts on the last frames.
 std::string largest() {
   std::string t = chain(32, 256 - 32, 0, 0);
@@ -78,9 +78,9 @@ std::string with_length(const std::string& expression, std::size_t n) { return e
 }  // namespace
 
 TEST_CASE("counts: at the limit accepted, one beyond refused", "[parser][limits]") {
-  CHECK(errors(chain(32)) == "");
+  CHECK(errors(chain(64)) == "");
   // the coordinates are not read beyond the limit, so the frames' uses of them are reported too
-  CHECK(errors(chain(33)).rfind("in.yaml:5:3: error: coordinates: 33 entries, more than the limit of 32\n", 0) == 0);
+  CHECK(errors(chain(65)).rfind("in.yaml:5:3: error: coordinates: 65 entries, more than the limit of 64\n", 0) == 0);
   CHECK(errors(chain(1, 255)) == "");
   CHECK(errors(chain(1, 256)) == "in.yaml:7:3: error: frames: 257 entries, more than the limit of 256\n");
   CHECK(errors(chain(1, 0, 256)) == "");

@@ -1,27 +1,41 @@
 # URDF in and out (tripodyn-gen --from-urdf / --to-urdf):
 #   test_urdf_conversions  round trips YAML -> URDF -> YAML on the bundled
 #                          models, a slanted-axis URDF against KDL, errors
+#   test_urdf_import_checks  lab_habits.urdf against KDL; invalid numbers,
+#                          hostile XML, names, limits, gravity kept: errors
+#   test_urdf_robots       robots/*.urdf imported, compiled, against KDL
 #   test_urdf_prototype    models/prototype.urdf imported and compiled, against
 #                          tripod15 generated with SET of the prototype's
 #                          numbers and against KDL built from urdfdom
 #   test_urdf_odd_arm      tests/urdf/odd_arm.urdf imported and compiled: the
 #                          gathered form of M::trig (revolute coordinates
 #                          not consecutive) and its dynamics against KDL
+tripodyn_add_test(test_urdf_import_checks
+  SOURCES test_urdf_import_checks.cpp
+  LIBS tripodyn_gen_lib tripodyn_kdl_peer urdfdom::urdfdom_model)
+target_compile_definitions(test_urdf_import_checks PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
+add_dependencies(test_urdf_import_checks tripodyn-gen)
+
 tripodyn_add_test(test_urdf_conversions
   SOURCES test_urdf_conversions.cpp
   LIBS tripodyn_gen_lib tripodyn_kdl_peer urdfdom::urdfdom_model)
 target_compile_definitions(test_urdf_conversions PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
 add_dependencies(test_urdf_conversions tripodyn-gen)
 
-# tripodyn_import_urdf(<target> URDF <file> NAME <model> [FLOATING_BASE]):
+# tripodyn_import_urdf(<target> URDF <file> NAME <model> [FLOATING_BASE] [FUNCTIONS f...]):
 # the URDF imported at build time (tripodyn-gen --from-urdf), then generated
-# like any model file into a library <target>.
+# like any model file into a library <target>; FUNCTIONS becomes the model
+# file's functions: list.
 function(tripodyn_import_urdf target)
-  cmake_parse_arguments(U "FLOATING_BASE" "URDF;NAME" "" ${ARGN})
+  cmake_parse_arguments(U "FLOATING_BASE" "URDF;NAME" "FUNCTIONS" ${ARGN})
   set(yaml ${CMAKE_CURRENT_BINARY_DIR}/${U_NAME}.yaml)
   set(floating "")
   if(U_FLOATING_BASE)
     set(floating --floating-base)
+  endif()
+  if(U_FUNCTIONS)
+    string(REPLACE ";" "," list "${U_FUNCTIONS}")
+    list(APPEND floating --functions ${list})
   endif()
   file(RELATIVE_PATH shown ${PROJECT_SOURCE_DIR} ${U_URDF})
   add_custom_command(
@@ -46,3 +60,19 @@ tripodyn_import_urdf(urdf_odd_arm_dynamics URDF ${CMAKE_CURRENT_SOURCE_DIR}/odd_
 tripodyn_add_test(test_urdf_odd_arm
   SOURCES test_urdf_odd_arm.cpp
   LIBS urdf_odd_arm_dynamics tripodyn_kdl_peer urdfdom::urdfdom_model)
+
+# Real robots (robots/, BSD-3, see robots/README.md), imported, generated,
+# compiled and compared with KDL at random states (test_urdf_robots). They
+# generate only what the runtime's algorithms use (no derivatives, whose code
+# is the largest and slowest to compile), so that the build stays short.
+set(TRIPODYN_RUNTIME_FUNCTIONS mass_matrix coriolis_matrix coriolis_vector gravity nonlinear_effects inverse_dynamics
+    kinetic_energy potential_energy contact_position contact_jacobian contact_jdot_qd)
+set(robots ${CMAKE_CURRENT_SOURCE_DIR}/robots)
+tripodyn_import_urdf(urdf_double_pendulum URDF ${robots}/double_pendulum.urdf NAME n2dof_planar)
+tripodyn_import_urdf(urdf_panda URDF ${robots}/panda.urdf NAME panda FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
+tripodyn_import_urdf(urdf_solo12 URDF ${robots}/solo12.urdf NAME solo FLOATING_BASE FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
+tripodyn_import_urdf(urdf_hyq URDF ${robots}/hyq_no_sensors.urdf NAME hyq FLOATING_BASE FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
+tripodyn_import_urdf(urdf_romeo URDF ${robots}/romeo_small.urdf NAME romeo FLOATING_BASE FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
+tripodyn_add_test(test_urdf_robots
+  SOURCES test_urdf_robots.cpp
+  LIBS urdf_double_pendulum urdf_panda urdf_solo12 urdf_hyq urdf_romeo tripodyn_runtime tripodyn_kdl_peer urdfdom::urdfdom_model)

@@ -6,7 +6,8 @@
 //    full origins, rotated inertials with full tensors and a slanted
 //    prismatic joint, imported, against an Orocos KDL tree built from
 //    urdfdom's reading of the same file (urdf_kdl_tree.hpp).
-//  * What URDF or tripodyn cannot say: mimic, planar and floating joints,
+//  * What URDF or tripodyn cannot say: a mimic joint below the joint it
+//    mimics, planar and floating joints,
 //    kinematic loops (import), a coordinate driving two steps (export):
 //    file:line:column errors, exit 2, nothing written.
 //
@@ -111,8 +112,8 @@ TEST_CASE("URDF import: what tripodyn cannot express is an error at its line", "
   };
   const std::vector<Case> cases = {
       {"mimic", j1 + "  <joint name=\"j2\" type=\"continuous\"><parent link=\"b\"/><child link=\"c\"/>\n    <mimic joint=\"j1\"/></joint>\n",
-       "mimic.urdf:8:5: error: joint 'j2': mimic joints are not supported (a model coordinate drives one joint here; write "
-       "the coupled joints as steps of one frame in the model file)\n"},
+       "mimic.urdf:8:5: error: joint 'j2' and joint 'j1' above it move with one coordinate: a coordinate may drive one joint "
+       "of each path from the root\n"},
       {"planar", j1 + "  <joint name=\"j2\" type=\"planar\"><parent link=\"b\"/><child link=\"c\"/><axis xyz=\"0 0 1\"/></joint>\n",
        "planar.urdf:7:3: error: joint 'j2': planar joints are not supported (use two prismatic joints and a revolute one)\n"},
       {"floating", j1 + "  <joint name=\"j2\" type=\"floating\"><parent link=\"b\"/><child link=\"c\"/></joint>\n",

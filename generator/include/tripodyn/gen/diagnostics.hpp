@@ -13,7 +13,8 @@ struct Diagnostic {
   int line = 0;
   int column = 0;
   std::string message;
-  /// `file:line:column: error: message` (GCC style, so editors can jump to it)
+  bool warning = false;  ///< a warning: the input is used as it is
+  /// `file:line:column: error: message` or `... warning: ...` (GCC style, so editors can jump to it)
   std::string format() const;
 };
 

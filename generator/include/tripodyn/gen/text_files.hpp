@@ -44,6 +44,19 @@ std::string comment_safe(std::string text);
 
 std::optional<std::string> read_file(const std::string& path);
 
+/// What read_bounded_file() gives: the text, or why there is none.
+struct BoundedRead {
+  std::optional<std::string> text;
+  std::string problem;  ///< "cannot open the file", "the file is too large (...)", a read error
+};
+
+/// Every input file of tripodyn-gen (model files, URDF) is read through
+/// this: a regular file, a pipe, a device or /dev/stdin alike, in blocks,
+/// stopping as soon as more than `limit` bytes have come (so /dev/zero is
+/// refused after `limit` bytes, not read into memory until it fails).
+/// `what` names the kind of file in the message ("a model file").
+BoundedRead read_bounded_file(const std::string& path, std::size_t limit, const std::string& what);
+
 /// A unified diff (3 lines of context) from `before` to `after`; empty when equal.
 std::string unified_diff(const std::string& before, const std::string& after, const std::string& before_label,
                          const std::string& after_label);
