@@ -116,23 +116,25 @@ TEST_CASE("lab_habits.urdf: near-gimbal origin, merged fixed links, mimic, mass-
   CHECK_FALSE(fs::exists(strict_out));
 }
 
+// Places: the attribute holding the bad value (line 6 column 13 is `value` of
+// `      <mass value=...`), or the element missing an attribute.
 TEST_CASE("URDF import: invalid numbers and missing attributes are one error each at their line", "[urdf][errors]") {
   TempDir dir("tripodyn-urdf");
   struct Case {
     std::string name, text, expected;
   };
   const std::vector<Case> cases = {
-      {"nan", one_joint("nan", "0.1", "0 0 1"), "nan.urdf:6:7: error: link 'l1': <mass value=\"nan\">: 'nan' is not a finite number\n"},
+      {"nan", one_joint("nan", "0.1", "0 0 1"), "nan.urdf:6:13: error: link 'l1': <mass value=\"nan\">: 'nan' is not a finite number\n"},
       {"inf", one_joint("1", "inf", "0 0 1"),
-       "inf.urdf:7:7: error: link 'l1' inertia: <inertia ixx=\"inf\">: 'inf' is not a finite number\n"},
+       "inf.urdf:7:16: error: link 'l1' inertia: <inertia ixx=\"inf\">: 'inf' is not a finite number\n"},
       {"huge", one_joint("1e400", "0.1", "0 0 1"),
-       "huge.urdf:6:7: error: link 'l1': <mass value=\"1e400\">: '1e400' is out of the range of a double\n"},
-      {"words", one_joint("2 kg", "0.1", "0 0 1"), "words.urdf:6:7: error: link 'l1': <mass value=\"2 kg\">: more than 1 number\n"},
+       "huge.urdf:6:13: error: link 'l1': <mass value=\"1e400\">: '1e400' is out of the range of a double\n"},
+      {"words", one_joint("2 kg", "0.1", "0 0 1"), "words.urdf:6:13: error: link 'l1': <mass value=\"2 kg\">: more than 1 number\n"},
       {"short_axis", one_joint("1", "0.1", "0 1"),
-       "short_axis.urdf:13:5: error: joint 'j1' axis: <axis xyz=\"0 1\">: expected 3 numbers, found 2\n"},
+       "short_axis.urdf:14:11: error: joint 'j1' axis: <axis xyz=\"0 1\">: expected 3 numbers, found 2\n"},
       {"zero_axis", one_joint("1", "0.1", "0 0 0"),
-       "zero_axis.urdf:13:5: error: joint 'j1': the axis is zero (a joint turns about or slides along a direction)\n"},
-      {"negative_mass", one_joint("-1", "0.1", "0 0 1"), "negative_mass.urdf:6:7: error: link 'l1': the mass -1 is negative\n"},
+       "zero_axis.urdf:14:11: error: joint 'j1': the axis is zero (a joint turns about or slides along a direction)\n"},
+      {"negative_mass", one_joint("-1", "0.1", "0 0 1"), "negative_mass.urdf:6:13: error: link 'l1': the mass -1 is negative\n"},
       {"missing", [] {
          std::string t = one_joint("1", "0.1", "0 0 1");
          t.replace(t.find("ixx=\"0.1\" "), 10, "");
@@ -169,17 +171,17 @@ TEST_CASE("URDF import: XML that is not one well-formed, bounded document is ref
   for (int i = 0; i < 50000; ++i) deep += "</a>";
   deep += "</robot>\n";
   std::string many = "<robot name=\"r\">";
-  for (int i = 0; i < 100001; ++i) many += "<a/>";
+  for (int i = 0; i < 100000; ++i) many += "<a/>";  // with <robot>, 100001 elements: the last <a/> is one too many
   many += "</robot>\n";
   const std::vector<Case> cases = {
       {"two_roots", robot + "\n<robot name=\"s\"/>\n",
        "two_roots.urdf:2:1: error: XML: a second root element (an XML file has one root element, <robot>)\n"},
       {"entity", "<robot name=\"r\"><link name=\"a&ouml;\"/></robot>\n",
-       "entity.urdf:1:29: error: XML: undefined entity '&ouml;' (a URDF file may use &lt; &gt; &amp; &quot; &apos; and character references)\n"},
+       "entity.urdf:1:30: error: XML: undefined entity '&ouml;' (a URDF file may use &lt; &gt; &amp; &quot; &apos; and character references)\n"},
       {"doctype", "<!DOCTYPE robot [<!ENTITY x \"y\">]>\n" + robot,
        "doctype.urdf:1:1: error: XML: a DOCTYPE with declarations is not supported in a URDF file (no entity may be defined)\n"},
       {"deep", deep, "deep.urdf:1:110: error: XML: elements nest more than 32 deep (a URDF file needs 4)\n"},
-      {"many", many, "many.urdf:1:400017: error: XML: more than 100000 elements (the limit of a URDF file)\n"},
+      {"many", many, "many.urdf:1:400013: error: XML: more than 100000 elements (the limit of a URDF file)\n"},
   };
   for (const auto& c : cases) {
     INFO(c.name);
