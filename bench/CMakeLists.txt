@@ -32,7 +32,7 @@ target_link_libraries(tripodyn_bench_lanes PRIVATE benchmark::benchmark_main tri
   tripodyn_model_tripod12_templated tripodyn_model_leg3 tripodyn_model_tripod15
   tripodyn_model_tripod12 tripodyn_bench_model_monopod9 tripodyn_bench_model_tripod15_plain tripodyn_runtime)
 
-# A quadruped with 53 links on fixed joints against the same tree without
+# A quadruped with 45 links on fixed joints against the same tree without
 # them (bench/fixed_links/), imported from URDF at build time: the importer
 # merges fixed links into their parents, so the two should time alike.
 set(fixed_link_models "")

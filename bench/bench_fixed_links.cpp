@@ -1,6 +1,6 @@
 // Links on fixed joints cost nothing: the quadruped of
 // bench/fixed_links/quadruped_fixed_links.urdf (four 3-joint legs on a
-// floating base, 53 links on fixed joints below the moving ones) against the
+// floating base, 45 links on fixed joints below the moving ones) against the
 // same tree without them (quadruped_plain.urdf), both imported with
 // tripodyn-gen --from-urdf, which merges the fixed links into the bodies of
 // the links carrying them. Times inverse dynamics (trig included) and the

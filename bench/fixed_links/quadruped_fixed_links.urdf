@@ -1,5 +1,5 @@
 <?xml version="1.0"?>
-<!-- A quadruped for bench_fixed_links: base and four 3-joint legs, with 53 links on fixed joints (covers, sensors, feet) hanging below the moving ones. -->
+<!-- A quadruped for bench_fixed_links: base and four 3-joint legs, with 45 links on fixed joints (covers, sensors, feet) hanging below the moving ones. -->
 <robot name="quadruped_fixed_links">
   <link name="base"><inertial><origin xyz="0.01 0.003 0.005"/><mass value="1.5"/><inertia ixx="0.02" ixy="0.002" ixz="-0.002" iyy="0.05" iyz="0.001" izz="0.06"/></inertial></link>
   <link name="base_part0"><inertial><origin xyz="0.0 0.02 -0.01" rpy="0.0 0.2 0"/><mass value="0.05"/><inertia ixx="0.0001" ixy="9e-06" ixz="-9e-06" iyy="0.00012" iyz="4.5e-06" izz="9e-05"/></inertial></link>
