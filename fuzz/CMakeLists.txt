@@ -6,7 +6,7 @@
 # fuzz/smoke.sh runs each target for a short while (CI); fuzz/long-run.sh
 # for as long as you like, then compiles every accepted model's code.
 target_compile_options(tripodyn_gen_lib PRIVATE -fsanitize=fuzzer-no-link)
-foreach(target parser generate)
+foreach(target parser generate urdf)
   add_executable(tripodyn_fuzz_${target} fuzz_${target}.cpp)
   target_link_libraries(tripodyn_fuzz_${target} PRIVATE tripodyn_gen_lib)
   target_compile_options(tripodyn_fuzz_${target} PRIVATE -fsanitize=fuzzer)

@@ -415,22 +415,26 @@ Diagnostic placed(const Diagnostic& d, const Importer& importer, const std::stri
   return {file, 1, 1, d.message};
 }
 
-}  // namespace
+/// One line per message: a name from the file may hold a newline (&#10;) or another control character.
+void one_line(Diagnostics& list) {
+  for (auto& d : list)
+    for (auto& c : d.message)
+      if (static_cast<unsigned char>(c) < 0x20 || c == 0x7f) c = '?';
+}
 
-UrdfImportResult import_urdf_file(const std::string& path, const UrdfImportOptions& options, const std::string& display_name) {
-  const std::string shown = display_name.empty() ? path : display_name;
+/// import_urdf_text() before its messages are made one line each.
+UrdfImportResult import_checked_text(const std::string& text, const UrdfImportOptions& options, const std::string& shown) {
   UrdfImportResult result;
-  const BoundedRead read = read_bounded_file(path, kMaxUrdfBytes, "a URDF file");
-  if (!read.text) {
-    const int at = read.problem == "cannot open the file" ? 0 : 1;
-    result.diagnostics.push_back({shown, at, at, read.problem});
+  if (text.size() > kMaxUrdfBytes) {
+    result.diagnostics.push_back({shown, 1, 1, "the file is too large (more than " + std::to_string(kMaxUrdfBytes) +
+                                                   " bytes; a URDF file has at most " + std::to_string(kMaxUrdfBytes) + ")"});
     return result;
   }
-  if (auto d = xml_structure_problem(*read.text, shown)) {
+  if (auto d = xml_structure_problem(text, shown)) {
     result.diagnostics.push_back(*d);
     return result;
   }
-  const std::optional<Robot> robot = read_urdf_robot(*read.text, shown, result.diagnostics);
+  const std::optional<Robot> robot = read_urdf_robot(text, shown, result.diagnostics);
   if (!robot) return result;
   Importer importer(*robot, options, shown, result);
   std::optional<std::string> yaml = importer.run();
@@ -440,6 +444,27 @@ UrdfImportResult import_urdf_file(const std::string& path, const UrdfImportOptio
   for (const auto& d : check.diagnostics) result.diagnostics.push_back(placed(d, importer, shown));
   if (check.model) result.yaml = std::move(yaml);
   return result;
+}
+
+}  // namespace
+
+UrdfImportResult import_urdf_text(const std::string& text, const UrdfImportOptions& options, const std::string& shown) {
+  UrdfImportResult result = import_checked_text(text, options, shown);
+  one_line(result.diagnostics);
+  one_line(result.warnings);
+  return result;
+}
+
+UrdfImportResult import_urdf_file(const std::string& path, const UrdfImportOptions& options, const std::string& display_name) {
+  const std::string shown = display_name.empty() ? path : display_name;
+  const BoundedRead read = read_bounded_file(path, kMaxUrdfBytes, "a URDF file");
+  if (!read.text) {
+    UrdfImportResult result;
+    const int at = read.problem == "cannot open the file" ? 0 : 1;
+    result.diagnostics.push_back({shown, at, at, read.problem});
+    return result;
+  }
+  return import_urdf_text(*read.text, options, shown);
 }
 
 }  // namespace tripodyn::gen

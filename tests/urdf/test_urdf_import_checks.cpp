@@ -211,6 +211,12 @@ TEST_CASE("URDF import: names cannot add keys to the model file; limits are one 
   CHECK(injected.yaml.find("  - j1_functions_gravity_contacts_x: \"revolute joint j1_functions: [gravity]_contacts: x (base -> l1)\"\n") !=
         std::string::npos);
 
+  // a message naming such a name stays one line
+  const Imported two_roots = import(dir, "newline_name", "<robot name=\"r\"><link name=\"a&#10;b\"/><link name=\"c\"/></robot>\n");
+  CHECK(two_roots.run.status == 2);
+  CHECK(two_roots.run.err == dir.path.string() + "/newline_name.urdf:1:39: error: link 'c' is a second root (no joint has it as child; "
+                                                 "link 'a?b' is the first): a URDF robot is one tree\n");
+
   // 64 coordinates (a chain) are a model; 65 are one error
   auto chain = [](int n) {
     std::string t = "<robot name=\"chain\">\n<link name=\"l0\"/>\n";

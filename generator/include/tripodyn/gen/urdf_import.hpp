@@ -45,4 +45,7 @@ struct UrdfImportResult {
 UrdfImportResult import_urdf_file(const std::string& path, const UrdfImportOptions& options = {},
                                   const std::string& display_name = "");
 
+/// The same on the text of a URDF file; `display_name` is the file name in diagnostics.
+UrdfImportResult import_urdf_text(const std::string& text, const UrdfImportOptions& options, const std::string& display_name);
+
 }  // namespace tripodyn::gen
