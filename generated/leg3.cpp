@@ -37,34 +37,34 @@ leg3::Constants leg3::constants(const Params& p) {
   k.m2 = p.m2;
   k.m3 = p.m3;
   k.t = p.t;
-  k.c4 = 2.0 * p.d1;
-  k.c13 = 2.0 * p.d2;
-  k.c23 = 0.5 * p.g * p.d2 * p.m2;
-  k.c24 = p.g * p.m2;
-  k.c29 = 2.0 * p.d3;
-  k.c35 = 2.0 * p.d2 * p.m3;
-  k.c36 = p.d3 * p.d1 * p.m3;
-  k.c38 = 0.5 * p.m1;
-  k.c41 = 0.5 * p.m3;
-  k.c45 = 0.5 * p.m2;
-  k.c47 = p.g * p.d2;
+  k.d1_twice = 2.0 * p.d1;
+  k.d2_twice = 2.0 * p.d2;
+  k.d2_g_m2_half = 0.5 * p.g * p.d2 * p.m2;
+  k.g_m2 = p.g * p.m2;
+  k.d3_twice = 2.0 * p.d3;
+  k.d2_m3_twice = 2.0 * p.d2 * p.m3;
+  k.d1_d3_m3 = p.d3 * p.d1 * p.m3;
+  k.m1_half = 0.5 * p.m1;
+  k.m3_half = 0.5 * p.m3;
+  k.m2_half = 0.5 * p.m2;
+  k.d2_g = p.g * p.d2;
   const double x0 = p.d1 * p.m1;
-  k.c0 = -0.5 * x0;
-  k.c27 = 0.5 * x0;
+  k.d1_m1_half_neg = -0.5 * x0;
+  k.d1_m1_half = 0.5 * x0;
   const double x1 = p.d3 * p.m3;
-  k.c1 = 0.5 * x1;
-  k.c28 = x1;
+  k.d3_m3_half = 0.5 * x1;
+  k.d3_m3 = x1;
   const double x2 = p.m3 + p.m2;
-  k.c2 = p.d2 * x2;
+  k.c7f35db = p.d2 * x2;
   const double x3 = p.d2 * p.m2;
-  k.c3 = 0.5 * x3;
-  k.c21 = x3;
+  k.d2_m2_half = 0.5 * x3;
+  k.d2_m2 = x3;
   const double x4 = p.d1 * p.d1;
-  k.c5 = x4 * (p.m1 + x2);
+  k.cefcf49 = x4 * (p.m1 + x2);
   const double x5 = p.m1 * x4;
   const double x6 = p.t * p.t;
   const double x7 = p.m1 * x6;
-  k.c6 = 0.08333333333333333 * x7 + 0.3333333333333333 * x5;
+  k.c0473c0 = 0.08333333333333333 * x7 + 0.3333333333333333 * x5;
   const double x8 = x7 + 4.0 * x5;
   const double x9 = p.m3 * x6;
   const double x10 = p.m2 * x6;
@@ -72,53 +72,53 @@ leg3::Constants leg3::constants(const Params& p) {
   k.I3_axial = x11;
   const double x12 = p.m3 * p.d3 * p.d3;
   const double x13 = 0.08333333333333333 * x9;
-  k.c42 = x13;
+  k.m3_t_sq_twelfth = x13;
   const double x14 = 0.3333333333333333 * x12 + x13;
   const double x15 = x9 + 4.0 * x12;
-  k.c9 = x14;
-  k.c16 = 0.3333333333333333 * x9 - 2.0 * x14;
+  k.cf63ca3 = x14;
+  k.cc2d7e8 = 0.3333333333333333 * x9 - 2.0 * x14;
   const double x16 = -0.16666666666666666 * x9;
-  k.c40 = 0.041666666666666664 * x15;
+  k.c90e585 = 0.041666666666666664 * x15;
   const double x17 = 0.08333333333333333 * x15;
-  k.c18 = x17;
-  k.c19 = x16 + x17;
-  k.c33 = x16 + x14 + x17;
+  k.c8ffba2 = x17;
+  k.c9f4ac2 = x16 + x17;
+  k.c1b4ce0 = x16 + x14 + x17;
   const double x18 = -x14;
-  k.c7 = x11 + x18;
-  k.c32 = x16 + x17 + x18;
+  k.cca240b = x11 + x18;
+  k.c4a699f = x16 + x17 + x18;
   const double x19 = p.d3 * p.d2 * p.m3;
-  k.c8 = 0.5 * x19;
-  k.c17 = x19;
+  k.d2_d3_m3_half = 0.5 * x19;
+  k.d2_d3_m3 = x19;
   const double x20 = p.d2 * p.d2;
   const double x21 = x20 * x2;
   const double x22 = p.m2 * x20;
-  k.c12 = x21;
+  k.ceb5c46 = x21;
   const double x23 = 0.3333333333333333 * x22;
   const double x24 = x10 + 4.0 * x22;
-  k.c25 = 0.08333333333333333 * x24;
+  k.c8c5e40 = 0.08333333333333333 * x24;
   const double x25 = 0.08333333333333333 * x10;
-  k.c15 = x21 + (x23 + x25 + x14);
+  k.ca71375 = x21 + (x23 + x25 + x14);
   const double x26 = x23 + x25;
-  k.c43 = x25;
-  k.c11 = x26;
+  k.m2_t_sq_twelfth = x25;
+  k.c2ff7cf = x26;
   const double x27 = 0.16666666666666666 * x10;
   k.I2_axial = x27;
   const double x28 = p.d2 * p.d2 * p.m2;
   const double x29 = -0.16666666666666666 * x24;
-  k.c30 = 0.3333333333333333 * x10 + x29;
-  k.c20 = x28 + x27 + x29;
+  k.cf00634 = 0.3333333333333333 * x10 + x29;
+  k.cafb9c2 = x28 + x27 + x29;
   const double x30 = -0.08333333333333333 * x24;
   const double x31 = 0.041666666666666664 * x24;
-  k.c22 = x27 + x30;
-  k.c31 = x28 + x27 - x26 + x30;
-  k.c34 = x27 + x26 + x30;
-  k.c46 = x31 - 0.5 * x28;
-  k.c44 = x31;
+  k.cf97ffc = x27 + x30;
+  k.c177446 = x28 + x27 - x26 + x30;
+  k.cb10c6b = x27 + x26 + x30;
+  k.c9f1d7c = x31 - 0.5 * x28;
+  k.cba3410 = x31;
   const double x32 = 0.5 * p.d1 * p.d1 * p.m1;
-  k.c26 = x32 - 0.08333333333333333 * x8;
-  k.c39 = x32 - 0.041666666666666664 * x8;
+  k.c86641a = x32 - 0.08333333333333333 * x8;
+  k.c97e9d4 = x32 - 0.041666666666666664 * x8;
   const double x33 = p.d3 * p.d3 * p.m3;
-  k.c37 = x33 + (x16 - x33 + x14 + x17);
+  k.ca29bfd = x33 + (x16 - x33 + x14 + x17);
   return k;
 }
 
@@ -137,16 +137,17 @@ TRIPODYN_EMITTED
 void leg3::mass_matrix_lower(const Trig& t, const double* /*q*/, const Constants& k, double* D) {
   D[1] = 0.0;  // D(1,0)
   D[2] = 0.0;  // D(2,0)
-  D[5] = k.c9 + k.c8 * t.c[2];  // D(2,1)
-  D[8] = k.c9;  // D(2,2)
-  const double x0 = k.c3 - k.c1 * t.c[2];
-  const double x1 = k.c7 * t.s[2] * t.c[2] - t.s[2] * k.c8;
+  D[5] = k.cf63ca3 + k.d2_d3_m3_half * t.c[2];  // D(2,1)
+  D[8] = k.cf63ca3;  // D(2,2)
+  const double x0 = k.d2_m2_half - k.d3_m3_half * t.c[2];
+  const double x1 = k.cca240b * t.s[2] * t.c[2] - t.s[2] * k.d2_d3_m3_half;
   const double x2 = t.c[2] * t.c[2];
   const double x3 = t.s[2] * t.s[2];
-  const double x4 = k.c13 * x0;
-  const double x5 = t.s[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x3 + k.I3_axial * x2))) + t.c[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - x4 + (k.c11 + (k.c9 * x2 + k.I3_axial * x3))));
-  D[0] = k.c5 + k.c4 * (k.c0 + (t.c[1] * (k.c2 - x0) - k.c1 * t.s[1] * t.s[2])) + (k.c6 + x5);  // D(0,0)
-  D[4] = -(x4 - k.c15);  // D(1,1)
+  const double x4 = k.d2_twice * x0;
+  const double x5 = t.s[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.cf63ca3 * x3 + k.I3_axial * x2))) + t.c[1] * (t.s[1] * x1 + t.c[1] * (k.ceb5c46 - x4 + (k.c2ff7cf + (k.cf63ca3 * x2 + k.I3_axial * x3))));
+  const double x6 = k.cefcf49 + k.d1_twice * (k.d1_m1_half_neg + (t.c[1] * (k.c7f35db - x0) - k.d3_m3_half * t.s[1] * t.s[2])) + (k.c0473c0 + x5);
+  D[0] = x6;  // D(0,0)
+  D[4] = -(x4 - k.ca71375);  // D(1,1)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
@@ -155,25 +156,25 @@ TRIPODYN_EMITTED
 void leg3::coriolis_matrix(const Trig& t, const double* /*q*/, const double* qd, const Constants& k, double* C) {
   C[8] = 0.0;  // C(2,2)
   const double x0 = t.s[2] * t.c[2];
-  const double x1 = k.c7 * x0 - t.s[2] * k.c8;
-  const double x2 = t.c[1] * t.c[1] * (k.c17 * t.s[2] - k.c16 * x0) + k.c16 * t.s[2] * t.s[1] * t.s[1] * t.c[2] + 2.0 * t.s[1] * t.c[1] * (k.c8 * t.c[2] + (t.s[2] * t.s[2] * k.c7 - t.c[2] * t.c[2] * k.c7));
-  const double x3 = t.c[2] * t.c[2];
-  const double x4 = t.s[2] * t.s[2];
-  const double x5 = k.c3 - k.c1 * t.c[2];
-  const double x6 = 2.0 * t.s[1] * (t.s[1] * x1 + t.c[1] * (k.c12 - k.c13 * x5 + (k.c11 + (k.c9 * x3 + k.I3_axial * x4)))) - 2.0 * t.c[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.c9 * x4 + k.I3_axial * x3)));
-  const double x7 = t.s[2] * t.c[1] * k.c1;
-  const double x8 = k.c4 * (x7 + t.s[1] * (k.c2 - x5)) + x6;
-  const double x9 = k.c4 * (x7 + k.c1 * t.s[1] * t.c[2]) + x2;
-  C[0] = -(0.5 * qd[2] * x9 + 0.5 * qd[1] * x8);  // C(0,0)
-  const double x10 = qd[0] * x8;
+  const double x1 = k.cca240b * x0 - t.s[2] * k.d2_d3_m3_half;
+  const double x2 = t.c[2] * t.c[2];
+  const double x3 = t.s[2] * t.s[2];
+  const double x4 = k.d2_m2_half - k.d3_m3_half * t.c[2];
+  const double x5 = t.s[1] * (t.s[1] * x1 + t.c[1] * (k.ceb5c46 - k.d2_twice * x4 + (k.c2ff7cf + (k.cf63ca3 * x2 + k.I3_axial * x3))));
+  const double x6 = t.s[2] * t.c[1] * k.d3_m3_half;
+  const double x7 = k.d1_twice * (x6 + t.s[1] * (k.c7f35db - x4)) + (2.0 * x5 - 2.0 * t.c[1] * (t.c[1] * x1 + t.s[1] * (k.I2_axial + (k.cf63ca3 * x3 + k.I3_axial * x2))));
+  const double x8 = 2.0 * t.s[1] * t.c[1] * (k.d2_d3_m3_half * t.c[2] + (t.s[2] * t.s[2] * k.cca240b - t.c[2] * t.c[2] * k.cca240b));
+  const double x9 = k.d1_twice * (x6 + k.d3_m3_half * t.s[1] * t.c[2]) + (t.c[1] * t.c[1] * (k.d2_d3_m3 * t.s[2] - k.cc2d7e8 * x0) + k.cc2d7e8 * t.s[2] * t.s[1] * t.s[1] * t.c[2] + x8);
+  C[0] = -(0.5 * qd[2] * x9 + 0.5 * qd[1] * x7);  // C(0,0)
+  const double x10 = qd[0] * x7;
   const double x11 = qd[0] * x9;
   C[1] = 0.5 * x10;  // C(1,0)
   C[3] = -0.5 * x10;  // C(0,1)
   C[2] = 0.5 * x11;  // C(2,0)
   C[6] = -0.5 * x11;  // C(0,2)
-  const double x12 = t.s[2] * qd[2] * k.c8;
+  const double x12 = t.s[2] * qd[2] * k.d2_d3_m3_half;
   C[4] = -x12;  // C(1,1)
-  const double x13 = k.c8 * t.s[2] * qd[1];
+  const double x13 = k.d2_d3_m3_half * t.s[2] * qd[1];
   C[7] = -(x12 + x13);  // C(1,2)
   C[5] = x13;  // C(2,1)
 }
@@ -190,29 +191,30 @@ void leg3::coriolis_vector(const Trig& t, const double* /*q*/, const double* qd,
   const double x2 = shank_rz_w_z * shank_rz_w_z;
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
-  const double x3 = k.c13 * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
+  const double x3 = k.d2_twice * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - k.m3 * x3;
-  const double x4 = (-k.c19 * x1 - k.c18 * shank_rz_dw_y + k.c1 * x3) + k.d3 * shank_f_z;
-  const double x5 = k.c21 * thigh_rz_dw_y - shank_f_z;
+  const double shank_f_z = k.d3_m3_half * x1 + k.d3_m3_half * shank_rz_dw_y - k.m3 * x3;
+  const double x4 = (-k.c9f4ac2 * x1 - k.c8ffba2 * shank_rz_dw_y + k.d3_m3_half * x3) + k.d3 * shank_f_z;
+  const double x5 = k.d2_m2 * thigh_rz_dw_y - shank_f_z;
   const double x6 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x7 = x0 * x6;
   // shank_rz (q3, knee)
   const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - t.c[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x6;
   // hip
-  const double hip_n_y = t.s[1] * (t.c[2] * k.I3_axial * shank_rz_dw_x - qd[1] * t.c[1] * qd[0] * k.I2_axial + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - t.s[2] * k.I3_axial * shank_rz_dw_x + t.c[2] * x4));
+  const double hip_n_y = t.s[1] * (t.c[2] * k.I3_axial * shank_rz_dw_x - qd[1] * t.c[1] * qd[0] * k.I2_axial + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.cafb9c2 * thigh_rz_dw_y - t.s[2] * k.I3_axial * shank_rz_dw_x + t.c[2] * x4));
   Cqd[0] = -(k.d1 * x5 + hip_n_y);
   const double x8 = x6 * x6;
   const double x9 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
   const double thigh_a_y = t.s[1] * qd[0] * qd[0] * k.d1 + k.d2 * x9;
   const double x10 = qd[1] * qd[1] * k.d2 + t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2;
+  const double x11 = t.s[2] * (k.d3_m3_half * x2 + k.d3_m3_half * x8 - k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x10 - t.s[2] * thigh_a_y)));
   // shank
   const double shank_a_y = k.d3 * x7 + (t.c[2] * thigh_a_y + t.s[2] * x10);
-  const double x11 = k.c1 * x7 - k.m3 * shank_a_y;
-  const double x12 = (k.c3 * x9 - k.m2 * thigh_a_y) + t.c[2] * x11 - t.s[2] * (k.c1 * x2 + k.c1 * x8 - k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x10 - t.s[2] * thigh_a_y)));
-  const double x13 = k.d3 * x11 - (k.c19 * x7 - k.c1 * shank_a_y);
-  Cqd[1] = -(((k.c22 * x9 + k.c3 * thigh_a_y) + x13) + k.d2 * x12);
+  const double x12 = k.d3_m3_half * x7 - k.m3 * shank_a_y;
+  const double x13 = k.d3 * x12 - (k.c9f4ac2 * x7 - k.d3_m3_half * shank_a_y);
+  const double x14 = ((k.cf97ffc * x9 + k.d2_m2_half * thigh_a_y) + x13) + k.d2 * ((k.d2_m2_half * x9 - k.m2 * thigh_a_y) + t.c[2] * x12 - x11);
+  Cqd[1] = -x14;
   Cqd[2] = -x13;
 }
 
@@ -223,10 +225,9 @@ void leg3::gravity(const Trig& t, const double* /*q*/, const Constants& k, doubl
   g[0] = 0.0;
   const double x0 = k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2];
   // shank_rz (q3, knee)
-  const double shank_rz_n_z = -k.c1 * x0;
-  // thigh_rz (q2, hip pitch)
-  const double thigh_rz_n_z = (k.c23 * t.c[1] + shank_rz_n_z) - k.d2 * (k.c24 * t.c[1] + t.s[2] * k.m3 * (k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) + t.c[2] * k.m3 * x0);
-  g[1] = thigh_rz_n_z;
+  const double shank_rz_n_z = -k.d3_m3_half * x0;
+  const double x1 = k.d2 * (k.g_m2 * t.c[1] + t.s[2] * k.m3 * (k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1]) + t.c[2] * k.m3 * x0);
+  g[1] = (k.d2_g_m2_half * t.c[1] + shank_rz_n_z) - x1;
   g[2] = shank_rz_n_z;
 }
 
@@ -242,29 +243,30 @@ void leg3::nonlinear_effects(const Trig& t, const double* /*q*/, const double* q
   const double x2 = shank_rz_w_z * shank_rz_w_z;
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_dw_y = t.s[1] * qd[1] * qd[0];
-  const double x3 = k.c13 * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
+  const double x3 = k.d2_twice * thigh_rz_dw_y + k.d3 * x1 + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = k.c1 * x1 + k.c1 * shank_rz_dw_y - k.m3 * x3;
-  const double x4 = (-k.c19 * x1 - k.c18 * shank_rz_dw_y + k.c1 * x3) + k.d3 * shank_f_z;
-  const double x5 = k.c21 * thigh_rz_dw_y - shank_f_z;
+  const double shank_f_z = k.d3_m3_half * x1 + k.d3_m3_half * shank_rz_dw_y - k.m3 * x3;
+  const double x4 = (-k.c9f4ac2 * x1 - k.c8ffba2 * shank_rz_dw_y + k.d3_m3_half * x3) + k.d3 * shank_f_z;
+  const double x5 = k.d2_m2 * thigh_rz_dw_y - shank_f_z;
   const double x6 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x7 = x0 * x6;
   // shank_rz (q3, knee)
   const double shank_rz_dw_x = t.s[1] * t.s[2] * qd[1] * qd[0] - t.c[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x6;
   // hip
-  const double hip_n_y = t.s[1] * (t.c[2] * k.I3_axial * shank_rz_dw_x - qd[1] * t.c[1] * qd[0] * k.I2_axial + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.c20 * thigh_rz_dw_y - t.s[2] * k.I3_axial * shank_rz_dw_x + t.c[2] * x4));
+  const double hip_n_y = t.s[1] * (t.c[2] * k.I3_axial * shank_rz_dw_x - qd[1] * t.c[1] * qd[0] * k.I2_axial + t.s[2] * x4) + t.c[1] * (k.d2 * x5 - (k.cafb9c2 * thigh_rz_dw_y - t.s[2] * k.I3_axial * shank_rz_dw_x + t.c[2] * x4));
   h[0] = -(k.d1 * x5 + hip_n_y);
   const double x8 = x6 * x6;
   const double x9 = qd[1] * qd[1] * k.d2 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1);
   const double x10 = t.s[1] * t.c[1] * qd[0] * qd[0];
   // thigh
   const double thigh_a_y = k.d2 * x10 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
+  const double x11 = -k.d3_m3_half * x2 - k.d3_m3_half * x8 + k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x9 - t.s[2] * thigh_a_y));
   // shank
   const double shank_a_y = k.d3 * x7 + (t.c[2] * thigh_a_y + t.s[2] * x9);
-  const double x11 = k.c1 * x7 - k.m3 * shank_a_y;
-  const double x12 = (k.c3 * x10 - k.m2 * thigh_a_y) + t.c[2] * x11 + t.s[2] * (-k.c1 * x2 - k.c1 * x8 + k.m3 * (k.d3 * x2 + k.d3 * x8 + (t.c[2] * x9 - t.s[2] * thigh_a_y)));
-  const double x13 = (k.c1 * shank_a_y - k.c19 * x7) + k.d3 * x11;
-  h[1] = -(((k.c22 * x10 + k.c3 * thigh_a_y) + x13) + k.d2 * x12);
+  const double x12 = k.d3_m3_half * x7 - k.m3 * shank_a_y;
+  const double x13 = (k.d3_m3_half * shank_a_y - k.c9f4ac2 * x7) + k.d3 * x12;
+  const double x14 = ((k.cf97ffc * x10 + k.d2_m2_half * thigh_a_y) + x13) + k.d2 * ((k.d2_m2_half * x10 - k.m2 * thigh_a_y) + t.c[2] * x12 + t.s[2] * x11);
+  h[1] = -x14;
   h[2] = -x13;
 }
 
@@ -286,17 +288,17 @@ void leg3::inverse_dynamics(const Trig& t, const double* /*q*/, const double* qd
   const double x3 = shank_rz_w_z * shank_rz_w_z;
   const double x4 = k.d3 * x2 - thigh_a_z + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = k.c1 * x2 + k.c1 * shank_rz_dw_y - k.m3 * x4;
+  const double shank_f_z = k.d3_m3_half * x2 + k.d3_m3_half * shank_rz_dw_y - k.m3 * x4;
   // shank_rz (q3, knee)
-  const double shank_rz_n_y = (k.c19 * x2 + k.c18 * shank_rz_dw_y - k.c1 * x4) - k.d3 * shank_f_z;
+  const double shank_rz_n_y = (k.c9f4ac2 * x2 + k.c8ffba2 * shank_rz_dw_y - k.d3_m3_half * x4) - k.d3 * shank_f_z;
   // thigh
-  const double thigh_f_z = (k.c3 * thigh_rz_dw_y + k.c3 * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z;
+  const double thigh_f_z = (k.d2_m2_half * thigh_rz_dw_y + k.d2_m2_half * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z;
   const double x5 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x6 = x1 * x5;
   const double x7 = qd[2] * x5 + t.c[2] * x0 - t.s[2] * thigh_rz_dw_y_2;
-  const double thigh_n_y = (k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) - t.s[2] * k.I3_axial * x7 + t.c[2] * shank_rz_n_y;
-  const double x8 = t.s[1] * (k.I2_axial * x0 + t.c[2] * k.I3_axial * x7 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c26 + t.c[1] * (k.d2 * thigh_f_z - thigh_n_y);
-  tau[0] = k.d1 * (qdd[0] * k.c27 + thigh_f_z) + x8;
+  const double thigh_n_y = (k.c8c5e40 * thigh_rz_dw_y_2 - k.cf97ffc * thigh_rz_dw_y + k.d2_m2_half * thigh_a_z) - t.s[2] * k.I3_axial * x7 + t.c[2] * shank_rz_n_y;
+  const double x8 = t.s[1] * (k.I2_axial * x0 + t.c[2] * k.I3_axial * x7 + t.s[2] * shank_rz_n_y) - qdd[0] * k.c86641a + t.c[1] * (k.d2 * thigh_f_z - thigh_n_y);
+  tau[0] = k.d1 * (qdd[0] * k.d1_m1_half + thigh_f_z) + x8;
   const double x9 = x5 * x5;
   // shank_rz (q3, knee)
   const double shank_rz_dw_z = qdd[1] + qdd[2];
@@ -305,12 +307,13 @@ void leg3::inverse_dynamics(const Trig& t, const double* /*q*/, const double* qd
   const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x10 - (k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
   const double x11 = qd[1] * qd[1] * k.d2 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d2 + (k.g * t.s[1] + t.c[1] * qd[0] * qd[0] * k.d1);
   // shank
+  const double shank_f_x = k.d3_m3_half * x3 + k.d3_m3_half * x9 - k.m3 * (k.d3 * x3 + k.d3 * x9 - (t.s[2] * thigh_a_y - t.c[2] * x11));
   const double shank_a_y = k.d3 * shank_rz_dw_z + k.d3 * x6 + (t.c[2] * thigh_a_y + t.s[2] * x11);
-  const double x12 = k.c1 * shank_rz_dw_z + k.c1 * x6 - k.m3 * shank_a_y;
-  const double x13 = (qdd[1] * k.c3 + k.c3 * x10 - k.m2 * thigh_a_y) + t.c[2] * x12 - t.s[2] * (k.c1 * x3 + k.c1 * x9 - k.m3 * (k.d3 * x3 + k.d3 * x9 - (t.s[2] * thigh_a_y - t.c[2] * x11)));
+  const double x12 = k.d3_m3_half * shank_rz_dw_z + k.d3_m3_half * x6 - k.m3 * shank_a_y;
   // shank_rz (q3, knee)
-  const double shank_rz_n_z = (k.c18 * shank_rz_dw_z + k.c19 * x6 - k.c1 * shank_a_y) - k.d3 * x12;
-  tau[1] = -(((k.c22 * x10 - qdd[1] * k.c25 + k.c3 * thigh_a_y) - shank_rz_n_z) + k.d2 * x13);
+  const double shank_rz_n_z = (k.c8ffba2 * shank_rz_dw_z + k.c9f4ac2 * x6 - k.d3_m3_half * shank_a_y) - k.d3 * x12;
+  const double x13 = ((k.cf97ffc * x10 - qdd[1] * k.c8c5e40 + k.d2_m2_half * thigh_a_y) - shank_rz_n_z) + k.d2 * ((qdd[1] * k.d2_m2_half + k.d2_m2_half * x10 - k.m2 * thigh_a_y) + t.c[2] * x12 - t.s[2] * shank_f_x);
+  tau[1] = -x13;
   tau[2] = shank_rz_n_z;
 }
 
@@ -332,7 +335,7 @@ void leg3::inverse_dynamics_derivatives(const Trig& t, const double* /*q*/, cons
   const double shank_rz_dw_y = t.s[2] * x1 + qd[2] * x2 + t.c[2] * thigh_rz_dw_y_2;
   const double x3 = -t.c[2] * k.I3_axial * shank_rz_dw_y;
   const double shank_rz_w_z = qd[2] + qd[1];
-  dtau_dqd[7] = -k.c17 * t.s[2] * shank_rz_w_z;
+  dtau_dqd[7] = -k.d2_d3_m3 * t.s[2] * shank_rz_w_z;
   const double x4 = t.c[2] * t.c[1] * qd[0] - t.s[1] * t.s[2] * qd[0];
   const double x5 = shank_rz_w_z * x4;
   const double x6 = k.d3 * x5;
@@ -341,46 +344,46 @@ void leg3::inverse_dynamics_derivatives(const Trig& t, const double* /*q*/, cons
   const double x9 = k.d2 * x0 + k.d2 * x1;
   const double x10 = x6 + x9 + x8;
   const double x11 = x6 + x8;
-  const double x12 = k.c19 * x5;
-  const double x13 = k.c1 * x5;
-  const double x14 = k.c18 * x7;
-  const double x15 = k.c1 * x7;
+  const double x12 = k.c9f4ac2 * x5;
+  const double x13 = k.d3_m3_half * x5;
+  const double x14 = k.c8ffba2 * x7;
+  const double x15 = k.d3_m3_half * x7;
   const double x16 = x13 + x15 - k.m3 * x10;
   const double x17 = -x13 - x15 + k.m3 * x11;
-  const double x18 = (x12 + x14 - k.c1 * x10) - k.d3 * x16;
-  const double x19 = (x12 + x14 - k.c1 * x11) + k.d3 * x17;
-  const double x20 = (-k.c3 * x0 - k.c3 * x1 + k.m2 * x9) - x16;
+  const double x18 = (x12 + x14 - k.d3_m3_half * x10) - k.d3 * x16;
+  const double x19 = (x12 + x14 - k.d3_m3_half * x11) + k.d3 * x17;
+  const double x20 = (-k.d2_m2_half * x0 - k.d2_m2_half * x1 + k.m2 * x9) - x16;
   // thigh
   const double thigh_a_z = qdd[0] * k.d1 - k.d2 * thigh_rz_dw_y - k.d2 * thigh_rz_dw_y_2;
   const double x21 = shank_rz_w_z * x2;
   const double x22 = k.d3 * x21 - thigh_a_z + k.d3 * shank_rz_dw_y;
   // shank
-  const double shank_f_z = k.c1 * x21 + k.c1 * shank_rz_dw_y - k.m3 * x22;
+  const double shank_f_z = k.d3_m3_half * x21 + k.d3_m3_half * shank_rz_dw_y - k.m3 * x22;
   // shank_rz (q3, knee)
-  const double shank_rz_n_y = (k.c19 * x21 + k.c18 * shank_rz_dw_y - k.c1 * x22) - k.d3 * shank_f_z;
+  const double shank_rz_n_y = (k.c9f4ac2 * x21 + k.c8ffba2 * shank_rz_dw_y - k.d3_m3_half * x22) - k.d3 * shank_f_z;
   const double x23 = k.I3_axial * t.s[2] * shank_rz_dw_y;
   const double x24 = t.c[2] * shank_rz_n_y;
   const double x25 = t.s[2] * shank_rz_n_y;
   const double x26 = -t.s[2] * k.I3_axial * x7;
-  const double x27 = k.d2 * ((k.c3 * thigh_rz_dw_y + k.c3 * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z) - ((k.c25 * thigh_rz_dw_y_2 - k.c22 * thigh_rz_dw_y + k.c3 * thigh_a_z) + x26 + x24);
+  const double x27 = k.d2 * ((k.d2_m2_half * thigh_rz_dw_y + k.d2_m2_half * thigh_rz_dw_y_2 + k.m2 * thigh_a_z) + shank_f_z) - ((k.c8c5e40 * thigh_rz_dw_y_2 - k.cf97ffc * thigh_rz_dw_y + k.d2_m2_half * thigh_a_z) + x26 + x24);
   const double x28 = t.c[2] * k.I3_axial * x7;
-  const double x29 = t.s[1] * x27 - t.s[1] * (x3 - k.I2_axial * thigh_rz_dw_y_2 + t.s[2] * x18) - t.c[1] * (k.I2_axial * x1 + x28 + x25) + t.c[1] * (k.d2 * x20 + ((k.c25 * x1 - k.c22 * x0 - k.c3 * x9) + x23 + t.c[2] * x18));
+  const double x29 = t.s[1] * x27 - t.s[1] * (x3 - k.I2_axial * thigh_rz_dw_y_2 + t.s[2] * x18) - t.c[1] * (k.I2_axial * x1 + x28 + x25) + t.c[1] * (k.d2 * x20 + ((k.c8c5e40 * x1 - k.cf97ffc * x0 - k.d2_m2_half * x9) + x23 + t.c[2] * x18));
   const double x30 = k.d1 * x17 - (t.s[1] * (x3 + x26 + x24 + t.s[2] * x19) - t.c[1] * (k.d2 * x17 + (x23 - x28 + t.c[2] * x19 - x25)));
   dtau_dq[3] = -(k.d1 * x20 + x29);
   dtau_dq[6] = -x30;
   const double x31 = x2 * x2;
-  const double x32 = k.c19 * x31;
+  const double x32 = k.c9f4ac2 * x31;
   const double x33 = x4 * x4;
-  const double x34 = k.c19 * x33;
+  const double x34 = k.c9f4ac2 * x33;
   const double x35 = k.d3 * x31;
-  const double x36 = k.c1 * x31;
+  const double x36 = k.d3_m3_half * x31;
   const double x37 = k.d3 * x33;
-  const double x38 = k.c1 * x33;
+  const double x38 = k.d3_m3_half * x33;
   const double x39 = -x37;
   // thigh_rz (q2, hip pitch)
   const double thigh_rz_a_y = -(k.g * t.c[1] - t.s[1] * qd[0] * qd[0] * k.d1);
   const double x40 = t.s[1] * t.c[1] * qd[0] * qd[0];
-  const double x41 = k.c13 * x40 + thigh_rz_a_y;
+  const double x41 = k.d2_twice * x40 + thigh_rz_a_y;
   // thigh
   const double thigh_a_y = qdd[1] * k.d2 + k.d2 * x40 + thigh_rz_a_y;
   const double x42 = t.c[1] * t.c[1] * qd[0] * qd[0];
@@ -392,63 +395,65 @@ void leg3::inverse_dynamics_derivatives(const Trig& t, const double* /*q*/, cons
   const double x48 = x35 + x39 + (t.s[2] * x41 - t.c[2] * x46);
   const double x49 = -x38;
   const double x50 = x36 + x49 - k.m3 * x48;
-  const double x51 = (x34 - x32 + k.c1 * x48) + k.d3 * x50;
+  const double x51 = (x34 - x32 + k.d3_m3_half * x48) + k.d3 * x50;
   dtau_dq[5] = x51;
   const double x52 = x2 * x4;
-  const double x53 = k.c28 * x52;
-  const double x54 = k.c29 * x52;
-  const double x55 = (k.c3 * x45 - k.c3 * x42 + k.m2 * x46) + t.c[2] * x50 - t.s[2] * (x53 - k.m3 * (x54 + (t.c[2] * x41 + t.s[2] * x46)));
-  dtau_dq[4] = ((k.c22 * x45 - k.c22 * x42 - k.c3 * x46) + x51) + k.d2 * x55;
+  const double x53 = k.d3_m3 * x52;
+  const double x54 = k.d3_twice * x52;
+  const double x55 = (k.d2_m2_half * x45 - k.d2_m2_half * x42 + k.m2 * x46) + t.c[2] * x50 - t.s[2] * (x53 - k.m3 * (x54 + (t.c[2] * x41 + t.s[2] * x46)));
+  dtau_dq[4] = ((k.cf97ffc * x45 - k.cf97ffc * x42 - k.d2_m2_half * x46) + x51) + k.d2 * x55;
   // shank_rz (q3, knee)
   const double shank_rz_dw_z = qdd[1] + qdd[2];
   const double shank_rz_a_y = t.c[2] * thigh_a_y + t.s[2] * x47;
+  const double x56 = t.s[2] * (k.d3_m3_half * shank_rz_dw_z + k.d3_m3_half * x52 - k.m3 * (k.d3 * shank_rz_dw_z + k.d3 * x52 + shank_rz_a_y));
   const double shank_rz_a_x = t.s[2] * thigh_a_y - t.c[2] * x47;
-  const double x56 = x35 + x39 + shank_rz_a_x;
-  const double x57 = x36 + x49 - k.m3 * x56;
-  const double x58 = -((x32 - x34 - k.c1 * x56) - k.d3 * x57);
-  dtau_dq[8] = x58;
-  const double x59 = shank_rz_w_z * shank_rz_w_z;
-  const double x60 = t.s[2] * (k.c1 * shank_rz_dw_z + k.c1 * x52 - k.m3 * (k.d3 * shank_rz_dw_z + k.d3 * x52 + shank_rz_a_y)) + t.s[2] * (k.m3 * (x54 + shank_rz_a_y) - x53) + t.c[2] * x57 + t.c[2] * (k.c1 * x59 + x38 - k.m3 * (k.d3 * x59 + x37 - shank_rz_a_x));
-  dtau_dq[7] = x58 + k.d2 * x60;
-  const double x61 = t.s[2] * t.c[1] + t.s[1] * t.c[2];
-  const double x62 = shank_rz_w_z * x61;
-  const double x63 = t.s[2] * (k.m3 * (t.c[2] * qd[1] * k.c13 + k.c29 * shank_rz_w_z) - k.c28 * shank_rz_w_z) - t.s[2] * t.c[2] * qd[1] * k.c35;
-  const double x64 = t.s[1] * t.c[2] * qd[1] + t.s[2] * qd[1] * t.c[1] + qd[2] * x61;
-  const double x65 = x61 * x4;
-  const double x66 = t.s[1] * qd[1];
-  const double x67 = k.c13 * x66 + k.d3 * x62 + k.d3 * x64;
-  const double x68 = k.c1 * x62 + k.c1 * x64 - k.m3 * x67;
-  const double x69 = k.d3 * x68 - (k.c19 * x62 + k.c18 * x64 - k.c1 * x67);
-  const double x70 = k.c21 * x66 - x68;
-  const double x71 = t.s[1] * t.s[2] - t.c[2] * t.c[1];
-  const double x72 = t.c[2] * qd[1] * t.c[1] - t.s[1] * t.s[2] * qd[1] - qd[2] * x71;
-  const double x73 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x72 - t.s[2] * x69) - t.c[1] * (k.d2 * x70 - (k.c20 * x66 + t.s[2] * k.I3_axial * x72 + t.c[2] * x69));
-  dtau_dqd[0] = -(k.d1 * x70 - x73);
-  const double x74 = x71 * x2;
-  const double x75 = x71 * x4;
-  const double x76 = t.c[1] * qd[0];
-  const double x77 = k.c4 * x76 + k.c13 * t.c[1] * t.c[1] * qd[0];
-  const double x78 = t.s[1] * t.c[1] * qd[0];
-  const double x79 = t.s[1] * qd[0];
-  const double x80 = k.c4 * x79 + k.c13 * x78;
-  const double x81 = k.d3 * x65 - k.d3 * x74 + (t.s[2] * x77 + t.c[2] * x80);
-  const double x82 = k.c1 * x65 - k.c1 * x74 - k.m3 * x81;
-  const double x83 = (k.c19 * x65 - k.c19 * x74 - k.c1 * x81) - k.d3 * x82;
-  const double x84 = (k.c21 * x78 - k.m2 * x80) + t.c[2] * x82 + t.s[2] * (k.c28 * x75 - k.m3 * (k.c29 * x75 - (t.c[2] * x77 - t.s[2] * x80)));
-  dtau_dqd[1] = (x83 - (k.c30 * x78 + k.c3 * x80)) - k.d2 * x84;
-  dtau_dqd[2] = x83;
-  const double x85 = k.c13 * x79 + k.c29 * x2;
-  const double x86 = k.c28 * x2 - k.m3 * x85;
-  const double x87 = (k.c1 * x85 - k.c33 * x2) + k.d3 * x86;
-  const double x88 = k.c21 * x79 - x86;
-  const double x89 = t.s[2] * k.c32 * x4;
-  const double x90 = k.c32 * t.c[2] * x4;
-  const double x91 = k.d1 * x88 + (t.c[1] * (k.d2 * x88 + (x89 - k.c31 * x79 - t.c[2] * x87)) - t.s[1] * (k.c34 * x76 - x90 - t.s[2] * x87));
-  dtau_dqd[6] = -(k.c36 * x2 + (t.s[1] * (x90 - t.s[2] * k.c37 * x2) + t.c[1] * (k.c17 * x2 + (x89 + t.c[2] * k.c37 * x2))));
-  dtau_dqd[3] = -x91;
-  const double x92 = k.c17 * t.s[2] * qd[1];
-  dtau_dqd[4] = -(k.d2 * x63 - x92);
-  dtau_dqd[5] = x92;
+  const double x57 = x35 + x39 + shank_rz_a_x;
+  const double x58 = x36 + x49 - k.m3 * x57;
+  const double x59 = -((x32 - x34 - k.d3_m3_half * x57) - k.d3 * x58);
+  dtau_dq[8] = x59;
+  const double x60 = shank_rz_w_z * shank_rz_w_z;
+  const double x61 = x56 + t.s[2] * (k.m3 * (x54 + shank_rz_a_y) - x53) + t.c[2] * x58 + t.c[2] * (k.d3_m3_half * x60 + x38 - k.m3 * (k.d3 * x60 + x37 - shank_rz_a_x));
+  dtau_dq[7] = x59 + k.d2 * x61;
+  const double x62 = t.s[2] * t.c[1] + t.s[1] * t.c[2];
+  const double x63 = shank_rz_w_z * x62;
+  const double x64 = t.s[2] * (k.m3 * (t.c[2] * qd[1] * k.d2_twice + k.d3_twice * shank_rz_w_z) - k.d3_m3 * shank_rz_w_z) - t.s[2] * t.c[2] * qd[1] * k.d2_m3_twice;
+  const double x65 = t.s[1] * t.c[2] * qd[1] + t.s[2] * qd[1] * t.c[1] + qd[2] * x62;
+  const double x66 = x62 * x4;
+  const double x67 = t.s[1] * qd[1];
+  const double x68 = k.d2_twice * x67 + k.d3 * x63 + k.d3 * x65;
+  const double x69 = k.d3_m3_half * x63 + k.d3_m3_half * x65 - k.m3 * x68;
+  const double x70 = k.d3 * x69 - (k.c9f4ac2 * x63 + k.c8ffba2 * x65 - k.d3_m3_half * x68);
+  const double x71 = k.d2_m2 * x67 - x69;
+  const double x72 = t.s[1] * t.s[2] - t.c[2] * t.c[1];
+  const double x73 = t.c[2] * qd[1] * t.c[1] - t.s[1] * t.s[2] * qd[1] - qd[2] * x72;
+  const double x74 = t.s[1] * (k.I2_axial * qd[1] * t.c[1] + k.I3_axial * t.c[2] * x73 - t.s[2] * x70) - t.c[1] * (k.d2 * x71 - (k.cafb9c2 * x67 + t.s[2] * k.I3_axial * x73 + t.c[2] * x70));
+  dtau_dqd[0] = -(k.d1 * x71 - x74);
+  const double x75 = x72 * x2;
+  const double x76 = x72 * x4;
+  const double x77 = t.c[1] * qd[0];
+  const double x78 = k.d1_twice * x77 + k.d2_twice * t.c[1] * t.c[1] * qd[0];
+  const double x79 = t.s[1] * t.c[1] * qd[0];
+  const double x80 = t.s[1] * qd[0];
+  const double x81 = k.d1_twice * x80 + k.d2_twice * x79;
+  const double x82 = k.d3 * x66 - k.d3 * x75 + (t.s[2] * x78 + t.c[2] * x81);
+  const double x83 = k.d3_m3_half * x66 - k.d3_m3_half * x75 - k.m3 * x82;
+  const double x84 = (k.c9f4ac2 * x66 - k.c9f4ac2 * x75 - k.d3_m3_half * x82) - k.d3 * x83;
+  const double x85 = (k.d2_m2 * x79 - k.m2 * x81) + t.c[2] * x83 + t.s[2] * (k.d3_m3 * x76 - k.m3 * (k.d3_twice * x76 - (t.c[2] * x78 - t.s[2] * x81)));
+  dtau_dqd[1] = (x84 - (k.cf00634 * x79 + k.d2_m2_half * x81)) - k.d2 * x85;
+  dtau_dqd[2] = x84;
+  const double x86 = k.d2_twice * x80 + k.d3_twice * x2;
+  const double x87 = k.d3_m3 * x2 - k.m3 * x86;
+  const double x88 = (k.d3_m3_half * x86 - k.c1b4ce0 * x2) + k.d3 * x87;
+  const double x89 = k.d2_m2 * x80 - x87;
+  const double x90 = t.s[2] * k.c4a699f * x4;
+  const double x91 = k.c4a699f * t.c[2] * x4;
+  const double x92 = t.c[1] * (k.d2 * x89 + (x90 - k.c177446 * x80 - t.c[2] * x88)) - t.s[1] * (k.cb10c6b * x77 - x91 - t.s[2] * x88);
+  const double x93 = k.d1_d3_m3 * x2 + (t.s[1] * (x91 - t.s[2] * k.ca29bfd * x2) + t.c[1] * (k.d2_d3_m3 * x2 + (x90 + t.c[2] * k.ca29bfd * x2)));
+  dtau_dqd[3] = -(k.d1 * x89 + x92);
+  dtau_dqd[6] = -x93;
+  const double x94 = k.d2_d3_m3 * t.s[2] * qd[1];
+  dtau_dqd[4] = -(k.d2 * x64 - x94);
+  dtau_dqd[5] = x94;
 }
 
 // dg/dq, nq x nq, column-major (symmetric)
@@ -461,9 +466,9 @@ void leg3::gravity_derivative(const Trig& t, const double* /*q*/, const Constant
   dg_dq[3] = 0.0;
   dg_dq[6] = 0.0;
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
-  const double x1 = k.c1 * x0;
-  const double x2 = (x1 - t.s[1] * k.c23) + k.d2 * (t.s[1] * k.c24 + k.m3 * t.c[2] * x0 - t.s[2] * k.m3 * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]));
-  dg_dq[4] = x2;
+  const double x1 = k.d3_m3_half * x0;
+  const double x2 = k.d2 * (t.s[1] * k.g_m2 + k.m3 * t.c[2] * x0 - t.s[2] * k.m3 * (k.g * t.c[2] * t.c[1] - k.g * t.s[1] * t.s[2]));
+  dg_dq[4] = (x1 - t.s[1] * k.d2_g_m2_half) + x2;
   dg_dq[5] = x1;
   dg_dq[7] = x1;
   dg_dq[8] = x1;
@@ -486,10 +491,10 @@ double leg3::kinetic_energy(const Trig& t, const double* /*q*/, const double* qd
   // shank_rz (q3, knee)
   const double shank_rz_v_x = t.s[2] * qd[1] * k.d2;
   const double x2 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
-  const double x3 = k.c40 * shank_rz_w_z * shank_rz_w_z - k.c1 * shank_rz_w_z * shank_v_y + k.c40 * x1 * x1 + k.c42 * x2 * x2 - k.c1 * x1 * shank_v_z + k.c41 * (shank_rz_v_x * shank_rz_v_x + shank_v_y * shank_v_y + shank_v_z * shank_v_z);
+  const double x3 = k.c90e585 * shank_rz_w_z * shank_rz_w_z - k.d3_m3_half * shank_rz_w_z * shank_v_y + k.c90e585 * x1 * x1 + k.m3_t_sq_twelfth * x2 * x2 - k.d3_m3_half * x1 * shank_v_z + k.m3_half * (shank_rz_v_x * shank_rz_v_x + shank_v_y * shank_v_y + shank_v_z * shank_v_z);
   const double x4 = k.d2 * qd[1];
-  const double x5 = qd[1] * qd[1] * k.c46 + t.s[1] * t.s[1] * qd[0] * qd[0] * k.c43 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.c44 - k.c3 * t.c[1] * qd[0] * thigh_v_z + k.c45 * (x4 * x4 + thigh_v_z * thigh_v_z);
-  const double result = (k.c38 * x0 * x0 - k.c39 * qd[0] * qd[0]) + x5 + x3;
+  const double x5 = qd[1] * qd[1] * k.c9f1d7c + t.s[1] * t.s[1] * qd[0] * qd[0] * k.m2_t_sq_twelfth + t.c[1] * t.c[1] * qd[0] * qd[0] * k.cba3410 - k.d2_m2_half * t.c[1] * qd[0] * thigh_v_z + k.m2_half * (x4 * x4 + thigh_v_z * thigh_v_z);
+  const double result = (k.m1_half * x0 * x0 - k.c97e9d4 * qd[0] * qd[0]) + x5 + x3;
   return result;
 }
 
@@ -498,7 +503,7 @@ double leg3::kinetic_energy(const Trig& t, const double* /*q*/, const double* qd
 TRIPODYN_EMITTED
 double leg3::potential_energy(const Trig& t, const double* /*q*/, const Constants& k) {
   const double x0 = k.g * t.s[1] * t.c[2] + k.g * t.s[2] * t.c[1];
-  const double result = (k.c1 * x0 - k.m3 * (t.s[1] * k.c47 + k.d3 * x0)) - t.s[1] * k.c23;
+  const double result = (k.d3_m3_half * x0 - k.m3 * (t.s[1] * k.d2_g + k.d3 * x0)) - t.s[1] * k.d2_g_m2_half;
   return result;
 }
 
@@ -550,7 +555,7 @@ void leg3::contact_foot_jdot_qd(const Trig& t, const double* /*q*/, const double
   const double x3 = t.s[2] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[0];
   // shank
   const double shank_a_y = k.d3 * x3 * x1 + (t.c[2] * thigh_a_y + t.s[2] * x0);
-  const double x4 = t.s[1] * qd[1] * qd[0] * k.c13 + k.d3 * shank_rz_w_z * x3 + k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x3);
+  const double x4 = t.s[1] * qd[1] * qd[0] * k.d2_twice + k.d3 * shank_rz_w_z * x3 + k.d3 * (t.s[2] * qd[1] * t.c[1] * qd[0] + t.s[1] * t.c[2] * qd[1] * qd[0] + qd[2] * x3);
   out[2] = (t.s[1] * t.s[2] - t.c[2] * t.c[1]) * shank_a_y + (t.s[2] * t.c[1] + t.s[1] * t.c[2]) * x2;
   const double x5 = t.s[0] * x4 - (t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0]) * x2 - (t.s[1] * t.c[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) * shank_a_y;
   const double x6 = t.c[0] * x4 + (t.s[1] * t.s[0] * t.c[2] + t.s[0] * t.s[2] * t.c[1]) * shank_a_y + (t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2]) * x2;

@@ -30,9 +30,9 @@ pendulum2::Constants pendulum2::constants(const Params& p) {
   Constants k;
   k.g = p.g;
   k.m = p.m;
-  k.c0 = 2.0 * p.m;
-  k.c1 = p.g * p.m;
-  k.c2 = 0.5 * p.m;
+  k.m_twice = 2.0 * p.m;
+  k.g_m = p.g * p.m;
+  k.m_half = 0.5 * p.m;
   return k;
 }
 
@@ -68,15 +68,15 @@ void pendulum2::coriolis_matrix(const Trig& /*t*/, const double* q, const double
 TRIPODYN_EMITTED
 void pendulum2::coriolis_vector(const Trig& /*t*/, const double* q, const double* qd, const Constants& k, double* Cqd) {
   Cqd[0] = -k.m * qd[1] * qd[1] * q[0];
-  Cqd[1] = k.c0 * qd[1] * q[0] * qd[0];
+  Cqd[1] = k.m_twice * qd[1] * q[0] * qd[0];
 }
 
 // g(q) = dP/dq
 // 0 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void pendulum2::gravity(const Trig& t, const double* q, const Constants& k, double* g) {
-  g[0] = k.c1 * t.c[1];
-  g[1] = -k.c1 * t.s[1] * q[0];
+  g[0] = k.g_m * t.c[1];
+  g[1] = -k.g_m * t.s[1] * q[0];
 }
 
 // h = C(q, qd) qd + g(q)
@@ -100,13 +100,13 @@ void pendulum2::inverse_dynamics(const Trig& t, const double* q, const double* q
 TRIPODYN_EMITTED
 void pendulum2::inverse_dynamics_derivatives(const Trig& t, const double* q, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd) {
   dtau_dq[0] = -k.m * qd[1] * qd[1];
-  dtau_dq[2] = -t.s[1] * k.c1;
-  dtau_dq[3] = -q[0] * t.c[1] * k.c1;
+  dtau_dq[2] = -t.s[1] * k.g_m;
+  dtau_dq[3] = -q[0] * t.c[1] * k.g_m;
   dtau_dqd[0] = 0.0;
-  dtau_dqd[3] = q[0] * qd[0] * k.c0;
+  dtau_dqd[3] = q[0] * qd[0] * k.m_twice;
   const double x0 = qdd[1] * q[0];
   dtau_dq[1] = k.m * x0 + k.m * (x0 - k.g * t.s[1] + 2.0 * qd[1] * qd[0]);
-  const double x1 = k.c0 * qd[1] * q[0];
+  const double x1 = k.m_twice * qd[1] * q[0];
   dtau_dqd[1] = x1;
   dtau_dqd[2] = -x1;
 }
@@ -116,8 +116,8 @@ void pendulum2::inverse_dynamics_derivatives(const Trig& t, const double* q, con
 TRIPODYN_EMITTED
 void pendulum2::gravity_derivative(const Trig& t, const double* q, const Constants& k, double* dg_dq) {
   dg_dq[0] = 0.0;
-  dg_dq[3] = -q[0] * t.c[1] * k.c1;
-  const double x0 = -t.s[1] * k.c1;
+  dg_dq[3] = -q[0] * t.c[1] * k.g_m;
+  const double x0 = -t.s[1] * k.g_m;
   dg_dq[1] = x0;
   dg_dq[2] = x0;
 }
@@ -127,7 +127,7 @@ void pendulum2::gravity_derivative(const Trig& t, const double* q, const Constan
 TRIPODYN_EMITTED
 double pendulum2::kinetic_energy(const Trig& /*t*/, const double* q, const double* qd, const Constants& k) {
   const double x0 = qd[1] * q[0];
-  const double result = k.c2 * (qd[0] * qd[0] + x0 * x0);
+  const double result = k.m_half * (qd[0] * qd[0] + x0 * x0);
   return result;
 }
 
@@ -135,7 +135,7 @@ double pendulum2::kinetic_energy(const Trig& /*t*/, const double* q, const doubl
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 double pendulum2::potential_energy(const Trig& t, const double* q, const Constants& k) {
-  const double result = q[0] * t.c[1] * k.c1;
+  const double result = q[0] * t.c[1] * k.g_m;
   return result;
 }
 

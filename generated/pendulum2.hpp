@@ -84,9 +84,9 @@ struct pendulum2 {
   struct Constants {
     double g = 9.81;
     double m = 1.0;
-    double c0 = 2.0;
-    double c1 = 9.81;
-    double c2 = 0.5;
+    double m_twice = 2.0;
+    double g_m = 9.81;
+    double m_half = 0.5;
   };
   static Constants constants(const Params& p);
 

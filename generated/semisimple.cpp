@@ -39,174 +39,174 @@ semisimple::Constants semisimple::constants(const Params& p) {
   k.theta_s2 = p.theta_s2;
   k.theta_s3 = p.theta_s3;
   k.theta_c3 = p.theta_c3;
-  k.c27 = 2.0 * p.d1;
-  k.c41 = p.g * p.d2 * p.mk;
-  k.c42 = p.M * p.g;
-  k.c45 = p.g * p.d1 * p.mk;
-  k.c49 = 0.8660254037844386 * p.mk;
-  k.c62 = 2.0 * p.d2;
-  k.c69 = 2.0 * p.d2 * p.d2 * p.mk;
-  k.c72 = 0.5 * p.mk;
-  k.c76 = 0.5 * p.M;
-  k.c82 = 2.0 * p.mk;
-  k.c85 = std::sin(p.theta_c3);
-  k.c86 = std::cos(p.theta_c3);
+  k.d1_twice = 2.0 * p.d1;
+  k.d2_g_mk = p.g * p.d2 * p.mk;
+  k.M_g = p.M * p.g;
+  k.d1_g_mk = p.g * p.d1 * p.mk;
+  k.cecaf58 = 0.8660254037844386 * p.mk;
+  k.d2_twice = 2.0 * p.d2;
+  k.d2_d2_mk_twice = 2.0 * p.d2 * p.d2 * p.mk;
+  k.mk_half = 0.5 * p.mk;
+  k.M_half = 0.5 * p.M;
+  k.mk_twice = 2.0 * p.mk;
+  k.c146afa = std::sin(p.theta_c3);
+  k.c7be9b9 = std::cos(p.theta_c3);
   const double x0 = p.mk + (p.mk + (p.M + p.mk));
   const double x1 = p.theta_s3 + p.theta_s2;
   const double x2 = std::sin(p.theta_s2);
-  k.c34 = 0.7499999999999999 * p.g * p.d2 * p.mk * x2;
-  k.c35 = p.mk * x2;
-  k.c51 = x2;
-  k.c91 = 0.5 * x2;
+  k.cfb4d11 = 0.7499999999999999 * p.g * p.d2 * p.mk * x2;
+  k.c4754be = p.mk * x2;
+  k.c74802f = x2;
+  k.c52026f = 0.5 * x2;
   const double x3 = p.d2 * x2;
   const double x4 = x3 + p.d3 * std::sin(x1);
   const double x5 = p.d3 * std::cos(x1);
   const double x6 = 0.8660254037844386 * x3;
-  k.c0 = x0 * x4 * x4;
-  k.c3 = 2.0 * x4;
+  k.c68e5ba = x0 * x4 * x4;
+  k.c57997a = 2.0 * x4;
   k.h = x4;
-  k.c60 = x6;
-  k.c73 = x6 - 0.8660254037844386 * x4;
-  k.c79 = p.g * x4;
+  k.c99fef8 = x6;
+  k.cd7ef78 = x6 - 0.8660254037844386 * x4;
+  k.c6a9a4e = p.g * x4;
   const double x7 = p.d2 * p.mk;
-  k.c1 = x7;
-  k.c70 = 2.0 * x7;
+  k.d2_mk = x7;
+  k.d2_mk_twice = 2.0 * x7;
   const double x8 = p.d2 * p.mk * x2;
-  k.c2 = x8;
-  k.c56 = 0.8660254037844386 * x8;
+  k.c9c7add = x8;
+  k.cb0bba0 = 0.8660254037844386 * x8;
   const double x9 = p.r * p.mk;
-  k.c4 = x9;
+  k.mk_r = x9;
   const double x10 = p.d1 * p.mk;
-  k.c5 = x10;
+  k.d1_mk = x10;
   const double x11 = std::cos(p.theta_s2);
   const double x12 = x10 + p.d2 * p.mk * x11;
-  k.c6 = -0.5 * (x9 + x12);
-  k.c38 = p.mk * x11;
-  k.c50 = x11;
-  k.c88 = 0.5 * x11;
+  k.c8406af = -0.5 * (x9 + x12);
+  k.c931fa8 = p.mk * x11;
+  k.c38a832 = x11;
+  k.c5bdb8b = 0.5 * x11;
   const double x13 = p.d2 * x11;
   const double x14 = p.r + p.d1 + x13 + x5;
-  k.c8 = 0.25 * x0 * x14 * x14;
+  k.c1dbecc = 0.25 * x0 * x14 * x14;
   k.rho = x14;
-  k.c33 = 0.5 * p.M * x14;
-  k.c80 = 0.5 * p.g * x14;
+  k.c2a9ad8 = 0.5 * p.M * x14;
+  k.c809753 = 0.5 * p.g * x14;
   const double x15 = 2.0 * p.r;
-  k.c9 = x15;
+  k.r_twice = x15;
   const double x16 = p.r * p.r;
   const double x17 = p.mk * x16;
   const double x18 = p.M * x16;
-  k.c10 = x17;
+  k.mk_r_sq = x17;
   const double x19 = p.d2 * p.d2;
   const double x20 = p.mk * x19;
-  k.c11 = x20;
-  k.c24 = 2.0 * x20;
+  k.d2_sq_mk = x20;
+  k.d2_sq_mk_twice = 2.0 * x20;
   const double x21 = p.d1 * p.d2 * p.mk;
-  k.c12 = 2.0 * x21;
-  k.c16 = x21;
+  k.d1_d2_mk_twice = 2.0 * x21;
+  k.d1_d2_mk = x21;
   const double x22 = p.d1 * p.d1 * p.mk;
-  k.c15 = 0.75 * p.mk * x19 * x2 * x2 + 0.25 * (x17 + (x20 + x22 + 2.0 * p.d1 * p.d2 * p.mk * x11) + 2.0 * p.r * x12);
-  k.c13 = x20 + x22;
-  k.c21 = x22;
+  k.cc99285 = 0.75 * p.mk * x19 * x2 * x2 + 0.25 * (x17 + (x20 + x22 + 2.0 * p.d1 * p.d2 * p.mk * x11) + 2.0 * p.r * x12);
+  k.d1_sq_mk_plus_d2_sq_mk = x20 + x22;
+  k.d1_sq_mk = x22;
   const double x23 = p.M * p.t * p.t;
-  k.c14 = 0.08333333333333333 * x23 + 0.25 * x18;
+  k.c88f19d = 0.08333333333333333 * x23 + 0.25 * x18;
   const double x24 = x23 + 3.0 * x18;
-  k.c61 = 0.08333333333333333 * x24;
-  k.c77 = 0.041666666666666664 * x24;
+  k.cbb4882 = 0.08333333333333333 * x24;
+  k.cc47973 = 0.041666666666666664 * x24;
   const double x25 = p.r * p.d2 * p.mk;
-  k.c18 = x25;
-  k.c25 = 2.0 * x25;
+  k.d2_mk_r = x25;
+  k.d2_mk_r_twice = 2.0 * x25;
   const double x26 = p.d2 * p.mk * x14;
-  k.c19 = 0.5 * x26;
-  k.c23 = x26;
+  k.c2524d2 = 0.5 * x26;
+  k.c9d4f8e = x26;
   const double x27 = p.d2 * p.mk * x4;
-  k.c20 = x27;
-  k.c22 = 2.0 * x27;
+  k.c1b8a7c = x27;
+  k.c4a1e6c = 2.0 * x27;
   const double x28 = 0.5 * x14;
-  k.c26 = p.r + x28;
-  k.c29 = x28;
+  k.c7aecd5 = p.r + x28;
+  k.c546470 = x28;
   const double x29 = 0.4330127018922193 * p.r;
-  k.c48 = x29;
+  k.cb2f7fa = x29;
   const double x30 = 0.4330127018922193 * p.d1;
-  k.c47 = x30;
+  k.cc0f84c = x30;
   const double x31 = 0.4330127018922193 * x13;
   const double x32 = x31 + (x30 + (x29 - 0.4330127018922193 * x14));
-  k.c46 = x31;
+  k.c493059 = x31;
   const double x33 = 0.25 * p.r;
-  k.c53 = x33;
+  k.r_quarter = x33;
   const double x34 = 0.25 * p.d1;
   const double x35 = x34 + (x33 - 0.25 * x14);
-  k.c52 = x34;
+  k.d1_quarter = x34;
   const double x36 = x2 * x4;
   const double x37 = p.d2 * x2 * x2;
   const double x38 = 0.7499999999999999 * x37;
   const double x39 = 0.25 * p.d2;
-  k.c55 = x39 + x38;
+  k.ce88f76 = x39 + x38;
   const double x40 = x39 + x38 + (x11 * x35 - x36);
   const double x41 = p.d2 * x2 * x11;
-  k.c54 = 0.7499999999999999 * x41;
+  k.c4c8f9d = 0.7499999999999999 * x41;
   const double x42 = x11 * x4;
   const double x43 = (x42 + x2 * x35) - 0.7499999999999999 * x41;
   const double x44 = p.M * x4;
-  k.c31 = x44;
-  k.c67 = 2.0 * x44;
-  k.c32 = 0.8660254037844386 * p.mk * x32 + 0.5 * (p.mk * x2 * x43 + p.mk * x11 * x40);
+  k.cca84ea = x44;
+  k.c8a2e95 = 2.0 * x44;
+  k.c381d34 = 0.8660254037844386 * p.mk * x32 + 0.5 * (p.mk * x2 * x43 + p.mk * x11 * x40);
   const double x45 = p.mk * x2 * x40 - p.mk * x11 * x43;
-  k.c28 = 0.5 * (p.r * x45 + (p.d1 * x45 - p.d2 * p.mk * x43)) - 0.8660254037844386 * p.d2 * p.mk * x2 * x32;
-  k.c30 = x45;
+  k.c6424b2 = 0.5 * (p.r * x45 + (p.d1 * x45 - p.d2 * p.mk * x43)) - 0.8660254037844386 * p.d2 * p.mk * x2 * x32;
+  k.cc91680 = x45;
   const double x46 = p.g * x11;
-  k.c36 = 0.5 * x46;
-  k.c39 = x46;
+  k.c572b9f = 0.5 * x46;
+  k.ccc7d95 = x46;
   const double x47 = p.g * x2;
-  k.c37 = x47;
-  k.c40 = 0.5 * x47;
+  k.cf68215 = x47;
+  k.cab2859 = 0.5 * x47;
   const double x48 = p.g * p.mk;
-  k.c43 = x48;
-  k.c44 = 0.7499999999999999 * x48;
-  k.c71 = 2.0 * x48;
+  k.g_mk = x48;
+  k.c001037 = 0.7499999999999999 * x48;
+  k.g_mk_twice = 2.0 * x48;
   const double x49 = 0.5 * p.d1;
-  k.c57 = x49;
+  k.d1_half = x49;
   const double x50 = 0.5 * p.r;
   const double x51 = x28 + (x49 + x50 + 0.5 * x13 + 0.5 * x5);
-  k.c64 = x15 + x51;
+  k.cfaaff4 = x15 + x51;
   const double x52 = 0.8660254037844386 * x13;
   const double x53 = x49 + (x50 - 0.5 * x14);
   const double x54 = x49 + (x50 - 0.5 * x51);
-  k.c58 = x50;
+  k.r_half = x50;
   const double x55 = -0.5 * p.d2 - 1.4999999999999998 * x37 + (2.0 * x36 - x11 * x54);
   const double x56 = (2.0 * x42 + x2 * x54) - 1.4999999999999998 * x41;
-  k.c74 = 0.5 * x42 + x2 * x53;
-  k.c65 = p.M * x51;
+  k.c7f0120 = 0.5 * x42 + x2 * x53;
+  k.c2fd541 = p.M * x51;
   const double x57 = 0.5 * p.d2;
-  k.c75 = x57 - (0.5 * x36 - x11 * x53);
-  k.c59 = x57;
+  k.ceeb35e = x57 - (0.5 * x36 - x11 * x53);
+  k.d2_half = x57;
   const double x58 = 0.8660254037844386 * p.r;
   const double x59 = 0.8660254037844386 * p.d1;
   const double x60 = x52 + (x59 + (x58 - 0.8660254037844386 * x51));
-  k.c63 = 0.5 * (p.mk * x11 * x55 - p.mk * x2 * x56) - 0.8660254037844386 * p.mk * x60;
+  k.c48fc9f = 0.5 * (p.mk * x11 * x55 - p.mk * x2 * x56) - 0.8660254037844386 * p.mk * x60;
   const double x61 = p.mk * x11 * x56 + p.mk * x2 * x55;
-  k.c68 = 0.8660254037844386 * p.d2 * p.mk * x2 * x60 + 0.5 * (p.r * x61 + (p.d2 * p.mk * x56 + p.d1 * x61));
-  k.c66 = x61;
+  k.cdd632d = 0.8660254037844386 * p.d2 * p.mk * x2 * x60 + 0.5 * (p.r * x61 + (p.d2 * p.mk * x56 + p.d1 * x61));
+  k.c622dd8 = x61;
   const double x62 = p.g * p.r;
-  k.c78 = 0.5 * x62;
-  k.c84 = x62;
+  k.g_r_half = 0.5 * x62;
+  k.g_r = x62;
   const double x63 = p.g * p.d1;
-  k.c81 = 0.5 * x63;
-  k.c83 = x63;
+  k.d1_g_half = 0.5 * x63;
+  k.d1_g = x63;
   const double x64 = std::cos(p.theta_s3);
-  k.c89 = x64;
+  k.c4b0ba5 = x64;
   const double x65 = std::sin(p.theta_s3);
-  k.c90 = x65;
+  k.c32efe4 = x65;
   const double x66 = 0.8660254037844386 * x64 * x11 - 0.8660254037844386 * x2 * x65;
   const double x67 = 0.8660254037844386 * x65 * x11 + 0.8660254037844386 * x2 * x64;
   const double x68 = p.d3 * x66;
-  k.c87 = ((x58 + x59) + x52) + x68;
+  k.c619084 = ((x58 + x59) + x52) + x68;
   const double x69 = 0.5 * x68 + x32;
-  k.c94 = 0.8660254037844386 * x69;
+  k.cb48ba9 = 0.8660254037844386 * x69;
   const double x70 = 0.25 * p.d3 + p.d3 * x67 * x67 + (x64 * x40 - x65 * x43);
   const double x71 = p.d3 * x67 * x66 - (x65 * x40 + x64 * x43);
-  k.c92 = x66 * x70 - 0.5 * x69 - x67 * x71;
-  k.c93 = x71;
-  k.c95 = x70;
+  k.c5703b0 = x66 * x70 - 0.5 * x69 - x67 * x71;
+  k.c0a0033 = x71;
+  k.c210a03 = x70;
   return k;
 }
 
@@ -223,17 +223,18 @@ void semisimple::mass_matrix(const Trig& t, const double* q, const Constants& k,
 // 25 add, 27 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::mass_matrix_lower(const Trig& t, const double* /*q*/, const Constants& k, double* D) {
-  D[2] = -(t.s[2] * t.c[1] * k.c20 - (k.c19 * t.c[2] + (t.c[2] * k.c18 + t.c[1] * (k.c11 + k.c16 * t.c[2]))));  // D(2,0)
   D[5] = 0.0;  // D(2,1)
-  D[8] = k.c11;  // D(2,2)
-  const double x0 = k.c5 + k.c1 * t.c[2];
-  D[1] = -(t.s[1] * k.h * x0 - t.s[1] * (t.s[2] * k.c16 + k.c11 * t.s[2] * t.c[2]));  // D(1,0)
+  D[8] = k.d2_sq_mk;  // D(2,2)
+  const double x0 = k.d1_mk + k.d2_mk * t.c[2];
+  D[1] = -(t.s[1] * k.h * x0 - t.s[1] * (t.s[2] * k.d1_d2_mk + k.d2_sq_mk * t.s[2] * t.c[2]));  // D(1,0)
   const double x1 = t.c[1] * x0;
-  const double x2 = k.c12 * t.c[2];
-  D[4] = k.c21 + x2 + k.c11 * t.c[2] * t.c[2];  // D(1,1)
-  const double x3 = k.c15 + (k.c14 + (k.c10 + k.c9 * x1 + (t.c[1] * t.c[1] * (k.c13 + x2) + k.c11 * t.s[2] * t.s[2] * t.s[1] * t.s[1])));
-  const double x4 = -(k.c3 * (k.c2 + (k.c2 + t.s[2] * k.c1)) - k.c0 - (k.c8 + k.rho * (k.c6 + (k.c6 + (k.c4 + x1))) + (k.c15 + x3)));
-  D[0] = x4;  // D(0,0)
+  const double x2 = k.d1_d2_mk_twice * t.c[2];
+  D[4] = k.d1_sq_mk + x2 + k.d2_sq_mk * t.c[2] * t.c[2];  // D(1,1)
+  const double x3 = k.mk_r_sq + k.r_twice * x1 + (t.c[1] * t.c[1] * (k.d1_sq_mk_plus_d2_sq_mk + x2) + k.d2_sq_mk * t.s[2] * t.s[2] * t.s[1] * t.s[1]);
+  const double x4 = k.c57997a * (k.c9c7add + (k.c9c7add + t.s[2] * k.d2_mk)) - k.c68e5ba - (k.c1dbecc + k.rho * (k.c8406af + (k.c8406af + (k.mk_r + x1))) + (k.cc99285 + (k.cc99285 + (k.c88f19d + x3))));
+  D[0] = -x4;  // D(0,0)
+  const double x5 = t.s[2] * t.c[1] * k.c1b8a7c - (k.c2524d2 * t.c[2] + (t.c[2] * k.d2_mk_r + t.c[1] * (k.d2_sq_mk + k.d1_d2_mk * t.c[2])));
+  D[2] = -x5;  // D(2,0)
 }
 
 // C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
@@ -242,30 +243,33 @@ TRIPODYN_EMITTED
 void semisimple::coriolis_matrix(const Trig& t, const double* /*q*/, const double* qd, const Constants& k, double* C) {
   C[8] = 0.0;  // C(2,2)
   const double x0 = t.s[2] * t.c[1];
-  const double x1 = k.c22 * t.c[2] + (k.c23 * x0 + (k.c25 * x0 + (t.c[1] * t.c[1] * t.s[2] * k.c12 - t.s[2] * t.s[1] * t.s[1] * t.c[2] * k.c24)));
-  const double x2 = t.s[2] * t.s[2];
-  const double x3 = k.c5 + k.c1 * t.c[2];
-  const double x4 = t.s[1] * x3;
-  const double x5 = k.rho * x4 - ((k.c24 * t.s[1] * t.c[1] * x2 - 2.0 * t.s[1] * t.c[1] * (k.c13 + k.c12 * t.c[2])) - k.c9 * x4);
-  C[0] = -(0.5 * qd[1] * x5 + 0.5 * qd[2] * x1);  // C(0,0)
-  const double x6 = 0.5 * qd[0] * x5;
-  const double x7 = qd[0] * x1;
-  const double x8 = k.c16 * t.c[2];
-  const double x9 = k.c20 * t.s[1] * t.s[2];
-  const double x10 = 0.5 * (x9 + t.s[1] * (x8 - (k.c11 * x2 - k.c11 * t.c[2] * t.c[2])));
-  const double x11 = t.s[1] * (k.c11 + x8) - x9;
-  const double x12 = 0.5 * x11 + x10;
-  const double x13 = x10 - 0.5 * x11;
-  C[6] = qd[1] * x13 - qd[2] * (k.c20 * t.c[2] * t.c[1] + (t.s[2] * k.c19 + (t.s[2] * k.c18 + k.c16 * x0))) - 0.5 * x7;  // C(0,2)
-  C[2] = 0.5 * x7 - qd[1] * x12;  // C(2,0)
-  C[1] = x6 + qd[2] * x12;  // C(1,0)
-  const double x14 = t.s[2] * t.c[2];
-  C[3] = -(x6 - qd[1] * (t.c[1] * (t.s[2] * k.c16 + k.c11 * x14) - t.c[1] * k.h * x3) - qd[2] * x13);  // C(0,1)
-  const double x15 = t.s[2] * k.c12 + k.c24 * x14;
-  const double x16 = 0.5 * qd[1] * x15 - qd[0] * x12;
-  C[4] = -0.5 * qd[2] * x15;  // C(1,1)
-  C[5] = x16;  // C(2,1)
-  C[7] = -x16;  // C(1,2)
+  const double x1 = k.d2_mk_r_twice * x0 + (t.c[1] * t.c[1] * t.s[2] * k.d1_d2_mk_twice - t.s[2] * t.s[1] * t.s[1] * t.c[2] * k.d2_sq_mk_twice);
+  const double x2 = k.c4a1e6c * t.c[2] + (k.c9d4f8e * x0 + x1);
+  const double x3 = t.s[2] * t.s[2];
+  const double x4 = k.d2_sq_mk_twice * t.s[1] * t.c[1] * x3 - 2.0 * t.s[1] * t.c[1] * (k.d1_sq_mk_plus_d2_sq_mk + k.d1_d2_mk_twice * t.c[2]);
+  const double x5 = k.d1_mk + k.d2_mk * t.c[2];
+  const double x6 = t.s[1] * x5;
+  const double x7 = k.rho * x6 - (x4 - k.r_twice * x6);
+  C[0] = -(0.5 * qd[1] * x7 + 0.5 * qd[2] * x2);  // C(0,0)
+  const double x8 = 0.5 * qd[0] * x7;
+  const double x9 = qd[0] * x2;
+  const double x10 = k.d1_d2_mk * t.c[2];
+  const double x11 = k.c1b8a7c * t.s[1] * t.s[2];
+  const double x12 = 0.5 * (x11 + t.s[1] * (x10 - (k.d2_sq_mk * x3 - k.d2_sq_mk * t.c[2] * t.c[2])));
+  const double x13 = t.s[1] * (k.d2_sq_mk + x10) - x11;
+  const double x14 = 0.5 * x13 + x12;
+  const double x15 = x12 - 0.5 * x13;
+  const double x16 = qd[1] * x15 - qd[2] * (k.c1b8a7c * t.c[2] * t.c[1] + (t.s[2] * k.c2524d2 + (t.s[2] * k.d2_mk_r + k.d1_d2_mk * x0))) - 0.5 * x9;
+  C[2] = 0.5 * x9 - qd[1] * x14;  // C(2,0)
+  C[6] = x16;  // C(0,2)
+  C[1] = x8 + qd[2] * x14;  // C(1,0)
+  const double x17 = t.s[2] * t.c[2];
+  C[3] = -(x8 - qd[1] * (t.c[1] * (t.s[2] * k.d1_d2_mk + k.d2_sq_mk * x17) - t.c[1] * k.h * x5) - qd[2] * x15);  // C(0,1)
+  const double x18 = t.s[2] * k.d1_d2_mk_twice + k.d2_sq_mk_twice * x17;
+  const double x19 = 0.5 * qd[1] * x18 - qd[0] * x14;
+  C[4] = -0.5 * qd[2] * x18;  // C(1,1)
+  C[5] = x19;  // C(2,1)
+  C[7] = -x19;  // C(1,2)
 }
 
 // C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -275,59 +279,59 @@ void semisimple::coriolis_vector(const Trig& t, const double* /*q*/, const doubl
   const double x0 = t.s[1] * qd[1] * qd[0];
   const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   const double x2 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
-  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c26 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c7aecd5 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
   const double x4 = qd[0] * qd[0];
-  const double x5 = k.h * x4 - k.c27 * x0;
+  const double x5 = k.h * x4 - k.d1_twice * x0;
   // C_thigh
   const double C_thigh_a_y = k.d2 * x1 * x2 - k.d2 * x0 + (t.c[2] * x5 + t.s[2] * x3);
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   // C_thigh
   const double C_thigh_a_x = -k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z - k.d2 * x2 * x2 + (t.s[2] * x5 - t.c[2] * x3);
-  const double C_thigh_a_z = (k.c26 * t.s[1] * qd[0] * qd[0] + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0]) - k.d2 * C_thigh_rz_w_z * x1 + k.d2 * (t.s[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x1);
-  Cqd[1] = t.c[2] * k.c1 * C_thigh_a_z + k.c5 * C_thigh_a_z;
+  const double C_thigh_a_z = (k.c7aecd5 * t.s[1] * qd[0] * qd[0] + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0]) - k.d2 * C_thigh_rz_w_z * x1 + k.d2 * (t.s[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x1);
+  Cqd[1] = t.c[2] * k.d2_mk * C_thigh_a_z + k.d1_mk * C_thigh_a_z;
   // C_hip
   const double C_hip_f_y = t.c[2] * k.mk * C_thigh_a_y + k.mk * t.s[2] * C_thigh_a_x;
-  const double x6 = k.c33 * x4 + (t.s[1] * k.mk * C_thigh_a_z + t.c[1] * (t.s[2] * k.mk * C_thigh_a_y - t.c[2] * k.mk * C_thigh_a_x));
+  const double x6 = k.c2a9ad8 * x4 + (t.s[1] * k.mk * C_thigh_a_z + t.c[1] * (t.s[2] * k.mk * C_thigh_a_y - t.c[2] * k.mk * C_thigh_a_x));
   // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
+  const double C_thigh_rz_n_z = k.d2_mk * C_thigh_a_y;
   Cqd[2] = C_thigh_rz_n_z;
-  const double x7 = k.c28 * x4;
+  const double x7 = k.c6424b2 * x4;
   // P
-  const double P_n_y = x7 + (x7 + (k.r * C_hip_f_y + (t.s[1] * t.s[2] * k.c1 * C_thigh_a_z + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y))));
+  const double P_n_y = x7 + (k.r * C_hip_f_y + (t.s[1] * t.s[2] * k.d2_mk * C_thigh_a_z + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y)));
   // B_hip
-  const double B_hip_f_y = -k.c30 * x4;
-  const double x8 = k.c32 * x4;
-  Cqd[0] = k.h * (x8 + (x8 - x6)) + (k.c29 * (B_hip_f_y + (B_hip_f_y + (k.c31 * x4 + C_hip_f_y))) + P_n_y);
+  const double B_hip_f_y = -k.cc91680 * x4;
+  const double x8 = k.c381d34 * x4;
+  Cqd[0] = k.h * (x8 + (x8 - x6)) + (k.c546470 * (B_hip_f_y + (B_hip_f_y + (k.cca84ea * x4 + C_hip_f_y))) + (x7 + P_n_y));
 }
 
 // g(q) = dP/dq
 // 29 add, 54 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::gravity(const Trig& t, const double* /*q*/, const Constants& k, double* g) {
-  g[1] = t.s[1] * t.s[0] * k.c45 + k.c41 * t.s[1] * t.s[0] * t.c[2];
-  const double x0 = k.c34 * t.s[0];
+  g[1] = t.s[1] * t.s[0] * k.d1_g_mk + k.d2_g_mk * t.s[1] * t.s[0] * t.c[2];
+  const double x0 = k.cfb4d11 * t.s[0];
   // A_thigh_rz
-  const double A_thigh_rz_a_x = t.s[0] * k.c36 - k.c37 * t.c[0];
-  const double x1 = k.c39 * t.c[0] + k.c40 * t.s[0];
+  const double A_thigh_rz_a_x = t.s[0] * k.c572b9f - k.cf68215 * t.c[0];
+  const double x1 = k.ccc7d95 * t.c[0] + k.cab2859 * t.s[0];
   // B_hip
-  const double B_hip_f_y = k.c35 * A_thigh_rz_a_x - k.c38 * x1;
-  const double x2 = 0.5 * (k.c35 * x1 + k.c38 * A_thigh_rz_a_x);
-  const double x3 = 0.5 * ((k.c1 * x1 - k.d1 * B_hip_f_y) - k.r * B_hip_f_y);
+  const double B_hip_f_y = k.c4754be * A_thigh_rz_a_x - k.c931fa8 * x1;
+  const double x2 = 0.5 * (k.c4754be * x1 + k.c931fa8 * A_thigh_rz_a_x);
+  const double x3 = 0.5 * ((k.d2_mk * x1 - k.d1 * B_hip_f_y) - k.r * B_hip_f_y);
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_a_y = k.g * t.s[0] * t.s[2] * t.c[1] - k.g * t.c[0] * t.c[2];
   const double x4 = k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1];
   // C_hip
   const double C_hip_f_y = t.c[2] * k.mk * C_thigh_rz_a_y - t.s[2] * k.mk * x4;
-  const double x5 = t.s[0] * k.c42 + (t.s[1] * t.s[1] * t.s[0] * k.c43 + t.c[1] * (t.s[2] * k.mk * C_thigh_rz_a_y + t.c[2] * k.mk * x4));
+  const double x5 = t.s[0] * k.M_g + (t.s[1] * t.s[1] * t.s[0] * k.g_mk + t.c[1] * (t.s[2] * k.mk * C_thigh_rz_a_y + t.c[2] * k.mk * x4));
   // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_n_z = k.c1 * C_thigh_rz_a_y;
+  const double C_thigh_rz_n_z = k.d2_mk * C_thigh_rz_a_y;
   g[2] = C_thigh_rz_n_z;
   // P
-  const double P_n_y = x0 + x3 + (k.r * C_hip_f_y + (t.s[1] * t.s[1] * t.s[0] * t.s[2] * k.c41 + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y)));
-  const double x6 = t.s[0] * k.c44;
+  const double P_n_y = k.r * C_hip_f_y + (t.s[1] * t.s[1] * t.s[0] * t.s[2] * k.d2_g_mk + t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y));
+  const double x6 = t.s[0] * k.c001037;
   // P_rz
-  const double P_rz_n_y = (k.c29 * (B_hip_f_y + (B_hip_f_y + (C_hip_f_y - t.c[0] * k.c42))) + (x0 + x3 + P_n_y)) - k.h * (x6 + x2 + (x6 + x2 + x5));
+  const double P_rz_n_y = (k.c546470 * (B_hip_f_y + (B_hip_f_y + (C_hip_f_y - t.c[0] * k.M_g))) + (x0 + x3 + (x0 + x3 + P_n_y))) - k.h * (x6 + x2 + (x6 + x2 + x5));
   g[0] = P_rz_n_y;
 }
 
@@ -337,41 +341,41 @@ TRIPODYN_EMITTED
 void semisimple::nonlinear_effects(const Trig& t, const double* /*q*/, const double* qd, const Constants& k, double* h) {
   const double x0 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   const double x1 = qd[0] * qd[0];
-  const double x2 = k.g * t.s[0] + k.c29 * x1;
+  const double x2 = k.g * t.s[0] + k.c546470 * x1;
   const double x3 = k.r * x1 + x2;
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   const double x4 = k.d2 * C_thigh_rz_w_z * x0 - k.d2 * (t.s[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x0) - (k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x3);
   const double x5 = qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * x3;
-  h[1] = -(k.c5 * x4 + k.c1 * t.c[2] * x4);
+  h[1] = -(k.d1_mk * x4 + k.d2_mk * t.c[2] * x4);
   const double x6 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
   const double x7 = t.s[1] * qd[1] * qd[0];
   // P_tz
   const double P_tz_a_z = k.g * t.c[0] - k.h * x1;
   // C_hip_tx
-  const double C_hip_tx_a_z = k.c27 * x7 + P_tz_a_z;
+  const double C_hip_tx_a_z = k.d1_twice * x7 + P_tz_a_z;
   // C_thigh
   const double C_thigh_a_y = k.d2 * x0 * x6 - k.d2 * x7 - (t.c[2] * C_hip_tx_a_z - t.s[2] * x5);
   const double x8 = k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z + k.d2 * x6 * x6 + (t.s[2] * C_hip_tx_a_z + t.c[2] * x5);
   // B_thigh
-  const double B_thigh_a_z = k.c46 * x1 + (k.c47 * x1 + (k.c48 * x1 - 0.8660254037844386 * x2));
-  const double x9 = k.c49 * B_thigh_a_z;
-  const double x10 = -k.c56 * B_thigh_a_z;
-  const double x11 = k.c52 * x1 + (k.c53 * x1 - 0.5 * x2);
-  const double x12 = k.c54 * x1 + (k.c50 * P_tz_a_z - k.c51 * x11);
-  const double x13 = k.c55 * x1 + (k.c51 * P_tz_a_z + k.c50 * x11);
-  const double x14 = -0.5 * (k.c35 * x12 - k.c38 * x13);
+  const double B_thigh_a_z = k.c493059 * x1 + (k.cc0f84c * x1 + (k.cb2f7fa * x1 - 0.8660254037844386 * x2));
+  const double x9 = k.cecaf58 * B_thigh_a_z;
+  const double x10 = -k.cb0bba0 * B_thigh_a_z;
+  const double x11 = k.d1_quarter * x1 + (k.r_quarter * x1 - 0.5 * x2);
+  const double x12 = k.c4c8f9d * x1 + (k.c38a832 * P_tz_a_z - k.c74802f * x11);
+  const double x13 = k.ce88f76 * x1 + (k.c74802f * P_tz_a_z + k.c38a832 * x11);
+  const double x14 = -0.5 * (k.c4754be * x12 - k.c931fa8 * x13);
   // P
   const double P_f_x = x9 + x14 + (x9 + x14 - (k.M * x2 + (t.c[1] * (t.c[2] * k.mk * x8 + t.s[2] * k.mk * C_thigh_a_y) - k.mk * t.s[1] * x4)));
-  const double x15 = k.c35 * x13 + k.c38 * x12;
-  const double x16 = 0.5 * (k.r * x15 + (k.c1 * x12 + k.d1 * x15));
+  const double x15 = k.c4754be * x13 + k.c931fa8 * x12;
+  const double x16 = 0.5 * (k.r * x15 + (k.d2_mk * x12 + k.d1 * x15));
   // C_hip
   const double C_hip_f_y = t.c[2] * k.mk * C_thigh_a_y - t.s[2] * k.mk * x8;
   // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
+  const double C_thigh_rz_n_z = k.d2_mk * C_thigh_a_y;
   // P
-  const double P_n_y = x10 + x16 + (x10 + x16 + (k.r * C_hip_f_y + (t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y) - k.c1 * t.s[1] * t.s[2] * x4)));
-  h[0] = k.h * P_f_x + (P_n_y - k.c29 * (x15 + (x15 + (k.M * P_tz_a_z - C_hip_f_y))));
+  const double P_n_y = x10 + x16 + (k.r * C_hip_f_y + (t.c[1] * (C_thigh_rz_n_z + k.d1 * C_hip_f_y) - k.d2_mk * t.s[1] * t.s[2] * x4));
+  h[0] = k.h * P_f_x + ((x10 + x16 + P_n_y) - k.c546470 * (x15 + (x15 + (k.M * P_tz_a_z - C_hip_f_y))));
   h[2] = C_thigh_rz_n_z;
 }
 
@@ -380,27 +384,27 @@ void semisimple::nonlinear_effects(const Trig& t, const double* /*q*/, const dou
 TRIPODYN_EMITTED
 void semisimple::inverse_dynamics(const Trig& t, const double* /*q*/, const double* qd, const double* qdd, const Constants& k, double* tau) {
   const double x0 = qd[0] * qd[0];
-  const double x1 = k.c29 * x0 + (k.g * t.s[0] - qdd[0] * k.h);
-  const double x2 = k.c52 * x0 - (0.5 * x1 - k.c53 * x0);
-  const double x3 = qdd[0] * k.c29 - (k.g * t.c[0] - k.h * x0);
+  const double x1 = k.c546470 * x0 + (k.g * t.s[0] - qdd[0] * k.h);
+  const double x2 = k.d1_quarter * x0 - (0.5 * x1 - k.r_quarter * x0);
+  const double x3 = qdd[0] * k.c546470 - (k.g * t.c[0] - k.h * x0);
   // A_hip_tx
-  const double A_hip_tx_a_z = qdd[0] * k.c57 + (qdd[0] * k.c58 - x3);
-  const double x4 = k.c55 * x0 + (k.c50 * x2 + k.c51 * A_hip_tx_a_z);
-  const double x5 = qdd[0] * k.c59 + k.c54 * x0 + (k.c50 * A_hip_tx_a_z - k.c51 * x2);
-  const double x6 = 0.5 * (k.c38 * x4 - k.c35 * x5);
-  const double x7 = k.c38 * x5 + k.c35 * x4;
-  const double x8 = 0.5 * (k.r * x7 + (k.c1 * x5 + k.d1 * x7));
+  const double A_hip_tx_a_z = qdd[0] * k.d1_half + (qdd[0] * k.r_half - x3);
+  const double x4 = k.ce88f76 * x0 + (k.c38a832 * x2 + k.c74802f * A_hip_tx_a_z);
+  const double x5 = qdd[0] * k.d2_half + k.c4c8f9d * x0 + (k.c38a832 * A_hip_tx_a_z - k.c74802f * x2);
+  const double x6 = 0.5 * (k.c931fa8 * x4 - k.c4754be * x5);
+  const double x7 = k.c931fa8 * x5 + k.c4754be * x4;
+  const double x8 = 0.5 * (k.r * x7 + (k.d2_mk * x5 + k.d1 * x7));
   // A_thigh
-  const double A_thigh_a_z = qdd[0] * k.c60 - k.c46 * x0 - (k.c47 * x0 - (0.8660254037844386 * x1 - k.c48 * x0));
+  const double A_thigh_a_z = qdd[0] * k.c99fef8 - k.c493059 * x0 - (k.cc0f84c * x0 - (0.8660254037844386 * x1 - k.cb2f7fa * x0));
   const double x9 = k.r * x0 + x1;
-  const double x10 = -k.c49 * A_thigh_a_z;
-  const double x11 = k.c56 * A_thigh_a_z;
+  const double x10 = -k.cecaf58 * A_thigh_a_z;
+  const double x11 = k.cb0bba0 * A_thigh_a_z;
   const double x12 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + t.c[1] * qd[0];
   const double x13 = k.d2 * C_thigh_rz_w_z * x12 - (qdd[1] * k.d1 + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0] + t.s[1] * x9) - k.d2 * (qdd[1] * t.c[2] + t.s[2] * (qdd[0] * t.s[1] + qd[1] * t.c[1] * qd[0]) - qd[2] * x12);
   const double x14 = qd[1] * qd[1] * k.d1 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1 + t.c[1] * x9;
-  tau[1] = -(t.c[2] * k.c1 * x13 + k.c5 * x13);
+  tau[1] = -(t.c[2] * k.d2_mk * x13 + k.d1_mk * x13);
   const double x15 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
   const double x16 = t.s[1] * qd[1] * qd[0];
   const double x17 = x16 - qdd[0] * t.c[1];
@@ -413,10 +417,10 @@ void semisimple::inverse_dynamics(const Trig& t, const double* /*q*/, const doub
   const double P_f_x = x10 + x6 + (x10 + x6 - (k.M * x1 + (t.c[1] * (t.s[2] * k.mk * C_thigh_a_y + k.mk * t.c[2] * x18) - t.s[1] * k.mk * x13)));
   const double x19 = t.s[2] * k.mk * x18 - k.mk * t.c[2] * C_thigh_a_y;
   // C_thigh_rz (theta2c, leg C hip pitch)
-  const double C_thigh_rz_n_z = k.c1 * C_thigh_a_y;
+  const double C_thigh_rz_n_z = k.d2_mk * C_thigh_a_y;
   // P
-  const double P_n_y = x11 + x8 + (qdd[0] * k.c61 - k.r * x19 - (k.c1 * t.s[1] * t.s[2] * x13 + t.c[1] * (k.d1 * x19 - C_thigh_rz_n_z)));
-  tau[0] = k.h * P_f_x + ((x11 + x8 + P_n_y) - k.c29 * (x7 + (x7 + (x19 - k.M * x3))));
+  const double P_n_y = x11 + x8 + (qdd[0] * k.cbb4882 - k.r * x19 - (k.d2_mk * t.s[1] * t.s[2] * x13 + t.c[1] * (k.d1 * x19 - C_thigh_rz_n_z)));
+  tau[0] = k.h * P_f_x + ((x11 + x8 + P_n_y) - k.c546470 * (x7 + (x7 + (x19 - k.M * x3))));
   tau[2] = C_thigh_rz_n_z;
 }
 
@@ -424,64 +428,64 @@ void semisimple::inverse_dynamics(const Trig& t, const double* /*q*/, const doub
 // 163 add, 344 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::inverse_dynamics_derivatives(const Trig& t, const double* /*q*/, const double* qd, const double* qdd, const Constants& k, double* dtau_dq, double* dtau_dqd) {
-  dtau_dq[1] = t.s[1] * t.c[0] * k.c45 + t.s[1] * t.c[0] * t.c[2] * k.c41;
+  dtau_dq[1] = t.s[1] * t.c[0] * k.d1_g_mk + t.s[1] * t.c[0] * t.c[2] * k.d2_g_mk;
   dtau_dqd[8] = 0.0;
-  const double x0 = t.c[0] * k.c44;
-  const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
-  const double x2 = k.c39 * t.s[0] - k.c40 * t.c[0];
-  const double x3 = 0.5 * (k.c38 * x1 - k.c35 * x2);
-  const double x4 = k.c38 * x2 + k.c35 * x1;
-  const double x5 = k.r * x4 + (k.c1 * x2 + k.d1 * x4);
+  const double x0 = t.c[0] * k.c001037;
+  const double x1 = t.c[0] * k.c572b9f + t.s[0] * k.cf68215;
+  const double x2 = k.ccc7d95 * t.s[0] - k.cab2859 * t.c[0];
+  const double x3 = 0.5 * (k.c931fa8 * x1 - k.c4754be * x2);
+  const double x4 = k.c931fa8 * x2 + k.c4754be * x1;
+  const double x5 = k.r * x4 + (k.d2_mk * x2 + k.d1 * x4);
   const double x6 = k.g * t.s[0] * t.c[2] + k.g * t.s[2] * t.c[0] * t.c[1];
   const double x7 = k.g * t.s[0] * t.s[2] - k.g * t.c[0] * t.c[2] * t.c[1];
-  const double x8 = x0 + x3 + (t.c[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (t.s[2] * k.mk * x6 - k.mk * t.c[2] * x7)));
+  const double x8 = x0 + x3 + (t.c[0] * k.M_g + (k.g_mk * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (t.s[2] * k.mk * x6 - k.mk * t.c[2] * x7)));
   const double x9 = t.s[2] * k.mk * x7 + t.c[2] * k.mk * x6;
-  const double x10 = k.c1 * x6;
+  const double x10 = k.d2_mk * x6;
   dtau_dq[2] = x10;
-  const double x11 = k.c34 * t.c[0];
-  const double x12 = 0.5 * x5 - x11 - (x11 - 0.5 * x5 + (k.r * x9 + (k.c41 * t.s[1] * t.s[1] * t.s[2] * t.c[0] + t.c[1] * (x10 + k.d1 * x9))));
-  dtau_dq[0] = (k.c29 * (x4 + (x4 + (t.s[0] * k.c42 + x9))) - x12) - k.h * (x0 + x3 + x8);
+  const double x11 = k.cfb4d11 * t.c[0];
+  const double x12 = 0.5 * x5 - x11 - (x11 - 0.5 * x5 + (k.r * x9 + (k.d2_g_mk * t.s[1] * t.s[1] * t.s[2] * t.c[0] + t.c[1] * (x10 + k.d1 * x9))));
+  dtau_dq[0] = (k.c546470 * (x4 + (x4 + (t.s[0] * k.M_g + x9))) - x12) - k.h * (x0 + x3 + x8);
   const double x13 = t.c[2] * qd[1];
   const double x14 = t.s[1] * t.s[2] * qd[0];
   const double x15 = x13 + x14;
-  const double x16 = (k.c27 * x13 + k.c27 * x14) + k.c62 * t.c[2] * x15;
+  const double x16 = (k.d1_twice * x13 + k.d1_twice * x14) + k.d2_twice * t.c[2] * x15;
   const double x17 = t.s[1] * t.c[1] * qd[0] * qd[0];
   const double x18 = qd[0] * qd[0];
-  const double x19 = k.r * x18 + (k.c29 * x18 + (k.g * t.s[0] - qdd[0] * k.h));
+  const double x19 = k.r * x18 + (k.c546470 * x18 + (k.g * t.s[0] - qdd[0] * k.h));
   // C_hip_rz (theta1c, leg C hip yaw)
   const double C_hip_rz_a_y = t.s[1] * x19;
   const double x20 = t.c[1] * x19;
-  const double x21 = k.c27 * x17 + C_hip_rz_a_y;
+  const double x21 = k.d1_twice * x17 + C_hip_rz_a_y;
   const double C_hip_rz_dw_x = qd[1] * t.c[1] * qd[0];
   const double C_hip_rz_dw_x_2 = qdd[0] * t.s[1] + C_hip_rz_dw_x;
   const double x22 = k.d1 * C_hip_rz_dw_x + k.d1 * C_hip_rz_dw_x_2;
   const double x23 = t.c[1] * qd[0];
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_w_z = qd[2] + x23;
-  const double x24 = k.c64 * x23 + t.c[1] * t.c[1] * qd[0] * k.c27;
-  const double x25 = t.s[2] * t.c[1] * qd[0] * k.c62 * x15 - k.c62 * t.s[1] * qd[0] * C_thigh_rz_w_z - (t.c[2] * x21 - t.s[2] * x22);
+  const double x24 = k.cfaaff4 * x23 + t.c[1] * t.c[1] * qd[0] * k.d1_twice;
+  const double x25 = t.s[2] * t.c[1] * qd[0] * k.d2_twice * x15 - k.d2_twice * t.s[1] * qd[0] * C_thigh_rz_w_z - (t.c[2] * x21 - t.s[2] * x22);
   const double x26 = t.s[1] * t.c[2] * qd[0];
   const double x27 = t.s[2] * qd[1];
   const double x28 = x27 - x26;
   const double x29 = k.d2 * C_hip_rz_dw_x_2 + t.c[2] * t.c[1] * qd[0] * k.d2 * x15 - k.d2 * t.s[2] * t.c[1] * qd[0] * x28 + (t.c[2] * x22 + t.s[2] * x21);
   const double x30 = k.d2 * C_thigh_rz_w_z * x28 - (qdd[1] * k.d1 + k.d1 * x17 + C_hip_rz_a_y) - k.d2 * (qdd[1] * t.c[2] + t.s[2] * C_hip_rz_dw_x_2 - qd[2] * x28);
   const double x31 = k.d2 * C_thigh_rz_w_z * x15 + k.d2 * (qdd[1] * t.s[2] + qd[2] * x15 - t.c[2] * C_hip_rz_dw_x_2);
-  dtau_dq[7] = -(k.c5 * x31 - (t.s[2] * k.c1 * x30 - t.c[2] * k.c1 * x31));
+  dtau_dq[7] = -(k.d1_mk * x31 - (t.s[2] * k.d2_mk * x30 - t.c[2] * k.d2_mk * x31));
   const double x32 = x28 * x15;
   const double x33 = t.s[1] * qd[1] * qd[0];
   const double x34 = x33 - qdd[0] * t.c[1];
   // C_hip_tx
-  const double C_hip_tx_a_z = k.d1 * x33 + k.d1 * x34 - (qdd[0] * k.r + (qdd[0] * k.c29 - (k.g * t.c[0] - k.h * x18)));
+  const double C_hip_tx_a_z = k.d1 * x33 + k.d1 * x34 - (qdd[0] * k.r + (qdd[0] * k.c546470 - (k.g * t.c[0] - k.h * x18)));
   const double x35 = t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
   const double x36 = qd[1] * qd[1] * k.d1 + x35 + x20;
   const double x37 = t.c[2] * t.c[1] * qd[0] * k.d2 * C_thigh_rz_w_z + k.d2 * t.s[1] * qd[0] * x28 + (x35 - k.d1 * t.s[1] * t.s[1] * qd[0] * qd[0] + x20) + k.d2 * (qd[2] * t.c[2] * t.c[1] * qd[0] - t.s[2] * x34);
-  dtau_dq[4] = t.c[2] * k.c1 * x37 + k.c5 * x37;
+  dtau_dq[4] = t.c[2] * k.d2_mk * x37 + k.d1_mk * x37;
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_a_y = -(t.c[2] * C_hip_tx_a_z - t.s[2] * x36);
   const double x38 = t.c[2] * x36 + t.s[2] * C_hip_tx_a_z;
   // C_thigh
   const double C_thigh_a_y = k.d2 * x32 + k.d2 * (qdd[2] - x34) + C_thigh_rz_a_y;
-  const double x39 = k.c62 * x32 + C_thigh_rz_a_y;
+  const double x39 = k.d2_twice * x32 + C_thigh_rz_a_y;
   const double x40 = t.s[2] * k.mk * C_thigh_a_y;
   const double x41 = k.d2 * x15 * x15;
   const double x42 = k.d2 * C_thigh_rz_w_z * C_thigh_rz_w_z + x41 + x38;
@@ -491,43 +495,43 @@ void semisimple::inverse_dynamics_derivatives(const Trig& t, const double* /*q*/
   const double x46 = k.mk * t.c[1] * x30 - t.s[1] * k.mk * x37 + t.c[1] * (t.s[2] * k.mk * x29 - t.c[2] * k.mk * x25) + t.s[1] * (x44 + x40);
   const double x47 = x44 - k.mk * t.c[2] * x43 + x40 - k.mk * t.s[2] * x39;
   const double x48 = t.s[2] * k.mk * x25 + t.c[2] * k.mk * x29;
-  const double x49 = k.c1 * x29;
+  const double x49 = k.d2_mk * x29;
   dtau_dq[5] = -x49;
   const double x50 = -k.mk * t.c[2] * C_thigh_a_y;
-  const double x51 = t.s[1] * t.s[2] * k.c1 * x37 - t.s[2] * t.c[1] * k.c1 * x30 - t.c[1] * (x49 + k.d1 * x48) + t.s[1] * (k.d1 * (x45 + x50) - k.c1 * C_thigh_a_y);
-  dtau_dq[3] = -((k.c29 * x48 + (k.r * x48 - x51)) - k.h * x46);
-  const double x52 = k.c1 * x43;
-  const double x53 = k.c29 * x47 + (k.r * x47 + (t.s[1] * (t.c[2] * k.c1 * x30 + t.s[2] * k.c1 * x31) + t.c[1] * (k.d1 * x47 - x52)));
+  const double x51 = t.s[1] * t.s[2] * k.d2_mk * x37 - t.s[2] * t.c[1] * k.d2_mk * x30 - t.c[1] * (x49 + k.d1 * x48) + t.s[1] * (k.d1 * (x45 + x50) - k.d2_mk * C_thigh_a_y);
+  dtau_dq[3] = -((k.c546470 * x48 + (k.r * x48 - x51)) - k.h * x46);
+  const double x52 = k.d2_mk * x43;
+  const double x53 = k.c546470 * x47 + (k.r * x47 + (t.s[1] * (t.c[2] * k.d2_mk * x30 + t.s[2] * k.d2_mk * x31) + t.c[1] * (k.d1 * x47 - x52)));
   dtau_dq[6] = -(x53 - k.h * (t.s[1] * k.mk * x31 + t.c[1] * (x45 - k.mk * t.s[2] * x43 + t.c[2] * k.mk * x39 + x50)));
   dtau_dq[8] = x52;
-  const double x54 = qd[0] * k.c63;
+  const double x54 = qd[0] * k.c48fc9f;
   const double x55 = t.s[1] * qd[0];
-  const double x56 = k.d2 * t.c[1] * x28 - k.d2 * t.s[1] * t.c[2] * C_thigh_rz_w_z - (k.c64 * x55 + t.s[1] * t.c[1] * qd[0] * k.c27) - k.d2 * (t.s[1] * qd[2] * t.c[2] + t.s[2] * qd[1] * t.c[1]);
-  dtau_dqd[1] = -(k.c5 * x56 + t.c[2] * k.c1 * x56);
+  const double x56 = k.d2 * t.c[1] * x28 - k.d2 * t.s[1] * t.c[2] * C_thigh_rz_w_z - (k.cfaaff4 * x55 + t.s[1] * t.c[1] * qd[0] * k.d1_twice) - k.d2 * (t.s[1] * qd[2] * t.c[2] + t.s[2] * qd[1] * t.c[1]);
+  dtau_dqd[1] = -(k.d1_mk * x56 + t.c[2] * k.d2_mk * x56);
   const double x57 = t.s[1] * qd[1];
-  const double x58 = k.c27 * x57 - k.c3 * qd[0];
-  const double x59 = k.c62 * t.c[1] * C_thigh_rz_w_z + t.s[1] * t.s[2] * k.c62 * x15 + (t.s[2] * x58 + t.c[2] * x24);
+  const double x58 = k.d1_twice * x57 - k.c57997a * qd[0];
+  const double x59 = k.d2_twice * t.c[1] * C_thigh_rz_w_z + t.s[1] * t.s[2] * k.d2_twice * x15 + (t.s[2] * x58 + t.c[2] * x24);
   const double x60 = t.s[1] * t.s[2] * x28;
   const double x61 = k.d2 * x57 + t.s[1] * t.c[2] * k.d2 * x15 - k.d2 * x60 + (t.c[2] * x58 - t.s[2] * x24);
-  const double x62 = k.h * (x54 + (x54 - ((k.mk * t.s[1] * x56 + t.c[1] * (t.s[2] * k.mk * x61 - t.c[2] * k.mk * x59)) - k.c65 * qd[0])));
+  const double x62 = x54 + (x54 - ((k.mk * t.s[1] * x56 + t.c[1] * (t.s[2] * k.mk * x61 - t.c[2] * k.mk * x59)) - k.c2fd541 * qd[0]));
   const double x63 = t.s[2] * k.mk * x59 + t.c[2] * k.mk * x61;
-  const double x64 = k.c1 * x61;
+  const double x64 = k.d2_mk * x61;
   dtau_dqd[2] = -x64;
-  const double x65 = k.c66 * qd[0];
-  const double x66 = k.c68 * qd[0];
-  const double x67 = k.c29 * (x65 + (x65 + (k.c67 * qd[0] - x63))) - (x66 + (x66 + (k.r * x63 + (t.s[1] * t.s[2] * k.c1 * x56 + t.c[1] * (x64 + k.d1 * x63)))));
-  dtau_dqd[0] = -(x62 - x67);
+  const double x65 = k.c622dd8 * qd[0];
+  const double x66 = k.cdd632d * qd[0];
+  const double x67 = k.c546470 * (x65 + (x65 + (k.c8a2e95 * qd[0] - x63))) - (x66 + (x66 + (k.r * x63 + (t.s[1] * t.s[2] * k.d2_mk * x56 + t.c[1] * (x64 + k.d1 * x63)))));
+  dtau_dqd[0] = -(k.h * x62 - x67);
   const double x68 = t.s[2] * C_thigh_rz_w_z;
-  const double x69 = k.h * (k.c70 * t.c[2] * t.c[1] * C_thigh_rz_w_z - k.c70 * t.s[1] * x28) + (k.c23 * x68 + (k.c25 * x68 + (t.s[2] * t.c[1] * k.c12 * C_thigh_rz_w_z + k.c69 * x60)));
-  dtau_dqd[6] = -x69;
+  const double x69 = k.c9d4f8e * x68 + (k.d2_mk_r_twice * x68 + (t.s[2] * t.c[1] * k.d1_d2_mk_twice * C_thigh_rz_w_z + k.d2_d2_mk_twice * x60));
+  dtau_dqd[6] = -(k.h * (k.d2_mk_twice * t.c[2] * t.c[1] * C_thigh_rz_w_z - k.d2_mk_twice * t.s[1] * x28) + x69);
   const double x70 = k.d2 * x68 + k.d2 * (t.s[2] * qd[2] - t.s[2] * t.c[1] * qd[0]);
-  dtau_dqd[4] = -(k.c5 * x70 + k.c1 * t.c[2] * x70);
+  dtau_dqd[4] = -(k.d1_mk * x70 + k.d2_mk * t.c[2] * x70);
   const double x71 = t.c[2] * x28;
-  const double x72 = t.s[2] * k.d2 * x15 - k.d2 * x55 - (k.c27 * x26 - k.c27 * x27) + k.d2 * x71;
-  dtau_dqd[7] = -(k.c12 * x28 + k.c69 * x71);
+  const double x72 = t.s[2] * k.d2 * x15 - k.d2 * x55 - (k.d1_twice * x26 - k.d1_twice * x27) + k.d2 * x71;
+  dtau_dqd[7] = -(k.d1_d2_mk_twice * x28 + k.d2_d2_mk_twice * x71);
   const double x73 = k.mk * t.s[2] * x16 - t.c[2] * k.mk * x72;
-  const double x74 = k.c1 * x72;
-  const double x75 = (((t.c[1] * (x74 - k.d1 * x73) - t.s[1] * t.s[2] * k.c1 * x70) - k.r * x73) - k.c29 * x73) - k.h * (t.c[1] * (t.c[2] * k.mk * x16 + k.mk * t.s[2] * x72) - k.mk * t.s[1] * x70);
+  const double x74 = k.d2_mk * x72;
+  const double x75 = (((t.c[1] * (x74 - k.d1 * x73) - t.s[1] * t.s[2] * k.d2_mk * x70) - k.r * x73) - k.c546470 * x73) - k.h * (t.c[1] * (t.c[2] * k.mk * x16 + k.mk * t.s[2] * x72) - k.mk * t.s[1] * x70);
   dtau_dqd[3] = x75;
   dtau_dqd[5] = x74;
 }
@@ -536,33 +540,33 @@ void semisimple::inverse_dynamics_derivatives(const Trig& t, const double* /*q*/
 // 41 add, 107 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::gravity_derivative(const Trig& t, const double* /*q*/, const Constants& k, double* dg_dq) {
-  dg_dq[1] = t.s[1] * t.c[0] * k.c45 + t.s[1] * t.c[0] * t.c[2] * k.c41;
-  const double x0 = t.c[0] * k.c44;
-  const double x1 = t.c[0] * k.c36 + t.s[0] * k.c37;
-  const double x2 = k.c39 * t.s[0] - k.c40 * t.c[0];
-  const double x3 = 0.5 * (k.c38 * x1 - k.c35 * x2);
-  const double x4 = k.c38 * x2 + k.c35 * x1;
-  const double x5 = k.r * x4 + (k.c1 * x2 + k.d1 * x4);
+  dg_dq[1] = t.s[1] * t.c[0] * k.d1_g_mk + t.s[1] * t.c[0] * t.c[2] * k.d2_g_mk;
+  const double x0 = t.c[0] * k.c001037;
+  const double x1 = t.c[0] * k.c572b9f + t.s[0] * k.cf68215;
+  const double x2 = k.ccc7d95 * t.s[0] - k.cab2859 * t.c[0];
+  const double x3 = 0.5 * (k.c931fa8 * x1 - k.c4754be * x2);
+  const double x4 = k.c931fa8 * x2 + k.c4754be * x1;
+  const double x5 = k.r * x4 + (k.d2_mk * x2 + k.d1 * x4);
   const double x6 = k.g * t.s[0] * t.c[2] + k.g * t.s[2] * t.c[0] * t.c[1];
   const double x7 = k.g * t.s[0] * t.s[2] - k.g * t.c[0] * t.c[2] * t.c[1];
-  const double x8 = x0 + x3 + (t.c[0] * k.c42 + (k.c43 * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (t.s[2] * k.mk * x6 - k.mk * t.c[2] * x7)));
+  const double x8 = x0 + x3 + (t.c[0] * k.M_g + (k.g_mk * t.s[1] * t.s[1] * t.c[0] + t.c[1] * (t.s[2] * k.mk * x6 - k.mk * t.c[2] * x7)));
   const double x9 = t.s[2] * k.mk * x7 + t.c[2] * k.mk * x6;
-  const double x10 = k.c1 * x6;
+  const double x10 = k.d2_mk * x6;
   dg_dq[2] = x10;
-  const double x11 = k.c34 * t.c[0];
-  const double x12 = 0.5 * x5 - x11 - (x11 - 0.5 * x5 + (k.r * x9 + (k.c41 * t.s[1] * t.s[1] * t.s[2] * t.c[0] + t.c[1] * (x10 + k.d1 * x9))));
-  dg_dq[0] = (k.c29 * (x4 + (x4 + (t.s[0] * k.c42 + x9))) - x12) - k.h * (x0 + x3 + x8);
+  const double x11 = k.cfb4d11 * t.c[0];
+  const double x12 = 0.5 * x5 - x11 - (x11 - 0.5 * x5 + (k.r * x9 + (k.d2_g_mk * t.s[1] * t.s[1] * t.s[2] * t.c[0] + t.c[1] * (x10 + k.d1 * x9))));
+  dg_dq[0] = (k.c546470 * (x4 + (x4 + (t.s[0] * k.M_g + x9))) - x12) - k.h * (x0 + x3 + x8);
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_a_y = k.g * t.s[0] * t.s[2] * t.c[1] - k.g * t.c[0] * t.c[2];
   const double x13 = t.s[0] * t.c[2] * t.c[1];
-  dg_dq[4] = k.c45 * t.s[0] * t.c[1] + k.c41 * x13;
+  dg_dq[4] = k.d1_g_mk * t.s[0] * t.c[1] + k.d2_g_mk * x13;
   const double x14 = k.g * t.s[2] * t.c[0] + k.g * x13;
-  dg_dq[6] = k.c41 * t.s[1] * t.s[1] * t.s[0] * t.c[2] + k.c1 * t.c[1] * x14;
-  dg_dq[8] = k.c1 * x14;
-  const double x15 = t.c[1] * (k.c43 * t.s[1] * t.s[0] * t.s[2] * t.s[2] + t.s[1] * t.s[0] * t.c[2] * t.c[2] * k.c43) - k.c71 * t.s[1] * t.s[0] * t.c[1] + t.s[1] * (t.s[2] * k.mk * C_thigh_rz_a_y + t.c[2] * k.mk * x14);
-  const double x16 = k.c41 * t.s[1] * t.s[0] * t.s[2] * t.c[1] - t.s[1] * (k.c1 * C_thigh_rz_a_y + k.d1 * (t.c[2] * k.mk * C_thigh_rz_a_y - t.s[2] * k.mk * x14));
+  dg_dq[6] = k.d2_g_mk * t.s[1] * t.s[1] * t.s[0] * t.c[2] + k.d2_mk * t.c[1] * x14;
+  dg_dq[8] = k.d2_mk * x14;
+  const double x15 = t.c[1] * (k.g_mk * t.s[1] * t.s[0] * t.s[2] * t.s[2] + t.s[1] * t.s[0] * t.c[2] * t.c[2] * k.g_mk) - k.g_mk_twice * t.s[1] * t.s[0] * t.c[1] + t.s[1] * (t.s[2] * k.mk * C_thigh_rz_a_y + t.c[2] * k.mk * x14);
+  const double x16 = k.d2_g_mk * t.s[1] * t.s[0] * t.s[2] * t.c[1] - t.s[1] * (k.d2_mk * C_thigh_rz_a_y + k.d1 * (t.c[2] * k.mk * C_thigh_rz_a_y - t.s[2] * k.mk * x14));
   dg_dq[3] = k.h * x15 + x16;
-  const double x17 = -k.c41 * t.s[1] * t.s[0] * t.s[2];
+  const double x17 = -k.d2_g_mk * t.s[1] * t.s[0] * t.s[2];
   dg_dq[5] = x17;
   dg_dq[7] = x17;
 }
@@ -572,19 +576,19 @@ void semisimple::gravity_derivative(const Trig& t, const double* /*q*/, const Co
 TRIPODYN_EMITTED
 double semisimple::kinetic_energy(const Trig& t, const double* /*q*/, const double* qd, const Constants& k) {
   const double x0 = t.c[1] * qd[0];
-  const double x1 = k.c26 * qd[0] + k.d1 * x0;
+  const double x1 = k.c7aecd5 * qd[0] + k.d1 * x0;
   const double x2 = (t.s[2] * t.c[1] * qd[0] * k.h - t.c[2] * x1) - k.d2 * (qd[2] + x0);
   // C_thigh_rz (theta2c, leg C hip pitch)
   const double C_thigh_rz_v_x = t.c[2] * t.c[1] * qd[0] * k.h + t.s[2] * x1;
   // C_thigh
   const double C_thigh_v_z = (k.d1 * qd[1] - k.h * t.s[1] * qd[0]) + k.d2 * (t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0]);
   // A_thigh
-  const double A_thigh_v_z = k.c73 * qd[0];
-  const double x3 = k.c74 * qd[0];
-  const double x4 = k.c75 * qd[0];
+  const double A_thigh_v_z = k.cd7ef78 * qd[0];
+  const double x3 = k.c7f0120 * qd[0];
+  const double x4 = k.ceeb35e * qd[0];
   const double x5 = k.h * qd[0];
-  const double x6 = k.c29 * qd[0];
-  const double x7 = k.mk * (A_thigh_v_z * A_thigh_v_z + x3 * x3 + x4 * x4) + (k.c77 * qd[0] * qd[0] + k.c76 * (x5 * x5 + x6 * x6)) + k.c72 * (C_thigh_rz_v_x * C_thigh_rz_v_x + C_thigh_v_z * C_thigh_v_z + x2 * x2);
+  const double x6 = k.c546470 * qd[0];
+  const double x7 = k.mk * (A_thigh_v_z * A_thigh_v_z + x3 * x3 + x4 * x4) + (k.cc47973 * qd[0] * qd[0] + k.M_half * (x5 * x5 + x6 * x6)) + k.mk_half * (C_thigh_rz_v_x * C_thigh_rz_v_x + C_thigh_v_z * C_thigh_v_z + x2 * x2);
   const double result = x7;
   return result;
 }
@@ -593,10 +597,10 @@ double semisimple::kinetic_energy(const Trig& t, const double* /*q*/, const doub
 // 11 add, 19 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 double semisimple::potential_energy(const Trig& t, const double* /*q*/, const Constants& k) {
-  const double x0 = t.s[0] * k.c80 - k.c79 * t.c[0];
-  const double x1 = (k.c83 * t.s[0] * t.c[1] + (t.s[0] * k.c84 + x0)) + k.d2 * (k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1]);
-  const double x2 = k.c82 * (k.d2 * (t.s[0] * k.c36 - k.c37 * t.c[0]) + (t.s[0] * k.c81 + (t.s[0] * k.c78 - x0))) - k.M * x0 - k.mk * x1;
-  const double result = x2;
+  const double x0 = t.s[0] * k.c809753 - k.c6a9a4e * t.c[0];
+  const double x1 = k.mk_twice * (k.d2 * (t.s[0] * k.c572b9f - k.cf68215 * t.c[0]) + (t.s[0] * k.d1_g_half + (t.s[0] * k.g_r_half - x0)));
+  const double x2 = (k.d1_g * t.s[0] * t.c[1] + (t.s[0] * k.g_r + x0)) + k.d2 * (k.g * t.s[2] * t.c[0] + k.g * t.s[0] * t.c[2] * t.c[1]);
+  const double result = x1 - k.M * x0 - k.mk * x2;
   return result;
 }
 
@@ -605,12 +609,12 @@ double semisimple::potential_energy(const Trig& t, const double* /*q*/, const Co
 TRIPODYN_EMITTED
 void semisimple::contact_foot_C_position(const Trig& t, const double* /*q*/, const Constants& k, double* pos) {
   const double x0 = t.s[1] * t.c[2];
-  pos[0] = (t.s[1] * k.d1 + k.d2 * x0) + k.d3 * (k.c86 * x0 - t.s[1] * t.s[2] * k.c85);
+  pos[0] = (t.s[1] * k.d1 + k.d2 * x0) + k.d3 * (k.c7be9b9 * x0 - t.s[1] * t.s[2] * k.c146afa);
   const double x1 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
-  const double x2 = k.d3 * (k.c85 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - k.c86 * x1) - (k.d2 * x1 + (k.d1 * t.c[0] * t.c[1] + (k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0]))));
+  const double x2 = k.d3 * (k.c146afa * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - k.c7be9b9 * x1) - (k.d2 * x1 + (k.d1 * t.c[0] * t.c[1] + (k.r * t.c[0] + (t.s[0] * k.h + k.c546470 * t.c[0]))));
   pos[1] = x2;
   const double x3 = t.s[2] * t.c[0] + t.s[0] * t.c[2] * t.c[1];
-  const double x4 = ((k.d1 * t.s[0] * t.c[1] + (t.s[0] * k.r + (k.c29 * t.s[0] - t.c[0] * k.h))) + k.d2 * x3) + k.d3 * (k.c86 * x3 + k.c85 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1]));
+  const double x4 = ((k.d1 * t.s[0] * t.c[1] + (t.s[0] * k.r + (k.c546470 * t.s[0] - t.c[0] * k.h))) + k.d2 * x3) + k.d3 * (k.c7be9b9 * x3 + k.c146afa * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1]));
   pos[2] = -x4;
 }
 
@@ -620,22 +624,22 @@ TRIPODYN_EMITTED
 void semisimple::contact_foot_C_jacobian(const Trig& t, const double* /*q*/, const Constants& k, double* J) {
   J[0] = 0.0;  // J(0,0)
   const double x0 = t.s[2] * t.c[0] + t.s[0] * t.c[2] * t.c[1];
-  const double x1 = t.s[0] * k.r + (k.c29 * t.s[0] - t.c[0] * k.h);
+  const double x1 = t.s[0] * k.r + (k.c546470 * t.s[0] - t.c[0] * k.h);
   const double x2 = k.d1 * t.s[0] * t.c[1] + x1;
-  const double x3 = (x2 + k.d2 * x0) + k.d3 * (k.c86 * x0 + k.c85 * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1]));
+  const double x3 = (x2 + k.d2 * x0) + k.d3 * (k.c7be9b9 * x0 + k.c146afa * (t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1]));
   const double x4 = x2 - x3;
   J[1] = x3;  // J(1,0)
   const double x5 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
-  const double x6 = k.r * t.c[0] + (t.s[0] * k.h + k.c29 * t.c[0]);
+  const double x6 = k.r * t.c[0] + (t.s[0] * k.h + k.c546470 * t.c[0]);
   const double x7 = k.d1 * t.c[0] * t.c[1] + x6;
-  const double x8 = k.d3 * (k.c85 * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - k.c86 * x5) - (k.d2 * x5 + x7);
+  const double x8 = k.d3 * (k.c146afa * (t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]) - k.c7be9b9 * x5) - (k.d2 * x5 + x7);
   J[3] = t.s[0] * (x3 - x1) - t.c[0] * (x6 + x8);  // J(0,1)
   const double x9 = x7 + x8;
   J[2] = x8;  // J(2,0)
   J[6] = t.s[1] * t.c[0] * x4 - t.s[1] * t.s[0] * x9;  // J(0,2)
   const double x10 = t.s[1] * t.c[2];
   const double x11 = t.s[1] * k.d1;
-  const double x12 = (x11 + k.d2 * x10) + k.d3 * (k.c86 * x10 - t.s[1] * t.s[2] * k.c85);
+  const double x12 = (x11 + k.d2 * x10) + k.d3 * (k.c7be9b9 * x10 - t.s[1] * t.s[2] * k.c146afa);
   const double x13 = x12 - x11;
   J[7] = -(t.c[1] * x4 - t.s[1] * t.s[0] * x13);  // J(1,2)
   J[8] = -(t.s[1] * t.c[0] * x13 - t.c[1] * x9);  // J(2,2)
@@ -650,8 +654,8 @@ void semisimple::contact_foot_C_jdot_qd(const Trig& t, const double* /*q*/, cons
   const double x0 = t.s[1] * qd[1] * qd[0];
   const double x1 = t.s[2] * qd[1] - t.s[1] * t.c[2] * qd[0];
   const double x2 = t.c[2] * qd[1] + t.s[1] * t.s[2] * qd[0];
-  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c26 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
-  const double x4 = k.h * qd[0] * qd[0] - k.c27 * x0;
+  const double x3 = qd[1] * qd[1] * k.d1 + t.c[1] * qd[0] * qd[0] * k.c7aecd5 + t.c[1] * t.c[1] * qd[0] * qd[0] * k.d1;
+  const double x4 = k.h * qd[0] * qd[0] - k.d1_twice * x0;
   // C_thigh
   const double C_thigh_a_y = k.d2 * x1 * x2 - k.d2 * x0 + (t.c[2] * x4 + t.s[2] * x3);
   // C_thigh_rz (theta2c, leg C hip pitch)
@@ -659,34 +663,34 @@ void semisimple::contact_foot_C_jdot_qd(const Trig& t, const double* /*q*/, cons
   const double x5 = C_thigh_rz_w_z * C_thigh_rz_w_z;
   // C_thigh
   const double C_thigh_a_x = -k.d2 * x5 - k.d2 * x2 * x2 + (t.s[2] * x4 - t.c[2] * x3);
-  const double x6 = k.c86 * x2 - k.c85 * x1;
-  const double x7 = k.d3 * x5 + k.d3 * x6 * x6 - (k.c86 * C_thigh_a_x + k.c85 * C_thigh_a_y);
-  const double x8 = k.c85 * x2 + k.c86 * x1;
-  const double x9 = k.d3 * x0 - k.d3 * x6 * x8 + (k.c85 * C_thigh_a_x - k.c86 * C_thigh_a_y);
+  const double x6 = k.c7be9b9 * x2 - k.c146afa * x1;
+  const double x7 = k.d3 * x5 + k.d3 * x6 * x6 - (k.c7be9b9 * C_thigh_a_x + k.c146afa * C_thigh_a_y);
+  const double x8 = k.c146afa * x2 + k.c7be9b9 * x1;
+  const double x9 = k.d3 * x0 - k.d3 * x6 * x8 + (k.c146afa * C_thigh_a_x - k.c7be9b9 * C_thigh_a_y);
   const double x10 = t.s[1] * t.c[2];
   const double x11 = t.s[1] * t.s[2];
   const double x12 = t.s[2] * qd[1] * t.c[1] * qd[0] - qd[2] * x1;
-  const double C_thigh_a_z = (k.c26 * t.s[1] * qd[0] * qd[0] + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0]) - k.d2 * C_thigh_rz_w_z * x1 + k.d2 * x12;
-  const double x13 = k.d3 * C_thigh_rz_w_z * x8 - C_thigh_a_z + k.d3 * (k.c85 * (qd[2] * x2 - t.c[2] * qd[1] * t.c[1] * qd[0]) - k.c86 * x12);
-  out[0] = -(t.c[1] * x13 + (k.c86 * x10 - k.c85 * x11) * x7 - (k.c85 * x10 + k.c86 * x11) * x9);
+  const double C_thigh_a_z = (k.c7aecd5 * t.s[1] * qd[0] * qd[0] + k.d1 * t.s[1] * t.c[1] * qd[0] * qd[0]) - k.d2 * C_thigh_rz_w_z * x1 + k.d2 * x12;
+  const double x13 = k.d3 * C_thigh_rz_w_z * x8 - C_thigh_a_z + k.d3 * (k.c146afa * (qd[2] * x2 - t.c[2] * qd[1] * t.c[1] * qd[0]) - k.c7be9b9 * x12);
+  out[0] = -(t.c[1] * x13 + (k.c7be9b9 * x10 - k.c146afa * x11) * x7 - (k.c146afa * x10 + k.c7be9b9 * x11) * x9);
   const double x14 = t.s[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1];
   const double x15 = t.c[0] * t.c[2] * t.c[1] - t.s[0] * t.s[2];
-  out[1] = -(t.s[1] * t.c[0] * x13 + (k.c86 * x14 + k.c85 * x15) * x9 + (k.c85 * x14 - k.c86 * x15) * x7);
+  out[1] = -(t.s[1] * t.c[0] * x13 + (k.c7be9b9 * x14 + k.c146afa * x15) * x9 + (k.c146afa * x14 - k.c7be9b9 * x15) * x7);
   const double x16 = t.s[2] * t.c[0] + t.s[0] * t.c[2] * t.c[1];
   const double x17 = t.c[0] * t.c[2] - t.s[0] * t.s[2] * t.c[1];
-  out[2] = -(t.s[1] * t.s[0] * x13 - (k.c86 * x16 + k.c85 * x17) * x7 - (k.c86 * x17 - k.c85 * x16) * x9);
+  out[2] = -(t.s[1] * t.s[0] * x13 - (k.c7be9b9 * x16 + k.c146afa * x17) * x7 - (k.c7be9b9 * x17 - k.c146afa * x16) * x9);
 }
 
 // world position of contact foot_A
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::contact_foot_A_position(const Trig& t, const double* /*q*/, const Constants& k, double* pos) {
-  pos[0] = k.c87;
-  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
-  const double x1 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - k.c89 * x0) - (k.d2 * x0 + (k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))));
+  pos[0] = k.c619084;
+  const double x0 = t.c[0] * k.c5bdb8b + k.c74802f * t.s[0];
+  const double x1 = k.d3 * (k.c32efe4 * (t.c[0] * k.c52026f - t.s[0] * k.c38a832) - k.c4b0ba5 * x0) - (k.d2 * x0 + (k.d1_half * t.c[0] + (t.c[0] * k.r_half - (t.s[0] * k.h + k.c546470 * t.c[0]))));
   pos[1] = -x1;
-  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c88;
-  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x2 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  const double x2 = k.c74802f * t.c[0] - t.s[0] * k.c5bdb8b;
+  const double x3 = (k.d2 * x2 - (t.s[0] * k.d1_half - ((k.c546470 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.r_half))) + k.d3 * (k.c4b0ba5 * x2 + k.c32efe4 * (t.s[0] * k.c52026f + t.c[0] * k.c38a832));
   pos[2] = -x3;
 }
 
@@ -701,11 +705,11 @@ void semisimple::contact_foot_A_jacobian(const Trig& t, const double* /*q*/, con
   J[6] = 0.0;  // J(0,2)
   J[7] = 0.0;  // J(1,2)
   J[8] = 0.0;  // J(2,2)
-  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c88;
-  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x0 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  const double x0 = k.c74802f * t.c[0] - t.s[0] * k.c5bdb8b;
+  const double x1 = (k.d2 * x0 - (t.s[0] * k.d1_half - ((k.c546470 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.r_half))) + k.d3 * (k.c4b0ba5 * x0 + k.c32efe4 * (t.s[0] * k.c52026f + t.c[0] * k.c38a832));
   J[1] = x1;  // J(1,0)
-  const double x2 = t.c[0] * k.c88 + k.c51 * t.s[0];
-  const double x3 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - k.c89 * x2) - (k.d2 * x2 + (k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))));
+  const double x2 = t.c[0] * k.c5bdb8b + k.c74802f * t.s[0];
+  const double x3 = k.d3 * (k.c32efe4 * (t.c[0] * k.c52026f - t.s[0] * k.c38a832) - k.c4b0ba5 * x2) - (k.d2 * x2 + (k.d1_half * t.c[0] + (t.c[0] * k.r_half - (t.s[0] * k.h + k.c546470 * t.c[0]))));
   J[2] = -x3;  // J(2,0)
 }
 
@@ -713,14 +717,14 @@ void semisimple::contact_foot_A_jacobian(const Trig& t, const double* /*q*/, con
 // 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::contact_foot_A_jdot_qd(const Trig& t, const double* /*q*/, const double* qd, const Constants& k, double* out) {
-  out[0] = -k.c92 * qd[0] * qd[0];
-  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
-  const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
-  const double x2 = qd[0] * qd[0] * k.c93 * (k.c90 * x0 + k.c89 * x1) - t.c[0] * qd[0] * qd[0] * k.c94 + k.c95 * qd[0] * qd[0] * (k.c90 * x1 - k.c89 * x0);
+  out[0] = -k.c5703b0 * qd[0] * qd[0];
+  const double x0 = t.c[0] * k.c5bdb8b + k.c74802f * t.s[0];
+  const double x1 = t.c[0] * k.c52026f - t.s[0] * k.c38a832;
+  const double x2 = qd[0] * qd[0] * k.c0a0033 * (k.c32efe4 * x0 + k.c4b0ba5 * x1) - t.c[0] * qd[0] * qd[0] * k.cb48ba9 + k.c210a03 * qd[0] * qd[0] * (k.c32efe4 * x1 - k.c4b0ba5 * x0);
   out[1] = x2;
-  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c88;
-  const double x4 = t.s[0] * k.c91 + t.c[0] * k.c50;
-  const double x5 = k.c95 * qd[0] * qd[0] * (k.c89 * x3 + k.c90 * x4) - t.s[0] * qd[0] * qd[0] * k.c94 - qd[0] * qd[0] * k.c93 * (k.c90 * x3 - k.c89 * x4);
+  const double x3 = k.c74802f * t.c[0] - t.s[0] * k.c5bdb8b;
+  const double x4 = t.s[0] * k.c52026f + t.c[0] * k.c38a832;
+  const double x5 = k.c210a03 * qd[0] * qd[0] * (k.c4b0ba5 * x3 + k.c32efe4 * x4) - t.s[0] * qd[0] * qd[0] * k.cb48ba9 - qd[0] * qd[0] * k.c0a0033 * (k.c32efe4 * x3 - k.c4b0ba5 * x4);
   out[2] = x5;
 }
 
@@ -728,12 +732,12 @@ void semisimple::contact_foot_A_jdot_qd(const Trig& t, const double* /*q*/, cons
 // 16 add, 24 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::contact_foot_B_position(const Trig& t, const double* /*q*/, const Constants& k, double* pos) {
-  pos[0] = -k.c87;
-  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
-  const double x1 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - k.c89 * x0) - (k.d2 * x0 + (k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))));
+  pos[0] = -k.c619084;
+  const double x0 = t.c[0] * k.c5bdb8b + k.c74802f * t.s[0];
+  const double x1 = k.d3 * (k.c32efe4 * (t.c[0] * k.c52026f - t.s[0] * k.c38a832) - k.c4b0ba5 * x0) - (k.d2 * x0 + (k.d1_half * t.c[0] + (t.c[0] * k.r_half - (t.s[0] * k.h + k.c546470 * t.c[0]))));
   pos[1] = -x1;
-  const double x2 = k.c51 * t.c[0] - t.s[0] * k.c88;
-  const double x3 = (k.d2 * x2 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x2 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  const double x2 = k.c74802f * t.c[0] - t.s[0] * k.c5bdb8b;
+  const double x3 = (k.d2 * x2 - (t.s[0] * k.d1_half - ((k.c546470 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.r_half))) + k.d3 * (k.c4b0ba5 * x2 + k.c32efe4 * (t.s[0] * k.c52026f + t.c[0] * k.c38a832));
   pos[2] = -x3;
 }
 
@@ -748,11 +752,11 @@ void semisimple::contact_foot_B_jacobian(const Trig& t, const double* /*q*/, con
   J[6] = 0.0;  // J(0,2)
   J[7] = 0.0;  // J(1,2)
   J[8] = 0.0;  // J(2,2)
-  const double x0 = k.c51 * t.c[0] - t.s[0] * k.c88;
-  const double x1 = (k.d2 * x0 - (t.s[0] * k.c57 - ((k.c29 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.c58))) + k.d3 * (k.c89 * x0 + k.c90 * (t.s[0] * k.c91 + t.c[0] * k.c50));
+  const double x0 = k.c74802f * t.c[0] - t.s[0] * k.c5bdb8b;
+  const double x1 = (k.d2 * x0 - (t.s[0] * k.d1_half - ((k.c546470 * t.s[0] - t.c[0] * k.h) - t.s[0] * k.r_half))) + k.d3 * (k.c4b0ba5 * x0 + k.c32efe4 * (t.s[0] * k.c52026f + t.c[0] * k.c38a832));
   J[1] = x1;  // J(1,0)
-  const double x2 = t.c[0] * k.c88 + k.c51 * t.s[0];
-  const double x3 = k.d3 * (k.c90 * (t.c[0] * k.c91 - t.s[0] * k.c50) - k.c89 * x2) - (k.d2 * x2 + (k.c57 * t.c[0] + (t.c[0] * k.c58 - (t.s[0] * k.h + k.c29 * t.c[0]))));
+  const double x2 = t.c[0] * k.c5bdb8b + k.c74802f * t.s[0];
+  const double x3 = k.d3 * (k.c32efe4 * (t.c[0] * k.c52026f - t.s[0] * k.c38a832) - k.c4b0ba5 * x2) - (k.d2 * x2 + (k.d1_half * t.c[0] + (t.c[0] * k.r_half - (t.s[0] * k.h + k.c546470 * t.c[0]))));
   J[2] = -x3;  // J(2,0)
 }
 
@@ -760,14 +764,14 @@ void semisimple::contact_foot_B_jacobian(const Trig& t, const double* /*q*/, con
 // 12 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
 void semisimple::contact_foot_B_jdot_qd(const Trig& t, const double* /*q*/, const double* qd, const Constants& k, double* out) {
-  out[0] = k.c92 * qd[0] * qd[0];
-  const double x0 = t.c[0] * k.c88 + k.c51 * t.s[0];
-  const double x1 = t.c[0] * k.c91 - t.s[0] * k.c50;
-  const double x2 = qd[0] * qd[0] * k.c93 * (k.c90 * x0 + k.c89 * x1) - t.c[0] * qd[0] * qd[0] * k.c94 + k.c95 * qd[0] * qd[0] * (k.c90 * x1 - k.c89 * x0);
+  out[0] = k.c5703b0 * qd[0] * qd[0];
+  const double x0 = t.c[0] * k.c5bdb8b + k.c74802f * t.s[0];
+  const double x1 = t.c[0] * k.c52026f - t.s[0] * k.c38a832;
+  const double x2 = qd[0] * qd[0] * k.c0a0033 * (k.c32efe4 * x0 + k.c4b0ba5 * x1) - t.c[0] * qd[0] * qd[0] * k.cb48ba9 + k.c210a03 * qd[0] * qd[0] * (k.c32efe4 * x1 - k.c4b0ba5 * x0);
   out[1] = x2;
-  const double x3 = k.c51 * t.c[0] - t.s[0] * k.c88;
-  const double x4 = t.s[0] * k.c91 + t.c[0] * k.c50;
-  const double x5 = k.c95 * qd[0] * qd[0] * (k.c89 * x3 + k.c90 * x4) - t.s[0] * qd[0] * qd[0] * k.c94 - qd[0] * qd[0] * k.c93 * (k.c90 * x3 - k.c89 * x4);
+  const double x3 = k.c74802f * t.c[0] - t.s[0] * k.c5bdb8b;
+  const double x4 = t.s[0] * k.c52026f + t.c[0] * k.c38a832;
+  const double x5 = k.c210a03 * qd[0] * qd[0] * (k.c4b0ba5 * x3 + k.c32efe4 * x4) - t.s[0] * qd[0] * qd[0] * k.cb48ba9 - qd[0] * qd[0] * k.c0a0033 * (k.c32efe4 * x3 - k.c4b0ba5 * x4);
   out[2] = x5;
 }
 

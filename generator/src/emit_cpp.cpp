@@ -148,6 +148,7 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   // Parameter-only terms are hoisted out of the per-call code into the pool;
   // one that is a derived parameter of the model file keeps its name.
   for (const auto& n : tree.nodes) group_comments.emplace(n.code_name, n.comment);
+  for (const auto& p : spec.parameters) pool.reserve(p.name);  // Constants has a field of each runtime one
   for (const auto& d : spec.derived) pool.name_node(graph, graph.add(d.value), d.name);
   if (!m.legs.empty()) {  // the functions with the legs in lanes: a graph of their own
     auto in = graph_inputs(m.spec, m.lane_tree);
@@ -213,7 +214,10 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
       if (e.graph == g) baked_outputs.push_back({"constexpr double k_" + e.name, e.node});
     const std::string temps = g == &graph ? "x" : "y";
     const auto runtime = g->emit(runtime_outputs, {nullptr, temps, "const double "});
-    const auto baked = g->emit(baked_outputs, {nullptr, "k_" + temps, "constexpr double "});
+    // the baked terms' temporaries are constants of the source file too: named after what they are
+    ExpressionGraph::EmitContext baked_context{nullptr, "k_" + temps + "_", "constexpr double "};
+    baked_context.terms_named = true;
+    const auto baked = g->emit(baked_outputs, baked_context);
     runtime_constants.lines.insert(runtime_constants.lines.end(), runtime.lines.begin(), runtime.lines.end());
     runtime_constants.count += runtime.count;
     baked_constants.lines.insert(baked_constants.lines.end(), baked.lines.begin(), baked.lines.end());

@@ -471,6 +471,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     std::string group;  // labelled temporaries: their tree-node group
     int number = -1;    // numbered temporaries: their number in the walk
     std::string decl;   // "const double "; empty for an output
+    int node = -1;      // numbered temporaries: their node
   };
   std::vector<Statement> statements;
   std::vector<ScheduledStatement> dependencies;
@@ -753,6 +754,7 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
         st.group = l->group;
       } else {
         st.number = temp_count++;
+        st.node = id;
         name = '\x01' + std::to_string(st.number);
       }
       st.text = name + " = " + signed_text(r) + ";";
@@ -830,7 +832,15 @@ ExpressionGraph::Emitted ExpressionGraph::emit(const std::vector<std::pair<std::
     if (st.number >= 0 && st.decl == vector_decl && lp != nullptr) {
       vector_names[static_cast<std::size_t>(st.number)] = "v" + std::to_string(vectors_renamed++);
     } else if (st.number >= 0) {
-      final_names[static_cast<std::size_t>(st.number)] = ctx.temp_prefix + std::to_string(renamed++);
+      std::string& final_name = final_names[static_cast<std::size_t>(st.number)];
+      if (ctx.terms_named) {  // what the term is, as the pool names its entries
+        const std::string base = ctx.temp_prefix + ConstantPool::term_name(*this, st.node);
+        final_name = base;
+        for (int k = 2; temp_names.count(final_name); ++k) final_name = fmt::format("{}_{}", base, k);
+        temp_names.insert(final_name);
+      } else {
+        final_name = ctx.temp_prefix + std::to_string(renamed++);
+      }
     }
     if (ctx.group_comments && !st.group.empty() && st.group != group) {
       group = st.group;
@@ -871,6 +881,96 @@ double ExpressionGraph::evaluate(int id, const std::map<std::string, double>& pa
   return 0;
 }
 
+namespace {
+
+// A short number as a word of a name; empty for any other.
+std::string number_word(double v) {
+  static const std::map<double, std::string> words = {
+      {0.5, "half"},         {2.0, "twice"},       {0.25, "quarter"},      {3.0, "x3"},          {4.0, "x4"},
+      {1.0 / 3, "third"},    {1.0 / 6, "sixth"},   {1.0 / 12, "twelfth"},  {1.0 / 24, "x1_24"},  {6.0, "x6"},
+      {1.5, "x1_5"},         {12.0, "x12"}};
+  const auto it = words.find(v);
+  return it == words.end() ? "" : it->second;
+}
+
+// The structure of a node for its name: like its hash, but of an input's
+// text (a leg's mount cosine by its value, not its role), never of a value
+// of a parameter (which is a symbol here).
+std::uint64_t naming_hash(const ExpressionGraph& g, int id) {
+  const auto& n = g.node(id);
+  std::uint64_t h = mix(static_cast<std::uint64_t>(n.op) + 17);
+  if (n.op == ExpressionGraph::Op::Constant || n.op == ExpressionGraph::Op::Pow) h = mix(h ^ std::bit_cast<std::uint64_t>(n.value));
+  if (!n.text.empty()) h = mix(h ^ hash_text(n.text));
+  std::vector<std::uint64_t> args;
+  for (int a : n.args) args.push_back(naming_hash(g, a));
+  if (n.op == ExpressionGraph::Op::Add || n.op == ExpressionGraph::Op::Mul) std::sort(args.begin(), args.end());
+  for (std::uint64_t a : args) h = mix(h ^ a);
+  return h;
+}
+
+// The term written out as a name ("d1_g_m1_half", "m2_plus_m3", "d2_sq",
+// "d1_mount_c1"), or empty when it is not short: parameters, the legs' mount
+// sines and cosines, a few numbers, products, sums and squares of them.
+std::string spelled_out(const ExpressionGraph& g, int id, int depth) {
+  using Op = ExpressionGraph::Op;
+  const auto& n = g.node(id);
+  if (depth > 3) return "";
+  switch (n.op) {
+    case Op::Input:  // a leg's mount sine or cosine (leg.mount_c of lane 1): mount_c1
+      if (n.input != InputKind::BakedLiteral) return n.text;
+      return n.role.rfind("leg.", 0) == 0 && n.lane >= 0 ? n.role.substr(4) + std::to_string(n.lane) : "";
+    case Op::Pow: {
+      const std::string base = spelled_out(g, n.args[0], depth + 1);
+      if (base.empty()) return "";
+      if (n.value == 2) return base + "_sq";
+      if (n.value == -1) return "inv_" + base;
+      if (n.value == 0.5) return "sqrt_" + base;
+      return "";
+    }
+    case Op::Mul: {
+      std::vector<std::string> factors;
+      std::string number, sign;
+      for (int a : n.args) {
+        if (g.node(a).op == Op::Constant) {
+          const double v = g.node(a).value;
+          if (v < 0) sign = "_neg";
+          if (std::fabs(v) != 1 && (number = number_word(std::fabs(v))).empty()) return "";
+          continue;
+        }
+        const std::string f = spelled_out(g, a, depth + 1);
+        if (f.empty() || g.node(a).op == Op::Add) return "";  // a product of sums is not short
+        factors.push_back(f);
+      }
+      std::sort(factors.begin(), factors.end());
+      std::string name;
+      for (const auto& f : factors) name += (name.empty() ? "" : "_") + f;
+      return name + (number.empty() ? "" : "_" + number) + sign;
+    }
+    case Op::Add: {
+      std::vector<std::string> terms;
+      for (int a : n.args) {
+        const std::string t = spelled_out(g, a, depth + 1);
+        if (t.empty() || g.node(a).op == Op::Add) return "";
+        terms.push_back(t);
+      }
+      std::sort(terms.begin(), terms.end());
+      std::string name;
+      for (const auto& t : terms) name += (name.empty() ? "" : "_plus_") + t;
+      return name;
+    }
+    default: return "";
+  }
+}
+
+}  // namespace
+
+std::string ConstantPool::term_name(const ExpressionGraph& g, int id) {
+  std::string name = spelled_out(g, id, 0);
+  if (name.empty() || name.size() > 32 || name.find("__") != std::string::npos)
+    name = fmt::format("c{:06x}", naming_hash(g, id) & 0xffffff);
+  return name;
+}
+
 std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
   const std::pair key{&g, id};
   if (auto it = spelled_.find(key); it != spelled_.end()) return it->second;
@@ -886,7 +986,9 @@ std::string ConstantPool::reference(const ExpressionGraph& g, int id) {
     if (auto p = preferred_.find(key); p != preferred_.end() && !used_names_.count(p->second)) name = p->second;
     if (const Program::Label* l = g.label(id); name.empty() && l != nullptr && !used_names_.count(l->name)) name = l->name;
     auto& list = runtime ? runtime_ : baked_;
-    for (std::size_t n = runtime_.size() + baked_.size(); name.empty() || used_names_.count(name); ++n) name = fmt::format("c{}", n);
+    if (name.empty()) name = term_name(g, id);
+    const std::string base = name;
+    for (int k = 2; used_names_.count(name); ++k) name = fmt::format("{}_{}", base, k);
     used_names_.insert(name);
     list.push_back({&g, id, name});
     spelling = runtime ? "k." + name : "k_" + name;

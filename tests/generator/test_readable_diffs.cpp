@@ -2,7 +2,8 @@
 // baked parameter of tripod15 changes only the lines that state that value
 // (its constexpr, its metadata, its line in the header comment), never a
 // line of a dynamics function; changing the structure (a body more) changes
-// the functions it affects and leaves the others alone.
+// the functions it affects and leaves the others alone, and the names of the
+// terms it does not change.
 //
 // The experiment a reviewer runs: copy models/tripod15.yaml, change one
 // value, generate both, diff. Both copies are named tripod15.yaml (in
@@ -15,6 +16,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <map>
 #include <regex>
 #include <sstream>
 #include <string>
@@ -76,6 +78,8 @@ bool states_value_of(const std::string& line, const std::string& name) {
 
 const std::string kBody = "  - {name: A_shank,    frame: A_shank,";
 const std::string kBodyAndKneeMass = "  - {name: A_knee_mass, frame: A_thigh, mass: 0.05}\n" + kBody;
+const std::string kKneeMasses = "\n  - {name: A_knee_mass, frame: A_thigh, mass: 0.05}\n  - {name: B_knee_mass, frame: B_thigh, mass: 0.05}\n"
+                                "  - {name: C_knee_mass, frame: C_thigh, mass: 0.05}\n";
 
 }  // namespace
 
@@ -115,4 +119,38 @@ TEST_CASE("a body more changes the functions it affects and leaves the others al
   }
   // and the mass matrix did change
   CHECK(std::any_of(changes.begin(), changes.end(), [](const std::string& l) { return l.find("D[") != std::string::npos; }));
+}
+
+namespace {
+
+/// The source's baked terms, `constexpr double k_NAME = EXPRESSION;`, as
+/// (expression, name) pairs.
+std::multimap<std::string, std::string> named_terms(const std::string& source) {
+  std::multimap<std::string, std::string> terms;
+  const std::regex line(R"(^(?:constexpr|const) double (k_\w+) = (.*);$)");
+  std::smatch m;
+  for (const auto& l : tripodyn::test::lines_of(source))
+    if (std::regex_match(l, m, line)) terms.emplace(m[2].str(), m[1].str());
+  return terms;
+}
+
+}  // namespace
+
+TEST_CASE("a body more keeps the name of every term it leaves as it was", "[generator][diff]") {
+  // names say what a term is (k_d2_twice, k_d1_mount_c1, or a hash of its
+  // structure), not when it was first used: the knee masses' new terms do
+  // not rename the others (a mass on each leg: the legs stay alike, in lanes)
+  TempDir scratch;
+  const fs::path a = generate_variant(scratch.path / "a", "", "");
+  const fs::path b = generate_variant(scratch.path / "b", "\n\ncontacts:", kKneeMasses + "\ncontacts:");
+  const auto before = named_terms(slurp(a / "tripod15.cpp")), after = named_terms(slurp(b / "tripod15.cpp"));
+  int kept = 0;
+  for (const auto& [expression, name] : before) {
+    const auto [first, last] = after.equal_range(expression);
+    if (first == last) continue;  // a term the body changes
+    INFO(name << " = " << expression);
+    CHECK(std::any_of(first, last, [&](const auto& t) { return t.second == name; }));
+    ++kept;
+  }
+  CHECK(kept >= 100);  // tripod15 has about 165 baked terms
 }

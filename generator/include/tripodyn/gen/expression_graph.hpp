@@ -114,6 +114,10 @@ class ExpressionGraph {
     /// parameter-only term) is written through it ("as_number<T>(0.0)"),
     /// for code on another number type.
     std::string from_double = {};
+    /// The temporaries named after what they are (ConstantPool's names after
+    /// temp_prefix), not numbered: the baked terms' code, whose temporaries
+    /// are constants of the source file.
+    bool terms_named = false;
   };
   /// The program label of a node (the first temporary that produced it), or nullptr.
   const Program::Label* label(int id) const {
@@ -154,10 +158,13 @@ class ExpressionGraph {
 };
 
 /// The parameter-only terms the per-call code refers to, each with a name:
-/// runtime ones become fields of the model's Constants (`k.c12`), baked ones
-/// constexpr values of the source file (`k_c12`); a bare parameter is spelled
-/// `k.d2` or `baked::d2`. Names follow the order of first use, which depends
-/// on the structure of the model only, never on a parameter's value.
+/// runtime ones become fields of the model's Constants (`k.d2_half`), baked
+/// ones constexpr values of the source file (`k_d2_half`); a bare parameter is
+/// spelled `k.d2` or `baked::d2`. A name says what the term is: a derived
+/// parameter's or a tree node's name, else the term written out when it is
+/// short (`d1_g_m1_half` for d1 m1 g / 2, `m2_plus_m3`), else `c` and six
+/// hex digits of its structure. None depends on a parameter's value or on
+/// the rest of the model; a clash (the same term in two graphs) takes `_2`.
 ///
 /// One pool may serve several graphs of one program (the plain functions' and
 /// the legs-in-lanes functions', emit_plan.hpp): an entry is a node of one graph.
@@ -165,6 +172,10 @@ class ConstantPool {
  public:
   /// Optional readable names for nodes (a derived parameter's name).
   void name_node(const ExpressionGraph& g, int id, const std::string& name) { preferred_.emplace(std::pair{&g, id}, name); }
+  /// A name no entry may take (a parameter's: a field of Constants too).
+  void reserve(const std::string& name) { used_names_.insert(name); }
+  /// What parameter-only node `id` of `g` is, as a name (see above), before any clash.
+  static std::string term_name(const ExpressionGraph& g, int id);
   /// The spelling of parameter-only node `id` of `g` in per-call code.
   std::string reference(const ExpressionGraph& g, int id);
 
