@@ -48,6 +48,28 @@ bool matches_committed(const std::string& dir, const std::string& name, const st
   return false;
 }
 
+/// --kernel-only: tripodyn_sincos.hpp written into (or compared with) a folder, from no model.
+int kernel_only_command(const std::string& out_dir, const std::string& check_dir) {
+  if (!check_dir.empty()) return matches_committed(check_dir, kSincosKernelHeader, sincos_kernel_header(), "the generator") ? 0 : 1;
+  if (const std::string why = output_folder_problem(out_dir); !why.empty()) {
+    std::cerr << "tripodyn-gen: -o " << comment_safe(out_dir) << ": " << why << "\n";
+    return 2;
+  }
+  const std::string path = (fs::path(out_dir) / kSincosKernelHeader).string();
+  try {
+    if (const std::string why = output_file_problem(path); !why.empty()) {
+      std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
+      return 2;
+    }
+    fs::create_directories(out_dir);
+    write_files_atomically({{path, sincos_kernel_header()}});
+  } catch (const std::exception& e) {
+    std::cerr << "tripodyn-gen: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -127,24 +149,7 @@ int main(int argc, char** argv) {
       std::cerr << "tripodyn-gen: give --kernel-only -o DIR or --kernel-only --check DIR, without model files\n";
       return 2;
     }
-    if (!check_dir.empty()) return matches_committed(check_dir, kSincosKernelHeader, sincos_kernel_header(), "the generator") ? 0 : 1;
-    if (const std::string why = output_folder_problem(out_dir); !why.empty()) {
-      std::cerr << "tripodyn-gen: -o " << comment_safe(out_dir) << ": " << why << "\n";
-      return 2;
-    }
-    const std::string path = (fs::path(out_dir) / kSincosKernelHeader).string();
-    try {
-      if (const std::string why = output_file_problem(path); !why.empty()) {
-        std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
-        return 2;
-      }
-      fs::create_directories(out_dir);
-      write_files_atomically({{path, sincos_kernel_header()}});
-    } catch (const std::exception& e) {
-      std::cerr << "tripodyn-gen: " << e.what() << "\n";
-      return 3;
-    }
-    return 0;
+    return kernel_only_command(out_dir, check_dir);
   }
   if (models.empty()) {
     std::cerr << "tripodyn-gen: give one or more model files (--help)\n";

@@ -226,6 +226,28 @@ TEST_CASE("tripodyn-gen: the sincos kernel by a rule of its own (--kernel-only, 
   CHECK(usage.err.find("without model files") != std::string::npos);
 }
 
+TEST_CASE("tripodyn-gen --templated: the templates into their own folder, the model's files as without it", "[cli][hostile]") {
+  TempDir scratch, plain, with, templates;
+  write(scratch.path / "p.yaml", pendulum("p"));
+  const std::string model = (scratch.path / "p.yaml").string();
+  REQUIRE(run({TRIPODYN_GEN_EXE, "-q", model, "-o", plain.path.string()}, scratch.path).status == 0);
+  const Run r = run({TRIPODYN_GEN_EXE, "-q", model, "-o", with.path.string(), "--templated", templates.path.string()},
+                    scratch.path);
+  CHECK(r.status == 0);
+  CHECK(files_in(templates.path) == std::set<std::string>{"p_templated.hpp"});
+  for (const char* f : {"p.hpp", "p.cpp", "tripodyn_sincos.hpp"}) {
+    INFO(f);
+    CHECK(slurp(with.path / f) == slurp(plain.path / f));  // the double code does not change
+  }
+  const std::string t = slurp(templates.path / "p_templated.hpp");
+  CHECK(t.find("#include \"p.hpp\"") != std::string::npos);
+  CHECK(t.find("struct p {") != std::string::npos);
+  CHECK(t.find("static void inverse_dynamics(const TrigOf<T>&") != std::string::npos);
+  // it is not compared: --check takes no --templated
+  CHECK(run({TRIPODYN_GEN_EXE, "-q", model, "--check", plain.path.string(), "--templated", templates.path.string()},
+            scratch.path).status == 2);
+}
+
 TEST_CASE("tripodyn-gen: a model may not be called tripodyn_sincos (the kernel's file)", "[cli][hostile]") {
   TempDir scratch, out;
   write(scratch.path / "p.yaml", pendulum("tripodyn_sincos"));
