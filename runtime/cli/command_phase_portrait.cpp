@@ -17,7 +17,12 @@
 // alpha/beta/gamma, trajectories, level sets of the integral of motion,
 // torques) and a PNG; nothing is written on bad input (exit 2).
 // Last stdout line with --json: {"model", "passive", "constraint", "range",
-// "equilibria": [{"s", "type", "eigenvalues", ...}], "singular", ["centre_interval", "ends"], ...}.
+// "equilibria": [{"s", "type", "eigenvalues", ...}], "singular", ["centre_interval", "ends"], ...};
+// with --constraint balance also the run of Fig. 4.14-4.16 through the curve's
+// fold (from 30 % into the band at a tilt rate of +0.1 for 5 s, in the chart
+// of the coordinate, where the curve is regular): "fold_run", "fold": {"t",
+// passive, coordinate, coordinate_rate, "kinetic_energy"},
+// "max_abs_torque_<coordinate>", "<passive>_reverses".
 
 #include <fmt/format.h>
 #include <sys/stat.h>
@@ -57,7 +62,10 @@ class PhasePortraitCommand final : public Command {
     app_->add_option("model", model_, "Model name (one passive coordinate)")->type_name("MODEL")->required();
     frozen_opt_ = app_->add_option("--frozen", frozen_, "Values of the actuated coordinates, model order (default: the model's posture)")
                       ->type_name("V1,V2,..");
-    app_->add_option("--constraint", kind_, "frozen | linear | polynomial | lagrange | balance (static balance, gamma = 0: thesis App. B.2)")->type_name("KIND")->capture_default_str();
+    app_->add_option("--constraint", kind_,
+                     "frozen | linear | polynomial | lagrange | balance (static balance, gamma = 0: thesis App. B.2; "
+                     "the JSON adds the run of Fig. 4.14-4.16 through the fold: start 30 % into the band at tilt rate "
+                     "+0.1, 5 s)")->type_name("KIND")->capture_default_str();
     app_->add_option("--coordinate", coordinate_, "The actuated coordinate the constraint moves")->type_name("NAME");
     app_->add_option("--gain", gain_, "linear: q_c = q_c0 + K (s - s*)")->type_name("K")->capture_default_str();
     app_->add_flag("--through-equilibrium", through_, "linear: s* = the frozen posture's equilibrium");
@@ -161,6 +169,10 @@ class PhasePortraitCommand final : public Command {
     if (r.contains("balance_ends"))
       std::cout << fmt::format("balance curve: domain {}, every state at rest is an equilibrium (max |gamma| {:.3g})\n",
                                r["constraint"]["domain"].dump(), r["max_abs_gamma"].get<double>());
+    if (r.contains("fold") && !r["fold"].is_null())
+      std::cout << fmt::format("through the fold: from {} for {} s, fold at t = {:.6g} s, kinetic energy {:.6g} J there\n",
+                               r["fold_run"]["start"].dump(), r["fold_run"]["duration"].get<double>(),
+                               r["fold"]["t"].get<double>(), r["fold"]["kinetic_energy"].get<double>());
     if (r.contains("k3")) std::cout << fmt::format("k3 = {}\n", r["k3"].dump());
     if (r.contains("files"))
       for (const auto& f : r["files"]) std::cout << "wrote " << f.get<std::string>() << "\n";

@@ -154,8 +154,10 @@ class PushCommand final : public Command {
                                f["euler_crosses"].get<bool>() ? "crosses upright" : "falls back",
                                f["dopri5_crosses"].get<bool>() ? "crosses upright" : "falls back");
       for (const auto& e : f["euler_error"])
-        std::cout << fmt::format("; t = {:g} s: eq. 2.24 bound {:.3g}, measured {:.3g}", e["t"].get<double>(),
-                                 e["bound_eq_2_24"].get<double>(), e["measured_state"].get<double>());
+        std::cout << fmt::format("; t = {:g} s: eq. 2.24 bound {:.3g}, Euler angle error {:.3g} rad (max so far {:.3g}), "
+                                 "state error max {:.3g}",
+                                 e["t"].get<double>(), e["bound_eq_2_24"].get<double>(), e["angle_at_t"].get<double>(),
+                                 e["measured_angle"].get<double>(), e["measured_state"].get<double>());
       std::cout << "\n";
     }
     if (r.contains("files"))

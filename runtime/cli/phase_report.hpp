@@ -17,6 +17,7 @@
 #include "cli_common.hpp"
 #include "plot_output.hpp"
 #include "tripodyn/analysis/balance_constraint.hpp"
+#include "tripodyn/analysis/balance_fold_run.hpp"
 #include "tripodyn/analysis/constraint_design.hpp"
 
 namespace tripodyn::cli {
@@ -39,6 +40,7 @@ struct PhaseRequest {
   std::optional<std::array<double, 2>> range, rate_range;
   int grid_s = 41, grid_sd = 31;
   std::vector<std::array<double, 2>> starts;  ///< trajectories (default: around the equilibria)
+  std::vector<std::array<double, 2>> marks;   ///< states drawn as 'start' points on the portrait
   double t_end = 3.0;
   std::optional<std::string> out_dir;
   std::string prefix;  ///< file names (default <model>_phase)
@@ -252,6 +254,7 @@ class PhaseReport {
         ends.push_back({{"s", s}, {"coordinate_value", q[coordinate_]}, {"slope_1e-6_inside", dq[coordinate_]}});
       }
       out["balance_ends"] = ends;
+      if constexpr (DifferentiableModel<M>) out.update(fold_run_json());
     } else {
       scan = find_equilibria(rd, lo_, hi_);
     }
@@ -279,6 +282,29 @@ class PhaseReport {
     }
     if (req_.out_dir) out["files"] = write_files(rd, scan);
     return out;
+  }
+
+  /// The balance curve's run through its first fold (the motion of Fig. 4.14-4.16): from 30 % into the band at
+  /// a tilt rate of +0.1 for 5 s, integrated in the chart of the coordinate (analysis/balance_fold_run.hpp).
+  static constexpr double fold_run_start = 0.3, fold_run_rate = 0.1, fold_run_duration = 5.0;
+  nlohmann::ordered_json fold_run_json() const {
+    nlohmann::ordered_json j;
+    if constexpr (DifferentiableModel<M>) {
+      const double s0 = balance_->lower() + fold_run_start * (balance_->upper() - balance_->lower());
+      const auto run = analysis::balance_fold_run<M>(p_, *balance_, passive_, coordinate_, q_, s0, fold_run_rate,
+                                                     fold_run_duration, 1e-3);
+      const std::string c = M::coordinate_names[static_cast<std::size_t>(coordinate_)];
+      j["fold_run"] = {{"start", {s0, fold_run_rate}}, {"duration", fold_run_duration}, {"stop", analysis::to_string(run.stop)}};
+      j["fold"] = run.fold ? nlohmann::ordered_json{{"t", run.fold->t},
+                                                    {passive_name(), run.fold->tilt},
+                                                    {c, run.fold->coordinate},
+                                                    {c + "_rate", run.fold->coordinate_rate},
+                                                    {"kinetic_energy", run.fold->kinetic_energy}}
+                           : nlohmann::ordered_json();
+      j["max_abs_torque_" + c] = run.max_abs_torque;
+      j[passive_name() + "_reverses"] = run.tilt_reverses;
+    }
+    return j;
   }
 
   std::string passive_name() const { return M::coordinate_names[static_cast<std::size_t>(passive_)]; }
@@ -515,8 +541,15 @@ class PhaseReport {
       markers += fmt::format(", {} using 1:($3==0?$2:1/0) with points pt 4 ps 1.6 lc 'orange' title 'degenerate'",
                              gnuplot_quote(eq_csv));
     if (!scan.singular.empty()) markers += ", NaN with lines dt 3 lw 2 lc 'red' title '{/Symbol a} = 0 (singular)'";
+    std::string mark_block;  // the marked start states, as a gnuplot datablock
+    if (!req_.marks.empty()) {
+      mark_block = "$marks << EOD\n";
+      for (const auto& m : req_.marks) mark_block += fmt::format("{},{}\n", m[0], m[1]);
+      mark_block += "EOD\n";
+      markers += ", $marks using 1:2 with points pt 7 ps 2 lc 'magenta' title 'start'";
+    }
     const std::string s_sym = gnuplot_symbol(s_name);
-    write_png(png, fmt::format(
+    write_png(png, mark_block + fmt::format(
         "set title \"{}\"\n"
         "set xlabel '{} (rad)'\nset ylabel 'd{}/dt (rad/s)'\nset grid\nset key outside bottom center horizontal\n"
         "set xrange [{}:{}]\nset yrange [{}:{}]\n{}"

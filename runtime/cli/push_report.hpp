@@ -104,6 +104,8 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
                                   {"bound_eq_2_24", b->bound},
                                   {"measured_state", b->measured},
                                   {"measured_angle", b->measured_angle},
+                                  {"state_at_t", b->state_at_t},
+                                  {"angle_at_t", b->angle_at_t},
                                   {"C", b->C},
                                   {"D", b->D}});
     forces.push_back(std::move(j));

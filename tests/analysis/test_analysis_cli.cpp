@@ -21,6 +21,7 @@
 #include "pendulum_push_closed_form.hpp"
 #include "process_helpers.hpp"
 #include "semisimple.hpp"
+#include "semisimple_balance_by_hand.hpp"
 #include "semisimple_by_hand.hpp"
 
 #ifndef TRIPODYN_EXE
@@ -216,11 +217,12 @@ TEST_CASE("phase-portrait writes its CSV and PNG", "[analysis][cli]") {
 TEST_CASE("reproduce: a progress line per figure, every listed file written, nothing else", "[analysis][cli]") {
   TempDir out("tripodyn-reproduce-out");
   const std::string dir = (out.path / "figures").string();  // created by reproduce
-  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,4.9", "--json"});
+  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,4.9,4.14", "--json"});
   INFO(r.out << r.err);
   REQUIRE(r.status == 0);
-  CHECK(r.out.find("[1/2] Fig. 3.12") != std::string::npos);
-  CHECK(r.out.find("[2/2] Fig. 4.9") != std::string::npos);
+  CHECK(r.out.find("[1/3] Fig. 3.12") != std::string::npos);
+  CHECK(r.out.find("[2/3] Fig. 4.9") != std::string::npos);
+  CHECK(r.out.find("[3/3] Fig. 4.14") != std::string::npos);
   REQUIRE(r.last.contains("3.12"));
   REQUIRE(r.last.contains("4.9"));
   std::size_t listed = 1;  // results.json
@@ -235,6 +237,36 @@ TEST_CASE("reproduce: a progress line per figure, every listed file written, not
   // the numbers it keeps are the commands' own: the push figure's f* is the contract's
   const double f_star = r.last["4.9"]["numbers"]["f_star"]["dopri5"];
   CHECK(f_star == Approx(tripodyn::test::PendulumPush{}.critical_push()).margin(1e-6));
+
+  // the thesis' origin of the tilt: the platform centre above the foot line, atan2(-rho/2, h) in the model's tilt
+  const tripodyn::models::semisimple::Params p{};
+  const tripodyn::test::SemisimpleBalanceByHand<tripodyn::models::semisimple::Params> hand{p};
+  const double origin = std::atan2(-hand.rho() / 2, hand.h());
+  CHECK(r.last["3.12"]["numbers"]["thesis_origin_phi0"].get<double>() == Approx(origin).margin(1e-9));
+  CHECK(r.last["3.12"]["numbers"]["saddle_from_thesis_origin"].get<double>() ==
+        Approx(tripodyn::test::semisimple_frozen_by_hand(p, M_PI / 6).phi0 - origin).margin(1e-9));
+  CHECK(origin == Approx(-0.441).margin(1e-3));
+  CHECK(hand.rho() / 2 == Approx(0.283).margin(1e-3));
+
+  // Fig. 4.14: the tilts the prototype's hip pitch limit (models/prototype.urdf) can hold, by hand
+  const auto& b = r.last["4.14"]["numbers"];
+  const std::string urdf = tripodyn::test::slurp("models/prototype.urdf");
+  const auto joint = urdf.find("name=\"C_hip_pitch\"");
+  REQUIRE(joint != std::string::npos);
+  const auto limit = urdf.find("upper=\"", joint);
+  const double upper = std::stod(urdf.substr(limit + 7));
+  CHECK(b["hip_pitch_limit"].get<double>() == upper);
+  double lo = INFINITY, hi = -INFINITY;
+  for (int j = 0; j <= 100000; ++j) {
+    const double phi = hand.psi(-upper + 2 * upper * j / 100000);
+    lo = std::min(lo, phi);
+    hi = std::max(hi, phi);
+  }
+  CHECK(b["reachable_phi0"][0].get<double>() == Approx(lo).margin(1e-6));
+  CHECK(b["reachable_phi0"][1].get<double>() == Approx(hi).margin(1e-6));
+  CHECK(hi == Approx(-0.343).margin(1e-3));
+  CHECK(b["domain_from_thesis_origin"][0].get<double>() == Approx(-0.092).margin(1e-3));
+  CHECK(b["domain_from_thesis_origin"][1].get<double>() == Approx(0.193).margin(1e-3));
 }
 
 TEST_CASE("phase-portrait --constraint balance: gamma = 0 on the static-balance curve, its domain the extreme balancing tilts",
@@ -260,4 +292,34 @@ TEST_CASE("phase-portrait --constraint balance: gamma = 0 on the static-balance 
   CHECK(d[1].get<double>() == Approx(hi).margin(1e-6));
   // the frozen equilibrium (theta2c = pi/6) is on the curve, at the lower end
   CHECK(d[0].get<double>() == Approx(tripodyn::test::semisimple_frozen_by_hand(p, M_PI / 6).phi0).margin(1e-4));
+
+  // the run through the fold (30 % into the band, tilt rate +0.1, 5 s) against the conserved angular momentum
+  // about the foot line (a quadrature by hand, no ODE solver)
+  const auto& run = r.last["fold_run"];
+  CHECK(run["duration"].get<double>() == 5.0);
+  const double s0 = run["start"][0].get<double>();
+  CHECK(s0 == Approx(lo + 0.3 * (hi - lo)).margin(1e-6));
+  CHECK(run["start"][1].get<double>() == 0.1);
+  const tripodyn::test::SemisimpleBalanceByHand<tripodyn::models::semisimple::Params> hand{p};
+  // the start's hip pitch by hand: the root of psi(th) = s0 on the branch through pi/6 (th in [-2.8, pi/6])
+  double a = -2.8, b = M_PI / 6;
+  for (int i = 0; i < 100; ++i) {
+    const double m = 0.5 * (a + b);
+    ((hand.psi(m) - s0) * (hand.psi(b) - s0) > 0 ? b : a) = m;
+  }
+  const double th0 = 0.5 * (a + b);
+  const auto h = tripodyn::test::balance_run_by_hand(hand, th0, 0.1 / hand.d_psi(th0), 5.0);
+  INFO("by hand: fold at " << h.t_fold << " s, rate " << h.thd_fold << ", K " << h.kinetic_fold << ", max |tau| "
+                           << h.max_torque);
+  const auto& f = r.last["fold"];
+  CHECK(f["t"].get<double>() == Approx(h.t_fold).margin(1e-6));
+  CHECK(f["phi0"].get<double>() == Approx(hi).margin(1e-6));
+  CHECK(f["theta2c_rate"].get<double>() == Approx(h.thd_fold).epsilon(1e-6));
+  CHECK(f["kinetic_energy"].get<double>() == Approx(h.kinetic_fold).epsilon(1e-6));
+  CHECK(r.last["max_abs_torque_theta2c"].get<double>() == Approx(h.max_torque).epsilon(2e-3));
+  CHECK(r.last["phi0_reverses"] == true);
+  // the numbers the text quotes
+  CHECK(h.t_fold == Approx(1.3857).margin(1e-4));
+  CHECK(h.kinetic_fold == Approx(1.5315).margin(1e-4));
+  CHECK(h.max_torque == Approx(8.09).margin(0.01));
 }

@@ -101,3 +101,62 @@ TEST_CASE("eq. 2.24 bounds the measured Euler error", "[analysis][push]") {
     CHECK(b.measured <= b.bound);
   }
 }
+
+TEST_CASE("Euler against the exact motion at 5 s: the angle error alone, and the state error", "[analysis][push]") {
+  const ReducedDynamics<P> rd(P::Params{}, VirtualConstraint<P>::frozen(1, Eigen::Vector2d(d, 0.0)));
+  const auto pp = make(rd);
+  // by hand: Algorithm 1 (h = 5e-4) and classical RK4 with h = 5e-5; the push is on for the whole RK4 step when
+  // the step starts before T (the steps meet T exactly, so the discontinuity costs no order)
+  const auto rhs = [](double t, double phi, double f) {
+    return (g * m * d * std::sin(phi) - (t < T ? f : 0.0) * d) / (m * d * d);
+  };
+  const auto by_hand = [&](double f, double t_end, double& angle_at, double& state_at, double& angle_max,
+                           double& state_max) {
+    double pe = phi0, ve = 0, pr = phi0, vr = 0;
+    angle_max = state_max = 0;
+    const double he = 5e-4;
+    const int sub = 10;  // RK4 steps per Euler step
+    const double hr = he / sub;
+    const int K = static_cast<int>(std::lround(t_end / he));
+    for (int k = 0; k < K; ++k) {
+      const double t = k * he;
+      const double next = pe + ve * he;
+      ve += rhs(t, pe, f) * he;
+      pe = next;
+      for (int j = 0; j < sub; ++j) {
+        const double tj = t + j * hr, ts = tj < T - 1e-12 ? 0.0 : T;  // the push's time for all four stages
+        const double k1p = vr, k1v = rhs(ts, pr, f);
+        const double k2p = vr + 0.5 * hr * k1v, k2v = rhs(ts, pr + 0.5 * hr * k1p, f);
+        const double k3p = vr + 0.5 * hr * k2v, k3v = rhs(ts, pr + 0.5 * hr * k2p, f);
+        const double k4p = vr + hr * k3v, k4v = rhs(ts, pr + hr * k3p, f);
+        pr += hr / 6 * (k1p + 2 * k2p + 2 * k3p + k4p);
+        vr += hr / 6 * (k1v + 2 * k2v + 2 * k3v + k4v);
+      }
+      angle_at = std::fabs(pe - pr);
+      state_at = std::hypot(pe - pr, ve - vr);
+      angle_max = std::max(angle_max, angle_at);
+      state_max = std::max(state_max, state_at);
+    }
+  };
+  for (double f : {8.7, 8.8, 8.9}) {
+    double a_at, s_at, a_max, s_max;
+    by_hand(f, 5.0, a_at, s_at, a_max, s_max);
+    const EulerErrorBound b = pp.euler_error(f, 5.0);
+    INFO("f = " << f << ": by hand angle error at 5 s " << a_at << " rad (max " << a_max << "), state error at 5 s "
+                << s_at << " (max " << s_max << ")");
+    CHECK(b.angle_at_t == Approx(a_at).epsilon(1e-5));
+    CHECK(b.state_at_t == Approx(s_at).epsilon(1e-5));
+    CHECK(b.measured_angle == Approx(a_max).epsilon(1e-5));
+    CHECK(b.measured == Approx(s_max).epsilon(1e-5));
+    // the thesis' statement |eps_5| < 0.4 rad holds for the angle at 5 s at each of its forces
+    CHECK(a_at < 0.4);
+  }
+  // the values the text quotes, rounded: 0.03, 0.11, 0.39 rad
+  double a_at, s_at, a_max, s_max;
+  by_hand(8.7, 5.0, a_at, s_at, a_max, s_max);
+  CHECK(a_at == Approx(0.03).margin(0.01));
+  by_hand(8.8, 5.0, a_at, s_at, a_max, s_max);
+  CHECK(a_at == Approx(0.11).margin(0.01));
+  by_hand(8.9, 5.0, a_at, s_at, a_max, s_max);
+  CHECK(a_at == Approx(0.39).margin(0.01));
+}

@@ -6,6 +6,7 @@
 #include <fmt/format.h>
 
 #include "figures/figure_registry.hpp"
+#include "figures/thesis_tilt_origin.hpp"
 #include "phase_report.hpp"
 #include "semisimple.hpp"
 
@@ -24,8 +25,12 @@ FigureOutput make(const FigureContext& ctx) {
   FigureOutput o;
   o.numbers = rep.run();
   o.files = o.numbers["files"].get<std::vector<std::string>>();
-  const auto& e = o.numbers["equilibria"].at(0);
-  o.summary = fmt::format("one {} at phi0 = {:.6f} rad, eigenvalues {}", e["type"].get<std::string>(), e["s"].get<double>(),
+  const nlohmann::ordered_json e = o.numbers["equilibria"].at(0);  // a copy: the inserts below move the elements
+  const double origin = thesis_tilt_origin();
+  o.numbers["thesis_origin_phi0"] = origin;
+  o.numbers["saddle_from_thesis_origin"] = e["s"].get<double>() - origin;
+  o.summary = fmt::format("one {} at phi0 = {:.6f} rad ({:.6f} from the thesis' origin), eigenvalues {}",
+                          e["type"].get<std::string>(), e["s"].get<double>(), e["s"].get<double>() - origin,
                           e["eigenvalues"].dump());
   return o;
 }

@@ -14,10 +14,13 @@ FigureOutput make(const FigureContext& ctx) {
   PushRequest req = thesis_push_request(ctx, "fig_4_10_push");
   req.plot_angle = false;
   FigureOutput o = run_thesis_push(req);
+  std::string angles;
+  for (const auto& f : o.numbers["forces"])
+    angles += fmt::format(" {:g} N {:.3g} rad;", f["f"].get<double>(), f["euler_error"][1]["angle_at_t"].get<double>());
+  angles.pop_back();
   const auto& e = o.numbers["forces"][2]["euler_error"];  // f = 8.9 N
-  o.summary = fmt::format("f = 8.9 N: Euler error at 0.5 s {:.3g} (eq. 2.24 bound {:.3g}), at 5 s {:.3g} (bound {:.3g})",
-                          e[0]["measured_state"].get<double>(), e[0]["bound_eq_2_24"].get<double>(),
-                          e[1]["measured_state"].get<double>(), e[1]["bound_eq_2_24"].get<double>());
+  o.summary = fmt::format("Euler angle error at 5 s:{}; eq. 2.24 bound at 0.5 s {:.3g}, at 5 s {:.3g} (f = 8.9 N)", angles,
+                          e[0]["bound_eq_2_24"].get<double>(), e[1]["bound_eq_2_24"].get<double>());
   return o;
 }
 

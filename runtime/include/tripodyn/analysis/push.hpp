@@ -71,6 +71,8 @@ struct EulerErrorBound {
   double bound = 0.0;       ///< h D/(2C)(e^{C t} − 1)
   double measured = 0.0;    ///< max_{t_k ≤ t} ‖x_k − x(t_k)‖₂
   double measured_angle = 0.0;  ///< max_{t_k ≤ t} |s_k − s(t_k)|
+  double state_at_t = 0.0;      ///< ‖x_K − x(t_K)‖₂ at the last t_K ≤ t (mixes rad and rad/s)
+  double angle_at_t = 0.0;      ///< |s_K − s(t_K)| there: the angle error the thesis' statement is about
 };
 
 template <GeneratedModel M>
@@ -242,6 +244,8 @@ class PushedPendulum {
       if (k < e.s.size()) {
         b.measured = std::max(b.measured, std::hypot(e.s[k] - x.s, e.sd[k] - x.sd));
         b.measured_angle = std::max(b.measured_angle, std::fabs(e.s[k] - x.s));
+        b.state_at_t = std::hypot(e.s[k] - x.s, e.sd[k] - x.sd);
+        b.angle_at_t = std::fabs(e.s[k] - x.s);
       }
     }
     b.bound = setup_.h * b.D / (2 * b.C) * std::expm1(b.C * t_check);

@@ -13,9 +13,14 @@
 ///     (The thesis prints k1(φ − φτ2) + k1(φ − φτ1) + k3(…): it does not
 ///     meet its own end conditions; the divided Lagrange basis above does.)
 ///     It is a quadratic polynomial, defined on [min(s_a, s_b), max(s_a, s_b)];
-///   * user code: a function filling Φ(s), Φ′(s), Φ″(s).
-/// evaluate() returns the full coordinate vectors: Φ(s) with Φ(s)[passive] = s,
-/// Φ′ with 1 there, Φ″ with 0 there. Every constraint has a domain [lower, upper];
+///   * user code: a function filling Φ(s), Φ′(s), Φ″(s);
+///   * user code in another chart: s is an actuated coordinate q[parameter]
+///     and the function fills the passive coordinate (and the others) as
+///     functions of it, for a curve that is not a graph over the passive
+///     coordinate (the static-balance curve through its folds).
+/// evaluate() returns the full coordinate vectors: Φ(s) with Φ(s)[parameter] = s,
+/// Φ′ with 1 there, Φ″ with 0 there (parameter = passive except in the chart form).
+/// The reduced dynamics always takes the passive coordinate's row. Every constraint has a domain [lower, upper];
 /// callers check contains(s) (outside it the constraint is not defined).
 /// Polynomial evaluation is allocation-free (fixed coefficient arrays).
 
@@ -84,6 +89,14 @@ class VirtualConstraint {
     return c;
   }
 
+  /// User code parametrised by the actuated coordinate q[parameter]: f fills every other entry, the passive one too.
+  static VirtualConstraint user_chart(int passive, int parameter, Function f, double lower, double upper) {
+    check_index(parameter, "parameter coordinate");
+    VirtualConstraint c = user(passive, std::move(f), lower, upper);
+    c.parameter_ = parameter;
+    return c;
+  }
+
   /// Restricts the constraint to [lower, upper].
   void set_domain(double lower, double upper) {
     if (!(lower < upper)) throw std::invalid_argument("constraint domain: lower must be < upper");
@@ -91,6 +104,8 @@ class VirtualConstraint {
     upper_ = upper;
   }
   int passive() const noexcept { return passive_; }
+  /// The coordinate s is: the passive one, or an actuated one for a user_chart constraint.
+  int parameter() const noexcept { return parameter_ < 0 ? passive_ : parameter_; }
   double lower() const noexcept { return lower_; }
   double upper() const noexcept { return upper_; }
   bool contains(double s) const noexcept { return s >= lower_ && s <= upper_; }
@@ -122,9 +137,10 @@ class VirtualConstraint {
         ddq[p.coordinate] = d2;
       }
     }
-    q[passive_] = s;
-    dq[passive_] = 1.0;
-    ddq[passive_] = 0.0;
+    const int k = parameter();
+    q[k] = s;
+    dq[k] = 1.0;
+    ddq[k] = 0.0;
   }
 
   /// Adds (or replaces) the polynomial of one actuated coordinate.
@@ -157,6 +173,7 @@ class VirtualConstraint {
   }
 
   int passive_ = 0;
+  int parameter_ = -1;  ///< -1: s is the passive coordinate
   Vec base_ = Vec::Zero();
   std::array<Poly, M::nq> poly_{};
   int n_poly_ = 0;
