@@ -82,3 +82,10 @@ target_compile_options(tripodyn_register_schedule_tests PRIVATE -Wall -Wextra)
 tripodyn_add_test(tripodyn_leg_lanes_tests
   SOURCES test_leg_lanes.cpp
   LIBS tripodyn_gen_lib)
+
+# The committed generated code compiles without a warning under -Wall -Wextra
+# (no parameter named and unread: the emitter leaves such names out)
+foreach(model ${TRIPODYN_BUILT_MODELS})
+  add_test(NAME tripodyn_generated_warnings_${model}
+    COMMAND ${CMAKE_CXX_COMPILER} -std=c++20 -fsyntax-only -Wall -Wextra -Werror ${PROJECT_SOURCE_DIR}/generated/${model}.cpp)
+endforeach()
