@@ -12,12 +12,14 @@
 
 namespace tripodyn::gen::detail {
 
-std::string emit_header(const EmitPlan& plan) {
+namespace {
+
+// What made the file: the model, its coordinates, parameters and contacts, the operation counts.
+void write_comment(std::ostringstream& h, const EmitPlan& plan) {
   const ModelSpec& spec = plan.spec;
   const SymbolicTree& tree = plan.tree;
   const std::string& name = plan.name;
   const int nq = plan.nq;
-  std::ostringstream h;
   h << plan.banner << "//\n// Model: " << name << (spec.description.empty() ? "" : " - " + comment_safe(spec.description)) << "\n//\n";
   h << "// Coordinates:\n";
   for (int k = 0; k < nq; ++k) {
@@ -61,7 +63,14 @@ std::string emit_header(const EmitPlan& plan) {
     const auto& c = plan.counts.at("constants");
     h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "constants (once per Params)", c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
-  h << "\n#pragma once\n\n#include <array>\n\nnamespace tripodyn::models {\n\n";
+}
+
+// The model's sizes and names, its tree, layout, contacts, passive coordinates and posture.
+void write_facts(std::ostringstream& h, const EmitPlan& plan) {
+  const ModelSpec& spec = plan.spec;
+  const SymbolicTree& tree = plan.tree;
+  const std::string& name = plan.name;
+  const int nq = plan.nq;
   h << "struct " << name << " {\n";
   h << "  static constexpr const char* name = \"" << name << "\";\n";
   h << "  /// The model file this code was generated from, as given to tripodyn-gen.\n";
@@ -70,15 +79,10 @@ std::string emit_header(const EmitPlan& plan) {
   h << "  static constexpr int n_trig = " << tree.in.s.size() << ";\n";
   h << "  static constexpr int n_contacts = " << tree.contacts.size() << ";\n";
   h << "  static constexpr int n_params = " << tree.in.params.size() << ";\n\n";
-  std::vector<std::string> coord_names, contact_names, param_names, members, parents;
+  std::vector<std::string> coord_names, contact_names, parents;
   for (const auto& c : spec.coordinates) coord_names.push_back(c.name);
   for (const auto& c : tree.contacts) contact_names.push_back(c.name);
   for (int p : tree.coordinate_parent) parents.push_back(std::to_string(p));
-  for (const auto& p : spec.parameters)
-    if (p.runtime) {
-      param_names.push_back(p.name);
-      members.push_back("&Params::" + p.name);
-    }
   h << "  static constexpr std::array<const char*, nq> coordinate_names{" << quoted_list(coord_names) << "};\n";
   h << "  /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root\n";
   h << "  static constexpr std::array<int, nq> parent{" << joined(parents, ", ") << "};\n";
@@ -112,6 +116,11 @@ std::string emit_header(const EmitPlan& plan) {
     h << "  /// A reference posture the analyses start from (the model file's posture, at the default parameters).\n";
     h << "  static constexpr std::array<double, nq> posture{" << joined(posture, ", ") << "};\n\n";
   }
+}
+
+// Params, baked and the list of every parameter.
+void write_parameters(std::ostringstream& h, const EmitPlan& plan) {
+  const ModelSpec& spec = plan.spec;
   h << "  /// Runtime parameters, with the model file's defaults.\n  struct Params {\n";
   for (const auto& p : spec.parameters)
     if (p.runtime) h << "    double " << p.name << " = " << param_default(p) << ";" << (p.doc.empty() ? "" : "  ///< " + comment_safe(p.doc)) << "\n";
@@ -124,6 +133,12 @@ std::string emit_header(const EmitPlan& plan) {
           << "\n";
     h << "  };\n";
   }
+  std::vector<std::string> param_names, members;
+  for (const auto& p : spec.parameters)
+    if (p.runtime) {
+      param_names.push_back(p.name);
+      members.push_back("&Params::" + p.name);
+    }
   h << "  static constexpr std::array<const char*, n_params> param_names{" << quoted_list(param_names) << "};\n";
   h << "  static constexpr std::array<double Params::*, n_params> param_members{" << joined(members, ", ") << "};\n";
   h << "  /// Every parameter of the model file, runtime or baked, with its default as written there.\n";
@@ -134,6 +149,11 @@ std::string emit_header(const EmitPlan& plan) {
     h << "      {" << literal(p.name) << ", " << literal(p.value_text) << ", " << param_default(p) << ", "
       << (p.runtime ? "false" : "true") << ", " << literal(p.doc) << "},\n";
   h << "  }};\n\n";
+}
+
+// Constants, Trig, one declaration per function, the operation counts and the contact dispatchers.
+void write_functions(std::ostringstream& h, const EmitPlan& plan) {
+  const ModelSpec& spec = plan.spec;
   h << "  /// The runtime parameters and every term of the functions that depends on them\n"
        "  /// only: computed once per Params by constants(), not per call.\n  struct Constants {\n";
   for (const auto& p : spec.parameters)
@@ -162,6 +182,17 @@ std::string emit_header(const EmitPlan& plan) {
   if (!plan.dispatchers.empty())
     h << "\n  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
   for (const auto& d : plan.dispatchers) h << "  static void contact_" << d.what << "(int contact, " << d.params << ");\n";
+}
+
+}  // namespace
+
+std::string emit_header(const EmitPlan& plan) {
+  std::ostringstream h;
+  write_comment(h, plan);
+  h << "\n#pragma once\n\n#include <array>\n\nnamespace tripodyn::models {\n\n";
+  write_facts(h, plan);
+  write_parameters(h, plan);
+  write_functions(h, plan);
   h << "};\n\n}  // namespace tripodyn::models\n";
   return h.str();
 }
