@@ -25,6 +25,10 @@
 #               function as a template over its number type, for complex-step
 #               derivatives and several states a call in tests and benchmarks;
 #               the target <target>_templated brings it (and links <target>).
+#
+# Two models of one name are refused: in one OUTPUT_DIR when the second is
+# added, in different ones when a program links both (CMake's generate step
+# names the property TRIPODYN_MODEL_<name> and the targets).
 function(tripodyn_add_model target)
   cmake_parse_arguments(ARG "NO_LANES" "MODEL;NAME;OUTPUT_DIR;TEMPLATED" "SET" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
@@ -105,6 +109,18 @@ function(tripodyn_add_model target)
     set(templated_outputs "${templated_dir}/${model_name}_templated.hpp")
     set(templated_args --templated "${templated_dir}")
   endif()
+  # Two models of one name: the same files in one OUTPUT_DIR (refused here), or one C++ class
+  # tripodyn::models::<name> in two libraries, of which a program linking both would silently get one
+  # (refused when such a program is generated: the compatible interface property below differs).
+  get_filename_component(out_key "${out_dir}/${model_name}" ABSOLUTE)
+  get_property(earlier GLOBAL PROPERTY "TRIPODYN_MODEL_FILES_${out_key}")
+  if(earlier)
+    message(FATAL_ERROR "tripodyn_add_model(${target}): a model named '${model_name}' (from ${ARG_MODEL}) is "
+                        "already generated into ${out_dir} by ${earlier}: two models of one name would write the same "
+                        "${model_name}.hpp/.cpp and define the same class tripodyn::models::${model_name}; give one "
+                        "of them another `model:` name")
+  endif()
+  set_property(GLOBAL PROPERTY "TRIPODYN_MODEL_FILES_${out_key}" "target ${target} (from ${ARG_MODEL})")
   add_custom_command(
     OUTPUT "${out_dir}/${model_name}.hpp" "${out_dir}/${model_name}.cpp" ${templated_outputs}
     COMMAND "$<TARGET_FILE:tripodyn::tripodyn-gen>" --quiet --no-kernel --expect-name "${model_name}" ${set_args}
@@ -122,4 +138,9 @@ function(tripodyn_add_model target)
     target_include_directories(${target}_templated INTERFACE "$<BUILD_INTERFACE:${templated_dir}>")
     target_link_libraries(${target}_templated INTERFACE ${target})
   endif()
+  # a program linking two libraries of model <name> stops CMake with "The INTERFACE_TRIPODYN_MODEL_<name>
+  # property of <target> does not agree with the value of TRIPODYN_MODEL_<name> already determined"
+  set_property(TARGET ${target} PROPERTY "INTERFACE_TRIPODYN_MODEL_${model_name}"
+               "${target}: two libraries of model ${model_name} in one program; give one another model name")
+  set_property(TARGET ${target} APPEND PROPERTY COMPATIBLE_INTERFACE_STRING "TRIPODYN_MODEL_${model_name}")
 endfunction()

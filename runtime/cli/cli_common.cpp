@@ -112,6 +112,12 @@ std::vector<std::string> attach_dash_values(const std::vector<std::string>& args
 // AtomicFile
 // ---------------------------------------------------------------------------
 
+unsigned output_mode() {
+  const mode_t mask = ::umask(0);  // reading the umask sets it: put it back
+  ::umask(mask);
+  return 0644u & ~static_cast<unsigned>(mask);
+}
+
 AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
   if (path_.empty()) throw UsageError("--out: empty file name");
   const auto slash = path_.find_last_of('/');
@@ -137,12 +143,7 @@ AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
     throw UsageError(fmt::format("--out: cannot create a file in folder '{}': {}", dir, std::strerror(errno)));
   tmp_.assign(name.data());
   register_temporary(tmp_.c_str());
-  ::fchmod(
-      fd, 0644 & ~[] {
-        const mode_t m = ::umask(0);
-        ::umask(m);
-        return m;
-      }());
+  ::fchmod(fd, static_cast<mode_t>(output_mode()));
   f_ = ::fdopen(fd, "w");
   if (!f_) {
     ::close(fd);

@@ -84,6 +84,9 @@ std::string join(const std::vector<std::string>& items, std::string_view sep = "
 std::vector<std::string> attach_dash_values(const std::vector<std::string>& args,
                                             const std::set<std::string, std::less<>>& value_options);
 
+/// The permissions of every output file (tables, plots, JSON): 0644 less the process's umask.
+unsigned output_mode();
+
 /// A file written to a temporary in the same folder and renamed over the
 /// target on commit(), so the target is never half-written. Without
 /// commit() (error, exception) the temporary is removed.

@@ -18,6 +18,7 @@
 #include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -29,6 +30,11 @@
 namespace tripodyn::cli {
 
 namespace {
+
+constexpr double max_samples = 4e6;          ///< (steps + 1) x forces kept in memory: about 0.6 GB, 10 s
+constexpr double max_critical_steps = 1e6;   ///< --critical: about 40 Euler passes of this many steps
+constexpr std::size_t max_forces = 64;
+constexpr double max_angle = 1e6;            ///< |--phi0|, rad
 
 class PushCommand final : public Command {
  public:
@@ -114,6 +120,22 @@ class PushCommand final : public Command {
       if (!(steps >= 1 && steps <= 1e7 && steps == std::floor(steps)))
         throw UsageError(fmt::format("--steps: a whole number in [1, 1e7], got {}", steps_));
       req.steps = static_cast<int>(steps);
+      if (!(std::fabs(req.s0) <= max_angle))
+        throw UsageError(fmt::format("--phi0: |{}| rad is beyond {:g} rad (an angle: the equilibrium search within pi of "
+                                     "it needs its digits)",
+                                     s0_, max_angle));
+      if (req.forces.size() > max_forces)
+        throw UsageError(fmt::format("--forces: {} forces, at most {}", req.forces.size(), max_forces));
+      // every force keeps an Euler run and a dopri5 run of N + 1 samples (about 150 bytes a sample)
+      if (const double samples = (steps + 1.0) * static_cast<double>(req.forces.size()); samples > max_samples)
+        throw UsageError(fmt::format("--steps/--forces: {} steps x {} forces = {:.3g} samples, about {:.2g} GB of "
+                                     "memory; at most {:g} samples (fewer --steps or --forces)",
+                                     steps_, req.forces.size(), samples, samples * 150 / 1e9, max_samples));
+      // each of the two critical-push searches runs about 40 Euler passes of N steps
+      if (critical_ && steps > max_critical_steps)
+        throw UsageError(fmt::format("--critical: {} steps would run about 40 Euler passes of {} steps each; at most "
+                                     "{:g} steps with --critical",
+                                     steps_, steps_, max_critical_steps));
       for (double f : req.forces)
         if (!(f >= 0.0)) throw UsageError(fmt::format("--forces: push magnitudes must be >= 0, got {}", f));
       if (!contact_.empty()) {

@@ -5,6 +5,9 @@
 // DIR, with one progress line per figure and its key numbers. DIR is
 // created if missing (its parent must exist). DIR/results.json collects the
 // numbers of every figure; with --json it is also the last line of stdout.
+// With --only, results.json keeps the entries of the other figures from an
+// earlier run in DIR and replaces those of the figures made (an --only id
+// given twice is made once).
 // Exit codes: 0 all figures made, 2 bad input (nothing written), 3 at
 // least one figure failed (the others are still written; stderr says why).
 
@@ -14,8 +17,11 @@
 #include <CLI/CLI.hpp>
 #include <cerrno>
 #include <chrono>
+#include <algorithm>
 #include <cstring>
+#include <fstream>
 #include <iostream>
+#include <sstream>
 
 #include "cli_common.hpp"
 #include "figures/figure_registry.hpp"
@@ -30,7 +36,8 @@ class ReproduceCommand final : public Command {
     app_ = parent.add_subcommand("reproduce", "Regenerate every reproduced thesis figure (CSV + PNG) in one folder");
     app_->footer(
         "One progress line per figure. DIR/results.json holds every figure's numbers (docs/results.md\n"
-        "shows them beside the thesis). Exit 3 if a figure failed; the others are still written.");
+        "shows them beside the thesis); --only updates its figures' entries and keeps the others.\n"
+        "Exit 3 if a figure failed; the others are still written.");
     app_->add_option("--out", out_, "Output folder (created if missing)")->type_name("DIR");
     app_->add_option("--only", only_, "Only these figures, comma-separated thesis numbers (e.g. 4.9,3.12)")
         ->type_name("ID,..");
@@ -59,14 +66,15 @@ class ReproduceCommand final : public Command {
           for (const auto* f : all) ids.push_back(f->id);
           throw UsageError(fmt::format("--only: no figure '{}' (registered: {})", id, join(ids)));
         }
-        chosen.push_back(found);
+        if (std::find(chosen.begin(), chosen.end(), found) == chosen.end()) chosen.push_back(found);  // once each
       }
     }
     while (out_.size() > 1 && out_.back() == '/') out_.pop_back();
     make_folder(out_);
 
     figures::FigureContext ctx{out_};
-    nlohmann::ordered_json results = nlohmann::ordered_json::object();
+    // --only updates the entries of its figures in an existing results.json and keeps the others
+    nlohmann::ordered_json results = only_.empty() ? nlohmann::ordered_json::object() : earlier_results(all);
     int failed = 0;
     const auto t_all = std::chrono::steady_clock::now();
     for (std::size_t i = 0; i < chosen.size(); ++i) {
@@ -91,8 +99,11 @@ class ReproduceCommand final : public Command {
       }
     }
     {
+      nlohmann::ordered_json ordered = nlohmann::ordered_json::object();  // thesis order, whatever ran when
+      for (const auto* f : all)
+        if (results.contains(f->id)) ordered[f->id] = results[f->id];
       AtomicFile j(out_ + "/results.json");
-      j.write(results.dump(2) + "\n");
+      j.write(ordered.dump(2) + "\n");
       j.commit();
     }
     const double total = std::chrono::duration<double>(std::chrono::steady_clock::now() - t_all).count();
@@ -103,6 +114,25 @@ class ReproduceCommand final : public Command {
   }
 
  private:
+  /// The figures of DIR/results.json from an earlier run (none if there is no such file); a file that is not
+  /// such a JSON object is bad input (it is not replaced).
+  nlohmann::ordered_json earlier_results(const std::vector<const figures::Figure*>& all) const {
+    const std::string path = out_ + "/results.json";
+    std::ifstream in(path);
+    if (!in) return nlohmann::ordered_json::object();
+    std::ostringstream text;
+    text << in.rdbuf();
+    const auto j = nlohmann::ordered_json::parse(text.str(), nullptr, false);
+    if (!j.is_object())
+      throw UsageError(fmt::format("--only: {} exists and is not a results file of tripodyn reproduce (not replaced); "
+                                   "remove it or give another --out",
+                                   path));
+    nlohmann::ordered_json kept = nlohmann::ordered_json::object();
+    for (const auto* f : all)
+      if (j.contains(f->id)) kept[f->id] = j[f->id];
+    return kept;
+  }
+
   static void make_folder(const std::string& dir) {
     struct stat st {};
     if (::stat(dir.c_str(), &st) == 0) {

@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "plot_output.hpp"
 #include "tripod15_rt.hpp"
 #include "tripodyn/analysis/motor_table.hpp"
 #include "tripodyn/analysis/three_leg_stance.hpp"
@@ -49,6 +50,8 @@ using namespace tripodyn::analysis;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr std::array<const char*, 3> method_names{"thesis", "full_static", "full_dynamic"};
 constexpr std::array<const char*, 9> joint_names{"A1", "A2", "A3", "B1", "B2", "B3", "C1", "C2", "C3"};
+constexpr double max_steps = 1e5;  ///< --steps: about 90 MB of CSV, 10 s
+constexpr std::array<const char*, 3> plot_suffixes{"_distance.png", "_angles.png", "_torques.png"};
 
 /// An angle: a number (radians) or [-][NUM*]pi[/NUM], e.g. pi/6, 2*pi/3, -pi/3.
 double parse_angle(std::string text, std::string_view what) {
@@ -76,39 +79,9 @@ double parse_angle(std::string text, std::string_view what) {
   return value;
 }
 
-/// Runs gnuplot on a script (stdin); throws on failure.
-void run_gnuplot(const std::string& script) {
-  std::unique_ptr<std::FILE, int (*)(std::FILE*)> pipe(::popen("gnuplot 1>&2", "w"), &::pclose);
-  if (!pipe) throw std::runtime_error("cannot start gnuplot");
-  if (std::fwrite(script.data(), 1, script.size(), pipe.get()) != script.size())
-    throw std::runtime_error("cannot write to gnuplot");
-  const int status = ::pclose(pipe.release());
-  if (status != 0) throw std::runtime_error(fmt::format("gnuplot failed (status {}); is gnuplot installed?", status));
-}
-
-/// A gnuplot double-quoted string; a "\\n" in `s` stays a line break.
-std::string gp_quote(const std::string& s) {
-  std::string q = "\"";
-  for (char c : s) {
-    if (c == '"') q.push_back('\\');
-    q.push_back(c);
-  }
-  return q + "\"";
-}
-
-/// "{/Symbol p}/6" for pi/6 and the like (k pi/n, n <= 12), else the number.
-std::string angle_text(double x) {
-  for (int n = 1; n <= 12; ++n)
-    for (int k = -12; k <= 12; ++k) {
-      if (k == 0 || std::abs(x - k * std::numbers::pi / n) > 1e-12) continue;
-      const std::string num = k == 1 ? "" : k == -1 ? "-" : std::to_string(k);
-      return num + "{/Symbol p}" + (n == 1 ? "" : "/" + std::to_string(n));
-    }
-  return fmt::format("{:.4g}", x);
-}
-
+/// The largest |tau| of a joint and when (the first sample if it is 0 throughout).
 struct Peak {
-  double value = 0.0, time = nan;
+  double value = -1.0, time = 0.0;
 };
 
 class TorquesCommand final : public Command {
@@ -130,7 +103,7 @@ class TorquesCommand final : public Command {
     three_->add_option("--theta3-0", theta3_0_, "Leg C knee at t = 0")->capture_default_str();
     three_->add_option("--theta3-1", theta3_1_, "Leg C knee at the end (the thesis' script: pi/6)")->capture_default_str();
     three_->add_option("--duration", duration_, "Duration of the motion, s")->capture_default_str();
-    three_->add_option("--steps", steps_, "Sample intervals (the thesis: 10000)")->capture_default_str();
+    three_->add_option("--steps", steps_, "Sample intervals, at most 1e5 (the thesis: 10000)")->capture_default_str();
     three_->add_option("--mass", mass_, "Platform mass M, kg")->capture_default_str();
     three_->add_option("--leg-masses", leg_masses_, "m1,m2,m3 of every leg, kg")->capture_default_str();
     three_->add_option("--push", push_,
@@ -158,8 +131,12 @@ class TorquesCommand final : public Command {
     s.duration = parse_number(duration_, "--duration");
     if (!(s.duration > 0.0)) throw UsageError(fmt::format("--duration: must be > 0, got {}", duration_));
     const double steps = parse_number(steps_, "--steps");
-    if (!(steps >= 1 && steps <= 1e6 && steps == std::floor(steps)))
-      throw UsageError(fmt::format("--steps: an integer in [1, 1e6], got {}", steps_));
+    if (!(steps >= 1 && steps == std::floor(steps)))
+      throw UsageError(fmt::format("--steps: a whole number >= 1, got {}", steps_));
+    // a sample is the whole robot's inverse dynamics three ways and a CSV row of about 0.9 kB
+    if (steps > max_steps)
+      throw UsageError(fmt::format("--steps: {} samples would write about {:.3g} MB of CSV and take minutes; at most {:g}",
+                                   steps_, (steps + 1) * 0.9e-3, max_steps));
     s.steps = static_cast<int>(steps);
     s.push = parse_number(push_, "--push");
     if (!hc_.empty()) {
@@ -244,7 +221,11 @@ class TorquesCommand final : public Command {
       }
     }
 
-    // All numbers are known: write the files (temporaries, renamed at the end).
+    for (auto& method : peak)
+      for (Peak& pk : method)
+        if (pk.value < 0.0) pk = {0.0, 0.0};  // a joint with no torque computed (legs A, B with --back-leg-only)
+
+    // All numbers are known: write the files (each to a temporary, renamed when complete).
     struct stat st {};
     if (::stat(out_.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out_));
@@ -252,15 +233,10 @@ class TorquesCommand final : public Command {
       throw UsageError(fmt::format("--out: cannot create folder '{}': {}", out_, std::strerror(errno)));
     }
     const std::string base = out_ + "/" + prefix_;
-    AtomicFile csv(base + ".csv");
-    write_csv(csv, res);
-    csv.flush();
-    AtomicFile png_d(base + "_distance.png"), png_a(base + "_angles.png"), png_t(base + "_torques.png");
-    run_gnuplot(plot_script(csv.temp_path(), png_d.temp_path(), png_a.temp_path(), png_t.temp_path(), res, s, p));
-    csv.commit();
-    png_d.commit();
-    png_a.commit();
-    png_t.commit();
+    write_csv(base + ".csv", table(res));
+    const std::array<std::string, 3> bodies = plot_bodies(base + ".csv", res, s, p);
+    for (std::size_t i = 0; i < bodies.size(); ++i)
+      write_png(base + plot_suffixes[i], bodies[i], 900, 560);
 
     // The report.
     const double motor = max_working_torque();
@@ -348,67 +324,64 @@ class TorquesCommand final : public Command {
       j["singular_samples"] = singular;
       j["dynamic_cop_outside_samples"] = dynamic_outside;
       j["constrained_dynamics_check"] = {{"samples", cd_checked}, {"qdd", cd_qdd}, {"lambda", cd_lambda}};
+      require_finite(j, "torques three-leg");
       std::cout << j.dump() << "\n";
     }
     return exit_ok;
   }
 
  private:
-  static void write_csv(AtomicFile& f, const ThreeLegStanceResult<Model>& res) {
-    std::string line = "t,theta2_C,theta3_C,theta2d_C,theta3d_C,platform_x,platform_xd,platform_xdd,h_C";
+  /// The CSV: one row per sample; an empty cell where a value is not computed (module comment).
+  static CsvTable table(const ThreeLegStanceResult<Model>& res) {
+    CsvTable t;
+    t.columns = {"t", "theta2_C", "theta3_C", "theta2d_C", "theta3d_C", "platform_x", "platform_xd", "platform_xdd", "h_C"};
     for (const char* m : method_names) {
-      line += fmt::format(",d_C_{0},n_A_{0},n_B_{0},n_C_{0}", m);
-      for (const char* j : joint_names) line += fmt::format(",tau_{}_{}", j, m);
-      line += fmt::format(",friction_{0},cop_inside_{0}", m);
+      for (const char* c : {"d_C", "n_A", "n_B", "n_C"}) t.columns.push_back(fmt::format("{}_{}", c, m));
+      for (const char* j : joint_names) t.columns.push_back(fmt::format("tau_{}_{}", j, m));
+      t.columns.push_back(fmt::format("friction_{}", m));
+      t.columns.push_back(fmt::format("cop_inside_{}", m));
     }
-    f.write(line + "\n");
+    t.empty_cell_means = "not computed at this sample: a method not run, or the rates at a singular leg configuration";
     for (const auto& smp : res.samples) {
-      line.clear();
-      auto out = std::back_inserter(line);
-      fmt::format_to(out, "{},{},{},{},{},{},{},{},{}", smp.leg.t, smp.leg.theta2, smp.leg.theta3, smp.leg.theta2_d,
-                     smp.leg.theta3_d, smp.q(0), smp.qd(0), smp.qdd(0), res.hc);
+      std::vector<double> row{smp.leg.t, smp.leg.theta2, smp.leg.theta3, smp.leg.theta2_d, smp.leg.theta3_d,
+                              smp.q(0),   smp.qd(0),      smp.qdd(0),     res.hc};
       for (const StanceForces* fm : {&smp.thesis, &smp.full_static, &smp.full_dynamic}) {
-        if (!fm->valid) {  // 15 empty fields: not computed at this sample
-          line += std::string(4 + 9 + 2, ',');
+        if (!fm->valid) {
+          row.insert(row.end(), 4 + 9 + 2, nan);
           continue;
         }
-        fmt::format_to(out, ",{},{},{},{}", fm->support.depth[leg_C], fm->support.normal[0], fm->support.normal[1],
-                       fm->support.normal[2]);
-        for (int j = 0; j < 9; ++j) {
-          if (std::isfinite(fm->tau(j)))
-            fmt::format_to(out, ",{}", fm->tau(j));
-          else
-            line += ",";
-        }
-        fmt::format_to(out, ",{},{}", fm->friction, fm->support.ok() ? 1 : 0);
+        row.insert(row.end(), {fm->support.depth[leg_C], fm->support.normal[0], fm->support.normal[1], fm->support.normal[2]});
+        for (int j = 0; j < 9; ++j) row.push_back(fm->tau(j));
+        row.insert(row.end(), {fm->friction, fm->support.ok() ? 1.0 : 0.0});
       }
-      f.write(line + "\n");
+      t.rows.push_back(std::move(row));
     }
+    return t;
   }
 
-  std::string plot_script(const std::string& csv, const std::string& png_d, const std::string& png_a,
-                          const std::string& png_t, const ThreeLegStanceResult<Model>& res,
-                          const ThreeLegStanceSetup& s, const Model::Params& p) const {
+  /// The gnuplot scripts of the three plots (distance, angles, torques), reading `csv`.
+  std::array<std::string, 3> plot_bodies(const std::string& csv, const ThreeLegStanceResult<Model>& res,
+                                         const ThreeLegStanceSetup& s, const Model::Params& p) const {
     const std::string caption = fmt::format(
         "M = {:g} kg, d_2 = d_3 = 0.4 m, {{/Symbol q}}_{{2_0}} = {}, {{/Symbol q}}_{{3_0}} = {}, h_C = {:.3g} m{}{}",
-        p.M, angle_text(s.theta2_0), angle_text(s.theta3_0), res.hc, s.push != 0 ? fmt::format(", f_p = {:g} N", s.push) : "",
+        p.M, gnuplot_angle(s.theta2_0), gnuplot_angle(s.theta3_0), res.hc, s.push != 0 ? fmt::format(", f_p = {:g} N", s.push) : "",
         s.back_leg_only ? ", massless legs" : fmt::format(", legs {:g}/{:g}/{:g} kg", p.m1, p.m2, p.m3));
     const std::string t0 = title_.empty() ? std::string() : title_ + ": ";
+    const std::string data = gnuplot_file(csv);
     // Column numbers: 9 leading columns, then per method 4 + 9 + 2.
     const auto col = [](int method, int offset) { return 10 + method * 15 + offset; };
-    std::string g;
-    auto out = std::back_inserter(g);
-    fmt::format_to(out, "set terminal pngcairo size 900,560 enhanced font 'Sans,11'\nset datafile separator ','\n");
-    fmt::format_to(out, "set datafile columnheaders\nset grid\nset key outside below horizontal maxrows 3\nset xlabel 'time [s]'\n");
+    const std::string preamble =
+        "set datafile columnheaders\nset grid\nset key outside below horizontal maxrows 3\nset xlabel 'time [s]'\n";
+    std::array<std::string, 3> g{preamble, preamble, preamble};
     // 1. distance between the back foot and the CoP.
     double dmax = res.hc;
     for (const auto& smp : res.samples)
       for (const StanceForces* f : {&smp.thesis, &smp.full_static})
         if (f->valid) dmax = std::fmax(dmax, f->support.depth[leg_C]);
-    fmt::format_to(out, "set output {}\nset title {}\nset ylabel 'd_C [m]'\nset yrange [0:{}]\n", gp_quote(png_d),
-                   gp_quote(t0 + "distance between the back foot and the centre of pressure\\n" + caption), 1.1 * dmax);
-    fmt::format_to(out, "plot {} using 1:{} with lines lw 2 title 'thesis: platform centre'", gp_quote(csv),
-                   col(0, 0));
+    auto out = std::back_inserter(g[0]);
+    fmt::format_to(out, "set title {}\nset ylabel 'd_C [m]'\nset yrange [0:{}]\n",
+                   gnuplot_string(t0 + "distance between the back foot and the centre of pressure\n" + caption), 1.1 * dmax);
+    fmt::format_to(out, "plot {} using 1:{} with lines lw 2 title 'thesis: platform centre'", data, col(0, 0));
     if (!s.back_leg_only)
       fmt::format_to(out,
                      ", '' using 1:{} with lines lw 2 dt 2 title 'full model, static (ZMP)', '' using "
@@ -416,14 +389,14 @@ class TorquesCommand final : public Command {
                      col(1, 0), col(2, 14), col(2, 0));
     fmt::format_to(out, ", {} with lines lc 'black' dt 4 title 'h_C: side A-B'\n", res.hc);
     // 2. angles of the back leg.
-    fmt::format_to(out, "set output {}\nset title {}\nset ylabel 'angle [rad]'\n", gp_quote(png_a),
-                   gp_quote(t0 + "angles of the back leg C (eq. 3.43-3.46)\\n" + caption));
+    out = std::back_inserter(g[1]);
+    fmt::format_to(out, "set title {}\nset ylabel 'angle [rad]'\n",
+                   gnuplot_string(t0 + "angles of the back leg C (eq. 3.43-3.46)\n" + caption));
     fmt::format_to(out, "set ytics ('0' 0, '{{/Symbol p}}/12' pi/12, '{{/Symbol p}}/6' pi/6, '{{/Symbol p}}/4' pi/4, "
                         "'{{/Symbol p}}/3' pi/3, '5{{/Symbol p}}/12' 5*pi/12, '{{/Symbol p}}/2' pi/2)\nset yrange [0:pi/2]\n");
     fmt::format_to(out, "plot {} using 1:2 with lines lw 2 title '{{/Symbol q}}_2', '' using 1:3 with "
                         "lines lw 2 title '{{/Symbol q}}_3'\n",
-                   gp_quote(csv));
-    fmt::format_to(out, "unset ytics\nset ytics\n");
+                   data);
     // 3. torques of the back leg, with the motors' working torque.
     // y range: the plotted torques (dynamic ones where the CoP is inside) and the motor line(s).
     double lo = 0.0, hi = 0.0;
@@ -442,11 +415,12 @@ class TorquesCommand final : public Command {
     const double pad = 0.08 * (hi - lo);
     hi += pad;
     lo -= lo < 0.0 ? pad : 0.0;
-    fmt::format_to(out, "set output {}\nset title {}\nset ylabel 'torque [N m]'\nset yrange [{}:{}]\n", gp_quote(png_t),
-                   gp_quote(t0 + "torques of the back leg C\\n" + caption), lo, hi);
+    out = std::back_inserter(g[2]);
+    fmt::format_to(out, "set title {}\nset ylabel 'torque [N m]'\nset yrange [{}:{}]\n",
+                   gnuplot_string(t0 + "torques of the back leg C\n" + caption), lo, hi);
     fmt::format_to(out, "plot {0} using 1:{1} with lines lw 2 lc 1 title 'thesis {{/Symbol t}}_2', '' "
                         "using 1:{2} with lines lw 2 lc 2 title 'thesis {{/Symbol t}}_3'",
-                   gp_quote(csv), col(0, 4 + 7), col(0, 4 + 8));
+                   data, col(0, 4 + 7), col(0, 4 + 8));
     if (!s.back_leg_only)
       fmt::format_to(out,
                      ", '' using 1:{} with lines lw 2 dt 2 lc 1 title 'full static {{/Symbol t}}_2', '' "

@@ -42,6 +42,11 @@ void Model::set_parameter(ParameterValues& values, std::string_view n, double va
       continue;
     }
     if (p.name == n) {
+      // a parameter its model file documents as a mass or an inertia: negative is no physical body
+      const bool mass_like = p.doc.find("mass") != std::string::npos || p.doc.find("inertia") != std::string::npos;
+      if (mass_like && value < 0.0)
+        throw UsageError(fmt::format("--param {}: {} is negative, but '{}' is a {} of model {} (must be >= 0)", n,
+                                     value, n, p.doc, name()));
       values.at(index) = value;
       return;
     }

@@ -62,6 +62,10 @@ struct BalanceCurveType<M> {
 template <class M>
 using BalanceCurveOf = typename BalanceCurveType<M>::type;
 
+/// Bounds of the work a request implies (checked before anything is computed or written).
+inline constexpr double max_grid_points = 250000;  ///< NS x NSD: about 27 MB of vector-field CSV
+inline constexpr std::size_t max_starts = 100;      ///< trajectories: about 60 MB of CSV
+
 template <GeneratedModel M>
 class PhaseReport {
  public:
@@ -98,6 +102,12 @@ class PhaseReport {
       throw UsageError("--rate-range: LO must be < HI");
     if (req_.grid_s < 2 || req_.grid_sd < 2 || req_.grid_s > 2000 || req_.grid_sd > 2000)
       throw UsageError("--grid: NS,NSD each in [2, 2000]");
+    if (static_cast<double>(req_.grid_s) * req_.grid_sd > max_grid_points)
+      throw UsageError(fmt::format("--grid: {} x {} = {} arrows, about {:.3g} MB of CSV; at most {:g}", req_.grid_s,
+                                   req_.grid_sd, req_.grid_s * req_.grid_sd, req_.grid_s * req_.grid_sd * 110e-6,
+                                   max_grid_points));
+    if (req_.starts.size() > max_starts)
+      throw UsageError(fmt::format("--start: {} trajectories, at most {}", req_.starts.size(), max_starts));
     if (!(req_.t_end > 0 && req_.t_end <= 1000)) throw UsageError("--t: trajectory duration in (0, 1000] s");
     if (req_.centre_gains && !(req_.kind == ConstraintKind::linear && req_.through_equilibrium))
       throw UsageError("--centre-gains needs --constraint linear --through-equilibrium");
@@ -140,8 +150,14 @@ class PhaseReport {
           const K3Solution* best = nullptr;
           for (const auto& s : k3_solutions_)
             if (s.valid && (!best || std::fabs(s.k3) < std::fabs(best->k3))) best = &s;
-          if (best) k3 = best->k3;
-          k3_ = best ? std::optional<double>(best->k3) : std::nullopt;
+          if (!best)
+            throw RuntimeFailure(fmt::format(
+                "--solve-k3: no k3 in [-30, 30] takes a motion from rest at {0} = {1:g} to rest at {0} = {2:g} with "
+                "alpha of one sign on the way ({3} root(s) of the end condition, none valid); give --k3 K or other "
+                "--from/--to",
+                passive_name(), (*req_.from)[0], (*req_.to)[0], k3_solutions_.size()));
+          k3 = best->k3;
+          k3_ = k3;
         } else {
           k3_ = k3;
         }
@@ -413,11 +429,17 @@ class PhaseReport {
             for (double branch : {-1.0, 1.0}) starts.push_back({e.s + sg * 1e-4, branch * sg * 1e-4 * l});
         }
     }
+    // each start: a trajectory of 2 x 1501 samples, its torques and a level set (about 0.6 MB of CSV)
+    if (starts.size() > max_starts)
+      throw UsageError(fmt::format(
+          "the range [{:.6g}, {:.6g}] holds {} equilibria: {} trajectories around them would write about {:.3g} MB of "
+          "CSV; at most {} (give a narrower --range, or --start)",
+          lo_, hi_, scan.equilibria.size(), starts.size(), starts.size() * 0.6, max_starts));
     // 2. level sets of the integral of motion through the starts: s' = +-sqrt(e^-B (H - G)) along s.
     //    Without --rate-range they set the rate axis: the largest |s'| on the piece of each level set
     //    that holds its start (beyond an alpha = 0 the quadrature means nothing).
     double rate_max = 0.0;
-    CsvTable levels{{"level", s_name, s_name + "_rate_plus", s_name + "_rate_minus"}, {}, {}};
+    CsvTable levels{{"level", s_name, s_name + "_rate_plus", s_name + "_rate_minus"}, {}, {}, {}};
     {
       const double ref = scan.equilibria.empty() ? 0.5 * (lo_ + hi_) : scan.equilibria.front().s;
       const IntegralOfMotion<M> I(rd, ref, 0.0, lo_, hi_, 64);
@@ -427,12 +449,18 @@ class PhaseReport {
       std::vector<double> v(static_cast<std::size_t>(n));
       for (std::size_t k = 0; k < starts.size(); ++k) {
         const double H = I.first_integral(starts[k][0], starts[k][1]);
+        // where H < G the level set does not pass: no row there, and a block end before the gap (one curve per piece)
         for (std::size_t i = 0; i < v.size(); ++i) {
           const double y = std::exp(-terms[i].B) * (H - terms[i].G);
           v[i] = y >= 0 ? std::sqrt(y) : NAN;
-          levels.rows.push_back({static_cast<double>(k), terms[i].s, v[i], -v[i]});
+          if (std::isfinite(v[i])) {
+            levels.rows.push_back({static_cast<double>(k), terms[i].s, v[i], -v[i]});
+          } else if (!levels.rows.empty() && (levels.block_ends.empty() || levels.block_ends.back() != levels.rows.size() - 1)) {
+            levels.block_ends.push_back(levels.rows.size() - 1);
+          }
         }
-        levels.block_ends.push_back(levels.rows.size() - 1);
+        if (!levels.rows.empty() && (levels.block_ends.empty() || levels.block_ends.back() != levels.rows.size() - 1))
+          levels.block_ends.push_back(levels.rows.size() - 1);
         const auto i0 = static_cast<std::ptrdiff_t>(std::lround((starts[k][0] - lo_) / (hi_ - lo_) * (n - 1)));
         for (std::ptrdiff_t i = std::clamp<std::ptrdiff_t>(i0, 0, n - 1); i >= 0 && std::isfinite(v[static_cast<std::size_t>(i)]); --i)
           rate_max = std::max(rate_max, v[static_cast<std::size_t>(i)]);
@@ -452,7 +480,7 @@ class PhaseReport {
     const CoefficientTable table = tabulate(rd, lo_, hi_, static_cast<std::size_t>(req_.grid_s));
     VectorField field;
     vector_field(table, sd_lo_, sd_hi_, static_cast<std::size_t>(req_.grid_sd), field);
-    CsvTable f{{s_name, s_name + "_rate", s_name + "_accel", "arrow_ds", "arrow_drate"}, {}, {}};
+    CsvTable f{{s_name, s_name + "_rate", s_name + "_accel", "arrow_ds", "arrow_drate"}, {}, {}, {}};
     // arrows of one length in plot units (a fraction of each axis), drawn in data units
     const double len = 0.6 / std::min(req_.grid_s, req_.grid_sd);
     for (std::size_t i = 0; i < field.s.size(); ++i)
@@ -463,16 +491,16 @@ class PhaseReport {
         f.rows.push_back({field.s[i], v, a, moves ? len * u / n * sx : 0, moves ? len * w / n * sy : 0});
       }
     const std::string field_csv = base + "_field.csv";
-    CsvTable coeffs{{s_name, "alpha", "beta", "gamma"}, {}, {}};
+    CsvTable coeffs{{s_name, "alpha", "beta", "gamma"}, {}, {}, {}};
     for (std::size_t i = 0; i < table.size(); ++i) coeffs.rows.push_back({table.s[i], table.alpha[i], table.beta[i], table.gamma[i]});
     const std::string coeff_csv = base + "_coefficients.csv";
 
     // 4. trajectories through the starts and the torques they need
-    CsvTable traj{{"trajectory", "t", s_name, s_name + "_rate", s_name + "_accel"}, {}, {}};
+    CsvTable traj{{"trajectory", "t", s_name, s_name + "_rate", s_name + "_accel"}, {}, {}, {}};
     std::vector<std::string> torque_cols{"trajectory", "t", s_name};
     for (int i = 0; i < M::nq; ++i)
       torque_cols.push_back("tau_" + std::string(M::coordinate_names[static_cast<std::size_t>(i)]));
-    CsvTable torques{torque_cols, {}, {}};
+    CsvTable torques{torque_cols, {}, {}, {}};
     nlohmann::ordered_json tj = nlohmann::ordered_json::array();
     TrajectoryOptions o;
     o.t_end = req_.t_end;
@@ -509,7 +537,7 @@ class PhaseReport {
     const std::string traj_csv = base + "_trajectories.csv", torque_csv = base + "_torques.csv";
 
     // equilibria and singular points
-    CsvTable eq{{s_name, s_name + "_rate", "kind"}, {}, {}};
+    CsvTable eq{{s_name, s_name + "_rate", "kind"}, {}, {}, {}};
     for (const auto& e : scan.equilibria)
       eq.rows.push_back({e.s, 0.0, e.type == EquilibriumType::centre ? 1.0 : e.type == EquilibriumType::saddle ? -1.0 : 0.0});
     const std::string eq_csv = base + "_equilibria.csv";
@@ -533,13 +561,13 @@ class PhaseReport {
       return false;
     };
     if (has(EquilibriumType::saddle))
-      markers += fmt::format(", {} using 1:($3<0?$2:1/0) with points pt 7 ps 1.6 lc 'red' title 'saddle'", gnuplot_quote(eq_csv));
+      markers += fmt::format(", {} using 1:($3<0?$2:1/0) with points pt 7 ps 1.6 lc 'red' title 'saddle'", gnuplot_file(eq_csv));
     if (has(EquilibriumType::centre))
       markers += fmt::format(", {} using 1:($3>0?$2:1/0) with points pt 6 ps 1.8 lw 2 lc 'dark-green' title 'centre'",
-                             gnuplot_quote(eq_csv));
+                             gnuplot_file(eq_csv));
     if (has(EquilibriumType::degenerate))
       markers += fmt::format(", {} using 1:($3==0?$2:1/0) with points pt 4 ps 1.6 lc 'orange' title 'degenerate'",
-                             gnuplot_quote(eq_csv));
+                             gnuplot_file(eq_csv));
     if (!scan.singular.empty()) markers += ", NaN with lines dt 3 lw 2 lc 'red' title '{/Symbol a} = 0 (singular)'";
     std::string mark_block;  // the marked start states, as a gnuplot datablock
     if (!req_.marks.empty()) {
@@ -550,15 +578,15 @@ class PhaseReport {
     }
     const std::string s_sym = gnuplot_symbol(s_name);
     write_png(png, mark_block + fmt::format(
-        "set title \"{}\"\n"
-        "set xlabel '{} (rad)'\nset ylabel 'd{}/dt (rad/s)'\nset grid\nset key outside bottom center horizontal\n"
+        "set title {}\n"
+        "set xlabel {}\nset ylabel {}\nset grid\nset key outside bottom center horizontal\n"
         "set xrange [{}:{}]\nset yrange [{}:{}]\n{}"
         "plot {} using 1:2:4:5 with vectors head size screen 0.006,20 lc 'gray60' title 'normalised arrows', "
         "{} using 3:4 with lines lw 1.5 lc 'blue' title 'trajectories (dopri5)', "
         "{} using 2:3 with lines dt 2 lw 1 lc 'black' title 'level sets of I (quadrature)', "
         "{} using 2:4 with lines dt 2 lw 1 lc 'black' notitle{}\n",
-        title, s_sym, s_sym, lo_, hi_, sd_lo_, sd_hi_, singular_lines, gnuplot_quote(field_csv), gnuplot_quote(traj_csv),
-        gnuplot_quote(level_csv), gnuplot_quote(level_csv), markers));
+        gnuplot_string(title), gnuplot_string(s_sym + " (rad)"), gnuplot_string("d" + s_sym + "/dt (rad/s)"), lo_, hi_, sd_lo_, sd_hi_, singular_lines, gnuplot_file(field_csv), gnuplot_file(traj_csv),
+        gnuplot_file(level_csv), gnuplot_file(level_csv), markers));
     for (const auto& s : {png, field_csv, coeff_csv, traj_csv, torque_csv, level_csv, eq_csv}) files.push_back(s);
     peak_torque_ = peak_tau;
     trajectories_ = tj;

@@ -7,14 +7,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <cctype>
 #include <cerrno>
 #include <cmath>
-#include <utility>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
+#include <utility>
 
 #include "cli_common.hpp"
 
@@ -24,7 +25,7 @@ namespace tripodyn::cli {
 
 namespace {
 
-/// A temporary file name next to `path` (created empty, 0600).
+/// A temporary file name next to `path`, created empty (0600) and removed if the program is stopped by a signal.
 std::string temp_next_to(const std::string& path, const char* suffix) {
   const auto slash = path.find_last_of('/');
   std::string pattern = (slash == std::string::npos ? std::string() : path.substr(0, slash + 1)) + "." +
@@ -34,7 +35,13 @@ std::string temp_next_to(const std::string& path, const char* suffix) {
   const int fd = ::mkstemps(name.data(), static_cast<int>(std::strlen(suffix)));
   if (fd < 0) throw std::runtime_error(fmt::format("cannot create a file next to {}: {}", path, std::strerror(errno)));
   ::close(fd);
+  register_temporary(name.data());
   return std::string(name.data());
+}
+
+void remove_temporary(const std::string& p) {
+  ::unlink(p.c_str());
+  forget_temporary(p.c_str());
 }
 
 std::string slurp(const std::string& p) {
@@ -59,7 +66,14 @@ void write_csv(const std::string& path, const CsvTable& table) {
       throw std::logic_error(fmt::format("{}: row {} has {} values for {} columns", path, r, row.size(),
                                          table.columns.size()));
     line.clear();
-    for (std::size_t i = 0; i < row.size(); ++i) fmt::format_to(std::back_inserter(line), "{}{}", i ? "," : "", row[i]);
+    for (std::size_t i = 0; i < row.size(); ++i) {
+      if (i) line += ',';
+      if (std::isfinite(row[i]))
+        fmt::format_to(std::back_inserter(line), "{}", row[i]);
+      else if (table.empty_cell_means.empty())
+        throw RuntimeFailure(fmt::format("{}: row {}, column {} = {} is not a finite number (nothing is written)",
+                                         path, r + 1, table.columns[i], row[i]));
+    }
     line += "\n";
     while (next_block < table.block_ends.size() && table.block_ends[next_block] < r) ++next_block;
     if (next_block < table.block_ends.size() && table.block_ends[next_block] == r) line += "\n";
@@ -68,13 +82,25 @@ void write_csv(const std::string& path, const CsvTable& table) {
   f.commit();
 }
 
-std::string gnuplot_quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'') q += "''";
-    else q += c;
+std::string gnuplot_string(std::string_view text) {
+  std::string q = "\"";
+  bool after_escape = false;  // gnuplot reads every octal digit after a backslash: "\0567" is one byte
+  for (const char c : text) {
+    const auto u = static_cast<unsigned char>(c);
+    if (u == 0) continue;
+    const bool plain = u < 0x80 && (std::isalpha(u) || c == ' ' || (std::isdigit(u) && !after_escape));
+    if (plain)
+      q += c;
+    else
+      q += fmt::format("\\{:03o}", u);
+    after_escape = !plain;
   }
-  return q + "'";
+  return q + "\"";
+}
+
+std::string gnuplot_file(std::string_view path) {
+  if (!path.empty() && path.front() == '/') return gnuplot_string(path);
+  return gnuplot_string("./" + std::string(path));
 }
 
 std::string gnuplot_symbol(const std::string& name) {
@@ -100,27 +126,32 @@ std::string gnuplot_angle(double x) {
 }
 
 void write_png(const std::string& path, const std::string& body, int width, int height) {
+  // Every string came in through gnuplot_string(): a backquote (command substitution) or an '@' (macro)
+  // left in the script is a string that did not.
+  if (const auto bad = body.find_first_of("`@"); bad != std::string::npos)
+    throw std::logic_error(fmt::format("gnuplot script for {} holds a '{}' outside a string literal", path, body[bad]));
   const std::string png = temp_next_to(path, ".png");
   const std::string script = temp_next_to(path, ".gp");
   const std::string log = temp_next_to(path, ".log");
   const auto cleanup = [&] {
-    ::unlink(script.c_str());
-    ::unlink(log.c_str());
+    remove_temporary(script);
+    remove_temporary(log);
   };
   {
     std::ofstream s(script);
     s << fmt::format("set terminal pngcairo size {},{} enhanced font 'Sans,11'\nset output {}\n", width, height,
-                     gnuplot_quote(png))
+                     gnuplot_file(png))
       << "set datafile separator ','\n"
       << body << "\nset output\n";
     if (!s) {
       cleanup();
-      ::unlink(png.c_str());
+      remove_temporary(png);
       throw std::runtime_error(fmt::format("cannot write the gnuplot script {}", script));
     }
   }
   posix_spawn_file_actions_t actions;
   posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_TRUNC, 0600);
   const char* argv[] = {"gnuplot", script.c_str(), nullptr};
@@ -134,16 +165,18 @@ void write_png(const std::string& path, const std::string& body, int width, int 
   const bool made = ::stat(png.c_str(), &st) == 0 && st.st_size > 0;
   cleanup();
   if (rc != 0 || !WIFEXITED(status) || WEXITSTATUS(status) != 0 || !made) {
-    ::unlink(png.c_str());
+    remove_temporary(png);
     if (rc != 0)
       throw std::runtime_error(fmt::format("cannot run gnuplot for {} ({}); install gnuplot-nox", path, std::strerror(rc)));
     throw std::runtime_error(fmt::format("gnuplot failed for {}: {}", path, errors));
   }
-  if (std::rename(png.c_str(), path.c_str()) != 0) {
+  // the same permissions as every other output (mkstemps made the temporary 0600)
+  if (::chmod(png.c_str(), static_cast<mode_t>(output_mode())) != 0 || std::rename(png.c_str(), path.c_str()) != 0) {
     const int e = errno;
-    ::unlink(png.c_str());
+    remove_temporary(png);
     throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", png, path, std::strerror(e)));
   }
+  forget_temporary(png.c_str());
 }
 
 }  // namespace tripodyn::cli

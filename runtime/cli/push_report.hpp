@@ -48,7 +48,10 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
     if (i != passive) frozen_text += fmt::format("{}{} = {:g}", frozen_text.empty() ? "" : ", ", M::coordinate_names[static_cast<std::size_t>(i)], q[i]);
   // the upright equilibrium: the root of γ nearest to s0 on its side... found on [s0 - pi, s0 + pi]
   const EquilibriumScan scan = find_equilibria(rd, req.s0 - M_PI, req.s0 + M_PI, 4001);
-  if (scan.equilibria.empty()) throw std::runtime_error("push: no equilibrium of the passive coordinate within pi of s0");
+  if (scan.equilibria.empty())
+    throw UsageError(fmt::format("push: at these frozen values {} has no equilibrium within pi of --phi0 {} (no upright "
+                                 "to push toward); give other values",
+                                 M::coordinate_names[static_cast<std::size_t>(passive)], req.s0));
   double s_up = scan.equilibria.front().s;
   for (const auto& e : scan.equilibria)
     if (e.type == EquilibriumType::saddle && std::fabs(e.s - req.s0) < std::fabs(s_up - req.s0)) s_up = e.s;
@@ -76,7 +79,7 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
     out["energy_residual_at_f_star"] = ca.residual;
   }
   nlohmann::ordered_json forces = nlohmann::ordered_json::array();
-  CsvTable traj{{"t"}, {}, {}};
+  CsvTable traj{{"t"}, {}, {}, "the run stopped before this time (dopri5_stop in the JSON says why)"};
   std::vector<EulerRun> eulers;
   std::vector<Trajectory> accurates;
   for (double f : req.forces) {
@@ -138,7 +141,7 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
     const std::string csv = dir + "/" + req.prefix + "_trajectories.csv";
     write_csv(csv, traj);
     // the free (post-push) vector field, normalised arrows as in Fig. 4.10
-    CsvTable field{{name, name + "_rate", "d" + name, "d" + name + "_rate"}, {}, {}};
+    CsvTable field{{name, name + "_rate", "d" + name, "d" + name + "_rate"}, {}, {}, {}};
     for (int i = 0; i <= 24; ++i)
       for (int j = 0; j <= 20; ++j) {
         const double s = -M_PI + 2 * M_PI * i / 24.0 + s_up, sd = -6 + 12.0 * j / 20.0;
@@ -153,32 +156,36 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
     for (std::size_t i = 0; i < req.forces.size(); ++i) {
       const int ce = 2 + 4 * static_cast<int>(i), ca = ce + 2;
       curves_t += fmt::format("{}{} using 1:{} with lines lw 2 lc {} title 'f_p = {} N (Euler)', {} using 1:{} with lines dt 2 lw 1.5 lc {} title 'dopri5'",
-                              i ? ", " : "", gnuplot_quote(csv), ce, i + 1, req.forces[i], gnuplot_quote(csv), ca, i + 1);
+                              i ? ", " : "", gnuplot_file(csv), ce, i + 1, req.forces[i], gnuplot_file(csv), ca, i + 1);
       curves_p += fmt::format(", {} using {}:{} with lines lw 2 lc {} title 'f_p = {} N (Euler)', {} using {}:{} with lines dt 2 lw 1.5 lc {} notitle",
-                              gnuplot_quote(csv), ce, ce + 1, i + 1, req.forces[i], gnuplot_quote(csv), ca, ca + 1, i + 1);
+                              gnuplot_file(csv), ce, ce + 1, i + 1, req.forces[i], gnuplot_file(csv), ca, ca + 1, i + 1);
     }
     out["files"] = {csv};
     const std::string png_t = dir + "/" + req.prefix + "_angle.png";
     if (req.plot_angle) {
     out["files"].push_back(png_t);
     write_png(png_t, fmt::format(
-        "set title \"Angle {{/Symbol f}}_1 for a perpendicular push f_p of {} s ({}, h = {:g}, {} steps)\"\n"
+        "set title {}\n"
         "set xlabel 'time (seconds)'\nset ylabel 'Angle: {{/Symbol f}}_1 (rad)'\nset grid\nset key top left\n"
         "set xrange [0:{}]\nset yrange [-pi:pi]\n"
         "set ytics ('-{{/Symbol p}}' -pi, '-{{/Symbol p}}/2' -pi/2, '-{{/Symbol p}}/4' -pi/4, '0' 0, '{{/Symbol p}}/4' pi/4, '{{/Symbol p}}/2' pi/2, '{{/Symbol p}}' pi)\n"
         "plot {}, 0 lc 'black' notitle\n",
-        req.duration, frozen_text, req.h, req.steps, t_end, curves_t));
+        gnuplot_string(fmt::format("Angle {{/Symbol f}}_1 for a perpendicular push f_p of {} s ({}, h = {:g}, {} steps)",
+                                   req.duration, frozen_text, req.h, req.steps)),
+        t_end, curves_t));
     }
     const std::string png_p = dir + "/" + req.prefix + "_phase_portrait.png";
     if (req.plot_phase) {
     out["files"].push_back(field_csv);
     out["files"].push_back(png_p);
     write_png(png_p, fmt::format(
-        "set title \"Phase portrait of the simple dynamics, normalised arrows (after the push), push of {} s\"\n"
+        "set title {}\n"
         "set xlabel '{{/Symbol f}}_1 (rad)'\nset ylabel 'd{{/Symbol f}}_1/dt (rad/s)'\nset grid\nset key bottom left\n"
         "set xrange [{}:{}]\nset yrange [-6:6]\n"
         "plot {} using 1:2:($3*0.18):($4*0.18) with vectors head size 0.05,20 lc 'gray60' notitle{}\n",
-        req.duration, s_up - M_PI, s_up + M_PI, gnuplot_quote(field_csv), curves_p));
+        gnuplot_string(fmt::format("Phase portrait of the simple dynamics, normalised arrows (after the push), push of {} s",
+                                   req.duration)),
+        s_up - M_PI, s_up + M_PI, gnuplot_file(field_csv), curves_p));
     }
   }
   return out;

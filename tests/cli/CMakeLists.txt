@@ -11,6 +11,15 @@ if(TARGET tripodyn)
   target_compile_options(tripodyn_cli_tests PRIVATE -Wall -Wextra)
   set_tests_properties(tripodyn_cli_tests PROPERTIES TIMEOUT 60)
 
+  # hostile input to the analysis commands (gnuplot strings, bounds, NaN, exit codes)
+  tripodyn_add_test(tripodyn_cli_hostile_tests
+    SOURCES test_cli_hostile.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(tripodyn_cli_hostile_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  add_dependencies(tripodyn_cli_hostile_tests tripodyn)
+  target_compile_options(tripodyn_cli_hostile_tests PRIVATE -Wall -Wextra)
+  set_tests_properties(tripodyn_cli_hostile_tests PROPERTIES TIMEOUT 300)
+
   tripodyn_add_test(tripodyn_cli_unit_tests
     SOURCES test_cli_units.cpp
     LIBS tripodyn_cli_core)

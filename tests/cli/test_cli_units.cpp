@@ -11,9 +11,11 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+#include <vector>
 
 #include "cli_common.hpp"
 #include "model_adapter.hpp"
+#include "plot_output.hpp"
 #include "point_mass3.hpp"
 
 using namespace tripodyn::cli;
@@ -145,4 +147,37 @@ TEST_CASE("AtomicFile replaces the target only on commit", "[cli]") {
   CHECK_THROWS_AS(AtomicFile(dir), UsageError);
   std::remove(path.c_str());
   CHECK(::rmdir(dir.c_str()) == 0);  // no temporary left behind
+}
+
+TEST_CASE("gnuplot_string: gnuplot reads back exactly the bytes, runs nothing", "[cli][hostile]") {
+  // each string printed by gnuplot itself (stdout of `gnuplot script`) must come back byte for byte
+  std::vector<std::string> texts{"plain title 42",
+                                 "`touch gnuplot_string_X`",
+                                 "a\nsystem(\"touch gnuplot_string_Y\")",
+                                 "'\"; print 1; \"'",
+                                 "@GPVAL_PWD and \\ backslash",
+                                 ".7 after an escape: \x01" "7 and \xcf\x86 (UTF-8 phi)",
+                                 "{/Symbol f}_0 enhanced text"};
+  std::string all;
+  for (int c = 1; c < 256; ++c) all.push_back(static_cast<char>(c));
+  texts.push_back(all);
+  char dir_name[] = "/tmp/tripodyn-gnuplot-string-XXXXXX";
+  REQUIRE(::mkdtemp(dir_name) != nullptr);
+  const std::string dir = dir_name;
+  for (const auto& t : texts) {
+    const std::string lit = gnuplot_string(t);
+    CHECK(lit.find_first_of("`@'\n") == std::string::npos);  // nothing gnuplot would act on
+    {
+      std::ofstream s(dir + "/s.gp");
+      s << "set print '" << dir << "/out.txt'\nprint " << lit << "\n";
+    }
+    const std::string cmd = "cd " + dir + " && gnuplot s.gp 2>/dev/null";
+    REQUIRE(std::system(cmd.c_str()) == 0);
+    CHECK(read(dir + "/out.txt") == t + "\n");
+  }
+  CHECK_FALSE(std::ifstream(dir + "/gnuplot_string_X").good());
+  CHECK_FALSE(std::ifstream(dir + "/gnuplot_string_Y").good());
+  CHECK(gnuplot_file("|cmd") == gnuplot_string("./|cmd"));
+  CHECK(gnuplot_file("/abs/x.csv") == gnuplot_string("/abs/x.csv"));
+  std::system(("rm -rf " + dir).c_str());
 }

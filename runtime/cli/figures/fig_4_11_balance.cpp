@@ -116,7 +116,7 @@ FigureOutput portrait_moving(const FigureContext& ctx) {
   const auto c = curve();
   const double s0 = start_of(c);
   const auto band = reachable_band(c);
-  CsvTable t{{"run", "t", "phi0", "phi0_rate", "theta2c"}, {}, {}};
+  CsvTable t{{"run", "t", "phi0", "phi0_rate", "theta2c"}, {}, {}, {}};
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (double v : {0.05, 0.1, 0.2}) {
     const auto r = fold_run(c, v, 2e-3);
@@ -139,7 +139,7 @@ FigureOutput portrait_moving(const FigureContext& ctx) {
       "NaN with boxes fc rgb '#d8f0d8' fs solid title '|{{/Symbol q}}_{{2c}}| {{/Symbol \\243}} 1.57 (prototype.urdf)', "
       "'+' using ({}):(0) every ::0::0 with points pt 6 ps 2.5 lw 2 lc 'red' title 'folds', "
       "'+' using ({}):(0) every ::0::0 with points pt 6 ps 2.5 lw 2 lc 'red' notitle\n",
-      s0, c.lower() - 0.02, c.upper() + 0.02, band[0], band[1], s0, gnuplot_quote(csv), gnuplot_quote(csv), c.lower(),
+      s0, c.lower() - 0.02, c.upper() + 0.02, band[0], band[1], s0, gnuplot_file(csv), gnuplot_file(csv), c.lower(),
       c.upper()), 900, 650);
   FigureOutput o;
   o.files = {csv, png};
@@ -158,8 +158,8 @@ FigureOutput portrait_moving(const FigureContext& ctx) {
 /// φ0(t), θ2c(t) and the hip torques of the motion from the case's start (CSV shared by the two figures), and the
 /// tilt chart's run of the same start (it stops at the fold).
 struct Motion {
-  CsvTable table{{"t", "phi0", "phi0_rate", "theta2c", "tau_theta1c", "tau_theta2c"}, {}, {}};
-  CsvTable tilt_chart{{"t", "phi0", "theta2c"}, {}, {}};
+  CsvTable table{{"t", "phi0", "phi0_rate", "theta2c", "tau_theta1c", "tau_theta2c"}, {}, {}, {}};
+  CsvTable tilt_chart{{"t", "phi0", "theta2c"}, {}, {}, {}};
   analysis::BalanceFoldRun run;
   double lower = 0, upper = 0, tilt_chart_stop = 0;
 };
@@ -223,8 +223,8 @@ FigureOutput angle(const FigureContext& ctx, const Case& k, const char* fig) {
                              "plot {} using 1:2 with lines lw 2 lc 'blue' title '{{/Symbol q}}_{{2c}} chart (through the folds)', "
                              "{} using 1:2 with lines lw 3 dt 2 lc 'orange' title '{{/Symbol f}}_0 chart (stops at the fold)', "
                              "{} with lines dt 2 lc 'red' title 'band ends (folds)', {} with lines dt 2 lc 'red' notitle{}\n",
-                             fig, k.what, m.lower - 0.02, m.upper + 0.02, fold_line(m), gnuplot_quote(csv),
-                             gnuplot_quote(csv2), m.lower, m.upper, fold_key(m)));
+                             fig, k.what, m.lower - 0.02, m.upper + 0.02, fold_line(m), gnuplot_file(csv),
+                             gnuplot_file(csv2), m.lower, m.upper, fold_key(m)));
   FigureOutput o;
   o.files = {csv, csv2, png};
   o.numbers = run_numbers(m.run);
@@ -264,9 +264,9 @@ FigureOutput actuated(const FigureContext& ctx, const Case& k, const char* fig) 
                         "plot {} using 1:6 with lines lw 2 lc 'dark-green' title '{{/Symbol t}}_{{2c}} (hip pitch)', "
                         "{} using 1:5 with lines lw 2 dt 2 lc 'black' title '{{/Symbol t}}_{{1c}} (hip yaw, held at 0)'\n"
                         "unset multiplot\n",
-                        fig, k.what, fold_line(m), th_lo - th_pad, th_hi + th_pad, gnuplot_quote(csv), gnuplot_quote(csv2),
+                        fig, k.what, fold_line(m), th_lo - th_pad, th_hi + th_pad, gnuplot_file(csv), gnuplot_file(csv2),
                         -hip_pitch_limit, hip_pitch_limit, hip_pitch_limit, fold_key(m), ta_lo - ta_pad, ta_hi + ta_pad,
-                        gnuplot_quote(csv), gnuplot_quote(csv)),
+                        gnuplot_file(csv), gnuplot_file(csv)),
             1000, 800);
   FigureOutput o;
   o.files = {csv, csv2, png};

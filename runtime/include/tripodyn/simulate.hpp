@@ -73,6 +73,8 @@
 #include <boost/numeric/odeint/stepper/runge_kutta_dopri5.hpp>
 #include <boost/numeric/odeint/util/odeint_error.hpp>
 
+#include <tuple>
+
 #include "tripodyn/data.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/model_concept.hpp"
@@ -329,8 +331,20 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
              dense.current_time(), -1, sm.t, sm.x);
         return res;
       }
-      const auto [ta, tb_raw] = dense.do_step(rhs);
+      auto [ta, tb_raw] = dense.do_step(rhs);
       ++res.steps;
+      // A trial step that reached a state where the dynamics is not defined (non-finite, singular: a large
+      // first step or output interval overshooting) is no result: retry it from the last good state with an
+      // eighth of its length. Only a failure that persists down to a step of round-off size stops the run.
+      for (int retry = 0; retry < 40 && (ctx.failed || !detail::all_finite(dense.current_state())) &&
+                          (ctx.fail_t <= t1 || !ctx.failed) && tb_raw - ta > t_eps;
+           ++retry) {
+        ctx.failed = false;
+        dense.initialize(x_old, ta, (tb_raw - ta) / 8);
+        if (res.steps >= opt.max_steps) break;
+        std::tie(ta, tb_raw) = dense.do_step(rhs);
+        ++res.steps;
+      }
       // Samples: every output time in (ta, tb] (interpolated), then tb.
       // A step past t1 ends at t1. Each sample is checked before it is held.
       const double tb = std::min(tb_raw, t1);
