@@ -56,7 +56,7 @@ class PhasePortraitCommand final : public Command {
         "  tripodyn phase-portrait semisimple --frozen 0,0.5235987755982988 --json\n"
         "  tripodyn phase-portrait semisimple --constraint linear --coordinate theta2c --through-equilibrium "
         "--centre-gains --json\n"
-        "  tripodyn phase-portrait semisimple --constraint lagrange --coordinate theta2c --from -0.5,1 --to -0.33,2.5 "
+        "  tripodyn phase-portrait semisimple --frozen 0,0 --constraint lagrange --coordinate theta2c --from -0.5,1 --to -0.33,2.5 "
         "--solve-k3 --out-dir out\n"
         "  tripodyn phase-portrait semisimple --constraint balance --coordinate theta2c --json");
     app_->add_option("model", model_, "Model name (one passive coordinate)")->type_name("MODEL")->required();
