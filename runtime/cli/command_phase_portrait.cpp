@@ -28,6 +28,7 @@
 #include <sys/stat.h>
 
 #include <CLI/CLI.hpp>
+#include <cmath>
 #include <iostream>
 
 #include "cli_common.hpp"
@@ -103,6 +104,11 @@ class PhasePortraitCommand final : public Command {
     else throw UsageError(fmt::format("--constraint: unknown kind '{}' (frozen, linear, polynomial, lagrange, balance)", kind_));
     req.coordinate = coordinate_;
     req.gain = parse_number(gain_, "--gain");
+    // beyond it the coordinate's angle moves by more than 1e6 rad a radian of s: its sines are round-off
+    if (!(std::fabs(req.gain) <= 1e6))
+      throw UsageError(fmt::format("--gain: |{}| is beyond 1e6 (the constrained angle would move by more than 1e6 rad "
+                                   "for a radian of the passive one, beyond what double precision evaluates)",
+                                   gain_));
     req.through_equilibrium = through_;
     if (s_star_opt_->count()) req.s_star = parse_number(s_star_, "--s-star");
     req.centre_gains = centre_;

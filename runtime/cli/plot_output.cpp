@@ -154,7 +154,9 @@ void write_png(const std::string& path, const std::string& body, int width, int 
   posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 1, "/dev/null", O_WRONLY, 0);
   posix_spawn_file_actions_addopen(&actions, 2, log.c_str(), O_WRONLY | O_TRUNC, 0600);
-  const char* argv[] = {"gnuplot", script.c_str(), nullptr};
+  // gnuplot loads an argument '<command' from a pipe: the script by a path that cannot start with '<'
+  const std::string script_arg = script.front() == '/' ? script : "./" + script;
+  const char* argv[] = {"gnuplot", script_arg.c_str(), nullptr};
   pid_t pid = 0;
   const int rc = ::posix_spawnp(&pid, "gnuplot", &actions, nullptr, const_cast<char* const*>(argv), environ);
   posix_spawn_file_actions_destroy(&actions);

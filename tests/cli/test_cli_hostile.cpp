@@ -120,7 +120,8 @@ TEST_CASE("count and range options are refused up front with the work they imply
   };
   const std::vector<Case> cases{
       {{"push", "pendulum2", "--d", "0.9", "--phi0", "0.78", "--steps", "10000000"}, "GB"},
-      {{"push", "pendulum2", "--d", "0.9", "--phi0", "0.78", "--steps", "2000000", "--critical"}, "--critical"},
+      {{"push", "pendulum2", "--d", "0.9", "--phi0", "0.78", "--forces", "1", "--steps", "2000000", "--critical"},
+       "--critical"},
       {{"torques", "three-leg", "--steps", "1000000", "--out", "t"}, "MB"},
       {{"phase-portrait", "semisimple", "--range", "-1e300,1e300", "--out-dir", "."}, "MB"},
       {{"phase-portrait", "semisimple", "--grid", "2000,2000", "--out-dir", "."}, "MB"},
@@ -191,12 +192,12 @@ TEST_CASE("a successful run writes no NaN: rows without a value are left out or 
   CHECK(none.status == 3);
   CHECK(none.out.find("null") == std::string::npos);
   CHECK(none.err.find("--solve-k3") != std::string::npos);
-  // a gain beyond double precision: never exit 0 with null or NaN
+  // a gain beyond double precision: bad input, not 195 "equilibria" of round-off
   const auto g = tripodyn_in(dir.path, {"phase-portrait", "semisimple", "--constraint", "linear", "--coordinate",
                                         "theta2c", "--through-equilibrium", "--gain", "1e300", "--json"});
   INFO(g.err);
-  if (g.status == 0) CHECK(g.out.find("null") == std::string::npos);
-  else CHECK((g.status == 2 || g.status == 3));
+  CHECK(g.status == 2);
+  CHECK(g.err.find("--gain") != std::string::npos);
 }
 
 TEST_CASE("bad input is exit 2 in every analysis command, never the I/O class or a signal", "[cli][hostile]") {
