@@ -27,6 +27,7 @@ add_library(tripodyn_gen_lib STATIC
   src/contact_terms.cpp
   src/derive.cpp
   src/expression_graph.cpp
+  src/graph_writer.cpp
   src/lane_plan.cpp
   src/register_schedule.cpp
   src/emit_cpp.cpp
