@@ -172,6 +172,179 @@ ex substitute(const ex& e, const Substitutions& values, const Substitutions& exp
   }
 }
 
+// One pass from left to right checks the grammar GiNaC's parser accepts
+// and every name, so that the first mistake is reported at its own column
+// (GiNaC's own messages have no column, and an empty call crashes it).
+//   expression = ["+"|"-"]... operand {("+"|"-"|"*"|"/"|"^") ["+"|"-"]... operand}
+//   operand    = number | name | function "(" expression ")" | "(" expression ")"
+class GrammarScan {
+ public:
+  /// The first mistake: where, and what (after the expression's description
+  /// and ": ", or after a space when own_sentence); an empty message for
+  /// one reported already (a name whose definition was in error).
+  struct Failure {
+    std::size_t pos = 0;
+    std::string message;
+    bool own_sentence = false;
+  };
+  using Literals = std::vector<std::pair<std::size_t, std::size_t>>;  // [start, end) of each number
+
+  GrammarScan(const std::string& text, const std::map<std::string, std::string>& kind, const std::set<std::string>& broken,
+              const std::string& defining, bool allow_coordinates)
+      : text_(text), kind_(kind), broken_(broken), defining_(defining), allow_coordinates_(allow_coordinates) {}
+
+  /// Scans the whole text: the first mistake, or nullopt (literals() then holds the numbers).
+  std::optional<Failure> run() {
+    for (std::size_t i = 0; i < text_.size();) {
+      const char c = text_[i];
+      std::optional<Failure> failure;
+      if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
+        ++i;
+      } else if (is_digit(c) || (c == '.' && i + 1 < text_.size() && is_digit(text_[i + 1]))) {
+        failure = number(i);
+      } else if (is_name_start(c)) {
+        failure = name(i);
+      } else {
+        failure = punctuation(i);
+      }
+      if (failure) return failure;
+    }
+    if (!open_.empty()) return at(open_.back(), "'(' has no matching ')'");
+    if (want_operand_) return at(last_op_pos_, "the expression ends after '" + std::string(1, text_[last_op_pos_]) + "'");
+    return std::nullopt;
+  }
+  const Literals& literals() const { return literals_; }
+
+ private:
+  const std::string& text_;
+  const std::map<std::string, std::string>& kind_;  // name -> "parameter" | "derived parameter" | "coordinate"
+  const std::set<std::string>& broken_;
+  const std::string& defining_;
+  const bool allow_coordinates_;
+  std::vector<std::size_t> open_;    // positions of the '(' not yet closed
+  std::vector<char> last_op_{'\0'};  // the last binary operator, per nesting depth
+  bool want_operand_ = true;
+  std::size_t last_op_pos_ = 0;
+  std::size_t signs_ = 0;  // unary signs before the coming operand
+  Literals literals_;
+
+  static bool is_digit(char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; }
+  static bool is_name_start(char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; }
+  static bool is_name_char(char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; }
+  static Failure at(std::size_t pos, std::string message) { return {pos, std::move(message), false}; }
+
+  // A number from text_[i] on, i moved past it.
+  std::optional<Failure> number(std::size_t& i) {
+    const std::size_t start = i;
+    while (i < text_.size() && is_digit(text_[i])) ++i;
+    if (i < text_.size() && text_[i] == '.') ++i;
+    while (i < text_.size() && is_digit(text_[i])) ++i;
+    int exponent = 0;
+    if (i < text_.size() && (text_[i] == 'e' || text_[i] == 'E')) {
+      std::size_t j = i + 1;
+      if (j < text_.size() && (text_[j] == '+' || text_[j] == '-')) ++j;
+      if (j < text_.size() && is_digit(text_[j])) {
+        const std::size_t digits = j;
+        while (j < text_.size() && is_digit(text_[j])) ++j;
+        exponent = j - digits > 4 ? 100000 : std::stoi(text_.substr(digits, j - digits));
+        i = j;
+      }
+    }
+    const std::string number = text_.substr(start, i - start);
+    if (!want_operand_) return at(start, "missing operator before '" + clip(number) + "'");
+    if (exponent > 300) return at(start, "the number '" + clip(number) + "' is out of range");
+    if (number.size() > kMaxNumberLength)
+      return at(start, "the number '" + clip(number) + "' is too long (" + std::to_string(number.size()) + " characters; at most " +
+                           std::to_string(kMaxNumberLength) + ")");
+    literals_.push_back({start, i});
+    want_operand_ = false;
+    signs_ = 0;
+    return std::nullopt;
+  }
+
+  // A name (a function's, a parameter's, a coordinate's, pi) from text_[i] on, i moved past it.
+  std::optional<Failure> name(std::size_t& i) {
+    const std::size_t start = i;
+    while (i < text_.size() && is_name_char(text_[i])) ++i;
+    const std::string name = text_.substr(start, i - start);
+    if (!want_operand_) return at(start, "missing operator before '" + clip(name) + "'");
+    signs_ = 0;
+    std::size_t after = i;
+    while (after < text_.size() && (text_[after] == ' ' || text_[after] == '\t')) ++after;
+    const auto k = kind_.find(name);
+    if (after < text_.size() && text_[after] == '(') {
+      if (!expression_functions().count(name)) {
+        if (k != kind_.end() || name == "pi")
+          return at(start, "'" + name + "' is a " + (k != kind_.end() ? k->second : "constant") + ", not a function (write " + name +
+                               "*(...) for a product)");
+        return at(start, "unknown function '" + clip(name) +
+                             "' (the functions are sin, cos, tan, sqrt, exp, log, asin, acos, atan, abs)");
+      }
+      return std::nullopt;  // the '(' comes next, still wanting an operand
+    }
+    want_operand_ = false;
+    if (name == "pi") return std::nullopt;
+    if (name == defining_) return at(start, "'" + name + "' is used in its own definition");
+    if (k == kind_.end()) {
+      if (expression_functions().count(name)) return at(start, "'" + name + "' is a function: write " + name + "(...)");
+      return at(start, "unknown symbol '" + clip(name) + "'");
+    }
+    if (broken_.count(name)) return Failure{start, "", false};  // its definition was reported already
+    if (k->second == "coordinate" && !allow_coordinates_)
+      return Failure{start, "may not depend on the coordinate '" + name + "'", true};
+    return std::nullopt;
+  }
+
+  // An operator, a parenthesis or a character that is none, at text_[i]; i moved past it.
+  std::optional<Failure> punctuation(std::size_t& i) {
+    const std::size_t start = i;
+    const char c = text_[i++];
+    switch (c) {
+      case '+':
+      case '-':
+        if (!want_operand_) {
+          last_op_.back() = c;
+          want_operand_ = true;
+        } else if (++signs_ > kMaxSignsInARow) {
+          return at(start, "more than " + std::to_string(kMaxSignsInARow) + " signs in a row");
+        }
+        last_op_pos_ = start;
+        return std::nullopt;
+      case '*':
+      case '/':
+      case '^':
+        if (want_operand_) {
+          const bool power = c == '*' && start > 0 && text_[start - 1] == '*';
+          return at(start, std::string("unexpected '") + c + "'" + (power ? " (powers are written ^)" : ""));
+        }
+        if (c == '^' && last_op_.back() == '^') return at(start, "a^b^c is ambiguous: write (a^b)^c or a^(b^c)");
+        last_op_.back() = c;
+        last_op_pos_ = start;
+        want_operand_ = true;
+        return std::nullopt;
+      case '(':
+        if (!want_operand_) return at(start, "missing operator before '('");
+        if (open_.size() >= kMaxNesting) return at(start, "parentheses nest more than " + std::to_string(kMaxNesting) + " deep");
+        open_.push_back(start);
+        signs_ = 0;
+        last_op_.push_back('\0');
+        return std::nullopt;
+      case ')':
+        if (open_.empty()) return at(start, "')' has no matching '('");
+        if (want_operand_) return at(start, "expected an expression before ')'");
+        open_.pop_back();
+        last_op_.pop_back();
+        return std::nullopt;
+      case ',': return at(start, "unexpected ',' (every function takes one argument)");
+      default: {
+        std::size_t end = i;  // a whole UTF-8 character in the message
+        while (end < text_.size() && (static_cast<unsigned char>(text_[end]) & 0xC0) == 0x80) ++end;
+        return at(start, "unexpected character '" + text_.substr(start, end - start) + "'");
+      }
+    }
+  }
+};
+
 }  // namespace
 
 bool is_constant(const ex& e) {
@@ -237,143 +410,22 @@ std::optional<ex> ModelReader::expression(const YAML::Node& n, const std::string
     error(n, what + " is empty");
     return std::nullopt;
   }
-  auto fail = [&](std::size_t pos, const std::string& msg) -> std::optional<ex> {
-    error(locate(n, pos), what + ": " + msg);
+  GrammarScan scan(text, kind_, broken_, defining_, allow_coordinates);
+  if (const auto failure = scan.run()) {
+    if (!failure->message.empty())
+      error(locate(n, failure->pos), what + (failure->own_sentence ? " " : ": ") + failure->message);
     return std::nullopt;
-  };
-  // One pass from left to right checks the grammar GiNaC's parser accepts
-  // and every name, so that the first mistake is reported at its own column
-  // (GiNaC's own messages have no column, and an empty call crashes it).
-  //   expression = ["+"|"-"]... operand {("+"|"-"|"*"|"/"|"^") ["+"|"-"]... operand}
-  //   operand    = number | name | function "(" expression ")" | "(" expression ")"
-  auto is_digit = [](char c) { return std::isdigit(static_cast<unsigned char>(c)) != 0; };
-  auto is_name_start = [](char c) { return std::isalpha(static_cast<unsigned char>(c)) || c == '_'; };
-  auto is_name_char = [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '_'; };
-  std::vector<std::size_t> open;        // positions of the '(' not yet closed
-  std::vector<char> last_op{'\0'};      // the last binary operator, per nesting depth
-  bool want_operand = true;
-  std::size_t last_op_pos = 0;
-  std::size_t signs = 0;                // unary signs before the coming operand
-  std::vector<std::pair<std::size_t, std::size_t>> literals;  // [start, end) of each number
-  for (std::size_t i = 0; i < text.size();) {
-    const char c = text[i];
-    if (c == ' ' || c == '\t' || c == '\r' || c == '\n') {
-      ++i;
-      continue;
-    }
-    const std::size_t start = i;
-    if (is_digit(c) || (c == '.' && i + 1 < text.size() && is_digit(text[i + 1]))) {
-      while (i < text.size() && is_digit(text[i])) ++i;
-      if (i < text.size() && text[i] == '.') ++i;
-      while (i < text.size() && is_digit(text[i])) ++i;
-      int exponent = 0;
-      if (i < text.size() && (text[i] == 'e' || text[i] == 'E')) {
-        std::size_t j = i + 1;
-        if (j < text.size() && (text[j] == '+' || text[j] == '-')) ++j;
-        if (j < text.size() && is_digit(text[j])) {
-          const std::size_t digits = j;
-          while (j < text.size() && is_digit(text[j])) ++j;
-          exponent = j - digits > 4 ? 100000 : std::stoi(text.substr(digits, j - digits));
-          i = j;
-        }
-      }
-      const std::string number = text.substr(start, i - start);
-      if (!want_operand) return fail(start, "missing operator before '" + clip(number) + "'");
-      if (exponent > 300) return fail(start, "the number '" + clip(number) + "' is out of range");
-      if (number.size() > kMaxNumberLength)
-        return fail(start, "the number '" + clip(number) + "' is too long (" + std::to_string(number.size()) +
-                               " characters; at most " + std::to_string(kMaxNumberLength) + ")");
-      literals.push_back({start, i});
-      want_operand = false;
-      signs = 0;
-      continue;
-    }
-    if (is_name_start(c)) {
-      while (i < text.size() && is_name_char(text[i])) ++i;
-      const std::string name = text.substr(start, i - start);
-      if (!want_operand) return fail(start, "missing operator before '" + clip(name) + "'");
-      signs = 0;
-      std::size_t after = i;
-      while (after < text.size() && (text[after] == ' ' || text[after] == '\t')) ++after;
-      const auto k = kind_.find(name);
-      if (after < text.size() && text[after] == '(') {
-        if (!expression_functions().count(name)) {
-          if (k != kind_.end() || name == "pi")
-            return fail(start, "'" + name + "' is a " + (k != kind_.end() ? k->second : "constant") +
-                                   ", not a function (write " + name + "*(...) for a product)");
-          return fail(start, "unknown function '" + clip(name) +
-                                 "' (the functions are sin, cos, tan, sqrt, exp, log, asin, acos, atan, abs)");
-        }
-        continue;  // the '(' comes next, still wanting an operand
-      }
-      want_operand = false;
-      if (name == "pi") continue;
-      if (name == defining_) return fail(start, "'" + name + "' is used in its own definition");
-      if (k == kind_.end()) {
-        if (expression_functions().count(name)) return fail(start, "'" + name + "' is a function: write " + name + "(...)");
-        return fail(start, "unknown symbol '" + clip(name) + "'");
-      }
-      if (broken_.count(name)) return std::nullopt;  // its definition was reported already
-      if (k->second == "coordinate" && !allow_coordinates) {
-        error(locate(n, start), what + " may not depend on the coordinate '" + name + "'");
-        return std::nullopt;
-      }
-      continue;
-    }
-    ++i;
-    switch (c) {
-      case '+':
-      case '-':
-        if (!want_operand) {
-          last_op.back() = c;
-          want_operand = true;
-        } else if (++signs > kMaxSignsInARow) {
-          return fail(start, "more than " + std::to_string(kMaxSignsInARow) + " signs in a row");
-        }
-        last_op_pos = start;
-        break;
-      case '*':
-      case '/':
-      case '^':
-        if (want_operand) {
-          const bool power = c == '*' && start > 0 && text[start - 1] == '*';
-          return fail(start, std::string("unexpected '") + c + "'" + (power ? " (powers are written ^)" : ""));
-        }
-        if (c == '^' && last_op.back() == '^')
-          return fail(start, "a^b^c is ambiguous: write (a^b)^c or a^(b^c)");
-        last_op.back() = c;
-        last_op_pos = start;
-        want_operand = true;
-        break;
-      case '(':
-        if (!want_operand) return fail(start, "missing operator before '('");
-        if (open.size() >= kMaxNesting)
-          return fail(start, "parentheses nest more than " + std::to_string(kMaxNesting) + " deep");
-        open.push_back(start);
-        signs = 0;
-        last_op.push_back('\0');
-        break;
-      case ')':
-        if (open.empty()) return fail(start, "')' has no matching '('");
-        if (want_operand) return fail(start, "expected an expression before ')'");
-        open.pop_back();
-        last_op.pop_back();
-        break;
-      case ',':
-        return fail(start, "unexpected ',' (every function takes one argument)");
-      default: {
-        std::size_t end = i;  // a whole UTF-8 character in the message
-        while (end < text.size() && (static_cast<unsigned char>(text[end]) & 0xC0) == 0x80) ++end;
-        return fail(start, "unexpected character '" + text.substr(start, end - start) + "'");
-      }
-    }
   }
-  if (!open.empty()) return fail(open.back(), "'(' has no matching ')'");
-  if (want_operand) return fail(last_op_pos, "the expression ends after '" + std::string(1, text[last_op_pos]) + "'");
-  // GiNaC's parser reads a text in which every number is a placeholder
-  // symbol (and table_ holds symbols only), so that it computes nothing;
-  // the values go in bottom-up afterwards (substitute()), each power checked
-  // before GiNaC computes it exactly (9^(9^9) would take forever).
+  return checked_expression(n, what, scan.literals());
+}
+
+// GiNaC's parser reads a text in which every number is a placeholder
+// symbol (and table_ holds symbols only), so that it computes nothing;
+// the values go in bottom-up afterwards (substitute()), each power checked
+// before GiNaC computes it exactly (9^(9^9) would take forever).
+std::optional<ex> ModelReader::checked_expression(const YAML::Node& n, const std::string& what,
+                                                  const std::vector<std::pair<std::size_t, std::size_t>>& literals) {
+  const std::string text = n.Scalar();
   std::string placeholders;
   Substitutions values = substitutions_, named = named_substitutions_;
   GiNaC::symtab names = table_;

@@ -144,6 +144,9 @@ class ModelReader {
 
   // expression_reader.cpp
   std::optional<ex> expression(const YAML::Node& n, const std::string& what, bool allow_coordinates);
+  /// The expression of n, whose grammar and names are checked (literals: its numbers' [start, end)), read by GiNaC with every value in.
+  std::optional<ex> checked_expression(const YAML::Node& n, const std::string& what,
+                                       const std::vector<std::pair<std::size_t, std::size_t>>& literals);
   std::optional<ex> constant_value(const YAML::Node& n, const std::string& what);
   ex value_of(const std::string& name) const;  ///< what the name stands for in an expression
   double at_defaults(const ex& e) const;
