@@ -345,6 +345,14 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
         std::tie(ta, tb_raw) = dense.do_step(rhs);
         ++res.steps;
       }
+      if (ctx.failed && ctx.fail_t <= t1) {  // it persisted: the failure is the dynamics', not the step's
+        stop(ctx.fail_status, detail::stop_reason(ctx.fail_status), ctx.fail_t, ctx.fail_pivot, sm.t, sm.x);
+        return res;
+      }
+      if (!detail::all_finite(dense.current_state())) {
+        stop(Status::non_finite_state, "non-finite state", tb_raw, -1, sm.t, sm.x);
+        return res;
+      }
       // Samples: every output time in (ta, tb] (interpolated), then tb.
       // A step past t1 ends at t1. Each sample is checked before it is held.
       const double tb = std::min(tb_raw, t1);
