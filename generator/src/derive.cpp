@@ -3,6 +3,7 @@
 #include "tripodyn/gen/derive.hpp"
 
 #include <chrono>
+#include <functional>
 #include <set>
 #include <stdexcept>
 
@@ -95,13 +96,131 @@ FunctionSpec lane_mass_matrix(const std::vector<ex>& D, std::size_t nq, const Br
       }
   return f;
 }
+/// The symbolic results the emitted functions are made of; empty where the
+/// model file does not ask for them.
+struct Dynamics {
+  std::vector<ex> D, tau, cqd, h, g, C, dg;
+  InverseDynamicsDerivatives dtau;
+  ex K = 0, P = 0;
+};
+using Stage = std::function<void(const std::string&)>;
+
+// Derive only what the model file's `functions` asks for (and what that needs:
+// C comes from D, the derivatives from tau and g).
+Dynamics derive_dynamics(const ModelSpec& spec, const SymbolicTree& tree, Program& prog, const Stage& stage) {
+  Dynamics d;
+  const bool want_D = spec.wants("mass_matrix") || spec.wants("coriolis_matrix");
+  const bool want_tau = spec.wants("inverse_dynamics") || spec.wants("inverse_dynamics_derivatives");
+  const bool want_g = spec.wants("gravity") || spec.wants("gravity_derivative");
+  if (want_D) {
+    d.D = mass_matrix(tree, prog);
+    stage("mass matrix (composite rigid body)");
+  }
+  if (want_tau) d.tau = inverse_dynamics(tree, prog, Terms{true, true, true});
+  if (spec.wants("coriolis_vector")) d.cqd = inverse_dynamics(tree, prog, Terms{true, false, false});
+  if (spec.wants("nonlinear_effects")) d.h = inverse_dynamics(tree, prog, Terms{true, false, true});
+  if (want_tau || !d.cqd.empty() || !d.h.empty()) stage("inverse dynamics, C qd (recursive Newton-Euler)");
+  if (want_g) {
+    d.g = inverse_dynamics(tree, prog, Terms{false, false, true});
+    stage("gravity");
+  }
+  if (spec.wants("coriolis_matrix")) {
+    d.C = coriolis_matrix(tree, prog, d.D);
+    stage("Coriolis matrix (Christoffel symbols)");
+  }
+  if (spec.wants("inverse_dynamics_derivatives")) d.dtau = inverse_dynamics_derivatives(tree, prog, d.tau);
+  if (spec.wants("gravity_derivative")) d.dg = gravity_derivative(tree, prog, d.g);
+  if (!d.dtau.dtau_dq.empty() || !d.dg.empty()) stage("derivatives of the dynamics (forward differentiation)");
+  if (spec.wants("kinetic_energy")) d.K = kinetic_energy(tree, prog);
+  if (spec.wants("potential_energy")) d.P = potential_energy(tree, prog);
+  if (spec.wants("kinetic_energy") || spec.wants("potential_energy")) stage("energies");
+  return d;
+}
+
+// mass_matrix and the variants the runtime's factorisation reads.
+void add_mass_matrix_functions(DerivedModel& m, const std::vector<ex>& D, std::size_t nq) {
+  auto& f = m.functions;
+  if (!m.spec.wants("mass_matrix")) return;
+  f.push_back({"mass_matrix", "D(q), nq x nq, column-major (composite-rigid-body algorithm)", false,
+               {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
+  // What a factorisation reads (forward dynamics): D's lower triangle only,
+  // about half the stores of the full matrix (Pinocchio's CRBA likewise
+  // fills one triangle). Emitted with mass_matrix, not asked for by name;
+  // mass_matrix is then that call and a copy above the diagonal.
+  f.back().mirrors = "mass_matrix_lower";
+  f.push_back({"mass_matrix_lower",
+               "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
+               "diagonal are not written",
+               false, {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq, true)});
+  // The same entries for the runtime's factorisation in lanes, where the
+  // legs are its repeated branches: read as vectors, not gathered entry
+  // by entry, and written so, one store a vector (docs/legs-as-lanes.md). mass_matrix_lower is then a call of it and copies out of
+  // the lanes, so that the expressions are emitted once.
+  m.branch_lanes = branch_lane_layout(m.legs, static_cast<int>(nq));
+  if (!m.branch_lanes.empty()) {
+    f.back().mirrors = "mass_matrix_lanes";
+    f.push_back(lane_mass_matrix(D, nq, m.branch_lanes));
+  }
+}
+
+// The functions of the whole model that the model file asks for, in the order emitted.
+void add_dynamics_functions(DerivedModel& m, const Dynamics& d, std::size_t nq) {
+  auto add = [&](FunctionSpec fs) {
+    if (m.spec.wants(fs.name)) m.functions.push_back(std::move(fs));
+  };
+  add_mass_matrix_functions(m, d.D, nq);
+  add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
+       {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", d.C, nq, nq)});
+  add({"coriolis_vector", "C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)", false,
+       {kTrig, kQ, kQd, kP, "double* Cqd"}, vector_outputs("Cqd", d.cqd)});
+  add({"gravity", "g(q) = dP/dq", false, {kTrig, kQ, kP, "double* g"}, vector_outputs("g", d.g)});
+  add({"nonlinear_effects", "h = C(q, qd) qd + g(q)", false, {kTrig, kQ, kQd, kP, "double* h"}, vector_outputs("h", d.h)});
+  add({"inverse_dynamics", "tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)", false,
+       {kTrig, kQ, kQd, kQdd, kP, "double* tau"}, vector_outputs("tau", d.tau)});
+  {
+    auto outs = matrix_outputs("dtau_dq", d.dtau.dtau_dq, nq, nq);
+    for (auto& o : matrix_outputs("dtau_dqd", d.dtau.dtau_dqd, nq, nq)) outs.push_back(o);
+    add({"inverse_dynamics_derivatives",
+         "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
+         "recursive Newton-Euler)",
+         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
+  }
+  add({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
+       {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", d.dg, nq, nq)});
+  add({"kinetic_energy", "K = 1/2 qd^T D(q) qd", true, {kTrig, kQ, kQd, kP}, {{"return", d.K}}});
+  add({"potential_energy", "P = sum of m g z over the bodies", true, {kTrig, kQ, kP}, {{"return", d.P}}});
+}
+
+// Each contact's position, Jacobian and Jdot qd, as the model file asks.
+void add_contact_functions(DerivedModel& m, const Stage& stage) {
+  const ModelSpec& spec = m.spec;
+  const bool want_contacts =
+      spec.wants("contact_position") || spec.wants("contact_jacobian") || spec.wants("contact_jdot_qd");
+  const auto nq = static_cast<std::size_t>(m.tree.nq());
+  auto& f = m.functions;
+  for (std::size_t k = 0; want_contacts && k < m.tree.contacts.size(); ++k) {
+    const auto ct = contact_terms(m.tree, m.program, static_cast<int>(k));
+    const std::string base = "contact_" + m.tree.contacts[k].name;
+    if (spec.wants("contact_position"))
+      f.push_back({base + "_position", "world position of contact " + m.tree.contacts[k].name, false,
+                   {kTrig, kQ, kP, "double* pos"}, vector_outputs("pos", {ct.position[0], ct.position[1], ct.position[2]})});
+    if (spec.wants("contact_jacobian"))
+      f.push_back({base + "_jacobian", "dp/dq of contact " + m.tree.contacts[k].name + ", 3 x nq, column-major", false,
+                   {kTrig, kQ, kP, "double* J"}, matrix_outputs("J", ct.jacobian, 3, nq)});
+    if (spec.wants("contact_jdot_qd"))
+      f.push_back({base + "_jdot_qd", "Jdot qd of contact " + m.tree.contacts[k].name, false,
+                   {kTrig, kQ, kQd, kP, "double* out"},
+                   vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
+  }
+  if (want_contacts) stage("contacts");
+}
 }  // namespace
 
 DerivedModel derive(const ModelSpec& spec, const Progress& progress, const DeriveOptions& options) {
   DerivedModel m;
   m.spec = spec;
   auto clock = std::chrono::steady_clock::now();
-  auto stage = [&](const std::string& name) {
+  const Stage stage = [&](const std::string& name) {
     const auto now = std::chrono::steady_clock::now();
     const double s = std::chrono::duration<double>(now - clock).count();
     clock = now;
@@ -117,106 +236,11 @@ DerivedModel derive(const ModelSpec& spec, const Progress& progress, const Deriv
   if (!m.legs.empty()) m.lane_tree = with_symbolic_mounts(m.tree, m.legs);
   const SymbolicTree& dynamics_tree = m.legs.empty() ? m.tree : m.lane_tree;
   stage("kinematic tree");
-  Program& prog = m.program;
-  const auto nq = static_cast<std::size_t>(m.tree.nq());
-
-  // Derive only what the model file's `functions` asks for (and what that needs:
-  // C comes from D, the derivatives from tau and g).
-  const bool want_D = spec.wants("mass_matrix") || spec.wants("coriolis_matrix");
-  const bool want_tau = spec.wants("inverse_dynamics") || spec.wants("inverse_dynamics_derivatives");
-  const bool want_g = spec.wants("gravity") || spec.wants("gravity_derivative");
-  std::vector<ex> D, tau, cqd, h, g, C;
-  if (want_D) {
-    D = mass_matrix(dynamics_tree, prog);
-    stage("mass matrix (composite rigid body)");
-  }
-  if (want_tau) tau = inverse_dynamics(dynamics_tree, prog, Terms{true, true, true});
-  if (spec.wants("coriolis_vector")) cqd = inverse_dynamics(dynamics_tree, prog, Terms{true, false, false});
-  if (spec.wants("nonlinear_effects")) h = inverse_dynamics(dynamics_tree, prog, Terms{true, false, true});
-  if (want_tau || !cqd.empty() || !h.empty()) stage("inverse dynamics, C qd (recursive Newton-Euler)");
-  if (want_g) {
-    g = inverse_dynamics(dynamics_tree, prog, Terms{false, false, true});
-    stage("gravity");
-  }
-  if (spec.wants("coriolis_matrix")) {
-    C = coriolis_matrix(dynamics_tree, prog, D);
-    stage("Coriolis matrix (Christoffel symbols)");
-  }
-  InverseDynamicsDerivatives dtau;
-  std::vector<ex> dg;
-  if (spec.wants("inverse_dynamics_derivatives")) dtau = inverse_dynamics_derivatives(dynamics_tree, prog, tau);
-  if (spec.wants("gravity_derivative")) dg = gravity_derivative(dynamics_tree, prog, g);
-  if (!dtau.dtau_dq.empty() || !dg.empty()) stage("derivatives of the dynamics (forward differentiation)");
-  const ex K = spec.wants("kinetic_energy") ? kinetic_energy(dynamics_tree, prog) : ex(0);
-  const ex P = spec.wants("potential_energy") ? potential_energy(dynamics_tree, prog) : ex(0);
-  if (spec.wants("kinetic_energy") || spec.wants("potential_energy")) stage("energies");
-
-  auto& f = m.functions;
-  auto add = [&](FunctionSpec fs) {
-    if (spec.wants(fs.name)) f.push_back(std::move(fs));
-  };
-  add({"mass_matrix", "D(q), nq x nq, column-major (composite-rigid-body algorithm)", false,
-       {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq)});
-  // What a factorisation reads (forward dynamics): D's lower triangle only,
-  // about half the stores of the full matrix (Pinocchio's CRBA likewise
-  // fills one triangle). Emitted with mass_matrix, not asked for by name;
-  // mass_matrix is then that call and a copy above the diagonal.
-  if (spec.wants("mass_matrix")) {
-    f.back().mirrors = "mass_matrix_lower";
-    f.push_back({"mass_matrix_lower",
-                 "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
-                 "diagonal are not written",
-                 false, {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq, true)});
-    // The same entries for the runtime's factorisation in lanes, where the
-    // legs are its repeated branches: read as vectors, not gathered entry
-    // by entry, and written so, one store a vector (docs/legs-as-lanes.md). mass_matrix_lower is then a call of it and copies out of
-    // the lanes, so that the expressions are emitted once.
-    m.branch_lanes = branch_lane_layout(m.legs, static_cast<int>(nq));
-    if (!m.branch_lanes.empty()) {
-      f.back().mirrors = "mass_matrix_lanes";
-      f.push_back(lane_mass_matrix(D, nq, m.branch_lanes));
-    }
-  }
-  add({"coriolis_matrix", "C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew", false,
-       {kTrig, kQ, kQd, kP, "double* C"}, matrix_outputs("C", C, nq, nq)});
-  add({"coriolis_vector", "C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)", false,
-       {kTrig, kQ, kQd, kP, "double* Cqd"}, vector_outputs("Cqd", cqd)});
-  add({"gravity", "g(q) = dP/dq", false, {kTrig, kQ, kP, "double* g"}, vector_outputs("g", g)});
-  add({"nonlinear_effects", "h = C(q, qd) qd + g(q)", false, {kTrig, kQ, kQd, kP, "double* h"}, vector_outputs("h", h)});
-  add({"inverse_dynamics", "tau = D(q) qdd + C(q, qd) qd + g(q) (recursive Newton-Euler)", false,
-       {kTrig, kQ, kQd, kQdd, kP, "double* tau"}, vector_outputs("tau", tau)});
-  {
-    auto outs = matrix_outputs("dtau_dq", dtau.dtau_dq, nq, nq);
-    for (auto& o : matrix_outputs("dtau_dqd", dtau.dtau_dqd, nq, nq)) outs.push_back(o);
-    add({"inverse_dynamics_derivatives",
-         "d tau/dq and d tau/dqd at (q, qd, qdd), nq x nq each, column-major (forward differentiation of the "
-         "recursive Newton-Euler)",
-         false, {kTrig, kQ, kQd, kQdd, kP, "double* dtau_dq", "double* dtau_dqd"}, outs});
-  }
-  add({"gravity_derivative", "dg/dq, nq x nq, column-major (symmetric)", false,
-       {kTrig, kQ, kP, "double* dg_dq"}, matrix_outputs("dg_dq", dg, nq, nq)});
-  add({"kinetic_energy", "K = 1/2 qd^T D(q) qd", true, {kTrig, kQ, kQd, kP}, {{"return", K}}});
-  add({"potential_energy", "P = sum of m g z over the bodies", true, {kTrig, kQ, kP}, {{"return", P}}});
-
-  const bool want_contacts =
-      spec.wants("contact_position") || spec.wants("contact_jacobian") || spec.wants("contact_jdot_qd");
-  for (std::size_t k = 0; want_contacts && k < m.tree.contacts.size(); ++k) {
-    const auto ct = contact_terms(m.tree, prog, static_cast<int>(k));
-    const std::string base = "contact_" + m.tree.contacts[k].name;
-    if (spec.wants("contact_position"))
-      f.push_back({base + "_position", "world position of contact " + m.tree.contacts[k].name, false,
-                   {kTrig, kQ, kP, "double* pos"}, vector_outputs("pos", {ct.position[0], ct.position[1], ct.position[2]})});
-    if (spec.wants("contact_jacobian"))
-      f.push_back({base + "_jacobian", "dp/dq of contact " + m.tree.contacts[k].name + ", 3 x nq, column-major", false,
-                   {kTrig, kQ, kP, "double* J"}, matrix_outputs("J", ct.jacobian, 3, nq)});
-    if (spec.wants("contact_jdot_qd"))
-      f.push_back({base + "_jdot_qd", "Jdot qd of contact " + m.tree.contacts[k].name, false,
-                   {kTrig, kQ, kQd, kP, "double* out"},
-                   vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
-  }
-  if (want_contacts)   stage("contacts");
+  const Dynamics dynamics = derive_dynamics(spec, dynamics_tree, m.program, stage);
+  add_dynamics_functions(m, dynamics, static_cast<std::size_t>(m.tree.nq()));
+  add_contact_functions(m, stage);
   // Lanes pay where the legs are most of the work: the dynamics, not a contact's terms (one leg)
-  for (auto& fn : f) fn.legs_in_lanes = !m.legs.empty() && kLaneFunctions.count(fn.name) > 0;
+  for (auto& fn : m.functions) fn.legs_in_lanes = !m.legs.empty() && kLaneFunctions.count(fn.name) > 0;
   return m;
 }
 
