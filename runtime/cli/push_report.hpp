@@ -140,14 +140,17 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
     const std::string dir = *req.out_dir;
     const std::string csv = dir + "/" + req.prefix + "_trajectories.csv";
     write_csv(csv, traj);
-    // the free (post-push) vector field, normalised arrows as in Fig. 4.10
+    // the free (post-push) vector field, normalised arrows as in Fig. 4.10: of one length on the screen (the
+    // plot area is about 780 x 540 pixels for the 2 pi x 12 axes), the arrow in data units
     CsvTable field{{name, name + "_rate", "d" + name, "d" + name + "_rate"}, {}, {}, {}};
+    const double px_per_rad = 780 / (2 * M_PI), px_per_rate = 540 / 12.0, arrow_px = 22;
     for (int i = 0; i <= 24; ++i)
       for (int j = 0; j <= 20; ++j) {
         const double s = -M_PI + 2 * M_PI * i / 24.0 + s_up, sd = -6 + 12.0 * j / 20.0;
         const double a = rd.acceleration(s, sd);
-        const double n = std::hypot(sd, a);
-        field.rows.push_back({s, sd, n > 0 ? sd / n : 0, n > 0 ? a / n : 0});
+        const double u = sd * px_per_rad, w = a * px_per_rate, n = std::hypot(u, w);
+        field.rows.push_back(
+            {s, sd, n > 0 ? arrow_px * u / n / px_per_rad : 0, n > 0 ? arrow_px * w / n / px_per_rate : 0});
       }
     const std::string field_csv = dir + "/" + req.prefix + "_field.csv";
     if (req.plot_phase) write_csv(field_csv, field);
@@ -182,7 +185,7 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
         "set title {}\n"
         "set xlabel '{{/Symbol f}}_1 (rad)'\nset ylabel 'd{{/Symbol f}}_1/dt (rad/s)'\nset grid\nset key bottom left\n"
         "set xrange [{}:{}]\nset yrange [-6:6]\n"
-        "plot {} using 1:2:($3*0.18):($4*0.18) with vectors head size 0.05,20 lc 'gray60' notitle{}\n",
+        "plot {} using 1:2:3:4 with vectors head size 0.05,20 lc 'gray60' notitle{}\n",
         gnuplot_string(fmt::format("Phase portrait of the simple dynamics, normalised arrows (after the push), push of {} s",
                                    req.duration)),
         s_up - M_PI, s_up + M_PI, gnuplot_file(field_csv), curves_p));

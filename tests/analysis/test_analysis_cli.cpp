@@ -217,12 +217,14 @@ TEST_CASE("phase-portrait writes its CSV and PNG", "[analysis][cli]") {
 TEST_CASE("reproduce: a progress line per figure, every listed file written, nothing else", "[analysis][cli]") {
   TempDir out("tripodyn-reproduce-out");
   const std::string dir = (out.path / "figures").string();  // created by reproduce
-  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,4.9,4.14", "--json"});
+  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,3.13b,4.9,4.11b,4.14", "--json"});
   INFO(r.out << r.err);
   REQUIRE(r.status == 0);
-  CHECK(r.out.find("[1/3] Fig. 3.12") != std::string::npos);
-  CHECK(r.out.find("[2/3] Fig. 4.9") != std::string::npos);
-  CHECK(r.out.find("[3/3] Fig. 4.14") != std::string::npos);
+  CHECK(r.out.find("[1/5] Fig. 3.12") != std::string::npos);
+  CHECK(r.out.find("[2/5] Fig. 3.13b") != std::string::npos);
+  CHECK(r.out.find("[3/5] Fig. 4.9") != std::string::npos);
+  CHECK(r.out.find("[4/5] Fig. 4.11b") != std::string::npos);
+  CHECK(r.out.find("[5/5] Fig. 4.14") != std::string::npos);
   REQUIRE(r.last.contains("3.12"));
   REQUIRE(r.last.contains("4.9"));
   std::size_t listed = 1;  // results.json
@@ -237,6 +239,14 @@ TEST_CASE("reproduce: a progress line per figure, every listed file written, not
   // the numbers it keeps are the commands' own: the push figure's f* is the contract's
   const double f_star = r.last["4.9"]["numbers"]["f_star"]["dopri5"];
   CHECK(f_star == Approx(tripodyn::test::PendulumPush{}.critical_push()).margin(1e-6));
+  // with the whole tripod's mass: f/m is all the pendulum's equation sees, so f* = m times the 1 kg closed form
+  for (const auto& t : r.last["4.9"]["numbers"]["tripod_mass"]) {
+    const double mass = t["mass"].get<double>();
+    INFO("mass " << mass);
+    CHECK(t["f_star"].get<double>() == Approx(mass * tripodyn::test::PendulumPush{}.critical_push()).epsilon(1e-8));
+    CHECK(t["kick_torque_about_foot_line"].get<double>() == Approx(0.9 * t["f_star"].get<double>()).epsilon(1e-12));
+  }
+  CHECK(r.last["4.9"]["numbers"]["tripod_mass"][0]["f_star"].get<double>() == Approx(38.28).margin(0.01));
 
   // the thesis' origin of the tilt: the platform centre above the foot line, atan2(-rho/2, h) in the model's tilt
   const tripodyn::models::semisimple::Params p{};
@@ -267,6 +277,41 @@ TEST_CASE("reproduce: a progress line per figure, every listed file written, not
   CHECK(hi == Approx(-0.343).margin(1e-3));
   CHECK(b["domain_from_thesis_origin"][0].get<double>() == Approx(-0.092).margin(1e-3));
   CHECK(b["domain_from_thesis_origin"][1].get<double>() == Approx(0.193).margin(1e-3));
+
+  // Fig. 3.13b: along the whole balance branch, by hand (g_phi = g (my cos phi - mz sin phi) about the foot line):
+  // d g_phi/d phi0 = -g (my sin phi + mz cos phi), d g_phi/d theta2c = g mk d2 sin(theta2c + phi0)
+  const auto& k = r.last["3.13b"]["numbers"];
+  double min_D = INFINITY, max_g = -INFINITY, min_ratio = INFINITY;
+  const double th_a = k["branch_theta2c"][0].get<double>(), th_b = k["branch_theta2c"][1].get<double>();
+  CHECK(th_b == Approx(0.533).margin(1e-3));  // the lower fold (the frozen equilibrium, pi/6, lies just inside)
+  CHECK(th_a == Approx(-2.894).margin(1e-3));
+  for (int i = 1; i < 4000; ++i) {
+    const double th = th_a + (th_b - th_a) * i / 4000, phi = hand.psi(th);
+    double my, mz;
+    hand.moments(th, my, mz);
+    const double g_phi = -p.g * (my * std::sin(phi) + mz * std::cos(phi)), g_th = p.g * p.mk * p.d2 * std::sin(th + phi);
+    const double k_alpha = -hand.D_pp(th) / hand.D_pt(th), k_gamma = -g_phi / g_th;
+    min_D = std::min(min_D, hand.D_pt(th));
+    max_g = std::max(max_g, g_th);
+    min_ratio = std::min(min_ratio, k_gamma / k_alpha);
+  }
+  CHECK(min_D > 0);
+  CHECK(max_g < 0);
+  CHECK(k["min_D_phi_theta"].get<double>() > 0);
+  CHECK(k["max_dg_phi_dtheta2c"].get<double>() < 0);
+  CHECK(k["min_k_gamma_over_k_alpha"].get<double>() == Approx(min_ratio).epsilon(1e-4));
+  CHECK(min_ratio == Approx(1.354).margin(1e-3));
+
+  // Fig. 4.11b: the thesis' eq. B.2 on the corrected model. Its domain is the thesis' own eq. B.5 (Maple's numbers);
+  // it does not balance the corrected model, and both runs leave the domain within the 5 s
+  const auto& b2 = r.last["4.11b"]["numbers"];
+  CHECK(b2["domain_from_thesis_origin"][0].get<double>() == Approx(-0.04520849592).margin(1e-8));
+  CHECK(b2["domain_from_thesis_origin"][1].get<double>() == Approx(0.1886019406).margin(1e-8));
+  CHECK(b2["max_abs_gamma"].get<double>() > 0.1);
+  for (const auto& run : b2["runs"]) {
+    CHECK(run["stop"] == "stopped by the caller's condition");  // within 1e-3 rad of a domain end
+    CHECK(run["t_stop"].get<double>() < 5.0);
+  }
 }
 
 TEST_CASE("phase-portrait --constraint balance: gamma = 0 on the static-balance curve, its domain the extreme balancing tilts",

@@ -5,6 +5,7 @@
 #include <fmt/format.h>
 
 #include "figures/thesis_push.hpp"
+#include "tripodyn/analysis/push.hpp"
 
 namespace tripodyn::cli::figures {
 
@@ -23,6 +24,21 @@ FigureOutput make(const FigureContext& ctx) {
   o.summary = fmt::format("f* = {:.6f} N (Euler), {:.6f} N (dopri5); Euler/dopri5:{}", r["f_star"]["euler"].get<double>(),
                           r["f_star"]["dopri5"].get<double>(), crosses);
   o.summary.pop_back();
+  // the push pendulum with the whole tripod's mass: m d² φ̈ − m g d sin φ = −f d scales f* with m
+  for (const auto& [mass, what] : {std::pair{4.3, "thesis platform 1 kg + the prototype's legs 3 x 1.1 kg"},
+                                   std::pair{6.3, "models/prototype.urdf: platform 3 kg + legs 3 x 1.1 kg"}}) {
+    using P = tripodyn::models::pendulum2;
+    P::Params p{};
+    p.m = mass;
+    const analysis::ReducedDynamics<P> rd(p, analysis::VirtualConstraint<P>::frozen(1, Vector<P>(req.frozen[0], 0.0)));
+    analysis::PushSetup su;
+    su.s0 = req.s0;
+    su.duration = req.duration;
+    const double f = analysis::PushedPendulum<P>(rd, 0, su).critical_accurate(1.0, 1e-9).f_star;
+    o.numbers["tripod_mass"].push_back(
+        {{"mass", mass}, {"what", what}, {"f_star", f}, {"kick_torque_about_foot_line", f * req.frozen[0]}});
+    o.summary += fmt::format("; {:g} kg: f* {:.2f} N, f* d {:.1f} N m", mass, f, f * req.frozen[0]);
+  }
   return o;
 }
 
