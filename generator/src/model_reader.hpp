@@ -134,6 +134,10 @@ class ModelReader {
   void read_gravity(const YAML::Node& root);
   void read_frames(const YAML::Node& n);
   void read_frame(const YAML::Node& n);
+  std::optional<std::string> frame_form(const YAML::Node& n, const std::string& frame);
+  void add_frame_step(Frame& f, Step::Kind kind, int axis, const YAML::Node& node, const std::string& what);
+  bool read_floating(Frame& f, const YAML::Node& fl);
+  bool read_steps(Frame& f, const YAML::Node& st);
   void read_bodies(const YAML::Node& n);
   void read_contacts(const YAML::Node& n);
   void read_pinned_contacts(const YAML::Node& n);

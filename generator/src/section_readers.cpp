@@ -305,6 +305,78 @@ void ModelReader::read_gravity(const YAML::Node& root) {
   if (auto v = vector3(n, "gravity")) spec_.gravity = *v;
 }
 
+// The three forms, told apart by their keys; the first key of a second
+// form is the mistake. Nullopt after the error.
+std::optional<std::string> ModelReader::frame_form(const YAML::Node& n, const std::string& frame) {
+  std::string form;
+  for (const auto& kv : n) {
+    const std::string key = kv.first.Scalar();
+    const std::string this_form = key == "theta" || key == "d" || key == "a" || key == "alpha" ? "D-H entries (theta, d, a, alpha)"
+                                  : key == "floating" || key == "steps"                      ? key
+                                                                                             : "";
+    if (this_form.empty() || this_form == form) continue;
+    if (!form.empty()) {
+      error(kv.first, "frame '" + frame + "' has both " + form + " and " + this_form +
+                          "; a frame is placed by exactly one of: D-H entries, floating, steps");
+      return std::nullopt;
+    }
+    form = this_form;
+  }
+  if (form.empty()) {
+    error(n, "frame '" + frame + "' needs one of: D-H entries (theta, d, a, alpha), floating, steps");
+    return std::nullopt;
+  }
+  return form;
+}
+
+void ModelReader::add_frame_step(Frame& f, Step::Kind kind, int axis, const YAML::Node& node, const std::string& what) {
+  auto e = expression(node, "frame '" + f.name + "' " + what, true);
+  if (!e || !real_at_defaults(node, *e, "frame '" + f.name + "' " + what)) return;
+  Step s{kind, axis, *e, one_line(node.Scalar()), at(node)};
+  if (s.amount.is_zero()) return;  // an identity step changes nothing
+  const std::size_t before = diags_.size();
+  check_step(s, node, "frame '" + f.name + "' " + what);
+  if (diags_.size() == before) f.steps.push_back(s);
+}
+
+// A 6-DOF base: position (x, y, z) then Z-Y-X Euler angles, R = Rz Ry Rx.
+bool ModelReader::read_floating(Frame& f, const YAML::Node& fl) {
+  if (!fl.IsSequence() || fl.size() != 6) {
+    error(fl, "frame '" + f.name + "': floating takes six expressions: x, y, z, yaw (z), pitch (y), roll (x)");
+    return false;
+  }
+  const std::array<std::pair<Step::Kind, int>, 6> order{{{Step::Kind::Translation, 0},
+                                                         {Step::Kind::Translation, 1},
+                                                         {Step::Kind::Translation, 2},
+                                                         {Step::Kind::Rotation, 2},
+                                                         {Step::Kind::Rotation, 1},
+                                                         {Step::Kind::Rotation, 0}}};
+  const std::array<const char*, 6> names{"x", "y", "z", "yaw", "pitch", "roll"};
+  for (std::size_t i = 0; i < 6; ++i) add_frame_step(f, order[i].first, order[i].second, fl[i], std::string("floating ") + names[i]);
+  return true;
+}
+
+// steps: a list of {rx|ry|rz|tx|ty|tz: expression}.
+bool ModelReader::read_steps(Frame& f, const YAML::Node& st) {
+  if (!expect_seq(st, "frame '" + f.name + "' steps")) return false;
+  static const std::map<std::string, std::pair<Step::Kind, int>> kinds = {
+      {"rx", {Step::Kind::Rotation, 0}},    {"ry", {Step::Kind::Rotation, 1}},
+      {"rz", {Step::Kind::Rotation, 2}},    {"tx", {Step::Kind::Translation, 0}},
+      {"ty", {Step::Kind::Translation, 1}}, {"tz", {Step::Kind::Translation, 2}}};
+  for (const auto& item : st) {
+    if (!item.IsMap() || item.size() != 1 || !kinds.count(item.begin()->first.Scalar())) {
+      const bool named = item.IsMap() && item.size() == 1;
+      error(named ? item.begin()->first : item,
+            "frame '" + f.name + "': " + (named ? "unknown step '" + clip(item.begin()->first.Scalar()) + "'; " : "") +
+                "a step is one of {rx|ry|rz|tx|ty|tz: expression}");
+      continue;
+    }
+    const auto& [kind, axis] = kinds.at(item.begin()->first.Scalar());
+    add_frame_step(f, kind, axis, item.begin()->second, item.begin()->first.Scalar());
+  }
+  return true;
+}
+
 void ModelReader::read_frame(const YAML::Node& n) {
   if (!expect_map(n, "a frame")) return;
   check_keys(n, {"name", "parent", "theta", "d", "a", "alpha", "floating", "steps", "doc"}, "frame");
@@ -327,77 +399,18 @@ void ModelReader::read_frame(const YAML::Node& n) {
   if (!parent) return;
   f.parent = *parent;
   f.parent_where = at(n["parent"]);
-
-  // The three forms, told apart by their keys; the first key of a second
-  // form is the mistake.
-  std::string form;
-  for (const auto& kv : n) {
-    const std::string key = kv.first.Scalar();
-    const std::string this_form = key == "theta" || key == "d" || key == "a" || key == "alpha" ? "D-H entries (theta, d, a, alpha)"
-                                  : key == "floating" || key == "steps"                      ? key
-                                                                                             : "";
-    if (this_form.empty() || this_form == form) continue;
-    if (!form.empty()) {
-      error(kv.first, "frame '" + f.name + "' has both " + form + " and " + this_form +
-                          "; a frame is placed by exactly one of: D-H entries, floating, steps");
-      return;
-    }
-    form = this_form;
-  }
-  if (form.empty()) {
-    error(n, "frame '" + f.name + "' needs one of: D-H entries (theta, d, a, alpha), floating, steps");
-    return;
-  }
-  const bool dh = form != "floating" && form != "steps";
-  auto add_step = [&](Step::Kind kind, int axis, const YAML::Node& node, const std::string& what) {
-    auto e = expression(node, "frame '" + f.name + "' " + what, true);
-    if (!e || !real_at_defaults(node, *e, "frame '" + f.name + "' " + what)) return;
-    Step s{kind, axis, *e, one_line(node.Scalar()), at(node)};
-    if (s.amount.is_zero()) return;  // an identity step changes nothing
-    const std::size_t before = diags_.size();
-    check_step(s, node, "frame '" + f.name + "' " + what);
-    if (diags_.size() == before) f.steps.push_back(s);
-  };
-  if (dh) {
+  const auto form = frame_form(n, f.name);
+  if (!form) return;
+  if (*form != "floating" && *form != "steps") {
     // Standard D-H (thesis eq. 2.1): A = Rz(theta) Tz(d) Tx(a) Rx(alpha)
-    if (n["theta"]) add_step(Step::Kind::Rotation, 2, n["theta"], "theta");
-    if (n["d"]) add_step(Step::Kind::Translation, 2, n["d"], "d");
-    if (n["a"]) add_step(Step::Kind::Translation, 0, n["a"], "a");
-    if (n["alpha"]) add_step(Step::Kind::Rotation, 0, n["alpha"], "alpha");
+    if (n["theta"]) add_frame_step(f, Step::Kind::Rotation, 2, n["theta"], "theta");
+    if (n["d"]) add_frame_step(f, Step::Kind::Translation, 2, n["d"], "d");
+    if (n["a"]) add_frame_step(f, Step::Kind::Translation, 0, n["a"], "a");
+    if (n["alpha"]) add_frame_step(f, Step::Kind::Rotation, 0, n["alpha"], "alpha");
   } else if (n["floating"]) {
-    // A 6-DOF base: position (x, y, z) then Z-Y-X Euler angles, R = Rz Ry Rx.
-    const YAML::Node fl = n["floating"];
-    if (!fl.IsSequence() || fl.size() != 6) {
-      error(fl, "frame '" + f.name + "': floating takes six expressions: x, y, z, yaw (z), pitch (y), roll (x)");
-      return;
-    }
-    const std::array<std::pair<Step::Kind, int>, 6> order{{{Step::Kind::Translation, 0},
-                                                           {Step::Kind::Translation, 1},
-                                                           {Step::Kind::Translation, 2},
-                                                           {Step::Kind::Rotation, 2},
-                                                           {Step::Kind::Rotation, 1},
-                                                           {Step::Kind::Rotation, 0}}};
-    const std::array<const char*, 6> names{"x", "y", "z", "yaw", "pitch", "roll"};
-    for (std::size_t i = 0; i < 6; ++i)
-      add_step(order[i].first, order[i].second, fl[i], std::string("floating ") + names[i]);
-  } else {
-    const YAML::Node st = n["steps"];
-    if (!expect_seq(st, "frame '" + f.name + "' steps")) return;
-    static const std::map<std::string, std::pair<Step::Kind, int>> kinds = {
-        {"rx", {Step::Kind::Rotation, 0}},    {"ry", {Step::Kind::Rotation, 1}},
-        {"rz", {Step::Kind::Rotation, 2}},    {"tx", {Step::Kind::Translation, 0}},
-        {"ty", {Step::Kind::Translation, 1}}, {"tz", {Step::Kind::Translation, 2}}};
-    for (const auto& item : st) {
-      if (!item.IsMap() || item.size() != 1 || !kinds.count(item.begin()->first.Scalar())) {
-        const bool named = item.IsMap() && item.size() == 1;
-        error(named ? item.begin()->first : item,
-              "frame '" + f.name + "': " + (named ? "unknown step '" + clip(item.begin()->first.Scalar()) + "'; " : "") +
-                  "a step is one of {rx|ry|rz|tx|ty|tz: expression}");
-        continue;
-      }
-      const auto& [kind, axis] = kinds.at(item.begin()->first.Scalar());
-      add_step(kind, axis, item.begin()->second, item.begin()->first.Scalar());
-    }
+    if (!read_floating(f, n["floating"])) return;
+  } else if (!read_steps(f, n["steps"])) {
+    return;
   }
   spec_.frames.push_back(f);
 }
