@@ -74,6 +74,11 @@ struct EmitPlan {
   ExpressionGraph::Emitted runtime_constants;  ///< body of constants(): `k.c3 = ...`
   ExpressionGraph::Emitted baked_constants;    ///< `constexpr double k_c3 = ...` (or const)
   std::map<std::string, OperationCount> counts;  ///< per function, and "constants"
+
+ private:
+  void add_outputs_to_graphs();  ///< every function's outputs into its graph, the lanes planned
+  void emit_functions();         ///< functions and counts (a mirror: the mirrored function's)
+  void emit_constants();         ///< runtime_constants and baked_constants, graph by graph
 };
 
 std::string emit_source(const EmitPlan& plan);
