@@ -176,6 +176,79 @@ Vec times(const Mat& R, const Vec& v) {
 }
 Vec cross(const Vec& a, const Vec& b) { return {a[1] * b[2] - a[2] * b[1], a[2] * b[0] - a[0] * b[2], a[0] * b[1] - a[1] * b[0]}; }
 double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2] * b[2]; }
+struct Joint {
+  std::size_t k;
+  bool rotation;
+  Vec axis, origin;  // world axis, and a point on it
+};
+/// A frame's place in the world at one q, and the joints above it.
+struct Placement {
+  Mat R;
+  Vec o;
+  std::vector<Joint> joints;
+};
+using Values = std::map<GiNaC::ex, double, GiNaC::ex_is_less>;
+
+// p moved by step s (its symbols at `values`), and the joint s is recorded among p's joints.
+void apply_step(const ModelSpec& spec, const Step& s, const Values& values, Placement& p) {
+  const Vec axis = {p.R[static_cast<std::size_t>(s.axis)], p.R[static_cast<std::size_t>(3 + s.axis)],
+                    p.R[static_cast<std::size_t>(6 + s.axis)]};  // column `axis` of R
+  for (std::size_t k = 0; k < spec.q.size(); ++k)
+    if (s.amount.has(spec.q[k])) p.joints.push_back({k, s.kind == Step::Kind::Rotation, axis, p.o});
+  const double a = numeric_value(s.amount, values);
+  if (s.kind == Step::Kind::Translation) {
+    for (int i = 0; i < 3; ++i) p.o[static_cast<std::size_t>(i)] += a * axis[static_cast<std::size_t>(i)];
+    return;
+  }
+  // R <- R * rotation about the local axis
+  const double c = std::cos(a), sn = std::sin(a);
+  const int u = (s.axis + 1) % 3, w = (s.axis + 2) % 3;
+  Mat R = p.R;
+  for (int r = 0; r < 3; ++r) {
+    const double ru = p.R[static_cast<std::size_t>(3 * r + u)], rw = p.R[static_cast<std::size_t>(3 * r + w)];
+    R[static_cast<std::size_t>(3 * r + u)] = c * ru + sn * rw;
+    R[static_cast<std::size_t>(3 * r + w)] = -sn * ru + c * rw;
+  }
+  p.R = R;
+}
+
+// Every frame placed at `values`, parents first (check_tree).
+std::map<std::string, Placement> placements(const ModelSpec& spec, const Values& values) {
+  std::map<std::string, Placement> placed;
+  placed["world"] = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}, {}};
+  for (const auto& f : spec.frames) {
+    Placement p = placed.at(f.parent);
+    for (const auto& s : f.steps) apply_step(spec, s, values, p);
+    placed[f.name] = p;
+  }
+  return placed;
+}
+
+// Body b's share of D_kk (moved) and of its scale, for each joint k above it.
+void add_body_motion(const Body& b, const Placement& p, const Values& values, std::vector<double>& moved,
+                     std::vector<double>& scale) {
+  const double m = numeric_value(b.mass, values);
+  Vec com;
+  for (std::size_t i = 0; i < 3; ++i) com[i] = numeric_value(b.com[i], values);
+  Vec c = times(p.R, com);
+  for (std::size_t i = 0; i < 3; ++i) c[i] += p.o[i];
+  Mat I;
+  for (std::size_t i = 0; i < 9; ++i) I[i] = numeric_value(b.inertia[i], values);
+  for (const auto& j : p.joints) {
+    if (!j.rotation) {
+      moved[j.k] += m;
+      scale[j.k] += m;
+      continue;
+    }
+    Vec r;
+    for (std::size_t i = 0; i < 3; ++i) r[i] = c[i] - j.origin[i];
+    const Vec v = cross(j.axis, r);
+    const Vec local = {dot({p.R[0], p.R[3], p.R[6]}, j.axis), dot({p.R[1], p.R[4], p.R[7]}, j.axis),
+                       dot({p.R[2], p.R[5], p.R[8]}, j.axis)};  // the axis in the body's frame
+    moved[j.k] += m * dot(v, v) + dot(local, times(I, local));
+    scale[j.k] += m * dot(r, r) + I[0] + I[4] + I[8];
+  }
+}
 }  // namespace
 
 // Checks that need the model's motion, computed numerically at the default
@@ -187,16 +260,6 @@ double dot(const Vec& a, const Vec& b) { return a[0] * b[0] + a[1] * b[1] + a[2]
 // - every contact is on a frame that some coordinate moves (else its
 //   Jacobian is zero and a constraint on it is singular).
 void ModelReader::check_motion() {
-  struct Joint {
-    std::size_t k;
-    bool rotation;
-    Vec axis, origin;  // world axis, and a point on it
-  };
-  struct Placement {
-    Mat R;
-    Vec o;
-    std::vector<Joint> joints;
-  };
   const std::size_t nq = spec_.q.size();
   std::vector<double> moved(nq, 0), scale(nq, 0);
   std::vector<bool> ever_moved(nq, false);
@@ -204,65 +267,14 @@ void ModelReader::check_motion() {
   std::uniform_real_distribution<double> angle(-3.0, 3.0);
   std::map<std::string, std::vector<Joint>> joints_of;
   for (int sample = 0; sample < 3; ++sample) {
-    std::map<ex, double, GiNaC::ex_is_less> values;
+    Values values;
     for (const auto& p : spec_.parameters) values[p.symbol] = numeric_value(p.value, {});
     for (const auto& q : spec_.q) values[q] = angle(random);
-    std::map<std::string, Placement> placed;
-    placed["world"] = {{1, 0, 0, 0, 1, 0, 0, 0, 1}, {0, 0, 0}, {}};
-    for (const auto& f : spec_.frames) {  // parents first (check_tree)
-      Placement p = placed.at(f.parent);
-      for (const auto& s : f.steps) {
-        const Vec axis = {p.R[static_cast<std::size_t>(s.axis)], p.R[static_cast<std::size_t>(3 + s.axis)],
-                          p.R[static_cast<std::size_t>(6 + s.axis)]};  // column `axis` of R
-        for (std::size_t k = 0; k < nq; ++k)
-          if (s.amount.has(spec_.q[k])) p.joints.push_back({k, s.kind == Step::Kind::Rotation, axis, p.o});
-        const double a = numeric_value(s.amount, values);
-        if (s.kind == Step::Kind::Translation) {
-          for (int i = 0; i < 3; ++i) p.o[static_cast<std::size_t>(i)] += a * axis[static_cast<std::size_t>(i)];
-        } else {  // R <- R * rotation about the local axis
-          const double c = std::cos(a), sn = std::sin(a);
-          const int u = (s.axis + 1) % 3, w = (s.axis + 2) % 3;
-          Mat R = p.R;
-          for (int r = 0; r < 3; ++r) {
-            const double ru = p.R[static_cast<std::size_t>(3 * r + u)], rw = p.R[static_cast<std::size_t>(3 * r + w)];
-            R[static_cast<std::size_t>(3 * r + u)] = c * ru + sn * rw;
-            R[static_cast<std::size_t>(3 * r + w)] = -sn * ru + c * rw;
-          }
-          p.R = R;
-        }
-      }
-      placed[f.name] = p;
-    }
+    const std::map<std::string, Placement> placed = placements(spec_, values);
     for (const auto& [name, p] : placed) joints_of[name] = p.joints;
     std::fill(moved.begin(), moved.end(), 0.0);
     std::fill(scale.begin(), scale.end(), 0.0);
-    for (const auto& b : spec_.bodies) {
-      const Placement& p = placed.at(b.frame);
-      const double m = numeric_value(b.mass, values);
-      Vec com;
-      for (std::size_t i = 0; i < 3; ++i) com[i] = numeric_value(b.com[i], values);
-      const Vec c = [&] {
-        Vec r = times(p.R, com);
-        for (std::size_t i = 0; i < 3; ++i) r[i] += p.o[i];
-        return r;
-      }();
-      Mat I;
-      for (std::size_t i = 0; i < 9; ++i) I[i] = numeric_value(b.inertia[i], values);
-      for (const auto& j : p.joints) {
-        if (!j.rotation) {
-          moved[j.k] += m;
-          scale[j.k] += m;
-          continue;
-        }
-        Vec r;
-        for (std::size_t i = 0; i < 3; ++i) r[i] = c[i] - j.origin[i];
-        const Vec v = cross(j.axis, r);
-        const Vec local = {dot({p.R[0], p.R[3], p.R[6]}, j.axis), dot({p.R[1], p.R[4], p.R[7]}, j.axis),
-                           dot({p.R[2], p.R[5], p.R[8]}, j.axis)};  // the axis in the body's frame
-        moved[j.k] += m * dot(v, v) + dot(local, times(I, local));
-        scale[j.k] += m * dot(r, r) + I[0] + I[4] + I[8];
-      }
-    }
+    for (const auto& b : spec_.bodies) add_body_motion(b, placed.at(b.frame), values, moved, scale);
     for (std::size_t k = 0; k < nq; ++k)
       if (moved[k] > 1e-20 * scale[k] || !std::isfinite(moved[k])) ever_moved[k] = true;  // inf, NaN: reported where they come from
   }
