@@ -303,79 +303,84 @@ int ExpressionGraph::add(const ex& e) {
   } else if (GiNaC::is_a<GiNaC::constant>(e)) {
     id = constant(GiNaC::ex_to<GiNaC::numeric>(GiNaC::evalf(e)).to_double());
   } else if (GiNaC::is_a<GiNaC::symbol>(e)) {
-    if (auto in = inputs_.find(e); in != inputs_.end()) {
-      Node n;
-      n.op = Op::Input;
-      n.text = in->second.text;
-      n.input = in->second.kind;
-      n.role = in->second.role;
-      n.lane = in->second.lane;
-      id = intern(std::move(n));
-    } else if (const ex* def = program_.definition_of(GiNaC::ex_to<GiNaC::symbol>(e))) {
-      id = add(*def);
-      // Of the temporaries that give one node, the earliest in the program
-      // names it: not the first one met, since GiNaC's operand order (hence
-      // the order of the walk) changes from run to run.
-      const auto& sym = GiNaC::ex_to<GiNaC::symbol>(e);
-      const auto& label = program_.label_of(sym);
-      if (!label.name.empty()) {
-        const long index = program_.index_of(sym);
-        auto [it, inserted] = labels_.emplace(id, std::make_pair(index, label));
-        if (!inserted && index < it->second.first) it->second = {index, label};
-      }
-    } else {
-      throw std::runtime_error("symbol '" + GiNaC::ex_to<GiNaC::symbol>(e).get_name() + "' is neither an input nor a temporary");
-    }
+    id = add_symbol(GiNaC::ex_to<GiNaC::symbol>(e));
   } else if (GiNaC::is_a<GiNaC::add>(e) || GiNaC::is_a<GiNaC::mul>(e)) {
     std::vector<int> args;
     for (std::size_t i = 0; i < e.nops(); ++i) args.push_back(add(e.op(i)));
     id = GiNaC::is_a<GiNaC::add>(e) ? make_sum(std::move(args)) : make_product(std::move(args));
   } else if (GiNaC::is_a<GiNaC::power>(e)) {
-    const int base = add(e.op(0));
-    const ex expo = e.op(1);
-    if (!GiNaC::is_a<GiNaC::numeric>(expo)) throw std::runtime_error("symbolic exponent in an expression");
-    const double p = GiNaC::ex_to<GiNaC::numeric>(expo).to_double();
-    const auto [coef, mag] = split(base);
-    if (mag < 0) {
-      id = constant(std::pow(coef, p));
-    } else if (coef != 1.0 && (coef > 0 || std::floor(p) == p)) {
-      // (k m)^p = k^p m^p: (s - c)^2 and (c - s)^2 must meet as one node
-      Node n;
-      n.op = Op::Pow;
-      n.value = p;
-      n.args = {mag};
-      id = make_product({intern(std::move(n)), constant(std::pow(coef, p))});
-    } else {
-      Node n;
-      n.op = Op::Pow;
-      n.value = p;
-      n.args = {base};
-      id = intern(std::move(n));
-    }
+    id = add_power(e);
   } else if (GiNaC::is_a<GiNaC::function>(e)) {
-    const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
-    std::vector<int> args;
-    bool all_constant = true;
-    for (std::size_t i = 0; i < e.nops(); ++i) {
-      args.push_back(add(e.op(i)));
-      all_constant = all_constant && node(args.back()).op == Op::Constant;
-    }
-    const auto f = unary_function(name);
-    if (f == nullptr || args.size() != 1) throw std::runtime_error("unsupported function '" + name + "'");
-    if (all_constant) {
-      id = constant(f(node(args[0]).value));
-    } else {
-      Node n;
-      n.op = Op::Call;
-      n.text = name == "abs" ? "fabs" : name;
-      n.args = std::move(args);
-      id = intern(std::move(n));
-    }
+    id = add_call(e);
   } else {
     throw std::runtime_error("unsupported expression kind in code generation");
   }
   memo_.emplace(e, id);
   return id;
+}
+
+// An input, or a temporary of the program: its definition's node, labelled.
+int ExpressionGraph::add_symbol(const GiNaC::symbol& sym) {
+  if (auto in = inputs_.find(sym); in != inputs_.end()) {
+    Node n;
+    n.op = Op::Input;
+    n.text = in->second.text;
+    n.input = in->second.kind;
+    n.role = in->second.role;
+    n.lane = in->second.lane;
+    return intern(std::move(n));
+  }
+  const ex* def = program_.definition_of(sym);
+  if (def == nullptr) throw std::runtime_error("symbol '" + sym.get_name() + "' is neither an input nor a temporary");
+  const int id = add(*def);
+  // Of the temporaries that give one node, the earliest in the program
+  // names it: not the first one met, since GiNaC's operand order (hence
+  // the order of the walk) changes from run to run.
+  const auto& label = program_.label_of(sym);
+  if (!label.name.empty()) {
+    const long index = program_.index_of(sym);
+    auto [it, inserted] = labels_.emplace(id, std::make_pair(index, label));
+    if (!inserted && index < it->second.first) it->second = {index, label};
+  }
+  return id;
+}
+
+int ExpressionGraph::add_power(const ex& e) {
+  const int base = add(e.op(0));
+  const ex expo = e.op(1);
+  if (!GiNaC::is_a<GiNaC::numeric>(expo)) throw std::runtime_error("symbolic exponent in an expression");
+  const double p = GiNaC::ex_to<GiNaC::numeric>(expo).to_double();
+  const auto [coef, mag] = split(base);
+  if (mag < 0) return constant(std::pow(coef, p));
+  Node n;
+  n.op = Op::Pow;
+  n.value = p;
+  if (coef != 1.0 && (coef > 0 || std::floor(p) == p)) {
+    // (k m)^p = k^p m^p: (s - c)^2 and (c - s)^2 must meet as one node
+    n.args = {mag};
+    return make_product({intern(std::move(n)), constant(std::pow(coef, p))});
+  }
+  n.args = {base};
+  return intern(std::move(n));
+}
+
+// A function of one argument: folded when the argument is a number.
+int ExpressionGraph::add_call(const ex& e) {
+  const std::string name = GiNaC::ex_to<GiNaC::function>(e).get_name();
+  std::vector<int> args;
+  bool all_constant = true;
+  for (std::size_t i = 0; i < e.nops(); ++i) {
+    args.push_back(add(e.op(i)));
+    all_constant = all_constant && node(args.back()).op == Op::Constant;
+  }
+  const auto f = unary_function(name);
+  if (f == nullptr || args.size() != 1) throw std::runtime_error("unsupported function '" + name + "'");
+  if (all_constant) return constant(f(node(args[0]).value));
+  Node n;
+  n.op = Op::Call;
+  n.text = name == "abs" ? "fabs" : name;
+  n.args = std::move(args);
+  return intern(std::move(n));
 }
 
 double ExpressionGraph::evaluate(int id, const std::map<std::string, double>& parameters) const {

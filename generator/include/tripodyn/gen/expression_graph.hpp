@@ -144,6 +144,9 @@ class ExpressionGraph {
   std::unordered_map<int, std::pair<long, Program::Label>> labels_;  ///< node -> (definition index, label)
 
   int intern(Node n);
+  int add_symbol(const GiNaC::symbol& sym);
+  int add_power(const GiNaC::ex& e);
+  int add_call(const GiNaC::ex& e);
   static std::string key_of(const Node& n);  ///< the hash-consing key (operands in canonical order)
   int constant(double v);
   std::pair<double, int> split(int id) const;
