@@ -421,13 +421,13 @@ class TorquesCommand final : public Command {
     fmt::format_to(out, "plot {0} using 1:{1} with lines lw 2 lc 1 title 'thesis {{/Symbol t}}_2', '' "
                         "using 1:{2} with lines lw 2 lc 2 title 'thesis {{/Symbol t}}_3'",
                    data, col(0, 4 + 7), col(0, 4 + 8));
-    if (!s.back_leg_only)
+    if (!s.back_leg_only)  // the dynamic curves wide and light under the dashed static ones, so both stay visible
       fmt::format_to(out,
-                     ", '' using 1:{} with lines lw 2 dt 2 lc 1 title 'full static {{/Symbol t}}_2', '' "
-                     "using 1:{} with lines lw 2 dt 2 lc 2 title 'full static {{/Symbol t}}_3', '' using "
-                     "1:(${} > 0 ? ${} : 1/0) with lines lw 1 dt 3 lc 1 title 'full dynamic {{/Symbol t}}_2', '' "
-                     "using 1:(${} > 0 ? ${} : 1/0) with lines lw 1 dt 3 lc 2 title 'full dynamic {{/Symbol t}}_3'",
-                     col(1, 4 + 7), col(1, 4 + 8), col(2, 14), col(2, 4 + 7), col(2, 14), col(2, 4 + 8));
+                     ", '' using 1:(${} > 0 ? ${} : 1/0) with lines lw 7 lc rgb '#d9b3f0' title 'full dynamic {{/Symbol t}}_2', '' "
+                     "using 1:(${} > 0 ? ${} : 1/0) with lines lw 7 lc rgb '#a8e6cf' title 'full dynamic {{/Symbol t}}_3', '' "
+                     "using 1:{} with lines lw 2 dt 2 lc 1 title 'full static {{/Symbol t}}_2', '' "
+                     "using 1:{} with lines lw 2 dt 2 lc 2 title 'full static {{/Symbol t}}_3'",
+                     col(2, 14), col(2, 4 + 7), col(2, 14), col(2, 4 + 8), col(1, 4 + 7), col(1, 4 + 8));
     fmt::format_to(out, ", {0} with lines lc 'black' dt 4 title 'motor T1 = {0:.3f} N m (12 V, Table 3.10)', -{0} with "
                         "lines lc 'black' dt 4 notitle\n",
                    motor);
