@@ -1,49 +1,52 @@
 # The generator: model file -> kinematic tree -> symbolic dynamics (GiNaC)
 # -> expression graph (CSE) -> emitted C++. Only this folder uses GiNaC.
+# src/ has one folder per stage: parse/ (model file -> ModelSpec), derive/
+# (kinematic tree and the symbolic algorithms), optimise/ (expression graph,
+# lanes, statement order), emit/ (the C++ files), urdf/ (URDF <-> model file).
 
 # The sincos kernel is a real header (the tests include it) and a string of
 # the generator (which writes it once per output folder, tripodyn_sincos.hpp).
 set(TRIPODYN_SINCOS_KERNEL ${CMAKE_CURRENT_SOURCE_DIR}/data/tripodyn_sincos.inc)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIPODYN_SINCOS_KERNEL})
 file(READ ${TRIPODYN_SINCOS_KERNEL} TRIPODYN_SINCOS_KERNEL_TEXT)
-configure_file(src/sincos_kernel.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp @ONLY)
+configure_file(src/emit/sincos_kernel.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp @ONLY)
 add_library(tripodyn_gen_lib STATIC
-  src/model_parser.cpp
-  src/model_names.cpp
-  src/yaml_limits.cpp
-  src/yaml_positions.cpp
-  src/expression_reader.cpp
-  src/section_readers.cpp
-  src/model_checks.cpp
-  src/symbolic_tree.cpp
-  src/leg_lanes.cpp
-  src/program.cpp
-  src/forward_motion.cpp
-  src/inverse_dynamics.cpp
-  src/mass_matrix.cpp
-  src/coriolis_matrix.cpp
-  src/dynamics_derivatives.cpp
-  src/energy.cpp
-  src/contact_terms.cpp
-  src/derive.cpp
-  src/expression_graph.cpp
-  src/graph_writer.cpp
-  src/lane_plan.cpp
-  src/register_schedule.cpp
-  src/emit_cpp.cpp
-  src/emit_header.cpp
-  src/emit_source.cpp
-  src/emit_templated.cpp
-  src/sincos_kernel_header.cpp
-  src/text_files.cpp
-  src/output_checks.cpp
-  src/urdf_import.cpp
-  src/urdf_inertia.cpp
-  src/urdf_read.cpp
-  src/urdf_xml_scan.cpp
-  src/urdf_export.cpp
+  src/parse/model_parser.cpp
+  src/parse/model_names.cpp
+  src/parse/yaml_limits.cpp
+  src/parse/yaml_positions.cpp
+  src/parse/expression_reader.cpp
+  src/parse/section_readers.cpp
+  src/parse/model_checks.cpp
+  src/derive/symbolic_tree.cpp
+  src/derive/leg_lanes.cpp
+  src/derive/program.cpp
+  src/derive/forward_motion.cpp
+  src/derive/inverse_dynamics.cpp
+  src/derive/mass_matrix.cpp
+  src/derive/coriolis_matrix.cpp
+  src/derive/dynamics_derivatives.cpp
+  src/derive/energy.cpp
+  src/derive/contact_terms.cpp
+  src/derive/derive.cpp
+  src/optimise/expression_graph.cpp
+  src/optimise/lane_plan.cpp
+  src/optimise/register_schedule.cpp
+  src/emit/graph_writer.cpp
+  src/emit/emit_cpp.cpp
+  src/emit/emit_header.cpp
+  src/emit/emit_source.cpp
+  src/emit/emit_templated.cpp
+  src/emit/sincos_kernel_header.cpp
+  src/emit/text_files.cpp
+  src/emit/output_checks.cpp
+  src/urdf/urdf_import.cpp
+  src/urdf/urdf_inertia.cpp
+  src/urdf/urdf_read.cpp
+  src/urdf/urdf_xml_scan.cpp
+  src/urdf/urdf_export.cpp
   ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp)
-target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE PkgConfig::TINYXML)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)
 

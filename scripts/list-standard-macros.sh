@@ -1,9 +1,9 @@
 #!/usr/bin/env bash
-# Prints generator/src/standard_macros.inc: every macro name (not starting
+# Prints generator/src/parse/standard_macros.inc: every macro name (not starting
 # with _) that the C and C++ standard library headers define on this system
 # in GNU mode. A model name equal to one of them would be replaced by the
 # preprocessor in the generated code or in code that includes it, so the
-# parser reserves them (generator/src/model_names.cpp). Rerun after a
+# parser reserves them (generator/src/parse/model_names.cpp). Rerun after a
 # compiler or libc upgrade; tests/generator checks the list is complete.
 set -euo pipefail
 CXX=${CXX:-g++}

@@ -114,7 +114,7 @@ TEST_CASE("the reserved macros are every macro of the compiler's standard header
   std::istringstream now(r.out);
   std::set<std::string> listed;
   {
-    std::istringstream committed(slurp("generator/src/standard_macros.inc"));
+    std::istringstream committed(slurp("generator/src/parse/standard_macros.inc"));
     for (std::string l; std::getline(committed, l);)
       if (!l.empty() && l[0] == '"') listed.insert(l);
   }

@@ -1,4 +1,4 @@
-// The model parser (generator/src/model_parser.cpp).
+// The model parser (generator/src/parse/model_parser.cpp).
 //
 // bad_models/: one mistake per file, and in <name>.expected the exact lines
 // `tripodyn-gen bad_models/<name>.yaml -o DIR` must print on stderr. Every

@@ -135,7 +135,7 @@ class ExpressionGraph {
   Emitted emit(const std::vector<std::pair<std::string, int>>& outputs, const EmitContext& ctx) const;
 
  private:
-  class Writer;  ///< emit()'s walk (graph_writer.cpp)
+  class Writer;  ///< emit()'s walk (src/emit/graph_writer.cpp)
   const Program& program_;
   std::map<GiNaC::ex, GraphInput, GiNaC::ex_is_less> inputs_;
   std::vector<Node> nodes_;

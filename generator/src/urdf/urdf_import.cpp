@@ -15,7 +15,7 @@
 #include <set>
 #include <sstream>
 
-#include "model_reader.hpp"  // the format's name rules, limits and inertia test
+#include "parse/model_reader.hpp"  // the format's name rules, limits and inertia test
 #include "tripodyn/gen/model_parser.hpp"
 #include "tripodyn/gen/text_files.hpp"
 #include "urdf_inertia.hpp"

@@ -5,7 +5,7 @@
 
 #include <cmath>
 
-#include "model_reader.hpp"
+#include "parse/model_reader.hpp"
 
 namespace tripodyn::gen {
 

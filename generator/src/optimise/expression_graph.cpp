@@ -1,5 +1,5 @@
 // Expression DAG with hash-consing (CSE), constant folding and a canonical
-// order (see expression_graph.hpp); graph_writer.cpp turns it into C++.
+// order (see expression_graph.hpp); emit/graph_writer.cpp turns it into C++.
 
 #include "tripodyn/gen/expression_graph.hpp"
 
