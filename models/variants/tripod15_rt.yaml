@@ -1,6 +1,6 @@
-# tripod15_rt: tripod15 with its masses as runtime parameters (M, m1, m2, m3),
-# for parameter studies such as the three-leg-stance torques at M = 0.5 or with
-# massless legs (tripodyn torques three-leg, docs/three-leg-stance.md). Same
+# tripod15_rt: tripod15 with its masses and link lengths as runtime parameters
+# (M, m1, m2, m3, d1, d2, d3), for parameter studies such as the three-leg-stance
+# torques at M = 0.5, with massless legs or on the prototype's 0.2 m links (tripodyn torques three-leg, docs/three-leg-stance.md). Same
 # robot, same rows as models/tripod15.yaml (tests compare the two); tripod15
 # keeps every parameter baked for speed. A variant: generated into the build
 # tree (generated/CMakeLists.txt), not committed, not in `tripodyn list`.
@@ -8,15 +8,15 @@
 # platform orientation R = Rz(q4) Ry(q5) Rx(q6); then three legs, each the
 # rows of leg3 with row 0's theta replaced by the leg's placement angle.
 model: tripod15_rt
-description: tripod15 with runtime masses M, m1, m2, m3 (parameter studies)
+description: tripod15 with runtime masses M, m1, m2, m3 and lengths d1, d2, d3 (parameter studies)
 
-# Lengths and gravity baked as in tripod15; the masses are runtime fields of Params.
+# r, t and gravity baked as in tripod15; the masses and link lengths are runtime fields of Params.
 parameters:
   g:  {value: 9.81, baked: true, doc: gravity}
   r:  {value: 0.12, baked: true, doc: "platform radius: hip-yaw axis to platform centre"}
-  d1: {value: 0.1, baked: true,  doc: hip link length}
-  d2: {value: 0.4, baked: true,  doc: thigh length}
-  d3: {value: 0.4, baked: true,  doc: shank length}
+  d1: {value: 0.1,  doc: hip link length}
+  d2: {value: 0.4,  doc: thigh length}
+  d3: {value: 0.4,  doc: shank length}
   M:  {value: 1.0,  doc: platform mass}
   m1: {value: 0.1,  doc: hip link mass}
   m2: {value: 0.5,  doc: thigh mass}

@@ -1,5 +1,5 @@
 // tripodyn torques three-leg [--theta2-0 A] [--theta3-0 A] [--theta3-1 A] [--duration T] [--steps N]
-//                            [--mass M] [--leg-masses m1,m2,m3] [--push F] [--hc H] [--ab-width W]
+//                            [--mass M] [--leg-masses m1,m2,m3] [--lengths d1,d2,d3] [--push F] [--hc H] [--ab-width W]
 //                            [--knee up|down] [--back-leg-only] [--title TEXT] [--prefix NAME] --out DIR [--json]
 //
 // The three-leg-stance torques of thesis §3.2.2-3.2.3 (Fig. 4.1-4.8) on
@@ -94,7 +94,7 @@ class TorquesCommand final : public Command {
         "Three-leg stance while the back leg moves the platform (thesis eq. 3.43-3.46, Fig. 4.1-4.8): CSV, plots,\n"
         "peak torques against the motors of thesis Table 3.10");
     three_->footer(
-        "Angles are radians or [NUM*]pi[/NUM]. Model: tripod15_rt (tripod15 with runtime masses). World frame: origin on\n"
+        "Angles are radians or [NUM*]pi[/NUM]. Model: tripod15_rt (tripod15 with runtime masses, lengths). World frame: origin on\n"
         "the ground below the platform centre at t = 0, x towards leg C. Feet A, B stand on the line at h_C from foot C,\n"
         "at y = +-W/2 (default: where legs A, B reach in the initial posture). Torques: motor torque in the model's\n"
         "joint convention, N m. Bad input (CoP outside the support triangle, a foot out of reach) is exit 2 and\n"
@@ -106,6 +106,10 @@ class TorquesCommand final : public Command {
     three_->add_option("--steps", steps_, "Sample intervals, at most 1e5 (the thesis: 10000)")->capture_default_str();
     three_->add_option("--mass", mass_, "Platform mass M, kg")->capture_default_str();
     three_->add_option("--leg-masses", leg_masses_, "m1,m2,m3 of every leg, kg")->capture_default_str();
+    three_->add_option("--lengths", lengths_,
+                       "d1,d2,d3 of every leg (hip link, thigh, shank), m (the prototype, models/prototype.urdf: "
+                       "0.04,0.2,0.2); the links' inertias follow")
+        ->capture_default_str();
     three_->add_option("--push", push_,
                        "Extra horizontal ground force f_p along x, N, a third on each foot (eq. 3.79-3.80; Fig. 4.7: "
                        "-1); the full model applies -f_p to the platform centre")
@@ -164,6 +168,13 @@ class TorquesCommand final : public Command {
     p.m1 = lm[0];
     p.m2 = lm[1];
     p.m3 = lm[2];
+    const auto len = parse_numbers(lengths_, "--lengths");
+    if (len.size() != 3) throw UsageError(fmt::format("--lengths: expected 3 values d1,d2,d3, got {}", len.size()));
+    for (double d : len)
+      if (!(d > 0.0 && d <= 10.0)) throw UsageError(fmt::format("--lengths: lengths must be in (0, 10] m, got '{}'", lengths_));
+    p.d1 = len[0];
+    p.d2 = len[1];
+    p.d3 = len[2];
     if (prefix_.empty() || prefix_.find('/') != std::string::npos)
       throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
 
@@ -241,9 +252,9 @@ class TorquesCommand final : public Command {
     // The report.
     const double motor = max_working_torque();
     std::cout << fmt::format(
-        "three-leg stance, tripod15_rt: M = {} kg, legs {}/{}/{} kg (total {:.4g} kg), theta2_0 = {:.6g}, theta3: {:.6g} -> "
+        "three-leg stance, tripod15_rt: M = {} kg, legs {}/{}/{} kg (total {:.4g} kg), links {}/{}/{} m, theta2_0 = {:.6g}, theta3: {:.6g} -> "
         "{:.6g} in {} s, {} steps\n",
-        p.M, p.m1, p.m2, p.m3, res.total_mass, s.theta2_0, s.theta3_0, s.theta3_1, s.duration, s.steps);
+        p.M, p.m1, p.m2, p.m3, res.total_mass, p.d1, p.d2, p.d3, s.theta2_0, s.theta3_0, s.theta3_1, s.duration, s.steps);
     std::cout << fmt::format("platform height z0 = {:.4f} m; support triangle h_C = {:.4f} m, A-B width {:.4f} m{}\n",
                              res.depth, res.hc, res.ab_width, s.back_leg_only ? " (back leg only)" : "");
     for (int m = 0; m < 3; ++m)
@@ -291,6 +302,7 @@ class TorquesCommand final : public Command {
       j["model"] = Model::name;
       j["mass"] = p.M;
       j["leg_masses"] = {p.m1, p.m2, p.m3};
+      j["lengths"] = {p.d1, p.d2, p.d3};
       j["total_mass"] = res.total_mass;
       j["theta2_0"] = s.theta2_0;
       j["theta3_0"] = s.theta3_0;
@@ -363,8 +375,8 @@ class TorquesCommand final : public Command {
   std::array<std::string, 3> plot_bodies(const std::string& csv, const ThreeLegStanceResult<Model>& res,
                                          const ThreeLegStanceSetup& s, const Model::Params& p) const {
     const std::string caption = fmt::format(
-        "M = {:g} kg, d_2 = d_3 = 0.4 m, {{/Symbol q}}_{{2_0}} = {}, {{/Symbol q}}_{{3_0}} = {}, h_C = {:.3g} m{}{}",
-        p.M, gnuplot_angle(s.theta2_0), gnuplot_angle(s.theta3_0), res.hc, s.push != 0 ? fmt::format(", f_p = {:g} N", s.push) : "",
+        "M = {:g} kg, d_1/d_2/d_3 = {:g}/{:g}/{:g} m, {{/Symbol q}}_{{2_0}} = {}, {{/Symbol q}}_{{3_0}} = {}, h_C = {:.3g} m{}{}",
+        p.M, p.d1, p.d2, p.d3, gnuplot_angle(s.theta2_0), gnuplot_angle(s.theta3_0), res.hc, s.push != 0 ? fmt::format(", f_p = {:g} N", s.push) : "",
         s.back_leg_only ? ", massless legs" : fmt::format(", legs {:g}/{:g}/{:g} kg", p.m1, p.m2, p.m3));
     const std::string t0 = title_.empty() ? std::string() : title_ + ": ";
     const std::string data = gnuplot_file(csv);
@@ -437,7 +449,7 @@ class TorquesCommand final : public Command {
   CLI::App* app_ = nullptr;
   CLI::App* three_ = nullptr;
   std::string theta2_0_ = "pi/6", theta3_0_ = "pi/3", theta3_1_ = "pi/6", duration_ = "2", steps_ = "10000";
-  std::string mass_ = "1", leg_masses_ = "0.1,0.5,0.5", push_ = "0", hc_, ab_width_, knee_ = "up", title_;
+  std::string mass_ = "1", leg_masses_ = "0.1,0.5,0.5", lengths_ = "0.1,0.4,0.4", push_ = "0", hc_, ab_width_, knee_ = "up", title_;
   std::string prefix_ = "three_leg", out_;
   bool back_leg_only_ = false, json_ = false;
 };

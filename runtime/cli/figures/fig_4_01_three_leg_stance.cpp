@@ -9,6 +9,9 @@
 //   4.7      as 4.4 with the extra 1 N in -x
 //   4.8      as 4.4 with M = 0.5
 //   4.4b     theta2_0 = pi/3 on a triangle legs A and B can keep (h_C = 0.65, A-B 0.6): whole robot
+//   4.1h     as 4.1 with M = 0.5 (what halving the platform mass buys on the thesis' model)
+//   4.1p     as 4.1 on the prototype as models/prototype.urdf describes it: M = 3 kg, links 0.04/0.2/0.2 m
+//   4.1ph    as 4.1p with M = 1.5 kg
 
 #include <fcntl.h>
 #include <fmt/format.h>
@@ -96,6 +99,18 @@ FigureOutput three_leg(const FigureContext& ctx, const std::string& prefix, cons
 FigureOutput fig_4_1(const FigureContext& ctx) {
   return three_leg(ctx, "fig_4_01_three_leg", "Fig. 4.1-4.3 (stance triangle)", {"--theta2-0", "pi/6"});
 }
+FigureOutput fig_4_1h(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_01h_three_leg", "Fig. 4.1-4.3, M = 0.5 kg", {"--theta2-0", "pi/6", "--mass", "0.5"});
+}
+constexpr const char* prototype_lengths = "0.04,0.2,0.2";  // models/prototype.urdf: hip link, thigh, shank
+FigureOutput fig_4_1p(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_01p_three_leg", "Fig. 4.1-4.3 on the prototype (3 kg, 0.2 m links)",
+                   {"--theta2-0", "pi/6", "--mass", "3", "--lengths", prototype_lengths});
+}
+FigureOutput fig_4_1ph(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_01ph_three_leg", "Fig. 4.1-4.3 on the prototype, M = 1.5 kg",
+                   {"--theta2-0", "pi/6", "--mass", "1.5", "--lengths", prototype_lengths});
+}
 FigureOutput fig_4_4(const FigureContext& ctx) {
   return three_leg(ctx, "fig_4_04_three_leg", "Fig. 4.4-4.6", {"--theta2-0", "pi/3", "--hc", "1", "--back-leg-only"});
 }
@@ -115,6 +130,9 @@ FigureOutput fig_4_8(const FigureContext& ctx) {
 }  // namespace
 
 TRIPODYN_FIGURE(fig_4_01, {"4.1", "three-leg stance, pi/6, pi/3 on the stance triangle: CoP distance, angles, torques", fig_4_1});
+TRIPODYN_FIGURE(fig_4_01h, {"4.1h", "three-leg stance as 4.1 with M = 0.5 kg", fig_4_1h});
+TRIPODYN_FIGURE(fig_4_01p, {"4.1p", "three-leg stance as 4.1 on the prototype (models/prototype.urdf: 3 kg, 0.2 m links)", fig_4_1p});
+TRIPODYN_FIGURE(fig_4_01ph, {"4.1ph", "three-leg stance as 4.1p with M = 1.5 kg", fig_4_1ph});
 TRIPODYN_FIGURE(fig_4_04, {"4.4", "three-leg stance, pi/3, pi/3, h_C = 1, the thesis' method (leg C)", fig_4_4});
 TRIPODYN_FIGURE(fig_4_04b, {"4.4b", "three-leg stance, pi/3, pi/3 on a reachable triangle, whole robot", fig_4_4b});
 TRIPODYN_FIGURE(fig_4_07, {"4.7", "three-leg stance as 4.4 with an extra 1 N in -x", fig_4_7});
