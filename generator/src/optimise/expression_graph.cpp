@@ -212,6 +212,28 @@ int ExpressionGraph::make_product(std::vector<int> factors) {
   return intern(std::move(n));
 }
 
+// Canonical sign: the first term in canonical order has a positive
+// coefficient. So the terms (coefficient, magnitude) are sorted in that
+// order; equal magnitudes combine (x + 2 x = 3 x); zero sums vanish.
+std::vector<std::pair<double, int>> ExpressionGraph::combined_terms(std::vector<std::pair<double, int>> parts) const {
+  std::sort(parts.begin(), parts.end(), [this](const auto& a, const auto& b) {
+    if (int c = compare(a.second, b.second)) return c < 0;
+    return a.first < b.first;
+  });
+  std::vector<std::pair<double, int>> merged;
+  for (const auto& p : parts) {
+    if (!merged.empty() && merged.back().second == p.second) {
+      merged.back().first += p.first;
+    } else {
+      merged.push_back(p);
+    }
+  }
+  parts.clear();
+  for (const auto& p : merged)
+    if (p.first != 0) parts.push_back(p);
+  return parts;
+}
+
 int ExpressionGraph::make_sum(std::vector<int> terms) {
   std::vector<double> constants;
   std::vector<std::pair<double, int>> parts;  // coefficient, magnitude (parameter-only terms, or all of them)
@@ -244,23 +266,7 @@ int ExpressionGraph::make_sum(std::vector<int> terms) {
   double folded = 0;
   for (double c : constants) folded += c;
   if (parts.empty()) return constant(folded);
-  // Canonical sign: the first term in canonical order has a positive coefficient.
-  std::sort(parts.begin(), parts.end(), [this](const auto& a, const auto& b) {
-    if (int c = compare(a.second, b.second)) return c < 0;
-    return a.first < b.first;
-  });
-  // equal magnitudes combine (x + 2 x = 3 x); zero sums vanish
-  std::vector<std::pair<double, int>> merged;
-  for (const auto& p : parts) {
-    if (!merged.empty() && merged.back().second == p.second) {
-      merged.back().first += p.first;
-    } else {
-      merged.push_back(p);
-    }
-  }
-  parts.clear();
-  for (const auto& p : merged)
-    if (p.first != 0) parts.push_back(p);
+  parts = combined_terms(std::move(parts));
   if (parts.empty()) return constant(folded);
   // the parameter-only terms (and the number) of a sum with state terms are
   // one hoisted constant: s + a + b = s + k.c3

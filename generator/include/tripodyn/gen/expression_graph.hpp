@@ -156,6 +156,8 @@ class ExpressionGraph {
   };
   Term split_term(int id) const;
   int make_product(std::vector<int> factors);
+  /// (coefficient, magnitude) terms in canonical order, equal magnitudes combined, zeros dropped
+  std::vector<std::pair<double, int>> combined_terms(std::vector<std::pair<double, int>> parts) const;
   int make_sum(std::vector<int> terms);
   bool less(int a, int b) const;  ///< canonical order: structural hash, then structure
   int compare(int a, int b) const;
