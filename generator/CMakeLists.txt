@@ -49,6 +49,9 @@ add_library(tripodyn_gen_lib STATIC
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE PkgConfig::TINYXML)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)
+# GiNaC, yaml-cpp and fmt parsed once for the library's files, not in each
+target_precompile_headers(tripodyn_gen_lib PRIVATE
+  <ginac/ginac.h> <yaml-cpp/yaml.h> <fmt/format.h> <algorithm> <map> <optional> <set> <sstream> <string> <vector>)
 
 add_executable(tripodyn-gen tools/tripodyn_gen.cpp tools/urdf_commands.cpp)
 target_link_libraries(tripodyn-gen PRIVATE tripodyn_gen_lib CLI11::CLI11)

@@ -2,11 +2,28 @@
 add_library(tripodyn_catch_main STATIC catch_main.cpp)
 target_link_libraries(tripodyn_catch_main PUBLIC Catch2::Catch2)
 
+# Catch2, Eigen and the standard headers most tests include, parsed once for
+# all the tests: one precompiled header (GCC; about 2 s of CPU a test file).
+# Clang refuses a precompiled header made with other -D options, which the
+# tests have, so a clang build parses the headers in every file as before.
+set(TRIPODYN_TEST_PCH OFF)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  set(TRIPODYN_TEST_PCH ON)
+  add_library(tripodyn_test_pch OBJECT test_pch.cpp)
+  target_link_libraries(tripodyn_test_pch PRIVATE Catch2::Catch2 Eigen3::Eigen)
+  target_precompile_headers(tripodyn_test_pch PRIVATE
+    <catch2/catch.hpp> <Eigen/Dense> <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem> <fstream>
+    <limits> <random> <sstream> <string> <vector>)
+endif()
+
 # tripodyn_add_test(<name> SOURCES <files...> LIBS <targets...>)
 function(tripodyn_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
-  target_link_libraries(${name} PRIVATE tripodyn_catch_main ${T_LIBS})
+  target_link_libraries(${name} PRIVATE tripodyn_catch_main Eigen3::Eigen ${T_LIBS})
+  if(TRIPODYN_TEST_PCH)
+    target_precompile_headers(${name} REUSE_FROM tripodyn_test_pch)
+  endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/tests/support)
   add_test(NAME ${name} COMMAND ${name} --use-colour no)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})

@@ -54,6 +54,16 @@ add_executable(tripodyn
   command_reproduce.cpp
   figures/figure_registry.cpp
   ${figure_sources})
+# Every command file includes CLI11, nlohmann-json and Eigen, whose inline
+# functions each translation unit compiles again (about 11 s of CPU a file at
+# -O3): the commands are compiled as two unity units instead, so that names
+# in their anonymous namespaces must differ between the files of a group.
+# command_torques.cpp (its own `Model`) and the figures (each its own `make`)
+# stay separate files.
+set_target_properties(tripodyn PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(main.cpp command_list.cpp command_eval.cpp command_simulate.cpp command_impact.cpp
+  command_reproduce.cpp model_registry.cpp figures/figure_registry.cpp PROPERTIES UNITY_GROUP commands)
+set_source_files_properties(command_phase_portrait.cpp command_push.cpp PROPERTIES UNITY_GROUP analysis_commands)
 target_include_directories(tripodyn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn PRIVATE tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
 target_compile_options(tripodyn PRIVATE -Wall -Wextra)

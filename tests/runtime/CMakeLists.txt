@@ -16,6 +16,10 @@ tripodyn_add_test(tripodyn_runtime_tests
   SOURCES ${TRIPODYN_RUNTIME_TEST_SOURCES}
   LIBS tripodyn_runtime)
 target_compile_options(tripodyn_runtime_tests PRIVATE -Wall -Wextra)
+# Each file instantiates the runtime on the same hand-written models: compiled
+# as one unity unit, each instantiation is compiled once (names at file scope
+# must then differ between the files).
+set_target_properties(tripodyn_runtime_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # Replaces the global operator new to count allocations: its own executable.
 tripodyn_add_test(tripodyn_runtime_noalloc_tests

@@ -1,0 +1,1 @@
+// Empty: the target that makes the tests' precompiled header (CMakeLists.txt).
