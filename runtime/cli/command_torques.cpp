@@ -1,6 +1,6 @@
 // tripodyn torques three-leg [--theta2-0 A] [--theta3-0 A] [--theta3-1 A] [--duration T] [--steps N]
 //                            [--mass M] [--leg-masses m1,m2,m3] [--lengths d1,d2,d3] [--push F] [--hc H] [--ab-width W]
-//                            [--knee up|down] [--back-leg-only] [--title TEXT] [--prefix NAME] --out DIR [--json]
+//                            [--knee up|down] [--back-leg-only [--allow-pull]] [--title TEXT] [--prefix NAME] --out DIR [--json]
 //
 // The three-leg-stance torques of thesis §3.2.2-3.2.3 (Fig. 4.1-4.8) on
 // tripod15_rt (runtime/include/tripodyn/analysis/three_leg_stance.hpp): the
@@ -119,6 +119,9 @@ class TorquesCommand final : public Command {
     three_->add_option("--knee", knee_, "Knee branch of legs A and B: up (q3 >= 0) | down")->capture_default_str();
     three_->add_flag("--back-leg-only", back_leg_only_,
                      "The thesis' own computation: leg C only, thesis method only (feet A, B need not be reachable)");
+    three_->add_flag("--allow-pull", allow_pull_,
+                     "With --back-leg-only: the thesis' script's split of M g when the CoP leaves the triangle, a "
+                     "negative n_C (foot C pulls on the ground; the thesis' Fig. 4.3 and its saved Fig. 4.4-4.6)");
     three_->add_option("--title", title_, "Plot title prefix, e.g. 'Fig. 4.4'");
     three_->add_option("--prefix", prefix_, "Output file names: <prefix>.csv, <prefix>_{distance,angles,torques}.png")
         ->capture_default_str();
@@ -158,6 +161,7 @@ class TorquesCommand final : public Command {
     else
       throw UsageError(fmt::format("--knee: expected up or down, got '{}'", knee_));
     s.back_leg_only = back_leg_only_;
+    s.allow_pull = allow_pull_;
     Model::Params p;
     p.M = parse_number(mass_, "--mass");
     if (!(p.M > 0.0)) throw UsageError(fmt::format("--mass: must be > 0, got {}", mass_));
@@ -329,6 +333,7 @@ class TorquesCommand final : public Command {
         mj["peak_tau"] = pk;
         mj["peak_time"] = tm;
         mj["friction"] = friction[m];
+        mj["leg_C"] = back_leg_curve(res, m);
         mj["platform_residual"] = residual[m];
         methods[method_names[m]] = mj;
       }
@@ -343,6 +348,39 @@ class TorquesCommand final : public Command {
   }
 
  private:
+  /// Leg C's hip-pitch torque along the run (min, max, end, sign changes) and
+  /// the smallest n_C, for method m (0 thesis, 1 full static, 2 full dynamic
+  /// where its CoP is inside).
+  static nlohmann::ordered_json back_leg_curve(const ThreeLegStanceResult<Model>& res, int m) {
+    double lo = nan, hi = nan, end = nan, n_min = nan, prev = nan, prev_t = nan;
+    std::vector<double> crossings, n_crossings;
+    double prev_n = nan;
+    for (const auto& smp : res.samples) {
+      const std::array<const StanceForces*, 3> f{&smp.thesis, &smp.full_static, &smp.full_dynamic};
+      if (!f[m]->valid || (m == 2 && !f[m]->support.ok())) continue;
+      const double v = f[m]->tau(7), n = f[m]->support.normal[leg_C], t = smp.leg.t;
+      if (!std::isfinite(v)) continue;
+      lo = std::isnan(lo) ? v : std::fmin(lo, v);
+      hi = std::isnan(hi) ? v : std::fmax(hi, v);
+      n_min = std::isnan(n_min) ? n : std::fmin(n_min, n);
+      // a sign change between two samples, at the linear interpolation's zero
+      if (!std::isnan(prev) && (prev < 0) != (v < 0) && v != prev) crossings.push_back(prev_t + (t - prev_t) * prev / (prev - v));
+      if (!std::isnan(prev_n) && (prev_n < 0) != (n < 0) && n != prev_n)
+        n_crossings.push_back(prev_t + (t - prev_t) * prev_n / (prev_n - n));
+      prev = end = v;
+      prev_n = n;
+      prev_t = t;
+    }
+    nlohmann::ordered_json j;
+    j["tau_C2_min"] = lo;
+    j["tau_C2_max"] = hi;
+    j["tau_C2_end"] = end;
+    j["tau_C2_sign_changes"] = crossings;
+    j["n_C_min"] = n_min;
+    j["n_C_sign_changes"] = n_crossings;
+    return j;
+  }
+
   /// The CSV: one row per sample; an empty cell where a value is not computed (module comment).
   static CsvTable table(const ThreeLegStanceResult<Model>& res) {
     CsvTable t;
@@ -451,7 +489,7 @@ class TorquesCommand final : public Command {
   std::string theta2_0_ = "pi/6", theta3_0_ = "pi/3", theta3_1_ = "pi/6", duration_ = "2", steps_ = "10000";
   std::string mass_ = "1", leg_masses_ = "0.1,0.5,0.5", lengths_ = "0.1,0.4,0.4", push_ = "0", hc_, ab_width_, knee_ = "up", title_;
   std::string prefix_ = "three_leg", out_;
-  bool back_leg_only_ = false, json_ = false;
+  bool back_leg_only_ = false, allow_pull_ = false, json_ = false;
 };
 
 }  // namespace

@@ -190,6 +190,47 @@ TEST_CASE("thesis method: leg C torques are eq. 3.87 (sign: motor torque), scale
   }
 }
 
+TEST_CASE("thesis method, foot C pulling (the caption's h_C = 0.5): eq. 3.87 with n_C < 0, the sign change where d_C = h_C",
+          "[analysis][stance]") {
+  for (double theta2_0 : {pi / 3, pi / 6}) {  // Fig. 4.4-4.6 as saved, Fig. 4.3
+    ThreeLegStanceSetup s = thesis_set_1(2000);
+    s.theta2_0 = theta2_0;
+    s.hc = 0.5;
+    s.back_leg_only = true;
+    REQUIRE(three_leg_stance<M>(M::Params{}, M::constants(M::Params{}), s).error == StanceError::cop_outside);
+    s.allow_pull = true;
+    const auto r = three_leg_stance<M>(M::Params{}, M::constants(M::Params{}), s);
+    REQUIRE(r.ok());
+    double own_min = 1e9, own_max = -1e9, own_end = 0, own_cross = -1, prev_d = -1;
+    for (const auto& smp : r.samples) {
+      const double th2 = smp.leg.theta2, th23 = th2 + smp.leg.theta3;
+      const double d = 0.12 + 0.1 + 0.4 * std::cos(th2) + 0.4 * std::cos(th23);
+      const double nC = g0 * (1 - d / 0.5);  // negative beyond the side A-B: foot C pulls
+      const double tau2 = nC * (0.4 * std::cos(th2) + 0.4 * std::cos(th23));
+      CHECK(smp.thesis.tau(7) == Approx(tau2).margin(1e-12));
+      CHECK(smp.thesis.support.normal[leg_C] == Approx(nC).margin(1e-12));
+      own_min = std::fmin(own_min, tau2);
+      own_max = std::fmax(own_max, tau2);
+      own_end = tau2;
+      if (prev_d >= 0 && (prev_d - 0.5) * (d - 0.5) < 0) own_cross = smp.leg.t;
+      prev_d = d;
+    }
+    if (theta2_0 == pi / 3) {
+      // what the thesis' saved Fig. 4.4-4.6 show, in its sign (eq. 3.87: -tau): a minimum near -0.38 N m,
+      // zero near t = 1.2 s where n_C changes sign, 0.42 N m at the end
+      CHECK(-own_max == Approx(-0.38).margin(0.01));
+      CHECK(-own_end == Approx(0.42).margin(0.01));
+      CHECK(own_cross == Approx(1.21).margin(0.01));
+    } else {
+      CHECK(std::fmax(-own_min, own_max) == Approx(1.98).margin(0.01));  // the thesis' Fig. 4.3 peak
+      CHECK(own_max < 0);                                                 // foot C pulls throughout
+    }
+  }
+  ThreeLegStanceSetup s = thesis_set_1();
+  s.allow_pull = true;  // the whole robot cannot hang on a pulling foot
+  CHECK(three_leg_stance<M>(M::Params{}, M::constants(M::Params{}), s).error == StanceError::bad_setup);
+}
+
 TEST_CASE("full model: constrained dynamics with the computed torques reproduces the motion and the forces", "[analysis][stance]") {
   for (double push : {0.0, -1.0}) {
     M::Params p;

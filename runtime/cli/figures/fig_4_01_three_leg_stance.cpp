@@ -5,7 +5,9 @@
 // plots and checks) and keeps its JSON numbers. The captions' settings:
 //   4.1-4.3  theta2_0 = pi/6, theta3_0 = pi/3; the caption's h_C = 0.5 puts the CoP outside the
 //            support triangle (the command refuses it), so the triangle the legs stand on
-//   4.4-4.6  theta2_0 = theta3_0 = pi/3, h_C = 1, the thesis' own computation (leg C only)
+//   4.3c     as 4.1 on the caption's h_C = 0.5, the thesis' own computation with foot C pulling (n_C < 0)
+//   4.4-4.6  theta2_0 = theta3_0 = pi/3, h_C = 1 (the caption), the thesis' own computation (leg C only)
+//   4.4s     as 4.4 with h_C = 0.5, what the thesis' saved Fig. 4.4-4.6 show (n_C < 0 after t = 1.21 s)
 //   4.7      as 4.4 with the extra 1 N in -x
 //   4.8      as 4.4 with M = 0.5
 //   4.4b     theta2_0 = pi/3 on a triangle legs A and B can keep (h_C = 0.65, A-B 0.6): whole robot
@@ -114,6 +116,14 @@ FigureOutput fig_4_1ph(const FigureContext& ctx) {
 FigureOutput fig_4_4(const FigureContext& ctx) {
   return three_leg(ctx, "fig_4_04_three_leg", "Fig. 4.4-4.6", {"--theta2-0", "pi/3", "--hc", "1", "--back-leg-only"});
 }
+FigureOutput fig_4_3c(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_03c_three_leg", "Fig. 4.3, the caption's h_C = 0.5 (foot C pulls)",
+                   {"--theta2-0", "pi/6", "--hc", "0.5", "--back-leg-only", "--allow-pull"});
+}
+FigureOutput fig_4_4s(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_04s_three_leg", "Fig. 4.4-4.6 as saved (h_C = 0.5, foot C pulls after 1.21 s)",
+                   {"--theta2-0", "pi/3", "--hc", "0.5", "--back-leg-only", "--allow-pull"});
+}
 FigureOutput fig_4_4b(const FigureContext& ctx) {
   return three_leg(ctx, "fig_4_04b_three_leg", "Fig. 4.4-4.6, whole robot (h_C = 0.65, A-B 0.6)",
                    {"--theta2-0", "pi/3", "--hc", "0.65", "--ab-width", "0.6"});
@@ -134,6 +144,8 @@ TRIPODYN_FIGURE(fig_4_01h, {"4.1h", "three-leg stance as 4.1 with M = 0.5 kg", f
 TRIPODYN_FIGURE(fig_4_01p, {"4.1p", "three-leg stance as 4.1 on the prototype (models/prototype.urdf: 3 kg, 0.2 m links)", fig_4_1p});
 TRIPODYN_FIGURE(fig_4_01ph, {"4.1ph", "three-leg stance as 4.1p with M = 1.5 kg", fig_4_1ph});
 TRIPODYN_FIGURE(fig_4_04, {"4.4", "three-leg stance, pi/3, pi/3, h_C = 1, the thesis' method (leg C)", fig_4_4});
+TRIPODYN_FIGURE(fig_4_03c, {"4.3c", "three-leg stance as 4.1 on the caption's h_C = 0.5, the thesis' method, foot C pulling", fig_4_3c});
+TRIPODYN_FIGURE(fig_4_04s, {"4.4s", "three-leg stance as 4.4 with h_C = 0.5, as the thesis' saved plots", fig_4_4s});
 TRIPODYN_FIGURE(fig_4_04b, {"4.4b", "three-leg stance, pi/3, pi/3 on a reachable triangle, whole robot", fig_4_4b});
 TRIPODYN_FIGURE(fig_4_07, {"4.7", "three-leg stance as 4.4 with an extra 1 N in -x", fig_4_7});
 TRIPODYN_FIGURE(fig_4_08, {"4.8", "three-leg stance as 4.4 with M = 0.5 kg", fig_4_8});

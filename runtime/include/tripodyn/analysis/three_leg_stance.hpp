@@ -128,6 +128,10 @@ struct ThreeLegStanceSetup {
   double push = 0.0;                      ///< f_p, N: extra horizontal ground force along platform x
   KneeBranch knee_ab = KneeBranch::up;    ///< knee branch of legs A and B
   bool back_leg_only = false;             ///< the thesis' own computation: leg C, thesis method only
+  /// With back_leg_only: eq. 3.9's barycentric split taken as it is when the
+  /// CoP leaves the triangle, a negative n_C (foot C pulls on the ground), as
+  /// the thesis' script computes it. Otherwise such a stance is an error.
+  bool allow_pull = false;
 };
 
 enum class StanceError : int {
@@ -234,6 +238,8 @@ ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const type
     return fail(StanceError::bad_setup, "h_C must be > 0 (got " + fmt_double(s.hc) + ")");
   if (!std::isnan(s.ab_width) && !(s.ab_width > 0.0 && std::isfinite(s.ab_width)))
     return fail(StanceError::bad_setup, "the A-B width must be > 0 (got " + fmt_double(s.ab_width) + ")");
+  if (s.allow_pull && !s.back_leg_only)
+    return fail(StanceError::bad_setup, "a pulling foot is the thesis' own computation only (back leg only)");
 
   std::array<InsectLeg, 3> legs;
   for (int i = 0; i < 3; ++i) legs[static_cast<std::size_t>(i)] = tripod_leg_geometry<M>(p, i);
@@ -336,7 +342,7 @@ ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const type
     th.support = normal_forces_from_cop(feet_xy, th.cop, weight);
     if (th.support.status == SupportStatus::degenerate)
       return fail(StanceError::degenerate_triangle, "the feet are collinear: no support triangle");
-    if (th.support.status == SupportStatus::outside)
+    if (th.support.status == SupportStatus::outside && !s.allow_pull)
       return fail(StanceError::cop_outside,
                   "thesis method: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
                   "triangle: d_C = " + fmt_double(th.support.depth[leg_C]) + " m from foot C, h_C = " +
