@@ -330,6 +330,8 @@ class TorquesCommand final : public Command {
           tm[joint_names[k]] = peak[m][k].time;
         }
         mj["d_C"] = {d_range[m][0], d_range[m][1]};
+        const double r = parameter_value<Model>(p, "r");  // the thesis' plotted d: without the platform radius
+        mj["d_C_minus_r"] = {d_range[m][0] - r, d_range[m][1] - r};
         mj["peak_tau"] = pk;
         mj["peak_time"] = tm;
         mj["friction"] = friction[m];
@@ -432,6 +434,9 @@ class TorquesCommand final : public Command {
     fmt::format_to(out, "set title {}\nset ylabel 'd_C [m]'\nset yrange [0:{}]\n",
                    gnuplot_string(t0 + "distance between the back foot and the centre of pressure\n" + caption), 1.1 * dmax);
     fmt::format_to(out, "plot {} using 1:{} with lines lw 2 title 'thesis: platform centre'", data, col(0, 0));
+    // the thesis' plots of d(t) leave out the platform radius: d_1 + the leg's reach
+    fmt::format_to(out, ", '' using 1:(${} - {}) with lines lw 2 dt 5 lc 1 title 'the thesis plots d - r = d_1 + reach (r = {:g} m)'",
+                   col(0, 0), parameter_value<Model>(p, "r"), parameter_value<Model>(p, "r"));
     if (!s.back_leg_only)
       fmt::format_to(out,
                      ", '' using 1:{} with lines lw 2 dt 2 title 'full model, static (ZMP)', '' using "

@@ -121,7 +121,7 @@ FigureOutput fig_4_3c(const FigureContext& ctx) {
                    {"--theta2-0", "pi/6", "--hc", "0.5", "--back-leg-only", "--allow-pull"});
 }
 FigureOutput fig_4_4s(const FigureContext& ctx) {
-  return three_leg(ctx, "fig_4_04s_three_leg", "Fig. 4.4-4.6 as saved (h_C = 0.5, foot C pulls after 1.21 s)",
+  return three_leg(ctx, "fig_4_04s_three_leg", "Fig. 4.4-4.6 as saved (h_C = 0.5)",
                    {"--theta2-0", "pi/3", "--hc", "0.5", "--back-leg-only", "--allow-pull"});
 }
 FigureOutput fig_4_4b(const FigureContext& ctx) {
