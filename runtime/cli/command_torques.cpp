@@ -1,6 +1,6 @@
 // tripodyn torques three-leg [--theta2-0 A] [--theta3-0 A] [--theta3-1 A] [--duration T] [--steps N]
 //                            [--mass M] [--leg-masses m1,m2,m3] [--lengths d1,d2,d3] [--push F] [--hc H] [--ab-width W]
-//                            [--knee up|down] [--back-leg-only [--allow-pull]] [--title TEXT] [--prefix NAME] --out DIR [--json]
+//                            [--knee up|down] [--back-leg-only] [--allow-pull] [--title TEXT] [--prefix NAME] --out DIR [--json]
 //
 // The three-leg-stance torques of thesis §3.2.2-3.2.3 (Fig. 4.1-4.8) on
 // tripod15_rt (runtime/include/tripodyn/analysis/three_leg_stance.hpp): the
@@ -120,8 +120,9 @@ class TorquesCommand final : public Command {
     three_->add_flag("--back-leg-only", back_leg_only_,
                      "The thesis' own computation: leg C only, thesis method only (feet A, B need not be reachable)");
     three_->add_flag("--allow-pull", allow_pull_,
-                     "With --back-leg-only: the thesis' script's split of M g when the CoP leaves the triangle, a "
-                     "negative n_C (foot C pulls on the ground; the thesis' Fig. 4.3 and its saved Fig. 4.4-4.6)");
+                     "The thesis' method: its script's split of M g when the platform centre leaves the triangle, a "
+                     "negative n_C (foot C pulls on the ground; the thesis' Fig. 4.3 and its saved Fig. 4.4-4.6); "
+                     "the whole robot's static CoP must still be inside");
     three_->add_option("--title", title_, "Plot title prefix, e.g. 'Fig. 4.4'");
     three_->add_option("--prefix", prefix_, "Output file names: <prefix>.csv, <prefix>_{distance,angles,torques}.png")
         ->capture_default_str();

@@ -147,3 +147,22 @@ TEST_CASE("thesis' model (1 kg, 0.1/0.4/0.4 m): static torques = own equilibrium
   CHECK(full[0] == Approx(2.36).margin(0.005));
   CHECK(1.0 - half[0] / full[0] == Approx(0.25).margin(0.005));
 }
+
+TEST_CASE("thesis' model at h_C = 0.5, theta2_0 = pi/3: the whole robot's static CoP inside, torques = own solve, 3.10 N m",
+          "[analysis][stance][prototype]") {
+  const M::Params p = robot(1.0, 0.1, 0.4, 0.4);
+  ThreeLegStanceSetup s = fig_4_1_setup();
+  s.theta2_0 = pi / 3;
+  s.hc = 0.5;
+  s.allow_pull = true;  // the thesis' method: foot C pulls after t = 1.21 s
+  const auto res = three_leg_stance<M>(p, M::constants(p), s);
+  REQUIRE(res.ok());
+  double peak = 0.0;
+  for (const auto& smp : res.samples) {
+    const Equilibrium e = static_equilibrium(p, smp.q);
+    CHECK(e.normal.minCoeff() > 0);  // every foot presses
+    CHECK((smp.full_static.tau - e.tau).cwiseAbs().maxCoeff() < 1e-9);
+    peak = std::fmax(peak, e.tau.cwiseAbs().maxCoeff());
+  }
+  CHECK(peak == Approx(3.10).margin(0.01));  // the knee of leg C at t = 0
+}

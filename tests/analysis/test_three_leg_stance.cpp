@@ -226,9 +226,20 @@ TEST_CASE("thesis method, foot C pulling (the caption's h_C = 0.5): eq. 3.87 wit
       CHECK(own_max < 0);                                                 // foot C pulls throughout
     }
   }
-  ThreeLegStanceSetup s = thesis_set_1();
-  s.allow_pull = true;  // the whole robot cannot hang on a pulling foot
-  CHECK(three_leg_stance<M>(M::Params{}, M::constants(M::Params{}), s).error == StanceError::bad_setup);
+  // the whole robot at h_C = 0.5: its static CoP (the legs' weight moves it towards C) stays inside
+  ThreeLegStanceSetup s = thesis_set_1(200);
+  s.theta2_0 = pi / 3;
+  s.hc = 0.5;
+  s.allow_pull = true;
+  const auto w = three_leg_stance<M>(M::Params{}, M::constants(M::Params{}), s);
+  REQUIRE(w.ok());
+  bool pulls = false;
+  for (const auto& smp : w.samples) {
+    CHECK(smp.full_static.support.ok());
+    CHECK(smp.full_static.lambda(8) > 0);
+    pulls = pulls || smp.thesis.support.normal[leg_C] < 0;
+  }
+  CHECK(pulls);
 }
 
 TEST_CASE("full model: constrained dynamics with the computed torques reproduces the motion and the forces", "[analysis][stance]") {

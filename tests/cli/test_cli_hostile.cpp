@@ -209,7 +209,6 @@ TEST_CASE("bad input is exit 2 in every analysis command, never the I/O class or
       {"torques", "three-leg", "--mass", "-1", "--out", "t"},
       {"torques", "three-leg", "--steps", "1e300", "--out", "t"},
       {"torques", "three-leg", "--lengths", "0,0.2,0.2", "--out", "t"},
-      {"torques", "three-leg", "--allow-pull", "--out", "t"},
       {"torques", "three-leg", "--lengths", "0.04,0.2", "--out", "t"},
       {"torques", "three-leg", "--lengths", "0.04,1e300,0.2", "--out", "t"},
       {"phase-portrait", "semisimple", "--grid", "1,1"},

@@ -10,6 +10,7 @@
 //   4.4s     as 4.4 with h_C = 0.5, what the thesis' saved Fig. 4.4-4.6 show (n_C < 0 after t = 1.21 s)
 //   4.7      as 4.4 with the extra 1 N in -x
 //   4.8      as 4.4 with M = 0.5
+//   4.4sw    as 4.4s, the whole robot beside the thesis' method (its static CoP stays inside)
 //   4.4b     theta2_0 = pi/3 on a triangle legs A and B can keep (h_C = 0.65, A-B 0.6): whole robot
 //   4.1h     as 4.1 with M = 0.5 (what halving the platform mass buys on the thesis' model)
 //   4.1p     as 4.1 on the prototype as models/prototype.urdf describes it: M = 3 kg, links 0.04/0.2/0.2 m
@@ -124,6 +125,10 @@ FigureOutput fig_4_4s(const FigureContext& ctx) {
   return three_leg(ctx, "fig_4_04s_three_leg", "Fig. 4.4-4.6 as saved (h_C = 0.5)",
                    {"--theta2-0", "pi/3", "--hc", "0.5", "--back-leg-only", "--allow-pull"});
 }
+FigureOutput fig_4_4sw(const FigureContext& ctx) {
+  return three_leg(ctx, "fig_4_04sw_three_leg", "Fig. 4.4-4.6 at h_C = 0.5, whole robot",
+                   {"--theta2-0", "pi/3", "--hc", "0.5", "--allow-pull"});
+}
 FigureOutput fig_4_4b(const FigureContext& ctx) {
   return three_leg(ctx, "fig_4_04b_three_leg", "Fig. 4.4-4.6, whole robot (h_C = 0.65, A-B 0.6)",
                    {"--theta2-0", "pi/3", "--hc", "0.65", "--ab-width", "0.6"});
@@ -146,6 +151,7 @@ TRIPODYN_FIGURE(fig_4_01ph, {"4.1ph", "three-leg stance as 4.1p with M = 1.5 kg"
 TRIPODYN_FIGURE(fig_4_04, {"4.4", "three-leg stance, pi/3, pi/3, h_C = 1, the thesis' method (leg C)", fig_4_4});
 TRIPODYN_FIGURE(fig_4_03c, {"4.3c", "three-leg stance as 4.1 on the caption's h_C = 0.5, the thesis' method, foot C pulling", fig_4_3c});
 TRIPODYN_FIGURE(fig_4_04s, {"4.4s", "three-leg stance as 4.4 with h_C = 0.5, as the thesis' saved plots", fig_4_4s});
+TRIPODYN_FIGURE(fig_4_04sw, {"4.4sw", "three-leg stance as 4.4s, the whole robot beside the thesis' method", fig_4_4sw});
 TRIPODYN_FIGURE(fig_4_04b, {"4.4b", "three-leg stance, pi/3, pi/3 on a reachable triangle, whole robot", fig_4_4b});
 TRIPODYN_FIGURE(fig_4_07, {"4.7", "three-leg stance as 4.4 with an extra 1 N in -x", fig_4_7});
 TRIPODYN_FIGURE(fig_4_08, {"4.8", "three-leg stance as 4.4 with M = 0.5 kg", fig_4_8});

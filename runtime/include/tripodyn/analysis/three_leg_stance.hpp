@@ -128,9 +128,10 @@ struct ThreeLegStanceSetup {
   double push = 0.0;                      ///< f_p, N: extra horizontal ground force along platform x
   KneeBranch knee_ab = KneeBranch::up;    ///< knee branch of legs A and B
   bool back_leg_only = false;             ///< the thesis' own computation: leg C, thesis method only
-  /// With back_leg_only: eq. 3.9's barycentric split taken as it is when the
-  /// CoP leaves the triangle, a negative n_C (foot C pulls on the ground), as
-  /// the thesis' script computes it. Otherwise such a stance is an error.
+  /// The thesis' method: eq. 3.9's barycentric split taken as it is when the
+  /// platform centre leaves the triangle, a negative n (the foot pulls on the
+  /// ground), as the thesis' script computes it; otherwise that is an error.
+  /// The whole robot's static CoP must still be inside.
   bool allow_pull = false;
 };
 
@@ -238,8 +239,6 @@ ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const type
     return fail(StanceError::bad_setup, "h_C must be > 0 (got " + fmt_double(s.hc) + ")");
   if (!std::isnan(s.ab_width) && !(s.ab_width > 0.0 && std::isfinite(s.ab_width)))
     return fail(StanceError::bad_setup, "the A-B width must be > 0 (got " + fmt_double(s.ab_width) + ")");
-  if (s.allow_pull && !s.back_leg_only)
-    return fail(StanceError::bad_setup, "a pulling foot is the thesis' own computation only (back leg only)");
 
   std::array<InsectLeg, 3> legs;
   for (int i = 0; i < 3; ++i) legs[static_cast<std::size_t>(i)] = tripod_leg_geometry<M>(p, i);
