@@ -10,7 +10,7 @@ MINUTES=${MINUTES:-60}
 SECONDS_EACH=0 fuzz/smoke.sh   # builds and seeds the corpora
 source scripts/configure-sanitized.sh
 status=0
-for target in parser generate; do
+for target in parser generate urdf; do
   echo "fuzz: $target for $MINUTES min"
   build-sanitize/fuzz/tripodyn_fuzz_$target build-sanitize/corpus-$target -max_total_time=$((MINUTES * 60)) -max_len=16384 \
     -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-sanitize/findings/$target- \

@@ -1,21 +1,27 @@
 #!/usr/bin/env bash
 # Builds the libFuzzer targets (clang, ASan + UBSan) and runs each for
-# SECONDS_EACH seconds (default 30) from a seed corpus of the bundled models
-# and the broken-model corpus. CI runs it; a finding fails the script and
-# leaves the input that crashed in build-sanitize/findings/.
-#   fuzz/smoke.sh            # both targets, 30 s each
+# SECONDS_EACH seconds (default 20) from a seed corpus: the bundled models
+# and the broken-model corpus for the model-file targets, the bundled and
+# test URDF files (real robots among them) for the URDF importer. CI runs
+# it; a finding fails the script and leaves the input that crashed in
+# build-sanitize/findings/.
+#   fuzz/smoke.sh            # every target, 20 s each
 #   SECONDS_EACH=5 fuzz/smoke.sh
 #   SECONDS_EACH=0 fuzz/smoke.sh   # only build and seed the corpora
 set -euo pipefail
 cd "$(dirname "$0")/.."
-SECONDS_EACH=${SECONDS_EACH:-30}
+SECONDS_EACH=${SECONDS_EACH:-20}
 source scripts/configure-sanitized.sh  # build-sanitize/, shared with scripts/sanitize.sh
-cmake --build build-sanitize --target tripodyn_fuzz_parser tripodyn_fuzz_generate -j "$(nproc)"
+cmake --build build-sanitize --target tripodyn_fuzz_parser tripodyn_fuzz_generate tripodyn_fuzz_urdf -j "$(nproc)"
 mkdir -p build-sanitize/findings
-for target in parser generate; do
+for target in parser generate urdf; do
   corpus=build-sanitize/corpus-$target
   mkdir -p "$corpus"
-  cp models/*.yaml tests/generator/bad_models/*.yaml "$corpus"/
+  if [ "$target" = urdf ]; then
+    cp models/*.urdf tests/urdf/*.urdf tests/urdf/robots/*.urdf "$corpus"/
+  else
+    cp models/*.yaml tests/generator/bad_models/*.yaml "$corpus"/
+  fi
   [ "$SECONDS_EACH" = 0 ] && continue  # only build and seed (fuzz/long-run.sh)
   echo "fuzz: $target for ${SECONDS_EACH} s"
   log=build-sanitize/smoke-$target.log

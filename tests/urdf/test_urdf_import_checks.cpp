@@ -182,6 +182,9 @@ TEST_CASE("URDF import: XML that is not one well-formed, bounded document is ref
        "doctype.urdf:1:1: error: XML: a DOCTYPE with declarations is not supported in a URDF file (no entity may be defined)\n"},
       {"deep", deep, "deep.urdf:1:110: error: XML: elements nest more than 32 deep (a URDF file needs 4)\n"},
       {"many", many, "many.urdf:1:400013: error: XML: more than 100000 elements (the limit of a URDF file)\n"},
+      // TinyXML places an empty document nowhere (0:0); the message has a place all the same
+      {"empty", "", "empty.urdf:1:1: error: XML: the file holds no element\n"},
+      {"blank", " \n\t\n", "blank.urdf:1:1: error: XML: the file holds no element\n"},
   };
   for (const auto& c : cases) {
     INFO(c.name);

@@ -223,7 +223,10 @@ std::optional<Robot> RobotReader::run(const std::string& text) {
   TiXmlDocument doc;
   doc.Parse(text.c_str());
   if (doc.Error()) {
-    error({doc.ErrorRow(), doc.ErrorCol()}, std::string("XML: ") + doc.ErrorDesc());
+    // TinyXML gives no place (0:0) for an error of the whole document, such as an empty one: 1:1 then.
+    const Place at{std::max(doc.ErrorRow(), 1), std::max(doc.ErrorCol(), 1)};
+    error(at, doc.ErrorId() == TiXmlBase::TIXML_ERROR_DOCUMENT_EMPTY ? std::string("XML: the file holds no element")
+                                                                     : std::string("XML: ") + doc.ErrorDesc());
     return std::nullopt;
   }
   const TiXmlElement* root = doc.RootElement();
