@@ -33,6 +33,7 @@
 #include <string>
 #include <vector>
 
+#include "tripodyn/analysis/posture_gravity.hpp"
 #include "tripodyn/analysis/virtual_constraint.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/linearization.hpp"
@@ -45,18 +46,25 @@ struct BalanceDomainError : std::invalid_argument {
 };
 
 template <DifferentiableModel M>
-class BalanceCurve {
+class BalanceCurve : public PostureGravity<M> {
+  using Base = PostureGravity<M>;
+  using Base::coordinate_;
+  using Base::data_;
+  using Base::passive_;
+  using Base::q_;
+  using Base::configuration;
+  using Base::gravity_jacobian;
+
  public:
   using Vec = Vector<M>;
   using Mat = Matrix<M>;
+  using Base::g_s;
 
   /// The branch through (s_ref, q_ref[coordinate]) if γ = 0 there, else the root nearest q_ref[coordinate] at s_ref;
   /// its domain searched inside [s_lo, s_hi].
   BalanceCurve(const typename M::Params& p, int passive, const Vec& q_ref, int coordinate, double s_ref, double s_lo,
                double s_hi)
-      : data_(std::make_shared<Data<M>>(p)), passive_(passive), coordinate_(coordinate), q_(q_ref) {
-    if (passive < 0 || passive >= M::nq || coordinate < 0 || coordinate >= M::nq || passive == coordinate)
-      throw std::invalid_argument("balance constraint: bad passive or constrained coordinate index");
+      : Base(p, passive, q_ref, coordinate, "balance constraint") {
     if (!(s_lo <= s_ref && s_ref <= s_hi)) throw std::invalid_argument("balance constraint: s_ref outside [s_lo, s_hi]");
     // the branch: the sign of dg_s/dq_c at the root nearest q_ref at s_ref
     const auto roots = roots_at(s_ref);
@@ -137,33 +145,10 @@ class BalanceCurve {
         lower_, upper_);
   }
 
-  /// g_s with q[passive] = s, q[coordinate] = c.
-  double g_s(double s, double c) const {
-    const Vec q = configuration(s, c);
-    Vec g;
-    compute_trig(*data_, q);
-    M::gravity(data_->trig, q.data(), data_->constants(), g.data());
-    return g[passive_];
-  }
 
  private:
   static double wrap(double x) { return std::remainder(x, 2 * M_PI); }
 
-  /// The reference posture with q[passive] = s and q[coordinate] = c.
-  Vec configuration(double s, double c) const {
-    Vec q = q_;
-    q[passive_] = s;
-    q[coordinate_] = c;
-    return q;
-  }
-
-  Mat gravity_jacobian(double s, double c) const {
-    const Vec q = configuration(s, c);
-    Mat dg;
-    compute_trig(*data_, q);
-    M::gravity_derivative(data_->trig, q.data(), data_->constants(), dg.data());
-    return dg;
-  }
   double dg_dc(double s, double c) const { return gravity_jacobian(s, c)(passive_, coordinate_); }
   double slope_at(double s, double c) const {
     const Mat dg = gravity_jacobian(s, c);
@@ -244,9 +229,6 @@ class BalanceCurve {
     return limit;
   }
 
-  std::shared_ptr<Data<M>> data_;
-  int passive_, coordinate_;
-  Vec q_;
   int sign_ = 1;
   double lower_ = 0, upper_ = 0;
   mutable double last_s_ = 0, last_c_ = 0;

@@ -28,6 +28,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "tripodyn/analysis/posture_gravity.hpp"
 #include "tripodyn/analysis/virtual_constraint.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/linearization.hpp"
@@ -35,17 +36,24 @@
 namespace tripodyn::analysis {
 
 template <DifferentiableModel M>
-class RegularBalanceCurve {
+class RegularBalanceCurve : public PostureGravity<M> {
+  using Base = PostureGravity<M>;
+  using Base::coordinate_;
+  using Base::data_;
+  using Base::passive_;
+  using Base::q_;
+  using Base::configuration;
+  using Base::gravity_jacobian;
+
  public:
   using Vec = Vector<M>;
   using Mat = Matrix<M>;
+  using Base::g_s;
 
   /// The branch through (q_ref[passive], q_ref[coordinate]), which must balance the model (γ = 0 there to 1e-9 of
   /// the gravity row's scale); the other actuated coordinates frozen at q_ref.
   RegularBalanceCurve(const typename M::Params& p, int passive, const Vec& q_ref, int coordinate)
-      : data_(std::make_shared<Data<M>>(p)), passive_(passive), coordinate_(coordinate), q_(q_ref) {
-    if (passive < 0 || passive >= M::nq || coordinate < 0 || coordinate >= M::nq || passive == coordinate)
-      throw std::invalid_argument("regular balance curve: bad passive or constrained coordinate index");
+      : Base(p, passive, q_ref, coordinate, "regular balance curve") {
     const double s = q_ref[passive], c = q_ref[coordinate];
     const double scale = std::fabs(gravity_jacobian(s, c)(passive_, passive_)) + 1.0;
     if (!(std::fabs(g_s(s, c)) <= 1e-9 * scale))
@@ -55,8 +63,6 @@ class RegularBalanceCurve {
     last_s_ = s;
   }
 
-  int passive() const noexcept { return passive_; }
-  int coordinate() const noexcept { return coordinate_; }
 
   /// Ψ(c): the balancing tilt, continuous in c.
   double tilt(double c) const {
@@ -123,29 +129,8 @@ class RegularBalanceCurve {
     return {r.first, tilt(r.first)};
   }
 
-  /// g_s with q[passive] = s, q[coordinate] = c.
-  double g_s(double s, double c) const {
-    const Vec q = configuration(s, c);
-    Vec g;
-    compute_trig(*data_, q);
-    M::gravity(data_->trig, q.data(), data_->constants(), g.data());
-    return g[passive_];
-  }
 
  private:
-  Vec configuration(double s, double c) const {
-    Vec q = q_;
-    q[passive_] = s;
-    q[coordinate_] = c;
-    return q;
-  }
-  Mat gravity_jacobian(double s, double c) const {
-    const Vec q = configuration(s, c);
-    Mat dg;
-    compute_trig(*data_, q);
-    M::gravity_derivative(data_->trig, q.data(), data_->constants(), dg.data());
-    return dg;
-  }
   double dg_ds(double s, double c) const { return gravity_jacobian(s, c)(passive_, passive_); }
   double slope_at(double s, double c) const {
     const Mat dg = gravity_jacobian(s, c);
@@ -169,9 +154,6 @@ class RegularBalanceCurve {
     throw std::runtime_error("regular balance curve: no balancing tilt at " + std::to_string(c));
   }
 
-  std::shared_ptr<Data<M>> data_;
-  int passive_, coordinate_;
-  Vec q_;
   int sign_ = -1;
   mutable double last_s_ = 0, last_c_ = 0;
 };
