@@ -30,14 +30,9 @@ using tripodyn::test::Run;
 using tripodyn::test::run;
 using tripodyn::test::lines_of;
 using tripodyn::test::slurp;
+using tripodyn::test::spit;
 
 namespace {
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  REQUIRE(out);
-  out << text;
-}
 
 
 std::vector<std::string> model_files() {

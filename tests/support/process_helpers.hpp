@@ -28,6 +28,13 @@ inline std::string slurp(const std::filesystem::path& p) {
   return s.str();
 }
 
+/// Writes `text` to `p` as it is (binary, truncating).
+inline void spit(const std::filesystem::path& p, const std::string& text) {
+  std::ofstream out(p, std::ios::binary | std::ios::trunc);
+  REQUIRE(out);
+  out << text;
+}
+
 /// The lines of a text, without their line breaks.
 inline std::vector<std::string> lines_of(const std::string& text) {
   std::vector<std::string> lines;
@@ -79,5 +86,14 @@ inline Run run(const std::vector<std::string>& args, const std::filesystem::path
   r.err = slurp(err_file);
   return r;
 }
+
+#ifdef TRIPODYN_GEN_EXE
+/// Runs tripodyn-gen (the test's build of it) with `args`.
+inline Run gen(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
+  std::vector<std::string> all = {TRIPODYN_GEN_EXE};
+  all.insert(all.end(), args.begin(), args.end());
+  return run(all, scratch);
+}
+#endif
 
 }  // namespace tripodyn::test

@@ -38,18 +38,6 @@ struct RandomStates {
   }
 };
 
-Run gen(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::vector<std::string> all = {TRIPODYN_GEN_EXE};
-  all.insert(all.end(), args.begin(), args.end());
-  return run(all, scratch);
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  REQUIRE(out);
-  out << text;
-}
-
 void round_trip(const std::string& model, int states) {
   TempDir dir("tripodyn-urdf");
   const fs::path urdf = dir.path / (model + ".urdf"), back = dir.path / (model + "_back.yaml");

@@ -31,18 +31,6 @@ using namespace tripodyn::test;
 
 namespace {
 
-Run gen(const std::vector<std::string>& args, const fs::path& scratch) {
-  std::vector<std::string> all = {TRIPODYN_GEN_EXE};
-  all.insert(all.end(), args.begin(), args.end());
-  return run(all, scratch);
-}
-
-void spit(const fs::path& p, const std::string& text) {
-  std::ofstream out(p, std::ios::binary | std::ios::trunc);
-  REQUIRE(out);
-  out << text;
-}
-
 /// A one-joint robot whose strings are put in by the test.
 std::string one_joint(const std::string& mass, const std::string& ixx, const std::string& axis, const std::string& joint_name = "j1") {
   return "<?xml version=\"1.0\"?>\n<robot name=\"r\">\n  <link name=\"base\"/>\n"
