@@ -5,6 +5,7 @@
 //   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
 //   tripodyn-gen --set d2=0.45 models/leg3.yaml -o out/   override a parameter's value (repeatable)
 //   tripodyn-gen --print-name models/leg3.yaml       print the model name (the generated files' stem)
+//   tripodyn-gen --split-above 2000 robot.yaml -o out/   functions over 2000 statements in parts (default 5000)
 //   tripodyn-gen --from-urdf robot.urdf -o robot.yaml [--floating-base] [--strict] [--functions f,g]   URDF -> model file
 //   tripodyn-gen --to-urdf models/leg3.yaml -o leg3.urdf                  model file -> URDF
 //
@@ -81,6 +82,7 @@ struct Options {
   bool to_urdf = false, floating_base = false, strict = false;
   bool no_lanes = false, no_kernel = false, kernel_only = false;
   std::vector<std::string> functions;
+  SplitLimits split;
 };
 
 void declare_options(CLI::App& app, Options& o) {
@@ -100,6 +102,11 @@ void declare_options(CLI::App& app, Options& o) {
       ->excludes(check_opt);
   app.add_flag("--no-lanes", o.no_lanes,
                "emit repeated legs leg by leg in plain double, not in the lanes of one vector (docs/legs-as-lanes.md)");
+  app.add_option("--split-above", o.split.split_above,
+                 "write a function of more than this many statements as a chain of parts of a tenth of it, "
+                 "which g++ compiles in much less time and memory (docs/build-time.md)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000000));
   app.add_option("--set", o.sets, "NAME=VALUE: use VALUE (an expression) for the parameter NAME instead of the file's value; "
                                   "repeatable; recorded in the generated header")
       ->allow_extra_args(false);
@@ -284,7 +291,7 @@ int generate_model(const Options& o, std::size_t i, const ModelSpec& spec, Outpu
               << why << "\n";
     return 2;
   }
-  const EmittedModel emitted = emit_cpp(model, fs::path(o.models[i]).filename().string(), progress, !o.templated_dir.empty());
+  const EmittedModel emitted = emit_cpp(model, fs::path(o.models[i]).filename().string(), progress, !o.templated_dir.empty(), o.split);
   const auto t2 = std::chrono::steady_clock::now();
   if (!o.quiet) {
     std::string flops;  // of the two functions a user looks at first, if the model has them

@@ -34,3 +34,25 @@ endforeach()
 tripodyn_add_test(test_target_clones
   SOURCES test_target_clones.cpp ${baseline_models}
   LIBS ${TRIPODYN_MODEL_LIBS})
+
+# Functions written in parts (tripodyn-gen --split-above) against the bundled
+# build of the same model: every function of more than 40 statements split.
+set(split_dir ${CMAKE_CURRENT_BINARY_DIR}/split)
+set(split_models "")
+foreach(model leg3 tripod12)
+  add_custom_command(
+    OUTPUT ${split_dir}/${model}/${model}.cpp ${split_dir}/${model}/${model}.hpp
+    COMMAND tripodyn-gen --quiet --split-above 40 ${PROJECT_SOURCE_DIR}/models/${model}.yaml -o ${split_dir}/${model}
+    DEPENDS tripodyn-gen ${PROJECT_SOURCE_DIR}/models/${model}.yaml
+    COMMENT "tripodyn-gen: ${model} with its functions in parts"
+    VERBATIM)
+  add_library(tripodyn_split_${model} OBJECT split_model.cpp ${split_dir}/${model}/${model}.cpp)
+  set_source_files_properties(${split_dir}/${model}/${model}.cpp PROPERTIES HEADER_FILE_ONLY ON)
+  target_compile_definitions(tripodyn_split_${model} PRIVATE TRIPODYN_SPLIT_MODEL=${model})
+  target_include_directories(tripodyn_split_${model} PRIVATE ${split_dir}/${model} ${CMAKE_CURRENT_SOURCE_DIR})
+  list(APPEND split_models $<TARGET_OBJECTS:tripodyn_split_${model}>)
+endforeach()
+tripodyn_add_test(test_split_functions
+  SOURCES test_split_functions.cpp ${split_models}
+  LIBS ${TRIPODYN_MODEL_LIBS})
+target_compile_definitions(test_split_functions PRIVATE TRIPODYN_SPLIT_DIR="${split_dir}")

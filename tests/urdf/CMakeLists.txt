@@ -62,10 +62,13 @@ tripodyn_add_test(test_urdf_odd_arm
   LIBS urdf_odd_arm_dynamics tripodyn_kdl_peer urdfdom::urdfdom_model)
 
 # Real robots (robots/, BSD-3, see robots/README.md), imported, generated,
-# compiled and compared with KDL at random states (test_urdf_robots). They
-# generate only what the runtime's algorithms use (no derivatives, whose code
-# is the largest and slowest to compile), so that the build stays short
-# (romeo's 37 coordinates: 1.3 MB of C++, 60 % of it the Coriolis matrix).
+# compiled and compared with KDL at random states (test_urdf_robots). panda,
+# solo and hyq generate only what the runtime's algorithms use (no
+# derivatives), compiled at -O1: these libraries are only for comparing
+# numbers, not for timing. romeo (37 coordinates) is generated with every
+# function and compiled at -O3 as a user would: its longest functions are
+# written in parts (tripodyn-gen --split-above), which keeps it within about
+# 45 s of CPU and 450 MB (docs/build-time.md).
 set(TRIPODYN_RUNTIME_FUNCTIONS mass_matrix coriolis_matrix coriolis_vector gravity nonlinear_effects inverse_dynamics
     kinetic_energy potential_energy contact_position contact_jacobian contact_jdot_qd)
 set(robots ${CMAKE_CURRENT_SOURCE_DIR}/robots)
@@ -73,11 +76,8 @@ tripodyn_import_urdf(urdf_double_pendulum URDF ${robots}/double_pendulum.urdf NA
 tripodyn_import_urdf(urdf_panda URDF ${robots}/panda.urdf NAME panda FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
 tripodyn_import_urdf(urdf_solo12 URDF ${robots}/solo12.urdf NAME solo FLOATING_BASE FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
 tripodyn_import_urdf(urdf_hyq URDF ${robots}/hyq_no_sensors.urdf NAME hyq FLOATING_BASE FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
-tripodyn_import_urdf(urdf_romeo URDF ${robots}/romeo_small.urdf NAME romeo FLOATING_BASE FUNCTIONS ${TRIPODYN_RUNTIME_FUNCTIONS})
-# The robots' code is compiled at -O1 (romeo: about 120 s instead of 340 s
-# at -O3 on a loaded 2-core host): these libraries are only for comparing
-# numbers, not for timing.
-foreach(lib urdf_panda urdf_solo12 urdf_hyq urdf_romeo)
+tripodyn_import_urdf(urdf_romeo URDF ${robots}/romeo_small.urdf NAME romeo FLOATING_BASE)
+foreach(lib urdf_panda urdf_solo12 urdf_hyq)
   target_compile_options(${lib} PRIVATE -O1)
 endforeach()
 tripodyn_add_test(test_urdf_robots

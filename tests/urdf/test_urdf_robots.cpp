@@ -173,3 +173,51 @@ TEST_CASE("romeo_small.urdf: 37 coordinates, 26 fixed joints merged, against KDL
   STATIC_REQUIRE(M::nq == 37);
   check(compare_with_kdl<M>("tests/urdf/robots/romeo_small.urdf", true, 10), "romeo");
 }
+
+// romeo is generated with every function (its derivatives too): the two
+// longest, ∂τ/∂(q, q̇) and the Coriolis matrix, are emitted as chains of parts
+// (tripodyn-gen --split-above, docs/build-time.md). The derivatives must be
+// those of its inverse dynamics and gravity, by central differences.
+TEST_CASE("romeo's derivatives, written in parts, against differences of its inverse dynamics", "[urdf][robots][split]") {
+  using M = models::romeo;
+  constexpr int n = M::nq;
+  const M::Constants k = M::constants(M::Params{});
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd q(n), qd(n), qdd(n);
+    for (int i = 0; i < n; ++i) q[i] = u(rng), qd[i] = u(rng), qdd[i] = u(rng);
+    const auto tau = [&](const Eigen::VectorXd& qq, const Eigen::VectorXd& vv) {
+      M::Trig t;
+      M::trig(qq.data(), t);
+      Eigen::VectorXd out(n);
+      M::inverse_dynamics(t, qq.data(), vv.data(), qdd.data(), k, out.data());
+      return out;
+    };
+    const auto gravity = [&](const Eigen::VectorXd& qq) {
+      M::Trig t;
+      M::trig(qq.data(), t);
+      Eigen::VectorXd out(n);
+      M::gravity(t, qq.data(), k, out.data());
+      return out;
+    };
+    M::Trig t;
+    M::trig(q.data(), t);
+    Eigen::MatrixXd dtau_dq(n, n), dtau_dqd(n, n), dg_dq(n, n), fd_q(n, n), fd_qd(n, n), fd_g(n, n);
+    M::inverse_dynamics_derivatives(t, q.data(), qd.data(), qdd.data(), k, dtau_dq.data(), dtau_dqd.data());
+    M::gravity_derivative(t, q.data(), k, dg_dq.data());
+    const double h = 1e-6;
+    for (int j = 0; j < n; ++j) {
+      Eigen::VectorXd e = Eigen::VectorXd::Zero(n);
+      e[j] = h;
+      fd_q.col(j) = (tau(q + e, qd) - tau(q - e, qd)) / (2 * h);
+      fd_qd.col(j) = (tau(q, qd + e) - tau(q, qd - e)) / (2 * h);
+      fd_g.col(j) = (gravity(q + e) - gravity(q - e)) / (2 * h);
+    }
+    INFO("trial " << trial);
+    CHECK(rel_err(dtau_dq, fd_q) < 1e-6);
+    CHECK(rel_err(dtau_dqd, fd_qd) < 1e-6);
+    CHECK(rel_err(dg_dq, fd_g) < 1e-6);
+    CHECK(dtau_dq.cwiseAbs().maxCoeff() > 1e-2);  // not vacuous
+  }
+}

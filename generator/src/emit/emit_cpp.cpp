@@ -259,13 +259,13 @@ ExpressionGraph::Emitted EmitPlan::emit_function(std::size_t fi, ConstantPool& n
 }  // namespace detail
 
 EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress,
-                      bool templated) {
+                      bool templated, const SplitLimits& split) {
   const detail::EmitPlan plan(model, model_file_label, progress);  // reports CSE and emission
   auto clock = std::chrono::steady_clock::now();
   EmittedModel out;
   out.header_name = plan.header_name;
   out.source_name = plan.source_name;
-  out.source = detail::emit_source(plan);
+  out.source = detail::emit_source(plan, split);
   out.header = detail::emit_header(plan);
   if (templated) {
     out.templated_name = plan.name + "_templated.hpp";

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "tripodyn/gen/derive.hpp"
+#include "tripodyn/gen/emit_cpp.hpp"
 #include "tripodyn/gen/expression_graph.hpp"
 #include "tripodyn/gen/lane_plan.hpp"
 
@@ -81,13 +82,14 @@ struct EmitPlan {
   void emit_constants();         ///< runtime_constants and baked_constants, graph by graph
 };
 
-std::string emit_source(const EmitPlan& plan);
+std::string emit_source(const EmitPlan& plan, const SplitLimits& split);
 std::string emit_header(const EmitPlan& plan);
 std::string emit_templated(const EmitPlan& plan);
 /// One function's definition from its code: `scope` qualifies its name
-/// ("leg3::"; empty inside the templated header's struct).
+/// ("leg3::"; empty inside the templated header's struct). With `split`, a
+/// long function is written in parts (split_function.hpp).
 void write_definition(std::ostringstream& out, const EmitPlan& plan, const FunctionSpec& f, const ExpressionGraph::Emitted& code,
-                      const std::string& scope, const EmitPlan::NumberType& type);
+                      const std::string& scope, const EmitPlan::NumberType& type, const SplitLimits* split = nullptr);
 
 /// The parameters `params` ("const double* q") as a definition whose body is
 /// `body` writes them: a parameter the body never names keeps its type and

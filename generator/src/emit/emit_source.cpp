@@ -9,6 +9,7 @@
 #include <stdexcept>
 
 #include "emit_plan.hpp"
+#include "split_function.hpp"
 #include "tripodyn/gen/sincos_kernel.hpp"
 
 namespace tripodyn::gen::detail {
@@ -123,8 +124,9 @@ void write_unpack(std::ostringstream& out, const std::string& scope, const Funct
 }
 
 void write_function(std::ostringstream& out, const std::string& scope, const FunctionSpec& f,
-                    const ExpressionGraph::Emitted& code, const EmitPlan::NumberType& type) {
+                    const ExpressionGraph::Emitted& code, const EmitPlan::NumberType& type, const SplitLimits* split) {
   const std::vector<std::string> params = parameters_used_by(typed_params(f.params, type), code.lines);
+  if (split != nullptr && type.name.empty() && write_split_function(out, scope, f, params, code, *split)) return;
   out << "\n// " << f.doc << "\n// " << code.count.summary();
   if (code.vector_statements > 0)
     out << "\n// The repeated legs are computed once, leg l in lane l of " << code.vector_statements
@@ -178,9 +180,9 @@ void write_trig(std::ostringstream& out, const std::string& model, const Symboli
 }  // namespace
 
 void write_definition(std::ostringstream& out, const EmitPlan& plan, const FunctionSpec& f, const ExpressionGraph::Emitted& code,
-                      const std::string& scope, const EmitPlan::NumberType& type) {
+                      const std::string& scope, const EmitPlan::NumberType& type, const SplitLimits* split) {
   if (f.mirrors.empty()) {
-    write_function(out, scope, f, code, type);
+    write_function(out, scope, f, code, type, split);
   } else if (plan.model.function(f.mirrors).lane_groups_from >= 0) {  // out of the lanes
     write_unpack(out, scope, f, plan.nq, plan.model.branch_lanes, code, type);
   } else {
@@ -188,7 +190,7 @@ void write_definition(std::ostringstream& out, const EmitPlan& plan, const Funct
   }
 }
 
-std::string emit_source(const EmitPlan& plan) {
+std::string emit_source(const EmitPlan& plan, const SplitLimits& split) {
   const std::string& name = plan.name;
   std::ostringstream src;
   src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <cmath>\n\n#include \""
@@ -211,7 +213,7 @@ std::string emit_source(const EmitPlan& plan) {
       << ") {\n";
   for (const auto& line : constants) src << "  " << line << "\n";
   src << "}\n";
-  for (const auto& f : plan.functions) write_definition(src, plan, *f.spec, f.code, name + "::", {});
+  for (const auto& f : plan.functions) write_definition(src, plan, *f.spec, f.code, name + "::", {}, &split);
   for (const auto& d : plan.dispatchers) write_dispatcher(src, name, plan.tree, d);
   src << "\n}  // namespace tripodyn::models\n";
   return src.str();

@@ -23,10 +23,19 @@ struct EmittedModel {
   std::map<std::string, OperationCount> counts;  ///< per function
 };
 
+/// When the source writes a function as a chain of parts: one of more than
+/// `split_above` statements, in parts of at most a tenth of that (g++ -O3
+/// takes time and memory superlinear in one function's length;
+/// docs/build-time.md). No bundled model has a function that long.
+struct SplitLimits {
+  int split_above = 5000;
+  int per_part() const { return split_above / 10 > 1 ? split_above / 10 : 1; }
+};
+
 /// `model_file_label` is how the header names the model file (a path relative
 /// to the repository, never an absolute one, so that output is the same anywhere).
 /// `progress` is told the time of the CSE and emission stages.
 EmittedModel emit_cpp(const DerivedModel& model, const std::string& model_file_label, const Progress& progress = {},
-                      bool templated = false);
+                      bool templated = false, const SplitLimits& split = {});
 
 }  // namespace tripodyn::gen
