@@ -11,6 +11,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -22,7 +23,8 @@
 
 namespace tripodyn::cli {
 
-enum class ConstraintKind { frozen, linear, polynomial, lagrange, balance };
+/// given: a VirtualConstraint the caller builds (PhaseReport's last argument), e.g. a thesis formula.
+enum class ConstraintKind { frozen, linear, polynomial, lagrange, balance, given };
 
 struct PhaseRequest {
   std::optional<std::vector<double>> frozen;  ///< actuated values in model order (default: M::posture)
@@ -71,7 +73,10 @@ class PhaseReport {
  public:
   using Vec = Vector<M>;
 
-  PhaseReport(const typename M::Params& p, int passive, PhaseRequest req) : p_(p), passive_(passive), req_(std::move(req)) {
+  /// `given` is the constraint of ConstraintKind::given (and must be absent otherwise).
+  PhaseReport(const typename M::Params& p, int passive, PhaseRequest req,
+              std::optional<analysis::VirtualConstraint<M>> given = std::nullopt)
+      : p_(p), passive_(passive), req_(std::move(req)) {
     using namespace analysis;
     // frozen posture
     q_ = Vec::Zero();
@@ -115,9 +120,14 @@ class PhaseReport {
     // the frozen posture's equilibrium (s* of the linear constraint, and the default range's centre)
     const ReducedDynamics<M> frozen_rd(p_, VirtualConstraint<M>::frozen(passive_, q_));
     frozen_scan_ = find_equilibria(frozen_rd, -M_PI / 2, M_PI / 2);
+    if (given.has_value() != (req_.kind == ConstraintKind::given))
+      throw std::logic_error("PhaseReport: a given constraint goes with ConstraintKind::given, and only with it");
     switch (req_.kind) {
       case ConstraintKind::frozen:
         constraint_ = VirtualConstraint<M>::frozen(passive_, q_);
+        break;
+      case ConstraintKind::given:
+        constraint_ = std::move(*given);
         break;
       case ConstraintKind::linear: {
         if (req_.through_equilibrium) {
@@ -194,7 +204,8 @@ class PhaseReport {
     } else if (req_.kind == ConstraintKind::lagrange) {
       lo_ = constraint_->lower();
       hi_ = constraint_->upper();
-    } else if (req_.kind == ConstraintKind::balance) {  // inside the folds, where the constraint's speed is infinite
+    } else if (req_.kind == ConstraintKind::balance || req_.kind == ConstraintKind::given) {
+      // inside the domain's ends (the balance curve's folds, where the constraint's speed is infinite)
       const double inset = 0.005 * (constraint_->upper() - constraint_->lower());
       lo_ = constraint_->lower() + inset;
       hi_ = constraint_->upper() - inset;
@@ -352,6 +363,7 @@ class PhaseReport {
       case ConstraintKind::polynomial: return "polynomial";
       case ConstraintKind::lagrange: return "lagrange";
       case ConstraintKind::balance: return "balance";
+      case ConstraintKind::given: return "given";
     }
     return "?";
   }
@@ -614,6 +626,8 @@ class PhaseReport {
       case ConstraintKind::balance:
         return fmt::format("{}: static-balance motion generator (App. B.2), {} = {}({}) keeps {} = 0, {}", M::name,
                            gnuplot_symbol(req_.coordinate), "{/Symbol Y}", s_sym, "{/Symbol g}", frozen);
+      case ConstraintKind::given:
+        return fmt::format("{}: {} = f({}) given by the caller, {}", M::name, gnuplot_symbol(req_.coordinate), s_sym, frozen);
     }
     return M::name;
   }

@@ -7,7 +7,7 @@ tripodyn_add_test(test_analysis_leg_ik
   SOURCES test_leg_ik.cpp
   LIBS ${TRIPODYN_ANALYSIS_LIBS})
 tripodyn_add_test(test_analysis_three_leg_stance
-  SOURCES test_support_triangle.cpp test_three_leg_stance.cpp test_prototype_stance.cpp
+  SOURCES test_support_triangle.cpp test_three_leg_stance.cpp test_prototype_stance.cpp test_kick_torques.cpp
   LIBS ${TRIPODYN_ANALYSIS_LIBS})
 # The two-leg-stance analyses: reduced dynamics vs the full model, the
 # integral of motion, equilibria, the critical push.

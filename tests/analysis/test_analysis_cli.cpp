@@ -217,14 +217,15 @@ TEST_CASE("phase-portrait writes its CSV and PNG", "[analysis][cli]") {
 TEST_CASE("reproduce: a progress line per figure, every listed file written, nothing else", "[analysis][cli]") {
   TempDir out("tripodyn-reproduce-out");
   const std::string dir = (out.path / "figures").string();  // created by reproduce
-  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,3.13b,4.9,4.11b,4.14", "--json"});
+  const auto r = run_tripodyn({"reproduce", "--out", dir, "--only", "3.12,3.13b,3.13t,4.9,4.11b,4.14", "--json"});
   INFO(r.out << r.err);
   REQUIRE(r.status == 0);
-  CHECK(r.out.find("[1/5] Fig. 3.12") != std::string::npos);
-  CHECK(r.out.find("[2/5] Fig. 3.13b") != std::string::npos);
-  CHECK(r.out.find("[3/5] Fig. 4.9") != std::string::npos);
-  CHECK(r.out.find("[4/5] Fig. 4.11b") != std::string::npos);
-  CHECK(r.out.find("[5/5] Fig. 4.14") != std::string::npos);
+  CHECK(r.out.find("[1/6] Fig. 3.12") != std::string::npos);
+  CHECK(r.out.find("[2/6] Fig. 3.13b") != std::string::npos);
+  CHECK(r.out.find("[3/6] Fig. 3.13t") != std::string::npos);
+  CHECK(r.out.find("[4/6] Fig. 4.9") != std::string::npos);
+  CHECK(r.out.find("[5/6] Fig. 4.11b") != std::string::npos);
+  CHECK(r.out.find("[6/6] Fig. 4.14") != std::string::npos);
   REQUIRE(r.last.contains("3.12"));
   REQUIRE(r.last.contains("4.9"));
   std::size_t listed = 1;  // results.json
@@ -245,6 +246,14 @@ TEST_CASE("reproduce: a progress line per figure, every listed file written, not
     INFO("mass " << mass);
     CHECK(t["f_star"].get<double>() == Approx(mass * tripodyn::test::PendulumPush{}.critical_push()).epsilon(1e-8));
     CHECK(t["kick_torque_about_foot_line"].get<double>() == Approx(0.9 * t["f_star"].get<double>()).epsilon(1e-12));
+    // the kick at foot C, vertical, at the symmetric stance (theta2 = pi/6, theta3 = pi/3: the shank vertical): the
+    // foot line is 1.5 (r + d1 + d2 cos(pi/6)) from foot C, and only the hip pitch has an arm, d2 cos(pi/6)
+    const bool prototype = mass > 5;
+    const double d1 = prototype ? 0.04 : 0.1, d2 = prototype ? 0.2 : 0.4, arm = d2 * std::cos(M_PI / 6);
+    const double n = 0.9 * t["f_star"].get<double>() / (1.5 * (0.12 + d1 + arm));
+    CHECK(t["kick"]["normal_force_foot_C"].get<double>() == Approx(n).epsilon(1e-10));
+    CHECK(std::abs(t["kick"]["leg_C_torques"][1].get<double>()) == Approx(n * arm).epsilon(1e-10));
+    CHECK(std::abs(t["kick"]["leg_C_torques"][2].get<double>()) < 1e-9 * n);
   }
   CHECK(r.last["4.9"]["numbers"]["tripod_mass"][0]["f_star"].get<double>() == Approx(38.28).margin(0.01));
 
@@ -312,6 +321,41 @@ TEST_CASE("reproduce: a progress line per figure, every listed file written, not
     CHECK(run["stop"] == "stopped by the caller's condition");  // within 1e-3 rad of a domain end
     CHECK(run["t_stop"].get<double>() < 5.0);
   }
+
+  // Fig. 3.13t: the thesis' Fig. 3.13, its eq. B.2 generator's portrait. Eq. B.2 written out here (thesis App. B.2,
+  // theta2c = -x + acos X(x), x the thesis' tilt); by hand, the equilibrium is where the centre of mass is over the
+  // foot line (g_phi = 0) and alpha = D_pp + D_pt dtheta2c/dphi0 vanishes where the planar inertias say
+  const auto& t13 = r.last["3.13t"]["numbers"];
+  const double m = p.mk, sq3 = std::sqrt(3.0), sq2 = std::sqrt(2.0), sq6 = std::sqrt(6.0), b5163 = std::sqrt(5163.0);
+  const auto theta_b2 = [&](double x) {
+    const double X = ((100 * sq3 * p.d2 * m + 2 * b5163 * p.M + 4 * b5163 * m + 400 * p.d1 * m) * std::sin(x) +
+                      (-75 * sq2 * p.d2 * m + 50 * sq2 * m * p.r - 25 * sq6 * p.d2 * m - 50 * sq6 * m * p.r + 200 * m * p.r) *
+                          std::cos(x)) / (200 * p.d2 * m);
+    return -x + std::acos(X);
+  };
+  const auto g_phi = [&](double phi) {
+    double my, mz;
+    hand.moments(theta_b2(phi - origin), my, mz);
+    return my * std::cos(phi) - mz * std::sin(phi);  // moment of the weight about the foot line, over g
+  };
+  const auto alpha_phi = [&](double phi) {
+    const double e = 1e-6, th = theta_b2(phi - origin);
+    return hand.D_pp(th) + hand.D_pt(th) * (theta_b2(phi - origin + e) - theta_b2(phi - origin - e)) / (2 * e);
+  };
+  const auto root = [](auto f, double a, double c) {
+    for (int i = 0; i < 100; ++i) {
+      const double mid = 0.5 * (a + c);
+      ((f(a) < 0) == (f(mid) < 0) ? a : c) = mid;
+    }
+    return 0.5 * (a + c);
+  };
+  REQUIRE(t13["equilibria"].size() == 1);
+  CHECK(t13["equilibria"][0]["type"] == "saddle");
+  const double saddle = root(g_phi, origin - 0.04, origin + 0.1);
+  CHECK(t13["equilibria"][0]["s"].get<double>() == Approx(saddle).margin(1e-7));
+  CHECK(t13["equilibria_from_thesis_origin"][0]["phi0_from_thesis_origin"].get<double>() == Approx(0.0344).margin(1e-4));
+  REQUIRE(t13["singular"].size() == 1);
+  CHECK(t13["singular"][0].get<double>() == Approx(root(alpha_phi, origin + 0.1, origin + 0.18)).margin(1e-5));
 }
 
 TEST_CASE("phase-portrait --constraint balance: gamma = 0 on the static-balance curve, its domain the extreme balancing tilts",

@@ -4,7 +4,12 @@
 
 #include <fmt/format.h>
 
+#include <stdexcept>
+
 #include "figures/thesis_push.hpp"
+#include "tripod15_rt.hpp"
+#include "tripodyn/analysis/kick_torques.hpp"
+#include "tripodyn/analysis/motor_table.hpp"
 #include "tripodyn/analysis/push.hpp"
 
 namespace tripodyn::cli::figures {
@@ -24,10 +29,17 @@ FigureOutput make(const FigureContext& ctx) {
   o.summary = fmt::format("f* = {:.6f} N (Euler), {:.6f} N (dopri5); Euler/dopri5:{}", r["f_star"]["euler"].get<double>(),
                           r["f_star"]["dopri5"].get<double>(), crosses);
   o.summary.pop_back();
-  // the push pendulum with the whole tripod's mass: m d² φ̈ − m g d sin φ = −f d scales f* with m
-  for (const auto& [mass, what] : {std::pair{4.3, "thesis platform 1 kg + the prototype's legs 3 x 1.1 kg"},
-                                   std::pair{6.3, "models/prototype.urdf: platform 3 kg + legs 3 x 1.1 kg"}}) {
+  // the push pendulum with the whole tripod's mass: m d² φ̈ − m g d sin φ = −f d scales f* with m; the kick that
+  // gives its moment f* d about the A-B foot line, as leg C's joint torques at the stance posture (kick_torques.hpp)
+  using R = tripodyn::models::tripod15_rt;
+  R::Params thesis{}, prototype{};
+  prototype.M = 3.0;  // models/prototype.urdf: 3 kg platform, links 0.04/0.2/0.2 m
+  prototype.d1 = 0.04;
+  prototype.d2 = prototype.d3 = 0.2;
+  for (const auto& [robot, what] : {std::pair{thesis, "thesis platform 1 kg + the prototype's legs 3 x 1.1 kg"},
+                                    std::pair{prototype, "models/prototype.urdf: platform 3 kg + legs 3 x 1.1 kg"}}) {
     using P = tripodyn::models::pendulum2;
+    const double mass = robot.M + 3 * (robot.m1 + robot.m2 + robot.m3);
     P::Params p{};
     p.m = mass;
     const analysis::ReducedDynamics<P> rd(p, analysis::VirtualConstraint<P>::frozen(1, Vector<P>(req.frozen[0], 0.0)));
@@ -35,9 +47,17 @@ FigureOutput make(const FigureContext& ctx) {
     su.s0 = req.s0;
     su.duration = req.duration;
     const double f = analysis::PushedPendulum<P>(rd, 0, su).critical_accurate(1.0, 1e-9).f_star;
+    const double moment = f * req.frozen[0];
+    const analysis::KickTorques kick = analysis::kick_torques<R>(robot, moment);
+    if (!kick.ok()) throw std::runtime_error("kick torques: " + kick.message);
+    const double worst = kick.tau.cwiseAbs().maxCoeff();
     o.numbers["tripod_mass"].push_back(
-        {{"mass", mass}, {"what", what}, {"f_star", f}, {"kick_torque_about_foot_line", f * req.frozen[0]}});
-    o.summary += fmt::format("; {:g} kg: f* {:.2f} N, f* d {:.1f} N m", mass, f, f * req.frozen[0]);
+        {{"mass", mass}, {"what", what}, {"f_star", f}, {"kick_torque_about_foot_line", moment},
+         {"kick", {{"foot_line_distance", kick.foot_line_distance}, {"normal_force_foot_C", kick.normal_force},
+                   {"leg_C_torques", {kick.tau(0), kick.tau(1), kick.tau(2)}},
+                   {"max_abs_over_T1", worst / analysis::max_working_torque()}}}});
+    o.summary += fmt::format("; {:g} kg: f* {:.2f} N, f* d {:.1f} N m, foot C n = {:.1f} N, leg C tau = ({:.2f}, {:.2f}, {:.2f}) N m",
+                             mass, f, moment, kick.normal_force, kick.tau(0), kick.tau(1), kick.tau(2));
   }
   return o;
 }

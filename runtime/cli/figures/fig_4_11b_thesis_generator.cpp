@@ -1,30 +1,19 @@
-// The thesis' own motion generator of App. B.2 applied to the corrected
-// semisimple model: eq. B.2 solves the printed gravity row eq. 3.105 (centre
-// of mass assumed at the platform centre) for the hip pitch,
-//
-//   θ2c = −φ + arccos(X(φ)),  X = [100√3 d2 m sin φ − 75√2 d2 m cos φ
-//         + 50√2 m r cos φ − 25√6 d2 m cos φ − 50√6 m r cos φ
-//         + 2√5163 M sin φ + 4√5163 m sin φ + 400 d1 m sin φ
-//         + 200 m r cos φ] / (200 d2 m),
-//
-// (the arccos is the inverse of eq. 3.105's d2 g m cos(φ0 + θ2c) term; the
-// printed eq. B.2 shows only its bracket), φ the thesis' tilt, measured from
-// the platform centre above the foot line (thesis_tilt_origin.hpp). Defined
-// where |X| ≤ 1, eq. B.5's [−0.0452, 0.1886]. On the corrected model it does
-// not balance (γ ≠ 0): the run from rest and the one with a positive rate
-// run within a fraction of a second to a tilt inside the domain where the
-// reduced inertia vanishes (the rate and the hip torque without bound): the
-// tripod falls, as the thesis' own Fig. 4.12 and 4.15 show.
+// Thesis Fig. 4.11-4.16 with the thesis' own motion generator (App. B.2,
+// thesis_b2_generator.hpp) applied to the corrected semisimple model, as
+// time runs. On the corrected model it does not balance (γ ≠ 0): the run
+// from rest and the one with a positive rate run within a fraction of a
+// second to a tilt inside the domain where the reduced inertia vanishes (the
+// rate and the hip torque without bound): the tripod falls, as the thesis'
+// own Fig. 4.12 and 4.15 show.
 
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <boost/math/tools/roots.hpp>
 #include <cmath>
 #include <cstdint>
 
 #include "figures/figure_registry.hpp"
-#include "figures/thesis_tilt_origin.hpp"
+#include "figures/thesis_b2_generator.hpp"
 #include "plot_output.hpp"
 #include "semisimple.hpp"
 #include "tripodyn/analysis/phase_portrait.hpp"
@@ -35,49 +24,11 @@ namespace {
 
 using M = tripodyn::models::semisimple;
 
-/// X(φ) = A sin φ + B cos φ of eq. B.2 with the model's d1, d2, r, knee mass m and platform mass M.
-struct BracketB2 {
-  double A, B;
-};
-BracketB2 coefficients_b2(const M::Params& p) {
-  const double m = p.mk, r3 = std::sqrt(3.0), r2 = std::sqrt(2.0), r6 = std::sqrt(6.0), b = std::sqrt(5163.0);
-  const double A = 100 * r3 * p.d2 * m + 2 * b * p.M + 4 * b * m + 400 * p.d1 * m;
-  const double B = -75 * r2 * p.d2 * m + 50 * r2 * m * p.r - 25 * r6 * p.d2 * m - 50 * r6 * m * p.r + 200 * m * p.r;
-  return {A / (200 * p.d2 * m), B / (200 * p.d2 * m)};
-}
-double bracket_b2(const M::Params& p, double phi) {
-  const BracketB2 k = coefficients_b2(p);
-  return k.A * std::sin(phi) + k.B * std::cos(phi);
-}
-/// θ2c = −φ + arccos X and its first two derivatives (X″ = −X).
-void theta_b2(const M::Params& p, double phi, double& th, double& d1, double& d2) {
-  const BracketB2 k = coefficients_b2(p);
-  const double X = std::clamp(k.A * std::sin(phi) + k.B * std::cos(phi), -1.0, 1.0);
-  const double dX = k.A * std::cos(phi) - k.B * std::sin(phi), w = std::max(1e-300, 1 - X * X), r = std::sqrt(w);
-  th = -phi + std::acos(X);
-  d1 = -1 - dX / r;
-  d2 = X / r - X * dX * dX / (w * r);
-}
-
-/// The end of eq. B.2's domain (|X| = 1) between a (inside) and b (outside).
-double domain_end(const M::Params& p, double a, double b) {
-  const double target = std::fabs(bracket_b2(p, b)) > 1 && bracket_b2(p, b) > 0 ? 1.0 : -1.0;
-  std::uintmax_t it = 200;
-  const auto r = boost::math::tools::toms748_solve([&](double x) { return bracket_b2(p, x) - target; }, std::min(a, b),
-                                                   std::max(a, b), boost::math::tools::eps_tolerance<double>(50), it);
-  return 0.5 * (r.first + r.second);
-}
-
 FigureOutput make(const FigureContext& ctx) {
   const M::Params p{};
-  const double origin = thesis_tilt_origin();
-  // eq. B.5's interval around 0, by a scan for |X| <= 1 and root refinement
-  const double lo = domain_end(p, 0.0, -0.3), hi = domain_end(p, 0.0, 0.5);
-  const auto f = [p, origin](double s, Vector<M>& q, Vector<M>& dq, Vector<M>& ddq) {
-    q[1] = 0.0;
-    theta_b2(p, s - origin, q[2], dq[2], ddq[2]);
-  };
-  const analysis::ReducedDynamics<M> rd(p, analysis::VirtualConstraint<M>::user(0, f, lo + origin, hi + origin));
+  const ThesisB2Generator b2 = thesis_b2_generator(p);
+  const double origin = b2.origin, lo = b2.lo, hi = b2.hi;
+  const analysis::ReducedDynamics<M> rd(p, b2.constraint);
   CsvTable t{{"run", "t", "phi0_from_thesis_origin", "phi0_rate", "theta2c"}, {}, {}, {}};
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   const double s0 = origin + 0.5 * (lo + hi);
