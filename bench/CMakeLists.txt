@@ -51,3 +51,12 @@ foreach(robot quadruped_plain quadruped_fixed_links)
 endforeach()
 add_executable(tripodyn_bench_fixed_links bench_fixed_links.cpp)
 target_link_libraries(tripodyn_bench_fixed_links PRIVATE benchmark::benchmark_main ${fixed_link_models})
+
+# Code placement (bench_code_placement.cpp): the same calls in builds whose
+# code lies 0, 16, 32, 48, 1 552 and 3 104 bytes further on.
+foreach(pad 0 16 32 48 1552 3104)
+  add_executable(tripodyn_bench_placement_${pad} bench_code_placement.cpp)
+  target_compile_definitions(tripodyn_bench_placement_${pad} PRIVATE TRIPODYN_PLACEMENT_PAD=${pad})
+  target_link_libraries(tripodyn_bench_placement_${pad} PRIVATE benchmark::benchmark_main tripodyn_runtime
+    tripodyn_model_leg3 tripodyn_model_tripod15 tripodyn_model_tripod12)
+endforeach()
