@@ -12,7 +12,7 @@ tripodyn_add_test(test_analysis_three_leg_stance
 # The two-leg-stance analyses: reduced dynamics vs the full model, the
 # integral of motion, equilibria, the critical push.
 tripodyn_add_test(test_analysis_two_leg_stance
-  SOURCES test_reduced_dynamics.cpp test_integral_of_motion.cpp test_equilibria.cpp test_push.cpp test_balance_constraint.cpp test_regular_balance_curve.cpp
+  SOURCES test_reduced_dynamics.cpp test_integral_of_motion.cpp test_equilibria.cpp test_push.cpp test_balance_constraint.cpp test_regular_balance_curve.cpp test_phase_portrait_study.cpp
   LIBS tripodyn_runtime tripodyn_model_pendulum2 tripodyn_model_semisimple Eigen3::Eigen Boost::headers)
 foreach(t test_analysis_leg_ik test_analysis_three_leg_stance test_analysis_two_leg_stance)
   target_compile_options(${t} PRIVATE -Wall -Wextra)
