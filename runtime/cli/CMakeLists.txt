@@ -28,6 +28,7 @@ ${model_includes}
 add_library(tripodyn_cli_core STATIC
   cli_common.cpp
   model_helpers.cpp
+  output_set.cpp
   plot_output.cpp)
 target_include_directories(tripodyn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(tripodyn_cli_core PUBLIC
@@ -41,8 +42,11 @@ target_compile_options(tripodyn_cli_core PRIVATE -Wall -Wextra)
 file(GLOB figure_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/figures/fig_*.cpp)
 list(SORT figure_sources)
 
-add_executable(tripodyn
-  main.cpp
+# The command line and its commands, an object library so that the options
+# fuzz target (fuzz/fuzz_cli_options.cpp) links the very same objects as
+# the program; the program is main.cpp and these.
+add_library(tripodyn_cli_commands OBJECT
+  command_line.cpp
   model_registry.cpp
   command_list.cpp
   command_eval.cpp
@@ -60,10 +64,14 @@ add_executable(tripodyn
 # in their anonymous namespaces must differ between the files of a group.
 # command_torques.cpp (its own `Model`) and the figures (each its own `make`)
 # stay separate files.
-set_target_properties(tripodyn PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(main.cpp command_list.cpp command_eval.cpp command_simulate.cpp command_impact.cpp
+set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+set_source_files_properties(command_line.cpp command_list.cpp command_eval.cpp command_simulate.cpp command_impact.cpp
   command_reproduce.cpp model_registry.cpp figures/figure_registry.cpp PROPERTIES UNITY_GROUP commands)
 set_source_files_properties(command_phase_portrait.cpp command_push.cpp PROPERTIES UNITY_GROUP analysis_commands)
-target_include_directories(tripodyn PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(tripodyn PRIVATE tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
+target_include_directories(tripodyn_cli_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
+target_compile_options(tripodyn_cli_commands PRIVATE -Wall -Wextra)
+
+add_executable(tripodyn main.cpp)
+target_link_libraries(tripodyn PRIVATE tripodyn_cli_commands)
 target_compile_options(tripodyn PRIVATE -Wall -Wextra)

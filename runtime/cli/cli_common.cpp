@@ -200,6 +200,8 @@ volatile std::sig_atomic_t g_in_use[kMaxTemporaries];
 extern "C" void remove_temporaries_and_die(int sig) {
   for (int i = 0; i < kMaxTemporaries; ++i)
     if (g_in_use[i]) ::unlink(g_temporaries[i]);
+  for (int i = 0; i < kMaxTemporaries; ++i)  // then the folders (an OutputSet's), now empty
+    if (g_in_use[i]) ::rmdir(g_temporaries[i]);
   std::signal(sig, SIG_DFL);
   std::raise(sig);
 }
@@ -279,6 +281,11 @@ void add_parameter_option(CLI::App& app, std::vector<std::string>& params) {
   app.add_option("--param", params, "Runtime parameter NAME=VALUE (repeatable)")
       ->type_name("NAME=VALUE")
       ->allow_extra_args(false);
+}
+
+bool& options_only() {
+  static bool only = false;
+  return only;
 }
 
 }  // namespace tripodyn::cli

@@ -64,6 +64,18 @@ std::unique_ptr<Command> make_push_command(CLI::App& parent);
 std::unique_ptr<Command> make_phase_portrait_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 
+/// The whole command line (args[0] the program's name): parsed, the
+/// subcommand run, its exit code returned; every error is a message on
+/// stderr and an exit code (command_line.cpp; main() and the options fuzz
+/// target call it).
+int run_command_line(std::vector<std::string> args);
+
+/// When set (the options fuzz target, fuzz/fuzz_cli_options.cpp), the
+/// analysis commands (simulate, torques, push, phase-portrait) check every
+/// option as usual and then return exit_ok where they would start to compute
+/// or write anything.
+bool& options_only();
+
 /// A finite double, the whole of `text` (surrounding blanks allowed);
 /// `what` names the value in the error message ("--dt", "--q element 2").
 double parse_number(std::string_view text, std::string_view what);
@@ -117,9 +129,9 @@ class AtomicFile {
   bool committed_ = false;
 };
 
-/// AtomicFile's temporaries are also removed when the program is stopped by
-/// SIGINT, SIGTERM, SIGHUP or SIGPIPE (main installs the handler; at most 16
-/// at a time are tracked).
+/// AtomicFile's temporaries (and an OutputSet's staged files and folder) are
+/// also removed when the program is stopped by SIGINT, SIGTERM, SIGHUP or
+/// SIGPIPE (main installs the handler; at most 16 at a time are tracked).
 void remove_temporaries_on_signals();
 void register_temporary(const char* path);
 void forget_temporary(const char* path);

@@ -146,6 +146,7 @@ class PhasePortraitCommand final : public Command {
       typename M::Params p{};
       for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
       PhaseReport<M> report(p, passive, req);  // checks everything before anything is written
+      if (options_only()) return exit_ok;
       nlohmann::ordered_json r;
       try {
         r = report.run();

@@ -152,6 +152,7 @@ class PushCommand final : public Command {
       }
       typename M::Params p{};
       for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
+      if (options_only()) return exit_ok;
       nlohmann::ordered_json r;
       try {
         r = run_push<M>(p, passive, req);

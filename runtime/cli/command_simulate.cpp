@@ -126,6 +126,7 @@ class SimulateCommand final : public Command {
       throw UsageError(fmt::format("--dt: {:.3g} fixed steps over --t {} s are more than --max-steps {}",
                                    req.t_end / o.dt, t_, o.max_steps));
 
+    if (options_only()) return exit_ok;
     // Open the output before integrating: a bad path is a usage error. The
     // runtime gives the observer only confirmed samples (strictly before a
     // stop event), so every row written is final.

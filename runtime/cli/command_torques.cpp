@@ -35,6 +35,7 @@
 #include <vector>
 
 #include "cli_common.hpp"
+#include "output_set.hpp"
 #include "plot_output.hpp"
 #include "tripod15_rt.hpp"
 #include "tripodyn/analysis/motor_table.hpp"
@@ -183,6 +184,7 @@ class TorquesCommand final : public Command {
     if (prefix_.empty() || prefix_.find('/') != std::string::npos)
       throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
 
+    if (options_only()) return exit_ok;
     const Model::Constants k = Model::constants(p);
     const auto res = three_leg_stance<Model>(p, k, s);
     if (!res.ok()) throw UsageError(res.message);
@@ -241,7 +243,7 @@ class TorquesCommand final : public Command {
       for (Peak& pk : method)
         if (pk.value < 0.0) pk = {0.0, 0.0};  // a joint with no torque computed (legs A, B with --back-leg-only)
 
-    // All numbers are known: write the files (each to a temporary, renamed when complete).
+    // All numbers are known: write the files (into a staging folder, moved into place when all are complete).
     struct stat st {};
     if (::stat(out_.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out_));
@@ -249,10 +251,13 @@ class TorquesCommand final : public Command {
       throw UsageError(fmt::format("--out: cannot create folder '{}': {}", out_, std::strerror(errno)));
     }
     const std::string base = out_ + "/" + prefix_;
-    write_csv(base + ".csv", table(res));
-    const std::array<std::string, 3> bodies = plot_bodies(base + ".csv", res, s, p);
+    OutputSet files(out_);  // the CSV and its three plots replace the old ones all four or not at all
+    const std::string csv = files.staged(prefix_ + ".csv");
+    write_csv(csv, table(res));
+    const std::array<std::string, 3> bodies = plot_bodies(csv, res, s, p);
     for (std::size_t i = 0; i < bodies.size(); ++i)
-      write_png(base + plot_suffixes[i], bodies[i], 900, 560);
+      write_png(files.staged(prefix_ + plot_suffixes[i]), bodies[i], 900, 560);
+    files.commit();
 
     // The report.
     const double motor = max_working_torque();

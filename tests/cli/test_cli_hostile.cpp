@@ -3,7 +3,8 @@
 // gnuplot as script text, every count and range is bounded before any work,
 // no NaN in an output of a successful run, bad input is exit 2 (never 1, the
 // I/O class, nor a signal), outputs share one permission mode, and
-// `reproduce --only` keeps the other figures' numbers.
+// `reproduce --only` keeps the other figures' numbers, and torques replaces
+// its CSV and plots all together or not at all.
 
 #include <catch2/catch.hpp>
 
@@ -272,4 +273,63 @@ TEST_CASE("dopri5 retries a trial step that overshoots into a non-finite state",
   CHECK(std::stod(lines[2].substr(0, lines[2].find(','))) == 1000.0);
   // no torque, no friction: the energy after 1000 s is the initial one (to the integrator's tolerance)
   CHECK(energy(lines[2]) == Approx(energy(lines[1])).epsilon(1e-5));
+}
+
+namespace {
+
+/// The gnuplot that PATH finds (the one every plot here is drawn with).
+fs::path real_gnuplot() {
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  for (std::size_t start = 0; start <= path.size();) {
+    const std::size_t end = std::min(path.find(':', start), path.size());
+    const fs::path candidate = fs::path(path.substr(start, end - start)) / "gnuplot";
+    if (::access(candidate.c_str(), X_OK) == 0) return candidate;
+    start = end + 1;
+  }
+  return {};
+}
+
+}  // namespace
+
+TEST_CASE("torques writes its CSV and three plots as one set: a failure midway changes none of the old ones",
+          "[cli][hostile][atomic]") {
+  TempDir dir("tripodyn-set");
+  const fs::path gnuplot = real_gnuplot();
+  REQUIRE_FALSE(gnuplot.empty());
+  // a gnuplot that draws the first plot and fails on the second
+  fs::create_directory(dir.path / "bin");
+  const fs::path fake = dir.path / "bin" / "gnuplot";
+  tripodyn::test::spit(fake, "#!/bin/sh\nn=$(cat \"$0.calls\" 2>/dev/null || echo 0); n=$((n + 1)); echo $n > \"$0.calls\"\n"
+             "if [ $n -ge 2 ]; then echo 'fails on purpose' >&2; exit 1; fi\nexec " + gnuplot.string() + " \"$@\"\n");
+  fs::permissions(fake, fs::perms::owner_all);
+  const std::vector<std::string> names{"three_leg.csv", "three_leg_distance.png", "three_leg_angles.png",
+                                       "three_leg_torques.png"};
+  fs::create_directory(dir.path / "o");
+  for (const auto& n : names) tripodyn::test::spit(dir.path / "o" / n, "the set of an earlier run\n");
+  const auto torques = [&](const std::string& path) {
+    TempDir capture("tripodyn-set-io");
+    return tripodyn::test::run({"/usr/bin/env", "-C", dir.path.string(), "PATH=" + path, TRIPODYN_EXE, "torques",
+                                "three-leg", "--steps", "10", "--out", "o"},
+                               capture.path);
+  };
+  const std::string path = std::getenv("PATH") ? std::getenv("PATH") : "/usr/bin:/bin";
+  const auto failed = torques((dir.path / "bin").string() + ":" + path);
+  INFO(failed.err);
+  CHECK(failed.status == 1);  // an I/O failure, reported
+  CHECK(failed.err.find("fails on purpose") != std::string::npos);
+  CHECK(tripodyn::test::slurp(dir.path / "bin" / "gnuplot.calls") == "2\n");  // one plot was drawn before it failed
+  std::set<std::string> left;
+  for (const auto& e : fs::directory_iterator(dir.path / "o")) left.insert(e.path().filename().string());
+  CHECK(left == std::set<std::string>(names.begin(), names.end()));  // no staging folder or temporary left
+  for (const auto& n : names) CHECK(tripodyn::test::slurp(dir.path / "o" / n) == "the set of an earlier run\n");
+  // with the real gnuplot: all four replaced, nothing else left
+  const auto done = torques(path);
+  INFO(done.err);
+  CHECK(done.status == 0);
+  left.clear();
+  for (const auto& e : fs::directory_iterator(dir.path / "o")) left.insert(e.path().filename().string());
+  CHECK(left == std::set<std::string>(names.begin(), names.end()));
+  for (const auto& n : names) CHECK(tripodyn::test::slurp(dir.path / "o" / n) != "the set of an earlier run\n");
+  for (const auto& n : names)
+    if (n.ends_with(".png")) CHECK(tripodyn::test::slurp(dir.path / "o" / n).rfind("\x89PNG", 0) == 0);
 }
