@@ -200,7 +200,10 @@ inline Eigen::Matrix<double, 9, 1> min_norm_forces(const Eigen::Matrix<double, 9
 
 inline double friction_ratio(const Eigen::Matrix<double, 9, 1>& lambda) {
   double mu = 0.0;
-  for (int i = 0; i < 3; ++i) mu = std::fmax(mu, std::hypot(lambda(3 * i), lambda(3 * i + 1)) / lambda(3 * i + 2));
+  for (int i = 0; i < 3; ++i) {  // not fmax: its choice between 0 and -0 (a foot that pulls) is unspecified
+    const double r = std::hypot(lambda(3 * i), lambda(3 * i + 1)) / lambda(3 * i + 2);
+    if (r > mu) mu = r;
+  }
   return mu;
 }
 
@@ -217,12 +220,225 @@ double tripod_total_mass(const typename M::Constants& k, double gravity) {
   return gv(2) / gravity;
 }
 
+namespace detail {
+
+/// What is wrong with a setup (empty: nothing).
+inline std::string setup_error(const ThreeLegStanceSetup& s) {
+  if (!(std::isfinite(s.theta2_0) && std::isfinite(s.theta3_0) && std::isfinite(s.theta3_1)))
+    return "the angles must be finite";
+  if (!(s.duration > 0.0 && std::isfinite(s.duration))) return "the duration must be > 0";
+  if (!(s.steps >= 1)) return "the number of steps must be >= 1";
+  if (!std::isfinite(s.push)) return "the push f_p must be finite";
+  if (!std::isnan(s.hc) && !(s.hc > 0.0 && std::isfinite(s.hc))) return "h_C must be > 0 (got " + fmt_double(s.hc) + ")";
+  if (!std::isnan(s.ab_width) && !(s.ab_width > 0.0 && std::isfinite(s.ab_width)))
+    return "the A-B width must be > 0 (got " + fmt_double(s.ab_width) + ")";
+  return {};
+}
+
+/// One sample's computation: the posture from leg C's motion and the feet, the rates from the pinned feet, the
+/// forces and torques of both methods (see the file comment). Errors are (kind, message) in `error`.
+template <TripodModel M>
+class StanceSampler {
+ public:
+  StanceSampler(const typename M::Params& p, const typename M::Constants& k, const ThreeLegStanceSetup& s,
+                ThreeLegStanceResult<M>& res)
+      : k_(k), s_(s), motion_(tripod_leg_geometry<M>(p, leg_C), s.theta2_0, s.theta3_0, s.theta3_1, s.duration) {
+    for (int i = 0; i < 3; ++i) legs_[static_cast<std::size_t>(i)] = tripod_leg_geometry<M>(p, i);
+    res.gravity = parameter_value<M>(p, "g");
+    res.platform_mass = parameter_value<M>(p, "M");
+    res.total_mass = tripod_total_mass<M>(k, res.gravity);
+    weight_ = res.platform_mass * res.gravity;
+    Q_(0) = -s.push;  // generalized force of −f_p x̂ on the platform centre
+  }
+
+  /// Contacts, platform height and the feet; false with `error` set if the setup cannot stand.
+  bool place_feet(ThreeLegStanceResult<M>& res) {
+    for (int i = 0; i < 3; ++i) {
+      const auto c = find_contact<M>(tripod_legs[static_cast<std::size_t>(i)].foot);
+      if (!c) return fail(StanceError::bad_setup, std::string("model ") + M::name + " has no contact " + tripod_legs[static_cast<std::size_t>(i)].foot);
+      contact_[static_cast<std::size_t>(i)] = *c;
+    }
+    res.depth = motion_.depth();
+    if (!(res.depth > 0.0))
+      return fail(StanceError::bad_setup, "leg C's initial posture puts the foot " + fmt_double(-res.depth) +
+                                              " m above the hip: the platform would stand below the ground");
+    const BackLegState s0 = motion_.at(0.0);
+    foot_C_ = Eigen::Vector3d(legs_[leg_C].mount_radius + s0.rho, 0.0, 0.0);
+    // feet A, B of the initial symmetric stance, unless the setup places them
+    const Eigen::Vector3d stance_A = legs_[leg_A].foot({0.0, s_.theta2_0, s_.theta3_0}) + Eigen::Vector3d(0, 0, res.depth);
+    res.hc = std::isnan(s_.hc) ? foot_C_.x() - stance_A.x() : s_.hc;
+    res.ab_width = std::isnan(s_.ab_width) ? 2.0 * std::abs(stance_A.y()) : s_.ab_width;
+    res.feet = {Eigen::Vector3d(foot_C_.x() - res.hc, res.ab_width / 2, 0.0),
+                Eigen::Vector3d(foot_C_.x() - res.hc, -res.ab_width / 2, 0.0), foot_C_};
+    for (int i = 0; i < 3; ++i) feet_xy_[static_cast<std::size_t>(i)] = res.feet[static_cast<std::size_t>(i)].template head<2>();
+    feet_ = res.feet;
+    z0_ = res.depth;
+    return true;
+  }
+
+  /// The sample at time t; false with `error` set if the stance fails there.
+  bool sample(double t, StanceSample<M>& smp) {
+    if (!posture(t, smp)) return false;
+    typename M::Trig tr;
+    M::trig(smp.q.data(), tr);
+    for (int i = 0; i < 3; ++i)
+      M::contact_jacobian(contact_[static_cast<std::size_t>(i)], tr, smp.q.data(), k_, J_[static_cast<std::size_t>(i)].data());
+    pinned_rates(tr, smp);
+    if (!thesis_forces(t, smp.thesis)) return false;
+    if (s_.back_leg_only) return true;
+    return whole_robot_forces(t, tr, smp);
+  }
+
+  StanceError error = StanceError::none;
+  std::string message;
+
+ private:
+  bool fail(StanceError e, std::string msg) {
+    error = e;
+    message = std::move(msg);
+    return false;
+  }
+  int first_leg() const { return s_.back_leg_only ? leg_C : leg_A; }
+  int last_leg() const { return leg_C; }
+  static std::size_t u(int i) { return static_cast<std::size_t>(i); }
+
+  /// q: the platform level at z0, slid along x by −ρ(t); leg C by eq. 3.43–3.46; legs A, B by IK to their feet.
+  bool posture(double t, StanceSample<M>& smp) {
+    smp.leg = motion_.at(t);
+    if (!smp.leg.reachable)
+      return fail(StanceError::height_unreachable, "foot_C: at t = " + fmt_double(t) + " s (theta3 = " +
+                                                       fmt_double(smp.leg.theta3) + ") the leg cannot reach down " +
+                                                       fmt_double(z0_) + " m to the ground");
+    base_ = Eigen::Vector3d(foot_C_.x() - legs_[leg_C].mount_radius - smp.leg.rho, 0.0, z0_);
+    smp.q.setZero();
+    smp.q.template head<3>() = base_;
+    smp.q.template segment<3>(tripod_legs[leg_C].first) << 0.0, smp.leg.theta2, smp.leg.theta3;
+    for (int i : {leg_A, leg_B}) {
+      if (s_.back_leg_only) {  // legs A and B play no part: the initial posture
+        smp.q.template segment<3>(tripod_legs[u(i)].first) << 0.0, s_.theta2_0, s_.theta3_0;
+        continue;
+      }
+      const LegIkResult ik = insect_leg_ik(legs_[u(i)], feet_[u(i)] - base_, s_.knee_ab);
+      if (!ik.ok())
+        return fail(StanceError::foot_unreachable, ik.describe(tripod_legs[u(i)].foot) + " at t = " + fmt_double(t) + " s");
+      for (int j = 0; j < 3; ++j) smp.q(tripod_legs[u(i)].first + j) = ik.q[u(j)];
+    }
+    return true;
+  }
+
+  /// q̇_l,i = −J_i,l⁻¹ J_i,b q̇_b and q̈_l,i = −J_i,l⁻¹ (J_i,b q̈_b + J̇_i q̇); NaN where a leg is singular.
+  void pinned_rates(const typename M::Trig& tr, StanceSample<M>& smp) const {
+    smp.qd.setZero();
+    smp.qdd.setZero();
+    smp.regular = smp.leg.regular;
+    std::array<Eigen::PartialPivLU<Eigen::Matrix3d>, 3> lu;
+    for (int i = first_leg(); i <= last_leg(); ++i) {
+      const Eigen::Matrix3d Jl = J_[u(i)].template middleCols<3>(tripod_legs[u(i)].first);
+      const double scale = Jl.cwiseAbs().maxCoeff();
+      if (!(std::abs(Jl.determinant()) > 1e-10 * scale * scale * scale)) smp.regular = false;
+      lu[u(i)].compute(Jl);
+    }
+    if (!smp.regular) {
+      smp.qd.setConstant(std::numeric_limits<double>::quiet_NaN());
+      smp.qdd.setConstant(std::numeric_limits<double>::quiet_NaN());
+      return;
+    }
+    smp.qd(0) = -smp.leg.rho_d;
+    smp.qdd(0) = -smp.leg.rho_dd;
+    for (int i = first_leg(); i <= last_leg(); ++i)
+      smp.qd.template segment<3>(tripod_legs[u(i)].first) = -lu[u(i)].solve(J_[u(i)].template leftCols<6>() * smp.qd.template head<6>());
+    for (int i = first_leg(); i <= last_leg(); ++i) {
+      Eigen::Vector3d jdqd;
+      M::contact_jdot_qd(contact_[u(i)], tr, smp.q.data(), smp.qd.data(), k_, jdqd.data());
+      smp.qdd.template segment<3>(tripod_legs[u(i)].first) =
+          -lu[u(i)].solve(J_[u(i)].template leftCols<6>() * smp.qdd.template head<6>() + jdqd);
+    }
+  }
+
+  /// 1. The thesis' method: the barycentric split of M g at the platform centre, a third of f_p on each foot.
+  bool thesis_forces(double t, StanceForces& th) {
+    th.cop = base_.head<2>();
+    th.support = normal_forces_from_cop(feet_xy_, th.cop, weight_);
+    if (th.support.status == SupportStatus::degenerate)
+      return fail(StanceError::degenerate_triangle, "the feet are collinear: no support triangle");
+    if (th.support.status == SupportStatus::outside && !s_.allow_pull)
+      return fail(
+          StanceError::cop_outside,
+          "thesis method: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
+          "triangle: d_C = " + fmt_double(th.support.depth[leg_C]) + " m from foot C, h_C = " +
+          fmt_double(th.support.height[leg_C]) + " m (normal force on " + tripod_legs[u(th.support.worst)].foot +
+          " would be " + fmt_double(th.support.normal[u(th.support.worst)]) + " N)");
+    th.lambda.setZero();
+    th.tau.setConstant(std::numeric_limits<double>::quiet_NaN());
+    for (int i = 0; i < 3; ++i) th.lambda.template segment<3>(3 * i) << s_.push / 3.0, 0.0, th.support.normal[u(i)];
+    for (int i = first_leg(); i <= last_leg(); ++i)
+      th.tau.template segment<3>(3 * i) =
+          -J_[u(i)].template middleCols<3>(tripod_legs[u(i)].first).transpose() * th.lambda.template segment<3>(3 * i);
+    th.friction = friction_ratio(th.lambda);
+    th.valid = true;
+    return true;
+  }
+
+  /// 2. The whole robot, static and dynamic; and the platform moment the thesis' forces leave unbalanced.
+  bool whole_robot_forces(double t, const typename M::Trig& tr, StanceSample<M>& smp) {
+    Eigen::Matrix<double, 9, 6> Jb;
+    Eigen::Matrix<double, 9, 9> Jl = Eigen::Matrix<double, 9, 9>::Zero();
+    for (int i = 0; i < 3; ++i) {
+      Jb.template middleRows<3>(3 * i) = J_[u(i)].template leftCols<6>();
+      Jl.template block<3, 9>(3 * i, 0) = J_[u(i)].template rightCols<9>();
+    }
+    const auto full = [&](const Vector<M>& tau_id, StanceForces& f) {
+      const Vector<M> need = tau_id - Q_;
+      f.lambda = min_norm_forces(Jb, need.template head<6>(), f.residual);
+      f.tau = need.template tail<9>() - Jl.transpose() * f.lambda;
+      const double load = f.lambda(2) + f.lambda(5) + f.lambda(8);
+      f.cop.setZero();
+      for (int i = 0; i < 3; ++i) f.cop += f.lambda(3 * i + 2) / load * feet_xy_[u(i)];
+      f.support = normal_forces_from_cop(feet_xy_, f.cop, load);
+      f.friction = friction_ratio(f.lambda);
+      f.valid = true;
+    };
+    Vector<M> gq;
+    M::gravity(tr, smp.q.data(), k_, gq.data());
+    full(gq, smp.full_static);
+    // the thesis' model: only the platform's weight M g at its centre
+    Eigen::Matrix<double, 6, 1> platform_only = -Q_.template head<6>();
+    platform_only(2) += weight_;
+    smp.thesis.residual = (Jb.transpose() * smp.thesis.lambda - platform_only).norm();
+    if (smp.full_static.support.status == SupportStatus::outside)
+      return fail(
+          StanceError::cop_outside, "full model, static: at t = " + fmt_double(t) +
+                                        " s the centre of pressure is outside the support triangle: d_C = " +
+                                        fmt_double(smp.full_static.support.depth[leg_C]) + " m from foot C, h_C = " +
+                                        fmt_double(smp.full_static.support.height[leg_C]) + " m");
+    if (smp.regular) {
+      Vector<M> tau_id;
+      M::inverse_dynamics(tr, smp.q.data(), smp.qd.data(), smp.qdd.data(), k_, tau_id.data());
+      full(tau_id, smp.full_dynamic);
+    }
+    return true;
+  }
+
+  const typename M::Constants& k_;
+  const ThreeLegStanceSetup& s_;
+  std::array<InsectLeg, 3> legs_;
+  BackLegMotion motion_;
+  std::array<int, 3> contact_{};
+  std::array<ContactJacobian<M>, 3> J_;
+  std::array<Eigen::Vector3d, 3> feet_{};
+  std::array<Eigen::Vector2d, 3> feet_xy_{};
+  Eigen::Vector3d foot_C_ = Eigen::Vector3d::Zero(), base_ = Eigen::Vector3d::Zero();
+  Vector<M> Q_ = Vector<M>::Zero();
+  double weight_ = 0.0, z0_ = 0.0;
+};
+
+}  // namespace detail
+
 /// The three-leg-stance analysis (see the file comment). `p` are M's
 /// parameters (masses and lengths are read from them), `k` = M::constants(p).
 template <TripodModel M>
 ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const typename M::Constants& k,
                                          const ThreeLegStanceSetup& s) {
-  using detail::fmt_double;
   ThreeLegStanceResult<M> res;
   const auto fail = [&](StanceError e, std::string msg) {
     res.error = e;
@@ -230,175 +446,13 @@ ThreeLegStanceResult<M> three_leg_stance(const typename M::Params& p, const type
     res.samples.clear();
     return res;
   };
-  if (!(std::isfinite(s.theta2_0) && std::isfinite(s.theta3_0) && std::isfinite(s.theta3_1)))
-    return fail(StanceError::bad_setup, "the angles must be finite");
-  if (!(s.duration > 0.0 && std::isfinite(s.duration))) return fail(StanceError::bad_setup, "the duration must be > 0");
-  if (!(s.steps >= 1)) return fail(StanceError::bad_setup, "the number of steps must be >= 1");
-  if (!std::isfinite(s.push)) return fail(StanceError::bad_setup, "the push f_p must be finite");
-  if (!std::isnan(s.hc) && !(s.hc > 0.0 && std::isfinite(s.hc)))
-    return fail(StanceError::bad_setup, "h_C must be > 0 (got " + fmt_double(s.hc) + ")");
-  if (!std::isnan(s.ab_width) && !(s.ab_width > 0.0 && std::isfinite(s.ab_width)))
-    return fail(StanceError::bad_setup, "the A-B width must be > 0 (got " + fmt_double(s.ab_width) + ")");
-
-  std::array<InsectLeg, 3> legs;
-  for (int i = 0; i < 3; ++i) legs[static_cast<std::size_t>(i)] = tripod_leg_geometry<M>(p, i);
-  res.gravity = parameter_value<M>(p, "g");
-  res.platform_mass = parameter_value<M>(p, "M");
-  res.total_mass = tripod_total_mass<M>(k, res.gravity);
-  std::array<int, 3> contact{};
-  for (int i = 0; i < 3; ++i) {
-    const auto c = find_contact<M>(tripod_legs[static_cast<std::size_t>(i)].foot);
-    if (!c) return fail(StanceError::bad_setup, std::string("model ") + M::name + " has no contact " + tripod_legs[static_cast<std::size_t>(i)].foot);
-    contact[static_cast<std::size_t>(i)] = *c;
-  }
-
-  const BackLegMotion motion(legs[leg_C], s.theta2_0, s.theta3_0, s.theta3_1, s.duration);
-  const double z0 = motion.depth();
-  res.depth = z0;
-  if (!(z0 > 0.0))
-    return fail(StanceError::bad_setup, "leg C's initial posture puts the foot " + fmt_double(-z0) +
-                                            " m above the hip: the platform would stand below the ground");
-  const BackLegState s0 = motion.at(0.0);
-  const double r = legs[leg_C].mount_radius;
-  const Eigen::Vector3d foot_C(r + s0.rho, 0.0, 0.0);
-  // Feet A, B of the initial symmetric stance.
-  const Eigen::Vector3d stance_A = legs[leg_A].foot({0.0, s.theta2_0, s.theta3_0}) + Eigen::Vector3d(0, 0, z0);
-  res.hc = std::isnan(s.hc) ? foot_C.x() - stance_A.x() : s.hc;
-  res.ab_width = std::isnan(s.ab_width) ? 2.0 * std::abs(stance_A.y()) : s.ab_width;
-  res.feet = {Eigen::Vector3d(foot_C.x() - res.hc, res.ab_width / 2, 0.0),
-              Eigen::Vector3d(foot_C.x() - res.hc, -res.ab_width / 2, 0.0), foot_C};
-  std::array<Eigen::Vector2d, 3> feet_xy;
-  for (int i = 0; i < 3; ++i) feet_xy[static_cast<std::size_t>(i)] = res.feet[static_cast<std::size_t>(i)].template head<2>();
-
-  const double weight = res.platform_mass * res.gravity;
-  Vector<M> Q = Vector<M>::Zero();  // generalized force of −f_p x̂ on the platform centre
-  Q(0) = -s.push;
+  if (const std::string e = detail::setup_error(s); !e.empty()) return fail(StanceError::bad_setup, e);
+  detail::StanceSampler<M> sampler(p, k, s, res);
+  if (!sampler.place_feet(res)) return fail(sampler.error, sampler.message);
   res.samples.reserve(static_cast<std::size_t>(s.steps) + 1);
-  constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   for (int n = 0; n <= s.steps; ++n) {
     StanceSample<M> smp;
-    const double t = s.duration * n / s.steps;
-    smp.leg = motion.at(t);
-    if (!smp.leg.reachable)
-      return fail(StanceError::height_unreachable,
-                  "foot_C: at t = " + fmt_double(t) + " s (theta3 = " + fmt_double(smp.leg.theta3) +
-                      ") the leg cannot reach down " + fmt_double(z0) + " m to the ground");
-    const Eigen::Vector3d base(foot_C.x() - r - smp.leg.rho, 0.0, z0);
-    smp.q.setZero();
-    smp.q.template head<3>() = base;
-    smp.q.template segment<3>(tripod_legs[leg_C].first) << 0.0, smp.leg.theta2, smp.leg.theta3;
-    if (!s.back_leg_only) {
-      for (int i : {leg_A, leg_B}) {
-        const LegIkResult ik = insect_leg_ik(legs[static_cast<std::size_t>(i)], res.feet[static_cast<std::size_t>(i)] - base, s.knee_ab);
-        if (!ik.ok())
-          return fail(StanceError::foot_unreachable,
-                      ik.describe(tripod_legs[static_cast<std::size_t>(i)].foot) + " at t = " + fmt_double(t) + " s");
-        for (int j = 0; j < 3; ++j) smp.q(tripod_legs[static_cast<std::size_t>(i)].first + j) = ik.q[static_cast<std::size_t>(j)];
-      }
-    } else {
-      // Legs A and B play no part; put them in the initial posture.
-      for (int i : {leg_A, leg_B}) smp.q.template segment<3>(tripod_legs[static_cast<std::size_t>(i)].first) << 0.0, s.theta2_0, s.theta3_0;
-    }
-
-    typename M::Trig tr;
-    M::trig(smp.q.data(), tr);
-    std::array<ContactJacobian<M>, 3> J;
-    for (int i = 0; i < 3; ++i) M::contact_jacobian(contact[static_cast<std::size_t>(i)], tr, smp.q.data(), k, J[static_cast<std::size_t>(i)].data());
-    const int active_legs = s.back_leg_only ? 1 : 3;
-    const int first_leg = s.back_leg_only ? leg_C : leg_A;
-
-    // Rates from the pinned feet.
-    smp.qd.setZero();
-    smp.qdd.setZero();
-    smp.regular = smp.leg.regular;
-    std::array<Eigen::PartialPivLU<Eigen::Matrix3d>, 3> lu;
-    for (int i = first_leg; i < first_leg + active_legs; ++i) {
-      const Eigen::Matrix3d Jl = J[static_cast<std::size_t>(i)].template middleCols<3>(tripod_legs[static_cast<std::size_t>(i)].first);
-      const double scale = Jl.cwiseAbs().maxCoeff();
-      if (!(std::abs(Jl.determinant()) > 1e-10 * scale * scale * scale)) smp.regular = false;
-      lu[static_cast<std::size_t>(i)].compute(Jl);
-    }
-    if (smp.regular) {
-      smp.qd(0) = -smp.leg.rho_d;
-      smp.qdd(0) = -smp.leg.rho_dd;
-      for (int i = first_leg; i < first_leg + active_legs; ++i)
-        smp.qd.template segment<3>(tripod_legs[static_cast<std::size_t>(i)].first) =
-            -lu[static_cast<std::size_t>(i)].solve(J[static_cast<std::size_t>(i)].template leftCols<6>() * smp.qd.template head<6>());
-      for (int i = first_leg; i < first_leg + active_legs; ++i) {
-        Eigen::Vector3d jdqd;
-        M::contact_jdot_qd(contact[static_cast<std::size_t>(i)], tr, smp.q.data(), smp.qd.data(), k, jdqd.data());
-        smp.qdd.template segment<3>(tripod_legs[static_cast<std::size_t>(i)].first) =
-            -lu[static_cast<std::size_t>(i)].solve(J[static_cast<std::size_t>(i)].template leftCols<6>() * smp.qdd.template head<6>() + jdqd);
-      }
-    } else {
-      smp.qd.setConstant(nan);
-      smp.qdd.setConstant(nan);
-    }
-
-    // 1. The thesis' method.
-    StanceForces& th = smp.thesis;
-    th.cop = base.head<2>();
-    th.support = normal_forces_from_cop(feet_xy, th.cop, weight);
-    if (th.support.status == SupportStatus::degenerate)
-      return fail(StanceError::degenerate_triangle, "the feet are collinear: no support triangle");
-    if (th.support.status == SupportStatus::outside && !s.allow_pull)
-      return fail(StanceError::cop_outside,
-                  "thesis method: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
-                  "triangle: d_C = " + fmt_double(th.support.depth[leg_C]) + " m from foot C, h_C = " +
-                  fmt_double(th.support.height[leg_C]) + " m (normal force on " +
-                  tripod_legs[static_cast<std::size_t>(th.support.worst)].foot + " would be " +
-                  fmt_double(th.support.normal[static_cast<std::size_t>(th.support.worst)]) + " N)");
-    th.lambda.setZero();
-    th.tau.setConstant(nan);
-    for (int i = 0; i < 3; ++i) th.lambda.template segment<3>(3 * i) << s.push / 3.0, 0.0, th.support.normal[static_cast<std::size_t>(i)];
-    for (int i = first_leg; i < first_leg + active_legs; ++i) {
-      const int c = tripod_legs[static_cast<std::size_t>(i)].first;
-      th.tau.template segment<3>(3 * i) =
-          -J[static_cast<std::size_t>(i)].template middleCols<3>(c).transpose() * th.lambda.template segment<3>(3 * i);
-    }
-    th.friction = detail::friction_ratio(th.lambda);
-    th.valid = true;
-    if (s.back_leg_only) {
-      res.samples.push_back(std::move(smp));
-      continue;
-    }
-    // The platform equilibrium the thesis' forces leave unbalanced (base rows).
-    Eigen::Matrix<double, 9, 6> Jb;
-    Eigen::Matrix<double, 9, 9> Jl = Eigen::Matrix<double, 9, 9>::Zero();
-    for (int i = 0; i < 3; ++i) {
-      Jb.template middleRows<3>(3 * i) = J[static_cast<std::size_t>(i)].template leftCols<6>();
-      Jl.template block<3, 9>(3 * i, 0) = J[static_cast<std::size_t>(i)].template rightCols<9>();
-    }
-
-    // 2. The whole robot, static and dynamic.
-    const auto full = [&](const Vector<M>& tau_id, StanceForces& f) {
-      const Vector<M> need = tau_id - Q;
-      f.lambda = detail::min_norm_forces(Jb, need.template head<6>(), f.residual);
-      f.tau = need.template tail<9>() - Jl.transpose() * f.lambda;
-      const double load = f.lambda(2) + f.lambda(5) + f.lambda(8);
-      f.cop.setZero();
-      for (int i = 0; i < 3; ++i) f.cop += f.lambda(3 * i + 2) / load * feet_xy[static_cast<std::size_t>(i)];
-      f.support = normal_forces_from_cop(feet_xy, f.cop, load);
-      f.friction = detail::friction_ratio(f.lambda);
-      f.valid = true;
-    };
-    Vector<M> gq;
-    M::gravity(tr, smp.q.data(), k, gq.data());
-    full(gq, smp.full_static);
-    // The thesis' model: only the platform's weight M g at its centre.
-    Eigen::Matrix<double, 6, 1> platform_only = -Q.template head<6>();
-    platform_only(2) += weight;
-    th.residual = (Jb.transpose() * th.lambda - platform_only).norm();
-    if (smp.full_static.support.status == SupportStatus::outside)
-      return fail(StanceError::cop_outside,
-                  "full model, static: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
-                  "triangle: d_C = " + fmt_double(smp.full_static.support.depth[leg_C]) + " m from foot C, h_C = " +
-                  fmt_double(smp.full_static.support.height[leg_C]) + " m");
-    if (smp.regular) {
-      Vector<M> tau_id;
-      M::inverse_dynamics(tr, smp.q.data(), smp.qd.data(), smp.qdd.data(), k, tau_id.data());
-      full(tau_id, smp.full_dynamic);
-    }
+    if (!sampler.sample(s.duration * n / s.steps, smp)) return fail(sampler.error, sampler.message);
     res.samples.push_back(std::move(smp));
   }
   return res;
