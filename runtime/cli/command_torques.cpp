@@ -133,6 +133,44 @@ class TorquesCommand final : public Command {
   CLI::App* app() const override { return app_; }
 
   int run() override {
+    const ThreeLegStanceSetup s = setup();
+    const Model::Params p = params();
+    if (prefix_.empty() || prefix_.find('/') != std::string::npos)
+      throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
+    if (options_only()) return exit_ok;
+    const Model::Constants k = Model::constants(p);
+    const auto res = three_leg_stance<Model>(p, k, s);
+    if (!res.ok()) throw UsageError(res.message);
+    const bool massive_legs = p.m1 > 0 && p.m2 > 0 && p.m3 > 0;
+    const ConstrainedCheck check = !s.back_leg_only && massive_legs ? check_constrained(res, s, p) : ConstrainedCheck{};
+    const Summary sum = summarise(res);
+    write_files(res, s, p);  // all numbers are known
+    print_report(res, s, p, sum, check);
+    if (json_) {
+      nlohmann::ordered_json j = json_summary(res, s, p, sum, check);
+      require_finite(j, "torques three-leg");
+      std::cout << j.dump() << "\n";
+    }
+    return exit_ok;
+  }
+
+ private:
+  /// The runtime's constrained dynamics with the computed torques and the feet pinned against the prescribed
+  /// motion and forces (largest relative differences, samples compared).
+  struct ConstrainedCheck {
+    double qdd = 0.0, lambda = 0.0;
+    int checked = 0;
+  };
+  /// Peaks per method and joint (the dynamic one only where its CoP is inside), d_C ranges, friction, residuals.
+  struct Summary {
+    std::array<std::array<Peak, 9>, 3> peak{};
+    std::array<std::array<double, 2>, 3> d_range{{{nan, nan}, {nan, nan}, {nan, nan}}};
+    std::array<double, 3> friction{0, 0, 0}, residual{0, 0, 0};
+    int dynamic_outside = 0, singular = 0;
+    double last_outside = nan;
+  };
+
+  ThreeLegStanceSetup setup() const {
     ThreeLegStanceSetup s;
     s.theta2_0 = parse_angle(theta2_0_, "--theta2-0");
     s.theta3_0 = parse_angle(theta3_0_, "--theta3-0");
@@ -164,6 +202,10 @@ class TorquesCommand final : public Command {
       throw UsageError(fmt::format("--knee: expected up or down, got '{}'", knee_));
     s.back_leg_only = back_leg_only_;
     s.allow_pull = allow_pull_;
+    return s;
+  }
+
+  Model::Params params() const {
     Model::Params p;
     p.M = parse_number(mass_, "--mass");
     if (!(p.M > 0.0)) throw UsageError(fmt::format("--mass: must be > 0, got {}", mass_));
@@ -181,76 +223,68 @@ class TorquesCommand final : public Command {
     p.d1 = len[0];
     p.d2 = len[1];
     p.d3 = len[2];
-    if (prefix_.empty() || prefix_.find('/') != std::string::npos)
-      throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
 
-    if (options_only()) return exit_ok;
-    const Model::Constants k = Model::constants(p);
-    const auto res = three_leg_stance<Model>(p, k, s);
-    if (!res.ok()) throw UsageError(res.message);
+    return p;
+  }
 
-    const bool massive_legs = p.m1 > 0 && p.m2 > 0 && p.m3 > 0;
-    // The runtime's constrained dynamics with the computed torques and the
-    // feet pinned must reproduce the prescribed motion and the same forces.
-    double cd_qdd = 0.0, cd_lambda = 0.0;
-    int cd_checked = 0;
-    if (!s.back_leg_only && massive_legs) {
-      Data<Model> data(p);
-      const auto S = ContactSet<Model>::all();
-      for (const auto& smp : res.samples) {
-        if (!smp.full_dynamic.valid) continue;
-        Vector<Model> tau = Vector<Model>::Zero();
-        tau(0) = -s.push;
-        tau.tail<9>() = smp.full_dynamic.tau;
-        const auto r = constrained_dynamics<Model>(data, smp.q, smp.qd, tau, S);
-        if (!r.ok()) continue;
-        cd_qdd = std::fmax(cd_qdd, (data.qdd - smp.qdd).cwiseAbs().maxCoeff() / std::fmax(1.0, smp.qdd.cwiseAbs().maxCoeff()));
-        cd_lambda = std::fmax(cd_lambda, (data.lambda - smp.full_dynamic.lambda).cwiseAbs().maxCoeff() /
-                                             std::fmax(1.0, smp.full_dynamic.lambda.cwiseAbs().maxCoeff()));
-        ++cd_checked;
-      }
-    }
-
-    // Peaks, per method and joint; the dynamic one only where its CoP is inside.
-    std::array<std::array<Peak, 9>, 3> peak{};
-    std::array<std::array<double, 2>, 3> d_range{{{nan, nan}, {nan, nan}, {nan, nan}}};
-    std::array<double, 3> friction{0, 0, 0}, residual{0, 0, 0};
-    int dynamic_outside = 0, singular = 0;
-    double last_outside = nan;
+  static ConstrainedCheck check_constrained(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s,
+                                            const Model::Params& p) {
+    ConstrainedCheck c;
+    Data<Model> data(p);
+    const auto S = ContactSet<Model>::all();
     for (const auto& smp : res.samples) {
-      if (!smp.regular) ++singular;
+      if (!smp.full_dynamic.valid) continue;
+      Vector<Model> tau = Vector<Model>::Zero();
+      tau(0) = -s.push;
+      tau.tail<9>() = smp.full_dynamic.tau;
+      const auto r = constrained_dynamics<Model>(data, smp.q, smp.qd, tau, S);
+      if (!r.ok()) continue;
+      c.qdd = std::fmax(c.qdd, (data.qdd - smp.qdd).cwiseAbs().maxCoeff() / std::fmax(1.0, smp.qdd.cwiseAbs().maxCoeff()));
+      c.lambda = std::fmax(c.lambda, (data.lambda - smp.full_dynamic.lambda).cwiseAbs().maxCoeff() /
+                                           std::fmax(1.0, smp.full_dynamic.lambda.cwiseAbs().maxCoeff()));
+      ++c.checked;
+    }
+    return c;
+  }
+
+  static Summary summarise(const ThreeLegStanceResult<Model>& res) {
+    Summary m_;
+    for (const auto& smp : res.samples) {
+      if (!smp.regular) ++m_.singular;
       const std::array<const StanceForces*, 3> f{&smp.thesis, &smp.full_static, &smp.full_dynamic};
       for (int m = 0; m < 3; ++m) {
         if (!f[m]->valid) continue;
         if (m == 2 && f[m]->support.status != SupportStatus::ok) {
-          ++dynamic_outside;
-          last_outside = smp.leg.t;
+          ++m_.dynamic_outside;
+          m_.last_outside = smp.leg.t;
           continue;
         }
         const double d = f[m]->support.depth[leg_C];
-        d_range[m][0] = std::isnan(d_range[m][0]) ? d : std::fmin(d_range[m][0], d);
-        d_range[m][1] = std::isnan(d_range[m][1]) ? d : std::fmax(d_range[m][1], d);
-        friction[m] = std::fmax(friction[m], f[m]->friction);
-        residual[m] = std::fmax(residual[m], f[m]->residual);
+        m_.d_range[m][0] = std::isnan(m_.d_range[m][0]) ? d : std::fmin(m_.d_range[m][0], d);
+        m_.d_range[m][1] = std::isnan(m_.d_range[m][1]) ? d : std::fmax(m_.d_range[m][1], d);
+        m_.friction[m] = std::fmax(m_.friction[m], f[m]->friction);
+        m_.residual[m] = std::fmax(m_.residual[m], f[m]->residual);
         for (int j = 0; j < 9; ++j) {
           const double v = std::abs(f[m]->tau(j));
-          if (std::isfinite(v) && v > peak[m][j].value) peak[m][j] = {v, smp.leg.t};
+          if (std::isfinite(v) && v > m_.peak[m][j].value) m_.peak[m][j] = {v, smp.leg.t};
         }
       }
     }
 
-    for (auto& method : peak)
+    for (auto& method : m_.peak)
       for (Peak& pk : method)
         if (pk.value < 0.0) pk = {0.0, 0.0};  // a joint with no torque computed (legs A, B with --back-leg-only)
 
-    // All numbers are known: write the files (into a staging folder, moved into place when all are complete).
+    return m_;
+  }
+
+  void write_files(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s, const Model::Params& p) const {
     struct stat st {};
     if (::stat(out_.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out_));
     } else if (::mkdir(out_.c_str(), 0755) != 0) {
       throw UsageError(fmt::format("--out: cannot create folder '{}': {}", out_, std::strerror(errno)));
     }
-    const std::string base = out_ + "/" + prefix_;
     OutputSet files(out_);  // the CSV and its three plots replace the old ones all four or not at all
     const std::string csv = files.staged(prefix_ + ".csv");
     write_csv(csv, table(res));
@@ -259,7 +293,11 @@ class TorquesCommand final : public Command {
       write_png(files.staged(prefix_ + plot_suffixes[i]), bodies[i], 900, 560);
     files.commit();
 
-    // The report.
+  }
+
+  void print_report(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s, const Model::Params& p,
+                    const Summary& sum, const ConstrainedCheck& check) const {
+    const std::string base = out_ + "/" + prefix_;
     const double motor = max_working_torque();
     std::cout << fmt::format(
         "three-leg stance, tripod15_rt: M = {} kg, legs {}/{}/{} kg (total {:.4g} kg), links {}/{}/{} m, theta2_0 = {:.6g}, theta3: {:.6g} -> "
@@ -268,26 +306,26 @@ class TorquesCommand final : public Command {
     std::cout << fmt::format("platform height z0 = {:.4f} m; support triangle h_C = {:.4f} m, A-B width {:.4f} m{}\n",
                              res.depth, res.hc, res.ab_width, s.back_leg_only ? " (back leg only)" : "");
     for (int m = 0; m < 3; ++m)
-      if (!std::isnan(d_range[m][0]))
+      if (!std::isnan(sum.d_range[m][0]))
         std::cout << fmt::format("  d_C ({:12s}): {:.4f} .. {:.4f} m  (d_C/h_C up to {:.3f}; friction |f_t|/f_n up to {:.3f})\n",
-                                 method_names[m], d_range[m][0], d_range[m][1], d_range[m][1] / res.hc, friction[m]);
-    if (singular)
+                                 method_names[m], sum.d_range[m][0], sum.d_range[m][1], sum.d_range[m][1] / res.hc, sum.friction[m]);
+    if (sum.singular)
       std::cout << fmt::format("  {} sample(s) at a singular leg configuration (rates unbounded): no dynamic torques there\n",
-                               singular);
-    if (dynamic_outside)
+                               sum.singular);
+    if (sum.dynamic_outside)
       std::cout << fmt::format(
           "  full_dynamic: the CoP leaves the triangle at {} sample(s), last at t = {:.4g} s: the motion as parametrized "
           "would tip the robot there (excluded from the peaks)\n",
-          dynamic_outside, last_outside);
-    if (cd_checked)
+          sum.dynamic_outside, sum.last_outside);
+    if (check.checked)
       std::cout << fmt::format(
           "  constrained dynamics with these torques, feet pinned: max relative |qdd - prescribed| = {:.2e}, |lambda - "
           "lambda| = {:.2e} ({} samples)\n",
-          cd_qdd, cd_lambda, cd_checked);
+          check.qdd, check.lambda, check.checked);
     if (std::abs(s.push) > 0 && !s.back_leg_only)
       std::cout << fmt::format(
           "  thesis eq. 3.79 leaves the platform moment of the push unbalanced: up to {:.4g} N m (f_p z0 = {:.4g})\n",
-          residual[0], std::abs(s.push) * res.depth);
+          sum.residual[0], std::abs(s.push) * res.depth);
     std::cout << fmt::format("peak |tau| per joint, N m (motor: working torque T1 <= {:.4f} N m at 12 V, stall T2 <= {:.4f} "
                              "N m, thesis Table 3.10)\n",
                              motor, max_stall_torque());
@@ -295,67 +333,67 @@ class TorquesCommand final : public Command {
     for (const char* j : joint_names) std::cout << fmt::format(" {:>8s}", j);
     std::cout << "   max/T1\n";
     for (int m = 0; m < 3; ++m) {
-      if (std::isnan(d_range[m][0])) continue;
+      if (std::isnan(sum.d_range[m][0])) continue;
       std::cout << fmt::format("  {:12s}", method_names[m]);
       double worst = 0.0;
       for (int j = 0; j < 9; ++j) {
         const bool shown = !(s.back_leg_only && j < 6);
-        std::cout << (shown ? fmt::format(" {:8.4f}", peak[m][j].value) : fmt::format(" {:>8s}", "-"));
-        if (shown) worst = std::fmax(worst, peak[m][j].value);
+        std::cout << (shown ? fmt::format(" {:8.4f}", sum.peak[m][j].value) : fmt::format(" {:>8s}", "-"));
+        if (shown) worst = std::fmax(worst, sum.peak[m][j].value);
       }
       std::cout << fmt::format("   {:.2f}{}\n", worst / motor, worst > motor ? "  too weak" : "");
     }
     std::cout << fmt::format("wrote {0}.csv, {0}_distance.png, {0}_angles.png, {0}_torques.png\n", base);
 
-    if (json_) {
-      nlohmann::ordered_json j;
-      j["model"] = Model::name;
-      j["mass"] = p.M;
-      j["leg_masses"] = {p.m1, p.m2, p.m3};
-      j["lengths"] = {p.d1, p.d2, p.d3};
-      j["total_mass"] = res.total_mass;
-      j["theta2_0"] = s.theta2_0;
-      j["theta3_0"] = s.theta3_0;
-      j["theta3_1"] = s.theta3_1;
-      j["duration"] = s.duration;
-      j["steps"] = s.steps;
-      j["push"] = s.push;
-      j["depth"] = res.depth;
-      j["hc"] = res.hc;
-      j["ab_width"] = res.ab_width;
-      j["back_leg_only"] = s.back_leg_only;
-      j["motor_working_torque"] = motor;
-      j["motor_stall_torque"] = max_stall_torque();
-      nlohmann::ordered_json methods;
-      for (int m = 0; m < 3; ++m) {
-        if (std::isnan(d_range[m][0])) continue;
-        nlohmann::ordered_json mj, pk, tm;
-        for (int k = 0; k < 9; ++k) {
-          if (s.back_leg_only && k < 6) continue;
-          pk[joint_names[k]] = peak[m][k].value;
-          tm[joint_names[k]] = peak[m][k].time;
-        }
-        mj["d_C"] = {d_range[m][0], d_range[m][1]};
-        const double r = parameter_value<Model>(p, "r");  // the thesis' plotted d: without the platform radius
-        mj["d_C_minus_r"] = {d_range[m][0] - r, d_range[m][1] - r};
-        mj["peak_tau"] = pk;
-        mj["peak_time"] = tm;
-        mj["friction"] = friction[m];
-        mj["leg_C"] = back_leg_curve(res, m);
-        mj["platform_residual"] = residual[m];
-        methods[method_names[m]] = mj;
-      }
-      j["methods"] = methods;
-      j["singular_samples"] = singular;
-      j["dynamic_cop_outside_samples"] = dynamic_outside;
-      j["constrained_dynamics_check"] = {{"samples", cd_checked}, {"qdd", cd_qdd}, {"lambda", cd_lambda}};
-      require_finite(j, "torques three-leg");
-      std::cout << j.dump() << "\n";
-    }
-    return exit_ok;
   }
 
- private:
+  nlohmann::ordered_json json_summary(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s,
+                                      const Model::Params& p, const Summary& sum, const ConstrainedCheck& check) const {
+    const double motor = max_working_torque();
+    nlohmann::ordered_json j;
+    j["model"] = Model::name;
+    j["mass"] = p.M;
+    j["leg_masses"] = {p.m1, p.m2, p.m3};
+    j["lengths"] = {p.d1, p.d2, p.d3};
+    j["total_mass"] = res.total_mass;
+    j["theta2_0"] = s.theta2_0;
+    j["theta3_0"] = s.theta3_0;
+    j["theta3_1"] = s.theta3_1;
+    j["duration"] = s.duration;
+    j["steps"] = s.steps;
+    j["push"] = s.push;
+    j["depth"] = res.depth;
+    j["hc"] = res.hc;
+    j["ab_width"] = res.ab_width;
+    j["back_leg_only"] = s.back_leg_only;
+    j["motor_working_torque"] = motor;
+    j["motor_stall_torque"] = max_stall_torque();
+    nlohmann::ordered_json methods;
+    for (int m = 0; m < 3; ++m) {
+      if (std::isnan(sum.d_range[m][0])) continue;
+      nlohmann::ordered_json mj, pk, tm;
+      for (int k = 0; k < 9; ++k) {
+        if (s.back_leg_only && k < 6) continue;
+        pk[joint_names[k]] = sum.peak[m][k].value;
+        tm[joint_names[k]] = sum.peak[m][k].time;
+      }
+      mj["d_C"] = {sum.d_range[m][0], sum.d_range[m][1]};
+      const double r = parameter_value<Model>(p, "r");  // the thesis' plotted d: without the platform radius
+      mj["d_C_minus_r"] = {sum.d_range[m][0] - r, sum.d_range[m][1] - r};
+      mj["peak_tau"] = pk;
+      mj["peak_time"] = tm;
+      mj["friction"] = sum.friction[m];
+      mj["leg_C"] = back_leg_curve(res, m);
+      mj["platform_residual"] = sum.residual[m];
+      methods[method_names[m]] = mj;
+    }
+    j["methods"] = methods;
+    j["singular_samples"] = sum.singular;
+    j["dynamic_cop_outside_samples"] = sum.dynamic_outside;
+    j["constrained_dynamics_check"] = {{"samples", check.checked}, {"qdd", check.qdd}, {"lambda", check.lambda}};
+    return j;
+  }
+
   /// Leg C's hip-pitch torque along the run (min, max, end, sign changes) and
   /// the smallest n_C, for method m (0 thesis, 1 full static, 2 full dynamic
   /// where its CoP is inside).
