@@ -51,6 +51,29 @@ class ImpactCommand final : public Command {
   int run() override {
     const Model& m = find_model(model_);
     const ParameterValues p = parse_parameters(m, params_);
+    const ImpactRequest req = request(m);
+    const ImpactOutcome r = m.impact(p, req);
+    if (!r.ok) {
+      std::cerr << fmt::format("tripodyn impact: no impact result for model {} at contacts {}: {} (status: {})\n",
+                               m.name(), contacts_, r.reason, r.status);
+      return exit_runtime;
+    }
+    if (r.consistent_sets > 1)
+      std::cerr << fmt::format(
+          "tripodyn impact: warning: {} consistent contact sets of the same size; reporting the first one\n",
+          r.consistent_sets);
+    const nlohmann::ordered_json j = result_json(m, req, r);
+    require_finite(j, fmt::format("impact {}", m.name()));  // the table shows the same numbers
+    if (json_)
+      std::cout << j.dump() << "\n";
+    else
+      print_table(m, req, r);
+    return exit_ok;
+  }
+
+ private:
+  /// The state, restitution and candidate contacts (the pinned ones implicit), each checked.
+  ImpactRequest request(const Model& m) const {
     ImpactRequest req;
     req.q = m.parse_coordinates(q_, "--q");
     req.qd = m.parse_coordinates(qd_, "--qd");
@@ -76,51 +99,41 @@ class ImpactCommand final : public Command {
       req.contacts.push_back(k);
     }
     std::sort(req.contacts.begin(), req.contacts.end());
-    const ImpactOutcome r = m.impact(p, req);
-    if (!r.ok) {
-      std::cerr << fmt::format("tripodyn impact: no impact result for model {} at contacts {}: {} (status: {})\n",
-                               m.name(), contacts_, r.reason, r.status);
-      return exit_runtime;
-    }
-    if (r.consistent_sets > 1)
-      std::cerr << fmt::format(
-          "tripodyn impact: warning: {} consistent contact sets of the same size; reporting the first one\n",
-          r.consistent_sets);
+    return req;
+  }
 
+  /// Names of the contacts `idx` (after the pinned ones if `with_pinned`).
+  static std::vector<std::string> names_of(const Model& m, const std::vector<int>& idx, bool with_pinned) {
+    std::vector<std::string> v;
+    if (with_pinned) v = m.pinned_contacts();
+    for (int k : idx) v.push_back(m.contacts()[static_cast<std::size_t>(k)].name);
+    return v;
+  }
+
+  static nlohmann::ordered_json result_json(const Model& m, const ImpactRequest& req, const ImpactOutcome& r) {
     const auto& cn = m.contacts();
-    const auto names_of = [&](const std::vector<int>& idx, bool with_pinned) {
-      std::vector<std::string> v;
-      if (with_pinned) v = pinned;
-      for (int k : idx) v.push_back(cn[static_cast<std::size_t>(k)].name);
-      return v;
-    };
-    std::vector<int> candidates = req.contacts;
+    nlohmann::ordered_json j;
+    j["model"] = std::string(m.name());
+    j["e"] = req.e;
+    j["contacts"] = names_of(m, req.contacts, true);
+    j["qd_plus"] = to_json(r.qd_plus);
+    j["impulse"] = nlohmann::ordered_json::object();
+    for (const auto& [k, lam] : r.impulse) j["impulse"][cn[static_cast<std::size_t>(k)].name] = to_json(lam);
+    j["contacts_after"] = names_of(m, r.contacts_after, true);
+    j["kinetic_before"] = r.kinetic_before;
+    j["kinetic_after"] = r.kinetic_after;
+    j["table_3_8"] = {{"row", r.table_row}, {"description", r.table_description}};
+    j["impacting"] = names_of(m, r.impacting, false);
+    j["active"] = names_of(m, r.active, false);
+    if (!m.pinned_contacts().empty()) j["pinned_contacts"] = m.pinned_contacts();
+    return j;
+  }
 
-    {
-      nlohmann::ordered_json j;
-      j["model"] = std::string(m.name());
-      j["e"] = req.e;
-      j["contacts"] = names_of(candidates, true);
-      j["qd_plus"] = to_json(r.qd_plus);
-      j["impulse"] = nlohmann::ordered_json::object();
-      for (const auto& [k, lam] : r.impulse) j["impulse"][cn[static_cast<std::size_t>(k)].name] = to_json(lam);
-      j["contacts_after"] = names_of(r.contacts_after, true);
-      j["kinetic_before"] = r.kinetic_before;
-      j["kinetic_after"] = r.kinetic_after;
-      j["table_3_8"] = {{"row", r.table_row}, {"description", r.table_description}};
-      j["impacting"] = names_of(r.impacting, false);
-      j["active"] = names_of(r.active, false);
-      if (!pinned.empty()) j["pinned_contacts"] = pinned;
-      require_finite(j, fmt::format("impact {}", m.name()));  // the table shows the same numbers
-      if (json_) {
-        std::cout << j.dump() << "\n";
-        return exit_ok;
-      }
-    }
-
+  static void print_table(const Model& m, const ImpactRequest& req, const ImpactOutcome& r) {
+    const auto& cn = m.contacts();
     const auto coord = m.coordinate_names();
     std::cout << fmt::format("impact of model {} at contacts {{{}}}, e = {}\n", m.name(),
-                             join(names_of(candidates, true)), req.e);
+                             join(names_of(m, req.contacts, true)), req.e);
     std::string head = fmt::format("  {:<9}", "");
     for (const auto& n : coord) head += fmt::format("{:>14}", n);
     std::cout << head << "\n";
@@ -138,15 +151,13 @@ class ImpactCommand final : public Command {
                                fmt_num(lam(1)), fmt_num(lam(2)), fmt_num(r.velocity_before[i].second(2)),
                                fmt_num(r.velocity_after[i].second(2)));
     }
-    std::cout << fmt::format("  impacting feet:  {{{}}}\n", join(names_of(r.impacting, false)));
-    std::cout << fmt::format("  taking impulse:  {{{}}}\n", join(names_of(r.active, false)));
-    std::cout << fmt::format("  contacts after:  {{{}}}\n", join(names_of(r.contacts_after, true)));
+    std::cout << fmt::format("  impacting feet:  {{{}}}\n", join(names_of(m, r.impacting, false)));
+    std::cout << fmt::format("  taking impulse:  {{{}}}\n", join(names_of(m, r.active, false)));
+    std::cout << fmt::format("  contacts after:  {{{}}}\n", join(names_of(m, r.contacts_after, true)));
     std::cout << fmt::format("  kinetic energy:  {:.17g} -> {:.17g}\n", r.kinetic_before, r.kinetic_after);
     std::cout << fmt::format("  outcome:         {}\n", r.table_description);  // names the Table 3.8 row itself
-    return exit_ok;
   }
 
- private:
   CLI::App* app_ = nullptr;
   std::string model_, q_, qd_, contacts_, e_ = "0";
   std::vector<std::string> params_;

@@ -76,80 +76,7 @@ class PushCommand final : public Command {
     } else if constexpr (M::n_contacts == 0) {
       throw UsageError(fmt::format("push: model {} has no contact for the push to act at", M::name));
     } else {
-      PushRequest req;
-      // the frozen values, by coordinate name, from the extra arguments
-      std::vector<std::optional<double>> frozen(M::nq);
-      const std::vector<std::string> extra = app_->remaining();
-      for (std::size_t i = 0; i < extra.size(); ++i) {
-        std::string key = extra[i], value;
-        if (key.rfind("--", 0) != 0) throw UsageError(fmt::format("push: unexpected argument '{}'", key));
-        key = key.substr(2);
-        if (const auto eq = key.find('='); eq != std::string::npos) {
-          value = key.substr(eq + 1);
-          key = key.substr(0, eq);
-        } else if (i + 1 < extra.size()) {
-          value = extra[++i];
-        } else {
-          throw UsageError(fmt::format("push: --{} needs a value", key));
-        }
-        const int k = coordinate_index<M>(key);
-        if (k < 0)
-          throw UsageError(fmt::format("push: unknown option --{} (coordinates of {}: {}; see tripodyn push --help)", key,
-                                       M::name, coordinate_list<M>()));
-        if (k == passive)
-          throw UsageError(fmt::format("push: --{}: {} is the passive coordinate; its initial value is --phi0", key, key));
-        frozen[static_cast<std::size_t>(k)] = parse_number(value, "--" + key);
-      }
-      for (int k = 0; k < M::nq; ++k) {
-        if (k == passive) continue;
-        const auto& v = frozen[static_cast<std::size_t>(k)];
-        if (!v)
-          throw UsageError(fmt::format("push: give the frozen value of every actuated coordinate of {}: missing --{} VALUE",
-                                       M::name, M::coordinate_names[static_cast<std::size_t>(k)]));
-        req.frozen.push_back(*v);
-      }
-      req.s0 = parse_number(s0_, "--phi0");
-      req.sd0 = parse_number(sd0_, "--phid0");
-      req.duration = parse_number(duration_, "--duration");
-      req.h = parse_number(h_, "--h");
-      req.forces = parse_numbers(forces_, "--forces");
-      req.critical = critical_;
-      if (!(req.duration >= 0.0)) throw UsageError("--duration: must be >= 0");
-      if (!(req.h > 0.0)) throw UsageError("--h: must be > 0");
-      const double steps = parse_number(steps_, "--steps");
-      if (!(steps >= 1 && steps <= 1e7 && steps == std::floor(steps)))
-        throw UsageError(fmt::format("--steps: a whole number in [1, 1e7], got {}", steps_));
-      req.steps = static_cast<int>(steps);
-      if (!(std::fabs(req.s0) <= max_angle))
-        throw UsageError(fmt::format("--phi0: |{}| rad is beyond {:g} rad (an angle: the equilibrium search within pi of "
-                                     "it needs its digits)",
-                                     s0_, max_angle));
-      if (req.forces.size() > max_forces)
-        throw UsageError(fmt::format("--forces: {} forces, at most {}", req.forces.size(), max_forces));
-      // every force keeps an Euler run and a dopri5 run of N + 1 samples (about 150 bytes a sample)
-      if (const double samples = (steps + 1.0) * static_cast<double>(req.forces.size()); samples > max_samples)
-        throw UsageError(fmt::format("--steps/--forces: {} steps x {} forces = {:.3g} samples, about {:.2g} GB of "
-                                     "memory; at most {:g} samples (fewer --steps or --forces)",
-                                     steps_, req.forces.size(), samples, samples * 150 / 1e9, max_samples));
-      // each of the two critical-push searches runs about 40 Euler passes of N steps
-      if (critical_ && steps > max_critical_steps)
-        throw UsageError(fmt::format("--critical: {} steps would run about 40 Euler passes of {} steps each; at most "
-                                     "{:g} steps with --critical",
-                                     steps_, steps_, max_critical_steps));
-      for (double f : req.forces)
-        if (!(f >= 0.0)) throw UsageError(fmt::format("--forces: push magnitudes must be >= 0, got {}", f));
-      if (!contact_.empty()) {
-        req.contact = -1;
-        for (int k = 0; k < M::n_contacts; ++k)
-          if (contact_ == M::contact_names[static_cast<std::size_t>(k)]) req.contact = k;
-        if (req.contact < 0) throw UsageError(fmt::format("--contact: model {} has no contact '{}'", M::name, contact_));
-      }
-      if (!out_dir_.empty()) {
-        struct stat st {};
-        if (::stat(out_dir_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-          throw UsageError(fmt::format("--out-dir: '{}' is not an existing folder", out_dir_));
-        req.out_dir = out_dir_;
-      }
+      const PushRequest req = request<M>(passive);
       typename M::Params p{};
       for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
       if (options_only()) return exit_ok;
@@ -164,6 +91,94 @@ class PushCommand final : public Command {
       if (json_) std::cout << r.dump() << "\n";
       return exit_ok;
     }
+  }
+
+  /// The values of M's actuated coordinates, by name, from the arguments CLI11 left over (--NAME VALUE).
+  template <class M>
+  std::vector<double> frozen_values(int passive) const {
+    // the frozen values, by coordinate name, from the extra arguments
+    std::vector<double> values;
+    std::vector<std::optional<double>> frozen(M::nq);
+    const std::vector<std::string> extra = app_->remaining();
+    for (std::size_t i = 0; i < extra.size(); ++i) {
+      std::string key = extra[i], value;
+      if (key.rfind("--", 0) != 0) throw UsageError(fmt::format("push: unexpected argument '{}'", key));
+      key = key.substr(2);
+      if (const auto eq = key.find('='); eq != std::string::npos) {
+        value = key.substr(eq + 1);
+        key = key.substr(0, eq);
+      } else if (i + 1 < extra.size()) {
+        value = extra[++i];
+      } else {
+        throw UsageError(fmt::format("push: --{} needs a value", key));
+      }
+      const int k = coordinate_index<M>(key);
+      if (k < 0)
+        throw UsageError(fmt::format("push: unknown option --{} (coordinates of {}: {}; see tripodyn push --help)", key,
+                                     M::name, coordinate_list<M>()));
+      if (k == passive)
+        throw UsageError(fmt::format("push: --{}: {} is the passive coordinate; its initial value is --phi0", key, key));
+      frozen[static_cast<std::size_t>(k)] = parse_number(value, "--" + key);
+    }
+    for (int k = 0; k < M::nq; ++k) {
+      if (k == passive) continue;
+      const auto& v = frozen[static_cast<std::size_t>(k)];
+      if (!v)
+        throw UsageError(fmt::format("push: give the frozen value of every actuated coordinate of {}: missing --{} VALUE",
+                                     M::name, M::coordinate_names[static_cast<std::size_t>(k)]));
+      values.push_back(*v);
+    }
+    return values;
+  }
+
+  /// The push the options ask for, every bound checked (the memory and time it implies, refused up front).
+  template <class M>
+  PushRequest request(int passive) const {
+    PushRequest req;
+    req.frozen = frozen_values<M>(passive);
+    req.s0 = parse_number(s0_, "--phi0");
+    req.sd0 = parse_number(sd0_, "--phid0");
+    req.duration = parse_number(duration_, "--duration");
+    req.h = parse_number(h_, "--h");
+    req.forces = parse_numbers(forces_, "--forces");
+    req.critical = critical_;
+    if (!(req.duration >= 0.0)) throw UsageError("--duration: must be >= 0");
+    if (!(req.h > 0.0)) throw UsageError("--h: must be > 0");
+    const double steps = parse_number(steps_, "--steps");
+    if (!(steps >= 1 && steps <= 1e7 && steps == std::floor(steps)))
+      throw UsageError(fmt::format("--steps: a whole number in [1, 1e7], got {}", steps_));
+    req.steps = static_cast<int>(steps);
+    if (!(std::fabs(req.s0) <= max_angle))
+      throw UsageError(fmt::format("--phi0: |{}| rad is beyond {:g} rad (an angle: the equilibrium search within pi of "
+                                   "it needs its digits)",
+                                   s0_, max_angle));
+    if (req.forces.size() > max_forces)
+      throw UsageError(fmt::format("--forces: {} forces, at most {}", req.forces.size(), max_forces));
+    // every force keeps an Euler run and a dopri5 run of N + 1 samples (about 150 bytes a sample)
+    if (const double samples = (steps + 1.0) * static_cast<double>(req.forces.size()); samples > max_samples)
+      throw UsageError(fmt::format("--steps/--forces: {} steps x {} forces = {:.3g} samples, about {:.2g} GB of "
+                                   "memory; at most {:g} samples (fewer --steps or --forces)",
+                                   steps_, req.forces.size(), samples, samples * 150 / 1e9, max_samples));
+    // each of the two critical-push searches runs about 40 Euler passes of N steps
+    if (critical_ && steps > max_critical_steps)
+      throw UsageError(fmt::format("--critical: {} steps would run about 40 Euler passes of {} steps each; at most "
+                                   "{:g} steps with --critical",
+                                   steps_, steps_, max_critical_steps));
+    for (double f : req.forces)
+      if (!(f >= 0.0)) throw UsageError(fmt::format("--forces: push magnitudes must be >= 0, got {}", f));
+    if (!contact_.empty()) {
+      req.contact = -1;
+      for (int k = 0; k < M::n_contacts; ++k)
+        if (contact_ == M::contact_names[static_cast<std::size_t>(k)]) req.contact = k;
+      if (req.contact < 0) throw UsageError(fmt::format("--contact: model {} has no contact '{}'", M::name, contact_));
+    }
+    if (!out_dir_.empty()) {
+      struct stat st {};
+      if (::stat(out_dir_.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
+        throw UsageError(fmt::format("--out-dir: '{}' is not an existing folder", out_dir_));
+      req.out_dir = out_dir_;
+    }
+    return req;
   }
 
   static void print_text(const nlohmann::ordered_json& r) {

@@ -80,6 +80,14 @@ class SimulateCommand final : public Command {
   int run() override {
     const Model& m = find_model(model_);
     const ParameterValues p = parse_parameters(m, params_);
+    const SimulationRequest req = request(m);
+    if (options_only()) return exit_ok;
+    return simulate_and_write(m, p, req);
+  }
+
+ private:
+  /// The run the options ask for, every bound checked (the time and memory it implies, refused up front).
+  SimulationRequest request(const Model& m) const {
     SimulationRequest req;
     req.q0 = m.parse_coordinates(q0_, "--q0");
     req.qd0 = qd0_opt_->count() == 0 ? Eigen::VectorXd::Zero(m.nq()) : m.parse_coordinates(qd0_, "--qd0");
@@ -125,8 +133,11 @@ class SimulateCommand final : public Command {
     if (o.integrator != Integrator::dopri5 && req.t_end / o.dt > static_cast<double>(o.max_steps))
       throw UsageError(fmt::format("--dt: {:.3g} fixed steps over --t {} s are more than --max-steps {}",
                                    req.t_end / o.dt, t_, o.max_steps));
+    return req;
+  }
 
-    if (options_only()) return exit_ok;
+  /// Integrates, writing each confirmed row as it comes (the file atomically), and reports how the run ended.
+  int simulate_and_write(const Model& m, const ParameterValues& p, const SimulationRequest& req) const {
     // Open the output before integrating: a bad path is a usage error. The
     // runtime gives the observer only confirmed samples (strictly before a
     // stop event), so every row written is final.
@@ -184,7 +195,6 @@ class SimulateCommand final : public Command {
     return exit_ok;
   }
 
- private:
   CLI::App* app_ = nullptr;
   CLI::Option* qd0_opt_ = nullptr;
   CLI::Option* force_opt_ = nullptr;
