@@ -2,6 +2,13 @@
 add_library(tripodyn_catch_main STATIC catch_main.cpp)
 target_link_libraries(tripodyn_catch_main PUBLIC Catch2::Catch2)
 
+# The tests' own code is compiled at -O1: it calls the model libraries and
+# the runtime, whose code is compiled as users compile it (-O3 in Release),
+# and -O1 halves the compile time of a test file (about 29 -> 17 s for
+# test_dynamics_derivatives.cpp) while the suite still runs in about a
+# minute. Empty: the build type's flags.
+set(TRIPODYN_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag of the test executables' own sources")
+
 # Catch2, Eigen and the standard headers most tests include, parsed once for
 # all the tests: one precompiled header (GCC; about 2 s of CPU a test file).
 # Clang refuses a precompiled header made with other -D options, which the
@@ -11,6 +18,7 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   set(TRIPODYN_TEST_PCH ON)
   add_library(tripodyn_test_pch OBJECT test_pch.cpp)
   target_link_libraries(tripodyn_test_pch PRIVATE Catch2::Catch2 Eigen3::Eigen)
+  target_compile_options(tripodyn_test_pch PRIVATE ${TRIPODYN_TEST_OPTIMIZATION})
   target_precompile_headers(tripodyn_test_pch PRIVATE
     <catch2/catch.hpp> <Eigen/Dense> <algorithm> <array> <cmath> <cstdint> <cstdio> <filesystem> <fstream>
     <limits> <random> <sstream> <string> <vector>)
@@ -21,6 +29,7 @@ function(tripodyn_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE tripodyn_catch_main Eigen3::Eigen ${T_LIBS})
+  target_compile_options(${name} PRIVATE ${TRIPODYN_TEST_OPTIMIZATION})
   if(TRIPODYN_TEST_PCH)
     target_precompile_headers(${name} REUSE_FROM tripodyn_test_pch)
   endif()

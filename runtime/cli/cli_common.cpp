@@ -83,6 +83,16 @@ std::string join(const std::vector<std::string>& items, std::string_view sep) {
   return s;
 }
 
+std::set<std::string, std::less<>> value_option_names(const CLI::App& app) {
+  std::set<std::string, std::less<>> names;
+  for (const CLI::Option* o : app.get_options())
+    if (!o->get_positional() && o->get_items_expected_max() > 0)
+      for (const std::string& n : o->get_lnames()) names.insert(n);
+  for (const CLI::App* sub : app.get_subcommands([](const CLI::App*) { return true; }))
+    names.merge(value_option_names(*sub));
+  return names;
+}
+
 std::vector<std::string> attach_dash_values(const std::vector<std::string>& args,
                                             const std::set<std::string, std::less<>>& value_options) {
   std::vector<std::string> out;

@@ -89,6 +89,8 @@ std::vector<std::string> parse_names(std::string_view text, std::string_view wha
 /// "a, b, c".
 std::string join(const std::vector<std::string>& items, std::string_view sep = ", ");
 
+/// The long names (without "--") of every option of `app` and its subcommands that takes a value.
+std::set<std::string, std::less<>> value_option_names(const CLI::App& app);
 /// Rewrites `--opt -0.5,1` into `--opt=-0.5,1` for the options in
 /// `value_options` (names without dashes): CLI11 would take a value that
 /// starts with '-' for an option name. Any next argument that does not

@@ -25,14 +25,6 @@ std::string one_line(std::string s) {
 
 int run_command_line(std::vector<std::string> args) {
   if (args.empty()) args.emplace_back("tripodyn");
-  // Options whose value may start with '-' (negative numbers).
-  static const std::set<std::string, std::less<>> value_options{
-      "q", "qd", "qdd", "q0", "qd0", "force", "t", "dt", "rtol", "atol", "max-step", "pivot-tol", "e", "param",
-      "theta2-0", "theta3-0", "theta3-1", "push", "mass", "hc", "ab-width", "duration",
-      "phi0", "phid0", "frozen", "range", "rate-range", "from", "to", "gain", "coefficients", "k3", "start", "s-star",
-      "s-ref"};
-  args = attach_dash_values(args, value_options);
-
   CLI::App app{
       "tripodyn: dynamics of the bundled legged-robot models (generated code + runtime).\n"
       "Vectors are comma-separated, e.g. --q -0.5,1.2,0. Exit codes: 0 ok, 1 I/O error, 2 bad input,\n"
@@ -48,6 +40,8 @@ int run_command_line(std::vector<std::string> args) {
   commands.push_back(make_push_command(app));
   commands.push_back(make_phase_portrait_command(app));
   commands.push_back(make_reproduce_command(app));
+  // every option that takes a value may be given one that starts with '-' (a negative number), as declared
+  args = attach_dash_values(args, value_option_names(app));
 
   // CLI11 reports an unknown subcommand as "a subcommand is required": say which.
   std::string where = "tripodyn";

@@ -32,10 +32,8 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "model_dispatch.hpp"
 #include "model_registry.hpp"
-#include "passive_coordinate.hpp"
-#include "phase_report.hpp"
+#include "tripodyn/analysis/analysis_failure.hpp"
 
 namespace tripodyn::cli {
 
@@ -138,27 +136,21 @@ class PhasePortraitCommand final : public Command {
     }
     req.prefix = prefix_;
     req.title = title_;
-    return with_model(model_, [&]<class M>() -> int {
-      const int passive = single_passive_coordinate<M>("phase-portrait");
-      if constexpr (M::passive_coordinates.size() != 1) {
-        return passive;  // not reached: single_passive_coordinate threw (and no analysis is compiled for M)
-      } else {
-      typename M::Params p{};
-      for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
-      PhaseReport<M> report(p, passive, req);  // checks everything before anything is written
-      if (options_only()) return exit_ok;
-      nlohmann::ordered_json r;
-      try {
-        r = report.run();
-      } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
-        std::cerr << "tripodyn phase-portrait: error: " << e.what() << "\n";
-        return exit_runtime;
-      }
-      print_text(r);
-      if (json_) std::cout << r.dump() << "\n";
+    m.single_passive_coordinate("phase-portrait");
+    if (options_only()) {  // the request checked as the run checks it, nothing computed beyond that
+      m.phase_portrait(pv, req, true);
       return exit_ok;
-      }
-    });
+    }
+    nlohmann::ordered_json r;
+    try {
+      r = m.phase_portrait(pv, req);
+    } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
+      std::cerr << "tripodyn phase-portrait: error: " << e.what() << "\n";
+      return exit_runtime;
+    }
+    print_text(r);
+    if (json_) std::cout << r.dump() << "\n";
+    return exit_ok;
   }
 
  private:

@@ -22,10 +22,8 @@
 #include <iostream>
 
 #include "cli_common.hpp"
-#include "model_dispatch.hpp"
 #include "model_registry.hpp"
-#include "passive_coordinate.hpp"
-#include "push_report.hpp"
+#include "tripodyn/analysis/analysis_failure.hpp"
 
 namespace tripodyn::cli {
 
@@ -64,41 +62,28 @@ class PushCommand final : public Command {
   int run() override {
     const Model& m = find_model(model_);
     const ParameterValues pv = parse_parameters(m, params_);
-    return with_model(model_, [&]<class M>() { return run_for<M>(pv); });
+    const int passive = m.single_passive_coordinate("push");
+    if (m.contacts().empty()) throw UsageError(fmt::format("push: model {} has no contact for the push to act at", m.name()));
+    const PushRequest req = request(m, passive);
+    if (options_only()) return exit_ok;
+    nlohmann::ordered_json r;
+    try {
+      r = m.push(pv, req);
+    } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
+      std::cerr << "tripodyn push: error: " << e.what() << "\n";
+      return exit_runtime;
+    }
+    print_text(r);
+    if (json_) std::cout << r.dump() << "\n";
+    return exit_ok;
   }
 
  private:
-  template <class M>
-  int run_for(const ParameterValues& pv) {
-    const int passive = single_passive_coordinate<M>("push");
-    if constexpr (M::passive_coordinates.size() != 1) {
-      return passive;  // not reached: single_passive_coordinate threw (and no analysis is compiled for M)
-    } else if constexpr (M::n_contacts == 0) {
-      throw UsageError(fmt::format("push: model {} has no contact for the push to act at", M::name));
-    } else {
-      const PushRequest req = request<M>(passive);
-      typename M::Params p{};
-      for (int i = 0; i < M::n_params; ++i) p.*M::param_members[static_cast<std::size_t>(i)] = pv[static_cast<std::size_t>(i)];
-      if (options_only()) return exit_ok;
-      nlohmann::ordered_json r;
-      try {
-        r = run_push<M>(p, passive, req);
-      } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
-        std::cerr << "tripodyn push: error: " << e.what() << "\n";
-        return exit_runtime;
-      }
-      print_text(r);
-      if (json_) std::cout << r.dump() << "\n";
-      return exit_ok;
-    }
-  }
-
-  /// The values of M's actuated coordinates, by name, from the arguments CLI11 left over (--NAME VALUE).
-  template <class M>
-  std::vector<double> frozen_values(int passive) const {
+  /// The values of the model's actuated coordinates, by name, from the arguments CLI11 left over (--NAME VALUE).
+  std::vector<double> frozen_values(const Model& m, int passive) const {
     // the frozen values, by coordinate name, from the extra arguments
     std::vector<double> values;
-    std::vector<std::optional<double>> frozen(M::nq);
+    std::vector<std::optional<double>> frozen(static_cast<std::size_t>(m.nq()));
     const std::vector<std::string> extra = app_->remaining();
     for (std::size_t i = 0; i < extra.size(); ++i) {
       std::string key = extra[i], value;
@@ -112,30 +97,29 @@ class PushCommand final : public Command {
       } else {
         throw UsageError(fmt::format("push: --{} needs a value", key));
       }
-      const int k = coordinate_index<M>(key);
+      const int k = m.find_coordinate(key);
       if (k < 0)
         throw UsageError(fmt::format("push: unknown option --{} (coordinates of {}: {}; see tripodyn push --help)", key,
-                                     M::name, coordinate_list<M>()));
+                                     m.name(), join(m.coordinate_names())));
       if (k == passive)
         throw UsageError(fmt::format("push: --{}: {} is the passive coordinate; its initial value is --phi0", key, key));
       frozen[static_cast<std::size_t>(k)] = parse_number(value, "--" + key);
     }
-    for (int k = 0; k < M::nq; ++k) {
+    for (int k = 0; k < m.nq(); ++k) {
       if (k == passive) continue;
       const auto& v = frozen[static_cast<std::size_t>(k)];
       if (!v)
         throw UsageError(fmt::format("push: give the frozen value of every actuated coordinate of {}: missing --{} VALUE",
-                                     M::name, M::coordinate_names[static_cast<std::size_t>(k)]));
+                                     m.name(), m.coordinates()[static_cast<std::size_t>(k)].name));
       values.push_back(*v);
     }
     return values;
   }
 
   /// The push the options ask for, every bound checked (the memory and time it implies, refused up front).
-  template <class M>
-  PushRequest request(int passive) const {
+  PushRequest request(const Model& m, int passive) const {
     PushRequest req;
-    req.frozen = frozen_values<M>(passive);
+    req.frozen = frozen_values(m, passive);
     req.s0 = parse_number(s0_, "--phi0");
     req.sd0 = parse_number(sd0_, "--phid0");
     req.duration = parse_number(duration_, "--duration");
@@ -167,10 +151,8 @@ class PushCommand final : public Command {
     for (double f : req.forces)
       if (!(f >= 0.0)) throw UsageError(fmt::format("--forces: push magnitudes must be >= 0, got {}", f));
     if (!contact_.empty()) {
-      req.contact = -1;
-      for (int k = 0; k < M::n_contacts; ++k)
-        if (contact_ == M::contact_names[static_cast<std::size_t>(k)]) req.contact = k;
-      if (req.contact < 0) throw UsageError(fmt::format("--contact: model {} has no contact '{}'", M::name, contact_));
+      req.contact = m.find_contact(contact_);
+      if (req.contact < 0) throw UsageError(fmt::format("--contact: model {} has no contact '{}'", m.name(), contact_));
     }
     if (!out_dir_.empty()) {
       struct stat st {};

@@ -14,6 +14,8 @@
 #include <vector>
 
 #include "model_registry.hpp"
+#include "phase_report.hpp"
+#include "push_report.hpp"
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/forward_dynamics.hpp"
@@ -35,6 +37,7 @@ class ModelAdapter final : public Model {
   /// parameter of the model file (runtime or baked) and the pinned feet.
   ModelAdapter() : description_(M::description), model_file_(M::model_file) {
     for (const char* c : M::pinned_contacts) pinned_.emplace_back(c);
+    for (int i : M::passive_coordinates) passive_.push_back(i);
     for (int k = 0; k < M::nq; ++k)
       coordinates_.push_back({M::coordinate_names[static_cast<std::size_t>(k)], M::coordinate_docs[static_cast<std::size_t>(k)]});
     for (int k = 0; k < M::n_contacts; ++k) contacts_.push_back({M::contact_names[static_cast<std::size_t>(k)], ""});
@@ -163,6 +166,30 @@ class ModelAdapter final : public Model {
     return o;
   }
 
+  const std::vector<int>& passive_coordinates() const override { return passive_; }
+
+  nlohmann::ordered_json push(const ParameterValues& pv, const PushRequest& req) const override {
+    const int passive = single_passive_coordinate("push");
+    if constexpr (M::passive_coordinates.size() != 1) {
+      return {};  // not reached: single_passive_coordinate threw (and no analysis is compiled for M)
+    } else if constexpr (M::n_contacts == 0) {
+      throw UsageError(fmt::format("push: model {} has no contact for the push to act at", M::name));
+    } else {
+      return run_push<M>(params(pv), passive, req);
+    }
+  }
+
+  nlohmann::ordered_json phase_portrait(const ParameterValues& pv, const PhaseRequest& req,
+                                        bool check_only) const override {
+    const int passive = single_passive_coordinate("phase-portrait");
+    if constexpr (M::passive_coordinates.size() != 1) {
+      return {};  // not reached, as above
+    } else {
+      PhaseReport<M> report(params(pv), passive, req);  // checks everything before anything is written
+      return check_only ? nlohmann::ordered_json() : report.run();
+    }
+  }
+
  private:
   static Params params(const ParameterValues& v) {
     Params p{};
@@ -179,6 +206,7 @@ class ModelAdapter final : public Model {
   std::vector<NamedItem> coordinates_, contacts_;
   std::vector<std::string> pinned_;
   std::vector<ParameterInfo> parameters_;
+  std::vector<int> passive_;
 };
 
 }  // namespace tripodyn::cli

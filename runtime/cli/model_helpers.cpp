@@ -28,6 +28,26 @@ int Model::find_contact(std::string_view n) const {
   return -1;
 }
 
+int Model::find_coordinate(std::string_view n) const {
+  const auto& c = coordinates();
+  for (std::size_t k = 0; k < c.size(); ++k)
+    if (c[k].name == n) return static_cast<int>(k);
+  return -1;
+}
+
+int Model::single_passive_coordinate(std::string_view command) const {
+  const std::vector<int>& passive = passive_coordinates();
+  if (passive.size() == 1) return passive[0];
+  if (passive.empty())
+    throw UsageError(fmt::format("{}: model {} has no passive coordinate (its model file declares none under "
+                                 "'passive'); this analysis needs exactly one",
+                                 command, name()));
+  std::string names;
+  for (int i : passive) names += (names.empty() ? "" : ", ") + coordinates()[static_cast<std::size_t>(i)].name;
+  throw UsageError(fmt::format("{}: model {} has {} passive coordinates ({}); this analysis needs exactly one", command,
+                               name(), passive.size(), names));
+}
+
 void Model::set_parameter(ParameterValues& values, std::string_view n, double value) const {
   std::vector<std::string> runtime;
   std::size_t index = 0;

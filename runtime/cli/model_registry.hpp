@@ -9,10 +9,12 @@
 
 #include <Eigen/Core>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
 
+#include "analysis_requests.hpp"
 #include "tripodyn/simulation_options.hpp"
 
 namespace tripodyn::cli {
@@ -122,6 +124,16 @@ class Model {
                                      const SimulationObserver& observe) const = 0;
   virtual ImpactOutcome impact(const ParameterValues& p, const ImpactRequest& req) const = 0;
 
+  /// Indices of the passive coordinates (the model file's `passive`).
+  virtual const std::vector<int>& passive_coordinates() const = 0;
+  /// The two-leg-stance analyses (push_report.hpp, phase_report.hpp), for a model with one passive coordinate
+  /// (and a contact, for the push); the JSON the commands print. UsageError for another model or a bad request,
+  /// analysis::AnalysisFailure for a search or an integration that failed.
+  virtual nlohmann::ordered_json push(const ParameterValues& p, const PushRequest& req) const = 0;
+  /// check_only: the request checked (as the run checks it before anything is written), nothing run.
+  virtual nlohmann::ordered_json phase_portrait(const ParameterValues& p, const PhaseRequest& req,
+                                                bool check_only = false) const = 0;
+
   // Non-virtual helpers over the above.
 
   std::vector<std::string> coordinate_names() const;
@@ -133,6 +145,10 @@ class Model {
   /// A vector of nq numbers from `text`; throws UsageError with the expected
   /// length and the coordinate names otherwise.
   Eigen::VectorXd parse_coordinates(std::string_view text, std::string_view option) const;
+  /// Index of a coordinate, or -1.
+  int find_coordinate(std::string_view name) const;
+  /// The one passive coordinate an analysis `command` needs; UsageError saying what the model has otherwise.
+  int single_passive_coordinate(std::string_view command) const;
 };
 
 /// Runtime parameter values from `--param NAME=VALUE` items (each item may

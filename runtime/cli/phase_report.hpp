@@ -15,6 +15,7 @@
 #include <string>
 #include <vector>
 
+#include "analysis_requests.hpp"
 #include "cli_common.hpp"
 #include "plot_output.hpp"
 #include "tripodyn/analysis/balance_fold_run.hpp"
@@ -22,15 +23,6 @@
 
 namespace tripodyn::cli {
 
-using analysis::ConstraintKind;
-
-/// What to compute (the study's request) and what to write.
-struct PhaseRequest : analysis::PhaseStudyRequest {
-  std::vector<std::array<double, 2>> marks;  ///< states drawn as 'start' points on the portrait
-  std::optional<std::string> out_dir;
-  std::string prefix;  ///< file names (default <model>_phase)
-  std::string title;   ///< plot title (default: says what the constraint is)
-};
 
 nlohmann::ordered_json eigenvalues_json(const analysis::Equilibrium& e);
 

@@ -14,23 +14,12 @@
 #include <string>
 #include <vector>
 
+#include "analysis_requests.hpp"
 #include "cli_common.hpp"
 #include "plot_output.hpp"
 #include "tripodyn/analysis/push.hpp"
 
 namespace tripodyn::cli {
-
-struct PushRequest {
-  std::vector<double> frozen;  ///< values of the actuated coordinates (model order, passive skipped)
-  double s0 = 0.0, sd0 = 0.0, duration = 0.5, h = 5e-4;
-  int steps = 10000;
-  int contact = 0;
-  std::vector<double> forces{8.7, 8.8, 8.9, 8.95};
-  bool critical = false;
-  std::optional<std::string> out_dir;  ///< CSV + PNG there if set
-  std::string prefix = "push";         ///< file names: <prefix>_trajectories.csv, ...
-  bool plot_angle = true, plot_phase = true;  ///< Fig. 4.9 (φ1(t)) and Fig. 4.10 (phase portrait)
-};
 
 namespace push_detail {
 

@@ -41,6 +41,7 @@ struct point_mass3 {
   static constexpr const char* model_file = "point_mass3.yaml";  // as a generated header carries it
   static constexpr std::array<const char*, nq> coordinate_docs{"world x", "", "world z, up"};
   static constexpr std::array<const char*, 0> pinned_contacts{};
+  static constexpr std::array<int, 0> passive_coordinates{};  // no passive coordinate: no two-leg-stance analysis
   struct ParameterInfo {
     const char* name;
     const char* value_text;

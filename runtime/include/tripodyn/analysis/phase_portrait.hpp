@@ -39,17 +39,10 @@
 #include <stdexcept>
 #include <vector>
 
+#include "tripodyn/analysis/analysis_failure.hpp"
 #include "tripodyn/analysis/reduced_dynamics.hpp"
 
 namespace tripodyn::analysis {
-
-/// An analysis that could not produce its result (a search without a
-/// bracket, an integration that stopped early): a runtime failure of the
-/// inputs' physics, not a bug.
-class AnalysisFailure : public std::runtime_error {
- public:
-  using std::runtime_error::runtime_error;
-};
 
 /// α, β, γ at n uniformly spaced s in [lower, upper].
 struct CoefficientTable {
