@@ -33,7 +33,6 @@
 
 #include "cli_common.hpp"
 #include "model_registry.hpp"
-#include "tripodyn/analysis/analysis_failure.hpp"
 
 namespace tripodyn::cli {
 
@@ -141,13 +140,7 @@ class PhasePortraitCommand final : public Command {
       m.phase_portrait(pv, req, true);
       return exit_ok;
     }
-    nlohmann::ordered_json r;
-    try {
-      r = m.phase_portrait(pv, req);
-    } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
-      std::cerr << "tripodyn phase-portrait: error: " << e.what() << "\n";
-      return exit_runtime;
-    }
+    const nlohmann::ordered_json r = m.phase_portrait(pv, req);  // a failed search or integration: exit 3
     print_text(r);
     if (json_) std::cout << r.dump() << "\n";
     return exit_ok;

@@ -23,7 +23,6 @@
 
 #include "cli_common.hpp"
 #include "model_registry.hpp"
-#include "tripodyn/analysis/analysis_failure.hpp"
 
 namespace tripodyn::cli {
 
@@ -66,13 +65,7 @@ class PushCommand final : public Command {
     if (m.contacts().empty()) throw UsageError(fmt::format("push: model {} has no contact for the push to act at", m.name()));
     const PushRequest req = request(m, passive);
     if (options_only()) return exit_ok;
-    nlohmann::ordered_json r;
-    try {
-      r = m.push(pv, req);
-    } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
-      std::cerr << "tripodyn push: error: " << e.what() << "\n";
-      return exit_runtime;
-    }
+    const nlohmann::ordered_json r = m.push(pv, req);  // a failed search or integration: exit 3
     print_text(r);
     if (json_) std::cout << r.dump() << "\n";
     return exit_ok;

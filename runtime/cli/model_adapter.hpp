@@ -175,7 +175,11 @@ class ModelAdapter final : public Model {
     } else if constexpr (M::n_contacts == 0) {
       throw UsageError(fmt::format("push: model {} has no contact for the push to act at", M::name));
     } else {
-      return run_push<M>(params(pv), passive, req);
+      try {
+        return run_push<M>(params(pv), passive, req);
+      } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
+        throw RuntimeFailure(e.what());
+      }
     }
   }
 
@@ -186,7 +190,11 @@ class ModelAdapter final : public Model {
       return {};  // not reached, as above
     } else {
       PhaseReport<M> report(params(pv), passive, req);  // checks everything before anything is written
-      return check_only ? nlohmann::ordered_json() : report.run();
+      try {
+        return check_only ? nlohmann::ordered_json() : report.run();
+      } catch (const analysis::AnalysisFailure& e) {  // a search or an integration that failed
+        throw RuntimeFailure(e.what());
+      }
     }
   }
 

@@ -128,7 +128,7 @@ class Model {
   virtual const std::vector<int>& passive_coordinates() const = 0;
   /// The two-leg-stance analyses (push_report.hpp, phase_report.hpp), for a model with one passive coordinate
   /// (and a contact, for the push); the JSON the commands print. UsageError for another model or a bad request,
-  /// analysis::AnalysisFailure for a search or an integration that failed.
+  /// RuntimeFailure for a search or an integration that failed.
   virtual nlohmann::ordered_json push(const ParameterValues& p, const PushRequest& req) const = 0;
   /// check_only: the request checked (as the run checks it before anything is written), nothing run.
   virtual nlohmann::ordered_json phase_portrait(const ParameterValues& p, const PhaseRequest& req,
