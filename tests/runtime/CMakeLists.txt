@@ -26,3 +26,11 @@ tripodyn_add_test(tripodyn_runtime_noalloc_tests
   SOURCES test_no_allocation.cpp
   LIBS tripodyn_runtime)
 target_compile_options(tripodyn_runtime_noalloc_tests PRIVATE -Wall -Wextra)
+
+# The algorithm entry points (tripodyn.hpp) on the generated models.
+tripodyn_add_test(tripodyn_runtime_algorithm_tests
+  SOURCES test_algorithms.cpp
+  LIBS tripodyn_runtime tripodyn_model_leg3 tripodyn_model_pendulum2 tripodyn_model_tripod15
+       tripodyn_model_tripod12 tripodyn_model_semisimple)
+target_compile_options(tripodyn_runtime_algorithm_tests PRIVATE -Wall -Wextra)
+target_include_directories(tripodyn_runtime_algorithm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime_models)

@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "runtime_test_helpers.hpp"
+#include "tripodyn/energy.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 
 using namespace tripodyn;

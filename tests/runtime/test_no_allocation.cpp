@@ -11,6 +11,7 @@
 
 #include "runtime_test_helpers.hpp"
 #include "tripodyn/constrained_dynamics.hpp"
+#include "tripodyn/energy.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/impact.hpp"
 #include "tripodyn/simulate.hpp"

@@ -14,6 +14,7 @@
 #include "slider1_contact.hpp"
 #include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/contact_ik.hpp"
+#include "tripodyn/energy.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/impact.hpp"
 #include "tripodyn/linearization.hpp"

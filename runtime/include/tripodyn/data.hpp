@@ -55,6 +55,16 @@ constexpr std::size_t lane_mass_matrix_size() {
     return 0;
   }
 }
+/// The results of the derivative algorithms (derivatives.hpp), in Data<M>
+/// of the models that emit them (DifferentiableModel) and nowhere else.
+template <class M, bool = DifferentiableModel<M>>
+struct DerivativeResults {};
+template <class M>
+struct DerivativeResults<M, true> {
+  Matrix<M> dtau_dq = Matrix<M>::Zero();   ///< ∂τ/∂q of inverse dynamics: inverse_dynamics_derivatives
+  Matrix<M> dtau_dqd = Matrix<M>::Zero();  ///< ∂τ/∂q̇ of inverse dynamics: inverse_dynamics_derivatives
+  Matrix<M> dg_dq = Matrix<M>::Zero();     ///< ∂g/∂q: gravity_derivative
+};
 }  // namespace detail
 
 /// How many times each q-only term was computed (not reused).
@@ -67,7 +77,7 @@ struct DataEvaluations {
 };
 
 template <GeneratedModel M>
-class Data {
+class Data : public detail::DerivativeResults<M> {
  public:
   using Params = typename M::Params;
   using Constants = typename M::Constants;
@@ -105,7 +115,11 @@ class Data {
   StackedJacobian<M> J_all;           ///< Jacobians of all contacts (row block k = contact k)
 
   // --- per call ----------------------------------------------------------------
-  Vector<M> h = Vector<M>::Zero();    ///< C(q, q̇) q̇ + g(q)
+  Vector<M> h = Vector<M>::Zero();    ///< C(q, q̇) q̇ + g(q): nonlinear_effects, forward/constrained dynamics
+  Vector<M> tau = Vector<M>::Zero();  ///< τ = D q̈ + C q̇ + g: inverse_dynamics
+  Vector<M> g = Vector<M>::Zero();    ///< g(q): gravity
+  Vector<M> Cqd = Vector<M>::Zero();  ///< C(q, q̇) q̇: coriolis_times_velocity
+  Matrix<M> C = Matrix<M>::Zero();    ///< C(q, q̇): coriolis_matrix
   Vector<M> qdd = Vector<M>::Zero();  ///< result q̈ (forward or constrained dynamics)
 
   // constrained dynamics: the KKT system and its Schur complement

@@ -48,13 +48,4 @@ ForwardDynamicsResult forward_dynamics(Data<M>& data, const Vector<M>& q, const 
   return info;
 }
 
-/// Total mechanical energy K + P at (q, q̇) (the sines and cosines of data
-/// are reused or updated).
-template <GeneratedModel M>
-double mechanical_energy(Data<M>& data, const Vector<M>& q, const Vector<M>& qd) {
-  compute_trig(data, q);
-  const auto& k = data.constants();
-  return M::kinetic_energy(data.trig, q.data(), qd.data(), k) + M::potential_energy(data.trig, q.data(), k);
-}
-
 }  // namespace tripodyn

@@ -24,14 +24,6 @@
 
 namespace tripodyn {
 
-/// A generated model that also emits the derivatives of its dynamics.
-template <class M>
-concept DifferentiableModel = GeneratedModel<M> && requires(const typename M::Trig& t, const double* x,
-                                                            const typename M::Constants& k, double* out) {
-  M::inverse_dynamics_derivatives(t, x, x, x, k, out, out);
-  M::gravity_derivative(t, x, k, out);
-};
-
 /// Workspace and results of linearized_forward_dynamics.
 template <DifferentiableModel M>
 struct LinearizationData {

@@ -4,6 +4,12 @@
 /// (see docs/generated-code.md). Runtime algorithms take a model as a
 /// template parameter constrained by GeneratedModel: no virtual call and no
 /// allocation in the hot path.
+///
+/// These statics (`M::inverse_dynamics(trig, q, q̇, q̈, k, τ)`, ...) are the
+/// low level: raw arrays, and a Trig that the caller must keep in step with
+/// q (nothing checks it). The algorithms of tripodyn.hpp
+/// (`inverse_dynamics(data, q, q̇, q̈)`, ...) call them with the sines and
+/// cosines Data<M> keeps for q, bit for bit the same results.
 
 #include <concepts>
 #include <utility>
@@ -38,6 +44,16 @@ concept GeneratedModel = requires(const typename M::Trig& t, typename M::Trig& t
   M::contact_position(i, t, x, k, out);
   M::contact_jacobian(i, t, x, k, out);
   M::contact_jdot_qd(i, t, x, x, k, out);
+};
+
+/// A generated model that also emits the derivatives of its dynamics
+/// (tripodyn-gen emits them for every bundled model; hand-written test
+/// models may not): ∂τ/∂q and ∂τ/∂q̇ of inverse dynamics, ∂g/∂q.
+template <class M>
+concept DifferentiableModel = GeneratedModel<M> && requires(const typename M::Trig& t, const double* x,
+                                                            const typename M::Constants& k, double* out) {
+  M::inverse_dynamics_derivatives(t, x, x, x, k, out, out);
+  M::gravity_derivative(t, x, k, out);
 };
 
 }  // namespace tripodyn

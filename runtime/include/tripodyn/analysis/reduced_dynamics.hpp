@@ -25,6 +25,7 @@
 
 #include "tripodyn/analysis/virtual_constraint.hpp"
 #include "tripodyn/data.hpp"
+#include "tripodyn/energy.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/linearization.hpp"
 
