@@ -185,3 +185,39 @@ TEST_CASE("the sines and cosines are recomputed when q changes and reused while 
   CHECK(data.evaluations.trig == 3);
   CHECK(same_bits(data.g, Eval<M>(q).g()));
 }
+
+namespace {
+// Whether a Data's member is public: false for a private one (access is checked in a requires-expression).
+template <class T>
+concept PublicCache = requires(T& d) { d.cache; };
+template <class T>
+concept PublicLowerTriangle = requires(T& d) { d.D_lower; };
+template <class T>
+concept PublicLanes = requires(T& d) { d.D_lanes; };
+struct AllPublic {
+  int cache, D_lower, D_lanes;
+};
+static_assert(PublicCache<AllPublic> && PublicLowerTriangle<AllPublic> && PublicLanes<AllPublic>);
+}  // namespace
+
+TEMPLATE_TEST_CASE("the cache and the factorisation's workspace are not public; data.D is D or untouched",
+                   "[algorithms]", tripod15, leg3, tripod12) {
+  using M = TestType;
+  static_assert(!PublicCache<Data<M>> && !PublicLowerTriangle<Data<M>> && !PublicLanes<Data<M>>);
+  Rng rng(11);
+  Data<M> data;
+  const Vector<M> q1 = random_q<M>(rng), q2 = random_q<M>(rng), qd = rng.vec<M>(-1, 1), tau = rng.vec<M>(-1, 1);
+  const Matrix<M> D1 = mass_matrix(data, q1);
+  // forward and constrained dynamics at q2 factorise without writing data.D
+  REQUIRE(forward_dynamics(data, q2, qd, tau).ok());
+  CHECK(data.evaluations.mass_matrix_lower == 1);
+  CHECK(same_bits(data.D, D1));
+  REQUIRE(constrained_dynamics(data, q2, qd, tau, ContactSet<M>{}).ok());
+  CHECK(data.evaluations.factorizations == 1);  // reused at q2 (mass_matrix at q1 did not factorise)
+  CHECK(same_bits(data.D, D1));
+  // what the factorisation read is D(q2)'s lower triangle
+  CHECK(detail::kept_lower_triangle(data) == Matrix<M>(Eval<M>(q2).D().template triangularView<Eigen::Lower>()));
+  CHECK(same_bits(mass_matrix(data, q2), Eval<M>(q2).D()));
+  CHECK(data.evaluations.mass_matrix == 2);
+  CHECK(data.evaluations.factorizations == 1);
+}

@@ -63,7 +63,7 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
     // diagonal and zero above it; the factorisation reads no other entry, so
     // it is bit for bit that of the full D; and D = L^T diag(d) L.
     const Matrix<M> D = ev.D();
-    CHECK(kept_lower_triangle(data) == Matrix<M>(D.template triangularView<Eigen::Lower>()));
+    CHECK(detail::kept_lower_triangle(data) == Matrix<M>(D.template triangularView<Eigen::Lower>()));
     CHECK(detail::EmitsLaneMassMatrix<M> == std::is_same_v<M, tripod15>);
     CHECK(data.evaluations.mass_matrix == 0);
     MassMatrixFactorization<M> from_full;
@@ -104,7 +104,7 @@ TEST_CASE("forward dynamics reports the singular configurations of the generated
     Data<pendulum2> data;
     const auto info = forward_dynamics<pendulum2>(data, Vector<pendulum2>(0.0, 0.3), Vector<pendulum2>::Zero(), Vector<pendulum2>::Zero());
     CHECK(info.status == Status::singular_mass_matrix);
-    CHECK(info.pivot_index == 1);
+    CHECK(info.index == 1);
     CHECK(data.qdd.hasNaN());
   }
   // tripod12 at q2 = 0: foot yaw q1 and twist q3 turn about the same axis.
@@ -115,7 +115,7 @@ TEST_CASE("forward dynamics reports the singular configurations of the generated
     Data<tripod12> data;
     const auto info = forward_dynamics<tripod12>(data, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero());
     CHECK(info.status == Status::singular_mass_matrix);
-    CHECK((info.pivot_index == 0 || info.pivot_index == 2));
+    CHECK((info.index == 0 || info.index == 2));
     // Away from it, by 0.3 rad, D is regular.
     q(1) = 0.3;
     CHECK(forward_dynamics<tripod12>(data, q, Vector<tripod12>::Zero(), Vector<tripod12>::Zero()).ok());
@@ -171,6 +171,6 @@ TEST_CASE("forward dynamics keeps D's lower triangle for q, and D is computed wh
     q2(7) += 0.1;
     REQUIRE(forward_dynamics<M>(data, q2, qd, tau).ok());
     CHECK(data.evaluations.mass_matrix_lower == 2);
-    CHECK(kept_lower_triangle(data) == Matrix<M>(Eval<M>(q2).D().triangularView<Eigen::Lower>()));
+    CHECK(detail::kept_lower_triangle(data) == Matrix<M>(Eval<M>(q2).D().triangularView<Eigen::Lower>()));
   }
 }
