@@ -115,7 +115,7 @@ class ModelAdapter final : public Model {
     o.reason = r.reason ? r.reason : "";
     o.t_event = r.t_event;
     o.t_last_good = r.t;
-    o.pivot_index = r.pivot_index;
+    o.pivot_index = r.index;
     o.min_pivot_ratio = r.min_pivot_ratio;
     o.steps = r.steps;
     o.rhs_evaluations = r.rhs_evaluations;
@@ -133,9 +133,9 @@ class ModelAdapter final : public Model {
     ImpactOutcome o;
     o.ok = r.ok();
     o.status = to_string(r.status);
-    if (r.status == Status::singular_mass_matrix && r.mass.pivot_index >= 0)
+    if (r.status == Status::singular_mass_matrix && r.mass.index >= 0)
       o.reason = fmt::format("singular mass matrix at q (pivot of coordinate {})",
-                             M::coordinate_names[static_cast<std::size_t>(r.mass.pivot_index)]);
+                             M::coordinate_names[static_cast<std::size_t>(r.mass.index)]);
     else if (r.status == Status::no_consistent_contact_set)
       o.reason =
           "no subset of the contacts gives non-negative normal impulses with no foot left moving into the "

@@ -11,6 +11,7 @@ set(TRIPODYN_RUNTIME_TEST_SOURCES
   test_impact.cpp
   test_table_3_8.cpp
   test_simulate.cpp
+  test_outcome.cpp
 )
 tripodyn_add_test(tripodyn_runtime_tests
   SOURCES ${TRIPODYN_RUNTIME_TEST_SOURCES}

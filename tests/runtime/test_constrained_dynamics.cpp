@@ -61,7 +61,7 @@ TEST_CASE("singular KKT: two identical contacts are reported", "[constrained]") 
   CHECK(res.status == Status::singular_contact_constraints);
   CHECK(res.mass.ok());
   CHECK(res.constraints.row >= 0);
-  CHECK(res.constraints.contact >= 0);
+  CHECK(res.constraints.index >= 0);
   CHECK(res.constraints.min_pivot_ratio < 1e-12);
   CHECK(data.qdd.array().isNaN().all());
   CHECK(data.lambda.array().isNaN().all());
@@ -73,12 +73,12 @@ TEST_CASE("singular KKT: a contact whose Jacobian has a zero row (planar pendulu
   const auto res = constrained_dynamics<P2>(data, Vector<P2>(1.0, 0.2), Vector<P2>(0.0, 0.0), Vector<P2>::Zero(), ContactSet<P2>::all());
   CHECK(res.status == Status::singular_contact_constraints);
   CHECK(res.constraints.row == 0);  // the x row
-  CHECK(res.constraints.contact == 0);
+  CHECK(res.constraints.index == 0);
 }
 
 TEST_CASE("constrained dynamics reports a singular mass matrix first", "[constrained]") {
   Data<P2> data;
   const auto res = constrained_dynamics<P2>(data, Vector<P2>(0.0, 0.2), Vector<P2>(0.0, 0.0), Vector<P2>::Zero(), ContactSet<P2>{});
   CHECK(res.status == Status::singular_mass_matrix);
-  CHECK(res.mass.pivot_index == 1);
+  CHECK(res.mass.index == 1);
 }

@@ -41,7 +41,7 @@ TEST_CASE("forward dynamics reports a singular mass matrix instead of garbage", 
   Data<P2> data;
   const auto info = forward_dynamics<P2>(data, Vector<P2>(0.0, 0.1), Vector<P2>(-1.0, 0.0), Vector<P2>::Zero());
   CHECK(info.status == Status::singular_mass_matrix);
-  CHECK(info.pivot_index == 1);  // phi1: D_11 = m d^2 = 0
+  CHECK(info.index == 1);  // phi1: D_11 = m d^2 = 0
   CHECK(data.qdd.array().isNaN().all());
   CHECK(std::string(to_string(info.status)) == "singular mass matrix");
 
@@ -52,7 +52,7 @@ TEST_CASE("forward dynamics reports a singular mass matrix instead of garbage", 
   Data<T12> d12;
   const auto info12 = forward_dynamics<T12>(d12, q, s.qd(), Vector<T12>::Zero());
   CHECK(info12.status == Status::singular_mass_matrix);
-  CHECK(info12.pivot_index == 6);  // psi_B
+  CHECK(info12.index == 6);  // psi_B
 }
 
 TEST_CASE("mechanical energy is K + P", "[forward]") {

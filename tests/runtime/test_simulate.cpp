@@ -122,7 +122,7 @@ TEST_CASE("the passive rod falling through d = 0 stops at the singularity", "[si
     CHECK(max_seen >= r.t_event - 1e-3 - 1e-12);
     CHECK(r.observations == static_cast<std::size_t>(std::floor(max_seen / 1e-3 + 0.5)) + 1);
     CHECK(r.status == Status::singular_mass_matrix);
-    CHECK(r.pivot_index == 1);
+    CHECK(r.index == 1);
     CHECK(r.t_event == Approx(t_star).margin(1.5e-3));
     CHECK(r.t <= r.t_event);
     CHECK(r.q(0) > 0.0);  // the last good state is before the singularity
@@ -156,7 +156,7 @@ TEST_CASE("the passive rod from phi1 = 0.1 passes the pivot at d = sin(0.1), not
     o.integrator = i;
     const auto s = simulate<P2>(data, q0, Vector<P2>::Zero(), Vector<P2>::Zero(), 0.0, 0.8, NoObserver{}, o);
     CHECK(s.status == Status::singular_mass_matrix);
-    CHECK(s.pivot_index == 1);
+    CHECK(s.index == 1);
     CHECK(s.t_event == Approx(t_stop).margin(2e-3));
   }
   // Fixed steps with the default tolerance go through as well.

@@ -44,7 +44,7 @@ TEST_CASE("tree LTDL solve equals the dense LDLT solve on the tripod mass matrix
     MassMatrixFactorization<T12> f;
     const FactorizationInfo info = f.factorize(D);
     REQUIRE(info.ok());
-    CHECK(info.pivot_index == -1);
+    CHECK(info.index == -1);
     CHECK(info.min_pivot_ratio > 0.0);
     const Vector<T12> x = f.solve(b);
     const Vector<T12> x_ref = D.ldlt().solve(b);
@@ -97,7 +97,7 @@ TEST_CASE("singular and indefinite mass matrices are reported with the pivot ind
   // Pendulum at d = 0: D = diag(m, 0), the phi1 pivot (index 1) vanishes.
   FactorizationInfo info = f.factorize(mass_matrix_at<P2>(P2::Params{}, Vector<P2>(0.0, 0.3)));
   CHECK(info.status == Status::singular_mass_matrix);
-  CHECK(info.pivot_index == 1);
+  CHECK(info.index == 1);
   CHECK(info.pivot == 0.0);
   // A short rod, d = 1e-5: D = diag(1, 1e-10) is regular on its own (kg beside
   // kg m^2: a small H_11 may be a unit), but against a reference diagonal
@@ -109,7 +109,7 @@ TEST_CASE("singular and indefinite mass matrices are reported with the pivot ind
   CHECK(f.factorize(short_rod, PivotOptions{1e-12, at_d_one.data()}).ok());
   info = f.factorize(short_rod, PivotOptions{1e-9, at_d_one.data()});
   CHECK(info.status == Status::singular_mass_matrix);
-  CHECK(info.pivot_index == 1);
+  CHECK(info.index == 1);
   CHECK(info.min_pivot_ratio == Approx(1e-10));
 
   // Tree: a rank-deficient 3x3 and an indefinite one.
@@ -119,7 +119,7 @@ TEST_CASE("singular and indefinite mass matrices are reported with the pivot ind
   UnrolledLtdl<3, chain> g;
   info = g.factorize(H);
   CHECK(info.status == Status::singular_mass_matrix);
-  CHECK(info.pivot_index == 0);
+  CHECK(info.index == 0);
   H << 1, 2, 0, 2, 1, 0, 0, 0, 2;
   info = g.factorize(H);
   CHECK(info.status == Status::singular_mass_matrix);
@@ -164,7 +164,7 @@ TEST_CASE("the pivot test does not depend on the units of the coordinates", "[lt
   against_start.reference_diagonal = reference;
   info = f.factorize(D, against_start);
   CHECK_FALSE(info.ok());
-  CHECK(info.pivot_index == 1);
+  CHECK(info.index == 1);
 }
 
 namespace {
@@ -359,7 +359,7 @@ TEST_CASE("a singular pivot in any repeated branch is reported with its own coor
     const FactorizationInfo info = f.factorize(H, PivotOptions{1e-10});
     INFO("leg " << leg);
     CHECK(info.status == Status::singular_mass_matrix);
-    CHECK(info.pivot_index == hip);
+    CHECK(info.index == hip);
     CHECK(std::abs(info.pivot) <= 1e-10 * H(hip, hip));
   }
 }
@@ -383,7 +383,7 @@ TEST_CASE("a singular pivot in any of the repeated branches is reported as the l
     UnrolledLtdl<15, kTripod15> f;
     const FactorizationInfo info = f.factorize(H);
     CHECK(info.status == Status::singular_mass_matrix);
-    CHECK(info.pivot_index == singular);
+    CHECK(info.index == singular);
     // the pivots, computed independently: Featherstone's loops stop at a
     // non-positive pivot only, so they run through this one
     const ReferenceLtdl<15> ref(H, kTripod15, 6, 3);
@@ -419,7 +419,7 @@ TEST_CASE("the pivot ratios of the repeated branches count every leg, with and w
     reference[10] = H(10, 10) / 1e-13;
     const FactorizationInfo below = f.factorize(H, PivotOptions{1e-12, reference.data()});
     CHECK(below.status == Status::singular_mass_matrix);
-    CHECK(below.pivot_index == 10);
+    CHECK(below.index == 10);
   }
 }
 
@@ -515,7 +515,7 @@ TEST_CASE("a singular pivot found from the legs' lanes is reported as from the w
     const FactorizationInfo a = whole.factorize(H), b = from_lanes.factorize_from_lanes(T, lanes.data());
     INFO("singular coordinate " << singular);
     CHECK(b.status == Status::singular_mass_matrix);
-    CHECK(b.pivot_index == a.pivot_index);
+    CHECK(b.index == a.index);
     CHECK(b.pivot == a.pivot);
     CHECK(b.min_pivot_ratio == a.min_pivot_ratio);
   }

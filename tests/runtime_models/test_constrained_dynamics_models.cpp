@@ -217,7 +217,7 @@ TEST_CASE("degenerate pinned feet are reported, not solved", "[constrained]") {
     CHECK(ev.J(1).norm() <= 1e-12);
     const auto res = constrained_dynamics<M>(data, q, qd, Vector<M>::Zero(), ContactSet<M>::of({0, 1}));
     CHECK(res.status == Status::singular_contact_constraints);
-    CHECK(res.constraints.contact == 1);  // foot_A
+    CHECK(res.constraints.index == 1);  // foot_A
     CHECK(data.qdd.hasNaN());
     // Foot C alone is a regular constraint.
     CHECK(constrained_dynamics<M>(data, q, qd, Vector<M>::Zero(), ContactSet<M>::of({0})).ok());

@@ -155,7 +155,7 @@ TEST_CASE("pendulum2's passive rod falling along itself stops at the singular d 
     INFO(to_string(i) << ": " << r.reason << " at t = " << r.t_event);
     CHECK(r.status == Status::singular_mass_matrix);
     CHECK(std::string(r.reason).find("singular") != std::string::npos);
-    CHECK(r.pivot_index == 1);  // the phi1 pivot m d^2
+    CHECK(r.index == 1);  // the phi1 pivot m d^2
     CHECK(r.t_event == Approx(t_star).margin(2e-3));
     CHECK(r.t <= r.t_event);
     CHECK(r.q(0) > 0.0);  // the last good state is before d = 0

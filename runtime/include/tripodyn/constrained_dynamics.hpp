@@ -45,12 +45,11 @@
 
 namespace tripodyn {
 
-/// Result of constrained_dynamics.
-struct ConstrainedDynamicsResult {
-  Status status = Status::ok;
-  FactorizationInfo mass{};         ///< factorisation of D
-  ConstraintInfo constraints{};     ///< factorisation of J D^-1 Jᵀ
-  constexpr bool ok() const noexcept { return status == Status::ok; }
+/// Result of constrained_dynamics and the impact map: the status and index
+/// of whichever factorisation failed, and both factorisations' details.
+struct ConstrainedDynamicsResult : Outcome {
+  FactorizationInfo mass{};      ///< factorisation of D
+  ConstraintInfo constraints{};  ///< factorisation of J D^-1 Jᵀ
 };
 
 /// q̈ and the contact forces λ with the feet in S pinned (thesis eq. 2.5):
@@ -71,14 +70,14 @@ ConstrainedDynamicsResult constrained_dynamics(Data<M>& data, const Vector<M>& q
   data.lambda.resize(3 * S.size());
   constexpr double nan = std::numeric_limits<double>::quiet_NaN();
   if (!res.mass.ok()) {
-    res.status = res.mass.status;
+    static_cast<Outcome&>(res) = res.mass;
     data.qdd.setConstant(nan);
     data.lambda.setConstant(nan);
     return res;
   }
   res.constraints = data.schur.compute(data.factor, data.J, S, opt.relative_rank_tolerance);
   if (!res.constraints.ok()) {
-    res.status = res.constraints.status;
+    static_cast<Outcome&>(res) = res.constraints;
     data.qdd.setConstant(nan);
     data.lambda.setConstant(nan);
     return res;

@@ -34,13 +34,11 @@ struct ConstraintOptions {
   double relative_rank_tolerance = 1e-9;  ///< pivot check of A = J D^-1 Jᵀ, relative to its largest pivot
 };
 
-/// Result of the Schur-complement factorisation.
-struct ConstraintInfo {
-  Status status = Status::ok;
+/// Result of the Schur-complement factorisation: ok, or
+/// singular_contact_constraints with index the contact of the failing pivot.
+struct ConstraintInfo : Outcome {
   int row = -1;                  ///< stacked row (3 * position in S + axis) of the failing pivot, -1 if ok
-  int contact = -1;              ///< contact index of that row, -1 if ok
   double min_pivot_ratio = 1.0;  ///< smallest pivot of A over its largest (1 for S empty)
-  constexpr bool ok() const noexcept { return status == Status::ok; }
 };
 
 /// A = J_S D^-1 J_Sᵀ and Y = D^-1 J_Sᵀ, with a rank check: the Schur
@@ -81,7 +79,7 @@ class ContactSchur {
         std::swap(perm[static_cast<std::size_t>(i)], perm[static_cast<std::size_t>(tr.coeff(i))]);
       info_.status = Status::singular_contact_constraints;
       info_.row = perm[static_cast<std::size_t>(worst)];
-      info_.contact = S.index(info_.row / 3);
+      info_.index = S.index(info_.row / 3);
     }
     return info_;
   }

@@ -62,6 +62,7 @@
 
 #include <Eigen/Core>
 
+#include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/contact_schur.hpp"
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/data.hpp"
@@ -76,13 +77,8 @@ namespace tripodyn {
 // Impact map at a fixed contact set
 // ---------------------------------------------------------------------------
 
-/// Result of impact_map.
-struct ImpactMapResult {
-  Status status = Status::ok;
-  FactorizationInfo mass{};
-  ConstraintInfo constraints{};
-  constexpr bool ok() const noexcept { return status == Status::ok; }
-};
+/// Result of impact_map: as constrained_dynamics'.
+using ImpactMapResult = ConstrainedDynamicsResult;
 
 namespace detail {
 
@@ -129,11 +125,11 @@ ImpactMapResult impact_map(Data<M>& data, const Vector<M>& q, const Vector<M>& q
   }
   res.mass = detail::prepare_impact<M>(data, q, opt.mass);
   if (!res.mass.ok()) {
-    res.status = res.mass.status;
+    static_cast<Outcome&>(res) = res.mass;
     return res;
   }
   res.constraints = detail::impact_map_factored<M>(data, qd_minus, S, e, opt.relative_rank_tolerance);
-  res.status = res.constraints.status;
+  static_cast<Outcome&>(res) = res.constraints;
   return res;
 }
 
@@ -149,10 +145,10 @@ struct ImpactOptions {
   ConstraintOptions constraints{};
 };
 
-/// Result of resolve_impact.
+/// Result of resolve_impact (index: the failing pivot's coordinate for
+/// singular_mass_matrix).
 template <GeneratedModel M>
-struct ImpactResult {
-  Status status = Status::ok;
+struct ImpactResult : Outcome {
   FactorizationInfo mass{};
   Vector<M> qd_plus = Vector<M>::Zero();  ///< velocities after the impact
   ContactSet<M> candidates{};             ///< feet in contact at the impact (given)
@@ -168,7 +164,6 @@ struct ImpactResult {
   int consistent_sets = 0;             ///< consistent subsets of the chosen size (> 1: not unique)
   int singular_sets = 0;               ///< subsets skipped because J_S D^-1 J_Sᵀ was singular
   Table38Outcome outcome{};            ///< classification (before, colliding, after)
-  constexpr bool ok() const noexcept { return status == Status::ok; }
 };
 
 /// Impact with the feet `candidates` in contact at the impact instant:
@@ -194,7 +189,7 @@ ImpactResult<M> resolve_impact(Data<M>& data, const Vector<M>& q, const Vector<M
   }
   r.mass = detail::prepare_impact<M>(data, q, opt.constraints.mass);
   if (!r.mass.ok()) {
-    r.status = r.mass.status;
+    static_cast<Outcome&>(r) = r.mass;
     return r;
   }
   const auto normal_velocity = [&](int k, const Vector<M>& qd) { return data.J_all.row(3 * k + 2).dot(qd); };

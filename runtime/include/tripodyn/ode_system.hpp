@@ -64,7 +64,7 @@ struct OdeRhs {
     const Vector<M> qd = Eigen::Map<const Vector<M>>(x.data() + M::nq);
     const FactorizationInfo info = forward_dynamics<M>(*ctx->data, q, qd, *ctx->tau, ctx->pivot);
     if (!info.ok() || !ctx->data->qdd.allFinite() || !qd.allFinite()) {
-      ctx->fail(info.ok() ? Status::non_finite_state : info.status, t, info.pivot_index);
+      ctx->fail(info.ok() ? Status::non_finite_state : info.status, t, info.index);
       dxdt.fill(0.0);
       return;
     }

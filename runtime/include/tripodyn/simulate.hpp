@@ -217,7 +217,7 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
     res.status = st;
     res.reason = reason;
     res.stopped_by_observer = false;
-    res.pivot_index = pivot;
+    res.index = pivot;
     finish(t_event, t_good, good);
   };
   const auto end_of_run = [&](double t, const State& s) {
@@ -234,7 +234,7 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
     const FactorizationInfo info = ctx.check(x);
     res.min_pivot_ratio = info.min_pivot_ratio;
     if (!info.ok()) {
-      stop(info.status, "singular mass matrix at the initial state", t0, info.pivot_index, t0, x);
+      stop(info.status, "singular mass matrix at the initial state", t0, info.index, t0, x);
       return res;
     }
   }
@@ -265,7 +265,7 @@ SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>
     const FactorizationInfo info = ctx.check(xb);
     res.min_pivot_ratio = std::fmin(res.min_pivot_ratio, info.min_pivot_ratio);
     if (!info.ok()) {
-      stop(info.status, detail::stop_reason(info.status), tb, info.pivot_index, ta_good, x_good);
+      stop(info.status, detail::stop_reason(info.status), tb, info.index, ta_good, x_good);
       return false;
     }
     const double rb = info.min_pivot_ratio;

@@ -59,12 +59,10 @@ struct SimulationOptions {
 
 /// Result of simulate.
 template <GeneratedModel M>
-struct SimulationResult {
-  Status status = Status::ok;
+struct SimulationResult : Outcome {  ///< index: the failing pivot's coordinate (singular_mass_matrix)
   const char* reason = "reached the end time";
   double t = 0.0;        ///< time of (q, qd): t1 if ok, else the last good state's
   double t_event = 0.0;  ///< time at which the run stopped (singularity found), t1 if ok
-  int pivot_index = -1;  ///< coordinate of the failing pivot (singular_mass_matrix)
   double min_pivot_ratio = 1.0;  ///< smallest pivot ratio seen at the states checked
   Vector<M> q = Vector<M>::Zero();
   Vector<M> qd = Vector<M>::Zero();
@@ -72,7 +70,9 @@ struct SimulationResult {
   std::size_t rhs_evaluations = 0;  ///< forward-dynamics evaluations, zoom included
   std::size_t observations = 0;     ///< observer calls
   bool stopped_by_observer = false;
-  constexpr bool ok() const noexcept { return status == Status::ok; }
+  /// Why the run ended, in words (more than to_string(status): also the
+  /// end time reached, an observer's stop, which check failed).
+  constexpr const char* what() const noexcept { return reason; }
 };
 
 /// An observer that does nothing.

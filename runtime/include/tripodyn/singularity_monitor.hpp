@@ -34,7 +34,7 @@ template <GeneratedModel M>
 struct DipResult {
   Status status = Status::ok;  ///< ok: no singularity in the interval
   double t = 0.0;              ///< event time
-  int pivot_index = -1;
+  int pivot_index = -1;  ///< coordinate of the failing pivot
   double min_ratio = 1.0;
   double t_before = 0.0;  ///< last good state before the event
   OdeState<M> x_before{};
@@ -69,7 +69,7 @@ DipResult<M> resolve_dip(OdeContext<M>& ctx, Step&& step, double ta, OdeState<M>
         st = Status::non_finite_state;
       } else if (info = ctx.check(xs[i]); !info.ok()) {
         st = info.status;
-        piv = info.pivot_index;
+        piv = info.index;
       }
       if (st != Status::ok) {
         res.status = st;

@@ -83,13 +83,11 @@ struct PivotOptions {
   const double* reference_diagonal = nullptr;
 };
 
-/// Result of a factorisation.
-struct FactorizationInfo {
-  Status status = Status::ok;
-  int pivot_index = -1;          ///< coordinate of the first (highest-index) failing pivot, -1 if ok
-  double pivot = 0.0;            ///< value of that pivot
+/// Result of a factorisation: ok, or singular_mass_matrix with index the
+/// coordinate of the first (highest-index) failing pivot.
+struct FactorizationInfo : Outcome {
+  double pivot = 0.0;            ///< value of the failing pivot
   double min_pivot_ratio = 0.0;  ///< min_k of d_k / H_kk and H_kk / H_kk(ref) over the pivots computed
-  constexpr bool ok() const noexcept { return status == Status::ok; }
 };
 
 /// parent[k] = k - 1: the dense L^T D L as a special case of the tree one.
@@ -702,7 +700,7 @@ class UnrolledLtdl {
     const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
     if (!(ratio >= info_.min_pivot_ratio)) info_.min_pivot_ratio = ratio;  // NaN-safe
     info_.status = Status::singular_mass_matrix;
-    info_.pivot_index = k;
+    info_.index = k;
     info_.pivot = dk;
     return false;
   }

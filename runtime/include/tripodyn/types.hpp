@@ -99,4 +99,21 @@ constexpr const char* to_string(Status s) noexcept {
   return "unknown status";
 }
 
+/// What every runtime algorithm returns (forward_dynamics, constrained_dynamics,
+/// the impact map, the linearisation, simulate, the factorisations): a
+/// status, where it failed, and a printable reason. The algorithms' result
+/// types are Outcomes with their details added (FactorizationInfo,
+/// ConstraintInfo, ConstrainedDynamicsResult, ImpactResult,
+/// SimulationResult). A status is returned, never thrown: exceptions are
+/// for programming errors alone (a contact index out of range).
+struct Outcome {
+  Status status = Status::ok;
+  /// Where it failed, -1 if nowhere: the coordinate of the failing pivot of
+  /// D (singular_mass_matrix), the contact of the failing pivot of
+  /// J D^-1 Jᵀ (singular_contact_constraints).
+  int index = -1;
+  constexpr bool ok() const noexcept { return status == Status::ok; }
+  constexpr const char* what() const noexcept { return to_string(status); }
+};
+
 }  // namespace tripodyn
