@@ -1,12 +1,12 @@
 #pragma once
-// Computed-torque control of leg3's swing foot, on the generated functions,
-// the runtime's Data<M> and closed-form leg IK, and Eigen: no GiNaC, and no
-// allocation per step (Data<M> is fixed-size).
+// Computed-torque control of leg3's swing foot, on the runtime's algorithms
+// and Data<M>, closed-form leg IK, and Eigen: no GiNaC, and no allocation
+// per step (Data<M> is fixed-size).
 //
 // Each control step, for the desired foot sample (p, v, a) at time t:
 //   q_d   = IK(p)                                  (closed form, tripodyn/leg_ik.hpp, knee up)
 //   qd_d  = J(q_d)^-1 v
-//   qdd_d = J(q_d)^-1 (a - Jdot(q_d, qd_d) qd_d)   (J, Jdot qd: the generated contact_foot_* functions)
+//   qdd_d = J(q_d)^-1 (a - Jdot(q_d, qd_d) qd_d)   (J, Jdot qd: contact_jacobian, contact_jdot_qd)
 //   tau   = D(q) (qdd_d + Kd (qd_d - qd) + Kp (q_d - q)) + C(q, qd) qd + g(q)
 // with D and C qd + g of the controller's model (its own Params: the robot
 // as it is believed to be). With the exact model the closed loop is
@@ -16,8 +16,11 @@
 
 #include "leg3.hpp"
 #include "swing_trajectory.hpp"
+#include "tripodyn/contact_kinematics.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/leg_ik.hpp"
+#include "tripodyn/mass_matrix.hpp"
+#include "tripodyn/nonlinear_effects.hpp"
 
 namespace tripodyn::examples {
 
@@ -45,12 +48,9 @@ class SwingLegController {
       return reference_;
     }
     reference_.q = Vec3(ik.q[0], ik.q[1], ik.q[2]);
-    compute_contact_jacobians(desired_, reference_.q);  // and its sines and cosines
-    const Eigen::PartialPivLU<Eigen::Matrix3d> J(Eigen::Matrix3d(desired_.J_all.template topRows<3>()));
+    const Eigen::PartialPivLU<Eigen::Matrix3d> J(Eigen::Matrix3d(contact_jacobian(desired_, reference_.q, 0)));
     reference_.qd = J.solve(foot.v);
-    Vec3 jdot_qd;
-    M::contact_foot_jdot_qd(desired_.trig, reference_.q.data(), reference_.qd.data(), desired_.constants(), jdot_qd.data());
-    reference_.qdd = J.solve(foot.a - jdot_qd);
+    reference_.qdd = J.solve(foot.a - contact_jdot_qd(desired_, reference_.q, reference_.qd, 0));
     reference_.reachable = true;
     return reference_;
   }
@@ -58,18 +58,13 @@ class SwingLegController {
   /// The joint torques for the measured state (q, qd) and a foot sample.
   Vec3 torque(const Vec3& q, const Vec3& qd, const SwingTrajectory::Sample& foot) {
     const Reference& r = reference(foot);
-    compute_mass_matrix(measured_, q);
-    M::nonlinear_effects(measured_.trig, q.data(), qd.data(), measured_.constants(), measured_.h.data());
-    return measured_.D * (r.qdd + kd_ * (r.qd - qd) + kp_ * (r.q - q)) + measured_.h;
+    const Matrix<M>& D = mass_matrix(measured_, q);
+    const Vec3& h = nonlinear_effects(measured_, q, qd);
+    return D * (r.qdd + kd_ * (r.qd - qd) + kp_ * (r.q - q)) + h;
   }
 
   /// World position of the foot at q (for the tracking error).
-  Vector3 foot(const Vec3& q) {
-    compute_trig(measured_, q);
-    Vector3 x;
-    M::contact_foot_position(measured_.trig, q.data(), measured_.constants(), x.data());
-    return x;
-  }
+  Vector3 foot(const Vec3& q) { return contact_position(measured_, q, 0); }
 
   /// The reference of the last reference() or torque() call.
   const Reference& last_reference() const noexcept { return reference_; }

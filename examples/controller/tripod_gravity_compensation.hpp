@@ -19,7 +19,9 @@
 #include <numbers>
 
 #include "tripod15.hpp"
+#include "tripodyn/contact_kinematics.hpp"
 #include "tripodyn/data.hpp"
+#include "tripodyn/gravity.hpp"
 #include "tripodyn/leg_ik.hpp"
 
 namespace tripodyn::examples {
@@ -64,9 +66,8 @@ struct GravityCompensation {
 
 /// Leg torques and foot forces that hold tripod15 still at q (q̇ = 0).
 inline GravityCompensation gravity_compensation(Data<Tripod>& data, const TripodVector& q) {
-  compute_contact_jacobians(data, q);  // J of the three feet, and the sines and cosines
-  TripodVector g;
-  Tripod::gravity(data.trig, q.data(), data.constants(), g.data());
+  contact_jacobians(data, q);                 // J of the three feet: data.J_all
+  const TripodVector g = gravity(data, q);    // data.g, from the same sines and cosines
   Eigen::Matrix<double, Tripod::nq, 18> A = Eigen::Matrix<double, Tripod::nq, 18>::Zero();
   A.block<9, 9>(6, 0).setIdentity();
   A.rightCols<9>() = data.J_all.transpose();

@@ -135,6 +135,10 @@ struct ThreeLegStanceSetup {
   bool allow_pull = false;
 };
 
+/// The analysis' own failures, not runtime statuses: a setting or a
+/// geometry the thesis' motion cannot have (the runtime's Outcome,
+/// types.hpp, is for the algorithms on Data<M>); message says it with the
+/// numbers.
 enum class StanceError : int {
   none = 0,
   bad_setup,           ///< a non-finite or out-of-range setting
