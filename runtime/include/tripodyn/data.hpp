@@ -15,7 +15,7 @@
 /// Terms that depend on q alone — the sines and cosines, D(q), its
 /// factorisation, the contact Jacobians of every contact — are computed by
 /// the steps below and kept together with the q they belong to
-/// (Data::configuration()); which of them hold is private to the steps. A later algorithm at the same q (bitwise equal,
+/// (Data::configuration()). A later algorithm at the same q (bitwise equal,
 /// same pivot tolerance) reuses them: forward dynamics, constrained
 /// dynamics and the impact map at one q factorise D once. A different q
 /// recomputes them; so does set_params() and invalidate(). Terms that also

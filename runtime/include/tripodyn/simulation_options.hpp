@@ -57,9 +57,9 @@ struct SimulationOptions {
   bool resolve_pivot_dips = true;
 };
 
-/// Result of simulate.
+/// Result of simulate (index: the failing pivot's coordinate, for singular_mass_matrix).
 template <GeneratedModel M>
-struct SimulationResult : Outcome {  ///< index: the failing pivot's coordinate (singular_mass_matrix)
+struct SimulationResult : Outcome {
   const char* reason = "reached the end time";
   double t = 0.0;        ///< time of (q, qd): t1 if ok, else the last good state's
   double t_event = 0.0;  ///< time at which the run stopped (singularity found), t1 if ok
