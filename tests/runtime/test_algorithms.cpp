@@ -6,12 +6,19 @@
 
 #include <cmath>
 #include <stdexcept>
+#include <type_traits>
 
+#include "closed_form_pendulum2.hpp"
 #include "runtime_models_support.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 using namespace tripodyn;
 using namespace tripodyn::rtm;
+
+// The derivatives' results exist where the model emits the derivatives.
+static_assert(DifferentiableModel<tripod15> && !DifferentiableModel<testing::closed_form_pendulum2>);
+static_assert(std::is_same_v<decltype(Data<tripod15>::dtau_dq), Matrix<tripod15>>);
+static_assert(std::is_same_v<decltype(Data<testing::closed_form_pendulum2>::dtau_dq), detail::Absent>);
 
 namespace {
 

@@ -28,6 +28,7 @@
 
 #include <array>
 #include <cstddef>
+#include <type_traits>
 
 #include <Eigen/Core>
 
@@ -62,16 +63,21 @@ constexpr std::size_t lane_mass_matrix_size() {
     return 0;
   }
 }
-/// The results of the derivative algorithms (derivatives.hpp), in Data<M>
-/// of the models that emit them (DifferentiableModel) and nowhere else.
-template <class M, bool = DifferentiableModel<M>>
-struct DerivativeResults {};
-template <class M>
-struct DerivativeResults<M, true> {
-  Matrix<M> dtau_dq = Matrix<M>::Zero();   ///< ∂τ/∂q of inverse dynamics: inverse_dynamics_derivatives
-  Matrix<M> dtau_dqd = Matrix<M>::Zero();  ///< ∂τ/∂q̇ of inverse dynamics: inverse_dynamics_derivatives
-  Matrix<M> dg_dq = Matrix<M>::Zero();     ///< ∂g/∂q: gravity_derivative
-};
+/// A Data member of a model without the function that sets it: no data,
+/// and nothing a matrix could be read from.
+struct Absent {};
+/// T where M emits its derivatives (DifferentiableModel), else Absent.
+template <class M, class T>
+using IfDifferentiable = std::conditional_t<DifferentiableModel<M>, T, Absent>;
+/// T's zero, or Absent.
+template <class T>
+T zero_or_absent() {
+  if constexpr (std::is_same_v<T, Absent>) {
+    return {};
+  } else {
+    return T::Zero();
+  }
+}
 }  // namespace detail
 
 /// How many times each q-only term was computed (not reused).
@@ -103,7 +109,7 @@ struct DataAccess {
 }  // namespace detail
 
 template <GeneratedModel M>
-class Data : public detail::DerivativeResults<M> {
+class Data {
  public:
   using Params = typename M::Params;
   using Constants = typename M::Constants;
@@ -172,6 +178,16 @@ class Data : public detail::DerivativeResults<M> {
   StackedVector<M> v_minus;               ///< J_S q̇⁻: impact_map
   StackedVector<M> Lambda;                ///< Λ: impulses, 3 per foot of S: impact_map
   Vector<M> qd_plus = Vector<M>::Zero();  ///< q̇⁺: impact_map
+
+  // derivatives (derivatives.hpp): matrices where M emits them, else Absent
+  // (after the members above, whose places the hot paths' code depends on)
+  using DerivativeMatrix = detail::IfDifferentiable<M, Matrix<M>>;
+  /// ∂τ/∂q of inverse dynamics: inverse_dynamics_derivatives
+  [[no_unique_address]] DerivativeMatrix dtau_dq = detail::zero_or_absent<DerivativeMatrix>();
+  /// ∂τ/∂q̇ of inverse dynamics: inverse_dynamics_derivatives
+  [[no_unique_address]] DerivativeMatrix dtau_dqd = detail::zero_or_absent<DerivativeMatrix>();
+  /// ∂g/∂q: gravity_derivative
+  [[no_unique_address]] DerivativeMatrix dg_dq = detail::zero_or_absent<DerivativeMatrix>();
 
   DataEvaluations evaluations{};  ///< counts of the q-terms computed (not reused)
 
