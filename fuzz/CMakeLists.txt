@@ -12,3 +12,12 @@ foreach(target parser generate urdf)
   target_compile_options(tripodyn_fuzz_${target} PRIVATE -fsanitize=fuzzer)
   target_link_options(tripodyn_fuzz_${target} PRIVATE -fsanitize=fuzzer)
 endforeach()
+
+# The CLI's option parsing (fuzz_cli_options.cpp): the program's own objects,
+# instrumented for coverage, with options_only() set by the target.
+target_compile_options(tripodyn_cli_commands PRIVATE -fsanitize=fuzzer-no-link)
+target_compile_options(tripodyn_cli_core PRIVATE -fsanitize=fuzzer-no-link)
+add_executable(tripodyn_fuzz_cli_options fuzz_cli_options.cpp)
+target_link_libraries(tripodyn_fuzz_cli_options PRIVATE tripodyn_cli_commands)
+target_compile_options(tripodyn_fuzz_cli_options PRIVATE -fsanitize=fuzzer)
+target_link_options(tripodyn_fuzz_cli_options PRIVATE -fsanitize=fuzzer)

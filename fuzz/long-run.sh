@@ -10,10 +10,12 @@ MINUTES=${MINUTES:-60}
 SECONDS_EACH=0 fuzz/smoke.sh   # builds and seeds the corpora
 source scripts/configure-sanitized.sh
 status=0
-for target in parser generate urdf; do
+for target in parser generate urdf cli_options; do
   echo "fuzz: $target for $MINUTES min"
+  extra=""
+  [ "$target" = cli_options ] && extra="-close_fd_mask=1"
   build-sanitize/fuzz/tripodyn_fuzz_$target build-sanitize/corpus-$target -max_total_time=$((MINUTES * 60)) -max_len=16384 \
-    -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-sanitize/findings/$target- \
+    -timeout=20 $extra -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix=build-sanitize/findings/$target- \
     >build-sanitize/long-$target.log 2>&1 || status=1
   grep -E "^#[0-9]+[[:space:]]+DONE|stat::number_of_executed_units|==ERROR|SUMMARY" build-sanitize/long-$target.log || true
 done

@@ -5,7 +5,7 @@
 # is built, so that CI stays within its time. Any report fails the run
 # (halt_on_error; LeakSanitizer on, libcln's known leak suppressed in
 # scripts/lsan.supp).
-#   scripts/sanitize.sh                  # tests, then 20 s per fuzz target
+#   scripts/sanitize.sh                  # tests, then 15 s per fuzz target
 #   SECONDS_EACH=0 scripts/sanitize.sh   # tests only
 set -euo pipefail
 cd "$(dirname "$0")/.."
@@ -17,4 +17,4 @@ tests="tripodyn_model_parser_tests tripodyn_hostile_input_tests tripodyn_runtime
 cmake --build build-sanitize --target tripodyn-gen $tests -j "$(nproc)"
 ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -R "^($(echo $tests | tr ' ' '|'))\$"
 echo "sanitize: the tests are clean under ASan + UBSan"
-[ "${SECONDS_EACH:-20}" = 0 ] || fuzz/smoke.sh
+[ "${SECONDS_EACH:-15}" = 0 ] || fuzz/smoke.sh

@@ -71,7 +71,8 @@ std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 int run_command_line(std::vector<std::string> args);
 
 /// When set (the options fuzz target, fuzz/fuzz_cli_options.cpp), the
-/// analysis commands (simulate, torques, push, phase-portrait) check every
+/// commands that compute for long or write files (simulate, torques, push,
+/// phase-portrait, reproduce) check every
 /// option as usual and then return exit_ok where they would start to compute
 /// or write anything.
 bool& options_only();

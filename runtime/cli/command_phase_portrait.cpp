@@ -118,7 +118,9 @@ class PhasePortraitCommand final : public Command {
     if (!range_.empty()) req.range = pair_of(range_, "--range");
     if (!rate_range_.empty()) req.rate_range = pair_of(rate_range_, "--rate-range");
     const auto g = pair_of(grid_, "--grid");
-    if (g[0] != std::floor(g[0]) || g[1] != std::floor(g[1])) throw UsageError("--grid: whole numbers NS,NSD");
+    // bounded before the conversion to int, which is undefined beyond its range
+    if (g[0] != std::floor(g[0]) || g[1] != std::floor(g[1]) || !(std::fabs(g[0]) <= 1e6 && std::fabs(g[1]) <= 1e6))
+      throw UsageError(fmt::format("--grid: whole numbers NS,NSD, each in [2, 2000], got {}", grid_));
     req.grid_s = static_cast<int>(g[0]);
     req.grid_sd = static_cast<int>(g[1]);
     for (const auto& s : starts_) req.starts.push_back(pair_of(s, "--start"));

@@ -70,6 +70,7 @@ class ReproduceCommand final : public Command {
       }
     }
     while (out_.size() > 1 && out_.back() == '/') out_.pop_back();
+    if (options_only()) return exit_ok;
     make_folder(out_);
 
     figures::FigureContext ctx{out_};

@@ -126,6 +126,9 @@ TEST_CASE("count and range options are refused up front with the work they imply
       {{"torques", "three-leg", "--steps", "1000000", "--out", "t"}, "MB"},
       {{"phase-portrait", "semisimple", "--range", "-1e300,1e300", "--out-dir", "."}, "MB"},
       {{"phase-portrait", "semisimple", "--grid", "2000,2000", "--out-dir", "."}, "MB"},
+      // beyond int: refused before it is converted (found by tripodyn_fuzz_cli_options under UBSan)
+      {{"phase-portrait", "semisimple", "--grid", "1e300,5"}, "--grid: whole numbers NS,NSD, each in [2, 2000], got 1e300,5"},
+      {{"phase-portrait", "semisimple", "--grid", "41,-3e9"}, "each in [2, 2000]"},
   };
   for (const auto& c : cases) {
     std::string cmd;
