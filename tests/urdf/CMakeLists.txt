@@ -83,3 +83,4 @@ endforeach()
 tripodyn_add_test(test_urdf_robots
   SOURCES test_urdf_robots.cpp
   LIBS urdf_double_pendulum urdf_panda urdf_solo12 urdf_hyq urdf_romeo tripodyn_runtime tripodyn_kdl_peer urdfdom::urdfdom_model)
+target_compile_definitions(test_urdf_robots PRIVATE TRIPODYN_ROMEO_SOURCE="${CMAKE_CURRENT_BINARY_DIR}/romeo/romeo.cpp")

@@ -19,6 +19,8 @@
 
 #include <Eigen/Dense>
 
+#include <algorithm>
+#include <fstream>
 #include <map>
 #include <random>
 #include <string>
@@ -220,4 +222,27 @@ TEST_CASE("romeo's derivatives, written in parts, against differences of its inv
     CHECK(rel_err(dg_dq, fd_g) < 1e-6);
     CHECK(dtau_dq.cwiseAbs().maxCoeff() > 1e-2);  // not vacuous
   }
+}
+
+// What keeps romeo's code within a minute of compiling (docs/build-time.md):
+// no function of its generated source is longer than tripodyn-gen's
+// --split-above default, 5 000 statements; its two longest are in parts.
+TEST_CASE("romeo's generated source: no function longer than 5 000 statements", "[urdf][robots][split]") {
+  std::ifstream in(TRIPODYN_ROMEO_SOURCE);
+  REQUIRE(in);
+  int longest = 0, statements = -1, parted = 0;
+  for (std::string line; std::getline(in, line);) {
+    if (line.rfind("void ", 0) == 0 || line.rfind("double ", 0) == 0 || line.rfind("[[gnu::noinline]]", 0) == 0) {
+      statements = 0;  // a function opens at column 0
+      parted += line.find("_part") != std::string::npos && line.find("_part0(") != std::string::npos;
+    } else if (line == "}") {
+      longest = std::max(longest, statements);
+      statements = -1;
+    } else if (statements >= 0 && line.rfind("  ", 0) == 0 && line.find(" = ") != std::string::npos) {
+      ++statements;
+    }
+  }
+  CHECK(longest > 500);  // the count sees the statements
+  CHECK(longest <= 5000);
+  CHECK(parted == 2);  // inverse_dynamics_derivatives and coriolis_matrix
 }
