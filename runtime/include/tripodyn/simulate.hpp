@@ -124,6 +124,278 @@ inline const char* stop_reason(Status st) noexcept {
 
 }  // namespace detail
 
+namespace detail {
+
+/// Why a run cannot start (nullptr: it can): the interval, the tolerances, the step budget.
+inline const char* invalid_simulation(double t0, double t1, const SimulationOptions& opt) {
+  if (!(t1 >= t0) || !(opt.dt > 0.0) || !std::isfinite(t1 - t0))
+    return "invalid time interval or step (need t1 >= t0 and dt > 0)";
+  const bool adaptive = opt.integrator == Integrator::dopri5;
+  if (adaptive && !(opt.rel_tol >= min_relative_tolerance && opt.abs_tol > 0.0 && std::isfinite(opt.abs_tol)))
+    return "dopri5 tolerances out of range (need rel_tol >= 1e-14, the limit of double precision, and abs_tol > 0)";
+  // the steps the run needs at least: fixed steps, or the span over max_step
+  const double h = adaptive ? opt.max_step : opt.dt;
+  if (h > 0.0 && (t1 - t0) / h > static_cast<double>(opt.max_steps))
+    return adaptive ? "max_step too small: the run would need more steps than max_steps"
+                    : "dt too small: the run would need more steps than max_steps";
+  return nullptr;
+}
+
+/// One run of simulate(): the state, the sample held back until the next
+/// state confirms it, the checks of every accepted state, and the two ways
+/// of stepping. Every way out fills the result through stop() or
+/// end_of_run().
+template <GeneratedModel M, class Observer>
+class SimulationRun {
+ public:
+  using State = OdeState<M>;
+
+  SimulationRun(Data<M>& data, const Vector<M>& tau, Observer& observe, const SimulationOptions& opt, double t0,
+                double t1, SimulationResult<M>& res)
+      : data_(data), observe_(observe), opt_(opt), t0_(t0), t1_(t1), res_(res) {
+    ctx_.data = &data;
+    ctx_.tau = &tau;
+    ctx_.pivot.relative_tolerance = opt.relative_pivot_tolerance;
+  }
+  SimulationRun(const SimulationRun&) = delete;  // rhs_ points into ctx_
+  SimulationRun& operator=(const SimulationRun&) = delete;
+
+  /// The initial state checked and held; false if the run stops there (the result is final).
+  bool start(const Vector<M>& q0, const Vector<M>& qd0) {
+    // D_kk at the initial state: the reference a vanishing inertia is measured against
+    compute_mass_matrix(data_, q0);
+    for (int k = 0; k < M::nq; ++k) ctx_.reference_diagonal[static_cast<std::size_t>(k)] = data_.D(k, k);
+    ctx_.pivot.reference_diagonal = ctx_.reference_diagonal.data();
+    for (int k = 0; k < M::nq; ++k) {
+      x_[static_cast<std::size_t>(k)] = q0(k);
+      x_[static_cast<std::size_t>(M::nq + k)] = qd0(k);
+    }
+    if (!all_finite(x_)) {
+      stop(Status::non_finite_state, "non-finite initial state", t0_, -1, t0_, x_);
+      return false;
+    }
+    const FactorizationInfo info = ctx_.check(x_);
+    res_.min_pivot_ratio = info.min_pivot_ratio;
+    if (!info.ok()) {
+      stop(info.status, "singular mass matrix at the initial state", t0_, info.index, t0_, x_);
+      return false;
+    }
+    sm_ = Sample{t0_, res_.min_pivot_ratio, x_};
+    hold(t0_, x_);
+    return true;
+  }
+
+  /// Euler or RK4 at the fixed step dt (the last step ends at t1).
+  void fixed_steps() {
+    boost::numeric::odeint::euler<State> euler;
+    boost::numeric::odeint::runge_kutta4<State> rk4;
+    const auto step = [&](State& s, double t, double h) {
+      if (opt_.integrator == Integrator::euler)
+        euler.do_step(rhs_, s, t, h);
+      else
+        rk4.do_step(rhs_, s, t, h);
+    };
+    const auto n = static_cast<std::size_t>(std::ceil((t1_ - t0_) / opt_.dt - 1e-9));
+    double t = t0_;
+    for (std::size_t i = 1; i <= n; ++i) {
+      const double tn = i == n ? t1_ : t0_ + static_cast<double>(i) * opt_.dt;
+      const State x_old = x_;
+      step(x_, t, tn - t);
+      ++res_.steps;
+      if (!check_accepted(tn, x_, t, x_old, step)) return;
+      t = tn;
+      hold(t, x_);
+    }
+    end_of_run(t, x_);
+  }
+
+  /// Dormand–Prince 5(4), controlled, dense output: every output time in (ta, tb] of a step, then tb.
+  void dopri5() {
+    namespace odeint = boost::numeric::odeint;
+    auto dense = odeint::make_dense_output(opt_.abs_tol, opt_.rel_tol, opt_.max_step, odeint::runge_kutta_dopri5<State>());
+    dense.initialize(x_, t0_, std::min(opt_.dt, t1_ - t0_ > 0.0 ? t1_ - t0_ : opt_.dt));
+    try {
+      while (dense.current_time() < t1_) {
+        if (res_.steps >= opt_.max_steps) {
+          stop(Status::step_budget_exhausted, "step budget exhausted: dopri5 took max_steps steps before the end time",
+               dense.current_time(), -1, sm_.t, sm_.x);
+          return;
+        }
+        if (!dense_step(dense)) return;
+      }
+    } catch (const odeint::odeint_error&) {
+      stop(Status::integration_failed, "dopri5 found no acceptable step size", dense.current_time(), -1, sm_.t, sm_.x);
+      return;
+    }
+    if (!finished_) end_of_run(t1_, dense.current_state());
+  }
+
+ private:
+  struct Held {
+    bool full = false;
+    double t = 0.0;
+    State x{};
+  };
+  /// Accepted states for the dip check: a (oldest), m, then the new b.
+  struct Sample {
+    double t = 0.0;
+    double r = 0.0;
+    State x{};
+  };
+
+  /// One controlled step and its samples; false if the run stops or has ended (the result is final).
+  template <class Dense>
+  bool dense_step(Dense& dense) {
+    const State x_old = dense.current_state();
+    auto [ta, tb_raw] = dense.do_step(rhs_);
+    ++res_.steps;
+    // A trial step that reached a state where the dynamics is not defined (non-finite, singular: a large first
+    // step or output interval overshooting) is no result: retry it from the last good state with an eighth of its
+    // length. Only a failure that persists down to a step of round-off size stops the run.
+    for (int retry = 0; retry < 40 && (ctx_.failed || !all_finite(dense.current_state())) &&
+                        (ctx_.fail_t <= t1_ || !ctx_.failed) && tb_raw - ta > t_eps();
+         ++retry) {
+      ctx_.failed = false;
+      dense.initialize(x_old, ta, (tb_raw - ta) / 8);
+      if (res_.steps >= opt_.max_steps) break;
+      std::tie(ta, tb_raw) = dense.do_step(rhs_);
+      ++res_.steps;
+    }
+    if (ctx_.failed && ctx_.fail_t <= t1_) {  // it persisted: the failure is the dynamics', not the step's
+      stop(ctx_.fail_status, stop_reason(ctx_.fail_status), ctx_.fail_t, ctx_.fail_pivot, sm_.t, sm_.x);
+      return false;
+    }
+    if (!all_finite(dense.current_state())) {
+      stop(Status::non_finite_state, "non-finite state", tb_raw, -1, sm_.t, sm_.x);
+      return false;
+    }
+    // Samples: every output time in (ta, tb] (interpolated), then tb. A step past t1 ends at t1. Each sample is
+    // checked before it is held.
+    const double tb = std::min(tb_raw, t1_);
+    if (ctx_.failed && ctx_.fail_t > t1_) ctx_.failed = false;  // beyond the end: not our business
+    const auto zoom_step = [this](State& s, double t, double h) {
+      zoom_stepper_.reset();  // FSAL: do not reuse the derivative of another state
+      zoom_stepper_.do_step(rhs_, s, t, h);
+    };
+    double t_good = ta;
+    State x_good = x_old, xo{};
+    while (t_out_ <= tb + t_eps() && t_out_ <= t1_ + t_eps()) {
+      t_out_ = std::min(t_out_, t1_);
+      dense.calc_state(t_out_, xo);
+      if (!check_accepted(t_out_, xo, t_good, x_good, zoom_step)) return false;
+      hold(t_out_, xo);
+      t_good = t_out_;
+      x_good = xo;
+      t_out_ = t0_ + static_cast<double>(++k_out_) * opt_.dt;
+    }
+    State xb = dense.current_state();
+    if (tb < tb_raw) dense.calc_state(tb, xb);
+    if (tb > t_good + t_eps() && !check_accepted(tb, xb, t_good, x_good, zoom_step)) return false;
+    if (tb >= t1_) {
+      if (t1_ - t_good > t_eps()) hold(t1_, xb);  // the last output at t1 if the grid does not hit it
+      end_of_run(t1_, xb);
+      return false;
+    }
+    return true;
+  }
+
+  double t_eps() const { return 1e-12 * std::max(1.0, std::abs(t1_)); }
+
+  /// The one way out of a run: the state reported, the event time, the counts.
+  void finish(double t_event, double t_state, const State& s) {
+    res_.t = t_state;
+    for (int k = 0; k < M::nq; ++k) {
+      res_.q(k) = s[static_cast<std::size_t>(k)];
+      res_.qd(k) = s[static_cast<std::size_t>(M::nq + k)];
+    }
+    res_.t_event = t_event;
+    res_.rhs_evaluations = ctx_.evaluations;
+    finished_ = true;
+  }
+  void hold(double t, const State& s) {
+    held_.full = true;
+    held_.t = t;
+    held_.x = s;
+  }
+  /// Gives the held sample to the observer; false (and the result filled) if the observer stops the run.
+  bool release() {
+    if (!held_.full) return true;
+    held_.full = false;
+    ++res_.observations;
+    if (call_observer<Observer, M>(observe_, held_.t, held_.x, data_)) return true;
+    res_.stopped_by_observer = true;
+    res_.reason = "stopped by the observer";
+    finish(held_.t, held_.t, held_.x);
+    return false;
+  }
+  void stop(Status st, const char* reason, double t_event, int pivot, double t_good, const State& good) {
+    if (held_.full && held_.t < t_event) release();  // before the event: confirmed (the run stops anyway)
+    held_.full = false;
+    res_.status = st;
+    res_.reason = reason;
+    res_.stopped_by_observer = false;
+    res_.index = pivot;
+    finish(t_event, t_good, good);
+  }
+  void end_of_run(double t, const State& s) {
+    if (release()) finish(t, t, s);
+  }
+
+  /// Checks an accepted state (tb, xb) reached from (ta_good, x_good), resolves a dip of the pivot ratio between
+  /// steps, then releases the held sample, which no later event can precede. False if the run must stop.
+  template <class ZoomStep>
+  bool check_accepted(double tb, const State& xb, double ta_good, const State& x_good, ZoomStep&& zoom_step) {
+    if (ctx_.failed) {
+      stop(ctx_.fail_status, stop_reason(ctx_.fail_status), ctx_.fail_t, ctx_.fail_pivot, ta_good, x_good);
+      return false;
+    }
+    if (!all_finite(xb)) {
+      stop(Status::non_finite_state, "non-finite state", tb, -1, ta_good, x_good);
+      return false;
+    }
+    const FactorizationInfo info = ctx_.check(xb);
+    res_.min_pivot_ratio = std::fmin(res_.min_pivot_ratio, info.min_pivot_ratio);
+    if (!info.ok()) {
+      stop(info.status, stop_reason(info.status), tb, info.index, ta_good, x_good);
+      return false;
+    }
+    const double rb = info.min_pivot_ratio;
+    if (opt_.resolve_pivot_dips && have_a_ && sm_.r < sa_.r && sm_.r < rb &&
+        parabola_vertex_value(sa_.t, sa_.r, sm_.t, sm_.r, tb, rb) < 0.5 * sm_.r) {
+      const DipResult<M> dip = resolve_dip<M>(ctx_, zoom_step, sa_.t, sa_.x, tb);
+      res_.min_pivot_ratio = std::fmin(res_.min_pivot_ratio, dip.min_ratio);
+      if (dip.status != Status::ok) {
+        const char* why = dip.status == Status::singular_mass_matrix
+                              ? "singular mass matrix between steps (pivot ratio minimum resolved below the tolerance)"
+                              : stop_reason(dip.status);
+        stop(dip.status, why, dip.t, dip.pivot_index, dip.t_before, dip.x_before);
+        return false;
+      }
+    }
+    sa_ = sm_;
+    have_a_ = true;
+    sm_ = Sample{tb, rb, xb};
+    return release();
+  }
+
+  Data<M>& data_;
+  Observer& observe_;
+  const SimulationOptions& opt_;
+  double t0_, t1_;
+  SimulationResult<M>& res_;
+  OdeContext<M> ctx_;
+  const OdeRhs<M> rhs_{&ctx_};
+  boost::numeric::odeint::runge_kutta_dopri5<State> zoom_stepper_;
+  State x_{};
+  Held held_;
+  Sample sa_{}, sm_{};
+  bool have_a_ = false, finished_ = false;
+  std::size_t k_out_ = 1;
+  double t_out_ = t0_ + opt_.dt;
+};
+
+}  // namespace detail
+
 /// Integrate q̈ = D^-1 (τ − C q̇ − g) from (t0, q0, qd0) to t1 with the
 /// method of `opt`, calling observe(t, q, qd, K + P) at every confirmed
 /// output time; an observer returning bool stops the run by returning
@@ -132,255 +404,23 @@ inline const char* stop_reason(Status st) noexcept {
 template <GeneratedModel M, class Observer = NoObserver>
 SimulationResult<M> simulate(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, const Vector<M>& tau,
                              double t0, double t1, Observer&& observe = {}, const SimulationOptions& opt = {}) {
-  namespace odeint = boost::numeric::odeint;
-  using State = detail::OdeState<M>;
   SimulationResult<M> res;
   res.t = t0;
   res.t_event = t0;
   res.q = q0;
   res.qd = qd0;
-  if (!(t1 >= t0) || !(opt.dt > 0.0) || !std::isfinite(t1 - t0)) {
+  if (const char* why = detail::invalid_simulation(t0, t1, opt)) {
     res.status = Status::invalid_argument;
-    res.reason = "invalid time interval or step (need t1 >= t0 and dt > 0)";
+    res.reason = why;
     return res;
   }
-  const bool adaptive = opt.integrator == Integrator::dopri5;
-  if (adaptive && !(opt.rel_tol >= min_relative_tolerance && opt.abs_tol > 0.0 && std::isfinite(opt.abs_tol))) {
-    res.status = Status::invalid_argument;
-    res.reason = "dopri5 tolerances out of range (need rel_tol >= 1e-14, the limit of double precision, and abs_tol > 0)";
-    return res;
-  }
-  {
-    // the steps the run needs at least: fixed steps, or the span over max_step
-    const double h = adaptive ? opt.max_step : opt.dt;
-    if (h > 0.0 && (t1 - t0) / h > static_cast<double>(opt.max_steps)) {
-      res.status = Status::invalid_argument;
-      res.reason = adaptive ? "max_step too small: the run would need more steps than max_steps"
-                            : "dt too small: the run would need more steps than max_steps";
-      return res;
-    }
-  }
-  detail::OdeContext<M> ctx;
-  ctx.data = &data;
-  ctx.tau = &tau;
-  ctx.pivot.relative_tolerance = opt.relative_pivot_tolerance;
-  {
-    // D_kk at the initial state: the reference a vanishing inertia is measured against
-    compute_mass_matrix(data, q0);
-    for (int k = 0; k < M::nq; ++k) ctx.reference_diagonal[static_cast<std::size_t>(k)] = data.D(k, k);
-    ctx.pivot.reference_diagonal = ctx.reference_diagonal.data();
-  }
-  const detail::OdeRhs<M> rhs{&ctx};
-
-  State x{};
-  for (int k = 0; k < M::nq; ++k) {
-    x[static_cast<std::size_t>(k)] = q0(k);
-    x[static_cast<std::size_t>(M::nq + k)] = qd0(k);
-  }
-
-  // The one way out of a run: the state reported, the event time, the counts.
-  const auto finish = [&](double t_event, double t_state, const State& s) {
-    res.t = t_state;
-    for (int k = 0; k < M::nq; ++k) {
-      res.q(k) = s[static_cast<std::size_t>(k)];
-      res.qd(k) = s[static_cast<std::size_t>(M::nq + k)];
-    }
-    res.t_event = t_event;
-    res.rhs_evaluations = ctx.evaluations;
-  };
-
-  // The sample held back until the check of the next state confirms it.
-  struct Held {
-    bool full = false;
-    double t = 0.0;
-    State x{};
-  } held;
-  const auto hold = [&](double t, const State& s) {
-    held.full = true;
-    held.t = t;
-    held.x = s;
-  };
-  // Gives the held sample to the observer; false (and res filled) if the observer stops the run.
-  const auto release = [&]() {
-    if (!held.full) return true;
-    held.full = false;
-    ++res.observations;
-    if (detail::call_observer<std::remove_reference_t<Observer>, M>(observe, held.t, held.x, data)) return true;
-    res.stopped_by_observer = true;
-    res.reason = "stopped by the observer";
-    finish(held.t, held.t, held.x);
-    return false;
-  };
-  const auto stop = [&](Status st, const char* reason, double t_event, int pivot, double t_good, const State& good) {
-    if (held.full && held.t < t_event) release();  // before the event: confirmed (the run stops anyway)
-    held.full = false;
-    res.status = st;
-    res.reason = reason;
-    res.stopped_by_observer = false;
-    res.index = pivot;
-    finish(t_event, t_good, good);
-  };
-  const auto end_of_run = [&](double t, const State& s) {
-    if (release()) finish(t, t, s);
-    return res;
-  };
-
-  // The initial state.
-  if (!detail::all_finite(x)) {
-    stop(Status::non_finite_state, "non-finite initial state", t0, -1, t0, x);
-    return res;
-  }
-  {
-    const FactorizationInfo info = ctx.check(x);
-    res.min_pivot_ratio = info.min_pivot_ratio;
-    if (!info.ok()) {
-      stop(info.status, "singular mass matrix at the initial state", t0, info.index, t0, x);
-      return res;
-    }
-  }
-  hold(t0, x);
-
-  // History of accepted states for the dip check: a (oldest), m, then the new b.
-  struct Sample {
-    double t;
-    double r;
-    State x;
-  };
-  Sample sa{}, sm{t0, res.min_pivot_ratio, x};
-  bool have_a = false;
-
-  // Checks an accepted state (tb, xb) reached from (ta_good, x_good) and
-  // then releases the held sample, which no later event can precede.
-  // False if the run must stop (res filled).
-  const auto check_accepted = [&](double tb, const State& xb, double ta_good, const State& x_good,
-                                  auto&& zoom_step) -> bool {
-    if (ctx.failed) {
-      stop(ctx.fail_status, detail::stop_reason(ctx.fail_status), ctx.fail_t, ctx.fail_pivot, ta_good, x_good);
-      return false;
-    }
-    if (!detail::all_finite(xb)) {
-      stop(Status::non_finite_state, "non-finite state", tb, -1, ta_good, x_good);
-      return false;
-    }
-    const FactorizationInfo info = ctx.check(xb);
-    res.min_pivot_ratio = std::fmin(res.min_pivot_ratio, info.min_pivot_ratio);
-    if (!info.ok()) {
-      stop(info.status, detail::stop_reason(info.status), tb, info.index, ta_good, x_good);
-      return false;
-    }
-    const double rb = info.min_pivot_ratio;
-    if (opt.resolve_pivot_dips && have_a && sm.r < sa.r && sm.r < rb &&
-        detail::parabola_vertex_value(sa.t, sa.r, sm.t, sm.r, tb, rb) < 0.5 * sm.r) {
-      const detail::DipResult<M> dip = detail::resolve_dip<M>(ctx, zoom_step, sa.t, sa.x, tb);
-      res.min_pivot_ratio = std::fmin(res.min_pivot_ratio, dip.min_ratio);
-      if (dip.status != Status::ok) {
-        const char* why = dip.status == Status::singular_mass_matrix
-                              ? "singular mass matrix between steps (pivot ratio minimum resolved below the tolerance)"
-                              : detail::stop_reason(dip.status);
-        stop(dip.status, why, dip.t, dip.pivot_index, dip.t_before, dip.x_before);
-        return false;
-      }
-    }
-    sa = sm;
-    have_a = true;
-    sm = Sample{tb, rb, xb};
-    return release();
-  };
-
-  if (opt.integrator == Integrator::euler || opt.integrator == Integrator::rk4) {
-    odeint::euler<State> euler;
-    odeint::runge_kutta4<State> rk4;
-    const auto step = [&](State& s, double t, double h) {
-      if (opt.integrator == Integrator::euler)
-        euler.do_step(rhs, s, t, h);
-      else
-        rk4.do_step(rhs, s, t, h);
-    };
-    const double span = t1 - t0;
-    const auto n = static_cast<std::size_t>(std::ceil(span / opt.dt - 1e-9));
-    double t = t0;
-    for (std::size_t i = 1; i <= n; ++i) {
-      const double tn = i == n ? t1 : t0 + static_cast<double>(i) * opt.dt;
-      const State x_old = x;
-      step(x, t, tn - t);
-      ++res.steps;
-      if (!check_accepted(tn, x, t, x_old, step)) return res;
-      t = tn;
-      hold(t, x);
-    }
-    return end_of_run(t, x);
-  }
-
-  // Dormand–Prince 5(4), controlled, dense output.
-  odeint::runge_kutta_dopri5<State> zoom_stepper;
-  const auto zoom_step = [&](State& s, double t, double h) {
-    zoom_stepper.reset();  // FSAL: do not reuse the derivative of another state
-    zoom_stepper.do_step(rhs, s, t, h);
-  };
-  auto dense = odeint::make_dense_output(opt.abs_tol, opt.rel_tol, opt.max_step, odeint::runge_kutta_dopri5<State>());
-  dense.initialize(x, t0, std::min(opt.dt, t1 - t0 > 0.0 ? t1 - t0 : opt.dt));
-  const double t_eps = 1e-12 * std::max(1.0, std::abs(t1));
-  std::size_t k_out = 1;
-  double t_out = t0 + opt.dt;
-  State xo{};
-  try {
-    while (dense.current_time() < t1) {
-      const State x_old = dense.current_state();
-      if (res.steps >= opt.max_steps) {
-        stop(Status::step_budget_exhausted, "step budget exhausted: dopri5 took max_steps steps before the end time",
-             dense.current_time(), -1, sm.t, sm.x);
-        return res;
-      }
-      auto [ta, tb_raw] = dense.do_step(rhs);
-      ++res.steps;
-      // A trial step that reached a state where the dynamics is not defined (non-finite, singular: a large
-      // first step or output interval overshooting) is no result: retry it from the last good state with an
-      // eighth of its length. Only a failure that persists down to a step of round-off size stops the run.
-      for (int retry = 0; retry < 40 && (ctx.failed || !detail::all_finite(dense.current_state())) &&
-                          (ctx.fail_t <= t1 || !ctx.failed) && tb_raw - ta > t_eps;
-           ++retry) {
-        ctx.failed = false;
-        dense.initialize(x_old, ta, (tb_raw - ta) / 8);
-        if (res.steps >= opt.max_steps) break;
-        std::tie(ta, tb_raw) = dense.do_step(rhs);
-        ++res.steps;
-      }
-      if (ctx.failed && ctx.fail_t <= t1) {  // it persisted: the failure is the dynamics', not the step's
-        stop(ctx.fail_status, detail::stop_reason(ctx.fail_status), ctx.fail_t, ctx.fail_pivot, sm.t, sm.x);
-        return res;
-      }
-      if (!detail::all_finite(dense.current_state())) {
-        stop(Status::non_finite_state, "non-finite state", tb_raw, -1, sm.t, sm.x);
-        return res;
-      }
-      // Samples: every output time in (ta, tb] (interpolated), then tb.
-      // A step past t1 ends at t1. Each sample is checked before it is held.
-      const double tb = std::min(tb_raw, t1);
-      if (ctx.failed && ctx.fail_t > t1) ctx.failed = false;  // beyond the end: not our business
-      double t_good = ta;
-      State x_good = x_old;
-      while (t_out <= tb + t_eps && t_out <= t1 + t_eps) {
-        t_out = std::min(t_out, t1);
-        dense.calc_state(t_out, xo);
-        if (!check_accepted(t_out, xo, t_good, x_good, zoom_step)) return res;
-        hold(t_out, xo);
-        t_good = t_out;
-        x_good = xo;
-        t_out = t0 + static_cast<double>(++k_out) * opt.dt;
-      }
-      State xb = dense.current_state();
-      if (tb < tb_raw) dense.calc_state(tb, xb);
-      if (tb > t_good + t_eps && !check_accepted(tb, xb, t_good, x_good, zoom_step)) return res;
-      if (tb >= t1) {
-        if (t1 - t_good > t_eps) hold(t1, xb);  // the last output at t1 if the grid does not hit it
-        return end_of_run(t1, xb);
-      }
-    }
-  } catch (const odeint::odeint_error&) {
-    stop(Status::integration_failed, "dopri5 found no acceptable step size", dense.current_time(), -1, sm.t, sm.x);
-    return res;
-  }
-  return end_of_run(t1, dense.current_state());
+  detail::SimulationRun<M, std::remove_reference_t<Observer>> run(data, tau, observe, opt, t0, t1, res);
+  if (!run.start(q0, qd0)) return res;
+  if (opt.integrator == Integrator::euler || opt.integrator == Integrator::rk4)
+    run.fixed_steps();
+  else
+    run.dopri5();
+  return res;
 }
 
 }  // namespace tripodyn
