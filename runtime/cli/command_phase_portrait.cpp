@@ -137,7 +137,6 @@ class PhasePortraitCommand final : public Command {
     }
     req.prefix = prefix_;
     req.title = title_;
-    m.single_passive_coordinate("phase-portrait");
     if (options_only()) {  // the request checked as the run checks it, nothing computed beyond that
       m.phase_portrait(pv, req, true);
       return exit_ok;

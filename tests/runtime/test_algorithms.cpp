@@ -11,6 +11,7 @@
 #include "closed_form_pendulum2.hpp"
 #include "runtime_models_support.hpp"
 #include "tripodyn/tripodyn.hpp"
+#include "same_bits.hpp"
 
 using namespace tripodyn;
 using namespace tripodyn::rtm;
@@ -22,17 +23,7 @@ static_assert(std::is_same_v<decltype(Data<testing::closed_form_pendulum2>::dtau
 
 namespace {
 
-/// Bitwise equality (NaN == NaN).
-template <class A, class B>
-bool same_bits(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
-  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
-  for (Eigen::Index j = 0; j < a.cols(); ++j)
-    for (Eigen::Index i = 0; i < a.rows(); ++i) {
-      const double x = a(i, j), y = b(i, j);
-      if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
-    }
-  return true;
-}
+using tripodyn::test::same_bits;
 
 template <class A, class B>
 double rel_diff(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {

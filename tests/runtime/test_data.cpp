@@ -13,6 +13,7 @@
 #include "tripodyn/forward_dynamics.hpp"
 #include "tripodyn/impact.hpp"
 #include "tripodyn/simulate.hpp"
+#include "same_bits.hpp"
 
 using namespace tripodyn;
 using namespace tripodyn::testing;
@@ -21,17 +22,7 @@ using P2 = closed_form_pendulum2;
 
 namespace {
 
-/// Bitwise equality (NaN == NaN): reuse must not change a single bit.
-template <class A, class B>
-bool same_bits(const Eigen::MatrixBase<A>& a, const Eigen::MatrixBase<B>& b) {
-  if (a.rows() != b.rows() || a.cols() != b.cols()) return false;
-  for (Eigen::Index j = 0; j < a.cols(); ++j)
-    for (Eigen::Index i = 0; i < a.rows(); ++i) {
-      const double x = a(i, j), y = b(i, j);
-      if (!(x == y || (std::isnan(x) && std::isnan(y)))) return false;
-    }
-  return true;
-}
+using tripodyn::test::same_bits;
 
 struct Outputs {
   Vector<T12> fd_qdd, cd_qdd, im_qd_plus, ri_qd_plus;

@@ -21,9 +21,6 @@
 
 #include <algorithm>
 #include <array>
-#include <charconv>
-#include <cstdio>
-#include <type_traits>
 #include <cmath>
 #include <optional>
 #include <stdexcept>
@@ -33,40 +30,11 @@
 #include "tripodyn/analysis/balance_constraint.hpp"
 #include "tripodyn/analysis/constraint_design.hpp"
 #include "tripodyn/analysis/integral_of_motion.hpp"
+#include "tripodyn/analysis/message_text.hpp"
 #include "tripodyn/analysis/phase_portrait.hpp"
 #include "tripodyn/analysis/phase_study_request.hpp"
 
 namespace tripodyn::analysis {
-
-namespace detail {
-/// A number as printf's %g with `digits` significant digits.
-struct General {
-  double x;
-  int digits = 6;
-};
-inline std::string to_text(const std::string& s) { return s; }
-inline std::string to_text(const char* s) { return s; }
-inline std::string to_text(General g) {
-  char b[40];
-  std::snprintf(b, sizeof b, "%.*g", g.digits, g.x);
-  return b;
-}
-template <class T>
-  requires std::is_arithmetic_v<T>
-std::string to_text(T x) {
-  if constexpr (std::is_floating_point_v<T>) {
-    char b[32];
-    return std::string(b, std::to_chars(b, b + sizeof b, x).ptr);  // the shortest text that reads back as x
-  } else {
-    return std::to_string(x);
-  }
-}
-/// The message of an error: its pieces as text, in order.
-template <class... T>
-std::string message(const T&... parts) {
-  return (std::string{} + ... + to_text(parts));
-}
-}  // namespace detail
 
 /// A request that cannot be computed (the message says why and what to give).
 struct PhaseStudyError : std::invalid_argument {
@@ -129,6 +97,7 @@ class PhasePortraitStudy {
     check_bounds();
     frozen_scan_ = find_equilibria(ReducedDynamics<M>(p_, VirtualConstraint<M>::frozen(passive_, q_)), -M_PI / 2, M_PI / 2);
     build_constraint(std::move(given));
+    rd_.emplace(p_, *constraint_);
     set_range();
   }
 
@@ -138,7 +107,8 @@ class PhasePortraitStudy {
   int coordinate() const noexcept { return coordinate_; }  ///< -1 for frozen
   const Vec& posture() const noexcept { return q_; }       ///< the frozen values (and s, q_c at their defaults)
   const VirtualConstraint<M>& constraint() const { return *constraint_; }
-  ReducedDynamics<M> reduced() const { return ReducedDynamics<M>(p_, *constraint_); }
+  /// The reduced dynamics under the constraint (one, built with it: its workspace is reused by every call).
+  const ReducedDynamics<M>& reduced() const { return *rd_; }
   double lower() const noexcept { return lo_; }  ///< the portrait's range of s
   double upper() const noexcept { return hi_; }
   std::optional<double> s_star() const noexcept { return s_star_; }
@@ -151,7 +121,7 @@ class PhasePortraitStudy {
   /// Equilibria and α = 0 points over the range. Under the balance curve γ = 0 identically: every state at rest
   /// is an equilibrium, none is listed, and only the α = 0 points are found.
   EquilibriumScan equilibria() const {
-    const ReducedDynamics<M> rd = reduced();
+    const ReducedDynamics<M>& rd = reduced();
     if (req_.kind != ConstraintKind::balance) return find_equilibria(rd, lo_, hi_);
     EquilibriumScan scan;
     const CoefficientTable t = tabulate(rd, lo_, hi_, 401);
@@ -201,7 +171,7 @@ class PhasePortraitStudy {
   LevelSets level_sets(const std::vector<std::array<double, 2>>& starts, const EquilibriumScan& scan) const {
     LevelSets out;
     const double ref = scan.equilibria.empty() ? 0.5 * (lo_ + hi_) : scan.equilibria.front().s;
-    const ReducedDynamics<M> rd = reduced();
+    const ReducedDynamics<M>& rd = reduced();
     const IntegralOfMotion<M> I(rd, ref, 0.0, lo_, hi_, 64);
     const int n = 241;
     std::vector<typename IntegralOfMotion<M>::Terms> terms;
@@ -236,7 +206,7 @@ class PhasePortraitStudy {
   /// the range in s and 10 % beyond [rate_lo, rate_hi]; the torques the constraint needs along the forward run.
   PortraitTrajectory<M> trajectory(const std::array<double, 2>& start, double rate_lo, double rate_hi) const {
     PortraitTrajectory<M> out;
-    const ReducedDynamics<M> rd = reduced();
+    const ReducedDynamics<M>& rd = reduced();
     const double sx = hi_ - lo_, sy = rate_hi - rate_lo;
     TrajectoryOptions o;
     o.t_end = req_.t_end;
@@ -432,6 +402,7 @@ class PhasePortraitStudy {
   std::vector<K3Solution> k3_solutions_;
   EquilibriumScan frozen_scan_;
   std::optional<VirtualConstraint<M>> constraint_;
+  std::optional<ReducedDynamics<M>> rd_;
   std::optional<BalanceCurveOf<M>> balance_;
   double lo_ = 0, hi_ = 0;
 };

@@ -73,6 +73,7 @@
 #include <Eigen/LU>
 
 #include "tripodyn/analysis/back_leg_motion.hpp"
+#include "tripodyn/analysis/message_text.hpp"
 #include "tripodyn/analysis/support_triangle.hpp"
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/leg_ik.hpp"
@@ -186,11 +187,7 @@ struct ThreeLegStanceResult {
 
 namespace detail {
 
-inline std::string fmt_double(double x) {
-  char b[32];
-  std::snprintf(b, sizeof b, "%.6g", x);
-  return b;
-}
+inline std::string fmt_double(double x) { return to_text(General{x}); }  // printf's %.6g
 
 /// λ of minimum norm with J_bᵀ λ = b (J_b: 9 x 6 base columns of J_S), and
 /// the residual of that solve.
