@@ -29,7 +29,8 @@ TEST_CASE("an Outcome says what failed and where", "[outcome]") {
   CHECK(std::string(singular.what()) == "singular mass matrix");
   for (Status s : {Status::singular_contact_constraints, Status::invalid_restitution, Status::no_consistent_contact_set,
                    Status::non_finite_state, Status::invalid_argument, Status::integration_failed,
-                   Status::step_budget_exhausted})
+                   Status::step_budget_exhausted, Status::zeno_sequence, Status::slip, Status::fall,
+                   Status::joint_limit, Status::torque_limit, Status::event_budget_exhausted})
     CHECK(std::string(Outcome{s, -1}.what()) == to_string(s));
 }
 

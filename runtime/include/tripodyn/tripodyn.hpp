@@ -46,3 +46,4 @@
 #include "tripodyn/impact.hpp"
 #include "tripodyn/linearization.hpp"
 #include "tripodyn/simulate.hpp"
+#include "tripodyn/hybrid/simulate_hybrid.hpp"

@@ -81,6 +81,13 @@ enum class Status : int {
   invalid_argument,              ///< e.g. a time interval or step that cannot be used
   integration_failed,            ///< the adaptive integrator found no acceptable step size
   step_budget_exhausted,         ///< a run took more steps than SimulationOptions::max_steps
+  // stop reasons of the hybrid simulator (hybrid/simulate_hybrid.hpp)
+  zeno_sequence,           ///< many impacts in a short time (HybridOptions::zeno_impacts within zeno_window)
+  slip,                    ///< a stance foot's |λ_t| exceeded μ λ_n (sliding is not modelled)
+  fall,                    ///< no foot on the ground for too long, or the platform below its height
+  joint_limit,             ///< a coordinate reached one of its limits
+  torque_limit,            ///< the controller's torque reached its limit
+  event_budget_exhausted,  ///< more events than HybridOptions::max_events
 };
 
 /// A short English description of a status, for messages.
@@ -95,6 +102,12 @@ constexpr const char* to_string(Status s) noexcept {
     case Status::invalid_argument: return "invalid argument";
     case Status::integration_failed: return "integration failed (no acceptable step size)";
     case Status::step_budget_exhausted: return "step budget exhausted (more steps than max_steps)";
+    case Status::zeno_sequence: return "Zeno sequence (many impacts in a short time)";
+    case Status::slip: return "a stance foot slips (|lambda_t| > mu lambda_n; sliding is not modelled)";
+    case Status::fall: return "fall (no foot on the ground for too long, or the platform below its height)";
+    case Status::joint_limit: return "a coordinate reached its limit";
+    case Status::torque_limit: return "a torque reached its limit";
+    case Status::event_budget_exhausted: return "event budget exhausted (more events than max_events)";
   }
   return "unknown status";
 }

@@ -1,0 +1,186 @@
+// The hybrid simulator on a ball (ball.hpp), whose hybrid motion is closed
+// form: free fall, impacts with restitution, the contact force λ = m g e₃ − τ
+// of a ball held on the ground, so every event time has an exact value.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <string>
+#include <vector>
+
+#include "ball.hpp"
+#include "tripodyn/tripodyn.hpp"
+
+using namespace tripodyn;
+using B = tripodyn::testing::ball;
+
+namespace {
+constexpr double g = 9.81, m = 2.0;  // ball.hpp's defaults
+const Mode<B> on_ground = Mode<B>::of({0});
+
+Vector<B> at_height(double z) { return Vector<B>(0.0, 0.0, z); }
+}  // namespace
+
+TEST_CASE("a dropped ball lands at sqrt(2 h / g) and stays with e = 0", "[hybrid]") {
+  Data<B> data;
+  const double h = 0.3;
+  const HybridResult<B> r =
+      simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 1.0);
+  REQUIRE(r.ok());
+  REQUIRE(r.events.size() == 1);
+  const auto& e = r.events[0];
+  CHECK(e.kind == EventKind::touchdown);
+  CHECK(e.foot == 0);
+  CHECK(std::abs(e.t - std::sqrt(2 * h / g)) < 1e-10);
+  CHECK(e.before.empty());
+  CHECK(e.after == on_ground);
+  CHECK(e.kinetic_energy_before == Approx(m * g * h).epsilon(1e-9));  // ½ m v², v² = 2 g h
+  CHECK(std::abs(e.kinetic_energy_after) < 1e-20);
+  CHECK(r.mode == on_ground);
+  CHECK(std::abs(r.q(2)) < 1e-9);
+  CHECK(r.qd.norm() < 1e-12);
+}
+
+TEST_CASE("a bouncing ball's impact times follow e^k, and the Zeno sequence stops the run", "[hybrid]") {
+  Data<B> data;
+  const double h = 0.2, e = 0.8;
+  HybridOptions<B> opt;
+  opt.restitution = e;
+  opt.zeno_impacts = 10;
+  opt.zeno_window = 0.02;
+  const HybridResult<B> r = simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0,
+                                            10.0, NoHybridObserver{}, opt);
+  CHECK(r.status == Status::zeno_sequence);
+  CHECK(std::string(r.what()).find("Zeno") != std::string::npos);
+  // closed form: t_1 = sqrt(2h/g), then flights of 2 v_k / g with v_k = e^k v_0
+  const double v0 = std::sqrt(2 * g * h);
+  double t = std::sqrt(2 * h / g), v = v0;
+  REQUIRE(r.events.size() >= 10);
+  for (std::size_t k = 0; k < r.events.size(); ++k) {
+    INFO("impact " << k);
+    CHECK(r.events[k].kind == EventKind::touchdown);
+    CHECK(std::abs(r.events[k].t - t) < 1e-9);
+    CHECK(r.events[k].kinetic_energy_after == Approx(e * e * r.events[k].kinetic_energy_before).epsilon(1e-9));
+    v *= e;
+    t += 2 * v / g;
+  }
+  // the stop: the last 10 impacts within 0.02 s, the 10 before them not
+  const auto n = r.events.size();
+  CHECK(r.events[n - 1].t - r.events[n - 10].t <= 0.02);
+  CHECK(r.events[n - 2].t - r.events[n - 11].t > 0.02);
+  const double t_zeno = std::sqrt(2 * h / g) + 2 * v0 * e / (g * (1 - e));  // the sum of all the flights
+  CHECK(r.t < t_zeno);
+}
+
+TEST_CASE("a ball pulled up lifts off where its normal force crosses 0", "[hybrid]") {
+  Data<B> data;
+  const double T = 0.25;  // τ_z = m g t / T: λ_z = m g (1 − t / T) crosses 0 at T
+  const auto pull = [T](double t, const Vector<B>&, const Vector<B>&, Mode<B>) {
+    return Vector<B>(0.0, 0.0, m * g * t / T);
+  };
+  const HybridResult<B> r = simulate_hybrid(data, at_height(0.0), Vector<B>::Zero(), on_ground, pull, 0.0, 0.4);
+  REQUIRE(r.ok());
+  REQUIRE(r.events.size() == 1);
+  const auto& e = r.events[0];
+  CHECK(e.kind == EventKind::lift_off);
+  CHECK(e.before == on_ground);
+  CHECK(e.after.empty());
+  CHECK(std::abs(e.t - T) < 1e-10);
+  // λ_z at the event, from the constrained dynamics there
+  Data<B> check;
+  REQUIRE(constrained_dynamics(check, e.q, e.qd_before, pull(e.t, e.q, e.qd_before, on_ground), on_ground).ok());
+  CHECK(std::abs(check.lambda(2)) < 1e-9);
+  // after it: z = ∫∫ (t/T − 1) g = g (t − T)³ / (6 T) (the force exceeds the weight)
+  const double t1 = 0.4;
+  CHECK(r.q(2) == Approx(g * std::pow(t1 - T, 3) / (6 * T)).epsilon(1e-8));
+}
+
+TEST_CASE("a ball pushed sideways slips at |λ_t| = μ λ_n, and the run stops", "[hybrid]") {
+  Data<B> data;
+  const double mu = 0.2, k = 10.0;  // τ_x = k t: λ_x = −k t, slips at t = μ m g / k
+  const auto push = [k](double t, const Vector<B>&, const Vector<B>&, Mode<B>) { return Vector<B>(k * t, 0.0, 0.0); };
+  HybridOptions<B> opt;
+  opt.friction = mu;
+  const HybridResult<B> r =
+      simulate_hybrid(data, at_height(0.0), Vector<B>::Zero(), on_ground, push, 0.0, 1.0, NoHybridObserver{}, opt);
+  CHECK(r.status == Status::slip);
+  CHECK(r.index == 0);
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].kind == EventKind::slip);
+  CHECK(std::abs(r.events[0].t - mu * m * g / k) < 1e-10);
+  CHECK(std::abs(r.t - mu * m * g / k) < 1e-10);
+  CHECK(std::string(to_string(r.status)).find("slip") != std::string::npos);
+}
+
+TEST_CASE("a fall: too long in the air, or below the height", "[hybrid]") {
+  Data<B> data;
+  HybridOptions<B> opt;
+  opt.max_flight_time = 0.1;
+  HybridResult<B> r = simulate_hybrid(data, at_height(1.0), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 1.0,
+                                      NoHybridObserver{}, opt);
+  CHECK(r.status == Status::fall);
+  CHECK(std::abs(r.t - 0.1) < 1e-10);
+  CHECK(r.q(2) == Approx(1.0 - g * 0.01 / 2).epsilon(1e-12));
+  opt = {};
+  opt.height_coordinate = 2;
+  opt.min_height = 0.5;
+  r = simulate_hybrid(data, at_height(1.0), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 1.0,
+                      NoHybridObserver{}, opt);
+  CHECK(r.status == Status::fall);
+  CHECK(std::abs(r.t - std::sqrt(2 * 0.5 / g)) < 1e-10);
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].kind == EventKind::fall);
+}
+
+TEST_CASE("joint and torque limits stop the run where they are reached", "[hybrid]") {
+  Data<B> data;
+  HybridOptions<B> opt;
+  opt.q_min(2) = 0.8;
+  HybridResult<B> r = simulate_hybrid(data, at_height(1.0), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 1.0,
+                                      NoHybridObserver{}, opt);
+  CHECK(r.status == Status::joint_limit);
+  CHECK(r.index == 2);
+  CHECK(std::abs(r.t - std::sqrt(2 * 0.2 / g)) < 1e-10);
+  opt = {};
+  opt.tau_max(0) = 3.0;
+  const auto ramp = [](double t, const Vector<B>&, const Vector<B>&, Mode<B>) { return Vector<B>(-6.0 * t, 0, 0); };
+  r = simulate_hybrid(data, at_height(0.0), Vector<B>::Zero(), on_ground, ramp, 0.0, 1.0, NoHybridObserver{}, opt);
+  CHECK(r.status == Status::torque_limit);
+  CHECK(r.index == 0);
+  CHECK(std::abs(r.t - 0.5) < 1e-10);
+}
+
+TEST_CASE("the observer sees the samples at t0 + k dt with their mode, and bounds are refused up front", "[hybrid]") {
+  Data<B> data;
+  std::vector<double> ts;
+  std::vector<int> sizes;
+  HybridOptions<B> opt;
+  opt.dt = 0.05;
+  const auto obs = [&](double t, const Vector<B>&, const Vector<B>&, Mode<B> s) {
+    ts.push_back(t);
+    sizes.push_back(s.size());
+  };
+  const double h = 0.3, t_land = std::sqrt(2 * h / g);
+  const HybridResult<B> r =
+      simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 0.5, obs, opt);
+  REQUIRE(r.ok());
+  REQUIRE(ts.size() == 11);
+  for (std::size_t k = 0; k < ts.size(); ++k) {
+    CHECK(ts[k] == Approx(0.05 * static_cast<double>(k)).margin(1e-12));
+    CHECK(sizes[k] == (ts[k] < t_land ? 0 : 1));
+  }
+  opt.max_samples = 5;
+  CHECK(simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 0.5, obs, opt).status ==
+        Status::invalid_argument);
+  opt = {};
+  opt.restitution = 1.5;
+  CHECK(simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 0.5, obs, opt).status ==
+        Status::invalid_argument);
+  opt = {};
+  opt.restitution = 0.9;
+  opt.max_events = 3;
+  opt.zeno_window = 0.0;
+  const auto r3 = simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 5.0,
+                                  NoHybridObserver{}, opt);
+  CHECK(r3.status == Status::event_budget_exhausted);
+  CHECK(r3.events.size() == 3);
+}
