@@ -60,3 +60,7 @@ foreach(pad 0 16 32 48 1552 3104)
   target_link_libraries(tripodyn_bench_placement_${pad} PRIVATE benchmark::benchmark_main tripodyn_runtime
     tripodyn_model_leg3 tripodyn_model_tripod15 tripodyn_model_tripod12)
 endforeach()
+
+# The hybrid simulator: one drop-and-land of tripod15 (bench_hybrid.cpp).
+add_executable(tripodyn_bench_hybrid bench_hybrid.cpp)
+target_link_libraries(tripodyn_bench_hybrid PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15)

@@ -20,6 +20,7 @@
 /// | constrained_dynamics(data, q, q̇, τ, S)       | data.qdd, data.lambda       |
 /// | impact_map / resolve_impact                   | data.qd_plus, data.Lambda   |
 /// | linearized_forward_dynamics, simulate         | their own result structs    |
+/// | simulate_hybrid(data, q0, q̇0, mode0, u, ...)  | HybridResult: state, events |
 ///
 /// Each computes the sines and cosines of q through data, so they always
 /// belong to q (reused, not recomputed, while q stays bitwise the same).
