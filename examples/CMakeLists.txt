@@ -41,3 +41,7 @@ add_executable(example_swing_leg controller/swing_leg_main.cpp)
 target_link_libraries(example_swing_leg PRIVATE example_swing_leg_controller)
 add_executable(example_tripod_gravity controller/tripod_gravity_main.cpp)
 target_link_libraries(example_tripod_gravity PRIVATE example_controllers)
+
+# kick_and_swing: one kick-and-swing step of tripod15 in the hybrid simulator (thesis §3.2).
+add_executable(example_kick_and_swing kick_and_swing/main.cpp)
+target_link_libraries(example_kick_and_swing PRIVATE ${tripod15_dynamics} tripodyn::runtime)

@@ -1,0 +1,51 @@
+// One kick-and-swing step of tripod15 (examples/kick_and_swing): the events
+// are the lift-off of foot C and its touchdown, in that order; the tilt is
+// passive (no torque on the platform's coordinates), the swing foot clears
+// the ground, lands where the virtual constraint puts it (H(φ_land) = 0 of
+// the constraint's design, kick_and_swing.hpp), and the run ends with all
+// three feet pushing.
+#include <catch2/catch.hpp>
+
+#include <cmath>
+
+#include "kick_and_swing.hpp"
+
+using namespace kick_and_swing;
+
+TEST_CASE("one kick-and-swing step of tripod15: lift-off, swing, touchdown, three feet down", "[hybrid][step]") {
+  StepController control;
+  tripodyn::Data<M> data, check;
+  double clearance = 0.0, base_torque = 0.0;
+  const auto observe = [&](double t, const Vec& q, const Vec& qd, Mode mode) {
+    base_torque = std::fmax(base_torque, control(t, q, qd, mode).head<6>().cwiseAbs().maxCoeff());
+    if (mode == Mode::of({0, 1})) clearance = std::fmax(clearance, tripodyn::contact_position(check, q, 2).z());
+  };
+  tripodyn::HybridOptions<M> opt;
+  opt.dt = 2e-3;
+  const auto r = tripodyn::simulate_hybrid(data, posture(), Vec::Zero(), Mode::all(), control, 0.0, 0.6, observe, opt);
+  INFO(r.what());
+  REQUIRE(r.ok());
+  REQUIRE(r.events.size() == 2);
+  const auto& lift = r.events[0];
+  const auto& land = r.events[1];
+  CHECK(lift.kind == tripodyn::EventKind::lift_off);
+  CHECK(lift.foot == 2);
+  CHECK(lift.before == Mode::all());
+  CHECK(lift.after == Mode::of({0, 1}));
+  CHECK(land.kind == tripodyn::EventKind::touchdown);
+  CHECK(land.foot == 2);
+  CHECK(land.before == Mode::of({0, 1}));
+  CHECK(land.after == Mode::all());
+  CHECK(land.table_3_8_row == 1);  // two-leg stance, three-leg when colliding, three-leg stance
+  CHECK(land.kinetic_energy_after < land.kinetic_energy_before);
+  CHECK(land.t > lift.t + 0.05);
+  CHECK(base_torque == 0.0);  // the tilt (and the whole platform) is passive
+  CHECK(clearance > 0.01);    // the swing foot cleared the ground by more than a centimetre
+  CHECK(std::abs(control.foot_c_from_line(land.q) - control.x_land()) < 1e-3);
+  CHECK(std::abs(control.x_land() - control.x_stand() - control.parameters().step) < 1e-12);
+  // three feet down and pushing at the end, the platform level again
+  CHECK(r.mode == Mode::all());
+  REQUIRE(tripodyn::constrained_dynamics(check, r.q, r.qd, control(r.t, r.q, r.qd, r.mode), r.mode).ok());
+  for (int k = 0; k < 3; ++k) CHECK(check.force(k).z() > 1.0);
+  CHECK(std::abs(r.q(pitch)) < 1e-3);
+}
