@@ -28,4 +28,5 @@ install(FILES
   ${PROJECT_BINARY_DIR}/tripodynConfig.cmake
   ${PROJECT_BINARY_DIR}/tripodynConfigVersion.cmake
   ${CMAKE_CURRENT_LIST_DIR}/TripodynModel.cmake
+  ${CMAKE_CURRENT_LIST_DIR}/TripodynPython.cmake
   DESTINATION ${TRIPODYN_INSTALL_CMAKEDIR})

@@ -1,5 +1,5 @@
 # tripodyn_add_model(<target> MODEL <file.yaml> [NAME <model>] [OUTPUT_DIR <dir>]
-#                    [SET <param>=<value>...] [NO_LANES] [TEMPLATED <dir>])
+#                    [SET <param>=<value>...] [NO_LANES] [TEMPLATED <dir>] [PYTHON])
 #
 # Generates the dynamics of a model file with tripodyn-gen (the imported
 # target tripodyn::tripodyn-gen of find_package(tripodyn), or the one this
@@ -25,12 +25,17 @@
 #               function as a template over its number type, for complex-step
 #               derivatives and several states a call in tests and benchmarks;
 #               the target <target>_templated brings it (and links <target>).
+#   PYTHON      also the Python module tripodyn_model_<model> (target <target>_python,
+#               in ${CMAKE_CURRENT_BINARY_DIR}/python; TripodynPython.cmake): with that
+#               folder on PYTHONPATH, tripodyn.models.<model>() is the model.
 #
 # Two models of one name are refused: in one OUTPUT_DIR when the second is
 # added, in different ones when a program links both (CMake's generate step
 # names the property TRIPODYN_MODEL_<name> and the targets).
+include("${CMAKE_CURRENT_LIST_DIR}/TripodynPython.cmake")
+
 function(tripodyn_add_model target)
-  cmake_parse_arguments(ARG "NO_LANES" "MODEL;NAME;OUTPUT_DIR;TEMPLATED" "SET" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LANES;PYTHON" "MODEL;NAME;OUTPUT_DIR;TEMPLATED" "SET" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "tripodyn_add_model(${target}): unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -143,4 +148,7 @@ function(tripodyn_add_model target)
   set_property(TARGET ${target} PROPERTY "INTERFACE_TRIPODYN_MODEL_${model_name}"
                "${target}: two libraries of model ${model_name} in one program; give one another model name")
   set_property(TARGET ${target} APPEND PROPERTY COMPATIBLE_INTERFACE_STRING "TRIPODYN_MODEL_${model_name}")
+  if(ARG_PYTHON)
+    tripodyn_add_python_module(${target}_python MODEL_TARGET ${target} NAME ${model_name})
+  endif()
 endfunction()

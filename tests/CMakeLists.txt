@@ -38,7 +38,7 @@ function(tripodyn_add_test name)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 endfunction()
 
-foreach(area generator runtime hybrid peers models runtime_models analysis cli urdf controller package cmake)
+foreach(area generator runtime hybrid peers models runtime_models analysis cli urdf controller package cmake python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,0 +1,76 @@
+# tripodyn_add_python_module(<target> MODEL_TARGET <library> NAME <model> [OUTPUT_DIR <dir>])
+#
+# The Python module of a generated model: tripodyn_model_<model>, built from
+# one translation unit that binds the model (runtime/include/tripodyn/python/
+# bind_model.hpp, templated on the model) and links <library> (a target of
+# tripodyn_add_model(), which calls this for its PYTHON option). The module
+# goes into OUTPUT_DIR (default ${CMAKE_CURRENT_BINARY_DIR}/python); with that
+# folder and tripodyn's Python package on PYTHONPATH, tripodyn.models.<model>()
+# is the model.
+#
+# tripodyn_find_python(): the interpreter and pybind11 (Debian: python3-dev,
+# python3-numpy, pybind11-dev). Without -DPython3_EXECUTABLE it takes the
+# first python3 that imports numpy, from PATH and then /usr/bin: a python3
+# of pyenv or a virtualenv first on PATH may lack numpy.
+macro(tripodyn_find_python)
+  if(NOT Python3_EXECUTABLE)
+    find_program(tripodyn_path_python3 NAMES python3 NO_CACHE)
+    foreach(candidate IN ITEMS ${tripodyn_path_python3} /usr/bin/python3)
+      execute_process(COMMAND "${candidate}" -c "import numpy" RESULT_VARIABLE tripodyn_numpy_rc OUTPUT_QUIET ERROR_QUIET)
+      if(tripodyn_numpy_rc EQUAL 0)
+        set(Python3_EXECUTABLE "${candidate}" CACHE FILEPATH "The Python interpreter of tripodyn's bindings (has numpy)")
+        break()
+      endif()
+    endforeach()
+    if(NOT Python3_EXECUTABLE)
+      message(FATAL_ERROR "tripodyn Python bindings: no python3 with numpy (install python3-numpy, or give "
+                          "-DPython3_EXECUTABLE=/path/to/python3)")
+    endif()
+  endif()
+  if(NOT TARGET Python3::Module)
+    find_package(Python3 3.8 REQUIRED COMPONENTS Interpreter Development.Module)
+  endif()
+  if(NOT TARGET pybind11::headers)
+    find_package(pybind11 2.6 CONFIG REQUIRED)
+  endif()
+  # the module file's suffix, e.g. .cpython-311-x86_64-linux-gnu.so
+  if(NOT TRIPODYN_PYTHON_MODULE_SUFFIX)
+    execute_process(COMMAND "${Python3_EXECUTABLE}" -c "import sysconfig; print(sysconfig.get_config_var('EXT_SUFFIX'))"
+                    OUTPUT_VARIABLE suffix OUTPUT_STRIP_TRAILING_WHITESPACE)
+    set(TRIPODYN_PYTHON_MODULE_SUFFIX "${suffix}" CACHE INTERNAL "")
+  endif()
+endmacro()
+
+function(tripodyn_add_python_module target)
+  cmake_parse_arguments(ARG "" "MODEL_TARGET;NAME;OUTPUT_DIR" "" ${ARGN})
+  if(ARG_UNPARSED_ARGUMENTS OR NOT ARG_MODEL_TARGET OR NOT ARG_NAME)
+    message(FATAL_ERROR "tripodyn_add_python_module(${target} MODEL_TARGET <library> NAME <model> [OUTPUT_DIR <dir>])")
+  endif()
+  tripodyn_find_python()
+  set(out_dir "${ARG_OUTPUT_DIR}")
+  if(NOT out_dir)
+    set(out_dir "${CMAKE_CURRENT_BINARY_DIR}/python")
+  endif()
+  set(module tripodyn_model_${ARG_NAME})
+  set(source "${CMAKE_CURRENT_BINARY_DIR}/${target}/${module}.cpp")
+  file(CONFIGURE OUTPUT "${source}" CONTENT
+"// Written by tripodyn_add_python_module(): the Python module of model ${ARG_NAME}.
+#include \"${ARG_NAME}.hpp\"
+#include \"tripodyn/python/bind_model.hpp\"
+
+PYBIND11_MODULE(${module}, module) { tripodyn::python::bind_model<tripodyn::models::${ARG_NAME}>(module); }
+")
+  add_library(${target} MODULE "${source}")
+  if(TARGET tripodyn::runtime)
+    target_link_libraries(${target} PRIVATE tripodyn::runtime)
+  else()
+    target_link_libraries(${target} PRIVATE tripodyn_runtime)
+  endif()
+  target_link_libraries(${target} PRIVATE ${ARG_MODEL_TARGET} pybind11::headers Python3::Module)
+  # -O2: the bindings are glue around the model's own code (compiled as its library says)
+  target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
+  set_target_properties(${target} PROPERTIES
+    PREFIX "" OUTPUT_NAME ${module} SUFFIX "${TRIPODYN_PYTHON_MODULE_SUFFIX}"
+    LIBRARY_OUTPUT_DIRECTORY "${out_dir}"
+    CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
+endfunction()

@@ -1,0 +1,32 @@
+# The Python package `tripodyn` (tripodyn/*.py) and one compiled module a
+# bundled model (tripodyn_model_<name>, cmake/TripodynPython.cmake), all in
+# ${PROJECT_BINARY_DIR}/python/tripodyn: PYTHONPATH=build/python imports it
+# from the build tree; `cmake --install` puts it where python3 finds it.
+tripodyn_find_python()
+message(STATUS "tripodyn Python bindings: ${Python3_EXECUTABLE} (Python ${Python3_VERSION})")
+
+set(TRIPODYN_PYTHON_PACKAGE_DIR ${PROJECT_BINARY_DIR}/python/tripodyn)
+set(TRIPODYN_PYTHON_PACKAGE_DIR ${TRIPODYN_PYTHON_PACKAGE_DIR} PARENT_SCOPE)
+file(GLOB package_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/tripodyn/*.py)
+foreach(source ${package_sources})
+  get_filename_component(file_name ${source} NAME)
+  configure_file(${source} ${TRIPODYN_PYTHON_PACKAGE_DIR}/${file_name} COPYONLY)
+endforeach()
+
+set(TRIPODYN_PYTHON_MODULES "")
+foreach(model ${TRIPODYN_BUILT_MODELS} tripod15_rt)
+  tripodyn_add_python_module(tripodyn_python_${model}
+    MODEL_TARGET tripodyn_model_${model} NAME ${model} OUTPUT_DIR ${TRIPODYN_PYTHON_PACKAGE_DIR})
+  list(APPEND TRIPODYN_PYTHON_MODULES tripodyn_python_${model})
+endforeach()
+set(TRIPODYN_PYTHON_MODULES ${TRIPODYN_PYTHON_MODULES} PARENT_SCOPE)
+
+# lib/python3.X/dist-packages on Debian (where its python3 looks under /usr/local and /usr), site-packages elsewhere
+execute_process(COMMAND "${Python3_EXECUTABLE}" -c
+  "import sysconfig; v = sysconfig.get_python_version(); p = sysconfig.get_path('platlib'); print(f'lib/python{v}/' + ('dist-packages' if 'dist-packages' in p else 'site-packages'))"
+  OUTPUT_VARIABLE default_python_dir OUTPUT_STRIP_TRAILING_WHITESPACE)
+set(TRIPODYN_PYTHON_INSTALL_DIR "${default_python_dir}" CACHE STRING
+    "Where `cmake --install` puts the Python package tripodyn, relative to the prefix")
+set(TRIPODYN_PYTHON_INSTALL_DIR ${TRIPODYN_PYTHON_INSTALL_DIR} PARENT_SCOPE)
+install(FILES ${package_sources} DESTINATION ${TRIPODYN_PYTHON_INSTALL_DIR}/tripodyn)
+install(TARGETS ${TRIPODYN_PYTHON_MODULES} LIBRARY DESTINATION ${TRIPODYN_PYTHON_INSTALL_DIR}/tripodyn)
