@@ -184,3 +184,46 @@ TEST_CASE("the observer sees the samples at t0 + k dt with their mode, and bound
   CHECK(r3.status == Status::event_budget_exhausted);
   CHECK(r3.events.size() == 3);
 }
+
+TEST_CASE("the event locator finds the first crossing, also of guards that cross and come back", "[hybrid]") {
+  using L = GuardLayout<B>;
+  const int a = L::lower(0), b = L::upper(1), c = L::torque(2);
+  const auto guards = [&](double t, GuardValues<B>& g) {
+    g.fill(1.0);
+    g[a] = 0.5 - t;                                           // crosses at 0.5, below 0 at the step's end
+    g[b] = (t - 0.475) * (t - 0.475) - 0.075 * 0.075;         // below 0 on (0.4, 0.55) only
+    g[c] = 0.8 - t;                                           // crosses at 0.8
+  };
+  GuardValues<B> g0, gm, g1;
+  guards(0.0, g0);
+  guards(0.5, gm);
+  guards(1.0, g1);
+  GuardArming<B> armed{};
+  armed.fill(true);
+  GuardCrossing x = locate_crossing<B>(guards, StepGuards<B>{0.0, 0.5, 1.0, g0, gm, g1}, armed, 1e-12);
+  REQUIRE(x.found());
+  CHECK(x.guard == b);  // not below 0 at t = 1, but at the midpoint
+  CHECK(std::abs(x.t - 0.4) < 1e-12);
+  armed[static_cast<std::size_t>(b)] = false;  // unarmed guards do not fire
+  x = locate_crossing<B>(guards, StepGuards<B>{0.0, 0.5, 1.0, g0, gm, g1}, armed, 1e-12);
+  CHECK(x.guard == a);
+  CHECK(std::abs(x.t - 0.5) < 1e-12);
+  CHECK(x.t >= 0.5);  // the bracket's upper end: the guard has crossed there
+  // a dip between the samples (below 0 on (0.7, 0.75) only): the parabola through them hints it, Brent finds it
+  const int d = L::slip(0);
+  const auto dip = [&](double t, GuardValues<B>& g) {
+    g.fill(1.0);
+    g[d] = (t - 0.725) * (t - 0.725) - 0.025 * 0.025;
+  };
+  GuardValues<B> h0, hm, h1;
+  dip(0.4, h0);
+  dip(0.6, hm);
+  dip(0.8, h1);
+  armed.fill(true);
+  x = locate_crossing<B>(dip, StepGuards<B>{0.4, 0.6, 0.8, h0, hm, h1}, armed, 1e-12);
+  CHECK(x.guard == d);
+  CHECK(std::abs(x.t - 0.7) < 1e-12);
+  guards(0.15, gm);
+  guards(0.3, g1);  // a step that ends before every crossing
+  CHECK(!locate_crossing<B>(guards, StepGuards<B>{0.0, 0.15, 0.3, g0, gm, g1}, armed, 1e-12).found());
+}

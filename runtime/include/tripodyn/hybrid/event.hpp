@@ -31,6 +31,7 @@ enum class EventKind : int {
   joint_limit,   ///< a coordinate reached a limit: the run stops
   torque_limit,  ///< a torque reached its limit: the run stops
   fall,          ///< too long without a foot on the ground, or the platform below its height: the run stops
+  singular,      ///< D or J D^-1 Jᵀ reached its pivot tolerance: the run stops
 };
 
 constexpr const char* to_string(EventKind k) noexcept {
@@ -41,6 +42,7 @@ constexpr const char* to_string(EventKind k) noexcept {
     case EventKind::joint_limit: return "joint limit";
     case EventKind::torque_limit: return "torque limit";
     case EventKind::fall: return "fall";
+    case EventKind::singular: return "singular state";
   }
   return "unknown event";
 }
@@ -50,7 +52,7 @@ template <GeneratedModel M>
 struct HybridEvent {
   double t = 0.0;                          ///< event time, s
   EventKind kind = EventKind::touchdown;
-  int foot = -1;  ///< contact index (touchdown, lift-off, slip), coordinate (joint, torque limit), -1 (fall)
+  int foot = -1;  ///< contact index (touchdown, lift-off, slip), coordinate (joint, torque limit), -1 (fall, singular)
   Mode<M> before{};                        ///< mode before the event
   Mode<M> after{};                         ///< mode after it (== before for the stopping kinds)
   double kinetic_energy_before = 0.0;      ///< ½ q̇ᵀ D q̇ just before, J

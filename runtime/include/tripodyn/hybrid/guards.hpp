@@ -14,6 +14,15 @@
 /// | torque(i)        | coordinate i            | τ_max,i − |τ_i|            | torque limit (stop) |
 /// | flight           | S empty                 | t_flight + max_flight_time − t | fall (stop) |
 /// | height           | height_coordinate set   | q_h − min_height           | fall (stop)  |
+/// | mass pivots      | always                  | min pivot ratio of D − relative_pivot_tolerance | singular (stop) |
+/// | contact pivots   | S not empty             | min pivot ratio of J_S D^-1 J_Sᵀ − relative_rank_tolerance | singular (stop) |
+///
+/// The pivot ratios are those the factorisations report (sparse_ltdl.hpp,
+/// contact_schur.hpp); their guards reach 0 where the flow's dynamics stops
+/// being defined, so the run stops at a located time, not at the first
+/// failing evaluation. A singular configuration is often passed through
+/// (the ratio touches 0 and rises): the dip test of event_locator.hpp finds
+/// those.
 ///
 /// A guard that does not apply (a limit at infinity, slip of a free foot)
 /// is +infinity. A guard fires only when armed: when it has been above its
@@ -27,6 +36,7 @@
 
 #include <Eigen/Core>
 
+#include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/contact_kinematics.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/hybrid/event.hpp"
@@ -47,7 +57,9 @@ struct GuardLayout {
   static constexpr int torque(int i) noexcept { return 2 * nc + 2 * nq + i; }
   static constexpr int flight = 2 * nc + 3 * nq;
   static constexpr int height = flight + 1;
-  static constexpr int size = height + 1;
+  static constexpr int mass_pivots = height + 1;
+  static constexpr int contact_pivots = height + 2;
+  static constexpr int size = height + 3;
 };
 
 template <GeneratedModel M>
@@ -69,16 +81,22 @@ constexpr GuardEvent<M> guard_event(int j, Mode<M> S) noexcept {
   if (j < L::lower(0)) return {EventKind::slip, j - L::nc};
   if (j < L::torque(0)) return {EventKind::joint_limit, (j - L::lower(0)) % L::nq};
   if (j < L::flight) return {EventKind::torque_limit, j - L::torque(0)};
-  return {EventKind::fall, -1};
+  if (j < L::mass_pivots) return {EventKind::fall, -1};
+  return {EventKind::singular, -1};
 }
 
-/// The guards at (t, q) in mode S; τ (tau) and λ (data.lambda) must be the
-/// flow's at this state (FlowContext::evaluate). t_flight: when S became empty.
+/// The guards at (t, q) in mode S; τ (tau), λ (data.lambda) and the
+/// factorisations' outcome (cd) must be the flow's at this state
+/// (FlowContext::evaluate). t_flight: when S became empty.
 template <GeneratedModel M>
 void evaluate_guards(Data<M>& data, double t, const Vector<M>& q, const Vector<M>& tau, Mode<M> S, double t_flight,
-                     const HybridOptions<M>& opt, GuardValues<M>& g) {
+                     const ConstrainedDynamicsResult& cd, const HybridOptions<M>& opt, GuardValues<M>& g) {
   using L = GuardLayout<M>;
   constexpr double inf = std::numeric_limits<double>::infinity();
+  g.fill(std::numeric_limits<double>::quiet_NaN());
+  g[L::mass_pivots] = cd.mass.min_pivot_ratio - opt.relative_pivot_tolerance;
+  g[L::contact_pivots] = S.empty() ? inf : cd.constraints.min_pivot_ratio - opt.relative_rank_tolerance;
+  if (!cd.ok()) return;  // the rest is not defined: NaN, which the locator counts as crossed
   const bool friction = std::isfinite(opt.friction);
   for (int k = 0; k < L::nc; ++k) {
     g[L::slip(k)] = inf;

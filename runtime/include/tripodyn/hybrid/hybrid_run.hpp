@@ -31,9 +31,13 @@
 
 namespace tripodyn::detail {
 
-/// The stop status and message of an event kind that ends the run.
-constexpr Status stop_status(EventKind k) noexcept {
-  switch (k) {
+/// The stop status and message of a guard whose event ends the run.
+template <GeneratedModel M>
+constexpr Status stop_status(int guard) noexcept {
+  using L = GuardLayout<M>;
+  if (guard == L::mass_pivots) return Status::singular_mass_matrix;
+  if (guard == L::contact_pivots) return Status::singular_contact_constraints;
+  switch (guard_event<M>(guard, Mode<M>{}).kind) {
     case EventKind::slip: return Status::slip;
     case EventKind::joint_limit: return Status::joint_limit;
     case EventKind::torque_limit: return Status::torque_limit;
@@ -41,8 +45,13 @@ constexpr Status stop_status(EventKind k) noexcept {
     default: return Status::ok;
   }
 }
-constexpr const char* stop_message(EventKind k) noexcept {
-  switch (k) {
+template <GeneratedModel M>
+constexpr const char* stop_message(int guard) noexcept {
+  using L = GuardLayout<M>;
+  if (guard == L::mass_pivots) return "singular mass matrix (a pivot ratio of D reached relative_pivot_tolerance)";
+  if (guard == L::contact_pivots)
+    return "singular contact constraints (a pivot ratio of J D^-1 J^T reached relative_rank_tolerance)";
+  switch (guard_event<M>(guard, Mode<M>{}).kind) {
     case EventKind::slip: return "a stance foot slips: |lambda_t| > mu lambda_n (sliding is not modelled)";
     case EventKind::joint_limit: return "a coordinate reached its limit (q_min or q_max)";
     case EventKind::torque_limit: return "the controller's torque reached its limit (tau_max)";
@@ -139,7 +148,11 @@ class HybridRun {
       guards_of(t, x, g);
     };
     guards_of(tb, xb, gb);
-    const GuardCrossing c = locate_crossing<M>(guards_at, ta, ga_, tb, gb, armed_, opt_.event_time_tolerance);
+    GuardValues<M> gm{};
+    const double tm = 0.5 * (ta + tb);
+    guards_at(tm, gm);
+    const StepGuards<M> sg{ta, tm, tb, ga_, gm, gb};
+    const GuardCrossing c = locate_crossing<M>(guards_at, sg, armed_, opt_.event_time_tolerance);
     if (!samples_until(dense, c.found() ? c.t : tb)) return;
     if (!c.found()) {
       t_ = tb;
@@ -160,11 +173,8 @@ class HybridRun {
     Vector<M> q, qd;
     split_state<M>(x, q, qd);
     ++res_.guard_evaluations;
-    if (!ctx_.evaluate(t, q, qd).ok()) {
-      g.fill(std::numeric_limits<double>::quiet_NaN());
-      return;
-    }
-    evaluate_guards<M>(data_, t, q, ctx_.tau, ctx_.mode, t_flight_, opt_, g);
+    const ConstrainedDynamicsResult cd = ctx_.evaluate(t, q, qd);
+    evaluate_guards<M>(data_, t, q, ctx_.tau, ctx_.mode, t_flight_, cd, opt_, g);
   }
 
   /// The event of crossing c at the state xe; false if the run stops.
@@ -176,7 +186,13 @@ class HybridRun {
     if (!log(plain_event(c.t, xe, ge.kind, ge.index, after))) return false;
     if (ge.kind == EventKind::lift_off) return begin_flow(c.t, xe, after);
     x_ = xe;
-    return stop(stop_status(ge.kind), stop_message(ge.kind), c.t, ge.index);
+    int index = ge.index;
+    if (ge.kind == EventKind::singular) {  // the failing pivot's coordinate, or contact, as the algorithms report it
+      Vector<M> q, qd;
+      split_state<M>(xe, q, qd);
+      index = ctx_.evaluate(c.t, q, qd).index;
+    }
+    return stop(stop_status<M>(c.guard), stop_message<M>(c.guard), c.t, index);
   }
 
   /// An event without a jump: q̇⁻ = q̇⁺, the kinetic energy unchanged.
@@ -242,13 +258,14 @@ class HybridRun {
     }
     ctx_.mode = s.mode;
     if (ctx_.mode.empty()) t_flight_ = t;
-    if (const auto r = ctx_.evaluate(t, q, qd); !r.ok()) return stop(r.status, "singular state at a mode change", t, r.index);
-    evaluate_guards<M>(data_, t, q, ctx_.tau, ctx_.mode, t_flight_, opt_, ga_);
+    const ConstrainedDynamicsResult cd = ctx_.evaluate(t, q, qd);
+    if (!cd.ok()) return stop(cd.status, "singular state at a mode change", t, cd.index);
+    evaluate_guards<M>(data_, t, q, ctx_.tau, ctx_.mode, t_flight_, cd, opt_, ga_);
     ++res_.guard_evaluations;
     if (const int j = violated_stop_guard<M>(ga_); j >= 0) {
       const GuardEvent<M> ge = guard_event<M>(j, ctx_.mode);
       if (!log(plain_event(t, x, ge.kind, ge.index, ctx_.mode))) return false;
-      return stop(stop_status(ge.kind), stop_message(ge.kind), t, ge.index);
+      return stop(stop_status<M>(j), stop_message<M>(j), t, ge.index);
     }
     armed_.fill(false);
     arm_guards<M>(ga_, ctx_.mode, opt_, armed_);
