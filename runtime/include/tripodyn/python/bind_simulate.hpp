@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "tripodyn/python/model_state.hpp"
+#include "tripodyn/python/results.hpp"
 #include "tripodyn/python/state_batch.hpp"
 #include "tripodyn/simulate.hpp"
 
@@ -63,14 +64,6 @@ void simulate_one(Data<M>& data, const double* x0, const double* xd0, const doub
   rec.result = simulate<M>(data, q0, qd0, f, 0.0, t_end, observe, opt);
 }
 
-/// A vector as a new numpy array of shape (size / width, width), or (size,) for width 0.
-inline py::array_t<double> to_array(const std::vector<double>& v, py::ssize_t width) {
-  py::array_t<double> a = width > 0 ? py::array_t<double>({static_cast<py::ssize_t>(v.size()) / width, width})
-                                    : py::array_t<double>(static_cast<py::ssize_t>(v.size()));
-  std::copy(v.begin(), v.end(), a.mutable_data());
-  return a;
-}
-
 template <GeneratedModel M>
 py::object record_object(const SimulationRecord<M>& rec) {
   const SimulationResult<M>& r = rec.result;
@@ -88,7 +81,7 @@ py::object record_object(const SimulationRecord<M>& rec) {
   d["min_pivot_ratio"] = r.min_pivot_ratio;
   d["steps"] = r.steps;
   d["rhs_evaluations"] = r.rhs_evaluations;
-  return py::module_::import("types").attr("SimpleNamespace")(**d);
+  return namespace_of(d);
 }
 
 template <GeneratedModel M>

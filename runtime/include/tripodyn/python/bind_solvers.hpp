@@ -12,6 +12,7 @@
 
 #include "tripodyn/python/bind_contacts.hpp"
 #include "tripodyn/python/model_state.hpp"
+#include "tripodyn/python/results.hpp"
 #include "tripodyn/python/state_batch.hpp"
 #include "tripodyn/tripodyn.hpp"
 
@@ -119,7 +120,7 @@ void bind_impact(py::class_<ModelState<M>>& cls) {
           result[names[i]] = v;
         }
         if (t[0].attr("ndim").cast<int>() == 1) result["table_description"] = r->outcome.description;
-        return py::module_::import("types").attr("SimpleNamespace")(**result);
+        return namespace_of(result);
       }, py::arg("q"), py::arg("qd"), py::arg("contacts"), py::arg("e") = 0.0,
       "The impact with the feet `contacts` touching the ground (thesis eq. 2.22, Table 3.8): qd_plus, the impulse "
       "and the velocities before and after per contact (n_contacts, 3), the kinetic energies, the sets as masks over "
