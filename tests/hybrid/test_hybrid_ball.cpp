@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <tuple>
 #include <vector>
 
 #include "ball.hpp"
@@ -175,6 +176,14 @@ TEST_CASE("the observer sees the samples at t0 + k dt with their mode, and bound
   opt.restitution = 1.5;
   CHECK(simulate_hybrid(data, at_height(h), Vector<B>::Zero(), Mode<B>{}, ZeroTorque<B>{}, 0.0, 0.5, obs, opt).status ==
         Status::invalid_argument);
+  // an initial state the guards would not see: a stance foot in the air or moving, a free foot underground
+  for (const auto& [z, vx, mode] : {std::tuple{0.01, 0.0, on_ground}, std::tuple{0.0, 0.1, on_ground},
+                                    std::tuple{-0.01, 0.0, Mode<B>{}}}) {
+    const auto bad = simulate_hybrid(data, at_height(z), Vector<B>(vx, 0, 0), mode, ZeroTorque<B>{}, 0.0, 0.5);
+    CHECK(bad.status == Status::invalid_argument);
+    CHECK(bad.index == 0);
+    CHECK(std::string(bad.what()).find("initial state") != std::string::npos);
+  }
   opt = {};
   opt.restitution = 0.9;
   opt.max_events = 3;

@@ -192,17 +192,17 @@ TEST_CASE("tripod15 without torques collapses: stopped as a fall below the platf
 }
 
 TEST_CASE("a singular state stops the hybrid run with its reason", "[hybrid]") {
-  // pendulum2's rod (tests/support) pointing down, in flight, shrinking: D = diag(m, m d²) is singular at
-  // d = 0 (d = 0.5 − 5 t + g t² / 2: gravity extends it), which the run would pass through
+  // pendulum2's rod (tests/support) pointing up, its tip in flight, shrinking: D = diag(m, m d²) is singular
+  // at d = 0 (d = 0.5 − 5 t − g t² / 2), where the tip would also touch the ground
   using P = tripodyn::testing::closed_form_pendulum2;
   Data<P> data;
-  const HybridResult<P> r = simulate_hybrid(data, Vector<P>(0.5, M_PI), Vector<P>(-5.0, 0.0), Mode<P>{},
+  const HybridResult<P> r = simulate_hybrid(data, Vector<P>(0.5, 0.0), Vector<P>(-5.0, 0.0), Mode<P>{},
                                             ZeroTorque<P>{}, 0.0, 1.0);
   INFO(r.what());
   CHECK(r.status == Status::singular_mass_matrix);
   CHECK(r.index == 1);  // φ1's pivot, m d²
   // where the pivot ratio D_11 / D_11(t0) = (d / d0)² reaches 1e-8 (relative_pivot_tolerance): d = 1e-4 d0
-  const double t_singular = (5.0 - std::sqrt(25.0 - 2 * 9.81 * (0.5 - 0.5e-4))) / 9.81;
+  const double t_singular = (-5.0 + std::sqrt(25.0 + 2 * 9.81 * (0.5 - 0.5e-4))) / 9.81;
   CHECK(std::abs(r.t - t_singular) < 1e-9);
   REQUIRE(r.events.size() == 1);
   CHECK(r.events[0].kind == EventKind::singular);

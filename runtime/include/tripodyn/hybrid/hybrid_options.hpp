@@ -44,6 +44,9 @@ struct HybridOptions {
   /// foot at or below it at an impact is a candidate of that impact.
   double contact_height_tolerance = 1e-9;
   double velocity_tolerance = 1e-9;  ///< m/s, as ImpactOptions
+  /// The initial state: the feet of mode0 within this of the ground and at
+  /// rest (m, m/s), the free feet not below the ground by more.
+  double initial_contact_tolerance = 1e-6;
   double force_tolerance = 1e-9;     ///< N: λ_n >= −this is a foot that pushes (mode resolution)
   Vector<M> q_min = Vector<M>::Constant(-inf);  ///< joint limits (per coordinate)
   Vector<M> q_max = Vector<M>::Constant(inf);

@@ -86,8 +86,24 @@ class HybridRun {
     t_ = last_sample_ = t0_;
     ctx_.mode = mode0;
     if (!all_finite(x_)) return stop(Status::non_finite_state, "non-finite initial state", t0_, -1);
+    if (const int k = misplaced_foot(q0, qd0, mode0); k >= 0)
+      return stop(Status::invalid_argument,
+                  "initial state: a foot of mode0 is not on the ground at rest, or a free foot is below the ground",
+                  t0_, k);
     if (!begin_flow(t0_, x_, mode0)) return false;
     return observe(t0_, x_);
+  }
+
+  /// A foot of mode0 off the ground or moving (beyond initial_contact_tolerance), or a free foot below
+  /// the ground by more than that: its index, else -1. The guards would not see either.
+  int misplaced_foot(const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0) {
+    const double tol = opt_.initial_contact_tolerance;
+    for (int k = 0; k < M::n_contacts; ++k) {
+      const double z = contact_position(data_, q0, k).z();
+      if (!mode0.contains(k) && z < -tol) return k;
+      if (mode0.contains(k) && !(std::abs(z) <= tol && (contact_jacobian(data_, q0, k) * qd0).norm() <= tol)) return k;
+    }
+    return -1;
   }
 
   /// Flows and events until t1 or a stop.

@@ -57,7 +57,8 @@ const char* invalid_hybrid(double t0, double t1, const HybridOptions<M>& opt) {
     return "zeno_impacts outside [2, 64] or zeno_window negative";
   if (opt.max_events > EventLog<M>::capacity) return "max_events above the event log's capacity";
   if (opt.height_coordinate < -1 || opt.height_coordinate >= M::nq) return "height_coordinate out of range";
-  if (!(opt.contact_height_tolerance >= 0.0 && opt.velocity_tolerance >= 0.0 && opt.force_tolerance >= 0.0))
+  if (!(opt.contact_height_tolerance >= 0.0 && opt.velocity_tolerance >= 0.0 && opt.force_tolerance >= 0.0 &&
+        opt.initial_contact_tolerance >= 0.0))
     return "negative contact tolerance";
   if (!(opt.max_flight_time >= 0.0)) return "max_flight_time negative or NaN";
   return nullptr;
@@ -69,8 +70,9 @@ const char* invalid_hybrid(double t0, double t1, const HybridOptions<M>& opt) {
 /// under the controller u(t, q, q̇, mode) -> τ (HybridController), calling
 /// observe(t, q, q̇, mode) at t0 + k dt (and t1); an observer returning bool
 /// stops the run by returning false. The feet of mode0 must be on the
-/// ground with zero velocity (they are pinned where they are); a foot of
-/// mode0 that would pull lifts off at t0 (logged).
+/// ground at rest and the free feet not below it (initial_contact_tolerance;
+/// else Status::invalid_argument, index the foot); the feet of mode0 are
+/// pinned where they are, and one that would pull lifts off at t0 (logged).
 template <GeneratedModel M, class Controller, class Observer = NoHybridObserver>
   requires HybridController<std::remove_reference_t<Controller>, M>
 HybridResult<M> simulate_hybrid(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0,
