@@ -22,9 +22,9 @@ struct HybridOptions {
   double dt = 1e-3;        ///< output interval, s: the observer is called at t0 + k dt
   double abs_tol = 1e-10;  ///< dopri5 absolute error tolerance
   double rel_tol = 1e-10;  ///< dopri5 relative error tolerance
-  /// dopri5 largest step, s (0: no limit). Guards are checked at step ends:
-  /// a guard that crosses 0 and back within one step is not seen, so this
-  /// bounds the shortest excursion that is.
+  /// dopri5 largest step, s (0: no limit). Guards are sampled at each
+  /// step's ends and midpoint (event_locator.hpp): a dip below 0 and back
+  /// that the three samples do not hint at is not seen, and this bounds it.
   double max_step = 1e-2;
   /// The first step after an event, s: short, so that the accepted states
   /// see a foot that bounces or lifts off above contact_height_tolerance
