@@ -89,10 +89,23 @@ TEST_CASE("a ball pulled up lifts off where its normal force crosses 0", "[hybri
   // λ_z at the event, from the constrained dynamics there
   Data<B> check;
   REQUIRE(constrained_dynamics(check, e.q, e.qd_before, pull(e.t, e.q, e.qd_before, on_ground), on_ground).ok());
-  CHECK(std::abs(check.lambda(2)) < 1e-9);
+  CHECK(std::abs(check.lambda(2)) < 2e-9);  // crosses −force_tolerance (1e-9 N)
   // after it: z = ∫∫ (t/T − 1) g = g (t − T)³ / (6 T) (the force exceeds the weight)
   const double t1 = 0.4;
   CHECK(r.q(2) == Approx(g * std::pow(t1 - T, 3) / (6 * T)).epsilon(1e-8));
+}
+
+TEST_CASE("a foot that barely pulls at the start is kept, and lifts off when its force passes -1e-9 N", "[hybrid]") {
+  Data<B> data;
+  // λ_z = m g − τ_z = −5e-10 − 1e-3 t: within force_tolerance (1e-9 N) at t = 0, beyond it at t = 5e-7 s
+  const auto pull = [](double t, const Vector<B>&, const Vector<B>&, Mode<B>) {
+    return Vector<B>(0.0, 0.0, m * g + 5e-10 + 1e-3 * t);
+  };
+  const HybridResult<B> r = simulate_hybrid(data, at_height(0.0), Vector<B>::Zero(), on_ground, pull, 0.0, 1e-3);
+  REQUIRE(r.ok());
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].kind == EventKind::lift_off);
+  CHECK(std::abs(r.events[0].t - 5e-7) < 1e-10);
 }
 
 TEST_CASE("a ball pushed sideways slips at |λ_t| = μ λ_n, and the run stops", "[hybrid]") {

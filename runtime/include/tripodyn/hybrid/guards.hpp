@@ -8,7 +8,7 @@
 /// | guard            | for                     | value                      | event        |
 /// |------------------|-------------------------|----------------------------|--------------|
 /// | contact(k)       | free foot k             | height p_k,z(q)            | touchdown    |
-/// | contact(k)       | stance foot k           | normal force λ_k,z         | lift-off     |
+/// | contact(k)       | stance foot k           | normal force λ_k,z + force_tolerance | lift-off |
 /// | slip(k)          | stance foot k, μ finite | μ λ_k,z − ‖(λ_k,x, λ_k,y)‖ | slip (stop)  |
 /// | lower(i), upper(i) | coordinate i          | q_i − q_min,i, q_max,i − q_i | joint limit (stop) |
 /// | torque(i)        | coordinate i            | τ_max,i − |τ_i|            | torque limit (stop) |
@@ -106,7 +106,7 @@ void evaluate_guards(Data<M>& data, double t, const Vector<M>& q, const Vector<M
       continue;
     }
     const auto f = data.lambda.template segment<3>(3 * r);
-    g[L::contact(k)] = f.z();
+    g[L::contact(k)] = f.z() + opt.force_tolerance;  // >= 0: the foot pushes, as settle_mode keeps it
     if (friction) g[L::slip(k)] = opt.friction * f.z() - std::hypot(f.x(), f.y());
   }
   for (int i = 0; i < L::nq; ++i) {
