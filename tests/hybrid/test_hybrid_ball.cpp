@@ -41,6 +41,19 @@ TEST_CASE("a dropped ball lands at sqrt(2 h / g) and stays with e = 0", "[hybrid
   CHECK(r.qd.norm() < 1e-12);
 }
 
+TEST_CASE("a ball on the ground moving down lands at the start", "[hybrid]") {
+  Data<B> data;
+  const HybridResult<B> r =
+      simulate_hybrid(data, at_height(0.0), Vector<B>(0.3, 0.0, -1.0), Mode<B>{}, ZeroTorque<B>{}, 0.0, 0.1);
+  REQUIRE(r.ok());
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].kind == EventKind::touchdown);
+  CHECK(r.events[0].t == 0.0);
+  CHECK(r.events[0].kinetic_energy_before == Approx(0.5 * m * (0.09 + 1.0)));
+  CHECK(std::abs(r.events[0].kinetic_energy_after) < 1e-20);  // e = 0 and no slip: the ball stops
+  CHECK(r.mode == on_ground);
+}
+
 TEST_CASE("a bouncing ball's impact times follow e^k, and the Zeno sequence stops the run", "[hybrid]") {
   Data<B> data;
   const double h = 0.2, e = 0.8;

@@ -90,8 +90,22 @@ class HybridRun {
       return stop(Status::invalid_argument,
                   "initial state: a foot of mode0 is not on the ground at rest, or a free foot is below the ground",
                   t0_, k);
-    if (!begin_flow(t0_, x_, mode0)) return false;
+    // a free foot at the ground moving down lands at once (its guard, armed only above the ground, would not)
+    if (const int k = landing_foot(q0, qd0, mode0); k >= 0) {
+      if (!touchdown(t0_, x_, k)) return false;
+    } else if (!begin_flow(t0_, x_, mode0)) {
+      return false;
+    }
     return observe(t0_, x_);
+  }
+
+  /// A free foot within initial_contact_tolerance of the ground moving down, or -1.
+  int landing_foot(const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0) {
+    for (int k = 0; k < M::n_contacts; ++k)
+      if (!mode0.contains(k) && contact_position(data_, q0, k).z() <= opt_.initial_contact_tolerance &&
+          contact_jacobian(data_, q0, k).row(2).dot(qd0) < -opt_.velocity_tolerance)
+        return k;
+    return -1;
   }
 
   /// A foot of mode0 off the ground or moving (beyond initial_contact_tolerance), or a free foot below
