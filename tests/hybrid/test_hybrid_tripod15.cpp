@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "closed_form_pendulum2.hpp"
 #include "tripod15_scenes.hpp"
@@ -207,4 +208,43 @@ TEST_CASE("a singular state stops the hybrid run with its reason", "[hybrid]") {
   REQUIRE(r.events.size() == 1);
   CHECK(r.events[0].kind == EventKind::singular);
   CHECK(std::string(r.what()).find("singular") != std::string::npos);
+}
+
+TEST_CASE("tripod15 without torques: K + P is constant on each flow, and drops by the impact's loss", "[hybrid][tripod15]") {
+  // the feet pinned do no work, so the passive flows conserve K + P; the impact (e = 0) takes K⁻ − K⁺
+  Data<T15> data, check;
+  const double h = 0.05;
+  HybridOptions<T15> opt;
+  opt.dt = 2e-3;
+  opt.height_coordinate = 2;
+  opt.min_height = 0.45;  // the legs fold: stop before they are folded through
+  struct Sample {
+    double t, E;
+    int feet;
+  };
+  std::vector<Sample> samples;
+  const auto observe = [&](double t, const Vector<T15>& q, const Vector<T15>& qd, Mode<T15> S) {
+    samples.push_back({t, mechanical_energy(check, q, qd), S.size()});
+  };
+  const HybridResult<T15> r = simulate_hybrid(data, tripod15_posture(tripod15_foot_depth + h), Vector<T15>::Zero(),
+                                              Mode<T15>{}, ZeroTorque<T15>{}, 0.0, 1.0, observe, opt);
+  INFO(r.what());
+  CHECK(r.status == Status::fall);
+  REQUIRE(r.events.size() == 2);
+  const auto& land = r.events[0];
+  REQUIRE(land.kind == EventKind::touchdown);
+  double E_flight = 0.0, E_stance = 0.0;
+  int flight = 0, stance = 0;
+  double worst = 0.0;
+  for (const Sample& s : samples) {
+    double& E0 = s.feet == 0 ? E_flight : E_stance;
+    int& n = s.feet == 0 ? flight : stance;
+    if (n++ == 0) E0 = s.E;
+    worst = std::fmax(worst, std::abs(s.E - E0));
+  }
+  CHECK(flight > 20);
+  CHECK(stance > 20);
+  CHECK(worst < 1e-8);  // J, on a total of about 27 J
+  CHECK(E_stance - E_flight == Approx(land.kinetic_energy_after - land.kinetic_energy_before).epsilon(1e-7));
+  CHECK(land.kinetic_energy_after < land.kinetic_energy_before);
 }
