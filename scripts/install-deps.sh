@@ -13,6 +13,6 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   liburdfdom-dev libtinyxml-dev \
   catch2 libbenchmark-dev liborocos-kdl-dev \
   gnuplot-nox valgrind \
-  python3-dev python3-numpy pybind11-dev python3-pytest \
+  python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib \
   clang-14 libclang-rt-14-dev >/dev/null
 echo "tripodyn: dependencies installed"

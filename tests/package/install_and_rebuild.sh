@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# install_and_rebuild.sh SOURCE_DIR BUILD_DIR CMAKE_GENERATOR CXX
+# install_and_rebuild.sh SOURCE_DIR BUILD_DIR CMAKE_GENERATOR CXX [PYTHON]
 #
 # tripodyn used the way another project uses it, with the README's snippets
 # run exactly as written (tests/package/readme_snippet.sh extracts them):
@@ -14,9 +14,13 @@
 #  4. examples/ configures as a project of its own against the package;
 #     arm2 and the swing-leg controller build and run;
 #  5. "ci-diff", "controller" and "urdf" run in a folder that looks like the
-#     repository.
+#     repository;
+#  6. with PYTHON (the interpreter the bindings are built for, first on PATH
+#     as `python3`): "python-tour" on the build tree, then
+#     "python-downstream-cmake" and "python-downstream-run": arm2 as a Python
+#     module against the installed package prints my_controller's tau.
 set -euo pipefail
-src=$1 build_dir=$2 generator=$3 cxx=$4
+src=$1 build_dir=$2 generator=$3 cxx=$4 python=${5:-}
 snippet() { "$src/tests/package/readme_snippet.sh" "$src/README.md" "$1"; }
 work=$(mktemp -d "${TMPDIR:-/tmp}/tripodyn-package-XXXXXX")
 trap 'rm -rf "$work"' EXIT
@@ -87,4 +91,24 @@ grep -q "max foot error" "$work/controller.log" || fail "the swing-leg example p
 snippet urdf > urdf.sh
 PATH="$prefix/bin:$PATH" bash -e urdf.sh || fail "urdf snippet"
 [ -s prototype.yaml ] && [ -s generated-prototype/prototype.hpp ] && [ -s leg3.urdf ] || fail "urdf snippet outputs"
+
+# 6. Python: the build tree's package, then a model of one's own against the installed one
+if [ -n "$python" ]; then
+  ls "$prefix"/lib/python3*/*-packages/tripodyn/tripodyn_model_leg3*.so > /dev/null || fail "not installed: the Python package"
+  pybin=$(mktemp -d "$work/pybin-XXXXXX")
+  ln -s "$python" "$pybin/python3"
+  export PATH="$pybin:$PATH"
+  snippet python-tour > python-tour.sh
+  bash -e python-tour.sh > "$work/python-tour.log" || { cat "$work/python-tour.log"; fail "python-tour snippet"; }
+  grep -q "(10000, 15)" "$work/python-tour.log" || fail "python-tour printed no batch shape"
+  mkdir "$work/my_robot_py" && cd "$work/my_robot_py"
+  cp "$src/examples/arm2/arm2.yaml" .
+  snippet python-downstream-cmake > CMakeLists.txt
+  snippet python-downstream-run > run.sh
+  bash -e run.sh > "$work/python-run.log" 2>&1 || { cat "$work/python-run.log"; fail "python-downstream-run"; }
+  from_python=$(grep "^tau to hold" "$work/python-run.log")
+  from_cpp=$(echo "$before" | grep "^tau to hold")
+  echo "python: $from_python"
+  [ "$from_python" = "$from_cpp" ] || fail "the Python module of arm2 gives '$from_python', my_controller '$from_cpp'"
+fi
 echo "package test passed"

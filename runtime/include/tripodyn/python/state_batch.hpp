@@ -74,11 +74,17 @@ inline py::array_t<double> result_array(py::ssize_t rows, const ResultShape& sha
   return py::reinterpret_steal<py::array_t<double>>(a);
 }
 
-/// The C++ column-major matrix m into `out` in numpy's row-major order.
+/// The C++ column-major matrix m into `out` in numpy's row-major order (a
+/// vector as it is).
 template <class Matrix>
 void store_row_major(const Matrix& m, double* out) {
-  for (Eigen::Index i = 0; i < m.rows(); ++i)
-    for (Eigen::Index j = 0; j < m.cols(); ++j) out[i * m.cols() + j] = m(i, j);
+  using Plain = typename Matrix::PlainObject;
+  constexpr int rows = Plain::RowsAtCompileTime, cols = Plain::ColsAtCompileTime;
+  if constexpr (rows == 1 || cols == 1) {
+    Eigen::Map<Plain>(out, m.rows(), m.cols()) = m;
+  } else {
+    Eigen::Map<Eigen::Matrix<double, rows, cols, Eigen::RowMajor>>(out, m.rows(), m.cols()) = m;
+  }
 }
 
 /// Where a batch stopped: a state that is not finite, or a non-ok Outcome.
@@ -111,8 +117,8 @@ BatchStop run_loop(Data<M>& data, const StateArguments<K>& in, const std::array<
   for (py::ssize_t i = 0; i < in.count(); ++i) {
     for (std::size_t k = 0; k < K; ++k) {
       const double* xk = in.args[k].data + i * M::nq;
-      if (const int bad = first_non_finite(xk, M::nq); bad >= 0) return {i, static_cast<int>(k), bad, {}};
       x[k] = Eigen::Map<const Vector<M>>(xk);
+      if (!x[k].allFinite()) return {i, static_cast<int>(k), first_non_finite(xk, M::nq), {}};
     }
     for (std::size_t r = 0; r < R; ++r) row_out[r] = out[r] + i * shapes[r].size();
     if constexpr (std::is_void_v<decltype(kernel(data, x, row_out))>) {
