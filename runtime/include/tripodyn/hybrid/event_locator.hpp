@@ -128,8 +128,11 @@ GuardCrossing locate_crossing(GuardsAt&& guards_at, const StepGuards<M>& s, cons
     if (!armed[static_cast<std::size_t>(j)] ||
         !detail::crossing_bracket<M>(guards_at, j, s, t_hi, g_hi, c.iterations))
       continue;
-    if (c.found() && t_hi > c.t) t_hi = c.t, g_hi = detail::guard_at<M>(guards_at, j, c.t);
-    if (!(g_hi < 0.0)) continue;  // not below 0 before the crossing found already
+    if (c.found() && t_hi > c.t) {  // only a crossing before the one found already matters
+      t_hi = c.t;
+      g_hi = detail::guard_at<M>(guards_at, j, c.t);
+      if (!(g_hi < 0.0)) continue;
+    }
     const double tj = detail::refine_crossing<M>(guards_at, j, s.ta, s.ga[static_cast<std::size_t>(j)], t_hi, g_hi,
                                                  tol, c.iterations);
     if (!c.found() || tj < c.t) {
