@@ -73,6 +73,19 @@ struct leg3 {
   static constexpr std::array<int, 0> passive_coordinates{};
   /// A reference posture the analyses start from (the model file's posture, at the default parameters).
   static constexpr std::array<double, nq> posture{0.0, 0.0, 0.0};
+  /// The model file's legs: the foot (an index into contact_names), the coordinates
+  /// first_coordinate .. first_coordinate + n_coordinates - 1 that move it from the mount,
+  /// and the mount's turn about z in its parent frame (rad).
+  struct Leg {
+    const char* name;
+    int contact;
+    int first_coordinate;
+    int n_coordinates;
+    double mount_angle;
+  };
+  static constexpr std::array<Leg, 1> legs{{
+      {"leg", 0, 0, 3, 0.0},
+  }};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -107,6 +120,19 @@ struct leg3 {
       {"m3", "0.5", 0.5, false, "shank mass"},
       {"t", "0.02", 0.02, false, "link thickness (square section t x t)"},
   }};
+  /// Every parameter, typed: param::name(params) is the runtime field for a runtime
+  /// parameter, the baked value otherwise.
+  struct param {
+    static constexpr double g(const Params& params) noexcept { return params.g; }
+    static constexpr double r(const Params& params) noexcept { return params.r; }
+    static constexpr double d1(const Params& params) noexcept { return params.d1; }
+    static constexpr double d2(const Params& params) noexcept { return params.d2; }
+    static constexpr double d3(const Params& params) noexcept { return params.d3; }
+    static constexpr double m1(const Params& params) noexcept { return params.m1; }
+    static constexpr double m2(const Params& params) noexcept { return params.m2; }
+    static constexpr double m3(const Params& params) noexcept { return params.m3; }
+    static constexpr double t(const Params& params) noexcept { return params.t; }
+  };
 
   /// The runtime parameters and every term of the functions that depends on them
   /// only: computed once per Params by constants(), not per call.

@@ -58,6 +58,17 @@ struct pendulum2 {
   static constexpr std::array<int, 1> passive_coordinates{1};
   /// A reference posture the analyses start from (the model file's posture, at the default parameters).
   static constexpr std::array<double, nq> posture{0.0, 0.0};
+  /// The model file's legs: the foot (an index into contact_names), the coordinates
+  /// first_coordinate .. first_coordinate + n_coordinates - 1 that move it from the mount,
+  /// and the mount's turn about z in its parent frame (rad).
+  struct Leg {
+    const char* name;
+    int contact;
+    int first_coordinate;
+    int n_coordinates;
+    double mount_angle;
+  };
+  static constexpr std::array<Leg, 0> legs{};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -78,6 +89,12 @@ struct pendulum2 {
       {"g", "9.81", 9.81, false, "gravity"},
       {"m", "1.0", 1.0, false, "point mass"},
   }};
+  /// Every parameter, typed: param::name(params) is the runtime field for a runtime
+  /// parameter, the baked value otherwise.
+  struct param {
+    static constexpr double g(const Params& params) noexcept { return params.g; }
+    static constexpr double m(const Params& params) noexcept { return params.m; }
+  };
 
   /// The runtime parameters and every term of the functions that depends on them
   /// only: computed once per Params by constants(), not per call.

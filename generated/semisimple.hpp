@@ -81,6 +81,17 @@ struct semisimple {
   static constexpr std::array<int, 1> passive_coordinates{0};
   /// A reference posture the analyses start from (the model file's posture, at the default parameters).
   static constexpr std::array<double, nq> posture{0.0, 0.0, 0.5235987755982989};
+  /// The model file's legs: the foot (an index into contact_names), the coordinates
+  /// first_coordinate .. first_coordinate + n_coordinates - 1 that move it from the mount,
+  /// and the mount's turn about z in its parent frame (rad).
+  struct Leg {
+    const char* name;
+    int contact;
+    int first_coordinate;
+    int n_coordinates;
+    double mount_angle;
+  };
+  static constexpr std::array<Leg, 0> legs{};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -119,6 +130,21 @@ struct semisimple {
       {"theta_s3", "pi/3", 1.0471975511965979, false, "stance legs' locked knee"},
       {"theta_c3", "pi/3", 1.0471975511965979, false, "leg C's locked knee (default theta_s3)"},
   }};
+  /// Every parameter, typed: param::name(params) is the runtime field for a runtime
+  /// parameter, the baked value otherwise.
+  struct param {
+    static constexpr double g(const Params& params) noexcept { return params.g; }
+    static constexpr double r(const Params& params) noexcept { return params.r; }
+    static constexpr double d1(const Params& params) noexcept { return params.d1; }
+    static constexpr double d2(const Params& params) noexcept { return params.d2; }
+    static constexpr double d3(const Params& params) noexcept { return params.d3; }
+    static constexpr double M(const Params& params) noexcept { return params.M; }
+    static constexpr double mk(const Params& params) noexcept { return params.mk; }
+    static constexpr double t(const Params& params) noexcept { return params.t; }
+    static constexpr double theta_s2(const Params& params) noexcept { return params.theta_s2; }
+    static constexpr double theta_s3(const Params& params) noexcept { return params.theta_s3; }
+    static constexpr double theta_c3(const Params& params) noexcept { return params.theta_c3; }
+  };
 
   /// The runtime parameters and every term of the functions that depends on them
   /// only: computed once per Params by constants(), not per call.

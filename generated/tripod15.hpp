@@ -108,6 +108,21 @@ struct tripod15 {
   static constexpr std::array<int, 6> passive_coordinates{0, 1, 2, 3, 4, 5};
   /// A reference posture the analyses start from (the model file's posture, at the default parameters).
   static constexpr std::array<double, nq> posture{0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0, 0.0};
+  /// The model file's legs: the foot (an index into contact_names), the coordinates
+  /// first_coordinate .. first_coordinate + n_coordinates - 1 that move it from the mount,
+  /// and the mount's turn about z in its parent frame (rad).
+  struct Leg {
+    const char* name;
+    int contact;
+    int first_coordinate;
+    int n_coordinates;
+    double mount_angle;
+  };
+  static constexpr std::array<Leg, 3> legs{{
+      {"A", 0, 6, 3, 2.0943951023931957},
+      {"B", 1, 9, 3, -2.0943951023931957},
+      {"C", 2, 12, 3, 0.0},
+  }};
 
   /// Runtime parameters, with the model file's defaults.
   struct Params {
@@ -147,6 +162,20 @@ struct tripod15 {
       {"m3", "0.5", 0.5, true, "shank mass"},
       {"t", "0.02", 0.02, true, "link and platform thickness"},
   }};
+  /// Every parameter, typed: param::name(params) is the runtime field for a runtime
+  /// parameter, the baked value otherwise.
+  struct param {
+    static constexpr double g(const Params&) noexcept { return baked::g; }
+    static constexpr double r(const Params&) noexcept { return baked::r; }
+    static constexpr double d1(const Params&) noexcept { return baked::d1; }
+    static constexpr double d2(const Params&) noexcept { return baked::d2; }
+    static constexpr double d3(const Params&) noexcept { return baked::d3; }
+    static constexpr double M(const Params&) noexcept { return baked::M; }
+    static constexpr double m1(const Params&) noexcept { return baked::m1; }
+    static constexpr double m2(const Params&) noexcept { return baked::m2; }
+    static constexpr double m3(const Params&) noexcept { return baked::m3; }
+    static constexpr double t(const Params&) noexcept { return baked::t; }
+  };
 
   /// The runtime parameters and every term of the functions that depends on them
   /// only: computed once per Params by constants(), not per call.

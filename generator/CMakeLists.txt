@@ -18,6 +18,7 @@ add_library(tripodyn_gen_lib STATIC
   src/parse/expression_reader.cpp
   src/parse/section_readers.cpp
   src/parse/model_checks.cpp
+  src/parse/legs_section.cpp
   src/derive/symbolic_tree.cpp
   src/derive/leg_lanes.cpp
   src/derive/program.cpp

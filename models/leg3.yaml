@@ -43,3 +43,6 @@ bodies:                  # each link lies along its frame's x axis, centre of ma
 
 contacts:
   - {name: foot, frame: shank, point: [0, 0, 0]}
+
+legs:                    # the generated header's `legs`: the leg's coordinates and mount
+  - {name: leg, contact: foot, mount: hip_mount}

@@ -85,3 +85,10 @@ contacts:
   - {name: foot_A, frame: A_shank}
   - {name: foot_B, frame: B_shank}
   - {name: foot_C, frame: C_shank}
+
+# The legs, as the analyses address them (the generated header's `legs`):
+# leg C is the back leg of the thesis' motions (§3.2).
+legs:
+  - {name: A, contact: foot_A, mount: A_mount}
+  - {name: B, contact: foot_B, mount: B_mount}
+  - {name: C, contact: foot_C, mount: C_mount}

@@ -4,7 +4,7 @@
 // per step (Data<M> is fixed-size).
 //
 // Each control step, for the desired foot sample (p, v, a) at time t:
-//   q_d   = IK(p)                                  (closed form, tripodyn/leg_ik.hpp, knee up)
+//   q_d   = IK(p)                                  (closed form, tripodyn/analysis/leg_ik.hpp, knee up)
 //   qd_d  = J(q_d)^-1 v
 //   qdd_d = J(q_d)^-1 (a - Jdot(q_d, qd_d) qd_d)   (J, Jdot qd: contact_jacobian, contact_jdot_qd)
 //   tau   = D(q) (qdd_d + Kd (qd_d - qd) + Kp (q_d - q)) + C(q, qd) qd + g(q)
@@ -18,7 +18,7 @@
 #include "swing_trajectory.hpp"
 #include "tripodyn/contact_kinematics.hpp"
 #include "tripodyn/data.hpp"
-#include "tripodyn/leg_ik.hpp"
+#include "tripodyn/analysis/tripod_legs.hpp"
 #include "tripodyn/mass_matrix.hpp"
 #include "tripodyn/nonlinear_effects.hpp"
 
@@ -37,12 +37,12 @@ class SwingLegController {
 
   /// `believed`: the model's parameters; `wn`: closed-loop natural frequency (rad/s).
   explicit SwingLegController(const M::Params& believed, double wn = 40.0)
-      : measured_(believed), desired_(believed), leg_{believed.r, 0.0, believed.d1, believed.d2, believed.d3},
+      : measured_(believed), desired_(believed), leg_(analysis::insect_leg<M>(believed, 0)),
         kp_(wn * wn), kd_(2 * wn) {}
 
   /// Desired joint state for a foot sample (world = leg3's platform frame).
   const Reference& reference(const SwingTrajectory::Sample& foot) {
-    const LegIkResult ik = insect_leg_ik(leg_, foot.p, KneeBranch::up, reference_.q[0]);
+    const analysis::LegIkResult ik = analysis::insect_leg_ik(leg_, foot.p, analysis::KneeBranch::up, reference_.q[0]);
     if (!ik.ok()) {
       reference_.reachable = false;
       return reference_;
@@ -75,7 +75,7 @@ class SwingLegController {
  private:
   Data<M> measured_;  // D, C qd + g at the measured q
   Data<M> desired_;   // J, Jdot qd at the desired q
-  InsectLeg leg_;     // leg3's leg for the IK: mount Tx(r), links d1, d2, d3
+  analysis::InsectLeg leg_;  // leg3's leg for the IK, from its generated header
   Reference reference_;
   double kp_, kd_;
 };

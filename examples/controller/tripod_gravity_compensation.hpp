@@ -22,19 +22,17 @@
 #include "tripodyn/contact_kinematics.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/gravity.hpp"
-#include "tripodyn/leg_ik.hpp"
+#include "tripodyn/analysis/tripod_legs.hpp"
 
 namespace tripodyn::examples {
 
 using Tripod = tripodyn::models::tripod15;
 using TripodVector = Vector<Tripod>;
 
-/// tripod15's legs A, B, C (its A_mount, B_mount, C_mount rows and baked lengths).
-inline std::array<InsectLeg, 3> tripod15_legs() {
-  using b = Tripod::baked;
-  std::array<InsectLeg, 3> legs;
-  const std::array<double, 3> placement{2 * std::numbers::pi / 3, -2 * std::numbers::pi / 3, 0.0};
-  for (int i = 0; i < 3; ++i) legs[static_cast<std::size_t>(i)] = InsectLeg{b::r, placement[static_cast<std::size_t>(i)], b::d1, b::d2, b::d3};
+/// tripod15's legs A, B, C, as its generated header gives them (legs, param).
+inline std::array<analysis::InsectLeg, 3> tripod15_legs() {
+  std::array<analysis::InsectLeg, 3> legs;
+  for (int i = 0; i < 3; ++i) legs[static_cast<std::size_t>(i)] = analysis::insect_leg<Tripod>(Tripod::Params{}, i);
   return legs;
 }
 
@@ -51,9 +49,9 @@ inline TripodVector standing_configuration(const Eigen::Matrix<double, 6, 1>& ba
   ok = true;
   for (std::size_t leg = 0; leg < 3; ++leg) {
     const Vector3 in_platform = R.transpose() * (feet[leg] - base.head<3>());
-    const LegIkResult ik = insect_leg_ik(legs[leg], in_platform, KneeBranch::up);
+    const analysis::LegIkResult ik = analysis::insect_leg_ik(legs[leg], in_platform, analysis::KneeBranch::up);
     ok = ok && ik.ok();
-    q.segment<3>(6 + 3 * static_cast<int>(leg)) = Vector3(ik.q[0], ik.q[1], ik.q[2]);
+    q.segment<3>(analysis::first_coordinate<Tripod>(static_cast<int>(leg))) = Vector3(ik.q[0], ik.q[1], ik.q[2]);
   }
   return q;
 }

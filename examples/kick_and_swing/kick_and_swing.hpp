@@ -14,7 +14,7 @@
 //     on the ground at the tilt φ_land, where it lands: touchdown, impact;
 //  3. three-leg stance again: every leg held (PD, softer) at the joint angles
 //     that level the platform at 0.6 m over the centroid of the feet where
-//     they stand (stance_reference: leg_ik.hpp).
+//     they stand (stance_reference: analysis/leg_ik.hpp).
 //
 // The tilt. Feet A and B are symmetric about the platform's x axis and leg C
 // lies on it, so the motion stays in the x-z plane (y, yaw, roll stay 0) and
@@ -25,7 +25,7 @@
 //
 // The constraint. Φ(φ) puts foot C at X(φ) = X_land + k_x (φ − φ_land),
 // Z(φ) = X(φ) tan φ_land + k_z (φ_land − φ) from the foot line (through leg
-// C's inverse kinematics, leg_ik.hpp): then
+// C's inverse kinematics, analysis/leg_ik.hpp): then
 // H(φ) = cos φ [X (tan φ_land − tan φ) + k_z (φ_land − φ)] > 0 for φ < φ_land
 // and H(φ_land) = 0 — the foot is off the ground on the whole swing and
 // lands at the tilt φ_land, X_land from the foot line.
@@ -35,7 +35,7 @@
 #include <Eigen/Dense>
 
 #include "tripod15.hpp"
-#include "tripodyn/leg_ik.hpp"
+#include "tripodyn/analysis/tripod_legs.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 namespace kick_and_swing {
@@ -44,7 +44,12 @@ using M = tripodyn::models::tripod15;
 using Vec = tripodyn::Vector<M>;
 using Mode = tripodyn::Mode<M>;
 
-inline constexpr int leg_A = 6, leg_B = 9, leg_C = 12;  // first coordinate of each leg
+// first coordinate of each leg, from the generated header's legs
+inline constexpr int leg_A = tripodyn::analysis::first_coordinate<M>(tripodyn::analysis::leg_A);
+inline constexpr int leg_B = tripodyn::analysis::first_coordinate<M>(tripodyn::analysis::leg_B);
+inline constexpr int leg_C = tripodyn::analysis::first_coordinate<M>(tripodyn::analysis::leg_C);
+/// Leg `leg` (0, 1, 2 = A, B, C) of tripod15 as its generated header gives it (legs, param).
+inline tripodyn::analysis::InsectLeg insect_leg(int leg) { return tripodyn::analysis::insect_leg<M>(M::Params{}, leg); }
 inline constexpr int pitch = 4;                         // q5: the tilt about the A-B foot line
 inline constexpr double hip_pitch0 = M_PI / 6, knee0 = M_PI / 3;  // the posture of thesis Fig. 4.1
 
@@ -76,7 +81,7 @@ struct StepParameters {
 class StepController {
  public:
   explicit StepController(const StepParameters& p = {}) : p_(p), data_() {
-    const tripodyn::InsectLeg leg_a{0.12, 2 * M_PI / 3, 0.1, 0.4, 0.4};
+    const tripodyn::analysis::InsectLeg leg_a = insect_leg(0);
     const Eigen::Vector3d foot_a = leg_a.foot({0.0, hip_pitch0, knee0});
     line_x_ = foot_a.x();
     line_z_ = foot_a.z();
@@ -95,7 +100,7 @@ class StepController {
   }
 
   /// Three-leg stance: the joint angles that put the platform level at height 0.6 over the centroid of
-  /// the feet, with each foot where it is (inverse kinematics, leg_ik.hpp); constant while the feet are pinned.
+  /// the feet, with each foot where it is (inverse kinematics, analysis/leg_ik.hpp); constant while the feet are pinned.
   Vec stance_reference(const Vec& q) {
     Eigen::Vector3d feet[3], centre = Eigen::Vector3d::Zero();
     for (int k = 0; k < 3; ++k) {
@@ -107,11 +112,11 @@ class StepController {
     ref(1) = centre.y();
     const double cy = std::cos(q(3)), sy = std::sin(q(3));
     ref(3) = q(3);
-    const tripodyn::InsectLeg legs[3] = {{0.12, 2 * M_PI / 3, 0.1, 0.4, 0.4}, {0.12, -2 * M_PI / 3, 0.1, 0.4, 0.4}, leg_c_};
+    const tripodyn::analysis::InsectLeg legs[3] = {insect_leg(0), insect_leg(1), leg_c_};
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d d = feet[k] - Eigen::Vector3d(ref(0), ref(1), ref(2));
       const Eigen::Vector3d target(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());  // platform frame
-      const tripodyn::LegIkResult ik = tripodyn::insect_leg_ik(legs[k], target, tripodyn::KneeBranch::up);
+      const tripodyn::analysis::LegIkResult ik = tripodyn::analysis::insect_leg_ik(legs[k], target, tripodyn::analysis::KneeBranch::up);
       if (ik.ok()) ref.segment<3>(leg_A + 3 * k) = Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
     }
     return ref;
@@ -124,8 +129,8 @@ class StepController {
   Eigen::Vector3d constraint(double phi) const {
     const double X = x_land_ + p_.k_x * (phi - p_.phi_land);
     const double Z = X * std::tan(p_.phi_land) + p_.k_z * (p_.phi_land - phi);
-    const tripodyn::LegIkResult ik =
-        tripodyn::insect_leg_ik(leg_c_, Eigen::Vector3d(X + line_x_, 0.0, Z + line_z_), tripodyn::KneeBranch::up);
+    const tripodyn::analysis::LegIkResult ik =
+        tripodyn::analysis::insect_leg_ik(leg_c_, Eigen::Vector3d(X + line_x_, 0.0, Z + line_z_), tripodyn::analysis::KneeBranch::up);
     return Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
   }
   const StepParameters& parameters() const { return p_; }
@@ -174,7 +179,7 @@ class StepController {
 
   StepParameters p_;
   tripodyn::Data<M> data_;  // the controller's own workspace for the constrained dynamics
-  tripodyn::InsectLeg leg_c_{0.12, 0.0, 0.1, 0.4, 0.4};
+  tripodyn::analysis::InsectLeg leg_c_ = insect_leg(2);
   double line_x_ = 0.0, line_z_ = 0.0, x_stand_ = 0.0, x_land_ = 0.0;
 };
 

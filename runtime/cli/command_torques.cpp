@@ -378,7 +378,7 @@ class TorquesCommand final : public Command {
         tm[joint_names[k]] = sum.peak[m][k].time;
       }
       mj["d_C"] = {sum.d_range[m][0], sum.d_range[m][1]};
-      const double r = parameter_value<Model>(p, "r");  // the thesis' plotted d: without the platform radius
+      const double r = Model::param::r(p);  // the thesis' plotted d: without the platform radius
       mj["d_C_minus_r"] = {sum.d_range[m][0] - r, sum.d_range[m][1] - r};
       mj["peak_tau"] = pk;
       mj["peak_time"] = tm;
@@ -480,7 +480,7 @@ class TorquesCommand final : public Command {
     fmt::format_to(out, "plot {} using 1:{} with lines lw 2 title 'thesis: platform centre'", data, col(0, 0));
     // the thesis' plots of d(t) leave out the platform radius: d_1 + the leg's reach
     fmt::format_to(out, ", '' using 1:(${} - {}) with lines lw 2 dt 5 lc 1 title 'the thesis plots d - r = d_1 + reach (r = {:g} m)'",
-                   col(0, 0), parameter_value<Model>(p, "r"), parameter_value<Model>(p, "r"));
+                   col(0, 0), Model::param::r(p), Model::param::r(p));
     if (!s.back_leg_only)
       fmt::format_to(out,
                      ", '' using 1:{} with lines lw 2 dt 2 title 'full model, static (ZMP)', '' using "

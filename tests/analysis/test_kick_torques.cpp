@@ -49,7 +49,7 @@ void check_kick(const M::Params& p, double theta2, double theta3, double moment)
   for (int j = 1; j < 3; ++j) {
     auto height = [&](double dq) {
       tripodyn::Vector<M> q = st.samples.front().q;
-      q(tripod_legs[leg_C].first + j) += dq;
+      q(first_coordinate<M>(leg_C) + j) += dq;
       M::Trig t;
       M::trig(q.data(), t);
       double pos[3];

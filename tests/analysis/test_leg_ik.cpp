@@ -14,14 +14,15 @@
 #include "leg3.hpp"
 #include "tripod15.hpp"
 #include "tripodyn/contact_ik.hpp"
-#include "tripodyn/leg_ik.hpp"
+#include "tripodyn/analysis/leg_ik.hpp"
+#include "tripodyn/analysis/tripod_legs.hpp"
 
 using tripodyn::ContactIkOptions;
 using tripodyn::ContactIkStatus;
 using tripodyn::ContactSet;
-using tripodyn::InsectLeg;
-using tripodyn::KneeBranch;
-using tripodyn::insect_leg_ik;
+using tripodyn::analysis::InsectLeg;
+using tripodyn::analysis::KneeBranch;
+using tripodyn::analysis::insect_leg_ik;
 using tripodyn::solve_contact_ik;
 using tripodyn::models::leg3;
 using tripodyn::models::tripod15;
@@ -220,4 +221,56 @@ TEST_CASE("damped Newton contact IK reports non-convergence instead of looping",
   x << 0.5, 0.2, -0.5;
   const auto none = solve_contact_ik<leg3>(leg3::constants(p), ContactSet<leg3>::all(), x, q0, Eigen::Matrix<int, 3, 1>::Zero());
   CHECK(none.status == ContactIkStatus::invalid_argument);
+}
+
+// The legs and typed parameters the generator emits from the model files'
+// `legs` and `parameters`, against the model files' rows (written again
+// above) and against the generated kinematics.
+TEST_CASE("the generated legs and parameters are the model file's, and the kinematics agrees", "[leg_ik][legs]") {
+  static_assert(tripodyn::analysis::TripodModel<tripod15>);
+  static_assert(tripodyn::analysis::InsectLegModel<leg3> && !tripodyn::analysis::TripodModel<leg3>);
+  REQUIRE(tripod15::legs.size() == 3);
+  const tripod15::Params p{};
+  for (int i = 0; i < 3; ++i) {
+    const auto& leg = tripod15::legs[static_cast<std::size_t>(i)];
+    CHECK(std::string(leg.name) == std::string(1, "ABC"[i]));
+    CHECK(std::string(tripod15::contact_names[static_cast<std::size_t>(leg.contact)]) == std::string("foot_") + "ABC"[i]);
+    CHECK(leg.first_coordinate == tripod15_legs[static_cast<std::size_t>(i)].first);
+    CHECK(leg.n_coordinates == 3);
+    // the double nearest to ±2π/3 (2.0943951023931954923...): rounded once, within half an ulp
+    const long double exact = i == 2 ? 0.0L : (i == 0 ? 1 : -1) * 2.0943951023931954923084289221863353L;
+    CHECK(std::abs(static_cast<long double>(leg.mount_angle) - exact) <= 0.5L * 4.440892098500626e-16L);
+    // legs stretched out, platform at the origin: the foot at r + d1 + d2 + d3 along the mount angle
+    tripodyn::Vector<tripod15> q = tripodyn::Vector<tripod15>::Zero();
+    const double rho = 0.12 + 0.1 + 0.4 + 0.4;
+    const Eigen::Vector3d foot = generated_foot<tripod15>(p, q, leg.contact);
+    CHECK(foot.x() == Approx(rho * std::cos(tripod15_legs[static_cast<std::size_t>(i)].angle)).margin(1e-14));
+    CHECK(foot.y() == Approx(rho * std::sin(tripod15_legs[static_cast<std::size_t>(i)].angle)).margin(1e-14));
+    // the leg's coordinates move its foot, the other legs' do not
+    for (int k = 6; k < 15; ++k) {
+      tripodyn::Vector<tripod15> qk = q;
+      qk(k) = 0.3;
+      const double moved = (generated_foot<tripod15>(p, qk, leg.contact) - foot).norm();
+      const bool own = k >= leg.first_coordinate && k < leg.first_coordinate + leg.n_coordinates;
+      INFO("leg " << leg.name << ", coordinate " << k);
+      if (own) CHECK(moved > 1e-3);
+      else CHECK(moved == 0.0);
+    }
+  }
+  // typed parameters: baked values of the file, and the runtime field where a parameter is runtime
+  CHECK(tripod15::param::d2(p) == 0.4);
+  CHECK(tripod15::param::r(p) == 0.12);
+  CHECK(tripod15::param::M(p) == 1.0);
+  leg3::Params lp{};
+  lp.d2 = 0.45;
+  lp.r = 0.2;
+  CHECK(leg3::param::d2(lp) == 0.45);
+  const InsectLeg g = tripodyn::analysis::insect_leg<leg3>(lp, 0);
+  CHECK(g.mount_radius == 0.2);
+  CHECK(g.d1 == 0.1);
+  CHECK(g.d2 == 0.45);
+  CHECK(g.d3 == 0.4);
+  CHECK(g.mount_angle == 0.0);
+  CHECK(leg3::legs[0].first_coordinate == 0);
+  CHECK(leg3::legs[0].n_coordinates == 3);
 }

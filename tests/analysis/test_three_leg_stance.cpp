@@ -21,7 +21,7 @@
 
 using namespace tripodyn::analysis;
 using tripodyn::ContactSet;
-using tripodyn::InsectLeg;
+using tripodyn::analysis::InsectLeg;
 using tripodyn::Vector;
 using M = tripodyn::models::tripod15_rt;
 

@@ -127,7 +127,7 @@ TEST_CASE("lengths and depths: at the limit accepted, one beyond refused", "[par
            "bodies:\n  - {name: bob, frame: link, mass: 1}\nx: " + repeat("[", depth - 1) + repeat("]", depth - 1) + "\n";
   };
   CHECK(errors(nested(32)) == "in.yaml:9:1: error: unknown key 'x' in the model file (expected one of: model, description, parameters, derived, "
-                              "coordinates, gravity, frames, bodies, contacts, pinned_contacts, passive, posture, functions)\n");
+                              "coordinates, gravity, frames, bodies, contacts, pinned_contacts, legs, passive, posture, functions)\n");
   CHECK(errors(nested(33)) == "in.yaml:9:35: error: YAML collections nest more than 32 deep (a model file needs 5)\n");
 }
 

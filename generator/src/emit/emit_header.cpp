@@ -65,6 +65,20 @@ void write_comment(std::ostringstream& h, const EmitPlan& plan) {
   }
 }
 
+// The model file's legs, for the analyses that address a leg by index.
+void write_legs(std::ostringstream& h, const ModelSpec& spec) {
+  h << "  /// The model file's legs: the foot (an index into contact_names), the coordinates\n"
+       "  /// first_coordinate .. first_coordinate + n_coordinates - 1 that move it from the mount,\n"
+       "  /// and the mount's turn about z in its parent frame (rad).\n";
+  h << "  struct Leg {\n    const char* name;\n    int contact;\n    int first_coordinate;\n    int n_coordinates;\n"
+       "    double mount_angle;\n  };\n";
+  h << "  static constexpr std::array<Leg, " << spec.legs.size() << "> legs{" << (spec.legs.empty() ? "" : "{");
+  for (const auto& l : spec.legs)
+    h << "\n      {" << literal(l.name) << ", " << l.contact_index << ", " << l.first_coordinate << ", " << l.n_coordinates << ", "
+      << format_double(l.mount_angle) << "},";
+  h << (spec.legs.empty() ? "};\n\n" : "\n  }};\n\n");
+}
+
 // The model's sizes and names, its tree, layout, contacts, passive coordinates and posture.
 void write_facts(std::ostringstream& h, const EmitPlan& plan) {
   const ModelSpec& spec = plan.spec;
@@ -114,8 +128,22 @@ void write_facts(std::ostringstream& h, const EmitPlan& plan) {
     for (std::size_t i = 0; i < spec.coordinates.size(); ++i)
       posture.push_back(format_double(i < spec.posture.size() ? spec.posture[i] : 0.0));
     h << "  /// A reference posture the analyses start from (the model file's posture, at the default parameters).\n";
-    h << "  static constexpr std::array<double, nq> posture{" << joined(posture, ", ") << "};\n\n";
+    h << "  static constexpr std::array<double, nq> posture{" << joined(posture, ", ") << "};\n";
   }
+  write_legs(h, spec);
+}
+
+// Every parameter by name, as C++: a misspelt name does not compile.
+void write_typed_parameters(std::ostringstream& h, const ModelSpec& spec) {
+  h << "  /// Every parameter, typed: param::name(params) is the runtime field for a runtime\n"
+       "  /// parameter, the baked value otherwise.\n  struct param {\n";
+  for (const auto& p : spec.parameters) {
+    if (p.runtime)
+      h << "    static constexpr double " << p.name << "(const Params& params) noexcept { return params." << p.name << "; }\n";
+    else
+      h << "    static constexpr double " << p.name << "(const Params&) noexcept { return baked::" << p.name << "; }\n";
+  }
+  h << "  };\n\n";
 }
 
 // Params, baked and the list of every parameter.
@@ -148,7 +176,8 @@ void write_parameters(std::ostringstream& h, const EmitPlan& plan) {
   for (const auto& p : spec.parameters)
     h << "      {" << literal(p.name) << ", " << literal(p.value_text) << ", " << param_default(p) << ", "
       << (p.runtime ? "false" : "true") << ", " << literal(p.doc) << "},\n";
-  h << "  }};\n\n";
+  h << "  }};\n";
+  write_typed_parameters(h, spec);
 }
 
 // Constants, Trig, one declaration per function, the operation counts and the contact dispatchers.

@@ -480,6 +480,16 @@ double ModelReader::at_defaults(const ex& e) const {
   return numeric_value(e, values);
 }
 
+// Exactly, then rounded once (pi/6 as the double nearest to it); at_defaults where GiNaC cannot.
+double ModelReader::rounded_at_defaults(const ex& e) const {
+  try {
+    const ex v = GiNaC::evalf(e.subs(spec_.default_values()));
+    if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) return GiNaC::ex_to<GiNaC::numeric>(v).to_double();
+  } catch (const std::exception&) {
+  }
+  return at_defaults(e);
+}
+
 // An expression that is no real number at the default parameters (a
 // division by zero, log(-1), asin(2)) would put NaN into the generated code.
 bool ModelReader::real_at_defaults(const YAML::Node& n, const ex& e, const std::string& what) {

@@ -54,7 +54,7 @@ ParseResult ModelReader::run(const std::string& text) {
   try {
     note_null_values(root);
     check_keys(root, {"model", "description", "parameters", "derived", "coordinates", "gravity", "frames", "bodies", "contacts",
-                      "pinned_contacts", "passive", "posture", "functions"},
+                      "pinned_contacts", "legs", "passive", "posture", "functions"},
                "the model file");
     spec_.file = file_;
     if (!root["model"]) {
@@ -75,6 +75,7 @@ ParseResult ModelReader::run(const std::string& text) {
       read_bodies(root["bodies"]);
       read_contacts(root["contacts"]);
       read_pinned_contacts(root["pinned_contacts"]);
+      read_legs(root["legs"]);
       read_passive(root["passive"]);
       read_posture(root["posture"]);
       read_functions(root["functions"]);
@@ -84,6 +85,7 @@ ParseResult ModelReader::run(const std::string& text) {
         error(bodies ? at(bodies) : SourceLocation{1, 1}, "the model has no body");
       }
       if (diags_.empty()) check_motion();
+      if (diags_.empty()) check_legs();
     }
   } catch (const std::exception& e) {  // a bug of this parser: still a diagnostic, never a crash
     error(SourceLocation{1, 1}, std::string("internal error while reading the model: ") + e.what());

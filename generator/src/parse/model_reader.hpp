@@ -141,6 +141,7 @@ class ModelReader {
   void read_bodies(const YAML::Node& n);
   void read_contacts(const YAML::Node& n);
   void read_pinned_contacts(const YAML::Node& n);
+  void read_legs(const YAML::Node& n);
   void read_passive(const YAML::Node& n);
   void read_posture(const YAML::Node& n);
   void read_functions(const YAML::Node& n);
@@ -154,6 +155,8 @@ class ModelReader {
   std::optional<ex> constant_value(const YAML::Node& n, const std::string& what);
   ex value_of(const std::string& name) const;  ///< what the name stands for in an expression
   double at_defaults(const ex& e) const;
+  /// e at the default parameters, evaluated exactly and rounded once to a double.
+  double rounded_at_defaults(const ex& e) const;
   bool real_at_defaults(const YAML::Node& n, const ex& e, const std::string& what);
 
   // model_checks.cpp
@@ -162,6 +165,7 @@ class ModelReader {
   /// unchecked (the body's `unchecked: true`): only symmetric and finite.
   void check_inertia(const Body& b, const YAML::Node& where, bool unchecked);
   void check_motion();
+  void check_legs();
 };
 
 }  // namespace tripodyn::gen::detail

@@ -610,14 +610,8 @@ void ModelReader::read_posture(const YAML::Node& n) {
     }
     auto e = expression(kv.second, "posture '" + name + "'", false);
     if (!e || !real_at_defaults(kv.second, *e, "posture '" + name + "'")) continue;
-    // exactly, then rounded once (pi/6 as the double nearest to it); finite in double is checked above
-    double value = at_defaults(*e);
-    try {
-      const ex v = GiNaC::evalf(e->subs(spec_.default_values()));
-      if (GiNaC::is_a<GiNaC::numeric>(v) && GiNaC::ex_to<GiNaC::numeric>(v).is_real()) value = GiNaC::ex_to<GiNaC::numeric>(v).to_double();
-    } catch (const std::exception&) {
-    }
-    spec_.posture[static_cast<std::size_t>(it - spec_.coordinates.begin())] = value;
+    // finite in double is checked above
+    spec_.posture[static_cast<std::size_t>(it - spec_.coordinates.begin())] = rounded_at_defaults(*e);
   }
 }
 

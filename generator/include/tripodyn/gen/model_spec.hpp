@@ -81,6 +81,20 @@ struct Contact {
   SourceLocation frame_where;
 };
 
+/// A leg as the analyses see it (the model file's `legs`): the contact at
+/// its foot, the frame it is mounted on, and what follows from them.
+struct Leg {
+  std::string name;
+  std::string contact;
+  std::string mount;  ///< frame whose placement in its parent is the leg's mount, turned about z only
+  SourceLocation where, contact_where, mount_where;
+  // filled by the checks of the whole file
+  int contact_index = -1;
+  int first_coordinate = 0;  ///< the coordinates moving the frames from the mount to the foot are
+  int n_coordinates = 0;     ///< first_coordinate .. first_coordinate + n_coordinates - 1
+  double mount_angle = 0.0;  ///< the mount's turn about z, rad, at the default parameters
+};
+
 /// A parameter's value replaced at generation time, without editing the
 /// model file (tripodyn-gen --set name=value, tripodyn_add_model(... SET)).
 struct ParameterOverride {
@@ -111,6 +125,8 @@ struct ModelSpec {
   /// Feet always on the ground that are not contacts of the model (a root
   /// foot pinned at the world origin, as tripod12's foot A).
   std::vector<std::string> pinned_contacts;
+  /// The legs the analyses address by index (the model file's `legs`, in its order).
+  std::vector<Leg> legs;
   /// Indices of the coordinates no actuator drives, ascending (the model file's `passive`).
   std::vector<int> passive;
   /// A reference posture (the model file's `posture`, at the default parameters; 0 where not given), one per coordinate.

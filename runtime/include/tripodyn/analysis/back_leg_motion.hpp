@@ -34,7 +34,7 @@
 #include <limits>
 #include <numbers>
 
-#include "tripodyn/leg_ik.hpp"
+#include "tripodyn/analysis/leg_ik.hpp"
 
 namespace tripodyn::analysis {
 

@@ -52,9 +52,9 @@ KickTorques kick_torques(const typename M::Params& p, double moment, ThreeLegSta
   typename M::Trig tr;
   M::trig(q.data(), tr);
   ContactJacobian<M> J;
-  M::contact_jacobian(*find_contact<M>(tripod_legs[leg_C].foot), tr, q.data(), k, J.data());
+  M::contact_jacobian(foot_contact<M>(leg_C), tr, q.data(), k, J.data());
   const Eigen::Vector3d lambda(0.0, 0.0, out.normal_force);
-  out.tau = -J.template middleCols<3>(tripod_legs[leg_C].first).transpose() * lambda;
+  out.tau = -J.template middleCols<3>(first_coordinate<M>(leg_C)).transpose() * lambda;
   return out;
 }
 

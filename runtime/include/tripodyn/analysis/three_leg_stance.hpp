@@ -65,7 +65,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <string_view>
 #include <vector>
 
 #include <Eigen/Cholesky>
@@ -75,47 +74,12 @@
 #include "tripodyn/analysis/back_leg_motion.hpp"
 #include "tripodyn/analysis/message_text.hpp"
 #include "tripodyn/analysis/support_triangle.hpp"
+#include "tripodyn/analysis/tripod_legs.hpp"
 #include "tripodyn/contacts.hpp"
-#include "tripodyn/leg_ik.hpp"
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn::analysis {
-
-/// One leg of a tripod15-family model.
-struct TripodLeg {
-  const char* foot;    ///< contact name
-  int first;           ///< index of its hip-yaw coordinate
-  double mount_angle;  ///< placement θ0 (docs/model-definitions.md, tripod15)
-};
-inline constexpr std::array<TripodLeg, 3> tripod_legs{{
-    {"foot_A", 6, 2.0 * std::numbers::pi / 3.0},
-    {"foot_B", 9, -2.0 * std::numbers::pi / 3.0},
-    {"foot_C", 12, 0.0},
-}};
-inline constexpr int leg_A = 0, leg_B = 1, leg_C = 2;
-
-/// A model with tripod15's coordinates and feet.
-template <class M>
-concept TripodModel = GeneratedModel<M> && M::nq == 15 && M::n_contacts == 3;
-
-/// Value of parameter `name`: the runtime field of p, or the baked value.
-/// Throws std::invalid_argument for a name the model does not have.
-template <GeneratedModel M>
-double parameter_value(const typename M::Params& p, std::string_view name) {
-  for (int i = 0; i < M::n_params; ++i)
-    if (name == M::param_names[static_cast<std::size_t>(i)]) return p.*(M::param_members[static_cast<std::size_t>(i)]);
-  for (const auto& info : M::parameters)
-    if (name == info.name) return info.value;
-  throw std::invalid_argument(std::string("model ") + M::name + " has no parameter '" + std::string(name) + "'");
-}
-
-/// Geometry of leg `leg` (leg_A, leg_B, leg_C) of M.
-template <TripodModel M>
-InsectLeg tripod_leg_geometry(const typename M::Params& p, int leg) {
-  return InsectLeg{parameter_value<M>(p, "r"), tripod_legs[static_cast<std::size_t>(leg)].mount_angle,
-                   parameter_value<M>(p, "d1"), parameter_value<M>(p, "d2"), parameter_value<M>(p, "d3")};
-}
 
 /// What to compute.
 struct ThreeLegStanceSetup {
@@ -243,10 +207,10 @@ class StanceSampler {
  public:
   StanceSampler(const typename M::Params& p, const typename M::Constants& k, const ThreeLegStanceSetup& s,
                 ThreeLegStanceResult<M>& res)
-      : k_(k), s_(s), motion_(tripod_leg_geometry<M>(p, leg_C), s.theta2_0, s.theta3_0, s.theta3_1, s.duration) {
-    for (int i = 0; i < 3; ++i) legs_[static_cast<std::size_t>(i)] = tripod_leg_geometry<M>(p, i);
-    res.gravity = parameter_value<M>(p, "g");
-    res.platform_mass = parameter_value<M>(p, "M");
+      : k_(k), s_(s), motion_(insect_leg<M>(p, leg_C), s.theta2_0, s.theta3_0, s.theta3_1, s.duration) {
+    for (int i = 0; i < 3; ++i) legs_[static_cast<std::size_t>(i)] = insect_leg<M>(p, i);
+    res.gravity = M::param::g(p);
+    res.platform_mass = M::param::M(p);
     res.total_mass = tripod_total_mass<M>(k, res.gravity);
     weight_ = res.platform_mass * res.gravity;
     Q_(0) = -s.push;  // generalized force of −f_p x̂ on the platform centre
@@ -254,11 +218,6 @@ class StanceSampler {
 
   /// Contacts, platform height and the feet; false with `error` set if the setup cannot stand.
   bool place_feet(ThreeLegStanceResult<M>& res) {
-    for (int i = 0; i < 3; ++i) {
-      const auto c = find_contact<M>(tripod_legs[static_cast<std::size_t>(i)].foot);
-      if (!c) return fail(StanceError::bad_setup, std::string("model ") + M::name + " has no contact " + tripod_legs[static_cast<std::size_t>(i)].foot);
-      contact_[static_cast<std::size_t>(i)] = *c;
-    }
     res.depth = motion_.depth();
     if (!(res.depth > 0.0))
       return fail(StanceError::bad_setup, "leg C's initial posture puts the foot " + fmt_double(-res.depth) +
@@ -283,7 +242,7 @@ class StanceSampler {
     typename M::Trig tr;
     M::trig(smp.q.data(), tr);
     for (int i = 0; i < 3; ++i)
-      M::contact_jacobian(contact_[static_cast<std::size_t>(i)], tr, smp.q.data(), k_, J_[static_cast<std::size_t>(i)].data());
+      M::contact_jacobian(foot_contact<M>(i), tr, smp.q.data(), k_, J_[static_cast<std::size_t>(i)].data());
     pinned_rates(tr, smp);
     if (!thesis_forces(t, smp.thesis)) return false;
     if (s_.back_leg_only) return true;
@@ -313,16 +272,16 @@ class StanceSampler {
     base_ = Eigen::Vector3d(foot_C_.x() - legs_[leg_C].mount_radius - smp.leg.rho, 0.0, z0_);
     smp.q.setZero();
     smp.q.template head<3>() = base_;
-    smp.q.template segment<3>(tripod_legs[leg_C].first) << 0.0, smp.leg.theta2, smp.leg.theta3;
+    smp.q.template segment<3>(first_coordinate<M>(leg_C)) << 0.0, smp.leg.theta2, smp.leg.theta3;
     for (int i : {leg_A, leg_B}) {
       if (s_.back_leg_only) {  // legs A and B play no part: the initial posture
-        smp.q.template segment<3>(tripod_legs[u(i)].first) << 0.0, s_.theta2_0, s_.theta3_0;
+        smp.q.template segment<3>(first_coordinate<M>(i)) << 0.0, s_.theta2_0, s_.theta3_0;
         continue;
       }
       const LegIkResult ik = insect_leg_ik(legs_[u(i)], feet_[u(i)] - base_, s_.knee_ab);
       if (!ik.ok())
-        return fail(StanceError::foot_unreachable, ik.describe(tripod_legs[u(i)].foot) + " at t = " + fmt_double(t) + " s");
-      for (int j = 0; j < 3; ++j) smp.q(tripod_legs[u(i)].first + j) = ik.q[u(j)];
+        return fail(StanceError::foot_unreachable, ik.describe(foot_name<M>(i)) + " at t = " + fmt_double(t) + " s");
+      for (int j = 0; j < 3; ++j) smp.q(first_coordinate<M>(i) + j) = ik.q[u(j)];
     }
     return true;
   }
@@ -334,7 +293,7 @@ class StanceSampler {
     smp.regular = smp.leg.regular;
     std::array<Eigen::PartialPivLU<Eigen::Matrix3d>, 3> lu;
     for (int i = first_leg(); i <= last_leg(); ++i) {
-      const Eigen::Matrix3d Jl = J_[u(i)].template middleCols<3>(tripod_legs[u(i)].first);
+      const Eigen::Matrix3d Jl = J_[u(i)].template middleCols<3>(first_coordinate<M>(i));
       const double scale = Jl.cwiseAbs().maxCoeff();
       if (!(std::abs(Jl.determinant()) > 1e-10 * scale * scale * scale)) smp.regular = false;
       lu[u(i)].compute(Jl);
@@ -347,11 +306,11 @@ class StanceSampler {
     smp.qd(0) = -smp.leg.rho_d;
     smp.qdd(0) = -smp.leg.rho_dd;
     for (int i = first_leg(); i <= last_leg(); ++i)
-      smp.qd.template segment<3>(tripod_legs[u(i)].first) = -lu[u(i)].solve(J_[u(i)].template leftCols<6>() * smp.qd.template head<6>());
+      smp.qd.template segment<3>(first_coordinate<M>(i)) = -lu[u(i)].solve(J_[u(i)].template leftCols<6>() * smp.qd.template head<6>());
     for (int i = first_leg(); i <= last_leg(); ++i) {
       Eigen::Vector3d jdqd;
-      M::contact_jdot_qd(contact_[u(i)], tr, smp.q.data(), smp.qd.data(), k_, jdqd.data());
-      smp.qdd.template segment<3>(tripod_legs[u(i)].first) =
+      M::contact_jdot_qd(foot_contact<M>(i), tr, smp.q.data(), smp.qd.data(), k_, jdqd.data());
+      smp.qdd.template segment<3>(first_coordinate<M>(i)) =
           -lu[u(i)].solve(J_[u(i)].template leftCols<6>() * smp.qdd.template head<6>() + jdqd);
     }
   }
@@ -367,14 +326,14 @@ class StanceSampler {
           StanceError::cop_outside,
           "thesis method: at t = " + fmt_double(t) + " s the centre of pressure is outside the support "
           "triangle: d_C = " + fmt_double(th.support.depth[leg_C]) + " m from foot C, h_C = " +
-          fmt_double(th.support.height[leg_C]) + " m (normal force on " + tripod_legs[u(th.support.worst)].foot +
+          fmt_double(th.support.height[leg_C]) + " m (normal force on " + foot_name<M>(th.support.worst) +
           " would be " + fmt_double(th.support.normal[u(th.support.worst)]) + " N)");
     th.lambda.setZero();
     th.tau.setConstant(std::numeric_limits<double>::quiet_NaN());
     for (int i = 0; i < 3; ++i) th.lambda.template segment<3>(3 * i) << s_.push / 3.0, 0.0, th.support.normal[u(i)];
     for (int i = first_leg(); i <= last_leg(); ++i)
       th.tau.template segment<3>(3 * i) =
-          -J_[u(i)].template middleCols<3>(tripod_legs[u(i)].first).transpose() * th.lambda.template segment<3>(3 * i);
+          -J_[u(i)].template middleCols<3>(first_coordinate<M>(i)).transpose() * th.lambda.template segment<3>(3 * i);
     th.friction = friction_ratio(th.lambda);
     th.valid = true;
     return true;
@@ -424,7 +383,6 @@ class StanceSampler {
   const ThreeLegStanceSetup& s_;
   std::array<InsectLeg, 3> legs_;
   BackLegMotion motion_;
-  std::array<int, 3> contact_{};
   std::array<ContactJacobian<M>, 3> J_;
   std::array<Eigen::Vector3d, 3> feet_{};
   std::array<Eigen::Vector2d, 3> feet_xy_{};

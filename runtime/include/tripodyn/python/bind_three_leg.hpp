@@ -37,7 +37,7 @@ inline void set_stance_option(analysis::ThreeLegStanceSetup& s, const std::strin
   else if (k == "knee_ab") {
     const auto knee = option_value<std::string>(v, f, k, "'up' or 'down'");
     if (knee != "up" && knee != "down") throw_value_error("three_leg_stance: knee_ab: expected 'up' or 'down', got '" + knee + "'");
-    s.knee_ab = knee == "up" ? KneeBranch::up : KneeBranch::down;
+    s.knee_ab = knee == "up" ? analysis::KneeBranch::up : analysis::KneeBranch::down;
   } else {
     unknown_option(f, k, "theta2_0, theta3_0, theta3_1, duration, steps, hc, ab_width, push, knee_ab, back_leg_only, allow_pull");
   }

@@ -29,13 +29,14 @@
 #include <array>
 #include <cmath>
 #include <cstdio>
+#include <limits>
 #include <numbers>
 #include <string>
 #include <string_view>
 
 #include <Eigen/Core>
 
-namespace tripodyn {
+namespace tripodyn::analysis {
 
 /// The two solutions of the knee.
 enum class KneeBranch : int {
@@ -45,13 +46,15 @@ enum class KneeBranch : int {
 
 constexpr const char* to_string(KneeBranch b) noexcept { return b == KneeBranch::up ? "up" : "down"; }
 
-/// Geometry of one insect leg: its mount on the platform and its link lengths.
+/// Geometry of one insect leg: its mount on the platform and its link lengths,
+/// as a model has them (insect_leg<M>() in tripod_legs.hpp reads them off the
+/// generated header; unset is NaN, never a plausible length).
 struct InsectLeg {
-  double mount_radius = 0.12;  ///< r: platform centre to the hip-yaw axis
-  double mount_angle = 0.0;    ///< θ0: direction of the mount in the platform frame
-  double d1 = 0.1;             ///< hip link (yaw axis to pitch axis)
-  double d2 = 0.4;             ///< thigh
-  double d3 = 0.4;             ///< shank
+  double mount_radius = std::numeric_limits<double>::quiet_NaN();  ///< r: platform centre to the hip-yaw axis
+  double mount_angle = std::numeric_limits<double>::quiet_NaN();   ///< θ0: direction of the mount in the platform frame
+  double d1 = std::numeric_limits<double>::quiet_NaN();            ///< hip link (yaw axis to pitch axis)
+  double d2 = std::numeric_limits<double>::quiet_NaN();            ///< thigh
+  double d3 = std::numeric_limits<double>::quiet_NaN();            ///< shank
 
   /// Shortest and longest hip-pitch-joint-to-foot distance.
   double reach_min() const noexcept { return std::abs(d2 - d3); }
@@ -122,4 +125,4 @@ inline LegIkResult insect_leg_ik(const InsectLeg& leg, const Eigen::Vector3d& ta
   return r;
 }
 
-}  // namespace tripodyn
+}  // namespace tripodyn::analysis

@@ -1,0 +1,23 @@
+# bad model: a leg whose coordinates are not consecutive (q2 moves another branch)
+model: bad
+parameters:
+  g: {value: 9.81, doc: gravity}
+  r: {value: 0.1, doc: mount radius}
+  l: {value: 0.5, doc: link length}
+  m: {value: 1.0, doc: link mass}
+coordinates:
+  - q1: yaw
+  - q2: arm
+  - q3: pitch
+frames:
+  - {name: mount, parent: world, theta: pi/2, a: r}
+  - {name: hip, parent: mount, theta: q1, alpha: -pi/2}
+  - {name: link, parent: hip, theta: q3, a: l}
+  - {name: arm, parent: world, theta: q2, a: l}
+bodies:
+  - {name: rod, frame: link, mass: m, com: [-l/2, 0, 0]}
+  - {name: arm_rod, frame: arm, mass: m, com: [-l/2, 0, 0]}
+contacts:
+  - {name: foot, frame: link}
+legs:
+  - {name: A, contact: foot, mount: mount}
