@@ -62,14 +62,17 @@ add_library(tripodyn_cli_commands OBJECT
 # functions each translation unit compiles again (about 11 s of CPU a file at
 # -O3): the commands are compiled as two unity units instead, so that names
 # in their anonymous namespaces must differ between the files of a group.
-# command_torques.cpp (its own `Model`), the figures (each its own `make`)
-# and model_registry.cpp (every model's adapter: the runtime and the
+# The figures are a third group (each file's helpers in a namespace of its
+# own). command_torques.cpp (its own `Model`) and model_registry.cpp (every model's adapter: the runtime and the
 # analyses instantiated once per model, the one place the CLI dispatches on
 # the model) stay separate files.
 set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(command_line.cpp command_list.cpp command_eval.cpp command_simulate.cpp command_impact.cpp
   command_push.cpp command_phase_portrait.cpp command_reproduce.cpp figures/figure_registry.cpp
   PROPERTIES UNITY_GROUP commands)
+# The figures share the phase-portrait and balance analyses of semisimple and
+# pendulum2: one unit instantiates them once instead of once a file.
+set_source_files_properties(${figure_sources} PROPERTIES UNITY_GROUP figures)
 target_include_directories(tripodyn_cli_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
 target_compile_options(tripodyn_cli_commands PRIVATE -Wall -Wextra)

@@ -12,7 +12,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_3_12_frozen_saddle {
 
 FigureOutput make(const FigureContext& ctx) {
   using M = tripodyn::models::semisimple;
@@ -35,8 +37,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_3_12, {"3.12", "semisimple, leg C frozen: the saddle", make});
+
+}  // namespace fig_3_12_frozen_saddle
 
 }  // namespace tripodyn::cli::figures

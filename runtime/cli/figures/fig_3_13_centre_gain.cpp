@@ -12,7 +12,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_3_13_centre_gain {
 
 FigureOutput make(const FigureContext& ctx) {
   using M = tripodyn::models::semisimple;
@@ -47,8 +49,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_3_13, {"3.13", "semisimple, linear constraint: the centre gains", make});
+
+}  // namespace fig_3_13_centre_gain
 
 }  // namespace tripodyn::cli::figures

@@ -20,7 +20,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_3_13b_knee_authority {
 
 using M = tripodyn::models::semisimple;
 
@@ -82,8 +84,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_3_13b, {"3.13b", "semisimple: linear hip-pitch gains through every static-balance point", make});
+
+}  // namespace fig_3_13b_knee_authority
 
 }  // namespace tripodyn::cli::figures

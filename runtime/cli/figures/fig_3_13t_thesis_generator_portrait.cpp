@@ -15,7 +15,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_3_13t_thesis_generator_portrait {
 
 using M = tripodyn::models::semisimple;
 
@@ -50,8 +52,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_3_13t, {"3.13t", "semisimple under the thesis' eq. 3.106 (B.2) generator: the thesis' Fig. 3.13 itself", make});
+
+}  // namespace fig_3_13t_thesis_generator_portrait
 
 }  // namespace tripodyn::cli::figures

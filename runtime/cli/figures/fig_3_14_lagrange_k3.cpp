@@ -12,7 +12,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_3_14_lagrange_k3 {
 
 // Ends: at s_a the leg's posture puts the frozen equilibrium behind the start
 // (gravity starts the motion toward s_b), at s_b beyond the end (gravity
@@ -46,8 +48,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_3_14, {"3.14", "semisimple, Lagrange motion generator (eq. 3.112): rest-to-rest k3", make});
+
+}  // namespace fig_3_14_lagrange_k3
 
 }  // namespace tripodyn::cli::figures

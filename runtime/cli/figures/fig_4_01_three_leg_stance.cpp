@@ -36,7 +36,9 @@ extern char** environ;
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_4_01_three_leg_stance {
 
 /// Runs this executable with `args`; returns its stdout, throws with its stderr on failure.
 std::string run_self(const std::vector<std::string>& args) {
@@ -142,8 +144,6 @@ FigureOutput fig_4_8(const FigureContext& ctx) {
                    {"--theta2-0", "pi/3", "--hc", "1", "--back-leg-only", "--mass", "0.5"});
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_4_01, {"4.1", "three-leg stance, pi/6, pi/3 on the stance triangle: CoP distance, angles, torques", fig_4_1});
 TRIPODYN_FIGURE(fig_4_01h, {"4.1h", "three-leg stance as 4.1 with M = 0.5 kg", fig_4_1h});
 TRIPODYN_FIGURE(fig_4_01p, {"4.1p", "three-leg stance as 4.1 on the prototype (models/prototype.urdf: 3 kg, 0.2 m links)", fig_4_1p});
@@ -155,5 +155,7 @@ TRIPODYN_FIGURE(fig_4_04sw, {"4.4sw", "three-leg stance as 4.4s, the whole robot
 TRIPODYN_FIGURE(fig_4_04b, {"4.4b", "three-leg stance, pi/3, pi/3 on a reachable triangle, whole robot", fig_4_4b});
 TRIPODYN_FIGURE(fig_4_07, {"4.7", "three-leg stance as 4.4 with an extra 1 N in -x", fig_4_7});
 TRIPODYN_FIGURE(fig_4_08, {"4.8", "three-leg stance as 4.4 with M = 0.5 kg", fig_4_8});
+
+}  // namespace fig_4_01_three_leg_stance
 
 }  // namespace tripodyn::cli::figures

@@ -14,7 +14,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_4_09_push_angle {
 
 FigureOutput make(const FigureContext& ctx) {
   PushRequest req = thesis_push_request(ctx, "fig_4_09_push");
@@ -62,8 +64,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_4_09, {"4.9", "pendulum2 push: angle phi1(t), Euler vs dopri5", make});
+
+}  // namespace fig_4_09_push_angle
 
 }  // namespace tripodyn::cli::figures

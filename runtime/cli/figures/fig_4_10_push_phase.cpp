@@ -8,7 +8,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_4_10_push_phase {
 
 FigureOutput make(const FigureContext& ctx) {
   PushRequest req = thesis_push_request(ctx, "fig_4_10_push");
@@ -24,8 +26,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_4_10, {"4.10", "pendulum2 push: phase portrait with normalised arrows", make});
+
+}  // namespace fig_4_10_push_phase
 
 }  // namespace tripodyn::cli::figures

@@ -23,7 +23,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_4_11_balance {
 
 using M = tripodyn::models::semisimple;
 
@@ -277,8 +279,6 @@ FigureOutput actuated(const FigureContext& ctx, const Case& k, const char* fig) 
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_4_11, {"4.11", "semisimple, static balance (exact curve), from rest: phase portrait",
                            [](const FigureContext& c) { return portrait_at_rest(c); }});
 TRIPODYN_FIGURE(fig_4_12, {"4.12", "semisimple, static balance, from rest: phi0(t)",
@@ -291,5 +291,7 @@ TRIPODYN_FIGURE(fig_4_15, {"4.15", "semisimple, static balance, positive initial
                            [](const FigureContext& c) { return angle(c, moving, "4.15"); }});
 TRIPODYN_FIGURE(fig_4_16, {"4.16", "semisimple, static balance, positive initial rate: theta2c(t) and its torque",
                            [](const FigureContext& c) { return actuated(c, moving, "4.16"); }});
+
+}  // namespace fig_4_11_balance
 
 }  // namespace tripodyn::cli::figures

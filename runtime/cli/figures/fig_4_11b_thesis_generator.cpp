@@ -20,7 +20,9 @@
 
 namespace tripodyn::cli::figures {
 
-namespace {
+// A named namespace, not an anonymous one: the figures compile as one unity
+// unit (runtime/cli/CMakeLists.txt), where the files' helpers must not meet.
+namespace fig_4_11b_thesis_generator {
 
 using M = tripodyn::models::semisimple;
 
@@ -76,8 +78,8 @@ FigureOutput make(const FigureContext& ctx) {
   return o;
 }
 
-}  // namespace
-
 TRIPODYN_FIGURE(fig_4_11b, {"4.11b", "semisimple under the thesis' own eq. B.2 generator (corrected model): it falls", make});
+
+}  // namespace fig_4_11b_thesis_generator
 
 }  // namespace tripodyn::cli::figures
