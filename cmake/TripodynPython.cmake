@@ -1,4 +1,5 @@
-# tripodyn_add_python_module(<target> MODEL_TARGET <library> NAME <model> [OUTPUT_DIR <dir>])
+# tripodyn_add_python_module(<target> MODEL_TARGET <library> NAME <model> [OUTPUT_DIR <dir>]
+#                            [ANALYSES NONE | <analysis>...])
 #
 # The Python module of a generated model: tripodyn_model_<model>, built from
 # one translation unit that binds the model (runtime/include/tripodyn/python/
@@ -6,7 +7,9 @@
 # tripodyn_add_model(), which calls this for its PYTHON option). The module
 # goes into OUTPUT_DIR (default ${CMAKE_CURRENT_BINARY_DIR}/python); with that
 # folder and tripodyn's Python package on PYTHONPATH, tripodyn.models.<model>()
-# is the model.
+# is the model. ANALYSES: the analysis methods to bind, of phase_portrait, push,
+# three_leg (or NONE); left out, every one the model can use, found by the
+# compiler (which then parses all of their headers, about 4 s of CPU).
 #
 # tripodyn_find_python(): the interpreter and pybind11 (Debian: python3-dev,
 # python3-numpy, pybind11-dev). Without -DPython3_EXECUTABLE it takes the
@@ -42,7 +45,7 @@ macro(tripodyn_find_python)
 endmacro()
 
 function(tripodyn_add_python_module target)
-  cmake_parse_arguments(ARG "" "MODEL_TARGET;NAME;OUTPUT_DIR" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "MODEL_TARGET;NAME;OUTPUT_DIR" "ANALYSES" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS OR NOT ARG_MODEL_TARGET OR NOT ARG_NAME)
     message(FATAL_ERROR "tripodyn_add_python_module(${target} MODEL_TARGET <library> NAME <model> [OUTPUT_DIR <dir>])")
   endif()
@@ -53,12 +56,31 @@ function(tripodyn_add_python_module target)
   endif()
   set(module tripodyn_model_${ARG_NAME})
   set(source "${CMAKE_CURRENT_BINARY_DIR}/${target}/${module}.cpp")
+  set(analysis_includes "#include \"tripodyn/python/bind_analysis.hpp\"\n")
+  set(analysis_calls "  tripodyn::python::bind_analysis<M>(cls);\n")
+  if(DEFINED ARG_ANALYSES)
+    set(analysis_includes "")
+    set(analysis_calls "")
+    foreach(analysis IN LISTS ARG_ANALYSES)
+      if(analysis STREQUAL "NONE")
+        continue()
+      elseif(NOT analysis MATCHES "^(phase_portrait|push|three_leg)$")
+        message(FATAL_ERROR "tripodyn_add_python_module(${target}): ANALYSES: no analysis '${analysis}' "
+                            "(phase_portrait, push, three_leg, NONE)")
+      endif()
+      string(APPEND analysis_includes "#include \"tripodyn/python/bind_${analysis}.hpp\"\n")
+      string(APPEND analysis_calls "  tripodyn::python::bind_${analysis}<M>(cls);\n")
+    endforeach()
+  endif()
   file(CONFIGURE OUTPUT "${source}" CONTENT
 "// Written by tripodyn_add_python_module(): the Python module of model ${ARG_NAME}.
 #include \"${ARG_NAME}.hpp\"
 #include \"tripodyn/python/bind_model.hpp\"
-
-PYBIND11_MODULE(${module}, module) { tripodyn::python::bind_model<tripodyn::models::${ARG_NAME}>(module); }
+${analysis_includes}
+PYBIND11_MODULE(${module}, module) {
+  using M = tripodyn::models::${ARG_NAME};
+  auto cls = tripodyn::python::bind_model<M>(module);
+${analysis_calls}}
 ")
   add_library(${target} MODULE "${source}")
   if(TARGET tripodyn::runtime)

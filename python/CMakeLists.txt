@@ -13,10 +13,22 @@ foreach(source ${package_sources})
   configure_file(${source} ${TRIPODYN_PYTHON_PACKAGE_DIR}/${file_name} COPYONLY)
 endforeach()
 
+# The analyses each bundled model can use (one passive coordinate: the phase portrait and the push; tripod15's
+# coordinates and feet: the three-leg stance), so that no module parses the headers of the others
+set(analyses_leg3 NONE)
+set(analyses_tripod12 NONE)
+set(analyses_pendulum2 phase_portrait push)
+set(analyses_semisimple phase_portrait push)
+set(analyses_tripod15 three_leg)
+set(analyses_tripod15_rt three_leg)
 set(TRIPODYN_PYTHON_MODULES "")
 foreach(model ${TRIPODYN_BUILT_MODELS} tripod15_rt)
+  set(analyses "")
+  if(DEFINED analyses_${model})
+    set(analyses ANALYSES ${analyses_${model}})
+  endif()
   tripodyn_add_python_module(tripodyn_python_${model}
-    MODEL_TARGET tripodyn_model_${model} NAME ${model} OUTPUT_DIR ${TRIPODYN_PYTHON_PACKAGE_DIR})
+    MODEL_TARGET tripodyn_model_${model} NAME ${model} OUTPUT_DIR ${TRIPODYN_PYTHON_PACKAGE_DIR} ${analyses})
   list(APPEND TRIPODYN_PYTHON_MODULES tripodyn_python_${model})
 endforeach()
 set(TRIPODYN_PYTHON_MODULES ${TRIPODYN_PYTHON_MODULES} PARENT_SCOPE)

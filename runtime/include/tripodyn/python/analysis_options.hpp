@@ -11,9 +11,15 @@
 #include <string>
 
 #include "tripodyn/python/array_arguments.hpp"
+#include "tripodyn/model_concept.hpp"
 #include "tripodyn/python/errors.hpp"
 
 namespace tripodyn::python {
+
+/// A model with one passive coordinate and a reference posture: the phase portrait's and the push's.
+template <class M>
+concept SinglePassiveModel = GeneratedModel<M> && requires { M::passive_coordinates; M::posture; } &&
+                             M::passive_coordinates.size() == 1;
 
 /// `value` as T; ValueError "method: option: expected <what>" otherwise.
 template <class T>

@@ -1,25 +1,13 @@
 #pragma once
 /// @file python/bind_analysis.hpp
-/// The analysis layer (runtime/include/tripodyn/analysis) on the models
-/// that can use it, and nothing of it compiled for the others: the phase
-/// portrait on a model with one passive coordinate, the push where it also
-/// has a contact, the three-leg stance on a tripod15-family model.
+/// Every analysis of the analysis layer (runtime/include/tripodyn/analysis)
+/// that a model can use: the phase portrait on a model with one passive
+/// coordinate, the push where it also has a contact, the three-leg stance
+/// on a tripod15-family model. The module of a model whose analyses are
+/// known includes and binds only those (tripodyn_add_python_module's
+/// ANALYSES), which saves parsing the others' headers.
 
 #include <pybind11/pybind11.h>
-
-#include "tripodyn/analysis/three_leg_stance.hpp"
-#include "tripodyn/model_concept.hpp"
-#include "tripodyn/python/model_state.hpp"
-
-namespace tripodyn::python {
-
-namespace py = pybind11;
-
-template <class M>
-concept SinglePassiveModel = GeneratedModel<M> && requires { M::passive_coordinates; M::posture; } &&
-                             M::passive_coordinates.size() == 1;
-
-}  // namespace tripodyn::python
 
 #include "tripodyn/python/bind_phase_portrait.hpp"
 #include "tripodyn/python/bind_push.hpp"

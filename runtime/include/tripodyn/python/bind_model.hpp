@@ -3,21 +3,26 @@
 /// The Python module of one generated model M (written per model by
 /// tripodyn_add_python_module(), cmake/TripodynPython.cmake):
 ///
-///     PYBIND11_MODULE(tripodyn_model_leg3, module) { tripodyn::python::bind_model<tripodyn::models::leg3>(module); }
+///     PYBIND11_MODULE(tripodyn_model_leg3, module) {
+///       auto cls = tripodyn::python::bind_model<tripodyn::models::leg3>(module);
+///       tripodyn::python::bind_analysis<tripodyn::models::leg3>(cls);
+///     }
 ///
 /// makes `module.Model`, the class that tripodyn.models.leg3() instantiates:
 /// the model's facts (names, coordinates, contacts, parameters), its
 /// parameters as attributes (bind_params.hpp), the runtime algorithms on
 /// one state or a batch (bind_dynamics.hpp, bind_contacts.hpp,
-/// bind_solvers.hpp, bind_simulate.hpp) and the analyses it can use
-/// (bind_analysis.hpp). One translation unit per model compiles all of it.
+/// bind_solvers.hpp, bind_simulate.hpp). The analyses are bound on the
+/// class it returns: bind_analysis<M>(cls) binds every one the model can
+/// use, bind_phase_portrait / bind_push / bind_three_leg one each (the
+/// module source includes only the headers of those it binds). One
+/// translation unit per model compiles all of it.
 
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 
 #include <string>
 
-#include "tripodyn/python/bind_analysis.hpp"
 #include "tripodyn/python/bind_contacts.hpp"
 #include "tripodyn/python/bind_dynamics.hpp"
 #include "tripodyn/python/bind_params.hpp"
@@ -63,7 +68,7 @@ void bind_model_facts(py::class_<ModelState<M>>& cls) {
 }
 
 template <GeneratedModel M>
-void bind_model(py::module_& module) {
+py::class_<ModelState<M>> bind_model(py::module_& module) {
   module.doc() = std::string("tripodyn's generated model ") + M::name + " (use tripodyn.models." + M::name + "())";
   module.attr("name") = M::name;
   py::class_<ModelState<M>> cls(module, "Model");
@@ -77,8 +82,8 @@ void bind_model(py::module_& module) {
   bind_forward_dynamics<M>(cls);
   bind_impact<M>(cls);
   bind_simulate<M>(cls);
-  bind_analysis<M>(cls);
   bind_reference_loop<M>(cls);
+  return cls;
 }
 
 }  // namespace tripodyn::python

@@ -179,6 +179,7 @@ py::object phase_result(const PhaseComputation<M>& c) {
 
 template <GeneratedModel M>
 void bind_phase_portrait(py::class_<ModelState<M>>& cls) {
+  static_assert(SinglePassiveModel<M>, "phase_portrait: the model needs one passive coordinate");
   cls.def("phase_portrait", [](ModelState<M>& m, const py::kwargs& options) {
         analysis::PhaseStudyRequest req;
         for (const auto& [key, value] : options)

@@ -147,6 +147,7 @@ py::object run_push(ModelState<M>& m, double phi0, const PushOptions& o) {
 
 template <GeneratedModel M>
 void bind_push(py::class_<ModelState<M>>& cls) {
+  static_assert(SinglePassiveModel<M> && (M::n_contacts > 0), "push: the model needs one passive coordinate and a contact");
   cls.def("push", [](ModelState<M>& m, double phi0, const py::kwargs& options) {
         PushOptions o;
         for (const auto& [key, value] : options)

@@ -93,6 +93,7 @@ py::object stance_result(const analysis::ThreeLegStanceResult<M>& r) {
 
 template <GeneratedModel M>
 void bind_three_leg(py::class_<ModelState<M>>& cls) {
+  static_assert(analysis::TripodModel<M>, "three_leg: the model needs the coordinates and feet of tripod15");
   cls.def("three_leg_stance", [](ModelState<M>& m, const py::kwargs& options) {
         analysis::ThreeLegStanceSetup s;
         for (const auto& [key, value] : options)
