@@ -29,6 +29,7 @@ foreach(model ${TRIPODYN_BUILT_MODELS} tripod15_rt)
   endif()
   tripodyn_add_python_module(tripodyn_python_${model}
     MODEL_TARGET tripodyn_model_${model} NAME ${model} OUTPUT_DIR ${TRIPODYN_PYTHON_PACKAGE_DIR} ${analyses})
+  target_compile_options(tripodyn_python_${model} PRIVATE -Wall -Wextra)
   list(APPEND TRIPODYN_PYTHON_MODULES tripodyn_python_${model})
 endforeach()
 set(TRIPODYN_PYTHON_MODULES ${TRIPODYN_PYTHON_MODULES} PARENT_SCOPE)

@@ -160,7 +160,7 @@ py::object run_states(ModelState<M>& model, const char* function, const StateArg
   } else {
     py::tuple t(R);
     for (std::size_t r = 0; r < R; ++r) t[r] = value(r);
-    return std::move(t);
+    return t;
   }
 }
 
