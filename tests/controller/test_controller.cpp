@@ -24,25 +24,12 @@
 #include <new>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "swing_simulation.hpp"
 #include "tripod_gravity_compensation.hpp"
 #include "tripodyn/constrained_dynamics.hpp"
 
 // Every allocation of this executable is counted (the control loop must make none).
-namespace {
-std::atomic<long> g_allocations{0};
-void* counted(std::size_t n) {
-  ++g_allocations;
-  if (void* p = std::malloc(n ? n : 1)) return p;
-  throw std::bad_alloc();
-}
-}  // namespace
-void* operator new(std::size_t n) { return counted(n); }
-void* operator new[](std::size_t n) { return counted(n); }
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete[](void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
-void operator delete[](void* p, std::size_t) noexcept { std::free(p); }
 
 using namespace tripodyn;
 using namespace tripodyn::examples;
@@ -175,15 +162,15 @@ TEST_CASE("the control step allocates nothing", "[controller][noalloc]") {
   const auto start = controller.reference(path.at(0));
   const Vec3 q = start.q, qd = start.qd;
   Vec3 sum = Vec3::Zero();
-  const long before = g_allocations;
+  const long before = tripodyn::testing::allocation_count();
   for (int k = 0; k < 1000; ++k) sum += controller.torque(q, qd, path.at(k * path.duration / 1000));
-  const long during = g_allocations - before;
+  const long during = tripodyn::testing::allocation_count() - before;
   CHECK(during == 0);
   CHECK(sum.allFinite());
   // the counter counts: one std::vector allocates once
-  const long probe = g_allocations;
+  const long probe = tripodyn::testing::allocation_count();
   std::vector<double> v(16);
-  CHECK(g_allocations - probe == 1);
+  CHECK(tripodyn::testing::allocation_count() - probe == 1);
 }
 
 TEST_CASE("tripod15 gravity compensation on three pinned feet = constrained dynamics at rest", "[controller][tripod15]") {

@@ -9,38 +9,10 @@
 #include <new>
 #include <vector>
 
+#include "allocation_counter.hpp"
 #include "ball.hpp"
 #include "tripod15_scenes.hpp"
 
-namespace {
-std::atomic<long> g_allocations{0};
-[[gnu::noinline]] void* counted_alloc(std::size_t n, std::size_t align = 0) noexcept {
-  ++g_allocations;
-  if (align <= alignof(std::max_align_t)) return std::malloc(n ? n : 1);
-  return std::aligned_alloc(align, (n + align - 1) / align * align);
-}
-// Out of line, so that the compiler does not pair new with free.
-[[gnu::noinline]] void counted_free(void* p) noexcept { std::free(p); }
-void* checked(void* p) {
-  if (!p) throw std::bad_alloc();
-  return p;
-}
-}  // namespace
-
-void* operator new(std::size_t n) { return checked(counted_alloc(n)); }
-void* operator new[](std::size_t n) { return checked(counted_alloc(n)); }
-void* operator new(std::size_t n, std::align_val_t a) { return checked(counted_alloc(n, static_cast<std::size_t>(a))); }
-void* operator new[](std::size_t n, std::align_val_t a) {
-  return checked(counted_alloc(n, static_cast<std::size_t>(a)));
-}
-void operator delete(void* p) noexcept { counted_free(p); }
-void operator delete[](void* p) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::align_val_t) noexcept { counted_free(p); }
-void operator delete(void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
-void operator delete[](void* p, std::size_t, std::align_val_t) noexcept { counted_free(p); }
 
 using namespace tripodyn;
 using namespace tripodyn::testing;
