@@ -45,3 +45,6 @@ target_link_libraries(example_tripod_gravity PRIVATE example_controllers)
 # kick_and_swing: one kick-and-swing step of tripod15 in the hybrid simulator (thesis §3.2).
 add_executable(example_kick_and_swing kick_and_swing/main.cpp)
 target_link_libraries(example_kick_and_swing PRIVATE ${tripod15_dynamics} tripodyn::runtime)
+# ... and the periodic gait of such steps: the return map's fixed point and Floquet multipliers.
+add_executable(example_kick_and_swing_gait kick_and_swing/gait_main.cpp)
+target_link_libraries(example_kick_and_swing_gait PRIVATE ${tripod15_dynamics} tripodyn::runtime)

@@ -75,6 +75,13 @@ struct StepParameters {
   double step = 0.05;                      ///< foot C lands this much further out than it stood, m
   double k_x = 0.5, k_z = 0.2;             ///< the constraint's shape, m/rad
   double kp_swing = 4000.0, kd_swing = 120.0;  ///< error dynamics of the constraint, 1/s², 1/s
+  /// The kick begins at this time, s; before it the three legs are held, the gains rising from (kp_land, kd_land)
+  /// at t = 0 to (kp, kd) and the reference moving from settle_from() to stance_reference (a smoothstep: a
+  /// stance just after an impact starts soft and where it is).
+  double kick_start = 0.0;
+  /// Whether a three-leg stance with foot C out by half the step or more is the stance after the step
+  /// (kp_land, no kick); false: three-leg stance is always the kick (a return map stops at the touchdown).
+  bool stance_after_step = true;
 };
 
 /// The kick-and-swing controller: τ = u(t, q, q̇, mode).
@@ -92,12 +99,25 @@ class StepController {
   /// τ for the phase that the mode and the state say: the kick (three feet, foot C where it stood), the
   /// swing (feet A and B), the stance after the step (three feet, foot C out where it landed).
   Vec operator()(double t, const Vec& q, const Vec& qd, Mode mode) {
-    if (mode == Mode::of({0, 1})) return swing(q, qd, mode);
-    if (mode == Mode::all() && stepped(q)) return hold(q, qd, stance_reference(q), p_.kp_land, p_.kd_land);
-    Vec tau = hold(q, qd, stance_reference(q), p_.kp, p_.kd);
-    if (mode == Mode::all()) tau(leg_C + 1) += t < p_.push_time ? p_.push : p_.pull;
+    if (mode == Mode::of({0, 1})) return swung_ = true, swing(q, qd, mode);
+    // landed, in a gait: the next step's hold at its t = 0 (settle_from = q), which the impact's mode resolution sees
+    if (mode == Mode::all() && swung_ && !p_.stance_after_step) return hold(q, qd, q, p_.kp_land, p_.kd_land);
+    if (mode == Mode::all() && p_.stance_after_step && stepped(q))
+      return hold(q, qd, stance_reference(q), p_.kp_land, p_.kd_land);
+    if (mode == Mode::all()) stance_ref_ = stance_reference(q);  // constant while the three feet are pinned
+    if (mode == Mode::all() && t < p_.kick_start) {
+      const double u = t / p_.kick_start, blend = u * u * (3 - 2 * u);  // smoothstep: no jump of τ at the kick
+      const Vec ref = settle_from_ + blend * (stance_ref_ - settle_from_);
+      return hold(q, qd, ref, p_.kp_land + blend * (p_.kp - p_.kp_land), p_.kd_land + blend * (p_.kd - p_.kd_land));
+    }
+    Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);
+    if (mode == Mode::all()) tau(leg_C + 1) += t < p_.kick_start + p_.push_time ? p_.push : p_.pull;
     return tau;
   }
+
+  /// The configuration the hold before the kick starts from (its reference moves from there to
+  /// stance_reference): the state at t = 0, e.g. just after the impact of the previous step.
+  void settle_from(const Vec& q0) { settle_from_ = q0; }
 
   /// Three-leg stance: the joint angles that put the platform level at height 0.6 over the centroid of
   /// the feet, with each foot where it is (inverse kinematics, analysis/leg_ik.hpp); constant while the feet are pinned.
@@ -155,7 +175,7 @@ class StepController {
   /// is affine in τ: q̈ = a0 + G τ_C, with a0 and G's columns from four evaluations; leg C's torques give
   /// ÿ = −kp y − kd ẏ for y = q_C − Φ(φ), ÿ = q̈_C − Φ′ φ̈ − Φ″ φ̇².
   Vec swing(const Vec& q, const Vec& qd, Mode mode) {
-    Vec tau = hold(q, qd, posture(), p_.kp, p_.kd);
+    Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);  // legs A and B where the three-leg stance held them
     tau.segment<3>(leg_C).setZero();
     const double phi = q(pitch), dphi = qd(pitch), h = 1e-4;
     const Eigen::Vector3d c0 = constraint(phi), cp = constraint(phi + h), cm = constraint(phi - h);
@@ -179,6 +199,9 @@ class StepController {
 
   StepParameters p_;
   tripodyn::Data<M> data_;  // the controller's own workspace for the constrained dynamics
+  Vec settle_from_ = posture();  // settle_from()
+  bool swung_ = false;           // called in two-leg stance: foot C has lifted off
+  Vec stance_ref_ = posture();   // the last three-leg stance's reference: legs A and B are held there in the swing
   tripodyn::analysis::InsectLeg leg_c_ = insect_leg(2);
   double line_x_ = 0.0, line_z_ = 0.0, x_stand_ = 0.0, x_land_ = 0.0;
 };

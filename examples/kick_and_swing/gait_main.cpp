@@ -1,0 +1,23 @@
+// The periodic kick-and-swing gait of tripod15 (gait_return_map.hpp): the
+// fixed point of the step's return map by Newton shooting from the section
+// state of one step started at rest, its Floquet multipliers, and what a
+// step of it does. Exit 0 if a fixed point was found.
+#include <cstdio>
+
+#include "gait_fixed_point.hpp"
+
+int main() {
+  using namespace kick_and_swing;
+  const GaitFixedPoint g = find_gait_fixed_point();
+  std::printf("%s after %d Newton steps, residual %.3e\n", g.newton.reason, g.newton.iterations, g.newton.residual);
+  std::printf("s* =");
+  for (int i = 0; i < g.newton.x.size(); ++i) std::printf(" %.9f", g.newton.x(i));
+  std::printf("\nperiod %.6f s, step translation (%.6f, %.6f) m, turn %.6f rad, impact loss %.6f J\n", g.step.period,
+              g.step.translation.x(), g.step.translation.y(), g.step.yaw_turn, g.step.impact_loss);
+  std::printf("max |tau| %.3f N m, min normal force %.3f N, max friction ratio %.4f\n", g.step.max_abs_torque,
+              g.step.min_normal_force, g.step.max_friction_ratio);
+  std::printf("Floquet multipliers (|mu|):\n");
+  for (int i = 0; i < g.multipliers.size(); ++i)
+    std::printf("  %+.6f %+.6fi  (%.6f)\n", g.multipliers(i).real(), g.multipliers(i).imag(), std::abs(g.multipliers(i)));
+  return g.newton.converged ? 0 : 3;
+}

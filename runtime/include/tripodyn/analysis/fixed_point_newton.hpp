@@ -1,0 +1,97 @@
+#pragma once
+/// @file analysis/fixed_point_newton.hpp
+/// Fixed points x* = P(x*) of a return map by Newton shooting, its
+/// Jacobian DP by central differences, and the Floquet multipliers (the
+/// eigenvalues of DP at x*; a periodic orbit is stable when all of those
+/// not fixed by a symmetry or a constraint lie inside the unit circle).
+///
+/// P is any callable x -> std::optional<Eigen::VectorXd> (nullopt: the map
+/// is not defined there, e.g. a step that falls). Analysis code, not a hot
+/// path: it allocates.
+
+#include <algorithm>
+#include <cmath>
+#include <optional>
+
+#include <Eigen/Dense>
+#include <Eigen/Eigenvalues>
+
+namespace tripodyn {
+
+/// DP(x) by central differences, column i from P(x ± h_i e_i) with
+/// h_i = step · max(1, |x_i|): truncation error O(h²), rounding (and the
+/// map's own error ε, e.g. an integrator's tolerance) O(ε / h). nullopt if
+/// P is undefined at a sample.
+template <class Map>
+std::optional<Eigen::MatrixXd> central_difference_jacobian(Map&& P, const Eigen::VectorXd& x, double step) {
+  const Eigen::Index n = x.size();
+  Eigen::MatrixXd J(n, n);
+  for (Eigen::Index i = 0; i < n; ++i) {
+    const double h = step * std::max(1.0, std::abs(x(i)));
+    Eigen::VectorXd xp = x, xm = x;
+    xp(i) += h;
+    xm(i) -= h;
+    const std::optional<Eigen::VectorXd> fp = P(xp), fm = P(xm);
+    if (!fp || !fm) return std::nullopt;
+    J.col(i) = (*fp - *fm) / (2.0 * h);
+  }
+  return J;
+}
+
+struct FixedPointOptions {
+  double tolerance = 1e-9;     ///< stop when ‖P(x) − x‖ ≤ this
+  int max_iterations = 12;
+  double jacobian_step = 1e-5;  ///< central differences' relative step (central_difference_jacobian)
+};
+
+struct FixedPointResult {
+  bool converged = false;
+  const char* reason = "";
+  Eigen::VectorXd x;          ///< the last iterate (x* if converged)
+  double residual = 0.0;      ///< ‖P(x) − x‖ at x
+  int iterations = 0;         ///< Newton steps taken
+  Eigen::MatrixXd jacobian;   ///< DP at the last point it was computed (x* if converged and a step was taken)
+};
+
+/// Newton's method on F(x) = P(x) − x: (DP − I) δ = −F, halving δ while
+/// the residual does not decrease (P undefined counts as not decreasing).
+template <class Map>
+FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const FixedPointOptions& opt = {}) {
+  FixedPointResult res;
+  res.x = x0;
+  std::optional<Eigen::VectorXd> px = P(res.x);
+  if (!px) return res.reason = "the map is undefined at the initial point", res;
+  Eigen::VectorXd F = *px - res.x;
+  res.residual = F.norm();
+  const Eigen::Index n = x0.size();
+  for (;;) {
+    const std::optional<Eigen::MatrixXd> J = central_difference_jacobian(P, res.x, opt.jacobian_step);
+    if (!J) return res.reason = "the map is undefined at a difference sample", res;
+    res.jacobian = *J;
+    if (res.residual <= opt.tolerance) return res.converged = true, res.reason = "converged", res;
+    if (res.iterations == opt.max_iterations) return res.reason = "no convergence within max_iterations", res;
+    const Eigen::VectorXd delta = (*J - Eigen::MatrixXd::Identity(n, n)).colPivHouseholderQr().solve(-F);
+    double a = 1.0;
+    for (; a > 1e-3; a *= 0.5) {
+      const Eigen::VectorXd x = res.x + a * delta;
+      px = P(x);
+      if (px && (*px - x).norm() < res.residual) {
+        res.x = x;
+        F = *px - x;
+        res.residual = F.norm();
+        break;
+      }
+    }
+    ++res.iterations;
+    if (!(a > 1e-3)) return res.reason = "the Newton step does not decrease the residual", res;
+  }
+}
+
+/// The eigenvalues of DP, largest modulus first.
+inline Eigen::VectorXcd floquet_multipliers(const Eigen::MatrixXd& DP) {
+  Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(DP, false).eigenvalues();
+  std::sort(mu.data(), mu.data() + mu.size(), [](auto a, auto b) { return std::abs(a) > std::abs(b); });
+  return mu;
+}
+
+}  // namespace tripodyn
