@@ -563,6 +563,71 @@ void leg3::contact_foot_jdot_qd(const Trig& t, const double* /*q*/, const double
   out[1] = -x6;
 }
 
+// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
+// 12 add, 32 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void leg3::frame_transforms(const Trig& t, const double* /*q*/, const Constants& k, double* T) {
+  T[0] = 1.0;
+  T[1] = 0.0;
+  T[2] = 0.0;
+  T[3] = 0.0;
+  T[4] = 1.0;
+  T[5] = 0.0;
+  T[6] = 0.0;
+  T[7] = 0.0;
+  T[8] = 1.0;
+  T[9] = k.r;
+  T[10] = 0.0;
+  T[11] = 0.0;
+  T[12] = t.c[0];
+  T[13] = t.s[0];
+  T[14] = 0.0;
+  T[15] = 0.0;
+  T[16] = 0.0;
+  T[17] = -1.0;
+  T[19] = t.c[0];
+  T[20] = 0.0;
+  T[23] = 0.0;
+  T[26] = -t.s[1];
+  T[27] = -t.s[1] * t.c[0];
+  T[28] = -t.s[1] * t.s[0];
+  T[29] = -t.c[1];
+  T[31] = t.c[0];
+  T[32] = 0.0;
+  T[39] = -(t.s[1] * t.c[0] * t.c[2] + t.s[2] * t.c[0] * t.c[1]);
+  T[40] = -(t.s[1] * t.s[0] * t.c[2] + t.s[0] * t.s[2] * t.c[1]);
+  T[41] = t.s[1] * t.s[2] - t.c[2] * t.c[1];
+  T[43] = t.c[0];
+  T[44] = 0.0;
+  const double x0 = -t.s[0];
+  T[18] = x0;
+  T[30] = x0;
+  T[42] = x0;
+  const double x1 = k.r + k.d1 * t.c[0];
+  T[21] = x1;
+  const double x2 = t.s[0] * k.d1;
+  T[22] = x2;
+  const double x3 = t.c[0] * t.c[1];
+  const double x4 = x1 + k.d2 * x3;
+  T[24] = x3;
+  T[33] = x4;
+  const double x5 = t.s[0] * t.c[1];
+  const double x6 = x2 + k.d2 * x5;
+  T[25] = x5;
+  T[34] = x6;
+  const double x7 = t.s[1] * k.d2;
+  T[35] = -x7;
+  const double x8 = t.c[0] * t.c[2] * t.c[1] - t.s[1] * t.s[2] * t.c[0];
+  T[45] = x4 + k.d3 * x8;
+  T[36] = x8;
+  const double x9 = t.s[0] * t.c[2] * t.c[1] - t.s[1] * t.s[0] * t.s[2];
+  T[46] = x6 + k.d3 * x9;
+  T[37] = x9;
+  const double x10 = t.s[2] * t.c[1] + t.s[1] * t.c[2];
+  T[47] = -(x7 + k.d3 * x10);
+  T[38] = -x10;
+}
+
 void leg3::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
   switch (contact) {
     case 0: contact_foot_position(t, q, k, pos); return;

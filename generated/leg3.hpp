@@ -42,6 +42,7 @@
 //   contact_foot_position                     9     20     0        0     0
 //   contact_foot_jacobian                    17     28     0        0     0
 //   contact_foot_jdot_qd                     26     75     0        0     0
+//   frame_transforms                         12     32     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
 //   constants (once per Params)              34     69     0        0     0
 
@@ -65,6 +66,13 @@ struct leg3 {
   static constexpr std::array<int, nq> parent{-1, 0, 1};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot"};
+  /// The model file's frames, in its order; frame_transforms writes frame f's world pose
+  /// at T[12 f], 3 x 4 column-major (rotation columns, then origin). frame_parents: -1 the world.
+  static constexpr int n_frames = 4;
+  static constexpr std::array<const char*, n_frames> frame_names{"hip_mount", "hip", "thigh", "shank"};
+  static constexpr std::array<int, n_frames> frame_parents{-1, 0, 1, 2};
+  /// contact_frames[c]: the frame contact c is fixed in (an index into frame_names, -1 the world).
+  static constexpr std::array<int, n_contacts> contact_frames{3};
   static constexpr const char* description = "one 3-DOF insect leg on a fixed platform (thesis 3.1.3, Table 3.1)";
   static constexpr std::array<const char*, nq> coordinate_docs{"hip yaw", "hip pitch", "knee"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
@@ -232,13 +240,15 @@ struct leg3 {
   static void contact_foot_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot
   static void contact_foot_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
+  /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
+  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 14> operation_counts{{
+  static constexpr std::array<OperationCount, 15> operation_counts{{
       {"mass_matrix", 19, 22, 0, 0, 0},
       {"mass_matrix_lower", 19, 22, 0, 0, 0},
       {"coriolis_matrix", 23, 56, 0, 0, 0},
@@ -253,6 +263,7 @@ struct leg3 {
       {"contact_foot_position", 9, 20, 0, 0, 0},
       {"contact_foot_jacobian", 17, 28, 0, 0, 0},
       {"contact_foot_jdot_qd", 26, 75, 0, 0, 0},
+      {"frame_transforms", 12, 32, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -27,6 +27,7 @@
 //   contact_tip_position                      0      2     0        0     0
 //   contact_tip_jacobian                      0      2     0        0     0
 //   contact_tip_jdot_qd                       2     12     0        0     0
+//   frame_transforms                          0      2     0        0     0
 //   trig (once per q, shared)                 0      0     0        2     0
 //   constants (once per Params)               0      3     0        0     0
 
@@ -50,6 +51,13 @@ struct pendulum2 {
   static constexpr std::array<int, nq> parent{1, -1};
   static constexpr bool has_tree_parents = false;
   static constexpr std::array<const char*, n_contacts> contact_names{"tip"};
+  /// The model file's frames, in its order; frame_transforms writes frame f's world pose
+  /// at T[12 f], 3 x 4 column-major (rotation columns, then origin). frame_parents: -1 the world.
+  static constexpr int n_frames = 2;
+  static constexpr std::array<const char*, n_frames> frame_names{"P1", "P2"};
+  static constexpr std::array<int, n_frames> frame_parents{-1, 0};
+  /// contact_frames[c]: the frame contact c is fixed in (an index into frame_names, -1 the world).
+  static constexpr std::array<int, n_contacts> contact_frames{1};
   static constexpr const char* description = "telescopic inverted pendulum of the two-leg stance (thesis eq. 3.15-3.18)";
   static constexpr std::array<const char*, nq> coordinate_docs{"rod length (prismatic)", "tilt about the world x axis"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
@@ -142,13 +150,15 @@ struct pendulum2 {
   static void contact_tip_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact tip
   static void contact_tip_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
+  /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
+  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 14> operation_counts{{
+  static constexpr std::array<OperationCount, 15> operation_counts{{
       {"mass_matrix", 0, 2, 0, 0, 0},
       {"mass_matrix_lower", 0, 2, 0, 0, 0},
       {"coriolis_matrix", 0, 4, 0, 0, 0},
@@ -163,6 +173,7 @@ struct pendulum2 {
       {"contact_tip_position", 0, 2, 0, 0, 0},
       {"contact_tip_jacobian", 0, 2, 0, 0, 0},
       {"contact_tip_jdot_qd", 2, 12, 0, 0, 0},
+      {"frame_transforms", 0, 2, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

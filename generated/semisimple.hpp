@@ -50,8 +50,9 @@
 //   contact_foot_B_position                  16     24     0        0     0
 //   contact_foot_B_jacobian                  16     24     0        0     0
 //   contact_foot_B_jdot_qd                   12     36     0        0     0
+//   frame_transforms                         38     75     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
-//   constants (once per Params)              76    207     0        8     0
+//   constants (once per Params)              76    212     0        8     0
 
 #pragma once
 
@@ -73,6 +74,13 @@ struct semisimple {
   static constexpr std::array<int, nq> parent{-1, 0, 1};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_C", "foot_A", "foot_B"};
+  /// The model file's frames, in its order; frame_transforms writes frame f's world pose
+  /// at T[12 f], 3 x 4 column-major (rotation columns, then origin). frame_parents: -1 the world.
+  static constexpr int n_frames = 14;
+  static constexpr std::array<const char*, n_frames> frame_names{"S1", "P", "A_mount", "A_hip", "A_thigh", "A_shank", "B_mount", "B_hip", "B_thigh", "B_shank", "C_mount", "C_hip", "C_thigh", "C_shank"};
+  static constexpr std::array<int, n_frames> frame_parents{-1, 0, 1, 2, 3, 4, 1, 6, 7, 8, 1, 10, 11, 12};
+  /// contact_frames[c]: the frame contact c is fixed in (an index into frame_names, -1 the world).
+  static constexpr std::array<int, n_contacts> contact_frames{13, 5, 9};
   static constexpr const char* description = "two-leg stance, knee point masses, passive tilt phi0 about the A-B foot line";
   static constexpr std::array<const char*, nq> coordinate_docs{"passive tilt about the world x axis (the A-B foot line)", "leg C hip yaw", "leg C hip pitch"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
@@ -256,6 +264,16 @@ struct semisimple {
     double c0a0033 = -2.993330497587801e-17;
     double cb48ba9 = -4.807406715958914e-18;
     double c210a03 = -5.551115123125783e-17;
+    double cbd80b3 = 0.10392304845413262;
+    double cdd0898 = 0.19052558883257648;
+    double cf181f0 = 0.7499999999999999;
+    double cd4a068 = -0.4330127018922193;
+    double ccc22cc = 0.49052558883257646;
+    double ceb571f = -1.6653345369377348e-16;
+    double c8742d0 = 0.8660254037844386;
+    double c14979b = -0.10392304845413262;
+    double ca2165a = -0.7499999999999999;
+    double c691f9b = 0.4330127018922193;
   };
   static Constants constants(const Params& p);
 
@@ -306,13 +324,15 @@ struct semisimple {
   static void contact_foot_B_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_B
   static void contact_foot_B_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
+  /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
+  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 20> operation_counts{{
+  static constexpr std::array<OperationCount, 21> operation_counts{{
       {"mass_matrix", 25, 27, 0, 0, 0},
       {"mass_matrix_lower", 25, 27, 0, 0, 0},
       {"coriolis_matrix", 30, 67, 0, 0, 0},
@@ -333,6 +353,7 @@ struct semisimple {
       {"contact_foot_B_position", 16, 24, 0, 0, 0},
       {"contact_foot_B_jacobian", 16, 24, 0, 0, 0},
       {"contact_foot_B_jdot_qd", 12, 36, 0, 0, 0},
+      {"frame_transforms", 38, 75, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -59,6 +59,7 @@
 //   contact_foot_C_position                  56    125     0        0     0
 //   contact_foot_C_jacobian                  99    191     0        0     0
 //   contact_foot_C_jdot_qd                  146    322     0        0     0
+//   frame_transforms                        102    244     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
 //   constants (once per Params)               0      0     0        0     0
 
@@ -82,6 +83,13 @@ struct tripod12 {
   static constexpr std::array<int, nq> parent{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10};
   static constexpr bool has_tree_parents = true;
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_B", "foot_C"};
+  /// The model file's frames, in its order; frame_transforms writes frame f's world pose
+  /// at T[12 f], 3 x 4 column-major (rotation columns, then origin). frame_parents: -1 the world.
+  static constexpr int n_frames = 13;
+  static constexpr std::array<const char*, n_frames> frame_names{"R1", "R1t", "R2", "R3", "R4", "B1", "B2", "B3", "B4", "C1", "C2", "C3", "C4"};
+  static constexpr std::array<int, n_frames> frame_parents{-1, 0, 1, 2, 3, 3, 5, 6, 7, 3, 9, 10, 11};
+  /// contact_frames[c]: the frame contact c is fixed in (an index into frame_names, -1 the world).
+  static constexpr std::array<int, n_contacts> contact_frames{8, 12};
   static constexpr const char* description = "tripod rooted at stance foot A, 12 coordinates (thesis Table 3.2)";
   static constexpr std::array<const char*, nq> coordinate_docs{"foot A yaw", "foot A tilt", "foot A twist (shank A about its own axis)", "leg A knee", "leg A hip pitch", "leg A hip yaw", "leg B hip yaw", "leg B hip pitch", "leg B knee", "leg C hip yaw", "leg C hip pitch", "leg C knee"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
@@ -202,13 +210,15 @@ struct tripod12 {
   static void contact_foot_C_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_C
   static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
+  /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
+  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 17> operation_counts{{
+  static constexpr std::array<OperationCount, 18> operation_counts{{
       {"mass_matrix", 393, 666, 0, 0, 0},
       {"mass_matrix_lower", 393, 666, 0, 0, 0},
       {"coriolis_matrix", 2968, 4666, 0, 0, 0},
@@ -226,6 +236,7 @@ struct tripod12 {
       {"contact_foot_C_position", 56, 125, 0, 0, 0},
       {"contact_foot_C_jacobian", 99, 191, 0, 0, 0},
       {"contact_foot_C_jdot_qd", 146, 322, 0, 0, 0},
+      {"frame_transforms", 102, 244, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -69,6 +69,7 @@
 //   contact_foot_C_position                  28     55     0        0     0
 //   contact_foot_C_jacobian                  56     98     0        0     0
 //   contact_foot_C_jdot_qd                   79    163     0        0     0
+//   frame_transforms                        106    190     0        0     0
 //   trig (once per q, shared)                 0      0     0       24     0
 //   constants (once per Params)               0      0     0        0     0
 
@@ -100,6 +101,13 @@ struct tripod15 {
   };
   static constexpr BranchLanes mass_matrix_lanes_layout{6, 3, 3, 4, 108};
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_A", "foot_B", "foot_C"};
+  /// The model file's frames, in its order; frame_transforms writes frame f's world pose
+  /// at T[12 f], 3 x 4 column-major (rotation columns, then origin). frame_parents: -1 the world.
+  static constexpr int n_frames = 13;
+  static constexpr std::array<const char*, n_frames> frame_names{"platform", "A_mount", "A_hip", "A_thigh", "A_shank", "B_mount", "B_hip", "B_thigh", "B_shank", "C_mount", "C_hip", "C_thigh", "C_shank"};
+  static constexpr std::array<int, n_frames> frame_parents{-1, 0, 1, 2, 3, 0, 5, 6, 7, 0, 9, 10, 11};
+  /// contact_frames[c]: the frame contact c is fixed in (an index into frame_names, -1 the world).
+  static constexpr std::array<int, n_contacts> contact_frames{4, 8, 12};
   static constexpr const char* description = "floating-base tripod, three 3-DOF legs (thesis Table 3.1 plus a 6-DOF base)";
   static constexpr std::array<const char*, nq> coordinate_docs{"platform x", "platform y", "platform z", "platform yaw (about z)", "platform pitch (about y)", "platform roll (about x)", "leg A hip yaw", "leg A hip pitch", "leg A knee", "leg B hip yaw", "leg B hip pitch", "leg B knee", "leg C hip yaw", "leg C hip pitch", "leg C knee"};
   /// Feet always on the ground that are not contacts of the model (a pinned root foot).
@@ -232,13 +240,15 @@ struct tripod15 {
   static void contact_foot_C_jacobian(const Trig& t, const double* q, const Constants& k, double* J);
   /// Jdot qd of contact foot_C
   static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
+  /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
+  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 21> operation_counts{{
+  static constexpr std::array<OperationCount, 22> operation_counts{{
       {"mass_matrix", 137, 213, 0, 0, 0},
       {"mass_matrix_lower", 137, 213, 0, 0, 0},
       {"mass_matrix_lanes", 137, 213, 0, 0, 0},
@@ -260,6 +270,7 @@ struct tripod15 {
       {"contact_foot_C_position", 28, 55, 0, 0, 0},
       {"contact_foot_C_jacobian", 56, 98, 0, 0, 0},
       {"contact_foot_C_jdot_qd", 79, 163, 0, 0, 0},
+      {"frame_transforms", 106, 190, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

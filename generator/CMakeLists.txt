@@ -29,6 +29,7 @@ add_library(tripodyn_gen_lib STATIC
   src/derive/dynamics_derivatives.cpp
   src/derive/energy.cpp
   src/derive/contact_terms.cpp
+  src/derive/frame_poses.cpp
   src/derive/derive.cpp
   src/optimise/expression_graph.cpp
   src/optimise/lane_plan.cpp
@@ -42,6 +43,7 @@ add_library(tripodyn_gen_lib STATIC
   src/emit/sincos_kernel_header.cpp
   src/emit/text_files.cpp
   src/emit/output_checks.cpp
+  src/emit/frame_poses.cpp
   src/urdf/urdf_import.cpp
   src/urdf/urdf_inertia.cpp
   src/urdf/urdf_read.cpp

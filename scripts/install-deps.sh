@@ -12,7 +12,7 @@ $SUDO apt-get install -y -qq --no-install-recommends \
   libeigen3-dev libfmt-dev libyaml-cpp-dev libcli11-dev nlohmann-json3-dev libboost-dev \
   liburdfdom-dev libtinyxml-dev \
   catch2 libbenchmark-dev liborocos-kdl-dev \
-  gnuplot-nox valgrind \
+  gnuplot-nox valgrind libjs-three chromium \
   python3-dev python3-numpy pybind11-dev python3-pytest python3-matplotlib \
   clang-14 libclang-rt-14-dev >/dev/null
 echo "tripodyn: dependencies installed"

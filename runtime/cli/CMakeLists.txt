@@ -29,8 +29,19 @@ add_library(tripodyn_cli_core STATIC
   cli_common.cpp
   model_helpers.cpp
   output_set.cpp
-  plot_output.cpp)
+  plot_output.cpp
+  viewer/motion_csv.cpp
+  viewer/viewer_page.cpp)
 target_include_directories(tripodyn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The viewer's player script, compiled in as a raw string; three.js is read at
+# view time from Debian's libjs-three (or TRIPODYN_THREE_JS_DIR) and inlined in the page.
+set(TRIPODYN_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "Folder of three.min.js (Debian libjs-three)")
+file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_page.js viewer_page_js)
+file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/viewer_page_js.inc
+  CONTENT "R\"tripodyn_js(@viewer_page_js@)tripodyn_js\"\n" @ONLY)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS viewer/viewer_page.js)
+target_include_directories(tripodyn_cli_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
+target_compile_definitions(tripodyn_cli_core PRIVATE TRIPODYN_THREE_JS_DIR="${TRIPODYN_THREE_JS_DIR}")
 target_link_libraries(tripodyn_cli_core PUBLIC
   tripodyn_runtime fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(tripodyn_cli_core PRIVATE -Wall -Wextra)
@@ -56,6 +67,7 @@ add_library(tripodyn_cli_commands OBJECT
   command_push.cpp
   command_phase_portrait.cpp
   command_reproduce.cpp
+  command_view.cpp
   figures/figure_registry.cpp
   ${figure_sources})
 # Every command file includes CLI11, nlohmann-json and Eigen, whose inline
@@ -68,7 +80,7 @@ add_library(tripodyn_cli_commands OBJECT
 # the model) stay separate files.
 set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(command_line.cpp command_list.cpp command_eval.cpp command_simulate.cpp command_impact.cpp
-  command_push.cpp command_phase_portrait.cpp command_reproduce.cpp figures/figure_registry.cpp
+  command_push.cpp command_phase_portrait.cpp command_reproduce.cpp command_view.cpp figures/figure_registry.cpp
   PROPERTIES UNITY_GROUP commands)
 # The figures share the phase-portrait and balance analyses of semisimple and
 # pendulum2: one unit instantiates them once instead of once a file.

@@ -63,6 +63,7 @@ std::unique_ptr<Command> make_torques_command(CLI::App& parent);
 std::unique_ptr<Command> make_push_command(CLI::App& parent);
 std::unique_ptr<Command> make_phase_portrait_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
+std::unique_ptr<Command> make_view_command(CLI::App& parent);
 
 /// The whole command line (args[0] the program's name): parsed, the
 /// subcommand run, its exit code returned; every error is a message on

@@ -38,6 +38,9 @@ class ModelAdapter final : public Model {
   ModelAdapter() : description_(M::description), model_file_(M::model_file) {
     for (const char* c : M::pinned_contacts) pinned_.emplace_back(c);
     for (int i : M::passive_coordinates) passive_.push_back(i);
+    for (const char* f : M::frame_names) frame_names_.emplace_back(f);
+    for (int f : M::frame_parents) frame_parents_.push_back(f);
+    for (int f : M::contact_frames) contact_frames_.push_back(f);
     for (int k = 0; k < M::nq; ++k)
       coordinates_.push_back({M::coordinate_names[static_cast<std::size_t>(k)], M::coordinate_docs[static_cast<std::size_t>(k)]});
     for (int k = 0; k < M::n_contacts; ++k) contacts_.push_back({M::contact_names[static_cast<std::size_t>(k)], ""});
@@ -168,6 +171,26 @@ class ModelAdapter final : public Model {
 
   const std::vector<int>& passive_coordinates() const override { return passive_; }
 
+  const std::vector<std::string>& frame_names() const override { return frame_names_; }
+  const std::vector<int>& frame_parents() const override { return frame_parents_; }
+  const std::vector<int>& contact_frames() const override { return contact_frames_; }
+  Eigen::VectorXd posture() const override {
+    Eigen::VectorXd q(M::nq);
+    for (int k = 0; k < M::nq; ++k) q(k) = M::posture[static_cast<std::size_t>(k)];
+    return q;
+  }
+  void poses(const ParameterValues& pv, const Eigen::VectorXd& qx, std::vector<double>& frames,
+             std::vector<double>& contacts) const override {
+    const typename M::Constants consts = M::constants(params(pv));
+    const Vec q = fixed(qx);
+    typename M::Trig t{};
+    M::trig(q.data(), t);
+    frames.assign(12 * static_cast<std::size_t>(M::n_frames), 0.0);
+    contacts.assign(3 * static_cast<std::size_t>(M::n_contacts), 0.0);
+    M::frame_transforms(t, q.data(), consts, frames.data());
+    for (int k = 0; k < M::n_contacts; ++k) M::contact_position(k, t, q.data(), consts, contacts.data() + 3 * k);
+  }
+
   nlohmann::ordered_json push(const ParameterValues& pv, const PushRequest& req) const override {
     const int passive = single_passive_coordinate("push");
     if constexpr (M::passive_coordinates.size() != 1) {
@@ -215,6 +238,8 @@ class ModelAdapter final : public Model {
   std::vector<std::string> pinned_;
   std::vector<ParameterInfo> parameters_;
   std::vector<int> passive_;
+  std::vector<std::string> frame_names_;
+  std::vector<int> frame_parents_, contact_frames_;
 };
 
 }  // namespace tripodyn::cli

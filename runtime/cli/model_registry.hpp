@@ -124,6 +124,18 @@ class Model {
                                      const SimulationObserver& observe) const = 0;
   virtual ImpactOutcome impact(const ParameterValues& p, const ImpactRequest& req) const = 0;
 
+  /// The model file's frames (names, parent index or -1 for the world), for viewers.
+  virtual const std::vector<std::string>& frame_names() const = 0;
+  virtual const std::vector<int>& frame_parents() const = 0;
+  /// The frame each contact is fixed in (an index into frame_names, -1 the world).
+  virtual const std::vector<int>& contact_frames() const = 0;
+  /// The model file's `posture` (0 where it gives none).
+  virtual Eigen::VectorXd posture() const = 0;
+  /// At q: every frame's world pose, 12 doubles each (3 x 4 column-major: rotation columns, then
+  /// origin) into `frames`, and every contact's world position, 3 each, into `contacts`.
+  virtual void poses(const ParameterValues& p, const Eigen::VectorXd& q, std::vector<double>& frames,
+                     std::vector<double>& contacts) const = 0;
+
   /// Indices of the passive coordinates (the model file's `passive`).
   virtual const std::vector<int>& passive_coordinates() const = 0;
   /// The two-leg-stance analyses (push_report.hpp, phase_report.hpp), for a model with one passive coordinate

@@ -20,6 +20,19 @@ if(TARGET tripodyn)
   target_compile_options(tripodyn_cli_hostile_tests PRIVATE -Wall -Wextra)
   set_tests_properties(tripodyn_cli_hostile_tests PROPERTIES TIMEOUT 300)
 
+  # the viewer: bad input, and the page in headless Chromium (skipped, exit 77, without chromium)
+  find_program(TRIPODYN_CHROMIUM NAMES chromium chromium-browser)
+  tripodyn_add_test(tripodyn_viewer_tests
+    SOURCES test_viewer.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(tripodyn_viewer_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>"
+    TRIPODYN_CHROMIUM="$<$<BOOL:${TRIPODYN_CHROMIUM}>:${TRIPODYN_CHROMIUM}>")
+  add_dependencies(tripodyn_viewer_tests tripodyn)
+  set_tests_properties(tripodyn_viewer_tests PROPERTIES TIMEOUT 60)
+  add_test(NAME tripodyn_viewer_browser_test COMMAND tripodyn_viewer_tests "[browser]" --use-colour no)
+  set_tests_properties(tripodyn_viewer_browser_test PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
+    WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+
   tripodyn_add_test(tripodyn_cli_unit_tests
     SOURCES test_cli_units.cpp
     LIBS tripodyn_cli_core)

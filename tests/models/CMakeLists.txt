@@ -4,6 +4,9 @@ set(TRIPODYN_MODEL_LIBS tripodyn_model_leg3 tripodyn_model_pendulum2 tripodyn_mo
 tripodyn_add_test(test_models
   SOURCES test_model_physics.cpp test_closed_forms.cpp test_semisimple_pendulum.cpp
   LIBS ${TRIPODYN_MODEL_LIBS})
+tripodyn_add_test(test_frame_transforms
+  SOURCES test_frame_transforms.cpp
+  LIBS ${TRIPODYN_MODEL_LIBS})
 tripodyn_add_test(test_models_vs_kdl
   SOURCES test_kdl_peer.cpp
   LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer)

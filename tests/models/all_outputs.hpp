@@ -1,7 +1,7 @@
 #pragma once
 // Every output of a generated model at one state, flattened in a fixed
 // order (D, D's lower triangle (and as lanes, where emitted), C, C q̇, g, h, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q, K, P, then each contact's
-// position, Jacobian and J̇ q̇), for comparing two builds of the same code.
+// position, Jacobian and J̇ q̇, then every frame's pose), for comparing two builds of the same code.
 
 #include <vector>
 
@@ -37,6 +37,7 @@ std::vector<double> all_outputs(const double* q, const double* qd, const double*
     add(3 * n, [&](double* o) { M::contact_jacobian(c, t, q, k, o); });
     add(3, [&](double* o) { M::contact_jdot_qd(c, t, q, qd, k, o); });
   }
+  add(12 * M::n_frames, [&](double* o) { M::frame_transforms(t, q, k, o); });
   return out;
 }
 

@@ -1,6 +1,7 @@
 // Runs the symbolic algorithms and lays out the emitted functions' outputs.
 
 #include "tripodyn/gen/derive.hpp"
+#include "tripodyn/gen/frame_poses.hpp"
 
 #include <chrono>
 #include <functional>
@@ -213,6 +214,9 @@ void add_contact_functions(DerivedModel& m, const Stage& stage) {
                    vector_outputs("out", {ct.jdot_qd[0], ct.jdot_qd[1], ct.jdot_qd[2]})});
   }
   if (want_contacts) stage("contacts");
+  if (spec.wants("frame_transforms"))
+    f.push_back({"frame_transforms", "world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]", false,
+                 {kTrig, kQ, kP, "double* T"}, vector_outputs("T", frame_transform_outputs(spec, m.tree, m.program))});
 }
 }  // namespace
 

@@ -8,6 +8,7 @@
 #include <sstream>
 
 #include "emit_plan.hpp"
+#include "tripodyn/gen/frame_poses.hpp"
 #include "tripodyn/gen/text_files.hpp"
 
 namespace tripodyn::gen::detail {
@@ -111,6 +112,7 @@ void write_facts(std::ostringstream& h, const EmitPlan& plan) {
                      b.trunk, b.length, b.branches, b.width, b.width * b.slots());
   }
   h << "  static constexpr std::array<const char*, n_contacts> contact_names{" << quoted_list(contact_names) << "};\n";
+  emit_frame_names(h, spec);
   std::vector<std::string> coord_docs;
   for (const auto& c : spec.coordinates) coord_docs.push_back(c.doc);
   h << "  static constexpr const char* description = " << literal(spec.description) << ";\n";

@@ -48,7 +48,7 @@ const std::set<std::string>& generated_names() {
         "Data", "OperationCount", "operation_counts", "std", "tripodyn", "models", "inf", "nan", "baked",
         "model_file", "passive_coordinates", "posture", "mass_matrix_lower", "mass_matrix_lanes",
         "mass_matrix_lanes_layout", "BranchLanes", "tripodyn_lanes4", "tripodyn_store_lanes",
-        "tripodyn_sincos", "legs", "Leg", "param"};
+        "tripodyn_sincos", "legs", "Leg", "param", "n_frames", "frame_names", "frame_parents", "contact_frames"};
     names.insert(kGeneratedFunctions.begin(), kGeneratedFunctions.end());  // every emitted function's name
     return names;
   }();

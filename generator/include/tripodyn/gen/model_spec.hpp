@@ -104,10 +104,11 @@ struct ParameterOverride {
 /// The functions a model file may ask for in `functions:` (default: all), in
 /// the order they are emitted. The contact ones are emitted for every contact
 /// (contact_<name>_jacobian, ...) with a dispatcher by index (contact_jacobian).
-inline constexpr std::array<std::string_view, 13> kGeneratedFunctions{
+inline constexpr std::array<std::string_view, 14> kGeneratedFunctions{
     "mass_matrix",      "coriolis_matrix",  "coriolis_vector", "gravity",
     "nonlinear_effects", "inverse_dynamics", "inverse_dynamics_derivatives", "gravity_derivative",
-    "kinetic_energy",   "potential_energy", "contact_position", "contact_jacobian", "contact_jdot_qd"};
+    "kinetic_energy",   "potential_energy", "contact_position", "contact_jacobian", "contact_jdot_qd",
+    "frame_transforms"};
 
 struct ModelSpec {
   std::string file;  ///< as given on the command line

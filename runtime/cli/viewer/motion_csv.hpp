@@ -1,0 +1,29 @@
+#pragma once
+/// @file motion_csv.hpp
+/// A trajectory CSV of the CLI read back for the viewer: the time column and
+/// the model's coordinates, by name (simulate writes t,<q names>,qd_..,energy;
+/// a phase-portrait trajectory t and the passive coordinate). Coordinates the
+/// file lacks stay at the model's posture (the model file's `posture`).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "model_registry.hpp"
+
+namespace tripodyn::cli {
+
+struct Motion {
+  std::vector<double> t;
+  std::vector<Eigen::VectorXd> q;     ///< one per row, nq each
+  std::vector<std::string> missing;   ///< coordinates not in the file (held at the posture)
+};
+
+/// Throws UsageError "file:line: what is wrong" for a missing or unreadable
+/// file, no `t` column, no coordinate column, a cell that is not a finite
+/// number, times that go backwards, or no rows. With a `trajectory` column
+/// (phase-portrait), the rows of trajectory `trajectory` only, sorted by time
+/// (the file has its forward run, then its backward one).
+Motion read_motion_csv(const std::string& path, const Model& model, const Eigen::VectorXd& posture, int trajectory = 0);
+
+}  // namespace tripodyn::cli

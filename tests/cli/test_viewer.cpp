@@ -1,0 +1,182 @@
+// `tripodyn view`: bad input writes nothing ([input]); the page in headless
+// Chromium ([browser], hidden: its own ctest entry, exit 77 = skipped without chromium): loads without a console error, draws a non-blank
+// canvas, and moving its time slider puts leg3's foot where the closed-form
+// forward kinematics (thesis eq. 3.4 shifted by r, docs/thesis-errata.md)
+// and `tripodyn eval --json` put it, at the CSV's own coordinates.
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <array>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef TRIPODYN_EXE
+#error "TRIPODYN_EXE must name the tripodyn binary"
+#endif
+#ifndef TRIPODYN_CHROMIUM
+#define TRIPODYN_CHROMIUM ""
+#endif
+
+using nlohmann::json;
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+const std::string& scratch() {
+  static const std::string dir = [] {
+    char t[] = "/tmp/tripodyn_viewer_test_XXXXXX";
+    if (!::mkdtemp(t)) throw std::runtime_error("mkdtemp failed");
+    return std::string(t);
+  }();
+  return dir;
+}
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+Run run(const std::string& program, const std::vector<std::string>& args) {
+  std::string cmd = quote(program);
+  for (const auto& a : args) cmd += " " + quote(a);
+  const std::string out = scratch() + "/stdout", err = scratch() + "/stderr";
+  cmd += " > " + quote(out) + " 2> " + quote(err);
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+}
+
+void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
+
+// leg3's foot at q (models/leg3.yaml's defaults).
+std::array<double, 3> leg3_foot(double q1, double q2, double q3) {
+  const double r = 0.12, d1 = 0.1, d2 = 0.4, d3 = 0.4;
+  const double rho = d1 + d2 * std::cos(q2) + d3 * std::cos(q2 + q3);
+  return {r + rho * std::cos(q1), rho * std::sin(q1), -(d2 * std::sin(q2) + d3 * std::sin(q2 + q3))};
+}
+
+std::vector<std::vector<double>> csv_rows(const std::string& path) {
+  std::ifstream in(path);
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::vector<double>> rows;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<double> row;
+    std::stringstream ss(line);
+    std::string cell;
+    while (std::getline(ss, cell, ',')) row.push_back(std::stod(cell));
+    rows.push_back(row);
+  }
+  return rows;
+}
+
+std::string simulate_leg3() {
+  const std::string csv = scratch() + "/leg3.csv";
+  if (!exists(csv)) {
+    const Run r = run(TRIPODYN_EXE, {"simulate", "leg3", "--q0", "0.3,-0.4,0.9", "--t", "0.6", "--dt", "0.02", "--out", csv});
+    REQUIRE(r.code == 0);
+  }
+  return csv;
+}
+
+}  // namespace
+
+TEST_CASE("view: bad input is an error and writes nothing", "[input]") {
+  const std::string page = scratch() + "/bad.html";
+  const auto refused = [&](const std::vector<std::string>& args, const std::string& says) {
+    const Run r = run(TRIPODYN_EXE, args);
+    INFO(r.err);
+    CHECK(r.code == 2);
+    CHECK(r.err.find(says) != std::string::npos);
+    CHECK_FALSE(exists(page));
+  };
+  refused({"view", "leg3", scratch() + "/none.csv", "--out", page}, "cannot open");
+  write_file(scratch() + "/cols.csv", "t,a,b\n0,1,2\n");
+  refused({"view", "leg3", scratch() + "/cols.csv", "--out", page}, "no column is a coordinate of model leg3");
+  write_file(scratch() + "/nan.csv", "t,q1,q2,q3\n0,0,0,0\n0.1,nan,0,0\n");
+  refused({"view", "leg3", scratch() + "/nan.csv", "--out", page}, "nan.csv:3: column q1: 'nan' is not a finite number");
+  write_file(scratch() + "/back.csv", "t,q1\n0.2,0\n0.1,0\n");
+  refused({"view", "leg3", scratch() + "/back.csv", "--out", page}, "back.csv:3: t = 0.1 is before");
+  refused({"view", "nosuchmodel", simulate_leg3(), "--out", page}, "nosuchmodel");
+}
+
+TEST_CASE("view: the page holds the CSV's poses, coordinates it lacks at the posture", "[input]") {
+  write_file(scratch() + "/part.csv", "t,q2\n0,0.5\n1,0.7\n");
+  const std::string page = scratch() + "/part.html";
+  const Run r = run(TRIPODYN_EXE, {"view", "leg3", scratch() + "/part.csv", "--out", page});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("held at the posture: q1, q3") != std::string::npos);
+  const std::string html = read_file(page);
+  CHECK(html.find("MIT licence") != std::string::npos);
+  CHECK(html.find("<script src") == std::string::npos);  // nothing fetched at view time
+  CHECK(html.find("\"held_at_posture\":[\"q1\",\"q3\"]") != std::string::npos);
+}
+
+TEST_CASE("view: headless Chromium shows leg3's foot where the kinematics put it", "[.][browser]") {
+  const std::string chromium = TRIPODYN_CHROMIUM;
+  if (chromium.empty() || !exists(chromium)) {
+    WARN("chromium not found at configure time: the browser test is skipped (apt-get install chromium)");
+    std::exit(77);
+  }
+  const std::string csv = simulate_leg3(), page = scratch() + "/leg3.html";
+  const Run view = run(TRIPODYN_EXE, {"view", "leg3", csv, "--out", page});
+  INFO(view.err);
+  REQUIRE(view.code == 0);
+  const Run browser = run(chromium, {"--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
+                                     "--enable-logging=stderr", "--v=0", "--user-data-dir=" + scratch() + "/profile",
+                                     "--window-size=800,600", "--virtual-time-budget=4000", "--dump-dom",
+                                     "file://" + page + "#selftest"});
+  INFO(browser.err);
+  REQUIRE(browser.code == 0);
+  CHECK(browser.err.find("CONSOLE") == std::string::npos);  // no console message of the page, no uncaught error
+  const auto begin = browser.out.find("<pre id=\"selftest\">"), end = browser.out.find("</pre>", begin);
+  REQUIRE(begin != std::string::npos);
+  REQUIRE(end != std::string::npos);
+  const json result = json::parse(browser.out.substr(begin + 19, end - begin - 19));
+  const auto rows = csv_rows(csv);
+  REQUIRE(result["rows"] == rows.size());
+  CHECK(result["distinct_colours"].get<int>() >= 3);  // the canvas is not blank
+  REQUIRE(result["feet"].size() == 3);
+  for (const auto& f : result["feet"]) {
+    const auto& row = rows[f["row"].get<std::size_t>()];
+    CHECK(std::abs(f["t"].get<double>() - row[0]) < 1e-12);
+    const auto expected = leg3_foot(row[1], row[2], row[3]);
+    char q[128];
+    std::snprintf(q, sizeof q, "%.17g,%.17g,%.17g", row[1], row[2], row[3]);
+    const Run eval = run(TRIPODYN_EXE, {"eval", "leg3", "--q", q, "--json"});
+    REQUIRE(eval.code == 0);
+    const auto p = json::parse(eval.out)["contacts"]["foot"]["p"].get<std::vector<double>>();
+    for (std::size_t i = 0; i < 3; ++i) {
+      CHECK(std::abs(f["hook"][i].get<double>() - expected[i]) < 1e-9);
+      CHECK(std::abs(f["shown"][i].get<double>() - expected[i]) < 1e-6);  // the sphere drawn there (float32)
+      CHECK(std::abs(p[i] - expected[i]) < 1e-9);
+    }
+  }
+}
