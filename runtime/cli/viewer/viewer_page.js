@@ -47,7 +47,8 @@
   var centre = box.getCenter(new THREE.Vector3());
   var thickness = D.thickness > 0 ? D.thickness : 0.02 * size;
 
-  var grid = new THREE.GridHelper(4 * size, 20, 0x999999, 0xcccccc);
+  var step = Math.pow(10, Math.floor(Math.log10(size / 2)));  // a round spacing: 20 cells, 2 to 20 model sizes across
+  var grid = new THREE.GridHelper(20 * step, 20, 0x999999, 0xcccccc);
   grid.rotation.x = Math.PI / 2;  // the grid in the world's x-y plane (z up)
   scene.add(grid);
 
