@@ -437,6 +437,10 @@ class TorquesCommand final : public Command {
       t.columns.push_back(fmt::format("friction_{}", m));
       t.columns.push_back(fmt::format("cop_inside_{}", m));
     }
+    // the whole configuration and the ground's force on each foot (whole-robot dynamics), for `tripodyn view`
+    for (const char* q : Model::coordinate_names) t.columns.emplace_back(q);
+    for (const char* c : Model::contact_names)
+      for (const char* axis : {"x", "y", "z"}) t.columns.push_back(fmt::format("F_{}_{}", c, axis));
     t.empty_cell_means = "not computed at this sample: a method not run, or the rates at a singular leg configuration";
     for (const auto& smp : res.samples) {
       std::vector<double> row{smp.leg.t, smp.leg.theta2, smp.leg.theta3, smp.leg.theta2_d, smp.leg.theta3_d,
@@ -450,6 +454,8 @@ class TorquesCommand final : public Command {
         for (int j = 0; j < 9; ++j) row.push_back(fm->tau(j));
         row.insert(row.end(), {fm->friction, fm->support.ok() ? 1.0 : 0.0});
       }
+      for (int i = 0; i < Model::nq; ++i) row.push_back(smp.q(i));
+      for (int i = 0; i < 9; ++i) row.push_back(smp.full_dynamic.valid ? smp.full_dynamic.lambda(i) : nan);
       t.rows.push_back(std::move(row));
     }
     return t;

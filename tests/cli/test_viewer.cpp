@@ -9,6 +9,7 @@
 #include <unistd.h>
 
 #include <catch2/catch.hpp>
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdio>
@@ -137,6 +138,49 @@ TEST_CASE("view: the page holds the CSV's poses, coordinates it lacks at the pos
   CHECK(html.find("MIT licence") != std::string::npos);
   CHECK(html.find("<script src") == std::string::npos);  // nothing fetched at view time
   CHECK(html.find("\"held_at_posture\":[\"q1\",\"q3\"]") != std::string::npos);
+}
+
+TEST_CASE("view: torques' three-leg CSV gives all of tripod15's coordinates and the feet's forces", "[input]") {
+  const std::string dir = scratch() + "/stance", page = scratch() + "/stance.html";
+  const Run torques = run(TRIPODYN_EXE, {"torques", "three-leg", "--steps", "20", "--out", dir});
+  INFO(torques.err);
+  REQUIRE(torques.code == 0);
+  const Run r = run(TRIPODYN_EXE, {"view", "tripod15", dir + "/three_leg.csv", "--out", page});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("held at the posture") == std::string::npos);
+  const std::string html = read_file(page);
+  const auto at = html.find("\"F_max\":");
+  REQUIRE(at != std::string::npos);
+  // the CSV's feet carry the robot's weight (models/tripod15.yaml: M 1 kg, legs 3 x 1.1 kg; slow motion: the
+  // accelerations add little), and the page's scale is the largest foot force of the CSV
+  std::ifstream in(dir + "/three_leg.csv");
+  std::string line;
+  std::getline(in, line);
+  std::vector<std::string> names;
+  std::stringstream hs(line);
+  for (std::string c; std::getline(hs, c, ',');) names.push_back(c);
+  const auto col = [&](const std::string& n) { return std::size_t(std::find(names.begin(), names.end(), n) - names.begin()); };
+  double largest = 0;
+  int rows = 0;
+  while (std::getline(in, line)) {
+    if (line.empty()) continue;
+    std::vector<std::string> cells;
+    std::stringstream ls(line);
+    for (std::string c; std::getline(ls, c, ',');) cells.push_back(c);
+    cells.resize(names.size());
+    double fz = 0;
+    for (const char* foot : {"foot_A", "foot_B", "foot_C"}) {
+      double f[3];
+      for (int k = 0; k < 3; ++k) f[k] = std::stod(cells[col(std::string("F_") + foot + "_" + "xyz"[k])]);
+      fz += f[2];
+      largest = std::max(largest, std::sqrt(f[0] * f[0] + f[1] * f[1] + f[2] * f[2]));
+    }
+    CHECK(std::abs(fz - 4.3 * 9.81) < 0.05 * 4.3 * 9.81);
+    ++rows;
+  }
+  CHECK(rows == 21);
+  CHECK(std::abs(std::stod(html.substr(at + 8)) - largest) < 1e-9 * largest);
 }
 
 TEST_CASE("view: headless Chromium shows leg3's foot where the kinematics put it", "[.][browser]") {

@@ -47,9 +47,11 @@ void sort_by_time(Motion& m) {
   for (std::size_t i : order) {
     sorted.t.push_back(m.t[i]);
     sorted.q.push_back(m.q[i]);
+    if (!m.forces.empty()) sorted.forces.push_back(m.forces[i]);
   }
   m.t = std::move(sorted.t);
   m.q = std::move(sorted.q);
+  m.forces = std::move(sorted.forces);
 }
 
 }  // namespace
@@ -68,6 +70,11 @@ Motion read_motion_csv(const std::string& path, const Model& model, const Eigen:
     const int k = model.find_coordinate(header[c]);
     if (k >= 0 && coord_col[static_cast<std::size_t>(k)] < 0) coord_col[static_cast<std::size_t>(k)] = static_cast<int>(c);
   }
+  std::vector<int> force_col(3 * model.contacts().size(), -1);
+  for (std::size_t c = 0; c < header.size(); ++c)
+    for (std::size_t k = 0; k < force_col.size(); ++k)
+      if (header[c] == fmt::format("F_{}_{}", model.contacts()[k / 3].name, "xyz"[k % 3])) force_col[k] = static_cast<int>(c);
+  const bool has_forces = std::any_of(force_col.begin(), force_col.end(), [](int c) { return c >= 0; });
   if (t_col < 0) throw UsageError(fmt::format("{}:1: no column 't' in the header", path));
   Motion m;
   for (int k = 0; k < model.nq(); ++k)
@@ -89,6 +96,12 @@ Motion read_motion_csv(const std::string& path, const Model& model, const Eigen:
     Eigen::VectorXd q = posture;
     for (int k = 0; k < model.nq(); ++k)
       if (coord_col[static_cast<std::size_t>(k)] >= 0) q(k) = at(coord_col[static_cast<std::size_t>(k)]);
+    if (has_forces) {
+      std::vector<double> f(force_col.size(), 0.0);
+      for (std::size_t k = 0; k < f.size(); ++k)
+        if (force_col[k] >= 0 && !cells[static_cast<std::size_t>(force_col[k])].empty()) f[k] = at(force_col[k]);
+      m.forces.push_back(std::move(f));
+    }
     m.t.push_back(t);
     m.q.push_back(std::move(q));
   }

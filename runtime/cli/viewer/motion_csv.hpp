@@ -17,6 +17,9 @@ struct Motion {
   std::vector<double> t;
   std::vector<Eigen::VectorXd> q;     ///< one per row, nq each
   std::vector<std::string> missing;   ///< coordinates not in the file (held at the posture)
+  /// The ground's force on each contact, world axes, 3 a contact a row, from columns
+  /// F_<contact>_x/_y/_z (a missing column or an empty cell 0); empty if the file has none.
+  std::vector<std::vector<double>> forces;
 };
 
 /// Throws UsageError "file:line: what is wrong" for a missing or unreadable

@@ -4,6 +4,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
@@ -66,6 +67,15 @@ nlohmann::ordered_json motion_json(const Model& model, const ParameterValues& pa
       if (!std::isfinite(v)) throw RuntimeFailure(fmt::format("a foot position at row {} (t = {}) is not finite", r + 1, motion.t[r]));
     T.push_back(frames);
     P.push_back(contacts);
+  }
+  if (!motion.forces.empty()) {
+    double largest = 0.0;
+    for (const auto& row : motion.forces)
+      for (std::size_t k = 0; k + 2 < row.size(); k += 3) largest = std::max(largest, std::hypot(row[k], row[k + 1], row[k + 2]));
+    if (largest > 0) {
+      j["F"] = motion.forces;
+      j["F_max"] = largest;
+    }
   }
   j["T"] = std::move(T);
   j["P"] = std::move(P);
