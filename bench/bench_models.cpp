@@ -130,7 +130,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
 
 // Emitted<M>::all order: mass_matrix, coriolis_vector, gravity, nonlinear_effects,
 // inverse_dynamics, inverse_dynamics_derivatives, gravity_derivative, mass_matrix_lower,
-// mass_matrix_lanes (tripod15 only: registered beside its model)
+// mass_matrix_factorize, mass_matrix_solve
 #define TRIPODYN_BENCH_EMITTED(M, label, F, quantity)                                 \
   BENCHMARK(emitted<models::M, F, false>)->Name(label "/" quantity "/emitted");        \
   BENCHMARK(emitted<models::M, F, true>)->Name(label "/" quantity "+trig/emitted");
@@ -145,6 +145,7 @@ void kdl_forward_dynamics(benchmark::State& st) {
   TRIPODYN_BENCH_EMITTED(M, label, 5, "inverse_dynamics_derivatives")                                 \
   TRIPODYN_BENCH_EMITTED(M, label, 6, "gravity_derivative")                                           \
   TRIPODYN_BENCH_EMITTED(M, label, 7, "mass_matrix_lower")                                            \
+  TRIPODYN_BENCH_EMITTED(M, label, 8, "mass_matrix_factorize")                                        \
   BENCHMARK(timed_steps<models::M, bench::runtime_linearized_forward_dynamics<models::M>>)                \
       ->Name(label "/linearized_forward_dynamics+trig/emitted");                                      \
   BENCHMARK(timed_steps<models::M, bench::runtime_forward_dynamics<models::M>>)                           \
@@ -161,7 +162,6 @@ void kdl_forward_dynamics(benchmark::State& st) {
 
 TRIPODYN_BENCH_MODEL(leg3, "leg3", kdl_peer::Leg3Peer)
 TRIPODYN_BENCH_MODEL(tripod15, "tripod15", kdl_peer::TreePeer)
-TRIPODYN_BENCH_EMITTED(tripod15, "tripod15", 8, "mass_matrix_lanes")
 TRIPODYN_BENCH_MODEL(tripod12, "tripod12", kdl_peer::TreePeer)
 
 }  // namespace

@@ -24,12 +24,9 @@ struct alignas(64) Workspace {
   alignas(64) typename M::Constants params = M::constants(typename M::Params{});  ///< once per parameter set
   alignas(64) Data<M> fd;  ///< the runtime's workspace (default parameters)
   alignas(64) LinearizationData<M> linearization;
-  alignas(64) Matrix<M> D;                          ///< D(q), for the factorisation alone
-  /// D(q) as tripod15's forward dynamics factorises it: the trunk's rows
-  /// and the legs' as lanes (mass_matrix_lanes; unused for other models)
-  alignas(64) Matrix<M> D_trunk = Matrix<M>::Zero();
-  alignas(64) std::array<double, detail::lane_mass_matrix_size<M>()> D_lanes{};
-  alignas(64) MassMatrixFactorization<M> factor;    ///< its factorisation, for the solve alone
+  alignas(64) Matrix<M> D;                        ///< D(q)
+  alignas(64) MassMatrixFactorization<M> factor;  ///< its factorisation, for the solve alone
+  alignas(64) typename M::MassMatrixFactor emitted_factor;  ///< M::mass_matrix_factorize's, for M::mass_matrix_solve alone
   FactorizationInfo factor_info;
 };
 
@@ -50,9 +47,8 @@ Workspace<M>& workspace() {
     if constexpr (std::is_same_v<M, models::tripod12>) block.q[1] = 0.7;
     M::trig(block.q.data(), block.trig);
     M::mass_matrix(block.trig, block.q.data(), block.params, block.D.data());
-    if constexpr (detail::EmitsLaneMassMatrix<M>)
-      M::mass_matrix_lanes(block.trig, block.q.data(), block.params, block.D_trunk.data(), block.D_lanes.data());
-    block.factor_info = block.factor.factorize(block.D);
+    block.factor_info = block.factor.factorize(block.trig, block.q, block.params);
+    M::mass_matrix_factorize(block.trig, block.q.data(), block.params, 1e-12, nullptr, block.emitted_factor);
     return &block;
   }();
   return *w;
@@ -78,14 +74,13 @@ struct Emitted {
     M::inverse_dynamics_derivatives(t, w.q.data(), w.qd.data(), w.qdd.data(), w.params, w.out, w.out + M::nq * M::nq);
   }
   static void gravity_derivative(W& w, const Trig& t) { M::gravity_derivative(t, w.q.data(), w.params, w.out); }
-  /// tripod15's mass_matrix_lanes (D into out, the legs' lanes after it);
-  /// a model without it: mass_matrix_lower, which its forward dynamics calls instead.
-  static void mass_matrix_lanes(W& w, const Trig& t) {
-    if constexpr (detail::EmitsLaneMassMatrix<M>) {
-      M::mass_matrix_lanes(t, w.q.data(), w.params, w.out, w.out + M::nq * M::nq);
-    } else {
-      M::mass_matrix_lower(t, w.q.data(), w.params, w.out);
-    }
+  static void mass_matrix_factorize(W& w, const Trig& t) {
+    M::mass_matrix_factorize(t, w.q.data(), w.params, 1e-12, nullptr, w.emitted_factor);
+  }
+  /// One right-hand side (tau), solved in out.
+  static void mass_matrix_solve(W& w, const Trig&) {
+    for (int i = 0; i < M::nq; ++i) w.out[i] = w.tau[i];
+    M::mass_matrix_solve(w.emitted_factor, w.out);
   }
   using Fn = void (*)(W&, const Trig&);
   struct Entry {
@@ -100,7 +95,8 @@ struct Emitted {
                                   {"inverse_dynamics_derivatives", inverse_dynamics_derivatives},
                                   {"gravity_derivative", gravity_derivative},
                                   {"mass_matrix_lower", mass_matrix_lower},
-                                  {"mass_matrix_lanes", mass_matrix_lanes}};
+                                  {"mass_matrix_factorize", mass_matrix_factorize},
+                                  {"mass_matrix_solve", mass_matrix_solve}};
 };
 
 /// The runtime's forward dynamics (trig, D and h, factorisation, solve).
@@ -110,16 +106,12 @@ void runtime_forward_dynamics(Workspace<M>& w) {
   tripodyn::forward_dynamics<M>(w.fd, w.q, w.qd, w.tau);
 }
 
-/// Forward dynamics' last two steps alone: the L^T D L factorisation of D
-/// (sparse_ltdl.hpp; from the legs' lanes where forward dynamics does that,
-/// tripod15) and the solve of one right-hand side with it.
+/// Forward dynamics' factorisation step alone (the model's
+/// mass_matrix_factorize through MassMatrixFactorization: D's lower
+/// triangle and its L^T D L) and the solve of one right-hand side with it.
 template <class M>
 void runtime_factorization(Workspace<M>& w) {
-  if constexpr (detail::EmitsLaneMassMatrix<M>) {
-    w.factor_info = w.factor.factorize_from_lanes(w.D_trunk, w.D_lanes.data());
-  } else {
-    w.factor_info = w.factor.factorize(w.D);
-  }
+  w.factor_info = w.factor.factorize(w.trig, w.q, w.params);
 }
 template <class M>
 void runtime_solve(Workspace<M>& w) {

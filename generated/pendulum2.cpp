@@ -20,6 +20,60 @@
 
 namespace tripodyn::models {
 
+namespace {
+
+#if defined(__GNUC__)
+#define TRIPODYN_COLD __attribute__((cold, noinline))
+#else
+#define TRIPODYN_COLD
+#endif
+// The factorisation's pivot test. D is symmetric positive definite away
+// from singular configurations; each pivot d_k is compared with its own
+// diagonal entry H_kk, which makes the test independent of the coordinates'
+// units: d_k <= tolerance H_kk (NaN included) or H_kk <= 0 is singular, and,
+// with a reference diagonal, so is H_kk <= tolerance reference[k] (the
+// inertia of coordinate k has vanished against its earlier value).
+struct tripodyn_pivot_test {
+  double tolerance;
+  const double* reference;
+  double min_ratio = 1.0;          // the smallest d_k / H_kk and H_kk / reference[k] so far
+  double max_inverse_ratio = 1.0;  // the largest H_kk / d_k (no division a pivot)
+};
+/// 1 / d_k into inv_dk, if d_k passes.
+inline bool tripodyn_pivot_passes(tripodyn_pivot_test& p, int k, double dk, double hkk, double& inv_dk) {
+  bool singular = !(dk > p.tolerance * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
+  if (p.reference) {
+    const double ref = p.reference[k];
+    if (ref > 0.0 && !(hkk / ref >= p.min_ratio)) p.min_ratio = hkk / ref;
+    singular = singular || !(hkk > p.tolerance * ref);
+  }
+  if (singular) return false;
+  inv_dk = 1.0 / dk;
+  const double inverse_ratio = hkk * inv_dk;
+  if (inverse_ratio > p.max_inverse_ratio) p.max_inverse_ratio = inverse_ratio;
+  return true;
+}
+template <class Factor>
+int tripodyn_regular(const tripodyn_pivot_test& p, Factor& f) {
+  const double ratio = 1.0 / p.max_inverse_ratio;
+  f.min_pivot_ratio = ratio < p.min_ratio ? ratio : p.min_ratio;
+  f.pivot = 0.0;
+  return -1;
+}
+/// The first singular pivot, d_k of coordinate k: reported, and the factorisation stops
+/// (out of line: rare, and kept out of the registers of the code around it; p
+/// by value, so that its address never escapes and it stays in registers).
+template <class Factor>
+TRIPODYN_COLD int tripodyn_singular(tripodyn_pivot_test p, int k, double dk, double hkk, Factor& f) {
+  const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
+  if (!(ratio >= p.min_ratio)) p.min_ratio = ratio;  // NaN-safe
+  tripodyn_regular(p, f);
+  f.pivot = dk;
+  return k;
+}
+
+}  // namespace
+
 void pendulum2::trig(const double* q, Trig& t) {
   tripodyn_sincos_widest<1>(q + 1, t.s.data() + 1, t.c.data() + 1);  // q[1..1]
 }
@@ -198,6 +252,48 @@ void pendulum2::frame_transforms(const Trig& t, const double* q, const Constants
   const double x0 = -t.s[1];
   T[7] = x0;
   T[19] = x0;
+}
+
+// D(q) = L^T diag(d) L over the coordinate tree (Featherstone's sparse LTDL, left-looking)
+// 1 add, 8 mul, 2 div, 0 sin/cos, 0 sqrt (with mass_matrix_lower's)
+TRIPODYN_EMITTED
+int pendulum2::mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance, const double* reference,
+                                    MassMatrixFactor& f) {
+  double D[4];  // D's lower triangle: all the factorisation reads
+  mass_matrix_lower(t, q, k, D);
+  // f.entries: L's entries below the diagonal, pair by pair (k ascending, each k's ancestors nearest first), then 1 / d
+  tripodyn_pivot_test p{tolerance, reference};
+  const double d1 = D[3];
+  const double u1_0 = D[1];
+  double inv_d1;
+  if (!tripodyn_pivot_passes(p, 1, d1, D[3], inv_d1)) return tripodyn_singular(p, 1, d1, D[3], f);
+  const double l1_0 = u1_0 * inv_d1;
+  const double d0 = D[0] - l1_0 * u1_0;
+  double inv_d0;
+  if (!tripodyn_pivot_passes(p, 0, d0, D[0], inv_d0)) return tripodyn_singular(p, 0, d0, D[0], f);
+  // into f: 1 / d and L of the rows above
+  f.entries[2] = inv_d1;
+  f.entries[0] = l1_0;  // L(1,0)
+  f.entries[1] = inv_d0;
+  return tripodyn_regular(p, f);
+}
+
+// x := D^-1 x: L^T, D and L sweeps
+// 2 add, 4 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void pendulum2::mass_matrix_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // L pair by pair, then 1 / d
+  double x0 = x[0];
+  double x1 = x[1];
+  // L^T z = b, from the last row up
+  x0 -= e[0] * x1;
+  // D y = z
+  x0 *= e[1];
+  x1 *= e[2];
+  // L x = y, from the first row down, each row's ancestors from the root
+  x1 -= e[0] * x0;
+  x[0] = x0;
+  x[1] = x1;
 }
 
 void pendulum2::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {

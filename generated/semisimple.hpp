@@ -51,6 +51,8 @@
 //   contact_foot_B_jacobian                  16     24     0        0     0
 //   contact_foot_B_jdot_qd                   12     36     0        0     0
 //   frame_transforms                         38     75     0        0     0
+//   mass_matrix_factorize                    29     40     3        0     0
+//   mass_matrix_solve                         6      9     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
 //   constants (once per Params)              76    212     0        8     0
 
@@ -327,12 +329,28 @@ struct semisimple {
   /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
   static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
+  /// D(q) = L^T diag(d) L, L unit lower triangular with the sparsity of the coordinate tree
+  /// (Featherstone's sparse LTDL), as mass_matrix_factorize leaves it for mass_matrix_solve:
+  /// `entries` in an order of their own, and what the pivot test found.
+  struct MassMatrixFactor {
+    double min_pivot_ratio = 1.0;  ///< min over the pivots computed of d_k / D_kk (and D_kk / reference[k])
+    double pivot = 0.0;            ///< d_k of the singular pivot, if one was found
+    double entries[6] = {};
+  };
+  /// Factorises D(q) into f, each pivot tested against its own diagonal entry: d_k <= tolerance D_kk,
+  /// D_kk <= 0, or (reference non-null, nq values) D_kk <= tolerance reference[k] is singular.
+  /// Returns -1, or the coordinate of the first singular pivot (from the last coordinate down).
+  static int mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance,
+                                   const double* reference, MassMatrixFactor& f);
+  /// x := D^-1 x, f from a successful mass_matrix_factorize
+  static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 21> operation_counts{{
+  static constexpr std::array<OperationCount, 23> operation_counts{{
       {"mass_matrix", 25, 27, 0, 0, 0},
       {"mass_matrix_lower", 25, 27, 0, 0, 0},
       {"coriolis_matrix", 30, 67, 0, 0, 0},
@@ -354,6 +372,8 @@ struct semisimple {
       {"contact_foot_B_jacobian", 16, 24, 0, 0, 0},
       {"contact_foot_B_jdot_qd", 12, 36, 0, 0, 0},
       {"frame_transforms", 38, 75, 0, 0, 0},
+      {"mass_matrix_factorize", 29, 40, 3, 0, 0},
+      {"mass_matrix_solve", 6, 9, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

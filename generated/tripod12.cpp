@@ -21,6 +21,152 @@
 namespace tripodyn::models {
 
 namespace {
+
+#if defined(__GNUC__)
+#define TRIPODYN_COLD __attribute__((cold, noinline))
+#else
+#define TRIPODYN_COLD
+#endif
+// The factorisation's pivot test. D is symmetric positive definite away
+// from singular configurations; each pivot d_k is compared with its own
+// diagonal entry H_kk, which makes the test independent of the coordinates'
+// units: d_k <= tolerance H_kk (NaN included) or H_kk <= 0 is singular, and,
+// with a reference diagonal, so is H_kk <= tolerance reference[k] (the
+// inertia of coordinate k has vanished against its earlier value).
+struct tripodyn_pivot_test {
+  double tolerance;
+  const double* reference;
+  double min_ratio = 1.0;          // the smallest d_k / H_kk and H_kk / reference[k] so far
+  double max_inverse_ratio = 1.0;  // the largest H_kk / d_k (no division a pivot)
+};
+/// 1 / d_k into inv_dk, if d_k passes.
+inline bool tripodyn_pivot_passes(tripodyn_pivot_test& p, int k, double dk, double hkk, double& inv_dk) {
+  bool singular = !(dk > p.tolerance * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
+  if (p.reference) {
+    const double ref = p.reference[k];
+    if (ref > 0.0 && !(hkk / ref >= p.min_ratio)) p.min_ratio = hkk / ref;
+    singular = singular || !(hkk > p.tolerance * ref);
+  }
+  if (singular) return false;
+  inv_dk = 1.0 / dk;
+  const double inverse_ratio = hkk * inv_dk;
+  if (inverse_ratio > p.max_inverse_ratio) p.max_inverse_ratio = inverse_ratio;
+  return true;
+}
+template <class Factor>
+int tripodyn_regular(const tripodyn_pivot_test& p, Factor& f) {
+  const double ratio = 1.0 / p.max_inverse_ratio;
+  f.min_pivot_ratio = ratio < p.min_ratio ? ratio : p.min_ratio;
+  f.pivot = 0.0;
+  return -1;
+}
+/// The first singular pivot, d_k of coordinate k: reported, and the factorisation stops
+/// (out of line: rare, and kept out of the registers of the code around it; p
+/// by value, so that its address never escapes and it stays in registers).
+template <class Factor>
+TRIPODYN_COLD int tripodyn_singular(tripodyn_pivot_test p, int k, double dk, double hkk, Factor& f) {
+  const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
+  if (!(ratio >= p.min_ratio)) p.min_ratio = ratio;  // NaN-safe
+  tripodyn_regular(p, f);
+  f.pivot = dk;
+  return k;
+}
+
+// The repeated branches side by side: 2 doubles, branch r in lane r. GCC
+// and Clang compute it as one vector; elsewhere a struct does the same
+// arithmetic lane by lane.
+#if defined(__GNUC__)
+typedef double tripodyn_ltdl_lanes __attribute__((vector_size(16)));
+// (vectors in and out by reference: by value, a vector of AVX2's width
+// would change the ABI of the baseline's calls)
+inline void tripodyn_ltdl_load(tripodyn_ltdl_lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
+inline void tripodyn_ltdl_store(double* p, const tripodyn_ltdl_lanes& v) { __builtin_memcpy(p, &v, sizeof v); }
+typedef decltype(tripodyn_ltdl_lanes{} > tripodyn_ltdl_lanes{}) tripodyn_ltdl_mask;
+/// What the pivots of the lanes found: a lane singular anywhere, and each lane's largest D_kk / d_k.
+struct tripodyn_lane_pivots {
+  tripodyn_ltdl_mask singular{};
+  tripodyn_ltdl_lanes max_inverse_ratio = tripodyn_ltdl_lanes{} + 1.0;
+};
+/// tripodyn_pivot_passes on every lane: the same tests, remembered instead of stopping; 1 / d_k.
+inline void tripodyn_lane_pivot(tripodyn_lane_pivots& p, double tolerance, const tripodyn_ltdl_lanes& dk,
+                                const tripodyn_ltdl_lanes& hkk, tripodyn_ltdl_lanes& inv_dk) {
+  const tripodyn_ltdl_lanes zero{};
+  // dk - dk == 0: finite (NaN for an infinity or a NaN)
+  p.singular |= ~(dk > tolerance * hkk) | ~(hkk > zero) | ~(dk - dk == zero);
+  inv_dk = 1.0 / dk;
+  const tripodyn_ltdl_lanes inverse_ratio = hkk * inv_dk;
+  const tripodyn_ltdl_mask larger = inverse_ratio > p.max_inverse_ratio;
+  p.max_inverse_ratio = (tripodyn_ltdl_lanes)(((tripodyn_ltdl_mask)inverse_ratio & larger) |
+                                              ((tripodyn_ltdl_mask)p.max_inverse_ratio & ~larger));
+}
+inline bool tripodyn_lane_any(const tripodyn_ltdl_mask& m) {
+  bool any = false;
+  for (int r = 0; r < 2; ++r) any = any || m[r] != 0;
+  return any;
+}
+#else
+struct tripodyn_ltdl_lanes {
+  double v[2];
+  double operator[](int i) const { return v[i]; }
+};
+#define TRIPODYN_LTDL_LANES_OP(op) \
+  inline tripodyn_ltdl_lanes operator op(tripodyn_ltdl_lanes a, tripodyn_ltdl_lanes b) { \
+    for (int i = 0; i < 2; ++i) a.v[i] = a.v[i] op b.v[i]; \
+    return a; \
+  } \
+  inline tripodyn_ltdl_lanes operator op(tripodyn_ltdl_lanes a, double b) { \
+    for (int i = 0; i < 2; ++i) a.v[i] = a.v[i] op b; \
+    return a; \
+  } \
+  inline tripodyn_ltdl_lanes operator op(double a, tripodyn_ltdl_lanes b) { \
+    for (int i = 0; i < 2; ++i) b.v[i] = a op b.v[i]; \
+    return b; \
+  }
+TRIPODYN_LTDL_LANES_OP(+)
+TRIPODYN_LTDL_LANES_OP(-)
+TRIPODYN_LTDL_LANES_OP(*)
+TRIPODYN_LTDL_LANES_OP(/)
+#undef TRIPODYN_LTDL_LANES_OP
+inline void tripodyn_ltdl_load(tripodyn_ltdl_lanes& v, const double* p) {
+  for (int i = 0; i < 2; ++i) v.v[i] = p[i];
+}
+inline void tripodyn_ltdl_store(double* p, const tripodyn_ltdl_lanes& v) {
+  for (int i = 0; i < 2; ++i) p[i] = v.v[i];
+}
+typedef bool tripodyn_ltdl_mask;
+struct tripodyn_lane_pivots {
+  bool singular = false;
+  tripodyn_ltdl_lanes max_inverse_ratio = tripodyn_ltdl_lanes{} + 1.0;
+};
+inline void tripodyn_lane_pivot(tripodyn_lane_pivots& p, double tolerance, const tripodyn_ltdl_lanes& dk,
+                                const tripodyn_ltdl_lanes& hkk, tripodyn_ltdl_lanes& inv_dk) {
+  inv_dk = 1.0 / dk;
+  for (int r = 0; r < 2; ++r) {
+    p.singular = p.singular || !(dk.v[r] > tolerance * hkk.v[r]) || !(hkk.v[r] > 0.0) || !(dk.v[r] - dk.v[r] == 0.0);
+    const double inverse_ratio = hkk.v[r] * inv_dk.v[r];
+    if (inverse_ratio > p.max_inverse_ratio.v[r]) p.max_inverse_ratio.v[r] = inverse_ratio;
+  }
+}
+inline bool tripodyn_lane_any(bool m) { return m; }
+#endif
+/// The reference test of tripodyn_pivot_passes on the branches' lanes (k: each branch's coordinate).
+template <int N>
+void tripodyn_lane_reference(tripodyn_pivot_test& p, bool& singular, const tripodyn_ltdl_lanes& hkk, const int (&k)[N]) {
+  for (int r = 0; r < N; ++r) {
+    const double ref = p.reference[k[r]];
+    if (ref > 0.0 && !(hkk[r] / ref >= p.min_ratio)) p.min_ratio = hkk[r] / ref;
+    singular = singular || !(hkk[r] > p.tolerance * ref);
+  }
+}
+/// The lanes' largest D_kk / d_k into p.
+inline void tripodyn_lane_ratios(tripodyn_pivot_test& p, const tripodyn_lane_pivots& lanes) {
+  for (int r = 0; r < 2; ++r)
+    if (lanes.max_inverse_ratio[r] > p.max_inverse_ratio) p.max_inverse_ratio = lanes.max_inverse_ratio[r];
+}
+
+}  // namespace
+
+namespace {
 // The parameter-only terms of every function, from the baked parameters:
 // folded by the compiler, never computed at run time.
 using baked = tripod12::baked;
@@ -9202,6 +9348,670 @@ void tripod12::frame_transforms(const Trig& t, const double* /*q*/, const Consta
   T[140] = x91;
   T[149] = t.c[11] * x90 + t.s[11] * x91;
   T[152] = -(t.s[11] * x90 - t.c[11] * x91);
+}
+
+namespace {
+// mass_matrix_factorize branch after branch: where a pivot of the lanes is singular, this finds
+// the first (from the last coordinate down) and reports it with what was computed before it
+TRIPODYN_COLD int tripodyn_factorize_branch_by_branch(const double* D, double tolerance, const double* reference,
+                                                  tripod12::MassMatrixFactor& f) {
+  // f.entries: L's entries below the diagonal, pair by pair (k ascending, each k's ancestors nearest first), then 1 / d
+  tripodyn_pivot_test p{tolerance, reference};
+  // branch q[9..11]: its rows, then its sums into the trunk's entries
+  const double d11 = D[143];
+  const double u11_10 = D[131];
+  const double u11_9 = D[119];
+  const double u11_5 = D[71];
+  const double u11_4 = D[59];
+  const double u11_3 = D[47];
+  const double u11_2 = D[35];
+  const double u11_1 = D[23];
+  const double u11_0 = D[11];
+  double inv_d11;
+  if (!tripodyn_pivot_passes(p, 11, d11, D[143], inv_d11)) return tripodyn_singular(p, 11, d11, D[143], f);
+  const double l11_10 = u11_10 * inv_d11;
+  const double l11_9 = u11_9 * inv_d11;
+  const double l11_5 = u11_5 * inv_d11;
+  const double l11_4 = u11_4 * inv_d11;
+  const double l11_3 = u11_3 * inv_d11;
+  const double l11_2 = u11_2 * inv_d11;
+  const double l11_1 = u11_1 * inv_d11;
+  const double l11_0 = u11_0 * inv_d11;
+  const double d10 = D[130] - l11_10 * u11_10;
+  const double u10_9 = D[118] - l11_10 * u11_9;
+  const double u10_5 = D[70] - l11_10 * u11_5;
+  const double u10_4 = D[58] - l11_10 * u11_4;
+  const double u10_3 = D[46] - l11_10 * u11_3;
+  const double u10_2 = D[34] - l11_10 * u11_2;
+  const double u10_1 = D[22] - l11_10 * u11_1;
+  const double u10_0 = D[10] - l11_10 * u11_0;
+  double inv_d10;
+  if (!tripodyn_pivot_passes(p, 10, d10, D[130], inv_d10)) return tripodyn_singular(p, 10, d10, D[130], f);
+  const double l10_9 = u10_9 * inv_d10;
+  const double l10_5 = u10_5 * inv_d10;
+  const double l10_4 = u10_4 * inv_d10;
+  const double l10_3 = u10_3 * inv_d10;
+  const double l10_2 = u10_2 * inv_d10;
+  const double l10_1 = u10_1 * inv_d10;
+  const double l10_0 = u10_0 * inv_d10;
+  const double d9 = D[117] - l11_9 * u11_9 - l10_9 * u10_9;
+  const double u9_5 = D[69] - l11_9 * u11_5 - l10_9 * u10_5;
+  const double u9_4 = D[57] - l11_9 * u11_4 - l10_9 * u10_4;
+  const double u9_3 = D[45] - l11_9 * u11_3 - l10_9 * u10_3;
+  const double u9_2 = D[33] - l11_9 * u11_2 - l10_9 * u10_2;
+  const double u9_1 = D[21] - l11_9 * u11_1 - l10_9 * u10_1;
+  const double u9_0 = D[9] - l11_9 * u11_0 - l10_9 * u10_0;
+  double inv_d9;
+  if (!tripodyn_pivot_passes(p, 9, d9, D[117], inv_d9)) return tripodyn_singular(p, 9, d9, D[117], f);
+  const double l9_5 = u9_5 * inv_d9;
+  const double l9_4 = u9_4 * inv_d9;
+  const double l9_3 = u9_3 * inv_d9;
+  const double l9_2 = u9_2 * inv_d9;
+  const double l9_1 = u9_1 * inv_d9;
+  const double l9_0 = u9_0 * inv_d9;
+  double t5_5 = D[65] - (l11_5 * u11_5 + l10_5 * u10_5 + l9_5 * u9_5);
+  double t5_4 = D[53] - (l11_5 * u11_4 + l10_5 * u10_4 + l9_5 * u9_4);
+  double t5_3 = D[41] - (l11_5 * u11_3 + l10_5 * u10_3 + l9_5 * u9_3);
+  double t5_2 = D[29] - (l11_5 * u11_2 + l10_5 * u10_2 + l9_5 * u9_2);
+  double t5_1 = D[17] - (l11_5 * u11_1 + l10_5 * u10_1 + l9_5 * u9_1);
+  double t5_0 = D[5] - (l11_5 * u11_0 + l10_5 * u10_0 + l9_5 * u9_0);
+  double t4_4 = D[52] - (l11_4 * u11_4 + l10_4 * u10_4 + l9_4 * u9_4);
+  double t4_3 = D[40] - (l11_4 * u11_3 + l10_4 * u10_3 + l9_4 * u9_3);
+  double t4_2 = D[28] - (l11_4 * u11_2 + l10_4 * u10_2 + l9_4 * u9_2);
+  double t4_1 = D[16] - (l11_4 * u11_1 + l10_4 * u10_1 + l9_4 * u9_1);
+  double t4_0 = D[4] - (l11_4 * u11_0 + l10_4 * u10_0 + l9_4 * u9_0);
+  double t3_3 = D[39] - (l11_3 * u11_3 + l10_3 * u10_3 + l9_3 * u9_3);
+  double t3_2 = D[27] - (l11_3 * u11_2 + l10_3 * u10_2 + l9_3 * u9_2);
+  double t3_1 = D[15] - (l11_3 * u11_1 + l10_3 * u10_1 + l9_3 * u9_1);
+  double t3_0 = D[3] - (l11_3 * u11_0 + l10_3 * u10_0 + l9_3 * u9_0);
+  double t2_2 = D[26] - (l11_2 * u11_2 + l10_2 * u10_2 + l9_2 * u9_2);
+  double t2_1 = D[14] - (l11_2 * u11_1 + l10_2 * u10_1 + l9_2 * u9_1);
+  double t2_0 = D[2] - (l11_2 * u11_0 + l10_2 * u10_0 + l9_2 * u9_0);
+  double t1_1 = D[13] - (l11_1 * u11_1 + l10_1 * u10_1 + l9_1 * u9_1);
+  double t1_0 = D[1] - (l11_1 * u11_0 + l10_1 * u10_0 + l9_1 * u9_0);
+  double t0_0 = D[0] - (l11_0 * u11_0 + l10_0 * u10_0 + l9_0 * u9_0);
+  // into f: 1 / d and L of the rows above
+  f.entries[68] = inv_d11;
+  f.entries[49] = l11_10;  // L(11,10)
+  f.entries[50] = l11_9;  // L(11,9)
+  f.entries[51] = l11_5;  // L(11,5)
+  f.entries[52] = l11_4;  // L(11,4)
+  f.entries[53] = l11_3;  // L(11,3)
+  f.entries[54] = l11_2;  // L(11,2)
+  f.entries[55] = l11_1;  // L(11,1)
+  f.entries[56] = l11_0;  // L(11,0)
+  f.entries[67] = inv_d10;
+  f.entries[42] = l10_9;  // L(10,9)
+  f.entries[43] = l10_5;  // L(10,5)
+  f.entries[44] = l10_4;  // L(10,4)
+  f.entries[45] = l10_3;  // L(10,3)
+  f.entries[46] = l10_2;  // L(10,2)
+  f.entries[47] = l10_1;  // L(10,1)
+  f.entries[48] = l10_0;  // L(10,0)
+  f.entries[66] = inv_d9;
+  f.entries[36] = l9_5;  // L(9,5)
+  f.entries[37] = l9_4;  // L(9,4)
+  f.entries[38] = l9_3;  // L(9,3)
+  f.entries[39] = l9_2;  // L(9,2)
+  f.entries[40] = l9_1;  // L(9,1)
+  f.entries[41] = l9_0;  // L(9,0)
+  // branch q[6..8]: its rows, then its sums into the trunk's entries
+  const double d8 = D[104];
+  const double u8_7 = D[92];
+  const double u8_6 = D[80];
+  const double u8_5 = D[68];
+  const double u8_4 = D[56];
+  const double u8_3 = D[44];
+  const double u8_2 = D[32];
+  const double u8_1 = D[20];
+  const double u8_0 = D[8];
+  double inv_d8;
+  if (!tripodyn_pivot_passes(p, 8, d8, D[104], inv_d8)) return tripodyn_singular(p, 8, d8, D[104], f);
+  const double l8_7 = u8_7 * inv_d8;
+  const double l8_6 = u8_6 * inv_d8;
+  const double l8_5 = u8_5 * inv_d8;
+  const double l8_4 = u8_4 * inv_d8;
+  const double l8_3 = u8_3 * inv_d8;
+  const double l8_2 = u8_2 * inv_d8;
+  const double l8_1 = u8_1 * inv_d8;
+  const double l8_0 = u8_0 * inv_d8;
+  const double d7 = D[91] - l8_7 * u8_7;
+  const double u7_6 = D[79] - l8_7 * u8_6;
+  const double u7_5 = D[67] - l8_7 * u8_5;
+  const double u7_4 = D[55] - l8_7 * u8_4;
+  const double u7_3 = D[43] - l8_7 * u8_3;
+  const double u7_2 = D[31] - l8_7 * u8_2;
+  const double u7_1 = D[19] - l8_7 * u8_1;
+  const double u7_0 = D[7] - l8_7 * u8_0;
+  double inv_d7;
+  if (!tripodyn_pivot_passes(p, 7, d7, D[91], inv_d7)) return tripodyn_singular(p, 7, d7, D[91], f);
+  const double l7_6 = u7_6 * inv_d7;
+  const double l7_5 = u7_5 * inv_d7;
+  const double l7_4 = u7_4 * inv_d7;
+  const double l7_3 = u7_3 * inv_d7;
+  const double l7_2 = u7_2 * inv_d7;
+  const double l7_1 = u7_1 * inv_d7;
+  const double l7_0 = u7_0 * inv_d7;
+  const double d6 = D[78] - l8_6 * u8_6 - l7_6 * u7_6;
+  const double u6_5 = D[66] - l8_6 * u8_5 - l7_6 * u7_5;
+  const double u6_4 = D[54] - l8_6 * u8_4 - l7_6 * u7_4;
+  const double u6_3 = D[42] - l8_6 * u8_3 - l7_6 * u7_3;
+  const double u6_2 = D[30] - l8_6 * u8_2 - l7_6 * u7_2;
+  const double u6_1 = D[18] - l8_6 * u8_1 - l7_6 * u7_1;
+  const double u6_0 = D[6] - l8_6 * u8_0 - l7_6 * u7_0;
+  double inv_d6;
+  if (!tripodyn_pivot_passes(p, 6, d6, D[78], inv_d6)) return tripodyn_singular(p, 6, d6, D[78], f);
+  const double l6_5 = u6_5 * inv_d6;
+  const double l6_4 = u6_4 * inv_d6;
+  const double l6_3 = u6_3 * inv_d6;
+  const double l6_2 = u6_2 * inv_d6;
+  const double l6_1 = u6_1 * inv_d6;
+  const double l6_0 = u6_0 * inv_d6;
+  t5_5 -= l8_5 * u8_5 + l7_5 * u7_5 + l6_5 * u6_5;
+  t5_4 -= l8_5 * u8_4 + l7_5 * u7_4 + l6_5 * u6_4;
+  t5_3 -= l8_5 * u8_3 + l7_5 * u7_3 + l6_5 * u6_3;
+  t5_2 -= l8_5 * u8_2 + l7_5 * u7_2 + l6_5 * u6_2;
+  t5_1 -= l8_5 * u8_1 + l7_5 * u7_1 + l6_5 * u6_1;
+  t5_0 -= l8_5 * u8_0 + l7_5 * u7_0 + l6_5 * u6_0;
+  t4_4 -= l8_4 * u8_4 + l7_4 * u7_4 + l6_4 * u6_4;
+  t4_3 -= l8_4 * u8_3 + l7_4 * u7_3 + l6_4 * u6_3;
+  t4_2 -= l8_4 * u8_2 + l7_4 * u7_2 + l6_4 * u6_2;
+  t4_1 -= l8_4 * u8_1 + l7_4 * u7_1 + l6_4 * u6_1;
+  t4_0 -= l8_4 * u8_0 + l7_4 * u7_0 + l6_4 * u6_0;
+  t3_3 -= l8_3 * u8_3 + l7_3 * u7_3 + l6_3 * u6_3;
+  t3_2 -= l8_3 * u8_2 + l7_3 * u7_2 + l6_3 * u6_2;
+  t3_1 -= l8_3 * u8_1 + l7_3 * u7_1 + l6_3 * u6_1;
+  t3_0 -= l8_3 * u8_0 + l7_3 * u7_0 + l6_3 * u6_0;
+  t2_2 -= l8_2 * u8_2 + l7_2 * u7_2 + l6_2 * u6_2;
+  t2_1 -= l8_2 * u8_1 + l7_2 * u7_1 + l6_2 * u6_1;
+  t2_0 -= l8_2 * u8_0 + l7_2 * u7_0 + l6_2 * u6_0;
+  t1_1 -= l8_1 * u8_1 + l7_1 * u7_1 + l6_1 * u6_1;
+  t1_0 -= l8_1 * u8_0 + l7_1 * u7_0 + l6_1 * u6_0;
+  t0_0 -= l8_0 * u8_0 + l7_0 * u7_0 + l6_0 * u6_0;
+  // into f: 1 / d and L of the rows above
+  f.entries[65] = inv_d8;
+  f.entries[28] = l8_7;  // L(8,7)
+  f.entries[29] = l8_6;  // L(8,6)
+  f.entries[30] = l8_5;  // L(8,5)
+  f.entries[31] = l8_4;  // L(8,4)
+  f.entries[32] = l8_3;  // L(8,3)
+  f.entries[33] = l8_2;  // L(8,2)
+  f.entries[34] = l8_1;  // L(8,1)
+  f.entries[35] = l8_0;  // L(8,0)
+  f.entries[64] = inv_d7;
+  f.entries[21] = l7_6;  // L(7,6)
+  f.entries[22] = l7_5;  // L(7,5)
+  f.entries[23] = l7_4;  // L(7,4)
+  f.entries[24] = l7_3;  // L(7,3)
+  f.entries[25] = l7_2;  // L(7,2)
+  f.entries[26] = l7_1;  // L(7,1)
+  f.entries[27] = l7_0;  // L(7,0)
+  f.entries[63] = inv_d6;
+  f.entries[15] = l6_5;  // L(6,5)
+  f.entries[16] = l6_4;  // L(6,4)
+  f.entries[17] = l6_3;  // L(6,3)
+  f.entries[18] = l6_2;  // L(6,2)
+  f.entries[19] = l6_1;  // L(6,1)
+  f.entries[20] = l6_0;  // L(6,0)
+  // the trunk q[0..5], every branch folded in
+  const double d5 = t5_5;
+  const double u5_4 = t5_4;
+  const double u5_3 = t5_3;
+  const double u5_2 = t5_2;
+  const double u5_1 = t5_1;
+  const double u5_0 = t5_0;
+  double inv_d5;
+  if (!tripodyn_pivot_passes(p, 5, d5, D[65], inv_d5)) return tripodyn_singular(p, 5, d5, D[65], f);
+  const double l5_4 = u5_4 * inv_d5;
+  const double l5_3 = u5_3 * inv_d5;
+  const double l5_2 = u5_2 * inv_d5;
+  const double l5_1 = u5_1 * inv_d5;
+  const double l5_0 = u5_0 * inv_d5;
+  const double d4 = t4_4 - l5_4 * u5_4;
+  const double u4_3 = t4_3 - l5_4 * u5_3;
+  const double u4_2 = t4_2 - l5_4 * u5_2;
+  const double u4_1 = t4_1 - l5_4 * u5_1;
+  const double u4_0 = t4_0 - l5_4 * u5_0;
+  double inv_d4;
+  if (!tripodyn_pivot_passes(p, 4, d4, D[52], inv_d4)) return tripodyn_singular(p, 4, d4, D[52], f);
+  const double l4_3 = u4_3 * inv_d4;
+  const double l4_2 = u4_2 * inv_d4;
+  const double l4_1 = u4_1 * inv_d4;
+  const double l4_0 = u4_0 * inv_d4;
+  const double d3 = t3_3 - l5_3 * u5_3 - l4_3 * u4_3;
+  const double u3_2 = t3_2 - l5_3 * u5_2 - l4_3 * u4_2;
+  const double u3_1 = t3_1 - l5_3 * u5_1 - l4_3 * u4_1;
+  const double u3_0 = t3_0 - l5_3 * u5_0 - l4_3 * u4_0;
+  double inv_d3;
+  if (!tripodyn_pivot_passes(p, 3, d3, D[39], inv_d3)) return tripodyn_singular(p, 3, d3, D[39], f);
+  const double l3_2 = u3_2 * inv_d3;
+  const double l3_1 = u3_1 * inv_d3;
+  const double l3_0 = u3_0 * inv_d3;
+  const double d2 = t2_2 - l5_2 * u5_2 - l4_2 * u4_2 - l3_2 * u3_2;
+  const double u2_1 = t2_1 - l5_2 * u5_1 - l4_2 * u4_1 - l3_2 * u3_1;
+  const double u2_0 = t2_0 - l5_2 * u5_0 - l4_2 * u4_0 - l3_2 * u3_0;
+  double inv_d2;
+  if (!tripodyn_pivot_passes(p, 2, d2, D[26], inv_d2)) return tripodyn_singular(p, 2, d2, D[26], f);
+  const double l2_1 = u2_1 * inv_d2;
+  const double l2_0 = u2_0 * inv_d2;
+  const double d1 = t1_1 - l5_1 * u5_1 - l4_1 * u4_1 - l3_1 * u3_1 - l2_1 * u2_1;
+  const double u1_0 = t1_0 - l5_1 * u5_0 - l4_1 * u4_0 - l3_1 * u3_0 - l2_1 * u2_0;
+  double inv_d1;
+  if (!tripodyn_pivot_passes(p, 1, d1, D[13], inv_d1)) return tripodyn_singular(p, 1, d1, D[13], f);
+  const double l1_0 = u1_0 * inv_d1;
+  const double d0 = t0_0 - l5_0 * u5_0 - l4_0 * u4_0 - l3_0 * u3_0 - l2_0 * u2_0 - l1_0 * u1_0;
+  double inv_d0;
+  if (!tripodyn_pivot_passes(p, 0, d0, D[0], inv_d0)) return tripodyn_singular(p, 0, d0, D[0], f);
+  // into f: 1 / d and L of the rows above
+  f.entries[62] = inv_d5;
+  f.entries[10] = l5_4;  // L(5,4)
+  f.entries[11] = l5_3;  // L(5,3)
+  f.entries[12] = l5_2;  // L(5,2)
+  f.entries[13] = l5_1;  // L(5,1)
+  f.entries[14] = l5_0;  // L(5,0)
+  f.entries[61] = inv_d4;
+  f.entries[6] = l4_3;  // L(4,3)
+  f.entries[7] = l4_2;  // L(4,2)
+  f.entries[8] = l4_1;  // L(4,1)
+  f.entries[9] = l4_0;  // L(4,0)
+  f.entries[60] = inv_d3;
+  f.entries[3] = l3_2;  // L(3,2)
+  f.entries[4] = l3_1;  // L(3,1)
+  f.entries[5] = l3_0;  // L(3,0)
+  f.entries[59] = inv_d2;
+  f.entries[1] = l2_1;  // L(2,1)
+  f.entries[2] = l2_0;  // L(2,0)
+  f.entries[58] = inv_d1;
+  f.entries[0] = l1_0;  // L(1,0)
+  f.entries[57] = inv_d0;
+  return tripodyn_regular(p, f);
+}
+}  // namespace
+
+// D(q) = L^T diag(d) L over the coordinate tree (Featherstone's sparse LTDL, left-looking)
+// 534 add, 840 mul, 9 div, 0 sin/cos, 0 sqrt (with mass_matrix_lower's)
+TRIPODYN_EMITTED
+int tripod12::mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance, const double* reference,
+                                   MassMatrixFactor& f) {
+  double D[144];  // D's lower triangle: all the factorisation reads
+  mass_matrix_lower(t, q, k, D);
+  // The 2 branches side by side, branch r in lane r (named by branch 0's coordinates: d6 is d6, d9, ...;
+  // h: D's entries, u: the sums before the pivot's division, l: L)
+  tripodyn_pivot_test p{tolerance, reference};
+  tripodyn_lane_pivots pivots;
+  bool reference_singular = false;
+  const tripodyn_ltdl_lanes h8_8{D[104], D[143]};
+  const tripodyn_ltdl_lanes d8 = h8_8;
+  const tripodyn_ltdl_lanes h8_7{D[92], D[131]};
+  const tripodyn_ltdl_lanes u8_7 = h8_7;
+  const tripodyn_ltdl_lanes h8_6{D[80], D[119]};
+  const tripodyn_ltdl_lanes u8_6 = h8_6;
+  const tripodyn_ltdl_lanes h8_5{D[68], D[71]};
+  const tripodyn_ltdl_lanes u8_5 = h8_5;
+  const tripodyn_ltdl_lanes h8_4{D[56], D[59]};
+  const tripodyn_ltdl_lanes u8_4 = h8_4;
+  const tripodyn_ltdl_lanes h8_3{D[44], D[47]};
+  const tripodyn_ltdl_lanes u8_3 = h8_3;
+  const tripodyn_ltdl_lanes h8_2{D[32], D[35]};
+  const tripodyn_ltdl_lanes u8_2 = h8_2;
+  const tripodyn_ltdl_lanes h8_1{D[20], D[23]};
+  const tripodyn_ltdl_lanes u8_1 = h8_1;
+  const tripodyn_ltdl_lanes h8_0{D[8], D[11]};
+  const tripodyn_ltdl_lanes u8_0 = h8_0;
+  tripodyn_ltdl_lanes inv_d8;
+  tripodyn_lane_pivot(pivots, tolerance, d8, h8_8, inv_d8);
+  if (reference) tripodyn_lane_reference(p, reference_singular, h8_8, {8, 11});
+  const tripodyn_ltdl_lanes l8_7 = u8_7 * inv_d8;
+  const tripodyn_ltdl_lanes l8_6 = u8_6 * inv_d8;
+  const tripodyn_ltdl_lanes l8_5 = u8_5 * inv_d8;
+  const tripodyn_ltdl_lanes l8_4 = u8_4 * inv_d8;
+  const tripodyn_ltdl_lanes l8_3 = u8_3 * inv_d8;
+  const tripodyn_ltdl_lanes l8_2 = u8_2 * inv_d8;
+  const tripodyn_ltdl_lanes l8_1 = u8_1 * inv_d8;
+  const tripodyn_ltdl_lanes l8_0 = u8_0 * inv_d8;
+  const tripodyn_ltdl_lanes h7_7{D[91], D[130]};
+  const tripodyn_ltdl_lanes d7 = h7_7 - l8_7 * u8_7;
+  const tripodyn_ltdl_lanes h7_6{D[79], D[118]};
+  const tripodyn_ltdl_lanes u7_6 = h7_6 - l8_7 * u8_6;
+  const tripodyn_ltdl_lanes h7_5{D[67], D[70]};
+  const tripodyn_ltdl_lanes u7_5 = h7_5 - l8_7 * u8_5;
+  const tripodyn_ltdl_lanes h7_4{D[55], D[58]};
+  const tripodyn_ltdl_lanes u7_4 = h7_4 - l8_7 * u8_4;
+  const tripodyn_ltdl_lanes h7_3{D[43], D[46]};
+  const tripodyn_ltdl_lanes u7_3 = h7_3 - l8_7 * u8_3;
+  const tripodyn_ltdl_lanes h7_2{D[31], D[34]};
+  const tripodyn_ltdl_lanes u7_2 = h7_2 - l8_7 * u8_2;
+  const tripodyn_ltdl_lanes h7_1{D[19], D[22]};
+  const tripodyn_ltdl_lanes u7_1 = h7_1 - l8_7 * u8_1;
+  const tripodyn_ltdl_lanes h7_0{D[7], D[10]};
+  const tripodyn_ltdl_lanes u7_0 = h7_0 - l8_7 * u8_0;
+  tripodyn_ltdl_lanes inv_d7;
+  tripodyn_lane_pivot(pivots, tolerance, d7, h7_7, inv_d7);
+  if (reference) tripodyn_lane_reference(p, reference_singular, h7_7, {7, 10});
+  const tripodyn_ltdl_lanes l7_6 = u7_6 * inv_d7;
+  const tripodyn_ltdl_lanes l7_5 = u7_5 * inv_d7;
+  const tripodyn_ltdl_lanes l7_4 = u7_4 * inv_d7;
+  const tripodyn_ltdl_lanes l7_3 = u7_3 * inv_d7;
+  const tripodyn_ltdl_lanes l7_2 = u7_2 * inv_d7;
+  const tripodyn_ltdl_lanes l7_1 = u7_1 * inv_d7;
+  const tripodyn_ltdl_lanes l7_0 = u7_0 * inv_d7;
+  const tripodyn_ltdl_lanes h6_6{D[78], D[117]};
+  const tripodyn_ltdl_lanes d6 = h6_6 - l8_6 * u8_6 - l7_6 * u7_6;
+  const tripodyn_ltdl_lanes h6_5{D[66], D[69]};
+  const tripodyn_ltdl_lanes u6_5 = h6_5 - l8_6 * u8_5 - l7_6 * u7_5;
+  const tripodyn_ltdl_lanes h6_4{D[54], D[57]};
+  const tripodyn_ltdl_lanes u6_4 = h6_4 - l8_6 * u8_4 - l7_6 * u7_4;
+  const tripodyn_ltdl_lanes h6_3{D[42], D[45]};
+  const tripodyn_ltdl_lanes u6_3 = h6_3 - l8_6 * u8_3 - l7_6 * u7_3;
+  const tripodyn_ltdl_lanes h6_2{D[30], D[33]};
+  const tripodyn_ltdl_lanes u6_2 = h6_2 - l8_6 * u8_2 - l7_6 * u7_2;
+  const tripodyn_ltdl_lanes h6_1{D[18], D[21]};
+  const tripodyn_ltdl_lanes u6_1 = h6_1 - l8_6 * u8_1 - l7_6 * u7_1;
+  const tripodyn_ltdl_lanes h6_0{D[6], D[9]};
+  const tripodyn_ltdl_lanes u6_0 = h6_0 - l8_6 * u8_0 - l7_6 * u7_0;
+  tripodyn_ltdl_lanes inv_d6;
+  tripodyn_lane_pivot(pivots, tolerance, d6, h6_6, inv_d6);
+  if (reference) tripodyn_lane_reference(p, reference_singular, h6_6, {6, 9});
+  const tripodyn_ltdl_lanes l6_5 = u6_5 * inv_d6;
+  const tripodyn_ltdl_lanes l6_4 = u6_4 * inv_d6;
+  const tripodyn_ltdl_lanes l6_3 = u6_3 * inv_d6;
+  const tripodyn_ltdl_lanes l6_2 = u6_2 * inv_d6;
+  const tripodyn_ltdl_lanes l6_1 = u6_1 * inv_d6;
+  const tripodyn_ltdl_lanes l6_0 = u6_0 * inv_d6;
+  // a singular pivot in any branch: the branches one by one find the first and report it
+  if (reference_singular || tripodyn_lane_any(pivots.singular)) return tripodyn_factorize_branch_by_branch(D, tolerance, reference, f);
+  tripodyn_lane_ratios(p, pivots);
+  // each trunk entry loses each branch's sum of products, the last branch first
+  const tripodyn_ltdl_lanes s5_5 = l8_5 * u8_5 + l7_5 * u7_5 + l6_5 * u6_5;
+  const double t5_5 = D[65] - s5_5[1] - s5_5[0];
+  const tripodyn_ltdl_lanes s5_4 = l8_5 * u8_4 + l7_5 * u7_4 + l6_5 * u6_4;
+  const double t5_4 = D[53] - s5_4[1] - s5_4[0];
+  const tripodyn_ltdl_lanes s5_3 = l8_5 * u8_3 + l7_5 * u7_3 + l6_5 * u6_3;
+  const double t5_3 = D[41] - s5_3[1] - s5_3[0];
+  const tripodyn_ltdl_lanes s5_2 = l8_5 * u8_2 + l7_5 * u7_2 + l6_5 * u6_2;
+  const double t5_2 = D[29] - s5_2[1] - s5_2[0];
+  const tripodyn_ltdl_lanes s5_1 = l8_5 * u8_1 + l7_5 * u7_1 + l6_5 * u6_1;
+  const double t5_1 = D[17] - s5_1[1] - s5_1[0];
+  const tripodyn_ltdl_lanes s5_0 = l8_5 * u8_0 + l7_5 * u7_0 + l6_5 * u6_0;
+  const double t5_0 = D[5] - s5_0[1] - s5_0[0];
+  const tripodyn_ltdl_lanes s4_4 = l8_4 * u8_4 + l7_4 * u7_4 + l6_4 * u6_4;
+  const double t4_4 = D[52] - s4_4[1] - s4_4[0];
+  const tripodyn_ltdl_lanes s4_3 = l8_4 * u8_3 + l7_4 * u7_3 + l6_4 * u6_3;
+  const double t4_3 = D[40] - s4_3[1] - s4_3[0];
+  const tripodyn_ltdl_lanes s4_2 = l8_4 * u8_2 + l7_4 * u7_2 + l6_4 * u6_2;
+  const double t4_2 = D[28] - s4_2[1] - s4_2[0];
+  const tripodyn_ltdl_lanes s4_1 = l8_4 * u8_1 + l7_4 * u7_1 + l6_4 * u6_1;
+  const double t4_1 = D[16] - s4_1[1] - s4_1[0];
+  const tripodyn_ltdl_lanes s4_0 = l8_4 * u8_0 + l7_4 * u7_0 + l6_4 * u6_0;
+  const double t4_0 = D[4] - s4_0[1] - s4_0[0];
+  const tripodyn_ltdl_lanes s3_3 = l8_3 * u8_3 + l7_3 * u7_3 + l6_3 * u6_3;
+  const double t3_3 = D[39] - s3_3[1] - s3_3[0];
+  const tripodyn_ltdl_lanes s3_2 = l8_3 * u8_2 + l7_3 * u7_2 + l6_3 * u6_2;
+  const double t3_2 = D[27] - s3_2[1] - s3_2[0];
+  const tripodyn_ltdl_lanes s3_1 = l8_3 * u8_1 + l7_3 * u7_1 + l6_3 * u6_1;
+  const double t3_1 = D[15] - s3_1[1] - s3_1[0];
+  const tripodyn_ltdl_lanes s3_0 = l8_3 * u8_0 + l7_3 * u7_0 + l6_3 * u6_0;
+  const double t3_0 = D[3] - s3_0[1] - s3_0[0];
+  const tripodyn_ltdl_lanes s2_2 = l8_2 * u8_2 + l7_2 * u7_2 + l6_2 * u6_2;
+  const double t2_2 = D[26] - s2_2[1] - s2_2[0];
+  const tripodyn_ltdl_lanes s2_1 = l8_2 * u8_1 + l7_2 * u7_1 + l6_2 * u6_1;
+  const double t2_1 = D[14] - s2_1[1] - s2_1[0];
+  const tripodyn_ltdl_lanes s2_0 = l8_2 * u8_0 + l7_2 * u7_0 + l6_2 * u6_0;
+  const double t2_0 = D[2] - s2_0[1] - s2_0[0];
+  const tripodyn_ltdl_lanes s1_1 = l8_1 * u8_1 + l7_1 * u7_1 + l6_1 * u6_1;
+  const double t1_1 = D[13] - s1_1[1] - s1_1[0];
+  const tripodyn_ltdl_lanes s1_0 = l8_1 * u8_0 + l7_1 * u7_0 + l6_1 * u6_0;
+  const double t1_0 = D[1] - s1_0[1] - s1_0[0];
+  const tripodyn_ltdl_lanes s0_0 = l8_0 * u8_0 + l7_0 * u7_0 + l6_0 * u6_0;
+  const double t0_0 = D[0] - s0_0[1] - s0_0[0];
+  // into f: the branches' L and 1 / d, a vector per entry of branch 0
+  tripodyn_ltdl_store(f.entries + 22, l6_5);  // L(6,5)
+  tripodyn_ltdl_store(f.entries + 24, l6_4);  // L(6,4)
+  tripodyn_ltdl_store(f.entries + 26, l6_3);  // L(6,3)
+  tripodyn_ltdl_store(f.entries + 28, l6_2);  // L(6,2)
+  tripodyn_ltdl_store(f.entries + 30, l6_1);  // L(6,1)
+  tripodyn_ltdl_store(f.entries + 32, l6_0);  // L(6,0)
+  tripodyn_ltdl_store(f.entries + 34, l7_6);  // L(7,6)
+  tripodyn_ltdl_store(f.entries + 36, l7_5);  // L(7,5)
+  tripodyn_ltdl_store(f.entries + 38, l7_4);  // L(7,4)
+  tripodyn_ltdl_store(f.entries + 40, l7_3);  // L(7,3)
+  tripodyn_ltdl_store(f.entries + 42, l7_2);  // L(7,2)
+  tripodyn_ltdl_store(f.entries + 44, l7_1);  // L(7,1)
+  tripodyn_ltdl_store(f.entries + 46, l7_0);  // L(7,0)
+  tripodyn_ltdl_store(f.entries + 48, l8_7);  // L(8,7)
+  tripodyn_ltdl_store(f.entries + 50, l8_6);  // L(8,6)
+  tripodyn_ltdl_store(f.entries + 52, l8_5);  // L(8,5)
+  tripodyn_ltdl_store(f.entries + 54, l8_4);  // L(8,4)
+  tripodyn_ltdl_store(f.entries + 56, l8_3);  // L(8,3)
+  tripodyn_ltdl_store(f.entries + 58, l8_2);  // L(8,2)
+  tripodyn_ltdl_store(f.entries + 60, l8_1);  // L(8,1)
+  tripodyn_ltdl_store(f.entries + 62, l8_0);  // L(8,0)
+  tripodyn_ltdl_store(f.entries + 64, inv_d6);
+  tripodyn_ltdl_store(f.entries + 66, inv_d7);
+  tripodyn_ltdl_store(f.entries + 68, inv_d8);
+  // the trunk q[0..5], every branch folded in
+  const double d5 = t5_5;
+  const double u5_4 = t5_4;
+  const double u5_3 = t5_3;
+  const double u5_2 = t5_2;
+  const double u5_1 = t5_1;
+  const double u5_0 = t5_0;
+  double inv_d5;
+  if (!tripodyn_pivot_passes(p, 5, d5, D[65], inv_d5)) return tripodyn_singular(p, 5, d5, D[65], f);
+  const double l5_4 = u5_4 * inv_d5;
+  const double l5_3 = u5_3 * inv_d5;
+  const double l5_2 = u5_2 * inv_d5;
+  const double l5_1 = u5_1 * inv_d5;
+  const double l5_0 = u5_0 * inv_d5;
+  const double d4 = t4_4 - l5_4 * u5_4;
+  const double u4_3 = t4_3 - l5_4 * u5_3;
+  const double u4_2 = t4_2 - l5_4 * u5_2;
+  const double u4_1 = t4_1 - l5_4 * u5_1;
+  const double u4_0 = t4_0 - l5_4 * u5_0;
+  double inv_d4;
+  if (!tripodyn_pivot_passes(p, 4, d4, D[52], inv_d4)) return tripodyn_singular(p, 4, d4, D[52], f);
+  const double l4_3 = u4_3 * inv_d4;
+  const double l4_2 = u4_2 * inv_d4;
+  const double l4_1 = u4_1 * inv_d4;
+  const double l4_0 = u4_0 * inv_d4;
+  const double d3 = t3_3 - l5_3 * u5_3 - l4_3 * u4_3;
+  const double u3_2 = t3_2 - l5_3 * u5_2 - l4_3 * u4_2;
+  const double u3_1 = t3_1 - l5_3 * u5_1 - l4_3 * u4_1;
+  const double u3_0 = t3_0 - l5_3 * u5_0 - l4_3 * u4_0;
+  double inv_d3;
+  if (!tripodyn_pivot_passes(p, 3, d3, D[39], inv_d3)) return tripodyn_singular(p, 3, d3, D[39], f);
+  const double l3_2 = u3_2 * inv_d3;
+  const double l3_1 = u3_1 * inv_d3;
+  const double l3_0 = u3_0 * inv_d3;
+  const double d2 = t2_2 - l5_2 * u5_2 - l4_2 * u4_2 - l3_2 * u3_2;
+  const double u2_1 = t2_1 - l5_2 * u5_1 - l4_2 * u4_1 - l3_2 * u3_1;
+  const double u2_0 = t2_0 - l5_2 * u5_0 - l4_2 * u4_0 - l3_2 * u3_0;
+  double inv_d2;
+  if (!tripodyn_pivot_passes(p, 2, d2, D[26], inv_d2)) return tripodyn_singular(p, 2, d2, D[26], f);
+  const double l2_1 = u2_1 * inv_d2;
+  const double l2_0 = u2_0 * inv_d2;
+  const double d1 = t1_1 - l5_1 * u5_1 - l4_1 * u4_1 - l3_1 * u3_1 - l2_1 * u2_1;
+  const double u1_0 = t1_0 - l5_1 * u5_0 - l4_1 * u4_0 - l3_1 * u3_0 - l2_1 * u2_0;
+  double inv_d1;
+  if (!tripodyn_pivot_passes(p, 1, d1, D[13], inv_d1)) return tripodyn_singular(p, 1, d1, D[13], f);
+  const double l1_0 = u1_0 * inv_d1;
+  const double d0 = t0_0 - l5_0 * u5_0 - l4_0 * u4_0 - l3_0 * u3_0 - l2_0 * u2_0 - l1_0 * u1_0;
+  double inv_d0;
+  if (!tripodyn_pivot_passes(p, 0, d0, D[0], inv_d0)) return tripodyn_singular(p, 0, d0, D[0], f);
+  // into f: 1 / d and L of the rows above
+  f.entries[20] = inv_d5;
+  f.entries[10] = l5_4;  // L(5,4)
+  f.entries[11] = l5_3;  // L(5,3)
+  f.entries[12] = l5_2;  // L(5,2)
+  f.entries[13] = l5_1;  // L(5,1)
+  f.entries[14] = l5_0;  // L(5,0)
+  f.entries[19] = inv_d4;
+  f.entries[6] = l4_3;  // L(4,3)
+  f.entries[7] = l4_2;  // L(4,2)
+  f.entries[8] = l4_1;  // L(4,1)
+  f.entries[9] = l4_0;  // L(4,0)
+  f.entries[18] = inv_d3;
+  f.entries[3] = l3_2;  // L(3,2)
+  f.entries[4] = l3_1;  // L(3,1)
+  f.entries[5] = l3_0;  // L(3,0)
+  f.entries[17] = inv_d2;
+  f.entries[1] = l2_1;  // L(2,1)
+  f.entries[2] = l2_0;  // L(2,0)
+  f.entries[16] = inv_d1;
+  f.entries[0] = l1_0;  // L(1,0)
+  f.entries[15] = inv_d0;
+  return tripodyn_regular(p, f);
+}
+
+// x := D^-1 x: L^T, D and L sweeps
+// 108 add, 81 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void tripod12::mass_matrix_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // the trunk's L and 1 / d, then the branches' as vectors
+  // x6 holds x[6], x[9], ...: coordinate 6 of every branch
+  tripodyn_ltdl_lanes x6 = {x[6], x[9]};
+  tripodyn_ltdl_lanes x7 = {x[7], x[10]};
+  tripodyn_ltdl_lanes x8 = {x[8], x[11]};
+  double x0 = x[0];
+  double x1 = x[1];
+  double x2 = x[2];
+  double x3 = x[3];
+  double x4 = x[4];
+  double x5 = x[5];
+  tripodyn_ltdl_lanes l;  // an entry of L in every branch
+  // L^T z = b in the branches, from their last row up
+  tripodyn_ltdl_load(l, e + 62);  const tripodyn_ltdl_lanes p8_0 = l * x8;
+  tripodyn_ltdl_load(l, e + 60);  const tripodyn_ltdl_lanes p8_1 = l * x8;
+  tripodyn_ltdl_load(l, e + 58);  const tripodyn_ltdl_lanes p8_2 = l * x8;
+  tripodyn_ltdl_load(l, e + 56);  const tripodyn_ltdl_lanes p8_3 = l * x8;
+  tripodyn_ltdl_load(l, e + 54);  const tripodyn_ltdl_lanes p8_4 = l * x8;
+  tripodyn_ltdl_load(l, e + 52);  const tripodyn_ltdl_lanes p8_5 = l * x8;
+  tripodyn_ltdl_load(l, e + 50);  x6 = x6 - l * x8;
+  tripodyn_ltdl_load(l, e + 48);  x7 = x7 - l * x8;
+  tripodyn_ltdl_load(l, e + 46);  const tripodyn_ltdl_lanes p7_0 = l * x7;
+  tripodyn_ltdl_load(l, e + 44);  const tripodyn_ltdl_lanes p7_1 = l * x7;
+  tripodyn_ltdl_load(l, e + 42);  const tripodyn_ltdl_lanes p7_2 = l * x7;
+  tripodyn_ltdl_load(l, e + 40);  const tripodyn_ltdl_lanes p7_3 = l * x7;
+  tripodyn_ltdl_load(l, e + 38);  const tripodyn_ltdl_lanes p7_4 = l * x7;
+  tripodyn_ltdl_load(l, e + 36);  const tripodyn_ltdl_lanes p7_5 = l * x7;
+  tripodyn_ltdl_load(l, e + 34);  x6 = x6 - l * x7;
+  tripodyn_ltdl_load(l, e + 32);  const tripodyn_ltdl_lanes p6_0 = l * x6;
+  tripodyn_ltdl_load(l, e + 30);  const tripodyn_ltdl_lanes p6_1 = l * x6;
+  tripodyn_ltdl_load(l, e + 28);  const tripodyn_ltdl_lanes p6_2 = l * x6;
+  tripodyn_ltdl_load(l, e + 26);  const tripodyn_ltdl_lanes p6_3 = l * x6;
+  tripodyn_ltdl_load(l, e + 24);  const tripodyn_ltdl_lanes p6_4 = l * x6;
+  tripodyn_ltdl_load(l, e + 22);  const tripodyn_ltdl_lanes p6_5 = l * x6;
+  // their products into the trunk, lane by lane, the last branch first
+  x0 -= p8_0[1];
+  x1 -= p8_1[1];
+  x2 -= p8_2[1];
+  x3 -= p8_3[1];
+  x4 -= p8_4[1];
+  x5 -= p8_5[1];
+  x0 -= p7_0[1];
+  x1 -= p7_1[1];
+  x2 -= p7_2[1];
+  x3 -= p7_3[1];
+  x4 -= p7_4[1];
+  x5 -= p7_5[1];
+  x0 -= p6_0[1];
+  x1 -= p6_1[1];
+  x2 -= p6_2[1];
+  x3 -= p6_3[1];
+  x4 -= p6_4[1];
+  x5 -= p6_5[1];
+  x0 -= p8_0[0];
+  x1 -= p8_1[0];
+  x2 -= p8_2[0];
+  x3 -= p8_3[0];
+  x4 -= p8_4[0];
+  x5 -= p8_5[0];
+  x0 -= p7_0[0];
+  x1 -= p7_1[0];
+  x2 -= p7_2[0];
+  x3 -= p7_3[0];
+  x4 -= p7_4[0];
+  x5 -= p7_5[0];
+  x0 -= p6_0[0];
+  x1 -= p6_1[0];
+  x2 -= p6_2[0];
+  x3 -= p6_3[0];
+  x4 -= p6_4[0];
+  x5 -= p6_5[0];
+  // the trunk: L^T, D, L
+  x0 -= e[14] * x5;
+  x1 -= e[13] * x5;
+  x2 -= e[12] * x5;
+  x3 -= e[11] * x5;
+  x4 -= e[10] * x5;
+  x0 -= e[9] * x4;
+  x1 -= e[8] * x4;
+  x2 -= e[7] * x4;
+  x3 -= e[6] * x4;
+  x0 -= e[5] * x3;
+  x1 -= e[4] * x3;
+  x2 -= e[3] * x3;
+  x0 -= e[2] * x2;
+  x1 -= e[1] * x2;
+  x0 -= e[0] * x1;
+  x0 *= e[15];
+  x1 *= e[16];
+  x2 *= e[17];
+  x3 *= e[18];
+  x4 *= e[19];
+  x5 *= e[20];
+  x1 -= e[0] * x0;
+  x2 -= e[2] * x0;
+  x2 -= e[1] * x1;
+  x3 -= e[5] * x0;
+  x3 -= e[4] * x1;
+  x3 -= e[3] * x2;
+  x4 -= e[9] * x0;
+  x4 -= e[8] * x1;
+  x4 -= e[7] * x2;
+  x4 -= e[6] * x3;
+  x5 -= e[14] * x0;
+  x5 -= e[13] * x1;
+  x5 -= e[12] * x2;
+  x5 -= e[11] * x3;
+  x5 -= e[10] * x4;
+  // D and L x = y in the branches, each row's ancestors from the root
+  tripodyn_ltdl_load(l, e + 64);  x6 = x6 * l;
+  tripodyn_ltdl_load(l, e + 66);  x7 = x7 * l;
+  tripodyn_ltdl_load(l, e + 68);  x8 = x8 * l;
+  tripodyn_ltdl_load(l, e + 32);  x6 = x6 - l * x0;
+  tripodyn_ltdl_load(l, e + 30);  x6 = x6 - l * x1;
+  tripodyn_ltdl_load(l, e + 28);  x6 = x6 - l * x2;
+  tripodyn_ltdl_load(l, e + 26);  x6 = x6 - l * x3;
+  tripodyn_ltdl_load(l, e + 24);  x6 = x6 - l * x4;
+  tripodyn_ltdl_load(l, e + 22);  x6 = x6 - l * x5;
+  tripodyn_ltdl_load(l, e + 46);  x7 = x7 - l * x0;
+  tripodyn_ltdl_load(l, e + 44);  x7 = x7 - l * x1;
+  tripodyn_ltdl_load(l, e + 42);  x7 = x7 - l * x2;
+  tripodyn_ltdl_load(l, e + 40);  x7 = x7 - l * x3;
+  tripodyn_ltdl_load(l, e + 38);  x7 = x7 - l * x4;
+  tripodyn_ltdl_load(l, e + 36);  x7 = x7 - l * x5;
+  tripodyn_ltdl_load(l, e + 34);  x7 = x7 - l * x6;
+  tripodyn_ltdl_load(l, e + 62);  x8 = x8 - l * x0;
+  tripodyn_ltdl_load(l, e + 60);  x8 = x8 - l * x1;
+  tripodyn_ltdl_load(l, e + 58);  x8 = x8 - l * x2;
+  tripodyn_ltdl_load(l, e + 56);  x8 = x8 - l * x3;
+  tripodyn_ltdl_load(l, e + 54);  x8 = x8 - l * x4;
+  tripodyn_ltdl_load(l, e + 52);  x8 = x8 - l * x5;
+  tripodyn_ltdl_load(l, e + 50);  x8 = x8 - l * x6;
+  tripodyn_ltdl_load(l, e + 48);  x8 = x8 - l * x7;
+  x[0] = x0;
+  x[1] = x1;
+  x[2] = x2;
+  x[3] = x3;
+  x[4] = x4;
+  x[5] = x5;
+  x[6] = x6[0];
+  x[9] = x6[1];
+  x[7] = x7[0];
+  x[10] = x7[1];
+  x[8] = x8[0];
+  x[11] = x8[1];
 }
 
 void tripod12::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {

@@ -60,6 +60,10 @@
 //   contact_foot_C_jacobian                  99    191     0        0     0
 //   contact_foot_C_jdot_qd                  146    322     0        0     0
 //   frame_transforms                        102    244     0        0     0
+//   mass_matrix_factorize                   534    840     9        0     0
+//   mass_matrix_solve                       108     81     0        0     0
+// (mass_matrix_factorize, mass_matrix_solve: the repeated branches of the coordinate tree side
+// by side, in vectors of 2 doubles; an operation on a vector counts once.)
 //   trig (once per q, shared)                 0      0     0       24     0
 //   constants (once per Params)               0      0     0        0     0
 
@@ -213,12 +217,28 @@ struct tripod12 {
   /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
   static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
+  /// D(q) = L^T diag(d) L, L unit lower triangular with the sparsity of the coordinate tree
+  /// (Featherstone's sparse LTDL), as mass_matrix_factorize leaves it for mass_matrix_solve:
+  /// `entries` in an order of their own, and what the pivot test found.
+  struct MassMatrixFactor {
+    double min_pivot_ratio = 1.0;  ///< min over the pivots computed of d_k / D_kk (and D_kk / reference[k])
+    double pivot = 0.0;            ///< d_k of the singular pivot, if one was found
+    alignas(16) double entries[70] = {};
+  };
+  /// Factorises D(q) into f, each pivot tested against its own diagonal entry: d_k <= tolerance D_kk,
+  /// D_kk <= 0, or (reference non-null, nq values) D_kk <= tolerance reference[k] is singular.
+  /// Returns -1, or the coordinate of the first singular pivot (from the last coordinate down).
+  static int mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance,
+                                   const double* reference, MassMatrixFactor& f);
+  /// x := D^-1 x, f from a successful mass_matrix_factorize
+  static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 18> operation_counts{{
+  static constexpr std::array<OperationCount, 20> operation_counts{{
       {"mass_matrix", 393, 666, 0, 0, 0},
       {"mass_matrix_lower", 393, 666, 0, 0, 0},
       {"coriolis_matrix", 2968, 4666, 0, 0, 0},
@@ -237,6 +257,8 @@ struct tripod12 {
       {"contact_foot_C_jacobian", 99, 191, 0, 0, 0},
       {"contact_foot_C_jdot_qd", 146, 322, 0, 0, 0},
       {"frame_transforms", 102, 244, 0, 0, 0},
+      {"mass_matrix_factorize", 534, 840, 9, 0, 0},
+      {"mass_matrix_solve", 108, 81, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

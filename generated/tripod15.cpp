@@ -64,6 +64,152 @@ inline void tripodyn_store_lanes(double* p, const tripodyn_lanes4& v) {
 }  // namespace
 
 namespace {
+
+#if defined(__GNUC__)
+#define TRIPODYN_COLD __attribute__((cold, noinline))
+#else
+#define TRIPODYN_COLD
+#endif
+// The factorisation's pivot test. D is symmetric positive definite away
+// from singular configurations; each pivot d_k is compared with its own
+// diagonal entry H_kk, which makes the test independent of the coordinates'
+// units: d_k <= tolerance H_kk (NaN included) or H_kk <= 0 is singular, and,
+// with a reference diagonal, so is H_kk <= tolerance reference[k] (the
+// inertia of coordinate k has vanished against its earlier value).
+struct tripodyn_pivot_test {
+  double tolerance;
+  const double* reference;
+  double min_ratio = 1.0;          // the smallest d_k / H_kk and H_kk / reference[k] so far
+  double max_inverse_ratio = 1.0;  // the largest H_kk / d_k (no division a pivot)
+};
+/// 1 / d_k into inv_dk, if d_k passes.
+inline bool tripodyn_pivot_passes(tripodyn_pivot_test& p, int k, double dk, double hkk, double& inv_dk) {
+  bool singular = !(dk > p.tolerance * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
+  if (p.reference) {
+    const double ref = p.reference[k];
+    if (ref > 0.0 && !(hkk / ref >= p.min_ratio)) p.min_ratio = hkk / ref;
+    singular = singular || !(hkk > p.tolerance * ref);
+  }
+  if (singular) return false;
+  inv_dk = 1.0 / dk;
+  const double inverse_ratio = hkk * inv_dk;
+  if (inverse_ratio > p.max_inverse_ratio) p.max_inverse_ratio = inverse_ratio;
+  return true;
+}
+template <class Factor>
+int tripodyn_regular(const tripodyn_pivot_test& p, Factor& f) {
+  const double ratio = 1.0 / p.max_inverse_ratio;
+  f.min_pivot_ratio = ratio < p.min_ratio ? ratio : p.min_ratio;
+  f.pivot = 0.0;
+  return -1;
+}
+/// The first singular pivot, d_k of coordinate k: reported, and the factorisation stops
+/// (out of line: rare, and kept out of the registers of the code around it; p
+/// by value, so that its address never escapes and it stays in registers).
+template <class Factor>
+TRIPODYN_COLD int tripodyn_singular(tripodyn_pivot_test p, int k, double dk, double hkk, Factor& f) {
+  const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
+  if (!(ratio >= p.min_ratio)) p.min_ratio = ratio;  // NaN-safe
+  tripodyn_regular(p, f);
+  f.pivot = dk;
+  return k;
+}
+
+// The repeated branches side by side: 4 doubles, branch r in lane r. GCC
+// and Clang compute it as one vector; elsewhere a struct does the same
+// arithmetic lane by lane.
+#if defined(__GNUC__)
+typedef double tripodyn_ltdl_lanes __attribute__((vector_size(32)));
+// (vectors in and out by reference: by value, a vector of AVX2's width
+// would change the ABI of the baseline's calls)
+inline void tripodyn_ltdl_load(tripodyn_ltdl_lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
+inline void tripodyn_ltdl_store(double* p, const tripodyn_ltdl_lanes& v) { __builtin_memcpy(p, &v, sizeof v); }
+typedef decltype(tripodyn_ltdl_lanes{} > tripodyn_ltdl_lanes{}) tripodyn_ltdl_mask;
+/// What the pivots of the lanes found: a lane singular anywhere, and each lane's largest D_kk / d_k.
+struct tripodyn_lane_pivots {
+  tripodyn_ltdl_mask singular{};
+  tripodyn_ltdl_lanes max_inverse_ratio = tripodyn_ltdl_lanes{} + 1.0;
+};
+/// tripodyn_pivot_passes on every lane: the same tests, remembered instead of stopping; 1 / d_k.
+inline void tripodyn_lane_pivot(tripodyn_lane_pivots& p, double tolerance, const tripodyn_ltdl_lanes& dk,
+                                const tripodyn_ltdl_lanes& hkk, tripodyn_ltdl_lanes& inv_dk) {
+  const tripodyn_ltdl_lanes zero{};
+  // dk - dk == 0: finite (NaN for an infinity or a NaN)
+  p.singular |= ~(dk > tolerance * hkk) | ~(hkk > zero) | ~(dk - dk == zero);
+  inv_dk = 1.0 / dk;
+  const tripodyn_ltdl_lanes inverse_ratio = hkk * inv_dk;
+  const tripodyn_ltdl_mask larger = inverse_ratio > p.max_inverse_ratio;
+  p.max_inverse_ratio = (tripodyn_ltdl_lanes)(((tripodyn_ltdl_mask)inverse_ratio & larger) |
+                                              ((tripodyn_ltdl_mask)p.max_inverse_ratio & ~larger));
+}
+inline bool tripodyn_lane_any(const tripodyn_ltdl_mask& m) {
+  bool any = false;
+  for (int r = 0; r < 4; ++r) any = any || m[r] != 0;
+  return any;
+}
+#else
+struct tripodyn_ltdl_lanes {
+  double v[4];
+  double operator[](int i) const { return v[i]; }
+};
+#define TRIPODYN_LTDL_LANES_OP(op) \
+  inline tripodyn_ltdl_lanes operator op(tripodyn_ltdl_lanes a, tripodyn_ltdl_lanes b) { \
+    for (int i = 0; i < 4; ++i) a.v[i] = a.v[i] op b.v[i]; \
+    return a; \
+  } \
+  inline tripodyn_ltdl_lanes operator op(tripodyn_ltdl_lanes a, double b) { \
+    for (int i = 0; i < 4; ++i) a.v[i] = a.v[i] op b; \
+    return a; \
+  } \
+  inline tripodyn_ltdl_lanes operator op(double a, tripodyn_ltdl_lanes b) { \
+    for (int i = 0; i < 4; ++i) b.v[i] = a op b.v[i]; \
+    return b; \
+  }
+TRIPODYN_LTDL_LANES_OP(+)
+TRIPODYN_LTDL_LANES_OP(-)
+TRIPODYN_LTDL_LANES_OP(*)
+TRIPODYN_LTDL_LANES_OP(/)
+#undef TRIPODYN_LTDL_LANES_OP
+inline void tripodyn_ltdl_load(tripodyn_ltdl_lanes& v, const double* p) {
+  for (int i = 0; i < 4; ++i) v.v[i] = p[i];
+}
+inline void tripodyn_ltdl_store(double* p, const tripodyn_ltdl_lanes& v) {
+  for (int i = 0; i < 4; ++i) p[i] = v.v[i];
+}
+typedef bool tripodyn_ltdl_mask;
+struct tripodyn_lane_pivots {
+  bool singular = false;
+  tripodyn_ltdl_lanes max_inverse_ratio = tripodyn_ltdl_lanes{} + 1.0;
+};
+inline void tripodyn_lane_pivot(tripodyn_lane_pivots& p, double tolerance, const tripodyn_ltdl_lanes& dk,
+                                const tripodyn_ltdl_lanes& hkk, tripodyn_ltdl_lanes& inv_dk) {
+  inv_dk = 1.0 / dk;
+  for (int r = 0; r < 4; ++r) {
+    p.singular = p.singular || !(dk.v[r] > tolerance * hkk.v[r]) || !(hkk.v[r] > 0.0) || !(dk.v[r] - dk.v[r] == 0.0);
+    const double inverse_ratio = hkk.v[r] * inv_dk.v[r];
+    if (inverse_ratio > p.max_inverse_ratio.v[r]) p.max_inverse_ratio.v[r] = inverse_ratio;
+  }
+}
+inline bool tripodyn_lane_any(bool m) { return m; }
+#endif
+/// The reference test of tripodyn_pivot_passes on the branches' lanes (k: each branch's coordinate).
+template <int N>
+void tripodyn_lane_reference(tripodyn_pivot_test& p, bool& singular, const tripodyn_ltdl_lanes& hkk, const int (&k)[N]) {
+  for (int r = 0; r < N; ++r) {
+    const double ref = p.reference[k[r]];
+    if (ref > 0.0 && !(hkk[r] / ref >= p.min_ratio)) p.min_ratio = hkk[r] / ref;
+    singular = singular || !(hkk[r] > p.tolerance * ref);
+  }
+}
+/// The lanes' largest D_kk / d_k into p.
+inline void tripodyn_lane_ratios(tripodyn_pivot_test& p, const tripodyn_lane_pivots& lanes) {
+  for (int r = 0; r < 4; ++r)
+    if (lanes.max_inverse_ratio[r] > p.max_inverse_ratio) p.max_inverse_ratio = lanes.max_inverse_ratio[r];
+}
+
+}  // namespace
+
+namespace {
 // The parameter-only terms of every function, from the baked parameters:
 // folded by the compiler, never computed at run time.
 using baked = tripod15::baked;
@@ -462,7 +608,7 @@ void tripod15::mass_matrix_lower(const Trig& t, const double* q, const Constants
   D[224] = lanes[106];  // D(14,14)
 }
 
-// D(q)'s lower triangle for the factorisation in lanes: the trunk's rows into D (column-major), the legs' rows into `lanes`, one vector of the legs per entry (mass_matrix_lanes_layout)
+// D(q)'s lower triangle for mass_matrix_factorize: the trunk's rows into D (column-major), the legs' rows into `lanes`, one vector of the legs per entry
 // 137 add, 213 mul, 0 div, 0 sin/cos, 0 sqrt
 // The repeated legs are computed once, leg l in lane l of 110 vector temporaries;
 // an operation on a vector counts once above.
@@ -4649,6 +4795,790 @@ void tripod15::frame_transforms(const Trig& t, const double* q, const Constants&
   const double x104 = t.s[14] * x102 - t.c[14] * x101;
   T[155] = baked::d3 * x104 + x103;
   T[146] = x104;
+}
+
+namespace {
+// mass_matrix_factorize branch after branch: where a pivot of the lanes is singular, this finds
+// the first (from the last coordinate down) and reports it with what was computed before it
+TRIPODYN_COLD int tripodyn_factorize_branch_by_branch(const double* D, const double* lanes, double tolerance, const double* reference,
+                                                  tripod15::MassMatrixFactor& f) {
+  // f.entries: L's entries below the diagonal, pair by pair (k ascending, each k's ancestors nearest first), then 1 / d
+  tripodyn_pivot_test p{tolerance, reference};
+  // branch q[12..14]: its rows, then its sums into the trunk's entries
+  const double d14 = lanes[106];
+  const double u14_13 = lanes[102];
+  const double u14_12 = lanes[98];
+  const double u14_5 = lanes[94];
+  const double u14_4 = lanes[90];
+  const double u14_3 = lanes[86];
+  const double u14_2 = lanes[82];
+  const double u14_1 = lanes[78];
+  const double u14_0 = lanes[74];
+  double inv_d14;
+  if (!tripodyn_pivot_passes(p, 14, d14, lanes[106], inv_d14)) return tripodyn_singular(p, 14, d14, lanes[106], f);
+  const double l14_13 = u14_13 * inv_d14;
+  const double l14_12 = u14_12 * inv_d14;
+  const double l14_5 = u14_5 * inv_d14;
+  const double l14_4 = u14_4 * inv_d14;
+  const double l14_3 = u14_3 * inv_d14;
+  const double l14_2 = u14_2 * inv_d14;
+  const double l14_1 = u14_1 * inv_d14;
+  const double l14_0 = u14_0 * inv_d14;
+  const double d13 = lanes[66] - l14_13 * u14_13;
+  const double u13_12 = lanes[62] - l14_13 * u14_12;
+  const double u13_5 = lanes[58] - l14_13 * u14_5;
+  const double u13_4 = lanes[54] - l14_13 * u14_4;
+  const double u13_3 = lanes[50] - l14_13 * u14_3;
+  const double u13_2 = lanes[46] - l14_13 * u14_2;
+  const double u13_1 = lanes[42] - l14_13 * u14_1;
+  const double u13_0 = lanes[38] - l14_13 * u14_0;
+  double inv_d13;
+  if (!tripodyn_pivot_passes(p, 13, d13, lanes[66], inv_d13)) return tripodyn_singular(p, 13, d13, lanes[66], f);
+  const double l13_12 = u13_12 * inv_d13;
+  const double l13_5 = u13_5 * inv_d13;
+  const double l13_4 = u13_4 * inv_d13;
+  const double l13_3 = u13_3 * inv_d13;
+  const double l13_2 = u13_2 * inv_d13;
+  const double l13_1 = u13_1 * inv_d13;
+  const double l13_0 = u13_0 * inv_d13;
+  const double d12 = lanes[26] - l14_12 * u14_12 - l13_12 * u13_12;
+  const double u12_5 = lanes[22] - l14_12 * u14_5 - l13_12 * u13_5;
+  const double u12_4 = lanes[18] - l14_12 * u14_4 - l13_12 * u13_4;
+  const double u12_3 = lanes[14] - l14_12 * u14_3 - l13_12 * u13_3;
+  const double u12_2 = lanes[10] - l14_12 * u14_2 - l13_12 * u13_2;
+  const double u12_1 = lanes[6] - l14_12 * u14_1 - l13_12 * u13_1;
+  const double u12_0 = lanes[2] - l14_12 * u14_0 - l13_12 * u13_0;
+  double inv_d12;
+  if (!tripodyn_pivot_passes(p, 12, d12, lanes[26], inv_d12)) return tripodyn_singular(p, 12, d12, lanes[26], f);
+  const double l12_5 = u12_5 * inv_d12;
+  const double l12_4 = u12_4 * inv_d12;
+  const double l12_3 = u12_3 * inv_d12;
+  const double l12_2 = u12_2 * inv_d12;
+  const double l12_1 = u12_1 * inv_d12;
+  const double l12_0 = u12_0 * inv_d12;
+  double t5_5 = D[80] - (l14_5 * u14_5 + l13_5 * u13_5 + l12_5 * u12_5);
+  double t5_4 = D[65] - (l14_5 * u14_4 + l13_5 * u13_4 + l12_5 * u12_4);
+  double t5_3 = D[50] - (l14_5 * u14_3 + l13_5 * u13_3 + l12_5 * u12_3);
+  double t5_2 = D[35] - (l14_5 * u14_2 + l13_5 * u13_2 + l12_5 * u12_2);
+  double t5_1 = D[20] - (l14_5 * u14_1 + l13_5 * u13_1 + l12_5 * u12_1);
+  double t5_0 = D[5] - (l14_5 * u14_0 + l13_5 * u13_0 + l12_5 * u12_0);
+  double t4_4 = D[64] - (l14_4 * u14_4 + l13_4 * u13_4 + l12_4 * u12_4);
+  double t4_3 = D[49] - (l14_4 * u14_3 + l13_4 * u13_3 + l12_4 * u12_3);
+  double t4_2 = D[34] - (l14_4 * u14_2 + l13_4 * u13_2 + l12_4 * u12_2);
+  double t4_1 = D[19] - (l14_4 * u14_1 + l13_4 * u13_1 + l12_4 * u12_1);
+  double t4_0 = D[4] - (l14_4 * u14_0 + l13_4 * u13_0 + l12_4 * u12_0);
+  double t3_3 = D[48] - (l14_3 * u14_3 + l13_3 * u13_3 + l12_3 * u12_3);
+  double t3_2 = D[33] - (l14_3 * u14_2 + l13_3 * u13_2 + l12_3 * u12_2);
+  double t3_1 = D[18] - (l14_3 * u14_1 + l13_3 * u13_1 + l12_3 * u12_1);
+  double t3_0 = D[3] - (l14_3 * u14_0 + l13_3 * u13_0 + l12_3 * u12_0);
+  double t2_2 = D[32] - (l14_2 * u14_2 + l13_2 * u13_2 + l12_2 * u12_2);
+  double t2_1 = D[17] - (l14_2 * u14_1 + l13_2 * u13_1 + l12_2 * u12_1);
+  double t2_0 = D[2] - (l14_2 * u14_0 + l13_2 * u13_0 + l12_2 * u12_0);
+  double t1_1 = D[16] - (l14_1 * u14_1 + l13_1 * u13_1 + l12_1 * u12_1);
+  double t1_0 = D[1] - (l14_1 * u14_0 + l13_1 * u13_0 + l12_1 * u12_0);
+  double t0_0 = D[0] - (l14_0 * u14_0 + l13_0 * u13_0 + l12_0 * u12_0);
+  // into f: 1 / d and L of the rows above
+  f.entries[92] = inv_d14;
+  f.entries[70] = l14_13;  // L(14,13)
+  f.entries[71] = l14_12;  // L(14,12)
+  f.entries[72] = l14_5;  // L(14,5)
+  f.entries[73] = l14_4;  // L(14,4)
+  f.entries[74] = l14_3;  // L(14,3)
+  f.entries[75] = l14_2;  // L(14,2)
+  f.entries[76] = l14_1;  // L(14,1)
+  f.entries[77] = l14_0;  // L(14,0)
+  f.entries[91] = inv_d13;
+  f.entries[63] = l13_12;  // L(13,12)
+  f.entries[64] = l13_5;  // L(13,5)
+  f.entries[65] = l13_4;  // L(13,4)
+  f.entries[66] = l13_3;  // L(13,3)
+  f.entries[67] = l13_2;  // L(13,2)
+  f.entries[68] = l13_1;  // L(13,1)
+  f.entries[69] = l13_0;  // L(13,0)
+  f.entries[90] = inv_d12;
+  f.entries[57] = l12_5;  // L(12,5)
+  f.entries[58] = l12_4;  // L(12,4)
+  f.entries[59] = l12_3;  // L(12,3)
+  f.entries[60] = l12_2;  // L(12,2)
+  f.entries[61] = l12_1;  // L(12,1)
+  f.entries[62] = l12_0;  // L(12,0)
+  // branch q[9..11]: its rows, then its sums into the trunk's entries
+  const double d11 = lanes[105];
+  const double u11_10 = lanes[101];
+  const double u11_9 = lanes[97];
+  const double u11_5 = lanes[93];
+  const double u11_4 = lanes[89];
+  const double u11_3 = lanes[85];
+  const double u11_2 = lanes[81];
+  const double u11_1 = lanes[77];
+  const double u11_0 = lanes[73];
+  double inv_d11;
+  if (!tripodyn_pivot_passes(p, 11, d11, lanes[105], inv_d11)) return tripodyn_singular(p, 11, d11, lanes[105], f);
+  const double l11_10 = u11_10 * inv_d11;
+  const double l11_9 = u11_9 * inv_d11;
+  const double l11_5 = u11_5 * inv_d11;
+  const double l11_4 = u11_4 * inv_d11;
+  const double l11_3 = u11_3 * inv_d11;
+  const double l11_2 = u11_2 * inv_d11;
+  const double l11_1 = u11_1 * inv_d11;
+  const double l11_0 = u11_0 * inv_d11;
+  const double d10 = lanes[65] - l11_10 * u11_10;
+  const double u10_9 = lanes[61] - l11_10 * u11_9;
+  const double u10_5 = lanes[57] - l11_10 * u11_5;
+  const double u10_4 = lanes[53] - l11_10 * u11_4;
+  const double u10_3 = lanes[49] - l11_10 * u11_3;
+  const double u10_2 = lanes[45] - l11_10 * u11_2;
+  const double u10_1 = lanes[41] - l11_10 * u11_1;
+  const double u10_0 = lanes[37] - l11_10 * u11_0;
+  double inv_d10;
+  if (!tripodyn_pivot_passes(p, 10, d10, lanes[65], inv_d10)) return tripodyn_singular(p, 10, d10, lanes[65], f);
+  const double l10_9 = u10_9 * inv_d10;
+  const double l10_5 = u10_5 * inv_d10;
+  const double l10_4 = u10_4 * inv_d10;
+  const double l10_3 = u10_3 * inv_d10;
+  const double l10_2 = u10_2 * inv_d10;
+  const double l10_1 = u10_1 * inv_d10;
+  const double l10_0 = u10_0 * inv_d10;
+  const double d9 = lanes[25] - l11_9 * u11_9 - l10_9 * u10_9;
+  const double u9_5 = lanes[21] - l11_9 * u11_5 - l10_9 * u10_5;
+  const double u9_4 = lanes[17] - l11_9 * u11_4 - l10_9 * u10_4;
+  const double u9_3 = lanes[13] - l11_9 * u11_3 - l10_9 * u10_3;
+  const double u9_2 = lanes[9] - l11_9 * u11_2 - l10_9 * u10_2;
+  const double u9_1 = lanes[5] - l11_9 * u11_1 - l10_9 * u10_1;
+  const double u9_0 = lanes[1] - l11_9 * u11_0 - l10_9 * u10_0;
+  double inv_d9;
+  if (!tripodyn_pivot_passes(p, 9, d9, lanes[25], inv_d9)) return tripodyn_singular(p, 9, d9, lanes[25], f);
+  const double l9_5 = u9_5 * inv_d9;
+  const double l9_4 = u9_4 * inv_d9;
+  const double l9_3 = u9_3 * inv_d9;
+  const double l9_2 = u9_2 * inv_d9;
+  const double l9_1 = u9_1 * inv_d9;
+  const double l9_0 = u9_0 * inv_d9;
+  t5_5 -= l11_5 * u11_5 + l10_5 * u10_5 + l9_5 * u9_5;
+  t5_4 -= l11_5 * u11_4 + l10_5 * u10_4 + l9_5 * u9_4;
+  t5_3 -= l11_5 * u11_3 + l10_5 * u10_3 + l9_5 * u9_3;
+  t5_2 -= l11_5 * u11_2 + l10_5 * u10_2 + l9_5 * u9_2;
+  t5_1 -= l11_5 * u11_1 + l10_5 * u10_1 + l9_5 * u9_1;
+  t5_0 -= l11_5 * u11_0 + l10_5 * u10_0 + l9_5 * u9_0;
+  t4_4 -= l11_4 * u11_4 + l10_4 * u10_4 + l9_4 * u9_4;
+  t4_3 -= l11_4 * u11_3 + l10_4 * u10_3 + l9_4 * u9_3;
+  t4_2 -= l11_4 * u11_2 + l10_4 * u10_2 + l9_4 * u9_2;
+  t4_1 -= l11_4 * u11_1 + l10_4 * u10_1 + l9_4 * u9_1;
+  t4_0 -= l11_4 * u11_0 + l10_4 * u10_0 + l9_4 * u9_0;
+  t3_3 -= l11_3 * u11_3 + l10_3 * u10_3 + l9_3 * u9_3;
+  t3_2 -= l11_3 * u11_2 + l10_3 * u10_2 + l9_3 * u9_2;
+  t3_1 -= l11_3 * u11_1 + l10_3 * u10_1 + l9_3 * u9_1;
+  t3_0 -= l11_3 * u11_0 + l10_3 * u10_0 + l9_3 * u9_0;
+  t2_2 -= l11_2 * u11_2 + l10_2 * u10_2 + l9_2 * u9_2;
+  t2_1 -= l11_2 * u11_1 + l10_2 * u10_1 + l9_2 * u9_1;
+  t2_0 -= l11_2 * u11_0 + l10_2 * u10_0 + l9_2 * u9_0;
+  t1_1 -= l11_1 * u11_1 + l10_1 * u10_1 + l9_1 * u9_1;
+  t1_0 -= l11_1 * u11_0 + l10_1 * u10_0 + l9_1 * u9_0;
+  t0_0 -= l11_0 * u11_0 + l10_0 * u10_0 + l9_0 * u9_0;
+  // into f: 1 / d and L of the rows above
+  f.entries[89] = inv_d11;
+  f.entries[49] = l11_10;  // L(11,10)
+  f.entries[50] = l11_9;  // L(11,9)
+  f.entries[51] = l11_5;  // L(11,5)
+  f.entries[52] = l11_4;  // L(11,4)
+  f.entries[53] = l11_3;  // L(11,3)
+  f.entries[54] = l11_2;  // L(11,2)
+  f.entries[55] = l11_1;  // L(11,1)
+  f.entries[56] = l11_0;  // L(11,0)
+  f.entries[88] = inv_d10;
+  f.entries[42] = l10_9;  // L(10,9)
+  f.entries[43] = l10_5;  // L(10,5)
+  f.entries[44] = l10_4;  // L(10,4)
+  f.entries[45] = l10_3;  // L(10,3)
+  f.entries[46] = l10_2;  // L(10,2)
+  f.entries[47] = l10_1;  // L(10,1)
+  f.entries[48] = l10_0;  // L(10,0)
+  f.entries[87] = inv_d9;
+  f.entries[36] = l9_5;  // L(9,5)
+  f.entries[37] = l9_4;  // L(9,4)
+  f.entries[38] = l9_3;  // L(9,3)
+  f.entries[39] = l9_2;  // L(9,2)
+  f.entries[40] = l9_1;  // L(9,1)
+  f.entries[41] = l9_0;  // L(9,0)
+  // branch q[6..8]: its rows, then its sums into the trunk's entries
+  const double d8 = lanes[104];
+  const double u8_7 = lanes[100];
+  const double u8_6 = lanes[96];
+  const double u8_5 = lanes[92];
+  const double u8_4 = lanes[88];
+  const double u8_3 = lanes[84];
+  const double u8_2 = lanes[80];
+  const double u8_1 = lanes[76];
+  const double u8_0 = lanes[72];
+  double inv_d8;
+  if (!tripodyn_pivot_passes(p, 8, d8, lanes[104], inv_d8)) return tripodyn_singular(p, 8, d8, lanes[104], f);
+  const double l8_7 = u8_7 * inv_d8;
+  const double l8_6 = u8_6 * inv_d8;
+  const double l8_5 = u8_5 * inv_d8;
+  const double l8_4 = u8_4 * inv_d8;
+  const double l8_3 = u8_3 * inv_d8;
+  const double l8_2 = u8_2 * inv_d8;
+  const double l8_1 = u8_1 * inv_d8;
+  const double l8_0 = u8_0 * inv_d8;
+  const double d7 = lanes[64] - l8_7 * u8_7;
+  const double u7_6 = lanes[60] - l8_7 * u8_6;
+  const double u7_5 = lanes[56] - l8_7 * u8_5;
+  const double u7_4 = lanes[52] - l8_7 * u8_4;
+  const double u7_3 = lanes[48] - l8_7 * u8_3;
+  const double u7_2 = lanes[44] - l8_7 * u8_2;
+  const double u7_1 = lanes[40] - l8_7 * u8_1;
+  const double u7_0 = lanes[36] - l8_7 * u8_0;
+  double inv_d7;
+  if (!tripodyn_pivot_passes(p, 7, d7, lanes[64], inv_d7)) return tripodyn_singular(p, 7, d7, lanes[64], f);
+  const double l7_6 = u7_6 * inv_d7;
+  const double l7_5 = u7_5 * inv_d7;
+  const double l7_4 = u7_4 * inv_d7;
+  const double l7_3 = u7_3 * inv_d7;
+  const double l7_2 = u7_2 * inv_d7;
+  const double l7_1 = u7_1 * inv_d7;
+  const double l7_0 = u7_0 * inv_d7;
+  const double d6 = lanes[24] - l8_6 * u8_6 - l7_6 * u7_6;
+  const double u6_5 = lanes[20] - l8_6 * u8_5 - l7_6 * u7_5;
+  const double u6_4 = lanes[16] - l8_6 * u8_4 - l7_6 * u7_4;
+  const double u6_3 = lanes[12] - l8_6 * u8_3 - l7_6 * u7_3;
+  const double u6_2 = lanes[8] - l8_6 * u8_2 - l7_6 * u7_2;
+  const double u6_1 = lanes[4] - l8_6 * u8_1 - l7_6 * u7_1;
+  const double u6_0 = lanes[0] - l8_6 * u8_0 - l7_6 * u7_0;
+  double inv_d6;
+  if (!tripodyn_pivot_passes(p, 6, d6, lanes[24], inv_d6)) return tripodyn_singular(p, 6, d6, lanes[24], f);
+  const double l6_5 = u6_5 * inv_d6;
+  const double l6_4 = u6_4 * inv_d6;
+  const double l6_3 = u6_3 * inv_d6;
+  const double l6_2 = u6_2 * inv_d6;
+  const double l6_1 = u6_1 * inv_d6;
+  const double l6_0 = u6_0 * inv_d6;
+  t5_5 -= l8_5 * u8_5 + l7_5 * u7_5 + l6_5 * u6_5;
+  t5_4 -= l8_5 * u8_4 + l7_5 * u7_4 + l6_5 * u6_4;
+  t5_3 -= l8_5 * u8_3 + l7_5 * u7_3 + l6_5 * u6_3;
+  t5_2 -= l8_5 * u8_2 + l7_5 * u7_2 + l6_5 * u6_2;
+  t5_1 -= l8_5 * u8_1 + l7_5 * u7_1 + l6_5 * u6_1;
+  t5_0 -= l8_5 * u8_0 + l7_5 * u7_0 + l6_5 * u6_0;
+  t4_4 -= l8_4 * u8_4 + l7_4 * u7_4 + l6_4 * u6_4;
+  t4_3 -= l8_4 * u8_3 + l7_4 * u7_3 + l6_4 * u6_3;
+  t4_2 -= l8_4 * u8_2 + l7_4 * u7_2 + l6_4 * u6_2;
+  t4_1 -= l8_4 * u8_1 + l7_4 * u7_1 + l6_4 * u6_1;
+  t4_0 -= l8_4 * u8_0 + l7_4 * u7_0 + l6_4 * u6_0;
+  t3_3 -= l8_3 * u8_3 + l7_3 * u7_3 + l6_3 * u6_3;
+  t3_2 -= l8_3 * u8_2 + l7_3 * u7_2 + l6_3 * u6_2;
+  t3_1 -= l8_3 * u8_1 + l7_3 * u7_1 + l6_3 * u6_1;
+  t3_0 -= l8_3 * u8_0 + l7_3 * u7_0 + l6_3 * u6_0;
+  t2_2 -= l8_2 * u8_2 + l7_2 * u7_2 + l6_2 * u6_2;
+  t2_1 -= l8_2 * u8_1 + l7_2 * u7_1 + l6_2 * u6_1;
+  t2_0 -= l8_2 * u8_0 + l7_2 * u7_0 + l6_2 * u6_0;
+  t1_1 -= l8_1 * u8_1 + l7_1 * u7_1 + l6_1 * u6_1;
+  t1_0 -= l8_1 * u8_0 + l7_1 * u7_0 + l6_1 * u6_0;
+  t0_0 -= l8_0 * u8_0 + l7_0 * u7_0 + l6_0 * u6_0;
+  // into f: 1 / d and L of the rows above
+  f.entries[86] = inv_d8;
+  f.entries[28] = l8_7;  // L(8,7)
+  f.entries[29] = l8_6;  // L(8,6)
+  f.entries[30] = l8_5;  // L(8,5)
+  f.entries[31] = l8_4;  // L(8,4)
+  f.entries[32] = l8_3;  // L(8,3)
+  f.entries[33] = l8_2;  // L(8,2)
+  f.entries[34] = l8_1;  // L(8,1)
+  f.entries[35] = l8_0;  // L(8,0)
+  f.entries[85] = inv_d7;
+  f.entries[21] = l7_6;  // L(7,6)
+  f.entries[22] = l7_5;  // L(7,5)
+  f.entries[23] = l7_4;  // L(7,4)
+  f.entries[24] = l7_3;  // L(7,3)
+  f.entries[25] = l7_2;  // L(7,2)
+  f.entries[26] = l7_1;  // L(7,1)
+  f.entries[27] = l7_0;  // L(7,0)
+  f.entries[84] = inv_d6;
+  f.entries[15] = l6_5;  // L(6,5)
+  f.entries[16] = l6_4;  // L(6,4)
+  f.entries[17] = l6_3;  // L(6,3)
+  f.entries[18] = l6_2;  // L(6,2)
+  f.entries[19] = l6_1;  // L(6,1)
+  f.entries[20] = l6_0;  // L(6,0)
+  // the trunk q[0..5], every branch folded in
+  const double d5 = t5_5;
+  const double u5_4 = t5_4;
+  const double u5_3 = t5_3;
+  const double u5_2 = t5_2;
+  const double u5_1 = t5_1;
+  const double u5_0 = t5_0;
+  double inv_d5;
+  if (!tripodyn_pivot_passes(p, 5, d5, D[80], inv_d5)) return tripodyn_singular(p, 5, d5, D[80], f);
+  const double l5_4 = u5_4 * inv_d5;
+  const double l5_3 = u5_3 * inv_d5;
+  const double l5_2 = u5_2 * inv_d5;
+  const double l5_1 = u5_1 * inv_d5;
+  const double l5_0 = u5_0 * inv_d5;
+  const double d4 = t4_4 - l5_4 * u5_4;
+  const double u4_3 = t4_3 - l5_4 * u5_3;
+  const double u4_2 = t4_2 - l5_4 * u5_2;
+  const double u4_1 = t4_1 - l5_4 * u5_1;
+  const double u4_0 = t4_0 - l5_4 * u5_0;
+  double inv_d4;
+  if (!tripodyn_pivot_passes(p, 4, d4, D[64], inv_d4)) return tripodyn_singular(p, 4, d4, D[64], f);
+  const double l4_3 = u4_3 * inv_d4;
+  const double l4_2 = u4_2 * inv_d4;
+  const double l4_1 = u4_1 * inv_d4;
+  const double l4_0 = u4_0 * inv_d4;
+  const double d3 = t3_3 - l5_3 * u5_3 - l4_3 * u4_3;
+  const double u3_2 = t3_2 - l5_3 * u5_2 - l4_3 * u4_2;
+  const double u3_1 = t3_1 - l5_3 * u5_1 - l4_3 * u4_1;
+  const double u3_0 = t3_0 - l5_3 * u5_0 - l4_3 * u4_0;
+  double inv_d3;
+  if (!tripodyn_pivot_passes(p, 3, d3, D[48], inv_d3)) return tripodyn_singular(p, 3, d3, D[48], f);
+  const double l3_2 = u3_2 * inv_d3;
+  const double l3_1 = u3_1 * inv_d3;
+  const double l3_0 = u3_0 * inv_d3;
+  const double d2 = t2_2 - l5_2 * u5_2 - l4_2 * u4_2 - l3_2 * u3_2;
+  const double u2_1 = t2_1 - l5_2 * u5_1 - l4_2 * u4_1 - l3_2 * u3_1;
+  const double u2_0 = t2_0 - l5_2 * u5_0 - l4_2 * u4_0 - l3_2 * u3_0;
+  double inv_d2;
+  if (!tripodyn_pivot_passes(p, 2, d2, D[32], inv_d2)) return tripodyn_singular(p, 2, d2, D[32], f);
+  const double l2_1 = u2_1 * inv_d2;
+  const double l2_0 = u2_0 * inv_d2;
+  const double d1 = t1_1 - l5_1 * u5_1 - l4_1 * u4_1 - l3_1 * u3_1 - l2_1 * u2_1;
+  const double u1_0 = t1_0 - l5_1 * u5_0 - l4_1 * u4_0 - l3_1 * u3_0 - l2_1 * u2_0;
+  double inv_d1;
+  if (!tripodyn_pivot_passes(p, 1, d1, D[16], inv_d1)) return tripodyn_singular(p, 1, d1, D[16], f);
+  const double l1_0 = u1_0 * inv_d1;
+  const double d0 = t0_0 - l5_0 * u5_0 - l4_0 * u4_0 - l3_0 * u3_0 - l2_0 * u2_0 - l1_0 * u1_0;
+  double inv_d0;
+  if (!tripodyn_pivot_passes(p, 0, d0, D[0], inv_d0)) return tripodyn_singular(p, 0, d0, D[0], f);
+  // into f: 1 / d and L of the rows above
+  f.entries[83] = inv_d5;
+  f.entries[10] = l5_4;  // L(5,4)
+  f.entries[11] = l5_3;  // L(5,3)
+  f.entries[12] = l5_2;  // L(5,2)
+  f.entries[13] = l5_1;  // L(5,1)
+  f.entries[14] = l5_0;  // L(5,0)
+  f.entries[82] = inv_d4;
+  f.entries[6] = l4_3;  // L(4,3)
+  f.entries[7] = l4_2;  // L(4,2)
+  f.entries[8] = l4_1;  // L(4,1)
+  f.entries[9] = l4_0;  // L(4,0)
+  f.entries[81] = inv_d3;
+  f.entries[3] = l3_2;  // L(3,2)
+  f.entries[4] = l3_1;  // L(3,1)
+  f.entries[5] = l3_0;  // L(3,0)
+  f.entries[80] = inv_d2;
+  f.entries[1] = l2_1;  // L(2,1)
+  f.entries[2] = l2_0;  // L(2,0)
+  f.entries[79] = inv_d1;
+  f.entries[0] = l1_0;  // L(1,0)
+  f.entries[78] = inv_d0;
+  return tripodyn_regular(p, f);
+}
+}  // namespace
+
+// D(q) = L^T diag(d) L over the coordinate tree (Featherstone's sparse LTDL, left-looking)
+// 299 add, 387 mul, 9 div, 0 sin/cos, 0 sqrt (with mass_matrix_lower's)
+TRIPODYN_EMITTED
+int tripod15::mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance, const double* reference,
+                                   MassMatrixFactor& f) {
+  double D[225];  // D's lower triangle: all the factorisation reads
+  alignas(32) double lanes[108];  // the legs' rows of D, a vector of the legs per entry
+  mass_matrix_lanes(t, q, k, D, lanes);  // the trunk's rows into D
+  // The 3 branches side by side, branch r in lane r (named by branch 0's coordinates: d6 is d6, d9, ...;
+  // h: D's entries, u: the sums before the pivot's division, l: L)
+  tripodyn_pivot_test p{tolerance, reference};
+  tripodyn_lane_pivots pivots;
+  bool reference_singular = false;
+  tripodyn_ltdl_lanes h8_8;  tripodyn_ltdl_load(h8_8, lanes + 104);
+  const tripodyn_ltdl_lanes d8 = h8_8;
+  tripodyn_ltdl_lanes h8_7;  tripodyn_ltdl_load(h8_7, lanes + 100);
+  const tripodyn_ltdl_lanes u8_7 = h8_7;
+  tripodyn_ltdl_lanes h8_6;  tripodyn_ltdl_load(h8_6, lanes + 96);
+  const tripodyn_ltdl_lanes u8_6 = h8_6;
+  tripodyn_ltdl_lanes h8_5;  tripodyn_ltdl_load(h8_5, lanes + 92);
+  const tripodyn_ltdl_lanes u8_5 = h8_5;
+  tripodyn_ltdl_lanes h8_4;  tripodyn_ltdl_load(h8_4, lanes + 88);
+  const tripodyn_ltdl_lanes u8_4 = h8_4;
+  tripodyn_ltdl_lanes h8_3;  tripodyn_ltdl_load(h8_3, lanes + 84);
+  const tripodyn_ltdl_lanes u8_3 = h8_3;
+  tripodyn_ltdl_lanes h8_2;  tripodyn_ltdl_load(h8_2, lanes + 80);
+  const tripodyn_ltdl_lanes u8_2 = h8_2;
+  tripodyn_ltdl_lanes h8_1;  tripodyn_ltdl_load(h8_1, lanes + 76);
+  const tripodyn_ltdl_lanes u8_1 = h8_1;
+  tripodyn_ltdl_lanes h8_0;  tripodyn_ltdl_load(h8_0, lanes + 72);
+  const tripodyn_ltdl_lanes u8_0 = h8_0;
+  tripodyn_ltdl_lanes inv_d8;
+  tripodyn_lane_pivot(pivots, tolerance, d8, h8_8, inv_d8);
+  if (reference) tripodyn_lane_reference(p, reference_singular, h8_8, {8, 11, 14});
+  const tripodyn_ltdl_lanes l8_7 = u8_7 * inv_d8;
+  const tripodyn_ltdl_lanes l8_6 = u8_6 * inv_d8;
+  const tripodyn_ltdl_lanes l8_5 = u8_5 * inv_d8;
+  const tripodyn_ltdl_lanes l8_4 = u8_4 * inv_d8;
+  const tripodyn_ltdl_lanes l8_3 = u8_3 * inv_d8;
+  const tripodyn_ltdl_lanes l8_2 = u8_2 * inv_d8;
+  const tripodyn_ltdl_lanes l8_1 = u8_1 * inv_d8;
+  const tripodyn_ltdl_lanes l8_0 = u8_0 * inv_d8;
+  tripodyn_ltdl_lanes h7_7;  tripodyn_ltdl_load(h7_7, lanes + 64);
+  const tripodyn_ltdl_lanes d7 = h7_7 - l8_7 * u8_7;
+  tripodyn_ltdl_lanes h7_6;  tripodyn_ltdl_load(h7_6, lanes + 60);
+  const tripodyn_ltdl_lanes u7_6 = h7_6 - l8_7 * u8_6;
+  tripodyn_ltdl_lanes h7_5;  tripodyn_ltdl_load(h7_5, lanes + 56);
+  const tripodyn_ltdl_lanes u7_5 = h7_5 - l8_7 * u8_5;
+  tripodyn_ltdl_lanes h7_4;  tripodyn_ltdl_load(h7_4, lanes + 52);
+  const tripodyn_ltdl_lanes u7_4 = h7_4 - l8_7 * u8_4;
+  tripodyn_ltdl_lanes h7_3;  tripodyn_ltdl_load(h7_3, lanes + 48);
+  const tripodyn_ltdl_lanes u7_3 = h7_3 - l8_7 * u8_3;
+  tripodyn_ltdl_lanes h7_2;  tripodyn_ltdl_load(h7_2, lanes + 44);
+  const tripodyn_ltdl_lanes u7_2 = h7_2 - l8_7 * u8_2;
+  tripodyn_ltdl_lanes h7_1;  tripodyn_ltdl_load(h7_1, lanes + 40);
+  const tripodyn_ltdl_lanes u7_1 = h7_1 - l8_7 * u8_1;
+  tripodyn_ltdl_lanes h7_0;  tripodyn_ltdl_load(h7_0, lanes + 36);
+  const tripodyn_ltdl_lanes u7_0 = h7_0 - l8_7 * u8_0;
+  tripodyn_ltdl_lanes inv_d7;
+  tripodyn_lane_pivot(pivots, tolerance, d7, h7_7, inv_d7);
+  if (reference) tripodyn_lane_reference(p, reference_singular, h7_7, {7, 10, 13});
+  const tripodyn_ltdl_lanes l7_6 = u7_6 * inv_d7;
+  const tripodyn_ltdl_lanes l7_5 = u7_5 * inv_d7;
+  const tripodyn_ltdl_lanes l7_4 = u7_4 * inv_d7;
+  const tripodyn_ltdl_lanes l7_3 = u7_3 * inv_d7;
+  const tripodyn_ltdl_lanes l7_2 = u7_2 * inv_d7;
+  const tripodyn_ltdl_lanes l7_1 = u7_1 * inv_d7;
+  const tripodyn_ltdl_lanes l7_0 = u7_0 * inv_d7;
+  tripodyn_ltdl_lanes h6_6;  tripodyn_ltdl_load(h6_6, lanes + 24);
+  const tripodyn_ltdl_lanes d6 = h6_6 - l8_6 * u8_6 - l7_6 * u7_6;
+  tripodyn_ltdl_lanes h6_5;  tripodyn_ltdl_load(h6_5, lanes + 20);
+  const tripodyn_ltdl_lanes u6_5 = h6_5 - l8_6 * u8_5 - l7_6 * u7_5;
+  tripodyn_ltdl_lanes h6_4;  tripodyn_ltdl_load(h6_4, lanes + 16);
+  const tripodyn_ltdl_lanes u6_4 = h6_4 - l8_6 * u8_4 - l7_6 * u7_4;
+  tripodyn_ltdl_lanes h6_3;  tripodyn_ltdl_load(h6_3, lanes + 12);
+  const tripodyn_ltdl_lanes u6_3 = h6_3 - l8_6 * u8_3 - l7_6 * u7_3;
+  tripodyn_ltdl_lanes h6_2;  tripodyn_ltdl_load(h6_2, lanes + 8);
+  const tripodyn_ltdl_lanes u6_2 = h6_2 - l8_6 * u8_2 - l7_6 * u7_2;
+  tripodyn_ltdl_lanes h6_1;  tripodyn_ltdl_load(h6_1, lanes + 4);
+  const tripodyn_ltdl_lanes u6_1 = h6_1 - l8_6 * u8_1 - l7_6 * u7_1;
+  tripodyn_ltdl_lanes h6_0;  tripodyn_ltdl_load(h6_0, lanes + 0);
+  const tripodyn_ltdl_lanes u6_0 = h6_0 - l8_6 * u8_0 - l7_6 * u7_0;
+  tripodyn_ltdl_lanes inv_d6;
+  tripodyn_lane_pivot(pivots, tolerance, d6, h6_6, inv_d6);
+  if (reference) tripodyn_lane_reference(p, reference_singular, h6_6, {6, 9, 12});
+  const tripodyn_ltdl_lanes l6_5 = u6_5 * inv_d6;
+  const tripodyn_ltdl_lanes l6_4 = u6_4 * inv_d6;
+  const tripodyn_ltdl_lanes l6_3 = u6_3 * inv_d6;
+  const tripodyn_ltdl_lanes l6_2 = u6_2 * inv_d6;
+  const tripodyn_ltdl_lanes l6_1 = u6_1 * inv_d6;
+  const tripodyn_ltdl_lanes l6_0 = u6_0 * inv_d6;
+  // a singular pivot in any branch: the branches one by one find the first and report it
+  if (reference_singular || tripodyn_lane_any(pivots.singular)) return tripodyn_factorize_branch_by_branch(D, lanes, tolerance, reference, f);
+  tripodyn_lane_ratios(p, pivots);
+  // each trunk entry loses each branch's sum of products, the last branch first
+  const tripodyn_ltdl_lanes s5_5 = l8_5 * u8_5 + l7_5 * u7_5 + l6_5 * u6_5;
+  const double t5_5 = D[80] - s5_5[2] - s5_5[1] - s5_5[0];
+  const tripodyn_ltdl_lanes s5_4 = l8_5 * u8_4 + l7_5 * u7_4 + l6_5 * u6_4;
+  const double t5_4 = D[65] - s5_4[2] - s5_4[1] - s5_4[0];
+  const tripodyn_ltdl_lanes s5_3 = l8_5 * u8_3 + l7_5 * u7_3 + l6_5 * u6_3;
+  const double t5_3 = D[50] - s5_3[2] - s5_3[1] - s5_3[0];
+  const tripodyn_ltdl_lanes s5_2 = l8_5 * u8_2 + l7_5 * u7_2 + l6_5 * u6_2;
+  const double t5_2 = D[35] - s5_2[2] - s5_2[1] - s5_2[0];
+  const tripodyn_ltdl_lanes s5_1 = l8_5 * u8_1 + l7_5 * u7_1 + l6_5 * u6_1;
+  const double t5_1 = D[20] - s5_1[2] - s5_1[1] - s5_1[0];
+  const tripodyn_ltdl_lanes s5_0 = l8_5 * u8_0 + l7_5 * u7_0 + l6_5 * u6_0;
+  const double t5_0 = D[5] - s5_0[2] - s5_0[1] - s5_0[0];
+  const tripodyn_ltdl_lanes s4_4 = l8_4 * u8_4 + l7_4 * u7_4 + l6_4 * u6_4;
+  const double t4_4 = D[64] - s4_4[2] - s4_4[1] - s4_4[0];
+  const tripodyn_ltdl_lanes s4_3 = l8_4 * u8_3 + l7_4 * u7_3 + l6_4 * u6_3;
+  const double t4_3 = D[49] - s4_3[2] - s4_3[1] - s4_3[0];
+  const tripodyn_ltdl_lanes s4_2 = l8_4 * u8_2 + l7_4 * u7_2 + l6_4 * u6_2;
+  const double t4_2 = D[34] - s4_2[2] - s4_2[1] - s4_2[0];
+  const tripodyn_ltdl_lanes s4_1 = l8_4 * u8_1 + l7_4 * u7_1 + l6_4 * u6_1;
+  const double t4_1 = D[19] - s4_1[2] - s4_1[1] - s4_1[0];
+  const tripodyn_ltdl_lanes s4_0 = l8_4 * u8_0 + l7_4 * u7_0 + l6_4 * u6_0;
+  const double t4_0 = D[4] - s4_0[2] - s4_0[1] - s4_0[0];
+  const tripodyn_ltdl_lanes s3_3 = l8_3 * u8_3 + l7_3 * u7_3 + l6_3 * u6_3;
+  const double t3_3 = D[48] - s3_3[2] - s3_3[1] - s3_3[0];
+  const tripodyn_ltdl_lanes s3_2 = l8_3 * u8_2 + l7_3 * u7_2 + l6_3 * u6_2;
+  const double t3_2 = D[33] - s3_2[2] - s3_2[1] - s3_2[0];
+  const tripodyn_ltdl_lanes s3_1 = l8_3 * u8_1 + l7_3 * u7_1 + l6_3 * u6_1;
+  const double t3_1 = D[18] - s3_1[2] - s3_1[1] - s3_1[0];
+  const tripodyn_ltdl_lanes s3_0 = l8_3 * u8_0 + l7_3 * u7_0 + l6_3 * u6_0;
+  const double t3_0 = D[3] - s3_0[2] - s3_0[1] - s3_0[0];
+  const tripodyn_ltdl_lanes s2_2 = l8_2 * u8_2 + l7_2 * u7_2 + l6_2 * u6_2;
+  const double t2_2 = D[32] - s2_2[2] - s2_2[1] - s2_2[0];
+  const tripodyn_ltdl_lanes s2_1 = l8_2 * u8_1 + l7_2 * u7_1 + l6_2 * u6_1;
+  const double t2_1 = D[17] - s2_1[2] - s2_1[1] - s2_1[0];
+  const tripodyn_ltdl_lanes s2_0 = l8_2 * u8_0 + l7_2 * u7_0 + l6_2 * u6_0;
+  const double t2_0 = D[2] - s2_0[2] - s2_0[1] - s2_0[0];
+  const tripodyn_ltdl_lanes s1_1 = l8_1 * u8_1 + l7_1 * u7_1 + l6_1 * u6_1;
+  const double t1_1 = D[16] - s1_1[2] - s1_1[1] - s1_1[0];
+  const tripodyn_ltdl_lanes s1_0 = l8_1 * u8_0 + l7_1 * u7_0 + l6_1 * u6_0;
+  const double t1_0 = D[1] - s1_0[2] - s1_0[1] - s1_0[0];
+  const tripodyn_ltdl_lanes s0_0 = l8_0 * u8_0 + l7_0 * u7_0 + l6_0 * u6_0;
+  const double t0_0 = D[0] - s0_0[2] - s0_0[1] - s0_0[0];
+  // into f: the branches' L and 1 / d, a vector per entry of branch 0
+  tripodyn_ltdl_store(f.entries + 24, l6_5);  // L(6,5)
+  tripodyn_ltdl_store(f.entries + 28, l6_4);  // L(6,4)
+  tripodyn_ltdl_store(f.entries + 32, l6_3);  // L(6,3)
+  tripodyn_ltdl_store(f.entries + 36, l6_2);  // L(6,2)
+  tripodyn_ltdl_store(f.entries + 40, l6_1);  // L(6,1)
+  tripodyn_ltdl_store(f.entries + 44, l6_0);  // L(6,0)
+  tripodyn_ltdl_store(f.entries + 48, l7_6);  // L(7,6)
+  tripodyn_ltdl_store(f.entries + 52, l7_5);  // L(7,5)
+  tripodyn_ltdl_store(f.entries + 56, l7_4);  // L(7,4)
+  tripodyn_ltdl_store(f.entries + 60, l7_3);  // L(7,3)
+  tripodyn_ltdl_store(f.entries + 64, l7_2);  // L(7,2)
+  tripodyn_ltdl_store(f.entries + 68, l7_1);  // L(7,1)
+  tripodyn_ltdl_store(f.entries + 72, l7_0);  // L(7,0)
+  tripodyn_ltdl_store(f.entries + 76, l8_7);  // L(8,7)
+  tripodyn_ltdl_store(f.entries + 80, l8_6);  // L(8,6)
+  tripodyn_ltdl_store(f.entries + 84, l8_5);  // L(8,5)
+  tripodyn_ltdl_store(f.entries + 88, l8_4);  // L(8,4)
+  tripodyn_ltdl_store(f.entries + 92, l8_3);  // L(8,3)
+  tripodyn_ltdl_store(f.entries + 96, l8_2);  // L(8,2)
+  tripodyn_ltdl_store(f.entries + 100, l8_1);  // L(8,1)
+  tripodyn_ltdl_store(f.entries + 104, l8_0);  // L(8,0)
+  tripodyn_ltdl_store(f.entries + 108, inv_d6);
+  tripodyn_ltdl_store(f.entries + 112, inv_d7);
+  tripodyn_ltdl_store(f.entries + 116, inv_d8);
+  // the trunk q[0..5], every branch folded in
+  const double d5 = t5_5;
+  const double u5_4 = t5_4;
+  const double u5_3 = t5_3;
+  const double u5_2 = t5_2;
+  const double u5_1 = t5_1;
+  const double u5_0 = t5_0;
+  double inv_d5;
+  if (!tripodyn_pivot_passes(p, 5, d5, D[80], inv_d5)) return tripodyn_singular(p, 5, d5, D[80], f);
+  const double l5_4 = u5_4 * inv_d5;
+  const double l5_3 = u5_3 * inv_d5;
+  const double l5_2 = u5_2 * inv_d5;
+  const double l5_1 = u5_1 * inv_d5;
+  const double l5_0 = u5_0 * inv_d5;
+  const double d4 = t4_4 - l5_4 * u5_4;
+  const double u4_3 = t4_3 - l5_4 * u5_3;
+  const double u4_2 = t4_2 - l5_4 * u5_2;
+  const double u4_1 = t4_1 - l5_4 * u5_1;
+  const double u4_0 = t4_0 - l5_4 * u5_0;
+  double inv_d4;
+  if (!tripodyn_pivot_passes(p, 4, d4, D[64], inv_d4)) return tripodyn_singular(p, 4, d4, D[64], f);
+  const double l4_3 = u4_3 * inv_d4;
+  const double l4_2 = u4_2 * inv_d4;
+  const double l4_1 = u4_1 * inv_d4;
+  const double l4_0 = u4_0 * inv_d4;
+  const double d3 = t3_3 - l5_3 * u5_3 - l4_3 * u4_3;
+  const double u3_2 = t3_2 - l5_3 * u5_2 - l4_3 * u4_2;
+  const double u3_1 = t3_1 - l5_3 * u5_1 - l4_3 * u4_1;
+  const double u3_0 = t3_0 - l5_3 * u5_0 - l4_3 * u4_0;
+  double inv_d3;
+  if (!tripodyn_pivot_passes(p, 3, d3, D[48], inv_d3)) return tripodyn_singular(p, 3, d3, D[48], f);
+  const double l3_2 = u3_2 * inv_d3;
+  const double l3_1 = u3_1 * inv_d3;
+  const double l3_0 = u3_0 * inv_d3;
+  const double d2 = t2_2 - l5_2 * u5_2 - l4_2 * u4_2 - l3_2 * u3_2;
+  const double u2_1 = t2_1 - l5_2 * u5_1 - l4_2 * u4_1 - l3_2 * u3_1;
+  const double u2_0 = t2_0 - l5_2 * u5_0 - l4_2 * u4_0 - l3_2 * u3_0;
+  double inv_d2;
+  if (!tripodyn_pivot_passes(p, 2, d2, D[32], inv_d2)) return tripodyn_singular(p, 2, d2, D[32], f);
+  const double l2_1 = u2_1 * inv_d2;
+  const double l2_0 = u2_0 * inv_d2;
+  const double d1 = t1_1 - l5_1 * u5_1 - l4_1 * u4_1 - l3_1 * u3_1 - l2_1 * u2_1;
+  const double u1_0 = t1_0 - l5_1 * u5_0 - l4_1 * u4_0 - l3_1 * u3_0 - l2_1 * u2_0;
+  double inv_d1;
+  if (!tripodyn_pivot_passes(p, 1, d1, D[16], inv_d1)) return tripodyn_singular(p, 1, d1, D[16], f);
+  const double l1_0 = u1_0 * inv_d1;
+  const double d0 = t0_0 - l5_0 * u5_0 - l4_0 * u4_0 - l3_0 * u3_0 - l2_0 * u2_0 - l1_0 * u1_0;
+  double inv_d0;
+  if (!tripodyn_pivot_passes(p, 0, d0, D[0], inv_d0)) return tripodyn_singular(p, 0, d0, D[0], f);
+  // into f: 1 / d and L of the rows above
+  f.entries[20] = inv_d5;
+  f.entries[10] = l5_4;  // L(5,4)
+  f.entries[11] = l5_3;  // L(5,3)
+  f.entries[12] = l5_2;  // L(5,2)
+  f.entries[13] = l5_1;  // L(5,1)
+  f.entries[14] = l5_0;  // L(5,0)
+  f.entries[19] = inv_d4;
+  f.entries[6] = l4_3;  // L(4,3)
+  f.entries[7] = l4_2;  // L(4,2)
+  f.entries[8] = l4_1;  // L(4,1)
+  f.entries[9] = l4_0;  // L(4,0)
+  f.entries[18] = inv_d3;
+  f.entries[3] = l3_2;  // L(3,2)
+  f.entries[4] = l3_1;  // L(3,1)
+  f.entries[5] = l3_0;  // L(3,0)
+  f.entries[17] = inv_d2;
+  f.entries[1] = l2_1;  // L(2,1)
+  f.entries[2] = l2_0;  // L(2,0)
+  f.entries[16] = inv_d1;
+  f.entries[0] = l1_0;  // L(1,0)
+  f.entries[15] = inv_d0;
+  return tripodyn_regular(p, f);
+}
+
+// x := D^-1 x: L^T, D and L sweeps
+// 126 add, 81 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void tripod15::mass_matrix_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // the trunk's L and 1 / d, then the branches' as vectors
+  // x6 holds x[6], x[9], ...: coordinate 6 of every branch
+  tripodyn_ltdl_lanes x6 = {x[6], x[9], x[12], x[6]};
+  tripodyn_ltdl_lanes x7 = {x[7], x[10], x[13], x[7]};
+  tripodyn_ltdl_lanes x8 = {x[8], x[11], x[14], x[8]};
+  double x0 = x[0];
+  double x1 = x[1];
+  double x2 = x[2];
+  double x3 = x[3];
+  double x4 = x[4];
+  double x5 = x[5];
+  tripodyn_ltdl_lanes l;  // an entry of L in every branch
+  // L^T z = b in the branches, from their last row up
+  tripodyn_ltdl_load(l, e + 104);  const tripodyn_ltdl_lanes p8_0 = l * x8;
+  tripodyn_ltdl_load(l, e + 100);  const tripodyn_ltdl_lanes p8_1 = l * x8;
+  tripodyn_ltdl_load(l, e + 96);  const tripodyn_ltdl_lanes p8_2 = l * x8;
+  tripodyn_ltdl_load(l, e + 92);  const tripodyn_ltdl_lanes p8_3 = l * x8;
+  tripodyn_ltdl_load(l, e + 88);  const tripodyn_ltdl_lanes p8_4 = l * x8;
+  tripodyn_ltdl_load(l, e + 84);  const tripodyn_ltdl_lanes p8_5 = l * x8;
+  tripodyn_ltdl_load(l, e + 80);  x6 = x6 - l * x8;
+  tripodyn_ltdl_load(l, e + 76);  x7 = x7 - l * x8;
+  tripodyn_ltdl_load(l, e + 72);  const tripodyn_ltdl_lanes p7_0 = l * x7;
+  tripodyn_ltdl_load(l, e + 68);  const tripodyn_ltdl_lanes p7_1 = l * x7;
+  tripodyn_ltdl_load(l, e + 64);  const tripodyn_ltdl_lanes p7_2 = l * x7;
+  tripodyn_ltdl_load(l, e + 60);  const tripodyn_ltdl_lanes p7_3 = l * x7;
+  tripodyn_ltdl_load(l, e + 56);  const tripodyn_ltdl_lanes p7_4 = l * x7;
+  tripodyn_ltdl_load(l, e + 52);  const tripodyn_ltdl_lanes p7_5 = l * x7;
+  tripodyn_ltdl_load(l, e + 48);  x6 = x6 - l * x7;
+  tripodyn_ltdl_load(l, e + 44);  const tripodyn_ltdl_lanes p6_0 = l * x6;
+  tripodyn_ltdl_load(l, e + 40);  const tripodyn_ltdl_lanes p6_1 = l * x6;
+  tripodyn_ltdl_load(l, e + 36);  const tripodyn_ltdl_lanes p6_2 = l * x6;
+  tripodyn_ltdl_load(l, e + 32);  const tripodyn_ltdl_lanes p6_3 = l * x6;
+  tripodyn_ltdl_load(l, e + 28);  const tripodyn_ltdl_lanes p6_4 = l * x6;
+  tripodyn_ltdl_load(l, e + 24);  const tripodyn_ltdl_lanes p6_5 = l * x6;
+  // their products into the trunk, lane by lane, the last branch first
+  x0 -= p8_0[2];
+  x1 -= p8_1[2];
+  x2 -= p8_2[2];
+  x3 -= p8_3[2];
+  x4 -= p8_4[2];
+  x5 -= p8_5[2];
+  x0 -= p7_0[2];
+  x1 -= p7_1[2];
+  x2 -= p7_2[2];
+  x3 -= p7_3[2];
+  x4 -= p7_4[2];
+  x5 -= p7_5[2];
+  x0 -= p6_0[2];
+  x1 -= p6_1[2];
+  x2 -= p6_2[2];
+  x3 -= p6_3[2];
+  x4 -= p6_4[2];
+  x5 -= p6_5[2];
+  x0 -= p8_0[1];
+  x1 -= p8_1[1];
+  x2 -= p8_2[1];
+  x3 -= p8_3[1];
+  x4 -= p8_4[1];
+  x5 -= p8_5[1];
+  x0 -= p7_0[1];
+  x1 -= p7_1[1];
+  x2 -= p7_2[1];
+  x3 -= p7_3[1];
+  x4 -= p7_4[1];
+  x5 -= p7_5[1];
+  x0 -= p6_0[1];
+  x1 -= p6_1[1];
+  x2 -= p6_2[1];
+  x3 -= p6_3[1];
+  x4 -= p6_4[1];
+  x5 -= p6_5[1];
+  x0 -= p8_0[0];
+  x1 -= p8_1[0];
+  x2 -= p8_2[0];
+  x3 -= p8_3[0];
+  x4 -= p8_4[0];
+  x5 -= p8_5[0];
+  x0 -= p7_0[0];
+  x1 -= p7_1[0];
+  x2 -= p7_2[0];
+  x3 -= p7_3[0];
+  x4 -= p7_4[0];
+  x5 -= p7_5[0];
+  x0 -= p6_0[0];
+  x1 -= p6_1[0];
+  x2 -= p6_2[0];
+  x3 -= p6_3[0];
+  x4 -= p6_4[0];
+  x5 -= p6_5[0];
+  // the trunk: L^T, D, L
+  x0 -= e[14] * x5;
+  x1 -= e[13] * x5;
+  x2 -= e[12] * x5;
+  x3 -= e[11] * x5;
+  x4 -= e[10] * x5;
+  x0 -= e[9] * x4;
+  x1 -= e[8] * x4;
+  x2 -= e[7] * x4;
+  x3 -= e[6] * x4;
+  x0 -= e[5] * x3;
+  x1 -= e[4] * x3;
+  x2 -= e[3] * x3;
+  x0 -= e[2] * x2;
+  x1 -= e[1] * x2;
+  x0 -= e[0] * x1;
+  x0 *= e[15];
+  x1 *= e[16];
+  x2 *= e[17];
+  x3 *= e[18];
+  x4 *= e[19];
+  x5 *= e[20];
+  x1 -= e[0] * x0;
+  x2 -= e[2] * x0;
+  x2 -= e[1] * x1;
+  x3 -= e[5] * x0;
+  x3 -= e[4] * x1;
+  x3 -= e[3] * x2;
+  x4 -= e[9] * x0;
+  x4 -= e[8] * x1;
+  x4 -= e[7] * x2;
+  x4 -= e[6] * x3;
+  x5 -= e[14] * x0;
+  x5 -= e[13] * x1;
+  x5 -= e[12] * x2;
+  x5 -= e[11] * x3;
+  x5 -= e[10] * x4;
+  // D and L x = y in the branches, each row's ancestors from the root
+  tripodyn_ltdl_load(l, e + 108);  x6 = x6 * l;
+  tripodyn_ltdl_load(l, e + 112);  x7 = x7 * l;
+  tripodyn_ltdl_load(l, e + 116);  x8 = x8 * l;
+  tripodyn_ltdl_load(l, e + 44);  x6 = x6 - l * x0;
+  tripodyn_ltdl_load(l, e + 40);  x6 = x6 - l * x1;
+  tripodyn_ltdl_load(l, e + 36);  x6 = x6 - l * x2;
+  tripodyn_ltdl_load(l, e + 32);  x6 = x6 - l * x3;
+  tripodyn_ltdl_load(l, e + 28);  x6 = x6 - l * x4;
+  tripodyn_ltdl_load(l, e + 24);  x6 = x6 - l * x5;
+  tripodyn_ltdl_load(l, e + 72);  x7 = x7 - l * x0;
+  tripodyn_ltdl_load(l, e + 68);  x7 = x7 - l * x1;
+  tripodyn_ltdl_load(l, e + 64);  x7 = x7 - l * x2;
+  tripodyn_ltdl_load(l, e + 60);  x7 = x7 - l * x3;
+  tripodyn_ltdl_load(l, e + 56);  x7 = x7 - l * x4;
+  tripodyn_ltdl_load(l, e + 52);  x7 = x7 - l * x5;
+  tripodyn_ltdl_load(l, e + 48);  x7 = x7 - l * x6;
+  tripodyn_ltdl_load(l, e + 104);  x8 = x8 - l * x0;
+  tripodyn_ltdl_load(l, e + 100);  x8 = x8 - l * x1;
+  tripodyn_ltdl_load(l, e + 96);  x8 = x8 - l * x2;
+  tripodyn_ltdl_load(l, e + 92);  x8 = x8 - l * x3;
+  tripodyn_ltdl_load(l, e + 88);  x8 = x8 - l * x4;
+  tripodyn_ltdl_load(l, e + 84);  x8 = x8 - l * x5;
+  tripodyn_ltdl_load(l, e + 80);  x8 = x8 - l * x6;
+  tripodyn_ltdl_load(l, e + 76);  x8 = x8 - l * x7;
+  x[0] = x0;
+  x[1] = x1;
+  x[2] = x2;
+  x[3] = x3;
+  x[4] = x4;
+  x[5] = x5;
+  x[6] = x6[0];
+  x[9] = x6[1];
+  x[12] = x6[2];
+  x[7] = x7[0];
+  x[10] = x7[1];
+  x[13] = x7[2];
+  x[8] = x8[0];
+  x[11] = x8[1];
+  x[14] = x8[2];
 }
 
 void tripod15::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {

@@ -70,6 +70,10 @@
 //   contact_foot_C_jacobian                  56     98     0        0     0
 //   contact_foot_C_jdot_qd                   79    163     0        0     0
 //   frame_transforms                        106    190     0        0     0
+//   mass_matrix_factorize                   299    387     9        0     0
+//   mass_matrix_solve                       126     81     0        0     0
+// (mass_matrix_factorize, mass_matrix_solve: the repeated branches of the coordinate tree side
+// by side, in vectors of 4 doubles; an operation on a vector counts once.)
 //   trig (once per q, shared)                 0      0     0       24     0
 //   constants (once per Params)               0      0     0        0     0
 
@@ -92,14 +96,6 @@ struct tripod15 {
   /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root
   static constexpr std::array<int, nq> parent{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10, 5, 12, 13};
   static constexpr bool has_tree_parents = true;
-  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates
-  /// trunk + l length + x); leg 0's entry (trunk + x, j), j <= trunk + x, and every other
-  /// leg's fill slot x (trunk + length) + j of `lanes`, `width` doubles, leg l in lane l (an
-  /// unused lane repeats leg 0); `size` doubles in all
-  struct BranchLanes {
-    int trunk, length, branches, width, size;
-  };
-  static constexpr BranchLanes mass_matrix_lanes_layout{6, 3, 3, 4, 108};
   static constexpr std::array<const char*, n_contacts> contact_names{"foot_A", "foot_B", "foot_C"};
   /// The model file's frames, in its order; frame_transforms writes frame f's world pose
   /// at T[12 f], 3 x 4 column-major (rotation columns, then origin). frame_parents: -1 the world.
@@ -202,8 +198,6 @@ struct tripod15 {
   static void mass_matrix(const Trig& t, const double* q, const Constants& k, double* D);
   /// D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the diagonal are not written
   static void mass_matrix_lower(const Trig& t, const double* q, const Constants& k, double* D);
-  /// D(q)'s lower triangle for the factorisation in lanes: the trunk's rows into D (column-major), the legs' rows into `lanes`, one vector of the legs per entry (mass_matrix_lanes_layout)
-  static void mass_matrix_lanes(const Trig& t, const double* q, const Constants& k, double* D, double* lanes);
   /// C(q, qd) from the Christoffel symbols of D, column-major; Ddot - 2C is skew
   static void coriolis_matrix(const Trig& t, const double* q, const double* qd, const Constants& k, double* C);
   /// C(q, qd) qd (recursive Newton-Euler with qdd = 0, no gravity)
@@ -243,12 +237,28 @@ struct tripod15 {
   /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
   static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
 
+  /// D(q) = L^T diag(d) L, L unit lower triangular with the sparsity of the coordinate tree
+  /// (Featherstone's sparse LTDL), as mass_matrix_factorize leaves it for mass_matrix_solve:
+  /// `entries` in an order of their own, and what the pivot test found.
+  struct MassMatrixFactor {
+    double min_pivot_ratio = 1.0;  ///< min over the pivots computed of d_k / D_kk (and D_kk / reference[k])
+    double pivot = 0.0;            ///< d_k of the singular pivot, if one was found
+    alignas(32) double entries[120] = {};
+  };
+  /// Factorises D(q) into f, each pivot tested against its own diagonal entry: d_k <= tolerance D_kk,
+  /// D_kk <= 0, or (reference non-null, nq values) D_kk <= tolerance reference[k] is singular.
+  /// Returns -1, or the coordinate of the first singular pivot (from the last coordinate down).
+  static int mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance,
+                                   const double* reference, MassMatrixFactor& f);
+  /// x := D^-1 x, f from a successful mass_matrix_factorize
+  static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 22> operation_counts{{
+  static constexpr std::array<OperationCount, 24> operation_counts{{
       {"mass_matrix", 137, 213, 0, 0, 0},
       {"mass_matrix_lower", 137, 213, 0, 0, 0},
       {"mass_matrix_lanes", 137, 213, 0, 0, 0},
@@ -271,12 +281,19 @@ struct tripod15 {
       {"contact_foot_C_jacobian", 56, 98, 0, 0, 0},
       {"contact_foot_C_jdot_qd", 79, 163, 0, 0, 0},
       {"frame_transforms", 106, 190, 0, 0, 0},
+      {"mass_matrix_factorize", 299, 387, 9, 0, 0},
+      {"mass_matrix_solve", 126, 81, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).
   static void contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos);
   static void contact_jacobian(int contact, const Trig& t, const double* q, const Constants& k, double* J);
   static void contact_jdot_qd(int contact, const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
+
+ private:
+  // Internal to the generated code, in a layout of its own.
+  /// D(q)'s lower triangle for mass_matrix_factorize: the trunk's rows into D (column-major), the legs' rows into `lanes`, one vector of the legs per entry
+  static void mass_matrix_lanes(const Trig& t, const double* q, const Constants& k, double* D, double* lanes);
 };
 
 }  // namespace tripodyn::models

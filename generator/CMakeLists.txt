@@ -40,6 +40,7 @@ add_library(tripodyn_gen_lib STATIC
   src/emit/emit_source.cpp
   src/emit/split_function.cpp
   src/emit/emit_templated.cpp
+  src/emit/ltdl_code.cpp
   src/emit/sincos_kernel_header.cpp
   src/emit/text_files.cpp
   src/emit/output_checks.cpp

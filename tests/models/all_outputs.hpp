@@ -1,6 +1,6 @@
 #pragma once
 // Every output of a generated model at one state, flattened in a fixed
-// order (D, D's lower triangle (and as lanes, where emitted), C, C q̇, g, h, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q, K, P, then each contact's
+// order (D, D's lower triangle, D^-1 b by the model's factorisation, C, C q̇, g, h, τ, ∂τ/∂q, ∂τ/∂q̇, ∂g/∂q, K, P, then each contact's
 // position, Jacobian and J̇ q̇, then every frame's pose), for comparing two builds of the same code.
 
 #include <vector>
@@ -21,8 +21,12 @@ std::vector<double> all_outputs(const double* q, const double* qd, const double*
   };
   add(n * n, [&](double* o) { M::mass_matrix(t, q, k, o); });
   add(n * n, [&](double* o) { M::mass_matrix_lower(t, q, k, o); });  // zeros above the diagonal (not written)
-  if constexpr (requires { M::mass_matrix_lanes_layout; })
-    add(n * n + M::mass_matrix_lanes_layout.size, [&](double* o) { M::mass_matrix_lanes(t, q, k, o, o + n * n); });
+  add(n, [&](double* o) {  // D^-1 (1, 2, ..., nq)
+    typename M::MassMatrixFactor f;
+    M::mass_matrix_factorize(t, q, k, 1e-12, nullptr, f);
+    for (int i = 0; i < n; ++i) o[i] = 1.0 + i;
+    M::mass_matrix_solve(f, o);
+  });
   add(n * n, [&](double* o) { M::coriolis_matrix(t, q, qd, k, o); });
   add(n, [&](double* o) { M::coriolis_vector(t, q, qd, k, o); });
   add(n, [&](double* o) { M::gravity(t, q, k, o); });

@@ -56,56 +56,6 @@ TEMPLATE_TEST_CASE("mass_matrix_lower writes D's lower triangle, bit for bit, an
   }
 }
 
-TEMPLATE_TEST_CASE("mass_matrix_lanes writes D's lower triangle as the factorisation's lanes read it", "[physics]",
-                   ALL_MODELS) {
-  // Where the legs are in lanes and are the factorisation's repeated
-  // branches (tripod15), forward dynamics factorises D from this: the
-  // trunk's rows into D, each entry of the legs' rows as one vector of the
-  // legs (M::mass_matrix_lanes_layout). Every value must be mass_matrix's,
-  // bit for bit, and nothing else written.
-  using M = TestType;
-  constexpr bool has_lanes = requires { M::mass_matrix_lanes_layout; };
-  CHECK(has_lanes == std::is_same_v<M, models::tripod15>);  // the one bundled model with legs in lanes
-  if constexpr (has_lanes) {
-    constexpr auto layout = M::mass_matrix_lanes_layout;
-    STATIC_REQUIRE(layout.trunk + layout.branches * layout.length == M::nq);
-    STATIC_REQUIRE(layout.size == layout.width * layout.length * (layout.trunk + layout.length));
-    States<M> s;
-    const double nan = std::numeric_limits<double>::quiet_NaN();
-    const auto bits = [](double v) { return std::bit_cast<std::uint64_t>(v); };
-    for (int trial = 0; trial < 20; ++trial) {
-      const Vec<M> q = s.q();
-      const Eval<M> e(q);
-      const Mat<M> D = e.D();
-      Mat<M> trunk = Mat<M>::Constant(nan);
-      std::vector<double> lanes(static_cast<std::size_t>(layout.size), nan);
-      M::mass_matrix_lanes(e.t, q.data(), e.consts, trunk.data(), lanes.data());
-      for (int j = 0; j < M::nq; ++j)
-        for (int i = 0; i < M::nq; ++i) {
-          INFO("D(" << i << ", " << j << ")");
-          if (j <= i && i < layout.trunk) {
-            CHECK(bits(trunk(i, j)) == bits(D(i, j)));
-          } else {
-            CHECK(std::isnan(trunk(i, j)));
-          }
-        }
-      std::vector<bool> written(lanes.size(), false);
-      for (int x = 0; x < layout.length; ++x)
-        for (int j = 0; j <= layout.trunk + x; ++j)
-          for (int r = 0; r < layout.width; ++r) {
-            const int leg = r < layout.branches ? r : 0, shift = leg * layout.length;
-            const int i = layout.trunk + shift + x, col = j < layout.trunk ? j : j + shift;
-            const auto at = static_cast<std::size_t>(layout.width * (x * (layout.trunk + layout.length) + j) + r);
-            INFO("slot of D(" << layout.trunk + x << ", " << j << "), lane " << r);
-            CHECK(bits(lanes[at]) == bits(D(i, col)));
-            written[at] = true;
-          }
-      for (std::size_t a = 0; a < lanes.size(); ++a)
-        if (!written[a]) CHECK(std::isnan(lanes[a]));  // the slots of no entry
-    }
-  }
-}
-
 TEMPLATE_TEST_CASE("kinetic energy equals 1/2 qd^T D qd", "[physics]", ALL_MODELS) {
   using M = TestType;
   States<M> s;

@@ -145,12 +145,12 @@ TEMPLATE_TEST_CASE("data.D is the full D after forward dynamics and mass_matrix"
   // a forward dynamics at another q, then D there: D(q2), not the factorised triangle
   REQUIRE(forward_dynamics(data, q2, qd, tau).ok());
   CHECK(same_bits(mass_matrix(data, q2), Eval<M>(q2).D()));
-  // forward dynamics factorising the full D (held for q2) gives the q̈ of its own workspace's triangle
+  // forward dynamics with D already held for q2 factorises as without it: the same q̈
   Data<M> from_full;
   mass_matrix(from_full, q2);
   REQUIRE(forward_dynamics(from_full, q2, qd, tau).ok());
   CHECK(same_bits(from_full.qdd, data.qdd));
-  CHECK(from_full.evaluations.mass_matrix_lower == 0);
+  CHECK(from_full.evaluations.factorizations == 1);
 }
 
 TEST_CASE("the sines and cosines are recomputed when q changes and reused while it does not", "[algorithms]") {
@@ -188,33 +188,30 @@ namespace {
 // Whether a Data's member is public: false for a private one (access is checked in a requires-expression).
 template <class T>
 concept PublicCache = requires(T& d) { d.cache; };
-template <class T>
-concept PublicLowerTriangle = requires(T& d) { d.D_lower; };
-template <class T>
-concept PublicLanes = requires(T& d) { d.D_lanes; };
 struct AllPublic {
-  int cache, D_lower, D_lanes;
+  int cache;
 };
-static_assert(PublicCache<AllPublic> && PublicLowerTriangle<AllPublic> && PublicLanes<AllPublic>);
+static_assert(PublicCache<AllPublic>);
 }  // namespace
 
-TEMPLATE_TEST_CASE("the cache and the factorisation's workspace are not public; data.D is D or untouched",
-                   "[algorithms]", tripod15, leg3, tripod12) {
+TEMPLATE_TEST_CASE("the cache is not public; data.D is D or untouched", "[algorithms]", tripod15, leg3, tripod12) {
   using M = TestType;
-  static_assert(!PublicCache<Data<M>> && !PublicLowerTriangle<Data<M>> && !PublicLanes<Data<M>>);
+  static_assert(!PublicCache<Data<M>>);
+  STATIC_REQUIRE(MassMatrixFactorization<M>::emitted);  // the model's own factorisation: it computes D itself
   Rng rng(11);
   Data<M> data;
   const Vector<M> q1 = random_q<M>(rng), q2 = random_q<M>(rng), qd = rng.vec<M>(-1, 1), tau = rng.vec<M>(-1, 1);
   const Matrix<M> D1 = mass_matrix(data, q1);
   // forward and constrained dynamics at q2 factorise without writing data.D
   REQUIRE(forward_dynamics(data, q2, qd, tau).ok());
-  CHECK(data.evaluations.mass_matrix_lower == 1);
+  CHECK(data.evaluations.mass_matrix == 1);
   CHECK(same_bits(data.D, D1));
   REQUIRE(constrained_dynamics(data, q2, qd, tau, ContactSet<M>{}).ok());
   CHECK(data.evaluations.factorizations == 1);  // reused at q2 (mass_matrix at q1 did not factorise)
   CHECK(same_bits(data.D, D1));
-  // what the factorisation read is D(q2)'s lower triangle
-  CHECK(detail::kept_lower_triangle(data) == Matrix<M>(Eval<M>(q2).D().template triangularView<Eigen::Lower>()));
+  // what was factorised is D(q2): solving D(q2) b gives b
+  const Vector<M> b = rng.vec<M>(-1, 1);
+  CHECK((data.factor.solve(Eval<M>(q2).D() * b) - b).norm() <= 1e-9 * b.norm());
   CHECK(same_bits(mass_matrix(data, q2), Eval<M>(q2).D()));
   CHECK(data.evaluations.mass_matrix == 2);
   CHECK(data.evaluations.factorizations == 1);

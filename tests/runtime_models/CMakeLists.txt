@@ -5,7 +5,7 @@ set(TRIPODYN_RUNTIME_MODEL_LIBS tripodyn_runtime tripodyn_model_leg3 tripodyn_mo
     tripodyn_model_tripod15 tripodyn_model_tripod12 tripodyn_model_semisimple Eigen3::Eigen)
 
 tripodyn_add_test(test_runtime_models_dynamics
-  SOURCES test_forward_dynamics_models.cpp test_constrained_dynamics_models.cpp
+  SOURCES test_forward_dynamics_models.cpp test_constrained_dynamics_models.cpp test_emitted_factorization.cpp
   LIBS ${TRIPODYN_RUNTIME_MODEL_LIBS})
 tripodyn_add_test(test_runtime_models_simulate
   SOURCES test_simulate_models.cpp

@@ -95,14 +95,13 @@ TEST_CASE("tripod15 with three or two feet pinned: constraint, equations of moti
       worst_eq, worst_fd, worst_kkt);
 }
 
-TEST_CASE("constrained dynamics factorises D's lower triangle; the impact map then computes D and reuses it",
+TEST_CASE("constrained dynamics factorises D with the model's factorisation; the impact map then computes D and reuses it",
           "[constrained]") {
   using M = tripod15;
   Rng r(78);
   const Vector<M> q = random_standing_tripod15(r), qd = r.vec<M>(-1.5, 1.5), tau = r.vec<M>(-5.0, 5.0);
   Data<M> data;
   REQUIRE(constrained_dynamics<M>(data, q, qd, tau, ContactSet<M>::all()).ok());
-  CHECK(data.evaluations.mass_matrix_lower == 1);
   CHECK(data.evaluations.mass_matrix == 0);
   CHECK(data.evaluations.factorizations == 1);
   const Vector<M> qdd = data.qdd;

@@ -1,7 +1,7 @@
-// Forward dynamics (runtime forward_dynamics.hpp, sparse_ltdl.hpp) on the
-// five generated models: it must invert the generated inverse dynamics
-// (recursive Newton-Euler, computed independently of D and h), and the tree
-// models must go through the sparse L^T D L of their coordinate tree.
+// Forward dynamics (runtime forward_dynamics.hpp, the models' emitted
+// factorisation) on the five generated models: it must invert the generated
+// inverse dynamics (recursive Newton-Euler, computed independently of D and
+// h).
 #include <catch2/catch.hpp>
 #include <cstdio>
 
@@ -23,22 +23,24 @@ bool is_ancestor_or_self(const std::array<int, N>& parent, int a, int b) {
 
 }  // namespace
 
-TEST_CASE("which models take the sparse tree factorisation", "[forward_dynamics]") {
+TEST_CASE("every generated model factorises D with its own emitted factorisation", "[forward_dynamics]") {
+  STATIC_REQUIRE(MassMatrixFactorization<leg3>::emitted);
+  STATIC_REQUIRE(MassMatrixFactorization<tripod15>::emitted);
+  STATIC_REQUIRE(MassMatrixFactorization<tripod12>::emitted);
+  STATIC_REQUIRE(MassMatrixFactorization<semisimple>::emitted);
+  STATIC_REQUIRE(MassMatrixFactorization<pendulum2>::emitted);
   // From the model files: leg3, tripod15, tripod12 and semisimple are trees
   // numbered from the root; pendulum2 has q = (d, phi1) in the thesis' order,
-  // d's joint hangs below phi1's (parent {1, -1}), so it takes the dense path.
-  STATIC_REQUIRE(MassMatrixFactorization<leg3>::sparse);
-  STATIC_REQUIRE(MassMatrixFactorization<tripod15>::sparse);
-  STATIC_REQUIRE(MassMatrixFactorization<tripod12>::sparse);
-  STATIC_REQUIRE(MassMatrixFactorization<semisimple>::sparse);
-  STATIC_REQUIRE_FALSE(MassMatrixFactorization<pendulum2>::sparse);
+  // d's joint hangs below phi1's (parent {1, -1}), so its factorisation is the dense one.
+  STATIC_REQUIRE(leg3::has_tree_parents && tripod15::has_tree_parents && tripod12::has_tree_parents &&
+                 semisimple::has_tree_parents);
+  STATIC_REQUIRE_FALSE(pendulum2::has_tree_parents);
   // tripod15: a 6-coordinate base chain, then three 3-joint legs on q6.
   constexpr std::array<int, 15> t15{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10, 5, 12, 13};
-  CHECK(MassMatrixFactorization<tripod15>::tree() == t15);
+  CHECK(tripod15::parent == t15);
   // tripod12: leg A from the foot up to the hip yaw q6, legs B and C on q6.
   constexpr std::array<int, 12> t12{-1, 0, 1, 2, 3, 4, 5, 6, 7, 5, 9, 10};
-  CHECK(MassMatrixFactorization<tripod12>::tree() == t12);
-  CHECK(MassMatrixFactorization<pendulum2>::tree() == (std::array<int, 2>{-1, 0}));  // dense: a chain
+  CHECK(tripod12::parent == t12);
 }
 
 TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[forward_dynamics]", leg3, pendulum2,
@@ -58,36 +60,22 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
     worst = std::max(worst, err);
     CHECK(err <= 1e-9);
 
-    // The runtime factorised D's lower triangle (mass_matrix_lower, or
-    // tripod15's mass_matrix_lanes), which is the model's D below the
-    // diagonal and zero above it; the factorisation reads no other entry, so
-    // it is bit for bit that of the full D; and D = L^T diag(d) L.
+    // The model's factorisation computed D itself: data.D was not.
     const Matrix<M> D = ev.D();
-    CHECK(detail::kept_lower_triangle(data) == Matrix<M>(D.template triangularView<Eigen::Lower>()));
-    CHECK(detail::EmitsLaneMassMatrix<M> == std::is_same_v<M, tripod15>);
     CHECK(data.evaluations.mass_matrix == 0);
-    MassMatrixFactorization<M> from_full;
-    REQUIRE(from_full.factorize(D).ok());
-    CHECK(from_full.ltdl().matrixL() == data.factor.ltdl().matrixL());
-    CHECK(from_full.ltdl().vectorD() == data.factor.ltdl().vectorD());
-    const auto& f = data.factor.ltdl();
-    const Matrix<M> L = f.matrixL();
-    CHECK((L.transpose() * f.vectorD().asDiagonal() * L - D).norm() <= 1e-12 * D.norm());
 
     // Reference solve: Eigen's dense LDL^T of D.
     const Vector<M> qdd_ref = D.ldlt().solve(tau - ev.h(qd));
     worst_ref = std::max(worst_ref, (qdd_ref - qdd).norm() / (1.0 + qdd.norm()));
 
-    if constexpr (MassMatrixFactorization<M>::sparse) {
-      // The tree premise: D is exactly zero off the ancestor pairs, and L
-      // keeps that sparsity (no fill-in), which a dense factor would not.
+    if constexpr (M::has_tree_parents) {
+      // The tree premise of the sparse factorisation: D is exactly zero off the ancestor pairs.
       int zeros = 0;
       for (int i = 0; i < M::nq; ++i)
         for (int j = 0; j < i; ++j)
           if (!is_ancestor_or_self(M::parent, j, i)) {
             ++zeros;
             CHECK(D(i, j) == 0.0);
-            CHECK(L(i, j) == 0.0);
           }
       if constexpr (std::is_same_v<M, tripod15>) CHECK(zeros == 27);  // three pairs of legs, 3 x 3 entries each
       if constexpr (std::is_same_v<M, tripod12>) CHECK(zeros == 9);   // legs B and C
@@ -131,23 +119,20 @@ TEST_CASE("forward dynamics reports the singular configurations of the generated
   }
 }
 
-TEST_CASE("forward dynamics keeps D's lower triangle for q, and D is computed when asked for", "[forward_dynamics]") {
-  // The generated models emit mass_matrix_lower: forward dynamics factorises
-  // D's lower triangle (data.D_lower; tripod15's legs' rows in data.D_lanes)
-  // and leaves D itself to whoever needs it.
+TEST_CASE("forward dynamics keeps its factorisation for q, and D is computed when asked for", "[forward_dynamics]") {
+  // The generated models emit their factorisation, which computes D's lower
+  // triangle itself: forward dynamics leaves D to whoever needs it.
   using M = tripod15;
   Rng r(77);
   const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-2.0, 2.0), tau = r.vec<M>(-1.0, 1.0);
   Data<M> data;
   REQUIRE(forward_dynamics<M>(data, q, qd, tau).ok());
-  CHECK(data.evaluations.mass_matrix_lower == 1);
   CHECK(data.evaluations.mass_matrix == 0);
   CHECK(data.evaluations.factorizations == 1);
   const Vector<M> qdd = data.qdd;
 
-  SECTION("another pivot tolerance refactorises the kept lower triangle") {
+  SECTION("another pivot tolerance refactorises") {
     REQUIRE(forward_dynamics<M>(data, q, qd, tau, PivotOptions{1e-6}).ok());
-    CHECK(data.evaluations.mass_matrix_lower == 1);
     CHECK(data.evaluations.factorizations == 2);
     CHECK(data.qdd == qdd);
   }
@@ -158,19 +143,19 @@ TEST_CASE("forward dynamics keeps D's lower triangle for q, and D is computed wh
     CHECK(data.evaluations.factorizations == 1);
     CHECK(data.D == Eval<M>(q).D());
   }
-  SECTION("with D already computed for q, forward dynamics factorises D: the same bits") {
+  SECTION("with D already computed for q, forward dynamics gives the same bits") {
     Data<M> with_d;
     compute_mass_matrix(with_d, q);
     REQUIRE(forward_dynamics<M>(with_d, q, qd, tau).ok());
     CHECK(with_d.evaluations.mass_matrix == 1);
-    CHECK(with_d.evaluations.mass_matrix_lower == 0);
     CHECK(with_d.qdd == qdd);
   }
-  SECTION("a new q drops the kept lower triangle") {
+  SECTION("a new q refactorises, at the new q") {
     Vector<M> q2 = q;
     q2(7) += 0.1;
     REQUIRE(forward_dynamics<M>(data, q2, qd, tau).ok());
-    CHECK(data.evaluations.mass_matrix_lower == 2);
-    CHECK(detail::kept_lower_triangle(data) == Matrix<M>(Eval<M>(q2).D().triangularView<Eigen::Lower>()));
+    CHECK(data.evaluations.factorizations == 2);
+    const Vector<M> b = r.vec<M>(-1.0, 1.0);
+    CHECK((data.factor.solve(Eval<M>(q2).D() * b) - b).norm() <= 1e-9 * b.norm());
   }
 }

@@ -73,8 +73,8 @@ BranchLaneLayout branch_lane_layout(const LegLanes& legs, int nq) {
 /// D, column-major, then the legs' rows, slot by slot, lane by lane (layout).
 FunctionSpec lane_mass_matrix(const std::vector<ex>& D, std::size_t nq, const BranchLaneLayout& layout) {
   FunctionSpec f{"mass_matrix_lanes",
-                 "D(q)'s lower triangle for the factorisation in lanes: the trunk's rows into D (column-major), the "
-                 "legs' rows into `lanes`, one vector of the legs per entry (mass_matrix_lanes_layout)",
+                 "D(q)'s lower triangle for mass_matrix_factorize: the trunk's rows into D (column-major), the "
+                 "legs' rows into `lanes`, one vector of the legs per entry",
                  false,
                  {kTrig, kQ, kP, "double* D", "double* lanes"},
                  {}};
@@ -138,7 +138,7 @@ Dynamics derive_dynamics(const ModelSpec& spec, const SymbolicTree& tree, Progra
   return d;
 }
 
-// mass_matrix and the variants the runtime's factorisation reads.
+// mass_matrix and the variants of it the model's factorisation reads.
 void add_mass_matrix_functions(DerivedModel& m, const std::vector<ex>& D, std::size_t nq) {
   auto& f = m.functions;
   if (!m.spec.wants("mass_matrix")) return;
@@ -153,7 +153,7 @@ void add_mass_matrix_functions(DerivedModel& m, const std::vector<ex>& D, std::s
                "D(q)'s lower triangle (row >= column) into an nq x nq column-major D; the entries above the "
                "diagonal are not written",
                false, {kTrig, kQ, kP, "double* D"}, matrix_outputs("D", D, nq, nq, true)});
-  // The same entries for the runtime's factorisation in lanes, where the
+  // The same entries for the model's factorisation in lanes, where the
   // legs are its repeated branches: read as vectors, not gathered entry
   // by entry, and written so, one store a vector (docs/legs-as-lanes.md). mass_matrix_lower is then a call of it and copies out of
   // the lanes, so that the expressions are emitted once.
@@ -161,6 +161,7 @@ void add_mass_matrix_functions(DerivedModel& m, const std::vector<ex>& D, std::s
   if (!m.branch_lanes.empty()) {
     f.back().mirrors = "mass_matrix_lanes";
     f.push_back(lane_mass_matrix(D, nq, m.branch_lanes));
+    f.back().internal = true;
   }
 }
 

@@ -155,6 +155,16 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
   std::erase_if(dispatchers, [&](const ContactDispatcher& d) { return !spec.wants("contact_" + d.what); });
   emit_constants();
   counts["constants"] = runtime_constants.count;
+  if (spec.wants("mass_matrix")) {
+    std::vector<int> parent = tree.coordinate_parent;
+    if (!tree.has_tree_parents)  // the chain k - 1: the dense L^T D L
+      for (int k = 0; k < nq; ++k) parent[static_cast<std::size_t>(k)] = k - 1;
+    ltdl = ltdl_code(parent, model.branch_lanes);
+    OperationCount factorize = counts.at("mass_matrix_lower");  // D's lower triangle, then the factorisation
+    factorize += ltdl->factorize_count;
+    counts["mass_matrix_factorize"] = factorize;
+    counts["mass_matrix_solve"] = ltdl->solve_count;
+  }
   if (progress) progress("emission of the functions", seconds_since(clock));
 }
 

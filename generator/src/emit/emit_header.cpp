@@ -59,6 +59,15 @@ void write_comment(std::ostringstream& h, const EmitPlan& plan) {
     const std::string label = f.spec->name + (f.code.vector_statements > 0 ? " *" : "");
     h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", label, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
+  if (plan.ltdl) {
+    for (const char* f : {"mass_matrix_factorize", "mass_matrix_solve"}) {
+      const auto& c = plan.counts.at(f);
+      h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", f, c.adds, c.muls, c.divs, c.trig, c.sqrts);
+    }
+    if (plan.ltdl->width > 0)
+      h << "// (mass_matrix_factorize, mass_matrix_solve: the repeated branches of the coordinate tree side\n"
+        << "// by side, in vectors of " << plan.ltdl->width << " doubles; an operation on a vector counts once.)\n";
+  }
   h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "trig (once per q, shared)", 0, 0, 0, 2 * tree.in.s.size(), 0);
   {
     const auto& c = plan.counts.at("constants");
@@ -102,15 +111,6 @@ void write_facts(std::ostringstream& h, const EmitPlan& plan) {
   h << "  /// parent[k]: coordinate of the nearest joint above coordinate k's joint, -1 at the root\n";
   h << "  static constexpr std::array<int, nq> parent{" << joined(parents, ", ") << "};\n";
   h << "  static constexpr bool has_tree_parents = " << (tree.has_tree_parents ? "true" : "false") << ";\n";
-  if (const auto& b = plan.model.branch_lanes; !b.empty()) {
-    h << "  /// mass_matrix_lanes: the legs are the factorisation's repeated branches (coordinates\n"
-      << "  /// trunk + l length + x); leg 0's entry (trunk + x, j), j <= trunk + x, and every other\n"
-      << "  /// leg's fill slot x (trunk + length) + j of `lanes`, `width` doubles, leg l in lane l (an\n"
-      << "  /// unused lane repeats leg 0); `size` doubles in all\n";
-    h << fmt::format("  struct BranchLanes {{\n    int trunk, length, branches, width, size;\n  }};\n"
-                     "  static constexpr BranchLanes mass_matrix_lanes_layout{{{}, {}, {}, {}, {}}};\n",
-                     b.trunk, b.length, b.branches, b.width, b.width * b.slots());
-  }
   h << "  static constexpr std::array<const char*, n_contacts> contact_names{" << quoted_list(contact_names) << "};\n";
   emit_frame_names(h, spec);
   std::vector<std::string> coord_docs;
@@ -182,6 +182,25 @@ void write_parameters(std::ostringstream& h, const EmitPlan& plan) {
   write_typed_parameters(h, spec);
 }
 
+// MassMatrixFactor, mass_matrix_factorize and mass_matrix_solve (ltdl_code.hpp).
+void write_factorization_declarations(std::ostringstream& h, const EmitPlan& plan) {
+  h << "\n  /// D(q) = L^T diag(d) L, L unit lower triangular with the sparsity of the coordinate tree\n"
+       "  /// (Featherstone's sparse LTDL), as mass_matrix_factorize leaves it for mass_matrix_solve:\n"
+       "  /// `entries` in an order of their own, and what the pivot test found.\n";
+  h << "  struct MassMatrixFactor {\n"
+       "    double min_pivot_ratio = 1.0;  ///< min over the pivots computed of d_k / D_kk (and D_kk / reference[k])\n"
+       "    double pivot = 0.0;            ///< d_k of the singular pivot, if one was found\n"
+    << "    " << (plan.ltdl->width > 0 ? fmt::format("alignas({}) ", 8 * plan.ltdl->width) : std::string())
+    << "double entries[" << plan.ltdl->entries << "] = {};\n  };\n";
+  h << "  /// Factorises D(q) into f, each pivot tested against its own diagonal entry: d_k <= tolerance D_kk,\n"
+       "  /// D_kk <= 0, or (reference non-null, nq values) D_kk <= tolerance reference[k] is singular.\n"
+       "  /// Returns -1, or the coordinate of the first singular pivot (from the last coordinate down).\n";
+  h << "  static int mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance,\n"
+       "                                   const double* reference, MassMatrixFactor& f);\n";
+  h << "  /// x := D^-1 x, f from a successful mass_matrix_factorize\n";
+  h << "  static void mass_matrix_solve(const MassMatrixFactor& f, double* x);\n";
+}
+
 // Constants, Trig, one declaration per function, the operation counts and the contact dispatchers.
 void write_functions(std::ostringstream& h, const EmitPlan& plan) {
   const ModelSpec& spec = plan.spec;
@@ -199,20 +218,31 @@ void write_functions(std::ostringstream& h, const EmitPlan& plan) {
        "  /// computed once per q and shared by every function.\n";
   h << "  struct Trig {\n    std::array<double, nq> s{}, c{};\n  };\n";
   h << "  static void trig(const double* q, Trig& t);\n\n";
-  for (const auto& f : plan.model.functions) {
+  const auto declare = [&h](const FunctionSpec& f) {
     h << "  /// " << f.doc << "\n  static " << (f.returns_scalar ? "double " : "void ") << f.name << "(" << joined(f.params, ", ") << ");\n";
-  }
+  };
+  for (const auto& f : plan.model.functions)
+    if (!f.internal) declare(f);
+  if (plan.ltdl) write_factorization_declarations(h, plan);
   h << "\n  /// Operation counts per call (the table above), for benchmarks and reports.\n";
   h << "  struct OperationCount {\n    const char* function;\n    int adds, muls, divs, trig, sqrts;\n  };\n";
-  h << "  static constexpr std::array<OperationCount, " << plan.model.functions.size() << "> operation_counts{{\n";
-  for (const auto& f : plan.model.functions) {
-    const auto& c = plan.counts.at(f.name);
-    h << fmt::format("      {{\"{}\", {}, {}, {}, {}, {}}},\n", f.name, c.adds, c.muls, c.divs, c.trig, c.sqrts);
+  std::vector<std::string> counted;
+  for (const auto& f : plan.model.functions) counted.push_back(f.name);
+  if (plan.ltdl) counted.insert(counted.end(), {"mass_matrix_factorize", "mass_matrix_solve"});
+  h << "  static constexpr std::array<OperationCount, " << counted.size() << "> operation_counts{{\n";
+  for (const auto& f : counted) {
+    const auto& c = plan.counts.at(f);
+    h << fmt::format("      {{\"{}\", {}, {}, {}, {}, {}}},\n", f, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
   h << "  }};\n";
   if (!plan.dispatchers.empty())
     h << "\n  /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).\n";
   for (const auto& d : plan.dispatchers) h << "  static void contact_" << d.what << "(int contact, " << d.params << ");\n";
+  if (std::any_of(plan.model.functions.begin(), plan.model.functions.end(), [](const FunctionSpec& f) { return f.internal; })) {
+    h << "\n private:\n  // Internal to the generated code, in a layout of its own.\n";
+    for (const auto& f : plan.model.functions)
+      if (f.internal) declare(f);
+  }
 }
 
 }  // namespace

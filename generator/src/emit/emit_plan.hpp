@@ -15,6 +15,7 @@
 #include "tripodyn/gen/emit_cpp.hpp"
 #include "tripodyn/gen/expression_graph.hpp"
 #include "tripodyn/gen/lane_plan.hpp"
+#include "ltdl_code.hpp"
 
 namespace tripodyn::gen::detail {
 
@@ -75,6 +76,9 @@ struct EmitPlan {
   ExpressionGraph::Emitted runtime_constants;  ///< body of constants(): `k.c3 = ...`
   ExpressionGraph::Emitted baked_constants;    ///< `constexpr double k_c3 = ...` (or const)
   std::map<std::string, OperationCount> counts;  ///< per function, and "constants"
+  /// mass_matrix_factorize and mass_matrix_solve (ltdl_code.hpp), emitted
+  /// with mass_matrix_lower: the runtime's factorisation of D is the model's.
+  std::optional<LtdlCode> ltdl;
 
  private:
   void add_outputs_to_graphs();  ///< every function's outputs into its graph, the lanes planned

@@ -177,6 +177,41 @@ void write_trig(std::ostringstream& out, const std::string& model, const Symboli
   out << "}\n";
 }
 
+// mass_matrix_factorize: D's lower triangle (mass_matrix_lower, or the
+// trunk's rows and the legs' lanes), then the factorisation; and the solve.
+void write_factorization(std::ostringstream& out, const EmitPlan& plan) {
+  const LtdlCode& code = *plan.ltdl;
+  const std::string& name = plan.name;
+  const int nq = plan.nq;
+  const std::string lanes_param = code.reads_lanes ? "const double* lanes, " : "";
+  if (code.width > 0) {
+    out << "\nnamespace {\n// mass_matrix_factorize branch after branch: where a pivot of the lanes is singular, this finds\n"
+           "// the first (from the last coordinate down) and reports it with what was computed before it\n"
+        << "TRIPODYN_COLD int tripodyn_factorize_branch_by_branch(const double* D, " << lanes_param
+        << "double tolerance, const double* reference,\n                                                  " << name
+        << "::MassMatrixFactor& f) {\n";
+    for (const auto& line : code.branch_by_branch) out << "  " << line << "\n";
+    out << "}\n}  // namespace\n";
+  }
+  out << "\n// D(q) = L^T diag(d) L over the coordinate tree (Featherstone's sparse LTDL, left-looking)\n// "
+      << plan.counts.at("mass_matrix_factorize").summary() << " (with mass_matrix_lower's)\nTRIPODYN_EMITTED\nint " << name
+      << "::mass_matrix_factorize(const Trig& t, const double* q, const Constants& k, double tolerance, const double* reference,\n"
+      << std::string(name.size() + 27, ' ') << "MassMatrixFactor& f) {\n";
+  out << "  double D[" << nq * nq << "];  // D's lower triangle: all the factorisation reads\n";
+  if (code.reads_lanes) {
+    out << "  alignas(32) double lanes[" << plan.model.branch_lanes.width * plan.model.branch_lanes.slots()
+        << "];  // the legs' rows of D, a vector of the legs per entry\n  mass_matrix_lanes(t, q, k, D, lanes);  // the trunk's rows into D\n";
+  } else {
+    out << "  mass_matrix_lower(t, q, k, D);\n";
+  }
+  for (const auto& line : code.factorize) out << "  " << line << "\n";
+  out << "}\n";
+  out << "\n// x := D^-1 x: L^T, D and L sweeps\n// " << code.solve_count.summary() << "\nTRIPODYN_EMITTED\nvoid " << name
+      << "::mass_matrix_solve(const MassMatrixFactor& f, double* x) {\n";
+  for (const auto& line : code.solve) out << "  " << line << "\n";
+  out << "}\n";
+}
+
 }  // namespace
 
 void write_definition(std::ostringstream& out, const EmitPlan& plan, const FunctionSpec& f, const ExpressionGraph::Emitted& code,
@@ -196,6 +231,7 @@ std::string emit_source(const EmitPlan& plan, const SplitLimits& split) {
   src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <cmath>\n\n#include \""
       << kSincosKernelHeader << "\"  // beside this file\n\n" << kTargetClones << "\nnamespace tripodyn::models {\n\n";
   if (plan.uses_lanes()) src << "namespace {\n\n" << lane_type_definition(plan.lane_plan) << "\n}  // namespace\n\n";
+  if (plan.ltdl) src << "namespace {\n\n" << ltdl_helpers(plan.ltdl->width) << "\n}  // namespace\n\n";
   if (!plan.baked_constants.lines.empty()) {
     src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
            "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";
@@ -214,6 +250,7 @@ std::string emit_source(const EmitPlan& plan, const SplitLimits& split) {
   for (const auto& line : constants) src << "  " << line << "\n";
   src << "}\n";
   for (const auto& f : plan.functions) write_definition(src, plan, *f.spec, f.code, name + "::", {}, &split);
+  if (plan.ltdl) write_factorization(src, plan);
   for (const auto& d : plan.dispatchers) write_dispatcher(src, name, plan.tree, d);
   src << "\n}  // namespace tripodyn::models\n";
   return src.str();

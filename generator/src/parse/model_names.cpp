@@ -48,7 +48,12 @@ const std::set<std::string>& generated_names() {
         "Data", "OperationCount", "operation_counts", "std", "tripodyn", "models", "inf", "nan", "baked",
         "model_file", "passive_coordinates", "posture", "mass_matrix_lower", "mass_matrix_lanes",
         "mass_matrix_lanes_layout", "BranchLanes", "tripodyn_lanes4", "tripodyn_store_lanes",
-        "tripodyn_sincos", "legs", "Leg", "param", "n_frames", "frame_names", "frame_parents", "contact_frames"};
+        "tripodyn_sincos", "legs", "Leg", "param", "n_frames", "frame_names", "frame_parents", "contact_frames",
+        "mass_matrix_factorize", "mass_matrix_solve", "MassMatrixFactor", "tripodyn_pivot_test", "tripodyn_pivot_passes",
+        "tripodyn_regular", "tripodyn_singular", "TRIPODYN_COLD", "tripodyn_ltdl_lanes", "tripodyn_ltdl_load",
+        "tripodyn_ltdl_store", "tripodyn_ltdl_mask", "tripodyn_lane_pivots", "tripodyn_lane_pivot", "tripodyn_lane_any",
+        "tripodyn_lane_reference", "tripodyn_lane_ratios", "tripodyn_factorize_branch_by_branch",
+        "TRIPODYN_LTDL_LANES_OP"};
     names.insert(kGeneratedFunctions.begin(), kGeneratedFunctions.end());  // every emitted function's name
     return names;
   }();

@@ -12,7 +12,7 @@
 ///     [J_S  0   ] [−λ ] = [  −J̇_S q̇   ]
 ///
 /// is solved by its Schur complement (the operational-space inverse
-/// inertia), with D factorised by the tree LTDL (sparse_ltdl.hpp):
+/// inertia), with D factorised by the tree LTDL (mass_matrix_factorization.hpp):
 ///
 ///     q̈₀ = D^-1 (τ − h),   Y = D^-1 J_Sᵀ,   A = J_S Y,
 ///     A λ = −(J̇_S q̇ + J_S q̈₀),   q̈ = q̈₀ + Y λ.
@@ -27,7 +27,7 @@
 ///
 /// The Schur complement (contact_schur.hpp) is shared with the impact map
 /// (impact.hpp), which solves the same matrix for impulses. D's
-/// factorisation (from its lower triangle, as in forward dynamics) and the
+/// factorisation (the model's own, as in forward dynamics) and the
 /// contact Jacobians come from Data<M> (data.hpp) and are reused when data
 /// already holds them for q (e.g. after forward_dynamics at the same q).
 
@@ -40,7 +40,7 @@
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/model_concept.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {

@@ -22,8 +22,8 @@
 #include <Eigen/Core>
 
 #include "tripodyn/contacts.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/model_concept.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {

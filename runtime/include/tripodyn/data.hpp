@@ -9,8 +9,9 @@
 /// algorithms that set it (one header each, tripodyn.hpp for all): data.D
 /// is only ever the full D(q), written by mass_matrix (and the algorithms
 /// that need D itself, the impact map); forward and constrained dynamics
-/// factorise D's lower triangle from a private workspace and leave data.D
-/// as it was.
+/// factorise D with the model's own factorisation, which computes D
+/// itself, and leave data.D as it was (a model that emits no
+/// factorisation, a hand-written one, has data.D computed and factorised).
 ///
 /// Terms that depend on q alone — the sines and cosines, D(q), its
 /// factorisation, the contact Jacobians of every contact — are computed by
@@ -34,6 +35,7 @@
 
 #include "tripodyn/contact_schur.hpp"
 #include "tripodyn/contacts.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/sparse_ltdl.hpp"
 #include "tripodyn/types.hpp"
@@ -41,28 +43,6 @@
 namespace tripodyn {
 
 namespace detail {
-/// Models generated with mass_matrix_lower (tripodyn-gen emits it beside mass_matrix).
-template <class M>
-concept EmitsLowerMassMatrix = requires(const typename M::Trig& t, const double* x, const typename M::Constants& k,
-                                        double* out) { M::mass_matrix_lower(t, x, k, out); };
-/// Models generated with mass_matrix_lanes, whose layout the factorisation
-/// reads (the legs are its repeated branches: in vectors with g++ on x86-64
-/// and AVX2, unpacked into the loop over them elsewhere).
-template <class M>
-concept EmitsLaneMassMatrix =
-    requires(const typename M::Trig& t, const double* x, const typename M::Constants& k, double* out) {
-      M::mass_matrix_lanes(t, x, k, out, out);
-      M::mass_matrix_lanes_layout.size;
-    } && MassMatrixFactorization<M>::Ltdl::reads_branch_lanes(M::mass_matrix_lanes_layout);
-/// Doubles of Data's lane workspace: the legs' rows of D as mass_matrix_lanes writes them.
-template <class M>
-constexpr std::size_t lane_mass_matrix_size() {
-  if constexpr (EmitsLaneMassMatrix<M>) {
-    return static_cast<std::size_t>(M::mass_matrix_lanes_layout.size);
-  } else {
-    return 0;
-  }
-}
 /// A Data member of a model without the function that sets it: no data,
 /// and nothing a matrix could be read from.
 struct Absent {};
@@ -84,26 +64,17 @@ T zero_or_absent() {
 struct DataEvaluations {
   std::size_t trig = 0;
   std::size_t mass_matrix = 0;
-  std::size_t mass_matrix_lower = 0;  ///< D's lower triangle alone, or as lanes (factorize_mass_matrix_for_solve)
   std::size_t factorizations = 0;
   std::size_t contact_jacobians = 0;  ///< evaluations of the Jacobians of all contacts
 };
 
 namespace detail {
-/// The compute steps' access to Data's private cache and factorisation
-/// workspace (the steps below, in this header, are its only users).
+/// The compute steps' access to Data's private cache (the steps below, in
+/// this header, are its only users).
 struct DataAccess {
   template <class Data>
   static auto& cache(Data& d) noexcept {
     return d.cache_;
-  }
-  template <class Data>
-  static auto& D_lower(Data& d) noexcept {
-    return d.D_lower_;
-  }
-  template <class Data>
-  static auto& D_lanes(Data& d) noexcept {
-    return d.D_lanes_;
   }
 };
 }  // namespace detail
@@ -127,7 +98,7 @@ class Data {
 
   /// Drops the q-terms: the next algorithm recomputes them.
   void invalidate() noexcept {
-    cache_.trig = cache_.mass = cache_.mass_lower = cache_.factor = cache_.jacobians = false;
+    cache_.trig = cache_.mass = cache_.factor = cache_.jacobians = false;
   }
   /// The q the kept q-terms belong to (meaningful if has_configuration()).
   const Vector<M>& configuration() const noexcept { return cache_.q; }
@@ -137,23 +108,14 @@ class Data {
   typename M::Trig trig{};  ///< sin/cos of q: every algorithm (compute_trig)
   /// The full, symmetric mass matrix D(q): mass_matrix, factorize_mass_matrix,
   /// impact_map, resolve_impact, simulate (at q0). Forward and constrained
-  /// dynamics do not write it: after them, it is D at the q of the last of
-  /// those (call mass_matrix for D at q).
+  /// dynamics do not write it where the model emits its factorisation:
+  /// after them, it is D at the q of the last of those (call mass_matrix
+  /// for D at q).
   Matrix<M> D = Matrix<M>::Zero();
 
- private:
-  friend struct detail::DataAccess;
-  /// The factorisation's input where forward and constrained dynamics make
-  /// it without D: D's lower triangle (mass_matrix_lower), zero above it;
-  /// where the model emits mass_matrix_lanes (tripod15), only the trunk's
-  /// rows, the legs' rows being in D_lanes_ as the factorisation's lanes read
-  /// them (detail::kept_lower_triangle puts the two together).
-  Matrix<M> D_lower_ = Matrix<M>::Zero();
-  alignas(32) std::array<double, detail::lane_mass_matrix_size<M>()> D_lanes_{};
-
- public:
-  /// L^T D L of D(q): forward_dynamics, constrained_dynamics, the impact
-  /// map, factorize_mass_matrix(_for_solve).
+  /// L^T D L of D(q) (mass_matrix_factorization.hpp: the model's own, or
+  /// the generic one on D): forward_dynamics, constrained_dynamics, the
+  /// impact map, factorize_mass_matrix(_for_solve).
   MassMatrixFactorization<M> factor;
   FactorizationInfo factor_info{};  ///< outcome of that factorisation
   StackedJacobian<M> J_all;         ///< Jacobians of all contacts (row block k = contact k): contact_jacobians
@@ -205,10 +167,11 @@ class Data {
   /// compute_contact_jacobians) alone.
   struct Cache {
     Vector<M> q = Vector<M>::Zero();
-    bool trig = false, mass = false, mass_lower = false, factor = false, jacobians = false;
+    bool trig = false, mass = false, factor = false, jacobians = false;
     double pivot_tolerance = 0.0;
     const double* pivot_reference = nullptr;
   };
+  friend struct detail::DataAccess;
   Cache cache_{};
   Params params_;
   Constants constants_;
@@ -256,11 +219,15 @@ FactorizationInfo record_factorization(Data<M>& data, const PivotOptions& opt, c
   ++data.evaluations.factorizations;
   return data.factor_info;
 }
-/// data.factor := the factorisation of H (D at data's q, or its lower
-/// triangle: the factorisation reads no other entry).
+/// data.factor := the factorisation of D at data's q: the model's own
+/// (which computes D itself), else the generic one of data.D.
 template <GeneratedModel M>
-FactorizationInfo factorize_into(Data<M>& data, const Matrix<M>& H, const PivotOptions& opt) {
-  return record_factorization(data, opt, data.factor.factorize(H, opt));
+FactorizationInfo factorize_at_configuration(Data<M>& data, const PivotOptions& opt) {
+  if constexpr (MassMatrixFactorization<M>::emitted) {
+    return record_factorization(data, opt, data.factor.factorize(data.trig, data.configuration(), data.constants(), opt));
+  } else {
+    return record_factorization(data, opt, data.factor.factorize(data.D, opt));
+  }
 }
 }  // namespace detail
 
@@ -270,63 +237,24 @@ template <GeneratedModel M>
 FactorizationInfo factorize_mass_matrix(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
   compute_mass_matrix(data, q);
   if (detail::holds_factorization(data, opt)) return data.factor_info;
-  return detail::factorize_into(data, data.D, opt);
+  return detail::factorize_at_configuration(data, opt);
 }
 
 /// The factorisation alone, for solves (forward and constrained dynamics,
-/// the integrator's check of a state): as
-/// factorize_mass_matrix, but where the model emits mass_matrix_lower, D
-/// itself is not computed: its lower triangle, all the factorisation reads,
-/// goes into Data's private workspace (kept for q like D) with about half the stores.
-/// The same entries, so the same bits. If data already holds D for q, it is
-/// factorised from D.
+/// the integrator's check of a state): as factorize_mass_matrix, but where
+/// the model emits its factorisation, D itself is not computed into data.D
+/// (the model's factorisation computes what it reads of D, in its own
+/// layout). The same bits either way.
 template <GeneratedModel M>
 FactorizationInfo factorize_mass_matrix_for_solve(Data<M>& data, const Vector<M>& q, const PivotOptions& opt = {}) {
-  if constexpr (detail::EmitsLowerMassMatrix<M>) {
+  if constexpr (MassMatrixFactorization<M>::emitted) {
     compute_trig(data, q);
-    auto& c = detail::DataAccess::cache(data);
-    auto& D_lower = detail::DataAccess::D_lower(data);
     if (detail::holds_factorization(data, opt)) return data.factor_info;
-    if constexpr (detail::EmitsLaneMassMatrix<M>) {
-      // the legs' rows as vectors, stored and loaded as such (docs/legs-as-lanes.md)
-      if (!c.mass) {
-        if (!c.mass_lower) {
-          M::mass_matrix_lanes(data.trig, q.data(), data.constants(), D_lower.data(),
-                               detail::DataAccess::D_lanes(data).data());
-          c.mass_lower = true;
-          ++data.evaluations.mass_matrix_lower;
-        }
-        const FactorizationInfo info =
-            data.factor.factorize_from_lanes(D_lower, detail::DataAccess::D_lanes(data).data(), opt);
-        return detail::record_factorization(data, opt, info);
-      }
-    } else if (!c.mass && !c.mass_lower) {
-      M::mass_matrix_lower(data.trig, q.data(), data.constants(), D_lower.data());
-      c.mass_lower = true;
-      ++data.evaluations.mass_matrix_lower;
-    }
-    // one call of the factorisation, so that g++ still inlines leg3's
-    return detail::factorize_into(data, c.mass ? data.D : D_lower, opt);
+    return detail::factorize_at_configuration(data, opt);
   } else {
     return factorize_mass_matrix(data, q, opt);
   }
 }
-
-namespace detail {
-/// D's lower triangle as data keeps it for its q (after
-/// factorize_mass_matrix_for_solve), zero above the diagonal: the private
-/// workspace, with the legs' rows from the lanes where the model emits
-/// mass_matrix_lanes; or from D, where data holds D for q. What the
-/// factorisation read, for tests of that path (mass_matrix gives D).
-template <GeneratedModel M>
-Matrix<M> kept_lower_triangle(const Data<M>& data) {
-  if (DataAccess::cache(data).mass) return data.D.template triangularView<Eigen::Lower>();
-  Matrix<M> L = DataAccess::D_lower(data);
-  if constexpr (EmitsLaneMassMatrix<M>)
-    MassMatrixFactorization<M>::Ltdl::unpack_branch_lanes(DataAccess::D_lanes(data).data(), L);
-  return L;
-}
-}  // namespace detail
 
 /// The Jacobians of all contacts at q into data.J_all (kept if data already
 /// holds them for q).

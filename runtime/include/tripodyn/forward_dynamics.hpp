@@ -6,14 +6,12 @@
 ///
 ///     q̈ = D(q)^-1 (τ − h(q, q̇)),   h = C q̇ + g = M::nonlinear_effects.
 ///
-/// Steps: the sines and cosines of q once (M::trig), D's lower triangle
-/// (M::mass_matrix_lower, all the factorisation reads: data.D itself is not
-/// computed, see factorize_mass_matrix_for_solve; tripod15's
-/// M::mass_matrix_lanes, the legs' rows as vectors of the legs, as the
-/// factorisation's lanes load them), h (M::nonlinear_effects),
-/// the L^T D L factorisation of D over the coordinate tree (sparse_ltdl.hpp;
-/// dense when the model has no topological tree) and one solve. A pivot of
-/// D at or below the relative tolerance is returned as
+/// Steps: the sines and cosines of q once (M::trig), the L^T D L
+/// factorisation of D over the coordinate tree (mass_matrix_factorization.hpp:
+/// the model's M::mass_matrix_factorize, which computes D's lower triangle
+/// itself, so data.D is not computed; the generic one of sparse_ltdl.hpp on
+/// D for a model without it), h (M::nonlinear_effects) and one solve. A
+/// pivot of D at or below the relative tolerance is returned as
 /// Status::singular_mass_matrix with the pivot's coordinate index, and
 /// data.qdd is set to NaN.
 ///
@@ -23,8 +21,8 @@
 #include <limits>
 
 #include "tripodyn/data.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/model_concept.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {

@@ -66,8 +66,8 @@
 #include "tripodyn/contact_schur.hpp"
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/data.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/model_concept.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
 #include "tripodyn/table_3_8.hpp"
 #include "tripodyn/types.hpp"
 

@@ -5,8 +5,8 @@
 /// `mass_matrix(data, q)` writes the full, symmetric D(q) into data.D (the
 /// emitted M::mass_matrix). It is kept for q: a second call at the same q,
 /// or the impact map there, reuses it. Forward and constrained dynamics do
-/// not write data.D (they factorise D's lower triangle from a workspace of
-/// their own), so data.D is D at the q of the last algorithm that computed
+/// not write data.D (the model's factorisation computes what it reads of D
+/// itself), so data.D is D at the q of the last algorithm that computed
 /// it: mass_matrix, factorize_mass_matrix, impact_map, resolve_impact.
 
 #include "tripodyn/data.hpp"

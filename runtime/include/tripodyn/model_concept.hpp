@@ -56,4 +56,17 @@ concept DifferentiableModel = GeneratedModel<M> && requires(const typename M::Tr
   M::gravity_derivative(t, x, k, out);
 };
 
+/// A model that emits its own mass-matrix factorisation (tripodyn-gen does,
+/// for every model with a mass matrix; hand-written test models may not):
+/// M::mass_matrix_factorize(trig, q, k, tolerance, reference, factor) returns
+/// -1 or the coordinate of the first singular pivot, M::mass_matrix_solve
+/// solves with it (mass_matrix_factorization.hpp).
+template <class M>
+concept EmitsMassMatrixFactorization =
+    requires(const typename M::Trig& t, const double* x, const typename M::Constants& k, typename M::MassMatrixFactor& f,
+             const typename M::MassMatrixFactor& cf, double* out) {
+      { M::mass_matrix_factorize(t, x, k, 1.0, x, f) } -> std::same_as<int>;
+      M::mass_matrix_solve(cf, out);
+    };
+
 }  // namespace tripodyn

@@ -13,8 +13,8 @@
 
 #include "tripodyn/data.hpp"
 #include "tripodyn/forward_dynamics.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/model_concept.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn::detail {

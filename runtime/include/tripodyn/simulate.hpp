@@ -81,7 +81,7 @@
 #include "tripodyn/ode_system.hpp"
 #include "tripodyn/simulation_options.hpp"
 #include "tripodyn/singularity_monitor.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {

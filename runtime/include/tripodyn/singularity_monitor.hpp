@@ -15,7 +15,7 @@
 
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/ode_system.hpp"
-#include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn::detail {

@@ -41,12 +41,15 @@ struct FunctionSpec {
   int lane_groups_from = -1;
   /// A comment per output ("D(7,7)"); empty: from the targets' names.
   std::vector<std::string> output_comments = {};
+  /// Called by the generated code alone (a private member of the model's
+  /// struct): mass_matrix_lanes, whose layout mass_matrix_factorize reads.
+  bool internal = false;
 };
 
 /// How mass_matrix_lanes lays out the legs' rows of D: the coordinates are
 /// the trunk's 0 .. trunk - 1, then each leg's, leg l's x-th at
-/// trunk + l length + x (the runtime factorisation's repeated branches,
-/// sparse_ltdl.hpp). Entry (trunk + x, j), j <= trunk + x, of leg 0 and the
+/// trunk + l length + x (the repeated branches of the factorisation,
+/// generator/src/emit/ltdl_code.cpp, which reads them so). Entry (trunk + x, j), j <= trunk + x, of leg 0 and the
 /// same entry of every other leg fill slot x (trunk + length) + j: `width`
 /// doubles, leg l in lane l, an unused lane repeating leg 0.
 struct BranchLaneLayout {

@@ -1,0 +1,114 @@
+#pragma once
+/// @file mass_matrix_factorization.hpp
+/// The L^T D L factorisation of a model's mass matrix, for solves with D
+/// (forward and constrained dynamics, the impact map, the linearisation):
+/// the model's own where it emits one (M::mass_matrix_factorize and
+/// M::mass_matrix_solve: tripodyn-gen emits them for every model with a mass
+/// matrix, as straight-line code fixed by its coordinate tree, with its
+/// lanes and its layout of D inside the generated code), else the generic
+/// TreeLtdl of sparse_ltdl.hpp on D itself, over M::parent when
+/// M::has_tree_parents and the chain (dense) otherwise. Both test the
+/// pivots alike (sparse_ltdl.hpp's file comment) and report the first
+/// singular one, from the last coordinate down, with its coordinate.
+
+#include <array>
+#include <cstddef>
+#include <type_traits>
+
+#include <Eigen/Core>
+
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/sparse_ltdl.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn {
+
+namespace detail {
+/// M::MassMatrixFactor where the model emits its factorisation.
+template <class M>
+struct EmittedFactor {
+  struct type {};
+};
+template <EmitsMassMatrixFactorization M>
+struct EmittedFactor<M> {
+  using type = typename M::MassMatrixFactor;
+};
+}  // namespace detail
+
+template <GeneratedModel M>
+class MassMatrixFactorization {
+ public:
+  /// Whether the factorisation is the model's own (else TreeLtdl on D).
+  static constexpr bool emitted = EmitsMassMatrixFactorization<M>;
+
+  /// The parent array of the generic factorisation (the chain, dense, when
+  /// the model's coordinates are not numbered from the root).
+  static constexpr std::array<int, M::nq> tree() noexcept {
+    if constexpr (M::has_tree_parents) {
+      std::array<int, M::nq> p{};
+      for (std::size_t k = 0; k < p.size(); ++k) p[k] = M::parent[k];
+      return p;
+    } else {
+      return chain_parents<M::nq>();
+    }
+  }
+  static_assert(!M::has_tree_parents || is_topological(M::parent),
+                "M::has_tree_parents is true but M::parent is not topologically numbered (parent[k] < k)");
+
+  /// The model's factorisation of D(q) (trig: the sines and cosines of q).
+  FactorizationInfo factorize(const typename M::Trig& trig, const Vector<M>& q, const typename M::Constants& k,
+                              const PivotOptions& opt = {})
+    requires emitted
+  {
+    const int index = M::mass_matrix_factorize(trig, q.data(), k, opt.relative_tolerance, opt.reference_diagonal, factor_);
+    info_ = FactorizationInfo{};
+    if (index >= 0) {
+      info_.status = Status::singular_mass_matrix;
+      info_.index = index;
+    }
+    info_.pivot = factor_.pivot;
+    info_.min_pivot_ratio = factor_.min_pivot_ratio;
+    return info_;
+  }
+  /// The generic factorisation of D (its lower triangle is read).
+  FactorizationInfo factorize(const Matrix<M>& D, const PivotOptions& opt = {})
+    requires(!emitted)
+  {
+    info_ = ltdl_.factorize(D, opt);
+    return info_;
+  }
+
+  /// B := D^-1 B, column by column, with a successful factorisation.
+  template <class Derived>
+  void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+    if constexpr (emitted) {
+      auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
+      if constexpr (std::is_same_v<Derived, Vector<M>>) {
+        M::mass_matrix_solve(factor_, B.derived().data());
+      } else {
+        for (Eigen::Index c = 0; c < B.cols(); ++c) {
+          std::array<double, M::nq> x;
+          for (int i = 0; i < M::nq; ++i) x[static_cast<std::size_t>(i)] = B(i, c);
+          M::mass_matrix_solve(factor_, x.data());
+          for (int i = 0; i < M::nq; ++i) B(i, c) = x[static_cast<std::size_t>(i)];
+        }
+      }
+    } else {
+      ltdl_.solve_in_place(B_);
+    }
+  }
+  Vector<M> solve(const Vector<M>& b) const {
+    Vector<M> x = b;
+    solve_in_place(x);
+    return x;
+  }
+  const FactorizationInfo& info() const noexcept { return info_; }
+
+ private:
+  struct None {};
+  [[no_unique_address]] std::conditional_t<emitted, None, TreeLtdl<M::nq, tree()>> ltdl_{};
+  [[no_unique_address]] typename detail::EmittedFactor<M>::type factor_{};
+  FactorizationInfo info_{};
+};
+
+}  // namespace tripodyn
