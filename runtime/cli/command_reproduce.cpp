@@ -25,6 +25,9 @@
 
 #include "cli_common.hpp"
 #include "figures/figure_registry.hpp"
+#include "model_registry.hpp"
+#include "viewer/motion_csv.hpp"
+#include "viewer/viewer_page.hpp"
 
 namespace tripodyn::cli {
 
@@ -84,6 +87,13 @@ class ReproduceCommand final : public Command {
       const auto t0 = std::chrono::steady_clock::now();
       try {
         figures::FigureOutput o = f->make(ctx);
+        for (const auto& [model, csv] : o.motions) {
+          try {
+            o.files.push_back(write_viewer_page(model, csv));
+          } catch (const UsageError& e) {  // three.js not installed: the figure stands without its page
+            std::cerr << fmt::format("tripodyn reproduce: no viewer page for {}: {}\n", csv, e.what());
+          }
+        }
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::cout << fmt::format("done in {:.2f} s: {}\n", sec, o.summary);
         nlohmann::ordered_json j;
@@ -115,6 +125,18 @@ class ReproduceCommand final : public Command {
   }
 
  private:
+  /// The viewer page of a figure's motion beside its CSV (<stem>.html), as `tripodyn view` writes it.
+  static std::string write_viewer_page(const std::string& model_name, const std::string& csv) {
+    const Model& m = find_model(model_name);
+    const ParameterValues p = m.default_parameters();
+    const std::string html = csv.substr(0, csv.rfind('.')) + ".html";
+    const std::string page = viewer_page(m, p, read_motion_csv(csv, m, m.posture()), csv.substr(csv.rfind('/') + 1));
+    AtomicFile file(html);
+    file.write(page);
+    file.commit();
+    return html;
+  }
+
   /// The figures of DIR/results.json from an earlier run (none if there is no such file); a file that is not
   /// such a JSON object is bad input (it is not replaced).
   nlohmann::ordered_json earlier_results(const std::vector<const figures::Figure*>& all) const {

@@ -224,3 +224,17 @@ TEST_CASE("view: headless Chromium shows leg3's foot where the kinematics put it
     }
   }
 }
+
+TEST_CASE("reproduce writes a viewer page beside a motion's CSV", "[input]") {
+  const std::string dir = scratch() + "/figures";
+  REQUIRE(::mkdir(dir.c_str(), 0755) == 0);
+  const Run r = run(TRIPODYN_EXE, {"reproduce", "--out", dir, "--only", "4.1"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const json results = json::parse(read_file(dir + "/results.json"));
+  const auto files = results["4.1"]["files"].get<std::vector<std::string>>();
+  const std::string page = dir + "/fig_4_01_three_leg.html";
+  CHECK(std::find(files.begin(), files.end(), page) != files.end());
+  const std::string html = read_file(page);
+  CHECK(html.find("window.TRIPODYN_MOTION = {\"model\":\"tripod15\"") != std::string::npos);
+}

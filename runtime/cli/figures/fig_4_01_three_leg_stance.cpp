@@ -22,6 +22,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
 #include <fstream>
@@ -90,6 +91,8 @@ FigureOutput three_leg(const FigureContext& ctx, const std::string& prefix, cons
   o.numbers = nlohmann::ordered_json::parse(out.substr(start == std::string::npos ? 0 : start + 1, end - start));
   const std::string base = ctx.path(prefix);
   o.files = {base + ".csv", base + "_distance.png", base + "_angles.png", base + "_torques.png"};
+  // a viewer page where tripod15's own links are the run's (its lengths are baked: not the prototype's)
+  if (std::find(args.begin(), args.end(), "--lengths") == args.end()) o.motions = {{"tripod15", base + ".csv"}};
   const double motor = o.numbers["motor_working_torque"];
   std::string peaks;
   for (const auto& [method, m] : o.numbers["methods"].items()) {

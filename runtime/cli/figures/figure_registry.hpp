@@ -19,6 +19,7 @@
 #include <functional>
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <string_view>
 #include <vector>
 
@@ -36,6 +37,8 @@ struct FigureOutput {
   std::vector<std::string> files;  ///< paths written, CSV first
   std::string summary;             ///< one line: the figure's key numbers
   nlohmann::ordered_json numbers = nlohmann::ordered_json::object();  ///< the same, machine-readable
+  /// The motions among `files`, (model, CSV): reproduce writes a viewer page beside each (<CSV stem>.html, `tripodyn view`).
+  std::vector<std::pair<std::string, std::string>> motions = {};
 };
 
 struct Figure {
