@@ -14,6 +14,11 @@ int main() {
   for (int i = 0; i < g.newton.x.size(); ++i) std::printf(" %.9f", g.newton.x(i));
   std::printf("\nperiod %.6f s, step translation (%.6f, %.6f) m, turn %.6f rad, impact loss %.6f J\n", g.step.period,
               g.step.translation.x(), g.step.translation.y(), g.step.yaw_turn, g.step.impact_loss);
+  // three steps (A, B, C in turn): the translation turned by the relabelled frames' yaw, summed
+  const Eigen::Rotation2Dd turn(g.step.yaw_turn);
+  const Eigen::Vector2d cycle = g.step.translation + turn * g.step.translation + turn * turn * g.step.translation;
+  std::printf("platform's own turn per step %.3e rad; over three steps the platform moves %.3e m\n",
+              g.step.yaw_turn - kick_and_swing::relabelling_turn(), cycle.norm());
   std::printf("max |tau| %.3f N m, min normal force %.3f N, max friction ratio %.4f\n", g.step.max_abs_torque,
               g.step.min_normal_force, g.step.max_friction_ratio);
   std::printf("Floquet multipliers (|mu|):\n");

@@ -21,10 +21,12 @@
 
 namespace kick_and_swing {
 
-/// The gait's step parameters: those of one step, held three-leg stance until the kick, no stance after it.
+/// The gait's step parameters: those of one step landing where it stood and at a smaller tilt, a held
+/// three-leg stance until the kick, no stance after it.
 inline StepParameters gait_parameters() {
   StepParameters p;
   p.step = 0.0;
+  p.phi_land = 0.03;  // at 0.04 the step after a landing unloads foot C within the hold: the orbit leaves the domain
   p.kick_start = 0.3;
   p.stance_after_step = false;
   return p;

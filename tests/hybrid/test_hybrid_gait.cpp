@@ -1,7 +1,10 @@
 // The kick-and-swing gait of tripod15 (examples/kick_and_swing/gait_*.hpp):
 // the leg relabelling is a symmetry (the same feet, energies and foot
 // velocities, checked with the model's own kinematics) whose third power is
-// the identity; the section's chart inverts its lift.
+// the identity; the section's chart inverts its lift; the return map's
+// fixed point (P(s*) computed again here), its Jacobian by central
+// differences at two steps, the Floquet multipliers' independence of that
+// step, stability, and that DP acts through the feet's triangle alone.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -19,6 +22,18 @@ void generic_state(Vec& q, Vec& qd) {
   q.segment<3>(leg_A) += Eigen::Vector3d(0.02, -0.01, 0.03);
   q.segment<3>(leg_B) += Eigen::Vector3d(-0.04, 0.02, 0.01);
   for (int i = 0; i < M::nq; ++i) qd(i) = 0.1 * std::sin(1.0 + 2.3 * i);
+}
+
+/// The feet's triangle up to a rigid motion (its three sides) and the platform's yaw relative to it (the
+/// direction from the feet's centroid to foot C, the platform's yaw being 0 on the section), of s.
+Eigen::Vector4d feet_geometry(const Eigen::VectorXd& s) {
+  tripodyn::Data<M> d;
+  Vec q, qd;
+  section_lift(SectionCoordinates(s), q, qd, d);
+  Eigen::Vector3d p[3];
+  for (int k = 0; k < 3; ++k) p[k] = tripodyn::contact_position(d, q, k);
+  const Eigen::Vector3d c = (p[0] + p[1] + p[2]) / 3.0;
+  return {(p[0] - p[1]).norm(), (p[1] - p[2]).norm(), (p[2] - p[0]).norm(), std::atan2(p[2].y() - c.y(), p[2].x() - c.x())};
 }
 
 }  // namespace
@@ -76,4 +91,45 @@ TEST_CASE("gait: the section's lift puts the feet on the ground at rest, and the
     CHECK((tripodyn::contact_jacobian(d, q, k) * qd).norm() < 1e-12);
   }
   CHECK((section_chart(q, qd) - s).norm() == 0.0);
+}
+
+TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floquet multipliers", "[hybrid][gait]") {
+  const GaitFixedPoint g = find_gait_fixed_point();
+  INFO(g.newton.reason);
+  REQUIRE(g.newton.converged);
+  const auto P = gait_map(gait_parameters());
+  const Eigen::VectorXd x = g.newton.x;
+  const auto px = P(x);
+  REQUIRE(px);
+  CHECK((*px - x).norm() <= 1e-9);
+  CHECK(g.step.ok);
+  CHECK(g.step.min_normal_force > 1.0);  // the stance feet push throughout
+  for (int i = 0; i < g.multipliers.size(); ++i) CHECK(std::abs(g.multipliers(i)) < 1.0);  // stable
+  CHECK(std::abs(g.step.yaw_turn - 2 * M_PI / 3) < 0.05);  // the relabelling's turn, and the step's own yaw
+  // DP at two steps (central differences: truncation O(h^2), the map's integration error O(eps/h))
+  const auto J1 = tripodyn::central_difference_jacobian(P, x, 1e-5);
+  const auto J2 = tripodyn::central_difference_jacobian(P, x, 1e-6);
+  REQUIRE(J1);
+  REQUIRE(J2);
+  CHECK((*J1 - *J2).norm() <= 1e-4 * J1->norm());
+  // the feet land where they stood: the triangle that repeats under the relabelling is equilateral
+  const Eigen::Vector4d f = feet_geometry(x);
+  CHECK(std::abs(f(0) - f(1)) < 1e-4);
+  CHECK(std::abs(f(1) - f(2)) < 1e-4);
+  // the hold before the kick forgets all but the feet: DP is small on the perturbations that keep the
+  // triangle and the platform's yaw relative to it (the null space of their derivative, 11 of 15)
+  Eigen::Matrix<double, 4, 15> DG;
+  for (int i = 0; i < 15; ++i) {
+    Eigen::VectorXd a = x, b = x;
+    a(i) += 1e-6;
+    b(i) -= 1e-6;
+    DG.col(i) = (feet_geometry(a) - feet_geometry(b)) / 2e-6;
+  }
+  const Eigen::MatrixXd keep = Eigen::FullPivLU<Eigen::MatrixXd>(DG).kernel();
+  REQUIRE(keep.cols() == 11);
+  const Eigen::MatrixXd basis = keep.householderQr().householderQ() * Eigen::MatrixXd::Identity(15, 11);
+  CHECK((*J1 * basis).norm() <= 1e-3 * J1->norm());
+  const Eigen::VectorXcd m1 = tripodyn::floquet_multipliers(*J1), m2 = tripodyn::floquet_multipliers(*J2);
+  // moduli (a conjugate pair may come in either order); the map's own error ε ~ 1e-10 is ε/h ~ 1e-4 at h = 1e-6
+  for (int i = 0; i < m1.size(); ++i) CHECK(std::abs(std::abs(m1(i)) - std::abs(m2(i))) < 1e-3);
 }
