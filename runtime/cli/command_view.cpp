@@ -1,4 +1,4 @@
-// tripodyn view MODEL TRAJECTORY.csv --out motion.html [--trajectory N] [--param NAME=VALUE]..
+// tripodyn view MODEL TRAJECTORY.csv --out motion.html [--trajectory N] [--max-rows N] [--param NAME=VALUE]..
 //
 // Writes one self-contained HTML page that animates the model along the
 // trajectory (viewer/viewer_page.hpp): every row's frame poses and foot
@@ -37,6 +37,9 @@ class ViewCommand final : public Command {
     app_->add_option("--trajectory", trajectory_, "With a 'trajectory' column: which one to show")
         ->type_name("N")
         ->capture_default_str();
+    app_->add_option("--max-rows", max_rows_, "At most this many rows in the page (every k-th row kept, and the last)")
+        ->type_name("N")
+        ->capture_default_str();
     add_parameter_option(*app_, params_);
     app_->add_option("--out", out_, "Output HTML file")->type_name("FILE")->required();
   }
@@ -45,13 +48,18 @@ class ViewCommand final : public Command {
   int run() override {
     const Model& m = find_model(model_);
     const ParameterValues p = parse_parameters(m, params_);
-    const Motion motion = read_motion_csv(csv_, m, m.posture(), trajectory_);
+    if (max_rows_ < 2) throw UsageError(fmt::format("--max-rows: at least 2, got {}", max_rows_));
+    Motion motion = read_motion_csv(csv_, m, m.posture(), trajectory_);
+    const std::size_t rows = motion.t.size();
+    thin_motion(motion, static_cast<std::size_t>(max_rows_));
     if (options_only()) return exit_ok;
     const std::string page = viewer_page(m, p, motion, csv_);
     AtomicFile file(out_);
     file.write(page);
     file.commit();
-    std::cout << fmt::format("wrote {} ({} rows, t {} .. {} s", out_, motion.t.size(), motion.t.front(), motion.t.back());
+    std::cout << fmt::format("wrote {} ({} rows", out_, motion.t.size());
+    if (rows != motion.t.size()) std::cout << fmt::format(" of {}", rows);
+    std::cout << fmt::format(", t {} .. {} s", motion.t.front(), motion.t.back());
     if (!motion.missing.empty()) std::cout << fmt::format("; held at the posture: {}", join(motion.missing));
     std::cout << ")\n";
     return exit_ok;
@@ -61,6 +69,7 @@ class ViewCommand final : public Command {
   CLI::App* app_ = nullptr;
   std::string model_, csv_, out_;
   int trajectory_ = 0;
+  long max_rows_ = 2000;
   std::vector<std::string> params_;
 };
 

@@ -9,7 +9,7 @@
 //   tripodyn push     MODEL --<coordinate> V.. --phi0 S0 [--duration T] [--critical] [--out-dir DIR] [--json]
 //   tripodyn phase-portrait MODEL [--frozen V,..|--constraint KIND ..] [--out-dir DIR] [--json]
 //   tripodyn reproduce --out DIR [--only ID,..] [--list] [--json]
-//   tripodyn view     MODEL TRAJECTORY.csv --out FILE.html [--trajectory N] [--param ..]..
+//   tripodyn view     MODEL TRAJECTORY.csv --out FILE.html [--trajectory N] [--max-rows N] [--param ..]..
 //
 // Exit codes: 0 success, 1 I/O or internal error, 2 bad input (one line on
 // stderr saying what is wrong), 3 the runtime reported a singular or

@@ -140,6 +140,22 @@ TEST_CASE("view: the page holds the CSV's poses, coordinates it lacks at the pos
   CHECK(html.find("\"held_at_posture\":[\"q1\",\"q3\"]") != std::string::npos);
 }
 
+TEST_CASE("view: --max-rows keeps every k-th row and the last", "[input]") {
+  const std::string csv = simulate_leg3(), page = scratch() + "/thin.html";  // 31 rows, t = 0, 0.02, .., 0.6
+  const Run r = run(TRIPODYN_EXE, {"view", "leg3", csv, "--max-rows", "10", "--out", page});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("(9 rows of 31") != std::string::npos);  // k = ceil(30 / 9) = 4: rows 0, 4, .., 28, then 30
+  const std::string html = read_file(page);
+  const auto at = html.find("\"t\":[");
+  REQUIRE(at != std::string::npos);
+  const auto times = json::parse(html.substr(at + 4, html.find(']', at) - at - 3)).get<std::vector<double>>();
+  REQUIRE(times.size() == 9);
+  CHECK(times[1] == Approx(0.08));
+  CHECK(times.back() == Approx(0.6));
+  CHECK(run(TRIPODYN_EXE, {"view", "leg3", csv, "--max-rows", "1", "--out", page}).code == 2);
+}
+
 TEST_CASE("view: torques' three-leg CSV gives all of tripod15's coordinates and the feet's forces", "[input]") {
   const std::string dir = scratch() + "/stance", page = scratch() + "/stance.html";
   const Run torques = run(TRIPODYN_EXE, {"torques", "three-leg", "--steps", "20", "--out", dir});

@@ -110,4 +110,19 @@ Motion read_motion_csv(const std::string& path, const Model& model, const Eigen:
   return m;
 }
 
+void thin_motion(Motion& m, std::size_t max_rows) {
+  if (max_rows < 2 || m.t.size() <= max_rows) return;
+  const std::size_t k = (m.t.size() - 1 + max_rows - 2) / (max_rows - 1);  // rows 0, k, 2k, .. and the last
+  Motion kept;
+  kept.missing = m.missing;
+  const auto keep = [&](std::size_t r) {
+    kept.t.push_back(m.t[r]);
+    kept.q.push_back(m.q[r]);
+    if (!m.forces.empty()) kept.forces.push_back(m.forces[r]);
+  };
+  for (std::size_t i = 0; i < m.t.size(); i += k) keep(i);
+  if ((m.t.size() - 1) % k != 0) keep(m.t.size() - 1);
+  m = std::move(kept);
+}
+
 }  // namespace tripodyn::cli

@@ -29,4 +29,8 @@ struct Motion {
 /// (the file has its forward run, then its backward one).
 Motion read_motion_csv(const std::string& path, const Model& model, const Eigen::VectorXd& posture, int trajectory = 0);
 
+/// Keeps every k-th row (and the last), the smallest k that leaves at most
+/// `max_rows`, so that a long fine-stepped run still makes a page of a few MB.
+void thin_motion(Motion& motion, std::size_t max_rows);
+
 }  // namespace tripodyn::cli
