@@ -71,7 +71,14 @@
     scene.add(m);
     links.push({ mesh: m, from: from, to: to });
   }
-  for (var f2 = 0; f2 < nf; ++f2) addLink(D.parents[f2] < 0 ? null : { frame: D.parents[f2] }, { frame: f2 });
+  // A root frame's link from the world origin only where it stays put (a fixed base's mount, as leg3's
+  // platform radius); a floating base's root moves, and a rod from the origin to it would be no body.
+  function fixedOrigin(f) {
+    for (var r = 1; r < nrows; ++r) if (origin(r, f).distanceTo(origin(0, f)) > 1e-9) return false;
+    return true;
+  }
+  for (var f2 = 0; f2 < nf; ++f2)
+    if (D.parents[f2] >= 0 || fixedOrigin(f2)) addLink(D.parents[f2] < 0 ? null : { frame: D.parents[f2] }, { frame: f2 });
   for (var c2 = 0; c2 < nc; ++c2) addLink({ frame: D.contact_frames[c2] }, { contact: c2 });
   var joints = [], feet = [];
   for (var f3 = 0; f3 < nf; ++f3) {
