@@ -226,32 +226,32 @@ void pendulum2::contact_tip_jdot_qd(const Trig& t, const double* q, const double
 // world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
 // 0 add, 2 mul, 0 div, 0 sin/cos, 0 sqrt
 TRIPODYN_EMITTED
-void pendulum2::frame_transforms(const Trig& t, const double* q, const Constants& /*k*/, double* T) {
-  T[0] = 1.0;
-  T[1] = 0.0;
-  T[2] = 0.0;
-  T[3] = 0.0;
-  T[4] = t.c[1];
-  T[5] = t.s[1];
-  T[6] = 0.0;
-  T[8] = t.c[1];
-  T[9] = 0.0;
-  T[10] = 0.0;
-  T[11] = 0.0;
-  T[12] = 1.0;
-  T[13] = 0.0;
-  T[14] = 0.0;
-  T[15] = 0.0;
-  T[16] = t.c[1];
-  T[17] = t.s[1];
-  T[18] = 0.0;
-  T[20] = t.c[1];
-  T[21] = 0.0;
-  T[22] = -t.s[1] * q[0];
-  T[23] = q[0] * t.c[1];
+void pendulum2::frame_transforms(const Trig& t, const double* q, const Constants& /*k*/, double* poses) {
+  poses[0] = 1.0;
+  poses[1] = 0.0;
+  poses[2] = 0.0;
+  poses[3] = 0.0;
+  poses[4] = t.c[1];
+  poses[5] = t.s[1];
+  poses[6] = 0.0;
+  poses[8] = t.c[1];
+  poses[9] = 0.0;
+  poses[10] = 0.0;
+  poses[11] = 0.0;
+  poses[12] = 1.0;
+  poses[13] = 0.0;
+  poses[14] = 0.0;
+  poses[15] = 0.0;
+  poses[16] = t.c[1];
+  poses[17] = t.s[1];
+  poses[18] = 0.0;
+  poses[20] = t.c[1];
+  poses[21] = 0.0;
+  poses[22] = -t.s[1] * q[0];
+  poses[23] = q[0] * t.c[1];
   const double x0 = -t.s[1];
-  T[7] = x0;
-  T[19] = x0;
+  poses[7] = x0;
+  poses[19] = x0;
 }
 
 // D(q) = L^T diag(d) L over the coordinate tree (Featherstone's sparse LTDL, left-looking)

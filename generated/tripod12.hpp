@@ -215,7 +215,7 @@ struct tripod12 {
   /// Jdot qd of contact foot_C
   static void contact_foot_C_jdot_qd(const Trig& t, const double* q, const double* qd, const Constants& k, double* out);
   /// world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]
-  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* T);
+  static void frame_transforms(const Trig& t, const double* q, const Constants& k, double* poses);
 
   /// D(q) = L^T diag(d) L, L unit lower triangular with the sparsity of the coordinate tree
   /// (Featherstone's sparse LTDL), as mass_matrix_factorize leaves it for mass_matrix_solve:

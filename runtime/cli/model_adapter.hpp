@@ -28,6 +28,16 @@ namespace tripodyn::cli {
 
 template <GeneratedModel M>
 class ModelAdapter final : public Model {
+  /// Models generated with frame_transforms (every bundled one; a model file's
+  /// `functions` may leave it out, a hand-written test model has none).
+  static constexpr bool kHasFramePoses = requires(const typename M::Trig& t, const double* q, const typename M::Constants& k,
+                                                  double* out) {
+    M::frame_transforms(t, q, k, out);
+    M::frame_names;
+    M::frame_parents;
+    M::contact_frames;
+  };
+
  public:
   using Params = typename M::Params;
   using Vec = Vector<M>;
@@ -38,9 +48,11 @@ class ModelAdapter final : public Model {
   ModelAdapter() : description_(M::description), model_file_(M::model_file) {
     for (const char* c : M::pinned_contacts) pinned_.emplace_back(c);
     for (int i : M::passive_coordinates) passive_.push_back(i);
-    for (const char* f : M::frame_names) frame_names_.emplace_back(f);
-    for (int f : M::frame_parents) frame_parents_.push_back(f);
-    for (int f : M::contact_frames) contact_frames_.push_back(f);
+    if constexpr (kHasFramePoses) {
+      for (const char* f : M::frame_names) frame_names_.emplace_back(f);
+      for (int f : M::frame_parents) frame_parents_.push_back(f);
+      for (int f : M::contact_frames) contact_frames_.push_back(f);
+    }
     for (int k = 0; k < M::nq; ++k)
       coordinates_.push_back({M::coordinate_names[static_cast<std::size_t>(k)], M::coordinate_docs[static_cast<std::size_t>(k)]});
     for (int k = 0; k < M::n_contacts; ++k) contacts_.push_back({M::contact_names[static_cast<std::size_t>(k)], ""});
@@ -175,20 +187,25 @@ class ModelAdapter final : public Model {
   const std::vector<int>& frame_parents() const override { return frame_parents_; }
   const std::vector<int>& contact_frames() const override { return contact_frames_; }
   Eigen::VectorXd posture() const override {
-    Eigen::VectorXd q(M::nq);
-    for (int k = 0; k < M::nq; ++k) q(k) = M::posture[static_cast<std::size_t>(k)];
+    Eigen::VectorXd q = Eigen::VectorXd::Zero(M::nq);
+    if constexpr (requires { M::posture; })
+      for (int k = 0; k < M::nq; ++k) q(k) = M::posture[static_cast<std::size_t>(k)];
     return q;
   }
   void poses(const ParameterValues& pv, const Eigen::VectorXd& qx, std::vector<double>& frames,
              std::vector<double>& contacts) const override {
-    const typename M::Constants consts = M::constants(params(pv));
-    const Vec q = fixed(qx);
-    typename M::Trig t{};
-    M::trig(q.data(), t);
-    frames.assign(12 * static_cast<std::size_t>(M::n_frames), 0.0);
-    contacts.assign(3 * static_cast<std::size_t>(M::n_contacts), 0.0);
-    M::frame_transforms(t, q.data(), consts, frames.data());
-    for (int k = 0; k < M::n_contacts; ++k) M::contact_position(k, t, q.data(), consts, contacts.data() + 3 * k);
+    if constexpr (!kHasFramePoses) {
+      throw UsageError(fmt::format("model {} was generated without frame_transforms (its model file's functions)", M::name));
+    } else {
+      const typename M::Constants consts = M::constants(params(pv));
+      const Vec q = fixed(qx);
+      typename M::Trig t{};
+      M::trig(q.data(), t);
+      frames.assign(12 * static_cast<std::size_t>(M::n_frames), 0.0);
+      contacts.assign(3 * static_cast<std::size_t>(M::n_contacts), 0.0);
+      M::frame_transforms(t, q.data(), consts, frames.data());
+      for (int k = 0; k < M::n_contacts; ++k) M::contact_position(k, t, q.data(), consts, contacts.data() + 3 * k);
+    }
   }
 
   nlohmann::ordered_json push(const ParameterValues& pv, const PushRequest& req) const override {

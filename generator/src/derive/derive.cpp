@@ -217,7 +217,7 @@ void add_contact_functions(DerivedModel& m, const Stage& stage) {
   if (want_contacts) stage("contacts");
   if (spec.wants("frame_transforms"))
     f.push_back({"frame_transforms", "world pose of every frame (frame_names), 3 x 4 column-major at T[12 f]", false,
-                 {kTrig, kQ, kP, "double* T"}, vector_outputs("T", frame_transform_outputs(spec, m.tree, m.program))});
+                 {kTrig, kQ, kP, "double* poses"}, vector_outputs("poses", frame_transform_outputs(spec, m.tree, m.program))});
 }
 }  // namespace
 

@@ -1,8 +1,8 @@
 #pragma once
 /// @file frame_poses.hpp
 /// Every frame of the model file in world coordinates, for viewers:
-/// frame_transforms(t, q, k, T) writes frame f's pose as a 3 x 4 column-major
-/// block T[12 f .. 12 f + 11] (the rotation's columns, then the origin), and
+/// frame_transforms(t, q, k, poses) writes frame f's pose as a 3 x 4 column-major
+/// block poses[12 f .. 12 f + 11] (the rotation's columns, then the origin), and
 /// the header lists frame_names and frame_parents (-1: the world).
 
 #include <ostream>
