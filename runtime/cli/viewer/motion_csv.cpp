@@ -83,8 +83,8 @@ Motion read_motion_csv(const std::string& path, const Model& model, const Eigen:
     throw UsageError(fmt::format("{}:1: no column is a coordinate of model {} (expected some of {})", path,
                                  model.name(), join(model.coordinate_names())));
   for (int row = 2; std::getline(in, line); ++row) {
-    if (split(line) == std::vector<std::string>{""}) continue;  // gnuplot block separators
     const std::vector<std::string> cells = split(line);
+    if (cells == std::vector<std::string>{""}) continue;  // gnuplot block separators
     const std::string where = fmt::format("{}:{}", path, row);
     if (cells.size() != header.size())
       throw UsageError(fmt::format("{}: {} cells for {} columns", where, cells.size(), header.size()));
