@@ -1,6 +1,8 @@
 # Catch2 v2 test suite. One executable per area; `ctest` runs them all.
-add_library(tripodyn_catch_main STATIC catch_main.cpp)
-target_link_libraries(tripodyn_catch_main PUBLIC Catch2::Catch2)
+# Catch2's main and the tests' dense linear algebra (support/dense_linear_algebra.hpp), compiled once.
+add_library(tripodyn_catch_main STATIC catch_main.cpp support/dense_linear_algebra.cpp)
+target_link_libraries(tripodyn_catch_main PUBLIC Catch2::Catch2 Eigen3::Eigen)
+target_include_directories(tripodyn_catch_main PUBLIC support)
 
 # The tests' own code is compiled at -O1: it calls the model libraries and
 # the runtime, whose code is compiled as users compile it (-O3 in Release),
@@ -8,6 +10,7 @@ target_link_libraries(tripodyn_catch_main PUBLIC Catch2::Catch2)
 # test_dynamics_derivatives.cpp) while the suite still runs in about a
 # minute. Empty: the build type's flags.
 set(TRIPODYN_TEST_OPTIMIZATION "-O1" CACHE STRING "Optimisation flag of the test executables' own sources")
+target_compile_options(tripodyn_catch_main PRIVATE ${TRIPODYN_TEST_OPTIMIZATION})
 
 # Catch2, Eigen and the standard headers most tests include, parsed once for
 # all the tests: one precompiled header (GCC; about 2 s of CPU a test file).

@@ -9,6 +9,7 @@
 #include <Eigen/Eigenvalues>
 #include <cmath>
 
+#include "dense_linear_algebra.hpp"
 #include "pendulum2.hpp"
 #include "semisimple.hpp"
 #include "semisimple_by_hand.hpp"
@@ -32,7 +33,7 @@ Eigen::Vector2cd linearisation_eigenvalues(const ReducedDynamics<Model>& rd, dou
   Eigen::Matrix2d J;
   J << 0, 1, (rd.acceleration(s + h, 0) - rd.acceleration(s - h, 0)) / (2 * h),
       (rd.acceleration(s, h) - rd.acceleration(s, -h)) / (2 * h);
-  return Eigen::EigenSolver<Eigen::Matrix2d>(J).eigenvalues();
+  return testing::eigenvalues(J);
 }
 
 template <class Model>

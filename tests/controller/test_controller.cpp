@@ -25,6 +25,7 @@
 #include <vector>
 
 #include "allocation_counter.hpp"
+#include "dense_linear_algebra.hpp"
 #include "swing_simulation.hpp"
 #include "tripod_gravity_compensation.hpp"
 #include "tripodyn/constrained_dynamics.hpp"
@@ -98,7 +99,7 @@ std::vector<Vec3> predicted_joint_error(const Leg::Params& model, const SwingTra
     compute_mass_matrix(d, r.q);
     Vec3 tau;
     Leg::inverse_dynamics(d.trig, r.q.data(), r.qd.data(), r.qdd.data(), d.constants(), tau.data());
-    return (scale - 1) * d.D.ldlt().solve(tau);
+    return (scale - 1) * testing::ldlt_solve(d.D, tau);
   };
   auto rate = [&](double t, const Vec3& e, const Vec3& de, Vec3& dde) { dde = (forcing(t) - kd * de - kp * e) / scale; };
   std::vector<Vec3> out;

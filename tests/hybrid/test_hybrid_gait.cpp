@@ -9,6 +9,7 @@
 
 #include <cmath>
 
+#include "dense_linear_algebra.hpp"
 #include "gait_fixed_point.hpp"
 
 using namespace kick_and_swing;
@@ -125,7 +126,7 @@ TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floque
     b(i) -= 1e-6;
     DG.col(i) = (feet_geometry(a) - feet_geometry(b)) / 2e-6;
   }
-  const Eigen::MatrixXd keep = Eigen::FullPivLU<Eigen::MatrixXd>(DG).kernel();
+  const Eigen::MatrixXd keep = tripodyn::testing::null_space(DG);
   REQUIRE(keep.cols() == 11);
   const Eigen::MatrixXd basis = keep.householderQr().householderQ() * Eigen::MatrixXd::Identity(15, 11);
   CHECK((*J1 * basis).norm() <= 1e-3 * J1->norm());

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "closed_form_pendulum2.hpp"
+#include "dense_linear_algebra.hpp"
 #include "tripod15_scenes.hpp"
 
 using namespace tripodyn;
@@ -90,7 +91,7 @@ TEST_CASE("tripod15's impact: D (q̇⁺ − q̇⁻) = J_Sᵀ Λ, J_S q̇⁺ = �
       const Equations eq(ev.q, ev.qd_before, ev.impulse_set);
       const Vector<T15> dp = eq.D * (ev.qd_after - ev.qd_before);
       // Λ from the momentum jump alone (least squares on J_Sᵀ Λ = D Δq̇), and the logged one
-      const StackedVector<T15> Lambda = (eq.J * eq.J.transpose()).ldlt().solve(eq.J * dp);
+      const StackedVector<T15> Lambda = ldlt_solve(eq.J * eq.J.transpose(), eq.J * dp);
       CHECK((dp - eq.J.transpose() * Lambda).norm() < 1e-9 * (1 + dp.norm()));
       for (int c : ev.impulse_set)
         CHECK((ev.impulse[static_cast<std::size_t>(c)] - Lambda.segment<3>(3 * ev.impulse_set.rank(c))).norm() < 1e-9);

@@ -6,6 +6,7 @@
 
 #include <random>
 
+#include "dense_linear_algebra.hpp"
 #include "leg3.hpp"
 #include "pendulum2.hpp"
 #include "semisimple.hpp"

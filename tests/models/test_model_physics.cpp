@@ -27,8 +27,7 @@ TEMPLATE_TEST_CASE("mass matrix is symmetric positive definite", "[physics]", AL
     const Vec<M> q = s.q();
     const Mat<M> D = Eval<M>(q).D();
     REQUIRE((D - D.transpose()).cwiseAbs().maxCoeff() <= 1e-14 * D.cwiseAbs().maxCoeff());
-    Eigen::SelfAdjointEigenSolver<Mat<M>> eig(D);
-    REQUIRE(eig.eigenvalues().minCoeff() > 0);
+    REQUIRE(testing::min_symmetric_eigenvalue(D) > 0);
   }
 }
 

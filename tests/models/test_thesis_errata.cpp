@@ -69,7 +69,7 @@ double kinetic_drift(const DFun& D, const CFun& C, Vector3d q0, Vector3d qd0, do
   State x{q0[0], q0[1], q0[2], qd0[0], qd0[1], qd0[2]};
   auto rhs = [&](const State& s, State& dx, double) {
     const Vector3d q(s[0], s[1], s[2]), qd(s[3], s[4], s[5]);
-    const Vector3d qdd = D(q).ldlt().solve(-C(q, qd) * qd);
+    const Vector3d qdd = testing::ldlt_solve(D(q), -C(q, qd) * qd);
     for (int i = 0; i < 3; ++i) {
       dx[static_cast<std::size_t>(i)] = qd[i];
       dx[static_cast<std::size_t>(i + 3)] = qdd[i];

@@ -12,6 +12,7 @@
 //    leg-A angles are (-q6, q5, q4) of tripod12, legs B and C take q7..q12;
 //    the platform normal is R4's x axis).
 // No number here comes from running the peer.
+#include "dense_linear_algebra.hpp"
 #include "kdl_peer.hpp"
 
 #include <catch2/catch.hpp>
@@ -306,7 +307,7 @@ VectorXd coriolis_from_D(DFun&& Dof, const VectorXd& q, const VectorXd& qd) {
 
 bool spd(const MatrixXd& D) {
   if (!close(D, D.transpose(), 1e-12)) return false;
-  return Eigen::SelfAdjointEigenSolver<MatrixXd>(D).eigenvalues().minCoeff() > 0;
+  return tripodyn::testing::min_symmetric_eigenvalue(D) > 0;
 }
 
 }  // namespace

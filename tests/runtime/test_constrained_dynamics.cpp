@@ -39,7 +39,7 @@ TEST_CASE("constrained dynamics satisfies the KKT equations of thesis eq. 2.5", 
         CHECK((z.head(T12::nq) - data.qdd).norm() <= 1e-8 * (1.0 + data.qdd.norm()));
         CHECK((-z.tail(3 * S.size()) - data.lambda).norm() <= 1e-8 * (1.0 + data.lambda.norm()));
       } else {
-        CHECK((data.qdd - D.ldlt().solve(tau - h)).norm() <= 1e-10 * (1.0 + data.qdd.norm()));
+        CHECK((data.qdd - ldlt_solve(D, tau - h)).norm() <= 1e-10 * (1.0 + data.qdd.norm()));
       }
     }
   }

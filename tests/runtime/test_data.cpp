@@ -119,7 +119,7 @@ TEST_CASE("a different q, tolerance or parameter set recomputes the q-terms", "[
     Data<T12> fresh(p);
     REQUIRE(forward_dynamics<T12>(fresh, q, qd, tau).ok());
     CHECK(same_bits(data.qdd, fresh.qdd));
-    CHECK((data.qdd - mass_matrix_at<T12>(p, q).ldlt().solve(tau - nonlinear_effects_at<T12>(p, q, qd))).norm() <=
+    CHECK((data.qdd - ldlt_solve(mass_matrix_at<T12>(p, q), tau - nonlinear_effects_at<T12>(p, q, qd))).norm() <=
           1e-10 * (1.0 + data.qdd.norm()));
   }
   SECTION("invalidate drops them") {

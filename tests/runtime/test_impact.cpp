@@ -23,7 +23,7 @@ Vector<T12> velocity_with_foot_velocities(const T12::Params& p, const Vector<T12
   stacked_jacobian<T12>(t, q, p, S, J);
   const Eigen::MatrixXd Jd = J;
   const Vector<T12> r = s.qd();
-  const Eigen::VectorXd corr = Jd.transpose() * (Jd * Jd.transpose()).ldlt().solve(target - Jd * r);
+  const Eigen::VectorXd corr = Jd.transpose() * ldlt_solve(Jd * Jd.transpose(), target - Jd * r);
   return r + corr;
 }
 
@@ -155,7 +155,7 @@ TEST_CASE("kinetic energy does not rise at an impact", "[impact]") {
       // The energy balance K+ - K- = 1/2 ((E v)^T W (E v) - v^T W v), W = (J D^-1 J^T)^-1, any velocity.
       const double e = 0.6;
       REQUIRE(impact_map<T12>(data, q, qdm, S, e).ok());
-      const Eigen::MatrixXd W = (data.J * D.inverse() * data.J.transpose()).inverse();
+      const Eigen::MatrixXd W = full_lu_inverse(data.J * full_lu_inverse(D) * data.J.transpose());
       Eigen::VectorXd v = data.J * qdm, Ev = Eigen::VectorXd::Zero(v.size());
       for (int i = 0; i < S.size(); ++i) Ev(3 * i + 2) = e * v(3 * i + 2);
       const double dK = 0.5 * (data.qd_plus.dot(D * data.qd_plus) - qdm.dot(D * qdm));

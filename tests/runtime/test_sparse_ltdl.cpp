@@ -49,7 +49,7 @@ TEST_CASE("tree LTDL solve equals the dense LDLT solve on the tripod mass matrix
     CHECK(info.index == -1);
     CHECK(info.min_pivot_ratio > 0.0);
     const Vector<T12> x = f.solve(b);
-    const Vector<T12> x_ref = D.ldlt().solve(b);
+    const Vector<T12> x_ref = ldlt_solve(D, b);
     CHECK((x - x_ref).norm() <= 1e-12 * x_ref.norm());
     CHECK((D * x - b).norm() <= 1e-12 * b.norm());
     // The factors reproduce D and L keeps the tree's sparsity (no fill-in).

@@ -27,7 +27,7 @@ void check_model_consistency(unsigned seed) {
     const Matrix<M> D = mass_matrix_at<M>(p, q);
     // D symmetric positive definite.
     CHECK((D - D.transpose()).norm() <= 1e-12 * D.norm());
-    CHECK(Eigen::SelfAdjointEigenSolver<Matrix<M>>(D).eigenvalues().minCoeff() > 0.0);
+    CHECK(min_symmetric_eigenvalue(D) > 0.0);
     // C qd from the Christoffel matrix equals coriolis_vector.
     Matrix<M> C;
     Vector<M> Cqd, g, hvec, tau;

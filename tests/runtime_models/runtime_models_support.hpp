@@ -18,6 +18,7 @@
 #include <type_traits>
 #include <vector>
 
+#include "dense_linear_algebra.hpp"
 #include "leg3.hpp"
 #include "pendulum2.hpp"
 #include "semisimple.hpp"
@@ -268,10 +269,10 @@ ReferenceImpact reference_impact(const Vector<M>& q, const Vector<M>& qdm, const
   VectorXd bottom = J * qdm;
   for (Eigen::Index i = 0; i < m; ++i) bottom(i) *= (i % 3 == 2) ? -e : 0.0;
   rhs << D * qdm, bottom;
-  const Eigen::FullPivLU<MatrixXd> lu(K);
+  const testing::FullLuSolution lu = testing::full_lu_solve_checked(K, rhs);
   ReferenceImpact out;
-  out.regular = lu.isInvertible();
-  const VectorXd z = lu.solve(rhs);
+  out.regular = lu.invertible;
+  const VectorXd z = lu.x;
   out.qd_plus = z.head(n);
   out.Lambda = z.tail(m);
   return out;
@@ -291,10 +292,10 @@ ReferenceImpact thesis_eq_3_28(const Vector<M>& q, const Vector<M>& qdm, const s
   K.bottomLeftCorner(m, n) = J;
   VectorXd rhs = VectorXd::Zero(n + m);
   rhs.head(n) = D * qdm;
-  const Eigen::FullPivLU<MatrixXd> lu(K);
+  const testing::FullLuSolution lu = testing::full_lu_solve_checked(K, rhs);
   ReferenceImpact out;
-  out.regular = lu.isInvertible();
-  const VectorXd z = lu.solve(rhs);
+  out.regular = lu.invertible;
+  const VectorXd z = lu.x;
   out.qd_plus = z.head(n);
   out.Lambda = -z.tail(m);
   return out;

@@ -65,7 +65,7 @@ void check_constrained(const Vector<M>& q, const Vector<M>& qd, const Vector<M>&
   K.bottomLeftCorner(m, n) = J;
   VectorXd rhs(n + m);
   rhs << tau - h, -jdqd;
-  const VectorXd z = K.fullPivLu().solve(rhs);
+  const VectorXd z = testing::full_lu_solve(K, rhs);
   const double e_kkt =
       std::max((z.head(n) - qdd).norm() / (1.0 + qdd.norm()), (-z.tail(m) - lambda).norm() / (1.0 + lambda.norm()));
   CHECK(e_kkt <= 1e-8);

@@ -36,7 +36,7 @@ std::array<double, M::nq> pivots(const Matrix<M>& H) {
     if (m > 0) {
       const Eigen::MatrixXd rest = H.bottomRightCorner(m, m);
       const Eigen::VectorXd b = H.block(k + 1, k, m, 1);
-      dk -= b.dot(rest.ldlt().solve(b));
+      dk -= b.dot(testing::ldlt_solve(rest, b).col(0));
     }
     ratio[static_cast<std::size_t>(k)] = dk;
   }

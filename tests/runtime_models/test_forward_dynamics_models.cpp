@@ -65,7 +65,7 @@ TEMPLATE_TEST_CASE("forward dynamics inverts the generated inverse dynamics", "[
     CHECK(data.evaluations.mass_matrix == 0);
 
     // Reference solve: Eigen's dense LDL^T of D.
-    const Vector<M> qdd_ref = D.ldlt().solve(tau - ev.h(qd));
+    const Vector<M> qdd_ref = testing::ldlt_solve(D, tau - ev.h(qd));
     worst_ref = std::max(worst_ref, (qdd_ref - qdd).norm() / (1.0 + qdd.norm()));
 
     if constexpr (M::has_tree_parents) {

@@ -115,8 +115,8 @@ void check_impact(const Vector<M>& q, const Vector<M>& qdm, double e, Data<M>& d
       CHECK((J * r.qd_plus).norm() <= 1e-10 * vscale);  // the feet of S stop
     }
     // Exact energy balance with the apparent mass W at the feet.
-    const MatrixXd A = J * D.ldlt().solve(J.transpose());
-    const MatrixXd W = A.fullPivLu().inverse();
+    const MatrixXd A = J * testing::ldlt_solve(D, J.transpose());
+    const MatrixXd W = testing::full_lu_inverse(A);
     const VectorXd vm = J * qdm, vp = J * r.qd_plus;
     const double dK_formula = 0.5 * (vp.dot(W * vp) - vm.dot(W * vm));
     const double Km = ev.K(qdm), Kp = ev.K(r.qd_plus);
@@ -238,7 +238,7 @@ TEST_CASE("kinetic energy at impact: never rises for e = 0 or normal approach; m
       found = true;
       // The balance explains it: v- = (vt, vn) -> v+ = (0, 0, -e vn).
       const MatrixXd J = ev.J({k});
-      const MatrixXd W = (J * ev.D().ldlt().solve(J.transpose())).inverse();
+      const MatrixXd W = testing::full_lu_inverse(J * testing::ldlt_solve(ev.D(), J.transpose()));
       const VectorXd vm = J * qdm, vp = J * data.qd_plus;
       CHECK(Kp - Km == Approx(0.5 * (vp.dot(W * vp) - vm.dot(W * vm))).epsilon(1e-8));
       CHECK(std::abs(W(0, 2)) + std::abs(W(1, 2)) > 0.0);  // tangential-normal coupling
@@ -254,7 +254,7 @@ TEST_CASE("kinetic energy at impact: never rises for e = 0 or normal approach; m
     REQUIRE(impact_map<M>(data, best_q, best_qd, ContactSet<M>::of({best_k}), 1.0).ok());
     const Eval<M> ev(best_q);
     const MatrixXd J = ev.J({best_k});
-    const MatrixXd W = (J * ev.D().ldlt().solve(J.transpose())).inverse();
+    const MatrixXd W = testing::full_lu_inverse(J * testing::ldlt_solve(ev.D(), J.transpose()));
     const VectorXd vm = J * best_qd, vp = J * data.qd_plus;
     const char* foot = M::contact_names[static_cast<std::size_t>(best_k)];
     std::printf(
@@ -296,7 +296,7 @@ TEST_CASE("tripod12 and tripod15 agree on an impact with foot A pinned", "[impac
       res -= target;
       if (res.norm() < 1e-13) break;
       const MatrixXd Jb = e15.J({0, 1, 2}).leftCols(6);
-      q15.head<6>() -= Jb.colPivHouseholderQr().solve(res);
+      q15.head<6>() -= testing::qr_solve(Jb, res);
     }
     const Eval<tripod15> e15(q15);
     VectorXd feet15(9);
@@ -314,7 +314,7 @@ TEST_CASE("tripod12 and tripod15 agree on an impact with foot A pinned", "[impac
     VectorXd vfeet(9);
     vfeet << Vector3::Zero(), e12.J(0) * qd12, e12.J(1) * qd12;
     const MatrixXd J15 = e15.J({0, 1, 2});
-    qd15.head<6>() = J15.leftCols(6).colPivHouseholderQr().solve(vfeet - J15.rightCols(9) * qd15.tail<9>());
+    qd15.head<6>() = testing::qr_solve(J15.leftCols(6), vfeet - J15.rightCols(9) * qd15.tail<9>());
     REQUIRE((J15 * qd15 - vfeet).norm() <= 1e-9);
     CHECK(e15.K(qd15) == Approx(e12.K(qd12)).epsilon(1e-10));
     // The impact at B and C (foot A at rest and pinned in both).

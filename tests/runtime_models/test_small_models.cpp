@@ -9,6 +9,7 @@
 #include <cmath>
 
 #include "arm2_free.hpp"
+#include "dense_linear_algebra.hpp"
 #include "free_body.hpp"
 #include "pendulum1_baked.hpp"
 #include "slider1_contact.hpp"
@@ -144,7 +145,7 @@ TEST_CASE("arm2_free: fixed base, runtime parameters, no contacts", "[small_mode
   Eigen::Vector2d gq(g0 * (m1 * l1 / 2 * std::sin(q[0]) + m2 * (l1 * std::sin(q[0]) + a * std::sin(q[0] + q[1]))),
                      g0 * m2 * a * std::sin(q[0] + q[1]));
   REQUIRE(forward_dynamics<M>(data, q, qd, tau).ok());
-  const Eigen::Vector2d expected = D.ldlt().solve(-gq);
+  const Eigen::Vector2d expected = testing::ldlt_solve(D, -gq);
   CHECK((data.qdd - expected).norm() <= 1e-13 * (1 + expected.norm()));
   // runtime parameters change the answer without generating again
   M::Params heavier;

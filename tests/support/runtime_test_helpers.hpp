@@ -8,6 +8,7 @@
 #include <Eigen/Dense>
 
 #include "closed_form_pendulum2.hpp"
+#include "dense_linear_algebra.hpp"
 #include "point_mass3.hpp"
 #include "telescopic_tripod12.hpp"
 #include "tripodyn/types.hpp"
@@ -124,7 +125,7 @@ inline Eigen::VectorXd dense_kkt_solve(const Eigen::MatrixXd& D, const Eigen::Ma
   K.bottomLeftCorner(m, n) = J;
   Eigen::VectorXd rhs(n + m);
   rhs << top, bottom;
-  return K.fullPivLu().solve(rhs);
+  return full_lu_solve(K, rhs);
 }
 
 }  // namespace tripodyn::testing
