@@ -31,11 +31,9 @@ phase() {  # phase <name> <command...>: run it, record CPU and wall seconds
 phase configure cmake -S . -B build -G Ninja -DCMAKE_BUILD_TYPE=Release
 phase generator cmake --build build --target tripodyn-gen
 phase check ./build/generator/tripodyn-gen --quiet --check generated/ models/*.yaml
-phase build cmake --build build -j "$(nproc)"
-git diff --exit-code -- generated/
-phase test ./scripts/test.sh
-phase sanitize ./scripts/sanitize.sh
-git diff --exit-code -- generated/
+# the Release build and its tests beside the sanitized build (scripts/ci-build-and-test.sh)
+phase build+test ./scripts/ci-build-and-test.sh
+awk '{printf "  of which sanitize (beside it): %.1f s of CPU, %.1f s wall\n", $1 + $2, $3}' build/sanitize.time
 echo
 echo "commit $(git rev-parse --short HEAD), $(nproc) CPUs: $(lscpu | sed -n 's/^Model name: *//p')"
 echo "phase        CPU s   wall s"

@@ -9,7 +9,8 @@ if(TARGET tripodyn)
   target_compile_definitions(tripodyn_cli_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
   add_dependencies(tripodyn_cli_tests tripodyn)
   target_compile_options(tripodyn_cli_tests PRIVATE -Wall -Wextra)
-  set_tests_properties(tripodyn_cli_tests PROPERTIES TIMEOUT 60)
+  # 20 s under ASan at -O0; CI runs that build beside the Release tests
+  set_tests_properties(tripodyn_cli_tests PROPERTIES TIMEOUT 240)
 
   # hostile input to the analysis commands (gnuplot strings, bounds, NaN, exit codes)
   tripodyn_add_test(tripodyn_cli_hostile_tests
