@@ -1,14 +1,16 @@
-// The periodic kick-and-swing gait of tripod15 (gait_return_map.hpp): the
+// The periodic kick-and-swing gait of tripod15 (tripodyn/gait/): the
 // fixed point of the step's return map by Newton shooting from the section
 // state of one step started at rest, its Floquet multipliers, and what a
 // step of it does. Exit 0 if a fixed point was found.
 #include <cstdio>
 
-#include "gait_fixed_point.hpp"
+#include "tripod15.hpp"
+#include "tripodyn/gait/gait_fixed_point.hpp"
 
 int main() {
-  using namespace kick_and_swing;
-  const GaitFixedPoint g = find_gait_fixed_point();
+  using M = tripodyn::models::tripod15;
+  using namespace tripodyn::gait;
+  const GaitFixedPoint g = find_gait_fixed_point<M>();
   std::printf("%s after %d Newton steps, residual %.3e\n", g.newton.reason, g.newton.iterations, g.newton.residual);
   std::printf("s* =");
   for (int i = 0; i < g.newton.x.size(); ++i) std::printf(" %.9f", g.newton.x(i));
@@ -18,7 +20,7 @@ int main() {
   const Eigen::Rotation2Dd turn(g.step.yaw_turn);
   const Eigen::Vector2d cycle = g.step.translation + turn * g.step.translation + turn * turn * g.step.translation;
   std::printf("platform's own turn per step %.3e rad; over three steps the platform moves %.3e m\n",
-              g.step.yaw_turn - kick_and_swing::relabelling_turn(), cycle.norm());
+              g.step.yaw_turn - relabelling_turn<M>(), cycle.norm());
   std::printf("max |tau| %.3f N m, min normal force %.3f N, max friction ratio %.4f\n", g.step.max_abs_torque,
               g.step.min_normal_force, g.step.max_friction_ratio);
   std::printf("Floquet multipliers (|mu|):\n");

@@ -1,14 +1,20 @@
 // One kick-and-swing step of tripod15 (thesis §3.2) in the hybrid simulator:
 // three-leg stance, the kick, lift-off of foot C, two-leg stance with the
 // tilt passive and leg C on a virtual constraint of it, touchdown, impact,
-// three-leg stance (kick_and_swing.hpp). Prints the event log and the tilt.
+// three-leg stance (tripodyn/gait/kick_and_swing_step.hpp). Prints the event
+// log and the tilt.
 #include <cstdio>
 
-#include "kick_and_swing.hpp"
+#include "tripod15.hpp"
+#include "tripodyn/gait/kick_and_swing_step.hpp"
+#include "tripodyn/tripodyn.hpp"
 
 int main() {
-  using namespace kick_and_swing;
-  StepController control;
+  using M = tripodyn::models::tripod15;
+  using Vec = tripodyn::Vector<M>;
+  using Mode = tripodyn::Mode<M>;
+  using tripodyn::gait::pitch;
+  tripodyn::gait::StepController<M> control;
   tripodyn::Data<M> data;
   tripodyn::HybridOptions<M> opt;
   opt.dt = 0.01;
@@ -17,7 +23,7 @@ int main() {
   const auto print = [](double t, const Vec& q, const Vec&, Mode mode) {
     std::printf("t = %.3f s  tilt %+.4f rad  platform z %.4f m  feet %s\n", t, q(pitch), q(2), mode.to_string().c_str());
   };
-  const auto r = tripodyn::simulate_hybrid(data, posture(), Vec::Zero(), Mode::all(), control, 0.0, 0.6, print, opt);
+  const auto r = tripodyn::simulate_hybrid(data, tripodyn::gait::posture<M>({}), Vec::Zero(), Mode::all(), control, 0.0, 0.6, print, opt);
   std::printf("\nevents:\n");
   for (const auto& e : r.events)
     std::printf("  %.9f s  %-9s %-7s %s -> %s  K %.4f -> %.4f J\n", e.t, tripodyn::to_string(e.kind),

@@ -1,6 +1,6 @@
 # The hybrid simulator (runtime/include/tripodyn/hybrid): closed-form cases
 # on a ball (ball.hpp), tripod15 dropping and standing, leg3 landing, one kick-and-swing
-# step (examples/kick_and_swing), and runs between two reads of an
+# step and its periodic gait (tripodyn/gait), and runs between two reads of an
 # allocation counter (this executable replaces the global operator new,
 # which the other tests do not mind).
 tripodyn_add_test(tripodyn_hybrid_tests
@@ -8,5 +8,5 @@ tripodyn_add_test(tripodyn_hybrid_tests
           test_hybrid_no_allocation.cpp
   LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_leg3)
 target_compile_options(tripodyn_hybrid_tests PRIVATE -Wall -Wextra)
-target_include_directories(tripodyn_hybrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/examples/kick_and_swing)
+target_include_directories(tripodyn_hybrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tripodyn_hybrid_tests PROPERTIES LABELS runtime TIMEOUT 120)

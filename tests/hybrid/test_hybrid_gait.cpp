@@ -1,4 +1,4 @@
-// The kick-and-swing gait of tripod15 (examples/kick_and_swing/gait_*.hpp):
+// The kick-and-swing gait of tripod15 (tripodyn/gait/):
 // the leg relabelling is a symmetry (the same feet, energies and foot
 // velocities, checked with the model's own kinematics) whose third power is
 // the identity; the section's chart inverts its lift; the return map's
@@ -10,11 +10,18 @@
 #include <cmath>
 
 #include "dense_linear_algebra.hpp"
-#include "gait_fixed_point.hpp"
+#include "tripod15.hpp"
+#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripodyn/tripodyn.hpp"
 
-using namespace kick_and_swing;
+using namespace tripodyn::gait;
 
 namespace {
+
+using M = tripodyn::models::tripod15;
+using Vec = tripodyn::Vector<M>;
+constexpr int leg_A = tripodyn::gait::leg_A<M>, leg_B = tripodyn::gait::leg_B<M>;
+Vec posture() { return tripodyn::gait::posture<M>({}); }
 
 /// A state of three-leg stance off every symmetry: tilted, turned, moving.
 void generic_state(Vec& q, Vec& qd) {
@@ -30,7 +37,7 @@ void generic_state(Vec& q, Vec& qd) {
 Eigen::Vector4d feet_geometry(const Eigen::VectorXd& s) {
   tripodyn::Data<M> d;
   Vec q, qd;
-  section_lift(SectionCoordinates(s), q, qd, d);
+  section_lift<M>(SectionCoordinates(s), q, qd, d);
   Eigen::Vector3d p[3];
   for (int k = 0; k < 3; ++k) p[k] = tripodyn::contact_position(d, q, k);
   const Eigen::Vector3d c = (p[0] + p[1] + p[2]) / 3.0;
@@ -41,13 +48,13 @@ Eigen::Vector4d feet_geometry(const Eigen::VectorXd& s) {
 
 TEST_CASE("gait: the leg relabelling describes the same robot, and three of them are the identity", "[hybrid][gait]") {
   for (int k = 0; k < 3; ++k)  // the symmetry's condition: each leg's mount turned by the same angle
-    CHECK(std::remainder(M::legs[relabelled_foot(k)].mount_angle - M::legs[k].mount_angle - relabelling_turn(),
+    CHECK(std::remainder(M::legs[relabelled_foot(k)].mount_angle - M::legs[k].mount_angle - relabelling_turn<M>(),
                          2 * M_PI) == Approx(0.0).margin(1e-15));
   tripodyn::Data<M> d;
   Vec q, qd;
   generic_state(q, qd);
   Vec q1 = q, qd1 = qd;
-  relabel(q1, qd1);
+  relabel<M>(q1, qd1);
   for (int k = 0; k < 3; ++k) {
     const int old = relabelled_foot(k);
     CHECK((tripodyn::contact_position(d, q1, k) - tripodyn::contact_position(d, q, old)).norm() < 1e-12);
@@ -55,8 +62,8 @@ TEST_CASE("gait: the leg relabelling describes the same robot, and three of them
   }
   CHECK(tripodyn::kinetic_energy(d, q1, qd1) == Approx(tripodyn::kinetic_energy(d, q, qd)).epsilon(1e-12));
   CHECK(tripodyn::potential_energy(d, q1) == Approx(tripodyn::potential_energy(d, q)).epsilon(1e-12));
-  relabel(q1, qd1);
-  relabel(q1, qd1);
+  relabel<M>(q1, qd1);
+  relabel<M>(q1, qd1);
   q1(3) = std::remainder(q1(3) - q(3), 2 * M_PI) + q(3);  // the frame turned by 2π
   CHECK((q1 - q).norm() < 1e-12);
   CHECK((qd1 - qd).norm() < 1e-12);
@@ -67,7 +74,7 @@ TEST_CASE("gait: the canonical frame is a rigid motion the dynamics does not see
   Vec q, qd;
   generic_state(q, qd);
   Vec q1 = q, qd1 = qd;
-  to_canonical_frame(q1, qd1);
+  to_canonical_frame<M>(q1, qd1);
   CHECK(q1.head<2>().norm() == 0.0);
   CHECK(q1(3) == 0.0);
   for (int k = 0; k < 3; ++k) {
@@ -82,23 +89,23 @@ TEST_CASE("gait: the canonical frame is a rigid motion the dynamics does not see
 
 TEST_CASE("gait: the section's lift puts the feet on the ground at rest, and the chart inverts it", "[hybrid][gait]") {
   tripodyn::Data<M> d;
-  SectionCoordinates s = rest_section();
+  SectionCoordinates s = rest_section<M>();
   s.head<9>() += 0.01 * SectionCoordinates::LinSpaced(-1.0, 1.0).head<9>();
   s.tail<6>() << 0.05, -0.02, 0.01, 0.1, -0.2, 0.15;
   Vec q, qd;
-  REQUIRE(section_lift(s, q, qd, d));
+  REQUIRE(section_lift<M>(s, q, qd, d));
   for (int k = 0; k < 3; ++k) {
     CHECK(std::abs(tripodyn::contact_position(d, q, k).z()) < 1e-13);
     CHECK((tripodyn::contact_jacobian(d, q, k) * qd).norm() < 1e-12);
   }
-  CHECK((section_chart(q, qd) - s).norm() == 0.0);
+  CHECK((section_chart<M>(q, qd) - s).norm() == 0.0);
 }
 
 TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floquet multipliers", "[hybrid][gait]") {
-  const GaitFixedPoint g = find_gait_fixed_point();
+  const GaitFixedPoint g = find_gait_fixed_point<M>();
   INFO(g.newton.reason);
   REQUIRE(g.newton.converged);
-  const auto P = gait_map(gait_parameters());
+  const auto P = gait_map<M>(gait_parameters());
   const Eigen::VectorXd x = g.newton.x;
   const auto px = P(x);
   REQUIRE(px);

@@ -1,19 +1,26 @@
-// One kick-and-swing step of tripod15 (examples/kick_and_swing): the events
+// One kick-and-swing step of tripod15 (tripodyn/gait/kick_and_swing_step.hpp): the events
 // are the lift-off of foot C and its touchdown, in that order; the tilt is
 // passive (no torque on the platform's coordinates), the swing foot clears
 // the ground, lands where the virtual constraint puts it (H(φ_land) = 0 of
-// the constraint's design, kick_and_swing.hpp), and the run ends with all
+// the constraint's design), and the run ends with all
 // three feet pushing.
 #include <catch2/catch.hpp>
 
 #include <cmath>
 
-#include "kick_and_swing.hpp"
+#include "tripod15.hpp"
+#include "tripodyn/gait/kick_and_swing_step.hpp"
+#include "tripodyn/tripodyn.hpp"
 
-using namespace kick_and_swing;
+namespace {
+using M = tripodyn::models::tripod15;
+using Vec = tripodyn::Vector<M>;
+using Mode = tripodyn::Mode<M>;
+using tripodyn::gait::pitch;
+}  // namespace
 
 TEST_CASE("one kick-and-swing step of tripod15: lift-off, swing, touchdown, three feet down", "[hybrid][step]") {
-  StepController control;
+  tripodyn::gait::StepController<M> control;
   tripodyn::Data<M> data, check;
   double clearance = 0.0, base_torque = 0.0;
   const auto observe = [&](double t, const Vec& q, const Vec& qd, Mode mode) {
@@ -22,7 +29,7 @@ TEST_CASE("one kick-and-swing step of tripod15: lift-off, swing, touchdown, thre
   };
   tripodyn::HybridOptions<M> opt;
   opt.dt = 2e-3;
-  const auto r = tripodyn::simulate_hybrid(data, posture(), Vec::Zero(), Mode::all(), control, 0.0, 0.6, observe, opt);
+  const auto r = tripodyn::simulate_hybrid(data, tripodyn::gait::posture<M>({}), Vec::Zero(), Mode::all(), control, 0.0, 0.6, observe, opt);
   INFO(r.what());
   REQUIRE(r.ok());
   REQUIRE(r.events.size() == 2);

@@ -1,5 +1,6 @@
 #pragma once
-// The symmetries of tripod15 that make a gait of kick-and-swing steps a
+/// @file gait/leg_relabelling.hpp
+// The symmetries of a tripod (tripod15, tripod15_rt: any TripodModel) that make a gait of kick-and-swing steps a
 // fixed point (gait_return_map.hpp):
 //
 //  - relabel: the legs' names turned by one place, (A, B, C) ← (B, C, A).
@@ -19,9 +20,10 @@
 
 #include <Eigen/Dense>
 
-#include "kick_and_swing.hpp"
+#include "tripodyn/analysis/tripod_legs.hpp"
+#include "tripodyn/types.hpp"
 
-namespace kick_and_swing {
+namespace tripodyn::gait {
 
 /// Rz(ψ) Ry(θ) Rx(φ): the platform orientation of Z-Y-X Euler angles (yaw, pitch, roll).
 inline Eigen::Matrix3d zyx_rotation(const Eigen::Vector3d& ypr) {
@@ -50,32 +52,35 @@ inline Eigen::Matrix3d zyx_rate_matrix(const Eigen::Vector3d& ypr) {
 inline constexpr int relabelled_foot(int k) { return (k + 1) % 3; }
 
 /// The platform frame's turn of the relabelling: from leg C's mount to leg A's (2π/3, the header's legs).
-inline double relabelling_turn() {
-  return M::legs[tripodyn::analysis::leg_A].mount_angle - M::legs[tripodyn::analysis::leg_C].mount_angle;
+template <analysis::TripodModel M>
+double relabelling_turn() {
+  return M::legs[analysis::leg_A].mount_angle - M::legs[analysis::leg_C].mount_angle;
 }
 
 /// The state with the legs renamed (A, B, C) ← (B, C, A) and the platform frame turned by 2π/3 about its z axis.
-inline void relabel(Vec& q, Vec& qd) {
-  const Vec q0 = q, qd0 = qd;
-  const Eigen::Vector3d ypr = q0.segment<3>(3);
-  const Eigen::Vector3d omega = zyx_rate_matrix(ypr) * qd0.segment<3>(3);  // unchanged: the same motion
-  const Eigen::Matrix3d R = zyx_rotation(ypr) * Eigen::AngleAxisd(relabelling_turn(), Eigen::Vector3d::UnitZ());
+template <analysis::TripodModel M>
+void relabel(Vector<M>& q, Vector<M>& qd) {
+  const Vector<M> q0 = q, qd0 = qd;
+  const Eigen::Vector3d ypr = q0.template segment<3>(3);
+  const Eigen::Vector3d omega = zyx_rate_matrix(ypr) * qd0.template segment<3>(3);  // unchanged: the same motion
+  const Eigen::Matrix3d R = zyx_rotation(ypr) * Eigen::AngleAxisd(relabelling_turn<M>(), Eigen::Vector3d::UnitZ());
   const Eigen::Vector3d ypr_new = zyx_angles(R);
-  q.segment<3>(3) = ypr_new;
-  qd.segment<3>(3) = zyx_rate_matrix(ypr_new).lu().solve(omega);
-  using tripodyn::analysis::first_coordinate;
+  q.template segment<3>(3) = ypr_new;
+  qd.template segment<3>(3) = zyx_rate_matrix(ypr_new).lu().solve(omega);
+  using analysis::first_coordinate;
   for (int k = 0; k < 3; ++k) {
-    q.segment<3>(first_coordinate<M>(k)) = q0.segment<3>(first_coordinate<M>(relabelled_foot(k)));
-    qd.segment<3>(first_coordinate<M>(k)) = qd0.segment<3>(first_coordinate<M>(relabelled_foot(k)));
+    q.template segment<3>(first_coordinate<M>(k)) = q0.template segment<3>(first_coordinate<M>(relabelled_foot(k)));
+    qd.template segment<3>(first_coordinate<M>(k)) = qd0.template segment<3>(first_coordinate<M>(relabelled_foot(k)));
   }
 }
 
 /// The state in the world frame moved so that the platform centre is over the origin with yaw 0.
-inline void to_canonical_frame(Vec& q, Vec& qd) {
+template <analysis::TripodModel M>
+void to_canonical_frame(Vector<M>& q, Vector<M>& qd) {
   const Eigen::Rotation2Dd turn(-q(3));
   q(3) = 0.0;  // Z-Y-X: a turn of the world about z changes the yaw alone (and none of the Euler rates)
-  q.head<2>().setZero();
-  qd.head<2>() = turn * Eigen::Vector2d(qd.head<2>());
+  q.template head<2>().setZero();
+  qd.template head<2>() = turn * Eigen::Vector2d(qd.template head<2>());
 }
 
-}  // namespace kick_and_swing
+}  // namespace tripodyn::gait

@@ -1,4 +1,5 @@
 #pragma once
+/// @file gait/gait_return_map.hpp
 // The kick-and-swing step as a return map P on the section of
 // gait_section.hpp (just after a touchdown, three-leg stance):
 //
@@ -14,12 +15,13 @@
 #include <algorithm>
 #include <cmath>
 
-#include "gait_section.hpp"
-#include "kick_and_swing.hpp"
-#include "leg_relabelling.hpp"
-#include "tripodyn/tripodyn.hpp"
+#include "tripodyn/constrained_dynamics.hpp"
+#include "tripodyn/gait/gait_section.hpp"
+#include "tripodyn/gait/kick_and_swing_step.hpp"
+#include "tripodyn/gait/leg_relabelling.hpp"
+#include "tripodyn/hybrid/simulate_hybrid.hpp"
 
-namespace kick_and_swing {
+namespace tripodyn::gait {
 
 /// The gait's step parameters: those of one step landing where it stood and at a smaller tilt, a held
 /// three-leg stance until the kick, no stance after it.
@@ -48,16 +50,19 @@ struct GaitStep {
 };
 
 /// Observes a step: stops the run at the first sample after the touchdown; measures torques and forces.
+template <analysis::TripodModel M>
 class StepObserver {
  public:
-  StepObserver(StepController& control, GaitStep& out, bool measure) : control_(control), out_(out), measure_(measure) {}
-  bool operator()(double t, const Vec& q, const Vec& qd, Mode mode) {
-    if (mode == Mode::of({0, 1})) swung_ = true;
-    if (swung_ && mode == Mode::all()) return false;
+  using Vec = Vector<M>;
+  StepObserver(StepController<M>& control, GaitStep& out, bool measure)
+      : control_(control), out_(out), measure_(measure), check_(control.params()) {}
+  bool operator()(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
+    if (mode == Mode<M>::of({0, 1})) swung_ = true;
+    if (swung_ && mode == Mode<M>::all()) return false;
     if (!measure_) return true;
     const Vec tau = control_(t, q, qd, mode);
     out_.max_abs_torque = std::max(out_.max_abs_torque, tau.cwiseAbs().maxCoeff());
-    if (!tripodyn::constrained_dynamics(check_, q, qd, tau, mode).ok()) return true;
+    if (!constrained_dynamics(check_, q, qd, tau, mode).ok()) return true;
     for (int k = 0; k < 3; ++k)  // a foot that would pull is at a lift-off: the sample is at the mode change
       if (mode.contains(k) && check_.force(k).z() < 0.0) return true;
     for (int k = 0; k < 3; ++k) {
@@ -70,42 +75,59 @@ class StepObserver {
   }
 
  private:
-  StepController& control_;
+  StepController<M>& control_;
   GaitStep& out_;
   bool measure_;
   bool swung_ = false;
-  tripodyn::Data<M> check_;
+  Data<M> check_;
 };
 
+/// The hybrid simulator's options of one step: a fall below half the stance height, two events at most
+/// (lift-off, touchdown: the run's pulling torque could lift the foot again after it).
+template <analysis::TripodModel M>
+HybridOptions<M> step_options(const typename M::Params& params) {
+  HybridOptions<M> opt;
+  opt.height_coordinate = height;
+  opt.min_height = 0.5 * stance_height<M>(params);
+  opt.max_events = 2;
+  return opt;
+}
+
+/// The end time of a step's run: the kick's start and 3 s (a step lands well before it).
+inline double step_end_time(const StepParameters& p) { return p.kick_start + 3.0; }
+
+/// Whether a run's events are one step: foot C lifts off, then lands on three feet.
+template <analysis::TripodModel M>
+bool is_one_step(const EventLog<M>& events) {
+  return events.size() == 2 && events[0].kind == EventKind::lift_off && events[0].foot == 2 &&
+         events[1].kind == EventKind::touchdown && events[1].foot == 2 && events[1].after == Mode<M>::all();
+}
+
 /// P(s) and what the step did; ok false (and reason) if the step is not lift-off then touchdown of foot C.
-inline GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_parameters(), bool measure = false) {
+template <analysis::TripodModel M>
+GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_parameters(),
+                   const typename M::Params& params = typename M::Params{}, bool measure = false) {
   GaitStep out;
-  tripodyn::Data<M> data;
-  Vec q, qd;
-  if (!section_lift(s, q, qd, data)) return out.reason = "a knee puts no foot on the ground", out;
-  StepController control(p);
+  Data<M> data(params);
+  Vector<M> q, qd;
+  if (!section_lift<M>(s, q, qd, data)) return out.reason = "a knee puts no foot on the ground", out;
+  StepController<M> control(p, params);
   control.settle_from(q);
-  StepObserver observe(control, out, measure);
-  tripodyn::HybridOptions<M> opt;
-  opt.height_coordinate = 2;
-  opt.min_height = 0.3;
-  opt.max_events = 2;  // lift-off, touchdown: the run's pulling torque could lift the foot again after it
-  const auto r = tripodyn::simulate_hybrid(data, q, qd, Mode::all(), control, 0.0, p.kick_start + 3.0, observe, opt);
-  if (!r.ok() && r.status != tripodyn::Status::event_budget_exhausted) return out.reason = r.what(), out;
-  if (r.events.size() != 2 || r.events[0].kind != tripodyn::EventKind::lift_off || r.events[0].foot != 2 ||
-      r.events[1].kind != tripodyn::EventKind::touchdown || r.events[1].foot != 2 || r.events[1].after != Mode::all())
-    return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;
+  StepObserver<M> observe(control, out, measure);
+  const auto r = simulate_hybrid(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params));
+  if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
+  if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;
   const auto& land = r.events[1];
-  Vec q1 = land.q, qd1 = land.qd_after;
+  Vector<M> q1 = land.q, qd1 = land.qd_after;
   out.period = land.t;
-  out.translation = q1.head<2>();
+  out.translation = q1.template head<2>();
   out.impact_loss = land.kinetic_energy_before - land.kinetic_energy_after;
-  relabel(q1, qd1);
+  relabel<M>(q1, qd1);
   out.yaw_turn = q1(3);
-  to_canonical_frame(q1, qd1);
-  out.next = section_chart(q1, qd1);
+  to_canonical_frame<M>(q1, qd1);
+  out.next = section_chart<M>(q1, qd1);
   out.ok = true;
   return out;
 }
 
-}  // namespace kick_and_swing
+}  // namespace tripodyn::gait

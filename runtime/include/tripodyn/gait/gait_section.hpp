@@ -1,4 +1,5 @@
 #pragma once
+/// @file gait/gait_section.hpp
 // The Poincaré section of the kick-and-swing gait (gait_return_map.hpp) and
 // its chart: states of three-leg stance, just after a touchdown, in the
 // canonical frame (leg_relabelling.hpp: platform over the origin, yaw 0).
@@ -13,48 +14,56 @@
 // the feet at rest (J_legs q̇_legs = −J_platform q̇_platform, 9 x 9).
 #include <array>
 #include <cmath>
+#include <cstddef>
 
 #include <Eigen/Dense>
 
-#include "kick_and_swing.hpp"
+#include "tripodyn/contact_kinematics.hpp"
+#include "tripodyn/data.hpp"
+#include "tripodyn/gait/kick_and_swing_step.hpp"
 
-namespace kick_and_swing {
+namespace tripodyn::gait {
 
 using SectionCoordinates = Eigen::Matrix<double, 15, 1>;
 
 /// The coordinates of q that s holds, in the order of s(0..8).
-inline constexpr std::array<int, 9> section_positions{2, 4, 5, leg_A, leg_A + 1, leg_B, leg_B + 1, leg_C, leg_C + 1};
+template <analysis::TripodModel M>
+inline constexpr std::array<int, 9> section_positions{
+    2, 4, 5, leg_A<M>, leg_A<M> + 1, leg_B<M>, leg_B<M> + 1, leg_C<M>, leg_C<M> + 1};
 
 /// s of a state of the section (the canonical frame's x, y, yaw, the knees and the legs' rates dropped).
-inline SectionCoordinates section_chart(const Vec& q, const Vec& qd) {
+template <analysis::TripodModel M>
+SectionCoordinates section_chart(const Vector<M>& q, const Vector<M>& qd) {
   SectionCoordinates s;
-  for (std::size_t i = 0; i < section_positions.size(); ++i) s(static_cast<int>(i)) = q(section_positions[i]);
-  s.tail<6>() = qd.head<6>();
+  for (std::size_t i = 0; i < section_positions<M>.size(); ++i) s(static_cast<int>(i)) = q(section_positions<M>[i]);
+  s.tail<6>() = qd.template head<6>();
   return s;
 }
 
 /// The state of s: feet on the ground (|height| < 1e-13 m) and at rest; false if a knee finds no root.
-inline bool section_lift(const SectionCoordinates& s, Vec& q, Vec& qd, tripodyn::Data<M>& data) {
-  q = posture();
-  q.head<6>().setZero();
-  for (std::size_t i = 0; i < section_positions.size(); ++i) q(section_positions[i]) = s(static_cast<int>(i));
-  const int knees[3] = {leg_A + 2, leg_B + 2, leg_C + 2};
+/// The model's parameters are data's.
+template <analysis::TripodModel M>
+bool section_lift(const SectionCoordinates& s, Vector<M>& q, Vector<M>& qd, Data<M>& data) {
+  q = posture<M>(data.params());
+  q.template head<6>().setZero();
+  for (std::size_t i = 0; i < section_positions<M>.size(); ++i) q(section_positions<M>[i]) = s(static_cast<int>(i));
+  const int knees[3] = {leg_A<M> + 2, leg_B<M> + 2, leg_C<M> + 2};
   for (int k = 0; k < 3; ++k) {
     for (int it = 0;; ++it) {
-      const double h = tripodyn::contact_position(data, q, k).z();
+      const double h = contact_position(data, q, k).z();
       if (std::abs(h) < 1e-13) break;
-      const double dh = tripodyn::contact_jacobian(data, q, k)(2, knees[k]);
+      const double dh = contact_jacobian(data, q, k)(2, knees[k]);
       if (it == 50 || !(std::abs(dh) > 1e-9)) return false;
       q(knees[k]) -= h / dh;
     }
   }
   Eigen::Matrix<double, 9, M::nq> J;
-  for (int k = 0; k < 3; ++k) J.middleRows<3>(3 * k) = tripodyn::contact_jacobian(data, q, k);
+  for (int k = 0; k < 3; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data, q, k);
   qd.setZero();
-  qd.head<6>() = s.tail<6>();
-  const Eigen::Matrix<double, 9, 1> rhs = -J.leftCols<6>() * qd.head<6>();
-  qd.tail<9>() = J.rightCols<9>().partialPivLu().solve(rhs);
+  qd.template head<6>() = s.tail<6>();
+  const Eigen::Matrix<double, 9, 1> rhs = -J.template leftCols<6>() * qd.template head<6>();
+  qd.template tail<9>() = J.template rightCols<9>().partialPivLu().solve(rhs);
   return true;
 }
 
-}  // namespace kick_and_swing
+}  // namespace tripodyn::gait
