@@ -110,7 +110,7 @@ GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_p
   GaitStep out;
   Data<M> data(params);
   Vector<M> q, qd;
-  if (!section_lift<M>(s, q, qd, data)) return out.reason = "a knee puts no foot on the ground", out;
+  if (!section_lift<M>(s, q, qd, data)) return out.reason = "no platform pose puts the three feet on the ground", out;
   StepController<M> control(p, params);
   control.settle_from(q);
   StepObserver<M> observe(control, out, measure);
