@@ -33,15 +33,12 @@ add_library(tripodyn_cli_core STATIC
   viewer/motion_csv.cpp
   viewer/viewer_page.cpp)
 target_include_directories(tripodyn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-# The viewer's player script, compiled in as a raw string; three.js is read at
-# view time from Debian's libjs-three (or TRIPODYN_THREE_JS_DIR) and inlined in the page.
+# The viewer's page (tripodyn/viewer/, header-only, shared with the Python
+# modules): three.js is read when a page is made, from Debian's libjs-three
+# (or the environment's TRIPODYN_THREE_JS_DIR), and inlined in the page. PUBLIC:
+# every translation unit that includes the header must see the same folder.
 set(TRIPODYN_THREE_JS_DIR /usr/share/javascript/three CACHE PATH "Folder of three.min.js (Debian libjs-three)")
-file(READ ${CMAKE_CURRENT_SOURCE_DIR}/viewer/viewer_page.js viewer_page_js)
-file(CONFIGURE OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/include/viewer_page_js.inc
-  CONTENT "R\"tripodyn_js(@viewer_page_js@)tripodyn_js\"\n" @ONLY)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS viewer/viewer_page.js)
-target_include_directories(tripodyn_cli_core PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_compile_definitions(tripodyn_cli_core PRIVATE TRIPODYN_THREE_JS_DIR="${TRIPODYN_THREE_JS_DIR}")
+target_compile_definitions(tripodyn_cli_core PUBLIC TRIPODYN_THREE_JS_DIR="${TRIPODYN_THREE_JS_DIR}")
 target_link_libraries(tripodyn_cli_core PUBLIC
   tripodyn_runtime fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(tripodyn_cli_core PRIVATE -Wall -Wextra)

@@ -23,21 +23,12 @@
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/simulate.hpp"
 #include "tripodyn/types.hpp"
+#include "tripodyn/viewer/model_page.hpp"
 
 namespace tripodyn::cli {
 
 template <GeneratedModel M>
 class ModelAdapter final : public Model {
-  /// Models generated with frame_transforms (every bundled one; a model file's
-  /// `functions` may leave it out, a hand-written test model has none).
-  static constexpr bool kHasFramePoses = requires(const typename M::Trig& t, const double* q, const typename M::Constants& k,
-                                                  double* out) {
-    M::frame_transforms(t, q, k, out);
-    M::frame_names;
-    M::frame_parents;
-    M::contact_frames;
-  };
-
  public:
   using Params = typename M::Params;
   using Vec = Vector<M>;
@@ -48,11 +39,6 @@ class ModelAdapter final : public Model {
   ModelAdapter() : description_(M::description), model_file_(M::model_file) {
     for (const char* c : M::pinned_contacts) pinned_.emplace_back(c);
     for (int i : M::passive_coordinates) passive_.push_back(i);
-    if constexpr (kHasFramePoses) {
-      for (const char* f : M::frame_names) frame_names_.emplace_back(f);
-      for (int f : M::frame_parents) frame_parents_.push_back(f);
-      for (int f : M::contact_frames) contact_frames_.push_back(f);
-    }
     for (int k = 0; k < M::nq; ++k)
       coordinates_.push_back({M::coordinate_names[static_cast<std::size_t>(k)], M::coordinate_docs[static_cast<std::size_t>(k)]});
     for (int k = 0; k < M::n_contacts; ++k) contacts_.push_back({M::contact_names[static_cast<std::size_t>(k)], ""});
@@ -183,28 +169,20 @@ class ModelAdapter final : public Model {
 
   const std::vector<int>& passive_coordinates() const override { return passive_; }
 
-  const std::vector<std::string>& frame_names() const override { return frame_names_; }
-  const std::vector<int>& frame_parents() const override { return frame_parents_; }
-  const std::vector<int>& contact_frames() const override { return contact_frames_; }
   Eigen::VectorXd posture() const override {
     Eigen::VectorXd q = Eigen::VectorXd::Zero(M::nq);
     if constexpr (requires { M::posture; })
       for (int k = 0; k < M::nq; ++k) q(k) = M::posture[static_cast<std::size_t>(k)];
     return q;
   }
-  void poses(const ParameterValues& pv, const Eigen::VectorXd& qx, std::vector<double>& frames,
-             std::vector<double>& contacts) const override {
-    if constexpr (!kHasFramePoses) {
+  viewer::Scene viewer_scene(const ParameterValues& pv, const std::vector<double>& t, const std::vector<Eigen::VectorXd>& q,
+                             const std::vector<std::vector<double>>& forces, std::size_t max_rows) const override {
+    if constexpr (!viewer::ViewableModel<M>) {
       throw UsageError(fmt::format("model {} was generated without frame_transforms (its model file's functions)", M::name));
     } else {
-      const typename M::Constants consts = M::constants(params(pv));
-      const Vec q = fixed(qx);
-      typename M::Trig t{};
-      M::trig(q.data(), t);
-      frames.assign(12 * static_cast<std::size_t>(M::n_frames), 0.0);
-      contacts.assign(3 * static_cast<std::size_t>(M::n_contacts), 0.0);
-      M::frame_transforms(t, q.data(), consts, frames.data());
-      for (int k = 0; k < M::n_contacts; ++k) M::contact_position(k, t, q.data(), consts, contacts.data() + 3 * k);
+      return viewer::make_scene<M>(
+          params(pv), t.size(), [&](std::size_t r) { return t[r]; }, [&](std::size_t r) { return q[r].data(); },
+          [&](std::size_t r) { return forces.empty() ? nullptr : forces[r].data(); }, max_rows);
     }
   }
 
@@ -255,8 +233,6 @@ class ModelAdapter final : public Model {
   std::vector<std::string> pinned_;
   std::vector<ParameterInfo> parameters_;
   std::vector<int> passive_;
-  std::vector<std::string> frame_names_;
-  std::vector<int> frame_parents_, contact_frames_;
 };
 
 }  // namespace tripodyn::cli

@@ -16,6 +16,7 @@
 
 #include "analysis_requests.hpp"
 #include "tripodyn/simulation_options.hpp"
+#include "tripodyn/viewer/page.hpp"
 
 namespace tripodyn::cli {
 
@@ -124,17 +125,15 @@ class Model {
                                      const SimulationObserver& observe) const = 0;
   virtual ImpactOutcome impact(const ParameterValues& p, const ImpactRequest& req) const = 0;
 
-  /// The model file's frames (names, parent index or -1 for the world), for viewers.
-  virtual const std::vector<std::string>& frame_names() const = 0;
-  virtual const std::vector<int>& frame_parents() const = 0;
-  /// The frame each contact is fixed in (an index into frame_names, -1 the world).
-  virtual const std::vector<int>& contact_frames() const = 0;
   /// The model file's `posture` (0 where it gives none).
   virtual Eigen::VectorXd posture() const = 0;
-  /// At q: every frame's world pose, 12 doubles each (3 x 4 column-major: rotation columns, then
-  /// origin) into `frames`, and every contact's world position, 3 each, into `contacts`.
-  virtual void poses(const ParameterValues& p, const Eigen::VectorXd& q, std::vector<double>& frames,
-                     std::vector<double>& contacts) const = 0;
+  /// What the viewer page draws along the rows (t[r], q[r]) kept of at most `max_rows`
+  /// (tripodyn/viewer/model_page.hpp): every frame's world pose and every contact's position, computed by the
+  /// generated code; `forces` (empty, or 3 a contact a row) the ground's force on each foot. UsageError for a
+  /// model generated without frame_transforms.
+  virtual viewer::Scene viewer_scene(const ParameterValues& p, const std::vector<double>& t,
+                                     const std::vector<Eigen::VectorXd>& q,
+                                     const std::vector<std::vector<double>>& forces, std::size_t max_rows) const = 0;
 
   /// Indices of the passive coordinates (the model file's `passive`).
   virtual const std::vector<int>& passive_coordinates() const = 0;

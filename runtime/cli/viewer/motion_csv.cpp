@@ -12,6 +12,7 @@
 #include <fstream>
 
 #include "cli_common.hpp"
+#include "tripodyn/viewer/page.hpp"
 
 namespace tripodyn::cli {
 
@@ -111,17 +112,14 @@ Motion read_motion_csv(const std::string& path, const Model& model, const Eigen:
 }
 
 void thin_motion(Motion& m, std::size_t max_rows) {
-  if (max_rows < 2 || m.t.size() <= max_rows) return;
-  const std::size_t k = (m.t.size() - 1 + max_rows - 2) / (max_rows - 1);  // rows 0, k, 2k, .. and the last
+  if (m.t.size() <= max_rows) return;
   Motion kept;
   kept.missing = m.missing;
-  const auto keep = [&](std::size_t r) {
+  for (const std::size_t r : viewer::thinned_rows(m.t.size(), max_rows)) {
     kept.t.push_back(m.t[r]);
     kept.q.push_back(m.q[r]);
     if (!m.forces.empty()) kept.forces.push_back(m.forces[r]);
-  };
-  for (std::size_t i = 0; i < m.t.size(); i += k) keep(i);
-  if ((m.t.size() - 1) % k != 0) keep(m.t.size() - 1);
+  }
   m = std::move(kept);
 }
 

@@ -1,3 +1,14 @@
+#pragma once
+/// @file viewer/player_script.hpp
+/// The viewer page's player (plain JavaScript over three.js r111): reads
+/// window.TRIPODYN_MOTION (viewer/page.hpp) and draws links, joints, feet,
+/// the ground, the support polygon and the feet's forces, with play/pause,
+/// a time slider, speed, mouse orbit, and window.tripodynViewer for tests
+/// (docs/viewer.md).
+
+namespace tripodyn::viewer {
+
+inline constexpr const char* player_script = R"tripodyn_js(
 // tripodyn viewer: animates the poses `tripodyn view` computed (data: window.TRIPODYN_MOTION).
 // World axes: z up. Each frame pose is 12 numbers, 3 x 4 column-major (rotation columns, origin).
 (function () {
@@ -216,3 +227,6 @@
     document.getElementById('selftest').textContent = JSON.stringify(out);
   }
 })();
+)tripodyn_js";
+
+}  // namespace tripodyn::viewer
