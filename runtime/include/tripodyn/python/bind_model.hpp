@@ -12,7 +12,7 @@
 /// the model's facts (names, coordinates, contacts, parameters), its
 /// parameters as attributes (bind_params.hpp), the runtime algorithms on
 /// one state or a batch (bind_dynamics.hpp, bind_contacts.hpp,
-/// bind_solvers.hpp, bind_simulate.hpp). The analyses are bound on the
+/// bind_solvers.hpp, bind_simulate.hpp) and its viewer page (bind_view.hpp). The analyses are bound on the
 /// class it returns: bind_analysis<M>(cls) binds every one the model can
 /// use, bind_phase_portrait / bind_push / bind_three_leg one each (the
 /// module source includes only the headers of those it binds). One
@@ -29,6 +29,7 @@
 #include "tripodyn/python/bind_reference_loop.hpp"
 #include "tripodyn/python/bind_simulate.hpp"
 #include "tripodyn/python/bind_solvers.hpp"
+#include "tripodyn/python/bind_view.hpp"
 #include "tripodyn/python/model_state.hpp"
 
 namespace tripodyn::python {
@@ -83,6 +84,7 @@ py::class_<ModelState<M>> bind_model(py::module_& module) {
   bind_impact<M>(cls);
   bind_simulate<M>(cls);
   bind_reference_loop<M>(cls);
+  bind_view<M>(cls);
   return cls;
 }
 

@@ -21,9 +21,14 @@
 
 namespace tripodyn::viewer {
 
+/// The file cannot be written (no such folder, not a regular file, a full disk).
+struct WriteError : ViewerError {
+  using ViewerError::ViewerError;
+};
+
 inline void write_file_atomically(const std::string& path, std::string_view text) {
-  const auto fail = [&](const std::string& why) { throw ViewerError(path + ": " + why); };
-  if (path.empty()) throw ViewerError("viewer: empty file name");
+  const auto fail = [&](const std::string& why) { throw WriteError(path + ": " + why); };
+  if (path.empty()) throw WriteError("viewer: empty file name");
   const auto slash = path.find_last_of('/');
   const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path.substr(0, slash));
   const std::string base = slash == std::string::npos ? path : path.substr(slash + 1);
