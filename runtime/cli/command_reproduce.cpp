@@ -2,7 +2,8 @@
 //
 // Regenerates the thesis figures the analysis layer reproduces (every
 // entry of the figure registry, runtime/cli/figures/), each as CSV + PNG in
-// DIR, with one progress line per figure and its key numbers. DIR is
+// DIR, and a viewer page (HTML) of each motion a figure computes (docs/viewer.md),
+// with one progress line per figure and its key numbers. DIR is
 // created if missing (its parent must exist). DIR/results.json collects the
 // numbers of every figure; with --json it is also the last line of stdout.
 // With --only, results.json keeps the entries of the other figures from an
@@ -28,6 +29,7 @@
 #include "model_registry.hpp"
 #include "viewer/motion_csv.hpp"
 #include "viewer/viewer_page.hpp"
+#include "tripodyn/viewer/page.hpp"
 
 namespace tripodyn::cli {
 
@@ -94,6 +96,16 @@ class ReproduceCommand final : public Command {
             std::cerr << fmt::format("tripodyn reproduce: no viewer page for {}: {}\n", csv, e.what());
           }
         }
+        for (const auto& page : o.pages) {
+          try {
+            AtomicFile file(page.html);
+            file.write(viewer::page_html(page.scene(), page.title));
+            file.commit();
+            o.files.push_back(page.html);
+          } catch (const viewer::ThreeJsMissing& e) {
+            std::cerr << fmt::format("tripodyn reproduce: no viewer page {}: {}\n", page.html, e.what());
+          }
+        }
         const double sec = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::cout << fmt::format("done in {:.2f} s: {}\n", sec, o.summary);
         nlohmann::ordered_json j;
@@ -125,12 +137,14 @@ class ReproduceCommand final : public Command {
   }
 
  private:
-  /// The viewer page of a figure's motion beside its CSV (<stem>.html), as `tripodyn view` writes it.
+  /// The viewer page of a figure's motion beside its CSV (<stem>.html), as `tripodyn view --max-rows 500` writes it.
   static std::string write_viewer_page(const std::string& model_name, const std::string& csv) {
     const Model& m = find_model(model_name);
     const ParameterValues p = m.default_parameters();
     const std::string html = csv.substr(0, csv.rfind('.')) + ".html";
-    const std::string page = viewer_page(m, p, read_motion_csv(csv, m, m.posture()), csv.substr(csv.rfind('/') + 1));
+    Motion motion = read_motion_csv(csv, m, m.posture());
+    thin_motion(motion, figures::page_rows);
+    const std::string page = viewer_page(m, p, motion, csv.substr(csv.rfind('/') + 1));
     AtomicFile file(html);
     file.write(page);
     file.commit();

@@ -249,11 +249,24 @@ class PhaseReport {
     return f;
   }
 
-  /// Trajectories through the starts (forward and backward: the whole curve) and the torques forward.
+  /// Trajectories through the starts (forward and backward: the whole curve) and the torques forward. The
+  /// trajectories' table also has every other coordinate, Φ(s) of the constraint, so that `tripodyn view` draws
+  /// the whole motion.
   void trajectory_tables(const std::vector<std::array<double, 2>>& starts, const std::array<double, 2>& rate,
                          CsvTable& traj, CsvTable& torques) {
     const std::string s_name = passive_name();
     traj = CsvTable{{"trajectory", "t", s_name, s_name + "_rate", s_name + "_accel"}, {}, {}, {}};
+    const int passive = study_.passive();
+    for (int i = 0; i < M::nq; ++i)
+      if (i != passive) traj.columns.push_back(M::coordinate_names[static_cast<std::size_t>(i)]);
+    const auto traj_row = [&](double id, const auto& x) {
+      std::vector<double> row{id, x.t, x.s, x.rate, x.accel};
+      Vec q, dq, ddq;
+      study_.constraint().evaluate(x.s, q, dq, ddq);
+      for (int i = 0; i < M::nq; ++i)
+        if (i != passive) row.push_back(q[i]);
+      return row;
+    };
     std::vector<std::string> cols{"trajectory", "t", s_name};
     for (int i = 0; i < M::nq; ++i) cols.push_back("tau_" + std::string(M::coordinate_names[static_cast<std::size_t>(i)]));
     torques = CsvTable{cols, {}, {}, {}};
@@ -263,7 +276,7 @@ class PhaseReport {
       const auto tr = study_.trajectory(starts[k], rate[0], rate[1]);
       const double id = static_cast<double>(k);
       for (const auto* run : {&tr.forward, &tr.backward}) {
-        for (const auto& x : *run) traj.rows.push_back({id, x.t, x.s, x.rate, x.accel});
+        for (const auto& x : *run) traj.rows.push_back(traj_row(id, x));
         if (!traj.rows.empty()) traj.block_ends.push_back(traj.rows.size() - 1);
         if (run != &tr.forward) continue;
         for (std::size_t i = 0; i < tr.forward.size(); ++i) {

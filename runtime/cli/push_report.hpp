@@ -181,9 +181,11 @@ inline std::vector<std::string> write_plots(const PushRequest& req, const std::s
 
 }  // namespace push_detail
 
-/// The push of `req` on M with its passive coordinate `passive`: JSON, and the CSV and PNGs if req.out_dir is set.
+/// The push of `req` on M with its passive coordinate `passive`: JSON, and the CSV and PNGs if req.out_dir is set;
+/// `dopri5_runs`, if given, gets the accurate run of each force (in req.forces' order).
 template <GeneratedModel M>
-nlohmann::ordered_json run_push(const typename M::Params& params, int passive, const PushRequest& req) {
+nlohmann::ordered_json run_push(const typename M::Params& params, int passive, const PushRequest& req,
+                                std::vector<analysis::Trajectory>* dopri5_runs = nullptr) {
   using namespace tripodyn::analysis;
   const Vector<M> q = push_detail::frozen_posture<M>(passive, req);
   const ReducedDynamics<M> rd(params, VirtualConstraint<M>::frozen(passive, q));
@@ -213,6 +215,7 @@ nlohmann::ordered_json run_push(const typename M::Params& params, int passive, c
     accurates.push_back(pp.accurate(f, req.h * req.steps, req.h));
     out["forces"].push_back(push_detail::force_json(pp, req, f, eulers.back(), accurates.back()));
   }
+  if (dopri5_runs) *dopri5_runs = accurates;
   if (!req.out_dir) return out;
   const std::string name = M::coordinate_names[static_cast<std::size_t>(passive)];
   const std::string base = *req.out_dir + "/" + req.prefix, csv = base + "_trajectories.csv", field_csv = base + "_field.csv";

@@ -254,3 +254,94 @@ TEST_CASE("reproduce writes a viewer page beside a motion's CSV", "[input]") {
   const std::string html = read_file(page);
   CHECK(html.find("window.TRIPODYN_MOTION = {\"model\":\"tripod15\"") != std::string::npos);
 }
+
+namespace {
+
+/// The JSON a page hands its player (window.TRIPODYN_MOTION).
+json page_motion(const std::string& page) {
+  const std::string html = read_file(page);
+  const std::string mark = "window.TRIPODYN_MOTION = ";
+  const auto begin = html.find(mark);
+  REQUIRE(begin != std::string::npos);
+  const auto end = html.find(";\n</script>", begin);
+  REQUIRE(end != std::string::npos);
+  return json::parse(html.substr(begin + mark.size(), end - begin - mark.size()));
+}
+
+std::array<double, 3> origin(const json& m, std::size_t row, const std::string& frame) {
+  const auto& names = m["frames"];
+  const auto f = std::size_t(std::find(names.begin(), names.end(), frame) - names.begin());
+  REQUIRE(f < names.size());
+  const auto& T = m["T"][row];
+  return {T[12 * f + 9].get<double>(), T[12 * f + 10].get<double>(), T[12 * f + 11].get<double>()};
+}
+
+double distance(const std::array<double, 3>& a, const std::array<double, 3>& b) {
+  return std::sqrt((a[0] - b[0]) * (a[0] - b[0]) + (a[1] - b[1]) * (a[1] - b[1]) + (a[2] - b[2]) * (a[2] - b[2]));
+}
+
+}  // namespace
+
+TEST_CASE("reproduce writes a viewer page for every motion it computes", "[input]") {
+  const std::string dir = scratch() + "/motions";
+  REQUIRE(::mkdir(dir.c_str(), 0755) == 0);
+  const Run r = run(TRIPODYN_EXE, {"reproduce", "--out", dir, "--only", "3.12,4.1p,4.9,4.11b,4.12,4.14"});
+  INFO(r.out << r.err);
+  REQUIRE(r.code == 0);
+  const json results = json::parse(read_file(dir + "/results.json"));
+  const auto listed = [&](const std::string& id, const std::string& name) {
+    const auto files = results[id]["files"].get<std::vector<std::string>>();
+    INFO(id << ": " << name);
+    CHECK(std::find(files.begin(), files.end(), dir + "/" + name) != files.end());
+    const json m = page_motion(dir + "/" + name);
+    CHECK(m["t"].size() <= 500);  // thinned
+    return m;
+  };
+  {  // a phase portrait: its first trajectory, the frozen leg at its frozen posture
+    const json m = listed("3.12", "fig_3_12_frozen_trajectories.html");
+    CHECK(m["model"] == "semisimple");
+    CHECK(m["held_at_posture"].empty());  // the trajectories' CSV has every coordinate
+    const auto rows = csv_rows(dir + "/fig_3_12_frozen_trajectories.csv");  // trajectory,t,phi0,_rate,_accel,theta1c,theta2c
+    REQUIRE(rows.size() > 10);
+    for (const auto& row : rows) {
+      CHECK(row[5] == 0.0);  // Fig. 3.12: theta1c = 0, theta2c = pi/6
+      CHECK(std::abs(row[6] - M_PI / 6) < 1e-15);
+    }
+  }
+  {  // the push: one page a force, the rod's tip where phi1 of the dopri5 run puts it
+    const auto rows = csv_rows(dir + "/fig_4_09_push_trajectories.csv");  // t, then per force: euler, rate, dopri5, rate
+    const double forces[] = {8.7, 8.8, 8.9, 8.95};
+    const char* names[] = {"8.7", "8.8", "8.9", "8.95"};
+    for (int i = 0; i < 4; ++i) {
+      const json m = listed("4.9", std::string("fig_4_09_push_f") + names[i] + ".html");
+      CHECK(m["model"] == "pendulum2");
+      INFO("f = " << forces[i]);
+      for (std::size_t k = 0; k < m["t"].size(); k += 37) {
+        const double t = m["t"][k];
+        const auto row = std::find_if(rows.begin(), rows.end(), [&](const auto& x) { return std::abs(x[0] - t) < 1e-9; });
+        REQUIRE(row != rows.end());
+        const double phi = (*row)[3 + 4 * static_cast<std::size_t>(i)], d = 0.9;  // the rod at d = 0.9 m, turned by phi1 about x
+        const auto& p = m["P"][k];
+        CHECK(std::abs(p[0].get<double>()) < 1e-12);
+        CHECK(std::abs(p[1].get<double>() + d * std::sin(phi)) < 1e-9);
+        CHECK(std::abs(p[2].get<double>() - d * std::cos(phi)) < 1e-9);
+      }
+    }
+  }
+  {  // the prototype's stance: tripod15_rt's links at the prototype's lengths
+    const json m = listed("4.1p", "fig_4_01p_three_leg.html");
+    CHECK(m["model"] == "tripod15_rt");
+    CHECK(m.contains("F"));  // the feet's forces, from the CSV
+    for (std::size_t k : {std::size_t(0), m["t"].size() - 1}) {  // models/prototype.urdf: links 0.04, 0.2, 0.2 m
+      CHECK(std::abs(distance(origin(m, k, "C_mount"), origin(m, k, "C_hip")) - 0.04) < 1e-12);
+      CHECK(std::abs(distance(origin(m, k, "C_hip"), origin(m, k, "C_thigh")) - 0.2) < 1e-12);
+      CHECK(std::abs(distance(origin(m, k, "C_thigh"), origin(m, k, "C_shank")) - 0.2) < 1e-12);
+    }
+  }
+  {  // the balance runs: the CSV's motion, one page a start rate, the thesis generator's runs
+    CHECK(listed("4.12", "fig_4_12_phi0.html")["held_at_posture"] == json::array({"theta1c"}));
+    listed("4.12", "fig_4_12_phi0_tilt_chart.html");
+    for (const char* rate : {"0.05", "0.1", "0.2"}) listed("4.14", std::string("fig_4_14_balance_phase_rate") + rate + ".html");
+    for (const char* rate : {"0", "0.1"}) listed("4.11b", std::string("fig_4_11b_thesis_generator_rate") + rate + ".html");
+  }
+}

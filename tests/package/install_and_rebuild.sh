@@ -19,6 +19,9 @@
 #     as `python3`): "python-tour" on the build tree, then
 #     "python-downstream-cmake" and "python-downstream-run": arm2 as a Python
 #     module against the installed package prints my_controller's tau.
+# Between 2 and 3, "downstream-view" writes arm2's viewer page (checked in
+# headless Chromium where it is installed); the Python module's view() must
+# write the same poses.
 set -euo pipefail
 src=$1 build_dir=$2 generator=$3 cxx=$4 python=${5:-}
 snippet() { "$src/tests/package/readme_snippet.sh" "$src/README.md" "$1"; }
@@ -48,6 +51,24 @@ bash -e build.sh > "$work/build1.log" 2>&1 || { cat "$work/build1.log"; fail "do
 grep -q "tripodyn-gen: deriving arm2" "$work/build1.log" || fail "first build did not generate arm2"
 grep -q "tripodyn-gen: deriving leg3" "$work/build1.log" || fail "first build did not generate leg3"
 before=$(./build/my_controller)
+
+# the viewer page of arm2, through the installed tripodyn/viewer/model_page.hpp (three.js of Debian's libjs-three)
+if [ -e /usr/share/javascript/three/three.min.js ] || [ -n "${TRIPODYN_THREE_JS_DIR:-}" ]; then
+  snippet downstream-view > view.sh
+  bash -e view.sh > "$work/view.log" || { cat "$work/view.log"; fail "downstream-view snippet"; }
+  grep -q '^window.TRIPODYN_MOTION = {"model":"arm2","frames":\["L1","L2"\],"parents":\[-1,0\],"contacts":\["tip"\]' arm2.html ||
+    fail "arm2.html holds no motion of arm2's frames"
+  rows=$(grep -o '"t":\[[^]]*\]' arm2.html | tr -cd ',' | wc -c)
+  [ "$rows" -eq 200 ] || fail "arm2.html: $((rows + 1)) times, expected 201 (2 s every 0.01 s)"
+  if command -v chromium > /dev/null; then  # the page in a real browser: no console error, a drawn canvas
+    chromium --headless=new --no-sandbox --use-angle=swiftshader --enable-unsafe-swiftshader --enable-logging=stderr \
+      --v=0 --user-data-dir="$work/chromium" --window-size=800,600 --virtual-time-budget=4000 --dump-dom \
+      "file://$PWD/arm2.html#selftest" > "$work/arm2-dom.html" 2> "$work/chromium.log" || fail "chromium on arm2.html"
+    ! grep -q CONSOLE "$work/chromium.log" || { cat "$work/chromium.log"; fail "arm2.html: a console message"; }
+    grep -q '"ok":true,"rows":201' "$work/arm2-dom.html" || fail "arm2.html: no self-test result in the browser"
+    grep -Eq '"distinct_colours":([3-9]|[1-9][0-9]+)[,}]' "$work/arm2-dom.html" || fail "arm2.html: a blank canvas"
+  fi
+fi
 
 # a build with nothing changed does nothing
 cmake --build build > "$work/build2.log" 2>&1
@@ -110,5 +131,11 @@ if [ -n "$python" ]; then
   from_cpp=$(echo "$before" | grep "^tau to hold")
   echo "python: $from_python"
   [ "$from_python" = "$from_cpp" ] || fail "the Python module of arm2 gives '$from_python', my_controller '$from_cpp'"
+  # the same run's page from Python and from C++: the same poses, to the last digit
+  if [ -s "$work/my_robot/arm2.html" ]; then
+    grep "^window.TRIPODYN_MOTION" arm2_py.html > "$work/motion_py.json" || fail "arm2_py.html holds no motion"
+    grep "^window.TRIPODYN_MOTION" "$work/my_robot/arm2.html" > "$work/motion_cpp.json"
+    cmp -s "$work/motion_py.json" "$work/motion_cpp.json" || fail "arm2_py.html and my_controller's arm2.html differ"
+  fi
 fi
 echo "package test passed"

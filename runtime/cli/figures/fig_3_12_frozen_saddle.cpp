@@ -27,6 +27,7 @@ FigureOutput make(const FigureContext& ctx) {
   FigureOutput o;
   o.numbers = rep.run();
   o.files = o.numbers["files"].get<std::vector<std::string>>();
+  add_portrait_motion(o, M::name);
   const nlohmann::ordered_json e = o.numbers["equilibria"].at(0);  // a copy: the inserts below move the elements
   const double origin = thesis_tilt_origin();
   o.numbers["thesis_origin_phi0"] = origin;

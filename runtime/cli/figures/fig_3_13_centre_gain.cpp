@@ -42,6 +42,7 @@ FigureOutput make(const FigureContext& ctx) {
   FigureOutput o;
   auto portrait = rep.run();
   o.files = portrait["files"].get<std::vector<std::string>>();
+  add_portrait_motion(o, M::name);
   o.numbers["centre_gains"] = interval;
   o.numbers["portrait"] = portrait;
   o.summary = fmt::format("centre for k1 in [{:.6g}, {:.6g}]; portrait at k1 = {:.4g}: {} equilibria, alpha = 0 at {}",

@@ -41,6 +41,7 @@ FigureOutput make(const FigureContext& ctx) {
   FigureOutput o;
   o.numbers = rep.run();
   o.files = o.numbers["files"].get<std::vector<std::string>>();
+  add_portrait_motion(o, M::name);
   o.numbers["thesis_origin_phi0"] = origin;
   o.numbers["domain_from_thesis_origin"] = {b2.lo, b2.hi};
   nlohmann::ordered_json eq = nlohmann::ordered_json::array();

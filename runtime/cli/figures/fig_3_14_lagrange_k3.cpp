@@ -42,6 +42,7 @@ FigureOutput make(const FigureContext& ctx) {
   FigureOutput o;
   o.numbers = rep.run();
   o.files = o.numbers["files"].get<std::vector<std::string>>();
+  add_portrait_motion(o, M::name);
   o.summary = fmt::format("theta2c from {:g} at phi0 = {:g} to {:g} at {:g}: rest-to-rest k3 = {} ({} roots of the end "
                           "condition, valid ones reach s_b with alpha of one sign)",
                           q_a, s_a, q_b, s_b, o.numbers["k3"].dump(), o.numbers["k3_roots"].size());

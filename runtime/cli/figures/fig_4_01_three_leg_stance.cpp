@@ -32,6 +32,10 @@
 #include <vector>
 
 #include "figures/figure_registry.hpp"
+#include "figures/motion_page.hpp"
+#include "model_registry.hpp"
+#include "tripod15_rt.hpp"
+#include "viewer/motion_csv.hpp"
 
 extern char** environ;
 
@@ -77,6 +81,19 @@ std::string run_self(const std::vector<std::string>& args) {
   return out;
 }
 
+/// The viewer page of a run on other link lengths ("d1,d2,d3"): the CSV's coordinates and feet's forces drawn
+/// with tripod15_rt's links at those lengths.
+MotionPage page_at_lengths(const std::string& base, const std::string& title, const std::string& lengths) {
+  using R = tripodyn::models::tripod15_rt;
+  R::Params p{};
+  if (std::sscanf(lengths.c_str(), "%lf,%lf,%lf", &p.d1, &p.d2, &p.d3) != 3)
+    throw std::logic_error("three-leg figure: --lengths " + lengths);
+  const Motion m = read_motion_csv(base + ".csv", find_model("tripod15"), find_model("tripod15").posture());
+  std::vector<Vector<R>> q;
+  for (const auto& row : m.q) q.push_back(row);
+  return motion_page<R>(base + ".html", title + fmt::format(" (links {} m)", lengths), p, m.t, std::move(q), m.forces);
+}
+
 /// One figure set: `tripodyn torques three-leg ARGS --out DIR --prefix PREFIX --title TITLE --json`.
 FigureOutput three_leg(const FigureContext& ctx, const std::string& prefix, const std::string& title,
                        std::vector<std::string> args) {
@@ -91,8 +108,12 @@ FigureOutput three_leg(const FigureContext& ctx, const std::string& prefix, cons
   o.numbers = nlohmann::ordered_json::parse(out.substr(start == std::string::npos ? 0 : start + 1, end - start));
   const std::string base = ctx.path(prefix);
   o.files = {base + ".csv", base + "_distance.png", base + "_angles.png", base + "_torques.png"};
-  // a viewer page where tripod15's own links are the run's (its lengths are baked: not the prototype's)
-  if (std::find(args.begin(), args.end(), "--lengths") == args.end()) o.motions = {{"tripod15", base + ".csv"}};
+  // a viewer page: tripod15's own links, or (--lengths, baked in tripod15) tripod15_rt's at the run's lengths
+  const auto lengths = std::find(args.begin(), args.end(), "--lengths");
+  if (lengths == args.end())
+    o.motions = {{"tripod15", base + ".csv"}};
+  else
+    o.pages.push_back(page_at_lengths(base, title, *std::next(lengths)));
   const double motor = o.numbers["motor_working_torque"];
   std::string peaks;
   for (const auto& [method, m] : o.numbers["methods"].items()) {

@@ -15,6 +15,7 @@
 #include <cmath>
 
 #include "figures/figure_registry.hpp"
+#include "figures/motion_page.hpp"
 #include "figures/thesis_tilt_origin.hpp"
 #include "phase_report.hpp"
 #include "plot_output.hpp"
@@ -108,6 +109,7 @@ FigureOutput portrait_at_rest(const FigureContext& ctx) {
   FigureOutput o;
   o.numbers = rep.run();
   o.files = o.numbers["files"].get<std::vector<std::string>>();
+  add_portrait_motion(o, M::name);
   o.summary = fmt::format("balance curve on phi0 in [{:.6f}, {:.6f}], max |gamma| {:.2g} N m; start ({:.6f}, 0) stays",
                           c.lower(), c.upper(), o.numbers["max_abs_gamma"].get<double>(), s0);
   return o;
@@ -120,11 +122,24 @@ FigureOutput portrait_moving(const FigureContext& ctx) {
   const auto band = reachable_band(c);
   CsvTable t{{"run", "t", "phi0", "phi0_rate", "theta2c"}, {}, {}, {}};
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
+  FigureOutput o;
   for (double v : {0.05, 0.1, 0.2}) {
     const auto r = fold_run(c, v, 2e-3);
-    for (const auto& x : r.samples) t.rows.push_back({v, x.t, x.tilt, x.tilt_rate, x.coordinate});
+    std::vector<double> times;
+    std::vector<Vector<M>> qs;
+    for (const auto& x : r.samples) {
+      t.rows.push_back({v, x.t, x.tilt, x.tilt_rate, x.coordinate});
+      Vector<M> q = frozen_posture();
+      q[0] = x.tilt;
+      q[2] = x.coordinate;
+      times.push_back(x.t);
+      qs.push_back(q);
+    }
     t.block_ends.push_back(t.rows.size() - 1);
     runs.push_back({{"rate0", v}, {"numbers", run_numbers(r)}});
+    o.pages.push_back(motion_page<M>(ctx.path("fig_4_14_balance_phase_rate" + file_number(v) + ".html"),
+                                     fmt::format("Fig. 4.14: semisimple through the folds, start rate {:g} rad/s", v),
+                                     M::Params{}, std::move(times), std::move(qs)));
   }
   const std::string csv = ctx.path("fig_4_14_balance_phase.csv"), png = ctx.path("fig_4_14_balance_phase.png");
   write_csv(csv, t);
@@ -143,8 +158,7 @@ FigureOutput portrait_moving(const FigureContext& ctx) {
       "'+' using ({}):(0) every ::0::0 with points pt 6 ps 2.5 lw 2 lc 'red' notitle\n",
       s0, c.lower() - 0.02, c.upper() + 0.02, band[0], band[1], s0, gnuplot_file(csv), gnuplot_file(csv), c.lower(),
       c.upper()), 900, 650);
-  FigureOutput o;
-  o.files = {csv, png};
+  o.files.insert(o.files.begin(), {csv, png});
   const double origin = thesis_tilt_origin();
   o.numbers = {{"start_phi0", s0}, {"duration", duration}, {"runs", runs}, {"hip_pitch_limit", hip_pitch_limit},
                {"reachable_phi0", {band[0], band[1]}}, {"domain", {c.lower(), c.upper()}},
@@ -229,6 +243,7 @@ FigureOutput angle(const FigureContext& ctx, const Case& k, const char* fig) {
                              gnuplot_file(csv2), m.lower, m.upper, fold_key(m)));
   FigureOutput o;
   o.files = {csv, csv2, png};
+  o.motions = {{M::name, csv}, {M::name, csv2}};  // theta1c stays at 0, the posture
   o.numbers = run_numbers(m.run);
   o.numbers["phi0_start"] = m.table.rows.front()[1];
   o.numbers["tilt_chart_stops_at"] = m.tilt_chart_stop;
@@ -272,6 +287,7 @@ FigureOutput actuated(const FigureContext& ctx, const Case& k, const char* fig) 
             1000, 800);
   FigureOutput o;
   o.files = {csv, csv2, png};
+  o.motions = {{M::name, csv}, {M::name, csv2}};  // theta1c stays at 0, the posture
   o.numbers = run_numbers(m.run);
   o.numbers["theta2c_start"] = m.table.rows.front()[3];
   o.summary = fmt::format("theta2c from {:.6f} to {:.4f} rad, peak |tau_2c| {:.4f} N m; {}", m.table.rows.front()[3],

@@ -29,6 +29,12 @@ std::tuple<long, long, std::string> sort_key(const std::string& id) {
 
 std::string FigureContext::path(std::string_view name) const { return out_dir + "/" + std::string(name); }
 
+void add_portrait_motion(FigureOutput& o, const std::string& model) {
+  const std::string tail = "_trajectories.csv";
+  for (const auto& f : o.files)
+    if (f.size() > tail.size() && f.compare(f.size() - tail.size(), tail.size(), tail) == 0) o.motions.emplace_back(model, f);
+}
+
 bool register_figure(Figure f) {
   for (const auto& g : storage())
     if (g->id == f.id) throw std::logic_error("figure " + f.id + " registered twice");

@@ -23,6 +23,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tripodyn/viewer/page.hpp"
+
 namespace tripodyn::cli::figures {
 
 /// Where a figure writes.
@@ -32,13 +34,27 @@ struct FigureContext {
   std::string path(std::string_view name) const;
 };
 
+/// The rows of a viewer page reproduce writes (every k-th and the last, as `tripodyn view --max-rows`): a few MB a
+/// page; `tripodyn view --max-rows` makes a finer one from a figure's CSV.
+inline constexpr std::size_t page_rows = 500;
+
+/// A viewer page a figure computes itself: reproduce writes page_html(scene(), title) to `html`.
+struct MotionPage {
+  std::string html;
+  std::string title;
+  std::function<viewer::Scene()> scene;
+};
+
 /// What a figure produced.
 struct FigureOutput {
   std::vector<std::string> files;  ///< paths written, CSV first
   std::string summary;             ///< one line: the figure's key numbers
   nlohmann::ordered_json numbers = nlohmann::ordered_json::object();  ///< the same, machine-readable
-  /// The motions among `files`, (model, CSV): reproduce writes a viewer page beside each (<CSV stem>.html, `tripodyn view`).
+  /// The motions among `files`, (model, CSV): reproduce writes a viewer page beside each (<CSV stem>.html, `tripodyn view`;
+  /// a phase portrait's trajectories: the first).
   std::vector<std::pair<std::string, std::string>> motions = {};
+  /// Viewer pages of motions that a CSV does not hold as a model's coordinates (figures/motion_page.hpp).
+  std::vector<MotionPage> pages = {};
 };
 
 struct Figure {
@@ -46,6 +62,10 @@ struct Figure {
   std::string caption;  ///< what it shows
   std::function<FigureOutput(const FigureContext&)> make;
 };
+
+/// The trajectories of a phase portrait among o.files (<prefix>_trajectories.csv, every coordinate) as a motion of
+/// `model`: its page shows the first trajectory (`tripodyn view --trajectory N` the others).
+void add_portrait_motion(FigureOutput& o, const std::string& model);
 
 /// Adds a figure; returns true (for static registration).
 bool register_figure(Figure f);

@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "figures/figure_registry.hpp"
+#include "figures/motion_page.hpp"
 #include "pendulum2.hpp"
 #include "push_report.hpp"
 
@@ -26,12 +27,28 @@ inline PushRequest thesis_push_request(const FigureContext& ctx, std::string pre
   return req;
 }
 
-/// Runs it; the files and numbers of the report, the summary left to the figure.
+/// Runs it; the files and numbers of the report, the summary left to the figure; a viewer page of each force's
+/// dopri5 run (<prefix>_f<force>.html: the rod at its frozen length, phi1 as the run has it).
 inline FigureOutput run_thesis_push(const PushRequest& req) {
   using M = tripodyn::models::pendulum2;
   FigureOutput o;
-  o.numbers = run_push<M>(M::Params{}, M::passive_coordinates[0], req);
+  const int passive = M::passive_coordinates[0];
+  std::vector<analysis::Trajectory> runs;
+  o.numbers = run_push<M>(M::Params{}, passive, req, &runs);
   o.files = o.numbers["files"].get<std::vector<std::string>>();
+  const Vector<M> frozen = push_detail::frozen_posture<M>(passive, req);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    std::vector<double> t;
+    std::vector<Vector<M>> q;
+    for (const auto& x : runs[i].samples) {
+      t.push_back(x.t);
+      q.push_back(frozen);
+      q.back()[passive] = x.s;
+    }
+    o.pages.push_back(motion_page<M>(*req.out_dir + "/" + req.prefix + "_f" + file_number(req.forces[i]) + ".html",
+                                     fmt::format("pendulum2 pushed with {:g} N for {:g} s (dopri5)", req.forces[i], req.duration),
+                                     M::Params{}, std::move(t), std::move(q)));
+  }
   return o;
 }
 
