@@ -31,3 +31,10 @@ tripodyn_add_test(test_runtime_small_models
        tripodyn_small_model_slider1_contact tripodyn_small_model_free_body Eigen3::Eigen)
 target_compile_options(test_runtime_small_models PRIVATE -Wall -Wextra)
 set_tests_properties(test_runtime_small_models PROPERTIES LABELS runtime_models TIMEOUT 120)
+
+# The viewer page of tripodyn/viewer/ on leg3 and on a model without contacts.
+tripodyn_add_test(test_runtime_viewer_page
+  SOURCES test_viewer_page.cpp
+  LIBS tripodyn_runtime tripodyn_model_leg3 tripodyn_small_model_arm2_free nlohmann_json::nlohmann_json Eigen3::Eigen)
+target_compile_options(test_runtime_viewer_page PRIVATE -Wall -Wextra)
+set_tests_properties(test_runtime_viewer_page PROPERTIES LABELS runtime_models TIMEOUT 60)
