@@ -5,7 +5,7 @@
 // positions are computed here, from the generated frame_transforms and
 // contact_position, and stored in the page as JSON beside three.js. The
 // CSV's columns named after coordinates are read (simulate, phase-portrait
-// trajectories); the other coordinates stay at the model's posture. The page
+// trajectories, torques three-leg); the other coordinates stay at the model's posture. The page
 // is written to a temporary and renamed; bad input writes nothing, exit 2.
 
 #include <fmt/format.h>
@@ -27,8 +27,8 @@ class ViewCommand final : public Command {
   explicit ViewCommand(CLI::App& parent) {
     app_ = parent.add_subcommand("view", "Write a self-contained HTML page animating the model along a trajectory CSV");
     app_->footer(
-        "The CSV's columns named after the model's coordinates are read (simulate writes them all; a\n"
-        "phase-portrait trajectory the passive one); the others stay at the model's posture. The page holds\n"
+        "The CSV's columns named after the model's coordinates are read (simulate and a phase-portrait\n"
+        "trajectory write them all); the others stay at the model's posture. The page holds\n"
         "three.js (MIT licence) and every row's poses: open it in any browser, nothing is fetched.");
     app_->add_option("model", model_, "Model name (see tripodyn list)")->type_name("MODEL")->required();
     app_->add_option("csv", csv_, "Trajectory CSV (tripodyn simulate --out, phase-portrait ..._trajectories.csv)")

@@ -180,6 +180,10 @@ class ModelAdapter final : public Model {
     if constexpr (!viewer::ViewableModel<M>) {
       throw UsageError(fmt::format("model {} was generated without frame_transforms (its model file's functions)", M::name));
     } else {
+      for (const auto& x : q) fixed(x);  // nq each
+      for (const auto& f : forces)
+        if (f.size() != 3 * static_cast<std::size_t>(M::n_contacts))
+          throw std::logic_error("foot forces of the wrong size passed to model " + std::string(M::name));
       return viewer::make_scene<M>(
           params(pv), t.size(), [&](std::size_t r) { return t[r]; }, [&](std::size_t r) { return q[r].data(); },
           [&](std::size_t r) { return forces.empty() ? nullptr : forces[r].data(); }, max_rows);

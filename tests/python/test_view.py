@@ -65,6 +65,17 @@ def test_the_page_holds_three_js_and_the_feet_where_the_kinematics_put_them(tmp_
 
 
 @needs_three
+def test_a_run_of_simulate_is_a_trajectory(tmp_path):
+    m, run = leg3_run()
+    m.view(run, tmp_path / "run.html")
+    m.view(run.t, run.q, tmp_path / "arrays.html")
+    assert (tmp_path / "run.html").read_bytes() == (tmp_path / "arrays.html").read_bytes()
+    with pytest.raises(ValueError, match="^trajectory: expected an object with t and q"):
+        m.view(run.t, tmp_path / "none.html")
+    assert not (tmp_path / "none.html").exists()
+
+
+@needs_three
 def test_the_page_uses_the_models_current_parameters(tmp_path):
     m, run = leg3_run()
     m.params.d2 = 0.5

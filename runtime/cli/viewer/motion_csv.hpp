@@ -2,7 +2,8 @@
 /// @file motion_csv.hpp
 /// A trajectory CSV of the CLI read back for the viewer: the time column and
 /// the model's coordinates, by name (simulate writes t,<q names>,qd_..,energy;
-/// a phase-portrait trajectory t and the passive coordinate). Coordinates the
+/// a phase-portrait trajectory t, the passive coordinate and the others on the
+/// constraint). Coordinates the
 /// file lacks stay at the model's posture (the model file's `posture`).
 
 #include <Eigen/Core>

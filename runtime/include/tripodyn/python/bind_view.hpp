@@ -3,7 +3,8 @@
 /// view() as a method of a Python model: the self-contained viewer page of
 /// `tripodyn view` (tripodyn/viewer/model_page.hpp) along a trajectory given
 /// as numpy arrays, t (N,) and q (N, nq), and optionally the ground's force
-/// on each contact, (N, n_contacts, 3) in world axes. The poses are computed
+/// on each contact, (N, n_contacts, 3) in world axes; or a run of simulate()
+/// (its t and q). The poses are computed
 /// in C++ by the model's generated code; the page is written to a temporary
 /// and renamed. Bound only for a model generated with frame_transforms.
 
@@ -113,6 +114,14 @@ void bind_view(py::class_<ModelState<M>>& cls) {
             "force on each contact in world axes (drawn as arrows). Poses at the model's current parameters, computed "
             "by its generated code; at most max_rows rows (every k-th and the last). Written to a temporary and "
             "renamed; returns path. The same page as `tripodyn view` (docs/viewer.md).");
+    cls.def("view", [](ModelState<M>& m, py::handle trajectory, py::handle path, py::handle forces, long max_rows,
+                       const std::string& title) {
+          if (!py::hasattr(trajectory, "t") || !py::hasattr(trajectory, "q"))
+            throw_value_error("trajectory: expected an object with t and q, as simulate() returns (or give "
+                              "view(t, q, path)), got " + given_text(trajectory));
+          return write_view<M>(m, trajectory.attr("t"), trajectory.attr("q"), path, forces, max_rows, title);
+        }, py::arg("trajectory"), py::arg("path"), py::arg("forces") = py::none(), py::arg("max_rows") = 2000,
+        py::arg("title") = std::string(), "view(run, path): the page of a run of simulate() (its t and q).");
   }
 }
 
