@@ -22,6 +22,23 @@ namespace tripodyn::detail {
 template <GeneratedModel M>
 using OdeState = std::array<double, 2 * M::nq>;
 
+/// The first failed evaluation of a right-hand side (odeint cannot be told to
+/// stop from inside one): what, when, and the coordinate or foot it names.
+struct FirstFailure {
+  bool failed = false;
+  Status fail_status = Status::ok;
+  double fail_t = 0.0;
+  int fail_index = -1;
+
+  void fail(Status s, double t, int index) noexcept {
+    if (failed) return;
+    failed = true;
+    fail_status = s;
+    fail_t = t;
+    fail_index = index;
+  }
+};
+
 template <std::size_t N>
 bool all_finite(const std::array<double, N>& x) noexcept {
   for (double v : x)
@@ -31,24 +48,12 @@ bool all_finite(const std::array<double, N>& x) noexcept {
 
 /// Shared by the right-hand side (odeint copies systems by value) and the loop.
 template <GeneratedModel M>
-struct OdeContext {
+struct OdeContext : FirstFailure {
   Data<M>* data = nullptr;  ///< one workspace: a check at the state of the last evaluation reuses its factorisation
   const Vector<M>* tau = nullptr;
   PivotOptions pivot{};
   std::array<double, M::nq> reference_diagonal{};  ///< D_kk at the initial state (pivot.reference_diagonal)
   std::size_t evaluations = 0;
-  bool failed = false;
-  Status fail_status = Status::ok;
-  double fail_t = 0.0;
-  int fail_pivot = -1;
-
-  void fail(Status s, double t, int pivot_index) noexcept {
-    if (failed) return;
-    failed = true;
-    fail_status = s;
-    fail_t = t;
-    fail_pivot = pivot_index;
-  }
   FactorizationInfo check(const OdeState<M>& x) {
     const Vector<M> q = Eigen::Map<const Vector<M>>(x.data());
     return factorize_mass_matrix_for_solve<M>(*data, q, pivot);  // the pivots alone: D itself is not needed

@@ -262,7 +262,7 @@ class SimulationRun {
       ++res_.steps;
     }
     if (ctx_.failed && ctx_.fail_t <= t1_) {  // it persisted: the failure is the dynamics', not the step's
-      stop(ctx_.fail_status, stop_reason(ctx_.fail_status), ctx_.fail_t, ctx_.fail_pivot, sm_.t, sm_.x);
+      stop(ctx_.fail_status, stop_reason(ctx_.fail_status), ctx_.fail_t, ctx_.fail_index, sm_.t, sm_.x);
       return false;
     }
     if (!all_finite(dense.current_state())) {
@@ -346,7 +346,7 @@ class SimulationRun {
   template <class ZoomStep>
   bool check_accepted(double tb, const State& xb, double ta_good, const State& x_good, ZoomStep&& zoom_step) {
     if (ctx_.failed) {
-      stop(ctx_.fail_status, stop_reason(ctx_.fail_status), ctx_.fail_t, ctx_.fail_pivot, ta_good, x_good);
+      stop(ctx_.fail_status, stop_reason(ctx_.fail_status), ctx_.fail_t, ctx_.fail_index, ta_good, x_good);
       return false;
     }
     if (!all_finite(xb)) {

@@ -64,7 +64,7 @@ DipResult<M> resolve_dip(OdeContext<M>& ctx, Step&& step, double ta, OdeState<M>
       if (ctx.failed) {
         st = ctx.fail_status;
         tev = ctx.fail_t;
-        piv = ctx.fail_pivot;
+        piv = ctx.fail_index;
       } else if (!all_finite(xs[i])) {
         st = Status::non_finite_state;
       } else if (info = ctx.check(xs[i]); !info.ok()) {

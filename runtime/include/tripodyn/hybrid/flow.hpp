@@ -42,7 +42,7 @@ namespace detail {
 /// What the flow and the guards share: the workspace, the controller, the
 /// current mode, the last evaluation's τ and the first failure.
 template <GeneratedModel M, class Controller>
-struct FlowContext {
+struct FlowContext : FirstFailure {
   Data<M>* data = nullptr;
   Controller* control = nullptr;
   Mode<M> mode{};
@@ -50,22 +50,11 @@ struct FlowContext {
   std::array<double, M::nq> reference_diagonal{};  ///< D_kk at the initial state (constraints.mass)
   Vector<M> tau = Vector<M>::Zero();               ///< τ of the last evaluation
   std::size_t evaluations = 0;
-  bool failed = false;
-  Status fail_status = Status::ok;
-  double fail_t = 0.0;
-  int fail_index = -1;
 
   /// τ = u(t, q, q̇, mode) and the constrained dynamics in mode: data.qdd, data.lambda.
   ConstrainedDynamicsResult evaluate(double t, const Vector<M>& q, const Vector<M>& qd) {
     tau = (*control)(t, q, qd, mode);
     return constrained_dynamics<M>(*data, q, qd, tau, mode, constraints);
-  }
-  void fail(Status s, double t, int index) noexcept {
-    if (failed) return;
-    failed = true;
-    fail_status = s;
-    fail_t = t;
-    fail_index = index;
   }
 };
 
