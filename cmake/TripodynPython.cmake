@@ -8,7 +8,7 @@
 # goes into OUTPUT_DIR (default ${CMAKE_CURRENT_BINARY_DIR}/python); with that
 # folder and tripodyn's Python package on PYTHONPATH, tripodyn.models.<model>()
 # is the model. ANALYSES: the analysis methods to bind, of phase_portrait, push,
-# three_leg (or NONE); left out, every one the model can use, found by the
+# three_leg, gait (or NONE); left out, every one the model can use, found by the
 # compiler (which then parses all of their headers, about 4 s of CPU).
 #
 # tripodyn_find_python(): the interpreter and pybind11 (Debian: python3-dev,
@@ -64,9 +64,9 @@ function(tripodyn_add_python_module target)
     foreach(analysis IN LISTS ARG_ANALYSES)
       if(analysis STREQUAL "NONE")
         continue()
-      elseif(NOT analysis MATCHES "^(phase_portrait|push|three_leg)$")
+      elseif(NOT analysis MATCHES "^(phase_portrait|push|three_leg|gait)$")
         message(FATAL_ERROR "tripodyn_add_python_module(${target}): ANALYSES: no analysis '${analysis}' "
-                            "(phase_portrait, push, three_leg, NONE)")
+                            "(phase_portrait, push, three_leg, gait, NONE)")
       endif()
       string(APPEND analysis_includes "#include \"tripodyn/python/bind_${analysis}.hpp\"\n")
       string(APPEND analysis_calls "  tripodyn::python::bind_${analysis}<M>(cls);\n")

@@ -14,13 +14,13 @@ foreach(source ${package_sources})
 endforeach()
 
 # The analyses each bundled model can use (one passive coordinate: the phase portrait and the push; tripod15's
-# coordinates and feet: the three-leg stance), so that no module parses the headers of the others
+# coordinates and feet: the three-leg stance and the kick-and-swing gait), so that no module parses the headers of the others
 set(analyses_leg3 NONE)
 set(analyses_tripod12 NONE)
 set(analyses_pendulum2 phase_portrait push)
 set(analyses_semisimple phase_portrait push)
-set(analyses_tripod15 three_leg)
-set(analyses_tripod15_rt three_leg)
+set(analyses_tripod15 three_leg gait)
+set(analyses_tripod15_rt three_leg gait)
 set(TRIPODYN_PYTHON_MODULES "")
 foreach(model ${TRIPODYN_BUILT_MODELS} tripod15_rt)
   set(analyses "")

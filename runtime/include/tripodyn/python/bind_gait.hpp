@@ -1,0 +1,174 @@
+#pragma once
+/// @file python/bind_gait.hpp
+/// model.find_gait(**options) on a tripod15-family model: the periodic
+/// kick-and-swing gait (gait/gait_fixed_point.hpp, what `tripodyn gait`
+/// finds): the fixed point of the step's return map by Newton shooting, its
+/// Floquet multipliers, and what one step from it does. The result's names
+/// are those of `tripodyn gait --json` where the two say the same thing.
+
+#include <pybind11/complex.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+
+#include <cmath>
+#include <complex>
+#include <memory>
+#include <numbers>
+#include <string>
+#include <vector>
+
+#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripodyn/python/analysis_options.hpp"
+#include "tripodyn/python/array_arguments.hpp"
+#include "tripodyn/python/model_state.hpp"
+#include "tripodyn/python/results.hpp"
+
+namespace tripodyn::python {
+
+/// What find_gait() computes: the step's parameters and Newton's.
+struct GaitOptions {
+  gait::StepParameters step = gait::gait_parameters();
+  FixedPointOptions newton;
+  int warmup_steps = 4;
+};
+
+inline void set_gait_option(GaitOptions& o, const std::string& k, py::handle v) {
+  const char* f = "find_gait";
+  const auto number = [&] { return finite_number(option_value<double>(v, f, k, "a number"), k.c_str()); };
+  const auto count = [&](int lo, int hi) {
+    const int n = option_value<int>(v, f, k, "an integer");
+    if (n < lo || n > hi)
+      throw_value_error(std::string(f) + ": " + k + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) +
+                        ", got " + std::to_string(n));
+    return n;
+  };
+  gait::StepParameters& s = o.step;
+  if (k == "kp") s.kp = number();
+  else if (k == "kd") s.kd = number();
+  else if (k == "kp_land") s.kp_land = number();
+  else if (k == "kd_land") s.kd_land = number();
+  else if (k == "push") s.push = number();
+  else if (k == "push_time") s.push_time = number();
+  else if (k == "pull") s.pull = number();
+  else if (k == "phi_land") s.phi_land = number();
+  else if (k == "step") s.step = number();
+  else if (k == "k_x") s.k_x = number();
+  else if (k == "k_z") s.k_z = number();
+  else if (k == "kp_swing") s.kp_swing = number();
+  else if (k == "kd_swing") s.kd_swing = number();
+  else if (k == "kick_start") s.kick_start = number();
+  else if (k == "warmup_steps") o.warmup_steps = count(0, 100);
+  else if (k == "tolerance") o.newton.tolerance = number();
+  else if (k == "max_iterations") o.newton.max_iterations = count(0, 100);
+  else if (k == "jacobian_step") o.newton.jacobian_step = number();
+  else
+    unknown_option(f, k, "kp, kd, kp_land, kd_land, push, push_time, pull, phi_land, step, k_x, k_z, kp_swing, kd_swing, "
+                         "kick_start, warmup_steps, tolerance, max_iterations, jacobian_step");
+}
+
+/// The platform's advance per step of a step moving it by `translation` (the step's frame) and turning the
+/// frame by `yaw_turn`: the three steps A, B, C composed, over 3 (as `tripodyn gait` measures it).
+inline double gait_step_length(const Eigen::Vector2d& translation, double yaw_turn) {
+  const Eigen::Rotation2Dd turn(yaw_turn);
+  return (translation + turn * translation + turn * (turn * translation)).norm() / 3.0;
+}
+
+/// What one step measured (gait_step from s): into d.
+template <GeneratedModel M>
+void add_step_fields(py::dict& d, const gait::GaitStep& st) {
+  d["step_ok"] = st.ok;
+  d["step_failure"] = std::string(st.reason);
+  d["period_s"] = st.period;
+  d["translation_m"] = to_array({st.translation.x(), st.translation.y()});
+  d["yaw_turn_rad"] = st.yaw_turn;
+  d["step_length_m"] = gait_step_length(st.translation, st.yaw_turn);
+  d["heading_change_rad"] = std::remainder(st.yaw_turn - gait::relabelling_turn<M>(), 2.0 * std::numbers::pi);
+  d["impact_loss_J"] = st.impact_loss;
+  d["max_torque_Nm"] = st.max_abs_torque;
+  d["min_normal_force_N"] = st.min_normal_force;
+  d["max_friction_ratio"] = st.max_friction_ratio;
+}
+
+template <GeneratedModel M>
+py::object gait_result(const gait::GaitFixedPoint& g, const typename M::Params& params) {
+  const auto vec = [](const Eigen::VectorXd& v) { return to_array(std::vector<double>(v.data(), v.data() + v.size())); };
+  py::dict d;
+  d["periodic"] = g.newton.converged;
+  d["newton_reason"] = std::string(g.newton.reason);
+  d["newton_steps"] = g.newton.iterations;
+  d["residual"] = g.newton.residual;
+  d["section"] = vec(g.newton.x);
+  Vector<M> q, qd;
+  Data<M> data(params);
+  const bool lifted = gait::section_lift<M>(gait::SectionCoordinates(g.newton.x), q, qd, data);
+  d["section_q"] = lifted ? py::object(vec(q)) : py::none();
+  d["section_qd"] = lifted ? py::object(vec(qd)) : py::none();
+  py::array_t<std::complex<double>> mu(g.multipliers.size());
+  bool inside = g.multipliers.size() > 0;
+  for (Eigen::Index i = 0; i < g.multipliers.size(); ++i) {
+    mu.mutable_at(i) = g.multipliers(i);
+    inside = inside && std::abs(g.multipliers(i)) < 1.0;
+  }
+  d["floquet_multipliers"] = mu;
+  d["stable"] = g.newton.converged && inside;
+  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  py::array_t<double> dp({g.newton.jacobian.rows(), g.newton.jacobian.cols()});
+  Eigen::Map<RowMajor>(dp.mutable_data(), g.newton.jacobian.rows(), g.newton.jacobian.cols()) = g.newton.jacobian;
+  d["jacobian"] = dp;
+  add_step_fields<M>(d, g.step);
+  return namespace_of(d);
+}
+
+inline GaitOptions gait_options(const py::kwargs& options) {
+  GaitOptions o;
+  for (const auto& [key, value] : options)
+    if (!value.is_none()) set_gait_option(o, py::str(key), value);
+  return o;
+}
+
+template <GeneratedModel M>
+void bind_gait(py::class_<ModelState<M>>& cls) {
+  static_assert(analysis::TripodModel<M>, "gait: the model needs the coordinates and feet of tripod15");
+  cls.def("find_gait", [](ModelState<M>& m, const py::kwargs& options) {
+        const GaitOptions o = gait_options(options);
+        const typename M::Params params = m.params();
+        const auto g = std::make_unique<gait::GaitFixedPoint>();
+        {
+          py::gil_scoped_release unlocked;
+          *g = gait::find_gait_fixed_point<M>(o.step, params, o.warmup_steps, o.newton);
+        }
+        return gait_result<M>(*g, params);
+      },
+      "The periodic kick-and-swing gait (what `tripodyn gait` finds): Newton shooting on the step's return map P from "
+      "warmup_steps steps started at rest. Options: the step's (kp, kd, kp_land, kd_land, push, push_time, pull, "
+      "phi_land, step, k_x, k_z, kp_swing, kd_swing, kick_start) and Newton's (warmup_steps, tolerance, "
+      "max_iterations, jacobian_step). Result: periodic, newton_reason, newton_steps, residual = |P(s) - s|, section "
+      "(s*: the nine joint angles and the platform's six rates), section_q, section_qd (the state it is), "
+      "floquet_multipliers (complex, by decreasing modulus), stable, jacobian (DP), and of the step from s*: step_ok, "
+      "step_failure, period_s, translation_m, yaw_turn_rad (the frame's, relabelling included), step_length_m, "
+      "heading_change_rad, impact_loss_J, max_torque_Nm, min_normal_force_N, max_friction_ratio.");
+  cls.def("gait_return_map", [](ModelState<M>& m, const py::object& s, const py::kwargs& options) {
+        const ArrayArgument a = vector_argument(s, "s", 15, false);
+        const int bad = first_non_finite(a.data, 15);
+        if (bad >= 0) throw_value_error("gait_return_map: s[" + std::to_string(bad) + "] is not finite");
+        const gait::SectionCoordinates x = Eigen::Map<const gait::SectionCoordinates>(a.data);
+        const GaitOptions o = gait_options(options);
+        const typename M::Params params = m.params();
+        gait::GaitStep st;
+        {
+          py::gil_scoped_release unlocked;
+          st = gait::gait_step<M>(x, o.step, params, true);
+        }
+        py::dict d;
+        d["next"] = to_array(std::vector<double>(st.next.data(), st.next.data() + st.next.size()));
+        add_step_fields<M>(d, st);
+        return namespace_of(d);
+      },
+      py::arg("s"),
+      "One kick-and-swing step from the section state s (15: the nine joint angles, the platform's six rates), the "
+      "return map of find_gait: next = P(s), and step_ok, step_failure, period_s, translation_m, yaw_turn_rad, "
+      "step_length_m, heading_change_rad, impact_loss_J, max_torque_Nm, min_normal_force_N, max_friction_ratio. "
+      "Options: the step's, as find_gait's.");
+}
+
+}  // namespace tripodyn::python

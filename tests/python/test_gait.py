@@ -1,0 +1,140 @@
+"""find_gait and gait_return_map: the periodic kick-and-swing gait of tripod15 (and tripod15_rt at its
+default parameters, the same robot) from Python, checked against the physics of the state it returns, the
+return map itself, finite differences of it, and the CLI's `tripodyn gait --json`."""
+
+import pathlib
+import re
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+import tripodyn
+from conftest import cli_path, run_cli
+
+FEET = ["foot_A", "foot_B", "foot_C"]
+
+
+@pytest.fixture(scope="module")
+def tripod15():
+    return tripodyn.models.tripod15()
+
+
+@pytest.fixture(scope="module")
+def gait(tripod15):
+    return tripod15.find_gait()
+
+
+def test_the_gait_is_a_fixed_point_of_the_return_map(tripod15, gait):
+    assert gait.periodic and gait.step_ok, gait.newton_reason
+    assert gait.residual < 1e-9
+    s = gait.section
+    assert s.shape == (15,) and s.dtype == np.float64
+    p = tripod15.gait_return_map(s)
+    assert p.step_ok
+    assert np.linalg.norm(p.next - s) < 1e-8  # P(s*) = s*, by a step of its own
+    assert p.period_s == gait.period_s and p.impact_loss_J == gait.impact_loss_J
+    assert 0.3 < gait.period_s < 0.7 and gait.impact_loss_J > 0
+
+
+def test_the_section_state_stands_on_three_feet_at_rest(tripod15, gait):
+    q, qd = gait.section_q, gait.section_qd
+    assert q.shape == (15,) and qd.shape == (15,)
+    np.testing.assert_array_equal(q[6:], gait.section[:9])  # the legs A, B, C (q7..q15) are s(0..8)
+    np.testing.assert_array_equal(qd[:6], gait.section[9:])
+    assert q[0] == 0 and q[1] == 0 and q[3] == 0  # the canonical frame: over the origin, yaw 0
+    for f in FEET:
+        assert abs(tripod15.contact_position(f, q)[2]) < 1e-12
+        np.testing.assert_allclose(tripod15.contact_jacobian(f, q) @ qd, 0, atol=1e-12)
+
+
+def test_the_multipliers_lie_inside_the_unit_circle(gait):
+    mu = gait.floquet_multipliers
+    assert mu.dtype == np.complex128 and mu.shape == (15,)
+    moduli = np.abs(mu)
+    assert np.all(moduli < 1) and gait.stable
+    assert np.all(np.diff(moduli) <= 0)  # by decreasing modulus
+    np.testing.assert_allclose(np.sort_complex(mu), np.sort_complex(np.linalg.eigvals(gait.jacobian)), rtol=0, atol=1e-9)
+
+
+def test_the_jacobian_is_the_return_maps_derivative(tripod15, gait):
+    s, h = gait.section, 1e-6
+    for i in (0, 4, 9, 13):  # hip yaw A, hip pitch B, platform's x rate, pitch rate
+        e = np.zeros(15)
+        e[i] = h
+        fd = (tripod15.gait_return_map(s + e).next - tripod15.gait_return_map(s - e).next) / (2 * h)
+        np.testing.assert_allclose(fd, gait.jacobian[:, i], rtol=0, atol=2e-3 * max(1.0, np.abs(fd).max()))
+
+
+def example_output():
+    """The stdout of example_kick_and_swing_gait (examples/kick_and_swing/gait_main.cpp), beside the CLI's build."""
+    exe = pathlib.Path(cli_path()).parents[2] / "examples" / "example_kick_and_swing_gait"
+    if not exe.exists():
+        pytest.skip(f"no {exe} (cmake --build build --target example_kick_and_swing_gait)")
+    return subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+
+
+def test_the_gait_equals_the_cpp_example_to_its_printed_digits(gait):
+    out = example_output()
+    numbers = lambda line: [float(x) for x in re.findall(r"[-+]?\d+\.\d+(?:e[-+]?\d+)?", line)]
+    lines = out.splitlines()
+    assert lines[0].startswith("converged after 2 Newton steps") and gait.newton_steps == 2
+    assert abs(numbers(lines[0])[-1] - gait.residual) <= 5e-4 * gait.residual  # %.3e
+    np.testing.assert_allclose(numbers(lines[1]), gait.section, rtol=0, atol=5e-10)  # %.9f
+    period, tx, ty, turn, loss = numbers(lines[2])
+    assert abs(period - gait.period_s) <= 5e-7 and abs(turn - gait.yaw_turn_rad) <= 5e-7
+    np.testing.assert_allclose([tx, ty], gait.translation_m, rtol=0, atol=5e-7)
+    assert abs(loss - gait.impact_loss_J) <= 5e-7
+    torque, normal, friction = numbers(lines[4])
+    assert abs(torque - gait.max_torque_Nm) <= 5e-4 and abs(normal - gait.min_normal_force_N) <= 5e-4
+    assert abs(friction - gait.max_friction_ratio) <= 5e-5
+    mu = [complex(a, b) for a, b, _ in (numbers(line) for line in lines[6:21])]
+    np.testing.assert_allclose(mu, gait.floquet_multipliers, rtol=0, atol=5e-7 * np.sqrt(2))
+
+
+def test_the_gait_equals_the_cli(gait):
+    if subprocess.run([cli_path(), "gait", "--help"], capture_output=True).returncode != 0:
+        pytest.skip("this CLI has no gait command")
+    ref = run_cli("gait", "tripod15", "--json")
+    assert ref["periodic"] == gait.periodic and ref["stable"] == gait.stable
+    assert ref["residual"] == gait.residual
+    assert ref["period_s"] == gait.period_s
+    np.testing.assert_array_equal(ref["section_state"]["q"], gait.section_q)
+    np.testing.assert_array_equal(ref["section_state"]["qd"], gait.section_qd)
+    mu = np.array([complex(re, im) for re, im in ref["floquet_multipliers"]])
+    np.testing.assert_allclose(mu, gait.floquet_multipliers, rtol=0, atol=1e-12)
+    assert ref["heading_change_rad"] == pytest.approx(gait.heading_change_rad, abs=1e-12)
+    assert ref["step_length_m"] == pytest.approx(gait.step_length_m, abs=1e-12)
+
+
+def test_tripod15_rt_at_its_defaults_walks_the_same_gait(gait):
+    rt = tripodyn.models.tripod15_rt().find_gait()
+    assert rt.periodic and rt.stable
+    np.testing.assert_allclose(rt.section, gait.section, rtol=0, atol=1e-8)
+    assert rt.period_s == pytest.approx(gait.period_s, abs=1e-9)
+
+
+def test_gait_options_are_checked(tripod15):
+    with pytest.raises(ValueError, match="no option 'bogus'"):
+        tripod15.find_gait(bogus=1)
+    with pytest.raises(ValueError, match="warmup_steps: expected 0 to 100"):
+        tripod15.find_gait(warmup_steps=-1)
+    with pytest.raises(ValueError, match="phi_land: expected a finite number"):
+        tripod15.find_gait(phi_land=float("nan"))
+    with pytest.raises(ValueError, match=r"s: expected a float64 array of shape \(15,\)"):
+        tripod15.gait_return_map(np.zeros(14))
+    with pytest.raises(ValueError, match="not finite"):
+        tripod15.gait_return_map(np.full(15, np.nan))
+    failed = tripod15.gait_return_map(np.zeros(15))  # legs straight out: no step, a reason
+    assert not failed.step_ok and failed.step_failure
+    assert not hasattr(tripodyn.models.leg3(), "find_gait")
+
+
+def test_the_snippet_of_docs_gait_runs():
+    doc = (pathlib.Path(__file__).parents[2] / "docs/gait.md").read_text().splitlines()
+    start = doc.index("<!-- snippet: gait-python -->") + 2
+    code = "\n".join(doc[start:doc.index("```", start)])
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout.split("\n")
+    assert out[0].startswith("True ")
+    assert float(out[2]) < 1e-8
