@@ -6,6 +6,8 @@ import pathlib
 import re
 import subprocess
 import sys
+import threading
+import time
 
 import numpy as np
 import pytest
@@ -113,6 +115,27 @@ def test_tripod15_rt_at_its_defaults_walks_the_same_gait(gait):
     assert rt.periodic and rt.stable
     np.testing.assert_allclose(rt.section, gait.section, rtol=0, atol=1e-8)
     assert rt.period_s == pytest.approx(gait.period_s, abs=1e-9)
+
+
+def test_find_gait_lets_other_threads_run(tripod15):
+    """With the GIL held through the search, the main thread would stand still for the whole call; released, it
+    keeps running: its longest pause is a small part of the call (a comparison of two times of one run)."""
+    done, span = threading.Event(), []
+
+    def search():
+        start = time.monotonic()
+        tripod15.find_gait(warmup_steps=0, max_iterations=1)
+        span.append(time.monotonic() - start)
+        done.set()
+
+    worker = threading.Thread(target=search)
+    last, longest = time.monotonic(), 0.0
+    worker.start()
+    while not done.is_set():
+        now = time.monotonic()
+        longest, last = max(longest, now - last), now
+    worker.join()
+    assert longest < 0.5 * span[0], (longest, span[0])
 
 
 def test_gait_options_are_checked(tripod15):
