@@ -64,3 +64,7 @@ endforeach()
 # The hybrid simulator: one drop-and-land of tripod15 (bench_hybrid.cpp).
 add_executable(tripodyn_bench_hybrid bench_hybrid.cpp)
 target_link_libraries(tripodyn_bench_hybrid PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15)
+
+# The kick-and-swing gait: one step, the search for the gait, one step with its feasibility (bench_gait.cpp).
+add_executable(tripodyn_bench_gait bench_gait.cpp)
+target_link_libraries(tripodyn_bench_gait PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15)

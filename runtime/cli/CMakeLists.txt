@@ -1,5 +1,5 @@
 # The command-line program `tripodyn`: list, eval, simulate, impact, torques,
-# push, phase-portrait and reproduce on
+# push, phase-portrait, reproduce, view and gait on
 # the bundled generated models (TRIPODYN_BUILT_MODELS, set by generated/).
 
 # cli_models.hpp: the #include of every bundled model and the X-macro
@@ -65,6 +65,9 @@ add_library(tripodyn_cli_commands OBJECT
   command_phase_portrait.cpp
   command_reproduce.cpp
   command_view.cpp
+  command_gait.cpp
+  gait_report.cpp
+  gait_files.cpp
   figures/figure_registry.cpp
   ${figure_sources})
 # Every command file includes CLI11, nlohmann-json and Eigen, whose inline

@@ -64,6 +64,7 @@ std::unique_ptr<Command> make_push_command(CLI::App& parent);
 std::unique_ptr<Command> make_phase_portrait_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 std::unique_ptr<Command> make_view_command(CLI::App& parent);
+std::unique_ptr<Command> make_gait_command(CLI::App& parent);
 
 /// The whole command line (args[0] the program's name): parsed, the
 /// subcommand run, its exit code returned; every error is a message on
@@ -72,7 +73,7 @@ std::unique_ptr<Command> make_view_command(CLI::App& parent);
 int run_command_line(std::vector<std::string> args);
 
 /// When set (the options fuzz target, fuzz/fuzz_cli_options.cpp), the
-/// commands that compute for long or write files (simulate, torques, push,
+/// commands that compute for long or write files (simulate, torques, push, gait,
 /// phase-portrait, reproduce) check every
 /// option as usual and then return exit_ok where they would start to compute
 /// or write anything.

@@ -21,6 +21,15 @@ if(TARGET tripodyn)
   target_compile_options(tripodyn_cli_hostile_tests PRIVATE -Wall -Wextra)
   set_tests_properties(tripodyn_cli_hostile_tests PROPERTIES TIMEOUT 300)
 
+  # the gait command: its JSON, the prototype's files, bad options (two gait searches: about 10 s)
+  tripodyn_add_test(tripodyn_cli_gait_tests
+    SOURCES test_cli_gait.cpp
+    LIBS nlohmann_json::nlohmann_json)
+  target_compile_definitions(tripodyn_cli_gait_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  add_dependencies(tripodyn_cli_gait_tests tripodyn)
+  target_compile_options(tripodyn_cli_gait_tests PRIVATE -Wall -Wextra)
+  set_tests_properties(tripodyn_cli_gait_tests PROPERTIES TIMEOUT 300)
+
   # the viewer: bad input, and the page in headless Chromium (skipped, exit 77, without chromium)
   find_program(TRIPODYN_CHROMIUM NAMES chromium chromium-browser)
   tripodyn_add_test(tripodyn_viewer_tests

@@ -10,3 +10,11 @@ tripodyn_add_test(tripodyn_hybrid_tests
 target_compile_options(tripodyn_hybrid_tests PRIVATE -Wall -Wextra)
 target_include_directories(tripodyn_hybrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tripodyn_hybrid_tests PROPERTIES LABELS runtime TIMEOUT 120)
+
+# The gait's feasibility along its orbit (tripodyn/gait/gait_feasibility.hpp), tripod15 and tripod15_rt
+# (the prototype): the fixed points take a few seconds each.
+tripodyn_add_test(tripodyn_gait_feasibility_tests
+  SOURCES test_gait_feasibility.cpp
+  LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_tripod15_rt)
+target_compile_options(tripodyn_gait_feasibility_tests PRIVATE -Wall -Wextra)
+set_tests_properties(tripodyn_gait_feasibility_tests PROPERTIES LABELS runtime TIMEOUT 300)

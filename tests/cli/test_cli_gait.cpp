@@ -1,0 +1,185 @@
+// `tripodyn gait`: the JSON's fields (exactly those documented) and their
+// consistency — a fixed point (P(s*) = s* to the residual), stable with
+// every multiplier inside the unit circle, the motor ratio from the torques
+// and Table 3.10's 0.6734565 N m, the events a lift-off of foot C then its
+// touchdown at the period, a section state in the canonical frame; the
+// prototype's run and its files (the CSV's torques are the JSON's); bad
+// options exit 2 with a message and write nothing.
+
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <catch2/catch.hpp>
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#ifndef TRIPODYN_EXE
+#error "TRIPODYN_EXE must name the tripodyn binary"
+#endif
+
+using json = nlohmann::ordered_json;  // keeps the keys in the order printed
+
+namespace {
+
+std::string read_file(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+bool exists(const std::string& path) {
+  struct stat st {};
+  return ::stat(path.c_str(), &st) == 0;
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+const std::string& scratch() {
+  static const std::string dir = [] {
+    char t[] = "/tmp/tripodyn_gait_test_XXXXXX";
+    if (!::mkdtemp(t)) throw std::runtime_error("mkdtemp failed");
+    return std::string(t);
+  }();
+  return dir;
+}
+
+struct Run {
+  int code = -1;
+  std::string out, err;
+};
+
+Run gait(const std::vector<std::string>& args) {
+  std::string cmd = quote(TRIPODYN_EXE) + " gait";
+  for (const auto& a : args) cmd += " " + quote(a);
+  const std::string out = scratch() + "/stdout", err = scratch() + "/stderr";
+  cmd += " > " + quote(out) + " 2> " + quote(err);
+  const int status = std::system(cmd.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+}
+
+json last_line_json(const std::string& out) {
+  const auto end = out.find_last_not_of('\n');
+  const auto start = out.find_last_of('\n', end);
+  return json::parse(out.substr(start == std::string::npos ? 0 : start + 1, end - start));
+}
+
+/// The checks every gait's JSON passes.
+void check_gait_json(const json& j) {
+  const std::vector<std::string> fields{"periodic",           "residual",          "period_s",
+                                        "step_length_m",      "heading_change_rad", "floquet_multipliers",
+                                        "stable",             "max_abs_torque_Nm", "motor_limit_ratio",
+                                        "min_normal_force_N", "max_friction_ratio", "energy_per_step_J",
+                                        "cost_of_transport",  "section_state",     "events"};
+  std::vector<std::string> keys;
+  for (const auto& [k, v] : j.items()) keys.push_back(k);
+  CHECK(keys == fields);
+  CHECK(j["periodic"] == true);
+  CHECK(j["residual"].get<double>() < 1e-9);
+  CHECK(j["stable"] == true);
+  REQUIRE(j["floquet_multipliers"].size() == 15);
+  for (const auto& m : j["floquet_multipliers"]) CHECK(std::hypot(m[0].get<double>(), m[1].get<double>()) < 1.0);
+  const auto tau = j["max_abs_torque_Nm"].get<std::vector<double>>();
+  REQUIRE(tau.size() == 15);
+  for (int i = 0; i < 6; ++i) CHECK(tau[static_cast<std::size_t>(i)] == 0.0);  // the platform is passive
+  const double worst = *std::max_element(tau.begin(), tau.end());
+  CHECK(j["motor_limit_ratio"].get<double>() == Approx(worst / 0.6734565).epsilon(1e-12));
+  CHECK(j["min_normal_force_N"].get<double>() > 0.0);
+  CHECK(j["max_friction_ratio"].get<double>() > 0.0);
+  CHECK(j["energy_per_step_J"].get<double>() > 0.0);
+  // the gait steps in place: no finite cost of transport
+  CHECK(j["step_length_m"].get<double>() < 1e-3);
+  CHECK(j["cost_of_transport"].is_null());
+  const auto q = j["section_state"]["q"].get<std::vector<double>>(), qd = j["section_state"]["qd"].get<std::vector<double>>();
+  REQUIRE(q.size() == 15);
+  REQUIRE(qd.size() == 15);
+  CHECK(q[0] == 0.0);  // the canonical frame: platform over the origin, yaw 0
+  CHECK(q[1] == 0.0);
+  CHECK(q[3] == 0.0);
+  REQUIRE(j["events"].size() == 2);
+  CHECK(j["events"][0]["kind"] == "lift-off");
+  CHECK(j["events"][0]["contacts"] == json({"foot_A", "foot_B"}));
+  CHECK(j["events"][1]["kind"] == "touchdown");
+  CHECK(j["events"][1]["contacts"] == json({"foot_A", "foot_B", "foot_C"}));
+  CHECK(j["events"][1]["t"].get<double>() == j["period_s"].get<double>());
+  CHECK(j["events"][0]["t"].get<double>() < j["period_s"].get<double>());
+}
+
+}  // namespace
+
+TEST_CASE("gait tripod15 --json: the fields and their consistency", "[cli][gait]") {
+  const Run r = gait({"tripod15", "--json"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("stable open-loop") != std::string::npos);
+  check_gait_json(last_line_json(r.out));
+}
+
+TEST_CASE("gait tripod15 --prototype --out: the prototype's gait and its files", "[cli][gait]") {
+  const std::string dir = scratch() + "/proto";
+  const Run r = gait({"tripod15", "--prototype", "--out", dir, "--json"});
+  INFO(r.err);
+  REQUIRE(r.code == 0);
+  CHECK(r.out.find("the prototype (M = 3 kg") != std::string::npos);
+  const json j = last_line_json(r.out);
+  check_gait_json(j);
+  for (const char* f : {"/gait.csv", "/gait_tilt.png", "/gait_torques.png", "/gait_feet.png"}) CHECK(exists(dir + f));
+  // the CSV's largest |tau| of each coordinate is the JSON's
+  std::ifstream csv(dir + "/gait.csv");
+  std::string line;
+  std::getline(csv, line);
+  std::vector<std::string> header;
+  for (std::stringstream ss(line); std::getline(ss, line, ',');) header.push_back(line);
+  REQUIRE(header.size() == 2 + 45 + 6);
+  const auto col = std::find(header.begin(), header.end(), "tau1") - header.begin();
+  std::vector<double> worst(15, 0.0);
+  int rows = 0;
+  while (std::getline(csv, line)) {
+    std::vector<std::string> cells;
+    for (std::stringstream ss(line); std::getline(ss, line, ',');) cells.push_back(line);
+    for (int i = 0; i < 15; ++i)
+      worst[static_cast<std::size_t>(i)] =
+          std::max(worst[static_cast<std::size_t>(i)], std::abs(std::stod(cells[static_cast<std::size_t>(col + i)])));
+    ++rows;
+  }
+  CHECK(rows > 400);
+  const auto tau = j["max_abs_torque_Nm"].get<std::vector<double>>();
+  for (std::size_t i = 0; i < 15; ++i) CHECK(worst[i] == tau[i]);
+}
+
+TEST_CASE("gait: bad options exit 2 with a message and write nothing", "[cli][gait]") {
+  const std::string dir = scratch() + "/bad";
+  const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
+      {{"leg3"}, "tripod15"},
+      {{"no_such_model"}, "no_such_model"},
+      {{"tripod15", "--param", "g=9"}, "g"},
+      {{"tripod15", "--param", "M=-1"}, "--param M"},
+      {{"tripod15", "--param", "M"}, "NAME=VALUE"},
+      {{"tripod15", "--param", "foo=1"}, "foo"},
+      {{"tripod15", "--gait", "phi_land=2"}, "phi_land"},
+      {{"tripod15", "--gait", "nope=1"}, "nope"},
+      {{"tripod15", "--gait", "kp=nan"}, "kp"},
+      {{"tripod15", "--dt", "0"}, "--dt"},
+  };
+  for (const auto& [args, word] : cases) {
+    std::vector<std::string> a = args;
+    a.insert(a.end(), {"--out", dir});
+    const Run r = gait(a);
+    INFO(args.front() + (args.size() > 1 ? " " + args[1] + " " + args[2] : std::string()) + ": " + r.err);
+    CHECK(r.code == 2);
+    CHECK(r.err.find(word) != std::string::npos);
+    CHECK(r.out.empty());
+    CHECK(!exists(dir));
+  }
+}
