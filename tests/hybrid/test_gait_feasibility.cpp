@@ -2,7 +2,8 @@
 // (tripodyn/gait/gait_feasibility.hpp), against computations made here:
 // the ground's forces at orbit samples from the KKT system assembled by hand
 // (D, C q̇ + g, J from the runtime's lower-level functions, J̇ q̇ by a central
-// difference of J along q̇), the friction ratio from them; the energy per
+// difference of J along q̇), the friction ratio from them; each sample's τ,
+// q̈ and forces satisfying the equations of motion; the energy per
 // step against the actuators' work ∫ τ·q̇ dt (periodic: the impact's loss);
 // the weight from the masses; the joint-limit table against
 // models/prototype.urdf read here; the advance per step in closed form;
@@ -81,6 +82,16 @@ std::array<Eigen::Vector3d, 3> kkt_forces(const tripodyn::Vector<Model>& q, cons
   return f;
 }
 
+/// ‖D q̈ + C q̇ + g − τ − Σ J_kᵀ F_k‖ of a sample: its τ, q̈ and forces are one solution of the equations of motion.
+template <class Model>
+double equations_of_motion_residual(const OrbitSample<Model>& s, const typename Model::Params& params) {
+  tripodyn::Data<Model> d(params);
+  Eigen::VectorXd r = tripodyn::mass_matrix(d, s.q) * s.qdd + tripodyn::nonlinear_effects(d, s.q, s.qd) - s.tau;
+  for (int k = 0; k < 3; ++k)
+    if (s.mode.contains(k)) r -= tripodyn::contact_jacobian(d, s.q, k).transpose() * s.force[static_cast<std::size_t>(k)];
+  return r.norm();
+}
+
 }  // namespace
 
 TEST_CASE("gait feasibility: the feet's forces and friction ratios of the orbit, by hand", "[gait][feasibility]") {
@@ -91,6 +102,7 @@ TEST_CASE("gait feasibility: the feet's forces and friction ratios of the orbit,
   int checked = 0, two_leg = 0;
   for (const auto& s : g.orbit.samples) {
     if (s.at_mode_change) continue;
+    CHECK(equations_of_motion_residual<M>(s, {}) <= 1e-8 * (1.0 + s.tau.norm()));
     const auto f = kkt_forces<M>(s.q, s.qd, s.tau, s.mode, {});
     for (int k = 0; k < 3; ++k) {
       if (!s.mode.contains(k)) continue;
