@@ -1,7 +1,7 @@
 // libFuzzer target: any bytes as a `tripodyn` command line (one argument a
 // line; the program's name is put first), through the same parsing and
 // option checks as the program (run_command_line), with options_only() set:
-// simulate, torques, push and phase-portrait return before they compute or
+// simulate, torques, push, phase-portrait and gait return before they compute or
 // write anything. The contract (README, "Bad input"): an exit code of 0, 1,
 // 2 or 3 and at most messages; never a crash, a hang, a leak or undefined
 // behaviour. stdout and stderr are closed by the smoke run (-close_fd_mask=3).
