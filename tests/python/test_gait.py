@@ -1,6 +1,6 @@
-"""find_gait and gait_return_map: the periodic kick-and-swing gait of tripod15 (and tripod15_rt at its
-default parameters, the same robot) from Python, checked against the physics of the state it returns, the
-return map itself, finite differences of it, and the CLI's `tripodyn gait --json`."""
+"""find_gait and gait_return_map: the periodic kick-and-swing gait of tripod15 (and of the prototype on
+tripod15_rt) from Python, checked against the physics of the state it returns, the return map itself, finite
+differences of it, the C++ example's output, and the CLI's `tripodyn gait --json` (to the bit)."""
 
 import pathlib
 import re
@@ -77,8 +77,9 @@ def example_output():
     return subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
 
 
-def test_the_gait_equals_the_cpp_example_to_its_printed_digits(gait):
+def test_the_gait_equals_the_cpp_example_to_its_printed_digits(tripod15, gait):
     out = example_output()
+    step = tripod15.gait_return_map(gait.section)  # the example's step from s*, measured at the output samples
     numbers = lambda line: [float(x) for x in re.findall(r"[-+]?\d+\.\d+(?:e[-+]?\d+)?", line)]
     lines = out.splitlines()
     assert lines[0].startswith("converged after 2 Newton steps") and gait.newton_steps == 2
@@ -89,32 +90,52 @@ def test_the_gait_equals_the_cpp_example_to_its_printed_digits(gait):
     np.testing.assert_allclose([tx, ty], gait.translation_m, rtol=0, atol=5e-7)
     assert abs(loss - gait.impact_loss_J) <= 5e-7
     torque, normal, friction = numbers(lines[4])
-    assert abs(torque - gait.max_torque_Nm) <= 5e-4 and abs(normal - gait.min_normal_force_N) <= 5e-4
-    assert abs(friction - gait.max_friction_ratio) <= 5e-5
+    assert abs(torque - step.max_torque_Nm) <= 5e-4 and abs(normal - step.min_normal_force_N) <= 5e-4
+    assert abs(friction - step.max_friction_ratio) <= 5e-5
     mu = [complex(a, b) for a, b, _ in (numbers(line) for line in lines[6:21])]
     np.testing.assert_allclose(mu, gait.floquet_multipliers, rtol=0, atol=5e-7 * np.sqrt(2))
 
 
-def test_the_gait_equals_the_cli(gait):
-    if subprocess.run([cli_path(), "gait", "--help"], capture_output=True).returncode != 0:
-        pytest.skip("this CLI has no gait command")
-    ref = run_cli("gait", "tripod15", "--json")
-    assert ref["periodic"] == gait.periodic and ref["stable"] == gait.stable
-    assert ref["residual"] == gait.residual
-    assert ref["period_s"] == gait.period_s
-    np.testing.assert_array_equal(ref["section_state"]["q"], gait.section_q)
-    np.testing.assert_array_equal(ref["section_state"]["qd"], gait.section_qd)
+def has_gait_command():
+    return subprocess.run([cli_path(), "gait", "--help"], capture_output=True).returncode == 0
+
+
+def same_as_cli(ref, g):
+    """Every field of `tripodyn gait --json` against find_gait's: the same code on the same doubles, to the bit."""
+    assert ref["periodic"] == g.periodic and ref["stable"] == g.stable
+    for key in ("residual", "period_s", "step_length_m", "heading_change_rad", "motor_limit_ratio",
+                "min_normal_force_N", "max_friction_ratio", "energy_per_step_J", "cost_of_transport"):
+        assert ref[key] == getattr(g, key), key
+    assert np.array_equal(ref["max_abs_torque_Nm"], g.max_abs_torque_Nm)
+    assert np.array_equal(ref["section_state"]["q"], g.section_q)
+    assert np.array_equal(ref["section_state"]["qd"], g.section_qd)
     mu = np.array([complex(re, im) for re, im in ref["floquet_multipliers"]])
-    np.testing.assert_allclose(mu, gait.floquet_multipliers, rtol=0, atol=1e-12)
-    assert ref["heading_change_rad"] == pytest.approx(gait.heading_change_rad, abs=1e-12)
-    assert ref["step_length_m"] == pytest.approx(gait.step_length_m, abs=1e-12)
+    assert np.array_equal(mu, g.floquet_multipliers)
+    assert ref["events"] == g.events
 
 
-def test_tripod15_rt_at_its_defaults_walks_the_same_gait(gait):
-    rt = tripodyn.models.tripod15_rt().find_gait()
-    assert rt.periodic and rt.stable
-    np.testing.assert_allclose(rt.section, gait.section, rtol=0, atol=1e-8)
-    assert rt.period_s == pytest.approx(gait.period_s, abs=1e-9)
+def test_the_gait_equals_the_cli(gait):
+    if not has_gait_command():
+        pytest.skip("this CLI has no gait command")
+    same_as_cli(run_cli("gait", "tripod15", "--json"), gait)
+    assert gait.in_place and gait.cost_of_transport is None  # the gait steps in place (docs/gait.md)
+    assert gait.energy_per_step_J == gait.impact_loss_J
+    assert gait.max_joint_torque_Nm == gait.max_abs_torque_Nm.max()
+    assert np.all(gait.max_abs_torque_Nm[:6] == 0)  # no motor on the platform's coordinates
+    assert [e["kind"] for e in gait.events] == ["lift-off", "touchdown"]
+    assert gait.events[1]["contacts"] == FEET and gait.events[1]["t"] == gait.period_s
+
+
+def test_the_prototype_on_tripod15_rt_equals_the_cli():
+    if not has_gait_command():
+        pytest.skip("this CLI has no gait command")
+    m = tripodyn.models.tripod15_rt()
+    m.params.M, m.params.d1, m.params.d2, m.params.d3 = 3.0, 0.04, 0.2, 0.2  # models/prototype.urdf
+    g = m.find_gait()
+    assert g.periodic and np.all(np.abs(g.floquet_multipliers) < 1) == g.stable
+    same_as_cli(run_cli("gait", "tripod15", "--prototype", "--json"), g)
+    for f in FEET:  # the section state stands on the prototype's feet
+        assert abs(m.contact_position(f, g.section_q)[2]) < 1e-12
 
 
 def test_find_gait_lets_other_threads_run(tripod15):
@@ -143,6 +164,8 @@ def test_gait_options_are_checked(tripod15):
         tripod15.find_gait(bogus=1)
     with pytest.raises(ValueError, match="warmup_steps: expected 0 to 100"):
         tripod15.find_gait(warmup_steps=-1)
+    with pytest.raises(ValueError, match="dt: expected 0 < dt"):
+        tripod15.find_gait(dt=0)
     with pytest.raises(ValueError, match="phi_land: expected a finite number"):
         tripod15.find_gait(phi_land=float("nan"))
     with pytest.raises(ValueError, match=r"s: expected a float64 array of shape \(15,\)"):

@@ -20,6 +20,7 @@
 #include "tripodyn/gait/gait_fixed_point.hpp"
 #include "tripodyn/python/analysis_options.hpp"
 #include "tripodyn/python/array_arguments.hpp"
+#include "tripodyn/python/gait_feasibility_fields.hpp"
 #include "tripodyn/python/model_state.hpp"
 #include "tripodyn/python/results.hpp"
 
@@ -30,6 +31,7 @@ struct GaitOptions {
   gait::StepParameters step = gait::gait_parameters();
   FixedPointOptions newton;
   int warmup_steps = 4;
+  double dt = 1e-3;  ///< the orbit's output interval for the feasibility numbers, s (the CLI's --dt)
 };
 
 inline void set_gait_option(GaitOptions& o, const std::string& k, py::handle v) {
@@ -57,40 +59,49 @@ inline void set_gait_option(GaitOptions& o, const std::string& k, py::handle v) 
   else if (k == "kp_swing") s.kp_swing = number();
   else if (k == "kd_swing") s.kd_swing = number();
   else if (k == "kick_start") s.kick_start = number();
-  else if (k == "warmup_steps") o.warmup_steps = count(0, 100);
+  else if (k == "dt") {
+    o.dt = number();
+    if (!(o.dt > 0.0 && o.dt <= 0.1)) throw_value_error("find_gait: dt: expected 0 < dt <= 0.1 s");
+  } else if (k == "warmup_steps") o.warmup_steps = count(0, 100);
   else if (k == "tolerance") o.newton.tolerance = number();
   else if (k == "max_iterations") o.newton.max_iterations = count(0, 100);
   else if (k == "jacobian_step") o.newton.jacobian_step = number();
   else
     unknown_option(f, k, "kp, kd, kp_land, kd_land, push, push_time, pull, phi_land, step, k_x, k_z, kp_swing, kd_swing, "
-                         "kick_start, warmup_steps, tolerance, max_iterations, jacobian_step");
+                         "kick_start, warmup_steps, tolerance, max_iterations, jacobian_step, dt");
 }
 
-/// The platform's advance per step of a step moving it by `translation` (the step's frame) and turning the
-/// frame by `yaw_turn`: the three steps A, B, C composed, over 3 (as `tripodyn gait` measures it).
-inline double gait_step_length(const Eigen::Vector2d& translation, double yaw_turn) {
-  const Eigen::Rotation2Dd turn(yaw_turn);
-  return (translation + turn * translation + turn * (turn * translation)).norm() / 3.0;
-}
-
-/// What one step measured (gait_step from s): into d.
-template <GeneratedModel M>
-void add_step_fields(py::dict& d, const gait::GaitStep& st) {
+/// What a step did (gait_step from s): into d.
+inline void add_step_fields(py::dict& d, const gait::GaitStep& st) {
   d["step_ok"] = st.ok;
   d["step_failure"] = std::string(st.reason);
   d["period_s"] = st.period;
   d["translation_m"] = to_array({st.translation.x(), st.translation.y()});
   d["yaw_turn_rad"] = st.yaw_turn;
-  d["step_length_m"] = gait_step_length(st.translation, st.yaw_turn);
-  d["heading_change_rad"] = std::remainder(st.yaw_turn - gait::relabelling_turn<M>(), 2.0 * std::numbers::pi);
   d["impact_loss_J"] = st.impact_loss;
+}
+
+/// ... and what it measured at the integrator's output samples (gait_return_map).
+template <GeneratedModel M>
+void add_step_measures(py::dict& d, const gait::GaitStep& st) {
+  d["step_length_m"] = gait::advance_per_step(st.translation, st.yaw_turn);
+  d["heading_change_rad"] = std::remainder(st.yaw_turn - gait::relabelling_turn<M>(), 2.0 * std::numbers::pi);
   d["max_torque_Nm"] = st.max_abs_torque;
   d["min_normal_force_N"] = st.min_normal_force;
   d["max_friction_ratio"] = st.max_friction_ratio;
 }
 
+/// What find_gait computes, with the GIL released.
 template <GeneratedModel M>
-py::object gait_result(const gait::GaitFixedPoint& g, const typename M::Params& params) {
+struct GaitSearch {
+  gait::GaitFixedPoint g;
+  gait::GaitOrbit<M> orbit;
+  gait::GaitFeasibility<M> feasibility;
+};
+
+template <GeneratedModel M>
+py::object gait_result(const GaitSearch<M>& search, const typename M::Params& params) {
+  const gait::GaitFixedPoint& g = search.g;
   const auto vec = [](const Eigen::VectorXd& v) { return to_array(std::vector<double>(v.data(), v.data() + v.size())); };
   py::dict d;
   d["periodic"] = g.newton.converged;
@@ -115,7 +126,8 @@ py::object gait_result(const gait::GaitFixedPoint& g, const typename M::Params& 
   py::array_t<double> dp({g.newton.jacobian.rows(), g.newton.jacobian.cols()});
   Eigen::Map<RowMajor>(dp.mutable_data(), g.newton.jacobian.rows(), g.newton.jacobian.cols()) = g.newton.jacobian;
   d["jacobian"] = dp;
-  add_step_fields<M>(d, g.step);
+  add_step_fields(d, g.step);
+  add_feasibility_fields<M>(d, search.orbit, search.feasibility);
   return namespace_of(d);
 }
 
@@ -132,21 +144,28 @@ void bind_gait(py::class_<ModelState<M>>& cls) {
   cls.def("find_gait", [](ModelState<M>& m, const py::kwargs& options) {
         const GaitOptions o = gait_options(options);
         const typename M::Params params = m.params();
-        const auto g = std::make_unique<gait::GaitFixedPoint>();
+        const auto r = std::make_unique<GaitSearch<M>>();
         {
           py::gil_scoped_release unlocked;
-          *g = gait::find_gait_fixed_point<M>(o.step, params, o.warmup_steps, o.newton);
+          r->g = gait::find_gait_fixed_point<M>(o.step, params, o.warmup_steps, o.newton);
+          r->orbit = gait::gait_orbit<M>(gait::SectionCoordinates(r->g.newton.x), o.step, params, o.dt);
+          if (r->orbit.ok) r->feasibility = gait::gait_feasibility<M>(r->orbit, params);
         }
-        return gait_result<M>(*g, params);
+        return gait_result<M>(*r, params);
       },
       "The periodic kick-and-swing gait (what `tripodyn gait` finds): Newton shooting on the step's return map P from "
       "warmup_steps steps started at rest. Options: the step's (kp, kd, kp_land, kd_land, push, push_time, pull, "
-      "phi_land, step, k_x, k_z, kp_swing, kd_swing, kick_start) and Newton's (warmup_steps, tolerance, "
-      "max_iterations, jacobian_step). Result: periodic, newton_reason, newton_steps, residual = |P(s) - s|, section "
-      "(s*: the nine joint angles and the platform's six rates), section_q, section_qd (the state it is), "
-      "floquet_multipliers (complex, by decreasing modulus), stable, jacobian (DP), and of the step from s*: step_ok, "
-      "step_failure, period_s, translation_m, yaw_turn_rad (the frame's, relabelling included), step_length_m, "
-      "heading_change_rad, impact_loss_J, max_torque_Nm, min_normal_force_N, max_friction_ratio.");
+      "phi_land, step, k_x, k_z, kp_swing, kd_swing, kick_start), Newton's (warmup_steps, tolerance, max_iterations, "
+      "jacobian_step) and dt (the orbit's samples, 1e-3 s). Result: periodic, newton_reason, newton_steps, residual = "
+      "|P(s) - s|, section (s*: the nine joint angles and the platform's six rates), section_q, section_qd (the state "
+      "it is), floquet_multipliers (complex, by decreasing modulus), stable, jacobian (DP); the step from s*: step_ok, "
+      "step_failure, period_s, translation_m, yaw_turn_rad (the frame's, relabelling included), impact_loss_J; along "
+      "the orbit sampled every dt (orbit_failure if it could not be): step_length_m, heading_change_rad, "
+      "max_abs_torque_Nm (15), max_joint_torque_Nm, motor_limit_ratio (to Table 3.10's motor), min_normal_force_N, "
+      "max_friction_ratio, min_normal_force_per_foot_N, max_friction_ratio_per_foot, joint_limit_margin_rad, "
+      "velocity_limit_ratio (prototype.urdf's limits), energy_per_step_J, actuator_net_work_J, "
+      "actuator_positive_work_J, weight_N, in_place, cost_of_transport (None in place), events (t, kind, contacts). "
+      "The names are those of `tripodyn gait --json`.");
   cls.def("gait_return_map", [](ModelState<M>& m, const py::object& s, const py::kwargs& options) {
         const ArrayArgument a = vector_argument(s, "s", 15, false);
         const int bad = first_non_finite(a.data, 15);
@@ -161,7 +180,8 @@ void bind_gait(py::class_<ModelState<M>>& cls) {
         }
         py::dict d;
         d["next"] = to_array(std::vector<double>(st.next.data(), st.next.data() + st.next.size()));
-        add_step_fields<M>(d, st);
+        add_step_fields(d, st);
+        add_step_measures<M>(d, st);
         return namespace_of(d);
       },
       py::arg("s"),
