@@ -85,8 +85,9 @@ class StepObserver {
 /// The hybrid simulator's options of one step: a fall below half the stance height, two events at most
 /// (lift-off, touchdown: the run's pulling torque could lift the foot again after it).
 template <analysis::TripodModel M>
-HybridOptions<M> step_options(const typename M::Params& params) {
+HybridOptions<M> step_options(const typename M::Params& params, double friction = HybridOptions<M>::inf) {
   HybridOptions<M> opt;
+  opt.friction = friction;
   opt.height_coordinate = height;
   opt.min_height = 0.5 * stance_height<M>(params);
   opt.max_events = 2;
@@ -104,9 +105,11 @@ bool is_one_step(const EventLog<M>& events) {
 }
 
 /// P(s) and what the step did; ok false (and reason) if the step is not lift-off then touchdown of foot C.
+/// friction: the simulator's μ (a slip stops the run: the step fails); infinity: no slip check.
 template <analysis::TripodModel M>
 GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_parameters(),
-                   const typename M::Params& params = typename M::Params{}, bool measure = false) {
+                   const typename M::Params& params = typename M::Params{}, bool measure = false,
+                   double friction = HybridOptions<M>::inf) {
   GaitStep out;
   Data<M> data(params);
   Vector<M> q, qd;
@@ -114,7 +117,7 @@ GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_p
   StepController<M> control(p, params);
   control.settle_from(q);
   StepObserver<M> observe(control, out, measure);
-  const auto r = simulate_hybrid(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params));
+  const auto r = simulate_hybrid(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params, friction));
   if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
   if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;
   const auto& land = r.events[1];

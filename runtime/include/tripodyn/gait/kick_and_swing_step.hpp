@@ -32,7 +32,9 @@
 /// H(φ) = cos φ [X (tan φ_land − tan φ) + k_z (φ_land − φ)] > 0 for φ < φ_land
 /// and H(φ_land) = 0 — the foot is off the ground on the whole swing and
 /// lands at the tilt φ_land, X_land from the foot line.
+#include <algorithm>
 #include <cmath>
+#include <cstddef>
 #include <numbers>
 
 #include <Eigen/Dense>
@@ -42,6 +44,7 @@
 #include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/contact_kinematics.hpp"
 #include "tripodyn/data.hpp"
+#include "tripodyn/gravity.hpp"
 #include "tripodyn/hybrid/event.hpp"
 
 namespace tripodyn::gait {
@@ -93,6 +96,27 @@ struct StepParameters {
   /// Whether a three-leg stance with foot C out by half the step or more is the stance after the step
   /// (kp_land, no kick); false: three-leg stance is always the kick (a return map stops at the touchdown).
   bool stance_after_step = true;
+
+  // --- the friction-feasible and the sideways step (defaults: off, the step above) --------------------------------
+  /// The push rises from 0 by a smoothstep over this time, s (0: at once). A torque that jumps makes the
+  /// feet's forces jump with it (λ is affine in τ): the first sample of an instant push was the orbit's
+  /// worst friction ratio.
+  double push_ramp = 0.0;
+  /// Three-leg stance: + the joint torques that hold q statically on normal forces alone (static_torques):
+  /// a stance that starts after an impact, its hold's error zero, does not sag while the error builds up.
+  bool gravity_feedforward = false;
+  /// Every stance: the internal forces (the feet pushing against each other along the lines between
+  /// them, which move nothing) chosen to minimise Σ_k (|λ_t,k| / λ_n,k)² (distribute_forces).
+  bool distribute_forces = false;
+  double min_normal_weight = 1.0;  ///< N: distribute_forces weighs foot k by 1 / max(λ_n,k, this)
+  /// The stance reference's yaw from the feet: the platform turned so that its legs' mounts point, on
+  /// average, at their feet from the feet's centroid (false: the yaw of q, never corrected).
+  bool face_feet = false;
+  /// Foot C lands this much to the side (platform y) of the platform's x axis, m; the constraint's y moves
+  /// there by a smoothstep in the tilt from phi_lift to side_end · phi_land (at rest sideways when it lands).
+  double step_side = 0.0;
+  double phi_lift = 0.0;  ///< rad
+  double side_end = 0.7;
 };
 
 /// The kick-and-swing controller: τ = u(t, q, q̇, mode).
@@ -115,6 +139,15 @@ class StepController {
   /// τ for the phase that the mode and the state say: the kick (three feet, foot C where it stood), the
   /// swing (feet A and B), the stance after the step (three feet, foot C out where it landed).
   Vec operator()(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
+    Vec tau = phase_torques(t, q, qd, mode);
+    if (p_.gravity_feedforward && mode == Mode<M>::all()) tau += static_torques(q);
+    if (p_.distribute_forces && mode == Mode<M>::all()) distribute_forces<3>(q, qd, tau, mode);
+    if (p_.distribute_forces && mode == Mode<M>::of({0, 1})) distribute_forces<2>(q, qd, tau, mode);
+    return tau;
+  }
+
+  /// The torques of the phase alone (before static_torques and distribute_forces).
+  Vec phase_torques(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
     const Mode<M> all = Mode<M>::all();
     if (mode == Mode<M>::of({0, 1})) return swung_ = true, swing(q, qd, mode);
     // landed, in a gait: the next step's hold at its t = 0 (settle_from = q), which the impact's mode resolution sees
@@ -127,7 +160,7 @@ class StepController {
       return hold(q, qd, ref, p_.kp_land + blend * (p_.kp - p_.kp_land), p_.kd_land + blend * (p_.kd - p_.kd_land));
     }
     Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);
-    if (mode == all) tau(leg_C<M> + 1) += t < p_.kick_start + p_.push_time ? p_.push : p_.pull;
+    if (mode == all) tau(leg_C<M> + 1) += t < p_.kick_start + p_.push_time ? p_.push * push_rise(t) : p_.pull;
     return tau;
   }
 
@@ -147,8 +180,8 @@ class StepController {
     Vec ref = posture<M>(data_.params(), z_stance_);
     ref(0) = centre.x();
     ref(1) = centre.y();
-    const double cy = std::cos(q(3)), sy = std::sin(q(3));
-    ref(3) = q(3);
+    ref(3) = p_.face_feet ? facing_yaw(feet, centre, q(3)) : q(3);
+    const double cy = std::cos(ref(3)), sy = std::sin(ref(3));
     for (int k = 0; k < 3; ++k) {
       const Eigen::Vector3d d = feet[k] - Eigen::Vector3d(ref(0), ref(1), ref(2));
       const Eigen::Vector3d target(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());  // platform frame
@@ -165,8 +198,10 @@ class StepController {
   Eigen::Vector3d constraint(double phi) const {
     const double X = x_land_ + p_.k_x * (phi - p_.phi_land);
     const double Z = X * std::tan(p_.phi_land) + p_.k_z * (p_.phi_land - phi);
+    const double u = std::clamp((phi - p_.phi_lift) / (p_.side_end * p_.phi_land - p_.phi_lift), 0.0, 1.0);
+    const double Y = p_.step_side * u * u * (3 - 2 * u);
     const analysis::LegIkResult ik =
-        analysis::insect_leg_ik(legs_[2], Eigen::Vector3d(X + line_x_, 0.0, Z + line_z_), analysis::KneeBranch::up);
+        analysis::insect_leg_ik(legs_[2], Eigen::Vector3d(X + line_x_, Y, Z + line_z_), analysis::KneeBranch::up);
     return Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
   }
   const StepParameters& parameters() const { return p_; }
@@ -181,6 +216,75 @@ class StepController {
   }
 
  private:
+  /// The push's factor at t: a smoothstep from 0 at kick_start to 1 at kick_start + push_ramp.
+  double push_rise(double t) const {
+    if (!(p_.push_ramp > 0.0) || t >= p_.kick_start + p_.push_ramp) return 1.0;
+    const double u = std::max(0.0, (t - p_.kick_start) / p_.push_ramp);
+    return u * u * (3 - 2 * u);
+  }
+
+  /// The yaw at which the legs' mounts point, on average (circular mean), from the feet's centroid at their
+  /// feet: ψ = arg Σ_k exp(i (angle(p_k − c) − mount_k)), the branch nearest `near`.
+  static double facing_yaw(const Eigen::Vector3d (&feet)[3], const Eigen::Vector3d& centre, double near) {
+    double c = 0.0, s = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const double a = std::atan2(feet[k].y() - centre.y(), feet[k].x() - centre.x()) -
+                       M::legs[static_cast<std::size_t>(k)].mount_angle;
+      c += std::cos(a);
+      s += std::sin(a);
+    }
+    return near + std::remainder(std::atan2(s, c) - near, 2 * std::numbers::pi);
+  }
+
+  /// τ = g(q) − Jᵀ λ* on the joints (zero on the platform), λ* the feet's normal forces that carry the
+  /// platform's rows of g (6 equations, 3 unknowns, consistent: gravity is vertical): with it q̈ = 0 at
+  /// q̇ = 0, whatever q is.
+  Vec static_torques(const Vec& q) {
+    const Vec g = gravity(data_, q);
+    Eigen::Matrix<double, 9, M::nq> J;
+    for (int k = 0; k < 3; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
+    Eigen::Matrix<double, 6, 3> A;
+    for (int k = 0; k < 3; ++k) A.col(k) = J.row(3 * k + 2).template head<6>().transpose();
+    const Eigen::Vector3d n = A.colPivHouseholderQr().solve(g.template head<6>());
+    Eigen::Matrix<double, 9, 1> lambda = Eigen::Matrix<double, 9, 1>::Zero();
+    for (int k = 0; k < 3; ++k) lambda(3 * k + 2) = n(k);
+    Vec tau = g - J.transpose() * lambda;
+    tau.template head<6>().setZero();
+    return tau;
+  }
+
+  /// The feet's internal forces. Δτ = −Jᵀ Δλ with J_platformᵀ Δλ = 0 (no net force or moment on the
+  /// robot: equal and opposite forces along the line through two feet) leaves q̈ as it is and changes λ
+  /// by Δλ (D q̈ + h = τ + Jᵀ λ, J q̈ = −J̇ q̇). Δλ = N a, N's columns those pairs (3 for three feet, 1
+  /// for two), a the least squares of Σ_k |λ_t,k + Δλ_t,k|² / max(λ_n,k, min_normal_weight)². The feet
+  /// are on the ground plane, so these forces are horizontal and λ_n is kept.
+  template <int NF>
+  void distribute_forces(const Vec& q, const Vec& qd, Vec& tau, Mode<M> mode) {
+    if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) return;
+    constexpr int n_pairs = NF == 3 ? 3 : 1;
+    Eigen::Matrix<double, 3 * NF, M::nq> J;
+    Eigen::Matrix<double, 3 * NF, n_pairs> N = Eigen::Matrix<double, 3 * NF, n_pairs>::Zero();
+    for (int k = 0; k < NF; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
+    for (int j = 0; j < n_pairs; ++j) {
+      const int a = j, b = (j + 1) % NF;
+      const Eigen::Vector3d e = (contact_position(data_, q, a) - contact_position(data_, q, b)).normalized();
+      N.template block<3, 1>(3 * a, j) = e;
+      N.template block<3, 1>(3 * b, j) = -e;
+    }
+    Eigen::Matrix<double, 2 * NF, n_pairs> A;
+    Eigen::Matrix<double, 2 * NF, 1> r;
+    for (int k = 0; k < NF; ++k) {
+      const Eigen::Vector3d f = data_.force(k);
+      const double w = 1.0 / std::max(f.z(), p_.min_normal_weight);
+      A.template middleRows<2>(2 * k) = w * N.template middleRows<2>(3 * k);
+      r.template segment<2>(2 * k) = w * f.template head<2>();
+    }
+    const Eigen::Matrix<double, n_pairs, 1> a = (A.transpose() * A).ldlt().solve(-A.transpose() * r);
+    Vec dtau = -J.transpose() * (N * a);
+    dtau.template head<6>().setZero();  // zero up to rounding: J_platformᵀ N = 0
+    tau += dtau;
+  }
+
   /// PD on the nine joints towards q_ref; no torque on the platform's coordinates.
   static Vec hold(const Vec& q, const Vec& qd, const Vec& q_ref, double kp, double kd) {
     Vec tau = -kp * (q - q_ref) - kd * qd;
