@@ -1,16 +1,20 @@
 // The periodic kick-and-swing gait of tripod15 (tripodyn/gait/): the
 // fixed point of the step's return map by Newton shooting from the section
 // state of one step started at rest, its Floquet multipliers, and what a
-// step of it does. Exit 0 if a fixed point was found.
+// step of it does (--friction: the friction-feasible gait). Exit 0 if a
+// fixed point was found.
 #include <cstdio>
+#include <string_view>
 
 #include "tripod15.hpp"
 #include "tripodyn/gait/gait_fixed_point.hpp"
 
-int main() {
+int main(int argc, char** argv) {
   using M = tripodyn::models::tripod15;
   using namespace tripodyn::gait;
-  const GaitFixedPoint g = find_gait_fixed_point<M>();
+  // --friction: the friction-feasible gait (docs/gait.md), Newton from six steps started at rest
+  const bool friction = argc > 1 && std::string_view(argv[1]) == "--friction";
+  const GaitFixedPoint g = friction ? find_gait_fixed_point<M>(friction_gait_parameters(), {}, 6) : find_gait_fixed_point<M>();
   std::printf("%s after %d Newton steps, residual %.3e\n", g.newton.reason, g.newton.iterations, g.newton.residual);
   std::printf("s* =");
   for (int i = 0; i < g.newton.x.size(); ++i) std::printf(" %.9f", g.newton.x(i));

@@ -4,7 +4,7 @@
 # allocation counter (this executable replaces the global operator new,
 # which the other tests do not mind).
 tripodyn_add_test(tripodyn_hybrid_tests
-  SOURCES test_hybrid_ball.cpp test_hybrid_tripod15.cpp test_hybrid_kick_and_swing.cpp test_hybrid_gait.cpp test_hybrid_models.cpp
+  SOURCES test_hybrid_ball.cpp test_hybrid_tripod15.cpp test_hybrid_kick_and_swing.cpp test_hybrid_gait.cpp test_hybrid_friction_gait.cpp test_hybrid_models.cpp
           test_hybrid_no_allocation.cpp
   LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_leg3)
 target_compile_options(tripodyn_hybrid_tests PRIVATE -Wall -Wextra)

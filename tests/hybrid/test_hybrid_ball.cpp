@@ -121,6 +121,25 @@ TEST_CASE("a foot that barely pulls at the start is kept, and lifts off when its
   CHECK(std::abs(r.events[0].t - 5e-7) < 1e-10);
 }
 
+TEST_CASE("a ball pressed sideways within its friction cone and pulled up at once lifts off, it does not slip",
+          "[hybrid]") {
+  // τ = (0.1 m g, 0, 0) until T, then (0.1 m g, 0, 2 m g): λ_t / λ_n = 0.1 < μ before T, λ_n = −m g after it.
+  // Both the lift-off guard and the slip guard μ λ_n − |λ_t| jump below 0 at T; the foot leaves the ground.
+  Data<B> data;
+  const double T = 0.125, mu = 0.5;
+  const auto press_then_pull = [T](double t, const Vector<B>&, const Vector<B>&, Mode<B>) {
+    return Vector<B>(0.1 * m * g, 0.0, t < T ? 0.0 : 2.0 * m * g);
+  };
+  HybridOptions<B> opt;
+  opt.friction = mu;
+  const HybridResult<B> r = simulate_hybrid(data, at_height(0.0), Vector<B>::Zero(), on_ground, press_then_pull, 0.0,
+                                            0.2, NoHybridObserver{}, opt);
+  CHECK(r.ok());
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].kind == EventKind::lift_off);
+  CHECK(std::abs(r.events[0].t - T) < 1e-10);
+}
+
 TEST_CASE("a ball pushed sideways slips at |λ_t| = μ λ_n, and the run stops", "[hybrid]") {
   Data<B> data;
   const double mu = 0.2, k = 10.0;  // τ_x = k t: λ_x = −k t, slips at t = μ m g / k

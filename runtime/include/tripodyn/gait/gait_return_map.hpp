@@ -34,6 +34,26 @@ inline StepParameters gait_parameters() {
   return p;
 }
 
+/// The friction-feasible gait's step parameters (docs/gait.md): gait_parameters() with the internal forces
+/// distributed, the static torques fed forward and the stance facing the feet; no push (the pull alone lifts
+/// foot C: with the internal forces distributed the push only loaded the joints), a pull of 5 N m; a softer
+/// snap onto the constraint at lift-off (kp_swing 1000, kd_swing 80); softer and more damped landing gains
+/// (100, 3); landing at the tilt 0.025 rad (less fall, less momentum for the stance to stop).
+inline StepParameters friction_gait_parameters() {
+  StepParameters p = gait_parameters();
+  p.distribute_forces = true;
+  p.gravity_feedforward = true;
+  p.face_feet = true;
+  p.push = 0.0;
+  p.pull = -5.0;
+  p.kp_swing = 1000.0;
+  p.kd_swing = 80.0;
+  p.kp_land = 100.0;
+  p.kd_land = 3.0;
+  p.phi_land = 0.025;
+  return p;
+}
+
 /// One step from the section to the next.
 struct GaitStep {
   bool ok = false;

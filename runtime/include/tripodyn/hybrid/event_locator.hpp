@@ -115,6 +115,26 @@ bool crossing_bracket(GuardsAt& guards_at, int j, const StepGuards<M>& s, double
 
 }  // namespace detail
 
+/// A slip of stance foot k found where k's normal force is below the lift-off threshold too (its
+/// lift-off guard < 0 at the slip's time) is a lift-off: the slip guard μ λ_z − ‖λ_t‖ is negative
+/// wherever λ_z is, so a normal force that jumps below 0 (a torque switched at once) crosses both at
+/// the same instant, and a foot that leaves the ground does not slide. The lift-off's time is located
+/// in turn (it is not later).
+template <GeneratedModel M, class GuardsAt>
+GuardCrossing lift_off_before_slip(GuardsAt& guards_at, const StepGuards<M>& s, const GuardArming<M>& armed, double tol,
+                                   GuardCrossing c) {
+  using L = GuardLayout<M>;
+  if (!(c.guard >= L::slip(0) && c.guard < L::slip(0) + L::nc)) return c;
+  const int k = c.guard - L::slip(0);
+  const auto u = static_cast<std::size_t>(L::contact(k));
+  GuardValues<M> g{};
+  guards_at(c.t, g);
+  if (!armed[u] || !(s.ga[u] >= 0.0) || !(g[u] < 0.0)) return c;
+  c.t = detail::refine_crossing<M>(guards_at, L::contact(k), s.ta, s.ga[u], c.t, g[u], tol, c.iterations);
+  c.guard = L::contact(k);
+  return c;
+}
+
 /// The first crossing in (ta, tb] of an armed guard: s the guards at the
 /// step's start, midpoint and end, guards_at(t, g) the guards on the dense
 /// output at t.
@@ -154,7 +174,7 @@ GuardCrossing locate_crossing(GuardsAt&& guards_at, const StepGuards<M>& s, cons
       c.t = tj;
     }
   }
-  return c;
+  return lift_off_before_slip<M>(guards_at, s, armed, tol, c);
 }
 
 }  // namespace tripodyn
