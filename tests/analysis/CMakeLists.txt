@@ -6,6 +6,10 @@ set(TRIPODYN_ANALYSIS_LIBS tripodyn_runtime tripodyn_model_leg3 tripodyn_model_t
 tripodyn_add_test(test_analysis_leg_ik
   SOURCES test_leg_ik.cpp
   LIBS ${TRIPODYN_ANALYSIS_LIBS})
+# Newton for square systems: fixed points with a parameter as an unknown, against closed forms.
+tripodyn_add_test(test_analysis_fixed_point_newton
+  SOURCES test_fixed_point_newton.cpp
+  LIBS tripodyn_runtime Eigen3::Eigen)
 tripodyn_add_test(test_analysis_three_leg_stance
   SOURCES test_support_triangle.cpp test_three_leg_stance.cpp test_prototype_stance.cpp test_kick_torques.cpp
   LIBS ${TRIPODYN_ANALYSIS_LIBS})

@@ -1,6 +1,7 @@
 #pragma once
 /// @file analysis/fixed_point_newton.hpp
-/// Fixed points x* = P(x*) of a return map by Newton shooting, its
+/// Fixed points x* = P(x*) of a return map by Newton shooting (newton_root:
+/// any square system, e.g. a fixed point with parameters as unknowns), its
 /// Jacobian DP by central differences, and the Floquet multipliers (the
 /// eigenvalues of DP at x*; a periodic orbit is stable when all of those
 /// not fixed by a symmetry or a constraint lie inside the unit circle).
@@ -79,6 +80,43 @@ FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const Fi
         res.x = x;
         F = *px - x;
         res.residual = F.norm();
+        break;
+      }
+    }
+    ++res.iterations;
+    if (!(a > 1e-3)) return res.reason = "the Newton step does not decrease the residual", res;
+  }
+}
+
+/// Newton's method on a square system F(z) = 0 (F: z -> std::optional<Eigen::VectorXd> of z's size), its
+/// Jacobian by central differences, the step halved while ‖F‖ does not decrease. A fixed point with
+/// parameters as unknowns is such a system: z = (x, θ), F(z) = (P(x; θ) − x, c(x, θ) − c*) with as many
+/// conditions c as parameters θ (e.g. a prescribed step length or turn). res.jacobian is DF at the last
+/// point it was computed (its leading block DP − I when F is written so).
+template <class Fn>
+FixedPointResult newton_root(Fn&& F, const Eigen::VectorXd& z0, const FixedPointOptions& opt = {}) {
+  FixedPointResult res;
+  res.x = z0;
+  std::optional<Eigen::VectorXd> fz = F(res.x);
+  if (!fz) return res.reason = "the map is undefined at the initial point", res;
+  if (fz->size() != z0.size()) return res.reason = "the system is not square", res;
+  Eigen::VectorXd f = *fz;
+  res.residual = f.norm();
+  for (;;) {
+    if (res.residual <= opt.tolerance) return res.converged = true, res.reason = "converged", res;
+    if (res.iterations == opt.max_iterations) return res.reason = "no convergence within max_iterations", res;
+    const std::optional<Eigen::MatrixXd> J = central_difference_jacobian(F, res.x, opt.jacobian_step);
+    if (!J) return res.reason = "the map is undefined at a difference sample", res;
+    res.jacobian = *J;
+    const Eigen::VectorXd delta = J->colPivHouseholderQr().solve(-f);
+    double a = 1.0;
+    for (; a > 1e-3; a *= 0.5) {
+      const Eigen::VectorXd z = res.x + a * delta;
+      fz = F(z);
+      if (fz && fz->norm() < res.residual) {
+        res.x = z;
+        f = *fz;
+        res.residual = f.norm();
         break;
       }
     }

@@ -1,0 +1,56 @@
+// Newton for square systems (newton_root, analysis/fixed_point_newton.hpp) on fixed points with a
+// parameter as an unknown, against closed forms: a linear map (one Newton step, the linear system's
+// solution) and the logistic map's fixed point 1 − 1/θ placed at 0.6 (θ = 2.5).
+#include <catch2/catch.hpp>
+
+#include <cmath>
+#include <optional>
+#include <string>
+
+#include <Eigen/Dense>
+
+#include "tripodyn/analysis/fixed_point_newton.hpp"
+
+TEST_CASE("newton_root: a linear map's fixed point with a parameter fixed by a condition", "[analysis][newton]") {
+  Eigen::Matrix3d A;
+  A << 0.5, 0.1, -0.2, 0.0, 0.3, 0.4, 0.2, -0.1, 0.6;
+  const Eigen::Vector3d b(1.0, -0.5, 0.25), c(0.1, 0.2, -0.3), w(1.0, 1.0, 1.0);
+  const double L = 0.7;  // P(x; θ) = A x + b θ + c, condition w·x = L
+  const auto F = [&](const Eigen::VectorXd& z) -> std::optional<Eigen::VectorXd> {
+    Eigen::VectorXd f(4);
+    f.head<3>() = A * z.head<3>() + b * z(3) + c - z.head<3>();
+    f(3) = w.dot(z.head<3>()) - L;
+    return f;
+  };
+  Eigen::Matrix4d K = Eigen::Matrix4d::Zero();  // [(A − I) b; wᵀ 0] (x, θ) = (−c, L)
+  K.topLeftCorner<3, 3>() = A - Eigen::Matrix3d::Identity();
+  K.topRightCorner<3, 1>() = b;
+  K.bottomLeftCorner<1, 3>() = w.transpose();
+  const Eigen::Vector4d expected = K.fullPivLu().solve(Eigen::Vector4d(-c(0), -c(1), -c(2), L));
+  const tripodyn::FixedPointResult r = tripodyn::newton_root(F, Eigen::VectorXd::Zero(4));
+  REQUIRE(r.converged);
+  CHECK(r.iterations == 1);
+  CHECK((r.x - expected).norm() < 1e-10);
+  CHECK((r.jacobian - K).norm() < 1e-8);
+}
+
+TEST_CASE("newton_root: the logistic map's fixed point placed at 0.6 by its parameter", "[analysis][newton]") {
+  // P(x; θ) = θ x (1 − x) has the fixed point x* = 1 − 1/θ: x* = 0.6 at θ = 2.5
+  const auto F = [](const Eigen::VectorXd& z) -> std::optional<Eigen::VectorXd> {
+    if (!(z(1) > 0.0)) return std::nullopt;
+    return Eigen::Vector2d(z(1) * z(0) * (1 - z(0)) - z(0), z(0) - 0.6);
+  };
+  const tripodyn::FixedPointResult r = tripodyn::newton_root(F, Eigen::Vector2d(0.5, 2.0));
+  REQUIRE(r.converged);
+  CHECK(std::abs(r.x(0) - 0.6) < 1e-10);
+  CHECK(std::abs(r.x(1) - 2.5) < 1e-9);
+}
+
+TEST_CASE("newton_root: a system that is not square, or undefined at the start, is refused", "[analysis][newton]") {
+  const auto three = [](const Eigen::VectorXd& z) -> std::optional<Eigen::VectorXd> { return Eigen::Vector3d(z(0), z(1), 0.0); };
+  CHECK(std::string(tripodyn::newton_root(three, Eigen::Vector2d(1, 1)).reason) == "the system is not square");
+  const auto nowhere = [](const Eigen::VectorXd&) -> std::optional<Eigen::VectorXd> { return std::nullopt; };
+  const tripodyn::FixedPointResult r = tripodyn::newton_root(nowhere, Eigen::Vector2d(1, 1));
+  CHECK_FALSE(r.converged);
+  CHECK(std::string(r.reason) == "the map is undefined at the initial point");
+}
