@@ -121,3 +121,48 @@ TEST_CASE("friction gait: walks with the slip guard at mu = 0.7, slips at mu = 0
   const GaitStep old = gait_step<M>(rest_section<M>(), gait_parameters(), {}, false, 0.7);
   CHECK_FALSE(old.ok);
 }
+
+namespace {
+
+/// The centre of the circle through the feet of the section state s (canonical frame), and the feet.
+Eigen::Vector2d feet_circumcentre(const SectionCoordinates& s) {
+  tripodyn::Data<M> d;
+  Vec q, qd;
+  REQUIRE(section_lift<M>(s, q, qd, d));
+  Eigen::Vector2d p[3];
+  for (int k = 0; k < 3; ++k) p[k] = tripodyn::contact_position(d, q, k).head<2>();
+  // |O − p0|² = |O − p1|² = |O − p2|²: two linear equations
+  Eigen::Matrix2d A;
+  A << (p[1] - p[0]).transpose(), (p[2] - p[0]).transpose();
+  const Eigen::Vector2d b(0.5 * (p[1].squaredNorm() - p[0].squaredNorm()), 0.5 * (p[2].squaredNorm() - p[0].squaredNorm()));
+  return A.partialPivLu().solve(b);
+}
+
+}  // namespace
+
+TEST_CASE("turning gait: a prescribed turn per step, the side offset solved beside s; it turns about the feet's circumcentre",
+          "[hybrid][gait]") {
+  // z* = (s*, step_side) that newton_root finds for (P(s) − s, turn − 3e-4 rad) = 0 from the friction gait's s*
+  // and a 5 mm offset (docs/gait.md); the test checks the equations themselves
+  Eigen::Matrix<double, 16, 1> z;
+  z << 0.0014075992, 0.5235953181, 1.0526941169, 0.0019015210, 0.5073491529, 1.0744128991, -0.0009262689,
+      0.5231233075, 1.0519972910, -0.1022573344, -0.1519447375, -0.0911578377, 0.0186209856, -0.0826160039,
+      0.3195299722, 0.0051836504;
+  StepParameters p = friction_gait_parameters();
+  p.step_side = z(15);
+  p.side_end = 1.0;
+  const SectionCoordinates s = z.head<15>();
+  const GaitStep st = gait_step<M>(s, p, {}, true, 0.7);  // with the slip guard on
+  REQUIRE(st.ok);
+  CHECK((st.next - s).norm() <= 1e-8);
+  const double turn = st.yaw_turn - relabelling_turn<M>();
+  CHECK(turn == Approx(3e-4).margin(1e-9));
+  CHECK(st.max_friction_ratio < 0.7);
+  // a period-1 orbit of the relabelled map is a rotation g about the feet's circumcentre O (docs/gait.md): the
+  // world frame of the next section is the start's moved by (translation, yaw_turn), and g fixes O
+  const Eigen::Vector2d O = feet_circumcentre(s);
+  const Eigen::Vector2d gO = st.translation + Eigen::Rotation2Dd(st.yaw_turn) * O;
+  CHECK((gO - O).norm() < 1e-6);
+  CHECK(st.translation.norm() > 1e-3);  // the platform moves each step: it goes round O
+  CHECK((st.translation - O).norm() == Approx(O.norm()).epsilon(1e-6));
+}
