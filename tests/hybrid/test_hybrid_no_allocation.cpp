@@ -12,6 +12,7 @@
 #include "allocation_counter.hpp"
 #include "ball.hpp"
 #include "tripod15_scenes.hpp"
+#include "tripodyn/gait/gait_fixed_point.hpp"
 
 
 using namespace tripodyn;
@@ -43,4 +44,23 @@ TEST_CASE("simulate_hybrid allocates nothing", "[hybrid][noalloc]") {
   CHECK(r.events.size() >= 1);
   CHECK(b.status == Status::zeno_sequence);
   CHECK(samples > 300);
+}
+
+TEST_CASE("a step of the friction gait allocates nothing (its controller with the static torques and the "
+          "distributed forces, and the simulator)", "[hybrid][noalloc]") {
+  using gait::StepController;
+  Data<T15> data;
+  Vector<T15> q, qd;
+  gait::SectionCoordinates s = gait::rest_section<T15>();
+  REQUIRE(gait::section_lift<T15>(s, q, qd, data));
+  StepController<T15> control(gait::friction_gait_parameters());
+  control.settle_from(q);
+  const HybridOptions<T15> opt = gait::step_options<T15>(typename T15::Params{});
+  const long before = g_allocations;
+  const HybridResult<T15> r = simulate_hybrid(data, q, qd, Mode<T15>::all(), control, 0.0, 0.6, NoHybridObserver{}, opt);
+  const long allocations = g_allocations - before;
+  CHECK(allocations == 0);
+  REQUIRE(r.events.size() >= 2);  // the lift-off and the touchdown of foot C
+  CHECK(r.events[0].kind == EventKind::lift_off);
+  CHECK(r.events[1].kind == EventKind::touchdown);
 }
