@@ -69,31 +69,43 @@ def test_the_jacobian_is_the_return_maps_derivative(tripod15, gait):
         np.testing.assert_allclose(fd, gait.jacobian[:, i], rtol=0, atol=2e-3 * max(1.0, np.abs(fd).max()))
 
 
-def example_output():
+def example_output(*args):
     """The stdout of example_kick_and_swing_gait (examples/kick_and_swing/gait_main.cpp), beside the CLI's build."""
     exe = pathlib.Path(cli_path()).parents[2] / "examples" / "example_kick_and_swing_gait"
     if not exe.exists():
         pytest.skip(f"no {exe} (cmake --build build --target example_kick_and_swing_gait)")
-    return subprocess.run([str(exe)], capture_output=True, text=True, check=True).stdout
+    return subprocess.run([str(exe), *args], capture_output=True, text=True, check=True).stdout
 
 
-def test_the_gait_equals_the_cpp_example_to_its_printed_digits(tripod15, gait):
-    out = example_output()
-    step = tripod15.gait_return_map(gait.section)  # the example's step from s*, measured at the output samples
+def same_as_example(m, g, out):
+    """find_gait's g against the example's printed lines, to the digits it prints."""
+    step = m.gait_return_map(g.section, **g.options)  # the example's step from s*, measured at the output samples
     numbers = lambda line: [float(x) for x in re.findall(r"[-+]?\d+\.\d+(?:e[-+]?\d+)?", line)]
     lines = out.splitlines()
-    assert lines[0].startswith("converged after 2 Newton steps") and gait.newton_steps == 2
-    assert abs(numbers(lines[0])[-1] - gait.residual) <= 5e-4 * gait.residual  # %.3e
-    np.testing.assert_allclose(numbers(lines[1]), gait.section, rtol=0, atol=5e-10)  # %.9f
+    assert lines[0].startswith(f"converged after {g.newton_steps} Newton steps")
+    assert abs(numbers(lines[0])[-1] - g.residual) <= 5e-4 * g.residual  # %.3e
+    np.testing.assert_allclose(numbers(lines[1]), g.section, rtol=0, atol=5e-10)  # %.9f
     period, tx, ty, turn, loss = numbers(lines[2])
-    assert abs(period - gait.period_s) <= 5e-7 and abs(turn - gait.yaw_turn_rad) <= 5e-7
-    np.testing.assert_allclose([tx, ty], gait.translation_m, rtol=0, atol=5e-7)
-    assert abs(loss - gait.impact_loss_J) <= 5e-7
+    assert abs(period - g.period_s) <= 5e-7 and abs(turn - g.yaw_turn_rad) <= 5e-7
+    np.testing.assert_allclose([tx, ty], g.translation_m, rtol=0, atol=5e-7)
+    assert abs(loss - g.impact_loss_J) <= 5e-7
     torque, normal, friction = numbers(lines[4])
     assert abs(torque - step.max_torque_Nm) <= 5e-4 and abs(normal - step.min_normal_force_N) <= 5e-4
     assert abs(friction - step.max_friction_ratio) <= 5e-5
     mu = [complex(a, b) for a, b, _ in (numbers(line) for line in lines[6:21])]
-    np.testing.assert_allclose(mu, gait.floquet_multipliers, rtol=0, atol=5e-7 * np.sqrt(2))
+    np.testing.assert_allclose(mu, g.floquet_multipliers, rtol=0, atol=5e-7 * np.sqrt(2))
+
+
+def test_the_gait_equals_the_cpp_example_to_its_printed_digits(tripod15, gait):
+    gait.options = {}
+    same_as_example(tripod15, gait, example_output())
+
+
+def test_the_friction_preset_is_the_examples_friction_feasible_gait(tripod15):
+    g = tripod15.find_gait(preset="friction", warmup_steps=6)
+    assert g.periodic
+    g.options = {"preset": "friction"}
+    same_as_example(tripod15, g, example_output("--friction"))
 
 
 def has_gait_command():
@@ -164,8 +176,14 @@ def test_gait_options_are_checked(tripod15):
         tripod15.find_gait(bogus=1)
     with pytest.raises(ValueError, match="warmup_steps: expected 0 to 100"):
         tripod15.find_gait(warmup_steps=-1)
-    with pytest.raises(ValueError, match="dt: expected 0 < dt"):
+    with pytest.raises(ValueError, match="dt: expected 1e-06 to 0.1"):
         tripod15.find_gait(dt=0)
+    with pytest.raises(ValueError, match="phi_land: expected 0 < phi_land < 0.5"):
+        tripod15.find_gait(phi_land=0.6)
+    with pytest.raises(ValueError, match="preset: expected 'gait' or 'friction'"):
+        tripod15.find_gait(preset="fast")
+    with pytest.raises(ValueError, match="face_feet: expected True or False"):
+        tripod15.find_gait(face_feet="yes")
     with pytest.raises(ValueError, match="phi_land: expected a finite number"):
         tripod15.find_gait(phi_land=float("nan"))
     with pytest.raises(ValueError, match=r"s: expected a float64 array of shape \(15,\)"):

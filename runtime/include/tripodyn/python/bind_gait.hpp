@@ -30,13 +30,24 @@ namespace tripodyn::python {
 struct GaitOptions {
   gait::StepParameters step = gait::gait_parameters();
   FixedPointOptions newton;
-  int warmup_steps = 4;
+  int warmup_steps = 4;  ///< find_gait_fixed_point's default (the friction-feasible gait's example takes 6)
   double dt = 1e-3;  ///< the orbit's output interval for the feasibility numbers, s (the CLI's --dt)
 };
+
+/// x as Python writes it (for a message).
+inline std::string number_text(double x) { return py::str(py::float_(x)); }
 
 inline void set_gait_option(GaitOptions& o, const std::string& k, py::handle v) {
   const char* f = "find_gait";
   const auto number = [&] { return finite_number(option_value<double>(v, f, k, "a number"), k.c_str()); };
+  const auto within = [&](double lo, double hi) {  // the ranges of `tripodyn gait --gait`
+    const double x = number();
+    if (!(x >= lo && x <= hi))
+      throw_value_error(std::string(f) + ": " + k + ": expected " + number_text(lo) + " to " + number_text(hi));
+    return x;
+  };
+  const auto gain = [&] { return within(0.0, 1e6); };
+  const auto flag = [&] { return option_value<bool>(v, f, k, "True or False"); };
   const auto count = [&](int lo, int hi) {
     const int n = option_value<int>(v, f, k, "an integer");
     if (n < lo || n > hi)
@@ -45,30 +56,40 @@ inline void set_gait_option(GaitOptions& o, const std::string& k, py::handle v) 
     return n;
   };
   gait::StepParameters& s = o.step;
-  if (k == "kp") s.kp = number();
-  else if (k == "kd") s.kd = number();
-  else if (k == "kp_land") s.kp_land = number();
-  else if (k == "kd_land") s.kd_land = number();
-  else if (k == "push") s.push = number();
-  else if (k == "push_time") s.push_time = number();
-  else if (k == "pull") s.pull = number();
-  else if (k == "phi_land") s.phi_land = number();
-  else if (k == "step") s.step = number();
-  else if (k == "k_x") s.k_x = number();
-  else if (k == "k_z") s.k_z = number();
-  else if (k == "kp_swing") s.kp_swing = number();
-  else if (k == "kd_swing") s.kd_swing = number();
-  else if (k == "kick_start") s.kick_start = number();
-  else if (k == "dt") {
-    o.dt = number();
-    if (!(o.dt > 0.0 && o.dt <= 0.1)) throw_value_error("find_gait: dt: expected 0 < dt <= 0.1 s");
-  } else if (k == "warmup_steps") o.warmup_steps = count(0, 100);
-  else if (k == "tolerance") o.newton.tolerance = number();
+  if (k == "kp") s.kp = gain();
+  else if (k == "kd") s.kd = gain();
+  else if (k == "kp_land") s.kp_land = gain();
+  else if (k == "kd_land") s.kd_land = gain();
+  else if (k == "push") s.push = within(-1e4, 1e4);
+  else if (k == "push_time") s.push_time = gain();
+  else if (k == "push_ramp") s.push_ramp = gain();
+  else if (k == "pull") s.pull = within(-1e4, 1e4);
+  else if (k == "phi_land") {
+    s.phi_land = number();
+    if (!(s.phi_land > 0.0 && s.phi_land < 0.5)) throw_value_error("find_gait: phi_land: expected 0 < phi_land < 0.5 rad");
+  } else if (k == "step") s.step = within(-1.0, 1.0);
+  else if (k == "k_x") s.k_x = gain();
+  else if (k == "k_z") s.k_z = gain();
+  else if (k == "kp_swing") s.kp_swing = gain();
+  else if (k == "kd_swing") s.kd_swing = gain();
+  else if (k == "kick_start") s.kick_start = within(0.0, 10.0);
+  else if (k == "gravity_feedforward") s.gravity_feedforward = flag();
+  else if (k == "distribute_forces") s.distribute_forces = flag();
+  else if (k == "min_normal_weight") s.min_normal_weight = gain();
+  else if (k == "face_feet") s.face_feet = flag();
+  else if (k == "step_side") s.step_side = within(-1.0, 1.0);
+  else if (k == "phi_lift") s.phi_lift = within(-0.5, 0.5);
+  else if (k == "side_end") s.side_end = within(0.0, 1.0);
+  else if (k == "dt") o.dt = within(1e-6, 0.1);
+  else if (k == "warmup_steps") o.warmup_steps = count(0, 100);
+  else if (k == "tolerance") o.newton.tolerance = within(0.0, 1.0);
   else if (k == "max_iterations") o.newton.max_iterations = count(0, 100);
-  else if (k == "jacobian_step") o.newton.jacobian_step = number();
-  else
-    unknown_option(f, k, "kp, kd, kp_land, kd_land, push, push_time, pull, phi_land, step, k_x, k_z, kp_swing, kd_swing, "
-                         "kick_start, warmup_steps, tolerance, max_iterations, jacobian_step, dt");
+  else if (k == "jacobian_step") o.newton.jacobian_step = within(1e-12, 1e-1);
+  else if (k != "preset")
+    unknown_option(f, k, "preset, kp, kd, kp_land, kd_land, push, push_time, push_ramp, pull, phi_land, step, k_x, k_z, "
+                         "kp_swing, kd_swing, kick_start, gravity_feedforward, distribute_forces, min_normal_weight, "
+                         "face_feet, step_side, phi_lift, side_end, warmup_steps, tolerance, max_iterations, "
+                         "jacobian_step, dt");
 }
 
 /// What a step did (gait_step from s): into d.
@@ -131,8 +152,14 @@ py::object gait_result(const GaitSearch<M>& search, const typename M::Params& pa
   return namespace_of(d);
 }
 
+/// The options: preset first ('gait': gait_parameters(), 'friction': friction_gait_parameters()), then the others.
 inline GaitOptions gait_options(const py::kwargs& options) {
   GaitOptions o;
+  if (options.contains("preset") && !options["preset"].is_none()) {
+    const auto preset = option_value<std::string>(options["preset"], "find_gait", "preset", "'gait' or 'friction'");
+    if (preset == "friction") o.step = gait::friction_gait_parameters();
+    else if (preset != "gait") throw_value_error("find_gait: preset: expected 'gait' or 'friction', got '" + preset + "'");
+  }
   for (const auto& [key, value] : options)
     if (!value.is_none()) set_gait_option(o, py::str(key), value);
   return o;
@@ -154,8 +181,10 @@ void bind_gait(py::class_<ModelState<M>>& cls) {
         return gait_result<M>(*r, params);
       },
       "The periodic kick-and-swing gait (what `tripodyn gait` finds): Newton shooting on the step's return map P from "
-      "warmup_steps steps started at rest. Options: the step's (kp, kd, kp_land, kd_land, push, push_time, pull, "
-      "phi_land, step, k_x, k_z, kp_swing, kd_swing, kick_start), Newton's (warmup_steps, tolerance, max_iterations, "
+      "warmup_steps steps started at rest. Options: preset ('gait', the default, or 'friction': the friction-feasible "
+      "gait's parameters, docs/gait.md), the step's (kp, kd, kp_land, kd_land, push, push_time, push_ramp, pull, "
+      "phi_land, step, k_x, k_z, kp_swing, kd_swing, kick_start, gravity_feedforward, distribute_forces, "
+      "min_normal_weight, face_feet, step_side, phi_lift, side_end: gait/kick_and_swing_step.hpp), Newton's (warmup_steps, tolerance, max_iterations, "
       "jacobian_step) and dt (the orbit's samples, 1e-3 s). Result: periodic, newton_reason, newton_steps, residual = "
       "|P(s) - s|, section (s*: the nine joint angles and the platform's six rates), section_q, section_qd (the state "
       "it is), floquet_multipliers (complex, by decreasing modulus), stable, jacobian (DP); the step from s*: step_ok, "
