@@ -1,5 +1,5 @@
 # The command-line program `tripodyn`: list, eval, simulate, impact, torques,
-# push, phase-portrait, reproduce, view and gait on
+# push, phase-portrait, reproduce, view, gait and walk on
 # the bundled generated models (TRIPODYN_BUILT_MODELS, set by generated/).
 
 # cli_models.hpp: the #include of every bundled model and the X-macro
@@ -30,6 +30,7 @@ add_library(tripodyn_cli_core STATIC
   model_helpers.cpp
   output_set.cpp
   plot_output.cpp
+  walk_csv.cpp
   viewer/motion_csv.cpp
   viewer/viewer_page.cpp)
 target_include_directories(tripodyn_cli_core PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -68,6 +69,7 @@ add_library(tripodyn_cli_commands OBJECT
   command_gait.cpp
   gait_report.cpp
   gait_files.cpp
+  command_walk.cpp
   figures/figure_registry.cpp
   ${figure_sources})
 # Every command file includes CLI11, nlohmann-json and Eigen, whose inline
@@ -75,7 +77,8 @@ add_library(tripodyn_cli_commands OBJECT
 # -O3): the commands are compiled as two unity units instead, so that names
 # in their anonymous namespaces must differ between the files of a group.
 # The figures are a third group (each file's helpers in a namespace of its
-# own). command_torques.cpp (its own `Model`) and model_registry.cpp (every model's adapter: the runtime and the
+# own). command_torques.cpp (its own `Model`), command_walk.cpp (tripod15's
+# gait and the hybrid simulator) and model_registry.cpp (every model's adapter: the runtime and the
 # analyses instantiated once per model, the one place the CLI dispatches on
 # the model) stay separate files.
 set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)

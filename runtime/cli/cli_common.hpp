@@ -65,6 +65,7 @@ std::unique_ptr<Command> make_phase_portrait_command(CLI::App& parent);
 std::unique_ptr<Command> make_reproduce_command(CLI::App& parent);
 std::unique_ptr<Command> make_view_command(CLI::App& parent);
 std::unique_ptr<Command> make_gait_command(CLI::App& parent);
+std::unique_ptr<Command> make_walk_command(CLI::App& parent);
 
 /// The whole command line (args[0] the program's name): parsed, the
 /// subcommand run, its exit code returned; every error is a message on

@@ -42,6 +42,7 @@ int run_command_line(std::vector<std::string> args) {
   commands.push_back(make_reproduce_command(app));
   commands.push_back(make_view_command(app));
   commands.push_back(make_gait_command(app));
+  commands.push_back(make_walk_command(app));
   // every option that takes a value may be given one that starts with '-' (a negative number), as declared
   args = attach_dash_values(args, value_option_names(app));
 

@@ -10,10 +10,13 @@
 //   tripodyn phase-portrait MODEL [--frozen V,..|--constraint KIND ..] [--out-dir DIR] [--json]
 //   tripodyn reproduce --out DIR [--only ID,..] [--list] [--json]
 //   tripodyn view     MODEL TRAJECTORY.csv --out FILE.html [--trajectory N] [--max-rows N] [--param ..]..
+//   tripodyn walk     tripod15 --steps N [--from-gait | --q0 .. [--qd0 ..]] [--perturb EPS [--perturb-direction D,..]]
+//                     [--feedback] [--dt DT] [--friction MU] [--min-height H] [--plot FILE.png] --out FILE.csv [--json]
 //
 // Exit codes: 0 success, 1 I/O or internal error, 2 bad input (one line on
 // stderr saying what is wrong), 3 the runtime reported a singular or
-// inconsistent state (simulate keeps the rows computed before it).
+// inconsistent state (simulate keeps the rows computed before it), or a walk
+// stopped (fall, slip, Zeno, a failed step; walk keeps its rows).
 
 #include <string>
 #include <vector>

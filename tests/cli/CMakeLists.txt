@@ -43,6 +43,15 @@ if(TARGET tripodyn)
   set_tests_properties(tripodyn_viewer_browser_test PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
+  # tripodyn walk: its tables checked against the equations of motion computed here and against tripodyn impact
+  tripodyn_add_test(tripodyn_cli_walk_tests
+    SOURCES test_cli_walk.cpp
+    LIBS nlohmann_json::nlohmann_json tripodyn_runtime tripodyn_model_tripod15)
+  target_compile_definitions(tripodyn_cli_walk_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  add_dependencies(tripodyn_cli_walk_tests tripodyn)
+  target_compile_options(tripodyn_cli_walk_tests PRIVATE -Wall -Wextra)
+  set_tests_properties(tripodyn_cli_walk_tests PROPERTIES TIMEOUT 300)
+
   tripodyn_add_test(tripodyn_cli_unit_tests
     SOURCES test_cli_units.cpp
     LIBS tripodyn_cli_core)

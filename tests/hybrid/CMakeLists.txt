@@ -18,3 +18,11 @@ tripodyn_add_test(tripodyn_gait_feasibility_tests
   LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_tripod15_rt)
 target_compile_options(tripodyn_gait_feasibility_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_gait_feasibility_tests PROPERTIES LABELS runtime TIMEOUT 300)
+
+# Walking (tripodyn/gait/walk.hpp) and the step-to-step correction (gait/step_feedback.hpp):
+# a few dozen kick-and-swing steps, the gait's fixed point found once.
+tripodyn_add_test(tripodyn_gait_walk_tests
+  SOURCES test_gait_walk.cpp
+  LIBS tripodyn_runtime tripodyn_model_tripod15)
+target_compile_options(tripodyn_gait_walk_tests PRIVATE -Wall -Wextra)
+set_tests_properties(tripodyn_gait_walk_tests PROPERTIES LABELS runtime TIMEOUT 300)

@@ -1,0 +1,229 @@
+#pragma once
+/// @file gait/walk.hpp
+/// A walk: kick-and-swing steps one after the other in the hybrid simulator
+/// (docs/gait.md), in the robot's own coordinates and world frame.
+///
+/// Step k is the gait's step (gait/gait_return_map.hpp) seen through the
+/// relabelling applied k times (gait/leg_relabelling.hpp): the controller
+/// sees the state relabelled and in the step's canonical frame (the frame
+/// of the step's start, platform over the origin with yaw 0), so it kicks
+/// with the leg it calls C, which is the robot's C, A, B, C, .. in turn;
+/// its torques are mapped back to the robot's legs. The simulator runs in
+/// the robot's coordinates, so the samples and events it reports are the
+/// robot's: the world frame is never reset, and the platform's path is its
+/// real motion. A step runs from its start (three-leg stance, the
+/// controller's clock at 0) to the touchdown of its kick foot; the state
+/// just after that impact starts the next step.
+///
+/// At every output time (each step's start and every dt after it) the
+/// sample holds t, the mode, q, q̇, the controller's τ there and the
+/// constrained dynamics' q̈ and λ there (so D q̈ + C q̇ + g = τ + J_Sᵀ λ and
+/// J_S q̈ + J̇_S q̇ = 0 hold for it); every event of the simulator is passed
+/// on with the step it belongs to.
+
+#include <array>
+#include <cmath>
+#include <limits>
+#include <string>
+
+#include "tripodyn/constrained_dynamics.hpp"
+#include "tripodyn/data.hpp"
+#include "tripodyn/gait/gait_return_map.hpp"
+#include "tripodyn/gait/step_feedback.hpp"
+#include "tripodyn/hybrid/simulate_hybrid.hpp"
+#include "tripodyn/model_concept.hpp"
+#include "tripodyn/types.hpp"
+
+namespace tripodyn::gait {
+
+template <analysis::TripodModel M>
+struct WalkOptions {
+  double dt = 5e-3;  ///< output interval within a step, s
+  double friction = std::numeric_limits<double>::infinity();  ///< μ (infinity: no slip check)
+  double min_height = -1.0;  ///< the platform below this is a fall, m (< 0: the gait's, half the stance height)
+  StepParameters params = gait_parameters();  ///< every step's, or the feedback's nominal ones
+  typename M::Params model{};  ///< the model's runtime parameters
+  /// A step-to-step correction of the step's parameters from its section state (nullptr: open loop).
+  const StepFeedback* feedback = nullptr;
+};
+
+/// One output sample, in the robot's coordinates.
+template <analysis::TripodModel M>
+struct WalkSample {
+  int step = 0;
+  double t = 0.0;
+  Mode<M> mode{};
+  Vector<M> q = Vector<M>::Zero(), qd = Vector<M>::Zero(), qdd = Vector<M>::Zero(), tau = Vector<M>::Zero();
+  std::array<Vector3, M::n_contacts> force{};  ///< λ per contact, world axes (zero for a free foot), N
+};
+
+/// The start of one step: where it starts and what it is given.
+template <analysis::TripodModel M>
+struct WalkStepStart {
+  int step = 0;
+  double t = 0.0;
+  int kick_foot = 2;                 ///< the robot's foot that kicks in this step
+  SectionCoordinates section{};      ///< the state as the return map sees it (relabelled, canonical frame)
+  StepParameters params{};           ///< the step's parameters (the feedback's, if any)
+};
+
+/// How a walk ended.
+template <analysis::TripodModel M>
+struct WalkResult : Outcome {
+  std::string reason = "walked every step";
+  int steps_walked = 0;  ///< steps that ended with the kick foot's touchdown on three feet
+  double t = 0.0;        ///< time of (q, qd): after the last step, or where the run stopped
+  Vector<M> q = Vector<M>::Zero(), qd = Vector<M>::Zero();
+  bool not_a_step = false;  ///< a step was not lift-off then touchdown of its kick foot (status ok then)
+  bool walked() const noexcept { return ok() && !not_a_step; }
+};
+
+namespace detail {
+
+/// Relabelling k times: the robot's foot that relabelled foot j is.
+inline constexpr int robot_foot(int j, int turns) { return (j + turns) % 3; }
+
+/// A fixed rigid motion of the world about z: (x, y) ↦ Rz(−ψ0)((x, y) − o), ψ ↦ ψ − ψ0.
+template <analysis::TripodModel M>
+void move_world(Vector<M>& q, Vector<M>& qd, const Eigen::Vector2d& origin, double yaw) {
+  const Eigen::Rotation2Dd turn(-yaw);
+  q.template head<2>() = turn * (Eigen::Vector2d(q.template head<2>()) - origin);
+  q(3) -= yaw;  // Z-Y-X: a turn of the world about z changes the yaw alone
+  qd.template head<2>() = turn * Eigen::Vector2d(qd.template head<2>());
+}
+
+/// The step controller seen from the robot's coordinates: state relabelled `turns` times and moved into
+/// the step's canonical frame, the clock started at t_start, the torques mapped back to the robot's legs.
+template <analysis::TripodModel M>
+class RobotFrameController {
+ public:
+  RobotFrameController(StepController<M>& inner, int turns, double t_start, const Eigen::Vector2d& origin, double yaw)
+      : inner_(inner), turns_(turns), t_start_(t_start), origin_(origin), yaw_(yaw) {}
+
+  /// The robot's state as the step's controller sees it.
+  void to_step(Vector<M>& q, Vector<M>& qd) const {
+    for (int i = 0; i < turns_; ++i) relabel<M>(q, qd);
+    move_world<M>(q, qd, origin_, yaw_);
+  }
+  Mode<M> to_step(Mode<M> mode) const {
+    Mode<M> m;
+    for (int j = 0; j < 3; ++j)
+      if (mode.contains(robot_foot(j, turns_))) m.insert(j);
+    return m;
+  }
+
+  Vector<M> operator()(double t, const Vector<M>& q, const Vector<M>& qd, Mode<M> mode) {
+    if (mode.size() == 2) swung_ = true;
+    Vector<M> qs = q, qds = qd;
+    to_step(qs, qds);
+    const Vector<M> tau_s = inner_(t - t_start_, qs, qds, to_step(mode));
+    Vector<M> tau = tau_s;  // the platform's entries are 0; the legs' go back to the robot's legs
+    for (int j = 0; j < 3; ++j)
+      tau.template segment<3>(analysis::first_coordinate<M>(robot_foot(j, turns_))) =
+          tau_s.template segment<3>(analysis::first_coordinate<M>(j));
+    return tau;
+  }
+  /// Whether it was called in two-leg stance: the kick foot has lifted off (the simulator reports the
+  /// samples before an event before it resets, so a three-leg sample after this is after the touchdown).
+  bool swung() const noexcept { return swung_; }
+
+ private:
+  StepController<M>& inner_;
+  bool swung_ = false;
+  int turns_;
+  double t_start_;
+  Eigen::Vector2d origin_;
+  double yaw_;
+};
+
+}  // namespace detail
+
+/// The robot's start state's velocities with δ added to the platform's rates (q̇ 0..5) and the legs' rates
+/// solved so that the three feet stay at rest (J_legs q̇_legs = −J_platform q̇_platform).
+template <analysis::TripodModel M>
+Vector<M> perturbed_velocity(Data<M>& data, const Vector<M>& q, const Vector<M>& qd, const Eigen::Matrix<double, 6, 1>& delta) {
+  Eigen::Matrix<double, 9, M::nq> J;
+  for (int k = 0; k < 3; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data, q, k);
+  Vector<M> out = qd;
+  out.template head<6>() += delta;
+  const Eigen::Matrix<double, 9, 1> rhs = -J.template leftCols<6>() * out.template head<6>();
+  out.template tail<9>() = J.template rightCols<9>().partialPivLu().solve(rhs);
+  return out;
+}
+
+/// Walks `steps` steps from (q0, q̇0), three feet on the ground at rest, at time 0. on_step(WalkStepStart)
+/// at each step's start, on_sample(WalkSample) at each output time, on_event(step, HybridEvent) for each
+/// event; on_sample returning false stops the walk (status ok, reason says so).
+template <analysis::TripodModel M, class OnStep, class OnSample, class OnEvent>
+WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const WalkOptions<M>& opt, OnStep&& on_step,
+                   OnSample&& on_sample, OnEvent&& on_event) {
+  WalkResult<M> res;
+  res.q = q0;
+  res.qd = qd0;
+  Data<M> data(opt.model), check(opt.model);
+  WalkSample<M> sample;
+  HybridOptions<M> ho = step_options<M>(opt.model);  // the gait's: the step ends at its touchdown (2 events)
+  ho.dt = opt.dt;
+  ho.friction = opt.friction;
+  if (opt.min_height >= 0.0) ho.min_height = opt.min_height;
+  for (int k = 0; k < steps; ++k) {
+    const int turns = k % 3;
+    // the step's frame: the start relabelled, the world moved so that the platform is over the origin with yaw 0
+    Vector<M> qs = res.q, qds = res.qd;
+    for (int i = 0; i < turns; ++i) relabel<M>(qs, qds);
+    const Eigen::Vector2d origin = qs.template head<2>();
+    const double yaw = qs(3);
+    detail::move_world<M>(qs, qds, origin, yaw);
+    WalkStepStart<M> start{k, res.t, detail::robot_foot(2, turns), section_chart<M>(qs, qds), opt.params};
+    if (opt.feedback) start.params = opt.feedback->parameters(start.section);
+    on_step(static_cast<const WalkStepStart<M>&>(start));
+    StepController<M> inner(start.params, opt.model);
+    inner.settle_from(qs);
+    detail::RobotFrameController<M> control(inner, turns, res.t, origin, yaw);
+    bool stopped_by_caller = false;
+    const auto observe = [&](double t, const Vector<M>& q, const Vector<M>& qd, Mode<M> mode) {
+      if (control.swung() && mode == Mode<M>::all()) return false;  // after the touchdown: the next step's
+      sample.step = k;
+      sample.t = t;
+      sample.mode = mode;
+      sample.q = q;
+      sample.qd = qd;
+      sample.tau = control(t, q, qd, mode);
+      const ConstrainedDynamicsResult cd = constrained_dynamics(check, q, qd, sample.tau, mode);
+      sample.qdd = check.qdd;
+      for (int c = 0; c < M::n_contacts; ++c) sample.force[static_cast<std::size_t>(c)] = cd.ok() ? check.force(c) : Vector3::Zero();
+      if (!on_sample(static_cast<const WalkSample<M>&>(sample))) return stopped_by_caller = true, false;
+      return true;
+    };
+    const auto r = simulate_hybrid(data, res.q, res.qd, Mode<M>::all(), control, res.t,
+                                   res.t + step_end_time(start.params), observe, ho);
+    for (const auto& e : r.events) on_event(k, e);
+    const int foot = start.kick_foot;
+    const bool is_step = r.events.size() == 2 && r.events[0].kind == EventKind::lift_off && r.events[0].foot == foot &&
+                         r.events[1].kind == EventKind::touchdown && r.events[1].foot == foot &&
+                         r.events[1].after == Mode<M>::all();
+    if (stopped_by_caller) return res.reason = "stopped by the caller", res.t = r.t, res;
+    if (!r.ok() && r.status != Status::event_budget_exhausted) {
+      static_cast<Outcome&>(res) = r;
+      res.reason = r.what();
+      res.t = r.t;
+      res.q = r.q;
+      res.qd = r.qd;
+      return res;
+    }
+    if (!is_step) {
+      res.not_a_step = true;
+      res.reason = "a step was not the lift-off then the touchdown (on three feet) of its kick foot";
+      res.t = r.t;
+      return res;
+    }
+    const auto& land = r.events[1];
+    res.t = land.t;
+    res.q = land.q;
+    res.qd = land.qd_after;
+    ++res.steps_walked;
+  }
+  return res;
+}
+
+}  // namespace tripodyn::gait
