@@ -16,7 +16,7 @@ using WVec = tripodyn::Vector<W>;
 
 /// The start: the gait's section state after a few steps from the stance posture at rest (no Newton here).
 void gait_start(WVec& q, WVec& qd) {
-  q = tripodyn::gait::posture<W>();
+  q = tripodyn::gait::posture<W>(W::Params{});
   qd = WVec::Zero();
   const tripodyn::gait::WalkOptions<W> opt;
   const auto r = tripodyn::gait::walk<W>(
