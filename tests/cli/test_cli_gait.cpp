@@ -14,11 +14,15 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "process_helpers.hpp"
+
 
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
@@ -28,45 +32,15 @@ using json = nlohmann::ordered_json;  // keeps the keys in the order printed
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using tripodyn::test::Run;
+using tripodyn::test::slurp;
 
-bool exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-const std::string& scratch() {
-  static const std::string dir = [] {
-    char t[] = "/tmp/tripodyn_gait_test_XXXXXX";
-    if (!::mkdtemp(t)) throw std::runtime_error("mkdtemp failed");
-    return std::string(t);
-  }();
-  return dir;
-}
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+std::string scratch() { return tripodyn::test::program_scratch().string(); }
 
 Run gait(const std::vector<std::string>& args) {
-  std::string cmd = quote(TRIPODYN_EXE) + " gait";
-  for (const auto& a : args) cmd += " " + quote(a);
-  const std::string out = scratch() + "/stdout", err = scratch() + "/stderr";
-  cmd += " > " + quote(out) + " 2> " + quote(err);
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+  std::vector<std::string> all = {"gait"};
+  all.insert(all.end(), args.begin(), args.end());
+  return tripodyn::test::run_program(TRIPODYN_EXE, all, scratch());
 }
 
 json last_line_json(const std::string& out) {
@@ -121,7 +95,7 @@ void check_gait_json(const json& j) {
 TEST_CASE("gait tripod15 --json: the fields and their consistency", "[cli][gait]") {
   const Run r = gait({"tripod15", "--json"});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   CHECK(r.out.find("stable open-loop") != std::string::npos);
   check_gait_json(last_line_json(r.out));
 }
@@ -130,11 +104,11 @@ TEST_CASE("gait tripod15 --prototype --out: the prototype's gait and its files",
   const std::string dir = scratch() + "/proto";
   const Run r = gait({"tripod15", "--prototype", "--out", dir, "--json"});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   CHECK(r.out.find("the prototype (M = 3 kg") != std::string::npos);
   const json j = last_line_json(r.out);
   check_gait_json(j);
-  for (const char* f : {"/gait.csv", "/gait_tilt.png", "/gait_torques.png", "/gait_feet.png"}) CHECK(exists(dir + f));
+  for (const char* f : {"/gait.csv", "/gait_tilt.png", "/gait_torques.png", "/gait_feet.png"}) CHECK(std::filesystem::exists(dir + f));
   // the CSV's largest |tau| of each coordinate is the JSON's
   std::ifstream csv(dir + "/gait.csv");
   std::string line;
@@ -177,9 +151,9 @@ TEST_CASE("gait: bad options exit 2 with a message and write nothing", "[cli][ga
     a.insert(a.end(), {"--out", dir});
     const Run r = gait(a);
     INFO(args.front() + (args.size() > 1 ? " " + args[1] + " " + args[2] : std::string()) + ": " + r.err);
-    CHECK(r.code == 2);
+    CHECK(r.status == 2);
     CHECK(r.err.find(word) != std::string::npos);
     CHECK(r.out.empty());
-    CHECK(!exists(dir));
+    CHECK(!std::filesystem::exists(dir));
   }
 }

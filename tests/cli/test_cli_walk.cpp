@@ -18,6 +18,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <map>
 #include <nlohmann/json.hpp>
@@ -25,6 +26,8 @@
 #include <string>
 #include <vector>
 
+
+#include "process_helpers.hpp"
 #include "tripod15.hpp"
 #include "tripodyn/tripodyn.hpp"
 
@@ -38,51 +41,12 @@ using Vec = tripodyn::Vector<M>;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using tripodyn::test::Run;
+using tripodyn::test::slurp;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+std::string scratch() { return tripodyn::test::program_scratch().string(); }
 
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) {
-    if (c == '\'')
-      q.append("'\\''");
-    else
-      q.push_back(c);
-  }
-  q.push_back('\'');
-  return q;
-}
-
-const std::string& scratch() {
-  static const std::string dir = [] {
-    char t[] = "/tmp/tripodyn_walk_test_XXXXXX";
-    if (!::mkdtemp(t)) throw std::runtime_error("mkdtemp failed");
-    return std::string(t);
-  }();
-  return dir;
-}
-
-Run run(const std::vector<std::string>& args) {
-  std::string cmd = quote(TRIPODYN_EXE);
-  for (const auto& a : args) cmd.append(" ").append(quote(a));
-  const std::string out = scratch() + "/stdout", err = scratch() + "/stderr";
-  cmd.append(" > ").append(quote(out)).append(" 2> ").append(quote(err));
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
+Run run(const std::vector<std::string>& args) { return tripodyn::test::run_program(TRIPODYN_EXE, args, scratch()); }
 
 /// A CSV as its header and rows of cells, with the column index of a name.
 struct Table {
@@ -148,7 +112,7 @@ const std::string& walk_files(int steps) {
   const std::string out = scratch() + "/walk" + std::to_string(steps) + ".csv";
   const Run r = run({"walk", "tripod15", "--steps", std::to_string(steps), "--dt", "0.002", "--out", out});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   return done[steps] = out;
 }
 
@@ -230,7 +194,7 @@ TEST_CASE("walk: each touchdown row is the impact map of tripodyn impact at the 
       if (c == '+') c = ',';
     const Run run_impact = run({"impact", "tripod15", "--q", q, "--qd", qd, "--contacts", list, "--json"});
     INFO(run_impact.err);
-    REQUIRE(run_impact.code == 0);
+    REQUIRE(run_impact.status == 0);
     const json j = json::parse(run_impact.out);
     const std::vector<double> qd_plus = j["qd_plus"].get<std::vector<double>>();
     const Vec walk_plus = coords(e, r, "qd_after_");
@@ -249,7 +213,7 @@ TEST_CASE("walk: each touchdown row is the impact map of tripodyn impact at the 
 TEST_CASE("walk: a platform floor above the stance height is a fall: exit 3, the reason, the rows kept", "[cli][walk]") {
   const std::string out = scratch() + "/fall.csv";
   const Run r = run({"walk", "tripod15", "--steps", "2", "--min-height", "0.595", "--out", out, "--json"});
-  CHECK(r.code == 3);
+  CHECK(r.status == 3);
   CHECK(r.err.find("fall") != std::string::npos);
   const Table t = read_table(out);
   CHECK(!t.rows.empty());
@@ -283,13 +247,13 @@ TEST_CASE("walk: bad options exit 2 with a message and write nothing", "[cli][wa
     const Run r = run(args);
     INFO(args[2] << " " << (args.size() > 3 ? args[3] : "") << " " << (args.size() > 5 ? args[4] + " " + args[5] : "")
                  << ": " << r.err);
-    CHECK(r.code == 2);
+    CHECK(r.status == 2);
     CHECK(!r.err.empty());
     CHECK(std::ifstream(out).good() == false);
   }
   // a start whose feet are not on the ground is refused by the simulator's check, as a usage error too
   const Run r = run({"walk", "tripod15", "--steps", "1", "--q0", "0,0,0.7,0,0,0,0,0.5236,1.0472,0,0.5236,1.0472,0,0.5236,1.0472",
                      "--out", out});
-  CHECK(r.code == 2);
+  CHECK(r.status == 2);
   CHECK(r.err.find("ground") != std::string::npos);
 }

@@ -14,11 +14,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 #include <vector>
+
+#include "process_helpers.hpp"
+
 
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
@@ -31,45 +35,13 @@ using nlohmann::json;
 
 namespace {
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
+using tripodyn::test::Run;
+using tripodyn::test::slurp;
 
-bool exists(const std::string& path) {
-  struct stat st {};
-  return ::stat(path.c_str(), &st) == 0;
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-const std::string& scratch() {
-  static const std::string dir = [] {
-    char t[] = "/tmp/tripodyn_viewer_test_XXXXXX";
-    if (!::mkdtemp(t)) throw std::runtime_error("mkdtemp failed");
-    return std::string(t);
-  }();
-  return dir;
-}
-
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+std::string scratch() { return tripodyn::test::program_scratch().string(); }
 
 Run run(const std::string& program, const std::vector<std::string>& args) {
-  std::string cmd = quote(program);
-  for (const auto& a : args) cmd += " " + quote(a);
-  const std::string out = scratch() + "/stdout", err = scratch() + "/stderr";
-  cmd += " > " + quote(out) + " 2> " + quote(err);
-  const int status = std::system(cmd.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, read_file(out), read_file(err)};
+  return tripodyn::test::run_program(program, args, scratch());
 }
 
 void write_file(const std::string& path, const std::string& text) { std::ofstream(path) << text; }
@@ -99,9 +71,9 @@ std::vector<std::vector<double>> csv_rows(const std::string& path) {
 
 std::string simulate_leg3() {
   const std::string csv = scratch() + "/leg3.csv";
-  if (!exists(csv)) {
+  if (!std::filesystem::exists(csv)) {
     const Run r = run(TRIPODYN_EXE, {"simulate", "leg3", "--q0", "0.3,-0.4,0.9", "--t", "0.6", "--dt", "0.02", "--out", csv});
-    REQUIRE(r.code == 0);
+    REQUIRE(r.status == 0);
   }
   return csv;
 }
@@ -113,9 +85,9 @@ TEST_CASE("view: bad input is an error and writes nothing", "[input]") {
   const auto refused = [&](const std::vector<std::string>& args, const std::string& says) {
     const Run r = run(TRIPODYN_EXE, args);
     INFO(r.err);
-    CHECK(r.code == 2);
+    CHECK(r.status == 2);
     CHECK(r.err.find(says) != std::string::npos);
-    CHECK_FALSE(exists(page));
+    CHECK_FALSE(std::filesystem::exists(page));
   };
   refused({"view", "leg3", scratch() + "/none.csv", "--out", page}, "cannot open");
   write_file(scratch() + "/cols.csv", "t,a,b\n0,1,2\n");
@@ -132,9 +104,9 @@ TEST_CASE("view: the page holds the CSV's poses, coordinates it lacks at the pos
   const std::string page = scratch() + "/part.html";
   const Run r = run(TRIPODYN_EXE, {"view", "leg3", scratch() + "/part.csv", "--out", page});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   CHECK(r.out.find("held at the posture: q1, q3") != std::string::npos);
-  const std::string html = read_file(page);
+  const std::string html = slurp(page);
   CHECK(html.find("MIT licence") != std::string::npos);
   CHECK(html.find("<script src") == std::string::npos);  // nothing fetched at view time
   CHECK(html.find("\"held_at_posture\":[\"q1\",\"q3\"]") != std::string::npos);
@@ -144,28 +116,28 @@ TEST_CASE("view: --max-rows keeps every k-th row and the last", "[input]") {
   const std::string csv = simulate_leg3(), page = scratch() + "/thin.html";  // 31 rows, t = 0, 0.02, .., 0.6
   const Run r = run(TRIPODYN_EXE, {"view", "leg3", csv, "--max-rows", "10", "--out", page});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   CHECK(r.out.find("(9 rows of 31") != std::string::npos);  // k = ceil(30 / 9) = 4: rows 0, 4, .., 28, then 30
-  const std::string html = read_file(page);
+  const std::string html = slurp(page);
   const auto at = html.find("\"t\":[");
   REQUIRE(at != std::string::npos);
   const auto times = json::parse(html.substr(at + 4, html.find(']', at) - at - 3)).get<std::vector<double>>();
   REQUIRE(times.size() == 9);
   CHECK(times[1] == Approx(0.08));
   CHECK(times.back() == Approx(0.6));
-  CHECK(run(TRIPODYN_EXE, {"view", "leg3", csv, "--max-rows", "1", "--out", page}).code == 2);
+  CHECK(run(TRIPODYN_EXE, {"view", "leg3", csv, "--max-rows", "1", "--out", page}).status == 2);
 }
 
 TEST_CASE("view: torques' three-leg CSV gives all of tripod15's coordinates and the feet's forces", "[input]") {
   const std::string dir = scratch() + "/stance", page = scratch() + "/stance.html";
   const Run torques = run(TRIPODYN_EXE, {"torques", "three-leg", "--steps", "20", "--out", dir});
   INFO(torques.err);
-  REQUIRE(torques.code == 0);
+  REQUIRE(torques.status == 0);
   const Run r = run(TRIPODYN_EXE, {"view", "tripod15", dir + "/three_leg.csv", "--out", page});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   CHECK(r.out.find("held at the posture") == std::string::npos);
-  const std::string html = read_file(page);
+  const std::string html = slurp(page);
   const auto at = html.find("\"F_max\":");
   REQUIRE(at != std::string::npos);
   // the CSV's feet carry the robot's weight (models/tripod15.yaml: M 1 kg, legs 3 x 1.1 kg; slow motion: the
@@ -201,20 +173,20 @@ TEST_CASE("view: torques' three-leg CSV gives all of tripod15's coordinates and 
 
 TEST_CASE("view: headless Chromium shows leg3's foot where the kinematics put it", "[.][browser]") {
   const std::string chromium = TRIPODYN_CHROMIUM;
-  if (chromium.empty() || !exists(chromium)) {
+  if (chromium.empty() || !std::filesystem::exists(chromium)) {
     WARN("chromium not found at configure time: the browser test is skipped (apt-get install chromium)");
     std::exit(77);
   }
   const std::string csv = simulate_leg3(), page = scratch() + "/leg3.html";
   const Run view = run(TRIPODYN_EXE, {"view", "leg3", csv, "--out", page});
   INFO(view.err);
-  REQUIRE(view.code == 0);
+  REQUIRE(view.status == 0);
   const Run browser = run(chromium, {"--headless=new", "--no-sandbox", "--use-angle=swiftshader", "--enable-unsafe-swiftshader",
                                      "--enable-logging=stderr", "--v=0", "--user-data-dir=" + scratch() + "/profile",
                                      "--window-size=800,600", "--virtual-time-budget=4000", "--dump-dom",
                                      "file://" + page + "#selftest"});
   INFO(browser.err);
-  REQUIRE(browser.code == 0);
+  REQUIRE(browser.status == 0);
   CHECK(browser.err.find("CONSOLE") == std::string::npos);  // no console message of the page, no uncaught error
   const auto begin = browser.out.find("<pre id=\"selftest\">"), end = browser.out.find("</pre>", begin);
   REQUIRE(begin != std::string::npos);
@@ -231,7 +203,7 @@ TEST_CASE("view: headless Chromium shows leg3's foot where the kinematics put it
     char q[128];
     std::snprintf(q, sizeof q, "%.17g,%.17g,%.17g", row[1], row[2], row[3]);
     const Run eval = run(TRIPODYN_EXE, {"eval", "leg3", "--q", q, "--json"});
-    REQUIRE(eval.code == 0);
+    REQUIRE(eval.status == 0);
     const auto p = json::parse(eval.out)["contacts"]["foot"]["p"].get<std::vector<double>>();
     for (std::size_t i = 0; i < 3; ++i) {
       CHECK(std::abs(f["hook"][i].get<double>() - expected[i]) < 1e-9);
@@ -246,12 +218,12 @@ TEST_CASE("reproduce writes a viewer page beside a motion's CSV", "[input]") {
   REQUIRE(::mkdir(dir.c_str(), 0755) == 0);
   const Run r = run(TRIPODYN_EXE, {"reproduce", "--out", dir, "--only", "4.1"});
   INFO(r.out << r.err);
-  REQUIRE(r.code == 0);
-  const json results = json::parse(read_file(dir + "/results.json"));
+  REQUIRE(r.status == 0);
+  const json results = json::parse(slurp(dir + "/results.json"));
   const auto files = results["4.1"]["files"].get<std::vector<std::string>>();
   const std::string page = dir + "/fig_4_01_three_leg.html";
   CHECK(std::find(files.begin(), files.end(), page) != files.end());
-  const std::string html = read_file(page);
+  const std::string html = slurp(page);
   CHECK(html.find("window.TRIPODYN_MOTION = {\"model\":\"tripod15\"") != std::string::npos);
 }
 
@@ -259,7 +231,7 @@ namespace {
 
 /// The JSON a page hands its player (window.TRIPODYN_MOTION).
 json page_motion(const std::string& page) {
-  const std::string html = read_file(page);
+  const std::string html = slurp(page);
   const std::string mark = "window.TRIPODYN_MOTION = ";
   const auto begin = html.find(mark);
   REQUIRE(begin != std::string::npos);
@@ -287,8 +259,8 @@ TEST_CASE("reproduce writes a viewer page for every motion it computes", "[input
   REQUIRE(::mkdir(dir.c_str(), 0755) == 0);
   const Run r = run(TRIPODYN_EXE, {"reproduce", "--out", dir, "--only", "3.12,4.1p,4.9,4.11b,4.12,4.14"});
   INFO(r.out << r.err);
-  REQUIRE(r.code == 0);
-  const json results = json::parse(read_file(dir + "/results.json"));
+  REQUIRE(r.status == 0);
+  const json results = json::parse(slurp(dir + "/results.json"));
   const auto listed = [&](const std::string& id, const std::string& name) {
     const auto files = results[id]["files"].get<std::vector<std::string>>();
     INFO(id << ": " << name);

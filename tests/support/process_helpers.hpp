@@ -87,6 +87,20 @@ inline Run run(const std::vector<std::string>& args, const std::filesystem::path
   return r;
 }
 
+/// Runs `program` with `args` (no shell), stdout and stderr captured in files of `scratch`.
+inline Run run_program(const std::string& program, const std::vector<std::string>& args,
+                       const std::filesystem::path& scratch) {
+  std::vector<std::string> all = {program};
+  all.insert(all.end(), args.begin(), args.end());
+  return run(all, scratch);
+}
+
+/// One folder for a test program's outputs, made at first use, removed at exit.
+inline const std::filesystem::path& program_scratch() {
+  static const TempDir dir("tripodyn-test");
+  return dir.path;
+}
+
 #ifdef TRIPODYN_GEN_EXE
 /// Runs tripodyn-gen (the test's build of it) with `args`.
 inline Run gen(const std::vector<std::string>& args, const std::filesystem::path& scratch) {
