@@ -24,6 +24,8 @@
 #include <string>
 #include <vector>
 
+#include "process_helpers.hpp"
+
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif
@@ -32,18 +34,10 @@ using nlohmann::json;
 
 namespace {
 
-struct Run {
-  int code = -1;
-  std::string out, err;
-};
+using tripodyn::test::Run;
+using tripodyn::test::slurp;
 
-std::string read_file(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ss.str();
-}
-
+/// Shell quoting, for the cases that need a shell (a redirection to /dev/full, timeout).
 std::string quote(const std::string& s) {
   std::string q = "'";
   for (char c : s) {
@@ -56,45 +50,14 @@ std::string quote(const std::string& s) {
   return q;
 }
 
-/// A scratch folder for the outputs of one test run, removed at exit.
-struct ScratchDir {
-  std::string path;
-  ScratchDir() {
-    char t[] = "/tmp/tripodyn_cli_test_XXXXXX";
-    if (!::mkdtemp(t)) throw std::runtime_error("mkdtemp failed");
-    path = t;
-  }
-  ~ScratchDir() {
-    const std::string cmd = "rm -rf '" + path + "'";
-    if (std::system(cmd.c_str()) != 0) std::fprintf(stderr, "could not remove %s\n", path.c_str());
-  }
-};
+std::string scratch() { return tripodyn::test::program_scratch().string(); }
 
-const std::string& scratch() {
-  static const ScratchDir dir;
-  return dir.path;
-}
-
-Run run(const std::vector<std::string>& args) {
-  std::string cmd = quote(TRIPODYN_EXE);
-  for (const auto& a : args) {
-    cmd.push_back(' ');
-    cmd.append(quote(a));
-  }
-  const std::string out = scratch() + "/stdout", err = scratch() + "/stderr";
-  cmd.append(" > ").append(quote(out)).append(" 2> ").append(quote(err));
-  const int status = std::system(cmd.c_str());
-  Run r;
-  r.code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
-  r.out = read_file(out);
-  r.err = read_file(err);
-  return r;
-}
+Run run(const std::vector<std::string>& args) { return tripodyn::test::run_program(TRIPODYN_EXE, args, scratch()); }
 
 json run_json(const std::vector<std::string>& args) {
   const Run r = run(args);
   INFO("stderr: " << r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   return json::parse(r.out);
 }
 
@@ -154,7 +117,7 @@ double uniform(double a, double b) { return std::uniform_real_distribution<doubl
 
 TEST_CASE("list shows every bundled model with coordinates, contacts and parameters", "[cli]") {
   const Run r = run({"list"});
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   for (const char* s : {"leg3", "pendulum2", "tripod15", "tripod12", "semisimple", "foot_A", "phi1", "d2", "9.81"})
     CHECK(r.out.find(s) != std::string::npos);
   const json j = run_json({"list", "--json"});
@@ -295,7 +258,7 @@ TEST_CASE("vectors may start with a minus sign", "[cli]") {
   for (int i = 0; i < 3; ++i) CHECK(p[i] == Approx(c[i]).margin(1e-14));
   // The readable table as well.
   const Run t = run({"eval", "leg3", "--q", "-0.5,1.2,0"});
-  CHECK(t.code == 0);
+  CHECK(t.status == 0);
   CHECK(t.out.find("foot") != std::string::npos);
 }
 
@@ -351,7 +314,7 @@ TEST_CASE("bad input exits with code 2 and a one-line message", "[cli]") {
     INFO("tripodyn" << cmd);
     const Run r = run(c.args);
     INFO("stderr: " << r.err);
-    CHECK(r.code == 2);
+    CHECK(r.status == 2);
     CHECK(r.out.empty());
     REQUIRE(!r.err.empty());
     CHECK(r.err.find('\n') == r.err.size() - 1);  // one line
@@ -368,7 +331,7 @@ TEST_CASE("simulate leg3 with dopri5 conserves the energy and writes the documen
   const Run r = run({"simulate", "leg3", "--q0", "0.1,-0.5,1.2", "--qd0", "1,-1,2", "--t", "1", "--dt", "1e-3",
                      "--integrator", "dopri5", "--out", out});
   INFO(r.err);
-  REQUIRE(r.code == 0);
+  REQUIRE(r.status == 0);
   std::string header;
   const auto rows = read_csv(out, &header);
   CHECK(header == "t,q1,q2,q3,qd_q1,qd_q2,qd_q3,energy");
@@ -386,9 +349,9 @@ TEST_CASE("simulate leg3 with dopri5 conserves the energy and writes the documen
   CHECK(files_in(dir) == 1);                                 // no temporary left behind
 
   // A rejected run leaves the previous file untouched.
-  const std::string before = read_file(out);
-  CHECK(run({"simulate", "leg3", "--q0", "0.1,-0.5", "--t", "1", "--out", out}).code == 2);
-  CHECK(read_file(out) == before);
+  const std::string before = slurp(out);
+  CHECK(run({"simulate", "leg3", "--q0", "0.1,-0.5", "--t", "1", "--out", out}).status == 2);
+  CHECK(slurp(out) == before);
   CHECK(files_in(dir) == 1);
 }
 
@@ -402,7 +365,7 @@ TEST_CASE("simulate pendulum2: the rod reaching d = 0 stops with exit 3 and keep
     const Run r = run({"simulate", "pendulum2", "--q0", "1,0", "--qd0", "0,0", "--t", "5", "--dt", "5e-4",
                        "--integrator", integrator, "--out", out});
     INFO(r.err);
-    CHECK(r.code == 3);
+    CHECK(r.status == 3);
     CHECK(r.err.find("singular") != std::string::npos);
     CHECK(r.err.find("phi1") != std::string::npos);
     CHECK(r.err.find("stopped at t = 0.45") != std::string::npos);
@@ -420,20 +383,20 @@ TEST_CASE("simulate pendulum2: the rod reaching d = 0 stops with exit 3 and keep
   // --out - writes the same rows to standard output.
   const Run piped = run({"simulate", "pendulum2", "--q0", "1,0", "--qd0", "0,0", "--t", "5", "--dt", "5e-4",
                          "--integrator", "dopri5", "--out", "-"});
-  CHECK(piped.code == 3);
-  CHECK(piped.out == read_file(scratch() + "/p2_dopri5.csv"));
+  CHECK(piped.status == 3);
+  CHECK(piped.out == slurp(scratch() + "/p2_dopri5.csv"));
 
   // From phi1 = 0.1 the mass falls straight down past the pivot at d = sin(0.1):
   // D stays regular (pivot ratio d^2 >= 0.00997), the run completes...
   const std::string out = scratch() + "/p2_tilted.csv";
   const Run ok = run({"simulate", "pendulum2", "--q0", "1,0.1", "--t", "0.8", "--dt", "1e-3", "--out", out});
   INFO(ok.err);
-  CHECK(ok.code == 0);
+  CHECK(ok.status == 0);
   // ...unless the pivot tolerance is above d_min^2: d^2 = 0.02 at t = 0.4271 s.
   const Run stop = run(
       {"simulate", "pendulum2", "--q0", "1,0.1", "--t", "0.8", "--dt", "1e-3", "--pivot-tol", "0.02", "--out", out});
   INFO(stop.err);
-  CHECK(stop.code == 3);
+  CHECK(stop.status == 3);
   CHECK(stop.err.find("stopped at t = 0.427") != std::string::npos);
   const auto rows = read_csv(out, nullptr);
   REQUIRE(!rows.empty());
@@ -498,11 +461,11 @@ TEST_CASE("impact on tripod12: foot A is a pinned foot", "[cli]") {
   // The readable form, and the help texts.
   const Run t = run({"impact", "tripod12", "--q", "0.3,0.8,0.1,0.9,0.4,0.2,0.1,0.5,1.0,-0.1,0.5,1.0", "--qd",
                      "0.1,0.2,0,0,0,0,0,0.3,0.5,0,-0.2,0.4", "--contacts", "foot_B,foot_C", "--e", "0.3"});
-  CHECK(t.code == 0);
+  CHECK(t.status == 0);
   CHECK(t.out.find("Table 3.8") != std::string::npos);
   for (const char* sub : {"eval", "simulate", "impact", "list"}) {
     const Run h = run({sub, "--help"});
-    CHECK(h.code == 0);
+    CHECK(h.status == 0);
     CHECK(h.out.find("Usage") != std::string::npos);
   }
 }
@@ -514,24 +477,24 @@ TEST_CASE("a result that is not finite is exit 3, never null in the JSON nor -na
     if (json_out) a.push_back("--json");
     const Run r = run(a);
     INFO(r.err);
-    CHECK(r.code == 3);
+    CHECK(r.status == 3);
     CHECK(r.out.empty());
     CHECK(r.err.find("not a finite number") != std::string::npos);
     CHECK(r.err.find('\n') == r.err.size() - 1);
   }
   // a parameter whose dynamics overflow double precision
   const Run p = run({"eval", "leg3", "--q", "0.1,0.2,0.3", "--param", "d2=1e300", "--json"});
-  CHECK(p.code == 3);
+  CHECK(p.status == 3);
   CHECK(p.out.find("null") == std::string::npos);
   // impact at velocities whose kinetic energy overflows
   const std::string z15 = "0,0,0.6,0,0,0,0,0.5,1,0,0.5,1,0,0.5,1";
   const std::string v15 = "0,0,-1e200,0,0,0,0,0,0,0,0,0,0,0,0";
   const Run i = run({"impact", "tripod15", "--q", z15, "--qd", v15, "--contacts", "foot_A,foot_B,foot_C", "--json"});
   INFO(i.err);
-  CHECK(i.code == 3);
+  CHECK(i.status == 3);
   CHECK(i.out.find("null") == std::string::npos);
   // and a finite result is still exit 0 (the check looks at values, not at size)
-  CHECK(run({"eval", "leg3", "--q", "0.1,0.2,0.3", "--qd", "1e3,1e3,1e3", "--json"}).code == 0);
+  CHECK(run({"eval", "leg3", "--q", "0.1,0.2,0.3", "--qd", "1e3,1e3,1e3", "--json"}).status == 0);
 }
 
 TEST_CASE("--out refuses what renaming would replace, and an interrupted run leaves no temporary", "[cli][hostile]") {
@@ -544,17 +507,17 @@ TEST_CASE("--out refuses what renaming would replace, and an interrupted run lea
     return a;
   };
   const Run dev = run(with_out("/dev/null"));
-  CHECK(dev.code == 2);
+  CHECK(dev.status == 2);
   CHECK(dev.err.find("not a regular file") != std::string::npos);
   const Run link = run(with_out(dir + "/link.csv"));
-  CHECK(link.code == 2);
+  CHECK(link.status == 2);
   CHECK(link.err.find("symbolic link") != std::string::npos);
   // standard output that cannot be written (a full disk) is an error, not success
   const std::string cmd = quote(TRIPODYN_EXE) + " simulate leg3 --q0 0,0,0 --t 1 --out - > /dev/full 2> " +
                           quote(dir + "/full.err");
   const int full = std::system(cmd.c_str());
   CHECK((WIFEXITED(full) && WEXITSTATUS(full) != 0));
-  CHECK(read_file(dir + "/full.err").find("cannot write") != std::string::npos);
+  CHECK(slurp(dir + "/full.err").find("cannot write") != std::string::npos);
   // SIGTERM in the middle of a long run: the temporary beside the target is removed
   const std::string run_dir = scratch() + "/interrupted";
   REQUIRE(std::system(("mkdir -p " + quote(run_dir)).c_str()) == 0);
@@ -590,7 +553,7 @@ TEST_CASE("simulate refuses runs beyond its budget and tolerances double precisi
     INFO("tripodyn" << cmd);
     const Run r = run(c.args);
     INFO(r.err);
-    CHECK(r.code == 2);
+    CHECK(r.status == 2);
     CHECK(r.err.find(c.message_has) != std::string::npos);
   }
   CHECK_FALSE(std::ifstream(out).good());
@@ -598,7 +561,7 @@ TEST_CASE("simulate refuses runs beyond its budget and tolerances double precisi
   const Run r = run({"simulate", "leg3", "--q0", "0.3,0.5,-1", "--t", "10", "--dt", "1e-2", "--rtol", "1e-12",
                      "--atol", "1e-12", "--max-steps", "50", "--out", out});
   INFO(r.err);
-  CHECK(r.code == 3);
+  CHECK(r.status == 3);
   CHECK(r.err.find("step budget") != std::string::npos);
   const auto rows = read_csv(out, nullptr);
   CHECK(!rows.empty());
@@ -610,7 +573,7 @@ TEST_CASE("the singularity test is unit-invariant: a long rod is not singular", 
   const std::string out = scratch() + "/long_rod.csv";
   const Run r = run({"simulate", "pendulum2", "--q0", "20000,0.1", "--t", "0.01", "--dt", "1e-3", "--out", out});
   INFO(r.err);
-  CHECK(r.code == 0);
+  CHECK(r.status == 0);
   const auto rows = read_csv(out, nullptr);
   REQUIRE(rows.size() == 11);
   // free fall of the bob, whatever the coordinates: the rod shortens by g t^2 cos(phi) / 2 ... to first order
