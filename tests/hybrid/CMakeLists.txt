@@ -26,3 +26,11 @@ tripodyn_add_test(tripodyn_gait_walk_tests
   LIBS tripodyn_runtime tripodyn_model_tripod15)
 target_compile_options(tripodyn_gait_walk_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_gait_walk_tests PROPERTIES LABELS runtime TIMEOUT 300)
+
+# The travelling gait (tripodyn/gait/travelling_gait.hpp): a period-3 orbit solved with its landing offsets,
+# walked 30 steps.
+tripodyn_add_test(tripodyn_travelling_gait_tests
+  SOURCES test_travelling_gait.cpp
+  LIBS tripodyn_runtime tripodyn_model_tripod15)
+target_compile_options(tripodyn_travelling_gait_tests PRIVATE -Wall -Wextra)
+set_tests_properties(tripodyn_travelling_gait_tests PROPERTIES LABELS runtime TIMEOUT 300)

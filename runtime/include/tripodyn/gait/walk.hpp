@@ -25,6 +25,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 #include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/data.hpp"
@@ -42,6 +43,9 @@ struct WalkOptions {
   double friction = std::numeric_limits<double>::infinity();  ///< μ (infinity: no slip check)
   double min_height = -1.0;  ///< the platform below this is a fall, m (< 0: the gait's, half the stance height)
   StepParameters params = gait_parameters();  ///< every step's, or the feedback's nominal ones
+  /// A gait of a cycle of steps (gait/travelling_gait.hpp): step k's parameters are step_cycle[k % size]
+  /// (empty: params for every step).
+  std::vector<StepParameters> step_cycle{};
   typename M::Params model{};  ///< the model's runtime parameters
   /// A step-to-step correction of the step's parameters from its section state (nullptr: open loop).
   const StepFeedback* feedback = nullptr;
@@ -174,7 +178,9 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
     const Eigen::Vector2d origin = qs.template head<2>();
     const double yaw = qs(3);
     detail::move_world<M>(qs, qds, origin, yaw);
-    WalkStepStart<M> start{k, res.t, detail::robot_foot(2, turns), section_chart<M>(qs, qds), opt.params};
+    const StepParameters& nominal =
+        opt.step_cycle.empty() ? opt.params : opt.step_cycle[static_cast<std::size_t>(k) % opt.step_cycle.size()];
+    WalkStepStart<M> start{k, res.t, detail::robot_foot(2, turns), section_chart<M>(qs, qds), nominal};
     if (opt.feedback) start.params = opt.feedback->parameters(start.section);
     on_step(static_cast<const WalkStepStart<M>&>(start));
     StepController<M> inner(start.params, opt.model);
