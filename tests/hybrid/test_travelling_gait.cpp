@@ -1,8 +1,18 @@
-// exploration
+// The travelling kick-and-swing gait of tripod15 (gait/travelling_gait.hpp, docs/gait.md): a period-3
+// orbit of the return map whose three steps compose to a translation.
+//   * the three steps taken one by one from s*, their frames composed here as homogeneous matrices,
+//     come back to s* and move the ground by the prescribed translation 3 L (cos θ, sin θ) with no
+//     turn; every foot and the platform move by that same vector (a translation, not a rotation);
+//   * DP₃ is the product of the three steps' DP (chain rule, each by central differences here), and
+//     its eigenvalues lie inside the unit circle;
+//   * 30 steps walked in the robot's own frame (gait::walk, the step parameters applied cyclically)
+//     start every step on the orbit's section state and move the platform by 10 · 3 L along θ.
 #include <catch2/catch.hpp>
 
+#include <array>
 #include <cmath>
-#include <iostream>
+#include <numbers>
+#include <vector>
 
 #include "tripod15.hpp"
 #include "tripodyn/gait/travelling_gait.hpp"
@@ -10,73 +20,143 @@
 #include "tripodyn/tripodyn.hpp"
 
 namespace {
+
 using W = tripodyn::models::tripod15;
+using Vec = tripodyn::Vector<W>;
 namespace gait = tripodyn::gait;
-}  // namespace
 
-TEST_CASE("explore", "[.explore]") {
-  gait::TravelOptions opt;
-  if (const char* e = std::getenv("TRAVEL_L")) opt.step_length = std::atof(e);
-  if (const char* e = std::getenv("TRAVEL_DIR")) opt.direction = std::atof(e);
-  if (const char* e = std::getenv("TRAVEL_PLAIN")) opt.base = gait::gait_parameters(), opt.base.side_end = 1.0;
-  // first: what the geometric guess does
-  {
-    const Eigen::Vector2d T = 3 * opt.step_length * Eigen::Vector2d(std::cos(opt.direction), std::sin(opt.direction));
-    const auto c = gait::travel_cycle_parameters<W>(opt.base, T, 0.0);
-    gait::SectionCoordinates s = gait::rest_section<W>();
-    for (int k = 0; k < 8; ++k) {
-      const gait::GaitCycle g = gait::gait_cycle<W>(s, c, {});
-      if (!g.ok) { std::cout << "fail " << g.reason << "\n"; break; }
-      std::cout << "cycle " << k << " res " << (g.next - s).norm() << " T " << g.translation.transpose() << " dpsi " << g.heading_change << "\n";
-      s = g.next;
-    }
-  }
-  opt.newton.max_iterations = 12;
-  const gait::TravellingGait g = gait::find_travelling_gait<W>(opt);
-  std::cout << "newton " << g.newton.converged << " " << g.newton.reason << " it " << g.newton.iterations << " res " << g.newton.residual << "\n";
-  std::cout.precision(10);
-  std::cout << "z " << g.newton.x.transpose() << "\n";
-  std::cout << "D " << g.foot_move.transpose() << " e " << g.side_trim << "\n";
-  for (const auto& p : g.steps) std::cout << "step " << p.step << " side " << p.step_side << "\n";
-  std::cout << "cycle ok " << g.cycle.ok << " T " << g.cycle.translation.transpose() << " |T| " << g.cycle.translation.norm() << " dpsi " << g.cycle.heading_change << " period " << g.cycle.period << "\n";
-  for (const auto& st : g.cycle.steps) std::cout << " step: period " << st.period << " tr " << st.translation.transpose() << " yaw " << st.yaw_turn << " loss " << st.impact_loss << " tau " << st.max_abs_torque << " minN " << st.min_normal_force << " fr " << st.max_friction_ratio << "\n";
-  for (int i = 0; i < g.multipliers.size(); ++i) std::cout << " mu " << g.multipliers(i) << " |" << std::abs(g.multipliers(i)) << "|\n";
+constexpr double step_length = 0.004;  // m a step: 12 mm a cycle
+constexpr double direction = -0.4;     // rad, in the first step's frame
+
+const gait::TravellingGait& travelling() {
+  static const gait::TravellingGait g = [] {
+    gait::TravelOptions opt;
+    opt.step_length = step_length;
+    opt.direction = direction;
+    return gait::find_travelling_gait<W>(opt);
+  }();
+  return g;
 }
 
-namespace {
-std::array<Eigen::Vector2d, 3> feet_of(const gait::SectionCoordinates& s) {
+Eigen::Vector2d target() { return 3.0 * step_length * Eigen::Vector2d(std::cos(direction), std::sin(direction)); }
+
+/// The section state lifted: q with the three feet on the ground.
+Vec lift(const gait::SectionCoordinates& s) {
   tripodyn::Data<W> d;
-  tripodyn::Vector<W> q, qd;
+  Vec q, qd;
   REQUIRE(gait::section_lift<W>(s, q, qd, d));
-  std::array<Eigen::Vector2d, 3> f;
-  for (int k = 0; k < 3; ++k) f[k] = tripodyn::contact_position(d, q, k).head<2>();
-  return f;
+  return q;
 }
+
+/// The feet's and the platform's horizontal positions of q, as homogeneous points (x, y, 1).
+std::array<Eigen::Vector3d, 4> points(const Vec& q) {
+  tripodyn::Data<W> d;
+  std::array<Eigen::Vector3d, 4> p;
+  for (int k = 0; k < 3; ++k) p[static_cast<std::size_t>(k)] << tripodyn::contact_position(d, q, k).head<2>(), 1.0;
+  p[3] << q(0), q(1), 1.0;
+  return p;
+}
+
+/// The planar rigid motion of a step: the next step's canonical frame in the start's.
+Eigen::Matrix3d frame_motion(const gait::GaitStep& st) {
+  Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
+  H(0, 0) = H(1, 1) = std::cos(st.yaw_turn);
+  H(1, 0) = std::sin(st.yaw_turn);
+  H(0, 1) = -H(1, 0);
+  H.block<2, 1>(0, 2) = st.translation;
+  return H;
+}
+
 }  // namespace
 
-TEST_CASE("explore one step", "[.explore1]") {
-  gait::StepParameters base = gait::travel_base_parameters();
-  if (const char* e = std::getenv("KP_SWING")) base.kp_swing = std::atof(e);
-  if (const char* e = std::getenv("KD_SWING")) base.kd_swing = std::atof(e);
-  if (const char* e = std::getenv("PHI_LAND")) base.phi_land = std::atof(e);
-  if (const char* e = std::getenv("K_X")) base.k_x = std::atof(e);
-  const gait::GaitFixedPoint fp = gait::find_gait_fixed_point<W>(base, {}, 6);
-  const gait::SectionCoordinates s = fp.newton.x;
-  std::cout << "fixed point " << fp.newton.converged << " res " << fp.newton.residual << " mu " << std::abs(fp.multipliers(0)) << " fr " << fp.step.max_friction_ratio << " tau " << fp.step.max_abs_torque << " period " << fp.step.period << "\n";
-  const auto f0 = feet_of(s);
-  std::cout << "feet0 " << f0[0].transpose() << " | " << f0[1].transpose() << " | " << f0[2].transpose() << "\n";
-  for (double dx : {0.0, 0.01}) for (double dy : {0.0, 0.005}) {
-    gait::StepParameters p = base;
-    p.step += dx;
-    p.step_side += dy;
-    const gait::GaitStep st = gait::gait_step<W>(s, p, {}, true);
-    if (!st.ok) { std::cout << "fail " << st.reason << "\n"; continue; }
-    std::cout << " fr " << st.max_friction_ratio << " tau " << st.max_abs_torque << " minN " << st.min_normal_force << "\n";
-    const auto f1 = feet_of(st.next);
-    std::cout << "dx " << dx << " dy " << dy << " tr " << st.translation.transpose() << " yaw " << st.yaw_turn << "\n";
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector2d w = st.translation + Eigen::Rotation2Dd(st.yaw_turn) * f1[k];
-      if (k == 1) std::cout << "  new foot " << k << " (old " << (k + 1) % 3 << ") at " << w.transpose() << " moved " << (w - f0[(k + 1) % 3]).transpose() << "\n";
-    }
+TEST_CASE("travelling gait: three different steps return to s* and translate the ground by 3 L with no turn",
+          "[hybrid][gait][travel]") {
+  const gait::TravellingGait& g = travelling();
+  INFO(g.newton.reason);
+  REQUIRE(g.newton.converged);
+  std::array<gait::SectionCoordinates, 4> s;
+  s[0] = g.section;
+  Eigen::Matrix3d H = Eigen::Matrix3d::Identity();
+  for (std::size_t k = 0; k < 3; ++k) {
+    const gait::GaitStep st = gait::gait_step<W>(s[k], g.steps[k]);
+    REQUIRE(st.ok);
+    s[k + 1] = st.next;
+    H = H * frame_motion(st);
   }
+  CHECK((s[3] - s[0]).norm() <= 1e-8);
+  CHECK((s[1] - s[0]).norm() > 1e-3);  // not a fixed point of one step: the orbit has period 3
+  CHECK(std::atan2(H(1, 0), H(0, 0)) == Approx(0.0).margin(1e-9));  // no net heading change
+  CHECK((H.block<2, 1>(0, 2) - target()).norm() <= 1e-8);
+  // every foot and the platform move by the same vector: the cycle is a translation of the ground
+  const auto before = points(lift(s[0])), after = points(lift(s[3]));
+  for (std::size_t i = 0; i < 4; ++i) {
+    INFO("point " << i);
+    const Eigen::Vector3d moved = H * after[i] - before[i];
+    CHECK((moved.head<2>() - target()).norm() <= 1e-7);
+  }
+  // the three steps are different: each lands its foot elsewhere relative to the platform
+  CHECK(std::abs(g.steps[0].step - g.steps[1].step) > 1e-3);
+  CHECK(std::abs(g.steps[1].step_side - g.steps[2].step_side) > 1e-3);
+}
+
+TEST_CASE("travelling gait: DP3 is the product of the steps' DP, its multipliers inside the unit circle",
+          "[hybrid][gait][travel]") {
+  const gait::TravellingGait& g = travelling();
+  REQUIRE(g.newton.converged);
+  REQUIRE(g.jacobian.rows() == 15);
+  Eigen::MatrixXd product = Eigen::MatrixXd::Identity(15, 15);
+  gait::SectionCoordinates s = g.section;
+  for (std::size_t k = 0; k < 3; ++k) {
+    const auto J = tripodyn::central_difference_jacobian(gait::gait_map<W>(g.steps[k]), Eigen::VectorXd(s), 1e-5);
+    REQUIRE(J);
+    product = *J * product;
+    const gait::GaitStep st = gait::gait_step<W>(s, g.steps[k]);
+    REQUIRE(st.ok);
+    s = st.next;
+  }
+  CHECK((product - g.jacobian).norm() <= 1e-4 * g.jacobian.norm());
+  const Eigen::VectorXcd mu = tripodyn::floquet_multipliers(product);
+  for (int i = 0; i < mu.size(); ++i) CHECK(std::abs(mu(i)) < 1.0);
+  REQUIRE(g.multipliers.size() == 15);
+  CHECK(std::abs(g.multipliers(0)) == Approx(std::abs(mu(0))).epsilon(1e-3));
+}
+
+TEST_CASE("travelling gait: 30 steps walked in the robot's frame move the platform by ten cycles' translation",
+          "[hybrid][gait][travel][walk]") {
+  const gait::TravellingGait& g = travelling();
+  REQUIRE(g.newton.converged);
+  const std::array<gait::SectionCoordinates, 3> orbit{g.section, g.cycle.steps[0].next, g.cycle.steps[1].next};
+  tripodyn::Data<W> d;
+  Vec q0, qd0;
+  REQUIRE(gait::section_lift<W>(g.section, q0, qd0, d));
+  gait::WalkOptions<W> opt;
+  opt.step_cycle.assign(g.steps.begin(), g.steps.end());
+  std::vector<double> deviation;
+  std::vector<int> kick;
+  const gait::WalkResult<W> r = gait::walk<W>(
+      q0, qd0, 30, opt,
+      [&](const gait::WalkStepStart<W>& st) {
+        deviation.push_back((st.section - orbit[static_cast<std::size_t>(st.step % 3)]).norm());
+        kick.push_back(st.kick_foot);
+        CHECK(st.params.step == g.steps[static_cast<std::size_t>(st.step % 3)].step);
+      },
+      [](const auto&) { return true; }, [](int, const auto&) {});
+  INFO(r.reason);
+  REQUIRE(r.walked());
+  CHECK(r.steps_walked == 30);
+  for (std::size_t k = 0; k < deviation.size(); ++k) {
+    INFO("step " << k);
+    CHECK(deviation[k] < 1e-7);
+  }
+  CHECK(kick[0] == 2);
+  CHECK(kick[1] == 0);
+  CHECK(kick[2] == 1);
+  // ten cycles: the platform and every foot 10 T* from where they started, the heading unchanged
+  const auto before = points(q0), after = points(r.q);
+  for (std::size_t i = 0; i < 4; ++i) {
+    INFO("point " << i);
+    CHECK(((after[i] - before[i]).head<2>() - 10.0 * target()).norm() <= 1e-5);
+  }
+  CHECK((r.q.head<2>() - q0.head<2>()).norm() == Approx(30 * step_length).epsilon(1e-4));
+  CHECK(std::remainder(r.q(3) - q0(3), 2 * std::numbers::pi) == Approx(0.0).margin(1e-7));
 }
