@@ -15,8 +15,10 @@
 #   OUTPUT_DIR  where <model>.hpp/.cpp go; default ${CMAKE_CURRENT_BINARY_DIR}/generated.
 #               tripodyn's own build passes its committed generated/ folder so
 #               that a change of physics shows up in `git diff`. The folder also
-#               gets tripodyn_sincos.hpp, the sincos kernel its models' sources
-#               include: one rule per folder writes it, however many models share it.
+#               gets the two headers its models' sources include, tripodyn_sincos.hpp
+#               (the sincos kernel) and tripodyn_factorization_support.hpp (the
+#               factorisation's pivot test and lane helpers): one rule per folder
+#               writes them, however many models share them.
 #   SET         parameter values used instead of the file's (tripodyn-gen --set);
 #               the generated header records them.
 #   NO_LANES    repeated legs emitted leg by leg in plain double, not in the
@@ -93,19 +95,19 @@ function(tripodyn_add_model target)
   if(NOT out_dir)
     set(out_dir "${CMAKE_CURRENT_BINARY_DIR}/generated")
   endif()
-  # The folder's sincos kernel: the first model generated there makes its rule
+  # The folder's headers: the first model generated there makes their rule
   # (a target, so that models of other CMake directories can wait for it).
   get_filename_component(out_dir "${out_dir}" ABSOLUTE BASE_DIR "${CMAKE_CURRENT_BINARY_DIR}")
   string(MD5 out_dir_key "${out_dir}")
   set(kernel_target tripodyn_sincos_kernel_${out_dir_key})
   if(NOT TARGET ${kernel_target})
     add_custom_command(
-      OUTPUT "${out_dir}/tripodyn_sincos.hpp"
+      OUTPUT "${out_dir}/tripodyn_sincos.hpp" "${out_dir}/tripodyn_factorization_support.hpp"
       COMMAND "$<TARGET_FILE:tripodyn::tripodyn-gen>" --quiet --kernel-only -o "${out_dir}"
       DEPENDS ${generator_dep}
-      COMMENT "tripodyn-gen: the sincos kernel of ${out_dir}"
+      COMMENT "tripodyn-gen: the sincos kernel and factorisation support of ${out_dir}"
       VERBATIM)
-    add_custom_target(${kernel_target} DEPENDS "${out_dir}/tripodyn_sincos.hpp")
+    add_custom_target(${kernel_target} DEPENDS "${out_dir}/tripodyn_sincos.hpp" "${out_dir}/tripodyn_factorization_support.hpp")
   endif()
   set(templated_outputs "")
   set(templated_args "")

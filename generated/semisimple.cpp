@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tripodyn_sincos.hpp"  // beside this file
+#include "tripodyn_factorization_support.hpp"  // beside this file
 
 // Each function below exists for the baseline ISA and for AVX2, chosen when
 // the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
@@ -19,60 +20,6 @@
 #endif
 
 namespace tripodyn::models {
-
-namespace {
-
-#if defined(__GNUC__)
-#define TRIPODYN_COLD __attribute__((cold, noinline))
-#else
-#define TRIPODYN_COLD
-#endif
-// The factorisation's pivot test. D is symmetric positive definite away
-// from singular configurations; each pivot d_k is compared with its own
-// diagonal entry H_kk, which makes the test independent of the coordinates'
-// units: d_k <= tolerance H_kk (NaN included) or H_kk <= 0 is singular, and,
-// with a reference diagonal, so is H_kk <= tolerance reference[k] (the
-// inertia of coordinate k has vanished against its earlier value).
-struct tripodyn_pivot_test {
-  double tolerance;
-  const double* reference;
-  double min_ratio = 1.0;          // the smallest d_k / H_kk and H_kk / reference[k] so far
-  double max_inverse_ratio = 1.0;  // the largest H_kk / d_k (no division a pivot)
-};
-/// 1 / d_k into inv_dk, if d_k passes.
-inline bool tripodyn_pivot_passes(tripodyn_pivot_test& p, int k, double dk, double hkk, double& inv_dk) {
-  bool singular = !(dk > p.tolerance * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
-  if (p.reference) {
-    const double ref = p.reference[k];
-    if (ref > 0.0 && !(hkk / ref >= p.min_ratio)) p.min_ratio = hkk / ref;
-    singular = singular || !(hkk > p.tolerance * ref);
-  }
-  if (singular) return false;
-  inv_dk = 1.0 / dk;
-  const double inverse_ratio = hkk * inv_dk;
-  if (inverse_ratio > p.max_inverse_ratio) p.max_inverse_ratio = inverse_ratio;
-  return true;
-}
-template <class Factor>
-int tripodyn_regular(const tripodyn_pivot_test& p, Factor& f) {
-  const double ratio = 1.0 / p.max_inverse_ratio;
-  f.min_pivot_ratio = ratio < p.min_ratio ? ratio : p.min_ratio;
-  f.pivot = 0.0;
-  return -1;
-}
-/// The first singular pivot, d_k of coordinate k: reported, and the factorisation stops
-/// (out of line: rare, and kept out of the registers of the code around it; p
-/// by value, so that its address never escapes and it stays in registers).
-template <class Factor>
-TRIPODYN_COLD int tripodyn_singular(tripodyn_pivot_test p, int k, double dk, double hkk, Factor& f) {
-  const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
-  if (!(ratio >= p.min_ratio)) p.min_ratio = ratio;  // NaN-safe
-  tripodyn_regular(p, f);
-  f.pivot = dk;
-  return k;
-}
-
-}  // namespace
 
 void semisimple::trig(const double* q, Trig& t) {
   tripodyn_sincos_widest<3>(q + 0, t.s.data() + 0, t.c.data() + 0);  // q[0..2]

@@ -6,6 +6,7 @@
 #include <cmath>
 
 #include "tripodyn_sincos.hpp"  // beside this file
+#include "tripodyn_factorization_support.hpp"  // beside this file
 
 // Each function below exists for the baseline ISA and for AVX2, chosen when
 // the program loads (GNU ifunc); both give the same bits (no FMA: nothing is
@@ -22,147 +23,9 @@ namespace tripodyn::models {
 
 namespace {
 
-#if defined(__GNUC__)
-#define TRIPODYN_COLD __attribute__((cold, noinline))
-#else
-#define TRIPODYN_COLD
-#endif
-// The factorisation's pivot test. D is symmetric positive definite away
-// from singular configurations; each pivot d_k is compared with its own
-// diagonal entry H_kk, which makes the test independent of the coordinates'
-// units: d_k <= tolerance H_kk (NaN included) or H_kk <= 0 is singular, and,
-// with a reference diagonal, so is H_kk <= tolerance reference[k] (the
-// inertia of coordinate k has vanished against its earlier value).
-struct tripodyn_pivot_test {
-  double tolerance;
-  const double* reference;
-  double min_ratio = 1.0;          // the smallest d_k / H_kk and H_kk / reference[k] so far
-  double max_inverse_ratio = 1.0;  // the largest H_kk / d_k (no division a pivot)
-};
-/// 1 / d_k into inv_dk, if d_k passes.
-inline bool tripodyn_pivot_passes(tripodyn_pivot_test& p, int k, double dk, double hkk, double& inv_dk) {
-  bool singular = !(dk > p.tolerance * hkk) || !(hkk > 0.0) || !std::isfinite(dk);
-  if (p.reference) {
-    const double ref = p.reference[k];
-    if (ref > 0.0 && !(hkk / ref >= p.min_ratio)) p.min_ratio = hkk / ref;
-    singular = singular || !(hkk > p.tolerance * ref);
-  }
-  if (singular) return false;
-  inv_dk = 1.0 / dk;
-  const double inverse_ratio = hkk * inv_dk;
-  if (inverse_ratio > p.max_inverse_ratio) p.max_inverse_ratio = inverse_ratio;
-  return true;
-}
-template <class Factor>
-int tripodyn_regular(const tripodyn_pivot_test& p, Factor& f) {
-  const double ratio = 1.0 / p.max_inverse_ratio;
-  f.min_pivot_ratio = ratio < p.min_ratio ? ratio : p.min_ratio;
-  f.pivot = 0.0;
-  return -1;
-}
-/// The first singular pivot, d_k of coordinate k: reported, and the factorisation stops
-/// (out of line: rare, and kept out of the registers of the code around it; p
-/// by value, so that its address never escapes and it stays in registers).
-template <class Factor>
-TRIPODYN_COLD int tripodyn_singular(tripodyn_pivot_test p, int k, double dk, double hkk, Factor& f) {
-  const double ratio = hkk > 0.0 ? dk / hkk : 0.0;
-  if (!(ratio >= p.min_ratio)) p.min_ratio = ratio;  // NaN-safe
-  tripodyn_regular(p, f);
-  f.pivot = dk;
-  return k;
-}
-
-// The repeated branches side by side: 2 doubles, branch r in lane r. GCC
-// and Clang compute it as one vector; elsewhere a struct does the same
-// arithmetic lane by lane.
-#if defined(__GNUC__)
-typedef double tripodyn_ltdl_lanes __attribute__((vector_size(16)));
-// (vectors in and out by reference: by value, a vector of AVX2's width
-// would change the ABI of the baseline's calls)
-inline void tripodyn_ltdl_load(tripodyn_ltdl_lanes& v, const double* p) { __builtin_memcpy(&v, p, sizeof v); }
-inline void tripodyn_ltdl_store(double* p, const tripodyn_ltdl_lanes& v) { __builtin_memcpy(p, &v, sizeof v); }
-typedef decltype(tripodyn_ltdl_lanes{} > tripodyn_ltdl_lanes{}) tripodyn_ltdl_mask;
-/// What the pivots of the lanes found: a lane singular anywhere, and each lane's largest D_kk / d_k.
-struct tripodyn_lane_pivots {
-  tripodyn_ltdl_mask singular{};
-  tripodyn_ltdl_lanes max_inverse_ratio = tripodyn_ltdl_lanes{} + 1.0;
-};
-/// tripodyn_pivot_passes on every lane: the same tests, remembered instead of stopping; 1 / d_k.
-inline void tripodyn_lane_pivot(tripodyn_lane_pivots& p, double tolerance, const tripodyn_ltdl_lanes& dk,
-                                const tripodyn_ltdl_lanes& hkk, tripodyn_ltdl_lanes& inv_dk) {
-  const tripodyn_ltdl_lanes zero{};
-  // dk - dk == 0: finite (NaN for an infinity or a NaN)
-  p.singular |= ~(dk > tolerance * hkk) | ~(hkk > zero) | ~(dk - dk == zero);
-  inv_dk = 1.0 / dk;
-  const tripodyn_ltdl_lanes inverse_ratio = hkk * inv_dk;
-  const tripodyn_ltdl_mask larger = inverse_ratio > p.max_inverse_ratio;
-  p.max_inverse_ratio = (tripodyn_ltdl_lanes)(((tripodyn_ltdl_mask)inverse_ratio & larger) |
-                                              ((tripodyn_ltdl_mask)p.max_inverse_ratio & ~larger));
-}
-inline bool tripodyn_lane_any(const tripodyn_ltdl_mask& m) {
-  bool any = false;
-  for (int r = 0; r < 2; ++r) any = any || m[r] != 0;
-  return any;
-}
-#else
-struct tripodyn_ltdl_lanes {
-  double v[2];
-  double operator[](int i) const { return v[i]; }
-};
-#define TRIPODYN_LTDL_LANES_OP(op) \
-  inline tripodyn_ltdl_lanes operator op(tripodyn_ltdl_lanes a, tripodyn_ltdl_lanes b) { \
-    for (int i = 0; i < 2; ++i) a.v[i] = a.v[i] op b.v[i]; \
-    return a; \
-  } \
-  inline tripodyn_ltdl_lanes operator op(tripodyn_ltdl_lanes a, double b) { \
-    for (int i = 0; i < 2; ++i) a.v[i] = a.v[i] op b; \
-    return a; \
-  } \
-  inline tripodyn_ltdl_lanes operator op(double a, tripodyn_ltdl_lanes b) { \
-    for (int i = 0; i < 2; ++i) b.v[i] = a op b.v[i]; \
-    return b; \
-  }
-TRIPODYN_LTDL_LANES_OP(+)
-TRIPODYN_LTDL_LANES_OP(-)
-TRIPODYN_LTDL_LANES_OP(*)
-TRIPODYN_LTDL_LANES_OP(/)
-#undef TRIPODYN_LTDL_LANES_OP
-inline void tripodyn_ltdl_load(tripodyn_ltdl_lanes& v, const double* p) {
-  for (int i = 0; i < 2; ++i) v.v[i] = p[i];
-}
-inline void tripodyn_ltdl_store(double* p, const tripodyn_ltdl_lanes& v) {
-  for (int i = 0; i < 2; ++i) p[i] = v.v[i];
-}
-typedef bool tripodyn_ltdl_mask;
-struct tripodyn_lane_pivots {
-  bool singular = false;
-  tripodyn_ltdl_lanes max_inverse_ratio = tripodyn_ltdl_lanes{} + 1.0;
-};
-inline void tripodyn_lane_pivot(tripodyn_lane_pivots& p, double tolerance, const tripodyn_ltdl_lanes& dk,
-                                const tripodyn_ltdl_lanes& hkk, tripodyn_ltdl_lanes& inv_dk) {
-  inv_dk = 1.0 / dk;
-  for (int r = 0; r < 2; ++r) {
-    p.singular = p.singular || !(dk.v[r] > tolerance * hkk.v[r]) || !(hkk.v[r] > 0.0) || !(dk.v[r] - dk.v[r] == 0.0);
-    const double inverse_ratio = hkk.v[r] * inv_dk.v[r];
-    if (inverse_ratio > p.max_inverse_ratio.v[r]) p.max_inverse_ratio.v[r] = inverse_ratio;
-  }
-}
-inline bool tripodyn_lane_any(bool m) { return m; }
-#endif
-/// The reference test of tripodyn_pivot_passes on the branches' lanes (k: each branch's coordinate).
-template <int N>
-void tripodyn_lane_reference(tripodyn_pivot_test& p, bool& singular, const tripodyn_ltdl_lanes& hkk, const int (&k)[N]) {
-  for (int r = 0; r < N; ++r) {
-    const double ref = p.reference[k[r]];
-    if (ref > 0.0 && !(hkk[r] / ref >= p.min_ratio)) p.min_ratio = hkk[r] / ref;
-    singular = singular || !(hkk[r] > p.tolerance * ref);
-  }
-}
-/// The lanes' largest D_kk / d_k into p.
-inline void tripodyn_lane_ratios(tripodyn_pivot_test& p, const tripodyn_lane_pivots& lanes) {
-  for (int r = 0; r < 2; ++r)
-    if (lanes.max_inverse_ratio[r] > p.max_inverse_ratio) p.max_inverse_ratio = lanes.max_inverse_ratio[r];
-}
+// The repeated branches side by side: 2 doubles, branch r in lane r (tripodyn_factorization_support.hpp).
+using tripodyn_ltdl_lanes = tripodyn_ltdl_vector<2>;
+using tripodyn_lane_pivots = tripodyn_lane_pivots_of<tripodyn_ltdl_lanes>;
 
 }  // namespace
 

@@ -4,12 +4,15 @@
 # (kinematic tree and the symbolic algorithms), optimise/ (expression graph,
 # lanes, statement order), emit/ (the C++ files), urdf/ (URDF <-> model file).
 
-# The sincos kernel is a real header (the tests include it) and a string of
-# the generator (which writes it once per output folder, tripodyn_sincos.hpp).
+# The headers the generator writes once per output folder (tripodyn_sincos.hpp,
+# tripodyn_factorization_support.hpp) are real files here (the tests include
+# them) and strings of the generator.
 set(TRIPODYN_SINCOS_KERNEL ${CMAKE_CURRENT_SOURCE_DIR}/data/tripodyn_sincos.inc)
-set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIPODYN_SINCOS_KERNEL})
+set(TRIPODYN_FACTORIZATION_SUPPORT ${CMAKE_CURRENT_SOURCE_DIR}/data/tripodyn_factorization_support.inc)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${TRIPODYN_SINCOS_KERNEL} ${TRIPODYN_FACTORIZATION_SUPPORT})
 file(READ ${TRIPODYN_SINCOS_KERNEL} TRIPODYN_SINCOS_KERNEL_TEXT)
-configure_file(src/emit/sincos_kernel.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp @ONLY)
+file(READ ${TRIPODYN_FACTORIZATION_SUPPORT} TRIPODYN_FACTORIZATION_SUPPORT_TEXT)
+configure_file(src/emit/support_texts.cpp.in ${CMAKE_CURRENT_BINARY_DIR}/support_texts.cpp @ONLY)
 add_library(tripodyn_gen_lib STATIC
   src/parse/model_parser.cpp
   src/parse/model_names.cpp
@@ -41,7 +44,7 @@ add_library(tripodyn_gen_lib STATIC
   src/emit/split_function.cpp
   src/emit/emit_templated.cpp
   src/emit/ltdl_code.cpp
-  src/emit/sincos_kernel_header.cpp
+  src/emit/support_headers.cpp
   src/emit/text_files.cpp
   src/emit/output_checks.cpp
   src/emit/frame_poses.cpp
@@ -50,7 +53,7 @@ add_library(tripodyn_gen_lib STATIC
   src/urdf/urdf_read.cpp
   src/urdf/urdf_xml_scan.cpp
   src/urdf/urdf_export.cpp
-  ${CMAKE_CURRENT_BINARY_DIR}/sincos_kernel.cpp)
+  ${CMAKE_CURRENT_BINARY_DIR}/support_texts.cpp)
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE PkgConfig::TINYXML)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)

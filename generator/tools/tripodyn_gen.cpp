@@ -1,7 +1,7 @@
 // tripodyn-gen: model files -> generated C++ dynamics.
 //
-//   tripodyn-gen models/leg3.yaml -o generated/      derive and write leg3.hpp, leg3.cpp (and
-//                                                    tripodyn_sincos.hpp, the folder's sincos kernel)
+//   tripodyn-gen models/leg3.yaml -o generated/      derive and write leg3.hpp, leg3.cpp (and the folder's
+//                                                    headers tripodyn_sincos.hpp, tripodyn_factorization_support.hpp)
 //   tripodyn-gen --check generated/ models/*.yaml   exit 1 with a unified diff if stale
 //   tripodyn-gen --set d2=0.45 models/leg3.yaml -o out/   override a parameter's value (repeatable)
 //   tripodyn-gen --print-name models/leg3.yaml       print the model name (the generated files' stem)
@@ -26,7 +26,7 @@
 #include "tripodyn/gen/emit_cpp.hpp"
 #include "tripodyn/gen/model_parser.hpp"
 #include "tripodyn/gen/output_checks.hpp"
-#include "tripodyn/gen/sincos_kernel.hpp"
+#include "tripodyn/gen/support_headers.hpp"
 #include "tripodyn/gen/text_files.hpp"
 #include "urdf_commands.hpp"
 
@@ -50,21 +50,33 @@ bool matches_committed(const std::string& dir, const std::string& name, const st
   return false;
 }
 
-/// --kernel-only: tripodyn_sincos.hpp written into (or compared with) a folder, from no model.
+/// --check of the folder's headers: whether `dir` holds them (else their diffs).
+bool support_headers_match(const std::string& dir) {
+  bool all = true;
+  for (const auto& header : support_headers())
+    if (!matches_committed(dir, header.name, header.text, "the generator")) all = false;
+  return all;
+}
+
+/// --kernel-only: the folder's headers (support_headers.hpp) written into (or compared with) a folder, from no model.
 int kernel_only_command(const std::string& out_dir, const std::string& check_dir) {
-  if (!check_dir.empty()) return matches_committed(check_dir, kSincosKernelHeader, sincos_kernel_header(), "the generator") ? 0 : 1;
+  if (!check_dir.empty()) return support_headers_match(check_dir) ? 0 : 1;
   if (const std::string why = output_folder_problem(out_dir); !why.empty()) {
     std::cerr << "tripodyn-gen: -o " << comment_safe(out_dir) << ": " << why << "\n";
     return 2;
   }
-  const std::string path = (fs::path(out_dir) / kSincosKernelHeader).string();
+  std::vector<std::pair<std::string, std::string>> files;
   try {
-    if (const std::string why = output_file_problem(path); !why.empty()) {
-      std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
-      return 2;
+    for (const auto& header : support_headers()) {
+      const std::string path = (fs::path(out_dir) / header.name).string();
+      if (const std::string why = output_file_problem(path); !why.empty()) {
+        std::cerr << "tripodyn-gen: cannot write " << comment_safe(path) << ": " << why << "\n";
+        return 2;
+      }
+      files.emplace_back(path, header.text);
     }
     fs::create_directories(out_dir);
-    write_files_atomically({{path, sincos_kernel_header()}});
+    write_files_atomically(files);
   } catch (const std::exception& e) {
     std::cerr << "tripodyn-gen: " << e.what() << "\n";
     return 3;
@@ -93,9 +105,11 @@ void declare_options(CLI::App& app, Options& o) {
   out_opt->excludes(check_opt);
   app.add_flag("-q,--quiet", o.quiet, "no progress output");
   app.add_flag("--no-kernel", o.no_kernel,
-               "leave out tripodyn_sincos.hpp, the sincos kernel that the models of a folder include "
-               "(for a build that writes it by a rule of its own, with --kernel-only)");
-  app.add_flag("--kernel-only", o.kernel_only, "write (or --check) tripodyn_sincos.hpp alone, from no model file");
+               "leave out the folder's headers that its models include, tripodyn_sincos.hpp and "
+               "tripodyn_factorization_support.hpp (for a build that writes them by a rule of its own, with --kernel-only)");
+  app.add_flag("--kernel-only", o.kernel_only,
+               "write (or --check) the folder's headers tripodyn_sincos.hpp and tripodyn_factorization_support.hpp "
+               "alone, from no model file");
   app.add_option("--templated", o.templated_dir,
                  "also write <model>_templated.hpp into this folder: every function as a template over its number type "
                  "(complex-step derivatives, several states a call; for tests and benchmarks)")
@@ -244,7 +258,8 @@ bool output_paths_usable(const Options& o, const std::vector<ModelSpec>& specs) 
   std::vector<std::string> names;
   for (const auto& spec : specs)
     for (const std::string ext : {".hpp", ".cpp"}) names.push_back(spec.name + ext);
-  if (!o.no_kernel) names.push_back(kSincosKernelHeader);
+  if (!o.no_kernel)
+    for (const auto& header : support_headers()) names.push_back(header.name);
   std::vector<std::string> paths;
   for (const auto& name : names) paths.push_back((fs::path(o.out_dir) / name).string());
   if (!o.templated_dir.empty()) {
@@ -325,11 +340,10 @@ int generate_all(const Options& o, const std::vector<ModelSpec>& specs) {
       if (model_status == 2) return 2;
       if (model_status != 0) status = model_status;
     }
-    // the sincos kernel that the folder's models include, once
-    if (!o.no_kernel && !o.check_dir.empty() &&
-        !matches_committed(o.check_dir, kSincosKernelHeader, sincos_kernel_header(), "the generator"))
-      status = 1;
-    if (!o.no_kernel && !o.out_dir.empty()) outputs.emplace_back((fs::path(o.out_dir) / kSincosKernelHeader).string(), sincos_kernel_header());
+    // the headers that the folder's models include, once
+    if (!o.no_kernel && !o.check_dir.empty() && !support_headers_match(o.check_dir)) status = 1;
+    if (!o.no_kernel && !o.out_dir.empty())
+      for (const auto& header : support_headers()) outputs.emplace_back((fs::path(o.out_dir) / header.name).string(), header.text);
     if (!o.out_dir.empty()) {
       try {
         fs::create_directories(o.out_dir);
@@ -363,7 +377,7 @@ int main(int argc, char** argv) {
   const auto overrides = parameter_overrides(o.sets);
   if (!overrides) return 2;
   if (is_urdf_mode(o)) return urdf_command(o, *overrides);
-  if (o.kernel_only) {  // the folder's sincos kernel, from no model
+  if (o.kernel_only) {  // the folder's headers, from no model
     if (!o.models.empty() || o.no_kernel || o.print_name || !overrides->empty() || (o.out_dir.empty() == o.check_dir.empty())) {
       std::cerr << "tripodyn-gen: give --kernel-only -o DIR or --kernel-only --check DIR, without model files\n";
       return 2;

@@ -11,6 +11,7 @@
 #                                tripodyn-gen --check on the committed generated/
 # Both run the binary, so they depend on it and get its path at compile time.
 #   tripodyn_sincos_tests        the vectorised sincos kernel vs std::sin, std::cos
+#   tripodyn_factorization_support_tests  the factorisation's pivot test, as vectors and lane by lane
 # A test that runs the tripodyn-gen binary: its path at compile time, built first.
 function(runs_the_generator test)
   target_compile_definitions(${test} PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
@@ -45,6 +46,15 @@ tripodyn_add_test(tripodyn_sincos_tests
   LIBS tripodyn_model_leg3)
 target_include_directories(tripodyn_sincos_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
 target_compile_options(tripodyn_sincos_tests PRIVATE -Wall -Wextra)
+
+# The factorisation's helpers that every generated .cpp with a factorisation
+# includes, likewise tested as that very file (generated/tripodyn_factorization_support.hpp,
+# from generator/data/tripodyn_factorization_support.inc), and lane by lane.
+tripodyn_add_test(tripodyn_factorization_support_tests
+  SOURCES test_factorization_support.cpp
+  LIBS tripodyn_model_leg3)
+target_include_directories(tripodyn_factorization_support_tests PRIVATE ${PROJECT_SOURCE_DIR}/generator/data)
+target_compile_options(tripodyn_factorization_support_tests PRIVATE -Wall -Wextra)
 
 # Readable diffs: a changed baked value changes only the lines that state it.
 tripodyn_add_test(tripodyn_readable_diff_tests

@@ -85,8 +85,9 @@ TEST_CASE("three separate runs of tripodyn-gen write byte-identical files", "[cl
     REQUIRE(r.status == 0);
     outputs.push_back(folder(out));
   }
-  REQUIRE(outputs[0].size() == 2 * models.size() + 1);  // <model>.hpp and <model>.cpp each, and the kernel
+  REQUIRE(outputs[0].size() == 2 * models.size() + 2);  // <model>.hpp and <model>.cpp each, and the two headers
   CHECK(outputs[0].count("tripodyn_sincos.hpp") == 1);
+  CHECK(outputs[0].count("tripodyn_factorization_support.hpp") == 1);
   for (const auto& m : models) {
     const std::string stem = fs::path(m).stem().string();
     CHECK(outputs[0].count(stem + ".hpp") == 1);

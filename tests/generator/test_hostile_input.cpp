@@ -194,12 +194,12 @@ TEST_CASE("tripodyn-gen: several good files are all written, and no temporary is
                     scratch.path);
   CHECK(r.status == 0);
   CHECK(r.err == "");
-  // with the sincos kernel that both sources include, once
-  CHECK(files_in(out.path / "new" / "folder") ==
-        std::set<std::string>{"first.cpp", "first.hpp", "second.cpp", "second.hpp", "tripodyn_sincos.hpp"});
+  // with the folder's two headers that both sources include, once
+  CHECK(files_in(out.path / "new" / "folder") == std::set<std::string>{"first.cpp", "first.hpp", "second.cpp", "second.hpp",
+                                                                       "tripodyn_factorization_support.hpp", "tripodyn_sincos.hpp"});
 }
 
-TEST_CASE("tripodyn-gen: the sincos kernel by a rule of its own (--kernel-only, --no-kernel), and --check of it",
+TEST_CASE("tripodyn-gen: the folder's headers by a rule of their own (--kernel-only, --no-kernel), and --check of them",
           "[cli][hostile]") {
   TempDir scratch, models_only, kernel_only;
   write(scratch.path / "p.yaml", pendulum("p"));
@@ -209,17 +209,23 @@ TEST_CASE("tripodyn-gen: the sincos kernel by a rule of its own (--kernel-only, 
   CHECK(files_in(models_only.path) == std::set<std::string>{"p.cpp", "p.hpp"});
   const Run alone = run({TRIPODYN_GEN_EXE, "-q", "--kernel-only", "-o", kernel_only.path.string()}, scratch.path);
   CHECK(alone.status == 0);
-  CHECK(files_in(kernel_only.path) == std::set<std::string>{"tripodyn_sincos.hpp"});
-  // the folder without the kernel is stale, and says which file is missing
+  CHECK(files_in(kernel_only.path) == std::set<std::string>{"tripodyn_factorization_support.hpp", "tripodyn_sincos.hpp"});
+  // the folder without the headers is stale, and says which files are missing
   const Run check = run({TRIPODYN_GEN_EXE, "-q", "--check", models_only.path.string(), model}, scratch.path);
   CHECK(check.status == 1);
-  CHECK(check.out.find((models_only.path / "tripodyn_sincos.hpp").string() + " is missing") != std::string::npos);
+  for (const char* header : {"tripodyn_sincos.hpp", "tripodyn_factorization_support.hpp"})
+    CHECK(check.out.find((models_only.path / header).string() + " is missing") != std::string::npos);
   CHECK(run({TRIPODYN_GEN_EXE, "-q", "--check", kernel_only.path.string(), "--kernel-only"}, scratch.path).status == 0);
-  // an edited kernel is stale: a unified diff
-  write(kernel_only.path / "tripodyn_sincos.hpp", "// edited\n");
-  const Run edited = run({TRIPODYN_GEN_EXE, "-q", "--check", kernel_only.path.string(), "--kernel-only"}, scratch.path);
-  CHECK(edited.status == 1);
-  CHECK(edited.out.find("-// edited") != std::string::npos);
+  // an edited header is stale: a unified diff
+  for (const char* header : {"tripodyn_sincos.hpp", "tripodyn_factorization_support.hpp"}) {
+    INFO(header);
+    const std::string original = slurp(kernel_only.path / header);
+    write(kernel_only.path / header, "// edited\n");
+    const Run edited = run({TRIPODYN_GEN_EXE, "-q", "--check", kernel_only.path.string(), "--kernel-only"}, scratch.path);
+    CHECK(edited.status == 1);
+    CHECK(edited.out.find("-// edited") != std::string::npos);
+    write(kernel_only.path / header, original);
+  }
   // --kernel-only takes no model file
   const Run usage = run({TRIPODYN_GEN_EXE, "-q", "--kernel-only", model, "-o", kernel_only.path.string()}, scratch.path);
   CHECK(usage.status == 2);
@@ -235,7 +241,7 @@ TEST_CASE("tripodyn-gen --templated: the templates into their own folder, the mo
                     scratch.path);
   CHECK(r.status == 0);
   CHECK(files_in(templates.path) == std::set<std::string>{"p_templated.hpp"});
-  for (const char* f : {"p.hpp", "p.cpp", "tripodyn_sincos.hpp"}) {
+  for (const char* f : {"p.hpp", "p.cpp", "tripodyn_sincos.hpp", "tripodyn_factorization_support.hpp"}) {
     INFO(f);
     CHECK(slurp(with.path / f) == slurp(plain.path / f));  // the double code does not change
   }
@@ -248,13 +254,17 @@ TEST_CASE("tripodyn-gen --templated: the templates into their own folder, the mo
             scratch.path).status == 2);
 }
 
-TEST_CASE("tripodyn-gen: a model may not be called tripodyn_sincos (the kernel's file)", "[cli][hostile]") {
-  TempDir scratch, out;
-  write(scratch.path / "p.yaml", pendulum("tripodyn_sincos"));
-  const Run r = run({TRIPODYN_GEN_EXE, "-q", (scratch.path / "p.yaml").string(), "-o", out.path.string()}, scratch.path);
-  CHECK(r.status == 2);
-  CHECK(r.err.find("model name 'tripodyn_sincos' is reserved") != std::string::npos);
-  CHECK(fs::is_empty(out.path));
+TEST_CASE("tripodyn-gen: a model may not be called tripodyn_sincos or tripodyn_factorization_support (the folder's headers)",
+          "[cli][hostile]") {
+  for (const std::string name : {"tripodyn_sincos", "tripodyn_factorization_support"}) {
+    INFO(name);
+    TempDir scratch, out;
+    write(scratch.path / "p.yaml", pendulum(name));
+    const Run r = run({TRIPODYN_GEN_EXE, "-q", (scratch.path / "p.yaml").string(), "-o", out.path.string()}, scratch.path);
+    CHECK(r.status == 2);
+    CHECK(r.err.find("model name '" + name + "' is reserved") != std::string::npos);
+    CHECK(fs::is_empty(out.path));
+  }
 }
 
 TEST_CASE("tripodyn-gen: baked values whose products overflow double precision exit 2, nothing written", "[cli][hostile]") {

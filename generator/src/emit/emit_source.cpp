@@ -1,6 +1,7 @@
 // The generated source: the baked constants, trig() (by the sincos kernel
 // of its folder, tripodyn_sincos.hpp), constants(), then one function per
-// quantity (grouped, commented by tree node) and the contact dispatchers.
+// quantity, the factorisation (by the helpers of its folder's
+// tripodyn_factorization_support.hpp) (grouped, commented by tree node) and the contact dispatchers.
 
 #include <fmt/format.h>
 
@@ -10,7 +11,7 @@
 
 #include "emit_plan.hpp"
 #include "split_function.hpp"
-#include "tripodyn/gen/sincos_kernel.hpp"
+#include "tripodyn/gen/support_headers.hpp"
 
 namespace tripodyn::gen::detail {
 
@@ -228,10 +229,12 @@ void write_definition(std::ostringstream& out, const EmitPlan& plan, const Funct
 std::string emit_source(const EmitPlan& plan, const SplitLimits& split) {
   const std::string& name = plan.name;
   std::ostringstream src;
-  src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <cmath>\n\n#include \""
-      << kSincosKernelHeader << "\"  // beside this file\n\n" << kTargetClones << "\nnamespace tripodyn::models {\n\n";
+  src << plan.banner << "\n#include \"" << plan.header_name << "\"\n\n#include <cmath>\n\n#include \"" << kSincosKernelHeader
+      << "\"  // beside this file\n";
+  if (plan.ltdl) src << "#include \"" << kFactorizationSupportHeader << "\"  // beside this file\n";
+  src << "\n" << kTargetClones << "\nnamespace tripodyn::models {\n\n";
   if (plan.uses_lanes()) src << "namespace {\n\n" << lane_type_definition(plan.lane_plan) << "\n}  // namespace\n\n";
-  if (plan.ltdl) src << "namespace {\n\n" << ltdl_helpers(plan.ltdl->width) << "\n}  // namespace\n\n";
+  if (plan.ltdl && plan.ltdl->width > 0) src << "namespace {\n\n" << ltdl_lane_types(plan.ltdl->width) << "\n}  // namespace\n\n";
   if (!plan.baked_constants.lines.empty()) {
     src << "namespace {\n// The parameter-only terms of every function, from the baked parameters:\n"
            "// folded by the compiler, never computed at run time.\nusing baked = " << name << "::baked;\n";

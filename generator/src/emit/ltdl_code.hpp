@@ -45,9 +45,11 @@ struct LtdlCode {
 /// trunk's rows only, the legs' rows from `lanes` (mass_matrix_lanes).
 LtdlCode ltdl_code(const std::vector<int>& parent, const BranchLaneLayout& lanes = {});
 
-/// The helpers the code calls (the pivot test and its outcome; with
-/// width > 0, the vector of the branches and its pivot test), for the
-/// source's anonymous namespace.
-std::string ltdl_helpers(int width);
+/// The code calls the helpers of tripodyn_factorization_support.hpp (the
+/// pivot test and its outcome; the vector of the branches and its pivot
+/// test), the same for every model. With width > 0, the two names it uses
+/// for the branches' vector of `width` doubles, for the source's anonymous
+/// namespace.
+std::string ltdl_lane_types(int width);
 
 }  // namespace tripodyn::gen::detail

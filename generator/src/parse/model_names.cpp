@@ -34,8 +34,9 @@ const std::set<std::string>& standard_macros() {
 }
 
 // The members of the generated struct (docs/generated-code.md), now and as
-// planned, the namespaces the generated code names and the stem of the
-// sincos kernel's file (tripodyn_sincos.hpp, beside every model): a model
+// planned, the namespaces the generated code names and the stems of the
+// folder's headers (tripodyn_sincos.hpp, tripodyn_factorization_support.hpp,
+// beside every model): a model
 // called Params or mass_matrix would not compile, nor a parameter called Params.
 // inf and nan are how a non-finite number would be printed: tripodyn-gen
 // looks for them in the code it emits (non_finite_number(), text_files.hpp).
@@ -53,7 +54,8 @@ const std::set<std::string>& generated_names() {
         "tripodyn_regular", "tripodyn_singular", "TRIPODYN_COLD", "tripodyn_ltdl_lanes", "tripodyn_ltdl_load",
         "tripodyn_ltdl_store", "tripodyn_ltdl_mask", "tripodyn_lane_pivots", "tripodyn_lane_pivot", "tripodyn_lane_any",
         "tripodyn_lane_reference", "tripodyn_lane_ratios", "tripodyn_factorize_branch_by_branch",
-        "TRIPODYN_LTDL_LANES_OP"};
+        "TRIPODYN_LTDL_LANES_OP", "tripodyn_factorization_support", "tripodyn_ltdl_vector", "tripodyn_ltdl_vector_of",
+        "tripodyn_lane_pivots_of", "TRIPODYN_LTDL_VECTORS"};
     names.insert(kGeneratedFunctions.begin(), kGeneratedFunctions.end());  // every emitted function's name
     return names;
   }();
