@@ -1,5 +1,5 @@
 // tripodyn gait tripod15 [--prototype] [--param NAME=VALUE].. [--gait NAME=VALUE].. [--dt DT] [--out DIR]
-//                        [--prefix NAME] [--json]
+//                        [--prefix NAME] [--travel L [--travel-direction RAD]] [--json]
 //
 // The periodic kick-and-swing gait (runtime tripodyn/gait/, docs/gait.md):
 // the fixed point of the step's return map by Newton shooting, its Floquet
@@ -8,7 +8,10 @@
 // thesis Table 3.10's motors, energy per step, cost of transport). tripod15
 // itself (baked), or tripod15_rt (the same robot with runtime masses and
 // lengths) with --prototype (models/prototype.urdf's numbers) or --param.
-// --out writes the CSV of one step and three plots (gait_files.cpp). The
+// --travel L: the travelling gait instead, a period-3 orbit advancing L a
+// step (gait/travelling_gait.hpp; its base step is travel_base_parameters(),
+// which --gait changes). --out writes the CSV of one step (the travelling
+// gait's three) and three plots (gait_files.cpp). The
 // last line of stdout is the JSON with --json (gait_report.hpp lists its
 // fields). Exit 3 if no fixed point is found (the JSON says periodic false).
 
@@ -21,6 +24,7 @@
 #include "gait_report.hpp"
 #include "model_registry.hpp"
 #include "tripodyn/gait/gait_return_map.hpp"
+#include "tripodyn/gait/travelling_gait.hpp"
 
 namespace tripodyn::cli {
 
@@ -62,11 +66,20 @@ class GaitCommand final : public Command {
         "tripod15 as generated, or with --prototype / --param the same robot with runtime masses and lengths\n"
         "(tripod15_rt: M, m1, m2, m3, d1, d2, d3). --prototype: models/prototype.urdf (M = 3 kg, links 0.04/0.2/0.2 m).\n"
         "--gait sets the step: kp kd kp_land kd_land push push_time pull phi_land k_x k_z kp_swing kd_swing kick_start.\n"
+        "--travel L: the travelling gait (a period-3 orbit, L m a step; its base step is the friction gait's).\n"
         "Example: tripodyn gait tripod15 --prototype --param M=1.5 --out gait --json");
     app_->add_option("model", model_, "Model name (tripod15)")->type_name("MODEL")->required();
     app_->add_flag("--prototype", prototype_, "The prototype's masses and lengths (models/prototype.urdf)");
     add_parameter_option(*app_, params_);
     app_->add_option("--gait", gait_, "Step parameter NAME=VALUE (repeatable)")->type_name("NAME=VALUE")->allow_extra_args(false);
+    travel_opt_ = app_->add_option("--travel", travel_,
+                                   "The travelling gait instead: a period-3 orbit advancing this much a step, m")
+                      ->type_name("L");
+    app_->add_option("--travel-direction", travel_direction_,
+                     "Its direction in the first step's frame (kick leg C along +x), rad")
+        ->type_name("RAD")
+        ->needs(travel_opt_)
+        ->capture_default_str();
     app_->add_option("--dt", dt_, "Output interval of the orbit's samples, s")->type_name("DT")->capture_default_str();
     app_->add_option("--out", out_, "Write PREFIX.csv and three PNG plots of one step into this folder")->type_name("DIR");
     app_->add_option("--prefix", prefix_, "File name prefix in --out")->type_name("NAME")->capture_default_str();
@@ -94,7 +107,15 @@ class GaitCommand final : public Command {
                                    "platform); model {} is not tripod15",
                                    m.name()));
     GaitRequest req;
-    req.step = gait::gait_parameters();
+    req.step = travel_opt_->count() > 0 ? gait::travel_base_parameters() : gait::gait_parameters();
+    if (travel_opt_->count() > 0) {
+      req.travel = parse_number(travel_, "--travel");
+      if (!(req.travel > 0.0 && req.travel <= 0.05))
+        throw UsageError(fmt::format("--travel: the advance a step in (0, 0.05] m, got {}", travel_));
+      req.travel_direction = parse_number(travel_direction_, "--travel-direction");
+      if (!(std::fabs(req.travel_direction) <= 4.0))
+        throw UsageError(fmt::format("--travel-direction: an angle in [-4, 4] rad, got {}", travel_direction_));
+    }
     req.dt = parse_number(dt_, "--dt");
     if (!(req.dt >= 1e-5 && req.dt <= 1e-2)) throw UsageError(fmt::format("--dt: in [1e-5, 1e-2] s, got {}", dt_));
     req.runtime_model = prototype_ || !params_.empty();
@@ -147,7 +168,9 @@ class GaitCommand final : public Command {
   }
 
   CLI::App* app_ = nullptr;
-  std::string model_, dt_ = "1e-3", out_, prefix_ = "gait";
+  CLI::Option* travel_opt_ = nullptr;
+  std::string model_, dt_ = "1e-3", out_, prefix_ = "gait", travel_,
+      travel_direction_ = fmt::format("{}", gait::travel_direction_least_side);
   std::vector<std::string> params_, gait_;
   bool prototype_ = false, json_ = false;
 };

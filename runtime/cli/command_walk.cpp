@@ -1,10 +1,12 @@
 // tripodyn walk tripod15 --steps N [--from-gait | --q0 .. [--qd0 ..]] [--perturb EPS [--perturb-direction D,..]]
-//               [--feedback] [--dt DT] [--friction MU] [--min-height H] [--plot FILE.png] [--param ..].. --out FILE.csv
+//               [--feedback | --travel L [--travel-direction RAD]] [--dt DT] [--friction MU] [--min-height H] [--plot FILE.png] [--param ..].. --out FILE.csv
 //               [--json]
 //
 // N kick-and-swing steps of tripod15 in the hybrid simulator (runtime
 // gait/walk.hpp, docs/gait.md): the kick leg C, A, B, C, .. in turn (the
-// gait's relabelling), the world frame kept. Writes FILE.csv (one row per
+// gait's relabelling), the world frame kept. --from-gait --travel L starts on
+// the travelling gait (gait/travelling_gait.hpp) and walks its three steps'
+// parameters in turn. Writes FILE.csv (one row per
 // output time: t, step, mode, q, q̇, q̈, τ and the feet's forces; walk_csv.hpp)
 // and FILE_events.csv (one row per event with its state and impulses) next
 // to it, both moved into place together (OutputSet) once complete, with the
@@ -12,7 +14,8 @@
 // lift-off then touchdown of the kick foot) keeps its rows, says why on
 // stderr and exits 3. The last line of stdout is the JSON with --json:
 //   {"model", "steps", "steps_walked", "walked", "status", "reason", "t_end", "platform_start", "platform_end",
-//    "distance_m", "rows", "events", "files", "start", ["perturbation"], ["section_deviation"], ["feedback"]}
+//    "distance_m", "rows", "events", "files", "start", ["perturbation"], ["section_deviation"], ["feedback"],
+//    ["travel"]}
 
 #include <fmt/format.h>
 #include <sys/stat.h>
@@ -32,6 +35,7 @@
 #include "tripod15.hpp"
 #include "tripodyn/gait/gait_fixed_point.hpp"
 #include "tripodyn/gait/step_feedback.hpp"
+#include "tripodyn/gait/travelling_gait.hpp"
 #include "tripodyn/gait/walk.hpp"
 #include "walk_csv.hpp"
 
@@ -78,6 +82,14 @@ class WalkCommand final : public Command {
         ->capture_default_str();
     app_->add_flag("--feedback", feedback_,
                    "Correct each step's kick, landing tilt and step length from the section state (needs --from-gait)");
+    travel_opt_ = app_->add_option("--travel", travel_,
+                                   "With --from-gait: the travelling gait advancing this much a step, m (a cycle of three "
+                                   "steps, their parameters walked in turn)")
+                      ->type_name("L");
+    app_->add_option("--travel-direction", travel_direction_, "Its direction in the first step's frame, rad")
+        ->type_name("RAD")
+        ->needs(travel_opt_)
+        ->capture_default_str();
     app_->add_option("--dt", dt_, "Output interval within a step, s")->type_name("DT")->capture_default_str();
     app_->add_option("--friction", friction_, "Friction coefficient mu ('inf': no slip check)")
         ->type_name("MU")
@@ -111,6 +123,7 @@ class WalkCommand final : public Command {
     gait::WalkOptions<W> options{};
     std::optional<WVec> q0, qd0;
     double perturb = 0.0;
+    double travel = 0.0, travel_direction = 0.0;  ///< --travel (0: the period-1 gait)
     std::array<double, 6> direction{};  ///< sign per platform rate (0: not perturbed)
     std::string dir, csv, events, png;  ///< the output folder and file names in it
   };
@@ -142,6 +155,18 @@ class WalkCommand final : public Command {
     }
     if (feedback_ && !from_gait_)
       throw UsageError("--feedback: needs --from-gait (the correction is about the gait's fixed point)");
+    if (travel_opt_->count() > 0) {
+      if (!from_gait_) throw UsageError("--travel: needs --from-gait (the walk starts on the travelling gait's orbit)");
+      if (feedback_)
+        throw UsageError("--travel: not with --feedback (the correction is designed about a period-1 gait; the "
+                         "travelling gait is stable open-loop)");
+      r.travel = parse_number(travel_, "--travel");
+      if (!(r.travel > 0.0 && r.travel <= 0.05))
+        throw UsageError(fmt::format("--travel: the advance a step in (0, 0.05] m, got {}", travel_));
+      r.travel_direction = parse_number(travel_direction_, "--travel-direction");
+      if (!(std::fabs(r.travel_direction) <= 4.0))
+        throw UsageError(fmt::format("--travel-direction: an angle in [-4, 4] rad, got {}", travel_direction_));
+    }
     r.perturb = parse_number(perturb_, "--perturb");
     if (!(std::abs(r.perturb) <= 1.0))
       throw UsageError(fmt::format("--perturb: the relative size must be in [-1, 1], got {}", perturb_));
@@ -189,7 +214,9 @@ class WalkCommand final : public Command {
 
   CLI::App* app_ = nullptr;
   CLI::Option *from_gait_opt_ = nullptr, *q0_opt_ = nullptr, *qd0_opt_ = nullptr, *min_height_opt_ = nullptr;
-  std::string model_, steps_, q0_, qd0_, out_, plot_;
+  CLI::Option* travel_opt_ = nullptr;
+  std::string model_, steps_, q0_, qd0_, out_, plot_, travel_;
+  std::string travel_direction_ = fmt::format("{}", gait::travel_direction_least_side);
   std::string perturb_ = "0", direction_ = "pitch", dt_ = "0.005", friction_ = "inf", min_height_;
   bool from_gait_ = false, feedback_ = false, json_ = false;
   std::vector<std::string> params_;
@@ -279,6 +306,8 @@ std::string plot_body(const std::string& csv, const std::string& events, int ste
 struct Start {
   WVec q = WVec::Zero(), qd = WVec::Zero();
   std::optional<gait::SectionCoordinates> s_star;  ///< with --from-gait
+  std::vector<gait::SectionCoordinates> orbit;     ///< the section state of each step of the cycle (s* alone: period 1)
+  std::optional<gait::TravellingGait> travel;      ///< with --travel
   std::array<double, 6> peak_rate{};               ///< with --perturb: the unperturbed first step's largest |rates|
   Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
 };
@@ -297,22 +326,48 @@ std::array<double, 6> peak_platform_rates(const WVec& q, const WVec& qd, const g
   return peak;
 }
 
-Start start_state(const gait::WalkOptions<W>& opt, const std::optional<WVec>& q0, const std::optional<WVec>& qd0,
-                  bool from_gait, double eps, const std::array<double, 6>& direction) {
-  Start st;
-  st.q = gait::posture<W>(opt.model);
-  if (from_gait) {
+/// The gait's section state (the travelling gait's with travel > 0: its step cycle then set in opt).
+void start_on_gait(Start& st, gait::WalkOptions<W>& opt, double travel, double travel_direction) {
+  if (travel > 0.0) {
+    gait::TravelOptions to;
+    to.step_length = travel;
+    to.direction = travel_direction;
+    st.travel = gait::find_travelling_gait<W>(to, opt.model);
+    if (!st.travel->newton.converged || !st.travel->cycle.ok)
+      throw RuntimeFailure(fmt::format("walk --from-gait --travel: no travelling gait: {}", st.travel->newton.reason));
+    st.s_star = st.travel->section;
+    st.orbit = {st.travel->section, st.travel->cycle.steps[0].next, st.travel->cycle.steps[1].next};
+    opt.step_cycle.assign(st.travel->steps.begin(), st.travel->steps.end());
+  } else {
     const gait::GaitFixedPoint g = gait::find_gait_fixed_point<W>(opt.params, opt.model);
     if (!g.newton.converged) throw RuntimeFailure(fmt::format("walk --from-gait: no fixed point: {}", g.newton.reason));
     st.s_star = gait::SectionCoordinates(g.newton.x);
-    Data<W> d(opt.model);
-    if (!gait::section_lift<W>(*st.s_star, st.q, st.qd, d)) throw RuntimeFailure("walk --from-gait: the fixed point has no lift");
+    st.orbit = {*st.s_star};
   }
-  if (q0) st.q = *q0;
-  if (qd0) st.qd = *qd0;
-  if (eps != 0.0) {
+  Data<W> d(opt.model);
+  if (!gait::section_lift<W>(*st.s_star, st.q, st.qd, d)) throw RuntimeFailure("walk --from-gait: the fixed point has no lift");
+}
+
+/// What the walk starts from: the options (with --from-gait --travel, the step cycle is set in them) and the request's
+/// start, perturbation and travel.
+struct StartRequest {
+  const std::optional<WVec>& q0;
+  const std::optional<WVec>& qd0;
+  bool from_gait;
+  double eps;
+  const std::array<double, 6>& direction;
+  double travel, travel_direction;
+};
+
+Start start_state(gait::WalkOptions<W>& opt, const StartRequest& req) {
+  Start st;
+  st.q = gait::posture<W>(opt.model);
+  if (req.from_gait) start_on_gait(st, opt, req.travel, req.travel_direction);
+  if (req.q0) st.q = *req.q0;
+  if (req.qd0) st.qd = *req.qd0;
+  if (req.eps != 0.0) {
     st.peak_rate = peak_platform_rates(st.q, st.qd, opt);
-    for (std::size_t i = 0; i < 6; ++i) st.delta(static_cast<int>(i)) = eps * direction[i] * st.peak_rate[i];
+    for (std::size_t i = 0; i < 6; ++i) st.delta(static_cast<int>(i)) = req.eps * req.direction[i] * st.peak_rate[i];
     Data<W> d(opt.model);
     st.qd = gait::perturbed_velocity<W>(d, st.q, st.qd, st.delta);
   }
@@ -322,7 +377,8 @@ Start start_state(const gait::WalkOptions<W>& opt, const std::optional<WVec>& q0
 nlohmann::ordered_json platform_json(const WVec& q) { return to_json(Eigen::VectorXd(q.head<3>())); }
 
 int WalkCommand::walk_and_write(const Model& m, Request& req) const {
-  const Start st = start_state(req.options, req.q0, req.qd0, from_gait_, req.perturb, req.direction);
+  const Start st = start_state(
+      req.options, {req.q0, req.qd0, from_gait_, req.perturb, req.direction, req.travel, req.travel_direction});
   std::optional<gait::StepFeedbackDesign> design;
   if (feedback_) {
     design = gait::design_step_feedback<W>(*st.s_star, req.options.params, 1.0, req.options.model);
@@ -335,7 +391,7 @@ int WalkCommand::walk_and_write(const Model& m, Request& req) const {
   WalkWriter writer(m, rows_file.stream(), events_file.stream());
   std::vector<double> deviation;
   const auto on_step = [&](const gait::WalkStepStart<W>& s) {
-    if (st.s_star) deviation.push_back((s.section - *st.s_star).norm());
+    if (st.s_star) deviation.push_back((s.section - st.orbit[static_cast<std::size_t>(s.step) % st.orbit.size()]).norm());
   };
   const auto on_sample = [&](const gait::WalkSample<W>& s) { return writer.sample(s), true; };
   const auto on_event = [&](int step, const HybridEvent<W>& e) { writer.event(step, e); };
@@ -382,6 +438,10 @@ int WalkCommand::walk_and_write(const Model& m, Request& req) const {
       for (const auto& z : design->closed_loop_multipliers) mu.push_back({z.real(), z.imag()});
       j["feedback"] = {{"closed_loop_multipliers", mu}, {"gain", to_json_rows(Eigen::MatrixXd(design->feedback.K))}};
     }
+    if (st.travel)
+      j["travel"] = {{"step_length_m", st.travel->cycle.translation.norm() / gait::cycle_steps},
+                     {"cycle_translation_m", to_json(Eigen::VectorXd(st.travel->cycle.translation))},
+                     {"cycle_heading_change_rad", st.travel->cycle.heading_change}};
     require_finite(j, "walk");
     std::cout << j.dump() << "\n";
   }

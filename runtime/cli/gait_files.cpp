@@ -59,9 +59,12 @@ std::string tilt_plot(const GaitReport& r, const std::string& csv) {
   const std::size_t last = r.samples.size() - 1;
   std::string s = fmt::format(
       "set datafile columnheaders\nset title {}\nset grid\nset key outside below\nset xlabel {}\nset ylabel {}\n",
-      gnuplot_string(fmt::format("{}: one step of the periodic gait in the (tilt, tilt rate) plane\n"
+      gnuplot_string(fmt::format("{}: {} in the (tilt, tilt rate) plane\n"
                                  "tilt = platform pitch q5 (about the A-B foot line in the swing), period {:.4f} s",
-                                 r.robot, r.period)),
+                                 r.robot,
+                                 r.cycle_steps > 1 ? fmt::format("the {} steps of the travelling gait", r.cycle_steps)
+                                                   : std::string("one step of the periodic gait"),
+                                 r.period)),
       gnuplot_string("tilt q5 [rad]"), gnuplot_string("tilt rate dq5/dt [rad/s]"));
   // the impact (rate jump at the touchdown's tilt) and the relabelling that maps its state onto the section's
   s += fmt::format("set arrow from {0},{1} to {0},{2} lw 2 lc 'red'\n", r.touchdown_pitch, r.touchdown_pitch_rate_before,

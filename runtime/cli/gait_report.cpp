@@ -13,6 +13,7 @@
 #include "tripodyn/analysis/motor_table.hpp"
 #include "tripodyn/gait/gait_feasibility.hpp"
 #include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripodyn/gait/travelling_gait.hpp"
 
 namespace tripodyn::cli {
 
@@ -42,11 +43,12 @@ std::array<double, 15> to_array(const V& v) {
   return a;
 }
 
+/// The orbit's samples and events, their times t0 later (a step of a cycle after the earlier ones).
 template <class M>
-void copy_samples(const gait::GaitOrbit<M>& orbit, GaitReport& r) {
+void copy_samples(const gait::GaitOrbit<M>& orbit, GaitReport& r, double t0 = 0.0) {
   for (const gait::OrbitSample<M>& s : orbit.samples) {
     GaitSample g;
-    g.t = s.t;
+    g.t = t0 + s.t;
     g.mode = mode_bits<M>(s.mode);
     g.q = to_array(s.q);
     g.qd = to_array(s.qd);
@@ -59,7 +61,7 @@ void copy_samples(const gait::GaitOrbit<M>& orbit, GaitReport& r) {
     }
     r.samples.push_back(g);
   }
-  for (const auto& e : orbit.events) r.events.push_back({e.t, to_string(e.kind), foot_names<M>(e.after)});
+  for (const auto& e : orbit.events) r.events.push_back({t0 + e.t, to_string(e.kind), foot_names<M>(e.after)});
   const auto& land = orbit.events[1];
   r.touchdown_pitch = land.q(gait::pitch);
   r.touchdown_pitch_rate_before = land.qd_before(gait::pitch);
@@ -86,20 +88,25 @@ void copy_feasibility(const gait::GaitFeasibility<M>& f, GaitReport& r) {
   r.cost_of_transport = f.cost_of_transport;
 }
 
+/// Newton's outcome and the multipliers (by decreasing modulus; stable if all are inside the unit circle).
+void copy_newton(const FixedPointResult& newton, const Eigen::VectorXcd& multipliers, GaitReport& r) {
+  r.periodic = newton.converged;
+  r.newton_reason = newton.reason;
+  r.newton_steps = newton.iterations;
+  r.residual = newton.residual;
+  for (int i = 0; i < multipliers.size(); ++i) r.multipliers.push_back(multipliers(i));
+  std::sort(r.multipliers.begin(), r.multipliers.end(),
+            [](std::complex<double> a, std::complex<double> b) { return std::abs(a) > std::abs(b); });
+  r.stable = r.periodic && !r.multipliers.empty() &&
+             std::all_of(r.multipliers.begin(), r.multipliers.end(), [](std::complex<double> m) { return std::abs(m) < 1.0; });
+}
+
 template <class M>
 GaitReport compute(const GaitRequest& req, const typename M::Params& params) {
   GaitReport r;
   r.robot = req.robot;
   const gait::GaitFixedPoint g = gait::find_gait_fixed_point<M>(req.step, params);
-  r.periodic = g.newton.converged;
-  r.newton_reason = g.newton.reason;
-  r.newton_steps = g.newton.iterations;
-  r.residual = g.newton.residual;
-  for (int i = 0; i < g.multipliers.size(); ++i) r.multipliers.push_back(g.multipliers(i));
-  std::sort(r.multipliers.begin(), r.multipliers.end(),
-            [](std::complex<double> a, std::complex<double> b) { return std::abs(a) > std::abs(b); });
-  r.stable = r.periodic && !r.multipliers.empty() &&
-             std::all_of(r.multipliers.begin(), r.multipliers.end(), [](std::complex<double> m) { return std::abs(m) < 1.0; });
+  copy_newton(g.newton, g.multipliers, r);
   const gait::SectionCoordinates s(g.newton.x);
   const gait::GaitOrbit<M> orbit = gait::gait_orbit<M>(s, req.step, params, req.dt);
   if (!orbit.ok) {
@@ -115,6 +122,71 @@ GaitReport compute(const GaitRequest& req, const typename M::Params& params) {
   return r;
 }
 
+/// The feasibility over the cycle's steps: the worst of each number, the energies their mean a step.
+template <class M>
+gait::GaitFeasibility<M> cycle_feasibility(const std::vector<gait::GaitFeasibility<M>>& f) {
+  gait::GaitFeasibility<M> a = f.front();
+  for (std::size_t k = 1; k < f.size(); ++k) {
+    const gait::GaitFeasibility<M>& b = f[k];
+    a.max_abs_torque = a.max_abs_torque.cwiseMax(b.max_abs_torque);
+    for (std::size_t i = 0; i < 3; ++i) {
+      a.min_normal_force[i] = std::min(a.min_normal_force[i], b.min_normal_force[i]);
+      a.max_friction_ratio[i] = std::max(a.max_friction_ratio[i], b.max_friction_ratio[i]);
+    }
+    a.min_normal_force_all = std::min(a.min_normal_force_all, b.min_normal_force_all);
+    a.max_friction_ratio_all = std::max(a.max_friction_ratio_all, b.max_friction_ratio_all);
+    a.joint_limit_margin = std::min(a.joint_limit_margin, b.joint_limit_margin);
+    a.velocity_limit_ratio = std::max(a.velocity_limit_ratio, b.velocity_limit_ratio);
+    a.max_joint_torque = std::max(a.max_joint_torque, b.max_joint_torque);
+    a.motor_limit_ratio = std::max(a.motor_limit_ratio, b.motor_limit_ratio);
+    a.energy_per_step += b.energy_per_step;
+    a.actuator_net_work += b.actuator_net_work;
+    a.actuator_positive_work += b.actuator_positive_work;
+  }
+  const double n = static_cast<double>(f.size());
+  a.energy_per_step /= n;
+  a.actuator_net_work /= n;
+  a.actuator_positive_work /= n;
+  return a;
+}
+
+/// The travelling gait: the period-3 orbit, each of its steps sampled and measured.
+template <class M>
+GaitReport compute_travel(const GaitRequest& req, const typename M::Params& params) {
+  GaitReport r;
+  r.robot = req.robot;
+  gait::TravelOptions opt;
+  opt.step_length = req.travel;
+  opt.direction = req.travel_direction;
+  opt.base = req.step;
+  const gait::TravellingGait g = gait::find_travelling_gait<M>(opt, params);
+  copy_newton(g.newton, g.multipliers, r);
+  r.cycle_steps = gait::cycle_steps;
+  if (!g.cycle.ok) return r.failure = g.cycle.reason, r;
+  std::vector<gait::GaitFeasibility<M>> f;
+  gait::SectionCoordinates s = g.section;
+  for (std::size_t k = 0; k < g.steps.size(); ++k) {
+    const gait::GaitOrbit<M> orbit = gait::gait_orbit<M>(s, g.steps[k], params, req.dt);
+    if (!orbit.ok) return r.failure = orbit.reason, r;
+    if (k == 0) r.section_q = to_array(orbit.q0), r.section_qd = to_array(orbit.qd0);
+    copy_samples(orbit, r, r.period);
+    f.push_back(gait::gait_feasibility<M>(orbit, params));
+    r.period += orbit.step.period;
+    r.step_periods.push_back(orbit.step.period);
+    r.landing_offsets.push_back({g.steps[k].step, g.steps[k].step_side});
+    s = orbit.step.next;
+  }
+  r.found = true;
+  copy_feasibility(cycle_feasibility(f), r);
+  r.cycle_translation = {g.cycle.translation.x(), g.cycle.translation.y()};
+  r.cycle_heading_change = g.cycle.heading_change;
+  r.step_length = g.cycle.translation.norm() / gait::cycle_steps;
+  r.heading_change = g.cycle.heading_change / gait::cycle_steps;
+  r.in_place = !(r.step_length >= gait::in_place_step_length);
+  r.cost_of_transport = r.in_place ? GaitReport::inf : r.energy_per_step / (r.weight * r.step_length);
+  return r;
+}
+
 }  // namespace
 
 models::tripod15_rt::Params prototype_params() {
@@ -127,6 +199,9 @@ models::tripod15_rt::Params prototype_params() {
 }
 
 GaitReport compute_gait_report(const GaitRequest& req) {
+  if (req.travel > 0.0)
+    return req.runtime_model ? compute_travel<models::tripod15_rt>(req, req.params)
+                             : compute_travel<models::tripod15>(req, models::tripod15::Params{});
   if (req.runtime_model) return compute<models::tripod15_rt>(req, req.params);
   return compute<models::tripod15>(req, models::tripod15::Params{});
 }
@@ -153,17 +228,33 @@ nlohmann::ordered_json gait_json(const GaitReport& r) {
   json events = json::array();
   for (const auto& e : r.events) events.push_back({{"t", e.t}, {"kind", e.kind}, {"contacts", e.contacts}});
   j["events"] = events;
+  if (r.cycle_steps > 1)
+    j["travel"] = {{"cycle_steps", r.cycle_steps},
+                   {"cycle_translation_m", r.cycle_translation},
+                   {"cycle_heading_change_rad", r.cycle_heading_change},
+                   {"landing_offsets_m", r.landing_offsets},
+                   {"step_periods_s", r.step_periods}};
   return j;
 }
 
 std::string gait_summary(const GaitReport& r) {
   std::string s = fmt::format("kick-and-swing gait of {}\n", r.robot);
-  s += fmt::format("fixed point of the step's return map: {} ({} Newton steps, residual {:.3g})\n",
+  s += fmt::format("{}: {} ({} Newton steps, residual {:.3g})\n",
+                   r.cycle_steps > 1 ? "period-3 orbit of the return map, its advance and turn prescribed"
+                                     : "fixed point of the step's return map",
                    r.periodic ? "found" : "not found", r.newton_steps, r.residual);
   if (!r.found) return s + fmt::format("no step from the last iterate: {}\n", r.failure);
   const double rho = r.multipliers.empty() ? 0.0 : std::abs(r.multipliers.front());
-  s += fmt::format("period {:.4f} s; {}: largest Floquet multiplier modulus {:.4f}\n", r.period,
+  s += fmt::format("period {:.4f} s{}; {}: largest Floquet multiplier modulus {:.4f}\n", r.period,
+                   r.cycle_steps > 1 ? fmt::format(" ({} steps, the orbit's)", r.cycle_steps) : "",
                    r.stable ? "stable open-loop" : "not stable", rho);
+  if (r.cycle_steps > 1) {
+    s += fmt::format("travelling: the cycle moves the platform by ({:.4g}, {:.4g}) m, heading change {:.3g} rad; landing "
+                     "offsets (step, step_side) [m]:",
+                     r.cycle_translation[0], r.cycle_translation[1], r.cycle_heading_change);
+    for (const auto& o : r.landing_offsets) s += fmt::format(" ({:.4g}, {:.4g})", o[0], o[1]);
+    s += "\n";
+  }
   s += fmt::format("advance {:.3g} m a step, heading change {:.3g} rad a step{}\n", r.step_length, r.heading_change,
                    r.in_place ? " (steps in place)" : "");
   s += fmt::format("largest joint torque {:.3f} N m = {:.1f} x Table 3.10's {:.3f} N m motor (the gear ratio it would need)\n",

@@ -24,6 +24,10 @@ struct GaitRequest {
   models::tripod15_rt::Params params{};
   gait::StepParameters step{};  ///< gait::gait_parameters() by default (set by the caller)
   double dt = 1e-3;             ///< output interval of the orbit's samples, s
+  /// > 0: the travelling gait (gait/travelling_gait.hpp), a period-3 orbit advancing this much a step, m;
+  /// `step` is then its base step (gait::travel_base_parameters() by default)
+  double travel = 0.0;
+  double travel_direction = 0.0;  ///< its direction in the first step's frame, rad
   std::string robot = "tripod15";  ///< how the summary and the plots name the robot
 };
 
@@ -69,6 +73,14 @@ struct GaitReport {
   double touchdown_pitch = 0.0, touchdown_pitch_rate_before = 0.0, touchdown_pitch_rate_after = 0.0;
   std::vector<GaitEvent> events;
   std::vector<GaitSample> samples;
+  // the travelling gait (cycle_steps 3): period and multipliers are the three-step orbit's, the feasibility
+  // numbers over its three steps (each in its own labelling: leg C kicks), the samples and events one after
+  // the other
+  int cycle_steps = 1;
+  std::array<double, 2> cycle_translation{};           ///< the platform's move over the cycle, first step's frame, m
+  double cycle_heading_change = 0.0;                   ///< rad
+  std::vector<std::array<double, 2>> landing_offsets;  ///< each step's (step, step_side), m
+  std::vector<double> step_periods;                    ///< s
 };
 
 /// Finds the gait and measures it (throws nothing: a failed search is found = false or periodic = false).
@@ -76,7 +88,9 @@ GaitReport compute_gait_report(const GaitRequest& req);
 
 /// The command's JSON: exactly periodic, residual, period_s, step_length_m, heading_change_rad,
 /// floquet_multipliers, stable, max_abs_torque_Nm, motor_limit_ratio, min_normal_force_N, max_friction_ratio,
-/// energy_per_step_J, cost_of_transport (null: the gait steps in place), section_state, events.
+/// energy_per_step_J, cost_of_transport (null: the gait steps in place), section_state, events; and travel
+/// ({cycle_steps, cycle_translation_m, cycle_heading_change_rad, landing_offsets_m, step_periods_s}) for the
+/// travelling gait.
 nlohmann::ordered_json gait_json(const GaitReport& r);
 
 /// The readable summary.

@@ -28,7 +28,7 @@ if(TARGET tripodyn)
   target_compile_definitions(tripodyn_cli_gait_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
   add_dependencies(tripodyn_cli_gait_tests tripodyn)
   target_compile_options(tripodyn_cli_gait_tests PRIVATE -Wall -Wextra)
-  set_tests_properties(tripodyn_cli_gait_tests PROPERTIES TIMEOUT 300)
+  set_tests_properties(tripodyn_cli_gait_tests PROPERTIES TIMEOUT 600)
 
   # the viewer: bad input, and the page in headless Chromium (skipped, exit 77, without chromium)
   find_program(TRIPODYN_CHROMIUM NAMES chromium chromium-browser)
@@ -50,7 +50,7 @@ if(TARGET tripodyn)
   target_compile_definitions(tripodyn_cli_walk_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
   add_dependencies(tripodyn_cli_walk_tests tripodyn)
   target_compile_options(tripodyn_cli_walk_tests PRIVATE -Wall -Wextra)
-  set_tests_properties(tripodyn_cli_walk_tests PROPERTIES TIMEOUT 300)
+  set_tests_properties(tripodyn_cli_walk_tests PROPERTIES TIMEOUT 600)
 
   tripodyn_add_test(tripodyn_cli_unit_tests
     SOURCES test_cli_units.cpp

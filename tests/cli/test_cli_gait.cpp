@@ -145,6 +145,10 @@ TEST_CASE("gait: bad options exit 2 with a message and write nothing", "[cli][ga
       {{"tripod15", "--gait", "nope=1"}, "nope"},
       {{"tripod15", "--gait", "kp=nan"}, "kp"},
       {{"tripod15", "--dt", "0"}, "--dt"},
+      {{"tripod15", "--travel", "0"}, "--travel"},
+      {{"tripod15", "--travel", "0.5"}, "--travel"},
+      {{"tripod15", "--travel-direction", "0.1"}, "--travel"},
+      {{"tripod15", "--travel", "0.003", "--travel-direction", "nan"}, "--travel-direction"},
   };
   for (const auto& [args, word] : cases) {
     std::vector<std::string> a = args;
@@ -156,4 +160,44 @@ TEST_CASE("gait: bad options exit 2 with a message and write nothing", "[cli][ga
     CHECK(r.out.empty());
     CHECK(!std::filesystem::exists(dir));
   }
+}
+
+TEST_CASE("gait tripod15 --travel: a period-3 orbit advancing L a step along the direction asked for", "[cli][gait][travel]") {
+  const double L = 0.003, theta = -0.4084;  // the documented default direction
+  const Run r = gait({"tripod15", "--travel", "0.003", "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const json j = last_line_json(r.out);
+  CHECK(j["periodic"] == true);
+  CHECK(j["residual"].get<double>() < 1e-9);
+  CHECK(j["stable"] == true);
+  REQUIRE(j["floquet_multipliers"].size() == 15);
+  for (const auto& m : j["floquet_multipliers"]) CHECK(std::hypot(m[0].get<double>(), m[1].get<double>()) < 1.0);
+  // the advance and the turn: what was asked for (L a step, 3 L along theta a cycle, no turn)
+  CHECK(j["step_length_m"].get<double>() == Approx(L).epsilon(1e-6));
+  CHECK(std::abs(j["heading_change_rad"].get<double>()) < 1e-9);
+  const json& t = j["travel"];
+  REQUIRE(t["cycle_steps"] == 3);
+  const auto T = t["cycle_translation_m"].get<std::vector<double>>();
+  CHECK(T[0] == Approx(3 * L * std::cos(theta)).margin(1e-9));
+  CHECK(T[1] == Approx(3 * L * std::sin(theta)).margin(1e-9));
+  CHECK(std::abs(t["cycle_heading_change_rad"].get<double>()) < 1e-9);
+  CHECK(!j["cost_of_transport"].is_null());
+  CHECK(j["cost_of_transport"].get<double>() > 0.0);
+  // three steps: their periods add to the orbit's, each a lift-off then a touchdown, the last at the period
+  const auto periods = t["step_periods_s"].get<std::vector<double>>();
+  REQUIRE(periods.size() == 3);
+  CHECK(periods[0] + periods[1] + periods[2] == Approx(j["period_s"].get<double>()).epsilon(1e-12));
+  REQUIRE(j["events"].size() == 6);
+  double start = 0.0;
+  for (std::size_t k = 0; k < 3; ++k) {
+    CHECK(j["events"][2 * k]["kind"] == "lift-off");
+    CHECK(j["events"][2 * k + 1]["kind"] == "touchdown");
+    start += periods[k];
+    CHECK(j["events"][2 * k + 1]["t"].get<double>() == Approx(start).epsilon(1e-12));
+  }
+  // the steps differ: each lands its foot elsewhere
+  const auto offsets = t["landing_offsets_m"].get<std::vector<std::vector<double>>>();
+  REQUIRE(offsets.size() == 3);
+  CHECK(std::abs(offsets[0][0] - offsets[1][0]) > 1e-3);
 }

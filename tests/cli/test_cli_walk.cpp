@@ -237,6 +237,10 @@ TEST_CASE("walk: bad options exit 2 with a message and write nothing", "[cli][wa
       {"walk", "tripod15", "--steps", "1", "--qd0", "0,0,0,0,0,0,0,0,0,0,0,0,0,0,0", "--out", out},
       {"walk", "tripod15", "--steps", "1", "--q0", "1,2,3", "--out", out},
       {"walk", "tripod15", "--steps", "1", "--feedback", "--out", out},
+      {"walk", "tripod15", "--steps", "1", "--travel", "0.003", "--out", out},
+      {"walk", "tripod15", "--steps", "1", "--from-gait", "--travel", "0.003", "--feedback", "--out", out},
+      {"walk", "tripod15", "--steps", "1", "--from-gait", "--travel", "-1", "--out", out},
+      {"walk", "tripod15", "--steps", "1", "--from-gait", "--travel-direction", "0.1", "--out", out},
       {"walk", "tripod15", "--steps", "1", "--param", "m=2", "--out", out},
       {"walk", "tripod15", "--steps", "1", "--out", scratch() + "/no/such/folder/w.csv"},
       {"walk", "tripod15", "--steps", "1000000", "--dt", "1e-5", "--out", out},
@@ -256,4 +260,41 @@ TEST_CASE("walk: bad options exit 2 with a message and write nothing", "[cli][wa
                      "--out", out});
   CHECK(r.status == 2);
   CHECK(r.err.find("ground") != std::string::npos);
+}
+
+TEST_CASE("walk --from-gait --travel: 30 steps move the platform ten cycles of 3 L along the direction asked for",
+          "[cli][walk][travel]") {
+  const double L = 0.003, theta = 0.5;
+  const std::string out = scratch() + "/travel.csv";
+  const Run r = run({"walk", "tripod15", "--steps", "30", "--from-gait", "--travel", "0.003", "--travel-direction", "0.5",
+                     "--dt", "0.02", "--out", out, "--json"});
+  INFO(r.err);
+  REQUIRE(r.status == 0);
+  const auto end = r.out.find_last_not_of('\n');
+  const auto start = r.out.find_last_of('\n', end);
+  const nlohmann::json j = nlohmann::json::parse(r.out.substr(start == std::string::npos ? 0 : start + 1));
+  CHECK(j["steps_walked"] == 30);
+  CHECK(j["travel"]["step_length_m"].get<double>() == Approx(L).epsilon(1e-6));
+  // every step starts on the orbit's section state of its place in the cycle
+  for (const auto& d : j["section_deviation"]) CHECK(d.get<double>() < 1e-7);
+  const auto p0 = j["platform_start"].get<std::vector<double>>(), p1 = j["platform_end"].get<std::vector<double>>();
+  CHECK(p1[0] - p0[0] == Approx(30 * L * std::cos(theta)).margin(1e-6));
+  CHECK(p1[1] - p0[1] == Approx(30 * L * std::sin(theta)).margin(1e-6));
+  CHECK(p1[2] == Approx(p0[2]).margin(1e-9));
+  CHECK(j["distance_m"].get<double>() == Approx(30 * L).epsilon(1e-4));
+  // the touchdowns (events table): each is the one three steps before moved by 3 L along theta, with the same yaw
+  // (the walk's frame is the robot's, never reset); the last one's yaw is the start's
+  const Table e = read_table(events_of(out));
+  std::vector<std::size_t> down;
+  for (std::size_t i = 0; i < e.rows.size(); ++i)
+    if (e.rows[i][e.col("kind")] == "touchdown") down.push_back(i);
+  REQUIRE(down.size() == 30);
+  for (std::size_t k = 0; k + 3 < down.size(); ++k) {
+    INFO("touchdown " << k);
+    CHECK(e.num(down[k + 3], "q1") - e.num(down[k], "q1") == Approx(3 * L * std::cos(theta)).margin(1e-7));
+    CHECK(e.num(down[k + 3], "q2") - e.num(down[k], "q2") == Approx(3 * L * std::sin(theta)).margin(1e-7));
+    CHECK(e.num(down[k + 3], "q4") == Approx(e.num(down[k], "q4")).margin(1e-8));
+  }
+  const Table t = read_table(out);
+  CHECK(e.num(down.back(), "q4") == Approx(t.num(0, "q4")).margin(1e-8));
 }
