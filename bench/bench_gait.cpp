@@ -1,8 +1,9 @@
 // The kick-and-swing gait of tripod15 (runtime tripodyn/gait/, docs/gait.md):
 // one step of the return map from the fixed point (hold, kick, lift-off,
 // swing on the virtual constraint, touchdown, impact: 0.46 s of robot time,
-// dopri5 at 1e-10), the whole search for the gait (four warm-up steps, Newton
-// with central-difference Jacobians of 30 steps each, the multipliers, the
+// dopri5 at 1e-10), DP at the fixed point both ways (the variational
+// equations along one step; central differences, 30 steps), the whole search
+// for the gait both ways (four warm-up steps, Newton, the multipliers, the
 // measured step), and one step sampled with its feasibility numbers.
 
 #include <benchmark/benchmark.h>
@@ -10,6 +11,7 @@
 #include "tripod15.hpp"
 #include "tripodyn/gait/gait_feasibility.hpp"
 #include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripodyn/gait/gait_step_jacobian.hpp"
 
 namespace {
 
@@ -31,17 +33,42 @@ void BM_gait_step(benchmark::State& state) {
 }
 BENCHMARK(BM_gait_step)->Unit(benchmark::kMillisecond);
 
+void BM_gait_jacobian_variational(benchmark::State& state) {
+  const SectionCoordinates s = fixed_point();
+  std::size_t evaluations = 0;
+  for (auto _ : state) {
+    const GaitStepJacobian j = gait_step_jacobian<T15>(s);
+    if (!j.ok) state.SkipWithError(j.reason);
+    evaluations = j.rhs_evaluations;
+    benchmark::DoNotOptimize(j.jacobian.data());
+  }
+  state.counters["rhs_evaluations"] = static_cast<double>(evaluations);
+}
+BENCHMARK(BM_gait_jacobian_variational)->Unit(benchmark::kMillisecond);
+
+void BM_gait_jacobian_differences(benchmark::State& state) {
+  const Eigen::VectorXd s = fixed_point();
+  for (auto _ : state) {
+    const auto J = tripodyn::central_difference_jacobian(gait_map<T15>(gait_parameters()), s, 1e-5);
+    if (!J) state.SkipWithError("a step near s* fails");
+    benchmark::DoNotOptimize(J->data());
+  }
+}
+BENCHMARK(BM_gait_jacobian_differences)->Unit(benchmark::kMillisecond)->Iterations(3);
+
 void BM_gait_find_fixed_point(benchmark::State& state) {
+  const auto jacobian = state.range(0) == 0 ? GaitJacobian::variational : GaitJacobian::differences;
   int newton = 0;
   for (auto _ : state) {
-    const GaitFixedPoint g = find_gait_fixed_point<T15>();
+    const GaitFixedPoint g = find_gait_fixed_point<T15>(gait_parameters(), {}, 4, {}, jacobian);
     if (!g.newton.converged) state.SkipWithError(g.newton.reason);
     newton = g.newton.iterations;
     benchmark::DoNotOptimize(g.newton.x.data());
   }
   state.counters["newton_steps"] = newton;
 }
-BENCHMARK(BM_gait_find_fixed_point)->Unit(benchmark::kMillisecond)->Iterations(3);
+// argument 0: DP from the variational equations, 1: by central differences
+BENCHMARK(BM_gait_find_fixed_point)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
 
 void BM_gait_orbit_feasibility(benchmark::State& state) {
   const SectionCoordinates s = fixed_point();

@@ -34,3 +34,11 @@ tripodyn_add_test(tripodyn_travelling_gait_tests
   LIBS tripodyn_runtime tripodyn_model_tripod15)
 target_compile_options(tripodyn_travelling_gait_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_travelling_gait_tests PROPERTIES LABELS runtime TIMEOUT 300)
+
+# DP of the gait's return map from the variational equations (tripodyn/gait/gait_step_jacobian.hpp) against
+# central differences of the map, tripod15 and the prototype (tripod15_rt); the linearisations it is built of.
+tripodyn_add_test(tripodyn_gait_variational_tests
+  SOURCES test_gait_variational.cpp
+  LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_tripod15_rt)
+target_compile_options(tripodyn_gait_variational_tests PRIVATE -Wall -Wextra)
+set_tests_properties(tripodyn_gait_variational_tests PROPERTIES LABELS runtime TIMEOUT 300)

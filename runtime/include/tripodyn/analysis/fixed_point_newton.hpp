@@ -2,7 +2,8 @@
 /// @file analysis/fixed_point_newton.hpp
 /// Fixed points x* = P(x*) of a return map by Newton shooting (newton_root:
 /// any square system, e.g. a fixed point with parameters as unknowns), its
-/// Jacobian DP by central differences, and the Floquet multipliers (the
+/// Jacobian DP by central differences or from the caller (e.g. variational
+/// equations, gait/gait_step_jacobian.hpp), and the Floquet multipliers (the
 /// eigenvalues of DP at x*; a periodic orbit is stable when all of those
 /// not fixed by a symmetry or a constraint lie inside the unit circle).
 ///
@@ -56,8 +57,11 @@ struct FixedPointResult {
 
 /// Newton's method on F(x) = P(x) − x: (DP − I) δ = −F, halving δ while
 /// the residual does not decrease (P undefined counts as not decreasing).
-template <class Map>
-FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const FixedPointOptions& opt = {}) {
+/// DP(x) from `jacobian` (x -> std::optional<Eigen::MatrixXd>, nullopt where
+/// it is undefined), e.g. the variational equations of the map's flow.
+template <class Map, class Jacobian>
+FixedPointResult newton_fixed_point(Map&& P, Jacobian&& jacobian, const Eigen::VectorXd& x0,
+                                    const FixedPointOptions& opt = {}) {
   FixedPointResult res;
   res.x = x0;
   std::optional<Eigen::VectorXd> px = P(res.x);
@@ -66,8 +70,8 @@ FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const Fi
   res.residual = F.norm();
   const Eigen::Index n = x0.size();
   for (;;) {
-    const std::optional<Eigen::MatrixXd> J = central_difference_jacobian(P, res.x, opt.jacobian_step);
-    if (!J) return res.reason = "the map is undefined at a difference sample", res;
+    const std::optional<Eigen::MatrixXd> J = jacobian(res.x);
+    if (!J) return res.reason = "the map's Jacobian is undefined at the iterate (e.g. at a difference sample)", res;
     res.jacobian = *J;
     if (res.residual <= opt.tolerance) return res.converged = true, res.reason = "converged", res;
     if (res.iterations == opt.max_iterations) return res.reason = "no convergence within max_iterations", res;
@@ -86,6 +90,15 @@ FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const Fi
     ++res.iterations;
     if (!(a > 1e-3)) return res.reason = "the Newton step does not decrease the residual", res;
   }
+}
+
+/// newton_fixed_point with DP by central differences (FixedPointOptions::jacobian_step).
+template <class Map>
+FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const FixedPointOptions& opt = {}) {
+  const auto differences = [&P, &opt](const Eigen::VectorXd& x) -> std::optional<Eigen::MatrixXd> {
+    return central_difference_jacobian(P, x, opt.jacobian_step);
+  };
+  return newton_fixed_point(P, differences, x0, opt);
 }
 
 /// Newton's method on a square system F(z) = 0 (F: z -> std::optional<Eigen::VectorXd> of z's size), its

@@ -3,13 +3,16 @@
 // The periodic kick-and-swing gait of a tripod as a fixed point of the
 // step's return map (gait_return_map.hpp), found by Newton shooting
 // (tripodyn/analysis/fixed_point_newton.hpp) from the section state a few
-// steps started at rest in the stance posture land in.
+// steps started at rest in the stance posture land in; DP from the
+// variational equations (gait_step_jacobian.hpp) or, for comparison, by
+// central differences of the map (30 steps a Jacobian).
 #include <optional>
 
 #include <Eigen/Dense>
 
 #include "tripodyn/analysis/fixed_point_newton.hpp"
 #include "tripodyn/gait/gait_return_map.hpp"
+#include "tripodyn/gait/gait_step_jacobian.hpp"
 
 namespace tripodyn::gait {
 
@@ -20,6 +23,16 @@ auto gait_map(const StepParameters& p, const typename M::Params& params = typena
     const GaitStep st = gait_step<M>(SectionCoordinates(s), p, params);
     if (!st.ok) return std::nullopt;
     return Eigen::VectorXd(st.next);
+  };
+}
+
+/// DP as a map of Eigen::VectorXd for the Newton solver, from the variational equations (nullopt where they fail).
+template <analysis::TripodModel M>
+auto gait_jacobian_map(const StepParameters& p, const typename M::Params& params = typename M::Params{}) {
+  return [p, params](const Eigen::VectorXd& s) -> std::optional<Eigen::MatrixXd> {
+    const GaitStepJacobian j = gait_step_jacobian<M>(SectionCoordinates(s), p, params);
+    if (!j.ok) return std::nullopt;
+    return Eigen::MatrixXd(j.jacobian);
   };
 }
 
@@ -38,11 +51,12 @@ struct GaitFixedPoint {
 };
 
 /// Newton from P^warmup_steps(rest), the fixed point's multipliers and its step (measured); p: the step's
-/// parameters, params: the model's.
+/// parameters, params: the model's; jacobian: how DP (Newton's and the multipliers') is computed.
 template <analysis::TripodModel M>
 GaitFixedPoint find_gait_fixed_point(const StepParameters& p = gait_parameters(),
                                      const typename M::Params& params = typename M::Params{}, int warmup_steps = 4,
-                                     const FixedPointOptions& opt = {}) {
+                                     const FixedPointOptions& opt = {},
+                                     GaitJacobian jacobian = GaitJacobian::variational) {
   GaitFixedPoint g;
   SectionCoordinates s0 = rest_section<M>(params);
   for (int k = 0; k < warmup_steps; ++k) {  // a few steps of the gait itself: a start near its orbit
@@ -50,7 +64,9 @@ GaitFixedPoint find_gait_fixed_point(const StepParameters& p = gait_parameters()
     if (!st.ok) break;
     s0 = st.next;
   }
-  g.newton = newton_fixed_point(gait_map<M>(p, params), Eigen::VectorXd(s0), opt);
+  g.newton = jacobian == GaitJacobian::differences
+                 ? newton_fixed_point(gait_map<M>(p, params), Eigen::VectorXd(s0), opt)
+                 : newton_fixed_point(gait_map<M>(p, params), gait_jacobian_map<M>(p, params), Eigen::VectorXd(s0), opt);
   if (g.newton.jacobian.size() > 0) g.multipliers = floquet_multipliers(g.newton.jacobian);
   g.step = gait_step<M>(SectionCoordinates(g.newton.x), p, params, true);
   return g;

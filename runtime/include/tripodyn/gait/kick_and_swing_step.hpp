@@ -204,6 +204,10 @@ class StepController {
         analysis::insect_leg_ik(legs_[2], Eigen::Vector3d(X + line_x_, Y, Z + line_z_), analysis::KneeBranch::up);
     return Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
   }
+  /// The reference legs A and B are held at in the swing: the last three-leg stance's stance_reference
+  /// (what a step's tangent, gait_variational.hpp, differentiates and sets).
+  const Vec& swing_hold_reference() const { return stance_ref_; }
+  void set_swing_hold_reference(const Vec& ref) { stance_ref_ = ref; }
   const StepParameters& parameters() const { return p_; }
   const Params& params() const { return data_.params(); }
   double x_stand() const { return x_stand_; }  ///< foot C from the foot line before the step, m

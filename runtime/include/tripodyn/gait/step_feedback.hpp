@@ -10,8 +10,9 @@
 ///        tilt, rad; step: how far out the swing foot lands, m).
 ///
 /// The return map linearised at (s*, π*), e_{k+1} = A e_k + B Δπ_k, has A =
-/// DP and B = ∂P/∂π, both by central differences of the return map
-/// (gait/gait_return_map.hpp). K is the discrete LQR gain of (A, B) for the cost
+/// DP from the variational equations (gait/gait_step_jacobian.hpp; or by
+/// central differences of the return map) and B = ∂P/∂π by central
+/// differences of the return map (gait/gait_return_map.hpp). K is the discrete LQR gain of (A, B) for the cost
 /// Σ eᵀ e + Δπᵀ R Δπ, R = r diag(1/π_scale²): the Riccati iteration
 /// X ← Q + Aᵀ X A − Aᵀ X B (R + Bᵀ X B)⁻¹ Bᵀ X A to a fixed point,
 /// K = (R + Bᵀ X B)⁻¹ Bᵀ X A. The closed loop's multipliers are the
@@ -24,6 +25,7 @@
 
 #include "tripodyn/analysis/fixed_point_newton.hpp"
 #include "tripodyn/gait/gait_return_map.hpp"
+#include "tripodyn/gait/gait_step_jacobian.hpp"
 
 namespace tripodyn::gait {
 
@@ -61,12 +63,19 @@ struct StepLinearisation {
   Eigen::Matrix<double, 15, n_feedback_parameters> B = Eigen::Matrix<double, 15, n_feedback_parameters>::Zero();
 };
 
-/// A and B by central differences of the return map (A's steps as the fixed point's search takes them).
+/// A from the variational equations (or by central differences of the return map, with the fixed point's
+/// steps), B by central differences of the return map.
 template <analysis::TripodModel M>
 StepLinearisation linearise_step(const SectionCoordinates& s_star, const StepParameters& p,
-                                 const typename M::Params& params = typename M::Params{}) {
+                                 const typename M::Params& params = typename M::Params{},
+                                 GaitJacobian jacobian = GaitJacobian::variational) {
   StepLinearisation L;
-  for (int i = 0; i < 15; ++i) {
+  if (jacobian == GaitJacobian::variational) {
+    const GaitStepJacobian j = gait_step_jacobian<M>(s_star, p, params);
+    if (!j.ok) return L.reason = j.reason, L;
+    L.A = j.jacobian;
+  }
+  for (int i = 0; i < 15 && jacobian == GaitJacobian::differences; ++i) {
     const double h = 1e-5 * std::max(1.0, std::abs(s_star(i)));
     SectionCoordinates sp = s_star, sm = s_star;
     sp(i) += h;
