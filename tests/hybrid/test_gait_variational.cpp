@@ -104,6 +104,12 @@ TEST_CASE("variational: the constrained dynamics' linearisation is its central d
     REQUIRE(constrained_dynamics(d, q, qd, tau, S).ok());
     ConstrainedLinearization<T15> L;
     linearize_constrained_dynamics(d, w, q, qd, S, L);
+    const Matrix<T15> I = Matrix<T15>::Identity(), O = Matrix<T15>::Zero();
+    Matrix<T15> dqdd_dq, dqdd_dqd, dqdd_dtau;
+    ForceDirections<T15, 15> dlambda_dq, dlambda_dqd, dlambda_dtau;
+    constrained_tangent<T15, 15>(d, L, I, O, O, dqdd_dq, dlambda_dq);
+    constrained_tangent<T15, 15>(d, L, O, I, O, dqdd_dqd, dlambda_dqd);
+    constrained_tangent<T15, 15>(d, L, O, O, I, dqdd_dtau, dlambda_dtau);
     const auto at = [&](const Vector<T15>& a, const Vector<T15>& b, const Vector<T15>& u) {
       Data<T15> e;
       REQUIRE(constrained_dynamics(e, a, b, u, S).ok());
@@ -114,16 +120,16 @@ TEST_CASE("variational: the constrained dynamics' linearisation is its central d
       const Vector<T15> e = Vector<T15>::Unit(i);
       const auto [aq, lq] = at(q + h * e, qd, tau);
       const auto [bq, mq] = at(q - h * e, qd, tau);
-      CHECK((L.dqdd_dq.col(i) - (aq - bq) / (2 * h)).norm() <= 1e-6 * (1 + L.dqdd_dq.col(i).norm()));
-      CHECK((L.dlambda_dq.col(i) - (lq - mq) / (2 * h)).norm() <= 1e-6 * (1 + L.dlambda_dq.col(i).norm()));
+      CHECK((dqdd_dq.col(i) - (aq - bq) / (2 * h)).norm() <= 1e-6 * (1 + dqdd_dq.col(i).norm()));
+      CHECK((dlambda_dq.col(i) - (lq - mq) / (2 * h)).norm() <= 1e-6 * (1 + dlambda_dq.col(i).norm()));
       const auto [av, lv] = at(q, qd + h * e, tau);
       const auto [bv, mv] = at(q, qd - h * e, tau);
-      CHECK((L.dqdd_dqd.col(i) - (av - bv) / (2 * h)).norm() <= 1e-6 * (1 + L.dqdd_dqd.col(i).norm()));
-      CHECK((L.dlambda_dqd.col(i) - (lv - mv) / (2 * h)).norm() <= 1e-6 * (1 + L.dlambda_dqd.col(i).norm()));
+      CHECK((dqdd_dqd.col(i) - (av - bv) / (2 * h)).norm() <= 1e-6 * (1 + dqdd_dqd.col(i).norm()));
+      CHECK((dlambda_dqd.col(i) - (lv - mv) / (2 * h)).norm() <= 1e-6 * (1 + dlambda_dqd.col(i).norm()));
       const auto [at_, lt] = at(q, qd, tau + e);  // affine in τ: a unit step is exact
       const auto [a0, l0] = at(q, qd, tau);
-      CHECK((L.dqdd_dtau.col(i) - (at_ - a0)).norm() <= 1e-9 * (1 + L.dqdd_dtau.col(i).norm()));
-      CHECK((L.dlambda_dtau.col(i) - (lt - l0)).norm() <= 1e-9 * (1 + L.dlambda_dtau.col(i).norm()));
+      CHECK((dqdd_dtau.col(i) - (at_ - a0)).norm() <= 1e-9 * (1 + dqdd_dtau.col(i).norm()));
+      CHECK((dlambda_dtau.col(i) - (lt - l0)).norm() <= 1e-9 * (1 + dlambda_dtau.col(i).norm()));
     }
   }
 }

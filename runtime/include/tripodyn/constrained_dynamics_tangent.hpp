@@ -90,26 +90,35 @@ StackedJacobian<M> rows_of(const Rows& all, ContactSet<M> S) {
   return out;
 }
 
-/// ∂(q̈, λ)/∂(q, q̇, τ) of constrained_dynamics at a point (λ rows: 3 per foot of S).
+/// The constrained dynamics linearised at a point: the KKT system's right-hand sides per unit δq, δq̇,
+///   D δq̈ − J_Sᵀ δλ = δτ + Rq δq + Rqd δq̇,   J_S δq̈ = Cq δq + Cqd δq̇,
+/// solved for given directions by constrained_tangent (with data's factorisations).
 template <DifferentiableModel M>
 struct ConstrainedLinearization {
-  Matrix<M> dqdd_dq = Matrix<M>::Zero(), dqdd_dqd = Matrix<M>::Zero(), dqdd_dtau = Matrix<M>::Zero();
-  StackedJacobian<M> dlambda_dq, dlambda_dqd, dlambda_dtau;
+  Matrix<M> Rq = Matrix<M>::Zero(), Rqd = Matrix<M>::Zero();
+  StackedJacobian<M> Cq, Cqd;
   ContactSecondDerivatives<M> kinematics;
 };
+
+/// nq x Cols directions and 3|S| x Cols tangents of λ.
+template <GeneratedModel M, int Cols>
+using Directions = Eigen::Matrix<double, M::nq, Cols>;
+template <GeneratedModel M, int Cols>
+using ForceDirections = Eigen::Matrix<double, Eigen::Dynamic, Cols, Eigen::ColMajor, max_contact_rows<M>, Cols>;
 
 namespace detail {
 
 /// The KKT tangent with D^-1 already applied to the dynamics' right-hand side: X0 = D^-1 r_dyn, r_con the
 /// constraint rows' right-hand side; X := X0 + D^-1 J_Sᵀ δλ with J_S X = r_con (data: D factorised, the
 /// Schur complement of S).
-template <DifferentiableModel M>
-void kkt_tangent(const Data<M>& data, Matrix<M>& X, const StackedJacobian<M>& r_con, StackedJacobian<M>& dlambda) {
+template <GeneratedModel M, int Cols>
+void kkt_tangent(const Data<M>& data, Directions<M, Cols>& X, const ForceDirections<M, Cols>& r_con,
+                 ForceDirections<M, Cols>& dlambda) {
   const Eigen::Index n = data.J.rows();
-  dlambda.resize(n, M::nq);
+  dlambda.resize(n, Cols);
   if (n == 0) return;
   StackedVector<M> b(n), l(n);
-  for (int j = 0; j < M::nq; ++j) {
+  for (int j = 0; j < Cols; ++j) {
     b = r_con.col(j) - data.J * X.col(j);
     data.schur.solve(b, l);
     X.col(j) += data.schur.DinvJt() * l;
@@ -130,23 +139,27 @@ void linearize_constrained_dynamics(Data<M>& data, Data<M>& work, const Vector<M
   contact_second_derivatives(work, q, qd, L.kinematics);
   const auto& K = L.kinematics;
   const Eigen::Index n = 3 * S.size();
-  Matrix<M> Rq = -data.dtau_dq;
-  StackedJacobian<M> Cq(n, M::nq), Cqd = -2.0 * rows_of<M>(K.Jdot, S);
+  L.Rq = -data.dtau_dq;
+  L.Rqd = -data.dtau_dqd;
+  L.Cq.resize(n, M::nq);
+  L.Cqd = -2.0 * rows_of<M>(K.Jdot, S);
   const StackedJacobian<M> djdot = rows_of<M>(K.djdot_qd_dq, S);
   for (int i = 0; i < M::nq; ++i) {
     const StackedJacobian<M> dJi = rows_of<M>(K.dJ[static_cast<std::size_t>(i)], S);
-    if (n > 0) Rq.col(i) += dJi.transpose() * data.lambda;
-    Cq.col(i) = -(dJi * qdd + djdot.col(i));
+    if (n > 0) L.Rq.col(i) += dJi.transpose() * data.lambda;
+    L.Cq.col(i) = -(dJi * qdd + djdot.col(i));
   }
-  data.factor.solve_in_place(Rq);
-  L.dqdd_dq = Rq;
-  detail::kkt_tangent<M>(data, L.dqdd_dq, Cq, L.dlambda_dq);
-  L.dqdd_dqd = -data.dtau_dqd;
-  data.factor.solve_in_place(L.dqdd_dqd);
-  detail::kkt_tangent<M>(data, L.dqdd_dqd, Cqd, L.dlambda_dqd);
-  L.dqdd_dtau.setIdentity();
-  data.factor.solve_in_place(L.dqdd_dtau);
-  detail::kkt_tangent<M>(data, L.dqdd_dtau, StackedJacobian<M>::Zero(n, M::nq), L.dlambda_dtau);
+}
+
+/// δq̈ and δλ for the directions (δq, δq̇, δτ), from the linearisation L and data's factorisations.
+template <DifferentiableModel M, int Cols>
+void constrained_tangent(const Data<M>& data, const ConstrainedLinearization<M>& L, const Directions<M, Cols>& dq,
+                         const Directions<M, Cols>& dqd, const Directions<M, Cols>& dtau, Directions<M, Cols>& dqdd,
+                         ForceDirections<M, Cols>& dlambda) {
+  dqdd = dtau + L.Rq * dq + L.Rqd * dqd;
+  data.factor.solve_in_place(dqdd);
+  const ForceDirections<M, Cols> r_con = L.Cq * dq + L.Cqd * dqd;
+  detail::kkt_tangent<M, Cols>(data, dqdd, r_con, dlambda);
 }
 
 /// ∂q̇⁺/∂q and ∂q̇⁺/∂q̇⁻ of the impact map.
@@ -179,12 +192,12 @@ ImpactLinearization<M> linearize_impact_map(Data<M>& data, Data<M>& work, const 
     if (n > 0) Rq.col(i) += dJi.transpose() * Lambda;
     Cq.col(i) = -(dJi * qd_plus + restitution.asDiagonal() * (dJi * qd_minus));
   }
-  StackedJacobian<M> dLambda;
+  ForceDirections<M, M::nq> dLambda;
   data.factor.solve_in_place(Rq);
   L.dqdp_dq = Rq;
-  detail::kkt_tangent<M>(data, L.dqdp_dq, Cq, dLambda);
+  detail::kkt_tangent<M, M::nq>(data, L.dqdp_dq, ForceDirections<M, M::nq>(Cq), dLambda);
   L.dqdp_dqdm.setIdentity();
-  detail::kkt_tangent<M>(data, L.dqdp_dqdm, Cqd, dLambda);
+  detail::kkt_tangent<M, M::nq>(data, L.dqdp_dqdm, ForceDirections<M, M::nq>(Cqd), dLambda);
   L.ok = L.dqdp_dq.allFinite() && L.dqdp_dqdm.allFinite();
   return L;
 }

@@ -61,8 +61,10 @@ bool lift_off_time(StepTangentFlow<M>& flow, const HybridEvent<M>& e, const Step
   const SectionTangent<M> dq = Phi.template topRows<M::nq>(), dqd = Phi.template bottomRows<M::nq>();
   const SectionTangent<M> T = flow.torque_tangent(e.t, e.q, e.qd_before, dq, dqd);
   constexpr int row = 3 * 2 + 2;  // foot C's normal force among the three feet's
-  const EventTimeRow grad = flow.lin.dlambda_dq.row(row) * dq + flow.lin.dlambda_dqd.row(row) * dqd +
-                            flow.lin.dlambda_dtau.row(row) * T;
+  SectionTangent<M> dqdd;
+  ForceDirections<M, section_dimension> dlambda;
+  constrained_tangent<M, section_dimension>(flow.data, flow.lin, dq, dqd, T, dqdd, dlambda);
+  const EventTimeRow grad = dlambda.row(row);
   const double h = 1e-7;  // ġ along the flow (t and x together), a central difference
   const double rate = (normal_force_c(flow, e.t + h, e.q + h * e.qd_before, e.qd_before + h * qdd_minus) -
                        normal_force_c(flow, e.t - h, e.q - h * e.qd_before, e.qd_before - h * qdd_minus)) /

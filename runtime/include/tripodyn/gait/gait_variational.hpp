@@ -135,7 +135,7 @@ struct StepTangentFlow {
                                    const SectionTangent<M>& dqd) {
     if (!analytic) return differenced_tangent(probe, t, q, qd, mode, dq, dqd, memory_value, memory);
     if (mode == Mode<M>::all()) return stance_tangent(control, t, q, dq, dqd, memory);
-    return swing_tangent(control, q, qd, data.qdd, lin, dq, dqd, memory);
+    return swing_tangent(control, data, q, qd, lin, dq, dqd, memory);
   }
 
   /// τ, the constrained dynamics and its linearisation at (t, q, q̇); false if singular.
@@ -160,8 +160,11 @@ struct StepTangentFlow {
     Eigen::Map<Vector<M>>(dy.data()) = qd;
     Eigen::Map<Vector<M>>(dy.data() + M::nq) = data.qdd;
     Eigen::Map<Tangent> dPhi(dy.data() + n);
+    SectionTangent<M> dqdd;
+    ForceDirections<M, section_dimension> dlambda;
+    constrained_tangent<M, section_dimension>(data, lin, dq, dqd, T, dqdd, dlambda);
     dPhi.template topRows<M::nq>() = dqd;
-    dPhi.template bottomRows<M::nq>() = lin.dqdd_dq * dq + lin.dqdd_dqd * dqd + lin.dqdd_dtau * T;
+    dPhi.template bottomRows<M::nq>() = dqdd;
   }
 };
 

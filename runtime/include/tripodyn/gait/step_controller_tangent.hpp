@@ -96,20 +96,26 @@ ConstraintSlopes constraint_slopes(const StepController<M>& control, double phi)
   return s;
 }
 
-/// δτ of the swing at the closed loop's linearisation L (q̈ = data's); memory: δ(the held reference).
+/// δτ of the swing at the closed loop's linearisation L (data: its factorisations, q̈); memory: δ(the held
+/// reference).
 template <analysis::TripodModel M>
-SectionTangent<M> swing_tangent(const StepController<M>& control, const Vector<M>& q, const Vector<M>& qd,
-                                const Vector<M>& qdd, const ConstrainedLinearization<M>& L, const SectionTangent<M>& dq,
+SectionTangent<M> swing_tangent(const StepController<M>& control, const Data<M>& data, const Vector<M>& q,
+                                const Vector<M>& qd, const ConstrainedLinearization<M>& L, const SectionTangent<M>& dq,
                                 const SectionTangent<M>& dqd, const SectionTangent<M>& memory) {
   constexpr int C = leg_C<M>;
   const StepParameters& p = control.parameters();
   const ConstraintSlopes s = constraint_slopes(control, q(pitch));
-  const double dphi = qd(pitch);
+  const double dphi = qd(pitch), qdd_phi = data.qdd(pitch);
   SectionTangent<M> T = -p.kp * (dq - memory) - p.kd * dqd;  // legs A and B held
   T.template topRows<6>().setZero();
   T.template middleRows<3>(C).setZero();
-  const SectionTangent<M> U = L.dqdd_dq * dq + L.dqdd_dqd * dqd + L.dqdd_dtau * T;
-  const Eigen::Matrix<double, M::nq, 3> G = L.dqdd_dtau.template middleCols<3>(C);
+  SectionTangent<M> U;  // δq̈ with δτ_C = 0
+  ForceDirections<M, section_dimension> dl;
+  constrained_tangent<M, section_dimension>(data, L, dq, dqd, T, U, dl);
+  Directions<M, 3> G, unit = Directions<M, 3>::Zero();  // G = ∂q̈/∂τ_C
+  unit.template middleRows<3>(C).setIdentity();
+  ForceDirections<M, 3> dl3;
+  constrained_tangent<M, 3>(data, L, Directions<M, 3>::Zero(), Directions<M, 3>::Zero(), unit, G, dl3);
   const Eigen::Matrix3d LG = G.template middleRows<3>(C) - s.d1 * G.row(pitch);
   const auto dphi_j = dq.row(pitch);
   const auto ddphi_j = dqd.row(pitch);
@@ -118,7 +124,7 @@ SectionTangent<M> swing_tangent(const StepController<M>& control, const Vector<M
       dqd.template middleRows<3>(C) - (s.d1_dphi * dphi) * dphi_j - s.d1 * ddphi_j;
   const Eigen::Matrix<double, 3, section_dimension> rhs =
       -p.kp_swing * dy - p.kd_swing * dyd + (s.d2_dphi * dphi * dphi) * dphi_j + (2 * dphi * s.d2) * ddphi_j +
-      (s.d1_dphi * qdd(pitch)) * dphi_j - (U.template middleRows<3>(C) - s.d1 * U.row(pitch));
+      (s.d1_dphi * qdd_phi) * dphi_j - (U.template middleRows<3>(C) - s.d1 * U.row(pitch));
   T.template middleRows<3>(C) = LG.partialPivLu().solve(rhs);
   return T;
 }
