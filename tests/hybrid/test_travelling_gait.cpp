@@ -6,7 +6,8 @@
 //   * DP₃ is the product of the three steps' DP (chain rule, each by central differences here), and
 //     its eigenvalues lie inside the unit circle;
 //   * 30 steps walked in the robot's own frame (gait::walk, the step parameters applied cyclically)
-//     start every step on the orbit's section state and move the platform by 10 · 3 L along θ.
+//     start every step on the orbit's section state and move the platform by 10 · 3 L along θ;
+//   * a displaced foot comes back to the orbit open-loop (the cycles' deviations shrink).
 #include <catch2/catch.hpp>
 
 #include <array>
@@ -159,4 +160,22 @@ TEST_CASE("travelling gait: 30 steps walked in the robot's frame move the platfo
   }
   CHECK((r.q.head<2>() - q0.head<2>()).norm() == Approx(30 * step_length).epsilon(1e-4));
   CHECK(std::remainder(r.q(3) - q0(3), 2 * std::numbers::pi) == Approx(0.0).margin(1e-7));
+}
+
+TEST_CASE("travelling gait: a displaced foot returns to the orbit open-loop", "[hybrid][gait][travel]") {
+  const gait::TravellingGait& g = travelling();
+  REQUIRE(g.newton.converged);
+  gait::SectionCoordinates s = g.section;
+  s(0) += 0.02;  // leg A's hip yaw: foot A elsewhere, the section state 0.02 off s*
+  std::vector<double> deviation{(s - g.section).norm()};
+  for (int cycle = 0; cycle < 4; ++cycle) {
+    const gait::GaitCycle c = gait::gait_cycle<W>(s, g.steps);
+    INFO("cycle " << cycle << ": " << c.reason);
+    REQUIRE(c.ok);
+    s = c.next;
+    deviation.push_back((s - g.section).norm());
+  }
+  // each cycle shrinks the deviation (the multipliers of P3 are 0.34 and below: 4 cycles about 1e-2)
+  for (std::size_t k = 1; k < deviation.size(); ++k) CHECK(deviation[k] < deviation[k - 1]);
+  CHECK(deviation.back() < 0.05 * deviation.front());
 }
