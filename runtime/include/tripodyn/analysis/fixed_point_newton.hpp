@@ -55,59 +55,15 @@ struct FixedPointResult {
   Eigen::MatrixXd jacobian;   ///< DP at the last point it was computed (x* if converged and a step was taken)
 };
 
-/// Newton's method on F(x) = P(x) − x: (DP − I) δ = −F, halving δ while
-/// the residual does not decrease (P undefined counts as not decreasing).
-/// DP(x) from `jacobian` (x -> std::optional<Eigen::MatrixXd>, nullopt where
-/// it is undefined), e.g. the variational equations of the map's flow.
-template <class Map, class Jacobian>
-FixedPointResult newton_fixed_point(Map&& P, Jacobian&& jacobian, const Eigen::VectorXd& x0,
-                                    const FixedPointOptions& opt = {}) {
-  FixedPointResult res;
-  res.x = x0;
-  std::optional<Eigen::VectorXd> px = P(res.x);
-  if (!px) return res.reason = "the map is undefined at the initial point", res;
-  Eigen::VectorXd F = *px - res.x;
-  res.residual = F.norm();
-  const Eigen::Index n = x0.size();
-  for (;;) {
-    const std::optional<Eigen::MatrixXd> J = jacobian(res.x);
-    if (!J) return res.reason = "the map's Jacobian is undefined at the iterate (e.g. at a difference sample)", res;
-    res.jacobian = *J;
-    if (res.residual <= opt.tolerance) return res.converged = true, res.reason = "converged", res;
-    if (res.iterations == opt.max_iterations) return res.reason = "no convergence within max_iterations", res;
-    const Eigen::VectorXd delta = (*J - Eigen::MatrixXd::Identity(n, n)).colPivHouseholderQr().solve(-F);
-    double a = 1.0;
-    for (; a > 1e-3; a *= 0.5) {
-      const Eigen::VectorXd x = res.x + a * delta;
-      px = P(x);
-      if (px && (*px - x).norm() < res.residual) {
-        res.x = x;
-        F = *px - x;
-        res.residual = F.norm();
-        break;
-      }
-    }
-    ++res.iterations;
-    if (!(a > 1e-3)) return res.reason = "the Newton step does not decrease the residual", res;
-  }
-}
+namespace detail {
 
-/// newton_fixed_point with DP by central differences (FixedPointOptions::jacobian_step).
-template <class Map>
-FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const FixedPointOptions& opt = {}) {
-  const auto differences = [&P, &opt](const Eigen::VectorXd& x) -> std::optional<Eigen::MatrixXd> {
-    return central_difference_jacobian(P, x, opt.jacobian_step);
-  };
-  return newton_fixed_point(P, differences, x0, opt);
-}
-
-/// Newton's method on a square system F(z) = 0 (F: z -> std::optional<Eigen::VectorXd> of z's size), its
-/// Jacobian by central differences, the step halved while ‖F‖ does not decrease. A fixed point with
-/// parameters as unknowns is such a system: z = (x, θ), F(z) = (P(x; θ) − x, c(x, θ) − c*) with as many
-/// conditions c as parameters θ (e.g. a prescribed step length or turn). res.jacobian is DF at the last
-/// point it was computed (its leading block DP − I when F is written so).
-template <class Fn>
-FixedPointResult newton_root(Fn&& F, const Eigen::VectorXd& z0, const FixedPointOptions& opt = {}) {
+/// Newton's method on F(z) = 0, the step δ from system(J) δ = −F(z) with J = jacobian(z) (kept in
+/// res.jacobian; `jacobian_undefined` the reason where it is nullopt), halved while ‖F‖ does not
+/// decrease (F undefined counts as not decreasing). With jacobian_first, J is computed before the
+/// convergence test, so that the result holds J at the solution too; otherwise only where a step is taken.
+template <class Residual, class Jacobian, class System>
+FixedPointResult damped_newton(Residual&& F, Jacobian&& jacobian, System&& system, const Eigen::VectorXd& z0,
+                               const FixedPointOptions& opt, bool jacobian_first, const char* jacobian_undefined) {
   FixedPointResult res;
   res.x = z0;
   std::optional<Eigen::VectorXd> fz = F(res.x);
@@ -115,13 +71,17 @@ FixedPointResult newton_root(Fn&& F, const Eigen::VectorXd& z0, const FixedPoint
   if (fz->size() != z0.size()) return res.reason = "the system is not square", res;
   Eigen::VectorXd f = *fz;
   res.residual = f.norm();
+  const auto update_jacobian = [&] {
+    std::optional<Eigen::MatrixXd> J = jacobian(res.x);
+    if (J) res.jacobian = std::move(*J);
+    return J.has_value();
+  };
   for (;;) {
+    if (jacobian_first && !update_jacobian()) return res.reason = jacobian_undefined, res;
     if (res.residual <= opt.tolerance) return res.converged = true, res.reason = "converged", res;
     if (res.iterations == opt.max_iterations) return res.reason = "no convergence within max_iterations", res;
-    const std::optional<Eigen::MatrixXd> J = central_difference_jacobian(F, res.x, opt.jacobian_step);
-    if (!J) return res.reason = "the map is undefined at a difference sample", res;
-    res.jacobian = *J;
-    const Eigen::VectorXd delta = J->colPivHouseholderQr().solve(-f);
+    if (!jacobian_first && !update_jacobian()) return res.reason = jacobian_undefined, res;
+    const Eigen::VectorXd delta = system(res.jacobian).colPivHouseholderQr().solve(-f);
     double a = 1.0;
     for (; a > 1e-3; a *= 0.5) {
       const Eigen::VectorXd z = res.x + a * delta;
@@ -136,6 +96,49 @@ FixedPointResult newton_root(Fn&& F, const Eigen::VectorXd& z0, const FixedPoint
     ++res.iterations;
     if (!(a > 1e-3)) return res.reason = "the Newton step does not decrease the residual", res;
   }
+}
+
+}  // namespace detail
+
+/// Newton's method on a square system F(z) = 0 (F: z -> std::optional<Eigen::VectorXd> of z's size), its
+/// Jacobian by central differences, the step halved while ‖F‖ does not decrease. A fixed point with
+/// parameters as unknowns is such a system: z = (x, θ), F(z) = (P(x; θ) − x, c(x, θ) − c*) with as many
+/// conditions c as parameters θ (e.g. a prescribed step length or turn). res.jacobian is DF at the last
+/// point it was computed (its leading block DP − I when F is written so).
+template <class Fn>
+FixedPointResult newton_root(Fn&& F, const Eigen::VectorXd& z0, const FixedPointOptions& opt = {}) {
+  const auto jacobian = [&](const Eigen::VectorXd& z) { return central_difference_jacobian(F, z, opt.jacobian_step); };
+  const auto system = [](const Eigen::MatrixXd& J) -> const Eigen::MatrixXd& { return J; };
+  return detail::damped_newton(F, jacobian, system, z0, opt, false, "the map is undefined at a difference sample");
+}
+
+/// Newton's method on F(x) = P(x) − x: (DP − I) δ = −F, the same damped
+/// Newton as newton_root, with DP (not DP − I) kept in res.jacobian and
+/// computed at the last iterate too, for the Floquet multipliers.
+/// DP(x) from `jacobian` (x -> std::optional<Eigen::MatrixXd>, nullopt where
+/// it is undefined), e.g. the variational equations of the map's flow.
+template <class Map, class Jacobian>
+FixedPointResult newton_fixed_point(Map&& P, Jacobian&& jacobian, const Eigen::VectorXd& x0,
+                                    const FixedPointOptions& opt = {}) {
+  const auto residual = [&](const Eigen::VectorXd& x) -> std::optional<Eigen::VectorXd> {
+    std::optional<Eigen::VectorXd> px = P(x);
+    if (!px) return std::nullopt;
+    return Eigen::VectorXd(*px - x);
+  };
+  const auto system = [](const Eigen::MatrixXd& DP) -> Eigen::MatrixXd {
+    return DP - Eigen::MatrixXd::Identity(DP.rows(), DP.cols());
+  };
+  return detail::damped_newton(residual, jacobian, system, x0, opt, true,
+                               "the map's Jacobian is undefined at the iterate (e.g. at a difference sample)");
+}
+
+/// newton_fixed_point with DP by central differences (FixedPointOptions::jacobian_step).
+template <class Map>
+FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const FixedPointOptions& opt = {}) {
+  const auto differences = [&P, &opt](const Eigen::VectorXd& x) -> std::optional<Eigen::MatrixXd> {
+    return central_difference_jacobian(P, x, opt.jacobian_step);
+  };
+  return newton_fixed_point(P, differences, x0, opt);
 }
 
 /// The eigenvalues of DP, largest modulus first.
