@@ -6,6 +6,7 @@ set(TRIPODYN_RUNTIME_TEST_SOURCES
   test_data.cpp
   test_contacts.cpp
   test_sparse_ltdl.cpp
+  test_pivoted_ldlt.cpp
   test_forward_dynamics.cpp
   test_constrained_dynamics.cpp
   test_impact.cpp

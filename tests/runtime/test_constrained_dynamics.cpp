@@ -82,3 +82,31 @@ TEST_CASE("constrained dynamics reports a singular mass matrix first", "[constra
   CHECK(res.status == Status::singular_mass_matrix);
   CHECK(res.mass.index == 1);
 }
+
+TEST_CASE("constrained_response: the change of q̈ and λ a change of τ makes, from the KKT system", "[constrained]") {
+  StateSampler<T12> s(47);
+  const T12::Params p{};
+  Data<T12> data(p);
+  const ContactSet<T12> sets[] = {ContactSet<T12>{}, ContactSet<T12>::of({1}), ContactSet<T12>::of({0, 2}),
+                                  ContactSet<T12>::all()};
+  for (int trial = 0; trial < 4; ++trial) {
+    const Vector<T12> q = s.q(), qd = s.qd(), tau = s.qd(), dtau = s.qd();
+    for (const auto S : sets) {
+      REQUIRE(constrained_dynamics<T12>(data, q, qd, tau, S).ok());
+      Vector<T12> dqdd;
+      StackedVector<T12> dlambda;
+      constrained_response<T12>(data, dtau, dqdd, dlambda);
+      // Reference: [D J^T; J 0][dqdd; -dlambda] = [dtau; 0] by full-pivot LU (the KKT system is linear in τ)
+      const Matrix<T12> D = mass_matrix_at<T12>(p, q);
+      const Eigen::VectorXd z = dense_kkt_solve(D, data.J, dtau, Eigen::VectorXd::Zero(3 * S.size()));
+      CHECK((z.head(T12::nq) - dqdd).norm() <= 1e-8 * (1.0 + dqdd.norm()));
+      REQUIRE(dlambda.size() == 3 * S.size());
+      CHECK((-z.tail(3 * S.size()) - dlambda).norm() <= 1e-8 * (1.0 + dlambda.norm()));
+      // and it is the difference of two solutions: constrained dynamics at tau + dtau
+      const Vector<T12> qdd0 = data.qdd;
+      Data<T12> other(p);
+      REQUIRE(constrained_dynamics<T12>(other, q, qd, tau + dtau, S).ok());
+      CHECK((other.qdd - qdd0 - dqdd).norm() <= 1e-8 * (1.0 + other.qdd.norm()));
+    }
+  }
+}

@@ -17,7 +17,7 @@
 ///     q̈₀ = D^-1 (τ − h),   Y = D^-1 J_Sᵀ,   A = J_S Y,
 ///     A λ = −(J̇_S q̇ + J_S q̈₀),   q̈ = q̈₀ + Y λ.
 ///
-/// A is factorised with Eigen's pivoted LDLᵀ (diagonal pivoting, which is
+/// A is factorised by pivoted LDLᵀ (pivoted_ldlt.hpp: diagonal pivoting, which is
 /// rank revealing for the positive semi-definite A): a pivot
 /// <= relative_rank_tolerance * (largest pivot) means J_S is rank-deficient
 /// (two feet at the same point, a foot whose Jacobian has a zero row, a
@@ -88,6 +88,20 @@ ConstrainedDynamicsResult constrained_dynamics(Data<M>& data, const Vector<M>& q
   data.schur.solve(data.rhs, data.lambda);
   data.qdd.noalias() += data.schur.DinvJt() * data.lambda;
   return res;
+}
+
+/// The change of q̈ and λ that a change Δτ of the generalized forces makes, at the q, q̇ and S of the last
+/// successful constrained_dynamics in data: the KKT system is linear in τ, so Δq̈ = D^-1 (Δτ + J_Sᵀ Δλ)
+/// with J_S Δq̈ = 0, i.e. Δq₀ = D^-1 Δτ, A Δλ = −J_S Δq₀, Δq̈ = Δq₀ + Y Δλ — the factorisations of D and
+/// A reused (a controller that needs q̈ as a function of its torques computes them once per q).
+template <GeneratedModel M>
+void constrained_response(const Data<M>& data, const Vector<M>& dtau, Vector<M>& dqdd, StackedVector<M>& dlambda) {
+  dqdd = dtau;
+  data.factor.solve_in_place(dqdd);
+  StackedVector<M> rhs;
+  rhs.noalias() = -(data.J * dqdd);
+  data.schur.solve(rhs, dlambda);
+  dqdd.noalias() += data.schur.DinvJt() * dlambda;
 }
 
 }  // namespace tripodyn

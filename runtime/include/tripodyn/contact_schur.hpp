@@ -6,7 +6,7 @@
 ///
 ///     Y = D^-1 J_Sᵀ,   A = J_S Y = J_S D^-1 J_Sᵀ   (the operational-space inverse inertia)
 ///
-/// A is factorised with Eigen's pivoted LDLᵀ (diagonal pivoting, which is
+/// A is factorised by pivoted LDLᵀ (pivoted_ldlt.hpp: diagonal pivoting, which is
 /// rank revealing for the positive semi-definite A): a pivot
 /// <= relative_rank_tolerance * (largest pivot) means J_S is rank-deficient
 /// (two feet at the same point, a foot whose Jacobian has a zero row, a
@@ -18,12 +18,12 @@
 #include <cmath>
 #include <utility>
 
-#include <Eigen/Cholesky>
 #include <Eigen/Core>
 
 #include "tripodyn/contacts.hpp"
 #include "tripodyn/mass_matrix_factorization.hpp"
 #include "tripodyn/model_concept.hpp"
+#include "tripodyn/pivoted_ldlt.hpp"
 #include "tripodyn/types.hpp"
 
 namespace tripodyn {
@@ -51,13 +51,16 @@ class ContactSchur {
   ConstraintInfo compute(const MassMatrixFactorization<M>& factor, const StackedJacobian<M>& J, ContactSet<M> S,
                          double relative_rank_tolerance) {
     const Eigen::Index n = J.rows();
-    Y_ = J.transpose();
+    Jt_ = J.transpose();
+    Y_ = Jt_;
     factor.solve_in_place(Y_);
-    A_.noalias() = J * Y_;
+    A_.resize(n, n);
+    for (Eigen::Index j = 0; j < n; ++j)  // A is symmetric: dot products of contiguous columns, the lower half
+      for (Eigen::Index i = j; i < n; ++i) A_(i, j) = A_(j, i) = Jt_.col(i).dot(Y_.col(j));
     info_ = ConstraintInfo{};
     if (n == 0) return info_;
     ldlt_.compute(A_);
-    const auto d = ldlt_.vectorD();
+    const auto& d = ldlt_.vectorD();
     double dmax = 0.0;
     for (Eigen::Index i = 0; i < n; ++i) dmax = std::fmax(dmax, std::abs(d(i)));
     int worst = -1;
@@ -74,9 +77,8 @@ class ContactSchur {
       // Pivot i of P^T L D L^T P = A belongs to row perm[i] of A.
       std::array<int, max_contact_rows<M>> perm{};
       for (Eigen::Index i = 0; i < n; ++i) perm[static_cast<std::size_t>(i)] = static_cast<int>(i);
-      const auto& tr = ldlt_.transpositionsP();
-      for (Eigen::Index i = 0; i < n; ++i)
-        std::swap(perm[static_cast<std::size_t>(i)], perm[static_cast<std::size_t>(tr.coeff(i))]);
+      for (int i = 0; i < static_cast<int>(n); ++i)
+        std::swap(perm[static_cast<std::size_t>(i)], perm[static_cast<std::size_t>(ldlt_.transposition(i))]);
       info_.status = Status::singular_contact_constraints;
       info_.row = perm[static_cast<std::size_t>(worst)];
       info_.index = S.index(info_.row / 3);
@@ -89,7 +91,7 @@ class ContactSchur {
   void solve(const Eigen::MatrixBase<Rhs>& b, StackedVector<M>& x) const {
     x.resize(b.rows());
     if (b.rows() == 0) return;
-    x = ldlt_.solve(b);
+    ldlt_.solve(b, x);
   }
 
   const StackedJacobianT<M>& DinvJt() const noexcept { return Y_; }  ///< Y = D^-1 Jᵀ
@@ -97,9 +99,10 @@ class ContactSchur {
   const ConstraintInfo& info() const noexcept { return info_; }
 
  private:
+  StackedJacobianT<M> Jt_;  // Jᵀ: the rows of J as contiguous columns
   StackedJacobianT<M> Y_;
   StackedMatrix<M> A_;
-  Eigen::LDLT<StackedMatrix<M>> ldlt_;
+  PivotedLdlt<max_contact_rows<M>> ldlt_;
   ConstraintInfo info_{};
 };
 

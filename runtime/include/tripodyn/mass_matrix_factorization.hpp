@@ -85,6 +85,8 @@ class MassMatrixFactorization {
       auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
       if constexpr (std::is_same_v<Derived, Vector<M>>) {
         M::mass_matrix_solve(factor_, B.derived().data());
+      } else if constexpr (contiguous_columns<Derived>) {  // in place, column by column
+        for (Eigen::Index c = 0; c < B.cols(); ++c) M::mass_matrix_solve(factor_, B.derived().data() + c * B.outerStride());
       } else {
         for (Eigen::Index c = 0; c < B.cols(); ++c) {
           std::array<double, M::nq> x;
@@ -105,6 +107,11 @@ class MassMatrixFactorization {
   const FactorizationInfo& info() const noexcept { return info_; }
 
  private:
+  /// A matrix of nq rows whose columns lie contiguous in memory (col-major, unit inner stride).
+  template <class Derived>
+  static constexpr bool contiguous_columns = requires(Derived& d) { d.data(); } && !Derived::IsRowMajor &&
+                                             Derived::InnerStrideAtCompileTime == 1 && Derived::RowsAtCompileTime == M::nq;
+
   struct None {};
   [[no_unique_address]] std::conditional_t<emitted, None, TreeLtdl<M::nq, tree()>> ltdl_{};
   [[no_unique_address]] typename detail::EmittedFactor<M>::type factor_{};

@@ -35,6 +35,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
+#include <limits>
 #include <numbers>
 
 #include <Eigen/Dense>
@@ -297,7 +298,8 @@ class StepController {
   }
 
   /// Two-leg stance: legs A and B held, leg C on q_C = Φ(φ) by computed torque. The constrained dynamics
-  /// is affine in τ: q̈ = a0 + G τ_C, with a0 and G's columns from four evaluations; leg C's torques give
+  /// is affine in τ: q̈ = a0 + G τ_C, a0 from one evaluation and G's columns its response to a unit torque
+  /// on each of leg C's joints (constrained_response: the same factorisations); leg C's torques give
   /// ÿ = −kp y − kd ẏ for y = q_C − Φ(φ), ÿ = q̈_C − Φ′ φ̈ − Φ″ φ̇².
   Vec swing(const Vec& q, const Vec& qd, Mode<M> mode) {
     constexpr int C = leg_C<M>;
@@ -306,14 +308,17 @@ class StepController {
     const double phi = q(pitch), dphi = qd(pitch), h = 1e-4;
     const Eigen::Vector3d c0 = constraint(phi), cp = constraint(phi + h), cm = constraint(phi - h);
     const Eigen::Vector3d d1 = (cp - cm) / (2 * h), d2 = (cp - 2 * c0 + cm) / (h * h);  // Φ′, Φ″
-    constrained_dynamics(data_, q, qd, tau, mode);
-    const Vec a0 = data_.qdd;
+    if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) {  // q̈ undefined: so is τ (the flow reports it)
+      tau.template segment<3>(C).setConstant(std::numeric_limits<double>::quiet_NaN());
+      return tau;
+    }
+    const Vec& a0 = data_.qdd;
     Eigen::Matrix3d LG;
     for (int i = 0; i < 3; ++i) {
-      Vec tau_i = tau;
-      tau_i(C + i) += 1.0;
-      constrained_dynamics(data_, q, qd, tau_i, mode);
-      const Vec g = data_.qdd - a0;
+      Vec unit = Vec::Zero(), g;
+      unit(C + i) = 1.0;
+      StackedVector<M> dlambda;
+      constrained_response(data_, unit, g, dlambda);
       LG.col(i) = g.template segment<3>(C) - d1 * g(pitch);
     }
     const Eigen::Vector3d y = q.template segment<3>(C) - c0, yd = qd.template segment<3>(C) - d1 * dphi;

@@ -51,10 +51,25 @@ struct FlowContext : FirstFailure {
   Vector<M> tau = Vector<M>::Zero();               ///< τ of the last evaluation
   std::size_t evaluations = 0;
 
+  /// The flow's last evaluation (FlowRhs), while nothing else has used data since: dopri5's last stage
+  /// is at the end of its step, where the guards are evaluated next (first same as last).
+  bool holds_flow_evaluation = false;
+  double flow_t = 0.0;
+  OdeState<M> flow_x{};
+  ConstrainedDynamicsResult flow_result{};
+
   /// τ = u(t, q, q̇, mode) and the constrained dynamics in mode: data.qdd, data.lambda.
   ConstrainedDynamicsResult evaluate(double t, const Vector<M>& q, const Vector<M>& qd) {
+    holds_flow_evaluation = false;
     tau = (*control)(t, q, qd, mode);
     return constrained_dynamics<M>(*data, q, qd, tau, mode, constraints);
+  }
+
+  /// evaluate(t, x), or the flow's last evaluation where that was at (t, x) in this mode (the controller is
+  /// a function of its arguments, so τ, data.qdd and data.lambda are what evaluate would give).
+  ConstrainedDynamicsResult evaluate_or_reuse(double t, const OdeState<M>& x, const Vector<M>& q, const Vector<M>& qd) {
+    if (holds_flow_evaluation && t == flow_t && x == flow_x) return flow_result;
+    return evaluate(t, q, qd);
   }
 };
 
@@ -82,6 +97,10 @@ struct FlowRhs {
     Vector<M> q, qd;
     split_state<M>(x, q, qd);
     const ConstrainedDynamicsResult r = ctx->evaluate(t, q, qd);
+    ctx->holds_flow_evaluation = true;
+    ctx->flow_t = t;
+    ctx->flow_x = x;
+    ctx->flow_result = r;
     const Vector<M>& qdd = ctx->data->qdd;
     if (!r.ok() || !qdd.allFinite() || !qd.allFinite() || !ctx->tau.allFinite()) {
       ctx->fail(r.ok() ? Status::non_finite_state : r.status, t, r.index);

@@ -177,7 +177,7 @@ class HybridRun {
       dense.calc_state(t, x);
       guards_of(t, x, g);
     };
-    guards_of(tb, xb, gb);
+    guards_of(tb, xb, gb, true);
     GuardValues<M> gm{};
     const double tm = 0.5 * (ta + tb);
     guards_at(tm, gm);
@@ -198,12 +198,13 @@ class HybridRun {
     if (event(c, xe)) dense.initialize(x_, t_, std::min(tb_raw - ta, opt_.restart_step));
   }
 
-  /// The guards at (t, x) in the current mode (NaN where the dynamics is not defined).
-  void guards_of(double t, const State& x, GuardValues<M>& g) {
+  /// The guards at (t, x) in the current mode (NaN where the dynamics is not defined); reuse: the flow's
+  /// last evaluation where it was at (t, x) (the step's end).
+  void guards_of(double t, const State& x, GuardValues<M>& g, bool reuse = false) {
     Vector<M> q, qd;
     split_state<M>(x, q, qd);
     ++res_.guard_evaluations;
-    const ConstrainedDynamicsResult cd = ctx_.evaluate(t, q, qd);
+    const ConstrainedDynamicsResult cd = reuse ? ctx_.evaluate_or_reuse(t, x, q, qd) : ctx_.evaluate(t, q, qd);
     evaluate_guards<M>(data_, t, q, ctx_.tau, ctx_.mode, t_flight_, cd, opt_, g);
   }
 
