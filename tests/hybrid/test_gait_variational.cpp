@@ -177,3 +177,49 @@ TEST_CASE("variational: DP of the friction gait's step (the controller differenc
   const StepParameters p = friction_gait_parameters();
   check_dp<T15>(near_orbit<T15>(p, {}, 6), p, {}, ControllerTangent::differences);
 }
+
+TEST_CASE("variational: the controller's analytic tangent is its central differences", "[gait][variational]") {
+  Vector<T15> q, qd;
+  stance_state<T15>(q, qd);
+  qd(pitch) = 0.02;  // Φ″ φ̇²: the controller's Φ″ (a difference at 1e-4) is noisy at 1e-8, times φ̇²
+  const Vector<T15> q0 = q + Vector<T15>::LinSpaced(0.01, -0.02);
+  SectionTangent<T15> dq, dqd, mem;
+  for (int j = 0; j < 15; ++j)
+    for (int i = 0; i < 15; ++i) {
+      dq(i, j) = std::sin(1.0 + i + 2.0 * j);
+      dqd(i, j) = std::cos(2.0 + 3.0 * i + j);
+      mem(i, j) = std::sin(3.0 + 2.0 * i * j);
+    }
+  const double h = 1e-5;
+  StepController<T15> control(gait_parameters());
+  control.settle_from(q0);
+  for (const double t : {0.1, 0.35}) {  // the hold (gains and reference blending), the kick
+    INFO("t = " << t);
+    const SectionTangent<T15> T = stance_tangent(control, t, q, dq, dqd, mem);
+    for (int j = 0; j < 15; ++j) {
+      StepController<T15> c(gait_parameters());
+      c.settle_from(q0 + h * mem.col(j));
+      const Vector<T15> a = c(t, q + h * dq.col(j), qd + h * dqd.col(j), Mode<T15>::all());
+      c.settle_from(q0 - h * mem.col(j));
+      const Vector<T15> b = c(t, q - h * dq.col(j), qd - h * dqd.col(j), Mode<T15>::all());
+      CHECK((T.col(j) - (a - b) / (2 * h)).norm() <= 1e-5 * (1 + T.col(j).norm()));
+    }
+  }
+  const Mode<T15> swing = Mode<T15>::of({0, 1});
+  control(0.35, q, qd, Mode<T15>::all());  // the three-leg stance's reference, held in the swing
+  const Vector<T15> held = control.swing_hold_reference();
+  Data<T15> d, w;
+  REQUIRE(constrained_dynamics(d, q, qd, control(0.4, q, qd, swing), swing).ok());
+  ConstrainedLinearization<T15> L;
+  linearize_constrained_dynamics(d, w, q, qd, swing, L);
+  const SectionTangent<T15> T = swing_tangent(control, d, q, qd, L, dq, dqd, mem);
+  for (int j = 0; j < 15; ++j) {
+    StepController<T15> c(gait_parameters());
+    c.set_swing_hold_reference(held + h * mem.col(j));
+    const Vector<T15> a = c(0.4, q + h * dq.col(j), qd + h * dqd.col(j), swing);
+    c.set_swing_hold_reference(held - h * mem.col(j));
+    const Vector<T15> b = c(0.4, q - h * dq.col(j), qd - h * dqd.col(j), swing);
+    INFO("column " << j << "\n" << T.col(j).transpose() << "\n" << ((a - b) / (2 * h)).transpose());
+    CHECK((T.col(j) - (a - b) / (2 * h)).norm() <= 1e-4 * (1 + T.col(j).norm()));
+  }
+}

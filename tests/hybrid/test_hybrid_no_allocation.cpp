@@ -64,3 +64,15 @@ TEST_CASE("a step of the friction gait allocates nothing (its controller with th
   CHECK(r.events[0].kind == EventKind::lift_off);
   CHECK(r.events[1].kind == EventKind::touchdown);
 }
+
+TEST_CASE("DP of a gait step by the variational equations allocates nothing (the run, the tangent's integration, "
+          "the saltations, the impact's derivative)", "[hybrid][noalloc]") {
+  gait::SectionCoordinates s = gait::rest_section<T15>();
+  for (int k = 0; k < 2; ++k) s = gait::gait_step<T15>(s).next;  // a start the step lifts off from and lands
+  const long before = g_allocations;
+  const gait::GaitStepJacobian j = gait::gait_step_jacobian<T15>(s);
+  const long allocations = g_allocations - before;
+  CHECK(allocations == 0);
+  CHECK(j.ok);
+  CHECK(j.rhs_evaluations > 100);
+}

@@ -56,7 +56,7 @@ template <analysis::TripodModel M>
 GaitFixedPoint find_gait_fixed_point(const StepParameters& p = gait_parameters(),
                                      const typename M::Params& params = typename M::Params{}, int warmup_steps = 4,
                                      const FixedPointOptions& opt = {},
-                                     GaitJacobian jacobian = GaitJacobian::differences) {
+                                     GaitJacobian jacobian = GaitJacobian::variational) {
   GaitFixedPoint g;
   SectionCoordinates s0 = rest_section<M>(params);
   for (int k = 0; k < warmup_steps; ++k) {  // a few steps of the gait itself: a start near its orbit

@@ -68,7 +68,7 @@ struct StepLinearisation {
 template <analysis::TripodModel M>
 StepLinearisation linearise_step(const SectionCoordinates& s_star, const StepParameters& p,
                                  const typename M::Params& params = typename M::Params{},
-                                 GaitJacobian jacobian = GaitJacobian::differences) {
+                                 GaitJacobian jacobian = GaitJacobian::variational) {
   StepLinearisation L;
   if (jacobian == GaitJacobian::variational) {
     const GaitStepJacobian j = gait_step_jacobian<M>(s_star, p, params);
