@@ -1,9 +1,7 @@
 #include "cli_common.hpp"
 
 #include <CLI/CLI.hpp>
-#include <fcntl.h>
 #include <fmt/format.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -122,78 +120,22 @@ std::vector<std::string> attach_dash_values(const std::vector<std::string>& args
 // AtomicFile
 // ---------------------------------------------------------------------------
 
-unsigned output_mode() {
-  const mode_t mask = ::umask(0);  // reading the umask sets it: put it back
-  ::umask(mask);
-  return 0644u & ~static_cast<unsigned>(mask);
-}
+unsigned output_mode() { return static_cast<unsigned>(tripodyn::new_file_mode()); }
 
-AtomicFile::AtomicFile(std::string path) : path_(std::move(path)) {
-  if (path_.empty()) throw UsageError("--out: empty file name");
-  const auto slash = path_.find_last_of('/');
-  const std::string dir = slash == std::string::npos ? "." : (slash == 0 ? "/" : path_.substr(0, slash));
-  const std::string base = slash == std::string::npos ? path_ : path_.substr(slash + 1);
-  if (base.empty()) throw UsageError(fmt::format("--out: '{}' names a folder, expected a file name", path_));
-  struct stat st {};
-  if (::stat(dir.c_str(), &st) != 0 || !S_ISDIR(st.st_mode))
-    throw UsageError(fmt::format("--out: folder '{}' does not exist", dir));
-  if (::lstat(path_.c_str(), &st) == 0) {
-    if (S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' is a folder, expected a file name", path_));
-    // the result is renamed into place: that would replace a link, a device or a pipe instead of writing to it
-    if (S_ISLNK(st.st_mode))
-      throw UsageError(fmt::format("--out: '{}' is a symbolic link; give the path of the file itself", path_));
-    if (!S_ISREG(st.st_mode))
-      throw UsageError(fmt::format("--out: '{}' exists and is not a regular file (a device, pipe or socket)", path_));
-  }
-  tmp_ = (slash == std::string::npos ? std::string() : path_.substr(0, slash + 1)) + "." + base + ".tmp.XXXXXX";
-  std::vector<char> name(tmp_.begin(), tmp_.end());
-  name.push_back('\0');
-  const int fd = ::mkstemp(name.data());
-  if (fd < 0)
-    throw UsageError(fmt::format("--out: cannot create a file in folder '{}': {}", dir, std::strerror(errno)));
-  tmp_.assign(name.data());
-  register_temporary(tmp_.c_str());
-  ::fchmod(fd, static_cast<mode_t>(output_mode()));
-  f_ = ::fdopen(fd, "w");
-  if (!f_) {
-    ::close(fd);
-    ::unlink(tmp_.c_str());
-    throw std::runtime_error(fmt::format("cannot open {}: {}", tmp_, std::strerror(errno)));
-  }
+AtomicFile::AtomicFile(std::string path) try : tripodyn::AtomicFile(std::move(path)) {
+  register_temporary(temp_path().c_str());
+} catch (const tripodyn::AtomicFileTargetError& e) {
+  throw UsageError(fmt::format("--out: {}", e.what()));
 }
 
 AtomicFile::~AtomicFile() {
-  if (f_) std::fclose(f_);
-  if (!committed_) ::unlink(tmp_.c_str());
-  forget_temporary(tmp_.c_str());
-}
-
-void AtomicFile::write(std::string_view s) {
-  if (std::fwrite(s.data(), 1, s.size(), f_) != s.size())
-    throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
-}
-
-long AtomicFile::tell() const { return std::ftell(f_); }
-
-void AtomicFile::flush() {
-  if (std::fflush(f_) != 0) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
-}
-
-void AtomicFile::truncate(long offset) {
-  if (std::fflush(f_) != 0 || ::ftruncate(::fileno(f_), offset) != 0 || std::fseek(f_, offset, SEEK_SET) != 0)
-    throw std::runtime_error(fmt::format("cannot truncate {}: {}", tmp_, std::strerror(errno)));
+  discard();
+  forget_temporary(temp_path().c_str());
 }
 
 void AtomicFile::commit() {
-  if (std::fflush(f_) != 0 || ::fsync(::fileno(f_)) != 0)
-    throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
-  const int rc = std::fclose(f_);
-  f_ = nullptr;
-  if (rc != 0) throw std::runtime_error(fmt::format("cannot write {}: {}", tmp_, std::strerror(errno)));
-  if (std::rename(tmp_.c_str(), path_.c_str()) != 0)
-    throw std::runtime_error(fmt::format("cannot rename {} to {}: {}", tmp_, path_, std::strerror(errno)));
-  committed_ = true;
-  forget_temporary(tmp_.c_str());
+  tripodyn::AtomicFile::commit();
+  forget_temporary(temp_path().c_str());
 }
 
 // ---------------------------------------------------------------------------

@@ -15,6 +15,8 @@
 #include <string_view>
 #include <vector>
 
+#include "tripodyn/atomic_file.hpp"
+
 namespace CLI {
 class App;
 }
@@ -105,34 +107,16 @@ std::vector<std::string> attach_dash_values(const std::vector<std::string>& args
 /// The permissions of every output file (tables, plots, JSON): 0644 less the process's umask.
 unsigned output_mode();
 
-/// A file written to a temporary in the same folder and renamed over the
-/// target on commit(), so the target is never half-written. Without
-/// commit() (error, exception) the temporary is removed.
-class AtomicFile {
+/// tripodyn::AtomicFile (atomic_file.hpp: a temporary in the same folder,
+/// renamed over the target on commit(), removed without it), with a bad
+/// target as a UsageError of --out ("--out: folder 'x' does not exist") and
+/// its temporary removed on a signal too (remove_temporaries_on_signals).
+class AtomicFile : public tripodyn::AtomicFile {
  public:
-  /// Creates the temporary; throws UsageError if the folder is not writable.
   explicit AtomicFile(std::string path);
   ~AtomicFile();
-  AtomicFile(const AtomicFile&) = delete;
-  AtomicFile& operator=(const AtomicFile&) = delete;
-
-  std::FILE* stream() const noexcept { return f_; }
-  void write(std::string_view s);
-  /// Bytes written so far.
-  long tell() const;
-  /// Flushes the stream to the temporary (see temp_path()).
-  void flush();
-  const std::string& temp_path() const noexcept { return tmp_; }
-  /// Drops everything after byte `offset`.
-  void truncate(long offset);
   /// Flushes, syncs and renames onto the target; throws std::runtime_error on failure.
   void commit();
-  const std::string& path() const noexcept { return path_; }
-
- private:
-  std::string path_, tmp_;
-  std::FILE* f_ = nullptr;
-  bool committed_ = false;
 };
 
 /// AtomicFile's temporaries (and an OutputSet's staged files and folder) are

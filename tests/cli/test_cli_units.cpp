@@ -145,7 +145,9 @@ TEST_CASE("AtomicFile replaces the target only on commit", "[cli]") {
   }
   CHECK(read(path) == "a\nc\n");
   CHECK_THROWS_AS(AtomicFile(dir + "/no/such/folder/x.csv"), UsageError);
+  CHECK_THROWS_WITH(AtomicFile(dir + "/no/such/folder/x.csv"), "--out: folder '" + dir + "/no/such/folder' does not exist");
   CHECK_THROWS_AS(AtomicFile(dir), UsageError);
+  CHECK_THROWS_WITH(AtomicFile(dir), "--out: '" + dir + "' is a folder, expected a file name");
   std::remove(path.c_str());
   CHECK(::rmdir(dir.c_str()) == 0);  // no temporary left behind
 }

@@ -36,3 +36,9 @@ tripodyn_add_test(tripodyn_runtime_algorithm_tests
        tripodyn_model_tripod12 tripodyn_model_semisimple)
 target_compile_options(tripodyn_runtime_algorithm_tests PRIVATE -Wall -Wextra)
 target_include_directories(tripodyn_runtime_algorithm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime_models)
+
+# The atomic output file of the CLI and the viewer (tripodyn/atomic_file.hpp).
+tripodyn_add_test(tripodyn_atomic_file_tests
+  SOURCES test_atomic_file.cpp
+  LIBS tripodyn_runtime)
+target_compile_options(tripodyn_atomic_file_tests PRIVATE -Wall -Wextra)
