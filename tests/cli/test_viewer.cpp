@@ -93,10 +93,28 @@ TEST_CASE("view: bad input is an error and writes nothing", "[input]") {
   write_file(scratch() + "/cols.csv", "t,a,b\n0,1,2\n");
   refused({"view", "leg3", scratch() + "/cols.csv", "--out", page}, "no column is a coordinate of model leg3");
   write_file(scratch() + "/nan.csv", "t,q1,q2,q3\n0,0,0,0\n0.1,nan,0,0\n");
-  refused({"view", "leg3", scratch() + "/nan.csv", "--out", page}, "nan.csv:3: column q1: 'nan' is not a finite number");
+  refused({"view", "leg3", scratch() + "/nan.csv", "--out", page}, "nan.csv:3: column q1: 'nan' is NaN, expected a finite number");
+  // a cell is read as the command line's numbers are (parse_number), its place named
+  write_file(scratch() + "/inf.csv", "t,q1,q2,q3\n0,0,1e999,0\n");
+  refused({"view", "leg3", scratch() + "/inf.csv", "--out", page},
+          "inf.csv:2: column q2: '1e999' is not finite (overflow or infinity), expected a finite number");
+  write_file(scratch() + "/text.csv", "t,q1,q2,q3\n0,0,0,0.5rad\n");
+  refused({"view", "leg3", scratch() + "/text.csv", "--out", page}, "text.csv:2: column q3: '0.5rad' is not a number");
+  write_file(scratch() + "/empty.csv", "t,q1,q2,q3\n0,0,0,0\n0.1, ,0,0\n");
+  refused({"view", "leg3", scratch() + "/empty.csv", "--out", page}, "empty.csv:3: column q1: empty value, expected a number");
+  write_file(scratch() + "/time.csv", "t,q1,q2,q3\n-inf,0,0,0\n");
+  refused({"view", "leg3", scratch() + "/time.csv", "--out", page},
+          "time.csv:2: column t: '-inf' is not finite (overflow or infinity), expected a finite number");
   write_file(scratch() + "/back.csv", "t,q1\n0.2,0\n0.1,0\n");
   refused({"view", "leg3", scratch() + "/back.csv", "--out", page}, "back.csv:3: t = 0.1 is before");
   refused({"view", "nosuchmodel", simulate_leg3(), "--out", page}, "nosuchmodel");
+}
+
+TEST_CASE("view: a cell that underflows to a denormal is a number, as on the command line", "[input]") {
+  write_file(scratch() + "/tiny.csv", "t,q1,q2,q3\n0,5e-324,0,0\n1,0,-4.9e-324,0\n");
+  const Run r = run(TRIPODYN_EXE, {"view", "leg3", scratch() + "/tiny.csv", "--out", scratch() + "/tiny.html"});
+  INFO(r.err);
+  CHECK(r.status == 0);
 }
 
 TEST_CASE("view: the page holds the CSV's poses, coordinates it lacks at the posture", "[input]") {

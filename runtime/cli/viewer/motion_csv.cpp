@@ -5,10 +5,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
-#include <cerrno>
 #include <numeric>
-#include <cmath>
-#include <cstdlib>
 #include <fstream>
 
 #include "cli_common.hpp"
@@ -29,15 +26,6 @@ std::vector<std::string> split(const std::string& line) {
     while (!s.empty() && s.back() == ' ') s.pop_back();
   }
   return cells;
-}
-
-double cell_number(const std::string& cell, const std::string& where, const std::string& column) {
-  char* end = nullptr;
-  errno = 0;
-  const double v = cell.empty() ? NAN : std::strtod(cell.c_str(), &end);
-  if (cell.empty() || end != cell.c_str() + cell.size() || errno == ERANGE || !std::isfinite(v))
-    throw UsageError(fmt::format("{}: column {}: '{}' is not a finite number", where, column, cell));
-  return v;
 }
 
 void sort_by_time(Motion& m) {
@@ -89,7 +77,10 @@ Motion read_motion_csv(const std::string& path, const Model& model, const Eigen:
     const std::string where = fmt::format("{}:{}", path, row);
     if (cells.size() != header.size())
       throw UsageError(fmt::format("{}: {} cells for {} columns", where, cells.size(), header.size()));
-    const auto at = [&](int c) { return cell_number(cells[static_cast<std::size_t>(c)], where, header[static_cast<std::size_t>(c)]); };
+    // a cell as the command line's numbers are read: "x.csv:3: column q1: 'nan' is NaN, expected a finite number"
+    const auto at = [&](int c) {
+      return parse_number(cells[static_cast<std::size_t>(c)], fmt::format("{}: column {}", where, header[static_cast<std::size_t>(c)]));
+    };
     if (traj_col >= 0 && at(traj_col) != trajectory) continue;
     const double t = at(t_col);
     if (traj_col < 0 && !m.t.empty() && t < m.t.back())
