@@ -165,4 +165,8 @@ TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floque
   const Eigen::VectorXcd m1 = tripodyn::floquet_multipliers(*J1), m2 = tripodyn::floquet_multipliers(*J2);
   // moduli (a conjugate pair may come in either order); the map's own error ε ~ 1e-10 is ε/h ~ 1e-4 at h = 1e-6
   for (int i = 0; i < m1.size(); ++i) CHECK(std::abs(std::abs(m1(i)) - std::abs(m2(i))) < 1e-3);
+  // find_gait_fixed_point's DP and multipliers come from the variational equations: they are the differences'
+  CHECK((g.newton.jacobian - *J1).norm() <= 1e-4 * J1->norm());
+  REQUIRE(g.multipliers.size() == m1.size());
+  for (int i = 0; i < m1.size(); ++i) CHECK(std::abs(std::abs(g.multipliers(i)) - std::abs(m1(i))) < 1e-3);
 }
