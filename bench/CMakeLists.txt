@@ -67,8 +67,8 @@ target_link_libraries(tripodyn_bench_hybrid PRIVATE benchmark::benchmark tripody
 
 # The kick-and-swing gait: one step, the search for the gait, one step with its feasibility (bench_gait.cpp).
 add_executable(tripodyn_bench_gait bench_gait.cpp)
-target_link_libraries(tripodyn_bench_gait PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15)
+target_link_libraries(tripodyn_bench_gait PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15_gait)
 
 # tripodyn walk's loop: one kick-and-swing step of tripod15 and 1 000 steps (bench_walk.cpp).
 add_executable(tripodyn_bench_walk bench_walk.cpp)
-target_link_libraries(tripodyn_bench_walk PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15)
+target_link_libraries(tripodyn_bench_walk PRIVATE benchmark::benchmark tripodyn_runtime tripodyn_model_tripod15_gait)

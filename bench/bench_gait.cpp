@@ -8,10 +8,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/gait_feasibility.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
-#include "tripodyn/gait/gait_step_jacobian.hpp"
+#include "tripod15_gait.hpp"
 
 namespace {
 

@@ -6,8 +6,7 @@
 
 #include <benchmark/benchmark.h>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/walk.hpp"
+#include "tripod15_gait.hpp"
 
 namespace {
 

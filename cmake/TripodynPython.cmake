@@ -72,9 +72,16 @@ function(tripodyn_add_python_module target)
       string(APPEND analysis_calls "  tripodyn::python::bind_${analysis}<M>(cls);\n")
     endforeach()
   endif()
+  # a model with the gait's library (tripodyn_add_model's GAIT): its instances, not compiled again here
+  set(model_header "${ARG_NAME}.hpp")
+  set(gait_target "")
+  if(TARGET ${ARG_MODEL_TARGET}_gait)
+    set(model_header "${ARG_NAME}_gait.hpp")
+    set(gait_target ${ARG_MODEL_TARGET}_gait)
+  endif()
   file(CONFIGURE OUTPUT "${source}" CONTENT
 "// Written by tripodyn_add_python_module(): the Python module of model ${ARG_NAME}.
-#include \"${ARG_NAME}.hpp\"
+#include \"${model_header}\"
 #include \"tripodyn/python/bind_model.hpp\"
 ${analysis_includes}
 PYBIND11_MODULE(${module}, module) {
@@ -88,7 +95,7 @@ ${analysis_calls}}
   else()
     target_link_libraries(${target} PRIVATE tripodyn_runtime)
   endif()
-  target_link_libraries(${target} PRIVATE ${ARG_MODEL_TARGET} pybind11::headers Python3::Module)
+  target_link_libraries(${target} PRIVATE ${ARG_MODEL_TARGET} ${gait_target} pybind11::headers Python3::Module)
   # -O2: the bindings are glue around the model's own code (compiled as its library says)
   target_compile_options(${target} PRIVATE $<$<CONFIG:Release>:-O2>)
   set_target_properties(${target} PROPERTIES

@@ -6,8 +6,7 @@
 #include <cstdio>
 #include <string_view>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripod15_gait.hpp"
 
 int main(int argc, char** argv) {
   using M = tripodyn::models::tripod15;

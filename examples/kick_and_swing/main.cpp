@@ -5,8 +5,7 @@
 // log and the tilt.
 #include <cstdio>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/kick_and_swing_step.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 int main() {

@@ -92,7 +92,8 @@ set_source_files_properties(command_line.cpp command_list.cpp command_eval.cpp c
 set_source_files_properties(${figure_sources} PROPERTIES UNITY_GROUP figures)
 set_source_files_properties(command_gait.cpp gait_report.cpp gait_files.cpp command_walk.cpp PROPERTIES UNITY_GROUP gait)
 target_include_directories(tripodyn_cli_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
-target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt CLI11::CLI11)
+target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt
+  tripodyn_model_tripod15_gait tripodyn_model_tripod15_rt_gait CLI11::CLI11)
 target_compile_options(tripodyn_cli_commands PRIVATE -Wall -Wextra)
 
 add_executable(tripodyn main.cpp)

@@ -23,8 +23,6 @@
 #include "cli_common.hpp"
 #include "gait_report.hpp"
 #include "model_registry.hpp"
-#include "tripodyn/gait/gait_return_map.hpp"
-#include "tripodyn/gait/travelling_gait.hpp"
 
 namespace tripodyn::cli {
 

@@ -32,11 +32,7 @@
 #include "model_registry.hpp"
 #include "output_set.hpp"
 #include "plot_output.hpp"
-#include "tripod15.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
-#include "tripodyn/gait/step_feedback.hpp"
-#include "tripodyn/gait/travelling_gait.hpp"
-#include "tripodyn/gait/walk.hpp"
+#include "tripod15_gait.hpp"
 #include "walk_csv.hpp"
 
 namespace tripodyn::cli {

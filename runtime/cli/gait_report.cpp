@@ -9,11 +9,8 @@
 #include <algorithm>
 #include <cmath>
 
-#include "tripod15.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/analysis/motor_table.hpp"
-#include "tripodyn/gait/gait_feasibility.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
-#include "tripodyn/gait/travelling_gait.hpp"
 
 namespace tripodyn::cli {
 

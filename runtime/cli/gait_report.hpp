@@ -13,8 +13,8 @@
 #include <string>
 #include <vector>
 
-#include "tripod15_rt.hpp"
-#include "tripodyn/gait/kick_and_swing_step.hpp"
+#include "tripod15_gait.hpp"
+#include "tripod15_rt_gait.hpp"
 
 namespace tripodyn::cli {
 

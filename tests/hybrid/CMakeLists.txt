@@ -6,7 +6,7 @@
 tripodyn_add_test(tripodyn_hybrid_tests
   SOURCES test_hybrid_ball.cpp test_hybrid_tripod15.cpp test_hybrid_kick_and_swing.cpp test_hybrid_gait.cpp test_hybrid_friction_gait.cpp test_hybrid_models.cpp
           test_hybrid_no_allocation.cpp
-  LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_leg3)
+  LIBS tripodyn_runtime tripodyn_model_tripod15_gait tripodyn_model_leg3)
 target_compile_options(tripodyn_hybrid_tests PRIVATE -Wall -Wextra)
 target_include_directories(tripodyn_hybrid_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 set_tests_properties(tripodyn_hybrid_tests PROPERTIES LABELS runtime TIMEOUT 120)
@@ -15,7 +15,7 @@ set_tests_properties(tripodyn_hybrid_tests PROPERTIES LABELS runtime TIMEOUT 120
 # (the prototype): the fixed points take a few seconds each.
 tripodyn_add_test(tripodyn_gait_feasibility_tests
   SOURCES test_gait_feasibility.cpp
-  LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_tripod15_rt)
+  LIBS tripodyn_runtime tripodyn_model_tripod15_gait tripodyn_model_tripod15_rt_gait)
 target_compile_options(tripodyn_gait_feasibility_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_gait_feasibility_tests PROPERTIES LABELS runtime TIMEOUT 300)
 
@@ -23,7 +23,7 @@ set_tests_properties(tripodyn_gait_feasibility_tests PROPERTIES LABELS runtime T
 # a few dozen kick-and-swing steps, the gait's fixed point found once.
 tripodyn_add_test(tripodyn_gait_walk_tests
   SOURCES test_gait_walk.cpp
-  LIBS tripodyn_runtime tripodyn_model_tripod15)
+  LIBS tripodyn_runtime tripodyn_model_tripod15_gait)
 target_compile_options(tripodyn_gait_walk_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_gait_walk_tests PROPERTIES LABELS runtime TIMEOUT 300)
 

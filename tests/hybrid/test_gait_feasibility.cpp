@@ -15,10 +15,8 @@
 #include <regex>
 #include <sstream>
 
-#include "tripod15.hpp"
-#include "tripod15_rt.hpp"
-#include "tripodyn/gait/gait_feasibility.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripod15_gait.hpp"
+#include "tripod15_rt_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 using namespace tripodyn::gait;

@@ -18,9 +18,7 @@
 #include <cmath>
 #include <vector>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
-#include "tripodyn/gait/walk.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 namespace {

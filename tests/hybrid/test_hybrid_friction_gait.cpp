@@ -8,8 +8,7 @@
 #include <cmath>
 #include <string>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 using namespace tripodyn::gait;

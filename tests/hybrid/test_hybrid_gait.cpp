@@ -10,8 +10,7 @@
 #include <cmath>
 
 #include "dense_linear_algebra.hpp"
-#include "tripod15.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 using namespace tripodyn::gait;

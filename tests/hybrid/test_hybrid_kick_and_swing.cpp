@@ -8,8 +8,7 @@
 
 #include <cmath>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/kick_and_swing_step.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 namespace {

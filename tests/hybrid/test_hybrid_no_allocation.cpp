@@ -12,7 +12,7 @@
 #include "allocation_counter.hpp"
 #include "ball.hpp"
 #include "tripod15_scenes.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
+#include "tripod15_gait.hpp"
 
 
 using namespace tripodyn;

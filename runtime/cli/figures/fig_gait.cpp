@@ -11,7 +11,6 @@
 
 #include "figures/figure_registry.hpp"
 #include "gait_report.hpp"
-#include "tripodyn/gait/gait_return_map.hpp"
 
 namespace tripodyn::cli::figures {
 

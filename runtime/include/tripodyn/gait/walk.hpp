@@ -155,12 +155,24 @@ Vector<M> perturbed_velocity(Data<M>& data, const Vector<M>& q, const Vector<M>&
   return out;
 }
 
-/// Walks `steps` steps from (q0, q̇0), three feet on the ground at rest, at time 0. on_step(WalkStepStart)
-/// at each step's start, on_sample(WalkSample) at each output time, on_event(step, HybridEvent) for each
-/// event; on_sample returning false stops the walk (status ok, reason says so).
-template <analysis::TripodModel M, class OnStep, class OnSample, class OnEvent>
-WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const WalkOptions<M>& opt, OnStep&& on_step,
-                   OnSample&& on_sample, OnEvent&& on_event) {
+/// What a walk tells its caller. A class with virtual functions rather than three callables as template
+/// parameters, so that walk<M> is one function per model, compiled once (gait_instantiation.hpp).
+template <analysis::TripodModel M>
+class WalkObserver {
+ public:
+  virtual ~WalkObserver() = default;
+  /// At each step's start.
+  virtual void on_step(const WalkStepStart<M>&) {}
+  /// At each output time; false stops the walk (status ok, reason says so).
+  virtual bool on_sample(const WalkSample<M>&) { return true; }
+  /// For each event of step `step`.
+  virtual void on_event(int /*step*/, const HybridEvent<M>&) {}
+};
+
+/// Walks `steps` steps from (q0, q̇0), three feet on the ground at rest, at time 0, telling `observer`.
+template <analysis::TripodModel M>
+WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const WalkOptions<M>& opt,
+                   WalkObserver<M>& observer) {
   WalkResult<M> res;
   res.q = q0;
   res.qd = qd0;
@@ -182,7 +194,7 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
         opt.step_cycle.empty() ? opt.params : opt.step_cycle[static_cast<std::size_t>(k) % opt.step_cycle.size()];
     WalkStepStart<M> start{k, res.t, detail::robot_foot(2, turns), section_chart<M>(qs, qds), nominal};
     if (opt.feedback) start.params = opt.feedback->parameters(start.section);
-    on_step(static_cast<const WalkStepStart<M>&>(start));
+    observer.on_step(static_cast<const WalkStepStart<M>&>(start));
     StepController<M> inner(start.params, opt.model);
     inner.settle_from(qs);
     detail::RobotFrameController<M> control(inner, turns, res.t, origin, yaw);
@@ -198,12 +210,12 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
       const ConstrainedDynamicsResult cd = constrained_dynamics(check, q, qd, sample.tau, mode);
       sample.qdd = check.qdd;
       for (int c = 0; c < M::n_contacts; ++c) sample.force[static_cast<std::size_t>(c)] = cd.ok() ? check.force(c) : Vector3::Zero();
-      if (!on_sample(static_cast<const WalkSample<M>&>(sample))) return stopped_by_caller = true, false;
+      if (!observer.on_sample(static_cast<const WalkSample<M>&>(sample))) return stopped_by_caller = true, false;
       return true;
     };
     const auto r = simulate_hybrid(data, res.q, res.qd, Mode<M>::all(), control, res.t,
                                    res.t + step_end_time(start.params), observe, ho);
-    for (const auto& e : r.events) on_event(k, e);
+    for (const auto& e : r.events) observer.on_event(k, e);
     const int foot = start.kick_foot;
     const bool is_step = r.events.size() == 2 && r.events[0].kind == EventKind::lift_off && r.events[0].foot == foot &&
                          r.events[1].kind == EventKind::touchdown && r.events[1].foot == foot &&
@@ -230,6 +242,23 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
     ++res.steps_walked;
   }
   return res;
+}
+
+/// walk with three callables: on_step(WalkStepStart) at each step's start, on_sample(WalkSample) at each
+/// output time (false stops the walk), on_event(step, HybridEvent) for each event.
+template <analysis::TripodModel M, class OnStep, class OnSample, class OnEvent>
+WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const WalkOptions<M>& opt, OnStep&& on_step,
+                   OnSample&& on_sample, OnEvent&& on_event) {
+  struct Callables final : WalkObserver<M> {
+    OnStep& step;
+    OnSample& sample;
+    OnEvent& event;
+    Callables(OnStep& a, OnSample& b, OnEvent& c) : step(a), sample(b), event(c) {}
+    void on_step(const WalkStepStart<M>& s) override { step(s); }
+    bool on_sample(const WalkSample<M>& s) override { return sample(s); }
+    void on_event(int k, const HybridEvent<M>& e) override { event(k, e); }
+  } observer(on_step, on_sample, on_event);
+  return walk<M>(q0, qd0, steps, opt, static_cast<WalkObserver<M>&>(observer));
 }
 
 }  // namespace tripodyn::gait
