@@ -31,7 +31,7 @@ set_tests_properties(tripodyn_gait_walk_tests PROPERTIES LABELS runtime TIMEOUT 
 # walked 30 steps.
 tripodyn_add_test(tripodyn_travelling_gait_tests
   SOURCES test_travelling_gait.cpp
-  LIBS tripodyn_runtime tripodyn_model_tripod15)
+  LIBS tripodyn_runtime tripodyn_model_tripod15_gait)
 target_compile_options(tripodyn_travelling_gait_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_travelling_gait_tests PROPERTIES LABELS runtime TIMEOUT 300)
 
@@ -39,6 +39,6 @@ set_tests_properties(tripodyn_travelling_gait_tests PROPERTIES LABELS runtime TI
 # central differences of the map, tripod15 and the prototype (tripod15_rt); the linearisations it is built of.
 tripodyn_add_test(tripodyn_gait_variational_tests
   SOURCES test_gait_variational.cpp
-  LIBS tripodyn_runtime tripodyn_model_tripod15 tripodyn_model_tripod15_rt)
+  LIBS tripodyn_runtime tripodyn_model_tripod15_gait tripodyn_model_tripod15_rt_gait)
 target_compile_options(tripodyn_gait_variational_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_gait_variational_tests PROPERTIES LABELS runtime TIMEOUT 300)

@@ -21,10 +21,8 @@
 
 #include <cmath>
 
-#include "tripod15.hpp"
-#include "tripod15_rt.hpp"
-#include "tripodyn/gait/gait_fixed_point.hpp"
-#include "tripodyn/gait/gait_step_jacobian.hpp"
+#include "tripod15_gait.hpp"
+#include "tripod15_rt_gait.hpp"
 
 namespace {
 

@@ -15,9 +15,7 @@
 #include <numbers>
 #include <vector>
 
-#include "tripod15.hpp"
-#include "tripodyn/gait/travelling_gait.hpp"
-#include "tripodyn/gait/walk.hpp"
+#include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 namespace {

@@ -25,8 +25,10 @@
 #include "tripodyn/gait/gait_orbit.hpp"
 #include "tripodyn/gait/gait_return_map.hpp"
 #include "tripodyn/gait/gait_section.hpp"
+#include "tripodyn/gait/gait_step_jacobian.hpp"
 #include "tripodyn/gait/kick_and_swing_step.hpp"
 #include "tripodyn/gait/step_feedback.hpp"
+#include "tripodyn/gait/travelling_gait.hpp"
 #include "tripodyn/gait/walk.hpp"
 
 /// The gait's entry points for model M; `prefix` is `extern` (a declaration) or nothing (the definition).
@@ -39,11 +41,16 @@
   prefix template GaitOrbit<M> gait_orbit<M>(const SectionCoordinates&, const StepParameters&, const M::Params&,   \
                                              double);                                                              \
   prefix template GaitFeasibility<M> gait_feasibility<M>(const GaitOrbit<M>&, const M::Params&);                   \
+  prefix template GaitStepJacobian gait_step_jacobian<M>(const SectionCoordinates&, const StepParameters&,         \
+                                                        const M::Params&, const VariationalOptions&);              \
   prefix template SectionCoordinates rest_section<M>(const M::Params&);                                            \
   prefix template GaitFixedPoint find_gait_fixed_point<M>(const StepParameters&, const M::Params&, int,            \
-                                                          const FixedPointOptions&);                               \
+                                                          const FixedPointOptions&, GaitJacobian);                 \
+  prefix template GaitCycle gait_cycle<M>(const SectionCoordinates&, const CycleParameters&, const M::Params&,     \
+                                          bool, double);                                                           \
+  prefix template TravellingGait find_travelling_gait<M>(const TravelOptions&, const M::Params&);                  \
   prefix template StepLinearisation linearise_step<M>(const SectionCoordinates&, const StepParameters&,            \
-                                                      const M::Params&);                                           \
+                                                      const M::Params&, GaitJacobian);                             \
   prefix template StepFeedbackDesign design_step_feedback<M>(const SectionCoordinates&, const StepParameters&,     \
                                                              double, const M::Params&);                            \
   prefix template Vector<M> perturbed_velocity<M>(Data<M>&, const Vector<M>&, const Vector<M>&,                    \
