@@ -124,6 +124,24 @@ bool is_one_step(const EventLog<M>& events) {
          events[1].kind == EventKind::touchdown && events[1].foot == 2 && events[1].after == Mode<M>::all();
 }
 
+namespace detail {
+
+/// What the step did, from its touchdown: its period, translation, impact loss, turn and P(s).
+template <analysis::TripodModel M>
+void fill_step(const HybridEvent<M>& land, GaitStep& out) {
+  Vector<M> q1 = land.q, qd1 = land.qd_after;
+  out.period = land.t;
+  out.translation = q1.template head<2>();
+  out.impact_loss = land.kinetic_energy_before - land.kinetic_energy_after;
+  relabel<M>(q1, qd1);
+  out.yaw_turn = q1(3);
+  to_canonical_frame<M>(q1, qd1);
+  out.next = section_chart<M>(q1, qd1);
+  out.ok = true;
+}
+
+}  // namespace detail
+
 /// P(s) and what the step did; ok false (and reason) if the step is not lift-off then touchdown of foot C.
 /// friction: the simulator's μ (a slip stops the run: the step fails); infinity: no slip check.
 template <analysis::TripodModel M>
@@ -140,16 +158,7 @@ GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_p
   const auto r = simulate_hybrid(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params, friction));
   if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
   if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;
-  const auto& land = r.events[1];
-  Vector<M> q1 = land.q, qd1 = land.qd_after;
-  out.period = land.t;
-  out.translation = q1.template head<2>();
-  out.impact_loss = land.kinetic_energy_before - land.kinetic_energy_after;
-  relabel<M>(q1, qd1);
-  out.yaw_turn = q1(3);
-  to_canonical_frame<M>(q1, qd1);
-  out.next = section_chart<M>(q1, qd1);
-  out.ok = true;
+  detail::fill_step<M>(r.events[1], out);
   return out;
 }
 

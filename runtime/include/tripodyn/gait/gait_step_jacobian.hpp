@@ -109,20 +109,6 @@ bool tangent_touchdown(StepTangentFlow<M>& flow, const HybridEvent<M>& e, double
   return true;
 }
 
-/// What the step did, from its touchdown (as gait_step).
-template <analysis::TripodModel M>
-void fill_step(const HybridEvent<M>& land, GaitStep& out) {
-  Vector<M> q1 = land.q, qd1 = land.qd_after;
-  out.period = land.t;
-  out.translation = q1.template head<2>();
-  out.impact_loss = land.kinetic_energy_before - land.kinetic_energy_after;
-  relabel<M>(q1, qd1);
-  out.yaw_turn = q1(3);
-  to_canonical_frame<M>(q1, qd1);
-  out.next = section_chart<M>(q1, qd1);
-  out.ok = true;
-}
-
 }  // namespace detail
 
 /// P(s) and DP(s) by the variational equations (VariationalOptions); ok false (and reason) where gait_step
