@@ -107,12 +107,9 @@ class GaitCommand final : public Command {
     GaitRequest req;
     req.step = travel_opt_->count() > 0 ? gait::travel_base_parameters() : gait::gait_parameters();
     if (travel_opt_->count() > 0) {
-      req.travel = parse_number(travel_, "--travel");
-      if (!(req.travel > 0.0 && req.travel <= 0.05))
-        throw UsageError(fmt::format("--travel: the advance a step in (0, 0.05] m, got {}", travel_));
-      req.travel_direction = parse_number(travel_direction_, "--travel-direction");
-      if (!(std::fabs(req.travel_direction) <= 4.0))
-        throw UsageError(fmt::format("--travel-direction: an angle in [-4, 4] rad, got {}", travel_direction_));
+      const TravelArguments t = parse_travel(travel_, travel_direction_);
+      req.travel = t.step_length;
+      req.travel_direction = t.direction;
     }
     req.dt = parse_number(dt_, "--dt");
     if (!(req.dt >= 1e-5 && req.dt <= 1e-2)) throw UsageError(fmt::format("--dt: in [1e-5, 1e-2] s, got {}", dt_));

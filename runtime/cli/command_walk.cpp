@@ -29,6 +29,7 @@
 #include <optional>
 
 #include "cli_common.hpp"
+#include "gait_report.hpp"
 #include "model_registry.hpp"
 #include "output_set.hpp"
 #include "plot_output.hpp"
@@ -156,12 +157,9 @@ class WalkCommand final : public Command {
       if (feedback_)
         throw UsageError("--travel: not with --feedback (the correction is designed about a period-1 gait; the "
                          "travelling gait is stable open-loop)");
-      r.travel = parse_number(travel_, "--travel");
-      if (!(r.travel > 0.0 && r.travel <= 0.05))
-        throw UsageError(fmt::format("--travel: the advance a step in (0, 0.05] m, got {}", travel_));
-      r.travel_direction = parse_number(travel_direction_, "--travel-direction");
-      if (!(std::fabs(r.travel_direction) <= 4.0))
-        throw UsageError(fmt::format("--travel-direction: an angle in [-4, 4] rad, got {}", travel_direction_));
+      const TravelArguments t = parse_travel(travel_, travel_direction_);
+      r.travel = t.step_length;
+      r.travel_direction = t.direction;
     }
     r.perturb = parse_number(perturb_, "--perturb");
     if (!(std::abs(r.perturb) <= 1.0))

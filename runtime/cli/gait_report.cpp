@@ -9,6 +9,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "cli_common.hpp"
 #include "tripod15_gait.hpp"
 #include "tripodyn/analysis/motor_table.hpp"
 
@@ -185,6 +186,17 @@ GaitReport compute_travel(const GaitRequest& req, const typename M::Params& para
 }
 
 }  // namespace
+
+TravelArguments parse_travel(const std::string& travel, const std::string& direction) {
+  TravelArguments t;
+  t.step_length = parse_number(travel, "--travel");
+  if (!(t.step_length > 0.0 && t.step_length <= 0.05))
+    throw UsageError(fmt::format("--travel: the advance a step in (0, 0.05] m, got {}", travel));
+  t.direction = parse_number(direction, "--travel-direction");
+  if (!(std::fabs(t.direction) <= 4.0))
+    throw UsageError(fmt::format("--travel-direction: an angle in [-4, 4] rad, got {}", direction));
+  return t;
+}
 
 models::tripod15_rt::Params prototype_params() {
   models::tripod15_rt::Params p;

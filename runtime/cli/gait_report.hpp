@@ -86,6 +86,14 @@ struct GaitReport {
 /// Finds the gait and measures it (throws nothing: a failed search is found = false or periodic = false).
 GaitReport compute_gait_report(const GaitRequest& req);
 
+/// --travel and --travel-direction, read and checked (gait and walk): the advance a step in (0, 0.05] m,
+/// the direction in [-4, 4] rad; a UsageError that names the option otherwise.
+struct TravelArguments {
+  double step_length = 0.0;
+  double direction = 0.0;
+};
+TravelArguments parse_travel(const std::string& travel, const std::string& direction);
+
 /// The command's JSON: exactly periodic, residual, period_s, step_length_m, heading_change_rad,
 /// floquet_multipliers, stable, max_abs_torque_Nm, motor_limit_ratio, min_normal_force_N, max_friction_ratio,
 /// energy_per_step_J, cost_of_transport (null: the gait steps in place), section_state, events; and travel
