@@ -71,13 +71,22 @@ std::string tilt_plot(const GaitReport& r, const std::string& csv) {
                    r.touchdown_pitch_rate_after);
   s += fmt::format("set arrow from {},{} to {},{} dt 2 lc 'dark-green'\n", r.touchdown_pitch, r.touchdown_pitch_rate_after,
                    first.q[4], first.qd[4]);
+  // one line a step: the travelling gait's next step starts at the section, not where the last one landed
   const std::string data = gnuplot_file(csv);
+  std::string steps;
+  const std::vector<std::size_t>& starts = r.step_first_sample;
+  for (std::size_t k = 0; k < std::max<std::size_t>(starts.size(), 1); ++k) {
+    const std::size_t from = starts.empty() ? 0 : starts[k], to = k + 1 < starts.size() ? starts[k + 1] - 1 : last;
+    steps += fmt::format("{} using {}:{} every ::{}::{} with lines lw 2 lc 'blue' {}, ", k == 0 ? data : "''",
+                         col_q + 4, col_qd + 4, from, to,
+                         k == 0 ? "title 'section to touchdown (three-leg stance, then two)'" : "notitle");
+  }
   s += fmt::format(
-      "plot {0} using {1}:{2} with lines lw 2 lc 'blue' title 'section to touchdown (three-leg stance, then two)', "
+      "plot {4}"
       "'' using {1}:{2} every ::0::0 with points pt 7 ps 2 lc 'black' title 'the section (just after the touchdown, relabelled)', "
       "'' using {1}:{2} every ::{3}::{3} with points pt 5 ps 1.5 lc 'red' title 'touchdown; the red arrow: the impact', "
       "NaN with lines dt 2 lc 'dark-green' title 'relabelling (A, B, C) <- (B, C, A): back to the section'\n",
-      data, col_q + 4, col_qd + 4, last);
+      data, col_q + 4, col_qd + 4, last, steps);
   return s;
 }
 

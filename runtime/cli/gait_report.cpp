@@ -167,6 +167,7 @@ GaitReport compute_travel(const GaitRequest& req, const typename M::Params& para
     const gait::GaitOrbit<M> orbit = gait::gait_orbit<M>(s, g.steps[k], params, req.dt);
     if (!orbit.ok) return r.failure = orbit.reason, r;
     if (k == 0) r.section_q = to_array(orbit.q0), r.section_qd = to_array(orbit.qd0);
+    r.step_first_sample.push_back(r.samples.size());
     copy_samples(orbit, r, r.period);
     f.push_back(gait::gait_feasibility<M>(orbit, params));
     r.period += orbit.step.period;

@@ -81,6 +81,7 @@ struct GaitReport {
   double cycle_heading_change = 0.0;                   ///< rad
   std::vector<std::array<double, 2>> landing_offsets;  ///< each step's (step, step_side), m
   std::vector<double> step_periods;                    ///< s
+  std::vector<std::size_t> step_first_sample;          ///< where each step's samples start in `samples`
 };
 
 /// Finds the gait and measures it (throws nothing: a failed search is found = false or periodic = false).
