@@ -4,7 +4,9 @@
 // dopri5 at 1e-10), DP at the fixed point both ways (the variational
 // equations along one step; central differences, 30 steps), the whole search
 // for the gait both ways (four warm-up steps, Newton, the multipliers, the
-// measured step), and one step sampled with its feasibility numbers.
+// measured step), one step sampled with its feasibility numbers, and the
+// travelling gait (a period-3 orbit, 18 unknowns): its Newton Jacobian and
+// its whole search, both ways.
 
 #include <benchmark/benchmark.h>
 
@@ -66,6 +68,37 @@ void BM_gait_find_fixed_point(benchmark::State& state) {
 }
 // argument 0: DP from the variational equations, 1: by central differences
 BENCHMARK(BM_gait_find_fixed_point)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(2);
+
+void BM_travelling_gait_search(benchmark::State& state) {
+  TravelOptions opt;
+  opt.jacobian = state.range(0) == 0 ? GaitJacobian::variational : GaitJacobian::differences;
+  int newton = 0;
+  for (auto _ : state) {
+    const TravellingGait g = find_travelling_gait<T15>(opt);
+    if (!g.newton.converged) state.SkipWithError(g.newton.reason);
+    newton = g.newton.iterations;
+    benchmark::DoNotOptimize(g.newton.x.data());
+  }
+  state.counters["newton_steps"] = newton;
+}
+// argument 0: DF from the steps' variational equations, 1: by central differences (108 steps a Jacobian)
+BENCHMARK(BM_travelling_gait_search)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
+
+void BM_travelling_gait_jacobian(benchmark::State& state) {
+  TravelOptions opt;
+  static const TravellingGait g = find_travelling_gait<T15>(opt);
+  const Eigen::VectorXd z = g.newton.x;
+  const Eigen::Vector2d target = 3.0 * opt.step_length * Eigen::Vector2d(std::cos(opt.direction), std::sin(opt.direction));
+  const auto F = travel_equations<T15>(opt.base, target, {});
+  for (auto _ : state) {
+    const auto J = state.range(0) == 0 ? travel_jacobian<T15>(z, opt.base)
+                                       : tripodyn::central_difference_jacobian(F, z, opt.newton.jacobian_step);
+    if (!J) state.SkipWithError("a step near z* fails");
+    benchmark::DoNotOptimize(J->data());
+  }
+}
+// DF at z* of the travelling gait: argument 0 the chain rule through the variational equations, 1 differences
+BENCHMARK(BM_travelling_gait_jacobian)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 void BM_gait_orbit_feasibility(benchmark::State& state) {
   const SectionCoordinates s = fixed_point();

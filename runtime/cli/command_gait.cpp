@@ -1,5 +1,6 @@
 // tripodyn gait tripod15 [--prototype] [--param NAME=VALUE].. [--gait NAME=VALUE].. [--dt DT] [--out DIR]
-//                        [--prefix NAME] [--travel L [--travel-direction RAD]] [--json]
+//                        [--prefix NAME] [--travel L [--travel-direction RAD]]
+//                        [--jacobian variational|differences] [--json]
 //
 // The periodic kick-and-swing gait (runtime tripodyn/gait/, docs/gait.md):
 // the fixed point of the step's return map by Newton shooting, its Floquet
@@ -10,7 +11,9 @@
 // lengths) with --prototype (models/prototype.urdf's numbers) or --param.
 // --travel L: the travelling gait instead, a period-3 orbit advancing L a
 // step (gait/travelling_gait.hpp; its base step is travel_base_parameters(),
-// which --gait changes). --out writes the CSV of one step (the travelling
+// which --gait changes). --jacobian: how Newton's Jacobian and the
+// multipliers' DP are computed (the variational equations, the default, or
+// central differences of the return map). --out writes the CSV of one step (the travelling
 // gait's three) and three plots (gait_files.cpp). The
 // last line of stdout is the JSON with --json (gait_report.hpp lists its
 // fields). Exit 3 if no fixed point is found (the JSON says periodic false).
@@ -78,6 +81,10 @@ class GaitCommand final : public Command {
         ->type_name("RAD")
         ->needs(travel_opt_)
         ->capture_default_str();
+    app_->add_option("--jacobian", jacobian_,
+                     "Newton's Jacobian and the multipliers' DP: variational (equations) or differences (central)")
+        ->type_name("variational|differences")
+        ->capture_default_str();
     app_->add_option("--dt", dt_, "Output interval of the orbit's samples, s")->type_name("DT")->capture_default_str();
     app_->add_option("--out", out_, "Write PREFIX.csv and three PNG plots of one step into this folder")->type_name("DIR");
     app_->add_option("--prefix", prefix_, "File name prefix in --out")->type_name("NAME")->capture_default_str();
@@ -111,6 +118,7 @@ class GaitCommand final : public Command {
       req.travel = t.step_length;
       req.travel_direction = t.direction;
     }
+    req.jacobian = parse_jacobian(jacobian_);
     req.dt = parse_number(dt_, "--dt");
     if (!(req.dt >= 1e-5 && req.dt <= 1e-2)) throw UsageError(fmt::format("--dt: in [1e-5, 1e-2] s, got {}", dt_));
     req.runtime_model = prototype_ || !params_.empty();
@@ -164,7 +172,7 @@ class GaitCommand final : public Command {
 
   CLI::App* app_ = nullptr;
   CLI::Option* travel_opt_ = nullptr;
-  std::string model_, dt_ = "1e-3", out_, prefix_ = "gait", travel_,
+  std::string model_, dt_ = "1e-3", out_, prefix_ = "gait", travel_, jacobian_ = "variational",
       travel_direction_ = fmt::format("{}", gait::travel_direction_least_side);
   std::vector<std::string> params_, gait_;
   bool prototype_ = false, json_ = false;

@@ -103,7 +103,7 @@ template <class M>
 GaitReport compute(const GaitRequest& req, const typename M::Params& params) {
   GaitReport r;
   r.robot = req.robot;
-  const gait::GaitFixedPoint g = gait::find_gait_fixed_point<M>(req.step, params);
+  const gait::GaitFixedPoint g = gait::find_gait_fixed_point<M>(req.step, params, 4, {}, req.jacobian);
   copy_newton(g.newton, g.multipliers, r);
   const gait::SectionCoordinates s(g.newton.x);
   const gait::GaitOrbit<M> orbit = gait::gait_orbit<M>(s, req.step, params, req.dt);
@@ -157,6 +157,7 @@ GaitReport compute_travel(const GaitRequest& req, const typename M::Params& para
   opt.step_length = req.travel;
   opt.direction = req.travel_direction;
   opt.base = req.step;
+  opt.jacobian = req.jacobian;
   const gait::TravellingGait g = gait::find_travelling_gait<M>(opt, params);
   copy_newton(g.newton, g.multipliers, r);
   r.cycle_steps = gait::cycle_steps;
@@ -197,6 +198,12 @@ TravelArguments parse_travel(const std::string& travel, const std::string& direc
   if (!(std::fabs(t.direction) <= 4.0))
     throw UsageError(fmt::format("--travel-direction: an angle in [-4, 4] rad, got {}", direction));
   return t;
+}
+
+gait::GaitJacobian parse_jacobian(const std::string& text) {
+  if (text == "variational") return gait::GaitJacobian::variational;
+  if (text == "differences") return gait::GaitJacobian::differences;
+  throw UsageError(fmt::format("--jacobian: expected variational or differences, got '{}'", text));
 }
 
 models::tripod15_rt::Params prototype_params() {

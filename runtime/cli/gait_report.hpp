@@ -28,6 +28,8 @@ struct GaitRequest {
   /// `step` is then its base step (gait::travel_base_parameters() by default)
   double travel = 0.0;
   double travel_direction = 0.0;  ///< its direction in the first step's frame, rad
+  /// how Newton's Jacobian and the multipliers' DP are computed (--jacobian)
+  gait::GaitJacobian jacobian = gait::GaitJacobian::variational;
   std::string robot = "tripod15";  ///< how the summary and the plots name the robot
 };
 
@@ -94,6 +96,10 @@ struct TravelArguments {
   double direction = 0.0;
 };
 TravelArguments parse_travel(const std::string& travel, const std::string& direction);
+
+/// --jacobian, read and checked: "variational" (the variational equations, the default) or "differences"
+/// (central differences of the return map); a UsageError that names the option otherwise.
+gait::GaitJacobian parse_jacobian(const std::string& text);
 
 /// The command's JSON: exactly periodic, residual, period_s, step_length_m, heading_change_rad,
 /// floquet_multipliers, stable, max_abs_torque_Nm, motor_limit_ratio, min_normal_force_N, max_friction_ratio,

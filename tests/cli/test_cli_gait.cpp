@@ -3,7 +3,8 @@
 // every multiplier inside the unit circle, the motor ratio from the torques
 // and Table 3.10's 0.6734565 N m, the events a lift-off of foot C then its
 // touchdown at the period, a section state in the canonical frame; the
-// prototype's run and its files (the CSV's torques are the JSON's); bad
+// prototype's run and its files (the CSV's torques are the JSON's); the
+// gait found with --jacobian differences is the variational default's; bad
 // options exit 2 with a message and write nothing.
 
 #include <sys/stat.h>
@@ -132,6 +133,30 @@ TEST_CASE("gait tripod15 --prototype --out: the prototype's gait and its files",
   for (std::size_t i = 0; i < 15; ++i) CHECK(worst[i] == tau[i]);
 }
 
+TEST_CASE("gait tripod15 --jacobian differences: the gait found with the variational DP's", "[cli][gait]") {
+  const Run v = gait({"tripod15", "--jacobian", "variational", "--json"});
+  const Run d = gait({"tripod15", "--jacobian", "differences", "--json"});
+  INFO(v.err << d.err);
+  REQUIRE(v.status == 0);
+  REQUIRE(d.status == 0);
+  const json a = last_line_json(v.out), b = last_line_json(d.out);
+  check_gait_json(a);
+  check_gait_json(b);
+  // two fixed points within Newton's 1e-9 of P(s) = s, the same orbit; DP by the two methods agrees to the
+  // differences' noise (1e-5 steps: about 1e-5 an entry), and so do the multipliers that are not the hold's
+  CHECK(a["residual"].get<double>() <= 1e-9);
+  CHECK(b["residual"].get<double>() <= 1e-9);
+  CHECK(a["period_s"].get<double>() == Approx(b["period_s"].get<double>()).margin(1e-7));
+  CHECK(a["step_length_m"].get<double>() == Approx(b["step_length_m"].get<double>()).margin(1e-7));
+  const auto qa = a["section_state"]["q"].get<std::vector<double>>(), qb = b["section_state"]["q"].get<std::vector<double>>();
+  for (std::size_t i = 0; i < qa.size(); ++i) CHECK(qa[i] == Approx(qb[i]).margin(1e-7));
+  const auto modulus = [](const json& m) { return std::hypot(m[0].get<double>(), m[1].get<double>()); };
+  for (std::size_t i = 0; i < 4; ++i) {
+    INFO("multiplier " << i);
+    CHECK(modulus(a["floquet_multipliers"][i]) == Approx(modulus(b["floquet_multipliers"][i])).epsilon(1e-3));
+  }
+}
+
 TEST_CASE("gait: bad options exit 2 with a message and write nothing", "[cli][gait]") {
   const std::string dir = scratch() + "/bad";
   const std::vector<std::pair<std::vector<std::string>, std::string>> cases{
@@ -149,6 +174,8 @@ TEST_CASE("gait: bad options exit 2 with a message and write nothing", "[cli][ga
       {{"tripod15", "--travel", "0.5"}, "--travel"},
       {{"tripod15", "--travel-direction", "0.1"}, "--travel"},
       {{"tripod15", "--travel", "0.003", "--travel-direction", "nan"}, "--travel-direction"},
+      {{"tripod15", "--jacobian", "exact"}, "--jacobian"},
+      {{"tripod15", "--jacobian", ""}, "--jacobian"},
   };
   for (const auto& [args, word] : cases) {
     std::vector<std::string> a = args;

@@ -35,6 +35,15 @@ tripodyn_add_test(tripodyn_travelling_gait_tests
 target_compile_options(tripodyn_travelling_gait_tests PRIVATE -Wall -Wextra)
 set_tests_properties(tripodyn_travelling_gait_tests PROPERTIES LABELS runtime TIMEOUT 300)
 
+# The travelling gait's Newton Jacobian from the variational equations (gait/travelling_gait_jacobian.hpp)
+# against the central differences of its equations, and the gait found with it against the gait found by
+# differences.
+tripodyn_add_test(tripodyn_travelling_gait_jacobian_tests
+  SOURCES test_travelling_gait_jacobian.cpp
+  LIBS tripodyn_runtime tripodyn_model_tripod15_gait)
+target_compile_options(tripodyn_travelling_gait_jacobian_tests PRIVATE -Wall -Wextra)
+set_tests_properties(tripodyn_travelling_gait_jacobian_tests PROPERTIES LABELS runtime TIMEOUT 300)
+
 # DP of the gait's return map from the variational equations (tripodyn/gait/gait_step_jacobian.hpp) against
 # central differences of the map, tripod15 and the prototype (tripod15_rt); the linearisations it is built of.
 tripodyn_add_test(tripodyn_gait_variational_tests

@@ -3,8 +3,8 @@
 //   * the three steps taken one by one from s*, their frames composed here as homogeneous matrices,
 //     come back to s* and move the ground by the prescribed translation 3 L (cos θ, sin θ) with no
 //     turn; every foot and the platform move by that same vector (a translation, not a rotation);
-//   * DP₃ is the product of the three steps' DP (chain rule, each by central differences here), and
-//     its eigenvalues lie inside the unit circle;
+//   * DP₃'s eigenvalues lie inside the unit circle (DP₃ and Newton's Jacobian, from the variational
+//     equations, against central differences: test_travelling_gait_jacobian.cpp);
 //   * 30 steps walked in the robot's own frame (gait::walk, the step parameters applied cyclically)
 //     start every step on the orbit's section state and move the platform by 10 · 3 L along θ;
 //   * a displaced foot comes back to the orbit open-loop (the cycles' deviations shrink).
@@ -98,26 +98,13 @@ TEST_CASE("travelling gait: three different steps return to s* and translate the
   CHECK(std::abs(g.steps[1].step_side - g.steps[2].step_side) > 1e-3);
 }
 
-TEST_CASE("travelling gait: DP3 is the product of the steps' DP, its multipliers inside the unit circle",
-          "[hybrid][gait][travel]") {
+TEST_CASE("travelling gait: DP3's multipliers lie inside the unit circle", "[hybrid][gait][travel]") {
   const gait::TravellingGait& g = travelling();
   REQUIRE(g.newton.converged);
   REQUIRE(g.jacobian.rows() == 15);
-  Eigen::MatrixXd product = Eigen::MatrixXd::Identity(15, 15);
-  gait::SectionCoordinates s = g.section;
-  for (std::size_t k = 0; k < 3; ++k) {
-    const auto J = tripodyn::central_difference_jacobian(gait::gait_map<W>(g.steps[k]), Eigen::VectorXd(s), 1e-5);
-    REQUIRE(J);
-    product = *J * product;
-    const gait::GaitStep st = gait::gait_step<W>(s, g.steps[k]);
-    REQUIRE(st.ok);
-    s = st.next;
-  }
-  CHECK((product - g.jacobian).norm() <= 1e-4 * g.jacobian.norm());
-  const Eigen::VectorXcd mu = tripodyn::floquet_multipliers(product);
-  for (int i = 0; i < mu.size(); ++i) CHECK(std::abs(mu(i)) < 1.0);
   REQUIRE(g.multipliers.size() == 15);
-  CHECK(std::abs(g.multipliers(0)) == Approx(std::abs(mu(0))).epsilon(1e-3));
+  for (int i = 0; i < g.multipliers.size(); ++i) CHECK(std::abs(g.multipliers(i)) < 1.0);
+  CHECK((tripodyn::floquet_multipliers(g.jacobian) - g.multipliers).norm() == 0.0);
 }
 
 TEST_CASE("travelling gait: 30 steps walked in the robot's frame move the platform by ten cycles' translation",

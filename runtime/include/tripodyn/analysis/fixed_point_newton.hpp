@@ -53,6 +53,7 @@ struct FixedPointResult {
   double residual = 0.0;      ///< ‖P(x) − x‖ at x
   int iterations = 0;         ///< Newton steps taken
   Eigen::MatrixXd jacobian;   ///< DP at the last point it was computed (x* if converged and a step was taken)
+  Eigen::VectorXd jacobian_at;  ///< that point
 };
 
 namespace detail {
@@ -73,7 +74,7 @@ FixedPointResult damped_newton(Residual&& F, Jacobian&& jacobian, System&& syste
   res.residual = f.norm();
   const auto update_jacobian = [&] {
     std::optional<Eigen::MatrixXd> J = jacobian(res.x);
-    if (J) res.jacobian = std::move(*J);
+    if (J) res.jacobian = std::move(*J), res.jacobian_at = res.x;
     return J.has_value();
   };
   for (;;) {
@@ -110,6 +111,14 @@ FixedPointResult newton_root(Fn&& F, const Eigen::VectorXd& z0, const FixedPoint
   const auto jacobian = [&](const Eigen::VectorXd& z) { return central_difference_jacobian(F, z, opt.jacobian_step); };
   const auto system = [](const Eigen::MatrixXd& J) -> const Eigen::MatrixXd& { return J; };
   return detail::damped_newton(F, jacobian, system, z0, opt, false, "the map is undefined at a difference sample");
+}
+
+/// newton_root with DF(z) from `jacobian` (z -> std::optional<Eigen::MatrixXd>, nullopt where it is
+/// undefined), e.g. a chain rule through variational equations.
+template <class Fn, class Jacobian>
+FixedPointResult newton_root(Fn&& F, Jacobian&& jacobian, const Eigen::VectorXd& z0, const FixedPointOptions& opt = {}) {
+  const auto system = [](const Eigen::MatrixXd& J) -> const Eigen::MatrixXd& { return J; };
+  return detail::damped_newton(F, jacobian, system, z0, opt, false, "the Jacobian is undefined at the iterate");
 }
 
 /// Newton's method on F(x) = P(x) − x: (DP − I) δ = −F, the same damped

@@ -29,6 +29,7 @@
 #include "tripodyn/gait/kick_and_swing_step.hpp"
 #include "tripodyn/gait/step_feedback.hpp"
 #include "tripodyn/gait/travelling_gait.hpp"
+#include "tripodyn/gait/travelling_gait_jacobian.hpp"
 #include "tripodyn/gait/walk.hpp"
 
 /// The gait's entry points for model M; `prefix` is `extern` (a declaration) or nothing (the definition).
@@ -49,6 +50,10 @@
   prefix template GaitCycle gait_cycle<M>(const SectionCoordinates&, const CycleParameters&, const M::Params&,     \
                                           bool, double);                                                           \
   prefix template TravellingGait find_travelling_gait<M>(const TravelOptions&, const M::Params&);                  \
+  prefix template std::optional<Eigen::MatrixXd> cycle_jacobian<M>(const SectionCoordinates&, const CycleParameters&, \
+                                                                  const M::Params&, const VariationalOptions&);   \
+  prefix template std::optional<Eigen::MatrixXd> travel_jacobian<M>(const Eigen::VectorXd&, const StepParameters&,   \
+                                                                   const M::Params&, const VariationalOptions&);  \
   prefix template StepLinearisation linearise_step<M>(const SectionCoordinates&, const StepParameters&,            \
                                                       const M::Params&, GaitJacobian);                             \
   prefix template StepFeedbackDesign design_step_feedback<M>(const SectionCoordinates&, const StepParameters&,     \

@@ -5,7 +5,9 @@
 /// three-leg stance from the section to the lift-off (split at kick_start
 /// and at the pull's switch, where τ is not smooth in t), the lift-off's
 /// saltation, the swing, the touchdown's event-time correction and impact
-/// derivative, and the derivative of the chart of the relabelled landing.
+/// derivative, and the derivative of the chart of the relabelled landing
+/// (and of the step's translation and turn, which the travelling gait's
+/// cycle composes: travelling_gait_jacobian.hpp).
 #include "tripodyn/gait/gait_variational.hpp"
 
 namespace tripodyn::gait {
@@ -145,6 +147,7 @@ GaitStepJacobian gait_step_jacobian(const SectionCoordinates& s, const StepParam
   out.rhs_evaluations = flow.evaluations;
   if (!ok) return out.reason = "the variational equations failed (a singular state or no acceptable step)", out;
   out.jacobian = landing_section_jacobian<M>(land.q, land.qd_after) * Phi;
+  out.motion_jacobian = landing_motion_jacobian<M>(land.q) * Phi.template topRows<M::nq>();
   out.ok = true;
   return out;
 }

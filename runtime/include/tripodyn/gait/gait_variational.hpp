@@ -26,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <functional>
+#include <numbers>
 
 #include <boost/numeric/odeint/integrate/integrate_adaptive.hpp>
 #include <boost/numeric/odeint/stepper/generation.hpp>
@@ -54,6 +55,8 @@ struct GaitStepJacobian {
   const char* reason = "";
   GaitStep step{};                                                                 ///< P(s) and the step
   Eigen::Matrix<double, 15, 15> jacobian = Eigen::Matrix<double, 15, 15>::Zero();  ///< DP(s)
+  /// ∂(translation x, y, yaw_turn)/∂s of the step (GaitStep's: the travelling gait's cycle composes them)
+  Eigen::Matrix<double, 3, 15> motion_jacobian = Eigen::Matrix<double, 3, 15>::Zero();
   ControllerTangent controller = ControllerTangent::analytic;                      ///< the controller's tangent used
   std::size_t rhs_evaluations = 0;                                                 ///< of the variational system
 };
@@ -78,6 +81,28 @@ Eigen::Matrix<double, 15, 2 * M::nq> landing_section_jacobian(const Vector<M>& q
     up += h;
     um -= h;
     G.col(i) = (landing_section<M>(qp, vp) - landing_section<M>(qm, vm)) / (up - um);
+  }
+  return G;
+}
+
+/// ∂(translation x, y, yaw_turn)/∂q of the step landing at q (gait_return_map's fill_step: the platform's x, y,
+/// and the yaw of the relabelled frame), 3 x nq; the yaw's row by central differences (step 1e-6), its
+/// difference taken modulo 2π.
+template <analysis::TripodModel M>
+Eigen::Matrix<double, 3, M::nq> landing_motion_jacobian(const Vector<M>& q) {
+  Eigen::Matrix<double, 3, M::nq> G = Eigen::Matrix<double, 3, M::nq>::Zero();
+  G(0, 0) = G(1, 1) = 1.0;
+  const auto relabelled_yaw = [](Vector<M> x) {
+    Vector<M> v = Vector<M>::Zero();
+    relabel<M>(x, v);
+    return x(3);
+  };
+  for (int i = 3; i < 6; ++i) {  // the yaw of R(ypr) Rz(α): the platform's Euler angles alone
+    Vector<M> qp = q, qm = q;
+    const double h = 1e-6 * std::max(1.0, std::abs(q(i)));
+    qp(i) += h;
+    qm(i) -= h;
+    G(2, i) = std::remainder(relabelled_yaw(qp) - relabelled_yaw(qm), 2.0 * std::numbers::pi) / (qp(i) - qm(i));
   }
   return G;
 }

@@ -21,8 +21,11 @@
 /// platform's move over the three steps in the first step's frame, T* =
 /// 3 L (cos θ, sin θ) for an advance L a step in the direction θ, and Δψ the
 /// frame's turn over the cycle less 2π (three relabellings): the net heading
-/// change. The Floquet multipliers are those of the three-step map's DP₃ at s*
-/// (central differences).
+/// change. Newton's DF is the chain rule through the three steps' variational
+/// equations (travelling_gait_jacobian.hpp), or central differences of F
+/// (GaitJacobian::differences, 108 steps a Jacobian). The Floquet
+/// multipliers are those of the three-step map's DP₃ at s* (the product of
+/// the steps' DP, or central differences of P₃).
 
 #include <array>
 #include <cmath>
@@ -32,15 +35,12 @@
 #include <Eigen/Dense>
 
 #include "tripodyn/analysis/fixed_point_newton.hpp"
+#include "tripodyn/gait/gait_cycle.hpp"
 #include "tripodyn/gait/gait_fixed_point.hpp"
 #include "tripodyn/gait/gait_return_map.hpp"
+#include "tripodyn/gait/travelling_gait_jacobian.hpp"
 
 namespace tripodyn::gait {
-
-/// Steps in the travelling gait's cycle.
-inline constexpr int cycle_steps = 3;
-/// The three steps' parameters, in the order they are walked.
-using CycleParameters = std::array<StepParameters, cycle_steps>;
 
 /// The base step of the travelling gait: the friction-feasible one with the sideways offset's smoothstep
 /// ending at the touchdown (as in the turning gait: the foot at rest sideways when it lands) and a stiffer
@@ -58,67 +58,6 @@ inline StepParameters travel_base_parameters() {
 /// sideways offset max_k w_k |sin(θ − k · 2π/3)| least: 0.397 |D| at −23.4°.
 inline constexpr double travel_direction_least_side = -0.4084;
 
-/// The three steps' parameters: base with step k's landing offset w_k Rz(−k α) D added to (step, step_side)
-/// and e to step_side; α the relabelling's turn (2π/3).
-template <analysis::TripodModel M>
-CycleParameters travel_cycle_parameters(const StepParameters& base, const Eigen::Vector2d& D, double side_trim) {
-  CycleParameters c;
-  for (int k = 0; k < cycle_steps; ++k) {
-    const double w = 1.0 - static_cast<double>(k) / cycle_steps;
-    const Eigen::Vector2d d = w * (Eigen::Rotation2Dd(-k * relabelling_turn<M>()) * D);
-    StepParameters& p = c[static_cast<std::size_t>(k)];
-    p = base;
-    p.step = base.step + d.x();
-    p.step_side = base.step_side + d.y() + side_trim;
-  }
-  return c;
-}
-
-/// Three steps from the section, composed.
-struct GaitCycle {
-  bool ok = false;
-  const char* reason = "";
-  std::array<GaitStep, cycle_steps> steps{};
-  SectionCoordinates next = SectionCoordinates::Zero();  ///< P₃(P₂(P₁(s)))
-  Eigen::Vector2d translation{0, 0};  ///< the platform's move over the three steps, in the first step's frame, m
-  double heading_change = 0.0;        ///< the frame's turn over the three steps less 2π, rad
-  double period = 0.0;                ///< the three steps' time, s
-};
-
-/// The cycle from s: step k from the section state step k − 1 lands in, the frames composed (step k's
-/// translation is in its own start's canonical frame, which is turned by the earlier steps' yaw_turn).
-template <analysis::TripodModel M>
-GaitCycle gait_cycle(const SectionCoordinates& s, const CycleParameters& c,
-                     const typename M::Params& params = typename M::Params{}, bool measure = false,
-                     double friction = HybridOptions<M>::inf) {
-  GaitCycle out;
-  SectionCoordinates x = s;
-  double turn = 0.0;
-  for (int k = 0; k < cycle_steps; ++k) {
-    const GaitStep st = gait_step<M>(x, c[static_cast<std::size_t>(k)], params, measure, friction);
-    if (!st.ok) return out.reason = st.reason, out;
-    out.steps[static_cast<std::size_t>(k)] = st;
-    out.translation += Eigen::Rotation2Dd(turn) * st.translation;
-    turn += st.yaw_turn;
-    out.period += st.period;
-    x = st.next;
-  }
-  out.next = x;
-  out.heading_change = std::remainder(turn, 2.0 * std::numbers::pi);
-  out.ok = true;
-  return out;
-}
-
-/// P₃ as a map of Eigen::VectorXd (nullopt where a step fails).
-template <analysis::TripodModel M>
-auto cycle_map(const CycleParameters& c, const typename M::Params& params = typename M::Params{}) {
-  return [c, params](const Eigen::VectorXd& s) -> std::optional<Eigen::VectorXd> {
-    const GaitCycle g = gait_cycle<M>(SectionCoordinates(s), c, params);
-    if (!g.ok) return std::nullopt;
-    return Eigen::VectorXd(g.next);
-  };
-}
-
 /// What to solve for.
 struct TravelOptions {
   double step_length = 0.004;                       ///< L: the platform's advance a step, m (3 L a cycle)
@@ -126,6 +65,8 @@ struct TravelOptions {
   StepParameters base = travel_base_parameters();
   int warmup_cycles = 3;  ///< cycles walked from rest (with the first guess of D) before Newton starts
   FixedPointOptions newton{1e-9, 12, 1e-5};
+  GaitJacobian jacobian = GaitJacobian::variational;  ///< how DF (Newton's) and DP₃ (the multipliers') are computed
+  VariationalOptions variational = travel_variational_options();  ///< the steps' variational equations
 };
 
 struct TravellingGait {
@@ -135,7 +76,7 @@ struct TravellingGait {
   Eigen::Vector2d foot_move{0, 0};  ///< D, m
   double side_trim = 0.0;           ///< e, m
   GaitCycle cycle;                  ///< the cycle from s*, measured
-  Eigen::MatrixXd jacobian;         ///< DP₃ at s* (central differences)
+  Eigen::MatrixXd jacobian;         ///< DP₃ at s* (TravelOptions::jacobian)
   Eigen::VectorXcd multipliers;     ///< its eigenvalues, largest modulus first
 };
 
@@ -152,8 +93,8 @@ auto travel_equations(const StepParameters& base, const Eigen::Vector2d& target,
   };
 }
 
-/// The travelling gait: cycles walked from rest, then Newton on z = (s, D, e); the cycle from s* measured,
-/// DP₃ and its multipliers.
+/// The travelling gait: cycles walked from rest, then Newton on z = (s, D, e) (DF as opt.jacobian says); the
+/// cycle from s* measured, DP₃ and its multipliers.
 template <analysis::TripodModel M>
 TravellingGait find_travelling_gait(const TravelOptions& opt = {}, const typename M::Params& params = typename M::Params{}) {
   TravellingGait g;
@@ -165,14 +106,19 @@ TravellingGait find_travelling_gait(const TravelOptions& opt = {}, const typenam
     if (!w.ok) break;
     z.head<15>() = w.next;
   }
-  g.newton = newton_root(travel_equations<M>(opt.base, target, params), z, opt.newton);
+  const auto F = travel_equations<M>(opt.base, target, params);
+  const auto DF = [&](const Eigen::VectorXd& x) { return travel_jacobian<M>(x, opt.base, params, opt.variational); };
+  g.newton = opt.jacobian == GaitJacobian::differences ? newton_root(F, z, opt.newton) : newton_root(F, DF, z, opt.newton);
   g.section = g.newton.x.head<15>();
   g.foot_move = g.newton.x.segment<2>(15);
   g.side_trim = g.newton.x(17);
   g.steps = travel_cycle_parameters<M>(opt.base, g.foot_move, g.side_trim);
   g.cycle = gait_cycle<M>(g.section, g.steps, params, true);
   if (!g.newton.converged) return g;
-  const auto J = central_difference_jacobian(cycle_map<M>(g.steps, params), Eigen::VectorXd(g.section), opt.newton.jacobian_step);
+  const auto J = opt.jacobian == GaitJacobian::differences
+                     ? central_difference_jacobian(cycle_map<M>(g.steps, params), Eigen::VectorXd(g.section),
+                                                   opt.newton.jacobian_step)
+                     : cycle_jacobian<M>(g.section, g.steps, params, opt.variational);
   if (J) {
     g.jacobian = *J;
     g.multipliers = floquet_multipliers(g.jacobian);
