@@ -1,6 +1,7 @@
 """find_gait and gait_return_map: the periodic kick-and-swing gait of tripod15 (and of the prototype on
 tripod15_rt) from Python, checked against the physics of the state it returns, the return map itself, finite
-differences of it, the C++ example's output, and the CLI's `tripodyn gait --json` (to the bit)."""
+differences of it, the C++ example's output, and the CLI's `tripodyn gait --json` (to the bit); the gait found with
+jacobian="differences" against the default's."""
 
 import pathlib
 import re
@@ -67,6 +68,17 @@ def test_the_jacobian_is_the_return_maps_derivative(tripod15, gait):
         e[i] = h
         fd = (tripod15.gait_return_map(s + e).next - tripod15.gait_return_map(s - e).next) / (2 * h)
         np.testing.assert_allclose(fd, gait.jacobian[:, i], rtol=0, atol=2e-3 * max(1.0, np.abs(fd).max()))
+
+
+def test_the_jacobian_by_differences_finds_the_same_gait(tripod15, gait):
+    d = tripod15.find_gait(jacobian="differences")
+    assert d.periodic and d.residual < 1e-9, d.newton_reason
+    # two fixed points within Newton's 1e-9 of P(s) = s: the same orbit; DP by the two methods to the
+    # differences' noise (steps 1e-5: about 1e-5 an entry), and the multipliers that are not the hold's
+    np.testing.assert_allclose(d.section, gait.section, rtol=0, atol=1e-7)
+    assert abs(d.period_s - gait.period_s) < 1e-7
+    np.testing.assert_allclose(d.jacobian, gait.jacobian, rtol=0, atol=2e-4 * np.abs(d.jacobian).max())
+    np.testing.assert_allclose(np.abs(d.floquet_multipliers[:4]), np.abs(gait.floquet_multipliers[:4]), rtol=1e-3)
 
 
 def example_output(*args):
@@ -184,6 +196,10 @@ def test_gait_options_are_checked(tripod15):
         tripod15.find_gait(preset="fast")
     with pytest.raises(ValueError, match="face_feet: expected True or False"):
         tripod15.find_gait(face_feet="yes")
+    with pytest.raises(ValueError, match="find_gait: jacobian: expected 'variational' or 'differences', got 'exact'"):
+        tripod15.find_gait(jacobian="exact")
+    with pytest.raises(ValueError, match="find_gait: jacobian: expected 'variational' or 'differences'"):
+        tripod15.find_gait(jacobian=1)
     with pytest.raises(ValueError, match="phi_land: expected a finite number"):
         tripod15.find_gait(phi_land=float("nan"))
     with pytest.raises(ValueError, match=r"s: expected a float64 array of shape \(15,\)"):

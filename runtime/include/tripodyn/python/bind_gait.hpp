@@ -5,6 +5,7 @@
 /// finds): the fixed point of the step's return map by Newton shooting, its
 /// Floquet multipliers, and what one step from it does. The result's names
 /// are those of `tripodyn gait --json` where the two say the same thing.
+/// With it, find_travelling_gait (bind_travelling_gait.hpp).
 
 #include <pybind11/complex.h>
 #include <pybind11/numpy.h>
@@ -20,76 +21,19 @@
 #include "tripodyn/gait/gait_fixed_point.hpp"
 #include "tripodyn/python/analysis_options.hpp"
 #include "tripodyn/python/array_arguments.hpp"
+#include "tripodyn/python/bind_travelling_gait.hpp"
 #include "tripodyn/python/gait_feasibility_fields.hpp"
+#include "tripodyn/python/gait_options.hpp"
 #include "tripodyn/python/model_state.hpp"
 #include "tripodyn/python/results.hpp"
 
 namespace tripodyn::python {
 
-/// What find_gait() computes: the step's parameters and Newton's.
-struct GaitOptions {
-  gait::StepParameters step = gait::gait_parameters();
-  FixedPointOptions newton;
-  int warmup_steps = 4;  ///< find_gait_fixed_point's default (the friction-feasible gait's example takes 6)
-  double dt = 1e-3;  ///< the orbit's output interval for the feasibility numbers, s (the CLI's --dt)
-};
-
-/// x as Python writes it (for a message).
-inline std::string number_text(double x) { return py::str(py::float_(x)); }
-
 inline void set_gait_option(GaitOptions& o, const std::string& k, py::handle v) {
   const char* f = "find_gait";
-  const auto number = [&] { return finite_number(option_value<double>(v, f, k, "a number"), k.c_str()); };
-  const auto within = [&](double lo, double hi) {  // the ranges of `tripodyn gait --gait`
-    const double x = number();
-    if (!(x >= lo && x <= hi))
-      throw_value_error(std::string(f) + ": " + k + ": expected " + number_text(lo) + " to " + number_text(hi));
-    return x;
-  };
-  const auto gain = [&] { return within(0.0, 1e6); };
-  const auto flag = [&] { return option_value<bool>(v, f, k, "True or False"); };
-  const auto count = [&](int lo, int hi) {
-    const int n = option_value<int>(v, f, k, "an integer");
-    if (n < lo || n > hi)
-      throw_value_error(std::string(f) + ": " + k + ": expected " + std::to_string(lo) + " to " + std::to_string(hi) +
-                        ", got " + std::to_string(n));
-    return n;
-  };
-  gait::StepParameters& s = o.step;
-  if (k == "kp") s.kp = gain();
-  else if (k == "kd") s.kd = gain();
-  else if (k == "kp_land") s.kp_land = gain();
-  else if (k == "kd_land") s.kd_land = gain();
-  else if (k == "push") s.push = within(-1e4, 1e4);
-  else if (k == "push_time") s.push_time = gain();
-  else if (k == "push_ramp") s.push_ramp = gain();
-  else if (k == "pull") s.pull = within(-1e4, 1e4);
-  else if (k == "phi_land") {
-    s.phi_land = number();
-    if (!(s.phi_land > 0.0 && s.phi_land < 0.5)) throw_value_error("find_gait: phi_land: expected 0 < phi_land < 0.5 rad");
-  } else if (k == "step") s.step = within(-1.0, 1.0);
-  else if (k == "k_x") s.k_x = gain();
-  else if (k == "k_z") s.k_z = gain();
-  else if (k == "kp_swing") s.kp_swing = gain();
-  else if (k == "kd_swing") s.kd_swing = gain();
-  else if (k == "kick_start") s.kick_start = within(0.0, 10.0);
-  else if (k == "gravity_feedforward") s.gravity_feedforward = flag();
-  else if (k == "distribute_forces") s.distribute_forces = flag();
-  else if (k == "min_normal_weight") s.min_normal_weight = gain();
-  else if (k == "face_feet") s.face_feet = flag();
-  else if (k == "step_side") s.step_side = within(-1.0, 1.0);
-  else if (k == "phi_lift") s.phi_lift = within(-0.5, 0.5);
-  else if (k == "side_end") s.side_end = within(0.0, 1.0);
-  else if (k == "dt") o.dt = within(1e-6, 0.1);
-  else if (k == "warmup_steps") o.warmup_steps = count(0, 100);
-  else if (k == "tolerance") o.newton.tolerance = within(0.0, 1.0);
-  else if (k == "max_iterations") o.newton.max_iterations = count(0, 100);
-  else if (k == "jacobian_step") o.newton.jacobian_step = within(1e-12, 1e-1);
-  else if (k != "preset")
-    unknown_option(f, k, "preset, kp, kd, kp_land, kd_land, push, push_time, push_ramp, pull, phi_land, step, k_x, k_z, "
-                         "kp_swing, kd_swing, kick_start, gravity_feedforward, distribute_forces, min_normal_weight, "
-                         "face_feet, step_side, phi_lift, side_end, warmup_steps, tolerance, max_iterations, "
-                         "jacobian_step, dt");
+  if (k != "preset" && !set_search_option(o, k, v, f))
+    unknown_option(f, k, "preset, " TRIPODYN_GAIT_STEP_OPTIONS ", warmup_steps, tolerance, max_iterations, "
+                         "jacobian_step, jacobian, dt");
 }
 
 /// What a step did (gait_step from s): into d.
@@ -174,7 +118,7 @@ void bind_gait(py::class_<ModelState<M>>& cls) {
         const auto r = std::make_unique<GaitSearch<M>>();
         {
           py::gil_scoped_release unlocked;
-          r->g = gait::find_gait_fixed_point<M>(o.step, params, o.warmup_steps, o.newton);
+          r->g = gait::find_gait_fixed_point<M>(o.step, params, o.warmup_steps, o.newton, o.jacobian);
           r->orbit = gait::gait_orbit<M>(gait::SectionCoordinates(r->g.newton.x), o.step, params, o.dt);
           if (r->orbit.ok) r->feasibility = gait::gait_feasibility<M>(r->orbit, params);
         }
@@ -185,7 +129,8 @@ void bind_gait(py::class_<ModelState<M>>& cls) {
       "gait's parameters, docs/gait.md), the step's (kp, kd, kp_land, kd_land, push, push_time, push_ramp, pull, "
       "phi_land, step, k_x, k_z, kp_swing, kd_swing, kick_start, gravity_feedforward, distribute_forces, "
       "min_normal_weight, face_feet, step_side, phi_lift, side_end: gait/kick_and_swing_step.hpp), Newton's (warmup_steps, tolerance, max_iterations, "
-      "jacobian_step) and dt (the orbit's samples, 1e-3 s). Result: periodic, newton_reason, newton_steps, residual = "
+      "jacobian_step), jacobian (DP's method: 'variational', the default, the variational equations, or 'differences', "
+      "central differences of P; the CLI's --jacobian) and dt (the orbit's samples, 1e-3 s). Result: periodic, newton_reason, newton_steps, residual = "
       "|P(s) - s|, section (s*: the nine joint angles and the platform's six rates), section_q, section_qd (the state "
       "it is), floquet_multipliers (complex, by decreasing modulus), stable, jacobian (DP); the step from s*: step_ok, "
       "step_failure, period_s, translation_m, yaw_turn_rad (the frame's, relabelling included), impact_loss_J; along "
@@ -218,6 +163,7 @@ void bind_gait(py::class_<ModelState<M>>& cls) {
       "return map of find_gait: next = P(s), and step_ok, step_failure, period_s, translation_m, yaw_turn_rad, "
       "step_length_m, heading_change_rad, impact_loss_J, max_torque_Nm, min_normal_force_N, max_friction_ratio. "
       "Options: the step's, as find_gait's.");
+  bind_travelling_gait<M>(cls);
 }
 
 }  // namespace tripodyn::python
