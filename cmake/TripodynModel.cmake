@@ -1,5 +1,5 @@
 # tripodyn_add_model(<target> MODEL <file.yaml> [NAME <model>] [OUTPUT_DIR <dir>]
-#                    [SET <param>=<value>...] [NO_LANES] [TEMPLATED <dir>] [GAIT] [PYTHON])
+#                    [SET <param>=<value>...] [NO_LANES] [TEMPLATED <dir>] [RUNTIME] [GAIT] [PYTHON])
 #
 # Generates the dynamics of a model file with tripodyn-gen (the imported
 # target tripodyn::tripodyn-gen of find_package(tripodyn), or the one this
@@ -27,11 +27,16 @@
 #               function as a template over its number type, for complex-step
 #               derivatives and several states a call in tests and benchmarks;
 #               the target <target>_templated brings it (and links <target>).
-#   GAIT        also the library <target>_gait: the kick-and-swing gait (tripodyn/gait/) compiled
+#   RUNTIME     also the library <target>_runtime: the runtime's templates (the hybrid simulator, ...)
+#               compiled once for this model. Its header <model>_runtime.hpp includes <model>.hpp and
+#               the runtime's headers and declares the instances (tripodyn/runtime_instantiation.hpp),
+#               so that a file using them does not compile them again; link <target>_runtime, include it.
+#   GAIT        also the library <target>_gait (and RUNTIME): the kick-and-swing gait (tripodyn/gait/) compiled
 #               once for this model, a tripod (analysis::TripodModel). Its header
 #               <model>_gait.hpp includes <model>.hpp and the gait's headers and declares
 #               the instances (tripodyn/gait/gait_instantiation.hpp), so that a file using
-#               the gait does not compile it again; link <target>_gait, include it.
+#               the gait does not compile it again; link <target>_gait, include it
+#               (it includes <model>_runtime.hpp and links <target>_runtime).
 #   PYTHON      also the Python module tripodyn_model_<model> (target <target>_python,
 #               in ${CMAKE_CURRENT_BINARY_DIR}/python; TripodynPython.cmake): with that
 #               folder on PYTHONPATH, tripodyn.models.<model>() is the model.
@@ -42,7 +47,7 @@
 include("${CMAKE_CURRENT_LIST_DIR}/TripodynPython.cmake")
 
 function(tripodyn_add_model target)
-  cmake_parse_arguments(ARG "NO_LANES;GAIT;PYTHON" "MODEL;NAME;OUTPUT_DIR;TEMPLATED" "SET" ${ARGN})
+  cmake_parse_arguments(ARG "NO_LANES;RUNTIME;GAIT;PYTHON" "MODEL;NAME;OUTPUT_DIR;TEMPLATED" "SET" ${ARGN})
   if(ARG_UNPARSED_ARGUMENTS)
     message(FATAL_ERROR "tripodyn_add_model(${target}): unknown arguments: ${ARG_UNPARSED_ARGUMENTS}")
   endif()
@@ -155,12 +160,46 @@ function(tripodyn_add_model target)
   set_property(TARGET ${target} PROPERTY "INTERFACE_TRIPODYN_MODEL_${model_name}"
                "${target}: two libraries of model ${model_name} in one program; give one another model name")
   set_property(TARGET ${target} APPEND PROPERTY COMPATIBLE_INTERFACE_STRING "TRIPODYN_MODEL_${model_name}")
+  if(ARG_RUNTIME OR ARG_GAIT)
+    tripodyn_add_runtime_library(${target}_runtime MODEL_TARGET ${target} NAME ${model_name})
+  endif()
   if(ARG_GAIT)
-    tripodyn_add_gait_library(${target}_gait MODEL_TARGET ${target} NAME ${model_name})
+    tripodyn_add_gait_library(${target}_gait MODEL_TARGET ${target}_runtime NAME ${model_name})
   endif()
   if(ARG_PYTHON)
     tripodyn_add_python_module(${target}_python MODEL_TARGET ${target} NAME ${model_name})
   endif()
+endfunction()
+
+# The runtime's instances for model <model> (tripodyn_add_model's RUNTIME): <target>, a static library of
+# one source, and its header <model>_runtime.hpp, both written into ${CMAKE_CURRENT_BINARY_DIR}/<target>.
+function(tripodyn_add_runtime_library target)
+  cmake_parse_arguments(ARG "" "MODEL_TARGET;NAME" "" ${ARGN})
+  set(dir "${CMAKE_CURRENT_BINARY_DIR}/${target}")
+  set(model_type "::tripodyn::models::${ARG_NAME}")
+  file(CONFIGURE OUTPUT "${dir}/${ARG_NAME}_runtime.hpp" CONTENT
+"#pragma once
+// Written by tripodyn_add_model(RUNTIME): the runtime's templates for model ${ARG_NAME}, whose
+// instances the library ${target} holds (tripodyn/runtime_instantiation.hpp).
+#include \"${ARG_NAME}.hpp\"
+#include \"tripodyn/runtime_instantiation.hpp\"
+
+TRIPODYN_RUNTIME_EXTERN(${model_type})
+")
+  file(CONFIGURE OUTPUT "${dir}/${ARG_NAME}_runtime.cpp" CONTENT
+"// Written by tripodyn_add_model(RUNTIME): the runtime's instances for model ${ARG_NAME}.
+#include \"${ARG_NAME}_runtime.hpp\"
+
+TRIPODYN_RUNTIME_INSTANTIATE(${model_type})
+")
+  add_library(${target} STATIC "${dir}/${ARG_NAME}_runtime.cpp" "${dir}/${ARG_NAME}_runtime.hpp")
+  target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${dir}>")
+  if(TARGET tripodyn::runtime)
+    target_link_libraries(${target} PUBLIC ${ARG_MODEL_TARGET} tripodyn::runtime)
+  else()
+    target_link_libraries(${target} PUBLIC ${ARG_MODEL_TARGET} tripodyn_runtime)
+  endif()
+  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()
 
 # The gait's instances for model <model> (tripodyn_add_model's GAIT): <target>, a static library of one
@@ -173,14 +212,16 @@ function(tripodyn_add_gait_library target)
 "#pragma once
 // Written by tripodyn_add_model(GAIT): the kick-and-swing gait of model ${ARG_NAME}, whose
 // instances the library ${target} holds (tripodyn/gait/gait_instantiation.hpp).
-#include \"${ARG_NAME}.hpp\"
+#include \"${ARG_NAME}_runtime.hpp\"
 #include \"tripodyn/gait/gait_instantiation.hpp\"
 
 TRIPODYN_GAIT_EXTERN(${model_type})
 ")
   file(CONFIGURE OUTPUT "${dir}/${ARG_NAME}_gait.cpp" CONTENT
-"// Written by tripodyn_add_model(GAIT): the gait's instances for model ${ARG_NAME}.
-#include \"${ARG_NAME}_gait.hpp\"
+"// Written by tripodyn_add_model(GAIT): the gait's instances for model ${ARG_NAME}. Not through
+// ${ARG_NAME}_gait.hpp: the runtime's instances are declared there, and the gait's step inlines them.
+#include \"${ARG_NAME}.hpp\"
+#include \"tripodyn/gait/gait_instantiation.hpp\"
 
 TRIPODYN_GAIT_INSTANTIATE(${model_type})
 ")

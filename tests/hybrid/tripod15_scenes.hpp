@@ -6,7 +6,7 @@
 // that holds it.
 #include <cmath>
 
-#include "tripod15.hpp"
+#include "tripod15_runtime.hpp"
 #include "tripodyn/tripodyn.hpp"
 
 namespace tripodyn::testing {

@@ -155,7 +155,7 @@ GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_p
   StepController<M> control(p, params);
   control.settle_from(q);
   StepObserver<M> observe(control, out, measure);
-  const auto r = simulate_hybrid(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params, friction));
+  const auto r = tripodyn::detail::simulate_hybrid_run(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params, friction));
   if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
   if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;
   detail::fill_step<M>(r.events[1], out);

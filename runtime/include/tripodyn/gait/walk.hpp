@@ -213,7 +213,7 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
       if (!observer.on_sample(static_cast<const WalkSample<M>&>(sample))) return stopped_by_caller = true, false;
       return true;
     };
-    const auto r = simulate_hybrid(data, res.q, res.qd, Mode<M>::all(), control, res.t,
+    const auto r = tripodyn::detail::simulate_hybrid_run(data, res.q, res.qd, Mode<M>::all(), control, res.t,
                                    res.t + step_end_time(start.params), observe, ho);
     for (const auto& e : r.events) observer.on_event(k, e);
     const int foot = start.kick_foot;

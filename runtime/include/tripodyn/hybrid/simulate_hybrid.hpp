@@ -29,6 +29,7 @@
 #include "tripodyn/data.hpp"
 #include "tripodyn/hybrid/event.hpp"
 #include "tripodyn/hybrid/flow.hpp"
+#include "tripodyn/hybrid/hybrid_callbacks.hpp"
 #include "tripodyn/hybrid/hybrid_options.hpp"
 #include "tripodyn/hybrid/hybrid_run.hpp"
 #include "tripodyn/model_concept.hpp"
@@ -66,18 +67,15 @@ const char* invalid_hybrid(double t0, double t1, const HybridOptions<M>& opt) {
 
 }  // namespace detail
 
-/// Simulate from (t0, q0, q̇0) with the feet of mode0 on the ground to t1
-/// under the controller u(t, q, q̇, mode) -> τ (HybridController), calling
-/// observe(t, q, q̇, mode) at t0 + k dt (and t1); an observer returning bool
-/// stops the run by returning false. The feet of mode0 must be on the
-/// ground at rest and the free feet not below it (initial_contact_tolerance;
-/// else Status::invalid_argument, index the foot); the feet of mode0 are
-/// pinned where they are, and one that would pull lifts off at t0 (logged).
-template <GeneratedModel M, class Controller, class Observer = NoHybridObserver>
-  requires HybridController<std::remove_reference_t<Controller>, M>
-HybridResult<M> simulate_hybrid(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0,
-                                Controller&& control, double t0, double t1, Observer&& observe = {},
-                                const HybridOptions<M>& opt = {}) {
+namespace detail {
+
+/// simulate_hybrid with the caller's controller and observer types: what
+/// simulate_hybrid_core compiles once per model, and what the gait's step
+/// calls with its own controller (compiled once per model in its library).
+template <GeneratedModel M, class Controller, class Observer>
+HybridResult<M> simulate_hybrid_run(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0,
+                                    Controller& control, double t0, double t1, Observer& observe,
+                                    const HybridOptions<M>& opt) {
   HybridResult<M> res;
   res.t = t0;
   res.q = q0;
@@ -88,12 +86,39 @@ HybridResult<M> simulate_hybrid(Data<M>& data, const Vector<M>& q0, const Vector
     res.reason = why;
     return res;
   }
-  using C = std::remove_reference_t<Controller>;
-  using O = std::remove_reference_t<Observer>;
-  detail::HybridRun<M, C, O> run(data, control, observe, opt, t0, t1, res);
+  detail::HybridRun<M, Controller, Observer> run(data, control, observe, opt, t0, t1, res);
   if (!run.start(q0, qd0, mode0)) return res;
   run.run();
   return res;
+}
+
+}  // namespace detail
+
+/// simulate_hybrid with the controller and observer behind one indirect
+/// call each (hybrid/hybrid_callbacks.hpp): one function per model, which
+/// the model's runtime library compiles once (tripodyn/runtime_instantiation.hpp).
+template <GeneratedModel M>
+HybridResult<M> simulate_hybrid_core(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0,
+                                     HybridControllerRef<M> control, double t0, double t1,
+                                     HybridObserverRef<M> observe, const HybridOptions<M>& opt) {
+  return detail::simulate_hybrid_run<M>(data, q0, qd0, mode0, control, t0, t1, observe, opt);
+}
+
+/// Simulate from (t0, q0, q̇0) with the feet of mode0 on the ground to t1
+/// under the controller u(t, q, q̇, mode) -> τ (HybridController), calling
+/// observe(t, q, q̇, mode) at t0 + k dt (and t1); an observer returning bool
+/// stops the run by returning false. The feet of mode0 must be on the
+/// ground at rest and the free feet not below it (initial_contact_tolerance;
+/// else Status::invalid_argument, index the foot); the feet of mode0 are
+/// pinned where they are, and one that would pull lifts off at t0 (logged).
+/// A thin wrapper: the run is simulate_hybrid_core's.
+template <GeneratedModel M, class Controller, class Observer = NoHybridObserver>
+  requires HybridController<std::remove_reference_t<Controller>, M>
+HybridResult<M> simulate_hybrid(Data<M>& data, const Vector<M>& q0, const Vector<M>& qd0, Mode<M> mode0,
+                                Controller&& control, double t0, double t1, Observer&& observe = {},
+                                const HybridOptions<M>& opt = {}) {
+  return simulate_hybrid_core<M>(data, q0, qd0, mode0, HybridControllerRef<M>(control), t0, t1,
+                                 HybridObserverRef<M>(observe), opt);
 }
 
 }  // namespace tripodyn
