@@ -47,6 +47,30 @@ TEST_CASE("newton_root: the logistic map's fixed point placed at 0.6 by its para
   CHECK(std::abs(r.x(1) - 2.5) < 1e-9);
 }
 
+TEST_CASE("newton_root with a given Jacobian: the logistic map's fixed point at 0.6, DF kept where it was computed",
+          "[analysis][newton]") {
+  const auto F = [](const Eigen::VectorXd& z) -> std::optional<Eigen::VectorXd> {
+    if (!(z(1) > 0.0)) return std::nullopt;
+    return Eigen::Vector2d(z(1) * z(0) * (1 - z(0)) - z(0), z(0) - 0.6);
+  };
+  const auto DF = [](const Eigen::VectorXd& z) -> std::optional<Eigen::MatrixXd> {  // by hand
+    Eigen::Matrix2d J;
+    J << z(1) * (1 - 2 * z(0)) - 1, z(0) * (1 - z(0)), 1.0, 0.0;
+    return Eigen::MatrixXd(J);
+  };
+  const tripodyn::FixedPointResult r = tripodyn::newton_root(F, DF, Eigen::Vector2d(0.5, 2.0));
+  REQUIRE(r.converged);
+  CHECK(std::abs(r.x(0) - 0.6) < 1e-10);
+  CHECK(std::abs(r.x(1) - 2.5) < 1e-9);
+  REQUIRE(r.jacobian_at.size() == 2);
+  CHECK((r.jacobian - *DF(r.jacobian_at)).norm() == 0.0);  // the last DF and the point it is of
+  CHECK((r.jacobian_at - r.x).norm() > 0.0);               // computed only where a step was taken
+  const auto nowhere = [](const Eigen::VectorXd&) -> std::optional<Eigen::MatrixXd> { return std::nullopt; };
+  const tripodyn::FixedPointResult u = tripodyn::newton_root(F, nowhere, Eigen::Vector2d(0.5, 2.0));
+  CHECK_FALSE(u.converged);
+  CHECK(std::string(u.reason) == "the Jacobian is undefined at the iterate");
+}
+
 TEST_CASE("newton_root: a system that is not square, or undefined at the start, is refused", "[analysis][newton]") {
   const auto three = [](const Eigen::VectorXd& z) -> std::optional<Eigen::VectorXd> { return Eigen::Vector3d(z(0), z(1), 0.0); };
   CHECK(std::string(tripodyn::newton_root(three, Eigen::Vector2d(1, 1)).reason) == "the system is not square");
