@@ -150,8 +150,11 @@ FixedPointResult newton_fixed_point(Map&& P, const Eigen::VectorXd& x0, const Fi
   return newton_fixed_point(P, differences, x0, opt);
 }
 
-/// The eigenvalues of DP, largest modulus first.
-inline Eigen::VectorXcd floquet_multipliers(const Eigen::MatrixXd& DP) {
+/// The eigenvalues of DP, largest modulus first. A template, so that only a
+/// file that calls it compiles Eigen's eigenvalue solver (4–5 s of compiler
+/// CPU), not every file that includes the gait.
+template <class Matrix>
+Eigen::VectorXcd floquet_multipliers(const Matrix& DP) {
   Eigen::VectorXcd mu = Eigen::EigenSolver<Eigen::MatrixXd>(DP, false).eigenvalues();
   std::sort(mu.data(), mu.data() + mu.size(), [](auto a, auto b) { return std::abs(a) > std::abs(b); });
   return mu;

@@ -102,8 +102,11 @@ struct LqrGain {
   Eigen::Matrix<double, n_feedback_parameters, 15> K = Eigen::Matrix<double, n_feedback_parameters, 15>::Zero();
   int iterations = 0;
 };
-inline LqrGain discrete_lqr(const Eigen::Matrix<double, 15, 15>& A, const Eigen::Matrix<double, 15, n_feedback_parameters>& B,
-                            const Eigen::Matrix<double, 15, 15>& Q, const Eigen::Matrix3d& R) {
+/// A template (on the number of parameters), so that only a file that calls it compiles its products and LDLT.
+template <int n_parameters = n_feedback_parameters>
+LqrGain discrete_lqr(const Eigen::Matrix<double, 15, 15>& A, const Eigen::Matrix<double, 15, n_parameters>& B,
+                     const Eigen::Matrix<double, 15, 15>& Q, const Eigen::Matrix3d& R) {
+  static_assert(n_parameters == n_feedback_parameters);
   LqrGain g;
   Eigen::Matrix<double, 15, 15> X = Q;
   for (int it = 1; it <= 10000; ++it) {
