@@ -31,12 +31,12 @@
 #               compiled once for this model. Its header <model>_runtime.hpp includes <model>.hpp and
 #               the runtime's headers and declares the instances (tripodyn/runtime_instantiation.hpp),
 #               so that a file using them does not compile them again; link <target>_runtime, include it.
-#   GAIT        also the library <target>_gait (and RUNTIME): the kick-and-swing gait (tripodyn/gait/) compiled
+#   GAIT        also the library <target>_gait: the kick-and-swing gait (tripodyn/gait/) compiled
 #               once for this model, a tripod (analysis::TripodModel). Its header
 #               <model>_gait.hpp includes <model>.hpp and the gait's headers and declares
 #               the instances (tripodyn/gait/gait_instantiation.hpp), so that a file using
 #               the gait does not compile it again; link <target>_gait, include it
-#               (it includes <model>_runtime.hpp and links <target>_runtime).
+#               (with RUNTIME it includes <model>_runtime.hpp and links <target>_runtime).
 #   PYTHON      also the Python module tripodyn_model_<model> (target <target>_python,
 #               in ${CMAKE_CURRENT_BINARY_DIR}/python; TripodynPython.cmake): with that
 #               folder on PYTHONPATH, tripodyn.models.<model>() is the model.
@@ -160,11 +160,16 @@ function(tripodyn_add_model target)
   set_property(TARGET ${target} PROPERTY "INTERFACE_TRIPODYN_MODEL_${model_name}"
                "${target}: two libraries of model ${model_name} in one program; give one another model name")
   set_property(TARGET ${target} APPEND PROPERTY COMPATIBLE_INTERFACE_STRING "TRIPODYN_MODEL_${model_name}")
-  if(ARG_RUNTIME OR ARG_GAIT)
+  set(gait_model_target ${target})
+  set(gait_model_header "${model_name}.hpp")
+  if(ARG_RUNTIME)
     tripodyn_add_runtime_library(${target}_runtime MODEL_TARGET ${target} NAME ${model_name})
+    set(gait_model_target ${target}_runtime)
+    set(gait_model_header "${model_name}_runtime.hpp")
   endif()
   if(ARG_GAIT)
-    tripodyn_add_gait_library(${target}_gait MODEL_TARGET ${target}_runtime NAME ${model_name})
+    tripodyn_add_gait_library(${target}_gait MODEL_TARGET ${gait_model_target} NAME ${model_name}
+                              MODEL_HEADER ${gait_model_header})
   endif()
   if(ARG_PYTHON)
     tripodyn_add_python_module(${target}_python MODEL_TARGET ${target} NAME ${model_name})
@@ -205,14 +210,17 @@ endfunction()
 # The gait's instances for model <model> (tripodyn_add_model's GAIT): <target>, a static library of one
 # source, and its header <model>_gait.hpp, both written into ${CMAKE_CURRENT_BINARY_DIR}/<target>.
 function(tripodyn_add_gait_library target)
-  cmake_parse_arguments(ARG "" "MODEL_TARGET;NAME" "" ${ARGN})
+  cmake_parse_arguments(ARG "" "MODEL_TARGET;NAME;MODEL_HEADER" "" ${ARGN})
+  if(NOT ARG_MODEL_HEADER)
+    set(ARG_MODEL_HEADER "${ARG_NAME}.hpp")
+  endif()
   set(dir "${CMAKE_CURRENT_BINARY_DIR}/${target}")
   set(model_type "::tripodyn::models::${ARG_NAME}")
   file(CONFIGURE OUTPUT "${dir}/${ARG_NAME}_gait.hpp" CONTENT
 "#pragma once
 // Written by tripodyn_add_model(GAIT): the kick-and-swing gait of model ${ARG_NAME}, whose
 // instances the library ${target} holds (tripodyn/gait/gait_instantiation.hpp).
-#include \"${ARG_NAME}_runtime.hpp\"
+#include \"${ARG_MODEL_HEADER}\"
 #include \"tripodyn/gait/gait_instantiation.hpp\"
 
 TRIPODYN_GAIT_EXTERN(${model_type})

@@ -3,7 +3,9 @@
 # CI checks that it is up to date (tripodyn-gen --check).
 set(TRIPODYN_MODELS leg3 pendulum2 tripod15 tripod12 semisimple)
 set(TRIPODYN_BUILT_MODELS "")
-set(gait_tripod15 GAIT)  # the tripods: their gait compiled once (target tripodyn_model_<model>_gait)
+# the tripods: their gait compiled once (target tripodyn_model_<model>_gait); tripod15 also its hybrid
+# simulator (tripodyn_model_tripod15_runtime), for the hybrid tests
+set(gait_tripod15 RUNTIME GAIT)
 foreach(model ${TRIPODYN_MODELS})
   if(EXISTS ${PROJECT_SOURCE_DIR}/models/${model}.yaml)
     tripodyn_add_model(tripodyn_model_${model}
