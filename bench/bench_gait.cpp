@@ -24,11 +24,15 @@ const SectionCoordinates& fixed_point() {
 
 void BM_gait_step(benchmark::State& state) {
   const SectionCoordinates s = fixed_point();
+  GaitStep st;
   for (auto _ : state) {
-    const GaitStep st = gait_step<T15>(s);
+    st = gait_step<T15>(s);
     if (!st.ok) state.SkipWithError(st.reason);
     benchmark::DoNotOptimize(st.next.data());
   }
+  state.counters["dopri5_steps"] = static_cast<double>(st.integrator_steps);
+  state.counters["rhs_evaluations"] = static_cast<double>(st.rhs_evaluations);
+  state.counters["guard_evaluations"] = static_cast<double>(st.guard_evaluations);
 }
 BENCHMARK(BM_gait_step)->Unit(benchmark::kMillisecond);
 

@@ -4,6 +4,7 @@
 #include <catch2/catch.hpp>
 
 #include <cmath>
+#include <utility>
 #include <string>
 #include <tuple>
 #include <vector>
@@ -138,6 +139,59 @@ TEST_CASE("a ball pressed sideways within its friction cone and pulled up at onc
   REQUIRE(r.events.size() == 1);
   CHECK(r.events[0].kind == EventKind::lift_off);
   CHECK(std::abs(r.events[0].t - T) < 1e-10);
+}
+
+TEST_CASE("a force switched at known times: the run stops at each (switch_times), exactly and with fewer evaluations",
+          "[hybrid]") {
+  // In flight from 1 m: τ_z = m g / 2 on [T1, T2), else 0, so z̈ = −g, −g/2, −g: a parabola on each piece, which
+  // dopri5 integrates exactly. Stepping across a jump of τ costs rejected steps; stopping at it costs none.
+  const double T1 = 0.1, T2 = 0.2, t1 = 0.3;
+  const auto lift = [=](double t, const Vector<B>&, const Vector<B>&, Mode<B>) {
+    return Vector<B>(0.0, 0.0, t >= T1 && t < T2 ? 0.5 * m * g : 0.0);
+  };
+  Data<B> data_across, data_stopped;
+  HybridOptions<B> opt;
+  const HybridResult<B> across =
+      simulate_hybrid(data_across, at_height(1.0), Vector<B>::Zero(), Mode<B>{}, lift, 0.0, t1, NoHybridObserver{}, opt);
+  opt.switch_times[0] = T1;
+  opt.switch_times[1] = T2;
+  const HybridResult<B> stopped =
+      simulate_hybrid(data_stopped, at_height(1.0), Vector<B>::Zero(), Mode<B>{}, lift, 0.0, t1, NoHybridObserver{}, opt);
+  REQUIRE(across.ok());
+  REQUIRE(stopped.ok());
+  // z(t1) and ż(t1) piece by piece
+  double z = 1.0, v = 0.0, t = 0.0;
+  for (const auto& [end, a] : {std::pair{T1, -g}, std::pair{T2, -0.5 * g}, std::pair{t1, -g}}) {
+    z += v * (end - t) + 0.5 * a * (end - t) * (end - t);
+    v += a * (end - t);
+    t = end;
+  }
+  CHECK(std::abs(stopped.q(2) - z) < 1e-12);
+  CHECK(std::abs(stopped.qd(2) - v) < 1e-11);
+  CHECK(std::abs(across.q(2) - z) < 1e-9);
+  CHECK(stopped.rhs_evaluations * 2 < across.rhs_evaluations);
+}
+
+TEST_CASE("a normal force that a switch at a known time takes below 0 lifts the foot off at that time", "[hybrid]") {
+  // τ = (0.1 m g, 0, −m g) until T (λ_n = 2 m g), then (0.1 m g, 0, 2 m g): λ_n = −m g. With T a switch time the
+  // guards are evaluated at T under the new law: the lift-off (not the slip it implies) fires at T itself.
+  Data<B> data;
+  const double T = 0.125, mu = 0.5, t1 = 0.2;
+  const auto press_then_pull = [T](double t, const Vector<B>&, const Vector<B>&, Mode<B>) {
+    return Vector<B>(0.1 * m * g, 0.0, t < T ? -m * g : 2.0 * m * g);
+  };
+  HybridOptions<B> opt;
+  opt.friction = mu;
+  opt.switch_times[0] = T;
+  const HybridResult<B> r = simulate_hybrid(data, at_height(0.0), Vector<B>::Zero(), on_ground, press_then_pull, 0.0,
+                                            t1, NoHybridObserver{}, opt);
+  CHECK(r.ok());
+  REQUIRE(r.events.size() == 1);
+  CHECK(r.events[0].kind == EventKind::lift_off);
+  CHECK(r.events[0].t == T);
+  // after it z̈ = 2 g − g, ẍ = 0.1 g: z = g (t − T)² / 2, x = 0.1 g (t − T)² / 2
+  CHECK(r.q(2) == Approx(0.5 * g * (t1 - T) * (t1 - T)).epsilon(1e-10));
+  CHECK(r.q(0) == Approx(0.05 * g * (t1 - T) * (t1 - T)).epsilon(1e-10));
 }
 
 TEST_CASE("a ball pushed sideways slips at |λ_t| = μ λ_n, and the run stops", "[hybrid]") {

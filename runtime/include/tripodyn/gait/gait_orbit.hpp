@@ -78,6 +78,7 @@ GaitOrbit<M> gait_orbit(const SectionCoordinates& s, const StepParameters& p = g
   };
   HybridOptions<M> opt = step_options<M>(params);
   opt.dt = dt;
+  set_switch_times(opt, p);
   const auto r = tripodyn::detail::simulate_hybrid_run(data, out.q0, out.qd0, Mode<M>::all(), control, 0.0, step_end_time(p), observe, opt);
   if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
   if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;

@@ -14,6 +14,7 @@
 // each the same motion, is a fixed point s* = P(s*) (gait_fixed_point.hpp).
 #include <algorithm>
 #include <cmath>
+#include <cstddef>
 
 #include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/gait/gait_section.hpp"
@@ -67,6 +68,10 @@ struct GaitStep {
   double max_abs_torque = 0.0;       ///< N m
   double min_normal_force = 1e300;   ///< over the stance feet, N
   double max_friction_ratio = 0.0;   ///< |λ_t| / λ_n over the stance feet
+  // what the step's run cost (the hybrid simulator's counts, docs/performance.md):
+  std::size_t integrator_steps = 0;   ///< dopri5 steps accepted
+  std::size_t rhs_evaluations = 0;    ///< constrained-dynamics evaluations of the flow
+  std::size_t guard_evaluations = 0;  ///< states the guards were evaluated at
 };
 
 /// Observes a step: stops the run at the first sample after the touchdown; measures torques and forces.
@@ -114,6 +119,14 @@ HybridOptions<M> step_options(const typename M::Params& params, double friction 
   return opt;
 }
 
+/// opt's switch times: the step controller's (switch_times), its clock started at t_start of the run's.
+template <analysis::TripodModel M>
+void set_switch_times(HybridOptions<M>& opt, const StepParameters& p, double t_start = 0.0) {
+  opt.switch_times.fill(HybridOptions<M>::inf);
+  const auto ts = switch_times(p);
+  for (std::size_t i = 0; i < ts.size(); ++i) opt.switch_times[i] = t_start + ts[i];
+}
+
 /// The end time of a step's run: the kick's start and 3 s (a step lands well before it).
 inline double step_end_time(const StepParameters& p) { return p.kick_start + 3.0; }
 
@@ -155,7 +168,12 @@ GaitStep gait_step(const SectionCoordinates& s, const StepParameters& p = gait_p
   StepController<M> control(p, params);
   control.settle_from(q);
   StepObserver<M> observe(control, out, measure);
-  const auto r = tripodyn::detail::simulate_hybrid_run(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, step_options<M>(params, friction));
+  HybridOptions<M> opt = step_options<M>(params, friction);
+  set_switch_times(opt, p);
+  const auto r = tripodyn::detail::simulate_hybrid_run(data, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p), observe, opt);
+  out.integrator_steps = r.steps;
+  out.rhs_evaluations = r.rhs_evaluations;
+  out.guard_evaluations = r.guard_evaluations;
   if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
   if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;
   detail::fill_step<M>(r.events[1], out);

@@ -128,7 +128,8 @@ GaitStepJacobian gait_step_jacobian(const SectionCoordinates& s, const StepParam
   StepController<M> control(p, params);
   control.settle_from(q0);
   StepObserver<M> observe(control, out.step, false);
-  const HybridOptions<M> hopt = step_options<M>(params);
+  HybridOptions<M> hopt = step_options<M>(params);
+  set_switch_times(hopt, p);
   const auto r = tripodyn::detail::simulate_hybrid_run(flow.data, q0, qd0, Mode<M>::all(), control, 0.0, step_end_time(p), observe, hopt);
   if (!r.ok() && r.status != Status::event_budget_exhausted) return out.reason = r.what(), out;
   if (!is_one_step<M>(r.events)) return out.reason = "the step is not a lift-off of foot C then its touchdown on three feet", out;

@@ -33,6 +33,7 @@
 /// and H(φ_land) = 0 — the foot is off the ground on the whole swing and
 /// lands at the tilt φ_land, X_land from the foot line.
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -119,6 +120,10 @@ struct StepParameters {
   double phi_lift = 0.0;  ///< rad
   double side_end = 0.7;
 };
+
+/// The times on the step's clock at which the controller's τ jumps: the push's start and its switch to the pull
+/// (for HybridOptions::switch_times, which stops the integration at them instead of stepping across).
+inline std::array<double, 2> switch_times(const StepParameters& p) { return {p.kick_start, p.kick_start + p.push_time}; }
 
 /// The kick-and-swing controller: τ = u(t, q, q̇, mode).
 template <analysis::TripodModel M>

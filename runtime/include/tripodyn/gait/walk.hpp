@@ -198,6 +198,7 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
     StepController<M> inner(start.params, opt.model);
     inner.settle_from(qs);
     detail::RobotFrameController<M> control(inner, turns, res.t, origin, yaw);
+    set_switch_times(ho, start.params, res.t);
     bool stopped_by_caller = false;
     const auto observe = [&](double t, const Vector<M>& q, const Vector<M>& qd, Mode<M> mode) {
       if (control.swung() && mode == Mode<M>::all()) return false;  // after the touchdown: the next step's

@@ -16,6 +16,8 @@
 #include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/data.hpp"
 #include "tripodyn/hybrid/event.hpp"
+#include "tripodyn/hybrid/guards.hpp"
+#include "tripodyn/hybrid/hybrid_options.hpp"
 #include "tripodyn/model_concept.hpp"
 #include "tripodyn/ode_system.hpp"
 #include "tripodyn/types.hpp"
@@ -50,6 +52,9 @@ struct FlowContext : FirstFailure {
   std::array<double, M::nq> reference_diagonal{};  ///< D_kk at the initial state (constraints.mass)
   Vector<M> tau = Vector<M>::Zero();               ///< τ of the last evaluation
   std::size_t evaluations = 0;
+  const HybridOptions<M>* options = nullptr;
+  /// The normal-force and pivot guards over the flow's evaluations since the last reset (a step's stages).
+  DynamicGuardMinima<M> stage_minima{};
 
   /// The flow's last evaluation (FlowRhs), while nothing else has used data since: dopri5's last stage
   /// is at the end of its step, where the guards are evaluated next (first same as last).
@@ -101,6 +106,7 @@ struct FlowRhs {
     ctx->flow_t = t;
     ctx->flow_x = x;
     ctx->flow_result = r;
+    if (ctx->options && r.ok()) ctx->stage_minima.record(*ctx->data, ctx->mode, r, *ctx->options);
     const Vector<M>& qdd = ctx->data->qdd;
     if (!r.ok() || !qdd.allFinite() || !qd.allFinite() || !ctx->tau.allFinite()) {
       ctx->fail(r.ok() ? Status::non_finite_state : r.status, t, r.index);

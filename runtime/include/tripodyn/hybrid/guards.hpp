@@ -85,6 +85,24 @@ constexpr GuardEvent<M> guard_event(int j, Mode<M> S) noexcept {
   return {EventKind::singular, -1};
 }
 
+/// The guards at (t, q) in mode S that are functions of t and q alone: the free feet's heights, the joint
+/// limits, the flight time, the platform's height. The others (the stance feet's normal forces, slip, the
+/// torque limits, the pivot ratios) are left as they are in g.
+template <GeneratedModel M>
+void evaluate_kinematic_guards(Data<M>& data, double t, const Vector<M>& q, Mode<M> S, double t_flight,
+                               const HybridOptions<M>& opt, GuardValues<M>& g) {
+  using L = GuardLayout<M>;
+  constexpr double inf = std::numeric_limits<double>::infinity();
+  for (int k = 0; k < L::nc; ++k)
+    if (!S.contains(k)) g[L::contact(k)] = contact_position(data, q, k).z();
+  for (int i = 0; i < L::nq; ++i) {
+    g[L::lower(i)] = q(i) - opt.q_min(i);
+    g[L::upper(i)] = opt.q_max(i) - q(i);
+  }
+  g[L::flight] = S.empty() ? t_flight + opt.max_flight_time - t : inf;
+  g[L::height] = opt.height_coordinate >= 0 ? q(opt.height_coordinate) - opt.min_height : inf;
+}
+
 /// The guards at (t, q) in mode S; τ (tau), λ (data.lambda) and the
 /// factorisations' outcome (cd) must be the flow's at this state
 /// (FlowContext::evaluate). t_flight: when S became empty.
@@ -101,22 +119,37 @@ void evaluate_guards(Data<M>& data, double t, const Vector<M>& q, const Vector<M
   for (int k = 0; k < L::nc; ++k) {
     g[L::slip(k)] = inf;
     const int r = S.rank(k);
-    if (r < 0) {
-      g[L::contact(k)] = contact_position(data, q, k).z();
-      continue;
-    }
+    if (r < 0) continue;
     const auto f = data.lambda.template segment<3>(3 * r);
     g[L::contact(k)] = f.z() + opt.force_tolerance;  // >= 0: the foot pushes, as settle_mode keeps it
     if (friction) g[L::slip(k)] = opt.friction * f.z() - std::hypot(f.x(), f.y());
   }
-  for (int i = 0; i < L::nq; ++i) {
-    g[L::lower(i)] = q(i) - opt.q_min(i);
-    g[L::upper(i)] = opt.q_max(i) - q(i);
-    g[L::torque(i)] = opt.tau_max(i) - std::abs(tau(i));
-  }
-  g[L::flight] = S.empty() ? t_flight + opt.max_flight_time - t : inf;
-  g[L::height] = opt.height_coordinate >= 0 ? q(opt.height_coordinate) - opt.min_height : inf;
+  for (int i = 0; i < L::nq; ++i) g[L::torque(i)] = opt.tau_max(i) - std::abs(tau(i));
+  evaluate_kinematic_guards<M>(data, t, q, S, t_flight, opt, g);
 }
+
+/// The smallest values, over a set of the flow's evaluations, of the guards that take the constrained
+/// dynamics and do not stop the run by default: each stance foot's normal force (lift-off), the pivot
+/// ratios of D and of J_S D^-1 J_Sᵀ (singular). +infinity where none was recorded.
+template <GeneratedModel M>
+struct DynamicGuardMinima {
+  std::array<double, M::n_contacts + 2> value{};
+  void reset() noexcept { value.fill(std::numeric_limits<double>::infinity()); }
+  /// One evaluation's, in mode S (cd and data.lambda from it).
+  void record(const Data<M>& data, Mode<M> S, const ConstrainedDynamicsResult& cd, const HybridOptions<M>& opt) {
+    using L = GuardLayout<M>;
+    for (int k = 0; k < L::nc; ++k)
+      if (const int r = S.rank(k); r >= 0)
+        value[static_cast<std::size_t>(k)] = std::fmin(value[static_cast<std::size_t>(k)], data.lambda(3 * r + 2) + opt.force_tolerance);
+    value[L::nc] = std::fmin(value[L::nc], cd.mass.min_pivot_ratio - opt.relative_pivot_tolerance);
+    if (!S.empty()) value[L::nc + 1] = std::fmin(value[L::nc + 1], cd.constraints.min_pivot_ratio - opt.relative_rank_tolerance);
+  }
+  /// The guard index (GuardLayout) of entry i.
+  static constexpr int guard(int i) noexcept {
+    return i < M::n_contacts ? GuardLayout<M>::contact(i) : i == M::n_contacts ? GuardLayout<M>::mass_pivots
+                                                                               : GuardLayout<M>::contact_pivots;
+  }
+};
 
 /// Arms every guard that is above its threshold in g (the flags of a new
 /// mode start from none).

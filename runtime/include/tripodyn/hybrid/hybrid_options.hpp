@@ -2,6 +2,7 @@
 /// @file hybrid/hybrid_options.hpp
 /// The options and the result of simulate_hybrid (hybrid/simulate_hybrid.hpp).
 
+#include <array>
 #include <cmath>
 #include <cstddef>
 #include <limits>
@@ -30,6 +31,12 @@ struct HybridOptions {
   /// see a foot that bounces or lifts off above contact_height_tolerance
   /// (which arms its touchdown guard) before it can land again.
   double restart_step = 1e-6;
+  /// Times at which the controller's τ jumps (its law switches at a known time), s; +infinity: none.
+  /// dopri5 crosses a jump of τ only after rejecting its steps down to about 1e-11 s, and then regrows
+  /// them: the run instead ends a step just short of each such time (by the run's time tolerance,
+  /// 1e-12 max(1, |t1|)), carries the state to it by one Euler step, evaluates the guards there under
+  /// the new law (one that the jump takes below 0 fires at that time) and restarts the integration.
+  std::array<double, 4> switch_times{inf, inf, inf, inf};
   double relative_pivot_tolerance = 1e-8;  ///< singular D (as SimulationOptions)
   double relative_rank_tolerance = 1e-9;   ///< singular J D^-1 Jᵀ (as ConstraintOptions)
 
@@ -80,7 +87,9 @@ struct HybridResult : Outcome {
   EventLog<M> events;               ///< every event, in time order
   std::size_t steps = 0;            ///< accepted dopri5 steps
   std::size_t rhs_evaluations = 0;  ///< constrained-dynamics evaluations of the flow
-  std::size_t guard_evaluations = 0;  ///< states the guards were evaluated at (root finding included)
+  /// States the guards were evaluated at with the constrained dynamics (root finding included; a step's
+  /// midpoint takes none while the guards that need it stay far from 0, event_locator.hpp).
+  std::size_t guard_evaluations = 0;
   std::size_t observations = 0;     ///< observer calls
   bool stopped_by_observer = false;
   constexpr const char* what() const noexcept { return reason; }

@@ -71,6 +71,7 @@ class HybridRun {
       : data_(data), observe_(observe), opt_(opt), t0_(t0), t1_(t1), res_(res) {
     ctx_.data = &data;
     ctx_.control = &control;
+    ctx_.options = &opt;
     ctx_.constraints.mass.relative_tolerance = opt.relative_pivot_tolerance;
     ctx_.constraints.relative_rank_tolerance = opt.relative_rank_tolerance;
   }
@@ -150,7 +151,13 @@ class HybridRun {
   /// One accepted step of the current flow, its samples, and the first event in it (if any).
   template <class Dense>
   void flow_step(Dense& dense) {
+    const double ts = next_switch();
+    if (ts - t_eps() - t_ > 0.0 && t_ + dense.current_time_step() > ts - t_eps()) {  // end this step short of it
+      if (!(resume_step_ > 0.0)) resume_step_ = dense.current_time_step();
+      dense.initialize(x_, t_, ts - t_eps() - t_);
+    }
     const State x_old = dense.current_state();
+    ctx_.stage_minima.reset();
     auto [ta, tb_raw] = dense.do_step(rhs_);
     ++res_.steps;
     // a trial step into a state where the dynamics is not defined: retried shorter from the last good state
@@ -180,7 +187,13 @@ class HybridRun {
     guards_of(tb, xb, gb, true);
     GuardValues<M> gm{};
     const double tm = 0.5 * (ta + tb);
-    guards_at(tm, gm);
+    if (midpoint_needs_dynamics(gb)) {
+      guards_at(tm, gm);
+    } else {
+      State xm;
+      dense.calc_state(tm, xm);
+      kinematic_midpoint(tm, xm, gb, gm);
+    }
     const StepGuards<M> sg{ta, tm, tb, ga_, gm, gb};
     const GuardCrossing c = locate_crossing<M>(guards_at, sg, armed_, opt_.event_time_tolerance);
     if (!samples_until(dense, c.found() ? c.t : tb)) return;
@@ -189,13 +202,80 @@ class HybridRun {
       x_ = xb;
       ga_ = gb;
       arm_guards<M>(gb, ctx_.mode, opt_, armed_);
+      if (ts - t_ <= 1.5 * t_eps()) cross_switch(dense, ts);
       return;
     }
     State xe;
     dense.calc_state(c.t, xe);
+    resume_step_ = 0.0;
     // the new flow starts with a short step, so that a foot leaving the ground is seen above it (and its
     // touchdown guard armed) at an accepted state before it can come back; dopri5 lengthens the steps at once
     if (event(c, xe)) dense.initialize(x_, t_, std::min(tb_raw - ta, opt_.restart_step));
+  }
+
+  /// Whether the guards at a step's midpoint need the constrained dynamics there (a solve): a slip or a
+  /// torque limit is checked, or a guard that takes it (a stance foot's normal force, a pivot ratio) is
+  /// armed and, at the step's ends or at any of its stages (the flow's evaluations in it: dopri5's six,
+  /// those of rejected tries too), not above half its larger value at the ends. Else such a guard stays
+  /// above half its value all along the step: it has no crossing there for the midpoint to hint at.
+  bool midpoint_needs_dynamics(const GuardValues<M>& gb) const {
+    if (std::isfinite(opt_.friction) || (opt_.tau_max.array() < HybridOptions<M>::inf).any()) return true;
+    for (int i = 0; i < M::n_contacts + 2; ++i) {
+      const auto u = static_cast<std::size_t>(DynamicGuardMinima<M>::guard(i));
+      const double stage = ctx_.stage_minima.value[static_cast<std::size_t>(i)];
+      if (!armed_[u] || !std::isfinite(stage)) continue;
+      if (!(std::fmin(std::fmin(ga_[u], gb[u]), stage) > 0.5 * std::fmax(ga_[u], gb[u]))) return true;
+    }
+    return false;
+  }
+
+  /// The midpoint's guards without a solve (midpoint_needs_dynamics false): those of t and q at (tm, xm), the
+  /// others the mean of the step's ends (no dip for the locator to search: they stay far from 0).
+  void kinematic_midpoint(double tm, const State& xm, const GuardValues<M>& gb, GuardValues<M>& gm) {
+    for (std::size_t j = 0; j < gm.size(); ++j) gm[j] = 0.5 * (ga_[j] + gb[j]);  // ∞ stays ∞
+    Vector<M> q, qd;
+    split_state<M>(xm, q, qd);
+    evaluate_kinematic_guards<M>(data_, tm, q, ctx_.mode, t_flight_, opt_, gm);
+  }
+
+  /// The first of opt.switch_times after the current time (+infinity: none).
+  double next_switch() const {
+    double ts = HybridOptions<M>::inf;
+    for (const double s : opt_.switch_times)
+      if (s > t_ + 0.5 * t_eps() && s < ts) ts = s;
+    return ts;
+  }
+
+  /// At a switch time ts (the current time within the run's tolerance before it): the state carried to
+  /// ts by one Euler step of the law before it, the guards at ts under the law after it (an armed guard
+  /// that the jump takes below 0, e.g. a normal force, fires at ts), the integration restarted at ts.
+  template <class Dense>
+  void cross_switch(Dense& dense, double ts) {
+    const double h = resume_step_ > 0.0 ? resume_step_ : dense.current_time_step();
+    resume_step_ = 0.0;
+    State dx{};
+    rhs_(x_, dx, t_);
+    if (ctx_.failed) {
+      stop(ctx_.fail_status, "singular or non-finite state in the flow (the state reported is the last good one)", t_,
+           ctx_.fail_index);
+      return;
+    }
+    for (std::size_t i = 0; i < x_.size(); ++i) x_[i] += (ts - t_) * dx[i];
+    t_ = ts;
+    GuardValues<M> g{};
+    guards_of(ts, x_, g);
+    GuardCrossing c;
+    c.t = ts;
+    for (int j = 0; j < Layout::size && !c.found(); ++j)  // feet first: a lift-off, not the slip it implies
+      if (armed_[static_cast<std::size_t>(j)] && !(g[static_cast<std::size_t>(j)] >= 0.0)) c.guard = j;
+    if (!c.found()) {
+      ga_ = g;
+      arm_guards<M>(g, ctx_.mode, opt_, armed_);
+      dense.initialize(x_, t_, h);
+      return;
+    }
+    if (!samples_until(dense, ts)) return;
+    if (event(c, x_)) dense.initialize(x_, t_, std::min(h, opt_.restart_step));
   }
 
   /// The guards at (t, x) in the current mode (NaN where the dynamics is not defined); reuse: the flow's
@@ -371,6 +451,7 @@ class HybridRun {
   const FlowRhs<M, Controller> rhs_{&ctx_};
   State x_{};
   double t_ = 0.0, t_flight_ = 0.0, last_sample_ = 0.0;
+  double resume_step_ = 0.0;  // dopri5's proposed step when one was first ended short of a switch time (0: none)
   GuardValues<M> ga_{};
   GuardArming<M> armed_{};
   std::array<double, 64> touchdowns_{};
