@@ -144,31 +144,10 @@ class StepController {
 
   /// τ for the phase that the mode and the state say: the kick (three feet, foot C where it stood), the
   /// swing (feet A and B), the stance after the step (three feet, foot C out where it landed).
-  Vec operator()(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
-    Vec tau = phase_torques(t, q, qd, mode);
-    if (p_.gravity_feedforward && mode == Mode<M>::all()) tau += static_torques(q);
-    if (p_.distribute_forces && mode == Mode<M>::all()) distribute_forces<3>(q, qd, tau, mode);
-    if (p_.distribute_forces && mode == Mode<M>::of({0, 1})) distribute_forces<2>(q, qd, tau, mode);
-    return tau;
-  }
+  Vec operator()(double t, const Vec& q, const Vec& qd, Mode<M> mode);
 
   /// The torques of the phase alone (before static_torques and distribute_forces).
-  Vec phase_torques(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
-    const Mode<M> all = Mode<M>::all();
-    if (mode == Mode<M>::of({0, 1})) return swung_ = true, swing(q, qd, mode);
-    // landed, in a gait: the next step's hold at its t = 0 (settle_from = q), which the impact's mode resolution sees
-    if (mode == all && swung_ && !p_.stance_after_step) return hold(q, qd, q, p_.kp_land, p_.kd_land);
-    if (mode == all && p_.stance_after_step && stepped(q)) return hold(q, qd, stance_reference(q), p_.kp_land, p_.kd_land);
-    if (mode == all) stance_ref_ = stance_reference(q);  // constant while the three feet are pinned
-    if (mode == all && t < p_.kick_start) {
-      const double u = t / p_.kick_start, blend = u * u * (3 - 2 * u);  // smoothstep: no jump of τ at the kick
-      const Vec ref = settle_from_ + blend * (stance_ref_ - settle_from_);
-      return hold(q, qd, ref, p_.kp_land + blend * (p_.kp - p_.kp_land), p_.kd_land + blend * (p_.kd - p_.kd_land));
-    }
-    Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);
-    if (mode == all) tau(leg_C<M> + 1) += t < p_.kick_start + p_.push_time ? p_.push * push_rise(t) : p_.pull;
-    return tau;
-  }
+  Vec phase_torques(double t, const Vec& q, const Vec& qd, Mode<M> mode);
 
   /// The configuration the hold before the kick starts from (its reference moves from there to
   /// stance_reference): the state at t = 0, e.g. just after the impact of the previous step.
@@ -177,39 +156,13 @@ class StepController {
   /// Three-leg stance: the joint angles that put the platform level at the posture's height over the
   /// centroid of the feet, with each foot where it is (inverse kinematics, analysis/leg_ik.hpp); constant
   /// while the feet are pinned.
-  Vec stance_reference(const Vec& q) {
-    Eigen::Vector3d feet[3], centre = Eigen::Vector3d::Zero();
-    for (int k = 0; k < 3; ++k) {
-      feet[k] = contact_position(data_, q, k);
-      centre += feet[k] / 3.0;
-    }
-    Vec ref = posture<M>(data_.params(), z_stance_);
-    ref(0) = centre.x();
-    ref(1) = centre.y();
-    ref(3) = p_.face_feet ? facing_yaw(feet, centre, q(3)) : q(3);
-    const double cy = std::cos(ref(3)), sy = std::sin(ref(3));
-    for (int k = 0; k < 3; ++k) {
-      const Eigen::Vector3d d = feet[k] - Eigen::Vector3d(ref(0), ref(1), ref(2));
-      const Eigen::Vector3d target(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());  // platform frame
-      const analysis::LegIkResult ik = analysis::insect_leg_ik(legs_[k], target, analysis::KneeBranch::up);
-      if (ik.ok()) ref.template segment<3>(leg_A<M> + 3 * k) = Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
-    }
-    return ref;
-  }
+  Vec stance_reference(const Vec& q);
 
   /// Whether foot C stands out where the step puts it (from the feet's positions: a function of q alone).
   bool stepped(const Vec& q) { return foot_c_from_line(q) > x_stand_ + 0.5 * p_.step; }
 
   /// Φ(φ): leg C's (hip yaw, hip pitch, knee) on the constraint at tilt φ.
-  Eigen::Vector3d constraint(double phi) const {
-    const double X = x_land_ + p_.k_x * (phi - p_.phi_land);
-    const double Z = X * std::tan(p_.phi_land) + p_.k_z * (p_.phi_land - phi);
-    const double u = std::clamp((phi - p_.phi_lift) / (p_.side_end * p_.phi_land - p_.phi_lift), 0.0, 1.0);
-    const double Y = p_.step_side * u * u * (3 - 2 * u);
-    const analysis::LegIkResult ik =
-        analysis::insect_leg_ik(legs_[2], Eigen::Vector3d(X + line_x_, Y, Z + line_z_), analysis::KneeBranch::up);
-    return Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
-  }
+  Eigen::Vector3d constraint(double phi) const;
   /// The reference legs A and B are held at in the swing: the last three-leg stance's stance_reference
   /// (what a step's tangent, gait_variational.hpp, differentiates and sets).
   const Vec& swing_hold_reference() const { return stance_ref_; }
@@ -220,10 +173,7 @@ class StepController {
   double x_land() const { return x_land_; }    ///< ... where the constraint lands it, m
 
   /// Foot C's distance from the A-B foot line (world x), m.
-  double foot_c_from_line(const Vec& q) {
-    const double x_line = 0.5 * (contact_position(data_, q, 0).x() + contact_position(data_, q, 1).x());
-    return contact_position(data_, q, 2).x() - x_line;
-  }
+  double foot_c_from_line(const Vec& q);
 
  private:
   /// The push's factor at t: a smoothstep from 0 at kick_start to 1 at kick_start + push_ramp.
@@ -235,33 +185,12 @@ class StepController {
 
   /// The yaw at which the legs' mounts point, on average (circular mean), from the feet's centroid at their
   /// feet: ψ = arg Σ_k exp(i (angle(p_k − c) − mount_k)), the branch nearest `near`.
-  static double facing_yaw(const Eigen::Vector3d (&feet)[3], const Eigen::Vector3d& centre, double near) {
-    double c = 0.0, s = 0.0;
-    for (int k = 0; k < 3; ++k) {
-      const double a = std::atan2(feet[k].y() - centre.y(), feet[k].x() - centre.x()) -
-                       M::legs[static_cast<std::size_t>(k)].mount_angle;
-      c += std::cos(a);
-      s += std::sin(a);
-    }
-    return near + std::remainder(std::atan2(s, c) - near, 2 * std::numbers::pi);
-  }
+  static double facing_yaw(const Eigen::Vector3d (&feet)[3], const Eigen::Vector3d& centre, double near);
 
   /// τ = g(q) − Jᵀ λ* on the joints (zero on the platform), λ* the feet's normal forces that carry the
   /// platform's rows of g (6 equations, 3 unknowns, consistent: gravity is vertical): with it q̈ = 0 at
   /// q̇ = 0, whatever q is.
-  Vec static_torques(const Vec& q) {
-    const Vec g = gravity(data_, q);
-    Eigen::Matrix<double, 9, M::nq> J;
-    for (int k = 0; k < 3; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
-    Eigen::Matrix<double, 6, 3> A;
-    for (int k = 0; k < 3; ++k) A.col(k) = J.row(3 * k + 2).template head<6>().transpose();
-    const Eigen::Vector3d n = A.colPivHouseholderQr().solve(g.template head<6>());
-    Eigen::Matrix<double, 9, 1> lambda = Eigen::Matrix<double, 9, 1>::Zero();
-    for (int k = 0; k < 3; ++k) lambda(3 * k + 2) = n(k);
-    Vec tau = g - J.transpose() * lambda;
-    tau.template head<6>().setZero();
-    return tau;
-  }
+  Vec static_torques(const Vec& q);
 
   /// The feet's internal forces. Δτ = −Jᵀ Δλ with J_platformᵀ Δλ = 0 (no net force or moment on the
   /// robot: equal and opposite forces along the line through two feet) leaves q̈ as it is and changes λ
@@ -269,31 +198,7 @@ class StepController {
   /// for two), a the least squares of Σ_k |λ_t,k + Δλ_t,k|² / max(λ_n,k, min_normal_weight)². The feet
   /// are on the ground plane, so these forces are horizontal and λ_n is kept.
   template <int NF>
-  void distribute_forces(const Vec& q, const Vec& qd, Vec& tau, Mode<M> mode) {
-    if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) return;
-    constexpr int n_pairs = NF == 3 ? 3 : 1;
-    Eigen::Matrix<double, 3 * NF, M::nq> J;
-    Eigen::Matrix<double, 3 * NF, n_pairs> N = Eigen::Matrix<double, 3 * NF, n_pairs>::Zero();
-    for (int k = 0; k < NF; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
-    for (int j = 0; j < n_pairs; ++j) {
-      const int a = j, b = (j + 1) % NF;
-      const Eigen::Vector3d e = (contact_position(data_, q, a) - contact_position(data_, q, b)).normalized();
-      N.template block<3, 1>(3 * a, j) = e;
-      N.template block<3, 1>(3 * b, j) = -e;
-    }
-    Eigen::Matrix<double, 2 * NF, n_pairs> A;
-    Eigen::Matrix<double, 2 * NF, 1> r;
-    for (int k = 0; k < NF; ++k) {
-      const Eigen::Vector3d f = data_.force(k);
-      const double w = 1.0 / std::max(f.z(), p_.min_normal_weight);
-      A.template middleRows<2>(2 * k) = w * N.template middleRows<2>(3 * k);
-      r.template segment<2>(2 * k) = w * f.template head<2>();
-    }
-    const Eigen::Matrix<double, n_pairs, 1> a = (A.transpose() * A).ldlt().solve(-A.transpose() * r);
-    Vec dtau = -J.transpose() * (N * a);
-    dtau.template head<6>().setZero();  // zero up to rounding: J_platformᵀ N = 0
-    tau += dtau;
-  }
+  void distribute_forces(const Vec& q, const Vec& qd, Vec& tau, Mode<M> mode);
 
   /// PD on the nine joints towards q_ref; no torque on the platform's coordinates.
   static Vec hold(const Vec& q, const Vec& qd, const Vec& q_ref, double kp, double kd) {
@@ -306,32 +211,7 @@ class StepController {
   /// is affine in τ: q̈ = a0 + G τ_C, a0 from one evaluation and G's columns its response to a unit torque
   /// on each of leg C's joints (constrained_response: the same factorisations); leg C's torques give
   /// ÿ = −kp y − kd ẏ for y = q_C − Φ(φ), ÿ = q̈_C − Φ′ φ̈ − Φ″ φ̇².
-  Vec swing(const Vec& q, const Vec& qd, Mode<M> mode) {
-    constexpr int C = leg_C<M>;
-    Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);  // legs A and B where the three-leg stance held them
-    tau.template segment<3>(C).setZero();
-    const double phi = q(pitch), dphi = qd(pitch), h = 1e-4;
-    const Eigen::Vector3d c0 = constraint(phi), cp = constraint(phi + h), cm = constraint(phi - h);
-    const Eigen::Vector3d d1 = (cp - cm) / (2 * h), d2 = (cp - 2 * c0 + cm) / (h * h);  // Φ′, Φ″
-    if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) {  // q̈ undefined: so is τ (the flow reports it)
-      tau.template segment<3>(C).setConstant(std::numeric_limits<double>::quiet_NaN());
-      return tau;
-    }
-    const Vec& a0 = data_.qdd;
-    Eigen::Matrix3d LG;
-    for (int i = 0; i < 3; ++i) {
-      Vec unit = Vec::Zero(), g;
-      unit(C + i) = 1.0;
-      StackedVector<M> dlambda;
-      constrained_response(data_, unit, g, dlambda);
-      LG.col(i) = g.template segment<3>(C) - d1 * g(pitch);
-    }
-    const Eigen::Vector3d y = q.template segment<3>(C) - c0, yd = qd.template segment<3>(C) - d1 * dphi;
-    const Eigen::Vector3d rhs = -p_.kp_swing * y - p_.kd_swing * yd + d2 * dphi * dphi -
-                                (a0.template segment<3>(C) - d1 * a0(pitch));
-    tau.template segment<3>(C) = LG.partialPivLu().solve(rhs);
-    return tau;
-  }
+  Vec swing(const Vec& q, const Vec& qd, Mode<M> mode);
 
   StepParameters p_;
   Data<M> data_;                // the controller's own workspace for the constrained dynamics
@@ -342,5 +222,157 @@ class StepController {
   analysis::InsectLeg legs_[3];  // A, B, C at the model's parameters
   double line_x_ = 0.0, line_z_ = 0.0, x_stand_ = 0.0, x_land_ = 0.0;
 };
+
+// The controller's larger members, defined outside the class: members defined in it are inline, and a
+// file that calls them compiles them again despite `extern template class StepController<M>`
+// (gait/gait_instantiation.hpp); these only the model's gait library compiles.
+
+template <analysis::TripodModel M>
+Vector<M> StepController<M>::operator()(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
+  Vec tau = phase_torques(t, q, qd, mode);
+  if (p_.gravity_feedforward && mode == Mode<M>::all()) tau += static_torques(q);
+  if (p_.distribute_forces && mode == Mode<M>::all()) distribute_forces<3>(q, qd, tau, mode);
+  if (p_.distribute_forces && mode == Mode<M>::of({0, 1})) distribute_forces<2>(q, qd, tau, mode);
+  return tau;
+}
+
+template <analysis::TripodModel M>
+Vector<M> StepController<M>::phase_torques(double t, const Vec& q, const Vec& qd, Mode<M> mode) {
+  const Mode<M> all = Mode<M>::all();
+  if (mode == Mode<M>::of({0, 1})) return swung_ = true, swing(q, qd, mode);
+  // landed, in a gait: the next step's hold at its t = 0 (settle_from = q), which the impact's mode resolution sees
+  if (mode == all && swung_ && !p_.stance_after_step) return hold(q, qd, q, p_.kp_land, p_.kd_land);
+  if (mode == all && p_.stance_after_step && stepped(q)) return hold(q, qd, stance_reference(q), p_.kp_land, p_.kd_land);
+  if (mode == all) stance_ref_ = stance_reference(q);  // constant while the three feet are pinned
+  if (mode == all && t < p_.kick_start) {
+    const double u = t / p_.kick_start, blend = u * u * (3 - 2 * u);  // smoothstep: no jump of τ at the kick
+    const Vec ref = settle_from_ + blend * (stance_ref_ - settle_from_);
+    return hold(q, qd, ref, p_.kp_land + blend * (p_.kp - p_.kp_land), p_.kd_land + blend * (p_.kd - p_.kd_land));
+  }
+  Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);
+  if (mode == all) tau(leg_C<M> + 1) += t < p_.kick_start + p_.push_time ? p_.push * push_rise(t) : p_.pull;
+  return tau;
+}
+
+template <analysis::TripodModel M>
+Vector<M> StepController<M>::stance_reference(const Vec& q) {
+  Eigen::Vector3d feet[3], centre = Eigen::Vector3d::Zero();
+  for (int k = 0; k < 3; ++k) {
+    feet[k] = contact_position(data_, q, k);
+    centre += feet[k] / 3.0;
+  }
+  Vec ref = posture<M>(data_.params(), z_stance_);
+  ref(0) = centre.x();
+  ref(1) = centre.y();
+  ref(3) = p_.face_feet ? facing_yaw(feet, centre, q(3)) : q(3);
+  const double cy = std::cos(ref(3)), sy = std::sin(ref(3));
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d d = feet[k] - Eigen::Vector3d(ref(0), ref(1), ref(2));
+    const Eigen::Vector3d target(cy * d.x() + sy * d.y(), -sy * d.x() + cy * d.y(), d.z());  // platform frame
+    const analysis::LegIkResult ik = analysis::insect_leg_ik(legs_[k], target, analysis::KneeBranch::up);
+    if (ik.ok()) ref.template segment<3>(leg_A<M> + 3 * k) = Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
+  }
+  return ref;
+}
+
+template <analysis::TripodModel M>
+Eigen::Vector3d StepController<M>::constraint(double phi) const {
+  const double X = x_land_ + p_.k_x * (phi - p_.phi_land);
+  const double Z = X * std::tan(p_.phi_land) + p_.k_z * (p_.phi_land - phi);
+  const double u = std::clamp((phi - p_.phi_lift) / (p_.side_end * p_.phi_land - p_.phi_lift), 0.0, 1.0);
+  const double Y = p_.step_side * u * u * (3 - 2 * u);
+  const analysis::LegIkResult ik =
+      analysis::insect_leg_ik(legs_[2], Eigen::Vector3d(X + line_x_, Y, Z + line_z_), analysis::KneeBranch::up);
+  return Eigen::Vector3d(ik.q[0], ik.q[1], ik.q[2]);
+}
+
+template <analysis::TripodModel M>
+double StepController<M>::foot_c_from_line(const Vec& q) {
+  const double x_line = 0.5 * (contact_position(data_, q, 0).x() + contact_position(data_, q, 1).x());
+  return contact_position(data_, q, 2).x() - x_line;
+}
+
+template <analysis::TripodModel M>
+double StepController<M>::facing_yaw(const Eigen::Vector3d (&feet)[3], const Eigen::Vector3d& centre, double near) {
+  double c = 0.0, s = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    const double a = std::atan2(feet[k].y() - centre.y(), feet[k].x() - centre.x()) -
+                     M::legs[static_cast<std::size_t>(k)].mount_angle;
+    c += std::cos(a);
+    s += std::sin(a);
+  }
+  return near + std::remainder(std::atan2(s, c) - near, 2 * std::numbers::pi);
+}
+
+template <analysis::TripodModel M>
+Vector<M> StepController<M>::static_torques(const Vec& q) {
+  const Vec g = gravity(data_, q);
+  Eigen::Matrix<double, 9, M::nq> J;
+  for (int k = 0; k < 3; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
+  Eigen::Matrix<double, 6, 3> A;
+  for (int k = 0; k < 3; ++k) A.col(k) = J.row(3 * k + 2).template head<6>().transpose();
+  const Eigen::Vector3d n = A.colPivHouseholderQr().solve(g.template head<6>());
+  Eigen::Matrix<double, 9, 1> lambda = Eigen::Matrix<double, 9, 1>::Zero();
+  for (int k = 0; k < 3; ++k) lambda(3 * k + 2) = n(k);
+  Vec tau = g - J.transpose() * lambda;
+  tau.template head<6>().setZero();
+  return tau;
+}
+
+template <analysis::TripodModel M>
+template <int NF>
+void StepController<M>::distribute_forces(const Vec& q, const Vec& qd, Vec& tau, Mode<M> mode) {
+  if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) return;
+  constexpr int n_pairs = NF == 3 ? 3 : 1;
+  Eigen::Matrix<double, 3 * NF, M::nq> J;
+  Eigen::Matrix<double, 3 * NF, n_pairs> N = Eigen::Matrix<double, 3 * NF, n_pairs>::Zero();
+  for (int k = 0; k < NF; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
+  for (int j = 0; j < n_pairs; ++j) {
+    const int a = j, b = (j + 1) % NF;
+    const Eigen::Vector3d e = (contact_position(data_, q, a) - contact_position(data_, q, b)).normalized();
+    N.template block<3, 1>(3 * a, j) = e;
+    N.template block<3, 1>(3 * b, j) = -e;
+  }
+  Eigen::Matrix<double, 2 * NF, n_pairs> A;
+  Eigen::Matrix<double, 2 * NF, 1> r;
+  for (int k = 0; k < NF; ++k) {
+    const Eigen::Vector3d f = data_.force(k);
+    const double w = 1.0 / std::max(f.z(), p_.min_normal_weight);
+    A.template middleRows<2>(2 * k) = w * N.template middleRows<2>(3 * k);
+    r.template segment<2>(2 * k) = w * f.template head<2>();
+  }
+  const Eigen::Matrix<double, n_pairs, 1> a = (A.transpose() * A).ldlt().solve(-A.transpose() * r);
+  Vec dtau = -J.transpose() * (N * a);
+  dtau.template head<6>().setZero();  // zero up to rounding: J_platformᵀ N = 0
+  tau += dtau;
+}
+
+template <analysis::TripodModel M>
+Vector<M> StepController<M>::swing(const Vec& q, const Vec& qd, Mode<M> mode) {
+  constexpr int C = leg_C<M>;
+  Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);  // legs A and B where the three-leg stance held them
+  tau.template segment<3>(C).setZero();
+  const double phi = q(pitch), dphi = qd(pitch), h = 1e-4;
+  const Eigen::Vector3d c0 = constraint(phi), cp = constraint(phi + h), cm = constraint(phi - h);
+  const Eigen::Vector3d d1 = (cp - cm) / (2 * h), d2 = (cp - 2 * c0 + cm) / (h * h);  // Φ′, Φ″
+  if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) {  // q̈ undefined: so is τ (the flow reports it)
+    tau.template segment<3>(C).setConstant(std::numeric_limits<double>::quiet_NaN());
+    return tau;
+  }
+  const Vec& a0 = data_.qdd;
+  Eigen::Matrix3d LG;
+  for (int i = 0; i < 3; ++i) {
+    Vec unit = Vec::Zero(), g;
+    unit(C + i) = 1.0;
+    StackedVector<M> dlambda;
+    constrained_response(data_, unit, g, dlambda);
+    LG.col(i) = g.template segment<3>(C) - d1 * g(pitch);
+  }
+  const Eigen::Vector3d y = q.template segment<3>(C) - c0, yd = qd.template segment<3>(C) - d1 * dphi;
+  const Eigen::Vector3d rhs = -p_.kp_swing * y - p_.kd_swing * yd + d2 * dphi * dphi -
+                              (a0.template segment<3>(C) - d1 * a0(pitch));
+  tau.template segment<3>(C) = LG.partialPivLu().solve(rhs);
+  return tau;
+}
 
 }  // namespace tripodyn::gait
