@@ -197,14 +197,7 @@ TRIPODYN_RUNTIME_EXTERN(${model_type})
 
 TRIPODYN_RUNTIME_INSTANTIATE(${model_type})
 ")
-  add_library(${target} STATIC "${dir}/${ARG_NAME}_runtime.cpp" "${dir}/${ARG_NAME}_runtime.hpp")
-  target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${dir}>")
-  if(TARGET tripodyn::runtime)
-    target_link_libraries(${target} PUBLIC ${ARG_MODEL_TARGET} tripodyn::runtime)
-  else()
-    target_link_libraries(${target} PUBLIC ${ARG_MODEL_TARGET} tripodyn_runtime)
-  endif()
-  set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  tripodyn_add_instance_library(${target} "${dir}" ${ARG_NAME}_runtime ${ARG_MODEL_TARGET})
 endfunction()
 
 # The gait's instances for model <model> (tripodyn_add_model's GAIT): <target>, a static library of one
@@ -233,12 +226,18 @@ TRIPODYN_GAIT_EXTERN(${model_type})
 
 TRIPODYN_GAIT_INSTANTIATE(${model_type})
 ")
-  add_library(${target} STATIC "${dir}/${ARG_NAME}_gait.cpp" "${dir}/${ARG_NAME}_gait.hpp")
+  tripodyn_add_instance_library(${target} "${dir}" ${ARG_NAME}_gait ${ARG_MODEL_TARGET})
+endfunction()
+
+# The static library <target> of the written <dir>/<stem>.cpp and its header <stem>.hpp, on the model's
+# library <model_target> and the runtime (the tree's target, or the installed package's).
+function(tripodyn_add_instance_library target dir stem model_target)
+  add_library(${target} STATIC "${dir}/${stem}.cpp" "${dir}/${stem}.hpp")
   target_include_directories(${target} PUBLIC "$<BUILD_INTERFACE:${dir}>")
   if(TARGET tripodyn::runtime)
-    target_link_libraries(${target} PUBLIC ${ARG_MODEL_TARGET} tripodyn::runtime)
+    target_link_libraries(${target} PUBLIC ${model_target} tripodyn::runtime)
   else()
-    target_link_libraries(${target} PUBLIC ${ARG_MODEL_TARGET} tripodyn_runtime)
+    target_link_libraries(${target} PUBLIC ${model_target} tripodyn_runtime)
   endif()
   set_target_properties(${target} PROPERTIES POSITION_INDEPENDENT_CODE ON)
 endfunction()

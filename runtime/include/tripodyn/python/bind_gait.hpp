@@ -25,6 +25,7 @@
 #include "tripodyn/python/gait_feasibility_fields.hpp"
 #include "tripodyn/python/gait_options.hpp"
 #include "tripodyn/python/model_state.hpp"
+#include "tripodyn/python/periodic_orbit_fields.hpp"
 #include "tripodyn/python/results.hpp"
 
 namespace tripodyn::python {
@@ -67,30 +68,9 @@ struct GaitSearch {
 template <GeneratedModel M>
 py::object gait_result(const GaitSearch<M>& search, const typename M::Params& params) {
   const gait::GaitFixedPoint& g = search.g;
-  const auto vec = [](const Eigen::VectorXd& v) { return to_array(std::vector<double>(v.data(), v.data() + v.size())); };
   py::dict d;
-  d["periodic"] = g.newton.converged;
-  d["newton_reason"] = std::string(g.newton.reason);
-  d["newton_steps"] = g.newton.iterations;
-  d["residual"] = g.newton.residual;
-  d["section"] = vec(g.newton.x);
-  Vector<M> q, qd;
-  Data<M> data(params);
-  const bool lifted = gait::section_lift<M>(gait::SectionCoordinates(g.newton.x), q, qd, data);
-  d["section_q"] = lifted ? py::object(vec(q)) : py::none();
-  d["section_qd"] = lifted ? py::object(vec(qd)) : py::none();
-  py::array_t<std::complex<double>> mu(g.multipliers.size());
-  bool inside = g.multipliers.size() > 0;
-  for (Eigen::Index i = 0; i < g.multipliers.size(); ++i) {
-    mu.mutable_at(i) = g.multipliers(i);
-    inside = inside && std::abs(g.multipliers(i)) < 1.0;
-  }
-  d["floquet_multipliers"] = mu;
-  d["stable"] = g.newton.converged && inside;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  py::array_t<double> dp({g.newton.jacobian.rows(), g.newton.jacobian.cols()});
-  Eigen::Map<RowMajor>(dp.mutable_data(), g.newton.jacobian.rows(), g.newton.jacobian.cols()) = g.newton.jacobian;
-  d["jacobian"] = dp;
+  add_periodic_orbit_fields<M>(d, g.newton, gait::SectionCoordinates(g.newton.x), g.multipliers, g.newton.jacobian,
+                               params);
   add_step_fields(d, g.step);
   add_feasibility_fields<M>(d, search.orbit, search.feasibility);
   return namespace_of(d);

@@ -23,6 +23,7 @@
 #include "tripodyn/python/array_arguments.hpp"
 #include "tripodyn/python/gait_options.hpp"
 #include "tripodyn/python/model_state.hpp"
+#include "tripodyn/python/periodic_orbit_fields.hpp"
 #include "tripodyn/python/results.hpp"
 
 namespace tripodyn::python {
@@ -65,28 +66,7 @@ template <GeneratedModel M>
 py::object travelling_gait_result(const gait::TravellingGait& g, const typename M::Params& params) {
   const auto vec = [](const auto& v) { return to_array(std::vector<double>(v.data(), v.data() + v.size())); };
   py::dict d;
-  d["periodic"] = g.newton.converged;
-  d["newton_reason"] = std::string(g.newton.reason);
-  d["newton_steps"] = g.newton.iterations;
-  d["residual"] = g.newton.residual;
-  d["section"] = vec(g.section);
-  Vector<M> q, qd;
-  Data<M> data(params);
-  const bool lifted = gait::section_lift<M>(g.section, q, qd, data);
-  d["section_q"] = lifted ? py::object(vec(q)) : py::none();
-  d["section_qd"] = lifted ? py::object(vec(qd)) : py::none();
-  py::array_t<std::complex<double>> mu(g.multipliers.size());
-  bool inside = g.multipliers.size() > 0;
-  for (Eigen::Index i = 0; i < g.multipliers.size(); ++i) {
-    mu.mutable_at(i) = g.multipliers(i);
-    inside = inside && std::abs(g.multipliers(i)) < 1.0;
-  }
-  d["floquet_multipliers"] = mu;
-  d["stable"] = g.newton.converged && inside;
-  using RowMajor = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
-  py::array_t<double> dp({g.jacobian.rows(), g.jacobian.cols()});
-  Eigen::Map<RowMajor>(dp.mutable_data(), g.jacobian.rows(), g.jacobian.cols()) = g.jacobian;
-  d["jacobian"] = dp;
+  add_periodic_orbit_fields<M>(d, g.newton, g.section, g.multipliers, g.jacobian, params);
   d["foot_move_m"] = vec(g.foot_move);
   d["side_trim_m"] = g.side_trim;
   d["cycle_ok"] = g.cycle.ok;
