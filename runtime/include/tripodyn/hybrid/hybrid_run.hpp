@@ -219,7 +219,7 @@ class HybridRun {
   /// those of rejected tries too), not above half its larger value at the ends. Else such a guard stays
   /// above half its value all along the step: it has no crossing there for the midpoint to hint at.
   bool midpoint_needs_dynamics(const GuardValues<M>& gb) const {
-    if (std::isfinite(opt_.friction) || (opt_.tau_max.array() < HybridOptions<M>::inf).any()) return true;
+    if (midpoint_always_solves_) return true;
     for (int i = 0; i < M::n_contacts + 2; ++i) {
       const auto u = static_cast<std::size_t>(DynamicGuardMinima<M>::guard(i));
       const double stage = ctx_.stage_minima.value[static_cast<std::size_t>(i)];
@@ -452,6 +452,9 @@ class HybridRun {
   State x_{};
   double t_ = 0.0, t_flight_ = 0.0, last_sample_ = 0.0;
   double resume_step_ = 0.0;  // dopri5's proposed step when one was first ended short of a switch time (0: none)
+  // a slip or a torque limit is checked: every midpoint takes the dynamics (midpoint_needs_dynamics)
+  const bool midpoint_always_solves_ =
+      std::isfinite(opt_.friction) || (opt_.tau_max.array() < HybridOptions<M>::inf).any();
   GuardValues<M> ga_{};
   GuardArming<M> armed_{};
   std::array<double, 64> touchdowns_{};
