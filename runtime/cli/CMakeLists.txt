@@ -76,20 +76,21 @@ add_library(tripodyn_cli_commands OBJECT
 # functions each translation unit compiles again (about 11 s of CPU a file at
 # -O3): the commands are compiled as two unity units instead, so that names
 # in their anonymous namespaces must differ between the files of a group.
-# The figures are a third group (each file's helpers in a namespace of its
-# own). The gait and walk commands are a fourth: they instantiate the same
+# The first holds the commands, the model registry (every model's adapter:
+# the runtime and the analyses instantiated once per model, the one place
+# the CLI dispatches on the model), `torques` and the figures (each figure
+# file's helpers in a namespace of its own): the registry and the figures
+# instantiate the same phase-portrait, balance and push analyses of
+# semisimple and pendulum2, and `torques` and the three-leg figure the same
+# stance of tripod15_rt (one unit: 81 s of CPU, against 127 s as four).
+# The gait and walk commands are the second: they instantiate the same
 # gait, hybrid simulator and return map of tripod15 and tripod15_rt (71 s of
 # CPU for the four files, against 142 s compiled one by one).
-# command_torques.cpp (its own `Model`) and model_registry.cpp (every model's
-# adapter: the runtime and the analyses instantiated once per model, the one
-# place the CLI dispatches on the model) stay separate files.
 set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(command_line.cpp command_list.cpp command_eval.cpp command_simulate.cpp command_impact.cpp
-  command_push.cpp command_phase_portrait.cpp command_reproduce.cpp command_view.cpp figures/figure_registry.cpp
+set_source_files_properties(command_line.cpp model_registry.cpp command_list.cpp command_eval.cpp command_simulate.cpp
+  command_impact.cpp command_torques.cpp command_push.cpp command_phase_portrait.cpp command_reproduce.cpp
+  command_view.cpp figures/figure_registry.cpp ${figure_sources}
   PROPERTIES UNITY_GROUP commands)
-# The figures share the phase-portrait and balance analyses of semisimple and
-# pendulum2: one unit instantiates them once instead of once a file.
-set_source_files_properties(${figure_sources} PROPERTIES UNITY_GROUP figures)
 set_source_files_properties(command_gait.cpp gait_report.cpp gait_files.cpp command_walk.cpp PROPERTIES UNITY_GROUP gait)
 target_include_directories(tripodyn_cli_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt

@@ -46,7 +46,7 @@ namespace tripodyn::cli {
 
 namespace {
 
-using Model = models::tripod15_rt;
+using StanceModel = models::tripod15_rt;
 using namespace tripodyn::analysis;
 constexpr double nan = std::numeric_limits<double>::quiet_NaN();
 constexpr std::array<const char*, 3> method_names{"thesis", "full_static", "full_dynamic"};
@@ -134,12 +134,12 @@ class TorquesCommand final : public Command {
 
   int run() override {
     const ThreeLegStanceSetup s = setup();
-    const Model::Params p = params();
+    const StanceModel::Params p = params();
     if (prefix_.empty() || prefix_.find('/') != std::string::npos)
       throw UsageError(fmt::format("--prefix: a file name without '/', got '{}'", prefix_));
     if (options_only()) return exit_ok;
-    const Model::Constants k = Model::constants(p);
-    const auto res = three_leg_stance<Model>(p, k, s);
+    const StanceModel::Constants k = StanceModel::constants(p);
+    const auto res = three_leg_stance<StanceModel>(p, k, s);
     if (!res.ok()) throw UsageError(res.message);
     const bool massive_legs = p.m1 > 0 && p.m2 > 0 && p.m3 > 0;
     const ConstrainedCheck check = !s.back_leg_only && massive_legs ? check_constrained(res, s, p) : ConstrainedCheck{};
@@ -205,8 +205,8 @@ class TorquesCommand final : public Command {
     return s;
   }
 
-  Model::Params params() const {
-    Model::Params p;
+  StanceModel::Params params() const {
+    StanceModel::Params p;
     p.M = parse_number(mass_, "--mass");
     if (!(p.M > 0.0)) throw UsageError(fmt::format("--mass: must be > 0, got {}", mass_));
     const auto lm = parse_numbers(leg_masses_, "--leg-masses");
@@ -227,17 +227,17 @@ class TorquesCommand final : public Command {
     return p;
   }
 
-  static ConstrainedCheck check_constrained(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s,
-                                            const Model::Params& p) {
+  static ConstrainedCheck check_constrained(const ThreeLegStanceResult<StanceModel>& res, const ThreeLegStanceSetup& s,
+                                            const StanceModel::Params& p) {
     ConstrainedCheck c;
-    Data<Model> data(p);
-    const auto S = ContactSet<Model>::all();
+    Data<StanceModel> data(p);
+    const auto S = ContactSet<StanceModel>::all();
     for (const auto& smp : res.samples) {
       if (!smp.full_dynamic.valid) continue;
-      Vector<Model> tau = Vector<Model>::Zero();
+      Vector<StanceModel> tau = Vector<StanceModel>::Zero();
       tau(0) = -s.push;
       tau.tail<9>() = smp.full_dynamic.tau;
-      const auto r = constrained_dynamics<Model>(data, smp.q, smp.qd, tau, S);
+      const auto r = constrained_dynamics<StanceModel>(data, smp.q, smp.qd, tau, S);
       if (!r.ok()) continue;
       c.qdd = std::fmax(c.qdd, (data.qdd - smp.qdd).cwiseAbs().maxCoeff() / std::fmax(1.0, smp.qdd.cwiseAbs().maxCoeff()));
       c.lambda = std::fmax(c.lambda, (data.lambda - smp.full_dynamic.lambda).cwiseAbs().maxCoeff() /
@@ -247,7 +247,7 @@ class TorquesCommand final : public Command {
     return c;
   }
 
-  static Summary summarise(const ThreeLegStanceResult<Model>& res) {
+  static Summary summarise(const ThreeLegStanceResult<StanceModel>& res) {
     Summary m_;
     for (const auto& smp : res.samples) {
       if (!smp.regular) ++m_.singular;
@@ -278,7 +278,7 @@ class TorquesCommand final : public Command {
     return m_;
   }
 
-  void write_files(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s, const Model::Params& p) const {
+  void write_files(const ThreeLegStanceResult<StanceModel>& res, const ThreeLegStanceSetup& s, const StanceModel::Params& p) const {
     struct stat st {};
     if (::stat(out_.c_str(), &st) == 0) {
       if (!S_ISDIR(st.st_mode)) throw UsageError(fmt::format("--out: '{}' exists and is not a folder", out_));
@@ -295,7 +295,7 @@ class TorquesCommand final : public Command {
 
   }
 
-  void print_report(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s, const Model::Params& p,
+  void print_report(const ThreeLegStanceResult<StanceModel>& res, const ThreeLegStanceSetup& s, const StanceModel::Params& p,
                     const Summary& sum, const ConstrainedCheck& check) const {
     const std::string base = out_ + "/" + prefix_;
     const double motor = max_working_torque();
@@ -347,11 +347,11 @@ class TorquesCommand final : public Command {
 
   }
 
-  nlohmann::ordered_json json_summary(const ThreeLegStanceResult<Model>& res, const ThreeLegStanceSetup& s,
-                                      const Model::Params& p, const Summary& sum, const ConstrainedCheck& check) const {
+  nlohmann::ordered_json json_summary(const ThreeLegStanceResult<StanceModel>& res, const ThreeLegStanceSetup& s,
+                                      const StanceModel::Params& p, const Summary& sum, const ConstrainedCheck& check) const {
     const double motor = max_working_torque();
     nlohmann::ordered_json j;
-    j["model"] = Model::name;
+    j["model"] = StanceModel::name;
     j["mass"] = p.M;
     j["leg_masses"] = {p.m1, p.m2, p.m3};
     j["lengths"] = {p.d1, p.d2, p.d3};
@@ -378,7 +378,7 @@ class TorquesCommand final : public Command {
         tm[joint_names[k]] = sum.peak[m][k].time;
       }
       mj["d_C"] = {sum.d_range[m][0], sum.d_range[m][1]};
-      const double r = Model::param::r(p);  // the thesis' plotted d: without the platform radius
+      const double r = StanceModel::param::r(p);  // the thesis' plotted d: without the platform radius
       mj["d_C_minus_r"] = {sum.d_range[m][0] - r, sum.d_range[m][1] - r};
       mj["peak_tau"] = pk;
       mj["peak_time"] = tm;
@@ -397,7 +397,7 @@ class TorquesCommand final : public Command {
   /// Leg C's hip-pitch torque along the run (min, max, end, sign changes) and
   /// the smallest n_C, for method m (0 thesis, 1 full static, 2 full dynamic
   /// where its CoP is inside).
-  static nlohmann::ordered_json back_leg_curve(const ThreeLegStanceResult<Model>& res, int m) {
+  static nlohmann::ordered_json back_leg_curve(const ThreeLegStanceResult<StanceModel>& res, int m) {
     double lo = nan, hi = nan, end = nan, n_min = nan, prev = nan, prev_t = nan;
     std::vector<double> crossings, n_crossings;
     double prev_n = nan;
@@ -428,7 +428,7 @@ class TorquesCommand final : public Command {
   }
 
   /// The CSV: one row per sample; an empty cell where a value is not computed (module comment).
-  static CsvTable table(const ThreeLegStanceResult<Model>& res) {
+  static CsvTable table(const ThreeLegStanceResult<StanceModel>& res) {
     CsvTable t;
     t.columns = {"t", "theta2_C", "theta3_C", "theta2d_C", "theta3d_C", "platform_x", "platform_xd", "platform_xdd", "h_C"};
     for (const char* m : method_names) {
@@ -438,8 +438,8 @@ class TorquesCommand final : public Command {
       t.columns.push_back(fmt::format("cop_inside_{}", m));
     }
     // the whole configuration and the ground's force on each foot (whole-robot dynamics), for `tripodyn view`
-    for (const char* q : Model::coordinate_names) t.columns.emplace_back(q);
-    for (const char* c : Model::contact_names)
+    for (const char* q : StanceModel::coordinate_names) t.columns.emplace_back(q);
+    for (const char* c : StanceModel::contact_names)
       for (const char* axis : {"x", "y", "z"}) t.columns.push_back(fmt::format("F_{}_{}", c, axis));
     t.empty_cell_means = "not computed at this sample: a method not run, or the rates at a singular leg configuration";
     for (const auto& smp : res.samples) {
@@ -454,7 +454,7 @@ class TorquesCommand final : public Command {
         for (int j = 0; j < 9; ++j) row.push_back(fm->tau(j));
         row.insert(row.end(), {fm->friction, fm->support.ok() ? 1.0 : 0.0});
       }
-      for (int i = 0; i < Model::nq; ++i) row.push_back(smp.q(i));
+      for (int i = 0; i < StanceModel::nq; ++i) row.push_back(smp.q(i));
       for (int i = 0; i < 9; ++i) row.push_back(smp.full_dynamic.valid ? smp.full_dynamic.lambda(i) : nan);
       t.rows.push_back(std::move(row));
     }
@@ -462,8 +462,8 @@ class TorquesCommand final : public Command {
   }
 
   /// The gnuplot scripts of the three plots (distance, angles, torques), reading `csv`.
-  std::array<std::string, 3> plot_bodies(const std::string& csv, const ThreeLegStanceResult<Model>& res,
-                                         const ThreeLegStanceSetup& s, const Model::Params& p) const {
+  std::array<std::string, 3> plot_bodies(const std::string& csv, const ThreeLegStanceResult<StanceModel>& res,
+                                         const ThreeLegStanceSetup& s, const StanceModel::Params& p) const {
     const std::string caption = fmt::format(
         "M = {:g} kg, d_1/d_2/d_3 = {:g}/{:g}/{:g} m, {{/Symbol q}}_{{2_0}} = {}, {{/Symbol q}}_{{3_0}} = {}, h_C = {:.3g} m{}{}",
         p.M, p.d1, p.d2, p.d3, gnuplot_angle(s.theta2_0), gnuplot_angle(s.theta3_0), res.hc, s.push != 0 ? fmt::format(", f_p = {:g} N", s.push) : "",
@@ -486,7 +486,7 @@ class TorquesCommand final : public Command {
     fmt::format_to(out, "plot {} using 1:{} with lines lw 2 title 'thesis: platform centre'", data, col(0, 0));
     // the thesis' plots of d(t) leave out the platform radius: d_1 + the leg's reach
     fmt::format_to(out, ", '' using 1:(${} - {}) with lines lw 2 dt 5 lc 1 title 'the thesis plots d - r = d_1 + reach (r = {:g} m)'",
-                   col(0, 0), Model::param::r(p), Model::param::r(p));
+                   col(0, 0), StanceModel::param::r(p), StanceModel::param::r(p));
     if (!s.back_leg_only)
       fmt::format_to(out,
                      ", '' using 1:{} with lines lw 2 dt 2 title 'full model, static (ZMP)', '' using "
