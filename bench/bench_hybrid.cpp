@@ -3,6 +3,9 @@
 // π/6, knee π/3 on every leg), a flight of 0.101 s, the touchdown of all three
 // feet located on the dense output, the impact (e = 0) and 0.2 s of three-leg
 // stance under a PD controller holding the posture: about 0.3 s of robot time.
+// And one evaluation of the constrained dynamics that every right-hand side of
+// a stance takes (trig, D's factorisation, the contacts' Jacobians, C q̇ + g,
+// the Schur complement and q̈, λ), with three and with two feet pinned.
 
 #include <benchmark/benchmark.h>
 
@@ -53,6 +56,25 @@ void BM_hybrid_tripod15_drop_and_land(benchmark::State& state) {
   state.counters["events"] = static_cast<double>(events);
 }
 BENCHMARK(BM_hybrid_tripod15_drop_and_land)->Unit(benchmark::kMicrosecond);
+
+/// The constrained dynamics at two configurations near the posture, one after the other (a configuration
+/// held from the last call would reuse its factorisation), feet 0 .. n_feet - 1 pinned.
+void BM_constrained_dynamics_tripod15(benchmark::State& state) {
+  tripodyn::Data<T15> data;
+  Vector<T15> q[2] = {posture(0.6), posture(0.6)};
+  q[1](7) += 1e-3;
+  Vector<T15> qd = Vector<T15>::Zero(), tau = Vector<T15>::Zero();
+  for (int i = 0; i < T15::nq; ++i) qd(i) = 0.1 * std::sin(i + 1.0);
+  tau.tail<9>().setConstant(2.0);
+  const Mode<T15> mode = state.range(0) == 3 ? Mode<T15>::all() : Mode<T15>::of({0, 1});
+  std::size_t i = 0;
+  for (auto _ : state) {
+    const auto r = tripodyn::constrained_dynamics(data, q[i++ & 1], qd, tau, mode);
+    if (!r.ok()) state.SkipWithError(r.what());
+    benchmark::DoNotOptimize(data.qdd.data());
+  }
+}
+BENCHMARK(BM_constrained_dynamics_tripod15)->Arg(3)->Arg(2)->ArgName("feet")->Unit(benchmark::kNanosecond);
 
 }  // namespace
 

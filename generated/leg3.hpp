@@ -45,6 +45,8 @@
 //   frame_transforms                         12     32     0        0     0
 //   mass_matrix_factorize                    23     35     3        0     0
 //   mass_matrix_solve                         6      9     0        0     0
+//   mass_matrix_half_solve                    3      3     0        0     0
+//   mass_matrix_finish_solve                  3      6     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
 //   constants (once per Params)              34     69     0        0     0
 
@@ -260,13 +262,19 @@ struct leg3 {
                                    const double* reference, MassMatrixFactor& f);
   /// x := D^-1 x, f from a successful mass_matrix_factorize
   static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+  /// The solve's halves, D^-1 = L^-1 diag(1/d) L^-T: x := L^-T x, then x := L^-1 diag(1/d) x (the solve's
+  /// statements: the two in turn give its bits); b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c).
+  static void mass_matrix_half_solve(const MassMatrixFactor& f, double* x);
+  static void mass_matrix_finish_solve(const MassMatrixFactor& f, double* x);
+  /// inv_d[k] := 1 / d_k (nq values), the pivots' inverses the solves multiply by
+  static void mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 17> operation_counts{{
+  static constexpr std::array<OperationCount, 19> operation_counts{{
       {"mass_matrix", 19, 22, 0, 0, 0},
       {"mass_matrix_lower", 19, 22, 0, 0, 0},
       {"coriolis_matrix", 23, 56, 0, 0, 0},
@@ -284,6 +292,8 @@ struct leg3 {
       {"frame_transforms", 12, 32, 0, 0, 0},
       {"mass_matrix_factorize", 23, 35, 3, 0, 0},
       {"mass_matrix_solve", 6, 9, 0, 0, 0},
+      {"mass_matrix_half_solve", 3, 3, 0, 0, 0},
+      {"mass_matrix_finish_solve", 3, 6, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

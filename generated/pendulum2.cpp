@@ -243,6 +243,42 @@ void pendulum2::mass_matrix_solve(const MassMatrixFactor& f, double* x) {
   x[1] = x1;
 }
 
+// x := L^-T x: mass_matrix_solve's L^T sweep
+// 1 add, 1 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void pendulum2::mass_matrix_half_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // L pair by pair, then 1 / d
+  double x0 = x[0];
+  double x1 = x[1];
+  // L^T z = b, from the last row up
+  x0 -= e[0] * x1;
+  x[0] = x0;
+  x[1] = x1;
+}
+
+// x := L^-1 diag(1/d) x: mass_matrix_solve's D and L sweeps
+// 1 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void pendulum2::mass_matrix_finish_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // L pair by pair, then 1 / d
+  double x0 = x[0];
+  double x1 = x[1];
+  // D y = z
+  x0 *= e[1];
+  x1 *= e[2];
+  // L x = y, from the first row down, each row's ancestors from the root
+  x1 -= e[0] * x0;
+  x[0] = x0;
+  x[1] = x1;
+}
+
+// inv_d[k] := 1 / d_k
+void pendulum2::mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d) {
+  const double* e = f.entries;
+  inv_d[0] = e[1];
+  inv_d[1] = e[2];
+}
+
 void pendulum2::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
   switch (contact) {
     case 0: contact_tip_position(t, q, k, pos); return;

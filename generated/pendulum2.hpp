@@ -30,6 +30,8 @@
 //   frame_transforms                          0      2     0        0     0
 //   mass_matrix_factorize                     1      8     2        0     0
 //   mass_matrix_solve                         2      4     0        0     0
+//   mass_matrix_half_solve                    1      1     0        0     0
+//   mass_matrix_finish_solve                  1      3     0        0     0
 //   trig (once per q, shared)                 0      0     0        2     0
 //   constants (once per Params)               0      3     0        0     0
 
@@ -170,13 +172,19 @@ struct pendulum2 {
                                    const double* reference, MassMatrixFactor& f);
   /// x := D^-1 x, f from a successful mass_matrix_factorize
   static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+  /// The solve's halves, D^-1 = L^-1 diag(1/d) L^-T: x := L^-T x, then x := L^-1 diag(1/d) x (the solve's
+  /// statements: the two in turn give its bits); b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c).
+  static void mass_matrix_half_solve(const MassMatrixFactor& f, double* x);
+  static void mass_matrix_finish_solve(const MassMatrixFactor& f, double* x);
+  /// inv_d[k] := 1 / d_k (nq values), the pivots' inverses the solves multiply by
+  static void mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 17> operation_counts{{
+  static constexpr std::array<OperationCount, 19> operation_counts{{
       {"mass_matrix", 0, 2, 0, 0, 0},
       {"mass_matrix_lower", 0, 2, 0, 0, 0},
       {"coriolis_matrix", 0, 4, 0, 0, 0},
@@ -194,6 +202,8 @@ struct pendulum2 {
       {"frame_transforms", 0, 2, 0, 0, 0},
       {"mass_matrix_factorize", 1, 8, 2, 0, 0},
       {"mass_matrix_solve", 2, 4, 0, 0, 0},
+      {"mass_matrix_half_solve", 1, 1, 0, 0, 0},
+      {"mass_matrix_finish_solve", 1, 3, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -1075,6 +1075,52 @@ void semisimple::mass_matrix_solve(const MassMatrixFactor& f, double* x) {
   x[2] = x2;
 }
 
+// x := L^-T x: mass_matrix_solve's L^T sweep
+// 3 add, 3 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void semisimple::mass_matrix_half_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // L pair by pair, then 1 / d
+  double x0 = x[0];
+  double x1 = x[1];
+  double x2 = x[2];
+  // L^T z = b, from the last row up
+  x0 -= e[2] * x2;
+  x1 -= e[1] * x2;
+  x0 -= e[0] * x1;
+  x[0] = x0;
+  x[1] = x1;
+  x[2] = x2;
+}
+
+// x := L^-1 diag(1/d) x: mass_matrix_solve's D and L sweeps
+// 3 add, 6 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void semisimple::mass_matrix_finish_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // L pair by pair, then 1 / d
+  double x0 = x[0];
+  double x1 = x[1];
+  double x2 = x[2];
+  // D y = z
+  x0 *= e[3];
+  x1 *= e[4];
+  x2 *= e[5];
+  // L x = y, from the first row down, each row's ancestors from the root
+  x1 -= e[0] * x0;
+  x2 -= e[2] * x0;
+  x2 -= e[1] * x1;
+  x[0] = x0;
+  x[1] = x1;
+  x[2] = x2;
+}
+
+// inv_d[k] := 1 / d_k
+void semisimple::mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d) {
+  const double* e = f.entries;
+  inv_d[0] = e[3];
+  inv_d[1] = e[4];
+  inv_d[2] = e[5];
+}
+
 void semisimple::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
   switch (contact) {
     case 0: contact_foot_C_position(t, q, k, pos); return;

@@ -53,6 +53,8 @@
 //   frame_transforms                         38     75     0        0     0
 //   mass_matrix_factorize                    29     40     3        0     0
 //   mass_matrix_solve                         6      9     0        0     0
+//   mass_matrix_half_solve                    3      3     0        0     0
+//   mass_matrix_finish_solve                  3      6     0        0     0
 //   trig (once per q, shared)                 0      0     0        6     0
 //   constants (once per Params)              76    212     0        8     0
 
@@ -344,13 +346,19 @@ struct semisimple {
                                    const double* reference, MassMatrixFactor& f);
   /// x := D^-1 x, f from a successful mass_matrix_factorize
   static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+  /// The solve's halves, D^-1 = L^-1 diag(1/d) L^-T: x := L^-T x, then x := L^-1 diag(1/d) x (the solve's
+  /// statements: the two in turn give its bits); b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c).
+  static void mass_matrix_half_solve(const MassMatrixFactor& f, double* x);
+  static void mass_matrix_finish_solve(const MassMatrixFactor& f, double* x);
+  /// inv_d[k] := 1 / d_k (nq values), the pivots' inverses the solves multiply by
+  static void mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 23> operation_counts{{
+  static constexpr std::array<OperationCount, 25> operation_counts{{
       {"mass_matrix", 25, 27, 0, 0, 0},
       {"mass_matrix_lower", 25, 27, 0, 0, 0},
       {"coriolis_matrix", 30, 67, 0, 0, 0},
@@ -374,6 +382,8 @@ struct semisimple {
       {"frame_transforms", 38, 75, 0, 0, 0},
       {"mass_matrix_factorize", 29, 40, 3, 0, 0},
       {"mass_matrix_solve", 6, 9, 0, 0, 0},
+      {"mass_matrix_half_solve", 3, 3, 0, 0, 0},
+      {"mass_matrix_finish_solve", 3, 6, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

@@ -9877,6 +9877,205 @@ void tripod12::mass_matrix_solve(const MassMatrixFactor& f, double* x) {
   x[11] = x8[1];
 }
 
+// x := L^-T x: mass_matrix_solve's L^T sweep
+// 72 add, 36 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void tripod12::mass_matrix_half_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // the trunk's L and 1 / d, then the branches' as vectors
+  // x6 holds x[6], x[9], ...: coordinate 6 of every branch
+  tripodyn_ltdl_lanes x6 = {x[6], x[9]};
+  tripodyn_ltdl_lanes x7 = {x[7], x[10]};
+  tripodyn_ltdl_lanes x8 = {x[8], x[11]};
+  double x0 = x[0];
+  double x1 = x[1];
+  double x2 = x[2];
+  double x3 = x[3];
+  double x4 = x[4];
+  double x5 = x[5];
+  tripodyn_ltdl_lanes l;  // an entry of L in every branch
+  // L^T z = b in the branches, from their last row up
+  tripodyn_ltdl_load(l, e + 62);  const tripodyn_ltdl_lanes p8_0 = l * x8;
+  tripodyn_ltdl_load(l, e + 60);  const tripodyn_ltdl_lanes p8_1 = l * x8;
+  tripodyn_ltdl_load(l, e + 58);  const tripodyn_ltdl_lanes p8_2 = l * x8;
+  tripodyn_ltdl_load(l, e + 56);  const tripodyn_ltdl_lanes p8_3 = l * x8;
+  tripodyn_ltdl_load(l, e + 54);  const tripodyn_ltdl_lanes p8_4 = l * x8;
+  tripodyn_ltdl_load(l, e + 52);  const tripodyn_ltdl_lanes p8_5 = l * x8;
+  tripodyn_ltdl_load(l, e + 50);  x6 = x6 - l * x8;
+  tripodyn_ltdl_load(l, e + 48);  x7 = x7 - l * x8;
+  tripodyn_ltdl_load(l, e + 46);  const tripodyn_ltdl_lanes p7_0 = l * x7;
+  tripodyn_ltdl_load(l, e + 44);  const tripodyn_ltdl_lanes p7_1 = l * x7;
+  tripodyn_ltdl_load(l, e + 42);  const tripodyn_ltdl_lanes p7_2 = l * x7;
+  tripodyn_ltdl_load(l, e + 40);  const tripodyn_ltdl_lanes p7_3 = l * x7;
+  tripodyn_ltdl_load(l, e + 38);  const tripodyn_ltdl_lanes p7_4 = l * x7;
+  tripodyn_ltdl_load(l, e + 36);  const tripodyn_ltdl_lanes p7_5 = l * x7;
+  tripodyn_ltdl_load(l, e + 34);  x6 = x6 - l * x7;
+  tripodyn_ltdl_load(l, e + 32);  const tripodyn_ltdl_lanes p6_0 = l * x6;
+  tripodyn_ltdl_load(l, e + 30);  const tripodyn_ltdl_lanes p6_1 = l * x6;
+  tripodyn_ltdl_load(l, e + 28);  const tripodyn_ltdl_lanes p6_2 = l * x6;
+  tripodyn_ltdl_load(l, e + 26);  const tripodyn_ltdl_lanes p6_3 = l * x6;
+  tripodyn_ltdl_load(l, e + 24);  const tripodyn_ltdl_lanes p6_4 = l * x6;
+  tripodyn_ltdl_load(l, e + 22);  const tripodyn_ltdl_lanes p6_5 = l * x6;
+  // their products into the trunk, lane by lane, the last branch first
+  x0 -= p8_0[1];
+  x1 -= p8_1[1];
+  x2 -= p8_2[1];
+  x3 -= p8_3[1];
+  x4 -= p8_4[1];
+  x5 -= p8_5[1];
+  x0 -= p7_0[1];
+  x1 -= p7_1[1];
+  x2 -= p7_2[1];
+  x3 -= p7_3[1];
+  x4 -= p7_4[1];
+  x5 -= p7_5[1];
+  x0 -= p6_0[1];
+  x1 -= p6_1[1];
+  x2 -= p6_2[1];
+  x3 -= p6_3[1];
+  x4 -= p6_4[1];
+  x5 -= p6_5[1];
+  x0 -= p8_0[0];
+  x1 -= p8_1[0];
+  x2 -= p8_2[0];
+  x3 -= p8_3[0];
+  x4 -= p8_4[0];
+  x5 -= p8_5[0];
+  x0 -= p7_0[0];
+  x1 -= p7_1[0];
+  x2 -= p7_2[0];
+  x3 -= p7_3[0];
+  x4 -= p7_4[0];
+  x5 -= p7_5[0];
+  x0 -= p6_0[0];
+  x1 -= p6_1[0];
+  x2 -= p6_2[0];
+  x3 -= p6_3[0];
+  x4 -= p6_4[0];
+  x5 -= p6_5[0];
+  // the trunk: L^T
+  x0 -= e[14] * x5;
+  x1 -= e[13] * x5;
+  x2 -= e[12] * x5;
+  x3 -= e[11] * x5;
+  x4 -= e[10] * x5;
+  x0 -= e[9] * x4;
+  x1 -= e[8] * x4;
+  x2 -= e[7] * x4;
+  x3 -= e[6] * x4;
+  x0 -= e[5] * x3;
+  x1 -= e[4] * x3;
+  x2 -= e[3] * x3;
+  x0 -= e[2] * x2;
+  x1 -= e[1] * x2;
+  x0 -= e[0] * x1;
+  x[0] = x0;
+  x[1] = x1;
+  x[2] = x2;
+  x[3] = x3;
+  x[4] = x4;
+  x[5] = x5;
+  x[6] = x6[0];
+  x[9] = x6[1];
+  x[7] = x7[0];
+  x[10] = x7[1];
+  x[8] = x8[0];
+  x[11] = x8[1];
+}
+
+// x := L^-1 diag(1/d) x: mass_matrix_solve's D and L sweeps
+// 36 add, 45 mul, 0 div, 0 sin/cos, 0 sqrt
+TRIPODYN_EMITTED
+void tripod12::mass_matrix_finish_solve(const MassMatrixFactor& f, double* x) {
+  const double* e = f.entries;  // the trunk's L and 1 / d, then the branches' as vectors
+  // x6 holds x[6], x[9], ...: coordinate 6 of every branch
+  tripodyn_ltdl_lanes x6 = {x[6], x[9]};
+  tripodyn_ltdl_lanes x7 = {x[7], x[10]};
+  tripodyn_ltdl_lanes x8 = {x[8], x[11]};
+  double x0 = x[0];
+  double x1 = x[1];
+  double x2 = x[2];
+  double x3 = x[3];
+  double x4 = x[4];
+  double x5 = x[5];
+  tripodyn_ltdl_lanes l;  // an entry of L in every branch
+  // the trunk: D, L
+  x0 *= e[15];
+  x1 *= e[16];
+  x2 *= e[17];
+  x3 *= e[18];
+  x4 *= e[19];
+  x5 *= e[20];
+  x1 -= e[0] * x0;
+  x2 -= e[2] * x0;
+  x2 -= e[1] * x1;
+  x3 -= e[5] * x0;
+  x3 -= e[4] * x1;
+  x3 -= e[3] * x2;
+  x4 -= e[9] * x0;
+  x4 -= e[8] * x1;
+  x4 -= e[7] * x2;
+  x4 -= e[6] * x3;
+  x5 -= e[14] * x0;
+  x5 -= e[13] * x1;
+  x5 -= e[12] * x2;
+  x5 -= e[11] * x3;
+  x5 -= e[10] * x4;
+  // D and L x = y in the branches, each row's ancestors from the root
+  tripodyn_ltdl_load(l, e + 64);  x6 = x6 * l;
+  tripodyn_ltdl_load(l, e + 66);  x7 = x7 * l;
+  tripodyn_ltdl_load(l, e + 68);  x8 = x8 * l;
+  tripodyn_ltdl_load(l, e + 32);  x6 = x6 - l * x0;
+  tripodyn_ltdl_load(l, e + 30);  x6 = x6 - l * x1;
+  tripodyn_ltdl_load(l, e + 28);  x6 = x6 - l * x2;
+  tripodyn_ltdl_load(l, e + 26);  x6 = x6 - l * x3;
+  tripodyn_ltdl_load(l, e + 24);  x6 = x6 - l * x4;
+  tripodyn_ltdl_load(l, e + 22);  x6 = x6 - l * x5;
+  tripodyn_ltdl_load(l, e + 46);  x7 = x7 - l * x0;
+  tripodyn_ltdl_load(l, e + 44);  x7 = x7 - l * x1;
+  tripodyn_ltdl_load(l, e + 42);  x7 = x7 - l * x2;
+  tripodyn_ltdl_load(l, e + 40);  x7 = x7 - l * x3;
+  tripodyn_ltdl_load(l, e + 38);  x7 = x7 - l * x4;
+  tripodyn_ltdl_load(l, e + 36);  x7 = x7 - l * x5;
+  tripodyn_ltdl_load(l, e + 34);  x7 = x7 - l * x6;
+  tripodyn_ltdl_load(l, e + 62);  x8 = x8 - l * x0;
+  tripodyn_ltdl_load(l, e + 60);  x8 = x8 - l * x1;
+  tripodyn_ltdl_load(l, e + 58);  x8 = x8 - l * x2;
+  tripodyn_ltdl_load(l, e + 56);  x8 = x8 - l * x3;
+  tripodyn_ltdl_load(l, e + 54);  x8 = x8 - l * x4;
+  tripodyn_ltdl_load(l, e + 52);  x8 = x8 - l * x5;
+  tripodyn_ltdl_load(l, e + 50);  x8 = x8 - l * x6;
+  tripodyn_ltdl_load(l, e + 48);  x8 = x8 - l * x7;
+  x[0] = x0;
+  x[1] = x1;
+  x[2] = x2;
+  x[3] = x3;
+  x[4] = x4;
+  x[5] = x5;
+  x[6] = x6[0];
+  x[9] = x6[1];
+  x[7] = x7[0];
+  x[10] = x7[1];
+  x[8] = x8[0];
+  x[11] = x8[1];
+}
+
+// inv_d[k] := 1 / d_k
+void tripod12::mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d) {
+  const double* e = f.entries;
+  inv_d[0] = e[15];
+  inv_d[1] = e[16];
+  inv_d[2] = e[17];
+  inv_d[3] = e[18];
+  inv_d[4] = e[19];
+  inv_d[5] = e[20];
+  inv_d[6] = e[64];
+  inv_d[9] = e[65];
+  inv_d[7] = e[66];
+  inv_d[10] = e[67];
+  inv_d[8] = e[68];
+  inv_d[11] = e[69];
+}
+
 void tripod12::contact_position(int contact, const Trig& t, const double* q, const Constants& k, double* pos) {
   switch (contact) {
     case 0: contact_foot_B_position(t, q, k, pos); return;

@@ -62,7 +62,9 @@
 //   frame_transforms                        102    244     0        0     0
 //   mass_matrix_factorize                   534    840     9        0     0
 //   mass_matrix_solve                       108     81     0        0     0
-// (mass_matrix_factorize, mass_matrix_solve: the repeated branches of the coordinate tree side
+//   mass_matrix_half_solve                   72     36     0        0     0
+//   mass_matrix_finish_solve                 36     45     0        0     0
+// (mass_matrix_factorize and the solves: the repeated branches of the coordinate tree side
 // by side, in vectors of 2 doubles; an operation on a vector counts once.)
 //   trig (once per q, shared)                 0      0     0       24     0
 //   constants (once per Params)               0      0     0        0     0
@@ -232,13 +234,19 @@ struct tripod12 {
                                    const double* reference, MassMatrixFactor& f);
   /// x := D^-1 x, f from a successful mass_matrix_factorize
   static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+  /// The solve's halves, D^-1 = L^-1 diag(1/d) L^-T: x := L^-T x, then x := L^-1 diag(1/d) x (the solve's
+  /// statements: the two in turn give its bits); b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c).
+  static void mass_matrix_half_solve(const MassMatrixFactor& f, double* x);
+  static void mass_matrix_finish_solve(const MassMatrixFactor& f, double* x);
+  /// inv_d[k] := 1 / d_k (nq values), the pivots' inverses the solves multiply by
+  static void mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 20> operation_counts{{
+  static constexpr std::array<OperationCount, 22> operation_counts{{
       {"mass_matrix", 393, 666, 0, 0, 0},
       {"mass_matrix_lower", 393, 666, 0, 0, 0},
       {"coriolis_matrix", 2968, 4666, 0, 0, 0},
@@ -259,6 +267,8 @@ struct tripod12 {
       {"frame_transforms", 102, 244, 0, 0, 0},
       {"mass_matrix_factorize", 534, 840, 9, 0, 0},
       {"mass_matrix_solve", 108, 81, 0, 0, 0},
+      {"mass_matrix_half_solve", 72, 36, 0, 0, 0},
+      {"mass_matrix_finish_solve", 36, 45, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

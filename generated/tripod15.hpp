@@ -72,7 +72,9 @@
 //   frame_transforms                        106    190     0        0     0
 //   mass_matrix_factorize                   299    387     9        0     0
 //   mass_matrix_solve                       126     81     0        0     0
-// (mass_matrix_factorize, mass_matrix_solve: the repeated branches of the coordinate tree side
+//   mass_matrix_half_solve                   90     36     0        0     0
+//   mass_matrix_finish_solve                 36     45     0        0     0
+// (mass_matrix_factorize and the solves: the repeated branches of the coordinate tree side
 // by side, in vectors of 4 doubles; an operation on a vector counts once.)
 //   trig (once per q, shared)                 0      0     0       24     0
 //   constants (once per Params)               0      0     0        0     0
@@ -252,13 +254,19 @@ struct tripod15 {
                                    const double* reference, MassMatrixFactor& f);
   /// x := D^-1 x, f from a successful mass_matrix_factorize
   static void mass_matrix_solve(const MassMatrixFactor& f, double* x);
+  /// The solve's halves, D^-1 = L^-1 diag(1/d) L^-T: x := L^-T x, then x := L^-1 diag(1/d) x (the solve's
+  /// statements: the two in turn give its bits); b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c).
+  static void mass_matrix_half_solve(const MassMatrixFactor& f, double* x);
+  static void mass_matrix_finish_solve(const MassMatrixFactor& f, double* x);
+  /// inv_d[k] := 1 / d_k (nq values), the pivots' inverses the solves multiply by
+  static void mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d);
 
   /// Operation counts per call (the table above), for benchmarks and reports.
   struct OperationCount {
     const char* function;
     int adds, muls, divs, trig, sqrts;
   };
-  static constexpr std::array<OperationCount, 24> operation_counts{{
+  static constexpr std::array<OperationCount, 26> operation_counts{{
       {"mass_matrix", 137, 213, 0, 0, 0},
       {"mass_matrix_lower", 137, 213, 0, 0, 0},
       {"mass_matrix_lanes", 137, 213, 0, 0, 0},
@@ -283,6 +291,8 @@ struct tripod15 {
       {"frame_transforms", 106, 190, 0, 0, 0},
       {"mass_matrix_factorize", 299, 387, 9, 0, 0},
       {"mass_matrix_solve", 126, 81, 0, 0, 0},
+      {"mass_matrix_half_solve", 90, 36, 0, 0, 0},
+      {"mass_matrix_finish_solve", 36, 45, 0, 0, 0},
   }};
 
   /// Contact `contact` (index into contact_names): position (3), Jacobian (3 x nq, column-major), Jdot qd (3).

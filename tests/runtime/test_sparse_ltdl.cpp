@@ -207,12 +207,20 @@ void check_bit_identical_to_reference(std::mt19937& rng) {
     CHECK((B.col(0).array() == ref.solve(b).array()).all());
     CHECK((B.col(1).array() == ref.solve(b1).array()).all());
     CHECK((H * f.solve(b) - b).norm() <= 1e-10 * b.norm());
+    // the halves: L^-T, then L^-1 diag(1/d), each Table 6.4's loops, in turn the solve's bits
+    Eigen::Matrix<double, N, 1> z = b;
+    f.half_solve_in_place(z);
+    CHECK((z.array() == ref.half_solve(b).array()).all());
+    CHECK((f.inverse_pivots().array() == ref.inv_d.array()).all());
+    CHECK((L.transpose() * z - b).norm() <= 1e-12 * (1.0 + b.norm()) * (1.0 + L.norm()) * (1.0 + z.norm()));
+    f.finish_solve_in_place(z);
+    CHECK((z.array() == f.solve(b).array()).all());
   }
 }
 
 }  // namespace
 
-TEST_CASE("the generic factorisation and solve equal Featherstone's loops bit for bit", "[ltdl]") {
+TEST_CASE("the generic factorisation, solve and its halves equal Featherstone's loops bit for bit", "[ltdl]") {
   std::mt19937 rng(21);
   check_bit_identical_to_reference<15, kTripod15>(rng);
   check_bit_identical_to_reference<7, kForkedBranches>(rng);

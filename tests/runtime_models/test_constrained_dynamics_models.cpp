@@ -116,6 +116,31 @@ TEST_CASE("constrained dynamics factorises D with the model's factorisation; the
   CHECK(with_d.qdd == qdd);
 }
 
+TEMPLATE_TEST_CASE("the Schur complement from half solves equals J D^-1 J^T of a dense LDLT of D, every contact set",
+                   "[constrained]", tripod15, tripod12, semisimple, leg3, pendulum2) {
+  using M = TestType;
+  Rng r(4200 + M::nq);
+  Data<M> data;
+  for (int trial = 0; trial < 10; ++trial) {
+    const Vector<M> q = random_q<M>(r), qd = r.vec<M>(-1.0, 1.0), tau = r.vec<M>(-2.0, 2.0);
+    const Eval<M> ev(q);
+    const Eigen::LDLT<Matrix<M>> ldlt(ev.D());
+    for (unsigned mask = 1; mask < (1u << M::n_contacts); ++mask) {
+      std::vector<int> feet;
+      ContactSet<M> S;
+      for (int k = 0; k < M::n_contacts; ++k)
+        if (mask & (1u << k)) feet.push_back(k), S.insert(k);
+      constrained_dynamics<M>(data, q, qd, tau, S);  // A is computed whether or not it is regular
+      const MatrixXd J = ev.J(feet);
+      const MatrixXd expected = J * ldlt.solve(J.transpose());
+      const MatrixXd A = data.schur.A();
+      REQUIRE(A.rows() == J.rows());
+      CHECK((A - expected).cwiseAbs().maxCoeff() <= 1e-12 * (1.0 + expected.cwiseAbs().maxCoeff()));
+      CHECK(A == A.transpose());
+    }
+  }
+}
+
 TEST_CASE("tripod12 with foot_B and foot_C pinned (three feet stand)", "[constrained]") {
   using M = tripod12;
   Rng r(78);

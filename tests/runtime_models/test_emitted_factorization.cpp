@@ -1,5 +1,5 @@
 // The factorisation each generated model emits (M::mass_matrix_factorize,
-// M::mass_matrix_solve; generator/src/emit/ltdl_code.cpp): its solve must
+// M::mass_matrix_solve and its halves; generator/src/emit/ltdl_code.cpp): its solve must
 // equal Eigen's LDLT of the full D (computed from M::mass_matrix, an
 // independent factorisation) and, bit for bit, Featherstone's loops in the
 // same association (tests/support/reference_ltdl.hpp), and a singular pivot
@@ -107,6 +107,39 @@ TEMPLATE_TEST_CASE("the emitted factorisation solves D x = b as Eigen's LDLT of 
       CHECK((D * x - b).norm() <= 1e-12 * (D.norm() * x.norm()));
       CHECK((x.array() == reference.solve(b).array()).all());
     }
+  }
+}
+
+TEMPLATE_TEST_CASE("the emitted solve's halves: L^-T, then L^-1 diag(1/d), the solve's bits and b^T D^-1 c in halves",
+                   "[factorization]", leg3, pendulum2, tripod15, tripod12, semisimple) {
+  using M = TestType;
+  Rng r(4100 + M::nq);
+  for (int trial = 0; trial < 20; ++trial) {
+    const Vector<M> q = random_q<M>(r);
+    const Eval<M> ev(q);
+    const Matrix<M> D = ev.D();
+    typename M::MassMatrixFactor f;
+    REQUIRE(M::mass_matrix_factorize(ev.t, q.data(), ev.consts, 1e-12, nullptr, f) == -1);
+    const auto [trunk, length] = repeated_branches<M>();
+    const tripodyn::test::ReferenceLtdl<M::nq> reference(D, factorised_tree<M>(), trunk, length);
+    REQUIRE(reference.failed == -1);
+    Vector<M> inv_d;
+    M::mass_matrix_inverse_pivots(f, inv_d.data());
+    CHECK((inv_d.array() == reference.inv_d.array()).all());
+    const Eigen::LDLT<Matrix<M>> ldlt(D);
+    const Vector<M> b = r.vec<M>(-1.0, 1.0), c = r.vec<M>(-1.0, 1.0);
+    Vector<M> zb = b, zc = c, x = b;
+    M::mass_matrix_half_solve(f, zb.data());
+    M::mass_matrix_half_solve(f, zc.data());
+    CHECK((zb.array() == reference.half_solve(b).array()).all());
+    // b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c), D^-1 c from Eigen's LDLT of the full D
+    const double expected = b.dot(ldlt.solve(c));
+    CHECK(std::abs(zb.dot(inv_d.asDiagonal() * zc) - expected) <= 1e-12 * (1.0 + b.norm() * ldlt.solve(c).norm()));
+    Vector<M> finished = zb;
+    M::mass_matrix_finish_solve(f, finished.data());
+    M::mass_matrix_solve(f, x.data());
+    CHECK((finished.array() == x.array()).all());  // the halves in turn: the solve's bits
+    CHECK((finished.array() == reference.finish_solve(zb).array()).all());
   }
 }
 

@@ -59,9 +59,15 @@ struct ReferenceLtdl {
       }
     }
   }
-  Eigen::Matrix<double, N, 1> solve(Eigen::Matrix<double, N, 1> b) const {
+  Eigen::Matrix<double, N, 1> solve(Eigen::Matrix<double, N, 1> b) const { return finish_solve(half_solve(b)); }
+  /// b := L^-T b, the first loop of Table 6.4.
+  Eigen::Matrix<double, N, 1> half_solve(Eigen::Matrix<double, N, 1> b) const {
     for (int k = N - 1; k >= 0; --k)
       for (int i = parent[k]; i != -1; i = parent[i]) b(i) -= LD(k, i) * b(k);
+    return b;
+  }
+  /// b := L^-1 diag(1/d) b, the rest of Table 6.4.
+  Eigen::Matrix<double, N, 1> finish_solve(Eigen::Matrix<double, N, 1> b) const {
     for (int k = 0; k < N; ++k) b(k) *= inv_d(k);
     for (int k = 0; k < N; ++k) {
       std::array<int, N> ancestors;

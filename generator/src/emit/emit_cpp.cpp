@@ -164,6 +164,8 @@ EmitPlan::EmitPlan(const DerivedModel& m, std::string label, const Progress& pro
     factorize += ltdl->factorize_count;
     counts["mass_matrix_factorize"] = factorize;
     counts["mass_matrix_solve"] = ltdl->solve_count;
+    counts["mass_matrix_half_solve"] = ltdl->half_solve_count;
+    counts["mass_matrix_finish_solve"] = ltdl->finish_solve_count;
   }
   if (progress) progress("emission of the functions", seconds_since(clock));
 }

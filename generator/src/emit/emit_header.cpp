@@ -60,12 +60,12 @@ void write_comment(std::ostringstream& h, const EmitPlan& plan) {
     h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", label, c.adds, c.muls, c.divs, c.trig, c.sqrts);
   }
   if (plan.ltdl) {
-    for (const char* f : {"mass_matrix_factorize", "mass_matrix_solve"}) {
+    for (const char* f : {"mass_matrix_factorize", "mass_matrix_solve", "mass_matrix_half_solve", "mass_matrix_finish_solve"}) {
       const auto& c = plan.counts.at(f);
       h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", f, c.adds, c.muls, c.divs, c.trig, c.sqrts);
     }
     if (plan.ltdl->width > 0)
-      h << "// (mass_matrix_factorize, mass_matrix_solve: the repeated branches of the coordinate tree side\n"
+      h << "// (mass_matrix_factorize and the solves: the repeated branches of the coordinate tree side\n"
         << "// by side, in vectors of " << plan.ltdl->width << " doubles; an operation on a vector counts once.)\n";
   }
   h << fmt::format("//   {:<36} {:>6} {:>6} {:>5} {:>8} {:>5}\n", "trig (once per q, shared)", 0, 0, 0, 2 * tree.in.s.size(), 0);
@@ -182,7 +182,7 @@ void write_parameters(std::ostringstream& h, const EmitPlan& plan) {
   write_typed_parameters(h, spec);
 }
 
-// MassMatrixFactor, mass_matrix_factorize and mass_matrix_solve (ltdl_code.hpp).
+// MassMatrixFactor, mass_matrix_factorize, mass_matrix_solve and its halves (ltdl_code.hpp).
 void write_factorization_declarations(std::ostringstream& h, const EmitPlan& plan) {
   h << "\n  /// D(q) = L^T diag(d) L, L unit lower triangular with the sparsity of the coordinate tree\n"
        "  /// (Featherstone's sparse LTDL), as mass_matrix_factorize leaves it for mass_matrix_solve:\n"
@@ -199,6 +199,12 @@ void write_factorization_declarations(std::ostringstream& h, const EmitPlan& pla
        "                                   const double* reference, MassMatrixFactor& f);\n";
   h << "  /// x := D^-1 x, f from a successful mass_matrix_factorize\n";
   h << "  static void mass_matrix_solve(const MassMatrixFactor& f, double* x);\n";
+  h << "  /// The solve's halves, D^-1 = L^-1 diag(1/d) L^-T: x := L^-T x, then x := L^-1 diag(1/d) x (the solve's\n"
+       "  /// statements: the two in turn give its bits); b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c).\n";
+  h << "  static void mass_matrix_half_solve(const MassMatrixFactor& f, double* x);\n";
+  h << "  static void mass_matrix_finish_solve(const MassMatrixFactor& f, double* x);\n";
+  h << "  /// inv_d[k] := 1 / d_k (nq values), the pivots' inverses the solves multiply by\n";
+  h << "  static void mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d);\n";
 }
 
 // Constants, Trig, one declaration per function, the operation counts and the contact dispatchers.
@@ -228,7 +234,8 @@ void write_functions(std::ostringstream& h, const EmitPlan& plan) {
   h << "  struct OperationCount {\n    const char* function;\n    int adds, muls, divs, trig, sqrts;\n  };\n";
   std::vector<std::string> counted;
   for (const auto& f : plan.model.functions) counted.push_back(f.name);
-  if (plan.ltdl) counted.insert(counted.end(), {"mass_matrix_factorize", "mass_matrix_solve"});
+  if (plan.ltdl)
+    counted.insert(counted.end(), {"mass_matrix_factorize", "mass_matrix_solve", "mass_matrix_half_solve", "mass_matrix_finish_solve"});
   h << "  static constexpr std::array<OperationCount, " << counted.size() << "> operation_counts{{\n";
   for (const auto& f : counted) {
     const auto& c = plan.counts.at(f);

@@ -179,7 +179,8 @@ void write_trig(std::ostringstream& out, const std::string& model, const Symboli
 }
 
 // mass_matrix_factorize: D's lower triangle (mass_matrix_lower, or the
-// trunk's rows and the legs' lanes), then the factorisation; and the solve.
+// trunk's rows and the legs' lanes), then the factorisation; the solve, its
+// two halves and the inverse pivots.
 void write_factorization(std::ostringstream& out, const EmitPlan& plan) {
   const LtdlCode& code = *plan.ltdl;
   const std::string& name = plan.name;
@@ -210,6 +211,17 @@ void write_factorization(std::ostringstream& out, const EmitPlan& plan) {
   out << "\n// x := D^-1 x: L^T, D and L sweeps\n// " << code.solve_count.summary() << "\nTRIPODYN_EMITTED\nvoid " << name
       << "::mass_matrix_solve(const MassMatrixFactor& f, double* x) {\n";
   for (const auto& line : code.solve) out << "  " << line << "\n";
+  out << "}\n";
+  out << "\n// x := L^-T x: mass_matrix_solve's L^T sweep\n// " << code.half_solve_count.summary() << "\nTRIPODYN_EMITTED\nvoid " << name
+      << "::mass_matrix_half_solve(const MassMatrixFactor& f, double* x) {\n";
+  for (const auto& line : code.half_solve) out << "  " << line << "\n";
+  out << "}\n";
+  out << "\n// x := L^-1 diag(1/d) x: mass_matrix_solve's D and L sweeps\n// " << code.finish_solve_count.summary()
+      << "\nTRIPODYN_EMITTED\nvoid " << name << "::mass_matrix_finish_solve(const MassMatrixFactor& f, double* x) {\n";
+  for (const auto& line : code.finish_solve) out << "  " << line << "\n";
+  out << "}\n";
+  out << "\n// inv_d[k] := 1 / d_k\nvoid " << name << "::mass_matrix_inverse_pivots(const MassMatrixFactor& f, double* inv_d) {\n";
+  for (const auto& line : code.inverse_pivots) out << "  " << line << "\n";
   out << "}\n";
 }
 

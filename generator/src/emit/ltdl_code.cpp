@@ -24,6 +24,9 @@
 // Solve: L^T z = b from the last row up, D, then L x = y from the first row
 // down, each row's ancestors from the root (the nearest ancestor's x is
 // ready last, so the row waits for it by one multiply and one subtraction).
+// Its halves, z = L^-T b and x = L^-1 diag(1/d) z, are emitted as functions
+// too: b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c), so a product such as the
+// contact Schur complement J D^-1 J^T takes one half per column.
 
 #include "ltdl_code.hpp"
 
@@ -73,6 +76,42 @@ std::vector<std::pair<int, int>> root_first(const std::vector<std::pair<int, int
   }
   return out;
 }
+
+/// A solve's statements in four parts: the locals loaded from x, the L^T
+/// sweep, the D and L sweeps, the stores into x. mass_matrix_solve is all
+/// four; mass_matrix_half_solve and mass_matrix_finish_solve each load and
+/// store around one sweep: the same statements, in the same order, so the
+/// two in turn give the solve's bits.
+struct SolveParts {
+  std::vector<std::string> prologue, lt, lt_trunk, dl, epilogue;
+  /// With branches, one comment heads the trunk's three sweeps in the solve; each half has its own.
+  std::string trunk_heading, half_trunk_heading, finish_trunk_heading;
+  OperationCount lt_count, dl_count;
+
+  void assemble(LtdlCode& code) const {
+    const auto append = [](std::vector<std::string>& out, const std::vector<std::string>& part) {
+      out.insert(out.end(), part.begin(), part.end());
+    };
+    const auto heading = [](std::vector<std::string>& out, const std::string& line) {
+      if (!line.empty()) out.push_back(line);
+    };
+    append(code.solve, prologue);
+    append(code.solve, lt);
+    heading(code.solve, trunk_heading);
+    for (const auto* part : {&lt_trunk, &dl, &epilogue}) append(code.solve, *part);
+    append(code.half_solve, prologue);
+    append(code.half_solve, lt);
+    heading(code.half_solve, half_trunk_heading);
+    for (const auto* part : {&lt_trunk, &epilogue}) append(code.half_solve, *part);
+    append(code.finish_solve, prologue);
+    heading(code.finish_solve, finish_trunk_heading);
+    for (const auto* part : {&dl, &epilogue}) append(code.finish_solve, *part);
+    code.half_solve_count = lt_count;
+    code.finish_solve_count = dl_count;
+    code.solve_count = lt_count;
+    code.solve_count += dl_count;
+  }
+};
 
 /// Writes the scalar factorisation: names of its locals, one statement a line.
 class ScalarFactorization {
@@ -311,66 +350,77 @@ class LaneFactorization {
   /// products into the trunk subtracted lane by lane (the last branch
   /// first), the trunk's sweeps, then the branches' D and L sweeps in lanes.
   void write_solve() {
-    auto& s = code_.solve;
-    OperationCount& c = code_.solve_count;
+    SolveParts s;
     const int first = b_.trunk;
-    s.push_back("const double* e = f.entries;  // the trunk's L and 1 / d, then the branches' as vectors");
-    s.push_back(fmt::format("// x{} holds x[{}], x[{}], ...: coordinate {} of every branch", first, first, first + b_.length, first));
+    s.prologue.push_back("const double* e = f.entries;  // the trunk's L and 1 / d, then the branches' as vectors");
+    s.prologue.push_back(fmt::format("// x{} holds x[{}], x[{}], ...: coordinate {} of every branch", first, first, first + b_.length, first));
     for (int x = 0; x < b_.length; ++x) {
       std::vector<std::string> lanes;
       for (int r = 0; r < width_; ++r) lanes.push_back(fmt::format("x[{}]", first + x + (r < b_.count ? r : 0) * b_.length));
-      s.push_back(fmt::format("tripodyn_ltdl_lanes x{} = {{{}}};", first + x, fmt::join(lanes, ", ")));
+      s.prologue.push_back(fmt::format("tripodyn_ltdl_lanes x{} = {{{}}};", first + x, fmt::join(lanes, ", ")));
     }
-    for (int i = 0; i < b_.trunk; ++i) s.push_back(fmt::format("double x{0} = x[{0}];", i));
-    s.push_back("tripodyn_ltdl_lanes l;  // an entry of L in every branch");
-    s.push_back("// L^T z = b in the branches, from their last row up");
+    for (int i = 0; i < b_.trunk; ++i) s.prologue.push_back(fmt::format("double x{0} = x[{0}];", i));
+    s.prologue.push_back("tripodyn_ltdl_lanes l;  // an entry of L in every branch");
+    s.lt.push_back("// L^T z = b in the branches, from their last row up");
     for (int q = branch_pairs_ - 1; q >= 0; --q) {
       const auto [k, i] = pairs_[static_cast<std::size_t>(trunk_pairs_ + q)];
       const std::string L = fmt::format("tripodyn_ltdl_load(l, e + {});", pair_vector(q));
       if (i >= b_.trunk) {
-        s.push_back(fmt::format("{1}  x{0} = x{0} - l * x{2};", i, L, k));
+        s.lt.push_back(fmt::format("{1}  x{0} = x{0} - l * x{2};", i, L, k));
       } else {
-        s.push_back(fmt::format("{2}  const tripodyn_ltdl_lanes p{0}_{1} = l * x{0};", k, i, L));
+        s.lt.push_back(fmt::format("{2}  const tripodyn_ltdl_lanes p{0}_{1} = l * x{0};", k, i, L));
       }
-      ++c.adds;
-      ++c.muls;
+      ++s.lt_count.adds;
+      ++s.lt_count.muls;
     }
-    s.push_back("// their products into the trunk, lane by lane, the last branch first");
+    s.lt.push_back("// their products into the trunk, lane by lane, the last branch first");
     for (int r = b_.count - 1; r >= 0; --r)
       for (int q = branch_pairs_ - 1; q >= 0; --q) {
         const auto [k, i] = pairs_[static_cast<std::size_t>(trunk_pairs_ + q)];
         if (i < b_.trunk) {
-          s.push_back(fmt::format("x{} -= p{}_{}[{}];", i, k, i, r));
-          ++c.adds;
+          s.lt.push_back(fmt::format("x{} -= p{}_{}[{}];", i, k, i, r));
+          ++s.lt_count.adds;
         }
       }
-    s.push_back("// the trunk: L^T, D, L");
+    s.trunk_heading = "// the trunk: L^T, D, L";
+    s.half_trunk_heading = "// the trunk: L^T";
+    s.finish_trunk_heading = "// the trunk: D, L";
     for (int p = trunk_pairs_ - 1; p >= 0; --p) {
       const auto [k, i] = pairs_[static_cast<std::size_t>(p)];
-      s.push_back(fmt::format("x{} -= e[{}] * x{};", i, p, k));
+      s.lt_trunk.push_back(fmt::format("x{} -= e[{}] * x{};", i, p, k));
     }
-    for (int i = 0; i < b_.trunk; ++i) s.push_back(fmt::format("x{0} *= e[{1}];", i, trunk_pairs_ + i));
+    s.lt_count.adds += trunk_pairs_;
+    s.lt_count.muls += trunk_pairs_;
+    for (int i = 0; i < b_.trunk; ++i) s.dl.push_back(fmt::format("x{0} *= e[{1}];", i, trunk_pairs_ + i));
     const std::vector<std::pair<int, int>> trunk_pairs(pairs_.begin(), pairs_.begin() + trunk_pairs_);
     for (const auto& [k, i] : root_first(trunk_pairs)) {
       const auto p = std::find(pairs_.begin(), pairs_.end(), std::pair<int, int>{k, i}) - pairs_.begin();
-      s.push_back(fmt::format("x{} -= e[{}] * x{};", k, p, i));
+      s.dl.push_back(fmt::format("x{} -= e[{}] * x{};", k, p, i));
     }
-    c.adds += 2 * trunk_pairs_;
-    c.muls += 2 * trunk_pairs_ + b_.trunk;
-    s.push_back("// D and L x = y in the branches, each row's ancestors from the root");
+    s.dl_count.adds += trunk_pairs_;
+    s.dl_count.muls += trunk_pairs_ + b_.trunk;
+    s.dl.push_back("// D and L x = y in the branches, each row's ancestors from the root");
     for (int x = 0; x < b_.length; ++x)
-      s.push_back(fmt::format("tripodyn_ltdl_load(l, e + {1});  x{0} = x{0} * l;", first + x, inverse_vector(x)));
-    c.muls += b_.length;
+      s.dl.push_back(fmt::format("tripodyn_ltdl_load(l, e + {1});  x{0} = x{0} * l;", first + x, inverse_vector(x)));
+    s.dl_count.muls += b_.length;
     const std::vector<std::pair<int, int>> branch_pairs(pairs_.begin() + trunk_pairs_, pairs_.begin() + trunk_pairs_ + branch_pairs_);
     for (const auto& [k, i] : root_first(branch_pairs)) {
       const int q = static_cast<int>(std::find(branch_pairs.begin(), branch_pairs.end(), std::pair<int, int>{k, i}) - branch_pairs.begin());
-      s.push_back(fmt::format("tripodyn_ltdl_load(l, e + {1});  x{0} = x{0} - l * x{2};", k, pair_vector(q), i));
-      ++c.adds;
-      ++c.muls;
+      s.dl.push_back(fmt::format("tripodyn_ltdl_load(l, e + {1});  x{0} = x{0} - l * x{2};", k, pair_vector(q), i));
+      ++s.dl_count.adds;
+      ++s.dl_count.muls;
     }
-    for (int i = 0; i < b_.trunk; ++i) s.push_back(fmt::format("x[{0}] = x{0};", i));
+    for (int i = 0; i < b_.trunk; ++i) s.epilogue.push_back(fmt::format("x[{0}] = x{0};", i));
     for (int x = 0; x < b_.length; ++x)
-      for (int r = 0; r < b_.count; ++r) s.push_back(fmt::format("x[{}] = x{}[{}];", first + x + r * b_.length, first + x, r));
+      for (int r = 0; r < b_.count; ++r) s.epilogue.push_back(fmt::format("x[{}] = x{}[{}];", first + x + r * b_.length, first + x, r));
+    s.assemble(code_);
+    // 1 / d: the trunk's, then each branch coordinate's lanes
+    auto& v = code_.inverse_pivots;
+    v.push_back("const double* e = f.entries;");
+    for (int i = 0; i < b_.trunk; ++i) v.push_back(fmt::format("inv_d[{}] = e[{}];", i, trunk_pairs_ + i));
+    for (int x = 0; x < b_.length; ++x)
+      for (int r = 0; r < b_.count; ++r)
+        v.push_back(fmt::format("inv_d[{}] = e[{}];", first + x + r * b_.length, inverse_vector(x) + r));
   }
 
  private:
@@ -409,23 +459,27 @@ void scalar_solve(const std::vector<int>& parent, LtdlCode& code) {
   const int nq = static_cast<int>(parent.size());
   const auto pairs = ancestor_pairs(parent);
   const auto n_pairs = static_cast<int>(pairs.size());
-  auto& s = code.solve;
-  s.push_back("const double* e = f.entries;  // L pair by pair, then 1 / d");
-  for (int k = 0; k < nq; ++k) s.push_back(fmt::format("double x{0} = x[{0}];", k));
-  s.push_back("// L^T z = b, from the last row up");
+  SolveParts s;
+  s.prologue.push_back("const double* e = f.entries;  // L pair by pair, then 1 / d");
+  for (int k = 0; k < nq; ++k) s.prologue.push_back(fmt::format("double x{0} = x[{0}];", k));
+  s.lt.push_back("// L^T z = b, from the last row up");
   for (int p = n_pairs - 1; p >= 0; --p)
-    s.push_back(fmt::format("x{} -= e[{}] * x{};", pairs[static_cast<std::size_t>(p)].second, p, pairs[static_cast<std::size_t>(p)].first));
-  s.push_back("// D y = z");
-  for (int k = 0; k < nq; ++k) s.push_back(fmt::format("x{0} *= e[{1}];", k, n_pairs + k));
-  s.push_back("// L x = y, from the first row down, each row's ancestors from the root");
+    s.lt.push_back(fmt::format("x{} -= e[{}] * x{};", pairs[static_cast<std::size_t>(p)].second, p, pairs[static_cast<std::size_t>(p)].first));
+  s.dl.push_back("// D y = z");
+  for (int k = 0; k < nq; ++k) s.dl.push_back(fmt::format("x{0} *= e[{1}];", k, n_pairs + k));
+  s.dl.push_back("// L x = y, from the first row down, each row's ancestors from the root");
   const auto order = root_first(pairs);
   for (const auto& [k, i] : order) {
     const auto p = std::find(pairs.begin(), pairs.end(), std::pair<int, int>{k, i}) - pairs.begin();
-    s.push_back(fmt::format("x{} -= e[{}] * x{};", k, p, i));
+    s.dl.push_back(fmt::format("x{} -= e[{}] * x{};", k, p, i));
   }
-  for (int k = 0; k < nq; ++k) s.push_back(fmt::format("x[{0}] = x{0};", k));
-  code.solve_count.adds = 2 * n_pairs;
-  code.solve_count.muls = 2 * n_pairs + nq;
+  for (int k = 0; k < nq; ++k) s.epilogue.push_back(fmt::format("x[{0}] = x{0};", k));
+  s.lt_count.adds = s.lt_count.muls = n_pairs;
+  s.dl_count.adds = n_pairs;
+  s.dl_count.muls = n_pairs + nq;
+  s.assemble(code);
+  code.inverse_pivots.push_back("const double* e = f.entries;");
+  for (int k = 0; k < nq; ++k) code.inverse_pivots.push_back(fmt::format("inv_d[{}] = e[{}];", k, n_pairs + k));
 }
 
 }  // namespace

@@ -2,8 +2,8 @@
 // The model's L^T D L factorisation of D(q) and its solve as straight-line
 // code (Featherstone, "Rigid Body Dynamics Algorithms", 2008, §6.5, Tables
 // 6.3 and 6.4, left-looking), fixed at generation time by the coordinate
-// tree: the bodies of mass_matrix_factorize and mass_matrix_solve
-// (docs/generated-code.md). Internal to the generator (not installed): the
+// tree: the bodies of mass_matrix_factorize, mass_matrix_solve and its two
+// halves (docs/generated-code.md). Internal to the generator (not installed): the
 // operations follow from the parent array alone.
 
 #include <string>
@@ -26,6 +26,12 @@ RepeatedBranches repeated_branches(const std::vector<int>& parent);
 struct LtdlCode {
   std::vector<std::string> factorize;  ///< body of mass_matrix_factorize, after D is computed
   std::vector<std::string> solve;      ///< body of mass_matrix_solve
+  /// Bodies of mass_matrix_half_solve (x := L^-T x: the L^T sweep of the
+  /// solve) and mass_matrix_finish_solve (x := L^-1 diag(1/d) x: its D and
+  /// L sweeps), the same statements as the solve's in the same order: the
+  /// two in turn give its bits.
+  std::vector<std::string> half_solve, finish_solve;
+  std::vector<std::string> inverse_pivots;  ///< body of mass_matrix_inverse_pivots: inv_d[k] := 1 / d_k
   /// With width > 0: the body of tripodyn_factorize_branch_by_branch, the
   /// same factorisation one branch after another, which finds and reports
   /// the first singular pivot where the lanes found one.
@@ -35,7 +41,7 @@ struct LtdlCode {
   bool reads_lanes = false;  ///< D's legs' rows read from mass_matrix_lanes' lanes
   /// The factorisation's and the solve's own arithmetic (an operation on a
   /// vector of the branches counts once).
-  OperationCount factorize_count, solve_count;
+  OperationCount factorize_count, solve_count, half_solve_count, finish_solve_count;
 };
 
 /// The code for a model of `nq` coordinates with these parents (every

@@ -14,8 +14,12 @@
 /// is solved by its Schur complement (the operational-space inverse
 /// inertia), with D factorised by the tree LTDL (mass_matrix_factorization.hpp):
 ///
-///     q̈₀ = D^-1 (τ − h),   Y = D^-1 J_Sᵀ,   A = J_S Y,
-///     A λ = −(J̇_S q̇ + J_S q̈₀),   q̈ = q̈₀ + Y λ.
+///     q̈₀ = D^-1 (τ − h),   A = J_S D^-1 J_Sᵀ,
+///     A λ = −(J̇_S q̇ + J_S q̈₀),   q̈ = D^-1 (τ − h + J_Sᵀ λ),
+///
+/// each product with D^-1 taken in halves, D^-1 = L^-1 diag(1/d) L^-T
+/// (contact_schur.hpp): z = L^-T (τ − h), Z = L^-T J_Sᵀ, A = Zᵀ diag(1/d) Z,
+/// J_S q̈₀ = Zᵀ diag(1/d) z, q̈ = L^-1 diag(1/d) (z + Z λ).
 ///
 /// A is factorised by pivoted LDLᵀ (pivoted_ldlt.hpp: diagonal pivoting, which is
 /// rank revealing for the positive semi-definite A): a pivot
@@ -83,25 +87,20 @@ ConstrainedDynamicsResult constrained_dynamics(Data<M>& data, const Vector<M>& q
     return res;
   }
   data.qdd = tau - data.h;
-  data.factor.solve_in_place(data.qdd);  // q̈₀
-  data.rhs.noalias() = -(data.Jdot_qd + data.J * data.qdd);
-  data.schur.solve(data.rhs, data.lambda);
-  data.qdd.noalias() += data.schur.DinvJt() * data.lambda;
+  data.factor.half_solve_in_place(data.qdd);  // L^-T (τ − h)
+  data.schur.solve_constrained(data.factor, -data.Jdot_qd, data.qdd, data.lambda);
   return res;
 }
 
 /// The change of q̈ and λ that a change Δτ of the generalized forces makes, at the q, q̇ and S of the last
 /// successful constrained_dynamics in data: the KKT system is linear in τ, so Δq̈ = D^-1 (Δτ + J_Sᵀ Δλ)
-/// with J_S Δq̈ = 0, i.e. Δq₀ = D^-1 Δτ, A Δλ = −J_S Δq₀, Δq̈ = Δq₀ + Y Δλ — the factorisations of D and
-/// A reused (a controller that needs q̈ as a function of its torques computes them once per q).
+/// with J_S Δq̈ = 0, i.e. A Δλ = −J_S D^-1 Δτ — the factorisations of D and A reused (a controller that
+/// needs q̈ as a function of its torques computes them once per q).
 template <GeneratedModel M>
 void constrained_response(const Data<M>& data, const Vector<M>& dtau, Vector<M>& dqdd, StackedVector<M>& dlambda) {
   dqdd = dtau;
-  data.factor.solve_in_place(dqdd);
-  StackedVector<M> rhs;
-  rhs.noalias() = -(data.J * dqdd);
-  data.schur.solve(rhs, dlambda);
-  dqdd.noalias() += data.schur.DinvJt() * dlambda;
+  data.factor.half_solve_in_place(dqdd);
+  data.schur.solve_constrained(data.factor, StackedVector<M>::Zero(data.J.rows()), dqdd, dlambda);
 }
 
 }  // namespace tripodyn

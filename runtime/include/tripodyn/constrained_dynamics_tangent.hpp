@@ -121,7 +121,7 @@ void kkt_tangent(const Data<M>& data, Directions<M, Cols>& X, const ForceDirecti
   for (int j = 0; j < Cols; ++j) {
     b = r_con.col(j) - data.J * X.col(j);
     data.schur.solve(b, l);
-    X.col(j) += data.schur.DinvJt() * l;
+    data.schur.add_DinvJt_times(data.factor, l, X.col(j));
     dlambda.col(j) = l;
   }
 }

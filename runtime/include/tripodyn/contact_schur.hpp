@@ -4,7 +4,18 @@
 /// dynamics (constrained_dynamics.hpp, for forces) and the impact map
 /// (impact.hpp, for impulses):
 ///
-///     Y = D^-1 J_Sᵀ,   A = J_S Y = J_S D^-1 J_Sᵀ   (the operational-space inverse inertia)
+///     A = J_S D^-1 J_Sᵀ   (the operational-space inverse inertia).
+///
+/// With D = Lᵀ diag(d) L (mass_matrix_factorization.hpp), D^-1 = L^-1
+/// diag(1/d) L^-T, so with Z = L^-T J_Sᵀ (one half of a solve per column)
+///
+///     A = Zᵀ diag(1/d) Z,
+///
+/// and a solve x = D^-1 (b + J_Sᵀ λ) is the half z = L^-T b, λ from
+/// J_S D^-1 b = Zᵀ diag(1/d) z, and the other half L^-1 diag(1/d) (z + Z λ):
+/// about as much work for A as 3|S| half solves, none of D^-1 J_Sᵀ itself.
+/// Z keeps the support of J_Sᵀ (the contacts' ancestors in the coordinate
+/// tree: L^-T sweeps from the leaves towards the root).
 ///
 /// A is factorised by pivoted LDLᵀ (pivoted_ldlt.hpp: diagonal pivoting, which is
 /// rank revealing for the positive semi-definite A): a pivot
@@ -41,22 +52,22 @@ struct ConstraintInfo : Outcome {
   double min_pivot_ratio = 1.0;  ///< smallest pivot of A over its largest (1 for S empty)
 };
 
-/// A = J_S D^-1 J_Sᵀ and Y = D^-1 J_Sᵀ, with a rank check: the Schur
-/// complement of the KKT matrix of constrained dynamics and impact.
+/// A = J_S D^-1 J_Sᵀ from the halves of the solve with D, with a rank check:
+/// the Schur complement of the KKT matrix of constrained dynamics and impact.
 template <GeneratedModel M>
 class ContactSchur {
  public:
-  /// Y = D^-1 Jᵀ, A = J Y, LDLᵀ of A. `factor` must hold a successful
+  /// Z = L^-T Jᵀ, W = diag(1/d) Z, A = Zᵀ W, LDLᵀ of A. `factor` must hold a successful
   /// factorisation of D.
   ConstraintInfo compute(const MassMatrixFactorization<M>& factor, const StackedJacobian<M>& J, ContactSet<M> S,
                          double relative_rank_tolerance) {
     const Eigen::Index n = J.rows();
-    Jt_ = J.transpose();
-    Y_ = Jt_;
-    factor.solve_in_place(Y_);
+    Z_ = J.transpose();
+    factor.half_solve_in_place(Z_);
+    W_ = factor.inverse_pivots().asDiagonal() * Z_;
     A_.resize(n, n);
     for (Eigen::Index j = 0; j < n; ++j)  // A is symmetric: dot products of contiguous columns, the lower half
-      for (Eigen::Index i = j; i < n; ++i) A_(i, j) = A_(j, i) = Jt_.col(i).dot(Y_.col(j));
+      for (Eigen::Index i = j; i < n; ++i) A_(i, j) = A_(j, i) = Z_.col(i).dot(W_.col(j));
     info_ = ConstraintInfo{};
     if (n == 0) return info_;
     ldlt_.compute(A_);
@@ -94,13 +105,39 @@ class ContactSchur {
     ldlt_.solve(b, x);
   }
 
-  const StackedJacobianT<M>& DinvJt() const noexcept { return Y_; }  ///< Y = D^-1 Jᵀ
-  const StackedMatrix<M>& A() const noexcept { return A_; }          ///< J D^-1 Jᵀ
+  /// The constrained solve x = D^-1 (b + Jᵀ λ) with J x = c, from z = L^-T b in x
+  /// (MassMatrixFactorization::half_solve_in_place): J D^-1 b = Wᵀ z, so λ = A^-1 (c − Wᵀ z), and
+  /// x := L^-1 diag(1/d) (z + Z λ). Only after a successful compute() with the same factor.
+  template <class Rhs>
+  void solve_constrained(const MassMatrixFactorization<M>& factor, const Eigen::MatrixBase<Rhs>& c, Vector<M>& x,
+                         StackedVector<M>& lambda) const {
+    StackedVector<M> r;
+    r.noalias() = c - W_.transpose() * x;
+    solve(r, lambda);
+    if (lambda.size() > 0) x.noalias() += Z_ * lambda;
+    factor.finish_solve_in_place(x);
+  }
+
+  /// x += D^-1 Jᵀ λ = L^-1 diag(1/d) Z λ (one half of a solve). Only after a successful compute() with
+  /// the same factor.
+  template <class Out>
+  void add_DinvJt_times(const MassMatrixFactorization<M>& factor, const StackedVector<M>& lambda,
+                        const Eigen::MatrixBase<Out>& x_) const {
+    if (lambda.size() == 0) return;
+    auto& x = const_cast<Eigen::MatrixBase<Out>&>(x_);  // Eigen's idiom for writable expressions
+    Vector<M> t;
+    t.noalias() = Z_ * lambda;
+    factor.finish_solve_in_place(t);
+    x += t;
+  }
+
+  const StackedJacobianT<M>& half_solved_Jt() const noexcept { return Z_; }  ///< Z = L^-T Jᵀ
+  const StackedMatrix<M>& A() const noexcept { return A_; }                   ///< J D^-1 Jᵀ
   const ConstraintInfo& info() const noexcept { return info_; }
 
  private:
-  StackedJacobianT<M> Jt_;  // Jᵀ: the rows of J as contiguous columns
-  StackedJacobianT<M> Y_;
+  StackedJacobianT<M> Z_;  // L^-T Jᵀ: nq x 3|S|, the rows of J as contiguous columns, half-solved
+  StackedJacobianT<M> W_;  // diag(1/d) Z
   StackedMatrix<M> A_;
   PivotedLdlt<max_contact_rows<M>> ldlt_;
   ConstraintInfo info_{};

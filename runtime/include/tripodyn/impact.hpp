@@ -95,7 +95,7 @@ ConstraintInfo impact_map_factored(Data<M>& data, const Vector<M>& qd_minus, Con
   for (int i = 0; i < S.size(); ++i) data.rhs(3 * i + 2) *= 1.0 + e;  // −(I + E) v⁻
   data.schur.solve(data.rhs, data.Lambda);
   data.qd_plus = qd_minus;
-  data.qd_plus.noalias() += data.schur.DinvJt() * data.Lambda;
+  data.schur.add_DinvJt_times(data.factor, data.Lambda, data.qd_plus);
   return info;
 }
 

@@ -1,9 +1,10 @@
 #pragma once
 /// @file mass_matrix_factorization.hpp
 /// The L^T D L factorisation of a model's mass matrix, for solves with D
-/// (forward and constrained dynamics, the impact map, the linearisation):
-/// the model's own where it emits one (M::mass_matrix_factorize and
-/// M::mass_matrix_solve: tripodyn-gen emits them for every model with a mass
+/// (forward and constrained dynamics, the impact map, the linearisation)
+/// and their halves L^-T and L^-1 diag(1/d) (the contact Schur complement):
+/// the model's own where it emits one (M::mass_matrix_factorize,
+/// M::mass_matrix_solve and its halves: tripodyn-gen emits them for every model with a mass
 /// matrix, as straight-line code fixed by its coordinate tree, with its
 /// lanes and its layout of D inside the generated code), else the generic
 /// TreeLtdl of sparse_ltdl.hpp on D itself, over M::parent when
@@ -80,23 +81,41 @@ class MassMatrixFactorization {
 
   /// B := D^-1 B, column by column, with a successful factorisation.
   template <class Derived>
-  void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+  void solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
     if constexpr (emitted) {
-      auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
-      if constexpr (std::is_same_v<Derived, Vector<M>>) {
-        M::mass_matrix_solve(factor_, B.derived().data());
-      } else if constexpr (contiguous_columns<Derived>) {  // in place, column by column
-        for (Eigen::Index c = 0; c < B.cols(); ++c) M::mass_matrix_solve(factor_, B.derived().data() + c * B.outerStride());
-      } else {
-        for (Eigen::Index c = 0; c < B.cols(); ++c) {
-          std::array<double, M::nq> x;
-          for (int i = 0; i < M::nq; ++i) x[static_cast<std::size_t>(i)] = B(i, c);
-          M::mass_matrix_solve(factor_, x.data());
-          for (int i = 0; i < M::nq; ++i) B(i, c) = x[static_cast<std::size_t>(i)];
-        }
-      }
+      emitted_in_place<&M::mass_matrix_solve>(B);
     } else {
-      ltdl_.solve_in_place(B_);
+      ltdl_.solve_in_place(B);
+    }
+  }
+  /// D = L^T diag(d) L, so D^-1 = L^-1 diag(1/d) L^-T: B := L^-T B (the solve's first half), column by
+  /// column. b^T D^-1 c = (L^-T b)^T diag(1/d) (L^-T c): a product with D^-1 between two matrices takes
+  /// one half per column (the contact Schur complement, contact_schur.hpp).
+  template <class Derived>
+  void half_solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
+    if constexpr (emitted) {
+      emitted_in_place<&M::mass_matrix_half_solve>(B);
+    } else {
+      ltdl_.half_solve_in_place(B);
+    }
+  }
+  /// B := L^-1 diag(1/d) B (the solve's second half): after half_solve_in_place, the solve's bits.
+  template <class Derived>
+  void finish_solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
+    if constexpr (emitted) {
+      emitted_in_place<&M::mass_matrix_finish_solve>(B);
+    } else {
+      ltdl_.finish_solve_in_place(B);
+    }
+  }
+  /// 1 / d_k, the diagonal between the halves, of a successful factorisation.
+  Vector<M> inverse_pivots() const {
+    if constexpr (emitted) {
+      Vector<M> v;
+      M::mass_matrix_inverse_pivots(factor_, v.data());
+      return v;
+    } else {
+      return ltdl_.inverse_pivots();
     }
   }
   Vector<M> solve(const Vector<M>& b) const {
@@ -111,6 +130,24 @@ class MassMatrixFactorization {
   template <class Derived>
   static constexpr bool contiguous_columns = requires(Derived& d) { d.data(); } && !Derived::IsRowMajor &&
                                              Derived::InnerStrideAtCompileTime == 1 && Derived::RowsAtCompileTime == M::nq;
+
+  /// B := f(B), column by column, for one of the model's solves f(factor, x) (in place on x).
+  template <auto Solve, class Derived>
+  void emitted_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+    auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
+    if constexpr (std::is_same_v<Derived, Vector<M>>) {
+      Solve(factor_, B.derived().data());
+    } else if constexpr (contiguous_columns<Derived>) {  // in place, column by column
+      for (Eigen::Index c = 0; c < B.cols(); ++c) Solve(factor_, B.derived().data() + c * B.outerStride());
+    } else {
+      for (Eigen::Index c = 0; c < B.cols(); ++c) {
+        std::array<double, M::nq> x;
+        for (int i = 0; i < M::nq; ++i) x[static_cast<std::size_t>(i)] = B(i, c);
+        Solve(factor_, x.data());
+        for (int i = 0; i < M::nq; ++i) B(i, c) = x[static_cast<std::size_t>(i)];
+      }
+    }
+  }
 
   struct None {};
   [[no_unique_address]] std::conditional_t<emitted, None, TreeLtdl<M::nq, tree()>> ltdl_{};

@@ -60,13 +60,18 @@ concept DifferentiableModel = GeneratedModel<M> && requires(const typename M::Tr
 /// for every model with a mass matrix; hand-written test models may not):
 /// M::mass_matrix_factorize(trig, q, k, tolerance, reference, factor) returns
 /// -1 or the coordinate of the first singular pivot, M::mass_matrix_solve
-/// solves with it (mass_matrix_factorization.hpp).
+/// solves with it, M::mass_matrix_half_solve and M::mass_matrix_finish_solve
+/// are the solve's two halves and M::mass_matrix_inverse_pivots the 1 / d_k
+/// between them (mass_matrix_factorization.hpp).
 template <class M>
 concept EmitsMassMatrixFactorization =
     requires(const typename M::Trig& t, const double* x, const typename M::Constants& k, typename M::MassMatrixFactor& f,
              const typename M::MassMatrixFactor& cf, double* out) {
       { M::mass_matrix_factorize(t, x, k, 1.0, x, f) } -> std::same_as<int>;
       M::mass_matrix_solve(cf, out);
+      M::mass_matrix_half_solve(cf, out);
+      M::mass_matrix_finish_solve(cf, out);
+      M::mass_matrix_inverse_pivots(cf, out);
     };
 
 }  // namespace tripodyn

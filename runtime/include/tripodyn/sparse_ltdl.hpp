@@ -134,13 +134,25 @@ class TreeLtdl {
     return info_;
   }
 
-  /// B := H^-1 B, column by column.
+  /// B := H^-1 B, column by column: half_solve_in_place, then finish_solve_in_place.
   template <class Derived>
-  void solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+  void solve_in_place(const Eigen::MatrixBase<Derived>& B) const {
+    half_solve_in_place(B);
+    finish_solve_in_place(B);
+  }
+  /// B := L^-T B (the L^T sweep of the solve), column by column.
+  template <class Derived>
+  void half_solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
     auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
-    for (Eigen::Index c = 0; c < B.cols(); ++c) {
+    for (Eigen::Index c = 0; c < B.cols(); ++c)
       for (int k = N - 1; k >= 0; --k)
         for (int i = Parent[k]; i != -1; i = Parent[i]) B(i, c) -= LD_(k, i) * B(k, c);
+  }
+  /// B := L^-1 diag(1/d) B (the solve's D and L sweeps), column by column.
+  template <class Derived>
+  void finish_solve_in_place(const Eigen::MatrixBase<Derived>& B_) const {
+    auto& B = const_cast<Eigen::MatrixBase<Derived>&>(B_);  // Eigen's idiom for writable expressions
+    for (Eigen::Index c = 0; c < B.cols(); ++c) {
       for (int k = 0; k < N; ++k) B(k, c) *= inv_d_(k);
       for (int k = 0; k < N; ++k) {
         std::array<int, N> ancestors{};
@@ -153,6 +165,8 @@ class TreeLtdl {
       }
     }
   }
+  /// 1 / d_k of the last successful factorisation.
+  const VectorType& inverse_pivots() const noexcept { return inv_d_; }
   VectorType solve(const VectorType& b) const {
     VectorType x = b;
     solve_in_place(x);
