@@ -15,6 +15,9 @@ endif()
 option(TRIPODYN_BUILD_TESTS "Build the Catch2 test suite" ON)
 option(TRIPODYN_BUILD_BENCH "Build the Google Benchmark programs" ON)
 option(TRIPODYN_BUILD_PYTHON "Build the Python module tripodyn (pybind11, numpy; python/)" ON)
+# OFF: `tripodyn gait` and `walk` check their options, then exit 2 without running the gait (`reproduce`'s gait
+# figures fail), whose libraries the CLI then neither links nor builds (the sanitized build: none of its tests runs them)
+option(TRIPODYN_CLI_GAIT_RUNS "Build the CLI's gait search and walk (runtime/cli/gait_search.cpp, walk_run.cpp)" ON)
 option(TRIPODYN_FUZZ "Build the libFuzzer targets in fuzz/ (clang; implies TRIPODYN_SANITIZE)" OFF)
 option(TRIPODYN_SANITIZE "Build everything with AddressSanitizer and UndefinedBehaviorSanitizer" ${TRIPODYN_FUZZ})
 

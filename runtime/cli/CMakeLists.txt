@@ -54,6 +54,14 @@ list(SORT figure_sources)
 # The command line and its commands, an object library so that the options
 # fuzz target (fuzz/fuzz_cli_options.cpp) links the very same objects as
 # the program; the program is main.cpp and these.
+# The gait's runs (the search of `gait` and `reproduce gait`, the walk of
+# `walk`) are two files of their own on the gait's libraries; without them
+# (TRIPODYN_CLI_GAIT_RUNS=OFF) gait_runs_absent.cpp stands in for both.
+if(TRIPODYN_CLI_GAIT_RUNS)
+  set(gait_run_sources gait_search.cpp walk_run.cpp)
+else()
+  set(gait_run_sources gait_runs_absent.cpp)
+endif()
 add_library(tripodyn_cli_commands OBJECT
   command_line.cpp
   model_registry.cpp
@@ -70,6 +78,7 @@ add_library(tripodyn_cli_commands OBJECT
   gait_report.cpp
   gait_files.cpp
   command_walk.cpp
+  ${gait_run_sources}
   figures/figure_registry.cpp
   ${figure_sources})
 # Every command file includes CLI11, nlohmann-json and Eigen, whose inline
@@ -91,10 +100,20 @@ set_source_files_properties(command_line.cpp model_registry.cpp command_list.cpp
   command_impact.cpp command_torques.cpp command_push.cpp command_phase_portrait.cpp command_reproduce.cpp
   command_view.cpp figures/figure_registry.cpp ${figure_sources}
   PROPERTIES UNITY_GROUP commands)
-set_source_files_properties(command_gait.cpp gait_report.cpp gait_files.cpp command_walk.cpp PROPERTIES UNITY_GROUP gait)
+set_source_files_properties(command_gait.cpp gait_report.cpp gait_files.cpp command_walk.cpp ${gait_run_sources}
+  PROPERTIES UNITY_GROUP gait)
 target_include_directories(tripodyn_cli_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt
-  tripodyn_model_tripod15_gait tripodyn_model_tripod15_rt_gait CLI11::CLI11)
+  CLI11::CLI11)
+set(gait_libraries tripodyn_model_tripod15_gait tripodyn_model_tripod15_rt_gait)
+if(TRIPODYN_CLI_GAIT_RUNS)
+  target_link_libraries(tripodyn_cli_commands PUBLIC ${gait_libraries})
+else()  # their headers only (the options' types), the libraries neither linked nor built for the CLI
+  foreach(library ${gait_libraries} tripodyn_model_tripod15_runtime)
+    target_include_directories(tripodyn_cli_commands
+      PRIVATE $<TARGET_PROPERTY:${library},INTERFACE_INCLUDE_DIRECTORIES>)
+  endforeach()
+endif()
 target_compile_options(tripodyn_cli_commands PRIVATE -Wall -Wextra)
 
 add_executable(tripodyn main.cpp)

@@ -6,7 +6,8 @@ if(TARGET tripodyn)
   tripodyn_add_test(tripodyn_cli_tests
     SOURCES test_cli.cpp
     LIBS nlohmann_json::nlohmann_json)
-  target_compile_definitions(tripodyn_cli_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+  target_compile_definitions(tripodyn_cli_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>"
+    TRIPODYN_CLI_GAIT_RUNS=$<BOOL:${TRIPODYN_CLI_GAIT_RUNS}>)
   add_dependencies(tripodyn_cli_tests tripodyn)
   target_compile_options(tripodyn_cli_tests PRIVATE -Wall -Wextra)
   # 20 s under ASan at -O0; CI runs that build beside the Release tests
@@ -21,14 +22,17 @@ if(TARGET tripodyn)
   target_compile_options(tripodyn_cli_hostile_tests PRIVATE -Wall -Wextra)
   set_tests_properties(tripodyn_cli_hostile_tests PROPERTIES TIMEOUT 300)
 
-  # the gait command: its JSON, the prototype's files, bad options (two gait searches: about 10 s)
-  tripodyn_add_test(tripodyn_cli_gait_tests
-    SOURCES test_cli_gait.cpp
-    LIBS nlohmann_json::nlohmann_json)
-  target_compile_definitions(tripodyn_cli_gait_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
-  add_dependencies(tripodyn_cli_gait_tests tripodyn)
-  target_compile_options(tripodyn_cli_gait_tests PRIVATE -Wall -Wextra)
-  set_tests_properties(tripodyn_cli_gait_tests PROPERTIES TIMEOUT 600)
+  # the gait command: its JSON, the prototype's files, bad options (two gait searches: about 10 s);
+  # walk's below: both need the gait's runs in the program (TRIPODYN_CLI_GAIT_RUNS)
+  if(TRIPODYN_CLI_GAIT_RUNS)
+    tripodyn_add_test(tripodyn_cli_gait_tests
+      SOURCES test_cli_gait.cpp
+      LIBS nlohmann_json::nlohmann_json)
+    target_compile_definitions(tripodyn_cli_gait_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+    add_dependencies(tripodyn_cli_gait_tests tripodyn)
+    target_compile_options(tripodyn_cli_gait_tests PRIVATE -Wall -Wextra)
+    set_tests_properties(tripodyn_cli_gait_tests PROPERTIES TIMEOUT 600)
+  endif()
 
   # the viewer: bad input, and the page in headless Chromium (skipped, exit 77, without chromium)
   find_program(TRIPODYN_CHROMIUM NAMES chromium chromium-browser)
@@ -43,14 +47,16 @@ if(TARGET tripodyn)
   set_tests_properties(tripodyn_viewer_browser_test PROPERTIES TIMEOUT 60 SKIP_RETURN_CODE 77
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
 
-  # tripodyn walk: its tables checked against the equations of motion computed here and against tripodyn impact
-  tripodyn_add_test(tripodyn_cli_walk_tests
-    SOURCES test_cli_walk.cpp
-    LIBS nlohmann_json::nlohmann_json tripodyn_runtime tripodyn_model_tripod15)
-  target_compile_definitions(tripodyn_cli_walk_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
-  add_dependencies(tripodyn_cli_walk_tests tripodyn)
-  target_compile_options(tripodyn_cli_walk_tests PRIVATE -Wall -Wextra)
-  set_tests_properties(tripodyn_cli_walk_tests PROPERTIES TIMEOUT 600)
+  if(TRIPODYN_CLI_GAIT_RUNS)
+    # tripodyn walk: its tables checked against the equations of motion computed here and against tripodyn impact
+    tripodyn_add_test(tripodyn_cli_walk_tests
+      SOURCES test_cli_walk.cpp
+      LIBS nlohmann_json::nlohmann_json tripodyn_runtime tripodyn_model_tripod15)
+    target_compile_definitions(tripodyn_cli_walk_tests PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+    add_dependencies(tripodyn_cli_walk_tests tripodyn)
+    target_compile_options(tripodyn_cli_walk_tests PRIVATE -Wall -Wextra)
+    set_tests_properties(tripodyn_cli_walk_tests PROPERTIES TIMEOUT 600)
+  endif()
 
   tripodyn_add_test(tripodyn_cli_unit_tests
     SOURCES test_cli_units.cpp

@@ -579,3 +579,30 @@ TEST_CASE("the singularity test is unit-invariant: a long rod is not singular", 
   // free fall of the bob, whatever the coordinates: the rod shortens by g t^2 cos(phi) / 2 ... to first order
   CHECK(rows.back()[1] == Approx(20000.0 - 0.5 * 9.81 * 1e-4 * std::cos(0.1)).epsilon(1e-9));
 }
+
+TEST_CASE("gait and walk check their options first; a program built without the gait's runs says so", "[cli]") {
+  const std::string out = scratch() + "/gait_runs.csv";
+  // bad options: exit 2 in every build, before anything would run
+  const Run dt = run({"gait", "tripod15", "--dt", "1"});
+  CHECK(dt.status == 2);
+  CHECK(dt.err.find("--dt") != std::string::npos);
+  const Run steps = run({"walk", "tripod15", "--steps", "0", "--out", out});
+  CHECK(steps.status == 2);
+  CHECK(steps.err.find("--steps") != std::string::npos);
+#if !TRIPODYN_CLI_GAIT_RUNS
+  // the sanitized build (-DTRIPODYN_CLI_GAIT_RUNS=OFF): good options, then exit 2 naming the build option
+  for (const std::vector<std::string>& args : {std::vector<std::string>{"gait", "tripod15", "--json"},
+                                               std::vector<std::string>{"walk", "tripod15", "--steps", "1", "--out", out}}) {
+    const Run r = run(args);
+    INFO(args[0] << ": " << r.err);
+    CHECK(r.status == 2);
+    CHECK(r.out.empty());
+    CHECK(r.err.find("TRIPODYN_CLI_GAIT_RUNS=OFF") != std::string::npos);
+  }
+  CHECK_FALSE(std::ifstream(out).good());
+  // reproduce: the gait's figure fails (exit 3, as a figure that fails), saying why
+  const Run fig = run({"reproduce", "--out", scratch() + "/gait_runs_figures", "--only", "gait"});
+  CHECK(fig.status == 3);
+  CHECK(fig.err.find("TRIPODYN_CLI_GAIT_RUNS=OFF") != std::string::npos);
+#endif
+}
