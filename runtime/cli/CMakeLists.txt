@@ -91,10 +91,10 @@ add_library(tripodyn_cli_commands OBJECT
 # file's helpers in a namespace of its own): the registry and the figures
 # instantiate the same phase-portrait, balance and push analyses of
 # semisimple and pendulum2, and `torques` and the three-leg figure the same
-# stance of tripod15_rt (one unit: 81 s of CPU, against 127 s as four).
-# The gait and walk commands are the second: they instantiate the same
-# gait, hybrid simulator and return map of tripod15 and tripod15_rt (71 s of
-# CPU for the four files, against 142 s compiled one by one).
+# stance of tripod15_rt (one unit: 82.5 s of CPU, against 126.5 s as four).
+# The gait and walk commands and their runs are the second: they parse the
+# same gait headers of tripod15 and tripod15_rt (21.5 s of CPU for the six
+# files; the gait's instances are in its libraries).
 set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
 set_source_files_properties(command_line.cpp model_registry.cpp command_list.cpp command_eval.cpp command_simulate.cpp
   command_impact.cpp command_torques.cpp command_push.cpp command_phase_portrait.cpp command_reproduce.cpp
