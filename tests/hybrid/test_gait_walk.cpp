@@ -5,7 +5,8 @@
 //     canonical frame: the two agree only if relabelling and frame are right),
 //     the kick foot turns C, A, B, and after three steps the platform is back;
 //   * a start perturbed by 5 % of the step's peak platform rate, in each of
-//     the six platform directions, returns to the orbit;
+//     the six platform directions, returns to the orbit as the return map's
+//     linearisation (central differences of P, taken here) says;
 //   * a displaced foot (a section state off s*) returns, and faster with the
 //     correction, whose closed-loop multipliers are inside the open loop's;
 //   * 30 steps from the stance posture at rest do not fall, and every sample
@@ -75,8 +76,22 @@ TEST_CASE("walk: from the gait's fixed point each step starts on it again, the k
     CHECK(d.dev[k] < 1e-8);
   }
   CHECK(d.kick == std::vector<int>{2, 0, 1, 2, 0, 1});
-  // six steps: each leg twice, the platform swayed towards each swing foot and back where it started
-  CHECK((d.result.q.head<2>() - q.head<2>()).norm() < 2e-5);
+  // six steps, each leg twice: every step is the same rigid motion of the ground, a turn by 2π/3 + δ (δ the
+  // platform's own yaw a step) about the feet's circumcentre O (docs/gait.md), so the platform is back where
+  // it started turned by 6δ about O
+  tripodyn::Data<W> data;
+  Eigen::Vector2d p[3];
+  for (int k = 0; k < 3; ++k) p[k] = tripodyn::contact_position(data, q, k).head<2>();
+  const Eigen::Vector2d a = p[1] - p[0], b = p[2] - p[0];  // circumcentre: |O − p_k| equal
+  const Eigen::Vector2d O = p[0] + Eigen::Vector2d(b.y() * a.squaredNorm() - a.y() * b.squaredNorm(),
+                                                   a.x() * b.squaredNorm() - b.x() * a.squaredNorm()) /
+                                       (2 * (a.x() * b.y() - a.y() * b.x()));
+  const gait::GaitStep st = gait::gait_step<W>(s_star());
+  REQUIRE(st.ok);
+  const double delta = st.yaw_turn - gait::relabelling_turn<W>();
+  const Eigen::Vector2d expected = O + Eigen::Rotation2Dd(6 * delta) * (q.head<2>() - O);
+  INFO("delta " << delta << ", platform moved " << (d.result.q.head<2>() - q.head<2>()).norm());
+  CHECK((d.result.q.head<2>() - expected).norm() < 1e-7);
   CHECK(std::abs(d.result.q(2) - q(2)) < 1e-8);
 }
 
@@ -103,18 +118,29 @@ TEST_CASE("walk: a start 5 % off the step's velocity, in six directions, returns
       },
       [](int, const auto&) {});
   tripodyn::Data<W> data;
+  // DP at s* by central differences of the return map (the relabelled step; the walk runs in the robot's frame)
+  const auto J = tripodyn::central_difference_jacobian(gait::gait_map<W>(gait::gait_parameters()), Eigen::VectorXd(s_star()), 1e-5);
+  REQUIRE(J);
   for (int dir = 0; dir < 6; ++dir) {
     for (double sign : {1.0, -1.0}) {
       Eigen::Matrix<double, 6, 1> delta = Eigen::Matrix<double, 6, 1>::Zero();
       delta(dir) = sign * 0.05 * peak[static_cast<std::size_t>(dir)];
-      const Deviations d = walk_deviations(q, gait::perturbed_velocity<W>(data, q, qd, delta), 4);
+      const Vec qd1 = gait::perturbed_velocity<W>(data, q, qd, delta);
+      const Eigen::VectorXd e0 = gait::section_chart<W>(q, qd1) - s_star();
+      const Deviations d = walk_deviations(q, qd1, 4);
+      const double e1 = (*J * e0).norm(), e3 = (*J * (*J * (*J * e0))).norm();
       INFO("direction " << dir << ", sign " << sign << ": deviation " << d.dev[0] << " -> " << d.dev[1] << " -> "
-                        << d.dev[3]);
+                        << d.dev[3] << "; linearised " << e1 << " -> " << e3);
       REQUIRE(d.result.walked());
       CHECK(d.dev[0] > 1e-4);
-      // the 0.3 s hold before the kick forgets the platform's rates relative to the pinned feet
-      CHECK(d.dev[1] < 1e-4 * d.dev[0]);
-      CHECK(d.dev[3] < 1e-4 * d.dev[0]);
+      CHECK(d.dev[0] == Approx(e0.norm()).epsilon(1e-12));
+      // a rate perturbation keeps the feet: the hold before the kick forgets most of it (test_hybrid_gait: as
+      // its slowest closed-loop mode decays), and what is left returns with the feet's multipliers
+      CHECK(d.dev[1] < 0.5 * d.dev[0]);
+      CHECK(d.dev[3] < d.dev[1]);
+      // as the return map's linearisation says (the 5 % start is in its linear range)
+      CHECK(d.dev[1] == Approx(e1).epsilon(0.05));
+      CHECK(d.dev[3] == Approx(e3).epsilon(0.1));
     }
   }
 }
@@ -123,17 +149,23 @@ TEST_CASE("walk: a displaced foot returns to the orbit, faster with the step-to-
   const gait::StepFeedbackDesign design = gait::design_step_feedback<W>(s_star(), gait::gait_parameters());
   REQUIRE(design.ok);
   const double open = std::abs(design.open_loop_multipliers(0));
-  CHECK(open == Approx(0.5898).margin(2e-3));  // docs/gait.md
-  // the pair of modulus 0.57 is controllable by the landing tilt and the step length, the 0.59 one barely
-  CHECK(std::abs(design.closed_loop_multipliers(0)) < open - 0.02);
-  CHECK(std::abs(design.closed_loop_multipliers(2)) < 0.35);
-  // the linearisation's B against the return map itself: a step of phi_land 2e-3 rad larger
+  CHECK(open == Approx(0.6547).margin(2e-3));  // docs/gait.md
+  for (int i = 0; i < design.closed_loop_multipliers.size(); ++i) CHECK(std::abs(design.closed_loop_multipliers(i)) < 1.0);
+  // the kick, the landing tilt and the step length move the landing foot in the kick leg's plane alone: they
+  // damp the two real multipliers (the third largest falls by 0.1 or more) and leave the largest, the
+  // sideways pair, within 0.05 of where it was
+  CHECK(std::abs(design.closed_loop_multipliers(2)) < std::abs(design.open_loop_multipliers(2)) - 0.1);
+  CHECK(std::abs(std::abs(design.closed_loop_multipliers(0)) - open) < 0.05);
+  // the linearisation's B against the return map itself: phi_land 2e-3 rad larger and smaller (the
+  // symmetric difference: the map's curvature cancels)
   {
     const gait::FeedbackOffsets dp(0.0, 2e-3, 0.0);
-    const gait::GaitStep st = gait::gait_step<W>(s_star(), gait::with_offsets(gait::gait_parameters(), dp));
-    REQUIRE(st.ok);
-    const gait::SectionCoordinates predicted = s_star() + design.linear.B * dp;
-    CHECK((st.next - predicted).norm() < 0.02 * (predicted - s_star()).norm());
+    const gait::GaitStep up = gait::gait_step<W>(s_star(), gait::with_offsets(gait::gait_parameters(), dp));
+    const gait::GaitStep down = gait::gait_step<W>(s_star(), gait::with_offsets(gait::gait_parameters(), -dp));
+    REQUIRE(up.ok);
+    REQUIRE(down.ok);
+    const gait::SectionCoordinates predicted = design.linear.B * dp;
+    CHECK((0.5 * (up.next - down.next) - predicted).norm() < 0.02 * predicted.norm());
   }
   // foot A moved: leg A's hip yaw 0.02 rad off (the feet's triangle changes, the section's lift re-seats the platform)
   gait::SectionCoordinates s0 = s_star();
@@ -149,8 +181,8 @@ TEST_CASE("walk: a displaced foot returns to the orbit, faster with the step-to-
                                                                   << window(o, 12) << "; closed loop " << window(c, 0)
                                                                   << ", " << window(c, 6) << ", " << window(c, 12));
   CHECK(window(o, 12) < 0.01 * window(o, 0));
+  CHECK(window(c, 12) < 0.01 * window(c, 0));
   CHECK(window(c, 12) < 0.5 * window(o, 12));
-  CHECK(window(c, 12) < 0.002 * window(c, 0));
 }
 
 TEST_CASE("walk: 30 steps from the stance posture at rest, every sample on its constrained dynamics", "[gait][walk]") {

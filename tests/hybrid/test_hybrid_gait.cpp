@@ -4,7 +4,9 @@
 // the identity; the section's chart inverts its lift; the return map's
 // fixed point (P(s*) computed again here), its Jacobian by central
 // differences at two steps, the Floquet multipliers' independence of that
-// step, stability, and that DP acts through the feet's triangle alone.
+// step, stability, the feet's triangle as the step's rigid motion makes it,
+// and that the hold before the kick forgets the rest of the state as fast as
+// its closed loop, linearised here, says.
 #include <catch2/catch.hpp>
 
 #include <cmath>
@@ -41,6 +43,57 @@ Eigen::Vector4d feet_geometry(const Eigen::VectorXd& s) {
   for (int k = 0; k < 3; ++k) p[k] = tripodyn::contact_position(d, q, k);
   const Eigen::Vector3d c = (p[0] + p[1] + p[2]) / 3.0;
   return {(p[0] - p[1]).norm(), (p[1] - p[2]).norm(), (p[2] - p[0]).norm(), std::atan2(p[2].y() - c.y(), p[2].x() - c.x())};
+}
+
+/// The hold's closed loop linearised at its equilibrium: the legs at R (the stance reference of the feet where
+/// they stand), at rest, where the static torques leave q̈ = 0. ẋ = A x on the pinned chain's tangent,
+/// x = (v, v̇) with q − R = N v, N an orthonormal basis of the feet's Jacobian's null space (the flow keeps it:
+/// J δq̈ = 0 there). ∂q̈/∂q and ∂q̈/∂q̇ are central differences of the constrained dynamics under
+/// τ = −kp (q − R) − kd q̇ + static torques, the hold's law at its full gains.
+Eigen::MatrixXd hold_linearisation(tripodyn::gait::StepController<M>& control, const Vec& R) {
+  const StepParameters& p = control.parameters();
+  tripodyn::Data<M> d;
+  const auto qdd = [&](const Vec& q, const Vec& qd) {
+    Vec tau = -p.kp * (q - R) - p.kd * qd + control.static_torques(q);
+    tau.head<6>().setZero();
+    REQUIRE(tripodyn::constrained_dynamics(d, q, qd, tau, tripodyn::Mode<M>::all()).ok());
+    return Vec(d.qdd);
+  };
+  CHECK(qdd(R, Vec::Zero()).norm() < 1e-9);  // an equilibrium
+  Eigen::Matrix<double, 9, M::nq> J;
+  for (int k = 0; k < 3; ++k) J.middleRows<3>(3 * k) = tripodyn::contact_jacobian(d, R, k);
+  const Eigen::MatrixXd K = tripodyn::testing::null_space(J);
+  REQUIRE(K.cols() == 6);
+  const Eigen::MatrixXd N = K.householderQr().householderQ() * Eigen::MatrixXd::Identity(M::nq, 6);
+  Eigen::MatrixXd Aq(M::nq, 6), Av(M::nq, 6);
+  const double h = 1e-6;
+  for (int i = 0; i < 6; ++i) {
+    const Vec u = N.col(i);
+    Aq.col(i) = (qdd(R + h * u, Vec::Zero()) - qdd(R - h * u, Vec::Zero())) / (2 * h);
+    Av.col(i) = (qdd(R, h * u) - qdd(R, -h * u)) / (2 * h);
+  }
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(12, 12);
+  A.topRightCorner(6, 6).setIdentity();
+  A.bottomLeftCorner(6, 6) = N.transpose() * Aq;
+  A.bottomRightCorner(6, 6) = N.transpose() * Av;
+  return A;
+}
+
+/// The section's chart of the state the hold before the kick leaves at kick_start, from s.
+Eigen::VectorXd after_hold(const Eigen::VectorXd& s) {
+  tripodyn::Data<M> d;
+  Vec q, qd;
+  REQUIRE(section_lift<M>(SectionCoordinates(s), q, qd, d));
+  tripodyn::gait::StepController<M> control(gait_parameters());
+  control.settle_from(q);
+  const auto r = tripodyn::simulate_hybrid(d, q, qd, tripodyn::Mode<M>::all(), control, 0.0, gait_parameters().kick_start,
+                                           [](double, const Vec&, const Vec&, tripodyn::Mode<M>) { return true; },
+                                           step_options<M>(M::Params{}));
+  REQUIRE(r.ok());
+  REQUIRE(r.events.empty());
+  Vec q1 = r.q, qd1 = r.qd;
+  to_canonical_frame<M>(q1, qd1);
+  return section_chart<M>(q1, qd1);
 }
 
 }  // namespace
@@ -109,6 +162,7 @@ TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floque
   const auto px = P(x);
   REQUIRE(px);
   CHECK((*px - x).norm() <= 1e-9);
+  double landing_miss = 0.0;  // |C' − C|: foot C's landing point from where it stood
   // the orbit is periodic in the full state, not only in the chart: the state the step lands in, relabelled and
   // in the canonical frame, is lift(s*) (a chart that dropped a knee would lift a foot standing elsewhere)
   {
@@ -131,6 +185,7 @@ TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floque
     CHECK((q1 - q0).norm() <= 1e-9);
     CHECK((qd1 - qd0).norm() <= 1e-8);
     CHECK(tripodyn::mechanical_energy(d, q1, qd1) == Approx(tripodyn::mechanical_energy(d, q0, qd0)).epsilon(1e-10));
+    landing_miss = (tripodyn::contact_position(d, r.events[1].q, 2) - tripodyn::contact_position(d, q0, 2)).norm();
   }
   CHECK(g.step.ok);
   CHECK(g.step.min_normal_force > 1.0);  // the stance feet push throughout
@@ -142,28 +197,52 @@ TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floque
   REQUIRE(J1);
   REQUIRE(J2);
   CHECK((*J1 - *J2).norm() <= 1e-4 * J1->norm());
-  // the feet land where they stood: the triangle that repeats under the relabelling is equilateral
+  // the step's rigid motion g (a fixed point: the relabelled landing state is the start's) takes the feet
+  // (A, B, C) to (B, C', A), C' where foot C lands, A and B pinned: |AB| = |CA|, |BC'| = |AB| and |C'A| = |BC|,
+  // so ||AB| − |BC|| = ||BC'| − |BC|| ≤ |CC'| (the triangle inequality): the triangle is equilateral as far as
+  // foot C lands where it stood
   const Eigen::Vector4d f = feet_geometry(x);
-  CHECK(std::abs(f(0) - f(1)) < 1e-4);
-  CHECK(std::abs(f(1) - f(2)) < 1e-4);
-  // the hold before the kick forgets all but the feet: DP is small on the perturbations that keep the
-  // triangle and the platform's yaw relative to it (the null space of their derivative, 11 of 15); DP's fifth
-  // singular value is 1e-3 of its first, and the triangle's four numbers span its four leading directions to
-  // a few 1e-3
-  Eigen::Matrix<double, 4, 15> DG;
-  for (int i = 0; i < 15; ++i) {
-    Eigen::VectorXd a = x, b = x;
-    a(i) += 1e-6;
-    b(i) -= 1e-6;
-    DG.col(i) = (feet_geometry(a) - feet_geometry(b)) / 2e-6;
+  INFO("sides " << f.head<3>().transpose() << ", foot C lands " << landing_miss << " m from where it stood");
+  CHECK(std::abs(f(0) - f(2)) < 1e-9);
+  CHECK(std::abs(f(0) - f(1)) <= landing_miss + 1e-9);
+  CHECK(landing_miss < 0.01 * f(0));
+  // the hold before the kick (kick_start, the legs held near critical damping, the static torques fed forward)
+  // forgets what the feet do not fix as fast as its slowest closed-loop mode decays, e^(−σ T): its
+  // linearisation at the equilibrium of the feet of s* gives σ (the platform swaying on the pinned legs)
+  const double T = gait_parameters().kick_start;
+  double sigma = 0.0;
+  {
+    tripodyn::Data<M> d;
+    Vec q0, qd0;
+    REQUIRE(section_lift<M>(SectionCoordinates(x), q0, qd0, d));
+    tripodyn::gait::StepController<M> control(gait_parameters());
+    const Eigen::VectorXcd lambda = tripodyn::testing::eigenvalues(hold_linearisation(control, control.stance_reference(q0)));
+    sigma = -lambda.real().maxCoeff();
+    INFO("hold's closed-loop eigenvalues " << lambda.transpose());
+    REQUIRE(sigma > 0.0);  // the hold is stable
   }
-  const Eigen::MatrixXd keep = tripodyn::testing::null_space(DG);
-  REQUIRE(keep.cols() == 11);
-  const Eigen::MatrixXd basis = keep.householderQr().householderQ() * Eigen::MatrixXd::Identity(15, 11);
-  CHECK((*J1 * basis).norm() <= 1e-2 * J1->norm());
+  const double forget = std::exp(-sigma * T);
+  INFO("slowest mode " << -sigma << " /s: e^(-sigma T) = " << forget);
+  // the platform's rates (the feet and the posture unchanged, so the reference too): the state the hold leaves
+  {
+    Eigen::MatrixXd H(15, 6);
+    const double h = 1e-5;
+    for (int i = 0; i < 6; ++i) {
+      Eigen::VectorXd a = x, b = x;
+      a(9 + i) += h;
+      b(9 + i) -= h;
+      H.col(i) = (after_hold(a) - after_hold(b)) / (2 * h);
+    }
+    INFO("the hold's derivative in the platform's rates, norm " << H.norm());
+    CHECK(H.norm() <= forget);
+  }
+  // the step: DP's multipliers beyond the four of the feet's triangle and the platform's yaw relative to it
+  // (where the feet stand, which no hold forgets) are what the hold leaves
   const Eigen::VectorXcd m1 = tripodyn::floquet_multipliers(*J1), m2 = tripodyn::floquet_multipliers(*J2);
   // moduli (a conjugate pair may come in either order); the map's own error ε ~ 1e-10 is ε/h ~ 1e-4 at h = 1e-6
   for (int i = 0; i < m1.size(); ++i) CHECK(std::abs(std::abs(m1(i)) - std::abs(m2(i))) < 1e-3);
+  INFO("multipliers " << m1.cwiseAbs().transpose());
+  for (int i = 4; i < m1.size(); ++i) CHECK(std::abs(m1(i)) <= forget);
   // find_gait_fixed_point's DP and multipliers come from the variational equations: they are the differences'
   CHECK((g.newton.jacobian - *J1).norm() <= 1e-4 * J1->norm());
   REQUIRE(g.multipliers.size() == m1.size());

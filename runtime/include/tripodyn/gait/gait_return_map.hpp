@@ -25,9 +25,15 @@
 namespace tripodyn::gait {
 
 /// The gait's step parameters: those of one step landing where it stood and at a smaller tilt, a held
-/// three-leg stance until the kick, no stance after it.
+/// three-leg stance until the kick, no stance after it. The hold is soft: the legs' PD near critical damping
+/// (100 N m/rad, 2 N m s/rad: the three-leg stance's fastest closed-loop eigenvalue about −600 /s, not the
+/// single step's −1.2e4 /s, which dopri5 follows only in 0.2 ms steps) and its posture kept by the static
+/// torques fed forward in three-leg stance (a PD alone sags by τ / kp; docs/gait.md).
 inline StepParameters gait_parameters() {
   StepParameters p;
+  p.kp = p.kp_land = 100.0;
+  p.kd = p.kd_land = 2.0;
+  p.gravity_feedforward = true;
   p.step = 0.0;
   p.phi_land = 0.03;  // at 0.04 the step after a landing unloads foot C within the hold: the orbit leaves the domain
   p.kick_start = 0.3;
@@ -36,12 +42,14 @@ inline StepParameters gait_parameters() {
 }
 
 /// The friction-feasible gait's step parameters (docs/gait.md): gait_parameters() with the internal forces
-/// distributed, the static torques fed forward and the stance facing the feet; no push (the pull alone lifts
+/// distributed and the stance facing the feet, its own stiff hold (kp 1500, kd 40: the single step's); no push (the pull alone lifts
 /// foot C: with the internal forces distributed the push only loaded the joints), a pull of 5 N m; a softer
 /// snap onto the constraint at lift-off (kp_swing 1000, kd_swing 80); softer and more damped landing gains
 /// (100, 3); landing at the tilt 0.025 rad (less fall, less momentum for the stance to stop).
 inline StepParameters friction_gait_parameters() {
   StepParameters p = gait_parameters();
+  p.kp = 1500.0;
+  p.kd = 40.0;
   p.distribute_forces = true;
   p.gravity_feedforward = true;
   p.face_feet = true;

@@ -15,7 +15,7 @@
 ///     tilt, q_C = Φ(φ), by computed torque on the constrained dynamics:
 ///     foot C clears the ground and moves outward, and the constraint puts it
 ///     on the ground at the tilt φ_land, where it lands: touchdown, impact;
-///  3. three-leg stance again: every leg held (PD, softer) at the joint angles
+///  3. three-leg stance again: every leg held (PD, kp_land) at the joint angles
 ///     that level the platform at the posture's height over the centroid of
 ///     the feet where they stand (stance_reference: analysis/leg_ik.hpp).
 ///
@@ -82,8 +82,10 @@ Vector<M> posture(const typename M::Params& params, double z = -1.0) {
 }
 
 struct StepParameters {
-  double kp = 1500.0, kd = 40.0;           ///< PD of the held legs, N m/rad, N m s/rad
-  double kp_land = 150.0, kd_land = 5.0;   ///< ... in three-leg stance after the step
+  /// PD of the held legs, N m/rad, N m s/rad: the single step's stiff hold (examples/kick_and_swing); the gait's
+  /// is soft, gait_parameters() (gait_return_map.hpp).
+  double kp = 1500.0, kd = 40.0;
+  double kp_land = 150.0, kd_land = 5.0;  ///< ... in three-leg stance after the step
   double push = 20.0;                      ///< kick: extra hip-pitch torque of leg C, N m, for t < push_time
   double push_time = 0.08;                 ///< s
   double pull = -10.0;                     ///< then this torque, until lift-off, N m
@@ -105,7 +107,8 @@ struct StepParameters {
   /// worst friction ratio.
   double push_ramp = 0.0;
   /// Three-leg stance: + the joint torques that hold q statically on normal forces alone (static_torques):
-  /// a stance that starts after an impact, its hold's error zero, does not sag while the error builds up.
+  /// a soft hold keeps its posture (a PD alone sags by τ / kp), and a stance that starts after an impact,
+  /// its hold's error zero, does not sag while the error builds up.
   bool gravity_feedforward = false;
   /// Every stance: the internal forces (the feet pushing against each other along the lines between
   /// them, which move nothing) chosen to minimise Σ_k (|λ_t,k| / λ_n,k)² (distribute_forces).
@@ -175,6 +178,11 @@ class StepController {
   /// Foot C's distance from the A-B foot line (world x), m.
   double foot_c_from_line(const Vec& q);
 
+  /// τ = g(q) − Jᵀ λ* on the joints (zero on the platform), λ* the feet's normal forces that carry the
+  /// platform's rows of g (6 equations, 3 unknowns, consistent: gravity is vertical): with it q̈ = 0 at
+  /// q̇ = 0, whatever q is (three feet pinned).
+  Vec static_torques(const Vec& q);
+
  private:
   /// The push's factor at t: a smoothstep from 0 at kick_start to 1 at kick_start + push_ramp.
   double push_rise(double t) const {
@@ -186,11 +194,6 @@ class StepController {
   /// The yaw at which the legs' mounts point, on average (circular mean), from the feet's centroid at their
   /// feet: ψ = arg Σ_k exp(i (angle(p_k − c) − mount_k)), the branch nearest `near`.
   static double facing_yaw(const Eigen::Vector3d (&feet)[3], const Eigen::Vector3d& centre, double near);
-
-  /// τ = g(q) − Jᵀ λ* on the joints (zero on the platform), λ* the feet's normal forces that carry the
-  /// platform's rows of g (6 equations, 3 unknowns, consistent: gravity is vertical): with it q̈ = 0 at
-  /// q̇ = 0, whatever q is.
-  Vec static_torques(const Vec& q);
 
   /// The feet's internal forces. Δτ = −Jᵀ Δλ with J_platformᵀ Δλ = 0 (no net force or moment on the
   /// robot: equal and opposite forces along the line through two feet) leaves q̈ as it is and changes λ
@@ -307,14 +310,12 @@ double StepController<M>::facing_yaw(const Eigen::Vector3d (&feet)[3], const Eig
 template <analysis::TripodModel M>
 Vector<M> StepController<M>::static_torques(const Vec& q) {
   const Vec g = gravity(data_, q);
-  Eigen::Matrix<double, 9, M::nq> J;
-  for (int k = 0; k < 3; ++k) J.template middleRows<3>(3 * k) = contact_jacobian(data_, q, k);
-  Eigen::Matrix<double, 6, 3> A;
-  for (int k = 0; k < 3; ++k) A.col(k) = J.row(3 * k + 2).template head<6>().transpose();
-  const Eigen::Vector3d n = A.colPivHouseholderQr().solve(g.template head<6>());
-  Eigen::Matrix<double, 9, 1> lambda = Eigen::Matrix<double, 9, 1>::Zero();
-  for (int k = 0; k < 3; ++k) lambda(3 * k + 2) = n(k);
-  Vec tau = g - J.transpose() * lambda;
+  Eigen::Matrix<double, 3, M::nq> Jz;  // the feet's normal (z) rows
+  for (int k = 0; k < 3; ++k) Jz.row(k) = contact_jacobian(data_, q, k).row(2);
+  const Eigen::Matrix<double, 6, 3> A = Jz.template leftCols<6>().transpose();
+  // the normal equations: A has full column rank (the feet not on a line) and the system is consistent
+  const Eigen::Vector3d n = (A.transpose() * A).ldlt().solve(A.transpose() * g.template head<6>());
+  Vec tau = g - Jz.transpose() * n;
   tau.template head<6>().setZero();
   return tau;
 }

@@ -7,21 +7,22 @@
 /// start of the hold, settle_from = q(0), before the kick; the reference legs
 /// A and B are held at, stance_reference at the lift-off, in the swing).
 ///
-/// Analytic (the gait's controller: no static torques, no distributed
-/// forces, no stance after the step):
-///  * hold and kick, τ = −k_p(t) (q − r) − k_d(t) q̇ on the joints with
-///    r = q(0) + b(t) (R(q) − q(0)) (b = 1 from the kick on):
-///    δτ = −k_p (δq − (1 − b) δm − b R′ δq) − k_d δq̇. R′ = ∂R/∂q is a central
-///    difference of stance_reference (kinematics and the legs' inverse
-///    kinematics alone, step 1e-6);
+/// Analytic (the gait's controller: no distributed forces, no stance after
+/// the step):
+///  * hold and kick, τ = −k_p(t) (q − r) − k_d(t) q̇ + S(q) on the joints with
+///    r = q(0) + b(t) (R(q) − q(0)) (b = 1 from the kick on), S the static
+///    torques (with gravity_feedforward):
+///    δτ = −k_p (δq − (1 − b) δm − b R′ δq) − k_d δq̇ + S′ δq. R′ = ∂R/∂q and
+///    S′ = ∂S/∂q are central differences of stance_reference and
+///    static_torques (kinematics, the legs' inverse kinematics and g alone,
+///    step 1e-6);
 ///  * swing, τ_C solving L(q̈) = r(q, q̇) with L(v) = v_C − Φ′(φ) v_φ and
 ///    r = −k_p y − k_d ẏ + Φ″ φ̇² (y = q_C − Φ(φ)): differentiating at the
 ///    closed loop's q̈ = q̈(q, q̇, τ₀ + S_C τ_C),
 ///    L G δτ_C = δr + (∂Φ′/∂φ) δφ q̈_φ − L(∂q̈/∂q δq + ∂q̈/∂q̇ δq̇ + ∂q̈/∂τ δτ₀),
 ///    G = ∂q̈/∂τ_C; Φ′, Φ″ as the controller takes them (central differences of Φ with its step 1e-4), and
 ///    their φ-derivatives by the same differences one step further out.
-/// Otherwise (static torques, distributed forces: no analytic derivative
-/// here): a central difference of τ along each direction (and the memory
+/// Otherwise (distributed forces: no analytic derivative here): a central difference of τ along each direction (and the memory
 /// moved with it), on a copy of the controller.
 
 #include <algorithm>
@@ -39,7 +40,7 @@ enum class ControllerTangent { analytic, differences };
 
 /// Whether the controller has an analytic tangent with these parameters.
 inline bool has_analytic_tangent(const StepParameters& p) {
-  return !p.gravity_feedforward && !p.distribute_forces && !p.stance_after_step;
+  return !p.distribute_forces && !p.stance_after_step;
 }
 
 inline constexpr int section_dimension = 15;
@@ -61,6 +62,20 @@ Matrix<M> stance_reference_jacobian(StepController<M>& control, const Vector<M>&
   return R;
 }
 
+/// ∂(static_torques)/∂q by central differences (relative step 1e-6).
+template <analysis::TripodModel M>
+Matrix<M> static_torques_jacobian(StepController<M>& control, const Vector<M>& q) {
+  Matrix<M> S;
+  for (int i = 0; i < M::nq; ++i) {
+    Vector<M> qp = q, qm = q;
+    const double h = 1e-6 * std::max(1.0, std::abs(q(i)));
+    qp(i) += h;
+    qm(i) -= h;
+    S.col(i) = (control.static_torques(qp) - control.static_torques(qm)) / (qp(i) - qm(i));
+  }
+  return S;
+}
+
 /// δτ of the hold and the kick (three-leg stance before the swing); memory: δq(0).
 template <analysis::TripodModel M>
 SectionTangent<M> stance_tangent(StepController<M>& control, double t, const Vector<M>& q, const SectionTangent<M>& dq,
@@ -75,6 +90,7 @@ SectionTangent<M> stance_tangent(StepController<M>& control, double t, const Vec
     kd = p.kd_land + b * (p.kd - p.kd_land);
   }
   SectionTangent<M> T = -kp * (dq - (1 - b) * memory - b * dR) - kd * dqd;
+  if (p.gravity_feedforward) T += static_torques_jacobian(control, q) * dq;  // zero on the platform's rows
   T.template topRows<6>().setZero();
   return T;
 }
