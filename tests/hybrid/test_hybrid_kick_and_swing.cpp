@@ -55,3 +55,37 @@ TEST_CASE("one kick-and-swing step of tripod15: lift-off, swing, touchdown, thre
   for (int k = 0; k < 3; ++k) CHECK(check.force(k).z() > 1.0);
   CHECK(std::abs(r.q(pitch)) < 1e-3);
 }
+
+TEST_CASE("the controller's own dynamics (torques_and_dynamics) are the constrained dynamics under its torques",
+          "[hybrid][step]") {
+  // The swing's computed torque solves the dynamics at τ with leg C unforced and takes q̈, λ as affine in
+  // leg C's torques; the flow takes those. They must be a second, independent solve at the final τ.
+  tripodyn::gait::StepController<M> control;
+  tripodyn::Data<M> data, own, direct;
+  int swing_samples = 0, stance_samples = 0;
+  double worst_qdd = 0.0, worst_lambda = 0.0;
+  const auto observe = [&](double t, const Vec& q, const Vec& qd, Mode mode) {
+    Vec tau;
+    const auto r = control.torques_and_dynamics(own, t, q, qd, mode, tripodyn::ConstraintOptions{}, tau);
+    const Vec tau_direct = control(t, q, qd, mode);
+    REQUIRE(r.ok());
+    REQUIRE(tripodyn::constrained_dynamics(direct, q, qd, tau_direct, mode).ok());
+    CHECK((tau.array() == tau_direct.array()).all());
+    worst_qdd = std::fmax(worst_qdd, (own.qdd - direct.qdd).norm() / (1.0 + direct.qdd.norm()));
+    worst_lambda = std::fmax(worst_lambda, (own.lambda - direct.lambda).norm() / (1.0 + direct.lambda.norm()));
+    if (mode == Mode::of({0, 1})) {
+      ++swing_samples;
+    } else {
+      ++stance_samples;
+      CHECK((own.qdd.array() == direct.qdd.array()).all());  // no computed torque: the same solve
+    }
+  };
+  tripodyn::HybridOptions<M> opt;
+  opt.dt = 5e-3;
+  const auto r = tripodyn::simulate_hybrid(data, tripodyn::gait::posture<M>({}), Vec::Zero(), Mode::all(), control, 0.0, 0.6, observe, opt);
+  REQUIRE(r.ok());
+  CHECK(swing_samples > 10);
+  CHECK(stance_samples > 10);
+  CHECK(worst_qdd <= 1e-10);
+  CHECK(worst_lambda <= 1e-10);
+}

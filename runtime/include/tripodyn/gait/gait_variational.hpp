@@ -165,8 +165,9 @@ struct StepTangentFlow {
 
   /// τ, the constrained dynamics and its linearisation at (t, q, q̇); false if singular.
   bool evaluate(double t, const Vector<M>& q, const Vector<M>& qd) {
-    const Vector<M> tau = control(t, q, qd, mode);
-    if (!constrained_dynamics(data, q, qd, tau, mode).ok() || !data.qdd.allFinite()) return false;
+    Vector<M> tau;
+    if (!control.torques_and_dynamics(data, t, q, qd, mode, ConstraintOptions{}, tau).ok() || !data.qdd.allFinite())
+      return false;
     linearize_constrained_dynamics(data, work, q, qd, mode, lin);
     return true;
   }

@@ -149,6 +149,13 @@ class StepController {
   /// swing (feet A and B), the stance after the step (three feet, foot C out where it landed).
   Vec operator()(double t, const Vec& q, const Vec& qd, Mode<M> mode);
 
+  /// τ = (*this)(t, q, q̇, mode) and the constrained dynamics under it in data with these options (what
+  /// constrained_dynamics(data, q, q̇, τ, mode, opt) gives, up to rounding: hybrid/flow.hpp's
+  /// DynamicsController). The swing's computed torque solves the dynamics at its τ already (swing): its
+  /// q̈ and λ are those, not a second solve.
+  ConstrainedDynamicsResult torques_and_dynamics(Data<M>& data, double t, const Vec& q, const Vec& qd, Mode<M> mode,
+                                                 const ConstraintOptions& opt, Vec& tau);
+
   /// The torques of the phase alone (before static_torques and distribute_forces).
   Vec phase_torques(double t, const Vec& q, const Vec& qd, Mode<M> mode);
 
@@ -214,7 +221,14 @@ class StepController {
   /// is affine in τ: q̈ = a0 + G τ_C, a0 from one evaluation and G's columns its response to a unit torque
   /// on each of leg C's joints (constrained_response: the same factorisations); leg C's torques give
   /// ÿ = −kp y − kd ẏ for y = q_C − Φ(φ), ÿ = q̈_C − Φ′ φ̈ − Φ″ φ̇².
-  Vec swing(const Vec& q, const Vec& qd, Mode<M> mode);
+  Vec swing(const Vec& q, const Vec& qd, Mode<M> mode) {
+    Vec tau;
+    swing_dynamics(data_, q, qd, mode, ConstraintOptions{}, tau);
+    return tau;
+  }
+  /// The swing's τ, and in data the constrained dynamics under it: q̈ = a0 + G τ_C, λ = λ0 + Λ τ_C.
+  ConstrainedDynamicsResult swing_dynamics(Data<M>& data, const Vec& q, const Vec& qd, Mode<M> mode,
+                                           const ConstraintOptions& opt, Vec& tau);
 
   StepParameters p_;
   Data<M> data_;                // the controller's own workspace for the constrained dynamics
@@ -349,31 +363,48 @@ void StepController<M>::distribute_forces(const Vec& q, const Vec& qd, Vec& tau,
 }
 
 template <analysis::TripodModel M>
-Vector<M> StepController<M>::swing(const Vec& q, const Vec& qd, Mode<M> mode) {
+ConstrainedDynamicsResult StepController<M>::torques_and_dynamics(Data<M>& data, double t, const Vec& q, const Vec& qd,
+                                                                  Mode<M> mode, const ConstraintOptions& opt, Vec& tau) {
+  if (mode == Mode<M>::of({0, 1}) && !p_.distribute_forces) return swung_ = true, swing_dynamics(data, q, qd, mode, opt, tau);
+  tau = (*this)(t, q, qd, mode);
+  return constrained_dynamics(data, q, qd, tau, mode, opt);
+}
+
+template <analysis::TripodModel M>
+ConstrainedDynamicsResult StepController<M>::swing_dynamics(Data<M>& data, const Vec& q, const Vec& qd, Mode<M> mode,
+                                                            const ConstraintOptions& opt, Vec& tau) {
   constexpr int C = leg_C<M>;
-  Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);  // legs A and B where the three-leg stance held them
+  tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);  // legs A and B where the three-leg stance held them
   tau.template segment<3>(C).setZero();
   const double phi = q(pitch), dphi = qd(pitch), h = 1e-4;
   const Eigen::Vector3d c0 = constraint(phi), cp = constraint(phi + h), cm = constraint(phi - h);
   const Eigen::Vector3d d1 = (cp - cm) / (2 * h), d2 = (cp - 2 * c0 + cm) / (h * h);  // Φ′, Φ″
-  if (!constrained_dynamics(data_, q, qd, tau, mode).ok()) {  // q̈ undefined: so is τ (the flow reports it)
+  const ConstrainedDynamicsResult r = constrained_dynamics(data, q, qd, tau, mode, opt);
+  if (!r.ok()) {  // q̈ undefined: so is τ (the flow reports it)
     tau.template segment<3>(C).setConstant(std::numeric_limits<double>::quiet_NaN());
-    return tau;
+    return r;
   }
-  const Vec& a0 = data_.qdd;
+  const Vec a0 = data.qdd;
+  Eigen::Matrix<double, M::nq, 3> G;
+  Eigen::Matrix<double, Eigen::Dynamic, 3, Eigen::ColMajor, max_contact_rows<M>, 3> dlambda(data.lambda.size(), 3);
   Eigen::Matrix3d LG;
   for (int i = 0; i < 3; ++i) {
     Vec unit = Vec::Zero(), g;
     unit(C + i) = 1.0;
-    StackedVector<M> dlambda;
-    constrained_response(data_, unit, g, dlambda);
+    StackedVector<M> dl;
+    constrained_response(data, unit, g, dl);
+    G.col(i) = g;
+    dlambda.col(i) = dl;
     LG.col(i) = g.template segment<3>(C) - d1 * g(pitch);
   }
   const Eigen::Vector3d y = q.template segment<3>(C) - c0, yd = qd.template segment<3>(C) - d1 * dphi;
   const Eigen::Vector3d rhs = -p_.kp_swing * y - p_.kd_swing * yd + d2 * dphi * dphi -
                               (a0.template segment<3>(C) - d1 * a0(pitch));
-  tau.template segment<3>(C) = LG.partialPivLu().solve(rhs);
-  return tau;
+  const Eigen::Vector3d tau_c = LG.partialPivLu().solve(rhs);
+  tau.template segment<3>(C) = tau_c;
+  data.qdd.noalias() += G * tau_c;  // the dynamics is affine in τ
+  data.lambda.noalias() += dlambda * tau_c;
+  return r;
 }
 
 }  // namespace tripodyn::gait

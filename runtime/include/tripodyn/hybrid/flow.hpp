@@ -33,6 +33,18 @@ concept HybridController = GeneratedModel<M> && requires(U& u, double t, const V
   { u(t, q, q, mode) } -> std::convertible_to<Vector<M>>;
 };
 
+/// A controller that also gives the constrained dynamics under its τ, where it has them at hand (a
+/// computed torque solves the dynamics for its τ anyway; the dynamics is affine in τ):
+/// u.torques_and_dynamics(data, t, q, q̇, mode, options, τ) sets τ = u(t, q, q̇, mode) and returns, with
+/// data.qdd and data.lambda, what constrained_dynamics(data, q, q̇, τ, mode, options) would (up to rounding).
+/// The flow and the guards then take them instead of solving again.
+template <class U, class M>
+concept DynamicsController =
+    HybridController<U, M> && requires(U& u, Data<M>& data, double t, const Vector<M>& q, Mode<M> mode,
+                                       const ConstraintOptions& opt, Vector<M>& tau) {
+      { u.torques_and_dynamics(data, t, q, q, mode, opt, tau) } -> std::same_as<ConstrainedDynamicsResult>;
+    };
+
 /// The controller τ = 0.
 template <GeneratedModel M>
 struct ZeroTorque {
@@ -63,11 +75,16 @@ struct FlowContext : FirstFailure {
   OdeState<M> flow_x{};
   ConstrainedDynamicsResult flow_result{};
 
-  /// τ = u(t, q, q̇, mode) and the constrained dynamics in mode: data.qdd, data.lambda.
+  /// τ = u(t, q, q̇, mode) and the constrained dynamics in mode: data.qdd, data.lambda (the controller's
+  /// where it gives them, DynamicsController).
   ConstrainedDynamicsResult evaluate(double t, const Vector<M>& q, const Vector<M>& qd) {
     holds_flow_evaluation = false;
-    tau = (*control)(t, q, qd, mode);
-    return constrained_dynamics<M>(*data, q, qd, tau, mode, constraints);
+    if constexpr (DynamicsController<Controller, M>) {
+      return control->torques_and_dynamics(*data, t, q, qd, mode, constraints, tau);
+    } else {
+      tau = (*control)(t, q, qd, mode);
+      return constrained_dynamics<M>(*data, q, qd, tau, mode, constraints);
+    }
   }
 
   /// evaluate(t, x), or the flow's last evaluation where that was at (t, x) in this mode (the controller is
