@@ -83,25 +83,16 @@ add_library(tripodyn_cli_commands OBJECT
   ${figure_sources})
 # Every command file includes CLI11, nlohmann-json and Eigen, whose inline
 # functions each translation unit compiles again (about 11 s of CPU a file at
-# -O3): the commands are compiled as two unity units instead, so that names
-# in their anonymous namespaces must differ between the files of a group.
-# The first holds the commands, the model registry (every model's adapter:
-# the runtime and the analyses instantiated once per model, the one place
-# the CLI dispatches on the model), `torques` and the figures (each figure
-# file's helpers in a namespace of its own): the registry and the figures
-# instantiate the same phase-portrait, balance and push analyses of
-# semisimple and pendulum2, and `torques` and the three-leg figure the same
-# stance of tripod15_rt (one unit: 82.5 s of CPU, against 126.5 s as four).
-# The gait and walk commands and their runs are the second: they parse the
-# same gait headers of tripod15 and tripod15_rt (21.5 s of CPU for the six
-# files; the gait's instances are in its libraries).
-set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
-set_source_files_properties(command_line.cpp model_registry.cpp command_list.cpp command_eval.cpp command_simulate.cpp
-  command_impact.cpp command_torques.cpp command_push.cpp command_phase_portrait.cpp command_reproduce.cpp
-  command_view.cpp figures/figure_registry.cpp ${figure_sources}
-  PROPERTIES UNITY_GROUP commands)
-set_source_files_properties(command_gait.cpp gait_report.cpp gait_files.cpp command_walk.cpp ${gait_run_sources}
-  PROPERTIES UNITY_GROUP gait)
+# -O3): the commands are compiled as one unity unit instead, so that names in
+# the anonymous namespaces of its files must differ (each figure file's
+# helpers are in a namespace of its own). It also compiles once what several
+# files instantiate: the model registry's adapters and the figures the same
+# phase-portrait, balance and push analyses of semisimple and pendulum2,
+# `torques` and the three-leg figure the same stance of tripod15_rt, the gait
+# and walk commands the same gait headers (79.7 s of CPU, against 75.1 +
+# 19.5 s as two units and 146.6 s as five: commands, registry, `torques`,
+# figures, gait).
+set_target_properties(tripodyn_cli_commands PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 target_include_directories(tripodyn_cli_commands PRIVATE ${CMAKE_CURRENT_BINARY_DIR}/include)
 target_link_libraries(tripodyn_cli_commands PUBLIC tripodyn_cli_core ${model_targets} tripodyn_model_tripod15_rt
   CLI11::CLI11)

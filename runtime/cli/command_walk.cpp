@@ -42,7 +42,7 @@ constexpr double max_walk_steps = 1e6;
 /// A step of the gait lasts 0.45 s; the output bound assumes at most this.
 constexpr double nominal_step_time = 0.5;
 /// A walk row's longest length: 4 nq + 3 n_contacts numbers of at most 25 characters, and t, step, mode.
-constexpr double max_row_bytes = (4.0 * W::nq + 3.0 * W::n_contacts + 2.0) * 25.0 + 40.0;
+constexpr double walk_row_bytes = (4.0 * W::nq + 3.0 * W::n_contacts + 2.0) * 25.0 + 40.0;
 
 /// The platform coordinates a perturbation can name, in the order of q̇'s first six.
 constexpr std::array<const char*, 6> platform_rates{"x", "y", "z", "yaw", "pitch", "roll"};
@@ -121,7 +121,7 @@ class WalkCommand final : public Command {
     r.options.dt = parse_number(dt_, "--dt");
     if (!(r.options.dt >= 1e-5 && r.options.dt <= 1.0))
       throw UsageError(fmt::format("--dt: the output interval must be in [1e-5, 1] s, got {}", dt_));
-    if (const double bytes = r.steps * (nominal_step_time / r.options.dt + 2.0) * max_row_bytes;
+    if (const double bytes = r.steps * (nominal_step_time / r.options.dt + 2.0) * walk_row_bytes;
         bytes > walk_max_output_bytes)
       throw UsageError(fmt::format("--steps/--dt: {} steps of about {} s at {} s would write up to {:.3g} GB (the limit is "
                                    "{:.3g} GB); use a larger --dt or fewer steps",

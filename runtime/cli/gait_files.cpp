@@ -21,7 +21,7 @@ namespace tripodyn::cli {
 namespace {
 
 constexpr const char* foot_letters[3] = {"A", "B", "C"};
-constexpr const char* joint_names[3] = {"hip yaw", "hip pitch", "knee"};
+constexpr const char* leg_joint_names[3] = {"hip yaw", "hip pitch", "knee"};
 
 // CSV columns (1-based, as gnuplot counts): t, mode, q1..q15, qd1..qd15, tau1..tau15, normal force and friction
 // ratio of feet A, B, C.
@@ -109,7 +109,7 @@ std::string torque_plot(const GaitReport& r, const std::string& csv) {
       const int c = col_tau + 6 + 3 * leg + j;
       s += fmt::format("{}{} using 1:(abs(${}) > 0 ? abs(${}) : 1/0) with lines lw {} lc {} dt {} title {}, ",
                        leg + j == 0 ? "" : "'' ", leg + j == 0 ? data : "", c, c, leg == 2 ? 2 : 1, j + 1, leg + 1,
-                       gnuplot_string(fmt::format("{} {}", foot_letters[leg], joint_names[j])));
+                       gnuplot_string(fmt::format("{} {}", foot_letters[leg], leg_joint_names[j])));
     }
   s += fmt::format("{} with lines lw 3 lc 'red' title {}, {} with lines lw 2 dt 4 lc 'black' title {}\n", motor,
                    gnuplot_string(fmt::format("motor, Table 3.10 T1 at 12 V ({:.3f} N m)", motor)), effort,

@@ -15,7 +15,7 @@ namespace tripodyn::cli {
 
 namespace {
 
-constexpr double nan = std::numeric_limits<double>::quiet_NaN();
+constexpr double off_ground = std::numeric_limits<double>::quiet_NaN();  // a foot off the ground: no force, no ratio
 
 template <class M>
 std::vector<std::string> foot_names(Mode<M> mode) {
@@ -52,8 +52,8 @@ void copy_samples(const gait::GaitOrbit<M>& orbit, GaitReport& r, double t0 = 0.
     for (std::size_t k = 0; k < 3; ++k) {
       const bool on = s.mode.contains(static_cast<int>(k)) && !s.at_mode_change;
       const Eigen::Vector3d& f = s.force[k];
-      g.normal_force[k] = on ? f.z() : nan;
-      g.friction_ratio[k] = on && f.z() > 0.0 ? f.head<2>().norm() / f.z() : nan;
+      g.normal_force[k] = on ? f.z() : off_ground;
+      g.friction_ratio[k] = on && f.z() > 0.0 ? f.head<2>().norm() / f.z() : off_ground;
     }
     r.samples.push_back(g);
   }
