@@ -1,14 +1,18 @@
 // Walking (runtime gait/walk.hpp) and the step-to-step correction
 // (gait/step_feedback.hpp) on tripod15:
 //   * from the gait's fixed point s* every step starts on s* again (the walk
-//     runs in the robot's coordinates, the return map in the relabelled
-//     canonical frame: the two agree only if relabelling and frame are right),
+//     carries the state from step to step in the robot's coordinates and
+//     world frame, in and out of each step's relabelled canonical chart: it
+//     agrees with the return map only if relabelling and frames are right),
 //     the kick foot turns C, A, B, and after three steps the platform is back;
 //   * a start perturbed by 5 % of the step's peak platform rate, in each of
 //     the six platform directions, returns to the orbit as the return map's
 //     linearisation (central differences of P, taken here) says;
 //   * a displaced foot (a section state off s*) returns, and faster with the
 //     correction, whose closed-loop multipliers are inside the open loop's;
+//   * every touchdown the walk reports, in the robot's coordinates, balances
+//     momentum with its impulses on the robot's feet, D (q̇⁺ − q̇⁻) = J_Sᵀ Λ,
+//     and its kinetic energies are ½ q̇ᵀ D q̇ there; the kick foot lands;
 //   * 30 steps from the stance posture at rest do not fall, and every sample
 //     satisfies D q̈ + C q̇ + g = τ + J_Sᵀ λ, J_S q̈ + J̇_S q̇ = 0 with D, C q̇, g,
 //     J, J̇ q̇ evaluated here.
@@ -214,4 +218,35 @@ TEST_CASE("walk: 30 steps from the stance posture at rest, every sample on its c
   INFO("worst residuals " << worst_dynamics << ", " << worst_constraint);
   CHECK(worst_dynamics < 1e-8);
   CHECK(worst_constraint < 1e-8);
+}
+
+TEST_CASE("walk: each touchdown, in the robot's coordinates, balances momentum with its impulses", "[gait][walk]") {
+  tripodyn::Data<W> d;
+  int touchdowns = 0;
+  double worst_momentum = 0.0, worst_energy = 0.0;
+  std::vector<int> kick, landed;
+  const auto on_event = [&](int, const tripodyn::HybridEvent<W>& e) {
+    if (e.kind != tripodyn::EventKind::touchdown) return;
+    ++touchdowns;
+    landed.push_back(e.foot);
+    const auto D = tripodyn::mass_matrix(d, e.q);
+    Vec impulse_torques = Vec::Zero();
+    for (int k = 0; k < 3; ++k)
+      impulse_torques += tripodyn::contact_jacobian(d, e.q, k).transpose() * e.impulse[static_cast<std::size_t>(k)];
+    const Vec jump = D * (e.qd_after - e.qd_before);
+    worst_momentum = std::max(worst_momentum, (jump - impulse_torques).norm() / jump.norm());
+    worst_energy = std::max({worst_energy, std::abs(e.kinetic_energy_before - 0.5 * e.qd_before.dot(D * e.qd_before)),
+                             std::abs(e.kinetic_energy_after - 0.5 * e.qd_after.dot(D * e.qd_after))});
+  };
+  Vec q, qd;
+  lift(s_star(), q, qd);
+  const auto r = gait::walk<W>(
+      q, qd, 4, gait::WalkOptions<W>{}, [&](const gait::WalkStepStart<W>& st) { kick.push_back(st.kick_foot); },
+      [](const auto&) { return true; }, on_event);
+  REQUIRE(r.walked());
+  REQUIRE(touchdowns == 4);
+  CHECK(landed == kick);
+  INFO("worst momentum residual " << worst_momentum << ", energy " << worst_energy);
+  CHECK(worst_momentum < 1e-9);
+  CHECK(worst_energy < 1e-12);
 }

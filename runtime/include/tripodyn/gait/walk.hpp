@@ -4,16 +4,18 @@
 /// (docs/gait.md), in the robot's own coordinates and world frame.
 ///
 /// Step k is the gait's step (gait/gait_return_map.hpp) seen through the
-/// relabelling applied k times (gait/leg_relabelling.hpp): the controller
-/// sees the state relabelled and in the step's canonical frame (the frame
-/// of the step's start, platform over the origin with yaw 0), so it kicks
-/// with the leg it calls C, which is the robot's C, A, B, C, .. in turn;
-/// its torques are mapped back to the robot's legs. The simulator runs in
-/// the robot's coordinates, so the samples and events it reports are the
-/// robot's: the world frame is never reset, and the platform's path is its
-/// real motion. A step runs from its start (three-leg stance, the
-/// controller's clock at 0) to the touchdown of its kick foot; the state
-/// just after that impact starts the next step.
+/// relabelling applied k times (gait/leg_relabelling.hpp): the step is
+/// simulated in the chart its controller sees, the state relabelled and in
+/// the step's canonical frame (the frame of the step's start, platform over
+/// the origin with yaw 0), so it kicks with the leg it calls C, which is
+/// the robot's C, A, B, C, .. in turn. There the controller is the gait's
+/// own and gives the flow the dynamics it solved (hybrid/flow.hpp), as in
+/// the return map. Every sample and event is brought back to the robot's
+/// coordinates and world frame: the world frame is never reset, and the
+/// platform's path is its real motion. A step runs from its start
+/// (three-leg stance, the controller's clock at 0) to the touchdown of its
+/// kick foot; the state just after that impact, in the robot's
+/// coordinates, starts the next step.
 ///
 /// At every output time (each step's start and every dt after it) the
 /// sample holds t, the mode, q, q̇, the controller's τ there and the
@@ -24,6 +26,7 @@
 #include <array>
 #include <cmath>
 #include <limits>
+#include <numbers>
 #include <string>
 #include <vector>
 
@@ -96,36 +99,89 @@ void move_world(Vector<M>& q, Vector<M>& qd, const Eigen::Vector2d& origin, doub
   qd.template head<2>() = turn * Eigen::Vector2d(qd.template head<2>());
 }
 
-/// The step controller seen from the robot's coordinates: state relabelled `turns` times and moved into
-/// the step's canonical frame, the clock started at t_start, the torques mapped back to the robot's legs.
+/// The inverse of move_world.
 template <analysis::TripodModel M>
-class RobotFrameController {
- public:
-  RobotFrameController(StepController<M>& inner, int turns, double t_start, const Eigen::Vector2d& origin, double yaw)
-      : inner_(inner), turns_(turns), t_start_(t_start), origin_(origin), yaw_(yaw) {}
+void unmove_world(Vector<M>& q, Vector<M>& qd, const Eigen::Vector2d& origin, double yaw) {
+  const Eigen::Rotation2Dd turn(yaw);
+  q.template head<2>() = turn * Eigen::Vector2d(q.template head<2>()) + origin;
+  q(3) += yaw;
+  qd.template head<2>() = turn * Eigen::Vector2d(qd.template head<2>());
+}
 
-  /// The robot's state as the step's controller sees it.
+/// Step k's chart: the robot's state relabelled k mod 3 times and moved into the step's canonical frame
+/// (the platform over the origin with yaw 0 at the step's start), and back. The step is simulated in this
+/// chart, where its controller is the gait's own (and gives the flow its dynamics, hybrid/flow.hpp), and
+/// what the simulator reports is brought back to the robot's coordinates and world frame.
+template <analysis::TripodModel M>
+struct StepFrame {
+  int turns = 0;
+  Eigen::Vector2d origin = Eigen::Vector2d::Zero();
+  double yaw = 0.0;
+
   void to_step(Vector<M>& q, Vector<M>& qd) const {
-    for (int i = 0; i < turns_; ++i) relabel<M>(q, qd);
-    move_world<M>(q, qd, origin_, yaw_);
+    for (int i = 0; i < turns; ++i) relabel<M>(q, qd);
+    move_world<M>(q, qd, origin, yaw);
   }
-  Mode<M> to_step(Mode<M> mode) const {
+  /// Back to the robot's: relabelled 3 − turns more times (three are the identity); the yaw taken on the
+  /// branch nearest `yaw_near` (the relabelling's Euler angles are in (−π, π], the robot's path is not).
+  void to_robot(Vector<M>& q, Vector<M>& qd, double yaw_near) const {
+    unmove_world<M>(q, qd, origin, yaw);
+    for (int i = 0; i < (3 - turns) % 3; ++i) relabel<M>(q, qd);
+    q(3) = yaw_near + std::remainder(q(3) - yaw_near, 2 * std::numbers::pi);
+  }
+  Mode<M> to_robot(Mode<M> mode) const {
     Mode<M> m;
     for (int j = 0; j < 3; ++j)
-      if (mode.contains(robot_foot(j, turns_))) m.insert(j);
+      if (mode.contains(j)) m.insert(robot_foot(j, turns));
     return m;
   }
-
-  Vector<M> operator()(double t, const Vector<M>& q, const Vector<M>& qd, Mode<M> mode) {
-    if (mode.size() == 2) swung_ = true;
-    Vector<M> qs = q, qds = qd;
-    to_step(qs, qds);
-    const Vector<M> tau_s = inner_(t - t_start_, qs, qds, to_step(mode));
-    Vector<M> tau = tau_s;  // the platform's entries are 0; the legs' go back to the robot's legs
+  /// The step's joint torques on the robot's legs (the platform's entries are 0).
+  Vector<M> to_robot_torques(const Vector<M>& tau_s) const {
+    Vector<M> tau = tau_s;
     for (int j = 0; j < 3; ++j)
-      tau.template segment<3>(analysis::first_coordinate<M>(robot_foot(j, turns_))) =
+      tau.template segment<3>(analysis::first_coordinate<M>(robot_foot(j, turns))) =
           tau_s.template segment<3>(analysis::first_coordinate<M>(j));
     return tau;
+  }
+  /// A vector of world axes in the step's frame, in the robot's world frame.
+  Vector3 to_robot_axes(const Vector3& v) const {
+    const Eigen::Rotation2Dd turn(yaw);
+    const Eigen::Vector2d xy = turn * Eigen::Vector2d(v.x(), v.y());
+    return {xy.x(), xy.y(), v.z()};
+  }
+  /// An event of the step's run as the robot's: feet, modes, state and impulses.
+  void to_robot(HybridEvent<M>& e, double yaw_near) const {
+    const bool on_a_foot = e.kind == EventKind::touchdown || e.kind == EventKind::lift_off || e.kind == EventKind::slip;
+    if (on_a_foot && e.foot >= 0) e.foot = robot_foot(e.foot, turns);
+    e.before = to_robot(e.before);
+    e.after = to_robot(e.after);
+    e.impulse_set = to_robot(e.impulse_set);
+    Vector<M> q = e.q, qd = e.qd_before;
+    to_robot(q, qd, yaw_near);
+    Vector<M> q_after = e.q, qd_after = e.qd_after;
+    to_robot(q_after, qd_after, yaw_near);
+    e.q = q;
+    e.qd_before = qd;
+    e.qd_after = qd_after;
+    const auto impulse = e.impulse;
+    for (int j = 0; j < 3; ++j)
+      e.impulse[static_cast<std::size_t>(robot_foot(j, turns))] = to_robot_axes(impulse[static_cast<std::size_t>(j)]);
+  }
+};
+
+/// The step's controller on the walk's clock (its own starts at t_start), both of its calls passed on.
+template <analysis::TripodModel M>
+class ClockedStepController {
+ public:
+  ClockedStepController(StepController<M>& inner, double t_start) : inner_(inner), t_start_(t_start) {}
+  Vector<M> operator()(double t, const Vector<M>& q, const Vector<M>& qd, Mode<M> mode) {
+    swung_ = swung_ || mode.size() == 2;
+    return inner_(t - t_start_, q, qd, mode);
+  }
+  ConstrainedDynamicsResult torques_and_dynamics(Data<M>& data, double t, const Vector<M>& q, const Vector<M>& qd,
+                                                 Mode<M> mode, const ConstraintOptions& opt, Vector<M>& tau) {
+    swung_ = swung_ || mode.size() == 2;
+    return inner_.torques_and_dynamics(data, t - t_start_, q, qd, mode, opt, tau);
   }
   /// Whether it was called in two-leg stance: the kick foot has lifted off (the simulator reports the
   /// samples before an event before it resets, so a three-leg sample after this is after the touchdown).
@@ -133,11 +189,8 @@ class RobotFrameController {
 
  private:
   StepController<M>& inner_;
-  bool swung_ = false;
-  int turns_;
   double t_start_;
-  Eigen::Vector2d origin_;
-  double yaw_;
+  bool swung_ = false;
 };
 
 }  // namespace detail
@@ -183,41 +236,48 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
   ho.friction = opt.friction;
   if (opt.min_height >= 0.0) ho.min_height = opt.min_height;
   for (int k = 0; k < steps; ++k) {
-    const int turns = k % 3;
     // the step's frame: the start relabelled, the world moved so that the platform is over the origin with yaw 0
+    detail::StepFrame<M> frame{k % 3};
     Vector<M> qs = res.q, qds = res.qd;
-    for (int i = 0; i < turns; ++i) relabel<M>(qs, qds);
-    const Eigen::Vector2d origin = qs.template head<2>();
-    const double yaw = qs(3);
-    detail::move_world<M>(qs, qds, origin, yaw);
+    for (int i = 0; i < frame.turns; ++i) relabel<M>(qs, qds);
+    frame.origin = qs.template head<2>();
+    frame.yaw = qs(3);
+    detail::move_world<M>(qs, qds, frame.origin, frame.yaw);
     const StepParameters& nominal =
         opt.step_cycle.empty() ? opt.params : opt.step_cycle[static_cast<std::size_t>(k) % opt.step_cycle.size()];
-    WalkStepStart<M> start{k, res.t, detail::robot_foot(2, turns), section_chart<M>(qs, qds), nominal};
+    WalkStepStart<M> start{k, res.t, detail::robot_foot(2, frame.turns), section_chart<M>(qs, qds), nominal};
     if (opt.feedback) start.params = opt.feedback->parameters(start.section);
     observer.on_step(static_cast<const WalkStepStart<M>&>(start));
     StepController<M> inner(start.params, opt.model);
     inner.settle_from(qs);
-    detail::RobotFrameController<M> control(inner, turns, res.t, origin, yaw);
+    detail::ClockedStepController<M> control(inner, res.t);
     set_switch_times(ho, start.params, res.t);
+    const double yaw_near = res.q(3);
     bool stopped_by_caller = false;
     const auto observe = [&](double t, const Vector<M>& q, const Vector<M>& qd, Mode<M> mode) {
       if (control.swung() && mode == Mode<M>::all()) return false;  // after the touchdown: the next step's
       sample.step = k;
       sample.t = t;
-      sample.mode = mode;
+      sample.mode = frame.to_robot(mode);
       sample.q = q;
       sample.qd = qd;
-      sample.tau = control(t, q, qd, mode);
-      const ConstrainedDynamicsResult cd = constrained_dynamics(check, q, qd, sample.tau, mode);
+      frame.to_robot(sample.q, sample.qd, yaw_near);
+      sample.tau = frame.to_robot_torques(control(t, q, qd, mode));
+      // q̈ and λ of the robot's own equations at the sample (not the step chart's, mapped)
+      const ConstrainedDynamicsResult cd = constrained_dynamics(check, sample.q, sample.qd, sample.tau, sample.mode);
       sample.qdd = check.qdd;
       for (int c = 0; c < M::n_contacts; ++c) sample.force[static_cast<std::size_t>(c)] = cd.ok() ? check.force(c) : Vector3::Zero();
       if (!observer.on_sample(static_cast<const WalkSample<M>&>(sample))) return stopped_by_caller = true, false;
       return true;
     };
-    const auto r = tripodyn::detail::simulate_hybrid_run(data, res.q, res.qd, Mode<M>::all(), control, res.t,
-                                   res.t + step_end_time(start.params), observe, ho);
-    for (const auto& e : r.events) observer.on_event(k, e);
-    const int foot = start.kick_foot;
+    auto r = tripodyn::detail::simulate_hybrid_run(data, qs, qds, Mode<M>::all(), control, res.t,
+                                                   res.t + step_end_time(start.params), observe, ho);
+    for (const auto& e : r.events) {
+      HybridEvent<M> robot_event = e;
+      frame.to_robot(robot_event, yaw_near);
+      observer.on_event(k, robot_event);
+    }
+    const int foot = 2;  // the step's foot C: the robot's start.kick_foot
     const bool is_step = r.events.size() == 2 && r.events[0].kind == EventKind::lift_off && r.events[0].foot == foot &&
                          r.events[1].kind == EventKind::touchdown && r.events[1].foot == foot &&
                          r.events[1].after == Mode<M>::all();
@@ -228,6 +288,7 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
       res.t = r.t;
       res.q = r.q;
       res.qd = r.qd;
+      frame.to_robot(res.q, res.qd, yaw_near);
       return res;
     }
     if (!is_step) {
@@ -240,6 +301,7 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
     res.t = land.t;
     res.q = land.q;
     res.qd = land.qd_after;
+    frame.to_robot(res.q, res.qd, yaw_near);
     ++res.steps_walked;
   }
   return res;
