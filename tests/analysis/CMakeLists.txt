@@ -23,19 +23,13 @@ foreach(t test_analysis_leg_ik test_analysis_three_leg_stance test_analysis_two_
   set_tests_properties(${t} PROPERTIES LABELS analysis TIMEOUT 120)
 endforeach()
 if(TARGET tripodyn)
-  tripodyn_add_test(test_analysis_torques_cli
+  tripodyn_add_cli_test(test_analysis_torques_cli
     SOURCES test_torques_cli.cpp
-    LIBS nlohmann_json::nlohmann_json)
-  target_compile_definitions(test_analysis_torques_cli PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
-  add_dependencies(test_analysis_torques_cli tripodyn)
-  target_compile_options(test_analysis_torques_cli PRIVATE -Wall -Wextra)
-  set_tests_properties(test_analysis_torques_cli PROPERTIES LABELS analysis TIMEOUT 120)
+    LIBS nlohmann_json::nlohmann_json
+    TIMEOUT 120 LABELS analysis)
   # push, phase-portrait and reproduce: the JSON contracts and bad input
-  tripodyn_add_test(test_analysis_cli
+  tripodyn_add_cli_test(test_analysis_cli
     SOURCES test_analysis_cli.cpp
-    LIBS nlohmann_json::nlohmann_json tripodyn_model_semisimple Eigen3::Eigen Boost::headers)
-  target_compile_definitions(test_analysis_cli PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
-  add_dependencies(test_analysis_cli tripodyn)
-  target_compile_options(test_analysis_cli PRIVATE -Wall -Wextra)
-  set_tests_properties(test_analysis_cli PROPERTIES LABELS analysis TIMEOUT 300)
+    LIBS nlohmann_json::nlohmann_json tripodyn_model_semisimple Eigen3::Eigen Boost::headers
+    TIMEOUT 300 LABELS analysis)
 endif()

@@ -1,8 +1,10 @@
 // DP of the kick-and-swing step's return map from the variational equations
 // (tripodyn/gait/gait_step_jacobian.hpp) against central differences of the
 // map itself (gait_step, an independent computation: 30 runs of the hybrid
-// simulator), for tripod15, the prototype (tripod15_rt) and the
-// friction-feasible gait (whose controller is differenced); and the pieces:
+// simulator), for tripod15, the prototype (tripod15_rt), the
+// friction-feasible gait (whose controller is differenced) and a step whose
+// lift-off the state triggers (the push ramped into the pull: the lift-off's
+// saltation); and the pieces:
 // the constrained dynamics' and the impact map's linearisations against
 // central differences of constrained_dynamics and impact_map, the
 // controller's analytic tangent against differences of the controller.
@@ -79,6 +81,25 @@ void check_dp(const SectionCoordinates& s, const StepParameters& p, const typena
     CHECK((v.jacobian.col(i) - fd.col(i)).cwiseAbs().maxCoeff() <= 2e-5 * scale);
   }
   CHECK(scale > 1.0);  // not a trivially small DP
+}
+
+/// The time foot C lifts off in the step from s: the hybrid simulator's run of gait_step.
+template <class M>
+double lift_off_time_of(const SectionCoordinates& s, const StepParameters& p) {
+  Data<M> d;
+  Vector<M> q, qd;
+  REQUIRE(section_lift<M>(s, q, qd, d));
+  StepController<M> control(p, typename M::Params{});
+  control.settle_from(q);
+  HybridOptions<M> opt = step_options<M>(typename M::Params{});
+  set_switch_times(opt, p);
+  auto every_sample = [](double, const Vector<M>&, const Vector<M>&, Mode<M>) { return true; };
+  const auto r = tripodyn::detail::simulate_hybrid_run(d, q, qd, Mode<M>::all(), control, 0.0, step_end_time(p),
+                                                       every_sample, opt);
+  REQUIRE(r.events.size() >= 1);
+  REQUIRE(r.events[0].kind == EventKind::lift_off);
+  REQUIRE(r.events[0].foot == 2);
+  return r.events[0].t;
 }
 
 /// A three-leg stance state with the feet on the ground, the legs moving so that they stay there.
@@ -168,6 +189,21 @@ TEST_CASE("variational: DP of the prototype's gait step is the map's central dif
   proto.d2 = proto.d3 = 0.2;
   const StepParameters p = gait_parameters();
   check_dp<T15rt>(near_orbit<T15rt>(p, proto, 4), p, proto, ControllerTangent::analytic);
+}
+
+// Every step above lifts off at the pull's switch, where λ_n,C jumps through 0 at a fixed time (no
+// saltation). With the push ramped into the pull, λ_n,C falls through 0 in the flow: the lift-off's time
+// moves with the state, and DP takes the saltation Φ⁺ = Φ⁻ − (f⁺ − f⁻) ∇g Φ⁻ / ġ.
+TEST_CASE("variational: DP through a lift-off the state triggers is the map's central differences",
+          "[gait][variational]") {
+  StepParameters p = gait_parameters();
+  p.pull_ramp = 0.04;
+  const SectionCoordinates s = near_orbit<T15>(p, {}, 4);
+  const double t_switch = p.kick_start + p.push_time, t_lift = lift_off_time_of<T15>(s, p);
+  INFO("the pull's switch at " << t_switch << " s, the lift-off at " << t_lift << " s");
+  CHECK(t_lift > t_switch + 1e-3);  // in the flow, not at the switch
+  CHECK(std::abs(lift_off_time_of<T15>(s, gait_parameters()) - t_switch) < 1e-9);  // unramped: at the switch
+  check_dp<T15>(s, p, {}, ControllerTangent::analytic);
 }
 
 TEST_CASE("variational: DP of the friction gait's step (the controller differenced) is the map's differences",

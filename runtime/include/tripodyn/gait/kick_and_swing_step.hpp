@@ -106,6 +106,10 @@ struct StepParameters {
   /// feet's forces jump with it (λ is affine in τ): the first sample of an instant push was the orbit's
   /// worst friction ratio.
   double push_ramp = 0.0;
+  /// The push turns into the pull by a smoothstep over this time after kick_start + push_time, s (0: at
+  /// once). Foot C's normal force then falls through 0 in the flow (a lift-off the state triggers) instead
+  /// of jumping through it at the switch.
+  double pull_ramp = 0.0;
   /// Three-leg stance: + the joint torques that hold q statically on normal forces alone (static_torques):
   /// a soft hold keeps its posture (a PD alone sags by τ / kp), and a stance that starts after an impact,
   /// its hold's error zero, does not sag while the error builds up.
@@ -191,6 +195,16 @@ class StepController {
   Vec static_torques(const Vec& q);
 
  private:
+  /// Leg C's extra hip-pitch torque of the kick at t: the push (rising by push_rise), then the pull (reached
+  /// by a smoothstep over pull_ramp).
+  double kick_torque(double t) const {
+    const double t_switch = p_.kick_start + p_.push_time;
+    if (t < t_switch) return p_.push * push_rise(t);
+    if (!(p_.pull_ramp > 0.0) || t >= t_switch + p_.pull_ramp) return p_.pull;
+    const double u = (t - t_switch) / p_.pull_ramp, blend = u * u * (3 - 2 * u);
+    return p_.pull + (1 - blend) * (p_.push * push_rise(t) - p_.pull);
+  }
+
   /// The push's factor at t: a smoothstep from 0 at kick_start to 1 at kick_start + push_ramp.
   double push_rise(double t) const {
     if (!(p_.push_ramp > 0.0) || t >= p_.kick_start + p_.push_ramp) return 1.0;
@@ -267,7 +281,7 @@ Vector<M> StepController<M>::phase_torques(double t, const Vec& q, const Vec& qd
     return hold(q, qd, ref, p_.kp_land + blend * (p_.kp - p_.kp_land), p_.kd_land + blend * (p_.kd - p_.kd_land));
   }
   Vec tau = hold(q, qd, stance_ref_, p_.kp, p_.kd);
-  if (mode == all) tau(leg_C<M> + 1) += t < p_.kick_start + p_.push_time ? p_.push * push_rise(t) : p_.pull;
+  if (mode == all) tau(leg_C<M> + 1) += kick_torque(t);
   return tau;
 }
 

@@ -48,32 +48,30 @@ inline constexpr int section_dimension = 15;
 template <analysis::TripodModel M>
 using SectionTangent = Eigen::Matrix<double, M::nq, section_dimension>;
 
-/// ∂(stance_reference)/∂q by central differences (relative step 1e-6).
-template <analysis::TripodModel M>
-Matrix<M> stance_reference_jacobian(StepController<M>& control, const Vector<M>& q) {
-  Matrix<M> R;
+/// ∂f/∂q of a map f: q ↦ R^nq by central differences (relative step 1e-6).
+template <analysis::TripodModel M, class F>
+Matrix<M> q_central_differences(F&& f, const Vector<M>& q) {
+  Matrix<M> J;
   for (int i = 0; i < M::nq; ++i) {
     Vector<M> qp = q, qm = q;
     const double h = 1e-6 * std::max(1.0, std::abs(q(i)));
     qp(i) += h;
     qm(i) -= h;
-    R.col(i) = (control.stance_reference(qp) - control.stance_reference(qm)) / (qp(i) - qm(i));
+    J.col(i) = (f(qp) - f(qm)) / (qp(i) - qm(i));
   }
-  return R;
+  return J;
 }
 
-/// ∂(static_torques)/∂q by central differences (relative step 1e-6).
+/// ∂(stance_reference)/∂q by central differences.
+template <analysis::TripodModel M>
+Matrix<M> stance_reference_jacobian(StepController<M>& control, const Vector<M>& q) {
+  return q_central_differences<M>([&](const Vector<M>& x) { return control.stance_reference(x); }, q);
+}
+
+/// ∂(static_torques)/∂q by central differences.
 template <analysis::TripodModel M>
 Matrix<M> static_torques_jacobian(StepController<M>& control, const Vector<M>& q) {
-  Matrix<M> S;
-  for (int i = 0; i < M::nq; ++i) {
-    Vector<M> qp = q, qm = q;
-    const double h = 1e-6 * std::max(1.0, std::abs(q(i)));
-    qp(i) += h;
-    qm(i) -= h;
-    S.col(i) = (control.static_torques(qp) - control.static_torques(qm)) / (qp(i) - qm(i));
-  }
-  return S;
+  return q_central_differences<M>([&](const Vector<M>& x) { return control.static_torques(x); }, q);
 }
 
 /// δτ of the hold and the kick (three-leg stance before the swing); memory: δq(0).
