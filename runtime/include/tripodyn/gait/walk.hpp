@@ -277,10 +277,7 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
       frame.to_robot(robot_event, yaw_near);
       observer.on_event(k, robot_event);
     }
-    const int foot = 2;  // the step's foot C: the robot's start.kick_foot
-    const bool is_step = r.events.size() == 2 && r.events[0].kind == EventKind::lift_off && r.events[0].foot == foot &&
-                         r.events[1].kind == EventKind::touchdown && r.events[1].foot == foot &&
-                         r.events[1].after == Mode<M>::all();
+    const bool is_step = is_one_step<M>(r.events);  // in the step's chart: its foot C, the robot's kick foot
     if (stopped_by_caller) return res.reason = "stopped by the caller", res.t = r.t, res;
     if (!r.ok() && r.status != Status::event_budget_exhausted) {
       static_cast<Outcome&>(res) = r;
