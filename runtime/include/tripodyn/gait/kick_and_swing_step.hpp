@@ -60,6 +60,9 @@ template <analysis::TripodModel M>
 inline constexpr int leg_C = analysis::first_coordinate<M>(analysis::leg_C);
 inline constexpr int pitch = 4;  ///< q5: the tilt about the A-B foot line
 inline constexpr int height = 2;  ///< q3: the platform's height
+/// The smoothstep u² (3 − 2u): 0 at u = 0, 1 at u = 1, flat at both (no jump of a rate where a blend
+/// starts or ends); u in [0, 1].
+inline constexpr double smoothstep(double u) { return u * u * (3 - 2 * u); }
 inline constexpr double hip_pitch0 = std::numbers::pi / 6, knee0 = std::numbers::pi / 3;  ///< thesis Fig. 4.1's posture
 
 /// The platform's height over the feet in the posture of Fig. 4.1 (hip pitch π/6, knee π/3):
@@ -201,7 +204,7 @@ class StepController {
     const double t_switch = p_.kick_start + p_.push_time;
     if (t < t_switch) return p_.push * push_rise(t);
     if (!(p_.pull_ramp > 0.0) || t >= t_switch + p_.pull_ramp) return p_.pull;
-    const double u = (t - t_switch) / p_.pull_ramp, blend = u * u * (3 - 2 * u);
+    const double blend = smoothstep((t - t_switch) / p_.pull_ramp);
     return p_.pull + (1 - blend) * (p_.push * push_rise(t) - p_.pull);
   }
 
@@ -209,7 +212,7 @@ class StepController {
   double push_rise(double t) const {
     if (!(p_.push_ramp > 0.0) || t >= p_.kick_start + p_.push_ramp) return 1.0;
     const double u = std::max(0.0, (t - p_.kick_start) / p_.push_ramp);
-    return u * u * (3 - 2 * u);
+    return smoothstep(u);
   }
 
   /// The yaw at which the legs' mounts point, on average (circular mean), from the feet's centroid at their
@@ -276,7 +279,7 @@ Vector<M> StepController<M>::phase_torques(double t, const Vec& q, const Vec& qd
   if (mode == all && p_.stance_after_step && stepped(q)) return hold(q, qd, stance_reference(q), p_.kp_land, p_.kd_land);
   if (mode == all) stance_ref_ = stance_reference(q);  // constant while the three feet are pinned
   if (mode == all && t < p_.kick_start) {
-    const double u = t / p_.kick_start, blend = u * u * (3 - 2 * u);  // smoothstep: no jump of τ at the kick
+    const double blend = smoothstep(t / p_.kick_start);  // no jump of τ at the kick
     const Vec ref = settle_from_ + blend * (stance_ref_ - settle_from_);
     return hold(q, qd, ref, p_.kp_land + blend * (p_.kp - p_.kp_land), p_.kd_land + blend * (p_.kd - p_.kd_land));
   }

@@ -82,8 +82,7 @@ SectionTangent<M> stance_tangent(StepController<M>& control, double t, const Vec
   const SectionTangent<M> dR = stance_reference_jacobian(control, q) * dq;
   double kp = p.kp, kd = p.kd, b = 1.0;
   if (t < p.kick_start) {
-    const double u = t / p.kick_start;
-    b = u * u * (3 - 2 * u);
+    b = smoothstep(t / p.kick_start);
     kp = p.kp_land + b * (p.kp - p.kp_land);
     kd = p.kd_land + b * (p.kd - p.kd_land);
   }
