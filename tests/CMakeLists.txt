@@ -27,8 +27,8 @@ if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
     <limits> <random> <sstream> <string> <vector>)
 endif()
 
-# tripodyn_add_test(<name> SOURCES <files...> LIBS <targets...>)
-function(tripodyn_add_test name)
+# tripodyn_test_executable(<name> SOURCES <files...> LIBS <targets...>): a Catch2 executable, not yet a test.
+function(tripodyn_test_executable name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE tripodyn_catch_main Eigen3::Eigen ${T_LIBS})
@@ -37,8 +37,68 @@ function(tripodyn_add_test name)
     target_precompile_headers(${name} REUSE_FROM tripodyn_test_pch)
   endif()
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/support ${PROJECT_SOURCE_DIR}/tests/support)
+endfunction()
+
+# tripodyn_add_test(<name> SOURCES <files...> LIBS <targets...>): one executable, one ctest test.
+function(tripodyn_add_test name)
+  tripodyn_test_executable(${name} ${ARGN})
   add_test(NAME ${name} COMMAND ${name} --use-colour no)
   set_tests_properties(${name} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR})
+endfunction()
+
+# tripodyn_add_test_suite(<executable> [CLI] LIBS <targets...>
+#   PART <test> SOURCES <files...> [TIMEOUT <s>] [LABELS <labels...>]
+#   PART ...)
+# Several test files in one executable, compiled as one unity unit: the
+# runtime's templates, Eigen's and Catch2's code they instantiate are
+# compiled once, not once a file (about 40 % of the files' CPU). Each file's
+# code is therefore in a namespace named after the file. Each PART is one
+# ctest test, which runs its files' test cases (Catch2's file names as tags,
+# `-#`), so that ctest still runs them in parallel with their own timeouts.
+# CLI: the tests run the `tripodyn` program, whose path they get as TRIPODYN_EXE.
+function(tripodyn_add_test_suite exe)
+  set(libs "")
+  set(sources "")
+  set(parts "")
+  set(cli OFF)
+  set(mode "")
+  foreach(arg ${ARGN})
+    if(arg STREQUAL "CLI")
+      set(cli ON)
+    elseif(arg MATCHES "^(LIBS|PART|SOURCES|TIMEOUT|LABELS)$")
+      set(mode ${arg})
+    elseif(mode STREQUAL "LIBS")
+      list(APPEND libs ${arg})
+    elseif(mode STREQUAL "PART")
+      set(part ${arg})
+      list(APPEND parts ${part})
+      set(part_${part}_files "")
+      set(part_${part}_timeout 120)
+      set(part_${part}_labels "")
+    elseif(mode STREQUAL "SOURCES")
+      list(APPEND sources ${arg})
+      get_filename_component(stem ${arg} NAME_WE)
+      list(APPEND part_${part}_files "[#${stem}]")
+    elseif(mode STREQUAL "TIMEOUT")
+      set(part_${part}_timeout ${arg})
+    elseif(mode STREQUAL "LABELS")
+      list(APPEND part_${part}_labels ${arg})
+    endif()
+  endforeach()
+  tripodyn_test_executable(${exe} SOURCES ${sources} LIBS ${libs})
+  set_target_properties(${exe} PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
+  if(cli)
+    target_compile_definitions(${exe} PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
+    add_dependencies(${exe} tripodyn)
+  endif()
+  foreach(part ${parts})
+    string(JOIN "," filter ${part_${part}_files})
+    add_test(NAME ${part} COMMAND ${exe} "-#" "${filter}" --use-colour no)
+    set_tests_properties(${part} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT ${part_${part}_timeout})
+    if(part_${part}_labels)
+      set_tests_properties(${part} PROPERTIES LABELS "${part_${part}_labels}")
+    endif()
+  endforeach()
 endfunction()
 
 # tripodyn_add_cli_test(<name> SOURCES <files...> LIBS <targets...> TIMEOUT <s> [LABELS <labels...>]):

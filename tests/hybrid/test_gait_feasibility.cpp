@@ -19,6 +19,8 @@
 #include "tripod15_rt_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_gait_feasibility {
+
 using namespace tripodyn::gait;
 
 namespace {
@@ -202,3 +204,5 @@ TEST_CASE("gait feasibility: tripod15_rt at tripod15's numbers walks tripod15's 
                                p.orbit.samples[10].mode, proto);
   for (std::size_t k = 0; k < 3; ++k) CHECK((f[k] - p.orbit.samples[10].force[k]).norm() <= 1e-5 * (1.0 + f[k].norm()));
 }
+
+}  // namespace test_gait_feasibility

@@ -26,6 +26,8 @@
 #include "tripod15_gait.hpp"
 #include "tripod15_rt_gait.hpp"
 
+namespace test_gait_variational {
+
 namespace {
 
 using namespace tripodyn;
@@ -257,3 +259,5 @@ TEST_CASE("variational: the controller's analytic tangent is its central differe
     CHECK((T.col(j) - (a - b) / (2 * h)).norm() <= 1e-4 * (1 + T.col(j).norm()));
   }
 }
+
+}  // namespace test_gait_variational

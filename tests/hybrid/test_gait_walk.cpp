@@ -26,6 +26,8 @@
 #include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_gait_walk {
+
 namespace {
 
 using W = tripodyn::models::tripod15;
@@ -250,3 +252,5 @@ TEST_CASE("walk: each touchdown, in the robot's coordinates, balances momentum w
   CHECK(worst_momentum < 1e-9);
   CHECK(worst_energy < 1e-12);
 }
+
+}  // namespace test_gait_walk

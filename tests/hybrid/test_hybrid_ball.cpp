@@ -12,6 +12,8 @@
 #include "ball.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_hybrid_ball {
+
 using namespace tripodyn;
 using B = tripodyn::testing::ball;
 
@@ -335,3 +337,5 @@ TEST_CASE("the event locator finds the first crossing, also of guards that cross
   guards(0.3, g1);  // a step that ends before every crossing
   CHECK(!locate_crossing<B>(guards, StepGuards<B>{0.0, 0.15, 0.3, g0, gm, g1}, armed, 1e-12).found());
 }
+
+}  // namespace test_hybrid_ball

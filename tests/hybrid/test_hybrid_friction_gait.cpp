@@ -11,6 +11,8 @@
 #include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_hybrid_friction_gait {
+
 using namespace tripodyn::gait;
 
 namespace {
@@ -165,3 +167,5 @@ TEST_CASE("turning gait: a prescribed turn per step, the side offset solved besi
   CHECK(st.translation.norm() > 1e-3);  // the platform moves each step: it goes round O
   CHECK((st.translation - O).norm() == Approx(O.norm()).epsilon(1e-6));
 }
+
+}  // namespace test_hybrid_friction_gait

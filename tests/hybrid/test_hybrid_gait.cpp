@@ -15,6 +15,8 @@
 #include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_hybrid_gait {
+
 using namespace tripodyn::gait;
 
 namespace {
@@ -248,3 +250,5 @@ TEST_CASE("gait: a fixed point of the step's return map, its Jacobian and Floque
   REQUIRE(g.multipliers.size() == m1.size());
   for (int i = 0; i < m1.size(); ++i) CHECK(std::abs(std::abs(g.multipliers(i)) - std::abs(m1(i))) < 1e-3);
 }
+
+}  // namespace test_hybrid_gait

@@ -11,6 +11,8 @@
 #include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_hybrid_kick_and_swing {
+
 namespace {
 using M = tripodyn::models::tripod15;
 using Vec = tripodyn::Vector<M>;
@@ -89,3 +91,5 @@ TEST_CASE("the controller's own dynamics (torques_and_dynamics) are the constrai
   CHECK(worst_qdd <= 1e-10);
   CHECK(worst_lambda <= 1e-10);
 }
+
+}  // namespace test_hybrid_kick_and_swing

@@ -10,6 +10,8 @@
 #include "leg3.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_hybrid_models {
+
 using namespace tripodyn;
 using L3 = tripodyn::models::leg3;
 
@@ -39,3 +41,5 @@ TEST_CASE("leg3 swinging down lands on its foot, which stops it", "[hybrid][leg3
   CHECK((r.q - e.q).norm() < 1e-9);
   CHECK(lowest > -1e-9);  // the foot never went through the ground
 }
+
+}  // namespace test_hybrid_models

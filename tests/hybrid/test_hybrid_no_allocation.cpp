@@ -14,6 +14,8 @@
 #include "tripod15_scenes.hpp"
 #include "tripod15_gait.hpp"
 
+namespace test_hybrid_no_allocation {
+
 
 using namespace tripodyn;
 using namespace tripodyn::testing;
@@ -76,3 +78,5 @@ TEST_CASE("DP of a gait step by the variational equations allocates nothing (the
   CHECK(j.ok);
   CHECK(j.rhs_evaluations > 100);
 }
+
+}  // namespace test_hybrid_no_allocation

@@ -11,6 +11,8 @@
 #include "dense_linear_algebra.hpp"
 #include "tripod15_scenes.hpp"
 
+namespace test_hybrid_tripod15 {
+
 using namespace tripodyn;
 using namespace tripodyn::testing;
 
@@ -249,3 +251,5 @@ TEST_CASE("tripod15 without torques: K + P is constant on each flow, and drops b
   CHECK(E_stance - E_flight == Approx(land.kinetic_energy_after - land.kinetic_energy_before).epsilon(1e-7));
   CHECK(land.kinetic_energy_after < land.kinetic_energy_before);
 }
+
+}  // namespace test_hybrid_tripod15

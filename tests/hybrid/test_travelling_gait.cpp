@@ -18,6 +18,8 @@
 #include "tripod15_gait.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_travelling_gait {
+
 namespace {
 
 using W = tripodyn::models::tripod15;
@@ -164,3 +166,5 @@ TEST_CASE("travelling gait: a displaced foot returns to the orbit open-loop", "[
   for (std::size_t k = 1; k < deviation.size(); ++k) CHECK(deviation[k] < deviation[k - 1]);
   CHECK(deviation.back() < 0.05 * deviation.front());
 }
+
+}  // namespace test_travelling_gait

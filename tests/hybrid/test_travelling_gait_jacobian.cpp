@@ -20,6 +20,8 @@
 
 #include "tripod15_gait.hpp"
 
+namespace test_travelling_gait_jacobian {
+
 namespace {
 
 using W = tripodyn::models::tripod15;
@@ -123,3 +125,5 @@ TEST_CASE("travelling gait: the variational gait is where Newton with difference
   }
   for (int i = 0; i < 15; ++i) CHECK(std::abs(v.multipliers(i)) < 1.0);
 }
+
+}  // namespace test_travelling_gait_jacobian
