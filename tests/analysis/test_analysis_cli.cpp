@@ -24,6 +24,8 @@
 #include "semisimple_balance_by_hand.hpp"
 #include "semisimple_by_hand.hpp"
 
+namespace test_analysis_cli {
+
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif
@@ -412,3 +414,5 @@ TEST_CASE("phase-portrait --constraint balance: gamma = 0 on the static-balance 
   CHECK(h.kinetic_fold == Approx(1.5315).margin(1e-4));
   CHECK(h.max_torque == Approx(8.09).margin(0.01));
 }
+
+}  // namespace test_analysis_cli

@@ -15,6 +15,8 @@
 #include "tripodyn/analysis/balance_constraint.hpp"
 #include "tripodyn/analysis/reduced_dynamics.hpp"
 
+namespace test_balance_constraint {
+
 using namespace tripodyn;
 using namespace tripodyn::analysis;
 using M = models::semisimple;
@@ -74,3 +76,5 @@ TEST_CASE("balance constraint: centre of mass over the foot line, gamma = 0, dom
     CHECK(dq[2] == Approx((curve.value(s + h) - curve.value(s - h)) / (2 * h)).epsilon(1e-6).margin(1e-6));
   }
 }
+
+}  // namespace test_balance_constraint

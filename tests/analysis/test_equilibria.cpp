@@ -15,6 +15,8 @@
 #include "semisimple_by_hand.hpp"
 #include "tripodyn/analysis/constraint_design.hpp"
 
+namespace test_equilibria {
+
 using namespace tripodyn;
 using namespace tripodyn::analysis;
 using M = models::semisimple;
@@ -134,3 +136,5 @@ TEST_CASE("centre gains of the linear constraint through the frozen equilibrium"
     check_type_against_eigenvalues(rk, e);
   }
 }
+
+}  // namespace test_equilibria

@@ -12,6 +12,8 @@
 
 #include "tripodyn/analysis/fixed_point_newton.hpp"
 
+namespace test_fixed_point_newton {
+
 TEST_CASE("newton_root: a linear map's fixed point with a parameter fixed by a condition", "[analysis][newton]") {
   Eigen::Matrix3d A;
   A << 0.5, 0.1, -0.2, 0.0, 0.3, 0.4, 0.2, -0.1, 0.6;
@@ -128,3 +130,5 @@ TEST_CASE("newton_fixed_point: a map of two variables; undefined starts and diff
   CHECK(std::string(tripodyn::newton_fixed_point(P, Eigen::Vector2d(1.0, -1.0), none).reason) ==
         "no convergence within max_iterations");
 }
+
+}  // namespace test_fixed_point_newton

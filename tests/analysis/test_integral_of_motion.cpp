@@ -12,6 +12,8 @@
 #include "tripodyn/analysis/integral_of_motion.hpp"
 #include "tripodyn/analysis/phase_portrait.hpp"
 
+namespace test_integral_of_motion {
+
 using namespace tripodyn;
 using namespace tripodyn::analysis;
 
@@ -105,3 +107,5 @@ TEST_CASE("Lagrange k3: the motion from rest at s_a turns back exactly at s_b (d
   CHECK(std::fabs(turning_point(valid->k3 + 0.5) - s_b) > 1e-4);
   CHECK(std::fabs(turning_point(valid->k3 - 0.5) - s_b) > 1e-4);
 }
+
+}  // namespace test_integral_of_motion

@@ -18,6 +18,8 @@
 #include "tripod15_rt.hpp"
 #include "tripodyn/analysis/kick_torques.hpp"
 
+namespace test_kick_torques {
+
 using namespace tripodyn::analysis;
 using M = tripodyn::models::tripod15_rt;
 
@@ -84,3 +86,5 @@ TEST_CASE("kick torques: a posture the legs cannot stand in is an error, not a n
   CHECK_FALSE(k.ok());
   CHECK_FALSE(k.message.empty());
 }
+
+}  // namespace test_kick_torques

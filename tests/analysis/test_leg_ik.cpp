@@ -17,6 +17,8 @@
 #include "tripodyn/analysis/leg_ik.hpp"
 #include "tripodyn/analysis/tripod_legs.hpp"
 
+namespace test_leg_ik {
+
 using tripodyn::ContactIkOptions;
 using tripodyn::ContactIkStatus;
 using tripodyn::ContactSet;
@@ -274,3 +276,5 @@ TEST_CASE("the generated legs and parameters are the model file's, and the kinem
   CHECK(leg3::legs[0].first_coordinate == 0);
   CHECK(leg3::legs[0].n_coordinates == 3);
 }
+
+}  // namespace test_leg_ik

@@ -15,6 +15,8 @@
 #include "semisimple_by_hand.hpp"
 #include "tripodyn/analysis/phase_portrait_study.hpp"
 
+namespace test_phase_portrait_study {
+
 using namespace tripodyn::analysis;
 using M = tripodyn::models::semisimple;
 
@@ -92,3 +94,5 @@ TEST_CASE("phase-portrait study: bad requests say what is wrong", "[study]") {
   CHECK_THROWS_AS(PhasePortraitStudy<M>(p, 0, r, VirtualConstraint<M>::frozen(0, tripodyn::Vector<M>::Zero())),
                   std::logic_error);  // a given constraint only with ConstraintKind::given
 }
+
+}  // namespace test_phase_portrait_study

@@ -20,6 +20,8 @@
 #include "tripod15_rt.hpp"
 #include "tripodyn/analysis/three_leg_stance.hpp"
 
+namespace test_prototype_stance {
+
 using namespace tripodyn::analysis;
 using tripodyn::Vector;
 using M = tripodyn::models::tripod15_rt;
@@ -166,3 +168,5 @@ TEST_CASE("thesis' model at h_C = 0.5, theta2_0 = pi/3: the whole robot's static
   }
   CHECK(peak == Approx(3.10).margin(0.01));  // the knee of leg C at t = 0
 }
+
+}  // namespace test_prototype_stance

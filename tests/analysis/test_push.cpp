@@ -11,6 +11,8 @@
 #include "pendulum_push_closed_form.hpp"
 #include "tripodyn/analysis/push.hpp"
 
+namespace test_push {
+
 using namespace tripodyn;
 using namespace tripodyn::analysis;
 using P = models::pendulum2;
@@ -160,3 +162,5 @@ TEST_CASE("Euler against the exact motion at 5 s: the angle error alone, and the
   by_hand(8.9, 5.0, a_at, s_at, a_max, s_max);
   CHECK(a_at == Approx(0.39).margin(0.01));
 }
+
+}  // namespace test_push

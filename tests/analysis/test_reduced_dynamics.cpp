@@ -16,6 +16,8 @@
 #include "semisimple.hpp"
 #include "tripodyn/analysis/phase_portrait.hpp"
 
+namespace test_reduced_dynamics {
+
 using namespace tripodyn;
 using namespace tripodyn::analysis;
 using M = models::semisimple;
@@ -169,3 +171,5 @@ TEST_CASE("virtual constraints: values and derivatives", "[analysis][constraint]
   CHECK_THROWS_AS(VirtualConstraint<M>::lagrange(0, base, 2, 0.1, 0, 0.1, 1, 0), std::invalid_argument);
   CHECK_THROWS_AS(VirtualConstraint<M>::linear(0, base, 0, 1.0, 0.0), std::invalid_argument);  // passive coordinate
 }
+
+}  // namespace test_reduced_dynamics

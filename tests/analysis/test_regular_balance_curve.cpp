@@ -16,6 +16,8 @@
 #include "tripodyn/analysis/balance_fold_run.hpp"
 #include "tripodyn/analysis/phase_portrait.hpp"
 
+namespace test_regular_balance_curve {
+
 using namespace tripodyn;
 using namespace tripodyn::analysis;
 using M = models::semisimple;
@@ -144,3 +146,5 @@ TEST_CASE("balance fold run: fold time, rate, kinetic energy and peak torque aga
   CHECK(run.tilt_reverses);
   CHECK(run.max_abs_torque == Approx(h.max_torque).epsilon(2e-3));
 }
+
+}  // namespace test_regular_balance_curve

@@ -12,6 +12,8 @@
 
 #include "tripodyn/analysis/support_triangle.hpp"
 
+namespace test_support_triangle {
+
 using Eigen::Vector2d;
 using tripodyn::analysis::normal_forces_from_cop;
 using tripodyn::analysis::SupportStatus;
@@ -100,3 +102,5 @@ TEST_CASE("a CoP outside the triangle is an error naming the unloaded side, not 
   const std::array<Vector2d, 3> line{Vector2d(0, 0), Vector2d(1, 0), Vector2d(2, 0)};
   CHECK(normal_forces_from_cop(line, Vector2d(1, 0), 1.0).status == SupportStatus::degenerate);
 }
+
+}  // namespace test_support_triangle

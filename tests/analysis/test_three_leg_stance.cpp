@@ -19,6 +19,8 @@
 #include "tripodyn/analysis/three_leg_stance.hpp"
 #include "tripodyn/constrained_dynamics.hpp"
 
+namespace test_three_leg_stance {
+
 using namespace tripodyn::analysis;
 using tripodyn::ContactSet;
 using tripodyn::analysis::InsectLeg;
@@ -332,3 +334,5 @@ TEST_CASE("tripod15_rt with default masses is tripod15", "[analysis][stance]") {
     CHECK((foot(p, q, c) - x15).norm() < 1e-14);
   }
 }
+
+}  // namespace test_three_leg_stance

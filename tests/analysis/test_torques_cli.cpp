@@ -15,6 +15,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_torques_cli {
+
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif
@@ -121,3 +123,5 @@ TEST_CASE("torques three-leg: the thesis' back-leg computation of Fig. 4.4-4.6 a
   CHECK(j["motor_working_torque"].get<double>() == Approx(0.6734565));
   CHECK_FALSE(j["methods"].contains("full_static"));
 }
+
+}  // namespace test_torques_cli
