@@ -1,28 +1,18 @@
 # Tests of the generated models: closed forms, physics identities, peers.
 set(TRIPODYN_MODEL_LIBS tripodyn_model_leg3 tripodyn_model_pendulum2 tripodyn_model_tripod15
     tripodyn_model_tripod12 tripodyn_model_semisimple tripodyn_runtime)
-tripodyn_add_test(test_models
-  SOURCES test_model_physics.cpp test_closed_forms.cpp test_semisimple_pendulum.cpp
-  LIBS ${TRIPODYN_MODEL_LIBS})
-tripodyn_add_test(test_frame_transforms
-  SOURCES test_frame_transforms.cpp
-  LIBS ${TRIPODYN_MODEL_LIBS})
-tripodyn_add_test(test_models_vs_kdl
-  SOURCES test_kdl_peer.cpp
-  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer)
-tripodyn_add_test(test_models_vs_ginac
-  SOURCES test_ginac_evaluation.cpp
-  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_gen_lib)
-tripodyn_add_test(test_thesis_errata
-  SOURCES test_thesis_errata.cpp
-  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_gen_lib Boost::headers)
-
-# The emitted functions as templates over the number type (<model>_templated.hpp,
-# tripodyn-gen --templated), for the complex-step derivatives.
-tripodyn_add_test(test_dynamics_derivatives
-  SOURCES test_dynamics_derivatives.cpp
-  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer tripodyn_model_leg3_templated tripodyn_model_pendulum2_templated
-       tripodyn_model_semisimple_templated tripodyn_model_tripod15_templated tripodyn_model_tripod12_templated)
+# One executable, one ctest test per part (tripodyn_add_test_suite); the emitted functions as templates
+# over the number type (<model>_templated.hpp, tripodyn-gen --templated) for the complex-step derivatives.
+tripodyn_add_test_suite(test_models
+  LIBS ${TRIPODYN_MODEL_LIBS} tripodyn_kdl_peer tripodyn_gen_lib Boost::headers
+       tripodyn_model_leg3_templated tripodyn_model_pendulum2_templated tripodyn_model_semisimple_templated
+       tripodyn_model_tripod15_templated tripodyn_model_tripod12_templated
+  PART test_models SOURCES test_model_physics.cpp test_closed_forms.cpp test_semisimple_pendulum.cpp
+  PART test_frame_transforms SOURCES test_frame_transforms.cpp
+  PART test_models_vs_kdl SOURCES test_kdl_peer.cpp
+  PART test_models_vs_ginac SOURCES test_ginac_evaluation.cpp
+  PART test_thesis_errata SOURCES test_thesis_errata.cpp
+  PART test_dynamics_derivatives SOURCES test_dynamics_derivatives.cpp)
 
 # The dispatched build of the emitted functions (AVX2 clones where the CPU has
 # AVX2) against the same generated sources built without clones.

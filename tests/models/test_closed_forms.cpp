@@ -8,6 +8,8 @@
 
 #include "model_test_support.hpp"
 
+namespace test_closed_forms {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 
@@ -105,3 +107,5 @@ TEST_CASE("tripod15 feet sit at the leg3 closed form around the platform", "[clo
     }
   }
 }
+
+}  // namespace test_closed_forms

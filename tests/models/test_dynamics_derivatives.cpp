@@ -25,6 +25,8 @@
 #include "model_test_support.hpp"
 #include "tripodyn/linearization.hpp"
 
+namespace test_dynamics_derivatives {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 
@@ -201,3 +203,5 @@ TEST_CASE("derivatives of inverse dynamics equal finite differences of KDL", "[d
   auto tripod12 = kdl_peer::TreePeer::tripod12();
   check_against_kdl<models::tripod12>(tripod12, 13);
 }
+
+}  // namespace test_dynamics_derivatives

@@ -14,6 +14,8 @@
 
 #include "model_test_support.hpp"
 
+namespace test_frame_transforms {
+
 namespace {
 
 template <class M>
@@ -103,3 +105,5 @@ TEST_CASE("frame_transforms: leg3's frames are the products of its D-H rows") {
     }
   }
 }
+
+}  // namespace test_frame_transforms

@@ -10,6 +10,8 @@
 #include "tripodyn/gen/derive.hpp"
 #include "tripodyn/gen/model_parser.hpp"
 
+namespace test_ginac_evaluation {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 
@@ -133,3 +135,5 @@ TEST_CASE("tripod15: the derivatives, emitted with the legs in lanes, equal GiNa
     REQUIRE(rel_err(dqd, Eigen::Map<const Mat<M>>(from_plain.data() + n)) < 1e-12);
   }
 }
+
+}  // namespace test_ginac_evaluation

@@ -8,6 +8,8 @@
 #include "kdl_peer.hpp"
 #include "model_test_support.hpp"
 
+namespace test_kdl_peer {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 
@@ -93,3 +95,5 @@ TEST_CASE("tripod12 and tripod15 are one robot: same energies with foot A at res
     REQUIRE(rel_err(e15.pos(2), e12.pos(1)) < 1e-12);
   }
 }
+
+}  // namespace test_kdl_peer

@@ -15,6 +15,8 @@
 
 #include "model_test_support.hpp"
 
+namespace test_model_physics {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 
@@ -144,3 +146,5 @@ TEMPLATE_TEST_CASE("contact Jacobian is dp/dq and Jdot qd its rate", "[physics][
     }
   }
 }
+
+}  // namespace test_model_physics

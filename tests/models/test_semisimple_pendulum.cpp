@@ -9,6 +9,8 @@
 
 #include "model_test_support.hpp"
 
+namespace test_semisimple_pendulum {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 
@@ -76,3 +78,5 @@ TEST_CASE("semisimple: phi0 is an inverted pendulum about the A-B foot line", "[
     }
   }
 }
+
+}  // namespace test_semisimple_pendulum

@@ -17,6 +17,8 @@
 #include "tripodyn/gen/derive.hpp"
 #include "tripodyn/gen/model_parser.hpp"
 
+namespace test_thesis_errata {
+
 using namespace tripodyn;
 using namespace tripodyn::test;
 using Eigen::Matrix3d;
@@ -157,3 +159,5 @@ TEST_CASE("thesis eq. 3.13: g is not a gradient; the derived g is", "[errata]") 
   CHECK(std::fabs(mixed([&](const Vector3d& x) { return th.gravity(x); })) > 0.1);
   CHECK(std::fabs(mixed([](const Vector3d& x) { return Vector3d(Eval<M>(x).g()); })) < 1e-6);
 }
+
+}  // namespace test_thesis_errata

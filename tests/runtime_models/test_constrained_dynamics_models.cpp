@@ -11,6 +11,8 @@
 #include "tripodyn/constrained_dynamics.hpp"
 #include "tripodyn/impact.hpp"
 
+namespace test_constrained_dynamics_models {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -254,3 +256,5 @@ TEST_CASE("degenerate pinned feet are reported, not solved", "[constrained]") {
   CHECK(res.status == Status::singular_mass_matrix);
   CHECK(d12.lambda.hasNaN());
 }
+
+}  // namespace test_constrained_dynamics_models

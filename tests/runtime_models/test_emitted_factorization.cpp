@@ -17,6 +17,8 @@
 #include "reference_ltdl.hpp"
 #include "runtime_models_support.hpp"
 
+namespace test_emitted_factorization {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -218,3 +220,5 @@ TEST_CASE("the emitted factorisation reports a singular pivot with its coordinat
     CHECK(f.min_pivot_ratio == Approx(1e-3).epsilon(1e-12));
   }
 }
+
+}  // namespace test_emitted_factorization

@@ -8,6 +8,8 @@
 #include "runtime_models_support.hpp"
 #include "tripodyn/forward_dynamics.hpp"
 
+namespace test_forward_dynamics_models {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -159,3 +161,5 @@ TEST_CASE("forward dynamics keeps its factorisation for q, and D is computed whe
     CHECK((data.factor.solve(Eval<M>(q2).D() * b) - b).norm() <= 1e-9 * b.norm());
   }
 }
+
+}  // namespace test_forward_dynamics_models

@@ -16,6 +16,8 @@
 #include "runtime_models_support.hpp"
 #include "tripodyn/impact.hpp"
 
+namespace test_impact_models {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -329,3 +331,5 @@ TEST_CASE("tripod12 and tripod15 agree on an impact with foot A pinned", "[impac
   std::printf("tripod12 vs tripod15: %d standing states mapped, energies and impulses agree\n", compared);
   CHECK(compared >= 5);
 }
+
+}  // namespace test_impact_models

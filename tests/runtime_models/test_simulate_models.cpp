@@ -10,6 +10,8 @@
 #include "runtime_models_support.hpp"
 #include "tripodyn/simulate.hpp"
 
+namespace test_simulate_models {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -248,3 +250,5 @@ TEST_CASE("Euler and RK4: the energy error shrinks at first and fourth order", "
     check_orders("tripod15", tripod15{}, q0, qd0, 0.3);
   }
 }
+
+}  // namespace test_simulate_models

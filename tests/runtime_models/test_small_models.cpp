@@ -21,6 +21,8 @@
 #include "tripodyn/linearization.hpp"
 #include "tripodyn/simulate.hpp"
 
+namespace test_small_models {
+
 using namespace tripodyn;
 using tripodyn::models::arm2_free;
 using tripodyn::models::free_body;
@@ -171,3 +173,5 @@ TEST_CASE("free_body: floating base without contacts falls freely", "[small_mode
   CHECK((data.qdd - expected).norm() <= 1e-12);
   run_every_algorithm<M>(q);
 }
+
+}  // namespace test_small_models

@@ -35,6 +35,8 @@
 #include "runtime_models_support.hpp"
 #include "tripodyn/impact.hpp"
 
+namespace test_table_3_8_models {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -296,3 +298,5 @@ TEST_CASE("stance feet at rest alone take no impulse: a lone landing foot cannot
     }
   }
 }
+
+}  // namespace test_table_3_8_models

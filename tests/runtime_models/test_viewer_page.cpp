@@ -23,6 +23,8 @@
 #include "leg3.hpp"
 #include "tripodyn/viewer/model_page.hpp"
 
+namespace test_viewer_page {
+
 namespace {
 
 using leg3 = tripodyn::models::leg3;
@@ -181,3 +183,5 @@ TEST_CASE("viewer page: the rows kept and the numbers' round trip", "[viewer]") 
   CHECK(s == "\"a\\\"b\\\\c\\u000a\\u0001\"");
   CHECK(nlohmann::json::parse(s) == "a\"b\\c\n\x01");
 }
+
+}  // namespace test_viewer_page
