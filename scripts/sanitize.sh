@@ -13,8 +13,10 @@ source scripts/configure-sanitized.sh
 # The determinism suite is left out: the build itself has already run the
 # sanitized tripodyn-gen on every bundled model (generated/ is regenerated).
 tests="tripodyn_model_parser_tests tripodyn_hostile_input_tests tripodyn_runtime_tests tripodyn_cli_tests tripodyn_cli_unit_tests"
+# the executables those ctest tests run (tests/*/CMakeLists.txt: a suite runs several)
+executables="tripodyn_generator_input_tests tripodyn_runtime_tests tripodyn_cli_test_suite"
 # shellcheck disable=SC2086
-cmake --build build-sanitize --target tripodyn-gen $tests -j "$(nproc)"
+cmake --build build-sanitize --target tripodyn-gen $executables -j "$(nproc)"
 ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" -R "^($(echo $tests | tr ' ' '|'))\$"
 echo "sanitize: the tests are clean under ASan + UBSan"
 [ "${SECONDS_EACH:-15}" = 0 ] || fuzz/smoke.sh

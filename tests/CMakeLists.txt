@@ -78,7 +78,7 @@ function(tripodyn_add_test_suite exe)
     elseif(mode STREQUAL "SOURCES")
       list(APPEND sources ${arg})
       get_filename_component(stem ${arg} NAME_WE)
-      list(APPEND part_${part}_files "[#${stem}]")
+      list(APPEND part_${part}_files "[#${stem}]~[.]")  # hidden test cases ([.]) only when asked for
     elseif(mode STREQUAL "TIMEOUT")
       set(part_${part}_timeout ${arg})
     elseif(mode STREQUAL "LABELS")

@@ -26,6 +26,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_cli {
+
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif
@@ -606,3 +608,5 @@ TEST_CASE("gait and walk check their options first; a program built without the 
   CHECK(fig.err.find("TRIPODYN_CLI_GAIT_RUNS=OFF") != std::string::npos);
 #endif
 }
+
+}  // namespace test_cli

@@ -24,6 +24,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_cli_gait {
+
 
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
@@ -228,3 +230,5 @@ TEST_CASE("gait tripod15 --travel: a period-3 orbit advancing L a step along the
   REQUIRE(offsets.size() == 3);
   CHECK(std::abs(offsets[0][0] - offsets[1][0]) > 1e-3);
 }
+
+}  // namespace test_cli_gait

@@ -21,6 +21,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_cli_hostile {
+
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif
@@ -336,3 +338,5 @@ TEST_CASE("torques writes its CSV and three plots as one set: a failure midway c
   for (const auto& n : names)
     if (n.ends_with(".png")) CHECK(tripodyn::test::slurp(dir.path / "o" / n).rfind("\x89PNG", 0) == 0);
 }
+
+}  // namespace test_cli_hostile

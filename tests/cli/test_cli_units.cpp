@@ -19,6 +19,8 @@
 #include "plot_output.hpp"
 #include "point_mass3.hpp"
 
+namespace test_cli_units {
+
 using namespace tripodyn::cli;
 using tripodyn::testing::point_mass3;
 
@@ -184,3 +186,5 @@ TEST_CASE("gnuplot_string: gnuplot reads back exactly the bytes, runs nothing", 
   CHECK(gnuplot_file("/abs/x.csv") == gnuplot_string("/abs/x.csv"));
   std::system(("rm -rf " + dir).c_str());
 }
+
+}  // namespace test_cli_units

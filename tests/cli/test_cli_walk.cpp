@@ -31,6 +31,8 @@
 #include "tripod15.hpp"
 #include "tripodyn/tripodyn.hpp"
 
+namespace test_cli_walk {
+
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif
@@ -298,3 +300,5 @@ TEST_CASE("walk --from-gait --travel: 30 steps move the platform ten cycles of 3
   const Table t = read_table(out);
   CHECK(e.num(down.back(), "q4") == Approx(t.num(0, "q4")).margin(1e-8));
 }
+
+}  // namespace test_cli_walk

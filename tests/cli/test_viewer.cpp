@@ -23,6 +23,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_viewer {
+
 
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
@@ -335,3 +337,5 @@ TEST_CASE("reproduce writes a viewer page for every motion it computes", "[input
     for (const char* rate : {"0", "0.1"}) listed("4.11b", std::string("fig_4_11b_thesis_generator_rate") + rate + ".html");
   }
 }
+
+}  // namespace test_viewer

@@ -25,6 +25,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_determinism {
+
 namespace fs = std::filesystem;
 using tripodyn::test::Run;
 using tripodyn::test::run;
@@ -168,3 +170,5 @@ TEST_CASE("a changed baked parameter changes the generated source too", "[cli][c
   CHECK(has_line(lines, "--- generated/leg3.cpp (committed)"));
   CHECK(has_line_starting(lines, "+//   d2         = 0.45                   baked"));
 }
+
+}  // namespace test_determinism

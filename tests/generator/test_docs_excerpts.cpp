@@ -12,6 +12,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_docs_excerpts {
+
 using tripodyn::test::lines_of;
 using tripodyn::test::slurp;
 
@@ -47,3 +49,5 @@ TEST_CASE("the code blocks of docs/generated-code.md are verbatim excerpts of ge
   }
   CHECK(blocks >= 5);
 }
+
+}  // namespace test_docs_excerpts

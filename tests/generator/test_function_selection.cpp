@@ -15,6 +15,8 @@
 #include "leg3.hpp"
 #include "leg3_tau_g.hpp"
 
+namespace test_function_selection {
+
 using tripodyn::models::leg3;
 using tripodyn::models::leg3_tau_g;
 
@@ -73,3 +75,5 @@ TEST_CASE("the selected functions compute what the full model computes", "[gener
     CHECK(g.norm() > 0.1);  // not trivially zero
   }
 }
+
+}  // namespace test_function_selection

@@ -23,6 +23,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_hostile_input {
+
 namespace fs = std::filesystem;
 using tripodyn::test::Run;
 using tripodyn::test::run;
@@ -279,3 +281,5 @@ TEST_CASE("tripodyn-gen: baked values whose products overflow double precision e
   CHECK(std::count(r.err.begin(), r.err.end(), '\n') == 1);
   CHECK(fs::is_empty(out.path));
 }
+
+}  // namespace test_hostile_input

@@ -12,6 +12,8 @@
 #include "tripodyn/gen/leg_lanes.hpp"
 #include "tripodyn/gen/model_parser.hpp"
 
+namespace test_leg_lanes {
+
 using namespace tripodyn::gen;
 
 namespace {
@@ -100,3 +102,5 @@ TEST_CASE("tripod15's dynamics are emitted with the legs in lanes, and without t
   REQUIRE(at != std::string::npos);
   CHECK(lanes.source.substr(at, lanes.source.find("\n}\n", at) - at).find("tripodyn_lanes4") == std::string::npos);
 }
+
+}  // namespace test_leg_lanes

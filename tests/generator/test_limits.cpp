@@ -12,6 +12,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_limits {
+
 using namespace tripodyn::gen;
 
 namespace {
@@ -146,3 +148,5 @@ TEST_CASE("the largest model the limits allow is generated", "[.][largest]") {
   CHECK(r.err == "");
   CHECK(std::filesystem::file_size(scratch.path / "out" / "chain.cpp") > 0);
 }
+
+}  // namespace test_limits

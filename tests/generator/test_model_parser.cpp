@@ -25,6 +25,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_model_parser {
+
 namespace fs = std::filesystem;
 using tripodyn::test::Run;
 using tripodyn::test::run;
@@ -371,3 +373,5 @@ TEST_CASE("the annotated example of docs/model-format.md is models/leg3.yaml", "
   CHECK(slurp(out.path / "leg3.hpp") == slurp("generated/leg3.hpp"));
   CHECK(slurp(out.path / "leg3.cpp") == slurp("generated/leg3.cpp"));
 }
+
+}  // namespace test_model_parser

@@ -21,6 +21,8 @@
 #include "process_helpers.hpp"
 #include "tripodyn/gen/model_parser.hpp"
 
+namespace test_parameter_overrides {
+
 namespace fs = std::filesystem;
 using tripodyn::test::run;
 using tripodyn::test::slurp;
@@ -127,3 +129,5 @@ TEST_CASE("--print-name prints the model names and writes nothing", "[overrides]
   CHECK(r.status == 0);
   CHECK(r.out == "leg3\ntripod15\n");
 }
+
+}  // namespace test_parameter_overrides

@@ -24,6 +24,8 @@
 
 #include "process_helpers.hpp"
 
+namespace test_readable_diffs {
+
 namespace fs = std::filesystem;
 using tripodyn::test::run;
 using tripodyn::test::slurp;
@@ -154,3 +156,5 @@ TEST_CASE("a body more keeps the name of every term it leaves as it was", "[gene
   }
   CHECK(kept >= 100);  // tripod15 has about 165 baked terms
 }
+
+}  // namespace test_readable_diffs

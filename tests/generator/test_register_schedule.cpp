@@ -15,6 +15,8 @@
 #include "process_helpers.hpp"
 #include "tripodyn/gen/register_schedule.hpp"
 
+namespace test_register_schedule {
+
 using tripodyn::gen::register_pressure_order;
 using tripodyn::gen::ScheduledStatement;
 
@@ -303,3 +305,5 @@ TEST_CASE("sums and products are written in the order their operands become read
     }
   }
 }
+
+}  // namespace test_register_schedule

@@ -10,17 +10,7 @@
 #   test_urdf_odd_arm      tests/urdf/odd_arm.urdf imported and compiled: the
 #                          gathered form of M::trig (revolute coordinates
 #                          not consecutive) and its dynamics against KDL
-tripodyn_add_test(test_urdf_import_checks
-  SOURCES test_urdf_import_checks.cpp
-  LIBS tripodyn_gen_lib tripodyn_kdl_peer urdfdom::urdfdom_model)
-target_compile_definitions(test_urdf_import_checks PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
-add_dependencies(test_urdf_import_checks tripodyn-gen)
 
-tripodyn_add_test(test_urdf_conversions
-  SOURCES test_urdf_conversions.cpp
-  LIBS tripodyn_gen_lib tripodyn_kdl_peer urdfdom::urdfdom_model)
-target_compile_definitions(test_urdf_conversions PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>")
-add_dependencies(test_urdf_conversions tripodyn-gen)
 
 # tripodyn_import_urdf(<target> URDF <file> NAME <model> [FLOATING_BASE] [FUNCTIONS f...]):
 # the URDF imported at build time (tripodyn-gen --from-urdf), then generated
@@ -51,15 +41,9 @@ tripodyn_import_urdf(urdf_prototype_dynamics URDF ${PROJECT_SOURCE_DIR}/models/p
 tripodyn_add_model(tripod15_prototype_numbers MODEL ${PROJECT_SOURCE_DIR}/models/tripod15.yaml
   OUTPUT_DIR ${CMAKE_CURRENT_BINARY_DIR}/tripod15_prototype_numbers
   SET M=3 d1=0.04 d2=0.2 d3=0.2)
-tripodyn_add_test(test_urdf_prototype
-  SOURCES test_urdf_prototype.cpp
-  LIBS urdf_prototype_dynamics tripod15_prototype_numbers tripodyn_kdl_peer urdfdom::urdfdom_model)
 
 # A model whose revolute coordinates are not consecutive (M::trig gathers them).
 tripodyn_import_urdf(urdf_odd_arm_dynamics URDF ${CMAKE_CURRENT_SOURCE_DIR}/odd_arm.urdf NAME odd_arm)
-tripodyn_add_test(test_urdf_odd_arm
-  SOURCES test_urdf_odd_arm.cpp
-  LIBS urdf_odd_arm_dynamics tripodyn_kdl_peer urdfdom::urdfdom_model)
 
 # Real robots (robots/, BSD-3, see robots/README.md), imported, generated,
 # compiled and compared with KDL at random states (test_urdf_robots). panda,
@@ -80,7 +64,17 @@ tripodyn_import_urdf(urdf_romeo URDF ${robots}/romeo_small.urdf NAME romeo FLOAT
 foreach(lib urdf_panda urdf_solo12 urdf_hyq)
   target_compile_options(${lib} PRIVATE -O1)
 endforeach()
-tripodyn_add_test(test_urdf_robots
-  SOURCES test_urdf_robots.cpp
-  LIBS urdf_double_pendulum urdf_panda urdf_solo12 urdf_hyq urdf_romeo tripodyn_runtime tripodyn_kdl_peer urdfdom::urdfdom_model)
-target_compile_definitions(test_urdf_robots PRIVATE TRIPODYN_ROMEO_SOURCE="${CMAKE_CURRENT_BINARY_DIR}/romeo/romeo.cpp")
+
+# One executable, one ctest test per part (tripodyn_add_test_suite).
+tripodyn_add_test_suite(test_urdf
+  LIBS tripodyn_gen_lib tripodyn_kdl_peer urdfdom::urdfdom_model tripodyn_runtime
+       urdf_prototype_dynamics tripod15_prototype_numbers urdf_odd_arm_dynamics
+       urdf_double_pendulum urdf_panda urdf_solo12 urdf_hyq urdf_romeo
+  PART test_urdf_import_checks SOURCES test_urdf_import_checks.cpp
+  PART test_urdf_conversions SOURCES test_urdf_conversions.cpp
+  PART test_urdf_prototype SOURCES test_urdf_prototype.cpp
+  PART test_urdf_odd_arm SOURCES test_urdf_odd_arm.cpp
+  PART test_urdf_robots SOURCES test_urdf_robots.cpp)
+target_compile_definitions(test_urdf PRIVATE TRIPODYN_GEN_EXE="$<TARGET_FILE:tripodyn-gen>"
+  TRIPODYN_ROMEO_SOURCE="${CMAKE_CURRENT_BINARY_DIR}/romeo/romeo.cpp")
+add_dependencies(test_urdf tripodyn-gen)

@@ -24,6 +24,8 @@
 #include "symbolic_dynamics.hpp"
 #include "urdf_kdl_tree.hpp"
 
+namespace test_urdf_conversions {
+
 namespace fs = std::filesystem;
 using namespace tripodyn::test;
 
@@ -172,3 +174,5 @@ TEST_CASE("URDF import: any URDF name becomes a valid model name", "[urdf]") {
   for (const char* name : {"{name: int_,", "{name: upper_arm,", "{name: n2nd,", "- sin_:", "- for_:", "- j_3:"})
     CHECK(yaml.find(name) != std::string::npos);
 }
+
+}  // namespace test_urdf_conversions

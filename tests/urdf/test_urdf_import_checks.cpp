@@ -26,6 +26,8 @@
 #include "symbolic_dynamics.hpp"
 #include "urdf_kdl_tree.hpp"
 
+namespace test_urdf_import_checks {
+
 namespace fs = std::filesystem;
 using namespace tripodyn::test;
 
@@ -256,3 +258,5 @@ TEST_CASE("a model file with a second YAML document is refused, the second broke
     CHECK(r.err.find("error: a second YAML document ('---' or '...' ends the first): a model file is one document") != std::string::npos);
   }
 }
+
+}  // namespace test_urdf_import_checks

@@ -21,6 +21,8 @@
 #include "ulps.hpp"
 #include "urdf_kdl_tree.hpp"
 
+namespace test_urdf_odd_arm {
+
 using namespace tripodyn;
 using Arm = models::odd_arm;
 
@@ -65,3 +67,5 @@ TEST_CASE("odd_arm.urdf compiled: gathered trig within 1 ulp, dynamics equal KDL
     CHECK(rel_err(g, peer.gravity(qx)) < 1e-10);
   }
 }
+
+}  // namespace test_urdf_odd_arm

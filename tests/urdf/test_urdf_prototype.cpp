@@ -22,6 +22,8 @@
 #include "tripod15.hpp"
 #include "urdf_kdl_tree.hpp"
 
+namespace test_urdf_prototype {
+
 using namespace tripodyn;
 
 namespace {
@@ -80,3 +82,5 @@ TEST_CASE("prototype.urdf imported = tripod15 with --set of the prototype's numb
     CHECK(rel_err(imported.g, peer.gravity(qx)) < 1e-10);
   }
 }
+
+}  // namespace test_urdf_prototype

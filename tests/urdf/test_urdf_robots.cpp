@@ -35,6 +35,8 @@
 #include "tripodyn/forward_dynamics.hpp"
 #include "urdf_kdl_tree.hpp"
 
+namespace test_urdf_robots {
+
 using namespace tripodyn;
 
 namespace {
@@ -246,3 +248,5 @@ TEST_CASE("romeo's generated source: no function longer than 5 000 statements", 
   CHECK(longest <= 5000);
   CHECK(parted == 2);  // inverse_dynamics_derivatives and coriolis_matrix
 }
+
+}  // namespace test_urdf_robots
