@@ -23,22 +23,15 @@ target_compile_options(tripodyn_runtime_tests PRIVATE -Wall -Wextra)
 # must then differ between the files).
 set_target_properties(tripodyn_runtime_tests PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
-# Replaces the global operator new to count allocations: its own executable.
-tripodyn_add_test(tripodyn_runtime_noalloc_tests
-  SOURCES test_no_allocation.cpp
-  LIBS tripodyn_runtime)
-target_compile_options(tripodyn_runtime_noalloc_tests PRIVATE -Wall -Wextra)
-
-# The algorithm entry points (tripodyn.hpp) on the generated models.
-tripodyn_add_test(tripodyn_runtime_algorithm_tests
-  SOURCES test_algorithms.cpp
+# The runtime's other tests, one executable (tripodyn_add_test_suite), which replaces the global
+# operator new to count allocations (test_no_allocation.cpp; the other files do not mind).
+tripodyn_add_test_suite(tripodyn_runtime_suite
   LIBS tripodyn_runtime tripodyn_model_leg3 tripodyn_model_pendulum2 tripodyn_model_tripod15
-       tripodyn_model_tripod12 tripodyn_model_semisimple)
-target_compile_options(tripodyn_runtime_algorithm_tests PRIVATE -Wall -Wextra)
-target_include_directories(tripodyn_runtime_algorithm_tests PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime_models)
-
-# The atomic output file of the CLI and the viewer (tripodyn/atomic_file.hpp).
-tripodyn_add_test(tripodyn_atomic_file_tests
-  SOURCES test_atomic_file.cpp
-  LIBS tripodyn_runtime)
-target_compile_options(tripodyn_atomic_file_tests PRIVATE -Wall -Wextra)
+       tripodyn_model_tripod12 tripodyn_model_semisimple
+  PART tripodyn_runtime_noalloc_tests SOURCES test_no_allocation.cpp
+  # the algorithm entry points (tripodyn.hpp) on the generated models
+  PART tripodyn_runtime_algorithm_tests SOURCES test_algorithms.cpp
+  # the atomic output file of the CLI and the viewer (tripodyn/atomic_file.hpp)
+  PART tripodyn_atomic_file_tests SOURCES test_atomic_file.cpp)
+target_compile_options(tripodyn_runtime_suite PRIVATE -Wall -Wextra)
+target_include_directories(tripodyn_runtime_suite PRIVATE ${PROJECT_SOURCE_DIR}/tests/runtime_models)

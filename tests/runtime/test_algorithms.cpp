@@ -13,6 +13,8 @@
 #include "tripodyn/tripodyn.hpp"
 #include "same_bits.hpp"
 
+namespace test_algorithms {
+
 using namespace tripodyn;
 using namespace tripodyn::rtm;
 
@@ -216,3 +218,5 @@ TEMPLATE_TEST_CASE("the cache is not public; data.D is D or untouched", "[algori
   CHECK(data.evaluations.mass_matrix == 2);
   CHECK(data.evaluations.factorizations == 1);
 }
+
+}  // namespace test_algorithms

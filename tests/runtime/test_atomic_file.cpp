@@ -17,6 +17,8 @@
 #include "tripodyn/atomic_file.hpp"
 #include "tripodyn/viewer/atomic_write.hpp"
 
+namespace test_atomic_file {
+
 namespace fs = std::filesystem;
 using tripodyn::AtomicFile;
 using tripodyn::test::slurp;
@@ -114,3 +116,5 @@ TEST_CASE("viewer::write_file_atomically: AtomicFile's failures as the viewer's 
   }
   CHECK(files_in(dir.path) == std::set<std::string>{"page.html"});
 }
+
+}  // namespace test_atomic_file

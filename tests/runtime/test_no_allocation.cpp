@@ -17,6 +17,8 @@
 #include "tripodyn/impact.hpp"
 #include "tripodyn/simulate.hpp"
 
+namespace test_no_allocation {
+
 
 using namespace tripodyn;
 using namespace tripodyn::testing;
@@ -73,3 +75,5 @@ TEST_CASE("simulate allocates nothing, including singularity detection", "[noall
   }
   CHECK(sum != 0.0);
 }
+
+}  // namespace test_no_allocation
