@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # The main job on a fresh Debian 12 machine: install the dependencies, build
-# (which regenerates generated/ from models/), check the generated code, and
-# run a demo of the bundled models. Plots and trajectories go to build/demo/.
+# the two programs (which regenerates generated/ from models/), check the
+# generated code, and run a demo of the bundled models. Plots and
+# trajectories go to build/demo/. scripts/test.sh builds the rest.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 ./scripts/install-deps.sh
-./scripts/build.sh
+./scripts/build.sh tripodyn-gen tripodyn
 ./build/generator/tripodyn-gen --quiet --check generated/ models/*.yaml && echo "generated/ matches models/ (tripodyn-gen --check)"
 
 T=./build/runtime/cli/tripodyn
