@@ -57,6 +57,16 @@ add_library(tripodyn_gen_lib STATIC
 target_include_directories(tripodyn_gen_lib PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(tripodyn_gen_lib PUBLIC PkgConfig::GINAC yaml-cpp fmt::fmt PRIVATE PkgConfig::TINYXML)
 target_compile_options(tripodyn_gen_lib PRIVATE -Wall -Wextra)
+# Each stage's files compiled as one unity unit (parse, derive, optimise, emit, urdf): the headers and
+# the templates they share are compiled once a stage, not once a file. Names in the anonymous
+# namespaces of a stage's files must therefore differ.
+set_target_properties(tripodyn_gen_lib PROPERTIES UNITY_BUILD ON UNITY_BUILD_MODE GROUP)
+get_target_property(gen_sources tripodyn_gen_lib SOURCES)
+foreach(source ${gen_sources})
+  if(source MATCHES "^src/([a-z]+)/")
+    set_source_files_properties(${source} PROPERTIES UNITY_GROUP ${CMAKE_MATCH_1})
+  endif()
+endforeach()
 # GiNaC, yaml-cpp and fmt parsed once for the library's files, not in each
 target_precompile_headers(tripodyn_gen_lib PRIVATE
   <ginac/ginac.h> <yaml-cpp/yaml.h> <fmt/format.h> <algorithm> <map> <optional> <set> <sstream> <string> <vector>)

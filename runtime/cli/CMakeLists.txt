@@ -43,6 +43,8 @@ target_compile_definitions(tripodyn_cli_core PUBLIC TRIPODYN_THREE_JS_DIR="${TRI
 target_link_libraries(tripodyn_cli_core PUBLIC
   tripodyn_runtime fmt::fmt nlohmann_json::nlohmann_json Eigen3::Eigen)
 target_compile_options(tripodyn_cli_core PRIVATE -Wall -Wextra)
+# one unity unit, as the commands below: fmt, nlohmann-json and Eigen compiled once for its files
+set_target_properties(tripodyn_cli_core PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 0)
 
 # The figures of `tripodyn reproduce`: one file a figure under figures/,
 # each registering itself (figures/figure_registry.hpp). Listed by a glob so

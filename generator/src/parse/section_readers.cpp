@@ -621,7 +621,10 @@ void ModelReader::read_functions(const YAML::Node& n) {
   if (!n) return;
   if (!expect_seq(n, "functions")) return;
   std::string known;
-  for (const auto f : kGeneratedFunctions) known += (known.empty() ? "" : " ") + std::string(f);
+  for (const auto f : kGeneratedFunctions) {
+    if (!known.empty()) known += ' ';
+    known += f;
+  }
   if (n.size() == 0) {
     error(n, "functions: the list is empty; leave the key out to emit every function");
     return;

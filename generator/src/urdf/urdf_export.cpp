@@ -3,6 +3,8 @@
 
 #include "tripodyn/gen/urdf_export.hpp"
 
+#include "urdf_numbers.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -14,6 +16,8 @@
 
 namespace tripodyn::gen {
 namespace {
+
+using urdf_detail::number_text;
 
 /// A rigid transform: rotation R (row-major) and translation p.
 struct Transform {
@@ -40,7 +44,6 @@ struct Transform {
   }
 };
 
-std::string num(double v) { return v == 0 ? "0" : fmt::format("{}", v); }  // shortest round-trip text
 
 /// URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
 std::string origin(const Transform& T) {
@@ -55,8 +58,8 @@ std::string origin(const Transform& T) {
     yaw = 0;
     roll = R[2][0] < 0 ? std::atan2(R[0][1], R[1][1]) : std::atan2(-R[0][1], R[1][1]);
   }
-  return fmt::format("<origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>", num(T.p[0]), num(T.p[1]), num(T.p[2]), num(roll),
-                     num(pitch), num(yaw));
+  return fmt::format("<origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>", number_text(T.p[0]), number_text(T.p[1]), number_text(T.p[2]), number_text(roll),
+                     number_text(pitch), number_text(yaw));
 }
 
 double value(const GiNaC::ex& e, const GiNaC::exmap& defaults) {
@@ -70,7 +73,7 @@ double value(const GiNaC::ex& e, const GiNaC::exmap& defaults) {
 std::string xml_comment_safe(std::string text) {
   for (auto& c : text)
     if (static_cast<unsigned char>(c) < 0x20 || static_cast<unsigned char>(c) >= 0x7f) c = '?';
-  for (std::size_t at; (at = text.find("--")) != std::string::npos;) text.replace(at, 2, "-_");
+  for (std::size_t at; (at = text.find("--")) != std::string::npos;) text[at + 1] = '_';  // "--" -> "-_"
   return text;
 }
 
@@ -167,8 +170,8 @@ class UrdfWriter {
     const bool prismatic = step.kind == Step::Kind::Translation;
     joints_.push_back({k, fmt::format("  <joint name=\"{}\" type=\"{}\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    {}\n"
                                       "    <axis xyz=\"{} {} {}\"/>{}\n  </joint>\n",
-                                      name, prismatic ? "prismatic" : "continuous", parent, child, origin(T), num(axis[0]),
-                                      num(axis[1]), num(axis[2]),
+                                      name, prismatic ? "prismatic" : "continuous", parent, child, origin(T), number_text(axis[0]),
+                                      number_text(axis[1]), number_text(axis[2]),
                                       // URDF requires limits on a prismatic joint; the model has none
                                       prismatic ? "\n    <limit lower=\"-1e9\" upper=\"1e9\" effort=\"1e9\" velocity=\"1e9\"/>" : "")});
   }
@@ -178,8 +181,8 @@ class UrdfWriter {
     for (std::size_t i = 0; i < 9; ++i) I[i] = value(b.inertia[i], defaults_);
     return fmt::format("\n    <inertial>\n      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>\n      <mass value=\"{}\"/>\n"
                        "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>\n  ",
-                       num(value(b.com[0], defaults_)), num(value(b.com[1], defaults_)), num(value(b.com[2], defaults_)),
-                       num(value(b.mass, defaults_)), num(I[0]), num(I[1]), num(I[2]), num(I[4]), num(I[5]), num(I[8]));
+                       number_text(value(b.com[0], defaults_)), number_text(value(b.com[1], defaults_)), number_text(value(b.com[2], defaults_)),
+                       number_text(value(b.mass, defaults_)), number_text(I[0]), number_text(I[1]), number_text(I[2]), number_text(I[4]), number_text(I[5]), number_text(I[8]));
   }
 
   // A frame's one body is its link's inertial; several bodies each a link fixed to it.
@@ -226,7 +229,7 @@ class UrdfWriter {
                        "     tripodyn-gen reads back when it imports the file (other URDF readers ignore it). -->\n",
                        xml_comment_safe(spec_.file), spec_.name)
         << "<robot name=\"" << spec_.name << "\">\n"
-        << fmt::format("  <tripodyn gravity=\"{} {} {}\"/>\n", num(g[0]), num(g[1]), num(g[2]));
+        << fmt::format("  <tripodyn gravity=\"{} {} {}\"/>\n", number_text(g[0]), number_text(g[1]), number_text(g[2]));
     for (const auto& l : links_) {
       const auto in = inertial_of_.find(l);
       out << "  <link name=\"" << l << "\"" << (in == inertial_of_.end() ? "/>\n" : ">" + in->second + "</link>\n");

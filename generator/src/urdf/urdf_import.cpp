@@ -17,6 +17,7 @@
 
 #include "parse/model_reader.hpp"  // the format's name rules, limits and inertia test
 #include "tripodyn/gen/model_parser.hpp"
+#include "urdf_numbers.hpp"
 #include "tripodyn/gen/text_files.hpp"
 #include "urdf_inertia.hpp"
 #include "urdf_reader.hpp"
@@ -25,12 +26,6 @@ namespace tripodyn::gen {
 namespace {
 
 using namespace urdf_detail;
-
-/// Shortest text that reads back as the same double (decimal literals are exact in the model format).
-std::string num(double v) {
-  if (v == 0) return "0";
-  return fmt::format("{}", v);
-}
 
 /// A URDF name as a model-file name (docs/model-format.md, "Names"): other
 /// characters than letters, digits and _ become _, runs of _ one _, no _ in
@@ -69,14 +64,14 @@ void origin_steps(const Origin& o, std::vector<std::string>& steps) {
   const std::array<std::pair<const char*, double>, 6> all = {
       {{"tx", o.xyz[0]}, {"ty", o.xyz[1]}, {"tz", o.xyz[2]}, {"rz", o.rpy[2]}, {"ry", o.rpy[1]}, {"rx", o.rpy[0]}}};
   for (const auto& [key, v] : all)
-    if (v != 0) steps.push_back(fmt::format("{{{}: {}}}", key, num(v)));
+    if (v != 0) steps.push_back(fmt::format("{{{}: {}}}", key, number_text(v)));
 }
 
 /// sign * q + offset as an expression of the model format.
 std::string amount(const std::string& q, double sign, double offset) {
   std::string s = (sign < 0 ? "-" : "") + q;
-  if (offset > 0) s += " + " + num(offset);
-  if (offset < 0) s += " - " + num(-offset);
+  if (offset > 0) s += " + " + number_text(offset);
+  if (offset < 0) s += " - " + number_text(-offset);
   return s;
 }
 
@@ -94,11 +89,11 @@ void motion_steps(char kind, const std::array<double, 3>& a, const std::string& 
     }
   }
   const double phi = std::atan2(a[1], a[0]), theta = std::acos(std::clamp(a[2], -1.0, 1.0));
-  steps.push_back(fmt::format("{{rz: {}}}", num(phi)));
-  steps.push_back(fmt::format("{{ry: {}}}", num(theta)));
+  steps.push_back(fmt::format("{{rz: {}}}", number_text(phi)));
+  steps.push_back(fmt::format("{{ry: {}}}", number_text(theta)));
   steps.push_back(fmt::format("{{{}z: {}}}", kind, amount(q, sign, offset)));
-  steps.push_back(fmt::format("{{ry: {}}}", num(-theta)));
-  steps.push_back(fmt::format("{{rz: {}}}", num(-phi)));
+  steps.push_back(fmt::format("{{ry: {}}}", number_text(-theta)));
+  steps.push_back(fmt::format("{{rz: {}}}", number_text(-phi)));
 }
 
 /// The model reader's reason why a tensor is no rigid body's, for a URDF link.
@@ -256,7 +251,7 @@ bool Importer::coordinates() {
     if ((x.type == "prismatic") != (y.type == "prismatic"))
       return error(m.where, what + ": one slides and the other turns, and a coordinate is either an angle or a length");
     if (m.multiplier != 1 && m.multiplier != -1)
-      return error(m.where, what + " with multiplier " + num(m.multiplier) +
+      return error(m.where, what + " with multiplier " + number_text(m.multiplier) +
                                 ": a model coordinate drives a joint as +q or -q (docs/model-format.md, the rules on coordinates)");
     coordinate_of_[j] = {coordinate_of_[of->second].name, m.multiplier, m.offset};
   }
@@ -355,15 +350,15 @@ bool Importer::bodies() {
     const Mat3& I = b.inertia;
     std::string inertia;
     if (I[1] == 0 && I[2] == 0 && I[5] == 0) {
-      if (!zero_tensor) inertia = fmt::format(", inertia: {{diag: [{}, {}, {}]}}", num(I[0]), num(I[4]), num(I[8]));
+      if (!zero_tensor) inertia = fmt::format(", inertia: {{diag: [{}, {}, {}]}}", number_text(I[0]), number_text(I[4]), number_text(I[8]));
     } else {
-      inertia = fmt::format(", inertia: [[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", num(I[0]), num(I[1]), num(I[2]), num(I[1]), num(I[4]),
-                            num(I[5]), num(I[2]), num(I[5]), num(I[8]));
+      inertia = fmt::format(", inertia: [[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", number_text(I[0]), number_text(I[1]), number_text(I[2]), number_text(I[1]), number_text(I[4]),
+                            number_text(I[5]), number_text(I[2]), number_text(I[5]), number_text(I[8]));
     }
     const std::string name = identifier(links[l].name);
     origin_of[name] = links[l].inertial ? links[l].inertial->where : links[l].where;
-    body_lines_.push_back(fmt::format("  - {{name: {}, frame: {}, mass: {}, com: [{}, {}, {}]{}{}}}", name, frame_of_[l], num(b.mass),
-                                      num(b.com[0]), num(b.com[1]), num(b.com[2]), inertia,
+    body_lines_.push_back(fmt::format("  - {{name: {}, frame: {}, mass: {}, com: [{}, {}, {}]{}{}}}", name, frame_of_[l], number_text(b.mass),
+                                      number_text(b.com[0]), number_text(b.com[1]), number_text(b.com[2]), inertia,
                                       why.empty() && b.mass > 0 ? "" : ", unchecked: true"));
   }
   if (body_lines_.empty()) return error(robot_.root_where, "no link that moves has an <inertial> with a mass: a model needs a body");
@@ -385,10 +380,10 @@ std::string Importer::write() const {
   std::array<double, 3> g = {0, 0, -options_.gravity};
   if (robot_.gravity) g = *robot_.gravity;
   if (g[0] == 0 && g[1] == 0) {
-    y << "parameters:\n  g: {value: " << num(-g[2]) << ", doc: gravity" << (robot_.gravity ? "" : " (URDF does not give it)") << "}\n";
+    y << "parameters:\n  g: {value: " << number_text(-g[2]) << ", doc: gravity" << (robot_.gravity ? "" : " (URDF does not give it)") << "}\n";
     y << "gravity: [0, 0, -g]\n";
   } else {
-    y << "gravity: [" << num(g[0]) << ", " << num(g[1]) << ", " << num(g[2]) << "]\n";
+    y << "gravity: [" << number_text(g[0]) << ", " << number_text(g[1]) << ", " << number_text(g[2]) << "]\n";
   }
   y << "coordinates:\n";
   for (const auto& c : coordinate_lines_) y << c << "\n";
