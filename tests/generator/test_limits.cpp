@@ -136,7 +136,7 @@ TEST_CASE("lengths and depths: at the limit accepted, one beyond refused", "[par
 TEST_CASE("the largest model the limits allow parses", "[parser][limits]") { CHECK(errors(largest()) == ""); }
 
 // Hidden (minutes of derivation): run it by hand, timed from outside, e.g.
-//   /usr/bin/time -v build/tests/generator/tripodyn_limits_tests "[largest]"
+//   /usr/bin/time -v build/tests/generator/tripodyn_generator_tests "[largest]"
 // docs/model-format.md ("Limits") has the measured time and memory.
 TEST_CASE("the largest model the limits allow is generated", "[.][largest]") {
   tripodyn::test::TempDir scratch;

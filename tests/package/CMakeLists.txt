@@ -6,4 +6,5 @@ add_test(NAME tripodyn_package_test
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_and_rebuild.sh
           ${PROJECT_SOURCE_DIR} ${PROJECT_BINARY_DIR} ${CMAKE_GENERATOR} ${CMAKE_CXX_COMPILER}
           "$<$<BOOL:${TRIPODYN_BUILD_PYTHON}>:${Python3_EXECUTABLE}>")
-set_tests_properties(tripodyn_package_test PROPERTIES LABELS "package;slow" TIMEOUT 900)
+# COST: a fresh build's ctest, which has no timings of its own yet, starts the longest tests first
+set_tests_properties(tripodyn_package_test PROPERTIES LABELS "package;slow" TIMEOUT 900 COST 60)

@@ -6,5 +6,6 @@ if(TRIPODYN_BUILD_PYTHON)
   set_tests_properties(tripodyn_python_tests PROPERTIES
     WORKING_DIRECTORY ${PROJECT_SOURCE_DIR}
     LABELS python
+    COST 60  # started first by a fresh build's ctest (tests/package/CMakeLists.txt)
     ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;TRIPODYN_CLI=$<TARGET_FILE:tripodyn>;PYTHONDONTWRITEBYTECODE=1")
 endif()
