@@ -51,10 +51,11 @@ endfunction()
 #   PART ...)
 # Several test files in one executable, compiled as one unity unit: the
 # runtime's templates, Eigen's and Catch2's code they instantiate are
-# compiled once, not once a file (about 40 % of the files' CPU). Each file's
+# compiled once, not once a file (a quarter to a half of the files' CPU). Each file's
 # code is therefore in a namespace named after the file. Each PART is one
 # ctest test, which runs its files' test cases (Catch2's file names as tags,
-# `-#`), so that ctest still runs them in parallel with their own timeouts.
+# `-#`), so that ctest still runs them in parallel with their own timeouts;
+# <executable>_parts_cover_all checks that every test case is in a part.
 # CLI: the tests run the `tripodyn` program, whose path they get as TRIPODYN_EXE.
 function(tripodyn_add_test_suite exe)
   set(libs "")
@@ -91,14 +92,19 @@ function(tripodyn_add_test_suite exe)
     target_compile_definitions(${exe} PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
     add_dependencies(${exe} tripodyn)
   endif()
+  set(all_parts "")
   foreach(part ${parts})
     string(JOIN "," filter ${part_${part}_files})
+    list(APPEND all_parts ${filter})
     add_test(NAME ${part} COMMAND ${exe} "-#" "${filter}" --use-colour no)
     set_tests_properties(${part} PROPERTIES WORKING_DIRECTORY ${PROJECT_SOURCE_DIR} TIMEOUT ${part_${part}_timeout})
     if(part_${part}_labels)
       set_tests_properties(${part} PROPERTIES LABELS "${part_${part}_labels}")
     endif()
   endforeach()
+  string(JOIN "," all_parts ${all_parts})
+  add_test(NAME ${exe}_parts_cover_all
+    COMMAND ${PROJECT_SOURCE_DIR}/tests/support/suite_parts_cover.sh $<TARGET_FILE:${exe}> "${all_parts}")
 endfunction()
 
 # tripodyn_add_cli_test(<name> SOURCES <files...> LIBS <targets...> TIMEOUT <s> [LABELS <labels...>]):
