@@ -107,20 +107,6 @@ function(tripodyn_add_test_suite exe)
     COMMAND ${PROJECT_SOURCE_DIR}/tests/support/suite_parts_cover.sh $<TARGET_FILE:${exe}> "${all_parts}")
 endfunction()
 
-# tripodyn_add_cli_test(<name> SOURCES <files...> LIBS <targets...> TIMEOUT <s> [LABELS <labels...>]):
-# a test of the `tripodyn` program itself, whose path it gets as TRIPODYN_EXE.
-function(tripodyn_add_cli_test name)
-  cmake_parse_arguments(T "" "TIMEOUT" "SOURCES;LIBS;LABELS" ${ARGN})
-  tripodyn_add_test(${name} SOURCES ${T_SOURCES} LIBS ${T_LIBS})
-  target_compile_definitions(${name} PRIVATE TRIPODYN_EXE="$<TARGET_FILE:tripodyn>")
-  add_dependencies(${name} tripodyn)
-  target_compile_options(${name} PRIVATE -Wall -Wextra)
-  set_tests_properties(${name} PROPERTIES TIMEOUT ${T_TIMEOUT})
-  if(T_LABELS)
-    set_tests_properties(${name} PROPERTIES LABELS "${T_LABELS}")
-  endif()
-endfunction()
-
 foreach(area generator runtime hybrid peers models runtime_models analysis cli urdf controller package cmake python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
