@@ -26,7 +26,6 @@
 
 namespace test_cli_gait {
 
-
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif

@@ -25,7 +25,6 @@
 
 namespace test_viewer {
 
-
 #ifndef TRIPODYN_EXE
 #error "TRIPODYN_EXE must name the tripodyn binary"
 #endif

@@ -16,7 +16,6 @@
 
 namespace test_hybrid_no_allocation {
 
-
 using namespace tripodyn;
 using namespace tripodyn::testing;
 

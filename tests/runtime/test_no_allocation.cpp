@@ -19,7 +19,6 @@
 
 namespace test_no_allocation {
 
-
 using namespace tripodyn;
 using namespace tripodyn::testing;
 using T12 = telescopic_tripod12;
