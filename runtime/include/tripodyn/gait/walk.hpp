@@ -118,9 +118,12 @@ struct StepFrame {
   Eigen::Vector2d origin = Eigen::Vector2d::Zero();
   double yaw = 0.0;
 
-  void to_step(Vector<M>& q, Vector<M>& qd) const {
+  /// Step k's chart (turns = k mod 3) at its start: the robot's state (q, q̇), which becomes the step's.
+  static StepFrame enter(int turns, Vector<M>& q, Vector<M>& qd) {
     for (int i = 0; i < turns; ++i) relabel<M>(q, qd);
-    move_world<M>(q, qd, origin, yaw);
+    const StepFrame frame{turns, q.template head<2>(), q(3)};
+    move_world<M>(q, qd, frame.origin, frame.yaw);
+    return frame;
   }
   /// Back to the robot's: relabelled 3 − turns more times (three are the identity); the yaw taken on the
   /// branch nearest `yaw_near` (the relabelling's Euler angles are in (−π, π], the robot's path is not).
@@ -237,12 +240,8 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
   if (opt.min_height >= 0.0) ho.min_height = opt.min_height;
   for (int k = 0; k < steps; ++k) {
     // the step's frame: the start relabelled, the world moved so that the platform is over the origin with yaw 0
-    detail::StepFrame<M> frame{k % 3};
     Vector<M> qs = res.q, qds = res.qd;
-    for (int i = 0; i < frame.turns; ++i) relabel<M>(qs, qds);
-    frame.origin = qs.template head<2>();
-    frame.yaw = qs(3);
-    detail::move_world<M>(qs, qds, frame.origin, frame.yaw);
+    const auto frame = detail::StepFrame<M>::enter(k % 3, qs, qds);
     const StepParameters& nominal =
         opt.step_cycle.empty() ? opt.params : opt.step_cycle[static_cast<std::size_t>(k) % opt.step_cycle.size()];
     WalkStepStart<M> start{k, res.t, detail::robot_foot(2, frame.turns), section_chart<M>(qs, qds), nominal};
@@ -272,12 +271,14 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
     };
     auto r = tripodyn::detail::simulate_hybrid_run(data, qs, qds, Mode<M>::all(), control, res.t,
                                                    res.t + step_end_time(start.params), observe, ho);
-    for (const auto& e : r.events) {
-      HybridEvent<M> robot_event = e;
+    const bool is_step = is_one_step<M>(r.events);  // in the step's chart: its foot C, the robot's kick foot
+    HybridEvent<M> landing;  // the step's touchdown, the robot's
+    for (std::size_t i = 0; i < r.events.size(); ++i) {
+      HybridEvent<M> robot_event = r.events[i];
       frame.to_robot(robot_event, yaw_near);
       observer.on_event(k, robot_event);
+      if (i == 1) landing = robot_event;
     }
-    const bool is_step = is_one_step<M>(r.events);  // in the step's chart: its foot C, the robot's kick foot
     if (stopped_by_caller) return res.reason = "stopped by the caller", res.t = r.t, res;
     if (!r.ok() && r.status != Status::event_budget_exhausted) {
       static_cast<Outcome&>(res) = r;
@@ -294,11 +295,9 @@ WalkResult<M> walk(const Vector<M>& q0, const Vector<M>& qd0, int steps, const W
       res.t = r.t;
       return res;
     }
-    const auto& land = r.events[1];
-    res.t = land.t;
-    res.q = land.q;
-    res.qd = land.qd_after;
-    frame.to_robot(res.q, res.qd, yaw_near);
+    res.t = landing.t;
+    res.q = landing.q;
+    res.qd = landing.qd_after;
     ++res.steps_walked;
   }
   return res;
