@@ -31,6 +31,13 @@ if(TRIPODYN_SANITIZE)
   add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
 endif()
 
+# g++ collects its garbage only past 1 GiB: the runtime's and Eigen's
+# templates make a file allocate several GiB, and the collections cost 3-5 %
+# of its CPU (docs/build-time.md). Same object files; about 250 MB more a job.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  add_compile_options(--param=ggc-min-expand=100 --param=ggc-min-heapsize=1048576)
+endif()
+
 # generator/ and tests/ use precompiled headers: ccache caches a file that
 # includes one only with these settings (otherwise it compiles it every time)
 if(CMAKE_CXX_COMPILER_LAUNCHER MATCHES "ccache$")

@@ -147,7 +147,9 @@ TEST_CASE("a body more keeps the name of every term it leaves as it was", "[gene
   const fs::path b = generate_variant(scratch.path / "b", "\n\ncontacts:", kKneeMasses + "\ncontacts:");
   const auto before = named_terms(slurp(a / "tripod15.cpp")), after = named_terms(slurp(b / "tripod15.cpp"));
   int kept = 0;
-  for (const auto& [expression, name] : before) {
+  for (const auto& term : before) {
+    const std::string& expression = term.first;
+    const std::string& name = term.second;
     const auto [first, last] = after.equal_range(expression);
     if (first == last) continue;  // a term the body changes
     INFO(name << " = " << expression);

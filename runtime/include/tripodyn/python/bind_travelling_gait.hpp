@@ -36,9 +36,10 @@ inline gait::TravelOptions travel_options(const py::kwargs& options) {
   GaitOptions o;  // the base step and Newton's options, read as find_gait reads them
   o.step = t.base;
   o.newton = t.newton;
-  for (const auto& [key, value] : options) {
+  for (const auto& item : options) {
+    const py::handle value = item.second;
     if (value.is_none()) continue;
-    const std::string k = py::str(key);
+    const std::string k = py::str(item.first);
     const auto number = [&] { return finite_number(option_value<double>(value, f, k, "a number"), k.c_str()); };
     if (k == "step_length") {  // the ranges of `tripodyn gait --travel`, --travel-direction
       t.step_length = number();

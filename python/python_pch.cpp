@@ -1,0 +1,1 @@
+// Empty: the target that makes the Python modules' precompiled header (CMakeLists.txt).
