@@ -38,25 +38,6 @@ foreach(model ${TRIPODYN_BUILT_MODELS} tripod15_rt)
 endforeach()
 set(TRIPODYN_PYTHON_MODULES ${TRIPODYN_PYTHON_MODULES} PARENT_SCOPE)
 
-# pybind11's, numpy's and the bindings' headers, parsed once for all the modules: one precompiled
-# header (GCC; about 6 of a module's 15 s of CPU is parsing them). Its target compiles as a module does.
-if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
-  add_library(tripodyn_python_pch OBJECT python_pch.cpp)
-  target_link_libraries(tripodyn_python_pch PRIVATE tripodyn_runtime pybind11::headers Python3::Module)
-  target_compile_options(tripodyn_python_pch PRIVATE $<$<CONFIG:Release>:-O2> -Wall -Wextra)
-  if(TRIPODYN_THREE_JS_DIR)
-    target_compile_definitions(tripodyn_python_pch PRIVATE TRIPODYN_THREE_JS_DIR="${TRIPODYN_THREE_JS_DIR}")
-  endif()
-  set_target_properties(tripodyn_python_pch PROPERTIES POSITION_INDEPENDENT_CODE ON
-                        CXX_VISIBILITY_PRESET hidden VISIBILITY_INLINES_HIDDEN ON)
-  target_precompile_headers(tripodyn_python_pch PRIVATE
-    <pybind11/pybind11.h> <pybind11/numpy.h> <pybind11/stl.h> <pybind11/complex.h> <Eigen/Dense>
-    "${PROJECT_SOURCE_DIR}/runtime/include/tripodyn/tripodyn.hpp")
-  foreach(module ${TRIPODYN_PYTHON_MODULES})
-    target_precompile_headers(${module} REUSE_FROM tripodyn_python_pch)
-  endforeach()
-endif()
-
 # lib/python3.X/dist-packages on Debian (where its python3 looks under /usr/local and /usr), site-packages elsewhere
 execute_process(COMMAND "${Python3_EXECUTABLE}" -c
   "import sysconfig; v = sysconfig.get_python_version(); p = sysconfig.get_path('platlib'); print(f'lib/python{v}/' + ('dist-packages' if 'dist-packages' in p else 'site-packages'))"

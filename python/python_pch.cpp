@@ -1,1 +1,0 @@
-// Empty: the target that makes the Python modules' precompiled header (CMakeLists.txt).
