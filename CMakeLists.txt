@@ -33,7 +33,7 @@ endif()
 
 # g++ collects its garbage only past 1 GiB: the runtime's and Eigen's
 # templates make a file allocate several GiB, and the collections cost 3-5 %
-# of its CPU (docs/build-time.md). Same object files; about 250 MB more a job.
+# of its CPU compiled alone (docs/build-time.md). Same object files; about 250 MB more a job.
 if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
   add_compile_options(--param=ggc-min-expand=100 --param=ggc-min-heapsize=1048576)
 endif()

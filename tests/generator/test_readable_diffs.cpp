@@ -147,7 +147,7 @@ TEST_CASE("a body more keeps the name of every term it leaves as it was", "[gene
   const fs::path b = generate_variant(scratch.path / "b", "\n\ncontacts:", kKneeMasses + "\ncontacts:");
   const auto before = named_terms(slurp(a / "tripod15.cpp")), after = named_terms(slurp(b / "tripod15.cpp"));
   int kept = 0;
-  for (const auto& term : before) {
+  for (const auto& term : before) {  // not `[expression, name]`: clang 14's lambdas cannot capture a structured binding
     const std::string& expression = term.first;
     const std::string& name = term.second;
     const auto [first, last] = after.equal_range(expression);

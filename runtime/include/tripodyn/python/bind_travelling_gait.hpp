@@ -36,7 +36,7 @@ inline gait::TravelOptions travel_options(const py::kwargs& options) {
   GaitOptions o;  // the base step and Newton's options, read as find_gait reads them
   o.step = t.base;
   o.newton = t.newton;
-  for (const auto& item : options) {
+  for (const auto& item : options) {  // not `[key, value]`: clang 14's lambdas cannot capture a structured binding
     const py::handle value = item.second;
     if (value.is_none()) continue;
     const std::string k = py::str(item.first);
