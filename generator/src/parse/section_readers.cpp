@@ -2,6 +2,9 @@
 // coordinates, gravity, frames, bodies, contacts, pinned_contacts), and the
 // field readers they share. Each reports its mistakes and keeps going.
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
 #include <algorithm>
 
 #include "model_reader.hpp"
@@ -620,11 +623,7 @@ void ModelReader::read_posture(const YAML::Node& n) {
 void ModelReader::read_functions(const YAML::Node& n) {
   if (!n) return;
   if (!expect_seq(n, "functions")) return;
-  std::string known;
-  for (const auto f : kGeneratedFunctions) {
-    if (!known.empty()) known += ' ';
-    known += f;
-  }
+  const std::string known = fmt::format("{}", fmt::join(kGeneratedFunctions, " "));
   if (n.size() == 0) {
     error(n, "functions: the list is empty; leave the key out to emit every function");
     return;

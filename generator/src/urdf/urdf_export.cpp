@@ -18,6 +18,7 @@ namespace tripodyn::gen {
 namespace {
 
 using urdf_detail::number_text;
+using urdf_detail::numbers_text;
 
 /// A rigid transform: rotation R (row-major) and translation p.
 struct Transform {
@@ -44,7 +45,6 @@ struct Transform {
   }
 };
 
-
 /// URDF's rpy: R = Rz(yaw) Ry(pitch) Rx(roll).
 std::string origin(const Transform& T) {
   const auto& R = T.R;
@@ -58,8 +58,8 @@ std::string origin(const Transform& T) {
     yaw = 0;
     roll = R[2][0] < 0 ? std::atan2(R[0][1], R[1][1]) : std::atan2(-R[0][1], R[1][1]);
   }
-  return fmt::format("<origin xyz=\"{} {} {}\" rpy=\"{} {} {}\"/>", number_text(T.p[0]), number_text(T.p[1]), number_text(T.p[2]), number_text(roll),
-                     number_text(pitch), number_text(yaw));
+  return fmt::format("<origin xyz=\"{}\" rpy=\"{}\"/>", numbers_text({T.p[0], T.p[1], T.p[2]}, " "),
+                     numbers_text({roll, pitch, yaw}, " "));
 }
 
 double value(const GiNaC::ex& e, const GiNaC::exmap& defaults) {
@@ -169,9 +169,9 @@ class UrdfWriter {
     axis[static_cast<std::size_t>(step.axis)] = sign;
     const bool prismatic = step.kind == Step::Kind::Translation;
     joints_.push_back({k, fmt::format("  <joint name=\"{}\" type=\"{}\">\n    <parent link=\"{}\"/>\n    <child link=\"{}\"/>\n    {}\n"
-                                      "    <axis xyz=\"{} {} {}\"/>{}\n  </joint>\n",
-                                      name, prismatic ? "prismatic" : "continuous", parent, child, origin(T), number_text(axis[0]),
-                                      number_text(axis[1]), number_text(axis[2]),
+                                      "    <axis xyz=\"{}\"/>{}\n  </joint>\n",
+                                      name, prismatic ? "prismatic" : "continuous", parent, child, origin(T),
+                                      numbers_text({axis[0], axis[1], axis[2]}, " "),
                                       // URDF requires limits on a prismatic joint; the model has none
                                       prismatic ? "\n    <limit lower=\"-1e9\" upper=\"1e9\" effort=\"1e9\" velocity=\"1e9\"/>" : "")});
   }
@@ -179,10 +179,11 @@ class UrdfWriter {
   std::string inertial(const Body& b) const {
     std::array<double, 9> I{};
     for (std::size_t i = 0; i < 9; ++i) I[i] = value(b.inertia[i], defaults_);
-    return fmt::format("\n    <inertial>\n      <origin xyz=\"{} {} {}\" rpy=\"0 0 0\"/>\n      <mass value=\"{}\"/>\n"
+    return fmt::format("\n    <inertial>\n      <origin xyz=\"{}\" rpy=\"0 0 0\"/>\n      <mass value=\"{}\"/>\n"
                        "      <inertia ixx=\"{}\" ixy=\"{}\" ixz=\"{}\" iyy=\"{}\" iyz=\"{}\" izz=\"{}\"/>\n    </inertial>\n  ",
-                       number_text(value(b.com[0], defaults_)), number_text(value(b.com[1], defaults_)), number_text(value(b.com[2], defaults_)),
-                       number_text(value(b.mass, defaults_)), number_text(I[0]), number_text(I[1]), number_text(I[2]), number_text(I[4]), number_text(I[5]), number_text(I[8]));
+                       numbers_text({value(b.com[0], defaults_), value(b.com[1], defaults_), value(b.com[2], defaults_)}, " "),
+                       number_text(value(b.mass, defaults_)), number_text(I[0]), number_text(I[1]), number_text(I[2]),
+                       number_text(I[4]), number_text(I[5]), number_text(I[8]));
   }
 
   // A frame's one body is its link's inertial; several bodies each a link fixed to it.
@@ -229,7 +230,7 @@ class UrdfWriter {
                        "     tripodyn-gen reads back when it imports the file (other URDF readers ignore it). -->\n",
                        xml_comment_safe(spec_.file), spec_.name)
         << "<robot name=\"" << spec_.name << "\">\n"
-        << fmt::format("  <tripodyn gravity=\"{} {} {}\"/>\n", number_text(g[0]), number_text(g[1]), number_text(g[2]));
+        << fmt::format("  <tripodyn gravity=\"{}\"/>\n", numbers_text({g[0], g[1], g[2]}, " "));
     for (const auto& l : links_) {
       const auto in = inertial_of_.find(l);
       out << "  <link name=\"" << l << "\"" << (in == inertial_of_.end() ? "/>\n" : ">" + in->second + "</link>\n");

@@ -17,9 +17,9 @@
 
 #include "parse/model_reader.hpp"  // the format's name rules, limits and inertia test
 #include "tripodyn/gen/model_parser.hpp"
-#include "urdf_numbers.hpp"
 #include "tripodyn/gen/text_files.hpp"
 #include "urdf_inertia.hpp"
+#include "urdf_numbers.hpp"
 #include "urdf_reader.hpp"
 
 namespace tripodyn::gen {
@@ -350,15 +350,15 @@ bool Importer::bodies() {
     const Mat3& I = b.inertia;
     std::string inertia;
     if (I[1] == 0 && I[2] == 0 && I[5] == 0) {
-      if (!zero_tensor) inertia = fmt::format(", inertia: {{diag: [{}, {}, {}]}}", number_text(I[0]), number_text(I[4]), number_text(I[8]));
+      if (!zero_tensor) inertia = fmt::format(", inertia: {{diag: [{}]}}", numbers_text({I[0], I[4], I[8]}, ", "));
     } else {
-      inertia = fmt::format(", inertia: [[{}, {}, {}], [{}, {}, {}], [{}, {}, {}]]", number_text(I[0]), number_text(I[1]), number_text(I[2]), number_text(I[1]), number_text(I[4]),
-                            number_text(I[5]), number_text(I[2]), number_text(I[5]), number_text(I[8]));
+      inertia = fmt::format(", inertia: [[{}], [{}], [{}]]", numbers_text({I[0], I[1], I[2]}, ", "),
+                            numbers_text({I[1], I[4], I[5]}, ", "), numbers_text({I[2], I[5], I[8]}, ", "));
     }
     const std::string name = identifier(links[l].name);
     origin_of[name] = links[l].inertial ? links[l].inertial->where : links[l].where;
-    body_lines_.push_back(fmt::format("  - {{name: {}, frame: {}, mass: {}, com: [{}, {}, {}]{}{}}}", name, frame_of_[l], number_text(b.mass),
-                                      number_text(b.com[0]), number_text(b.com[1]), number_text(b.com[2]), inertia,
+    body_lines_.push_back(fmt::format("  - {{name: {}, frame: {}, mass: {}, com: [{}]{}{}}}", name, frame_of_[l], number_text(b.mass),
+                                      numbers_text({b.com[0], b.com[1], b.com[2]}, ", "), inertia,
                                       why.empty() && b.mass > 0 ? "" : ", unchecked: true"));
   }
   if (body_lines_.empty()) return error(robot_.root_where, "no link that moves has an <inertial> with a mass: a model needs a body");
@@ -383,7 +383,7 @@ std::string Importer::write() const {
     y << "parameters:\n  g: {value: " << number_text(-g[2]) << ", doc: gravity" << (robot_.gravity ? "" : " (URDF does not give it)") << "}\n";
     y << "gravity: [0, 0, -g]\n";
   } else {
-    y << "gravity: [" << number_text(g[0]) << ", " << number_text(g[1]) << ", " << number_text(g[2]) << "]\n";
+    y << "gravity: [" << numbers_text({g[0], g[1], g[2]}, ", ") << "]\n";
   }
   y << "coordinates:\n";
   for (const auto& c : coordinate_lines_) y << c << "\n";
