@@ -13,11 +13,11 @@ mkdir -p "$work"
 export CCACHE_DISABLE=1
 export CPU_TIME_LOG=$work/compile-times.txt
 # every CMake configure below (sanitizer build, package test) uses the
-# launchers: .ci/run's job slots (scripts/job-slots.sh), then the timer
-export TRIPODYN_JOB_SLOTS_DIR=$work/job-slots
+# launchers: .ci/run's job slots (scripts/job-slots.pl), then the timer
+export TRIPODYN_JOB_SLOTS_DIR=$work/job-slots TRIPODYN_JOB_SLOTS=$(nproc)
 mkdir -p "$TRIPODYN_JOB_SLOTS_DIR"
-export CMAKE_CXX_COMPILER_LAUNCHER="$src/scripts/job-slots.sh;$src/scripts/cpu-time-launcher.sh"
-export CMAKE_CXX_LINKER_LAUNCHER="$src/scripts/job-slots.sh;$src/scripts/cpu-time-launcher.sh"
+export CMAKE_CXX_COMPILER_LAUNCHER="$src/scripts/job-slots.pl;$src/scripts/cpu-time-launcher.sh"
+export CMAKE_CXX_LINKER_LAUNCHER="$src/scripts/job-slots.pl;$src/scripts/cpu-time-launcher.sh"
 : > "$CPU_TIME_LOG"
 git clone --quiet --no-checkout "$src" "$work/repo"
 git -C "$work/repo" checkout --quiet "$(git -C "$src" rev-parse "$commit")"
