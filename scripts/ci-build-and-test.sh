@@ -10,6 +10,10 @@
 set -euo pipefail
 cd "$(dirname "$0")/.."
 log=build/sanitize.log
+# one slot a core for both builds' compiles and links (scripts/job-slots.pl,
+# when the build folders were configured with it as their launcher)
+export TRIPODYN_JOB_SLOTS_DIR=$PWD/build/job-slots TRIPODYN_JOB_SLOTS=$(nproc)
+mkdir -p "$TRIPODYN_JOB_SLOTS_DIR"
 timing=build/sanitize.time
 ( /usr/bin/time -o "$timing" -f "%U %S %e" ./scripts/sanitize.sh >"$log" 2>&1 ) &
 sanitize=$!

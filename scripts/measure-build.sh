@@ -14,8 +14,6 @@ export CCACHE_DISABLE=1
 export CPU_TIME_LOG=$work/compile-times.txt
 # every CMake configure below (sanitizer build, package test) uses the
 # launchers: .ci/run's job slots (scripts/job-slots.pl), then the timer
-export TRIPODYN_JOB_SLOTS_DIR=$work/job-slots TRIPODYN_JOB_SLOTS=$(nproc)
-mkdir -p "$TRIPODYN_JOB_SLOTS_DIR"
 export CMAKE_CXX_COMPILER_LAUNCHER="$src/scripts/job-slots.pl;$src/scripts/cpu-time-launcher.sh"
 export CMAKE_CXX_LINKER_LAUNCHER="$src/scripts/job-slots.pl;$src/scripts/cpu-time-launcher.sh"
 : > "$CPU_TIME_LOG"
